@@ -1,0 +1,97 @@
+//! Errors for invalid input.
+//!
+//! Invalid input (a negative mass, `rtol <= 0`, an unknown system name) is an [`Err`]. A numerical
+//! breakdown during a solve is not an error: it is a [`crate::ode::SolverStatus`] carried by the
+//! result together with the trajectory computed up to that point.
+
+/// An input that cannot be used, naming the field, the value and the fix.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum QvmError {
+    /// A numeric parameter outside its valid range.
+    #[error("invalid {field} = {value}: {reason}")]
+    InvalidParameter {
+        /// The parameter's name as the user spells it (`ms`, `rtol`, `bs`, ...).
+        field: String,
+        /// The rejected value.
+        value: f64,
+        /// What the value must be.
+        reason: String,
+    },
+    /// A name (system, road, key) that is not known.
+    #[error("unknown {kind} '{name}': expected one of {expected}")]
+    UnknownName {
+        /// What kind of name it is (`system`, `road`, `vehicle key`).
+        kind: String,
+        /// The rejected name.
+        name: String,
+        /// The accepted names.
+        expected: String,
+    },
+    /// A combination of otherwise valid inputs that does not fit together.
+    #[error("invalid {field}: {reason}")]
+    Inconsistent {
+        /// The parameter's name.
+        field: String,
+        /// What is wrong.
+        reason: String,
+    },
+}
+
+impl QvmError {
+    /// Shorthand for [`QvmError::InvalidParameter`].
+    pub fn invalid(field: &str, value: f64, reason: &str) -> Self {
+        QvmError::InvalidParameter {
+            field: field.to_string(),
+            value,
+            reason: reason.to_string(),
+        }
+    }
+
+    /// The name of the offending field or key.
+    pub fn field(&self) -> &str {
+        match self {
+            QvmError::InvalidParameter { field, .. } | QvmError::Inconsistent { field, .. } => {
+                field
+            }
+            QvmError::UnknownName { kind, .. } => kind,
+        }
+    }
+}
+
+/// Result alias of this crate.
+pub type Result<T> = std::result::Result<T, QvmError>;
+
+/// `value` must be finite and strictly positive.
+pub(crate) fn require_positive(field: &str, value: f64) -> Result<f64> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(QvmError::invalid(
+            field,
+            value,
+            "must be a finite number greater than 0",
+        ))
+    }
+}
+
+/// `value` must be finite and at least 0.
+pub(crate) fn require_non_negative(field: &str, value: f64) -> Result<f64> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(QvmError::invalid(
+            field,
+            value,
+            "must be a finite number greater than or equal to 0",
+        ))
+    }
+}
+
+/// `value` must be finite.
+pub(crate) fn require_finite(field: &str, value: f64) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(QvmError::invalid(field, value, "must be a finite number"))
+    }
+}

@@ -1,0 +1,437 @@
+//! The quarter-vehicle model in the paper's four forms.
+//!
+//! State `x = [z_s, z_u, ż_s, ż_u]` measured from static equilibrium (Eq. 20). Every element
+//! force is a *dynamic* force that acts with a minus sign on the body and a plus sign on the
+//! wheel, like `F_s` in Eq. (10):
+//!
+//! ```text
+//! m_s z̈_s = -F_s + D            m_u z̈_u = F_s - D - F_t
+//! ```
+//!
+//! where `D` is the force of the damper or actuator **on the body** (the wheel receives `-D`):
+//!
+//! | system | spring `F_s`, tire `F_t` | device force on the body `D` |
+//! |---|---|---|
+//! | passive linear (Eq. 10/21) | `k_s d`, `k_t δ` | `-c_sh v` |
+//! | passive non-linear (Eq. 15) | Eq. 13, Eq. 12 | `-F_sh = -(c_sh1 v + c_sh2 v^2 sign v)` |
+//! | active (Eq. 16-18) | Eq. 13, Eq. 12 | `F_a = -b_s ż_s + b_u ż_u` |
+//! | semi-active on-off skyhook (Eq. 19/22) | Eq. 13, Eq. 12 | `F_a` if `F_a F_sh <= 0` (ON), else `-F_sh` (OFF) |
+//!
+//! with `d = z_s - z_u`, `v = ż_s - ż_u`, `δ = z_u - z_r`.
+//!
+//! **The sign of `F_a`.** The paper prints `m_s z̈_s = -F_s - F_a` (Eq. 18 and 22). Taken
+//! literally that feeds `+b_s ż_s` back to the body, which is negative damping: at the paper's
+//! own optimum (`b_s = 841`, `b_u = 2512`) the linearised system has an eigenvalue with real part
+//! about +33 1/s and blows up. Here `F_a` acts `+F_a` on the body, so the body receives the
+//! skyhook force `-b_s ż_s` of Fig. 3, the system is stable, and the paper's switching rule
+//! `F_a F_sh <= 0` becomes exactly "a damper can produce this force" (`D v <= 0`). The printed
+//! sign stays available as [`SystemKind::ActivePrintedSign`] to show the instability.
+//!
+//! **Sliding.** The semi-active right-hand side jumps on the surface `F_a v = 0`. Crossings are
+//! located and restarted (see [`crate::ode`]). On `v = 0` both vector fields can push the state
+//! onto the surface; the device then locks the suspension and the force is Filippov's equivalent
+//! control `D_eq = F_s - F_t m_s / (m_s + m_u)` (both masses share one acceleration), which lies
+//! between the OFF force (0 at `v = 0`) and the ON force `F_a` for as long as sliding lasts. The
+//! ON weight `λ = (D_eq - D_off)/(D_on - D_off)` is reported as `device_on`.
+
+use crate::error::{require_non_negative, QvmError, Result};
+use crate::ode::OdeSystem;
+use crate::road::Road;
+use crate::vehicle::{Vehicle, G};
+use nalgebra::{Matrix4, SVector};
+
+/// The state `[z_s, z_u, ż_s, ż_u]`.
+pub type State = SVector<f64, 4>;
+
+/// Which suspension system.
+///
+/// ```
+/// use qvm_core::SystemKind;
+/// let s: SystemKind = "semi-active".parse().unwrap();
+/// assert_eq!(s, SystemKind::SemiActive);
+/// assert_eq!(s.name(), "semi-active");
+/// assert!("hydro".parse::<SystemKind>().is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SystemKind {
+    /// Passive, linear spring, damper and tire (Eq. 10).
+    PassiveLinear,
+    /// Passive, non-linear spring, damper and tire (Eq. 15).
+    Passive,
+    /// Active skyhook actuator `F_a` (Eq. 16), `+F_a` on the body.
+    Active,
+    /// Semi-active on-off skyhook (Eq. 19).
+    SemiActive,
+    /// The active law with the sign printed in Eq. (18), `-F_a` on the body: unstable, kept to
+    /// document the sign correction.
+    ActivePrintedSign,
+}
+
+impl SystemKind {
+    /// All systems with their names.
+    pub const ALL: [SystemKind; 5] = [
+        SystemKind::PassiveLinear,
+        SystemKind::Passive,
+        SystemKind::Active,
+        SystemKind::SemiActive,
+        SystemKind::ActivePrintedSign,
+    ];
+
+    /// The name used by the CLI and Python.
+    pub fn name(self) -> &'static str {
+        match self {
+            SystemKind::PassiveLinear => "passive-linear",
+            SystemKind::Passive => "passive",
+            SystemKind::Active => "active",
+            SystemKind::SemiActive => "semi-active",
+            SystemKind::ActivePrintedSign => "active-printed-sign",
+        }
+    }
+
+    /// Whether the controller gains `b_s`, `b_u` matter.
+    pub fn uses_gains(self) -> bool {
+        matches!(
+            self,
+            SystemKind::Active | SystemKind::SemiActive | SystemKind::ActivePrintedSign
+        )
+    }
+}
+
+impl std::str::FromStr for SystemKind {
+    type Err = QvmError;
+    fn from_str(s: &str) -> Result<Self> {
+        let s = s.replace('_', "-");
+        SystemKind::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| QvmError::UnknownName {
+                kind: "system".into(),
+                name: s.clone(),
+                expected: SystemKind::ALL.map(|k| k.name()).join(", "),
+            })
+    }
+}
+
+impl std::fmt::Display for SystemKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Skyhook gains `b_s`, `b_u` of Eq. (16), N s/m.
+///
+/// ```
+/// let g = qvm_core::Gains::new(841.0, 2512.0).unwrap();
+/// assert_eq!(g, qvm_core::Gains::paper_best());
+/// assert!(qvm_core::Gains::new(-5.0, 0.0).is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Gains {
+    /// Body skyhook gain `b_s`.
+    pub bs: f64,
+    /// Wheel skyhook gain `b_u`.
+    pub bu: f64,
+}
+
+impl Gains {
+    /// Validated gains: finite and `>= 0`.
+    pub fn new(bs: f64, bu: f64) -> Result<Self> {
+        Ok(Gains {
+            bs: require_non_negative("bs", bs)?,
+            bu: require_non_negative("bu", bu)?,
+        })
+    }
+
+    /// The paper's best optimum (Table 2, 2nd option): `b_s = 841`, `b_u = 2512`.
+    pub fn paper_best() -> Self {
+        Gains {
+            bs: 841.0,
+            bu: 2512.0,
+        }
+    }
+}
+
+/// The discrete mode of the model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    /// A system without switching.
+    Smooth,
+    /// Semi-active high state: the device produces `F_a`.
+    On,
+    /// Semi-active low state: the passive non-linear damper.
+    Off,
+    /// Semi-active sliding on `ż_s = ż_u` with the equivalent force.
+    Sliding,
+}
+
+/// All forces at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Forces {
+    /// Spring force `F_s`, N.
+    pub spring: f64,
+    /// Dynamic tire force `F_t`, N.
+    pub tire: f64,
+    /// Device force on the body `D`, N (the wheel gets `-D`).
+    pub device: f64,
+    /// Device state: 1 active/ON, 0 passive/OFF, the ON weight while sliding.
+    pub device_on: f64,
+}
+
+/// A quarter vehicle on a road: the right-hand side and its derived outputs.
+///
+/// ```
+/// use qvm_core::{model::QuarterCar, road::Flat, Gains, SystemKind, Vehicle};
+/// let car = QuarterCar::new(SystemKind::Passive, Vehicle::paper(), Gains::paper_best(), &Flat);
+/// let f = car.forces(0.0, &[0.01, 0.0, 0.0, 0.0].into(), qvm_core::Mode::Smooth);
+/// assert!((f.spring - (15302.0 * 0.01 + 2728.0 * 1e-6)).abs() < 1e-12);
+/// ```
+#[derive(Clone, Copy)]
+pub struct QuarterCar<'r, R: Road + ?Sized> {
+    /// The system form.
+    pub kind: SystemKind,
+    /// The vehicle.
+    pub vehicle: Vehicle,
+    /// The controller gains.
+    pub gains: Gains,
+    /// The road.
+    pub road: &'r R,
+    /// The weight `α` of the wheel acceleration in the objective (Eq. 24).
+    pub alpha: f64,
+}
+
+impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
+    /// A model with the objective weight `α = 5`.
+    pub fn new(kind: SystemKind, vehicle: Vehicle, gains: Gains, road: &'r R) -> Self {
+        QuarterCar {
+            kind,
+            vehicle,
+            gains,
+            road,
+            alpha: 5.0,
+        }
+    }
+
+    /// Spring force `F_s(d)` (Eq. 8 or 13).
+    #[inline]
+    pub fn spring_force(&self, d: f64) -> f64 {
+        let v = &self.vehicle;
+        match self.kind {
+            SystemKind::PassiveLinear => v.ks * d,
+            _ => v.ks1 * d + v.ks2 * d * d * d,
+        }
+    }
+
+    /// Dynamic tire force `F_t(δ)` (Eq. 7 or 12).
+    #[inline]
+    pub fn tire_force(&self, delta: f64) -> f64 {
+        let v = &self.vehicle;
+        match self.kind {
+            SystemKind::PassiveLinear => v.kt * delta,
+            _ => delta * (v.kt1 + delta * (v.kt2 - v.kt3 * delta)),
+        }
+    }
+
+    /// Damper force `F_sh(v)` (Eq. 9 or 14).
+    #[inline]
+    pub fn damper_force(&self, rel: f64) -> f64 {
+        let v = &self.vehicle;
+        match self.kind {
+            SystemKind::PassiveLinear => v.csh * rel,
+            _ => v.csh1 * rel + v.csh2 * rel * rel.abs(),
+        }
+    }
+
+    /// Skyhook force `F_a = -b_s ż_s + b_u ż_u` (Eq. 16).
+    #[inline]
+    pub fn skyhook_force(&self, vs: f64, vu: f64) -> f64 {
+        -self.gains.bs * vs + self.gains.bu * vu
+    }
+
+    /// Filippov's equivalent device force that keeps `ż_s = ż_u`.
+    #[inline]
+    fn equivalent_force(&self, spring: f64, tire: f64) -> f64 {
+        spring - tire * self.vehicle.ms / self.vehicle.total_mass()
+    }
+
+    /// All forces at `(t, x)` in `mode`.
+    pub fn forces(&self, t: f64, x: &State, mode: Mode) -> Forces {
+        let spring = self.spring_force(x[0] - x[1]);
+        let tire = self.tire_force(x[1] - self.road.height(t));
+        let rel = x[2] - x[3];
+        let (device, device_on) = match (self.kind, mode) {
+            (SystemKind::PassiveLinear | SystemKind::Passive, _) => (-self.damper_force(rel), 0.0),
+            (SystemKind::Active, _) => (self.skyhook_force(x[2], x[3]), 1.0),
+            (SystemKind::ActivePrintedSign, _) => (-self.skyhook_force(x[2], x[3]), 1.0),
+            (SystemKind::SemiActive, Mode::Off) => (-self.damper_force(rel), 0.0),
+            (SystemKind::SemiActive, Mode::Sliding) => {
+                let eq = self.equivalent_force(spring, tire);
+                let on = self.skyhook_force(x[2], x[3]);
+                let off = -self.damper_force(rel);
+                let lambda = if on != off {
+                    ((eq - off) / (on - off)).clamp(0.0, 1.0)
+                } else {
+                    1.0
+                };
+                (eq, lambda)
+            }
+            (SystemKind::SemiActive, _) => (self.skyhook_force(x[2], x[3]), 1.0),
+        };
+        Forces {
+            spring,
+            tire,
+            device,
+            device_on,
+        }
+    }
+
+    /// The linearisation `ẋ = A x + b z_r` about equilibrium (Eq. 21 for the passive linear
+    /// system; the active laws are linear in the velocities). `None` for the semi-active system.
+    ///
+    /// ```
+    /// use qvm_core::{model::QuarterCar, road::Flat, Gains, SystemKind, Vehicle};
+    /// let car = QuarterCar::new(SystemKind::PassiveLinear, Vehicle::paper(), Gains::paper_best(), &Flat);
+    /// let (a, b) = car.linearisation().unwrap();
+    /// assert_eq!(a[(2, 0)], -55227.0 / 295.0);
+    /// assert_eq!(b[3], 201441.0 / 39.0);
+    /// ```
+    pub fn linearisation(&self) -> Option<(Matrix4<f64>, SVector<f64, 4>)> {
+        let v = &self.vehicle;
+        let (ks, kt) = match self.kind {
+            SystemKind::PassiveLinear => (v.ks, v.kt),
+            _ => (v.ks1, v.kt1),
+        };
+        // Device force on the body as D = ds * ż_s + du * ż_u.
+        let (ds, du) = match self.kind {
+            SystemKind::PassiveLinear => (-v.csh, v.csh),
+            SystemKind::Passive => (-v.csh1, v.csh1),
+            SystemKind::Active => (-self.gains.bs, self.gains.bu),
+            SystemKind::ActivePrintedSign => (self.gains.bs, -self.gains.bu),
+            SystemKind::SemiActive => return None,
+        };
+        let (ms, mu) = (v.ms, v.mu);
+        #[rustfmt::skip]
+        let a = Matrix4::new(
+            0.0, 0.0, 1.0, 0.0,
+            0.0, 0.0, 0.0, 1.0,
+            -ks / ms, ks / ms, ds / ms, du / ms,
+            ks / mu, -(ks + kt) / mu, -ds / mu, -du / mu,
+        );
+        Some((a, SVector::from([0.0, 0.0, 0.0, kt / mu])))
+    }
+
+    fn accelerations(&self, forces: &Forces, mode: Mode) -> (f64, f64) {
+        let v = &self.vehicle;
+        if mode == Mode::Sliding {
+            let a = -forces.tire / v.total_mass();
+            (a, a)
+        } else {
+            (
+                (-forces.spring + forces.device) / v.ms,
+                (forces.spring - forces.device - forces.tire) / v.mu,
+            )
+        }
+    }
+}
+
+impl<R: Road + ?Sized> OdeSystem<4> for QuarterCar<'_, R> {
+    type Mode = Mode;
+
+    fn initial_mode(&self, _t: f64, x: &State) -> Mode {
+        match self.kind {
+            SystemKind::SemiActive => {
+                let fa = self.skyhook_force(x[2], x[3]);
+                if fa * self.damper_force(x[2] - x[3]) <= 0.0 {
+                    Mode::On
+                } else {
+                    Mode::Off
+                }
+            }
+            _ => Mode::Smooth,
+        }
+    }
+
+    #[inline]
+    fn rhs(&self, t: f64, x: &State, mode: Mode) -> State {
+        let forces = self.forces(t, x, mode);
+        let (a_s, a_u) = self.accelerations(&forces, mode);
+        State::new(x[2], x[3], a_s, a_u)
+    }
+
+    #[inline]
+    fn integrand(&self, _t: f64, _x: &State, dx: &State, _mode: Mode) -> f64 {
+        let (a_s, a_u) = (dx[2] / G, dx[3] / G);
+        a_s * a_s + self.alpha * a_u * a_u
+    }
+
+    fn guard(&self, t: f64, x: &State, mode: Mode) -> Option<f64> {
+        let rel = x[2] - x[3];
+        let fa = self.skyhook_force(x[2], x[3]);
+        match mode {
+            Mode::Smooth => None,
+            Mode::On => Some(-fa * rel),
+            Mode::Off => Some(fa * rel),
+            Mode::Sliding => {
+                let f = self.forces(t, x, mode);
+                let off = -self.damper_force(rel);
+                Some(-(f.device - off) * (f.device - fa))
+            }
+        }
+    }
+
+    fn transition(&self, t: f64, x: &State, mode: Mode) -> Mode {
+        let rel = x[2] - x[3];
+        let fa = self.skyhook_force(x[2], x[3]);
+        let off = -self.damper_force(rel);
+        let forces = self.forces(t, x, Mode::Sliding);
+        let eq = forces.device;
+        match mode {
+            Mode::Sliding => {
+                if (eq - fa).abs() <= (eq - off).abs() {
+                    Mode::On
+                } else {
+                    Mode::Off
+                }
+            }
+            Mode::On | Mode::Off => {
+                // Which factor of F_a * v changed sign? Compare each to its own scale.
+                let v_scale = x[2].abs() + x[3].abs();
+                let f_scale = self.gains.bs * x[2].abs() + self.gains.bu * x[3].abs();
+                let rel_small = rel.abs() * f_scale <= fa.abs() * v_scale;
+                if rel_small && (eq - off) * (eq - fa) < 0.0 {
+                    return Mode::Sliding;
+                }
+                let product = fa * rel;
+                // On the surface itself (product exactly 0) the crossing flips the mode.
+                let flipped = if mode == Mode::On {
+                    Mode::Off
+                } else {
+                    Mode::On
+                };
+                if product < 0.0 {
+                    Mode::On
+                } else if product > 0.0 {
+                    Mode::Off
+                } else {
+                    flipped
+                }
+            }
+            Mode::Smooth => Mode::Smooth,
+        }
+    }
+
+    fn project(&self, _t: f64, x: &State, mode: Mode) -> State {
+        if mode == Mode::Sliding {
+            // Lock the suspension, conserving momentum.
+            let v = &self.vehicle;
+            let w = (v.ms * x[2] + v.mu * x[3]) / v.total_mass();
+            State::new(x[0], x[1], w, w)
+        } else {
+            *x
+        }
+    }
+
+    fn monitor(&self, t: f64, x: &State, _mode: Mode) -> Option<f64> {
+        // Vertical contact force F_z = g (m_s + m_u) - F_t.
+        Some(self.vehicle.static_tire_load() - self.tire_force(x[1] - self.road.height(t)))
+    }
+}

@@ -1,0 +1,944 @@
+//! Adaptive Dormand-Prince 5(4) with dense output, breakpoints and hybrid modes.
+//!
+//! The method is the one of MATLAB's `ode45` and scipy's `RK45`: the Dormand-Prince pair with
+//! FSAL (first same as last: the derivative at the end of an accepted step is the first stage of
+//! the next), local extrapolation (the step advances with the 5th-order solution), and the
+//! quartic dense output of Shampine (the `P` matrix scipy uses). The default step-size controller
+//! is scipy's, operation for operation, so that evaluation and step counts can be checked against
+//! scipy exactly:
+//!
+//! * error norm `||e||_RMS` with `e_i = h (K^T E)_i / (atol + rtol max(|y_i|, |y_new,i|))`;
+//! * accept when `||e|| < 1`, then `h <- h min(10, 0.9 ||e||^(-1/5))` (no growth right after a
+//!   rejection), reject otherwise with `h <- h max(0.2, 0.9 ||e||^(-1/5))`;
+//! * the first step by Hairer's rule (`select_initial_step` in scipy), unless given.
+//!
+//! The Lund-stabilised PI controller of Hairer's DOPRI5 (`beta = 0.04`) is an option.
+//!
+//! Beyond scipy the solver handles *hybrid* systems: a system may have a discrete mode, a guard
+//! function that is positive while the mode is valid, and a transition that picks the next mode
+//! (and may project the state) when the guard crosses zero. Crossings are located on the dense
+//! output and the integration restarts there. A sliding mode (Filippov) is simply another mode of
+//! the system with its own guard, so the solver itself stays generic. Breakpoints (instants where
+//! the right-hand side is not smooth in `t`) are landed on exactly. Non-terminal *monitors* are
+//! located on the dense output without restarting (the model uses one for contact loss).
+
+use crate::error::{require_non_negative, require_positive, QvmError, Result};
+use nalgebra::SVector;
+
+const SAFETY: f64 = 0.9;
+const MIN_FACTOR: f64 = 0.2;
+const MAX_FACTOR: f64 = 10.0;
+const ERROR_EXPONENT: f64 = -0.2;
+/// Consecutive zero-length restarts after which a run is declared Zeno.
+const MAX_ZERO_LENGTH_EVENTS: usize = 64;
+
+const C: [f64; 6] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0];
+const A: [[f64; 5]; 6] = [
+    [0.0, 0.0, 0.0, 0.0, 0.0],
+    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+    ],
+];
+const B: [f64; 6] = [
+    35.0 / 384.0,
+    0.0,
+    500.0 / 1113.0,
+    125.0 / 192.0,
+    -2187.0 / 6784.0,
+    11.0 / 84.0,
+];
+const E: [f64; 7] = [
+    -71.0 / 57600.0,
+    0.0,
+    71.0 / 16695.0,
+    -71.0 / 1920.0,
+    17253.0 / 339200.0,
+    -22.0 / 525.0,
+    1.0 / 40.0,
+];
+const P: [[f64; 4]; 7] = [
+    [
+        1.0,
+        -8048581381.0 / 2820520608.0,
+        8663915743.0 / 2820520608.0,
+        -12715105075.0 / 11282082432.0,
+    ],
+    [0.0, 0.0, 0.0, 0.0],
+    [
+        0.0,
+        131558114200.0 / 32700410799.0,
+        -68118460800.0 / 10900136933.0,
+        87487479700.0 / 32700410799.0,
+    ],
+    [
+        0.0,
+        -1754552775.0 / 470086768.0,
+        14199869525.0 / 1410260304.0,
+        -10690763975.0 / 1880347072.0,
+    ],
+    [
+        0.0,
+        127303824393.0 / 49829197408.0,
+        -318862633887.0 / 49829197408.0,
+        701980252875.0 / 199316789632.0,
+    ],
+    [
+        0.0,
+        -282668133.0 / 205662961.0,
+        2019193451.0 / 616988883.0,
+        -1453857185.0 / 822651844.0,
+    ],
+    [
+        0.0,
+        40617522.0 / 29380423.0,
+        -110615467.0 / 29380423.0,
+        69997945.0 / 29380423.0,
+    ],
+];
+
+/// A first-order system `y' = f(t, y, mode)` with an optional discrete mode.
+///
+/// Smooth systems use `type Mode = ()` and implement only [`OdeSystem::rhs`]:
+///
+/// ```
+/// use nalgebra::SVector;
+/// use qvm_core::ode::{solve, OdeSystem, SolverOptions};
+/// struct Decay;
+/// impl OdeSystem<1> for Decay {
+///     type Mode = ();
+///     fn initial_mode(&self, _t: f64, _y: &SVector<f64, 1>) {}
+///     fn rhs(&self, _t: f64, y: &SVector<f64, 1>, _m: ()) -> SVector<f64, 1> { -y }
+/// }
+/// let opts = SolverOptions::default().rtol(1e-10).atol(1e-12);
+/// let mut last = 0.0;
+/// let rep = solve(&Decay, 0.0, 1.0, SVector::from([1.0]), &opts, 0.5, &[], &mut |_, y, _| {
+///     last = y[0];
+///     true
+/// })
+/// .unwrap();
+/// assert!(rep.status.is_success());
+/// assert!((last - (-1.0f64).exp()).abs() < 1e-9);
+/// ```
+pub trait OdeSystem<const N: usize> {
+    /// The discrete state.
+    type Mode: Copy + PartialEq + std::fmt::Debug;
+    /// The mode at the initial point.
+    fn initial_mode(&self, t: f64, y: &SVector<f64, N>) -> Self::Mode;
+    /// The right-hand side in `mode` (smooth in `(t, y)` between breakpoints).
+    fn rhs(&self, t: f64, y: &SVector<f64, N>, mode: Self::Mode) -> SVector<f64, N>;
+    /// Integrand of the quadrature the solver accumulates alongside the solution, given the
+    /// stage state and its derivative (integrated with the method's own weights, excluded from
+    /// error control).
+    fn integrand(
+        &self,
+        _t: f64,
+        _y: &SVector<f64, N>,
+        _dy: &SVector<f64, N>,
+        _mode: Self::Mode,
+    ) -> f64 {
+        0.0
+    }
+    /// A function that is positive while `mode` is valid; the solver locates where it becomes
+    /// negative and calls [`OdeSystem::transition`] there.
+    fn guard(&self, _t: f64, _y: &SVector<f64, N>, _mode: Self::Mode) -> Option<f64> {
+        None
+    }
+    /// The mode to continue in after the guard of `mode` crossed zero; `y` is the state just
+    /// past the crossing.
+    fn transition(&self, _t: f64, _y: &SVector<f64, N>, mode: Self::Mode) -> Self::Mode {
+        mode
+    }
+    /// The state to restart from when entering `mode` (for example a projection onto a sliding
+    /// surface); the identity by default.
+    fn project(&self, _t: f64, y: &SVector<f64, N>, _mode: Self::Mode) -> SVector<f64, N> {
+        *y
+    }
+    /// A non-terminal event function whose sign changes are located and reported.
+    fn monitor(&self, _t: f64, _y: &SVector<f64, N>, _mode: Self::Mode) -> Option<f64> {
+        None
+    }
+}
+
+/// How the step size is adapted.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StepController {
+    /// scipy's `RK45` controller: `h <- h clamp(0.9 err^(-1/5), 0.2, 10)`.
+    Integral,
+    /// Lund-stabilised PI controller of Hairer's DOPRI5: `h <- h clamp(0.9 err^(-(0.2 - 0.75
+    /// beta)) err_prev^beta, 0.1, 10)`.
+    ProportionalIntegral {
+        /// The integral weight, 0.04 in DOPRI5.
+        beta: f64,
+    },
+}
+
+/// Solver settings with scipy's defaults where scipy has one.
+///
+/// ```
+/// use qvm_core::ode::SolverOptions;
+/// let o = SolverOptions::default().rtol(1e-8).max_step(0.01);
+/// assert!(o.validated().is_ok());
+/// assert!(SolverOptions::default().rtol(0.0).validated().is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SolverOptions {
+    /// Relative tolerance (> 0).
+    pub rtol: f64,
+    /// Absolute tolerance (>= 0).
+    pub atol: f64,
+    /// Largest step, s (> 0, may be infinite).
+    pub max_step: f64,
+    /// First step, s; Hairer's rule when `None`.
+    pub first_step: Option<f64>,
+    /// Largest number of accepted steps.
+    pub max_steps: usize,
+    /// Step-size controller.
+    pub controller: StepController,
+    /// Land steps on the breakpoints given to [`solve`].
+    pub use_breakpoints: bool,
+    /// A state component larger than this in magnitude ends the run as diverged.
+    pub divergence_limit: f64,
+}
+
+impl Default for SolverOptions {
+    fn default() -> Self {
+        SolverOptions {
+            rtol: 1e-6,
+            atol: 1e-9,
+            max_step: f64::INFINITY,
+            first_step: None,
+            max_steps: 10_000_000,
+            controller: StepController::Integral,
+            use_breakpoints: true,
+            divergence_limit: 1e6,
+        }
+    }
+}
+
+impl SolverOptions {
+    /// Set `rtol`.
+    pub fn rtol(mut self, rtol: f64) -> Self {
+        self.rtol = rtol;
+        self
+    }
+    /// Set `atol`.
+    pub fn atol(mut self, atol: f64) -> Self {
+        self.atol = atol;
+        self
+    }
+    /// Set `max_step`.
+    pub fn max_step(mut self, max_step: f64) -> Self {
+        self.max_step = max_step;
+        self
+    }
+    /// Set `first_step`.
+    pub fn first_step(mut self, first_step: f64) -> Self {
+        self.first_step = Some(first_step);
+        self
+    }
+    /// Set `max_steps`.
+    pub fn max_steps(mut self, max_steps: usize) -> Self {
+        self.max_steps = max_steps;
+        self
+    }
+    /// Set the controller.
+    pub fn controller(mut self, controller: StepController) -> Self {
+        self.controller = controller;
+        self
+    }
+    /// Land on breakpoints (default) or ignore them.
+    pub fn use_breakpoints(mut self, on: bool) -> Self {
+        self.use_breakpoints = on;
+        self
+    }
+
+    /// Check every setting; the error names the setting.
+    pub fn validated(self) -> Result<Self> {
+        require_positive("rtol", self.rtol)?;
+        require_non_negative("atol", self.atol)?;
+        if self.max_step.is_nan() || self.max_step <= 0.0 {
+            return Err(QvmError::invalid(
+                "max_step",
+                self.max_step,
+                "must be greater than 0 (or infinite)",
+            ));
+        }
+        if let Some(h) = self.first_step {
+            require_positive("first_step", h)?;
+        }
+        if self.max_steps == 0 {
+            return Err(QvmError::invalid("max_steps", 0.0, "must be at least 1"));
+        }
+        if let StepController::ProportionalIntegral { beta } = self.controller {
+            if !(beta.is_finite() && (0.0..0.2).contains(&beta)) {
+                return Err(QvmError::invalid("beta", beta, "must be in [0, 0.2)"));
+            }
+        }
+        require_positive("divergence_limit", self.divergence_limit)?;
+        Ok(self)
+    }
+}
+
+/// How a run ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SolverStatus {
+    /// Reached the end time.
+    Success,
+    /// The step size fell below 10 ulp of `t`.
+    StepSizeUnderflow {
+        /// Time of the failure.
+        t: f64,
+    },
+    /// More accepted steps than `max_steps`.
+    TooManySteps {
+        /// Time reached.
+        t: f64,
+        /// The cap.
+        max_steps: usize,
+    },
+    /// A state component exceeded the divergence limit.
+    Diverged {
+        /// Time reached.
+        t: f64,
+        /// The offending magnitude.
+        magnitude: f64,
+    },
+    /// Too many mode changes at the same instant.
+    Zeno {
+        /// Time of the accumulation.
+        t: f64,
+    },
+    /// The output sink asked to stop (for example a closed pipe).
+    Interrupted {
+        /// Time reached.
+        t: f64,
+    },
+}
+
+impl SolverStatus {
+    /// Whether the run reached its end time.
+    pub fn is_success(&self) -> bool {
+        matches!(self, SolverStatus::Success)
+    }
+
+    /// A scipy-like integer status: 0 success, -1 failure.
+    pub fn code(&self) -> i32 {
+        if self.is_success() {
+            0
+        } else {
+            -1
+        }
+    }
+
+    /// A human-readable message with the time of a failure.
+    pub fn message(&self) -> String {
+        match *self {
+            SolverStatus::Success => {
+                "The solver successfully reached the end of the integration interval.".into()
+            }
+            SolverStatus::StepSizeUnderflow { t } => {
+                format!("step size underflow at t = {t}: the step fell below 10 ulp of t")
+            }
+            SolverStatus::TooManySteps { t, max_steps } => {
+                format!("too many steps: {max_steps} accepted steps reached at t = {t}; raise max_steps")
+            }
+            SolverStatus::Diverged { t, magnitude } => {
+                format!("the solution diverged at t = {t}: a state component reached {magnitude:e}")
+            }
+            SolverStatus::Zeno { t } => {
+                format!("mode changes accumulate at t = {t} (Zeno behaviour)")
+            }
+            SolverStatus::Interrupted { t } => format!("interrupted by the output at t = {t}"),
+        }
+    }
+}
+
+/// Counters of a run.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct SolverStats {
+    /// Right-hand-side evaluations made by the solver (outputs not included).
+    pub nfev: usize,
+    /// Accepted steps (including steps shortened at an event).
+    pub naccept: usize,
+    /// Rejected step attempts.
+    pub nreject: usize,
+}
+
+/// A mode change.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Transition<M> {
+    /// When.
+    pub t: f64,
+    /// The mode left.
+    pub from: M,
+    /// The mode entered.
+    pub to: M,
+}
+
+/// A sign change of the monitor.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Crossing {
+    /// When.
+    pub t: f64,
+    /// `true` when the monitor went from positive to negative.
+    pub downward: bool,
+}
+
+/// What a run produced besides its samples.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SolverReport<const N: usize, M> {
+    /// How the run ended.
+    pub status: SolverStatus,
+    /// The last time reached.
+    pub t: f64,
+    /// The state at that time.
+    pub y: SVector<f64, N>,
+    /// The mode at that time.
+    pub mode: M,
+    /// Counters.
+    pub stats: SolverStats,
+    /// The integral of [`OdeSystem::integrand`] from `t0` to `t`.
+    pub quadrature: f64,
+    /// All mode changes.
+    pub transitions: Vec<Transition<M>>,
+    /// All sign changes of the monitor, and its sign at `t0` (`true` for negative).
+    pub crossings: Vec<Crossing>,
+    /// Whether the monitor was negative at the start.
+    pub monitor_negative_at_start: bool,
+}
+
+fn rms_norm<const N: usize>(x: &SVector<f64, N>) -> f64 {
+    (x.iter().map(|v| v * v).sum::<f64>() / N as f64).sqrt()
+}
+
+/// The output callback of [`solve`]: `(t, y, mode) -> keep going`.
+pub type Sink<'a, const N: usize, M> = dyn FnMut(f64, &SVector<f64, N>, M) -> bool + 'a;
+
+/// The output grid `t0, t0 + dt, ...` up to and including `t_end`.
+#[derive(Debug, Clone, Copy)]
+struct OutputGrid {
+    t0: f64,
+    dt: f64,
+    t_end: f64,
+    next: usize,
+    count: usize,
+}
+
+impl OutputGrid {
+    fn new(t0: f64, t_end: f64, dt: f64) -> Self {
+        let span = (t_end - t0) / dt;
+        let mut count = (span + 1e-9).floor() as usize + 1;
+        if t0 + (count - 1) as f64 * dt < t_end - 1e-9 * dt {
+            count += 1;
+        }
+        OutputGrid {
+            t0,
+            dt,
+            t_end,
+            next: 0,
+            count,
+        }
+    }
+    fn time(&self, k: usize) -> f64 {
+        (self.t0 + k as f64 * self.dt).min(self.t_end)
+    }
+    /// The next sample time not after `t`, if any remains.
+    fn take_until(&mut self, t: f64) -> Option<f64> {
+        if self.next < self.count {
+            let tk = self.time(self.next);
+            if tk <= t {
+                self.next += 1;
+                return Some(tk);
+            }
+        }
+        None
+    }
+}
+
+/// Number of samples on the grid `t0, t0 + dt, ..., t_end` that [`solve`] emits.
+///
+/// ```
+/// assert_eq!(qvm_core::ode::output_len(0.0, 4.0, 0.001), 4001);
+/// assert_eq!(qvm_core::ode::output_len(0.0, 1.0, 0.3), 5);
+/// ```
+pub fn output_len(t0: f64, t_end: f64, dt: f64) -> usize {
+    OutputGrid::new(t0, t_end, dt).count
+}
+
+/// One accepted step with its stages, for dense output.
+struct Step<const N: usize> {
+    t_old: f64,
+    h: f64,
+    y_old: SVector<f64, N>,
+    k: [SVector<f64, N>; 7],
+}
+
+impl<const N: usize> Step<N> {
+    fn dense(&self, t: f64) -> SVector<f64, N> {
+        let x = (t - self.t_old) / self.h;
+        let powers = [x, x * x, x * x * x, x * x * x * x];
+        let mut acc = SVector::<f64, N>::zeros();
+        for (kj, pj) in self.k.iter().zip(P.iter()) {
+            let w = pj[0] * powers[0] + pj[1] * powers[1] + pj[2] * powers[2] + pj[3] * powers[3];
+            if w != 0.0 {
+                acc += kj * w;
+            }
+        }
+        self.y_old + acc * self.h
+    }
+}
+
+/// Hairer's starting-step rule, as scipy's `select_initial_step` (order 4, one evaluation).
+#[allow(clippy::too_many_arguments)]
+fn initial_step<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    mode: S::Mode,
+    t0: f64,
+    y0: &SVector<f64, N>,
+    f0: &SVector<f64, N>,
+    t_bound: f64,
+    opts: &SolverOptions,
+) -> f64 {
+    let interval = (t_bound - t0).abs();
+    let scale = y0.map(|v| opts.atol + v.abs() * opts.rtol);
+    let d0 = rms_norm(&y0.component_div(&scale));
+    let d1 = rms_norm(&f0.component_div(&scale));
+    let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+        1e-6
+    } else {
+        0.01 * d0 / d1
+    };
+    let h0 = h0.min(interval);
+    let y1 = y0 + f0 * h0;
+    let f1 = sys.rhs(t0 + h0, &y1, mode);
+    let d2 = rms_norm(&(f1 - f0).component_div(&scale)) / h0;
+    let h1 = if d1 <= 1e-15 && d2 <= 1e-15 {
+        (h0 * 1e-3).max(1e-6)
+    } else {
+        (0.01 / d1.max(d2)).powf(1.0 / 5.0)
+    };
+    (100.0 * h0).min(h1).min(interval).min(opts.max_step)
+}
+
+/// Locate where `g` turns negative in `(a, b]`, given `g(a) > 0 > g(b)`; returns the right end
+/// of the final bracket (a point just past the crossing).
+fn locate(mut a: f64, mut ga: f64, mut b: f64, mut gb: f64, g: &mut dyn FnMut(f64) -> f64) -> f64 {
+    // Illinois variant of regula falsi, with bisection when it stalls.
+    let mut side = 0i8;
+    for _ in 0..200 {
+        if b - a <= 4.0 * f64::EPSILON * a.abs().max(b.abs()).max(1e-300) {
+            break;
+        }
+        let mut m = (a * gb - b * ga) / (gb - ga);
+        if !(m > a && m < b) {
+            m = 0.5 * (a + b);
+        }
+        let gm = g(m);
+        if gm > 0.0 {
+            a = m;
+            ga = gm;
+            if side == 1 {
+                gb *= 0.5;
+            }
+            side = 1;
+        } else {
+            b = m;
+            gb = gm;
+            if side == -1 {
+                ga *= 0.5;
+            }
+            side = -1;
+        }
+    }
+    b
+}
+
+/// Integrate `sys` from `(t0, y0)` to `t_end`, calling `sink(t, y, mode)` on the output grid
+/// `t0, t0 + dt_out, ..., t_end` (from the dense output). `breakpoints` are instants where the
+/// right-hand side is not smooth; steps land on them exactly when
+/// [`SolverOptions::use_breakpoints`] is set. The sink returns `false` to stop the run.
+///
+/// Invalid settings are an `Err`; a numerical failure is `Ok` with a failed
+/// [`SolverReport::status`] after the samples up to that point have been emitted.
+#[allow(clippy::too_many_arguments)]
+pub fn solve<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    t0: f64,
+    t_end: f64,
+    y0: SVector<f64, N>,
+    opts: &SolverOptions,
+    dt_out: f64,
+    breakpoints: &[f64],
+    sink: &mut Sink<'_, N, S::Mode>,
+) -> Result<SolverReport<N, S::Mode>> {
+    let opts = opts.validated()?;
+    if !t0.is_finite() {
+        return Err(QvmError::invalid("t0", t0, "must be finite"));
+    }
+    if !(t_end.is_finite() && t_end > t0) {
+        return Err(QvmError::invalid(
+            "t_end",
+            t_end,
+            "must be finite and greater than the start time",
+        ));
+    }
+    require_positive("dt_out", dt_out)?;
+    if let Some(i) = y0.iter().position(|v| !v.is_finite()) {
+        return Err(QvmError::invalid(
+            &format!("y0[{i}]"),
+            y0[i],
+            "must be finite",
+        ));
+    }
+    if let Some(h) = opts.first_step {
+        if h > t_end - t0 {
+            return Err(QvmError::invalid(
+                "first_step",
+                h,
+                "must not exceed the integration interval",
+            ));
+        }
+    }
+    let mut bps: Vec<f64> = if opts.use_breakpoints {
+        breakpoints
+            .iter()
+            .copied()
+            .filter(|b| b.is_finite() && *b > t0 && *b < t_end)
+            .collect()
+    } else {
+        Vec::new()
+    };
+    bps.sort_by(f64::total_cmp);
+    bps.dedup();
+    let mut next_bp = 0usize;
+
+    let mut grid = OutputGrid::new(t0, t_end, dt_out);
+    let mut t = t0;
+    let mut y = y0;
+    let mut mode = sys.initial_mode(t0, &y0);
+    let mut stats = SolverStats::default();
+    let mut f = sys.rhs(t, &y, mode);
+    stats.nfev += 1;
+    let mut h_abs = match opts.first_step {
+        Some(h) => h,
+        None => {
+            stats.nfev += 1;
+            initial_step(sys, mode, t, &y, &f, t_end, &opts)
+        }
+    };
+    let mut report = SolverReport {
+        status: SolverStatus::Success,
+        t,
+        y,
+        mode,
+        stats,
+        quadrature: 0.0,
+        transitions: Vec::new(),
+        crossings: Vec::new(),
+        monitor_negative_at_start: sys.monitor(t, &y, mode).is_some_and(|m| m < 0.0),
+    };
+    let mut monitor_negative = report.monitor_negative_at_start;
+    let mut quadrature = 0.0;
+    let mut err_prev = 1e-4_f64;
+    let mut zero_length_events = 0usize;
+    let mut status = SolverStatus::Success;
+
+    if let Some(t_first) = grid.take_until(t) {
+        if !sink(t_first, &y, mode) {
+            status = SolverStatus::Interrupted { t };
+        }
+    }
+
+    'outer: while status.is_success() && t < t_end {
+        if stats.naccept >= opts.max_steps {
+            status = SolverStatus::TooManySteps {
+                t,
+                max_steps: opts.max_steps,
+            };
+            break;
+        }
+        let stop = bps.get(next_bp).copied().unwrap_or(t_end);
+        let min_step = 10.0 * (t.next_up() - t).abs();
+        h_abs = h_abs.min(opts.max_step).max(min_step);
+        let mut rejected = false;
+        let mut k = [SVector::<f64, N>::zeros(); 7];
+        let mut stage_y = [SVector::<f64, N>::zeros(); 6];
+        let (t_new, h, y_new, f_new, err) = loop {
+            if h_abs < min_step {
+                status = SolverStatus::StepSizeUnderflow { t };
+                break 'outer;
+            }
+            let mut t_new = t + h_abs;
+            if t_new > stop {
+                t_new = stop;
+            }
+            let h = t_new - t;
+            h_abs = h.abs();
+            k[0] = f;
+            stage_y[0] = y;
+            for s in 1..6 {
+                let mut dy = SVector::<f64, N>::zeros();
+                for (j, kj) in k.iter().enumerate().take(s) {
+                    dy += kj * A[s][j];
+                }
+                stage_y[s] = y + dy * h;
+                k[s] = sys.rhs(t + C[s] * h, &stage_y[s], mode);
+            }
+            let mut incr = SVector::<f64, N>::zeros();
+            for (kj, bj) in k.iter().zip(B.iter()).take(6) {
+                incr += kj * *bj;
+            }
+            let y_new = y + incr * h;
+            let f_new = sys.rhs(t_new, &y_new, mode);
+            k[6] = f_new;
+            stats.nfev += 6;
+            let mut e = SVector::<f64, N>::zeros();
+            for (kj, ej) in k.iter().zip(E.iter()) {
+                e += kj * *ej;
+            }
+            let scale = y.zip_map(&y_new, |a, b| opts.atol + a.abs().max(b.abs()) * opts.rtol);
+            let err = rms_norm(&(e * h).component_div(&scale));
+            if err < 1.0 {
+                break (t_new, h, y_new, f_new, err);
+            }
+            stats.nreject += 1;
+            let shrink = match opts.controller {
+                StepController::Integral => SAFETY * err.powf(ERROR_EXPONENT),
+                StepController::ProportionalIntegral { beta } => {
+                    SAFETY * err.powf(-(0.2 - 0.75 * beta))
+                }
+            };
+            // NaN (a non-finite trial) shrinks by the minimum factor.
+            h_abs *= if shrink.is_nan() {
+                MIN_FACTOR
+            } else {
+                shrink.max(MIN_FACTOR)
+            };
+            rejected = true;
+        };
+        stats.naccept += 1;
+        let mut factor = match opts.controller {
+            StepController::Integral => {
+                if err == 0.0 {
+                    MAX_FACTOR
+                } else {
+                    (SAFETY * err.powf(ERROR_EXPONENT)).min(MAX_FACTOR)
+                }
+            }
+            StepController::ProportionalIntegral { beta } => {
+                let fac = SAFETY * err.powf(-(0.2 - 0.75 * beta)) * err_prev.powf(beta);
+                err_prev = err.max(1e-4);
+                if fac.is_finite() {
+                    fac.clamp(MIN_FACTOR / 2.0, MAX_FACTOR)
+                } else {
+                    MAX_FACTOR
+                }
+            }
+        };
+        if rejected {
+            factor = factor.min(1.0);
+        }
+        h_abs *= factor;
+
+        let step = Step {
+            t_old: t,
+            h,
+            y_old: y,
+            k,
+        };
+
+        // Guard: has the mode's region been left during this step?
+        let event_time = match sys.guard(t_new, &y_new, mode) {
+            Some(g_end) if g_end < 0.0 => {
+                let mut g = |tau: f64| sys.guard(tau, &step.dense(tau), mode).unwrap_or(1.0);
+                let g_start = sys.guard(t, &y, mode).unwrap_or(1.0);
+                let left = if g_start > 0.0 {
+                    Some((t, g_start))
+                } else {
+                    (1..16)
+                        .map(|j| t + h * j as f64 / 16.0)
+                        .map(|tau| (tau, g(tau)))
+                        .find(|(_, v)| *v > 0.0)
+                };
+                Some(match left {
+                    Some((a, ga)) => locate(a, ga, t_new, g_end, &mut g),
+                    None => t,
+                })
+            }
+            _ => None,
+        };
+
+        let t_reached = event_time.unwrap_or(t_new);
+        // Samples and monitor crossings on (t, t_reached].
+        while let Some(ts) = grid.take_until(t_reached) {
+            let ys = if ts == t_new { y_new } else { step.dense(ts) };
+            if !sink(ts, &ys, mode) {
+                status = SolverStatus::Interrupted { t: ts };
+                break;
+            }
+        }
+        if t_reached > t {
+            locate_monitor(
+                sys,
+                &step,
+                mode,
+                t,
+                t_reached,
+                &mut monitor_negative,
+                &mut report.crossings,
+            );
+        }
+
+        match event_time {
+            Some(te) => {
+                let y_event = if te == t_new { y_new } else { step.dense(te) };
+                if te > t {
+                    quadrature += gauss_quadrature(sys, &step, mode, t, te, &mut stats);
+                }
+                if te - t <= 16.0 * f64::EPSILON * t.abs().max(1.0) {
+                    zero_length_events += 1;
+                    if zero_length_events > MAX_ZERO_LENGTH_EVENTS {
+                        status = SolverStatus::Zeno { t: te };
+                        t = te;
+                        y = y_event;
+                        break;
+                    }
+                } else {
+                    zero_length_events = 0;
+                }
+                let probe = if te > t {
+                    y_event
+                } else {
+                    step.dense(t + h / 16.0)
+                };
+                let new_mode = sys.transition(te, &probe, mode);
+                report.transitions.push(Transition {
+                    t: te,
+                    from: mode,
+                    to: new_mode,
+                });
+                mode = new_mode;
+                t = te;
+                y = sys.project(te, &y_event, mode);
+                f = sys.rhs(t, &y, mode);
+                stats.nfev += 1;
+                if t >= stop && next_bp < bps.len() && stop < t_end {
+                    next_bp += 1;
+                }
+            }
+            None => {
+                for (i, ki) in k.iter().take(6).enumerate() {
+                    if B[i] != 0.0 {
+                        quadrature += h * B[i] * sys.integrand(t + C[i] * h, &stage_y[i], ki, mode);
+                    }
+                }
+                zero_length_events = 0;
+                t = t_new;
+                y = y_new;
+                f = f_new;
+                if t_new == stop && stop < t_end {
+                    next_bp += 1;
+                    // The right-hand side may change at a breakpoint: start afresh from it.
+                    f = sys.rhs(t, &y, mode);
+                    stats.nfev += 1;
+                }
+            }
+        }
+        let magnitude = y.amax();
+        if magnitude.is_nan() || magnitude > opts.divergence_limit {
+            status = SolverStatus::Diverged { t, magnitude };
+        }
+    }
+
+    report.status = status;
+    report.t = t;
+    report.y = y;
+    report.mode = mode;
+    report.stats = stats;
+    report.quadrature = quadrature;
+    Ok(report)
+}
+
+/// 3-point Gauss-Legendre quadrature of the integrand over `[a, b]` inside one step (used for a
+/// step cut short at an event, where the method's own weights do not apply).
+fn gauss_quadrature<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    step: &Step<N>,
+    mode: S::Mode,
+    a: f64,
+    b: f64,
+    stats: &mut SolverStats,
+) -> f64 {
+    let half = 0.5 * (b - a);
+    let mid = 0.5 * (a + b);
+    let x = (3.0f64 / 5.0).sqrt();
+    [(-x, 5.0 / 9.0), (0.0, 8.0 / 9.0), (x, 5.0 / 9.0)]
+        .iter()
+        .map(|&(xi, wi)| {
+            let tau = mid + half * xi;
+            let yt = step.dense(tau);
+            let dy = sys.rhs(tau, &yt, mode);
+            stats.nfev += 1;
+            wi * half * sys.integrand(tau, &yt, &dy, mode)
+        })
+        .sum()
+}
+
+/// Find sign changes of the monitor on `(a, b]` (checked at four points per step).
+fn locate_monitor<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    step: &Step<N>,
+    mode: S::Mode,
+    a: f64,
+    b: f64,
+    negative: &mut bool,
+    out: &mut Vec<Crossing>,
+) {
+    if sys.monitor(a, &step.y_old, mode).is_none() {
+        return;
+    }
+    let mut g = |tau: f64| sys.monitor(tau, &step.dense(tau), mode).unwrap_or(0.0);
+    let mut left = a;
+    let mut g_left = g(a);
+    for j in 1..=4 {
+        let right = a + (b - a) * j as f64 / 4.0;
+        let g_right = g(right);
+        let now_negative = g_right < 0.0;
+        if now_negative != *negative {
+            // Bracket [left, right] with opposite signs (relative to the previous state).
+            let tc = if *negative {
+                let mut neg = |tau: f64| -g(tau);
+                locate(
+                    left,
+                    -g_left.min(-f64::MIN_POSITIVE),
+                    right,
+                    -g_right,
+                    &mut neg,
+                )
+            } else {
+                locate(left, g_left.max(f64::MIN_POSITIVE), right, g_right, &mut g)
+            };
+            out.push(Crossing {
+                t: tc,
+                downward: now_negative,
+            });
+            *negative = now_negative;
+        }
+        left = right;
+        g_left = g_right;
+    }
+}

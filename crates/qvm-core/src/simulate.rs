@@ -1,0 +1,367 @@
+//! Running a model: configuration, per-sample outputs, statistics and the objective.
+
+use crate::error::{require_finite, require_non_negative, require_positive, QvmError, Result};
+use crate::model::{Gains, Mode, QuarterCar, State, SystemKind};
+use crate::ode::{self, OdeSystem, SolverOptions, SolverReport, SolverStats, SolverStatus};
+use crate::road::{Road, RoadProfile};
+use crate::vehicle::{Vehicle, G};
+
+/// Everything that defines one run. [`SimulationConfig::default`] is the paper's setting:
+/// passive non-linear system, `b_s = 841`, `b_u = 2512`, double bump, 0-4 s, 1 ms output,
+/// `rtol = 1e-6`, `atol = 1e-9`, `α = 5`.
+///
+/// ```
+/// use qvm_core::{SimulationConfig, SystemKind};
+/// let cfg = SimulationConfig { system: SystemKind::Active, ..Default::default() };
+/// assert!(cfg.validated().is_ok());
+/// let bad = SimulationConfig { t_end: 0.0, ..Default::default() };
+/// assert!(bad.validated().unwrap_err().to_string().contains("t_end"));
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimulationConfig {
+    /// The system form.
+    pub system: SystemKind,
+    /// The vehicle.
+    pub vehicle: Vehicle,
+    /// Skyhook gains (used by the active and semi-active systems).
+    pub gains: Gains,
+    /// The road.
+    pub road: RoadProfile,
+    /// End time, s (the run starts at 0).
+    pub t_end: f64,
+    /// Output interval, s.
+    pub dt_out: f64,
+    /// Solver settings.
+    pub solver: SolverOptions,
+    /// Initial state `[z_s, z_u, ż_s, ż_u]`.
+    pub y0: [f64; 4],
+    /// Weight `α` of the wheel acceleration in the objective (Eq. 24).
+    pub alpha: f64,
+}
+
+impl Default for SimulationConfig {
+    fn default() -> Self {
+        SimulationConfig {
+            system: SystemKind::Passive,
+            vehicle: Vehicle::paper(),
+            gains: Gains::paper_best(),
+            road: RoadProfile::double_bump(),
+            t_end: 4.0,
+            dt_out: 1e-3,
+            solver: SolverOptions::default(),
+            y0: [0.0; 4],
+            alpha: 5.0,
+        }
+    }
+}
+
+impl SimulationConfig {
+    /// Check every field; the error names it.
+    pub fn validated(self) -> Result<Self> {
+        self.vehicle.validated()?;
+        Gains::new(self.gains.bs, self.gains.bu)?;
+        if !(self.t_end.is_finite() && self.t_end > 0.0) {
+            return Err(QvmError::invalid(
+                "t_end",
+                self.t_end,
+                "must be a finite number greater than 0",
+            ));
+        }
+        require_positive("dt_out", self.dt_out)?;
+        if self.dt_out > self.t_end {
+            return Err(QvmError::invalid(
+                "dt_out",
+                self.dt_out,
+                "must not exceed t_end",
+            ));
+        }
+        self.solver.validated()?;
+        for (i, v) in self.y0.iter().enumerate() {
+            require_finite(&format!("y0[{i}]"), *v)?;
+        }
+        require_non_negative("alpha", self.alpha)?;
+        Ok(self)
+    }
+
+    fn model(&self) -> QuarterCar<'_, RoadProfile> {
+        QuarterCar {
+            alpha: self.alpha,
+            ..QuarterCar::new(self.system, self.vehicle, self.gains, &self.road)
+        }
+    }
+}
+
+/// The outputs at one time sample (SPEC.md's list). Accelerations come from the model's own
+/// right-hand side; `device_force` is the force of the damper or actuator on the body (the
+/// wheel receives its opposite).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Sample {
+    /// Time, s.
+    pub t: f64,
+    /// Road height `z_r`, m.
+    pub road: f64,
+    /// `z_s`, m.
+    pub body_displacement: f64,
+    /// `ż_s`, m/s.
+    pub body_velocity: f64,
+    /// `z̈_s`, m/s^2.
+    pub body_acceleration: f64,
+    /// `z_u`, m.
+    pub wheel_displacement: f64,
+    /// `ż_u`, m/s.
+    pub wheel_velocity: f64,
+    /// `z̈_u`, m/s^2.
+    pub wheel_acceleration: f64,
+    /// `z_s - z_u`, m.
+    pub suspension_travel: f64,
+    /// `z_u - z_r`, m.
+    pub tire_deflection: f64,
+    /// Device force on the body, N.
+    pub device_force: f64,
+    /// 1 active / ON, 0 passive / OFF, the ON weight while sliding.
+    pub device_on: f64,
+    /// Dynamic tire force `F_t`, N.
+    pub tire_force: f64,
+    /// Vertical contact force `F_z = g (m_s + m_u) - F_t`, N.
+    pub contact_force: f64,
+}
+
+impl Sample {
+    /// The CSV column names (with units), in field order.
+    pub const COLUMNS: [&'static str; 14] = [
+        "t_s",
+        "road_m",
+        "body_displacement_m",
+        "body_velocity_m_s",
+        "body_acceleration_m_s2",
+        "wheel_displacement_m",
+        "wheel_velocity_m_s",
+        "wheel_acceleration_m_s2",
+        "suspension_travel_m",
+        "tire_deflection_m",
+        "device_force_N",
+        "device_on",
+        "tire_force_N",
+        "contact_force_N",
+    ];
+
+    /// The values in [`Sample::COLUMNS`] order.
+    pub fn values(&self) -> [f64; 14] {
+        [
+            self.t,
+            self.road,
+            self.body_displacement,
+            self.body_velocity,
+            self.body_acceleration,
+            self.wheel_displacement,
+            self.wheel_velocity,
+            self.wheel_acceleration,
+            self.suspension_travel,
+            self.tire_deflection,
+            self.device_force,
+            self.device_on,
+            self.tire_force,
+            self.contact_force,
+        ]
+    }
+}
+
+fn sample<R: Road + ?Sized>(car: &QuarterCar<'_, R>, t: f64, x: &State, mode: Mode) -> Sample {
+    let forces = car.forces(t, x, mode);
+    let dx = car.rhs(t, x, mode);
+    let road = car.road.height(t);
+    Sample {
+        t,
+        road,
+        body_displacement: x[0],
+        body_velocity: x[2],
+        body_acceleration: dx[2],
+        wheel_displacement: x[1],
+        wheel_velocity: x[3],
+        wheel_acceleration: dx[3],
+        suspension_travel: x[0] - x[1],
+        tire_deflection: x[1] - road,
+        device_force: forces.device,
+        device_on: forces.device_on,
+        tire_force: forces.tire,
+        contact_force: car.vehicle.static_tire_load() - forces.tire,
+    }
+}
+
+/// Contact loss: intervals where the contact force `F_z` is negative (the wheel would have to
+/// pull on the road).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ContactLoss {
+    /// Number of episodes.
+    pub episodes: usize,
+    /// Total time with `F_z < 0`, s.
+    pub total_time: f64,
+    /// Start of the first episode, s.
+    pub first_time: Option<f64>,
+}
+
+/// Everything a run reports besides its samples.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunSummary {
+    /// How the run ended.
+    pub status: SolverStatus,
+    /// The last time reached, s.
+    pub t_final: f64,
+    /// The state there.
+    pub y_final: [f64; 4],
+    /// Solver counters.
+    pub stats: SolverStats,
+    /// Semi-active mode changes (ON/OFF switches and sliding entries and exits).
+    pub switches: usize,
+    /// Sliding phases.
+    pub slides: usize,
+    /// Time spent sliding, s.
+    pub sliding_time: f64,
+    /// Contact-loss report.
+    pub contact_loss: ContactLoss,
+    /// The objective `f = (1/T) ∫ [(z̈_s/g)^2 + α (z̈_u/g)^2] dt` over the time reached.
+    pub objective: f64,
+    /// Peak of `|z_s|`, m, over the output samples.
+    pub peak_body_displacement: f64,
+}
+
+fn summarise(report: &SolverReport<4, Mode>, t0: f64, peak: f64) -> RunSummary {
+    let mut slides = 0;
+    let mut sliding_time = 0.0;
+    let mut slide_start = None;
+    for tr in &report.transitions {
+        if tr.to == Mode::Sliding {
+            slides += 1;
+            slide_start = Some(tr.t);
+        } else if tr.from == Mode::Sliding {
+            if let Some(s) = slide_start.take() {
+                sliding_time += tr.t - s;
+            }
+        }
+    }
+    if let Some(s) = slide_start {
+        sliding_time += report.t - s;
+    }
+    let mut loss = ContactLoss::default();
+    let mut loss_start = if report.monitor_negative_at_start {
+        loss.episodes = 1;
+        loss.first_time = Some(t0);
+        Some(t0)
+    } else {
+        None
+    };
+    for c in &report.crossings {
+        if c.downward {
+            loss.episodes += 1;
+            loss.first_time.get_or_insert(c.t);
+            loss_start = Some(c.t);
+        } else if let Some(s) = loss_start.take() {
+            loss.total_time += c.t - s;
+        }
+    }
+    if let Some(s) = loss_start {
+        loss.total_time += report.t - s;
+    }
+    let span = report.t - t0;
+    RunSummary {
+        status: report.status,
+        t_final: report.t,
+        y_final: report.y.into(),
+        stats: report.stats,
+        switches: report.transitions.len(),
+        slides,
+        sliding_time,
+        contact_loss: loss,
+        objective: if span > 0.0 {
+            report.quadrature / span
+        } else {
+            0.0
+        },
+        peak_body_displacement: peak,
+    }
+}
+
+/// Run `config`, handing each output sample to `sink` as it is produced (nothing is kept in
+/// memory); the sink returns `false` to stop early.
+///
+/// ```
+/// use qvm_core::{simulate_with, SimulationConfig};
+/// let mut n = 0;
+/// let s = simulate_with(&SimulationConfig::default(), &mut |_| { n += 1; true }).unwrap();
+/// assert!(s.status.is_success());
+/// assert_eq!(n, 4001);
+/// ```
+pub fn simulate_with(
+    config: &SimulationConfig,
+    sink: &mut dyn FnMut(&Sample) -> bool,
+) -> Result<RunSummary> {
+    let config = config.clone().validated()?;
+    let car = config.model();
+    let breakpoints = config.road.breakpoints(0.0, config.t_end);
+    let mut peak = 0.0f64;
+    let report = ode::solve(
+        &car,
+        0.0,
+        config.t_end,
+        State::from(config.y0),
+        &config.solver,
+        config.dt_out,
+        &breakpoints,
+        &mut |t, x, mode| {
+            let s = sample(&car, t, x, mode);
+            peak = peak.max(s.body_displacement.abs());
+            sink(&s)
+        },
+    )?;
+    Ok(summarise(&report, 0.0, peak))
+}
+
+/// A run with all its samples.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Simulation {
+    /// The samples on the output grid (up to the failure time if the run failed).
+    pub samples: Vec<Sample>,
+    /// Statistics and status.
+    pub summary: RunSummary,
+}
+
+/// Run `config` and keep every sample.
+///
+/// ```
+/// use qvm_core::{simulate, SimulationConfig};
+/// let run = simulate(&SimulationConfig::default()).unwrap();
+/// assert!(run.summary.status.is_success());
+/// let peak = run.samples.iter().map(|s| s.body_displacement).fold(0.0, f64::max);
+/// assert!(peak > 0.05);
+/// ```
+pub fn simulate(config: &SimulationConfig) -> Result<Simulation> {
+    let mut samples = Vec::with_capacity(
+        ode::output_len(0.0, config.t_end, config.dt_out.max(1e-12)).min(1 << 24),
+    );
+    let summary = simulate_with(config, &mut |s| {
+        samples.push(*s);
+        true
+    })?;
+    Ok(Simulation { samples, summary })
+}
+
+/// The objective of Eq. (24) made precise (SPEC.md), as the time mean of
+/// `(z̈_s/g)^2 + α (z̈_u/g)^2` over the run, integrated alongside the solution. Returns the full
+/// summary so that a failed run can be told apart; its `objective` then covers the time reached.
+///
+/// ```
+/// use qvm_core::{objective, SimulationConfig, SystemKind};
+/// let cfg = SimulationConfig { system: SystemKind::Active, ..Default::default() };
+/// let f = objective(&cfg).unwrap().objective;
+/// assert!(f > 0.1 && f < 1.0);
+/// ```
+pub fn objective(config: &SimulationConfig) -> Result<RunSummary> {
+    let cfg = SimulationConfig {
+        dt_out: config.t_end,
+        ..config.clone()
+    };
+    simulate_with(&cfg, &mut |_| true)
+}
+
+/// Gravity as used by the objective, m/s^2.
+pub const GRAVITY: f64 = G;
