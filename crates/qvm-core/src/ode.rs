@@ -762,25 +762,39 @@ pub fn solve<S: OdeSystem<N>, const N: usize>(
         };
 
         // Guard: has the mode's region been left during this step?
-        let event_time = match sys.guard(t_new, &y_new, mode) {
-            Some(g_end) if g_end < 0.0 => {
-                let mut g = |tau: f64| sys.guard(tau, &step.dense(tau), mode).unwrap_or(1.0);
-                let g_start = sys.guard(t, &y, mode).unwrap_or(1.0);
-                let left = if g_start > 0.0 {
-                    Some((t, g_start))
+        // Checked at the quarter points of the step, so that a brief excursion is not missed.
+        let event_time = sys.guard(t, &y, mode).and_then(|g_start| {
+            let mut g = |tau: f64| {
+                let yt = if tau == t_new { y_new } else { step.dense(tau) };
+                sys.guard(tau, &yt, mode).unwrap_or(1.0)
+            };
+            let mut prev = (t, g_start);
+            for j in 1..=4 {
+                let tau = if j == 4 {
+                    t_new
                 } else {
-                    (1..16)
-                        .map(|j| t + h * j as f64 / 16.0)
-                        .map(|tau| (tau, g(tau)))
-                        .find(|(_, v)| *v > 0.0)
+                    t + h * j as f64 / 4.0
                 };
-                Some(match left {
-                    Some((a, ga)) => locate(a, ga, t_new, g_end, &mut g),
-                    None => t,
-                })
+                let g_tau = g(tau);
+                if g_tau < 0.0 {
+                    let left = if prev.1 > 0.0 {
+                        Some(prev)
+                    } else {
+                        // Right after a restart the guard starts at (rounding) zero.
+                        (1..16)
+                            .map(|i| prev.0 + (tau - prev.0) * i as f64 / 16.0)
+                            .map(|s| (s, g(s)))
+                            .find(|(_, v)| *v > 0.0)
+                    };
+                    return Some(match left {
+                        Some((a, ga)) => locate(a, ga, tau, g_tau, &mut g),
+                        None => prev.0,
+                    });
+                }
+                prev = (tau, g_tau);
             }
-            _ => None,
-        };
+            None
+        });
 
         let t_reached = event_time.unwrap_or(t_new);
         // Samples and monitor crossings on (t, t_reached].

@@ -1,0 +1,218 @@
+//! Solver checks against exact solutions and scipy's step counts.
+
+use approx::assert_relative_eq;
+use nalgebra::SVector;
+use qvm_core::ode::{solve, OdeSystem, SolverOptions, StepController};
+use qvm_core::road::{RoadProfile, Sine};
+use qvm_core::verification::SineResponse;
+use qvm_core::{simulate, SimulationConfig, SolverStatus, SystemKind, Vehicle};
+
+fn sine_config(rtol: f64) -> SimulationConfig {
+    SimulationConfig {
+        system: SystemKind::PassiveLinear,
+        road: RoadProfile::Sine(Sine::paper()),
+        t_end: 10.0,
+        dt_out: 0.01,
+        solver: SolverOptions::default().rtol(rtol).atol(rtol * 1e-4),
+        ..Default::default()
+    }
+}
+
+/// Max error of body and wheel displacement against the closed form over 0-10 s.
+fn sine_error(rtol: f64) -> (f64, usize) {
+    let exact = SineResponse::new(
+        SystemKind::PassiveLinear,
+        &Vehicle::paper(),
+        Sine::paper(),
+        [0.0; 4],
+    )
+    .unwrap();
+    let run = simulate(&sine_config(rtol)).unwrap();
+    assert!(run.summary.status.is_success());
+    assert_eq!(run.samples.len(), 1001);
+    let err = run
+        .samples
+        .iter()
+        .map(|s| {
+            let x = exact.state(s.t);
+            (s.body_displacement - x[0])
+                .abs()
+                .max((s.wheel_displacement - x[1]).abs())
+        })
+        .fold(0.0, f64::max);
+    (err, run.summary.stats.nfev)
+}
+
+#[test]
+fn sine_verification_converges_to_the_exact_solution() {
+    let (e4, n4) = sine_error(1e-4);
+    let (e6, n6) = sine_error(1e-6);
+    let (e8, n8) = sine_error(1e-8);
+    assert!(e6 < e4 / 5.0, "{e4} -> {e6}");
+    assert!(e8 < e6 / 5.0, "{e6} -> {e8}");
+    assert!(e8 < 1e-7, "error at rtol 1e-8: {e8}");
+    assert!(n4 < n6 && n6 < n8);
+    // The response is not trivially small: the body moves by about the road amplitude.
+    let exact = SineResponse::new(
+        SystemKind::PassiveLinear,
+        &Vehicle::paper(),
+        Sine::paper(),
+        [0.0; 4],
+    )
+    .unwrap();
+    assert!(exact.state(9.0)[0].abs() > 0.01 || exact.state(8.0)[0].abs() > 0.01);
+}
+
+#[test]
+fn closed_form_satisfies_the_ode() {
+    // Independent of the solver: the closed form's derivative (central difference) matches
+    // the right-hand side of Eq. (21).
+    let v = Vehicle::paper();
+    let exact = SineResponse::new(
+        SystemKind::PassiveLinear,
+        &v,
+        Sine::paper(),
+        [0.01, 0.0, 0.0, 0.2],
+    )
+    .unwrap();
+    let x0 = exact.state(0.0);
+    assert_relative_eq!(x0[0], 0.01, epsilon = 1e-12);
+    assert_relative_eq!(x0[3], 0.2, epsilon = 1e-12);
+    for &t in &[0.3, 1.7, 4.2] {
+        let h = 1e-5;
+        let d = (exact.state(t + h) - exact.state(t - h)) / (2.0 * h);
+        let x = exact.state(t);
+        let zr = 0.1 * (2.0 * t).sin();
+        let a_s = (-v.ks * (x[0] - x[1]) - v.csh * (x[2] - x[3])) / v.ms;
+        let a_u = (v.ks * (x[0] - x[1]) + v.csh * (x[2] - x[3]) - v.kt * (x[1] - zr)) / v.mu;
+        assert_relative_eq!(d[2], a_s, epsilon = 1e-5 * (1.0 + a_s.abs()));
+        assert_relative_eq!(d[3], a_u, epsilon = 1e-4 * (1.0 + a_u.abs()));
+        assert_relative_eq!(d[0], x[2], epsilon = 1e-7);
+    }
+}
+
+#[test]
+fn step_counts_equal_scipy_rk45() {
+    // scipy 1.17 solve_ivp(method="RK45", rtol=1e-6, atol=1e-9, max_step=0.01) on the passive
+    // linear model over the double bump, 0-4 s, without restarts at the bump edges:
+    // nfev 3434, 548 accepted steps, 24 rejected.
+    let cfg = SimulationConfig {
+        system: SystemKind::PassiveLinear,
+        solver: SolverOptions::default()
+            .rtol(1e-6)
+            .atol(1e-9)
+            .max_step(0.01)
+            .use_breakpoints(false),
+        ..Default::default()
+    };
+    let run = simulate(&cfg).unwrap();
+    let s = run.summary.stats;
+    assert_eq!((s.nfev, s.naccept, s.nreject), (3434, 548, 24));
+}
+
+#[test]
+fn breakpoints_keep_the_bumps() {
+    let with = simulate(&SimulationConfig {
+        system: SystemKind::PassiveLinear,
+        ..Default::default()
+    })
+    .unwrap();
+    assert_relative_eq!(with.summary.peak_body_displacement, 0.1306, epsilon = 5e-4);
+    // Every breakpoint is a step end: the road starts exactly at 0.5 s.
+    let without = simulate(&SimulationConfig {
+        system: SystemKind::PassiveLinear,
+        solver: SolverOptions::default().use_breakpoints(false),
+        ..Default::default()
+    })
+    .unwrap();
+    assert!(
+        without.summary.peak_body_displacement < 1e-6,
+        "a solver blind to breakpoints steps over the bumps (peak {})",
+        without.summary.peak_body_displacement
+    );
+}
+
+#[test]
+fn pi_controller_agrees_with_the_integral_controller() {
+    let base = SimulationConfig {
+        system: SystemKind::Passive,
+        solver: SolverOptions::default().rtol(1e-8).atol(1e-11),
+        ..Default::default()
+    };
+    let pi = SimulationConfig {
+        solver: base
+            .solver
+            .controller(StepController::ProportionalIntegral { beta: 0.04 }),
+        ..base.clone()
+    };
+    let a = simulate(&base).unwrap();
+    let b = simulate(&pi).unwrap();
+    assert!(b.summary.status.is_success());
+    assert_ne!(a.summary.stats, b.summary.stats);
+    for (x, y) in a.samples.iter().zip(&b.samples) {
+        assert!((x.body_displacement - y.body_displacement).abs() < 1e-7);
+    }
+}
+
+struct Exponential;
+impl OdeSystem<2> for Exponential {
+    type Mode = ();
+    fn initial_mode(&self, _t: f64, _y: &SVector<f64, 2>) {}
+    fn rhs(&self, _t: f64, y: &SVector<f64, 2>, _m: ()) -> SVector<f64, 2> {
+        SVector::from([y[1], -y[0]])
+    }
+    fn integrand(&self, _t: f64, y: &SVector<f64, 2>, _dy: &SVector<f64, 2>, _m: ()) -> f64 {
+        y[0] * y[0]
+    }
+}
+
+#[test]
+fn harmonic_oscillator_dense_output_and_quadrature() {
+    // y = (sin t, cos t) from (0, 1); ∫_0^T sin^2 = T/2 - sin(2T)/4.
+    let opts = SolverOptions::default().rtol(1e-10).atol(1e-12);
+    let mut worst = 0.0f64;
+    let mut count = 0;
+    let rep = solve(
+        &Exponential,
+        0.0,
+        7.0,
+        SVector::from([0.0, 1.0]),
+        &opts,
+        0.013,
+        &[],
+        &mut |t, y, _| {
+            worst = worst
+                .max((y[0] - t.sin()).abs())
+                .max((y[1] - t.cos()).abs());
+            count += 1;
+            true
+        },
+    )
+    .unwrap();
+    assert!(rep.status.is_success());
+    assert_eq!(count, qvm_core::ode::output_len(0.0, 7.0, 0.013));
+    assert!(worst < 1e-8, "dense output error {worst}");
+    assert_relative_eq!(rep.quadrature, 3.5 - (14.0f64).sin() / 4.0, epsilon = 1e-9);
+}
+
+#[test]
+fn failures_are_statuses_with_the_partial_trajectory() {
+    let cfg = SimulationConfig {
+        system: SystemKind::Passive,
+        solver: SolverOptions::default().max_steps(50),
+        ..Default::default()
+    };
+    let run = simulate(&cfg).unwrap();
+    assert!(matches!(
+        run.summary.status,
+        SolverStatus::TooManySteps { max_steps: 50, .. }
+    ));
+    assert!(!run.samples.is_empty());
+    let last = run.samples.last().unwrap().t;
+    assert!(last <= run.summary.t_final && last < 4.0);
+    assert!(run
+        .samples
+        .iter()
+        .all(|s| s.values().iter().all(|v| v.is_finite())));
+    assert!(run.summary.status.message().contains("max_steps"));
+}
