@@ -33,6 +33,7 @@
 pub mod error;
 pub mod model;
 pub mod ode;
+pub mod optimize;
 pub mod road;
 pub mod simulate;
 pub mod vehicle;
