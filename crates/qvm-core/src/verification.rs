@@ -82,3 +82,64 @@ impl SineResponse {
         self.particular(t) + homogeneous
     }
 }
+
+/// One tolerance of the sine verification.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VerificationRow {
+    /// Relative tolerance (the absolute tolerance is `rtol * 1e-4`).
+    pub rtol: f64,
+    /// Max |z_s - exact| over the output grid, m.
+    pub max_abs_error_body: f64,
+    /// Max |z_u - exact| over the output grid, m.
+    pub max_abs_error_wheel: f64,
+    /// Right-hand-side evaluations.
+    pub nfev: usize,
+}
+
+/// The paper's section 3 check made exact: the passive linear model under `z_r = 0.1 sin(2t)`
+/// from rest over 0-10 s (10 ms output), against the closed form, at each `rtol`.
+///
+/// ```
+/// let rows = qvm_core::verification::sine_verification(&qvm_core::Vehicle::paper(), &[1e-5, 1e-8]).unwrap();
+/// assert!(rows[1].max_abs_error_body < rows[0].max_abs_error_body);
+/// ```
+pub fn sine_verification(vehicle: &Vehicle, rtols: &[f64]) -> Result<Vec<VerificationRow>> {
+    let road = Sine::paper();
+    let exact = SineResponse::new(SystemKind::PassiveLinear, vehicle, road, [0.0; 4])?;
+    rtols
+        .iter()
+        .map(|&rtol| {
+            let cfg = crate::SimulationConfig {
+                system: SystemKind::PassiveLinear,
+                vehicle: *vehicle,
+                road: crate::RoadProfile::Sine(road),
+                t_end: 10.0,
+                dt_out: 0.01,
+                solver: crate::SolverOptions::default().rtol(rtol).atol(rtol * 1e-4),
+                ..Default::default()
+            };
+            let (mut body, mut wheel) = (0.0f64, 0.0f64);
+            let summary = crate::simulate_with(&cfg, &mut |s| {
+                let x = exact.state(s.t);
+                body = body.max((s.body_displacement - x[0]).abs());
+                wheel = wheel.max((s.wheel_displacement - x[1]).abs());
+                true
+            })?;
+            if !summary.status.is_success() {
+                return Err(QvmError::Inconsistent {
+                    field: "rtol".into(),
+                    reason: format!(
+                        "the run at rtol {rtol} failed: {}",
+                        summary.status.message()
+                    ),
+                });
+            }
+            Ok(VerificationRow {
+                rtol,
+                max_abs_error_body: body,
+                max_abs_error_wheel: wheel,
+                nfev: summary.stats.nfev,
+            })
+        })
+        .collect()
+}

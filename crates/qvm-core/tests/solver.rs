@@ -3,55 +3,21 @@
 use approx::assert_relative_eq;
 use nalgebra::SVector;
 use qvm_core::ode::{solve, OdeSystem, SolverOptions, StepController};
-use qvm_core::road::{RoadProfile, Sine};
-use qvm_core::verification::SineResponse;
+use qvm_core::road::Sine;
+use qvm_core::verification::{sine_verification, SineResponse};
 use qvm_core::{simulate, SimulationConfig, SolverStatus, SystemKind, Vehicle};
-
-fn sine_config(rtol: f64) -> SimulationConfig {
-    SimulationConfig {
-        system: SystemKind::PassiveLinear,
-        road: RoadProfile::Sine(Sine::paper()),
-        t_end: 10.0,
-        dt_out: 0.01,
-        solver: SolverOptions::default().rtol(rtol).atol(rtol * 1e-4),
-        ..Default::default()
-    }
-}
-
-/// Max error of body and wheel displacement against the closed form over 0-10 s.
-fn sine_error(rtol: f64) -> (f64, usize) {
-    let exact = SineResponse::new(
-        SystemKind::PassiveLinear,
-        &Vehicle::paper(),
-        Sine::paper(),
-        [0.0; 4],
-    )
-    .unwrap();
-    let run = simulate(&sine_config(rtol)).unwrap();
-    assert!(run.summary.status.is_success());
-    assert_eq!(run.samples.len(), 1001);
-    let err = run
-        .samples
-        .iter()
-        .map(|s| {
-            let x = exact.state(s.t);
-            (s.body_displacement - x[0])
-                .abs()
-                .max((s.wheel_displacement - x[1]).abs())
-        })
-        .fold(0.0, f64::max);
-    (err, run.summary.stats.nfev)
-}
 
 #[test]
 fn sine_verification_converges_to_the_exact_solution() {
-    let (e4, n4) = sine_error(1e-4);
-    let (e6, n6) = sine_error(1e-6);
-    let (e8, n8) = sine_error(1e-8);
-    assert!(e6 < e4 / 5.0, "{e4} -> {e6}");
-    assert!(e8 < e6 / 5.0, "{e6} -> {e8}");
-    assert!(e8 < 1e-7, "error at rtol 1e-8: {e8}");
-    assert!(n4 < n6 && n6 < n8);
+    let rows = sine_verification(&Vehicle::paper(), &[1e-4, 1e-6, 1e-8]).unwrap();
+    let err: Vec<f64> = rows
+        .iter()
+        .map(|r| r.max_abs_error_body.max(r.max_abs_error_wheel))
+        .collect();
+    assert!(err[1] < err[0] / 5.0, "{err:?}");
+    assert!(err[2] < err[1] / 5.0, "{err:?}");
+    assert!(err[2] < 1e-7, "error at rtol 1e-8: {}", err[2]);
+    assert!(rows[0].nfev < rows[1].nfev && rows[1].nfev < rows[2].nfev);
     // The response is not trivially small: the body moves by about the road amplitude.
     let exact = SineResponse::new(
         SystemKind::PassiveLinear,
@@ -60,7 +26,10 @@ fn sine_verification_converges_to_the_exact_solution() {
         [0.0; 4],
     )
     .unwrap();
-    assert!(exact.state(9.0)[0].abs() > 0.01 || exact.state(8.0)[0].abs() > 0.01);
+    let amplitude = (0..1000)
+        .map(|i| exact.state(i as f64 * 0.01)[0].abs())
+        .fold(0.0, f64::max);
+    assert!(amplitude > 0.05, "{amplitude}");
 }
 
 #[test]

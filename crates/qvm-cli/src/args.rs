@@ -1,0 +1,263 @@
+//! Shared flag groups and their conversion into qvm-core settings.
+
+use crate::CliError;
+use clap::{Args, ValueEnum};
+use qvm_core::{QvmError, RoadProfile, SolverOptions, SystemKind, Vehicle};
+use serde::Deserialize;
+use std::path::PathBuf;
+
+/// A suspension system.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SystemArg {
+    /// Passive with linear spring, damper and tire (Eq. 10).
+    PassiveLinear,
+    /// Passive with the non-linear spring, damper and tire (Eq. 15).
+    Passive,
+    /// Active skyhook actuator (Eq. 16-18, sign as SPEC.md).
+    Active,
+    /// Semi-active on-off skyhook (Eq. 19).
+    SemiActive,
+}
+
+impl From<SystemArg> for SystemKind {
+    fn from(s: SystemArg) -> Self {
+        match s {
+            SystemArg::PassiveLinear => SystemKind::PassiveLinear,
+            SystemArg::Passive => SystemKind::Passive,
+            SystemArg::Active => SystemKind::Active,
+            SystemArg::SemiActive => SystemKind::SemiActive,
+        }
+    }
+}
+
+/// A controlled system whose gains can be optimised.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ControlledArg {
+    /// Active skyhook actuator.
+    Active,
+    /// Semi-active on-off skyhook.
+    SemiActive,
+}
+
+impl From<ControlledArg> for SystemKind {
+    fn from(s: ControlledArg) -> Self {
+        match s {
+            ControlledArg::Active => SystemKind::Active,
+            ControlledArg::SemiActive => SystemKind::SemiActive,
+        }
+    }
+}
+
+/// A road input.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum RoadArg {
+    /// The paper's double cosine bump (Eq. 23, Table 3).
+    DoubleBump,
+    /// The verification sine `0.1 sin(2t)` (section 3).
+    Sine,
+    /// A flat road.
+    Flat,
+}
+
+impl From<RoadArg> for RoadProfile {
+    fn from(r: RoadArg) -> Self {
+        match r {
+            RoadArg::DoubleBump => RoadProfile::double_bump(),
+            RoadArg::Sine => RoadProfile::Sine(qvm_core::road::Sine::paper()),
+            RoadArg::Flat => RoadProfile::Flat,
+        }
+    }
+}
+
+/// Solver settings.
+#[derive(Debug, Clone, Args)]
+pub struct SolverArgs {
+    /// Relative tolerance.
+    #[arg(long, default_value_t = 1e-6, allow_negative_numbers = true)]
+    pub rtol: f64,
+    /// Absolute tolerance.
+    #[arg(long, default_value_t = 1e-9, allow_negative_numbers = true)]
+    pub atol: f64,
+    /// Largest step, s (no limit by default).
+    #[arg(long, allow_negative_numbers = true)]
+    pub max_step: Option<f64>,
+    /// Largest number of accepted steps; a run that needs more fails with exit code 1.
+    #[arg(long, default_value_t = 10_000_000)]
+    pub max_steps: usize,
+    /// Ignore the road's breakpoints (only to reproduce solvers that do; bumps may be missed).
+    #[arg(long)]
+    pub no_breakpoints: bool,
+}
+
+impl SolverArgs {
+    pub fn options(&self) -> SolverOptions {
+        let mut o = SolverOptions::default()
+            .rtol(self.rtol)
+            .atol(self.atol)
+            .max_steps(self.max_steps)
+            .use_breakpoints(!self.no_breakpoints);
+        if let Some(h) = self.max_step {
+            o = o.max_step(h);
+        }
+        o
+    }
+}
+
+/// The vehicle: Table 1, a TOML file, then single-parameter flags (later wins).
+#[derive(Debug, Clone, Args)]
+pub struct VehicleArgs {
+    /// TOML file with any of the Table 1 keys (ms, mu, csh, csh1, csh2, ks, ks1, ks2, kt, kt1,
+    /// kt2, kt3); missing keys keep the paper's values.
+    #[arg(long, value_name = "FILE.toml")]
+    pub vehicle: Option<PathBuf>,
+    /// Sprung mass m_s, kg.
+    #[arg(long, allow_negative_numbers = true)]
+    pub ms: Option<f64>,
+    /// Unsprung mass m_u, kg.
+    #[arg(long, allow_negative_numbers = true)]
+    pub mu: Option<f64>,
+    /// Linear damping c_sh, N s/m.
+    #[arg(long, allow_negative_numbers = true)]
+    pub csh: Option<f64>,
+    /// Non-linear damper, linear part c_sh1, N s/m.
+    #[arg(long, allow_negative_numbers = true)]
+    pub csh1: Option<f64>,
+    /// Non-linear damper, quadratic part c_sh2, N s^2/m^2.
+    #[arg(long, allow_negative_numbers = true)]
+    pub csh2: Option<f64>,
+    /// Linear spring k_s, N/m.
+    #[arg(long, allow_negative_numbers = true)]
+    pub ks: Option<f64>,
+    /// Non-linear spring, linear part k_s1, N/m.
+    #[arg(long, allow_negative_numbers = true)]
+    pub ks1: Option<f64>,
+    /// Non-linear spring, cubic part k_s2, N/m^3.
+    #[arg(long, allow_negative_numbers = true)]
+    pub ks2: Option<f64>,
+    /// Linear tire k_t, N/m.
+    #[arg(long, allow_negative_numbers = true)]
+    pub kt: Option<f64>,
+    /// Non-linear tire, linear part k_t1, N/m.
+    #[arg(long, allow_negative_numbers = true)]
+    pub kt1: Option<f64>,
+    /// Non-linear tire, quadratic part k_t2, N/m^2.
+    #[arg(long, allow_negative_numbers = true)]
+    pub kt2: Option<f64>,
+    /// Non-linear tire, cubic part k_t3, N/m^3.
+    #[arg(long, allow_negative_numbers = true)]
+    pub kt3: Option<f64>,
+}
+
+/// The keys of a vehicle file; unknown keys are rejected.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct VehicleFile {
+    ms: Option<f64>,
+    mu: Option<f64>,
+    csh: Option<f64>,
+    csh1: Option<f64>,
+    csh2: Option<f64>,
+    ks: Option<f64>,
+    ks1: Option<f64>,
+    ks2: Option<f64>,
+    kt: Option<f64>,
+    kt1: Option<f64>,
+    kt2: Option<f64>,
+    kt3: Option<f64>,
+}
+
+impl VehicleFile {
+    fn entries(&self) -> [(&'static str, Option<f64>); 12] {
+        [
+            ("ms", self.ms),
+            ("mu", self.mu),
+            ("csh", self.csh),
+            ("csh1", self.csh1),
+            ("csh2", self.csh2),
+            ("ks", self.ks),
+            ("ks1", self.ks1),
+            ("ks2", self.ks2),
+            ("kt", self.kt),
+            ("kt1", self.kt1),
+            ("kt2", self.kt2),
+            ("kt3", self.kt3),
+        ]
+    }
+}
+
+impl VehicleArgs {
+    fn flags(&self) -> VehicleFile {
+        VehicleFile {
+            ms: self.ms,
+            mu: self.mu,
+            csh: self.csh,
+            csh1: self.csh1,
+            csh2: self.csh2,
+            ks: self.ks,
+            ks1: self.ks1,
+            ks2: self.ks2,
+            kt: self.kt,
+            kt1: self.kt1,
+            kt2: self.kt2,
+            kt3: self.kt3,
+        }
+    }
+
+    /// Defaults < file < flags, each value checked with its key or flag named.
+    pub fn vehicle(&self) -> Result<Vehicle, CliError> {
+        let mut v = Vehicle::paper();
+        if let Some(path) = &self.vehicle {
+            let text = std::fs::read_to_string(path).map_err(|e| {
+                CliError::Usage(format!("--vehicle: cannot read {}: {e}", path.display()))
+            })?;
+            let file: VehicleFile = toml::from_str(&text).map_err(|e| {
+                CliError::Usage(format!(
+                    "--vehicle {}: {}",
+                    path.display(),
+                    e.message().trim()
+                ))
+            })?;
+            for (key, value) in file.entries() {
+                if let Some(x) = value {
+                    v.set(key, x).map_err(|e| {
+                        CliError::Usage(format!("--vehicle {}: key {key}: {e}", path.display()))
+                    })?;
+                }
+            }
+        }
+        for (key, value) in self.flags().entries() {
+            if let Some(x) = value {
+                v.set(key, x).map_err(|e| usage(&e))?;
+            }
+        }
+        Ok(v)
+    }
+}
+
+/// The flag that sets a core field.
+pub fn flag_for(field: &str) -> String {
+    match field {
+        "t_end" => "--t-end".into(),
+        "dt_out" => "--dt-out".into(),
+        "max_step" => "--max-step".into(),
+        "first_step" => "--first-step".into(),
+        "start" | "start[0]" | "start[1]" => "--start".into(),
+        f if f.starts_with("bounds") => "--bs-max/--bu-max".into(),
+        f => format!("--{}", f.replace('_', "-")),
+    }
+}
+
+/// A core input error as a usage error naming the flag.
+pub fn usage(e: &QvmError) -> CliError {
+    CliError::Usage(match e {
+        QvmError::InvalidParameter {
+            field,
+            value,
+            reason,
+        } => format!("invalid {} = {value}: {reason}", flag_for(field)),
+        QvmError::Inconsistent { field, reason } => {
+            format!("invalid {}: {reason}", flag_for(field))
+        }
+        other => other.to_string(),
+    })
+}

@@ -1,0 +1,471 @@
+//! `qvm-cli`: quarter-vehicle simulation, optimisation and comparison, CSV on stdout.
+//!
+//! Exit codes: 0 success (also when stdout closes early), 1 a run-time failure after writing what
+//! was computed, 2 a usage or input error naming the flag or key.
+
+mod args;
+mod output;
+
+use args::{usage, ControlledArg, RoadArg, SolverArgs, SystemArg, VehicleArgs};
+use clap::{Args, Parser, Subcommand};
+use output::{fmt_f64, CsvOut};
+use qvm_core::compare::{compare, Statistic};
+use qvm_core::optimize::{table2, Bounds, HookeJeevesOptions, Iteration, TABLE2_STARTS};
+use qvm_core::verification::sine_verification;
+use qvm_core::{objective, simulate_with, Gains, Sample, SimulationConfig, SystemKind};
+use std::process::ExitCode;
+
+/// Quarter-vehicle suspension simulator and optimiser (Lajqi & Pehan's terrain vehicle).
+///
+/// Every subcommand prints CSV on stdout; messages go to stderr.
+#[derive(Debug, Parser)]
+#[command(name = "qvm-cli", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Time series of one system on a road.
+    Simulate(SimulateArgs),
+    /// Hooke-Jeeves optimisation of the skyhook gains (b_s, b_u): the paper's Table 2.
+    Optimize(OptimizeArgs),
+    /// One evaluation of the objective f = (1/T) ∫ (z̈_s/g)^2 + α (z̈_u/g)^2 dt.
+    Objective(ObjectiveArgs),
+    /// Passive vs active vs semi-active per bump (the paper's section 6).
+    Compare(CompareArgs),
+    /// Passive linear model under 0.1 sin(2t) against the exact solution (section 3).
+    Verify(VerifyArgs),
+}
+
+#[derive(Debug, Args)]
+struct GainArgs {
+    /// Body skyhook gain b_s, N s/m.
+    #[arg(long, default_value_t = 841.0, allow_negative_numbers = true)]
+    bs: f64,
+    /// Wheel skyhook gain b_u, N s/m.
+    #[arg(long, default_value_t = 2512.0, allow_negative_numbers = true)]
+    bu: f64,
+}
+
+#[derive(Debug, Args)]
+struct SimulateArgs {
+    /// Suspension system.
+    #[arg(long, value_enum, default_value_t = SystemArg::Passive)]
+    system: SystemArg,
+    #[command(flatten)]
+    gains: GainArgs,
+    /// Road input.
+    #[arg(long, value_enum, default_value_t = RoadArg::DoubleBump)]
+    road: RoadArg,
+    /// End time, s.
+    #[arg(long, default_value_t = 4.0, allow_negative_numbers = true)]
+    t_end: f64,
+    /// Output interval, s.
+    #[arg(long, default_value_t = 1e-3, allow_negative_numbers = true)]
+    dt_out: f64,
+    #[command(flatten)]
+    solver: SolverArgs,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+    /// Print solver statistics on stderr.
+    #[arg(long)]
+    stats: bool,
+}
+
+#[derive(Debug, Args)]
+struct OptimizeArgs {
+    /// The controlled system.
+    #[arg(long, value_enum, default_value_t = ControlledArg::Active)]
+    system: ControlledArg,
+    /// Weight α of the wheel acceleration.
+    #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
+    alpha: f64,
+    /// A start point BS,BU (repeatable); the three Table 2 starts by default.
+    #[arg(long, value_name = "BS,BU", value_parser = parse_pair, allow_negative_numbers = true)]
+    start: Vec<[f64; 2]>,
+    /// Upper bound of b_s, N s/m.
+    #[arg(long, default_value_t = 5000.0, allow_negative_numbers = true)]
+    bs_max: f64,
+    /// Upper bound of b_u, N s/m.
+    #[arg(long, default_value_t = 2800.0, allow_negative_numbers = true)]
+    bu_max: f64,
+    /// Stop when the improvement between successive base points is below this.
+    #[arg(long, default_value_t = 1e-9, allow_negative_numbers = true)]
+    f_tol: f64,
+    /// Step shrink factor.
+    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
+    shrink: f64,
+    /// One row per iteration (start, iteration, bs, bu, f) instead of one per start.
+    #[arg(long)]
+    history: bool,
+    #[command(flatten)]
+    solver: SolverArgs,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+}
+
+#[derive(Debug, Args)]
+struct ObjectiveArgs {
+    /// Suspension system.
+    #[arg(long, value_enum)]
+    system: SystemArg,
+    #[command(flatten)]
+    gains: GainArgs,
+    /// Weight α of the wheel acceleration.
+    #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
+    alpha: f64,
+    #[command(flatten)]
+    solver: SolverArgs,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+}
+
+#[derive(Debug, Args)]
+struct CompareArgs {
+    #[command(flatten)]
+    gains: GainArgs,
+    /// Output interval for the peaks, s.
+    #[arg(long, default_value_t = 1e-4, allow_negative_numbers = true)]
+    dt_out: f64,
+    #[command(flatten)]
+    solver: SolverArgs,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+}
+
+#[derive(Debug, Args)]
+struct VerifyArgs {
+    /// Relative tolerances to check (comma separated).
+    #[arg(long, value_delimiter = ',', default_values_t = [1e-4, 1e-6, 1e-8, 1e-10])]
+    rtol: Vec<f64>,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+}
+
+fn parse_pair(s: &str) -> Result<[f64; 2], String> {
+    let parts: Vec<&str> = s.split(',').collect();
+    if parts.len() != 2 {
+        return Err(format!("expected BS,BU (two numbers), got '{s}'"));
+    }
+    let num = |p: &str| {
+        p.trim()
+            .parse::<f64>()
+            .map_err(|_| format!("'{p}' is not a number"))
+    };
+    Ok([num(parts[0])?, num(parts[1])?])
+}
+
+/// What went wrong, and so the exit code.
+#[derive(Debug)]
+pub enum CliError {
+    /// Bad input: exit 2.
+    Usage(String),
+    /// The computation failed after writing what it had: exit 1.
+    Runtime(String),
+    /// stdout was closed by the reader: exit 0 quietly.
+    ClosedPipe,
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
+        }
+    };
+    let result = match cli.command {
+        Command::Simulate(a) => run_simulate(a),
+        Command::Optimize(a) => run_optimize(a),
+        Command::Objective(a) => run_objective(a),
+        Command::Compare(a) => run_compare(a),
+        Command::Verify(a) => run_verify(a),
+    };
+    match result {
+        Ok(()) | Err(CliError::ClosedPipe) => ExitCode::SUCCESS,
+        Err(CliError::Usage(m)) => {
+            eprintln!("error: {m}");
+            ExitCode::from(2)
+        }
+        Err(CliError::Runtime(m)) => {
+            eprintln!("error: {m}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn gains(g: &GainArgs) -> Result<Gains, CliError> {
+    Gains::new(g.bs, g.bu).map_err(|e| usage(&e))
+}
+
+fn run_simulate(a: SimulateArgs) -> Result<(), CliError> {
+    let config = SimulationConfig {
+        system: a.system.into(),
+        vehicle: a.vehicle.vehicle()?,
+        gains: gains(&a.gains)?,
+        road: a.road.into(),
+        t_end: a.t_end,
+        dt_out: a.dt_out,
+        solver: a.solver.options(),
+        ..Default::default()
+    }
+    .validated()
+    .map_err(|e| usage(&e))?;
+    let mut out = CsvOut::stdout();
+    out.header(&Sample::COLUMNS)?;
+    let summary =
+        simulate_with(&config, &mut |s| out.row_f64(&s.values())).map_err(|e| usage(&e))?;
+    out.finish()?;
+    if a.stats {
+        eprintln!(
+            "nfev={} accepted={} rejected={} switches={} slides={} sliding_s={} contact_loss_s={}",
+            summary.stats.nfev,
+            summary.stats.naccept,
+            summary.stats.nreject,
+            summary.switches,
+            summary.slides,
+            fmt_f64(summary.sliding_time),
+            fmt_f64(summary.contact_loss.total_time)
+        );
+    }
+    if summary.contact_loss.episodes > 0 {
+        eprintln!(
+            "warning: the contact force F_z is negative (the tire would pull on the road) in {} \
+             episode(s), {} s in all, first at t = {} s",
+            summary.contact_loss.episodes,
+            fmt_f64(summary.contact_loss.total_time),
+            fmt_f64(summary.contact_loss.first_time.unwrap_or(0.0))
+        );
+    }
+    if summary.status.is_success() {
+        Ok(())
+    } else {
+        Err(CliError::Runtime(summary.status.message()))
+    }
+}
+
+fn run_optimize(a: OptimizeArgs) -> Result<(), CliError> {
+    let config = SimulationConfig {
+        system: a.system.into(),
+        vehicle: a.vehicle.vehicle()?,
+        solver: a.solver.options(),
+        alpha: a.alpha,
+        ..Default::default()
+    }
+    .validated()
+    .map_err(|e| usage(&e))?;
+    for (flag, v) in [("bs_max", a.bs_max), ("bu_max", a.bu_max)] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(CliError::Usage(format!(
+                "invalid --{} = {v}: must be a finite number greater than 0",
+                flag.replace('_', "-")
+            )));
+        }
+    }
+    let bounds = Bounds::new(vec![0.0, 0.0], vec![a.bs_max, a.bu_max]).map_err(|e| usage(&e))?;
+    let starts: Vec<[f64; 2]> = if a.start.is_empty() {
+        TABLE2_STARTS
+            .iter()
+            .map(|s| [s[0].min(a.bs_max), s[1].min(a.bu_max)])
+            .collect()
+    } else {
+        a.start.clone()
+    };
+    for s in &starts {
+        if !bounds.contains(s) {
+            return Err(CliError::Usage(format!(
+                "invalid --start {},{}: must lie within [0, {}] x [0, {}]",
+                s[0], s[1], a.bs_max, a.bu_max
+            )));
+        }
+    }
+    let opts = HookeJeevesOptions {
+        f_tol: a.f_tol,
+        shrink: a.shrink,
+        record_history: a.history,
+        ..Default::default()
+    };
+    let bar = indicatif::ProgressBar::with_draw_target(
+        Some(starts.len() as u64),
+        indicatif::ProgressDrawTarget::stderr(),
+    );
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{bar:20} start {pos}/{len} {msg}")
+            .expect("valid template"),
+    );
+    let mut observer = |i: usize, it: &Iteration| {
+        bar.set_position(i as u64);
+        bar.set_message(format!(
+            "iteration {} bs={:.1} bu={:.1} f={:.6}",
+            it.iteration, it.x[0], it.x[1], it.f
+        ));
+    };
+    let rows =
+        table2(&config, &starts, &bounds, &opts, Some(&mut observer)).map_err(|e| usage(&e))?;
+    bar.finish_and_clear();
+    let mut out = CsvOut::stdout();
+    if a.history {
+        out.header(&["start", "iteration", "bs", "bu", "f"])?;
+        for (i, row) in rows.iter().enumerate() {
+            for it in &row.result.history {
+                out.row(&[
+                    (i + 1).to_string(),
+                    it.iteration.to_string(),
+                    fmt_f64(it.x[0]),
+                    fmt_f64(it.x[1]),
+                    fmt_f64(it.f),
+                ])?;
+            }
+        }
+    } else {
+        out.header(&[
+            "start_bs",
+            "start_bu",
+            "bs",
+            "bu",
+            "f",
+            "iterations",
+            "evaluations",
+            "stop_reason",
+        ])?;
+        for row in &rows {
+            let r = &row.result;
+            out.row(&[
+                fmt_f64(row.start[0]),
+                fmt_f64(row.start[1]),
+                fmt_f64(r.x[0]),
+                fmt_f64(r.x[1]),
+                fmt_f64(r.f),
+                r.iterations.to_string(),
+                r.evaluations.to_string(),
+                r.stop.name().to_string(),
+            ])?;
+        }
+    }
+    out.finish()?;
+    let failed: Vec<String> = rows
+        .iter()
+        .filter(|r| !r.result.f.is_finite())
+        .map(|r| format!("{},{}", r.start[0], r.start[1]))
+        .collect();
+    if failed.is_empty() {
+        Ok(())
+    } else {
+        Err(CliError::Runtime(format!(
+            "no simulation succeeded from start(s) {}",
+            failed.join(" ")
+        )))
+    }
+}
+
+fn run_objective(a: ObjectiveArgs) -> Result<(), CliError> {
+    let system: SystemKind = a.system.into();
+    let config = SimulationConfig {
+        system,
+        vehicle: a.vehicle.vehicle()?,
+        gains: gains(&a.gains)?,
+        solver: a.solver.options(),
+        alpha: a.alpha,
+        ..Default::default()
+    };
+    let summary = objective(&config).map_err(|e| usage(&e))?;
+    if !summary.status.is_success() {
+        return Err(CliError::Runtime(summary.status.message()));
+    }
+    let mut out = CsvOut::stdout();
+    out.header(&["system", "bs", "bu", "alpha", "f"])?;
+    out.row(&[
+        system.name().to_string(),
+        fmt_f64(config.gains.bs),
+        fmt_f64(config.gains.bu),
+        fmt_f64(config.alpha),
+        fmt_f64(summary.objective),
+    ])?;
+    out.finish()
+}
+
+fn run_compare(a: CompareArgs) -> Result<(), CliError> {
+    let config = SimulationConfig {
+        vehicle: a.vehicle.vehicle()?,
+        gains: gains(&a.gains)?,
+        dt_out: a.dt_out,
+        solver: a.solver.options(),
+        ..Default::default()
+    }
+    .validated()
+    .map_err(|e| usage(&e))?;
+    let c = compare(&config).map_err(|e| match e {
+        qvm_core::QvmError::Inconsistent { field, reason } => {
+            CliError::Runtime(format!("{field}: {reason}"))
+        }
+        other => usage(&other),
+    })?;
+    let mut out = CsvOut::stdout();
+    out.header(&[
+        "signal",
+        "bump",
+        "passive_peak",
+        "active_peak",
+        "semi_active_peak",
+        "active_reduction_pct",
+        "semi_active_reduction_pct",
+    ])?;
+    for r in &c.rows {
+        let name = match r.statistic {
+            Statistic::Peak => r.signal.name().to_string(),
+            Statistic::Rms => format!("{}_rms", r.signal.name()),
+        };
+        out.row(&[
+            name,
+            r.bump.to_string(),
+            fmt_f64(r.passive),
+            fmt_f64(r.active),
+            fmt_f64(r.semi_active),
+            fmt_f64(r.reduction_pct(r.active)),
+            fmt_f64(r.reduction_pct(r.semi_active)),
+        ])?;
+    }
+    let flag = |b: bool| if b { "1" } else { "0" }.to_string();
+    for l in &c.limits {
+        out.row(&[
+            format!("{}_ok", l.limit),
+            l.bump.to_string(),
+            flag(l.passive),
+            flag(l.active),
+            flag(l.semi_active),
+            String::new(),
+            String::new(),
+        ])?;
+    }
+    out.finish()
+}
+
+fn run_verify(a: VerifyArgs) -> Result<(), CliError> {
+    let vehicle = a.vehicle.vehicle()?;
+    for r in &a.rtol {
+        if !(r.is_finite() && *r > 0.0) {
+            return Err(CliError::Usage(format!(
+                "invalid --rtol = {r}: must be a finite number greater than 0"
+            )));
+        }
+    }
+    let rows = sine_verification(&vehicle, &a.rtol).map_err(|e| usage(&e))?;
+    let mut out = CsvOut::stdout();
+    out.header(&[
+        "rtol",
+        "max_abs_error_body_m",
+        "max_abs_error_wheel_m",
+        "nfev",
+    ])?;
+    for r in rows {
+        out.row(&[
+            fmt_f64(r.rtol),
+            fmt_f64(r.max_abs_error_body),
+            fmt_f64(r.max_abs_error_wheel),
+            r.nfev.to_string(),
+        ])?;
+    }
+    out.finish()
+}

@@ -1,0 +1,89 @@
+//! CSV on stdout through a locked, buffered writer; a closed pipe ends the output quietly.
+
+use crate::CliError;
+use std::io::{self, BufWriter, StdoutLock, Write};
+
+/// Shortest round-trip text of a float (`1e-10`, `0.001`, `841.0`).
+pub fn fmt_f64(v: f64) -> String {
+    // Print -0.0 as 0.0.
+    let v = if v == 0.0 { 0.0 } else { v };
+    ryu::Buffer::new().format(v).to_string()
+}
+
+/// A CSV writer on stdout that remembers the first write error.
+pub struct CsvOut {
+    writer: csv::Writer<BufWriter<StdoutLock<'static>>>,
+    error: Option<io::Error>,
+    buffer: Vec<String>,
+}
+
+fn classify(e: io::Error) -> CliError {
+    if e.kind() == io::ErrorKind::BrokenPipe {
+        CliError::ClosedPipe
+    } else {
+        CliError::Runtime(format!("cannot write to stdout: {e}"))
+    }
+}
+
+fn io_of(e: csv::Error) -> io::Error {
+    match e.into_kind() {
+        csv::ErrorKind::Io(e) => e,
+        other => io::Error::other(format!("{other:?}")),
+    }
+}
+
+impl CsvOut {
+    /// A writer on the process's stdout.
+    pub fn stdout() -> Self {
+        CsvOut {
+            writer: csv::Writer::from_writer(BufWriter::with_capacity(
+                1 << 16,
+                io::stdout().lock(),
+            )),
+            error: None,
+            buffer: Vec::new(),
+        }
+    }
+
+    /// Write the header row.
+    pub fn header(&mut self, names: &[&str]) -> Result<(), CliError> {
+        self.writer
+            .write_record(names)
+            .map_err(|e| classify(io_of(e)))
+    }
+
+    /// Write a row of text fields.
+    pub fn row(&mut self, fields: &[String]) -> Result<(), CliError> {
+        self.writer
+            .write_record(fields)
+            .map_err(|e| classify(io_of(e)))
+    }
+
+    /// Write a row of floats; returns `false` once writing has failed (so a producer can stop).
+    pub fn row_f64(&mut self, values: &[f64]) -> bool {
+        if self.error.is_some() {
+            return false;
+        }
+        self.buffer.clear();
+        self.buffer.extend(values.iter().map(|v| fmt_f64(*v)));
+        match self.writer.write_record(&self.buffer) {
+            Ok(()) => true,
+            Err(e) => {
+                self.error = Some(io_of(e));
+                false
+            }
+        }
+    }
+
+    /// Flush, reporting the first error (a closed pipe is not a failure).
+    pub fn finish(mut self) -> Result<(), CliError> {
+        if let Some(e) = self.error.take() {
+            return Err(classify(e));
+        }
+        self.writer.flush().map_err(classify)?;
+        match self.writer.into_inner() {
+            Ok(mut w) => w.flush().map_err(classify),
+            Err(e) => Err(classify(io::Error::other(e.to_string()))),
+        }
+    }
+}

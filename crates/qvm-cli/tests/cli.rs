@@ -1,0 +1,280 @@
+//! The command line as a user runs it: headers, row counts, values, exit codes and messages.
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+use std::io::Read;
+use std::process::Stdio;
+
+fn qvm() -> Command {
+    Command::cargo_bin("qvm-cli").unwrap()
+}
+
+fn stdout_of(args: &[&str]) -> String {
+    let out = qvm()
+        .args(args)
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    String::from_utf8(out).unwrap()
+}
+
+fn rows(csv: &str) -> Vec<Vec<String>> {
+    csv.lines()
+        .map(|l| l.split(',').map(str::to_string).collect())
+        .collect()
+}
+
+const SIM_HEADER: &str = "t_s,road_m,body_displacement_m,body_velocity_m_s,body_acceleration_m_s2,wheel_displacement_m,wheel_velocity_m_s,wheel_acceleration_m_s2,suspension_travel_m,tire_deflection_m,device_force_N,device_on,tire_force_N,contact_force_N";
+
+#[test]
+fn simulate_header_rows_and_values() {
+    let out = stdout_of(&["simulate", "--dt-out", "0.01", "--system", "passive-linear"]);
+    let r = rows(&out);
+    assert_eq!(out.lines().next().unwrap(), SIM_HEADER);
+    assert_eq!(r.len(), 1 + 401);
+    assert_eq!(r[1][0], "0.0");
+    assert_eq!(r.last().unwrap()[0], "4.0");
+    let peak = r[1..]
+        .iter()
+        .map(|row| row[2].parse::<f64>().unwrap())
+        .fold(0.0, f64::max);
+    assert!((peak - 0.1306).abs() < 1e-3, "{peak}");
+    // Every value parses and is finite.
+    assert!(r[1..]
+        .iter()
+        .all(|row| row.len() == 14 && row.iter().all(|v| v.parse::<f64>().unwrap().is_finite())));
+}
+
+#[test]
+fn simulate_semi_active_reports_stats_and_sliding_weights() {
+    let assert = qvm()
+        .args(["simulate", "--system", "semi-active", "--stats"])
+        .assert()
+        .success()
+        .stderr(predicate::str::is_match(
+            r"nfev=\d+ accepted=\d+ rejected=\d+ switches=\d+ slides=3 sliding_s=0\.0\d+ contact_loss_s=0\.0",
+        )
+        .unwrap());
+    let out = String::from_utf8(assert.get_output().stdout.clone()).unwrap();
+    let on: Vec<f64> = rows(&out)[1..]
+        .iter()
+        .map(|row| row[11].parse().unwrap())
+        .collect();
+    assert!(on.contains(&0.0) && on.contains(&1.0));
+    assert!(on.iter().any(|w| *w > 0.0 && *w < 1.0));
+}
+
+#[test]
+fn optimize_table2_rows_within_bounds() {
+    let out = stdout_of(&["optimize", "--alpha", "5"]);
+    let r = rows(&out);
+    assert_eq!(
+        out.lines().next().unwrap(),
+        "start_bs,start_bu,bs,bu,f,iterations,evaluations,stop_reason"
+    );
+    assert_eq!(r.len(), 4);
+    let starts: Vec<(f64, f64)> = r[1..]
+        .iter()
+        .map(|x| (x[0].parse().unwrap(), x[1].parse().unwrap()))
+        .collect();
+    assert_eq!(starts, vec![(0.0, 0.0), (2500.0, 1400.0), (5000.0, 2800.0)]);
+    for row in &r[1..] {
+        let bs: f64 = row[2].parse().unwrap();
+        let bu: f64 = row[3].parse().unwrap();
+        let f: f64 = row[4].parse().unwrap();
+        assert!((0.0..=5000.0).contains(&bs) && (0.0..=2800.0).contains(&bu));
+        assert!(f > 0.3 && f < 0.6, "{f}");
+        assert!(row[5].parse::<usize>().unwrap() > 0);
+        assert!(row[6].parse::<usize>().unwrap() > row[5].parse::<usize>().unwrap());
+        assert!(["f_tol", "step_tol"].contains(&row[7].as_str()));
+        // The reported f is what `objective` computes at the reported point.
+        let obj = stdout_of(&[
+            "objective",
+            "--system",
+            "active",
+            "--bs",
+            &row[2],
+            "--bu",
+            &row[3],
+        ]);
+        let again: f64 = rows(&obj)[1][4].parse().unwrap();
+        assert!((again - f).abs() <= 1e-12 * f);
+    }
+}
+
+#[test]
+fn optimize_history_and_custom_start_and_bounds() {
+    let out = stdout_of(&[
+        "optimize",
+        "--history",
+        "--start",
+        "100,100",
+        "--bs-max",
+        "2000",
+        "--bu-max",
+        "2000",
+    ]);
+    let r = rows(&out);
+    assert_eq!(r[0], ["start", "iteration", "bs", "bu", "f"]);
+    assert_eq!(r[1][..4], ["1", "0", "100.0", "100.0"]);
+    let f: Vec<f64> = r[1..].iter().map(|x| x[4].parse().unwrap()).collect();
+    assert!(f.windows(2).all(|w| w[1] <= w[0]));
+    for x in &r[1..] {
+        assert!(x[2].parse::<f64>().unwrap() <= 2000.0 && x[3].parse::<f64>().unwrap() <= 2000.0);
+    }
+}
+
+#[test]
+fn objective_and_verify() {
+    let out = stdout_of(&["objective", "--system", "passive"]);
+    let r = rows(&out);
+    assert_eq!(r[0], ["system", "bs", "bu", "alpha", "f"]);
+    assert_eq!(r[1][0], "passive");
+    let f: f64 = r[1][4].parse().unwrap();
+    assert!(f > 0.4 && f < 0.7);
+    let out = stdout_of(&["verify", "--rtol", "1e-5,1e-8"]);
+    let r = rows(&out);
+    assert_eq!(
+        r[0],
+        [
+            "rtol",
+            "max_abs_error_body_m",
+            "max_abs_error_wheel_m",
+            "nfev"
+        ]
+    );
+    let e1: f64 = r[1][1].parse().unwrap();
+    let e2: f64 = r[2][1].parse().unwrap();
+    assert!(e2 < e1 / 10.0 && e2 < 1e-7);
+}
+
+#[test]
+fn compare_rows() {
+    let out = stdout_of(&["compare"]);
+    let r = rows(&out);
+    assert_eq!(
+        r[0],
+        [
+            "signal",
+            "bump",
+            "passive_peak",
+            "active_peak",
+            "semi_active_peak",
+            "active_reduction_pct",
+            "semi_active_reduction_pct"
+        ]
+    );
+    // 4 signals x (peak, rms) x 2 bumps + comfort and safety per bump.
+    assert_eq!(r.len(), 1 + 16 + 4);
+    for row in &r[1..17] {
+        let p: f64 = row[2].parse().unwrap();
+        let a: f64 = row[3].parse().unwrap();
+        let red: f64 = row[5].parse().unwrap();
+        assert!((red - 100.0 * (1.0 - a / p)).abs() < 1e-9);
+    }
+    assert!(r.iter().any(|x| x[0] == "comfort_ok" && x[1] == "2"));
+}
+
+#[test]
+fn usage_errors_exit_2_naming_the_flag() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["simulate", "--bogus"], "--bogus"),
+        (&["simulate", "--rtol", "abc"], "--rtol"),
+        (&["simulate", "--rtol", "0"], "--rtol"),
+        (&["simulate", "--bs", "-5"], "--bs"),
+        (&["simulate", "--ms", "-1"], "--ms"),
+        (&["simulate", "--t-end", "0"], "--t-end"),
+        (&["simulate", "--dt-out", "-1"], "--dt-out"),
+        (&["simulate", "--system", "hydro"], "--system"),
+        (&["optimize", "--start", "9000,1"], "--start"),
+        (&["optimize", "--start", "1"], "--start"),
+        (&["optimize", "--alpha", "-1"], "--alpha"),
+        (&["objective"], "--system"),
+        (
+            &["simulate", "--vehicle", "/nonexistent/car.toml"],
+            "--vehicle",
+        ),
+    ];
+    for (args, flag) in cases {
+        qvm()
+            .args(*args)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(*flag));
+    }
+}
+
+#[test]
+fn vehicle_file_round_trip_and_precedence() {
+    let dir = tempfile::tempdir().unwrap();
+    // The shipped Table 1 file gives the defaults exactly.
+    let shipped = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/terrain-vehicle.toml"
+    );
+    let base = stdout_of(&["simulate", "--dt-out", "0.1"]);
+    let from_file = stdout_of(&["simulate", "--dt-out", "0.1", "--vehicle", shipped]);
+    assert_eq!(base, from_file);
+    // A file that changes one key; a flag overrides the file.
+    let path = dir.path().join("heavy.toml");
+    std::fs::write(&path, "ms = 400.0\n").unwrap();
+    let p = path.to_str().unwrap();
+    let heavy = stdout_of(&["simulate", "--dt-out", "0.1", "--vehicle", p]);
+    assert_ne!(heavy, base);
+    let flag = stdout_of(&["simulate", "--dt-out", "0.1", "--ms", "400"]);
+    assert_eq!(heavy, flag);
+    let back = stdout_of(&["simulate", "--dt-out", "0.1", "--vehicle", p, "--ms", "295"]);
+    assert_eq!(back, base);
+    // Unknown keys and bad values are usage errors naming the key.
+    std::fs::write(&path, "mass = 1.0\n").unwrap();
+    qvm()
+        .args(["simulate", "--vehicle", p])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("mass"));
+    std::fs::write(&path, "kt = -3.0\n").unwrap();
+    qvm()
+        .args(["simulate", "--vehicle", p])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("kt"));
+}
+
+#[test]
+fn runtime_failure_exits_1_after_writing() {
+    // A step cap the run cannot meet: the rows computed so far, then exit 1 with the reason.
+    let assert = qvm()
+        .args(["simulate", "--max-steps", "50", "--dt-out", "0.01"])
+        .assert()
+        .code(1)
+        .stderr(predicate::str::contains("error: too many steps"));
+    let out = String::from_utf8(assert.get_output().stdout.clone()).unwrap();
+    let r = rows(&out);
+    assert_eq!(out.lines().next().unwrap(), SIM_HEADER);
+    assert!(r.len() > 2 && r.len() < 402, "{} rows", r.len());
+    assert!(r[1..].iter().all(|row| row.len() == 14));
+}
+
+#[test]
+fn broken_pipe_exits_0_quietly() {
+    let bin = assert_cmd::cargo::cargo_bin("qvm-cli");
+    let mut child = std::process::Command::new(bin)
+        .args(["simulate", "--t-end", "100"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    {
+        let mut stdout = child.stdout.take().unwrap();
+        let mut buf = [0u8; 512];
+        let n = stdout.read(&mut buf).unwrap();
+        assert!(n > 0);
+        drop(stdout);
+    }
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+}

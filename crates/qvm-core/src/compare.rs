@@ -1,0 +1,226 @@
+//! The paper's section 6 comparison: passive (non-linear) against active and semi-active, per
+//! bump, with the comfort and safety limits it quotes.
+
+use crate::error::Result;
+use crate::road::RoadProfile;
+use crate::simulate::{simulate, Sample, Simulation, SimulationConfig};
+use crate::vehicle::G;
+use crate::{QvmError, SystemKind};
+
+/// A compared signal.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Signal {
+    /// Body acceleration `z̈_s`.
+    BodyAcceleration,
+    /// Body velocity `ż_s`.
+    BodyVelocity,
+    /// Body displacement `z_s`.
+    BodyDisplacement,
+    /// Dynamic tire force `F_t` (the vertical tire force less the static load).
+    TireForce,
+}
+
+impl Signal {
+    /// All signals, in the paper's order (Figs. 12-15).
+    pub const ALL: [Signal; 4] = [
+        Signal::BodyAcceleration,
+        Signal::BodyVelocity,
+        Signal::BodyDisplacement,
+        Signal::TireForce,
+    ];
+
+    /// The name used in CSV files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Signal::BodyAcceleration => "body_acceleration",
+            Signal::BodyVelocity => "body_velocity",
+            Signal::BodyDisplacement => "body_displacement",
+            Signal::TireForce => "tire_force",
+        }
+    }
+
+    /// The value of this signal in a sample.
+    pub fn of(self, s: &Sample) -> f64 {
+        match self {
+            Signal::BodyAcceleration => s.body_acceleration,
+            Signal::BodyVelocity => s.body_velocity,
+            Signal::BodyDisplacement => s.body_displacement,
+            Signal::TireForce => s.tire_force,
+        }
+    }
+}
+
+/// Peak (max |x|) or root mean square over a window.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Statistic {
+    /// `max |x|`.
+    Peak,
+    /// `sqrt(mean x^2)` over the samples.
+    Rms,
+}
+
+/// One signal over one bump for the three systems.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ComparisonRow {
+    /// The signal.
+    pub signal: Signal,
+    /// Peak or RMS.
+    pub statistic: Statistic,
+    /// Bump number, from 1.
+    pub bump: usize,
+    /// Passive non-linear value.
+    pub passive: f64,
+    /// Active value.
+    pub active: f64,
+    /// Semi-active value.
+    pub semi_active: f64,
+}
+
+impl ComparisonRow {
+    /// `100 (1 - value / passive)`: positive when the controlled system is better.
+    pub fn reduction_pct(&self, value: f64) -> f64 {
+        100.0 * (1.0 - value / self.passive)
+    }
+}
+
+/// Whether each system meets a limit over one bump.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LimitRow {
+    /// `comfort` (`|z̈_s| < 4 m/s^2`) or `safety` (`|F_z - F_static| < 1.4 g (m_s + m_u)`).
+    pub limit: &'static str,
+    /// Bump number, from 1.
+    pub bump: usize,
+    /// Passive meets it.
+    pub passive: bool,
+    /// Active meets it.
+    pub active: bool,
+    /// Semi-active meets it.
+    pub semi_active: bool,
+}
+
+/// The comparison and the three runs it came from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Comparison {
+    /// Peak and RMS rows per signal and bump.
+    pub rows: Vec<ComparisonRow>,
+    /// Comfort and safety rows per bump.
+    pub limits: Vec<LimitRow>,
+    /// The time window of each bump `[start, end)`, s.
+    pub windows: Vec<(f64, f64)>,
+    /// The runs: passive, active, semi-active.
+    pub runs: [Simulation; 3],
+}
+
+/// Comfort limit on `|z̈_s|`, m/s^2 (the paper's section 6).
+pub const COMFORT_LIMIT: f64 = 4.0;
+/// Safety limit on `|F_t|` in units of the static load `g (m_s + m_u)`.
+pub const SAFETY_LIMIT_G: f64 = 1.4;
+
+/// Time windows: from each bump's start to the next bump's start (the last to `t_end`); one
+/// window over the whole run for a road without bumps.
+pub fn bump_windows(road: &RoadProfile, t_end: f64) -> Vec<(f64, f64)> {
+    match road {
+        RoadProfile::Bumps(seq) if !seq.bumps().is_empty() => {
+            let starts: Vec<f64> = seq.bumps().iter().map(|b| b.start).collect();
+            starts
+                .iter()
+                .enumerate()
+                .map(|(i, s)| (*s, starts.get(i + 1).copied().unwrap_or(t_end)))
+                .filter(|(s, _)| *s < t_end)
+                .collect()
+        }
+        _ => vec![(0.0, t_end)],
+    }
+}
+
+fn window_stat(samples: &[Sample], w: (f64, f64), last: bool, sig: Signal, stat: Statistic) -> f64 {
+    let vals = samples
+        .iter()
+        .filter(|s| s.t >= w.0 && (s.t < w.1 || (last && s.t <= w.1)))
+        .map(|s| sig.of(s));
+    match stat {
+        Statistic::Peak => vals.map(f64::abs).fold(0.0, f64::max),
+        Statistic::Rms => {
+            let (n, sum) = vals.fold((0usize, 0.0), |(n, acc), v| (n + 1, acc + v * v));
+            if n == 0 {
+                0.0
+            } else {
+                (sum / n as f64).sqrt()
+            }
+        }
+    }
+}
+
+/// Run passive (non-linear), active and semi-active with `config`'s vehicle, gains, road and
+/// solver settings (its `system` is ignored) and compare them bump by bump. A run that fails is
+/// an error naming the system and the solver's message.
+///
+/// ```
+/// use qvm_core::{compare::compare, SimulationConfig};
+/// let c = compare(&SimulationConfig::default()).unwrap();
+/// assert_eq!(c.windows.len(), 2);
+/// assert_eq!(c.rows.len(), 2 * 4 * 2);
+/// ```
+pub fn compare(config: &SimulationConfig) -> Result<Comparison> {
+    let systems = [
+        SystemKind::Passive,
+        SystemKind::Active,
+        SystemKind::SemiActive,
+    ];
+    let mut runs = Vec::with_capacity(3);
+    for system in systems {
+        let run = simulate(&SimulationConfig {
+            system,
+            ..config.clone()
+        })?;
+        if !run.summary.status.is_success() {
+            return Err(QvmError::Inconsistent {
+                field: system.name().into(),
+                reason: format!("the run failed: {}", run.summary.status.message()),
+            });
+        }
+        runs.push(run);
+    }
+    let runs: [Simulation; 3] = runs.try_into().expect("three runs");
+    let windows = bump_windows(&config.road, config.t_end);
+    let mut rows = Vec::new();
+    let mut limits = Vec::new();
+    let safety = SAFETY_LIMIT_G * G * config.vehicle.total_mass();
+    for (i, w) in windows.iter().enumerate() {
+        let last = i + 1 == windows.len();
+        let stat = |k: usize, sig, st| window_stat(&runs[k].samples, *w, last, sig, st);
+        for st in [Statistic::Peak, Statistic::Rms] {
+            for sig in Signal::ALL {
+                rows.push(ComparisonRow {
+                    signal: sig,
+                    statistic: st,
+                    bump: i + 1,
+                    passive: stat(0, sig, st),
+                    active: stat(1, sig, st),
+                    semi_active: stat(2, sig, st),
+                });
+            }
+        }
+        let ok = |k: usize, sig, limit: f64| stat(k, sig, Statistic::Peak) < limit;
+        limits.push(LimitRow {
+            limit: "comfort",
+            bump: i + 1,
+            passive: ok(0, Signal::BodyAcceleration, COMFORT_LIMIT),
+            active: ok(1, Signal::BodyAcceleration, COMFORT_LIMIT),
+            semi_active: ok(2, Signal::BodyAcceleration, COMFORT_LIMIT),
+        });
+        limits.push(LimitRow {
+            limit: "safety",
+            bump: i + 1,
+            passive: ok(0, Signal::TireForce, safety),
+            active: ok(1, Signal::TireForce, safety),
+            semi_active: ok(2, Signal::TireForce, safety),
+        });
+    }
+    Ok(Comparison {
+        rows,
+        limits,
+        windows,
+        runs,
+    })
+}
