@@ -30,6 +30,7 @@
 //! assert!(run.summary.slides >= 1);
 //! ```
 
+pub mod batch;
 pub mod compare;
 pub mod error;
 pub mod model;

@@ -1,0 +1,122 @@
+//! Many runs at once, in parallel (rayon). Each run is independent and deterministic, so the
+//! results do not depend on the number of threads.
+
+use crate::error::{QvmError, Result};
+use crate::optimize::gain_objective;
+use crate::simulate::{simulate, Simulation, SimulationConfig};
+use rayon::prelude::*;
+
+fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool> {
+    let mut b = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = threads {
+        if n == 0 {
+            return Err(QvmError::invalid("threads", 0.0, "must be at least 1"));
+        }
+        b = b.num_threads(n);
+    }
+    b.build().map_err(|e| QvmError::Inconsistent {
+        field: "threads".into(),
+        reason: e.to_string(),
+    })
+}
+
+/// The objective over a grid of skyhook gains.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ObjectiveGrid {
+    /// The `b_s` values (rows).
+    pub bs: Vec<f64>,
+    /// The `b_u` values (columns).
+    pub bu: Vec<f64>,
+    /// `f[i * bu.len() + j]` at `(bs[i], bu[j])`; NaN where the run failed.
+    pub f: Vec<f64>,
+    /// Number of failed runs (NaN cells).
+    pub failures: usize,
+}
+
+impl ObjectiveGrid {
+    /// `f` at `(bs[i], bu[j])`.
+    pub fn at(&self, i: usize, j: usize) -> f64 {
+        self.f[i * self.bu.len() + j]
+    }
+
+    /// The smallest finite value and its indices.
+    pub fn argmin(&self) -> Option<(usize, usize, f64)> {
+        self.f
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.is_finite())
+            .min_by(|a, b| a.1.total_cmp(b.1))
+            .map(|(k, v)| (k / self.bu.len(), k % self.bu.len(), *v))
+    }
+}
+
+/// Evaluate the objective of `config` at every `(b_s, b_u)` of the grid, on `threads` threads
+/// (all cores when `None`).
+///
+/// ```
+/// use qvm_core::{batch::objective_grid, SimulationConfig, SystemKind};
+/// let cfg = SimulationConfig { system: SystemKind::Active, ..Default::default() };
+/// let g = objective_grid(&cfg, &[500.0, 1000.0], &[2000.0, 2800.0], Some(2)).unwrap();
+/// assert_eq!(g.f.len(), 4);
+/// assert_eq!(g.failures, 0);
+/// ```
+pub fn objective_grid(
+    config: &SimulationConfig,
+    bs: &[f64],
+    bu: &[f64],
+    threads: Option<usize>,
+) -> Result<ObjectiveGrid> {
+    if bs.is_empty() || bu.is_empty() {
+        return Err(QvmError::Inconsistent {
+            field: if bs.is_empty() {
+                "bs_values"
+            } else {
+                "bu_values"
+            }
+            .into(),
+            reason: "needs at least one value".into(),
+        });
+    }
+    for (name, values) in [("bs_values", bs), ("bu_values", bu)] {
+        if let Some(v) = values.iter().find(|v| !(v.is_finite() && **v >= 0.0)) {
+            return Err(QvmError::invalid(
+                name,
+                *v,
+                "every gain must be finite and >= 0",
+            ));
+        }
+    }
+    let config = config.clone().validated()?;
+    let f = gain_objective(&config);
+    let n = bu.len();
+    let values: Vec<f64> = pool(threads)?.install(|| {
+        (0..bs.len() * n)
+            .into_par_iter()
+            .map(|k| f(&[bs[k / n], bu[k % n]]))
+            .collect()
+    });
+    let failures = values.iter().filter(|v| !v.is_finite()).count();
+    Ok(ObjectiveGrid {
+        bs: bs.to_vec(),
+        bu: bu.to_vec(),
+        f: values,
+        failures,
+    })
+}
+
+/// Run every configuration, in parallel; the results keep the input order.
+///
+/// ```
+/// use qvm_core::{batch::simulate_many, SimulationConfig, SystemKind};
+/// let cfgs: Vec<_> = [SystemKind::Passive, SystemKind::Active]
+///     .map(|system| SimulationConfig { system, ..Default::default() })
+///     .to_vec();
+/// let runs = simulate_many(&cfgs, None).unwrap();
+/// assert!(runs.iter().all(|r| r.as_ref().unwrap().summary.status.is_success()));
+/// ```
+pub fn simulate_many(
+    configs: &[SimulationConfig],
+    threads: Option<usize>,
+) -> Result<Vec<Result<Simulation>>> {
+    Ok(pool(threads)?.install(|| configs.par_iter().map(simulate).collect()))
+}
