@@ -1,0 +1,587 @@
+//! `qvm_rs._core`: the Python face of qvm-core. This crate only converts types, maps errors to
+//! Python exceptions (invalid input -> `ValueError`) and releases the GIL around every solve.
+
+// PyO3 return types (tuples of bound arrays) are long by nature.
+#![allow(clippy::type_complexity)]
+
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods};
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use pyo3::{PyClass, PyClassInitializer};
+use qvm_core::batch::{objective_grid, simulate_many};
+use qvm_core::compare::{compare, Statistic};
+use qvm_core::optimize::{gain_objective, hooke_jeeves, Bounds, HookeJeevesOptions, TABLE2_STARTS};
+use qvm_core::road::{BumpSequence, CosineBump, Road, RoadProfile, Sine};
+use qvm_core::verification::sine_verification;
+use qvm_core::{
+    objective, simulate, Gains, QvmError, Sample, Simulation, SimulationConfig, SolverOptions,
+    StepController, SystemKind, Vehicle,
+};
+
+fn value_error(e: QvmError) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+/// Vehicle parameters (the paper's Table 1 by default), validated on construction.
+#[pyclass(name = "Vehicle", module = "qvm_rs", frozen, eq)]
+#[derive(Clone, PartialEq)]
+struct PyVehicle {
+    inner: Vehicle,
+}
+
+#[pymethods]
+impl PyVehicle {
+    #[new]
+    #[pyo3(signature = (**params))]
+    fn new(params: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let mut inner = Vehicle::paper();
+        if let Some(d) = params {
+            for (k, v) in d.iter() {
+                let key: String = k.extract()?;
+                let value: f64 = v.extract().map_err(|_| {
+                    PyValueError::new_err(format!("invalid {key}: expected a number"))
+                })?;
+                inner.set(&key, value).map_err(value_error)?;
+            }
+        }
+        Ok(PyVehicle { inner })
+    }
+
+    /// The twelve parameter names, in Table 1 order.
+    #[staticmethod]
+    fn field_names() -> Vec<&'static str> {
+        Vehicle::field_names().to_vec()
+    }
+
+    /// The parameters as a dict.
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        for name in Vehicle::field_names() {
+            d.set_item(name, self.inner.get(name))?;
+        }
+        Ok(d)
+    }
+
+    /// Static tire load g (m_s + m_u), N.
+    #[getter]
+    fn static_tire_load(&self) -> f64 {
+        self.inner.static_tire_load()
+    }
+
+    fn __getattr__(&self, name: &str) -> PyResult<f64> {
+        self.inner.get(name).ok_or_else(|| {
+            pyo3::exceptions::PyAttributeError::new_err(format!(
+                "Vehicle has no parameter '{name}'"
+            ))
+        })
+    }
+
+    fn __repr__(&self) -> String {
+        let parts: Vec<String> = Vehicle::field_names()
+            .iter()
+            .map(|n| format!("{n}={}", self.inner.get(n).unwrap_or(f64::NAN)))
+            .collect();
+        format!("Vehicle({})", parts.join(", "))
+    }
+}
+
+/// A road input z_r(t). Build one with `DoubleBump`, `CosineBump`, `Bumps`, `Sine` or `Flat`.
+#[pyclass(name = "Road", module = "qvm_rs", subclass, frozen)]
+#[derive(Clone)]
+struct PyRoad {
+    inner: RoadProfile,
+}
+
+#[pymethods]
+impl PyRoad {
+    /// Road height at each time, m.
+    fn height<'py>(&self, py: Python<'py>, t: Vec<f64>) -> Bound<'py, PyArray1<f64>> {
+        t.iter()
+            .map(|&x| self.inner.height(x))
+            .collect::<Vec<f64>>()
+            .into_pyarray(py)
+    }
+
+    /// Instants in (t0, t1) where the road's formula changes.
+    fn breakpoints(&self, t0: f64, t1: f64) -> Vec<f64> {
+        self.inner.breakpoints(t0, t1)
+    }
+
+    fn __repr__(&self) -> String {
+        format!("{:?}", self.inner)
+    }
+}
+
+fn road_subclass<T: PyClass<BaseType = PyRoad>>(t: T, road: RoadProfile) -> PyClassInitializer<T> {
+    PyClassInitializer::from(PyRoad { inner: road }).add_subclass(t)
+}
+
+fn bump(
+    height: f64,
+    start: f64,
+    duration: Option<f64>,
+    length: Option<f64>,
+    speed: Option<f64>,
+) -> PyResult<CosineBump> {
+    match (duration, length, speed) {
+        (Some(d), None, None) => CosineBump::new(height, start, d),
+        (None, Some(l), Some(v)) => CosineBump::from_length(height, start, l, v),
+        _ => {
+            return Err(PyValueError::new_err(
+                "give a bump either duration= or both length= (m) and speed= (m/s)",
+            ))
+        }
+    }
+    .map_err(value_error)
+}
+
+/// One cosine bump z_r = H/2 (1 - cos(2 pi (t - start)/duration)) on [start, start + duration].
+#[pyclass(name = "CosineBump", module = "qvm_rs", extends = PyRoad, frozen)]
+struct PyCosineBump;
+
+#[pymethods]
+impl PyCosineBump {
+    #[new]
+    #[pyo3(signature = (height, start, duration=None, *, length=None, speed=None))]
+    fn new(
+        height: f64,
+        start: f64,
+        duration: Option<f64>,
+        length: Option<f64>,
+        speed: Option<f64>,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        let b = bump(height, start, duration, length, speed)?;
+        let seq = BumpSequence::new(vec![b]).map_err(value_error)?;
+        Ok(road_subclass(PyCosineBump, RoadProfile::Bumps(seq)))
+    }
+}
+
+/// The paper's double cosine bump (Eq. 23, Table 3), with adjustable heights and timing.
+#[pyclass(name = "DoubleBump", module = "qvm_rs", extends = PyRoad, frozen)]
+struct PyDoubleBump;
+
+#[pymethods]
+impl PyDoubleBump {
+    #[new]
+    #[pyo3(signature = (height1=0.05, height2=0.1, start1=0.5, duration1=0.25, start2=2.0, duration2=0.5))]
+    fn new(
+        height1: f64,
+        height2: f64,
+        start1: f64,
+        duration1: f64,
+        start2: f64,
+        duration2: f64,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        let first = CosineBump::new(height1, start1, duration1).map_err(value_error)?;
+        let second = CosineBump::new(height2, start2, duration2).map_err(value_error)?;
+        let seq = BumpSequence::new(vec![first, second]).map_err(value_error)?;
+        Ok(road_subclass(PyDoubleBump, RoadProfile::Bumps(seq)))
+    }
+}
+
+/// A sequence of non-overlapping cosine bumps, each given as (height, start, duration).
+#[pyclass(name = "Bumps", module = "qvm_rs", extends = PyRoad, frozen)]
+struct PyBumps;
+
+#[pymethods]
+impl PyBumps {
+    #[new]
+    fn new(bumps: Vec<(f64, f64, f64)>) -> PyResult<PyClassInitializer<Self>> {
+        let list = bumps
+            .into_iter()
+            .map(|(h, s, d)| CosineBump::new(h, s, d))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(value_error)?;
+        let seq = BumpSequence::new(list).map_err(value_error)?;
+        Ok(road_subclass(PyBumps, RoadProfile::Bumps(seq)))
+    }
+}
+
+/// A sine road z_r = amplitude sin(omega t + phase); the default is the paper's 0.1 sin(2t).
+#[pyclass(name = "Sine", module = "qvm_rs", extends = PyRoad, frozen)]
+struct PySine;
+
+#[pymethods]
+impl PySine {
+    #[new]
+    #[pyo3(signature = (amplitude=0.1, omega=2.0, phase=0.0))]
+    fn new(amplitude: f64, omega: f64, phase: f64) -> PyResult<PyClassInitializer<Self>> {
+        let s = Sine::new(amplitude, omega, phase).map_err(value_error)?;
+        Ok(road_subclass(PySine, RoadProfile::Sine(s)))
+    }
+}
+
+/// A flat road.
+#[pyclass(name = "Flat", module = "qvm_rs", extends = PyRoad, frozen)]
+struct PyFlat;
+
+#[pymethods]
+impl PyFlat {
+    #[new]
+    fn new() -> PyClassInitializer<Self> {
+        road_subclass(PyFlat, RoadProfile::Flat)
+    }
+}
+
+/// A validated run configuration (see `qvm_rs.simulate` for the arguments).
+#[pyclass(name = "Config", module = "qvm_rs", frozen)]
+#[derive(Clone)]
+struct PyConfig {
+    inner: SimulationConfig,
+}
+
+#[pymethods]
+impl PyConfig {
+    fn __repr__(&self) -> String {
+        format!("{:?}", self.inner)
+    }
+}
+
+fn controller(name: &str) -> PyResult<StepController> {
+    match name {
+        "integral" | "scipy" => Ok(StepController::Integral),
+        "pi" => Ok(StepController::ProportionalIntegral { beta: 0.04 }),
+        _ => Err(PyValueError::new_err(format!(
+            "unknown controller '{name}': expected 'integral' (scipy's) or 'pi'"
+        ))),
+    }
+}
+
+/// Build and validate a configuration.
+#[pyfunction]
+#[pyo3(signature = (system="passive", *, bs=841.0, bu=2512.0, road=None, vehicle=None, t_end=4.0,
+    dt_out=1e-3, rtol=1e-6, atol=1e-9, max_step=None, first_step=None, max_steps=10_000_000,
+    breakpoints=true, y0=None, alpha=5.0, controller="integral"))]
+#[allow(clippy::too_many_arguments)]
+fn config(
+    system: &str,
+    bs: f64,
+    bu: f64,
+    road: Option<PyRef<'_, PyRoad>>,
+    vehicle: Option<PyRef<'_, PyVehicle>>,
+    t_end: f64,
+    dt_out: f64,
+    rtol: f64,
+    atol: f64,
+    max_step: Option<f64>,
+    first_step: Option<f64>,
+    max_steps: usize,
+    breakpoints: bool,
+    y0: Option<Vec<f64>>,
+    alpha: f64,
+    controller: &str,
+) -> PyResult<PyConfig> {
+    let system: SystemKind = system.parse().map_err(value_error)?;
+    let y0 = match y0 {
+        None => [0.0; 4],
+        Some(v) => <[f64; 4]>::try_from(v.as_slice()).map_err(|_| {
+            PyValueError::new_err(format!(
+                "y0 must have 4 values [z_s, z_u, dz_s/dt, dz_u/dt], got {}",
+                v.len()
+            ))
+        })?,
+    };
+    let mut solver = SolverOptions::default()
+        .rtol(rtol)
+        .atol(atol)
+        .max_steps(max_steps)
+        .use_breakpoints(breakpoints)
+        .controller(self::controller(controller)?);
+    if let Some(h) = max_step {
+        solver = solver.max_step(h);
+    }
+    if let Some(h) = first_step {
+        solver = solver.first_step(h);
+    }
+    let inner = SimulationConfig {
+        system,
+        vehicle: vehicle.map_or_else(Vehicle::paper, |v| v.inner),
+        gains: Gains { bs, bu },
+        road: road.map_or_else(RoadProfile::double_bump, |r| r.inner.clone()),
+        t_end,
+        dt_out,
+        solver,
+        y0,
+        alpha,
+    }
+    .validated()
+    .map_err(value_error)?;
+    Ok(PyConfig { inner })
+}
+
+fn columns<'py>(py: Python<'py>, run: Simulation) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    let n = run.samples.len();
+    let mut cols: Vec<Vec<f64>> = (0..Sample::COLUMNS.len())
+        .map(|_| Vec::with_capacity(n))
+        .collect();
+    for s in &run.samples {
+        for (c, v) in cols.iter_mut().zip(s.values()) {
+            c.push(v);
+        }
+    }
+    let names = [
+        "t",
+        "road",
+        "body_displacement",
+        "body_velocity",
+        "body_acceleration",
+        "wheel_displacement",
+        "wheel_velocity",
+        "wheel_acceleration",
+        "suspension_travel",
+        "tire_deflection",
+        "device_force",
+        "device_on",
+        "tire_force",
+        "contact_force",
+    ];
+    for (name, col) in names.iter().zip(cols) {
+        d.set_item(*name, col.into_pyarray(py))?;
+    }
+    let s = &run.summary;
+    d.set_item("status", s.status.code())?;
+    d.set_item("success", s.status.is_success())?;
+    d.set_item("message", s.status.message())?;
+    d.set_item("t_final", s.t_final)?;
+    d.set_item("nfev", s.stats.nfev)?;
+    d.set_item("naccept", s.stats.naccept)?;
+    d.set_item("nreject", s.stats.nreject)?;
+    d.set_item("switches", s.switches)?;
+    d.set_item("slides", s.slides)?;
+    d.set_item("sliding_time", s.sliding_time)?;
+    d.set_item("contact_loss_episodes", s.contact_loss.episodes)?;
+    d.set_item("contact_loss_time", s.contact_loss.total_time)?;
+    d.set_item("contact_loss_first_time", s.contact_loss.first_time)?;
+    d.set_item("objective", s.objective)?;
+    Ok(d)
+}
+
+/// Run one configuration; returns a dict of numpy arrays and statistics.
+#[pyfunction]
+fn run<'py>(py: Python<'py>, config: PyRef<'_, PyConfig>) -> PyResult<Bound<'py, PyDict>> {
+    let cfg = config.inner.clone();
+    let result = py.detach(move || simulate(&cfg)).map_err(value_error)?;
+    columns(py, result)
+}
+
+/// Run many configurations in parallel (`threads=None`: all cores).
+#[pyfunction]
+#[pyo3(signature = (configs, threads=None))]
+fn run_many<'py>(
+    py: Python<'py>,
+    configs: Vec<PyRef<'_, PyConfig>>,
+    threads: Option<usize>,
+) -> PyResult<Bound<'py, PyList>> {
+    let cfgs: Vec<SimulationConfig> = configs.iter().map(|c| c.inner.clone()).collect();
+    let results = py
+        .detach(move || simulate_many(&cfgs, threads))
+        .map_err(value_error)?;
+    let list = PyList::empty(py);
+    for r in results {
+        list.append(columns(py, r.map_err(value_error)?)?)?;
+    }
+    Ok(list)
+}
+
+/// The objective of one configuration: (f, success, message).
+#[pyfunction]
+fn objective_of(py: Python<'_>, config: PyRef<'_, PyConfig>) -> PyResult<(f64, bool, String)> {
+    let cfg = config.inner.clone();
+    let s = py.detach(move || objective(&cfg)).map_err(value_error)?;
+    Ok((s.objective, s.status.is_success(), s.status.message()))
+}
+
+/// The objective over a (bs, bu) grid: an array of shape (len(bs_values), len(bu_values)).
+#[pyfunction]
+#[pyo3(signature = (config, bs_values, bu_values, threads=None))]
+fn grid<'py>(
+    py: Python<'py>,
+    config: PyRef<'_, PyConfig>,
+    bs_values: Vec<f64>,
+    bu_values: Vec<f64>,
+    threads: Option<usize>,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, usize)> {
+    let cfg = config.inner.clone();
+    let (nb, nu) = (bs_values.len(), bu_values.len());
+    let g = py
+        .detach(move || objective_grid(&cfg, &bs_values, &bu_values, threads))
+        .map_err(value_error)?;
+    let arr = g.f.into_pyarray(py).reshape([nb, nu])?;
+    Ok((arr, g.failures))
+}
+
+/// Hooke-Jeeves over (bs, bu) for the configuration's system; returns a dict.
+#[pyfunction]
+#[pyo3(signature = (config, start, lower, upper, *, f_tol=1e-9, step_tol=1e-6, shrink=0.5,
+    initial_step=None, max_iterations=10_000, max_evaluations=100_000))]
+#[allow(clippy::too_many_arguments)]
+fn optimize<'py>(
+    py: Python<'py>,
+    config: PyRef<'_, PyConfig>,
+    start: Vec<f64>,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    f_tol: f64,
+    step_tol: f64,
+    shrink: f64,
+    initial_step: Option<Vec<f64>>,
+    max_iterations: usize,
+    max_evaluations: usize,
+) -> PyResult<Bound<'py, PyDict>> {
+    let cfg = config.inner.clone();
+    if !cfg.system.uses_gains() {
+        return Err(PyValueError::new_err(format!(
+            "system '{}' has no gains to optimise: use 'active' or 'semi-active'",
+            cfg.system
+        )));
+    }
+    let bounds = Bounds::new(lower, upper).map_err(value_error)?;
+    if bounds.len() != 2 {
+        return Err(PyValueError::new_err(
+            "bounds must be ((bs_min, bs_max), (bu_min, bu_max))",
+        ));
+    }
+    let opts = HookeJeevesOptions {
+        initial_step,
+        shrink,
+        f_tol,
+        step_tol,
+        max_iterations,
+        max_evaluations,
+        record_history: true,
+    };
+    let r = py
+        .detach(move || {
+            let f = gain_objective(&cfg);
+            let mut obj = |x: &[f64]| f(x);
+            hooke_jeeves(&mut obj, &start, &bounds, &opts, None)
+        })
+        .map_err(value_error)?;
+    let d = PyDict::new(py);
+    d.set_item("x", r.x.clone().into_pyarray(py))?;
+    d.set_item("fun", r.f)?;
+    d.set_item("nit", r.iterations)?;
+    d.set_item("nfev", r.evaluations)?;
+    d.set_item("non_finite_evaluations", r.non_finite_evaluations)?;
+    d.set_item("stop_reason", r.stop.name())?;
+    d.set_item("message", r.stop.message())?;
+    d.set_item("success", r.stop.converged() && r.f.is_finite())?;
+    let hist: Vec<f64> = r
+        .history
+        .iter()
+        .flat_map(|h| [h.x[0], h.x[1], h.f])
+        .collect();
+    let n = r.history.len();
+    d.set_item("history", hist.into_pyarray(py).reshape([n, 3])?)?;
+    Ok(d)
+}
+
+/// The section 6 comparison: a list of row dicts and the bump windows.
+#[pyfunction]
+fn compare_systems<'py>(
+    py: Python<'py>,
+    config: PyRef<'_, PyConfig>,
+) -> PyResult<(Bound<'py, PyList>, Vec<(f64, f64)>)> {
+    let cfg = config.inner.clone();
+    let c = py.detach(move || compare(&cfg)).map_err(value_error)?;
+    let list = PyList::empty(py);
+    for r in &c.rows {
+        let d = PyDict::new(py);
+        let name = match r.statistic {
+            Statistic::Peak => r.signal.name().to_string(),
+            Statistic::Rms => format!("{}_rms", r.signal.name()),
+        };
+        d.set_item("signal", name)?;
+        d.set_item("bump", r.bump)?;
+        d.set_item("passive", r.passive)?;
+        d.set_item("active", r.active)?;
+        d.set_item("semi_active", r.semi_active)?;
+        d.set_item("active_reduction_pct", r.reduction_pct(r.active))?;
+        d.set_item("semi_active_reduction_pct", r.reduction_pct(r.semi_active))?;
+        list.append(d)?;
+    }
+    for l in &c.limits {
+        let d = PyDict::new(py);
+        d.set_item("signal", format!("{}_ok", l.limit))?;
+        d.set_item("bump", l.bump)?;
+        d.set_item("passive", l.passive)?;
+        d.set_item("active", l.active)?;
+        d.set_item("semi_active", l.semi_active)?;
+        list.append(d)?;
+    }
+    Ok((list, c.windows))
+}
+
+/// The sine verification: a list of (rtol, max_abs_error_body, max_abs_error_wheel, nfev).
+#[pyfunction]
+#[pyo3(signature = (rtols, vehicle=None))]
+fn verify(
+    py: Python<'_>,
+    rtols: Vec<f64>,
+    vehicle: Option<PyRef<'_, PyVehicle>>,
+) -> PyResult<Vec<(f64, f64, f64, usize)>> {
+    let v = vehicle.map_or_else(Vehicle::paper, |v| v.inner);
+    let rows = py
+        .detach(move || sine_verification(&v, &rtols))
+        .map_err(value_error)?;
+    Ok(rows
+        .into_iter()
+        .map(|r| (r.rtol, r.max_abs_error_body, r.max_abs_error_wheel, r.nfev))
+        .collect())
+}
+
+/// The linearisation (A, b) of a linear system (passive-linear, passive with its linear terms,
+/// active): x' = A x + b z_r.
+#[pyfunction]
+#[pyo3(signature = (system, *, bs=841.0, bu=2512.0, vehicle=None))]
+fn linearisation<'py>(
+    py: Python<'py>,
+    system: &str,
+    bs: f64,
+    bu: f64,
+    vehicle: Option<PyRef<'_, PyVehicle>>,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<f64>>)> {
+    let kind: SystemKind = system.parse().map_err(value_error)?;
+    let gains = Gains::new(bs, bu).map_err(value_error)?;
+    let v = vehicle.map_or_else(Vehicle::paper, |v| v.inner);
+    let car = qvm_core::model::QuarterCar::new(kind, v, gains, &qvm_core::road::Flat);
+    let (a, b) = car.linearisation().ok_or_else(|| {
+        PyTypeError::new_err(format!("system '{kind}' switches and has no linearisation"))
+    })?;
+    let rows: Vec<f64> = (0..4)
+        .flat_map(|i| (0..4).map(move |j| (i, j)))
+        .map(|(i, j)| a[(i, j)])
+        .collect();
+    Ok((
+        rows.into_pyarray(py).reshape([4, 4])?,
+        b.iter().copied().collect::<Vec<f64>>().into_pyarray(py),
+    ))
+}
+
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyVehicle>()?;
+    m.add_class::<PyRoad>()?;
+    m.add_class::<PyCosineBump>()?;
+    m.add_class::<PyDoubleBump>()?;
+    m.add_class::<PyBumps>()?;
+    m.add_class::<PySine>()?;
+    m.add_class::<PyFlat>()?;
+    m.add_class::<PyConfig>()?;
+    m.add_function(wrap_pyfunction!(config, m)?)?;
+    m.add_function(wrap_pyfunction!(run, m)?)?;
+    m.add_function(wrap_pyfunction!(run_many, m)?)?;
+    m.add_function(wrap_pyfunction!(objective_of, m)?)?;
+    m.add_function(wrap_pyfunction!(grid, m)?)?;
+    m.add_function(wrap_pyfunction!(optimize, m)?)?;
+    m.add_function(wrap_pyfunction!(compare_systems, m)?)?;
+    m.add_function(wrap_pyfunction!(verify, m)?)?;
+    m.add_function(wrap_pyfunction!(linearisation, m)?)?;
+    m.add("TABLE2_STARTS", TABLE2_STARTS.to_vec())?;
+    m.add("SYSTEMS", SystemKind::ALL.map(|k| k.name()).to_vec())?;
+    m.add("COLUMNS", Sample::COLUMNS.to_vec())?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

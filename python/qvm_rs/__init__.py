@@ -1,0 +1,440 @@
+"""qvm_rs: fast, verified quarter-vehicle suspension simulation and optimisation.
+
+The model is the 2-DOF quarter vehicle of Lajqi & Pehan in four forms (``"passive-linear"``,
+``"passive"``, ``"active"``, ``"semi-active"``), solved by an adaptive Dormand-Prince 5(4)
+integrator in Rust. Results are numpy arrays named like the CLI's CSV columns.
+
+Examples
+--------
+>>> import qvm_rs
+>>> r = qvm_rs.simulate("semi-active")
+>>> r.success, r.t.shape
+(True, (4001,))
+>>> round(float(abs(r.body_acceleration).max()), 2)
+7.91
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from . import _core
+from ._core import Bumps, CosineBump, DoubleBump, Flat, Road, Sine, Vehicle
+
+__all__ = [
+    "Vehicle",
+    "Road",
+    "DoubleBump",
+    "CosineBump",
+    "Bumps",
+    "Sine",
+    "Flat",
+    "SimulationResult",
+    "OptimizeResult",
+    "simulate",
+    "simulate_many",
+    "objective",
+    "objective_grid",
+    "optimize",
+    "paper_table2",
+    "compare",
+    "verify",
+    "linearisation",
+    "SIGNALS",
+    "SYSTEMS",
+    "TABLE2_STARTS",
+    "PAPER_TABLE2",
+]
+
+__version__ = _core.__version__
+
+#: The per-sample signals of a simulation, in CSV column order.
+SIGNALS: Tuple[str, ...] = (
+    "t",
+    "road",
+    "body_displacement",
+    "body_velocity",
+    "body_acceleration",
+    "wheel_displacement",
+    "wheel_velocity",
+    "wheel_acceleration",
+    "suspension_travel",
+    "tire_deflection",
+    "device_force",
+    "device_on",
+    "tire_force",
+    "contact_force",
+)
+
+#: System names accepted by ``simulate`` (``active-printed-sign`` is the paper's unstable sign).
+SYSTEMS: Tuple[str, ...] = tuple(_core.SYSTEMS)
+
+#: The three starts of the paper's Table 2.
+TABLE2_STARTS: Tuple[Tuple[float, float], ...] = tuple(tuple(s) for s in _core.TABLE2_STARTS)
+
+#: The paper's Table 2: start, optimum (bs, bu), f and iterations.
+PAPER_TABLE2: Tuple[Dict[str, Any], ...] = (
+    {"start": (0.0, 0.0), "x": (1895.0, 2181.0), "fun": 0.516, "nit": 232},
+    {"start": (2500.0, 1400.0), "x": (841.0, 2512.0), "fun": 0.457, "nit": 221},
+    {"start": (5000.0, 2800.0), "x": (1198.0, 2607.0), "fun": 0.505, "nit": 201},
+)
+
+_DEFAULT_BOUNDS = ((0.0, 5000.0), (0.0, 2800.0))
+
+
+@dataclass(frozen=True)
+class SimulationResult:
+    """One run: numpy arrays per signal (shape ``(n,)``), a scipy-style ``y`` of shape
+    ``(4, n)`` with rows ``[z_s, z_u, dz_s/dt, dz_u/dt]``, the status and solver statistics.
+
+    ``device_force`` is the force of the damper or actuator on the body (the wheel receives its
+    opposite); ``device_on`` is 1 (active, semi-active ON), 0 (passive, OFF) or the ON weight of
+    the Filippov combination while the semi-active device slides. ``contact_force`` is
+    ``g (m_s + m_u) - tire_force``; negative values (the tire would pull) are reported in
+    ``contact_loss``.
+    """
+
+    t: np.ndarray
+    road: np.ndarray
+    body_displacement: np.ndarray
+    body_velocity: np.ndarray
+    body_acceleration: np.ndarray
+    wheel_displacement: np.ndarray
+    wheel_velocity: np.ndarray
+    wheel_acceleration: np.ndarray
+    suspension_travel: np.ndarray
+    tire_deflection: np.ndarray
+    device_force: np.ndarray
+    device_on: np.ndarray
+    tire_force: np.ndarray
+    contact_force: np.ndarray
+    status: int
+    success: bool
+    message: str
+    t_final: float
+    nfev: int
+    naccept: int
+    nreject: int
+    switches: int
+    slides: int
+    sliding_time: float
+    contact_loss: Dict[str, Any]
+    objective: float
+    system: str = ""
+    y: np.ndarray = field(repr=False, default=None)  # type: ignore[assignment]
+
+    @classmethod
+    def _from_core(cls, d: Dict[str, Any], system: str) -> "SimulationResult":
+        loss = {
+            "episodes": d.pop("contact_loss_episodes"),
+            "total_time": d.pop("contact_loss_time"),
+            "first_time": d.pop("contact_loss_first_time"),
+        }
+        y = np.ascontiguousarray(
+            np.vstack(
+                [d["body_displacement"], d["wheel_displacement"], d["body_velocity"], d["wheel_velocity"]]
+            )
+        )
+        return cls(contact_loss=loss, system=system, y=y, **d)
+
+    def to_pandas(self):
+        """The signals as a ``pandas.DataFrame`` indexed by nothing (column ``t`` first).
+
+        Requires pandas.
+        """
+        import pandas as pd
+
+        return pd.DataFrame({name: getattr(self, name) for name in SIGNALS})
+
+
+@dataclass(frozen=True)
+class OptimizeResult:
+    """A Hooke-Jeeves search, scipy-style: ``x`` (bs, bu), ``fun``, ``nit``, ``nfev``,
+    ``success``, ``message``, plus ``start``, ``stop_reason`` and ``history`` (an array of
+    shape ``(nit + 1, 3)`` with rows ``[bs, bu, f]`` of the base points)."""
+
+    x: np.ndarray
+    fun: float
+    nit: int
+    nfev: int
+    success: bool
+    message: str
+    stop_reason: str
+    history: np.ndarray
+    start: Tuple[float, float]
+    non_finite_evaluations: int = 0
+
+
+def _config(
+    system: str = "passive",
+    *,
+    bs: float = 841.0,
+    bu: float = 2512.0,
+    road: Optional[Road] = None,
+    vehicle: Optional[Vehicle] = None,
+    t_end: float = 4.0,
+    dt_out: float = 1e-3,
+    rtol: float = 1e-6,
+    atol: float = 1e-9,
+    max_step: Optional[float] = None,
+    first_step: Optional[float] = None,
+    max_steps: int = 10_000_000,
+    breakpoints: bool = True,
+    y0: Optional[Sequence[float]] = None,
+    alpha: float = 5.0,
+    controller: str = "integral",
+) -> "_core.Config":
+    if not isinstance(system, str):
+        raise ValueError(f"system must be a name such as 'passive', got {system!r}")
+    if road is not None and not isinstance(road, Road):
+        raise ValueError(f"road must be a qvm_rs road (DoubleBump, Sine, ...), got {road!r}")
+    if vehicle is not None and not isinstance(vehicle, Vehicle):
+        raise ValueError(f"vehicle must be a qvm_rs.Vehicle, got {vehicle!r}")
+    if y0 is not None:
+        arr = np.asarray(y0, dtype=float)
+        if arr.shape != (4,):
+            raise ValueError(
+                f"y0 must have shape (4,) [z_s, z_u, dz_s/dt, dz_u/dt], got shape {arr.shape}"
+            )
+        y0 = [float(v) for v in arr]
+    if isinstance(max_steps, bool) or int(max_steps) != max_steps or max_steps < 1:
+        raise ValueError(f"max_steps must be a positive integer, got {max_steps!r}")
+    return _core.config(
+        system,
+        bs=float(bs),
+        bu=float(bu),
+        road=road,
+        vehicle=vehicle,
+        t_end=float(t_end),
+        dt_out=float(dt_out),
+        rtol=float(rtol),
+        atol=float(atol),
+        max_step=None if max_step is None else float(max_step),
+        first_step=None if first_step is None else float(first_step),
+        max_steps=int(max_steps),
+        breakpoints=bool(breakpoints),
+        y0=y0,
+        alpha=float(alpha),
+        controller=controller,
+    )
+
+
+def simulate(system: str = "passive", **kwargs: Any) -> SimulationResult:
+    """Simulate one system.
+
+    Parameters
+    ----------
+    system : str
+        ``"passive-linear"``, ``"passive"`` (non-linear), ``"active"`` or ``"semi-active"``.
+    bs, bu : float
+        Skyhook gains (N s/m) of Eq. 16; default the paper's best 841, 2512.
+    road : Road, optional
+        Default :class:`DoubleBump` (the paper's road).
+    vehicle : Vehicle, optional
+        Default Table 1.
+    t_end, dt_out : float
+        Horizon and output interval, s (default 4 and 1e-3).
+    rtol, atol, max_step, first_step, max_steps
+        Solver settings (scipy's meaning).
+    breakpoints : bool
+        Land steps on the road's breakpoints (default). ``False`` only reproduces solvers that
+        ignore them; such a run can step over a bump.
+    y0 : array_like, shape (4,), optional
+        Initial ``[z_s, z_u, dz_s/dt, dz_u/dt]``; default rest.
+    alpha : float
+        Weight of the wheel acceleration in ``objective``.
+    controller : {"integral", "pi"}
+        scipy's step-size controller (default) or the Lund-stabilised PI controller.
+
+    Returns
+    -------
+    SimulationResult
+        ``success`` is False after a numerical failure; the arrays then hold the trajectory up
+        to ``t_final`` and ``message`` says why.
+
+    Raises
+    ------
+    ValueError
+        For invalid input; the message names the argument.
+
+    Examples
+    --------
+    >>> r = simulate("passive-linear")
+    >>> round(float(r.body_displacement.max()), 4)
+    0.1306
+    """
+    cfg = _config(system, **kwargs)
+    return SimulationResult._from_core(_core.run(cfg), system)
+
+
+def simulate_many(params: Iterable[Dict[str, Any]], *, threads: Optional[int] = None) -> List[SimulationResult]:
+    """Run many simulations in parallel; each dict holds the arguments of :func:`simulate`.
+
+    The results are in input order and do not depend on ``threads`` (``None``: all cores).
+
+    Examples
+    --------
+    >>> rs = simulate_many([{"system": "active"}, {"system": "semi-active", "bs": 2500, "bu": 1400}])
+    >>> [r.success for r in rs]
+    [True, True]
+    """
+    params = list(params)
+    cfgs = [_config(**p) for p in params]
+    out = _core.run_many(cfgs, _threads(threads))
+    return [SimulationResult._from_core(d, p.get("system", "passive")) for d, p in zip(out, params)]
+
+
+def _threads(threads: Optional[int]) -> Optional[int]:
+    if threads is None:
+        return None
+    if isinstance(threads, bool) or int(threads) != threads or threads < 1:
+        raise ValueError(f"threads must be a positive integer or None, got {threads!r}")
+    return int(threads)
+
+
+def objective(system: str, bs: float, bu: float, *, alpha: float = 5.0, **kwargs: Any) -> float:
+    """The objective ``f = (1/T) int_0^T (z_s''/g)^2 + alpha (z_u''/g)^2 dt`` (Eq. 24 made precise).
+
+    Raises ``RuntimeError`` if the simulation fails numerically.
+
+    Examples
+    --------
+    >>> round(objective("active", 841.0, 2512.0), 4)
+    0.4284
+    """
+    f, ok, message = _core.objective_of(_config(system, bs=bs, bu=bu, alpha=alpha, **kwargs))
+    if not ok:
+        raise RuntimeError(f"the simulation failed: {message}")
+    return f
+
+
+def objective_grid(
+    system: str,
+    bs_values: Sequence[float],
+    bu_values: Sequence[float],
+    *,
+    alpha: float = 5.0,
+    threads: Optional[int] = None,
+    **kwargs: Any,
+) -> np.ndarray:
+    """The objective over a grid: array of shape ``(len(bs_values), len(bu_values))``.
+
+    Cells whose simulation failed are NaN, with a ``RuntimeWarning``.
+
+    Examples
+    --------
+    >>> objective_grid("active", [500, 1000], [2000, 2800]).shape
+    (2, 2)
+    """
+    bs = np.asarray(bs_values, dtype=float)
+    bu = np.asarray(bu_values, dtype=float)
+    if bs.ndim != 1 or bu.ndim != 1:
+        raise ValueError("bs_values and bu_values must be one-dimensional")
+    cfg = _config(system, alpha=alpha, **kwargs)
+    f, failures = _core.grid(cfg, bs.tolist(), bu.tolist(), _threads(threads))
+    if failures:
+        import warnings
+
+        warnings.warn(f"{failures} grid point(s) failed to simulate and are NaN", RuntimeWarning, stacklevel=2)
+    return f
+
+
+def _bounds(bounds: Sequence[Sequence[float]]) -> Tuple[List[float], List[float]]:
+    b = np.asarray(bounds, dtype=float)
+    if b.shape != (2, 2):
+        raise ValueError(f"bounds must be ((bs_min, bs_max), (bu_min, bu_max)), got shape {b.shape}")
+    return b[:, 0].tolist(), b[:, 1].tolist()
+
+
+def optimize(
+    system: str = "active",
+    *,
+    alpha: float = 5.0,
+    start: Sequence[float] = (2500.0, 1400.0),
+    bounds: Sequence[Sequence[float]] = _DEFAULT_BOUNDS,
+    f_tol: float = 1e-9,
+    step_tol: float = 1e-6,
+    shrink: float = 0.5,
+    initial_step: Optional[Sequence[float]] = None,
+    max_iterations: int = 10_000,
+    max_evaluations: int = 100_000,
+    **kwargs: Any,
+) -> OptimizeResult:
+    """Hooke-Jeeves search of the skyhook gains ``(bs, bu)`` within ``bounds``.
+
+    Stops when the improvement between successive base points is below ``f_tol`` (the paper's
+    1e-9), when every step is below ``step_tol`` of its range, or at a cap (then
+    ``success=False``). Extra keyword arguments go to the simulation (road, vehicle, rtol, ...).
+
+    Raises
+    ------
+    ValueError
+        Unknown or uncontrolled system, a start outside the bounds, bad bounds or options.
+
+    Examples
+    --------
+    >>> r = optimize("active", start=(2500, 1400))
+    >>> r.success, [round(v) for v in r.x]
+    (True, [1256, 2800])
+    """
+    s = np.asarray(start, dtype=float)
+    if s.shape != (2,):
+        raise ValueError(f"start must be (bs, bu), got shape {s.shape}")
+    lower, upper = _bounds(bounds)
+    cfg = _config(system, alpha=alpha, **kwargs)
+    d = _core.optimize(
+        cfg,
+        s.tolist(),
+        lower,
+        upper,
+        f_tol=float(f_tol),
+        step_tol=float(step_tol),
+        shrink=float(shrink),
+        initial_step=None if initial_step is None else [float(v) for v in initial_step],
+        max_iterations=int(max_iterations),
+        max_evaluations=int(max_evaluations),
+    )
+    return OptimizeResult(start=(float(s[0]), float(s[1])), **d)
+
+
+def paper_table2(system: str = "active", *, alpha: float = 5.0, **kwargs: Any) -> List[OptimizeResult]:
+    """The paper's Table 2 protocol: :func:`optimize` from (0, 0), (2500, 1400) and (5000, 2800)."""
+    return [optimize(system, alpha=alpha, start=s, **kwargs) for s in TABLE2_STARTS]
+
+
+def compare(*, bs: float = 841.0, bu: float = 2512.0, dt_out: float = 1e-4, **kwargs: Any) -> List[Dict[str, Any]]:
+    """The paper's section 6 comparison of passive, active and semi-active, per bump.
+
+    Returns rows with ``signal`` (``body_acceleration``, ``body_velocity``,
+    ``body_displacement``, ``tire_force``, each also ``*_rms``; then ``comfort_ok`` and
+    ``safety_ok``), ``bump``, the three systems' values and the reductions in percent against
+    passive.
+    """
+    rows, _windows = _core.compare_systems(_config("passive", bs=bs, bu=bu, dt_out=dt_out, **kwargs))
+    return rows
+
+
+def verify(rtols: Sequence[float] = (1e-4, 1e-6, 1e-8, 1e-10), *, vehicle: Optional[Vehicle] = None) -> List[Dict[str, float]]:
+    """The section 3 verification: passive linear under ``0.1 sin(2t)`` against the closed form.
+
+    Examples
+    --------
+    >>> rows = verify([1e-5, 1e-8])
+    >>> rows[1]["max_abs_error_body"] < rows[0]["max_abs_error_body"]
+    True
+    """
+    out = _core.verify([float(r) for r in rtols], vehicle)
+    keys = ("rtol", "max_abs_error_body", "max_abs_error_wheel", "nfev")
+    return [dict(zip(keys, row)) for row in out]
+
+
+def linearisation(system: str, *, bs: float = 841.0, bu: float = 2512.0, vehicle: Optional[Vehicle] = None):
+    """``(A, b)`` of ``x' = A x + b z_r`` for a linear system (Eq. 21 for ``passive-linear``).
+
+    For ``passive`` and ``active`` this is the linearisation about equilibrium (linear terms of
+    the spring and tire; the damper's linear part).
+    """
+    return _core.linearisation(system, bs=float(bs), bu=float(bu), vehicle=vehicle)
