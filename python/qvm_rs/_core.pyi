@@ -1,0 +1,114 @@
+"""Type stubs of the native module qvm_rs._core (PyO3)."""
+
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+TABLE2_STARTS: List[List[float]]
+SYSTEMS: List[str]
+COLUMNS: List[str]
+
+class Vehicle:
+    """Vehicle parameters (Table 1 by default); keyword arguments ms, mu, csh, csh1, csh2, ks,
+    ks1, ks2, kt, kt1, kt2, kt3. Invalid values raise ValueError naming the parameter."""
+
+    ms: float
+    mu: float
+    csh: float
+    csh1: float
+    csh2: float
+    ks: float
+    ks1: float
+    ks2: float
+    kt: float
+    kt1: float
+    kt2: float
+    kt3: float
+    static_tire_load: float
+    def __init__(self, **params: float) -> None: ...
+    @staticmethod
+    def field_names() -> List[str]: ...
+    def to_dict(self) -> Dict[str, float]: ...
+
+class Road:
+    def height(self, t: Sequence[float]) -> npt.NDArray[np.float64]: ...
+    def breakpoints(self, t0: float, t1: float) -> List[float]: ...
+
+class CosineBump(Road):
+    def __init__(
+        self,
+        height: float,
+        start: float,
+        duration: Optional[float] = None,
+        *,
+        length: Optional[float] = None,
+        speed: Optional[float] = None,
+    ) -> None: ...
+
+class DoubleBump(Road):
+    def __init__(
+        self,
+        height1: float = 0.05,
+        height2: float = 0.1,
+        start1: float = 0.5,
+        duration1: float = 0.25,
+        start2: float = 2.0,
+        duration2: float = 0.5,
+    ) -> None: ...
+
+class Bumps(Road):
+    def __init__(self, bumps: Sequence[Tuple[float, float, float]]) -> None: ...
+
+class Sine(Road):
+    def __init__(self, amplitude: float = 0.1, omega: float = 2.0, phase: float = 0.0) -> None: ...
+
+class Flat(Road):
+    def __init__(self) -> None: ...
+
+class Config: ...
+
+def config(
+    system: str = "passive",
+    *,
+    bs: float = 841.0,
+    bu: float = 2512.0,
+    road: Optional[Road] = None,
+    vehicle: Optional[Vehicle] = None,
+    t_end: float = 4.0,
+    dt_out: float = 1e-3,
+    rtol: float = 1e-6,
+    atol: float = 1e-9,
+    max_step: Optional[float] = None,
+    first_step: Optional[float] = None,
+    max_steps: int = 10_000_000,
+    breakpoints: bool = True,
+    y0: Optional[List[float]] = None,
+    alpha: float = 5.0,
+    controller: str = "integral",
+) -> Config: ...
+def run(config: Config) -> Dict[str, Any]: ...
+def run_many(configs: List[Config], threads: Optional[int] = None) -> List[Dict[str, Any]]: ...
+def objective_of(config: Config) -> Tuple[float, bool, str]: ...
+def grid(
+    config: Config, bs_values: List[float], bu_values: List[float], threads: Optional[int] = None
+) -> Tuple[npt.NDArray[np.float64], int]: ...
+def optimize(
+    config: Config,
+    start: List[float],
+    lower: List[float],
+    upper: List[float],
+    *,
+    f_tol: float = 1e-9,
+    step_tol: float = 1e-6,
+    shrink: float = 0.5,
+    initial_step: Optional[List[float]] = None,
+    max_iterations: int = 10_000,
+    max_evaluations: int = 100_000,
+) -> Dict[str, Any]: ...
+def compare_systems(config: Config) -> Tuple[List[Dict[str, Any]], List[Tuple[float, float]]]: ...
+def verify(rtols: List[float], vehicle: Optional[Vehicle] = None) -> List[Tuple[float, float, float, int]]: ...
+def linearisation(
+    system: str, *, bs: float = 841.0, bu: float = 2512.0, vehicle: Optional[Vehicle] = None
+) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...

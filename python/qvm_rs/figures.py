@@ -1,0 +1,175 @@
+"""Write the paper's figures and tables: ``python -m qvm_rs.figures OUTDIR``.
+
+Files written to OUTDIR:
+
+* ``fig11_road.png``: the double cosine bump;
+* ``fig12_body_acceleration.png``, ``fig13_body_velocity.png``, ``fig14_body_displacement.png``,
+  ``fig15_vertical_tire_force.png``: passive (non-linear), active and semi-active, with the
+  comfort and safety limits of section 6 where they apply;
+* ``comparison.png``: the four panels side by side;
+* ``landscape.png``: the objective over (b_s, b_u) with the three Table 2 paths and optima;
+* ``table2.csv`` (qvm's optimum per start next to the paper's), ``compare.csv`` (section 6),
+  ``landscape.csv`` (bs, bu, f).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import os
+import sys
+from typing import Dict, List, Optional, Sequence
+
+import numpy as np
+
+import qvm_rs
+from qvm_rs import PAPER_TABLE2, plotting
+
+SYSTEM_LABELS = (("passive", "passive"), ("active", "active"), ("semi-active", "semi-active"))
+
+
+def _savefig(fig, path: str) -> str:
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
+    return path
+
+
+def write_all(
+    outdir: str,
+    *,
+    bs: float = 841.0,
+    bu: float = 2512.0,
+    grid: Sequence[int] = (101, 57),
+    system: str = "active",
+    threads: Optional[int] = None,
+) -> List[str]:
+    """Write every figure and table into ``outdir``; returns the paths written."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    if len(grid) != 2 or min(grid) < 2:
+        raise ValueError(f"grid must be two sizes >= 2, got {grid!r}")
+    os.makedirs(outdir, exist_ok=True)
+    written: List[str] = []
+    runs: Dict[str, qvm_rs.SimulationResult] = {
+        label: qvm_rs.simulate(name, bs=bs, bu=bu, dt_out=1e-4) for name, label in SYSTEM_LABELS
+    }
+    for label, r in runs.items():
+        if not r.success:
+            raise RuntimeError(f"the {label} run failed: {r.message}")
+
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    plotting.road_profile(runs, ax=ax)
+    ax.set_title("Fig. 11: ground excitation (double cosine bump)")
+    written.append(_savefig(fig, os.path.join(outdir, "fig11_road.png")))
+
+    static = qvm_rs.Vehicle().static_tire_load
+    panels = [
+        ("fig12_body_acceleration.png", "body_acceleration", "Fig. 12: body acceleration", (-4.0, 4.0)),
+        ("fig13_body_velocity.png", "body_velocity", "Fig. 13: body velocity", ()),
+        ("fig14_body_displacement.png", "body_displacement", "Fig. 14: body displacement", ()),
+        (
+            "fig15_vertical_tire_force.png",
+            "contact_force",
+            "Fig. 15: vertical tire force",
+            (static * (1 - 1.4), static, static * (1 + 1.4)),
+        ),
+    ]
+    for fname, signal, title, limits in panels:
+        fig, ax = plt.subplots(figsize=(7, 4))
+        plotting.time_responses(runs, signal, ax=ax, limits=limits)
+        ax.set_title(f"{title} (b_s = {bs:g}, b_u = {bu:g})")
+        written.append(_savefig(fig, os.path.join(outdir, fname)))
+
+    fig, axes = plt.subplots(2, 2, figsize=(12, 7))
+    for ax, (_, signal, title, limits) in zip(axes.flat, panels):
+        plotting.time_responses(runs, signal, ax=ax, limits=limits)
+        ax.set_title(title)
+    written.append(_savefig(fig, os.path.join(outdir, "comparison.png")))
+
+    table = qvm_rs.paper_table2(system)
+    bs_values = np.linspace(0.0, 5000.0, grid[0])
+    bu_values = np.linspace(0.0, 2800.0, grid[1])
+    f = qvm_rs.objective_grid(system, bs_values, bu_values, threads=threads)
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    plotting.landscape(bs_values, bu_values, f, ax=ax)
+    plotting.optimisation_paths(table, ax=ax)
+    ax.set_xlim(0, 5000)
+    ax.set_ylim(0, 2860)
+    ax.set_title(f"objective landscape ({system}, alpha = 5) and Table 2 searches")
+    written.append(_savefig(fig, os.path.join(outdir, "landscape.png")))
+
+    path = os.path.join(outdir, "table2.csv")
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(
+            ["start_bs", "start_bu", "bs", "bu", "f", "iterations", "evaluations", "stop_reason",
+             "paper_bs", "paper_bu", "paper_f", "paper_iterations", "f_at_paper_optimum"]
+        )
+        for r, p in zip(table, PAPER_TABLE2):
+            f_paper = qvm_rs.objective(system, *p["x"])
+            w.writerow(
+                [r.start[0], r.start[1], repr(float(r.x[0])), repr(float(r.x[1])), repr(r.fun), r.nit,
+                 r.nfev, r.stop_reason, p["x"][0], p["x"][1], p["fun"], p["nit"], repr(f_paper)]
+            )
+    written.append(path)
+
+    path = os.path.join(outdir, "compare.csv")
+    rows = qvm_rs.compare(bs=bs, bu=bu)
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["signal", "bump", "passive", "active", "semi_active", "active_reduction_pct",
+                    "semi_active_reduction_pct"])
+        for row in rows:
+            w.writerow([row["signal"], row["bump"]]
+                       + [_cell(row.get(k)) for k in ("passive", "active", "semi_active",
+                                                      "active_reduction_pct", "semi_active_reduction_pct")])
+    written.append(path)
+
+    path = os.path.join(outdir, "landscape.csv")
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["bs", "bu", "f"])
+        for i, b_s in enumerate(bs_values):
+            for j, b_u in enumerate(bu_values):
+                w.writerow([repr(float(b_s)), repr(float(b_u)), repr(float(f[i, j]))])
+    written.append(path)
+    return written
+
+
+def _cell(v) -> str:
+    if v is None:
+        return ""
+    if isinstance(v, bool):
+        return "1" if v else "0"
+    return repr(float(v))
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m qvm_rs.figures", description=__doc__.splitlines()[0])
+    p.add_argument("outdir", help="folder to write the PNG and CSV files into")
+    p.add_argument("--bs", type=float, default=841.0, help="b_s of the comparison (default 841)")
+    p.add_argument("--bu", type=float, default=2512.0, help="b_u of the comparison (default 2512)")
+    p.add_argument("--grid", type=int, nargs=2, default=(101, 57), metavar=("NBS", "NBU"),
+                   help="landscape grid size (default 101 57)")
+    p.add_argument("--system", default="active", choices=["active", "semi-active"],
+                   help="system of the optimisation and landscape (default active)")
+    p.add_argument("--threads", type=int, default=None, help="threads for the landscape")
+    a = p.parse_args(argv)
+    try:
+        paths = write_all(a.outdir, bs=a.bs, bu=a.bu, grid=a.grid, system=a.system, threads=a.threads)
+    except ValueError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    for path in paths:
+        print(path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

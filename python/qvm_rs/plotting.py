@@ -1,0 +1,135 @@
+"""Matplotlib helpers. Each takes ``ax=None`` (a new figure's axes), returns what it drew and
+never calls ``plt.show()``. Requires matplotlib (``pip install qvm-rs[plot]``)."""
+
+from __future__ import annotations
+
+from typing import Dict, List, Mapping, Optional, Sequence
+
+import numpy as np
+
+from . import PAPER_TABLE2, OptimizeResult, SimulationResult
+
+_LABELS = {
+    "road": ("road height", "m"),
+    "body_displacement": ("body displacement", "m"),
+    "body_velocity": ("body velocity", "m/s"),
+    "body_acceleration": ("body acceleration", "m/s²"),
+    "wheel_displacement": ("wheel displacement", "m"),
+    "wheel_velocity": ("wheel velocity", "m/s"),
+    "wheel_acceleration": ("wheel acceleration", "m/s²"),
+    "suspension_travel": ("suspension travel", "m"),
+    "tire_deflection": ("tire deflection", "m"),
+    "device_force": ("device force on the body", "N"),
+    "device_on": ("device state (1 ON, 0 OFF)", "-"),
+    "tire_force": ("dynamic tire force", "N"),
+    "contact_force": ("vertical tire force F_z", "N"),
+}
+
+
+def _axes(ax):
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        _, ax = plt.subplots(figsize=(7, 4))
+    return ax
+
+
+def time_responses(
+    results: Mapping[str, SimulationResult],
+    signal: str = "body_acceleration",
+    *,
+    ax=None,
+    limits: Sequence[float] = (),
+) -> List:
+    """Plot ``signal`` against time for several runs on one axis.
+
+    Parameters
+    ----------
+    results : mapping of label to SimulationResult
+    signal : str
+        A signal name such as ``"body_acceleration"`` or ``"contact_force"``.
+    limits : sequence of float
+        Horizontal reference lines (for example the comfort limit ±4 m/s²).
+
+    Returns
+    -------
+    list of matplotlib.lines.Line2D
+    """
+    if signal not in _LABELS:
+        raise ValueError(f"unknown signal {signal!r}: expected one of {', '.join(_LABELS)}")
+    ax = _axes(ax)
+    lines = []
+    for label, r in results.items():
+        (line,) = ax.plot(r.t, getattr(r, signal), label=label, lw=1.2)
+        lines.append(line)
+    for y in limits:
+        lines.append(ax.axhline(y, color="grey", ls=":", lw=1))
+    name, unit = _LABELS[signal]
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel(f"{name} [{unit}]")
+    ax.grid(True, alpha=0.3)
+    if results:
+        ax.legend()
+    return lines
+
+
+def optimisation_paths(
+    results: Sequence[OptimizeResult], *, ax=None, paper: bool = True
+) -> List:
+    """Plot the base points of Hooke-Jeeves runs in the (bs, bu) plane, start to optimum,
+    with the paper's Table 2 optima as crosses when ``paper`` is set. Returns the artists."""
+    ax = _axes(ax)
+    artists = []
+    for k, r in enumerate(results):
+        h = np.asarray(r.history)
+        (line,) = ax.plot(h[:, 0], h[:, 1], "o-", ms=3, lw=1, label=f"start {r.start[0]:.0f}, {r.start[1]:.0f}")
+        artists.append(line)
+        artists.append(ax.plot(r.x[0], r.x[1], "*", ms=14, color=line.get_color(), mec="k")[0])
+    if paper:
+        px = [p["x"][0] for p in PAPER_TABLE2]
+        py = [p["x"][1] for p in PAPER_TABLE2]
+        artists.append(ax.plot(px, py, "kx", ms=9, mew=2, label="paper's Table 2 optima")[0])
+    ax.set_xlabel("b_s [N s/m]")
+    ax.set_ylabel("b_u [N s/m]")
+    ax.legend(fontsize=8)
+    return artists
+
+
+def landscape(
+    bs_values: Sequence[float],
+    bu_values: Sequence[float],
+    f: np.ndarray,
+    *,
+    ax=None,
+    levels: int = 30,
+    optima: Optional[Sequence[Sequence[float]]] = None,
+):
+    """Contour plot of the objective ``f`` of shape ``(len(bs_values), len(bu_values))`` with
+    optional optima marked. Returns the ``QuadContourSet``."""
+    ax = _axes(ax)
+    f = np.asarray(f, dtype=float)
+    bs = np.asarray(bs_values, dtype=float)
+    bu = np.asarray(bu_values, dtype=float)
+    if f.shape != (bs.size, bu.size):
+        raise ValueError(f"f must have shape ({bs.size}, {bu.size}), got {f.shape}")
+    finite = f[np.isfinite(f)]
+    lo, hi = np.quantile(finite, [0.0, 0.9]) if finite.size else (0.0, 1.0)
+    cs = ax.contourf(bs, bu, f.T, levels=np.linspace(lo, hi, levels), extend="max", cmap="viridis")
+    ax.figure.colorbar(cs, ax=ax, label="objective f")
+    if optima is not None:
+        for x in optima:
+            ax.plot(x[0], x[1], "w*", ms=12, mec="k")
+    ax.set_xlabel("b_s [N s/m]")
+    ax.set_ylabel("b_u [N s/m]")
+    return cs
+
+
+def road_profile(results: Mapping[str, SimulationResult], *, ax=None) -> List:
+    """The road input z_r(t) of the first run (Fig. 11). Returns the lines."""
+    first: Dict[str, SimulationResult] = dict(list(results.items())[:1])
+    ax = _axes(ax)
+    lines = [ax.plot(r.t, r.road, color="k", lw=1.5)[0] for r in first.values()]
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("road height z_r [m]")
+    ax.grid(True, alpha=0.3)
+    return lines

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# The main job: the paper's Table 2 optimisation and section 6 comparison as CSV, and its
+# figures (Figs. 11-15 and the objective landscape) as PNG, written to OUTDIR (default: out).
+# Builds the CLI (release) and installs the Python package with matplotlib into .venv.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-out}
+mkdir -p "$out"
+
+cargo build --release -p qvm-cli
+python3 -m venv .venv
+.venv/bin/pip install --quiet --disable-pip-version-check ".[plot]"
+
+echo "== Table 2 (qvm-cli optimize --alpha 5)"
+target/release/qvm-cli optimize --alpha 5 | tee "$out/optimize.csv"
+echo "== Section 6 comparison (qvm-cli compare)"
+target/release/qvm-cli compare > "$out/compare_cli.csv"
+echo "$out/compare_cli.csv"
+echo "== Sine verification (qvm-cli verify)"
+target/release/qvm-cli verify | tee "$out/verify.csv"
+echo "== Figures and tables"
+MPLBACKEND=Agg .venv/bin/python -m qvm_rs.figures "$out"

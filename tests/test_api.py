@@ -1,0 +1,248 @@
+"""The Python API: shapes, validation, failures, optimisation, batch runs and the CLI."""
+
+import csv
+import io
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import qvm_rs
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_result_arrays_shapes_dtypes_contiguity():
+    r = qvm_rs.simulate("semi-active", dt_out=0.01)
+    assert r.success and r.status == 0
+    n = 401
+    for name in qvm_rs.SIGNALS:
+        a = getattr(r, name)
+        assert isinstance(a, np.ndarray)
+        assert a.shape == (n,) and a.dtype == np.float64 and a.flags.c_contiguous, name
+        assert np.all(np.isfinite(a)), name
+    assert r.y.shape == (4, n) and r.y.flags.c_contiguous
+    np.testing.assert_array_equal(r.y[0], r.body_displacement)
+    np.testing.assert_array_equal(r.y[3], r.wheel_velocity)
+    np.testing.assert_allclose(r.t, np.linspace(0, 4, n), atol=1e-12)
+    np.testing.assert_allclose(r.suspension_travel, r.body_displacement - r.wheel_displacement)
+    np.testing.assert_allclose(r.contact_force, qvm_rs.Vehicle().static_tire_load - r.tire_force)
+    assert r.nfev > 0 and r.naccept > 0 and r.switches > 0 and r.slides >= 1
+    assert 0 < r.sliding_time < 0.2
+    # No power injected by the semi-active device.
+    assert np.all(r.device_force * (r.body_velocity - r.wheel_velocity) <= 1e-9)
+
+
+def test_vehicle_and_roads():
+    v = qvm_rs.Vehicle(ms=300.0, kt3=0.0)
+    assert v.ms == 300.0 and v.kt3 == 0.0 and v.mu == 39.0
+    assert qvm_rs.Vehicle().to_dict()["kt1"] == 60063.0
+    assert qvm_rs.Vehicle.field_names()[0] == "ms"
+    assert qvm_rs.Vehicle() == qvm_rs.Vehicle()
+    heavy = qvm_rs.simulate("passive", vehicle=v)
+    base = qvm_rs.simulate("passive")
+    assert not np.allclose(heavy.body_displacement, base.body_displacement)
+    bump = qvm_rs.CosineBump(0.05, 0.5, length=1.39, speed=20 / 3.6)
+    assert bump.breakpoints(0, 4) == pytest.approx([0.5, 0.5 + 1.39 / (20 / 3.6)])
+    assert qvm_rs.DoubleBump().height([0.625, 2.25, 1.0]) == pytest.approx([0.05, 0.1, 0.0])
+    seq = qvm_rs.Bumps([(0.05, 0.5, 0.25), (0.1, 2.0, 0.5)])
+    np.testing.assert_array_equal(seq.height(np.linspace(0, 4, 101)), qvm_rs.DoubleBump().height(np.linspace(0, 4, 101)))
+    assert qvm_rs.Sine().height([np.pi / 4]) == pytest.approx([0.1])
+    flat = qvm_rs.simulate("passive", road=qvm_rs.Flat())
+    assert np.all(flat.body_displacement == 0)
+
+
+@pytest.mark.parametrize(
+    "call, field",
+    [
+        (lambda: qvm_rs.Vehicle(ms=-1.0), "ms"),
+        (lambda: qvm_rs.Vehicle(kt=0.0), "kt"),
+        (lambda: qvm_rs.Vehicle(mass=1.0), "mass"),
+        (lambda: qvm_rs.Vehicle(ms="heavy"), "ms"),
+        (lambda: qvm_rs.simulate("hydro"), "system"),
+        (lambda: qvm_rs.simulate("active", bs=-5.0), "bs"),
+        (lambda: qvm_rs.simulate("active", bu=float("nan")), "bu"),
+        (lambda: qvm_rs.simulate(rtol=0.0), "rtol"),
+        (lambda: qvm_rs.simulate(rtol=-1.0), "rtol"),
+        (lambda: qvm_rs.simulate(t_end=0.0), "t_end"),
+        (lambda: qvm_rs.simulate(dt_out=-1.0), "dt_out"),
+        (lambda: qvm_rs.simulate(max_step=0.0), "max_step"),
+        (lambda: qvm_rs.simulate(y0=[0.0, 0.0, 0.0]), "y0"),
+        (lambda: qvm_rs.simulate(y0=np.zeros((2, 2))), "y0"),
+        (lambda: qvm_rs.simulate(road="bumpy"), "road"),
+        (lambda: qvm_rs.simulate(controller="fuzzy"), "controller"),
+        (lambda: qvm_rs.CosineBump(0.05, 0.5, -0.25), "duration"),
+        (lambda: qvm_rs.CosineBump(0.05, 0.5), "duration"),
+        (lambda: qvm_rs.Sine(omega=0.0), "omega"),
+        (lambda: qvm_rs.Bumps([(0.05, 0.5, 1.0), (0.1, 1.0, 0.5)]), "bumps"),
+        (lambda: qvm_rs.optimize("active", start=(6000.0, 100.0)), "start"),
+        (lambda: qvm_rs.optimize("passive"), "system"),
+        (lambda: qvm_rs.optimize("active", bounds=((0, 1), (2, 1))), "bounds"),
+        (lambda: qvm_rs.optimize("active", shrink=1.5), "shrink"),
+        (lambda: qvm_rs.objective_grid("active", [[1.0]], [1.0]), "bs_values"),
+        (lambda: qvm_rs.objective_grid("active", [1.0], [1.0], threads=0), "threads"),
+    ],
+)
+def test_bad_input_raises_value_error_naming_the_argument(call, field):
+    with pytest.raises(ValueError, match=field):
+        call()
+
+
+def test_numerical_failure_returns_partial_result():
+    # The paper's printed sign of Eq. (18) is unstable: the run diverges.
+    r = qvm_rs.simulate("active-printed-sign")
+    assert not r.success and r.status != 0
+    assert "diverged" in r.message
+    assert 0.5 < r.t_final < 4.0
+    assert r.t.size > 0 and r.t[-1] <= r.t_final
+    assert all(np.all(np.isfinite(getattr(r, s))) for s in qvm_rs.SIGNALS)
+    capped = qvm_rs.simulate("passive", max_steps=40)
+    assert not capped.success and "too many steps" in capped.message
+    with pytest.raises(RuntimeError, match="diverged"):
+        qvm_rs.objective("active-printed-sign", 841, 2512)
+
+
+def test_objective_optimize_and_table2():
+    f_best = qvm_rs.objective("active", 841.0, 2512.0)
+    assert 0.3 < f_best < 0.6
+    assert qvm_rs.objective("active", 841.0, 2512.0, alpha=0.0) < f_best
+    results = qvm_rs.paper_table2("active")
+    assert [r.start for r in results] == [tuple(s) for s in qvm_rs.TABLE2_STARTS]
+    for r in results:
+        assert r.success
+        assert 0 <= r.x[0] <= 5000 and 0 <= r.x[1] <= 2800
+        assert r.fun == pytest.approx(qvm_rs.objective("active", *r.x), rel=1e-12)
+        assert r.history.shape == (r.nit + 1, 3)
+        assert np.all(np.diff(r.history[:, 2]) <= 0)
+        np.testing.assert_array_equal(r.history[0, :2], r.start)
+        # No better grid neighbour one small step away.
+        for dx, dy in [(10, 0), (-10, 0), (0, -10)]:
+            p = np.clip(r.x + [dx, dy], [0, 0], [5000, 2800])
+            assert qvm_rs.objective("active", *p) >= r.fun - 1e-9
+    capped = qvm_rs.optimize("active", max_evaluations=5)
+    assert not capped.success and capped.stop_reason == "max_evaluations" and capped.nfev <= 5
+
+
+def test_grid_and_many_equal_single_runs():
+    bs, bu = [0.0, 900.0, 4000.0], [100.0, 2800.0]
+    g1 = qvm_rs.objective_grid("semi-active", bs, bu, threads=1)
+    g2 = qvm_rs.objective_grid("semi-active", bs, bu, threads=2)
+    assert g1.shape == (3, 2)
+    np.testing.assert_array_equal(g1, g2)
+    for i, b_s in enumerate(bs):
+        for j, b_u in enumerate(bu):
+            assert g1[i, j] == qvm_rs.objective("semi-active", b_s, b_u)
+    params = [{"system": "active", "bs": 500.0}, {"system": "passive-linear"}, {"system": "semi-active"}]
+    many = qvm_rs.simulate_many(params, threads=2)
+    for p, m in zip(params, many):
+        single = qvm_rs.simulate(**p)
+        np.testing.assert_array_equal(m.body_acceleration, single.body_acceleration)
+        assert m.nfev == single.nfev and m.system == p["system"]
+
+
+def test_compare_rows():
+    rows = qvm_rs.compare()
+    peaks = [r for r in rows if r["signal"] == "body_acceleration"]
+    assert [r["bump"] for r in peaks] == [1, 2]
+    for r in rows:
+        if "active_reduction_pct" in r:
+            assert r["active_reduction_pct"] == pytest.approx(100 * (1 - r["active"] / r["passive"]))
+    semi = qvm_rs.simulate("semi-active", dt_out=1e-4)
+    window = (semi.t >= 2.0)
+    assert peaks[1]["semi_active"] == pytest.approx(np.max(np.abs(semi.body_acceleration[window])))
+    assert {r["signal"] for r in rows} >= {"comfort_ok", "safety_ok", "tire_force_rms"}
+
+
+def test_to_pandas():
+    pd = pytest.importorskip("pandas")
+    df = qvm_rs.simulate(dt_out=0.1).to_pandas()
+    assert isinstance(df, pd.DataFrame) and list(df.columns) == list(qvm_rs.SIGNALS) and len(df) == 41
+
+
+def _cli():
+    explicit = os.environ.get("QVM_CLI")
+    if explicit:
+        return explicit
+    for profile in ("release", "debug"):
+        p = ROOT / "target" / profile / "qvm-cli"
+        if p.exists():
+            return str(p)
+    found = shutil.which("qvm-cli")
+    if found:
+        return found
+    pytest.skip("qvm-cli is not built (cargo build -p qvm-cli, or set QVM_CLI)")
+
+
+def test_cli_and_python_give_the_same_numbers():
+    out = subprocess.run(
+        [_cli(), "simulate", "--system", "semi-active", "--bs", "2500", "--bu", "1400", "--dt-out", "0.002"],
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout
+    rows = list(csv.reader(io.StringIO(out)))
+    header, data = rows[0], np.array(rows[1:], dtype=float)
+    assert header == list(qvm_rs._core.COLUMNS)
+    r = qvm_rs.simulate("semi-active", bs=2500, bu=1400, dt_out=0.002)
+    for k, name in enumerate(qvm_rs.SIGNALS):
+        # Shortest round-trip text: the numbers are identical.
+        np.testing.assert_array_equal(data[:, k], getattr(r, name), err_msg=name)
+
+
+def test_figures_command_writes_files(tmp_path):
+    pytest.importorskip("matplotlib")
+    env = dict(os.environ, MPLBACKEND="Agg")
+    out = subprocess.run(
+        [sys.executable, "-m", "qvm_rs.figures", str(tmp_path), "--grid", "8", "6"],
+        check=True,
+        capture_output=True,
+        text=True,
+        env=env,
+    )
+    names = [Path(p).name for p in out.stdout.split()]
+    for expected in [
+        "fig11_road.png",
+        "fig12_body_acceleration.png",
+        "fig13_body_velocity.png",
+        "fig14_body_displacement.png",
+        "fig15_vertical_tire_force.png",
+        "comparison.png",
+        "landscape.png",
+        "table2.csv",
+        "compare.csv",
+        "landscape.csv",
+    ]:
+        assert expected in names
+        p = tmp_path / expected
+        assert p.stat().st_size > 100
+        if expected.endswith(".png"):
+            assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    table = list(csv.DictReader(open(tmp_path / "table2.csv")))
+    assert len(table) == 3 and table[1]["paper_bs"] == "841.0"
+    land = list(csv.DictReader(open(tmp_path / "landscape.csv")))
+    assert len(land) == 48 and all(np.isfinite(float(x["f"])) for x in land)
+    bad = subprocess.run([sys.executable, "-m", "qvm_rs.figures", str(tmp_path), "--grid", "1", "1"], capture_output=True, text=True, env=env)
+    assert bad.returncode == 2 and "grid" in bad.stderr
+
+
+def test_plot_helpers_return_what_they_drew():
+    plt = pytest.importorskip("matplotlib.pyplot")
+    from qvm_rs import plotting
+
+    runs = {"passive": qvm_rs.simulate("passive", dt_out=0.01), "active": qvm_rs.simulate("active", dt_out=0.01)}
+    fig, ax = plt.subplots()
+    lines = plotting.time_responses(runs, "body_acceleration", ax=ax, limits=(-4, 4))
+    assert len(lines) == 4 and len(ax.get_lines()) == 4
+    np.testing.assert_array_equal(lines[0].get_ydata(), runs["passive"].body_acceleration)
+    with pytest.raises(ValueError, match="signal"):
+        plotting.time_responses(runs, "speed", ax=ax)
+    bs, bu = np.linspace(0, 5000, 4), np.linspace(0, 2800, 3)
+    cs = plotting.landscape(bs, bu, qvm_rs.objective_grid("active", bs, bu), ax=ax)
+    assert cs is not None
+    with pytest.raises(ValueError, match="shape"):
+        plotting.landscape(bs, bu, np.zeros((3, 4)), ax=ax)
+    plt.close("all")
