@@ -37,6 +37,37 @@ enum Command {
     Compare(CompareArgs),
     /// Passive linear model under 0.1 sin(2t) against the exact solution (section 3).
     Verify(VerifyArgs),
+    /// The objective over a regular (b_s, b_u) grid of the Eq. 25 box, in parallel.
+    Landscape(LandscapeArgs),
+}
+
+#[derive(Debug, Args)]
+struct LandscapeArgs {
+    /// The controlled system.
+    #[arg(long, value_enum, default_value_t = ControlledArg::Active)]
+    system: ControlledArg,
+    /// Weight α of the wheel acceleration.
+    #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
+    alpha: f64,
+    /// Number of b_s values from 0 to --bs-max.
+    #[arg(long, default_value_t = 101)]
+    bs_steps: usize,
+    /// Number of b_u values from 0 to --bu-max.
+    #[arg(long, default_value_t = 57)]
+    bu_steps: usize,
+    /// Upper bound of b_s, N s/m.
+    #[arg(long, default_value_t = 5000.0, allow_negative_numbers = true)]
+    bs_max: f64,
+    /// Upper bound of b_u, N s/m.
+    #[arg(long, default_value_t = 2800.0, allow_negative_numbers = true)]
+    bu_max: f64,
+    /// Worker threads (all cores by default).
+    #[arg(long)]
+    threads: Option<usize>,
+    #[command(flatten)]
+    solver: SolverArgs,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
 }
 
 #[derive(Debug, Args)]
@@ -182,6 +213,7 @@ fn main() -> ExitCode {
         Command::Objective(a) => run_objective(a),
         Command::Compare(a) => run_compare(a),
         Command::Verify(a) => run_verify(a),
+        Command::Landscape(a) => run_landscape(a),
     };
     match result {
         Ok(()) | Err(CliError::ClosedPipe) => ExitCode::SUCCESS,
@@ -246,6 +278,65 @@ fn run_simulate(a: SimulateArgs) -> Result<(), CliError> {
     }
 }
 
+fn positive_bound(flag: &str, v: f64) -> Result<f64, CliError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(CliError::Usage(format!(
+            "invalid {flag} = {v}: must be a finite number greater than 0"
+        )))
+    }
+}
+
+fn linspace(max: f64, steps: usize) -> Vec<f64> {
+    (0..steps)
+        .map(|i| max * i as f64 / (steps - 1) as f64)
+        .collect()
+}
+
+fn run_landscape(a: LandscapeArgs) -> Result<(), CliError> {
+    let config = SimulationConfig {
+        system: a.system.into(),
+        vehicle: a.vehicle.vehicle()?,
+        solver: a.solver.options(),
+        alpha: a.alpha,
+        ..Default::default()
+    }
+    .validated()
+    .map_err(|e| usage(&e))?;
+    for (flag, n) in [("--bs-steps", a.bs_steps), ("--bu-steps", a.bu_steps)] {
+        if n < 2 {
+            return Err(CliError::Usage(format!(
+                "invalid {flag} = {n}: need at least 2 grid values"
+            )));
+        }
+    }
+    if a.threads == Some(0) {
+        return Err(CliError::Usage(
+            "invalid --threads = 0: need at least 1".into(),
+        ));
+    }
+    let bs = linspace(positive_bound("--bs-max", a.bs_max)?, a.bs_steps);
+    let bu = linspace(positive_bound("--bu-max", a.bu_max)?, a.bu_steps);
+    let grid =
+        qvm_core::batch::objective_grid(&config, &bs, &bu, a.threads).map_err(|e| usage(&e))?;
+    let mut out = CsvOut::stdout();
+    out.header(&["bs", "bu", "f"])?;
+    for (i, b_s) in bs.iter().enumerate() {
+        for (j, b_u) in bu.iter().enumerate() {
+            out.row(&[fmt_f64(*b_s), fmt_f64(*b_u), fmt_f64(grid.at(i, j))])?;
+        }
+    }
+    out.finish()?;
+    if grid.failures > 0 {
+        return Err(CliError::Runtime(format!(
+            "{} grid point(s) failed to simulate; their f is NaN",
+            grid.failures
+        )));
+    }
+    Ok(())
+}
+
 fn run_optimize(a: OptimizeArgs) -> Result<(), CliError> {
     let config = SimulationConfig {
         system: a.system.into(),
@@ -256,15 +347,14 @@ fn run_optimize(a: OptimizeArgs) -> Result<(), CliError> {
     }
     .validated()
     .map_err(|e| usage(&e))?;
-    for (flag, v) in [("bs_max", a.bs_max), ("bu_max", a.bu_max)] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(CliError::Usage(format!(
-                "invalid --{} = {v}: must be a finite number greater than 0",
-                flag.replace('_', "-")
-            )));
-        }
-    }
-    let bounds = Bounds::new(vec![0.0, 0.0], vec![a.bs_max, a.bu_max]).map_err(|e| usage(&e))?;
+    let bounds = Bounds::new(
+        vec![0.0, 0.0],
+        vec![
+            positive_bound("--bs-max", a.bs_max)?,
+            positive_bound("--bu-max", a.bu_max)?,
+        ],
+    )
+    .map_err(|e| usage(&e))?;
     let starts: Vec<[f64; 2]> = if a.start.is_empty() {
         TABLE2_STARTS
             .iter()

@@ -278,3 +278,32 @@ fn broken_pipe_exits_0_quietly() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains("panicked"), "{err}");
 }
+
+#[test]
+fn landscape_header_rows_and_thread_independence() {
+    let args = ["landscape", "--bs-steps", "4", "--bu-steps", "3"];
+    let one = stdout_of(&[&args[..], &["--threads", "1"]].concat());
+    let two = stdout_of(&[&args[..], &["--threads", "2"]].concat());
+    assert_eq!(one, two);
+    let r = rows(&one);
+    assert_eq!(r[0], ["bs", "bu", "f"]);
+    assert_eq!(r.len(), 1 + 12);
+    assert_eq!(r[1][..2], ["0.0", "0.0"]);
+    assert_eq!(r[12][..2], ["5000.0", "2800.0"]);
+    // Each cell is the objective at that point.
+    let obj = stdout_of(&[
+        "objective",
+        "--system",
+        "active",
+        "--bs",
+        &r[5][0],
+        "--bu",
+        &r[5][1],
+    ]);
+    assert_eq!(rows(&obj)[1][4], r[5][2]);
+    qvm()
+        .args(["landscape", "--bs-steps", "1"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--bs-steps"));
+}

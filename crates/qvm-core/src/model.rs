@@ -255,8 +255,14 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
 
     /// All forces at `(t, x)` in `mode`.
     pub fn forces(&self, t: f64, x: &State, mode: Mode) -> Forces {
+        self.forces_on_road(x, mode, self.road.height(t))
+    }
+
+    /// All forces at state `x` in `mode` with the road at height `zr`.
+    #[inline]
+    pub fn forces_on_road(&self, x: &State, mode: Mode, zr: f64) -> Forces {
         let spring = self.spring_force(x[0] - x[1]);
-        let tire = self.tire_force(x[1] - self.road.height(t));
+        let tire = self.tire_force(x[1] - zr);
         let rel = x[2] - x[3];
         let (device, device_on) = match (self.kind, mode) {
             (SystemKind::PassiveLinear | SystemKind::Passive, _) => (-self.damper_force(rel), 0.0),
@@ -319,7 +325,9 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
         Some((a, SVector::from([0.0, 0.0, 0.0, kt / mu])))
     }
 
-    fn accelerations(&self, forces: &Forces, mode: Mode) -> (f64, f64) {
+    /// Body and wheel accelerations `(z̈_s, z̈_u)` from the forces (equal while sliding).
+    #[inline]
+    pub fn accelerations(&self, forces: &Forces, mode: Mode) -> (f64, f64) {
         let v = &self.vehicle;
         if mode == Mode::Sliding {
             let a = -forces.tire / v.total_mass();

@@ -649,8 +649,12 @@ pub fn solve<S: OdeSystem<N>, const N: usize>(
         quadrature: 0.0,
         transitions: Vec::new(),
         crossings: Vec::new(),
-        monitor_negative_at_start: sys.monitor(t, &y, mode).is_some_and(|m| m < 0.0),
+        monitor_negative_at_start: false,
     };
+    let monitor_start = sys.monitor(t, &y, mode);
+    let has_monitor = monitor_start.is_some();
+    let mut monitor_prev = monitor_start.unwrap_or(0.0);
+    report.monitor_negative_at_start = monitor_prev < 0.0;
     let mut monitor_negative = report.monitor_negative_at_start;
     let mut quadrature = 0.0;
     let mut err_prev = 1e-4_f64;
@@ -805,13 +809,20 @@ pub fn solve<S: OdeSystem<N>, const N: usize>(
                 break;
             }
         }
-        if t_reached > t {
-            locate_monitor(
+        if has_monitor && t_reached > t {
+            let y_reached = if t_reached == t_new {
+                y_new
+            } else {
+                step.dense(t_reached)
+            };
+            monitor_prev = locate_monitor(
                 sys,
                 &step,
                 mode,
                 t,
+                monitor_prev,
                 t_reached,
+                &y_reached,
                 &mut monitor_negative,
                 &mut report.crossings,
             );
@@ -848,6 +859,9 @@ pub fn solve<S: OdeSystem<N>, const N: usize>(
                 mode = new_mode;
                 t = te;
                 y = sys.project(te, &y_event, mode);
+                if has_monitor {
+                    monitor_prev = sys.monitor(t, &y, mode).unwrap_or(0.0);
+                }
                 f = sys.rhs(t, &y, mode);
                 stats.nfev += 1;
                 if t >= stop && next_bp < bps.len() && stop < t_end {
@@ -912,39 +926,45 @@ fn gauss_quadrature<S: OdeSystem<N>, const N: usize>(
         .sum()
 }
 
-/// Find sign changes of the monitor on `(a, b]` (checked at four points per step).
+/// Find sign changes of the monitor on `(a, b]`, checked at the midpoint and the end (the value
+/// at `a` comes from the previous step); returns the value at `b`.
+#[allow(clippy::too_many_arguments)]
 fn locate_monitor<S: OdeSystem<N>, const N: usize>(
     sys: &S,
     step: &Step<N>,
     mode: S::Mode,
     a: f64,
+    g_a: f64,
     b: f64,
+    y_b: &SVector<f64, N>,
     negative: &mut bool,
     out: &mut Vec<Crossing>,
-) {
-    if sys.monitor(a, &step.y_old, mode).is_none() {
-        return;
-    }
+) -> f64 {
     let mut g = |tau: f64| sys.monitor(tau, &step.dense(tau), mode).unwrap_or(0.0);
-    let mut left = a;
-    let mut g_left = g(a);
-    for j in 1..=4 {
-        let right = a + (b - a) * j as f64 / 4.0;
-        let g_right = g(right);
-        let now_negative = g_right < 0.0;
+    let mid = 0.5 * (a + b);
+    let g_b = sys.monitor(b, y_b, mode).unwrap_or(0.0);
+    let mut left = (a, g_a);
+    for right in [(mid, g(mid)), (b, g_b)] {
+        let now_negative = right.1 < 0.0;
         if now_negative != *negative {
-            // Bracket [left, right] with opposite signs (relative to the previous state).
+            // Bracket [left, right]: the sign changed relative to the previous state.
             let tc = if *negative {
-                let mut neg = |tau: f64| -g(tau);
+                let mut flipped = |tau: f64| -g(tau);
                 locate(
-                    left,
-                    -g_left.min(-f64::MIN_POSITIVE),
-                    right,
-                    -g_right,
-                    &mut neg,
+                    left.0,
+                    (-left.1).max(f64::MIN_POSITIVE),
+                    right.0,
+                    -right.1,
+                    &mut flipped,
                 )
             } else {
-                locate(left, g_left.max(f64::MIN_POSITIVE), right, g_right, &mut g)
+                locate(
+                    left.0,
+                    left.1.max(f64::MIN_POSITIVE),
+                    right.0,
+                    right.1,
+                    &mut g,
+                )
             };
             out.push(Crossing {
                 t: tc,
@@ -953,6 +973,6 @@ fn locate_monitor<S: OdeSystem<N>, const N: usize>(
             *negative = now_negative;
         }
         left = right;
-        g_left = g_right;
     }
+    g_b
 }

@@ -2,7 +2,7 @@
 
 use crate::error::{require_finite, require_non_negative, require_positive, QvmError, Result};
 use crate::model::{Gains, Mode, QuarterCar, State, SystemKind};
-use crate::ode::{self, OdeSystem, SolverOptions, SolverReport, SolverStats, SolverStatus};
+use crate::ode::{self, SolverOptions, SolverReport, SolverStats, SolverStatus};
 use crate::road::{Road, RoadProfile};
 use crate::vehicle::{Vehicle, G};
 
@@ -167,18 +167,18 @@ impl Sample {
 }
 
 fn sample<R: Road + ?Sized>(car: &QuarterCar<'_, R>, t: f64, x: &State, mode: Mode) -> Sample {
-    let forces = car.forces(t, x, mode);
-    let dx = car.rhs(t, x, mode);
     let road = car.road.height(t);
+    let forces = car.forces_on_road(x, mode, road);
+    let (body_acceleration, wheel_acceleration) = car.accelerations(&forces, mode);
     Sample {
         t,
         road,
         body_displacement: x[0],
         body_velocity: x[2],
-        body_acceleration: dx[2],
+        body_acceleration,
         wheel_displacement: x[1],
         wheel_velocity: x[3],
-        wheel_acceleration: dx[3],
+        wheel_acceleration,
         suspension_travel: x[0] - x[1],
         tire_deflection: x[1] - road,
         device_force: forces.device,

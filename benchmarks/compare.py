@@ -1,0 +1,183 @@
+"""Side-by-side timings of qvm and scipy, in one run on one machine.
+
+    python benchmarks/compare.py [--out benchmarks/results.md] [--repeats 7] [--cli PATH]
+
+Writes a markdown table of medians and ratios (plus the machine and versions) to ``--out`` and
+prints it. Timings belong here, never in pass/fail tests: the machines are shared and noisy, so
+read the ratios, which are measured side by side.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import scipy
+from scipy.integrate import solve_ivp
+
+import qvm_rs
+
+ROOT = Path(__file__).resolve().parents[1]
+V = qvm_rs.Vehicle()
+MS, MU = V.ms, V.mu
+BREAKS = [0.0, 0.5, 0.75, 2.0, 2.5, 4.0]
+BS, BU = 841.0, 2512.0
+
+
+def road(t):
+    if 0.5 <= t <= 0.75:
+        return 0.025 * (1.0 - math.cos(8.0 * math.pi * t))
+    if 2.0 <= t <= 2.5:
+        return 0.05 * (1.0 - math.cos(4.0 * math.pi * t))
+    return 0.0
+
+
+def make_rhs(system):
+    def rhs(t, x):
+        zs, zu, vs, vu = x
+        d, v, de = zs - zu, vs - vu, zu - road(t)
+        if system == "passive-linear":
+            fs, ft, body = V.ks * d, V.kt * de, -V.csh * v
+        else:
+            fs = V.ks1 * d + V.ks2 * d**3
+            ft = V.kt1 * de + V.kt2 * de**2 - V.kt3 * de**3
+            fsh = V.csh1 * v + V.csh2 * v * abs(v)
+            fa = -BS * vs + BU * vu
+            if system == "passive":
+                body = -fsh
+            elif system == "active":
+                body = fa
+            else:  # semi-active on-off skyhook, the rule evaluated at every call
+                body = fa if fa * fsh <= 0 else -fsh
+        return [vs, vu, (-fs + body) / MS, (fs - body - ft) / MU]
+
+    return rhs
+
+
+def scipy_run(system):
+    """RK45 restarted at each road breakpoint (so that it sees the bumps), 1 ms output."""
+    rhs = make_rhs(system)
+    y = np.zeros(4)
+    nfev = naccept = nreject = 0
+    t_eval = np.linspace(0.0, 4.0, 4001)
+    out = []
+    for a, b in zip(BREAKS[:-1], BREAKS[1:]):
+        sel = t_eval[(t_eval >= a) & ((t_eval < b) | (b == 4.0))]
+        sol = solve_ivp(rhs, (a, b), y, method="RK45", rtol=1e-6, atol=1e-9, t_eval=sel, dense_output=True)
+        y = sol.sol(b)
+        out.append(sol.y)
+        nfev += sol.nfev
+        acc = len(sol.sol.ts) - 1
+        naccept += acc
+        nreject += (sol.nfev - 2) // 6 - acc
+    return np.concatenate(out, axis=1), nfev, naccept, nreject
+
+
+def median_time(fn, repeats):
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def fmt_s(t):
+    if t < 1e-3:
+        return f"{t * 1e6:.1f} µs"
+    if t < 1:
+        return f"{t * 1e3:.2f} ms"
+    return f"{t:.2f} s"
+
+
+def cli_path(explicit):
+    if explicit:
+        return explicit
+    for profile in ("release", "debug"):
+        p = ROOT / "target" / profile / "qvm-cli"
+        if p.exists():
+            return str(p)
+    raise SystemExit("qvm-cli not found: cargo build --release -p qvm-cli, or pass --cli")
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--out", default=str(ROOT / "benchmarks" / "results.md"))
+    p.add_argument("--repeats", type=int, default=7)
+    p.add_argument("--scipy-repeats", type=int, default=3)
+    p.add_argument("--cli", default=None)
+    a = p.parse_args(argv)
+    lines = []
+    emit = lines.append
+
+    emit("# qvm vs scipy: side-by-side timings\n")
+    emit(f"- machine: {platform.platform()}, {os.cpu_count()} logical CPUs, {platform.processor() or platform.machine()}")
+    emit(f"- Python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, qvm_rs {qvm_rs.__version__}")
+    emit(f"- medians of {a.repeats} runs (qvm) and {a.scipy_repeats} runs (scipy), measured in the same process, one after the other\n")
+
+    emit("## 1. One 4 s double-bump simulation, rtol 1e-6, atol 1e-9, 1 ms output\n")
+    emit("| system | qvm_rs.simulate | scipy RK45 | speed-up | qvm RHS evals | scipy RHS evals | qvm accepted/rejected | scipy accepted/rejected |")
+    emit("|---|---|---|---|---|---|---|---|")
+    scipy_times = {}
+    for system in ("passive-linear", "passive", "active", "semi-active"):
+        r = qvm_rs.simulate(system)
+        tq = median_time(lambda: qvm_rs.simulate(system), a.repeats)
+        _, nfev, nacc, nrej = scipy_run(system)
+        ts = median_time(lambda: scipy_run(system), a.scipy_repeats)
+        scipy_times[system] = ts
+        emit(f"| {system} | {fmt_s(tq)} | {fmt_s(ts)} | {ts / tq:.0f}x | {r.nfev} | {nfev} | {r.naccept}/{r.nreject} | {nacc}/{nrej} |")
+    emit("")
+    emit("scipy's semi-active run evaluates the on-off rule at every stage, as a user would write it: it"
+         " chatters on the sliding phases, which is why its count is high; qvm integrates them with"
+         " Filippov's equivalent force.\n")
+
+    emit("## 2. Objective and one Hooke-Jeeves run (active, from 2500, 1400)\n")
+    t_obj = median_time(lambda: qvm_rs.objective("active", BS, BU), a.repeats)
+    res = qvm_rs.optimize("active", start=(2500, 1400))
+    t_hj = median_time(lambda: qvm_rs.optimize("active", start=(2500, 1400)), a.repeats)
+    nfev_obj = qvm_rs.simulate("active", dt_out=4.0).nfev
+    scipy_hj = res.nfev * scipy_times["active"]
+    emit("| task | qvm | scipy equivalent | ratio |")
+    emit("|---|---|---|---|")
+    emit(f"| one objective evaluation | {fmt_s(t_obj)} | {fmt_s(scipy_times['active'])} (one simulation) | {scipy_times['active'] / t_obj:.0f}x |")
+    emit(f"| Hooke-Jeeves, {res.nfev} evaluations | {fmt_s(t_hj)} | {fmt_s(scipy_hj)} ({res.nfev} simulations) | {scipy_hj / t_hj:.0f}x |")
+    emit("")
+    emit(f"qvm per right-hand-side evaluation (solver included): {t_obj / nfev_obj * 1e9:.0f} ns;"
+         f" per accepted step: {t_obj / qvm_rs.simulate('active', dt_out=4.0).naccept * 1e9:.0f} ns.\n")
+
+    emit("## 3. `qvm-cli optimize --alpha 5` as a whole process (Table 2, three starts)\n")
+    cli = cli_path(a.cli)
+    t_cli = median_time(
+        lambda: subprocess.run([cli, "optimize", "--alpha", "5"], check=True, capture_output=True), a.repeats
+    )
+    five = 5 * scipy_times["active"]
+    emit("| qvm-cli optimize | 5 scipy simulations | ratio |")
+    emit("|---|---|---|")
+    emit(f"| {fmt_s(t_cli)} | {fmt_s(five)} | {five / t_cli:.1f}x |\n")
+
+    emit("## 4. The 101 x 57 landscape (active)\n")
+    bs = np.linspace(0, 5000, 101)
+    bu = np.linspace(0, 2800, 57)
+    t1 = median_time(lambda: qvm_rs.objective_grid("active", bs, bu, threads=1), max(3, a.repeats // 2))
+    t2 = median_time(lambda: qvm_rs.objective_grid("active", bs, bu, threads=2), max(3, a.repeats // 2))
+    twenty = 20 * scipy_times["active"]
+    emit("| 1 thread | 2 threads | 2-thread speed-up | 20 scipy simulations | ratio to 2 threads |")
+    emit("|---|---|---|---|---|")
+    emit(f"| {fmt_s(t1)} | {fmt_s(t2)} | {t1 / t2:.2f}x | {fmt_s(twenty)} | {twenty / t2:.1f}x |\n")
+
+    text = "\n".join(lines) + "\n"
+    Path(a.out).write_text(text)
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
