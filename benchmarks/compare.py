@@ -1,6 +1,6 @@
 """Side-by-side timings of qvm and scipy, in one run on one machine.
 
-    python benchmarks/compare.py [--out benchmarks/results.md] [--repeats 7] [--cli PATH]
+    python benchmarks/compare.py [--out benchmarks/results.md] [--repeats 51] [--cli PATH]
 
 Writes a markdown table of medians and ratios (plus the machine and versions) to ``--out`` and
 prints it. Timings belong here, never in pass/fail tests: the machines are shared and noisy, so
@@ -98,6 +98,32 @@ def fmt_s(t):
     return f"{t:.2f} s"
 
 
+def current_rss():
+    """Resident memory of this process now, bytes (Linux)."""
+    with open("/proc/self/statm") as fh:
+        return int(fh.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+
+
+def cli_peak_memory(cmd):
+    """Run cmd with stdout counted line by line; return (peak RSS in kB from /proc, rows)."""
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE)
+    rows = -1
+    peak = 0
+    status = f"/proc/{proc.pid}/status"
+    for i, _ in enumerate(proc.stdout):
+        rows += 1
+        if i % 100_000 == 0:
+            try:
+                with open(status) as fh:
+                    for line in fh:
+                        if line.startswith("VmHWM:"):
+                            peak = max(peak, int(line.split()[1]))
+            except FileNotFoundError:
+                pass
+    proc.wait()
+    return peak, rows
+
+
 def cli_path(explicit):
     if explicit:
         return explicit
@@ -111,8 +137,8 @@ def cli_path(explicit):
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--out", default=str(ROOT / "benchmarks" / "results.md"))
-    p.add_argument("--repeats", type=int, default=7)
-    p.add_argument("--scipy-repeats", type=int, default=3)
+    p.add_argument("--repeats", type=int, default=51)
+    p.add_argument("--scipy-repeats", type=int, default=5)
     p.add_argument("--cli", default=None)
     a = p.parse_args(argv)
     lines = []
@@ -172,6 +198,22 @@ def main(argv=None):
     emit("| 1 thread | 2 threads | 2-thread speed-up | 20 scipy simulations | ratio to 2 threads |")
     emit("|---|---|---|---|---|")
     emit(f"| {fmt_s(t1)} | {fmt_s(t2)} | {t1 / t2:.2f}x | {fmt_s(twenty)} | {twenty / t2:.1f}x |\n")
+
+    emit("## 5. Memory\n")
+    peak_kb, rows = cli_peak_memory([cli, "simulate", "--t-end", "3600", "--dt-out", "0.001"])
+    emit(f"- `qvm-cli simulate --t-end 3600 --dt-out 0.001`: {rows} rows streamed; peak resident"
+         f" memory of the process {peak_kb / 1024:.1f} MB")
+    sizes = []
+    for t_end in (200.0, 800.0):
+        base = current_rss()
+        r = qvm_rs.simulate("passive", t_end=t_end)
+        _ = r.y
+        sizes.append((r.t.size, current_rss() - base))
+        del r, _
+    (n1, b1), (n2, b2) = sizes
+    emit(f"- `qvm_rs.simulate` holding its result: resident memory grows by {b1 / n1:.0f} and"
+         f" {b2 / n2:.0f} bytes per output sample at {n1} and {n2} samples (the arrays hold"
+         f" 14 x 8 = 112 bytes per sample, plus 32 for `y`)\n")
 
     text = "\n".join(lines) + "\n"
     Path(a.out).write_text(text)

@@ -118,5 +118,21 @@ pub fn simulate_many(
     configs: &[SimulationConfig],
     threads: Option<usize>,
 ) -> Result<Vec<Result<Simulation>>> {
-    Ok(pool(threads)?.install(|| configs.par_iter().map(simulate).collect()))
+    map_parallel(configs, threads, simulate)
+}
+
+/// Apply `run` to every configuration in parallel on `threads` threads, keeping the order.
+///
+/// ```
+/// use qvm_core::{batch::map_parallel, objective, SimulationConfig};
+/// let cfgs = vec![SimulationConfig::default(); 3];
+/// let f = map_parallel(&cfgs, Some(2), |c| objective(c).map(|s| s.objective)).unwrap();
+/// assert_eq!(f.len(), 3);
+/// ```
+pub fn map_parallel<T: Send>(
+    configs: &[SimulationConfig],
+    threads: Option<usize>,
+    run: impl Fn(&SimulationConfig) -> T + Sync + Send,
+) -> Result<Vec<T>> {
+    Ok(pool(threads)?.install(|| configs.par_iter().map(&run).collect()))
 }

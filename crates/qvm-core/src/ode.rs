@@ -485,20 +485,27 @@ struct Step<const N: usize> {
     h: f64,
     y_old: SVector<f64, N>,
     k: [SVector<f64, N>; 7],
+    /// `Q = K^T P`, the interpolant's coefficients, computed on first use.
+    q: std::cell::OnceCell<[SVector<f64, N>; 4]>,
 }
 
 impl<const N: usize> Step<N> {
     fn dense(&self, t: f64) -> SVector<f64, N> {
-        let x = (t - self.t_old) / self.h;
-        let powers = [x, x * x, x * x * x, x * x * x * x];
-        let mut acc = SVector::<f64, N>::zeros();
-        for (kj, pj) in self.k.iter().zip(P.iter()) {
-            let w = pj[0] * powers[0] + pj[1] * powers[1] + pj[2] * powers[2] + pj[3] * powers[3];
-            if w != 0.0 {
-                acc += kj * w;
+        let q = self.q.get_or_init(|| {
+            let mut q = [SVector::<f64, N>::zeros(); 4];
+            for (kj, pj) in self.k.iter().zip(P.iter()) {
+                for (qi, pji) in q.iter_mut().zip(pj.iter()) {
+                    if *pji != 0.0 {
+                        *qi += kj * *pji;
+                    }
+                }
             }
-        }
-        self.y_old + acc * self.h
+            q
+        });
+        let x = (t - self.t_old) / self.h;
+        // y_old + h (q0 x + q1 x^2 + q2 x^3 + q3 x^4), by Horner.
+        let poly = ((q[3] * x + q[2]) * x + q[1]) * x + q[0];
+        self.y_old + poly * (x * self.h)
     }
 }
 
@@ -763,6 +770,7 @@ pub fn solve<S: OdeSystem<N>, const N: usize>(
             h,
             y_old: y,
             k,
+            q: std::cell::OnceCell::new(),
         };
 
         // Guard: has the mode's region been left during this step?

@@ -9,14 +9,14 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use pyo3::{PyClass, PyClassInitializer};
-use qvm_core::batch::{objective_grid, simulate_many};
+use qvm_core::batch::objective_grid;
 use qvm_core::compare::{compare, Statistic};
 use qvm_core::optimize::{gain_objective, hooke_jeeves, Bounds, HookeJeevesOptions, TABLE2_STARTS};
 use qvm_core::road::{BumpSequence, CosineBump, Road, RoadProfile, Sine};
 use qvm_core::verification::sine_verification;
 use qvm_core::{
-    objective, simulate, Gains, QvmError, Sample, Simulation, SimulationConfig, SolverOptions,
-    StepController, SystemKind, Vehicle,
+    objective, simulate_with, Gains, QvmError, RunSummary, Sample, Simulation, SimulationConfig,
+    SolverOptions, StepController, SystemKind, Vehicle,
 };
 
 fn value_error(e: QvmError) -> PyErr {
@@ -310,36 +310,65 @@ fn config(
     Ok(PyConfig { inner })
 }
 
-fn columns<'py>(py: Python<'py>, run: Simulation) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    let n = run.samples.len();
-    let mut cols: Vec<Vec<f64>> = (0..Sample::COLUMNS.len())
-        .map(|_| Vec::with_capacity(n))
-        .collect();
-    for s in &run.samples {
-        for (c, v) in cols.iter_mut().zip(s.values()) {
+/// Output columns, filled sample by sample as the solver produces them.
+struct Columns(Vec<Vec<f64>>);
+
+impl Columns {
+    fn with_capacity(n: usize) -> Self {
+        Columns(
+            (0..Sample::COLUMNS.len())
+                .map(|_| Vec::with_capacity(n))
+                .collect(),
+        )
+    }
+    fn push(&mut self, s: &Sample) {
+        for (c, v) in self.0.iter_mut().zip(s.values()) {
             c.push(v);
         }
     }
-    let names = [
-        "t",
-        "road",
-        "body_displacement",
-        "body_velocity",
-        "body_acceleration",
-        "wheel_displacement",
-        "wheel_velocity",
-        "wheel_acceleration",
-        "suspension_travel",
-        "tire_deflection",
-        "device_force",
-        "device_on",
-        "tire_force",
-        "contact_force",
-    ];
-    for (name, col) in names.iter().zip(cols) {
+}
+
+const NAMES: [&str; 14] = [
+    "t",
+    "road",
+    "body_displacement",
+    "body_velocity",
+    "body_acceleration",
+    "wheel_displacement",
+    "wheel_velocity",
+    "wheel_acceleration",
+    "suspension_travel",
+    "tire_deflection",
+    "device_force",
+    "device_on",
+    "tire_force",
+    "contact_force",
+];
+
+/// Simulate `cfg` straight into columns.
+fn run_columns(cfg: &SimulationConfig) -> Result<(Columns, RunSummary), QvmError> {
+    let n = qvm_core::ode::output_len(0.0, cfg.t_end, cfg.dt_out).min(1 << 26);
+    let mut cols = Columns::with_capacity(n);
+    let summary = simulate_with(cfg, &mut |s| {
+        cols.push(s);
+        true
+    })?;
+    Ok((cols, summary))
+}
+
+fn to_dict<'py>(
+    py: Python<'py>,
+    cols: Columns,
+    summary: RunSummary,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for (name, col) in NAMES.iter().zip(cols.0) {
         d.set_item(*name, col.into_pyarray(py))?;
     }
+    let run = Simulation {
+        samples: Vec::new(),
+        summary,
+    };
     let s = &run.summary;
     d.set_item("status", s.status.code())?;
     d.set_item("success", s.status.is_success())?;
@@ -362,8 +391,8 @@ fn columns<'py>(py: Python<'py>, run: Simulation) -> PyResult<Bound<'py, PyDict>
 #[pyfunction]
 fn run<'py>(py: Python<'py>, config: PyRef<'_, PyConfig>) -> PyResult<Bound<'py, PyDict>> {
     let cfg = config.inner.clone();
-    let result = py.detach(move || simulate(&cfg)).map_err(value_error)?;
-    columns(py, result)
+    let (cols, summary) = py.detach(move || run_columns(&cfg)).map_err(value_error)?;
+    to_dict(py, cols, summary)
 }
 
 /// Run many configurations in parallel (`threads=None`: all cores).
@@ -376,11 +405,12 @@ fn run_many<'py>(
 ) -> PyResult<Bound<'py, PyList>> {
     let cfgs: Vec<SimulationConfig> = configs.iter().map(|c| c.inner.clone()).collect();
     let results = py
-        .detach(move || simulate_many(&cfgs, threads))
+        .detach(move || qvm_core::batch::map_parallel(&cfgs, threads, run_columns))
         .map_err(value_error)?;
     let list = PyList::empty(py);
     for r in results {
-        list.append(columns(py, r.map_err(value_error)?)?)?;
+        let (cols, summary) = r.map_err(value_error)?;
+        list.append(to_dict(py, cols, summary)?)?;
     }
     Ok(list)
 }
