@@ -57,16 +57,110 @@ pub enum RoadArg {
     Sine,
     /// A flat road.
     Flat,
+    /// An ISO 8608 random road (--class or --gd-n0, --speed, --length, --seed).
+    Iso8608,
+    /// A measured profile from --profile FILE.csv (columns distance_m, height_m).
+    Measured,
 }
 
-impl From<RoadArg> for RoadProfile {
-    fn from(r: RoadArg) -> Self {
-        match r {
+/// The road and, for ISO 8608 and measured roads, their parameters.
+#[derive(Debug, Clone, Args)]
+pub struct RoadArgs {
+    /// Road input.
+    #[arg(long, value_enum)]
+    pub road: Option<RoadArg>,
+    /// ISO 8608 class, A (very good) to H (very poor).
+    #[arg(long, default_value = "C")]
+    pub class: String,
+    /// Explicit ISO 8608 Gd(n0) in m^3 (overrides --class).
+    #[arg(long, allow_negative_numbers = true)]
+    pub gd_n0: Option<f64>,
+    /// ISO 8608 waviness w.
+    #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
+    pub waviness: f64,
+    /// Lower end of the spatial-frequency band, cycles/m.
+    #[arg(long, default_value_t = 0.011, allow_negative_numbers = true)]
+    pub n_min: f64,
+    /// Upper end of the spatial-frequency band, cycles/m.
+    #[arg(long, default_value_t = 2.83, allow_negative_numbers = true)]
+    pub n_max: f64,
+    /// Vehicle speed on a profile road, m/s.
+    #[arg(long, default_value_t = 15.0, allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Speed at the end of the road (a constant acceleration from --speed), m/s.
+    #[arg(long, allow_negative_numbers = true)]
+    pub speed_end: Option<f64>,
+    /// Length of an ISO 8608 road, m.
+    #[arg(long, default_value_t = 500.0, allow_negative_numbers = true)]
+    pub length: f64,
+    /// Seed of the ISO 8608 road's phases.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// CSV file of a measured profile (header, then distance_m,height_m rows).
+    #[arg(long, value_name = "FILE.csv")]
+    pub profile: Option<PathBuf>,
+}
+
+impl RoadArgs {
+    /// The road, `default` when --road is not given.
+    pub fn road(&self, default: RoadArg) -> Result<RoadProfile, CliError> {
+        use qvm_core::iso::{Iso8608, ProfileRoad, RoadClass};
+        Ok(match self.road.unwrap_or(default) {
             RoadArg::DoubleBump => RoadProfile::double_bump(),
             RoadArg::Sine => RoadProfile::Sine(qvm_core::road::Sine::paper()),
             RoadArg::Flat => RoadProfile::Flat,
-        }
+            RoadArg::Iso8608 => {
+                let class: RoadClass = self
+                    .class
+                    .parse()
+                    .map_err(|e: QvmError| CliError::Usage(format!("invalid --class: {e}")))?;
+                let spec = Iso8608 {
+                    gd_n0: self.gd_n0.unwrap_or(class.gd_n0()),
+                    waviness: self.waviness,
+                    n_min: self.n_min,
+                    n_max: self.n_max,
+                    speed_end: self.speed_end,
+                    ..Iso8608::class(class, self.speed, self.length, self.seed)
+                };
+                RoadProfile::profile(spec.profile().map_err(|e| usage(&e))?)
+            }
+            RoadArg::Measured => {
+                let path = self.profile.as_ref().ok_or_else(|| {
+                    CliError::Usage("--road measured needs --profile FILE.csv".into())
+                })?;
+                let (xs, zs) = read_profile(path)?;
+                RoadProfile::profile(
+                    ProfileRoad::from_samples(xs, zs, self.speed, self.speed_end)
+                        .map_err(|e| usage(&e))?,
+                )
+            }
+        })
     }
+}
+
+fn read_profile(path: &std::path::Path) -> Result<(Vec<f64>, Vec<f64>), CliError> {
+    let bad = |m: String| CliError::Usage(format!("--profile {}: {m}", path.display()));
+    let mut reader = csv::Reader::from_path(path).map_err(|e| bad(e.to_string()))?;
+    let (mut xs, mut zs) = (Vec::new(), Vec::new());
+    for (i, rec) in reader.records().enumerate() {
+        let rec = rec.map_err(|e| bad(e.to_string()))?;
+        let line = i + 2;
+        if rec.len() != 2 {
+            return Err(bad(format!(
+                "line {line}: expected 2 columns (distance_m, height_m), got {}",
+                rec.len()
+            )));
+        }
+        let num = |k: usize| {
+            rec[k]
+                .trim()
+                .parse::<f64>()
+                .map_err(|_| bad(format!("line {line}: '{}' is not a number", &rec[k])))
+        };
+        xs.push(num(0)?);
+        zs.push(num(1)?);
+    }
+    Ok((xs, zs))
 }
 
 /// Solver settings.
@@ -240,6 +334,8 @@ pub fn flag_for(field: &str) -> String {
         "t_end" => "--t-end".into(),
         "dt_out" => "--dt-out".into(),
         "max_step" => "--max-step".into(),
+        "fs" => "--dt-out (sampling rate 1/dt_out)".into(),
+        "harmonics" => "--harmonics".into(),
         "first_step" => "--first-step".into(),
         "start" | "start[0]" | "start[1]" => "--start".into(),
         f if f.starts_with("bounds") => "--bs-max/--bu-max".into(),

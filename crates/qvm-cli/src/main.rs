@@ -6,11 +6,13 @@
 mod args;
 mod output;
 
-use args::{usage, ControlledArg, RoadArg, SolverArgs, SystemArg, VehicleArgs};
+use args::{usage, ControlledArg, RoadArg, RoadArgs, SolverArgs, SystemArg, VehicleArgs};
 use clap::{Args, Parser, Subcommand};
 use output::{fmt_f64, CsvOut};
 use qvm_core::compare::{compare, Statistic};
-use qvm_core::optimize::{table2, Bounds, HookeJeevesOptions, Iteration, TABLE2_STARTS};
+use qvm_core::optimize::{
+    optimize_gains, Bounds, HookeJeevesOptions, Iteration, ObjectiveKind, TABLE2_STARTS,
+};
 use qvm_core::verification::sine_verification;
 use qvm_core::{objective, simulate_with, Gains, Sample, SimulationConfig, SystemKind};
 use std::process::ExitCode;
@@ -39,6 +41,8 @@ enum Command {
     Verify(VerifyArgs),
     /// The objective over a regular (b_s, b_u) grid of the Eq. 25 box, in parallel.
     Landscape(LandscapeArgs),
+    /// ISO 2631-1 ride comfort and road holding of each system (an ISO 8608 road by default).
+    Comfort(ComfortArgs),
 }
 
 #[derive(Debug, Args)]
@@ -87,12 +91,11 @@ struct SimulateArgs {
     system: SystemArg,
     #[command(flatten)]
     gains: GainArgs,
-    /// Road input.
-    #[arg(long, value_enum, default_value_t = RoadArg::DoubleBump)]
-    road: RoadArg,
-    /// End time, s.
-    #[arg(long, default_value_t = 4.0, allow_negative_numbers = true)]
-    t_end: f64,
+    #[command(flatten)]
+    road: RoadArgs,
+    /// End time, s (default 4, or the time to drive a profile road).
+    #[arg(long, allow_negative_numbers = true)]
+    t_end: Option<f64>,
     /// Output interval, s.
     #[arg(long, default_value_t = 1e-3, allow_negative_numbers = true)]
     dt_out: f64,
@@ -131,6 +134,45 @@ struct OptimizeArgs {
     /// One row per iteration (start, iteration, bs, bu, f) instead of one per start.
     #[arg(long)]
     history: bool,
+    /// bump: the paper's objective on the double bump; weighted: ISO 2631-1 Wk comfort with a
+    /// road-holding penalty, on an ISO 8608 road by default (class C, 15 m/s, 200 m, seed 1).
+    #[arg(long, value_enum, default_value_t = ObjectiveArg::Bump)]
+    objective: ObjectiveArg,
+    #[command(flatten)]
+    road: RoadArgs,
+    /// End time, s (default 4, or the time to drive a profile road).
+    #[arg(long, allow_negative_numbers = true)]
+    t_end: Option<f64>,
+    #[command(flatten)]
+    solver: SolverArgs,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+}
+
+/// What `optimize` minimises.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum ObjectiveArg {
+    /// The paper's objective (Eq. 24): mean of (z̈_s/g)^2 + α (z̈_u/g)^2.
+    Bump,
+    /// ISO 2631-1 weighted RMS body acceleration a_w plus a dynamic-tire-load penalty.
+    Weighted,
+}
+
+#[derive(Debug, Args)]
+struct ComfortArgs {
+    #[command(flatten)]
+    gains: GainArgs,
+    #[command(flatten)]
+    road: RoadArgs,
+    /// End time, s (default: the time to drive the road).
+    #[arg(long, allow_negative_numbers = true)]
+    t_end: Option<f64>,
+    /// Output interval, s (at most 4 ms for the 100 Hz band limit of Wk).
+    #[arg(long, default_value_t = 1e-3, allow_negative_numbers = true)]
+    dt_out: f64,
+    /// ISO 2631-1 weighting of the body acceleration.
+    #[arg(long, default_value = "wk")]
+    weighting: String,
     #[command(flatten)]
     solver: SolverArgs,
     #[command(flatten)]
@@ -214,6 +256,7 @@ fn main() -> ExitCode {
         Command::Compare(a) => run_compare(a),
         Command::Verify(a) => run_verify(a),
         Command::Landscape(a) => run_landscape(a),
+        Command::Comfort(a) => run_comfort(a),
     };
     match result {
         Ok(()) | Err(CliError::ClosedPipe) => ExitCode::SUCCESS,
@@ -232,13 +275,19 @@ fn gains(g: &GainArgs) -> Result<Gains, CliError> {
     Gains::new(g.bs, g.bu).map_err(|e| usage(&e))
 }
 
+/// The end time: given, or the time to drive a profile road, or the paper's 4 s.
+fn end_time(t_end: Option<f64>, road: &qvm_core::RoadProfile) -> f64 {
+    t_end.or_else(|| road.duration()).unwrap_or(4.0)
+}
+
 fn run_simulate(a: SimulateArgs) -> Result<(), CliError> {
+    let road = a.road.road(RoadArg::DoubleBump)?;
     let config = SimulationConfig {
         system: a.system.into(),
         vehicle: a.vehicle.vehicle()?,
         gains: gains(&a.gains)?,
-        road: a.road.into(),
-        t_end: a.t_end,
+        t_end: end_time(a.t_end, &road),
+        road,
         dt_out: a.dt_out,
         solver: a.solver.options(),
         ..Default::default()
@@ -338,11 +387,26 @@ fn run_landscape(a: LandscapeArgs) -> Result<(), CliError> {
 }
 
 fn run_optimize(a: OptimizeArgs) -> Result<(), CliError> {
+    let (kind, default_road) = match a.objective {
+        ObjectiveArg::Bump => (ObjectiveKind::Bump, RoadArg::DoubleBump),
+        ObjectiveArg::Weighted => (ObjectiveKind::Weighted, RoadArg::Iso8608),
+    };
+    let mut road_args = a.road.clone();
+    if a.objective == ObjectiveArg::Weighted
+        && road_args.road.is_none()
+        && road_args.length == 500.0
+    {
+        // The weighted objective's default road: 200 m of class C at 15 m/s.
+        road_args.length = 200.0;
+    }
+    let road = road_args.road(default_road)?;
     let config = SimulationConfig {
         system: a.system.into(),
         vehicle: a.vehicle.vehicle()?,
         solver: a.solver.options(),
         alpha: a.alpha,
+        t_end: end_time(a.t_end, &road),
+        road,
         ..Default::default()
     }
     .validated()
@@ -392,8 +456,8 @@ fn run_optimize(a: OptimizeArgs) -> Result<(), CliError> {
             it.iteration, it.x[0], it.x[1], it.f
         ));
     };
-    let rows =
-        table2(&config, &starts, &bounds, &opts, Some(&mut observer)).map_err(|e| usage(&e))?;
+    let rows = optimize_gains(&config, kind, &starts, &bounds, &opts, Some(&mut observer))
+        .map_err(|e| usage(&e))?;
     bar.finish_and_clear();
     let mut out = CsvOut::stdout();
     if a.history {
@@ -527,6 +591,57 @@ fn run_compare(a: CompareArgs) -> Result<(), CliError> {
             flag(l.semi_active),
             String::new(),
             String::new(),
+        ])?;
+    }
+    out.finish()
+}
+
+fn run_comfort(a: ComfortArgs) -> Result<(), CliError> {
+    let weighting: qvm_core::comfort::Weighting = a
+        .weighting
+        .parse()
+        .map_err(|e: qvm_core::QvmError| CliError::Usage(format!("invalid --weighting: {e}")))?;
+    let road = a.road.road(RoadArg::Iso8608)?;
+    let config = SimulationConfig {
+        vehicle: a.vehicle.vehicle()?,
+        gains: gains(&a.gains)?,
+        t_end: end_time(a.t_end, &road),
+        road,
+        dt_out: a.dt_out,
+        solver: a.solver.options(),
+        ..Default::default()
+    }
+    .validated()
+    .map_err(|e| usage(&e))?;
+    weighting
+        .filter(&[], 1.0 / config.dt_out)
+        .map_err(|e| usage(&e))?;
+    // Inputs are valid from here on: what fails now is a run.
+    let rows = qvm_core::comfort::ride_comparison(&config, weighting)
+        .map_err(|e| CliError::Runtime(e.to_string()))?;
+    let mut out = CsvOut::stdout();
+    out.header(&[
+        "system",
+        "a_w_m_s2",
+        "vdv_m_s1_75",
+        "mtvv_m_s2",
+        "crest_factor",
+        "comfort_band",
+        "rms_dynamic_tire_load_N",
+        "dynamic_load_ratio",
+        "max_suspension_travel_m",
+    ])?;
+    for (system, m) in rows {
+        out.row(&[
+            system.name().to_string(),
+            fmt_f64(m.comfort.a_w),
+            fmt_f64(m.comfort.vdv),
+            fmt_f64(m.comfort.mtvv),
+            fmt_f64(m.comfort.crest_factor),
+            m.comfort.band.to_string(),
+            fmt_f64(m.rms_dynamic_tire_load),
+            fmt_f64(m.dynamic_load_ratio),
+            fmt_f64(m.max_suspension_travel),
         ])?;
     }
     out.finish()

@@ -307,3 +307,129 @@ fn landscape_header_rows_and_thread_independence() {
         .code(2)
         .stderr(predicate::str::contains("--bs-steps"));
 }
+
+#[test]
+fn iso_road_simulate_and_comfort() {
+    let out = stdout_of(&[
+        "simulate", "--road", "iso8608", "--class", "C", "--speed", "15", "--length", "60",
+        "--seed", "1", "--dt-out", "0.01",
+    ]);
+    let r = rows(&out);
+    assert_eq!(out.lines().next().unwrap(), SIM_HEADER);
+    // 60 m at 15 m/s: 4 s, so 401 samples.
+    assert_eq!(r.len(), 1 + 401);
+    let road: Vec<f64> = r[1..].iter().map(|x| x[1].parse().unwrap()).collect();
+    assert!(road.iter().any(|z| z.abs() > 1e-3));
+    let out = stdout_of(&["comfort", "--length", "100", "--seed", "3"]);
+    let r = rows(&out);
+    assert_eq!(
+        r[0],
+        [
+            "system",
+            "a_w_m_s2",
+            "vdv_m_s1_75",
+            "mtvv_m_s2",
+            "crest_factor",
+            "comfort_band",
+            "rms_dynamic_tire_load_N",
+            "dynamic_load_ratio",
+            "max_suspension_travel_m"
+        ]
+    );
+    let systems: Vec<&str> = r[1..].iter().map(|x| x[0].as_str()).collect();
+    assert_eq!(
+        systems,
+        ["passive-linear", "passive", "active", "semi-active"]
+    );
+    for x in &r[1..] {
+        let a_w: f64 = x[1].parse().unwrap();
+        let mtvv: f64 = x[3].parse().unwrap();
+        assert!(a_w > 0.0 && mtvv >= a_w);
+        assert!(x[5].contains("uncomfortable"));
+    }
+}
+
+#[test]
+fn measured_profile_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("road.csv");
+    let mut text = String::from("distance_m,height_m\n");
+    for i in 0..=100 {
+        let x = i as f64 * 0.5;
+        text.push_str(&format!("{x},{}\n", 0.02 * (x * 0.7).sin()));
+    }
+    std::fs::write(&path, text).unwrap();
+    let p = path.to_str().unwrap();
+    let out = stdout_of(&[
+        "simulate",
+        "--road",
+        "measured",
+        "--profile",
+        p,
+        "--speed",
+        "10",
+        "--dt-out",
+        "0.05",
+    ]);
+    let r = rows(&out);
+    // 50 m at 10 m/s: 5 s.
+    assert_eq!(r.len(), 1 + 101);
+    let z: f64 = r[21][1].parse().unwrap(); // t = 1 s, x = 10 m
+    assert!((z - 0.02 * (7.0f64).sin()).abs() < 1e-12);
+    std::fs::write(&path, "distance_m,height_m\n0,0\n1,abc\n").unwrap();
+    qvm()
+        .args(["simulate", "--road", "measured", "--profile", p])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("line 3"));
+}
+
+#[test]
+fn iso_usage_errors() {
+    let cases: &[(&[&str], &str)] = &[
+        (
+            &["simulate", "--road", "iso8608", "--class", "Z"],
+            "--class",
+        ),
+        (
+            &["simulate", "--road", "iso8608", "--speed", "-3"],
+            "--speed",
+        ),
+        (
+            &["simulate", "--road", "iso8608", "--n-min", "3"],
+            "--n-min",
+        ),
+        (&["simulate", "--road", "measured"], "--profile"),
+        (&["comfort", "--dt-out", "0.01"], "--dt-out"),
+        (&["comfort", "--weighting", "wx"], "--weighting"),
+    ];
+    for (args, flag) in cases {
+        qvm()
+            .args(*args)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(*flag));
+    }
+}
+
+#[test]
+fn optimize_weighted_objective() {
+    let out = stdout_of(&[
+        "optimize",
+        "--objective",
+        "weighted",
+        "--start",
+        "2500,1400",
+        "--length",
+        "80",
+    ]);
+    let r = rows(&out);
+    assert_eq!(r.len(), 2);
+    let (bs, bu, f): (f64, f64, f64) = (
+        r[1][2].parse().unwrap(),
+        r[1][3].parse().unwrap(),
+        r[1][4].parse().unwrap(),
+    );
+    assert!((0.0..=5000.0).contains(&bs) && (0.0..=2800.0).contains(&bu));
+    assert!(f > 0.0 && f < 2.0, "{f}");
+}

@@ -31,8 +31,10 @@
 //! ```
 
 pub mod batch;
+pub mod comfort;
 pub mod compare;
 pub mod error;
+pub mod iso;
 pub mod model;
 pub mod ode;
 pub mod optimize;

@@ -243,12 +243,27 @@ pub enum RoadProfile {
     Sine(Sine),
     /// One or more cosine bumps.
     Bumps(BumpSequence),
+    /// A height profile over distance (ISO 8608 random road or measured), shared cheaply.
+    Profile(std::sync::Arc<crate::iso::ProfileRoad>),
 }
 
 impl RoadProfile {
     /// The paper's double cosine bump.
     pub fn double_bump() -> Self {
         RoadProfile::Bumps(BumpSequence::paper())
+    }
+
+    /// A profile road.
+    pub fn profile(p: crate::iso::ProfileRoad) -> Self {
+        RoadProfile::Profile(std::sync::Arc::new(p))
+    }
+
+    /// The time the road takes to drive, when it has an end (profiles), s.
+    pub fn duration(&self) -> Option<f64> {
+        match self {
+            RoadProfile::Profile(p) => Some(p.duration()),
+            _ => None,
+        }
     }
 }
 
@@ -274,6 +289,7 @@ impl Road for RoadProfile {
             RoadProfile::Flat => 0.0,
             RoadProfile::Sine(s) => s.height(t),
             RoadProfile::Bumps(b) => b.height(t),
+            RoadProfile::Profile(p) => p.height(t),
         }
     }
     fn breakpoints(&self, t0: f64, t1: f64) -> Vec<f64> {
@@ -281,6 +297,7 @@ impl Road for RoadProfile {
             RoadProfile::Flat => Vec::new(),
             RoadProfile::Sine(s) => s.breakpoints(t0, t1),
             RoadProfile::Bumps(b) => b.breakpoints(t0, t1),
+            RoadProfile::Profile(p) => p.breakpoints(t0, t1),
         }
     }
 }
