@@ -212,6 +212,8 @@ def test_figures_command_writes_files(tmp_path):
         "fig15_vertical_tire_force.png",
         "comparison.png",
         "landscape.png",
+        "random_road.png",
+        "comfort.csv",
         "table2.csv",
         "compare.csv",
         "landscape.csv",

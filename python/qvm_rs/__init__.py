@@ -22,7 +22,7 @@ from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
 import numpy as np
 
 from . import _core
-from ._core import Bumps, CosineBump, DoubleBump, Flat, Road, Sine, Vehicle
+from ._core import Bumps, CosineBump, DoubleBump, Flat, Iso8608Road, ProfileRoad, Road, Sine, Vehicle
 
 __all__ = [
     "Vehicle",
@@ -32,6 +32,8 @@ __all__ = [
     "Bumps",
     "Sine",
     "Flat",
+    "Iso8608Road",
+    "ProfileRoad",
     "SimulationResult",
     "OptimizeResult",
     "simulate",
@@ -43,6 +45,10 @@ __all__ = [
     "compare",
     "verify",
     "linearisation",
+    "comfort",
+    "weighting_gain",
+    "weight",
+    "iso8608_class_limits",
     "SIGNALS",
     "SYSTEMS",
     "TABLE2_STARTS",
@@ -175,7 +181,7 @@ def _config(
     bu: float = 2512.0,
     road: Optional[Road] = None,
     vehicle: Optional[Vehicle] = None,
-    t_end: float = 4.0,
+    t_end: Optional[float] = None,
     dt_out: float = 1e-3,
     rtol: float = 1e-6,
     atol: float = 1e-9,
@@ -200,6 +206,9 @@ def _config(
                 f"y0 must have shape (4,) [z_s, z_u, dz_s/dt, dz_u/dt], got shape {arr.shape}"
             )
         y0 = [float(v) for v in arr]
+    if t_end is None:
+        duration = None if road is None else road.duration
+        t_end = 4.0 if duration is None else duration
     if isinstance(max_steps, bool) or int(max_steps) != max_steps or max_steps < 1:
         raise ValueError(f"max_steps must be a positive integer, got {max_steps!r}")
     return _core.config(
@@ -236,7 +245,8 @@ def simulate(system: str = "passive", **kwargs: Any) -> SimulationResult:
     vehicle : Vehicle, optional
         Default Table 1.
     t_end, dt_out : float
-        Horizon and output interval, s (default 4 and 1e-3).
+        Horizon and output interval, s (default: 4 s, or the time to drive a profile road such
+        as :class:`Iso8608Road`; 1 ms output).
     rtol, atol, max_step, first_step, max_steps
         Solver settings (scipy's meaning).
     breakpoints : bool
@@ -361,6 +371,7 @@ def optimize(
     initial_step: Optional[Sequence[float]] = None,
     max_iterations: int = 10_000,
     max_evaluations: int = 100_000,
+    objective: str = "bump",
     **kwargs: Any,
 ) -> OptimizeResult:
     """Hooke-Jeeves search of the skyhook gains ``(bs, bu)`` within ``bounds``.
@@ -368,6 +379,11 @@ def optimize(
     Stops when the improvement between successive base points is below ``f_tol`` (the paper's
     1e-9), when every step is below ``step_tol`` of its range, or at a cap (then
     ``success=False``). Extra keyword arguments go to the simulation (road, vehicle, rtol, ...).
+
+    ``objective="bump"`` minimises the paper's objective (Eq. 24); ``objective="weighted"``
+    minimises the ISO 2631-1 Wk-weighted RMS body acceleration plus the penalty
+    ``100 max(0, r - 1/3)^2`` on the RMS dynamic tire load over the static load ``r``, by default
+    on ``Iso8608Road("C", 15.0, 200.0, seed=1)``.
 
     Raises
     ------
@@ -384,6 +400,10 @@ def optimize(
     if s.shape != (2,):
         raise ValueError(f"start must be (bs, bu), got shape {s.shape}")
     lower, upper = _bounds(bounds)
+    if objective not in ("bump", "weighted"):
+        raise ValueError(f"unknown objective {objective!r}: expected 'bump' or 'weighted'")
+    if objective == "weighted" and kwargs.get("road") is None:
+        kwargs["road"] = Iso8608Road("C", 15.0, 200.0, 1)
     cfg = _config(system, alpha=alpha, **kwargs)
     d = _core.optimize(
         cfg,
@@ -396,6 +416,7 @@ def optimize(
         initial_step=None if initial_step is None else [float(v) for v in initial_step],
         max_iterations=int(max_iterations),
         max_evaluations=int(max_evaluations),
+        objective=objective,
     )
     return OptimizeResult(start=(float(s[0]), float(s[1])), **d)
 
@@ -438,3 +459,60 @@ def linearisation(system: str, *, bs: float = 841.0, bu: float = 2512.0, vehicle
     the spring and tire; the damper's linear part).
     """
     return _core.linearisation(system, bs=float(bs), bu=float(bu), vehicle=vehicle)
+
+
+def comfort(result: SimulationResult, weighting: str = "Wk") -> Dict[str, Any]:
+    """ISO 2631-1 ride comfort and road holding of a simulation.
+
+    The body acceleration is weighted causally with ``weighting`` (``"Wk"`` vertical,
+    ``"Wd"`` horizontal, ``"Wf"`` motion sickness); the result needs a uniform output grid of
+    at most 4 ms for Wk and Wd (their 100 Hz band limit).
+
+    Returns
+    -------
+    dict
+        ``a_w`` (m/s²), ``vdv`` (m/s^1.75), ``mtvv`` (m/s², 1 s running RMS), ``crest_factor``,
+        ``comfort_band`` (ISO 2631-1 Annex C), ``rms_dynamic_tire_load`` (N),
+        ``dynamic_load_ratio`` (over the static load) and ``max_suspension_travel`` (m).
+
+    Examples
+    --------
+    >>> r = simulate("semi-active", road=Iso8608Road("C", 15.0, 100.0, seed=2))
+    >>> m = comfort(r)
+    >>> 0.1 < m["a_w"] < 3.0
+    True
+    """
+    t = np.asarray(result.t)
+    if t.size < 3:
+        raise ValueError("result has too few samples for comfort metrics")
+    dt = float(t[1] - t[0])
+    n = t.size
+    # The last sample may sit at t_end off the grid: leave it out.
+    if not np.isclose(t[-1] - t[-2], dt, rtol=1e-6, atol=0.0):
+        n -= 1
+    if not np.allclose(np.diff(t[:n]), dt, rtol=1e-6, atol=0.0):
+        raise ValueError("result must be sampled on a uniform grid")
+    static = float(np.mean(result.contact_force[:n] + result.tire_force[:n]))
+    return _core.ride_metrics(
+        result.body_acceleration[:n].tolist(),
+        result.tire_force[:n].tolist(),
+        result.suspension_travel[:n].tolist(),
+        dt,
+        static,
+        weighting,
+    )
+
+
+def weighting_gain(weighting: str, f) -> np.ndarray:
+    """``|W(j 2 pi f)|`` of an ISO 2631-1 weighting (``"Wk"``, ``"Wd"``, ``"Wf"``) at ``f`` Hz."""
+    return _core.weighting_gain(weighting, np.atleast_1d(np.asarray(f, dtype=float)).tolist())
+
+
+def weight(signal, fs: float, weighting: str = "Wk") -> np.ndarray:
+    """Apply an ISO 2631-1 weighting causally to ``signal`` sampled at ``fs`` Hz."""
+    return _core.weight(np.asarray(signal, dtype=float).ravel().tolist(), float(fs), weighting)
+
+
+def iso8608_class_limits(road_class: str) -> Tuple[float, float, float]:
+    """``(lower, mean, upper)`` of ``Gd(n0)`` (m³) for an ISO 8608 class ``"A"``-``"H"``."""
+    return _core.iso8608_class_limits(road_class)

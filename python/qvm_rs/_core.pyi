@@ -33,7 +33,9 @@ class Vehicle:
     def to_dict(self) -> Dict[str, float]: ...
 
 class Road:
+    duration: Optional[float]
     def height(self, t: Sequence[float]) -> npt.NDArray[np.float64]: ...
+    def profile(self) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
     def breakpoints(self, t0: float, t1: float) -> List[float]: ...
 
 class CosineBump(Road):
@@ -66,6 +68,44 @@ class Sine(Road):
 
 class Flat(Road):
     def __init__(self) -> None: ...
+
+class Iso8608Road(Road):
+    rms_height: float
+    gd_n0: float
+    waviness: float
+    n_min: float
+    n_max: float
+    def __init__(
+        self,
+        road_class: str = "C",
+        speed: float = 15.0,
+        length: float = 500.0,
+        seed: int = 1,
+        *,
+        gd_n0: Optional[float] = None,
+        waviness: float = 2.0,
+        n_min: float = 0.011,
+        n_max: float = 2.83,
+        speed_end: Optional[float] = None,
+        harmonics: Optional[int] = None,
+    ) -> None: ...
+
+class ProfileRoad(Road):
+    def __init__(
+        self, distance: Sequence[float], height: Sequence[float], speed: float, speed_end: Optional[float] = None
+    ) -> None: ...
+
+def iso8608_class_limits(road_class: str) -> Tuple[float, float, float]: ...
+def weighting_gain(weighting: str, f: List[float]) -> npt.NDArray[np.float64]: ...
+def weight(signal: List[float], fs: float, weighting: str) -> npt.NDArray[np.float64]: ...
+def ride_metrics(
+    body_acceleration: List[float],
+    tire_force: List[float],
+    suspension_travel: List[float],
+    dt: float,
+    static_load: float,
+    weighting: str,
+) -> Dict[str, Any]: ...
 
 class Config: ...
 
@@ -106,6 +146,7 @@ def optimize(
     initial_step: Optional[List[float]] = None,
     max_iterations: int = 10_000,
     max_evaluations: int = 100_000,
+    objective: str = "bump",
 ) -> Dict[str, Any]: ...
 def compare_systems(config: Config) -> Tuple[List[Dict[str, Any]], List[Tuple[float, float]]]: ...
 def verify(rtols: List[float], vehicle: Optional[Vehicle] = None) -> List[Tuple[float, float, float, int]]: ...

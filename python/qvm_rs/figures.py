@@ -8,6 +8,8 @@ Files written to OUTDIR:
   comfort and safety limits of section 6 where they apply;
 * ``comparison.png``: the four panels side by side;
 * ``landscape.png``: the objective over (b_s, b_u) with the three Table 2 paths and optima;
+* ``random_road.png``: an ISO 8608 class C road's PSD against the class bands, and the
+  Wk-weighted body acceleration of the three systems on it (``comfort.csv``: ISO 2631-1 metrics);
 * ``table2.csv`` (qvm's optimum per start next to the paper's), ``compare.csv`` (section 6),
   ``landscape.csv`` (bs, bu, f).
 """
@@ -129,6 +131,34 @@ def write_all(
             w.writerow([row["signal"], row["bump"]]
                        + [_cell(row.get(k)) for k in ("passive", "active", "semi_active",
                                                       "active_reduction_pct", "semi_active_reduction_pct")])
+    written.append(path)
+
+    road = qvm_rs.Iso8608Road("C", 15.0, 200.0, seed=1)
+    iso_runs = {label: qvm_rs.simulate(name, bs=bs, bu=bu, road=road) for name, label in SYSTEM_LABELS}
+    fig, axes = plt.subplots(1, 2, figsize=(13, 4.5))
+    plotting.road_psd(road, ax=axes[0])
+    axes[0].set_title("ISO 8608 class C road, 200 m")
+    lines = []
+    for label, r in iso_runs.items():
+        m = qvm_rs.comfort(r)
+        aw = qvm_rs.weight(r.body_acceleration, 1.0 / (r.t[1] - r.t[0]), "Wk")
+        lines.append(axes[1].plot(r.t, aw, lw=0.8, label=f"{label}: a_w = {m['a_w']:.2f} m/s²")[0])
+    axes[1].set_xlabel("time [s]")
+    axes[1].set_ylabel("Wk-weighted body acceleration [m/s²]")
+    axes[1].set_title("class C at 15 m/s")
+    axes[1].legend(fontsize=8)
+    axes[1].grid(True, alpha=0.3)
+    written.append(_savefig(fig, os.path.join(outdir, "random_road.png")))
+
+    path = os.path.join(outdir, "comfort.csv")
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        keys = ["a_w", "vdv", "mtvv", "crest_factor", "comfort_band", "rms_dynamic_tire_load",
+                "dynamic_load_ratio", "max_suspension_travel"]
+        w.writerow(["system"] + keys)
+        for label, r in iso_runs.items():
+            m = qvm_rs.comfort(r)
+            w.writerow([label] + [m[k] if isinstance(m[k], str) else repr(float(m[k])) for k in keys])
     written.append(path)
 
     path = os.path.join(outdir, "landscape.csv")

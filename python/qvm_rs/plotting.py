@@ -7,7 +7,7 @@ from typing import Dict, List, Mapping, Optional, Sequence
 
 import numpy as np
 
-from . import PAPER_TABLE2, OptimizeResult, SimulationResult
+from . import PAPER_TABLE2, OptimizeResult, SimulationResult, iso8608_class_limits
 
 _LABELS = {
     "road": ("road height", "m"),
@@ -133,3 +133,49 @@ def road_profile(results: Mapping[str, SimulationResult], *, ax=None) -> List:
     ax.set_ylabel("road height z_r [m]")
     ax.grid(True, alpha=0.3)
     return lines
+
+
+def welch_psd(z: np.ndarray, fs: float, nperseg: int = 4096):
+    """One-sided Welch PSD (Hann window, 50 % overlap) of ``z`` sampled at ``fs``; returns
+    ``(frequency, psd)``. For a road profile sampled per metre this is ``Gd(n)`` in m³."""
+    z = np.asarray(z, dtype=float)
+    nperseg = int(min(nperseg, z.size))
+    if nperseg < 16:
+        raise ValueError("the signal is too short for a PSD estimate")
+    win = np.hanning(nperseg)
+    step = nperseg // 2
+    starts = range(0, z.size - nperseg + 1, step)
+    acc = np.zeros(nperseg // 2 + 1)
+    count = 0
+    for s0 in starts:
+        seg = z[s0 : s0 + nperseg]
+        seg = (seg - seg.mean()) * win
+        acc += np.abs(np.fft.rfft(seg)) ** 2
+        count += 1
+    psd = acc / count * 2.0 / (fs * np.sum(win**2))
+    psd[0] /= 2.0
+    if nperseg % 2 == 0:
+        psd[-1] /= 2.0
+    return np.fft.rfftfreq(nperseg, 1.0 / fs), psd
+
+
+def road_psd(road, *, ax=None, classes: Sequence[str] = ("A", "B", "C", "D", "E", "F", "G", "H"), nperseg: int = 4096) -> List:
+    """Welch PSD of a profile road (for example :class:`qvm_rs.Iso8608Road`) against the ISO
+    8608 class limits. Returns the artists."""
+    ax = _axes(ax)
+    x, z = road.profile()
+    dx = float(x[1] - x[0])
+    n, g = welch_psd(z, 1.0 / dx, nperseg=nperseg)
+    keep = (n > 0) & (g > 1e-9 * g.max())
+    artists = [ax.loglog(n[keep], g[keep], color="k", lw=1.0, label="realisation (Welch)")[0]]
+    band = np.logspace(np.log10(0.01), np.log10(10.0), 50)
+    for c in classes:
+        lo, mean, hi = iso8608_class_limits(c)
+        artists.append(ax.loglog(band, hi * (band / 0.1) ** -2, color="grey", lw=0.6, ls="--")[0])
+        artists.append(ax.text(7.0, mean * (7.0 / 0.1) ** -2, c, fontsize=8, color="grey", va="center"))
+    ax.set_xlim(0.01, 10.0)
+    ax.set_xlabel("spatial frequency n [cycles/m]")
+    ax.set_ylabel("displacement PSD Gd(n) [m³]")
+    ax.grid(True, which="both", alpha=0.2)
+    ax.legend(fontsize=8)
+    return artists

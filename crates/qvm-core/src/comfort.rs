@@ -299,25 +299,46 @@ pub fn ride_metrics(
     static_load: f64,
     weighting: Weighting,
 ) -> Result<RideMetrics> {
+    let column = |f: fn(&crate::Sample) -> f64| run.samples.iter().map(f).collect::<Vec<f64>>();
+    ride_metrics_of(
+        &column(|s| s.body_acceleration),
+        &column(|s| s.tire_force),
+        &column(|s| s.suspension_travel),
+        dt_out,
+        static_load,
+        weighting,
+    )
+}
+
+/// [`ride_metrics`] from the signals themselves (equal lengths, sampled every `dt_out`).
+pub fn ride_metrics_of(
+    body_acceleration: &[f64],
+    tire_force: &[f64],
+    suspension_travel: &[f64],
+    dt_out: f64,
+    static_load: f64,
+    weighting: Weighting,
+) -> Result<RideMetrics> {
     require_positive("dt_out", dt_out)?;
-    let acc: Vec<f64> = run.samples.iter().map(|s| s.body_acceleration).collect();
-    let comfort = assess(&acc, 1.0 / dt_out, weighting)?;
-    let n = run.samples.len().max(1) as f64;
-    let rms_ft = (run
-        .samples
-        .iter()
-        .map(|s| s.tire_force * s.tire_force)
-        .sum::<f64>()
-        / n)
-        .sqrt();
+    require_positive("static_load", static_load)?;
+    if tire_force.len() != body_acceleration.len()
+        || suspension_travel.len() != body_acceleration.len()
+    {
+        return Err(QvmError::Inconsistent {
+            field: "signals".into(),
+            reason: "body acceleration, tire force and suspension travel need equal lengths".into(),
+        });
+    }
+    let comfort = assess(body_acceleration, 1.0 / dt_out, weighting)?;
+    let n = tire_force.len().max(1) as f64;
+    let rms_ft = (tire_force.iter().map(|f| f * f).sum::<f64>() / n).sqrt();
     Ok(RideMetrics {
         comfort,
         rms_dynamic_tire_load: rms_ft,
         dynamic_load_ratio: rms_ft / static_load,
-        max_suspension_travel: run
-            .samples
+        max_suspension_travel: suspension_travel
             .iter()
-            .map(|s| s.suspension_travel.abs())
+            .map(|v| v.abs())
             .fold(0.0, f64::max),
     })
 }

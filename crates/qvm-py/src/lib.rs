@@ -10,8 +10,12 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use pyo3::{PyClass, PyClassInitializer};
 use qvm_core::batch::objective_grid;
+use qvm_core::comfort::Weighting;
 use qvm_core::compare::{compare, Statistic};
-use qvm_core::optimize::{gain_objective, hooke_jeeves, Bounds, HookeJeevesOptions, TABLE2_STARTS};
+use qvm_core::iso::{Iso8608, ProfileRoad, RoadClass};
+use qvm_core::optimize::{
+    gain_objective_kind, hooke_jeeves, Bounds, HookeJeevesOptions, ObjectiveKind, TABLE2_STARTS,
+};
 use qvm_core::road::{BumpSequence, CosineBump, Road, RoadProfile, Sine};
 use qvm_core::verification::sine_verification;
 use qvm_core::{
@@ -106,6 +110,28 @@ impl PyRoad {
     /// Instants in (t0, t1) where the road's formula changes.
     fn breakpoints(&self, t0: f64, t1: f64) -> Vec<f64> {
         self.inner.breakpoints(t0, t1)
+    }
+
+    /// Time to drive a profile road, s; None for roads without an end.
+    #[getter]
+    fn duration(&self) -> Option<f64> {
+        self.inner.duration()
+    }
+
+    /// The knots (distance, height) of a profile road, m.
+    fn profile<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
+        match &self.inner {
+            RoadProfile::Profile(p) => {
+                let (x, z) = p.samples();
+                Ok((x.to_vec().into_pyarray(py), z.to_vec().into_pyarray(py)))
+            }
+            _ => Err(PyValueError::new_err(
+                "only profile roads (Iso8608Road, ProfileRoad) have a distance profile",
+            )),
+        }
     }
 
     fn __repr__(&self) -> String {
@@ -210,6 +236,153 @@ impl PySine {
         let s = Sine::new(amplitude, omega, phase).map_err(value_error)?;
         Ok(road_subclass(PySine, RoadProfile::Sine(s)))
     }
+}
+
+/// An ISO 8608 random road of class A-H (or explicit gd_n0, m^3) driven at `speed` m/s.
+#[pyclass(name = "Iso8608Road", module = "qvm_rs", extends = PyRoad, frozen)]
+struct PyIso8608Road {
+    #[pyo3(get)]
+    rms_height: f64,
+    #[pyo3(get)]
+    gd_n0: f64,
+    #[pyo3(get)]
+    waviness: f64,
+    #[pyo3(get)]
+    n_min: f64,
+    #[pyo3(get)]
+    n_max: f64,
+}
+
+#[pymethods]
+impl PyIso8608Road {
+    #[new]
+    #[pyo3(signature = (road_class="C", speed=15.0, length=500.0, seed=1, *, gd_n0=None,
+        waviness=2.0, n_min=0.011, n_max=2.83, speed_end=None, harmonics=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        road_class: &str,
+        speed: f64,
+        length: f64,
+        seed: u64,
+        gd_n0: Option<f64>,
+        waviness: f64,
+        n_min: f64,
+        n_max: f64,
+        speed_end: Option<f64>,
+        harmonics: Option<usize>,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        let class: RoadClass = road_class.parse().map_err(value_error)?;
+        let spec = Iso8608 {
+            gd_n0: gd_n0.unwrap_or(class.gd_n0()),
+            waviness,
+            n_min,
+            n_max,
+            speed_end,
+            harmonics,
+            ..Iso8608::class(class, speed, length, seed)
+        };
+        let profile = spec.profile().map_err(value_error)?;
+        let me = PyIso8608Road {
+            rms_height: spec.rms_height(),
+            gd_n0: spec.gd_n0,
+            waviness: spec.waviness,
+            n_min: spec.n_min,
+            n_max: spec.n_max,
+        };
+        Ok(road_subclass(me, RoadProfile::profile(profile)))
+    }
+}
+
+/// A measured profile (distances in m, strictly increasing; heights in m), driven at `speed`.
+#[pyclass(name = "ProfileRoad", module = "qvm_rs", extends = PyRoad, frozen)]
+struct PyProfileRoad;
+
+#[pymethods]
+impl PyProfileRoad {
+    #[new]
+    #[pyo3(signature = (distance, height, speed, speed_end=None))]
+    fn new(
+        distance: Vec<f64>,
+        height: Vec<f64>,
+        speed: f64,
+        speed_end: Option<f64>,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        let p =
+            ProfileRoad::from_samples(distance, height, speed, speed_end).map_err(value_error)?;
+        Ok(road_subclass(PyProfileRoad, RoadProfile::profile(p)))
+    }
+}
+
+/// The class limits (lower, upper) of Gd(n0) of an ISO 8608 class, m^3.
+#[pyfunction]
+fn iso8608_class_limits(road_class: &str) -> PyResult<(f64, f64, f64)> {
+    let c: RoadClass = road_class.parse().map_err(value_error)?;
+    let (lo, hi) = c.limits();
+    Ok((lo, c.gd_n0(), hi))
+}
+
+fn weighting_of(name: &str) -> PyResult<Weighting> {
+    name.parse().map_err(value_error)
+}
+
+/// |W(j 2 pi f)| of an ISO 2631-1 weighting at each frequency (Hz).
+#[pyfunction]
+fn weighting_gain<'py>(
+    py: Python<'py>,
+    weighting: &str,
+    f: Vec<f64>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let w = weighting_of(weighting)?;
+    Ok(f.iter()
+        .map(|&x| w.gain(x))
+        .collect::<Vec<f64>>()
+        .into_pyarray(py))
+}
+
+/// The weighting applied causally to a signal sampled at fs Hz.
+#[pyfunction]
+fn weight<'py>(
+    py: Python<'py>,
+    signal: Vec<f64>,
+    fs: f64,
+    weighting: &str,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let w = weighting_of(weighting)?;
+    Ok(w.filter(&signal, fs).map_err(value_error)?.into_pyarray(py))
+}
+
+/// Comfort and road-holding metrics of sampled signals (a dict).
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+fn ride_metrics<'py>(
+    py: Python<'py>,
+    body_acceleration: Vec<f64>,
+    tire_force: Vec<f64>,
+    suspension_travel: Vec<f64>,
+    dt: f64,
+    static_load: f64,
+    weighting: &str,
+) -> PyResult<Bound<'py, PyDict>> {
+    let w = weighting_of(weighting)?;
+    let m = qvm_core::comfort::ride_metrics_of(
+        &body_acceleration,
+        &tire_force,
+        &suspension_travel,
+        dt,
+        static_load,
+        w,
+    )
+    .map_err(value_error)?;
+    let d = PyDict::new(py);
+    d.set_item("a_w", m.comfort.a_w)?;
+    d.set_item("vdv", m.comfort.vdv)?;
+    d.set_item("mtvv", m.comfort.mtvv)?;
+    d.set_item("crest_factor", m.comfort.crest_factor)?;
+    d.set_item("comfort_band", m.comfort.band)?;
+    d.set_item("rms_dynamic_tire_load", m.rms_dynamic_tire_load)?;
+    d.set_item("dynamic_load_ratio", m.dynamic_load_ratio)?;
+    d.set_item("max_suspension_travel", m.max_suspension_travel)?;
+    Ok(d)
 }
 
 /// A flat road.
@@ -445,7 +618,7 @@ fn grid<'py>(
 /// Hooke-Jeeves over (bs, bu) for the configuration's system; returns a dict.
 #[pyfunction]
 #[pyo3(signature = (config, start, lower, upper, *, f_tol=1e-9, step_tol=1e-6, shrink=0.5,
-    initial_step=None, max_iterations=10_000, max_evaluations=100_000))]
+    initial_step=None, max_iterations=10_000, max_evaluations=100_000, objective="bump"))]
 #[allow(clippy::too_many_arguments)]
 fn optimize<'py>(
     py: Python<'py>,
@@ -459,8 +632,15 @@ fn optimize<'py>(
     initial_step: Option<Vec<f64>>,
     max_iterations: usize,
     max_evaluations: usize,
+    objective: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let kind: ObjectiveKind = objective.parse().map_err(value_error)?;
     let cfg = config.inner.clone();
+    if kind == ObjectiveKind::Weighted {
+        Weighting::Wk
+            .filter(&[], 1.0 / cfg.dt_out)
+            .map_err(value_error)?;
+    }
     if !cfg.system.uses_gains() {
         return Err(PyValueError::new_err(format!(
             "system '{}' has no gains to optimise: use 'active' or 'semi-active'",
@@ -484,7 +664,7 @@ fn optimize<'py>(
     };
     let r = py
         .detach(move || {
-            let f = gain_objective(&cfg);
+            let f = gain_objective_kind(&cfg, kind);
             let mut obj = |x: &[f64]| f(x);
             hooke_jeeves(&mut obj, &start, &bounds, &opts, None)
         })
@@ -599,6 +779,12 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyBumps>()?;
     m.add_class::<PySine>()?;
     m.add_class::<PyFlat>()?;
+    m.add_class::<PyIso8608Road>()?;
+    m.add_class::<PyProfileRoad>()?;
+    m.add_function(wrap_pyfunction!(iso8608_class_limits, m)?)?;
+    m.add_function(wrap_pyfunction!(weighting_gain, m)?)?;
+    m.add_function(wrap_pyfunction!(weight, m)?)?;
+    m.add_function(wrap_pyfunction!(ride_metrics, m)?)?;
     m.add_class::<PyConfig>()?;
     m.add_function(wrap_pyfunction!(config, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
