@@ -213,6 +213,7 @@ def test_figures_command_writes_files(tmp_path):
         "comparison.png",
         "landscape.png",
         "random_road.png",
+        "bode.png",
         "comfort.csv",
         "table2.csv",
         "compare.csv",
@@ -248,3 +249,20 @@ def test_plot_helpers_return_what_they_drew():
     with pytest.raises(ValueError, match="shape"):
         plotting.landscape(bs, bu, np.zeros((3, 4)), ax=ax)
     plt.close("all")
+
+
+def test_frequency_response_matches_the_linearisation():
+    f = np.array([0.3, 1.0, 4.0, 12.0])
+    r = qvm_rs.frequency_response("active", f, bs=1000.0, bu=2000.0)
+    A, b = qvm_rs.linearisation("active", bs=1000.0, bu=2000.0)
+    for k, fk in enumerate(f):
+        x = np.linalg.solve(2j * np.pi * fk * np.eye(4) - A, b)
+        assert r["body_displacement"][k] == pytest.approx(x[0], rel=1e-10)
+        assert r["suspension_travel"][k] == pytest.approx(x[0] - x[1], rel=1e-10)
+    assert r["body_displacement"].dtype == np.complex128
+    (f1, z1), (f2, z2) = r["modes"]
+    assert f1 < f2 and z1 > 0 and z2 > 0
+    eig = np.linalg.eigvals(A)
+    assert sorted(np.abs(eig) / (2 * np.pi))[0] == pytest.approx(f1, rel=1e-9)
+    with pytest.raises(ValueError, match="frequency"):
+        qvm_rs.frequency_response("semi-active")

@@ -46,6 +46,7 @@ __all__ = [
     "verify",
     "linearisation",
     "comfort",
+    "frequency_response",
     "weighting_gain",
     "weight",
     "iso8608_class_limits",
@@ -516,3 +517,31 @@ def weight(signal, fs: float, weighting: str = "Wk") -> np.ndarray:
 def iso8608_class_limits(road_class: str) -> Tuple[float, float, float]:
     """``(lower, mean, upper)`` of ``Gd(n0)`` (m³) for an ISO 8608 class ``"A"``-``"H"``."""
     return _core.iso8608_class_limits(road_class)
+
+
+def frequency_response(
+    system: str = "passive-linear",
+    f=None,
+    *,
+    bs: float = 841.0,
+    bu: float = 2512.0,
+    vehicle: Optional[Vehicle] = None,
+) -> Dict[str, Any]:
+    """Frequency response from the road of ``"passive-linear"`` or ``"active"`` (the active law
+    with the linear parts of the spring and tire).
+
+    Returns a dict with ``f`` (Hz), the complex responses ``body_displacement``,
+    ``body_acceleration`` (1/s²), ``suspension_travel`` and ``tire_force`` (N/m) per unit road
+    height, and ``modes``: ``[(natural frequency Hz, damping ratio)]`` for body bounce and
+    wheel hop.
+
+    Examples
+    --------
+    >>> r = frequency_response("passive-linear", [0.01])
+    >>> round(abs(r["body_displacement"][0]), 3)
+    1.0
+    """
+    freqs = np.logspace(-1, np.log10(50.0), 200) if f is None else np.atleast_1d(np.asarray(f, dtype=float))
+    if freqs.ndim != 1:
+        raise ValueError("f must be one-dimensional")
+    return _core.frequency_response(system, freqs.tolist(), bs=float(bs), bu=float(bu), vehicle=vehicle)

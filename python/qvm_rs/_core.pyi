@@ -153,3 +153,6 @@ def verify(rtols: List[float], vehicle: Optional[Vehicle] = None) -> List[Tuple[
 def linearisation(
     system: str, *, bs: float = 841.0, bu: float = 2512.0, vehicle: Optional[Vehicle] = None
 ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+def frequency_response(
+    system: str, f: List[float], *, bs: float = 841.0, bu: float = 2512.0, vehicle: Optional[Vehicle] = None
+) -> Dict[str, Any]: ...

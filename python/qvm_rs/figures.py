@@ -8,6 +8,7 @@ Files written to OUTDIR:
   comfort and safety limits of section 6 where they apply;
 * ``comparison.png``: the four panels side by side;
 * ``landscape.png``: the objective over (b_s, b_u) with the three Table 2 paths and optima;
+* ``bode.png``: frequency response of the passive linear and active models;
 * ``random_road.png``: an ISO 8608 class C road's PSD against the class bands, and the
   Wk-weighted body acceleration of the three systems on it (``comfort.csv``: ISO 2631-1 metrics);
 * ``table2.csv`` (qvm's optimum per start next to the paper's), ``compare.csv`` (section 6),
@@ -149,6 +150,17 @@ def write_all(
     axes[1].legend(fontsize=8)
     axes[1].grid(True, alpha=0.3)
     written.append(_savefig(fig, os.path.join(outdir, "random_road.png")))
+
+    responses = {
+        "passive linear": qvm_rs.frequency_response("passive-linear"),
+        f"active (b_s {bs:g}, b_u {bu:g})": qvm_rs.frequency_response("active", bs=bs, bu=bu),
+    }
+    fig, axes = plt.subplots(2, 2, figsize=(12, 7), sharex=True)
+    plotting.bode(responses, "body_acceleration", axes=axes[:, 0])
+    plotting.bode(responses, "tire_force", axes=axes[:, 1])
+    axes[0, 0].set_title("body acceleration per unit road height")
+    axes[0, 1].set_title("dynamic tire force per unit road height")
+    written.append(_savefig(fig, os.path.join(outdir, "bode.png")))
 
     path = os.path.join(outdir, "comfort.csv")
     with open(path, "w", newline="") as fh:

@@ -179,3 +179,25 @@ def road_psd(road, *, ax=None, classes: Sequence[str] = ("A", "B", "C", "D", "E"
     ax.grid(True, which="both", alpha=0.2)
     ax.legend(fontsize=8)
     return artists
+
+
+def bode(responses: Mapping[str, dict], signal: str = "body_acceleration", *, axes=None) -> List:
+    """Bode plot (gain and phase against frequency) of ``signal`` for several
+    :func:`qvm_rs.frequency_response` results. ``axes`` is a pair (gain, phase) or None."""
+    if axes is None:
+        import matplotlib.pyplot as plt
+
+        _, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    gain_ax, phase_ax = axes
+    lines = []
+    for label, r in responses.items():
+        h = np.asarray(r[signal])
+        lines.append(gain_ax.loglog(r["f"], np.abs(h), label=label)[0])
+        lines.append(phase_ax.semilogx(r["f"], np.degrees(np.angle(h)), label=label)[0])
+    gain_ax.set_ylabel(f"|{signal} / z_r|")
+    phase_ax.set_ylabel("phase [deg]")
+    phase_ax.set_xlabel("frequency [Hz]")
+    for ax in axes:
+        ax.grid(True, which="both", alpha=0.3)
+    gain_ax.legend()
+    return lines

@@ -433,3 +433,34 @@ fn optimize_weighted_objective() {
     assert!((0.0..=5000.0).contains(&bs) && (0.0..=2800.0).contains(&bu));
     assert!(f > 0.0 && f < 2.0, "{f}");
 }
+
+#[test]
+fn frequency_response_rows_and_modes() {
+    let assert = qvm()
+        .args([
+            "frequency",
+            "--points",
+            "5",
+            "--f-min",
+            "0.01",
+            "--f-max",
+            "100",
+        ])
+        .assert()
+        .success()
+        .stderr(predicate::str::contains("body bounce: natural frequency"))
+        .stderr(predicate::str::contains("wheel hop"));
+    let out = String::from_utf8(assert.get_output().stdout.clone()).unwrap();
+    let r = rows(&out);
+    assert_eq!(r[0].len(), 9);
+    assert_eq!(r[0][0], "f_Hz");
+    assert_eq!(r.len(), 6);
+    // At 0.01 Hz the body follows the road: gain 1, phase 0.
+    let g: f64 = r[1][1].parse().unwrap();
+    assert!((g - 1.0).abs() < 1e-3);
+    qvm()
+        .args(["frequency", "--f-min", "10", "--f-max", "1"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--f-min"));
+}

@@ -34,6 +34,7 @@ pub mod batch;
 pub mod comfort;
 pub mod compare;
 pub mod error;
+pub mod frequency;
 pub mod iso;
 pub mod model;
 pub mod ode;

@@ -770,6 +770,49 @@ fn linearisation<'py>(
     ))
 }
 
+/// Frequency response of a linear system at `f` (Hz): a dict of complex arrays and the modes.
+#[pyfunction]
+#[pyo3(signature = (system, f, *, bs=841.0, bu=2512.0, vehicle=None))]
+fn frequency_response<'py>(
+    py: Python<'py>,
+    system: &str,
+    f: Vec<f64>,
+    bs: f64,
+    bu: f64,
+    vehicle: Option<PyRef<'_, PyVehicle>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let kind: SystemKind = system.parse().map_err(value_error)?;
+    let v = vehicle.map_or_else(Vehicle::paper, |v| v.inner);
+    let g = Gains { bs, bu };
+    let rows = qvm_core::frequency::frequency_response(kind, &v, g, &f).map_err(value_error)?;
+    let d = PyDict::new(py);
+    d.set_item("f", f.clone().into_pyarray(py))?;
+    let col = |get: fn(&qvm_core::frequency::FrequencyPoint) -> qvm_core::frequency::Complex64| {
+        // nalgebra and numpy share num-complex: the values cross as complex128.
+        rows.iter().map(get).collect::<Vec<numpy::Complex64>>()
+    };
+    d.set_item(
+        "body_displacement",
+        col(|p| p.body_displacement).into_pyarray(py),
+    )?;
+    d.set_item(
+        "body_acceleration",
+        col(|p| p.body_acceleration).into_pyarray(py),
+    )?;
+    d.set_item(
+        "suspension_travel",
+        col(|p| p.suspension_travel).into_pyarray(py),
+    )?;
+    d.set_item("tire_force", col(|p| p.tire_force).into_pyarray(py))?;
+    let modes = qvm_core::frequency::modes(kind, &v, g).map_err(value_error)?;
+    let m: Vec<(f64, f64)> = modes
+        .iter()
+        .map(|m| (m.natural_frequency, m.damping_ratio))
+        .collect();
+    d.set_item("modes", m)?;
+    Ok(d)
+}
+
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyVehicle>()?;
@@ -785,6 +828,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(weighting_gain, m)?)?;
     m.add_function(wrap_pyfunction!(weight, m)?)?;
     m.add_function(wrap_pyfunction!(ride_metrics, m)?)?;
+    m.add_function(wrap_pyfunction!(frequency_response, m)?)?;
     m.add_class::<PyConfig>()?;
     m.add_function(wrap_pyfunction!(config, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
