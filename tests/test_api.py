@@ -266,3 +266,17 @@ def test_frequency_response_matches_the_linearisation():
     assert sorted(np.abs(eig) / (2 * np.pi))[0] == pytest.approx(f1, rel=1e-9)
     with pytest.raises(ValueError, match="frequency"):
         qvm_rs.frequency_response("semi-active")
+
+
+def test_unilateral_tire_lifts_off_where_the_bilateral_one_pulls():
+    bil = qvm_rs.simulate("passive-linear")
+    uni = qvm_rs.simulate("passive-linear", tire_contact="unilateral")
+    assert uni.success
+    assert bil.contact_loss["episodes"] == 2 and np.any(bil.contact_force < 0)
+    assert uni.airborne["episodes"] >= 1 and uni.contact_loss["episodes"] == 0
+    assert uni.airborne["first_time"] == pytest.approx(bil.contact_loss["first_time"], abs=1e-6)
+    assert np.all(uni.contact_force >= 0)
+    flying = uni.contact_force == 0
+    assert flying.sum() > 10
+    with pytest.raises(ValueError, match="tire contact"):
+        qvm_rs.simulate(tire_contact="sticky")

@@ -129,6 +129,7 @@ class SimulationResult:
     slides: int
     sliding_time: float
     contact_loss: Dict[str, Any]
+    airborne: Dict[str, Any]
     objective: float
     system: str = ""
     y: np.ndarray = field(repr=False, default=None)  # type: ignore[assignment]
@@ -140,12 +141,18 @@ class SimulationResult:
             "total_time": d.pop("contact_loss_time"),
             "first_time": d.pop("contact_loss_first_time"),
         }
+        airborne = {
+            "episodes": d.pop("airborne_episodes"),
+            "total_time": d.pop("airborne_time"),
+            "longest": d.pop("airborne_longest"),
+            "first_time": d.pop("airborne_first_time"),
+        }
         y = np.ascontiguousarray(
             np.vstack(
                 [d["body_displacement"], d["wheel_displacement"], d["body_velocity"], d["wheel_velocity"]]
             )
         )
-        return cls(contact_loss=loss, system=system, y=y, **d)
+        return cls(contact_loss=loss, airborne=airborne, system=system, y=y, **d)
 
     def to_pandas(self):
         """The signals as a ``pandas.DataFrame`` indexed by nothing (column ``t`` first).
@@ -193,6 +200,7 @@ def _config(
     y0: Optional[Sequence[float]] = None,
     alpha: float = 5.0,
     controller: str = "integral",
+    tire_contact: str = "bilateral",
 ) -> "_core.Config":
     if not isinstance(system, str):
         raise ValueError(f"system must be a name such as 'passive', got {system!r}")
@@ -229,6 +237,7 @@ def _config(
         y0=y0,
         alpha=float(alpha),
         controller=controller,
+        tire_contact=tire_contact,
     )
 
 
@@ -259,6 +268,10 @@ def simulate(system: str = "passive", **kwargs: Any) -> SimulationResult:
         Weight of the wheel acceleration in ``objective``.
     controller : {"integral", "pi"}
         scipy's step-size controller (default) or the Lund-stabilised PI controller.
+    tire_contact : {"bilateral", "unilateral"}
+        The paper's tire, which can pull (``F_z < 0`` is reported in ``contact_loss``), or a
+        tire that cannot: the wheel leaves the road and flies until it touches down
+        (reported in ``airborne``).
 
     Returns
     -------

@@ -137,6 +137,19 @@ struct SimulateArgs {
     /// Print solver statistics on stderr.
     #[arg(long)]
     stats: bool,
+    /// bilateral: the paper's tire, which can pull (F_z < 0 is reported); unilateral: the
+    /// wheel leaves the road when F_z would turn negative and flies until it touches down.
+    #[arg(long, value_enum, default_value_t = TireArg::Bilateral)]
+    tire_contact: TireArg,
+}
+
+/// Tire contact.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum TireArg {
+    /// The paper's tire.
+    Bilateral,
+    /// The tire cannot pull.
+    Unilateral,
 }
 
 #[derive(Debug, Args)]
@@ -322,6 +335,10 @@ fn run_simulate(a: SimulateArgs) -> Result<(), CliError> {
         road,
         dt_out: a.dt_out,
         solver: a.solver.options(),
+        tire_contact: match a.tire_contact {
+            TireArg::Bilateral => qvm_core::TireContact::Bilateral,
+            TireArg::Unilateral => qvm_core::TireContact::Unilateral,
+        },
         ..Default::default()
     }
     .validated()
@@ -342,6 +359,14 @@ fn run_simulate(a: SimulateArgs) -> Result<(), CliError> {
             fmt_f64(summary.sliding_time),
             fmt_f64(summary.contact_loss.total_time)
         );
+        if a.tire_contact == TireArg::Unilateral {
+            eprintln!(
+                "airborne={} airborne_s={} longest_flight_s={}",
+                summary.airborne.episodes,
+                fmt_f64(summary.airborne.total_time),
+                fmt_f64(summary.airborne.longest)
+            );
+        }
     }
     if summary.contact_loss.episodes > 0 {
         eprintln!(

@@ -464,3 +464,25 @@ fn frequency_response_rows_and_modes() {
         .code(2)
         .stderr(predicate::str::contains("--f-min"));
 }
+
+#[test]
+fn unilateral_tire_flag() {
+    qvm()
+        .args([
+            "simulate",
+            "--system",
+            "passive-linear",
+            "--tire-contact",
+            "unilateral",
+            "--stats",
+        ])
+        .assert()
+        .success()
+        .stderr(
+            predicate::str::is_match(
+                r"airborne=[1-9]\d* airborne_s=0\.\d+ longest_flight_s=0\.\d+",
+            )
+            .unwrap(),
+        )
+        .stderr(predicate::str::contains("contact_loss_s=0.0"));
+}

@@ -45,7 +45,7 @@ pub mod vehicle;
 pub mod verification;
 
 pub use error::{QvmError, Result};
-pub use model::{Gains, Mode, SystemKind};
+pub use model::{Device, Gains, Mode, SystemKind, TireContact};
 pub use ode::{SolverOptions, SolverStatus, StepController};
 pub use road::RoadProfile;
 pub use simulate::{

@@ -151,10 +151,10 @@ impl Gains {
     }
 }
 
-/// The discrete mode of the model.
+/// The state of the device (damper or actuator).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Mode {
-    /// A system without switching.
+pub enum Device {
+    /// A device without switching (passive damper, active actuator).
     Smooth,
     /// Semi-active high state: the device produces `F_a`.
     On,
@@ -164,12 +164,61 @@ pub enum Mode {
     Sliding,
 }
 
+/// The discrete mode of the model: the device state and, with a unilateral tire, whether the
+/// wheel is in the air.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Mode {
+    /// The device state.
+    pub device: Device,
+    /// The wheel has left the road (unilateral tire only).
+    pub airborne: bool,
+}
+
+impl Mode {
+    /// A smooth device with the wheel on the road.
+    pub const SMOOTH: Mode = Mode {
+        device: Device::Smooth,
+        airborne: false,
+    };
+
+    fn with(self, device: Device) -> Mode {
+        Mode { device, ..self }
+    }
+}
+
+/// How the tire meets the road.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TireContact {
+    /// The paper's tire: it can pull on the road (`F_z < 0` is reported as contact loss).
+    #[default]
+    Bilateral,
+    /// The tire cannot pull: when `F_z` would drop below zero the wheel leaves the road and
+    /// flies (no tire force) until the tire touches down again at its free length.
+    Unilateral,
+}
+
+impl std::str::FromStr for TireContact {
+    type Err = QvmError;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "bilateral" => Ok(TireContact::Bilateral),
+            "unilateral" => Ok(TireContact::Unilateral),
+            _ => Err(QvmError::UnknownName {
+                kind: "tire contact".into(),
+                name: s.into(),
+                expected: "bilateral, unilateral".into(),
+            }),
+        }
+    }
+}
+
 /// All forces at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Forces {
     /// Spring force `F_s`, N.
     pub spring: f64,
-    /// Dynamic tire force `F_t`, N.
+    /// Dynamic tire force `F_t`, N (`g (m_s + m_u)` while the wheel flies, so that the
+    /// contact force `F_z = g (m_s + m_u) - F_t` is zero).
     pub tire: f64,
     /// Device force on the body `D`, N (the wheel gets `-D`).
     pub device: f64,
@@ -182,7 +231,7 @@ pub struct Forces {
 /// ```
 /// use qvm_core::{model::QuarterCar, road::Flat, Gains, SystemKind, Vehicle};
 /// let car = QuarterCar::new(SystemKind::Passive, Vehicle::paper(), Gains::paper_best(), &Flat);
-/// let f = car.forces(0.0, &[0.01, 0.0, 0.0, 0.0].into(), qvm_core::Mode::Smooth);
+/// let f = car.forces(0.0, &[0.01, 0.0, 0.0, 0.0].into(), qvm_core::Mode::SMOOTH);
 /// assert!((f.spring - (15302.0 * 0.01 + 2728.0 * 1e-6)).abs() < 1e-12);
 /// ```
 #[derive(Clone, Copy)]
@@ -197,18 +246,57 @@ pub struct QuarterCar<'r, R: Road + ?Sized> {
     pub road: &'r R,
     /// The weight `α` of the wheel acceleration in the objective (Eq. 24).
     pub alpha: f64,
+    /// Bilateral (the paper's) or unilateral tire.
+    pub tire_contact: TireContact,
+    /// Tire deflection `δ0` at which the dynamic tire force equals the static load (the
+    /// tire's free length), m.
+    pub liftoff_deflection: f64,
 }
 
 impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
     /// A model with the objective weight `α = 5`.
     pub fn new(kind: SystemKind, vehicle: Vehicle, gains: Gains, road: &'r R) -> Self {
-        QuarterCar {
+        let mut car = QuarterCar {
             kind,
             vehicle,
             gains,
             road,
             alpha: 5.0,
+            tire_contact: TireContact::Bilateral,
+            liftoff_deflection: 0.0,
+        };
+        car.liftoff_deflection = car.free_length_deflection();
+        car
+    }
+
+    /// With a unilateral or bilateral tire.
+    pub fn with_tire_contact(mut self, contact: TireContact) -> Self {
+        self.tire_contact = contact;
+        self
+    }
+
+    /// Solve `F_t(δ0) = g (m_s + m_u)` by Newton's method from the linear estimate.
+    fn free_length_deflection(&self) -> f64 {
+        let load = self.vehicle.static_tire_load();
+        let v = &self.vehicle;
+        let k = if self.kind == SystemKind::PassiveLinear {
+            v.kt
+        } else {
+            v.kt1
+        };
+        let mut d = load / k;
+        for _ in 0..50 {
+            let slope = match self.kind {
+                SystemKind::PassiveLinear => v.kt,
+                _ => v.kt1 + 2.0 * v.kt2 * d - 3.0 * v.kt3 * d * d,
+            };
+            let step = (self.tire_force(d) - load) / slope;
+            d -= step;
+            if step.abs() <= 1e-15 * d.abs() {
+                break;
+            }
         }
+        d
     }
 
     /// Spring force `F_s(d)` (Eq. 8 or 13).
@@ -262,14 +350,18 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
     #[inline]
     pub fn forces_on_road(&self, x: &State, mode: Mode, zr: f64) -> Forces {
         let spring = self.spring_force(x[0] - x[1]);
-        let tire = self.tire_force(x[1] - zr);
+        let tire = if mode.airborne {
+            self.vehicle.static_tire_load()
+        } else {
+            self.tire_force(x[1] - zr)
+        };
         let rel = x[2] - x[3];
-        let (device, device_on) = match (self.kind, mode) {
+        let (device, device_on) = match (self.kind, mode.device) {
             (SystemKind::PassiveLinear | SystemKind::Passive, _) => (-self.damper_force(rel), 0.0),
             (SystemKind::Active, _) => (self.skyhook_force(x[2], x[3]), 1.0),
             (SystemKind::ActivePrintedSign, _) => (-self.skyhook_force(x[2], x[3]), 1.0),
-            (SystemKind::SemiActive, Mode::Off) => (-self.damper_force(rel), 0.0),
-            (SystemKind::SemiActive, Mode::Sliding) => {
+            (SystemKind::SemiActive, Device::Off) => (-self.damper_force(rel), 0.0),
+            (SystemKind::SemiActive, Device::Sliding) => {
                 let eq = self.equivalent_force(spring, tire);
                 let on = self.skyhook_force(x[2], x[3]);
                 let off = -self.damper_force(rel);
@@ -329,7 +421,7 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
     #[inline]
     pub fn accelerations(&self, forces: &Forces, mode: Mode) -> (f64, f64) {
         let v = &self.vehicle;
-        if mode == Mode::Sliding {
+        if mode.device == Device::Sliding {
             let a = -forces.tire / v.total_mass();
             (a, a)
         } else {
@@ -341,21 +433,95 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
     }
 }
 
+impl<R: Road + ?Sized> QuarterCar<'_, R> {
+    /// The device's guard: positive while `device` is valid.
+    fn device_guard(&self, t: f64, x: &State, mode: Mode) -> Option<f64> {
+        let rel = x[2] - x[3];
+        let fa = self.skyhook_force(x[2], x[3]);
+        match mode.device {
+            Device::Smooth => None,
+            Device::On => Some(-fa * rel),
+            Device::Off => Some(fa * rel),
+            Device::Sliding => {
+                let f = self.forces(t, x, mode);
+                let off = -self.damper_force(rel);
+                Some(-(f.device - off) * (f.device - fa))
+            }
+        }
+    }
+
+    /// The tire's guard: the contact force on the road, or the lift above the free length.
+    fn contact_guard(&self, t: f64, x: &State, mode: Mode) -> Option<f64> {
+        if self.tire_contact == TireContact::Bilateral {
+            return None;
+        }
+        let delta = x[1] - self.road.height(t);
+        Some(if mode.airborne {
+            delta - self.liftoff_deflection
+        } else {
+            self.vehicle.static_tire_load() - self.tire_force(delta)
+        })
+    }
+
+    fn device_transition(&self, t: f64, x: &State, mode: Mode) -> Device {
+        let rel = x[2] - x[3];
+        let fa = self.skyhook_force(x[2], x[3]);
+        let off = -self.damper_force(rel);
+        let eq = self.forces(t, x, mode.with(Device::Sliding)).device;
+        match mode.device {
+            Device::Sliding => {
+                if (eq - fa).abs() <= (eq - off).abs() {
+                    Device::On
+                } else {
+                    Device::Off
+                }
+            }
+            Device::On | Device::Off => {
+                // Which factor of F_a * v changed sign? Compare each to its own scale.
+                let v_scale = x[2].abs() + x[3].abs();
+                let f_scale = self.gains.bs * x[2].abs() + self.gains.bu * x[3].abs();
+                let rel_small = rel.abs() * f_scale <= fa.abs() * v_scale;
+                if rel_small && (eq - off) * (eq - fa) < 0.0 {
+                    return Device::Sliding;
+                }
+                let product = fa * rel;
+                // On the surface itself (product exactly 0) the crossing flips the mode.
+                let flipped = if mode.device == Device::On {
+                    Device::Off
+                } else {
+                    Device::On
+                };
+                if product < 0.0 {
+                    Device::On
+                } else if product > 0.0 {
+                    Device::Off
+                } else {
+                    flipped
+                }
+            }
+            Device::Smooth => Device::Smooth,
+        }
+    }
+}
+
 impl<R: Road + ?Sized> OdeSystem<4> for QuarterCar<'_, R> {
     type Mode = Mode;
 
-    fn initial_mode(&self, _t: f64, x: &State) -> Mode {
-        match self.kind {
+    fn initial_mode(&self, t: f64, x: &State) -> Mode {
+        let device = match self.kind {
             SystemKind::SemiActive => {
                 let fa = self.skyhook_force(x[2], x[3]);
                 if fa * self.damper_force(x[2] - x[3]) <= 0.0 {
-                    Mode::On
+                    Device::On
                 } else {
-                    Mode::Off
+                    Device::Off
                 }
             }
-            _ => Mode::Smooth,
-        }
+            _ => Device::Smooth,
+        };
+        let airborne = self.tire_contact == TireContact::Unilateral
+            && x[1] - self.road.height(t) > self.liftoff_deflection;
+        Mode { device, airborne }
     }
 
     #[inline]
@@ -372,63 +538,42 @@ impl<R: Road + ?Sized> OdeSystem<4> for QuarterCar<'_, R> {
     }
 
     fn guard(&self, t: f64, x: &State, mode: Mode) -> Option<f64> {
-        let rel = x[2] - x[3];
-        let fa = self.skyhook_force(x[2], x[3]);
-        match mode {
-            Mode::Smooth => None,
-            Mode::On => Some(-fa * rel),
-            Mode::Off => Some(fa * rel),
-            Mode::Sliding => {
-                let f = self.forces(t, x, mode);
-                let off = -self.damper_force(rel);
-                Some(-(f.device - off) * (f.device - fa))
-            }
+        match (
+            self.device_guard(t, x, mode),
+            self.contact_guard(t, x, mode),
+        ) {
+            (Some(d), Some(c)) => Some(d.min(c)),
+            (d, c) => d.or(c),
         }
     }
 
     fn transition(&self, t: f64, x: &State, mode: Mode) -> Mode {
-        let rel = x[2] - x[3];
-        let fa = self.skyhook_force(x[2], x[3]);
-        let off = -self.damper_force(rel);
-        let forces = self.forces(t, x, Mode::Sliding);
-        let eq = forces.device;
-        match mode {
-            Mode::Sliding => {
-                if (eq - fa).abs() <= (eq - off).abs() {
-                    Mode::On
-                } else {
-                    Mode::Off
-                }
-            }
-            Mode::On | Mode::Off => {
-                // Which factor of F_a * v changed sign? Compare each to its own scale.
-                let v_scale = x[2].abs() + x[3].abs();
-                let f_scale = self.gains.bs * x[2].abs() + self.gains.bu * x[3].abs();
-                let rel_small = rel.abs() * f_scale <= fa.abs() * v_scale;
-                if rel_small && (eq - off) * (eq - fa) < 0.0 {
-                    return Mode::Sliding;
-                }
-                let product = fa * rel;
-                // On the surface itself (product exactly 0) the crossing flips the mode.
-                let flipped = if mode == Mode::On {
-                    Mode::Off
-                } else {
-                    Mode::On
-                };
-                if product < 0.0 {
-                    Mode::On
-                } else if product > 0.0 {
-                    Mode::Off
-                } else {
-                    flipped
-                }
-            }
-            Mode::Smooth => Mode::Smooth,
+        let mut next = mode;
+        if self.contact_guard(t, x, mode).is_some_and(|c| c <= 0.0) {
+            next.airborne = !mode.airborne;
         }
+        if self.device_guard(t, x, mode).is_some_and(|d| d <= 0.0) {
+            next.device = self.device_transition(t, x, next);
+        }
+        if next == mode {
+            // The crossing was too shallow to show at the probe: take the nearer guard.
+            let d = self
+                .device_guard(t, x, mode)
+                .map_or(f64::INFINITY, f64::abs);
+            let c = self
+                .contact_guard(t, x, mode)
+                .map_or(f64::INFINITY, f64::abs);
+            if c < d {
+                next.airborne = !mode.airborne;
+            } else {
+                next.device = self.device_transition(t, x, mode);
+            }
+        }
+        next
     }
 
     fn project(&self, _t: f64, x: &State, mode: Mode) -> State {
-        if mode == Mode::Sliding {
+        if mode.device == Device::Sliding {
             // Lock the suspension, conserving momentum.
             let v = &self.vehicle;
             let w = (v.ms * x[2] + v.mu * x[3]) / v.total_mass();
@@ -439,7 +584,9 @@ impl<R: Road + ?Sized> OdeSystem<4> for QuarterCar<'_, R> {
     }
 
     fn monitor(&self, t: f64, x: &State, _mode: Mode) -> Option<f64> {
-        // Vertical contact force F_z = g (m_s + m_u) - F_t.
-        Some(self.vehicle.static_tire_load() - self.tire_force(x[1] - self.road.height(t)))
+        // Vertical contact force F_z = g (m_s + m_u) - F_t of the bilateral tire; a unilateral
+        // tire never pulls, its flights are the mode changes instead.
+        (self.tire_contact == TireContact::Bilateral)
+            .then(|| self.vehicle.static_tire_load() - self.tire_force(x[1] - self.road.height(t)))
     }
 }

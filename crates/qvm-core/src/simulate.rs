@@ -1,8 +1,8 @@
 //! Running a model: configuration, per-sample outputs, statistics and the objective.
 
 use crate::error::{require_finite, require_non_negative, require_positive, QvmError, Result};
-use crate::model::{Gains, Mode, QuarterCar, State, SystemKind};
-use crate::ode::{self, SolverOptions, SolverReport, SolverStats, SolverStatus};
+use crate::model::{Device, Gains, Mode, QuarterCar, State, SystemKind, TireContact};
+use crate::ode::{self, OdeSystem, SolverOptions, SolverReport, SolverStats, SolverStatus};
 use crate::road::{Road, RoadProfile};
 use crate::vehicle::{Vehicle, G};
 
@@ -37,6 +37,8 @@ pub struct SimulationConfig {
     pub y0: [f64; 4],
     /// Weight `α` of the wheel acceleration in the objective (Eq. 24).
     pub alpha: f64,
+    /// Bilateral (the paper's default) or unilateral tire contact.
+    pub tire_contact: TireContact,
 }
 
 impl Default for SimulationConfig {
@@ -51,6 +53,7 @@ impl Default for SimulationConfig {
             solver: SolverOptions::default(),
             y0: [0.0; 4],
             alpha: 5.0,
+            tire_contact: TireContact::Bilateral,
         }
     }
 }
@@ -87,6 +90,7 @@ impl SimulationConfig {
         QuarterCar {
             alpha: self.alpha,
             ..QuarterCar::new(self.system, self.vehicle, self.gains, &self.road)
+                .with_tire_contact(self.tire_contact)
         }
     }
 }
@@ -200,6 +204,19 @@ pub struct ContactLoss {
     pub first_time: Option<f64>,
 }
 
+/// Airborne phases of a unilateral tire.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Airborne {
+    /// Number of lift-offs.
+    pub episodes: usize,
+    /// Total time in the air, s.
+    pub total_time: f64,
+    /// Longest flight, s.
+    pub longest: f64,
+    /// First lift-off, s.
+    pub first_time: Option<f64>,
+}
+
 /// Everything a run reports besides its samples.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunSummary {
@@ -217,31 +234,58 @@ pub struct RunSummary {
     pub slides: usize,
     /// Time spent sliding, s.
     pub sliding_time: f64,
-    /// Contact-loss report.
+    /// Contact-loss report (bilateral tire: `F_z < 0`).
     pub contact_loss: ContactLoss,
+    /// Airborne phases (unilateral tire).
+    pub airborne: Airborne,
     /// The objective `f = (1/T) ∫ [(z̈_s/g)^2 + α (z̈_u/g)^2] dt` over the time reached.
     pub objective: f64,
     /// Peak of `|z_s|`, m, over the output samples.
     pub peak_body_displacement: f64,
 }
 
-fn summarise(report: &SolverReport<4, Mode>, t0: f64, peak: f64) -> RunSummary {
-    let mut slides = 0;
-    let mut sliding_time = 0.0;
-    let mut slide_start = None;
+/// Intervals during which `inside(mode)` holds, from the transitions.
+fn intervals(
+    report: &SolverReport<4, Mode>,
+    t0: f64,
+    start_inside: bool,
+    inside: impl Fn(&Mode) -> bool,
+) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    let mut start = start_inside.then_some(t0);
     for tr in &report.transitions {
-        if tr.to == Mode::Sliding {
-            slides += 1;
-            slide_start = Some(tr.t);
-        } else if tr.from == Mode::Sliding {
-            if let Some(s) = slide_start.take() {
-                sliding_time += tr.t - s;
+        match (inside(&tr.from), inside(&tr.to)) {
+            (false, true) => start = Some(tr.t),
+            (true, false) => {
+                if let Some(s) = start.take() {
+                    out.push((s, tr.t));
+                }
             }
+            _ => {}
         }
     }
-    if let Some(s) = slide_start {
-        sliding_time += report.t - s;
+    if let Some(s) = start {
+        out.push((s, report.t));
     }
+    out
+}
+
+fn summarise(report: &SolverReport<4, Mode>, t0: f64, start: Mode, peak: f64) -> RunSummary {
+    let sliding = intervals(report, t0, start.device == Device::Sliding, |m| {
+        m.device == Device::Sliding
+    });
+    let flights = intervals(report, t0, start.airborne, |m| m.airborne);
+    let switches = report
+        .transitions
+        .iter()
+        .filter(|tr| tr.from.device != tr.to.device)
+        .count();
+    let airborne = Airborne {
+        episodes: flights.len(),
+        total_time: flights.iter().map(|(a, b)| b - a).sum(),
+        longest: flights.iter().map(|(a, b)| b - a).fold(0.0, f64::max),
+        first_time: flights.first().map(|f| f.0),
+    };
     let mut loss = ContactLoss::default();
     let mut loss_start = if report.monitor_negative_at_start {
         loss.episodes = 1;
@@ -268,10 +312,11 @@ fn summarise(report: &SolverReport<4, Mode>, t0: f64, peak: f64) -> RunSummary {
         t_final: report.t,
         y_final: report.y.into(),
         stats: report.stats,
-        switches: report.transitions.len(),
-        slides,
-        sliding_time,
+        switches,
+        slides: sliding.len(),
+        sliding_time: sliding.iter().map(|(a, b)| b - a).sum(),
         contact_loss: loss,
+        airborne,
         objective: if span > 0.0 {
             report.quadrature / span
         } else {
@@ -298,6 +343,7 @@ pub fn simulate_with(
     let config = config.clone().validated()?;
     let car = config.model();
     let breakpoints = config.road.breakpoints(0.0, config.t_end);
+    let start = car.initial_mode(0.0, &State::from(config.y0));
     let mut peak = 0.0f64;
     let report = ode::solve(
         &car,
@@ -313,7 +359,7 @@ pub fn simulate_with(
             sink(&s)
         },
     )?;
-    Ok(summarise(&report, 0.0, peak))
+    Ok(summarise(&report, 0.0, start, peak))
 }
 
 /// A run with all its samples.

@@ -425,7 +425,7 @@ fn controller(name: &str) -> PyResult<StepController> {
 #[pyfunction]
 #[pyo3(signature = (system="passive", *, bs=841.0, bu=2512.0, road=None, vehicle=None, t_end=4.0,
     dt_out=1e-3, rtol=1e-6, atol=1e-9, max_step=None, first_step=None, max_steps=10_000_000,
-    breakpoints=true, y0=None, alpha=5.0, controller="integral"))]
+    breakpoints=true, y0=None, alpha=5.0, controller="integral", tire_contact="bilateral"))]
 #[allow(clippy::too_many_arguments)]
 fn config(
     system: &str,
@@ -444,7 +444,9 @@ fn config(
     y0: Option<Vec<f64>>,
     alpha: f64,
     controller: &str,
+    tire_contact: &str,
 ) -> PyResult<PyConfig> {
+    let tire_contact: qvm_core::TireContact = tire_contact.parse().map_err(value_error)?;
     let system: SystemKind = system.parse().map_err(value_error)?;
     let y0 = match y0 {
         None => [0.0; 4],
@@ -477,6 +479,7 @@ fn config(
         solver,
         y0,
         alpha,
+        tire_contact,
     }
     .validated()
     .map_err(value_error)?;
@@ -556,6 +559,10 @@ fn to_dict<'py>(
     d.set_item("contact_loss_episodes", s.contact_loss.episodes)?;
     d.set_item("contact_loss_time", s.contact_loss.total_time)?;
     d.set_item("contact_loss_first_time", s.contact_loss.first_time)?;
+    d.set_item("airborne_episodes", s.airborne.episodes)?;
+    d.set_item("airborne_time", s.airborne.total_time)?;
+    d.set_item("airborne_longest", s.airborne.longest)?;
+    d.set_item("airborne_first_time", s.airborne.first_time)?;
     d.set_item("objective", s.objective)?;
     Ok(d)
 }
