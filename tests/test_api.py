@@ -280,3 +280,22 @@ def test_unilateral_tire_lifts_off_where_the_bilateral_one_pulls():
     assert flying.sum() > 10
     with pytest.raises(ValueError, match="tire contact"):
         qvm_rs.simulate(tire_contact="sticky")
+
+
+def test_real_actuator_options():
+    ideal = qvm_rs.simulate("active", dt_out=1e-4)
+    sat = qvm_rs.simulate("active", force_limit=300.0, dt_out=1e-4)
+    assert np.max(np.abs(sat.device_force)) <= 300.0 + 1e-9
+    assert sat.actuator["peak_force"] == pytest.approx(300.0)
+    errs = []
+    for fs in (200.0, 2000.0, 20000.0):
+        r = qvm_rs.simulate("active", sample_rate=fs, dt_out=1e-4)
+        errs.append(np.max(np.abs(r.body_displacement - ideal.body_displacement)))
+    assert errs[0] > errs[1] > errs[2]
+    semi = qvm_rs.simulate("semi-active", low_damping=(1500.0, 0.0), dt_out=1e-4)
+    a = semi.actuator
+    assert a["injected"] < 1e-9 * a["dissipated"] and a["energy"] < 0
+    p = semi.device_force * (semi.body_velocity - semi.wheel_velocity)
+    assert a["energy"] == pytest.approx(np.trapezoid(p, semi.t) if hasattr(np, "trapezoid") else np.trapz(p, semi.t), rel=1e-9)
+    with pytest.raises(ValueError, match="force_limit"):
+        qvm_rs.simulate(force_limit=0.0)

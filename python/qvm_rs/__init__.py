@@ -130,6 +130,7 @@ class SimulationResult:
     sliding_time: float
     contact_loss: Dict[str, Any]
     airborne: Dict[str, Any]
+    actuator: Dict[str, Any]
     objective: float
     system: str = ""
     y: np.ndarray = field(repr=False, default=None)  # type: ignore[assignment]
@@ -201,6 +202,9 @@ def _config(
     alpha: float = 5.0,
     controller: str = "integral",
     tire_contact: str = "bilateral",
+    force_limit: Optional[float] = None,
+    sample_rate: Optional[float] = None,
+    low_damping: Optional[Sequence[float]] = None,
 ) -> "_core.Config":
     if not isinstance(system, str):
         raise ValueError(f"system must be a name such as 'passive', got {system!r}")
@@ -238,6 +242,9 @@ def _config(
         alpha=float(alpha),
         controller=controller,
         tire_contact=tire_contact,
+        force_limit=None if force_limit is None else float(force_limit),
+        sample_rate=None if sample_rate is None else float(sample_rate),
+        low_damping=None if low_damping is None else tuple(float(c) for c in low_damping),
     )
 
 
@@ -272,6 +279,16 @@ def simulate(system: str = "passive", **kwargs: Any) -> SimulationResult:
         The paper's tire, which can pull (``F_z < 0`` is reported in ``contact_loss``), or a
         tire that cannot: the wheel leaves the road and flies until it touches down
         (reported in ``airborne``).
+    force_limit : float, optional
+        Saturation of the actuator (active) or ON-state (semi-active) force, N.
+    sample_rate : float, optional
+        The controller samples at this rate (Hz) and holds its command (zero-order hold).
+    low_damping : (c1, c2), optional
+        Semi-active low (OFF) state ``c1 v + c2 v|v|`` instead of the passive damper.
+
+    The result's ``actuator`` dict reports ``peak_force``, ``rms_force``, ``energy`` (net work
+    on the masses), ``mean_power``, ``dissipated`` and ``injected`` (from the samples, by the
+    trapezoidal rule).
 
     Returns
     -------

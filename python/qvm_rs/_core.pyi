@@ -128,6 +128,9 @@ def config(
     alpha: float = 5.0,
     controller: str = "integral",
     tire_contact: str = "bilateral",
+    force_limit: Optional[float] = None,
+    sample_rate: Optional[float] = None,
+    low_damping: Optional[Tuple[float, float]] = None,
 ) -> Config: ...
 def run(config: Config) -> Dict[str, Any]: ...
 def run_many(configs: List[Config], threads: Optional[int] = None) -> List[Dict[str, Any]]: ...

@@ -141,6 +141,15 @@ struct SimulateArgs {
     /// wheel leaves the road when F_z would turn negative and flies until it touches down.
     #[arg(long, value_enum, default_value_t = TireArg::Bilateral)]
     tire_contact: TireArg,
+    /// Largest actuator (active) or ON-state (semi-active) force, N.
+    #[arg(long, allow_negative_numbers = true)]
+    force_limit: Option<f64>,
+    /// The controller samples at this rate (Hz) and holds its command (zero-order hold).
+    #[arg(long, allow_negative_numbers = true)]
+    sample_rate: Option<f64>,
+    /// Semi-active low state C1,C2 (c1 v + c2 v|v|) instead of the passive damper.
+    #[arg(long, value_name = "C1,C2", value_parser = parse_pair, allow_hyphen_values = true)]
+    low_damping: Option<[f64; 2]>,
 }
 
 /// Tire contact.
@@ -161,7 +170,7 @@ struct OptimizeArgs {
     #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
     alpha: f64,
     /// A start point BS,BU (repeatable); the three Table 2 starts by default.
-    #[arg(long, value_name = "BS,BU", value_parser = parse_pair, allow_negative_numbers = true)]
+    #[arg(long, value_name = "BS,BU", value_parser = parse_pair, allow_hyphen_values = true)]
     start: Vec<[f64; 2]>,
     /// Upper bound of b_s, N s/m.
     #[arg(long, default_value_t = 5000.0, allow_negative_numbers = true)]
@@ -339,6 +348,11 @@ fn run_simulate(a: SimulateArgs) -> Result<(), CliError> {
             TireArg::Bilateral => qvm_core::TireContact::Bilateral,
             TireArg::Unilateral => qvm_core::TireContact::Unilateral,
         },
+        actuator: qvm_core::Actuator {
+            force_limit: a.force_limit.unwrap_or(f64::INFINITY),
+            sample_rate: a.sample_rate,
+            low_damping: a.low_damping.map(|[c1, c2]| (c1, c2)),
+        },
         ..Default::default()
     }
     .validated()
@@ -358,6 +372,16 @@ fn run_simulate(a: SimulateArgs) -> Result<(), CliError> {
             summary.slides,
             fmt_f64(summary.sliding_time),
             fmt_f64(summary.contact_loss.total_time)
+        );
+        let e = summary.actuator;
+        eprintln!(
+            "device_peak_force_N={} device_rms_force_N={} device_energy_J={} device_mean_power_W={} dissipated_J={} injected_J={}",
+            fmt_f64(e.peak_force),
+            fmt_f64(e.rms_force),
+            fmt_f64(e.energy),
+            fmt_f64(e.mean_power),
+            fmt_f64(e.dissipated),
+            fmt_f64(e.injected)
         );
         if a.tire_contact == TireArg::Unilateral {
             eprintln!(

@@ -486,3 +486,45 @@ fn unilateral_tire_flag() {
         )
         .stderr(predicate::str::contains("contact_loss_s=0.0"));
 }
+
+#[test]
+fn actuator_flags() {
+    let out = stdout_of(&[
+        "simulate",
+        "--system",
+        "active",
+        "--force-limit",
+        "300",
+        "--sample-rate",
+        "500",
+        "--dt-out",
+        "0.01",
+    ]);
+    let r = rows(&out);
+    assert!(r[1..]
+        .iter()
+        .all(|x| x[10].parse::<f64>().unwrap().abs() <= 300.0));
+    qvm()
+        .args([
+            "simulate",
+            "--system",
+            "semi-active",
+            "--low-damping",
+            "1000,0",
+            "--stats",
+        ])
+        .assert()
+        .success()
+        .stderr(predicate::str::contains("injected_J=0.0"));
+    for (args, flag) in [
+        (&["simulate", "--force-limit", "0"][..], "--force-limit"),
+        (&["simulate", "--sample-rate", "-5"][..], "--sample-rate"),
+        (&["simulate", "--low-damping", "-1,0"][..], "--low-damping"),
+    ] {
+        qvm()
+            .args(args)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(flag));
+    }
+}

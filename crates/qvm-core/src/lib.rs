@@ -45,10 +45,11 @@ pub mod vehicle;
 pub mod verification;
 
 pub use error::{QvmError, Result};
-pub use model::{Device, Gains, Mode, SystemKind, TireContact};
+pub use model::{Actuator, Device, Gains, Mode, SystemKind, TireContact};
 pub use ode::{SolverOptions, SolverStatus, StepController};
 pub use road::RoadProfile;
 pub use simulate::{
-    objective, simulate, simulate_with, RunSummary, Sample, Simulation, SimulationConfig,
+    objective, simulate, simulate_with, ActuatorReport, RunSummary, Sample, Simulation,
+    SimulationConfig,
 };
 pub use vehicle::Vehicle;

@@ -164,14 +164,68 @@ pub enum Device {
     Sliding,
 }
 
-/// The discrete mode of the model: the device state and, with a unilateral tire, whether the
-/// wheel is in the air.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// The discrete mode of the model: the device state, whether the wheel is in the air
+/// (unilateral tire), and a sampled controller's held command.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Mode {
     /// The device state.
     pub device: Device,
     /// The wheel has left the road (unilateral tire only).
     pub airborne: bool,
+    /// The skyhook command `F_a` held since the last controller sample (sampled control only).
+    pub held: f64,
+    /// Index of the last controller sample.
+    pub sample: u64,
+}
+
+/// What the paper's ideal actuator leaves out.
+///
+/// ```
+/// let a = qvm_core::model::Actuator::default();
+/// assert!(a.force_limit.is_infinite() && a.sample_rate.is_none());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Actuator {
+    /// Largest force magnitude the actuator (active) or the controllable damper (semi-active,
+    /// ON) produces, N; the command saturates there.
+    pub force_limit: f64,
+    /// The controller samples the state at this rate (Hz) and holds its command between
+    /// samples (zero-order hold); each sample instant is located as an event. `None`: continuous.
+    pub sample_rate: Option<f64>,
+    /// Semi-active low (OFF) state `(c1, c2)` of `c1 v + c2 v |v|`, when it differs from the
+    /// passive damper `(c_sh1, c_sh2)`.
+    pub low_damping: Option<(f64, f64)>,
+}
+
+impl Default for Actuator {
+    fn default() -> Self {
+        Actuator {
+            force_limit: f64::INFINITY,
+            sample_rate: None,
+            low_damping: None,
+        }
+    }
+}
+
+impl Actuator {
+    /// Check the settings; the error names the field.
+    pub fn validated(self) -> Result<Self> {
+        if self.force_limit.is_nan() || self.force_limit <= 0.0 {
+            return Err(QvmError::invalid(
+                "force_limit",
+                self.force_limit,
+                "must be greater than 0 (infinite for no limit)",
+            ));
+        }
+        if let Some(fs) = self.sample_rate {
+            crate::error::require_positive("sample_rate", fs)?;
+        }
+        if let Some((c1, c2)) = self.low_damping {
+            require_non_negative("low_damping", c1)?;
+            require_non_negative("low_damping", c2)?;
+        }
+        Ok(self)
+    }
 }
 
 impl Mode {
@@ -179,6 +233,8 @@ impl Mode {
     pub const SMOOTH: Mode = Mode {
         device: Device::Smooth,
         airborne: false,
+        held: 0.0,
+        sample: 0,
     };
 
     fn with(self, device: Device) -> Mode {
@@ -251,6 +307,8 @@ pub struct QuarterCar<'r, R: Road + ?Sized> {
     /// Tire deflection `δ0` at which the dynamic tire force equals the static load (the
     /// tire's free length), m.
     pub liftoff_deflection: f64,
+    /// Actuator limits, sampling and the semi-active low state.
+    pub actuator: Actuator,
 }
 
 impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
@@ -264,9 +322,37 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
             alpha: 5.0,
             tire_contact: TireContact::Bilateral,
             liftoff_deflection: 0.0,
+            actuator: Actuator::default(),
         };
         car.liftoff_deflection = car.free_length_deflection();
         car
+    }
+
+    /// With actuator limits, sampling or a semi-active low state.
+    pub fn with_actuator(mut self, actuator: Actuator) -> Self {
+        self.actuator = actuator;
+        self
+    }
+
+    /// The force the controller commands: `F_a` (held between samples under sampled control),
+    /// saturated at the force limit.
+    #[inline]
+    pub fn commanded_force(&self, x: &State, mode: Mode) -> f64 {
+        let f = if self.actuator.sample_rate.is_some() {
+            mode.held
+        } else {
+            self.skyhook_force(x[2], x[3])
+        };
+        f.clamp(-self.actuator.force_limit, self.actuator.force_limit)
+    }
+
+    /// The semi-active OFF force on the body at relative velocity `rel`.
+    #[inline]
+    fn off_force(&self, rel: f64) -> f64 {
+        match self.actuator.low_damping {
+            Some((c1, c2)) => -(c1 * rel + c2 * rel * rel.abs()),
+            None => -self.damper_force(rel),
+        }
     }
 
     /// With a unilateral or bilateral tire.
@@ -358,13 +444,13 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
         let rel = x[2] - x[3];
         let (device, device_on) = match (self.kind, mode.device) {
             (SystemKind::PassiveLinear | SystemKind::Passive, _) => (-self.damper_force(rel), 0.0),
-            (SystemKind::Active, _) => (self.skyhook_force(x[2], x[3]), 1.0),
+            (SystemKind::Active, _) => (self.commanded_force(x, mode), 1.0),
             (SystemKind::ActivePrintedSign, _) => (-self.skyhook_force(x[2], x[3]), 1.0),
-            (SystemKind::SemiActive, Device::Off) => (-self.damper_force(rel), 0.0),
+            (SystemKind::SemiActive, Device::Off) => (self.off_force(rel), 0.0),
             (SystemKind::SemiActive, Device::Sliding) => {
                 let eq = self.equivalent_force(spring, tire);
-                let on = self.skyhook_force(x[2], x[3]);
-                let off = -self.damper_force(rel);
+                let on = self.commanded_force(x, mode);
+                let off = self.off_force(rel);
                 let lambda = if on != off {
                     ((eq - off) / (on - off)).clamp(0.0, 1.0)
                 } else {
@@ -372,7 +458,7 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
                 };
                 (eq, lambda)
             }
-            (SystemKind::SemiActive, _) => (self.skyhook_force(x[2], x[3]), 1.0),
+            (SystemKind::SemiActive, _) => (self.commanded_force(x, mode), 1.0),
         };
         Forces {
             spring,
@@ -437,14 +523,14 @@ impl<R: Road + ?Sized> QuarterCar<'_, R> {
     /// The device's guard: positive while `device` is valid.
     fn device_guard(&self, t: f64, x: &State, mode: Mode) -> Option<f64> {
         let rel = x[2] - x[3];
-        let fa = self.skyhook_force(x[2], x[3]);
+        let fa = self.commanded_force(x, mode);
         match mode.device {
             Device::Smooth => None,
             Device::On => Some(-fa * rel),
             Device::Off => Some(fa * rel),
             Device::Sliding => {
                 let f = self.forces(t, x, mode);
-                let off = -self.damper_force(rel);
+                let off = self.off_force(rel);
                 Some(-(f.device - off) * (f.device - fa))
             }
         }
@@ -463,10 +549,17 @@ impl<R: Road + ?Sized> QuarterCar<'_, R> {
         })
     }
 
+    /// The controller's next sample instant, when it samples.
+    fn sample_guard(&self, t: f64, mode: Mode) -> Option<f64> {
+        self.actuator
+            .sample_rate
+            .map(|fs| (mode.sample + 1) as f64 / fs - t)
+    }
+
     fn device_transition(&self, t: f64, x: &State, mode: Mode) -> Device {
         let rel = x[2] - x[3];
-        let fa = self.skyhook_force(x[2], x[3]);
-        let off = -self.damper_force(rel);
+        let fa = self.commanded_force(x, mode);
+        let off = self.off_force(rel);
         let eq = self.forces(t, x, mode.with(Device::Sliding)).device;
         match mode.device {
             Device::Sliding => {
@@ -511,7 +604,7 @@ impl<R: Road + ?Sized> OdeSystem<4> for QuarterCar<'_, R> {
         let device = match self.kind {
             SystemKind::SemiActive => {
                 let fa = self.skyhook_force(x[2], x[3]);
-                if fa * self.damper_force(x[2] - x[3]) <= 0.0 {
+                if fa * (x[2] - x[3]) <= 0.0 {
                     Device::On
                 } else {
                     Device::Off
@@ -521,7 +614,12 @@ impl<R: Road + ?Sized> OdeSystem<4> for QuarterCar<'_, R> {
         };
         let airborne = self.tire_contact == TireContact::Unilateral
             && x[1] - self.road.height(t) > self.liftoff_deflection;
-        Mode { device, airborne }
+        Mode {
+            device,
+            airborne,
+            held: self.skyhook_force(x[2], x[3]),
+            sample: 0,
+        }
     }
 
     #[inline]
@@ -537,36 +635,29 @@ impl<R: Road + ?Sized> OdeSystem<4> for QuarterCar<'_, R> {
         a_s * a_s + self.alpha * a_u * a_u
     }
 
-    fn guard(&self, t: f64, x: &State, mode: Mode) -> Option<f64> {
-        match (
-            self.device_guard(t, x, mode),
-            self.contact_guard(t, x, mode),
-        ) {
-            (Some(d), Some(c)) => Some(d.min(c)),
-            (d, c) => d.or(c),
+    fn guard(&self, t: f64, x: &State, mode: Mode, which: usize) -> Option<f64> {
+        match which {
+            0 => self.device_guard(t, x, mode),
+            1 => self.contact_guard(t, x, mode),
+            2 => self.sample_guard(t, mode),
+            _ => None,
         }
     }
 
-    fn transition(&self, t: f64, x: &State, mode: Mode) -> Mode {
+    fn transition(&self, t: f64, x: &State, mode: Mode, which: usize) -> Mode {
         let mut next = mode;
-        if self.contact_guard(t, x, mode).is_some_and(|c| c <= 0.0) {
-            next.airborne = !mode.airborne;
-        }
-        if self.device_guard(t, x, mode).is_some_and(|d| d <= 0.0) {
-            next.device = self.device_transition(t, x, next);
-        }
-        if next == mode {
-            // The crossing was too shallow to show at the probe: take the nearer guard.
-            let d = self
-                .device_guard(t, x, mode)
-                .map_or(f64::INFINITY, f64::abs);
-            let c = self
-                .contact_guard(t, x, mode)
-                .map_or(f64::INFINITY, f64::abs);
-            if c < d {
-                next.airborne = !mode.airborne;
-            } else {
-                next.device = self.device_transition(t, x, mode);
+        match which {
+            0 => next.device = self.device_transition(t, x, mode),
+            1 => next.airborne = !mode.airborne,
+            _ => {
+                // A controller sample: hold the new command and re-decide the device state.
+                next.sample += 1;
+                next.held = self.skyhook_force(x[2], x[3]);
+                if self.kind == SystemKind::SemiActive
+                    && self.device_guard(t, x, next).is_some_and(|g| g < 0.0)
+                {
+                    next.device = self.device_transition(t, x, next);
+                }
             }
         }
         next

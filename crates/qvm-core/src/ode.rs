@@ -29,6 +29,8 @@ const SAFETY: f64 = 0.9;
 const MIN_FACTOR: f64 = 0.2;
 const MAX_FACTOR: f64 = 10.0;
 const ERROR_EXPONENT: f64 = -0.2;
+/// Number of guards a system may have.
+pub const MAX_GUARDS: usize = 3;
 /// Consecutive zero-length restarts after which a run is declared Zeno.
 const MAX_ZERO_LENGTH_EVENTS: usize = 64;
 
@@ -152,14 +154,27 @@ pub trait OdeSystem<const N: usize> {
     ) -> f64 {
         0.0
     }
-    /// A function that is positive while `mode` is valid; the solver locates where it becomes
-    /// negative and calls [`OdeSystem::transition`] there.
-    fn guard(&self, _t: f64, _y: &SVector<f64, N>, _mode: Self::Mode) -> Option<f64> {
+    /// Guard number `which` (0 to [`MAX_GUARDS`] - 1): a function that is positive while
+    /// `mode` is valid, or `None` when the mode has no such guard. The solver locates the first
+    /// guard to become negative and calls [`OdeSystem::transition`] there.
+    fn guard(
+        &self,
+        _t: f64,
+        _y: &SVector<f64, N>,
+        _mode: Self::Mode,
+        _which: usize,
+    ) -> Option<f64> {
         None
     }
-    /// The mode to continue in after the guard of `mode` crossed zero; `y` is the state just
-    /// past the crossing.
-    fn transition(&self, _t: f64, _y: &SVector<f64, N>, mode: Self::Mode) -> Self::Mode {
+    /// The mode to continue in after guard `which` of `mode` crossed zero; `y` is the state
+    /// just past the crossing.
+    fn transition(
+        &self,
+        _t: f64,
+        _y: &SVector<f64, N>,
+        mode: Self::Mode,
+        _which: usize,
+    ) -> Self::Mode {
         mode
     }
     /// The state to restart from when entering `mode` (for example a projection onto a sliding
@@ -774,11 +789,16 @@ pub fn solve<S: OdeSystem<N>, const N: usize>(
         };
 
         // Guard: has the mode's region been left during this step?
-        // Checked at the quarter points of the step, so that a brief excursion is not missed.
-        let event_time = sys.guard(t, &y, mode).and_then(|g_start| {
+        // Each guard is checked at the quarter points of the step, so that a brief excursion is
+        // not missed; the earliest crossing wins.
+        let mut event: Option<(f64, usize)> = None;
+        for which in 0..MAX_GUARDS {
+            let Some(g_start) = sys.guard(t, &y, mode, which) else {
+                continue;
+            };
             let mut g = |tau: f64| {
                 let yt = if tau == t_new { y_new } else { step.dense(tau) };
-                sys.guard(tau, &yt, mode).unwrap_or(1.0)
+                sys.guard(tau, &yt, mode, which).unwrap_or(1.0)
             };
             let mut prev = (t, g_start);
             for j in 1..=4 {
@@ -787,6 +807,9 @@ pub fn solve<S: OdeSystem<N>, const N: usize>(
                 } else {
                     t + h * j as f64 / 4.0
                 };
+                if event.is_some_and(|(te, _)| prev.0 >= te) {
+                    break;
+                }
                 let g_tau = g(tau);
                 if g_tau < 0.0 {
                     let left = if prev.1 > 0.0 {
@@ -798,15 +821,19 @@ pub fn solve<S: OdeSystem<N>, const N: usize>(
                             .map(|s| (s, g(s)))
                             .find(|(_, v)| *v > 0.0)
                     };
-                    return Some(match left {
+                    let te = match left {
                         Some((a, ga)) => locate(a, ga, tau, g_tau, &mut g),
                         None => prev.0,
-                    });
+                    };
+                    if event.is_none_or(|(best, _)| te < best) {
+                        event = Some((te, which));
+                    }
+                    break;
                 }
                 prev = (tau, g_tau);
             }
-            None
-        });
+        }
+        let event_time = event.map(|(te, _)| te);
 
         let t_reached = event_time.unwrap_or(t_new);
         // Samples and monitor crossings on (t, t_reached].
@@ -858,7 +885,8 @@ pub fn solve<S: OdeSystem<N>, const N: usize>(
                 } else {
                     step.dense(t + h / 16.0)
                 };
-                let new_mode = sys.transition(te, &probe, mode);
+                let which = event.map_or(0, |(_, w)| w);
+                let new_mode = sys.transition(te, &probe, mode, which);
                 report.transitions.push(Transition {
                     t: te,
                     from: mode,

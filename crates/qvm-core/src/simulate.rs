@@ -1,7 +1,7 @@
 //! Running a model: configuration, per-sample outputs, statistics and the objective.
 
 use crate::error::{require_finite, require_non_negative, require_positive, QvmError, Result};
-use crate::model::{Device, Gains, Mode, QuarterCar, State, SystemKind, TireContact};
+use crate::model::{Actuator, Device, Gains, Mode, QuarterCar, State, SystemKind, TireContact};
 use crate::ode::{self, OdeSystem, SolverOptions, SolverReport, SolverStats, SolverStatus};
 use crate::road::{Road, RoadProfile};
 use crate::vehicle::{Vehicle, G};
@@ -39,6 +39,8 @@ pub struct SimulationConfig {
     pub alpha: f64,
     /// Bilateral (the paper's default) or unilateral tire contact.
     pub tire_contact: TireContact,
+    /// Actuator limits, sampled control, semi-active low state.
+    pub actuator: Actuator,
 }
 
 impl Default for SimulationConfig {
@@ -54,6 +56,7 @@ impl Default for SimulationConfig {
             y0: [0.0; 4],
             alpha: 5.0,
             tire_contact: TireContact::Bilateral,
+            actuator: Actuator::default(),
         }
     }
 }
@@ -83,6 +86,7 @@ impl SimulationConfig {
             require_finite(&format!("y0[{i}]"), *v)?;
         }
         require_non_negative("alpha", self.alpha)?;
+        self.actuator.validated()?;
         Ok(self)
     }
 
@@ -91,6 +95,7 @@ impl SimulationConfig {
             alpha: self.alpha,
             ..QuarterCar::new(self.system, self.vehicle, self.gains, &self.road)
                 .with_tire_contact(self.tire_contact)
+                .with_actuator(self.actuator)
         }
     }
 }
@@ -204,6 +209,65 @@ pub struct ContactLoss {
     pub first_time: Option<f64>,
 }
 
+/// Effort and energy of the damper or actuator, from the output samples (trapezoidal rule:
+/// use a fine `dt_out` for accurate energies).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ActuatorReport {
+    /// Largest `|D|`, N.
+    pub peak_force: f64,
+    /// RMS of `D` over the samples, N.
+    pub rms_force: f64,
+    /// Net work done on the masses `∫ D (ż_s - ż_u) dt`, J (negative when the device dissipates).
+    pub energy: f64,
+    /// `energy` over the time span, W.
+    pub mean_power: f64,
+    /// Energy taken out of the masses, `∫ max(0, -D v) dt`, J.
+    pub dissipated: f64,
+    /// Energy put into the masses, `∫ max(0, D v) dt`, J (zero for a passive or semi-active
+    /// device).
+    pub injected: f64,
+}
+
+#[derive(Default)]
+struct EffortMeter {
+    report: ActuatorReport,
+    sum_sq: f64,
+    n: usize,
+    last: Option<(f64, f64)>,
+    t0: f64,
+}
+
+impl EffortMeter {
+    fn add(&mut self, s: &Sample) {
+        let power = s.device_force * (s.body_velocity - s.wheel_velocity);
+        self.report.peak_force = self.report.peak_force.max(s.device_force.abs());
+        self.sum_sq += s.device_force * s.device_force;
+        self.n += 1;
+        match self.last {
+            Some((t, p)) => {
+                let dt = s.t - t;
+                self.report.energy += 0.5 * (p + power) * dt;
+                self.report.injected += 0.5 * (p.max(0.0) + power.max(0.0)) * dt;
+                self.report.dissipated += 0.5 * ((-p).max(0.0) + (-power).max(0.0)) * dt;
+            }
+            None => self.t0 = s.t,
+        }
+        self.last = Some((s.t, power));
+    }
+
+    fn finish(mut self) -> ActuatorReport {
+        if self.n > 0 {
+            self.report.rms_force = (self.sum_sq / self.n as f64).sqrt();
+        }
+        if let Some((t, _)) = self.last {
+            if t > self.t0 {
+                self.report.mean_power = self.report.energy / (t - self.t0);
+            }
+        }
+        self.report
+    }
+}
+
 /// Airborne phases of a unilateral tire.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Airborne {
@@ -238,6 +302,8 @@ pub struct RunSummary {
     pub contact_loss: ContactLoss,
     /// Airborne phases (unilateral tire).
     pub airborne: Airborne,
+    /// Effort and energy of the device.
+    pub actuator: ActuatorReport,
     /// The objective `f = (1/T) ∫ [(z̈_s/g)^2 + α (z̈_u/g)^2] dt` over the time reached.
     pub objective: f64,
     /// Peak of `|z_s|`, m, over the output samples.
@@ -317,6 +383,7 @@ fn summarise(report: &SolverReport<4, Mode>, t0: f64, start: Mode, peak: f64) ->
         sliding_time: sliding.iter().map(|(a, b)| b - a).sum(),
         contact_loss: loss,
         airborne,
+        actuator: ActuatorReport::default(),
         objective: if span > 0.0 {
             report.quadrature / span
         } else {
@@ -345,6 +412,7 @@ pub fn simulate_with(
     let breakpoints = config.road.breakpoints(0.0, config.t_end);
     let start = car.initial_mode(0.0, &State::from(config.y0));
     let mut peak = 0.0f64;
+    let mut effort = EffortMeter::default();
     let report = ode::solve(
         &car,
         0.0,
@@ -356,10 +424,14 @@ pub fn simulate_with(
         &mut |t, x, mode| {
             let s = sample(&car, t, x, mode);
             peak = peak.max(s.body_displacement.abs());
+            effort.add(&s);
             sink(&s)
         },
     )?;
-    Ok(summarise(&report, 0.0, start, peak))
+    Ok(RunSummary {
+        actuator: effort.finish(),
+        ..summarise(&report, 0.0, start, peak)
+    })
 }
 
 /// A run with all its samples.

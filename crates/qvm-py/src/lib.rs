@@ -425,7 +425,8 @@ fn controller(name: &str) -> PyResult<StepController> {
 #[pyfunction]
 #[pyo3(signature = (system="passive", *, bs=841.0, bu=2512.0, road=None, vehicle=None, t_end=4.0,
     dt_out=1e-3, rtol=1e-6, atol=1e-9, max_step=None, first_step=None, max_steps=10_000_000,
-    breakpoints=true, y0=None, alpha=5.0, controller="integral", tire_contact="bilateral"))]
+    breakpoints=true, y0=None, alpha=5.0, controller="integral", tire_contact="bilateral",
+    force_limit=None, sample_rate=None, low_damping=None))]
 #[allow(clippy::too_many_arguments)]
 fn config(
     system: &str,
@@ -445,6 +446,9 @@ fn config(
     alpha: f64,
     controller: &str,
     tire_contact: &str,
+    force_limit: Option<f64>,
+    sample_rate: Option<f64>,
+    low_damping: Option<(f64, f64)>,
 ) -> PyResult<PyConfig> {
     let tire_contact: qvm_core::TireContact = tire_contact.parse().map_err(value_error)?;
     let system: SystemKind = system.parse().map_err(value_error)?;
@@ -480,6 +484,11 @@ fn config(
         y0,
         alpha,
         tire_contact,
+        actuator: qvm_core::Actuator {
+            force_limit: force_limit.unwrap_or(f64::INFINITY),
+            sample_rate,
+            low_damping,
+        },
     }
     .validated()
     .map_err(value_error)?;
@@ -563,6 +572,15 @@ fn to_dict<'py>(
     d.set_item("airborne_time", s.airborne.total_time)?;
     d.set_item("airborne_longest", s.airborne.longest)?;
     d.set_item("airborne_first_time", s.airborne.first_time)?;
+    let e = s.actuator;
+    let act = PyDict::new(py);
+    act.set_item("peak_force", e.peak_force)?;
+    act.set_item("rms_force", e.rms_force)?;
+    act.set_item("energy", e.energy)?;
+    act.set_item("mean_power", e.mean_power)?;
+    act.set_item("dissipated", e.dissipated)?;
+    act.set_item("injected", e.injected)?;
+    d.set_item("actuator", act)?;
     d.set_item("objective", s.objective)?;
     Ok(d)
 }
