@@ -5,6 +5,7 @@
 
 mod args;
 mod output;
+mod report;
 
 use args::{usage, ControlledArg, RoadArg, RoadArgs, SolverArgs, SystemArg, VehicleArgs};
 use clap::{Args, Parser, Subcommand};
@@ -45,6 +46,25 @@ enum Command {
     Comfort(ComfortArgs),
     /// Frequency response from the road of a linear model, and its two modes (on stderr).
     Frequency(FrequencyArgs),
+    /// A markdown report with SVG figures: passive, active and semi-active on the paper's
+    /// bumps and on an ISO 8608 road (comfort, road holding, travel, actuator effort).
+    Report(ReportArgs),
+}
+
+#[derive(Debug, Args)]
+struct ReportArgs {
+    /// The markdown file to write (figures go beside it).
+    #[arg(long, default_value = "report.md")]
+    out: std::path::PathBuf,
+    #[command(flatten)]
+    gains: GainArgs,
+    /// The ISO 8608 road's settings (--road is ignored: the report uses both roads).
+    #[command(flatten)]
+    road: RoadArgs,
+    #[command(flatten)]
+    solver: SolverArgs,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
 }
 
 /// A linear system.
@@ -311,6 +331,7 @@ fn main() -> ExitCode {
         Command::Landscape(a) => run_landscape(a),
         Command::Comfort(a) => run_comfort(a),
         Command::Frequency(a) => run_frequency(a),
+        Command::Report(a) => run_report(a),
     };
     match result {
         Ok(()) | Err(CliError::ClosedPipe) => ExitCode::SUCCESS,
@@ -783,6 +804,51 @@ fn run_frequency(a: FrequencyArgs) -> Result<(), CliError> {
         out.row(&cells)?;
     }
     out.finish()
+}
+
+fn run_report(a: ReportArgs) -> Result<(), CliError> {
+    let command = std::env::args()
+        .map(|s| if s.contains(' ') { format!("'{s}'") } else { s })
+        .collect::<Vec<_>>()
+        .join(" ");
+    let bumps = SimulationConfig {
+        vehicle: a.vehicle.vehicle()?,
+        gains: gains(&a.gains)?,
+        solver: a.solver.options(),
+        ..Default::default()
+    }
+    .validated()
+    .map_err(|e| usage(&e))?;
+    let mut road_args = a.road.clone();
+    road_args.road = None;
+    let road = road_args.road(RoadArg::Iso8608)?;
+    let iso = SimulationConfig {
+        t_end: end_time(None, &road),
+        road,
+        ..bumps.clone()
+    };
+    let r = &a.road;
+    let description = format!(
+        "ISO 8608 class {} (Gd(n0) {} m³, w {}), {} m at {} m/s{}, seed {}, band {}-{} cycles/m",
+        r.class,
+        fmt_f64(r.gd_n0.unwrap_or_else(|| {
+            r.class
+                .parse::<qvm_core::iso::RoadClass>()
+                .map_or(f64::NAN, |c| c.gd_n0())
+        })),
+        fmt_f64(r.waviness),
+        fmt_f64(r.length),
+        fmt_f64(r.speed),
+        r.speed_end
+            .map_or(String::new(), |v| format!(" to {} m/s", fmt_f64(v))),
+        r.seed,
+        fmt_f64(r.n_min),
+        fmt_f64(r.n_max)
+    );
+    for path in report::write_report(&a.out, &bumps, &iso, &description, &command)? {
+        eprintln!("{path}");
+    }
+    Ok(())
 }
 
 fn run_verify(a: VerifyArgs) -> Result<(), CliError> {

@@ -528,3 +528,32 @@ fn actuator_flags() {
             .stderr(predicate::str::contains(flag));
     }
 }
+
+#[test]
+fn report_writes_markdown_with_figures() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sub").join("cmp.md");
+    qvm()
+        .args(["report", "--out", out.to_str().unwrap(), "--length", "60"])
+        .assert()
+        .success();
+    let md = std::fs::read_to_string(&out).unwrap();
+    for needle in [
+        "## Settings",
+        "## The paper's double bump",
+        "## ISO 8608 road",
+        "| semi-active |",
+        "cmp_bumps_acceleration.svg",
+        "qvm-cli report",
+    ] {
+        assert!(md.contains(needle), "{needle}");
+    }
+    for fig in [
+        "cmp_bumps_acceleration.svg",
+        "cmp_bumps_tire_force.svg",
+        "cmp_iso_acceleration.svg",
+    ] {
+        let svg = std::fs::read_to_string(dir.path().join("sub").join(fig)).unwrap();
+        assert!(svg.starts_with("<svg") && svg.contains("polyline"));
+    }
+}
