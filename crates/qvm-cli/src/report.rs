@@ -216,12 +216,8 @@ pub fn write_report(
     let _ = writeln!(md, "| output interval | {} s |", fmt_f64(bumps.dt_out));
     let _ = writeln!(
         md,
-        "| ISO road | {} s at the given speed, {} |\n",
-        fmt_f64(iso.t_end),
-        match &iso.road {
-            RoadProfile::Profile(p) => format!("{} m profile", fmt_f64(p.length())),
-            _ => "-".into(),
-        }
+        "| ISO road | {iso_description}, {} s |\n",
+        fmt_f64(iso.t_end)
     );
 
     // The paper's bumps.
