@@ -59,22 +59,7 @@ __all__ = [
 __version__ = _core.__version__
 
 #: The per-sample signals of a simulation, in CSV column order.
-SIGNALS: Tuple[str, ...] = (
-    "t",
-    "road",
-    "body_displacement",
-    "body_velocity",
-    "body_acceleration",
-    "wheel_displacement",
-    "wheel_velocity",
-    "wheel_acceleration",
-    "suspension_travel",
-    "tire_deflection",
-    "device_force",
-    "device_on",
-    "tire_force",
-    "contact_force",
-)
+SIGNALS: Tuple[str, ...] = tuple(_core.SIGNALS)
 
 #: System names accepted by ``simulate`` (``active-printed-sign`` is the paper's unstable sign).
 SYSTEMS: Tuple[str, ...] = tuple(_core.SYSTEMS)

@@ -9,6 +9,7 @@ __version__: str
 TABLE2_STARTS: List[List[float]]
 SYSTEMS: List[str]
 COLUMNS: List[str]
+SIGNALS: List[str]
 
 class Vehicle:
     """Vehicle parameters (Table 1 by default); keyword arguments ms, mu, csh, csh1, csh2, ks,

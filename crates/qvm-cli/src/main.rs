@@ -101,21 +101,14 @@ struct LandscapeArgs {
     /// The controlled system.
     #[arg(long, value_enum, default_value_t = ControlledArg::Active)]
     system: ControlledArg,
-    /// Weight α of the wheel acceleration.
-    #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
-    alpha: f64,
     /// Number of b_s values from 0 to --bs-max.
     #[arg(long, default_value_t = 101)]
     bs_steps: usize,
     /// Number of b_u values from 0 to --bu-max.
     #[arg(long, default_value_t = 57)]
     bu_steps: usize,
-    /// Upper bound of b_s, N s/m.
-    #[arg(long, default_value_t = 5000.0, allow_negative_numbers = true)]
-    bs_max: f64,
-    /// Upper bound of b_u, N s/m.
-    #[arg(long, default_value_t = 2800.0, allow_negative_numbers = true)]
-    bu_max: f64,
+    #[command(flatten)]
+    gain_box: GainBoxArgs,
     /// Worker threads (all cores by default).
     #[arg(long)]
     threads: Option<usize>,
@@ -133,6 +126,20 @@ struct GainArgs {
     /// Wheel skyhook gain b_u, N s/m.
     #[arg(long, default_value_t = 2512.0, allow_negative_numbers = true)]
     bu: f64,
+}
+
+/// The objective weight and the box of Eq. 25 the gains live in.
+#[derive(Debug, Args)]
+struct GainBoxArgs {
+    /// Weight α of the wheel acceleration.
+    #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
+    alpha: f64,
+    /// Upper bound of b_s, N s/m.
+    #[arg(long, default_value_t = 5000.0, allow_negative_numbers = true)]
+    bs_max: f64,
+    /// Upper bound of b_u, N s/m.
+    #[arg(long, default_value_t = 2800.0, allow_negative_numbers = true)]
+    bu_max: f64,
 }
 
 #[derive(Debug, Args)]
@@ -186,18 +193,11 @@ struct OptimizeArgs {
     /// The controlled system.
     #[arg(long, value_enum, default_value_t = ControlledArg::Active)]
     system: ControlledArg,
-    /// Weight α of the wheel acceleration.
-    #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
-    alpha: f64,
     /// A start point BS,BU (repeatable); the three Table 2 starts by default.
     #[arg(long, value_name = "BS,BU", value_parser = parse_pair, allow_hyphen_values = true)]
     start: Vec<[f64; 2]>,
-    /// Upper bound of b_s, N s/m.
-    #[arg(long, default_value_t = 5000.0, allow_negative_numbers = true)]
-    bs_max: f64,
-    /// Upper bound of b_u, N s/m.
-    #[arg(long, default_value_t = 2800.0, allow_negative_numbers = true)]
-    bu_max: f64,
+    #[command(flatten)]
+    gain_box: GainBoxArgs,
     /// Stop when the improvement between successive base points is below this.
     #[arg(long, default_value_t = 1e-9, allow_negative_numbers = true)]
     f_tol: f64,
@@ -450,7 +450,7 @@ fn run_landscape(a: LandscapeArgs) -> Result<(), CliError> {
         system: a.system.into(),
         vehicle: a.vehicle.vehicle()?,
         solver: a.solver.options(),
-        alpha: a.alpha,
+        alpha: a.gain_box.alpha,
         ..Default::default()
     }
     .validated()
@@ -467,8 +467,8 @@ fn run_landscape(a: LandscapeArgs) -> Result<(), CliError> {
             "invalid --threads = 0: need at least 1".into(),
         ));
     }
-    let bs = linspace(positive_bound("--bs-max", a.bs_max)?, a.bs_steps);
-    let bu = linspace(positive_bound("--bu-max", a.bu_max)?, a.bu_steps);
+    let bs = linspace(positive_bound("--bs-max", a.gain_box.bs_max)?, a.bs_steps);
+    let bu = linspace(positive_bound("--bu-max", a.gain_box.bu_max)?, a.bu_steps);
     let grid =
         qvm_core::batch::objective_grid(&config, &bs, &bu, a.threads).map_err(|e| usage(&e))?;
     let mut out = CsvOut::stdout();
@@ -506,7 +506,7 @@ fn run_optimize(a: OptimizeArgs) -> Result<(), CliError> {
         system: a.system.into(),
         vehicle: a.vehicle.vehicle()?,
         solver: a.solver.options(),
-        alpha: a.alpha,
+        alpha: a.gain_box.alpha,
         t_end: end_time(a.t_end, &road),
         road,
         ..Default::default()
@@ -516,15 +516,15 @@ fn run_optimize(a: OptimizeArgs) -> Result<(), CliError> {
     let bounds = Bounds::new(
         vec![0.0, 0.0],
         vec![
-            positive_bound("--bs-max", a.bs_max)?,
-            positive_bound("--bu-max", a.bu_max)?,
+            positive_bound("--bs-max", a.gain_box.bs_max)?,
+            positive_bound("--bu-max", a.gain_box.bu_max)?,
         ],
     )
     .map_err(|e| usage(&e))?;
     let starts: Vec<[f64; 2]> = if a.start.is_empty() {
         TABLE2_STARTS
             .iter()
-            .map(|s| [s[0].min(a.bs_max), s[1].min(a.bu_max)])
+            .map(|s| [s[0].min(a.gain_box.bs_max), s[1].min(a.gain_box.bu_max)])
             .collect()
     } else {
         a.start.clone()
@@ -533,7 +533,7 @@ fn run_optimize(a: OptimizeArgs) -> Result<(), CliError> {
         if !bounds.contains(s) {
             return Err(CliError::Usage(format!(
                 "invalid --start {},{}: must lie within [0, {}] x [0, {}]",
-                s[0], s[1], a.bs_max, a.bu_max
+                s[0], s[1], a.gain_box.bs_max, a.gain_box.bu_max
             )));
         }
     }

@@ -867,6 +867,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("TABLE2_STARTS", TABLE2_STARTS.to_vec())?;
     m.add("SYSTEMS", SystemKind::ALL.map(|k| k.name()).to_vec())?;
     m.add("COLUMNS", Sample::COLUMNS.to_vec())?;
+    m.add("SIGNALS", NAMES.to_vec())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }
