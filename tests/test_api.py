@@ -299,3 +299,8 @@ def test_real_actuator_options():
     assert a["energy"] == pytest.approx(np.trapezoid(p, semi.t) if hasattr(np, "trapezoid") else np.trapz(p, semi.t), rel=1e-9)
     with pytest.raises(ValueError, match="force_limit"):
         qvm_rs.simulate(force_limit=0.0)
+    lagged = [qvm_rs.simulate("active", lag=tau, dt_out=1e-4) for tau in (1e-2, 1e-3)]
+    e = [np.max(np.abs(r.body_displacement - ideal.body_displacement)) for r in lagged]
+    assert e[1] < e[0] / 4
+    with pytest.raises(ValueError, match="lag"):
+        qvm_rs.simulate("active", lag=-1.0)

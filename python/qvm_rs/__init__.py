@@ -190,6 +190,7 @@ def _config(
     force_limit: Optional[float] = None,
     sample_rate: Optional[float] = None,
     low_damping: Optional[Sequence[float]] = None,
+    lag: float = 0.0,
 ) -> "_core.Config":
     if not isinstance(system, str):
         raise ValueError(f"system must be a name such as 'passive', got {system!r}")
@@ -230,6 +231,7 @@ def _config(
         force_limit=None if force_limit is None else float(force_limit),
         sample_rate=None if sample_rate is None else float(sample_rate),
         low_damping=None if low_damping is None else tuple(float(c) for c in low_damping),
+        lag=float(lag),
     )
 
 
@@ -270,6 +272,9 @@ def simulate(system: str = "passive", **kwargs: Any) -> SimulationResult:
         The controller samples at this rate (Hz) and holds its command (zero-order hold).
     low_damping : (c1, c2), optional
         Semi-active low (OFF) state ``c1 v + c2 v|v|`` instead of the passive damper.
+    lag : float
+        Time constant (s) of a first-order lag between the command and the device force; 0
+        for none.
 
     The result's ``actuator`` dict reports ``peak_force``, ``rms_force``, ``energy`` (net work
     on the masses), ``mean_power``, ``dissipated`` and ``injected`` (from the samples, by the

@@ -339,6 +339,7 @@ pub fn flag_for(field: &str) -> String {
         "force_limit" => "--force-limit".into(),
         "sample_rate" => "--sample-rate".into(),
         "low_damping" => "--low-damping".into(),
+        "lag" => "--lag".into(),
         "first_step" => "--first-step".into(),
         "start" | "start[0]" | "start[1]" => "--start".into(),
         f if f.starts_with("bounds") => "--bs-max/--bu-max".into(),

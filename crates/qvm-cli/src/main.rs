@@ -174,6 +174,9 @@ struct SimulateArgs {
     /// The controller samples at this rate (Hz) and holds its command (zero-order hold).
     #[arg(long, allow_negative_numbers = true)]
     sample_rate: Option<f64>,
+    /// Time constant of a first-order actuator lag, s.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    lag: f64,
     /// Semi-active low state C1,C2 (c1 v + c2 v|v|) instead of the passive damper.
     #[arg(long, value_name = "C1,C2", value_parser = parse_pair, allow_hyphen_values = true)]
     low_damping: Option<[f64; 2]>,
@@ -373,6 +376,7 @@ fn run_simulate(a: SimulateArgs) -> Result<(), CliError> {
             force_limit: a.force_limit.unwrap_or(f64::INFINITY),
             sample_rate: a.sample_rate,
             low_damping: a.low_damping.map(|[c1, c2]| (c1, c2)),
+            lag: a.lag,
         },
         ..Default::default()
     }

@@ -520,6 +520,7 @@ fn actuator_flags() {
         (&["simulate", "--force-limit", "0"][..], "--force-limit"),
         (&["simulate", "--sample-rate", "-5"][..], "--sample-rate"),
         (&["simulate", "--low-damping", "-1,0"][..], "--low-damping"),
+        (&["simulate", "--lag", "-0.1"][..], "--lag"),
     ] {
         qvm()
             .args(args)

@@ -195,6 +195,9 @@ pub struct Actuator {
     /// Semi-active low (OFF) state `(c1, c2)` of `c1 v + c2 v |v|`, when it differs from the
     /// passive damper `(c_sh1, c_sh2)`.
     pub low_damping: Option<(f64, f64)>,
+    /// Time constant `τ` of a first-order lag between the command and the device force
+    /// (`τ dF/dt = F_cmd - F`, a fifth state), s; 0 for none.
+    pub lag: f64,
 }
 
 impl Default for Actuator {
@@ -203,6 +206,7 @@ impl Default for Actuator {
             force_limit: f64::INFINITY,
             sample_rate: None,
             low_damping: None,
+            lag: 0.0,
         }
     }
 }
@@ -220,6 +224,7 @@ impl Actuator {
         if let Some(fs) = self.sample_rate {
             crate::error::require_positive("sample_rate", fs)?;
         }
+        require_non_negative("lag", self.lag)?;
         if let Some((c1, c2)) = self.low_damping {
             require_non_negative("low_damping", c1)?;
             require_non_negative("low_damping", c2)?;
@@ -346,6 +351,12 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
         f.clamp(-self.actuator.force_limit, self.actuator.force_limit)
     }
 
+    /// The force the device produces when it follows its command: the lag state if any.
+    #[inline]
+    fn device_command(&self, x: &State, mode: Mode, lagged: Option<f64>) -> f64 {
+        lagged.unwrap_or_else(|| self.commanded_force(x, mode))
+    }
+
     /// The semi-active OFF force on the body at relative velocity `rel`.
     #[inline]
     fn off_force(&self, rel: f64) -> f64 {
@@ -435,6 +446,13 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
     /// All forces at state `x` in `mode` with the road at height `zr`.
     #[inline]
     pub fn forces_on_road(&self, x: &State, mode: Mode, zr: f64) -> Forces {
+        self.forces_lagged(x, mode, zr, None)
+    }
+
+    /// As [`QuarterCar::forces_on_road`], with the device's force given by an actuator-lag
+    /// state instead of the command, when `lagged` is set.
+    #[inline]
+    pub fn forces_lagged(&self, x: &State, mode: Mode, zr: f64, lagged: Option<f64>) -> Forces {
         let spring = self.spring_force(x[0] - x[1]);
         let tire = if mode.airborne {
             self.vehicle.static_tire_load()
@@ -444,12 +462,12 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
         let rel = x[2] - x[3];
         let (device, device_on) = match (self.kind, mode.device) {
             (SystemKind::PassiveLinear | SystemKind::Passive, _) => (-self.damper_force(rel), 0.0),
-            (SystemKind::Active, _) => (self.commanded_force(x, mode), 1.0),
+            (SystemKind::Active, _) => (self.device_command(x, mode, lagged), 1.0),
             (SystemKind::ActivePrintedSign, _) => (-self.skyhook_force(x[2], x[3]), 1.0),
             (SystemKind::SemiActive, Device::Off) => (self.off_force(rel), 0.0),
             (SystemKind::SemiActive, Device::Sliding) => {
                 let eq = self.equivalent_force(spring, tire);
-                let on = self.commanded_force(x, mode);
+                let on = self.device_command(x, mode, lagged);
                 let off = self.off_force(rel);
                 let lambda = if on != off {
                     ((eq - off) / (on - off)).clamp(0.0, 1.0)
@@ -458,7 +476,7 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
                 };
                 (eq, lambda)
             }
-            (SystemKind::SemiActive, _) => (self.commanded_force(x, mode), 1.0),
+            (SystemKind::SemiActive, _) => (self.device_command(x, mode, lagged), 1.0),
         };
         Forces {
             spring,
@@ -521,15 +539,15 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
 
 impl<R: Road + ?Sized> QuarterCar<'_, R> {
     /// The device's guard: positive while `device` is valid.
-    fn device_guard(&self, t: f64, x: &State, mode: Mode) -> Option<f64> {
+    fn device_guard(&self, t: f64, x: &State, mode: Mode, lagged: Option<f64>) -> Option<f64> {
         let rel = x[2] - x[3];
-        let fa = self.commanded_force(x, mode);
+        let fa = self.device_command(x, mode, lagged);
         match mode.device {
             Device::Smooth => None,
             Device::On => Some(-fa * rel),
             Device::Off => Some(fa * rel),
             Device::Sliding => {
-                let f = self.forces(t, x, mode);
+                let f = self.forces_lagged(x, mode, self.road.height(t), lagged);
                 let off = self.off_force(rel);
                 Some(-(f.device - off) * (f.device - fa))
             }
@@ -556,11 +574,13 @@ impl<R: Road + ?Sized> QuarterCar<'_, R> {
             .map(|fs| (mode.sample + 1) as f64 / fs - t)
     }
 
-    fn device_transition(&self, t: f64, x: &State, mode: Mode) -> Device {
+    fn device_transition(&self, t: f64, x: &State, mode: Mode, lagged: Option<f64>) -> Device {
         let rel = x[2] - x[3];
-        let fa = self.commanded_force(x, mode);
+        let fa = self.device_command(x, mode, lagged);
         let off = self.off_force(rel);
-        let eq = self.forces(t, x, mode.with(Device::Sliding)).device;
+        let eq = self
+            .forces_lagged(x, mode.with(Device::Sliding), self.road.height(t), lagged)
+            .device;
         match mode.device {
             Device::Sliding => {
                 if (eq - fa).abs() <= (eq - off).abs() {
@@ -594,6 +614,54 @@ impl<R: Road + ?Sized> QuarterCar<'_, R> {
             }
             Device::Smooth => Device::Smooth,
         }
+    }
+}
+
+impl<R: Road + ?Sized> QuarterCar<'_, R> {
+    /// Guard `which` (device, tire contact, controller sample).
+    pub(crate) fn guard_lagged(
+        &self,
+        t: f64,
+        x: &State,
+        mode: Mode,
+        which: usize,
+        lagged: Option<f64>,
+    ) -> Option<f64> {
+        match which {
+            0 => self.device_guard(t, x, mode, lagged),
+            1 => self.contact_guard(t, x, mode),
+            2 => self.sample_guard(t, mode),
+            _ => None,
+        }
+    }
+
+    /// The mode after guard `which` crossed.
+    pub(crate) fn transition_lagged(
+        &self,
+        t: f64,
+        x: &State,
+        mode: Mode,
+        which: usize,
+        lagged: Option<f64>,
+    ) -> Mode {
+        let mut next = mode;
+        match which {
+            0 => next.device = self.device_transition(t, x, mode, lagged),
+            1 => next.airborne = !mode.airborne,
+            _ => {
+                // A controller sample: hold the new command and re-decide the device state.
+                next.sample += 1;
+                next.held = self.skyhook_force(x[2], x[3]);
+                if self.kind == SystemKind::SemiActive
+                    && self
+                        .device_guard(t, x, next, lagged)
+                        .is_some_and(|g| g < 0.0)
+                {
+                    next.device = self.device_transition(t, x, next, lagged);
+                }
+            }
+        }
+        next
     }
 }
 
@@ -636,31 +704,11 @@ impl<R: Road + ?Sized> OdeSystem<4> for QuarterCar<'_, R> {
     }
 
     fn guard(&self, t: f64, x: &State, mode: Mode, which: usize) -> Option<f64> {
-        match which {
-            0 => self.device_guard(t, x, mode),
-            1 => self.contact_guard(t, x, mode),
-            2 => self.sample_guard(t, mode),
-            _ => None,
-        }
+        self.guard_lagged(t, x, mode, which, None)
     }
 
     fn transition(&self, t: f64, x: &State, mode: Mode, which: usize) -> Mode {
-        let mut next = mode;
-        match which {
-            0 => next.device = self.device_transition(t, x, mode),
-            1 => next.airborne = !mode.airborne,
-            _ => {
-                // A controller sample: hold the new command and re-decide the device state.
-                next.sample += 1;
-                next.held = self.skyhook_force(x[2], x[3]);
-                if self.kind == SystemKind::SemiActive
-                    && self.device_guard(t, x, next).is_some_and(|g| g < 0.0)
-                {
-                    next.device = self.device_transition(t, x, next);
-                }
-            }
-        }
-        next
+        self.transition_lagged(t, x, mode, which, None)
     }
 
     fn project(&self, _t: f64, x: &State, mode: Mode) -> State {
@@ -679,5 +727,66 @@ impl<R: Road + ?Sized> OdeSystem<4> for QuarterCar<'_, R> {
         // tire never pulls, its flights are the mode changes instead.
         (self.tire_contact == TireContact::Bilateral)
             .then(|| self.vehicle.static_tire_load() - self.tire_force(x[1] - self.road.height(t)))
+    }
+}
+
+/// The state with an actuator lag: `[z_s, z_u, ż_s, ż_u, F]`.
+pub type LagState = SVector<f64, 5>;
+
+/// A controlled quarter car whose device force `F` follows the command through a first-order
+/// lag, `τ dF/dt = F_cmd - F` (the command saturated and, under sampled control, held). The
+/// semi-active device produces `F` when ON and switches on the sign of `F v`.
+pub struct LaggedQuarterCar<'c, 'r, R: Road + ?Sized> {
+    /// The underlying model.
+    pub car: &'c QuarterCar<'r, R>,
+    /// The time constant `τ`, s (> 0).
+    pub tau: f64,
+}
+
+fn split(y: &LagState) -> (State, f64) {
+    (State::new(y[0], y[1], y[2], y[3]), y[4])
+}
+
+impl<R: Road + ?Sized> OdeSystem<5> for LaggedQuarterCar<'_, '_, R> {
+    type Mode = Mode;
+
+    fn initial_mode(&self, t: f64, y: &LagState) -> Mode {
+        self.car.initial_mode(t, &split(y).0)
+    }
+
+    #[inline]
+    fn rhs(&self, t: f64, y: &LagState, mode: Mode) -> LagState {
+        let (x, f) = split(y);
+        let forces = self
+            .car
+            .forces_lagged(&x, mode, self.car.road.height(t), Some(f));
+        let (a_s, a_u) = self.car.accelerations(&forces, mode);
+        let target = self.car.commanded_force(&x, mode);
+        LagState::from([x[2], x[3], a_s, a_u, (target - f) / self.tau])
+    }
+
+    fn integrand(&self, t: f64, y: &LagState, dy: &LagState, mode: Mode) -> f64 {
+        let dx = State::new(dy[0], dy[1], dy[2], dy[3]);
+        self.car.integrand(t, &split(y).0, &dx, mode)
+    }
+
+    fn guard(&self, t: f64, y: &LagState, mode: Mode, which: usize) -> Option<f64> {
+        let (x, f) = split(y);
+        self.car.guard_lagged(t, &x, mode, which, Some(f))
+    }
+
+    fn transition(&self, t: f64, y: &LagState, mode: Mode, which: usize) -> Mode {
+        let (x, f) = split(y);
+        self.car.transition_lagged(t, &x, mode, which, Some(f))
+    }
+
+    fn project(&self, t: f64, y: &LagState, mode: Mode) -> LagState {
+        let (x, f) = split(y);
+        let p = self.car.project(t, &x, mode);
+        LagState::from([p[0], p[1], p[2], p[3], f])
+    }
+
+    fn monitor(&self, t: f64, y: &LagState, mode: Mode) -> Option<f64> {
+        self.car.monitor(t, &split(y).0, mode)
     }
 }

@@ -175,9 +175,15 @@ impl Sample {
     }
 }
 
-fn sample<R: Road + ?Sized>(car: &QuarterCar<'_, R>, t: f64, x: &State, mode: Mode) -> Sample {
+fn sample<R: Road + ?Sized>(
+    car: &QuarterCar<'_, R>,
+    t: f64,
+    x: &State,
+    mode: Mode,
+    lagged: Option<f64>,
+) -> Sample {
     let road = car.road.height(t);
-    let forces = car.forces_on_road(x, mode, road);
+    let forces = car.forces_lagged(x, mode, road, lagged);
     let (body_acceleration, wheel_acceleration) = car.accelerations(&forces, mode);
     Sample {
         t,
@@ -311,8 +317,8 @@ pub struct RunSummary {
 }
 
 /// Intervals during which `inside(mode)` holds, from the transitions.
-fn intervals(
-    report: &SolverReport<4, Mode>,
+fn intervals<const N: usize>(
+    report: &SolverReport<N, Mode>,
     t0: f64,
     start_inside: bool,
     inside: impl Fn(&Mode) -> bool,
@@ -336,7 +342,7 @@ fn intervals(
     out
 }
 
-fn summarise(report: &SolverReport<4, Mode>, t0: f64, start: Mode, peak: f64) -> RunSummary {
+fn summarise<const N: usize>(report: &SolverReport<N, Mode>, t0: f64, start: Mode) -> RunSummary {
     let sliding = intervals(report, t0, start.device == Device::Sliding, |m| {
         m.device == Device::Sliding
     });
@@ -376,7 +382,7 @@ fn summarise(report: &SolverReport<4, Mode>, t0: f64, start: Mode, peak: f64) ->
     RunSummary {
         status: report.status,
         t_final: report.t,
-        y_final: report.y.into(),
+        y_final: [report.y[0], report.y[1], report.y[2], report.y[3]],
         stats: report.stats,
         switches,
         slides: sliding.len(),
@@ -389,7 +395,7 @@ fn summarise(report: &SolverReport<4, Mode>, t0: f64, start: Mode, peak: f64) ->
         } else {
             0.0
         },
-        peak_body_displacement: peak,
+        peak_body_displacement: 0.0,
     }
 }
 
@@ -413,24 +419,51 @@ pub fn simulate_with(
     let start = car.initial_mode(0.0, &State::from(config.y0));
     let mut peak = 0.0f64;
     let mut effort = EffortMeter::default();
-    let report = ode::solve(
-        &car,
-        0.0,
-        config.t_end,
-        State::from(config.y0),
-        &config.solver,
-        config.dt_out,
-        &breakpoints,
-        &mut |t, x, mode| {
-            let s = sample(&car, t, x, mode);
-            peak = peak.max(s.body_displacement.abs());
-            effort.add(&s);
-            sink(&s)
-        },
-    )?;
+    let mut emit = |s: Sample| {
+        peak = peak.max(s.body_displacement.abs());
+        effort.add(&s);
+        sink(&s)
+    };
+    let lag = config.actuator.lag;
+    let summary = if lag > 0.0 && config.system.uses_gains() {
+        let lagged = crate::model::LaggedQuarterCar {
+            car: &car,
+            tau: lag,
+        };
+        let x0 = State::from(config.y0);
+        let f0 = car.commanded_force(&x0, start);
+        let y0 = crate::model::LagState::from([x0[0], x0[1], x0[2], x0[3], f0]);
+        let report = ode::solve(
+            &lagged,
+            0.0,
+            config.t_end,
+            y0,
+            &config.solver,
+            config.dt_out,
+            &breakpoints,
+            &mut |t, y, mode| {
+                let x = State::new(y[0], y[1], y[2], y[3]);
+                emit(sample(&car, t, &x, mode, Some(y[4])))
+            },
+        )?;
+        summarise(&report, 0.0, start)
+    } else {
+        let report = ode::solve(
+            &car,
+            0.0,
+            config.t_end,
+            State::from(config.y0),
+            &config.solver,
+            config.dt_out,
+            &breakpoints,
+            &mut |t, x, mode| emit(sample(&car, t, x, mode, None)),
+        )?;
+        summarise(&report, 0.0, start)
+    };
     Ok(RunSummary {
         actuator: effort.finish(),
-        ..summarise(&report, 0.0, start, peak)
+        peak_body_displacement: peak,
+        ..summary
     })
 }
 

@@ -185,3 +185,55 @@ fn semi_active_low_state_and_bad_settings() {
         assert_eq!(err.field(), field);
     }
 }
+
+#[test]
+fn an_actuator_lag_converges_to_the_ideal_law_as_it_shrinks() {
+    for system in [SystemKind::Active, SystemKind::SemiActive] {
+        let ideal = run(system, Actuator::default());
+        let errors: Vec<f64> = [1e-2, 1e-3, 1e-4]
+            .iter()
+            .map(|&lag| {
+                let r = run(
+                    system,
+                    Actuator {
+                        lag,
+                        ..Default::default()
+                    },
+                );
+                assert!(
+                    r.summary.status.is_success(),
+                    "{system} {lag}: {:?}",
+                    r.summary.status
+                );
+                max_diff(&r, &ideal)
+            })
+            .collect();
+        assert!(
+            errors[1] < errors[0] / 4.0 && errors[2] < errors[1] / 4.0,
+            "{system}: {errors:?}"
+        );
+        assert!(
+            errors[2] < 2e-3 * ideal.summary.peak_body_displacement,
+            "{system}: {errors:?}"
+        );
+    }
+    // A slow actuator cannot follow: its force is smaller and later than the command.
+    let slow = run(
+        SystemKind::Active,
+        Actuator {
+            lag: 0.05,
+            ..Default::default()
+        },
+    );
+    let ideal = run(SystemKind::Active, Actuator::default());
+    assert!(slow.summary.actuator.peak_force < 0.9 * ideal.summary.actuator.peak_force);
+    let err = simulate(&SimulationConfig {
+        actuator: Actuator {
+            lag: -1.0,
+            ..Default::default()
+        },
+        ..Default::default()
+    })
+    .unwrap_err();
+    assert_eq!(err.field(), "lag");
+}

@@ -426,7 +426,7 @@ fn controller(name: &str) -> PyResult<StepController> {
 #[pyo3(signature = (system="passive", *, bs=841.0, bu=2512.0, road=None, vehicle=None, t_end=4.0,
     dt_out=1e-3, rtol=1e-6, atol=1e-9, max_step=None, first_step=None, max_steps=10_000_000,
     breakpoints=true, y0=None, alpha=5.0, controller="integral", tire_contact="bilateral",
-    force_limit=None, sample_rate=None, low_damping=None))]
+    force_limit=None, sample_rate=None, low_damping=None, lag=0.0))]
 #[allow(clippy::too_many_arguments)]
 fn config(
     system: &str,
@@ -449,6 +449,7 @@ fn config(
     force_limit: Option<f64>,
     sample_rate: Option<f64>,
     low_damping: Option<(f64, f64)>,
+    lag: f64,
 ) -> PyResult<PyConfig> {
     let tire_contact: qvm_core::TireContact = tire_contact.parse().map_err(value_error)?;
     let system: SystemKind = system.parse().map_err(value_error)?;
@@ -488,6 +489,7 @@ fn config(
             force_limit: force_limit.unwrap_or(f64::INFINITY),
             sample_rate,
             low_damping,
+            lag,
         },
     }
     .validated()
