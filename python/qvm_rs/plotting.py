@@ -193,7 +193,7 @@ def bode(responses: Mapping[str, dict], signal: str = "body_acceleration", *, ax
     for label, r in responses.items():
         h = np.asarray(r[signal])
         lines.append(gain_ax.loglog(r["f"], np.abs(h), label=label)[0])
-        lines.append(phase_ax.semilogx(r["f"], np.degrees(np.angle(h)), label=label)[0])
+        lines.append(phase_ax.semilogx(r["f"], np.degrees(np.unwrap(np.angle(h))), label=label)[0])
     gain_ax.set_ylabel(f"|{signal} / z_r|")
     phase_ax.set_ylabel("phase [deg]")
     phase_ax.set_xlabel("frequency [Hz]")
