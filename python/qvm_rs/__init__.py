@@ -257,7 +257,9 @@ def simulate(system: str = "passive", **kwargs: Any) -> SimulationResult:
         Land steps on the road's breakpoints (default). ``False`` only reproduces solvers that
         ignore them; such a run can step over a bump.
     y0 : array_like, shape (4,), optional
-        Initial ``[z_s, z_u, dz_s/dt, dz_u/dt]``; default rest.
+        Initial ``[z_s, z_u, dz_s/dt, dz_u/dt]`` relative to static equilibrium on the road at
+        ``t = 0`` (for a road that starts at height ``h0`` both displacements start at ``h0``);
+        default rest.
     alpha : float
         Weight of the wheel acceleration in ``objective``.
     controller : {"integral", "pi"}

@@ -33,7 +33,8 @@ pub struct SimulationConfig {
     pub dt_out: f64,
     /// Solver settings.
     pub solver: SolverOptions,
-    /// Initial state `[z_s, z_u, ż_s, ż_u]`.
+    /// Initial state `[z_s, z_u, ż_s, ż_u]` relative to static equilibrium on the road at
+    /// `t = 0` (a road that starts at height `h0` adds `h0` to both displacements).
     pub y0: [f64; 4],
     /// Weight `α` of the wheel acceleration in the objective (Eq. 24).
     pub alpha: f64,
@@ -416,7 +417,11 @@ pub fn simulate_with(
     let config = config.clone().validated()?;
     let car = config.model();
     let breakpoints = config.road.breakpoints(0.0, config.t_end);
-    let start = car.initial_mode(0.0, &State::from(config.y0));
+    // The run starts from rest in static equilibrium on the road as it is at t = 0, plus y0
+    // (for a road that starts at height 0, as the paper's bumps do, that is y0 itself).
+    let h0 = config.road.height(0.0);
+    let x0 = State::from(config.y0) + State::new(h0, h0, 0.0, 0.0);
+    let start = car.initial_mode(0.0, &x0);
     let mut peak = 0.0f64;
     let mut effort = EffortMeter::default();
     let mut emit = |s: Sample| {
@@ -430,7 +435,6 @@ pub fn simulate_with(
             car: &car,
             tau: lag,
         };
-        let x0 = State::from(config.y0);
         let f0 = car.commanded_force(&x0, start);
         let y0 = crate::model::LagState::from([x0[0], x0[1], x0[2], x0[3], f0]);
         let report = ode::solve(
@@ -452,7 +456,7 @@ pub fn simulate_with(
             &car,
             0.0,
             config.t_end,
-            State::from(config.y0),
+            x0,
             &config.solver,
             config.dt_out,
             &breakpoints,

@@ -4,7 +4,7 @@ use approx::assert_relative_eq;
 use qvm_core::comfort::{assess, comfort_band, metrics, vdv, Weighting};
 use qvm_core::iso::{Iso8608, ProfileRoad, RoadClass, Travel, N0};
 use qvm_core::road::Road;
-use qvm_core::{simulate, RoadProfile, SimulationConfig, SolverOptions, SystemKind};
+use qvm_core::{simulate, RoadProfile, SimulationConfig, SolverOptions, SystemKind, Vehicle};
 use std::f64::consts::PI;
 
 fn rms(x: &[f64]) -> f64 {
@@ -235,4 +235,33 @@ fn vdv_mtvv_and_crest_factor_closed_forms() {
     assert_relative_eq!(m.a_w, 3.0 / 2f64.sqrt() / 10f64.sqrt(), max_relative = 1e-6);
     assert_eq!(comfort_band(0.4), "a little uncomfortable");
     assert_eq!(comfort_band(3.0), "extremely uncomfortable");
+}
+
+#[test]
+fn a_profile_road_run_starts_in_equilibrium_on_the_road() {
+    let road = RoadProfile::profile(
+        Iso8608::class(RoadClass::E, 15.0, 60.0, 1)
+            .profile()
+            .unwrap(),
+    );
+    let h0 = road.height(0.0);
+    assert!(
+        h0.abs() > 1e-3,
+        "the test needs a road that does not start at 0: {h0}"
+    );
+    let r = simulate(&SimulationConfig {
+        system: SystemKind::Passive,
+        t_end: 4.0,
+        road,
+        ..Default::default()
+    })
+    .unwrap();
+    let s0 = &r.samples[0];
+    assert_eq!((s0.body_displacement, s0.wheel_displacement), (h0, h0));
+    assert_relative_eq!(
+        s0.contact_force,
+        Vehicle::paper().static_tire_load(),
+        max_relative = 1e-12
+    );
+    assert_eq!(s0.body_acceleration, 0.0);
 }
