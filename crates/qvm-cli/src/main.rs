@@ -720,7 +720,7 @@ fn run_comfort(a: ComfortArgs) -> Result<(), CliError> {
     .validated()
     .map_err(|e| usage(&e))?;
     weighting
-        .filter(&[], 1.0 / config.dt_out)
+        .check_rate(1.0 / config.dt_out)
         .map_err(|e| usage(&e))?;
     // Inputs are valid from here on: what fails now is a run.
     let rows = qvm_core::comfort::ride_comparison(&config, weighting)

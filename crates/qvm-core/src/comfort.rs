@@ -120,19 +120,15 @@ impl Weighting {
             .product()
     }
 
-    /// The weighting applied causally to `signal` sampled at `fs` Hz.
+    /// Check that `fs` (Hz) keeps the band limit `f2` below 0.4 fs, where the bilinear
+    /// sections are valid; the error names `fs` and the largest usable `dt_out`.
     ///
     /// ```
     /// use qvm_core::comfort::Weighting;
-    /// let fs = 1000.0;
-    /// let x: Vec<f64> = (0..20000).map(|i| (2.0 * std::f64::consts::PI * 6.3 * i as f64 / fs).sin()).collect();
-    /// let y = Weighting::Wk.filter(&x, fs).unwrap();
-    /// let tail = &y[10000..];
-    /// let rms = (tail.iter().map(|v| v * v).sum::<f64>() / tail.len() as f64).sqrt();
-    /// assert!((rms - Weighting::Wk.gain(6.3) / 2f64.sqrt()).abs() < 0.005);
-    /// assert!(Weighting::Wk.filter(&x, 100.0).is_err());
+    /// assert!(Weighting::Wk.check_rate(1000.0).is_ok());
+    /// assert!(Weighting::Wk.check_rate(100.0).is_err());
     /// ```
-    pub fn filter(self, signal: &[f64], fs: f64) -> Result<Vec<f64>> {
+    pub fn check_rate(self, fs: f64) -> Result<()> {
         require_positive("fs", fs)?;
         let f2 = self.params().f2;
         if f2 > 0.4 * fs {
@@ -147,6 +143,23 @@ impl Weighting {
                 ),
             ));
         }
+        Ok(())
+    }
+
+    /// The weighting applied causally to `signal` sampled at `fs` Hz.
+    ///
+    /// ```
+    /// use qvm_core::comfort::Weighting;
+    /// let fs = 1000.0;
+    /// let x: Vec<f64> = (0..20000).map(|i| (2.0 * std::f64::consts::PI * 6.3 * i as f64 / fs).sin()).collect();
+    /// let y = Weighting::Wk.filter(&x, fs).unwrap();
+    /// let tail = &y[10000..];
+    /// let rms = (tail.iter().map(|v| v * v).sum::<f64>() / tail.len() as f64).sqrt();
+    /// assert!((rms - Weighting::Wk.gain(6.3) / 2f64.sqrt()).abs() < 0.005);
+    /// assert!(Weighting::Wk.filter(&x, 100.0).is_err());
+    /// ```
+    pub fn filter(self, signal: &[f64], fs: f64) -> Result<Vec<f64>> {
+        self.check_rate(fs)?;
         let mut y = signal.to_vec();
         for (b, a, w0) in self.sections() {
             let k = w0 / (w0 / (2.0 * fs)).tan();
@@ -352,7 +365,7 @@ pub fn ride_comparison(
 ) -> Result<Vec<(crate::SystemKind, RideMetrics)>> {
     use crate::SystemKind::*;
     let fs = 1.0 / config.dt_out;
-    weighting.filter(&[], fs)?;
+    weighting.check_rate(fs)?;
     [PassiveLinear, Passive, Active, SemiActive]
         .into_iter()
         .map(|system| {

@@ -540,6 +540,9 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
 impl<R: Road + ?Sized> QuarterCar<'_, R> {
     /// The device's guard: positive while `device` is valid.
     fn device_guard(&self, t: f64, x: &State, mode: Mode, lagged: Option<f64>) -> Option<f64> {
+        if mode.device == Device::Smooth {
+            return None;
+        }
         let rel = x[2] - x[3];
         let fa = self.device_command(x, mode, lagged);
         match mode.device {

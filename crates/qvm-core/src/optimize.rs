@@ -598,7 +598,7 @@ pub fn optimize_gains(
     }
     let config = config.clone().validated()?;
     if kind == ObjectiveKind::Weighted {
-        crate::comfort::Weighting::Wk.filter(&[], 1.0 / config.dt_out)?;
+        crate::comfort::Weighting::Wk.check_rate(1.0 / config.dt_out)?;
     }
     let f = gain_objective_kind(&config, kind);
     let mut rows = Vec::with_capacity(starts.len());

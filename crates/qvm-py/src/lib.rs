@@ -665,7 +665,7 @@ fn optimize<'py>(
     let cfg = config.inner.clone();
     if kind == ObjectiveKind::Weighted {
         Weighting::Wk
-            .filter(&[], 1.0 / cfg.dt_out)
+            .check_rate(1.0 / cfg.dt_out)
             .map_err(value_error)?;
     }
     if !cfg.system.uses_gains() {
