@@ -56,11 +56,11 @@ def scipy_reference(system, t_eval, **kw):
     ts, ys = [], []
     for a, b in zip(BREAKS[:-1], BREAKS[1:]):
         sel = t_eval[(t_eval >= a) & ((t_eval < b) | (b == BREAKS[-1]))]
-        sol = solve_ivp(rhs, (a, b), y, method="DOP853", rtol=1e-12, atol=1e-14, t_eval=sel)
+        sol = solve_ivp(rhs, (a, b), y, method="DOP853", rtol=1e-12, atol=1e-14, t_eval=sel, dense_output=True)
         assert sol.success
         ts.append(sol.t)
         ys.append(sol.y)
-        y = solve_ivp(rhs, (a, b), y, method="DOP853", rtol=1e-12, atol=1e-14).y[:, -1]
+        y = sol.sol(b)
     t = np.concatenate(ts)
     Y = np.concatenate(ys, axis=1)
     acc = np.array([rhs(ti, Y[:, i])[2] for i, ti in enumerate(t)])

@@ -132,7 +132,9 @@ def test_weighted_optimisation_differs_from_the_bump_optimum():
     assert 0 <= w.x[0] <= 5000 and 0 <= w.x[1] <= 2800
     at_bump_optimum = qvm_rs.optimize("active", objective="weighted", road=road, start=(1256.2, 2800),
                                       max_iterations=0)
-    assert w.fun <= at_bump_optimum.fun
+    assert w.fun < 0.8 * at_bump_optimum.fun
+    # Comfort on a random road wants a strong body skyhook and little wheel term.
+    assert w.x[0] > 3000 and w.x[1] < 1000
     with pytest.raises(ValueError, match="objective"):
         qvm_rs.optimize("active", objective="comfort")
 
