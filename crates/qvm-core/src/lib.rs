@@ -41,6 +41,7 @@ pub mod ode;
 pub mod optimize;
 pub mod road;
 pub mod simulate;
+pub mod trig;
 pub mod vehicle;
 pub mod verification;
 

@@ -298,9 +298,11 @@ pub struct Forces {
 #[derive(Clone, Copy)]
 pub struct QuarterCar<'r, R: Road + ?Sized> {
     /// The system form.
-    pub kind: SystemKind,
+    kind: SystemKind,
     /// The vehicle.
-    pub vehicle: Vehicle,
+    vehicle: Vehicle,
+    /// `1/m_s`, `1/m_u`, `1/(m_s + m_u)` (the right-hand side multiplies).
+    inv_mass: [f64; 3],
     /// The controller gains.
     pub gains: Gains,
     /// The road.
@@ -311,7 +313,7 @@ pub struct QuarterCar<'r, R: Road + ?Sized> {
     pub tire_contact: TireContact,
     /// Tire deflection `δ0` at which the dynamic tire force equals the static load (the
     /// tire's free length), m.
-    pub liftoff_deflection: f64,
+    liftoff_deflection: f64,
     /// Actuator limits, sampling and the semi-active low state.
     pub actuator: Actuator,
 }
@@ -322,6 +324,11 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
         let mut car = QuarterCar {
             kind,
             vehicle,
+            inv_mass: [
+                1.0 / vehicle.ms,
+                1.0 / vehicle.mu,
+                1.0 / vehicle.total_mass(),
+            ],
             gains,
             road,
             alpha: 5.0,
@@ -331,6 +338,28 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
         };
         car.liftoff_deflection = car.free_length_deflection();
         car
+    }
+
+    /// The system form.
+    pub fn kind(&self) -> SystemKind {
+        self.kind
+    }
+
+    /// The vehicle.
+    pub fn vehicle(&self) -> &Vehicle {
+        &self.vehicle
+    }
+
+    /// Tire deflection `δ0` at which the dynamic tire force equals the static load (the
+    /// tire's free length), m: where a unilateral tire leaves and meets the road.
+    pub fn liftoff_deflection(&self) -> f64 {
+        self.liftoff_deflection
+    }
+
+    /// With the objective weight `α`.
+    pub fn with_alpha(mut self, alpha: f64) -> Self {
+        self.alpha = alpha;
+        self
     }
 
     /// With actuator limits, sampling or a semi-active low state.
@@ -451,7 +480,7 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
 
     /// As [`QuarterCar::forces_on_road`], with the device's force given by an actuator-lag
     /// state instead of the command, when `lagged` is set.
-    #[inline]
+    #[inline(always)]
     pub fn forces_lagged(&self, x: &State, mode: Mode, zr: f64, lagged: Option<f64>) -> Forces {
         let spring = self.spring_force(x[0] - x[1]);
         let tire = if mode.airborne {
@@ -524,14 +553,14 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
     /// Body and wheel accelerations `(z̈_s, z̈_u)` from the forces (equal while sliding).
     #[inline]
     pub fn accelerations(&self, forces: &Forces, mode: Mode) -> (f64, f64) {
-        let v = &self.vehicle;
+        let [inv_ms, inv_mu, inv_total] = self.inv_mass;
         if mode.device == Device::Sliding {
-            let a = -forces.tire / v.total_mass();
+            let a = -forces.tire * inv_total;
             (a, a)
         } else {
             (
-                (-forces.spring + forces.device) / v.ms,
-                (forces.spring - forces.device - forces.tire) / v.mu,
+                (-forces.spring + forces.device) * inv_ms,
+                (forces.spring - forces.device - forces.tire) * inv_mu,
             )
         }
     }
@@ -539,10 +568,17 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
 
 impl<R: Road + ?Sized> QuarterCar<'_, R> {
     /// The device's guard: positive while `device` is valid.
+    #[inline(always)]
     fn device_guard(&self, t: f64, x: &State, mode: Mode, lagged: Option<f64>) -> Option<f64> {
         if mode.device == Device::Smooth {
-            return None;
+            None
+        } else {
+            self.switching_guard(t, x, mode, lagged)
         }
+    }
+
+    /// The semi-active device's guard (ON, OFF or sliding).
+    fn switching_guard(&self, t: f64, x: &State, mode: Mode, lagged: Option<f64>) -> Option<f64> {
         let rel = x[2] - x[3];
         let fa = self.device_command(x, mode, lagged);
         match mode.device {
@@ -558,6 +594,7 @@ impl<R: Road + ?Sized> QuarterCar<'_, R> {
     }
 
     /// The tire's guard: the contact force on the road, or the lift above the free length.
+    #[inline]
     fn contact_guard(&self, t: f64, x: &State, mode: Mode) -> Option<f64> {
         if self.tire_contact == TireContact::Bilateral {
             return None;
@@ -571,6 +608,7 @@ impl<R: Road + ?Sized> QuarterCar<'_, R> {
     }
 
     /// The controller's next sample instant, when it samples.
+    #[inline]
     fn sample_guard(&self, t: f64, mode: Mode) -> Option<f64> {
         self.actuator
             .sample_rate
@@ -622,6 +660,7 @@ impl<R: Road + ?Sized> QuarterCar<'_, R> {
 
 impl<R: Road + ?Sized> QuarterCar<'_, R> {
     /// Guard `which` (device, tire contact, controller sample).
+    #[inline(always)]
     pub(crate) fn guard_lagged(
         &self,
         t: f64,
@@ -706,6 +745,7 @@ impl<R: Road + ?Sized> OdeSystem<4> for QuarterCar<'_, R> {
         a_s * a_s + self.alpha * a_u * a_u
     }
 
+    #[inline(always)]
     fn guard(&self, t: f64, x: &State, mode: Mode, which: usize) -> Option<f64> {
         self.guard_lagged(t, x, mode, which, None)
     }
@@ -730,6 +770,15 @@ impl<R: Road + ?Sized> OdeSystem<4> for QuarterCar<'_, R> {
         // tire never pulls, its flights are the mode changes instead.
         (self.tire_contact == TireContact::Bilateral)
             .then(|| self.vehicle.static_tire_load() - self.tire_force(x[1] - self.road.height(t)))
+    }
+
+    #[inline]
+    fn rhs_monitor(&self, t: f64, x: &State, mode: Mode) -> (State, f64) {
+        let forces = self.forces(t, x, mode);
+        let (a_s, a_u) = self.accelerations(&forces, mode);
+        // The bilateral tire's contact force (a unilateral tire has no monitor).
+        let contact = self.vehicle.static_tire_load() - forces.tire;
+        (State::new(x[2], x[3], a_s, a_u), contact)
     }
 }
 

@@ -186,6 +186,15 @@ pub trait OdeSystem<const N: usize> {
     fn monitor(&self, _t: f64, _y: &SVector<f64, N>, _mode: Self::Mode) -> Option<f64> {
         None
     }
+    /// The right-hand side and the monitor together (0 without a monitor). The solver calls
+    /// this at every stage of a system that has a monitor, and probes the monitor's sign at the
+    /// interior stages; override it when the two share work.
+    fn rhs_monitor(&self, t: f64, y: &SVector<f64, N>, mode: Self::Mode) -> (SVector<f64, N>, f64) {
+        (
+            self.rhs(t, y, mode),
+            self.monitor(t, y, mode).unwrap_or(0.0),
+        )
+    }
 }
 
 /// How the step size is adapted.
@@ -495,16 +504,16 @@ pub fn output_len(t0: f64, t_end: f64, dt: f64) -> usize {
 }
 
 /// One accepted step with its stages, for dense output.
-struct Step<const N: usize> {
+struct Step<'k, const N: usize> {
     t_old: f64,
     h: f64,
     y_old: SVector<f64, N>,
-    k: [SVector<f64, N>; 7],
+    k: &'k [SVector<f64, N>; 7],
     /// `Q = K^T P`, the interpolant's coefficients, computed on first use.
     q: std::cell::OnceCell<[SVector<f64, N>; 4]>,
 }
 
-impl<const N: usize> Step<N> {
+impl<const N: usize> Step<'_, N> {
     fn dense(&self, t: f64) -> SVector<f64, N> {
         let q = self.q.get_or_init(|| {
             let mut q = [SVector::<f64, N>::zeros(); 4];
@@ -703,6 +712,8 @@ pub fn solve<S: OdeSystem<N>, const N: usize>(
         let mut rejected = false;
         let mut k = [SVector::<f64, N>::zeros(); 7];
         let mut stage_y = [SVector::<f64, N>::zeros(); 6];
+        let mut stage_g = [0.0f64; 6];
+        let mut monitor_end = 0.0f64;
         let (t_new, h, y_new, f_new, err) = loop {
             if h_abs < min_step {
                 status = SolverStatus::StepSizeUnderflow { t };
@@ -722,14 +733,24 @@ pub fn solve<S: OdeSystem<N>, const N: usize>(
                     dy += kj * A[s][j];
                 }
                 stage_y[s] = y + dy * h;
-                k[s] = sys.rhs(t + C[s] * h, &stage_y[s], mode);
+                if has_monitor {
+                    (k[s], stage_g[s]) = sys.rhs_monitor(t + C[s] * h, &stage_y[s], mode);
+                } else {
+                    k[s] = sys.rhs(t + C[s] * h, &stage_y[s], mode);
+                }
             }
             let mut incr = SVector::<f64, N>::zeros();
             for (kj, bj) in k.iter().zip(B.iter()).take(6) {
                 incr += kj * *bj;
             }
             let y_new = y + incr * h;
-            let f_new = sys.rhs(t_new, &y_new, mode);
+            let f_new = if has_monitor {
+                let (f_new, g_new) = sys.rhs_monitor(t_new, &y_new, mode);
+                monitor_end = g_new;
+                f_new
+            } else {
+                sys.rhs(t_new, &y_new, mode)
+            };
             k[6] = f_new;
             stats.nfev += 6;
             let mut e = SVector::<f64, N>::zeros();
@@ -784,7 +805,7 @@ pub fn solve<S: OdeSystem<N>, const N: usize>(
             t_old: t,
             h,
             y_old: y,
-            k,
+            k: &k,
             q: std::cell::OnceCell::new(),
         };
 
@@ -845,22 +866,34 @@ pub fn solve<S: OdeSystem<N>, const N: usize>(
             }
         }
         if has_monitor && t_reached > t {
-            let y_reached = if t_reached == t_new {
-                y_new
+            let g_reached = if t_reached == t_new {
+                monitor_end
             } else {
-                step.dense(t_reached)
+                sys.monitor(t_reached, &step.dense(t_reached), mode)
+                    .unwrap_or(0.0)
             };
-            monitor_prev = locate_monitor(
+            // Probes: the interior stages (approximate values, confirmed on the dense output
+            // before they count), then the exact value where the step ends.
+            let mut probes = [(0.0, 0.0, false); 5];
+            let mut n_probes = 0;
+            for s in 1..5 {
+                let tau = t + C[s] * h;
+                if tau < t_reached {
+                    probes[n_probes] = (tau, stage_g[s], false);
+                    n_probes += 1;
+                }
+            }
+            probes[n_probes] = (t_reached, g_reached, true);
+            locate_monitor(
                 sys,
                 &step,
                 mode,
-                t,
-                monitor_prev,
-                t_reached,
-                &y_reached,
+                (t, monitor_prev),
+                &probes[..=n_probes],
                 &mut monitor_negative,
                 &mut report.crossings,
             );
+            monitor_prev = g_reached;
         }
 
         match event_time {
@@ -941,7 +974,7 @@ pub fn solve<S: OdeSystem<N>, const N: usize>(
 /// step cut short at an event, where the method's own weights do not apply).
 fn gauss_quadrature<S: OdeSystem<N>, const N: usize>(
     sys: &S,
-    step: &Step<N>,
+    step: &Step<'_, N>,
     mode: S::Mode,
     a: f64,
     b: f64,
@@ -962,53 +995,46 @@ fn gauss_quadrature<S: OdeSystem<N>, const N: usize>(
         .sum()
 }
 
-/// Find sign changes of the monitor on `(a, b]`, checked at the midpoint and the end (the value
-/// at `a` comes from the previous step); returns the value at `b`.
-#[allow(clippy::too_many_arguments)]
+/// Find sign changes of the monitor after `start`, probing it at `probes` `(time, value,
+/// exact)` in increasing time. An inexact probe (a stage value) whose sign differs from the
+/// current one is confirmed on the dense output first; each confirmed change is bracketed by
+/// the last point of the current sign and located.
 fn locate_monitor<S: OdeSystem<N>, const N: usize>(
     sys: &S,
-    step: &Step<N>,
+    step: &Step<'_, N>,
     mode: S::Mode,
-    a: f64,
-    g_a: f64,
-    b: f64,
-    y_b: &SVector<f64, N>,
+    start: (f64, f64),
+    probes: &[(f64, f64, bool)],
     negative: &mut bool,
     out: &mut Vec<Crossing>,
-) -> f64 {
+) {
     let mut g = |tau: f64| sys.monitor(tau, &step.dense(tau), mode).unwrap_or(0.0);
-    let mid = 0.5 * (a + b);
-    let g_b = sys.monitor(b, y_b, mode).unwrap_or(0.0);
-    let mut left = (a, g_a);
-    for right in [(mid, g(mid)), (b, g_b)] {
-        let now_negative = right.1 < 0.0;
-        if now_negative != *negative {
-            // Bracket [left, right]: the sign changed relative to the previous state.
-            let tc = if *negative {
-                let mut flipped = |tau: f64| -g(tau);
-                locate(
-                    left.0,
-                    (-left.1).max(f64::MIN_POSITIVE),
-                    right.0,
-                    -right.1,
-                    &mut flipped,
-                )
-            } else {
-                locate(
-                    left.0,
-                    left.1.max(f64::MIN_POSITIVE),
-                    right.0,
-                    right.1,
-                    &mut g,
-                )
-            };
-            out.push(Crossing {
-                t: tc,
-                downward: now_negative,
-            });
-            *negative = now_negative;
+    let mut left = start;
+    for &(tau, value, exact) in probes {
+        if (value < 0.0) == *negative {
+            continue;
         }
-        left = right;
+        let g_tau = if exact { value } else { g(tau) };
+        if (g_tau < 0.0) == *negative {
+            continue;
+        }
+        let tc = if *negative {
+            let mut flipped = |s: f64| -g(s);
+            locate(
+                left.0,
+                (-left.1).max(f64::MIN_POSITIVE),
+                tau,
+                -g_tau,
+                &mut flipped,
+            )
+        } else {
+            locate(left.0, left.1.max(f64::MIN_POSITIVE), tau, g_tau, &mut g)
+        };
+        *negative = g_tau < 0.0;
+        out.push(Crossing {
+            t: tc,
+            downward: *negative,
+        });
+        left = (tau, g_tau);
     }
-    g_b
 }

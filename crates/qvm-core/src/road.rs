@@ -5,7 +5,7 @@
 //! 0.25 s bump that starts after a flat stretch steps straight over it.
 
 use crate::error::{require_finite, require_non_negative, require_positive, QvmError, Result};
-use std::f64::consts::PI;
+use crate::trig::cos_turns;
 
 /// A vertical road input as a function of time.
 ///
@@ -135,7 +135,7 @@ impl CosineBump {
 impl Road for CosineBump {
     fn height(&self, t: f64) -> f64 {
         if t >= self.start && t <= self.end() {
-            0.5 * self.height * (1.0 - (2.0 * PI * (t - self.start) / self.duration).cos())
+            0.5 * self.height * (1.0 - cos_turns((t - self.start) / self.duration))
         } else {
             0.0
         }

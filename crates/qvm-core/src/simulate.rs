@@ -92,12 +92,10 @@ impl SimulationConfig {
     }
 
     fn model(&self) -> QuarterCar<'_, RoadProfile> {
-        QuarterCar {
-            alpha: self.alpha,
-            ..QuarterCar::new(self.system, self.vehicle, self.gains, &self.road)
-                .with_tire_contact(self.tire_contact)
-                .with_actuator(self.actuator)
-        }
+        QuarterCar::new(self.system, self.vehicle, self.gains, &self.road)
+            .with_alpha(self.alpha)
+            .with_tire_contact(self.tire_contact)
+            .with_actuator(self.actuator)
     }
 }
 
@@ -200,7 +198,7 @@ fn sample<R: Road + ?Sized>(
         device_force: forces.device,
         device_on: forces.device_on,
         tire_force: forces.tire,
-        contact_force: car.vehicle.static_tire_load() - forces.tire,
+        contact_force: car.vehicle().static_tire_load() - forces.tire,
     }
 }
 

@@ -35,7 +35,7 @@ fn a_dropped_vehicle_falls_on_the_parabola_until_the_tire_touches() {
         let t_td = air.longest;
         // The tire's free length: F_t(δ0) = g (m_s + m_u).
         let car = QuarterCar::new(system, v, Gains::paper_best(), &Flat);
-        let d0 = car.liftoff_deflection;
+        let d0 = car.liftoff_deflection();
         assert_relative_eq!(
             car.tire_force(d0),
             v.static_tire_load(),

@@ -1,0 +1,113 @@
+//! `cos(2π u)` for the cosine bumps, evaluated several times per solver step.
+//!
+//! The bump's phase `u = (t - t_start) / duration` lies in `[0, 1]`, so the range reduction is
+//! exact arithmetic on quarter turns: `u = n/4 + r` with `|r| <= 1/8`, and `cos(2π u)` is
+//! `±cos(2π r)` or `±sin(2π r)` with `|2π r| <= π/4`. On that interval the fdlibm kernels
+//! (the polynomials of musl's `__cos` and `__sin`) are accurate to within an ulp; the test below
+//! compares with the platform's `cos` over the whole turn. This is several times cheaper than a
+//! general `cos`, which must reduce arguments of any size.
+
+use std::f64::consts::TAU;
+
+const S1: f64 = -1.666_666_666_666_663_243_48e-1;
+const S2: f64 = 8.333_333_333_322_489_461_24e-3;
+const S3: f64 = -1.984_126_982_985_794_931_34e-4;
+const S4: f64 = 2.755_731_370_707_006_767_89e-6;
+const S5: f64 = -2.505_076_025_340_686_341_95e-8;
+const S6: f64 = 1.589_690_995_211_550_102_21e-10;
+
+const C1: f64 = 4.166_666_666_666_660_190_37e-2;
+const C2: f64 = -1.388_888_888_887_410_957_49e-3;
+const C3: f64 = 2.480_158_728_947_672_941_78e-5;
+const C4: f64 = -2.755_731_435_139_066_330_35e-7;
+const C5: f64 = 2.087_572_321_298_174_827_90e-9;
+const C6: f64 = -1.135_964_755_778_819_482_65e-11;
+
+/// `sin x` for `|x| <= π/4` (musl `__sin` with no tail).
+#[inline]
+fn kernel_sin(x: f64) -> f64 {
+    let z = x * x;
+    let w = z * z;
+    let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
+    let v = z * x;
+    x + v * (S1 + z * r)
+}
+
+/// `cos x` for `|x| <= π/4` (musl `__cos` with no tail).
+#[inline]
+fn kernel_cos(x: f64) -> f64 {
+    let z = x * x;
+    let w = z * z;
+    let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
+    let hz = 0.5 * z;
+    let one_minus = 1.0 - hz;
+    one_minus + (((1.0 - one_minus) - hz) + z * r)
+}
+
+/// `cos(2π u)`, accurate to about an ulp for moderate `|u|` (the bumps use `0 <= u <= 1`).
+///
+/// ```
+/// use qvm_core::trig::cos_turns;
+/// assert_eq!(cos_turns(0.0), 1.0);
+/// assert!((cos_turns(0.5) + 1.0).abs() < 1e-16);
+/// assert!((cos_turns(0.1) - (0.2 * std::f64::consts::PI).cos()).abs() < 2e-16);
+/// ```
+#[inline]
+pub fn cos_turns(u: f64) -> f64 {
+    // Round 4u to the nearest integer by the 1.5 * 2^52 shift (no libm call on baseline x86-64);
+    // q / 4 is exact, and so is the difference, for the |u| < 2^49 that matter here.
+    const SHIFT: f64 = 6_755_399_441_055_744.0;
+    let q = (4.0 * u + SHIFT) - SHIFT;
+    let r = u - 0.25 * q;
+    let x = TAU * r;
+    match (q as i64).rem_euclid(4) {
+        0 => kernel_cos(x),
+        1 => -kernel_sin(x),
+        2 => -kernel_cos(x),
+        _ => kernel_sin(x),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn kernels_within_an_ulp_of_the_platform() {
+        let n = 100_000;
+        for i in -n..=n {
+            let x = std::f64::consts::FRAC_PI_4 * i as f64 / n as f64;
+            let (s, c) = (x.sin(), x.cos());
+            // One ulp of the value (the platform's own result is within half an ulp).
+            assert!(
+                (kernel_sin(x) - s).abs() <= f64::EPSILON * s.abs(),
+                "sin {x}"
+            );
+            assert!(
+                (kernel_cos(x) - c).abs() <= f64::EPSILON * c.abs(),
+                "cos {x}"
+            );
+        }
+    }
+
+    #[test]
+    fn matches_the_platform_cos_over_a_turn() {
+        let mut worst = 0.0f64;
+        let n = 200_000;
+        for i in 0..=n {
+            let u = i as f64 / n as f64;
+            worst = worst.max((cos_turns(u) - (TAU * u).cos()).abs());
+        }
+        // The platform's argument 2π u carries its own rounding (up to 4.4e-16 near u = 1).
+        assert!(worst < 1e-15, "worst difference {worst:e}");
+    }
+
+    #[test]
+    fn symmetric_and_periodic() {
+        for &u in &[0.013, 0.2, 0.37, 0.49, 0.61, 0.875, 0.999] {
+            assert!((cos_turns(u) - cos_turns(-u)).abs() < 1e-16);
+            assert!((cos_turns(u) - cos_turns(u + 1.0)).abs() < 1e-15);
+            assert!((cos_turns(u) + cos_turns(u + 0.5)).abs() < 1e-15);
+        }
+    }
+}
