@@ -7,6 +7,9 @@
 //! compares with the platform's `cos` over the whole turn. This is several times cheaper than a
 //! general `cos`, which must reduce arguments of any size.
 
+// The kernel coefficients as fdlibm publishes them (they round to the same doubles).
+#![allow(clippy::excessive_precision)]
+
 use std::f64::consts::TAU;
 
 const S1: f64 = -1.666_666_666_666_663_243_48e-1;
