@@ -257,6 +257,52 @@ fn contact_force_and_outputs_follow_the_spec() {
     assert!(just_after.contact_force < 0.0);
 }
 
+/// Episodes of `F_z < 0` and their total time from a sampled contact force.
+fn sampled_contact_loss(samples: &[Sample]) -> (usize, f64) {
+    let mut episodes = 0;
+    let mut time = 0.0;
+    for w in samples.windows(2) {
+        if w[1].contact_force < 0.0 {
+            time += w[1].t - w[0].t;
+            if w[0].contact_force >= 0.0 {
+                episodes += 1;
+            }
+        }
+    }
+    (episodes, time)
+}
+
+#[test]
+fn contact_loss_report_agrees_with_a_finely_sampled_contact_force() {
+    // The solver probes the contact force at the interior stages of each step and locates the
+    // sign changes on the dense output; a 10 us sampling of the trajectory is the reference.
+    let mut checked = 0;
+    for (kind, gains) in [
+        (SystemKind::PassiveLinear, Gains::paper_best()),
+        (SystemKind::Passive, Gains::paper_best()),
+        (SystemKind::Active, Gains::new(0.0, 2800.0).unwrap()),
+        (SystemKind::SemiActive, Gains::new(2500.0, 1400.0).unwrap()),
+    ] {
+        let cfg = SimulationConfig {
+            system: kind,
+            gains,
+            dt_out: 1e-5,
+            ..Default::default()
+        };
+        let r = qvm_core::simulate(&cfg).unwrap();
+        let (episodes, time) = sampled_contact_loss(&r.samples);
+        let loss = r.summary.contact_loss;
+        assert_eq!(loss.episodes, episodes, "{kind:?}");
+        assert!(
+            (loss.total_time - time).abs() <= 2e-5 * episodes.max(1) as f64,
+            "{kind:?}: {} vs {time}",
+            loss.total_time
+        );
+        checked += episodes;
+    }
+    assert!(checked > 0, "no system lost contact: the check is empty");
+}
+
 #[test]
 fn bad_input_names_the_field() {
     let base = SimulationConfig::default();
