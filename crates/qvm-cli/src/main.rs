@@ -398,7 +398,9 @@ fn run_simulate(a: SimulateArgs) -> Result<(), CliError> {
             fmt_f64(summary.sliding_time),
             fmt_f64(summary.contact_loss.total_time)
         );
-        let e = summary.actuator;
+        let e = summary
+            .actuator
+            .expect("a simulated run reports its effort");
         eprintln!(
             "device_peak_force_N={} device_rms_force_N={} device_energy_J={} device_mean_power_W={} dissipated_J={} injected_J={}",
             fmt_f64(e.peak_force),

@@ -146,7 +146,10 @@ fn runs(base: &SimulationConfig) -> Result<Vec<Simulation>, CliError> {
 fn effort_rows(md: &mut String, runs: &[Simulation]) {
     md.push_str("| system | peak device force, N | RMS device force, N | mean power, W | energy dissipated, J | energy injected, J |\n|---|---|---|---|---|---|\n");
     for (system, r) in SYSTEMS.iter().zip(runs) {
-        let a = r.summary.actuator;
+        let a = r
+            .summary
+            .actuator
+            .expect("a simulated run reports its effort");
         let _ = writeln!(
             md,
             "| {system} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} |",

@@ -50,7 +50,7 @@ pub use model::{Actuator, Device, Gains, Mode, SystemKind, TireContact};
 pub use ode::{SolverOptions, SolverStatus, StepController};
 pub use road::RoadProfile;
 pub use simulate::{
-    objective, simulate, simulate_with, ActuatorReport, RunSummary, Sample, Simulation,
-    SimulationConfig,
+    objective, simulate, simulate_states, simulate_with, ActuatorReport, ModeRecord, RunSummary,
+    Sample, Simulation, SimulationConfig, StateRun,
 };
 pub use vehicle::Vehicle;

@@ -307,8 +307,9 @@ pub struct RunSummary {
     pub contact_loss: ContactLoss,
     /// Airborne phases (unilateral tire).
     pub airborne: Airborne,
-    /// Effort and energy of the device.
-    pub actuator: ActuatorReport,
+    /// Effort and energy of the device, from the output samples; `None` when the run kept
+    /// only its states ([`simulate_states`], [`objective`]): [`StateRun::derive`] computes it.
+    pub actuator: Option<ActuatorReport>,
     /// The objective `f = (1/T) ∫ [(z̈_s/g)^2 + α (z̈_u/g)^2] dt` over the time reached.
     pub objective: f64,
     /// Peak of `|z_s|`, m, over the output samples.
@@ -388,7 +389,7 @@ fn summarise<const N: usize>(report: &SolverReport<N, Mode>, t0: f64, start: Mod
         sliding_time: sliding.iter().map(|(a, b)| b - a).sum(),
         contact_loss: loss,
         airborne,
-        actuator: ActuatorReport::default(),
+        actuator: None,
         objective: if span > 0.0 {
             report.quadrature / span
         } else {
@@ -396,6 +397,59 @@ fn summarise<const N: usize>(report: &SolverReport<N, Mode>, t0: f64, start: Mod
         },
         peak_body_displacement: 0.0,
     }
+}
+
+/// The per-sample callback of [`run_raw`]: `(t, x, mode, lagged device force) -> keep going`.
+type RawSink<'a> = dyn FnMut(f64, &State, Mode, Option<f64>) -> bool + 'a;
+
+/// Solve `config` (validated) for `car`, handing each output point to `emit`; returns the
+/// summary without the sample statistics, and the modes (without a lag record).
+fn run_raw(
+    config: &SimulationConfig,
+    car: &QuarterCar<'_, RoadProfile>,
+    emit: &mut RawSink<'_>,
+) -> Result<(RunSummary, ModeRecord)> {
+    let breakpoints = config.road.breakpoints(0.0, config.t_end);
+    // The run starts from rest in static equilibrium on the road as it is at t = 0, plus y0
+    // (for a road that starts at height 0, as the paper's bumps do, that is y0 itself).
+    let h0 = config.road.height(0.0);
+    let x0 = State::from(config.y0) + State::new(h0, h0, 0.0, 0.0);
+    let start = car.initial_mode(0.0, &x0);
+    let lag = config.actuator.lag;
+    let (summary, transitions) = if lag > 0.0 && config.system.uses_gains() {
+        let lagged = crate::model::LaggedQuarterCar { car, tau: lag };
+        let f0 = car.commanded_force(&x0, start);
+        let y0 = crate::model::LagState::from([x0[0], x0[1], x0[2], x0[3], f0]);
+        let report = ode::solve(
+            &lagged,
+            0.0,
+            config.t_end,
+            y0,
+            &config.solver,
+            config.dt_out,
+            &breakpoints,
+            &mut |t, y, mode| emit(t, &State::new(y[0], y[1], y[2], y[3]), mode, Some(y[4])),
+        )?;
+        (summarise(&report, 0.0, start), report.transitions)
+    } else {
+        let report = ode::solve(
+            car,
+            0.0,
+            config.t_end,
+            x0,
+            &config.solver,
+            config.dt_out,
+            &breakpoints,
+            &mut |t, x, mode| emit(t, x, mode, None),
+        )?;
+        (summarise(&report, 0.0, start), report.transitions)
+    };
+    let record = ModeRecord {
+        start,
+        transitions: transitions.into_iter().map(|tr| (tr.t, tr.to)).collect(),
+        lagged: None,
+    };
+    Ok((summary, record))
 }
 
 /// Run `config`, handing each output sample to `sink` as it is produced (nothing is kept in
@@ -414,59 +468,177 @@ pub fn simulate_with(
 ) -> Result<RunSummary> {
     let config = config.clone().validated()?;
     let car = config.model();
-    let breakpoints = config.road.breakpoints(0.0, config.t_end);
-    // The run starts from rest in static equilibrium on the road as it is at t = 0, plus y0
-    // (for a road that starts at height 0, as the paper's bumps do, that is y0 itself).
-    let h0 = config.road.height(0.0);
-    let x0 = State::from(config.y0) + State::new(h0, h0, 0.0, 0.0);
-    let start = car.initial_mode(0.0, &x0);
     let mut peak = 0.0f64;
     let mut effort = EffortMeter::default();
-    let mut emit = |s: Sample| {
+    let (summary, _) = run_raw(&config, &car, &mut |t, x, mode, lagged| {
+        let s = sample(&car, t, x, mode, lagged);
         peak = peak.max(s.body_displacement.abs());
         effort.add(&s);
         sink(&s)
-    };
-    let lag = config.actuator.lag;
-    let summary = if lag > 0.0 && config.system.uses_gains() {
-        let lagged = crate::model::LaggedQuarterCar {
-            car: &car,
-            tau: lag,
-        };
-        let f0 = car.commanded_force(&x0, start);
-        let y0 = crate::model::LagState::from([x0[0], x0[1], x0[2], x0[3], f0]);
-        let report = ode::solve(
-            &lagged,
-            0.0,
-            config.t_end,
-            y0,
-            &config.solver,
-            config.dt_out,
-            &breakpoints,
-            &mut |t, y, mode| {
-                let x = State::new(y[0], y[1], y[2], y[3]);
-                emit(sample(&car, t, &x, mode, Some(y[4])))
-            },
-        )?;
-        summarise(&report, 0.0, start)
-    } else {
-        let report = ode::solve(
-            &car,
-            0.0,
-            config.t_end,
-            x0,
-            &config.solver,
-            config.dt_out,
-            &breakpoints,
-            &mut |t, x, mode| emit(sample(&car, t, x, mode, None)),
-        )?;
-        summarise(&report, 0.0, start)
-    };
+    })?;
     Ok(RunSummary {
-        actuator: effort.finish(),
+        actuator: Some(effort.finish()),
         peak_body_displacement: peak,
         ..summary
     })
+}
+
+/// A run kept as its output times and states, with the record of its modes: everything the
+/// other signals of [`Sample`] follow from. It is the cheapest complete result (the front ends
+/// hand the states over at once and derive the rest when asked); [`StateRun::derive`] gives
+/// exactly the samples [`simulate`] would.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StateRun {
+    /// Output times, s.
+    pub t: Vec<f64>,
+    /// `z_s, z_u, ż_s, ż_u` as four rows of `t.len()` values (row-major `(4, n)`).
+    pub states: Vec<f64>,
+    /// Statistics and status (`actuator` is `None` until derived).
+    pub summary: RunSummary,
+    /// What the states do not tell: the modes and an actuator lag's force state.
+    pub record: ModeRecord,
+}
+
+/// The discrete part of a run: its initial mode, every mode change, and the device-force state
+/// of an actuator with lag at each sample.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModeRecord {
+    start: Mode,
+    transitions: Vec<(f64, Mode)>,
+    lagged: Option<Vec<f64>>,
+}
+
+/// Largest output grid [`simulate_states`] allocates at once (2^28 samples, 8.6 GB of states).
+const MAX_STATE_SAMPLES: usize = 1 << 28;
+
+/// Run `config` and keep the states on the output grid (see [`StateRun`]).
+///
+/// ```
+/// use qvm_core::{simulate, simulate_states, SimulationConfig, SystemKind};
+/// let cfg = SimulationConfig { system: SystemKind::SemiActive, ..Default::default() };
+/// let run = simulate_states(&cfg).unwrap();
+/// assert_eq!(run.states.len(), 4 * run.t.len());
+/// let (samples, effort) = run.derive(&cfg).unwrap();
+/// assert_eq!(samples, simulate(&cfg).unwrap().samples);
+/// assert!(effort.dissipated > 0.0);
+/// ```
+pub fn simulate_states(config: &SimulationConfig) -> Result<StateRun> {
+    let config = config.clone().validated()?;
+    let n = ode::output_len(0.0, config.t_end, config.dt_out);
+    if n > MAX_STATE_SAMPLES {
+        return Err(QvmError::invalid(
+            "dt_out",
+            config.dt_out,
+            &format!(
+                "gives {n} output samples, more than the {MAX_STATE_SAMPLES} a run keeps in \
+                 memory; use a larger dt_out or a shorter t_end (or stream the run)"
+            ),
+        ));
+    }
+    let car = config.model();
+    let mut t = Vec::with_capacity(n);
+    let mut states = vec![0.0; 4 * n];
+    let lag = config.actuator.lag > 0.0 && config.system.uses_gains();
+    let mut lagged = lag.then(|| Vec::with_capacity(n));
+    let mut peak = 0.0f64;
+    let (summary, record) = run_raw(&config, &car, &mut |ts, x, _, force| {
+        let k = t.len();
+        if k == n {
+            // The grid has exactly n points; a further one would be a solver defect.
+            return false;
+        }
+        t.push(ts);
+        for (i, v) in x.iter().enumerate() {
+            states[i * n + k] = *v;
+        }
+        peak = peak.max(x[0].abs());
+        if let (Some(col), Some(f)) = (lagged.as_mut(), force) {
+            col.push(f);
+        }
+        true
+    })?;
+    let len = t.len();
+    if len < n {
+        // A failed run: close the rows up.
+        for i in 1..4 {
+            states.copy_within(i * n..i * n + len, i * len);
+        }
+        states.truncate(4 * len);
+    }
+    Ok(StateRun {
+        t,
+        states,
+        summary: RunSummary {
+            peak_body_displacement: peak,
+            ..summary
+        },
+        record: ModeRecord { lagged, ..record },
+    })
+}
+
+impl StateRun {
+    /// Every sample and the device's effort, derived from the states for `config` (the
+    /// configuration of the run).
+    pub fn derive(&self, config: &SimulationConfig) -> Result<(Vec<Sample>, ActuatorReport)> {
+        let mut samples = Vec::with_capacity(self.t.len());
+        let effort = self
+            .record
+            .derive(config, &self.t, &self.states, &mut |s| samples.push(*s))?;
+        Ok((samples, effort))
+    }
+}
+
+impl ModeRecord {
+    /// Hand the sample at each of `t` (with `states` as in [`StateRun::states`]) to `sink`, as
+    /// the run with this record and `config` produced them; returns the device's effort.
+    pub fn derive(
+        &self,
+        config: &SimulationConfig,
+        t: &[f64],
+        states: &[f64],
+        sink: &mut dyn FnMut(&Sample),
+    ) -> Result<ActuatorReport> {
+        let n = t.len();
+        if states.len() != 4 * n {
+            return Err(QvmError::Inconsistent {
+                field: "states".into(),
+                reason: format!(
+                    "{} values for {n} times; give the four state rows of the run",
+                    states.len()
+                ),
+            });
+        }
+        if self.lagged.as_ref().is_some_and(|l| l.len() != n) {
+            return Err(QvmError::Inconsistent {
+                field: "t".into(),
+                reason: format!("{n} times for a run of another length; give the run's own"),
+            });
+        }
+        let config = config.clone().validated()?;
+        let car = config.model();
+        let mut effort = EffortMeter::default();
+        let mut mode = self.start;
+        let mut next = 0;
+        for (k, &tk) in t.iter().enumerate() {
+            // A sample at a mode change belongs to the mode before it (the solver emits it
+            // before it switches).
+            while next < self.transitions.len() && self.transitions[next].0 < tk {
+                mode = self.transitions[next].1;
+                next += 1;
+            }
+            let x = State::new(
+                states[k],
+                states[n + k],
+                states[2 * n + k],
+                states[3 * n + k],
+            );
+            let lagged = self.lagged.as_ref().map(|l| l[k]);
+            let s = sample(&car, tk, &x, mode, lagged);
+            effort.add(&s);
+            sink(&s);
+        }
+        Ok(effort.finish())
+    }
 }
 
 /// A run with all its samples.
@@ -509,11 +681,21 @@ pub fn simulate(config: &SimulationConfig) -> Result<Simulation> {
 /// assert!(f > 0.1 && f < 1.0);
 /// ```
 pub fn objective(config: &SimulationConfig) -> Result<RunSummary> {
-    let cfg = SimulationConfig {
+    let config = SimulationConfig {
         dt_out: config.t_end,
         ..config.clone()
-    };
-    simulate_with(&cfg, &mut |_| true)
+    }
+    .validated()?;
+    let car = config.model();
+    let mut peak = 0.0f64;
+    let (summary, _) = run_raw(&config, &car, &mut |_, x, _, _| {
+        peak = peak.max(x[0].abs());
+        true
+    })?;
+    Ok(RunSummary {
+        peak_body_displacement: peak,
+        ..summary
+    })
 }
 
 /// Gravity as used by the objective, m/s^2.

@@ -76,10 +76,14 @@ fn the_force_saturates_at_the_limit() {
             .iter()
             .all(|s| s.device_force.abs() <= 400.0 + 1e-9 || s.device_on < 1.0));
         if system == SystemKind::Active {
-            assert_relative_eq!(r.summary.actuator.peak_force, 400.0, max_relative = 1e-12);
+            assert_relative_eq!(
+                r.summary.actuator.unwrap().peak_force,
+                400.0,
+                max_relative = 1e-12
+            );
         }
         let ideal = run(system, Actuator::default());
-        assert!(ideal.summary.actuator.peak_force > 400.0);
+        assert!(ideal.summary.actuator.unwrap().peak_force > 400.0);
     }
 }
 
@@ -129,7 +133,7 @@ fn energy_bookkeeping_closes() {
             ..Default::default()
         })
         .unwrap();
-        let a = r.summary.actuator;
+        let a = r.summary.actuator.unwrap();
         let de = energy(&v, r.samples.last().unwrap()) - energy(&v, &r.samples[0]);
         // Input work = change in energy (the tire on a flat road does no work; the device's
         // net work is the only exchange).
@@ -226,7 +230,10 @@ fn an_actuator_lag_converges_to_the_ideal_law_as_it_shrinks() {
         },
     );
     let ideal = run(SystemKind::Active, Actuator::default());
-    assert!(slow.summary.actuator.peak_force < 0.9 * ideal.summary.actuator.peak_force);
+    assert!(
+        slow.summary.actuator.unwrap().peak_force
+            < 0.9 * ideal.summary.actuator.unwrap().peak_force
+    );
     let err = simulate(&SimulationConfig {
         actuator: Actuator {
             lag: -1.0,

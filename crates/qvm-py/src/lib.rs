@@ -574,7 +574,7 @@ fn to_dict<'py>(
     d.set_item("airborne_time", s.airborne.total_time)?;
     d.set_item("airborne_longest", s.airborne.longest)?;
     d.set_item("airborne_first_time", s.airborne.first_time)?;
-    let e = s.actuator;
+    let e = s.actuator.expect("a simulated run reports its effort");
     let act = PyDict::new(py);
     act.set_item("peak_force", e.peak_force)?;
     act.set_item("rms_force", e.rms_force)?;
