@@ -37,6 +37,21 @@ def test_result_arrays_shapes_dtypes_contiguity():
     assert np.all(r.device_force * (r.body_velocity - r.wheel_velocity) <= 1e-9)
 
 
+def test_states_come_with_the_run_and_the_rest_is_derived_read_only():
+    r = qvm_rs.simulate("active", dt_out=0.01, lag=0.005, sample_rate=250.0)
+    # The state signals are the rows of y, not copies.
+    for row, name in enumerate(("body_displacement", "wheel_displacement", "body_velocity", "wheel_velocity")):
+        assert np.shares_memory(getattr(r, name), r.y) and np.array_equal(getattr(r, name), r.y[row])
+    # Derived once, then the same arrays.
+    assert r.body_acceleration is r.body_acceleration
+    assert r.actuator["peak_force"] == float(np.abs(r.device_force).max())
+    for name in qvm_rs.SIGNALS:
+        a = getattr(r, name)
+        assert not a.flags.writeable, name
+        with pytest.raises(ValueError):
+            a[0] = 1.0
+
+
 def test_vehicle_and_roads():
     v = qvm_rs.Vehicle(ms=300.0, kt3=0.0)
     assert v.ms == 300.0 and v.kt3 == 0.0 and v.mu == 39.0

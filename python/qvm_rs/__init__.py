@@ -77,10 +77,45 @@ PAPER_TABLE2: Tuple[Dict[str, Any], ...] = (
 _DEFAULT_BOUNDS = ((0.0, 5000.0), (0.0, 2800.0))
 
 
-@dataclass(frozen=True)
+#: The signals derived from the states on first access (see :class:`SimulationResult`).
+_DERIVED: Tuple[str, ...] = (
+    "road",
+    "body_acceleration",
+    "wheel_acceleration",
+    "suspension_travel",
+    "tire_deflection",
+    "device_force",
+    "device_on",
+    "tire_force",
+    "contact_force",
+)
+
+
+def _derived_signal(name: str, doc: str) -> property:
+    def get(self: "SimulationResult") -> np.ndarray:
+        return self._signals()[name]
+
+    get.__doc__ = doc
+    return property(get)
+
+
+def _state_row(row: int, doc: str) -> property:
+    def get(self: "SimulationResult") -> np.ndarray:
+        return self.y[row]
+
+    get.__doc__ = doc
+    return property(get)
+
+
+@dataclass(frozen=True, eq=False)
 class SimulationResult:
     """One run: numpy arrays per signal (shape ``(n,)``), a scipy-style ``y`` of shape
     ``(4, n)`` with rows ``[z_s, z_u, dz_s/dt, dz_u/dt]``, the status and solver statistics.
+
+    The solver hands over the output times ``t`` and the states ``y`` (the four state signals
+    are views of its rows); every other signal, and ``actuator``, is derived from them by the
+    model on first access, exactly as the solver's own samples (the CLI's columns). The arrays
+    are read-only, since the derived signals follow from them.
 
     ``device_force`` is the force of the damper or actuator on the body (the wheel receives its
     opposite); ``device_on`` is 1 (active, semi-active ON), 0 (passive, OFF) or the ON weight of
@@ -90,19 +125,7 @@ class SimulationResult:
     """
 
     t: np.ndarray
-    road: np.ndarray
-    body_displacement: np.ndarray
-    body_velocity: np.ndarray
-    body_acceleration: np.ndarray
-    wheel_displacement: np.ndarray
-    wheel_velocity: np.ndarray
-    wheel_acceleration: np.ndarray
-    suspension_travel: np.ndarray
-    tire_deflection: np.ndarray
-    device_force: np.ndarray
-    device_on: np.ndarray
-    tire_force: np.ndarray
-    contact_force: np.ndarray
+    y: np.ndarray
     status: int
     success: bool
     message: str
@@ -115,10 +138,39 @@ class SimulationResult:
     sliding_time: float
     contact_loss: Dict[str, Any]
     airborne: Dict[str, Any]
-    actuator: Dict[str, Any]
     objective: float
     system: str = ""
-    y: np.ndarray = field(repr=False, default=None)  # type: ignore[assignment]
+    _record: Any = field(default=None, repr=False)
+    _cache: Dict[str, Any] = field(default_factory=dict, repr=False)
+
+    body_displacement = _state_row(0, "Body displacement ``z_s``, m.")
+    wheel_displacement = _state_row(1, "Wheel displacement ``z_u``, m.")
+    body_velocity = _state_row(2, "Body velocity, m/s.")
+    wheel_velocity = _state_row(3, "Wheel velocity, m/s.")
+    road = _derived_signal("road", "Road height ``z_r``, m.")
+    body_acceleration = _derived_signal("body_acceleration", "Body acceleration, m/s^2.")
+    wheel_acceleration = _derived_signal("wheel_acceleration", "Wheel acceleration, m/s^2.")
+    suspension_travel = _derived_signal("suspension_travel", "``z_s - z_u``, m.")
+    tire_deflection = _derived_signal("tire_deflection", "``z_u - z_r``, m.")
+    device_force = _derived_signal("device_force", "Damper or actuator force on the body, N.")
+    device_on = _derived_signal("device_on", "1 active/ON, 0 passive/OFF, the ON weight while sliding.")
+    tire_force = _derived_signal("tire_force", "Dynamic tire force ``F_t``, N.")
+    contact_force = _derived_signal("contact_force", "Vertical contact force ``F_z``, N.")
+
+    @property
+    def actuator(self) -> Dict[str, float]:
+        """Effort and energy of the device: ``peak_force``, ``rms_force``, ``energy`` (net work
+        on the masses), ``mean_power``, ``dissipated`` and ``injected`` (trapezoidal rule over
+        the samples)."""
+        return self._signals()["actuator"]
+
+    def _signals(self) -> Dict[str, Any]:
+        if not self._cache:
+            d = self._record.derive(self.t, self.y)
+            for name in _DERIVED:
+                d[name].flags.writeable = False
+            self._cache.update(d)
+        return self._cache
 
     @classmethod
     def _from_core(cls, d: Dict[str, Any], system: str) -> "SimulationResult":
@@ -133,12 +185,10 @@ class SimulationResult:
             "longest": d.pop("airborne_longest"),
             "first_time": d.pop("airborne_first_time"),
         }
-        y = np.ascontiguousarray(
-            np.vstack(
-                [d["body_displacement"], d["wheel_displacement"], d["body_velocity"], d["wheel_velocity"]]
-            )
-        )
-        return cls(contact_loss=loss, airborne=airborne, system=system, y=y, **d)
+        d["t"].flags.writeable = False
+        d["y"].flags.writeable = False
+        record = d.pop("record")
+        return cls(contact_loss=loss, airborne=airborne, system=system, _record=record, **d)
 
     def to_pandas(self):
         """The signals as a ``pandas.DataFrame`` indexed by nothing (column ``t`` first).

@@ -354,7 +354,10 @@ fn summarise<const N: usize>(report: &SolverReport<N, Mode>, t0: f64, start: Mod
         .count();
     let airborne = Airborne {
         episodes: flights.len(),
-        total_time: flights.iter().map(|(a, b)| b - a).sum(),
+        total_time: flights
+            .iter()
+            .map(|(a, b)| b - a)
+            .fold(0.0, |acc, d| acc + d),
         longest: flights.iter().map(|(a, b)| b - a).fold(0.0, f64::max),
         first_time: flights.first().map(|f| f.0),
     };
@@ -386,7 +389,10 @@ fn summarise<const N: usize>(report: &SolverReport<N, Mode>, t0: f64, start: Mod
         stats: report.stats,
         switches,
         slides: sliding.len(),
-        sliding_time: sliding.iter().map(|(a, b)| b - a).sum(),
+        sliding_time: sliding
+            .iter()
+            .map(|(a, b)| b - a)
+            .fold(0.0, |acc, d| acc + d),
         contact_loss: loss,
         airborne,
         actuator: None,

@@ -4,7 +4,7 @@
 // PyO3 return types (tuples of bound arrays) are long by nature.
 #![allow(clippy::type_complexity)]
 
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -19,8 +19,8 @@ use qvm_core::optimize::{
 use qvm_core::road::{BumpSequence, CosineBump, Road, RoadProfile, Sine};
 use qvm_core::verification::sine_verification;
 use qvm_core::{
-    objective, simulate_with, Gains, QvmError, RunSummary, Sample, Simulation, SimulationConfig,
-    SolverOptions, StepController, SystemKind, Vehicle,
+    objective, simulate_states, Gains, ModeRecord, QvmError, SimulationConfig, SolverOptions,
+    StateRun, StepController, SystemKind, Vehicle,
 };
 
 fn value_error(e: QvmError) -> PyErr {
@@ -497,24 +497,7 @@ fn config(
     Ok(PyConfig { inner })
 }
 
-/// Output columns, filled sample by sample as the solver produces them.
-struct Columns(Vec<Vec<f64>>);
-
-impl Columns {
-    fn with_capacity(n: usize) -> Self {
-        Columns(
-            (0..Sample::COLUMNS.len())
-                .map(|_| Vec::with_capacity(n))
-                .collect(),
-        )
-    }
-    fn push(&mut self, s: &Sample) {
-        for (c, v) in self.0.iter_mut().zip(s.values()) {
-            c.push(v);
-        }
-    }
-}
-
+/// The signal names (the CLI's columns without units), in column order.
 const NAMES: [&str; 14] = [
     "t",
     "road",
@@ -532,30 +515,63 @@ const NAMES: [&str; 14] = [
     "contact_force",
 ];
 
-/// Simulate `cfg` straight into columns.
-fn run_columns(cfg: &SimulationConfig) -> Result<(Columns, RunSummary), QvmError> {
-    let n = qvm_core::ode::output_len(0.0, cfg.t_end, cfg.dt_out).min(1 << 26);
-    let mut cols = Columns::with_capacity(n);
-    let summary = simulate_with(cfg, &mut |s| {
-        cols.push(s);
-        true
-    })?;
-    Ok((cols, summary))
+/// What a run's states do not tell (its modes, an actuator lag's force) and its configuration:
+/// derives every other signal from the states.
+#[pyclass(name = "ModeRecord", module = "qvm_rs", frozen)]
+struct PyModeRecord {
+    config: SimulationConfig,
+    record: ModeRecord,
+}
+
+#[pymethods]
+impl PyModeRecord {
+    /// All signals of `SIGNALS` (a dict of arrays, the states included) and the device's
+    /// effort (`"actuator"`, a dict), from the run's times `t` and states `y` (shape (4, n)).
+    fn derive<'py>(
+        &self,
+        py: Python<'py>,
+        t: PyReadonlyArray1<'py, f64>,
+        y: PyReadonlyArray2<'py, f64>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let t = t.as_slice()?;
+        let y = y.as_slice()?;
+        let mut cols: Vec<Vec<f64>> = (0..NAMES.len())
+            .map(|_| Vec::with_capacity(t.len()))
+            .collect();
+        // The GIL stays held: the arrays are Python's and are read in place.
+        let effort = self
+            .record
+            .derive(&self.config, t, y, &mut |s| {
+                for (c, v) in cols.iter_mut().zip(s.values()) {
+                    c.push(v);
+                }
+            })
+            .map_err(value_error)?;
+        let d = PyDict::new(py);
+        for (name, col) in NAMES.iter().zip(cols) {
+            d.set_item(*name, col.into_pyarray(py))?;
+        }
+        let act = PyDict::new(py);
+        act.set_item("peak_force", effort.peak_force)?;
+        act.set_item("rms_force", effort.rms_force)?;
+        act.set_item("energy", effort.energy)?;
+        act.set_item("mean_power", effort.mean_power)?;
+        act.set_item("dissipated", effort.dissipated)?;
+        act.set_item("injected", effort.injected)?;
+        d.set_item("actuator", act)?;
+        Ok(d)
+    }
 }
 
 fn to_dict<'py>(
     py: Python<'py>,
-    cols: Columns,
-    summary: RunSummary,
+    config: SimulationConfig,
+    run: StateRun,
 ) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    for (name, col) in NAMES.iter().zip(cols.0) {
-        d.set_item(*name, col.into_pyarray(py))?;
-    }
-    let run = Simulation {
-        samples: Vec::new(),
-        summary,
-    };
+    let n = run.t.len();
+    d.set_item("t", run.t.into_pyarray(py))?;
+    d.set_item("y", run.states.into_pyarray(py).reshape([4, n])?)?;
     let s = &run.summary;
     d.set_item("status", s.status.code())?;
     d.set_item("success", s.status.is_success())?;
@@ -574,25 +590,24 @@ fn to_dict<'py>(
     d.set_item("airborne_time", s.airborne.total_time)?;
     d.set_item("airborne_longest", s.airborne.longest)?;
     d.set_item("airborne_first_time", s.airborne.first_time)?;
-    let e = s.actuator.expect("a simulated run reports its effort");
-    let act = PyDict::new(py);
-    act.set_item("peak_force", e.peak_force)?;
-    act.set_item("rms_force", e.rms_force)?;
-    act.set_item("energy", e.energy)?;
-    act.set_item("mean_power", e.mean_power)?;
-    act.set_item("dissipated", e.dissipated)?;
-    act.set_item("injected", e.injected)?;
-    d.set_item("actuator", act)?;
     d.set_item("objective", s.objective)?;
+    d.set_item(
+        "record",
+        PyModeRecord {
+            config,
+            record: run.record,
+        },
+    )?;
     Ok(d)
 }
 
-/// Run one configuration; returns a dict of numpy arrays and statistics.
+/// Run one configuration; returns a dict with the times, the states (4, n), the statistics
+/// and the record that derives the other signals.
 #[pyfunction]
 fn run<'py>(py: Python<'py>, config: PyRef<'_, PyConfig>) -> PyResult<Bound<'py, PyDict>> {
     let cfg = config.inner.clone();
-    let (cols, summary) = py.detach(move || run_columns(&cfg)).map_err(value_error)?;
-    to_dict(py, cols, summary)
+    let run = py.detach(|| simulate_states(&cfg)).map_err(value_error)?;
+    to_dict(py, cfg, run)
 }
 
 /// Run many configurations in parallel (`threads=None`: all cores).
@@ -605,12 +620,11 @@ fn run_many<'py>(
 ) -> PyResult<Bound<'py, PyList>> {
     let cfgs: Vec<SimulationConfig> = configs.iter().map(|c| c.inner.clone()).collect();
     let results = py
-        .detach(move || qvm_core::batch::map_parallel(&cfgs, threads, run_columns))
+        .detach(|| qvm_core::batch::map_parallel(&cfgs, threads, simulate_states))
         .map_err(value_error)?;
     let list = PyList::empty(py);
-    for r in results {
-        let (cols, summary) = r.map_err(value_error)?;
-        list.append(to_dict(py, cols, summary)?)?;
+    for (r, cfg) in results.into_iter().zip(cfgs) {
+        list.append(to_dict(py, cfg, r.map_err(value_error)?)?)?;
     }
     Ok(list)
 }
@@ -857,6 +871,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(ride_metrics, m)?)?;
     m.add_function(wrap_pyfunction!(frequency_response, m)?)?;
     m.add_class::<PyConfig>()?;
+    m.add_class::<PyModeRecord>()?;
     m.add_function(wrap_pyfunction!(config, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(run_many, m)?)?;
@@ -868,7 +883,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(linearisation, m)?)?;
     m.add("TABLE2_STARTS", TABLE2_STARTS.to_vec())?;
     m.add("SYSTEMS", SystemKind::ALL.map(|k| k.name()).to_vec())?;
-    m.add("COLUMNS", Sample::COLUMNS.to_vec())?;
+    m.add("COLUMNS", qvm_core::Sample::COLUMNS.to_vec())?;
     m.add("SIGNALS", NAMES.to_vec())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
