@@ -477,8 +477,15 @@ impl OutputGrid {
             count,
         }
     }
+    #[inline]
     fn time(&self, k: usize) -> f64 {
-        (self.t0 + k as f64 * self.dt).min(self.t_end)
+        // (k < count fits an i64, whose conversion is one instruction.)
+        let tk = self.t0 + k as i64 as f64 * self.dt;
+        if tk > self.t_end {
+            self.t_end
+        } else {
+            tk
+        }
     }
     /// The next sample time not after `t`, if any remains.
     fn take_until(&mut self, t: f64) -> Option<f64> {
@@ -507,29 +514,31 @@ pub fn output_len(t0: f64, t_end: f64, dt: f64) -> usize {
 struct Step<'k, const N: usize> {
     t_old: f64,
     h: f64,
+    inv_h: f64,
     y_old: SVector<f64, N>,
     k: &'k [SVector<f64, N>; 7],
-    /// `Q = K^T P`, the interpolant's coefficients, computed on first use.
+    /// `h Q`, `Q = K^T P` the interpolant's coefficients, computed on first use.
     q: std::cell::OnceCell<[SVector<f64, N>; 4]>,
 }
 
 impl<const N: usize> Step<'_, N> {
+    #[inline]
     fn dense(&self, t: f64) -> SVector<f64, N> {
+        // h Q, with Q = K^T P the interpolant's coefficients.
         let q = self.q.get_or_init(|| {
             let mut q = [SVector::<f64, N>::zeros(); 4];
             for (kj, pj) in self.k.iter().zip(P.iter()) {
                 for (qi, pji) in q.iter_mut().zip(pj.iter()) {
                     if *pji != 0.0 {
-                        *qi += kj * *pji;
+                        *qi += kj * (*pji * self.h);
                     }
                 }
             }
             q
         });
-        let x = (t - self.t_old) / self.h;
+        let x = (t - self.t_old) * self.inv_h;
         // y_old + h (q0 x + q1 x^2 + q2 x^3 + q3 x^4), by Horner.
-        let poly = ((q[3] * x + q[2]) * x + q[1]) * x + q[0];
-        self.y_old + poly * (x * self.h)
+        self.y_old + (((q[3] * x + q[2]) * x + q[1]) * x + q[0]) * x
     }
 }
 
@@ -804,6 +813,7 @@ pub fn solve<S: OdeSystem<N>, const N: usize>(
         let step = Step {
             t_old: t,
             h,
+            inv_h: 1.0 / h,
             y_old: y,
             k: &k,
             q: std::cell::OnceCell::new(),

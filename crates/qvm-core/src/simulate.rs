@@ -542,28 +542,36 @@ pub fn simulate_states(config: &SimulationConfig) -> Result<StateRun> {
         ));
     }
     let car = config.model();
-    let mut t = Vec::with_capacity(n);
+    let mut t = vec![0.0; n];
     let mut states = vec![0.0; 4 * n];
     let lag = config.actuator.lag > 0.0 && config.system.uses_gains();
-    let mut lagged = lag.then(|| Vec::with_capacity(n));
-    let mut peak = 0.0f64;
-    let (summary, record) = run_raw(&config, &car, &mut |ts, x, _, force| {
-        let k = t.len();
-        if k == n {
-            // The grid has exactly n points; a further one would be a solver defect.
-            return false;
-        }
-        t.push(ts);
-        for (i, v) in x.iter().enumerate() {
-            states[i * n + k] = *v;
-        }
-        peak = peak.max(x[0].abs());
-        if let (Some(col), Some(f)) = (lagged.as_mut(), force) {
-            col.push(f);
-        }
-        true
-    })?;
-    let len = t.len();
+    let mut lagged = lag.then(|| vec![0.0; n]);
+    let mut len = 0usize;
+    let (summary, record) = {
+        let (z_s, rest) = states.split_at_mut(n);
+        let (z_u, rest) = rest.split_at_mut(n);
+        let (v_s, v_u) = rest.split_at_mut(n);
+        run_raw(&config, &car, &mut |ts, x, _, force| {
+            if len == n {
+                // The grid has exactly n points; a further one would be a solver defect.
+                return false;
+            }
+            t[len] = ts;
+            z_s[len] = x[0];
+            z_u[len] = x[1];
+            v_s[len] = x[2];
+            v_u[len] = x[3];
+            if let (Some(col), Some(f)) = (lagged.as_mut(), force) {
+                col[len] = f;
+            }
+            len += 1;
+            true
+        })?
+    };
+    t.truncate(len);
+    if let Some(col) = lagged.as_mut() {
+        col.truncate(len);
+    }
     if len < n {
         // A failed run: close the rows up.
         for i in 1..4 {
@@ -571,6 +579,7 @@ pub fn simulate_states(config: &SimulationConfig) -> Result<StateRun> {
         }
         states.truncate(4 * len);
     }
+    let peak = states[..len].iter().fold(0.0f64, |m, v| m.max(v.abs()));
     Ok(StateRun {
         t,
         states,

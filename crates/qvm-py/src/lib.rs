@@ -515,6 +515,9 @@ const NAMES: [&str; 14] = [
     "contact_force",
 ];
 
+/// The columns of `NAMES` that follow from the states (all but `t` and the four states).
+const DERIVED: [usize; 9] = [1, 4, 7, 8, 9, 10, 11, 12, 13];
+
 /// What a run's states do not tell (its modes, an actuator lag's force) and its configuration:
 /// derives every other signal from the states.
 #[pyclass(name = "ModeRecord", module = "qvm_rs", frozen)]
@@ -525,8 +528,8 @@ struct PyModeRecord {
 
 #[pymethods]
 impl PyModeRecord {
-    /// All signals of `SIGNALS` (a dict of arrays, the states included) and the device's
-    /// effort (`"actuator"`, a dict), from the run's times `t` and states `y` (shape (4, n)).
+    /// The signals of `SIGNALS` that are not states (a dict of arrays) and the device's effort
+    /// (`"actuator"`, a dict), from the run's times `t` and states `y` (shape (4, n)).
     fn derive<'py>(
         &self,
         py: Python<'py>,
@@ -535,21 +538,23 @@ impl PyModeRecord {
     ) -> PyResult<Bound<'py, PyDict>> {
         let t = t.as_slice()?;
         let y = y.as_slice()?;
-        let mut cols: Vec<Vec<f64>> = (0..NAMES.len())
+        let mut cols: Vec<Vec<f64>> = DERIVED
+            .iter()
             .map(|_| Vec::with_capacity(t.len()))
             .collect();
         // The GIL stays held: the arrays are Python's and are read in place.
         let effort = self
             .record
             .derive(&self.config, t, y, &mut |s| {
-                for (c, v) in cols.iter_mut().zip(s.values()) {
-                    c.push(v);
+                let v = s.values();
+                for (c, &k) in cols.iter_mut().zip(&DERIVED) {
+                    c.push(v[k]);
                 }
             })
             .map_err(value_error)?;
         let d = PyDict::new(py);
-        for (name, col) in NAMES.iter().zip(cols) {
-            d.set_item(*name, col.into_pyarray(py))?;
+        for (&k, col) in DERIVED.iter().zip(cols) {
+            d.set_item(NAMES[k], col.into_pyarray(py))?;
         }
         let act = PyDict::new(py);
         act.set_item("peak_force", effort.peak_force)?;
