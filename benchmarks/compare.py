@@ -19,11 +19,15 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
-import scipy
-from scipy.integrate import solve_ivp
+# One BLAS thread: numpy's OpenBLAS pool otherwise keeps a thread busy on the second core, which
+# the two-thread landscape and every timing would share. (Set before numpy is imported.)
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-import qvm_rs
+import numpy as np  # noqa: E402
+import scipy  # noqa: E402
+from scipy.integrate import solve_ivp  # noqa: E402
+
+import qvm_rs  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 V = qvm_rs.Vehicle()
@@ -62,22 +66,30 @@ def make_rhs(system):
     return rhs
 
 
-def scipy_run(system):
-    """RK45 restarted at each road breakpoint (so that it sees the bumps), 1 ms output."""
+def scipy_run(system, count_steps=False):
+    """RK45 restarted at each road breakpoint (so that it sees the bumps), 1 ms output.
+
+    Returns the states on the output grid, the RHS evaluations and, with ``count_steps`` (which
+    asks scipy for its dense output, untimed), the accepted and rejected steps."""
     rhs = make_rhs(system)
     y = np.zeros(4)
     nfev = naccept = nreject = 0
     t_eval = np.linspace(0.0, 4.0, 4001)
     out = []
     for a, b in zip(BREAKS[:-1], BREAKS[1:]):
-        sel = t_eval[(t_eval >= a) & ((t_eval < b) | (b == 4.0))]
-        sol = solve_ivp(rhs, (a, b), y, method="RK45", rtol=1e-6, atol=1e-9, t_eval=sel, dense_output=True)
-        y = sol.sol(b)
-        out.append(sol.y)
+        last = b == BREAKS[-1]
+        sel = t_eval[(t_eval >= a) & ((t_eval < b) | last)]
+        # The segment's end joins the output times (and leaves the output) so that the next
+        # segment starts from it.
+        te = sel if last else np.append(sel, b)
+        sol = solve_ivp(rhs, (a, b), y, method="RK45", rtol=1e-6, atol=1e-9, t_eval=te, dense_output=count_steps)
+        y = sol.y[:, -1]
+        out.append(sol.y if last else sol.y[:, :-1])
         nfev += sol.nfev
-        acc = len(sol.sol.ts) - 1
-        naccept += acc
-        nreject += (sol.nfev - 2) // 6 - acc
+        if count_steps:
+            acc = len(sol.sol.ts) - 1
+            naccept += acc
+            nreject += (sol.nfev - 2) // 6 - acc
     return np.concatenate(out, axis=1), nfev, naccept, nreject
 
 
@@ -150,17 +162,24 @@ def main(argv=None):
     emit(f"- medians of {a.repeats} runs (qvm) and {a.scipy_repeats} runs (scipy), measured in the same process, one after the other\n")
 
     emit("## 1. One 4 s double-bump simulation, rtol 1e-6, atol 1e-9, 1 ms output\n")
-    emit("| system | qvm_rs.simulate | scipy RK45 | speed-up | qvm RHS evals | scipy RHS evals | qvm accepted/rejected | scipy accepted/rejected |")
-    emit("|---|---|---|---|---|---|---|---|")
+    emit("| system | qvm_rs.simulate | scipy RK45 | speed-up | simulate + all 14 signals | speed-up | qvm RHS evals | scipy RHS evals | qvm accepted/rejected | scipy accepted/rejected |")
+    emit("|---|---|---|---|---|---|---|---|---|---|")
     scipy_times = {}
     for system in ("passive-linear", "passive", "active", "semi-active"):
         r = qvm_rs.simulate(system)
         tq = median_time(lambda: qvm_rs.simulate(system), a.repeats)
-        _, nfev, nacc, nrej = scipy_run(system)
+        t_all = median_time(lambda: qvm_rs.simulate(system).body_acceleration, a.repeats)
+        _, nfev, nacc, nrej = scipy_run(system, count_steps=True)
         ts = median_time(lambda: scipy_run(system), a.scipy_repeats)
         scipy_times[system] = ts
-        emit(f"| {system} | {fmt_s(tq)} | {fmt_s(ts)} | {ts / tq:.0f}x | {r.nfev} | {nfev} | {r.naccept}/{r.nreject} | {nacc}/{nrej} |")
+        emit(
+            f"| {system} | {fmt_s(tq)} | {fmt_s(ts)} | {ts / tq:.0f}x | {fmt_s(t_all)} | {ts / t_all:.0f}x"
+            f" | {r.nfev} | {nfev} | {r.naccept}/{r.nreject} | {nacc}/{nrej} |"
+        )
     emit("")
+    emit("`qvm_rs.simulate` returns what `solve_ivp` returns, the times and the four states on the"
+         " 1 ms grid; the other ten signals (accelerations, forces, road, travel) and the actuator"
+         " report are derived from the states on first access, which the fifth column includes.\n")
     emit("scipy's semi-active run evaluates the on-off rule at every stage, as a user would write it: it"
          " chatters on the sliding phases, which is why its count is high; qvm integrates them with"
          " Filippov's equivalent force.\n")
@@ -207,13 +226,16 @@ def main(argv=None):
     for t_end in (200.0, 800.0):
         base = current_rss()
         r = qvm_rs.simulate("passive", t_end=t_end)
-        _ = r.y
-        sizes.append((r.t.size, current_rss() - base))
+        held = current_rss() - base
+        _ = r.body_acceleration
+        derived = current_rss() - base
+        sizes.append((r.t.size, held, derived))
         del r, _
-    (n1, b1), (n2, b2) = sizes
-    emit(f"- `qvm_rs.simulate` holding its result: resident memory grows by {b1 / n1:.0f} and"
-         f" {b2 / n2:.0f} bytes per output sample at {n1} and {n2} samples (the arrays hold"
-         f" 14 x 8 = 112 bytes per sample, plus 32 for `y`)\n")
+    (n1, h1, d1), (n2, h2, d2) = sizes
+    emit(f"- `qvm_rs.simulate` holding its result: resident memory grows by {h1 / n1:.0f} and"
+         f" {h2 / n2:.0f} bytes per output sample at {n1} and {n2} samples (`t` and `y` hold"
+         f" 5 x 8 = 40 bytes per sample); with the derived signals accessed, {d1 / n1:.0f} and"
+         f" {d2 / n2:.0f} (14 x 8 = 112 bytes per sample)\n")
 
     text = "\n".join(lines) + "\n"
     Path(a.out).write_text(text)

@@ -16,7 +16,7 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
 
 import numpy as np
@@ -107,15 +107,22 @@ def _state_row(row: int, doc: str) -> property:
     return property(get)
 
 
-@dataclass(frozen=True, eq=False)
+def _field(name: str, doc: str) -> property:
+    def get(self: "SimulationResult") -> Any:
+        return self._d[name]
+
+    get.__doc__ = doc
+    return property(get)
+
+
 class SimulationResult:
     """One run: numpy arrays per signal (shape ``(n,)``), a scipy-style ``y`` of shape
     ``(4, n)`` with rows ``[z_s, z_u, dz_s/dt, dz_u/dt]``, the status and solver statistics.
 
     The solver hands over the output times ``t`` and the states ``y`` (the four state signals
     are views of its rows); every other signal, and ``actuator``, is derived from them by the
-    model on first access, exactly as the solver's own samples (the CLI's columns). The arrays
-    are read-only, since the derived signals follow from them.
+    model on first access, exactly as the solver's own samples (the CLI's columns). The result
+    is read-only, arrays included, since the derived signals follow from the states.
 
     ``device_force`` is the force of the damper or actuator on the body (the wheel receives its
     opposite); ``device_on`` is 1 (active, semi-active ON), 0 (passive, OFF) or the ON weight of
@@ -124,24 +131,53 @@ class SimulationResult:
     ``contact_loss``.
     """
 
-    t: np.ndarray
-    y: np.ndarray
-    status: int
-    success: bool
-    message: str
-    t_final: float
-    nfev: int
-    naccept: int
-    nreject: int
-    switches: int
-    slides: int
-    sliding_time: float
-    contact_loss: Dict[str, Any]
-    airborne: Dict[str, Any]
-    objective: float
-    system: str = ""
-    _record: Any = field(default=None, repr=False)
-    _cache: Dict[str, Any] = field(default_factory=dict, repr=False)
+    __slots__ = ("_d", "_cache")
+
+    #: The scalar and dict fields, in ``repr`` order.
+    _FIELDS = (
+        "status",
+        "success",
+        "message",
+        "t_final",
+        "nfev",
+        "naccept",
+        "nreject",
+        "switches",
+        "slides",
+        "sliding_time",
+        "contact_loss",
+        "airborne",
+        "objective",
+        "system",
+    )
+
+    def __init__(self, d: Dict[str, Any]):
+        object.__setattr__(self, "_d", d)
+        object.__setattr__(self, "_cache", {})
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        raise AttributeError(f"SimulationResult is read-only (cannot set {name!r})")
+
+    def __repr__(self) -> str:
+        parts = ", ".join(f"{k}={self._d[k]!r}" for k in self._FIELDS)
+        return f"SimulationResult(n={self.t.size}, {parts})"
+
+    t = _field("t", "Output times, s.")
+    y = _field("y", "States ``[z_s, z_u, dz_s/dt, dz_u/dt]``, shape ``(4, n)``.")
+    status = _field("status", "0 on success, negative after a numerical failure.")
+    success = _field("success", "Whether the run reached ``t_end``.")
+    message = _field("message", "How the run ended.")
+    t_final = _field("t_final", "The last time reached, s.")
+    nfev = _field("nfev", "Right-hand-side evaluations.")
+    naccept = _field("naccept", "Accepted steps.")
+    nreject = _field("nreject", "Rejected steps.")
+    switches = _field("switches", "Semi-active mode changes.")
+    slides = _field("slides", "Semi-active sliding phases.")
+    sliding_time = _field("sliding_time", "Time spent sliding, s.")
+    contact_loss = _field("contact_loss", "``episodes``, ``total_time`` and ``first_time`` of ``F_z < 0``.")
+    airborne = _field("airborne", "``episodes``, ``total_time``, ``longest`` and ``first_time`` of flights.")
+    objective = _field("objective", "The objective of Eq. 24 over the time reached.")
+    system = _field("system", "The system simulated.")
 
     body_displacement = _state_row(0, "Body displacement ``z_s``, m.")
     wheel_displacement = _state_row(1, "Wheel displacement ``z_u``, m.")
@@ -165,21 +201,22 @@ class SimulationResult:
         return self._signals()["actuator"]
 
     def _signals(self) -> Dict[str, Any]:
-        if not self._cache:
-            d = self._record.derive(self.t, self.y)
+        cache = self._cache
+        if not cache:
+            d = self._d["record"].derive(self.t, self.y)
             for name in _DERIVED:
                 d[name].flags.writeable = False
-            self._cache.update(d)
-        return self._cache
+            cache.update(d)
+        return cache
 
     @classmethod
     def _from_core(cls, d: Dict[str, Any], system: str) -> "SimulationResult":
-        loss = {
+        d["contact_loss"] = {
             "episodes": d.pop("contact_loss_episodes"),
             "total_time": d.pop("contact_loss_time"),
             "first_time": d.pop("contact_loss_first_time"),
         }
-        airborne = {
+        d["airborne"] = {
             "episodes": d.pop("airborne_episodes"),
             "total_time": d.pop("airborne_time"),
             "longest": d.pop("airborne_longest"),
@@ -187,8 +224,8 @@ class SimulationResult:
         }
         d["t"].flags.writeable = False
         d["y"].flags.writeable = False
-        record = d.pop("record")
-        return cls(contact_loss=loss, airborne=airborne, system=system, _record=record, **d)
+        d["system"] = system
+        return cls(d)
 
     def to_pandas(self):
         """The signals as a ``pandas.DataFrame`` indexed by nothing (column ``t`` first).

@@ -452,6 +452,68 @@ fn rms_norm<const N: usize>(x: &SVector<f64, N>) -> f64 {
 /// The output callback of [`solve`]: `(t, y, mode) -> keep going`.
 pub type Sink<'a, const N: usize, M> = dyn FnMut(f64, &SVector<f64, N>, M) -> bool + 'a;
 
+/// Where [`solve_to`] puts its output samples. A sink that stores whole runs overrides
+/// [`Output::step_samples`] to take the samples of a step in one tight loop.
+pub trait Output<const N: usize, M: Copy> {
+    /// One sample; `false` stops the run.
+    fn sample(&mut self, t: f64, y: &SVector<f64, N>, mode: M) -> bool;
+
+    /// The grid samples `times` that fall inside one step, in order, from the step's
+    /// interpolant; returns the time of the sample at which the run is to stop, if any.
+    fn step_samples(
+        &mut self,
+        times: &mut GridTimes<'_>,
+        dense: &Interpolant<'_, N>,
+        mode: M,
+    ) -> Option<f64> {
+        times.find(|&t| !self.sample(t, &dense.at(t), mode))
+    }
+}
+
+/// A [`Sink`] callback as an [`Output`].
+struct Callback<'a, 'b, const N: usize, M>(&'a mut Sink<'b, N, M>);
+
+impl<const N: usize, M: Copy> Output<N, M> for Callback<'_, '_, N, M> {
+    #[inline]
+    fn sample(&mut self, t: f64, y: &SVector<f64, N>, mode: M) -> bool {
+        (self.0)(t, y, mode)
+    }
+}
+
+/// The output times of one step: the grid points not after the step's end, taken in order.
+pub struct GridTimes<'g> {
+    grid: &'g mut OutputGrid,
+    until: f64,
+}
+
+impl Iterator for GridTimes<'_> {
+    type Item = f64;
+    #[inline]
+    fn next(&mut self) -> Option<f64> {
+        self.grid.take_until(self.until)
+    }
+}
+
+/// The dense output of one accepted step (Shampine's quartic for Dormand-Prince), exact at the
+/// step's end.
+pub struct Interpolant<'s, const N: usize> {
+    step: &'s Step<'s, N>,
+    t_new: f64,
+    y_new: SVector<f64, N>,
+}
+
+impl<const N: usize> Interpolant<'_, N> {
+    /// The solution at `t` inside the step.
+    #[inline]
+    pub fn at(&self, t: f64) -> SVector<f64, N> {
+        if t == self.t_new {
+            self.y_new
+        } else {
+            self.step.dense(t)
+        }
+    }
+}
+
 /// The output grid `t0, t0 + dt, ...` up to and including `t_end`.
 #[derive(Debug, Clone, Copy)]
 struct OutputGrid {
@@ -625,6 +687,34 @@ pub fn solve<S: OdeSystem<N>, const N: usize>(
     breakpoints: &[f64],
     sink: &mut Sink<'_, N, S::Mode>,
 ) -> Result<SolverReport<N, S::Mode>> {
+    solve_to(
+        sys,
+        t0,
+        t_end,
+        y0,
+        opts,
+        dt_out,
+        breakpoints,
+        &mut Callback(sink),
+    )
+}
+
+/// [`solve`] with the samples going to an [`Output`].
+#[allow(clippy::too_many_arguments)]
+pub fn solve_to<S, O, const N: usize>(
+    sys: &S,
+    t0: f64,
+    t_end: f64,
+    y0: SVector<f64, N>,
+    opts: &SolverOptions,
+    dt_out: f64,
+    breakpoints: &[f64],
+    sink: &mut O,
+) -> Result<SolverReport<N, S::Mode>>
+where
+    S: OdeSystem<N>,
+    O: Output<N, S::Mode>,
+{
     let opts = opts.validated()?;
     if !t0.is_finite() {
         return Err(QvmError::invalid("t0", t0, "must be finite"));
@@ -702,7 +792,7 @@ pub fn solve<S: OdeSystem<N>, const N: usize>(
     let mut status = SolverStatus::Success;
 
     if let Some(t_first) = grid.take_until(t) {
-        if !sink(t_first, &y, mode) {
+        if !sink.sample(t_first, &y, mode) {
             status = SolverStatus::Interrupted { t };
         }
     }
@@ -868,12 +958,20 @@ pub fn solve<S: OdeSystem<N>, const N: usize>(
 
         let t_reached = event_time.unwrap_or(t_new);
         // Samples and monitor crossings on (t, t_reached].
-        while let Some(ts) = grid.take_until(t_reached) {
-            let ys = if ts == t_new { y_new } else { step.dense(ts) };
-            if !sink(ts, &ys, mode) {
-                status = SolverStatus::Interrupted { t: ts };
-                break;
-            }
+        let stopped = sink.step_samples(
+            &mut GridTimes {
+                grid: &mut grid,
+                until: t_reached,
+            },
+            &Interpolant {
+                step: &step,
+                t_new,
+                y_new,
+            },
+            mode,
+        );
+        if let Some(ts) = stopped {
+            status = SolverStatus::Interrupted { t: ts };
         }
         if has_monitor && t_reached > t {
             let g_reached = if t_reached == t_new {

@@ -405,16 +405,38 @@ fn summarise<const N: usize>(report: &SolverReport<N, Mode>, t0: f64, start: Mod
     }
 }
 
-/// The per-sample callback of [`run_raw`]: `(t, x, mode, lagged device force) -> keep going`.
-type RawSink<'a> = dyn FnMut(f64, &State, Mode, Option<f64>) -> bool + 'a;
+/// The samples of [`run_raw`] as a callback `(t, x, mode, lagged device force) -> keep going`,
+/// for both the plain and the lagged (five-state) model.
+struct Emit<F>(F);
 
-/// Solve `config` (validated) for `car`, handing each output point to `emit`; returns the
+fn emit<F: FnMut(f64, &State, Mode, Option<f64>) -> bool>(f: F) -> Emit<F> {
+    Emit(f)
+}
+
+impl<F: FnMut(f64, &State, Mode, Option<f64>) -> bool> ode::Output<4, Mode> for Emit<F> {
+    #[inline]
+    fn sample(&mut self, t: f64, x: &State, mode: Mode) -> bool {
+        (self.0)(t, x, mode, None)
+    }
+}
+
+impl<F: FnMut(f64, &State, Mode, Option<f64>) -> bool> ode::Output<5, Mode> for Emit<F> {
+    #[inline]
+    fn sample(&mut self, t: f64, y: &crate::model::LagState, mode: Mode) -> bool {
+        (self.0)(t, &State::new(y[0], y[1], y[2], y[3]), mode, Some(y[4]))
+    }
+}
+
+/// Solve `config` (validated) for `car`, handing each output point to `out`; returns the
 /// summary without the sample statistics, and the modes (without a lag record).
-fn run_raw(
+fn run_raw<O>(
     config: &SimulationConfig,
     car: &QuarterCar<'_, RoadProfile>,
-    emit: &mut RawSink<'_>,
-) -> Result<(RunSummary, ModeRecord)> {
+    out: &mut O,
+) -> Result<(RunSummary, ModeRecord)>
+where
+    O: ode::Output<4, Mode> + ode::Output<5, Mode>,
+{
     let breakpoints = config.road.breakpoints(0.0, config.t_end);
     // The run starts from rest in static equilibrium on the road as it is at t = 0, plus y0
     // (for a road that starts at height 0, as the paper's bumps do, that is y0 itself).
@@ -426,7 +448,7 @@ fn run_raw(
         let lagged = crate::model::LaggedQuarterCar { car, tau: lag };
         let f0 = car.commanded_force(&x0, start);
         let y0 = crate::model::LagState::from([x0[0], x0[1], x0[2], x0[3], f0]);
-        let report = ode::solve(
+        let report = ode::solve_to(
             &lagged,
             0.0,
             config.t_end,
@@ -434,11 +456,11 @@ fn run_raw(
             &config.solver,
             config.dt_out,
             &breakpoints,
-            &mut |t, y, mode| emit(t, &State::new(y[0], y[1], y[2], y[3]), mode, Some(y[4])),
+            out,
         )?;
         (summarise(&report, 0.0, start), report.transitions)
     } else {
-        let report = ode::solve(
+        let report = ode::solve_to(
             car,
             0.0,
             config.t_end,
@@ -446,7 +468,7 @@ fn run_raw(
             &config.solver,
             config.dt_out,
             &breakpoints,
-            &mut |t, x, mode| emit(t, x, mode, None),
+            out,
         )?;
         (summarise(&report, 0.0, start), report.transitions)
     };
@@ -456,6 +478,57 @@ fn run_raw(
         lagged: None,
     };
     Ok((summary, record))
+}
+
+/// The output grid's times and state rows, filled in place (see [`simulate_states`]).
+struct Rows<'a> {
+    t: &'a mut [f64],
+    z_s: &'a mut [f64],
+    z_u: &'a mut [f64],
+    v_s: &'a mut [f64],
+    v_u: &'a mut [f64],
+    /// The lag's force state, for the five-state model.
+    lagged: Option<&'a mut [f64]>,
+    len: usize,
+}
+
+impl Rows<'_> {
+    /// Store one sample; `false` when the rows are full (the grid has exactly as many points,
+    /// so a further one would be a solver defect).
+    #[inline(always)]
+    fn put<const N: usize>(&mut self, t: f64, y: &nalgebra::SVector<f64, N>) -> bool {
+        let k = self.len;
+        if k >= self.t.len() {
+            return false;
+        }
+        self.t[k] = t;
+        self.z_s[k] = y[0];
+        self.z_u[k] = y[1];
+        self.v_s[k] = y[2];
+        self.v_u[k] = y[3];
+        if N == 5 {
+            if let Some(col) = self.lagged.as_mut() {
+                col[k] = y[N - 1];
+            }
+        }
+        self.len = k + 1;
+        true
+    }
+}
+
+impl<const N: usize> ode::Output<N, Mode> for Rows<'_> {
+    fn sample(&mut self, t: f64, y: &nalgebra::SVector<f64, N>, _mode: Mode) -> bool {
+        self.put(t, y)
+    }
+
+    fn step_samples(
+        &mut self,
+        times: &mut ode::GridTimes<'_>,
+        dense: &ode::Interpolant<'_, N>,
+        _mode: Mode,
+    ) -> Option<f64> {
+        times.find(|&t| !self.put(t, &dense.at(t)))
+    }
 }
 
 /// Run `config`, handing each output sample to `sink` as it is produced (nothing is kept in
@@ -476,12 +549,16 @@ pub fn simulate_with(
     let car = config.model();
     let mut peak = 0.0f64;
     let mut effort = EffortMeter::default();
-    let (summary, _) = run_raw(&config, &car, &mut |t, x, mode, lagged| {
-        let s = sample(&car, t, x, mode, lagged);
-        peak = peak.max(s.body_displacement.abs());
-        effort.add(&s);
-        sink(&s)
-    })?;
+    let (summary, _) = run_raw(
+        &config,
+        &car,
+        &mut emit(|t, x, mode, lagged| {
+            let s = sample(&car, t, x, mode, lagged);
+            peak = peak.max(s.body_displacement.abs());
+            effort.add(&s);
+            sink(&s)
+        }),
+    )?;
     Ok(RunSummary {
         actuator: Some(effort.finish()),
         peak_body_displacement: peak,
@@ -546,27 +623,21 @@ pub fn simulate_states(config: &SimulationConfig) -> Result<StateRun> {
     let mut states = vec![0.0; 4 * n];
     let lag = config.actuator.lag > 0.0 && config.system.uses_gains();
     let mut lagged = lag.then(|| vec![0.0; n]);
-    let mut len = 0usize;
-    let (summary, record) = {
+    let (summary, record, len) = {
         let (z_s, rest) = states.split_at_mut(n);
         let (z_u, rest) = rest.split_at_mut(n);
         let (v_s, v_u) = rest.split_at_mut(n);
-        run_raw(&config, &car, &mut |ts, x, _, force| {
-            if len == n {
-                // The grid has exactly n points; a further one would be a solver defect.
-                return false;
-            }
-            t[len] = ts;
-            z_s[len] = x[0];
-            z_u[len] = x[1];
-            v_s[len] = x[2];
-            v_u[len] = x[3];
-            if let (Some(col), Some(f)) = (lagged.as_mut(), force) {
-                col[len] = f;
-            }
-            len += 1;
-            true
-        })?
+        let mut rows = Rows {
+            t: &mut t,
+            z_s,
+            z_u,
+            v_s,
+            v_u,
+            lagged: lagged.as_deref_mut(),
+            len: 0,
+        };
+        let (summary, record) = run_raw(&config, &car, &mut rows)?;
+        (summary, record, rows.len)
     };
     t.truncate(len);
     if let Some(col) = lagged.as_mut() {
@@ -703,10 +774,14 @@ pub fn objective(config: &SimulationConfig) -> Result<RunSummary> {
     .validated()?;
     let car = config.model();
     let mut peak = 0.0f64;
-    let (summary, _) = run_raw(&config, &car, &mut |_, x, _, _| {
-        peak = peak.max(x[0].abs());
-        true
-    })?;
+    let (summary, _) = run_raw(
+        &config,
+        &car,
+        &mut emit(|_, x, _, _| {
+            peak = peak.max(x[0].abs());
+            true
+        }),
+    )?;
     Ok(RunSummary {
         peak_body_displacement: peak,
         ..summary
