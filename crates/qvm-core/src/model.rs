@@ -772,7 +772,7 @@ impl<R: Road + ?Sized> OdeSystem<4> for QuarterCar<'_, R> {
             .then(|| self.vehicle.static_tire_load() - self.tire_force(x[1] - self.road.height(t)))
     }
 
-    #[inline]
+    #[inline(always)]
     fn rhs_monitor(&self, t: f64, x: &State, mode: Mode) -> (State, f64) {
         let forces = self.forces(t, x, mode);
         let (a_s, a_u) = self.accelerations(&forces, mode);

@@ -981,27 +981,34 @@ where
                     .unwrap_or(0.0)
             };
             // Probes: the interior stages (approximate values, confirmed on the dense output
-            // before they count), then the exact value where the step ends.
-            let mut probes = [(0.0, 0.0, false); 5];
-            let mut n_probes = 0;
-            for s in 1..5 {
-                let tau = t + C[s] * h;
-                if tau < t_reached {
-                    probes[n_probes] = (tau, stage_g[s], false);
-                    n_probes += 1;
+            // before they count), then the exact value where the step ends. Nothing to look
+            // into when every probe keeps the current sign.
+            let same = |g: f64| (g < 0.0) == monitor_negative;
+            let quiet = same(g_reached) && stage_g[1..5].iter().all(|&g| same(g));
+            if quiet {
+                monitor_prev = g_reached;
+            } else {
+                let mut probes = [(0.0, 0.0, false); 5];
+                let mut n_probes = 0;
+                for s in 1..5 {
+                    let tau = t + C[s] * h;
+                    if tau < t_reached {
+                        probes[n_probes] = (tau, stage_g[s], false);
+                        n_probes += 1;
+                    }
                 }
+                probes[n_probes] = (t_reached, g_reached, true);
+                locate_monitor(
+                    sys,
+                    &step,
+                    mode,
+                    (t, monitor_prev),
+                    &probes[..=n_probes],
+                    &mut monitor_negative,
+                    &mut report.crossings,
+                );
+                monitor_prev = g_reached;
             }
-            probes[n_probes] = (t_reached, g_reached, true);
-            locate_monitor(
-                sys,
-                &step,
-                mode,
-                (t, monitor_prev),
-                &probes[..=n_probes],
-                &mut monitor_negative,
-                &mut report.crossings,
-            );
-            monitor_prev = g_reached;
         }
 
         match event_time {

@@ -132,10 +132,18 @@ impl CosineBump {
     }
 }
 
+impl CosineBump {
+    /// The bump's formula, for `t` inside it.
+    #[inline]
+    fn inside(&self, t: f64) -> f64 {
+        0.5 * self.height * (1.0 - cos_turns((t - self.start) / self.duration))
+    }
+}
+
 impl Road for CosineBump {
     fn height(&self, t: f64) -> f64 {
         if t >= self.start && t <= self.end() {
-            0.5 * self.height * (1.0 - cos_turns((t - self.start) / self.duration))
+            self.inside(t)
         } else {
             0.0
         }
@@ -210,11 +218,15 @@ impl BumpSequence {
 }
 
 impl Road for BumpSequence {
+    #[inline(always)]
     fn height(&self, t: f64) -> f64 {
-        self.bumps
-            .iter()
-            .find(|b| t >= b.start && t <= b.end())
-            .map_or(0.0, |b| b.height(t))
+        // Sorted and apart: the first bump that has not ended is the only candidate.
+        for b in &self.bumps {
+            if t <= b.end() {
+                return if t >= b.start { b.inside(t) } else { 0.0 };
+            }
+        }
+        0.0
     }
     fn breakpoints(&self, t0: f64, t1: f64) -> Vec<f64> {
         let mut out: Vec<f64> = self
@@ -284,6 +296,7 @@ impl std::str::FromStr for RoadProfile {
 }
 
 impl Road for RoadProfile {
+    #[inline(always)]
     fn height(&self, t: f64) -> f64 {
         match self {
             RoadProfile::Flat => 0.0,
