@@ -527,7 +527,38 @@ impl<const N: usize> ode::Output<N, Mode> for Rows<'_> {
         dense: &ode::Interpolant<'_, N>,
         _mode: Mode,
     ) -> Option<f64> {
-        times.find(|&t| !self.put(t, &dense.at(t)))
+        // The free part of each row as a local slice of one common length: the loop then
+        // stores without reloading the rows or checking their bounds.
+        let start = self.len;
+        let t_rows = &mut self.t[start..];
+        let m = t_rows.len();
+        let z_s = &mut self.z_s[start..start + m];
+        let z_u = &mut self.z_u[start..start + m];
+        let v_s = &mut self.v_s[start..start + m];
+        let v_u = &mut self.v_u[start..start + m];
+        let mut lagged = self.lagged.as_deref_mut().map(|l| &mut l[start..start + m]);
+        let mut k = 0;
+        let mut stopped = None;
+        for t in times {
+            if k == m {
+                stopped = Some(t);
+                break;
+            }
+            let y = dense.at(t);
+            t_rows[k] = t;
+            z_s[k] = y[0];
+            z_u[k] = y[1];
+            v_s[k] = y[2];
+            v_u[k] = y[3];
+            if N == 5 {
+                if let Some(col) = lagged.as_mut() {
+                    col[k] = y[N - 1];
+                }
+            }
+            k += 1;
+        }
+        self.len = start + k;
+        stopped
     }
 }
 
