@@ -80,6 +80,8 @@ def test_vehicle_and_roads():
         (lambda: qvm_rs.Vehicle(ms="heavy"), "ms"),
         (lambda: qvm_rs.simulate("hydro"), "system"),
         (lambda: qvm_rs.simulate("active", bs=-5.0), "bs"),
+        (lambda: qvm_rs.simulate("active", bs="soft"), "bs"),
+        (lambda: qvm_rs.simulate("active", stiffness=1.0), "stiffness"),
         (lambda: qvm_rs.simulate("active", bu=float("nan")), "bu"),
         (lambda: qvm_rs.simulate(rtol=0.0), "rtol"),
         (lambda: qvm_rs.simulate(rtol=-1.0), "rtol"),

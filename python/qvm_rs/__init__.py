@@ -211,17 +211,6 @@ class SimulationResult:
 
     @classmethod
     def _from_core(cls, d: Dict[str, Any], system: str) -> "SimulationResult":
-        d["contact_loss"] = {
-            "episodes": d.pop("contact_loss_episodes"),
-            "total_time": d.pop("contact_loss_time"),
-            "first_time": d.pop("contact_loss_first_time"),
-        }
-        d["airborne"] = {
-            "episodes": d.pop("airborne_episodes"),
-            "total_time": d.pop("airborne_time"),
-            "longest": d.pop("airborne_longest"),
-            "first_time": d.pop("airborne_first_time"),
-        }
         d["t"].flags.writeable = False
         d["y"].flags.writeable = False
         d["system"] = system
@@ -255,71 +244,69 @@ class OptimizeResult:
     non_finite_evaluations: int = 0
 
 
-def _config(
-    system: str = "passive",
-    *,
-    bs: float = 841.0,
-    bu: float = 2512.0,
-    road: Optional[Road] = None,
-    vehicle: Optional[Vehicle] = None,
-    t_end: Optional[float] = None,
-    dt_out: float = 1e-3,
-    rtol: float = 1e-6,
-    atol: float = 1e-9,
-    max_step: Optional[float] = None,
-    first_step: Optional[float] = None,
-    max_steps: int = 10_000_000,
-    breakpoints: bool = True,
-    y0: Optional[Sequence[float]] = None,
-    alpha: float = 5.0,
-    controller: str = "integral",
-    tire_contact: str = "bilateral",
-    force_limit: Optional[float] = None,
-    sample_rate: Optional[float] = None,
-    low_damping: Optional[Sequence[float]] = None,
-    lag: float = 0.0,
-) -> "_core.Config":
+#: The simulation options :func:`simulate` takes besides ``system`` (defaults in its docs).
+_OPTIONS = frozenset(
+    (
+        "bs", "bu", "road", "vehicle", "t_end", "dt_out", "rtol", "atol", "max_step", "first_step",
+        "max_steps", "breakpoints", "y0", "alpha", "controller", "tire_contact", "force_limit",
+        "sample_rate", "low_damping", "lag",
+    )
+)
+_FLOATS = frozenset(("bs", "bu", "t_end", "dt_out", "rtol", "atol", "alpha", "lag"))
+_OPTIONAL_FLOATS = frozenset(("max_step", "first_step", "force_limit", "sample_rate"))
+
+
+def _number(name: str, value: Any) -> float:
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number, got {value!r}") from None
+
+
+def _config(system: str = "passive", **kwargs: Any) -> "_core.Config":
+    """The core configuration: only the options given are passed on (the core holds the same
+    defaults), each checked and converted, so that errors name the argument."""
     if not isinstance(system, str):
         raise ValueError(f"system must be a name such as 'passive', got {system!r}")
+    unknown = kwargs.keys() - _OPTIONS
+    if unknown:
+        raise ValueError(f"unknown option(s) {sorted(unknown)}; the options are {sorted(_OPTIONS)}")
+    kw: Dict[str, Any] = {}
+    for name, value in kwargs.items():
+        if name in _FLOATS:
+            if not (name == "t_end" and value is None):
+                kw[name] = _number(name, value)
+        elif name in _OPTIONAL_FLOATS:
+            if value is not None:
+                kw[name] = _number(name, value)
+        elif value is not None:
+            kw[name] = value
+    road = kw.get("road")
     if road is not None and not isinstance(road, Road):
         raise ValueError(f"road must be a qvm_rs road (DoubleBump, Sine, ...), got {road!r}")
+    vehicle = kw.get("vehicle")
     if vehicle is not None and not isinstance(vehicle, Vehicle):
         raise ValueError(f"vehicle must be a qvm_rs.Vehicle, got {vehicle!r}")
-    if y0 is not None:
-        arr = np.asarray(y0, dtype=float)
+    if "y0" in kw:
+        arr = np.asarray(kw["y0"], dtype=float)
         if arr.shape != (4,):
             raise ValueError(
                 f"y0 must have shape (4,) [z_s, z_u, dz_s/dt, dz_u/dt], got shape {arr.shape}"
             )
-        y0 = [float(v) for v in arr]
-    if t_end is None:
-        duration = None if road is None else road.duration
-        t_end = 4.0 if duration is None else duration
-    if isinstance(max_steps, bool) or int(max_steps) != max_steps or max_steps < 1:
-        raise ValueError(f"max_steps must be a positive integer, got {max_steps!r}")
-    return _core.config(
-        system,
-        bs=float(bs),
-        bu=float(bu),
-        road=road,
-        vehicle=vehicle,
-        t_end=float(t_end),
-        dt_out=float(dt_out),
-        rtol=float(rtol),
-        atol=float(atol),
-        max_step=None if max_step is None else float(max_step),
-        first_step=None if first_step is None else float(first_step),
-        max_steps=int(max_steps),
-        breakpoints=bool(breakpoints),
-        y0=y0,
-        alpha=float(alpha),
-        controller=controller,
-        tire_contact=tire_contact,
-        force_limit=None if force_limit is None else float(force_limit),
-        sample_rate=None if sample_rate is None else float(sample_rate),
-        low_damping=None if low_damping is None else tuple(float(c) for c in low_damping),
-        lag=float(lag),
-    )
+        kw["y0"] = [float(v) for v in arr]
+    if "t_end" not in kw and road is not None and road.duration is not None:
+        # A profile road is driven to its end.
+        kw["t_end"] = float(road.duration)
+    if "max_steps" in kw:
+        m = kw["max_steps"]
+        if isinstance(m, bool) or int(m) != m or m < 1:
+            raise ValueError(f"max_steps must be a positive integer, got {m!r}")
+        kw["max_steps"] = int(m)
+    if "breakpoints" in kw:
+        kw["breakpoints"] = bool(kw["breakpoints"])
+    if "low_damping" in kw:
+        kw["low_damping"] = tuple(_number("low_damping", c) for c in kw["low_damping"])
+    return _core.config(system, **kw)
 
 
 def simulate(system: str = "passive", **kwargs: Any) -> SimulationResult:

@@ -588,13 +588,17 @@ fn to_dict<'py>(
     d.set_item("switches", s.switches)?;
     d.set_item("slides", s.slides)?;
     d.set_item("sliding_time", s.sliding_time)?;
-    d.set_item("contact_loss_episodes", s.contact_loss.episodes)?;
-    d.set_item("contact_loss_time", s.contact_loss.total_time)?;
-    d.set_item("contact_loss_first_time", s.contact_loss.first_time)?;
-    d.set_item("airborne_episodes", s.airborne.episodes)?;
-    d.set_item("airborne_time", s.airborne.total_time)?;
-    d.set_item("airborne_longest", s.airborne.longest)?;
-    d.set_item("airborne_first_time", s.airborne.first_time)?;
+    let loss = PyDict::new(py);
+    loss.set_item("episodes", s.contact_loss.episodes)?;
+    loss.set_item("total_time", s.contact_loss.total_time)?;
+    loss.set_item("first_time", s.contact_loss.first_time)?;
+    d.set_item("contact_loss", loss)?;
+    let air = PyDict::new(py);
+    air.set_item("episodes", s.airborne.episodes)?;
+    air.set_item("total_time", s.airborne.total_time)?;
+    air.set_item("longest", s.airborne.longest)?;
+    air.set_item("first_time", s.airborne.first_time)?;
+    d.set_item("airborne", air)?;
     d.set_item("objective", s.objective)?;
     d.set_item(
         "record",
