@@ -159,7 +159,7 @@ def main(argv=None):
     emit("# qvm vs scipy: side-by-side timings\n")
     emit(f"- machine: {platform.platform()}, {os.cpu_count()} logical CPUs, {platform.processor() or platform.machine()}")
     emit(f"- Python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, qvm_rs {qvm_rs.__version__}")
-    emit(f"- medians of {a.repeats} runs (qvm) and {a.scipy_repeats} runs (scipy), measured in the same process, one after the other\n")
+    emit(f"- medians of {a.repeats} runs (qvm) and {a.scipy_repeats} runs (scipy), measured in the same process; OPENBLAS_NUM_THREADS={os.environ['OPENBLAS_NUM_THREADS']}\n")
 
     emit("## 1. One 4 s double-bump simulation, rtol 1e-6, atol 1e-9, 1 ms output\n")
     emit("| system | qvm_rs.simulate | scipy RK45 | speed-up | simulate + all 14 signals | speed-up | qvm RHS evals | scipy RHS evals | qvm accepted/rejected | scipy accepted/rejected |")
@@ -167,16 +167,26 @@ def main(argv=None):
     scipy_times = {}
     for system in ("passive-linear", "passive", "active", "semi-active"):
         r = qvm_rs.simulate(system)
-        tq = median_time(lambda: qvm_rs.simulate(system), a.repeats)
-        t_all = median_time(lambda: qvm_rs.simulate(system).body_acceleration, a.repeats)
         _, nfev, nacc, nrej = scipy_run(system, count_steps=True)
-        ts = median_time(lambda: scipy_run(system), a.scipy_repeats)
+        # Rounds alternate one scipy run with a batch of qvm runs, so that both see the same
+        # machine; the speed-up is the median of the rounds' ratios.
+        rounds = {"scipy": [], "qvm": [], "all": []}
+        for _ in range(a.scipy_repeats):
+            rounds["scipy"].append(median_time(lambda: scipy_run(system), 1))
+            rounds["qvm"].append(median_time(lambda: qvm_rs.simulate(system), a.repeats))
+            rounds["all"].append(median_time(lambda: qvm_rs.simulate(system).body_acceleration, a.repeats))
+        ts, tq, t_all = (statistics.median(rounds[k]) for k in ("scipy", "qvm", "all"))
+        ratio = statistics.median(s / q for s, q in zip(rounds["scipy"], rounds["qvm"]))
+        ratio_all = statistics.median(s / q for s, q in zip(rounds["scipy"], rounds["all"]))
         scipy_times[system] = ts
         emit(
-            f"| {system} | {fmt_s(tq)} | {fmt_s(ts)} | {ts / tq:.0f}x | {fmt_s(t_all)} | {ts / t_all:.0f}x"
+            f"| {system} | {fmt_s(tq)} | {fmt_s(ts)} | {ratio:.0f}x | {fmt_s(t_all)} | {ratio_all:.0f}x"
             f" | {r.nfev} | {nfev} | {r.naccept}/{r.nreject} | {nacc}/{nrej} |"
         )
     emit("")
+    emit(f"Each of {a.scipy_repeats} rounds times one scipy run, then the median of {a.repeats} qvm"
+         " runs of each kind; the table gives the medians over the rounds, and each speed-up is the"
+         " median of the rounds' ratios.\n")
     emit("`qvm_rs.simulate` returns what `solve_ivp` returns, the times and the four states on the"
          " 1 ms grid; the other ten signals (accelerations, forces, road, travel) and the actuator"
          " report are derived from the states on first access, which the fifth column includes.\n")
