@@ -700,7 +700,7 @@ impl StateRun {
         let mut samples = Vec::with_capacity(self.t.len());
         let effort = self
             .record
-            .derive(config, &self.t, &self.states, &mut |s| samples.push(*s))?;
+            .derive(config, &self.t, &self.states, |s| samples.push(*s))?;
         Ok((samples, effort))
     }
 }
@@ -708,12 +708,12 @@ impl StateRun {
 impl ModeRecord {
     /// Hand the sample at each of `t` (with `states` as in [`StateRun::states`]) to `sink`, as
     /// the run with this record and `config` produced them; returns the device's effort.
-    pub fn derive(
+    pub fn derive<F: FnMut(&Sample)>(
         &self,
         config: &SimulationConfig,
         t: &[f64],
         states: &[f64],
-        sink: &mut dyn FnMut(&Sample),
+        mut sink: F,
     ) -> Result<ActuatorReport> {
         let n = t.len();
         if states.len() != 4 * n {

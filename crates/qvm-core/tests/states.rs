@@ -136,7 +136,7 @@ fn derive_rejects_states_of_another_shape() {
     let run = simulate_states(&cfg).unwrap();
     let err = run
         .record
-        .derive(&cfg, &run.t, &run.states[1..], &mut |_| {})
+        .derive(&cfg, &run.t, &run.states[1..], |_| {})
         .unwrap_err();
     assert_eq!(err.field(), "states");
 }

@@ -545,7 +545,7 @@ impl PyModeRecord {
         // The GIL stays held: the arrays are Python's and are read in place.
         let effort = self
             .record
-            .derive(&self.config, t, y, &mut |s| {
+            .derive(&self.config, t, y, |s| {
                 let v = s.values();
                 for (c, &k) in cols.iter_mut().zip(&DERIVED) {
                     c.push(v[k]);
