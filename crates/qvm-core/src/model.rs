@@ -741,8 +741,8 @@ impl<R: Road + ?Sized> OdeSystem<4> for QuarterCar<'_, R> {
 
     #[inline]
     fn integrand(&self, _t: f64, _x: &State, dx: &State, _mode: Mode) -> f64 {
-        let (a_s, a_u) = (dx[2] / G, dx[3] / G);
-        a_s * a_s + self.alpha * a_u * a_u
+        // ((z̈_s/g)^2 + α (z̈_u/g)^2), with one multiplication by 1/g^2.
+        (dx[2] * dx[2] + self.alpha * dx[3] * dx[3]) * (1.0 / (G * G))
     }
 
     #[inline(always)]
