@@ -1,10 +1,10 @@
-//! Criterion benchmarks: one solve of each system, one objective evaluation, one Hooke-Jeeves
+//! Criterion benchmarks: one solve of each system (all samples, and the states only), one objective evaluation, one Hooke-Jeeves
 //! run, and the 101 x 57 objective landscape on 1 and 2 threads.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use qvm_core::batch::objective_grid;
 use qvm_core::optimize::{gain_objective, hooke_jeeves, Bounds, HookeJeevesOptions};
-use qvm_core::{objective, simulate, SimulationConfig, SystemKind};
+use qvm_core::{objective, simulate, simulate_states, SimulationConfig, SystemKind};
 use std::hint::black_box;
 
 fn systems(c: &mut Criterion) {
@@ -21,6 +21,10 @@ fn systems(c: &mut Criterion) {
         };
         g.bench_function(system.name(), |b| {
             b.iter(|| simulate(black_box(&cfg)).unwrap())
+        });
+        // The states only (what qvm_rs.simulate hands over).
+        g.bench_function(format!("{}_states", system.name()), |b| {
+            b.iter(|| simulate_states(black_box(&cfg)).unwrap())
         });
     }
     g.finish();
