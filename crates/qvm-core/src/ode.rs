@@ -20,7 +20,13 @@
 //! output and the integration restarts there. A sliding mode (Filippov) is simply another mode of
 //! the system with its own guard, so the solver itself stays generic. Breakpoints (instants where
 //! the right-hand side is not smooth in `t`) are landed on exactly. Non-terminal *monitors* are
-//! located on the dense output without restarting (the model uses one for contact loss).
+//! located on the dense output without restarting (the model uses one for contact loss): the
+//! monitor comes with each stage's right-hand side, its sign is probed at the interior stages
+//! (values confirmed on the dense output before they count) and at the step's end, and a change
+//! is bracketed and located by regula falsi.
+//!
+//! Output goes to a closure per sample ([`solve`]) or to an [`Output`] ([`solve_to`]), which may
+//! take all the samples of a step at once from its [`Interpolant`].
 
 use crate::error::{require_non_negative, require_positive, QvmError, Result};
 use nalgebra::SVector;

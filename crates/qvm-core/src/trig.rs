@@ -4,8 +4,8 @@
 //! exact arithmetic on quarter turns: `u = n/4 + r` with `|r| <= 1/8`, and `cos(2π u)` is
 //! `±cos(2π r)` or `±sin(2π r)` with `|2π r| <= π/4`. On that interval the fdlibm kernels
 //! (the polynomials of musl's `__cos` and `__sin`) are accurate to within an ulp; the test below
-//! compares with the platform's `cos` over the whole turn. This is several times cheaper than a
-//! general `cos`, which must reduce arguments of any size.
+//! compares with the platform's `cos` over the whole turn. It avoids the general `cos`, which must
+//! reduce arguments of any size, in the solver's inner loop.
 
 // The kernel coefficients as fdlibm publishes them (they round to the same doubles).
 #![allow(clippy::excessive_precision)]
