@@ -159,6 +159,17 @@ fn effort_rows(md: &mut String, runs: &[Simulation]) {
     md.push('\n');
 }
 
+/// One figure of the report: `signal` of each system's run against time (every `every`-th
+/// sample), written as `<stem>_<name>.svg`.
+struct Figure<'a> {
+    name: &'a str,
+    title: &'a str,
+    unit: &'a str,
+    signal: fn(&qvm_core::Sample) -> f64,
+    runs: &'a [Simulation],
+    every: usize,
+}
+
 /// Write the report to `path` (figures as `<stem>_*.svg` beside it).
 pub fn write_report(
     path: &Path,
@@ -260,34 +271,51 @@ pub fn write_report(
     effort_rows(&mut md, &bump_runs);
     let names: Vec<&str> = SYSTEMS.iter().map(|s| s.name()).collect();
     let every = (bump_runs[0].samples.len() / 2000).max(1);
-    let svg = line_chart(
-        &names
-            .iter()
-            .zip(&bump_runs)
-            .map(|(n, r)| (*n, thin(r, every, |s| s.body_acceleration)))
-            .collect::<Vec<_>>(),
-        "body acceleration on the double bump",
-        "time [s]",
-        "m/s²",
-    );
-    let fig = format!("{stem}_bumps_acceleration.svg");
-    std::fs::write(dir.join(&fig), svg).map_err(io)?;
-    let _ = writeln!(md, "![body acceleration on the double bump]({fig})\n");
-    written.push(dir.join(&fig).display().to_string());
-    let svg = line_chart(
-        &names
-            .iter()
-            .zip(&bump_runs)
-            .map(|(n, r)| (*n, thin(r, every, |s| s.contact_force)))
-            .collect::<Vec<_>>(),
-        "vertical tire force on the double bump",
-        "time [s]",
-        "N",
-    );
-    let fig = format!("{stem}_bumps_tire_force.svg");
-    std::fs::write(dir.join(&fig), svg).map_err(io)?;
-    let _ = writeln!(md, "![vertical tire force on the double bump]({fig})\n");
-    written.push(dir.join(&fig).display().to_string());
+    let figure = |md: &mut String, written: &mut Vec<String>, fig: Figure<'_>| {
+        let file = format!("{stem}_{}.svg", fig.name);
+        let svg = line_chart(
+            &names
+                .iter()
+                .zip(fig.runs)
+                .map(|(n, r)| (*n, thin(r, fig.every, fig.signal)))
+                .collect::<Vec<_>>(),
+            fig.title,
+            "time [s]",
+            fig.unit,
+        );
+        std::fs::write(dir.join(&file), svg).map_err(io)?;
+        let _ = writeln!(md, "![{}]({file})\n", fig.title);
+        written.push(dir.join(&file).display().to_string());
+        Ok::<(), CliError>(())
+    };
+    let bump_figure = |name, title, unit, signal| Figure {
+        name,
+        title,
+        unit,
+        signal,
+        runs: &bump_runs,
+        every,
+    };
+    figure(
+        &mut md,
+        &mut written,
+        bump_figure(
+            "bumps_acceleration",
+            "body acceleration on the double bump",
+            "m/s²",
+            |s| s.body_acceleration,
+        ),
+    )?;
+    figure(
+        &mut md,
+        &mut written,
+        bump_figure(
+            "bumps_tire_force",
+            "vertical tire force on the double bump",
+            "N",
+            |s| s.contact_force,
+        ),
+    )?;
 
     // The ISO road.
     let iso_runs = runs(iso)?;
@@ -310,20 +338,15 @@ pub fn write_report(
     md.push('\n');
     effort_rows(&mut md, &iso_runs);
     let every = (iso_runs[0].samples.len() / 3000).max(1);
-    let svg = line_chart(
-        &names
-            .iter()
-            .zip(&iso_runs)
-            .map(|(n, r)| (*n, thin(r, every, |s| s.body_acceleration)))
-            .collect::<Vec<_>>(),
-        "body acceleration on the ISO 8608 road",
-        "time [s]",
-        "m/s²",
-    );
-    let fig = format!("{stem}_iso_acceleration.svg");
-    std::fs::write(dir.join(&fig), svg).map_err(io)?;
-    let _ = writeln!(md, "![body acceleration on the ISO road]({fig})\n");
-    written.push(dir.join(&fig).display().to_string());
+    let fig = Figure {
+        name: "iso_acceleration",
+        title: "body acceleration on the ISO 8608 road",
+        unit: "m/s²",
+        signal: |s| s.body_acceleration,
+        runs: &iso_runs,
+        every,
+    };
+    figure(&mut md, &mut written, fig)?;
 
     std::fs::write(path, md).map_err(io)?;
     written.insert(0, path.display().to_string());
