@@ -130,9 +130,7 @@ impl CosineBump {
     pub fn end(&self) -> f64 {
         self.start + self.duration
     }
-}
 
-impl CosineBump {
     /// The bump's formula, for `t` inside it.
     #[inline]
     fn inside(&self, t: f64) -> f64 {
@@ -170,8 +168,6 @@ impl Road for CosineBump {
 #[derive(Debug, Clone, PartialEq)]
 pub struct BumpSequence {
     bumps: Vec<CosineBump>,
-    /// Per bump: start, end, `1/duration` and `H/2`, for the evaluation inside the solver.
-    pieces: Vec<[f64; 4]>,
 }
 
 impl BumpSequence {
@@ -191,32 +187,26 @@ impl BumpSequence {
                 });
             }
         }
-        Ok(Self::from_sorted(bumps))
-    }
-
-    fn from_sorted(bumps: Vec<CosineBump>) -> Self {
-        let pieces = bumps
-            .iter()
-            .map(|b| [b.start, b.end(), 1.0 / b.duration, 0.5 * b.height])
-            .collect();
-        BumpSequence { bumps, pieces }
+        Ok(BumpSequence { bumps })
     }
 
     /// The paper's road (Eq. 23, Table 3): 0.05 m from 0.5 to 0.75 s (20 km/h) and 0.1 m from
     /// 2.0 to 2.5 s (10 km/h), flat elsewhere.
     pub fn paper() -> Self {
-        Self::from_sorted(vec![
-            CosineBump {
-                height: 0.05,
-                start: 0.5,
-                duration: 0.25,
-            },
-            CosineBump {
-                height: 0.1,
-                start: 2.0,
-                duration: 0.5,
-            },
-        ])
+        BumpSequence {
+            bumps: vec![
+                CosineBump {
+                    height: 0.05,
+                    start: 0.5,
+                    duration: 0.25,
+                },
+                CosineBump {
+                    height: 0.1,
+                    start: 2.0,
+                    duration: 0.5,
+                },
+            ],
+        }
     }
 
     /// The bumps, sorted by start time.
@@ -229,13 +219,9 @@ impl Road for BumpSequence {
     #[inline(always)]
     fn height(&self, t: f64) -> f64 {
         // Sorted and apart: the first bump that has not ended is the only candidate.
-        for &[start, end, inv_duration, half_height] in &self.pieces {
-            if t <= end {
-                return if t >= start {
-                    half_height * (1.0 - cos_turns((t - start) * inv_duration))
-                } else {
-                    0.0
-                };
+        for b in &self.bumps {
+            if t <= b.end() {
+                return if t >= b.start { b.inside(t) } else { 0.0 };
             }
         }
         0.0
