@@ -734,9 +734,7 @@ impl<R: Road + ?Sized> OdeSystem<4> for QuarterCar<'_, R> {
 
     #[inline]
     fn rhs(&self, t: f64, x: &State, mode: Mode) -> State {
-        let forces = self.forces(t, x, mode);
-        let (a_s, a_u) = self.accelerations(&forces, mode);
-        State::new(x[2], x[3], a_s, a_u)
+        self.rhs_monitor(t, x, mode).0
     }
 
     #[inline]
@@ -776,7 +774,8 @@ impl<R: Road + ?Sized> OdeSystem<4> for QuarterCar<'_, R> {
     fn rhs_monitor(&self, t: f64, x: &State, mode: Mode) -> (State, f64) {
         let forces = self.forces(t, x, mode);
         let (a_s, a_u) = self.accelerations(&forces, mode);
-        // The bilateral tire's contact force (a unilateral tire has no monitor).
+        // The contact force, the monitor of the bilateral tire (a unilateral tire has none, and
+        // the value goes unused).
         let contact = self.vehicle.static_tire_load() - forces.tire;
         (State::new(x[2], x[3], a_s, a_u), contact)
     }
