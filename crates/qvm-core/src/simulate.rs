@@ -493,39 +493,13 @@ struct Rows<'a> {
 }
 
 impl Rows<'_> {
-    /// Store one sample; `false` when the rows are full (the grid has exactly as many points,
-    /// so a further one would be a solver defect).
+    /// Store `points` in the free rows, in order; returns the time of the first point that does
+    /// not fit (the grid has exactly as many points as there are rows, so that would be a
+    /// solver defect).
     #[inline(always)]
-    fn put<const N: usize>(&mut self, t: f64, y: &nalgebra::SVector<f64, N>) -> bool {
-        let k = self.len;
-        if k >= self.t.len() {
-            return false;
-        }
-        self.t[k] = t;
-        self.z_s[k] = y[0];
-        self.z_u[k] = y[1];
-        self.v_s[k] = y[2];
-        self.v_u[k] = y[3];
-        if N == 5 {
-            if let Some(col) = self.lagged.as_mut() {
-                col[k] = y[N - 1];
-            }
-        }
-        self.len = k + 1;
-        true
-    }
-}
-
-impl<const N: usize> ode::Output<N, Mode> for Rows<'_> {
-    fn sample(&mut self, t: f64, y: &nalgebra::SVector<f64, N>, _mode: Mode) -> bool {
-        self.put(t, y)
-    }
-
-    fn step_samples(
+    fn fill<const N: usize>(
         &mut self,
-        times: &mut ode::GridTimes<'_>,
-        dense: &ode::Interpolant<'_, N>,
-        _mode: Mode,
+        points: impl Iterator<Item = (f64, nalgebra::SVector<f64, N>)>,
     ) -> Option<f64> {
         // The free part of each row as a local slice of one common length: the loop then
         // stores without reloading the rows or checking their bounds.
@@ -539,12 +513,11 @@ impl<const N: usize> ode::Output<N, Mode> for Rows<'_> {
         let mut lagged = self.lagged.as_deref_mut().map(|l| &mut l[start..start + m]);
         let mut k = 0;
         let mut stopped = None;
-        for t in times {
+        for (t, y) in points {
             if k == m {
                 stopped = Some(t);
                 break;
             }
-            let y = dense.at(t);
             t_rows[k] = t;
             z_s[k] = y[0];
             z_u[k] = y[1];
@@ -559,6 +532,21 @@ impl<const N: usize> ode::Output<N, Mode> for Rows<'_> {
         }
         self.len = start + k;
         stopped
+    }
+}
+
+impl<const N: usize> ode::Output<N, Mode> for Rows<'_> {
+    fn sample(&mut self, t: f64, y: &nalgebra::SVector<f64, N>, _mode: Mode) -> bool {
+        self.fill(std::iter::once((t, *y))).is_none()
+    }
+
+    fn step_samples(
+        &mut self,
+        times: &mut ode::GridTimes<'_>,
+        dense: &ode::Interpolant<'_, N>,
+        _mode: Mode,
+    ) -> Option<f64> {
+        self.fill(times.map(|t| (t, dense.at(t))))
     }
 }
 
