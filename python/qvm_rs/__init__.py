@@ -77,20 +77,6 @@ PAPER_TABLE2: Tuple[Dict[str, Any], ...] = (
 _DEFAULT_BOUNDS = ((0.0, 5000.0), (0.0, 2800.0))
 
 
-#: The signals derived from the states on first access (see :class:`SimulationResult`).
-_DERIVED: Tuple[str, ...] = (
-    "road",
-    "body_acceleration",
-    "wheel_acceleration",
-    "suspension_travel",
-    "tire_deflection",
-    "device_force",
-    "device_on",
-    "tire_force",
-    "contact_force",
-)
-
-
 def _derived_signal(name: str, doc: str) -> property:
     def get(self: "SimulationResult") -> np.ndarray:
         return self._signals()[name]
@@ -204,8 +190,9 @@ class SimulationResult:
         cache = self._cache
         if not cache:
             d = self._d["record"].derive(self.t, self.y)
-            for name in _DERIVED:
-                d[name].flags.writeable = False
+            for value in d.values():
+                if isinstance(value, np.ndarray):
+                    value.flags.writeable = False
             cache.update(d)
         return cache
 
