@@ -9,6 +9,17 @@ fn qvm() -> Command {
     Command::cargo_bin("qvm-cli").unwrap()
 }
 
+/// Each command line exits with code 2 and a message that names its flag.
+fn assert_usage_errors(cases: &[(&[&str], &str)]) {
+    for (args, flag) in cases {
+        qvm()
+            .args(*args)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(*flag));
+    }
+}
+
 fn stdout_of(args: &[&str]) -> String {
     let out = qvm()
         .args(args)
@@ -197,13 +208,7 @@ fn usage_errors_exit_2_naming_the_flag() {
             "--vehicle",
         ),
     ];
-    for (args, flag) in cases {
-        qvm()
-            .args(*args)
-            .assert()
-            .code(2)
-            .stderr(predicate::str::contains(*flag));
-    }
+    assert_usage_errors(cases);
 }
 
 #[test]
@@ -403,13 +408,7 @@ fn iso_usage_errors() {
         (&["comfort", "--dt-out", "0.01"], "--dt-out"),
         (&["comfort", "--weighting", "wx"], "--weighting"),
     ];
-    for (args, flag) in cases {
-        qvm()
-            .args(*args)
-            .assert()
-            .code(2)
-            .stderr(predicate::str::contains(*flag));
-    }
+    assert_usage_errors(cases);
 }
 
 #[test]

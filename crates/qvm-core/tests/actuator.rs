@@ -24,6 +24,37 @@ fn max_diff(a: &qvm_core::Simulation, b: &qvm_core::Simulation) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// Runs with `actuators`, each closer to the ideal device, all succeed; their largest body
+/// displacement deviation from `ideal` falls by more than 4x from one to the next and ends below
+/// `tol` of the peak body displacement.
+fn assert_converges(
+    system: SystemKind,
+    ideal: &qvm_core::Simulation,
+    actuators: &[Actuator],
+    tol: f64,
+) {
+    let errors: Vec<f64> = actuators
+        .iter()
+        .map(|&a| {
+            let r = run(system, a);
+            assert!(
+                r.summary.status.is_success(),
+                "{system} {a:?}: {:?}",
+                r.summary.status
+            );
+            max_diff(&r, ideal)
+        })
+        .collect();
+    for pair in errors.windows(2) {
+        assert!(pair[1] < pair[0] / 4.0, "{system}: {errors:?}");
+    }
+    let last = errors[errors.len() - 1];
+    assert!(
+        last < tol * ideal.summary.peak_body_displacement,
+        "{system}: {errors:?}"
+    );
+}
+
 #[test]
 fn sampled_control_converges_to_the_ideal_law() {
     for system in [SystemKind::Active, SystemKind::SemiActive] {
@@ -36,28 +67,11 @@ fn sampled_control_converges_to_the_ideal_law() {
             },
         );
         assert_eq!(ideal.samples, huge.samples);
-        let errors: Vec<f64> = [100.0, 1000.0, 10000.0]
-            .iter()
-            .map(|&fs| {
-                let r = run(
-                    system,
-                    Actuator {
-                        sample_rate: Some(fs),
-                        ..Default::default()
-                    },
-                );
-                assert!(r.summary.status.is_success(), "{:?}", r.summary.status);
-                max_diff(&r, &ideal)
-            })
-            .collect();
-        assert!(
-            errors[1] < errors[0] / 4.0 && errors[2] < errors[1] / 4.0,
-            "{system}: {errors:?}"
-        );
-        assert!(
-            errors[2] < 1e-3 * ideal.summary.peak_body_displacement,
-            "{errors:?}"
-        );
+        let rates = [100.0, 1000.0, 10000.0].map(|fs| Actuator {
+            sample_rate: Some(fs),
+            ..Default::default()
+        });
+        assert_converges(system, &ideal, &rates, 1e-3);
     }
 }
 
@@ -194,32 +208,11 @@ fn semi_active_low_state_and_bad_settings() {
 fn an_actuator_lag_converges_to_the_ideal_law_as_it_shrinks() {
     for system in [SystemKind::Active, SystemKind::SemiActive] {
         let ideal = run(system, Actuator::default());
-        let errors: Vec<f64> = [1e-2, 1e-3, 1e-4]
-            .iter()
-            .map(|&lag| {
-                let r = run(
-                    system,
-                    Actuator {
-                        lag,
-                        ..Default::default()
-                    },
-                );
-                assert!(
-                    r.summary.status.is_success(),
-                    "{system} {lag}: {:?}",
-                    r.summary.status
-                );
-                max_diff(&r, &ideal)
-            })
-            .collect();
-        assert!(
-            errors[1] < errors[0] / 4.0 && errors[2] < errors[1] / 4.0,
-            "{system}: {errors:?}"
-        );
-        assert!(
-            errors[2] < 2e-3 * ideal.summary.peak_body_displacement,
-            "{system}: {errors:?}"
-        );
+        let lags = [1e-2, 1e-3, 1e-4].map(|lag| Actuator {
+            lag,
+            ..Default::default()
+        });
+        assert_converges(system, &ideal, &lags, 2e-3);
     }
     // A slow actuator cannot follow: its force is smaller and later than the command.
     let slow = run(
