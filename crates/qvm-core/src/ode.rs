@@ -34,7 +34,6 @@ use nalgebra::SVector;
 const SAFETY: f64 = 0.9;
 const MIN_FACTOR: f64 = 0.2;
 const MAX_FACTOR: f64 = 10.0;
-const ERROR_EXPONENT: f64 = -0.2;
 /// Number of guards a system may have.
 pub const MAX_GUARDS: usize = 3;
 /// Consecutive zero-length restarts after which a run is declared Zeno.
@@ -451,8 +450,36 @@ pub struct SolverReport<const N: usize, M> {
     pub monitor_negative_at_start: bool,
 }
 
+/// `y + h Σ c_j k_j`, summed so that only the newest stage's term waits for its evaluation:
+/// `(y + h Σ_{j<last} c_j k_j) + (c_last h) k_last`.
+#[inline(always)]
+fn advance<const N: usize>(
+    y: &SVector<f64, N>,
+    h: f64,
+    k: &[SVector<f64, N>],
+    c: &[f64],
+) -> SVector<f64, N> {
+    let last = k.len() - 1;
+    let mut earlier = SVector::<f64, N>::zeros();
+    for (kj, cj) in k[..last].iter().zip(c) {
+        earlier += kj * *cj;
+    }
+    (y + earlier * h) + k[last] * (c[last] * h)
+}
+
+fn mean_square<const N: usize>(x: &SVector<f64, N>) -> f64 {
+    x.iter().map(|v| v * v).sum::<f64>() / N as f64
+}
+
 fn rms_norm<const N: usize>(x: &SVector<f64, N>) -> f64 {
-    (x.iter().map(|v| v * v).sum::<f64>() / N as f64).sqrt()
+    mean_square(x).sqrt()
+}
+
+/// The integral controller's `SAFETY ‖err‖^(-1/5)` (scipy's exponent `-1/(order + 1)` for the
+/// fourth-order error estimate), from the mean square `‖err‖²`.
+#[inline]
+fn integral_factor(err_squared: f64) -> f64 {
+    SAFETY * crate::root::inv_tenth_root(err_squared)
 }
 
 /// The output callback of [`solve`]: `(t, y, mode) -> keep going`.
@@ -819,7 +846,7 @@ where
         let mut stage_y = [SVector::<f64, N>::zeros(); 6];
         let mut stage_g = [0.0f64; 6];
         let mut monitor_end = 0.0f64;
-        let (t_new, h, y_new, f_new, err) = loop {
+        let (t_new, h, y_new, f_new, err_squared) = loop {
             if h_abs < min_step {
                 status = SolverStatus::StepSizeUnderflow { t };
                 break 'outer;
@@ -833,22 +860,18 @@ where
             k[0] = f;
             stage_y[0] = y;
             for s in 1..6 {
-                let mut dy = SVector::<f64, N>::zeros();
-                for (j, kj) in k.iter().enumerate().take(s) {
-                    dy += kj * A[s][j];
-                }
-                stage_y[s] = y + dy * h;
+                stage_y[s] = advance(&y, h, &k[..s], &A[s][..s]);
                 if has_monitor {
                     (k[s], stage_g[s]) = sys.rhs_monitor(t + C[s] * h, &stage_y[s], mode);
                 } else {
                     k[s] = sys.rhs(t + C[s] * h, &stage_y[s], mode);
                 }
             }
-            let mut incr = SVector::<f64, N>::zeros();
-            for (kj, bj) in k.iter().zip(B.iter()).take(6) {
-                incr += kj * *bj;
-            }
-            let y_new = y + incr * h;
+            let y_new = advance(&y, h, &k[..6], &B);
+            // h over the error scale, computed while the last stage is evaluated.
+            let h_over_scale = y.zip_map(&y_new, |a, b| {
+                h / (opts.atol + a.abs().max(b.abs()) * opts.rtol)
+            });
             let f_new = if has_monitor {
                 let (f_new, g_new) = sys.rhs_monitor(t_new, &y_new, mode);
                 monitor_end = g_new;
@@ -862,16 +885,17 @@ where
             for (kj, ej) in k.iter().zip(E.iter()) {
                 e += kj * *ej;
             }
-            let scale = y.zip_map(&y_new, |a, b| opts.atol + a.abs().max(b.abs()) * opts.rtol);
-            let err = rms_norm(&(e * h).component_div(&scale));
-            if err < 1.0 {
-                break (t_new, h, y_new, f_new, err);
+            // The squared norm: ‖err‖ < 1 exactly when ‖err‖² < 1, and the integral controller
+            // takes its factor from the square, so no square root delays the next step.
+            let err_squared = mean_square(&e.component_mul(&h_over_scale));
+            if err_squared < 1.0 {
+                break (t_new, h, y_new, f_new, err_squared);
             }
             stats.nreject += 1;
             let shrink = match opts.controller {
-                StepController::Integral => SAFETY * err.powf(ERROR_EXPONENT),
+                StepController::Integral => integral_factor(err_squared),
                 StepController::ProportionalIntegral { beta } => {
-                    SAFETY * err.powf(-(0.2 - 0.75 * beta))
+                    SAFETY * err_squared.sqrt().powf(-(0.2 - 0.75 * beta))
                 }
             };
             // NaN (a non-finite trial) shrinks by the minimum factor.
@@ -885,13 +909,14 @@ where
         stats.naccept += 1;
         let mut factor = match opts.controller {
             StepController::Integral => {
-                if err == 0.0 {
+                if err_squared == 0.0 {
                     MAX_FACTOR
                 } else {
-                    (SAFETY * err.powf(ERROR_EXPONENT)).min(MAX_FACTOR)
+                    integral_factor(err_squared).min(MAX_FACTOR)
                 }
             }
             StepController::ProportionalIntegral { beta } => {
+                let err = err_squared.sqrt();
                 let fac = SAFETY * err.powf(-(0.2 - 0.75 * beta)) * err_prev.powf(beta);
                 err_prev = err.max(1e-4);
                 if fac.is_finite() {
