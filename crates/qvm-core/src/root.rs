@@ -88,7 +88,7 @@ const C: [f64; 7] = {
 /// `x^(-1/10)`.
 #[inline]
 pub fn inv_tenth_root(x: f64) -> f64 {
-    if !(x >= f64::MIN_POSITIVE && x < f64::INFINITY) {
+    if !(f64::MIN_POSITIVE..f64::INFINITY).contains(&x) {
         return x.powf(-0.1);
     }
     let bits = x.to_bits();
