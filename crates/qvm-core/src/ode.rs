@@ -609,31 +609,33 @@ pub fn output_len(t0: f64, t_end: f64, dt: f64) -> usize {
 struct Step<'k, const N: usize> {
     t_old: f64,
     h: f64,
-    inv_h: f64,
     y_old: SVector<f64, N>,
     k: &'k [SVector<f64, N>; 7],
-    /// `h Q`, `Q = K^T P` the interpolant's coefficients, computed on first use.
-    q: std::cell::OnceCell<[SVector<f64, N>; 4]>,
+    /// `Q_i / h^i`, `Q = K^T P` the interpolant's coefficients, computed on first use.
+    r: std::cell::OnceCell<[SVector<f64, N>; 4]>,
 }
 
 impl<const N: usize> Step<'_, N> {
     #[inline]
     fn dense(&self, t: f64) -> SVector<f64, N> {
-        // h Q, with Q = K^T P the interpolant's coefficients.
-        let q = self.q.get_or_init(|| {
+        // y_old + h (Q_0 x + Q_1 x^2 + Q_2 x^3 + Q_3 x^4) with x = s / h, s = t - t_old, is
+        // y_old + s (R_0 + R_1 s + R_2 s^2 + R_3 s^3) with R_i = Q_i / h^i: no division by h
+        // per sample.
+        let r = self.r.get_or_init(|| {
             let mut q = [SVector::<f64, N>::zeros(); 4];
             for (kj, pj) in self.k.iter().zip(P.iter()) {
                 for (qi, pji) in q.iter_mut().zip(pj.iter()) {
                     if *pji != 0.0 {
-                        *qi += kj * (*pji * self.h);
+                        *qi += kj * *pji;
                     }
                 }
             }
-            q
+            let inv_h = 1.0 / self.h;
+            let inv_h2 = inv_h * inv_h;
+            [q[0], q[1] * inv_h, q[2] * inv_h2, q[3] * (inv_h2 * inv_h)]
         });
-        let x = (t - self.t_old) * self.inv_h;
-        // y_old + h (q0 x + q1 x^2 + q2 x^3 + q3 x^4), by Horner.
-        self.y_old + (((q[3] * x + q[2]) * x + q[1]) * x + q[0]) * x
+        let s = t - self.t_old;
+        self.y_old + (((r[3] * s + r[2]) * s + r[1]) * s + r[0]) * s
     }
 }
 
@@ -934,10 +936,9 @@ where
         let step = Step {
             t_old: t,
             h,
-            inv_h: 1.0 / h,
             y_old: y,
             k: &k,
-            q: std::cell::OnceCell::new(),
+            r: std::cell::OnceCell::new(),
         };
 
         // Guard: has the mode's region been left during this step?

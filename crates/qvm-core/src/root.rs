@@ -86,7 +86,7 @@ const C: [f64; 7] = {
 };
 
 /// `x^(-1/10)`.
-#[inline]
+#[inline(always)]
 pub fn inv_tenth_root(x: f64) -> f64 {
     if !(f64::MIN_POSITIVE..f64::INFINITY).contains(&x) {
         return x.powf(-0.1);

@@ -585,6 +585,20 @@ pub fn simulate_with(
     })
 }
 
+/// The largest `|v|` (four running maxima, so that the fold does not wait on each comparison).
+fn peak_abs(v: &[f64]) -> f64 {
+    let mut acc = [0.0f64; 4];
+    let chunks = v.chunks_exact(4);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for (a, x) in acc.iter_mut().zip(c) {
+            *a = a.max(x.abs());
+        }
+    }
+    let m = acc[0].max(acc[1]).max(acc[2].max(acc[3]));
+    rest.iter().fold(m, |m, x| m.max(x.abs()))
+}
+
 /// A run kept as its output times and states, with the record of its modes: everything the
 /// other signals of [`Sample`] follow from. It is the cheapest complete result (the front ends
 /// hand the states over at once and derive the rest when asked); [`StateRun::derive`] gives
@@ -669,7 +683,7 @@ pub fn simulate_states(config: &SimulationConfig) -> Result<StateRun> {
         }
         states.truncate(4 * len);
     }
-    let peak = states[..len].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let peak = peak_abs(&states[..len]);
     Ok(StateRun {
         t,
         states,
