@@ -772,7 +772,22 @@ impl<R: Road + ?Sized> OdeSystem<4> for QuarterCar<'_, R> {
 
     #[inline(always)]
     fn rhs_monitor(&self, t: f64, x: &State, mode: Mode) -> (State, f64) {
-        let forces = self.forces(t, x, mode);
+        self.rhs_monitor_input(t, x, mode, self.road.height(t))
+    }
+
+    #[inline(always)]
+    fn inputs(&self, ts: &[f64], out: &mut [f64]) {
+        self.road.heights(ts, out);
+    }
+
+    #[inline(always)]
+    fn rhs_input(&self, t: f64, x: &State, mode: Mode, zr: f64) -> State {
+        self.rhs_monitor_input(t, x, mode, zr).0
+    }
+
+    #[inline(always)]
+    fn rhs_monitor_input(&self, _t: f64, x: &State, mode: Mode, zr: f64) -> (State, f64) {
+        let forces = self.forces_on_road(x, mode, zr);
         let (a_s, a_u) = self.accelerations(&forces, mode);
         // The contact force, the monitor of the bilateral tire (a unilateral tire has none, and
         // the value goes unused).
@@ -807,10 +822,26 @@ impl<R: Road + ?Sized> OdeSystem<5> for LaggedQuarterCar<'_, '_, R> {
 
     #[inline]
     fn rhs(&self, t: f64, y: &LagState, mode: Mode) -> LagState {
+        self.rhs_input(t, y, mode, self.car.road.height(t))
+    }
+
+    #[inline]
+    fn inputs(&self, ts: &[f64], out: &mut [f64]) {
+        self.car.road.heights(ts, out);
+    }
+
+    #[inline]
+    fn rhs_monitor_input(&self, t: f64, y: &LagState, mode: Mode, zr: f64) -> (LagState, f64) {
+        (
+            self.rhs_input(t, y, mode, zr),
+            self.monitor(t, y, mode).unwrap_or(0.0),
+        )
+    }
+
+    #[inline]
+    fn rhs_input(&self, _t: f64, y: &LagState, mode: Mode, zr: f64) -> LagState {
         let (x, f) = split(y);
-        let forces = self
-            .car
-            .forces_lagged(&x, mode, self.car.road.height(t), Some(f));
+        let forces = self.car.forces_lagged(&x, mode, zr, Some(f));
         let (a_s, a_u) = self.car.accelerations(&forces, mode);
         let target = self.car.commanded_force(&x, mode);
         LagState::from([x[2], x[3], a_s, a_u, (target - f) / self.tau])

@@ -200,6 +200,33 @@ pub trait OdeSystem<const N: usize> {
             self.monitor(t, y, mode).unwrap_or(0.0),
         )
     }
+    /// A time-only input of the right-hand side (the quarter car's road height) at the times
+    /// `ts`, into `out`; none (`0.0`) by default. The solver asks for it at all the stage times
+    /// of a trial step at once, ahead of the stages, and hands each value to
+    /// [`OdeSystem::rhs_input`] or [`OdeSystem::rhs_monitor_input`].
+    fn inputs(&self, _ts: &[f64], out: &mut [f64]) {
+        out.fill(0.0);
+    }
+    /// [`OdeSystem::rhs`] with its input at `t` given.
+    fn rhs_input(
+        &self,
+        t: f64,
+        y: &SVector<f64, N>,
+        mode: Self::Mode,
+        _input: f64,
+    ) -> SVector<f64, N> {
+        self.rhs(t, y, mode)
+    }
+    /// [`OdeSystem::rhs_monitor`] with its input at `t` given.
+    fn rhs_monitor_input(
+        &self,
+        t: f64,
+        y: &SVector<f64, N>,
+        mode: Self::Mode,
+        _input: f64,
+    ) -> (SVector<f64, N>, f64) {
+        self.rhs_monitor(t, y, mode)
+    }
 }
 
 /// How the step size is adapted.
@@ -861,12 +888,21 @@ where
             h_abs = h.abs();
             k[0] = f;
             stage_y[0] = y;
+            // The stage times and the end, and the system's input there, all ahead of the
+            // stages.
+            let mut times = [t_new; 6];
+            for s in 1..6 {
+                times[s - 1] = t + C[s] * h;
+            }
+            let mut inputs = [0.0; 6];
+            sys.inputs(&times, &mut inputs);
             for s in 1..6 {
                 stage_y[s] = advance(&y, h, &k[..s], &A[s][..s]);
+                let (ts, input) = (times[s - 1], inputs[s - 1]);
                 if has_monitor {
-                    (k[s], stage_g[s]) = sys.rhs_monitor(t + C[s] * h, &stage_y[s], mode);
+                    (k[s], stage_g[s]) = sys.rhs_monitor_input(ts, &stage_y[s], mode, input);
                 } else {
-                    k[s] = sys.rhs(t + C[s] * h, &stage_y[s], mode);
+                    k[s] = sys.rhs_input(ts, &stage_y[s], mode, input);
                 }
             }
             let y_new = advance(&y, h, &k[..6], &B);
@@ -875,11 +911,11 @@ where
                 h / (opts.atol + a.abs().max(b.abs()) * opts.rtol)
             });
             let f_new = if has_monitor {
-                let (f_new, g_new) = sys.rhs_monitor(t_new, &y_new, mode);
+                let (f_new, g_new) = sys.rhs_monitor_input(t_new, &y_new, mode, inputs[5]);
                 monitor_end = g_new;
                 f_new
             } else {
-                sys.rhs(t_new, &y_new, mode)
+                sys.rhs_input(t_new, &y_new, mode, inputs[5])
             };
             k[6] = f_new;
             stats.nfev += 6;

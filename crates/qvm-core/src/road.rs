@@ -20,6 +20,13 @@ pub trait Road: Send + Sync {
     fn height(&self, t: f64) -> f64;
     /// Instants in the open interval `(t0, t1)` where the road's formula changes, sorted.
     fn breakpoints(&self, t0: f64, t1: f64) -> Vec<f64>;
+    /// The heights at the times `ts`, into `out` (as long as `ts`). The solver asks for all the
+    /// stage times of a step at once; a road made of pieces then finds the piece once.
+    fn heights(&self, ts: &[f64], out: &mut [f64]) {
+        for (o, &t) in out.iter_mut().zip(ts) {
+            *o = self.height(t);
+        }
+    }
 }
 
 /// A flat road, `z_r = 0`.
@@ -213,6 +220,19 @@ impl BumpSequence {
     pub fn bumps(&self) -> &[CosineBump] {
         &self.bumps
     }
+
+    /// Which piece of the road holds `t` (as [`Road::height`] decides): `2 i + 1` inside bump
+    /// `i`, `2 i` on the flat before it, `2 n` after the last. The pieces are intervals in
+    /// this order.
+    #[inline]
+    fn piece(&self, t: f64) -> usize {
+        for (i, b) in self.bumps.iter().enumerate() {
+            if t <= b.end() {
+                return if t >= b.start { 2 * i + 1 } else { 2 * i };
+            }
+        }
+        2 * self.bumps.len()
+    }
 }
 
 impl Road for BumpSequence {
@@ -225,6 +245,28 @@ impl Road for BumpSequence {
             }
         }
         0.0
+    }
+    #[inline]
+    fn heights(&self, ts: &[f64], out: &mut [f64]) {
+        let (lo, hi) = ts
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &t| {
+                (lo.min(t), hi.max(t))
+            });
+        let piece = self.piece(lo);
+        if ts.iter().any(|t| t.is_nan()) || piece != self.piece(hi) {
+            for (o, &t) in out.iter_mut().zip(ts) {
+                *o = self.height(t);
+            }
+        } else if piece % 2 == 1 {
+            // Every time lies in [lo, hi], inside one bump.
+            let b = &self.bumps[piece / 2];
+            for (o, &t) in out.iter_mut().zip(ts) {
+                *o = b.inside(t);
+            }
+        } else {
+            out.fill(0.0);
+        }
     }
     fn breakpoints(&self, t0: f64, t1: f64) -> Vec<f64> {
         let mut out: Vec<f64> = self
@@ -303,12 +345,78 @@ impl Road for RoadProfile {
             RoadProfile::Profile(p) => p.height(t),
         }
     }
+    #[inline]
+    fn heights(&self, ts: &[f64], out: &mut [f64]) {
+        match self {
+            RoadProfile::Flat => out.fill(0.0),
+            RoadProfile::Sine(s) => s.heights(ts, out),
+            RoadProfile::Bumps(b) => b.heights(ts, out),
+            RoadProfile::Profile(p) => p.heights(ts, out),
+        }
+    }
     fn breakpoints(&self, t0: f64, t1: f64) -> Vec<f64> {
         match self {
             RoadProfile::Flat => Vec::new(),
             RoadProfile::Sine(s) => s.breakpoints(t0, t1),
             RoadProfile::Bumps(b) => b.breakpoints(t0, t1),
             RoadProfile::Profile(p) => p.breakpoints(t0, t1),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `heights` must give exactly what `height` gives at each time.
+    fn check_heights(road: &dyn Road, ts: &[f64]) {
+        let mut out = vec![f64::NAN; ts.len()];
+        road.heights(ts, &mut out);
+        for (&t, &h) in ts.iter().zip(&out) {
+            assert_eq!(h.to_bits(), road.height(t).to_bits(), "t = {t}");
+        }
+    }
+
+    #[test]
+    fn heights_at_once_equal_heights_one_by_one() {
+        let paper = BumpSequence::paper();
+        let three = BumpSequence::new(vec![
+            // Two bumps that touch, then one after a flat.
+            CosineBump::new(0.02, 0.125, 0.25).unwrap(),
+            CosineBump::new(-0.03, 0.375, 0.125).unwrap(),
+            CosineBump::new(0.05, 0.75, 0.25).unwrap(),
+        ])
+        .unwrap();
+        let stages = |t: f64, h: f64| [0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0].map(|c| t + c * h);
+        let mut cases: Vec<Vec<f64>> = vec![
+            // Inside one bump, on the flat, straddling a start, an end, and several pieces.
+            stages(0.55, 0.01).to_vec(),
+            stages(1.0, 0.2).to_vec(),
+            stages(0.45, 0.1).to_vec(),
+            stages(0.7, 0.1).to_vec(),
+            stages(0.0, 4.0).to_vec(),
+            // Steps that end exactly on a breakpoint or start from one.
+            stages(0.49, 0.01).to_vec(),
+            stages(0.5, 0.25).to_vec(),
+            stages(2.0, 0.5).to_vec(),
+            // Unsorted, after the last bump, a single time, none, and a NaN.
+            vec![2.4, 0.6, 2.1, 0.7],
+            vec![3.0, 3.5],
+            vec![0.625],
+            vec![],
+            vec![0.6, f64::NAN, 0.65],
+        ];
+        // A sweep of short windows over the whole road.
+        for i in 0..400 {
+            cases.push(stages(i as f64 * 0.01, 0.013).to_vec());
+        }
+        for ts in &cases {
+            check_heights(&paper, ts);
+            check_heights(&three, ts);
+            check_heights(&BumpSequence::new(vec![]).unwrap(), ts);
+            check_heights(&RoadProfile::double_bump(), ts);
+            check_heights(&RoadProfile::Sine(Sine::paper()), ts);
+            check_heights(&RoadProfile::Flat, ts);
         }
     }
 }
