@@ -554,6 +554,25 @@ impl Iterator for GridTimes<'_> {
     }
 }
 
+impl GridTimes<'_> {
+    /// Hands the remaining times to `f` in order until it declines one (returns `false`), and
+    /// returns that time. Unlike the iterator, it keeps the grid's position in a local for the
+    /// loop instead of behind a reference.
+    #[inline(always)]
+    pub fn each(&mut self, mut f: impl FnMut(f64) -> bool) -> Option<f64> {
+        let mut grid = *self.grid;
+        let mut declined = None;
+        while let Some(t) = grid.take_until(self.until) {
+            if !f(t) {
+                declined = Some(t);
+                break;
+            }
+        }
+        self.grid.next = grid.next;
+        declined
+    }
+}
+
 /// The dense output of one accepted step (Shampine's quartic for Dormand-Prince), exact at the
 /// step's end.
 pub struct Interpolant<'s, const N: usize> {
@@ -566,12 +585,57 @@ impl<const N: usize> Interpolant<'_, N> {
     /// The solution at `t` inside the step.
     #[inline]
     pub fn at(&self, t: f64) -> SVector<f64, N> {
-        if t == self.t_new {
-            self.y_new
-        } else {
-            self.step.dense(t)
+        self.evaluator().at(t)
+    }
+
+    /// [`Interpolant::at`] for many times: the step's coefficients, computed once, with the
+    /// step's end.
+    #[inline]
+    pub fn evaluator(&self) -> Evaluator<'_, N> {
+        let r = self.step.coefficients();
+        Evaluator {
+            t_old: self.step.t_old,
+            y_old: &self.step.y_old,
+            r,
+            t_new: self.t_new,
+            y_new: &self.y_new,
         }
     }
+}
+
+/// A step's dense output with its coefficients at hand: `y_old + s (R_0 + R_1 s + R_2 s^2 +
+/// R_3 s^3)`, `s = t - t_old`, and the step's own solution at its end.
+#[derive(Clone, Copy)]
+pub struct Evaluator<'s, const N: usize> {
+    t_old: f64,
+    y_old: &'s SVector<f64, N>,
+    r: &'s [SVector<f64, N>; 4],
+    t_new: f64,
+    y_new: &'s SVector<f64, N>,
+}
+
+impl<const N: usize> Evaluator<'_, N> {
+    /// The solution at `t` inside the step.
+    #[inline(always)]
+    pub fn at(&self, t: f64) -> SVector<f64, N> {
+        if t == self.t_new {
+            *self.y_new
+        } else {
+            polynomial(self.t_old, self.y_old, self.r, t)
+        }
+    }
+}
+
+/// `y_old + s (R_0 + R_1 s + R_2 s^2 + R_3 s^3)` with `s = t - t_old`, by Horner.
+#[inline(always)]
+fn polynomial<const N: usize>(
+    t_old: f64,
+    y_old: &SVector<f64, N>,
+    r: &[SVector<f64, N>; 4],
+    t: f64,
+) -> SVector<f64, N> {
+    let s = t - t_old;
+    y_old + (((r[3] * s + r[2]) * s + r[1]) * s + r[0]) * s
 }
 
 /// The output grid `t0, t0 + dt, ...` up to and including `t_end`.
@@ -643,12 +707,12 @@ struct Step<'k, const N: usize> {
 }
 
 impl<const N: usize> Step<'_, N> {
+    /// `R_i = Q_i / h^i`, `Q = K^T P`: y_old + h (Q_0 x + Q_1 x^2 + Q_2 x^3 + Q_3 x^4) with
+    /// x = s / h, s = t - t_old, is y_old + s (R_0 + R_1 s + R_2 s^2 + R_3 s^3), which needs no
+    /// division by h per sample. Computed on first use.
     #[inline]
-    fn dense(&self, t: f64) -> SVector<f64, N> {
-        // y_old + h (Q_0 x + Q_1 x^2 + Q_2 x^3 + Q_3 x^4) with x = s / h, s = t - t_old, is
-        // y_old + s (R_0 + R_1 s + R_2 s^2 + R_3 s^3) with R_i = Q_i / h^i: no division by h
-        // per sample.
-        let r = self.r.get_or_init(|| {
+    fn coefficients(&self) -> &[SVector<f64, N>; 4] {
+        self.r.get_or_init(|| {
             let mut q = [SVector::<f64, N>::zeros(); 4];
             for (kj, pj) in self.k.iter().zip(P.iter()) {
                 for (qi, pji) in q.iter_mut().zip(pj.iter()) {
@@ -660,9 +724,12 @@ impl<const N: usize> Step<'_, N> {
             let inv_h = 1.0 / self.h;
             let inv_h2 = inv_h * inv_h;
             [q[0], q[1] * inv_h, q[2] * inv_h2, q[3] * (inv_h2 * inv_h)]
-        });
-        let s = t - self.t_old;
-        self.y_old + (((r[3] * s + r[2]) * s + r[1]) * s + r[0]) * s
+        })
+    }
+
+    #[inline]
+    fn dense(&self, t: f64) -> SVector<f64, N> {
+        polynomial(self.t_old, &self.y_old, self.coefficients(), t)
     }
 }
 

@@ -492,52 +492,64 @@ struct Rows<'a> {
     len: usize,
 }
 
-impl Rows<'_> {
-    /// Store `points` in the free rows, in order; returns the time of the first point that does
-    /// not fit (the grid has exactly as many points as there are rows, so that would be a
-    /// solver defect).
+/// The free part of each row, as local slices of one common length: a loop then stores
+/// without reloading the rows or checking their bounds.
+struct FreeRows<'r> {
+    t: &'r mut [f64],
+    z_s: &'r mut [f64],
+    z_u: &'r mut [f64],
+    v_s: &'r mut [f64],
+    v_u: &'r mut [f64],
+    lagged: Option<&'r mut [f64]>,
+}
+
+impl FreeRows<'_> {
+    /// Store the point `(t, y)` in free row `j`.
     #[inline(always)]
-    fn fill<const N: usize>(
-        &mut self,
-        points: impl Iterator<Item = (f64, nalgebra::SVector<f64, N>)>,
-    ) -> Option<f64> {
-        // The free part of each row as a local slice of one common length: the loop then
-        // stores without reloading the rows or checking their bounds.
-        let start = self.len;
-        let t_rows = &mut self.t[start..];
-        let m = t_rows.len();
-        let z_s = &mut self.z_s[start..start + m];
-        let z_u = &mut self.z_u[start..start + m];
-        let v_s = &mut self.v_s[start..start + m];
-        let v_u = &mut self.v_u[start..start + m];
-        let mut lagged = self.lagged.as_deref_mut().map(|l| &mut l[start..start + m]);
-        let mut k = 0;
-        let mut stopped = None;
-        for (t, y) in points {
-            if k == m {
-                stopped = Some(t);
-                break;
+    fn put<const N: usize>(&mut self, j: usize, t: f64, y: &nalgebra::SVector<f64, N>) {
+        (
+            self.t[j],
+            self.z_s[j],
+            self.z_u[j],
+            self.v_s[j],
+            self.v_u[j],
+        ) = (t, y[0], y[1], y[2], y[3]);
+        if N == 5 {
+            if let Some(col) = self.lagged.as_mut() {
+                col[j] = y[N - 1];
             }
-            t_rows[k] = t;
-            z_s[k] = y[0];
-            z_u[k] = y[1];
-            v_s[k] = y[2];
-            v_u[k] = y[3];
-            if N == 5 {
-                if let Some(col) = lagged.as_mut() {
-                    col[k] = y[N - 1];
-                }
-            }
-            k += 1;
         }
-        self.len = start + k;
-        stopped
     }
 }
 
+impl Rows<'_> {
+    #[inline(always)]
+    fn free(&mut self) -> FreeRows<'_> {
+        let start = self.len;
+        let t = &mut self.t[start..];
+        let end = start + t.len();
+        FreeRows {
+            t,
+            z_s: &mut self.z_s[start..end],
+            z_u: &mut self.z_u[start..end],
+            v_s: &mut self.v_s[start..end],
+            v_u: &mut self.v_u[start..end],
+            lagged: self.lagged.as_deref_mut().map(|l| &mut l[start..end]),
+        }
+    }
+}
+
+// The grid has exactly as many points as there are rows: a point that does not fit would be a
+// solver defect, reported as its time.
 impl<const N: usize> ode::Output<N, Mode> for Rows<'_> {
     fn sample(&mut self, t: f64, y: &nalgebra::SVector<f64, N>, _mode: Mode) -> bool {
-        self.fill(std::iter::once((t, *y))).is_none()
+        let mut rows = self.free();
+        if rows.t.is_empty() {
+            return false;
+        }
+        rows.put(0, t, y);
+        self.len += 1;
+        true
     }
 
     fn step_samples(
@@ -546,7 +558,20 @@ impl<const N: usize> ode::Output<N, Mode> for Rows<'_> {
         dense: &ode::Interpolant<'_, N>,
         _mode: Mode,
     ) -> Option<f64> {
-        self.fill(times.map(|t| (t, dense.at(t))))
+        let mut rows = self.free();
+        let free = rows.t.len();
+        let dense = dense.evaluator();
+        let mut j = 0;
+        let declined = times.each(|t| {
+            if j == free {
+                return false;
+            }
+            rows.put(j, t, &dense.at(t));
+            j += 1;
+            true
+        });
+        self.len += j;
+        declined
     }
 }
 
