@@ -659,6 +659,15 @@ impl<R: Road + ?Sized> QuarterCar<'_, R> {
 }
 
 impl<R: Road + ?Sized> QuarterCar<'_, R> {
+    /// Whether any of the guards of [`QuarterCar::guard_lagged`] exists in `mode`: the
+    /// semi-active device's, the unilateral tire's, the sampling controller's.
+    #[inline]
+    fn any_guard(&self, mode: Mode) -> bool {
+        mode.device != Device::Smooth
+            || self.tire_contact == TireContact::Unilateral
+            || self.actuator.sample_rate.is_some()
+    }
+
     /// Guard `which` (device, tire contact, controller sample).
     #[inline(always)]
     pub(crate) fn guard_lagged(
@@ -741,6 +750,11 @@ impl<R: Road + ?Sized> OdeSystem<4> for QuarterCar<'_, R> {
     fn integrand(&self, _t: f64, _x: &State, dx: &State, _mode: Mode) -> f64 {
         // ((z̈_s/g)^2 + α (z̈_u/g)^2), with one multiplication by 1/g^2.
         (dx[2] * dx[2] + self.alpha * dx[3] * dx[3]) * (1.0 / (G * G))
+    }
+
+    #[inline(always)]
+    fn has_guards(&self, mode: Mode) -> bool {
+        self.any_guard(mode)
     }
 
     #[inline(always)]
@@ -852,6 +866,10 @@ impl<R: Road + ?Sized> OdeSystem<5> for LaggedQuarterCar<'_, '_, R> {
         self.car.integrand(t, &split(y).0, &dx, mode)
     }
 
+    fn has_guards(&self, mode: Mode) -> bool {
+        self.car.any_guard(mode)
+    }
+
     fn guard(&self, t: f64, y: &LagState, mode: Mode, which: usize) -> Option<f64> {
         let (x, f) = split(y);
         self.car.guard_lagged(t, &x, mode, which, Some(f))
@@ -870,5 +888,44 @@ impl<R: Road + ?Sized> OdeSystem<5> for LaggedQuarterCar<'_, '_, R> {
 
     fn monitor(&self, t: f64, y: &LagState, mode: Mode) -> Option<f64> {
         self.car.monitor(t, &split(y).0, mode)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ode::MAX_GUARDS;
+    use crate::road::BumpSequence;
+
+    /// `any_guard` may only say `false` when every guard is absent: the solver then skips them.
+    #[test]
+    fn any_guard_is_false_only_without_guards() {
+        let road = BumpSequence::paper();
+        let x = State::new(0.01, 0.005, 0.2, -0.1);
+        for kind in SystemKind::ALL {
+            for contact in [TireContact::Bilateral, TireContact::Unilateral] {
+                for sample_rate in [None, Some(200.0)] {
+                    let car = QuarterCar::new(kind, Vehicle::paper(), Gains::paper_best(), &road)
+                        .with_tire_contact(contact)
+                        .with_actuator(Actuator {
+                            sample_rate,
+                            ..Actuator::default()
+                        });
+                    for device in [Device::Smooth, Device::On, Device::Off, Device::Sliding] {
+                        for airborne in [false, true] {
+                            let mode = Mode {
+                                device,
+                                airborne,
+                                held: 10.0,
+                                sample: 3,
+                            };
+                            let some = (0..MAX_GUARDS)
+                                .any(|w| car.guard_lagged(0.6, &x, mode, w, None).is_some());
+                            assert_eq!(car.any_guard(mode), some, "{kind:?} {contact:?} {mode:?}");
+                        }
+                    }
+                }
+            }
+        }
     }
 }

@@ -171,6 +171,11 @@ pub trait OdeSystem<const N: usize> {
     ) -> Option<f64> {
         None
     }
+    /// Whether `mode` has any guard at all (`false` spares the solver asking for each in every
+    /// step); `true` by default.
+    fn has_guards(&self, _mode: Self::Mode) -> bool {
+        true
+    }
     /// The mode to continue in after guard `which` of `mode` crossed zero; `y` is the state
     /// just past the crossing.
     fn transition(
@@ -1048,7 +1053,8 @@ where
         // Each guard is checked at the quarter points of the step, so that a brief excursion is
         // not missed; the earliest crossing wins.
         let mut event: Option<(f64, usize)> = None;
-        for which in 0..MAX_GUARDS {
+        let guarded = if sys.has_guards(mode) { MAX_GUARDS } else { 0 };
+        for which in 0..guarded {
             let Some(g_start) = sys.guard(t, &y, mode, which) else {
                 continue;
             };
