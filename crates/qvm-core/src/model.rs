@@ -661,7 +661,7 @@ impl<R: Road + ?Sized> QuarterCar<'_, R> {
 impl<R: Road + ?Sized> QuarterCar<'_, R> {
     /// Whether any of the guards of [`QuarterCar::guard_lagged`] exists in `mode`: the
     /// semi-active device's, the unilateral tire's, the sampling controller's.
-    #[inline]
+    #[inline(always)]
     fn any_guard(&self, mode: Mode) -> bool {
         mode.device != Device::Smooth
             || self.tire_contact == TireContact::Unilateral
