@@ -198,8 +198,7 @@ class SimulationResult:
 
     @classmethod
     def _from_core(cls, d: Dict[str, Any], system: str) -> "SimulationResult":
-        d["t"].flags.writeable = False
-        d["y"].flags.writeable = False
+        # (The core hands over t and y read-only.)
         d["system"] = system
         return cls(d)
 

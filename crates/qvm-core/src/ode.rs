@@ -560,6 +560,13 @@ impl Iterator for GridTimes<'_> {
 }
 
 impl GridTimes<'_> {
+    /// Whether no time remains.
+    #[inline]
+    pub fn is_empty(&self) -> bool {
+        let g = &self.grid;
+        !(g.next < g.count && g.time(g.next) <= self.until)
+    }
+
     /// Hands the remaining times to `f` in order until it declines one (returns `false`), and
     /// returns that time. Unlike the iterator, it keeps the grid's position in a local for the
     /// loop instead of behind a reference.

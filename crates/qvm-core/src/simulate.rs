@@ -558,6 +558,10 @@ impl<const N: usize> ode::Output<N, Mode> for Rows<'_> {
         dense: &ode::Interpolant<'_, N>,
         _mode: Mode,
     ) -> Option<f64> {
+        if times.is_empty() {
+            // (Short steps hold no sample; their coefficients need not be computed.)
+            return None;
+        }
         let mut rows = self.free();
         let free = rows.t.len();
         let dense = dense.evaluator();

@@ -6,6 +6,7 @@
 
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::intern;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use pyo3::{PyClass, PyClassInitializer};
@@ -573,33 +574,39 @@ fn to_dict<'py>(
     config: SimulationConfig,
     run: StateRun,
 ) -> PyResult<Bound<'py, PyDict>> {
+    // The keys are interned: the same string objects every run, hashed once.
     let d = PyDict::new(py);
     let n = run.t.len();
-    d.set_item("t", run.t.into_pyarray(py))?;
-    d.set_item("y", run.states.into_pyarray(py).reshape([4, n])?)?;
+    // The arrays are read-only: the derived signals follow from them.
+    let t = run.t.into_pyarray(py);
+    let y = run.states.into_pyarray(py).reshape([4, n])?;
+    t.call_method1(intern!(py, "setflags"), (false,))?;
+    y.call_method1(intern!(py, "setflags"), (false,))?;
+    d.set_item(intern!(py, "t"), t)?;
+    d.set_item(intern!(py, "y"), y)?;
     let s = &run.summary;
-    d.set_item("status", s.status.code())?;
-    d.set_item("success", s.status.is_success())?;
-    d.set_item("message", s.status.message())?;
-    d.set_item("t_final", s.t_final)?;
-    d.set_item("nfev", s.stats.nfev)?;
-    d.set_item("naccept", s.stats.naccept)?;
-    d.set_item("nreject", s.stats.nreject)?;
-    d.set_item("switches", s.switches)?;
-    d.set_item("slides", s.slides)?;
-    d.set_item("sliding_time", s.sliding_time)?;
+    d.set_item(intern!(py, "status"), s.status.code())?;
+    d.set_item(intern!(py, "success"), s.status.is_success())?;
+    d.set_item(intern!(py, "message"), s.status.message())?;
+    d.set_item(intern!(py, "t_final"), s.t_final)?;
+    d.set_item(intern!(py, "nfev"), s.stats.nfev)?;
+    d.set_item(intern!(py, "naccept"), s.stats.naccept)?;
+    d.set_item(intern!(py, "nreject"), s.stats.nreject)?;
+    d.set_item(intern!(py, "switches"), s.switches)?;
+    d.set_item(intern!(py, "slides"), s.slides)?;
+    d.set_item(intern!(py, "sliding_time"), s.sliding_time)?;
     let loss = PyDict::new(py);
-    loss.set_item("episodes", s.contact_loss.episodes)?;
-    loss.set_item("total_time", s.contact_loss.total_time)?;
-    loss.set_item("first_time", s.contact_loss.first_time)?;
-    d.set_item("contact_loss", loss)?;
+    loss.set_item(intern!(py, "episodes"), s.contact_loss.episodes)?;
+    loss.set_item(intern!(py, "total_time"), s.contact_loss.total_time)?;
+    loss.set_item(intern!(py, "first_time"), s.contact_loss.first_time)?;
+    d.set_item(intern!(py, "contact_loss"), loss)?;
     let air = PyDict::new(py);
-    air.set_item("episodes", s.airborne.episodes)?;
-    air.set_item("total_time", s.airborne.total_time)?;
-    air.set_item("longest", s.airborne.longest)?;
-    air.set_item("first_time", s.airborne.first_time)?;
-    d.set_item("airborne", air)?;
-    d.set_item("objective", s.objective)?;
+    air.set_item(intern!(py, "episodes"), s.airborne.episodes)?;
+    air.set_item(intern!(py, "total_time"), s.airborne.total_time)?;
+    air.set_item(intern!(py, "longest"), s.airborne.longest)?;
+    air.set_item(intern!(py, "first_time"), s.airborne.first_time)?;
+    d.set_item(intern!(py, "airborne"), air)?;
+    d.set_item(intern!(py, "objective"), s.objective)?;
     d.set_item(
         "record",
         PyModeRecord {
