@@ -77,44 +77,16 @@ const E: [f64; 7] = [
     -22.0 / 525.0,
     1.0 / 40.0,
 ];
-const P: [[f64; 4]; 7] = [
-    [
-        1.0,
-        -8048581381.0 / 2820520608.0,
-        8663915743.0 / 2820520608.0,
-        -12715105075.0 / 11282082432.0,
-    ],
-    [0.0, 0.0, 0.0, 0.0],
-    [
-        0.0,
-        131558114200.0 / 32700410799.0,
-        -68118460800.0 / 10900136933.0,
-        87487479700.0 / 32700410799.0,
-    ],
-    [
-        0.0,
-        -1754552775.0 / 470086768.0,
-        14199869525.0 / 1410260304.0,
-        -10690763975.0 / 1880347072.0,
-    ],
-    [
-        0.0,
-        127303824393.0 / 49829197408.0,
-        -318862633887.0 / 49829197408.0,
-        701980252875.0 / 199316789632.0,
-    ],
-    [
-        0.0,
-        -282668133.0 / 205662961.0,
-        2019193451.0 / 616988883.0,
-        -1453857185.0 / 822651844.0,
-    ],
-    [
-        0.0,
-        40617522.0 / 29380423.0,
-        -110615467.0 / 29380423.0,
-        69997945.0 / 29380423.0,
-    ],
+/// The dense output's last coefficients `d_j` (the last column of scipy's `RK45.P`, Shampine's
+/// quartic), for the interpolant in Hairer's form (see [`Dense`]).
+const D: [f64; 7] = [
+    -12715105075.0 / 11282082432.0,
+    0.0,
+    87487479700.0 / 32700410799.0,
+    -10690763975.0 / 1880347072.0,
+    701980252875.0 / 199316789632.0,
+    -1453857185.0 / 822651844.0,
+    69997945.0 / 29380423.0,
 ];
 
 /// A first-order system `y' = f(t, y, mode)` with an optional discrete mode.
@@ -604,24 +576,23 @@ impl<const N: usize> Interpolant<'_, N> {
     /// step's end.
     #[inline]
     pub fn evaluator(&self) -> Evaluator<'_, N> {
-        let r = self.step.coefficients();
         Evaluator {
             t_old: self.step.t_old,
             y_old: &self.step.y_old,
-            r,
+            dense: self.step.coefficients(),
             t_new: self.t_new,
             y_new: &self.y_new,
         }
     }
 }
 
-/// A step's dense output with its coefficients at hand: `y_old + s (R_0 + R_1 s + R_2 s^2 +
-/// R_3 s^3)`, `s = t - t_old`, and the step's own solution at its end.
+/// A step's dense output with its coefficients at hand, and the step's own solution at its
+/// end.
 #[derive(Clone, Copy)]
 pub struct Evaluator<'s, const N: usize> {
     t_old: f64,
     y_old: &'s SVector<f64, N>,
-    r: &'s [SVector<f64, N>; 4],
+    dense: &'s Dense<N>,
     t_new: f64,
     y_new: &'s SVector<f64, N>,
 }
@@ -633,21 +604,60 @@ impl<const N: usize> Evaluator<'_, N> {
         if t == self.t_new {
             *self.y_new
         } else {
-            polynomial(self.t_old, self.y_old, self.r, t)
+            self.dense.at(self.t_old, self.y_old, t)
         }
     }
 }
 
-/// `y_old + s (R_0 + R_1 s + R_2 s^2 + R_3 s^3)` with `s = t - t_old`, by Horner.
-#[inline(always)]
-fn polynomial<const N: usize>(
-    t_old: f64,
-    y_old: &SVector<f64, N>,
-    r: &[SVector<f64, N>; 4],
-    t: f64,
-) -> SVector<f64, N> {
-    let s = t - t_old;
-    y_old + (((r[3] * s + r[2]) * s + r[1]) * s + r[0]) * s
+/// Shampine's quartic dense output of Dormand-Prince (the polynomial of scipy's `RK45.P`). In
+/// Hairer's form (DOPRI5's `CONTD5`), with `θ = (t - t_old) / h`,
+///
+/// `y(t) = y_old + θ (Δ + (1 - θ) (c_3 + θ (c_4 + (1 - θ) c_5)))`,
+///
+/// `Δ = y_new - y_old`, `c_3 = h f_old - Δ`, `c_4 = Δ - h f_new - c_3`, `c_5 = h Σ d_j k_j`:
+/// one combination of the stages instead of the four of `K^T P`. Multiplied out in powers of
+/// `s = t - t_old` it is `y_old + s (R_0 + s (R_1 + s (R_2 + s R_3)))` with `R_0 = f_old`,
+/// `R_1 = (c_4 + c_5 - c_3) / h²`, `R_2 = -(c_4 + 2 c_5) / h³`, `R_3 = c_5 / h⁴`, which is what
+/// a sample evaluates (no division by `h` per sample). A test checks it against scipy's matrix.
+#[derive(Clone, Copy)]
+pub struct Dense<const N: usize> {
+    r: [SVector<f64, N>; 4],
+}
+
+impl<const N: usize> Dense<N> {
+    fn new(
+        h: f64,
+        y_old: &SVector<f64, N>,
+        y_new: &SVector<f64, N>,
+        k: &[SVector<f64, N>; 7],
+    ) -> Self {
+        let delta = y_new - y_old;
+        let c3 = k[0] * h - delta;
+        let c4 = delta - k[6] * h - c3;
+        let mut d = SVector::<f64, N>::zeros();
+        for (kj, dj) in k.iter().zip(D.iter()) {
+            if *dj != 0.0 {
+                d += kj * *dj;
+            }
+        }
+        // c_5 / h = d; divide the rest by the powers of h.
+        let inv_h = 1.0 / h;
+        let inv_h2 = inv_h * inv_h;
+        Dense {
+            r: [
+                k[0],
+                (c4 - c3) * inv_h2 + d * inv_h,
+                -(c4 * (inv_h2 * inv_h) + d * (2.0 * inv_h2)),
+                d * (inv_h2 * inv_h),
+            ],
+        }
+    }
+
+    #[inline(always)]
+    fn at(&self, t_old: f64, y_old: &SVector<f64, N>, t: f64) -> SVector<f64, N> {
+        let (r, s) = (&self.r, t - t_old);
+        y_old + (((r[3] * s + r[2]) * s + r[1]) * s + r[0]) * s
+    }
 }
 
 /// The output grid `t0, t0 + dt, ...` up to and including `t_end`.
@@ -713,35 +723,22 @@ struct Step<'k, const N: usize> {
     t_old: f64,
     h: f64,
     y_old: SVector<f64, N>,
+    y_new: SVector<f64, N>,
     k: &'k [SVector<f64, N>; 7],
-    /// `Q_i / h^i`, `Q = K^T P` the interpolant's coefficients, computed on first use.
-    r: std::cell::OnceCell<[SVector<f64, N>; 4]>,
+    /// The interpolant's coefficients, computed on first use.
+    dense: std::cell::OnceCell<Dense<N>>,
 }
 
 impl<const N: usize> Step<'_, N> {
-    /// `R_i = Q_i / h^i`, `Q = K^T P`: y_old + h (Q_0 x + Q_1 x^2 + Q_2 x^3 + Q_3 x^4) with
-    /// x = s / h, s = t - t_old, is y_old + s (R_0 + R_1 s + R_2 s^2 + R_3 s^3), which needs no
-    /// division by h per sample. Computed on first use.
     #[inline]
-    fn coefficients(&self) -> &[SVector<f64, N>; 4] {
-        self.r.get_or_init(|| {
-            let mut q = [SVector::<f64, N>::zeros(); 4];
-            for (kj, pj) in self.k.iter().zip(P.iter()) {
-                for (qi, pji) in q.iter_mut().zip(pj.iter()) {
-                    if *pji != 0.0 {
-                        *qi += kj * *pji;
-                    }
-                }
-            }
-            let inv_h = 1.0 / self.h;
-            let inv_h2 = inv_h * inv_h;
-            [q[0], q[1] * inv_h, q[2] * inv_h2, q[3] * (inv_h2 * inv_h)]
-        })
+    fn coefficients(&self) -> &Dense<N> {
+        self.dense
+            .get_or_init(|| Dense::new(self.h, &self.y_old, &self.y_new, self.k))
     }
 
     #[inline]
     fn dense(&self, t: f64) -> SVector<f64, N> {
-        polynomial(self.t_old, &self.y_old, self.coefficients(), t)
+        self.coefficients().at(self.t_old, &self.y_old, t)
     }
 }
 
@@ -1052,8 +1049,9 @@ where
             t_old: t,
             h,
             y_old: y,
+            y_new,
             k: &k,
-            r: std::cell::OnceCell::new(),
+            dense: std::cell::OnceCell::new(),
         };
 
         // Guard: has the mode's region been left during this step?
@@ -1299,5 +1297,88 @@ fn locate_monitor<S: OdeSystem<N>, const N: usize>(
             downward: *negative,
         });
         left = (tau, g_tau);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// scipy's `RK45.P`: `y(t_old + θ h) = y_old + h K^T P [θ, θ², θ³, θ⁴]`.
+    const P: [[f64; 4]; 7] = [
+        [
+            1.0,
+            -8048581381.0 / 2820520608.0,
+            8663915743.0 / 2820520608.0,
+            -12715105075.0 / 11282082432.0,
+        ],
+        [0.0, 0.0, 0.0, 0.0],
+        [
+            0.0,
+            131558114200.0 / 32700410799.0,
+            -68118460800.0 / 10900136933.0,
+            87487479700.0 / 32700410799.0,
+        ],
+        [
+            0.0,
+            -1754552775.0 / 470086768.0,
+            14199869525.0 / 1410260304.0,
+            -10690763975.0 / 1880347072.0,
+        ],
+        [
+            0.0,
+            127303824393.0 / 49829197408.0,
+            -318862633887.0 / 49829197408.0,
+            701980252875.0 / 199316789632.0,
+        ],
+        [
+            0.0,
+            -282668133.0 / 205662961.0,
+            2019193451.0 / 616988883.0,
+            -1453857185.0 / 822651844.0,
+        ],
+        [
+            0.0,
+            40617522.0 / 29380423.0,
+            -110615467.0 / 29380423.0,
+            69997945.0 / 29380423.0,
+        ],
+    ];
+
+    #[test]
+    fn dense_output_is_scipys_quartic() {
+        // Arbitrary stages (the identity holds for any, given y_new from the weights B).
+        let mut seed = 7u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for _ in 0..50 {
+            let k: [SVector<f64, 3>; 7] = std::array::from_fn(|_| SVector::from_fn(|_, _| rnd()));
+            let y_old = SVector::<f64, 3>::from_fn(|_, _| rnd());
+            let (t_old, h) = (1.5 + rnd(), 0.01 + 0.1 * rnd().abs());
+            let y_new = y_old
+                + k.iter()
+                    .zip(B)
+                    .fold(SVector::zeros(), |s, (kj, b)| s + kj * b)
+                    * h;
+            let dense = Dense::new(h, &y_old, &y_new, &k);
+            for theta in [0.0f64, 0.1, 0.25, 0.5, 0.77, 0.9, 1.0] {
+                let mut q = SVector::<f64, 3>::zeros();
+                for (kj, pj) in k.iter().zip(P) {
+                    let p: f64 = (0..4).map(|i| pj[i] * theta.powi(i as i32 + 1)).sum();
+                    q += kj * p;
+                }
+                let scipy = y_old + q * h;
+                let ours = dense.at(t_old, &y_old, t_old + theta * h);
+                assert!(
+                    (ours - scipy).amax() < 1e-14,
+                    "θ = {theta}: {ours} vs {scipy}"
+                );
+            }
+            assert_eq!(dense.at(t_old, &y_old, t_old), y_old);
+        }
     }
 }
