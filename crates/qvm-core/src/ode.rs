@@ -620,7 +620,7 @@ impl<const N: usize> Evaluator<'_, N> {
 /// `R_1 = (c_4 + c_5 - c_3) / h²`, `R_2 = -(c_4 + 2 c_5) / h³`, `R_3 = c_5 / h⁴`, which is what
 /// a sample evaluates (no division by `h` per sample). A test checks it against scipy's matrix.
 #[derive(Clone, Copy)]
-pub struct Dense<const N: usize> {
+struct Dense<const N: usize> {
     r: [SVector<f64, N>; 4],
 }
 
@@ -999,7 +999,7 @@ where
             for (kj, ej) in k.iter().zip(E.iter()) {
                 e += kj * *ej;
             }
-            // The squared norm: ‖err‖ < 1 exactly when ‖err‖² < 1, and the integral controller
+            // The squared norm decides (‖err‖ < 1 as ‖err‖² < 1), and the integral controller
             // takes its factor from the square, so no square root delays the next step.
             let err_squared = mean_square(&e.component_mul(&h_over_scale));
             if err_squared < 1.0 {
