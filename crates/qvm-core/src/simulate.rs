@@ -482,29 +482,24 @@ where
 
 /// The output grid's times and state rows, filled in place (see [`simulate_states`]).
 struct Rows<'a> {
-    t: &'a mut [f64],
-    z_s: &'a mut [f64],
-    z_u: &'a mut [f64],
-    v_s: &'a mut [f64],
-    v_u: &'a mut [f64],
-    /// The lag's force state, for the five-state model.
-    lagged: Option<&'a mut [f64]>,
+    all: RowSlices<'a>,
+    /// Rows filled so far.
     len: usize,
 }
 
-/// The free part of each row, as local slices of one common length: a loop then stores
-/// without reloading the rows or checking their bounds.
-struct FreeRows<'r> {
+/// Time and state rows of one common length.
+struct RowSlices<'r> {
     t: &'r mut [f64],
     z_s: &'r mut [f64],
     z_u: &'r mut [f64],
     v_s: &'r mut [f64],
     v_u: &'r mut [f64],
+    /// The lag's force state, for the five-state model.
     lagged: Option<&'r mut [f64]>,
 }
 
-impl FreeRows<'_> {
-    /// Store the point `(t, y)` in free row `j`.
+impl RowSlices<'_> {
+    /// Store the point `(t, y)` in row `j`.
     #[inline(always)]
     fn put<const N: usize>(&mut self, j: usize, t: f64, y: &nalgebra::SVector<f64, N>) {
         (
@@ -523,18 +518,20 @@ impl FreeRows<'_> {
 }
 
 impl Rows<'_> {
+    /// The free part of each row as local slices of one common length: a loop then stores
+    /// without reloading the rows or checking their bounds.
     #[inline(always)]
-    fn free(&mut self) -> FreeRows<'_> {
-        let start = self.len;
-        let t = &mut self.t[start..];
+    fn free(&mut self) -> RowSlices<'_> {
+        let (start, all) = (self.len, &mut self.all);
+        let t = &mut all.t[start..];
         let end = start + t.len();
-        FreeRows {
+        RowSlices {
             t,
-            z_s: &mut self.z_s[start..end],
-            z_u: &mut self.z_u[start..end],
-            v_s: &mut self.v_s[start..end],
-            v_u: &mut self.v_u[start..end],
-            lagged: self.lagged.as_deref_mut().map(|l| &mut l[start..end]),
+            z_s: &mut all.z_s[start..end],
+            z_u: &mut all.z_u[start..end],
+            v_s: &mut all.v_s[start..end],
+            v_u: &mut all.v_u[start..end],
+            lagged: all.lagged.as_deref_mut().map(|l| &mut l[start..end]),
         }
     }
 }
@@ -690,12 +687,14 @@ pub fn simulate_states(config: &SimulationConfig) -> Result<StateRun> {
         let (z_u, rest) = rest.split_at_mut(n);
         let (v_s, v_u) = rest.split_at_mut(n);
         let mut rows = Rows {
-            t: &mut t,
-            z_s,
-            z_u,
-            v_s,
-            v_u,
-            lagged: lagged.as_deref_mut(),
+            all: RowSlices {
+                t: &mut t,
+                z_s,
+                z_u,
+                v_s,
+                v_u,
+                lagged: lagged.as_deref_mut(),
+            },
             len: 0,
         };
         let (summary, record) = run_raw(&config, &car, &mut rows)?;
