@@ -3,9 +3,10 @@
 //! The method is the one of MATLAB's `ode45` and scipy's `RK45`: the Dormand-Prince pair with
 //! FSAL (first same as last: the derivative at the end of an accepted step is the first stage of
 //! the next), local extrapolation (the step advances with the 5th-order solution), and the
-//! quartic dense output of Shampine (the `P` matrix scipy uses). The default step-size controller
-//! is scipy's, operation for operation, so that evaluation and step counts can be checked against
-//! scipy exactly:
+//! quartic dense output of Shampine (the polynomial of scipy's `P` matrix, computed in Hairer's
+//! form). The default step-size controller is scipy's, formula for formula (the arithmetic is
+//! arranged for speed, so values agree to rounding), so that evaluation and step counts can be
+//! checked against scipy:
 //!
 //! * error norm `||e||_RMS` with `e_i = h (K^T E)_i / (atol + rtol max(|y_i|, |y_new,i|))`;
 //! * accept when `||e|| < 1`, then `h <- h min(10, 0.9 ||e||^(-1/5))` (no growth right after a
