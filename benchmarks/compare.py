@@ -162,8 +162,8 @@ def main(argv=None):
     emit(f"- medians of {a.repeats} runs (qvm) and {a.scipy_repeats} runs (scipy), measured in the same process; OPENBLAS_NUM_THREADS={os.environ['OPENBLAS_NUM_THREADS']}\n")
 
     emit("## 1. One 4 s double-bump simulation, rtol 1e-6, atol 1e-9, 1 ms output\n")
-    emit("| system | qvm_rs.simulate | scipy RK45 | speed-up | simulate + all 14 signals | speed-up | qvm RHS evals | scipy RHS evals | qvm accepted/rejected | scipy accepted/rejected |")
-    emit("|---|---|---|---|---|---|---|---|---|---|")
+    emit("| system | qvm_rs.simulate | scipy RK45 | speed-up | rounds' speed-ups | simulate + all 14 signals | speed-up | qvm RHS evals | scipy RHS evals | qvm accepted/rejected | scipy accepted/rejected |")
+    emit("|---|---|---|---|---|---|---|---|---|---|---|")
     scipy_times = {}
     for system in ("passive-linear", "passive", "active", "semi-active"):
         r = qvm_rs.simulate(system)
@@ -176,20 +176,22 @@ def main(argv=None):
             rounds["qvm"].append(median_time(lambda: qvm_rs.simulate(system), a.repeats))
             rounds["all"].append(median_time(lambda: qvm_rs.simulate(system).body_acceleration, a.repeats))
         ts, tq, t_all = (statistics.median(rounds[k]) for k in ("scipy", "qvm", "all"))
-        ratio = statistics.median(s / q for s, q in zip(rounds["scipy"], rounds["qvm"]))
+        ratios = [s / q for s, q in zip(rounds["scipy"], rounds["qvm"])]
+        ratio = statistics.median(ratios)
         ratio_all = statistics.median(s / q for s, q in zip(rounds["scipy"], rounds["all"]))
         scipy_times[system] = ts
         emit(
-            f"| {system} | {fmt_s(tq)} | {fmt_s(ts)} | {ratio:.0f}x | {fmt_s(t_all)} | {ratio_all:.0f}x"
+            f"| {system} | {fmt_s(tq)} | {fmt_s(ts)} | {ratio:.0f}x | {min(ratios):.0f}-{max(ratios):.0f}x"
+            f" | {fmt_s(t_all)} | {ratio_all:.0f}x"
             f" | {r.nfev} | {nfev} | {r.naccept}/{r.nreject} | {nacc}/{nrej} |"
         )
     emit("")
     emit(f"Each of {a.scipy_repeats} rounds times one scipy run, then the median of {a.repeats} qvm"
-         " runs of each kind; the table gives the medians over the rounds, and each speed-up is the"
-         " median of the rounds' ratios.\n")
+         " runs of each kind; the table gives the medians over the rounds, each speed-up is the"
+         " median of the rounds' ratios, and the fifth column their range.\n")
     emit("`qvm_rs.simulate` returns what `solve_ivp` returns, the times and the four states on the"
          " 1 ms grid; the other ten signals (accelerations, forces, road, travel) and the actuator"
-         " report are derived from the states on first access, which the fifth column includes.\n")
+         " report are derived from the states on first access, which the sixth column includes.\n")
     emit("scipy's semi-active run evaluates the on-off rule at every stage, as a user would write it: it"
          " chatters on the sliding phases, which is why its count is high; qvm integrates them with"
          " Filippov's equivalent force.\n")
