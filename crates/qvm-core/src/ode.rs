@@ -576,13 +576,15 @@ impl<const N: usize> Interpolant<'_, N> {
     /// [`Interpolant::at`] for many times: the step's coefficients, computed once, with the
     /// step's end.
     #[inline]
-    pub fn evaluator(&self) -> Evaluator<'_, N> {
+    pub fn evaluator(&self) -> Evaluator<N> {
+        // Copies, not references: a caller's stores cannot then alias them, so a loop keeps
+        // them in registers.
         Evaluator {
             t_old: self.step.t_old,
-            y_old: &self.step.y_old,
-            dense: self.step.coefficients(),
+            y_old: self.step.y_old,
+            dense: *self.step.coefficients(),
             t_new: self.t_new,
-            y_new: &self.y_new,
+            y_new: self.y_new,
         }
     }
 }
@@ -590,22 +592,22 @@ impl<const N: usize> Interpolant<'_, N> {
 /// A step's dense output with its coefficients at hand, and the step's own solution at its
 /// end.
 #[derive(Clone, Copy)]
-pub struct Evaluator<'s, const N: usize> {
+pub struct Evaluator<const N: usize> {
     t_old: f64,
-    y_old: &'s SVector<f64, N>,
-    dense: &'s Dense<N>,
+    y_old: SVector<f64, N>,
+    dense: Dense<N>,
     t_new: f64,
-    y_new: &'s SVector<f64, N>,
+    y_new: SVector<f64, N>,
 }
 
-impl<const N: usize> Evaluator<'_, N> {
+impl<const N: usize> Evaluator<N> {
     /// The solution at `t` inside the step.
     #[inline(always)]
     pub fn at(&self, t: f64) -> SVector<f64, N> {
         if t == self.t_new {
-            *self.y_new
+            self.y_new
         } else {
-            self.dense.at(self.t_old, self.y_old, t)
+            self.dense.at(self.t_old, &self.y_old, t)
         }
     }
 }
