@@ -562,15 +562,13 @@ impl GridTimes<'_> {
 /// step's end.
 pub struct Interpolant<'s, const N: usize> {
     step: &'s Step<'s, N>,
-    t_new: f64,
-    y_new: SVector<f64, N>,
 }
 
 impl<const N: usize> Interpolant<'_, N> {
     /// The solution at `t` inside the step.
     #[inline]
     pub fn at(&self, t: f64) -> SVector<f64, N> {
-        self.evaluator().at(t)
+        self.step.at(t)
     }
 
     /// [`Interpolant::at`] for many times: the step's coefficients, computed once, with the
@@ -583,8 +581,8 @@ impl<const N: usize> Interpolant<'_, N> {
             t_old: self.step.t_old,
             y_old: self.step.y_old,
             dense: *self.step.coefficients(),
-            t_new: self.t_new,
-            y_new: self.y_new,
+            t_new: self.step.t_new,
+            y_new: self.step.y_new,
         }
     }
 }
@@ -725,6 +723,7 @@ pub fn output_len(t0: f64, t_end: f64, dt: f64) -> usize {
 struct Step<'k, const N: usize> {
     t_old: f64,
     h: f64,
+    t_new: f64,
     y_old: SVector<f64, N>,
     y_new: SVector<f64, N>,
     k: &'k [SVector<f64, N>; 7],
@@ -739,9 +738,21 @@ impl<const N: usize> Step<'_, N> {
             .get_or_init(|| Dense::new(self.h, &self.y_old, &self.y_new, self.k))
     }
 
+    /// The interpolating polynomial at `t`.
     #[inline]
     fn dense(&self, t: f64) -> SVector<f64, N> {
         self.coefficients().at(self.t_old, &self.y_old, t)
+    }
+
+    /// The solution at `t` inside the step: the polynomial, but the step's own solution at its
+    /// end.
+    #[inline]
+    fn at(&self, t: f64) -> SVector<f64, N> {
+        if t == self.t_new {
+            self.y_new
+        } else {
+            self.dense(t)
+        }
     }
 }
 
@@ -1051,6 +1062,7 @@ where
         let step = Step {
             t_old: t,
             h,
+            t_new,
             y_old: y,
             y_new,
             k: &k,
@@ -1067,7 +1079,7 @@ where
                 continue;
             };
             let mut g = |tau: f64| {
-                let yt = if tau == t_new { y_new } else { step.dense(tau) };
+                let yt = step.at(tau);
                 sys.guard(tau, &yt, mode, which).unwrap_or(1.0)
             };
             let mut prev = (t, g_start);
@@ -1112,11 +1124,7 @@ where
                 grid: &mut grid,
                 until: t_reached,
             },
-            &Interpolant {
-                step: &step,
-                t_new,
-                y_new,
-            },
+            &Interpolant { step: &step },
             mode,
         );
         if let Some(ts) = stopped {
@@ -1162,7 +1170,7 @@ where
 
         match event_time {
             Some(te) => {
-                let y_event = if te == t_new { y_new } else { step.dense(te) };
+                let y_event = step.at(te);
                 if te > t {
                     quadrature += gauss_quadrature(sys, &step, mode, t, te, &mut stats);
                 }
