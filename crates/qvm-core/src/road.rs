@@ -221,9 +221,9 @@ impl BumpSequence {
         &self.bumps
     }
 
-    /// Which piece of the road holds `t` (as [`Road::height`] decides): `2 i + 1` inside bump
-    /// `i`, `2 i` on the flat before it, `2 n` after the last. The pieces are intervals in
-    /// this order.
+    /// Which piece of the road holds `t`: `2 i + 1` inside bump `i`, `2 i` on the flat before
+    /// it, `2 n` after the last. The pieces are intervals in this order (sorted and apart, the
+    /// first bump that has not ended is the only candidate).
     #[inline]
     fn piece(&self, t: f64) -> usize {
         for (i, b) in self.bumps.iter().enumerate() {
@@ -233,18 +233,22 @@ impl BumpSequence {
         }
         2 * self.bumps.len()
     }
+
+    /// The height at `t` on `piece`.
+    #[inline(always)]
+    fn height_on(&self, piece: usize, t: f64) -> f64 {
+        if piece % 2 == 1 {
+            self.bumps[piece / 2].inside(t)
+        } else {
+            0.0
+        }
+    }
 }
 
 impl Road for BumpSequence {
     #[inline(always)]
     fn height(&self, t: f64) -> f64 {
-        // Sorted and apart: the first bump that has not ended is the only candidate.
-        for b in &self.bumps {
-            if t <= b.end() {
-                return if t >= b.start { b.inside(t) } else { 0.0 };
-            }
-        }
-        0.0
+        self.height_on(self.piece(t), t)
     }
     #[inline]
     fn heights(&self, ts: &[f64], out: &mut [f64]) {
@@ -258,14 +262,11 @@ impl Road for BumpSequence {
             for (o, &t) in out.iter_mut().zip(ts) {
                 *o = self.height(t);
             }
-        } else if piece % 2 == 1 {
-            // Every time lies in [lo, hi], inside one bump.
-            let b = &self.bumps[piece / 2];
-            for (o, &t) in out.iter_mut().zip(ts) {
-                *o = b.inside(t);
-            }
         } else {
-            out.fill(0.0);
+            // Every time lies in [lo, hi], on one piece.
+            for (o, &t) in out.iter_mut().zip(ts) {
+                *o = self.height_on(piece, t);
+            }
         }
     }
     fn breakpoints(&self, t0: f64, t1: f64) -> Vec<f64> {
