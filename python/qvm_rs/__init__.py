@@ -189,16 +189,12 @@ class SimulationResult:
     def _signals(self) -> Dict[str, Any]:
         cache = self._cache
         if not cache:
-            d = self._d["record"].derive(self.t, self.y)
-            for value in d.values():
-                if isinstance(value, np.ndarray):
-                    value.flags.writeable = False
-            cache.update(d)
+            # (The core hands the derived arrays over read-only, as it does t and y.)
+            cache.update(self._d["record"].derive(self.t, self.y))
         return cache
 
     @classmethod
     def _from_core(cls, d: Dict[str, Any], system: str) -> "SimulationResult":
-        # (The core hands over t and y read-only.)
         d["system"] = system
         return cls(d)
 

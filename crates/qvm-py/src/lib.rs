@@ -555,7 +555,7 @@ impl PyModeRecord {
             .map_err(value_error)?;
         let d = PyDict::new(py);
         for (&k, col) in DERIVED.iter().zip(cols) {
-            d.set_item(NAMES[k], col.into_pyarray(py))?;
+            d.set_item(NAMES[k], read_only(col.into_pyarray(py))?)?;
         }
         let act = PyDict::new(py);
         act.set_item("peak_force", effort.peak_force)?;
@@ -569,6 +569,12 @@ impl PyModeRecord {
     }
 }
 
+/// `a`, made read-only: a run's signals all follow from one another, so none may be edited.
+fn read_only<'py, T>(a: Bound<'py, T>) -> PyResult<Bound<'py, T>> {
+    a.as_any().call_method1(intern!(a.py(), "setflags"), (false,))?;
+    Ok(a)
+}
+
 fn to_dict<'py>(
     py: Python<'py>,
     config: SimulationConfig,
@@ -577,13 +583,11 @@ fn to_dict<'py>(
     // The keys are interned: the same string objects every run, hashed once.
     let d = PyDict::new(py);
     let n = run.t.len();
-    // The arrays are read-only: the derived signals follow from them.
-    let t = run.t.into_pyarray(py);
-    let y = run.states.into_pyarray(py).reshape([4, n])?;
-    t.call_method1(intern!(py, "setflags"), (false,))?;
-    y.call_method1(intern!(py, "setflags"), (false,))?;
-    d.set_item(intern!(py, "t"), t)?;
-    d.set_item(intern!(py, "y"), y)?;
+    d.set_item(intern!(py, "t"), read_only(run.t.into_pyarray(py))?)?;
+    d.set_item(
+        intern!(py, "y"),
+        read_only(run.states.into_pyarray(py).reshape([4, n])?)?,
+    )?;
     let s = &run.summary;
     d.set_item(intern!(py, "status"), s.status.code())?;
     d.set_item(intern!(py, "success"), s.status.is_success())?;
@@ -608,7 +612,7 @@ fn to_dict<'py>(
     d.set_item(intern!(py, "airborne"), air)?;
     d.set_item(intern!(py, "objective"), s.objective)?;
     d.set_item(
-        "record",
+        intern!(py, "record"),
         PyModeRecord {
             config,
             record: run.record,
