@@ -16,6 +16,7 @@ Examples
 
 from __future__ import annotations
 
+import inspect
 from dataclasses import dataclass
 from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
 
@@ -226,14 +227,8 @@ class OptimizeResult:
     non_finite_evaluations: int = 0
 
 
-#: The simulation options :func:`simulate` takes besides ``system`` (defaults in its docs).
-_OPTIONS = frozenset(
-    (
-        "bs", "bu", "road", "vehicle", "t_end", "dt_out", "rtol", "atol", "max_step", "first_step",
-        "max_steps", "breakpoints", "y0", "alpha", "controller", "tire_contact", "force_limit",
-        "sample_rate", "low_damping", "lag",
-    )
-)
+#: The simulation options :func:`simulate` takes besides ``system``: the core's own keywords.
+_OPTIONS = frozenset(p for p in inspect.signature(_core.config).parameters if p != "system")
 _FLOATS = frozenset(("bs", "bu", "t_end", "dt_out", "rtol", "atol", "alpha", "lag"))
 _OPTIONAL_FLOATS = frozenset(("max_step", "first_step", "force_limit", "sample_rate"))
 
