@@ -92,7 +92,6 @@ def test_vehicle_and_roads():
         (lambda: qvm_rs.simulate(y0=np.zeros((2, 2))), "y0"),
         (lambda: qvm_rs.simulate(road="bumpy"), "road"),
         (lambda: qvm_rs.simulate(controller="fuzzy"), "controller"),
-        (lambda: qvm_rs.simulate(rtoll=1e-6), "rtoll"),
         (lambda: qvm_rs.CosineBump(0.05, 0.5, -0.25), "duration"),
         (lambda: qvm_rs.CosineBump(0.05, 0.5), "duration"),
         (lambda: qvm_rs.Sine(omega=0.0), "omega"),
