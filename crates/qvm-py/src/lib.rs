@@ -571,7 +571,8 @@ impl PyModeRecord {
 
 /// `a`, made read-only: a run's signals all follow from one another, so none may be edited.
 fn read_only<'py, T>(a: Bound<'py, T>) -> PyResult<Bound<'py, T>> {
-    a.as_any().call_method1(intern!(a.py(), "setflags"), (false,))?;
+    a.as_any()
+        .call_method1(intern!(a.py(), "setflags"), (false,))?;
     Ok(a)
 }
 
