@@ -55,7 +55,7 @@ fn kernel_cos(x: f64) -> f64 {
 /// assert!((cos_turns(0.5) + 1.0).abs() < 1e-16);
 /// assert!((cos_turns(0.1) - (0.2 * std::f64::consts::PI).cos()).abs() < 2e-16);
 /// ```
-#[inline]
+#[inline(always)]
 pub fn cos_turns(u: f64) -> f64 {
     // Round 4u to the nearest integer by the 1.5 * 2^52 shift (no libm call on baseline x86-64);
     // q / 4 is exact, and so is the difference, for the |u| < 2^49 that matter here.
@@ -63,12 +63,14 @@ pub fn cos_turns(u: f64) -> f64 {
     let q = (4.0 * u + SHIFT) - SHIFT;
     let r = u - 0.25 * q;
     let x = TAU * r;
-    match (q as i64).rem_euclid(4) {
-        0 => kernel_cos(x),
-        1 => -kernel_sin(x),
-        2 => -kernel_cos(x),
-        _ => kernel_sin(x),
-    }
+    // The quadrant picks the kernel and the sign without a branch: both kernels are evaluated
+    // (they overlap), then selected by bit masks. Quadrants 1 and 3 take the sine, 1 and 2
+    // negate.
+    let quadrant = (q as i64) as u64;
+    let take_sin = (quadrant & 1).wrapping_neg();
+    let negate = ((quadrant.wrapping_add(1) >> 1) & 1) << 63;
+    let (c, s) = (kernel_cos(x).to_bits(), kernel_sin(x).to_bits());
+    f64::from_bits(((c & !take_sin) | (s & take_sin)) ^ negate)
 }
 
 #[cfg(test)]
@@ -111,6 +113,27 @@ mod tests {
             assert!((cos_turns(u) - cos_turns(-u)).abs() < 1e-16);
             assert!((cos_turns(u) - cos_turns(u + 1.0)).abs() < 1e-15);
             assert!((cos_turns(u) + cos_turns(u + 0.5)).abs() < 1e-15);
+        }
+    }
+
+    /// The quadrant's selection by masks against the plain `match` on the quadrant.
+    #[test]
+    fn mask_selection_equals_the_match() {
+        let by_match = |u: f64| {
+            let q = (4.0 * u + 6_755_399_441_055_744.0) - 6_755_399_441_055_744.0;
+            let x = TAU * (u - 0.25 * q);
+            match (q as i64).rem_euclid(4) {
+                0 => kernel_cos(x),
+                1 => -kernel_sin(x),
+                2 => -kernel_cos(x),
+                _ => kernel_sin(x),
+            }
+        };
+        let n = 400_000;
+        for i in -n..=3 * n {
+            // Off the quarter points too, in every quadrant and on both sides of zero.
+            let u = i as f64 / n as f64 + 1e-7 * (i % 7) as f64;
+            assert_eq!(by_match(u).to_bits(), cos_turns(u).to_bits(), "u = {u}");
         }
     }
 }
