@@ -30,8 +30,11 @@ from scipy.integrate import solve_ivp  # noqa: E402
 import qvm_rs  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
-V = qvm_rs.Vehicle()
-MS, MU = V.ms, V.mu
+# Table 1 as plain floats, bound once: an attribute of the extension's Vehicle is a call into
+# Rust (about 1 µs), which would slow the scipy right-hand side down by far more than its
+# arithmetic.
+P = qvm_rs.Vehicle().to_dict()
+MS, MU = P["ms"], P["mu"]
 BREAKS = [0.0, 0.5, 0.75, 2.0, 2.5, 4.0]
 BS, BU = 841.0, 2512.0
 
@@ -45,15 +48,18 @@ def road(t):
 
 
 def make_rhs(system):
+    ks, kt, csh = P["ks"], P["kt"], P["csh"]
+    ks1, ks2, kt1, kt2, kt3, csh1, csh2 = (P[k] for k in ("ks1", "ks2", "kt1", "kt2", "kt3", "csh1", "csh2"))
+
     def rhs(t, x):
         zs, zu, vs, vu = x
         d, v, de = zs - zu, vs - vu, zu - road(t)
         if system == "passive-linear":
-            fs, ft, body = V.ks * d, V.kt * de, -V.csh * v
+            fs, ft, body = ks * d, kt * de, -csh * v
         else:
-            fs = V.ks1 * d + V.ks2 * d**3
-            ft = V.kt1 * de + V.kt2 * de**2 - V.kt3 * de**3
-            fsh = V.csh1 * v + V.csh2 * v * abs(v)
+            fs = ks1 * d + ks2 * d**3
+            ft = kt1 * de + kt2 * de**2 - kt3 * de**3
+            fsh = csh1 * v + csh2 * v * abs(v)
             fa = -BS * vs + BU * vu
             if system == "passive":
                 body = -fsh
