@@ -60,13 +60,15 @@ pub fn cos_turns(u: f64) -> f64 {
     // Round 4u to the nearest integer by the 1.5 * 2^52 shift (no libm call on baseline x86-64);
     // q / 4 is exact, and so is the difference, for the |u| < 2^49 that matter here.
     const SHIFT: f64 = 6_755_399_441_055_744.0;
-    let q = (4.0 * u + SHIFT) - SHIFT;
+    let shifted = 4.0 * u + SHIFT;
+    let q = shifted - SHIFT;
     let r = u - 0.25 * q;
     let x = TAU * r;
     // The quadrant picks the kernel and the sign without a branch: both kernels are evaluated
     // (they overlap), then selected by bit masks. Quadrants 1 and 3 take the sine, 1 and 2
-    // negate.
-    let quadrant = (q as i64) as u64;
+    // negate. The shifted value's last mantissa bits are those of 2^51 + q, so they give
+    // q mod 4 with no conversion to an integer (which keeps the function vectorisable).
+    let quadrant = shifted.to_bits();
     let take_sin = (quadrant & 1).wrapping_neg();
     let negate = ((quadrant.wrapping_add(1) >> 1) & 1) << 63;
     let (c, s) = (kernel_cos(x).to_bits(), kernel_sin(x).to_bits());
