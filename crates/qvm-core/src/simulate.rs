@@ -181,7 +181,19 @@ fn sample<R: Road + ?Sized>(
     mode: Mode,
     lagged: Option<f64>,
 ) -> Sample {
-    let road = car.road.height(t);
+    sample_on(car, t, car.road.height(t), x, mode, lagged)
+}
+
+/// [`sample`] with the road's height at `t` given.
+#[inline(always)]
+fn sample_on<R: Road + ?Sized>(
+    car: &QuarterCar<'_, R>,
+    t: f64,
+    road: f64,
+    x: &State,
+    mode: Mode,
+    lagged: Option<f64>,
+) -> Sample {
     let forces = car.forces_lagged(x, mode, road, lagged);
     let (body_acceleration, wheel_acceleration) = car.accelerations(&forces, mode);
     Sample {
@@ -736,6 +748,19 @@ impl StateRun {
 }
 
 impl ModeRecord {
+    /// The signals that follow from the states, in the order of [`ModeRecord::derive_rows`].
+    pub const DERIVED: [&'static str; 9] = [
+        "road",
+        "body_acceleration",
+        "wheel_acceleration",
+        "suspension_travel",
+        "tire_deflection",
+        "device_force",
+        "device_on",
+        "tire_force",
+        "contact_force",
+    ];
+
     /// Hand the sample at each of `t` (with `states` as in [`StateRun::states`]) to `sink`, as
     /// the run with this record and `config` produced them; returns the device's effort.
     pub fn derive<F: FnMut(&Sample)>(
@@ -745,6 +770,77 @@ impl ModeRecord {
         states: &[f64],
         mut sink: F,
     ) -> Result<ActuatorReport> {
+        self.check(t, states)?;
+        let n = t.len();
+        let config = config.clone().validated()?;
+        let car = config.model();
+        let mut effort = EffortMeter::default();
+        let mut modes = self.modes();
+        for (k, &tk) in t.iter().enumerate() {
+            let x = State::new(
+                states[k],
+                states[n + k],
+                states[2 * n + k],
+                states[3 * n + k],
+            );
+            let lagged = self.lagged.as_ref().map(|l| l[k]);
+            let s = sample(&car, tk, &x, modes.at(tk), lagged);
+            effort.add(&s);
+            sink(&s);
+        }
+        Ok(effort.finish())
+    }
+
+    /// The signals of [`ModeRecord::DERIVED`] at each of `t` (with `states` as in
+    /// [`StateRun::states`]) as rows of one block (`DERIVED.len()` rows of `t.len()`), and the
+    /// device's effort: the values [`ModeRecord::derive`] gives, computed a row block at a time
+    /// (the road's heights by [`Road::heights`]).
+    pub fn derive_rows(
+        &self,
+        config: &SimulationConfig,
+        t: &[f64],
+        states: &[f64],
+    ) -> Result<(Vec<f64>, ActuatorReport)> {
+        self.check(t, states)?;
+        let n = t.len();
+        let config = config.clone().validated()?;
+        let car = config.model();
+        let mut block = vec![0.0; Self::DERIVED.len() * n];
+        let mut effort = EffortMeter::default();
+        let mut modes = self.modes();
+        {
+            let mut rows = block.chunks_exact_mut(n.max(1));
+            let mut row = || rows.next().unwrap_or_default();
+            let (road, body_acc, wheel_acc, travel, deflection) =
+                (row(), row(), row(), row(), row());
+            let (device, on, tire, contact) = (row(), row(), row(), row());
+            // The heights in pieces, so that a piece of road is found once for many times.
+            for (ts, out) in t.chunks(64).zip(road.chunks_mut(64)) {
+                car.road.heights(ts, out);
+            }
+            let (z_s, rest) = states.split_at(n);
+            let (z_u, rest) = rest.split_at(n);
+            let (v_s, v_u) = rest.split_at(n);
+            for k in 0..n {
+                let x = State::new(z_s[k], z_u[k], v_s[k], v_u[k]);
+                let lagged = self.lagged.as_ref().map(|l| l[k]);
+                let s = sample_on(&car, t[k], road[k], &x, modes.at(t[k]), lagged);
+                effort.add(&s);
+                (body_acc[k], wheel_acc[k], travel[k], deflection[k]) = (
+                    s.body_acceleration,
+                    s.wheel_acceleration,
+                    s.suspension_travel,
+                    s.tire_deflection,
+                );
+                (device[k], on[k], tire[k], contact[k]) =
+                    (s.device_force, s.device_on, s.tire_force, s.contact_force);
+            }
+        }
+        Ok((block, effort.finish()))
+    }
+
+    /// `states` must hold the four rows of the times `t`, and a lag record their length.
+    fn check(&self, t: &[f64], states: &[f64]) -> Result<()> {
         let n = t.len();
         if states.len() != 4 * n {
             return Err(QvmError::Inconsistent {
@@ -761,30 +857,38 @@ impl ModeRecord {
                 reason: format!("{n} times for a run of another length; give the run's own"),
             });
         }
-        let config = config.clone().validated()?;
-        let car = config.model();
-        let mut effort = EffortMeter::default();
-        let mut mode = self.start;
-        let mut next = 0;
-        for (k, &tk) in t.iter().enumerate() {
-            // A sample at a mode change belongs to the mode before it (the solver emits it
-            // before it switches).
-            while next < self.transitions.len() && self.transitions[next].0 < tk {
-                mode = self.transitions[next].1;
-                next += 1;
-            }
-            let x = State::new(
-                states[k],
-                states[n + k],
-                states[2 * n + k],
-                states[3 * n + k],
-            );
-            let lagged = self.lagged.as_ref().map(|l| l[k]);
-            let s = sample(&car, tk, &x, mode, lagged);
-            effort.add(&s);
-            sink(&s);
+        Ok(())
+    }
+
+    /// The mode at increasing times.
+    fn modes(&self) -> Modes<'_> {
+        Modes {
+            mode: self.start,
+            next: 0,
+            transitions: &self.transitions,
         }
-        Ok(effort.finish())
+    }
+}
+
+/// The mode of a run at increasing times: a sample at a mode change belongs to the mode before
+/// it (the solver emits it before it switches).
+struct Modes<'r> {
+    mode: Mode,
+    next: usize,
+    transitions: &'r [(f64, Mode)],
+}
+
+impl Modes<'_> {
+    #[inline(always)]
+    fn at(&mut self, t: f64) -> Mode {
+        while let Some(&(tc, to)) = self.transitions.get(self.next) {
+            if tc >= t {
+                break;
+            }
+            self.mode = to;
+            self.next += 1;
+        }
+        self.mode
     }
 }
 

@@ -2,8 +2,8 @@
 
 use qvm_core::iso::{Iso8608, RoadClass};
 use qvm_core::{
-    simulate, simulate_states, Actuator, Gains, RoadProfile, RunSummary, SimulationConfig,
-    SolverOptions, SolverStatus, SystemKind, TireContact,
+    simulate, simulate_states, Actuator, Gains, ModeRecord, RoadProfile, RunSummary, Sample,
+    SimulationConfig, SolverOptions, SolverStatus, SystemKind, TireContact,
 };
 
 fn configs() -> Vec<(&'static str, SimulationConfig)> {
@@ -110,6 +110,33 @@ fn derived_samples_equal_the_streamed_ones() {
 }
 
 #[test]
+fn derived_rows_equal_the_streamed_samples() {
+    for (name, cfg) in configs() {
+        let eager = simulate(&cfg).unwrap();
+        let run = simulate_states(&cfg).unwrap();
+        let (block, effort) = run.record.derive_rows(&cfg, &run.t, &run.states).unwrap();
+        let n = run.t.len();
+        assert_eq!(block.len(), ModeRecord::DERIVED.len() * n, "{name}");
+        assert_eq!(Some(effort), eager.summary.actuator, "{name}");
+        // Each row is the column of the same name, bit for bit.
+        for (row, column) in block.chunks_exact(n).zip(ModeRecord::DERIVED) {
+            let k = Sample::COLUMNS
+                .iter()
+                .position(|c| c.starts_with(column))
+                .unwrap();
+            for (j, s) in eager.samples.iter().enumerate() {
+                assert_eq!(
+                    row[j].to_bits(),
+                    s.values()[k].to_bits(),
+                    "{name}: {column} at t = {}",
+                    s.t
+                );
+            }
+        }
+    }
+}
+
+#[test]
 fn a_failed_run_keeps_the_states_up_to_the_failure() {
     let cfg = SimulationConfig {
         system: SystemKind::Active,
@@ -137,6 +164,11 @@ fn derive_rejects_states_of_another_shape() {
     let err = run
         .record
         .derive(&cfg, &run.t, &run.states[1..], |_| {})
+        .unwrap_err();
+    assert_eq!(err.field(), "states");
+    let err = run
+        .record
+        .derive_rows(&cfg, &run.t, &run.states[1..])
         .unwrap_err();
     assert_eq!(err.field(), "states");
 }

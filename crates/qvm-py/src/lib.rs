@@ -516,9 +516,6 @@ const NAMES: [&str; 14] = [
     "contact_force",
 ];
 
-/// The columns of `NAMES` that follow from the states (all but `t` and the four states).
-const DERIVED: [usize; 9] = [1, 4, 7, 8, 9, 10, 11, 12, 13];
-
 /// What a run's states do not tell (its modes, an actuator lag's force) and its configuration:
 /// derives every other signal from the states.
 #[pyclass(name = "ModeRecord", module = "qvm_rs", frozen)]
@@ -537,25 +534,18 @@ impl PyModeRecord {
         t: PyReadonlyArray1<'py, f64>,
         y: PyReadonlyArray2<'py, f64>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let t = t.as_slice()?;
-        let y = y.as_slice()?;
-        let mut cols: Vec<Vec<f64>> = DERIVED
-            .iter()
-            .map(|_| Vec::with_capacity(t.len()))
-            .collect();
+        let (t, y) = (t.as_slice()?, y.as_slice()?);
         // The GIL stays held: the arrays are Python's and are read in place.
-        let effort = self
+        let (block, effort) = self
             .record
-            .derive(&self.config, t, y, |s| {
-                let v = s.values();
-                for (c, &k) in cols.iter_mut().zip(&DERIVED) {
-                    c.push(v[k]);
-                }
-            })
+            .derive_rows(&self.config, t, y)
             .map_err(value_error)?;
+        // Each signal is a row of one read-only block.
+        let rows = ModeRecord::DERIVED.len();
+        let block = read_only(block.into_pyarray(py).reshape([rows, t.len()])?)?;
         let d = PyDict::new(py);
-        for (&k, col) in DERIVED.iter().zip(cols) {
-            d.set_item(NAMES[k], read_only(col.into_pyarray(py))?)?;
+        for (i, name) in ModeRecord::DERIVED.iter().enumerate() {
+            d.set_item(name, block.get_item(i)?)?;
         }
         let act = PyDict::new(py);
         act.set_item("peak_force", effort.peak_force)?;
