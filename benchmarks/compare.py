@@ -196,7 +196,7 @@ def main(argv=None):
          " runs of each kind; the table gives the medians over the rounds, each speed-up is the"
          " median of the rounds' ratios, and the fifth column their range.\n")
     emit("`qvm_rs.simulate` returns what `solve_ivp` returns, the times and the four states on the"
-         " 1 ms grid; the other ten signals (accelerations, forces, road, travel) and the actuator"
+         " 1 ms grid; the other nine signals (accelerations, forces, road, travel, device) and the actuator"
          " report are derived from the states on first access, which the sixth column includes.\n")
     emit("scipy's semi-active run evaluates the on-off rule at every stage, as a user would write it: it"
          " chatters on the sliding phases, which is why its count is high; qvm integrates them with"
@@ -229,12 +229,26 @@ def main(argv=None):
     emit("## 4. The 101 x 57 landscape (active)\n")
     bs = np.linspace(0, 5000, 101)
     bu = np.linspace(0, 2800, 57)
-    t1 = median_time(lambda: qvm_rs.objective_grid("active", bs, bu, threads=1), max(3, a.repeats // 2))
-    t2 = median_time(lambda: qvm_rs.objective_grid("active", bs, bu, threads=2), max(3, a.repeats // 2))
+    # Rounds pair a 1-thread run with a 2-thread run, so that both see the same machine (the
+    # second core of a shared machine is not always free); the speed-up is the median of the
+    # rounds' ratios.
+    pairs = [
+        (
+            median_time(lambda: qvm_rs.objective_grid("active", bs, bu, threads=1), 1),
+            median_time(lambda: qvm_rs.objective_grid("active", bs, bu, threads=2), 1),
+        )
+        for _ in range(max(3, a.repeats // 4))
+    ]
+    t1 = statistics.median(p1 for p1, _ in pairs)
+    t2 = statistics.median(p2 for _, p2 in pairs)
+    speedups = [p1 / p2 for p1, p2 in pairs]
     twenty = 20 * scipy_times["active"]
-    emit("| 1 thread | 2 threads | 2-thread speed-up | 20 scipy simulations | ratio to 2 threads |")
-    emit("|---|---|---|---|---|")
-    emit(f"| {fmt_s(t1)} | {fmt_s(t2)} | {t1 / t2:.2f}x | {fmt_s(twenty)} | {twenty / t2:.1f}x |\n")
+    emit("| 1 thread | 2 threads | 2-thread speed-up | rounds' speed-ups | 20 scipy simulations | ratio to 2 threads |")
+    emit("|---|---|---|---|---|---|")
+    emit(
+        f"| {fmt_s(t1)} | {fmt_s(t2)} | {statistics.median(speedups):.2f}x"
+        f" | {min(speedups):.2f}-{max(speedups):.2f}x | {fmt_s(twenty)} | {twenty / t2:.1f}x |\n"
+    )
 
     emit("## 5. Memory\n")
     peak_kb, rows = cli_peak_memory([cli, "simulate", "--t-end", "3600", "--dt-out", "0.001"])
