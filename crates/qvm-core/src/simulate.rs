@@ -153,6 +153,24 @@ impl Sample {
         "contact_force_N",
     ];
 
+    /// The signal names (the columns without their units), in field order.
+    pub const NAMES: [&'static str; 14] = [
+        "t",
+        "road",
+        "body_displacement",
+        "body_velocity",
+        "body_acceleration",
+        "wheel_displacement",
+        "wheel_velocity",
+        "wheel_acceleration",
+        "suspension_travel",
+        "tire_deflection",
+        "device_force",
+        "device_on",
+        "tire_force",
+        "contact_force",
+    ];
+
     /// The values in [`Sample::COLUMNS`] order.
     pub fn values(&self) -> [f64; 14] {
         [
@@ -748,18 +766,9 @@ impl StateRun {
 }
 
 impl ModeRecord {
-    /// The signals that follow from the states, in the order of [`ModeRecord::derive_rows`].
-    pub const DERIVED: [&'static str; 9] = [
-        "road",
-        "body_acceleration",
-        "wheel_acceleration",
-        "suspension_travel",
-        "tire_deflection",
-        "device_force",
-        "device_on",
-        "tire_force",
-        "contact_force",
-    ];
+    /// The signals that follow from the states (all but the time and the four states), as
+    /// positions in [`Sample::NAMES`], in the order of [`ModeRecord::derive_rows`].
+    pub const DERIVED: [usize; 9] = [1, 4, 7, 8, 9, 10, 11, 12, 13];
 
     /// Hand the sample at each of `t` (with `states` as in [`StateRun::states`]) to `sink`, as
     /// the run with this record and `config` produced them; returns the device's effort.

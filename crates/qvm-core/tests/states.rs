@@ -119,16 +119,13 @@ fn derived_rows_equal_the_streamed_samples() {
         assert_eq!(block.len(), ModeRecord::DERIVED.len() * n, "{name}");
         assert_eq!(Some(effort), eager.summary.actuator, "{name}");
         // Each row is the column of the same name, bit for bit.
-        for (row, column) in block.chunks_exact(n).zip(ModeRecord::DERIVED) {
-            let k = Sample::COLUMNS
-                .iter()
-                .position(|c| c.starts_with(column))
-                .unwrap();
+        for (row, k) in block.chunks_exact(n).zip(ModeRecord::DERIVED) {
             for (j, s) in eager.samples.iter().enumerate() {
                 assert_eq!(
                     row[j].to_bits(),
                     s.values()[k].to_bits(),
-                    "{name}: {column} at t = {}",
+                    "{name}: {} at t = {}",
+                    Sample::NAMES[k],
                     s.t
                 );
             }

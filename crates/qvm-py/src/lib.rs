@@ -20,8 +20,8 @@ use qvm_core::optimize::{
 use qvm_core::road::{BumpSequence, CosineBump, Road, RoadProfile, Sine};
 use qvm_core::verification::sine_verification;
 use qvm_core::{
-    objective, simulate_states, Gains, ModeRecord, QvmError, SimulationConfig, SolverOptions,
-    StateRun, StepController, SystemKind, Vehicle,
+    objective, simulate_states, Gains, ModeRecord, QvmError, Sample, SimulationConfig,
+    SolverOptions, StateRun, StepController, SystemKind, Vehicle,
 };
 
 fn value_error(e: QvmError) -> PyErr {
@@ -498,24 +498,6 @@ fn config(
     Ok(PyConfig { inner })
 }
 
-/// The signal names (the CLI's columns without units), in column order.
-const NAMES: [&str; 14] = [
-    "t",
-    "road",
-    "body_displacement",
-    "body_velocity",
-    "body_acceleration",
-    "wheel_displacement",
-    "wheel_velocity",
-    "wheel_acceleration",
-    "suspension_travel",
-    "tire_deflection",
-    "device_force",
-    "device_on",
-    "tire_force",
-    "contact_force",
-];
-
 /// What a run's states do not tell (its modes, an actuator lag's force) and its configuration:
 /// derives every other signal from the states.
 #[pyclass(name = "ModeRecord", module = "qvm_rs", frozen)]
@@ -544,8 +526,8 @@ impl PyModeRecord {
         let rows = ModeRecord::DERIVED.len();
         let block = read_only(block.into_pyarray(py).reshape([rows, t.len()])?)?;
         let d = PyDict::new(py);
-        for (i, name) in ModeRecord::DERIVED.iter().enumerate() {
-            d.set_item(name, block.get_item(i)?)?;
+        for (i, &k) in ModeRecord::DERIVED.iter().enumerate() {
+            d.set_item(Sample::NAMES[k], block.get_item(i)?)?;
         }
         let act = PyDict::new(py);
         act.set_item("peak_force", effort.peak_force)?;
@@ -894,8 +876,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(linearisation, m)?)?;
     m.add("TABLE2_STARTS", TABLE2_STARTS.to_vec())?;
     m.add("SYSTEMS", SystemKind::ALL.map(|k| k.name()).to_vec())?;
-    m.add("COLUMNS", qvm_core::Sample::COLUMNS.to_vec())?;
-    m.add("SIGNALS", NAMES.to_vec())?;
+    m.add("COLUMNS", Sample::COLUMNS.to_vec())?;
+    m.add("SIGNALS", Sample::NAMES.to_vec())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }
