@@ -818,8 +818,10 @@ impl ModeRecord {
         let mut effort = EffortMeter::default();
         let mut modes = self.modes();
         {
+            // Every row and state slice is cut to length n, so that the loop over 0..n checks
+            // no bounds.
             let mut rows = block.chunks_exact_mut(n.max(1));
-            let mut row = || rows.next().unwrap_or_default();
+            let mut row = || &mut rows.next().unwrap_or_default()[..n];
             let (road, body_acc, wheel_acc, travel, deflection) =
                 (row(), row(), row(), row(), row());
             let (device, on, tire, contact) = (row(), row(), row(), row());
@@ -830,6 +832,7 @@ impl ModeRecord {
             let (z_s, rest) = states.split_at(n);
             let (z_u, rest) = rest.split_at(n);
             let (v_s, v_u) = rest.split_at(n);
+            let (t, v_u) = (&t[..n], &v_u[..n]);
             for k in 0..n {
                 let x = State::new(z_s[k], z_u[k], v_s[k], v_u[k]);
                 let lagged = self.lagged.as_ref().map(|l| l[k]);
