@@ -779,66 +779,30 @@ impl ModeRecord {
         states: &[f64],
         mut sink: F,
     ) -> Result<ActuatorReport> {
-        self.check(t, states)?;
-        let n = t.len();
-        let config = config.clone().validated()?;
-        let car = config.model();
-        let mut effort = EffortMeter::default();
-        let mut modes = self.modes();
-        for (k, &tk) in t.iter().enumerate() {
-            let x = State::new(
-                states[k],
-                states[n + k],
-                states[2 * n + k],
-                states[3 * n + k],
-            );
-            let lagged = self.lagged.as_ref().map(|l| l[k]);
-            let s = sample(&car, tk, &x, modes.at(tk), lagged);
-            effort.add(&s);
-            sink(&s);
-        }
-        Ok(effort.finish())
+        self.each_sample(config, t, states, |_, s| sink(s))
     }
 
     /// The signals of [`ModeRecord::DERIVED`] at each of `t` (with `states` as in
     /// [`StateRun::states`]) as rows of one block (`DERIVED.len()` rows of `t.len()`), and the
-    /// device's effort: the values [`ModeRecord::derive`] gives, computed a row block at a time
-    /// (the road's heights by [`Road::heights`]).
+    /// device's effort: the values [`ModeRecord::derive`] gives, a signal to a row.
     pub fn derive_rows(
         &self,
         config: &SimulationConfig,
         t: &[f64],
         states: &[f64],
     ) -> Result<(Vec<f64>, ActuatorReport)> {
-        self.check(t, states)?;
         let n = t.len();
-        let config = config.clone().validated()?;
-        let car = config.model();
         let mut block = vec![0.0; Self::DERIVED.len() * n];
-        let mut effort = EffortMeter::default();
-        let mut modes = self.modes();
-        {
-            // Every row and state slice is cut to length n, so that the loop over 0..n checks
-            // no bounds.
+        let effort = {
+            // Every row is cut to length n, so that a sample's index is checked once.
             let mut rows = block.chunks_exact_mut(n.max(1));
             let mut row = || &mut rows.next().unwrap_or_default()[..n];
             let (road, body_acc, wheel_acc, travel, deflection) =
                 (row(), row(), row(), row(), row());
             let (device, on, tire, contact) = (row(), row(), row(), row());
-            // The heights in pieces, so that a piece of road is found once for many times.
-            for (ts, out) in t.chunks(64).zip(road.chunks_mut(64)) {
-                car.road.heights(ts, out);
-            }
-            let (z_s, rest) = states.split_at(n);
-            let (z_u, rest) = rest.split_at(n);
-            let (v_s, v_u) = rest.split_at(n);
-            let (t, v_u) = (&t[..n], &v_u[..n]);
-            for k in 0..n {
-                let x = State::new(z_s[k], z_u[k], v_s[k], v_u[k]);
-                let lagged = self.lagged.as_ref().map(|l| l[k]);
-                let s = sample_on(&car, t[k], road[k], &x, modes.at(t[k]), lagged);
-                effort.add(&s);
-                (body_acc[k], wheel_acc[k], travel[k], deflection[k]) = (
+            self.each_sample(config, t, states, |k, s| {
+                (road[k], body_acc[k], wheel_acc[k], travel[k], deflection[k]) = (
+                    s.road,
                     s.body_acceleration,
                     s.wheel_acceleration,
                     s.suspension_travel,
@@ -846,9 +810,53 @@ impl ModeRecord {
                 );
                 (device[k], on[k], tire[k], contact[k]) =
                     (s.device_force, s.device_on, s.tire_force, s.contact_force);
+            })?
+        };
+        Ok((block, effort))
+    }
+
+    /// The sample at each of `t`, with its index, to `f`; the road's heights are taken by
+    /// [`Road::heights`] for pieces of times, so that a piece of road is found once for many.
+    #[inline(always)]
+    fn each_sample(
+        &self,
+        config: &SimulationConfig,
+        t: &[f64],
+        states: &[f64],
+        mut f: impl FnMut(usize, &Sample),
+    ) -> Result<ActuatorReport> {
+        const PIECE: usize = 64;
+        self.check(t, states)?;
+        let n = t.len();
+        let config = config.clone().validated()?;
+        let car = config.model();
+        let mut effort = EffortMeter::default();
+        let mut modes = self.modes();
+        let (z_s, rest) = states.split_at(n);
+        let (z_u, rest) = rest.split_at(n);
+        let (v_s, v_u) = rest.split_at(n);
+        let (t, v_u) = (&t[..n], &v_u[..n]);
+        let mut heights = [0.0; PIECE];
+        for (first, ts) in (0..n).step_by(PIECE).zip(t.chunks(PIECE)) {
+            let heights = &mut heights[..ts.len()];
+            car.road.heights(ts, heights);
+            let last = first + ts.len();
+            let (z_s, z_u, v_s, v_u) = (
+                &z_s[first..last],
+                &z_u[first..last],
+                &v_s[first..last],
+                &v_u[first..last],
+            );
+            for (i, (&tk, &road)) in ts.iter().zip(heights.iter()).enumerate() {
+                let k = first + i;
+                let x = State::new(z_s[i], z_u[i], v_s[i], v_u[i]);
+                let lagged = self.lagged.as_ref().map(|l| l[k]);
+                let s = sample_on(&car, tk, road, &x, modes.at(tk), lagged);
+                effort.add(&s);
+                f(k, &s);
             }
         }
-        Ok((block, effort.finish()))
+        Ok(effort.finish())
     }
 
     /// `states` must hold the four rows of the times `t`, and a lag record their length.
