@@ -794,22 +794,15 @@ impl ModeRecord {
         let n = t.len();
         let mut block = vec![0.0; Self::DERIVED.len() * n];
         let effort = {
-            // Every row is cut to length n, so that a sample's index is checked once.
+            // Row i of the block holds the signal at position DERIVED[i] of a sample's values.
             let mut rows = block.chunks_exact_mut(n.max(1));
-            let mut row = || &mut rows.next().unwrap_or_default()[..n];
-            let (road, body_acc, wheel_acc, travel, deflection) =
-                (row(), row(), row(), row(), row());
-            let (device, on, tire, contact) = (row(), row(), row(), row());
+            let mut rows: [&mut [f64]; ModeRecord::DERIVED.len()] =
+                std::array::from_fn(|_| &mut rows.next().unwrap_or_default()[..n]);
             self.each_sample(config, t, states, |k, s| {
-                (road[k], body_acc[k], wheel_acc[k], travel[k], deflection[k]) = (
-                    s.road,
-                    s.body_acceleration,
-                    s.wheel_acceleration,
-                    s.suspension_travel,
-                    s.tire_deflection,
-                );
-                (device[k], on[k], tire[k], contact[k]) =
-                    (s.device_force, s.device_on, s.tire_force, s.contact_force);
+                let v = s.values();
+                for (row, &i) in rows.iter_mut().zip(&Self::DERIVED) {
+                    row[k] = v[i];
+                }
             })?
         };
         Ok((block, effort))
