@@ -845,20 +845,22 @@ impl<R: Road + ?Sized> OdeSystem<5> for LaggedQuarterCar<'_, '_, R> {
     }
 
     #[inline]
-    fn rhs_monitor_input(&self, t: f64, y: &LagState, mode: Mode, zr: f64) -> (LagState, f64) {
-        (
-            self.rhs_input(t, y, mode, zr),
-            self.monitor(t, y, mode).unwrap_or(0.0),
-        )
-    }
-
-    #[inline]
-    fn rhs_input(&self, _t: f64, y: &LagState, mode: Mode, zr: f64) -> LagState {
+    fn rhs_monitor_input(&self, _t: f64, y: &LagState, mode: Mode, zr: f64) -> (LagState, f64) {
         let (x, f) = split(y);
         let forces = self.car.forces_lagged(&x, mode, zr, Some(f));
         let (a_s, a_u) = self.car.accelerations(&forces, mode);
         let target = self.car.commanded_force(&x, mode);
-        LagState::from([x[2], x[3], a_s, a_u, (target - f) / self.tau])
+        // The contact force from the same forces, as the quarter car's own monitor.
+        let contact = self.car.vehicle.static_tire_load() - forces.tire;
+        (
+            LagState::from([x[2], x[3], a_s, a_u, (target - f) / self.tau]),
+            contact,
+        )
+    }
+
+    #[inline]
+    fn rhs_input(&self, t: f64, y: &LagState, mode: Mode, zr: f64) -> LagState {
+        self.rhs_monitor_input(t, y, mode, zr).0
     }
 
     fn integrand(&self, t: f64, y: &LagState, dy: &LagState, mode: Mode) -> f64 {
