@@ -1,5 +1,6 @@
-//! Criterion benchmarks: one solve of each system (all samples, and the states only), one objective evaluation, one Hooke-Jeeves
-//! run, and the 101 x 57 objective landscape on 1 and 2 threads.
+//! Criterion benchmarks: one solve of each system (all samples, and the states only), one
+//! objective evaluation, one Hooke-Jeeves run, and the 101 x 57 objective landscape on 1 and 2
+//! threads.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use qvm_core::batch::objective_grid;
