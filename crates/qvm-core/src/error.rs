@@ -87,11 +87,44 @@ pub(crate) fn require_non_negative(field: &str, value: f64) -> Result<f64> {
     }
 }
 
+/// Every one of `values` must pass `rule` (one of the `require_*` checks); the error names
+/// `field[i]`. The name is formatted for a failure only, since validation runs on every run.
+pub(crate) fn require_each(
+    field: &str,
+    values: &[f64],
+    rule: fn(&str, f64) -> Result<f64>,
+) -> Result<()> {
+    match values.iter().position(|&v| rule(field, v).is_err()) {
+        None => Ok(()),
+        Some(i) => rule(&format!("{field}[{i}]"), values[i]).map(|_| ()),
+    }
+}
+
 /// `value` must be finite.
 pub(crate) fn require_finite(field: &str, value: f64) -> Result<f64> {
     if value.is_finite() {
         Ok(value)
     } else {
         Err(QvmError::invalid(field, value, "must be a finite number"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn require_each_names_the_first_failing_item() {
+        assert!(require_each("y0", &[0.0, -1.0, 2.5], require_finite).is_ok());
+        assert!(require_each("y0", &[], require_finite).is_ok());
+        let e = require_each("y0", &[0.0, f64::NAN, f64::INFINITY], require_finite).unwrap_err();
+        assert_eq!(e.field(), "y0[1]");
+        assert!(e.to_string().contains("finite"), "{e}");
+        let e = require_each("initial_step", &[1.0, 2.0, 0.0], require_positive).unwrap_err();
+        assert_eq!(e.field(), "initial_step[2]");
+        match e {
+            QvmError::InvalidParameter { value, .. } => assert_eq!(value, 0.0),
+            other => panic!("unexpected {other:?}"),
+        }
     }
 }

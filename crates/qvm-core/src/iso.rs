@@ -17,7 +17,7 @@
 //! rounding (they go through the platform's `sin`/`cos`). The realisation's mean square over
 //! the band is `∫ Gd dn`, for `w = 2` exactly `Gd(n0) n0^2 (1/n_min - 1/n_max)`.
 
-use crate::error::{require_finite, require_positive, QvmError, Result};
+use crate::error::{require_each, require_finite, require_positive, QvmError, Result};
 use crate::road::Road;
 use std::f64::consts::PI;
 
@@ -191,9 +191,9 @@ impl ProfileRoad {
                 ),
             });
         }
-        for (i, (x, z)) in xs.iter().zip(&zs).enumerate() {
-            require_finite(&format!("distance[{i}]"), *x)?;
-            require_finite(&format!("height[{i}]"), *z)?;
+        require_each("distance", &xs, require_finite)?;
+        require_each("height", &zs, require_finite)?;
+        for (i, x) in xs.iter().enumerate() {
             if i > 0 && *x <= xs[i - 1] {
                 return Err(QvmError::invalid(
                     &format!("distance[{i}]"),

@@ -29,7 +29,9 @@
 //! Output goes to a closure per sample ([`solve`]) or to an [`Output`] ([`solve_to`]), which may
 //! take all the samples of a step at once from its [`Interpolant`].
 
-use crate::error::{require_non_negative, require_positive, QvmError, Result};
+use crate::error::{
+    require_each, require_finite, require_non_negative, require_positive, QvmError, Result,
+};
 use nalgebra::SVector;
 
 const SAFETY: f64 = 0.9;
@@ -879,13 +881,7 @@ where
         ));
     }
     require_positive("dt_out", dt_out)?;
-    if let Some(i) = y0.iter().position(|v| !v.is_finite()) {
-        return Err(QvmError::invalid(
-            &format!("y0[{i}]"),
-            y0[i],
-            "must be finite",
-        ));
-    }
+    require_each("y0", y0.as_slice(), require_finite)?;
     if let Some(h) = opts.first_step {
         if h > t_end - t0 {
             return Err(QvmError::invalid(

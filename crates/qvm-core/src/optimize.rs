@@ -9,7 +9,7 @@
 //! at an iteration or evaluation cap. A non-finite objective value counts as worse than any
 //! finite one and is never accepted.
 
-use crate::error::{require_positive, QvmError, Result};
+use crate::error::{require_each, require_positive, QvmError, Result};
 use crate::simulate::{objective, SimulationConfig};
 use crate::{Gains, SystemKind};
 
@@ -324,9 +324,7 @@ pub fn hooke_jeeves(
                     reason: format!("needs {} values, got {}", x0.len(), s.len()),
                 });
             }
-            for (i, v) in s.iter().enumerate() {
-                require_positive(&format!("initial_step[{i}]"), *v)?;
-            }
+            require_each("initial_step", s, require_positive)?;
             s.clone()
         }
         None => range.iter().map(|r| r / 10.0).collect(),

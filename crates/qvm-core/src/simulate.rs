@@ -1,6 +1,8 @@
 //! Running a model: configuration, per-sample outputs, statistics and the objective.
 
-use crate::error::{require_finite, require_non_negative, require_positive, QvmError, Result};
+use crate::error::{
+    require_each, require_finite, require_non_negative, require_positive, QvmError, Result,
+};
 use crate::model::{Actuator, Device, Gains, Mode, QuarterCar, State, SystemKind, TireContact};
 use crate::ode::{self, OdeSystem, SolverOptions, SolverReport, SolverStats, SolverStatus};
 use crate::road::{Road, RoadProfile};
@@ -83,9 +85,7 @@ impl SimulationConfig {
             ));
         }
         self.solver.validated()?;
-        for (i, v) in self.y0.iter().enumerate() {
-            require_finite(&format!("y0[{i}]"), *v)?;
-        }
+        require_each("y0", &self.y0, require_finite)?;
         require_non_negative("alpha", self.alpha)?;
         self.actuator.validated()?;
         Ok(self)
