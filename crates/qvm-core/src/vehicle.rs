@@ -61,19 +61,22 @@ enum Rule {
     NonNegative,
 }
 
-const FIELDS: [(&str, Rule); 12] = [
-    ("ms", Rule::Positive),
-    ("mu", Rule::Positive),
-    ("csh", Rule::NonNegative),
-    ("csh1", Rule::NonNegative),
-    ("csh2", Rule::NonNegative),
-    ("ks", Rule::Positive),
-    ("ks1", Rule::Positive),
-    ("ks2", Rule::NonNegative),
-    ("kt", Rule::Positive),
-    ("kt1", Rule::Positive),
-    ("kt2", Rule::NonNegative),
-    ("kt3", Rule::NonNegative),
+/// A parameter's place in [`Vehicle`].
+type Slot = fn(&mut Vehicle) -> &mut f64;
+
+const FIELDS: [(&str, Rule, Slot); 12] = [
+    ("ms", Rule::Positive, |v| &mut v.ms),
+    ("mu", Rule::Positive, |v| &mut v.mu),
+    ("csh", Rule::NonNegative, |v| &mut v.csh),
+    ("csh1", Rule::NonNegative, |v| &mut v.csh1),
+    ("csh2", Rule::NonNegative, |v| &mut v.csh2),
+    ("ks", Rule::Positive, |v| &mut v.ks),
+    ("ks1", Rule::Positive, |v| &mut v.ks1),
+    ("ks2", Rule::NonNegative, |v| &mut v.ks2),
+    ("kt", Rule::Positive, |v| &mut v.kt),
+    ("kt1", Rule::Positive, |v| &mut v.kt1),
+    ("kt2", Rule::NonNegative, |v| &mut v.kt2),
+    ("kt3", Rule::NonNegative, |v| &mut v.kt3),
 ];
 
 impl Vehicle {
@@ -106,25 +109,12 @@ impl Vehicle {
     /// assert_eq!(qvm_core::Vehicle::field_names().len(), 12);
     /// ```
     pub fn field_names() -> [&'static str; 12] {
-        FIELDS.map(|(name, _)| name)
+        FIELDS.map(|(name, _, _)| name)
     }
 
     fn slot(&mut self, name: &str) -> Option<&mut f64> {
-        Some(match name {
-            "ms" => &mut self.ms,
-            "mu" => &mut self.mu,
-            "csh" => &mut self.csh,
-            "csh1" => &mut self.csh1,
-            "csh2" => &mut self.csh2,
-            "ks" => &mut self.ks,
-            "ks1" => &mut self.ks1,
-            "ks2" => &mut self.ks2,
-            "kt" => &mut self.kt,
-            "kt1" => &mut self.kt1,
-            "kt2" => &mut self.kt2,
-            "kt3" => &mut self.kt3,
-            _ => return None,
-        })
+        let (_, _, slot) = FIELDS.iter().find(|(n, _, _)| *n == name)?;
+        Some(slot(self))
     }
 
     /// The value of the parameter called `name`, or `None` for an unknown name.
@@ -147,17 +137,16 @@ impl Vehicle {
     /// assert!(v.set("kt", 0.0).is_err());
     /// ```
     pub fn set(&mut self, name: &str, value: f64) -> Result<()> {
-        let rule = FIELDS
-            .iter()
-            .find(|(n, _)| *n == name)
-            .map(|(_, r)| *r)
-            .ok_or_else(|| QvmError::UnknownName {
-                kind: "vehicle parameter".into(),
-                name: name.into(),
-                expected: Self::field_names().join(", "),
-            })?;
-        check(name, rule, value)?;
-        *self.slot(name).expect("listed field") = value;
+        let (_, rule, slot) =
+            FIELDS
+                .iter()
+                .find(|(n, _, _)| *n == name)
+                .ok_or_else(|| QvmError::UnknownName {
+                    kind: "vehicle parameter".into(),
+                    name: name.into(),
+                    expected: Self::field_names().join(", "),
+                })?;
+        *slot(self) = check(name, *rule, value)?;
         Ok(())
     }
 
@@ -170,8 +159,9 @@ impl Vehicle {
     /// assert!(v.validated().is_err());
     /// ```
     pub fn validated(self) -> Result<Self> {
-        for (name, rule) in FIELDS {
-            check(name, rule, self.get(name).expect("listed field"))?;
+        let mut copy = self;
+        for (name, rule, slot) in FIELDS {
+            check(name, rule, *slot(&mut copy))?;
         }
         Ok(self)
     }
@@ -199,5 +189,36 @@ fn check(name: &str, rule: Rule, value: f64) -> Result<f64> {
     match rule {
         Rule::Positive => require_positive(name, value),
         Rule::NonNegative => require_non_negative(name, value),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_name_sets_its_own_field() {
+        let mut v = Vehicle::paper();
+        for (i, name) in Vehicle::field_names().into_iter().enumerate() {
+            v.set(name, 1.0 + i as f64).unwrap();
+            assert_eq!(v.get(name), Some(1.0 + i as f64));
+        }
+        let expected = Vehicle {
+            ms: 1.0,
+            mu: 2.0,
+            csh: 3.0,
+            csh1: 4.0,
+            csh2: 5.0,
+            ks: 6.0,
+            ks1: 7.0,
+            ks2: 8.0,
+            kt: 9.0,
+            kt1: 10.0,
+            kt2: 11.0,
+            kt3: 12.0,
+        };
+        assert_eq!(v, expected);
+        assert_eq!(v.validated(), Ok(expected));
+        assert!(v.get("mass").is_none());
     }
 }
