@@ -245,6 +245,8 @@ def _config(system: str = "passive", **kwargs: Any) -> "_core.Config":
     defaults), each checked and converted, so that errors name the argument."""
     if not isinstance(system, str):
         raise ValueError(f"system must be a name such as 'passive', got {system!r}")
+    if not kwargs:
+        return _core.config(system)
     unknown = kwargs.keys() - _OPTIONS
     if unknown:
         raise ValueError(f"unknown option(s) {sorted(unknown)}; the options are {sorted(_OPTIONS)}")
