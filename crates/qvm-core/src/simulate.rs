@@ -579,6 +579,7 @@ impl<const N: usize> ode::Output<N, Mode> for Rows<'_> {
         true
     }
 
+    #[inline(always)]
     fn step_samples(
         &mut self,
         times: &mut ode::GridTimes<'_>,
