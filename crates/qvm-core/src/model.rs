@@ -445,6 +445,13 @@ impl<'r, R: Road + ?Sized> QuarterCar<'r, R> {
         }
     }
 
+    /// Vertical contact force on the road `F_z = g (m_s + m_u) - F_t` for the dynamic tire force
+    /// `tire_force` (negative: the tire would pull).
+    #[inline(always)]
+    pub fn contact_force(&self, tire_force: f64) -> f64 {
+        self.vehicle.static_tire_load() - tire_force
+    }
+
     /// Damper force `F_sh(v)` (Eq. 9 or 14).
     #[inline]
     pub fn damper_force(&self, rel: f64) -> f64 {
@@ -603,7 +610,7 @@ impl<R: Road + ?Sized> QuarterCar<'_, R> {
         Some(if mode.airborne {
             delta - self.liftoff_deflection
         } else {
-            self.vehicle.static_tire_load() - self.tire_force(delta)
+            self.contact_force(self.tire_force(delta))
         })
     }
 
@@ -781,7 +788,7 @@ impl<R: Road + ?Sized> OdeSystem<4> for QuarterCar<'_, R> {
         // Vertical contact force F_z = g (m_s + m_u) - F_t of the bilateral tire; a unilateral
         // tire never pulls, its flights are the mode changes instead.
         (self.tire_contact == TireContact::Bilateral)
-            .then(|| self.vehicle.static_tire_load() - self.tire_force(x[1] - self.road.height(t)))
+            .then(|| self.contact_force(self.tire_force(x[1] - self.road.height(t))))
     }
 
     #[inline(always)]
@@ -805,7 +812,7 @@ impl<R: Road + ?Sized> OdeSystem<4> for QuarterCar<'_, R> {
         let (a_s, a_u) = self.accelerations(&forces, mode);
         // The contact force, the monitor of the bilateral tire (a unilateral tire has none, and
         // the value goes unused).
-        let contact = self.vehicle.static_tire_load() - forces.tire;
+        let contact = self.contact_force(forces.tire);
         (State::new(x[2], x[3], a_s, a_u), contact)
     }
 }
@@ -851,7 +858,7 @@ impl<R: Road + ?Sized> OdeSystem<5> for LaggedQuarterCar<'_, '_, R> {
         let (a_s, a_u) = self.car.accelerations(&forces, mode);
         let target = self.car.commanded_force(&x, mode);
         // The contact force from the same forces, as the quarter car's own monitor.
-        let contact = self.car.vehicle.static_tire_load() - forces.tire;
+        let contact = self.car.contact_force(forces.tire);
         (
             LagState::from([x[2], x[3], a_s, a_u, (target - f) / self.tau]),
             contact,

@@ -228,7 +228,7 @@ fn sample_on<R: Road + ?Sized>(
         device_force: forces.device,
         device_on: forces.device_on,
         tire_force: forces.tire,
-        contact_force: car.vehicle().static_tire_load() - forces.tire,
+        contact_force: car.contact_force(forces.tire),
     }
 }
 
