@@ -180,3 +180,25 @@ fn an_output_grid_too_large_to_keep_is_refused_naming_dt_out() {
     let err = simulate_states(&cfg).unwrap_err();
     assert_eq!(err.field(), "dt_out");
 }
+
+#[test]
+fn signal_names_follow_the_columns_and_derived_is_all_but_the_states() {
+    for (name, column) in Sample::NAMES.iter().zip(Sample::COLUMNS) {
+        assert!(
+            column == *name || column.starts_with(&format!("{name}_")),
+            "{name} vs {column}"
+        );
+    }
+    // The time and the four states are handed over as they are; every other signal is derived.
+    let given = [
+        "t",
+        "body_displacement",
+        "wheel_displacement",
+        "body_velocity",
+        "wheel_velocity",
+    ];
+    let others: Vec<usize> = (0..Sample::NAMES.len())
+        .filter(|&k| !given.contains(&Sample::NAMES[k]))
+        .collect();
+    assert_eq!(ModeRecord::DERIVED.to_vec(), others);
+}
