@@ -578,13 +578,19 @@ impl<const N: usize> Interpolant<'_, N> {
     #[inline]
     pub fn evaluator(&self) -> Evaluator<N> {
         // Copies, not references: a caller's stores cannot then alias them, so a loop keeps
-        // them in registers.
+        // them in registers. Coefficients no guard or monitor has asked for yet are computed
+        // in place rather than through the step's cell.
+        let step = self.step;
+        let dense = match step.dense.get() {
+            Some(d) => *d,
+            None => Dense::new(step.h, &step.y_old, &step.y_new, step.k),
+        };
         Evaluator {
-            t_old: self.step.t_old,
-            y_old: self.step.y_old,
-            dense: *self.step.coefficients(),
-            t_new: self.step.t_new,
-            y_new: self.step.y_new,
+            t_old: step.t_old,
+            y_old: step.y_old,
+            dense,
+            t_new: step.t_new,
+            y_new: step.y_new,
         }
     }
 }
@@ -628,6 +634,7 @@ struct Dense<const N: usize> {
 }
 
 impl<const N: usize> Dense<N> {
+    #[inline(always)]
     fn new(
         h: f64,
         y_old: &SVector<f64, N>,

@@ -642,18 +642,29 @@ pub fn simulate_with(
     })
 }
 
-/// The largest `|v|` (four running maxima, so that the fold does not wait on each comparison).
+/// The largest `|v|`, 0 for none (four running maxima, so that the fold does not wait on each
+/// comparison). A NaN is passed over, as `f64::max` would; the comparison form lets each
+/// maximum be one instruction.
 fn peak_abs(v: &[f64]) -> f64 {
+    #[inline(always)]
+    fn keep_larger(m: f64, x: f64) -> f64 {
+        let x = x.abs();
+        if x > m {
+            x
+        } else {
+            m
+        }
+    }
     let mut acc = [0.0f64; 4];
     let chunks = v.chunks_exact(4);
     let rest = chunks.remainder();
     for c in chunks {
         for (a, x) in acc.iter_mut().zip(c) {
-            *a = a.max(x.abs());
+            *a = keep_larger(*a, *x);
         }
     }
     let m = acc[0].max(acc[1]).max(acc[2].max(acc[3]));
-    rest.iter().fold(m, |m, x| m.max(x.abs()))
+    rest.iter().fold(m, |m, x| keep_larger(m, *x))
 }
 
 /// A run kept as its output times and states, with the record of its modes: everything the
@@ -969,3 +980,32 @@ pub fn objective(config: &SimulationConfig) -> Result<RunSummary> {
 
 /// Gravity as used by the objective, m/s^2.
 pub const GRAVITY: f64 = G;
+
+#[cfg(test)]
+mod tests {
+    use super::peak_abs;
+
+    #[test]
+    fn peak_abs_is_the_largest_magnitude_and_passes_over_nan() {
+        assert_eq!(peak_abs(&[]), 0.0);
+        // Every length up to three chunks and a remainder, with the peak at every position.
+        for len in 1..=13 {
+            for at in 0..len {
+                let mut v: Vec<f64> = (0..len)
+                    .map(|i| 0.25 * (i as f64 + 1.0) * (-1f64).powi(i as i32))
+                    .collect();
+                v[at] = -7.5;
+                let expected = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+                assert_eq!(expected, 7.5);
+                assert_eq!(peak_abs(&v), expected, "len {len}, peak at {at}");
+                v[(at + 1) % len] = f64::NAN;
+                let expected = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+                assert_eq!(
+                    peak_abs(&v),
+                    expected,
+                    "len {len}, peak at {at}, with a NaN"
+                );
+            }
+        }
+    }
+}
