@@ -542,21 +542,51 @@ impl GridTimes<'_> {
         !(g.next < g.count && g.time(g.next) <= self.until)
     }
 
-    /// Hands the remaining times to `f` in order until it declines one (returns `false`), and
-    /// returns that time. Unlike the iterator, it keeps the grid's position in a local for the
-    /// loop instead of behind a reference.
+    /// Sets the samples of the remaining times, at most `limit` of them, through `f(j, t, y)`
+    /// (`j` counts them from 0) from the step's interpolant, exact at the step's end; returns
+    /// how many it set, and the first time the limit left out (taken, like the others), if
+    /// any.
+    ///
+    /// The grid's position stays in a local for the loop, and the step's coefficients in
+    /// copies (a caller's stores cannot alias them), so the loop keeps both in registers. Grid
+    /// times are monotone in their index, so in a step that ends before the end time (every
+    /// step but the last) the loop tests only `t <= until`: no count and no clamp at the end
+    /// time.
     #[inline(always)]
-    pub fn each(&mut self, mut f: impl FnMut(f64) -> bool) -> Option<f64> {
-        let mut grid = *self.grid;
-        let mut declined = None;
-        while let Some(t) = grid.take_until(self.until) {
-            if !f(t) {
-                declined = Some(t);
-                break;
+    pub fn fill<const N: usize>(
+        &mut self,
+        dense: &Interpolant<'_, N>,
+        limit: usize,
+        mut f: impl FnMut(usize, f64, &SVector<f64, N>),
+    ) -> (usize, Option<f64>) {
+        let grid = *self.grid;
+        let until = self.until;
+        let dense = dense.evaluator();
+        let room = grid.count - grid.next;
+        let most = room.min(limit);
+        let mut j = 0;
+        // Before the end time no time is clamped, and no index beyond the grid passes.
+        if most == room && until < grid.t_end && until < grid.unclamped(grid.count) {
+            loop {
+                let t = grid.unclamped(grid.next + j);
+                if t > until {
+                    break;
+                }
+                f(j, t, &dense.at(t));
+                j += 1;
+            }
+        } else {
+            while j < most {
+                let t = grid.time(grid.next + j);
+                if t > until {
+                    break;
+                }
+                f(j, t, &dense.at(t));
+                j += 1;
             }
         }
-        self.grid.next = grid.next;
-        declined
+        self.grid.next += j;
+        (j, self.grid.take_until(until))
     }
 }
 
@@ -576,7 +606,7 @@ impl<const N: usize> Interpolant<'_, N> {
     /// [`Interpolant::at`] for many times: the step's coefficients, computed once, with the
     /// step's end.
     #[inline]
-    pub fn evaluator(&self) -> Evaluator<N> {
+    fn evaluator(&self) -> Evaluator<N> {
         // Copies, not references: a caller's stores cannot then alias them, so a loop keeps
         // them in registers. Coefficients no guard or monitor has asked for yet are computed
         // in place rather than through the step's cell.
@@ -598,7 +628,7 @@ impl<const N: usize> Interpolant<'_, N> {
 /// A step's dense output with its coefficients at hand, and the step's own solution at its
 /// end.
 #[derive(Clone, Copy)]
-pub struct Evaluator<const N: usize> {
+struct Evaluator<const N: usize> {
     t_old: f64,
     y_old: SVector<f64, N>,
     dense: Dense<N>,
@@ -609,7 +639,7 @@ pub struct Evaluator<const N: usize> {
 impl<const N: usize> Evaluator<N> {
     /// The solution at `t` inside the step.
     #[inline(always)]
-    pub fn at(&self, t: f64) -> SVector<f64, N> {
+    fn at(&self, t: f64) -> SVector<f64, N> {
         if t == self.t_new {
             self.y_new
         } else {
@@ -695,10 +725,15 @@ impl OutputGrid {
             count,
         }
     }
+    /// `t0 + k dt`, not clamped at the end time (monotone in `k`).
+    #[inline]
+    fn unclamped(&self, k: usize) -> f64 {
+        // (k <= count fits an i64, whose conversion is one instruction.)
+        self.t0 + k as i64 as f64 * self.dt
+    }
     #[inline]
     fn time(&self, k: usize) -> f64 {
-        // (k < count fits an i64, whose conversion is one instruction.)
-        let tk = self.t0 + k as i64 as f64 * self.dt;
+        let tk = self.unclamped(k);
         if tk > self.t_end {
             self.t_end
         } else {
@@ -1393,6 +1428,67 @@ mod tests {
                 );
             }
             assert_eq!(dense.at(t_old, &y_old, t_old), y_old);
+        }
+    }
+
+    #[test]
+    fn fill_sets_the_samples_the_iterator_gives() {
+        // Steps of uneven length across grids whose last point is on the grid or clamped at
+        // the end time (0.95 on a 0.1 grid), landing on grid points and on the end time, with
+        // and without enough room for the step's samples.
+        let k: [SVector<f64, 2>; 7] =
+            std::array::from_fn(|j| SVector::from([0.3 * j as f64 - 1.0, 0.5 - 0.2 * j as f64]));
+        for (t_end, dt) in [(1.0, 0.1), (0.95, 0.1), (0.3, 0.001)] {
+            for limit in [usize::MAX, 3, 1, 0] {
+                let mut ours = OutputGrid::new(0.0, t_end, dt);
+                let mut reference = ours;
+                let (mut t, mut y) = (0.0, SVector::from([0.25, -1.5]));
+                let mut i = 0;
+                while t < t_end {
+                    let h = [0.07, 0.13, 0.3 - t, 0.021][i % 4].max(1e-3);
+                    i += 1;
+                    let t_new = (t + h).min(t_end);
+                    let y_new = y + k[0] * (t_new - t);
+                    let step = Step {
+                        t_old: t,
+                        h: t_new - t,
+                        t_new,
+                        y_old: y,
+                        y_new,
+                        k: &k,
+                        dense: std::cell::OnceCell::new(),
+                    };
+                    let mut got = Vec::new();
+                    let (set, left_out) = GridTimes {
+                        grid: &mut ours,
+                        until: t_new,
+                    }
+                    .fill(&Interpolant { step: &step }, limit, |j, t, y| {
+                        got.push((j, t, *y))
+                    });
+                    let mut times = GridTimes {
+                        grid: &mut reference,
+                        until: t_new,
+                    };
+                    let want: Vec<_> = times
+                        .by_ref()
+                        .take(limit)
+                        .enumerate()
+                        .map(|(j, t)| (j, t, step.at(t)))
+                        .collect();
+                    let want_left_out = times.next();
+                    assert_eq!(
+                        got, want,
+                        "t_end {t_end}, dt {dt}, limit {limit}, step to {t_new}"
+                    );
+                    assert_eq!((set, left_out), (want.len(), want_left_out));
+                    assert_eq!(ours.next, reference.next);
+                    (t, y) = (t_new, y_new);
+                }
+                if limit == usize::MAX {
+                    assert_eq!(ours.next, ours.count, "every point was set");
+                }
+            }
         }
     }
 }

@@ -592,17 +592,8 @@ impl<const N: usize> ode::Output<N, Mode> for Rows<'_> {
         }
         let mut rows = self.free();
         let free = rows.t.len();
-        let dense = dense.evaluator();
-        let mut j = 0;
-        let declined = times.each(|t| {
-            if j == free {
-                return false;
-            }
-            rows.put(j, t, &dense.at(t));
-            j += 1;
-            true
-        });
-        self.len += j;
+        let (set, declined) = times.fill(dense, free, |j, t, y| rows.put(j, t, y));
+        self.len += set;
         declined
     }
 }
