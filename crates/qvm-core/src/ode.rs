@@ -613,7 +613,7 @@ impl<const N: usize> Interpolant<'_, N> {
         let step = self.step;
         let dense = match step.dense.get() {
             Some(d) => *d,
-            None => Dense::new(step.h, &step.y_old, &step.y_new, step.k),
+            None => step.new_coefficients(),
         };
         Evaluator {
             t_old: step.t_old,
@@ -776,10 +776,15 @@ struct Step<'k, const N: usize> {
 }
 
 impl<const N: usize> Step<'_, N> {
+    /// The interpolant's coefficients, computed afresh.
+    #[inline(always)]
+    fn new_coefficients(&self) -> Dense<N> {
+        Dense::new(self.h, &self.y_old, &self.y_new, self.k)
+    }
+
     #[inline]
     fn coefficients(&self) -> &Dense<N> {
-        self.dense
-            .get_or_init(|| Dense::new(self.h, &self.y_old, &self.y_new, self.k))
+        self.dense.get_or_init(|| self.new_coefficients())
     }
 
     /// The interpolating polynomial at `t`.
