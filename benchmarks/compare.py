@@ -171,17 +171,23 @@ def main(argv=None):
     emit("| system | qvm_rs.simulate | scipy RK45 | speed-up | rounds' speed-ups | simulate + all 14 signals | speed-up | qvm RHS evals | scipy RHS evals | qvm accepted/rejected | scipy accepted/rejected |")
     emit("|---|---|---|---|---|---|---|---|---|---|---|")
     scipy_times = {}
+    # Per system: the solve alone (2 output samples) and what the other samples add.
+    split = {}
     for system in ("passive-linear", "passive", "active", "semi-active"):
         r = qvm_rs.simulate(system)
         _, nfev, nacc, nrej = scipy_run(system, count_steps=True)
         # Rounds alternate one scipy run with a batch of qvm runs, so that both see the same
         # machine; the speed-up is the median of the rounds' ratios.
-        rounds = {"scipy": [], "qvm": [], "all": []}
+        rounds = {"scipy": [], "qvm": [], "all": [], "solve": []}
         for _ in range(a.scipy_repeats):
             rounds["scipy"].append(median_time(lambda: scipy_run(system), 1))
             rounds["qvm"].append(median_time(lambda: qvm_rs.simulate(system), a.repeats))
             rounds["all"].append(median_time(lambda: qvm_rs.simulate(system).body_acceleration, a.repeats))
-        ts, tq, t_all = (statistics.median(rounds[k]) for k in ("scipy", "qvm", "all"))
+            rounds["solve"].append(median_time(lambda: qvm_rs.simulate(system, dt_out=4.0), a.repeats))
+        ts, tq, t_all, t_solve = (statistics.median(rounds[k]) for k in ("scipy", "qvm", "all", "solve"))
+        ratio_solve = statistics.median(s / q for s, q in zip(rounds["scipy"], rounds["solve"]))
+        extra = len(r.t) - 2
+        split[system] = (t_solve, ratio_solve, tq - t_solve, (tq - t_solve) / extra)
         ratios = [s / q for s, q in zip(rounds["scipy"], rounds["qvm"])]
         ratio = statistics.median(ratios)
         ratio_all = statistics.median(s / q for s, q in zip(rounds["scipy"], rounds["all"]))
@@ -201,6 +207,13 @@ def main(argv=None):
     emit("scipy's semi-active run evaluates the on-off rule at every stage, as a user would write it: it"
          " chatters on the sliding phases, which is why its count is high; qvm integrates them with"
          " Filippov's equivalent force.\n")
+    emit("Where qvm's time goes, from the same rounds: the same simulation with a 4 s output interval"
+         f" (two samples, at 0 and 4 s: the solve alone), and what the other {extra} samples add.\n")
+    emit(f"| system | solve alone | its speed-up over scipy | the {extra} samples | per sample |")
+    emit("|---|---|---|---|---|")
+    for system, (t_solve, ratio_solve, t_samples, per) in split.items():
+        emit(f"| {system} | {fmt_s(t_solve)} | {ratio_solve:.0f}x | {fmt_s(t_samples)} | {per * 1e9:.1f} ns |")
+    emit("")
 
     emit("## 2. Objective and one Hooke-Jeeves run (active, from 2500, 1400)\n")
     t_obj = median_time(lambda: qvm_rs.objective("active", BS, BU), a.repeats)
