@@ -208,7 +208,9 @@ def main(argv=None):
          " chatters on the sliding phases, which is why its count is high; qvm integrates them with"
          " Filippov's equivalent force.\n")
     emit("Where qvm's time goes, from the same rounds: the same simulation with a 4 s output interval"
-         f" (two samples, at 0 and 4 s: the solve alone), and what the other {extra} samples add.\n")
+         f" (two samples, at 0 and 4 s: the solve alone), and what the other {extra} samples add. The"
+         " interval is passed as a keyword, which the Python wrapper checks: that adds about 2 µs to"
+         " the solve alone.\n")
     emit(f"| system | solve alone | its speed-up over scipy | the {extra} samples | per sample |")
     emit("|---|---|---|---|---|")
     for system, (t_solve, ratio_solve, t_samples, per) in split.items():
