@@ -171,23 +171,27 @@ def main(argv=None):
     emit("| system | qvm_rs.simulate | scipy RK45 | speed-up | rounds' speed-ups | simulate + all 14 signals | speed-up | qvm RHS evals | scipy RHS evals | qvm accepted/rejected | scipy accepted/rejected |")
     emit("|---|---|---|---|---|---|---|---|---|---|---|")
     scipy_times = {}
-    # Per system: the solve alone (2 output samples) and what the other samples add.
+    # Per system: the solve alone (2 output samples) and what the other samples add, from two
+    # runs that both pass the output interval as a keyword (which the wrapper checks).
     split = {}
     for system in ("passive-linear", "passive", "active", "semi-active"):
         r = qvm_rs.simulate(system)
         _, nfev, nacc, nrej = scipy_run(system, count_steps=True)
         # Rounds alternate one scipy run with a batch of qvm runs, so that both see the same
         # machine; the speed-up is the median of the rounds' ratios.
-        rounds = {"scipy": [], "qvm": [], "all": [], "solve": []}
+        rounds = {"scipy": [], "qvm": [], "all": [], "solve": [], "sampled": []}
         for _ in range(a.scipy_repeats):
             rounds["scipy"].append(median_time(lambda: scipy_run(system), 1))
             rounds["qvm"].append(median_time(lambda: qvm_rs.simulate(system), a.repeats))
             rounds["all"].append(median_time(lambda: qvm_rs.simulate(system).body_acceleration, a.repeats))
             rounds["solve"].append(median_time(lambda: qvm_rs.simulate(system, dt_out=4.0), a.repeats))
-        ts, tq, t_all, t_solve = (statistics.median(rounds[k]) for k in ("scipy", "qvm", "all", "solve"))
+            rounds["sampled"].append(median_time(lambda: qvm_rs.simulate(system, dt_out=1e-3), a.repeats))
+        ts, tq, t_all = (statistics.median(rounds[k]) for k in ("scipy", "qvm", "all"))
+        t_solve = statistics.median(rounds["solve"])
         ratio_solve = statistics.median(s / q for s, q in zip(rounds["scipy"], rounds["solve"]))
+        t_samples = statistics.median(b - s for s, b in zip(rounds["solve"], rounds["sampled"]))
         extra = len(r.t) - 2
-        split[system] = (t_solve, ratio_solve, tq - t_solve, (tq - t_solve) / extra)
+        split[system] = (t_solve, ratio_solve, t_samples, t_samples / extra)
         ratios = [s / q for s, q in zip(rounds["scipy"], rounds["qvm"])]
         ratio = statistics.median(ratios)
         ratio_all = statistics.median(s / q for s, q in zip(rounds["scipy"], rounds["all"]))
@@ -208,9 +212,9 @@ def main(argv=None):
          " chatters on the sliding phases, which is why its count is high; qvm integrates them with"
          " Filippov's equivalent force.\n")
     emit("Where qvm's time goes, from the same rounds: the same simulation with a 4 s output interval"
-         f" (two samples, at 0 and 4 s: the solve alone), and what the other {extra} samples add. The"
-         " interval is passed as a keyword, which the Python wrapper checks: that adds about 2 µs to"
-         " the solve alone.\n")
+         f" (two samples, at 0 and 4 s: the solve alone), and what the other {extra} samples of a 1 ms"
+         " interval add (the median of the rounds' differences). Both runs pass the interval as a"
+         " keyword, which the Python wrapper checks, so the solve alone includes that check.\n")
     emit(f"| system | solve alone | its speed-up over scipy | the {extra} samples | per sample |")
     emit("|---|---|---|---|---|")
     for system, (t_solve, ratio_solve, t_samples, per) in split.items():
