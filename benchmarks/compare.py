@@ -1,10 +1,13 @@
 """Side-by-side timings of qvm and scipy, in one run on one machine.
 
     python benchmarks/compare.py [--out benchmarks/results.md] [--repeats 51] [--cli PATH]
+                                 [--reference PATH]
 
 Writes a markdown table of medians and ratios (plus the machine and versions) to ``--out`` and
 prints it. Timings belong here, never in pass/fail tests: the machines are shared and noisy, so
-read the ratios, which are measured side by side.
+read the ratios, which are measured side by side. It needs the release builds of qvm-cli and of
+the minimal Dormand-Prince reference: ``cargo build --release -p qvm-cli`` and
+``cargo build --release -p qvm-core --example minimal_dopri``.
 """
 
 from __future__ import annotations
@@ -142,6 +145,26 @@ def cli_peak_memory(cmd):
     return peak, rows
 
 
+def reference_path(explicit):
+    if explicit:
+        return explicit
+    p = ROOT / "target" / "release" / "examples" / "minimal_dopri"
+    if p.exists():
+        return str(p)
+    raise SystemExit(
+        "the minimal Dormand-Prince reference is not built: cargo build --release -p qvm-core"
+        " --example minimal_dopri, or pass --reference"
+    )
+
+
+def reference_run(path, repeats):
+    """The minimal compiled Dormand-Prince (crates/qvm-core/examples/minimal_dopri.rs): its
+    counts and its median times in seconds without outputs and with the 1 ms grid."""
+    out = subprocess.run([path, str(repeats)], check=True, capture_output=True, text=True).stdout
+    nfev, nacc, nrej, samples, none_us, grid_us = out.split()
+    return int(nfev), int(nacc), int(nrej), int(samples), float(none_us) * 1e-6, float(grid_us) * 1e-6
+
+
 def cli_path(explicit):
     if explicit:
         return explicit
@@ -158,6 +181,7 @@ def main(argv=None):
     p.add_argument("--repeats", type=int, default=51)
     p.add_argument("--scipy-repeats", type=int, default=5)
     p.add_argument("--cli", default=None)
+    p.add_argument("--reference", default=None, help="the minimal_dopri example binary")
     a = p.parse_args(argv)
     lines = []
     emit = lines.append
@@ -174,6 +198,8 @@ def main(argv=None):
     # Per system: the solve alone (2 output samples) and what the other samples add, from two
     # runs that both pass the output interval as a keyword (which the wrapper checks).
     split = {}
+    reference = reference_path(a.reference)
+    ref_rounds = []
     for system in ("passive-linear", "passive", "active", "semi-active"):
         r = qvm_rs.simulate(system)
         _, nfev, nacc, nrej = scipy_run(system, count_steps=True)
@@ -186,6 +212,8 @@ def main(argv=None):
             rounds["all"].append(median_time(lambda: qvm_rs.simulate(system).body_acceleration, a.repeats))
             rounds["solve"].append(median_time(lambda: qvm_rs.simulate(system, dt_out=4.0), a.repeats))
             rounds["sampled"].append(median_time(lambda: qvm_rs.simulate(system, dt_out=1e-3), a.repeats))
+            if system == "passive-linear":
+                ref_rounds.append((rounds["scipy"][-1], rounds["qvm"][-1], reference_run(reference, a.repeats)))
         ts, tq, t_all = (statistics.median(rounds[k]) for k in ("scipy", "qvm", "all"))
         t_solve = statistics.median(rounds["solve"])
         ratio_solve = statistics.median(s / q for s, q in zip(rounds["scipy"], rounds["solve"]))
@@ -219,6 +247,22 @@ def main(argv=None):
     emit("|---|---|---|---|---|")
     for system, (t_solve, ratio_solve, t_samples, per) in split.items():
         emit(f"| {system} | {fmt_s(t_solve)} | {ratio_solve:.0f}x | {fmt_s(t_samples)} | {per * 1e9:.1f} ns |")
+    emit("")
+    nfev_ref, nacc_ref, nrej_ref, samples_ref = ref_rounds[0][2][:4]
+    emit("A reference from the same rounds: the passive-linear run as a minimal compiled Dormand-Prince"
+         " (`crates/qvm-core/examples/minimal_dopri.rs`: scipy's RK45 line for line on plain arrays,"
+         " restarted at the breakpoints like the scipy run, with none of qvm's solver), without outputs"
+         f" and with the {samples_ref} samples from scipy's dense output. It takes {nfev_ref} evaluations"
+         f" and {nacc_ref}/{nrej_ref} steps.\n")
+    emit("| passive-linear | time | speed-up over scipy | rounds | qvm_rs.simulate's speed-up over it | rounds |")
+    emit("|---|---|---|---|---|---|")
+    for label, col in (("minimal Dormand-Prince, no outputs", 4), (f"minimal Dormand-Prince, {samples_ref} samples", 5)):
+        t_ref = statistics.median(r[2][col] for r in ref_rounds)
+        over_scipy = [s / r[col] for s, _, r in ref_rounds]
+        qvm_over = [r[col] / q for _, q, r in ref_rounds]
+        emit(f"| {label} | {fmt_s(t_ref)} | {statistics.median(over_scipy):.0f}x"
+             f" | {min(over_scipy):.0f}-{max(over_scipy):.0f}x | {statistics.median(qvm_over):.2f}x"
+             f" | {min(qvm_over):.2f}-{max(qvm_over):.2f}x |")
     emit("")
 
     emit("## 2. Objective and one Hooke-Jeeves run (active, from 2500, 1400)\n")
