@@ -182,24 +182,18 @@ struct Counts {
     nreject: usize,
 }
 
-/// The output rows `t, z_s, z_u, ż_s, ż_u` and the next grid index.
+/// The output rows `t, z_s, z_u, ż_s, ż_u`, filled up to the grid's `count` points (the next
+/// grid index is the rows' length).
 struct Rows {
     t: Vec<f64>,
     y: [Vec<f64>; 4],
-    next: usize,
+    count: usize,
 }
 
 /// One run; with `rows`, the grid samples are stored.
 fn run(car: &Car, mut rows: Option<&mut Rows>) -> (V, Counts) {
     let mut counts = Counts::default();
     let mut y: V = [0.0; 4];
-    if let Some(r) = rows.as_deref_mut() {
-        r.t.push(0.0);
-        for (row, v) in r.y.iter_mut().zip(y) {
-            row.push(v);
-        }
-        r.next = 1;
-    }
     for seg in BREAKS.windows(2) {
         let (mut t, t_bound) = (seg[0], seg[1]);
         let mut f = car.rhs(t, &y);
@@ -248,13 +242,14 @@ fn run(car: &Car, mut rows: Option<&mut Rows>) -> (V, Counts) {
             };
             counts.naccept += 1;
             if let Some(r) = rows.as_deref_mut() {
-                // Q = K^T P, then y_old + h Q [θ, θ², θ³, θ⁴] at each grid time in the step.
+                // Q = K^T P, then y_old + h Q [θ, θ², θ³, θ⁴] at each grid time in the step
+                // (the first step's first is its start, θ = 0).
                 let q: [[f64; 4]; 4] = std::array::from_fn(|i| {
                     std::array::from_fn(|j| k.iter().zip(&P).map(|(kk, p)| kk[i] * p[j]).sum())
                 });
-                loop {
-                    let ts = (r.next as f64 * DT_OUT).min(T_END);
-                    if r.next as f64 * DT_OUT > T_END + 1e-9 || ts > t_new {
+                while r.t.len() < r.count {
+                    let ts = (r.t.len() as f64 * DT_OUT).min(T_END);
+                    if ts > t_new {
                         break;
                     }
                     let x = (ts - t) / h;
@@ -264,7 +259,6 @@ fn run(car: &Car, mut rows: Option<&mut Rows>) -> (V, Counts) {
                         let poly = x * (q[0] + x * (q[1] + x * (q[2] + x * q[3])));
                         r.y[i].push(y[i] + h * poly);
                     }
-                    r.next += 1;
                 }
             }
             t = t_new;
@@ -299,11 +293,11 @@ fn main() {
         kt: v.kt,
         csh: v.csh,
     };
-    let samples = (T_END / DT_OUT).round() as usize + 1;
+    let samples = qvm_core::ode::output_len(0.0, T_END, DT_OUT);
     let new_rows = || Rows {
         t: Vec::with_capacity(samples),
         y: std::array::from_fn(|_| Vec::with_capacity(samples)),
-        next: 0,
+        count: samples,
     };
     let (_, counts) = run(&car, None);
     let mut check = new_rows();
