@@ -13,7 +13,7 @@ pub enum SystemArg {
     PassiveLinear,
     /// Passive with the non-linear spring, damper and tire (Eq. 15).
     Passive,
-    /// Active skyhook actuator (Eq. 16-18, sign as SPEC.md).
+    /// Active skyhook actuator (Eq. 16-18, sign as docs/model.md).
     Active,
     /// Semi-active on-off skyhook (Eq. 19).
     SemiActive,

@@ -20,7 +20,7 @@
 //! [`model`]), and for the semi-active on-off skyhook (Eq. 19) `D = F_a` when `F_a F_sh <= 0`
 //! (ON), `D = -F_sh` otherwise (OFF), with Filippov sliding on `ż_s = ż_u`. The passive linear
 //! model (Eq. 10/21) uses `k_s d`, `c_sh v`, `k_t δ`. Contact force `F_z = g (m_s + m_u) - F_t`
-//! (Eq. 26 with the sign SPEC.md explains).
+//! (Eq. 26 with the sign docs/model.md explains).
 //!
 //! ## Quick start
 //! ```

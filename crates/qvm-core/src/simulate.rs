@@ -99,7 +99,7 @@ impl SimulationConfig {
     }
 }
 
-/// The outputs at one time sample (SPEC.md's list). Accelerations come from the model's own
+/// The outputs at one time sample (docs/model.md, Outputs). Accelerations come from the model's own
 /// right-hand side; `device_force` is the force of the damper or actuator on the body (the
 /// wheel receives its opposite).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -937,7 +937,7 @@ pub fn simulate(config: &SimulationConfig) -> Result<Simulation> {
     Ok(Simulation { samples, summary })
 }
 
-/// The objective of Eq. (24) made precise (SPEC.md), as the time mean of
+/// The objective of Eq. (24) made precise (docs/model.md), as the time mean of
 /// `(z̈_s/g)^2 + α (z̈_u/g)^2` over the run, integrated alongside the solution. Returns the full
 /// summary so that a failed run can be told apart; its `objective` then covers the time reached.
 ///
