@@ -40,7 +40,7 @@ pub mod model;
 pub mod ode;
 pub mod optimize;
 pub mod road;
-mod root;
+
 pub mod simulate;
 pub mod trig;
 pub mod vehicle;

@@ -1,0 +1,268 @@
+//! Events: guard crossings (mode changes), monitor sign changes, locating them on the dense
+//! output, and the Zeno guard.
+
+use super::dense::Step;
+use super::tableau::C;
+use super::{Crossing, OdeSystem};
+
+/// Number of guards a system may have.
+pub const MAX_GUARDS: usize = 3;
+/// Consecutive zero-length restarts after which a run is declared Zeno.
+const MAX_ZERO_LENGTH_EVENTS: usize = 64;
+
+/// Locate where `g` turns negative in `(a, b]`, given `g(a) > 0 > g(b)`; returns the right end
+/// of the final bracket (a point just past the crossing).
+fn locate(mut a: f64, mut ga: f64, mut b: f64, mut gb: f64, g: &mut dyn FnMut(f64) -> f64) -> f64 {
+    // Illinois variant of regula falsi, with bisection when it stalls.
+    let mut side = 0i8;
+    for _ in 0..200 {
+        if b - a <= 4.0 * f64::EPSILON * a.abs().max(b.abs()).max(1e-300) {
+            break;
+        }
+        let mut m = (a * gb - b * ga) / (gb - ga);
+        if !(m > a && m < b) {
+            m = 0.5 * (a + b);
+        }
+        let gm = g(m);
+        if gm > 0.0 {
+            a = m;
+            ga = gm;
+            if side == 1 {
+                gb *= 0.5;
+            }
+            side = 1;
+        } else {
+            b = m;
+            gb = gm;
+            if side == -1 {
+                ga *= 0.5;
+            }
+            side = -1;
+        }
+    }
+    b
+}
+
+/// Find sign changes of the monitor after `start`, probing it at `probes` `(time, value,
+/// exact)` in increasing time. An inexact probe (a stage value) whose sign differs from the
+/// current one is confirmed on the dense output first; each confirmed change is bracketed by
+/// the last point of the current sign and located.
+fn locate_monitor<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    step: &Step<'_, N>,
+    mode: S::Mode,
+    start: (f64, f64),
+    probes: &[(f64, f64, bool)],
+    negative: &mut bool,
+    out: &mut Vec<Crossing>,
+) {
+    let mut g = |tau: f64| sys.monitor(tau, &step.dense(tau), mode).unwrap_or(0.0);
+    let mut left = start;
+    for &(tau, value, exact) in probes {
+        if (value < 0.0) == *negative {
+            continue;
+        }
+        let g_tau = if exact { value } else { g(tau) };
+        if (g_tau < 0.0) == *negative {
+            continue;
+        }
+        let tc = if *negative {
+            let mut flipped = |s: f64| -g(s);
+            locate(
+                left.0,
+                (-left.1).max(f64::MIN_POSITIVE),
+                tau,
+                -g_tau,
+                &mut flipped,
+            )
+        } else {
+            locate(left.0, left.1.max(f64::MIN_POSITIVE), tau, g_tau, &mut g)
+        };
+        *negative = g_tau < 0.0;
+        out.push(Crossing {
+            t: tc,
+            downward: *negative,
+        });
+        left = (tau, g_tau);
+    }
+}
+
+/// The earliest guard of `mode` to turn negative during `step`, as `(time just past the
+/// crossing, guard)`. Each guard is checked at the quarter points of the step, so that a brief
+/// excursion is not missed.
+#[inline(always)]
+pub(super) fn earliest_guard_crossing<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    step: &Step<'_, N>,
+    mode: S::Mode,
+) -> Option<(f64, usize)> {
+    let (t, y, h, t_new) = (step.t_old, &step.y_old, step.h, step.t_new);
+    let mut event: Option<(f64, usize)> = None;
+    let guarded = if sys.has_guards(mode) { MAX_GUARDS } else { 0 };
+    for which in 0..guarded {
+        let Some(g_start) = sys.guard(t, y, mode, which) else {
+            continue;
+        };
+        let mut g = |tau: f64| {
+            let yt = step.at(tau);
+            sys.guard(tau, &yt, mode, which).unwrap_or(1.0)
+        };
+        let mut prev = (t, g_start);
+        for j in 1..=4 {
+            let tau = if j == 4 {
+                t_new
+            } else {
+                t + h * j as f64 / 4.0
+            };
+            if event.is_some_and(|(te, _)| prev.0 >= te) {
+                break;
+            }
+            let g_tau = g(tau);
+            if g_tau < 0.0 {
+                let left = if prev.1 > 0.0 {
+                    Some(prev)
+                } else {
+                    // Right after a restart the guard starts at (rounding) zero.
+                    (1..16)
+                        .map(|i| prev.0 + (tau - prev.0) * i as f64 / 16.0)
+                        .map(|s| (s, g(s)))
+                        .find(|(_, v)| *v > 0.0)
+                };
+                let te = match left {
+                    Some((a, ga)) => locate(a, ga, tau, g_tau, &mut g),
+                    None => prev.0,
+                };
+                if event.is_none_or(|(best, _)| te < best) {
+                    event = Some((te, which));
+                }
+                break;
+            }
+            prev = (tau, g_tau);
+        }
+    }
+    event
+}
+
+/// The monitor's state during a run: whether the system has one, its last value and sign, and
+/// the crossings found so far.
+pub(super) struct MonitorTracker {
+    active: bool,
+    prev: f64,
+    negative: bool,
+    /// Whether the monitor was negative at the start.
+    pub(super) negative_at_start: bool,
+    /// Every sign change found.
+    pub(super) crossings: Vec<Crossing>,
+}
+
+impl MonitorTracker {
+    pub(super) fn start<S: OdeSystem<N>, const N: usize>(
+        sys: &S,
+        t: f64,
+        y: &nalgebra::SVector<f64, N>,
+        mode: S::Mode,
+    ) -> Self {
+        let start = sys.monitor(t, y, mode);
+        let prev = start.unwrap_or(0.0);
+        MonitorTracker {
+            active: start.is_some(),
+            prev,
+            negative: prev < 0.0,
+            negative_at_start: prev < 0.0,
+            crossings: Vec::new(),
+        }
+    }
+
+    /// Whether the system has a monitor (the solver then evaluates it with every stage).
+    pub(super) fn active(&self) -> bool {
+        self.active
+    }
+
+    /// Finds the sign changes on `(step.t_old, t_reached]`. The probes are the interior
+    /// stages' values (approximate, confirmed on the dense output before they count), then the
+    /// exact value where the step ends (`monitor_end` when the whole step was taken). Nothing
+    /// to look into when every probe keeps the current sign.
+    #[inline(always)]
+    pub(super) fn after_step<S: OdeSystem<N>, const N: usize>(
+        &mut self,
+        sys: &S,
+        step: &Step<'_, N>,
+        mode: S::Mode,
+        t_reached: f64,
+        stage_g: &[f64; 6],
+        monitor_end: f64,
+    ) {
+        let (t, h) = (step.t_old, step.h);
+        if !self.active || t_reached <= t {
+            return;
+        }
+        let g_reached = if t_reached == step.t_new {
+            monitor_end
+        } else {
+            sys.monitor(t_reached, &step.dense(t_reached), mode)
+                .unwrap_or(0.0)
+        };
+        let negative = self.negative;
+        let same = |g: f64| (g < 0.0) == negative;
+        let quiet = same(g_reached) && stage_g[1..5].iter().all(|&g| same(g));
+        if !quiet {
+            let mut probes = [(0.0, 0.0, false); 5];
+            let mut n_probes = 0;
+            for s in 1..5 {
+                let tau = t + C[s] * h;
+                if tau < t_reached {
+                    probes[n_probes] = (tau, stage_g[s], false);
+                    n_probes += 1;
+                }
+            }
+            probes[n_probes] = (t_reached, g_reached, true);
+            locate_monitor(
+                sys,
+                step,
+                mode,
+                (t, self.prev),
+                &probes[..=n_probes],
+                &mut self.negative,
+                &mut self.crossings,
+            );
+        }
+        self.prev = g_reached;
+    }
+
+    /// The monitor's value after a restart at `(t, y)` in `mode`.
+    pub(super) fn restart<S: OdeSystem<N>, const N: usize>(
+        &mut self,
+        sys: &S,
+        t: f64,
+        y: &nalgebra::SVector<f64, N>,
+        mode: S::Mode,
+    ) {
+        if self.active {
+            self.prev = sys.monitor(t, y, mode).unwrap_or(0.0);
+        }
+    }
+}
+
+/// Counts consecutive restarts of (nearly) zero length; too many at one instant is Zeno.
+#[derive(Default)]
+pub(super) struct ZenoGuard {
+    zero_length_restarts: usize,
+}
+
+impl ZenoGuard {
+    /// Records a restart at `te` after a step from `t`; `true` when restarts accumulate.
+    pub(super) fn restart_is_zeno(&mut self, t: f64, te: f64) -> bool {
+        if te - t <= 16.0 * f64::EPSILON * t.abs().max(1.0) {
+            self.zero_length_restarts += 1;
+            self.zero_length_restarts > MAX_ZERO_LENGTH_EVENTS
+        } else {
+            self.zero_length_restarts = 0;
+            false
+        }
+    }
+
+    /// Records a step completed without an event.
+    pub(super) fn step_completed(&mut self) {
+        self.zero_length_restarts = 0;
+    }
+}
