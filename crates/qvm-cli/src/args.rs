@@ -2,7 +2,7 @@
 
 use crate::CliError;
 use clap::{Args, ValueEnum};
-use qvm_core::{QvmError, RoadProfile, SolverOptions, SystemKind, Vehicle};
+use qvm_core::{QvmError, RoadInput, SolverOptions, SystemKind, Vehicle};
 use serde::Deserialize;
 use std::path::PathBuf;
 
@@ -103,12 +103,12 @@ pub struct RoadArgs {
 
 impl RoadArgs {
     /// The road, `default` when --road is not given.
-    pub fn road(&self, default: RoadArg) -> Result<RoadProfile, CliError> {
-        use qvm_core::iso::{Iso8608, ProfileRoad, RoadClass};
+    pub fn road(&self, default: RoadArg) -> Result<RoadInput, CliError> {
+        use qvm_core::road::{DistanceProfile, Iso8608, RoadClass};
         Ok(match self.road.unwrap_or(default) {
-            RoadArg::DoubleBump => RoadProfile::double_bump(),
-            RoadArg::Sine => RoadProfile::Sine(qvm_core::road::Sine::paper()),
-            RoadArg::Flat => RoadProfile::Flat,
+            RoadArg::DoubleBump => RoadInput::double_bump(),
+            RoadArg::Sine => RoadInput::Sine(qvm_core::road::Sine::paper()),
+            RoadArg::Flat => RoadInput::Flat,
             RoadArg::Iso8608 => {
                 let class: RoadClass = self
                     .class
@@ -122,15 +122,15 @@ impl RoadArgs {
                     speed_end: self.speed_end,
                     ..Iso8608::class(class, self.speed, self.length, self.seed)
                 };
-                RoadProfile::profile(spec.profile().map_err(|e| usage(&e))?)
+                RoadInput::from(spec.realise().map_err(|e| usage(&e))?)
             }
             RoadArg::Measured => {
                 let path = self.profile.as_ref().ok_or_else(|| {
                     CliError::Usage("--road measured needs --profile FILE.csv".into())
                 })?;
                 let (xs, zs) = read_profile(path)?;
-                RoadProfile::profile(
-                    ProfileRoad::from_samples(xs, zs, self.speed, self.speed_end)
+                RoadInput::from(
+                    DistanceProfile::from_samples(xs, zs, self.speed, self.speed_end)
                         .map_err(|e| usage(&e))?,
                 )
             }

@@ -354,7 +354,7 @@ fn gains(g: &GainArgs) -> Result<Gains, CliError> {
 }
 
 /// The end time: given, or the time to drive a profile road, or the paper's 4 s.
-fn end_time(t_end: Option<f64>, road: &qvm_core::RoadProfile) -> f64 {
+fn end_time(t_end: Option<f64>, road: &qvm_core::RoadInput) -> f64 {
     t_end.or_else(|| road.duration()).unwrap_or(4.0)
 }
 
@@ -839,7 +839,7 @@ fn run_report(a: ReportArgs) -> Result<(), CliError> {
         r.class,
         fmt_f64(r.gd_n0.unwrap_or_else(|| {
             r.class
-                .parse::<qvm_core::iso::RoadClass>()
+                .parse::<qvm_core::road::RoadClass>()
                 .map_or(f64::NAN, |c| c.gd_n0())
         })),
         fmt_f64(r.waviness),

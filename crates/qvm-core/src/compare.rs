@@ -2,7 +2,7 @@
 //! bump, with the comfort and safety limits it quotes.
 
 use crate::error::Result;
-use crate::road::RoadProfile;
+use crate::road::RoadInput;
 use crate::simulate::{simulate, Sample, Simulation, SimulationConfig};
 use crate::vehicle::G;
 use crate::{QvmError, SystemKind};
@@ -118,9 +118,9 @@ pub const SAFETY_LIMIT_G: f64 = 1.4;
 
 /// Time windows: from each bump's start to the next bump's start (the last to `t_end`); one
 /// window over the whole run for a road without bumps.
-pub fn bump_windows(road: &RoadProfile, t_end: f64) -> Vec<(f64, f64)> {
+pub fn bump_windows(road: &RoadInput, t_end: f64) -> Vec<(f64, f64)> {
     match road {
-        RoadProfile::Bumps(seq) if !seq.bumps().is_empty() => {
+        RoadInput::Bumps(seq) if !seq.bumps().is_empty() => {
             let starts: Vec<f64> = seq.bumps().iter().map(|b| b.start).collect();
             starts
                 .iter()

@@ -35,21 +35,19 @@ pub mod comfort;
 pub mod compare;
 pub mod error;
 pub mod frequency;
-pub mod iso;
 pub mod model;
 pub mod ode;
 pub mod optimize;
 pub mod road;
-
 pub mod simulate;
-pub mod trig;
+
 pub mod vehicle;
 pub mod verification;
 
 pub use error::{QvmError, Result};
 pub use model::{Actuator, Device, Gains, Mode, SystemKind, TireContact};
 pub use ode::{SolverOptions, SolverStatus, StepController};
-pub use road::RoadProfile;
+pub use road::RoadInput;
 pub use simulate::{
     objective, simulate, simulate_states, simulate_with, ActuatorReport, ModeRecord, RunSummary,
     Sample, Simulation, SimulationConfig, StateRun,

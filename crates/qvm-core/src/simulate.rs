@@ -5,7 +5,7 @@ use crate::error::{
 };
 use crate::model::{Actuator, Device, Gains, Mode, QuarterCar, State, SystemKind, TireContact};
 use crate::ode::{self, OdeSystem, SolverOptions, SolverReport, SolverStats, SolverStatus};
-use crate::road::{Road, RoadProfile};
+use crate::road::{Road, RoadInput};
 use crate::vehicle::{Vehicle, G};
 
 /// Everything that defines one run. [`SimulationConfig::default`] is the paper's setting:
@@ -28,7 +28,7 @@ pub struct SimulationConfig {
     /// Skyhook gains (used by the active and semi-active systems).
     pub gains: Gains,
     /// The road.
-    pub road: RoadProfile,
+    pub road: RoadInput,
     /// End time, s (the run starts at 0).
     pub t_end: f64,
     /// Output interval, s.
@@ -52,7 +52,7 @@ impl Default for SimulationConfig {
             system: SystemKind::Passive,
             vehicle: Vehicle::paper(),
             gains: Gains::paper_best(),
-            road: RoadProfile::double_bump(),
+            road: RoadInput::double_bump(),
             t_end: 4.0,
             dt_out: 1e-3,
             solver: SolverOptions::default(),
@@ -91,7 +91,7 @@ impl SimulationConfig {
         Ok(self)
     }
 
-    fn model(&self) -> QuarterCar<'_, RoadProfile> {
+    fn model(&self) -> QuarterCar<'_, RoadInput> {
         QuarterCar::new(self.system, self.vehicle, self.gains, &self.road)
             .with_alpha(self.alpha)
             .with_tire_contact(self.tire_contact)
@@ -461,7 +461,7 @@ impl<F: FnMut(f64, &State, Mode, Option<f64>) -> bool> ode::Output<5, Mode> for 
 /// summary without the sample statistics, and the modes (without a lag record).
 fn run_raw<O>(
     config: &SimulationConfig,
-    car: &QuarterCar<'_, RoadProfile>,
+    car: &QuarterCar<'_, RoadInput>,
     out: &mut O,
 ) -> Result<(RunSummary, ModeRecord)>
 where

@@ -112,7 +112,7 @@ pub fn sine_verification(vehicle: &Vehicle, rtols: &[f64]) -> Result<Vec<Verific
             let cfg = crate::SimulationConfig {
                 system: SystemKind::PassiveLinear,
                 vehicle: *vehicle,
-                road: crate::RoadProfile::Sine(road),
+                road: crate::RoadInput::Sine(road),
                 t_end: 10.0,
                 dt_out: 0.01,
                 solver: crate::SolverOptions::default().rtol(rtol).atol(rtol * 1e-4),

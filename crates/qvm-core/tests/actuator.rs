@@ -3,7 +3,7 @@
 use approx::assert_relative_eq;
 use qvm_core::model::Actuator;
 use qvm_core::{
-    simulate, Gains, RoadProfile, Sample, SimulationConfig, SolverOptions, SystemKind, Vehicle,
+    simulate, Gains, RoadInput, Sample, SimulationConfig, SolverOptions, SystemKind, Vehicle,
 };
 
 fn run(system: SystemKind, actuator: Actuator) -> qvm_core::Simulation {
@@ -139,7 +139,7 @@ fn energy_bookkeeping_closes() {
             system,
             actuator,
             gains: Gains::new(1500.0, 900.0).unwrap(),
-            road: RoadProfile::Flat,
+            road: RoadInput::Flat,
             y0: [0.05, -0.02, 0.4, -0.6],
             t_end: 3.0,
             dt_out: 2e-5,

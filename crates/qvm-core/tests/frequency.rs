@@ -4,9 +4,7 @@ use approx::assert_relative_eq;
 use nalgebra::Complex;
 use qvm_core::frequency::{frequency_response, modes};
 use qvm_core::road::Sine;
-use qvm_core::{
-    simulate, Gains, RoadProfile, SimulationConfig, SolverOptions, SystemKind, Vehicle,
-};
+use qvm_core::{simulate, Gains, RoadInput, SimulationConfig, SolverOptions, SystemKind, Vehicle};
 use std::f64::consts::PI;
 
 #[test]
@@ -57,7 +55,7 @@ fn gains_match_the_steady_state_of_a_simulated_sine() {
             let w = 2.0 * PI * f;
             let cfg = SimulationConfig {
                 system: kind,
-                road: RoadProfile::Sine(Sine::new(amp, w, 0.0).unwrap()),
+                road: RoadInput::Sine(Sine::new(amp, w, 0.0).unwrap()),
                 t_end: 40.0,
                 dt_out: 1.0 / (f * 64.0),
                 solver: SolverOptions::default().rtol(1e-9).atol(1e-13),

@@ -2,9 +2,9 @@
 
 use approx::assert_relative_eq;
 use qvm_core::comfort::{assess, comfort_band, metrics, vdv, Weighting};
-use qvm_core::iso::{Iso8608, ProfileRoad, RoadClass, Travel, N0};
 use qvm_core::road::Road;
-use qvm_core::{simulate, RoadProfile, SimulationConfig, SolverOptions, SystemKind, Vehicle};
+use qvm_core::road::{DistanceProfile, Iso8608, RoadClass, Travel, N0};
+use qvm_core::{simulate, RoadInput, SimulationConfig, SolverOptions, SystemKind, Vehicle};
 use std::f64::consts::PI;
 
 fn rms(x: &[f64]) -> f64 {
@@ -18,7 +18,7 @@ fn rms_height_matches_the_band_integral() {
         let (n1, n2) = (spec.n_min, spec.n_max);
         let sigma2 = class.gd_n0() * N0 * N0 * (1.0 / n1 - 1.0 / n2);
         assert_relative_eq!(spec.rms_height().powi(2), sigma2, max_relative = 1e-12);
-        let road = spec.profile().unwrap();
+        let road = spec.realise().unwrap();
         let (_, z) = road.samples();
         assert!((rms(z) / sigma2.sqrt() - 1.0).abs() < 0.03, "{class:?}");
     }
@@ -28,20 +28,20 @@ fn rms_height_matches_the_band_integral() {
         harmonics: Some(3000),
         ..Iso8608::class(RoadClass::C, 15.0, 2000.0, 3)
     };
-    let road = spec.profile().unwrap();
+    let road = spec.realise().unwrap();
     assert!((rms(road.samples().1) / spec.rms_height() - 1.0).abs() < 0.05);
 }
 
 #[test]
 fn same_seed_same_road() {
     let a = Iso8608::class(RoadClass::D, 10.0, 300.0, 11)
-        .profile()
+        .realise()
         .unwrap();
     let b = Iso8608::class(RoadClass::D, 10.0, 300.0, 11)
-        .profile()
+        .realise()
         .unwrap();
     let c = Iso8608::class(RoadClass::D, 10.0, 300.0, 12)
-        .profile()
+        .realise()
         .unwrap();
     assert_eq!(a, b);
     assert_ne!(a.samples().1, c.samples().1);
@@ -100,10 +100,10 @@ fn bad_road_input_names_the_field() {
         ),
     ];
     for (spec, field) in cases {
-        assert_eq!(spec.profile().unwrap_err().field(), field);
+        assert_eq!(spec.realise().unwrap_err().field(), field);
     }
-    assert!(ProfileRoad::from_samples(vec![0.0, 1.0, 1.0], vec![0.0; 3], 1.0, None).is_err());
-    assert!(ProfileRoad::from_samples(vec![0.0], vec![0.0], 1.0, None).is_err());
+    assert!(DistanceProfile::from_samples(vec![0.0, 1.0, 1.0], vec![0.0; 3], 1.0, None).is_err());
+    assert!(DistanceProfile::from_samples(vec![0.0], vec![0.0], 1.0, None).is_err());
 }
 
 #[test]
@@ -111,7 +111,7 @@ fn spline_profile_and_travel() {
     // Knots are reproduced; a quadratic profile is reproduced well between them.
     let xs: Vec<f64> = (0..=200).map(|i| i as f64 * 0.05).collect();
     let zs: Vec<f64> = xs.iter().map(|x| 0.01 * (x * 1.3).sin()).collect();
-    let p = ProfileRoad::from_samples(xs.clone(), zs.clone(), 5.0, Some(10.0)).unwrap();
+    let p = DistanceProfile::from_samples(xs.clone(), zs.clone(), 5.0, Some(10.0)).unwrap();
     for (x, z) in xs.iter().zip(&zs) {
         assert_relative_eq!(p.height_at(*x), *z, epsilon = 1e-15);
     }
@@ -130,9 +130,9 @@ fn spline_profile_and_travel() {
 
 #[test]
 fn simulation_on_a_random_road_converges_with_the_tolerance() {
-    let road = RoadProfile::profile(
+    let road = RoadInput::from(
         Iso8608::class(RoadClass::C, 15.0, 150.0, 5)
-            .profile()
+            .realise()
             .unwrap(),
     );
     let run = |rtol: f64| {
@@ -239,9 +239,9 @@ fn vdv_mtvv_and_crest_factor_closed_forms() {
 
 #[test]
 fn a_profile_road_run_starts_in_equilibrium_on_the_road() {
-    let road = RoadProfile::profile(
+    let road = RoadInput::from(
         Iso8608::class(RoadClass::E, 15.0, 60.0, 1)
-            .profile()
+            .realise()
             .unwrap(),
     );
     let h0 = road.height(0.0);

@@ -4,7 +4,7 @@ use approx::assert_relative_eq;
 use qvm_core::model::QuarterCar;
 use qvm_core::road::Flat;
 use qvm_core::{
-    simulate, Gains, RoadProfile, SimulationConfig, SolverOptions, SystemKind, TireContact, Vehicle,
+    simulate, Gains, RoadInput, SimulationConfig, SolverOptions, SystemKind, TireContact, Vehicle,
 };
 
 const G: f64 = 9.81;
@@ -20,7 +20,7 @@ fn a_dropped_vehicle_falls_on_the_parabola_until_the_tire_touches() {
     ] {
         let cfg = SimulationConfig {
             system,
-            road: RoadProfile::Flat,
+            road: RoadInput::Flat,
             tire_contact: TireContact::Unilateral,
             y0: [h, h, 0.0, 0.0],
             t_end: 1.0,

@@ -2,7 +2,7 @@
 
 use approx::assert_relative_eq;
 use qvm_core::model::QuarterCar;
-use qvm_core::road::{Flat, Road, RoadProfile};
+use qvm_core::road::{Flat, Road, RoadInput};
 use qvm_core::{
     simulate, Gains, QvmError, Sample, SimulationConfig, SolverOptions, SolverStatus, SystemKind,
     Vehicle,
@@ -45,7 +45,7 @@ fn active_sign_of_spec_is_stable_and_printed_sign_is_not() {
 /// (it chatters across the surface). Returns (t, ż_s) samples every `every` steps.
 fn rk4_semi_active(gains: Gains, h: f64, t_end: f64, every: usize) -> Vec<(f64, f64)> {
     let v = Vehicle::paper();
-    let road = RoadProfile::double_bump();
+    let road = RoadInput::double_bump();
     let f = |t: f64, x: [f64; 4]| -> [f64; 4] {
         let d = x[0] - x[1];
         let rel = x[2] - x[3];
@@ -208,7 +208,7 @@ fn passive_systems_never_gain_energy_on_a_flat_road() {
     for kind in [SystemKind::PassiveLinear, SystemKind::Passive] {
         let r = simulate(&SimulationConfig {
             system: kind,
-            road: RoadProfile::Flat,
+            road: RoadInput::Flat,
             y0: [0.05, -0.01, 0.3, -0.5],
             t_end: 3.0,
             solver: SolverOptions::default().rtol(1e-9).atol(1e-12),
@@ -233,7 +233,7 @@ fn passive_systems_never_gain_energy_on_a_flat_road() {
 fn contact_force_and_outputs_follow_the_spec() {
     let r = run(SystemKind::Passive, Gains::paper_best(), 1e-6);
     let v = Vehicle::paper();
-    let road = RoadProfile::double_bump();
+    let road = RoadInput::double_bump();
     for s in r.samples.iter().step_by(97) {
         assert_relative_eq!(s.contact_force, 9.81 * 334.0 - s.tire_force, epsilon = 1e-9);
         assert_relative_eq!(s.road, road.height(s.t), epsilon = 1e-15);

@@ -1,15 +1,15 @@
 //! A run kept as its states derives exactly the samples of the streaming run.
 
-use qvm_core::iso::{Iso8608, RoadClass};
+use qvm_core::road::{Iso8608, RoadClass};
 use qvm_core::{
-    simulate, simulate_states, Actuator, Gains, ModeRecord, RoadProfile, RunSummary, Sample,
+    simulate, simulate_states, Actuator, Gains, ModeRecord, RoadInput, RunSummary, Sample,
     SimulationConfig, SolverOptions, SolverStatus, SystemKind, TireContact,
 };
 
 fn configs() -> Vec<(&'static str, SimulationConfig)> {
     let base = SimulationConfig::default();
     let iso = Iso8608::class(RoadClass::C, 15.0, 60.0, 3)
-        .profile()
+        .realise()
         .unwrap();
     vec![
         (
@@ -70,7 +70,7 @@ fn configs() -> Vec<(&'static str, SimulationConfig)> {
             "active on an ISO road",
             SimulationConfig {
                 system: SystemKind::Active,
-                road: RoadProfile::profile(iso.clone()),
+                road: RoadInput::from(iso.clone()),
                 t_end: iso.duration(),
                 dt_out: 0.003,
                 ..base.clone()

@@ -13,11 +13,11 @@ use pyo3::{PyClass, PyClassInitializer};
 use qvm_core::batch::objective_grid;
 use qvm_core::comfort::Weighting;
 use qvm_core::compare::{compare, Statistic};
-use qvm_core::iso::{Iso8608, ProfileRoad, RoadClass};
 use qvm_core::optimize::{
     gain_objective_kind, hooke_jeeves, Bounds, HookeJeevesOptions, ObjectiveKind, TABLE2_STARTS,
 };
-use qvm_core::road::{BumpSequence, CosineBump, Road, RoadProfile, Sine};
+use qvm_core::road::{BumpSequence, CosineBump, Road, RoadInput, Sine};
+use qvm_core::road::{DistanceProfile, Iso8608, RoadClass};
 use qvm_core::verification::sine_verification;
 use qvm_core::{
     objective, simulate_states, Gains, ModeRecord, QvmError, Sample, SimulationConfig,
@@ -95,7 +95,7 @@ impl PyVehicle {
 #[pyclass(name = "Road", module = "qvm_rs", subclass, frozen)]
 #[derive(Clone)]
 struct PyRoad {
-    inner: RoadProfile,
+    inner: RoadInput,
 }
 
 #[pymethods]
@@ -125,12 +125,12 @@ impl PyRoad {
         py: Python<'py>,
     ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
         match &self.inner {
-            RoadProfile::Profile(p) => {
+            RoadInput::Profile(p) => {
                 let (x, z) = p.samples();
                 Ok((x.to_vec().into_pyarray(py), z.to_vec().into_pyarray(py)))
             }
             _ => Err(PyValueError::new_err(
-                "only profile roads (Iso8608Road, ProfileRoad) have a distance profile",
+                "only profile roads (Iso8608Road, DistanceProfile) have a distance profile",
             )),
         }
     }
@@ -140,7 +140,7 @@ impl PyRoad {
     }
 }
 
-fn road_subclass<T: PyClass<BaseType = PyRoad>>(t: T, road: RoadProfile) -> PyClassInitializer<T> {
+fn road_subclass<T: PyClass<BaseType = PyRoad>>(t: T, road: RoadInput) -> PyClassInitializer<T> {
     PyClassInitializer::from(PyRoad { inner: road }).add_subclass(t)
 }
 
@@ -180,7 +180,7 @@ impl PyCosineBump {
     ) -> PyResult<PyClassInitializer<Self>> {
         let b = bump(height, start, duration, length, speed)?;
         let seq = BumpSequence::new(vec![b]).map_err(value_error)?;
-        Ok(road_subclass(PyCosineBump, RoadProfile::Bumps(seq)))
+        Ok(road_subclass(PyCosineBump, RoadInput::Bumps(seq)))
     }
 }
 
@@ -203,7 +203,7 @@ impl PyDoubleBump {
         let first = CosineBump::new(height1, start1, duration1).map_err(value_error)?;
         let second = CosineBump::new(height2, start2, duration2).map_err(value_error)?;
         let seq = BumpSequence::new(vec![first, second]).map_err(value_error)?;
-        Ok(road_subclass(PyDoubleBump, RoadProfile::Bumps(seq)))
+        Ok(road_subclass(PyDoubleBump, RoadInput::Bumps(seq)))
     }
 }
 
@@ -221,7 +221,7 @@ impl PyBumps {
             .collect::<Result<Vec<_>, _>>()
             .map_err(value_error)?;
         let seq = BumpSequence::new(list).map_err(value_error)?;
-        Ok(road_subclass(PyBumps, RoadProfile::Bumps(seq)))
+        Ok(road_subclass(PyBumps, RoadInput::Bumps(seq)))
     }
 }
 
@@ -235,7 +235,7 @@ impl PySine {
     #[pyo3(signature = (amplitude=0.1, omega=2.0, phase=0.0))]
     fn new(amplitude: f64, omega: f64, phase: f64) -> PyResult<PyClassInitializer<Self>> {
         let s = Sine::new(amplitude, omega, phase).map_err(value_error)?;
-        Ok(road_subclass(PySine, RoadProfile::Sine(s)))
+        Ok(road_subclass(PySine, RoadInput::Sine(s)))
     }
 }
 
@@ -282,7 +282,7 @@ impl PyIso8608Road {
             harmonics,
             ..Iso8608::class(class, speed, length, seed)
         };
-        let profile = spec.profile().map_err(value_error)?;
+        let profile = spec.realise().map_err(value_error)?;
         let me = PyIso8608Road {
             rms_height: spec.rms_height(),
             gd_n0: spec.gd_n0,
@@ -290,12 +290,12 @@ impl PyIso8608Road {
             n_min: spec.n_min,
             n_max: spec.n_max,
         };
-        Ok(road_subclass(me, RoadProfile::profile(profile)))
+        Ok(road_subclass(me, RoadInput::from(profile)))
     }
 }
 
 /// A measured profile (distances in m, strictly increasing; heights in m), driven at `speed`.
-#[pyclass(name = "ProfileRoad", module = "qvm_rs", extends = PyRoad, frozen)]
+#[pyclass(name = "DistanceProfile", module = "qvm_rs", extends = PyRoad, frozen)]
 struct PyProfileRoad;
 
 #[pymethods]
@@ -308,9 +308,9 @@ impl PyProfileRoad {
         speed: f64,
         speed_end: Option<f64>,
     ) -> PyResult<PyClassInitializer<Self>> {
-        let p =
-            ProfileRoad::from_samples(distance, height, speed, speed_end).map_err(value_error)?;
-        Ok(road_subclass(PyProfileRoad, RoadProfile::profile(p)))
+        let p = DistanceProfile::from_samples(distance, height, speed, speed_end)
+            .map_err(value_error)?;
+        Ok(road_subclass(PyProfileRoad, RoadInput::from(p)))
     }
 }
 
@@ -394,7 +394,7 @@ struct PyFlat;
 impl PyFlat {
     #[new]
     fn new() -> PyClassInitializer<Self> {
-        road_subclass(PyFlat, RoadProfile::Flat)
+        road_subclass(PyFlat, RoadInput::Flat)
     }
 }
 
@@ -479,7 +479,7 @@ fn config(
         system,
         vehicle: vehicle.map_or_else(Vehicle::paper, |v| v.inner),
         gains: Gains { bs, bu },
-        road: road.map_or_else(RoadProfile::double_bump, |r| r.inner.clone()),
+        road: road.map_or_else(RoadInput::double_bump, |r| r.inner.clone()),
         t_end,
         dt_out,
         solver,

@@ -48,15 +48,8 @@ fn kernel_cos(x: f64) -> f64 {
 }
 
 /// `cos(2π u)`, accurate to about an ulp for moderate `|u|` (the bumps use `0 <= u <= 1`).
-///
-/// ```
-/// use qvm_core::trig::cos_turns;
-/// assert_eq!(cos_turns(0.0), 1.0);
-/// assert!((cos_turns(0.5) + 1.0).abs() < 1e-16);
-/// assert!((cos_turns(0.1) - (0.2 * std::f64::consts::PI).cos()).abs() < 2e-16);
-/// ```
 #[inline(always)]
-pub fn cos_turns(u: f64) -> f64 {
+pub(crate) fn cos_turns(u: f64) -> f64 {
     // Round 4u to the nearest integer by the 1.5 * 2^52 shift (no libm call on baseline x86-64);
     // q / 4 is exact, and so is the difference, for the |u| < 2^49 that matter here.
     const SHIFT: f64 = 6_755_399_441_055_744.0;

@@ -1,0 +1,191 @@
+//! Cosine bumps and sequences of them: the paper's double bump (Eq. 23, Table 3).
+
+use super::cosine::cos_turns;
+use super::Road;
+use crate::error::{require_finite, require_non_negative, require_positive, QvmError, Result};
+
+/// One cosine bump: `z_r = H/2 (1 - cos(2 pi (t - t_start)/duration))` on
+/// `[t_start, t_start + duration]`, zero elsewhere (Eq. 23 in general form).
+///
+/// ```
+/// use qvm_core::road::{CosineBump, Road};
+/// // 1.39 m long at 20 km/h lasts 0.25 s.
+/// let b = CosineBump::from_length(0.05, 0.5, 1.39, 20.0 / 3.6).unwrap();
+/// assert!((b.duration - 0.2502).abs() < 1e-3);
+/// let b = CosineBump::new(0.05, 0.5, 0.25).unwrap();
+/// assert!((b.height(0.625) - 0.05).abs() < 1e-15);
+/// assert_eq!(b.breakpoints(0.0, 4.0), vec![0.5, 0.75]);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CosineBump {
+    /// Bump height `H`, m (negative for a pothole).
+    pub height: f64,
+    /// Start time, s.
+    pub start: f64,
+    /// Duration, s.
+    pub duration: f64,
+}
+
+impl CosineBump {
+    /// A bump of `height` starting at `start` and lasting `duration` seconds.
+    pub fn new(height: f64, start: f64, duration: f64) -> Result<Self> {
+        Ok(CosineBump {
+            height: require_finite("height", height)?,
+            start: require_non_negative("start", start)?,
+            duration: require_positive("duration", duration)?,
+        })
+    }
+
+    /// A bump of `length` metres crossed at `speed` m/s, starting at `start` seconds.
+    pub fn from_length(height: f64, start: f64, length: f64, speed: f64) -> Result<Self> {
+        let length = require_positive("length", length)?;
+        let speed = require_positive("speed", speed)?;
+        Self::new(height, start, length / speed)
+    }
+
+    /// End time `start + duration`, s.
+    pub fn end(&self) -> f64 {
+        self.start + self.duration
+    }
+
+    /// The bump's formula, for `t` inside it.
+    #[inline]
+    fn inside(&self, t: f64) -> f64 {
+        0.5 * self.height * (1.0 - cos_turns((t - self.start) / self.duration))
+    }
+}
+
+impl Road for CosineBump {
+    fn height(&self, t: f64) -> f64 {
+        if t >= self.start && t <= self.end() {
+            self.inside(t)
+        } else {
+            0.0
+        }
+    }
+    fn breakpoints(&self, t0: f64, t1: f64) -> Vec<f64> {
+        [self.start, self.end()]
+            .into_iter()
+            .filter(|&b| b > t0 && b < t1)
+            .collect()
+    }
+}
+
+/// A sequence of non-overlapping cosine bumps on a flat road; the paper's double bump
+/// (Eq. 23, Table 3) is [`BumpSequence::paper`].
+///
+/// ```
+/// use qvm_core::road::{BumpSequence, Road};
+/// let r = BumpSequence::paper();
+/// assert!((r.height(0.625) - 0.05).abs() < 1e-15);
+/// assert!((r.height(2.25) - 0.1).abs() < 1e-15);
+/// assert_eq!(r.height(1.0), 0.0);
+/// assert_eq!(r.breakpoints(0.0, 4.0), vec![0.5, 0.75, 2.0, 2.5]);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct BumpSequence {
+    bumps: Vec<CosineBump>,
+}
+
+impl BumpSequence {
+    /// Bumps sorted by start time; overlapping bumps are rejected.
+    pub fn new(mut bumps: Vec<CosineBump>) -> Result<Self> {
+        bumps.sort_by(|a, b| a.start.total_cmp(&b.start));
+        for pair in bumps.windows(2) {
+            if pair[1].start < pair[0].end() {
+                return Err(QvmError::Inconsistent {
+                    field: "bumps".into(),
+                    reason: format!(
+                        "the bump starting at {} s overlaps the one ending at {} s; \
+                         give bumps that follow each other",
+                        pair[1].start,
+                        pair[0].end()
+                    ),
+                });
+            }
+        }
+        Ok(BumpSequence { bumps })
+    }
+
+    /// The paper's road (Eq. 23, Table 3): 0.05 m from 0.5 to 0.75 s (20 km/h) and 0.1 m from
+    /// 2.0 to 2.5 s (10 km/h), flat elsewhere.
+    pub fn paper() -> Self {
+        BumpSequence {
+            bumps: vec![
+                CosineBump {
+                    height: 0.05,
+                    start: 0.5,
+                    duration: 0.25,
+                },
+                CosineBump {
+                    height: 0.1,
+                    start: 2.0,
+                    duration: 0.5,
+                },
+            ],
+        }
+    }
+
+    /// The bumps, sorted by start time.
+    pub fn bumps(&self) -> &[CosineBump] {
+        &self.bumps
+    }
+
+    /// Which piece of the road holds `t`: `2 i + 1` inside bump `i`, `2 i` on the flat before
+    /// it, `2 n` after the last. The pieces are intervals in this order (sorted and apart, the
+    /// first bump that has not ended is the only candidate).
+    #[inline]
+    fn piece(&self, t: f64) -> usize {
+        for (i, b) in self.bumps.iter().enumerate() {
+            if t <= b.end() {
+                return if t >= b.start { 2 * i + 1 } else { 2 * i };
+            }
+        }
+        2 * self.bumps.len()
+    }
+
+    /// The height at `t` on `piece`.
+    #[inline(always)]
+    fn height_on(&self, piece: usize, t: f64) -> f64 {
+        if piece % 2 == 1 {
+            self.bumps[piece / 2].inside(t)
+        } else {
+            0.0
+        }
+    }
+}
+
+impl Road for BumpSequence {
+    #[inline(always)]
+    fn height(&self, t: f64) -> f64 {
+        self.height_on(self.piece(t), t)
+    }
+    #[inline]
+    fn heights(&self, ts: &[f64], out: &mut [f64]) {
+        let (lo, hi) = ts
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &t| {
+                (lo.min(t), hi.max(t))
+            });
+        let piece = self.piece(lo);
+        if ts.iter().any(|t| t.is_nan()) || piece != self.piece(hi) {
+            for (o, &t) in out.iter_mut().zip(ts) {
+                *o = self.height(t);
+            }
+        } else {
+            // Every time lies in [lo, hi], on one piece.
+            for (o, &t) in out.iter_mut().zip(ts) {
+                *o = self.height_on(piece, t);
+            }
+        }
+    }
+    fn breakpoints(&self, t0: f64, t1: f64) -> Vec<f64> {
+        let mut out: Vec<f64> = self
+            .bumps
+            .iter()
+            .flat_map(|b| b.breakpoints(t0, t1))
+            .collect();
+        out.dedup();
+        out
+    }
+}
