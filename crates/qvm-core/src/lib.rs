@@ -45,7 +45,7 @@ pub mod vehicle;
 pub mod verification;
 
 pub use error::{QvmError, Result};
-pub use model::{Actuator, Device, Gains, Mode, SystemKind, TireContact};
+pub use model::{Actuator, DeviceState, Gains, Mode, SystemKind, TireContact};
 pub use ode::{SolverOptions, SolverStatus, StepController};
 pub use road::RoadInput;
 pub use simulate::{

@@ -3,7 +3,9 @@
 use crate::error::{
     require_each, require_finite, require_non_negative, require_positive, QvmError, Result,
 };
-use crate::model::{Actuator, Device, Gains, Mode, QuarterCar, State, SystemKind, TireContact};
+use crate::model::{
+    Actuator, DeviceState, Gains, Mode, QuarterCar, State, SystemKind, TireContact,
+};
 use crate::ode::{self, OdeSystem, SolverOptions, SolverReport, SolverStats, SolverStatus};
 use crate::road::{Road, RoadInput};
 use crate::vehicle::{Vehicle, G};
@@ -212,7 +214,7 @@ fn sample_on<R: Road + ?Sized>(
     mode: Mode,
     lagged: Option<f64>,
 ) -> Sample {
-    let forces = car.forces_lagged(x, mode, road, lagged);
+    let forces = car.forces(x, mode, road, lagged);
     let (body_acceleration, wheel_acceleration) = car.accelerations(&forces, mode);
     Sample {
         t,
@@ -373,8 +375,8 @@ fn intervals<const N: usize>(
 }
 
 fn summarise<const N: usize>(report: &SolverReport<N, Mode>, t0: f64, start: Mode) -> RunSummary {
-    let sliding = intervals(report, t0, start.device == Device::Sliding, |m| {
-        m.device == Device::Sliding
+    let sliding = intervals(report, t0, start.device == DeviceState::Sliding, |m| {
+        m.device == DeviceState::Sliding
     });
     let flights = intervals(report, t0, start.airborne, |m| m.airborne);
     let switches = report

@@ -2,7 +2,7 @@
 
 use approx::assert_relative_eq;
 use nalgebra::SVector;
-use qvm_core::ode::{solve, OdeSystem, SolverOptions, StepController};
+use qvm_core::ode::{solve, NoGuard, OdeSystem, SolverOptions, StepController};
 use qvm_core::road::Sine;
 use qvm_core::verification::{sine_verification, SineResponse};
 use qvm_core::{simulate, SimulationConfig, SolverStatus, SystemKind, Vehicle};
@@ -126,9 +126,17 @@ fn pi_controller_agrees_with_the_integral_controller() {
 struct Exponential;
 impl OdeSystem<2> for Exponential {
     type Mode = ();
+    type Guard = NoGuard;
+    const GUARDS: &'static [NoGuard] = &[];
     fn initial_mode(&self, _t: f64, _y: &SVector<f64, 2>) {}
-    fn rhs(&self, _t: f64, y: &SVector<f64, 2>, _m: ()) -> SVector<f64, 2> {
-        SVector::from([y[1], -y[0]])
+    fn derivative(
+        &self,
+        _t: f64,
+        y: &SVector<f64, 2>,
+        _m: (),
+        _input: f64,
+    ) -> (SVector<f64, 2>, f64) {
+        (SVector::from([y[1], -y[0]]), 0.0)
     }
     fn integrand(&self, _t: f64, y: &SVector<f64, 2>, _dy: &SVector<f64, 2>, _m: ()) -> f64 {
         y[0] * y[0]

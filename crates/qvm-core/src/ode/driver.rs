@@ -383,9 +383,9 @@ fn trial_steps<S: OdeSystem<N>, const N: usize>(
             stage_y[s] = advance(y, h, &k[..s], &A[s][..s]);
             let (ts, input) = (times[s - 1], inputs[s - 1]);
             if has_monitor {
-                (k[s], stage_g[s]) = sys.rhs_monitor_input(ts, &stage_y[s], mode, input);
+                (k[s], stage_g[s]) = sys.derivative(ts, &stage_y[s], mode, input);
             } else {
-                k[s] = sys.rhs_input(ts, &stage_y[s], mode, input);
+                k[s] = sys.derivative(ts, &stage_y[s], mode, input).0;
             }
         }
         let y_new = advance(y, h, &k[..6], &B);
@@ -394,11 +394,11 @@ fn trial_steps<S: OdeSystem<N>, const N: usize>(
             h / (opts.atol + a.abs().max(b.abs()) * opts.rtol)
         });
         let f_new = if has_monitor {
-            let (f_new, g_new) = sys.rhs_monitor_input(t_new, &y_new, mode, inputs[5]);
+            let (f_new, g_new) = sys.derivative(t_new, &y_new, mode, inputs[5]);
             monitor_end = g_new;
             f_new
         } else {
-            sys.rhs_input(t_new, &y_new, mode, inputs[5])
+            sys.derivative(t_new, &y_new, mode, inputs[5]).0
         };
         k[6] = f_new;
         stats.nfev += 6;

@@ -5,8 +5,6 @@ use super::dense::Step;
 use super::tableau::C;
 use super::{Crossing, OdeSystem};
 
-/// Number of guards a system may have.
-pub const MAX_GUARDS: usize = 3;
 /// Consecutive zero-length restarts after which a run is declared Zeno.
 const MAX_ZERO_LENGTH_EVENTS: usize = 64;
 
@@ -95,11 +93,11 @@ pub(super) fn earliest_guard_crossing<S: OdeSystem<N>, const N: usize>(
     sys: &S,
     step: &Step<'_, N>,
     mode: S::Mode,
-) -> Option<(f64, usize)> {
+) -> Option<(f64, S::Guard)> {
     let (t, y, h, t_new) = (step.t_old, &step.y_old, step.h, step.t_new);
-    let mut event: Option<(f64, usize)> = None;
-    let guarded = if sys.has_guards(mode) { MAX_GUARDS } else { 0 };
-    for which in 0..guarded {
+    let mut event: Option<(f64, S::Guard)> = None;
+    let guards: &[S::Guard] = if sys.has_guards(mode) { S::GUARDS } else { &[] };
+    for &which in guards {
         let Some(g_start) = sys.guard(t, y, mode, which) else {
             continue;
         };

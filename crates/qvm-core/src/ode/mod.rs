@@ -42,25 +42,30 @@ mod tableau;
 pub use controller::StepController;
 pub use dense::Interpolant;
 pub use driver::{solve, solve_to};
-pub use events::MAX_GUARDS;
 pub use options::SolverOptions;
 pub use output::{output_len, GridTimes, Output, Sink};
 pub use report::{Crossing, SolverReport, SolverStats, SolverStatus, Transition};
 
 use nalgebra::SVector;
 
-/// A first-order system `y' = f(t, y, mode)` with an optional discrete mode.
+/// A first-order system `y' = f(t, y, mode, input)` with an optional discrete mode, named
+/// guards that end a mode, and an optional monitor.
 ///
-/// Smooth systems use `type Mode = ()` and implement only [`OdeSystem::rhs`]:
+/// Smooth systems use `type Mode = ()`, `type Guard = NoGuard` with no guards, and implement
+/// [`OdeSystem::derivative`]:
 ///
 /// ```
 /// use nalgebra::SVector;
-/// use qvm_core::ode::{solve, OdeSystem, SolverOptions};
+/// use qvm_core::ode::{solve, NoGuard, OdeSystem, SolverOptions};
 /// struct Decay;
 /// impl OdeSystem<1> for Decay {
 ///     type Mode = ();
+///     type Guard = NoGuard;
+///     const GUARDS: &'static [NoGuard] = &[];
 ///     fn initial_mode(&self, _t: f64, _y: &SVector<f64, 1>) {}
-///     fn rhs(&self, _t: f64, y: &SVector<f64, 1>, _m: ()) -> SVector<f64, 1> { -y }
+///     fn derivative(&self, _t: f64, y: &SVector<f64, 1>, _m: (), _input: f64) -> (SVector<f64, 1>, f64) {
+///         (-y, 0.0)
+///     }
 /// }
 /// let opts = SolverOptions::default().rtol(1e-10).atol(1e-12);
 /// let mut last = 0.0;
@@ -75,10 +80,39 @@ use nalgebra::SVector;
 pub trait OdeSystem<const N: usize> {
     /// The discrete state.
     type Mode: Copy + PartialEq + std::fmt::Debug;
+    /// The name of a guard.
+    type Guard: Copy + PartialEq + std::fmt::Debug + 'static;
+    /// Every guard the solver checks; at equal crossing times the first listed wins.
+    const GUARDS: &'static [Self::Guard];
     /// The mode at the initial point.
     fn initial_mode(&self, t: f64, y: &SVector<f64, N>) -> Self::Mode;
-    /// The right-hand side in `mode` (smooth in `(t, y)` between breakpoints).
-    fn rhs(&self, t: f64, y: &SVector<f64, N>, mode: Self::Mode) -> SVector<f64, N>;
+    /// The right-hand side in `mode` with the system's input at `t` given (smooth in `(t, y)`
+    /// between breakpoints), and the monitor's value there (0 without a monitor). The solver
+    /// calls this at every stage and probes the monitor's sign at the interior stages.
+    fn derivative(
+        &self,
+        t: f64,
+        y: &SVector<f64, N>,
+        mode: Self::Mode,
+        input: f64,
+    ) -> (SVector<f64, N>, f64);
+    /// A time-only input of the right-hand side (the quarter car's road height) at `t`; none
+    /// (`0.0`) by default.
+    fn input(&self, _t: f64) -> f64 {
+        0.0
+    }
+    /// [`OdeSystem::input`] at the times `ts`, into `out`. The solver asks for all the stage
+    /// times of a trial step at once, ahead of the stages.
+    fn inputs(&self, ts: &[f64], out: &mut [f64]) {
+        for (o, &t) in out.iter_mut().zip(ts) {
+            *o = self.input(t);
+        }
+    }
+    /// The right-hand side at `(t, y)` in `mode`.
+    #[inline]
+    fn rhs(&self, t: f64, y: &SVector<f64, N>, mode: Self::Mode) -> SVector<f64, N> {
+        self.derivative(t, y, mode, self.input(t)).0
+    }
     /// Integrand of the quadrature the solver accumulates alongside the solution, given the
     /// stage state and its derivative (integrated with the method's own weights, excluded from
     /// error control).
@@ -91,15 +125,15 @@ pub trait OdeSystem<const N: usize> {
     ) -> f64 {
         0.0
     }
-    /// Guard number `which` (0 to [`MAX_GUARDS`] - 1): a function that is positive while
-    /// `mode` is valid, or `None` when the mode has no such guard. The solver locates the first
-    /// guard to become negative and calls [`OdeSystem::transition`] there.
+    /// Guard `which`: a function that is positive while `mode` is valid, or `None` when the
+    /// mode has no such guard. The solver locates the first guard to become negative and calls
+    /// [`OdeSystem::transition`] there.
     fn guard(
         &self,
         _t: f64,
         _y: &SVector<f64, N>,
         _mode: Self::Mode,
-        _which: usize,
+        _which: Self::Guard,
     ) -> Option<f64> {
         None
     }
@@ -115,7 +149,7 @@ pub trait OdeSystem<const N: usize> {
         _t: f64,
         _y: &SVector<f64, N>,
         mode: Self::Mode,
-        _which: usize,
+        _which: Self::Guard,
     ) -> Self::Mode {
         mode
     }
@@ -128,40 +162,8 @@ pub trait OdeSystem<const N: usize> {
     fn monitor(&self, _t: f64, _y: &SVector<f64, N>, _mode: Self::Mode) -> Option<f64> {
         None
     }
-    /// The right-hand side and the monitor together (0 without a monitor). The solver calls
-    /// this at every stage of a system that has a monitor, and probes the monitor's sign at the
-    /// interior stages; override it when the two share work.
-    fn rhs_monitor(&self, t: f64, y: &SVector<f64, N>, mode: Self::Mode) -> (SVector<f64, N>, f64) {
-        (
-            self.rhs(t, y, mode),
-            self.monitor(t, y, mode).unwrap_or(0.0),
-        )
-    }
-    /// A time-only input of the right-hand side (the quarter car's road height) at the times
-    /// `ts`, into `out`; none (`0.0`) by default. The solver asks for it at all the stage times
-    /// of a trial step at once, ahead of the stages, and hands each value to
-    /// [`OdeSystem::rhs_input`] or [`OdeSystem::rhs_monitor_input`].
-    fn inputs(&self, _ts: &[f64], out: &mut [f64]) {
-        out.fill(0.0);
-    }
-    /// [`OdeSystem::rhs`] with its input at `t` given.
-    fn rhs_input(
-        &self,
-        t: f64,
-        y: &SVector<f64, N>,
-        mode: Self::Mode,
-        _input: f64,
-    ) -> SVector<f64, N> {
-        self.rhs(t, y, mode)
-    }
-    /// [`OdeSystem::rhs_monitor`] with its input at `t` given.
-    fn rhs_monitor_input(
-        &self,
-        t: f64,
-        y: &SVector<f64, N>,
-        mode: Self::Mode,
-        _input: f64,
-    ) -> (SVector<f64, N>, f64) {
-        self.rhs_monitor(t, y, mode)
-    }
 }
+
+/// The guard type of a system without guards.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NoGuard {}

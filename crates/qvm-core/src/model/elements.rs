@@ -1,0 +1,110 @@
+//! The suspension's passive elements: the spring (Eq. 8 or 13), the damper (Eq. 9 or 14) and
+//! the tire (Eq. 7 or 12), in the paper's linear or non-linear form.
+
+use crate::vehicle::Vehicle;
+
+/// Which form of the element laws a system uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ElementForm {
+    /// `k_s d`, `c_sh v`, `k_t δ` (Eq. 7-9).
+    Linear,
+    /// `k_s1 d + k_s2 d³`, `c_sh1 v + c_sh2 v² sign v`, `k_t1 δ + k_t2 δ² - k_t3 δ³` (Eq. 12-14).
+    NonLinear,
+}
+
+/// The element laws of one vehicle in one form.
+///
+/// ```
+/// use qvm_core::model::{ElementForm, Elements};
+/// let e = Elements::new(ElementForm::NonLinear, qvm_core::Vehicle::paper());
+/// assert!((e.spring(0.01) - (15302.0 * 0.01 + 2728.0 * 1e-6)).abs() < 1e-12);
+/// assert_eq!(Elements::new(ElementForm::Linear, qvm_core::Vehicle::paper()).tire(0.01), 2014.41);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Elements {
+    form: ElementForm,
+    vehicle: Vehicle,
+}
+
+impl Elements {
+    /// The laws of `vehicle` in `form`.
+    pub fn new(form: ElementForm, vehicle: Vehicle) -> Self {
+        Elements { form, vehicle }
+    }
+
+    /// The form.
+    pub fn form(&self) -> ElementForm {
+        self.form
+    }
+
+    /// Spring force `F_s(d)`, `d = z_s - z_u`.
+    #[inline]
+    pub fn spring(&self, d: f64) -> f64 {
+        let v = &self.vehicle;
+        match self.form {
+            ElementForm::Linear => v.ks * d,
+            ElementForm::NonLinear => v.ks1 * d + v.ks2 * d * d * d,
+        }
+    }
+
+    /// Damper force `F_sh(v)`, `v = ż_s - ż_u`.
+    #[inline]
+    pub fn damper(&self, rel: f64) -> f64 {
+        let v = &self.vehicle;
+        match self.form {
+            ElementForm::Linear => v.csh * rel,
+            ElementForm::NonLinear => v.csh1 * rel + v.csh2 * rel * rel.abs(),
+        }
+    }
+
+    /// Dynamic tire force `F_t(δ)`, `δ = z_u - z_r`.
+    #[inline]
+    pub fn tire(&self, delta: f64) -> f64 {
+        let v = &self.vehicle;
+        match self.form {
+            ElementForm::Linear => v.kt * delta,
+            ElementForm::NonLinear => delta * (v.kt1 + delta * (v.kt2 - v.kt3 * delta)),
+        }
+    }
+
+    /// `dF_t/dδ`.
+    fn tire_slope(&self, delta: f64) -> f64 {
+        let v = &self.vehicle;
+        match self.form {
+            ElementForm::Linear => v.kt,
+            ElementForm::NonLinear => v.kt1 + 2.0 * v.kt2 * delta - 3.0 * v.kt3 * delta * delta,
+        }
+    }
+
+    /// The linear spring and tire rates `(k_s, k_t)` about equilibrium.
+    pub fn linear_rates(&self) -> (f64, f64) {
+        let v = &self.vehicle;
+        match self.form {
+            ElementForm::Linear => (v.ks, v.kt),
+            ElementForm::NonLinear => (v.ks1, v.kt1),
+        }
+    }
+
+    /// The damper's linear rate about `v = 0`.
+    pub fn linear_damping(&self) -> f64 {
+        match self.form {
+            ElementForm::Linear => self.vehicle.csh,
+            ElementForm::NonLinear => self.vehicle.csh1,
+        }
+    }
+
+    /// The tire deflection `δ0` at which the dynamic tire force equals the static load (the
+    /// tire's free length), by Newton's method from the linear estimate.
+    pub fn free_length_deflection(&self) -> f64 {
+        let load = self.vehicle.static_tire_load();
+        let mut d = load / self.linear_rates().1;
+        for _ in 0..50 {
+            let step = (self.tire(d) - load) / self.tire_slope(d);
+            d -= step;
+            if step.abs() <= 1e-15 * d.abs() {
+                break;
+            }
+        }
+        d
+    }
+}

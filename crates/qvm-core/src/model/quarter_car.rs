@@ -1,0 +1,496 @@
+//! The quarter vehicle: body and wheel masses, the element laws, a device with its control law,
+//! a tire contact, on a road; its right-hand side, guards and monitor.
+
+use super::actuator::Actuator;
+use super::control::{ControlLaw, Measured};
+use super::device::{equivalent_force, on_weight, Device, DeviceState, Forces};
+use super::elements::Elements;
+use super::skyhook::{Gains, Skyhook};
+use super::switching::OnOffRule;
+use super::system::SystemKind;
+use super::tire_contact::TireContact;
+use crate::ode::OdeSystem;
+use crate::road::Road;
+use crate::vehicle::{Vehicle, G};
+use nalgebra::SVector;
+
+/// The state `[z_s, z_u, ż_s, ż_u]`.
+pub type State = SVector<f64, 4>;
+
+/// The discrete mode of the model: the device state, whether the wheel is in the air
+/// (unilateral tire), and a sampled controller's held command.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mode {
+    /// The device state.
+    pub device: DeviceState,
+    /// The wheel has left the road (unilateral tire only).
+    pub airborne: bool,
+    /// The command held since the last controller sample (sampled control only).
+    pub held: f64,
+    /// Index of the last controller sample.
+    pub sample: u64,
+}
+
+impl Mode {
+    /// A smooth device with the wheel on the road.
+    pub const SMOOTH: Mode = Mode {
+        device: DeviceState::Smooth,
+        airborne: false,
+        held: 0.0,
+        sample: 0,
+    };
+
+    fn with(self, device: DeviceState) -> Mode {
+        Mode { device, ..self }
+    }
+}
+
+/// The quarter car's guards: each ends a mode when it turns negative.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Guard {
+    /// The semi-active device's switching surface.
+    Device,
+    /// The unilateral tire's lift-off or touch-down.
+    TireContact,
+    /// The sampled controller's next sample instant.
+    ControllerSample,
+}
+
+impl Guard {
+    /// Every guard, in the order the solver checks them.
+    pub const ALL: [Guard; 3] = [Guard::Device, Guard::TireContact, Guard::ControllerSample];
+}
+
+/// A quarter vehicle on a road: the right-hand side and its derived outputs.
+///
+/// ```
+/// use qvm_core::{model::QuarterCar, road::Flat, Gains, SystemKind, Vehicle};
+/// let car = QuarterCar::new(SystemKind::Passive, Vehicle::paper(), Gains::paper_best(), &Flat);
+/// let f = car.forces(&[0.01, 0.0, 0.0, 0.0].into(), qvm_core::Mode::SMOOTH, 0.0, None);
+/// assert!((f.spring - (15302.0 * 0.01 + 2728.0 * 1e-6)).abs() < 1e-12);
+/// ```
+#[derive(Clone, Copy)]
+pub struct QuarterCar<'r, R: Road + ?Sized, L: ControlLaw = Skyhook> {
+    elements: Elements,
+    device: Device,
+    /// The control law the device follows.
+    pub law: L,
+    vehicle: Vehicle,
+    /// `1/m_s`, `1/m_u`, `1/(m_s + m_u)` (the right-hand side multiplies).
+    inv_mass: [f64; 3],
+    /// The road.
+    pub road: &'r R,
+    /// The weight `α` of the wheel acceleration in the objective (Eq. 24).
+    pub alpha: f64,
+    /// Bilateral (the paper's) or unilateral tire.
+    pub tire_contact: TireContact,
+    /// Tire deflection `δ0` at which the dynamic tire force equals the static load, m.
+    liftoff_deflection: f64,
+    /// Actuator limits, sampling and the semi-active low state.
+    pub actuator: Actuator,
+}
+
+impl<'r, R: Road + ?Sized> QuarterCar<'r, R, Skyhook> {
+    /// One of the paper's systems with the skyhook gains `gains` and the objective weight
+    /// `α = 5`.
+    pub fn new(kind: SystemKind, vehicle: Vehicle, gains: Gains, road: &'r R) -> Self {
+        QuarterCar::assemble(
+            Elements::new(kind.elements(), vehicle),
+            kind.device(),
+            Skyhook { gains },
+            vehicle,
+            road,
+        )
+    }
+}
+
+impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
+    /// A quarter car from its parts, with the objective weight `α = 5`, the bilateral tire and
+    /// the ideal actuator.
+    pub fn assemble(
+        elements: Elements,
+        device: Device,
+        law: L,
+        vehicle: Vehicle,
+        road: &'r R,
+    ) -> Self {
+        QuarterCar {
+            elements,
+            device,
+            law,
+            vehicle,
+            inv_mass: [
+                1.0 / vehicle.ms,
+                1.0 / vehicle.mu,
+                1.0 / vehicle.total_mass(),
+            ],
+            road,
+            alpha: 5.0,
+            tire_contact: TireContact::Bilateral,
+            liftoff_deflection: elements.free_length_deflection(),
+            actuator: Actuator::default(),
+        }
+    }
+
+    /// The vehicle.
+    pub fn vehicle(&self) -> &Vehicle {
+        &self.vehicle
+    }
+
+    /// The element laws.
+    pub fn elements(&self) -> &Elements {
+        &self.elements
+    }
+
+    /// The device.
+    pub fn device(&self) -> Device {
+        self.device
+    }
+
+    /// Tire deflection `δ0` at which the dynamic tire force equals the static load (the
+    /// tire's free length), m: where a unilateral tire leaves and meets the road.
+    pub fn liftoff_deflection(&self) -> f64 {
+        self.liftoff_deflection
+    }
+
+    /// With the objective weight `α`.
+    pub fn with_alpha(mut self, alpha: f64) -> Self {
+        self.alpha = alpha;
+        self
+    }
+
+    /// With actuator limits, sampling or a semi-active low state.
+    pub fn with_actuator(mut self, actuator: Actuator) -> Self {
+        self.actuator = actuator;
+        self
+    }
+
+    /// With a unilateral or bilateral tire.
+    pub fn with_tire_contact(mut self, contact: TireContact) -> Self {
+        self.tire_contact = contact;
+        self
+    }
+
+    /// The law's desired force at `x`.
+    #[inline(always)]
+    pub fn desired_force(&self, x: &State) -> f64 {
+        self.law.desired_force(&Measured::of(x))
+    }
+
+    /// The force the controller commands: the law's (held between samples under sampled
+    /// control), saturated at the force limit.
+    #[inline]
+    pub fn commanded_force(&self, x: &State, mode: Mode) -> f64 {
+        self.actuator.command(mode.held, || self.desired_force(x))
+    }
+
+    /// The force the device produces when it follows its command: the lag state if any.
+    #[inline]
+    fn device_command(&self, x: &State, mode: Mode, lagged: Option<f64>) -> f64 {
+        lagged.unwrap_or_else(|| self.commanded_force(x, mode))
+    }
+
+    /// The semi-active OFF force on the body at relative velocity `rel`.
+    #[inline]
+    fn off_force(&self, rel: f64) -> f64 {
+        match self.actuator.low_damping {
+            Some((c1, c2)) => -(c1 * rel + c2 * rel * rel.abs()),
+            None => -self.elements.damper(rel),
+        }
+    }
+
+    /// Spring force `F_s(d)`.
+    #[inline]
+    pub fn spring_force(&self, d: f64) -> f64 {
+        self.elements.spring(d)
+    }
+
+    /// Dynamic tire force `F_t(δ)`.
+    #[inline]
+    pub fn tire_force(&self, delta: f64) -> f64 {
+        self.elements.tire(delta)
+    }
+
+    /// Vertical contact force on the road `F_z = g (m_s + m_u) - F_t` for the dynamic tire force
+    /// `tire_force` (negative: the tire would pull).
+    #[inline(always)]
+    pub fn contact_force(&self, tire_force: f64) -> f64 {
+        self.vehicle.static_tire_load() - tire_force
+    }
+
+    /// All forces at state `x` in `mode` with the road at height `road_height`; the device
+    /// force follows an actuator-lag state `lagged` instead of the command when given.
+    #[inline(always)]
+    pub fn forces(&self, x: &State, mode: Mode, road_height: f64, lagged: Option<f64>) -> Forces {
+        let spring = self.elements.spring(x[0] - x[1]);
+        let tire = if mode.airborne {
+            self.vehicle.static_tire_load()
+        } else {
+            self.elements.tire(x[1] - road_height)
+        };
+        let rel = x[2] - x[3];
+        let (device, device_on) = match (self.device, mode.device) {
+            (Device::PassiveDamper, _) => (-self.elements.damper(rel), 0.0),
+            (Device::Actuator, _) => (self.device_command(x, mode, lagged), 1.0),
+            (Device::PrintedSignActuator, _) => (-self.device_command(x, mode, lagged), 1.0),
+            (Device::Dissipative, DeviceState::Off) => (self.off_force(rel), 0.0),
+            (Device::Dissipative, DeviceState::Sliding) => {
+                let eq = equivalent_force(spring, tire, self.vehicle.ms, self.vehicle.total_mass());
+                let on = self.device_command(x, mode, lagged);
+                (eq, on_weight(eq, on, self.off_force(rel)))
+            }
+            (Device::Dissipative, _) => (self.device_command(x, mode, lagged), 1.0),
+        };
+        Forces {
+            spring,
+            tire,
+            device,
+            device_on,
+        }
+    }
+
+    /// Body and wheel accelerations `(z̈_s, z̈_u)` from the forces (equal while sliding).
+    #[inline]
+    pub fn accelerations(&self, forces: &Forces, mode: Mode) -> (f64, f64) {
+        let [inv_ms, inv_mu, inv_total] = self.inv_mass;
+        if mode.device == DeviceState::Sliding {
+            let a = -forces.tire * inv_total;
+            (a, a)
+        } else {
+            (
+                (-forces.spring + forces.device) * inv_ms,
+                (forces.spring - forces.device - forces.tire) * inv_mu,
+            )
+        }
+    }
+
+    /// The equivalent and OFF forces at `(t, x)`, for the switching rule.
+    fn equivalent_and_off(&self, t: f64, x: &State, mode: Mode, lagged: Option<f64>) -> (f64, f64) {
+        let eq = self
+            .forces(
+                x,
+                mode.with(DeviceState::Sliding),
+                self.road.height(t),
+                lagged,
+            )
+            .device;
+        (eq, self.off_force(x[2] - x[3]))
+    }
+
+    /// The device's guard: positive while its state holds.
+    #[inline(always)]
+    fn device_guard(&self, t: f64, x: &State, mode: Mode, lagged: Option<f64>) -> Option<f64> {
+        if mode.device == DeviceState::Smooth {
+            return None;
+        }
+        let command = self.device_command(x, mode, lagged);
+        OnOffRule.guard(mode.device, command, x[2] - x[3], || {
+            self.equivalent_and_off(t, x, mode, lagged)
+        })
+    }
+
+    /// The tire's guard: the contact force on the road, or the lift above the free length.
+    #[inline]
+    fn contact_guard(&self, t: f64, x: &State, mode: Mode) -> Option<f64> {
+        if self.tire_contact == TireContact::Bilateral {
+            return None;
+        }
+        let delta = x[1] - self.road.height(t);
+        Some(if mode.airborne {
+            delta - self.liftoff_deflection
+        } else {
+            self.contact_force(self.elements.tire(delta))
+        })
+    }
+
+    fn device_transition(&self, t: f64, x: &State, mode: Mode, lagged: Option<f64>) -> DeviceState {
+        let rel = x[2] - x[3];
+        let command = self.device_command(x, mode, lagged);
+        let eq_off = self.equivalent_and_off(t, x, mode, lagged);
+        // Which factor of F v changed sign? Compare each to its own scale.
+        let v_scale = x[2].abs() + x[3].abs();
+        let f_scale = self.law.force_scale(&Measured::of(x));
+        let rel_small = rel.abs() * f_scale <= command.abs() * v_scale;
+        OnOffRule.after_crossing(mode.device, command, rel, eq_off, rel_small)
+    }
+
+    /// Whether any guard exists in `mode`: the semi-active device's, the unilateral tire's, the
+    /// sampling controller's.
+    #[inline(always)]
+    pub(crate) fn any_guard(&self, mode: Mode) -> bool {
+        mode.device != DeviceState::Smooth
+            || self.tire_contact == TireContact::Unilateral
+            || self.actuator.sample_rate.is_some()
+    }
+
+    /// Guard `which`, with the device force given by a lag state when `lagged` is set.
+    #[inline(always)]
+    pub(crate) fn guard_lagged(
+        &self,
+        t: f64,
+        x: &State,
+        mode: Mode,
+        which: Guard,
+        lagged: Option<f64>,
+    ) -> Option<f64> {
+        match which {
+            Guard::Device => self.device_guard(t, x, mode, lagged),
+            Guard::TireContact => self.contact_guard(t, x, mode),
+            Guard::ControllerSample => self.actuator.sample_guard(t, mode.sample),
+        }
+    }
+
+    /// The mode after guard `which` crossed.
+    pub(crate) fn transition_lagged(
+        &self,
+        t: f64,
+        x: &State,
+        mode: Mode,
+        which: Guard,
+        lagged: Option<f64>,
+    ) -> Mode {
+        let mut next = mode;
+        match which {
+            Guard::Device => next.device = self.device_transition(t, x, mode, lagged),
+            Guard::TireContact => next.airborne = !mode.airborne,
+            Guard::ControllerSample => {
+                // A controller sample: hold the new command and re-decide the device state.
+                next.sample += 1;
+                next.held = self.desired_force(x);
+                if self.device == Device::Dissipative
+                    && self
+                        .device_guard(t, x, next, lagged)
+                        .is_some_and(|g| g < 0.0)
+                {
+                    next.device = self.device_transition(t, x, next, lagged);
+                }
+            }
+        }
+        next
+    }
+}
+
+impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<4> for QuarterCar<'_, R, L> {
+    type Mode = Mode;
+    type Guard = Guard;
+    const GUARDS: &'static [Guard] = &Guard::ALL;
+
+    fn initial_mode(&self, t: f64, x: &State) -> Mode {
+        let desired = self.desired_force(x);
+        let device = match self.device {
+            Device::Dissipative => OnOffRule.initial(desired, x[2] - x[3]),
+            _ => DeviceState::Smooth,
+        };
+        let airborne = self.tire_contact == TireContact::Unilateral
+            && x[1] - self.road.height(t) > self.liftoff_deflection;
+        Mode {
+            device,
+            airborne,
+            held: desired,
+            sample: 0,
+        }
+    }
+
+    #[inline(always)]
+    fn derivative(&self, _t: f64, x: &State, mode: Mode, road_height: f64) -> (State, f64) {
+        let forces = self.forces(x, mode, road_height, None);
+        let (a_s, a_u) = self.accelerations(&forces, mode);
+        // The contact force, the monitor of the bilateral tire (a unilateral tire has none, and
+        // the value goes unused).
+        let contact = self.contact_force(forces.tire);
+        (State::new(x[2], x[3], a_s, a_u), contact)
+    }
+
+    #[inline(always)]
+    fn input(&self, t: f64) -> f64 {
+        self.road.height(t)
+    }
+
+    #[inline(always)]
+    fn inputs(&self, ts: &[f64], out: &mut [f64]) {
+        self.road.heights(ts, out);
+    }
+
+    #[inline]
+    fn integrand(&self, _t: f64, _x: &State, dx: &State, _mode: Mode) -> f64 {
+        // ((z̈_s/g)^2 + α (z̈_u/g)^2), with one multiplication by 1/g^2.
+        (dx[2] * dx[2] + self.alpha * dx[3] * dx[3]) * (1.0 / (G * G))
+    }
+
+    #[inline(always)]
+    fn has_guards(&self, mode: Mode) -> bool {
+        self.any_guard(mode)
+    }
+
+    #[inline(always)]
+    fn guard(&self, t: f64, x: &State, mode: Mode, which: Guard) -> Option<f64> {
+        self.guard_lagged(t, x, mode, which, None)
+    }
+
+    fn transition(&self, t: f64, x: &State, mode: Mode, which: Guard) -> Mode {
+        self.transition_lagged(t, x, mode, which, None)
+    }
+
+    fn project(&self, _t: f64, x: &State, mode: Mode) -> State {
+        if mode.device == DeviceState::Sliding {
+            // Lock the suspension, conserving momentum.
+            let v = &self.vehicle;
+            let w = (v.ms * x[2] + v.mu * x[3]) / v.total_mass();
+            State::new(x[0], x[1], w, w)
+        } else {
+            *x
+        }
+    }
+
+    fn monitor(&self, t: f64, x: &State, _mode: Mode) -> Option<f64> {
+        // Vertical contact force F_z = g (m_s + m_u) - F_t of the bilateral tire; a unilateral
+        // tire never pulls, its flights are the mode changes instead.
+        (self.tire_contact == TireContact::Bilateral)
+            .then(|| self.contact_force(self.elements.tire(x[1] - self.road.height(t))))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Actuator;
+    use crate::road::BumpSequence;
+
+    /// `any_guard` may only say `false` when every guard is absent: the solver then skips them.
+    #[test]
+    fn any_guard_is_false_only_without_guards() {
+        let road = BumpSequence::paper();
+        let x = State::new(0.01, 0.005, 0.2, -0.1);
+        for kind in SystemKind::ALL {
+            for contact in [TireContact::Bilateral, TireContact::Unilateral] {
+                for sample_rate in [None, Some(200.0)] {
+                    let car = QuarterCar::new(kind, Vehicle::paper(), Gains::paper_best(), &road)
+                        .with_tire_contact(contact)
+                        .with_actuator(Actuator {
+                            sample_rate,
+                            ..Actuator::default()
+                        });
+                    for device in [
+                        DeviceState::Smooth,
+                        DeviceState::On,
+                        DeviceState::Off,
+                        DeviceState::Sliding,
+                    ] {
+                        for airborne in [false, true] {
+                            let mode = Mode {
+                                device,
+                                airborne,
+                                held: 10.0,
+                                sample: 3,
+                            };
+                            let some = Guard::ALL
+                                .iter()
+                                .any(|&w| car.guard_lagged(0.6, &x, mode, w, None).is_some());
+                            assert_eq!(car.any_guard(mode), some, "{kind:?} {contact:?} {mode:?}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,102 @@
+//! The paper's skyhook law `F_a = -b_s ż_s + b_u ż_u` (Eq. 16).
+
+use super::control::{ControlLaw, LawParameter, Measured};
+use crate::error::{require_non_negative, Result};
+
+/// Skyhook gains `b_s`, `b_u` of Eq. (16), N s/m.
+///
+/// ```
+/// let g = qvm_core::Gains::new(841.0, 2512.0).unwrap();
+/// assert_eq!(g, qvm_core::Gains::paper_best());
+/// assert!(qvm_core::Gains::new(-5.0, 0.0).is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Gains {
+    /// Body skyhook gain `b_s`.
+    pub bs: f64,
+    /// Wheel skyhook gain `b_u`.
+    pub bu: f64,
+}
+
+impl Gains {
+    /// Validated gains: finite and `>= 0`.
+    pub fn new(bs: f64, bu: f64) -> Result<Self> {
+        Ok(Gains {
+            bs: require_non_negative("bs", bs)?,
+            bu: require_non_negative("bu", bu)?,
+        })
+    }
+
+    /// The paper's best optimum (Table 2, 2nd option): `b_s = 841`, `b_u = 2512`; the default
+    /// gains everywhere.
+    pub fn paper_best() -> Self {
+        Gains {
+            bs: 841.0,
+            bu: 2512.0,
+        }
+    }
+}
+
+impl Default for Gains {
+    fn default() -> Self {
+        Gains::paper_best()
+    }
+}
+
+/// The skyhook's parameters with the box of Eq. (25).
+pub const SKYHOOK_PARAMETERS: [LawParameter; 2] = [
+    LawParameter {
+        name: "bs",
+        unit: "N s/m",
+        lower: 0.0,
+        upper: 5000.0,
+    },
+    LawParameter {
+        name: "bu",
+        unit: "N s/m",
+        lower: 0.0,
+        upper: 2800.0,
+    },
+];
+
+/// The skyhook law of Eq. (16), `D = F_a = -b_s ż_s + b_u ż_u`.
+///
+/// ```
+/// use qvm_core::model::{ControlLaw, Measured, Skyhook};
+/// let law = Skyhook { gains: qvm_core::Gains::paper_best() };
+/// let m = Measured { body_displacement: 0.0, wheel_displacement: 0.0, body_velocity: 0.1, wheel_velocity: -0.1 };
+/// assert!((law.desired_force(&m) - (-84.1 - 251.2)).abs() < 1e-12);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Skyhook {
+    /// The gains.
+    pub gains: Gains,
+}
+
+impl ControlLaw for Skyhook {
+    fn name(&self) -> &'static str {
+        "skyhook"
+    }
+
+    #[inline(always)]
+    fn desired_force(&self, m: &Measured) -> f64 {
+        -self.gains.bs * m.body_velocity + self.gains.bu * m.wheel_velocity
+    }
+
+    #[inline]
+    fn force_scale(&self, m: &Measured) -> f64 {
+        self.gains.bs * m.body_velocity.abs() + self.gains.bu * m.wheel_velocity.abs()
+    }
+
+    fn linear_feedback(&self) -> Option<[f64; 4]> {
+        Some([0.0, 0.0, -self.gains.bs, self.gains.bu])
+    }
+
+    fn parameters(&self) -> &'static [LawParameter] {
+        &SKYHOOK_PARAMETERS
+    }
+
+    fn values(&self) -> Vec<f64> {
+        vec![self.gains.bs, self.gains.bu]
+    }
+}
