@@ -3,7 +3,7 @@
 
 use crate::error::{QvmError, Result};
 use crate::optimize::gain_objective;
-use crate::simulate::{simulate, Simulation, SimulationConfig};
+use crate::run::{simulate, Simulation, SimulationConfig};
 use rayon::prelude::*;
 
 fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool> {

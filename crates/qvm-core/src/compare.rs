@@ -3,7 +3,7 @@
 
 use crate::error::Result;
 use crate::road::RoadInput;
-use crate::simulate::{simulate, Sample, Simulation, SimulationConfig};
+use crate::run::{simulate, Sample, Simulation, SimulationConfig};
 use crate::vehicle::G;
 use crate::{QvmError, SystemKind};
 

@@ -39,7 +39,7 @@ pub mod model;
 pub mod ode;
 pub mod optimize;
 pub mod road;
-pub mod simulate;
+pub mod run;
 
 pub mod vehicle;
 pub mod verification;
@@ -48,7 +48,7 @@ pub use error::{QvmError, Result};
 pub use model::{Actuator, DeviceState, Gains, Mode, SystemKind, TireContact};
 pub use ode::{SolverOptions, SolverStatus, StepController};
 pub use road::RoadInput;
-pub use simulate::{
+pub use run::{
     objective, simulate, simulate_states, simulate_with, ActuatorReport, ModeRecord, RunSummary,
     Sample, Simulation, SimulationConfig, StateRun,
 };

@@ -10,7 +10,7 @@
 //! finite one and is never accepted.
 
 use crate::error::{require_each, require_positive, QvmError, Result};
-use crate::simulate::{objective, SimulationConfig};
+use crate::run::{objective, SimulationConfig};
 use crate::{Gains, SystemKind};
 
 /// Settings of [`hooke_jeeves`].

@@ -1,0 +1,86 @@
+//! Solving one run: the initial state, the plain or lagged model, and the sample callback.
+
+use super::modes::ModeRecord;
+use super::spec::SimulationConfig;
+use super::summary::{summarise, RunSummary};
+use crate::error::Result;
+use crate::model::{Mode, QuarterCar, State};
+use crate::ode::{self, OdeSystem};
+use crate::road::{Road, RoadInput};
+
+/// The samples of [`solve_run`] as a callback `(t, x, mode, lagged device force) -> keep going`,
+/// for both the plain and the lagged (five-state) model.
+pub(super) struct SampleCallback<F>(F);
+
+pub(super) fn each_sample<F: FnMut(f64, &State, Mode, Option<f64>) -> bool>(
+    f: F,
+) -> SampleCallback<F> {
+    SampleCallback(f)
+}
+
+impl<F: FnMut(f64, &State, Mode, Option<f64>) -> bool> ode::Output<4, Mode> for SampleCallback<F> {
+    #[inline]
+    fn sample(&mut self, t: f64, x: &State, mode: Mode) -> bool {
+        (self.0)(t, x, mode, None)
+    }
+}
+
+impl<F: FnMut(f64, &State, Mode, Option<f64>) -> bool> ode::Output<5, Mode> for SampleCallback<F> {
+    #[inline]
+    fn sample(&mut self, t: f64, y: &crate::model::LagState, mode: Mode) -> bool {
+        (self.0)(t, &State::new(y[0], y[1], y[2], y[3]), mode, Some(y[4]))
+    }
+}
+
+/// Solve `config` (validated) for `car`, handing each output point to `out`; returns the
+/// summary without the sample statistics, and the modes (without a lag record).
+pub(super) fn solve_run<O>(
+    config: &SimulationConfig,
+    car: &QuarterCar<'_, RoadInput>,
+    out: &mut O,
+) -> Result<(RunSummary, ModeRecord)>
+where
+    O: ode::Output<4, Mode> + ode::Output<5, Mode>,
+{
+    let breakpoints = config.road.breakpoints(0.0, config.t_end);
+    // The run starts from rest in static equilibrium on the road as it is at t = 0, plus y0
+    // (for a road that starts at height 0, as the paper's bumps do, that is y0 itself).
+    let h0 = config.road.height(0.0);
+    let x0 = State::from(config.y0) + State::new(h0, h0, 0.0, 0.0);
+    let start = car.initial_mode(0.0, &x0);
+    let lag = config.actuator.lag;
+    let (summary, transitions) = if lag > 0.0 && config.system.uses_gains() {
+        let lagged = crate::model::LaggedQuarterCar { car, tau: lag };
+        let f0 = car.commanded_force(&x0, start);
+        let y0 = crate::model::LagState::from([x0[0], x0[1], x0[2], x0[3], f0]);
+        let report = ode::solve_to(
+            &lagged,
+            0.0,
+            config.t_end,
+            y0,
+            &config.solver,
+            config.dt_out,
+            &breakpoints,
+            out,
+        )?;
+        (summarise(&report, 0.0, start), report.transitions)
+    } else {
+        let report = ode::solve_to(
+            car,
+            0.0,
+            config.t_end,
+            x0,
+            &config.solver,
+            config.dt_out,
+            &breakpoints,
+            out,
+        )?;
+        (summarise(&report, 0.0, start), report.transitions)
+    };
+    let record = ModeRecord {
+        start,
+        transitions: transitions.into_iter().map(|tr| (tr.t, tr.to)).collect(),
+        lagged: None,
+    };
+    Ok((summary, record))
+}

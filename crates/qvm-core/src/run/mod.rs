@@ -1,0 +1,18 @@
+//! Running a model: the run specification, per-sample outputs, statistics, derived signals and
+//! the objective.
+
+mod execute;
+mod modes;
+mod sample;
+mod simulate;
+mod spec;
+mod state_rows;
+mod states;
+mod summary;
+
+pub use modes::ModeRecord;
+pub use sample::Sample;
+pub use simulate::{objective, simulate, simulate_with, Simulation, GRAVITY};
+pub use spec::SimulationConfig;
+pub use states::{simulate_states, StateRun};
+pub use summary::{ActuatorReport, Airborne, ContactLoss, RunSummary};

@@ -1,0 +1,108 @@
+//! The entry points: a streamed run, a run with all its samples, and the objective.
+
+use super::execute::{each_sample, solve_run};
+use super::sample::{sample_at, Sample};
+use super::spec::SimulationConfig;
+use super::summary::{EffortMeter, RunSummary};
+use crate::error::Result;
+use crate::ode::{self};
+use crate::vehicle::G;
+
+/// Run `config`, handing each output sample to `sink` as it is produced (nothing is kept in
+/// memory); the sink returns `false` to stop early.
+///
+/// ```
+/// use qvm_core::{simulate_with, SimulationConfig};
+/// let mut n = 0;
+/// let s = simulate_with(&SimulationConfig::default(), &mut |_| { n += 1; true }).unwrap();
+/// assert!(s.status.is_success());
+/// assert_eq!(n, 4001);
+/// ```
+pub fn simulate_with(
+    config: &SimulationConfig,
+    sink: &mut dyn FnMut(&Sample) -> bool,
+) -> Result<RunSummary> {
+    let config = config.clone().validated()?;
+    let car = config.model();
+    let mut peak = 0.0f64;
+    let mut effort = EffortMeter::default();
+    let (summary, _) = solve_run(
+        &config,
+        &car,
+        &mut each_sample(|t, x, mode, lagged| {
+            let s = sample_at(&car, t, x, mode, lagged);
+            peak = peak.max(s.body_displacement.abs());
+            effort.add(&s);
+            sink(&s)
+        }),
+    )?;
+    Ok(RunSummary {
+        actuator: Some(effort.finish()),
+        peak_body_displacement: peak,
+        ..summary
+    })
+}
+
+/// A run with all its samples.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Simulation {
+    /// The samples on the output grid (up to the failure time if the run failed).
+    pub samples: Vec<Sample>,
+    /// Statistics and status.
+    pub summary: RunSummary,
+}
+
+/// Run `config` and keep every sample.
+///
+/// ```
+/// use qvm_core::{simulate, SimulationConfig};
+/// let run = simulate(&SimulationConfig::default()).unwrap();
+/// assert!(run.summary.status.is_success());
+/// let peak = run.samples.iter().map(|s| s.body_displacement).fold(0.0, f64::max);
+/// assert!(peak > 0.05);
+/// ```
+pub fn simulate(config: &SimulationConfig) -> Result<Simulation> {
+    let mut samples = Vec::with_capacity(
+        ode::output_len(0.0, config.t_end, config.dt_out.max(1e-12)).min(1 << 24),
+    );
+    let summary = simulate_with(config, &mut |s| {
+        samples.push(*s);
+        true
+    })?;
+    Ok(Simulation { samples, summary })
+}
+
+/// The objective of Eq. (24) made precise (docs/model.md), as the time mean of
+/// `(z̈_s/g)^2 + α (z̈_u/g)^2` over the run, integrated alongside the solution. Returns the full
+/// summary so that a failed run can be told apart; its `objective` then covers the time reached.
+///
+/// ```
+/// use qvm_core::{objective, SimulationConfig, SystemKind};
+/// let cfg = SimulationConfig { system: SystemKind::Active, ..Default::default() };
+/// let f = objective(&cfg).unwrap().objective;
+/// assert!(f > 0.1 && f < 1.0);
+/// ```
+pub fn objective(config: &SimulationConfig) -> Result<RunSummary> {
+    let config = SimulationConfig {
+        dt_out: config.t_end,
+        ..config.clone()
+    }
+    .validated()?;
+    let car = config.model();
+    let mut peak = 0.0f64;
+    let (summary, _) = solve_run(
+        &config,
+        &car,
+        &mut each_sample(|_, x, _, _| {
+            peak = peak.max(x[0].abs());
+            true
+        }),
+    )?;
+    Ok(RunSummary {
+        peak_body_displacement: peak,
+        ..summary
+    })
+}
+
+/// Gravity as used by the objective, m/s^2.
+pub const GRAVITY: f64 = G;

@@ -1,0 +1,101 @@
+//! One validated description of a run: system, vehicle, gains, road, solver, actuator and
+//! outputs, with every default defined once.
+
+use crate::error::{
+    require_each, require_finite, require_non_negative, require_positive, QvmError, Result,
+};
+use crate::model::{Actuator, Gains, QuarterCar, SystemKind, TireContact};
+use crate::ode::SolverOptions;
+use crate::road::RoadInput;
+use crate::vehicle::Vehicle;
+
+/// Everything that defines one run. [`SimulationConfig::default`] is the paper's setting:
+/// passive non-linear system, `b_s = 841`, `b_u = 2512`, double bump, 0-4 s, 1 ms output,
+/// `rtol = 1e-6`, `atol = 1e-9`, `α = 5`.
+///
+/// ```
+/// use qvm_core::{SimulationConfig, SystemKind};
+/// let cfg = SimulationConfig { system: SystemKind::Active, ..Default::default() };
+/// assert!(cfg.validated().is_ok());
+/// let bad = SimulationConfig { t_end: 0.0, ..Default::default() };
+/// assert!(bad.validated().unwrap_err().to_string().contains("t_end"));
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimulationConfig {
+    /// The system form.
+    pub system: SystemKind,
+    /// The vehicle.
+    pub vehicle: Vehicle,
+    /// Skyhook gains (used by the active and semi-active systems).
+    pub gains: Gains,
+    /// The road.
+    pub road: RoadInput,
+    /// End time, s (the run starts at 0).
+    pub t_end: f64,
+    /// Output interval, s.
+    pub dt_out: f64,
+    /// Solver settings.
+    pub solver: SolverOptions,
+    /// Initial state `[z_s, z_u, ż_s, ż_u]` relative to static equilibrium on the road at
+    /// `t = 0` (a road that starts at height `h0` adds `h0` to both displacements).
+    pub y0: [f64; 4],
+    /// Weight `α` of the wheel acceleration in the objective (Eq. 24).
+    pub alpha: f64,
+    /// Bilateral (the paper's default) or unilateral tire contact.
+    pub tire_contact: TireContact,
+    /// Actuator limits, sampled control, semi-active low state.
+    pub actuator: Actuator,
+}
+
+impl Default for SimulationConfig {
+    fn default() -> Self {
+        SimulationConfig {
+            system: SystemKind::Passive,
+            vehicle: Vehicle::paper(),
+            gains: Gains::paper_best(),
+            road: RoadInput::double_bump(),
+            t_end: 4.0,
+            dt_out: 1e-3,
+            solver: SolverOptions::default(),
+            y0: [0.0; 4],
+            alpha: 5.0,
+            tire_contact: TireContact::Bilateral,
+            actuator: Actuator::default(),
+        }
+    }
+}
+
+impl SimulationConfig {
+    /// Check every field; the error names it.
+    pub fn validated(self) -> Result<Self> {
+        self.vehicle.validated()?;
+        Gains::new(self.gains.bs, self.gains.bu)?;
+        if !(self.t_end.is_finite() && self.t_end > 0.0) {
+            return Err(QvmError::invalid(
+                "t_end",
+                self.t_end,
+                "must be a finite number greater than 0",
+            ));
+        }
+        require_positive("dt_out", self.dt_out)?;
+        if self.dt_out > self.t_end {
+            return Err(QvmError::invalid(
+                "dt_out",
+                self.dt_out,
+                "must not exceed t_end",
+            ));
+        }
+        self.solver.validated()?;
+        require_each("y0", &self.y0, require_finite)?;
+        require_non_negative("alpha", self.alpha)?;
+        self.actuator.validated()?;
+        Ok(self)
+    }
+
+    pub(super) fn model(&self) -> QuarterCar<'_, RoadInput> {
+        QuarterCar::new(self.system, self.vehicle, self.gains, &self.road)
+            .with_alpha(self.alpha)
+            .with_tire_contact(self.tire_contact)
+            .with_actuator(self.actuator)
+    }
+}
