@@ -10,11 +10,10 @@ mod report;
 use args::{usage, ControlledArg, RoadArg, RoadArgs, SolverArgs, SystemArg, VehicleArgs};
 use clap::{Args, Parser, Subcommand};
 use output::{fmt_f64, CsvOut};
-use qvm_core::compare::{compare, Statistic};
-use qvm_core::optimize::{
-    optimize_gains, Bounds, HookeJeevesOptions, Iteration, ObjectiveKind, TABLE2_STARTS,
-};
-use qvm_core::verification::sine_verification;
+use qvm_core::optimize::{Bounds, HookeJeevesOptions, Iteration};
+use qvm_core::paper::comparison::{compare, Statistic};
+use qvm_core::paper::verification::sine_verification;
+use qvm_core::paper::{optimize_gains, ObjectiveKind, TABLE2_STARTS};
 use qvm_core::{objective, simulate_with, Gains, Sample, SimulationConfig, SystemKind};
 use std::process::ExitCode;
 
@@ -705,7 +704,7 @@ fn run_compare(a: CompareArgs) -> Result<(), CliError> {
 }
 
 fn run_comfort(a: ComfortArgs) -> Result<(), CliError> {
-    let weighting: qvm_core::comfort::Weighting = a
+    let weighting: qvm_core::analysis::comfort::Weighting = a
         .weighting
         .parse()
         .map_err(|e: qvm_core::QvmError| CliError::Usage(format!("invalid --weighting: {e}")))?;
@@ -725,7 +724,7 @@ fn run_comfort(a: ComfortArgs) -> Result<(), CliError> {
         .check_rate(1.0 / config.dt_out)
         .map_err(|e| usage(&e))?;
     // Inputs are valid from here on: what fails now is a run.
-    let rows = qvm_core::comfort::ride_comparison(&config, weighting)
+    let rows = qvm_core::analysis::comfort::ride_comparison(&config, weighting)
         .map_err(|e| CliError::Runtime(e.to_string()))?;
     let mut out = CsvOut::stdout();
     out.header(&[
@@ -773,11 +772,11 @@ fn run_frequency(a: FrequencyArgs) -> Result<(), CliError> {
     let f: Vec<f64> = (0..a.points)
         .map(|i| f_min * (f_max / f_min).powf(i as f64 / (a.points - 1) as f64))
         .collect();
-    let rows =
-        qvm_core::frequency::frequency_response(system, &vehicle, g, &f).map_err(|e| usage(&e))?;
+    let rows = qvm_core::analysis::frequency::frequency_response(system, &vehicle, g, &f)
+        .map_err(|e| usage(&e))?;
     for (name, m) in ["body bounce", "wheel hop"]
         .iter()
-        .zip(qvm_core::frequency::modes(system, &vehicle, g).map_err(|e| usage(&e))?)
+        .zip(qvm_core::analysis::frequency::modes(system, &vehicle, g).map_err(|e| usage(&e))?)
     {
         eprintln!(
             "{name}: natural frequency {:.4} Hz, damping ratio {:.4}",

@@ -3,8 +3,8 @@
 
 use crate::output::fmt_f64;
 use crate::CliError;
-use qvm_core::comfort::{ride_metrics, Weighting};
-use qvm_core::compare::{COMFORT_LIMIT, SAFETY_LIMIT_G};
+use qvm_core::analysis::comfort::{ride_metrics, Weighting};
+use qvm_core::paper::comparison::{COMFORT_LIMIT, SAFETY_LIMIT_G};
 use qvm_core::{simulate, Simulation, SimulationConfig, SystemKind};
 use std::fmt::Write as _;
 use std::path::Path;

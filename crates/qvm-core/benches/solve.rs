@@ -4,7 +4,8 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use qvm_core::batch::objective_grid;
-use qvm_core::optimize::{gain_objective, hooke_jeeves, Bounds, HookeJeevesOptions};
+use qvm_core::optimize::{hooke_jeeves, HookeJeevesOptions};
+use qvm_core::paper::gain_objective;
 use qvm_core::{objective, simulate, simulate_states, SimulationConfig, SystemKind};
 use std::hint::black_box;
 
@@ -46,7 +47,7 @@ fn optimisation(c: &mut Criterion) {
             hooke_jeeves(
                 &mut obj,
                 &[2500.0, 1400.0],
-                &Bounds::paper(),
+                &qvm_core::paper::gain_box(),
                 &HookeJeevesOptions::default(),
                 None,
             )

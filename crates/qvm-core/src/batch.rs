@@ -2,7 +2,7 @@
 //! results do not depend on the number of threads.
 
 use crate::error::{QvmError, Result};
-use crate::optimize::gain_objective;
+use crate::paper::gain_objective;
 use crate::run::{simulate, Simulation, SimulationConfig};
 use rayon::prelude::*;
 

@@ -30,19 +30,17 @@
 //! assert!(run.summary.slides >= 1);
 //! ```
 
+pub mod analysis;
 pub mod batch;
-pub mod comfort;
-pub mod compare;
 pub mod error;
-pub mod frequency;
 pub mod model;
 pub mod ode;
 pub mod optimize;
+pub mod paper;
 pub mod road;
 pub mod run;
 
 pub mod vehicle;
-pub mod verification;
 
 pub use error::{QvmError, Result};
 pub use model::{Actuator, DeviceState, Gains, Mode, SystemKind, TireContact};

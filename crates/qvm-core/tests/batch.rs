@@ -1,7 +1,7 @@
 //! Parallel evaluation gives the one-at-a-time results, whatever the thread count.
 
 use qvm_core::batch::{objective_grid, simulate_many};
-use qvm_core::optimize::gain_objective;
+use qvm_core::paper::gain_objective;
 use qvm_core::{simulate, Gains, SimulationConfig, SystemKind};
 
 #[test]

@@ -2,7 +2,7 @@
 
 use approx::assert_relative_eq;
 use nalgebra::Complex;
-use qvm_core::frequency::{frequency_response, modes};
+use qvm_core::analysis::frequency::{frequency_response, modes};
 use qvm_core::road::Sine;
 use qvm_core::{simulate, Gains, RoadInput, SimulationConfig, SolverOptions, SystemKind, Vehicle};
 use std::f64::consts::PI;

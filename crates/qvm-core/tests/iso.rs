@@ -1,7 +1,7 @@
 //! ISO 8608 roads and ISO 2631-1 weighting: closed forms, determinism, validation.
 
 use approx::assert_relative_eq;
-use qvm_core::comfort::{assess, comfort_band, metrics, vdv, Weighting};
+use qvm_core::analysis::comfort::{assess, comfort_band, metrics, vdv, Weighting};
 use qvm_core::road::Road;
 use qvm_core::road::{DistanceProfile, Iso8608, RoadClass, Travel, N0};
 use qvm_core::{simulate, RoadInput, SimulationConfig, SolverOptions, SystemKind, Vehicle};

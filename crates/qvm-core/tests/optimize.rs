@@ -1,9 +1,8 @@
 //! Hooke-Jeeves on functions with known minima, caps, NaN handling, and the Table 2 protocol.
 
 use approx::assert_relative_eq;
-use qvm_core::optimize::{
-    gain_objective, hooke_jeeves, table2, Bounds, HookeJeevesOptions, StopReason, TABLE2_STARTS,
-};
+use qvm_core::optimize::{hooke_jeeves, Bounds, HookeJeevesOptions, StopReason};
+use qvm_core::paper::{gain_objective, table2, TABLE2_STARTS};
 use qvm_core::{SimulationConfig, SystemKind};
 
 fn tight() -> HookeJeevesOptions {
@@ -158,7 +157,7 @@ fn table2_protocol_on_the_active_system() {
     let rows = table2(
         &cfg,
         &TABLE2_STARTS,
-        &Bounds::paper(),
+        &qvm_core::paper::gain_box(),
         &HookeJeevesOptions::default(),
         None,
     )
@@ -167,13 +166,13 @@ fn table2_protocol_on_the_active_system() {
     let f = gain_objective(&cfg);
     for row in &rows {
         let r = &row.result;
-        assert!(Bounds::paper().contains(&r.x));
+        assert!(qvm_core::paper::gain_box().contains(&r.x));
         assert!(r.f <= f(&row.start));
         // The reported value is the objective at the reported point.
         assert_relative_eq!(r.f, f(&r.x), max_relative = 1e-12);
         // A local optimum: no better point one small step away inside the box.
         for (dx, dy) in [(5.0, 0.0), (-5.0, 0.0), (0.0, 5.0), (0.0, -5.0)] {
-            let p = Bounds::paper().project(&[r.x[0] + dx, r.x[1] + dy]);
+            let p = qvm_core::paper::gain_box().project(&[r.x[0] + dx, r.x[1] + dy]);
             assert!(f(&p) >= r.f - 1e-6, "better point {p:?}");
         }
     }
@@ -182,7 +181,7 @@ fn table2_protocol_on_the_active_system() {
     assert!(table2(
         &passive,
         &TABLE2_STARTS,
-        &Bounds::paper(),
+        &qvm_core::paper::gain_box(),
         &HookeJeevesOptions::default(),
         None
     )

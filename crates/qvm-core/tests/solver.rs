@@ -3,8 +3,8 @@
 use approx::assert_relative_eq;
 use nalgebra::SVector;
 use qvm_core::ode::{solve, NoGuard, OdeSystem, SolverOptions, StepController};
+use qvm_core::paper::verification::{sine_verification, SineResponse};
 use qvm_core::road::Sine;
-use qvm_core::verification::{sine_verification, SineResponse};
 use qvm_core::{simulate, SimulationConfig, SolverStatus, SystemKind, Vehicle};
 
 #[test]

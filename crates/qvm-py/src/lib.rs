@@ -10,15 +10,14 @@ use pyo3::intern;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use pyo3::{PyClass, PyClassInitializer};
+use qvm_core::analysis::comfort::Weighting;
 use qvm_core::batch::objective_grid;
-use qvm_core::comfort::Weighting;
-use qvm_core::compare::{compare, Statistic};
-use qvm_core::optimize::{
-    gain_objective_kind, hooke_jeeves, Bounds, HookeJeevesOptions, ObjectiveKind, TABLE2_STARTS,
-};
+use qvm_core::optimize::{hooke_jeeves, Bounds, HookeJeevesOptions};
+use qvm_core::paper::comparison::{compare, Statistic};
+use qvm_core::paper::verification::sine_verification;
+use qvm_core::paper::{gain_objective_kind, ObjectiveKind, TABLE2_STARTS};
 use qvm_core::road::{BumpSequence, CosineBump, Road, RoadInput, Sine};
 use qvm_core::road::{DistanceProfile, Iso8608, RoadClass};
-use qvm_core::verification::sine_verification;
 use qvm_core::{
     objective, simulate_states, Gains, ModeRecord, QvmError, Sample, SimulationConfig,
     SolverOptions, StateRun, StepController, SystemKind, Vehicle,
@@ -365,7 +364,7 @@ fn ride_metrics<'py>(
     weighting: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
     let w = weighting_of(weighting)?;
-    let m = qvm_core::comfort::ride_metrics_of(
+    let m = qvm_core::analysis::comfort::ride_metrics_of(
         &body_acceleration,
         &tire_force,
         &suspension_travel,
@@ -818,10 +817,13 @@ fn frequency_response<'py>(
     let kind: SystemKind = system.parse().map_err(value_error)?;
     let v = vehicle.map_or_else(Vehicle::paper, |v| v.inner);
     let g = Gains { bs, bu };
-    let rows = qvm_core::frequency::frequency_response(kind, &v, g, &f).map_err(value_error)?;
+    let rows =
+        qvm_core::analysis::frequency::frequency_response(kind, &v, g, &f).map_err(value_error)?;
     let d = PyDict::new(py);
     d.set_item("f", f.clone().into_pyarray(py))?;
-    let col = |get: fn(&qvm_core::frequency::FrequencyPoint) -> qvm_core::frequency::Complex64| {
+    let col = |get: fn(
+        &qvm_core::analysis::frequency::FrequencyPoint,
+    ) -> qvm_core::analysis::frequency::Complex64| {
         // nalgebra and numpy share num-complex: the values cross as complex128.
         rows.iter().map(get).collect::<Vec<numpy::Complex64>>()
     };
@@ -838,7 +840,7 @@ fn frequency_response<'py>(
         col(|p| p.suspension_travel).into_pyarray(py),
     )?;
     d.set_item("tire_force", col(|p| p.tire_force).into_pyarray(py))?;
-    let modes = qvm_core::frequency::modes(kind, &v, g).map_err(value_error)?;
+    let modes = qvm_core::analysis::frequency::modes(kind, &v, g).map_err(value_error)?;
     let m: Vec<(f64, f64)> = modes
         .iter()
         .map(|m| (m.natural_frequency, m.damping_ratio))

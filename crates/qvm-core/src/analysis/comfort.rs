@@ -20,7 +20,7 @@ use std::f64::consts::PI;
 /// The frequency weightings of ISO 2631-1.
 ///
 /// ```
-/// use qvm_core::comfort::Weighting;
+/// use qvm_core::analysis::comfort::Weighting;
 /// assert!((Weighting::Wk.gain(6.3) - 1.054).abs() < 0.01);
 /// assert_eq!("wd".parse::<Weighting>().unwrap(), Weighting::Wd);
 /// ```
@@ -124,7 +124,7 @@ impl Weighting {
     /// sections are valid; the error names `fs` and the largest usable `dt_out`.
     ///
     /// ```
-    /// use qvm_core::comfort::Weighting;
+    /// use qvm_core::analysis::comfort::Weighting;
     /// assert!(Weighting::Wk.check_rate(1000.0).is_ok());
     /// assert!(Weighting::Wk.check_rate(100.0).is_err());
     /// ```
@@ -149,7 +149,7 @@ impl Weighting {
     /// The weighting applied causally to `signal` sampled at `fs` Hz.
     ///
     /// ```
-    /// use qvm_core::comfort::Weighting;
+    /// use qvm_core::analysis::comfort::Weighting;
     /// let fs = 1000.0;
     /// let x: Vec<f64> = (0..20000).map(|i| (2.0 * std::f64::consts::PI * 6.3 * i as f64 / fs).sin()).collect();
     /// let y = Weighting::Wk.filter(&x, fs).unwrap();
@@ -225,8 +225,8 @@ pub struct ComfortMetrics {
 /// an `a_w` in an overlap gets both names.
 ///
 /// ```
-/// assert_eq!(qvm_core::comfort::comfort_band(0.2), "not uncomfortable");
-/// assert_eq!(qvm_core::comfort::comfort_band(0.9), "fairly uncomfortable / uncomfortable");
+/// assert_eq!(qvm_core::analysis::comfort::comfort_band(0.2), "not uncomfortable");
+/// assert_eq!(qvm_core::analysis::comfort::comfort_band(0.9), "fairly uncomfortable / uncomfortable");
 /// ```
 pub fn comfort_band(a_w: f64) -> &'static str {
     match a_w {
@@ -249,7 +249,7 @@ pub fn comfort_band(a_w: f64) -> &'static str {
 /// // A sine of amplitude 2 over 10 s: VDV = 2 (3 * 10 / 8)^(1/4).
 /// let fs = 1000.0;
 /// let x: Vec<f64> = (0..10_000).map(|i| 2.0 * (2.0 * std::f64::consts::PI * i as f64 / fs).sin()).collect();
-/// assert!((qvm_core::comfort::vdv(&x, fs) - 2.0 * (30.0f64 / 8.0).powf(0.25)).abs() < 1e-9);
+/// assert!((qvm_core::analysis::comfort::vdv(&x, fs) - 2.0 * (30.0f64 / 8.0).powf(0.25)).abs() < 1e-9);
 /// ```
 pub fn vdv(x: &[f64], fs: f64) -> f64 {
     (x.iter().map(|v| v.powi(4)).sum::<f64>() / fs).powf(0.25)

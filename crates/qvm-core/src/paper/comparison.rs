@@ -156,7 +156,7 @@ fn window_stat(samples: &[Sample], w: (f64, f64), last: bool, sig: Signal, stat:
 /// an error naming the system and the solver's message.
 ///
 /// ```
-/// use qvm_core::{compare::compare, SimulationConfig};
+/// use qvm_core::{paper::comparison::compare, SimulationConfig};
 /// let c = compare(&SimulationConfig::default()).unwrap();
 /// assert_eq!(c.windows.len(), 2);
 /// assert_eq!(c.rows.len(), 2 * 4 * 2);

@@ -13,7 +13,7 @@ use nalgebra::{Matrix4, SMatrix, SVector};
 /// The exact response of a linear quarter car to a sine road.
 ///
 /// ```
-/// use qvm_core::verification::SineResponse;
+/// use qvm_core::paper::verification::SineResponse;
 /// use qvm_core::{road::Sine, SystemKind, Vehicle};
 /// let exact = SineResponse::new(SystemKind::PassiveLinear, &Vehicle::paper(), Sine::paper(), [0.0; 4]).unwrap();
 /// let x0 = exact.state(0.0);
@@ -100,7 +100,7 @@ pub struct VerificationRow {
 /// from rest over 0-10 s (10 ms output), against the closed form, at each `rtol`.
 ///
 /// ```
-/// let rows = qvm_core::verification::sine_verification(&qvm_core::Vehicle::paper(), &[1e-5, 1e-8]).unwrap();
+/// let rows = qvm_core::paper::verification::sine_verification(&qvm_core::Vehicle::paper(), &[1e-5, 1e-8]).unwrap();
 /// assert!(rows[1].max_abs_error_body < rows[0].max_abs_error_body);
 /// ```
 pub fn sine_verification(vehicle: &Vehicle, rtols: &[f64]) -> Result<Vec<VerificationRow>> {

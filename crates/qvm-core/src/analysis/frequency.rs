@@ -66,7 +66,7 @@ fn system_matrices(
 /// parts `k_s1`, `k_t1` of the spring and tire).
 ///
 /// ```
-/// use qvm_core::{frequency::frequency_response, Gains, SystemKind, Vehicle};
+/// use qvm_core::{analysis::frequency::frequency_response, Gains, SystemKind, Vehicle};
 /// let r = frequency_response(SystemKind::PassiveLinear, &Vehicle::paper(), Gains::paper_best(), &[0.01, 1.0]).unwrap();
 /// assert!((r[0].body_displacement.norm() - 1.0).abs() < 1e-3); // the body follows a slow road
 /// ```
@@ -103,7 +103,7 @@ pub fn frequency_response(
 /// The two modes (body bounce first, then wheel hop), from the eigenvalues of `A`.
 ///
 /// ```
-/// use qvm_core::{frequency::modes, Gains, SystemKind, Vehicle};
+/// use qvm_core::{analysis::frequency::modes, Gains, SystemKind, Vehicle};
 /// let m = modes(SystemKind::PassiveLinear, &Vehicle::paper(), Gains::paper_best()).unwrap();
 /// assert!(m[0].natural_frequency < m[1].natural_frequency);
 /// ```

@@ -1,4 +1,4 @@
-//! Hooke-Jeeves pattern search with box bounds, and the paper's Table 2 protocol.
+//! Hooke-Jeeves pattern search with box bounds.
 //!
 //! From a base point `x_k`, an *exploratory move* tries `x_i ± step_i` along each coordinate in
 //! turn and keeps every improvement. If the exploration improves on the base, the result becomes
@@ -10,8 +10,6 @@
 //! finite one and is never accepted.
 
 use crate::error::{require_each, require_positive, QvmError, Result};
-use crate::run::{objective, SimulationConfig};
-use crate::{Gains, SystemKind};
 
 /// Settings of [`hooke_jeeves`].
 ///
@@ -165,14 +163,6 @@ impl Bounds {
             }
         }
         Ok(Bounds { lower, upper })
-    }
-
-    /// The paper's bounds (Eq. 25): `0 <= b_s <= 5000`, `0 <= b_u <= 2800` N s/m.
-    pub fn paper() -> Self {
-        Bounds {
-            lower: vec![0.0, 0.0],
-            upper: vec![5000.0, 2800.0],
-        }
     }
 
     /// Number of variables.
@@ -450,168 +440,4 @@ pub fn hooke_jeeves(
         stop,
         history,
     })
-}
-
-/// What the gain optimisation minimises.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ObjectiveKind {
-    /// The paper's objective (Eq. 24 made precise): mean of `(z̈_s/g)^2 + α (z̈_u/g)^2`.
-    Bump,
-    /// ISO 2631-1 comfort: the Wk-weighted RMS body acceleration `a_w` (m/s^2), plus the
-    /// penalty `100 max(0, r - 1/3)^2` on the RMS dynamic tire load over the static load `r`
-    /// (road holding: keeping `r <= 1/3` makes lift-off a three-sigma event). Needs an output
-    /// interval of at most 4 ms (the Wk band limit of 100 Hz).
-    Weighted,
-}
-
-impl std::str::FromStr for ObjectiveKind {
-    type Err = QvmError;
-    fn from_str(s: &str) -> Result<Self> {
-        match s {
-            "bump" => Ok(ObjectiveKind::Bump),
-            "weighted" => Ok(ObjectiveKind::Weighted),
-            _ => Err(QvmError::UnknownName {
-                kind: "objective".into(),
-                name: s.into(),
-                expected: "bump, weighted".into(),
-            }),
-        }
-    }
-}
-
-/// The weighted objective of [`ObjectiveKind::Weighted`] for one configuration.
-pub fn weighted_objective(config: &SimulationConfig) -> Result<(f64, crate::comfort::RideMetrics)> {
-    let run = crate::simulate(config)?;
-    let m = crate::comfort::ride_metrics(
-        &run,
-        config.dt_out,
-        config.vehicle.static_tire_load(),
-        crate::comfort::Weighting::Wk,
-    )?;
-    if !run.summary.status.is_success() {
-        return Ok((f64::NAN, m));
-    }
-    let excess = (m.dynamic_load_ratio - 1.0 / 3.0).max(0.0);
-    Ok((m.comfort.a_w + 100.0 * excess * excess, m))
-}
-
-/// The objective of `kind` as a function of `(b_s, b_u)`; a failed run is non-finite.
-pub fn gain_objective_kind(
-    config: &SimulationConfig,
-    kind: ObjectiveKind,
-) -> impl Fn(&[f64]) -> f64 + '_ {
-    let bump = gain_objective(config);
-    move |x: &[f64]| match kind {
-        ObjectiveKind::Bump => bump(x),
-        ObjectiveKind::Weighted => {
-            let cfg = SimulationConfig {
-                gains: Gains { bs: x[0], bu: x[1] },
-                ..config.clone()
-            };
-            weighted_objective(&cfg).map_or(f64::NAN, |(f, _)| f)
-        }
-    }
-}
-
-/// The skyhook-gain objective `f(b_s, b_u)` of `config` (its system, road, vehicle, `α`): a run
-/// that fails counts as non-finite, so the search never accepts it.
-///
-/// ```
-/// use qvm_core::{optimize::gain_objective, SimulationConfig, SystemKind};
-/// let cfg = SimulationConfig { system: SystemKind::Active, ..Default::default() };
-/// let f = gain_objective(&cfg);
-/// assert!(f(&[841.0, 2512.0]) < f(&[0.0, 0.0]));
-/// ```
-pub fn gain_objective(config: &SimulationConfig) -> impl Fn(&[f64]) -> f64 + '_ {
-    move |x: &[f64]| {
-        let cfg = SimulationConfig {
-            gains: Gains { bs: x[0], bu: x[1] },
-            ..config.clone()
-        };
-        match objective(&cfg) {
-            Ok(s) if s.status.is_success() => s.objective,
-            _ => f64::NAN,
-        }
-    }
-}
-
-/// The three starts of Table 2: (0, 0), (2500, 1400), (5000, 2800).
-pub const TABLE2_STARTS: [[f64; 2]; 3] = [[0.0, 0.0], [2500.0, 1400.0], [5000.0, 2800.0]];
-
-/// Progress callback of [`table2`]: `(start index, base point)`.
-pub type StartObserver<'a> = dyn FnMut(usize, &Iteration) + 'a;
-
-/// One row of the Table 2 protocol.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Table2Row {
-    /// The start `(b_s*, b_u*)`.
-    pub start: [f64; 2],
-    /// The search outcome.
-    pub result: OptimResult,
-}
-
-/// Optimise `(b_s, b_u)` of `config.system` (active or semi-active) from each start over
-/// `bounds`. `observer(start_index, iteration)` sees the progress.
-///
-/// ```no_run
-/// use qvm_core::optimize::{table2, Bounds, HookeJeevesOptions, TABLE2_STARTS};
-/// use qvm_core::{SimulationConfig, SystemKind};
-/// let cfg = SimulationConfig { system: SystemKind::Active, ..Default::default() };
-/// let rows = table2(&cfg, &TABLE2_STARTS, &Bounds::paper(), &HookeJeevesOptions::default(), None).unwrap();
-/// assert_eq!(rows.len(), 3);
-/// ```
-pub fn table2(
-    config: &SimulationConfig,
-    starts: &[[f64; 2]],
-    bounds: &Bounds,
-    opts: &HookeJeevesOptions,
-    observer: Option<&mut StartObserver<'_>>,
-) -> Result<Vec<Table2Row>> {
-    optimize_gains(config, ObjectiveKind::Bump, starts, bounds, opts, observer)
-}
-
-/// [`table2`] for any [`ObjectiveKind`].
-pub fn optimize_gains(
-    config: &SimulationConfig,
-    kind: ObjectiveKind,
-    starts: &[[f64; 2]],
-    bounds: &Bounds,
-    opts: &HookeJeevesOptions,
-    mut observer: Option<&mut StartObserver<'_>>,
-) -> Result<Vec<Table2Row>> {
-    if !matches!(config.system, SystemKind::Active | SystemKind::SemiActive) {
-        return Err(QvmError::Inconsistent {
-            field: "system".into(),
-            reason: format!(
-                "the gains of {} are not optimised; use active or semi-active",
-                config.system
-            ),
-        });
-    }
-    if bounds.len() != 2 {
-        return Err(QvmError::Inconsistent {
-            field: "bounds".into(),
-            reason: "need two variables (b_s, b_u)".into(),
-        });
-    }
-    let config = config.clone().validated()?;
-    if kind == ObjectiveKind::Weighted {
-        crate::comfort::Weighting::Wk.check_rate(1.0 / config.dt_out)?;
-    }
-    let f = gain_objective_kind(&config, kind);
-    let mut rows = Vec::with_capacity(starts.len());
-    for (i, start) in starts.iter().enumerate() {
-        let mut obj = |x: &[f64]| f(x);
-        let mut per_start = |it: &Iteration| {
-            if let Some(o) = observer.as_deref_mut() {
-                o(i, it);
-            }
-        };
-        let result = hooke_jeeves(&mut obj, start, bounds, opts, Some(&mut per_start))?;
-        rows.push(Table2Row {
-            start: *start,
-            result,
-        });
-    }
-    Ok(rows)
 }

@@ -1,0 +1,10 @@
+//! The paper's protocols: the objective (Eq. 24), Table 2, the section 6 comparison and the
+//! section 3 verification.
+
+pub mod comparison;
+mod objective;
+mod table2;
+pub mod verification;
+
+pub use objective::{gain_objective, gain_objective_kind, weighted_objective, ObjectiveKind};
+pub use table2::{gain_box, optimize_gains, table2, StartObserver, Table2Row, TABLE2_STARTS};

@@ -1,0 +1,107 @@
+//! The paper's Table 2 protocol: Hooke-Jeeves on the skyhook gains from three starts, in the box
+//! of Eq. (25).
+
+use super::objective::{gain_objective_kind, ObjectiveKind};
+use crate::analysis::comfort::Weighting;
+use crate::error::{QvmError, Result};
+use crate::model::SKYHOOK_PARAMETERS;
+use crate::optimize::{hooke_jeeves, Bounds, HookeJeevesOptions, Iteration, OptimResult};
+use crate::run::SimulationConfig;
+use crate::SystemKind;
+
+/// The box of Eq. (25), from the skyhook's parameter bounds: `0 <= b_s <= 5000`,
+/// `0 <= b_u <= 2800` N s/m.
+///
+/// ```
+/// let b = qvm_core::paper::gain_box();
+/// assert_eq!((b.lower(), b.upper()), (&[0.0, 0.0][..], &[5000.0, 2800.0][..]));
+/// ```
+pub fn gain_box() -> Bounds {
+    Bounds::new(
+        SKYHOOK_PARAMETERS.iter().map(|p| p.lower).collect(),
+        SKYHOOK_PARAMETERS.iter().map(|p| p.upper).collect(),
+    )
+    .expect("the skyhook's bounds are a valid box")
+}
+
+/// The three starts of Table 2: (0, 0), (2500, 1400), (5000, 2800).
+pub const TABLE2_STARTS: [[f64; 2]; 3] = [[0.0, 0.0], [2500.0, 1400.0], [5000.0, 2800.0]];
+
+/// Progress callback of [`table2`]: `(start index, base point)`.
+pub type StartObserver<'a> = dyn FnMut(usize, &Iteration) + 'a;
+
+/// One row of the Table 2 protocol.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Table2Row {
+    /// The start `(b_s*, b_u*)`.
+    pub start: [f64; 2],
+    /// The search outcome.
+    pub result: OptimResult,
+}
+
+/// Optimise `(b_s, b_u)` of `config.system` (active or semi-active) from each start over
+/// `bounds`. `observer(start_index, iteration)` sees the progress.
+///
+/// ```no_run
+/// use qvm_core::optimize::HookeJeevesOptions;
+/// use qvm_core::paper::{gain_box, table2, TABLE2_STARTS};
+/// use qvm_core::{SimulationConfig, SystemKind};
+/// let cfg = SimulationConfig { system: SystemKind::Active, ..Default::default() };
+/// let rows = table2(&cfg, &TABLE2_STARTS, &gain_box(), &HookeJeevesOptions::default(), None).unwrap();
+/// assert_eq!(rows.len(), 3);
+/// ```
+pub fn table2(
+    config: &SimulationConfig,
+    starts: &[[f64; 2]],
+    bounds: &Bounds,
+    opts: &HookeJeevesOptions,
+    observer: Option<&mut StartObserver<'_>>,
+) -> Result<Vec<Table2Row>> {
+    optimize_gains(config, ObjectiveKind::Bump, starts, bounds, opts, observer)
+}
+
+/// [`table2`] for any [`ObjectiveKind`].
+pub fn optimize_gains(
+    config: &SimulationConfig,
+    kind: ObjectiveKind,
+    starts: &[[f64; 2]],
+    bounds: &Bounds,
+    opts: &HookeJeevesOptions,
+    mut observer: Option<&mut StartObserver<'_>>,
+) -> Result<Vec<Table2Row>> {
+    if !matches!(config.system, SystemKind::Active | SystemKind::SemiActive) {
+        return Err(QvmError::Inconsistent {
+            field: "system".into(),
+            reason: format!(
+                "the gains of {} are not optimised; use active or semi-active",
+                config.system
+            ),
+        });
+    }
+    if bounds.len() != 2 {
+        return Err(QvmError::Inconsistent {
+            field: "bounds".into(),
+            reason: "need two variables (b_s, b_u)".into(),
+        });
+    }
+    let config = config.clone().validated()?;
+    if kind == ObjectiveKind::Weighted {
+        Weighting::Wk.check_rate(1.0 / config.dt_out)?;
+    }
+    let f = gain_objective_kind(&config, kind);
+    let mut rows = Vec::with_capacity(starts.len());
+    for (i, start) in starts.iter().enumerate() {
+        let mut obj = |x: &[f64]| f(x);
+        let mut per_start = |it: &Iteration| {
+            if let Some(o) = observer.as_deref_mut() {
+                o(i, it);
+            }
+        };
+        let result = hooke_jeeves(&mut obj, start, bounds, opts, Some(&mut per_start))?;
+        rows.push(Table2Row {
+            start: *start,
+            result,
+        });
+    }
+    Ok(rows)
+}
