@@ -558,25 +558,9 @@ def comfort(result: SimulationResult, weighting: str = "Wk") -> Dict[str, Any]:
     >>> 0.1 < m["a_w"] < 3.0
     True
     """
-    t = np.asarray(result.t)
-    if t.size < 3:
-        raise ValueError("result has too few samples for comfort metrics")
-    dt = float(t[1] - t[0])
-    n = t.size
-    # The last sample may sit at t_end off the grid: leave it out.
-    if not np.isclose(t[-1] - t[-2], dt, rtol=1e-6, atol=0.0):
-        n -= 1
-    if not np.allclose(np.diff(t[:n]), dt, rtol=1e-6, atol=0.0):
-        raise ValueError("result must be sampled on a uniform grid")
-    static = float(np.mean(result.contact_force[:n] + result.tire_force[:n]))
-    return _core.ride_metrics(
-        result.body_acceleration[:n].tolist(),
-        result.tire_force[:n].tolist(),
-        result.suspension_travel[:n].tolist(),
-        dt,
-        static,
-        weighting,
-    )
+    if not isinstance(result, SimulationResult):
+        raise TypeError(f"result must be a SimulationResult, got {type(result).__name__}")
+    return result._d["record"].ride_metrics(result.t, result.y, weighting)
 
 
 def weighting_gain(weighting: str, f) -> np.ndarray:

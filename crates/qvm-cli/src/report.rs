@@ -322,7 +322,7 @@ pub fn write_report(
     let _ = writeln!(md, "## ISO 8608 road, ISO 2631-1 comfort\n");
     md.push_str("| system | a_w (Wk), m/s² | VDV, m/s^1.75 | MTVV, m/s² | comfort band | RMS dynamic tire load / static | max suspension travel, m |\n|---|---|---|---|---|---|---|\n");
     for (system, r) in SYSTEMS.iter().zip(&iso_runs) {
-        let m = ride_metrics(r, iso.dt_out, static_load, Weighting::Wk)
+        let m = ride_metrics(&r.samples, static_load, Weighting::Wk)
             .map_err(|e| crate::args::usage(&e))?;
         let _ = writeln!(
             md,

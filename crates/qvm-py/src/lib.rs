@@ -351,40 +351,6 @@ fn weight<'py>(
     Ok(w.filter(&signal, fs).map_err(value_error)?.into_pyarray(py))
 }
 
-/// Comfort and road-holding metrics of sampled signals (a dict).
-#[pyfunction]
-#[allow(clippy::too_many_arguments)]
-fn ride_metrics<'py>(
-    py: Python<'py>,
-    body_acceleration: Vec<f64>,
-    tire_force: Vec<f64>,
-    suspension_travel: Vec<f64>,
-    dt: f64,
-    static_load: f64,
-    weighting: &str,
-) -> PyResult<Bound<'py, PyDict>> {
-    let w = weighting_of(weighting)?;
-    let m = qvm_core::analysis::comfort::ride_metrics_of(
-        &body_acceleration,
-        &tire_force,
-        &suspension_travel,
-        dt,
-        static_load,
-        w,
-    )
-    .map_err(value_error)?;
-    let d = PyDict::new(py);
-    d.set_item("a_w", m.comfort.a_w)?;
-    d.set_item("vdv", m.comfort.vdv)?;
-    d.set_item("mtvv", m.comfort.mtvv)?;
-    d.set_item("crest_factor", m.comfort.crest_factor)?;
-    d.set_item("comfort_band", m.comfort.band)?;
-    d.set_item("rms_dynamic_tire_load", m.rms_dynamic_tire_load)?;
-    d.set_item("dynamic_load_ratio", m.dynamic_load_ratio)?;
-    d.set_item("max_suspension_travel", m.max_suspension_travel)?;
-    Ok(d)
-}
-
 /// A flat road.
 #[pyclass(name = "Flat", module = "qvm_rs", extends = PyRoad, frozen)]
 struct PyFlat;
@@ -536,6 +502,36 @@ impl PyModeRecord {
         act.set_item("dissipated", effort.dissipated)?;
         act.set_item("injected", effort.injected)?;
         d.set_item("actuator", act)?;
+        Ok(d)
+    }
+
+    /// ISO 2631-1 ride comfort and road holding of the run from its times `t` and states `y`
+    /// (the same numbers as `qvm-cli comfort` from the same run).
+    fn ride_metrics<'py>(
+        &self,
+        py: Python<'py>,
+        t: PyReadonlyArray1<'py, f64>,
+        y: PyReadonlyArray2<'py, f64>,
+        weighting: &str,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let w = weighting_of(weighting)?;
+        let m = qvm_core::analysis::comfort::ride_metrics_of_states(
+            &self.config,
+            &self.record,
+            t.as_slice()?,
+            y.as_slice()?,
+            w,
+        )
+        .map_err(value_error)?;
+        let d = PyDict::new(py);
+        d.set_item("a_w", m.comfort.a_w)?;
+        d.set_item("vdv", m.comfort.vdv)?;
+        d.set_item("mtvv", m.comfort.mtvv)?;
+        d.set_item("crest_factor", m.comfort.crest_factor)?;
+        d.set_item("comfort_band", m.comfort.band)?;
+        d.set_item("rms_dynamic_tire_load", m.rms_dynamic_tire_load)?;
+        d.set_item("dynamic_load_ratio", m.dynamic_load_ratio)?;
+        d.set_item("max_suspension_travel", m.max_suspension_travel)?;
         Ok(d)
     }
 }
@@ -863,7 +859,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(iso8608_class_limits, m)?)?;
     m.add_function(wrap_pyfunction!(weighting_gain, m)?)?;
     m.add_function(wrap_pyfunction!(weight, m)?)?;
-    m.add_function(wrap_pyfunction!(ride_metrics, m)?)?;
     m.add_function(wrap_pyfunction!(frequency_response, m)?)?;
     m.add_class::<PyConfig>()?;
     m.add_class::<PyModeRecord>()?;

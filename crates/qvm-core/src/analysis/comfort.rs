@@ -304,44 +304,100 @@ pub struct RideMetrics {
     pub max_suspension_travel: f64,
 }
 
-/// Ride metrics of a run sampled every `dt_out` seconds, the body acceleration weighted by
+/// The samples of an output grid `t` that lie on its uniform spacing, and that spacing: all of
+/// them, or all but a last sample that a run's end time put off the grid (a filter that assumes
+/// one sampling rate must not take it).
+///
+/// ```
+/// use qvm_core::analysis::comfort::uniform_samples;
+/// assert_eq!(uniform_samples(&[0.0, 0.5, 1.0, 1.25]).unwrap(), (3, 0.5));
+/// assert_eq!(uniform_samples(&[0.0, 0.5, 1.0, 1.5]).unwrap(), (4, 0.5));
+/// assert!(uniform_samples(&[0.0, 0.5, 0.7, 1.2]).is_err());
+/// ```
+pub fn uniform_samples(t: &[f64]) -> Result<(usize, f64)> {
+    if t.len() < 3 {
+        return Err(QvmError::Inconsistent {
+            field: "t".into(),
+            reason: format!(
+                "{} samples are too few for comfort metrics (need 3)",
+                t.len()
+            ),
+        });
+    }
+    let dt = t[1] - t[0];
+    let close = |d: f64| (d - dt).abs() <= 1e-6 * dt.abs();
+    let mut n = t.len();
+    if !close(t[n - 1] - t[n - 2]) {
+        n -= 1;
+    }
+    if !(dt > 0.0 && t[..n].windows(2).all(|w| close(w[1] - w[0]))) {
+        return Err(QvmError::Inconsistent {
+            field: "t".into(),
+            reason: "the samples must lie on a uniform grid".into(),
+        });
+    }
+    Ok((n, dt))
+}
+
+/// Ride metrics of a run's samples on its output grid, the body acceleration weighted by
 /// `weighting`.
 pub fn ride_metrics(
-    run: &crate::Simulation,
-    dt_out: f64,
+    samples: &[crate::Sample],
     static_load: f64,
     weighting: Weighting,
 ) -> Result<RideMetrics> {
-    let column = |f: fn(&crate::Sample) -> f64| run.samples.iter().map(f).collect::<Vec<f64>>();
+    let column = |f: fn(&crate::Sample) -> f64| samples.iter().map(f).collect::<Vec<f64>>();
     ride_metrics_of(
+        &column(|s| s.t),
         &column(|s| s.body_acceleration),
         &column(|s| s.tire_force),
         &column(|s| s.suspension_travel),
-        dt_out,
         static_load,
         weighting,
     )
 }
 
-/// [`ride_metrics`] from the signals themselves (equal lengths, sampled every `dt_out`).
+/// [`ride_metrics`] of a run kept as its times and states with its mode record (see
+/// [`crate::StateRun`]): the same numbers, from the same samples.
+pub fn ride_metrics_of_states(
+    config: &crate::SimulationConfig,
+    record: &crate::ModeRecord,
+    t: &[f64],
+    states: &[f64],
+    weighting: Weighting,
+) -> Result<RideMetrics> {
+    let mut samples = Vec::with_capacity(t.len());
+    record.derive(config, t, states, |s| samples.push(*s))?;
+    ride_metrics(&samples, config.vehicle.static_tire_load(), weighting)
+}
+
+/// [`ride_metrics`] from the signals themselves, sampled at the times `t` (equal lengths; see
+/// [`uniform_samples`] for which samples count).
 pub fn ride_metrics_of(
+    t: &[f64],
     body_acceleration: &[f64],
     tire_force: &[f64],
     suspension_travel: &[f64],
-    dt_out: f64,
     static_load: f64,
     weighting: Weighting,
 ) -> Result<RideMetrics> {
-    require_positive("dt_out", dt_out)?;
     require_positive("static_load", static_load)?;
     if tire_force.len() != body_acceleration.len()
         || suspension_travel.len() != body_acceleration.len()
+        || t.len() != body_acceleration.len()
     {
         return Err(QvmError::Inconsistent {
             field: "signals".into(),
-            reason: "body acceleration, tire force and suspension travel need equal lengths".into(),
+            reason: "times, body acceleration, tire force and suspension travel need equal lengths"
+                .into(),
         });
     }
+    let (n, dt_out) = uniform_samples(t)?;
+    let (body_acceleration, tire_force, suspension_travel) = (
+        &body_acceleration[..n],
+        &tire_force[..n],
+        &suspension_travel[..n],
+    );
     let comfort = assess(body_acceleration, 1.0 / dt_out, weighting)?;
     let n = tire_force.len().max(1) as f64;
     let rms_ft = (tire_force.iter().map(|f| f * f).sum::<f64>() / n).sqrt();
@@ -380,7 +436,7 @@ pub fn ride_comparison(
                     reason: format!("the run failed: {}", run.summary.status.message()),
                 });
             }
-            let m = ride_metrics(&run, cfg.dt_out, cfg.vehicle.static_tire_load(), weighting)?;
+            let m = ride_metrics(&run.samples, cfg.vehicle.static_tire_load(), weighting)?;
             Ok((system, m))
         })
         .collect()

@@ -37,8 +37,7 @@ impl std::str::FromStr for ObjectiveKind {
 pub fn weighted_objective(config: &SimulationConfig) -> Result<(f64, RideMetrics)> {
     let run = simulate(config)?;
     let m = ride_metrics(
-        &run,
-        config.dt_out,
+        &run.samples,
         config.vehicle.static_tire_load(),
         Weighting::Wk,
     )?;
