@@ -2,7 +2,10 @@
 
 use crate::CliError;
 use clap::{Args, ValueEnum};
-use qvm_core::{QvmError, RoadInput, SolverOptions, SystemKind, Vehicle};
+use qvm_core::model::SKYHOOK_PARAMETERS;
+use qvm_core::optimize::Bounds;
+use qvm_core::road::{DistanceProfile, Iso8608, RoadClass};
+use qvm_core::{Gains, QvmError, RoadInput, SimulationConfig, SolverOptions, SystemKind, Vehicle};
 use serde::Deserialize;
 use std::path::PathBuf;
 
@@ -63,74 +66,92 @@ pub enum RoadArg {
     Measured,
 }
 
-/// The road and, for ISO 8608 and measured roads, their parameters.
+/// The default of an ISO 8608 flag, from the core, in its help text.
+fn iso_help(what: &str, value: impl std::fmt::Display) -> String {
+    format!("{what} [default: {value}]")
+}
+
+/// The road and, for ISO 8608 and measured roads, their parameters. An ISO 8608 flag that is
+/// not given keeps the value of the command's default ISO road.
 #[derive(Debug, Clone, Args)]
 pub struct RoadArgs {
     /// Road input.
     #[arg(long, value_enum)]
     pub road: Option<RoadArg>,
-    /// ISO 8608 class, A (very good) to H (very poor).
-    #[arg(long, default_value = "C")]
-    pub class: String,
+    #[arg(long, help = iso_help(
+        "ISO 8608 class, A (very good) to H (very poor)",
+        format!("{:?}", Iso8608::DEFAULT_CLASS)))]
+    pub class: Option<String>,
     /// Explicit ISO 8608 Gd(n0) in m^3 (overrides --class).
     #[arg(long, allow_negative_numbers = true)]
     pub gd_n0: Option<f64>,
-    /// ISO 8608 waviness w.
-    #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
-    pub waviness: f64,
-    /// Lower end of the spatial-frequency band, cycles/m.
-    #[arg(long, default_value_t = 0.011, allow_negative_numbers = true)]
-    pub n_min: f64,
-    /// Upper end of the spatial-frequency band, cycles/m.
-    #[arg(long, default_value_t = 2.83, allow_negative_numbers = true)]
-    pub n_max: f64,
-    /// Vehicle speed on a profile road, m/s.
-    #[arg(long, default_value_t = 15.0, allow_negative_numbers = true)]
-    pub speed: f64,
+    #[arg(long, allow_negative_numbers = true,
+        help = iso_help("ISO 8608 waviness w", Iso8608::default_road().waviness))]
+    pub waviness: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = iso_help(
+        "Lower end of the spatial-frequency band, cycles/m", Iso8608::default_road().n_min))]
+    pub n_min: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = iso_help(
+        "Upper end of the spatial-frequency band, cycles/m", Iso8608::default_road().n_max))]
+    pub n_max: Option<f64>,
+    #[arg(long, allow_negative_numbers = true,
+        help = iso_help("Vehicle speed on a profile road, m/s", Iso8608::default_road().speed))]
+    pub speed: Option<f64>,
     /// Speed at the end of the road (a constant acceleration from --speed), m/s.
     #[arg(long, allow_negative_numbers = true)]
     pub speed_end: Option<f64>,
-    /// Length of an ISO 8608 road, m.
-    #[arg(long, default_value_t = 500.0, allow_negative_numbers = true)]
-    pub length: f64,
-    /// Seed of the ISO 8608 road's phases.
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
+    #[arg(long, allow_negative_numbers = true, help = iso_help(
+        "Length of an ISO 8608 road, m (200 for optimize --objective weighted)",
+        Iso8608::default_road().length))]
+    pub length: Option<f64>,
+    #[arg(long, help = iso_help("Seed of the ISO 8608 road's phases", Iso8608::default_road().seed))]
+    pub seed: Option<u64>,
     /// CSV file of a measured profile (header, then distance_m,height_m rows).
     #[arg(long, value_name = "FILE.csv")]
     pub profile: Option<PathBuf>,
 }
 
 impl RoadArgs {
-    /// The road, `default` when --road is not given.
-    pub fn road(&self, default: RoadArg) -> Result<RoadInput, CliError> {
-        use qvm_core::road::{DistanceProfile, Iso8608, RoadClass};
+    /// The ISO 8608 specification: `base` with the flags given applied over it.
+    pub fn iso(&self, base: Iso8608) -> Result<Iso8608, CliError> {
+        let class_gd_n0 = match &self.class {
+            Some(c) => Some(
+                c.parse::<RoadClass>()
+                    .map_err(|e: QvmError| CliError::Usage(format!("invalid --class: {e}")))?
+                    .gd_n0(),
+            ),
+            None => None,
+        };
+        Ok(Iso8608 {
+            gd_n0: self.gd_n0.or(class_gd_n0).unwrap_or(base.gd_n0),
+            waviness: self.waviness.unwrap_or(base.waviness),
+            n_min: self.n_min.unwrap_or(base.n_min),
+            n_max: self.n_max.unwrap_or(base.n_max),
+            length: self.length.unwrap_or(base.length),
+            speed: self.speed.unwrap_or(base.speed),
+            speed_end: self.speed_end.or(base.speed_end),
+            seed: self.seed.unwrap_or(base.seed),
+            harmonics: base.harmonics,
+        })
+    }
+
+    /// The road, `default` when --road is not given; an ISO 8608 road starts from `iso_base`.
+    pub fn road(&self, default: RoadArg, iso_base: Iso8608) -> Result<RoadInput, CliError> {
         Ok(match self.road.unwrap_or(default) {
             RoadArg::DoubleBump => RoadInput::double_bump(),
             RoadArg::Sine => RoadInput::Sine(qvm_core::road::Sine::paper()),
             RoadArg::Flat => RoadInput::Flat,
             RoadArg::Iso8608 => {
-                let class: RoadClass = self
-                    .class
-                    .parse()
-                    .map_err(|e: QvmError| CliError::Usage(format!("invalid --class: {e}")))?;
-                let spec = Iso8608 {
-                    gd_n0: self.gd_n0.unwrap_or(class.gd_n0()),
-                    waviness: self.waviness,
-                    n_min: self.n_min,
-                    n_max: self.n_max,
-                    speed_end: self.speed_end,
-                    ..Iso8608::class(class, self.speed, self.length, self.seed)
-                };
-                RoadInput::from(spec.realise().map_err(|e| usage(&e))?)
+                RoadInput::from(self.iso(iso_base)?.realise().map_err(|e| usage(&e))?)
             }
             RoadArg::Measured => {
                 let path = self.profile.as_ref().ok_or_else(|| {
                     CliError::Usage("--road measured needs --profile FILE.csv".into())
                 })?;
                 let (xs, zs) = read_profile(path)?;
+                let speed = self.speed.unwrap_or(iso_base.speed);
                 RoadInput::from(
-                    DistanceProfile::from_samples(xs, zs, self.speed, self.speed_end)
+                    DistanceProfile::from_samples(xs, zs, speed, self.speed_end)
                         .map_err(|e| usage(&e))?,
                 )
             }
@@ -167,16 +188,16 @@ fn read_profile(path: &std::path::Path) -> Result<(Vec<f64>, Vec<f64>), CliError
 #[derive(Debug, Clone, Args)]
 pub struct SolverArgs {
     /// Relative tolerance.
-    #[arg(long, default_value_t = 1e-6, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = SolverOptions::default().rtol, allow_negative_numbers = true)]
     pub rtol: f64,
     /// Absolute tolerance.
-    #[arg(long, default_value_t = 1e-9, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = SolverOptions::default().atol, allow_negative_numbers = true)]
     pub atol: f64,
     /// Largest step, s (no limit by default).
     #[arg(long, allow_negative_numbers = true)]
     pub max_step: Option<f64>,
     /// Largest number of accepted steps; a run that needs more fails with exit code 1.
-    #[arg(long, default_value_t = 10_000_000)]
+    #[arg(long, default_value_t = SolverOptions::default().max_steps)]
     pub max_steps: usize,
     /// Ignore the road's breakpoints (only to reproduce solvers that do; bumps may be missed).
     #[arg(long)]
@@ -360,4 +381,75 @@ pub fn usage(e: &QvmError) -> CliError {
         }
         other => other.to_string(),
     })
+}
+
+/// The skyhook gains.
+#[derive(Debug, Args)]
+pub struct GainArgs {
+    /// Body skyhook gain b_s, N s/m.
+    #[arg(long, default_value_t = Gains::paper_best().bs, allow_negative_numbers = true)]
+    pub bs: f64,
+    /// Wheel skyhook gain b_u, N s/m.
+    #[arg(long, default_value_t = Gains::paper_best().bu, allow_negative_numbers = true)]
+    pub bu: f64,
+}
+
+impl GainArgs {
+    /// The validated gains.
+    pub fn gains(&self) -> Result<Gains, CliError> {
+        Gains::new(self.bs, self.bu).map_err(|e| usage(&e))
+    }
+}
+
+/// The objective weight and the box of Eq. 25 the gains live in.
+#[derive(Debug, Args)]
+pub struct GainBoxArgs {
+    /// Weight α of the wheel acceleration.
+    #[arg(long, default_value_t = SimulationConfig::default().alpha, allow_negative_numbers = true)]
+    pub alpha: f64,
+    /// Upper bound of b_s, N s/m.
+    #[arg(long, default_value_t = SKYHOOK_PARAMETERS[0].upper, allow_negative_numbers = true)]
+    pub bs_max: f64,
+    /// Upper bound of b_u, N s/m.
+    #[arg(long, default_value_t = SKYHOOK_PARAMETERS[1].upper, allow_negative_numbers = true)]
+    pub bu_max: f64,
+}
+
+impl GainBoxArgs {
+    /// The box `[0, bs_max] x [0, bu_max]`.
+    pub fn bounds(&self) -> Result<Bounds, CliError> {
+        Bounds::new(
+            vec![SKYHOOK_PARAMETERS[0].lower, SKYHOOK_PARAMETERS[1].lower],
+            vec![
+                positive_bound("--bs-max", self.bs_max)?,
+                positive_bound("--bu-max", self.bu_max)?,
+            ],
+        )
+        .map_err(|e| usage(&e))
+    }
+}
+
+/// A finite bound greater than 0, or a usage error naming `flag`.
+pub fn positive_bound(flag: &str, v: f64) -> Result<f64, CliError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(CliError::Usage(format!(
+            "invalid {flag} = {v}: must be a finite number greater than 0"
+        )))
+    }
+}
+
+/// `A,B`: two numbers.
+pub fn parse_pair(s: &str) -> Result<[f64; 2], String> {
+    let parts: Vec<&str> = s.split(',').collect();
+    if parts.len() != 2 {
+        return Err(format!("expected BS,BU (two numbers), got '{s}'"));
+    }
+    let num = |p: &str| {
+        p.trim()
+            .parse::<f64>()
+            .map_err(|_| format!("'{p}' is not a number"))
+    };
+    Ok([num(parts[0])?, num(parts[1])?])
 }

@@ -557,3 +557,17 @@ fn report_writes_markdown_with_figures() {
         assert!(svg.starts_with("<svg") && svg.contains("polyline"));
     }
 }
+
+/// An explicit flag is applied even when it equals the general default: `--length 500` on the
+/// weighted objective (whose own road is 200 m long) drives 500 m.
+#[test]
+fn explicit_iso_length_applies_to_the_weighted_objective() {
+    let f = |extra: &[&str]| {
+        let mut args = vec!["optimize", "--objective", "weighted", "--start", "2500,1400"];
+        args.extend_from_slice(extra);
+        rows(&stdout_of(&args))[1][4].clone()
+    };
+    let default = f(&[]);
+    assert_eq!(default, f(&["--length", "200"]));
+    assert_ne!(default, f(&["--length", "500"]));
+}

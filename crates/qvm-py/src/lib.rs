@@ -129,7 +129,7 @@ impl PyRoad {
                 Ok((x.to_vec().into_pyarray(py), z.to_vec().into_pyarray(py)))
             }
             _ => Err(PyValueError::new_err(
-                "only profile roads (Iso8608Road, DistanceProfile) have a distance profile",
+                "only profile roads (Iso8608Road, ProfileRoad) have a distance profile",
             )),
         }
     }
@@ -294,7 +294,7 @@ impl PyIso8608Road {
 }
 
 /// A measured profile (distances in m, strictly increasing; heights in m), driven at `speed`.
-#[pyclass(name = "DistanceProfile", module = "qvm_rs", extends = PyRoad, frozen)]
+#[pyclass(name = "ProfileRoad", module = "qvm_rs", extends = PyRoad, frozen)]
 struct PyProfileRoad;
 
 #[pymethods]

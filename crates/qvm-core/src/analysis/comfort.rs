@@ -190,6 +190,23 @@ impl Weighting {
     }
 }
 
+impl Default for Weighting {
+    /// Wk, the vertical weighting of a seated driver.
+    fn default() -> Self {
+        Weighting::Wk
+    }
+}
+
+impl std::fmt::Display for Weighting {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Weighting::Wk => "Wk",
+            Weighting::Wd => "Wd",
+            Weighting::Wf => "Wf",
+        })
+    }
+}
+
 impl std::str::FromStr for Weighting {
     type Err = QvmError;
     fn from_str(s: &str) -> Result<Self> {

@@ -151,6 +151,9 @@ fn window_stat(samples: &[Sample], w: (f64, f64), last: bool, sig: Signal, stat:
     }
 }
 
+/// The output interval of the comparison, s: fine enough for the peaks.
+pub const COMPARISON_DT_OUT: f64 = 1e-4;
+
 /// Run passive (non-linear), active and semi-active with `config`'s vehicle, gains, road and
 /// solver settings (its `system` is ignored) and compare them bump by bump. A run that fails is
 /// an error naming the system and the solver's message.

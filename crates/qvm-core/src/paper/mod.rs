@@ -7,4 +7,6 @@ mod table2;
 pub mod verification;
 
 pub use objective::{gain_objective, gain_objective_kind, weighted_objective, ObjectiveKind};
-pub use table2::{gain_box, optimize_gains, table2, StartObserver, Table2Row, TABLE2_STARTS};
+pub use table2::{
+    gain_box, optimize_gains, table2, table2_starts_in, StartObserver, Table2Row, TABLE2_STARTS,
+};

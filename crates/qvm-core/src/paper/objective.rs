@@ -3,6 +3,7 @@
 
 use crate::analysis::comfort::{ride_metrics, RideMetrics, Weighting};
 use crate::error::{QvmError, Result};
+use crate::road::{Iso8608, RoadInput};
 use crate::run::{objective, simulate, SimulationConfig};
 use crate::Gains;
 
@@ -16,6 +17,29 @@ pub enum ObjectiveKind {
     /// (road holding: keeping `r <= 1/3` makes lift-off a three-sigma event). Needs an output
     /// interval of at most 4 ms (the Wk band limit of 100 Hz).
     Weighted,
+}
+
+impl ObjectiveKind {
+    /// The ISO 8608 road the objective is defined on when no road is given, if it is one: for
+    /// the weighted objective 200 m of class C at 15 m/s (seed 1). The bump objective's road is
+    /// the paper's double bump.
+    pub fn default_iso_road(self) -> Option<Iso8608> {
+        match self {
+            ObjectiveKind::Bump => None,
+            ObjectiveKind::Weighted => Some(Iso8608 {
+                length: 200.0,
+                ..Iso8608::default_road()
+            }),
+        }
+    }
+
+    /// The road the objective is defined on when no road is given.
+    pub fn default_road(self) -> Result<RoadInput> {
+        Ok(match self.default_iso_road() {
+            Some(iso) => RoadInput::from(iso.realise()?),
+            None => RoadInput::double_bump(),
+        })
+    }
 }
 
 impl std::str::FromStr for ObjectiveKind {

@@ -30,6 +30,23 @@ pub const TABLE2_STARTS: [[f64; 2]; 3] = [[0.0, 0.0], [2500.0, 1400.0], [5000.0,
 /// Progress callback of [`table2`]: `(start index, base point)`.
 pub type StartObserver<'a> = dyn FnMut(usize, &Iteration) + 'a;
 
+/// Table 2's starts moved into `bounds` (the same starts in the paper's box).
+///
+/// ```
+/// use qvm_core::optimize::Bounds;
+/// let b = Bounds::new(vec![0.0, 0.0], vec![3000.0, 2800.0]).unwrap();
+/// assert_eq!(qvm_core::paper::table2_starts_in(&b)[2], [3000.0, 2800.0]);
+/// ```
+pub fn table2_starts_in(bounds: &Bounds) -> Vec<[f64; 2]> {
+    TABLE2_STARTS
+        .iter()
+        .map(|s| {
+            let p = bounds.project(s);
+            [p[0], p[1]]
+        })
+        .collect()
+}
+
 /// One row of the Table 2 protocol.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table2Row {
@@ -83,6 +100,22 @@ pub fn optimize_gains(
             field: "bounds".into(),
             reason: "need two variables (b_s, b_u)".into(),
         });
+    }
+    for s in starts {
+        if !bounds.contains(s) {
+            return Err(QvmError::Inconsistent {
+                field: "start".into(),
+                reason: format!(
+                    "({}, {}) must lie within the bounds [{}, {}] x [{}, {}]",
+                    s[0],
+                    s[1],
+                    bounds.lower()[0],
+                    bounds.upper()[0],
+                    bounds.lower()[1],
+                    bounds.upper()[1]
+                ),
+            });
+        }
     }
     let config = config.clone().validated()?;
     if kind == ObjectiveKind::Weighted {

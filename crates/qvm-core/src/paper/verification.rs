@@ -96,6 +96,9 @@ pub struct VerificationRow {
     pub nfev: usize,
 }
 
+/// The tolerances of the verification table.
+pub const VERIFICATION_RTOLS: [f64; 4] = [1e-4, 1e-6, 1e-8, 1e-10];
+
 /// The paper's section 3 check made exact: the passive linear model under `z_r = 0.1 sin(2t)`
 /// from rest over 0-10 s (10 ms output), against the closed form, at each `rtol`.
 ///

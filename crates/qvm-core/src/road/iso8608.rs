@@ -156,6 +156,14 @@ impl Iso8608 {
         }
     }
 
+    /// The class of [`Iso8608::default_road`].
+    pub const DEFAULT_CLASS: RoadClass = RoadClass::C;
+
+    /// The default road of the front ends: 500 m of class C at 15 m/s, seed 1.
+    pub fn default_road() -> Self {
+        Iso8608::class(Iso8608::DEFAULT_CLASS, 15.0, 500.0, 1)
+    }
+
     /// Check every field; the error names it.
     pub fn validated(&self) -> Result<&Self> {
         require_positive("gd_n0", self.gd_n0)?;

@@ -66,6 +66,20 @@ impl Default for SimulationConfig {
 }
 
 impl SimulationConfig {
+    /// The end time of a run on `road`: `t_end` when given, else the time to drive a road that
+    /// has an end (a profile), else the default 4 s.
+    ///
+    /// ```
+    /// use qvm_core::{RoadInput, SimulationConfig};
+    /// assert_eq!(SimulationConfig::end_time(&RoadInput::double_bump(), None), 4.0);
+    /// assert_eq!(SimulationConfig::end_time(&RoadInput::Flat, Some(2.5)), 2.5);
+    /// ```
+    pub fn end_time(road: &RoadInput, t_end: Option<f64>) -> f64 {
+        t_end
+            .or_else(|| road.duration())
+            .unwrap_or(SimulationConfig::default().t_end)
+    }
+
     /// Check every field; the error names it.
     pub fn validated(self) -> Result<Self> {
         self.vehicle.validated()?;

@@ -1,0 +1,77 @@
+//! `qvm-cli comfort`: ISO 2631-1 ride comfort and road holding of each system.
+
+use crate::args::{usage, GainArgs, RoadArg, RoadArgs, SolverArgs, VehicleArgs};
+use crate::output::{fmt_f64, CsvOut};
+use crate::CliError;
+use clap::Args;
+use qvm_core::analysis::comfort::{ride_comparison, Weighting};
+use qvm_core::road::Iso8608;
+use qvm_core::SimulationConfig;
+
+#[derive(Debug, Args)]
+pub struct ComfortArgs {
+    #[command(flatten)]
+    gains: GainArgs,
+    #[command(flatten)]
+    road: RoadArgs,
+    /// End time, s (default: the time to drive the road).
+    #[arg(long, allow_negative_numbers = true)]
+    t_end: Option<f64>,
+    /// Output interval, s (at most 4 ms for the 100 Hz band limit of Wk).
+    #[arg(long, default_value_t = SimulationConfig::default().dt_out, allow_negative_numbers = true)]
+    dt_out: f64,
+    /// ISO 2631-1 weighting of the body acceleration.
+    #[arg(long, default_value_t = Weighting::default())]
+    weighting: Weighting,
+    #[command(flatten)]
+    solver: SolverArgs,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+}
+
+pub fn run(a: ComfortArgs) -> Result<(), CliError> {
+    let road = a.road.road(RoadArg::Iso8608, Iso8608::default_road())?;
+    let config = SimulationConfig {
+        vehicle: a.vehicle.vehicle()?,
+        gains: a.gains.gains()?,
+        t_end: SimulationConfig::end_time(&road, a.t_end),
+        road,
+        dt_out: a.dt_out,
+        solver: a.solver.options(),
+        ..Default::default()
+    }
+    .validated()
+    .map_err(|e| usage(&e))?;
+    a.weighting
+        .check_rate(1.0 / config.dt_out)
+        .map_err(|e| usage(&e))?;
+    // Inputs are valid from here on: what fails now is a run.
+    let rows =
+        ride_comparison(&config, a.weighting).map_err(|e| CliError::Runtime(e.to_string()))?;
+    let mut out = CsvOut::stdout();
+    out.header(&[
+        "system",
+        "a_w_m_s2",
+        "vdv_m_s1_75",
+        "mtvv_m_s2",
+        "crest_factor",
+        "comfort_band",
+        "rms_dynamic_tire_load_N",
+        "dynamic_load_ratio",
+        "max_suspension_travel_m",
+    ])?;
+    for (system, m) in rows {
+        out.row(&[
+            system.name().to_string(),
+            fmt_f64(m.comfort.a_w),
+            fmt_f64(m.comfort.vdv),
+            fmt_f64(m.comfort.mtvv),
+            fmt_f64(m.comfort.crest_factor),
+            m.comfort.band.to_string(),
+            fmt_f64(m.rms_dynamic_tire_load),
+            fmt_f64(m.dynamic_load_ratio),
+            fmt_f64(m.max_suspension_travel),
+        ])?;
+    }
+    out.finish()
+}

@@ -1,0 +1,77 @@
+//! `qvm-cli compare`: the paper's section 6 comparison, per bump.
+
+use crate::args::{usage, GainArgs, SolverArgs, VehicleArgs};
+use crate::output::{fmt_f64, CsvOut};
+use crate::CliError;
+use clap::Args;
+use qvm_core::paper::comparison::{compare, Statistic, COMPARISON_DT_OUT};
+use qvm_core::SimulationConfig;
+
+#[derive(Debug, Args)]
+pub struct CompareArgs {
+    #[command(flatten)]
+    gains: GainArgs,
+    /// Output interval for the peaks, s.
+    #[arg(long, default_value_t = COMPARISON_DT_OUT, allow_negative_numbers = true)]
+    dt_out: f64,
+    #[command(flatten)]
+    solver: SolverArgs,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+}
+
+pub fn run(a: CompareArgs) -> Result<(), CliError> {
+    let config = SimulationConfig {
+        vehicle: a.vehicle.vehicle()?,
+        gains: a.gains.gains()?,
+        dt_out: a.dt_out,
+        solver: a.solver.options(),
+        ..Default::default()
+    }
+    .validated()
+    .map_err(|e| usage(&e))?;
+    let c = compare(&config).map_err(|e| match e {
+        qvm_core::QvmError::Inconsistent { field, reason } => {
+            CliError::Runtime(format!("{field}: {reason}"))
+        }
+        other => usage(&other),
+    })?;
+    let mut out = CsvOut::stdout();
+    out.header(&[
+        "signal",
+        "bump",
+        "passive_peak",
+        "active_peak",
+        "semi_active_peak",
+        "active_reduction_pct",
+        "semi_active_reduction_pct",
+    ])?;
+    for r in &c.rows {
+        let name = match r.statistic {
+            Statistic::Peak => r.signal.name().to_string(),
+            Statistic::Rms => format!("{}_rms", r.signal.name()),
+        };
+        out.row(&[
+            name,
+            r.bump.to_string(),
+            fmt_f64(r.passive),
+            fmt_f64(r.active),
+            fmt_f64(r.semi_active),
+            fmt_f64(r.reduction_pct(r.active)),
+            fmt_f64(r.reduction_pct(r.semi_active)),
+        ])?;
+    }
+    let flag = |b: bool| if b { "1" } else { "0" }.to_string();
+    for l in &c.limits {
+        out.row(&[
+            format!("{}_ok", l.limit),
+            l.bump.to_string(),
+            flag(l.passive),
+            flag(l.active),
+            flag(l.semi_active),
+            String::new(),
+            String::new(),
+        ])?;
+    }
+    out.finish()
+}

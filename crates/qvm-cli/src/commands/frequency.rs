@@ -1,0 +1,93 @@
+//! `qvm-cli frequency`: the frequency response of a linear model from the road, and its modes.
+
+use crate::args::{positive_bound, usage, GainArgs, VehicleArgs};
+use crate::output::{fmt_f64, CsvOut};
+use crate::CliError;
+use clap::Args;
+use qvm_core::analysis::frequency::{frequency_response, modes};
+use qvm_core::SystemKind;
+
+/// A linear system.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum LinearArg {
+    /// Passive linear (Eq. 21).
+    PassiveLinear,
+    /// The active law with the linear parts of the spring and tire.
+    Active,
+}
+
+#[derive(Debug, Args)]
+pub struct FrequencyArgs {
+    /// The linear system.
+    #[arg(long, value_enum, default_value_t = LinearArg::PassiveLinear)]
+    system: LinearArg,
+    #[command(flatten)]
+    gains: GainArgs,
+    /// Lowest frequency, Hz.
+    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
+    f_min: f64,
+    /// Highest frequency, Hz.
+    #[arg(long, default_value_t = 50.0, allow_negative_numbers = true)]
+    f_max: f64,
+    /// Number of frequencies, logarithmically spaced.
+    #[arg(long, default_value_t = 200)]
+    points: usize,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+}
+
+pub fn run(a: FrequencyArgs) -> Result<(), CliError> {
+    let system = match a.system {
+        LinearArg::PassiveLinear => SystemKind::PassiveLinear,
+        LinearArg::Active => SystemKind::Active,
+    };
+    let f_min = positive_bound("--f-min", a.f_min)?;
+    let f_max = positive_bound("--f-max", a.f_max)?;
+    if f_max <= f_min || a.points < 2 {
+        return Err(CliError::Usage(format!(
+            "invalid --f-min/--f-max/--points: need f_min < f_max and at least 2 points, got {f_min}, {f_max}, {}",
+            a.points
+        )));
+    }
+    let vehicle = a.vehicle.vehicle()?;
+    let g = a.gains.gains()?;
+    let f: Vec<f64> = (0..a.points)
+        .map(|i| f_min * (f_max / f_min).powf(i as f64 / (a.points - 1) as f64))
+        .collect();
+    let rows = frequency_response(system, &vehicle, g, &f).map_err(|e| usage(&e))?;
+    for (name, m) in ["body bounce", "wheel hop"]
+        .iter()
+        .zip(modes(system, &vehicle, g).map_err(|e| usage(&e))?)
+    {
+        eprintln!(
+            "{name}: natural frequency {:.4} Hz, damping ratio {:.4}",
+            m.natural_frequency, m.damping_ratio
+        );
+    }
+    let mut out = CsvOut::stdout();
+    out.header(&[
+        "f_Hz",
+        "body_displacement_gain",
+        "body_displacement_phase_deg",
+        "body_acceleration_gain_1_s2",
+        "body_acceleration_phase_deg",
+        "suspension_travel_gain",
+        "suspension_travel_phase_deg",
+        "tire_force_gain_N_m",
+        "tire_force_phase_deg",
+    ])?;
+    for p in rows {
+        let mut cells = vec![fmt_f64(p.f)];
+        for h in [
+            p.body_displacement,
+            p.body_acceleration,
+            p.suspension_travel,
+            p.tire_force,
+        ] {
+            cells.push(fmt_f64(h.norm()));
+            cells.push(fmt_f64(h.arg().to_degrees()));
+        }
+        out.row(&cells)?;
+    }
+    out.finish()
+}

@@ -1,0 +1,80 @@
+//! `qvm-cli landscape`: the objective over a regular grid of the gain box, in parallel.
+
+use crate::args::{usage, ControlledArg, GainBoxArgs, SolverArgs, VehicleArgs};
+use crate::output::{fmt_f64, CsvOut};
+use crate::CliError;
+use clap::Args;
+use qvm_core::SimulationConfig;
+
+#[derive(Debug, Args)]
+pub struct LandscapeArgs {
+    /// The controlled system.
+    #[arg(long, value_enum, default_value_t = ControlledArg::Active)]
+    system: ControlledArg,
+    /// Number of b_s values from 0 to --bs-max.
+    #[arg(long, default_value_t = 101)]
+    bs_steps: usize,
+    /// Number of b_u values from 0 to --bu-max.
+    #[arg(long, default_value_t = 57)]
+    bu_steps: usize,
+    #[command(flatten)]
+    gain_box: GainBoxArgs,
+    /// Worker threads (all cores by default).
+    #[arg(long)]
+    threads: Option<usize>,
+    #[command(flatten)]
+    solver: SolverArgs,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+}
+
+/// `steps` values from `lower` to `upper`, both included.
+fn linspace(lower: f64, upper: f64, steps: usize) -> Vec<f64> {
+    (0..steps)
+        .map(|i| lower + (upper - lower) * i as f64 / (steps - 1) as f64)
+        .collect()
+}
+
+pub fn run(a: LandscapeArgs) -> Result<(), CliError> {
+    let config = SimulationConfig {
+        system: a.system.into(),
+        vehicle: a.vehicle.vehicle()?,
+        solver: a.solver.options(),
+        alpha: a.gain_box.alpha,
+        ..Default::default()
+    }
+    .validated()
+    .map_err(|e| usage(&e))?;
+    for (flag, n) in [("--bs-steps", a.bs_steps), ("--bu-steps", a.bu_steps)] {
+        if n < 2 {
+            return Err(CliError::Usage(format!(
+                "invalid {flag} = {n}: need at least 2 grid values"
+            )));
+        }
+    }
+    if a.threads == Some(0) {
+        return Err(CliError::Usage(
+            "invalid --threads = 0: need at least 1".into(),
+        ));
+    }
+    let bounds = a.gain_box.bounds()?;
+    let bs = linspace(bounds.lower()[0], bounds.upper()[0], a.bs_steps);
+    let bu = linspace(bounds.lower()[1], bounds.upper()[1], a.bu_steps);
+    let grid =
+        qvm_core::batch::objective_grid(&config, &bs, &bu, a.threads).map_err(|e| usage(&e))?;
+    let mut out = CsvOut::stdout();
+    out.header(&["bs", "bu", "f"])?;
+    for (i, b_s) in bs.iter().enumerate() {
+        for (j, b_u) in bu.iter().enumerate() {
+            out.row(&[fmt_f64(*b_s), fmt_f64(*b_u), fmt_f64(grid.at(i, j))])?;
+        }
+    }
+    out.finish()?;
+    if grid.failures > 0 {
+        return Err(CliError::Runtime(format!(
+            "{} grid point(s) failed to simulate; their f is NaN",
+            grid.failures
+        )));
+    }
+    Ok(())
+}

@@ -1,0 +1,12 @@
+//! One module per subcommand: its flags and what it runs.
+
+pub mod comfort;
+pub mod compare;
+pub mod frequency;
+pub mod landscape;
+pub mod objective;
+pub mod optimize;
+pub mod report;
+mod report_markdown;
+pub mod simulate;
+pub mod verify;

@@ -1,0 +1,69 @@
+//! `qvm-cli report`: one markdown file with SVG figures comparing passive, active and
+//! semi-active on the paper's bumps and on an ISO 8608 road.
+
+use super::report_markdown::write_report;
+use crate::args::{usage, GainArgs, RoadArgs, SolverArgs, VehicleArgs};
+use crate::output::fmt_f64;
+use crate::CliError;
+use clap::Args;
+use qvm_core::road::{Iso8608, RoadInput};
+use qvm_core::SimulationConfig;
+
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// The markdown file to write (figures go beside it).
+    #[arg(long, default_value = "report.md")]
+    out: std::path::PathBuf,
+    #[command(flatten)]
+    gains: GainArgs,
+    /// The ISO 8608 road's settings (--road is ignored: the report uses both roads).
+    #[command(flatten)]
+    road: RoadArgs,
+    #[command(flatten)]
+    solver: SolverArgs,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+}
+
+pub fn run(a: ReportArgs) -> Result<(), CliError> {
+    let command = std::env::args()
+        .map(|s| if s.contains(' ') { format!("'{s}'") } else { s })
+        .collect::<Vec<_>>()
+        .join(" ");
+    let bumps = SimulationConfig {
+        vehicle: a.vehicle.vehicle()?,
+        gains: a.gains.gains()?,
+        solver: a.solver.options(),
+        ..Default::default()
+    }
+    .validated()
+    .map_err(|e| usage(&e))?;
+    let spec = a.road.iso(Iso8608::default_road())?;
+    let road = RoadInput::from(spec.realise().map_err(|e| usage(&e))?);
+    let iso = SimulationConfig {
+        t_end: SimulationConfig::end_time(&road, None),
+        road,
+        ..bumps.clone()
+    };
+    let class = a
+        .road
+        .class
+        .clone()
+        .unwrap_or_else(|| format!("{:?}", Iso8608::DEFAULT_CLASS));
+    let description = format!(
+        "ISO 8608 class {class} (Gd(n0) {} m³, w {}), {} m at {} m/s{}, seed {}, band {}-{} cycles/m",
+        fmt_f64(spec.gd_n0),
+        fmt_f64(spec.waviness),
+        fmt_f64(spec.length),
+        fmt_f64(spec.speed),
+        spec.speed_end
+            .map_or(String::new(), |v| format!(" to {} m/s", fmt_f64(v))),
+        spec.seed,
+        fmt_f64(spec.n_min),
+        fmt_f64(spec.n_max)
+    );
+    for path in write_report(&a.out, &bumps, &iso, &description, &command)? {
+        eprintln!("{path}");
+    }
+    Ok(())
+}

@@ -1,0 +1,136 @@
+//! `qvm-cli simulate`: the time series of one system on a road, streamed as CSV.
+
+use crate::args::{
+    parse_pair, usage, GainArgs, RoadArg, RoadArgs, SolverArgs, SystemArg, VehicleArgs,
+};
+use crate::output::{fmt_f64, CsvOut};
+use crate::CliError;
+use clap::Args;
+use qvm_core::road::Iso8608;
+use qvm_core::{simulate_with, Actuator, Sample, SimulationConfig, TireContact};
+
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// Suspension system.
+    #[arg(long, value_enum, default_value_t = SystemArg::Passive)]
+    system: SystemArg,
+    #[command(flatten)]
+    gains: GainArgs,
+    #[command(flatten)]
+    road: RoadArgs,
+    /// End time, s (default 4, or the time to drive a profile road).
+    #[arg(long, allow_negative_numbers = true)]
+    t_end: Option<f64>,
+    /// Output interval, s.
+    #[arg(long, default_value_t = SimulationConfig::default().dt_out, allow_negative_numbers = true)]
+    dt_out: f64,
+    #[command(flatten)]
+    solver: SolverArgs,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+    /// Print solver statistics on stderr.
+    #[arg(long)]
+    stats: bool,
+    /// bilateral: the paper's tire, which can pull (F_z < 0 is reported); unilateral: the
+    /// wheel leaves the road when F_z would turn negative and flies until it touches down.
+    #[arg(long, value_enum, default_value_t = TireArg::Bilateral)]
+    tire_contact: TireArg,
+    /// Largest actuator (active) or ON-state (semi-active) force, N (no limit by default).
+    #[arg(long, allow_negative_numbers = true)]
+    force_limit: Option<f64>,
+    /// The controller samples at this rate (Hz) and holds its command (zero-order hold).
+    #[arg(long, allow_negative_numbers = true)]
+    sample_rate: Option<f64>,
+    /// Time constant of a first-order actuator lag, s.
+    #[arg(long, default_value_t = Actuator::default().lag, allow_negative_numbers = true)]
+    lag: f64,
+    /// Semi-active low state C1,C2 (c1 v + c2 v|v|) instead of the passive damper.
+    #[arg(long, value_name = "C1,C2", value_parser = parse_pair, allow_hyphen_values = true)]
+    low_damping: Option<[f64; 2]>,
+}
+
+/// Tire contact.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum TireArg {
+    /// The paper's tire.
+    Bilateral,
+    /// The tire cannot pull.
+    Unilateral,
+}
+
+pub fn run(a: SimulateArgs) -> Result<(), CliError> {
+    let road = a.road.road(RoadArg::DoubleBump, Iso8608::default_road())?;
+    let config = SimulationConfig {
+        system: a.system.into(),
+        vehicle: a.vehicle.vehicle()?,
+        gains: a.gains.gains()?,
+        t_end: SimulationConfig::end_time(&road, a.t_end),
+        road,
+        dt_out: a.dt_out,
+        solver: a.solver.options(),
+        tire_contact: match a.tire_contact {
+            TireArg::Bilateral => TireContact::Bilateral,
+            TireArg::Unilateral => TireContact::Unilateral,
+        },
+        actuator: Actuator {
+            force_limit: a.force_limit.unwrap_or(Actuator::default().force_limit),
+            sample_rate: a.sample_rate,
+            low_damping: a.low_damping.map(|[c1, c2]| (c1, c2)),
+            lag: a.lag,
+        },
+        ..Default::default()
+    }
+    .validated()
+    .map_err(|e| usage(&e))?;
+    let mut out = CsvOut::stdout();
+    out.header(&Sample::COLUMNS)?;
+    let summary =
+        simulate_with(&config, &mut |s| out.row_f64(&s.values())).map_err(|e| usage(&e))?;
+    out.finish()?;
+    if a.stats {
+        eprintln!(
+            "nfev={} accepted={} rejected={} switches={} slides={} sliding_s={} contact_loss_s={}",
+            summary.stats.nfev,
+            summary.stats.naccept,
+            summary.stats.nreject,
+            summary.switches,
+            summary.slides,
+            fmt_f64(summary.sliding_time),
+            fmt_f64(summary.contact_loss.total_time)
+        );
+        let e = summary
+            .actuator
+            .expect("a simulated run reports its effort");
+        eprintln!(
+            "device_peak_force_N={} device_rms_force_N={} device_energy_J={} device_mean_power_W={} dissipated_J={} injected_J={}",
+            fmt_f64(e.peak_force),
+            fmt_f64(e.rms_force),
+            fmt_f64(e.energy),
+            fmt_f64(e.mean_power),
+            fmt_f64(e.dissipated),
+            fmt_f64(e.injected)
+        );
+        if a.tire_contact == TireArg::Unilateral {
+            eprintln!(
+                "airborne={} airborne_s={} longest_flight_s={}",
+                summary.airborne.episodes,
+                fmt_f64(summary.airborne.total_time),
+                fmt_f64(summary.airborne.longest)
+            );
+        }
+    }
+    if summary.contact_loss.episodes > 0 {
+        eprintln!(
+            "warning: the contact force F_z is negative (the tire would pull on the road) in {} \
+             episode(s), {} s in all, first at t = {} s",
+            summary.contact_loss.episodes,
+            fmt_f64(summary.contact_loss.total_time),
+            fmt_f64(summary.contact_loss.first_time.unwrap_or(0.0))
+        );
+    }
+    if summary.status.is_success() {
+        Ok(())
+    } else {
+        Err(CliError::Runtime(summary.status.message()))
+    }
+}

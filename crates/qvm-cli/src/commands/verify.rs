@@ -1,0 +1,44 @@
+//! `qvm-cli verify`: the passive linear model under the sine road against its exact solution.
+
+use crate::args::{usage, VehicleArgs};
+use crate::output::{fmt_f64, CsvOut};
+use crate::CliError;
+use clap::Args;
+use qvm_core::paper::verification::{sine_verification, VERIFICATION_RTOLS};
+
+#[derive(Debug, Args)]
+pub struct VerifyArgs {
+    /// Relative tolerances to check (comma separated).
+    #[arg(long, value_delimiter = ',', default_values_t = VERIFICATION_RTOLS)]
+    rtol: Vec<f64>,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+}
+
+pub fn run(a: VerifyArgs) -> Result<(), CliError> {
+    let vehicle = a.vehicle.vehicle()?;
+    for r in &a.rtol {
+        if !(r.is_finite() && *r > 0.0) {
+            return Err(CliError::Usage(format!(
+                "invalid --rtol = {r}: must be a finite number greater than 0"
+            )));
+        }
+    }
+    let rows = sine_verification(&vehicle, &a.rtol).map_err(|e| usage(&e))?;
+    let mut out = CsvOut::stdout();
+    out.header(&[
+        "rtol",
+        "max_abs_error_body_m",
+        "max_abs_error_wheel_m",
+        "nfev",
+    ])?;
+    for r in rows {
+        out.row(&[
+            fmt_f64(r.rtol),
+            fmt_f64(r.max_abs_error_body),
+            fmt_f64(r.max_abs_error_wheel),
+            r.nfev.to_string(),
+        ])?;
+    }
+    out.finish()
+}
