@@ -210,6 +210,39 @@ def test_cli_and_python_give_the_same_numbers():
         np.testing.assert_array_equal(data[:, k], getattr(r, name), err_msg=name)
 
 
+def _cli_rows(*args):
+    out = subprocess.run([_cli(), *args], check=True, capture_output=True, text=True).stdout
+    rows = list(csv.reader(io.StringIO(out)))
+    return rows[0], rows[1:]
+
+
+def test_cli_and_python_comfort_are_identical():
+    # 100 m at 15 m/s ends off the 1 ms grid: both leave that last sample out, in the core.
+    header, rows = _cli_rows("comfort", "--road", "iso8608", "--length", "100", "--seed", "3")
+    road = qvm_rs.Iso8608Road("C", 15.0, 100.0, seed=3)
+    keys = {"a_w_m_s2": "a_w", "vdv_m_s1_75": "vdv", "mtvv_m_s2": "mtvv", "crest_factor": "crest_factor",
+            "rms_dynamic_tire_load_N": "rms_dynamic_tire_load", "dynamic_load_ratio": "dynamic_load_ratio",
+            "max_suspension_travel_m": "max_suspension_travel"}
+    assert [r[0] for r in rows] == ["passive-linear", "passive", "active", "semi-active"]
+    for row in rows:
+        m = qvm_rs.comfort(qvm_rs.simulate(row[0], road=road))
+        for column, key in keys.items():
+            # Shortest round-trip text: the numbers are identical.
+            assert float(row[header.index(column)]) == m[key], (row[0], key)
+        assert row[header.index("comfort_band")] == m["comfort_band"]
+
+
+def test_cli_and_python_optimize_are_identical():
+    header, rows = _cli_rows("optimize", "--system", "semi-active", "--start", "2500,1400")
+    r = qvm_rs.optimize("semi-active", start=(2500, 1400))
+    row = rows[0]
+    assert [float(row[header.index(k)]) for k in ("bs", "bu", "f")] == [r.x[0], r.x[1], r.fun]
+    assert int(row[header.index("evaluations")]) == r.nfev
+    assert int(row[header.index("iterations")]) == r.nit
+    with pytest.raises(ValueError, match="active or semi-active"):
+        qvm_rs.optimize("active-printed-sign")
+
+
 def test_figures_command_writes_files(tmp_path):
     pytest.importorskip("matplotlib")
     env = dict(os.environ, MPLBACKEND="Agg")

@@ -55,6 +55,8 @@ __all__ = [
     "SYSTEMS",
     "TABLE2_STARTS",
     "PAPER_TABLE2",
+    "DEFAULT_GAINS",
+    "COMPARISON_DT_OUT",
 ]
 
 __version__ = _core.__version__
@@ -75,7 +77,16 @@ PAPER_TABLE2: Tuple[Dict[str, Any], ...] = (
     {"start": (5000.0, 2800.0), "x": (1198.0, 2607.0), "fun": 0.505, "nit": 201},
 )
 
-_DEFAULT_BOUNDS = ((0.0, 5000.0), (0.0, 2800.0))
+# The core's defaults, read once: the box of Eq. 25, the paper's gains, alpha, Hooke-Jeeves.
+_GAIN_BOX = tuple(tuple(b) for b in _core.GAIN_BOX)
+_BS, _BU = _core.DEFAULT_GAINS
+_ALPHA = _core.DEFAULT_ALPHA
+_HJ = dict(_core.HOOKE_JEEVES_DEFAULTS)
+
+#: The paper's best gains ``(b_s, b_u)`` (Table 2), the default of every function.
+DEFAULT_GAINS: Tuple[float, float] = (_BS, _BU)
+#: The output interval of the section 6 comparison, s.
+COMPARISON_DT_OUT: float = _core.COMPARISON_DT_OUT
 
 
 def _derived_signal(name: str, doc: str) -> property:
@@ -229,8 +240,8 @@ class OptimizeResult:
 
 #: The simulation options :func:`simulate` takes besides ``system``: the core's own keywords.
 _OPTIONS = frozenset(p for p in inspect.signature(_core.config).parameters if p != "system")
-_FLOATS = frozenset(("bs", "bu", "t_end", "dt_out", "rtol", "atol", "alpha", "lag"))
-_OPTIONAL_FLOATS = frozenset(("max_step", "first_step", "force_limit", "sample_rate"))
+_FLOATS = frozenset(("bs", "bu", "dt_out", "rtol", "atol", "alpha", "lag"))
+_OPTIONAL_FLOATS = frozenset(("t_end", "max_step", "first_step", "force_limit", "sample_rate"))
 
 
 def _number(name: str, value: Any) -> float:
@@ -253,8 +264,7 @@ def _config(system: str = "passive", **kwargs: Any) -> "_core.Config":
     kw: Dict[str, Any] = {}
     for name, value in kwargs.items():
         if name in _FLOATS:
-            if not (name == "t_end" and value is None):
-                kw[name] = _number(name, value)
+            kw[name] = _number(name, value)
         elif name in _OPTIONAL_FLOATS:
             if value is not None:
                 kw[name] = _number(name, value)
@@ -273,9 +283,6 @@ def _config(system: str = "passive", **kwargs: Any) -> "_core.Config":
                 f"y0 must have shape (4,) [z_s, z_u, dz_s/dt, dz_u/dt], got shape {arr.shape}"
             )
         kw["y0"] = [float(v) for v in arr]
-    if "t_end" not in kw and road is not None and road.duration is not None:
-        # A profile road is driven to its end.
-        kw["t_end"] = float(road.duration)
     if "max_steps" in kw:
         m = kw["max_steps"]
         if isinstance(m, bool) or int(m) != m or m < 1:
@@ -381,7 +388,7 @@ def _threads(threads: Optional[int]) -> Optional[int]:
     return int(threads)
 
 
-def objective(system: str, bs: float, bu: float, *, alpha: float = 5.0, **kwargs: Any) -> float:
+def objective(system: str, bs: float, bu: float, *, alpha: float = _ALPHA, **kwargs: Any) -> float:
     """The objective ``f = (1/T) int_0^T (z_s''/g)^2 + alpha (z_u''/g)^2 dt`` (Eq. 24 made precise).
 
     Raises ``RuntimeError`` if the simulation fails numerically.
@@ -438,15 +445,15 @@ def _bounds(bounds: Sequence[Sequence[float]]) -> Tuple[List[float], List[float]
 def optimize(
     system: str = "active",
     *,
-    alpha: float = 5.0,
-    start: Sequence[float] = (2500.0, 1400.0),
-    bounds: Sequence[Sequence[float]] = _DEFAULT_BOUNDS,
-    f_tol: float = 1e-9,
-    step_tol: float = 1e-6,
-    shrink: float = 0.5,
+    alpha: float = _ALPHA,
+    start: Sequence[float] = TABLE2_STARTS[1],
+    bounds: Sequence[Sequence[float]] = _GAIN_BOX,
+    f_tol: float = _HJ["f_tol"],
+    step_tol: float = _HJ["step_tol"],
+    shrink: float = _HJ["shrink"],
     initial_step: Optional[Sequence[float]] = None,
-    max_iterations: int = 10_000,
-    max_evaluations: int = 100_000,
+    max_iterations: int = _HJ["max_iterations"],
+    max_evaluations: int = _HJ["max_evaluations"],
     objective: str = "bump",
     **kwargs: Any,
 ) -> OptimizeResult:
@@ -476,10 +483,10 @@ def optimize(
     if s.shape != (2,):
         raise ValueError(f"start must be (bs, bu), got shape {s.shape}")
     lower, upper = _bounds(bounds)
-    if objective not in ("bump", "weighted"):
-        raise ValueError(f"unknown objective {objective!r}: expected 'bump' or 'weighted'")
-    if objective == "weighted" and kwargs.get("road") is None:
-        kwargs["road"] = Iso8608Road("C", 15.0, 200.0, 1)
+    if kwargs.get("road") is None:
+        road = _core.objective_road(objective)
+        if road is not None:
+            kwargs["road"] = road
     cfg = _config(system, alpha=alpha, **kwargs)
     d = _core.optimize(
         cfg,
@@ -497,12 +504,12 @@ def optimize(
     return OptimizeResult(start=(float(s[0]), float(s[1])), **d)
 
 
-def paper_table2(system: str = "active", *, alpha: float = 5.0, **kwargs: Any) -> List[OptimizeResult]:
+def paper_table2(system: str = "active", *, alpha: float = _ALPHA, **kwargs: Any) -> List[OptimizeResult]:
     """The paper's Table 2 protocol: :func:`optimize` from (0, 0), (2500, 1400) and (5000, 2800)."""
     return [optimize(system, alpha=alpha, start=s, **kwargs) for s in TABLE2_STARTS]
 
 
-def compare(*, bs: float = 841.0, bu: float = 2512.0, dt_out: float = 1e-4, **kwargs: Any) -> List[Dict[str, Any]]:
+def compare(*, bs: float = _BS, bu: float = _BU, dt_out: float = _core.COMPARISON_DT_OUT, **kwargs: Any) -> List[Dict[str, Any]]:
     """The paper's section 6 comparison of passive, active and semi-active, per bump.
 
     Returns rows with ``signal`` (``body_acceleration``, ``body_velocity``,
@@ -514,7 +521,7 @@ def compare(*, bs: float = 841.0, bu: float = 2512.0, dt_out: float = 1e-4, **kw
     return rows
 
 
-def verify(rtols: Sequence[float] = (1e-4, 1e-6, 1e-8, 1e-10), *, vehicle: Optional[Vehicle] = None) -> List[Dict[str, float]]:
+def verify(rtols: Sequence[float] = tuple(_core.VERIFICATION_RTOLS), *, vehicle: Optional[Vehicle] = None) -> List[Dict[str, float]]:
     """The section 3 verification: passive linear under ``0.1 sin(2t)`` against the closed form.
 
     Examples
@@ -528,7 +535,7 @@ def verify(rtols: Sequence[float] = (1e-4, 1e-6, 1e-8, 1e-10), *, vehicle: Optio
     return [dict(zip(keys, row)) for row in out]
 
 
-def linearisation(system: str, *, bs: float = 841.0, bu: float = 2512.0, vehicle: Optional[Vehicle] = None):
+def linearisation(system: str, *, bs: float = _BS, bu: float = _BU, vehicle: Optional[Vehicle] = None):
     """``(A, b)`` of ``x' = A x + b z_r`` for a linear system (Eq. 21 for ``passive-linear``).
 
     For ``passive`` and ``active`` this is the linearisation about equilibrium (linear terms of
@@ -582,8 +589,8 @@ def frequency_response(
     system: str = "passive-linear",
     f=None,
     *,
-    bs: float = 841.0,
-    bu: float = 2512.0,
+    bs: float = _BS,
+    bu: float = _BU,
     vehicle: Optional[Vehicle] = None,
 ) -> Dict[str, Any]:
     """Frequency response from the road of ``"passive-linear"`` or ``"active"`` (the active law

@@ -7,6 +7,12 @@ import numpy.typing as npt
 
 __version__: str
 TABLE2_STARTS: List[List[float]]
+GAIN_BOX: List[Tuple[float, float]]
+DEFAULT_GAINS: Tuple[float, float]
+DEFAULT_ALPHA: float
+COMPARISON_DT_OUT: float
+VERIFICATION_RTOLS: List[float]
+HOOKE_JEEVES_DEFAULTS: Dict[str, Any]
 SYSTEMS: List[str]
 COLUMNS: List[str]
 SIGNALS: List[str]
@@ -53,19 +59,19 @@ class CosineBump(Road):
 class DoubleBump(Road):
     def __init__(
         self,
-        height1: float = 0.05,
-        height2: float = 0.1,
-        start1: float = 0.5,
-        duration1: float = 0.25,
-        start2: float = 2.0,
-        duration2: float = 0.5,
+        height1: float = ...,
+        height2: float = ...,
+        start1: float = ...,
+        duration1: float = ...,
+        start2: float = ...,
+        duration2: float = ...,
     ) -> None: ...
 
 class Bumps(Road):
     def __init__(self, bumps: Sequence[Tuple[float, float, float]]) -> None: ...
 
 class Sine(Road):
-    def __init__(self, amplitude: float = 0.1, omega: float = 2.0, phase: float = 0.0) -> None: ...
+    def __init__(self, amplitude: float = ..., omega: float = ..., phase: float = ...) -> None: ...
 
 class Flat(Road):
     def __init__(self) -> None: ...
@@ -78,15 +84,15 @@ class Iso8608Road(Road):
     n_max: float
     def __init__(
         self,
-        road_class: str = "C",
-        speed: float = 15.0,
-        length: float = 500.0,
-        seed: int = 1,
+        road_class: Optional[str] = ...,
+        speed: float = ...,
+        length: float = ...,
+        seed: int = ...,
         *,
         gd_n0: Optional[float] = None,
-        waviness: float = 2.0,
-        n_min: float = 0.011,
-        n_max: float = 2.83,
+        waviness: float = ...,
+        n_min: float = ...,
+        n_max: float = ...,
         speed_end: Optional[float] = None,
         harmonics: Optional[int] = None,
     ) -> None: ...
@@ -103,28 +109,28 @@ def weight(signal: List[float], fs: float, weighting: str) -> npt.NDArray[np.flo
 class Config: ...
 
 def config(
-    system: str = "passive",
+    system: str = ...,
     *,
-    bs: float = 841.0,
-    bu: float = 2512.0,
+    bs: float = ...,
+    bu: float = ...,
     road: Optional[Road] = None,
     vehicle: Optional[Vehicle] = None,
-    t_end: float = 4.0,
-    dt_out: float = 1e-3,
-    rtol: float = 1e-6,
-    atol: float = 1e-9,
+    t_end: Optional[float] = ...,
+    dt_out: float = ...,
+    rtol: float = ...,
+    atol: float = ...,
     max_step: Optional[float] = None,
     first_step: Optional[float] = None,
-    max_steps: int = 10_000_000,
-    breakpoints: bool = True,
+    max_steps: int = ...,
+    breakpoints: bool = ...,
     y0: Optional[List[float]] = None,
-    alpha: float = 5.0,
-    controller: str = "integral",
-    tire_contact: str = "bilateral",
+    alpha: float = ...,
+    controller: str = ...,
+    tire_contact: str = ...,
     force_limit: Optional[float] = None,
     sample_rate: Optional[float] = None,
     low_damping: Optional[Tuple[float, float]] = None,
-    lag: float = 0.0,
+    lag: float = ...,
 ) -> Config: ...
 class ModeRecord:
     def derive(self, t: np.ndarray, y: np.ndarray) -> Dict[str, Any]: ...
@@ -142,19 +148,20 @@ def optimize(
     lower: List[float],
     upper: List[float],
     *,
-    f_tol: float = 1e-9,
-    step_tol: float = 1e-6,
-    shrink: float = 0.5,
+    f_tol: float = ...,
+    step_tol: float = ...,
+    shrink: float = ...,
     initial_step: Optional[List[float]] = None,
-    max_iterations: int = 10_000,
-    max_evaluations: int = 100_000,
-    objective: str = "bump",
+    max_iterations: int = ...,
+    max_evaluations: int = ...,
+    objective: str = ...,
 ) -> Dict[str, Any]: ...
+def objective_road(objective: str) -> Optional[Iso8608Road]: ...
 def compare_systems(config: Config) -> Tuple[List[Dict[str, Any]], List[Tuple[float, float]]]: ...
 def verify(rtols: List[float], vehicle: Optional[Vehicle] = None) -> List[Tuple[float, float, float, int]]: ...
 def linearisation(
-    system: str, *, bs: float = 841.0, bu: float = 2512.0, vehicle: Optional[Vehicle] = None
+    system: str, *, bs: float = ..., bu: float = ..., vehicle: Optional[Vehicle] = None
 ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
 def frequency_response(
-    system: str, f: List[float], *, bs: float = 841.0, bu: float = 2512.0, vehicle: Optional[Vehicle] = None
+    system: str, f: List[float], *, bs: float = ..., bu: float = ..., vehicle: Optional[Vehicle] = None
 ) -> Dict[str, Any]: ...

@@ -43,8 +43,8 @@ def _savefig(fig, path: str) -> str:
 def write_all(
     outdir: str,
     *,
-    bs: float = 841.0,
-    bu: float = 2512.0,
+    bs: float = qvm_rs.DEFAULT_GAINS[0],
+    bu: float = qvm_rs.DEFAULT_GAINS[1],
     grid: Sequence[int] = (101, 57),
     system: str = "active",
     threads: Optional[int] = None,
@@ -60,7 +60,7 @@ def write_all(
     os.makedirs(outdir, exist_ok=True)
     written: List[str] = []
     runs: Dict[str, qvm_rs.SimulationResult] = {
-        label: qvm_rs.simulate(name, bs=bs, bu=bu, dt_out=1e-4) for name, label in SYSTEM_LABELS
+        label: qvm_rs.simulate(name, bs=bs, bu=bu, dt_out=qvm_rs.COMPARISON_DT_OUT) for name, label in SYSTEM_LABELS
     }
     for label, r in runs.items():
         if not r.success:
@@ -195,8 +195,8 @@ def _cell(v) -> str:
 def main(argv: Optional[Sequence[str]] = None) -> int:
     p = argparse.ArgumentParser(prog="python -m qvm_rs.figures", description=__doc__.splitlines()[0])
     p.add_argument("outdir", help="folder to write the PNG and CSV files into")
-    p.add_argument("--bs", type=float, default=841.0, help="b_s of the comparison (default 841)")
-    p.add_argument("--bu", type=float, default=2512.0, help="b_u of the comparison (default 2512)")
+    p.add_argument("--bs", type=float, default=qvm_rs.DEFAULT_GAINS[0], help="b_s of the comparison (default: the paper's best)")
+    p.add_argument("--bu", type=float, default=qvm_rs.DEFAULT_GAINS[1], help="b_u of the comparison (default: the paper's best)")
     p.add_argument("--grid", type=int, nargs=2, default=(101, 57), metavar=("NBS", "NBU"),
                    help="landscape grid size (default 101 57)")
     p.add_argument("--system", default="active", choices=["active", "semi-active"],

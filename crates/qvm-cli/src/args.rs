@@ -405,7 +405,7 @@ impl GainArgs {
 #[derive(Debug, Args)]
 pub struct GainBoxArgs {
     /// Weight α of the wheel acceleration.
-    #[arg(long, default_value_t = SimulationConfig::default().alpha, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = SimulationConfig::DEFAULT_ALPHA, allow_negative_numbers = true)]
     pub alpha: f64,
     /// Upper bound of b_s, N s/m.
     #[arg(long, default_value_t = SKYHOOK_PARAMETERS[0].upper, allow_negative_numbers = true)]

@@ -563,7 +563,13 @@ fn report_writes_markdown_with_figures() {
 #[test]
 fn explicit_iso_length_applies_to_the_weighted_objective() {
     let f = |extra: &[&str]| {
-        let mut args = vec!["optimize", "--objective", "weighted", "--start", "2500,1400"];
+        let mut args = vec![
+            "optimize",
+            "--objective",
+            "weighted",
+            "--start",
+            "2500,1400",
+        ];
         args.extend_from_slice(extra);
         rows(&stdout_of(&args))[1][4].clone()
     };

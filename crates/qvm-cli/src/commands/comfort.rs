@@ -18,7 +18,7 @@ pub struct ComfortArgs {
     #[arg(long, allow_negative_numbers = true)]
     t_end: Option<f64>,
     /// Output interval, s (at most 4 ms for the 100 Hz band limit of Wk).
-    #[arg(long, default_value_t = SimulationConfig::default().dt_out, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = SimulationConfig::DEFAULT_DT_OUT, allow_negative_numbers = true)]
     dt_out: f64,
     /// ISO 2631-1 weighting of the body acceleration.
     #[arg(long, default_value_t = Weighting::default())]

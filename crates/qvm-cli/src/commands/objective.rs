@@ -14,7 +14,7 @@ pub struct ObjectiveArgs {
     #[command(flatten)]
     gains: GainArgs,
     /// Weight α of the wheel acceleration.
-    #[arg(long, default_value_t = SimulationConfig::default().alpha, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = SimulationConfig::DEFAULT_ALPHA, allow_negative_numbers = true)]
     alpha: f64,
     #[command(flatten)]
     solver: SolverArgs,

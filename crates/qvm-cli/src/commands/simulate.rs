@@ -22,7 +22,7 @@ pub struct SimulateArgs {
     #[arg(long, allow_negative_numbers = true)]
     t_end: Option<f64>,
     /// Output interval, s.
-    #[arg(long, default_value_t = SimulationConfig::default().dt_out, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = SimulationConfig::DEFAULT_DT_OUT, allow_negative_numbers = true)]
     dt_out: f64,
     #[command(flatten)]
     solver: SolverArgs,

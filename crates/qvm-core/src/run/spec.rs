@@ -54,11 +54,11 @@ impl Default for SimulationConfig {
             vehicle: Vehicle::paper(),
             gains: Gains::paper_best(),
             road: RoadInput::double_bump(),
-            t_end: 4.0,
-            dt_out: 1e-3,
+            t_end: SimulationConfig::DEFAULT_T_END,
+            dt_out: SimulationConfig::DEFAULT_DT_OUT,
             solver: SolverOptions::default(),
             y0: [0.0; 4],
-            alpha: 5.0,
+            alpha: SimulationConfig::DEFAULT_ALPHA,
             tire_contact: TireContact::Bilateral,
             actuator: Actuator::default(),
         }
@@ -66,6 +66,13 @@ impl Default for SimulationConfig {
 }
 
 impl SimulationConfig {
+    /// The default end time, s: the paper's 4 s horizon.
+    pub const DEFAULT_T_END: f64 = 4.0;
+    /// The default output interval, s.
+    pub const DEFAULT_DT_OUT: f64 = 1e-3;
+    /// The default weight `α` of the wheel acceleration (Eq. 24).
+    pub const DEFAULT_ALPHA: f64 = 5.0;
+
     /// The end time of a run on `road`: `t_end` when given, else the time to drive a road that
     /// has an end (a profile), else the default 4 s.
     ///
@@ -77,7 +84,7 @@ impl SimulationConfig {
     pub fn end_time(road: &RoadInput, t_end: Option<f64>) -> f64 {
         t_end
             .or_else(|| road.duration())
-            .unwrap_or(SimulationConfig::default().t_end)
+            .unwrap_or(SimulationConfig::DEFAULT_T_END)
     }
 
     /// Check every field; the error names it.

@@ -1,0 +1,115 @@
+//! `Config`: one validated run specification, built from keyword arguments.
+
+use crate::errors::value_error;
+use crate::roads::PyRoad;
+use crate::vehicle::PyVehicle;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use qvm_core::road::RoadInput;
+use qvm_core::{
+    Actuator, Gains, SimulationConfig, SolverOptions, StepController, SystemKind, Vehicle,
+};
+
+/// A validated run configuration (see `qvm_rs.simulate` for the arguments).
+#[pyclass(name = "Config", module = "qvm_rs", frozen)]
+#[derive(Clone)]
+pub struct PyConfig {
+    pub inner: SimulationConfig,
+}
+
+#[pymethods]
+impl PyConfig {
+    fn __repr__(&self) -> String {
+        format!("{:?}", self.inner)
+    }
+}
+
+fn controller(name: &str) -> PyResult<StepController> {
+    match name {
+        "integral" | "scipy" => Ok(StepController::Integral),
+        "pi" => Ok(StepController::ProportionalIntegral { beta: 0.04 }),
+        _ => Err(PyValueError::new_err(format!(
+            "unknown controller '{name}': expected 'integral' (scipy's) or 'pi'"
+        ))),
+    }
+}
+
+/// Build and validate a configuration.
+#[pyfunction]
+#[pyo3(signature = (system="passive", *, bs=Gains::paper_best().bs, bu=Gains::paper_best().bu,
+    road=None, vehicle=None, t_end=None,
+    dt_out=SimulationConfig::DEFAULT_DT_OUT, rtol=SolverOptions::default().rtol,
+    atol=SolverOptions::default().atol, max_step=None, first_step=None,
+    max_steps=SolverOptions::default().max_steps, breakpoints=SolverOptions::default().use_breakpoints,
+    y0=None, alpha=SimulationConfig::DEFAULT_ALPHA, controller="integral", tire_contact="bilateral",
+    force_limit=None, sample_rate=None, low_damping=None, lag=Actuator::default().lag))]
+#[allow(clippy::too_many_arguments)]
+pub fn config(
+    system: &str,
+    bs: f64,
+    bu: f64,
+    road: Option<PyRef<'_, PyRoad>>,
+    vehicle: Option<PyRef<'_, PyVehicle>>,
+    t_end: Option<f64>,
+    dt_out: f64,
+    rtol: f64,
+    atol: f64,
+    max_step: Option<f64>,
+    first_step: Option<f64>,
+    max_steps: usize,
+    breakpoints: bool,
+    y0: Option<Vec<f64>>,
+    alpha: f64,
+    controller: &str,
+    tire_contact: &str,
+    force_limit: Option<f64>,
+    sample_rate: Option<f64>,
+    low_damping: Option<(f64, f64)>,
+    lag: f64,
+) -> PyResult<PyConfig> {
+    let tire_contact: qvm_core::TireContact = tire_contact.parse().map_err(value_error)?;
+    let system: SystemKind = system.parse().map_err(value_error)?;
+    let y0 = match y0 {
+        None => [0.0; 4],
+        Some(v) => <[f64; 4]>::try_from(v.as_slice()).map_err(|_| {
+            PyValueError::new_err(format!(
+                "y0 must have 4 values [z_s, z_u, dz_s/dt, dz_u/dt], got {}",
+                v.len()
+            ))
+        })?,
+    };
+    let mut solver = SolverOptions::default()
+        .rtol(rtol)
+        .atol(atol)
+        .max_steps(max_steps)
+        .use_breakpoints(breakpoints)
+        .controller(self::controller(controller)?);
+    if let Some(h) = max_step {
+        solver = solver.max_step(h);
+    }
+    if let Some(h) = first_step {
+        solver = solver.first_step(h);
+    }
+    let road = road.map_or_else(RoadInput::double_bump, |r| r.inner.clone());
+    let inner = SimulationConfig {
+        system,
+        vehicle: vehicle.map_or_else(Vehicle::paper, |v| v.inner),
+        gains: Gains { bs, bu },
+        t_end: SimulationConfig::end_time(&road, t_end),
+        road,
+        dt_out,
+        solver,
+        y0,
+        alpha,
+        tire_contact,
+        actuator: Actuator {
+            force_limit: force_limit.unwrap_or(Actuator::default().force_limit),
+            sample_rate,
+            low_damping,
+            lag,
+        },
+    }
+    .validated()
+    .map_err(value_error)?;
+    Ok(PyConfig { inner })
+}

@@ -1,0 +1,64 @@
+//! The paper's section 6 comparison and section 3 verification.
+
+use crate::config::PyConfig;
+use crate::errors::value_error;
+use crate::vehicle::PyVehicle;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use qvm_core::paper::comparison::{compare, Statistic};
+use qvm_core::paper::verification::sine_verification;
+use qvm_core::Vehicle;
+
+/// The section 6 comparison: a list of row dicts and the bump windows.
+#[pyfunction]
+pub fn compare_systems<'py>(
+    py: Python<'py>,
+    config: PyRef<'_, PyConfig>,
+) -> PyResult<(Bound<'py, PyList>, Vec<(f64, f64)>)> {
+    let cfg = config.inner.clone();
+    let c = py.detach(move || compare(&cfg)).map_err(value_error)?;
+    let list = PyList::empty(py);
+    for r in &c.rows {
+        let d = PyDict::new(py);
+        let name = match r.statistic {
+            Statistic::Peak => r.signal.name().to_string(),
+            Statistic::Rms => format!("{}_rms", r.signal.name()),
+        };
+        d.set_item("signal", name)?;
+        d.set_item("bump", r.bump)?;
+        d.set_item("passive", r.passive)?;
+        d.set_item("active", r.active)?;
+        d.set_item("semi_active", r.semi_active)?;
+        d.set_item("active_reduction_pct", r.reduction_pct(r.active))?;
+        d.set_item("semi_active_reduction_pct", r.reduction_pct(r.semi_active))?;
+        list.append(d)?;
+    }
+    for l in &c.limits {
+        let d = PyDict::new(py);
+        d.set_item("signal", format!("{}_ok", l.limit))?;
+        d.set_item("bump", l.bump)?;
+        d.set_item("passive", l.passive)?;
+        d.set_item("active", l.active)?;
+        d.set_item("semi_active", l.semi_active)?;
+        list.append(d)?;
+    }
+    Ok((list, c.windows))
+}
+
+/// The sine verification: a list of (rtol, max_abs_error_body, max_abs_error_wheel, nfev).
+#[pyfunction]
+#[pyo3(signature = (rtols, vehicle=None))]
+pub fn verify(
+    py: Python<'_>,
+    rtols: Vec<f64>,
+    vehicle: Option<PyRef<'_, PyVehicle>>,
+) -> PyResult<Vec<(f64, f64, f64, usize)>> {
+    let v = vehicle.map_or_else(Vehicle::paper, |v| v.inner);
+    let rows = py
+        .detach(move || sine_verification(&v, &rtols))
+        .map_err(value_error)?;
+    Ok(rows
+        .into_iter()
+        .map(|r| (r.rtol, r.max_abs_error_body, r.max_abs_error_wheel, r.nfev))
+        .collect())
+}

@@ -1,0 +1,265 @@
+//! The roads: `Road` and its kinds.
+
+use crate::errors::value_error;
+use numpy::{IntoPyArray, PyArray1};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::{PyClass, PyClassInitializer};
+use qvm_core::road::{
+    BumpSequence, CosineBump, DistanceProfile, Iso8608, Road, RoadClass, RoadInput, Sine,
+};
+
+/// A road input z_r(t). Build one with `DoubleBump`, `CosineBump`, `Bumps`, `Sine` or `Flat`.
+#[pyclass(name = "Road", module = "qvm_rs", subclass, frozen)]
+#[derive(Clone)]
+pub struct PyRoad {
+    pub inner: RoadInput,
+}
+
+#[pymethods]
+impl PyRoad {
+    /// Road height at each time, m.
+    fn height<'py>(&self, py: Python<'py>, t: Vec<f64>) -> Bound<'py, PyArray1<f64>> {
+        t.iter()
+            .map(|&x| self.inner.height(x))
+            .collect::<Vec<f64>>()
+            .into_pyarray(py)
+    }
+
+    /// Instants in (t0, t1) where the road's formula changes.
+    fn breakpoints(&self, t0: f64, t1: f64) -> Vec<f64> {
+        self.inner.breakpoints(t0, t1)
+    }
+
+    /// Time to drive a profile road, s; None for roads without an end.
+    #[getter]
+    fn duration(&self) -> Option<f64> {
+        self.inner.duration()
+    }
+
+    /// The knots (distance, height) of a profile road, m.
+    fn profile<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
+        match &self.inner {
+            RoadInput::Profile(p) => {
+                let (x, z) = p.samples();
+                Ok((x.to_vec().into_pyarray(py), z.to_vec().into_pyarray(py)))
+            }
+            _ => Err(PyValueError::new_err(
+                "only profile roads (Iso8608Road, ProfileRoad) have a distance profile",
+            )),
+        }
+    }
+
+    fn __repr__(&self) -> String {
+        format!("{:?}", self.inner)
+    }
+}
+
+fn road_subclass<T: PyClass<BaseType = PyRoad>>(t: T, road: RoadInput) -> PyClassInitializer<T> {
+    PyClassInitializer::from(PyRoad { inner: road }).add_subclass(t)
+}
+
+fn bump(
+    height: f64,
+    start: f64,
+    duration: Option<f64>,
+    length: Option<f64>,
+    speed: Option<f64>,
+) -> PyResult<CosineBump> {
+    match (duration, length, speed) {
+        (Some(d), None, None) => CosineBump::new(height, start, d),
+        (None, Some(l), Some(v)) => CosineBump::from_length(height, start, l, v),
+        _ => {
+            return Err(PyValueError::new_err(
+                "give a bump either duration= or both length= (m) and speed= (m/s)",
+            ))
+        }
+    }
+    .map_err(value_error)
+}
+
+/// One cosine bump z_r = H/2 (1 - cos(2 pi (t - start)/duration)) on [start, start + duration].
+#[pyclass(name = "CosineBump", module = "qvm_rs", extends = PyRoad, frozen)]
+pub struct PyCosineBump;
+
+#[pymethods]
+impl PyCosineBump {
+    #[new]
+    #[pyo3(signature = (height, start, duration=None, *, length=None, speed=None))]
+    fn new(
+        height: f64,
+        start: f64,
+        duration: Option<f64>,
+        length: Option<f64>,
+        speed: Option<f64>,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        let b = bump(height, start, duration, length, speed)?;
+        let seq = BumpSequence::new(vec![b]).map_err(value_error)?;
+        Ok(road_subclass(PyCosineBump, RoadInput::Bumps(seq)))
+    }
+}
+
+/// The paper's double cosine bump (Eq. 23, Table 3), with adjustable heights and timing.
+#[pyclass(name = "DoubleBump", module = "qvm_rs", extends = PyRoad, frozen)]
+pub struct PyDoubleBump;
+
+#[pymethods]
+impl PyDoubleBump {
+    #[new]
+    #[pyo3(signature = (height1=0.05, height2=0.1, start1=0.5, duration1=0.25, start2=2.0, duration2=0.5))]
+    fn new(
+        height1: f64,
+        height2: f64,
+        start1: f64,
+        duration1: f64,
+        start2: f64,
+        duration2: f64,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        let first = CosineBump::new(height1, start1, duration1).map_err(value_error)?;
+        let second = CosineBump::new(height2, start2, duration2).map_err(value_error)?;
+        let seq = BumpSequence::new(vec![first, second]).map_err(value_error)?;
+        Ok(road_subclass(PyDoubleBump, RoadInput::Bumps(seq)))
+    }
+}
+
+/// A sequence of non-overlapping cosine bumps, each given as (height, start, duration).
+#[pyclass(name = "Bumps", module = "qvm_rs", extends = PyRoad, frozen)]
+pub struct PyBumps;
+
+#[pymethods]
+impl PyBumps {
+    #[new]
+    fn new(bumps: Vec<(f64, f64, f64)>) -> PyResult<PyClassInitializer<Self>> {
+        let list = bumps
+            .into_iter()
+            .map(|(h, s, d)| CosineBump::new(h, s, d))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(value_error)?;
+        let seq = BumpSequence::new(list).map_err(value_error)?;
+        Ok(road_subclass(PyBumps, RoadInput::Bumps(seq)))
+    }
+}
+
+/// A sine road z_r = amplitude sin(omega t + phase); the default is the paper's 0.1 sin(2t).
+#[pyclass(name = "Sine", module = "qvm_rs", extends = PyRoad, frozen)]
+pub struct PySine;
+
+#[pymethods]
+impl PySine {
+    #[new]
+    #[pyo3(signature = (amplitude=0.1, omega=2.0, phase=0.0))]
+    fn new(amplitude: f64, omega: f64, phase: f64) -> PyResult<PyClassInitializer<Self>> {
+        let s = Sine::new(amplitude, omega, phase).map_err(value_error)?;
+        Ok(road_subclass(PySine, RoadInput::Sine(s)))
+    }
+}
+
+/// An ISO 8608 random road of class A-H (or explicit gd_n0, m^3) driven at `speed` m/s.
+#[pyclass(name = "Iso8608Road", module = "qvm_rs", extends = PyRoad, frozen)]
+pub struct PyIso8608Road {
+    #[pyo3(get)]
+    rms_height: f64,
+    #[pyo3(get)]
+    gd_n0: f64,
+    #[pyo3(get)]
+    waviness: f64,
+    #[pyo3(get)]
+    n_min: f64,
+    #[pyo3(get)]
+    n_max: f64,
+}
+
+#[pymethods]
+impl PyIso8608Road {
+    #[new]
+    #[pyo3(signature = (road_class=None, speed=Iso8608::default_road().speed,
+        length=Iso8608::default_road().length, seed=Iso8608::default_road().seed, *, gd_n0=None,
+        waviness=Iso8608::default_road().waviness, n_min=Iso8608::default_road().n_min,
+        n_max=Iso8608::default_road().n_max, speed_end=None, harmonics=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        road_class: Option<&str>,
+        speed: f64,
+        length: f64,
+        seed: u64,
+        gd_n0: Option<f64>,
+        waviness: f64,
+        n_min: f64,
+        n_max: f64,
+        speed_end: Option<f64>,
+        harmonics: Option<usize>,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        let class: RoadClass = match road_class {
+            Some(c) => c.parse().map_err(value_error)?,
+            None => Iso8608::DEFAULT_CLASS,
+        };
+        let spec = Iso8608 {
+            gd_n0: gd_n0.unwrap_or(class.gd_n0()),
+            waviness,
+            n_min,
+            n_max,
+            speed_end,
+            harmonics,
+            ..Iso8608::class(class, speed, length, seed)
+        };
+        PyIso8608Road::from_spec(&spec)
+    }
+}
+
+impl PyIso8608Road {
+    /// The road of a core specification.
+    pub fn from_spec(spec: &Iso8608) -> PyResult<PyClassInitializer<Self>> {
+        let profile = spec.realise().map_err(value_error)?;
+        let me = PyIso8608Road {
+            rms_height: spec.rms_height(),
+            gd_n0: spec.gd_n0,
+            waviness: spec.waviness,
+            n_min: spec.n_min,
+            n_max: spec.n_max,
+        };
+        Ok(road_subclass(me, RoadInput::from(profile)))
+    }
+}
+
+/// A measured profile (distances in m, strictly increasing; heights in m), driven at `speed`.
+#[pyclass(name = "ProfileRoad", module = "qvm_rs", extends = PyRoad, frozen)]
+pub struct PyProfileRoad;
+
+#[pymethods]
+impl PyProfileRoad {
+    #[new]
+    #[pyo3(signature = (distance, height, speed, speed_end=None))]
+    fn new(
+        distance: Vec<f64>,
+        height: Vec<f64>,
+        speed: f64,
+        speed_end: Option<f64>,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        let p = DistanceProfile::from_samples(distance, height, speed, speed_end)
+            .map_err(value_error)?;
+        Ok(road_subclass(PyProfileRoad, RoadInput::from(p)))
+    }
+}
+
+/// The class limits (lower, upper) of Gd(n0) of an ISO 8608 class, m^3.
+#[pyfunction]
+pub fn iso8608_class_limits(road_class: &str) -> PyResult<(f64, f64, f64)> {
+    let c: RoadClass = road_class.parse().map_err(value_error)?;
+    let (lo, hi) = c.limits();
+    Ok((lo, c.gd_n0(), hi))
+}
+
+/// A flat road.
+#[pyclass(name = "Flat", module = "qvm_rs", extends = PyRoad, frozen)]
+pub struct PyFlat;
+
+#[pymethods]
+impl PyFlat {
+    #[new]
+    fn new() -> PyClassInitializer<Self> {
+        road_subclass(PyFlat, RoadInput::Flat)
+    }
+}
