@@ -6,6 +6,7 @@
 
 mod bumps;
 mod cosine;
+mod delayed;
 mod flat;
 mod input;
 mod iso8608;
@@ -14,6 +15,7 @@ mod sine;
 mod travel;
 
 pub use bumps::{BumpSequence, CosineBump};
+pub use delayed::Delayed;
 pub use flat::Flat;
 pub use input::RoadInput;
 pub use iso8608::{Iso8608, RoadClass, SplitMix64, N0};

@@ -1,0 +1,169 @@
+//! The extension points at work: a control law written outside the core runs on an actuator and
+//! on a dissipative device (with the core's crossing detection and Filippov sliding), and a
+//! rear wheel reads the front wheel's road a delay later.
+
+use qvm_core::model::{
+    ControlLaw, Device, DeviceState, ElementForm, Elements, LawParameter, Measured, Mode,
+    QuarterCar,
+};
+use qvm_core::ode::{solve, OdeSystem, SolverOptions};
+use qvm_core::road::{BumpSequence, Delayed, Road};
+use qvm_core::{simulate, Gains, SimulationConfig, SystemKind, Vehicle};
+
+/// The skyhook of Eq. (16), written again here as a user would.
+struct MySkyhook {
+    bs: f64,
+    bu: f64,
+}
+
+impl ControlLaw for MySkyhook {
+    fn name(&self) -> &'static str {
+        "my-skyhook"
+    }
+    fn desired_force(&self, m: &Measured) -> f64 {
+        -self.bs * m.body_velocity + self.bu * m.wheel_velocity
+    }
+    fn force_scale(&self, m: &Measured) -> f64 {
+        self.bs * m.body_velocity.abs() + self.bu * m.wheel_velocity.abs()
+    }
+    fn parameters(&self) -> &'static [LawParameter] {
+        &[]
+    }
+    fn values(&self) -> Vec<f64> {
+        vec![self.bs, self.bu]
+    }
+}
+
+/// A body-velocity law, `D = -c ż_s`, that the paper does not have.
+struct BodyDamping(f64);
+
+impl ControlLaw for BodyDamping {
+    fn name(&self) -> &'static str {
+        "body-damping"
+    }
+    fn desired_force(&self, m: &Measured) -> f64 {
+        -self.0 * m.body_velocity
+    }
+    fn force_scale(&self, m: &Measured) -> f64 {
+        self.0 * m.body_velocity.abs()
+    }
+    fn parameters(&self) -> &'static [LawParameter] {
+        &[LawParameter {
+            name: "c",
+            unit: "N s/m",
+            lower: 0.0,
+            upper: 5000.0,
+        }]
+    }
+    fn values(&self) -> Vec<f64> {
+        vec![self.0]
+    }
+}
+
+/// `(t, state, mode)` on a 1 ms grid over the paper's 4 s.
+fn samples<S: OdeSystem<4, Mode = Mode>>(car: &S, road: &dyn Road) -> Vec<(f64, [f64; 4], Mode)> {
+    let mut out = Vec::new();
+    let rep = solve(
+        car,
+        0.0,
+        4.0,
+        [0.0; 4].into(),
+        &SolverOptions::default(),
+        1e-3,
+        &road.breakpoints(0.0, 4.0),
+        &mut |t, y, m| {
+            out.push((t, [y[0], y[1], y[2], y[3]], m));
+            true
+        },
+    )
+    .unwrap();
+    assert!(rep.status.is_success(), "{}", rep.status.message());
+    out
+}
+
+#[test]
+fn a_law_from_outside_the_core_matches_the_builtin_skyhook_on_an_actuator() {
+    let road = BumpSequence::paper();
+    let v = Vehicle::paper();
+    let mine = QuarterCar::assemble(
+        Elements::new(ElementForm::NonLinear, v),
+        Device::Actuator,
+        MySkyhook {
+            bs: 841.0,
+            bu: 2512.0,
+        },
+        v,
+        &road,
+    );
+    let ours = samples(&mine, &road);
+    let builtin = simulate(&SimulationConfig {
+        system: SystemKind::Active,
+        ..Default::default()
+    })
+    .unwrap();
+    assert_eq!(ours.len(), builtin.samples.len());
+    for ((t, x, _), s) in ours.iter().zip(&builtin.samples) {
+        assert_eq!(*t, s.t);
+        assert_eq!(x[0], s.body_displacement);
+        assert_eq!(x[3], s.wheel_velocity);
+    }
+}
+
+#[test]
+fn any_law_on_a_dissipative_device_switches_slides_and_never_injects_power() {
+    let road = BumpSequence::paper();
+    let v = Vehicle::paper();
+    let car = QuarterCar::assemble(
+        Elements::new(ElementForm::NonLinear, v),
+        Device::Dissipative,
+        BodyDamping(3000.0),
+        v,
+        &road,
+    );
+    let run = samples(&car, &road);
+    let (mut on, mut off, mut sliding) = (0, 0, 0);
+    for (t, x, mode) in &run {
+        let f = car.forces(&(*x).into(), *mode, road.height(*t), None);
+        let rel = x[2] - x[3];
+        // D v <= 0 up to rounding of the force's size.
+        assert!(
+            f.device * rel <= 1e-9 * (1.0 + f.device.abs()),
+            "t = {t}: D v = {}",
+            f.device * rel
+        );
+        match mode.device {
+            DeviceState::On => {
+                // ON, the device produces exactly the law's force.
+                assert_eq!(f.device, -3000.0 * x[2], "t = {t}");
+                on += 1
+            }
+            DeviceState::Off => off += 1,
+            DeviceState::Sliding => sliding += 1,
+            DeviceState::Smooth => panic!("a dissipative device is never smooth"),
+        }
+    }
+    assert!(on > 0 && off > 0, "ON {on}, OFF {off}");
+    assert!(sliding > 0, "the law's device never slid");
+}
+
+#[test]
+fn a_rear_wheel_meets_the_front_wheels_bump_a_delay_later() {
+    let front = BumpSequence::paper();
+    let delay = 0.25;
+    let rear = Delayed::new(&front, delay).unwrap();
+    let v = Vehicle::paper();
+    let on = |road: &dyn Road| {
+        let car = QuarterCar::new(SystemKind::Passive, v, Gains::paper_best(), road);
+        let out = samples(&car, road);
+        out.iter()
+            .max_by(|a, b| a.1[0].abs().total_cmp(&b.1[0].abs()))
+            .map(|s| s.0)
+            .unwrap()
+    };
+    let (t_front, t_rear) = (on(&front), on(&rear));
+    assert!(
+        (t_rear - t_front - delay).abs() < 2e-3,
+        "{t_front} {t_rear}"
+    );
+    assert!(Delayed::new(&front, -1.0).is_err());
+}
