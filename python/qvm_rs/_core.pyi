@@ -10,6 +10,7 @@ TABLE2_STARTS: List[List[float]]
 GAIN_BOX: List[Tuple[float, float]]
 DEFAULT_GAINS: Tuple[float, float]
 DEFAULT_ALPHA: float
+DEFAULT_WEIGHTING: str
 COMPARISON_DT_OUT: float
 VERIFICATION_RTOLS: List[float]
 HOOKE_JEEVES_DEFAULTS: Dict[str, Any]

@@ -58,6 +58,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("DEFAULT_GAINS", (gains.bs, gains.bu))?;
     m.add("DEFAULT_ALPHA", qvm_core::SimulationConfig::DEFAULT_ALPHA)?;
     m.add(
+        "DEFAULT_WEIGHTING",
+        qvm_core::analysis::comfort::Weighting::default().to_string(),
+    )?;
+    m.add(
         "COMPARISON_DT_OUT",
         qvm_core::paper::comparison::COMPARISON_DT_OUT,
     )?;

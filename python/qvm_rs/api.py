@@ -1,0 +1,415 @@
+"""The functions of qvm_rs: simulation, the objective and its optimisation, the paper's
+comparison and verification, comfort and the frequency response. Every default is the core's."""
+
+from __future__ import annotations
+
+import inspect
+from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from . import _core
+from ._core import Road, Vehicle
+from .results import OptimizeResult, SimulationResult
+
+#: The per-sample signals of a simulation, in CSV column order.
+SIGNALS: Tuple[str, ...] = tuple(_core.SIGNALS)
+
+#: System names accepted by ``simulate`` (``active-printed-sign`` is the paper's unstable sign).
+SYSTEMS: Tuple[str, ...] = tuple(_core.SYSTEMS)
+
+#: The three starts of the paper's Table 2.
+TABLE2_STARTS: Tuple[Tuple[float, float], ...] = tuple(tuple(s) for s in _core.TABLE2_STARTS)
+
+#: The paper's Table 2: start, optimum (bs, bu), f and iterations.
+PAPER_TABLE2: Tuple[Dict[str, Any], ...] = (
+    {"start": (0.0, 0.0), "x": (1895.0, 2181.0), "fun": 0.516, "nit": 232},
+    {"start": (2500.0, 1400.0), "x": (841.0, 2512.0), "fun": 0.457, "nit": 221},
+    {"start": (5000.0, 2800.0), "x": (1198.0, 2607.0), "fun": 0.505, "nit": 201},
+)
+
+# The core's defaults, read once: the box of Eq. 25, the paper's gains, alpha, Hooke-Jeeves.
+_GAIN_BOX = tuple(tuple(b) for b in _core.GAIN_BOX)
+_BS, _BU = _core.DEFAULT_GAINS
+_ALPHA = _core.DEFAULT_ALPHA
+_HJ = dict(_core.HOOKE_JEEVES_DEFAULTS)
+
+#: The paper's best gains ``(b_s, b_u)`` (Table 2), the default of every function.
+DEFAULT_GAINS: Tuple[float, float] = (_BS, _BU)
+#: The output interval of the section 6 comparison, s.
+COMPARISON_DT_OUT: float = _core.COMPARISON_DT_OUT
+
+
+#: The simulation options :func:`simulate` takes besides ``system``: the core's own keywords.
+_OPTIONS = frozenset(p for p in inspect.signature(_core.config).parameters if p != "system")
+_FLOATS = frozenset(("bs", "bu", "dt_out", "rtol", "atol", "alpha", "lag"))
+_OPTIONAL_FLOATS = frozenset(("t_end", "max_step", "first_step", "force_limit", "sample_rate"))
+
+
+def _number(name: str, value: Any) -> float:
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number, got {value!r}") from None
+
+
+def _config(system: str = "passive", **kwargs: Any) -> "_core.Config":
+    """The core configuration: only the options given are passed on (the core holds the same
+    defaults), each checked and converted, so that errors name the argument."""
+    if not isinstance(system, str):
+        raise ValueError(f"system must be a name such as 'passive', got {system!r}")
+    if not kwargs:
+        return _core.config(system)
+    unknown = kwargs.keys() - _OPTIONS
+    if unknown:
+        raise ValueError(f"unknown option(s) {sorted(unknown)}; the options are {sorted(_OPTIONS)}")
+    kw: Dict[str, Any] = {}
+    for name, value in kwargs.items():
+        if name in _FLOATS:
+            kw[name] = _number(name, value)
+        elif name in _OPTIONAL_FLOATS:
+            if value is not None:
+                kw[name] = _number(name, value)
+        elif value is not None:
+            kw[name] = value
+    road = kw.get("road")
+    if road is not None and not isinstance(road, Road):
+        raise ValueError(f"road must be a qvm_rs road (DoubleBump, Sine, ...), got {road!r}")
+    vehicle = kw.get("vehicle")
+    if vehicle is not None and not isinstance(vehicle, Vehicle):
+        raise ValueError(f"vehicle must be a qvm_rs.Vehicle, got {vehicle!r}")
+    if "y0" in kw:
+        arr = np.asarray(kw["y0"], dtype=float)
+        if arr.shape != (4,):
+            raise ValueError(
+                f"y0 must have shape (4,) [z_s, z_u, dz_s/dt, dz_u/dt], got shape {arr.shape}"
+            )
+        kw["y0"] = [float(v) for v in arr]
+    if "max_steps" in kw:
+        m = kw["max_steps"]
+        if isinstance(m, bool) or int(m) != m or m < 1:
+            raise ValueError(f"max_steps must be a positive integer, got {m!r}")
+        kw["max_steps"] = int(m)
+    if "breakpoints" in kw:
+        kw["breakpoints"] = bool(kw["breakpoints"])
+    if "low_damping" in kw:
+        kw["low_damping"] = tuple(_number("low_damping", c) for c in kw["low_damping"])
+    return _core.config(system, **kw)
+
+
+def simulate(system: str = "passive", **kwargs: Any) -> SimulationResult:
+    """Simulate one system.
+
+    Parameters
+    ----------
+    system : str
+        ``"passive-linear"``, ``"passive"`` (non-linear), ``"active"`` or ``"semi-active"``.
+    bs, bu : float
+        Skyhook gains (N s/m) of Eq. 16; default the paper's best 841, 2512.
+    road : Road, optional
+        Default :class:`DoubleBump` (the paper's road).
+    vehicle : Vehicle, optional
+        Default Table 1.
+    t_end, dt_out : float
+        Horizon and output interval, s (default: 4 s, or the time to drive a profile road such
+        as :class:`Iso8608Road`; 1 ms output).
+    rtol, atol, max_step, first_step, max_steps
+        Solver settings (scipy's meaning).
+    breakpoints : bool
+        Land steps on the road's breakpoints (default). ``False`` only reproduces solvers that
+        ignore them; such a run can step over a bump.
+    y0 : array_like, shape (4,), optional
+        Initial ``[z_s, z_u, dz_s/dt, dz_u/dt]`` relative to static equilibrium on the road at
+        ``t = 0`` (for a road that starts at height ``h0`` both displacements start at ``h0``);
+        default rest.
+    alpha : float
+        Weight of the wheel acceleration in ``objective``.
+    controller : {"integral", "pi"}
+        scipy's step-size controller (default) or the Lund-stabilised PI controller.
+    tire_contact : {"bilateral", "unilateral"}
+        The paper's tire, which can pull (``F_z < 0`` is reported in ``contact_loss``), or a
+        tire that cannot: the wheel leaves the road and flies until it touches down
+        (reported in ``airborne``).
+    force_limit : float, optional
+        Saturation of the actuator (active) or ON-state (semi-active) force, N.
+    sample_rate : float, optional
+        The controller samples at this rate (Hz) and holds its command (zero-order hold).
+    low_damping : (c1, c2), optional
+        Semi-active low (OFF) state ``c1 v + c2 v|v|`` instead of the passive damper.
+    lag : float
+        Time constant (s) of a first-order lag between the command and the device force; 0
+        for none.
+
+    The result's ``actuator`` dict reports ``peak_force``, ``rms_force``, ``energy`` (net work
+    on the masses), ``mean_power``, ``dissipated`` and ``injected`` (from the samples, by the
+    trapezoidal rule).
+
+    Returns
+    -------
+    SimulationResult
+        ``success`` is False after a numerical failure; the arrays then hold the trajectory up
+        to ``t_final`` and ``message`` says why.
+
+    Raises
+    ------
+    ValueError
+        For invalid input; the message names the argument.
+
+    Examples
+    --------
+    >>> r = simulate("passive-linear")
+    >>> round(float(r.body_displacement.max()), 4)
+    0.1306
+    """
+    cfg = _config(system, **kwargs)
+    return SimulationResult._from_core(_core.run(cfg), system)
+
+
+def simulate_many(params: Iterable[Dict[str, Any]], *, threads: Optional[int] = None) -> List[SimulationResult]:
+    """Run many simulations in parallel; each dict holds the arguments of :func:`simulate`.
+
+    The results are in input order and do not depend on ``threads`` (``None``: all cores).
+
+    Examples
+    --------
+    >>> rs = simulate_many([{"system": "active"}, {"system": "semi-active", "bs": 2500, "bu": 1400}])
+    >>> [r.success for r in rs]
+    [True, True]
+    """
+    params = list(params)
+    cfgs = [_config(**p) for p in params]
+    out = _core.run_many(cfgs, _threads(threads))
+    return [SimulationResult._from_core(d, p.get("system", "passive")) for d, p in zip(out, params)]
+
+
+def _threads(threads: Optional[int]) -> Optional[int]:
+    if threads is None:
+        return None
+    if isinstance(threads, bool) or int(threads) != threads or threads < 1:
+        raise ValueError(f"threads must be a positive integer or None, got {threads!r}")
+    return int(threads)
+
+
+def objective(system: str, bs: float, bu: float, *, alpha: float = _ALPHA, **kwargs: Any) -> float:
+    """The objective ``f = (1/T) int_0^T (z_s''/g)^2 + alpha (z_u''/g)^2 dt`` (Eq. 24 made precise).
+
+    Raises ``RuntimeError`` if the simulation fails numerically.
+
+    Examples
+    --------
+    >>> round(objective("active", 841.0, 2512.0), 4)
+    0.4284
+    """
+    f, ok, message = _core.objective_of(_config(system, bs=bs, bu=bu, alpha=alpha, **kwargs))
+    if not ok:
+        raise RuntimeError(f"the simulation failed: {message}")
+    return f
+
+
+def objective_grid(
+    system: str,
+    bs_values: Sequence[float],
+    bu_values: Sequence[float],
+    *,
+    alpha: float = 5.0,
+    threads: Optional[int] = None,
+    **kwargs: Any,
+) -> np.ndarray:
+    """The objective over a grid: array of shape ``(len(bs_values), len(bu_values))``.
+
+    Cells whose simulation failed are NaN, with a ``RuntimeWarning``.
+
+    Examples
+    --------
+    >>> objective_grid("active", [500, 1000], [2000, 2800]).shape
+    (2, 2)
+    """
+    bs = np.asarray(bs_values, dtype=float)
+    bu = np.asarray(bu_values, dtype=float)
+    if bs.ndim != 1 or bu.ndim != 1:
+        raise ValueError("bs_values and bu_values must be one-dimensional")
+    cfg = _config(system, alpha=alpha, **kwargs)
+    f, failures = _core.grid(cfg, bs.tolist(), bu.tolist(), _threads(threads))
+    if failures:
+        import warnings
+
+        warnings.warn(f"{failures} grid point(s) failed to simulate and are NaN", RuntimeWarning, stacklevel=2)
+    return f
+
+
+def _bounds(bounds: Sequence[Sequence[float]]) -> Tuple[List[float], List[float]]:
+    b = np.asarray(bounds, dtype=float)
+    if b.shape != (2, 2):
+        raise ValueError(f"bounds must be ((bs_min, bs_max), (bu_min, bu_max)), got shape {b.shape}")
+    return b[:, 0].tolist(), b[:, 1].tolist()
+
+
+def optimize(
+    system: str = "active",
+    *,
+    alpha: float = _ALPHA,
+    start: Sequence[float] = TABLE2_STARTS[1],
+    bounds: Sequence[Sequence[float]] = _GAIN_BOX,
+    f_tol: float = _HJ["f_tol"],
+    step_tol: float = _HJ["step_tol"],
+    shrink: float = _HJ["shrink"],
+    initial_step: Optional[Sequence[float]] = None,
+    max_iterations: int = _HJ["max_iterations"],
+    max_evaluations: int = _HJ["max_evaluations"],
+    objective: str = "bump",
+    **kwargs: Any,
+) -> OptimizeResult:
+    """Hooke-Jeeves search of the skyhook gains ``(bs, bu)`` within ``bounds``.
+
+    Stops when the improvement between successive base points is below ``f_tol`` (the paper's
+    1e-9), when every step is below ``step_tol`` of its range, or at a cap (then
+    ``success=False``). Extra keyword arguments go to the simulation (road, vehicle, rtol, ...).
+
+    ``objective="bump"`` minimises the paper's objective (Eq. 24); ``objective="weighted"``
+    minimises the ISO 2631-1 Wk-weighted RMS body acceleration plus the penalty
+    ``100 max(0, r - 1/3)^2`` on the RMS dynamic tire load over the static load ``r``, by default
+    on ``Iso8608Road("C", 15.0, 200.0, seed=1)``.
+
+    Raises
+    ------
+    ValueError
+        Unknown or uncontrolled system, a start outside the bounds, bad bounds or options.
+
+    Examples
+    --------
+    >>> r = optimize("active", start=(2500, 1400))
+    >>> r.success, [round(v) for v in r.x]
+    (True, [1256, 2800])
+    """
+    s = np.asarray(start, dtype=float)
+    if s.shape != (2,):
+        raise ValueError(f"start must be (bs, bu), got shape {s.shape}")
+    lower, upper = _bounds(bounds)
+    if kwargs.get("road") is None:
+        road = _core.objective_road(objective)
+        if road is not None:
+            kwargs["road"] = road
+    cfg = _config(system, alpha=alpha, **kwargs)
+    d = _core.optimize(
+        cfg,
+        s.tolist(),
+        lower,
+        upper,
+        f_tol=float(f_tol),
+        step_tol=float(step_tol),
+        shrink=float(shrink),
+        initial_step=None if initial_step is None else [float(v) for v in initial_step],
+        max_iterations=int(max_iterations),
+        max_evaluations=int(max_evaluations),
+        objective=objective,
+    )
+    return OptimizeResult(start=(float(s[0]), float(s[1])), **d)
+
+
+def paper_table2(system: str = "active", *, alpha: float = _ALPHA, **kwargs: Any) -> List[OptimizeResult]:
+    """The paper's Table 2 protocol: :func:`optimize` from (0, 0), (2500, 1400) and (5000, 2800)."""
+    return [optimize(system, alpha=alpha, start=s, **kwargs) for s in TABLE2_STARTS]
+
+
+def compare(*, bs: float = _BS, bu: float = _BU, dt_out: float = _core.COMPARISON_DT_OUT, **kwargs: Any) -> List[Dict[str, Any]]:
+    """The paper's section 6 comparison of passive, active and semi-active, per bump.
+
+    Returns rows with ``signal`` (``body_acceleration``, ``body_velocity``,
+    ``body_displacement``, ``tire_force``, each also ``*_rms``; then ``comfort_ok`` and
+    ``safety_ok``), ``bump``, the three systems' values and the reductions in percent against
+    passive.
+    """
+    rows, _windows = _core.compare_systems(_config("passive", bs=bs, bu=bu, dt_out=dt_out, **kwargs))
+    return rows
+
+
+def verify(rtols: Sequence[float] = tuple(_core.VERIFICATION_RTOLS), *, vehicle: Optional[Vehicle] = None) -> List[Dict[str, float]]:
+    """The section 3 verification: passive linear under ``0.1 sin(2t)`` against the closed form.
+
+    Examples
+    --------
+    >>> rows = verify([1e-5, 1e-8])
+    >>> rows[1]["max_abs_error_body"] < rows[0]["max_abs_error_body"]
+    True
+    """
+    out = _core.verify([float(r) for r in rtols], vehicle)
+    keys = ("rtol", "max_abs_error_body", "max_abs_error_wheel", "nfev")
+    return [dict(zip(keys, row)) for row in out]
+
+
+def linearisation(system: str, *, bs: float = _BS, bu: float = _BU, vehicle: Optional[Vehicle] = None):
+    """``(A, b)`` of ``x' = A x + b z_r`` for a linear system (Eq. 21 for ``passive-linear``).
+
+    For ``passive`` and ``active`` this is the linearisation about equilibrium (linear terms of
+    the spring and tire; the damper's linear part).
+    """
+    return _core.linearisation(system, bs=float(bs), bu=float(bu), vehicle=vehicle)
+
+
+def comfort(result: SimulationResult, weighting: str = _core.DEFAULT_WEIGHTING) -> Dict[str, Any]:
+    """ISO 2631-1 ride comfort and road holding of a simulation.
+
+    The body acceleration is weighted causally with ``weighting`` (``"Wk"`` vertical,
+    ``"Wd"`` horizontal, ``"Wf"`` motion sickness); the result needs a uniform output grid of
+    at most 4 ms for Wk and Wd (their 100 Hz band limit).
+
+    Returns
+    -------
+    dict
+        ``a_w`` (m/s²), ``vdv`` (m/s^1.75), ``mtvv`` (m/s², 1 s running RMS), ``crest_factor``,
+        ``comfort_band`` (ISO 2631-1 Annex C), ``rms_dynamic_tire_load`` (N),
+        ``dynamic_load_ratio`` (over the static load) and ``max_suspension_travel`` (m).
+
+    Examples
+    --------
+    >>> r = simulate("semi-active", road=Iso8608Road("C", 15.0, 100.0, seed=2))
+    >>> m = comfort(r)
+    >>> 0.1 < m["a_w"] < 3.0
+    True
+    """
+    if not isinstance(result, SimulationResult):
+        raise TypeError(f"result must be a SimulationResult, got {type(result).__name__}")
+    return result._d["record"].ride_metrics(result.t, result.y, weighting)
+
+
+def weighting_gain(weighting: str, f) -> np.ndarray:
+    """``|W(j 2 pi f)|`` of an ISO 2631-1 weighting (``"Wk"``, ``"Wd"``, ``"Wf"``) at ``f`` Hz."""
+    return _core.weighting_gain(weighting, np.atleast_1d(np.asarray(f, dtype=float)).tolist())
+
+
+def weight(signal, fs: float, weighting: str = _core.DEFAULT_WEIGHTING) -> np.ndarray:
+    """Apply an ISO 2631-1 weighting causally to ``signal`` sampled at ``fs`` Hz."""
+    return _core.weight(np.asarray(signal, dtype=float).ravel().tolist(), float(fs), weighting)
+
+
+def iso8608_class_limits(road_class: str) -> Tuple[float, float, float]:
+    """``(lower, mean, upper)`` of ``Gd(n0)`` (m³) for an ISO 8608 class ``"A"``-``"H"``."""
+    return _core.iso8608_class_limits(road_class)
+
+
+def frequency_response(
+    system: str = "passive-linear",
+    f=None,
+    *,
+    bs: float = _BS,
+    bu: float = _BU,
+    vehicle: Optional[Vehicle] = None,
+) -> Dict[str, Any]:
+    """Frequency response from the road of ``"passive-linear"`` or ``"active"`` (the active law
+    with the linear parts of the spring and tire).
+
+    Returns a dict with ``f`` (Hz), the complex responses ``body_displacement``,
+    ``body_acceleration`` (1/s²), ``suspension_travel`` and ``tire_force`` (N/m) per unit road
+    height, and ``modes``: ``[(natural frequency Hz, damping ratio)]`` for body bounce and
+    wheel hop.
+
+    Examples
+    --------
+    >>> r = frequency_response("passive-linear", [0.01])
+    >>> round(abs(r["body_displacement"][0]), 3)
+    1.0
+    """
+    freqs = np.logspace(-1, np.log10(50.0), 200) if f is None else np.atleast_1d(np.asarray(f, dtype=float))
+    if freqs.ndim != 1:
+        raise ValueError("f must be one-dimensional")
+    return _core.frequency_response(system, freqs.tolist(), bs=float(bs), bu=float(bu), vehicle=vehicle)

@@ -1,0 +1,160 @@
+"""The results of qvm_rs: a simulation (scipy's ``solve_ivp`` style) and an optimisation
+(scipy's ``OptimizeResult`` style)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Dict, Tuple
+
+import numpy as np
+
+from . import _core
+
+
+def _derived_signal(name: str, doc: str) -> property:
+    def get(self: "SimulationResult") -> np.ndarray:
+        return self._signals()[name]
+
+    get.__doc__ = doc
+    return property(get)
+
+
+def _state_row(row: int, doc: str) -> property:
+    def get(self: "SimulationResult") -> np.ndarray:
+        return self.y[row]
+
+    get.__doc__ = doc
+    return property(get)
+
+
+def _field(name: str, doc: str) -> property:
+    def get(self: "SimulationResult") -> Any:
+        return self._d[name]
+
+    get.__doc__ = doc
+    return property(get)
+
+
+class SimulationResult:
+    """One run: numpy arrays per signal (shape ``(n,)``), a scipy-style ``y`` of shape
+    ``(4, n)`` with rows ``[z_s, z_u, dz_s/dt, dz_u/dt]``, the status and solver statistics.
+
+    The solver hands over the output times ``t`` and the states ``y`` (the four state signals
+    are views of its rows); every other signal, and ``actuator``, is derived from them by the
+    model on first access, exactly as the solver's own samples (the CLI's columns). The result
+    is read-only, arrays included, since the derived signals follow from the states.
+
+    ``device_force`` is the force of the damper or actuator on the body (the wheel receives its
+    opposite); ``device_on`` is 1 (active, semi-active ON), 0 (passive, OFF) or the ON weight of
+    the Filippov combination while the semi-active device slides. ``contact_force`` is
+    ``g (m_s + m_u) - tire_force``; negative values (the tire would pull) are reported in
+    ``contact_loss``.
+    """
+
+    __slots__ = ("_d", "_cache")
+
+    #: The scalar and dict fields, in ``repr`` order.
+    _FIELDS = (
+        "status",
+        "success",
+        "message",
+        "t_final",
+        "nfev",
+        "naccept",
+        "nreject",
+        "switches",
+        "slides",
+        "sliding_time",
+        "contact_loss",
+        "airborne",
+        "objective",
+        "system",
+    )
+
+    def __init__(self, d: Dict[str, Any]):
+        object.__setattr__(self, "_d", d)
+        object.__setattr__(self, "_cache", {})
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        raise AttributeError(f"SimulationResult is read-only (cannot set {name!r})")
+
+    def __repr__(self) -> str:
+        parts = ", ".join(f"{k}={self._d[k]!r}" for k in self._FIELDS)
+        return f"SimulationResult(n={self.t.size}, {parts})"
+
+    t = _field("t", "Output times, s.")
+    y = _field("y", "States ``[z_s, z_u, dz_s/dt, dz_u/dt]``, shape ``(4, n)``.")
+    status = _field("status", "0 on success, negative after a numerical failure.")
+    success = _field("success", "Whether the run reached ``t_end``.")
+    message = _field("message", "How the run ended.")
+    t_final = _field("t_final", "The last time reached, s.")
+    nfev = _field("nfev", "Right-hand-side evaluations.")
+    naccept = _field("naccept", "Accepted steps.")
+    nreject = _field("nreject", "Rejected steps.")
+    switches = _field("switches", "Semi-active mode changes.")
+    slides = _field("slides", "Semi-active sliding phases.")
+    sliding_time = _field("sliding_time", "Time spent sliding, s.")
+    contact_loss = _field("contact_loss", "``episodes``, ``total_time`` and ``first_time`` of ``F_z < 0``.")
+    airborne = _field("airborne", "``episodes``, ``total_time``, ``longest`` and ``first_time`` of flights.")
+    objective = _field("objective", "The objective of Eq. 24 over the time reached.")
+    system = _field("system", "The system simulated.")
+
+    body_displacement = _state_row(0, "Body displacement ``z_s``, m.")
+    wheel_displacement = _state_row(1, "Wheel displacement ``z_u``, m.")
+    body_velocity = _state_row(2, "Body velocity, m/s.")
+    wheel_velocity = _state_row(3, "Wheel velocity, m/s.")
+    road = _derived_signal("road", "Road height ``z_r``, m.")
+    body_acceleration = _derived_signal("body_acceleration", "Body acceleration, m/s^2.")
+    wheel_acceleration = _derived_signal("wheel_acceleration", "Wheel acceleration, m/s^2.")
+    suspension_travel = _derived_signal("suspension_travel", "``z_s - z_u``, m.")
+    tire_deflection = _derived_signal("tire_deflection", "``z_u - z_r``, m.")
+    device_force = _derived_signal("device_force", "Damper or actuator force on the body, N.")
+    device_on = _derived_signal("device_on", "1 active/ON, 0 passive/OFF, the ON weight while sliding.")
+    tire_force = _derived_signal("tire_force", "Dynamic tire force ``F_t``, N.")
+    contact_force = _derived_signal("contact_force", "Vertical contact force ``F_z``, N.")
+
+    @property
+    def actuator(self) -> Dict[str, float]:
+        """Effort and energy of the device: ``peak_force``, ``rms_force``, ``energy`` (net work
+        on the masses), ``mean_power``, ``dissipated`` and ``injected`` (trapezoidal rule over
+        the samples)."""
+        return self._signals()["actuator"]
+
+    def _signals(self) -> Dict[str, Any]:
+        cache = self._cache
+        if not cache:
+            # (The core hands the derived arrays over read-only, as it does t and y.)
+            cache.update(self._d["record"].derive(self.t, self.y))
+        return cache
+
+    @classmethod
+    def _from_core(cls, d: Dict[str, Any], system: str) -> "SimulationResult":
+        d["system"] = system
+        return cls(d)
+
+    def to_pandas(self):
+        """The signals as a ``pandas.DataFrame`` indexed by nothing (column ``t`` first).
+
+        Requires pandas.
+        """
+        import pandas as pd
+
+        return pd.DataFrame({name: getattr(self, name) for name in _core.SIGNALS})
+
+
+@dataclass(frozen=True)
+class OptimizeResult:
+    """A Hooke-Jeeves search, scipy-style: ``x`` (bs, bu), ``fun``, ``nit``, ``nfev``,
+    ``success``, ``message``, plus ``start``, ``stop_reason`` and ``history`` (an array of
+    shape ``(nit + 1, 3)`` with rows ``[bs, bu, f]`` of the base points)."""
+
+    x: np.ndarray
+    fun: float
+    nit: int
+    nfev: int
+    success: bool
+    message: str
+    stop_reason: str
+    history: np.ndarray
+    start: Tuple[float, float]
+    non_finite_evaluations: int = 0
