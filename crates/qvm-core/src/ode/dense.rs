@@ -20,9 +20,8 @@ impl<const N: usize> Interpolant<'_, N> {
     /// step's end.
     #[inline]
     pub(super) fn evaluator(&self) -> Evaluator<N> {
-        // Copies, not references: a caller's stores cannot then alias them, so a loop keeps
-        // them in registers. Coefficients no guard or monitor has asked for yet are computed
-        // in place rather than through the step's cell.
+        // Copies that a caller's stores cannot alias; coefficients nobody has asked for yet
+        // are computed here rather than through the step's cell.
         let step = self.step;
         let dense = match step.dense.get() {
             Some(d) => *d,

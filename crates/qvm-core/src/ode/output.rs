@@ -60,12 +60,8 @@ impl GridTimes<'_> {
     /// (`j` counts them from 0) from the step's interpolant, exact at the step's end; returns
     /// how many it set, and the first time the limit left out (taken, like the others), if
     /// any.
-    ///
-    /// The grid's position stays in a local for the loop, and the step's coefficients in
-    /// copies (a caller's stores cannot alias them), so the loop keeps both in registers. Grid
-    /// times are monotone in their index, so in a step that ends before the end time (every
-    /// step but the last) the loop tests only `t <= until`: no count and no clamp at the end
-    /// time.
+    /// Before the end time grid times are monotone and unclamped, so the loop tests only
+    /// `t <= until` (docs/performance.md says why the loop is shaped so).
     #[inline(always)]
     pub fn fill<const N: usize>(
         &mut self,
