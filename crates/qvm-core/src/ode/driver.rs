@@ -153,6 +153,10 @@ where
             break;
         }
         let stop = bps.get(next_bp).copied().unwrap_or(t_end);
+        // The stages live here, in the loop, so that nothing copies them.
+        let mut k = [SVector::<f64, N>::zeros(); 7];
+        let mut stage_y = [SVector::<f64, N>::zeros(); 6];
+        let mut stage_g = [0.0f64; 6];
         let Some(trial) = trial_steps(
             sys,
             (t, &y, &f),
@@ -163,6 +167,7 @@ where
             &mut controller,
             monitor.active(),
             &mut stats,
+            (&mut k, &mut stage_y, &mut stage_g),
         ) else {
             status = SolverStatus::StepSizeUnderflow { t };
             break;
@@ -176,7 +181,7 @@ where
             t_new,
             y_old: y,
             y_new: trial.y_new,
-            k: &trial.k,
+            k: &k,
             dense: std::cell::OnceCell::new(),
         };
 
@@ -194,14 +199,7 @@ where
         if let Some(ts) = stopped {
             status = SolverStatus::Interrupted { t: ts };
         }
-        monitor.after_step(
-            sys,
-            &step,
-            mode,
-            t_reached,
-            &trial.stage_g,
-            trial.monitor_end,
-        );
+        monitor.after_step(sys, &step, mode, t_reached, &stage_g, trial.monitor_end);
 
         match event {
             Some((te, which)) => {
@@ -237,10 +235,9 @@ where
                 }
             }
             None => {
-                for (i, ki) in trial.k.iter().take(6).enumerate() {
+                for (i, ki) in k.iter().take(6).enumerate() {
                     if B[i] != 0.0 {
-                        quadrature +=
-                            h * B[i] * sys.integrand(t + C[i] * h, &trial.stage_y[i], ki, mode);
+                        quadrature += h * B[i] * sys.integrand(t + C[i] * h, &stage_y[i], ki, mode);
                     }
                 }
                 zeno.step_completed();
@@ -323,19 +320,24 @@ fn breakpoints_inside(breakpoints: &[f64], t0: f64, t_end: f64, opts: &SolverOpt
     bps
 }
 
-/// An accepted trial step: its stages, end, error and what the monitor read at its stages.
+/// An accepted trial step: its end, error and the monitor's value there.
 struct Trial<const N: usize> {
     t_new: f64,
     h: f64,
     y_new: SVector<f64, N>,
     f_new: SVector<f64, N>,
-    k: [SVector<f64, N>; 7],
-    stage_y: [SVector<f64, N>; 6],
-    stage_g: [f64; 6],
     monitor_end: f64,
     err_squared: f64,
     rejected: bool,
 }
+
+/// A trial step's stage derivatives, stage states and the monitor's values there, filled in
+/// place (the caller keeps them for the dense output and the quadrature).
+type Stages<'s, const N: usize> = (
+    &'s mut [SVector<f64, N>; 7],
+    &'s mut [SVector<f64, N>; 6],
+    &'s mut [f64; 6],
+);
 
 /// Trial steps from `(t, y)` with derivative `f` until one passes the error test (`None` when
 /// the step size underflows). `h_abs` comes in as the proposed size and leaves as the size of
@@ -352,13 +354,11 @@ fn trial_steps<S: OdeSystem<N>, const N: usize>(
     controller: &mut ControllerState,
     has_monitor: bool,
     stats: &mut SolverStats,
+    (k, stage_y, stage_g): Stages<'_, N>,
 ) -> Option<Trial<N>> {
     let min_step = 10.0 * (t.next_up() - t).abs();
     *h_abs = h_abs.min(opts.max_step).max(min_step);
     let mut rejected = false;
-    let mut k = [SVector::<f64, N>::zeros(); 7];
-    let mut stage_y = [SVector::<f64, N>::zeros(); 6];
-    let mut stage_g = [0.0f64; 6];
     let mut monitor_end = 0.0f64;
     loop {
         if *h_abs < min_step {
@@ -415,9 +415,6 @@ fn trial_steps<S: OdeSystem<N>, const N: usize>(
                 h,
                 y_new,
                 f_new,
-                k,
-                stage_y,
-                stage_g,
                 monitor_end,
                 err_squared,
                 rejected,

@@ -160,7 +160,7 @@ impl Road for BumpSequence {
     fn height(&self, t: f64) -> f64 {
         self.height_on(self.piece(t), t)
     }
-    #[inline]
+    #[inline(always)]
     fn heights(&self, ts: &[f64], out: &mut [f64]) {
         let (lo, hi) = ts
             .iter()

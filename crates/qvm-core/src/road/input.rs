@@ -70,7 +70,7 @@ impl Road for RoadInput {
             RoadInput::Profile(p) => p.height(t),
         }
     }
-    #[inline]
+    #[inline(always)]
     fn heights(&self, ts: &[f64], out: &mut [f64]) {
         match self {
             RoadInput::Flat => out.fill(0.0),
