@@ -3,40 +3,6 @@
 use super::tableau::D;
 use nalgebra::SVector;
 
-/// The dense output of one accepted step (Shampine's quartic for Dormand-Prince), exact at the
-/// step's end.
-pub struct Interpolant<'s, const N: usize> {
-    pub(super) step: &'s Step<'s, N>,
-}
-
-impl<const N: usize> Interpolant<'_, N> {
-    /// The solution at `t` inside the step.
-    #[inline]
-    pub fn at(&self, t: f64) -> SVector<f64, N> {
-        self.step.at(t)
-    }
-
-    /// [`Interpolant::at`] for many times: the step's coefficients, computed once, with the
-    /// step's end.
-    #[inline]
-    pub(super) fn evaluator(&self) -> Evaluator<N> {
-        // Copies that a caller's stores cannot alias; coefficients nobody has asked for yet
-        // are computed here rather than through the step's cell.
-        let step = self.step;
-        let dense = match step.dense.get() {
-            Some(d) => *d,
-            None => step.new_coefficients(),
-        };
-        Evaluator {
-            t_old: step.t_old,
-            y_old: step.y_old,
-            dense,
-            t_new: step.t_new,
-            y_new: step.y_new,
-        }
-    }
-}
-
 /// A step's dense output with its coefficients at hand, and the step's own solution at its
 /// end.
 #[derive(Clone, Copy)]
@@ -112,8 +78,9 @@ impl<const N: usize> Dense<N> {
     }
 }
 
-/// One accepted step with its stages, for dense output.
-pub(super) struct Step<'k, const N: usize> {
+/// One accepted step with its stages: its dense output (Shampine's quartic for Dormand-Prince),
+/// exact at the step's end.
+pub struct Interpolant<'k, const N: usize> {
     pub(super) t_old: f64,
     pub(super) h: f64,
     pub(super) t_new: f64,
@@ -124,7 +91,26 @@ pub(super) struct Step<'k, const N: usize> {
     pub(super) dense: std::cell::OnceCell<Dense<N>>,
 }
 
-impl<const N: usize> Step<'_, N> {
+impl<const N: usize> Interpolant<'_, N> {
+    /// [`Interpolant::at`] for many times: the step's coefficients, computed once, with the
+    /// step's end.
+    #[inline]
+    pub(super) fn evaluator(&self) -> Evaluator<N> {
+        // Copies that a caller's stores cannot alias; coefficients nobody has asked for yet
+        // are computed here rather than through the step's cell.
+        let dense = match self.dense.get() {
+            Some(d) => *d,
+            None => self.new_coefficients(),
+        };
+        Evaluator {
+            t_old: self.t_old,
+            y_old: self.y_old,
+            dense,
+            t_new: self.t_new,
+            y_new: self.y_new,
+        }
+    }
+
     /// The interpolant's coefficients, computed afresh.
     #[inline(always)]
     pub(super) fn new_coefficients(&self) -> Dense<N> {
@@ -145,7 +131,7 @@ impl<const N: usize> Step<'_, N> {
     /// The solution at `t` inside the step: the polynomial, but the step's own solution at its
     /// end.
     #[inline]
-    pub(super) fn at(&self, t: f64) -> SVector<f64, N> {
+    pub fn at(&self, t: f64) -> SVector<f64, N> {
         if t == self.t_new {
             self.y_new
         } else {

@@ -1,7 +1,7 @@
 //! The integration loop: trial steps, acceptance, events, samples and the quadrature.
 
 use super::controller::ControllerState;
-use super::dense::{Interpolant, Step};
+use super::dense::Interpolant;
 use super::events::{earliest_guard_crossing, MonitorTracker, ZenoGuard};
 use super::output::{Callback, GridTimes, Output, OutputGrid, Sink};
 use super::tableau::{A, B, C, E};
@@ -175,7 +175,7 @@ where
         stats.naccept += 1;
         h_abs *= controller.accept_factor(trial.err_squared, trial.rejected);
         let (t_new, h) = (trial.t_new, trial.h);
-        let step = Step {
+        let step = Interpolant {
             t_old: t,
             h,
             t_new,
@@ -193,7 +193,7 @@ where
                 grid: &mut grid,
                 until: t_reached,
             },
-            &Interpolant { step: &step },
+            &step,
             mode,
         );
         if let Some(ts) = stopped {
@@ -430,7 +430,7 @@ fn trial_steps<S: OdeSystem<N>, const N: usize>(
 /// step cut short at an event, where the method's own weights do not apply).
 fn gauss_quadrature<S: OdeSystem<N>, const N: usize>(
     sys: &S,
-    step: &Step<'_, N>,
+    step: &Interpolant<'_, N>,
     mode: S::Mode,
     a: f64,
     b: f64,

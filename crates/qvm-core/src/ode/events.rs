@@ -1,7 +1,7 @@
 //! Events: guard crossings (mode changes), monitor sign changes, locating them on the dense
 //! output, and the Zeno guard.
 
-use super::dense::Step;
+use super::dense::Interpolant;
 use super::tableau::C;
 use super::{Crossing, OdeSystem};
 
@@ -47,7 +47,7 @@ fn locate(mut a: f64, mut ga: f64, mut b: f64, mut gb: f64, g: &mut dyn FnMut(f6
 /// the last point of the current sign and located.
 fn locate_monitor<S: OdeSystem<N>, const N: usize>(
     sys: &S,
-    step: &Step<'_, N>,
+    step: &Interpolant<'_, N>,
     mode: S::Mode,
     start: (f64, f64),
     probes: &[(f64, f64, bool)],
@@ -91,7 +91,7 @@ fn locate_monitor<S: OdeSystem<N>, const N: usize>(
 #[inline(always)]
 pub(super) fn earliest_guard_crossing<S: OdeSystem<N>, const N: usize>(
     sys: &S,
-    step: &Step<'_, N>,
+    step: &Interpolant<'_, N>,
     mode: S::Mode,
 ) -> Option<(f64, S::Guard)> {
     let (t, y, h, t_new) = (step.t_old, &step.y_old, step.h, step.t_new);
@@ -184,7 +184,7 @@ impl MonitorTracker {
     pub(super) fn after_step<S: OdeSystem<N>, const N: usize>(
         &mut self,
         sys: &S,
-        step: &Step<'_, N>,
+        step: &Interpolant<'_, N>,
         mode: S::Mode,
         t_reached: f64,
         stage_g: &[f64; 6],

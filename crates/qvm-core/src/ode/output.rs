@@ -166,7 +166,7 @@ pub fn output_len(t0: f64, t_end: f64, dt: f64) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ode::dense::{Interpolant, Step};
+    use crate::ode::dense::Interpolant;
     use nalgebra::SVector;
 
     #[test]
@@ -187,7 +187,7 @@ mod tests {
                     i += 1;
                     let t_new = (t + h).min(t_end);
                     let y_new = y + k[0] * (t_new - t);
-                    let step = Step {
+                    let step = Interpolant {
                         t_old: t,
                         h: t_new - t,
                         t_new,
@@ -201,9 +201,7 @@ mod tests {
                         grid: &mut ours,
                         until: t_new,
                     }
-                    .fill(&Interpolant { step: &step }, limit, |j, t, y| {
-                        got.push((j, t, *y))
-                    });
+                    .fill(&step, limit, |j, t, y| got.push((j, t, *y)));
                     let mut times = GridTimes {
                         grid: &mut reference,
                         until: t_new,
