@@ -354,3 +354,28 @@ def test_real_actuator_options():
     assert e[1] < e[0] / 4
     with pytest.raises(ValueError, match="lag"):
         qvm_rs.simulate("active", lag=-1.0)
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda: qvm_rs.simulate("passive", lag=0.01), "lag: applies to the active and semi-active"),
+        (lambda: qvm_rs.simulate("passive-linear", force_limit=100.0), "force_limit"),
+        (lambda: qvm_rs.simulate("passive", sample_rate=100.0), "sample_rate"),
+        (lambda: qvm_rs.simulate("active", low_damping=(1.0, 1.0)), "low_damping: applies to the semi-active"),
+        (lambda: qvm_rs.simulate("passive", bs=100.0), "bs: applies to the active and semi-active"),
+        (lambda: qvm_rs.simulate("passive-linear", bu=100.0), "bu"),
+        (lambda: qvm_rs.objective("passive", 841.0, 2512.0), "bs"),
+        (lambda: qvm_rs.objective_grid("active", np.zeros(100_000), np.zeros(100_000)), "grid"),
+    ],
+)
+def test_keywords_that_do_not_apply_are_refused(call, message):
+    with pytest.raises(ValueError, match=message):
+        call()
+
+
+def test_keywords_that_apply_change_the_run():
+    assert qvm_rs.objective("passive") == qvm_rs.simulate("passive").objective
+    plain = qvm_rs.simulate("active", dt_out=0.01)
+    for kw in ({"lag": 0.01}, {"force_limit": 300.0}, {"bs": 100.0}):
+        assert not np.array_equal(qvm_rs.simulate("active", dt_out=0.01, **kw).y, plain.y), kw

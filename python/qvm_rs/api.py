@@ -42,8 +42,8 @@ COMPARISON_DT_OUT: float = _core.COMPARISON_DT_OUT
 
 #: The simulation options :func:`simulate` takes besides ``system``: the core's own keywords.
 _OPTIONS = frozenset(p for p in inspect.signature(_core.config).parameters if p != "system")
-_FLOATS = frozenset(("bs", "bu", "dt_out", "rtol", "atol", "alpha", "lag"))
-_OPTIONAL_FLOATS = frozenset(("t_end", "max_step", "first_step", "force_limit", "sample_rate"))
+_FLOATS = frozenset(("dt_out", "rtol", "atol", "alpha", "lag"))
+_OPTIONAL_FLOATS = frozenset(("bs", "bu", "t_end", "max_step", "first_step", "force_limit", "sample_rate"))
 
 
 def _number(name: str, value: Any) -> float:
@@ -190,7 +190,8 @@ def _threads(threads: Optional[int]) -> Optional[int]:
     return int(threads)
 
 
-def objective(system: str, bs: float, bu: float, *, alpha: float = _ALPHA, **kwargs: Any) -> float:
+def objective(system: str, bs: Optional[float] = None, bu: Optional[float] = None, *, alpha: float = _ALPHA,
+              **kwargs: Any) -> float:
     """The objective ``f = (1/T) int_0^T (z_s''/g)^2 + alpha (z_u''/g)^2 dt`` (Eq. 24 made precise).
 
     Raises ``RuntimeError`` if the simulation fails numerically.
@@ -319,12 +320,17 @@ def compare(*, bs: float = _BS, bu: float = _BU, dt_out: float = _core.COMPARISO
     ``safety_ok``), ``bump``, the three systems' values and the reductions in percent against
     passive.
     """
-    rows, _windows = _core.compare_systems(_config("passive", bs=bs, bu=bu, dt_out=dt_out, **kwargs))
+    # The comparison runs all three systems; the configuration names a controlled one.
+    rows, _windows = _core.compare_systems(_config("active", bs=bs, bu=bu, dt_out=dt_out, **kwargs))
     return rows
 
 
 def verify(rtols: Sequence[float] = tuple(_core.VERIFICATION_RTOLS), *, vehicle: Optional[Vehicle] = None) -> List[Dict[str, float]]:
     """The section 3 verification: passive linear under ``0.1 sin(2t)`` against the closed form.
+
+    Each row has ``rtol``, the largest errors of the body and the wheel, ``nfev``, and
+    ``success`` with the solver's ``message`` (after a numerical failure the errors cover the
+    time reached).
 
     Examples
     --------
@@ -333,7 +339,7 @@ def verify(rtols: Sequence[float] = tuple(_core.VERIFICATION_RTOLS), *, vehicle:
     True
     """
     out = _core.verify([float(r) for r in rtols], vehicle)
-    keys = ("rtol", "max_abs_error_body", "max_abs_error_wheel", "nfev")
+    keys = ("rtol", "max_abs_error_body", "max_abs_error_wheel", "nfev", "success", "message")
     return [dict(zip(keys, row)) for row in out]
 
 

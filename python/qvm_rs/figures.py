@@ -31,6 +31,11 @@ from qvm_rs import PAPER_TABLE2, plotting
 SYSTEM_LABELS = (("passive", "passive"), ("active", "active"), ("semi-active", "semi-active"))
 
 
+def _gains(name: str, bs: float, bu: float) -> dict:
+    """The gains as keywords for a controlled system; the passive system has none."""
+    return {} if name == "passive" else {"bs": bs, "bu": bu}
+
+
 def _savefig(fig, path: str) -> str:
     fig.tight_layout()
     fig.savefig(path, dpi=110)
@@ -60,7 +65,8 @@ def write_all(
     os.makedirs(outdir, exist_ok=True)
     written: List[str] = []
     runs: Dict[str, qvm_rs.SimulationResult] = {
-        label: qvm_rs.simulate(name, bs=bs, bu=bu, dt_out=qvm_rs.COMPARISON_DT_OUT) for name, label in SYSTEM_LABELS
+        label: qvm_rs.simulate(name, dt_out=qvm_rs.COMPARISON_DT_OUT, **_gains(name, bs, bu))
+        for name, label in SYSTEM_LABELS
     }
     for label, r in runs.items():
         if not r.success:
@@ -135,7 +141,7 @@ def write_all(
     written.append(path)
 
     road = qvm_rs.Iso8608Road("C", 15.0, 200.0, seed=1)
-    iso_runs = {label: qvm_rs.simulate(name, bs=bs, bu=bu, road=road) for name, label in SYSTEM_LABELS}
+    iso_runs = {label: qvm_rs.simulate(name, road=road, **_gains(name, bs, bu)) for name, label in SYSTEM_LABELS}
     fig, axes = plt.subplots(1, 2, figsize=(13, 4.5))
     plotting.road_psd(road, ax=axes[0])
     axes[0].set_title("ISO 8608 class C road, 200 m")

@@ -71,13 +71,23 @@ fn iso_help(what: &str, value: impl std::fmt::Display) -> String {
     format!("{what} [default: {value}]")
 }
 
-/// The road and, for ISO 8608 and measured roads, their parameters. An ISO 8608 flag that is
-/// not given keeps the value of the command's default ISO road.
+/// The road and, for ISO 8608 and measured roads, their parameters.
 #[derive(Debug, Clone, Args)]
 pub struct RoadArgs {
     /// Road input.
     #[arg(long, value_enum)]
     pub road: Option<RoadArg>,
+    #[command(flatten)]
+    pub iso: IsoArgs,
+    /// CSV file of a measured profile (header, then distance_m,height_m rows).
+    #[arg(long, value_name = "FILE.csv")]
+    pub profile: Option<PathBuf>,
+}
+
+/// An ISO 8608 road's parameters and the speed along a road given by distance. A flag that is
+/// not given keeps the value of the command's default ISO road.
+#[derive(Debug, Clone, Args)]
+pub struct IsoArgs {
     #[arg(long, help = iso_help(
         "ISO 8608 class, A (very good) to H (very poor)",
         format!("{:?}", Iso8608::DEFAULT_CLASS)))]
@@ -106,12 +116,9 @@ pub struct RoadArgs {
     pub length: Option<f64>,
     #[arg(long, help = iso_help("Seed of the ISO 8608 road's phases", Iso8608::default_road().seed))]
     pub seed: Option<u64>,
-    /// CSV file of a measured profile (header, then distance_m,height_m rows).
-    #[arg(long, value_name = "FILE.csv")]
-    pub profile: Option<PathBuf>,
 }
 
-impl RoadArgs {
+impl IsoArgs {
     /// The ISO 8608 specification: `base` with the flags given applied over it.
     pub fn iso(&self, base: Iso8608) -> Result<Iso8608, CliError> {
         let class_gd_n0 = match &self.class {
@@ -134,24 +141,70 @@ impl RoadArgs {
             harmonics: base.harmonics,
         })
     }
+}
+
+impl RoadArgs {
+    /// The flags given that set a road's parameters, with the roads they apply to.
+    fn given(&self) -> [(&'static str, bool, &'static [RoadArg]); 10] {
+        let i = &self.iso;
+        const ISO: &[RoadArg] = &[RoadArg::Iso8608];
+        const BY_DISTANCE: &[RoadArg] = &[RoadArg::Iso8608, RoadArg::Measured];
+        [
+            ("--class", i.class.is_some(), ISO),
+            ("--gd-n0", i.gd_n0.is_some(), ISO),
+            ("--waviness", i.waviness.is_some(), ISO),
+            ("--n-min", i.n_min.is_some(), ISO),
+            ("--n-max", i.n_max.is_some(), ISO),
+            ("--length", i.length.is_some(), ISO),
+            ("--seed", i.seed.is_some(), ISO),
+            ("--speed", i.speed.is_some(), BY_DISTANCE),
+            ("--speed-end", i.speed_end.is_some(), BY_DISTANCE),
+            ("--profile", self.profile.is_some(), &[RoadArg::Measured]),
+        ]
+    }
+
+    /// Refuses a road flag that does not apply to the road `kind`.
+    fn check_applies(&self, kind: RoadArg) -> Result<(), CliError> {
+        for (flag, given, roads) in self.given() {
+            if given && !roads.contains(&kind) {
+                let names: Vec<String> = roads
+                    .iter()
+                    .map(|r| {
+                        r.to_possible_value()
+                            .map_or_else(String::new, |v| v.get_name().to_string())
+                    })
+                    .collect();
+                return Err(CliError::Usage(format!(
+                    "{flag} applies to --road {}, not to the road here ({})",
+                    names.join(" or --road "),
+                    kind.to_possible_value()
+                        .map_or_else(String::new, |v| v.get_name().to_string())
+                )));
+            }
+        }
+        Ok(())
+    }
 
     /// The road, `default` when --road is not given; an ISO 8608 road starts from `iso_base`.
+    /// A road flag that does not apply to that road is refused.
     pub fn road(&self, default: RoadArg, iso_base: Iso8608) -> Result<RoadInput, CliError> {
-        Ok(match self.road.unwrap_or(default) {
+        let kind = self.road.unwrap_or(default);
+        self.check_applies(kind)?;
+        Ok(match kind {
             RoadArg::DoubleBump => RoadInput::double_bump(),
             RoadArg::Sine => RoadInput::Sine(qvm_core::road::Sine::paper()),
             RoadArg::Flat => RoadInput::Flat,
             RoadArg::Iso8608 => {
-                RoadInput::from(self.iso(iso_base)?.realise().map_err(|e| usage(&e))?)
+                RoadInput::from(self.iso.iso(iso_base)?.realise().map_err(|e| usage(&e))?)
             }
             RoadArg::Measured => {
                 let path = self.profile.as_ref().ok_or_else(|| {
                     CliError::Usage("--road measured needs --profile FILE.csv".into())
                 })?;
                 let (xs, zs) = read_profile(path)?;
-                let speed = self.speed.unwrap_or(iso_base.speed);
+                let speed = self.iso.speed.unwrap_or(iso_base.speed);
                 RoadInput::from(
-                    DistanceProfile::from_samples(xs, zs, speed, self.speed_end)
+                    DistanceProfile::from_samples(xs, zs, speed, self.iso.speed_end)
                         .map_err(|e| usage(&e))?,
                 )
             }
@@ -383,21 +436,27 @@ pub fn usage(e: &QvmError) -> CliError {
     })
 }
 
-/// The skyhook gains.
+/// The skyhook gains; the paper's best when not given.
 #[derive(Debug, Args)]
 pub struct GainArgs {
-    /// Body skyhook gain b_s, N s/m.
-    #[arg(long, default_value_t = Gains::paper_best().bs, allow_negative_numbers = true)]
-    pub bs: f64,
-    /// Wheel skyhook gain b_u, N s/m.
-    #[arg(long, default_value_t = Gains::paper_best().bu, allow_negative_numbers = true)]
-    pub bu: f64,
+    #[arg(long, allow_negative_numbers = true, help = format!(
+        "Body skyhook gain b_s, N s/m [default: {}]", Gains::paper_best().bs))]
+    pub bs: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = format!(
+        "Wheel skyhook gain b_u, N s/m [default: {}]", Gains::paper_best().bu))]
+    pub bu: Option<f64>,
 }
 
 impl GainArgs {
-    /// The validated gains.
+    /// The validated gains, for a command whose runs include a controlled system.
     pub fn gains(&self) -> Result<Gains, CliError> {
-        Gains::new(self.bs, self.bu).map_err(|e| usage(&e))
+        self.gains_for(SystemKind::Active)
+    }
+
+    /// The validated gains of `system`; a gain given to a system without a controller is
+    /// refused.
+    pub fn gains_for(&self, system: SystemKind) -> Result<Gains, CliError> {
+        Gains::given_for(system, self.bs, self.bu).map_err(|e| usage(&e))
     }
 }
 

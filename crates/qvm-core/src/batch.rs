@@ -50,6 +50,32 @@ impl ObjectiveGrid {
     }
 }
 
+/// The largest grid [`objective_grid`] evaluates: 2^26 points (a 512 MiB result).
+pub const MAX_GRID_POINTS: usize = 1 << 26;
+
+/// Refuses a grid of `n_bs` x `n_bu` points larger than [`MAX_GRID_POINTS`] (before anything
+/// is allocated).
+///
+/// ```
+/// use qvm_core::batch::check_grid_size;
+/// assert!(check_grid_size(101, 57).is_ok());
+/// assert!(check_grid_size(1_000_000, 1_000_000).is_err());
+/// assert!(check_grid_size(usize::MAX, 2).is_err());
+/// ```
+pub fn check_grid_size(n_bs: usize, n_bu: usize) -> Result<()> {
+    match n_bs.checked_mul(n_bu) {
+        Some(n) if n <= MAX_GRID_POINTS => Ok(()),
+        _ => Err(QvmError::Inconsistent {
+            field: "grid".into(),
+            reason: format!(
+                "{n_bs} x {n_bu} points are more than the {MAX_GRID_POINTS} a grid holds \
+                 ({} MiB of results); use fewer points",
+                MAX_GRID_POINTS * 8 >> 20
+            ),
+        }),
+    }
+}
+
 /// Evaluate the objective of `config` at every `(b_s, b_u)` of the grid, on `threads` threads
 /// (all cores when `None`).
 ///
@@ -66,6 +92,7 @@ pub fn objective_grid(
     bu: &[f64],
     threads: Option<usize>,
 ) -> Result<ObjectiveGrid> {
+    check_grid_size(bs.len(), bu.len())?;
     if bs.is_empty() || bu.is_empty() {
         return Err(QvmError::Inconsistent {
             field: if bs.is_empty() {

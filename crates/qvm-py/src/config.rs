@@ -36,7 +36,7 @@ fn controller(name: &str) -> PyResult<StepController> {
 
 /// Build and validate a configuration.
 #[pyfunction]
-#[pyo3(signature = (system="passive", *, bs=Gains::paper_best().bs, bu=Gains::paper_best().bu,
+#[pyo3(signature = (system="passive", *, bs=None, bu=None,
     road=None, vehicle=None, t_end=None,
     dt_out=SimulationConfig::DEFAULT_DT_OUT, rtol=SolverOptions::default().rtol,
     atol=SolverOptions::default().atol, max_step=None, first_step=None,
@@ -46,8 +46,8 @@ fn controller(name: &str) -> PyResult<StepController> {
 #[allow(clippy::too_many_arguments)]
 pub fn config(
     system: &str,
-    bs: f64,
-    bu: f64,
+    bs: Option<f64>,
+    bu: Option<f64>,
     road: Option<PyRef<'_, PyRoad>>,
     vehicle: Option<PyRef<'_, PyVehicle>>,
     t_end: Option<f64>,
@@ -94,7 +94,7 @@ pub fn config(
     let inner = SimulationConfig {
         system,
         vehicle: vehicle.map_or_else(Vehicle::paper, |v| v.inner),
-        gains: Gains { bs, bu },
+        gains: Gains::given_for(system, bs, bu).map_err(value_error)?,
         t_end: SimulationConfig::end_time(&road, t_end),
         road,
         dt_out,

@@ -45,20 +45,30 @@ pub fn compare_systems<'py>(
     Ok((list, c.windows))
 }
 
-/// The sine verification: a list of (rtol, max_abs_error_body, max_abs_error_wheel, nfev).
+/// The sine verification: a list of (rtol, max_abs_error_body, max_abs_error_wheel, nfev,
+/// success, message).
 #[pyfunction]
 #[pyo3(signature = (rtols, vehicle=None))]
 pub fn verify(
     py: Python<'_>,
     rtols: Vec<f64>,
     vehicle: Option<PyRef<'_, PyVehicle>>,
-) -> PyResult<Vec<(f64, f64, f64, usize)>> {
+) -> PyResult<Vec<(f64, f64, f64, usize, bool, String)>> {
     let v = vehicle.map_or_else(Vehicle::paper, |v| v.inner);
     let rows = py
         .detach(move || sine_verification(&v, &rtols))
         .map_err(value_error)?;
     Ok(rows
         .into_iter()
-        .map(|r| (r.rtol, r.max_abs_error_body, r.max_abs_error_wheel, r.nfev))
+        .map(|r| {
+            (
+                r.rtol,
+                r.max_abs_error_body,
+                r.max_abs_error_wheel,
+                r.nfev,
+                r.status.is_success(),
+                r.status.message(),
+            )
+        })
         .collect())
 }

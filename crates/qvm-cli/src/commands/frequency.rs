@@ -50,7 +50,7 @@ pub fn run(a: FrequencyArgs) -> Result<(), CliError> {
         )));
     }
     let vehicle = a.vehicle.vehicle()?;
-    let g = a.gains.gains()?;
+    let g = a.gains.gains_for(system)?;
     let f: Vec<f64> = (0..a.points)
         .map(|i| f_min * (f_max / f_min).powf(i as f64 / (a.points - 1) as f64))
         .collect();

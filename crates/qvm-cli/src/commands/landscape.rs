@@ -57,6 +57,12 @@ pub fn run(a: LandscapeArgs) -> Result<(), CliError> {
             "invalid --threads = 0: need at least 1".into(),
         ));
     }
+    qvm_core::batch::check_grid_size(a.bs_steps, a.bu_steps).map_err(|e| match e {
+        qvm_core::QvmError::Inconsistent { reason, .. } => {
+            CliError::Usage(format!("invalid --bs-steps/--bu-steps: {reason}"))
+        }
+        other => usage(&other),
+    })?;
     let bounds = a.gain_box.bounds()?;
     let bs = linspace(bounds.lower()[0], bounds.upper()[0], a.bs_steps);
     let bu = linspace(bounds.lower()[1], bounds.upper()[1], a.bu_steps);

@@ -27,7 +27,7 @@ pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
     let config = SimulationConfig {
         system,
         vehicle: a.vehicle.vehicle()?,
-        gains: a.gains.gains()?,
+        gains: a.gains.gains_for(system)?,
         solver: a.solver.options(),
         alpha: a.alpha,
         ..Default::default()

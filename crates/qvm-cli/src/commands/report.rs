@@ -2,7 +2,7 @@
 //! semi-active on the paper's bumps and on an ISO 8608 road.
 
 use super::report_markdown::write_report;
-use crate::args::{usage, GainArgs, RoadArgs, SolverArgs, VehicleArgs};
+use crate::args::{usage, GainArgs, IsoArgs, SolverArgs, VehicleArgs};
 use crate::output::fmt_f64;
 use crate::CliError;
 use clap::Args;
@@ -16,9 +16,9 @@ pub struct ReportArgs {
     out: std::path::PathBuf,
     #[command(flatten)]
     gains: GainArgs,
-    /// The ISO 8608 road's settings (--road is ignored: the report uses both roads).
+    /// The ISO 8608 road's settings (the report uses both the double bump and this road).
     #[command(flatten)]
-    road: RoadArgs,
+    road: IsoArgs,
     #[command(flatten)]
     solver: SolverArgs,
     #[command(flatten)]

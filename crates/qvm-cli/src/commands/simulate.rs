@@ -63,7 +63,7 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
     let config = SimulationConfig {
         system: a.system.into(),
         vehicle: a.vehicle.vehicle()?,
-        gains: a.gains.gains()?,
+        gains: a.gains.gains_for(a.system.into())?,
         t_end: SimulationConfig::end_time(&road, a.t_end),
         road,
         dt_out: a.dt_out,

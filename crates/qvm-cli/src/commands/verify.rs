@@ -32,7 +32,16 @@ pub fn run(a: VerifyArgs) -> Result<(), CliError> {
         "max_abs_error_wheel_m",
         "nfev",
     ])?;
-    for r in rows {
+    for r in &rows {
+        if !r.status.is_success() {
+            // The rows before it are complete; this one covers only the time reached.
+            out.finish()?;
+            return Err(CliError::Runtime(format!(
+                "the run at rtol {} failed: {}",
+                fmt_f64(r.rtol),
+                r.status.message()
+            )));
+        }
         out.row(&[
             fmt_f64(r.rtol),
             fmt_f64(r.max_abs_error_body),

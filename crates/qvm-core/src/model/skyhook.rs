@@ -1,7 +1,8 @@
 //! The paper's skyhook law `F_a = -b_s ż_s + b_u ż_u` (Eq. 16).
 
 use super::control::{ControlLaw, LawParameter, Measured};
-use crate::error::{require_non_negative, Result};
+use super::system::SystemKind;
+use crate::error::{require_non_negative, QvmError, Result};
 
 /// Skyhook gains `b_s`, `b_u` of Eq. (16), N s/m.
 ///
@@ -25,6 +26,33 @@ impl Gains {
             bs: require_non_negative("bs", bs)?,
             bu: require_non_negative("bu", bu)?,
         })
+    }
+
+    /// The gains of `system` from those given, the paper's best for the others; a gain given to
+    /// a system without a controller is refused.
+    ///
+    /// ```
+    /// use qvm_core::{Gains, SystemKind};
+    /// assert_eq!(Gains::given_for(SystemKind::Active, Some(100.0), None).unwrap().bu, 2512.0);
+    /// assert!(Gains::given_for(SystemKind::Passive, Some(100.0), None).is_err());
+    /// assert!(Gains::given_for(SystemKind::Passive, None, None).is_ok());
+    /// ```
+    pub fn given_for(system: SystemKind, bs: Option<f64>, bu: Option<f64>) -> Result<Self> {
+        if !system.uses_gains() {
+            if let Some(field) = [("bs", bs), ("bu", bu)]
+                .iter()
+                .find_map(|(f, v)| v.map(|_| *f))
+            {
+                return Err(QvmError::Inconsistent {
+                    field: field.into(),
+                    reason: format!(
+                        "applies to the active and semi-active systems; {system} has no controller"
+                    ),
+                });
+            }
+        }
+        let best = Gains::paper_best();
+        Gains::new(bs.unwrap_or(best.bs), bu.unwrap_or(best.bu))
     }
 
     /// The paper's best optimum (Table 2, 2nd option): `b_s = 841`, `b_u = 2512`; the default

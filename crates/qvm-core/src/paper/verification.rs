@@ -94,6 +94,8 @@ pub struct VerificationRow {
     pub max_abs_error_wheel: f64,
     /// Right-hand-side evaluations.
     pub nfev: usize,
+    /// How the run ended; after a numerical failure the errors cover the time reached.
+    pub status: crate::SolverStatus,
 }
 
 /// The tolerances of the verification table.
@@ -128,20 +130,12 @@ pub fn sine_verification(vehicle: &Vehicle, rtols: &[f64]) -> Result<Vec<Verific
                 wheel = wheel.max((s.wheel_displacement - x[1]).abs());
                 true
             })?;
-            if !summary.status.is_success() {
-                return Err(QvmError::Inconsistent {
-                    field: "rtol".into(),
-                    reason: format!(
-                        "the run at rtol {rtol} failed: {}",
-                        summary.status.message()
-                    ),
-                });
-            }
             Ok(VerificationRow {
                 rtol,
                 max_abs_error_body: body,
                 max_abs_error_wheel: wheel,
                 nfev: summary.stats.nfev,
+                status: summary.status,
             })
         })
         .collect()

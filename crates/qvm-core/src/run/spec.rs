@@ -4,7 +4,7 @@
 use crate::error::{
     require_each, require_finite, require_non_negative, require_positive, QvmError, Result,
 };
-use crate::model::{Actuator, Gains, QuarterCar, SystemKind, TireContact};
+use crate::model::{Actuator, Device, Gains, QuarterCar, SystemKind, TireContact};
 use crate::ode::SolverOptions;
 use crate::road::RoadInput;
 use crate::vehicle::Vehicle;
@@ -110,7 +110,41 @@ impl SimulationConfig {
         require_each("y0", &self.y0, require_finite)?;
         require_non_negative("alpha", self.alpha)?;
         self.actuator.validated()?;
+        self.check_actuator_applies()?;
         Ok(self)
+    }
+
+    /// Refuses actuator settings that the system's device does not have: a passive damper has
+    /// no force limit, lag or controller, and only a semi-active device has a low state.
+    fn check_actuator_applies(&self) -> Result<()> {
+        let (a, ideal) = (&self.actuator, Actuator::default());
+        let device = self.system.device();
+        let set = [
+            ("force_limit", a.force_limit != ideal.force_limit),
+            ("sample_rate", a.sample_rate.is_some()),
+            ("lag", a.lag != ideal.lag),
+        ];
+        if !device.uses_law() {
+            if let Some((field, _)) = set.iter().find(|(_, given)| *given) {
+                return Err(QvmError::Inconsistent {
+                    field: (*field).into(),
+                    reason: format!(
+                        "applies to the active and semi-active systems; {} has no actuator",
+                        self.system
+                    ),
+                });
+            }
+        }
+        if a.low_damping.is_some() && device != Device::Dissipative {
+            return Err(QvmError::Inconsistent {
+                field: "low_damping".into(),
+                reason: format!(
+                    "applies to the semi-active system only; {} has no low state",
+                    self.system
+                ),
+            });
+        }
+        Ok(())
     }
 
     pub(super) fn model(&self) -> QuarterCar<'_, RoadInput> {

@@ -1,0 +1,219 @@
+//! Every input is applied or refused, class by class: sizes that would not fit in memory,
+//! flags that do not apply to the run, and numerical failures reported as such.
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+fn qvm() -> Command {
+    Command::cargo_bin("qvm-cli").unwrap()
+}
+
+fn refused(args: &[&str], flag: &str) {
+    qvm()
+        .args(args)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains(flag));
+}
+
+fn stdout(args: &[&str]) -> String {
+    String::from_utf8(
+        qvm()
+            .args(args)
+            .assert()
+            .success()
+            .get_output()
+            .stdout
+            .clone(),
+    )
+    .unwrap()
+}
+
+/// Class 1: a grid that would not fit in memory is refused before anything is allocated.
+#[test]
+fn sizes_that_would_not_fit_are_refused_naming_the_flags() {
+    let max = usize::MAX.to_string();
+    for (bs, bu) in [
+        ("1000000", "1000000"),
+        (max.as_str(), "2"),
+        ("2", max.as_str()),
+        ("70000", "1000"),
+    ] {
+        refused(
+            &["landscape", "--bs-steps", bs, "--bu-steps", bu],
+            "--bs-steps/--bu-steps",
+        );
+    }
+}
+
+/// Class 2: a flag that does not apply to the run is refused, and says what it applies to.
+#[test]
+fn flags_that_do_not_apply_are_refused_naming_the_flag() {
+    let profile = tempfile::NamedTempFile::new().unwrap();
+    std::fs::write(profile.path(), "distance_m,height_m\n0,0\n10,0.01\n20,0\n").unwrap();
+    let p = profile.path().to_str().unwrap();
+    let cases: &[(&[&str], &str)] = &[
+        // Road flags without their road.
+        (
+            &["simulate", "--class", "Z"],
+            "--class applies to --road iso8608",
+        ),
+        (
+            &["simulate", "--length", "100"],
+            "--length applies to --road iso8608",
+        ),
+        (&["simulate", "--seed", "3"], "--seed"),
+        (&["simulate", "--gd-n0", "1e-4"], "--gd-n0"),
+        (&["simulate", "--waviness", "2"], "--waviness"),
+        (&["simulate", "--n-min", "0.1"], "--n-min"),
+        (&["simulate", "--n-max", "1"], "--n-max"),
+        (&["simulate", "--speed", "10"], "--speed"),
+        (&["simulate", "--speed-end", "10"], "--speed-end"),
+        (&["simulate", "--road", "sine", "--speed", "10"], "--speed"),
+        (
+            &["simulate", "--profile", p],
+            "--profile applies to --road measured",
+        ),
+        (
+            &[
+                "simulate",
+                "--road",
+                "measured",
+                "--profile",
+                p,
+                "--seed",
+                "2",
+            ],
+            "--seed",
+        ),
+        (
+            &["simulate", "--road", "iso8608", "--profile", p],
+            "--profile",
+        ),
+        (
+            &["comfort", "--road", "double-bump", "--class", "D"],
+            "--class",
+        ),
+        (&["optimize", "--seed", "3"], "--seed"),
+        (
+            &[
+                "optimize",
+                "--objective",
+                "weighted",
+                "--road",
+                "flat",
+                "--length",
+                "9",
+            ],
+            "--length",
+        ),
+        // Actuator flags on a system without an actuator.
+        (
+            &["simulate", "--system", "passive", "--lag", "0.01"],
+            "--lag",
+        ),
+        (
+            &[
+                "simulate",
+                "--system",
+                "passive-linear",
+                "--force-limit",
+                "100",
+            ],
+            "--force-limit",
+        ),
+        (
+            &["simulate", "--system", "passive", "--sample-rate", "100"],
+            "--sample-rate",
+        ),
+        (
+            &["simulate", "--system", "active", "--low-damping", "1,1"],
+            "--low-damping",
+        ),
+        (
+            &["simulate", "--system", "passive", "--low-damping", "1,1"],
+            "--low-damping",
+        ),
+        // Gains on a system without a controller.
+        (
+            &["simulate", "--system", "passive", "--bs", "100"],
+            "--bs: applies to the active",
+        ),
+        (
+            &["simulate", "--system", "passive-linear", "--bu", "100"],
+            "--bu",
+        ),
+        (&["objective", "--system", "passive", "--bs", "5"], "--bs"),
+        (&["frequency", "--bu", "100"], "--bu"),
+        // The report uses both of its roads: it has no --road.
+        (&["report", "--road", "flat"], "--road"),
+        (&["report", "--profile", p], "--profile"),
+    ];
+    for (args, message) in cases {
+        refused(args, message);
+    }
+}
+
+/// Class 2, the other side: the flags that apply change the run.
+#[test]
+fn flags_that_apply_change_the_run() {
+    let base = ["simulate", "--dt-out", "0.01", "--t-end", "2"];
+    let with = |extra: &[&str]| {
+        let mut args = base.to_vec();
+        args.extend_from_slice(extra);
+        stdout(&args)
+    };
+    let pairs: &[(&[&str], &[&str])] = &[
+        (
+            &["--system", "active"],
+            &["--system", "active", "--lag", "0.01"],
+        ),
+        (
+            &["--system", "active"],
+            &["--system", "active", "--force-limit", "300"],
+        ),
+        (
+            &["--system", "semi-active"],
+            &["--system", "semi-active", "--low-damping", "500,100"],
+        ),
+        (
+            &["--system", "active"],
+            &["--system", "active", "--bs", "100"],
+        ),
+        (
+            &["--road", "iso8608"],
+            &["--road", "iso8608", "--class", "D"],
+        ),
+        (
+            &["--road", "iso8608"],
+            &["--road", "iso8608", "--seed", "2"],
+        ),
+        (
+            &["--road", "iso8608"],
+            &["--road", "iso8608", "--speed", "10"],
+        ),
+    ];
+    for (a, b) in pairs {
+        assert_ne!(with(a), with(b), "{b:?} changed nothing");
+    }
+}
+
+/// Class 4: a numerical failure is a run-time failure (exit 1) after the rows computed, not a
+/// usage error.
+#[test]
+fn a_numerical_failure_exits_1_after_the_rows_computed() {
+    let out = qvm()
+        .args(["verify", "--rtol", "1e-4,1e-20"])
+        .assert()
+        .code(1)
+        .stderr(predicate::str::contains("the run at rtol 1e-20 failed"))
+        .get_output()
+        .stdout
+        .clone();
+    let text = String::from_utf8(out).unwrap();
+    assert_eq!(
+        text.lines().count(),
+        2,
+        "the header and the 1e-4 row: {text}"
+    );
+}
