@@ -70,7 +70,7 @@ pub fn check_grid_size(n_bs: usize, n_bu: usize) -> Result<()> {
             reason: format!(
                 "{n_bs} x {n_bu} points are more than the {MAX_GRID_POINTS} a grid holds \
                  ({} MiB of results); use fewer points",
-                MAX_GRID_POINTS * 8 >> 20
+                (MAX_GRID_POINTS * 8) >> 20
             ),
         }),
     }
