@@ -80,7 +80,6 @@ def test_vehicle_and_roads():
         (lambda: qvm_rs.Vehicle(ms="heavy"), "ms"),
         (lambda: qvm_rs.simulate("hydro"), "system"),
         (lambda: qvm_rs.simulate("active", bs=-5.0), "bs"),
-        (lambda: qvm_rs.simulate("active", bs="soft"), "bs"),
         (lambda: qvm_rs.simulate("active", stiffness=1.0), "stiffness"),
         (lambda: qvm_rs.simulate("active", bu=float("nan")), "bu"),
         (lambda: qvm_rs.simulate(rtol=0.0), "rtol"),
@@ -379,3 +378,47 @@ def test_keywords_that_apply_change_the_run():
     plain = qvm_rs.simulate("active", dt_out=0.01)
     for kw in ({"lag": 0.01}, {"force_limit": 300.0}, {"bs": 100.0}):
         assert not np.array_equal(qvm_rs.simulate("active", dt_out=0.01, **kw).y, plain.y), kw
+
+
+@pytest.mark.parametrize(
+    "call, name",
+    [
+        (lambda: qvm_rs.simulate("active", bs="841"), "bs"),
+        (lambda: qvm_rs.simulate("active", bs="soft"), "bs"),
+        (lambda: qvm_rs.simulate("active", lag=True), "lag"),
+        (lambda: qvm_rs.simulate(dt_out=[0.001]), "dt_out"),
+        (lambda: qvm_rs.simulate(t_end="4"), "t_end"),
+        (lambda: qvm_rs.objective("active", "841", 2512.0), "bs"),
+    ],
+)
+def test_a_wrong_type_is_a_type_error_naming_the_argument(call, name):
+    with pytest.raises(TypeError, match=name):
+        call()
+
+
+def test_non_finite_signals_and_frequencies_are_refused():
+    with pytest.raises(ValueError, match=r"signal\[0\]"):
+        qvm_rs.weight([float("nan")] * 10, 1000.0, "Wk")
+    with pytest.raises(ValueError, match=r"f\[1\]"):
+        qvm_rs.weighting_gain("Wk", [1.0, float("inf")])
+
+
+def test_reprs_are_short_and_name_the_parameters():
+    assert repr(qvm_rs.Iso8608Road("C", speed=15.0, length=500.0, seed=1)) == (
+        "Iso8608Road(class='C', speed=15.0, length=500.0, seed=1)"
+    )
+    assert repr(qvm_rs.Iso8608Road(gd_n0=3e-5, length=100.0)).startswith("Iso8608Road(gd_n0=3e-05")
+    assert repr(qvm_rs.DoubleBump()) == "DoubleBump([(0.05, 0.5, 0.25), (0.1, 2.0, 0.5)])"
+    assert repr(qvm_rs.Flat()) == "Flat()"
+    assert repr(qvm_rs.Sine()) == "Sine(amplitude=0.1, omega=2.0, phase=0.0)"
+    profile = repr(qvm_rs.ProfileRoad([0.0, 10.0, 20.0], [0.0, 0.01, 0.0], 10.0))
+    assert profile == "ProfileRoad(points=3, length=20.0, speed=10.0, duration=2.0)"
+    r = qvm_rs.optimize("active", start=(2500, 1400), max_iterations=2)
+    assert "history" not in repr(r) and len(repr(r)) < 400
+
+
+def test_the_seed_is_a_non_negative_integer():
+    with pytest.raises(ValueError, match="seed"):
+        qvm_rs.Iso8608Road("C", seed=-1)
+    with pytest.raises(TypeError, match="seed"):
+        qvm_rs.Iso8608Road("C", seed=1.5)

@@ -4,6 +4,7 @@ comparison and verification, comfort and the frequency response. Every default i
 from __future__ import annotations
 
 import inspect
+import numbers
 from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
 
 import numpy as np
@@ -47,10 +48,10 @@ _OPTIONAL_FLOATS = frozenset(("bs", "bu", "t_end", "max_step", "first_step", "fo
 
 
 def _number(name: str, value: Any) -> float:
-    try:
-        return float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number, got {value!r}") from None
+    """``value`` as a float; a value that is not a real number is a ``TypeError`` naming it."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__} {value!r}")
+    return float(value)
 
 
 def _config(system: str = "passive", **kwargs: Any) -> "_core.Config":

@@ -3,7 +3,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Dict, Tuple
 
 import numpy as np
@@ -155,6 +155,6 @@ class OptimizeResult:
     success: bool
     message: str
     stop_reason: str
-    history: np.ndarray
+    history: np.ndarray = field(repr=False)
     start: Tuple[float, float]
     non_finite_evaluations: int = 0

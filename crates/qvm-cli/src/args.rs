@@ -205,7 +205,7 @@ impl RoadArgs {
                 let speed = self.iso.speed.unwrap_or(iso_base.speed);
                 RoadInput::from(
                     DistanceProfile::from_samples(xs, zs, speed, self.iso.speed_end)
-                        .map_err(|e| usage(&e))?,
+                        .map_err(|e| profile_error(path, &e))?,
                 )
             }
         })
@@ -214,14 +214,30 @@ impl RoadArgs {
 
 fn read_profile(path: &std::path::Path) -> Result<(Vec<f64>, Vec<f64>), CliError> {
     let bad = |m: String| CliError::Usage(format!("--profile {}: {m}", path.display()));
-    let mut reader = csv::Reader::from_path(path).map_err(|e| bad(e.to_string()))?;
+    // Flexible: a row of the wrong width gets this function's message, with its line.
+    let mut reader = csv::ReaderBuilder::new()
+        .flexible(true)
+        .from_path(path)
+        .map_err(|e| bad(e.to_string()))?;
+    // The header is required, and names the columns.
+    let header = reader.headers().map_err(|e| bad(e.to_string()))?.clone();
+    let column = |name: &str| {
+        header.iter().position(|h| h.trim() == name).ok_or_else(|| {
+            bad(format!(
+                "line 1: the header must name the columns distance_m and height_m, got '{}'",
+                header.iter().collect::<Vec<_>>().join(",")
+            ))
+        })
+    };
+    let (cx, cz) = (column("distance_m")?, column("height_m")?);
     let (mut xs, mut zs) = (Vec::new(), Vec::new());
     for (i, rec) in reader.records().enumerate() {
         let rec = rec.map_err(|e| bad(e.to_string()))?;
         let line = i + 2;
-        if rec.len() != 2 {
+        if rec.len() != header.len() {
             return Err(bad(format!(
-                "line {line}: expected 2 columns (distance_m, height_m), got {}",
+                "line {line}: expected {} columns, as the header, got {}",
+                header.len(),
                 rec.len()
             )));
         }
@@ -229,12 +245,31 @@ fn read_profile(path: &std::path::Path) -> Result<(Vec<f64>, Vec<f64>), CliError
             rec[k]
                 .trim()
                 .parse::<f64>()
-                .map_err(|_| bad(format!("line {line}: '{}' is not a number", &rec[k])))
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| bad(format!("line {line}: '{}' is not a finite number", &rec[k])))
         };
-        xs.push(num(0)?);
-        zs.push(num(1)?);
+        xs.push(num(cx)?);
+        zs.push(num(cz)?);
     }
     Ok((xs, zs))
+}
+
+/// A core error about a profile's samples (`distance[i]`, `height[i]`) as the file's line.
+fn profile_error(path: &std::path::Path, e: &QvmError) -> CliError {
+    let field = e.field();
+    let row = field
+        .split_once('[')
+        .and_then(|(_, rest)| rest.trim_end_matches(']').parse::<usize>().ok());
+    match (row, e) {
+        (Some(i), QvmError::InvalidParameter { value, reason, .. }) => CliError::Usage(format!(
+            "--profile {}: line {}: {} = {value}: {reason}",
+            path.display(),
+            i + 2,
+            field.split('[').next().unwrap_or(field)
+        )),
+        _ => usage(e),
+    }
 }
 
 /// Solver settings.

@@ -217,3 +217,60 @@ fn a_numerical_failure_exits_1_after_the_rows_computed() {
         "the header and the 1e-4 row: {text}"
     );
 }
+
+/// Class 3: a profile file's header is required and names its columns; errors name the file's
+/// line; non-finite numbers and an output interval too coarse for the peaks are refused.
+#[test]
+fn silently_wrong_inputs_are_refused() {
+    let file = |text: &str| {
+        let f = tempfile::NamedTempFile::new().unwrap();
+        std::fs::write(f.path(), text).unwrap();
+        f
+    };
+    let cases = [
+        (
+            "0,0\n10,0.01\n20,0\n",
+            "line 1: the header must name the columns",
+        ),
+        (
+            "x,z\n0,0\n10,0.01\n",
+            "line 1: the header must name the columns",
+        ),
+        (
+            "distance_m,height_m\n0,0\n10,0.01\n5,0\n",
+            "line 4: distance",
+        ),
+        (
+            "distance_m,height_m\n0,0\n10,nan\n20,0\n",
+            "line 3: 'nan' is not a finite number",
+        ),
+        ("distance_m,height_m\n0,0\n10\n", "line 3"),
+    ];
+    for (text, message) in cases {
+        let f = file(text);
+        refused(
+            &[
+                "simulate",
+                "--road",
+                "measured",
+                "--profile",
+                f.path().to_str().unwrap(),
+            ],
+            message,
+        );
+    }
+    // Columns are found by name, in any order.
+    let swapped = file("height_m,distance_m\n0,0\n0.01,10\n0,20\n");
+    let straight = file("distance_m,height_m\n0,0\n10,0.01\n20,0\n");
+    let run = |f: &tempfile::NamedTempFile| {
+        stdout(&[
+            "simulate",
+            "--road",
+            "measured",
+            "--profile",
+            f.path().to_str().unwrap(),
+        ])
+    };
+    assert_eq!(run(&swapped), run(&straight));
+    refused(&["compare", "--dt-out", "0.01"], "--dt-out");
+}

@@ -21,10 +21,7 @@ pub fn weighting_gain<'py>(
     f: Vec<f64>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let w = weighting_of(weighting)?;
-    Ok(f.iter()
-        .map(|&x| w.gain(x))
-        .collect::<Vec<f64>>()
-        .into_pyarray(py))
+    Ok(w.gains(&f).map_err(value_error)?.into_pyarray(py))
 }
 
 /// The weighting applied causally to a signal sampled at fs Hz.

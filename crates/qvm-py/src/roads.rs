@@ -53,9 +53,51 @@ impl PyRoad {
         }
     }
 
-    fn __repr__(&self) -> String {
-        format!("{:?}", self.inner)
+    /// The road's kind and parameters in a line (bumps as `(height, start, duration)`, a
+    /// profile by its size, not its points).
+    fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
+        let py = slf.py();
+        let name = slf.get_type().name()?;
+        let me = slf.borrow();
+        Ok(match &me.inner {
+            RoadInput::Flat => format!("{name}()"),
+            RoadInput::Sine(s) => format!(
+                "{name}(amplitude={}, omega={}, phase={})",
+                py_float(py, s.amplitude),
+                py_float(py, s.omega),
+                py_float(py, s.phase)
+            ),
+            RoadInput::Bumps(seq) => {
+                let bumps: Vec<String> = seq
+                    .bumps()
+                    .iter()
+                    .map(|b| {
+                        format!(
+                            "({}, {}, {})",
+                            py_float(py, b.height),
+                            py_float(py, b.start),
+                            py_float(py, b.duration)
+                        )
+                    })
+                    .collect();
+                format!("{name}([{}])", bumps.join(", "))
+            }
+            RoadInput::Profile(p) => format!(
+                "{name}(points={}, length={}, speed={}, duration={})",
+                p.samples().0.len(),
+                py_float(py, p.length()),
+                py_float(py, p.travel().speed),
+                py_float(py, p.duration())
+            ),
+        })
     }
+}
+
+/// A float as Python prints it (`15.0`, `0.05`, `3e-05`).
+pub fn py_float(py: Python<'_>, x: f64) -> String {
+    pyo3::types::PyFloat::new(py, x)
+        .repr()
+        .map_or_else(|_| x.to_string(), |r| r.to_string())
 }
 
 fn road_subclass<T: PyClass<BaseType = PyRoad>>(t: T, road: RoadInput) -> PyClassInitializer<T> {
@@ -161,6 +203,12 @@ impl PySine {
 #[pyclass(name = "Iso8608Road", module = "qvm_rs", extends = PyRoad, frozen)]
 pub struct PyIso8608Road {
     #[pyo3(get)]
+    speed: f64,
+    #[pyo3(get)]
+    length: f64,
+    #[pyo3(get)]
+    seed: u64,
+    #[pyo3(get)]
     rms_height: f64,
     #[pyo3(get)]
     gd_n0: f64,
@@ -176,7 +224,7 @@ pub struct PyIso8608Road {
 impl PyIso8608Road {
     #[new]
     #[pyo3(signature = (road_class=None, speed=Iso8608::default_road().speed,
-        length=Iso8608::default_road().length, seed=Iso8608::default_road().seed, *, gd_n0=None,
+        length=Iso8608::default_road().length, seed=None, *, gd_n0=None,
         waviness=Iso8608::default_road().waviness, n_min=Iso8608::default_road().n_min,
         n_max=Iso8608::default_road().n_max, speed_end=None, harmonics=None))]
     #[allow(clippy::too_many_arguments)]
@@ -184,7 +232,7 @@ impl PyIso8608Road {
         road_class: Option<&str>,
         speed: f64,
         length: f64,
-        seed: u64,
+        seed: Option<&Bound<'_, PyAny>>,
         gd_n0: Option<f64>,
         waviness: f64,
         n_min: f64,
@@ -203,9 +251,24 @@ impl PyIso8608Road {
             n_max,
             speed_end,
             harmonics,
-            ..Iso8608::class(class, speed, length, seed)
+            ..Iso8608::class(class, speed, length, seed_of(seed)?)
         };
         PyIso8608Road::from_spec(&spec)
+    }
+
+    /// `Iso8608Road(class='C', speed=15.0, length=500.0, seed=1)`, with `gd_n0` for a road
+    /// between the classes.
+    fn __repr__(&self, py: Python<'_>) -> String {
+        let level = match RoadClass::of_gd_n0(self.gd_n0) {
+            Some(c) => format!("class='{c:?}'"),
+            None => format!("gd_n0={}", py_float(py, self.gd_n0)),
+        };
+        format!(
+            "Iso8608Road({level}, speed={}, length={}, seed={})",
+            py_float(py, self.speed),
+            py_float(py, self.length),
+            self.seed
+        )
     }
 }
 
@@ -214,6 +277,9 @@ impl PyIso8608Road {
     pub fn from_spec(spec: &Iso8608) -> PyResult<PyClassInitializer<Self>> {
         let profile = spec.realise().map_err(value_error)?;
         let me = PyIso8608Road {
+            speed: spec.speed,
+            length: spec.length,
+            seed: spec.seed,
             rms_height: spec.rms_height(),
             gd_n0: spec.gd_n0,
             waviness: spec.waviness,
@@ -222,6 +288,26 @@ impl PyIso8608Road {
         };
         Ok(road_subclass(me, RoadInput::from(profile)))
     }
+}
+
+/// The phases' seed: a non-negative integer (`ValueError` out of range, `TypeError` for another
+/// type); the core's default when not given.
+fn seed_of(seed: Option<&Bound<'_, PyAny>>) -> PyResult<u64> {
+    let Some(s) = seed else {
+        return Ok(Iso8608::default_road().seed);
+    };
+    if !s.is_instance_of::<pyo3::types::PyInt>() || s.is_instance_of::<pyo3::types::PyBool>() {
+        return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+            "seed must be an integer, got {}",
+            s.get_type().name()?
+        )));
+    }
+    s.extract::<u64>().map_err(|_| {
+        PyValueError::new_err(format!(
+            "invalid seed = {s}: must be an integer from 0 to {}",
+            u64::MAX
+        ))
+    })
 }
 
 /// A measured profile (distances in m, strictly increasing; heights in m), driven at `speed`.

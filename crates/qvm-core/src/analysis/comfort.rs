@@ -13,7 +13,9 @@
 //! characteristic frequency, and run forward once (a zero-phase forward-backward pass would
 //! square the weighting). The sampling rate must put the band limit `f2` well below Nyquist.
 
-use crate::error::{require_positive, QvmError, Result};
+use crate::error::{
+    require_each, require_finite, require_non_negative, require_positive, QvmError, Result,
+};
 use nalgebra::Complex;
 use std::f64::consts::PI;
 
@@ -111,6 +113,18 @@ impl Weighting {
         self.response(f).norm()
     }
 
+    /// [`Weighting::gain`] at each of `f` (Hz, finite and `>= 0`).
+    ///
+    /// ```
+    /// use qvm_core::analysis::comfort::Weighting;
+    /// assert_eq!(Weighting::Wk.gains(&[6.3]).unwrap()[0], Weighting::Wk.gain(6.3));
+    /// assert!(Weighting::Wk.gains(&[f64::NAN]).unwrap_err().to_string().contains("f[0]"));
+    /// ```
+    pub fn gains(self, f: &[f64]) -> Result<Vec<f64>> {
+        require_each("f", f, require_non_negative)?;
+        Ok(f.iter().map(|&x| self.gain(x)).collect())
+    }
+
     /// `W(j 2 pi f)` of the analogue weighting.
     pub fn response(self, f: f64) -> Complex<f64> {
         let s = Complex::new(0.0, 2.0 * PI * f);
@@ -160,6 +174,7 @@ impl Weighting {
     /// ```
     pub fn filter(self, signal: &[f64], fs: f64) -> Result<Vec<f64>> {
         self.check_rate(fs)?;
+        require_each("signal", signal, require_finite)?;
         let mut y = signal.to_vec();
         for (b, a, w0) in self.sections() {
             let k = w0 / (w0 / (2.0 * fs)).tan();

@@ -165,6 +165,24 @@ pub const COMPARISON_DT_OUT: f64 = 1e-4;
 /// assert_eq!(c.rows.len(), 2 * 4 * 2);
 /// ```
 pub fn compare(config: &SimulationConfig) -> Result<Comparison> {
+    // A peak needs samples: at least 100 across the shortest bump.
+    if let RoadInput::Bumps(seq) = &config.road {
+        let shortest = seq
+            .bumps()
+            .iter()
+            .map(|b| b.duration)
+            .fold(f64::INFINITY, f64::min);
+        if config.dt_out > shortest / 100.0 {
+            return Err(QvmError::invalid(
+                "dt_out",
+                config.dt_out,
+                &format!(
+                    "is too coarse for the peaks of a {shortest} s bump; use at most {} s",
+                    shortest / 100.0
+                ),
+            ));
+        }
+    }
     let systems = [
         SystemKind::Passive,
         SystemKind::Active,

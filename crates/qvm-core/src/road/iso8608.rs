@@ -45,6 +45,17 @@ pub enum RoadClass {
 }
 
 impl RoadClass {
+    /// The class whose `Gd(n0)` is exactly `gd_n0`, if any.
+    ///
+    /// ```
+    /// use qvm_core::road::RoadClass;
+    /// assert_eq!(RoadClass::of_gd_n0(256e-6), Some(RoadClass::C));
+    /// assert_eq!(RoadClass::of_gd_n0(3e-5), None);
+    /// ```
+    pub fn of_gd_n0(gd_n0: f64) -> Option<RoadClass> {
+        Self::ALL.into_iter().find(|c| c.gd_n0() == gd_n0)
+    }
+
     const ALL: [RoadClass; 8] = [
         RoadClass::A,
         RoadClass::B,
