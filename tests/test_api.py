@@ -89,7 +89,6 @@ def test_vehicle_and_roads():
         (lambda: qvm_rs.simulate(max_step=0.0), "max_step"),
         (lambda: qvm_rs.simulate(y0=[0.0, 0.0, 0.0]), "y0"),
         (lambda: qvm_rs.simulate(y0=np.zeros((2, 2))), "y0"),
-        (lambda: qvm_rs.simulate(road="bumpy"), "road"),
         (lambda: qvm_rs.simulate(controller="fuzzy"), "controller"),
         (lambda: qvm_rs.CosineBump(0.05, 0.5, -0.25), "duration"),
         (lambda: qvm_rs.CosineBump(0.05, 0.5), "duration"),
@@ -327,7 +326,7 @@ def test_unilateral_tire_lifts_off_where_the_bilateral_one_pulls():
     assert np.all(uni.contact_force >= 0)
     flying = uni.contact_force == 0
     assert flying.sum() > 10
-    with pytest.raises(ValueError, match="tire contact"):
+    with pytest.raises(ValueError, match="tire_contact"):
         qvm_rs.simulate(tire_contact="sticky")
 
 
@@ -386,6 +385,10 @@ def test_keywords_that_apply_change_the_run():
         (lambda: qvm_rs.simulate("active", bs="841"), "bs"),
         (lambda: qvm_rs.simulate("active", bs="soft"), "bs"),
         (lambda: qvm_rs.simulate("active", lag=True), "lag"),
+        (lambda: qvm_rs.simulate(road="bumpy"), "road"),
+        (lambda: qvm_rs.simulate(breakpoints=1), "breakpoints"),
+        (lambda: qvm_rs.simulate(max_steps=2.5), "max_steps"),
+        (lambda: qvm_rs.weight("abc", 1000.0), "signal"),
         (lambda: qvm_rs.simulate(dt_out=[0.001]), "dt_out"),
         (lambda: qvm_rs.simulate(t_end="4"), "t_end"),
         (lambda: qvm_rs.objective("active", "841", 2512.0), "bs"),

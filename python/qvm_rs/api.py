@@ -54,11 +54,43 @@ def _number(name: str, value: Any) -> float:
     return float(value)
 
 
+def _instance(name: str, value: Any, kind: type, what: str) -> Any:
+    if not isinstance(value, kind) or (kind is not bool and isinstance(value, bool)):
+        raise TypeError(f"{name} must be {what}, got {type(value).__name__} {value!r}")
+    return value
+
+
+def _integer(name: str, value: Any, lowest: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be an integer, got {type(value).__name__} {value!r}")
+    if not lowest <= value < 2**63:
+        raise ValueError(f"invalid {name} = {value}: must be an integer from {lowest} to 2**63 - 1")
+    return int(value)
+
+
+def _numbers(name: str, value: Any, length: int, what: str) -> List[float]:
+    if isinstance(value, (str, bytes)) or not isinstance(value, (Sequence, np.ndarray)):
+        raise TypeError(f"{name} must be a sequence of {length} numbers {what}, got {type(value).__name__}")
+    values = [_number(f"{name}[{i}]", v) for i, v in enumerate(np.asarray(value, dtype=object).ravel())]
+    if len(values) != length or np.ndim(value) != 1:
+        raise ValueError(f"{name} must have shape ({length},) {what}, got shape {np.shape(value)}")
+    return values
+
+
+def _reals(name: str, value: Any) -> List[float]:
+    """A number or a one-dimensional array of real numbers as a list (``TypeError`` naming
+    ``name`` for anything else)."""
+    arr = np.asarray(value)
+    if arr.dtype.kind not in "biuf" or arr.dtype.kind == "b" or arr.ndim > 1:
+        raise TypeError(f"{name} must be a number or a 1-D array of numbers, got {type(value).__name__}")
+    return np.atleast_1d(arr).astype(float).tolist()
+
+
 def _config(system: str = "passive", **kwargs: Any) -> "_core.Config":
-    """The core configuration: only the options given are passed on (the core holds the same
-    defaults), each checked and converted, so that errors name the argument."""
-    if not isinstance(system, str):
-        raise ValueError(f"system must be a name such as 'passive', got {system!r}")
+    """The core configuration: only the options given are passed on (the core holds the
+    defaults), each checked for its type here (``TypeError`` naming it) and for its value in the
+    core (``ValueError`` naming it)."""
+    _instance("system", system, str, "a name such as 'passive'")
     if not kwargs:
         return _core.config(system)
     unknown = kwargs.keys() - _OPTIONS
@@ -68,33 +100,26 @@ def _config(system: str = "passive", **kwargs: Any) -> "_core.Config":
     for name, value in kwargs.items():
         if name in _FLOATS:
             kw[name] = _number(name, value)
+        elif value is None:
+            continue
         elif name in _OPTIONAL_FLOATS:
-            if value is not None:
-                kw[name] = _number(name, value)
-        elif value is not None:
+            kw[name] = _number(name, value)
+        elif name == "road":
+            kw[name] = _instance(name, value, Road, "a qvm_rs road (DoubleBump, Sine, ...)")
+        elif name == "vehicle":
+            kw[name] = _instance(name, value, Vehicle, "a qvm_rs.Vehicle")
+        elif name in ("tire_contact", "controller"):
+            kw[name] = _instance(name, value, str, "a name")
+        elif name == "breakpoints":
+            kw[name] = _instance(name, value, bool, "True or False")
+        elif name == "max_steps":
+            kw[name] = _integer(name, value, 1)
+        elif name == "y0":
+            kw[name] = _numbers(name, value, 4, "[z_s, z_u, dz_s/dt, dz_u/dt]")
+        elif name == "low_damping":
+            kw[name] = tuple(_numbers(name, value, 2, "(c1, c2)"))
+        else:
             kw[name] = value
-    road = kw.get("road")
-    if road is not None and not isinstance(road, Road):
-        raise ValueError(f"road must be a qvm_rs road (DoubleBump, Sine, ...), got {road!r}")
-    vehicle = kw.get("vehicle")
-    if vehicle is not None and not isinstance(vehicle, Vehicle):
-        raise ValueError(f"vehicle must be a qvm_rs.Vehicle, got {vehicle!r}")
-    if "y0" in kw:
-        arr = np.asarray(kw["y0"], dtype=float)
-        if arr.shape != (4,):
-            raise ValueError(
-                f"y0 must have shape (4,) [z_s, z_u, dz_s/dt, dz_u/dt], got shape {arr.shape}"
-            )
-        kw["y0"] = [float(v) for v in arr]
-    if "max_steps" in kw:
-        m = kw["max_steps"]
-        if isinstance(m, bool) or int(m) != m or m < 1:
-            raise ValueError(f"max_steps must be a positive integer, got {m!r}")
-        kw["max_steps"] = int(m)
-    if "breakpoints" in kw:
-        kw["breakpoints"] = bool(kw["breakpoints"])
-    if "low_damping" in kw:
-        kw["low_damping"] = tuple(_number("low_damping", c) for c in kw["low_damping"])
     return _core.config(system, **kw)
 
 
@@ -381,12 +406,12 @@ def comfort(result: SimulationResult, weighting: str = _core.DEFAULT_WEIGHTING) 
 
 def weighting_gain(weighting: str, f) -> np.ndarray:
     """``|W(j 2 pi f)|`` of an ISO 2631-1 weighting (``"Wk"``, ``"Wd"``, ``"Wf"``) at ``f`` Hz."""
-    return _core.weighting_gain(weighting, np.atleast_1d(np.asarray(f, dtype=float)).tolist())
+    return _core.weighting_gain(_instance("weighting", weighting, str, "a name"), _reals("f", f))
 
 
 def weight(signal, fs: float, weighting: str = _core.DEFAULT_WEIGHTING) -> np.ndarray:
     """Apply an ISO 2631-1 weighting causally to ``signal`` sampled at ``fs`` Hz."""
-    return _core.weight(np.asarray(signal, dtype=float).ravel().tolist(), float(fs), weighting)
+    return _core.weight(_reals("signal", signal), _number("fs", fs), _instance("weighting", weighting, str, "a name"))
 
 
 def iso8608_class_limits(road_class: str) -> Tuple[float, float, float]:

@@ -414,8 +414,15 @@ impl VehicleArgs {
                 CliError::Usage(format!("--vehicle: cannot read {}: {e}", path.display()))
             })?;
             let file: VehicleFile = toml::from_str(&text).map_err(|e| {
+                // Where in the file: line and column of the span the parser names.
+                let at = e.span().map_or(String::new(), |span| {
+                    let before = &text[..span.start.min(text.len())];
+                    let line = before.matches('\n').count() + 1;
+                    let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+                    format!("line {line}, column {column}: ")
+                });
                 CliError::Usage(format!(
-                    "--vehicle {}: {}",
+                    "--vehicle {}: {at}{}",
                     path.display(),
                     e.message().trim()
                 ))
@@ -463,7 +470,11 @@ pub fn usage(e: &QvmError) -> CliError {
             field,
             value,
             reason,
-        } => format!("invalid {} = {value}: {reason}", flag_for(field)),
+        } => format!(
+            "invalid {} = {}: {reason}",
+            flag_for(field),
+            qvm_core::error::readable(*value)
+        ),
         QvmError::Inconsistent { field, reason } => {
             format!("invalid {}: {reason}", flag_for(field))
         }

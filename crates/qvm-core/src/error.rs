@@ -4,11 +4,31 @@
 //! breakdown during a solve is not an error: it is a [`crate::ode::SolverStatus`] carried by the
 //! result together with the trajectory computed up to that point.
 
+/// `value` as a person reads it: plain decimals for ordinary magnitudes, exponent notation for
+/// very small or large ones (`1e-300`, not 300 digits).
+///
+/// ```
+/// use qvm_core::error::readable;
+/// assert_eq!(readable(0.5), "0.5");
+/// assert_eq!(readable(1e-300), "1e-300");
+/// assert_eq!(readable(1e-9), "1e-9");
+/// assert_eq!(readable(2.5e20), "2.5e20");
+/// assert_eq!(readable(-3.0), "-3");
+/// ```
+pub fn readable(value: f64) -> String {
+    let a = value.abs();
+    if a == 0.0 || !a.is_finite() || (1e-4..1e15).contains(&a) {
+        format!("{value}")
+    } else {
+        format!("{value:e}")
+    }
+}
+
 /// An input that cannot be used, naming the field, the value and the fix.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum QvmError {
     /// A numeric parameter outside its valid range.
-    #[error("invalid {field} = {value}: {reason}")]
+    #[error("invalid {field} = {}: {reason}", readable(*.value))]
     InvalidParameter {
         /// The parameter's name as the user spells it (`ms`, `rtol`, `bs`, ...).
         field: String,

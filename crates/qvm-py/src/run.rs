@@ -107,7 +107,10 @@ fn to_dict<'py>(
     let s = &run.summary;
     d.set_item(intern!(py, "status"), s.status.code())?;
     d.set_item(intern!(py, "success"), s.status.is_success())?;
-    d.set_item(intern!(py, "message"), s.status.message())?;
+    d.set_item(
+        intern!(py, "message"),
+        config.solver.explain(&s.status, 0.0),
+    )?;
     d.set_item(intern!(py, "t_final"), s.t_final)?;
     d.set_item(intern!(py, "nfev"), s.stats.nfev)?;
     d.set_item(intern!(py, "naccept"), s.stats.naccept)?;

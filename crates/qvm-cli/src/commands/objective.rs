@@ -34,7 +34,9 @@ pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
     };
     let summary = objective(&config).map_err(|e| usage(&e))?;
     if !summary.status.is_success() {
-        return Err(CliError::Runtime(summary.status.message()));
+        return Err(CliError::Runtime(
+            config.solver.explain(&summary.status, 0.0),
+        ));
     }
     let mut out = CsvOut::stdout();
     out.header(&["system", "bs", "bu", "alpha", "f"])?;

@@ -131,6 +131,8 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
     if summary.status.is_success() {
         Ok(())
     } else {
-        Err(CliError::Runtime(summary.status.message()))
+        Err(CliError::Runtime(
+            config.solver.explain(&summary.status, 0.0),
+        ))
     }
 }

@@ -144,6 +144,13 @@ impl Weighting {
     /// ```
     pub fn check_rate(self, fs: f64) -> Result<()> {
         require_positive("fs", fs)?;
+        if fs > 1e9 {
+            return Err(QvmError::invalid(
+                "fs",
+                fs,
+                "must be at most 1e9 Hz (the bilinear transform's coefficients overflow beyond)",
+            ));
+        }
         let f2 = self.params().f2;
         if f2 > 0.4 * fs {
             return Err(QvmError::invalid(

@@ -20,7 +20,7 @@ impl std::str::FromStr for TireContact {
             "bilateral" => Ok(TireContact::Bilateral),
             "unilateral" => Ok(TireContact::Unilateral),
             _ => Err(QvmError::UnknownName {
-                kind: "tire contact".into(),
+                kind: "tire_contact".into(),
                 name: s.into(),
                 expected: "bilateral, unilateral".into(),
             }),

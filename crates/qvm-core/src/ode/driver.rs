@@ -290,6 +290,17 @@ fn check_run<const N: usize>(
         ));
     }
     require_positive("dt_out", dt_out)?;
+    // Grid indices stay exact in an f64 (2^52 samples is beyond any output anyway).
+    if (t_end - t0) / dt_out >= (1u64 << 52) as f64 {
+        return Err(QvmError::invalid(
+            "dt_out",
+            dt_out,
+            &format!(
+                "gives more than 2^52 output samples over {} s; use a larger dt_out",
+                crate::error::readable(t_end - t0)
+            ),
+        ));
+    }
     require_each("y0", y0.as_slice(), require_finite)?;
     if let Some(h) = opts.first_step {
         if h > t_end - t0 {

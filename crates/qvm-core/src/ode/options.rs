@@ -1,6 +1,6 @@
 //! Solver settings.
 
-use super::StepController;
+use super::{SolverStatus, StepController};
 use crate::error::{require_non_negative, require_positive, QvmError, Result};
 
 /// Solver settings with scipy's defaults where scipy has one.
@@ -81,6 +81,26 @@ impl SolverOptions {
     pub fn use_breakpoints(mut self, on: bool) -> Self {
         self.use_breakpoints = on;
         self
+    }
+
+    /// The message of a run that ended with `status` under these settings started at `t0`, with
+    /// a hint where the settings explain the failure.
+    ///
+    /// ```
+    /// use qvm_core::ode::{SolverOptions, SolverStatus};
+    /// let m = SolverOptions::default().atol(0.0).explain(&SolverStatus::StepSizeUnderflow { t: 0.0 }, 0.0);
+    /// assert!(m.contains("atol > 0"));
+    /// ```
+    pub fn explain(&self, status: &SolverStatus, t0: f64) -> String {
+        let message = status.message();
+        match status {
+            SolverStatus::StepSizeUnderflow { t } if *t == t0 && self.atol == 0.0 => format!(
+                "{message}; with atol = 0 a state that starts at 0 has no error scale: use \
+                 atol > 0 (the default is {})",
+                crate::error::readable(SolverOptions::default().atol)
+            ),
+            _ => message,
+        }
     }
 
     /// Check every setting; the error names the setting.

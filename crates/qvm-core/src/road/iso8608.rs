@@ -178,7 +178,21 @@ impl Iso8608 {
     /// Check every field; the error names it.
     pub fn validated(&self) -> Result<&Self> {
         require_positive("gd_n0", self.gd_n0)?;
+        if self.gd_n0 > 1.0 {
+            return Err(QvmError::invalid(
+                "gd_n0",
+                self.gd_n0,
+                "must be at most 1 m^3 (class H is 0.016 m^3)",
+            ));
+        }
         require_positive("waviness", self.waviness)?;
+        if self.waviness > 10.0 {
+            return Err(QvmError::invalid(
+                "waviness",
+                self.waviness,
+                "must be at most 10 (ISO 8608's classes use 2; measured roads lie within 1.5-3.5)",
+            ));
+        }
         require_positive("n_min", self.n_min)?;
         require_positive("n_max", self.n_max)?;
         if self.n_min >= self.n_max {
@@ -255,13 +269,35 @@ impl Iso8608 {
                 ),
             });
         }
+        let (count, dn) = self.harmonic_spacing();
+        // Each harmonic visits every point: refuse a road that would take minutes to build.
+        if intervals as f64 * count as f64 > 4e9 {
+            return Err(QvmError::Inconsistent {
+                field: "length".into(),
+                reason: format!(
+                    "{} m at n_max {} with {count} harmonics is {} point updates, more than 4e9; \
+                     shorten the road or lower n_max or harmonics",
+                    self.length,
+                    self.n_max,
+                    crate::error::readable(intervals as f64 * count as f64)
+                ),
+            });
+        }
         let dx = self.length / intervals as f64;
         let mut z = vec![0.0; intervals + 1];
         let mut rng = SplitMix64::new(self.seed);
-        let (count, dn) = self.harmonic_spacing();
         for k in 0..count {
             let a = self.n_min + k as f64 * dn;
             let amp = (2.0 * self.band_power(a, a + dn)).sqrt();
+            if !amp.is_finite() {
+                return Err(QvmError::Inconsistent {
+                    field: "waviness".into(),
+                    reason: format!(
+                        "the spectrum Gd(n0) (n/n0)^-w is not finite at n = {a} cycles/m; check \
+                         gd_n0, waviness and n_min"
+                    ),
+                });
+            }
             let n = a + 0.5 * dn;
             let phase = 2.0 * PI * rng.next_f64();
             // Rotate the phasor by 2 pi n dx per point (re-anchored every 1024 points).

@@ -3,8 +3,9 @@
 use super::execute::{each_sample, solve_run};
 use super::sample::{sample_at, Sample};
 use super::spec::SimulationConfig;
+use super::states::MAX_STATE_SAMPLES;
 use super::summary::{EffortMeter, RunSummary};
-use crate::error::Result;
+use crate::error::{QvmError, Result};
 use crate::ode::{self};
 use crate::vehicle::G;
 
@@ -62,10 +63,20 @@ pub struct Simulation {
 /// assert!(peak > 0.05);
 /// ```
 pub fn simulate(config: &SimulationConfig) -> Result<Simulation> {
-    let mut samples = Vec::with_capacity(
-        ode::output_len(0.0, config.t_end, config.dt_out.max(1e-12)).min(1 << 24),
-    );
-    let summary = simulate_with(config, &mut |s| {
+    let config = config.clone().validated()?;
+    let n = ode::output_len(0.0, config.t_end, config.dt_out);
+    if n > MAX_STATE_SAMPLES {
+        return Err(QvmError::invalid(
+            "dt_out",
+            config.dt_out,
+            &format!(
+                "gives {n} output samples, more than the {MAX_STATE_SAMPLES} a run keeps in \
+                 memory; use a larger dt_out or a shorter t_end (or stream the run)"
+            ),
+        ));
+    }
+    let mut samples = Vec::with_capacity(n);
+    let summary = simulate_with(&config, &mut |s| {
         samples.push(*s);
         true
     })?;

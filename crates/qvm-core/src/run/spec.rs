@@ -106,6 +106,13 @@ impl SimulationConfig {
                 "must not exceed t_end",
             ));
         }
+        if self.t_end / self.dt_out >= (1u64 << 52) as f64 {
+            return Err(QvmError::invalid(
+                "dt_out",
+                self.dt_out,
+                "gives more than 2^52 output samples; use a larger dt_out",
+            ));
+        }
         self.solver.validated()?;
         require_each("y0", &self.y0, require_finite)?;
         require_non_negative("alpha", self.alpha)?;

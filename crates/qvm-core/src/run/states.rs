@@ -50,8 +50,9 @@ pub struct StateRun {
     pub record: ModeRecord,
 }
 
-/// Largest output grid [`simulate_states`] allocates at once (2^28 samples, 8.6 GB of states).
-pub(super) const MAX_STATE_SAMPLES: usize = 1 << 28;
+/// Largest output grid [`simulate_states`] allocates at once (2^24 samples: 0.7 GB of times and
+/// states, 1.9 GB with the derived signals).
+pub(super) const MAX_STATE_SAMPLES: usize = 1 << 24;
 
 /// Run `config` and keep the states on the output grid (see [`StateRun`]).
 ///

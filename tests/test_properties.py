@@ -1,0 +1,118 @@
+"""Property-based fuzzing of the Python API: for arguments of any type and any value (wrong
+types, NaN, infinities, huge, negative, empty), every call either raises ``ValueError`` or
+``TypeError`` naming the argument, or returns finite results. Never another exception, and
+never NaN out of finite input."""
+
+import math
+
+import numpy as np
+import pytest
+
+hypothesis = pytest.importorskip("hypothesis")
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+import qvm_rs  # noqa: E402
+
+SETTINGS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+
+#: Values of every kind a user might pass.
+ANY = st.one_of(
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.floats(min_value=-1e6, max_value=1e6),
+    st.sampled_from([0.0, -1.0, 1e-300, 1e300, 1e-12, 0.5, 3.0]),
+    st.integers(min_value=-(2**70), max_value=2**70),
+    st.booleans(),
+    st.text(max_size=5),
+    st.none(),
+    st.lists(st.floats(allow_nan=False, allow_infinity=False), max_size=3),
+)
+
+
+def _check_raised(err: Exception, *names: str) -> None:
+    assert isinstance(err, (ValueError, TypeError)), f"{type(err).__name__}: {err}"
+    # The message names the argument (PyO3 names a native argument in a note, which the
+    # traceback shows).
+    text = " ".join([str(err), *getattr(err, "__notes__", [])])
+    assert any(n in text for n in names), f"none of {names} in {text}"
+
+
+def _finite_run(r) -> None:
+    assert np.all(np.isfinite(r.t)) and np.all(np.isfinite(r.y))
+    assert np.all(np.isfinite(r.body_acceleration))
+    if r.success:
+        assert math.isfinite(r.objective)
+
+
+# A short run that cannot take long whatever the tolerances: the fuzzing is about the inputs.
+QUICK = {"t_end": 0.05, "max_steps": 20_000}
+
+SIMULATE_KEYWORDS = ["bs", "bu", "t_end", "dt_out", "rtol", "atol", "alpha", "lag", "force_limit",
+                     "sample_rate", "max_step", "first_step", "max_steps", "y0", "road", "vehicle",
+                     "tire_contact", "controller", "low_damping", "breakpoints"]
+
+
+@SETTINGS
+@given(name=st.sampled_from(SIMULATE_KEYWORDS), value=ANY,
+       system=st.sampled_from(["passive", "passive-linear", "active", "semi-active"]))
+def test_simulate_applies_or_refuses_any_keyword(name, value, system):
+    kwargs = dict(QUICK)
+    kwargs[name] = value
+    try:
+        r = qvm_rs.simulate(system, **kwargs)
+    except Exception as err:  # noqa: BLE001 - the property is about which exceptions
+        _check_raised(err, name)
+        return
+    _finite_run(r)
+
+
+VEHICLE_KEYS = ["ms", "mu", "csh", "csh1", "csh2", "ks", "ks1", "ks2", "kt", "kt1", "kt2", "kt3"]
+
+
+@SETTINGS
+@given(name=st.sampled_from(VEHICLE_KEYS), value=ANY)
+def test_vehicle_parameters_are_checked(name, value):
+    try:
+        v = qvm_rs.Vehicle(**{name: value})
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, name)
+        return
+    assert math.isfinite(getattr(v, name))
+
+
+@SETTINGS
+@given(name=st.sampled_from(["speed", "length", "seed", "gd_n0", "waviness", "n_min", "n_max", "speed_end"]),
+       value=ANY)
+def test_iso_road_arguments_are_checked(name, value):
+    try:
+        road = qvm_rs.Iso8608Road("C", **{name: value})
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, name)
+        return
+    assert math.isfinite(road.rms_height)
+    assert len(repr(road)) < 200
+
+
+@SETTINGS
+@given(signal=st.lists(st.floats(allow_nan=True, allow_infinity=True), min_size=0, max_size=50), fs=ANY)
+def test_weighting_refuses_or_returns_finite(signal, fs):
+    try:
+        out = qvm_rs.weight(signal, fs, "Wk")
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, "signal", "fs")
+        return
+    assert np.all(np.isfinite(out))
+
+
+@SETTINGS
+@given(bs=ANY, bu=ANY)
+def test_objective_refuses_or_returns_finite(bs, bu):
+    try:
+        f = qvm_rs.objective("active", bs, bu, **QUICK)
+    except RuntimeError:
+        return  # a numerical failure, named as such
+    except Exception as err:  # noqa: BLE001
+        assert isinstance(err, (ValueError, TypeError)), err
+        assert "bs" in str(err) or "bu" in str(err), err
+        return
+    assert math.isfinite(f)
