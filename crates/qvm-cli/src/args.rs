@@ -459,6 +459,7 @@ pub fn flag_for(field: &str) -> String {
         "first_step" => "--first-step".into(),
         "start" | "start[0]" | "start[1]" => "--start".into(),
         f if f.starts_with("bounds") => "--bs-max/--bu-max".into(),
+        "n_min/n_max" => "--n-min/--n-max".into(),
         f => format!("--{}", f.replace('_', "-")),
     }
 }

@@ -75,7 +75,7 @@ fn bad_road_input_names_the_field() {
                 n_min: 3.0,
                 ..base.clone()
             },
-            "n_min",
+            "n_min/n_max",
         ),
         (
             Iso8608 {

@@ -104,7 +104,13 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
         ));
     };
     let rows = optimize_gains(&config, kind, &starts, &bounds, &opts, Some(&mut observer))
-        .map_err(|e| usage(&e))?;
+        .map_err(|e| match usage(&e) {
+            // The box comes from --bs-max and --bu-max: name them too.
+            CliError::Usage(m) if e.field() == "start" => {
+                CliError::Usage(format!("{m} (the box of --bs-max and --bu-max)"))
+            }
+            other => other,
+        })?;
     bar.finish_and_clear();
     let mut out = CsvOut::stdout();
     if a.history {

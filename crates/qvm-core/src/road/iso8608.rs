@@ -8,6 +8,7 @@
 //! rounding (they go through the platform's `sin`/`cos`). The realisation's mean square over
 //! the band is `∫ Gd dn`, for `w = 2` exactly `Gd(n0) n0^2 (1/n_min - 1/n_max)`.
 
+use super::travel::require_speed;
 use super::DistanceProfile;
 use crate::error::{require_positive, QvmError, Result};
 use std::f64::consts::PI;
@@ -195,19 +196,28 @@ impl Iso8608 {
         }
         require_positive("n_min", self.n_min)?;
         require_positive("n_max", self.n_max)?;
+        if self.n_max > 100.0 {
+            return Err(QvmError::invalid(
+                "n_max",
+                self.n_max,
+                "must be at most 100 cycles/m (ISO 8608's band ends at 2.83; shorter waves are \
+                 within the tire's contact patch)",
+            ));
+        }
         if self.n_min >= self.n_max {
             return Err(QvmError::Inconsistent {
-                field: "n_min".into(),
+                field: "n_min/n_max".into(),
                 reason: format!(
                     "the band needs n_min < n_max, got {} >= {}",
-                    self.n_min, self.n_max
+                    crate::error::readable(self.n_min),
+                    crate::error::readable(self.n_max)
                 ),
             });
         }
         require_positive("length", self.length)?;
-        require_positive("speed", self.speed)?;
+        require_speed("speed", self.speed)?;
         if let Some(v) = self.speed_end {
-            require_positive("speed_end", v)?;
+            require_speed("speed_end", v)?;
         }
         if let Some(h) = self.harmonics {
             if h == 0 || h > 1 << 20 {
@@ -265,7 +275,8 @@ impl Iso8608 {
                 field: "length".into(),
                 reason: format!(
                     "{} m at n_max {} needs {intervals} profile points; shorten the road or lower n_max",
-                    self.length, self.n_max
+                    crate::error::readable(self.length),
+                    crate::error::readable(self.n_max)
                 ),
             });
         }

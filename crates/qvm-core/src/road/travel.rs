@@ -1,6 +1,6 @@
 //! How the vehicle moves along a road given by distance.
 
-use crate::error::{require_positive, Result};
+use crate::error::{require_positive, QvmError, Result};
 
 /// How the vehicle moves along a profile: from `speed` at the start, with constant
 /// acceleration, to `speed_end` at the end of the road.
@@ -15,11 +15,11 @@ pub struct Travel {
 impl Travel {
     /// Constant speed or a linear ramp to `speed_end` over `length` metres.
     pub fn new(speed: f64, speed_end: Option<f64>, length: f64) -> Result<Self> {
-        require_positive("speed", speed)?;
+        require_speed("speed", speed)?;
         let accel = match speed_end {
             None => 0.0,
             Some(v1) => {
-                require_positive("speed_end", v1)?;
+                require_speed("speed_end", v1)?;
                 (v1 * v1 - speed * speed) / (2.0 * length)
             }
         };
@@ -39,4 +39,20 @@ impl Travel {
             (-self.speed + (self.speed * self.speed + 2.0 * self.accel * x).sqrt()) / self.accel
         }
     }
+}
+
+/// The fastest a vehicle drives, m/s (3600 km/h: far beyond any ground vehicle).
+pub const MAX_SPEED: f64 = 1000.0;
+
+/// A speed: greater than 0 and at most [`MAX_SPEED`].
+pub(crate) fn require_speed(field: &str, v: f64) -> Result<f64> {
+    require_positive(field, v)?;
+    if v > MAX_SPEED {
+        return Err(QvmError::invalid(
+            field,
+            v,
+            &format!("must be at most {MAX_SPEED} m/s"),
+        ));
+    }
+    Ok(v)
 }

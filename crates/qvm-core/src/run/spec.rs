@@ -91,11 +91,11 @@ impl SimulationConfig {
     pub fn validated(self) -> Result<Self> {
         self.vehicle.validated()?;
         Gains::new(self.gains.bs, self.gains.bu)?;
-        if !(self.t_end.is_finite() && self.t_end > 0.0) {
+        if !(self.t_end.is_finite() && self.t_end > 0.0 && self.t_end <= 1e9) {
             return Err(QvmError::invalid(
                 "t_end",
                 self.t_end,
-                "must be a finite number greater than 0",
+                "must be greater than 0 and at most 1e9 s",
             ));
         }
         require_positive("dt_out", self.dt_out)?;
@@ -103,7 +103,10 @@ impl SimulationConfig {
             return Err(QvmError::invalid(
                 "dt_out",
                 self.dt_out,
-                "must not exceed t_end",
+                &format!(
+                    "must not exceed t_end = {} s",
+                    crate::error::readable(self.t_end)
+                ),
             ));
         }
         if self.t_end / self.dt_out >= (1u64 << 52) as f64 {

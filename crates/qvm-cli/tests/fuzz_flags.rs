@@ -1,0 +1,159 @@
+//! Property-based fuzzing of the command line: every flag that `--help` lists for a subcommand,
+//! given a bad or odd value, gives exit 2 with a message that names the flag, or runs (exit 0, or
+//! 1 for a numerical failure). Never a panic, never another exit code.
+
+use proptest::prelude::*;
+use std::io::Read;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+const BIN: &str = env!("CARGO_BIN_EXE_qvm-cli");
+
+/// Settings that keep every run short, per subcommand; a fuzzed flag replaces its own.
+fn quick(sub: &str, out: &str) -> Vec<(&'static str, String)> {
+    let v = |pairs: &[(&'static str, &str)]| {
+        pairs
+            .iter()
+            .map(|(f, x)| (*f, x.to_string()))
+            .collect::<Vec<_>>()
+    };
+    match sub {
+        "simulate" => v(&[
+            ("--t-end", "0.2"),
+            ("--dt-out", "0.01"),
+            ("--max-steps", "5000"),
+        ]),
+        "objective" => v(&[("--system", "active"), ("--max-steps", "5000")]),
+        "optimize" => v(&[("--start", "2500,1400"), ("--max-steps", "3000")]),
+        "compare" => v(&[("--max-steps", "5000")]),
+        "verify" => v(&[("--rtol", "1e-3")]),
+        "landscape" => v(&[
+            ("--bs-steps", "2"),
+            ("--bu-steps", "2"),
+            ("--threads", "1"),
+            ("--max-steps", "5000"),
+        ]),
+        "comfort" => v(&[("--length", "20"), ("--max-steps", "20000")]),
+        "frequency" => v(&[("--points", "5")]),
+        "report" => {
+            let mut r = v(&[("--length", "20"), ("--max-steps", "20000")]);
+            r.push(("--out", out.to_string()));
+            r
+        }
+        _ => Vec::new(),
+    }
+}
+
+const SUBCOMMANDS: [&str; 9] = [
+    "simulate",
+    "objective",
+    "optimize",
+    "compare",
+    "verify",
+    "landscape",
+    "comfort",
+    "frequency",
+    "report",
+];
+
+/// The flags that take a value, as `--help` lists them.
+fn flags(sub: &str) -> Vec<String> {
+    let help = Command::new(BIN).args([sub, "--help"]).output().unwrap();
+    String::from_utf8(help.stdout)
+        .unwrap()
+        .lines()
+        .filter_map(|l| {
+            let l = l.trim_start();
+            let l = l.split_once(", ").map_or(l, |(_, rest)| rest);
+            let (flag, rest) = l.split_once(' ')?;
+            (flag.starts_with("--") && rest.starts_with('<') && flag != "--help")
+                .then(|| flag.to_string())
+        })
+        .collect()
+}
+
+const VALUES: [&str; 16] = [
+    "nan",
+    "inf",
+    "-inf",
+    "-1",
+    "0",
+    "1e300",
+    "1e-300",
+    "-1e-300",
+    "18446744073709551616",
+    "abc",
+    "",
+    "1,2",
+    "-5,3",
+    "0.5",
+    "3",
+    "1e9",
+];
+
+/// Runs `args`, reading at most 64 KiB of its output before closing the pipe (a stream that
+/// would go on is cut, as `| head` would); `None` if it is still busy after 20 s.
+fn run(args: &[String]) -> Option<(i32, String)> {
+    let mut child = Command::new(BIN)
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdout = child.stdout.take().unwrap();
+    let mut buf = vec![0u8; 1 << 16];
+    let _ = stdout.read(&mut buf);
+    drop(stdout);
+    let start = Instant::now();
+    loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            let mut err = String::new();
+            child
+                .stderr
+                .take()
+                .unwrap()
+                .read_to_string(&mut err)
+                .unwrap();
+            return Some((status.code().unwrap_or(-1), err));
+        }
+        if start.elapsed() > Duration::from_secs(20) {
+            let _ = child.kill();
+            let _ = child.wait();
+            return None;
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 160, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn every_flag_is_applied_or_refused_naming_it(sub in 0..SUBCOMMANDS.len(), pick in 0usize..64, value in 0..VALUES.len()) {
+        let sub = SUBCOMMANDS[sub];
+        let listed = flags(sub);
+        prop_assume!(!listed.is_empty());
+        let flag = &listed[pick % listed.len()];
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("report.md").display().to_string();
+        let mut args = vec![sub.to_string()];
+        for (f, v) in quick(sub, &out) {
+            if f != flag.as_str() {
+                args.push(f.to_string());
+                args.push(v);
+            }
+        }
+        args.push(format!("{flag}={}", VALUES[value]));
+        if let Some((code, stderr)) = run(&args) {
+            prop_assert!(
+                [0, 1, 2].contains(&code),
+                "{args:?}: exit {code}\n{stderr}"
+            );
+            prop_assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+            if code == 2 {
+                prop_assert!(stderr.contains(flag.as_str()), "{args:?} does not name {flag}: {stderr}");
+            }
+        }
+    }
+}
