@@ -6,6 +6,7 @@
 mod args;
 mod commands;
 mod output;
+mod progress;
 mod svg;
 
 use clap::{Parser, Subcommand};

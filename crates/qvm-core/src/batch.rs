@@ -92,6 +92,18 @@ pub fn objective_grid(
     bu: &[f64],
     threads: Option<usize>,
 ) -> Result<ObjectiveGrid> {
+    objective_grid_observed(config, bs, bu, threads, &|| ())
+}
+
+/// [`objective_grid`], calling `done()` after each point (from the worker threads), for a
+/// progress display.
+pub fn objective_grid_observed(
+    config: &SimulationConfig,
+    bs: &[f64],
+    bu: &[f64],
+    threads: Option<usize>,
+    done: &(dyn Fn() + Sync),
+) -> Result<ObjectiveGrid> {
     check_grid_size(bs.len(), bu.len())?;
     if bs.is_empty() || bu.is_empty() {
         return Err(QvmError::Inconsistent {
@@ -119,7 +131,11 @@ pub fn objective_grid(
     let values: Vec<f64> = pool(threads)?.install(|| {
         (0..bs.len() * n)
             .into_par_iter()
-            .map(|k| f(&[bs[k / n], bu[k % n]]))
+            .map(|k| {
+                let v = f(&[bs[k / n], bu[k % n]]);
+                done();
+                v
+            })
             .collect()
     });
     let failures = values.iter().filter(|v| !v.is_finite()).count();

@@ -2,9 +2,10 @@
 
 use crate::args::{usage, GainArgs, RoadArg, RoadArgs, SolverArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
+use crate::progress::TimeProgress;
 use crate::CliError;
 use clap::Args;
-use qvm_core::analysis::comfort::{ride_comparison, Weighting};
+use qvm_core::analysis::comfort::{ride_comparison_observed, Weighting, RIDE_SYSTEMS};
 use qvm_core::road::Iso8608;
 use qvm_core::SimulationConfig;
 
@@ -46,8 +47,13 @@ pub fn run(a: ComfortArgs) -> Result<(), CliError> {
         .check_rate(1.0 / config.dt_out)
         .map_err(|e| usage(&e))?;
     // Inputs are valid from here on: what fails now is a run.
-    let rows =
-        ride_comparison(&config, a.weighting).map_err(|e| CliError::Runtime(e.to_string()))?;
+    let mut progress = TimeProgress::new(RIDE_SYSTEMS.len() as f64 * config.t_end, "simulated");
+    let t_end = config.t_end;
+    let rows = ride_comparison_observed(&config, a.weighting, &mut |i, t| {
+        progress.at(i as f64 * t_end + t)
+    })
+    .map_err(|e| CliError::Runtime(e.to_string()))?;
+    progress.finish();
     let mut out = CsvOut::stdout();
     out.header(&[
         "system",

@@ -66,8 +66,11 @@ pub fn run(a: LandscapeArgs) -> Result<(), CliError> {
     let bounds = a.gain_box.bounds()?;
     let bs = linspace(bounds.lower()[0], bounds.upper()[0], a.bs_steps);
     let bu = linspace(bounds.lower()[1], bounds.upper()[1], a.bu_steps);
+    let bar = crate::progress::bar((bs.len() * bu.len()) as u64, "grid points");
     let grid =
-        qvm_core::batch::objective_grid(&config, &bs, &bu, a.threads).map_err(|e| usage(&e))?;
+        qvm_core::batch::objective_grid_observed(&config, &bs, &bu, a.threads, &|| bar.inc(1))
+            .map_err(|e| usage(&e))?;
+    bar.finish_and_clear();
     let mut out = CsvOut::stdout();
     out.header(&["bs", "bu", "f"])?;
     for (i, b_s) in bs.iter().enumerate() {

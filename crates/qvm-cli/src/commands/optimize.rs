@@ -88,14 +88,7 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
         record_history: a.history,
         ..Default::default()
     };
-    let bar = indicatif::ProgressBar::with_draw_target(
-        Some(starts.len() as u64),
-        indicatif::ProgressDrawTarget::stderr(),
-    );
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("{bar:20} start {pos}/{len} {msg}")
-            .expect("valid template"),
-    );
+    let bar = crate::progress::bar(starts.len() as u64, "starts");
     let mut observer = |i: usize, it: &Iteration| {
         bar.set_position(i as u64);
         bar.set_message(format!(

@@ -4,6 +4,7 @@ use crate::args::{
     parse_pair, usage, GainArgs, RoadArg, RoadArgs, SolverArgs, SystemArg, VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
+use crate::progress::TimeProgress;
 use crate::CliError;
 use clap::Args;
 use qvm_core::road::Iso8608;
@@ -84,8 +85,13 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
     .map_err(|e| usage(&e))?;
     let mut out = CsvOut::stdout();
     out.header(&Sample::COLUMNS)?;
-    let summary =
-        simulate_with(&config, &mut |s| out.row_f64(&s.values())).map_err(|e| usage(&e))?;
+    let mut progress = TimeProgress::new(config.t_end, "simulated");
+    let summary = simulate_with(&config, &mut |s| {
+        progress.at(s.t);
+        out.row_f64(&s.values())
+    })
+    .map_err(|e| usage(&e))?;
+    progress.finish();
     out.finish()?;
     if a.stats {
         eprintln!(

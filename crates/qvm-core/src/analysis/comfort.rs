@@ -458,17 +458,35 @@ pub fn ride_comparison(
     config: &crate::SimulationConfig,
     weighting: Weighting,
 ) -> Result<Vec<(crate::SystemKind, RideMetrics)>> {
-    use crate::SystemKind::*;
+    ride_comparison_observed(config, weighting, &mut |_, _| ())
+}
+
+/// The systems [`ride_comparison`] runs, in order.
+pub const RIDE_SYSTEMS: [crate::SystemKind; 4] = [
+    crate::SystemKind::PassiveLinear,
+    crate::SystemKind::Passive,
+    crate::SystemKind::Active,
+    crate::SystemKind::SemiActive,
+];
+
+/// [`ride_comparison`], calling `at(i, t)` with the index of the system in [`RIDE_SYSTEMS`]
+/// and each sample's time, for a progress display.
+pub fn ride_comparison_observed(
+    config: &crate::SimulationConfig,
+    weighting: Weighting,
+    at: &mut dyn FnMut(usize, f64),
+) -> Result<Vec<(crate::SystemKind, RideMetrics)>> {
     let fs = 1.0 / config.dt_out;
     weighting.check_rate(fs)?;
-    [PassiveLinear, Passive, Active, SemiActive]
+    RIDE_SYSTEMS
         .into_iter()
-        .map(|system| {
+        .enumerate()
+        .map(|(i, system)| {
             let cfg = crate::SimulationConfig {
                 system,
                 ..config.clone()
             };
-            let run = crate::simulate(&cfg)?;
+            let run = crate::run::simulate_observed(&cfg, &mut |t| at(i, t))?;
             if !run.summary.status.is_success() {
                 return Err(QvmError::Inconsistent {
                     field: system.name().into(),

@@ -12,7 +12,7 @@ mod summary;
 
 pub use modes::ModeRecord;
 pub use sample::Sample;
-pub use simulate::{objective, simulate, simulate_with, Simulation, GRAVITY};
+pub use simulate::{objective, simulate, simulate_observed, simulate_with, Simulation, GRAVITY};
 pub use spec::SimulationConfig;
 pub use states::{simulate_states, StateRun};
 pub use summary::{ActuatorReport, Airborne, ContactLoss, RunSummary};

@@ -63,6 +63,11 @@ pub struct Simulation {
 /// assert!(peak > 0.05);
 /// ```
 pub fn simulate(config: &SimulationConfig) -> Result<Simulation> {
+    simulate_observed(config, &mut |_| ())
+}
+
+/// [`simulate`], calling `at(t)` with each sample's time, for a progress display.
+pub fn simulate_observed(config: &SimulationConfig, at: &mut dyn FnMut(f64)) -> Result<Simulation> {
     let config = config.clone().validated()?;
     let n = ode::output_len(0.0, config.t_end, config.dt_out);
     if n > MAX_STATE_SAMPLES {
@@ -77,6 +82,7 @@ pub fn simulate(config: &SimulationConfig) -> Result<Simulation> {
     }
     let mut samples = Vec::with_capacity(n);
     let summary = simulate_with(&config, &mut |s| {
+        at(s.t);
         samples.push(*s);
         true
     })?;
