@@ -14,7 +14,9 @@ from hypothesis import strategies as st  # noqa: E402
 
 import qvm_rs  # noqa: E402
 
-SETTINGS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+# Derandomised: CI sees the same examples every run (run with --hypothesis-seed to explore).
+SETTINGS = settings(max_examples=60, deadline=None, derandomize=True,
+                    suppress_health_check=[HealthCheck.too_slow])
 
 #: Values of every kind a user might pass.
 ANY = st.one_of(

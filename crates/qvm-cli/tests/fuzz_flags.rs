@@ -127,7 +127,16 @@ fn run(args: &[String]) -> Option<(i32, String)> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 160, failure_persistence: None, ..ProptestConfig::default() })]
+    // A fixed seed keeps CI repeatable; set PROPTEST_RNG_SEED to another number to explore.
+    #![proptest_config(ProptestConfig {
+        cases: 160,
+        failure_persistence: None,
+        rng_seed: std::env::var("PROPTEST_RNG_SEED")
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .map_or(proptest::test_runner::RngSeed::Fixed(8), proptest::test_runner::RngSeed::Fixed),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn every_flag_is_applied_or_refused_naming_it(sub in 0..SUBCOMMANDS.len(), pick in 0usize..64, value in 0..VALUES.len()) {

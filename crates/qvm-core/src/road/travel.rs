@@ -43,15 +43,17 @@ impl Travel {
 
 /// The fastest a vehicle drives, m/s (3600 km/h: far beyond any ground vehicle).
 pub const MAX_SPEED: f64 = 1000.0;
+/// The slowest, m/s (1 mm/s: slower is standing still).
+pub const MIN_SPEED: f64 = 1e-3;
 
-/// A speed: greater than 0 and at most [`MAX_SPEED`].
+/// A speed from [`MIN_SPEED`] to [`MAX_SPEED`].
 pub(crate) fn require_speed(field: &str, v: f64) -> Result<f64> {
     require_positive(field, v)?;
-    if v > MAX_SPEED {
+    if !(MIN_SPEED..=MAX_SPEED).contains(&v) {
         return Err(QvmError::invalid(
             field,
             v,
-            &format!("must be at most {MAX_SPEED} m/s"),
+            &format!("must be from {MIN_SPEED} to {MAX_SPEED} m/s"),
         ));
     }
     Ok(v)
