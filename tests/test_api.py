@@ -175,7 +175,7 @@ def test_compare_rows():
 def test_to_pandas():
     pd = pytest.importorskip("pandas")
     df = qvm_rs.simulate(dt_out=0.1).to_pandas()
-    assert isinstance(df, pd.DataFrame) and list(df.columns) == list(qvm_rs.SIGNALS) and len(df) == 41
+    assert isinstance(df, pd.DataFrame) and list(df.columns) == list(qvm_rs._core.COLUMNS) and len(df) == 41
 
 
 def _cli():

@@ -132,7 +132,7 @@ def write_all(
     rows = qvm_rs.compare(bs=bs, bu=bu)
     with open(path, "w", newline="") as fh:
         w = csv.writer(fh)
-        w.writerow(["signal", "bump", "passive", "active", "semi_active", "active_reduction_pct",
+        w.writerow(["signal", "bump", "passive_peak", "active_peak", "semi_active_peak", "active_reduction_pct",
                     "semi_active_reduction_pct"])
         for row in rows:
             w.writerow([row["signal"], row["bump"]]
@@ -140,11 +140,12 @@ def write_all(
                                                       "active_reduction_pct", "semi_active_reduction_pct")])
     written.append(path)
 
-    road = qvm_rs.Iso8608Road("C", 15.0, 200.0, seed=1)
+    # The road of the README's comfort table and of qvm-cli comfort: the core's default.
+    road = qvm_rs.Iso8608Road()
     iso_runs = {label: qvm_rs.simulate(name, road=road, **_gains(name, bs, bu)) for name, label in SYSTEM_LABELS}
     fig, axes = plt.subplots(1, 2, figsize=(13, 4.5))
     plotting.road_psd(road, ax=axes[0])
-    axes[0].set_title("ISO 8608 class C road, 200 m")
+    axes[0].set_title(f"ISO 8608 class C road, {road.length:g} m at {road.speed:g} m/s, seed {road.seed}")
     lines = []
     for label, r in iso_runs.items():
         m = qvm_rs.comfort(r)
@@ -173,7 +174,9 @@ def write_all(
         w = csv.writer(fh)
         keys = ["a_w", "vdv", "mtvv", "crest_factor", "comfort_band", "rms_dynamic_tire_load",
                 "dynamic_load_ratio", "max_suspension_travel"]
-        w.writerow(["system"] + keys)
+        # The CLI's column names, with units (qvm-cli comfort).
+        w.writerow(["system", "a_w_m_s2", "vdv_m_s1_75", "mtvv_m_s2", "crest_factor", "comfort_band",
+                    "rms_dynamic_tire_load_N", "dynamic_load_ratio", "max_suspension_travel_m"])
         for label, r in iso_runs.items():
             m = qvm_rs.comfort(r)
             w.writerow([label] + [m[k] if isinstance(m[k], str) else repr(float(m[k])) for k in keys])

@@ -75,6 +75,12 @@ class SimulationResult:
         object.__setattr__(self, "_d", d)
         object.__setattr__(self, "_cache", {})
 
+    def __getitem__(self, key: str) -> Any:
+        """``result["y"]``, as scipy's results allow."""
+        if not isinstance(key, str) or key.startswith("_") or not hasattr(type(self), key):
+            raise KeyError(key)
+        return getattr(self, key)
+
     def __setattr__(self, name: str, value: Any) -> None:
         raise AttributeError(f"SimulationResult is read-only (cannot set {name!r})")
 
@@ -133,13 +139,16 @@ class SimulationResult:
         return cls(d)
 
     def to_pandas(self):
-        """The signals as a ``pandas.DataFrame`` indexed by nothing (column ``t`` first).
+        """The signals as a ``pandas.DataFrame`` with the CLI's column names and units
+        (``t_s``, ``body_acceleration_m_s2``, ...).
 
         Requires pandas.
         """
         import pandas as pd
 
-        return pd.DataFrame({name: getattr(self, name) for name in _core.SIGNALS})
+        return pd.DataFrame(
+            {col: getattr(self, name) for name, col in zip(_core.SIGNALS, _core.COLUMNS)}
+        )
 
 
 @dataclass(frozen=True)
@@ -158,3 +167,12 @@ class OptimizeResult:
     history: np.ndarray = field(repr=False)
     start: Tuple[float, float]
     non_finite_evaluations: int = 0
+
+    @property
+    def status(self) -> int:
+        """scipy's convention: 0 when the search converged, 1 when a cap stopped it."""
+        return 0 if self.success else 1
+
+    def __getitem__(self, key: str) -> Any:
+        """``result["x"]``, as scipy's results allow."""
+        return getattr(self, key)
