@@ -44,6 +44,19 @@ fn sizes_that_would_not_fit_are_refused_naming_the_flags() {
             "--bs-steps/--bu-steps",
         );
     }
+    refused(&["frequency", "--points", "100000000000"], "--points");
+    refused(
+        &[
+            "landscape",
+            "--bs-steps",
+            "2",
+            "--bu-steps",
+            "2",
+            "--threads",
+            "100000",
+        ],
+        "--threads",
+    );
 }
 
 /// Class 2: a flag that does not apply to the run is refused, and says what it applies to.

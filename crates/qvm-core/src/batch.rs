@@ -6,11 +6,22 @@ use crate::paper::gain_objective;
 use crate::run::{simulate, Simulation, SimulationConfig};
 use rayon::prelude::*;
 
+/// The most worker threads a batch starts.
+pub const MAX_THREADS: usize = 1024;
+
 fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool> {
     let mut b = rayon::ThreadPoolBuilder::new();
     if let Some(n) = threads {
         if n == 0 {
             return Err(QvmError::invalid("threads", 0.0, "must be at least 1"));
+        }
+        // More threads than cores only adds threads; a thousand is far past any machine.
+        if n > MAX_THREADS {
+            return Err(QvmError::invalid(
+                "threads",
+                n as f64,
+                &format!("must be at most {MAX_THREADS}"),
+            ));
         }
         b = b.num_threads(n);
     }

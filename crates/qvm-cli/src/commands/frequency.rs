@@ -49,6 +49,7 @@ pub fn run(a: FrequencyArgs) -> Result<(), CliError> {
             a.points
         )));
     }
+    qvm_core::analysis::frequency::check_frequency_count(a.points).map_err(|e| usage(&e))?;
     let vehicle = a.vehicle.vehicle()?;
     let g = a.gains.gains_for(system)?;
     let f: Vec<f64> = (0..a.points)

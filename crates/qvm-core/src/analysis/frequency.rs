@@ -62,6 +62,26 @@ fn system_matrices(
     Ok((a, b, kt))
 }
 
+/// The most frequencies [`frequency_response`] evaluates at once.
+pub const MAX_FREQUENCIES: usize = 1 << 24;
+
+/// Refuses more than [`MAX_FREQUENCIES`] frequencies, before anything is allocated.
+///
+/// ```
+/// assert!(qvm_core::analysis::frequency::check_frequency_count(200).is_ok());
+/// assert!(qvm_core::analysis::frequency::check_frequency_count(1 << 30).is_err());
+/// ```
+pub fn check_frequency_count(n: usize) -> Result<()> {
+    if n > MAX_FREQUENCIES {
+        return Err(QvmError::invalid(
+            "points",
+            n as f64,
+            &format!("must be at most {MAX_FREQUENCIES}"),
+        ));
+    }
+    Ok(())
+}
+
 /// The response at each frequency (Hz) of `kind` (passive linear, or active with the linear
 /// parts `k_s1`, `k_t1` of the spring and tire).
 ///
@@ -76,6 +96,7 @@ pub fn frequency_response(
     gains: Gains,
     frequencies: &[f64],
 ) -> Result<Vec<FrequencyPoint>> {
+    check_frequency_count(frequencies.len())?;
     let (a, b, kt) = system_matrices(kind, vehicle, gains)?;
     let ac = a.map(|v| Complex::new(v, 0.0));
     let bc = b.map(|v| Complex::new(v, 0.0));
