@@ -3,9 +3,9 @@
 use super::execute::{each_sample, solve_run};
 use super::sample::{sample_at, Sample};
 use super::spec::SimulationConfig;
-use super::states::MAX_STATE_SAMPLES;
+use super::states::kept_samples;
 use super::summary::{EffortMeter, RunSummary};
-use crate::error::{QvmError, Result};
+use crate::error::Result;
 use crate::ode::{self};
 use crate::vehicle::G;
 
@@ -69,17 +69,7 @@ pub fn simulate(config: &SimulationConfig) -> Result<Simulation> {
 /// [`simulate`], calling `at(t)` with each sample's time, for a progress display.
 pub fn simulate_observed(config: &SimulationConfig, at: &mut dyn FnMut(f64)) -> Result<Simulation> {
     let config = config.clone().validated()?;
-    let n = ode::output_len(0.0, config.t_end, config.dt_out);
-    if n > MAX_STATE_SAMPLES {
-        return Err(QvmError::invalid(
-            "dt_out",
-            config.dt_out,
-            &format!(
-                "gives {n} output samples, more than the {MAX_STATE_SAMPLES} a run keeps in \
-                 memory; use a larger dt_out or a shorter t_end (or stream the run)"
-            ),
-        ));
-    }
+    let n = kept_samples(&config)?;
     let mut samples = Vec::with_capacity(n);
     let summary = simulate_with(&config, &mut |s| {
         at(s.t);

@@ -54,6 +54,23 @@ pub struct StateRun {
 /// states, 1.9 GB with the derived signals).
 pub(super) const MAX_STATE_SAMPLES: usize = 1 << 24;
 
+/// The number of samples a run of `config` keeps, refused beyond [`MAX_STATE_SAMPLES`] before
+/// anything is allocated.
+pub(super) fn kept_samples(config: &SimulationConfig) -> Result<usize> {
+    let n = ode::output_len(0.0, config.t_end, config.dt_out);
+    if n > MAX_STATE_SAMPLES {
+        return Err(QvmError::invalid(
+            "dt_out",
+            config.dt_out,
+            &format!(
+                "gives {n} output samples, more than the {MAX_STATE_SAMPLES} a run keeps in \
+                 memory; use a larger dt_out or a shorter t_end (or stream the run)"
+            ),
+        ));
+    }
+    Ok(n)
+}
+
 /// Run `config` and keep the states on the output grid (see [`StateRun`]).
 ///
 /// ```
@@ -67,17 +84,7 @@ pub(super) const MAX_STATE_SAMPLES: usize = 1 << 24;
 /// ```
 pub fn simulate_states(config: &SimulationConfig) -> Result<StateRun> {
     let config = config.clone().validated()?;
-    let n = ode::output_len(0.0, config.t_end, config.dt_out);
-    if n > MAX_STATE_SAMPLES {
-        return Err(QvmError::invalid(
-            "dt_out",
-            config.dt_out,
-            &format!(
-                "gives {n} output samples, more than the {MAX_STATE_SAMPLES} a run keeps in \
-                 memory; use a larger dt_out or a shorter t_end (or stream the run)"
-            ),
-        ));
-    }
+    let n = kept_samples(&config)?;
     let car = config.model();
     let mut t = vec![0.0; n];
     let mut states = vec![0.0; 4 * n];
