@@ -6,7 +6,6 @@ use super::spec::SimulationConfig;
 use super::states::kept_samples;
 use super::summary::{EffortMeter, RunSummary};
 use crate::error::Result;
-use crate::ode::{self};
 use crate::vehicle::G;
 
 /// Run `config`, handing each output sample to `sink` as it is produced (nothing is kept in
