@@ -425,3 +425,18 @@ def test_the_seed_is_a_non_negative_integer():
         qvm_rs.Iso8608Road("C", seed=-1)
     with pytest.raises(TypeError, match="seed"):
         qvm_rs.Iso8608Road("C", seed=1.5)
+
+
+def test_unwrapped_phase_starts_within_half_a_turn():
+    from qvm_rs import plotting
+
+    f = np.geomspace(0.1, 50.0, 200)
+    for system in ("passive-linear", "active"):
+        ph = plotting.unwrapped_phase(qvm_rs.frequency_response(system, f)["body_displacement"])
+        assert -180.0 < ph[0] <= 180.0
+        # The body follows the road at low frequencies: the phase starts near 0.
+        assert abs(ph[0]) < 10.0
+    # Body acceleration starts near +-180 degrees; near another phase it takes that branch.
+    h = qvm_rs.frequency_response("active", f)["body_acceleration"]
+    assert abs(plotting.unwrapped_phase(h, near=179.0)[0] - 180.0) < 20.0
+    assert abs(plotting.unwrapped_phase(h, near=-179.0)[0] + 180.0) < 20.0

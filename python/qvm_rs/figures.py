@@ -162,11 +162,11 @@ def write_all(
         "passive linear": qvm_rs.frequency_response("passive-linear"),
         f"active (b_s {bs:g}, b_u {bu:g})": qvm_rs.frequency_response("active", bs=bs, bu=bu),
     }
-    fig, axes = plt.subplots(2, 2, figsize=(12, 7), sharex=True)
-    plotting.bode(responses, "body_acceleration", axes=axes[:, 0])
-    plotting.bode(responses, "tire_force", axes=axes[:, 1])
-    axes[0, 0].set_title("body acceleration per unit road height")
-    axes[0, 1].set_title("dynamic tire force per unit road height")
+    signals = ("body_displacement", "body_acceleration", "suspension_travel", "tire_force")
+    fig, axes = plt.subplots(2, len(signals), figsize=(20, 7), sharex=True)
+    for k, signal in enumerate(signals):
+        plotting.bode(responses, signal, axes=axes[:, k])
+        axes[0, k].set_title(f"{signal.replace('_', ' ')} per unit road height")
     written.append(_savefig(fig, os.path.join(outdir, "bode.png")))
 
     path = os.path.join(outdir, "comfort.csv")

@@ -181,6 +181,23 @@ def road_psd(road, *, ax=None, classes: Sequence[str] = ("A", "B", "C", "D", "E"
     return artists
 
 
+#: The unit of each transfer function's gain from the road height.
+BODE_UNITS = {
+    "body_displacement": "m/m",
+    "body_acceleration": "(m/s²)/m",
+    "suspension_travel": "m/m",
+    "tire_force": "N/m",
+}
+
+
+def unwrapped_phase(h: np.ndarray, near: float = 0.0) -> np.ndarray:
+    """The phase of ``h`` in degrees, unwrapped along the frequencies and shifted by whole turns
+    so that it starts within half a turn of ``near``: several systems' phases then compare
+    directly instead of lying a turn apart."""
+    ph = np.degrees(np.unwrap(np.angle(h)))
+    return ph - 360.0 * np.round((ph[0] - near) / 360.0) if ph.size else ph
+
+
 def bode(responses: Mapping[str, dict], signal: str = "body_acceleration", *, axes=None) -> List:
     """Bode plot (gain and phase against frequency) of ``signal`` for several
     :func:`qvm_rs.frequency_response` results. ``axes`` is a pair (gain, phase) or None."""
@@ -190,11 +207,15 @@ def bode(responses: Mapping[str, dict], signal: str = "body_acceleration", *, ax
         _, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
     gain_ax, phase_ax = axes
     lines = []
+    start = None
     for label, r in responses.items():
         h = np.asarray(r[signal])
         lines.append(gain_ax.loglog(r["f"], np.abs(h), label=label)[0])
-        lines.append(phase_ax.semilogx(r["f"], np.degrees(np.unwrap(np.angle(h))), label=label)[0])
-    gain_ax.set_ylabel(f"|{signal} / z_r|")
+        # Every phase starts on the branch of the first one.
+        ph = unwrapped_phase(h, 0.0 if start is None else start)
+        start = ph[0] if start is None and ph.size else start
+        lines.append(phase_ax.semilogx(r["f"], ph, label=label)[0])
+    gain_ax.set_ylabel(f"|{signal.replace('_', ' ')} / z_r| [{BODE_UNITS.get(signal, '-')}]")
     phase_ax.set_ylabel("phase [deg]")
     phase_ax.set_xlabel("frequency [Hz]")
     for ax in axes:
