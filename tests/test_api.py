@@ -364,6 +364,8 @@ def test_real_actuator_options():
         (lambda: qvm_rs.simulate("passive", bs=100.0), "bs: applies to the active and semi-active"),
         (lambda: qvm_rs.simulate("passive-linear", bu=100.0), "bu"),
         (lambda: qvm_rs.objective("passive", 841.0, 2512.0), "bs"),
+        (lambda: qvm_rs.linearisation("passive-linear", bs=100.0), "bs"),
+        (lambda: qvm_rs.frequency_response("passive-linear", [1.0], bu=100.0), "bu"),
         (lambda: qvm_rs.objective_grid("active", np.zeros(100_000), np.zeros(100_000)), "grid"),
     ],
 )

@@ -369,13 +369,15 @@ def verify(rtols: Sequence[float] = tuple(_core.VERIFICATION_RTOLS), *, vehicle:
     return [dict(zip(keys, row)) for row in out]
 
 
-def linearisation(system: str, *, bs: float = _BS, bu: float = _BU, vehicle: Optional[Vehicle] = None):
+def linearisation(system: str, *, bs: Optional[float] = None, bu: Optional[float] = None,
+                  vehicle: Optional[Vehicle] = None):
     """``(A, b)`` of ``x' = A x + b z_r`` for a linear system (Eq. 21 for ``passive-linear``).
 
     For ``passive`` and ``active`` this is the linearisation about equilibrium (linear terms of
     the spring and tire; the damper's linear part).
     """
-    return _core.linearisation(system, bs=float(bs), bu=float(bu), vehicle=vehicle)
+    gains = {k: _number(k, v) for k, v in (("bs", bs), ("bu", bu)) if v is not None}
+    return _core.linearisation(system, vehicle=vehicle, **gains)
 
 
 def comfort(result: SimulationResult, weighting: str = _core.DEFAULT_WEIGHTING) -> Dict[str, Any]:
@@ -423,8 +425,8 @@ def frequency_response(
     system: str = "passive-linear",
     f=None,
     *,
-    bs: float = _BS,
-    bu: float = _BU,
+    bs: Optional[float] = None,
+    bu: Optional[float] = None,
     vehicle: Optional[Vehicle] = None,
 ) -> Dict[str, Any]:
     """Frequency response from the road of ``"passive-linear"`` or ``"active"`` (the active law
@@ -444,4 +446,5 @@ def frequency_response(
     freqs = np.logspace(-1, np.log10(50.0), 200) if f is None else np.atleast_1d(np.asarray(f, dtype=float))
     if freqs.ndim != 1:
         raise ValueError("f must be one-dimensional")
-    return _core.frequency_response(system, freqs.tolist(), bs=float(bs), bu=float(bu), vehicle=vehicle)
+    gains = {k: _number(k, v) for k, v in (("bs", bs), ("bu", bu)) if v is not None}
+    return _core.frequency_response(system, freqs.tolist(), vehicle=vehicle, **gains)

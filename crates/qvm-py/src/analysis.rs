@@ -39,16 +39,16 @@ pub fn weight<'py>(
 /// The linearisation (A, b) of a linear system (passive-linear, passive with its linear terms,
 /// active): x' = A x + b z_r.
 #[pyfunction]
-#[pyo3(signature = (system, *, bs=Gains::paper_best().bs, bu=Gains::paper_best().bu, vehicle=None))]
+#[pyo3(signature = (system, *, bs=None, bu=None, vehicle=None))]
 pub fn linearisation<'py>(
     py: Python<'py>,
     system: &str,
-    bs: f64,
-    bu: f64,
+    bs: Option<f64>,
+    bu: Option<f64>,
     vehicle: Option<PyRef<'_, PyVehicle>>,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<f64>>)> {
     let kind: SystemKind = system.parse().map_err(value_error)?;
-    let gains = Gains::new(bs, bu).map_err(value_error)?;
+    let gains = Gains::given_for(kind, bs, bu).map_err(value_error)?;
     let v = vehicle.map_or_else(Vehicle::paper, |v| v.inner);
     let car = qvm_core::model::QuarterCar::new(kind, v, gains, &qvm_core::road::Flat);
     let (a, b) = car.linearisation().ok_or_else(|| {
@@ -66,18 +66,18 @@ pub fn linearisation<'py>(
 
 /// Frequency response of a linear system at `f` (Hz): a dict of complex arrays and the modes.
 #[pyfunction]
-#[pyo3(signature = (system, f, *, bs=Gains::paper_best().bs, bu=Gains::paper_best().bu, vehicle=None))]
+#[pyo3(signature = (system, f, *, bs=None, bu=None, vehicle=None))]
 pub fn frequency_response<'py>(
     py: Python<'py>,
     system: &str,
     f: Vec<f64>,
-    bs: f64,
-    bu: f64,
+    bs: Option<f64>,
+    bu: Option<f64>,
     vehicle: Option<PyRef<'_, PyVehicle>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let kind: SystemKind = system.parse().map_err(value_error)?;
     let v = vehicle.map_or_else(Vehicle::paper, |v| v.inner);
-    let g = Gains { bs, bu };
+    let g = Gains::given_for(kind, bs, bu).map_err(value_error)?;
     let rows =
         qvm_core::analysis::frequency::frequency_response(kind, &v, g, &f).map_err(value_error)?;
     let d = PyDict::new(py);
