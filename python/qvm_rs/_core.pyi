@@ -7,6 +7,7 @@ import numpy.typing as npt
 
 __version__: str
 TABLE2_STARTS: List[List[float]]
+LANDSCAPE_GRID: List[int]
 GAIN_BOX: List[Tuple[float, float]]
 DEFAULT_GAINS: Tuple[float, float]
 DEFAULT_ALPHA: float
@@ -164,5 +165,5 @@ def linearisation(
     system: str, *, bs: Optional[float] = ..., bu: Optional[float] = ..., vehicle: Optional[Vehicle] = None
 ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
 def frequency_response(
-    system: str, f: List[float], *, bs: Optional[float] = ..., bu: Optional[float] = ..., vehicle: Optional[Vehicle] = None
+    system: str, f: Optional[List[float]] = ..., *, bs: Optional[float] = ..., bu: Optional[float] = ..., vehicle: Optional[Vehicle] = None
 ) -> Dict[str, Any]: ...

@@ -443,8 +443,7 @@ def frequency_response(
     >>> round(abs(r["body_displacement"][0]), 3)
     1.0
     """
-    freqs = np.logspace(-1, np.log10(50.0), 200) if f is None else np.atleast_1d(np.asarray(f, dtype=float))
-    if freqs.ndim != 1:
-        raise ValueError("f must be one-dimensional")
+    # Without f, the core's default band (200 frequencies from 0.1 to 50 Hz).
+    freqs = None if f is None else _reals("f", f)
     gains = {k: _number(k, v) for k, v in (("bs", bs), ("bu", bu)) if v is not None}
-    return _core.frequency_response(system, freqs.tolist(), vehicle=vehicle, **gains)
+    return _core.frequency_response(system, freqs, vehicle=vehicle, **gains)

@@ -50,7 +50,7 @@ def write_all(
     *,
     bs: float = qvm_rs.DEFAULT_GAINS[0],
     bu: float = qvm_rs.DEFAULT_GAINS[1],
-    grid: Sequence[int] = (101, 57),
+    grid: Sequence[int] = tuple(qvm_rs._core.LANDSCAPE_GRID),
     system: str = "active",
     threads: Optional[int] = None,
 ) -> List[str]:
@@ -206,8 +206,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     p.add_argument("outdir", help="folder to write the PNG and CSV files into")
     p.add_argument("--bs", type=float, default=qvm_rs.DEFAULT_GAINS[0], help="b_s of the comparison (default: the paper's best)")
     p.add_argument("--bu", type=float, default=qvm_rs.DEFAULT_GAINS[1], help="b_u of the comparison (default: the paper's best)")
-    p.add_argument("--grid", type=int, nargs=2, default=(101, 57), metavar=("NBS", "NBU"),
-                   help="landscape grid size (default 101 57)")
+    p.add_argument("--grid", type=int, nargs=2, default=tuple(qvm_rs._core.LANDSCAPE_GRID),
+                   metavar=("NBS", "NBU"), help="landscape grid size (default: the CLI's landscape)")
     p.add_argument("--system", default="active", choices=["active", "semi-active"],
                    help="system of the optimisation and landscape (default active)")
     p.add_argument("--threads", type=int, default=None, help="threads for the landscape")

@@ -7,6 +7,7 @@ use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use qvm_core::analysis::comfort::Weighting;
+use qvm_core::analysis::frequency::{log_frequencies, DEFAULT_BAND};
 use qvm_core::{Gains, SystemKind, Vehicle};
 
 pub fn weighting_of(name: &str) -> PyResult<Weighting> {
@@ -66,11 +67,11 @@ pub fn linearisation<'py>(
 
 /// Frequency response of a linear system at `f` (Hz): a dict of complex arrays and the modes.
 #[pyfunction]
-#[pyo3(signature = (system, f, *, bs=None, bu=None, vehicle=None))]
+#[pyo3(signature = (system, f=None, *, bs=None, bu=None, vehicle=None))]
 pub fn frequency_response<'py>(
     py: Python<'py>,
     system: &str,
-    f: Vec<f64>,
+    f: Option<Vec<f64>>,
     bs: Option<f64>,
     bu: Option<f64>,
     vehicle: Option<PyRef<'_, PyVehicle>>,
@@ -78,6 +79,8 @@ pub fn frequency_response<'py>(
     let kind: SystemKind = system.parse().map_err(value_error)?;
     let v = vehicle.map_or_else(Vehicle::paper, |v| v.inner);
     let g = Gains::given_for(kind, bs, bu).map_err(value_error)?;
+    let (f_min, f_max, n) = DEFAULT_BAND;
+    let f = f.unwrap_or_else(|| log_frequencies(f_min, f_max, n));
     let rows =
         qvm_core::analysis::frequency::frequency_response(kind, &v, g, &f).map_err(value_error)?;
     let d = PyDict::new(py);

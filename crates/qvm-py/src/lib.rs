@@ -45,6 +45,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(analysis::linearisation, m)?)?;
     m.add_function(wrap_pyfunction!(optimize::objective_road, m)?)?;
     m.add("TABLE2_STARTS", TABLE2_STARTS.to_vec())?;
+    m.add("LANDSCAPE_GRID", qvm_core::paper::LANDSCAPE_GRID.to_vec())?;
     // The core's defaults, for the Python signatures.
     let gain_box = qvm_core::paper::gain_box();
     m.add(

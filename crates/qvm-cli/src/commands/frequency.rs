@@ -4,7 +4,7 @@ use crate::args::{positive_bound, usage, GainArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
-use qvm_core::analysis::frequency::{frequency_response, modes};
+use qvm_core::analysis::frequency::{frequency_response, log_frequencies, modes, DEFAULT_BAND};
 use qvm_core::SystemKind;
 
 /// A linear system.
@@ -24,13 +24,13 @@ pub struct FrequencyArgs {
     #[command(flatten)]
     gains: GainArgs,
     /// Lowest frequency, Hz.
-    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = DEFAULT_BAND.0, allow_negative_numbers = true)]
     f_min: f64,
     /// Highest frequency, Hz.
-    #[arg(long, default_value_t = 50.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = DEFAULT_BAND.1, allow_negative_numbers = true)]
     f_max: f64,
     /// Number of frequencies, logarithmically spaced.
-    #[arg(long, default_value_t = 200)]
+    #[arg(long, default_value_t = DEFAULT_BAND.2)]
     points: usize,
     #[command(flatten)]
     vehicle: VehicleArgs,
@@ -52,9 +52,7 @@ pub fn run(a: FrequencyArgs) -> Result<(), CliError> {
     qvm_core::analysis::frequency::check_frequency_count(a.points).map_err(|e| usage(&e))?;
     let vehicle = a.vehicle.vehicle()?;
     let g = a.gains.gains_for(system)?;
-    let f: Vec<f64> = (0..a.points)
-        .map(|i| f_min * (f_max / f_min).powf(i as f64 / (a.points - 1) as f64))
-        .collect();
+    let f = log_frequencies(f_min, f_max, a.points);
     let rows = frequency_response(system, &vehicle, g, &f).map_err(|e| usage(&e))?;
     for (name, m) in ["body bounce", "wheel hop"]
         .iter()

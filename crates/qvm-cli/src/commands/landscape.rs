@@ -12,10 +12,10 @@ pub struct LandscapeArgs {
     #[arg(long, value_enum, default_value_t = ControlledArg::Active)]
     system: ControlledArg,
     /// Number of b_s values from 0 to --bs-max.
-    #[arg(long, default_value_t = 101)]
+    #[arg(long, default_value_t = qvm_core::paper::LANDSCAPE_GRID[0])]
     bs_steps: usize,
     /// Number of b_u values from 0 to --bu-max.
-    #[arg(long, default_value_t = 57)]
+    #[arg(long, default_value_t = qvm_core::paper::LANDSCAPE_GRID[1])]
     bu_steps: usize,
     #[command(flatten)]
     gain_box: GainBoxArgs,

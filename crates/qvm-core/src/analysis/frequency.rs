@@ -62,6 +62,22 @@ fn system_matrices(
     Ok((a, b, kt))
 }
 
+/// The default band of a frequency response: 200 frequencies from 0.1 to 50 Hz.
+pub const DEFAULT_BAND: (f64, f64, usize) = (0.1, 50.0, 200);
+
+/// `n >= 2` frequencies spaced logarithmically from `f_min` to `f_max`, Hz.
+///
+/// ```
+/// let f = qvm_core::analysis::frequency::log_frequencies(0.1, 10.0, 3);
+/// assert_eq!(f[0], 0.1);
+/// assert!((f[1] - 1.0).abs() < 1e-15 && (f[2] - 10.0).abs() < 1e-14);
+/// ```
+pub fn log_frequencies(f_min: f64, f_max: f64, n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|i| f_min * (f_max / f_min).powf(i as f64 / (n - 1) as f64))
+        .collect()
+}
+
 /// The most frequencies [`frequency_response`] evaluates at once.
 pub const MAX_FREQUENCIES: usize = 1 << 24;
 

@@ -8,5 +8,6 @@ pub mod verification;
 
 pub use objective::{gain_objective, gain_objective_kind, weighted_objective, ObjectiveKind};
 pub use table2::{
-    gain_box, optimize_gains, table2, table2_starts_in, StartObserver, Table2Row, TABLE2_STARTS,
+    gain_box, optimize_gains, table2, table2_starts_in, StartObserver, Table2Row, LANDSCAPE_GRID,
+    TABLE2_STARTS,
 };

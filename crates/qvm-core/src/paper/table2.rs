@@ -24,6 +24,10 @@ pub fn gain_box() -> Bounds {
     .expect("the skyhook's bounds are a valid box")
 }
 
+/// The default grid of the objective landscape over the gain box: 101 x 57 points (steps of
+/// 50 N s/m).
+pub const LANDSCAPE_GRID: [usize; 2] = [101, 57];
+
 /// The three starts of Table 2: (0, 0), (2500, 1400), (5000, 2800).
 pub const TABLE2_STARTS: [[f64; 2]; 3] = [[0.0, 0.0], [2500.0, 1400.0], [5000.0, 2800.0]];
 
