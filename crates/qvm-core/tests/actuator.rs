@@ -237,3 +237,30 @@ fn an_actuator_lag_converges_to_the_ideal_law_as_it_shrinks() {
     .unwrap_err();
     assert_eq!(err.field(), "lag");
 }
+
+#[test]
+fn a_sample_at_a_controller_instant_shows_the_force_computed_there() {
+    // Every output time is a controller instant (k / 500 s): each row's force is the law's
+    // force of that row's own state, the value held from that instant on.
+    let r = simulate(&SimulationConfig {
+        system: SystemKind::Active,
+        actuator: Actuator {
+            sample_rate: Some(500.0),
+            ..Default::default()
+        },
+        dt_out: 0.002,
+        ..Default::default()
+    })
+    .unwrap();
+    let g = Gains::paper_best();
+    assert_eq!(r.samples.len(), 2001);
+    for s in &r.samples {
+        let law = -g.bs * s.body_velocity + g.bu * s.wheel_velocity;
+        assert!(
+            (s.device_force - law).abs() <= 1e-9 * (1.0 + law.abs()),
+            "t {}: {} != {law}",
+            s.t,
+            s.device_force
+        );
+    }
+}

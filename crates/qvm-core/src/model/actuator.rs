@@ -73,6 +73,12 @@ impl Actuator {
     /// controller is continuous).
     #[inline]
     pub fn sample_guard(&self, t: f64, sample: u64) -> Option<f64> {
-        self.sample_rate.map(|fs| (sample + 1) as f64 / fs - t)
+        self.sample_instant(sample).map(|ti| ti - t)
+    }
+
+    /// The instant of the sample after `sample`, `(sample + 1) / fs`.
+    #[inline]
+    pub fn sample_instant(&self, sample: u64) -> Option<f64> {
+        self.sample_rate.map(|fs| (sample + 1) as f64 / fs)
     }
 }

@@ -70,6 +70,10 @@ impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<5> for LaggedQuarterCar<'_, '_, 
         self.car.guard_lagged(t, &x, mode, which, Some(f))
     }
 
+    fn guard_instant(&self, mode: Mode, which: Guard) -> Option<f64> {
+        self.car.instant_of(mode, which)
+    }
+
     fn transition(&self, t: f64, y: &LagState, mode: Mode, which: Guard) -> Mode {
         let (x, f) = split(y);
         self.car.transition_lagged(t, &x, mode, which, Some(f))

@@ -340,6 +340,15 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         }
     }
 
+    /// The instant of guard `which` when it depends on time alone (the controller's sample).
+    #[inline(always)]
+    pub(crate) fn instant_of(&self, mode: Mode, which: Guard) -> Option<f64> {
+        match which {
+            Guard::ControllerSample => self.actuator.sample_instant(mode.sample),
+            Guard::Device | Guard::TireContact => None,
+        }
+    }
+
     /// The mode after guard `which` crossed.
     pub(crate) fn transition_lagged(
         &self,
@@ -425,6 +434,11 @@ impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<4> for QuarterCar<'_, R, L> {
     #[inline(always)]
     fn guard(&self, t: f64, x: &State, mode: Mode, which: Guard) -> Option<f64> {
         self.guard_lagged(t, x, mode, which, None)
+    }
+
+    #[inline(always)]
+    fn guard_instant(&self, mode: Mode, which: Guard) -> Option<f64> {
+        self.instant_of(mode, which)
     }
 
     fn transition(&self, t: f64, x: &State, mode: Mode, which: Guard) -> Mode {

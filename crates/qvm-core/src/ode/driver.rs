@@ -187,11 +187,13 @@ where
 
         let event = earliest_guard_crossing(sys, &step, mode);
         let t_reached = event.map_or(t_new, |(te, _)| te);
-        // Samples and monitor crossings on (t, t_reached].
+        // Samples on (t, t_reached], or (t, te) before an event: a sample at the event's
+        // instant shows the mode that begins there (a sampled controller's new force).
+        let until = event.map_or(t_new, |(te, _)| te.next_down());
         let stopped = sink.step_samples(
             &mut GridTimes {
                 grid: &mut grid,
-                until: t_reached,
+                until,
             },
             &step,
             mode,
@@ -255,6 +257,15 @@ where
         let magnitude = y.amax();
         if magnitude.is_nan() || magnitude > opts.divergence_limit {
             status = SolverStatus::Diverged { t, magnitude };
+        }
+    }
+
+    // An event at the end time leaves the last sample, taken in the mode that begins there.
+    if status.is_success() {
+        if let Some(t_last) = grid.take_until(t) {
+            if !sink.sample(t_last, &y, mode) {
+                status = SolverStatus::Interrupted { t };
+            }
         }
     }
 

@@ -98,6 +98,12 @@ pub(super) fn earliest_guard_crossing<S: OdeSystem<N>, const N: usize>(
     let mut event: Option<(f64, S::Guard)> = None;
     let guards: &[S::Guard] = if sys.has_guards(mode) { S::GUARDS } else { &[] };
     for &which in guards {
+        if let Some(ti) = sys.guard_instant(mode, which) {
+            if ti > t && ti <= t_new && event.is_none_or(|(best, _)| ti < best) {
+                event = Some((ti, which));
+            }
+            continue;
+        }
         let Some(g_start) = sys.guard(t, y, mode, which) else {
             continue;
         };

@@ -137,6 +137,11 @@ pub trait OdeSystem<const N: usize> {
     ) -> Option<f64> {
         None
     }
+    /// The instant at which guard `which` of `mode` crosses, when it depends on time alone (a
+    /// sampled controller's next sample): the solver takes it exactly instead of locating it.
+    fn guard_instant(&self, _mode: Self::Mode, _which: Self::Guard) -> Option<f64> {
+        None
+    }
     /// Whether `mode` has any guard at all (`false` spares the solver asking for each in every
     /// step); `true` by default.
     fn has_guards(&self, _mode: Self::Mode) -> bool {

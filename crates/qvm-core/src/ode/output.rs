@@ -101,10 +101,15 @@ impl GridTimes<'_> {
 }
 
 /// The output grid `t0, t0 + dt, ...` up to and including `t_end`.
+///
+/// A `dt` written as a short decimal `m / 10^e` gives the times `t0 + (k m) / 10^e`: the
+/// double nearest the exact grid point, so that 9 steps of 0.001 print as `0.009`.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct OutputGrid {
     t0: f64,
-    pub(super) dt: f64,
+    /// `dt = units / scale`, with `scale` a power of ten (or 1 when `dt` has no short form).
+    units: f64,
+    scale: f64,
     pub(super) t_end: f64,
     pub(super) next: usize,
     pub(super) count: usize,
@@ -117,9 +122,11 @@ impl OutputGrid {
         if t0 + (count - 1) as f64 * dt < t_end - 1e-9 * dt {
             count += 1;
         }
+        let (units, scale) = decimal_step(dt);
         OutputGrid {
             t0,
-            dt,
+            units,
+            scale,
             t_end,
             next: 0,
             count,
@@ -129,7 +136,7 @@ impl OutputGrid {
     #[inline]
     fn unclamped(&self, k: usize) -> f64 {
         // (k <= count fits an i64, whose conversion is one instruction.)
-        self.t0 + k as i64 as f64 * self.dt
+        self.t0 + k as i64 as f64 * self.units / self.scale
     }
     #[inline]
     fn time(&self, k: usize) -> f64 {
@@ -153,6 +160,19 @@ impl OutputGrid {
     }
 }
 
+/// `dt` as `(m, 10^e)` with `m / 10^e == dt` for the smallest `e <= 15`, or `(dt, 1)`.
+fn decimal_step(dt: f64) -> (f64, f64) {
+    let mut scale = 1.0;
+    for _ in 0..=15 {
+        let units = (dt * scale).round();
+        if units > 0.0 && units < 2f64.powi(53) && units / scale == dt {
+            return (units, scale);
+        }
+        scale *= 10.0;
+    }
+    (dt, 1.0)
+}
+
 /// Number of samples on the grid `t0, t0 + dt, ..., t_end` that [`solve`] emits.
 ///
 /// ```
@@ -168,6 +188,31 @@ mod tests {
     use super::*;
     use crate::ode::dense::Interpolant;
     use nalgebra::SVector;
+
+    #[test]
+    fn decimal_grids_give_the_double_nearest_each_exact_time() {
+        // The exact time k m 10^-e, parsed from its decimal text, is the correctly rounded one.
+        for (dt, m, e) in [
+            (0.001, 1u64, 3),
+            (0.002, 2, 3),
+            (0.05, 5, 2),
+            (0.0125, 125, 4),
+        ] {
+            let grid = OutputGrid::new(0.0, 20.0, dt);
+            for k in 0..grid.count {
+                let exact: f64 = format!("{}e-{e}", k as u64 * m).parse().unwrap();
+                assert_eq!(grid.time(k), exact, "dt {dt}, k {k}");
+            }
+        }
+        assert_eq!(
+            OutputGrid::new(0.0, 4.0, 0.001).time(9).to_string(),
+            "0.009"
+        );
+        // A step with no short decimal form keeps t0 + k dt.
+        let third = OutputGrid::new(0.5, 2.0, 1.0 / 3.0);
+        assert_eq!(third.time(4), 0.5 + 4.0 * (1.0 / 3.0));
+        assert_eq!((third.count, third.time(5)), (6, 2.0));
+    }
 
     #[test]
     fn fill_sets_the_samples_the_iterator_gives() {

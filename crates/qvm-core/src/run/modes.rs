@@ -135,8 +135,8 @@ impl ModeRecord {
     }
 }
 
-/// The mode of a run at increasing times: a sample at a mode change belongs to the mode before
-/// it (the solver emits it before it switches).
+/// The mode of a run at increasing times: a sample at a mode change belongs to the mode that
+/// begins there (the solver emits it after it switches).
 pub(super) struct Modes<'r> {
     pub(super) mode: Mode,
     pub(super) next: usize,
@@ -147,7 +147,7 @@ impl Modes<'_> {
     #[inline(always)]
     pub(super) fn at(&mut self, t: f64) -> Mode {
         while let Some(&(tc, to)) = self.transitions.get(self.next) {
-            if tc >= t {
+            if tc > t {
                 break;
             }
             self.mode = to;
