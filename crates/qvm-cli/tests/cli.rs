@@ -47,6 +47,12 @@ fn simulate_header_rows_and_values() {
     assert_eq!(r.len(), 1 + 401);
     assert_eq!(r[1][0], "0.0");
     assert_eq!(r.last().unwrap()[0], "4.0");
+    // Output times are the grid's decimals, without float noise (0.07, not 0.07000000000000001).
+    for (k, row) in r[1..].iter().enumerate() {
+        let exact = format!("{}.{:02}", k / 100, k % 100);
+        assert_eq!(row[0].parse::<f64>().unwrap(), exact.parse::<f64>().unwrap());
+        assert!(row[0].len() <= 4, "{}", row[0]);
+    }
     let peak = r[1..]
         .iter()
         .map(|row| row[2].parse::<f64>().unwrap())
