@@ -291,9 +291,15 @@ def test_plot_helpers_return_what_they_drew():
     np.testing.assert_array_equal(lines[0].get_ydata(), runs["passive"].body_acceleration)
     with pytest.raises(ValueError, match="signal"):
         plotting.time_responses(runs, "speed", ax=ax)
+    # Labelled limits are named in the legend once per label; unlabelled ones are not.
+    fig, ax = plt.subplots()
+    plotting.time_responses(runs, "body_acceleration", ax=ax, limits=((-4, "comfort"), (4, "comfort"), 1.0))
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["passive", "active", "comfort"]
     bs, bu = np.linspace(0, 5000, 4), np.linspace(0, 2800, 3)
-    cs = plotting.landscape(bs, bu, qvm_rs.objective_grid("active", bs, bu), ax=ax)
+    fig, ax = plt.subplots()
+    cs = plotting.landscape(bs, bu, qvm_rs.objective_grid("active", bs, bu), ax=ax, optima=[(841, 2800), (10, 10)])
     assert cs is not None
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["optimum"]
     with pytest.raises(ValueError, match="shape"):
         plotting.landscape(bs, bu, np.zeros((3, 4)), ax=ax)
     plt.close("all")

@@ -79,14 +79,23 @@ def write_all(
 
     static = qvm_rs.Vehicle().static_tire_load
     panels = [
-        ("fig12_body_acceleration.png", "body_acceleration", "Fig. 12: body acceleration", (-4.0, 4.0)),
+        (
+            "fig12_body_acceleration.png",
+            "body_acceleration",
+            "Fig. 12: body acceleration",
+            ((-4.0, "comfort limit ±4 m/s²"), (4.0, "comfort limit ±4 m/s²")),
+        ),
         ("fig13_body_velocity.png", "body_velocity", "Fig. 13: body velocity", ()),
         ("fig14_body_displacement.png", "body_displacement", "Fig. 14: body displacement", ()),
         (
             "fig15_vertical_tire_force.png",
             "contact_force",
             "Fig. 15: vertical tire force",
-            (static * (1 - 1.4), static, static * (1 + 1.4)),
+            (
+                (static * (1 - 1.4), "road-holding limits: static ± 1.4 g (m_s + m_u)"),
+                (static, "static tire load"),
+                (static * (1 + 1.4), "road-holding limits: static ± 1.4 g (m_s + m_u)"),
+            ),
         ),
     ]
     for fname, signal, title, limits in panels:
@@ -102,14 +111,15 @@ def write_all(
     written.append(_savefig(fig, os.path.join(outdir, "comparison.png")))
 
     table = qvm_rs.paper_table2(system)
-    bs_values = np.linspace(0.0, 5000.0, grid[0])
-    bu_values = np.linspace(0.0, 2800.0, grid[1])
+    (bs_lo, bs_hi), (bu_lo, bu_hi) = qvm_rs._core.GAIN_BOX
+    bs_values = np.linspace(bs_lo, bs_hi, grid[0])
+    bu_values = np.linspace(bu_lo, bu_hi, grid[1])
     f = qvm_rs.objective_grid(system, bs_values, bu_values, threads=threads)
     fig, ax = plt.subplots(figsize=(8, 5.5))
     plotting.landscape(bs_values, bu_values, f, ax=ax)
     plotting.optimisation_paths(table, ax=ax)
-    ax.set_xlim(0, 5000)
-    ax.set_ylim(0, 2860)
+    ax.set_xlim(bs_lo, bs_hi)
+    ax.set_ylim(bu_lo, bu_hi * 1.02)
     ax.set_title(f"objective landscape ({system}, alpha = 5) and Table 2 searches")
     written.append(_savefig(fig, os.path.join(outdir, "landscape.png")))
 

@@ -48,8 +48,9 @@ def time_responses(
     results : mapping of label to SimulationResult
     signal : str
         A signal name such as ``"body_acceleration"`` or ``"contact_force"``.
-    limits : sequence of float
-        Horizontal reference lines (for example the comfort limit ±4 m/s²).
+    limits : sequence of float or (float, str)
+        Horizontal reference lines (for example the comfort limit ±4 m/s²); a line given with
+        a label is named in the legend, once per label.
 
     Returns
     -------
@@ -62,8 +63,12 @@ def time_responses(
     for label, r in results.items():
         (line,) = ax.plot(r.t, getattr(r, signal), label=label, lw=1.2)
         lines.append(line)
-    for y in limits:
-        lines.append(ax.axhline(y, color="grey", ls=":", lw=1))
+    named = set()
+    for limit in limits:
+        y, label = limit if isinstance(limit, tuple) else (limit, None)
+        shown = label if label is not None and label not in named else "_nolegend_"
+        named.add(label)
+        lines.append(ax.axhline(y, color="grey", ls=":", lw=1, label=shown))
     name, unit = _LABELS[signal]
     ax.set_xlabel("time [s]")
     ax.set_ylabel(f"{name} [{unit}]")
@@ -84,7 +89,8 @@ def optimisation_paths(
         h = np.asarray(r.history)
         (line,) = ax.plot(h[:, 0], h[:, 1], "o-", ms=3, lw=1, label=f"start {r.start[0]:.0f}, {r.start[1]:.0f}")
         artists.append(line)
-        artists.append(ax.plot(r.x[0], r.x[1], "*", ms=14, color=line.get_color(), mec="k")[0])
+        star = "qvm's optimum from each start" if k == 0 else "_nolegend_"
+        artists.append(ax.plot(r.x[0], r.x[1], "*", ms=14, color=line.get_color(), mec="k", label=star)[0])
     if paper:
         px = [p["x"][0] for p in PAPER_TABLE2]
         py = [p["x"][1] for p in PAPER_TABLE2]
@@ -105,7 +111,7 @@ def landscape(
     optima: Optional[Sequence[Sequence[float]]] = None,
 ):
     """Contour plot of the objective ``f`` of shape ``(len(bs_values), len(bu_values))`` with
-    optional optima marked. Returns the ``QuadContourSet``."""
+    optional optima marked (named "optimum" in the legend). Returns the ``QuadContourSet``."""
     ax = _axes(ax)
     f = np.asarray(f, dtype=float)
     bs = np.asarray(bs_values, dtype=float)
@@ -117,8 +123,9 @@ def landscape(
     cs = ax.contourf(bs, bu, f.T, levels=np.linspace(lo, hi, levels), extend="max", cmap="viridis")
     ax.figure.colorbar(cs, ax=ax, label="objective f")
     if optima is not None:
-        for x in optima:
-            ax.plot(x[0], x[1], "w*", ms=12, mec="k")
+        for k, x in enumerate(optima):
+            ax.plot(x[0], x[1], "w*", ms=12, mec="k", label="optimum" if k == 0 else "_nolegend_")
+        ax.legend(fontsize=8)
     ax.set_xlabel("b_s [N s/m]")
     ax.set_ylabel("b_u [N s/m]")
     return cs
