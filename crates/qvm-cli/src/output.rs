@@ -10,6 +10,28 @@ pub fn fmt_f64(v: f64) -> String {
     ryu::Buffer::new().format(v).to_string()
 }
 
+/// `v` for a person to read in a table: at most six significant digits, trailing zeros
+/// dropped, exponent notation only for very small or large magnitudes (`6.66667`, `295`, `1e-6`).
+pub fn fmt_short(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 {
+        return "0".into();
+    }
+    if !(1e-4..1e9).contains(&a) {
+        let s = format!("{v:.5e}");
+        let (mantissa, exp) = s.split_once('e').unwrap_or((&s, "0"));
+        let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
+        return format!("{mantissa}e{exp}");
+    }
+    let decimals = (5 - a.log10().floor() as i32).max(0) as usize;
+    let s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
 /// A CSV writer on stdout that remembers the first write error.
 pub struct CsvOut {
     writer: csv::Writer<BufWriter<StdoutLock<'static>>>,
@@ -84,6 +106,29 @@ impl CsvOut {
         match self.writer.into_inner() {
             Ok(mut w) => w.flush().map_err(classify),
             Err(e) => Err(classify(io::Error::other(e.to_string()))),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fmt_short;
+
+    #[test]
+    fn short_numbers_read_as_written() {
+        for (v, want) in [
+            (295.0, "295"),
+            (6.666666666666667, "6.66667"),
+            (0.001, "0.001"),
+            (1e-6, "1e-6"),
+            (1e-9, "1e-9"),
+            (0.000256, "0.000256"),
+            (-2512.0, "-2512"),
+            (15302.0, "15302"),
+            (2.5e12, "2.5e12"),
+            (0.1 + 0.2, "0.3"),
+        ] {
+            assert_eq!(fmt_short(v), want);
         }
     }
 }

@@ -50,7 +50,10 @@ fn simulate_header_rows_and_values() {
     // Output times are the grid's decimals, without float noise (0.07, not 0.07000000000000001).
     for (k, row) in r[1..].iter().enumerate() {
         let exact = format!("{}.{:02}", k / 100, k % 100);
-        assert_eq!(row[0].parse::<f64>().unwrap(), exact.parse::<f64>().unwrap());
+        assert_eq!(
+            row[0].parse::<f64>().unwrap(),
+            exact.parse::<f64>().unwrap()
+        );
         assert!(row[0].len() <= 4, "{}", row[0]);
     }
     let peak = r[1..]
@@ -561,6 +564,27 @@ fn report_writes_markdown_with_figures() {
     ] {
         let svg = std::fs::read_to_string(dir.path().join("sub").join(fig)).unwrap();
         assert!(svg.starts_with("<svg") && svg.contains("polyline"));
+        // Tick labels are round numbers (at most two decimals here) and the axes name their
+        // quantity and unit.
+        for label in svg.split("text-anchor=\"end\">").skip(1) {
+            let value = &label[..label.find('<').unwrap()];
+            let decimals = value.split_once('.').map_or(0, |(_, d)| d.len());
+            assert!(value.parse::<f64>().is_ok() && decimals <= 2, "{fig}: tick {value}");
+        }
+        assert!(svg.contains(">time [s]<") && svg.contains(" [m/s²]<") || svg.contains(" [N]<"));
+    }
+    // The settings give a unit or words for every value: no None, inf or long float noise.
+    let settings = &md[md.find("| setting |").unwrap()..md.find("## The paper's").unwrap()];
+    for bad in ["None", "inf", "NaN"] {
+        assert!(!settings.contains(bad), "{bad} in {settings}");
+    }
+    for row in settings.lines().skip(2).filter(|l| l.starts_with('|')) {
+        let cells: Vec<&str> = row.split('|').collect();
+        let value = cells[2].trim();
+        assert!(value.chars().any(|c| c.is_alphabetic()), "no unit: {row}");
+        for number in value.split(|c: char| !(c.is_ascii_digit() || c == '.')) {
+            assert!(number.len() <= 8, "long number {number} in {row}");
+        }
     }
 }
 

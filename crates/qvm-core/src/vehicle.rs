@@ -64,19 +64,20 @@ enum Rule {
 /// A parameter's place in [`Vehicle`].
 type Slot = fn(&mut Vehicle) -> &mut f64;
 
-const FIELDS: [(&str, Rule, Slot); 12] = [
-    ("ms", Rule::Positive, |v| &mut v.ms),
-    ("mu", Rule::Positive, |v| &mut v.mu),
-    ("csh", Rule::NonNegative, |v| &mut v.csh),
-    ("csh1", Rule::NonNegative, |v| &mut v.csh1),
-    ("csh2", Rule::NonNegative, |v| &mut v.csh2),
-    ("ks", Rule::Positive, |v| &mut v.ks),
-    ("ks1", Rule::Positive, |v| &mut v.ks1),
-    ("ks2", Rule::NonNegative, |v| &mut v.ks2),
-    ("kt", Rule::Positive, |v| &mut v.kt),
-    ("kt1", Rule::Positive, |v| &mut v.kt1),
-    ("kt2", Rule::NonNegative, |v| &mut v.kt2),
-    ("kt3", Rule::NonNegative, |v| &mut v.kt3),
+/// Each parameter: name, rule, place and unit.
+const FIELDS: [(&str, Rule, Slot, &str); 12] = [
+    ("ms", Rule::Positive, |v| &mut v.ms, "kg"),
+    ("mu", Rule::Positive, |v| &mut v.mu, "kg"),
+    ("csh", Rule::NonNegative, |v| &mut v.csh, "N s/m"),
+    ("csh1", Rule::NonNegative, |v| &mut v.csh1, "N s/m"),
+    ("csh2", Rule::NonNegative, |v| &mut v.csh2, "N s²/m²"),
+    ("ks", Rule::Positive, |v| &mut v.ks, "N/m"),
+    ("ks1", Rule::Positive, |v| &mut v.ks1, "N/m"),
+    ("ks2", Rule::NonNegative, |v| &mut v.ks2, "N/m³"),
+    ("kt", Rule::Positive, |v| &mut v.kt, "N/m"),
+    ("kt1", Rule::Positive, |v| &mut v.kt1, "N/m"),
+    ("kt2", Rule::NonNegative, |v| &mut v.kt2, "N/m²"),
+    ("kt3", Rule::NonNegative, |v| &mut v.kt3, "N/m³"),
 ];
 
 impl Vehicle {
@@ -109,11 +110,20 @@ impl Vehicle {
     /// assert_eq!(qvm_core::Vehicle::field_names().len(), 12);
     /// ```
     pub fn field_names() -> [&'static str; 12] {
-        FIELDS.map(|(name, _, _)| name)
+        FIELDS.map(|(name, _, _, _)| name)
+    }
+
+    /// The unit of the parameter called `name`, or `None` for an unknown name.
+    ///
+    /// ```
+    /// assert_eq!(qvm_core::Vehicle::unit("ks2"), Some("N/m³"));
+    /// ```
+    pub fn unit(name: &str) -> Option<&'static str> {
+        FIELDS.iter().find(|(n, ..)| *n == name).map(|f| f.3)
     }
 
     fn slot(&mut self, name: &str) -> Option<&mut f64> {
-        let (_, _, slot) = FIELDS.iter().find(|(n, _, _)| *n == name)?;
+        let (_, _, slot, _) = FIELDS.iter().find(|(n, _, _, _)| *n == name)?;
         Some(slot(self))
     }
 
@@ -137,10 +147,10 @@ impl Vehicle {
     /// assert!(v.set("kt", 0.0).is_err());
     /// ```
     pub fn set(&mut self, name: &str, value: f64) -> Result<()> {
-        let (_, rule, slot) =
+        let (_, rule, slot, _) =
             FIELDS
                 .iter()
-                .find(|(n, _, _)| *n == name)
+                .find(|(n, _, _, _)| *n == name)
                 .ok_or_else(|| QvmError::UnknownName {
                     kind: "vehicle parameter".into(),
                     name: name.into(),
@@ -160,7 +170,7 @@ impl Vehicle {
     /// ```
     pub fn validated(self) -> Result<Self> {
         let mut copy = self;
-        for (name, rule, slot) in FIELDS {
+        for (name, rule, slot, _) in FIELDS {
             check(name, rule, *slot(&mut copy))?;
         }
         Ok(self)

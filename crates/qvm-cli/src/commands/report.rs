@@ -3,7 +3,7 @@
 
 use super::report_markdown::write_report;
 use crate::args::{usage, GainArgs, IsoArgs, SolverArgs, VehicleArgs};
-use crate::output::fmt_f64;
+use crate::output::fmt_short;
 use crate::CliError;
 use clap::Args;
 use qvm_core::road::{Iso8608, RoadInput};
@@ -51,16 +51,16 @@ pub fn run(a: ReportArgs) -> Result<(), CliError> {
         .clone()
         .unwrap_or_else(|| format!("{:?}", Iso8608::DEFAULT_CLASS));
     let description = format!(
-        "ISO 8608 class {class} (Gd(n0) {} m³, w {}), {} m at {} m/s{}, seed {}, band {}-{} cycles/m",
-        fmt_f64(spec.gd_n0),
-        fmt_f64(spec.waviness),
-        fmt_f64(spec.length),
-        fmt_f64(spec.speed),
+        "ISO 8608 class {class} (Gd(n0) {} m³, waviness {}), {} m at {} m/s{}, seed {}, band {} to {} cycles/m",
+        fmt_short(spec.gd_n0),
+        fmt_short(spec.waviness),
+        fmt_short(spec.length),
+        fmt_short(spec.speed),
         spec.speed_end
-            .map_or(String::new(), |v| format!(" to {} m/s", fmt_f64(v))),
+            .map_or(String::new(), |v| format!(" to {} m/s", fmt_short(v))),
         spec.seed,
-        fmt_f64(spec.n_min),
-        fmt_f64(spec.n_max)
+        fmt_short(spec.n_min),
+        fmt_short(spec.n_max)
     );
     for path in write_report(&a.out, &bumps, &iso, &description, &command)? {
         eprintln!("{path}");

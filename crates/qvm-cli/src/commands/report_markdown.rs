@@ -1,7 +1,7 @@
 //! The report's markdown: passive, active and semi-active side by side on the paper's bumps
 //! and on an ISO 8608 road, with its SVG figures.
 
-use crate::output::fmt_f64;
+use crate::output::fmt_short;
 use crate::svg::line_chart;
 use crate::CliError;
 use qvm_core::analysis::comfort::{ride_metrics, Weighting};
@@ -61,11 +61,38 @@ fn effort_rows(md: &mut String, runs: &[Simulation]) {
     md.push('\n');
 }
 
+/// The actuator's settings in words, with units: "ideal" for the paper's device.
+fn actuator_settings(a: &qvm_core::model::Actuator) -> String {
+    let mut parts = Vec::new();
+    if a.force_limit.is_finite() {
+        parts.push(format!("force limit {} N", fmt_short(a.force_limit)));
+    }
+    if let Some(fs) = a.sample_rate {
+        parts.push(format!("sampled at {} Hz", fmt_short(fs)));
+    }
+    if a.lag > 0.0 {
+        parts.push(format!("lag {} s", fmt_short(a.lag)));
+    }
+    if let Some((c1, c2)) = a.low_damping {
+        parts.push(format!(
+            "semi-active low state {} N s/m + {} N s²/m²",
+            fmt_short(c1),
+            fmt_short(c2)
+        ));
+    }
+    if parts.is_empty() {
+        "ideal (no force limit, continuous, no lag)".into()
+    } else {
+        parts.join(", ")
+    }
+}
+
 /// One figure of the report: `signal` of each system's run against time (every `every`-th
 /// sample), written as `<stem>_<name>.svg`.
 struct Figure<'a> {
     name: &'a str,
     title: &'a str,
+    quantity: &'a str,
     unit: &'a str,
     signal: fn(&qvm_core::Sample) -> f64,
     runs: &'a [Simulation],
@@ -104,36 +131,29 @@ pub fn write_report(
     for name in qvm_core::Vehicle::field_names() {
         let _ = writeln!(
             md,
-            "| {name} | {} |",
-            fmt_f64(v.get(name).unwrap_or(f64::NAN))
+            "| {name} | {} {} |",
+            fmt_short(v.get(name).unwrap_or(f64::NAN)),
+            qvm_core::Vehicle::unit(name).unwrap_or("")
         );
     }
     let _ = writeln!(
         md,
         "| gains b_s, b_u | {}, {} N s/m |",
-        fmt_f64(bumps.gains.bs),
-        fmt_f64(bumps.gains.bu)
+        fmt_short(bumps.gains.bs),
+        fmt_short(bumps.gains.bu)
     );
     let _ = writeln!(
         md,
         "| solver | Dormand-Prince 5(4), rtol {}, atol {} |",
-        fmt_f64(bumps.solver.rtol),
-        fmt_f64(bumps.solver.atol)
+        fmt_short(bumps.solver.rtol),
+        fmt_short(bumps.solver.atol)
     );
-    let a = bumps.actuator;
-    let _ = writeln!(
-        md,
-        "| actuator | force limit {} N, sample rate {}, low damping {:?} |",
-        fmt_f64(a.force_limit),
-        a.sample_rate
-            .map_or("continuous".into(), |f| format!("{f} Hz")),
-        a.low_damping
-    );
-    let _ = writeln!(md, "| output interval | {} s |", fmt_f64(bumps.dt_out));
+    let _ = writeln!(md, "| actuator | {} |", actuator_settings(&bumps.actuator));
+    let _ = writeln!(md, "| output interval | {} s |", fmt_short(bumps.dt_out));
     let _ = writeln!(
         md,
         "| ISO road | {iso_description}, {} s |\n",
-        fmt_f64(iso.t_end)
+        fmt_short(iso.t_end)
     );
 
     // The paper's bumps.
@@ -183,16 +203,17 @@ pub fn write_report(
                 .collect::<Vec<_>>(),
             fig.title,
             "time [s]",
-            fig.unit,
+            &format!("{} [{}]", fig.quantity, fig.unit),
         );
         std::fs::write(dir.join(&file), svg).map_err(io)?;
         let _ = writeln!(md, "![{}]({file})\n", fig.title);
         written.push(dir.join(&file).display().to_string());
         Ok::<(), CliError>(())
     };
-    let bump_figure = |name, title, unit, signal| Figure {
+    let bump_figure = |name, title, quantity, unit, signal| Figure {
         name,
         title,
+        quantity,
         unit,
         signal,
         runs: &bump_runs,
@@ -204,6 +225,7 @@ pub fn write_report(
         bump_figure(
             "bumps_acceleration",
             "body acceleration on the double bump",
+            "body acceleration",
             "m/s²",
             |s| s.body_acceleration,
         ),
@@ -214,6 +236,7 @@ pub fn write_report(
         bump_figure(
             "bumps_tire_force",
             "vertical tire force on the double bump",
+            "vertical tire force F_z",
             "N",
             |s| s.contact_force,
         ),
@@ -243,6 +266,7 @@ pub fn write_report(
     let fig = Figure {
         name: "iso_acceleration",
         title: "body acceleration on the ISO 8608 road",
+        quantity: "body acceleration",
         unit: "m/s²",
         signal: |s| s.body_acceleration,
         runs: &iso_runs,

@@ -15,7 +15,7 @@ pub struct Actuator {
     /// ON) produces, N; the command saturates there.
     pub force_limit: f64,
     /// The controller samples the state at this rate (Hz) and holds its command between
-    /// samples (zero-order hold); each sample instant is located as an event. `None`: continuous.
+    /// samples (zero-order hold); each sample instant is an event, taken exactly. `None`: continuous.
     pub sample_rate: Option<f64>,
     /// Semi-active low (OFF) state `(c1, c2)` of `c1 v + c2 v |v|`, when it differs from the
     /// passive damper `(c_sh1, c_sh2)`.
