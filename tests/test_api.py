@@ -165,10 +165,11 @@ def test_compare_rows():
     assert [r["bump"] for r in peaks] == [1, 2]
     for r in rows:
         if "active_reduction_pct" in r:
-            assert r["active_reduction_pct"] == pytest.approx(100 * (1 - r["active"] / r["passive"]))
+            assert list(r) == list(qvm_rs._core.COMPARISON_COLUMNS)
+            assert r["active_reduction_pct"] == pytest.approx(100 * (1 - r["active_peak"] / r["passive_peak"]))
     semi = qvm_rs.simulate("semi-active", dt_out=1e-4)
     window = (semi.t >= 2.0)
-    assert peaks[1]["semi_active"] == pytest.approx(np.max(np.abs(semi.body_acceleration[window])))
+    assert peaks[1]["semi_active_peak"] == pytest.approx(np.max(np.abs(semi.body_acceleration[window])))
     assert {r["signal"] for r in rows} >= {"comfort_ok", "safety_ok", "tire_force_rms"}
 
 
@@ -228,6 +229,20 @@ def test_cli_and_python_comfort_are_identical():
             # Shortest round-trip text: the numbers are identical.
             assert float(row[header.index(column)]) == m[key], (row[0], key)
         assert row[header.index("comfort_band")] == m["comfort_band"]
+
+
+def test_cli_and_python_compare_share_one_schema():
+    header, rows = _cli_rows("compare", "--bs", "2500", "--bu", "1400")
+    assert header == list(qvm_rs._core.COMPARISON_COLUMNS)
+    ours = qvm_rs.compare(bs=2500, bu=1400)
+    assert len(ours) == len(rows)
+    for cli_row, row in zip(rows, ours):
+        assert cli_row[0] == row["signal"] and int(cli_row[1]) == row["bump"]
+        for column, cell in zip(header[2:], cli_row[2:]):
+            if cell == "":
+                assert column not in row
+            else:
+                assert float(cell) == float(row[column]), (row["signal"], column)
 
 
 def test_cli_and_python_optimize_are_identical():

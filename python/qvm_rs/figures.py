@@ -142,12 +142,10 @@ def write_all(
     rows = qvm_rs.compare(bs=bs, bu=bu)
     with open(path, "w", newline="") as fh:
         w = csv.writer(fh)
-        w.writerow(["signal", "bump", "passive_peak", "active_peak", "semi_active_peak", "active_reduction_pct",
-                    "semi_active_reduction_pct"])
+        columns = list(qvm_rs._core.COMPARISON_COLUMNS)
+        w.writerow(columns)
         for row in rows:
-            w.writerow([row["signal"], row["bump"]]
-                       + [_cell(row.get(k)) for k in ("passive", "active", "semi_active",
-                                                      "active_reduction_pct", "semi_active_reduction_pct")])
+            w.writerow([row["signal"], row["bump"]] + [_cell(row.get(k)) for k in columns[2:]])
     written.append(path)
 
     # The road of the README's comfort table and of qvm-cli comfort: the core's default.

@@ -569,7 +569,10 @@ fn report_writes_markdown_with_figures() {
         for label in svg.split("text-anchor=\"end\">").skip(1) {
             let value = &label[..label.find('<').unwrap()];
             let decimals = value.split_once('.').map_or(0, |(_, d)| d.len());
-            assert!(value.parse::<f64>().is_ok() && decimals <= 2, "{fig}: tick {value}");
+            assert!(
+                value.parse::<f64>().is_ok() && decimals <= 2,
+                "{fig}: tick {value}"
+            );
         }
         assert!(svg.contains(">time [s]<") && svg.contains(" [m/s²]<") || svg.contains(" [N]<"));
     }

@@ -80,6 +80,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("HOOKE_JEEVES_DEFAULTS", defaults)?;
     m.add("SYSTEMS", SystemKind::ALL.map(|k| k.name()).to_vec())?;
     m.add("COLUMNS", Sample::COLUMNS.to_vec())?;
+    m.add(
+        "COMPARISON_COLUMNS",
+        qvm_core::paper::comparison::COMPARISON_COLUMNS.to_vec(),
+    )?;
     m.add("SIGNALS", Sample::NAMES.to_vec())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -5,7 +5,7 @@ use crate::errors::value_error;
 use crate::vehicle::PyVehicle;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use qvm_core::paper::comparison::{compare, Statistic};
+use qvm_core::paper::comparison::{compare, COMPARISON_COLUMNS};
 use qvm_core::paper::verification::sine_verification;
 use qvm_core::Vehicle;
 
@@ -18,28 +18,27 @@ pub fn compare_systems<'py>(
     let cfg = config.inner.clone();
     let c = py.detach(move || compare(&cfg)).map_err(value_error)?;
     let list = PyList::empty(py);
+    // The CLI's column names; a limit row has no reductions.
+    let [signal, bump, passive, active, semi_active, active_pct, semi_active_pct] =
+        COMPARISON_COLUMNS;
     for r in &c.rows {
         let d = PyDict::new(py);
-        let name = match r.statistic {
-            Statistic::Peak => r.signal.name().to_string(),
-            Statistic::Rms => format!("{}_rms", r.signal.name()),
-        };
-        d.set_item("signal", name)?;
-        d.set_item("bump", r.bump)?;
-        d.set_item("passive", r.passive)?;
-        d.set_item("active", r.active)?;
-        d.set_item("semi_active", r.semi_active)?;
-        d.set_item("active_reduction_pct", r.reduction_pct(r.active))?;
-        d.set_item("semi_active_reduction_pct", r.reduction_pct(r.semi_active))?;
+        d.set_item(signal, r.label())?;
+        d.set_item(bump, r.bump)?;
+        d.set_item(passive, r.passive)?;
+        d.set_item(active, r.active)?;
+        d.set_item(semi_active, r.semi_active)?;
+        d.set_item(active_pct, r.reduction_pct(r.active))?;
+        d.set_item(semi_active_pct, r.reduction_pct(r.semi_active))?;
         list.append(d)?;
     }
     for l in &c.limits {
         let d = PyDict::new(py);
-        d.set_item("signal", format!("{}_ok", l.limit))?;
-        d.set_item("bump", l.bump)?;
-        d.set_item("passive", l.passive)?;
-        d.set_item("active", l.active)?;
-        d.set_item("semi_active", l.semi_active)?;
+        d.set_item(signal, l.label())?;
+        d.set_item(bump, l.bump)?;
+        d.set_item(passive, l.passive)?;
+        d.set_item(active, l.active)?;
+        d.set_item(semi_active, l.semi_active)?;
         list.append(d)?;
     }
     Ok((list, c.windows))

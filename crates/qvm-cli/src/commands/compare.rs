@@ -4,7 +4,7 @@ use crate::args::{usage, GainArgs, SolverArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
-use qvm_core::paper::comparison::{compare, Statistic, COMPARISON_DT_OUT};
+use qvm_core::paper::comparison::{compare, COMPARISON_COLUMNS, COMPARISON_DT_OUT};
 use qvm_core::SimulationConfig;
 
 #[derive(Debug, Args)]
@@ -37,22 +37,10 @@ pub fn run(a: CompareArgs) -> Result<(), CliError> {
         other => usage(&other),
     })?;
     let mut out = CsvOut::stdout();
-    out.header(&[
-        "signal",
-        "bump",
-        "passive_peak",
-        "active_peak",
-        "semi_active_peak",
-        "active_reduction_pct",
-        "semi_active_reduction_pct",
-    ])?;
+    out.header(&COMPARISON_COLUMNS)?;
     for r in &c.rows {
-        let name = match r.statistic {
-            Statistic::Peak => r.signal.name().to_string(),
-            Statistic::Rms => format!("{}_rms", r.signal.name()),
-        };
         out.row(&[
-            name,
+            r.label(),
             r.bump.to_string(),
             fmt_f64(r.passive),
             fmt_f64(r.active),
@@ -64,7 +52,7 @@ pub fn run(a: CompareArgs) -> Result<(), CliError> {
     let flag = |b: bool| if b { "1" } else { "0" }.to_string();
     for l in &c.limits {
         out.row(&[
-            format!("{}_ok", l.limit),
+            l.label(),
             l.bump.to_string(),
             flag(l.passive),
             flag(l.active),

@@ -76,7 +76,26 @@ pub struct ComparisonRow {
     pub semi_active: f64,
 }
 
+/// The comparison's columns, as the CLI's CSV and Python's rows name them.
+pub const COMPARISON_COLUMNS: [&str; 7] = [
+    "signal",
+    "bump",
+    "passive_peak",
+    "active_peak",
+    "semi_active_peak",
+    "active_reduction_pct",
+    "semi_active_reduction_pct",
+];
+
 impl ComparisonRow {
+    /// The row's name: the signal, with `_rms` for the RMS row.
+    pub fn label(&self) -> String {
+        match self.statistic {
+            Statistic::Peak => self.signal.name().to_string(),
+            Statistic::Rms => format!("{}_rms", self.signal.name()),
+        }
+    }
+
     /// `100 (1 - value / passive)`: positive when the controlled system is better.
     pub fn reduction_pct(&self, value: f64) -> f64 {
         100.0 * (1.0 - value / self.passive)
@@ -96,6 +115,13 @@ pub struct LimitRow {
     pub active: bool,
     /// Semi-active meets it.
     pub semi_active: bool,
+}
+
+impl LimitRow {
+    /// The row's name: `comfort_ok` or `safety_ok`.
+    pub fn label(&self) -> String {
+        format!("{}_ok", self.limit)
+    }
 }
 
 /// The comparison and the three runs it came from.
