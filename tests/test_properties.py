@@ -96,6 +96,27 @@ def test_iso_road_arguments_are_checked(name, value):
 
 
 @SETTINGS
+@given(kind=st.sampled_from(["bumps", "distance", "height", "t"]), value=ANY)
+def test_road_sequences_are_checked(kind, value):
+    try:
+        if kind == "bumps":
+            road = qvm_rs.Bumps(value)
+        elif kind == "distance":
+            road = qvm_rs.ProfileRoad(value, [0.0, 0.1, 0.0], 10.0)
+        elif kind == "height":
+            road = qvm_rs.ProfileRoad([0.0, 1.0, 2.0], value, 10.0)
+        else:
+            out = qvm_rs.DoubleBump().height(value)
+            assert np.all(np.isfinite(out)) or not np.all(np.isfinite(value))
+            return
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, kind)
+        assert "Can't extract" not in str(err), str(err)
+        return
+    assert len(repr(road)) < 200
+
+
+@SETTINGS
 @given(signal=st.lists(st.floats(allow_nan=True, allow_infinity=True), min_size=0, max_size=50), fs=ANY)
 def test_weighting_refuses_or_returns_finite(signal, fs):
     try:

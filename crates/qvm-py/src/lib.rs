@@ -6,6 +6,7 @@
 
 mod analysis;
 mod config;
+mod convert;
 mod errors;
 mod optimize;
 mod paper;

@@ -1,5 +1,6 @@
 //! The roads: `Road` and its kinds.
 
+use crate::convert::{Reals, Triples};
 use crate::errors::value_error;
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::exceptions::PyValueError;
@@ -19,8 +20,8 @@ pub struct PyRoad {
 #[pymethods]
 impl PyRoad {
     /// Road height at each time, m.
-    fn height<'py>(&self, py: Python<'py>, t: Vec<f64>) -> Bound<'py, PyArray1<f64>> {
-        t.iter()
+    fn height<'py>(&self, py: Python<'py>, t: Reals) -> Bound<'py, PyArray1<f64>> {
+        t.0.iter()
             .map(|&x| self.inner.height(x))
             .collect::<Vec<f64>>()
             .into_pyarray(py)
@@ -174,8 +175,9 @@ pub struct PyBumps;
 #[pymethods]
 impl PyBumps {
     #[new]
-    fn new(bumps: Vec<(f64, f64, f64)>) -> PyResult<PyClassInitializer<Self>> {
+    fn new(bumps: Triples) -> PyResult<PyClassInitializer<Self>> {
         let list = bumps
+            .0
             .into_iter()
             .map(|(h, s, d)| CosineBump::new(h, s, d))
             .collect::<Result<Vec<_>, _>>()
@@ -319,12 +321,12 @@ impl PyProfileRoad {
     #[new]
     #[pyo3(signature = (distance, height, speed, speed_end=None))]
     fn new(
-        distance: Vec<f64>,
-        height: Vec<f64>,
+        distance: Reals,
+        height: Reals,
         speed: f64,
         speed_end: Option<f64>,
     ) -> PyResult<PyClassInitializer<Self>> {
-        let p = DistanceProfile::from_samples(distance, height, speed, speed_end)
+        let p = DistanceProfile::from_samples(distance.0, height.0, speed, speed_end)
             .map_err(value_error)?;
         Ok(road_subclass(PyProfileRoad, RoadInput::from(p)))
     }
