@@ -301,9 +301,13 @@ def test_plot_helpers_return_what_they_drew():
 
     runs = {"passive": qvm_rs.simulate("passive", dt_out=0.01), "active": qvm_rs.simulate("active", dt_out=0.01)}
     fig, ax = plt.subplots()
-    lines = plotting.time_responses(runs, "body_acceleration", ax=ax, limits=(-4, 4))
-    assert len(lines) == 4 and len(ax.get_lines()) == 4
+    assert plotting.time_responses(runs, "body_acceleration", ax=ax, limits=(-4, 4)) is ax
+    lines = ax.get_lines()
+    assert len(lines) == 4
     np.testing.assert_array_equal(lines[0].get_ydata(), runs["passive"].body_acceleration)
+    # Without ax, a new figure's axes.
+    fresh = plotting.time_responses(runs, "body_acceleration")
+    assert fresh is not ax and len(fresh.get_lines()) == 2
     with pytest.raises(ValueError, match="signal"):
         plotting.time_responses(runs, "speed", ax=ax)
     # Labelled limits are named in the legend once per label; unlabelled ones are not.
@@ -312,8 +316,7 @@ def test_plot_helpers_return_what_they_drew():
     assert [t.get_text() for t in ax.get_legend().get_texts()] == ["passive", "active", "comfort"]
     bs, bu = np.linspace(0, 5000, 4), np.linspace(0, 2800, 3)
     fig, ax = plt.subplots()
-    cs = plotting.landscape(bs, bu, qvm_rs.objective_grid("active", bs, bu), ax=ax, optima=[(841, 2800), (10, 10)])
-    assert cs is not None
+    assert plotting.landscape(bs, bu, qvm_rs.objective_grid("active", bs, bu), ax=ax, optima=[(841, 2800), (10, 10)]) is ax
     assert [t.get_text() for t in ax.get_legend().get_texts()] == ["optimum"]
     with pytest.raises(ValueError, match="shape"):
         plotting.landscape(bs, bu, np.zeros((3, 4)), ax=ax)

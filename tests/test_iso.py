@@ -144,6 +144,6 @@ def test_road_psd_plot():
     from qvm_rs import plotting
 
     fig, ax = plt.subplots()
-    artists = plotting.road_psd(qvm_rs.Iso8608Road("B", 10.0, 300.0, seed=2), ax=ax)
-    assert len(ax.get_lines()) == 1 + 8 and len(artists) == 1 + 16
+    assert plotting.road_psd(qvm_rs.Iso8608Road("B", 10.0, 300.0, seed=2), ax=ax) is ax
+    assert len(ax.get_lines()) == 1 + 8 and len(ax.texts) == 8
     plt.close(fig)

@@ -1,13 +1,18 @@
-"""Matplotlib helpers. Each takes ``ax=None`` (a new figure's axes), returns what it drew and
-never calls ``plt.show()``. Requires matplotlib (``pip install qvm-rs[plot]``)."""
+"""Matplotlib helpers, in the style of pandas' and seaborn's plotting functions: each takes
+``ax=None`` (then draws on a new figure's axes), returns the axes it drew on and never calls
+``plt.show()``; save with ``ax.figure.savefig("fig.png", dpi=200)``. Requires matplotlib
+(``pip install qvm-rs[plot]``)."""
 
 from __future__ import annotations
 
-from typing import Dict, List, Mapping, Optional, Sequence
+from typing import TYPE_CHECKING, Dict, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
 from . import PAPER_TABLE2, OptimizeResult, SimulationResult, iso8608_class_limits
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
 
 _LABELS = {
     "road": ("road height", "m"),
@@ -40,7 +45,7 @@ def time_responses(
     *,
     ax=None,
     limits: Sequence[float] = (),
-) -> List:
+) -> "Axes":
     """Plot ``signal`` against time for several runs on one axis.
 
     Parameters
@@ -54,51 +59,47 @@ def time_responses(
 
     Returns
     -------
-    list of matplotlib.lines.Line2D
+    matplotlib.axes.Axes
     """
     if signal not in _LABELS:
         raise ValueError(f"unknown signal {signal!r}: expected one of {', '.join(_LABELS)}")
     ax = _axes(ax)
-    lines = []
     for label, r in results.items():
-        (line,) = ax.plot(r.t, getattr(r, signal), label=label, lw=1.2)
-        lines.append(line)
+        ax.plot(r.t, getattr(r, signal), label=label, lw=1.2)
     named = set()
     for limit in limits:
         y, label = limit if isinstance(limit, tuple) else (limit, None)
         shown = label if label is not None and label not in named else "_nolegend_"
         named.add(label)
-        lines.append(ax.axhline(y, color="grey", ls=":", lw=1, label=shown))
+        ax.axhline(y, color="grey", ls=":", lw=1, label=shown)
     name, unit = _LABELS[signal]
     ax.set_xlabel("time [s]")
     ax.set_ylabel(f"{name} [{unit}]")
     ax.grid(True, alpha=0.3)
     if results:
         ax.legend()
-    return lines
+    return ax
 
 
 def optimisation_paths(
     results: Sequence[OptimizeResult], *, ax=None, paper: bool = True
-) -> List:
+) -> "Axes":
     """Plot the base points of Hooke-Jeeves runs in the (bs, bu) plane, start to optimum,
-    with the paper's Table 2 optima as crosses when ``paper`` is set. Returns the artists."""
+    with the paper's Table 2 optima as crosses when ``paper`` is set. Returns the axes."""
     ax = _axes(ax)
-    artists = []
     for k, r in enumerate(results):
         h = np.asarray(r.history)
         (line,) = ax.plot(h[:, 0], h[:, 1], "o-", ms=3, lw=1, label=f"start {r.start[0]:.0f}, {r.start[1]:.0f}")
-        artists.append(line)
         star = "qvm's optimum from each start" if k == 0 else "_nolegend_"
-        artists.append(ax.plot(r.x[0], r.x[1], "*", ms=14, color=line.get_color(), mec="k", label=star)[0])
+        ax.plot(r.x[0], r.x[1], "*", ms=14, color=line.get_color(), mec="k", label=star)
     if paper:
         px = [p["x"][0] for p in PAPER_TABLE2]
         py = [p["x"][1] for p in PAPER_TABLE2]
-        artists.append(ax.plot(px, py, "kx", ms=9, mew=2, label="paper's Table 2 optima")[0])
+        ax.plot(px, py, "kx", ms=9, mew=2, label="paper's Table 2 optima")
     ax.set_xlabel("b_s [N s/m]")
     ax.set_ylabel("b_u [N s/m]")
     ax.legend(fontsize=8)
-    return artists
+    return ax
 
 
 def landscape(
@@ -109,9 +110,9 @@ def landscape(
     ax=None,
     levels: int = 30,
     optima: Optional[Sequence[Sequence[float]]] = None,
-):
+) -> "Axes":
     """Contour plot of the objective ``f`` of shape ``(len(bs_values), len(bu_values))`` with
-    optional optima marked (named "optimum" in the legend). Returns the ``QuadContourSet``."""
+    optional optima marked (named "optimum" in the legend). Returns the axes."""
     ax = _axes(ax)
     f = np.asarray(f, dtype=float)
     bs = np.asarray(bs_values, dtype=float)
@@ -128,18 +129,19 @@ def landscape(
         ax.legend(fontsize=8)
     ax.set_xlabel("b_s [N s/m]")
     ax.set_ylabel("b_u [N s/m]")
-    return cs
+    return ax
 
 
-def road_profile(results: Mapping[str, SimulationResult], *, ax=None) -> List:
-    """The road input z_r(t) of the first run (Fig. 11). Returns the lines."""
+def road_profile(results: Mapping[str, SimulationResult], *, ax=None) -> "Axes":
+    """The road input z_r(t) of the first run (Fig. 11). Returns the axes."""
     first: Dict[str, SimulationResult] = dict(list(results.items())[:1])
     ax = _axes(ax)
-    lines = [ax.plot(r.t, r.road, color="k", lw=1.5)[0] for r in first.values()]
+    for r in first.values():
+        ax.plot(r.t, r.road, color="k", lw=1.5)
     ax.set_xlabel("time [s]")
     ax.set_ylabel("road height z_r [m]")
     ax.grid(True, alpha=0.3)
-    return lines
+    return ax
 
 
 def welch_psd(z: np.ndarray, fs: float, nperseg: int = 4096):
@@ -166,26 +168,26 @@ def welch_psd(z: np.ndarray, fs: float, nperseg: int = 4096):
     return np.fft.rfftfreq(nperseg, 1.0 / fs), psd
 
 
-def road_psd(road, *, ax=None, classes: Sequence[str] = ("A", "B", "C", "D", "E", "F", "G", "H"), nperseg: int = 4096) -> List:
+def road_psd(road, *, ax=None, classes: Sequence[str] = ("A", "B", "C", "D", "E", "F", "G", "H"), nperseg: int = 4096) -> "Axes":
     """Welch PSD of a profile road (for example :class:`qvm_rs.Iso8608Road`) against the ISO
-    8608 class limits. Returns the artists."""
+    8608 class limits. Returns the axes."""
     ax = _axes(ax)
     x, z = road.profile()
     dx = float(x[1] - x[0])
     n, g = welch_psd(z, 1.0 / dx, nperseg=nperseg)
     keep = (n > 0) & (g > 1e-9 * g.max())
-    artists = [ax.loglog(n[keep], g[keep], color="k", lw=1.0, label="realisation (Welch)")[0]]
+    ax.loglog(n[keep], g[keep], color="k", lw=1.0, label="realisation (Welch)")
     band = np.logspace(np.log10(0.01), np.log10(10.0), 50)
     for c in classes:
         lo, mean, hi = iso8608_class_limits(c)
-        artists.append(ax.loglog(band, hi * (band / 0.1) ** -2, color="grey", lw=0.6, ls="--")[0])
-        artists.append(ax.text(7.0, mean * (7.0 / 0.1) ** -2, c, fontsize=8, color="grey", va="center"))
+        ax.loglog(band, hi * (band / 0.1) ** -2, color="grey", lw=0.6, ls="--")
+        ax.text(7.0, mean * (7.0 / 0.1) ** -2, c, fontsize=8, color="grey", va="center")
     ax.set_xlim(0.01, 10.0)
     ax.set_xlabel("spatial frequency n [cycles/m]")
     ax.set_ylabel("displacement PSD Gd(n) [m³]")
     ax.grid(True, which="both", alpha=0.2)
     ax.legend(fontsize=8)
-    return artists
+    return ax
 
 
 #: The unit of each transfer function's gain from the road height.
@@ -205,27 +207,27 @@ def unwrapped_phase(h: np.ndarray, near: float = 0.0) -> np.ndarray:
     return ph - 360.0 * np.round((ph[0] - near) / 360.0) if ph.size else ph
 
 
-def bode(responses: Mapping[str, dict], signal: str = "body_acceleration", *, axes=None) -> List:
+def bode(responses: Mapping[str, dict], signal: str = "body_acceleration", *, axes=None) -> Tuple["Axes", "Axes"]:
     """Bode plot (gain and phase against frequency) of ``signal`` for several
-    :func:`qvm_rs.frequency_response` results. ``axes`` is a pair (gain, phase) or None."""
+    :func:`qvm_rs.frequency_response` results. ``axes`` is a pair (gain, phase) or None;
+    returns the pair."""
     if axes is None:
         import matplotlib.pyplot as plt
 
         _, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
     gain_ax, phase_ax = axes
-    lines = []
     start = None
     for label, r in responses.items():
         h = np.asarray(r[signal])
-        lines.append(gain_ax.loglog(r["f"], np.abs(h), label=label)[0])
+        gain_ax.loglog(r["f"], np.abs(h), label=label)
         # Every phase starts on the branch of the first one.
         ph = unwrapped_phase(h, 0.0 if start is None else start)
         start = ph[0] if start is None and ph.size else start
-        lines.append(phase_ax.semilogx(r["f"], ph, label=label)[0])
+        phase_ax.semilogx(r["f"], ph, label=label)
     gain_ax.set_ylabel(f"|{signal.replace('_', ' ')} / z_r| [{BODE_UNITS.get(signal, '-')}]")
     phase_ax.set_ylabel("phase [deg]")
     phase_ax.set_xlabel("frequency [Hz]")
     for ax in axes:
         ax.grid(True, which="both", alpha=0.3)
     gain_ax.legend()
-    return lines
+    return gain_ax, phase_ax
