@@ -33,6 +33,7 @@
 pub mod analysis;
 pub mod batch;
 pub mod error;
+pub mod lq;
 pub mod model;
 pub mod ode;
 pub mod optimize;

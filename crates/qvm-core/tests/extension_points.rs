@@ -53,6 +53,7 @@ impl ControlLaw for BodyDamping {
             unit: "N s/m",
             lower: 0.0,
             upper: 5000.0,
+            default: 1000.0,
         }]
     }
     fn values(&self) -> Vec<f64> {

@@ -108,6 +108,7 @@ pub fn config(
             low_damping,
             lag,
         },
+        ..SimulationConfig::default()
     }
     .validated()
     .map_err(value_error)?;

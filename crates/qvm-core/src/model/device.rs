@@ -3,10 +3,13 @@
 //! A passive damper ignores the law; an actuator produces the (limited, lagged, sampled)
 //! command; a dissipative semi-active device produces the command while it can (it can only
 //! dissipate) and its low state otherwise, switching by a rule ([`super::switching`]) with
-//! Filippov sliding on `ż_s = ż_u`.
+//! Filippov sliding on `ż_s = ż_u`; a variable damper produces `-c v` with `c` in its range,
+//! clipping a law's force or switching between its ends by an on-off law.
+
+use super::damper::DamperRange;
 
 /// The kind of device between body and wheel.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Device {
     /// The passive damper `D = -F_sh(v)`.
     PassiveDamper,
@@ -18,6 +21,9 @@ pub enum Device {
     /// A dissipative semi-active device: the command when `D v <= 0` can be produced, the low
     /// state otherwise, Filippov sliding in between.
     Dissipative,
+    /// A variable damper `D = -c v`, `c` in its range: a law's force clipped to what it can
+    /// produce, or an on-off law's `c_max` / `c_min` with Filippov sliding on its surface.
+    VariableDamper(DamperRange),
 }
 
 impl Device {

@@ -47,7 +47,7 @@ impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<5> for LaggedQuarterCar<'_, '_, 
         let (x, f) = split(y);
         let forces = self.car.forces(&x, mode, zr, Some(f));
         let (a_s, a_u) = self.car.accelerations(&forces, mode);
-        let target = self.car.commanded_force(&x, mode);
+        let target = self.car.commanded_force(&x, mode, zr);
         // The contact force from the same forces, as the quarter car's own monitor.
         let contact = self.car.contact_force(forces.tire);
         (

@@ -20,15 +20,21 @@ impl<R: Road + ?Sized, L: ControlLaw> QuarterCar<'_, R, L> {
     /// ```
     pub fn linearisation(&self) -> Option<(Matrix4<f64>, SVector<f64, 4>)> {
         let (ks, kt) = self.elements().linear_rates();
-        // The device force on the body as D = k · x.
-        let k = match self.device() {
+        // The device force on the body as D = k · x + k_r z_r.
+        let (k, kr) = match self.device() {
             Device::PassiveDamper => {
                 let c = self.elements().linear_damping();
-                [0.0, 0.0, -c, c]
+                ([0.0, 0.0, -c, c], 0.0)
             }
-            Device::Actuator => self.law.linear_feedback()?,
-            Device::PrintedSignActuator => self.law.linear_feedback()?.map(|ki| -ki),
-            Device::Dissipative => return None,
+            Device::Actuator => {
+                let l = self.law.linear_feedback()?;
+                (l.state, l.road)
+            }
+            Device::PrintedSignActuator => {
+                let l = self.law.linear_feedback()?;
+                (l.state.map(|ki| -ki), -l.road)
+            }
+            Device::Dissipative | Device::VariableDamper(_) => return None,
         };
         let v = self.vehicle();
         let (ms, mu) = (v.ms, v.mu);
@@ -39,6 +45,6 @@ impl<R: Road + ?Sized, L: ControlLaw> QuarterCar<'_, R, L> {
             (-ks + k[0]) / ms, (ks + k[1]) / ms, k[2] / ms, k[3] / ms,
             (ks - k[0]) / mu, (-(ks + kt) - k[1]) / mu, -k[2] / mu, -k[3] / mu,
         );
-        Some((a, SVector::from([0.0, 0.0, 0.0, kt / mu])))
+        Some((a, SVector::from([0.0, 0.0, kr / ms, (kt - kr) / mu])))
     }
 }

@@ -43,9 +43,11 @@
 
 mod actuator;
 mod control;
+mod damper;
 mod device;
 mod elements;
 mod lagged;
+pub mod laws;
 mod linear;
 mod quarter_car;
 mod skyhook;
@@ -54,7 +56,8 @@ mod system;
 mod tire_contact;
 
 pub use actuator::Actuator;
-pub use control::{ControlLaw, LawParameter, Measured};
+pub use control::{ControlLaw, LawParameter, LinearFeedback, Measured, SlidingForce};
+pub use damper::DamperRange;
 pub use device::{equivalent_force, on_weight, Device, DeviceState, Forces};
 pub use elements::{ElementForm, Elements};
 pub use lagged::{LagState, LaggedQuarterCar};

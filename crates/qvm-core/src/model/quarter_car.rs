@@ -2,7 +2,8 @@
 //! a tire contact, on a road; its right-hand side, guards and monitor.
 
 use super::actuator::Actuator;
-use super::control::{ControlLaw, Measured};
+use super::control::{ControlLaw, Measured, SlidingForce};
+use super::damper::DamperRange;
 use super::device::{equivalent_force, on_weight, Device, DeviceState, Forces};
 use super::elements::Elements;
 use super::skyhook::{Gains, Skyhook};
@@ -171,23 +172,35 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         self
     }
 
-    /// The law's desired force at `x`.
+    /// The law's desired force at `x` on a road at `road_height`.
     #[inline(always)]
-    pub fn desired_force(&self, x: &State) -> f64 {
-        self.law.desired_force(&Measured::of(x))
+    pub fn desired_force(&self, x: &State, road_height: f64) -> f64 {
+        self.law.desired_force(&Measured::of(x, road_height))
+    }
+
+    /// The road height a law measures at `t`: the road's for a law that reads it, else 0
+    /// (spares a road evaluation in every guard of the laws that do not).
+    #[inline(always)]
+    fn measured_road(&self, t: f64) -> f64 {
+        if self.law.uses_road_height() {
+            self.road.height(t)
+        } else {
+            0.0
+        }
     }
 
     /// The force the controller commands: the law's (held between samples under sampled
     /// control), saturated at the force limit.
     #[inline]
-    pub fn commanded_force(&self, x: &State, mode: Mode) -> f64 {
-        self.actuator.command(mode.held, || self.desired_force(x))
+    pub fn commanded_force(&self, x: &State, mode: Mode, road_height: f64) -> f64 {
+        self.actuator
+            .command(mode.held, || self.desired_force(x, road_height))
     }
 
     /// The force the device produces when it follows its command: the lag state if any.
     #[inline]
-    fn device_command(&self, x: &State, mode: Mode, lagged: Option<f64>) -> f64 {
-        lagged.unwrap_or_else(|| self.commanded_force(x, mode))
+    fn device_command(&self, x: &State, mode: Mode, road_height: f64, lagged: Option<f64>) -> f64 {
+        lagged.unwrap_or_else(|| self.commanded_force(x, mode, road_height))
     }
 
     /// The semi-active OFF force on the body at relative velocity `rel`.
@@ -229,17 +242,30 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
             self.elements.tire(x[1] - road_height)
         };
         let rel = x[2] - x[3];
+        let command = || self.device_command(x, mode, road_height, lagged);
         let (device, device_on) = match (self.device, mode.device) {
             (Device::PassiveDamper, _) => (-self.elements.damper(rel), 0.0),
-            (Device::Actuator, _) => (self.device_command(x, mode, lagged), 1.0),
-            (Device::PrintedSignActuator, _) => (-self.device_command(x, mode, lagged), 1.0),
+            (Device::Actuator, _) => (command(), 1.0),
+            (Device::PrintedSignActuator, _) => (-command(), 1.0),
             (Device::Dissipative, DeviceState::Off) => (self.off_force(rel), 0.0),
             (Device::Dissipative, DeviceState::Sliding) => {
                 let eq = equivalent_force(spring, tire, self.vehicle.ms, self.vehicle.total_mass());
-                let on = self.device_command(x, mode, lagged);
-                (eq, on_weight(eq, on, self.off_force(rel)))
+                (eq, on_weight(eq, command(), self.off_force(rel)))
             }
-            (Device::Dissipative, _) => (self.device_command(x, mode, lagged), 1.0),
+            (Device::Dissipative, _) => (command(), 1.0),
+            (Device::VariableDamper(range), DeviceState::Smooth) => {
+                let d = range.clip(command(), rel);
+                (d, on_weight(d, range.high(rel), range.low(rel)))
+            }
+            (Device::VariableDamper(range), DeviceState::On) => (range.high(rel), 1.0),
+            (Device::VariableDamper(range), DeviceState::Off) => (range.low(rel), 0.0),
+            (Device::VariableDamper(range), DeviceState::Sliding) => {
+                let eq = match self.law.on_off() {
+                    Some(SlidingForce::WheelAcceleration) => spring - tire,
+                    _ => spring,
+                };
+                (eq, on_weight(eq, range.high(rel), range.low(rel)))
+            }
         };
         Forces {
             spring,
@@ -253,7 +279,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
     #[inline]
     pub fn accelerations(&self, forces: &Forces, mode: Mode) -> (f64, f64) {
         let [inv_ms, inv_mu, inv_total] = self.inv_mass;
-        if mode.device == DeviceState::Sliding {
+        if mode.device == DeviceState::Sliding && matches!(self.device, Device::Dissipative) {
             let a = -forces.tire * inv_total;
             (a, a)
         } else {
@@ -283,10 +309,82 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         if mode.device == DeviceState::Smooth {
             return None;
         }
-        let command = self.device_command(x, mode, lagged);
+        if let Device::VariableDamper(range) = self.device {
+            return Some(self.on_off_guard(&range, t, x, mode));
+        }
+        let command = self.device_command(x, mode, self.measured_road(t), lagged);
         OnOffRule.guard(mode.device, command, x[2] - x[3], || {
             self.equivalent_and_off(t, x, mode, lagged)
         })
+    }
+
+    /// An on-off law's switching factor times `v` at `(t, x)`, judged with the damper force
+    /// `d` (positive: `c_max` holds).
+    #[inline]
+    fn switching_product(&self, t: f64, x: &State, d: f64) -> f64 {
+        let spring = self.elements.spring(x[0] - x[1]);
+        let m = Measured::of(x, self.measured_road(t));
+        let rel = m.relative_velocity();
+        let low = match self.device {
+            Device::VariableDamper(range) => range.low(rel),
+            _ => d,
+        };
+        let accel = |d: f64| (-spring + d) * self.inv_mass[0];
+        self.law.switching_factor(&m, accel(d), accel(low)) * rel
+    }
+
+    /// The variable damper's equivalent (sliding) force and its two ends at `(t, x)`.
+    fn sliding_and_ends(&self, range: &DamperRange, t: f64, x: &State, mode: Mode) -> [f64; 3] {
+        let eq = self
+            .forces(
+                x,
+                mode.with(DeviceState::Sliding),
+                self.road.height(t),
+                None,
+            )
+            .device;
+        let rel = x[2] - x[3];
+        [eq, range.high(rel), range.low(rel)]
+    }
+
+    /// The on-off law's guard: `a v` judged at `c_max` while ON, `-a v` judged at `c_min`
+    /// while OFF, and while sliding the product of the equivalent force's distances to both
+    /// ends (positive while it lies between them).
+    fn on_off_guard(&self, range: &DamperRange, t: f64, x: &State, mode: Mode) -> f64 {
+        let rel = x[2] - x[3];
+        match mode.device {
+            DeviceState::On => self.switching_product(t, x, range.high(rel)),
+            DeviceState::Off => -self.switching_product(t, x, range.low(rel)),
+            _ => {
+                let [eq, high, low] = self.sliding_and_ends(range, t, x, mode);
+                (eq - low) * (high - eq)
+            }
+        }
+    }
+
+    /// The on-off law's state after its guard crossed: sliding while the equivalent force
+    /// lies strictly between the ends (both sides push onto the surface), else the state whose
+    /// rule holds (the other one when both or neither do).
+    fn on_off_transition(&self, range: &DamperRange, t: f64, x: &State, mode: Mode) -> DeviceState {
+        let [eq, high, low] = self.sliding_and_ends(range, t, x, mode);
+        if mode.device == DeviceState::Sliding {
+            return if (eq - high).abs() <= (eq - low).abs() {
+                DeviceState::On
+            } else {
+                DeviceState::Off
+            };
+        }
+        if (eq - low) * (high - eq) > 0.0 {
+            return DeviceState::Sliding;
+        }
+        let on = self.switching_product(t, x, high) > 0.0;
+        let off = self.switching_product(t, x, low) <= 0.0;
+        match (on, off) {
+            (true, false) => DeviceState::On,
+            (false, true) => DeviceState::Off,
+            _ if mode.device == DeviceState::On => DeviceState::Off,
+            _ => DeviceState::On,
+        }
     }
 
     /// The tire's guard: the contact force on the road, or the lift above the free length.
@@ -304,12 +402,16 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
     }
 
     fn device_transition(&self, t: f64, x: &State, mode: Mode, lagged: Option<f64>) -> DeviceState {
+        if let Device::VariableDamper(range) = self.device {
+            return self.on_off_transition(&range, t, x, mode);
+        }
         let rel = x[2] - x[3];
-        let command = self.device_command(x, mode, lagged);
+        let road_height = self.measured_road(t);
+        let command = self.device_command(x, mode, road_height, lagged);
         let eq_off = self.equivalent_and_off(t, x, mode, lagged);
         // Which factor of F v changed sign? Compare each to its own scale.
         let v_scale = x[2].abs() + x[3].abs();
-        let f_scale = self.law.force_scale(&Measured::of(x));
+        let f_scale = self.law.force_scale(&Measured::of(x, road_height));
         let rel_small = rel.abs() * f_scale <= command.abs() * v_scale;
         OnOffRule.after_crossing(mode.device, command, rel, eq_off, rel_small)
     }
@@ -365,8 +467,8 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
             Guard::ControllerSample => {
                 // A controller sample: hold the new command and re-decide the device state.
                 next.sample += 1;
-                next.held = self.desired_force(x);
-                if self.device == Device::Dissipative
+                next.held = self.desired_force(x, self.measured_road(t));
+                if matches!(self.device, Device::Dissipative)
                     && self
                         .device_guard(t, x, next, lagged)
                         .is_some_and(|g| g < 0.0)
@@ -385,9 +487,16 @@ impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<4> for QuarterCar<'_, R, L> {
     const GUARDS: &'static [Guard] = &Guard::ALL;
 
     fn initial_mode(&self, t: f64, x: &State) -> Mode {
-        let desired = self.desired_force(x);
+        let desired = self.desired_force(x, self.measured_road(t));
         let device = match self.device {
             Device::Dissipative => OnOffRule.initial(desired, x[2] - x[3]),
+            Device::VariableDamper(range) if self.law.on_off().is_some() => {
+                if self.switching_product(t, x, range.high(x[2] - x[3])) > 0.0 {
+                    DeviceState::On
+                } else {
+                    DeviceState::Off
+                }
+            }
             _ => DeviceState::Smooth,
         };
         let airborne = self.tire_contact == TireContact::Unilateral
@@ -446,7 +555,7 @@ impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<4> for QuarterCar<'_, R, L> {
     }
 
     fn project(&self, _t: f64, x: &State, mode: Mode) -> State {
-        if mode.device == DeviceState::Sliding {
+        if mode.device == DeviceState::Sliding && matches!(self.device, Device::Dissipative) {
             // Lock the suspension, conserving momentum.
             let v = &self.vehicle;
             let w = (v.ms * x[2] + v.mu * x[3]) / v.total_mass();

@@ -1,6 +1,6 @@
 //! The paper's skyhook law `F_a = -b_s ż_s + b_u ż_u` (Eq. 16).
 
-use super::control::{ControlLaw, LawParameter, Measured};
+use super::control::{ControlLaw, LawParameter, LinearFeedback, Measured};
 use super::system::SystemKind;
 use crate::error::{require_non_negative, QvmError, Result};
 
@@ -59,8 +59,8 @@ impl Gains {
     /// gains everywhere.
     pub fn paper_best() -> Self {
         Gains {
-            bs: 841.0,
-            bu: 2512.0,
+            bs: SKYHOOK_PARAMETERS[0].default,
+            bu: SKYHOOK_PARAMETERS[1].default,
         }
     }
 }
@@ -78,12 +78,14 @@ pub const SKYHOOK_PARAMETERS: [LawParameter; 2] = [
         unit: "N s/m",
         lower: 0.0,
         upper: 5000.0,
+        default: 841.0,
     },
     LawParameter {
         name: "bu",
         unit: "N s/m",
         lower: 0.0,
         upper: 2800.0,
+        default: 2512.0,
     },
 ];
 
@@ -92,7 +94,7 @@ pub const SKYHOOK_PARAMETERS: [LawParameter; 2] = [
 /// ```
 /// use qvm_core::model::{ControlLaw, Measured, Skyhook};
 /// let law = Skyhook { gains: qvm_core::Gains::paper_best() };
-/// let m = Measured { body_displacement: 0.0, wheel_displacement: 0.0, body_velocity: 0.1, wheel_velocity: -0.1 };
+/// let m = Measured { body_displacement: 0.0, wheel_displacement: 0.0, body_velocity: 0.1, wheel_velocity: -0.1, road_height: 0.0 };
 /// assert!((law.desired_force(&m) - (-84.1 - 251.2)).abs() < 1e-12);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -116,8 +118,11 @@ impl ControlLaw for Skyhook {
         self.gains.bs * m.body_velocity.abs() + self.gains.bu * m.wheel_velocity.abs()
     }
 
-    fn linear_feedback(&self) -> Option<[f64; 4]> {
-        Some([0.0, 0.0, -self.gains.bs, self.gains.bu])
+    fn linear_feedback(&self) -> Option<LinearFeedback> {
+        Some(LinearFeedback {
+            state: [0.0, 0.0, -self.gains.bs, self.gains.bu],
+            road: 0.0,
+        })
     }
 
     fn parameters(&self) -> &'static [LawParameter] {

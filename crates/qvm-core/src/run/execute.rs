@@ -36,7 +36,7 @@ impl<F: FnMut(f64, &State, Mode, Option<f64>) -> bool> ode::Output<5, Mode> for 
 /// summary without the sample statistics, and the modes (without a lag record).
 pub(super) fn solve_run<O>(
     config: &SimulationConfig,
-    car: &QuarterCar<'_, RoadInput>,
+    car: &QuarterCar<'_, RoadInput, crate::model::laws::RunLaw>,
     out: &mut O,
 ) -> Result<(RunSummary, ModeRecord)>
 where
@@ -51,7 +51,7 @@ where
     let lag = config.actuator.lag;
     let (summary, transitions) = if lag > 0.0 && config.system.uses_gains() {
         let lagged = crate::model::LaggedQuarterCar { car, tau: lag };
-        let f0 = car.commanded_force(&x0, start);
+        let f0 = car.commanded_force(&x0, start, h0);
         let y0 = crate::model::LagState::from([x0[0], x0[1], x0[2], x0[3], f0]);
         let report = ode::solve_to(
             &lagged,

@@ -1,6 +1,6 @@
 //! The outputs at one time sample, and their CSV columns.
 
-use crate::model::{Mode, QuarterCar, State};
+use crate::model::{ControlLaw, Mode, QuarterCar, State};
 use crate::road::Road;
 
 /// The outputs at one time sample (docs/model.md, Outputs). Accelerations come from the model's own
@@ -97,8 +97,8 @@ impl Sample {
 }
 
 /// The sample of `car` at `(t, x)` in `mode` (with an actuator lag's force `lagged`).
-pub(super) fn sample_at<R: Road + ?Sized>(
-    car: &QuarterCar<'_, R>,
+pub(super) fn sample_at<R: Road + ?Sized, L: ControlLaw>(
+    car: &QuarterCar<'_, R, L>,
     t: f64,
     x: &State,
     mode: Mode,
@@ -109,8 +109,8 @@ pub(super) fn sample_at<R: Road + ?Sized>(
 
 /// [`sample_at`] with the road's height at `t` given.
 #[inline(always)]
-pub(super) fn sample_on_road<R: Road + ?Sized>(
-    car: &QuarterCar<'_, R>,
+pub(super) fn sample_on_road<R: Road + ?Sized, L: ControlLaw>(
+    car: &QuarterCar<'_, R, L>,
     t: f64,
     road: f64,
     x: &State,

@@ -4,7 +4,8 @@
 use crate::error::{
     require_each, require_finite, require_non_negative, require_positive, QvmError, Result,
 };
-use crate::model::{Actuator, Device, Gains, QuarterCar, SystemKind, TireContact};
+use crate::model::laws::{LawContext, LawSpec, RunLaw};
+use crate::model::{Actuator, DamperRange, Device, Gains, QuarterCar, SystemKind, TireContact};
 use crate::ode::SolverOptions;
 use crate::road::RoadInput;
 use crate::vehicle::Vehicle;
@@ -45,6 +46,10 @@ pub struct SimulationConfig {
     pub tire_contact: TireContact,
     /// Actuator limits, sampled control, semi-active low state.
     pub actuator: Actuator,
+    /// The control law (the paper's skyhook, with `gains`, by default).
+    pub law: LawSpec,
+    /// The variable damper's range, for the semi-active laws other than the paper's.
+    pub damper: DamperRange,
 }
 
 impl Default for SimulationConfig {
@@ -61,6 +66,8 @@ impl Default for SimulationConfig {
             alpha: SimulationConfig::DEFAULT_ALPHA,
             tire_contact: TireContact::Bilateral,
             actuator: Actuator::default(),
+            law: LawSpec::default(),
+            damper: DamperRange::default(),
         }
     }
 }
@@ -120,7 +127,14 @@ impl SimulationConfig {
         require_each("y0", &self.y0, require_finite)?;
         require_non_negative("alpha", self.alpha)?;
         self.actuator.validated()?;
+        self.damper.validated()?;
+        self.law.validated()?;
+        if !self.law.is_skyhook() {
+            self.law.check_system(self.system)?;
+        }
         self.check_actuator_applies()?;
+        // A model-based law is designed here, so that a design failure is an input error.
+        self.control_law()?;
         Ok(self)
     }
 
@@ -128,7 +142,24 @@ impl SimulationConfig {
     /// no force limit, lag or controller, and only a semi-active device has a low state.
     fn check_actuator_applies(&self) -> Result<()> {
         let (a, ideal) = (&self.actuator, Actuator::default());
-        let device = self.system.device();
+        let device = self.device();
+        if let Device::VariableDamper(_) = device {
+            let set = [
+                ("force_limit", a.force_limit != ideal.force_limit),
+                ("sample_rate", a.sample_rate.is_some()),
+                ("lag", a.lag != ideal.lag),
+                ("low_damping", a.low_damping.is_some()),
+            ];
+            if let Some((field, _)) = set.iter().find(|(_, given)| *given) {
+                return Err(QvmError::Inconsistent {
+                    field: (*field).into(),
+                    reason: format!(
+                        "applies to the actuator and the paper's semi-active device; the {} law runs on a variable damper, set by c_min and c_max",
+                        self.law.info.name
+                    ),
+                });
+            }
+        }
         let set = [
             ("force_limit", a.force_limit != ideal.force_limit),
             ("sample_rate", a.sample_rate.is_some()),
@@ -157,10 +188,39 @@ impl SimulationConfig {
         Ok(())
     }
 
-    pub(super) fn model(&self) -> QuarterCar<'_, RoadInput> {
-        QuarterCar::new(self.system, self.vehicle, self.gains, &self.road)
-            .with_alpha(self.alpha)
-            .with_tire_contact(self.tire_contact)
-            .with_actuator(self.actuator)
+    /// The device of the run: the system's, except that a semi-active law other than the
+    /// paper's runs on a variable damper.
+    pub fn device(&self) -> Device {
+        match self.system.device() {
+            Device::Dissipative if !self.law.info.paper_device => {
+                Device::VariableDamper(self.damper)
+            }
+            d => d,
+        }
+    }
+
+    /// The run's control law, built (and, for a model-based law, designed).
+    pub fn control_law(&self) -> Result<RunLaw> {
+        self.law.build(&LawContext {
+            vehicle: self.vehicle,
+            alpha: self.alpha,
+            gains: self.gains,
+        })
+    }
+
+    pub(super) fn model(&self) -> QuarterCar<'_, RoadInput, RunLaw> {
+        let law = self
+            .control_law()
+            .expect("a validated configuration builds its law");
+        QuarterCar::assemble(
+            crate::model::Elements::new(self.system.elements(), self.vehicle),
+            self.device(),
+            law,
+            self.vehicle,
+            &self.road,
+        )
+        .with_alpha(self.alpha)
+        .with_tire_contact(self.tire_contact)
+        .with_actuator(self.actuator)
     }
 }

@@ -1,0 +1,112 @@
+//! LQR: full-state feedback `D = -K x` on `x = [z_s - z_u, ż_s, z_u - z_r, ż_u]`, designed on
+//! the linear active plant for the paper's cost `z̈_s² + α z̈_u²` plus travel, tire and force
+//! weights ([`crate::lq`]). On a variable damper it is clipped-optimal (Butsuen 1989).
+
+use super::{LawInfo, BOTH};
+use crate::lq::{solve_care, LinearPlant, LqWeights};
+use crate::model::control::{ControlLaw, LawParameter, LinearFeedback, Measured};
+use nalgebra::RowVector4;
+
+/// The LQR law with its gain.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Lqr {
+    /// The weights it was designed for.
+    pub weights: LqWeights,
+    /// The gain `K` (`D = -K x`).
+    pub gain: [f64; 4],
+}
+
+// Without a travel weight the optimum cancels the spring and lets the body drift (an
+// eigenvalue at rounding level), hence the positive lower bound on q_travel.
+const PARAMETERS: [LawParameter; 3] = [
+    LawParameter {
+        name: "q_travel",
+        unit: "1/s^4",
+        lower: 1.0,
+        upper: 1e5,
+        default: 1000.0,
+    },
+    LawParameter {
+        name: "q_tire",
+        unit: "1/s^4",
+        lower: 0.0,
+        upper: 1e6,
+        default: 0.0,
+    },
+    LawParameter {
+        name: "r",
+        unit: "(m/s^2)^2/N^2",
+        lower: 0.0,
+        upper: 1e-2,
+        default: 0.0,
+    },
+];
+
+pub(super) static INFO: LawInfo = LawInfo {
+    name: "lqr",
+    summary: "LQR on the linear plant for the paper's cost (Hrovat 1997); semi-active: clipped-optimal (Butsuen 1989)",
+    systems: BOTH,
+    parameters: &PARAMETERS,
+    paper_device: false,
+    build: |v, ctx| {
+        let weights = LqWeights {
+            q_travel: v[0],
+            q_tire: v[1],
+            r: v[2],
+        }
+        .validated()?;
+        Ok(Box::new(Lqr::design(&ctx.vehicle, ctx.alpha, weights)?))
+    },
+};
+
+impl Lqr {
+    /// The LQR of `vehicle`'s linear active plant for the objective weight `alpha` and the
+    /// extra weights; the Riccati equation is solved from the passive damper's gain.
+    pub fn design(vehicle: &crate::Vehicle, alpha: f64, weights: LqWeights) -> crate::Result<Self> {
+        let p = LinearPlant::new(vehicle, alpha, weights);
+        let c = vehicle.csh1;
+        let k0 = RowVector4::new(0.0, c, 0.0, -c);
+        let (_, k) = solve_care(&p.a, &p.b, &p.q, &p.n, p.r, &k0)?;
+        Ok(Lqr {
+            weights,
+            gain: [k[0], k[1], k[2], k[3]],
+        })
+    }
+}
+
+impl ControlLaw for Lqr {
+    fn name(&self) -> &'static str {
+        INFO.name
+    }
+    #[inline]
+    fn desired_force(&self, m: &Measured) -> f64 {
+        let k = &self.gain;
+        -(k[0] * (m.body_displacement - m.wheel_displacement)
+            + k[1] * m.body_velocity
+            + k[2] * (m.wheel_displacement - m.road_height)
+            + k[3] * m.wheel_velocity)
+    }
+    fn force_scale(&self, m: &Measured) -> f64 {
+        let k = &self.gain;
+        (k[0] * (m.body_displacement - m.wheel_displacement)).abs()
+            + (k[1] * m.body_velocity).abs()
+            + (k[2] * (m.wheel_displacement - m.road_height)).abs()
+            + (k[3] * m.wheel_velocity).abs()
+    }
+    fn uses_road_height(&self) -> bool {
+        true
+    }
+    fn linear_feedback(&self) -> Option<LinearFeedback> {
+        let k = &self.gain;
+        Some(LinearFeedback {
+            state: [-k[0], k[0] - k[2], -k[1], -k[3]],
+            road: k[2],
+        })
+    }
+    fn parameters(&self) -> &'static [LawParameter] {
+        &PARAMETERS
+    }
+    fn values(&self) -> Vec<f64> {
+        vec![self.weights.q_travel, self.weights.q_tire, self.weights.r]
+    }
+}

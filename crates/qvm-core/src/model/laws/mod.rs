@@ -1,0 +1,372 @@
+//! The control laws engineers compare, each in a module of its own, and the registry that
+//! names them for the CLI and Python.
+//!
+//! Conventions: `D` is the device force on the body, `v = ż_s - ż_u`; a variable damper
+//! produces `D = -c v` with `c` in `[c_min, c_max]` ([`super::DamperRange`]). A law runs on the
+//! active system (an actuator produces its force) or on the semi-active one: the paper's
+//! skyhook on the paper's device (Eq. 19), every other law on a variable damper, which clips a
+//! wanted force or switches by an on-off rule. `docs/laws.md` states each law with its source.
+
+mod add;
+mod clipped_skyhook;
+mod groundhook;
+mod groundhook_on_off;
+mod hybrid;
+mod lqr;
+mod sh_add;
+mod skyhook_on_off;
+
+pub use add::Add;
+pub use clipped_skyhook::ClippedSkyhook;
+pub use groundhook::Groundhook;
+pub use groundhook_on_off::GroundhookOnOff;
+pub use hybrid::Hybrid;
+pub use lqr::Lqr;
+pub use sh_add::ShAdd;
+pub use skyhook_on_off::SkyhookOnOff;
+
+use super::control::{ControlLaw, LawParameter, LinearFeedback, Measured, SlidingForce};
+use super::skyhook::{Gains, Skyhook, SKYHOOK_PARAMETERS};
+use super::system::SystemKind;
+use crate::error::{QvmError, Result};
+use crate::vehicle::Vehicle;
+
+/// What a law is built from besides its own parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LawContext {
+    /// The vehicle (a model-based law designs on it).
+    pub vehicle: Vehicle,
+    /// The objective's weight `α` on the wheel acceleration.
+    pub alpha: f64,
+    /// The paper's skyhook gains (the skyhook's parameters).
+    pub gains: Gains,
+}
+
+/// How a law is made from its parameter values.
+pub type BuildLaw = fn(&[f64], &LawContext) -> Result<Box<dyn ControlLaw>>;
+
+/// One law of the registry.
+pub struct LawInfo {
+    /// The name in the CLI (`--law`) and Python (`law=`).
+    pub name: &'static str,
+    /// What it does, in a line, with its source.
+    pub summary: &'static str,
+    /// The systems it runs on: active, semi-active or both.
+    pub systems: &'static [SystemKind],
+    /// Its tunable parameters with their bounds and defaults.
+    pub parameters: &'static [LawParameter],
+    /// On the semi-active system: the paper's device (only the skyhook) or a variable damper.
+    pub paper_device: bool,
+    /// The law from its parameter values (in the order of `parameters`).
+    pub build: BuildLaw,
+}
+
+impl std::fmt::Debug for LawInfo {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name)
+    }
+}
+
+impl PartialEq for LawInfo {
+    fn eq(&self, other: &Self) -> bool {
+        self.name == other.name
+    }
+}
+
+const BOTH: &[SystemKind] = &[SystemKind::Active, SystemKind::SemiActive];
+const ACTIVE: &[SystemKind] = &[SystemKind::Active];
+const SEMI_ACTIVE: &[SystemKind] = &[SystemKind::SemiActive];
+
+/// The paper's skyhook (Eq. 16): the default law of every run.
+pub static SKYHOOK: LawInfo = LawInfo {
+    name: "skyhook",
+    summary: "the paper's skyhook D = -b_s ż_s + b_u ż_u (Eq. 16); semi-active: the paper's on-off device (Eq. 19)",
+    systems: &[SystemKind::Active, SystemKind::SemiActive, SystemKind::ActivePrintedSign],
+    parameters: &SKYHOOK_PARAMETERS,
+    paper_device: true,
+    build: |_, ctx| Ok(Box::new(Skyhook { gains: ctx.gains })),
+};
+
+/// Every law, the paper's first.
+pub static LAWS: &[&LawInfo] = &[
+    &SKYHOOK,
+    &groundhook::INFO,
+    &hybrid::INFO,
+    &lqr::INFO,
+    &skyhook_on_off::INFO,
+    &clipped_skyhook::INFO,
+    &groundhook_on_off::INFO,
+    &add::INFO,
+    &sh_add::INFO,
+];
+
+/// The law called `name` (`_` and `-` alike).
+///
+/// ```
+/// let add = qvm_core::model::laws::law_named("add").unwrap();
+/// assert!(add.parameters.is_empty());
+/// assert!(qvm_core::model::laws::law_named("karnopp").is_err());
+/// ```
+pub fn law_named(name: &str) -> Result<&'static LawInfo> {
+    let name = name.replace('_', "-");
+    LAWS.iter()
+        .copied()
+        .find(|l| l.name == name)
+        .ok_or_else(|| QvmError::UnknownName {
+            kind: "law".into(),
+            name,
+            expected: LAWS.iter().map(|l| l.name).collect::<Vec<_>>().join(", "),
+        })
+}
+
+/// A law with its parameter values, as a run specifies it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LawSpec {
+    /// The law.
+    pub info: &'static LawInfo,
+    /// Its parameter values, in the order of its parameters (the skyhook's are the run's
+    /// gains, and this is empty).
+    pub values: Vec<f64>,
+}
+
+impl Default for LawSpec {
+    fn default() -> Self {
+        LawSpec {
+            info: &SKYHOOK,
+            values: Vec::new(),
+        }
+    }
+}
+
+impl LawSpec {
+    /// The law `info` with its default parameters.
+    pub fn with_defaults(info: &'static LawInfo) -> Self {
+        let values = if std::ptr::eq(info, &SKYHOOK) {
+            Vec::new()
+        } else {
+            info.parameters.iter().map(|p| p.default).collect()
+        };
+        LawSpec { info, values }
+    }
+
+    /// The law `info` on `system` with the parameters `given` by name (the others at their
+    /// defaults), and the run's gains (the given `bs`, `bu` for the skyhook, the paper's best
+    /// otherwise). A parameter the law does not have is refused, naming the laws that have it.
+    ///
+    /// ```
+    /// use qvm_core::model::laws::{law_named, LawSpec};
+    /// use qvm_core::SystemKind;
+    /// let hybrid = law_named("hybrid").unwrap();
+    /// let (spec, _) = LawSpec::given(hybrid, SystemKind::Active, &[("blend", 0.5)]).unwrap();
+    /// assert_eq!(spec.values, [3353.0, 0.5]);
+    /// let err = LawSpec::given(hybrid, SystemKind::Active, &[("bg", 1.0)]).unwrap_err();
+    /// assert!(err.to_string().contains("bg applies to the groundhook law"));
+    /// ```
+    pub fn given(
+        info: &'static LawInfo,
+        system: SystemKind,
+        given: &[(&str, f64)],
+    ) -> Result<(LawSpec, Gains)> {
+        let spec = LawSpec::with_defaults(info);
+        if !spec.is_skyhook() || system.uses_gains() {
+            spec.check_system(system)?;
+        }
+        for (name, _) in given {
+            if !info.parameters.iter().any(|p| p.name == *name) {
+                let owners: Vec<&str> = LAWS
+                    .iter()
+                    .filter(|l| l.parameters.iter().any(|p| p.name == *name))
+                    .map(|l| l.name)
+                    .collect();
+                return Err(QvmError::Inconsistent {
+                    field: (*name).into(),
+                    reason: format!(
+                        "{name} applies to the {} law{}; {} has {}",
+                        owners.join(" and "),
+                        if owners.len() > 1 { "s" } else { "" },
+                        info.name,
+                        if info.parameters.is_empty() {
+                            "no parameters".to_string()
+                        } else {
+                            format!(
+                                "the parameters {}",
+                                info.parameters
+                                    .iter()
+                                    .map(|p| p.name)
+                                    .collect::<Vec<_>>()
+                                    .join(", ")
+                            )
+                        }
+                    ),
+                });
+            }
+        }
+        let value = |p: &LawParameter| {
+            given
+                .iter()
+                .rev()
+                .find(|(n, _)| *n == p.name)
+                .map_or(p.default, |(_, v)| *v)
+        };
+        if spec.is_skyhook() {
+            let gains = Gains::given_for(
+                system,
+                given.iter().find(|(n, _)| *n == "bs").map(|(_, v)| *v),
+                given.iter().find(|(n, _)| *n == "bu").map(|(_, v)| *v),
+            )?;
+            return Ok((spec, gains));
+        }
+        let spec = LawSpec {
+            info,
+            values: info.parameters.iter().map(value).collect(),
+        };
+        spec.validated()?;
+        Ok((spec, Gains::paper_best()))
+    }
+
+    /// Whether this is the paper's skyhook (whose parameters are the run's gains).
+    pub fn is_skyhook(&self) -> bool {
+        std::ptr::eq(self.info, &SKYHOOK)
+    }
+
+    /// Checks the values against the law's parameters (count, finiteness, bounds' lower end).
+    pub fn validated(&self) -> Result<&Self> {
+        let expected = if self.is_skyhook() {
+            0
+        } else {
+            self.info.parameters.len()
+        };
+        if self.values.len() != expected {
+            return Err(QvmError::Inconsistent {
+                field: "law".into(),
+                reason: format!(
+                    "{} takes {expected} parameter values, got {}",
+                    self.info.name,
+                    self.values.len()
+                ),
+            });
+        }
+        for (p, &v) in self.info.parameters.iter().zip(&self.values) {
+            if !(v.is_finite() && v >= p.lower) {
+                return Err(QvmError::invalid(
+                    p.name,
+                    v,
+                    &format!(
+                        "must be finite and at least {} {}",
+                        crate::error::readable(p.lower),
+                        p.unit
+                    ),
+                ));
+            }
+        }
+        Ok(self)
+    }
+
+    /// Refuses a law that does not run on `system`, naming the systems it runs on.
+    pub fn check_system(&self, system: SystemKind) -> Result<()> {
+        if self.info.systems.contains(&system) {
+            return Ok(());
+        }
+        Err(QvmError::Inconsistent {
+            field: "law".into(),
+            reason: format!(
+                "{} runs on the {} system{}; {system} {}",
+                self.info.name,
+                self.info
+                    .systems
+                    .iter()
+                    .map(|s| s.name())
+                    .collect::<Vec<_>>()
+                    .join(" and "),
+                if self.info.systems.len() > 1 { "s" } else { "" },
+                if system.uses_gains() {
+                    "is not one of them"
+                } else {
+                    "has no controller"
+                }
+            ),
+        })
+    }
+
+    /// The law itself.
+    pub fn build(&self, ctx: &LawContext) -> Result<RunLaw> {
+        if self.is_skyhook() {
+            return Ok(RunLaw::Skyhook(Skyhook { gains: ctx.gains }));
+        }
+        Ok(RunLaw::Registered((self.info.build)(&self.values, ctx)?))
+    }
+}
+
+/// Every parameter name of every law, once each, in registry order.
+pub fn parameter_names() -> Vec<&'static str> {
+    let mut names: Vec<&'static str> = Vec::new();
+    for p in LAWS.iter().flat_map(|l| l.parameters.iter()) {
+        if !names.contains(&p.name) {
+            names.push(p.name);
+        }
+    }
+    names
+}
+
+/// A run's law: the paper's skyhook called directly (the path of every paper run), any other
+/// through the registry's box.
+pub enum RunLaw {
+    /// The paper's skyhook.
+    Skyhook(Skyhook),
+    /// Any other law.
+    Registered(Box<dyn ControlLaw>),
+}
+
+impl RunLaw {
+    #[inline(always)]
+    fn law(&self) -> &dyn ControlLaw {
+        match self {
+            RunLaw::Skyhook(l) => l,
+            RunLaw::Registered(l) => l.as_ref(),
+        }
+    }
+}
+
+impl ControlLaw for RunLaw {
+    fn name(&self) -> &'static str {
+        self.law().name()
+    }
+    #[inline(always)]
+    fn desired_force(&self, m: &Measured) -> f64 {
+        match self {
+            RunLaw::Skyhook(l) => l.desired_force(m),
+            RunLaw::Registered(l) => l.desired_force(m),
+        }
+    }
+    fn force_scale(&self, m: &Measured) -> f64 {
+        self.law().force_scale(m)
+    }
+    fn linear_feedback(&self) -> Option<LinearFeedback> {
+        self.law().linear_feedback()
+    }
+    #[inline(always)]
+    fn uses_road_height(&self) -> bool {
+        match self {
+            RunLaw::Skyhook(_) => false,
+            RunLaw::Registered(l) => l.uses_road_height(),
+        }
+    }
+    #[inline(always)]
+    fn on_off(&self) -> Option<SlidingForce> {
+        match self {
+            RunLaw::Skyhook(_) => None,
+            RunLaw::Registered(l) => l.on_off(),
+        }
+    }
+    #[inline(always)]
+    fn switching_factor(&self, m: &Measured, body_acceleration: f64, low_acceleration: f64) -> f64 {
+        self.law()
+            .switching_factor(m, body_acceleration, low_acceleration)
+    }
+    fn parameters(&self) -> &'static [LawParameter] {
+        self.law().parameters()
+    }
+    fn values(&self) -> Vec<f64> {
+        self.law().values()
+    }
+}

@@ -1,0 +1,119 @@
+//! The control laws of the registry: each runs on its systems, a semi-active one never injects
+//! power and stays in its damper's range, on-off laws switch and slide as their rule says.
+
+use qvm_core::model::laws::{law_named, LawSpec, LAWS};
+use qvm_core::model::{ControlLaw, DamperRange, Measured};
+use qvm_core::{simulate, Simulation, SimulationConfig, SystemKind};
+
+fn run(name: &str, system: SystemKind) -> Simulation {
+    let info = law_named(name).unwrap();
+    let (law, gains) = LawSpec::given(info, system, &[]).unwrap();
+    let cfg = SimulationConfig {
+        system,
+        law,
+        gains,
+        ..Default::default()
+    }
+    .validated()
+    .unwrap();
+    simulate(&cfg).unwrap()
+}
+
+#[test]
+fn every_law_runs_on_each_of_its_systems() {
+    for info in LAWS {
+        // (The printed-sign system is the documented unstable one.)
+        for &system in info
+            .systems
+            .iter()
+            .filter(|s| **s != SystemKind::ActivePrintedSign)
+        {
+            let r = run(info.name, system);
+            assert!(
+                r.summary.status.is_success(),
+                "{} on {system}: {:?}",
+                info.name,
+                r.summary.status
+            );
+            assert!(r
+                .samples
+                .iter()
+                .all(|s| s.body_acceleration.is_finite() && s.device_force.is_finite()));
+            assert!(
+                r.summary.peak_body_displacement > 0.01,
+                "{}: nothing moved",
+                info.name
+            );
+        }
+    }
+}
+
+#[test]
+fn semi_active_laws_dissipate_within_the_damper_range() {
+    let range = DamperRange::default();
+    for info in LAWS
+        .iter()
+        .filter(|l| l.systems.contains(&SystemKind::SemiActive))
+    {
+        let r = run(info.name, SystemKind::SemiActive);
+        let mut dissipated = 0.0;
+        for s in &r.samples {
+            let v = s.body_velocity - s.wheel_velocity;
+            let d = s.device_force;
+            // D v <= 0 (to rounding), and for the variable damper |D| within [c_min, c_max] |v|.
+            assert!(
+                d * v <= 1e-9 * (1.0 + d.abs()),
+                "{}: D v = {} at t = {}",
+                info.name,
+                d * v,
+                s.t
+            );
+            if !info.paper_device {
+                assert!(
+                    d.abs() <= range.c_max * v.abs() * (1.0 + 1e-9) + 1e-9
+                        && d.abs() >= range.c_min * v.abs() * (1.0 - 1e-9) - 1e-9,
+                    "{}: |D| = {} outside [c_min, c_max] |v| = {} at t = {}",
+                    info.name,
+                    d.abs(),
+                    v.abs(),
+                    s.t
+                );
+            }
+            dissipated -= d * v;
+        }
+        assert!(dissipated > 0.0, "{}", info.name);
+        let a = r.summary.actuator.unwrap();
+        assert!(
+            a.injected <= 1e-9 * a.dissipated,
+            "{}: injected {} J",
+            info.name,
+            a.injected
+        );
+    }
+}
+
+#[test]
+fn only_the_laws_that_say_so_read_the_road() {
+    let ctx = qvm_core::model::laws::LawContext {
+        vehicle: qvm_core::Vehicle::paper(),
+        alpha: 5.0,
+        gains: qvm_core::Gains::paper_best(),
+    };
+    for info in LAWS {
+        let law = LawSpec::with_defaults(info).build(&ctx).unwrap();
+        let m = Measured {
+            body_displacement: 0.02,
+            wheel_displacement: 0.05,
+            body_velocity: 0.3,
+            wheel_velocity: -0.4,
+            road_height: 0.0,
+        };
+        let moved = Measured {
+            road_height: 0.07,
+            ..m
+        };
+        let same = law.desired_force(&m) == law.desired_force(&moved)
+            && law.switching_factor(&m, 1.5, 0.5) == law.switching_factor(&moved, 1.5, 0.5);
+        assert_eq!(!same, law.uses_road_height(), "{}", info.name);
+    }
+}
