@@ -5,7 +5,6 @@ use crate::analysis::comfort::{ride_metrics, RideMetrics, Weighting};
 use crate::error::{QvmError, Result};
 use crate::road::{Iso8608, RoadInput};
 use crate::run::{objective, simulate, SimulationConfig};
-use crate::Gains;
 
 /// What the gain optimisation minimises.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -81,16 +80,13 @@ pub fn gain_objective_kind(
     move |x: &[f64]| match kind {
         ObjectiveKind::Bump => bump(x),
         ObjectiveKind::Weighted => {
-            let cfg = SimulationConfig {
-                gains: Gains { bs: x[0], bu: x[1] },
-                ..config.clone()
-            };
-            weighted_objective(&cfg).map_or(f64::NAN, |(f, _)| f)
+            weighted_objective(&config.with_law_values(x)).map_or(f64::NAN, |(f, _)| f)
         }
     }
 }
 
-/// The skyhook-gain objective `f(b_s, b_u)` of `config` (its system, road, vehicle, `α`): a run
+/// The objective `f(x)` of the law's parameters `x` (the skyhook's `(b_s, b_u)` by default)
+/// of `config` (its system, road, vehicle, `α`): a run
 /// that fails counts as non-finite, so the search never accepts it.
 ///
 /// ```
@@ -101,11 +97,7 @@ pub fn gain_objective_kind(
 /// ```
 pub fn gain_objective(config: &SimulationConfig) -> impl Fn(&[f64]) -> f64 + '_ {
     move |x: &[f64]| {
-        let cfg = SimulationConfig {
-            gains: Gains { bs: x[0], bu: x[1] },
-            ..config.clone()
-        };
-        match objective(&cfg) {
+        match objective(&config.with_law_values(x)) {
             Ok(s) if s.status.is_success() => s.objective,
             _ => f64::NAN,
         }

@@ -1,13 +1,11 @@
 //! The paper's Table 2 protocol: Hooke-Jeeves on the skyhook gains from three starts, in the box
 //! of Eq. (25).
 
-use super::objective::{gain_objective_kind, ObjectiveKind};
-use crate::analysis::comfort::Weighting;
+use super::objective::ObjectiveKind;
 use crate::error::{QvmError, Result};
 use crate::model::SKYHOOK_PARAMETERS;
-use crate::optimize::{hooke_jeeves, Bounds, HookeJeevesOptions, Iteration, OptimResult};
+use crate::optimize::{Bounds, HookeJeevesOptions, Iteration, OptimResult};
 use crate::run::SimulationConfig;
-use crate::SystemKind;
 
 /// The box of Eq. (25), from the skyhook's parameter bounds: `0 <= b_s <= 5000`,
 /// `0 <= b_u <= 2800` N s/m.
@@ -88,57 +86,24 @@ pub fn optimize_gains(
     starts: &[[f64; 2]],
     bounds: &Bounds,
     opts: &HookeJeevesOptions,
-    mut observer: Option<&mut StartObserver<'_>>,
+    observer: Option<&mut StartObserver<'_>>,
 ) -> Result<Vec<Table2Row>> {
-    if !matches!(config.system, SystemKind::Active | SystemKind::SemiActive) {
+    if !config.law.is_skyhook() {
         return Err(QvmError::Inconsistent {
-            field: "system".into(),
+            field: "law".into(),
             reason: format!(
-                "the gains of {} are not optimised; use active or semi-active",
-                config.system
+                "Table 2 tunes the paper's skyhook gains; tune the {} law with tune_law",
+                config.law.info.name
             ),
         });
     }
-    if bounds.len() != 2 {
-        return Err(QvmError::Inconsistent {
-            field: "bounds".into(),
-            reason: "need two variables (b_s, b_u)".into(),
-        });
-    }
-    for s in starts {
-        if !bounds.contains(s) {
-            return Err(QvmError::Inconsistent {
-                field: "start".into(),
-                reason: format!(
-                    "({}, {}) must lie within the bounds [{}, {}] x [{}, {}]",
-                    s[0],
-                    s[1],
-                    bounds.lower()[0],
-                    bounds.upper()[0],
-                    bounds.lower()[1],
-                    bounds.upper()[1]
-                ),
-            });
-        }
-    }
-    let config = config.clone().validated()?;
-    if kind == ObjectiveKind::Weighted {
-        Weighting::Wk.check_rate(1.0 / config.dt_out)?;
-    }
-    let f = gain_objective_kind(&config, kind);
-    let mut rows = Vec::with_capacity(starts.len());
-    for (i, start) in starts.iter().enumerate() {
-        let mut obj = |x: &[f64]| f(x);
-        let mut per_start = |it: &Iteration| {
-            if let Some(o) = observer.as_deref_mut() {
-                o(i, it);
-            }
-        };
-        let result = hooke_jeeves(&mut obj, start, bounds, opts, Some(&mut per_start))?;
-        rows.push(Table2Row {
-            start: *start,
-            result,
-        });
-    }
-    Ok(rows)
+    let starts: Vec<Vec<f64>> = starts.iter().map(|s| s.to_vec()).collect();
+    let rows = super::tuning::tune_law(config, kind, &starts, bounds, opts, observer)?;
+    Ok(rows
+        .into_iter()
+        .map(|r| Table2Row {
+            start: [r.start[0], r.start[1]],
+            result: r.result,
+        })
+        .collect())
 }

@@ -199,6 +199,27 @@ impl SimulationConfig {
         }
     }
 
+    /// This configuration with the law's tunable parameters set to `x` (the gains, for the
+    /// paper's skyhook).
+    pub fn with_law_values(&self, x: &[f64]) -> SimulationConfig {
+        let mut cfg = self.clone();
+        if self.law.is_skyhook() {
+            cfg.gains = Gains { bs: x[0], bu: x[1] };
+        } else {
+            cfg.law.values = x.to_vec();
+        }
+        cfg
+    }
+
+    /// The values of the law's tunable parameters (the gains, for the paper's skyhook).
+    pub fn law_values(&self) -> Vec<f64> {
+        if self.law.is_skyhook() {
+            vec![self.gains.bs, self.gains.bu]
+        } else {
+            self.law.values.clone()
+        }
+    }
+
     /// The run's control law, built (and, for a model-based law, designed).
     pub fn control_law(&self) -> Result<RunLaw> {
         self.law.build(&LawContext {
