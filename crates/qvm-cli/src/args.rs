@@ -2,7 +2,8 @@
 
 use crate::CliError;
 use clap::{Args, ValueEnum};
-use qvm_core::model::SKYHOOK_PARAMETERS;
+use qvm_core::model::laws::{law_named, LawInfo, LawSpec, LAWS, SKYHOOK};
+use qvm_core::model::{DamperRange, SKYHOOK_PARAMETERS};
 use qvm_core::optimize::Bounds;
 use qvm_core::road::{DistanceProfile, Iso8608, RoadClass};
 use qvm_core::{Gains, QvmError, RoadInput, SimulationConfig, SolverOptions, SystemKind, Vehicle};
@@ -464,6 +465,17 @@ pub fn flag_for(field: &str) -> String {
     }
 }
 
+/// A core reason with the run parameters it names as the CLI's flags (`t_end` as `--t-end`).
+fn flags_in(reason: &str) -> String {
+    ["t_end", "dt_out", "c_max", "c_min", "bs", "bu"]
+        .iter()
+        .fold(reason.to_string(), |r, f| {
+            r.replace(&format!("{f} ="), &format!("{} =", flag_for(f)))
+                .replace(&format!("longer {f}"), &format!("longer {}", flag_for(f)))
+                .replace(&format!("smaller {f}"), &format!("smaller {}", flag_for(f)))
+        })
+}
+
 /// A core input error as a usage error naming the flag.
 pub fn usage(e: &QvmError) -> CliError {
     CliError::Usage(match e {
@@ -472,9 +484,10 @@ pub fn usage(e: &QvmError) -> CliError {
             value,
             reason,
         } => format!(
-            "invalid {} = {}: {reason}",
+            "invalid {} = {}: {}",
             flag_for(field),
-            qvm_core::error::readable(*value)
+            qvm_core::error::readable(*value),
+            flags_in(reason)
         ),
         QvmError::Inconsistent { field, reason } => {
             format!("invalid {}: {reason}", flag_for(field))
@@ -507,18 +520,160 @@ impl GainArgs {
     }
 }
 
+/// The help of a law parameter's flag: its unit, default and the laws that have it.
+fn law_parameter_help(name: &str) -> String {
+    let laws: Vec<&LawInfo> = LAWS
+        .iter()
+        .copied()
+        .filter(|l| l.parameters.iter().any(|p| p.name == name))
+        .collect();
+    let p = laws[0]
+        .parameters
+        .iter()
+        .find(|p| p.name == name)
+        .expect("the law has the parameter");
+    format!(
+        "Law parameter {name}, {} ({}) [default: {}]",
+        p.unit,
+        laws.iter().map(|l| l.name).collect::<Vec<_>>().join(", "),
+        p.default
+    )
+}
+
+/// The control law, its parameters and the variable damper's range.
+#[derive(Debug, Args)]
+pub struct LawArgs {
+    #[arg(long, help = format!(
+        "Control law of the active or semi-active system: {} [default: {}]",
+        LAWS.iter().map(|l| l.name).collect::<Vec<_>>().join(", "), SKYHOOK.name))]
+    pub law: Option<String>,
+    #[command(flatten)]
+    pub gains: GainArgs,
+    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("bg"))]
+    pub bg: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("gain"))]
+    pub gain: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("blend"))]
+    pub blend: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("q_travel"))]
+    pub q_travel: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("q_tire"))]
+    pub q_tire: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("r_force"))]
+    pub r_force: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("alpha_x"))]
+    pub alpha_x: Option<f64>,
+    #[command(flatten)]
+    pub damper: DamperArgs,
+}
+
+/// The variable damper's range, for the semi-active laws but the paper's.
+#[derive(Debug, Args)]
+pub struct DamperArgs {
+    #[arg(long, allow_negative_numbers = true, help = format!(
+        "Least damping of the variable damper (semi-active laws but the paper's), N s/m [default: {}]",
+        DamperRange::DEFAULT_C_MIN))]
+    pub c_min: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = format!(
+        "Most damping of the variable damper (semi-active laws but the paper's), N s/m [default: {}]",
+        DamperRange::DEFAULT_C_MAX))]
+    pub c_max: Option<f64>,
+}
+
+impl DamperArgs {
+    /// The range for `law` on `system`; a range given to a run without a variable damper is
+    /// refused.
+    pub fn range_for(&self, law: &LawInfo, system: SystemKind) -> Result<DamperRange, CliError> {
+        let variable = system == SystemKind::SemiActive && !law.paper_device;
+        for (flag, v) in [("--c-min", self.c_min), ("--c-max", self.c_max)] {
+            if v.is_some() && !variable {
+                return Err(CliError::Usage(format!(
+                    "invalid {flag}: applies to the semi-active laws that run on a variable damper (every law but skyhook); this run has {} on {system}",
+                    law.name
+                )));
+            }
+        }
+        let default = DamperRange::default();
+        DamperRange {
+            c_min: self.c_min.unwrap_or(default.c_min),
+            c_max: self.c_max.unwrap_or(default.c_max),
+        }
+        .validated()
+        .map_err(|e| usage(&e))
+    }
+}
+
+/// The law named by `--law` (the skyhook without it); a law named for a system without a
+/// controller is refused.
+pub fn law_for(name: Option<&str>, system: SystemKind) -> Result<&'static LawInfo, CliError> {
+    match name {
+        Some(name) => {
+            let info =
+                law_named(name).map_err(|e| CliError::Usage(format!("invalid --law: {e}")))?;
+            if !system.uses_gains() {
+                return Err(CliError::Usage(format!(
+                    "invalid --law: applies to the active and semi-active systems; {system} has no controller"
+                )));
+            }
+            Ok(info)
+        }
+        None => Ok(&SKYHOOK),
+    }
+}
+
+/// What [`LawArgs`] sets in a run.
+pub struct LawChoice {
+    /// The law with its parameters.
+    pub law: LawSpec,
+    /// The skyhook's gains.
+    pub gains: Gains,
+    /// The variable damper's range.
+    pub damper: DamperRange,
+}
+
+impl LawArgs {
+    /// Every law parameter flag's value, by the parameter's name.
+    pub fn given(&self) -> [(&'static str, Option<f64>); 9] {
+        [
+            ("bs", self.gains.bs),
+            ("bu", self.gains.bu),
+            ("bg", self.bg),
+            ("gain", self.gain),
+            ("blend", self.blend),
+            ("q_travel", self.q_travel),
+            ("q_tire", self.q_tire),
+            ("r_force", self.r_force),
+            ("alpha_x", self.alpha_x),
+        ]
+    }
+
+    /// The law of `system` with the parameters given; a law, parameter or damper range that
+    /// does not apply to the run is refused, naming why.
+    pub fn choice_for(&self, system: SystemKind) -> Result<LawChoice, CliError> {
+        let info = law_for(self.law.as_deref(), system)?;
+        let given: Vec<(&str, f64)> = self
+            .given()
+            .iter()
+            .filter_map(|(n, v)| v.map(|v| (*n, v)))
+            .collect();
+        let (law, gains) = LawSpec::given(info, system, &given).map_err(|e| usage(&e))?;
+        let damper = self.damper.range_for(info, system)?;
+        Ok(LawChoice { law, gains, damper })
+    }
+}
+
 /// The objective weight and the box of Eq. 25 the gains live in.
 #[derive(Debug, Args)]
 pub struct GainBoxArgs {
     /// Weight α of the wheel acceleration.
     #[arg(long, default_value_t = SimulationConfig::DEFAULT_ALPHA, allow_negative_numbers = true)]
     pub alpha: f64,
-    /// Upper bound of b_s, N s/m.
-    #[arg(long, default_value_t = SKYHOOK_PARAMETERS[0].upper, allow_negative_numbers = true)]
-    pub bs_max: f64,
-    /// Upper bound of b_u, N s/m.
-    #[arg(long, default_value_t = SKYHOOK_PARAMETERS[1].upper, allow_negative_numbers = true)]
-    pub bu_max: f64,
+    #[arg(long, allow_negative_numbers = true, help = format!(
+        "Upper bound of b_s, N s/m [default: {}]", SKYHOOK_PARAMETERS[0].upper))]
+    pub bs_max: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = format!(
+        "Upper bound of b_u, N s/m [default: {}]", SKYHOOK_PARAMETERS[1].upper))]
+    pub bu_max: Option<f64>,
 }
 
 impl GainBoxArgs {
@@ -527,11 +682,34 @@ impl GainBoxArgs {
         Bounds::new(
             vec![SKYHOOK_PARAMETERS[0].lower, SKYHOOK_PARAMETERS[1].lower],
             vec![
-                positive_bound("--bs-max", self.bs_max)?,
-                positive_bound("--bu-max", self.bu_max)?,
+                positive_bound(
+                    "--bs-max",
+                    self.bs_max.unwrap_or(SKYHOOK_PARAMETERS[0].upper),
+                )?,
+                positive_bound(
+                    "--bu-max",
+                    self.bu_max.unwrap_or(SKYHOOK_PARAMETERS[1].upper),
+                )?,
             ],
         )
         .map_err(|e| usage(&e))
+    }
+
+    /// The search box of `law`: the gain box for the skyhook, the law's own box otherwise
+    /// (where `--bs-max` and `--bu-max` do not apply).
+    pub fn bounds_for(&self, law: &LawInfo) -> Result<Bounds, CliError> {
+        if std::ptr::eq(law, &SKYHOOK) {
+            return self.bounds();
+        }
+        for (flag, v) in [("--bs-max", self.bs_max), ("--bu-max", self.bu_max)] {
+            if v.is_some() {
+                return Err(CliError::Usage(format!(
+                    "invalid {flag}: applies to the skyhook's gains; the {} law is tuned over its own box",
+                    law.name
+                )));
+            }
+        }
+        qvm_core::paper::law_box(law).map_err(|e| usage(&e))
     }
 }
 
@@ -547,6 +725,17 @@ pub fn positive_bound(flag: &str, v: f64) -> Result<f64, CliError> {
 }
 
 /// `A,B`: two numbers.
+/// `X1,X2,...`: one or more comma-separated numbers.
+pub fn parse_numbers(s: &str) -> Result<Vec<f64>, String> {
+    s.split(',')
+        .map(|p| {
+            p.trim()
+                .parse::<f64>()
+                .map_err(|_| format!("'{p}' is not a number"))
+        })
+        .collect()
+}
+
 pub fn parse_pair(s: &str) -> Result<[f64; 2], String> {
     let parts: Vec<&str> = s.split(',').collect();
     if parts.len() != 2 {

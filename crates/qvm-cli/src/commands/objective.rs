@@ -1,6 +1,6 @@
 //! `qvm-cli objective`: one evaluation of the paper's objective (Eq. 24).
 
-use crate::args::{usage, GainArgs, SolverArgs, SystemArg, VehicleArgs};
+use crate::args::{usage, LawArgs, SolverArgs, SystemArg, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
@@ -12,7 +12,7 @@ pub struct ObjectiveArgs {
     #[arg(long, value_enum)]
     system: SystemArg,
     #[command(flatten)]
-    gains: GainArgs,
+    law: LawArgs,
     /// Weight α of the wheel acceleration.
     #[arg(long, default_value_t = SimulationConfig::DEFAULT_ALPHA, allow_negative_numbers = true)]
     alpha: f64,
@@ -24,10 +24,13 @@ pub struct ObjectiveArgs {
 
 pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
     let system: SystemKind = a.system.into();
+    let choice = a.law.choice_for(system)?;
     let config = SimulationConfig {
         system,
         vehicle: a.vehicle.vehicle()?,
-        gains: a.gains.gains_for(system)?,
+        gains: choice.gains,
+        law: choice.law,
+        damper: choice.damper,
         solver: a.solver.options(),
         alpha: a.alpha,
         ..Default::default()
@@ -39,13 +42,26 @@ pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
         ));
     }
     let mut out = CsvOut::stdout();
-    out.header(&["system", "bs", "bu", "alpha", "f"])?;
-    out.row(&[
-        system.name().to_string(),
-        fmt_f64(config.gains.bs),
-        fmt_f64(config.gains.bu),
-        fmt_f64(config.alpha),
-        fmt_f64(summary.objective),
-    ])?;
+    if config.law.is_skyhook() {
+        out.header(&["system", "bs", "bu", "alpha", "f"])?;
+        out.row(&[
+            system.name().to_string(),
+            fmt_f64(config.gains.bs),
+            fmt_f64(config.gains.bu),
+            fmt_f64(config.alpha),
+            fmt_f64(summary.objective),
+        ])?;
+        return out.finish();
+    }
+    // Another law: its name and parameters instead of the skyhook's gains.
+    let params = config.law.info.parameters;
+    let mut header = vec!["system", "law"];
+    header.extend(params.iter().map(|p| p.name));
+    header.extend(["alpha", "f"]);
+    out.header(&header)?;
+    let mut row = vec![system.name().to_string(), config.law.info.name.to_string()];
+    row.extend(config.law.values.iter().map(|v| fmt_f64(*v)));
+    row.extend([fmt_f64(config.alpha), fmt_f64(summary.objective)]);
+    out.row(&row)?;
     out.finish()
 }

@@ -1,13 +1,15 @@
 //! `qvm-cli optimize`: Hooke-Jeeves on the skyhook gains from Table 2's starts (or given ones).
 
 use crate::args::{
-    parse_pair, usage, ControlledArg, GainBoxArgs, RoadArg, RoadArgs, SolverArgs, VehicleArgs,
+    law_for, parse_numbers, usage, ControlledArg, DamperArgs, GainBoxArgs, RoadArg, RoadArgs,
+    SolverArgs, VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
+use qvm_core::model::laws::LawSpec;
 use qvm_core::optimize::{HookeJeevesOptions, Iteration};
-use qvm_core::paper::{optimize_gains, table2_starts_in, ObjectiveKind};
+use qvm_core::paper::{law_starts, tune_law, ObjectiveKind};
 use qvm_core::road::Iso8608;
 use qvm_core::SimulationConfig;
 
@@ -16,9 +18,15 @@ pub struct OptimizeArgs {
     /// The controlled system.
     #[arg(long, value_enum, default_value_t = ControlledArg::Active)]
     system: ControlledArg,
-    /// A start point BS,BU (repeatable); the three Table 2 starts by default.
-    #[arg(long, value_name = "BS,BU", value_parser = parse_pair, allow_hyphen_values = true)]
-    start: Vec<[f64; 2]>,
+    /// A start point BS,BU, or one value per parameter of --law (repeatable); the three Table 2
+    /// starts (the box's lower corner, centre and upper corner) by default.
+    #[arg(long, value_name = "BS,BU", value_parser = parse_numbers, allow_hyphen_values = true)]
+    start: Vec<Vec<f64>>,
+    /// The law to tune (its parameters over its box): skyhook (the paper's gains) by default.
+    #[arg(long)]
+    law: Option<String>,
+    #[command(flatten)]
+    damper: DamperArgs,
     #[command(flatten)]
     gain_box: GainBoxArgs,
     /// Stop when the improvement between successive base points is below this.
@@ -65,21 +73,39 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
         None => (RoadArg::DoubleBump, Iso8608::default_road()),
     };
     let road = a.road.road(default_road, iso_base)?;
+    let system = a.system.into();
+    let info = law_for(a.law.as_deref(), system)?;
+    let law = LawSpec::with_defaults(info);
+    law.check_system(system).map_err(|e| usage(&e))?;
     let config = SimulationConfig {
-        system: a.system.into(),
+        system,
         vehicle: a.vehicle.vehicle()?,
         solver: a.solver.options(),
         alpha: a.gain_box.alpha,
         t_end: SimulationConfig::end_time(&road, a.t_end),
         road,
+        damper: a.damper.range_for(info, system)?,
+        law,
         ..Default::default()
     }
     .validated()
     .map_err(|e| usage(&e))?;
-    let bounds = a.gain_box.bounds()?;
+    let bounds = a.gain_box.bounds_for(info)?;
+    let names: Vec<&str> = info.parameters.iter().map(|p| p.name).collect();
     let starts = if a.start.is_empty() {
-        table2_starts_in(&bounds)
+        law_starts(&bounds)
     } else {
+        for s in &a.start {
+            if s.len() != names.len() {
+                return Err(CliError::Usage(format!(
+                    "invalid --start: the {} law takes {} values ({}), got {}",
+                    info.name,
+                    names.len(),
+                    names.join(","),
+                    s.len()
+                )));
+            }
+        }
         a.start.clone()
     };
     let opts = HookeJeevesOptions {
@@ -91,64 +117,68 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
     let bar = crate::progress::bar(starts.len() as u64, "starts");
     let mut observer = |i: usize, it: &Iteration| {
         bar.set_position(i as u64);
+        let at: Vec<String> = names
+            .iter()
+            .zip(&it.x)
+            .map(|(n, v)| format!("{n}={v:.4}"))
+            .collect();
         bar.set_message(format!(
-            "iteration {} bs={:.1} bu={:.1} f={:.6}",
-            it.iteration, it.x[0], it.x[1], it.f
+            "iteration {} {} f={:.6}",
+            it.iteration,
+            at.join(" "),
+            it.f
         ));
     };
-    let rows = optimize_gains(&config, kind, &starts, &bounds, &opts, Some(&mut observer))
-        .map_err(|e| match usage(&e) {
-            // The box comes from --bs-max and --bu-max: name them too.
-            CliError::Usage(m) if e.field() == "start" => {
-                CliError::Usage(format!("{m} (the box of --bs-max and --bu-max)"))
+    let rows =
+        tune_law(&config, kind, &starts, &bounds, &opts, Some(&mut observer)).map_err(|e| {
+            match usage(&e) {
+                // The box comes from --bs-max and --bu-max: name them too.
+                CliError::Usage(m) if e.field() == "start" && config.law.is_skyhook() => {
+                    CliError::Usage(format!("{m} (the box of --bs-max and --bu-max)"))
+                }
+                other => other,
             }
-            other => other,
         })?;
     bar.finish_and_clear();
     let mut out = CsvOut::stdout();
+    let numbers = |v: &[f64]| v.iter().map(|x| fmt_f64(*x)).collect::<Vec<_>>();
     if a.history {
-        out.header(&["start", "iteration", "bs", "bu", "f"])?;
+        let mut header = vec!["start", "iteration"];
+        header.extend(&names);
+        header.push("f");
+        out.header(&header)?;
         for (i, row) in rows.iter().enumerate() {
             for it in &row.result.history {
-                out.row(&[
-                    (i + 1).to_string(),
-                    it.iteration.to_string(),
-                    fmt_f64(it.x[0]),
-                    fmt_f64(it.x[1]),
-                    fmt_f64(it.f),
-                ])?;
+                let mut cells = vec![(i + 1).to_string(), it.iteration.to_string()];
+                cells.extend(numbers(&it.x));
+                cells.push(fmt_f64(it.f));
+                out.row(&cells)?;
             }
         }
     } else {
-        out.header(&[
-            "start_bs",
-            "start_bu",
-            "bs",
-            "bu",
-            "f",
-            "iterations",
-            "evaluations",
-            "stop_reason",
-        ])?;
+        let starts: Vec<String> = names.iter().map(|n| format!("start_{n}")).collect();
+        let mut header: Vec<&str> = starts.iter().map(String::as_str).collect();
+        header.extend(&names);
+        header.extend(["f", "iterations", "evaluations", "stop_reason"]);
+        out.header(&header)?;
         for row in &rows {
             let r = &row.result;
-            out.row(&[
-                fmt_f64(row.start[0]),
-                fmt_f64(row.start[1]),
-                fmt_f64(r.x[0]),
-                fmt_f64(r.x[1]),
+            let mut cells = numbers(&row.start);
+            cells.extend(numbers(&r.x));
+            cells.extend([
                 fmt_f64(r.f),
                 r.iterations.to_string(),
                 r.evaluations.to_string(),
                 r.stop.name().to_string(),
-            ])?;
+            ]);
+            out.row(&cells)?;
         }
     }
     out.finish()?;
     let failed: Vec<String> = rows
         .iter()
         .filter(|r| !r.result.f.is_finite())
-        .map(|r| format!("{},{}", r.start[0], r.start[1]))
+        .map(|r| numbers(&r.start).join(","))
         .collect();
     if failed.is_empty() {
         Ok(())

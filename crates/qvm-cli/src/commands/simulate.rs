@@ -1,7 +1,7 @@
 //! `qvm-cli simulate`: the time series of one system on a road, streamed as CSV.
 
 use crate::args::{
-    parse_pair, usage, GainArgs, RoadArg, RoadArgs, SolverArgs, SystemArg, VehicleArgs,
+    parse_pair, usage, LawArgs, RoadArg, RoadArgs, SolverArgs, SystemArg, VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
 use crate::progress::TimeProgress;
@@ -16,7 +16,7 @@ pub struct SimulateArgs {
     #[arg(long, value_enum, default_value_t = SystemArg::Passive)]
     system: SystemArg,
     #[command(flatten)]
-    gains: GainArgs,
+    law: LawArgs,
     #[command(flatten)]
     road: RoadArgs,
     /// End time, s (default 4, or the time to drive a profile road).
@@ -61,10 +61,13 @@ enum TireArg {
 
 pub fn run(a: SimulateArgs) -> Result<(), CliError> {
     let road = a.road.road(RoadArg::DoubleBump, Iso8608::default_road())?;
+    let choice = a.law.choice_for(a.system.into())?;
     let config = SimulationConfig {
         system: a.system.into(),
         vehicle: a.vehicle.vehicle()?,
-        gains: a.gains.gains_for(a.system.into())?,
+        gains: choice.gains,
+        law: choice.law,
+        damper: choice.damper,
         t_end: SimulationConfig::end_time(&road, a.t_end),
         road,
         dt_out: a.dt_out,

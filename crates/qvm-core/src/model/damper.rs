@@ -5,16 +5,17 @@ use crate::error::{require_non_negative, QvmError, Result};
 
 /// The damping range of a variable damper, N s/m.
 ///
-/// The default is derived from Table 1's passive damper (`c_sh1 = 3482 N s/m`): a 20:1 range
-/// from a tenth to twice its linear coefficient, typical of a magnetorheological damper.
+/// The default is derived from Table 1's passive damper (`c_sh1 = 3482 N s/m`): from half to
+/// twice its linear coefficient, a 4:1 range around the passive damper (a softer low state
+/// lets the wheel hop, which the paper's objective weighs five times; docs/laws.md).
 ///
 /// ```
 /// use qvm_core::model::DamperRange;
 /// let r = DamperRange::default();
-/// assert_eq!((r.c_min, r.c_max), (348.2, 6964.0));
+/// assert_eq!((r.c_min, r.c_max), (1741.0, 6964.0));
 /// assert_eq!(r.clip(-500.0, 0.1), -500.0); // producible as it is
 /// assert_eq!(r.clip(-1000.0, 0.1), -6964.0 * 0.1); // at most c_max v
-/// assert!((r.clip(100.0, 0.1) + 34.82).abs() < 1e-12); // it cannot push: c_min v
+/// assert_eq!(r.clip(100.0, 0.1), -1741.0 * 0.1); // it cannot push: c_min v
 /// assert_eq!(r.clip(100.0, 0.0), 0.0);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -26,8 +27,8 @@ pub struct DamperRange {
 }
 
 impl DamperRange {
-    /// The default least damping, N s/m (`c_sh1 / 10`).
-    pub const DEFAULT_C_MIN: f64 = 348.2;
+    /// The default least damping, N s/m (`c_sh1 / 2`).
+    pub const DEFAULT_C_MIN: f64 = 1741.0;
     /// The default most damping, N s/m (`2 c_sh1`).
     pub const DEFAULT_C_MAX: f64 = 6964.0;
 

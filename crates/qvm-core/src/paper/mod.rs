@@ -8,8 +8,8 @@ mod tuning;
 pub mod verification;
 
 pub use objective::{gain_objective, gain_objective_kind, weighted_objective, ObjectiveKind};
-pub use tuning::{law_box, law_starts, tune_law, TuneRow};
 pub use table2::{
     gain_box, optimize_gains, table2, table2_starts_in, StartObserver, Table2Row, LANDSCAPE_GRID,
     TABLE2_STARTS,
 };
+pub use tuning::{law_box, law_starts, tune_law, TuneRow};

@@ -96,10 +96,8 @@ pub fn gain_objective_kind(
 /// assert!(f(&[841.0, 2512.0]) < f(&[0.0, 0.0]));
 /// ```
 pub fn gain_objective(config: &SimulationConfig) -> impl Fn(&[f64]) -> f64 + '_ {
-    move |x: &[f64]| {
-        match objective(&config.with_law_values(x)) {
-            Ok(s) if s.status.is_success() => s.objective,
-            _ => f64::NAN,
-        }
+    move |x: &[f64]| match objective(&config.with_law_values(x)) {
+        Ok(s) if s.status.is_success() => s.objective,
+        _ => f64::NAN,
     }
 }

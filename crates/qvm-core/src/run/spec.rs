@@ -111,7 +111,7 @@ impl SimulationConfig {
                 "dt_out",
                 self.dt_out,
                 &format!(
-                    "must not exceed t_end = {} s",
+                    "must not exceed t_end = {} s (a smaller dt_out, or a longer t_end)",
                     crate::error::readable(self.t_end)
                 ),
             ));

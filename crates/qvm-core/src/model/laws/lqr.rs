@@ -34,7 +34,7 @@ const PARAMETERS: [LawParameter; 3] = [
         default: 0.0,
     },
     LawParameter {
-        name: "r",
+        name: "r_force",
         unit: "(m/s^2)^2/N^2",
         lower: 0.0,
         upper: 1e-2,
