@@ -51,7 +51,8 @@ QUICK = {"t_end": 0.05, "max_steps": 20_000}
 
 SIMULATE_KEYWORDS = ["bs", "bu", "t_end", "dt_out", "rtol", "atol", "alpha", "lag", "force_limit",
                      "sample_rate", "max_step", "first_step", "max_steps", "y0", "road", "vehicle",
-                     "tire_contact", "controller", "low_damping", "breakpoints"]
+                     "tire_contact", "controller", "low_damping", "breakpoints", "law", "c_min", "c_max",
+                     *qvm_rs.LAW_PARAMETERS]
 
 
 @SETTINGS
@@ -63,6 +64,22 @@ def test_simulate_applies_or_refuses_any_keyword(name, value, system):
     try:
         r = qvm_rs.simulate(system, **kwargs)
     except Exception as err:  # noqa: BLE001 - the property is about which exceptions
+        _check_raised(err, name)
+        return
+    _finite_run(r)
+
+
+LAW_PARAMETER_PAIRS = [(law["name"], p["name"], system) for law in qvm_rs.laws() for p in law["parameters"]
+                       for system in law["systems"] if system != "active-printed-sign"]
+
+
+@SETTINGS
+@given(pair=st.sampled_from(LAW_PARAMETER_PAIRS), value=ANY)
+def test_every_law_parameter_is_applied_or_refused(pair, value):
+    law, name, system = pair
+    try:
+        r = qvm_rs.simulate(system, law=law, **{name: value}, **QUICK)
+    except Exception as err:  # noqa: BLE001
         _check_raised(err, name)
         return
     _finite_run(r)

@@ -42,9 +42,13 @@ COMPARISON_DT_OUT: float = _core.COMPARISON_DT_OUT
 
 
 #: The simulation options :func:`simulate` takes besides ``system``: the core's own keywords.
-_OPTIONS = frozenset(p for p in inspect.signature(_core.config).parameters if p != "system")
+#: The law parameters taken as keywords (``blend=0.5``), each passed to the core by name.
+LAW_PARAMETERS: Tuple[str, ...] = tuple(n for n in _core.LAW_PARAMETERS if n not in ("bs", "bu"))
+_OPTIONS = frozenset(p for p in inspect.signature(_core.config).parameters
+                     if p not in ("system", "params")) | frozenset(LAW_PARAMETERS)
 _FLOATS = frozenset(("dt_out", "rtol", "atol", "alpha", "lag"))
-_OPTIONAL_FLOATS = frozenset(("bs", "bu", "t_end", "max_step", "first_step", "force_limit", "sample_rate"))
+_OPTIONAL_FLOATS = frozenset(("bs", "bu", "t_end", "max_step", "first_step", "force_limit", "sample_rate",
+                              "c_min", "c_max"))
 
 
 def _number(name: str, value: Any) -> float:
@@ -97,8 +101,12 @@ def _config(system: str = "passive", **kwargs: Any) -> "_core.Config":
     if unknown:
         raise ValueError(f"unknown option(s) {sorted(unknown)}; the options are {sorted(_OPTIONS)}")
     kw: Dict[str, Any] = {}
+    params: List[Tuple[str, float]] = []
     for name, value in kwargs.items():
-        if name in _FLOATS:
+        if name in LAW_PARAMETERS:
+            if value is not None:
+                params.append((name, _number(name, value)))
+        elif name in _FLOATS:
             kw[name] = _number(name, value)
         elif value is None:
             continue
@@ -108,7 +116,7 @@ def _config(system: str = "passive", **kwargs: Any) -> "_core.Config":
             kw[name] = _instance(name, value, Road, "a qvm_rs road (DoubleBump, Sine, ...)")
         elif name == "vehicle":
             kw[name] = _instance(name, value, Vehicle, "a qvm_rs.Vehicle")
-        elif name in ("tire_contact", "controller"):
+        elif name in ("tire_contact", "controller", "law"):
             kw[name] = _instance(name, value, str, "a name")
         elif name == "breakpoints":
             kw[name] = _instance(name, value, bool, "True or False")
@@ -120,6 +128,8 @@ def _config(system: str = "passive", **kwargs: Any) -> "_core.Config":
             kw[name] = tuple(_numbers(name, value, 2, "(c1, c2)"))
         else:
             kw[name] = value
+    if params:
+        kw["params"] = params
     return _core.config(system, **kw)
 
 
@@ -132,6 +142,11 @@ def simulate(system: str = "passive", **kwargs: Any) -> SimulationResult:
         ``"passive-linear"``, ``"passive"`` (non-linear), ``"active"`` or ``"semi-active"``.
     bs, bu : float
         Skyhook gains (N s/m) of Eq. 16; default the paper's best 841, 2512.
+    law : str, optional
+        The control law of an active or semi-active system (:func:`laws` lists them); default
+        the paper's skyhook. Its parameters are keywords named after them (``blend=0.5``).
+    c_min, c_max : float, optional
+        The variable damper's range (N s/m) for the semi-active laws but the paper's.
     road : Road, optional
         Default :class:`DoubleBump` (the paper's road).
     vehicle : Vehicle, optional
@@ -189,6 +204,19 @@ def simulate(system: str = "passive", **kwargs: Any) -> SimulationResult:
     """
     cfg = _config(system, **kwargs)
     return SimulationResult._from_core(_core.run(cfg), system)
+
+
+def laws() -> List[Dict[str, Any]]:
+    """The control laws: ``name``, ``summary`` (with its source), ``systems``,
+    ``semi_active_device`` and ``parameters`` (``name``, ``unit``, ``lower``, ``upper``,
+    ``default``).
+
+    Examples
+    --------
+    >>> [l["name"] for l in laws()][:4]
+    ['skyhook', 'groundhook', 'hybrid', 'lqr']
+    """
+    return _core.laws()
 
 
 def simulate_many(params: Iterable[Dict[str, Any]], *, threads: Optional[int] = None) -> List[SimulationResult]:
@@ -264,19 +292,21 @@ def objective_grid(
     return f
 
 
-def _bounds(bounds: Sequence[Sequence[float]]) -> Tuple[List[float], List[float]]:
+def _bounds(bounds: Sequence[Sequence[float]], names: Sequence[str] = ("bs", "bu")) -> Tuple[List[float], List[float]]:
     b = np.asarray(bounds, dtype=float)
-    if b.shape != (2, 2):
-        raise ValueError(f"bounds must be ((bs_min, bs_max), (bu_min, bu_max)), got shape {b.shape}")
+    if b.shape != (len(names), 2):
+        pairs = ", ".join(f"({n}_min, {n}_max)" for n in names)
+        raise ValueError(f"bounds must be ({pairs}), got shape {b.shape}")
     return b[:, 0].tolist(), b[:, 1].tolist()
 
 
 def optimize(
     system: str = "active",
     *,
+    law: Optional[str] = None,
     alpha: float = _ALPHA,
-    start: Sequence[float] = TABLE2_STARTS[1],
-    bounds: Sequence[Sequence[float]] = _GAIN_BOX,
+    start: Optional[Sequence[float]] = None,
+    bounds: Optional[Sequence[Sequence[float]]] = None,
     f_tol: float = _HJ["f_tol"],
     step_tol: float = _HJ["step_tol"],
     shrink: float = _HJ["shrink"],
@@ -286,7 +316,11 @@ def optimize(
     objective: str = "bump",
     **kwargs: Any,
 ) -> OptimizeResult:
-    """Hooke-Jeeves search of the skyhook gains ``(bs, bu)`` within ``bounds``.
+    """Hooke-Jeeves search of the skyhook gains ``(bs, bu)`` within ``bounds``, or of the
+    parameters of another ``law`` (in the order :func:`laws` lists them).
+
+    ``bounds`` is one ``(lower, upper)`` pair per parameter, by default the law's box (Eq. 25's
+    for the skyhook); ``start`` defaults to the box's centre (Table 2's (2500, 1400)).
 
     Stops when the improvement between successive base points is below ``f_tol`` (the paper's
     1e-9), when every step is below ``step_tol`` of its range, or at a cap (then
@@ -308,15 +342,24 @@ def optimize(
     >>> r.success, [round(v) for v in r.x]
     (True, [1256, 2800])
     """
-    s = np.asarray(start, dtype=float)
-    if s.shape != (2,):
-        raise ValueError(f"start must be (bs, bu), got shape {s.shape}")
-    lower, upper = _bounds(bounds)
+    name = _core.DEFAULT_LAW if law is None else _instance("law", law, str, "a law name such as 'add'")
+    info = next((l for l in laws() if l["name"] == name.replace("_", "-")), None)
+    if info is None:
+        # The core's message names the laws.
+        _config(system, law=name)
+    names = [p["name"] for p in info["parameters"]]
+    if bounds is None:
+        lower, upper = (list(v) for v in _core.law_box(name))
+    else:
+        lower, upper = _bounds(bounds, names)
+    s = np.asarray([0.5 * (a + b) for a, b in zip(lower, upper)] if start is None else start, dtype=float)
+    if s.shape != (len(names),):
+        raise ValueError(f"start must be ({', '.join(names)}), got shape {s.shape}")
     if kwargs.get("road") is None:
         road = _core.objective_road(objective)
         if road is not None:
             kwargs["road"] = road
-    cfg = _config(system, alpha=alpha, **kwargs)
+    cfg = _config(system, alpha=alpha, **({} if law is None else {"law": law}), **kwargs)
     d = _core.optimize(
         cfg,
         s.tolist(),
@@ -330,7 +373,7 @@ def optimize(
         max_evaluations=int(max_evaluations),
         objective=objective,
     )
-    return OptimizeResult(start=(float(s[0]), float(s[1])), **d)
+    return OptimizeResult(start=tuple(float(v) for v in s), **d)
 
 
 def paper_table2(system: str = "active", *, alpha: float = _ALPHA, **kwargs: Any) -> List[OptimizeResult]:
@@ -370,14 +413,18 @@ def verify(rtols: Sequence[float] = tuple(_core.VERIFICATION_RTOLS), *, vehicle:
 
 
 def linearisation(system: str, *, bs: Optional[float] = None, bu: Optional[float] = None,
-                  vehicle: Optional[Vehicle] = None):
+                  vehicle: Optional[Vehicle] = None, **law: Any):
     """``(A, b)`` of ``x' = A x + b z_r`` for a linear system (Eq. 21 for ``passive-linear``).
 
     For ``passive`` and ``active`` this is the linearisation about equilibrium (linear terms of
-    the spring and tire; the damper's linear part).
+    the spring and tire; the damper's linear part); ``law=`` and its parameters choose a linear
+    law of the active system (``"lqr"``, ``"hybrid"``, ``"groundhook"``).
     """
-    gains = {k: _number(k, v) for k, v in (("bs", bs), ("bu", bu)) if v is not None}
-    return _core.linearisation(system, vehicle=vehicle, **gains)
+    unknown = law.keys() - {"law", "alpha", *LAW_PARAMETERS}
+    if unknown:
+        raise ValueError(f"unknown option(s) {sorted(unknown)}; the options are bs, bu, vehicle, law, alpha "
+                         f"and the law parameters {', '.join(LAW_PARAMETERS)}")
+    return _core.linearisation(_config(system, bs=bs, bu=bu, vehicle=vehicle, **law))
 
 
 def comfort(result: SimulationResult, weighting: str = _core.DEFAULT_WEIGHTING) -> Dict[str, Any]:

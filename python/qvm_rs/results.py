@@ -153,9 +153,9 @@ class SimulationResult:
 
 @dataclass(frozen=True)
 class OptimizeResult:
-    """A Hooke-Jeeves search, scipy-style: ``x`` (bs, bu), ``fun``, ``nit``, ``nfev``,
-    ``success``, ``message``, plus ``start``, ``stop_reason`` and ``history`` (an array of
-    shape ``(nit + 1, 3)`` with rows ``[bs, bu, f]`` of the base points)."""
+    """A Hooke-Jeeves search, scipy-style: ``x`` (bs, bu, or the law's parameters), ``fun``,
+    ``nit``, ``nfev``, ``success``, ``message``, plus ``start``, ``stop_reason`` and ``history``
+    (an array of shape ``(nit + 1, len(x) + 1)`` with rows ``[*x, f]`` of the base points)."""
 
     x: np.ndarray
     fun: float
@@ -165,7 +165,7 @@ class OptimizeResult:
     message: str
     stop_reason: str
     history: np.ndarray = field(repr=False)
-    start: Tuple[float, float]
+    start: Tuple[float, ...]
     non_finite_evaluations: int = 0
 
     @property

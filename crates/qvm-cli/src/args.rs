@@ -2,7 +2,7 @@
 
 use crate::CliError;
 use clap::{Args, ValueEnum};
-use qvm_core::model::laws::{law_named, LawInfo, LawSpec, LAWS, SKYHOOK};
+use qvm_core::model::laws::{choose, damper_range, LawChoice, LawInfo, LAWS, SKYHOOK};
 use qvm_core::model::{DamperRange, SKYHOOK_PARAMETERS};
 use qvm_core::optimize::Bounds;
 use qvm_core::road::{DistanceProfile, Iso8608, RoadClass};
@@ -584,51 +584,16 @@ impl DamperArgs {
     /// The range for `law` on `system`; a range given to a run without a variable damper is
     /// refused.
     pub fn range_for(&self, law: &LawInfo, system: SystemKind) -> Result<DamperRange, CliError> {
-        let variable = system == SystemKind::SemiActive && !law.paper_device;
-        for (flag, v) in [("--c-min", self.c_min), ("--c-max", self.c_max)] {
-            if v.is_some() && !variable {
-                return Err(CliError::Usage(format!(
-                    "invalid {flag}: applies to the semi-active laws that run on a variable damper (every law but skyhook); this run has {} on {system}",
-                    law.name
-                )));
-            }
-        }
-        let default = DamperRange::default();
-        DamperRange {
-            c_min: self.c_min.unwrap_or(default.c_min),
-            c_max: self.c_max.unwrap_or(default.c_max),
-        }
-        .validated()
-        .map_err(|e| usage(&e))
+        damper_range(law, system, self.c_min, self.c_max).map_err(|e| usage(&e))
     }
 }
 
 /// The law named by `--law` (the skyhook without it); a law named for a system without a
 /// controller is refused.
 pub fn law_for(name: Option<&str>, system: SystemKind) -> Result<&'static LawInfo, CliError> {
-    match name {
-        Some(name) => {
-            let info =
-                law_named(name).map_err(|e| CliError::Usage(format!("invalid --law: {e}")))?;
-            if !system.uses_gains() {
-                return Err(CliError::Usage(format!(
-                    "invalid --law: applies to the active and semi-active systems; {system} has no controller"
-                )));
-            }
-            Ok(info)
-        }
-        None => Ok(&SKYHOOK),
-    }
-}
-
-/// What [`LawArgs`] sets in a run.
-pub struct LawChoice {
-    /// The law with its parameters.
-    pub law: LawSpec,
-    /// The skyhook's gains.
-    pub gains: Gains,
-    /// The variable damper's range.
-    pub damper: DamperRange,
+    choose(system, name, &[], None, None)
+        .map(|c| c.law.info)
+        .map_err(|e| usage(&e))
 }
 
 impl LawArgs {
@@ -650,15 +615,19 @@ impl LawArgs {
     /// The law of `system` with the parameters given; a law, parameter or damper range that
     /// does not apply to the run is refused, naming why.
     pub fn choice_for(&self, system: SystemKind) -> Result<LawChoice, CliError> {
-        let info = law_for(self.law.as_deref(), system)?;
         let given: Vec<(&str, f64)> = self
             .given()
             .iter()
             .filter_map(|(n, v)| v.map(|v| (*n, v)))
             .collect();
-        let (law, gains) = LawSpec::given(info, system, &given).map_err(|e| usage(&e))?;
-        let damper = self.damper.range_for(info, system)?;
-        Ok(LawChoice { law, gains, damper })
+        choose(
+            system,
+            self.law.as_deref(),
+            &given,
+            self.damper.c_min,
+            self.damper.c_max,
+        )
+        .map_err(|e| usage(&e))
     }
 }
 

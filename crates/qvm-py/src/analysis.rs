@@ -1,5 +1,6 @@
 //! ISO 2631-1 weightings, the linearisation and the frequency response.
 
+use crate::config::PyConfig;
 use crate::errors::value_error;
 use crate::vehicle::PyVehicle;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods};
@@ -37,23 +38,19 @@ pub fn weight<'py>(
     Ok(w.filter(&signal, fs).map_err(value_error)?.into_pyarray(py))
 }
 
-/// The linearisation (A, b) of a linear system (passive-linear, passive with its linear terms,
-/// active): x' = A x + b z_r.
+/// The linearisation (A, b) of a configuration with a linear device and law (passive-linear,
+/// passive with its linear terms, active with a linear law): x' = A x + b z_r.
 #[pyfunction]
-#[pyo3(signature = (system, *, bs=None, bu=None, vehicle=None))]
 pub fn linearisation<'py>(
     py: Python<'py>,
-    system: &str,
-    bs: Option<f64>,
-    bu: Option<f64>,
-    vehicle: Option<PyRef<'_, PyVehicle>>,
+    config: PyRef<'_, PyConfig>,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<f64>>)> {
-    let kind: SystemKind = system.parse().map_err(value_error)?;
-    let gains = Gains::given_for(kind, bs, bu).map_err(value_error)?;
-    let v = vehicle.map_or_else(Vehicle::paper, |v| v.inner);
-    let car = qvm_core::model::QuarterCar::new(kind, v, gains, &qvm_core::road::Flat);
-    let (a, b) = car.linearisation().ok_or_else(|| {
-        PyTypeError::new_err(format!("system '{kind}' switches and has no linearisation"))
+    let cfg = &config.inner;
+    let (a, b) = cfg.linearisation().ok_or_else(|| {
+        PyTypeError::new_err(format!(
+            "system '{}' with the {} law switches and has no linearisation",
+            cfg.system, cfg.law.info.name
+        ))
     })?;
     let rows: Vec<f64> = (0..4)
         .flat_map(|i| (0..4).map(move |j| (i, j)))

@@ -5,10 +5,9 @@ use crate::roads::PyRoad;
 use crate::vehicle::PyVehicle;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use qvm_core::model::laws::choose;
 use qvm_core::road::RoadInput;
-use qvm_core::{
-    Actuator, Gains, SimulationConfig, SolverOptions, StepController, SystemKind, Vehicle,
-};
+use qvm_core::{Actuator, SimulationConfig, SolverOptions, StepController, SystemKind, Vehicle};
 
 /// A validated run configuration (see `qvm_rs.simulate` for the arguments).
 #[pyclass(name = "Config", module = "qvm_rs", frozen)]
@@ -42,7 +41,8 @@ fn controller(name: &str) -> PyResult<StepController> {
     atol=SolverOptions::default().atol, max_step=None, first_step=None,
     max_steps=SolverOptions::default().max_steps, breakpoints=SolverOptions::default().use_breakpoints,
     y0=None, alpha=SimulationConfig::DEFAULT_ALPHA, controller="integral", tire_contact="bilateral",
-    force_limit=None, sample_rate=None, low_damping=None, lag=Actuator::default().lag))]
+    force_limit=None, sample_rate=None, low_damping=None, lag=Actuator::default().lag,
+    law=None, params=None, c_min=None, c_max=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn config(
     system: &str,
@@ -66,6 +66,10 @@ pub fn config(
     sample_rate: Option<f64>,
     low_damping: Option<(f64, f64)>,
     lag: f64,
+    law: Option<&str>,
+    params: Option<Vec<(String, f64)>>,
+    c_min: Option<f64>,
+    c_max: Option<f64>,
 ) -> PyResult<PyConfig> {
     let tire_contact: qvm_core::TireContact = tire_contact.parse().map_err(value_error)?;
     let system: SystemKind = system.parse().map_err(value_error)?;
@@ -91,10 +95,19 @@ pub fn config(
         solver = solver.first_step(h);
     }
     let road = road.map_or_else(RoadInput::double_bump, |r| r.inner.clone());
+    let mut given: Vec<(&str, f64)> = [("bs", bs), ("bu", bu)]
+        .into_iter()
+        .filter_map(|(n, v)| v.map(|v| (n, v)))
+        .collect();
+    let params = params.unwrap_or_default();
+    given.extend(params.iter().map(|(n, v)| (n.as_str(), *v)));
+    let choice = choose(system, law, &given, c_min, c_max).map_err(value_error)?;
     let inner = SimulationConfig {
         system,
         vehicle: vehicle.map_or_else(Vehicle::paper, |v| v.inner),
-        gains: Gains::given_for(system, bs, bu).map_err(value_error)?,
+        gains: choice.gains,
+        law: choice.law,
+        damper: choice.damper,
         t_end: SimulationConfig::end_time(&road, t_end),
         road,
         dt_out,
@@ -108,7 +121,6 @@ pub fn config(
             low_damping,
             lag,
         },
-        ..SimulationConfig::default()
     }
     .validated()
     .map_err(value_error)?;

@@ -8,6 +8,7 @@ mod analysis;
 mod config;
 mod convert;
 mod errors;
+mod laws;
 mod optimize;
 mod paper;
 mod roads;
@@ -36,6 +37,17 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<config::PyConfig>()?;
     m.add_class::<run::PyModeRecord>()?;
     m.add_function(wrap_pyfunction!(config::config, m)?)?;
+    m.add_function(wrap_pyfunction!(laws::laws, m)?)?;
+    m.add_function(wrap_pyfunction!(laws::law_box, m)?)?;
+    m.add("LAW_PARAMETERS", laws::names())?;
+    m.add("DEFAULT_LAW", qvm_core::model::laws::SKYHOOK.name)?;
+    m.add(
+        "DEFAULT_DAMPER_RANGE",
+        (
+            qvm_core::model::DamperRange::DEFAULT_C_MIN,
+            qvm_core::model::DamperRange::DEFAULT_C_MAX,
+        ),
+    )?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
     m.add_function(wrap_pyfunction!(run::run_many, m)?)?;
     m.add_function(wrap_pyfunction!(run::objective_of, m)?)?;

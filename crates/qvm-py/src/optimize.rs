@@ -7,10 +7,10 @@ use numpy::{IntoPyArray, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use qvm_core::optimize::{Bounds, HookeJeevesOptions};
-use qvm_core::paper::{optimize_gains, ObjectiveKind};
+use qvm_core::paper::{tune_law, ObjectiveKind};
 
-/// Hooke-Jeeves over (bs, bu) for the configuration's system from `start` within
-/// `[lower, upper]`, through the core's gain optimisation (the CLI's path); returns a dict.
+/// Hooke-Jeeves over the configuration's law parameters ((bs, bu) for the skyhook) from
+/// `start` within `[lower, upper]`, through the core's tuning (the CLI's path); returns a dict.
 #[pyfunction]
 #[pyo3(signature = (config, start, lower, upper, *, f_tol=HookeJeevesOptions::default().f_tol,
     step_tol=HookeJeevesOptions::default().step_tol, shrink=HookeJeevesOptions::default().shrink,
@@ -20,7 +20,7 @@ use qvm_core::paper::{optimize_gains, ObjectiveKind};
 pub fn optimize<'py>(
     py: Python<'py>,
     config: PyRef<'_, PyConfig>,
-    start: [f64; 2],
+    start: Vec<f64>,
     lower: Vec<f64>,
     upper: Vec<f64>,
     f_tol: f64,
@@ -44,7 +44,7 @@ pub fn optimize<'py>(
         record_history: true,
     };
     let rows = py
-        .detach(move || optimize_gains(&cfg, kind, &[start], &bounds, &opts, None))
+        .detach(move || tune_law(&cfg, kind, &[start], &bounds, &opts, None))
         .map_err(value_error)?;
     let r = &rows[0].result;
     let d = PyDict::new(py);
@@ -59,10 +59,11 @@ pub fn optimize<'py>(
     let hist: Vec<f64> = r
         .history
         .iter()
-        .flat_map(|h| [h.x[0], h.x[1], h.f])
+        .flat_map(|h| h.x.iter().copied().chain([h.f]))
         .collect();
     let n = r.history.len();
-    d.set_item("history", hist.into_pyarray(py).reshape([n, 3])?)?;
+    let k = r.x.len() + 1;
+    d.set_item("history", hist.into_pyarray(py).reshape([n, k])?)?;
     Ok(d)
 }
 

@@ -229,6 +229,12 @@ impl SimulationConfig {
         })
     }
 
+    /// The run's linearisation `ẋ = A x + b z_r` about equilibrium (with its law's linear
+    /// feedback); `None` for a switching device or a non-linear law.
+    pub fn linearisation(&self) -> Option<(nalgebra::Matrix4<f64>, nalgebra::SVector<f64, 4>)> {
+        self.model().linearisation()
+    }
+
     pub(super) fn model(&self) -> QuarterCar<'_, RoadInput, RunLaw> {
         let law = self
             .control_law()

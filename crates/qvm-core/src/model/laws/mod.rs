@@ -26,6 +26,7 @@ pub use sh_add::ShAdd;
 pub use skyhook_on_off::SkyhookOnOff;
 
 use super::control::{ControlLaw, LawParameter, LinearFeedback, Measured, SlidingForce};
+use super::damper::DamperRange;
 use super::skyhook::{Gains, Skyhook, SKYHOOK_PARAMETERS};
 use super::system::SystemKind;
 use crate::error::{QvmError, Result};
@@ -112,11 +113,92 @@ pub fn law_named(name: &str) -> Result<&'static LawInfo> {
     LAWS.iter()
         .copied()
         .find(|l| l.name == name)
-        .ok_or_else(|| QvmError::UnknownName {
-            kind: "law".into(),
-            name,
-            expected: LAWS.iter().map(|l| l.name).collect::<Vec<_>>().join(", "),
+        .ok_or_else(|| QvmError::Inconsistent {
+            field: "law".into(),
+            reason: format!(
+                "unknown law '{name}': expected one of {}",
+                LAWS.iter().map(|l| l.name).collect::<Vec<_>>().join(", ")
+            ),
         })
+}
+
+/// What a run's law settings come to: the law with its values, the skyhook's gains and the
+/// variable damper's range.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LawChoice {
+    /// The law with its parameter values.
+    pub law: LawSpec,
+    /// The skyhook's gains (the paper's best for another law).
+    pub gains: Gains,
+    /// The variable damper's range.
+    pub damper: DamperRange,
+}
+
+/// The law named `law` (the skyhook without a name) of `system`, with the parameters `given`
+/// by name and the damper range `c_min`, `c_max` where given; each setting that does not apply
+/// to the run is refused, naming why (as the CLI and Python both take them).
+///
+/// ```
+/// use qvm_core::model::laws::choose;
+/// use qvm_core::SystemKind;
+/// let c = choose(SystemKind::SemiActive, Some("add"), &[], None, Some(5000.0)).unwrap();
+/// assert_eq!((c.law.info.name, c.damper.c_max), ("add", 5000.0));
+/// assert!(choose(SystemKind::Passive, Some("add"), &[], None, None).is_err());
+/// assert!(choose(SystemKind::Active, None, &[], Some(100.0), None).is_err());
+/// ```
+pub fn choose(
+    system: SystemKind,
+    law: Option<&str>,
+    given: &[(&str, f64)],
+    c_min: Option<f64>,
+    c_max: Option<f64>,
+) -> Result<LawChoice> {
+    let info = match law {
+        Some(name) => {
+            let info = law_named(name)?;
+            if !system.uses_gains() {
+                return Err(QvmError::Inconsistent {
+                    field: "law".into(),
+                    reason: format!(
+                        "applies to the active and semi-active systems; {system} has no controller"
+                    ),
+                });
+            }
+            info
+        }
+        None => &SKYHOOK,
+    };
+    let (law, gains) = LawSpec::given(info, system, given)?;
+    let damper = damper_range(info, system, c_min, c_max)?;
+    Ok(LawChoice { law, gains, damper })
+}
+
+/// The variable damper's range for `info` on `system`, from `c_min` and `c_max` where given;
+/// a range given to a run without a variable damper is refused.
+pub fn damper_range(
+    info: &LawInfo,
+    system: SystemKind,
+    c_min: Option<f64>,
+    c_max: Option<f64>,
+) -> Result<DamperRange> {
+    let variable = system == SystemKind::SemiActive && !info.paper_device;
+    for (field, v) in [("c_min", c_min), ("c_max", c_max)] {
+        if v.is_some() && !variable {
+            return Err(QvmError::Inconsistent {
+                field: field.into(),
+                reason: format!(
+                    "applies to the semi-active laws that run on a variable damper (every law but skyhook); this run has {} on {system}",
+                    info.name
+                ),
+            });
+        }
+    }
+    let default = DamperRange::default();
+    DamperRange {
+        c_min: c_min.unwrap_or(default.c_min),
+        c_max: c_max.unwrap_or(default.c_max),
+    }
+    .validated()
 }
 
 /// A law with its parameter values, as a run specifies it.

@@ -1,0 +1,134 @@
+"""The control laws: the registry, LQR against scipy's Riccati solver, dissipativity, the
+refusals, and the CLI and Python giving the same numbers."""
+
+import math
+import subprocess
+
+import numpy as np
+import pytest
+import scipy.linalg
+
+import qvm_rs
+from test_api import _cli_rows
+
+LAWS = {law["name"]: law for law in qvm_rs.laws()}
+
+
+def test_the_registry_lists_every_law_with_its_parameters():
+    assert list(LAWS)[0] == "skyhook"
+    assert {"groundhook", "hybrid", "lqr", "skyhook-on-off", "skyhook-clipped", "groundhook-on-off",
+            "add", "sh-add"} <= set(LAWS)
+    for law in LAWS.values():
+        assert law["systems"] and law["summary"]
+        for p in law["parameters"]:
+            assert p["lower"] <= p["default"] <= p["upper"], (law["name"], p)
+            assert p["name"] in qvm_rs.LAW_PARAMETERS or p["name"] in ("bs", "bu")
+
+
+@pytest.mark.parametrize("name", [n for n in LAWS if n != "skyhook"])
+def test_every_law_runs_on_each_of_its_systems(name):
+    for system in LAWS[name]["systems"]:
+        r = qvm_rs.simulate(system, law=name)
+        assert r.success, (name, system, r.message)
+        assert np.all(np.isfinite(r.body_acceleration)) and math.isfinite(r.objective)
+
+
+def _lqr_gain_of(linearisation, vehicle):
+    """K of D = -K [z_s - z_u, ż_s, z_u - z_r, ż_u] from the closed loop's (A, b)."""
+    a, b = linearisation
+    ms, ks = vehicle.ms, vehicle.ks1
+    k = ms * a[2, :] + np.array([ks, -ks, 0.0, 0.0])   # D = k · [z_s, z_u, ż_s, ż_u] + k_r z_r
+    k_r = ms * b[2]
+    return np.array([-k[0], -k[2], k_r, -k[3]]), k
+
+
+@pytest.mark.parametrize("q_travel, q_tire, r_force, alpha", [(1000.0, 0.0, 0.0, 5.0), (50.0, 2e4, 1e-4, 1.0),
+                                                               (1e4, 0.0, 1e-3, 10.0)])
+def test_lqr_gain_matches_scipy_solve_continuous_are(q_travel, q_tire, r_force, alpha):
+    v = qvm_rs.Vehicle()
+    ms, mu, ks, kt = v.ms, v.mu, v.ks1, v.kt1
+    a = np.array([[0, 1, 0, -1], [-ks / ms, 0, 0, 0], [0, 0, 0, 1], [ks / mu, 0, -kt / mu, 0]])
+    b = np.array([[0], [1 / ms], [0], [-1 / mu]])
+    c = np.array([[-ks / ms, 0, 0, 0], [ks / mu, 0, -kt / mu, 0]])
+    d = np.array([[1 / ms], [-1 / mu]])
+    w = np.diag([1.0, alpha])
+    q = c.T @ w @ c + np.diag([q_travel, 0, q_tire, 0])
+    n = c.T @ w @ d
+    r = d.T @ w @ d + r_force
+    x = scipy.linalg.solve_continuous_are(a, b, q, r, s=n)
+    expected = np.linalg.solve(r, b.T @ x + n.T).ravel()
+    lin = qvm_rs.linearisation("active", law="lqr", q_travel=q_travel, q_tire=q_tire, r_force=r_force, alpha=alpha)
+    got, k = _lqr_gain_of(lin, v)
+    np.testing.assert_allclose(got, expected, rtol=1e-9, atol=1e-9 * np.abs(expected).max())
+    # The same law's force in a run: D = -K x at every sample.
+    run = qvm_rs.simulate("active", law="lqr", q_travel=q_travel, q_tire=q_tire, r_force=r_force, alpha=alpha,
+                          dt_out=0.01)
+    state = np.vstack([run.body_displacement - run.wheel_displacement, run.body_velocity,
+                       run.wheel_displacement - run.road, run.wheel_velocity])
+    np.testing.assert_allclose(run.device_force, -expected @ state, rtol=1e-9, atol=1e-6)
+    # And the closed loop is stable.
+    assert np.all(np.linalg.eigvals(lin[0]).real < 0)
+
+
+@pytest.mark.parametrize("name", [n for n, law in LAWS.items() if "semi-active" in law["systems"]])
+def test_semi_active_laws_never_inject_power(name):
+    c_min, c_max = 1000.0, 5000.0
+    kw = {} if name == "skyhook" else {"c_min": c_min, "c_max": c_max}
+    r = qvm_rs.simulate("semi-active", law=name, dt_out=5e-4, **kw)
+    v = r.body_velocity - r.wheel_velocity
+    d = r.device_force
+    assert np.all(d * v <= 1e-9 * (1 + np.abs(d))), name
+    if name != "skyhook":
+        moving = np.abs(v) > 1e-9
+        c = -d[moving] / v[moving]
+        assert c.min() >= c_min * (1 - 1e-9) and c.max() <= c_max * (1 + 1e-9), (name, c.min(), c.max())
+    assert r.actuator["injected"] <= 1e-9 * r.actuator["dissipated"]
+
+
+def test_on_off_laws_switch_between_the_ends_and_slide():
+    # On-off skyhook: c_max exactly where ż_s v > 0, c_min where ż_s v < 0, off the sliding arcs.
+    r = qvm_rs.simulate("semi-active", law="skyhook-on-off", dt_out=5e-4)
+    c_min, c_max = qvm_rs._core.DEFAULT_DAMPER_RANGE
+    v = r.body_velocity - r.wheel_velocity
+    d = r.device_force
+    on = (r.body_velocity * v > 1e-6) & (r.device_on == 1.0)
+    off = (r.body_velocity * v < -1e-6) & (r.device_on == 0.0)
+    np.testing.assert_allclose(d[on], -c_max * v[on], rtol=1e-12)
+    np.testing.assert_allclose(d[off], -c_min * v[off], rtol=1e-12)
+    assert on.sum() > 100 and off.sum() > 100 and r.slides > 0
+    # ADD slides on z̈_s = 0: while sliding the body does not accelerate.
+    add = qvm_rs.simulate("semi-active", law="add", dt_out=5e-4)
+    sliding = (add.device_on > 0.0) & (add.device_on < 1.0)
+    assert add.slides > 0 and sliding.sum() > 100
+    assert np.abs(add.body_acceleration[sliding]).max() < 1e-9
+
+
+@pytest.mark.parametrize("kwargs, words", [
+    ({"law": "karnopp"}, ["law", "skyhook-on-off"]),
+    ({"law": "add", "blend": 0.5}, ["blend", "hybrid"]),
+    ({"law": "add", "c_min": 6000.0, "c_max": 5000.0}, ["c_min", "c_max"]),
+    ({"c_min": 100.0}, ["c_min", "variable damper"]),
+    ({"law": "hybrid", "blend": 2.0}, ["blend"]),
+    ({"law": "lqr", "q_travel": 0.0}, ["q_travel"]),
+])
+def test_law_settings_that_do_not_apply_are_refused_naming_them(kwargs, words):
+    with pytest.raises(ValueError) as err:
+        qvm_rs.simulate("semi-active", **kwargs)
+    assert all(w in str(err.value) for w in words), str(err.value)
+    with pytest.raises(ValueError, match="law"):
+        qvm_rs.simulate("passive", law="add")
+    with pytest.raises(TypeError, match="blend"):
+        qvm_rs.simulate("active", law="hybrid", blend="0.5")
+
+
+def test_cli_and_python_give_the_same_law_objective_and_tuning():
+    header, rows = _cli_rows("objective", "--system", "semi-active", "--law", "hybrid", "--blend", "0.4")
+    assert header == ["system", "law", "gain", "blend", "alpha", "f"]
+    f = qvm_rs.objective("semi-active", law="hybrid", blend=0.4)
+    assert float(rows[0][-1]) == f
+    header, rows = _cli_rows("optimize", "--system", "active", "--law", "hybrid", "--start", "4000,0.5")
+    r = qvm_rs.optimize("active", law="hybrid", start=(4000, 0.5))
+    assert [float(rows[0][header.index(k)]) for k in ("gain", "blend", "f")] == [*r.x, r.fun]
+    assert r.history.shape[1] == 3 and r.start == (4000.0, 0.5)
+    # Tuning beats the law's defaults.
+    assert r.fun <= qvm_rs.objective("active", law="hybrid")
