@@ -1,0 +1,377 @@
+//! The clairvoyant optimum: the force trajectory `F(t)` that minimises the paper's objective
+//! on the linear active plant (`k_s1`, `k_t1`, no damper) with the whole road known in
+//! advance. No causal law can do better on that plant, so it bounds every law from below.
+//!
+//! The force is held over intervals of `dt`; the plant is discretised exactly and the cost
+//! integrated exactly over each interval ([`discretise`]), which makes the problem a sparse
+//! convex QP ([`qp`], solved by Clarabel). The optimum respects a travel limit (by default the
+//! passive non-linear system's peak travel on the same road), `F_z >= 0` at the nodes and an
+//! optional force limit. The forces are then replayed open-loop through the adaptive solver, on
+//! the linear plant (which reproduces `f*`) and on the non-linear elements.
+
+pub mod discretise;
+mod qp;
+mod replay;
+
+use crate::error::{require_positive, QvmError, Result};
+use crate::lq::{LinearPlant, LqWeights};
+use crate::model::{ElementForm, Elements};
+use crate::ode::{self, SolverOptions, SolverStatus};
+use crate::road::{Road, RoadInput};
+use crate::run::{simulate, SimulationConfig};
+use crate::vehicle::{Vehicle, G};
+use crate::SystemKind;
+use clarabel::solver::SolverStatus as QpStatus;
+use discretise::Interval;
+use nalgebra::Vector4;
+use qp::Limits;
+use replay::Replay;
+
+/// The travel limit of the optimum.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TravelLimit {
+    /// The passive non-linear system's peak travel on the same road (the default): the optimum
+    /// uses no more rattle space than passive.
+    PassivePeak,
+    /// This limit, m.
+    Given(f64),
+    /// No limit.
+    Unlimited,
+}
+
+/// The clairvoyant problem.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Clairvoyant {
+    /// The vehicle (its `m_s`, `m_u`, `k_s1`, `k_t1`; the non-linear replay uses all of it).
+    pub vehicle: Vehicle,
+    /// The objective's weight `α`.
+    pub alpha: f64,
+    /// The road, known in advance.
+    pub road: RoadInput,
+    /// The horizon, s.
+    pub t_end: f64,
+    /// The interval over which the force is held, s.
+    pub dt: f64,
+    /// The travel limit.
+    pub travel_limit: TravelLimit,
+    /// `F_z >= 0` at every node.
+    pub contact: bool,
+    /// `|F| <= force_limit`, N.
+    pub force_limit: Option<f64>,
+}
+
+impl Clairvoyant {
+    /// The default interval, s.
+    pub const DEFAULT_DT: f64 = 1e-3;
+    /// The most intervals a problem may have (the QP's memory grows with them).
+    pub const MAX_INTERVALS: usize = 200_000;
+}
+
+impl Default for Clairvoyant {
+    fn default() -> Self {
+        let road = RoadInput::double_bump();
+        Clairvoyant {
+            vehicle: Vehicle::paper(),
+            alpha: SimulationConfig::DEFAULT_ALPHA,
+            t_end: SimulationConfig::end_time(&road, None),
+            road,
+            dt: Clairvoyant::DEFAULT_DT,
+            travel_limit: TravelLimit::PassivePeak,
+            contact: true,
+            force_limit: None,
+        }
+    }
+}
+
+/// A replay of the optimal forces through the adaptive solver.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReplayRun {
+    /// The objective of the replayed run.
+    pub f: f64,
+    /// The solver's status.
+    pub status: SolverStatus,
+    /// The largest suspension travel of the run, m.
+    pub peak_travel: f64,
+    /// The smallest contact force `F_z` of the run, N.
+    pub min_contact_force: f64,
+}
+
+/// The optimum.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ClairvoyantResult {
+    /// The node times `k dt`, s.
+    pub t: Vec<f64>,
+    /// The road height at the nodes, m.
+    pub road: Vec<f64>,
+    /// The state `[z_s - z_u, ż_s, z_u - z_r, ż_u]` at the nodes.
+    pub states: Vec<[f64; 4]>,
+    /// The force held over each interval, N (one fewer than the nodes).
+    pub force: Vec<f64>,
+    /// The optimal objective `f*`.
+    pub f_star: f64,
+    /// The travel limit the optimum respected, m (`None`: unlimited).
+    pub travel_limit: Option<f64>,
+    /// Clarabel's iterations.
+    pub iterations: u32,
+    /// The forces replayed on the linear plant.
+    pub linear_replay: ReplayRun,
+    /// The forces replayed on the non-linear elements.
+    pub nonlinear_replay: ReplayRun,
+}
+
+impl ClairvoyantResult {
+    /// Body and wheel accelerations at node `k` with the force of interval `k` (the last
+    /// node takes the last force), on the linear plant.
+    pub fn accelerations(&self, vehicle: &Vehicle, k: usize) -> (f64, f64) {
+        let x = &self.states[k];
+        let u = self.force[k.min(self.force.len() - 1)];
+        let (fs, ft) = (vehicle.ks1 * x[0], vehicle.kt1 * x[2]);
+        ((-fs + u) / vehicle.ms, (fs - u - ft) / vehicle.mu)
+    }
+}
+
+impl Clairvoyant {
+    fn validated(&self) -> Result<usize> {
+        self.vehicle.validated()?;
+        crate::error::require_non_negative("alpha", self.alpha)?;
+        require_positive("dt", self.dt)?;
+        if !(self.t_end.is_finite() && self.t_end > 0.0) {
+            return Err(QvmError::invalid(
+                "t_end",
+                self.t_end,
+                "must be finite and positive",
+            ));
+        }
+        let n = (self.t_end / self.dt - 1e-9).ceil().max(1.0);
+        if n > Clairvoyant::MAX_INTERVALS as f64 {
+            return Err(QvmError::invalid(
+                "dt",
+                self.dt,
+                &format!(
+                    "gives {} intervals over {} s; the QP takes at most {}: use a larger dt",
+                    crate::error::readable(n),
+                    crate::error::readable(self.t_end),
+                    Clairvoyant::MAX_INTERVALS
+                ),
+            ));
+        }
+        if let TravelLimit::Given(l) = self.travel_limit {
+            // A zero limit locks the suspension at the nodes; with the force held between them
+            // that only chatters (the sampled plant's zero at -1).
+            require_positive("travel_limit", l)?;
+        }
+        if let Some(f) = self.force_limit {
+            require_positive("force_limit", f)?;
+        }
+        Ok(n as usize)
+    }
+
+    /// The passive non-linear system's peak travel on the problem's road, m.
+    pub fn passive_peak_travel(&self, dt_out: f64) -> Result<f64> {
+        let run = simulate(&SimulationConfig {
+            system: SystemKind::Passive,
+            vehicle: self.vehicle,
+            road: self.road.clone(),
+            t_end: self.t_end,
+            dt_out,
+            ..Default::default()
+        })?;
+        if !run.summary.status.is_success() {
+            return Err(QvmError::Inconsistent {
+                field: "travel_limit".into(),
+                reason: format!(
+                    "the passive run that sets the default limit failed: {}",
+                    run.summary.status.message()
+                ),
+            });
+        }
+        Ok(run
+            .samples
+            .iter()
+            .map(|s| s.suspension_travel.abs())
+            .fold(0.0, f64::max))
+    }
+
+    /// Solve the problem and replay its forces.
+    pub fn solve(&self) -> Result<ClairvoyantResult> {
+        let n = self.validated()?;
+        let h = self.t_end / n as f64;
+        let plant = LinearPlant::new(&self.vehicle, self.alpha, LqWeights::default());
+        let iv = Interval::of(&plant, h);
+        let t: Vec<f64> = (0..=n).map(|k| k as f64 * h).collect();
+        let road: Vec<f64> = t.iter().map(|&tk| self.road.height(tk)).collect();
+        let w: Vec<f64> = road.windows(2).map(|z| (z[1] - z[0]) / h).collect();
+        let travel = match self.travel_limit {
+            TravelLimit::PassivePeak => Some(self.passive_peak_travel(h)?),
+            TravelLimit::Given(l) => Some(l),
+            TravelLimit::Unlimited => None,
+        };
+        let limits = Limits {
+            travel,
+            tire_deflection: self
+                .contact
+                .then(|| self.vehicle.static_tire_load() / self.vehicle.kt1),
+            force: self.force_limit,
+        };
+        let scale = 1.0 / (self.t_end * G * G);
+        let sol = qp::solve(&iv, &w, [0.0; 4], limits, scale);
+        match sol.status {
+            QpStatus::Solved | QpStatus::AlmostSolved => {}
+            QpStatus::PrimalInfeasible | QpStatus::AlmostPrimalInfeasible => {
+                return Err(self.infeasible(&iv, &w, limits, scale));
+            }
+            other => {
+                return Err(QvmError::Inconsistent {
+                    field: "clairvoyant".into(),
+                    reason: format!("the QP solver stopped without an optimum: {other:?}"),
+                })
+            }
+        }
+        let f_star = sol
+            .forces
+            .iter()
+            .enumerate()
+            .map(|(k, &u)| iv.cost(&Vector4::from(sol.states[k]), u, w[k]))
+            .sum::<f64>()
+            * scale;
+        let replay = |elements: Option<Elements>| self.replay(&sol.forces, h, elements);
+        Ok(ClairvoyantResult {
+            linear_replay: replay(None)?,
+            nonlinear_replay: replay(Some(Elements::new(ElementForm::NonLinear, self.vehicle)))?,
+            t,
+            road,
+            states: sol.states,
+            force: sol.forces,
+            f_star,
+            travel_limit: travel,
+            iterations: sol.iterations,
+        })
+    }
+
+    /// Which limits cannot hold together: the smallest set of them that is infeasible alone.
+    fn infeasible(&self, iv: &Interval, w: &[f64], limits: Limits, scale: f64) -> QvmError {
+        let none = Limits {
+            travel: None,
+            tire_deflection: None,
+            force: None,
+        };
+        let named = [
+            (
+                "travel_limit",
+                Limits {
+                    travel: limits.travel,
+                    ..none
+                },
+                limits.travel.is_some(),
+            ),
+            (
+                "contact",
+                Limits {
+                    tire_deflection: limits.tire_deflection,
+                    ..none
+                },
+                limits.tire_deflection.is_some(),
+            ),
+            (
+                "force_limit",
+                Limits {
+                    force: limits.force,
+                    ..none
+                },
+                limits.force.is_some(),
+            ),
+        ];
+        let present: Vec<_> = named.iter().filter(|(_, _, on)| *on).collect();
+        let feasible = |l: Limits| {
+            matches!(
+                qp::solve(iv, w, [0.0; 4], l, scale).status,
+                QpStatus::Solved | QpStatus::AlmostSolved
+            )
+        };
+        let describe = |name: &str| match name {
+            "travel_limit" => format!(
+                "the travel limit {} m",
+                crate::error::readable(limits.travel.unwrap_or(0.0))
+            ),
+            "contact" => "F_z >= 0".to_string(),
+            _ => format!(
+                "the force limit {} N",
+                crate::error::readable(limits.force.unwrap_or(0.0))
+            ),
+        };
+        let culprits: Vec<&str> = match present.iter().find(|(_, l, _)| !feasible(*l)) {
+            Some((name, _, _)) => vec![name],
+            None => {
+                let mut pair = None;
+                'outer: for (i, a) in present.iter().enumerate() {
+                    for b in &present[i + 1..] {
+                        let both = Limits {
+                            travel: a.1.travel.or(b.1.travel),
+                            tire_deflection: a.1.tire_deflection.or(b.1.tire_deflection),
+                            force: a.1.force.or(b.1.force),
+                        };
+                        if !feasible(both) {
+                            pair = Some(vec![a.0, b.0]);
+                            break 'outer;
+                        }
+                    }
+                }
+                pair.unwrap_or_else(|| present.iter().map(|p| p.0).collect())
+            }
+        };
+        QvmError::Inconsistent {
+            field: culprits[0].into(),
+            reason: format!(
+                "no force trajectory meets {} on this road; loosen {}",
+                culprits
+                    .iter()
+                    .map(|c| describe(c))
+                    .collect::<Vec<_>>()
+                    .join(" with "),
+                culprits.join(" or ")
+            ),
+        }
+    }
+
+    /// The forces held over intervals of `h`, replayed through the adaptive solver.
+    fn replay(&self, force: &[f64], h: f64, elements: Option<Elements>) -> Result<ReplayRun> {
+        let sys = Replay {
+            vehicle: self.vehicle,
+            elements,
+            road: &self.road,
+            force,
+            h,
+            alpha: self.alpha,
+        };
+        let h0 = self.road.height(0.0);
+        let y0 = nalgebra::SVector::from([h0, h0, 0.0, 0.0]);
+        let (mut peak_travel, mut min_contact) = (0.0f64, f64::INFINITY);
+        let static_load = self.vehicle.static_tire_load();
+        let mut sink = |t: f64, y: &nalgebra::SVector<f64, 4>, _k: usize| {
+            peak_travel = peak_travel.max((y[0] - y[1]).abs());
+            let delta = y[1] - self.road.height(t);
+            let tire = match &sys.elements {
+                None => self.vehicle.kt1 * delta,
+                Some(e) => e.tire(delta),
+            };
+            min_contact = min_contact.min(static_load - tire);
+            true
+        };
+        let report = ode::solve(
+            &sys,
+            0.0,
+            self.t_end,
+            y0,
+            &SolverOptions::default().rtol(1e-9).atol(1e-12),
+            h,
+            &self.road.breakpoints(0.0, self.t_end),
+            &mut sink,
+        )?;
+        Ok(ReplayRun {
+            f: report.quadrature / self.t_end,
+            status: report.status,
+            peak_travel,
+            min_contact_force: min_contact,
+        })
+    }
+}
