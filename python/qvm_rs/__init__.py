@@ -26,6 +26,7 @@ from .api import (
     SIGNALS,
     SYSTEMS,
     TABLE2_STARTS,
+    clairvoyant,
     comfort,
     compare,
     frequency_response,
@@ -42,7 +43,7 @@ from .api import (
     weight,
     weighting_gain,
 )
-from .results import OptimizeResult, SimulationResult
+from .results import ClairvoyantResult, OptimizeResult, SimulationResult
 
 __all__ = [
     "Vehicle",
@@ -56,9 +57,11 @@ __all__ = [
     "ProfileRoad",
     "SimulationResult",
     "OptimizeResult",
+    "ClairvoyantResult",
     "simulate",
     "simulate_many",
     "laws",
+    "clairvoyant",
     "LAW_PARAMETERS",
     "objective",
     "objective_grid",

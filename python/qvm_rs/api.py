@@ -11,7 +11,7 @@ import numpy as np
 
 from . import _core
 from ._core import Road, Vehicle
-from .results import OptimizeResult, SimulationResult
+from .results import ClairvoyantResult, OptimizeResult, SimulationResult
 
 #: The per-sample signals of a simulation, in CSV column order.
 SIGNALS: Tuple[str, ...] = tuple(_core.SIGNALS)
@@ -217,6 +217,48 @@ def laws() -> List[Dict[str, Any]]:
     ['skyhook', 'groundhook', 'hybrid', 'lqr']
     """
     return _core.laws()
+
+
+def clairvoyant(*, vehicle: Optional[Vehicle] = None, alpha: float = _ALPHA, road: Optional[Road] = None,
+                t_end: Optional[float] = None, dt: float = _core.CLAIRVOYANT_DT, travel_limit: Any = "passive",
+                contact: bool = True, force_limit: Optional[float] = None) -> ClairvoyantResult:
+    """The clairvoyant optimum: the force trajectory ``F(t)``, held over intervals of ``dt``,
+    that minimises the paper's objective on the linear active plant (``k_s1``, ``k_t1``, no
+    damper) with the road known in advance. No causal law does better on that plant.
+
+    ``travel_limit`` is ``"passive"`` (the passive non-linear system's peak travel on the same
+    road, the default), a limit in metres, or None; ``contact`` keeps ``F_z >= 0`` at every
+    node; ``force_limit`` bounds ``|F|`` (N). A set of limits that no force meets is a
+    ``ValueError`` naming them.
+
+    Examples
+    --------
+    >>> r = clairvoyant()
+    >>> round(r.f_star, 4), abs(r.linear_replay["f"] / r.f_star - 1) < 1e-3
+    (0.0611, True)
+    """
+    kw: Dict[str, Any] = {"alpha": _number("alpha", alpha), "dt": _number("dt", dt),
+                          "contact": _instance("contact", contact, bool, "True or False")}
+    if vehicle is not None:
+        kw["vehicle"] = _instance("vehicle", vehicle, Vehicle, "a qvm_rs.Vehicle")
+    if road is not None:
+        kw["road"] = _instance("road", road, Road, "a qvm_rs road (DoubleBump, Sine, ...)")
+    if t_end is not None:
+        kw["t_end"] = _number("t_end", t_end)
+    if force_limit is not None:
+        kw["force_limit"] = _number("force_limit", force_limit)
+    if isinstance(travel_limit, str):
+        if travel_limit != "passive":
+            raise ValueError(f"travel_limit must be 'passive', a number of metres or None, got {travel_limit!r}")
+    elif travel_limit is None:
+        kw["unlimited_travel"] = True
+    else:
+        kw["travel_limit"] = _number("travel_limit", travel_limit)
+    d = _core.clairvoyant(**kw)
+    v = vehicle if vehicle is not None else Vehicle()
+    force = np.append(d["force"], d["force"][-1])
+    d["body_acceleration"] = (-v.ks1 * d["suspension_travel"] + force) / v.ms
+    return ClairvoyantResult(**d)
 
 
 def simulate_many(params: Iterable[Dict[str, Any]], *, threads: Optional[int] = None) -> List[SimulationResult]:

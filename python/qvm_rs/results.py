@@ -4,7 +4,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Dict, Tuple
+from typing import Any, Dict, Optional, Tuple
 
 import numpy as np
 
@@ -176,3 +176,47 @@ class OptimizeResult:
     def __getitem__(self, key: str) -> Any:
         """``result["x"]``, as scipy's results allow."""
         return getattr(self, key)
+
+
+@dataclass(frozen=True, repr=False)
+class ClairvoyantResult:
+    """The clairvoyant optimum: per node ``t``, ``road``, the state ``suspension_travel``,
+    ``body_velocity``, ``tire_deflection``, ``wheel_velocity``, and per interval the held
+    ``force``; ``f_star`` (the paper's objective, which no causal law beats on the linear
+    plant), the ``travel_limit`` it respected (m, None for none), and the forces replayed
+    open-loop on the linear plant and on the non-linear one (``linear_replay``,
+    ``nonlinear_replay``: ``f``, ``success``, ``peak_travel``, ``min_contact_force``)."""
+
+    t: np.ndarray
+    road: np.ndarray
+    suspension_travel: np.ndarray
+    body_velocity: np.ndarray
+    tire_deflection: np.ndarray
+    wheel_velocity: np.ndarray
+    force: np.ndarray
+    f_star: float
+    travel_limit: Optional[float]
+    iterations: int
+    linear_replay: Dict[str, Any]
+    nonlinear_replay: Dict[str, Any]
+    body_acceleration: np.ndarray = field(default=None)
+
+    def __repr__(self) -> str:
+        limit = "none" if self.travel_limit is None else f"{self.travel_limit:.4g} m"
+        return (f"ClairvoyantResult(f_star={self.f_star:.6g}, intervals={self.force.size}, travel_limit={limit}, "
+                f"linear_replay_f={self.linear_replay['f']:.6g}, nonlinear_replay_f={self.nonlinear_replay['f']:.6g})")
+
+    def __getitem__(self, key: str) -> Any:
+        return getattr(self, key)
+
+    def to_pandas(self):
+        """One row per node, with the CLI's column names (the last node holds the last force)."""
+        import pandas as pd
+
+        force = np.append(self.force, self.force[-1]) if self.force.size else self.force
+        return pd.DataFrame({
+            "t_s": self.t, "road_m": self.road, "suspension_travel_m": self.suspension_travel,
+            "body_velocity_m_s": self.body_velocity, "tire_deflection_m": self.tire_deflection,
+            "wheel_velocity_m_s": self.wheel_velocity, "force_N": force,
+            "body_acceleration_m_s2": self.body_acceleration,
+        })

@@ -5,6 +5,7 @@
 #![allow(clippy::type_complexity)]
 
 mod analysis;
+mod clairvoyant;
 mod config;
 mod convert;
 mod errors;
@@ -38,9 +39,14 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<run::PyModeRecord>()?;
     m.add_function(wrap_pyfunction!(config::config, m)?)?;
     m.add_function(wrap_pyfunction!(laws::laws, m)?)?;
+    m.add_function(wrap_pyfunction!(clairvoyant::clairvoyant, m)?)?;
     m.add_function(wrap_pyfunction!(laws::law_box, m)?)?;
     m.add("LAW_PARAMETERS", laws::names())?;
     m.add("DEFAULT_LAW", qvm_core::model::laws::SKYHOOK.name)?;
+    m.add(
+        "CLAIRVOYANT_DT",
+        qvm_core::analysis::clairvoyant::Clairvoyant::DEFAULT_DT,
+    )?;
     m.add(
         "DEFAULT_DAMPER_RANGE",
         (
