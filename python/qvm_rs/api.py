@@ -436,6 +436,25 @@ def compare(*, bs: float = _BS, bu: float = _BU, dt_out: float = _core.COMPARISO
     return rows
 
 
+def compare_laws(*, alpha: float = _ALPHA, vehicle: Optional[Vehicle] = None, c_min: Optional[float] = None,
+                 c_max: Optional[float] = None, rtol: Optional[float] = None,
+                 atol: Optional[float] = None) -> List[Dict[str, Any]]:
+    """Every control law tuned on the paper's double bump (Hooke-Jeeves from its box's corners
+    and centre), against passive and the clairvoyant optimum: one row per law and system with
+    the CLI's columns (``qvm-cli controllers``): ``parameters`` (a dict), ``f``, ``gap_closed``
+    (the share of the passive-to-optimum gap, ``(f_passive - f) / (f_passive - f*)``), peak and
+    RMS body acceleration, peak dynamic tire force, travel, device energy and ``a_w_m_s2`` on
+    the default ISO 8608 road (None, with a ``note``, where it does not apply).
+
+    ``c_min`` and ``c_max`` set the variable damper of the semi-active laws but the paper's.
+    """
+    kw: Dict[str, Any] = {"alpha": alpha, "vehicle": vehicle, "rtol": rtol, "atol": atol}
+    if c_min is not None or c_max is not None:
+        kw.update(law="add", c_min=c_min, c_max=c_max)
+    cfg = _config("semi-active", **{k: v for k, v in kw.items() if v is not None})
+    return _core.compare_laws(cfg)
+
+
 def verify(rtols: Sequence[float] = tuple(_core.VERIFICATION_RTOLS), *, vehicle: Optional[Vehicle] = None) -> List[Dict[str, float]]:
     """The section 3 verification: passive linear under ``0.1 sin(2t)`` against the closed form.
 

@@ -42,6 +42,12 @@ enum Command {
     Comfort(comfort::ComfortArgs),
     /// Frequency response from the road of a linear model, and its two modes (on stderr).
     Frequency(frequency::FrequencyArgs),
+    /// Every control law tuned on the paper's double bump, against passive and the clairvoyant
+    /// optimum: the share of the gap each closes, comfort, road holding, travel, energy.
+    Controllers(controllers::ControllersArgs),
+    /// The clairvoyant optimum: the force trajectory that no causal law beats, with the road
+    /// known in advance, on the linear active plant.
+    Clairvoyant(clairvoyant::ClairvoyantArgs),
     /// A markdown report with SVG figures: passive, active and semi-active on the paper's
     /// bumps and on an ISO 8608 road (comfort, road holding, travel, actuator effort).
     Report(report::ReportArgs),
@@ -76,6 +82,8 @@ fn main() -> ExitCode {
         Command::Comfort(a) => comfort::run(a),
         Command::Frequency(a) => frequency::run(a),
         Command::Report(a) => report::run(a),
+        Command::Controllers(a) => controllers::run(a),
+        Command::Clairvoyant(a) => clairvoyant::run(a),
     };
     match result {
         Ok(()) | Err(CliError::ClosedPipe) => ExitCode::SUCCESS,

@@ -12,6 +12,17 @@ pub fn bar(len: u64, what: &str) -> ProgressBar {
     bar
 }
 
+/// A spinner for work of unknown length, labelled `what`.
+pub fn spinner(what: &str) -> ProgressBar {
+    let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::stderr());
+    bar.set_style(
+        ProgressStyle::with_template(&format!("{{spinner}} {what} {{elapsed}}"))
+            .expect("valid template"),
+    );
+    bar.enable_steady_tick(std::time::Duration::from_millis(120));
+    bar
+}
+
 /// Per mille of simulated time, for a bar of 1000 units over `t_end`; updating the bar only
 /// when the count moves keeps the sample loop cheap.
 pub struct TimeProgress {

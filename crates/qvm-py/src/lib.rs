@@ -40,6 +40,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(config::config, m)?)?;
     m.add_function(wrap_pyfunction!(laws::laws, m)?)?;
     m.add_function(wrap_pyfunction!(clairvoyant::clairvoyant, m)?)?;
+    m.add_function(wrap_pyfunction!(paper::compare_laws, m)?)?;
     m.add_function(wrap_pyfunction!(laws::law_box, m)?)?;
     m.add("LAW_PARAMETERS", laws::names())?;
     m.add("DEFAULT_LAW", qvm_core::model::laws::SKYHOOK.name)?;

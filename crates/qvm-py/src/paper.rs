@@ -7,6 +7,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use qvm_core::paper::comparison::{compare, COMPARISON_COLUMNS};
 use qvm_core::paper::verification::sine_verification;
+use qvm_core::paper::LAW_COMPARISON_COLUMNS;
 use qvm_core::Vehicle;
 
 /// The section 6 comparison: a list of row dicts and the bump windows.
@@ -70,4 +71,50 @@ pub fn verify(
             )
         })
         .collect())
+}
+
+/// Every law tuned on the double bump against passive and the clairvoyant optimum: a list of
+/// row dicts with the CLI's column names (`parameters` a dict, `a_w_m_s2` None where the run
+/// on the ISO road failed or for the optimum, and `note` says why).
+#[pyfunction]
+pub fn compare_laws<'py>(
+    py: Python<'py>,
+    config: PyRef<'_, PyConfig>,
+) -> PyResult<Bound<'py, PyList>> {
+    let cfg = config.inner.clone();
+    let c = py
+        .detach(move || {
+            qvm_core::paper::compare_laws(
+                &cfg,
+                &qvm_core::optimize::HookeJeevesOptions::default(),
+                None,
+            )
+        })
+        .map_err(value_error)?;
+    let optimum = c.optimum_row(&config.inner.vehicle);
+    let list = PyList::empty(py);
+    let [law, system, parameters, f, gap, peak_acc, rms_acc, peak_tire, travel, dissipated, injected, a_w, note] =
+        LAW_COMPARISON_COLUMNS;
+    for r in std::iter::once(&c.passive).chain(&c.rows).chain([&optimum]) {
+        let d = PyDict::new(py);
+        d.set_item(law, r.law)?;
+        d.set_item(system, r.system.name())?;
+        let p = PyDict::new(py);
+        for (n, v) in &r.parameters {
+            p.set_item(*n, *v)?;
+        }
+        d.set_item(parameters, p)?;
+        d.set_item(f, r.f)?;
+        d.set_item(gap, r.gap_closed)?;
+        d.set_item(peak_acc, r.peak_body_acceleration)?;
+        d.set_item(rms_acc, r.rms_body_acceleration)?;
+        d.set_item(peak_tire, r.peak_dynamic_tire_force)?;
+        d.set_item(travel, r.max_travel)?;
+        d.set_item(dissipated, r.dissipated)?;
+        d.set_item(injected, r.injected)?;
+        d.set_item(a_w, r.a_w.as_ref().ok().copied())?;
+        d.set_item(note, r.a_w.as_ref().err().cloned().unwrap_or_default())?;
+        list.append(d)?;
+    }
+    Ok(list)
 }

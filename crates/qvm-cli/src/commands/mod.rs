@@ -1,7 +1,9 @@
 //! One module per subcommand: its flags and what it runs.
 
+pub mod clairvoyant;
 pub mod comfort;
 pub mod compare;
+pub mod controllers;
 pub mod frequency;
 pub mod landscape;
 pub mod objective;

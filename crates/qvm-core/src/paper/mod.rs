@@ -2,11 +2,15 @@
 //! section 3 verification.
 
 pub mod comparison;
+mod law_comparison;
 mod objective;
 mod table2;
 mod tuning;
 pub mod verification;
 
+pub use law_comparison::{
+    compare_laws, law_pairs, LawComparison, LawObserver, LawRow, LAW_COMPARISON_COLUMNS,
+};
 pub use objective::{gain_objective, gain_objective_kind, weighted_objective, ObjectiveKind};
 pub use table2::{
     gain_box, optimize_gains, table2, table2_starts_in, StartObserver, Table2Row, LANDSCAPE_GRID,

@@ -1,0 +1,105 @@
+//! `qvm-cli clairvoyant`: the optimum with the road known in advance, one CSV row per node,
+//! and its objective and replays on stderr.
+
+use crate::args::{usage, RoadArg, RoadArgs, VehicleArgs};
+use crate::output::{fmt_f64, CsvOut};
+use crate::CliError;
+use clap::Args;
+use qvm_core::analysis::clairvoyant::{Clairvoyant, TravelLimit};
+use qvm_core::road::Iso8608;
+use qvm_core::SimulationConfig;
+
+#[derive(Debug, Args)]
+pub struct ClairvoyantArgs {
+    /// Weight α of the wheel acceleration.
+    #[arg(long, default_value_t = SimulationConfig::DEFAULT_ALPHA, allow_negative_numbers = true)]
+    alpha: f64,
+    /// Interval over which the force is held, s.
+    #[arg(long, default_value_t = Clairvoyant::DEFAULT_DT, allow_negative_numbers = true)]
+    dt: f64,
+    /// Travel limit, m [default: the passive non-linear system's peak travel on the road].
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        conflicts_with = "no_travel_limit"
+    )]
+    travel_limit: Option<f64>,
+    /// No travel limit.
+    #[arg(long)]
+    no_travel_limit: bool,
+    /// Let the contact force F_z go negative (the bilateral tire's idealisation).
+    #[arg(long)]
+    no_contact: bool,
+    /// Largest force magnitude, N (none by default).
+    #[arg(long, allow_negative_numbers = true)]
+    force_limit: Option<f64>,
+    #[command(flatten)]
+    road: RoadArgs,
+    /// End time, s (default 4, or the time to drive a profile road).
+    #[arg(long, allow_negative_numbers = true)]
+    t_end: Option<f64>,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+}
+
+pub fn run(a: ClairvoyantArgs) -> Result<(), CliError> {
+    let road = a.road.road(RoadArg::DoubleBump, Iso8608::default_road())?;
+    let problem = Clairvoyant {
+        vehicle: a.vehicle.vehicle()?,
+        alpha: a.alpha,
+        t_end: SimulationConfig::end_time(&road, a.t_end),
+        road,
+        dt: a.dt,
+        travel_limit: match (a.travel_limit, a.no_travel_limit) {
+            (Some(l), _) => TravelLimit::Given(l),
+            (None, true) => TravelLimit::Unlimited,
+            (None, false) => TravelLimit::PassivePeak,
+        },
+        contact: !a.no_contact,
+        force_limit: a.force_limit,
+    };
+    let bar = crate::progress::spinner("solving the clairvoyant QP");
+    let r = problem.solve().map_err(|e| usage(&e))?;
+    bar.finish_and_clear();
+    let v = problem.vehicle;
+    let mut out = CsvOut::stdout();
+    out.header(&[
+        "t_s",
+        "road_m",
+        "suspension_travel_m",
+        "body_velocity_m_s",
+        "tire_deflection_m",
+        "wheel_velocity_m_s",
+        "force_N",
+        "body_acceleration_m_s2",
+        "wheel_acceleration_m_s2",
+        "contact_force_N",
+    ])?;
+    for (k, x) in r.states.iter().enumerate() {
+        let (a_s, a_u) = r.accelerations(&v, k);
+        out.row(&[
+            fmt_f64(r.t[k]),
+            fmt_f64(r.road[k]),
+            fmt_f64(x[0]),
+            fmt_f64(x[1]),
+            fmt_f64(x[2]),
+            fmt_f64(x[3]),
+            fmt_f64(r.force[k.min(r.force.len() - 1)]),
+            fmt_f64(a_s),
+            fmt_f64(a_u),
+            fmt_f64(v.static_tire_load() - v.kt1 * x[2]),
+        ])?;
+    }
+    out.finish()?;
+    eprintln!(
+        "f_star={} travel_limit_m={} iterations={} linear_replay_f={} nonlinear_replay_f={} nonlinear_replay_peak_travel_m={} nonlinear_replay_min_contact_force_N={}",
+        fmt_f64(r.f_star),
+        r.travel_limit.map_or("none".into(), fmt_f64),
+        r.iterations,
+        fmt_f64(r.linear_replay.f),
+        fmt_f64(r.nonlinear_replay.f),
+        fmt_f64(r.nonlinear_replay.peak_travel),
+        fmt_f64(r.nonlinear_replay.min_contact_force)
+    );
+    Ok(())
+}
