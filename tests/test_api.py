@@ -281,6 +281,8 @@ def test_figures_command_writes_files(tmp_path):
         "table2.csv",
         "compare.csv",
         "landscape.csv",
+        "controllers.png",
+        "controllers.csv",
     ]:
         assert expected in names
         p = tmp_path / expected
@@ -289,6 +291,8 @@ def test_figures_command_writes_files(tmp_path):
             assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     table = list(csv.DictReader(open(tmp_path / "table2.csv")))
     assert len(table) == 3 and table[1]["paper_bs"] == "841.0"
+    laws = list(csv.DictReader(open(tmp_path / "controllers.csv")))
+    assert laws[0]["law"] == "passive" and laws[-1]["law"] == "clairvoyant" and float(laws[-1]["gap_closed"]) == 1.0
     land = list(csv.DictReader(open(tmp_path / "landscape.csv")))
     assert len(land) == 48 and all(np.isfinite(float(x["f"])) for x in land)
     bad = subprocess.run([sys.executable, "-m", "qvm_rs.figures", str(tmp_path), "--grid", "1", "1"], capture_output=True, text=True, env=env)

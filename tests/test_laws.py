@@ -132,3 +132,26 @@ def test_cli_and_python_give_the_same_law_objective_and_tuning():
     assert r.history.shape[1] == 3 and r.start == (4000.0, 0.5)
     # Tuning beats the law's defaults.
     assert r.fun <= qvm_rs.objective("active", law="hybrid")
+
+
+def test_cli_controllers_and_python_compare_laws_agree():
+    header, rows = _cli_rows("controllers")
+    assert header == list(qvm_rs._core.LAW_COMPARISON_COLUMNS)
+    ours = qvm_rs.compare_laws()
+    assert [r[0] for r in rows] == [r["law"] for r in ours]
+    for cli, py in zip(rows, ours):
+        for column in ("f", "gap_closed", "peak_body_acceleration_m_s2", "max_suspension_travel_m"):
+            assert float(cli[header.index(column)]) == py[column], (py["law"], column)
+    by = {(r["law"], r["system"]): r for r in ours}
+    # The paper's law reproduces Table 2's optimum; the optimum closes the whole gap, and no
+    # law on the linear plant beats it (tested in test_clairvoyant); the shares are consistent.
+    assert by[("skyhook", "active")]["parameters"] == pytest.approx({"bs": 1256.2, "bu": 2800.0}, abs=0.1)
+    f_passive, f_star = by[("passive", "passive")]["f"], by[("clairvoyant", "active")]["f"]
+    for r in ours:
+        assert r["gap_closed"] == pytest.approx((f_passive - r["f"]) / (f_passive - f_star), rel=1e-12)
+        assert (r["a_w_m_s2"] is None) == bool(r["note"]) or r["law"] == "skyhook"
+    # Every semi-active row dissipates only: exactly for the variable damper (D = -c v); the
+    # paper's device to the event location's tolerance (its switches are located, not exact).
+    for r in ours:
+        if r["system"] == "semi-active":
+            assert r["injected_J"] <= (1e-6 if r["law"] == "skyhook" else 1e-12) * r["dissipated_J"], r["law"]

@@ -11,6 +11,9 @@ Files written to OUTDIR:
 * ``bode.png``: frequency response of the passive linear and active models;
 * ``random_road.png``: an ISO 8608 class C road's PSD against the class bands, and the
   Wk-weighted body acceleration of the three systems on it (``comfort.csv``: ISO 2631-1 metrics);
+* ``controllers.png`` and ``controllers.csv``: every control law tuned on the double bump,
+  its share of the gap between passive and the clairvoyant optimum, and the body acceleration
+  of the best semi-active law, the best active law and the optimum (``qvm-cli controllers``);
 * ``table2.csv`` (qvm's optimum per start next to the paper's), ``compare.csv`` (section 6),
   ``landscape.csv`` (bs, bu, f).
 """
@@ -190,6 +193,8 @@ def write_all(
             w.writerow([label] + [m[k] if isinstance(m[k], str) else repr(float(m[k])) for k in keys])
     written.append(path)
 
+    written += _controllers(outdir)
+
     path = os.path.join(outdir, "landscape.csv")
     with open(path, "w", newline="") as fh:
         w = csv.writer(fh)
@@ -199,6 +204,59 @@ def write_all(
                 w.writerow([repr(float(b_s)), repr(float(b_u)), repr(float(f[i, j]))])
     written.append(path)
     return written
+
+
+def _controllers(outdir: str) -> List[str]:
+    """controllers.csv (qvm-cli controllers) and controllers.png: each law's share of the gap
+    between passive and the clairvoyant optimum, and the body acceleration of the best
+    semi-active law, the best active law and the optimum."""
+    import matplotlib.pyplot as plt
+
+    rows = qvm_rs.compare_laws()
+    columns = list(qvm_rs._core.LAW_COMPARISON_COLUMNS)
+    path = os.path.join(outdir, "controllers.csv")
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(columns)
+        for r in rows:
+            params = ";".join(f"{k}={v!r}" for k, v in r["parameters"].items())
+            w.writerow([r["law"], r["system"], params] + [_cell(r[c]) if c != "note" else r[c] for c in columns[3:]])
+    laws = [r for r in rows if r["law"] not in ("passive", "clairvoyant")]
+    fig, (bars, times) = plt.subplots(1, 2, figsize=(15, 5.5), gridspec_kw={"width_ratios": [1.1, 1]})
+    colours = {"active": "tab:orange", "semi-active": "tab:green"}
+    labels = [f"{r['law']} ({r['system']})" for r in laws]
+    share = [100 * r["gap_closed"] for r in laws]
+    bars.barh(labels, share, color=[colours[r["system"]] for r in laws])
+    bars.axvline(0, color="k", lw=0.8)
+    optimum_line = bars.axvline(100, color="k", lw=0.8, ls="--")
+    bars.invert_yaxis()
+    bars.set_xlabel("share of the passive-to-optimum gap closed [%]")
+    bars.set_title("each law tuned on the double bump (paper's objective, α = 5)")
+    from matplotlib.patches import Patch
+
+    handles = [Patch(color=c, label=n) for n, c in colours.items()] + [optimum_line]
+    bars.legend(handles, [*colours, "the clairvoyant optimum (100 %)"], fontsize=8, loc="upper left")
+    bars.grid(True, axis="x", alpha=0.3)
+
+    def best(system):
+        return min((r for r in laws if r["system"] == system), key=lambda r: r["f"])
+
+    passive = qvm_rs.simulate("passive", dt_out=1e-3)
+    times.plot(passive.t, passive.body_acceleration, color="tab:blue", lw=1.0, label=f"passive: f = {rows[0]['f']:.3f}")
+    for system in ("semi-active", "active"):
+        r = best(system)
+        run = qvm_rs.simulate(system, law=r["law"], dt_out=1e-3, **r["parameters"])
+        times.plot(run.t, run.body_acceleration, color=colours[system], lw=1.0,
+                   label=f"best {system}: {r['law']}, f = {r['f']:.3f}")
+    optimum = qvm_rs.clairvoyant()
+    times.plot(optimum.t, optimum.body_acceleration, color="k", lw=1.2, ls="--",
+               label=f"clairvoyant optimum: f* = {optimum.f_star:.3f}")
+    times.set_xlabel("time [s]")
+    times.set_ylabel("body acceleration [m/s²]")
+    times.set_title("the paper's double bump")
+    times.legend(fontsize=8)
+    times.grid(True, alpha=0.3)
+    return [path, _savefig(fig, os.path.join(outdir, "controllers.png"))]
 
 
 def _cell(v) -> str:

@@ -610,3 +610,120 @@ fn explicit_iso_length_applies_to_the_weighted_objective() {
     assert_eq!(default, f(&["--length", "200"]));
     assert_ne!(default, f(&["--length", "500"]));
 }
+
+#[test]
+fn laws_apply_where_they_run_and_are_refused_elsewhere() {
+    let out = stdout_of(&["objective", "--system", "semi-active", "--law", "add"]);
+    let r = rows(&out);
+    assert_eq!(r[0], ["system", "law", "alpha", "f"]);
+    assert_eq!(r[1][1], "add");
+    // A law's parameter changes the run; the damper range does too.
+    let f = |extra: &[&str]| {
+        let mut args = vec!["objective", "--system", "semi-active", "--law", "hybrid"];
+        args.extend_from_slice(extra);
+        rows(&stdout_of(&args))[1].last().unwrap().clone()
+    };
+    assert_ne!(f(&[]), f(&["--blend", "0.9"]));
+    assert_ne!(f(&[]), f(&["--c-max", "4000"]));
+    assert_usage_errors(&[
+        (&["simulate", "--law", "add"], "--law"),
+        (&["simulate", "--system", "active", "--law", "add"], "--law"),
+        (
+            &[
+                "simulate",
+                "--system",
+                "semi-active",
+                "--law",
+                "add",
+                "--blend",
+                "0.5",
+            ],
+            "--blend",
+        ),
+        (
+            &["simulate", "--system", "active", "--c-min", "100"],
+            "--c-min",
+        ),
+        (
+            &[
+                "simulate",
+                "--system",
+                "semi-active",
+                "--law",
+                "add",
+                "--c-min",
+                "9000",
+            ],
+            "--c-min",
+        ),
+        (
+            &[
+                "simulate",
+                "--system",
+                "semi-active",
+                "--law",
+                "add",
+                "--lag",
+                "0.01",
+            ],
+            "--lag",
+        ),
+        (
+            &["optimize", "--law", "add", "--system", "semi-active"],
+            "--law",
+        ),
+        (
+            &["optimize", "--law", "hybrid", "--start", "1,2,3"],
+            "--start",
+        ),
+        (
+            &["optimize", "--law", "hybrid", "--bs-max", "100"],
+            "--bs-max",
+        ),
+        (&["clairvoyant", "--travel-limit", "0"], "--travel-limit"),
+        (&["clairvoyant", "--dt", "1e-7"], "--dt"),
+    ]);
+}
+
+#[test]
+fn clairvoyant_prints_the_optimum_per_node() {
+    let out = qvm()
+        .args(["clairvoyant", "--dt", "0.002"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let csv = String::from_utf8(out.stdout).unwrap();
+    let r = rows(&csv);
+    assert_eq!(r[0][0], "t_s");
+    assert_eq!(r.len(), 1 + 2001);
+    assert!(r[1..]
+        .iter()
+        .all(|row| row.iter().all(|v| v.parse::<f64>().unwrap().is_finite())));
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    let f_star: f64 = stderr
+        .split_whitespace()
+        .find_map(|kv| kv.strip_prefix("f_star="))
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!((0.05..0.07).contains(&f_star), "{stderr}");
+    // An infeasible set of limits is a usage error naming them.
+    qvm()
+        .args([
+            "clairvoyant",
+            "--t-end",
+            "1",
+            "--dt",
+            "0.002",
+            "--travel-limit",
+            "0.001",
+            "--force-limit",
+            "10",
+            "--no-contact",
+        ])
+        .assert()
+        .code(2)
+        .stderr(
+            predicate::str::contains("--travel-limit").and(predicate::str::contains("force limit")),
+        );
+}

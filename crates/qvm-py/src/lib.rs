@@ -45,6 +45,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("LAW_PARAMETERS", laws::names())?;
     m.add("DEFAULT_LAW", qvm_core::model::laws::SKYHOOK.name)?;
     m.add(
+        "LAW_COMPARISON_COLUMNS",
+        qvm_core::paper::LAW_COMPARISON_COLUMNS.to_vec(),
+    )?;
+    m.add(
         "CLAIRVOYANT_DT",
         qvm_core::analysis::clairvoyant::Clairvoyant::DEFAULT_DT,
     )?;
