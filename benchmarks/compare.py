@@ -332,6 +332,24 @@ def main(argv=None):
          f" 5 x 8 = 40 bytes per sample); with the derived signals accessed, {d1 / n1:.0f} and"
          f" {d2 / n2:.0f} (14 x 8 = 112 bytes per sample)\n")
 
+    emit("## 6. Control laws and the clairvoyant optimum\n")
+    emit("Right-hand-side evaluations on the double bump (counts: exact and repeatable), each")
+    emit("semi-active law on its variable damper at the default range, against the passive")
+    emit("non-linear run; the issue's bar is at most 2x for ADD and SH-ADD.\n")
+    passive_nfev = qvm_rs.simulate("passive").nfev
+    emit("| run | RHS evaluations | / passive | switches | slides |")
+    emit("|---|---|---|---|---|")
+    emit(f"| passive (non-linear) | {passive_nfev} | 1.00 | 0 | 0 |")
+    for law in [l["name"] for l in qvm_rs.laws() if "semi-active" in l["systems"]]:
+        r = qvm_rs.simulate("semi-active", law=law)
+        emit(f"| semi-active {law} | {r.nfev} | {r.nfev / passive_nfev:.2f} | {r.switches} | {r.slides} |")
+    t_qp = median_time(lambda: qvm_rs.clairvoyant(), max(3, a.repeats // 10))
+    t_lqp = median_time(lambda: qvm_rs.clairvoyant(travel_limit=None, contact=False), max(3, a.repeats // 10))
+    emit("")
+    emit(f"The clairvoyant QP on the 4 s double bump at 1 ms (4000 intervals, 20004 variables), with")
+    emit(f"its passive run for the travel limit and both replays: {fmt_s(t_qp)} with the limits,")
+    emit(f"{fmt_s(t_lqp)} without them (one core; the issue's bar is 2 s).\n")
+
     text = "\n".join(lines) + "\n"
     Path(a.out).write_text(text)
     print(text)

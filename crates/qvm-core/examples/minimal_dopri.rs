@@ -248,7 +248,8 @@ fn run(car: &Car, mut rows: Option<&mut Rows>) -> (V, Counts) {
                     std::array::from_fn(|j| k.iter().zip(&P).map(|(kk, p)| kk[i] * p[j]).sum())
                 });
                 while r.t.len() < r.count {
-                    let ts = (r.t.len() as f64 * DT_OUT).min(T_END);
+                    // k / 1000: the double nearest the exact grid time, as qvm computes it.
+                    let ts = (r.t.len() as f64 / (1.0 / DT_OUT)).min(T_END);
                     if ts > t_new {
                         break;
                     }
