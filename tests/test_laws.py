@@ -155,3 +155,21 @@ def test_cli_controllers_and_python_compare_laws_agree():
     for r in ours:
         if r["system"] == "semi-active":
             assert r["injected_J"] <= (1e-6 if r["law"] == "skyhook" else 1e-12) * r["dissipated_J"], r["law"]
+
+
+def test_multi_system_commands_run_a_law_where_it_runs():
+    # compare: the law on both controlled columns it runs on, the same numbers as the CLI.
+    header, rows = _cli_rows("compare", "--law", "hybrid", "--blend", "0.5")
+    ours = qvm_rs.compare(law="hybrid", blend=0.5)
+    for cli, row in zip(rows, ours):
+        for column, cell in zip(header[2:], cli[2:]):
+            if cell:
+                assert float(cell) == float(row[column]), (row["signal"], column)
+    assert ours != qvm_rs.compare()
+    # comfort: a law column names what each system ran; ADD runs on the semi-active system only.
+    header, rows = _cli_rows("comfort", "--law", "add", "--length", "100")
+    assert header[:2] == ["system", "law"]
+    assert [r[1] for r in rows] == ["", "", "skyhook", "add"]
+    road = qvm_rs.Iso8608Road(length=100.0)
+    m = qvm_rs.comfort(qvm_rs.simulate("semi-active", law="add", road=road))
+    assert float(rows[3][header.index("a_w_m_s2")]) == m["a_w"]

@@ -423,16 +423,27 @@ def paper_table2(system: str = "active", *, alpha: float = _ALPHA, **kwargs: Any
     return [optimize(system, alpha=alpha, start=s, **kwargs) for s in TABLE2_STARTS]
 
 
-def compare(*, bs: float = _BS, bu: float = _BU, dt_out: float = _core.COMPARISON_DT_OUT, **kwargs: Any) -> List[Dict[str, Any]]:
+def _comparison_system(law: Optional[str]) -> str:
+    """The controlled system a multi-system comparison checks its settings on: semi-active
+    where the law runs there (so that the damper range applies), else active."""
+    if law is None:
+        return "semi-active"
+    info = next((l for l in laws() if l["name"] == str(law).replace("_", "-")), None)
+    return "semi-active" if info is None or "semi-active" in info["systems"] else "active"
+
+
+def compare(*, bs: Optional[float] = None, bu: Optional[float] = None, dt_out: float = _core.COMPARISON_DT_OUT,
+            **kwargs: Any) -> List[Dict[str, Any]]:
     """The paper's section 6 comparison of passive, active and semi-active, per bump.
 
     Returns rows with ``signal`` (``body_acceleration``, ``body_velocity``,
     ``body_displacement``, ``tire_force``, each also ``*_rms``; then ``comfort_ok`` and
     ``safety_ok``), ``bump``, the three systems' values and the reductions in percent against
-    passive.
+    passive. ``law=`` runs a law on each controlled system it runs on (the paper's skyhook on
+    the other).
     """
-    # The comparison runs all three systems; the configuration names a controlled one.
-    rows, _windows = _core.compare_systems(_config("active", bs=bs, bu=bu, dt_out=dt_out, **kwargs))
+    system = _comparison_system(kwargs.get("law"))
+    rows, _windows = _core.compare_systems(_config(system, bs=bs, bu=bu, dt_out=dt_out, **kwargs))
     return rows
 
 

@@ -612,6 +612,19 @@ impl LawArgs {
         ]
     }
 
+    /// The law of a command that runs several systems (comfort, compare): checked on the
+    /// semi-active system where the law runs there (so that the damper range applies), else on
+    /// the active one; each system then runs it where it can ([`SimulationConfig::for_system`]).
+    pub fn choice_for_comparison(&self) -> Result<(LawChoice, SystemKind), CliError> {
+        let info = law_for(self.law.as_deref(), SystemKind::SemiActive)?;
+        let system = if info.systems.contains(&SystemKind::SemiActive) {
+            SystemKind::SemiActive
+        } else {
+            SystemKind::Active
+        };
+        Ok((self.choice_for(system)?, system))
+    }
+
     /// The law of `system` with the parameters given; a law, parameter or damper range that
     /// does not apply to the run is refused, naming why.
     pub fn choice_for(&self, system: SystemKind) -> Result<LawChoice, CliError> {

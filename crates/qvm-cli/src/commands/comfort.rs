@@ -1,6 +1,6 @@
 //! `qvm-cli comfort`: ISO 2631-1 ride comfort and road holding of each system.
 
-use crate::args::{usage, GainArgs, RoadArg, RoadArgs, SolverArgs, VehicleArgs};
+use crate::args::{usage, LawArgs, RoadArg, RoadArgs, SolverArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::progress::TimeProgress;
 use crate::CliError;
@@ -12,7 +12,7 @@ use qvm_core::SimulationConfig;
 #[derive(Debug, Args)]
 pub struct ComfortArgs {
     #[command(flatten)]
-    gains: GainArgs,
+    law: LawArgs,
     #[command(flatten)]
     road: RoadArgs,
     /// End time, s (default: the time to drive the road).
@@ -32,9 +32,13 @@ pub struct ComfortArgs {
 
 pub fn run(a: ComfortArgs) -> Result<(), CliError> {
     let road = a.road.road(RoadArg::Iso8608, Iso8608::default_road())?;
+    let (choice, system) = a.law.choice_for_comparison()?;
     let config = SimulationConfig {
+        system,
         vehicle: a.vehicle.vehicle()?,
-        gains: a.gains.gains()?,
+        gains: choice.gains,
+        law: choice.law,
+        damper: choice.damper,
         t_end: SimulationConfig::end_time(&road, a.t_end),
         road,
         dt_out: a.dt_out,
@@ -55,8 +59,14 @@ pub fn run(a: ComfortArgs) -> Result<(), CliError> {
     .map_err(|e| CliError::Runtime(e.to_string()))?;
     progress.finish();
     let mut out = CsvOut::stdout();
-    out.header(&[
-        "system",
+    // With --law, a column says which law each system ran (the paper's skyhook where the law
+    // does not run).
+    let law_column = a.law.law.is_some();
+    let mut header = vec!["system"];
+    if law_column {
+        header.push("law");
+    }
+    header.extend([
         "a_w_m_s2",
         "vdv_m_s1_75",
         "mtvv_m_s2",
@@ -65,10 +75,19 @@ pub fn run(a: ComfortArgs) -> Result<(), CliError> {
         "rms_dynamic_tire_load_N",
         "dynamic_load_ratio",
         "max_suspension_travel_m",
-    ])?;
+    ]);
+    out.header(&header)?;
     for (system, m) in rows {
-        out.row(&[
-            system.name().to_string(),
+        let mut cells = vec![system.name().to_string()];
+        if law_column {
+            let cfg = config.for_system(system);
+            cells.push(if system.uses_gains() {
+                cfg.law.info.name.to_string()
+            } else {
+                String::new()
+            });
+        }
+        cells.extend([
             fmt_f64(m.comfort.a_w),
             fmt_f64(m.comfort.vdv),
             fmt_f64(m.comfort.mtvv),
@@ -77,7 +96,8 @@ pub fn run(a: ComfortArgs) -> Result<(), CliError> {
             fmt_f64(m.rms_dynamic_tire_load),
             fmt_f64(m.dynamic_load_ratio),
             fmt_f64(m.max_suspension_travel),
-        ])?;
+        ]);
+        out.row(&cells)?;
     }
     out.finish()
 }

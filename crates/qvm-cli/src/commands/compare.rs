@@ -1,16 +1,16 @@
 //! `qvm-cli compare`: the paper's section 6 comparison, per bump.
 
-use crate::args::{usage, GainArgs, SolverArgs, VehicleArgs};
+use crate::args::{usage, LawArgs, SolverArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
 use qvm_core::paper::comparison::{compare, COMPARISON_COLUMNS, COMPARISON_DT_OUT};
-use qvm_core::SimulationConfig;
+use qvm_core::{SimulationConfig, SystemKind};
 
 #[derive(Debug, Args)]
 pub struct CompareArgs {
     #[command(flatten)]
-    gains: GainArgs,
+    law: LawArgs,
     /// Output interval for the peaks, s.
     #[arg(long, default_value_t = COMPARISON_DT_OUT, allow_negative_numbers = true)]
     dt_out: f64,
@@ -21,9 +21,13 @@ pub struct CompareArgs {
 }
 
 pub fn run(a: CompareArgs) -> Result<(), CliError> {
+    let (choice, system) = a.law.choice_for_comparison()?;
     let config = SimulationConfig {
+        system,
         vehicle: a.vehicle.vehicle()?,
-        gains: a.gains.gains()?,
+        gains: choice.gains,
+        law: choice.law,
+        damper: choice.damper,
         dt_out: a.dt_out,
         solver: a.solver.options(),
         ..Default::default()
@@ -36,6 +40,12 @@ pub fn run(a: CompareArgs) -> Result<(), CliError> {
         }
         other => usage(&other),
     })?;
+    if a.law.law.is_some() {
+        // Which law each controlled column ran: the law where it runs, the skyhook elsewhere.
+        for system in [SystemKind::Active, SystemKind::SemiActive] {
+            eprintln!("{system}: {}", config.for_system(system).law.info.name);
+        }
+    }
     let mut out = CsvOut::stdout();
     out.header(&COMPARISON_COLUMNS)?;
     for r in &c.rows {

@@ -482,10 +482,7 @@ pub fn ride_comparison_observed(
         .into_iter()
         .enumerate()
         .map(|(i, system)| {
-            let cfg = crate::SimulationConfig {
-                system,
-                ..config.clone()
-            };
+            let cfg = config.for_system(system);
             let run = crate::run::simulate_observed(&cfg, &mut |t| at(i, t))?;
             if !run.summary.status.is_success() {
                 return Err(QvmError::Inconsistent {

@@ -216,10 +216,7 @@ pub fn compare(config: &SimulationConfig) -> Result<Comparison> {
     ];
     let mut runs = Vec::with_capacity(3);
     for system in systems {
-        let run = simulate(&SimulationConfig {
-            system,
-            ..config.clone()
-        })?;
+        let run = simulate(&config.for_system(system))?;
         if !run.summary.status.is_success() {
             return Err(QvmError::Inconsistent {
                 field: system.name().into(),

@@ -199,6 +199,22 @@ impl SimulationConfig {
         }
     }
 
+    /// This configuration on `system`: with its law where the law runs there, with the
+    /// paper's skyhook (and its gains) on a controlled system where it does not, and with no
+    /// law on a passive one. Multi-system comparisons run each of their systems through it.
+    pub fn for_system(&self, system: SystemKind) -> SimulationConfig {
+        let law = if self.law.info.systems.contains(&system) {
+            self.law.clone()
+        } else {
+            LawSpec::default()
+        };
+        SimulationConfig {
+            system,
+            law,
+            ..self.clone()
+        }
+    }
+
     /// This configuration with the law's tunable parameters set to `x` (the gains, for the
     /// paper's skyhook).
     pub fn with_law_values(&self, x: &[f64]) -> SimulationConfig {
