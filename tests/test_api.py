@@ -283,6 +283,7 @@ def test_figures_command_writes_files(tmp_path):
         "landscape.csv",
         "controllers.png",
         "controllers.csv",
+        "clairvoyant.png",
     ]:
         assert expected in names
         p = tmp_path / expected

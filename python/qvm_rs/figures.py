@@ -11,6 +11,7 @@ Files written to OUTDIR:
 * ``bode.png``: frequency response of the passive linear and active models;
 * ``random_road.png``: an ISO 8608 class C road's PSD against the class bands, and the
   Wk-weighted body acceleration of the three systems on it (``comfort.csv``: ISO 2631-1 metrics);
+* ``clairvoyant.png``: the clairvoyant optimum's force, travel and tire force;
 * ``controllers.png`` and ``controllers.csv``: every control law tuned on the double bump,
   its share of the gap between passive and the clairvoyant optimum, and the body acceleration
   of the best semi-active law, the best active law and the optimum (``qvm-cli controllers``);
@@ -220,7 +221,8 @@ def _controllers(outdir: str) -> List[str]:
         w.writerow(columns)
         for r in rows:
             params = ";".join(f"{k}={v!r}" for k, v in r["parameters"].items())
-            w.writerow([r["law"], r["system"], params] + [_cell(r[c]) if c != "note" else r[c] for c in columns[3:]])
+            w.writerow([r["law"], r["system"], r["device"], params]
+                       + [_cell(r[c]) if c != "note" else r[c] for c in columns[4:]])
     laws = [r for r in rows if r["law"] not in ("passive", "clairvoyant")]
     fig, (bars, times) = plt.subplots(1, 2, figsize=(15, 5.5), gridspec_kw={"width_ratios": [1.1, 1]})
     colours = {"active": "tab:orange", "semi-active": "tab:green"}
@@ -256,7 +258,32 @@ def _controllers(outdir: str) -> List[str]:
     times.set_title("the paper's double bump")
     times.legend(fontsize=8)
     times.grid(True, alpha=0.3)
-    return [path, _savefig(fig, os.path.join(outdir, "controllers.png"))]
+    written = [path, _savefig(fig, os.path.join(outdir, "controllers.png"))]
+
+    # The optimum itself: its force, travel within the limit, and contact force.
+    v = qvm_rs.Vehicle()
+    fig, axes = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
+    axes[0].step(optimum.t[:-1], optimum.force, where="post", color="k", lw=1.0, label="optimal force (held per 1 ms)")
+    axes[0].set_ylabel("actuator force on the body [N]")
+    axes[1].plot(optimum.t, optimum.suspension_travel, color="k", lw=1.0, label="optimum")
+    axes[1].plot(passive.t, passive.suspension_travel, color="tab:blue", lw=1.0, label="passive")
+    for sign in (1, -1):
+        axes[1].axhline(sign * optimum.travel_limit, color="grey", ls=":", lw=1,
+                        label="travel limit: passive's peak" if sign > 0 else "_nolegend_")
+    axes[1].set_ylabel("suspension travel [m]")
+    contact = v.static_tire_load - v.kt1 * optimum.tire_deflection
+    axes[2].plot(optimum.t, contact, color="k", lw=1.0, label="optimum")
+    axes[2].plot(passive.t, passive.contact_force, color="tab:blue", lw=1.0, label="passive")
+    axes[2].axhline(0.0, color="grey", ls=":", lw=1, label="F_z = 0: the wheel would lift")
+    axes[2].set_ylabel("vertical tire force F_z [N]")
+    axes[2].set_xlabel("time [s]")
+    axes[0].set_title(f"the clairvoyant optimum on the double bump: f* = {optimum.f_star:.4f} "
+                      f"(open-loop on the non-linear plant: {optimum.nonlinear_replay['f']:.3f})")
+    for ax in axes:
+        ax.legend(fontsize=8)
+        ax.grid(True, alpha=0.3)
+    written.append(_savefig(fig, os.path.join(outdir, "clairvoyant.png")))
+    return written
 
 
 def _cell(v) -> str:

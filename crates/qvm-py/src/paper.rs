@@ -93,12 +93,13 @@ pub fn compare_laws<'py>(
         .map_err(value_error)?;
     let optimum = c.optimum_row(&config.inner.vehicle);
     let list = PyList::empty(py);
-    let [law, system, parameters, f, gap, peak_acc, rms_acc, peak_tire, travel, dissipated, injected, a_w, note] =
+    let [law, system, device, parameters, f, gap, peak_acc, rms_acc, peak_tire, travel, dissipated, injected, a_w, note] =
         LAW_COMPARISON_COLUMNS;
     for r in std::iter::once(&c.passive).chain(&c.rows).chain([&optimum]) {
         let d = PyDict::new(py);
         d.set_item(law, r.law)?;
         d.set_item(system, r.system.name())?;
+        d.set_item(device, r.device)?;
         let p = PyDict::new(py);
         for (n, v) in &r.parameters {
             p.set_item(*n, *v)?;

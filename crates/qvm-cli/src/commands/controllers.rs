@@ -32,6 +32,7 @@ fn cells(r: &LawRow, note: &str) -> Vec<String> {
     vec![
         r.law.to_string(),
         r.system.name().to_string(),
+        r.device.to_string(),
         params.join(";"),
         fmt_f64(r.f),
         fmt_f64(r.gap_closed),

@@ -27,6 +27,17 @@ pub enum Device {
 }
 
 impl Device {
+    /// The device's name in tables.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Device::PassiveDamper => "passive damper",
+            Device::Actuator => "actuator",
+            Device::PrintedSignActuator => "actuator (printed sign)",
+            Device::Dissipative => "the paper's on-off damper",
+            Device::VariableDamper(_) => "variable damper",
+        }
+    }
+
     /// Whether the device follows a control law.
     pub fn uses_law(self) -> bool {
         self != Device::PassiveDamper

@@ -14,9 +14,10 @@ use crate::run::{simulate, Simulation, SimulationConfig};
 use crate::SystemKind;
 
 /// The comparison's columns, as the CLI's CSV and Python's rows name them.
-pub const LAW_COMPARISON_COLUMNS: [&str; 13] = [
+pub const LAW_COMPARISON_COLUMNS: [&str; 14] = [
     "law",
     "system",
+    "device",
     "parameters",
     "f",
     "gap_closed",
@@ -37,6 +38,8 @@ pub struct LawRow {
     pub law: &'static str,
     /// The system it runs on.
     pub system: SystemKind,
+    /// The device that produces its force.
+    pub device: &'static str,
     /// The tuned parameters by name (the laws without parameters run as they are).
     pub parameters: Vec<(&'static str, f64)>,
     /// The paper's objective on the double bump.
@@ -87,6 +90,7 @@ impl LawComparison {
         LawRow {
             law: "clairvoyant",
             system: SystemKind::Active,
+            device: "ideal actuator, the road known",
             parameters: Vec::new(),
             f: o.f_star,
             // The optimum closes the whole gap by definition.
@@ -162,6 +166,7 @@ fn row(
     Ok(LawRow {
         law,
         system: cfg.system,
+        device: cfg.device().name(),
         parameters,
         f,
         gap_closed: (f_passive - f) / (f_passive - f_star),

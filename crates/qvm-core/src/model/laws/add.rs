@@ -2,10 +2,11 @@
 //! `c_min`. `z̈_s` jumps with the damper force, so between the two rules the damper slides on
 //! `z̈_s = 0` with `D_eq = F_s`.
 
+use super::on_off::{OnOff, SwitchingRule};
 use super::{LawInfo, SEMI_ACTIVE};
-use crate::model::control::{ControlLaw, LawParameter, Measured, SlidingForce};
+use crate::model::control::{Measured, SlidingForce};
 
-/// The ADD law.
+/// The ADD rule.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Add;
 
@@ -15,30 +16,18 @@ pub(super) static INFO: LawInfo = LawInfo {
     systems: SEMI_ACTIVE,
     parameters: &[],
     paper_device: false,
-    build: |_, _| Ok(Box::new(Add)),
+    build: |_, _| Ok(Box::new(OnOff(Add))),
 };
 
-impl ControlLaw for Add {
-    fn name(&self) -> &'static str {
-        INFO.name
-    }
-    fn desired_force(&self, _m: &Measured) -> f64 {
-        0.0
-    }
-    fn force_scale(&self, _m: &Measured) -> f64 {
-        0.0
-    }
-    fn on_off(&self) -> Option<SlidingForce> {
-        Some(SlidingForce::BodyAcceleration)
+impl SwitchingRule for Add {
+    fn info(&self) -> &'static LawInfo {
+        &INFO
     }
     #[inline]
-    fn switching_factor(&self, _m: &Measured, body_acceleration: f64, _low: f64) -> f64 {
+    fn factor(&self, _m: &Measured, body_acceleration: f64, _low: f64) -> f64 {
         body_acceleration
     }
-    fn parameters(&self) -> &'static [LawParameter] {
-        &[]
-    }
-    fn values(&self) -> Vec<f64> {
-        Vec::new()
+    fn sliding(&self) -> SlidingForce {
+        SlidingForce::BodyAcceleration
     }
 }

@@ -1,10 +1,11 @@
 //! On-off groundhook (Valášek et al. 1997): `c_max` while `-ż_u v > 0`, else `c_min`; it
 //! slides on `ż_u = 0` with `D_eq = F_s - F_t`.
 
+use super::on_off::{OnOff, SwitchingRule};
 use super::{LawInfo, SEMI_ACTIVE};
-use crate::model::control::{ControlLaw, LawParameter, Measured, SlidingForce};
+use crate::model::control::{Measured, SlidingForce};
 
-/// The on-off groundhook law.
+/// The on-off groundhook rule.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct GroundhookOnOff;
 
@@ -14,30 +15,18 @@ pub(super) static INFO: LawInfo = LawInfo {
     systems: SEMI_ACTIVE,
     parameters: &[],
     paper_device: false,
-    build: |_, _| Ok(Box::new(GroundhookOnOff)),
+    build: |_, _| Ok(Box::new(OnOff(GroundhookOnOff))),
 };
 
-impl ControlLaw for GroundhookOnOff {
-    fn name(&self) -> &'static str {
-        INFO.name
-    }
-    fn desired_force(&self, _m: &Measured) -> f64 {
-        0.0
-    }
-    fn force_scale(&self, _m: &Measured) -> f64 {
-        0.0
-    }
-    fn on_off(&self) -> Option<SlidingForce> {
-        Some(SlidingForce::WheelAcceleration)
+impl SwitchingRule for GroundhookOnOff {
+    fn info(&self) -> &'static LawInfo {
+        &INFO
     }
     #[inline]
-    fn switching_factor(&self, m: &Measured, _body_acceleration: f64, _low: f64) -> f64 {
+    fn factor(&self, m: &Measured, _body_acceleration: f64, _low: f64) -> f64 {
         -m.wheel_velocity
     }
-    fn parameters(&self) -> &'static [LawParameter] {
-        &[]
-    }
-    fn values(&self) -> Vec<f64> {
-        Vec::new()
+    fn sliding(&self) -> SlidingForce {
+        SlidingForce::WheelAcceleration
     }
 }

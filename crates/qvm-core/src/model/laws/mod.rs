@@ -13,6 +13,7 @@ mod groundhook;
 mod groundhook_on_off;
 mod hybrid;
 mod lqr;
+mod on_off;
 mod sh_add;
 mod skyhook_on_off;
 
@@ -22,6 +23,7 @@ pub use groundhook::Groundhook;
 pub use groundhook_on_off::GroundhookOnOff;
 pub use hybrid::Hybrid;
 pub use lqr::Lqr;
+pub use on_off::{OnOff, SwitchingRule};
 pub use sh_add::ShAdd;
 pub use skyhook_on_off::SkyhookOnOff;
 

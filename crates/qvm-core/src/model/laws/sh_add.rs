@@ -3,10 +3,11 @@
 //! choice of rule judges `z̈_s` with the damper at `c_min`: judged in the state it chooses, the
 //! choice can contradict itself on both sides of its surface (a relay in an algebraic loop).
 
+use super::on_off::{OnOff, SwitchingRule};
 use super::{LawInfo, SEMI_ACTIVE};
-use crate::model::control::{ControlLaw, LawParameter, Measured, SlidingForce};
+use crate::model::control::{LawParameter, Measured, SlidingForce};
 
-/// The SH-ADD law.
+/// The SH-ADD rule.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ShAdd {
     /// The crossover `α_x`, s.
@@ -28,26 +29,16 @@ pub(super) static INFO: LawInfo = LawInfo {
     systems: SEMI_ACTIVE,
     parameters: &PARAMETERS,
     paper_device: false,
-    build: |v, _| Ok(Box::new(ShAdd { alpha_x: v[0] })),
+    build: |v, _| Ok(Box::new(OnOff(ShAdd { alpha_x: v[0] }))),
 };
 
-impl ControlLaw for ShAdd {
-    fn name(&self) -> &'static str {
-        INFO.name
-    }
-    fn desired_force(&self, _m: &Measured) -> f64 {
-        0.0
-    }
-    fn force_scale(&self, _m: &Measured) -> f64 {
-        0.0
-    }
-    fn on_off(&self) -> Option<SlidingForce> {
-        Some(SlidingForce::BodyAcceleration)
+impl SwitchingRule for ShAdd {
+    fn info(&self) -> &'static LawInfo {
+        &INFO
     }
     #[inline]
-    fn switching_factor(&self, m: &Measured, body_acceleration: f64, low_acceleration: f64) -> f64 {
-        // The rule is chosen on z̈_s at c_min, so that the choice does not depend on the state
-        // it chooses (docs/laws.md).
+    fn factor(&self, m: &Measured, body_acceleration: f64, low_acceleration: f64) -> f64 {
+        // The rule is chosen on z̈_s at c_min (docs/laws.md).
         let (v, a) = (m.body_velocity, self.alpha_x * low_acceleration);
         if v * v > a * a {
             v
@@ -55,8 +46,8 @@ impl ControlLaw for ShAdd {
             body_acceleration
         }
     }
-    fn parameters(&self) -> &'static [LawParameter] {
-        &PARAMETERS
+    fn sliding(&self) -> SlidingForce {
+        SlidingForce::BodyAcceleration
     }
     fn values(&self) -> Vec<f64> {
         vec![self.alpha_x]

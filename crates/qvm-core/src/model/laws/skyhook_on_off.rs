@@ -1,10 +1,11 @@
 //! On-off skyhook (Karnopp et al. 1974): `c_max` while `ż_s v > 0`, else `c_min`; it slides on
 //! `ż_s = 0` with `D_eq = F_s`.
 
+use super::on_off::{OnOff, SwitchingRule};
 use super::{LawInfo, SEMI_ACTIVE};
-use crate::model::control::{ControlLaw, LawParameter, Measured, SlidingForce};
+use crate::model::control::{Measured, SlidingForce};
 
-/// The on-off skyhook law.
+/// The on-off skyhook rule.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct SkyhookOnOff;
 
@@ -14,30 +15,18 @@ pub(super) static INFO: LawInfo = LawInfo {
     systems: SEMI_ACTIVE,
     parameters: &[],
     paper_device: false,
-    build: |_, _| Ok(Box::new(SkyhookOnOff)),
+    build: |_, _| Ok(Box::new(OnOff(SkyhookOnOff))),
 };
 
-impl ControlLaw for SkyhookOnOff {
-    fn name(&self) -> &'static str {
-        INFO.name
-    }
-    fn desired_force(&self, _m: &Measured) -> f64 {
-        0.0
-    }
-    fn force_scale(&self, _m: &Measured) -> f64 {
-        0.0
-    }
-    fn on_off(&self) -> Option<SlidingForce> {
-        Some(SlidingForce::BodyAcceleration)
+impl SwitchingRule for SkyhookOnOff {
+    fn info(&self) -> &'static LawInfo {
+        &INFO
     }
     #[inline]
-    fn switching_factor(&self, m: &Measured, _body_acceleration: f64, _low: f64) -> f64 {
+    fn factor(&self, m: &Measured, _body_acceleration: f64, _low: f64) -> f64 {
         m.body_velocity
     }
-    fn parameters(&self) -> &'static [LawParameter] {
-        &[]
-    }
-    fn values(&self) -> Vec<f64> {
-        Vec::new()
+    fn sliding(&self) -> SlidingForce {
+        SlidingForce::BodyAcceleration
     }
 }
