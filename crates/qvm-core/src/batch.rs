@@ -9,7 +9,7 @@ use rayon::prelude::*;
 /// The most worker threads a batch starts.
 pub const MAX_THREADS: usize = 1024;
 
-fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool> {
+pub(crate) fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool> {
     let mut b = rayon::ThreadPoolBuilder::new();
     if let Some(n) = threads {
         if n == 0 {

@@ -40,6 +40,7 @@ pub mod optimize;
 pub mod paper;
 pub mod road;
 pub mod run;
+pub mod sweep;
 
 pub mod vehicle;
 

@@ -1,0 +1,150 @@
+//! The scalar metrics a sweep reports per point.
+
+use crate::analysis::comfort::{ride_metrics, Weighting};
+use crate::error::{QvmError, Result};
+use crate::run::{objective, simulate, SimulationConfig};
+
+/// A metric of one run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Metric {
+    /// The paper's objective (Eq. 24).
+    F,
+    /// ISO 2631-1 weighted RMS body acceleration (Wk), m/s².
+    AW,
+    /// The vibration dose value, m/s^1.75.
+    Vdv,
+    /// The maximum transient vibration value, m/s².
+    Mtvv,
+    /// RMS dynamic tire load over the static load.
+    TireLoadRatio,
+    /// Peak body acceleration, m/s².
+    PeakBodyAcceleration,
+    /// Largest suspension travel, m.
+    MaxTravel,
+    /// Time with a negative contact force (bilateral tire), s.
+    ContactLossTime,
+    /// Time in the air (unilateral tire), s.
+    AirborneTime,
+    /// Net work of the device on the masses, J (negative: dissipated).
+    DeviceEnergy,
+    /// Right-hand-side evaluations.
+    Nfev,
+}
+
+impl Metric {
+    /// Every metric, in the order the CLI lists them.
+    pub const ALL: [Metric; 11] = [
+        Metric::F,
+        Metric::AW,
+        Metric::Vdv,
+        Metric::Mtvv,
+        Metric::TireLoadRatio,
+        Metric::PeakBodyAcceleration,
+        Metric::MaxTravel,
+        Metric::ContactLossTime,
+        Metric::AirborneTime,
+        Metric::DeviceEnergy,
+        Metric::Nfev,
+    ];
+
+    /// The metric's name in the CLI and Python.
+    pub fn name(self) -> &'static str {
+        match self {
+            Metric::F => "f",
+            Metric::AW => "a_w",
+            Metric::Vdv => "vdv",
+            Metric::Mtvv => "mtvv",
+            Metric::TireLoadRatio => "tire_load_ratio",
+            Metric::PeakBodyAcceleration => "peak_body_acceleration",
+            Metric::MaxTravel => "max_travel",
+            Metric::ContactLossTime => "contact_loss_time",
+            Metric::AirborneTime => "airborne_time",
+            Metric::DeviceEnergy => "device_energy",
+            Metric::Nfev => "nfev",
+        }
+    }
+
+    /// Whether the metric needs the run's samples (not only its summary).
+    fn needs_samples(self) -> bool {
+        !matches!(
+            self,
+            Metric::F | Metric::ContactLossTime | Metric::AirborneTime | Metric::Nfev
+        )
+    }
+}
+
+impl std::str::FromStr for Metric {
+    type Err = QvmError;
+    fn from_str(s: &str) -> Result<Self> {
+        Metric::ALL
+            .into_iter()
+            .find(|m| m.name() == s)
+            .ok_or_else(|| QvmError::UnknownName {
+                kind: "metric".into(),
+                name: s.into(),
+                expected: Metric::ALL.map(|m| m.name()).join(", "),
+            })
+    }
+}
+
+/// The metrics of one run and its solver status (`None`: success). A run that fails
+/// numerically gives NaN metrics and its status.
+pub(super) fn measure(cfg: &SimulationConfig, metrics: &[Metric]) -> (Vec<f64>, Option<String>) {
+    let nan = || vec![f64::NAN; metrics.len()];
+    if !metrics.iter().any(|m| m.needs_samples()) {
+        return match objective(cfg) {
+            Ok(s) if s.status.is_success() => (
+                metrics
+                    .iter()
+                    .map(|m| match m {
+                        Metric::F => s.objective,
+                        Metric::ContactLossTime => s.contact_loss.total_time,
+                        Metric::AirborneTime => s.airborne.total_time,
+                        _ => s.stats.nfev as f64,
+                    })
+                    .collect(),
+                None,
+            ),
+            Ok(s) => (nan(), Some(s.status.message())),
+            Err(e) => (nan(), Some(e.to_string())),
+        };
+    }
+    let run = match simulate(cfg) {
+        Ok(r) if r.summary.status.is_success() => r,
+        Ok(r) => return (nan(), Some(r.summary.status.message())),
+        Err(e) => return (nan(), Some(e.to_string())),
+    };
+    let ride = metrics
+        .iter()
+        .any(|m| {
+            matches!(
+                m,
+                Metric::AW | Metric::Vdv | Metric::Mtvv | Metric::TireLoadRatio
+            )
+        })
+        .then(|| ride_metrics(&run.samples, cfg.vehicle.static_tire_load(), Weighting::Wk));
+    let ride = match ride.transpose() {
+        Ok(r) => r,
+        Err(e) => return (nan(), Some(e.to_string())),
+    };
+    let s = &run.summary;
+    let peak =
+        |f: fn(&crate::Sample) -> f64| run.samples.iter().map(|x| f(x).abs()).fold(0.0, f64::max);
+    let values = metrics
+        .iter()
+        .map(|m| match m {
+            Metric::F => s.objective,
+            Metric::AW => ride.as_ref().map_or(f64::NAN, |r| r.comfort.a_w),
+            Metric::Vdv => ride.as_ref().map_or(f64::NAN, |r| r.comfort.vdv),
+            Metric::Mtvv => ride.as_ref().map_or(f64::NAN, |r| r.comfort.mtvv),
+            Metric::TireLoadRatio => ride.as_ref().map_or(f64::NAN, |r| r.dynamic_load_ratio),
+            Metric::PeakBodyAcceleration => peak(|x| x.body_acceleration),
+            Metric::MaxTravel => peak(|x| x.suspension_travel),
+            Metric::ContactLossTime => s.contact_loss.total_time,
+            Metric::AirborneTime => s.airborne.total_time,
+            Metric::DeviceEnergy => s.actuator.map_or(0.0, |a| a.energy),
+            Metric::Nfev => s.stats.nfev as f64,
+        })
+        .collect();
+    (values, None)
+}

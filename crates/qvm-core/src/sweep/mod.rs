@@ -1,0 +1,121 @@
+//! Design studies: many runs that differ in any named parameter, on all cores, as a table of
+//! scalar metrics per point. No trajectory is kept, so memory grows with points x metrics; a
+//! point that fails numerically gets NaN metrics and its status, and the sweep goes on; the
+//! results come in input order whatever the thread count.
+
+mod metrics;
+mod params;
+
+pub use metrics::Metric;
+pub use params::{parameter_names_all, SweepBase, Value, ROAD_PARAMETERS};
+
+use crate::error::{QvmError, Result};
+use rayon::prelude::*;
+
+/// One point: a value per parameter, by name.
+pub type Point = Vec<(String, Value)>;
+
+/// The most points one sweep takes (its table, 2^24 rows).
+pub const MAX_POINTS: usize = 1 << 24;
+
+/// The full grid of `axes` (the first axis varies slowest), refused beyond [`MAX_POINTS`].
+///
+/// ```
+/// use qvm_core::sweep::{grid, Value};
+/// let g = grid(&[("bs".into(), vec![Value::Number(0.0), Value::Number(1.0)]),
+///                ("system".into(), vec![Value::Name("active".into()), Value::Name("semi-active".into())])]).unwrap();
+/// assert_eq!(g.len(), 4);
+/// assert_eq!(g[1][1].1, Value::Name("semi-active".into()));
+/// ```
+pub fn grid(axes: &[(String, Vec<Value>)]) -> Result<Vec<Point>> {
+    let mut n: usize = 1;
+    for (name, values) in axes {
+        if values.is_empty() {
+            return Err(QvmError::Inconsistent {
+                field: name.clone(),
+                reason: "has no values".into(),
+            });
+        }
+        n = n
+            .checked_mul(values.len())
+            .filter(|n| *n <= MAX_POINTS)
+            .ok_or_else(|| QvmError::Inconsistent {
+                field: "param".into(),
+                reason: format!("the grid has more than {MAX_POINTS} points"),
+            })?;
+    }
+    Ok((0..n)
+        .map(|mut k| {
+            let mut point: Point = Vec::with_capacity(axes.len());
+            for (name, values) in axes.iter().rev() {
+                point.push((name.clone(), values[k % values.len()].clone()));
+                k /= values.len();
+            }
+            point.reverse();
+            point
+        })
+        .collect())
+}
+
+/// One row of a sweep: the metrics of a point and its status (`None` for success).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepRow {
+    /// The metrics, in the order asked for.
+    pub values: Vec<f64>,
+    /// Why the run failed, if it did.
+    pub failure: Option<String>,
+}
+
+/// Run every point of `points` from `base` on `threads` threads (all cores by default),
+/// calling `done(rows)` with the rows in input order, a block at a time. Every point is
+/// checked before any runs: one that cannot be applied is an error naming it.
+pub fn sweep(
+    base: &SweepBase,
+    points: &[Point],
+    metrics: &[Metric],
+    threads: Option<usize>,
+    done: &mut dyn FnMut(&[SweepRow]) -> Result<()>,
+) -> Result<()> {
+    if points.len() > MAX_POINTS {
+        return Err(QvmError::Inconsistent {
+            field: "points".into(),
+            reason: format!("a sweep takes at most {MAX_POINTS} points"),
+        });
+    }
+    if metrics.is_empty() {
+        return Err(QvmError::Inconsistent {
+            field: "metric".into(),
+            reason: "name at least one metric".into(),
+        });
+    }
+    let pool = crate::batch::pool(threads)?;
+    // Blocks keep the output streaming and the configurations of one block in memory.
+    const BLOCK: usize = 256;
+    for (b, block) in points.chunks(BLOCK).enumerate() {
+        let configs: Vec<_> = block
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                base.apply(p).map_err(|e| QvmError::Inconsistent {
+                    field: match &e {
+                        QvmError::InvalidParameter { field, .. }
+                        | QvmError::Inconsistent { field, .. } => field.clone(),
+                        _ => "param".into(),
+                    },
+                    reason: format!("point {}: {e}", b * BLOCK + i + 1),
+                })
+            })
+            .collect::<Result<_>>()?;
+        let rows: Vec<SweepRow> = pool.install(|| {
+            configs
+                .par_iter()
+                .map(|cfg| {
+                    let (values, failure) = metrics::measure(cfg, metrics);
+                    SweepRow { values, failure }
+                })
+                .collect()
+        });
+        done(&rows)?;
+    }
+    Ok(())
+}

@@ -1,0 +1,141 @@
+//! Sweeps: the same numbers as single runs, in input order whatever the threads, failures as
+//! NaN rows with their status, and bad points refused before anything runs.
+
+use qvm_core::batch::objective_grid;
+use qvm_core::road::Iso8608;
+use qvm_core::sweep::{grid, sweep, Metric, SweepBase, SweepRow, Value};
+use qvm_core::{SimulationConfig, SolverOptions, SystemKind};
+
+fn numbers(name: &str, v: &[f64]) -> (String, Vec<Value>) {
+    (name.into(), v.iter().map(|x| Value::Number(*x)).collect())
+}
+
+fn run(
+    base: &SweepBase,
+    points: &[qvm_core::sweep::Point],
+    metrics: &[Metric],
+    threads: Option<usize>,
+) -> Vec<SweepRow> {
+    let mut rows = Vec::new();
+    sweep(base, points, metrics, threads, &mut |b| {
+        rows.extend_from_slice(b);
+        Ok(())
+    })
+    .unwrap();
+    rows
+}
+
+#[test]
+fn a_gain_sweep_is_the_objective_grid_in_any_thread_count() {
+    let base = SweepBase {
+        config: SimulationConfig {
+            system: SystemKind::Active,
+            ..Default::default()
+        },
+        iso: None,
+    };
+    let (bs, bu) = ([0.0, 1000.0, 2500.0], [500.0, 2800.0]);
+    let points = grid(&[numbers("bs", &bs), numbers("bu", &bu)]).unwrap();
+    let one = run(&base, &points, &[Metric::F, Metric::Nfev], Some(1));
+    let two = run(&base, &points, &[Metric::F, Metric::Nfev], Some(2));
+    assert_eq!(one, two);
+    let g = objective_grid(&base.config, &bs, &bu, Some(1)).unwrap();
+    for (k, row) in one.iter().enumerate() {
+        assert_eq!(row.values[0], g.f[k], "point {k}");
+        assert!(row.failure.is_none());
+    }
+}
+
+#[test]
+fn road_vehicle_and_law_parameters_apply() {
+    let base = SweepBase {
+        config: SimulationConfig {
+            system: SystemKind::SemiActive,
+            dt_out: 2e-3,
+            ..Default::default()
+        },
+        iso: Some(Iso8608 {
+            length: 100.0,
+            ..Iso8608::default_road()
+        }),
+    };
+    let classes = (
+        "class".to_string(),
+        ["A", "C", "E"].map(|c| Value::Name(c.into())).to_vec(),
+    );
+    let rows = run(&base, &grid(&[classes]).unwrap(), &[Metric::AW], None);
+    assert!(
+        rows[0].values[0] < rows[1].values[0] && rows[1].values[0] < rows[2].values[0],
+        "{rows:?}"
+    );
+    // A law and its parameter, and a vehicle parameter, each change the run.
+    let point = |pairs: &[(&str, Value)]| {
+        pairs
+            .iter()
+            .map(|(k, v)| (k.to_string(), v.clone()))
+            .collect::<Vec<_>>()
+    };
+    let points = [
+        point(&[]),
+        point(&[("law", Value::Name("hybrid".into()))]),
+        point(&[
+            ("law", Value::Name("hybrid".into())),
+            ("blend", Value::Number(0.9)),
+        ]),
+        point(&[("ms", Value::Number(350.0))]),
+    ];
+    let rows = run(
+        &SweepBase {
+            iso: None,
+            ..base.clone()
+        },
+        &points,
+        &[Metric::F],
+        None,
+    );
+    for i in 1..4 {
+        assert_ne!(rows[0].values[0], rows[i].values[0], "point {i}");
+    }
+    assert_ne!(rows[1].values[0], rows[2].values[0]);
+}
+
+#[test]
+fn a_failed_point_is_a_nan_row_and_a_bad_point_is_refused() {
+    let base = SweepBase {
+        config: SimulationConfig {
+            system: SystemKind::Active,
+            solver: SolverOptions::default().max_steps(20),
+            ..Default::default()
+        },
+        iso: None,
+    };
+    let rows = run(
+        &base,
+        &grid(&[numbers("bs", &[100.0])]).unwrap(),
+        &[Metric::F, Metric::AW],
+        None,
+    );
+    assert!(rows[0].values.iter().all(|v| v.is_nan()));
+    assert!(
+        rows[0].failure.as_deref().unwrap().contains("steps"),
+        "{:?}",
+        rows[0].failure
+    );
+    for (axis, needle) in [
+        (numbers("mass", &[1.0]), "mass"),
+        (numbers("blend", &[0.5]), "blend"),
+        (numbers("ms", &[-1.0]), "ms"),
+        (numbers("class", &[3.0]), "class"),
+    ] {
+        let err = sweep(
+            &base,
+            &grid(&[axis]).unwrap(),
+            &[Metric::F],
+            None,
+            &mut |_| Ok(()),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(err.contains(needle), "{err}");
+    }
+}
