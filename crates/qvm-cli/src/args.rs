@@ -465,6 +465,18 @@ pub fn flag_for(field: &str) -> String {
     }
 }
 
+/// A core reason with the run parameters it names as the CLI's flags (`t_end` as `--t-end`,
+/// and the limits to loosen).
+pub fn flags_of(reason: &str) -> String {
+    ["travel_limit", "force_limit", "contact"]
+        .iter()
+        .fold(flags_in(reason), |r, f| {
+            r.replace(&format!("loosen {f}"), &format!("loosen {}", flag_for(f)))
+                .replace(&format!("or {f}"), &format!("or {}", flag_for(f)))
+        })
+        .replace("--contact", "--no-contact")
+}
+
 /// A core reason with the run parameters it names as the CLI's flags (`t_end` as `--t-end`).
 fn flags_in(reason: &str) -> String {
     ["t_end", "dt_out", "c_max", "c_min", "bs", "bu"]
@@ -476,8 +488,16 @@ fn flags_in(reason: &str) -> String {
         })
 }
 
-/// A core input error as a usage error naming the flag.
+/// A core error as the CLI's: an input error as a usage error naming the flag (exit 2); a
+/// numerical failure, or limits that no solution meets, as a failure (exit 1).
 pub fn usage(e: &QvmError) -> CliError {
+    match e {
+        QvmError::Numerical { reason } => return CliError::Runtime(reason.clone()),
+        QvmError::Infeasible { reason, .. } => {
+            return CliError::Runtime(format!("infeasible: {}", flags_of(reason)))
+        }
+        _ => {}
+    }
     CliError::Usage(match e {
         QvmError::InvalidParameter {
             field,

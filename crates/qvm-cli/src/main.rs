@@ -48,6 +48,9 @@ enum Command {
     /// The clairvoyant optimum: the force trajectory that no causal law beats, with the road
     /// known in advance, on the linear active plant.
     Clairvoyant(clairvoyant::ClairvoyantArgs),
+    /// A design study: metrics per point of a grid of parameters or of a design file, on all
+    /// cores, one row per point.
+    Sweep(sweep::SweepArgs),
     /// A markdown report with SVG figures: passive, active and semi-active on the paper's
     /// bumps and on an ISO 8608 road (comfort, road holding, travel, actuator effort).
     Report(report::ReportArgs),
@@ -84,6 +87,7 @@ fn main() -> ExitCode {
         Command::Report(a) => report::run(a),
         Command::Controllers(a) => controllers::run(a),
         Command::Clairvoyant(a) => clairvoyant::run(a),
+        Command::Sweep(a) => sweep::run(a),
     };
     match result {
         Ok(()) | Err(CliError::ClosedPipe) => ExitCode::SUCCESS,

@@ -707,7 +707,7 @@ fn clairvoyant_prints_the_optimum_per_node() {
         .parse()
         .unwrap();
     assert!((0.05..0.07).contains(&f_star), "{stderr}");
-    // An infeasible set of limits is a usage error naming them.
+    // An infeasible set of limits is a failure (exit 1) naming them and the flags to loosen.
     qvm()
         .args([
             "clairvoyant",
@@ -722,8 +722,10 @@ fn clairvoyant_prints_the_optimum_per_node() {
             "--no-contact",
         ])
         .assert()
-        .code(2)
+        .code(1)
         .stderr(
-            predicate::str::contains("--travel-limit").and(predicate::str::contains("force limit")),
+            predicate::str::contains("infeasible")
+                .and(predicate::str::contains("--travel-limit"))
+                .and(predicate::str::contains("force limit 10 N")),
         );
 }

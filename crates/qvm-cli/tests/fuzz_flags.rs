@@ -35,6 +35,9 @@ fn quick(sub: &str, out: &str) -> Vec<(&'static str, String)> {
         ]),
         "comfort" => v(&[("--length", "20"), ("--max-steps", "20000")]),
         "frequency" => v(&[("--points", "5")]),
+        "clairvoyant" => v(&[("--t-end", "1"), ("--dt", "0.01")]),
+        "sweep" => v(&[("--param", "bs=1,2"), ("--max-steps", "5000")]),
+        "controllers" => v(&[("--max-steps", "3000")]),
         "report" => {
             let mut r = v(&[("--length", "20"), ("--max-steps", "20000")]);
             r.push(("--out", out.to_string()));
@@ -44,7 +47,7 @@ fn quick(sub: &str, out: &str) -> Vec<(&'static str, String)> {
     }
 }
 
-const SUBCOMMANDS: [&str; 9] = [
+const SUBCOMMANDS: [&str; 12] = [
     "simulate",
     "objective",
     "optimize",
@@ -54,6 +57,9 @@ const SUBCOMMANDS: [&str; 9] = [
     "comfort",
     "frequency",
     "report",
+    "clairvoyant",
+    "sweep",
+    "controllers",
 ];
 
 /// The flags that take a value, as `--help` lists them.
@@ -129,7 +135,7 @@ fn run(args: &[String]) -> Option<(i32, String)> {
 proptest! {
     // A fixed seed keeps CI repeatable; set PROPTEST_RNG_SEED to another number to explore.
     #![proptest_config(ProptestConfig {
-        cases: 160,
+        cases: 200,
         failure_persistence: None,
         rng_seed: std::env::var("PROPTEST_RNG_SEED")
             .ok()

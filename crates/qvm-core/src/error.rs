@@ -55,6 +55,20 @@ pub enum QvmError {
         /// What is wrong.
         reason: String,
     },
+    /// A run that a computation depends on failed numerically (valid inputs, no result).
+    #[error("{reason}")]
+    Numerical {
+        /// What failed, and where.
+        reason: String,
+    },
+    /// An optimisation problem whose constraints no solution meets (valid inputs, no answer).
+    #[error("infeasible: {reason}")]
+    Infeasible {
+        /// The first constraint that cannot hold, as a field name.
+        field: String,
+        /// Which constraints cannot hold together, and what to loosen.
+        reason: String,
+    },
 }
 
 impl QvmError {
@@ -70,10 +84,11 @@ impl QvmError {
     /// The name of the offending field or key.
     pub fn field(&self) -> &str {
         match self {
-            QvmError::InvalidParameter { field, .. } | QvmError::Inconsistent { field, .. } => {
-                field
-            }
+            QvmError::InvalidParameter { field, .. }
+            | QvmError::Inconsistent { field, .. }
+            | QvmError::Infeasible { field, .. } => field,
             QvmError::UnknownName { kind, .. } => kind,
+            QvmError::Numerical { .. } => "run",
         }
     }
 }

@@ -59,6 +59,7 @@ pub fn run(a: ClairvoyantArgs) -> Result<(), CliError> {
         force_limit: a.force_limit,
     };
     let bar = crate::progress::spinner("solving the clairvoyant QP");
+    // Limits that no force meets are a finding about the road, not a usage error: exit 1.
     let r = problem.solve().map_err(|e| usage(&e))?;
     bar.finish_and_clear();
     let v = problem.vehicle;

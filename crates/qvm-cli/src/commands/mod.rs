@@ -11,4 +11,5 @@ pub mod optimize;
 pub mod report;
 mod report_markdown;
 pub mod simulate;
+pub mod sweep;
 pub mod verify;

@@ -121,8 +121,7 @@ fn row(
     f_star: f64,
 ) -> Result<LawRow> {
     let run: Simulation = simulate(cfg)?;
-    let failed = |what: &str, r: &Simulation| crate::QvmError::Inconsistent {
-        field: "law".into(),
+    let failed = |what: &str, r: &Simulation| crate::QvmError::Numerical {
         reason: format!(
             "the {law} run on {} ({what}) failed: {}",
             cfg.system,

@@ -89,22 +89,26 @@ pub fn sweep(
         });
     }
     let pool = crate::batch::pool(threads)?;
+    let named = |k: usize, e: QvmError| QvmError::Inconsistent {
+        field: match &e {
+            QvmError::InvalidParameter { field, .. } | QvmError::Inconsistent { field, .. } => {
+                field.clone()
+            }
+            _ => "param".into(),
+        },
+        reason: format!("point {}: {e}", k + 1),
+    };
+    // Every point is checked before any runs (roads are only checked here, not realised).
+    for (k, p) in points.iter().enumerate() {
+        base.apply_with(p, false).map_err(|e| named(k, e))?;
+    }
     // Blocks keep the output streaming and the configurations of one block in memory.
     const BLOCK: usize = 256;
     for (b, block) in points.chunks(BLOCK).enumerate() {
         let configs: Vec<_> = block
             .iter()
             .enumerate()
-            .map(|(i, p)| {
-                base.apply(p).map_err(|e| QvmError::Inconsistent {
-                    field: match &e {
-                        QvmError::InvalidParameter { field, .. }
-                        | QvmError::Inconsistent { field, .. } => field.clone(),
-                        _ => "param".into(),
-                    },
-                    reason: format!("point {}: {e}", b * BLOCK + i + 1),
-                })
-            })
+            .map(|(i, p)| base.apply(p).map_err(|e| named(b * BLOCK + i, e)))
             .collect::<Result<_>>()?;
         let rows: Vec<SweepRow> = pool.install(|| {
             configs

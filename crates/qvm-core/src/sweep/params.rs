@@ -74,6 +74,13 @@ impl SweepBase {
     /// know, a value of the wrong kind or range, or a law parameter the point's law lacks is
     /// an error naming it.
     pub fn apply(&self, point: &[(String, Value)]) -> Result<SimulationConfig> {
+        self.apply_with(point, true)
+    }
+
+    /// [`SweepBase::apply`] that only checks a swept road's parameters when `realise` is
+    /// false (the point's run then keeps the base's road): the cheap check of every point
+    /// before a sweep starts.
+    pub fn apply_with(&self, point: &[(String, Value)], realise: bool) -> Result<SimulationConfig> {
         let known = parameter_names_all();
         let mut cfg = self.config.clone();
         let mut law = None;
@@ -171,9 +178,13 @@ impl SweepBase {
                 .iter()
                 .any(|(k, _)| ROAD_PARAMETERS.contains(&k.as_str()))
         }) {
-            let road = RoadInput::from(iso.realise()?);
-            cfg.t_end = SimulationConfig::end_time(&road, None);
-            cfg.road = road;
+            if realise {
+                let road = RoadInput::from(iso.realise()?);
+                cfg.t_end = SimulationConfig::end_time(&road, None);
+                cfg.road = road;
+            } else {
+                iso.validated()?;
+            }
         }
         if !matches!(cfg.system, SystemKind::Active | SystemKind::SemiActive) && law.is_some() {
             return Err(QvmError::Inconsistent {

@@ -177,10 +177,9 @@ impl Clairvoyant {
             ..Default::default()
         })?;
         if !run.summary.status.is_success() {
-            return Err(QvmError::Inconsistent {
-                field: "travel_limit".into(),
+            return Err(QvmError::Numerical {
                 reason: format!(
-                    "the passive run that sets the default limit failed: {}",
+                    "the passive run that sets the default travel limit failed: {}",
                     run.summary.status.message()
                 ),
             });
@@ -290,8 +289,13 @@ impl Clairvoyant {
         };
         let describe = |name: &str| match name {
             "travel_limit" => format!(
-                "the travel limit {} m",
-                crate::error::readable(limits.travel.unwrap_or(0.0))
+                "the travel limit {} m{}",
+                crate::error::readable(limits.travel.unwrap_or(0.0)),
+                if self.travel_limit == TravelLimit::PassivePeak {
+                    " (the passive system's peak travel on this road)"
+                } else {
+                    ""
+                }
             ),
             "contact" => "F_z >= 0".to_string(),
             _ => format!(
@@ -319,7 +323,7 @@ impl Clairvoyant {
                 pair.unwrap_or_else(|| present.iter().map(|p| p.0).collect())
             }
         };
-        QvmError::Inconsistent {
+        QvmError::Infeasible {
             field: culprits[0].into(),
             reason: format!(
                 "no force trajectory meets {} on this road; loosen {}",

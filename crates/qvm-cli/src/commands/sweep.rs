@@ -1,0 +1,259 @@
+//! `qvm-cli sweep`: a design study, one CSV row of metrics per point, streamed.
+
+use crate::args::{usage, LawArgs, RoadArg, RoadArgs, SolverArgs, SystemArg, VehicleArgs};
+use crate::output::{fmt_f64, CsvOut};
+use crate::CliError;
+use clap::Args;
+use qvm_core::road::Iso8608;
+use qvm_core::sweep::{grid, parameter_names_all, sweep, Metric, Point, SweepBase, Value};
+use qvm_core::SimulationConfig;
+use std::path::PathBuf;
+
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// An axis NAME=LO:HI:N (N values from LO to HI) or NAME=V1,V2,... (numbers or names:
+    /// system=active,semi-active, class=A,C,E); repeatable, the grid is their product (the
+    /// first axis varies slowest).
+    #[arg(long, value_name = "NAME=VALUES", conflicts_with = "points")]
+    param: Vec<String>,
+    /// The points as a CSV file whose header names the parameters (a design, such as a Sobol
+    /// sample), instead of --param.
+    #[arg(long, value_name = "FILE.csv")]
+    points: Option<PathBuf>,
+    /// The metrics, comma-separated: f, a_w, vdv, mtvv, tire_load_ratio,
+    /// peak_body_acceleration, max_travel, contact_loss_time, airborne_time, device_energy,
+    /// nfev.
+    #[arg(long, default_value = "f")]
+    metric: String,
+    /// The system of every point (a `system` parameter overrides it).
+    #[arg(long, value_enum, default_value_t = SystemArg::Active)]
+    system: SystemArg,
+    #[command(flatten)]
+    law: LawArgs,
+    #[command(flatten)]
+    road: RoadArgs,
+    /// End time, s (default 4, or the time to drive a profile road).
+    #[arg(long, allow_negative_numbers = true)]
+    t_end: Option<f64>,
+    /// Output interval, s.
+    #[arg(long, default_value_t = SimulationConfig::DEFAULT_DT_OUT, allow_negative_numbers = true)]
+    dt_out: f64,
+    /// Weight α of the wheel acceleration.
+    #[arg(long, default_value_t = SimulationConfig::DEFAULT_ALPHA, allow_negative_numbers = true)]
+    alpha: f64,
+    /// Worker threads (all cores by default).
+    #[arg(long)]
+    threads: Option<usize>,
+    #[command(flatten)]
+    solver: SolverArgs,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+}
+
+/// A value as given: a number where it parses as one, else a name.
+fn value(s: &str) -> Value {
+    s.trim()
+        .parse::<f64>()
+        .map_or_else(|_| Value::Name(s.trim().to_string()), Value::Number)
+}
+
+/// `NAME=LO:HI:N` or `NAME=V1,V2,...` as an axis.
+fn axis(spec: &str) -> Result<(String, Vec<Value>), CliError> {
+    let bad = |why: &str| CliError::Usage(format!("invalid --param '{spec}': {why}"));
+    let (name, values) = spec
+        .split_once('=')
+        .ok_or_else(|| bad("expected NAME=LO:HI:N or NAME=V1,V2,..."))?;
+    let name = name.trim().to_string();
+    if !parameter_names_all().contains(&name.as_str()) {
+        return Err(bad(&format!(
+            "unknown parameter '{name}': expected one of {}",
+            parameter_names_all().join(", ")
+        )));
+    }
+    let parts: Vec<&str> = values.split(':').collect();
+    if parts.len() == 3 {
+        let num = |p: &str| {
+            p.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| bad(&format!("'{p}' is not a finite number")))
+        };
+        let (lo, hi) = (num(parts[0])?, num(parts[1])?);
+        let n: usize = parts[2]
+            .trim()
+            .parse()
+            .ok()
+            .filter(|n| *n >= 1 && *n <= qvm_core::sweep::MAX_POINTS)
+            .ok_or_else(|| bad("N must be a whole number from 1 to 2^24"))?;
+        let values = (0..n)
+            .map(|k| {
+                let x = if n == 1 {
+                    lo
+                } else {
+                    lo + (hi - lo) * k as f64 / (n - 1) as f64
+                };
+                Value::Number(x)
+            })
+            .collect();
+        return Ok((name, values));
+    }
+    if values.trim().is_empty() {
+        return Err(bad("no values"));
+    }
+    Ok((name, values.split(',').map(value).collect()))
+}
+
+/// The points of a CSV design: its header names the parameters.
+fn read_points(path: &PathBuf) -> Result<(Vec<String>, Vec<Point>), CliError> {
+    let where_ = |line: u64| format!("{}:{line}", path.display());
+    let mut reader = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_path(path)
+        .map_err(|e| CliError::Usage(format!("invalid --points {}: {e}", path.display())))?;
+    let names: Vec<String> = reader
+        .headers()
+        .map_err(|e| CliError::Usage(format!("invalid --points {}: {e}", where_(1))))?
+        .iter()
+        .map(str::to_string)
+        .collect();
+    for n in &names {
+        if !parameter_names_all().contains(&n.as_str()) {
+            return Err(CliError::Usage(format!(
+                "invalid --points {}: unknown parameter '{n}' in the header: expected names among {}",
+                where_(1),
+                parameter_names_all().join(", ")
+            )));
+        }
+    }
+    let mut points = Vec::new();
+    for (i, record) in reader.records().enumerate() {
+        let record = record.map_err(|e| {
+            CliError::Usage(format!("invalid --points {}: {e}", where_(i as u64 + 2)))
+        })?;
+        points.push(
+            names
+                .iter()
+                .cloned()
+                .zip(record.iter().map(value))
+                .collect(),
+        );
+        if points.len() > qvm_core::sweep::MAX_POINTS {
+            return Err(CliError::Usage(format!(
+                "invalid --points {}: more than 2^24 points",
+                path.display()
+            )));
+        }
+    }
+    if points.is_empty() {
+        return Err(CliError::Usage(format!(
+            "invalid --points {}: no points",
+            path.display()
+        )));
+    }
+    Ok((names, points))
+}
+
+pub fn run(a: SweepArgs) -> Result<(), CliError> {
+    let metrics: Vec<Metric> = a
+        .metric
+        .split(',')
+        .map(|m| {
+            m.trim()
+                .parse()
+                .map_err(|e| CliError::Usage(format!("invalid --metric: {e}")))
+        })
+        .collect::<Result<_, _>>()?;
+    let (names, points) = match &a.points {
+        Some(path) => read_points(path)?,
+        None => {
+            if a.param.is_empty() {
+                return Err(CliError::Usage(
+                    "invalid --param: give at least one axis (or --points FILE.csv)".into(),
+                ));
+            }
+            let axes: Vec<_> = a.param.iter().map(|p| axis(p)).collect::<Result<_, _>>()?;
+            let names = axes.iter().map(|(n, _)| n.clone()).collect();
+            (names, grid(&axes).map_err(|e| usage(&e))?)
+        }
+    };
+    let kind = a.road.road.unwrap_or(RoadArg::DoubleBump);
+    let road = a.road.road(RoadArg::DoubleBump, Iso8608::default_road())?;
+    let iso = match kind {
+        RoadArg::Iso8608 => Some(a.road.iso.iso(Iso8608::default_road())?),
+        _ => None,
+    };
+    let system = a.system.into();
+    let choice = a.law.choice_for(system)?;
+    let base = SweepBase {
+        config: SimulationConfig {
+            system,
+            vehicle: a.vehicle.vehicle()?,
+            gains: choice.gains,
+            law: choice.law,
+            damper: choice.damper,
+            t_end: SimulationConfig::end_time(&road, a.t_end),
+            road,
+            dt_out: a.dt_out,
+            alpha: a.alpha,
+            solver: a.solver.options(),
+            ..Default::default()
+        }
+        .validated()
+        .map_err(|e| usage(&e))?,
+        iso,
+    };
+    let mut out = CsvOut::stdout();
+    let mut header: Vec<&str> = names.iter().map(String::as_str).collect();
+    header.extend(metrics.iter().map(|m| m.name()));
+    header.push("status");
+    // The header goes out with the first rows: a point refused before any runs leaves no
+    // output but the error.
+    let mut header_written = false;
+    let bar = crate::progress::bar(points.len() as u64, "points");
+    let mut next = 0usize;
+    let mut failed = 0usize;
+    // A write that fails (the reader closed the pipe) stops the sweep with its own error.
+    let mut write_error: Option<CliError> = None;
+    let result = sweep(&base, &points, &metrics, a.threads, &mut |rows| {
+        if !header_written {
+            header_written = true;
+            if let Err(e) = out.header(&header) {
+                write_error = Some(e);
+                return Err(qvm_core::QvmError::Inconsistent {
+                    field: "output".into(),
+                    reason: "the output stopped".into(),
+                });
+            }
+        }
+        for row in rows {
+            let mut cells: Vec<String> = points[next].iter().map(|(_, v)| v.to_string()).collect();
+            cells.extend(row.values.iter().map(|v| fmt_f64(*v)));
+            cells.push(row.failure.clone().unwrap_or_else(|| "success".into()));
+            failed += usize::from(row.failure.is_some());
+            next += 1;
+            if let Err(e) = out.row(&cells) {
+                write_error = Some(e);
+                return Err(qvm_core::QvmError::Inconsistent {
+                    field: "output".into(),
+                    reason: "the output stopped".into(),
+                });
+            }
+        }
+        bar.set_position(next as u64);
+        Ok(())
+    });
+    bar.finish_and_clear();
+    if let Some(e) = write_error {
+        return Err(e);
+    }
+    result.map_err(|e| usage(&e))?;
+    out.finish()?;
+    if failed > 0 {
+        return Err(CliError::Runtime(format!(
+            "{failed} of {} points failed numerically (their status column says why)",
+            points.len()
+        )));
+    }
+    Ok(())
+}
