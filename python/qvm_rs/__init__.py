@@ -24,6 +24,8 @@ from .api import (
     LAW_PARAMETERS,
     PAPER_TABLE2,
     SIGNALS,
+    SWEEP_METRICS,
+    SWEEP_PARAMETERS,
     SYSTEMS,
     TABLE2_STARTS,
     clairvoyant,
@@ -40,11 +42,14 @@ from .api import (
     paper_table2,
     simulate,
     simulate_many,
+    pareto,
+    sensitivity,
+    sweep,
     verify,
     weight,
     weighting_gain,
 )
-from .results import ClairvoyantResult, OptimizeResult, SimulationResult
+from .results import ClairvoyantResult, OptimizeResult, SimulationResult, SweepResult
 
 __all__ = [
     "Vehicle",
@@ -59,8 +64,14 @@ __all__ = [
     "SimulationResult",
     "OptimizeResult",
     "ClairvoyantResult",
+    "SweepResult",
     "simulate",
     "simulate_many",
+    "sweep",
+    "pareto",
+    "sensitivity",
+    "SWEEP_METRICS",
+    "SWEEP_PARAMETERS",
     "laws",
     "clairvoyant",
     "LAW_PARAMETERS",

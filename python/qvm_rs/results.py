@@ -220,3 +220,41 @@ class ClairvoyantResult:
             "wheel_velocity_m_s": self.wheel_velocity, "force_N": force,
             "body_acceleration_m_s2": self.body_acceleration,
         })
+
+
+@dataclass(frozen=True, repr=False)
+class SweepResult:
+    """A sweep's table: one array per parameter (``params[name]``) and per metric
+    (``metrics[name]``, NaN where the point failed), and ``status`` per point (``"success"`` or
+    why the run failed), in the order of the points."""
+
+    params: Dict[str, np.ndarray]
+    metrics: Dict[str, np.ndarray]
+    status: np.ndarray
+
+    def __len__(self) -> int:
+        return int(self.status.size)
+
+    def __getitem__(self, key: str) -> np.ndarray:
+        """A parameter's or a metric's column by name."""
+        if key in self.params:
+            return self.params[key]
+        if key in self.metrics:
+            return self.metrics[key]
+        raise KeyError(f"{key!r}: the columns are {', '.join([*self.params, *self.metrics])}")
+
+    @property
+    def success(self) -> np.ndarray:
+        """Whether each point's run succeeded."""
+        return self.status == "success"
+
+    def __repr__(self) -> str:
+        failed = int((~self.success).sum())
+        return (f"SweepResult(points={len(self)}, params={list(self.params)}, metrics={list(self.metrics)}, "
+                f"failed={failed})")
+
+    def to_pandas(self):
+        """One row per point: the parameters, the metrics and the status (the CLI's columns)."""
+        import pandas as pd
+
+        return pd.DataFrame({**self.params, **self.metrics, "status": self.status})

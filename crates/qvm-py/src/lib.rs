@@ -14,6 +14,7 @@ mod optimize;
 mod paper;
 mod roads;
 mod run;
+mod sweep;
 mod vehicle;
 
 use pyo3::prelude::*;
@@ -41,6 +42,16 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(laws::laws, m)?)?;
     m.add_function(wrap_pyfunction!(clairvoyant::clairvoyant, m)?)?;
     m.add_function(wrap_pyfunction!(paper::compare_laws, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_check, m)?)?;
+    m.add(
+        "SWEEP_METRICS",
+        qvm_core::sweep::Metric::ALL
+            .iter()
+            .map(|m| m.name())
+            .collect::<Vec<_>>(),
+    )?;
+    m.add("SWEEP_PARAMETERS", qvm_core::sweep::parameter_names_all())?;
     m.add_function(wrap_pyfunction!(laws::law_box, m)?)?;
     m.add("LAW_PARAMETERS", laws::names())?;
     m.add("DEFAULT_LAW", qvm_core::model::laws::SKYHOOK.name)?;

@@ -5,6 +5,7 @@ use crate::errors::value_error;
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 use pyo3::{PyClass, PyClassInitializer};
 use qvm_core::road::{
     BumpSequence, CosineBump, DistanceProfile, Iso8608, Road, RoadClass, RoadInput, Sine,
@@ -52,6 +53,53 @@ impl PyRoad {
                 "only profile roads (Iso8608Road, ProfileRoad) have a distance profile",
             )),
         }
+    }
+
+    /// Pickling: the class and the arguments that rebuild the road.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let py = slf.py();
+        let cls = slf.get_type().into_any();
+        let name = slf.get_type().name()?.to_string();
+        let me = slf.borrow();
+        let args: Bound<'py, PyAny> = match (&me.inner, name.as_str()) {
+            (RoadInput::Flat, _) => ().into_pyobject(py)?.into_any(),
+            (RoadInput::Sine(s), _) => (s.amplitude, s.omega, s.phase)
+                .into_pyobject(py)?
+                .into_any(),
+            (RoadInput::Bumps(seq), "CosineBump") => {
+                let b = seq.bumps()[0];
+                (b.height, b.start, b.duration)
+                    .into_pyobject(py)?
+                    .into_any()
+            }
+            (RoadInput::Bumps(seq), "DoubleBump") => {
+                let (a, b) = (seq.bumps()[0], seq.bumps()[1]);
+                (a.height, b.height, a.start, a.duration, b.start, b.duration)
+                    .into_pyobject(py)?
+                    .into_any()
+            }
+            (RoadInput::Bumps(seq), _) => {
+                let list: Vec<(f64, f64, f64)> = seq
+                    .bumps()
+                    .iter()
+                    .map(|b| (b.height, b.start, b.duration))
+                    .collect();
+                (list,).into_pyobject(py)?.into_any()
+            }
+            (RoadInput::Profile(p), _) => {
+                let (x, z) = p.samples();
+                let t = p.travel();
+                let end = (t.accel != 0.0).then(|| {
+                    (t.speed * t.speed + 2.0 * t.accel * p.length())
+                        .max(0.0)
+                        .sqrt()
+                });
+                (x.to_vec(), z.to_vec(), t.speed, end)
+                    .into_pyobject(py)?
+                    .into_any()
+            }
+        };
+        Ok((cls, args))
     }
 
     /// The road's kind and parameters in a line (bumps as `(height, start, duration)`, a
@@ -220,6 +268,8 @@ pub struct PyIso8608Road {
     n_min: f64,
     #[pyo3(get)]
     n_max: f64,
+    /// The whole specification (sweeps vary it, pickling rebuilds from it).
+    pub spec: Iso8608,
 }
 
 #[pymethods]
@@ -258,6 +308,27 @@ impl PyIso8608Road {
         PyIso8608Road::from_spec(&spec)
     }
 
+    /// Pickling: the specification, rebuilt (and realised again, identically) by
+    /// `qvm_rs._pickle.iso8608`.
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        let s = &self.spec;
+        let d = PyDict::new(py);
+        d.set_item("gd_n0", s.gd_n0)?;
+        d.set_item("speed", s.speed)?;
+        d.set_item("length", s.length)?;
+        d.set_item("seed", s.seed)?;
+        d.set_item("waviness", s.waviness)?;
+        d.set_item("n_min", s.n_min)?;
+        d.set_item("n_max", s.n_max)?;
+        d.set_item("speed_end", s.speed_end)?;
+        d.set_item("harmonics", s.harmonics)?;
+        let f = py.import("qvm_rs._pickle")?.getattr("iso8608")?;
+        Ok((f, (d,)))
+    }
+
     /// `Iso8608Road(class='C', speed=15.0, length=500.0, seed=1)`, with `gd_n0` for a road
     /// between the classes.
     fn __repr__(&self, py: Python<'_>) -> String {
@@ -287,6 +358,7 @@ impl PyIso8608Road {
             waviness: spec.waviness,
             n_min: spec.n_min,
             n_max: spec.n_max,
+            spec: spec.clone(),
         };
         Ok(road_subclass(me, RoadInput::from(profile)))
     }

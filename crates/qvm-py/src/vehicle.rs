@@ -60,6 +60,15 @@ impl PyVehicle {
         })
     }
 
+    /// Pickling: the parameters, rebuilt by `qvm_rs._pickle.vehicle`.
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        let f = py.import("qvm_rs._pickle")?.getattr("vehicle")?;
+        Ok((f, (self.to_dict(py)?,)))
+    }
+
     fn __repr__(&self) -> String {
         let parts: Vec<String> = Vehicle::field_names()
             .iter()

@@ -1,0 +1,111 @@
+"""Sweeps: the same numbers as single runs, in process and on a Dask cluster, bit for bit;
+pickling of what crosses a process boundary; Pareto fronts; Sobol indices with SALib."""
+
+import pickle
+
+import numpy as np
+import pytest
+
+import qvm_rs
+
+GAINS = {"bs": [0.0, 1000.0, 2500.0], "bu": [500.0, 2800.0]}
+
+
+def test_a_gain_sweep_is_the_objective_grid_in_any_thread_count():
+    one = qvm_rs.sweep(GAINS, ["f", "nfev"], system="active", threads=1)
+    two = qvm_rs.sweep(GAINS, ["f", "nfev"], system="active", threads=2)
+    np.testing.assert_array_equal(one["f"], two["f"])
+    grid = qvm_rs.objective_grid("active", GAINS["bs"], GAINS["bu"])
+    np.testing.assert_array_equal(one["f"], grid.ravel())
+    assert list(one["bs"]) == [0, 0, 1000, 1000, 2500, 2500] and one.success.all()
+    df = one.to_pandas()
+    assert list(df.columns) == ["bs", "bu", "f", "nfev", "status"] and len(df) == 6
+    # An explicit design gives the same rows as the grid.
+    points = [{"bs": b, "bu": u} for b in GAINS["bs"] for u in GAINS["bu"]]
+    np.testing.assert_array_equal(qvm_rs.sweep(points, ["f"], system="active")["f"], one["f"])
+
+
+def test_road_law_and_vehicle_parameters_apply_and_failures_are_nan_rows():
+    r = qvm_rs.sweep({"class": ["A", "C", "E"]}, ["a_w"], system="semi-active", road=qvm_rs.Iso8608Road(length=80.0))
+    assert np.all(np.diff(r["a_w"]) > 0)
+    m = qvm_rs.comfort(qvm_rs.simulate("semi-active", road=qvm_rs.Iso8608Road("C", length=80.0)))
+    assert r["a_w"][1] == m["a_w"]
+    r = qvm_rs.sweep({"ms": [250.0, 295.0], "law": ["hybrid", "add"]}, ["f"], system="semi-active")
+    assert r["f"][3] == qvm_rs.objective("semi-active", law="add")
+    failed = qvm_rs.sweep({"bs": [100.0, 200.0]}, ["f", "a_w"], system="active", max_steps=20)
+    assert np.all(np.isnan(failed["f"])) and not failed.success.any() and "steps" in failed.status[0]
+
+
+@pytest.mark.parametrize("params, metrics, run, error, word", [
+    ({"mass": [1.0]}, ["f"], {}, ValueError, "mass"),
+    ({"blend": [0.5]}, ["f"], {"system": "active"}, ValueError, "blend"),
+    ({"bs": [1.0]}, ["speed"], {}, ValueError, "speed"),
+    ({"class": ["A"]}, ["f"], {}, ValueError, "class"),
+    ({"bs": [True]}, ["f"], {}, TypeError, "bs"),
+    ({"ms": [-1.0]}, ["f"], {}, ValueError, "ms"),
+    ([{"bs": 1.0}, {"bu": 2.0}], ["f"], {}, ValueError, "params[1]"),
+    ("bs", ["f"], {}, TypeError, "params"),
+])
+def test_bad_sweeps_are_refused_naming_the_input(params, metrics, run, error, word):
+    with pytest.raises(error, match=word.replace("[", r"\[").replace("]", r"\]")):
+        qvm_rs.sweep(params, metrics, **run)
+
+
+def test_what_crosses_a_process_boundary_pickles():
+    for obj in [qvm_rs.Flat(), qvm_rs.DoubleBump(height2=0.2), qvm_rs.CosineBump(0.1, 1.0, 0.3),
+                qvm_rs.Bumps([(0.1, 0.5, 0.2), (0.05, 1.0, 0.3)]), qvm_rs.Sine(0.2, 3.0, 0.1),
+                qvm_rs.Iso8608Road("D", 10.0, 80.0, seed=4), qvm_rs.ProfileRoad([0, 1, 2], [0, 0.1, 0], 5.0, speed_end=8.0),
+                qvm_rs.Vehicle(ms=300.0)]:
+        back = pickle.loads(pickle.dumps(obj))
+        assert type(back) is type(obj) and repr(back) == repr(obj)
+        if isinstance(obj, qvm_rs.Road):
+            t = np.linspace(0, 3, 41)
+            np.testing.assert_array_equal(back.height(t), obj.height(t))
+    r = qvm_rs.sweep({"bs": [1.0, 2.0]}, ["f"], system="active")
+    back = pickle.loads(pickle.dumps(r))
+    np.testing.assert_array_equal(back["f"], r["f"])
+
+
+@pytest.mark.parametrize("processes", [True, False])
+def test_a_dask_cluster_gives_the_same_sweep_bit_for_bit(processes):
+    distributed = pytest.importorskip("distributed")
+    params = {"bs": np.linspace(0, 5000, 6), "bu": [500.0, 2800.0]}
+    run = {"system": "semi-active", "road": qvm_rs.Iso8608Road(length=40.0)}
+    local = qvm_rs.sweep(params, ["f", "a_w", "nfev"], **run)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=processes,
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+        remote = qvm_rs.sweep(params, ["f", "a_w", "nfev"], client=client, chunk_size=5, **run)
+        with pytest.raises(ValueError, match="point 1"):
+            qvm_rs.sweep({"ms": [-1.0]}, ["f"], client=client)
+    for m in local.metrics:
+        np.testing.assert_array_equal(remote.metrics[m], local.metrics[m])
+    assert list(remote.status) == list(local.status)
+
+
+def test_the_pareto_front_is_exactly_the_non_dominated_points():
+    rng = np.random.default_rng(3)
+    f = rng.random((60, 2))
+    fake = qvm_rs.SweepResult(params={"k": np.arange(60.0)}, metrics={"a": f[:, 0], "b": f[:, 1]},
+                              status=np.array(["success"] * 60, dtype=object))
+    front = qvm_rs.pareto(fake, ["a", "b"])
+    kept = set(front["k"].astype(int))
+    dominated = lambda i: any(np.all(f[j] <= f[i]) and np.any(f[j] < f[i]) for j in range(60))
+    assert kept == {i for i in range(60) if not dominated(i)}
+    assert np.all(np.diff(front["a"]) >= 0)
+    # On a real sweep: the passive damping trade-off between comfort and road holding.
+    r = qvm_rs.sweep({"csh1": np.linspace(500, 8000, 12)}, ["a_w", "tire_load_ratio"], system="passive",
+                     road=qvm_rs.Iso8608Road(length=60.0))
+    front = qvm_rs.pareto(r)
+    assert 1 <= len(front) <= len(r)
+    with pytest.raises(ValueError, match="f"):
+        qvm_rs.pareto(r, ["f"])
+
+
+def test_sobol_indices_find_the_parameter_that_matters():
+    pytest.importorskip("SALib")
+    problem = {"names": ["ms", "alpha"], "bounds": [[250.0, 350.0], [1.0, 10.0]]}
+    s = qvm_rs.sensitivity(problem, "a_w", n=32, system="passive", road=qvm_rs.Iso8608Road(length=40.0))
+    # a_w does not depend on the objective's weight at all; the body mass drives it.
+    assert s["ST"][0] > 0.5 and abs(s["ST"][1]) < 1e-9 and abs(s["S1"][1]) < 1e-9
+    with pytest.raises(ValueError, match="power of 2"):
+        qvm_rs.sensitivity(problem, "a_w", n=30)
