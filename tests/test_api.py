@@ -284,6 +284,7 @@ def test_figures_command_writes_files(tmp_path):
         "controllers.png",
         "controllers.csv",
         "clairvoyant.png",
+        "pareto.png",
     ]:
         assert expected in names
         p = tmp_path / expected

@@ -12,6 +12,8 @@ Files written to OUTDIR:
 * ``random_road.png``: an ISO 8608 class C road's PSD against the class bands, and the
   Wk-weighted body acceleration of the three systems on it (``comfort.csv``: ISO 2631-1 metrics);
 * ``clairvoyant.png``: the clairvoyant optimum's force, travel and tire force;
+* ``pareto.png``: comfort against road holding on the ISO 8608 road, each law's Pareto front
+  over its parameters and the passive envelope (``qvm_rs.sweep`` and ``qvm_rs.pareto``);
 * ``controllers.png`` and ``controllers.csv``: every control law tuned on the double bump,
   its share of the gap between passive and the clairvoyant optimum, and the body acceleration
   of the best semi-active law, the best active law and the optimum (``qvm-cli controllers``);
@@ -195,6 +197,7 @@ def write_all(
     written.append(path)
 
     written += _controllers(outdir)
+    written += _pareto(outdir)
 
     path = os.path.join(outdir, "landscape.csv")
     with open(path, "w", newline="") as fh:
@@ -284,6 +287,44 @@ def _controllers(outdir: str) -> List[str]:
         ax.grid(True, alpha=0.3)
     written.append(_savefig(fig, os.path.join(outdir, "clairvoyant.png")))
     return written
+
+
+#: The sweeps of the Pareto figure: label, system, axes (each law's parameters, or the damper
+#: range for the on-off laws, or the passive damper and spring for the envelope).
+PARETO_SWEEPS = (
+    ("passive (c_sh1 x k_s1)", "passive", {"csh1": np.linspace(500, 9000, 10), "ks1": [8000.0, 15302.0, 30000.0]}),
+    ("active skyhook", "active", {"bs": np.linspace(0, 5000, 6), "bu": np.linspace(0, 2800, 6)}),
+    ("active hybrid", "active", {"law": ["hybrid"], "gain": np.linspace(500, 8000, 6), "blend": np.linspace(0, 1, 6)}),
+    ("active LQR", "active", {"law": ["lqr"], "q_travel": [1.0, 1e2, 1e3, 1e4], "q_tire": [0.0, 1e4, 1e5, 1e6]}),
+    ("semi-active skyhook (Eq. 19)", "semi-active", {"bs": np.linspace(0, 5000, 6), "bu": np.linspace(0, 2800, 6)}),
+    ("semi-active hybrid, clipped", "semi-active", {"law": ["hybrid"], "gain": np.linspace(500, 8000, 6), "blend": np.linspace(0, 1, 6)}),
+    ("semi-active ADD", "semi-active", {"law": ["add"], "c_max": np.linspace(2000, 10000, 5), "c_min": [500.0, 1741.0]}),
+)
+
+
+def _pareto(outdir: str, road=None) -> List[str]:
+    """pareto.png: comfort (a_w) against road holding (RMS dynamic tire load over static) on
+    the ISO 8608 road, each law's front over its parameters and the passive envelope, with
+    the paper's gains marked."""
+    import matplotlib.pyplot as plt
+
+    road = qvm_rs.Iso8608Road() if road is None else road
+    fig, ax = plt.subplots(figsize=(8.5, 6))
+    for label, system, axes in PARETO_SWEEPS:
+        r = qvm_rs.sweep(axes, ["a_w", "tire_load_ratio"], system=system, road=road)
+        front = qvm_rs.pareto(r, ["a_w", "tire_load_ratio"])
+        style = "k--" if system == "passive" else "-o"
+        ax.plot(front["a_w"], front["tire_load_ratio"], style, ms=3, lw=1.2, label=label)
+    for (bs, bu), text in (((841.0, 2512.0), "paper's optimum (841, 2512)"),
+                           ((1256.2, 2800.0), "qvm's Table 2 optimum (1256, 2800)")):
+        m = qvm_rs.comfort(qvm_rs.simulate("active", bs=bs, bu=bu, road=road))
+        ax.plot(m["a_w"], m["dynamic_load_ratio"], "*", ms=13, mec="k", label=f"active, {text}")
+    ax.set_xlabel("ride comfort: ISO 2631-1 a_w (Wk) [m/s²]")
+    ax.set_ylabel("road holding: RMS dynamic tire load / static load [-]")
+    ax.set_title(f"Pareto fronts on ISO 8608 class C, {road.length:g} m at {road.speed:g} m/s (lower-left is better)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    return [_savefig(fig, os.path.join(outdir, "pareto.png"))]
 
 
 def _cell(v) -> str:
