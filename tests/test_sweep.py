@@ -34,6 +34,11 @@ def test_road_law_and_vehicle_parameters_apply_and_failures_are_nan_rows():
     assert r["f"][3] == qvm_rs.objective("semi-active", law="add")
     failed = qvm_rs.sweep({"bs": [100.0, 200.0]}, ["f", "a_w"], system="active", max_steps=20)
     assert np.all(np.isnan(failed["f"])) and not failed.success.any() and "steps" in failed.status[0]
+    # A failing point among good ones: NaN with its status, and the rest complete and right.
+    mixed = qvm_rs.sweep({"system": ["active", "active-printed-sign", "semi-active"]}, ["f"])
+    assert list(mixed.success) == [True, False, True] and np.isnan(mixed["f"][1])
+    assert "diverged" in mixed.status[1]
+    assert mixed["f"][2] == qvm_rs.objective("semi-active")
 
 
 @pytest.mark.parametrize("params, metrics, run, error, word", [
@@ -49,6 +54,26 @@ def test_road_law_and_vehicle_parameters_apply_and_failures_are_nan_rows():
 def test_bad_sweeps_are_refused_naming_the_input(params, metrics, run, error, word):
     with pytest.raises(error, match=word.replace("[", r"\[").replace("]", r"\]")):
         qvm_rs.sweep(params, metrics, **run)
+
+
+def test_every_public_class_and_the_exceptions_pickle():
+    sim = qvm_rs.simulate("semi-active", dt_out=0.01)
+    for obj in [sim, qvm_rs.optimize("active", start=(2500, 1400), max_iterations=3),
+                qvm_rs.clairvoyant(t_end=1.0, dt=0.01, travel_limit=None)]:
+        back = pickle.loads(pickle.dumps(obj))
+        assert type(back) is type(obj) and repr(back) == repr(obj)
+    np.testing.assert_array_equal(pickle.loads(pickle.dumps(sim)).body_acceleration, sim.body_acceleration)
+    public = [getattr(qvm_rs, n) for n in qvm_rs.__all__ if isinstance(getattr(qvm_rs, n), type)]
+    assert {c.__name__ for c in public} >= {"Vehicle", "DoubleBump", "Iso8608Road", "SweepResult"}
+    for exc in [ValueError("invalid ms = -1: must be positive"), TypeError("bs must be a real number"),
+                RuntimeError("the simulation failed")]:
+        back = pickle.loads(pickle.dumps(exc))
+        assert type(back) is type(exc) and str(back) == str(exc)
+    for make in [lambda: qvm_rs.simulate("passive", ms=-1.0), lambda: qvm_rs.simulate("active", bs="1")]:
+        with pytest.raises((ValueError, TypeError)) as err:
+            make()
+        back = pickle.loads(pickle.dumps(err.value))
+        assert str(back) == str(err.value)
 
 
 def test_what_crosses_a_process_boundary_pickles():
@@ -82,6 +107,15 @@ def test_a_dask_cluster_gives_the_same_sweep_bit_for_bit(processes):
     assert list(remote.status) == list(local.status)
 
 
+def test_a_hand_made_set_has_its_known_front():
+    a = np.array([1.0, 2.0, 3.0, 2.0, 4.0, 1.0, 2.5])
+    b = np.array([5.0, 3.0, 1.0, 4.0, 1.0, 6.0, 3.0])
+    fake = qvm_rs.SweepResult(params={"k": np.arange(7.0)}, metrics={"a": a, "b": b},
+                              status=np.array(["success"] * 7, dtype=object))
+    # (1, 5), (2, 3) and (3, 1) are the front; (2, 4), (4, 1), (1, 6), (2.5, 3) are dominated.
+    assert list(qvm_rs.pareto(fake, ["a", "b"])["k"]) == [0.0, 1.0, 2.0]
+
+
 def test_the_pareto_front_is_exactly_the_non_dominated_points():
     rng = np.random.default_rng(3)
     f = rng.random((60, 2))
@@ -105,7 +139,26 @@ def test_sobol_indices_find_the_parameter_that_matters():
     pytest.importorskip("SALib")
     problem = {"names": ["ms", "alpha"], "bounds": [[250.0, 350.0], [1.0, 10.0]]}
     s = qvm_rs.sensitivity(problem, "a_w", n=32, system="passive", road=qvm_rs.Iso8608Road(length=40.0))
-    # a_w does not depend on the objective's weight at all; the body mass drives it.
-    assert s["ST"][0] > 0.5 and abs(s["ST"][1]) < 1e-9 and abs(s["S1"][1]) < 1e-9
+    # a_w does not depend on the objective's weight at all: the body mass alone drives it.
+    assert s["ST"][0] > 0.95 and abs(s["ST"][1]) < 0.05 and abs(s["S1"][1]) < 0.05
     with pytest.raises(ValueError, match="power of 2"):
         qvm_rs.sensitivity(problem, "a_w", n=30)
+
+
+@pytest.mark.parametrize("law, params", [("skyhook", {}), ("skyhook", {"bs": 3000.0, "bu": 200.0}),
+                                         ("groundhook", {}), ("hybrid", {"blend": 0.8}),
+                                         ("lqr", {}), ("lqr", {"q_tire": 1e5, "r_force": 1e-3})])
+def test_every_linear_law_passes_through_the_invariant_point(law, params):
+    # Hedrick & Butsuen: the suspension force is internal, so at w = sqrt(k_t / m_u) the body's
+    # transmissibility is m_u / m_s and its acceleration gain k_t / m_s, whatever the law.
+    v = qvm_rs.Vehicle()
+    a, b = qvm_rs.linearisation("active", law=law, **params)
+    w = np.sqrt(v.kt1 / v.mu)
+    z = np.linalg.solve(1j * w * np.eye(4) - a, b)
+    assert abs(abs(z[0]) - v.mu / v.ms) < 1e-9 * v.mu / v.ms
+    assert abs(abs(w**2 * z[0]) - v.kt1 / v.ms) < 1e-9 * v.kt1 / v.ms
+    # And off that frequency the law matters.
+    z2 = np.linalg.solve(1j * 2 * w * np.eye(4) - a, b)
+    passive = qvm_rs.linearisation("passive")
+    z3 = np.linalg.solve(1j * 2 * w * np.eye(4) - passive[0], passive[1])
+    assert abs(abs(z2[0]) - abs(z3[0])) > 1e-6

@@ -298,7 +298,13 @@ PARETO_SWEEPS = (
     ("active LQR", "active", {"law": ["lqr"], "q_travel": [1.0, 1e2, 1e3, 1e4], "q_tire": [0.0, 1e4, 1e5, 1e6]}),
     ("semi-active skyhook (Eq. 19)", "semi-active", {"bs": np.linspace(0, 5000, 6), "bu": np.linspace(0, 2800, 6)}),
     ("semi-active hybrid, clipped", "semi-active", {"law": ["hybrid"], "gain": np.linspace(500, 8000, 6), "blend": np.linspace(0, 1, 6)}),
+    ("active groundhook", "active", {"law": ["groundhook"], "bg": np.linspace(0, 5000, 8)}),
+    ("semi-active LQR, clipped", "semi-active", {"law": ["lqr"], "q_travel": [1.0, 1e2, 1e3, 1e4], "q_tire": [0.0, 1e4, 1e5, 1e6]}),
+    ("semi-active skyhook, clipped", "semi-active", {"law": ["skyhook-clipped"], "bs": np.linspace(0, 10000, 8)}),
+    ("semi-active skyhook, on-off", "semi-active", {"law": ["skyhook-on-off"], "c_max": np.linspace(2000, 10000, 5), "c_min": [500.0, 1741.0]}),
+    ("semi-active groundhook, on-off", "semi-active", {"law": ["groundhook-on-off"], "c_max": np.linspace(2000, 10000, 5), "c_min": [500.0, 1741.0]}),
     ("semi-active ADD", "semi-active", {"law": ["add"], "c_max": np.linspace(2000, 10000, 5), "c_min": [500.0, 1741.0]}),
+    ("semi-active SH-ADD", "semi-active", {"law": ["sh-add"], "alpha_x": [0.02, 0.05, 0.1, 0.2], "c_max": [4000.0, 7000.0, 10000.0]}),
 )
 
 
@@ -309,21 +315,29 @@ def _pareto(outdir: str, road=None) -> List[str]:
     import matplotlib.pyplot as plt
 
     road = qvm_rs.Iso8608Road() if road is None else road
-    fig, ax = plt.subplots(figsize=(8.5, 6))
+    fig, ax = plt.subplots(figsize=(10, 6.5))
+    ax.set_prop_cycle(color=plt.cm.tab20(np.linspace(0, 1, 20)))
+    # The window around the passive envelope; a front entirely outside it says so.
+    xmax, ymax = 1.0, 0.16
     for label, system, axes in PARETO_SWEEPS:
         r = qvm_rs.sweep(axes, ["a_w", "tire_load_ratio"], system=system, road=road)
         front = qvm_rs.pareto(r, ["a_w", "tire_load_ratio"])
-        style = "k--" if system == "passive" else "-o"
+        style = "k--" if system == "passive" else ("-o" if system == "active" else "-s")
+        inside = (front["a_w"] <= xmax) & (front["tire_load_ratio"] <= ymax)
+        if not inside.any() and len(front):
+            label += f" (off the plot: a_w >= {front['a_w'].min():.2g})"
         ax.plot(front["a_w"], front["tire_load_ratio"], style, ms=3, lw=1.2, label=label)
     for (bs, bu), text in (((841.0, 2512.0), "paper's optimum (841, 2512)"),
                            ((1256.2, 2800.0), "qvm's Table 2 optimum (1256, 2800)")):
         m = qvm_rs.comfort(qvm_rs.simulate("active", bs=bs, bu=bu, road=road))
         ax.plot(m["a_w"], m["dynamic_load_ratio"], "*", ms=13, mec="k", label=f"active, {text}")
+    ax.set_xlim(0.3, xmax)
+    ax.set_ylim(0.07, ymax)
     ax.set_xlabel("ride comfort: ISO 2631-1 a_w (Wk) [m/s²]")
     ax.set_ylabel("road holding: RMS dynamic tire load / static load [-]")
     ax.set_title(f"Pareto fronts on ISO 8608 class C, {road.length:g} m at {road.speed:g} m/s (lower-left is better)")
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
     return [_savefig(fig, os.path.join(outdir, "pareto.png"))]
 
 

@@ -35,6 +35,12 @@ def _field(name: str, doc: str) -> property:
     return property(get)
 
 
+def _rebuild_simulation(d: Dict[str, Any], signals: Dict[str, Any]) -> "SimulationResult":
+    r = SimulationResult(d)
+    r._cache.update(signals)
+    return r
+
+
 class SimulationResult:
     """One run: numpy arrays per signal (shape ``(n,)``), a scipy-style ``y`` of shape
     ``(4, n)`` with rows ``[z_s, z_u, dz_s/dt, dz_u/dt]``, the status and solver statistics.
@@ -74,6 +80,13 @@ class SimulationResult:
     def __init__(self, d: Dict[str, Any]):
         object.__setattr__(self, "_d", d)
         object.__setattr__(self, "_cache", {})
+
+    def __reduce__(self):
+        """Pickling: the derived signals are computed now, so the core's mode record (which
+        does not pickle) need not travel."""
+        signals = dict(self._signals())
+        d = {k: v for k, v in self._d.items() if k != "record"}
+        return (_rebuild_simulation, (d, signals))
 
     def __getitem__(self, key: str) -> Any:
         """``result["y"]``, as scipy's results allow."""
