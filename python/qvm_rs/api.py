@@ -306,7 +306,17 @@ def _sweep_value(name: str, value: Any) -> Any:
     return float(value)
 
 
-def _sweep_chunk(run: Dict[str, Any], points: List[List[Tuple[str, Any]]], metrics: List[str],
+def _columns(names: List[str], points: List[List[Tuple[str, Any]]]) -> List[Any]:
+    """The points as one column per parameter: a float array where every value is a number,
+    else a list of names (compact to send, quick to convert)."""
+    columns = []
+    for i, _ in enumerate(names):
+        col = [p[i][1] for p in points]
+        columns.append(np.array(col, dtype=float) if all(isinstance(v, float) for v in col) else [str(v) for v in col])
+    return columns
+
+
+def _sweep_chunk(run: Dict[str, Any], names: List[str], columns: List[Any], metrics: List[str],
                  threads: Optional[int]) -> Tuple[np.ndarray, List[Optional[str]]]:
     """One chunk of a sweep: the task a Dask worker runs (module level, so that it pickles).
     ``run`` is shared by the chunks of a threaded cluster, so it is not changed."""
@@ -315,7 +325,7 @@ def _sweep_chunk(run: Dict[str, Any], points: List[List[Tuple[str, Any]]], metri
     road = run.get("road")
     cfg = _config(system, **run)
     iso = road if isinstance(road, _core.Iso8608Road) else None
-    return _core.sweep(cfg, points, metrics, iso=iso, threads=threads)
+    return _core.sweep(cfg, names, columns, metrics, iso=iso, threads=threads)
 
 
 def sweep(params: Any, metrics: Sequence[str] = ("f",), *, client: Any = None, chunk_size: Optional[int] = None,
@@ -332,7 +342,8 @@ def sweep(params: Any, metrics: Sequence[str] = ("f",), *, client: Any = None, c
 
     Without ``client`` it runs in this process on ``threads`` threads (all cores), with the
     GIL released. With a ``dask.distributed.Client`` it is cut into chunks of ``chunk_size``
-    points (by default about 200 tasks), each a task that runs the same batch on a worker;
+    points (by default about 100 tasks of at least 2000 points), each a task that runs the same
+    batch on a worker;
     the result is the same, bit for bit. A point that fails numerically has NaN metrics and
     its status; a point that cannot be applied is a ``ValueError`` naming it, before any runs.
     """
@@ -343,29 +354,30 @@ def sweep(params: Any, metrics: Sequence[str] = ("f",), *, client: Any = None, c
     if unknown or not metrics:
         raise ValueError(f"unknown metric(s) {unknown}; the metrics are {', '.join(SWEEP_METRICS)}")
     threads = _threads(threads)
+    columns = _columns(names, points)
     if client is None:
-        values, failures = _sweep_chunk(dict(run), points, metrics, threads)
+        values, failures = _sweep_chunk(run, names, columns, metrics, threads)
     else:
         n = len(points)
-        size = chunk_size if chunk_size is not None else max(1, -(-n // 200))
+        # About 100 tasks of at least 2000 points, so that each outweighs Dask's overhead per
+        # task (about 10 ms here, benchmarks/sweeps.md).
+        size = chunk_size if chunk_size is not None else max(-(-n // 100), min(n, 2000), 1)
         size = _integer("chunk_size", size, 1)
         # Every point is checked here first, as in-process (one cheap pass, no runs).
         local = dict(run)
         road = local.get("road")
-        _core.sweep_check(_config(local.pop("system", "active"), **local), points,
+        _core.sweep_check(_config(local.pop("system", "active"), **local), names, columns,
                           iso=road if isinstance(road, _core.Iso8608Road) else None)
-        chunks = [points[i:i + size] for i in range(0, n, size)]
-        futures = client.map(_sweep_chunk, [dict(run)] * len(chunks), chunks, [metrics] * len(chunks),
-                             [1] * len(chunks), pure=False)
+        parts_in = [[c[i:i + size] for c in columns] for i in range(0, n, size)]
+        futures = client.map(_sweep_chunk, [run] * len(parts_in), [names] * len(parts_in), parts_in,
+                             [metrics] * len(parts_in), [1] * len(parts_in), pure=False)
         parts = client.gather(futures)
         values = np.concatenate([p[0] for p in parts]) if parts else np.zeros((0, len(metrics)))
         failures = [f for p in parts for f in p[1]]
-    columns = {k: np.array([p[i][1] for p in points], dtype=object) for i, k in enumerate(names)}
-    for k, col in columns.items():
-        if all(isinstance(v, float) for v in col):
-            columns[k] = col.astype(float)
+    params_out = {k: (c if isinstance(c, np.ndarray) else np.array(c, dtype=object)) for k, c in zip(names, columns)}
     status = np.array(["success" if f is None else f for f in failures], dtype=object)
-    return SweepResult(params=columns, metrics={m: values[:, j].copy() for j, m in enumerate(metrics)}, status=status)
+    return SweepResult(params=params_out, metrics={m: values[:, j].copy() for j, m in enumerate(metrics)},
+                       status=status)
 
 
 def pareto(result: SweepResult, objectives: Sequence[str] = ("a_w", "tire_load_ratio")) -> SweepResult:

@@ -7,28 +7,36 @@ use numpy::{IntoPyArray, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use qvm_core::sweep::{sweep as run_sweep, Metric, Point, SweepBase, Value};
 
-/// A point's value: a number or a name.
+/// A column of points: numbers (a float array) or names.
 #[derive(FromPyObject)]
-pub enum PointValue {
-    Number(f64),
-    Name(String),
+pub enum Column {
+    Numbers(Vec<f64>),
+    Names(Vec<String>),
 }
 
-fn points_of(points: Vec<Vec<(String, PointValue)>>) -> Vec<Point> {
-    points
-        .into_iter()
-        .map(|p| {
-            p.into_iter()
-                .map(|(k, v)| {
-                    let v = match v {
-                        PointValue::Number(x) => Value::Number(x),
-                        PointValue::Name(n) => Value::Name(n),
-                    };
-                    (k, v)
-                })
-                .collect()
-        })
-        .collect()
+/// The points of columns `names` (each as long as the others), point by point.
+fn points_of_columns(names: Vec<String>, columns: Vec<Column>) -> PyResult<Vec<Point>> {
+    let n = columns.first().map_or(0, |c| match c {
+        Column::Numbers(v) => v.len(),
+        Column::Names(v) => v.len(),
+    });
+    let mut points: Vec<Point> = (0..n).map(|_| Vec::with_capacity(names.len())).collect();
+    for (name, column) in names.into_iter().zip(columns) {
+        let values: Vec<Value> = match column {
+            Column::Numbers(v) => v.into_iter().map(Value::Number).collect(),
+            Column::Names(v) => v.into_iter().map(Value::Name).collect(),
+        };
+        if values.len() != n {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                "the column {name} has {} values, the first has {n}",
+                values.len()
+            )));
+        }
+        for (p, v) in points.iter_mut().zip(values) {
+            p.push((name.clone(), v));
+        }
+    }
+    Ok(points)
 }
 
 fn base_of(config: &PyConfig, iso: Option<PyRef<'_, PyIso8608Road>>) -> SweepBase {
@@ -41,14 +49,15 @@ fn base_of(config: &PyConfig, iso: Option<PyRef<'_, PyIso8608Road>>) -> SweepBas
 /// Checks every point without running any (a `ValueError` naming the first that cannot be
 /// applied): what a distributed sweep does before it sends its chunks.
 #[pyfunction]
-#[pyo3(signature = (config, points, *, iso=None))]
+#[pyo3(signature = (config, names, columns, *, iso=None))]
 pub fn sweep_check(
     config: PyRef<'_, PyConfig>,
-    points: Vec<Vec<(String, PointValue)>>,
+    names: Vec<String>,
+    columns: Vec<Column>,
     iso: Option<PyRef<'_, PyIso8608Road>>,
 ) -> PyResult<()> {
     let base = base_of(&config, iso);
-    for (k, p) in points_of(points).iter().enumerate() {
+    for (k, p) in points_of_columns(names, columns)?.iter().enumerate() {
         base.apply_with(p, false).map_err(|e| {
             value_error(qvm_core::QvmError::Inconsistent {
                 field: e.field().to_string(),
@@ -59,15 +68,17 @@ pub fn sweep_check(
     Ok(())
 }
 
-/// Every point of `points` (lists of (name, value)) from `config` (whose ISO road `iso`, if
+/// Every point of the columns `names` (numbers or names, one value per point) from `config` (whose ISO road `iso`, if
 /// given, the road parameters vary): the metrics as an array of shape (points, metrics) and
 /// each point's failure (None for success).
 #[pyfunction]
-#[pyo3(signature = (config, points, metrics, *, iso=None, threads=None))]
+#[pyo3(signature = (config, names, columns, metrics, *, iso=None, threads=None))]
+#[allow(clippy::too_many_arguments)]
 pub fn sweep<'py>(
     py: Python<'py>,
     config: PyRef<'_, PyConfig>,
-    points: Vec<Vec<(String, PointValue)>>,
+    names: Vec<String>,
+    columns: Vec<Column>,
     metrics: Vec<String>,
     iso: Option<PyRef<'_, PyIso8608Road>>,
     threads: Option<usize>,
@@ -77,7 +88,7 @@ pub fn sweep<'py>(
         .map(|m| m.parse())
         .collect::<Result<_, _>>()
         .map_err(value_error)?;
-    let points = points_of(points);
+    let points = points_of_columns(names, columns)?;
     let base = base_of(&config, iso);
     let n_metrics = metrics.len();
     let (values, failures) = py
