@@ -156,3 +156,21 @@ def test_objective_refuses_or_returns_finite(bs, bu):
         assert "bs" in str(err) or "bu" in str(err), err
         return
     assert math.isfinite(f)
+
+
+@SETTINGS
+@given(name=st.sampled_from(list(qvm_rs.SWEEP_PARAMETERS)), values=st.lists(ANY, min_size=1, max_size=3),
+       system=st.sampled_from(["passive", "active", "semi-active"]))
+def test_sweep_applies_or_refuses_any_axis(name, values, system):
+    # A failed run is a NaN row with its status (never an exception); a bad point a
+    # ValueError or TypeError naming it.
+    road = qvm_rs.Iso8608Road(length=20.0) if name in ("class", "seed", "speed", "length", "gd_n0") else None
+    run = {"system": system, **QUICK, **({"road": road} if road is not None else {})}
+    try:
+        r = qvm_rs.sweep({name: values}, ["f", "a_w"], **run)
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, name)
+        return
+    assert len(r) == len(values)
+    ok = r.success
+    assert np.all(np.isfinite(r["f"][ok])) and np.all(np.isnan(r["f"][~ok]))

@@ -66,7 +66,27 @@ impl Lqr {
         let p = LinearPlant::new(vehicle, alpha, weights);
         let c = vehicle.csh1;
         let k0 = RowVector4::new(0.0, c, 0.0, -c);
-        let (_, k) = solve_care(&p.a, &p.b, &p.q, &p.n, p.r, &k0)?;
+        let (_, k) = solve_care(&p.a, &p.b, &p.q, &p.n, p.r, &k0).map_err(|e| {
+            crate::QvmError::Inconsistent {
+                field: "q_travel".into(),
+                reason: format!(
+                    "the LQR design failed for q_travel = {}, q_tire = {}, r_force = {} ({e}); weights far outside the box ({}) make the Riccati equation ill-conditioned",
+                    crate::error::readable(weights.q_travel),
+                    crate::error::readable(weights.q_tire),
+                    crate::error::readable(weights.r),
+                    PARAMETERS
+                        .iter()
+                        .map(|p| format!(
+                            "{} {} to {}",
+                            p.name,
+                            crate::error::readable(p.lower),
+                            crate::error::readable(p.upper)
+                        ))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            }
+        })?;
         Ok(Lqr {
             weights,
             gain: [k[0], k[1], k[2], k[3]],
