@@ -1,0 +1,75 @@
+//! Core errors as the CLI's: the flag a field is set by, usage errors and failures.
+
+use crate::CliError;
+use qvm_core::QvmError;
+
+/// The flag that sets a core field.
+pub fn flag_for(field: &str) -> String {
+    match field {
+        "t_end" => "--t-end".into(),
+        "dt_out" => "--dt-out".into(),
+        "max_step" => "--max-step".into(),
+        "fs" => "--dt-out (sampling rate 1/dt_out)".into(),
+        "harmonics" => "--harmonics".into(),
+        "force_limit" => "--force-limit".into(),
+        "sample_rate" => "--sample-rate".into(),
+        "low_damping" => "--low-damping".into(),
+        "lag" => "--lag".into(),
+        "first_step" => "--first-step".into(),
+        "start" | "start[0]" | "start[1]" => "--start".into(),
+        f if f.starts_with("bounds") => "--bs-max/--bu-max".into(),
+        "n_min/n_max" => "--n-min/--n-max".into(),
+        f => format!("--{}", f.replace('_', "-")),
+    }
+}
+
+/// A core reason with the run parameters it names as the CLI's flags (`t_end` as `--t-end`,
+/// and the limits to loosen).
+pub fn flags_of(reason: &str) -> String {
+    ["travel_limit", "force_limit", "contact"]
+        .iter()
+        .fold(flags_in(reason), |r, f| {
+            r.replace(&format!("loosen {f}"), &format!("loosen {}", flag_for(f)))
+                .replace(&format!("or {f}"), &format!("or {}", flag_for(f)))
+        })
+        .replace("--contact", "--no-contact")
+}
+
+/// A core reason with the run parameters it names as the CLI's flags (`t_end` as `--t-end`).
+fn flags_in(reason: &str) -> String {
+    ["t_end", "dt_out", "c_max", "c_min", "bs", "bu"]
+        .iter()
+        .fold(reason.to_string(), |r, f| {
+            r.replace(&format!("{f} ="), &format!("{} =", flag_for(f)))
+                .replace(&format!("longer {f}"), &format!("longer {}", flag_for(f)))
+                .replace(&format!("smaller {f}"), &format!("smaller {}", flag_for(f)))
+        })
+}
+
+/// A core error as the CLI's: an input error as a usage error naming the flag (exit 2); a
+/// numerical failure, or limits that no solution meets, as a failure (exit 1).
+pub fn usage(e: &QvmError) -> CliError {
+    match e {
+        QvmError::Numerical { reason } => return CliError::Runtime(reason.clone()),
+        QvmError::Infeasible { reason, .. } => {
+            return CliError::Runtime(format!("infeasible: {}", flags_of(reason)))
+        }
+        _ => {}
+    }
+    CliError::Usage(match e {
+        QvmError::InvalidParameter {
+            field,
+            value,
+            reason,
+        } => format!(
+            "invalid {} = {}: {}",
+            flag_for(field),
+            qvm_core::error::readable(*value),
+            flags_in(reason)
+        ),
+        QvmError::Inconsistent { field, reason } => {
+            format!("invalid {}: {reason}", flag_for(field))
+        }
+        other => other.to_string(),
+    })
+}

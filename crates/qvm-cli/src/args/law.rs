@@ -1,0 +1,156 @@
+//! The control law flags: the skyhook's gains, a law and its parameters, the damper range.
+
+use super::usage;
+use crate::CliError;
+use clap::Args;
+use qvm_core::model::laws::{choose, damper_range, LawChoice, LawInfo, LAWS, SKYHOOK};
+use qvm_core::model::DamperRange;
+use qvm_core::{Gains, SystemKind};
+
+/// The skyhook gains; the paper's best when not given.
+#[derive(Debug, Args)]
+pub struct GainArgs {
+    #[arg(long, allow_negative_numbers = true, help = format!(
+        "Body skyhook gain b_s, N s/m [default: {}]", Gains::paper_best().bs))]
+    pub bs: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = format!(
+        "Wheel skyhook gain b_u, N s/m [default: {}]", Gains::paper_best().bu))]
+    pub bu: Option<f64>,
+}
+
+impl GainArgs {
+    /// The validated gains, for a command whose runs include a controlled system.
+    pub fn gains(&self) -> Result<Gains, CliError> {
+        self.gains_for(SystemKind::Active)
+    }
+
+    /// The validated gains of `system`; a gain given to a system without a controller is
+    /// refused.
+    pub fn gains_for(&self, system: SystemKind) -> Result<Gains, CliError> {
+        Gains::given_for(system, self.bs, self.bu).map_err(|e| usage(&e))
+    }
+}
+
+/// The help of a law parameter's flag: its unit, default and the laws that have it.
+fn law_parameter_help(name: &str) -> String {
+    let laws: Vec<&LawInfo> = LAWS
+        .iter()
+        .copied()
+        .filter(|l| l.parameters.iter().any(|p| p.name == name))
+        .collect();
+    let p = laws[0]
+        .parameters
+        .iter()
+        .find(|p| p.name == name)
+        .expect("the law has the parameter");
+    format!(
+        "Law parameter {name}, {} ({}) [default: {}]",
+        p.unit,
+        laws.iter().map(|l| l.name).collect::<Vec<_>>().join(", "),
+        p.default
+    )
+}
+
+/// The control law, its parameters and the variable damper's range.
+#[derive(Debug, Args)]
+pub struct LawArgs {
+    #[arg(long, help = format!(
+        "Control law of the active or semi-active system: {} [default: {}]",
+        LAWS.iter().map(|l| l.name).collect::<Vec<_>>().join(", "), SKYHOOK.name))]
+    pub law: Option<String>,
+    #[command(flatten)]
+    pub gains: GainArgs,
+    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("bg"))]
+    pub bg: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("gain"))]
+    pub gain: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("blend"))]
+    pub blend: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("q_travel"))]
+    pub q_travel: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("q_tire"))]
+    pub q_tire: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("r_force"))]
+    pub r_force: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("alpha_x"))]
+    pub alpha_x: Option<f64>,
+    #[command(flatten)]
+    pub damper: DamperArgs,
+}
+
+/// The variable damper's range, for the semi-active laws but the paper's.
+#[derive(Debug, Args)]
+pub struct DamperArgs {
+    #[arg(long, allow_negative_numbers = true, help = format!(
+        "Least damping of the variable damper (semi-active laws but the paper's), N s/m [default: {}]",
+        DamperRange::DEFAULT_C_MIN))]
+    pub c_min: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = format!(
+        "Most damping of the variable damper (semi-active laws but the paper's), N s/m [default: {}]",
+        DamperRange::DEFAULT_C_MAX))]
+    pub c_max: Option<f64>,
+}
+
+impl DamperArgs {
+    /// The range for `law` on `system`; a range given to a run without a variable damper is
+    /// refused.
+    pub fn range_for(&self, law: &LawInfo, system: SystemKind) -> Result<DamperRange, CliError> {
+        damper_range(law, system, self.c_min, self.c_max).map_err(|e| usage(&e))
+    }
+}
+
+/// The law named by `--law` (the skyhook without it); a law named for a system without a
+/// controller is refused.
+pub fn law_for(name: Option<&str>, system: SystemKind) -> Result<&'static LawInfo, CliError> {
+    choose(system, name, &[], None, None)
+        .map(|c| c.law.info)
+        .map_err(|e| usage(&e))
+}
+
+impl LawArgs {
+    /// Every law parameter flag's value, by the parameter's name.
+    pub fn given(&self) -> [(&'static str, Option<f64>); 9] {
+        [
+            ("bs", self.gains.bs),
+            ("bu", self.gains.bu),
+            ("bg", self.bg),
+            ("gain", self.gain),
+            ("blend", self.blend),
+            ("q_travel", self.q_travel),
+            ("q_tire", self.q_tire),
+            ("r_force", self.r_force),
+            ("alpha_x", self.alpha_x),
+        ]
+    }
+
+    /// The law of a command that runs several systems (comfort, compare): checked on the
+    /// semi-active system where the law runs there (so that the damper range applies), else on
+    /// the active one; each system then runs it where it can ([`SimulationConfig::for_system`]).
+    pub fn choice_for_comparison(&self) -> Result<(LawChoice, SystemKind), CliError> {
+        let info = law_for(self.law.as_deref(), SystemKind::SemiActive)?;
+        let system = if info.systems.contains(&SystemKind::SemiActive) {
+            SystemKind::SemiActive
+        } else {
+            SystemKind::Active
+        };
+        Ok((self.choice_for(system)?, system))
+    }
+
+    /// The law of `system` with the parameters given; a law, parameter or damper range that
+    /// does not apply to the run is refused, naming why.
+    pub fn choice_for(&self, system: SystemKind) -> Result<LawChoice, CliError> {
+        let given: Vec<(&str, f64)> = self
+            .given()
+            .iter()
+            .filter_map(|(n, v)| v.map(|v| (*n, v)))
+            .collect();
+        choose(
+            system,
+            self.law.as_deref(),
+            &given,
+            self.damper.c_min,
+            self.damper.c_max,
+        )
+        .map_err(|e| usage(&e))
+    }
+}

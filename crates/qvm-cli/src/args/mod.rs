@@ -1,0 +1,19 @@
+//! Shared flag groups and their conversion into qvm-core settings, one concern a file.
+
+mod errors;
+mod gain_box;
+mod law;
+mod parse;
+mod road;
+mod solver;
+mod system;
+mod vehicle;
+
+pub use errors::*;
+pub use gain_box::*;
+pub use law::*;
+pub use parse::*;
+pub use road::*;
+pub use solver::*;
+pub use system::*;
+pub use vehicle::*;

@@ -1,0 +1,46 @@
+//! The systems a flag names.
+
+use clap::ValueEnum;
+use qvm_core::SystemKind;
+
+/// A suspension system.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SystemArg {
+    /// Passive with linear spring, damper and tire (Eq. 10).
+    PassiveLinear,
+    /// Passive with the non-linear spring, damper and tire (Eq. 15).
+    Passive,
+    /// Active skyhook actuator (Eq. 16-18, sign as docs/model.md).
+    Active,
+    /// Semi-active on-off skyhook (Eq. 19).
+    SemiActive,
+}
+
+impl From<SystemArg> for SystemKind {
+    fn from(s: SystemArg) -> Self {
+        match s {
+            SystemArg::PassiveLinear => SystemKind::PassiveLinear,
+            SystemArg::Passive => SystemKind::Passive,
+            SystemArg::Active => SystemKind::Active,
+            SystemArg::SemiActive => SystemKind::SemiActive,
+        }
+    }
+}
+
+/// A controlled system whose gains can be optimised.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ControlledArg {
+    /// Active skyhook actuator.
+    Active,
+    /// Semi-active on-off skyhook.
+    SemiActive,
+}
+
+impl From<ControlledArg> for SystemKind {
+    fn from(s: ControlledArg) -> Self {
+        match s {
+            ControlledArg::Active => SystemKind::Active,
+            ControlledArg::SemiActive => SystemKind::SemiActive,
+        }
+    }
+}
