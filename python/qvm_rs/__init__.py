@@ -18,37 +18,26 @@ from __future__ import annotations
 
 from . import _core
 from ._core import Bumps, CosineBump, DoubleBump, Flat, Iso8608Road, ProfileRoad, Road, Sine, Vehicle
+from .analysis import comfort, frequency_response, iso8608_class_limits, linearisation, weight, weighting_gain
 from .api import (
     COMPARISON_DT_OUT,
     DEFAULT_GAINS,
-    LAW_PARAMETERS,
     PAPER_TABLE2,
     SIGNALS,
-    SWEEP_METRICS,
-    SWEEP_PARAMETERS,
     SYSTEMS,
     TABLE2_STARTS,
-    clairvoyant,
-    comfort,
     compare,
-    compare_laws,
-    frequency_response,
-    iso8608_class_limits,
-    laws,
-    linearisation,
     objective,
     objective_grid,
     optimize,
     paper_table2,
     simulate,
     simulate_many,
-    pareto,
-    sensitivity,
-    sweep,
     verify,
-    weight,
-    weighting_gain,
 )
+from ._inputs import LAW_PARAMETERS
+from .control import clairvoyant, compare_laws, laws
+from .sweeps import SWEEP_METRICS, SWEEP_PARAMETERS, pareto, sensitivity, sweep
 from .results import ClairvoyantResult, OptimizeResult, SimulationResult, SweepResult
 
 __all__ = [

@@ -1,0 +1,139 @@
+"""Argument checks and the core configuration: every public function's inputs are checked
+here for their type (``TypeError`` naming them) and passed to the core, which checks their
+values and holds every default."""
+
+from __future__ import annotations
+
+import inspect
+import numbers
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from . import _core
+from ._core import Road, Vehicle
+
+# The core's defaults, read once: the box of Eq. 25, the paper's gains, alpha, Hooke-Jeeves.
+_GAIN_BOX = tuple(tuple(b) for b in _core.GAIN_BOX)
+
+
+_BS, _BU = _core.DEFAULT_GAINS
+
+
+_ALPHA = _core.DEFAULT_ALPHA
+
+
+_HJ = dict(_core.HOOKE_JEEVES_DEFAULTS)
+
+
+#: The law parameters taken as keywords (``blend=0.5``), each passed to the core by name.
+LAW_PARAMETERS: Tuple[str, ...] = tuple(n for n in _core.LAW_PARAMETERS if n not in ("bs", "bu"))
+
+#: The simulation options :func:`simulate` takes besides ``system``: the core's own keywords.
+_OPTIONS = frozenset(p for p in inspect.signature(_core.config).parameters
+                     if p not in ("system", "params")) | frozenset(LAW_PARAMETERS)
+
+
+_FLOATS = frozenset(("dt_out", "rtol", "atol", "alpha", "lag"))
+
+
+_OPTIONAL_FLOATS = frozenset(("bs", "bu", "t_end", "max_step", "first_step", "force_limit", "sample_rate",
+                              "c_min", "c_max"))
+
+
+def _number(name: str, value: Any) -> float:
+    """``value`` as a float; a value that is not a real number is a ``TypeError`` naming it."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__} {value!r}")
+    return float(value)
+
+
+def _instance(name: str, value: Any, kind: type, what: str) -> Any:
+    if not isinstance(value, kind) or (kind is not bool and isinstance(value, bool)):
+        raise TypeError(f"{name} must be {what}, got {type(value).__name__} {value!r}")
+    return value
+
+
+def _integer(name: str, value: Any, lowest: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be an integer, got {type(value).__name__} {value!r}")
+    if not lowest <= value < 2**63:
+        raise ValueError(f"invalid {name} = {value}: must be an integer from {lowest} to 2**63 - 1")
+    return int(value)
+
+
+def _numbers(name: str, value: Any, length: int, what: str) -> List[float]:
+    if isinstance(value, (str, bytes)) or not isinstance(value, (Sequence, np.ndarray)):
+        raise TypeError(f"{name} must be a sequence of {length} numbers {what}, got {type(value).__name__}")
+    values = [_number(f"{name}[{i}]", v) for i, v in enumerate(np.asarray(value, dtype=object).ravel())]
+    if len(values) != length or np.ndim(value) != 1:
+        raise ValueError(f"{name} must have shape ({length},) {what}, got shape {np.shape(value)}")
+    return values
+
+
+def _reals(name: str, value: Any) -> List[float]:
+    """A number or a one-dimensional array of real numbers as a list (``TypeError`` naming
+    ``name`` for anything else)."""
+    arr = np.asarray(value)
+    if arr.dtype.kind not in "biuf" or arr.dtype.kind == "b" or arr.ndim > 1:
+        raise TypeError(f"{name} must be a number or a 1-D array of numbers, got {type(value).__name__}")
+    return np.atleast_1d(arr).astype(float).tolist()
+
+
+def _config(system: str = "passive", **kwargs: Any) -> "_core.Config":
+    """The core configuration: only the options given are passed on (the core holds the
+    defaults), each checked for its type here (``TypeError`` naming it) and for its value in the
+    core (``ValueError`` naming it)."""
+    _instance("system", system, str, "a name such as 'passive'")
+    if not kwargs:
+        return _core.config(system)
+    unknown = kwargs.keys() - _OPTIONS
+    if unknown:
+        raise ValueError(f"unknown option(s) {sorted(unknown)}; the options are {sorted(_OPTIONS)}")
+    kw: Dict[str, Any] = {}
+    params: List[Tuple[str, float]] = []
+    for name, value in kwargs.items():
+        if name in LAW_PARAMETERS:
+            if value is not None:
+                params.append((name, _number(name, value)))
+        elif name in _FLOATS:
+            kw[name] = _number(name, value)
+        elif value is None:
+            continue
+        elif name in _OPTIONAL_FLOATS:
+            kw[name] = _number(name, value)
+        elif name == "road":
+            kw[name] = _instance(name, value, Road, "a qvm_rs road (DoubleBump, Sine, ...)")
+        elif name == "vehicle":
+            kw[name] = _instance(name, value, Vehicle, "a qvm_rs.Vehicle")
+        elif name in ("tire_contact", "controller", "law"):
+            kw[name] = _instance(name, value, str, "a name")
+        elif name == "breakpoints":
+            kw[name] = _instance(name, value, bool, "True or False")
+        elif name == "max_steps":
+            kw[name] = _integer(name, value, 1)
+        elif name == "y0":
+            kw[name] = _numbers(name, value, 4, "[z_s, z_u, dz_s/dt, dz_u/dt]")
+        elif name == "low_damping":
+            kw[name] = tuple(_numbers(name, value, 2, "(c1, c2)"))
+        else:
+            kw[name] = value
+    if params:
+        kw["params"] = params
+    return _core.config(system, **kw)
+
+
+def _threads(threads: Optional[int]) -> Optional[int]:
+    if threads is None:
+        return None
+    if isinstance(threads, bool) or int(threads) != threads or threads < 1:
+        raise ValueError(f"threads must be a positive integer or None, got {threads!r}")
+    return int(threads)
+
+
+def _bounds(bounds: Sequence[Sequence[float]], names: Sequence[str] = ("bs", "bu")) -> Tuple[List[float], List[float]]:
+    b = np.asarray(bounds, dtype=float)
+    if b.shape != (len(names), 2):
+        pairs = ", ".join(f"({n}_min, {n}_max)" for n in names)
+        raise ValueError(f"bounds must be ({pairs}), got shape {b.shape}")
+    return b[:, 0].tolist(), b[:, 1].tolist()

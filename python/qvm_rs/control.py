@@ -1,0 +1,94 @@
+"""The control laws, the clairvoyant optimum that bounds them, and their comparison."""
+
+from __future__ import annotations
+
+from typing import Any, Dict, List, Optional
+
+import numpy as np
+
+from . import _core
+from ._core import Road, Vehicle
+from ._inputs import _ALPHA, _config, _instance, _number
+from .results import ClairvoyantResult
+
+def laws() -> List[Dict[str, Any]]:
+    """The control laws: ``name``, ``summary`` (with its source), ``systems``,
+    ``semi_active_device`` and ``parameters`` (``name``, ``unit``, ``lower``, ``upper``,
+    ``default``).
+
+    Examples
+    --------
+    >>> [l["name"] for l in laws()][:4]
+    ['skyhook', 'groundhook', 'hybrid', 'lqr']
+    """
+    return _core.laws()
+
+
+def clairvoyant(*, vehicle: Optional[Vehicle] = None, alpha: float = _ALPHA, road: Optional[Road] = None,
+                t_end: Optional[float] = None, dt: float = _core.CLAIRVOYANT_DT, travel_limit: Any = "passive",
+                contact: bool = True, force_limit: Optional[float] = None) -> ClairvoyantResult:
+    """The clairvoyant optimum: the force trajectory ``F(t)``, held over intervals of ``dt``,
+    that minimises the paper's objective on the linear active plant (``k_s1``, ``k_t1``, no
+    damper) with the road known in advance. No causal law does better on that plant.
+
+    ``travel_limit`` is ``"passive"`` (the passive non-linear system's peak travel on the same
+    road, the default), a limit in metres, or None; ``contact`` keeps ``F_z >= 0`` at every
+    node; ``force_limit`` bounds ``|F|`` (N). A set of limits that no force meets is a
+    ``ValueError`` naming them.
+
+    Examples
+    --------
+    >>> r = clairvoyant()
+    >>> round(r.f_star, 4), abs(r.linear_replay["f"] / r.f_star - 1) < 1e-3
+    (0.0611, True)
+    """
+    kw: Dict[str, Any] = {"alpha": _number("alpha", alpha), "dt": _number("dt", dt),
+                          "contact": _instance("contact", contact, bool, "True or False")}
+    if vehicle is not None:
+        kw["vehicle"] = _instance("vehicle", vehicle, Vehicle, "a qvm_rs.Vehicle")
+    if road is not None:
+        kw["road"] = _instance("road", road, Road, "a qvm_rs road (DoubleBump, Sine, ...)")
+    if t_end is not None:
+        kw["t_end"] = _number("t_end", t_end)
+    if force_limit is not None:
+        kw["force_limit"] = _number("force_limit", force_limit)
+    if isinstance(travel_limit, str):
+        if travel_limit != "passive":
+            raise ValueError(f"travel_limit must be 'passive', a number of metres or None, got {travel_limit!r}")
+    elif travel_limit is None:
+        kw["unlimited_travel"] = True
+    else:
+        kw["travel_limit"] = _number("travel_limit", travel_limit)
+    d = _core.clairvoyant(**kw)
+    v = vehicle if vehicle is not None else Vehicle()
+    force = np.append(d["force"], d["force"][-1])
+    d["body_acceleration"] = (-v.ks1 * d["suspension_travel"] + force) / v.ms
+    return ClairvoyantResult(**d)
+
+
+def _comparison_system(law: Optional[str]) -> str:
+    """The controlled system a multi-system comparison checks its settings on: semi-active
+    where the law runs there (so that the damper range applies), else active."""
+    if law is None:
+        return "semi-active"
+    info = next((l for l in laws() if l["name"] == str(law).replace("_", "-")), None)
+    return "semi-active" if info is None or "semi-active" in info["systems"] else "active"
+
+
+def compare_laws(*, alpha: float = _ALPHA, vehicle: Optional[Vehicle] = None, c_min: Optional[float] = None,
+                 c_max: Optional[float] = None, rtol: Optional[float] = None,
+                 atol: Optional[float] = None) -> List[Dict[str, Any]]:
+    """Every control law tuned on the paper's double bump (Hooke-Jeeves from its box's corners
+    and centre), against passive and the clairvoyant optimum: one row per law and system with
+    the CLI's columns (``qvm-cli controllers``): ``parameters`` (a dict), ``f``, ``gap_closed``
+    (the share of the passive-to-optimum gap, ``(f_passive - f) / (f_passive - f*)``), peak and
+    RMS body acceleration, peak dynamic tire force, travel, device energy and ``a_w_m_s2`` on
+    the default ISO 8608 road (None, with a ``note``, where it does not apply).
+
+    ``c_min`` and ``c_max`` set the variable damper of the semi-active laws but the paper's.
+    """
+    kw: Dict[str, Any] = {"alpha": alpha, "vehicle": vehicle, "rtol": rtol, "atol": atol}
+    if c_min is not None or c_max is not None:
+        kw.update(law="add", c_min=c_min, c_max=c_max)
+    cfg = _config("semi-active", **{k: v for k, v in kw.items() if v is not None})
+    return _core.compare_laws(cfg)

@@ -1,0 +1,190 @@
+"""Design studies: sweeps in process or on a Dask cluster, Pareto fronts, Sobol indices."""
+
+from __future__ import annotations
+
+import numbers
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from . import _core
+from ._inputs import _config, _instance, _integer, _threads
+from .results import SweepResult
+
+#: The metrics a sweep reports, and the parameters it varies.
+SWEEP_METRICS: Tuple[str, ...] = tuple(_core.SWEEP_METRICS)
+
+
+SWEEP_PARAMETERS: Tuple[str, ...] = tuple(_core.SWEEP_PARAMETERS)
+
+
+def _sweep_points(params: Any) -> Tuple[List[str], List[List[Tuple[str, Any]]]]:
+    """The points of ``params``: a dict of axes (their grid, the first axis slowest), or a
+    sequence of dicts or a pandas DataFrame (explicit points, such as a Sobol design)."""
+    import itertools
+
+    if isinstance(params, dict):
+        names = [_instance("params", k, str, "parameter names") for k in params]
+        axes = []
+        for k, values in params.items():
+            values = list(np.atleast_1d(np.asarray(values, dtype=object)))
+            if not values:
+                raise ValueError(f"params[{k!r}] has no values")
+            axes.append([_sweep_value(k, v) for v in values])
+        return names, [list(zip(names, combo)) for combo in itertools.product(*axes)]
+    if hasattr(params, "to_dict") and hasattr(params, "columns"):
+        params = params.to_dict("records")
+    if isinstance(params, (str, bytes)) or not isinstance(params, Sequence):
+        raise TypeError(f"params must be a dict of axes, a sequence of dicts or a DataFrame, got {type(params).__name__}")
+    if not params:
+        raise ValueError("params has no points")
+    names = list(_instance("params[0]", params[0], dict, "a dict of parameter values"))
+    points = []
+    for i, p in enumerate(params):
+        p = _instance(f"params[{i}]", p, dict, "a dict of parameter values")
+        if list(p) != names:
+            raise ValueError(f"params[{i}] names {sorted(p)}; every point must name {names}")
+        points.append([(k, _sweep_value(k, v)) for k, v in p.items()])
+    return names, points
+
+
+def _sweep_value(name: str, value: Any) -> Any:
+    if name not in SWEEP_PARAMETERS:
+        raise ValueError(f"unknown sweep parameter {name!r}; the parameters are {', '.join(SWEEP_PARAMETERS)}")
+    if isinstance(value, str):
+        return value
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Real, np.number)):
+        raise TypeError(f"{name} values must be numbers or names, got {type(value).__name__} {value!r}")
+    return float(value)
+
+
+def _columns(names: List[str], points: List[List[Tuple[str, Any]]]) -> List[Any]:
+    """The points as one column per parameter: a float array where every value is a number,
+    else a list of names (compact to send, quick to convert)."""
+    columns = []
+    for i, _ in enumerate(names):
+        col = [p[i][1] for p in points]
+        columns.append(np.array(col, dtype=float) if all(isinstance(v, float) for v in col) else [str(v) for v in col])
+    return columns
+
+
+def _sweep_chunk(run: Dict[str, Any], names: List[str], columns: List[Any], metrics: List[str],
+                 threads: Optional[int]) -> Tuple[np.ndarray, List[Optional[str]]]:
+    """One chunk of a sweep: the task a Dask worker runs (module level, so that it pickles).
+    ``run`` is shared by the chunks of a threaded cluster, so it is not changed."""
+    run = dict(run)
+    system = run.pop("system", "active")
+    road = run.get("road")
+    cfg = _config(system, **run)
+    iso = road if isinstance(road, _core.Iso8608Road) else None
+    return _core.sweep(cfg, names, columns, metrics, iso=iso, threads=threads)
+
+
+def sweep(params: Any, metrics: Sequence[str] = ("f",), *, client: Any = None, chunk_size: Optional[int] = None,
+          threads: Optional[int] = None, **run: Any) -> SweepResult:
+    """A design study: the ``metrics`` of every point of ``params``, in input order.
+
+    ``params`` is a dict of axes (``{"bs": np.linspace(0, 5000, 51), "ms": [250, 295, 350]}``,
+    their grid) or explicit points (a sequence of dicts, or a DataFrame such as a Sobol
+    design). Parameters are named as everywhere (:data:`SWEEP_PARAMETERS`: ``system``,
+    ``law`` and its parameters, ``c_min``, ``c_max``, ``alpha``, the vehicle's, and the ISO
+    8608 road's ``class``, ``seed``, ``speed``, ``length``, ``gd_n0`` when ``road`` is an
+    :class:`Iso8608Road`); metrics are :data:`SWEEP_METRICS`. ``run`` holds the settings of
+    every point (``system="semi-active"``, ``road=...``, any :func:`simulate` keyword).
+
+    Without ``client`` it runs in this process on ``threads`` threads (all cores), with the
+    GIL released. With a ``dask.distributed.Client`` it is cut into chunks of ``chunk_size``
+    points (by default about 100 tasks of at least 2000 points), each a task that runs the same
+    batch on a worker;
+    the result is the same, bit for bit. A point that fails numerically has NaN metrics and
+    its status; a point that cannot be applied is a ``ValueError`` naming it, before any runs.
+    """
+    names, points = _sweep_points(params)
+    metrics = [_instance("metrics", m, str, "metric names") for m in
+               ([metrics] if isinstance(metrics, str) else list(metrics))]
+    unknown = [m for m in metrics if m not in SWEEP_METRICS]
+    if unknown or not metrics:
+        raise ValueError(f"unknown metric(s) {unknown}; the metrics are {', '.join(SWEEP_METRICS)}")
+    threads = _threads(threads)
+    columns = _columns(names, points)
+    if client is None:
+        values, failures = _sweep_chunk(run, names, columns, metrics, threads)
+    else:
+        n = len(points)
+        # About 100 tasks of at least 2000 points, so that each outweighs Dask's overhead per
+        # task (about 10 ms here, benchmarks/sweeps.md).
+        size = chunk_size if chunk_size is not None else max(-(-n // 100), min(n, 2000), 1)
+        size = _integer("chunk_size", size, 1)
+        # Every point is checked here first, as in-process (one cheap pass, no runs).
+        local = dict(run)
+        road = local.get("road")
+        _core.sweep_check(_config(local.pop("system", "active"), **local), names, columns,
+                          iso=road if isinstance(road, _core.Iso8608Road) else None)
+        parts_in = [[c[i:i + size] for c in columns] for i in range(0, n, size)]
+        futures = client.map(_sweep_chunk, [run] * len(parts_in), [names] * len(parts_in), parts_in,
+                             [metrics] * len(parts_in), [1] * len(parts_in), pure=False)
+        parts = client.gather(futures)
+        values = np.concatenate([p[0] for p in parts]) if parts else np.zeros((0, len(metrics)))
+        failures = [f for p in parts for f in p[1]]
+    params_out = {k: (c if isinstance(c, np.ndarray) else np.array(c, dtype=object)) for k, c in zip(names, columns)}
+    status = np.array(["success" if f is None else f for f in failures], dtype=object)
+    return SweepResult(params=params_out, metrics={m: values[:, j].copy() for j, m in enumerate(metrics)},
+                       status=status)
+
+
+def pareto(result: SweepResult, objectives: Sequence[str] = ("a_w", "tire_load_ratio")) -> SweepResult:
+    """The non-dominated points of a sweep for ``objectives`` (each minimised), ordered by the
+    first objective: no other point is at least as good in every objective and better in one.
+    Points that failed (NaN) are left out."""
+    _instance("result", result, SweepResult, "a SweepResult (from sweep)")
+    objectives = [objectives] if isinstance(objectives, str) else list(objectives)
+    if len(objectives) < 1:
+        raise ValueError("objectives must name at least one metric of the sweep")
+    missing = [o for o in objectives if o not in result.metrics]
+    if missing:
+        raise ValueError(f"objectives {missing} are not metrics of the sweep; it has {', '.join(result.metrics)}")
+    f = np.column_stack([result.metrics[o] for o in objectives])
+    ok = np.flatnonzero(np.all(np.isfinite(f), axis=1))
+    # Sorted by the objectives in turn, a point is kept unless an earlier kept one dominates it.
+    order = ok[np.lexsort(f[ok].T[::-1])]
+    kept: List[int] = []
+    for i in order:
+        if not any(np.all(f[j] <= f[i]) and np.any(f[j] < f[i]) for j in kept):
+            if not any(np.array_equal(f[j], f[i]) for j in kept):
+                kept.append(int(i))
+    idx = np.array(kept, dtype=int)
+    return SweepResult(params={k: v[idx] for k, v in result.params.items()},
+                       metrics={k: v[idx] for k, v in result.metrics.items()}, status=result.status[idx])
+
+
+def sensitivity(problem: Dict[str, Any], metric: str, n: int = 256, *, client: Any = None,
+                seed: Optional[int] = 0, **run: Any) -> Dict[str, Any]:
+    """Sobol sensitivity indices of ``metric`` to the parameters of a SALib ``problem``
+    (``{"names": [...], "bounds": [[lo, hi], ...]}``, names as :func:`sweep` takes them):
+    SALib's Sobol sampler (``n`` base samples, a power of 2), :func:`sweep` (with ``client=``
+    on a Dask cluster), SALib's analyser. Returns ``names`` and SALib's ``S1``, ``S1_conf``,
+    ``ST`` and ``ST_conf`` arrays, plus the ``sweep`` result. Needs ``pip install
+    qvm-rs[sensitivity]``."""
+    try:
+        from SALib.analyze import sobol as sobol_analyze
+        from SALib.sample import sobol as sobol_sample
+    except ImportError as err:  # pragma: no cover - the extra is missing
+        raise ImportError("sensitivity needs SALib: pip install 'qvm-rs[sensitivity]'") from err
+    _instance("problem", problem, dict, "a SALib problem dict with names and bounds")
+    names = list(problem.get("names", []))
+    bounds = np.asarray(problem.get("bounds", []), dtype=float)
+    if not names or bounds.shape != (len(names), 2):
+        raise ValueError("problem needs 'names' and one [lower, upper] 'bounds' pair per name")
+    n = _integer("n", n, 2)
+    if n & (n - 1):
+        raise ValueError(f"n must be a power of 2 (Sobol sequences), got {n}")
+    full = {"num_vars": len(names), "names": names, "bounds": bounds.tolist()}
+    x = sobol_sample.sample(full, n, calc_second_order=False, seed=seed)
+    points = [dict(zip(names, row)) for row in x]
+    result = sweep(points, [metric], client=client, **run)
+    y = result.metrics[metric]
+    if not np.all(np.isfinite(y)):
+        raise RuntimeError(f"{int((~np.isfinite(y)).sum())} of {y.size} runs failed; the indices need every run")
+    s = sobol_analyze.analyze(full, y, calc_second_order=False, seed=seed)
+    return {"names": names, "S1": np.asarray(s["S1"]), "S1_conf": np.asarray(s["S1_conf"]),
+            "ST": np.asarray(s["ST"]), "ST_conf": np.asarray(s["ST_conf"]), "sweep": result}
