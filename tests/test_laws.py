@@ -173,3 +173,16 @@ def test_multi_system_commands_run_a_law_where_it_runs():
     road = qvm_rs.Iso8608Road(length=100.0)
     m = qvm_rs.comfort(qvm_rs.simulate("semi-active", law="add", road=road))
     assert float(rows[3][header.index("a_w_m_s2")]) == m["a_w"]
+
+
+def test_settings_that_do_not_apply_to_gain_grids_and_comparisons_are_refused_or_applied():
+    # The gain grid varies the skyhook's gains: another law is refused, not silently fed bs, bu.
+    with pytest.raises(ValueError, match="law"):
+        qvm_rs.objective_grid("active", [0.0, 1.0], [0.0, 1.0], law="hybrid")
+    # The damper range of compare_laws reaches the variable-damper laws and only them.
+    narrow = {(r["law"], r["system"]): r for r in qvm_rs.compare_laws(c_max=3000.0)}
+    default = {(r["law"], r["system"]): r for r in qvm_rs.compare_laws()}
+    assert narrow[("add", "semi-active")]["f"] != default[("add", "semi-active")]["f"]
+    assert narrow[("skyhook", "semi-active")]["f"] == default[("skyhook", "semi-active")]["f"]
+    with pytest.raises(ValueError, match="c_min"):
+        qvm_rs.compare_laws(c_min=5000.0, c_max=3000.0)

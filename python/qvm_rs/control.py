@@ -88,7 +88,6 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Optional[Vehicle] = None, c_
     ``c_min`` and ``c_max`` set the variable damper of the semi-active laws but the paper's.
     """
     kw: Dict[str, Any] = {"alpha": alpha, "vehicle": vehicle, "rtol": rtol, "atol": atol}
-    if c_min is not None or c_max is not None:
-        kw.update(law="add", c_min=c_min, c_max=c_max)
     cfg = _config("semi-active", **{k: v for k, v in kw.items() if v is not None})
-    return _core.compare_laws(cfg)
+    damper = {k: _number(k, v) for k, v in (("c_min", c_min), ("c_max", c_max)) if v is not None}
+    return _core.compare_laws(cfg, **damper)

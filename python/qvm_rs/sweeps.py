@@ -73,14 +73,14 @@ def _sweep_chunk(run: Dict[str, Any], names: List[str], columns: List[Any], metr
     """One chunk of a sweep: the task a Dask worker runs (module level, so that it pickles).
     ``run`` is shared by the chunks of a threaded cluster, so it is not changed."""
     run = dict(run)
-    system = run.pop("system", "active")
+    system = run.pop("system", _core.SWEEP_DEFAULT_SYSTEM)
     road = run.get("road")
     cfg = _config(system, **run)
     iso = road if isinstance(road, _core.Iso8608Road) else None
     return _core.sweep(cfg, names, columns, metrics, iso=iso, threads=threads)
 
 
-def sweep(params: Any, metrics: Sequence[str] = ("f",), *, client: Any = None, chunk_size: Optional[int] = None,
+def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRICS), *, client: Any = None, chunk_size: Optional[int] = None,
           threads: Optional[int] = None, **run: Any) -> SweepResult:
     """A design study: the ``metrics`` of every point of ``params``, in input order.
 
@@ -118,7 +118,7 @@ def sweep(params: Any, metrics: Sequence[str] = ("f",), *, client: Any = None, c
         # Every point is checked here first, as in-process (one cheap pass, no runs).
         local = dict(run)
         road = local.get("road")
-        _core.sweep_check(_config(local.pop("system", "active"), **local), names, columns,
+        _core.sweep_check(_config(local.pop("system", _core.SWEEP_DEFAULT_SYSTEM), **local), names, columns,
                           iso=road if isinstance(road, _core.Iso8608Road) else None)
         parts_in = [[c[i:i + size] for c in columns] for i in range(0, n, size)]
         futures = client.map(_sweep_chunk, [run] * len(parts_in), [names] * len(parts_in), parts_in,

@@ -116,6 +116,15 @@ pub fn objective_grid_observed(
     done: &(dyn Fn() + Sync),
 ) -> Result<ObjectiveGrid> {
     check_grid_size(bs.len(), bu.len())?;
+    if !config.law.is_skyhook() {
+        return Err(QvmError::Inconsistent {
+            field: "law".into(),
+            reason: format!(
+                "the grid varies the skyhook's gains (bs, bu); the {} law's parameters vary in a sweep",
+                config.law.info.name
+            ),
+        });
+    }
     if bs.is_empty() || bu.is_empty() {
         return Err(QvmError::Inconsistent {
             field: if bs.is_empty() {

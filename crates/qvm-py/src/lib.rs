@@ -52,6 +52,17 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
             .collect::<Vec<_>>(),
     )?;
     m.add("SWEEP_PARAMETERS", qvm_core::sweep::parameter_names_all())?;
+    m.add(
+        "SWEEP_DEFAULT_METRICS",
+        qvm_core::sweep::DEFAULT_METRICS
+            .iter()
+            .map(|m| m.name())
+            .collect::<Vec<_>>(),
+    )?;
+    m.add(
+        "SWEEP_DEFAULT_SYSTEM",
+        qvm_core::sweep::DEFAULT_SYSTEM.name(),
+    )?;
     m.add_function(wrap_pyfunction!(laws::law_box, m)?)?;
     m.add("LAW_PARAMETERS", laws::names())?;
     m.add("DEFAULT_LAW", qvm_core::model::laws::SKYHOOK.name)?;

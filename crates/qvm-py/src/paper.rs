@@ -77,11 +77,18 @@ pub fn verify(
 /// row dicts with the CLI's column names (`parameters` a dict, `a_w_m_s2` None where the run
 /// on the ISO road failed or for the optimum, and `note` says why).
 #[pyfunction]
+#[pyo3(signature = (config, *, c_min=None, c_max=None))]
 pub fn compare_laws<'py>(
     py: Python<'py>,
     config: PyRef<'_, PyConfig>,
+    c_min: Option<f64>,
+    c_max: Option<f64>,
 ) -> PyResult<Bound<'py, PyList>> {
-    let cfg = config.inner.clone();
+    // The range applies to the variable damper's laws, which the comparison includes.
+    let cfg = qvm_core::SimulationConfig {
+        damper: qvm_core::model::DamperRange::given(c_min, c_max).map_err(value_error)?,
+        ..config.inner.clone()
+    };
     let c = py
         .detach(move || {
             qvm_core::paper::compare_laws(

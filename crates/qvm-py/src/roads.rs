@@ -252,23 +252,11 @@ impl PySine {
 /// An ISO 8608 random road of class A-H (or explicit gd_n0, m^3) driven at `speed` m/s.
 #[pyclass(name = "Iso8608Road", module = "qvm_rs", extends = PyRoad, frozen)]
 pub struct PyIso8608Road {
-    #[pyo3(get)]
-    speed: f64,
-    #[pyo3(get)]
-    length: f64,
-    #[pyo3(get)]
-    seed: u64,
+    /// RMS height of the realised profile, m.
     #[pyo3(get)]
     rms_height: f64,
-    #[pyo3(get)]
-    gd_n0: f64,
-    #[pyo3(get)]
-    waviness: f64,
-    #[pyo3(get)]
-    n_min: f64,
-    #[pyo3(get)]
-    n_max: f64,
-    /// The whole specification (sweeps vary it, pickling rebuilds from it).
+    /// The whole specification (the getters read it, sweeps vary it, pickling rebuilds from
+    /// it).
     pub spec: Iso8608,
 }
 
@@ -308,6 +296,42 @@ impl PyIso8608Road {
         PyIso8608Road::from_spec(&spec)
     }
 
+    /// Speed at the start, m/s.
+    #[getter]
+    fn speed(&self) -> f64 {
+        self.spec.speed
+    }
+    /// Length, m.
+    #[getter]
+    fn length(&self) -> f64 {
+        self.spec.length
+    }
+    /// Seed of the random phases.
+    #[getter]
+    fn seed(&self) -> u64 {
+        self.spec.seed
+    }
+    /// Displacement PSD at the reference spatial frequency, Gd(n0), m^3.
+    #[getter]
+    fn gd_n0(&self) -> f64 {
+        self.spec.gd_n0
+    }
+    /// Waviness w of the PSD.
+    #[getter]
+    fn waviness(&self) -> f64 {
+        self.spec.waviness
+    }
+    /// Lowest spatial frequency, cycles/m.
+    #[getter]
+    fn n_min(&self) -> f64 {
+        self.spec.n_min
+    }
+    /// Highest spatial frequency, cycles/m.
+    #[getter]
+    fn n_max(&self) -> f64 {
+        self.spec.n_max
+    }
+
     /// Pickling: the specification, rebuilt (and realised again, identically) by
     /// `qvm_rs._pickle.iso8608`.
     fn __reduce__<'py>(
@@ -332,15 +356,16 @@ impl PyIso8608Road {
     /// `Iso8608Road(class='C', speed=15.0, length=500.0, seed=1)`, with `gd_n0` for a road
     /// between the classes.
     fn __repr__(&self, py: Python<'_>) -> String {
-        let level = match RoadClass::of_gd_n0(self.gd_n0) {
+        let s = &self.spec;
+        let level = match RoadClass::of_gd_n0(s.gd_n0) {
             Some(c) => format!("class='{c:?}'"),
-            None => format!("gd_n0={}", py_float(py, self.gd_n0)),
+            None => format!("gd_n0={}", py_float(py, s.gd_n0)),
         };
         format!(
             "Iso8608Road({level}, speed={}, length={}, seed={})",
-            py_float(py, self.speed),
-            py_float(py, self.length),
-            self.seed
+            py_float(py, s.speed),
+            py_float(py, s.length),
+            s.seed
         )
     }
 }
@@ -350,14 +375,7 @@ impl PyIso8608Road {
     pub fn from_spec(spec: &Iso8608) -> PyResult<PyClassInitializer<Self>> {
         let profile = spec.realise().map_err(value_error)?;
         let me = PyIso8608Road {
-            speed: spec.speed,
-            length: spec.length,
-            seed: spec.seed,
             rms_height: spec.rms_height(),
-            gd_n0: spec.gd_n0,
-            waviness: spec.waviness,
-            n_min: spec.n_min,
-            n_max: spec.n_max,
             spec: spec.clone(),
         };
         Ok(road_subclass(me, RoadInput::from(profile)))

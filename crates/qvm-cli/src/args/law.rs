@@ -92,6 +92,11 @@ pub struct DamperArgs {
 }
 
 impl DamperArgs {
+    /// The range as given, for a command that runs every variable-damper law (controllers).
+    pub fn range(&self) -> Result<DamperRange, CliError> {
+        DamperRange::given(self.c_min, self.c_max).map_err(|e| usage(&e))
+    }
+
     /// The range for `law` on `system`; a range given to a run without a variable damper is
     /// refused.
     pub fn range_for(&self, law: &LawInfo, system: SystemKind) -> Result<DamperRange, CliError> {
@@ -152,5 +157,37 @@ impl LawArgs {
             self.damper.c_max,
         )
         .map_err(|e| usage(&e))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::LawArgs;
+    use clap::Parser;
+
+    #[derive(Parser)]
+    struct Cli {
+        #[command(flatten)]
+        law: LawArgs,
+    }
+
+    #[test]
+    fn every_law_parameter_of_the_registry_has_a_flag() {
+        // A law added to the registry with a new parameter needs its flag here.
+        let cli = Cli::parse_from(["qvm-cli"]);
+        let names: Vec<&str> = cli.law.given().iter().map(|(n, _)| *n).collect();
+        assert_eq!(names, qvm_core::model::laws::parameter_names());
+        for name in names {
+            let flag = format!("--{}", name.replace('_', "-"));
+            let parsed = Cli::parse_from(["qvm-cli", &flag, "1.5"]);
+            assert!(
+                parsed
+                    .law
+                    .given()
+                    .iter()
+                    .any(|(n, v)| *n == name && *v == Some(1.5)),
+                "{flag}"
+            );
+        }
     }
 }

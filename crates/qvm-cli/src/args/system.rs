@@ -44,3 +44,17 @@ impl From<ControlledArg> for SystemKind {
         }
     }
 }
+
+impl SystemArg {
+    /// The flag's value for a core system (the printed-sign variant has no flag).
+    pub fn of(kind: SystemKind) -> Option<Self> {
+        [
+            SystemArg::PassiveLinear,
+            SystemArg::Passive,
+            SystemArg::Active,
+            SystemArg::SemiActive,
+        ]
+        .into_iter()
+        .find(|s| SystemKind::from(*s) == kind)
+    }
+}

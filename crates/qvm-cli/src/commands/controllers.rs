@@ -53,12 +53,11 @@ fn cells(r: &LawRow, note: &str) -> Vec<String> {
 
 pub fn run(a: ControllersArgs) -> Result<(), CliError> {
     // The range applies to the variable damper's laws, which the comparison includes.
-    let probe = qvm_core::model::laws::law_named("add").map_err(|e| usage(&e))?;
     let base = SimulationConfig {
         vehicle: a.vehicle.vehicle()?,
         alpha: a.alpha,
         solver: a.solver.options(),
-        damper: a.damper.range_for(probe, SystemKind::SemiActive)?,
+        damper: a.damper.range()?,
         ..Default::default()
     }
     .validated()

@@ -5,7 +5,10 @@ use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
 use qvm_core::road::Iso8608;
-use qvm_core::sweep::{grid, parameter_names_all, sweep, Metric, Point, SweepBase, Value};
+use qvm_core::sweep::{
+    grid, parameter_names_all, sweep, Metric, Point, SweepBase, Value, DEFAULT_METRICS,
+    DEFAULT_SYSTEM,
+};
 use qvm_core::SimulationConfig;
 use std::path::PathBuf;
 
@@ -23,10 +26,11 @@ pub struct SweepArgs {
     /// The metrics, comma-separated: f, a_w, vdv, mtvv, tire_load_ratio,
     /// peak_body_acceleration, max_travel, contact_loss_time, airborne_time, device_energy,
     /// nfev.
-    #[arg(long, default_value = "f")]
+    #[arg(long, default_value_t = DEFAULT_METRICS.map(|m| m.name()).join(","))]
     metric: String,
     /// The system of every point (a `system` parameter overrides it).
-    #[arg(long, value_enum, default_value_t = SystemArg::Active)]
+    #[arg(long, value_enum,
+        default_value_t = SystemArg::of(DEFAULT_SYSTEM).expect("the default has a flag"))]
     system: SystemArg,
     #[command(flatten)]
     law: LawArgs,

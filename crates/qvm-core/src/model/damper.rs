@@ -32,6 +32,16 @@ impl DamperRange {
     /// The default most damping, N s/m (`2 c_sh1`).
     pub const DEFAULT_C_MAX: f64 = 6964.0;
 
+    /// The range with `c_min` and `c_max` where given (the defaults elsewhere), checked.
+    pub fn given(c_min: Option<f64>, c_max: Option<f64>) -> Result<Self> {
+        let default = DamperRange::default();
+        DamperRange {
+            c_min: c_min.unwrap_or(default.c_min),
+            c_max: c_max.unwrap_or(default.c_max),
+        }
+        .validated()
+    }
+
     /// Check `0 <= c_min <= c_max`, both finite; the error names the field.
     pub fn validated(self) -> Result<Self> {
         require_non_negative("c_min", self.c_min)?;

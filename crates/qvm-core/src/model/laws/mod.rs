@@ -195,12 +195,7 @@ pub fn damper_range(
             });
         }
     }
-    let default = DamperRange::default();
-    DamperRange {
-        c_min: c_min.unwrap_or(default.c_min),
-        c_max: c_max.unwrap_or(default.c_max),
-    }
-    .validated()
+    DamperRange::given(c_min, c_max)
 }
 
 /// A law with its parameter values, as a run specifies it.
