@@ -46,7 +46,7 @@ pub fn linearisation<'py>(
     config: PyRef<'_, PyConfig>,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<f64>>)> {
     let cfg = &config.inner;
-    let (a, b) = cfg.linearisation().ok_or_else(|| {
+    let (a, b) = cfg.linearisation().map_err(value_error)?.ok_or_else(|| {
         PyTypeError::new_err(format!(
             "system '{}' with the {} law switches and has no linearisation",
             cfg.system, cfg.law.info.name

@@ -74,7 +74,7 @@ impl ModeRecord {
         self.check(t, states)?;
         let n = t.len();
         let config = config.clone().validated()?;
-        let car = config.model();
+        let car = config.model()?;
         let mut effort = EffortMeter::default();
         let mut modes = self.modes();
         let (z_s, rest) = states.split_at(n);

@@ -23,7 +23,7 @@ pub fn simulate_with(
     sink: &mut dyn FnMut(&Sample) -> bool,
 ) -> Result<RunSummary> {
     let config = config.clone().validated()?;
-    let car = config.model();
+    let car = config.model()?;
     let mut peak = 0.0f64;
     let mut effort = EffortMeter::default();
     let (summary, _) = solve_run(
@@ -94,7 +94,7 @@ pub fn objective(config: &SimulationConfig) -> Result<RunSummary> {
         ..config.clone()
     }
     .validated()?;
-    let car = config.model();
+    let car = config.model()?;
     let mut peak = 0.0f64;
     let (summary, _) = solve_run(
         &config,

@@ -133,8 +133,6 @@ impl SimulationConfig {
             self.law.check_system(self.system)?;
         }
         self.check_actuator_applies()?;
-        // A model-based law is designed here, so that a design failure is an input error.
-        self.control_law()?;
         Ok(self)
     }
 
@@ -247,15 +245,17 @@ impl SimulationConfig {
 
     /// The run's linearisation `ẋ = A x + b z_r` about equilibrium (with its law's linear
     /// feedback); `None` for a switching device or a non-linear law.
-    pub fn linearisation(&self) -> Option<(nalgebra::Matrix4<f64>, nalgebra::SVector<f64, 4>)> {
-        self.model().linearisation()
+    pub fn linearisation(
+        &self,
+    ) -> Result<Option<(nalgebra::Matrix4<f64>, nalgebra::SVector<f64, 4>)>> {
+        Ok(self.model()?.linearisation())
     }
 
-    pub(super) fn model(&self) -> QuarterCar<'_, RoadInput, RunLaw> {
-        let law = self
-            .control_law()
-            .expect("a validated configuration builds its law");
-        QuarterCar::assemble(
+    /// The run's model, with its law built once (a model-based law is designed here, and a
+    /// design that fails is an error naming the law's parameters).
+    pub(super) fn model(&self) -> Result<QuarterCar<'_, RoadInput, RunLaw>> {
+        let law = self.control_law()?;
+        Ok(QuarterCar::assemble(
             crate::model::Elements::new(self.system.elements(), self.vehicle),
             self.device(),
             law,
@@ -264,6 +264,6 @@ impl SimulationConfig {
         )
         .with_alpha(self.alpha)
         .with_tire_contact(self.tire_contact)
-        .with_actuator(self.actuator)
+        .with_actuator(self.actuator))
     }
 }

@@ -85,7 +85,7 @@ pub(super) fn kept_samples(config: &SimulationConfig) -> Result<usize> {
 pub fn simulate_states(config: &SimulationConfig) -> Result<StateRun> {
     let config = config.clone().validated()?;
     let n = kept_samples(&config)?;
-    let car = config.model();
+    let car = config.model()?;
     let mut t = vec![0.0; n];
     let mut states = vec![0.0; 4 * n];
     let lag = config.actuator.lag > 0.0 && config.system.uses_gains();
