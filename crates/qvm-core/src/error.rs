@@ -81,6 +81,35 @@ impl QvmError {
         }
     }
 
+    /// The same error with its field named inside `prefix` (`front.` + `ks1`).
+    pub fn in_field(self, prefix: &str) -> Self {
+        match self {
+            QvmError::InvalidParameter {
+                field,
+                value,
+                reason,
+            } => QvmError::InvalidParameter {
+                field: format!("{prefix}{field}"),
+                value,
+                reason,
+            },
+            QvmError::Inconsistent { field, reason } => QvmError::Inconsistent {
+                field: format!("{prefix}{field}"),
+                reason,
+            },
+            QvmError::UnknownName {
+                kind,
+                name,
+                expected,
+            } => QvmError::UnknownName {
+                kind,
+                name: format!("{prefix}{name}"),
+                expected,
+            },
+            other => other,
+        }
+    }
+
     /// The name of the offending field or key.
     pub fn field(&self) -> &str {
         match self {

@@ -33,6 +33,7 @@
 pub mod analysis;
 pub mod batch;
 pub mod error;
+pub mod half_car;
 pub mod lq;
 pub mod model;
 pub mod ode;

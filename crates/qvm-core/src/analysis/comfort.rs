@@ -34,6 +34,8 @@ pub enum Weighting {
     Wd,
     /// Motion sickness (vertical).
     Wf,
+    /// Rotational whole-body vibration (roll, pitch, yaw of a seat), on angular acceleration.
+    We,
 }
 
 /// Parameters of a weighting (frequencies in Hz; `None` is an infinite frequency, that is the
@@ -71,6 +73,14 @@ impl Weighting {
                 f2: 100.0,
                 f3: Some(2.0),
                 f4: 2.0,
+                q4: 0.63,
+                step: None,
+            },
+            Weighting::We => WeightingParams {
+                f1: 0.4,
+                f2: 100.0,
+                f3: Some(1.0),
+                f4: 1.0,
                 q4: 0.63,
                 step: None,
             },
@@ -225,6 +235,7 @@ impl std::fmt::Display for Weighting {
             Weighting::Wk => "Wk",
             Weighting::Wd => "Wd",
             Weighting::Wf => "Wf",
+            Weighting::We => "We",
         })
     }
 }
@@ -236,10 +247,11 @@ impl std::str::FromStr for Weighting {
             "wk" => Ok(Weighting::Wk),
             "wd" => Ok(Weighting::Wd),
             "wf" => Ok(Weighting::Wf),
+            "we" => Ok(Weighting::We),
             _ => Err(QvmError::UnknownName {
                 kind: "weighting".into(),
                 name: s.into(),
-                expected: "Wk, Wd, Wf".into(),
+                expected: "Wk, Wd, Wf, We".into(),
             }),
         }
     }

@@ -67,7 +67,7 @@ impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<5> for LaggedQuarterCar<'_, '_, 
 
     fn guard(&self, t: f64, y: &LagState, mode: Mode, which: Guard) -> Option<f64> {
         let (x, f) = split(y);
-        self.car.guard_lagged(t, &x, mode, which, Some(f))
+        self.car.guard_lagged(t, &x, mode, which, Some(f), 0.0)
     }
 
     fn guard_instant(&self, mode: Mode, which: Guard) -> Option<f64> {
@@ -76,7 +76,7 @@ impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<5> for LaggedQuarterCar<'_, '_, 
 
     fn transition(&self, t: f64, y: &LagState, mode: Mode, which: Guard) -> Mode {
         let (x, f) = split(y);
-        self.car.transition_lagged(t, &x, mode, which, Some(f))
+        self.car.transition_lagged(t, &x, mode, which, Some(f), 0.0)
     }
 
     fn project(&self, t: f64, y: &LagState, mode: Mode) -> LagState {

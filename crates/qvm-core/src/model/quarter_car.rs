@@ -77,8 +77,11 @@ pub struct QuarterCar<'r, R: Road + ?Sized, L: ControlLaw = Skyhook> {
     /// The control law the device follows.
     pub law: L,
     vehicle: Vehicle,
-    /// `1/m_s`, `1/m_u`, `1/(m_s + m_u)` (the right-hand side multiplies).
+    /// `1/m_b`, `1/m_u`, `1/(m_s + m_u)` (the right-hand side multiplies).
     inv_mass: [f64; 3],
+    /// The body's effective mass at the axle `m_b` and `m_b + m_u`: `m_s` in the quarter car,
+    /// `1 / (1/m + a^2/I_y)` at a half car's axle.
+    body_mass: [f64; 2],
     /// The road.
     pub road: &'r R,
     /// The weight `α` of the wheel acceleration in the objective (Eq. 24).
@@ -125,12 +128,22 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
                 1.0 / vehicle.mu,
                 1.0 / vehicle.total_mass(),
             ],
+            body_mass: [vehicle.ms, vehicle.total_mass()],
             road,
             alpha: 5.0,
             tire_contact: TireContact::Bilateral,
             liftoff_deflection: elements.free_length_deflection(),
             actuator: Actuator::default(),
         }
+    }
+
+    /// As one axle of a body whose effective mass at the axle is `mass` (a half car's axle):
+    /// sliding and acceleration-switching decisions use it, with the rest of the body's
+    /// acceleration at the axle given to them as the coupling.
+    pub(crate) fn at_axle_of(mut self, mass: f64) -> Self {
+        self.body_mass = [mass, mass + self.vehicle.mu];
+        self.inv_mass[0] = 1.0 / mass;
+        self
     }
 
     /// The vehicle.
@@ -235,6 +248,21 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
     /// force follows an actuator-lag state `lagged` instead of the command when given.
     #[inline(always)]
     pub fn forces(&self, x: &State, mode: Mode, road_height: f64, lagged: Option<f64>) -> Forces {
+        self.forces_coupled(x, mode, road_height, lagged, 0.0)
+    }
+
+    /// [`QuarterCar::forces`] with `coupling`, the body's acceleration at the axle from
+    /// everything but this axle's spring and device (0 in the quarter car), which the sliding
+    /// forces hold against.
+    #[inline(always)]
+    pub(crate) fn forces_coupled(
+        &self,
+        x: &State,
+        mode: Mode,
+        road_height: f64,
+        lagged: Option<f64>,
+        coupling: f64,
+    ) -> Forces {
         let spring = self.elements.spring(x[0] - x[1]);
         let tire = if mode.airborne {
             self.vehicle.static_tire_load()
@@ -249,7 +277,8 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
             (Device::PrintedSignActuator, _) => (-command(), 1.0),
             (Device::Dissipative, DeviceState::Off) => (self.off_force(rel), 0.0),
             (Device::Dissipative, DeviceState::Sliding) => {
-                let eq = equivalent_force(spring, tire, self.vehicle.ms, self.vehicle.total_mass());
+                let [mb, total] = self.body_mass;
+                let eq = equivalent_force(spring, tire + self.vehicle.mu * coupling, mb, total);
                 (eq, on_weight(eq, command(), self.off_force(rel)))
             }
             (Device::Dissipative, _) => (command(), 1.0),
@@ -262,7 +291,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
             (Device::VariableDamper(range), DeviceState::Sliding) => {
                 let eq = match self.law.on_off() {
                     Some(SlidingForce::WheelAcceleration) => spring - tire,
-                    _ => spring,
+                    _ => spring - coupling * self.body_mass[0],
                 };
                 (eq, on_weight(eq, range.high(rel), range.low(rel)))
             }
@@ -291,13 +320,21 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
     }
 
     /// The equivalent and OFF forces at `(t, x)`, for the switching rule.
-    fn equivalent_and_off(&self, t: f64, x: &State, mode: Mode, lagged: Option<f64>) -> (f64, f64) {
+    fn equivalent_and_off(
+        &self,
+        t: f64,
+        x: &State,
+        mode: Mode,
+        lagged: Option<f64>,
+        coupling: f64,
+    ) -> (f64, f64) {
         let eq = self
-            .forces(
+            .forces_coupled(
                 x,
                 mode.with(DeviceState::Sliding),
                 self.road.height(t),
                 lagged,
+                coupling,
             )
             .device;
         (eq, self.off_force(x[2] - x[3]))
@@ -305,23 +342,30 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
 
     /// The device's guard: positive while its state holds.
     #[inline(always)]
-    fn device_guard(&self, t: f64, x: &State, mode: Mode, lagged: Option<f64>) -> Option<f64> {
+    fn device_guard(
+        &self,
+        t: f64,
+        x: &State,
+        mode: Mode,
+        lagged: Option<f64>,
+        coupling: f64,
+    ) -> Option<f64> {
         if mode.device == DeviceState::Smooth {
             return None;
         }
         if let Device::VariableDamper(range) = self.device {
-            return Some(self.on_off_guard(&range, t, x, mode));
+            return Some(self.on_off_guard(&range, t, x, mode, coupling));
         }
         let command = self.device_command(x, mode, self.measured_road(t), lagged);
         OnOffRule.guard(mode.device, command, x[2] - x[3], || {
-            self.equivalent_and_off(t, x, mode, lagged)
+            self.equivalent_and_off(t, x, mode, lagged, coupling)
         })
     }
 
     /// An on-off law's switching factor times `v` at `(t, x)`, judged with the damper force
     /// `d` (positive: `c_max` holds).
     #[inline]
-    fn switching_product(&self, t: f64, x: &State, d: f64) -> f64 {
+    fn switching_product(&self, t: f64, x: &State, d: f64, coupling: f64) -> f64 {
         let spring = self.elements.spring(x[0] - x[1]);
         let m = Measured::of(x, self.measured_road(t));
         let rel = m.relative_velocity();
@@ -329,18 +373,26 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
             Device::VariableDamper(range) => range.low(rel),
             _ => d,
         };
-        let accel = |d: f64| (-spring + d) * self.inv_mass[0];
+        let accel = |d: f64| (-spring + d) * self.inv_mass[0] + coupling;
         self.law.switching_factor(&m, accel(d), accel(low)) * rel
     }
 
     /// The variable damper's equivalent (sliding) force and its two ends at `(t, x)`.
-    fn sliding_and_ends(&self, range: &DamperRange, t: f64, x: &State, mode: Mode) -> [f64; 3] {
+    fn sliding_and_ends(
+        &self,
+        range: &DamperRange,
+        t: f64,
+        x: &State,
+        mode: Mode,
+        coupling: f64,
+    ) -> [f64; 3] {
         let eq = self
-            .forces(
+            .forces_coupled(
                 x,
                 mode.with(DeviceState::Sliding),
                 self.road.height(t),
                 None,
+                coupling,
             )
             .device;
         let rel = x[2] - x[3];
@@ -350,13 +402,20 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
     /// The on-off law's guard: `a v` judged at `c_max` while ON, `-a v` judged at `c_min`
     /// while OFF, and while sliding the product of the equivalent force's distances to both
     /// ends (positive while it lies between them).
-    fn on_off_guard(&self, range: &DamperRange, t: f64, x: &State, mode: Mode) -> f64 {
+    fn on_off_guard(
+        &self,
+        range: &DamperRange,
+        t: f64,
+        x: &State,
+        mode: Mode,
+        coupling: f64,
+    ) -> f64 {
         let rel = x[2] - x[3];
         match mode.device {
-            DeviceState::On => self.switching_product(t, x, range.high(rel)),
-            DeviceState::Off => -self.switching_product(t, x, range.low(rel)),
+            DeviceState::On => self.switching_product(t, x, range.high(rel), coupling),
+            DeviceState::Off => -self.switching_product(t, x, range.low(rel), coupling),
             _ => {
-                let [eq, high, low] = self.sliding_and_ends(range, t, x, mode);
+                let [eq, high, low] = self.sliding_and_ends(range, t, x, mode, coupling);
                 (eq - low) * (high - eq)
             }
         }
@@ -365,8 +424,15 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
     /// The on-off law's state after its guard crossed: sliding while the equivalent force
     /// lies strictly between the ends (both sides push onto the surface), else the state whose
     /// rule holds (the other one when both or neither do).
-    fn on_off_transition(&self, range: &DamperRange, t: f64, x: &State, mode: Mode) -> DeviceState {
-        let [eq, high, low] = self.sliding_and_ends(range, t, x, mode);
+    fn on_off_transition(
+        &self,
+        range: &DamperRange,
+        t: f64,
+        x: &State,
+        mode: Mode,
+        coupling: f64,
+    ) -> DeviceState {
+        let [eq, high, low] = self.sliding_and_ends(range, t, x, mode, coupling);
         if mode.device == DeviceState::Sliding {
             return if (eq - high).abs() <= (eq - low).abs() {
                 DeviceState::On
@@ -377,8 +443,8 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         if (eq - low) * (high - eq) > 0.0 {
             return DeviceState::Sliding;
         }
-        let on = self.switching_product(t, x, high) > 0.0;
-        let off = self.switching_product(t, x, low) <= 0.0;
+        let on = self.switching_product(t, x, high, coupling) > 0.0;
+        let off = self.switching_product(t, x, low, coupling) <= 0.0;
         match (on, off) {
             (true, false) => DeviceState::On,
             (false, true) => DeviceState::Off,
@@ -401,14 +467,21 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         })
     }
 
-    fn device_transition(&self, t: f64, x: &State, mode: Mode, lagged: Option<f64>) -> DeviceState {
+    fn device_transition(
+        &self,
+        t: f64,
+        x: &State,
+        mode: Mode,
+        lagged: Option<f64>,
+        coupling: f64,
+    ) -> DeviceState {
         if let Device::VariableDamper(range) = self.device {
-            return self.on_off_transition(&range, t, x, mode);
+            return self.on_off_transition(&range, t, x, mode, coupling);
         }
         let rel = x[2] - x[3];
         let road_height = self.measured_road(t);
         let command = self.device_command(x, mode, road_height, lagged);
-        let eq_off = self.equivalent_and_off(t, x, mode, lagged);
+        let eq_off = self.equivalent_and_off(t, x, mode, lagged, coupling);
         // Which factor of F v changed sign? Compare each to its own scale.
         let v_scale = x[2].abs() + x[3].abs();
         let f_scale = self.law.force_scale(&Measured::of(x, road_height));
@@ -434,9 +507,10 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         mode: Mode,
         which: Guard,
         lagged: Option<f64>,
+        coupling: f64,
     ) -> Option<f64> {
         match which {
-            Guard::Device => self.device_guard(t, x, mode, lagged),
+            Guard::Device => self.device_guard(t, x, mode, lagged, coupling),
             Guard::TireContact => self.contact_guard(t, x, mode),
             Guard::ControllerSample => self.actuator.sample_guard(t, mode.sample),
         }
@@ -459,10 +533,11 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         mode: Mode,
         which: Guard,
         lagged: Option<f64>,
+        coupling: f64,
     ) -> Mode {
         let mut next = mode;
         match which {
-            Guard::Device => next.device = self.device_transition(t, x, mode, lagged),
+            Guard::Device => next.device = self.device_transition(t, x, mode, lagged, coupling),
             Guard::TireContact => next.airborne = !mode.airborne,
             Guard::ControllerSample => {
                 // A controller sample: hold the new command and re-decide the device state.
@@ -470,28 +545,23 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
                 next.held = self.desired_force(x, self.measured_road(t));
                 if matches!(self.device, Device::Dissipative)
                     && self
-                        .device_guard(t, x, next, lagged)
+                        .device_guard(t, x, next, lagged, coupling)
                         .is_some_and(|g| g < 0.0)
                 {
-                    next.device = self.device_transition(t, x, next, lagged);
+                    next.device = self.device_transition(t, x, next, lagged, coupling);
                 }
             }
         }
         next
     }
-}
 
-impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<4> for QuarterCar<'_, R, L> {
-    type Mode = Mode;
-    type Guard = Guard;
-    const GUARDS: &'static [Guard] = &Guard::ALL;
-
-    fn initial_mode(&self, t: f64, x: &State) -> Mode {
+    /// The mode at `(t, x)` with `coupling` (see [`QuarterCar::forces_coupled`]).
+    pub(crate) fn initial_mode_coupled(&self, t: f64, x: &State, coupling: f64) -> Mode {
         let desired = self.desired_force(x, self.measured_road(t));
         let device = match self.device {
             Device::Dissipative => OnOffRule.initial(desired, x[2] - x[3]),
             Device::VariableDamper(range) if self.law.on_off().is_some() => {
-                if self.switching_product(t, x, range.high(x[2] - x[3])) > 0.0 {
+                if self.switching_product(t, x, range.high(x[2] - x[3]), coupling) > 0.0 {
                     DeviceState::On
                 } else {
                     DeviceState::Off
@@ -507,6 +577,16 @@ impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<4> for QuarterCar<'_, R, L> {
             held: desired,
             sample: 0,
         }
+    }
+}
+
+impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<4> for QuarterCar<'_, R, L> {
+    type Mode = Mode;
+    type Guard = Guard;
+    const GUARDS: &'static [Guard] = &Guard::ALL;
+
+    fn initial_mode(&self, t: f64, x: &State) -> Mode {
+        self.initial_mode_coupled(t, x, 0.0)
     }
 
     #[inline(always)]
@@ -542,7 +622,7 @@ impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<4> for QuarterCar<'_, R, L> {
 
     #[inline(always)]
     fn guard(&self, t: f64, x: &State, mode: Mode, which: Guard) -> Option<f64> {
-        self.guard_lagged(t, x, mode, which, None)
+        self.guard_lagged(t, x, mode, which, None, 0.0)
     }
 
     #[inline(always)]
@@ -551,7 +631,7 @@ impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<4> for QuarterCar<'_, R, L> {
     }
 
     fn transition(&self, t: f64, x: &State, mode: Mode, which: Guard) -> Mode {
-        self.transition_lagged(t, x, mode, which, None)
+        self.transition_lagged(t, x, mode, which, None, 0.0)
     }
 
     fn project(&self, _t: f64, x: &State, mode: Mode) -> State {
@@ -608,7 +688,7 @@ mod tests {
                             };
                             let some = Guard::ALL
                                 .iter()
-                                .any(|&w| car.guard_lagged(0.6, &x, mode, w, None).is_some());
+                                .any(|&w| car.guard_lagged(0.6, &x, mode, w, None, 0.0).is_some());
                             assert_eq!(car.any_guard(mode), some, "{kind:?} {contact:?} {mode:?}");
                         }
                     }

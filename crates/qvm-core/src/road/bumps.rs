@@ -24,6 +24,9 @@ pub struct CosineBump {
     pub start: f64,
     /// Duration, s.
     pub duration: f64,
+    /// The speed it is crossed at, m/s, when known (a bump given by its length and speed, the
+    /// paper's): a half car's rear wheel meets it a wheelbase over this speed later.
+    pub speed: Option<f64>,
 }
 
 impl CosineBump {
@@ -33,6 +36,7 @@ impl CosineBump {
             height: require_finite("height", height)?,
             start: require_non_negative("start", start)?,
             duration: require_positive("duration", duration)?,
+            speed: None,
         })
     }
 
@@ -40,7 +44,10 @@ impl CosineBump {
     pub fn from_length(height: f64, start: f64, length: f64, speed: f64) -> Result<Self> {
         let length = require_positive("length", length)?;
         let speed = require_positive("speed", speed)?;
-        Self::new(height, start, length / speed)
+        Ok(CosineBump {
+            speed: Some(speed),
+            ..Self::new(height, start, length / speed)?
+        })
     }
 
     /// End time `start + duration`, s.
@@ -116,11 +123,13 @@ impl BumpSequence {
                     height: 0.05,
                     start: 0.5,
                     duration: 0.25,
+                    speed: Some(20.0 / 3.6),
                 },
                 CosineBump {
                     height: 0.1,
                     start: 2.0,
                     duration: 0.5,
+                    speed: Some(10.0 / 3.6),
                 },
             ],
         }

@@ -4,6 +4,7 @@
 //! solver lands a step exactly on each breakpoint: an adaptive solver that is not told about a
 //! 0.25 s bump that starts after a flat stretch steps straight over it.
 
+mod behind;
 mod bumps;
 mod cosine;
 mod delayed;

@@ -30,6 +30,9 @@ pub struct DistanceProfile {
     m: Vec<f64>,
     uniform_dx: Option<f64>,
     travel: Travel,
+    /// How far behind the front of the vehicle the wheel that reads it runs, m (0 but for a
+    /// half car's rear wheel).
+    behind: f64,
 }
 
 impl DistanceProfile {
@@ -75,6 +78,7 @@ impl DistanceProfile {
             m,
             uniform_dx: uniform.then_some(dx),
             travel,
+            behind: 0.0,
         })
     }
 
@@ -93,9 +97,20 @@ impl DistanceProfile {
         self.xs[self.xs.len() - 1] - self.xs[0]
     }
 
-    /// Time at which the end of the profile is reached, s.
+    /// Time at which the end of the profile is reached (by a wheel behind: when it gets
+    /// there), s.
     pub fn duration(&self) -> f64 {
-        self.travel.time_at(self.length())
+        self.travel.time_at(self.length() + self.behind)
+    }
+
+    /// The same profile read by a wheel `distance` metres behind (`distance >= 0`): it meets
+    /// each point when the vehicle has driven `distance` further, and the profile's start
+    /// height until it reaches it.
+    pub fn behind(&self, distance: f64) -> DistanceProfile {
+        DistanceProfile {
+            behind: self.behind + distance,
+            ..self.clone()
+        }
     }
 
     /// Height at distance `x` (the end values beyond the ends).
@@ -126,15 +141,17 @@ impl DistanceProfile {
 
 impl Road for DistanceProfile {
     fn height(&self, t: f64) -> f64 {
-        self.height_at(self.xs[0] + self.travel.distance(t.max(0.0)))
+        self.height_at(self.xs[0] + self.travel.distance(t.max(0.0)) - self.behind)
     }
     fn breakpoints(&self, t0: f64, t1: f64) -> Vec<f64> {
+        // The end of the road, and for a wheel behind the start also the instant it gets there.
+        let start = (self.behind > 0.0).then(|| self.travel.time_at(self.behind));
         let end = self.duration();
-        if end > t0 && end < t1 {
-            vec![end]
-        } else {
-            Vec::new()
-        }
+        start
+            .into_iter()
+            .chain([end])
+            .filter(|b| *b > t0 && *b < t1)
+            .collect()
     }
 }
 

@@ -8,7 +8,7 @@ mod simulate;
 mod spec;
 mod state_rows;
 mod states;
-mod summary;
+pub(crate) mod summary;
 
 pub use modes::ModeRecord;
 pub use sample::Sample;

@@ -253,7 +253,7 @@ impl SimulationConfig {
 
     /// The run's model, with its law built once (a model-based law is designed here, and a
     /// design that fails is an error naming the law's parameters).
-    pub(super) fn model(&self) -> Result<QuarterCar<'_, RoadInput, RunLaw>> {
+    pub(crate) fn model(&self) -> Result<QuarterCar<'_, RoadInput, RunLaw>> {
         let law = self.control_law()?;
         Ok(QuarterCar::assemble(
             crate::model::Elements::new(self.system.elements(), self.vehicle),

@@ -37,7 +37,7 @@ pub struct ActuatorReport {
 }
 
 #[derive(Default)]
-pub(super) struct EffortMeter {
+pub(crate) struct EffortMeter {
     pub(super) report: ActuatorReport,
     pub(super) sum_sq: f64,
     pub(super) n: usize,
@@ -46,7 +46,7 @@ pub(super) struct EffortMeter {
 }
 
 impl EffortMeter {
-    pub(super) fn add(&mut self, s: &Sample) {
+    pub(crate) fn add(&mut self, s: &Sample) {
         let power = s.device_force * (s.body_velocity - s.wheel_velocity);
         self.report.peak_force = self.report.peak_force.max(s.device_force.abs());
         self.sum_sq += s.device_force * s.device_force;
@@ -63,7 +63,7 @@ impl EffortMeter {
         self.last = Some((s.t, power));
     }
 
-    pub(super) fn finish(mut self) -> ActuatorReport {
+    pub(crate) fn finish(mut self) -> ActuatorReport {
         if self.n > 0 {
             self.report.rms_force = (self.sum_sq / self.n as f64).sqrt();
         }
@@ -120,11 +120,11 @@ pub struct RunSummary {
 }
 
 /// Intervals during which `inside(mode)` holds, from the transitions.
-pub(super) fn intervals<const N: usize>(
-    report: &SolverReport<N, Mode>,
+pub(crate) fn intervals<const N: usize, M>(
+    report: &SolverReport<N, M>,
     t0: f64,
     start_inside: bool,
-    inside: impl Fn(&Mode) -> bool,
+    inside: impl Fn(&M) -> bool,
 ) -> Vec<(f64, f64)> {
     let mut out = Vec::new();
     let mut start = start_inside.then_some(t0);

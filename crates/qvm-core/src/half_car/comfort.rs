@@ -1,0 +1,38 @@
+//! ISO 2631-1 at the half car's seat: vertical (Wk) and pitch (We), and their combination.
+
+use super::sample::HalfCarSample;
+use crate::analysis::comfort::{assess, uniform_samples, ComfortMetrics, Weighting};
+use crate::error::Result;
+
+/// The multiplying factor of pitch (`r_y`) at a seat surface for comfort, ISO 2631-1 8.2.3,
+/// m/rad (the vertical's is 1).
+pub const PITCH_FACTOR: f64 = 0.40;
+
+/// Comfort at the seat.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeatComfort {
+    /// The vertical seat acceleration weighted by Wk, m/s^2.
+    pub vertical: ComfortMetrics,
+    /// The pitch acceleration weighted by We, rad/s^2.
+    pub pitch: ComfortMetrics,
+    /// The combined value `sqrt(a_wz^2 + (0.40 a_wθ)^2)`, m/s^2 (ISO 2631-1 Eq. 9 with the
+    /// seat's factors).
+    pub combined: f64,
+}
+
+/// The seat's comfort over the samples of a run (a uniform grid; the weightings need a rate
+/// of at least 4 times their upper band edge).
+pub fn seat_comfort(samples: &[HalfCarSample]) -> Result<SeatComfort> {
+    let t: Vec<f64> = samples.iter().map(|s| s.t).collect();
+    let (n, dt) = uniform_samples(&t)?;
+    let fs = 1.0 / dt;
+    let seat: Vec<f64> = samples[..n].iter().map(|s| s.seat_acceleration).collect();
+    let pitch: Vec<f64> = samples[..n].iter().map(|s| s.pitch[2]).collect();
+    let vertical = assess(&seat, fs, Weighting::Wk)?;
+    let pitch = assess(&pitch, fs, Weighting::We)?;
+    Ok(SeatComfort {
+        vertical,
+        pitch,
+        combined: vertical.a_w.hypot(PITCH_FACTOR * pitch.a_w),
+    })
+}

@@ -1,0 +1,228 @@
+//! One half-car run: the vehicle, each axle's system and law, the road and its speed, the
+//! seat, the solver and the outputs, with every default defined once.
+
+use super::model::HalfCar;
+use super::vehicle::{Axle, HalfCarVehicle};
+use crate::error::{QvmError, Result};
+use crate::model::laws::LawSpec;
+use crate::model::{Actuator, DamperRange, Gains, SystemKind, TireContact};
+use crate::ode::SolverOptions;
+use crate::road::{Road, RoadInput};
+use crate::run::SimulationConfig;
+
+/// What one axle carries: its system (the device) and its law, as a quarter car's run gives
+/// them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AxleSetup {
+    /// The system form of the axle.
+    pub system: SystemKind,
+    /// The skyhook gains (the paper's law).
+    pub gains: Gains,
+    /// The control law.
+    pub law: LawSpec,
+    /// The variable damper's range.
+    pub damper: DamperRange,
+    /// Force limit, sampled control and semi-active low state (no lag: see
+    /// [`HalfCarConfig::validated`]).
+    pub actuator: Actuator,
+}
+
+impl Default for AxleSetup {
+    /// The passive non-linear system, the paper's skyhook gains for when a law is set.
+    fn default() -> Self {
+        let quarter = SimulationConfig::default();
+        AxleSetup {
+            system: quarter.system,
+            gains: quarter.gains,
+            law: quarter.law,
+            damper: quarter.damper,
+            actuator: quarter.actuator,
+        }
+    }
+}
+
+/// Everything that defines one half-car run. The default is the terrain half car
+/// ([`HalfCarVehicle::terrain`]) with passive non-linear axles on the paper's double bump, the
+/// rear wheel meeting each bump a wheelbase later at the bump's speed, 0-4 s at 1 ms, the seat
+/// above the centre of mass.
+///
+/// ```
+/// use qvm_core::half_car::HalfCarConfig;
+/// assert!(HalfCarConfig::default().validated().is_ok());
+/// let bad = HalfCarConfig { seat: 2.0, ..Default::default() };
+/// assert!(bad.validated().unwrap_err().to_string().contains("seat"));
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct HalfCarConfig {
+    /// The vehicle.
+    pub vehicle: HalfCarVehicle,
+    /// The front axle's system and law.
+    pub front: AxleSetup,
+    /// The rear axle's system and law.
+    pub rear: AxleSetup,
+    /// The road under the front wheel.
+    pub road: RoadInput,
+    /// The vehicle's speed for a road given in time (a sine, bumps without their own speed),
+    /// m/s; `None`: each bump's own speed.
+    pub speed: Option<f64>,
+    /// End time, s.
+    pub t_end: f64,
+    /// Output interval, s.
+    pub dt_out: f64,
+    /// Solver settings.
+    pub solver: SolverOptions,
+    /// Weight `α` of the wheel accelerations in the objective.
+    pub alpha: f64,
+    /// Bilateral or unilateral tires (both wheels).
+    pub tire_contact: TireContact,
+    /// Seat position ahead of the centre of mass, m (negative: behind), within the wheelbase.
+    pub seat: f64,
+}
+
+impl Default for HalfCarConfig {
+    fn default() -> Self {
+        HalfCarConfig {
+            vehicle: HalfCarVehicle::default(),
+            front: AxleSetup::default(),
+            rear: AxleSetup::default(),
+            road: RoadInput::double_bump(),
+            speed: None,
+            t_end: SimulationConfig::DEFAULT_T_END,
+            dt_out: SimulationConfig::DEFAULT_DT_OUT,
+            solver: SolverOptions::default(),
+            alpha: SimulationConfig::DEFAULT_ALPHA,
+            tire_contact: TireContact::Bilateral,
+            seat: HalfCarConfig::DEFAULT_SEAT,
+        }
+    }
+}
+
+impl HalfCarConfig {
+    /// The default seat position: above the centre of mass, m.
+    pub const DEFAULT_SEAT: f64 = 0.0;
+
+    /// The axle's setup.
+    pub fn setup(&self, axle: Axle) -> &AxleSetup {
+        match axle {
+            Axle::Front => &self.front,
+            Axle::Rear => &self.rear,
+        }
+    }
+
+    /// The road under `axle`'s wheel.
+    pub fn road_of(&self, axle: Axle) -> Result<RoadInput> {
+        match axle {
+            Axle::Front => {
+                if self.speed.is_some() && matches!(self.road, RoadInput::Profile(_)) {
+                    // The rear's check names it; refuse it for the front as well.
+                    self.road.behind(self.vehicle.wheelbase(), self.speed)?;
+                }
+                Ok(self.road.clone())
+            }
+            Axle::Rear => self.road.behind(self.vehicle.wheelbase(), self.speed),
+        }
+    }
+
+    /// The end time on `road` for a half car: `t_end` when given, else when the rear wheel
+    /// leaves a road that has an end (a profile), else the default 4 s.
+    pub fn end_time(vehicle: &HalfCarVehicle, road: &RoadInput, t_end: Option<f64>) -> Result<f64> {
+        if let Some(t) = t_end {
+            return Ok(t);
+        }
+        match road {
+            RoadInput::Profile(p) => {
+                let t = p.behind(vehicle.wheelbase()).duration();
+                if t.is_finite() {
+                    Ok(t)
+                } else {
+                    Err(QvmError::Inconsistent {
+                        field: "speed_end".into(),
+                        reason: "the vehicle stops before its rear wheel leaves the road; give a larger speed_end or a t_end".into(),
+                    })
+                }
+            }
+            _ => Ok(SimulationConfig::DEFAULT_T_END),
+        }
+    }
+
+    /// The quarter-car run of `axle`: its wheel and elements with the body's static share as
+    /// `ms`, its system and law, its road. Its errors name the axle (`front.` + field).
+    pub fn axle_config(&self, axle: Axle) -> Result<SimulationConfig> {
+        let s = self.setup(axle);
+        let cfg = SimulationConfig {
+            system: s.system,
+            vehicle: self.vehicle.axle(axle),
+            gains: s.gains,
+            road: self.road_of(axle)?,
+            t_end: self.t_end,
+            dt_out: self.dt_out,
+            solver: self.solver,
+            y0: [0.0; 4],
+            alpha: self.alpha,
+            tire_contact: self.tire_contact,
+            actuator: s.actuator,
+            law: s.law.clone(),
+            damper: s.damper,
+        };
+        let prefix = format!("{}.", axle.name());
+        if s.actuator.lag != 0.0 {
+            return Err(QvmError::Inconsistent {
+                field: format!("{prefix}lag"),
+                reason:
+                    "the half car has no actuator-lag state; the lag applies to the quarter car"
+                        .into(),
+            });
+        }
+        let shared = [
+            "t_end",
+            "dt_out",
+            "rtol",
+            "atol",
+            "alpha",
+            "first_step",
+            "max_step",
+            "max_steps",
+        ];
+        cfg.validated().map_err(|e| {
+            if shared.contains(&e.field()) {
+                e
+            } else {
+                e.in_field(&prefix)
+            }
+        })
+    }
+
+    /// Check every field; the error names it.
+    pub fn validated(self) -> Result<Self> {
+        self.vehicle.validated()?;
+        let (a, b) = (self.vehicle.a, self.vehicle.b);
+        if !(self.seat.is_finite() && (-b..=a).contains(&self.seat)) {
+            return Err(QvmError::invalid(
+                "seat",
+                self.seat,
+                &format!("must lie within the wheelbase, from -b = {} to a = {a} m ahead of the centre of mass", -b),
+            ));
+        }
+        for axle in Axle::BOTH {
+            self.axle_config(axle)?;
+        }
+        Ok(self)
+    }
+
+    /// The breakpoints of both wheels' roads in `(0, t_end)`, sorted.
+    pub(super) fn breakpoints(&self, roads: &[RoadInput; 2]) -> Vec<f64> {
+        let mut b: Vec<f64> = roads
+            .iter()
+            .flat_map(|r| r.breakpoints(0.0, self.t_end))
+            .collect();
+        b.sort_by(f64::total_cmp);
+        b.dedup();
+        b
+    }
+
+    /// The axles' runs and, from them, the model (each law built once).
+    pub(super) fn model<'c>(&self, axles: &'c [SimulationConfig; 2]) -> Result<HalfCar<'c>> {
+        let cars = [axles[0].model()?, axles[1].model()?];
+        Ok(HalfCar::new(self.vehicle, cars, self.alpha))
+    }
+}

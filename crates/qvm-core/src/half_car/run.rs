@@ -1,0 +1,225 @@
+//! One half-car run: the solve, the samples, and what each axle reports.
+
+use super::config::HalfCarConfig;
+use super::model::{HalfCar, HalfMode};
+use super::sample::{sample_of, HalfCarSample};
+use super::vehicle::Axle;
+use crate::error::Result;
+use crate::model::DeviceState;
+use crate::ode::{self, SolverReport, SolverStats, SolverStatus};
+use crate::run::summary::{intervals, EffortMeter};
+use crate::run::{ActuatorReport, Airborne, ContactLoss, Sample};
+
+/// What one axle reports.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct AxleSummary {
+    /// Semi-active mode changes.
+    pub switches: usize,
+    /// Sliding phases.
+    pub slides: usize,
+    /// Time spent sliding, s.
+    pub sliding_time: f64,
+    /// Contact loss of the bilateral tire (`F_z < 0`).
+    pub contact_loss: ContactLoss,
+    /// Flights of the unilateral tire.
+    pub airborne: Airborne,
+    /// Largest `|travel|` over the samples, m.
+    pub peak_travel: f64,
+    /// Largest `|F_t|` (dynamic tire force) over the samples, N.
+    pub peak_tire_force: f64,
+    /// The device's effort and energy over the samples.
+    pub device: ActuatorReport,
+}
+
+/// Everything a half-car run reports besides its samples.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HalfCarSummary {
+    /// How the run ended.
+    pub status: SolverStatus,
+    /// The last time reached, s.
+    pub t_final: f64,
+    /// Solver counters.
+    pub stats: SolverStats,
+    /// The mean of the two axles' objectives (Eq. 24 at each axle) over the time reached.
+    pub objective: f64,
+    /// The axles, front first.
+    pub axles: [AxleSummary; 2],
+}
+
+/// A half-car run with all its samples.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HalfCarRun {
+    /// The samples on the output grid (up to the failure time if the run failed).
+    pub samples: Vec<HalfCarSample>,
+    /// Statistics and status.
+    pub summary: HalfCarSummary,
+    /// The modes at the start.
+    pub start: HalfMode,
+    /// Every mode change: when, and the modes entered.
+    pub transitions: Vec<(f64, HalfMode)>,
+}
+
+/// Run `config` and keep every sample.
+///
+/// ```
+/// use qvm_core::half_car::{simulate_half_car, HalfCarConfig};
+/// let run = simulate_half_car(&HalfCarConfig::default()).unwrap();
+/// assert!(run.summary.status.is_success());
+/// assert_eq!(run.samples.len(), 4001);
+/// // The rear wheel meets bump 1 (0.5 s at the front) 2.4 m / (20 km/h) = 0.432 s later.
+/// let s = &run.samples[700];
+/// assert!(s.axles[0].road > 0.0 && s.axles[1].road == 0.0);
+/// ```
+pub fn simulate_half_car(config: &HalfCarConfig) -> Result<HalfCarRun> {
+    let config = config.clone().validated()?;
+    let axles = [
+        config.axle_config(Axle::Front)?,
+        config.axle_config(Axle::Rear)?,
+    ];
+    let car = config.model(&axles)?;
+    let breakpoints = config.breakpoints(&[axles[0].road.clone(), axles[1].road.clone()]);
+    let y0 = car.at_rest(car.road_heights(0.0));
+    let mut samples = Vec::with_capacity(ode::output_len(0.0, config.t_end, config.dt_out));
+    let report = ode::solve(
+        &car,
+        0.0,
+        config.t_end,
+        y0,
+        &config.solver,
+        config.dt_out,
+        &breakpoints,
+        &mut |t, y, modes| {
+            samples.push(sample_of(&car, config.seat, t, y, modes));
+            true
+        },
+    )?;
+    let summary = summarise(&car, &report, &samples);
+    let start = report.transitions.first().map_or(report.mode, |tr| tr.from);
+    let transitions = report.transitions.iter().map(|tr| (tr.t, tr.to)).collect();
+    Ok(HalfCarRun {
+        samples,
+        summary,
+        start,
+        transitions,
+    })
+}
+
+fn summarise(
+    car: &HalfCar<'_>,
+    report: &SolverReport<8, HalfMode>,
+    samples: &[HalfCarSample],
+) -> HalfCarSummary {
+    let start = report.transitions.first().map_or(report.mode, |tr| tr.from);
+    let losses = contact_losses(car, report, samples);
+    let axles = [0, 1].map(|i| {
+        let sliding = intervals(report, 0.0, start[i].device == DeviceState::Sliding, |m| {
+            m[i].device == DeviceState::Sliding
+        });
+        let flights = intervals(report, 0.0, start[i].airborne, |m| m[i].airborne);
+        let mut effort = EffortMeter::default();
+        let (mut peak_travel, mut peak_tire) = (0.0f64, 0.0f64);
+        for s in samples {
+            let a = &s.axles[i];
+            peak_travel = peak_travel.max(a.suspension_travel.abs());
+            peak_tire = peak_tire.max(a.tire_force.abs());
+            // The effort meter needs the device force and the relative velocity only.
+            effort.add(&Sample {
+                t: s.t,
+                device_force: a.device_force,
+                body_velocity: a.body_velocity,
+                wheel_velocity: a.wheel_velocity,
+                ..Sample::default()
+            });
+        }
+        AxleSummary {
+            switches: report
+                .transitions
+                .iter()
+                .filter(|tr| tr.from[i].device != tr.to[i].device)
+                .count(),
+            slides: sliding.len(),
+            sliding_time: sliding.iter().map(|(a, b)| b - a).sum(),
+            contact_loss: losses[i],
+            airborne: Airborne {
+                episodes: flights.len(),
+                total_time: flights.iter().map(|(a, b)| b - a).sum(),
+                longest: flights.iter().map(|(a, b)| b - a).fold(0.0, f64::max),
+                first_time: flights.first().map(|f| f.0),
+            },
+            peak_travel,
+            peak_tire_force: peak_tire,
+            device: effort.finish(),
+        }
+    });
+    let span = report.t;
+    HalfCarSummary {
+        status: report.status,
+        t_final: report.t,
+        stats: report.stats,
+        objective: if span > 0.0 {
+            report.quadrature / span
+        } else {
+            0.0
+        },
+        axles,
+    }
+}
+
+/// Each wheel's contact loss from the located sign changes of the product of the contact
+/// forces: each change is the wheel whose contact force changes sign between the output
+/// samples around it (or, when both or neither do, the one nearer zero).
+fn contact_losses(
+    car: &HalfCar<'_>,
+    report: &SolverReport<8, HalfMode>,
+    samples: &[HalfCarSample],
+) -> [ContactLoss; 2] {
+    let mut loss = [ContactLoss::default(); 2];
+    let Some(first) = samples.first() else {
+        return loss;
+    };
+    let mut negative_since: [Option<f64>; 2] =
+        [0, 1].map(|i| (first.axles[i].contact_force < 0.0).then_some(first.t));
+    for (i, since) in negative_since.iter().enumerate() {
+        if since.is_some() {
+            loss[i].episodes = 1;
+            loss[i].first_time = Some(first.t);
+        }
+    }
+    let load = [0, 1].map(|i| car.axles[i].vehicle().static_tire_load());
+    for c in &report.crossings {
+        let k = samples.partition_point(|s| s.t <= c.t);
+        let (before, after) = (
+            &samples[k.saturating_sub(1)],
+            &samples[k.min(samples.len() - 1)],
+        );
+        let flips = [0, 1]
+            .map(|i| (before.axles[i].contact_force < 0.0) != (after.axles[i].contact_force < 0.0));
+        let wheel = match flips {
+            [true, false] => 0,
+            [false, true] => 1,
+            _ => {
+                let near = if c.t - before.t <= after.t - c.t {
+                    before
+                } else {
+                    after
+                };
+                let rel = |i: usize| near.axles[i].contact_force.abs() / load[i];
+                usize::from(rel(1) < rel(0))
+            }
+        };
+        match negative_since[wheel].take() {
+            Some(s) => loss[wheel].total_time += c.t - s,
+            None => {
+                loss[wheel].episodes += 1;
+                loss[wheel].first_time.get_or_insert(c.t);
+                negative_since[wheel] = Some(c.t);
+            }
+        }
+    }
+    for i in 0..2 {
+        if let Some(s) = negative_since[i] {
+            loss[i].total_time += report.t - s;
+        }
+    }
+    loss
+}

@@ -1,0 +1,176 @@
+//! The half car's outputs at one time sample, and their CSV columns.
+
+use super::model::{HalfCar, HalfMode, HalfState};
+use super::vehicle::Axle;
+
+/// One axle's outputs at a sample.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AxleSample {
+    /// Road height under the wheel, m.
+    pub road: f64,
+    /// Body displacement at the axle, m.
+    pub body_displacement: f64,
+    /// Body velocity at the axle, m/s.
+    pub body_velocity: f64,
+    /// Body vertical acceleration at the axle, m/s^2.
+    pub body_acceleration: f64,
+    /// Wheel displacement, m.
+    pub wheel_displacement: f64,
+    /// Wheel velocity, m/s.
+    pub wheel_velocity: f64,
+    /// Wheel acceleration, m/s^2.
+    pub wheel_acceleration: f64,
+    /// Suspension travel (body at the axle minus wheel), m.
+    pub suspension_travel: f64,
+    /// Tire deflection (wheel minus road), m.
+    pub tire_deflection: f64,
+    /// Device force on the body, N.
+    pub device_force: f64,
+    /// 1 active / ON, 0 passive / OFF, the ON weight while sliding.
+    pub device_on: f64,
+    /// Dynamic tire force, N.
+    pub tire_force: f64,
+    /// Vertical contact force on the road, N.
+    pub contact_force: f64,
+}
+
+impl AxleSample {
+    /// The signal names with units, without the axle's prefix, in field order.
+    pub const COLUMNS: [&'static str; 13] = [
+        "road_m",
+        "body_displacement_m",
+        "body_velocity_m_s",
+        "body_acceleration_m_s2",
+        "wheel_displacement_m",
+        "wheel_velocity_m_s",
+        "wheel_acceleration_m_s2",
+        "suspension_travel_m",
+        "tire_deflection_m",
+        "device_force_N",
+        "device_on",
+        "tire_force_N",
+        "contact_force_N",
+    ];
+
+    fn values(&self) -> [f64; 13] {
+        [
+            self.road,
+            self.body_displacement,
+            self.body_velocity,
+            self.body_acceleration,
+            self.wheel_displacement,
+            self.wheel_velocity,
+            self.wheel_acceleration,
+            self.suspension_travel,
+            self.tire_deflection,
+            self.device_force,
+            self.device_on,
+            self.tire_force,
+            self.contact_force,
+        ]
+    }
+}
+
+/// The half car's outputs at one time sample.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HalfCarSample {
+    /// Time, s.
+    pub t: f64,
+    /// Bounce `z`, `ż`, `z̈` of the centre of mass (m, m/s, m/s^2).
+    pub bounce: [f64; 3],
+    /// Pitch `θ`, `θ̇`, `θ̈`, nose up (rad, rad/s, rad/s^2).
+    pub pitch: [f64; 3],
+    /// Vertical acceleration at the seat, `z̈ + x_seat θ̈`, m/s^2.
+    pub seat_acceleration: f64,
+    /// The axles, front first.
+    pub axles: [AxleSample; 2],
+}
+
+/// The body's columns, after `t_s`.
+const BODY_COLUMNS: [&str; 7] = [
+    "bounce_m",
+    "bounce_velocity_m_s",
+    "bounce_acceleration_m_s2",
+    "pitch_rad",
+    "pitch_velocity_rad_s",
+    "pitch_acceleration_rad_s2",
+    "seat_acceleration_m_s2",
+];
+
+impl HalfCarSample {
+    /// The CSV column names with units: time, the body's, then each axle's prefixed by
+    /// `front_` and `rear_`.
+    ///
+    /// ```
+    /// let c = qvm_core::half_car::HalfCarSample::columns();
+    /// assert_eq!(c.len(), 34);
+    /// assert!(c.contains(&"front_tire_force_N".to_string()));
+    /// ```
+    pub fn columns() -> Vec<String> {
+        let mut out = vec!["t_s".to_string()];
+        out.extend(BODY_COLUMNS.iter().map(|c| c.to_string()));
+        for axle in Axle::BOTH {
+            out.extend(
+                AxleSample::COLUMNS
+                    .iter()
+                    .map(|c| format!("{}_{c}", axle.name())),
+            );
+        }
+        out
+    }
+
+    /// The values in the order of [`HalfCarSample::columns`].
+    pub fn values(&self) -> Vec<f64> {
+        let mut out = vec![self.t];
+        out.extend(self.bounce);
+        out.extend(self.pitch);
+        out.push(self.seat_acceleration);
+        for a in &self.axles {
+            out.extend(a.values());
+        }
+        out
+    }
+}
+
+/// The sample of `car` at `(t, y)` in `modes`, with the seat `seat` ahead of the centre of
+/// mass.
+pub(super) fn sample_of(
+    car: &HalfCar<'_>,
+    seat: f64,
+    t: f64,
+    y: &HalfState,
+    modes: HalfMode,
+) -> HalfCarSample {
+    let heights = car.road_heights(t);
+    let (f, _) = car.forces(y, modes, heights);
+    let (body, wheels) = car.accelerations(&f);
+    let axles = [0, 1].map(|i| {
+        let x = car.corner(y, i);
+        let tire_force = f[i].tire;
+        AxleSample {
+            road: heights[i],
+            body_displacement: x[0],
+            body_velocity: x[2],
+            body_acceleration: body[i],
+            wheel_displacement: x[1],
+            wheel_velocity: x[3],
+            wheel_acceleration: wheels[i],
+            suspension_travel: x[0] - x[1],
+            tire_deflection: x[1] - heights[i],
+            device_force: f[i].device,
+            device_on: f[i].device_on,
+            tire_force,
+            contact_force: car.axles[i].contact_force(tire_force),
+        }
+    });
+    let (z, theta) = car.bounce_pitch([y[0], y[1]]);
+    let (dz, dtheta) = car.bounce_pitch([y[4], y[5]]);
+    let (ddz, ddtheta) = car.bounce_pitch(body);
+    HalfCarSample {
+        t,
+        bounce: [z, dz, ddz],
+        pitch: [theta, dtheta, ddtheta],
+        seat_acceleration: ddz + seat * ddtheta,
+        axles,
+    }
+}
