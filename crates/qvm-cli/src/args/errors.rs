@@ -5,6 +5,12 @@ use qvm_core::QvmError;
 
 /// The flag that sets a core field.
 pub fn flag_for(field: &str) -> String {
+    // A half car's axle field: the flag that sets it, for that axle.
+    for axle in ["front", "rear"] {
+        if let Some(f) = field.strip_prefix(&format!("{axle}.")) {
+            return format!("{} (the {axle} axle)", flag_for(f));
+        }
+    }
     match field {
         "t_end" => "--t-end".into(),
         "dt_out" => "--dt-out".into(),

@@ -2,6 +2,7 @@
 
 mod errors;
 mod gain_box;
+mod half_car;
 mod law;
 mod parse;
 mod road;
@@ -11,6 +12,7 @@ mod vehicle;
 
 pub use errors::*;
 pub use gain_box::*;
+pub use half_car::*;
 pub use law::*;
 pub use parse::*;
 pub use road::*;

@@ -141,6 +141,22 @@ impl RoadArgs {
         Ok(())
     }
 
+    /// A half car's road and the vehicle's speed on a road given in time (`--speed` on a sine,
+    /// the double bump or a flat road; a profile is driven at its own `--speed`).
+    pub fn half_car_road(
+        &self,
+        default: RoadArg,
+        iso_base: Iso8608,
+    ) -> Result<(RoadInput, Option<f64>), CliError> {
+        let kind = self.road.unwrap_or(default);
+        if matches!(kind, RoadArg::Iso8608 | RoadArg::Measured) {
+            return Ok((self.road(default, iso_base)?, None));
+        }
+        let mut rest = self.clone();
+        let speed = rest.iso.speed.take();
+        Ok((rest.road(default, iso_base)?, speed))
+    }
+
     /// The road, `default` when --road is not given; an ISO 8608 road starts from `iso_base`.
     /// A road flag that does not apply to that road is refused.
     pub fn road(&self, default: RoadArg, iso_base: Iso8608) -> Result<RoadInput, CliError> {

@@ -55,7 +55,7 @@ pub struct VehicleArgs {
 /// The keys of a vehicle file; unknown keys are rejected.
 #[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct VehicleFile {
+pub(super) struct VehicleFile {
     ms: Option<f64>,
     mu: Option<f64>,
     csh: Option<f64>,
@@ -71,7 +71,7 @@ struct VehicleFile {
 }
 
 impl VehicleFile {
-    fn entries(&self) -> [(&'static str, Option<f64>); 12] {
+    pub(super) fn entries(&self) -> [(&'static str, Option<f64>); 12] {
         [
             ("ms", self.ms),
             ("mu", self.mu),
@@ -89,8 +89,43 @@ impl VehicleFile {
     }
 }
 
+/// The keys of a half car's vehicle file that a quarter car's does not have.
+const HALF_CAR_KEYS: [&str; 6] = ["front", "rear", "mass", "pitch_inertia", "a", "b"];
+
+/// A `--vehicle` TOML file, its syntax and key errors with line and column.
+pub(super) fn read_toml<T: serde::de::DeserializeOwned>(
+    path: &std::path::Path,
+) -> Result<T, CliError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| CliError::Usage(format!("--vehicle: cannot read {}: {e}", path.display())))?;
+    toml::from_str(&text).map_err(|e| {
+        // Where in the file: line and column of the span the parser names.
+        let at = e.span().map_or(String::new(), |span| {
+            let before = &text[..span.start.min(text.len())];
+            let line = before.matches('\n').count() + 1;
+            let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+            format!("line {line}, column {column}: ")
+        });
+        CliError::Usage(format!(
+            "--vehicle {}: {at}{}",
+            path.display(),
+            e.message().trim()
+        ))
+    })
+}
+
 impl VehicleArgs {
-    fn flags(&self) -> VehicleFile {
+    /// The quarter-car flags given (`--ms`, ...), by flag.
+    pub fn flags_given(&self) -> Vec<String> {
+        self.flags()
+            .entries()
+            .iter()
+            .filter(|(_, v)| v.is_some())
+            .map(|(k, _)| format!("--{k}"))
+            .collect()
+    }
+
+    pub(super) fn flags(&self) -> VehicleFile {
         VehicleFile {
             ms: self.ms,
             mu: self.mu,
@@ -111,22 +146,11 @@ impl VehicleArgs {
     pub fn vehicle(&self) -> Result<Vehicle, CliError> {
         let mut v = Vehicle::paper();
         if let Some(path) = &self.vehicle {
-            let text = std::fs::read_to_string(path).map_err(|e| {
-                CliError::Usage(format!("--vehicle: cannot read {}: {e}", path.display()))
-            })?;
-            let file: VehicleFile = toml::from_str(&text).map_err(|e| {
-                // Where in the file: line and column of the span the parser names.
-                let at = e.span().map_or(String::new(), |span| {
-                    let before = &text[..span.start.min(text.len())];
-                    let line = before.matches('\n').count() + 1;
-                    let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
-                    format!("line {line}, column {column}: ")
-                });
-                CliError::Usage(format!(
-                    "--vehicle {}: {at}{}",
-                    path.display(),
-                    e.message().trim()
-                ))
+            let file: VehicleFile = read_toml(path).map_err(|e| match e {
+                CliError::Usage(m) if HALF_CAR_KEYS.iter().any(|k| m.contains(&format!("`{k}`"))) => {
+                    CliError::Usage(format!("{m} ([front], [rear] and the body keys are a half car's: give --model half-car)"))
+                }
+                e => e,
             })?;
             for (key, value) in file.entries() {
                 if let Some(x) = value {

@@ -11,5 +11,6 @@ pub mod optimize;
 pub mod report;
 mod report_markdown;
 pub mod simulate;
+mod simulate_half_car;
 pub mod sweep;
 pub mod verify;

@@ -1,37 +1,42 @@
 //! `qvm-cli simulate`: the time series of one system on a road, streamed as CSV.
 
 use crate::args::{
-    parse_pair, usage, LawArgs, RoadArg, RoadArgs, SolverArgs, SystemArg, VehicleArgs,
+    parse_pair, usage, HalfCarArgs, LawArgs, ModelArg, RoadArg, RoadArgs, SolverArgs, SystemArg,
+    VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
 use crate::progress::TimeProgress;
 use crate::CliError;
 use clap::Args;
 use qvm_core::road::Iso8608;
-use qvm_core::{simulate_with, Actuator, Sample, SimulationConfig, TireContact};
+use qvm_core::{
+    simulate_with, Actuator, RoadInput, Sample, SimulationConfig, TireContact, Vehicle,
+};
 
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
+    #[command(flatten)]
+    pub(super) half: HalfCarArgs,
     /// Suspension system.
     #[arg(long, value_enum, default_value_t = SystemArg::Passive)]
     system: SystemArg,
     #[command(flatten)]
     law: LawArgs,
     #[command(flatten)]
-    road: RoadArgs,
+    pub(super) road: RoadArgs,
     /// End time, s (default 4, or the time to drive a profile road).
     #[arg(long, allow_negative_numbers = true)]
-    t_end: Option<f64>,
+    pub(super) t_end: Option<f64>,
     /// Output interval, s.
     #[arg(long, default_value_t = SimulationConfig::DEFAULT_DT_OUT, allow_negative_numbers = true)]
     dt_out: f64,
     #[command(flatten)]
     solver: SolverArgs,
     #[command(flatten)]
-    vehicle: VehicleArgs,
+    pub(super) vehicle: VehicleArgs,
     /// Print solver statistics on stderr.
     #[arg(long)]
-    stats: bool,
+    pub(super) stats: bool,
     /// bilateral: the paper's tire, which can pull (F_z < 0 is reported); unilateral: the
     /// wheel leaves the road when F_z would turn negative and flies until it touches down.
     #[arg(long, value_enum, default_value_t = TireArg::Bilateral)]
@@ -60,15 +65,37 @@ enum TireArg {
 }
 
 pub fn run(a: SimulateArgs) -> Result<(), CliError> {
-    let road = a.road.road(RoadArg::DoubleBump, Iso8608::default_road())?;
+    let half_car = a.half.model == ModelArg::HalfCar;
+    if !half_car {
+        a.half.check_quarter_car()?;
+    }
+    // A half car's road, vehicle and end time are its own; its axles take the rest of this
+    // run (on a stand-in flat road).
+    let half = if half_car {
+        Some(super::simulate_half_car::HalfCarInputs::of(&a)?)
+    } else {
+        None
+    };
+    let road = match &half {
+        Some(_) => RoadInput::Flat,
+        None => a.road.road(RoadArg::DoubleBump, Iso8608::default_road())?,
+    };
+    let t_end = match &half {
+        Some(h) => h.t_end,
+        None => SimulationConfig::end_time(&road, a.t_end),
+    };
     let choice = a.law.choice_for(a.system.into())?;
     let config = SimulationConfig {
         system: a.system.into(),
-        vehicle: a.vehicle.vehicle()?,
+        vehicle: if half_car {
+            Vehicle::paper()
+        } else {
+            a.vehicle.vehicle()?
+        },
         gains: choice.gains,
         law: choice.law,
         damper: choice.damper,
-        t_end: SimulationConfig::end_time(&road, a.t_end),
+        t_end,
         road,
         dt_out: a.dt_out,
         solver: a.solver.options(),
@@ -86,6 +113,9 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
     }
     .validated()
     .map_err(|e| usage(&e))?;
+    if let Some(h) = half {
+        return super::simulate_half_car::run(&a, h, &config);
+    }
     let mut out = CsvOut::stdout();
     out.header(&Sample::COLUMNS)?;
     let mut progress = TimeProgress::new(config.t_end, "simulated");

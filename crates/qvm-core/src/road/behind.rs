@@ -26,6 +26,12 @@ impl RoadInput {
             crate::road::travel::require_speed("speed", v)?;
         }
         Ok(match self {
+            RoadInput::Flat if speed.is_some() => return Err(QvmError::Inconsistent {
+                field: "speed".into(),
+                reason:
+                    "a flat road is the same under both wheels at any speed; leave the speed out"
+                        .into(),
+            }),
             RoadInput::Flat => RoadInput::Flat,
             RoadInput::Sine(s) => {
                 let v = speed.ok_or_else(|| QvmError::Inconsistent {

@@ -1,0 +1,142 @@
+//! `qvm-cli simulate --model half-car`: the half car's time series as CSV, its per-axle
+//! report with --stats.
+
+use super::simulate::SimulateArgs;
+use crate::args::{half_car_vehicle, usage, RoadArg};
+use crate::output::{fmt_f64, CsvOut};
+use crate::progress::spinner;
+use crate::CliError;
+use qvm_core::half_car::{
+    seat_comfort, simulate_half_car, Axle, AxleSetup, HalfCarConfig, HalfCarSample, HalfCarVehicle,
+};
+use qvm_core::road::Iso8608;
+use qvm_core::{RoadInput, SimulationConfig, SystemKind};
+
+/// What a half car takes from the flags beyond its axles' quarter-car run.
+pub struct HalfCarInputs {
+    vehicle: HalfCarVehicle,
+    road: RoadInput,
+    speed: Option<f64>,
+    /// The end time: `--t-end`, or when the rear wheel leaves a profile road, or 4 s.
+    pub t_end: f64,
+}
+
+impl HalfCarInputs {
+    /// The half car's vehicle, road, speed and end time from `a`.
+    pub fn of(a: &SimulateArgs) -> Result<Self, CliError> {
+        let (road, speed) = a
+            .road
+            .half_car_road(RoadArg::DoubleBump, Iso8608::default_road())?;
+        let vehicle = half_car_vehicle(&a.vehicle)?;
+        let t_end = HalfCarConfig::end_time(&vehicle, &road, a.t_end).map_err(|e| usage(&e))?;
+        Ok(HalfCarInputs {
+            vehicle,
+            road,
+            speed,
+            t_end,
+        })
+    }
+}
+
+/// Run the half car of `a`, whose quarter-car run (system, law, actuator, solver) is `quarter`:
+/// both axles take it, the rear on `--rear-system` when given.
+pub fn run(a: &SimulateArgs, h: HalfCarInputs, quarter: &SimulationConfig) -> Result<(), CliError> {
+    let HalfCarInputs {
+        vehicle,
+        road,
+        speed,
+        t_end,
+    } = h;
+    let setup = |cfg: &SimulationConfig| AxleSetup {
+        system: cfg.system,
+        gains: cfg.gains,
+        law: cfg.law.clone(),
+        damper: cfg.damper,
+        actuator: cfg.actuator,
+    };
+    let rear = match a.half.rear_system {
+        Some(s) => quarter.for_system(SystemKind::from(s)),
+        None => quarter.clone(),
+    };
+    let config = HalfCarConfig {
+        vehicle,
+        front: setup(quarter),
+        rear: setup(&rear),
+        t_end,
+        road,
+        speed,
+        dt_out: quarter.dt_out,
+        solver: quarter.solver,
+        alpha: quarter.alpha,
+        tire_contact: quarter.tire_contact,
+        seat: a.half.seat.unwrap_or(HalfCarConfig::DEFAULT_SEAT),
+    }
+    .validated()
+    .map_err(|e| usage(&e))?;
+    let bar = spinner("simulating the half car");
+    let run = simulate_half_car(&config).map_err(|e| usage(&e))?;
+    bar.finish_and_clear();
+    let mut out = CsvOut::stdout();
+    let columns = HalfCarSample::columns();
+    out.header(&columns.iter().map(String::as_str).collect::<Vec<_>>())?;
+    for s in &run.samples {
+        if !out.row_f64(&s.values()) {
+            break;
+        }
+    }
+    out.finish()?;
+    let summary = &run.summary;
+    if a.stats {
+        eprintln!(
+            "nfev={} accepted={} rejected={} objective={}",
+            summary.stats.nfev,
+            summary.stats.naccept,
+            summary.stats.nreject,
+            fmt_f64(summary.objective)
+        );
+        for axle in Axle::BOTH {
+            let s = &summary.axles[axle.index()];
+            eprintln!(
+                "{name}: switches={} slides={} sliding_s={} contact_loss_s={} airborne_s={} peak_travel_m={} peak_tire_force_N={} dissipated_J={} injected_J={}",
+                s.switches,
+                s.slides,
+                fmt_f64(s.sliding_time),
+                fmt_f64(s.contact_loss.total_time),
+                fmt_f64(s.airborne.total_time),
+                fmt_f64(s.peak_travel),
+                fmt_f64(s.peak_tire_force),
+                fmt_f64(s.device.dissipated),
+                fmt_f64(s.device.injected),
+                name = axle.name(),
+            );
+        }
+        match seat_comfort(&run.samples) {
+            Ok(c) => eprintln!(
+                "seat: a_w_vertical_m_s2={} a_w_pitch_rad_s2={} a_v_m_s2={}",
+                fmt_f64(c.vertical.a_w),
+                fmt_f64(c.pitch.a_w),
+                fmt_f64(c.combined)
+            ),
+            Err(e) => eprintln!("seat: no ISO 2631 values: {e}"),
+        }
+    }
+    for axle in Axle::BOTH {
+        let loss = &summary.axles[axle.index()].contact_loss;
+        if loss.episodes > 0 {
+            eprintln!(
+                "warning: the {} wheel's contact force F_z is negative (the tire would pull on the road) in {} episode(s), {} s in all, first at t = {} s",
+                axle.name(),
+                loss.episodes,
+                fmt_f64(loss.total_time),
+                fmt_f64(loss.first_time.unwrap_or(0.0))
+            );
+        }
+    }
+    if summary.status.is_success() {
+        Ok(())
+    } else {
+        Err(CliError::Runtime(
+            config.solver.explain(&summary.status, 0.0),
+        ))
+    }
+}

@@ -1,0 +1,170 @@
+//! `simulate --model half-car` as a user runs it: columns, rows, the rear wheel's delay, the
+//! vehicle file, and the flags refused on the wrong model.
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+fn qvm() -> Command {
+    Command::cargo_bin("qvm-cli").unwrap()
+}
+
+fn csv(args: &[&str]) -> (Vec<String>, Vec<Vec<f64>>) {
+    let out = qvm()
+        .args(args)
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let text = String::from_utf8(out).unwrap();
+    let mut lines = text.lines();
+    let header = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    (header, rows)
+}
+
+#[test]
+fn half_car_columns_rows_and_the_rear_wheels_delay() {
+    let (header, rows) = csv(&["simulate", "--model", "half-car"]);
+    assert_eq!(header.len(), 34);
+    assert_eq!(header[0], "t_s");
+    for c in [
+        "pitch_rad",
+        "seat_acceleration_m_s2",
+        "front_tire_force_N",
+        "rear_contact_force_N",
+    ] {
+        assert!(header.iter().any(|h| h == c), "{c}");
+    }
+    assert_eq!(rows.len(), 4001);
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let (front, rear) = (col("front_road_m"), col("rear_road_m"));
+    // Bump 1 peaks under the front wheel at 0.625 s, under the rear 2.4 m / (20 km/h) later.
+    let at = |t: f64| &rows[(t * 1000.0).round() as usize];
+    assert!((at(0.625)[front] - 0.05).abs() < 1e-12);
+    assert!((at(0.625 + 0.432)[rear] - 0.05).abs() < 1e-6);
+    assert_eq!(at(0.9)[rear], 0.0);
+    // The body pitches nose up as the front climbs the bump.
+    assert!(at(0.7)[col("pitch_rad")] > 1e-3);
+    assert!(rows.iter().all(|r| r.iter().all(|v| v.is_finite())));
+}
+
+#[test]
+fn half_car_vehicle_file_sets_body_and_axles() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("hc.toml");
+    std::fs::write(&path, "mass = 700\na = 1.0\nb = 1.6\n[rear]\nks1 = 30000\n").unwrap();
+    let p = path.to_str().unwrap();
+    let (header, rows) = csv(&[
+        "simulate",
+        "--model",
+        "half-car",
+        "--vehicle",
+        p,
+        "--t-end",
+        "0.1",
+    ]);
+    let contact = header
+        .iter()
+        .position(|h| h == "front_contact_force_N")
+        .unwrap();
+    // The front's static load: g (m b / L + m_u) with the new mass split.
+    let expected = 9.81 * (700.0 * 1.6 / 2.6 + 39.0);
+    assert!((rows[0][contact] - expected).abs() < 1e-9);
+    std::fs::write(&path, "[front]\nms = 300\n").unwrap();
+    qvm()
+        .args(["simulate", "--model", "half-car", "--vehicle", p])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("front.ms"));
+    std::fs::write(&path, "mass = 700\n").unwrap();
+    qvm()
+        .args(["simulate", "--vehicle", p])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("mass").and(predicate::str::contains("--model half-car")));
+}
+
+#[test]
+fn flags_of_the_other_model_are_refused() {
+    for (args, says) in [
+        (&["simulate", "--seat", "0.3"][..], "--seat"),
+        (
+            &["simulate", "--rear-system", "active"][..],
+            "--rear-system",
+        ),
+        (
+            &["simulate", "--model", "half-car", "--ms", "300"][..],
+            "--ms",
+        ),
+        (
+            &["simulate", "--model", "half-car", "--seat", "2"][..],
+            "--seat",
+        ),
+        (
+            &["simulate", "--model", "half-car", "--road", "sine"][..],
+            "--speed",
+        ),
+        (
+            &[
+                "simulate", "--model", "half-car", "--system", "active", "--lag", "0.01",
+            ][..],
+            "--lag (the front axle)",
+        ),
+        (
+            &[
+                "simulate",
+                "--model",
+                "half-car",
+                "--road",
+                "iso8608",
+                "--speed",
+                "5",
+                "--speed-end",
+                "0.001",
+            ][..],
+            "--speed-end",
+        ),
+    ] {
+        qvm()
+            .args(args)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(says));
+    }
+}
+
+#[test]
+fn half_car_axles_take_their_own_systems() {
+    let (header, rows) = csv(&[
+        "simulate",
+        "--model",
+        "half-car",
+        "--system",
+        "semi-active",
+        "--law",
+        "add",
+        "--rear-system",
+        "passive",
+        "--t-end",
+        "1.5",
+    ]);
+    let on = |axle: &str| {
+        header
+            .iter()
+            .position(|h| *h == format!("{axle}_device_on"))
+            .unwrap()
+    };
+    // ADD switches the front between its ends; the rear's passive damper has no state.
+    assert!(
+        rows.iter().any(|r| r[on("front")] == 1.0) && rows.iter().any(|r| r[on("front")] == 0.0)
+    );
+    assert!(rows.iter().all(|r| r[on("rear")] == 0.0));
+}
