@@ -37,11 +37,17 @@ from .api import (
 )
 from ._inputs import LAW_PARAMETERS
 from .control import clairvoyant, compare_laws, laws
+from ._core import HalfCar
+from .half_car import HALF_CAR_SIGNALS, HalfCarResult, half_car_linearisation
 from .sweeps import SWEEP_METRICS, SWEEP_PARAMETERS, pareto, sensitivity, sweep
 from .results import ClairvoyantResult, OptimizeResult, SimulationResult, SweepResult
 
 __all__ = [
     "Vehicle",
+    "HalfCar",
+    "HalfCarResult",
+    "HALF_CAR_SIGNALS",
+    "half_car_linearisation",
     "Road",
     "DoubleBump",
     "CosineBump",

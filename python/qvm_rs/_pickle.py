@@ -10,3 +10,7 @@ def vehicle(params):
 
 def iso8608(params):
     return _core.Iso8608Road(**params)
+
+
+def half_car(params):
+    return _core.HalfCar(**params)

@@ -11,6 +11,7 @@ from . import _core
 from ._core import Vehicle
 from ._inputs import _ALPHA, _BS, _BU, _HJ, _bounds, _config, _instance, _threads
 from .control import _comparison_system, laws
+from .half_car import HalfCar, check_quarter_car, simulate_half_car
 from .results import OptimizeResult, SimulationResult
 
 #: The per-sample signals of a simulation, in CSV column order.
@@ -41,7 +42,7 @@ DEFAULT_GAINS: Tuple[float, float] = (_BS, _BU)
 COMPARISON_DT_OUT: float = _core.COMPARISON_DT_OUT
 
 
-def simulate(system: str = "passive", **kwargs: Any) -> SimulationResult:
+def simulate(system: str = "passive", **kwargs: Any) -> Any:
     """Simulate one system.
 
     Parameters
@@ -57,8 +58,12 @@ def simulate(system: str = "passive", **kwargs: Any) -> SimulationResult:
         The variable damper's range (N s/m) for the semi-active laws but the paper's.
     road : Road, optional
         Default :class:`DoubleBump` (the paper's road).
-    vehicle : Vehicle, optional
-        Default Table 1.
+    vehicle : Vehicle or HalfCar, optional
+        Default Table 1. A :class:`HalfCar` runs the half car (both axles take ``system``,
+        ``law`` and the actuator settings) and returns a :class:`HalfCarResult`; then
+        ``rear_system`` gives the rear axle another system, ``speed`` (m/s) drives a road given
+        in time (a sine; bumps without their own speed), and ``seat`` (m ahead of the centre of
+        mass) places the seat.
     t_end, dt_out : float
         Horizon and output interval, s (default: 4 s, or the time to drive a profile road such
         as :class:`Iso8608Road`; 1 ms output).
@@ -95,7 +100,7 @@ def simulate(system: str = "passive", **kwargs: Any) -> SimulationResult:
 
     Returns
     -------
-    SimulationResult
+    SimulationResult or HalfCarResult
         ``success`` is False after a numerical failure; the arrays then hold the trajectory up
         to ``t_final`` and ``message`` says why.
 
@@ -110,6 +115,9 @@ def simulate(system: str = "passive", **kwargs: Any) -> SimulationResult:
     >>> round(float(r.body_displacement.max()), 4)
     0.1306
     """
+    if isinstance(kwargs.get("vehicle"), HalfCar):
+        return simulate_half_car(system, **kwargs)
+    check_quarter_car(kwargs)
     cfg = _config(system, **kwargs)
     return SimulationResult._from_core(_core.run(cfg), system)
 

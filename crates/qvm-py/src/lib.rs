@@ -9,6 +9,7 @@ mod clairvoyant;
 mod config;
 mod convert;
 mod errors;
+mod half_car;
 mod laws;
 mod optimize;
 mod paper;
@@ -24,6 +25,22 @@ use qvm_core::{Sample, SystemKind};
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<vehicle::PyVehicle>()?;
+    m.add_class::<half_car::PyHalfCar>()?;
+    m.add_function(wrap_pyfunction!(half_car::run_half_car, m)?)?;
+    m.add_function(wrap_pyfunction!(half_car::half_car_linear, m)?)?;
+    m.add(
+        "HALF_CAR_COLUMNS",
+        qvm_core::half_car::HalfCarSample::columns(),
+    )?;
+    m.add(
+        "HALF_CAR_SIGNALS",
+        qvm_core::half_car::HalfCarSample::names(),
+    )?;
+    m.add(
+        "DEFAULT_SEAT",
+        qvm_core::half_car::HalfCarConfig::DEFAULT_SEAT,
+    )?;
+    m.add("PITCH_FACTOR", qvm_core::half_car::PITCH_FACTOR)?;
     m.add_class::<roads::PyRoad>()?;
     m.add_class::<roads::PyCosineBump>()?;
     m.add_class::<roads::PyDoubleBump>()?;

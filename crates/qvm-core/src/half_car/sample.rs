@@ -52,6 +52,23 @@ impl AxleSample {
         "contact_force_N",
     ];
 
+    /// The signal names (the columns without their units), in field order.
+    pub const NAMES: [&'static str; 13] = [
+        "road",
+        "body_displacement",
+        "body_velocity",
+        "body_acceleration",
+        "wheel_displacement",
+        "wheel_velocity",
+        "wheel_acceleration",
+        "suspension_travel",
+        "tire_deflection",
+        "device_force",
+        "device_on",
+        "tire_force",
+        "contact_force",
+    ];
+
     fn values(&self) -> [f64; 13] {
         [
             self.road,
@@ -97,7 +114,38 @@ const BODY_COLUMNS: [&str; 7] = [
     "seat_acceleration_m_s2",
 ];
 
+/// The body's signal names, in the order of [`BODY_COLUMNS`].
+const BODY_NAMES: [&str; 7] = [
+    "bounce",
+    "bounce_velocity",
+    "bounce_acceleration",
+    "pitch",
+    "pitch_velocity",
+    "pitch_acceleration",
+    "seat_acceleration",
+];
+
 impl HalfCarSample {
+    /// The signal names (the columns without their units), in column order.
+    ///
+    /// ```
+    /// let n = qvm_core::half_car::HalfCarSample::names();
+    /// assert_eq!(n.len(), qvm_core::half_car::HalfCarSample::columns().len());
+    /// assert_eq!(n[n.len() - 1], "rear_contact_force");
+    /// ```
+    pub fn names() -> Vec<String> {
+        let mut out = vec!["t".to_string()];
+        out.extend(BODY_NAMES.iter().map(|c| c.to_string()));
+        for axle in Axle::BOTH {
+            out.extend(
+                AxleSample::NAMES
+                    .iter()
+                    .map(|c| format!("{}_{c}", axle.name())),
+            );
+        }
+        out
+    }
+
     /// The CSV column names with units: time, the body's, then each axle's prefixed by
     /// `front_` and `rear_`.
     ///

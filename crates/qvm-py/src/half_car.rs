@@ -1,0 +1,335 @@
+//! `HalfCar` and the half car's run, linearisation and frequency response.
+
+use crate::config::PyConfig;
+use crate::errors::value_error;
+use crate::vehicle::PyVehicle;
+use numpy::{IntoPyArray, PyArray2};
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use qvm_core::half_car::{
+    half_car_frequency_response, half_car_linearisation, seat_comfort, simulate_half_car, Axle,
+    AxleSetup, HalfCarConfig, HalfCarRun, HalfCarSample, HalfCarVehicle,
+};
+use qvm_core::{SimulationConfig, SystemKind};
+
+/// A half car: body mass, pitch inertia, the axle distances a (front) and b (rear) from the
+/// centre of mass, and each axle's quarter-car parameters (default: the terrain half car of
+/// docs/half-car.md, both axles Table 1).
+#[pyclass(name = "HalfCar", module = "qvm_rs", frozen, eq)]
+#[derive(Clone, PartialEq)]
+pub struct PyHalfCar {
+    pub inner: HalfCarVehicle,
+}
+
+fn axle_keys(v: &mut HalfCarVehicle, axle: Axle, d: Option<&Bound<'_, PyAny>>) -> PyResult<()> {
+    let Some(d) = d else { return Ok(()) };
+    let d = d.cast::<PyDict>().map_err(|_| {
+        PyTypeError::new_err(format!(
+            "{} must be a dict of quarter-car parameters such as {{'ks1': 20000.0}}, got {}",
+            axle.name(),
+            d.get_type()
+                .name()
+                .map_or_else(|_| "?".into(), |n| n.to_string())
+        ))
+    })?;
+    for (k, x) in d.iter() {
+        let key: String = k.extract()?;
+        let value: f64 = x.extract().map_err(|_| {
+            PyTypeError::new_err(format!("{}.{key} must be a real number", axle.name()))
+        })?;
+        v.set_axle(axle, &key, value).map_err(value_error)?;
+    }
+    Ok(())
+}
+
+#[pymethods]
+impl PyHalfCar {
+    #[new]
+    #[pyo3(signature = (*, mass=None, pitch_inertia=None, a=None, b=None, front=None, rear=None))]
+    fn new(
+        mass: Option<f64>,
+        pitch_inertia: Option<f64>,
+        a: Option<f64>,
+        b: Option<f64>,
+        front: Option<&Bound<'_, PyAny>>,
+        rear: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let mut v = HalfCarVehicle::default();
+        for (key, value) in [
+            ("mass", mass),
+            ("pitch_inertia", pitch_inertia),
+            ("a", a),
+            ("b", b),
+        ] {
+            if let Some(x) = value {
+                v.set_body(key, x).map_err(value_error)?;
+            }
+        }
+        axle_keys(&mut v, Axle::Front, front)?;
+        axle_keys(&mut v, Axle::Rear, rear)?;
+        Ok(PyHalfCar {
+            inner: v.validated().map_err(value_error)?,
+        })
+    }
+
+    /// Body mass m, kg.
+    #[getter]
+    fn mass(&self) -> f64 {
+        self.inner.mass
+    }
+    /// Pitch inertia I_y, kg m^2.
+    #[getter]
+    fn pitch_inertia(&self) -> f64 {
+        self.inner.pitch_inertia
+    }
+    /// Centre of mass to the front axle, m.
+    #[getter]
+    fn a(&self) -> f64 {
+        self.inner.a
+    }
+    /// Centre of mass to the rear axle, m.
+    #[getter]
+    fn b(&self) -> f64 {
+        self.inner.b
+    }
+    /// Wheelbase a + b, m.
+    #[getter]
+    fn wheelbase(&self) -> f64 {
+        self.inner.wheelbase()
+    }
+    /// Dynamic index I_y / (m a b); 1 decouples the axles.
+    #[getter]
+    fn dynamic_index(&self) -> f64 {
+        self.inner.dynamic_index()
+    }
+    /// The front axle as a quarter car (its ms is the body's static share m b / L).
+    #[getter]
+    fn front(&self) -> PyVehicle {
+        PyVehicle {
+            inner: self.inner.axle(Axle::Front),
+        }
+    }
+    /// The rear axle as a quarter car (its ms is m a / L).
+    #[getter]
+    fn rear(&self) -> PyVehicle {
+        PyVehicle {
+            inner: self.inner.axle(Axle::Rear),
+        }
+    }
+
+    /// The parameters as a dict: the body keys and a dict per axle (without ms).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        let v = &self.inner;
+        d.set_item("mass", v.mass)?;
+        d.set_item("pitch_inertia", v.pitch_inertia)?;
+        d.set_item("a", v.a)?;
+        d.set_item("b", v.b)?;
+        for (axle, q) in [(Axle::Front, v.front), (Axle::Rear, v.rear)] {
+            let t = PyDict::new(py);
+            for name in qvm_core::Vehicle::field_names()
+                .iter()
+                .filter(|n| **n != "ms")
+            {
+                t.set_item(name, q.get(name))?;
+            }
+            d.set_item(axle.name(), t)?;
+        }
+        Ok(d)
+    }
+
+    /// Pickling: the parameters, rebuilt by `qvm_rs._pickle.half_car`.
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        let f = py.import("qvm_rs._pickle")?.getattr("half_car")?;
+        Ok((f, (self.to_dict(py)?,)))
+    }
+
+    fn __repr__(&self, py: Python<'_>) -> String {
+        let v = &self.inner;
+        let f = |x: f64| crate::roads::py_float(py, x);
+        format!(
+            "HalfCar(mass={}, pitch_inertia={}, a={}, b={}, axles={})",
+            f(v.mass),
+            f(v.pitch_inertia),
+            f(v.a),
+            f(v.b),
+            if v.front == v.rear {
+                "identical"
+            } else {
+                "differ"
+            }
+        )
+    }
+}
+
+/// The half car's run from a quarter car's `config` (system, law, solver, road) applied to
+/// both axles, the rear on `rear_system` when given.
+fn half_config(
+    config: &PyConfig,
+    vehicle: &PyHalfCar,
+    rear_system: Option<&str>,
+    speed: Option<f64>,
+    seat: Option<f64>,
+    t_end: Option<f64>,
+) -> PyResult<HalfCarConfig> {
+    let q = &config.inner;
+    let setup = |cfg: &SimulationConfig| AxleSetup {
+        system: cfg.system,
+        gains: cfg.gains,
+        law: cfg.law.clone(),
+        damper: cfg.damper,
+        actuator: cfg.actuator,
+    };
+    let rear = match rear_system {
+        Some(s) => q.for_system(s.parse::<SystemKind>().map_err(value_error)?),
+        None => q.clone(),
+    };
+    if q.y0 != [0.0; 4] {
+        return Err(PyValueError::new_err(
+            "invalid y0: applies to the quarter car; a half car starts at rest in equilibrium",
+        ));
+    }
+    let t_end = HalfCarConfig::end_time(&vehicle.inner, &q.road, t_end).map_err(value_error)?;
+    HalfCarConfig {
+        vehicle: vehicle.inner,
+        front: setup(q),
+        rear: setup(&rear),
+        road: q.road.clone(),
+        speed,
+        t_end,
+        dt_out: q.dt_out,
+        solver: q.solver,
+        alpha: q.alpha,
+        tire_contact: q.tire_contact,
+        seat: seat.unwrap_or(HalfCarConfig::DEFAULT_SEAT),
+    }
+    .validated()
+    .map_err(value_error)
+}
+
+fn summary_dict<'py>(py: Python<'py>, run: &HalfCarRun) -> PyResult<Bound<'py, PyDict>> {
+    let s = &run.summary;
+    let d = PyDict::new(py);
+    d.set_item("success", s.status.is_success())?;
+    d.set_item("status", s.status.code())?;
+    d.set_item("message", s.status.message())?;
+    d.set_item("t_final", s.t_final)?;
+    d.set_item("nfev", s.stats.nfev)?;
+    d.set_item("naccept", s.stats.naccept)?;
+    d.set_item("nreject", s.stats.nreject)?;
+    d.set_item("objective", s.objective)?;
+    for axle in Axle::BOTH {
+        let a = &s.axles[axle.index()];
+        let x = PyDict::new(py);
+        x.set_item("switches", a.switches)?;
+        x.set_item("slides", a.slides)?;
+        x.set_item("sliding_time", a.sliding_time)?;
+        x.set_item("contact_loss_episodes", a.contact_loss.episodes)?;
+        x.set_item("contact_loss_time", a.contact_loss.total_time)?;
+        x.set_item("contact_loss_first", a.contact_loss.first_time)?;
+        x.set_item("airborne_episodes", a.airborne.episodes)?;
+        x.set_item("airborne_time", a.airborne.total_time)?;
+        x.set_item("peak_travel", a.peak_travel)?;
+        x.set_item("peak_tire_force", a.peak_tire_force)?;
+        x.set_item("dissipated", a.device.dissipated)?;
+        x.set_item("injected", a.device.injected)?;
+        x.set_item("peak_device_force", a.device.peak_force)?;
+        d.set_item(axle.name(), x)?;
+    }
+    match seat_comfort(&run.samples) {
+        Ok(c) => {
+            let x = PyDict::new(py);
+            x.set_item("a_w_vertical", c.vertical.a_w)?;
+            x.set_item("a_w_pitch", c.pitch.a_w)?;
+            x.set_item("a_v", c.combined)?;
+            x.set_item("band", c.vertical.band)?;
+            d.set_item("seat", x)?;
+        }
+        Err(e) => d.set_item("seat", e.to_string())?,
+    }
+    Ok(d)
+}
+
+/// Run a half car: a dict with `t`, `columns`, `values` (shape (n, columns)) and `summary`.
+#[pyfunction]
+#[pyo3(signature = (config, vehicle, *, rear_system=None, speed=None, seat=None, t_end=None))]
+pub fn run_half_car<'py>(
+    py: Python<'py>,
+    config: PyRef<'_, PyConfig>,
+    vehicle: PyRef<'_, PyHalfCar>,
+    rear_system: Option<&str>,
+    speed: Option<f64>,
+    seat: Option<f64>,
+    t_end: Option<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let cfg = half_config(&config, &vehicle, rear_system, speed, seat, t_end)?;
+    let run = py.detach(|| simulate_half_car(&cfg)).map_err(value_error)?;
+    let d = PyDict::new(py);
+    let columns = HalfCarSample::columns();
+    let n = run.samples.len();
+    let flat: Vec<f64> = run.samples.iter().flat_map(|s| s.values()).collect();
+    let values = PyArray2::from_vec2(
+        py,
+        &flat
+            .chunks(columns.len())
+            .map(<[f64]>::to_vec)
+            .collect::<Vec<_>>(),
+    )
+    .map_err(|e| PyValueError::new_err(e.to_string()))?;
+    d.set_item("columns", PyList::new(py, &columns)?)?;
+    d.set_item("values", values)?;
+    d.set_item("n", n)?;
+    d.set_item("summary", summary_dict(py, &run)?)?;
+    d.set_item("wheelbase", cfg.vehicle.wheelbase())?;
+    d.set_item("seat_position", cfg.seat)?;
+    Ok(d)
+}
+
+/// The linearisation (A of shape (8, 8), B of shape (8, 2)) in the states
+/// [z, theta, z_uf, z_ur, dz, dtheta, dz_uf, dz_ur], and the frequency response at `f` (Hz) to
+/// the front road with the rear's delayed by L / speed.
+#[pyfunction]
+#[pyo3(signature = (config, vehicle, f, *, rear_system=None, speed=None, seat=None))]
+pub fn half_car_linear<'py>(
+    py: Python<'py>,
+    config: PyRef<'_, PyConfig>,
+    vehicle: PyRef<'_, PyHalfCar>,
+    f: Vec<f64>,
+    rear_system: Option<&str>,
+    speed: Option<f64>,
+    seat: Option<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let cfg = half_config(&config, &vehicle, rear_system, speed, seat, None)?;
+    let (a, b) = half_car_linearisation(&cfg).map_err(value_error)?;
+    let d = PyDict::new(py);
+    let rows = |m: &dyn Fn(usize, usize) -> f64, r: usize, c: usize| {
+        (0..r)
+            .map(|i| (0..c).map(|j| m(i, j)).collect::<Vec<f64>>())
+            .collect::<Vec<_>>()
+    };
+    d.set_item(
+        "A",
+        PyArray2::from_vec2(py, &rows(&|i, j| a[(i, j)], 8, 8))
+            .map_err(|e| PyValueError::new_err(e.to_string()))?,
+    )?;
+    d.set_item(
+        "B",
+        PyArray2::from_vec2(py, &rows(&|i, j| b[(i, j)], 8, 2))
+            .map_err(|e| PyValueError::new_err(e.to_string()))?,
+    )?;
+    if !f.is_empty() {
+        let r = half_car_frequency_response(&cfg, &f).map_err(value_error)?;
+        d.set_item("f", f.into_pyarray(py))?;
+        let col = |get: fn(&qvm_core::half_car::HalfCarResponse) -> numpy::Complex64| {
+            r.iter().map(get).collect::<Vec<_>>().into_pyarray(py)
+        };
+        d.set_item("bounce", col(|p| p.bounce))?;
+        d.set_item("pitch", col(|p| p.pitch))?;
+        d.set_item("seat_acceleration", col(|p| p.seat_acceleration))?;
+    }
+    Ok(d)
+}

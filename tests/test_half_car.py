@@ -1,0 +1,163 @@
+"""The half car from Python: its linearisation against python-control and a hand-built model,
+its runs against scipy's RK45 on the same eight equations, its inputs and its results."""
+
+import pickle
+
+import control
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.integrate import solve_ivp
+
+import qvm_rs
+
+P = qvm_rs.Vehicle()  # Table 1
+
+
+def hand_built(h, seat=0.0):
+    """The passive linear half car written out from its equations, in the states
+    [z, theta, z_uf, z_ur, dz, dtheta, dz_uf, dz_ur], with (B) the front and rear roads."""
+    m, iy, a, b = h.mass, h.pitch_inertia, h.a, h.b
+    ks, kt, c, mu = P.ks, P.kt, P.csh, P.mu
+    A = np.zeros((8, 8))
+    B = np.zeros((8, 2))
+    A[:4, 4:] = np.eye(4)
+    for i, x in enumerate((a, -b)):
+        # The axle's force on the body: -ks (z + x th - z_u) - c (dz + x dth - dz_u).
+        f = np.zeros(8)
+        f[0], f[1], f[2 + i] = -ks, -ks * x, ks
+        f[4], f[5], f[6 + i] = -c, -c * x, c
+        A[4] += f / m
+        A[5] += x * f / iy
+        A[6 + i] = -f / mu
+        A[6 + i, 2 + i] -= kt / mu
+        B[6 + i, i] = kt / mu
+    return A, B
+
+
+def test_linearisation_is_the_hand_built_model():
+    h = qvm_rs.HalfCar(mass=640.0, pitch_inertia=700.0, a=1.1, b=1.4)
+    lin = qvm_rs.half_car_linearisation("passive-linear", h)
+    A, B = hand_built(h)
+    np.testing.assert_allclose(lin["A"], A, rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(lin["B"], B, rtol=1e-12, atol=1e-9)
+
+
+@pytest.mark.parametrize("seat", [0.0, 0.7, -1.0])
+def test_frequency_response_matches_python_control_with_the_wheelbase_delay(seat):
+    h = qvm_rs.HalfCar(mass=640.0, pitch_inertia=700.0, a=1.1, b=1.4)
+    speed = 12.0
+    f = np.logspace(-1, 1.5, 40)
+    lin = qvm_rs.half_car_linearisation("passive-linear", h, f=f, speed=speed, seat=seat)
+    A, B = lin["A"], lin["B"]
+    # Outputs: bounce, pitch, and the seat's acceleration (rows 4 and 5 of the state equation).
+    C = np.vstack([np.eye(8)[0], np.eye(8)[1], A[4] + seat * A[5]])
+    D = np.vstack([np.zeros(2), np.zeros(2), B[4] + seat * B[5]])
+    sys = control.ss(A, B, C, D)
+    w = 2 * np.pi * f
+    resp = control.frequency_response(sys, w)
+    H = resp.magnitude * np.exp(1j * resp.phase)  # (outputs, inputs, frequencies)
+    rear = np.exp(-1j * w * h.wheelbase / speed)
+    total = H[:, 0, :] + H[:, 1, :] * rear
+    for k, name in enumerate(("bounce", "pitch", "seat_acceleration")):
+        np.testing.assert_allclose(lin[name], total[k], rtol=1e-9, atol=1e-12 * np.abs(total[k]).max())
+
+
+def test_passive_linear_run_matches_scipy_on_the_same_equations():
+    h = qvm_rs.HalfCar()
+    r = qvm_rs.simulate("passive-linear", vehicle=h, rtol=1e-10, atol=1e-12)
+    A, B = hand_built(h)
+    front, rear = qvm_rs.DoubleBump(), None
+    # The rear wheel meets each bump a wheelbase later at the bump's speed (20, then 10 km/h).
+    delays = (h.wheelbase / (20 / 3.6), h.wheelbase / (10 / 3.6))
+    rear = qvm_rs.Bumps([(0.05, 0.5 + delays[0], 0.25), (0.1, 2.0 + delays[1], 0.5)])
+    breaks = sorted(set(front.breakpoints(0, 4)) | set(rear.breakpoints(0, 4)))
+    y = np.zeros(8)
+    t_all, y_all = [], []
+    edges = [0.0, *breaks, 4.0]
+    for t0, t1 in zip(edges[:-1], edges[1:]):
+        sol = solve_ivp(lambda t, y: A @ y + B @ np.array([front.height([t])[0], rear.height([t])[0]]),
+                        (t0, t1), y, rtol=1e-11, atol=1e-13, dense_output=True)
+        inside = (r.t >= t0) & (r.t <= t1)
+        t_all.append(r.t[inside])
+        y_all.append(sol.sol(r.t[inside]))
+        y = sol.y[:, -1]
+    t_ref = np.concatenate(t_all)
+    y_ref = np.concatenate(y_all, axis=1)
+    _, first = np.unique(t_ref, return_index=True)
+    y_ref = y_ref[:, first]
+    np.testing.assert_allclose(r.bounce, y_ref[0], atol=1e-8 * np.abs(y_ref[0]).max())
+    np.testing.assert_allclose(r.pitch, y_ref[1], atol=1e-8 * np.abs(y_ref[1]).max())
+    np.testing.assert_allclose(r.rear_wheel_displacement, y_ref[3], atol=1e-8 * np.abs(y_ref[3]).max())
+
+
+def test_result_fields_columns_and_pickling():
+    h = qvm_rs.HalfCar(a=1.0, b=1.5, rear={"ks1": 20000.0})
+    r = qvm_rs.simulate("semi-active", vehicle=h, law="add", seat=0.4)
+    assert r.success and r.t.shape == (4001,)
+    assert r.columns == tuple(qvm_rs._core.HALF_CAR_COLUMNS)
+    np.testing.assert_allclose(r.seat_acceleration, r.bounce_acceleration + 0.4 * r.pitch_acceleration, rtol=1e-12,
+                               atol=1e-12)
+    # The body at each axle is bounce plus the axle's position times the pitch.
+    np.testing.assert_allclose(r.front_body_displacement, r.bounce + 1.0 * r.pitch, atol=1e-12)
+    np.testing.assert_allclose(r.rear_body_displacement, r.bounce - 1.5 * r.pitch, atol=1e-12)
+    assert r.front["switches"] > 0 and r.rear["switches"] > 0
+    assert r.front["injected"] < 1e-9
+    assert set(r.seat) == {"a_w_vertical", "a_w_pitch", "a_v", "band"}
+    assert r.seat["a_v"] == pytest.approx(np.hypot(r.seat["a_w_vertical"], 0.4 * r.seat["a_w_pitch"]))
+    assert r.to_pandas().columns[3] == "bounce_acceleration_m_s2"
+    back = pickle.loads(pickle.dumps(r))
+    np.testing.assert_array_equal(back.pitch, r.pitch)
+    assert pickle.loads(pickle.dumps(h)) == h
+    assert "HalfCar(mass=590.0" in repr(h) and "differ" in repr(h)
+    assert repr(r).startswith("HalfCarResult(n=4001, success=True")
+    with pytest.raises(AttributeError):
+        r.pitch = 0
+
+
+def test_bad_inputs_are_named():
+    h = qvm_rs.HalfCar()
+    cases = [
+        (dict(seat=0.3), ValueError, "seat"),
+        (dict(rear_system="active"), ValueError, "rear_system"),
+        (dict(vehicle=h, y0=[0, 0, 0, 0]), ValueError, "y0"),
+        (dict(vehicle=h, seat=2.0), ValueError, "seat"),
+        (dict(vehicle=h, seat="front"), TypeError, "seat"),
+        (dict(vehicle=h, road=qvm_rs.Sine()), ValueError, "speed"),
+        (dict(vehicle=h, road=qvm_rs.Flat(), speed=3.0), ValueError, "speed"),
+        (dict(vehicle=h, road=qvm_rs.Bumps([(0.05, 0.5, 0.25)])), ValueError, "bump 1"),
+        (dict(vehicle=h, rear_system="hover"), ValueError, "system"),
+    ]
+    for kw, exc, says in cases:
+        with pytest.raises(exc, match=says):
+            qvm_rs.simulate("passive", **kw)
+    with pytest.raises(ValueError, match="front.ms"):
+        qvm_rs.HalfCar(front={"ms": 300.0})
+    with pytest.raises(ValueError, match="rear.kt1"):
+        qvm_rs.HalfCar(rear={"kt1": -1.0})
+    with pytest.raises(TypeError, match="front"):
+        qvm_rs.HalfCar(front=qvm_rs.Vehicle())
+    with pytest.raises(ValueError, match="pitch_inertia"):
+        qvm_rs.HalfCar(pitch_inertia=0.0)
+    with pytest.raises(ValueError, match="front.system"):
+        qvm_rs.half_car_linearisation("semi-active", speed=5.0, f=[1.0])
+    with pytest.raises(ValueError, match="rear.system"):
+        qvm_rs.half_car_linearisation("passive-linear", speed=5.0, f=[1.0], rear_system="semi-active")
+    with pytest.raises(ValueError, match="speed"):
+        qvm_rs.half_car_linearisation("passive-linear", f=[1.0])
+
+
+@settings(max_examples=25, deadline=None)
+@given(a=st.floats(0.5, 2.0), b=st.floats(0.5, 2.0), index=st.floats(0.4, 1.6),
+       seat=st.floats(-1.0, 1.0), system=st.sampled_from(["passive", "semi-active", "active"]))
+def test_any_half_car_runs_and_its_contact_forces_balance(a, b, index, seat, system):
+    seat = seat * (a if seat > 0 else b)
+    h = qvm_rs.HalfCar(a=a, b=b, pitch_inertia=index * 590.0 * a * b)
+    r = qvm_rs.simulate(system, vehicle=h, seat=seat, t_end=1.5, dt_out=0.005)
+    assert r.success
+    assert np.isfinite(r._d["values"]).all()
+    # At rest the axles carry the body's weight split by a and b, plus their wheels.
+    g = 9.81
+    assert r.front_contact_force[0] == pytest.approx(g * (590.0 * b / (a + b) + P.mu), rel=1e-12)
+    assert r.rear_contact_force[0] == pytest.approx(g * (590.0 * a / (a + b) + P.mu), rel=1e-12)
