@@ -33,6 +33,7 @@ from scipy.integrate import solve_ivp  # noqa: E402
 import qvm_rs  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "benchmarks"))
 # Table 1 as plain floats, bound once: an attribute of the extension's Vehicle is a call into
 # Rust (about 1 µs), which would slow the scipy right-hand side down by far more than its
 # arithmetic.
@@ -182,9 +183,14 @@ def main(argv=None):
     p.add_argument("--scipy-repeats", type=int, default=5)
     p.add_argument("--cli", default=None)
     p.add_argument("--reference", default=None, help="the minimal_dopri example binary")
+    p.add_argument("--section", choices=("all", "half-car"), default="all",
+                   help="half-car: only section 7 (with --out benchmarks/half_car.md)")
     a = p.parse_args(argv)
     lines = []
     emit = lines.append
+    if a.section == "half-car":
+        half_car_section(emit, a)
+        return finish(lines, a)
 
     emit("# qvm vs scipy: side-by-side timings\n")
     emit(f"- machine: {platform.platform()}, {os.cpu_count()} logical CPUs, {platform.processor() or platform.machine()}")
@@ -350,10 +356,55 @@ def main(argv=None):
     emit(f"its passive run for the travel limit and both replays: {fmt_s(t_qp)} with the limits,")
     emit(f"{fmt_s(t_lqp)} without them (one core; the issue's bar is 2 s).\n")
 
+    half_car_section(emit, a)
+    return finish(lines, a)
+
+
+def finish(lines, a):
     text = "\n".join(lines) + "\n"
     Path(a.out).write_text(text)
     print(text)
     return 0
+
+
+def half_car_section(emit, a):
+    """Section 7: the half car's RHS evaluations against the quarter car's, and its run against
+    scipy's RK45 on the same eight equations, side by side."""
+    from half_car_scipy import scipy_run as half_scipy_run
+
+    h = qvm_rs.HalfCar()
+    emit("## 7. The half car\n")
+    emit(f"- machine: {platform.platform()}, {os.cpu_count()} logical CPUs; Python {platform.python_version()},"
+         f" scipy {scipy.__version__}, qvm_rs {qvm_rs.__version__}\n")
+    emit("Right-hand-side evaluations on the paper's double bump (the default terrain half car,"
+         " docs/half-car.md), against the quarter car of the same system; the issue's bar is 2.5x.\n")
+    emit("| system | quarter car | half car | half / quarter |")
+    emit("|---|---|---|---|")
+    runs = [("passive", None), ("active", None), ("semi-active", None)]
+    runs += [("semi-active", law) for law in ("add", "sh-add", "skyhook-on-off")]
+    for system, law in runs:
+        q = qvm_rs.simulate(system, law=law)
+        r = qvm_rs.simulate(system, law=law, vehicle=h)
+        name = system if law is None else f"{system} {law}"
+        emit(f"| {name} | {q.nfev} | {r.nfev} | {r.nfev / q.nfev:.2f} |")
+    emit("")
+    ref, nfev = half_scipy_run(h)
+    r = qvm_rs.simulate("passive", vehicle=h)
+    diff = max(np.abs(r.front_body_displacement - ref[0]).max(), np.abs(r.rear_body_displacement - ref[1]).max())
+    rounds = []
+    for _ in range(a.scipy_repeats):
+        t_s = median_time(lambda: half_scipy_run(h), 1)
+        t_q = median_time(lambda: qvm_rs.simulate("passive", vehicle=h), a.repeats)
+        rounds.append((t_s, t_q))
+    ratios = [s / q for s, q in rounds]
+    emit("The passive non-linear half car, 4 s, rtol 1e-6, atol 1e-9, 1 ms output, against scipy's"
+         " RK45 on the same eight equations restarted at both wheels' breakpoints"
+         " (`benchmarks/half_car_scipy.py`); rounds as in section 1.\n")
+    emit("| qvm_rs.simulate (half car) | scipy RK45 | speed-up | rounds' speed-ups | qvm RHS evals | scipy RHS evals | largest difference of the body at the axles |")
+    emit("|---|---|---|---|---|---|---|")
+    emit(f"| {fmt_s(statistics.median(q for _, q in rounds))} | {fmt_s(statistics.median(s for s, _ in rounds))}"
+         f" | {statistics.median(ratios):.0f}x | {min(ratios):.0f}-{max(ratios):.0f}x | {r.nfev} | {nfev}"
+         f" | {diff:.1e} m |\n")
 
 
 if __name__ == "__main__":

@@ -2,7 +2,6 @@
 refusals, and the CLI and Python giving the same numbers."""
 
 import math
-import subprocess
 
 import numpy as np
 import pytest
