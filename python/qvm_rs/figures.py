@@ -17,6 +17,9 @@ Files written to OUTDIR:
 * ``controllers.png`` and ``controllers.csv``: every control law tuned on the double bump,
   its share of the gap between passive and the clairvoyant optimum, and the body acceleration
   of the best semi-active law, the best active law and the optimum (``qvm-cli controllers``);
+* ``half_car.png`` and ``pitch_phase.png``: the half car on the double bump (bounce, pitch, the
+  seat's acceleration, both tire forces) and a sketch of the pitch phase between its axles
+  (:mod:`qvm_rs.half_car_figures`);
 * ``table2.csv`` (qvm's optimum per start next to the paper's), ``compare.csv`` (section 6),
   ``landscape.csv`` (bs, bu, f).
 """
@@ -32,7 +35,7 @@ from typing import Dict, List, Optional, Sequence
 import numpy as np
 
 import qvm_rs
-from qvm_rs import PAPER_TABLE2, plotting
+from qvm_rs import PAPER_TABLE2, half_car_figures, plotting
 
 SYSTEM_LABELS = (("passive", "passive"), ("active", "active"), ("semi-active", "semi-active"))
 
@@ -198,6 +201,7 @@ def write_all(
 
     written += _controllers(outdir)
     written += _pareto(outdir)
+    written += half_car_figures.write(outdir, _savefig)
 
     path = os.path.join(outdir, "landscape.csv")
     with open(path, "w", newline="") as fh:
