@@ -127,7 +127,11 @@ def test_bad_inputs_are_named():
         (dict(vehicle=h, road=qvm_rs.Sine()), ValueError, "speed"),
         (dict(vehicle=h, road=qvm_rs.Flat(), speed=3.0), ValueError, "speed"),
         (dict(vehicle=h, road=qvm_rs.Bumps([(0.05, 0.5, 0.25)])), ValueError, "bump 1"),
-        (dict(vehicle=h, rear_system="hover"), ValueError, "system"),
+        (dict(vehicle=h, rear_system="hover"), ValueError, "rear_system"),
+        (dict(vehicle=h, blend=0.4), ValueError, "blend: applies to neither axle"),
+        (dict(vehicle=h, rear_law="add"), ValueError, "rear"),
+        (dict(vehicle=h, rear_law=3), TypeError, "rear_law"),
+        (dict(vehicle=h, c_max="x"), TypeError, "c_max"),
     ]
     for kw, exc, says in cases:
         with pytest.raises(exc, match=says):
@@ -146,6 +150,25 @@ def test_bad_inputs_are_named():
         qvm_rs.half_car_linearisation("passive-linear", speed=5.0, f=[1.0], rear_system="semi-active")
     with pytest.raises(ValueError, match="speed"):
         qvm_rs.half_car_linearisation("passive-linear", f=[1.0])
+
+
+def test_each_axle_takes_its_own_law_and_the_settings_that_apply_to_it():
+    h = qvm_rs.HalfCar()
+    r = qvm_rs.simulate("semi-active", vehicle=h, law="hybrid", rear_law="add", blend=0.3, c_max=5000.0)
+    assert r.success
+    # Hybrid wants a force, clipped to the damper (its weight moves continuously); ADD switches
+    # between the ends.
+    front_on, rear_on = r.front_device_on, r.rear_device_on
+    assert r.rear["switches"] > 0 and r.front["switches"] == 0
+    assert ((front_on > 0.01) & (front_on < 0.99)).any()
+    # c_max reached both variable dampers: the high end is 5000 v.
+    v = r.rear_body_velocity - r.rear_wheel_velocity
+    on = rear_on == 1.0
+    np.testing.assert_allclose(r.rear_device_force[on], -5000.0 * v[on], rtol=1e-12, atol=1e-9)
+    # A force limit reaches the active front only.
+    r = qvm_rs.simulate("active", vehicle=h, rear_system="passive", force_limit=300.0)
+    assert np.abs(r.front_device_force).max() == pytest.approx(300.0)
+    assert np.abs(r.rear_device_force).max() > 300.0
 
 
 @settings(max_examples=25, deadline=None)

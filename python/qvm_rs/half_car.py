@@ -10,13 +10,17 @@ import numpy as np
 
 from . import _core
 from ._core import HalfCar
-from ._inputs import _config, _instance, _number, _reals
+from ._inputs import LAW_PARAMETERS, _config, _instance, _number, _numbers, _reals
 
 #: The half car's signals, in CSV column order (``t``, the body's, then ``front_*``, ``rear_*``).
 HALF_CAR_SIGNALS: Tuple[str, ...] = tuple(_core.HALF_CAR_SIGNALS)
 
 #: The keywords only a half car takes.
-HALF_CAR_OPTIONS = frozenset(("rear_system", "speed", "seat"))
+HALF_CAR_OPTIONS = frozenset(("rear_system", "rear_law", "speed", "seat"))
+
+#: The law and device keywords, which each axle takes where they apply (the rest configure the run).
+_AXLE_OPTIONS = frozenset(("law", "bs", "bu", "c_min", "c_max", "force_limit", "sample_rate", "low_damping", "lag",
+                           "rear_law")) | frozenset(LAW_PARAMETERS)
 
 #: The quarter car's keywords a half car refuses, with why.
 _QUARTER_ONLY = {
@@ -96,34 +100,45 @@ class HalfCarResult:
         return pd.DataFrame(self._d["values"], columns=list(self.columns))
 
 
-def _split(kwargs: Dict[str, Any]) -> Tuple[Dict[str, Any], Dict[str, Any]]:
-    """The half car's own keywords, and the rest (the axles' quarter-car run)."""
+def _keywords(system: str, kwargs: Dict[str, Any]) -> Tuple[Dict[str, Any], Dict[str, Any]]:
+    """The half car's own keywords with the axles' law and device settings (each axle takes
+    those that apply to it), and the rest, which configure the run as a quarter car's do."""
+    _instance("system", system, str, "a name such as 'passive'")
     for key, why in _QUARTER_ONLY.items():
         if key in kwargs:
             raise ValueError(f"invalid {key}: applies to the quarter car; {why}")
-    own = {k: kwargs.pop(k) for k in list(kwargs) if k in HALF_CAR_OPTIONS}
-    if own.get("rear_system") is not None:
-        _instance("rear_system", own["rear_system"], str, "a system name such as 'passive'")
-    for k in ("speed", "seat"):
-        if own.get(k) is not None:
-            own[k] = _number(k, own[k])
-    return own, kwargs
+    given = {k: kwargs.pop(k) for k in list(kwargs) if k in HALF_CAR_OPTIONS | _AXLE_OPTIONS}
+    given = {k: v for k, v in given.items() if v is not None}
+    for k in ("law", "rear_system", "rear_law"):
+        if k in given:
+            _instance(k, given[k], str, "a name")
+    params = [(n, _number(n, given.pop(n))) for n in ("bs", "bu", *LAW_PARAMETERS) if n in given]
+    keywords = {
+        "system": system, "params": params,
+        "low_damping": tuple(_numbers("low_damping", given.pop("low_damping"), 2, "(c1, c2)"))
+        if "low_damping" in given else None,
+    }
+    for k in ("law", "rear_system", "rear_law"):
+        keywords[k] = given.pop(k, None)
+    for k in ("c_min", "c_max", "force_limit", "sample_rate", "lag", "speed", "seat", "t_end"):
+        value = given.pop(k, kwargs.get(k) if k == "t_end" else None)
+        keywords[k] = None if value is None else _number(k, value)
+    return keywords, kwargs
 
 
 def simulate_half_car(system: str, vehicle: HalfCar, **kwargs: Any) -> HalfCarResult:
     """Run ``vehicle`` (a :class:`HalfCar`); :func:`qvm_rs.simulate` calls it for a half car.
 
-    Both axles take ``system``, ``law`` and its parameters and the actuator settings; the rear
-    takes ``rear_system`` instead when given (with the law where it runs there). ``speed``
-    (m/s) drives a road given in time (a sine; bumps without their own speed) and ``seat`` (m
-    ahead of the centre of mass, within the wheelbase) places the seat.
+    Both axles take ``system``, ``law`` and its parameters and the device settings; the rear
+    takes ``rear_system`` and ``rear_law`` instead when given (without ``rear_law``, the front's
+    law where it runs on the rear's system). Each setting applies to every axle it can apply
+    to, and one that applies to neither is refused. ``speed`` (m/s) drives a road given in time
+    (a sine; bumps without their own speed) and ``seat`` (m ahead of the centre of mass, within
+    the wheelbase) places the seat.
     """
-    own, rest = _split(dict(kwargs))
-    t_end = rest.get("t_end")
-    cfg = _config(system, **rest)
-    d = _core.run_half_car(cfg, vehicle, rear_system=own.get("rear_system"), speed=own.get("speed"),
-                           seat=own.get("seat"), t_end=None if t_end is None else _number("t_end", t_end))
-    return HalfCarResult(d)
+    keywords, rest = _keywords(system, dict(kwargs))
+    cfg = _config("passive", **rest)
+    return HalfCarResult(_core.run_half_car(cfg, vehicle, keywords))
 
 
 def half_car_linearisation(system: str = "passive-linear", vehicle: Optional[HalfCar] = None, f: Any = None,
@@ -137,11 +152,10 @@ def half_car_linearisation(system: str = "passive-linear", vehicle: Optional[Hal
     with a linear law.
     """
     vehicle = HalfCar() if vehicle is None else _instance("vehicle", vehicle, HalfCar, "a qvm_rs.HalfCar")
-    own, rest = _split(dict(kwargs))
-    cfg = _config(system, **rest)
+    keywords, rest = _keywords(system, dict(kwargs))
+    cfg = _config("passive", **rest)
     freqs = [] if f is None else _reals("f", f)
-    return _core.half_car_linear(cfg, vehicle, freqs, rear_system=own.get("rear_system"),
-                                 speed=own.get("speed"), seat=own.get("seat"))
+    return _core.half_car_linear(cfg, vehicle, freqs, keywords)
 
 
 def check_quarter_car(kwargs: Dict[str, Any]) -> None:

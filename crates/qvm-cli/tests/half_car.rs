@@ -142,6 +142,33 @@ fn flags_of_the_other_model_are_refused() {
 }
 
 #[test]
+fn half_car_axles_take_their_own_laws() {
+    let (header, rows) = csv(&[
+        "simulate",
+        "--model",
+        "half-car",
+        "--system",
+        "active",
+        "--rear-system",
+        "passive",
+        "--force-limit",
+        "300",
+        "--t-end",
+        "1.5",
+    ]);
+    let force = |axle: &str| {
+        header
+            .iter()
+            .position(|h| *h == format!("{axle}_device_force_N"))
+            .unwrap()
+    };
+    let peak = |c: usize| rows.iter().map(|r| r[c].abs()).fold(0.0, f64::max);
+    // The force limit reaches the active front; the rear's passive damper has none.
+    assert!((peak(force("front")) - 300.0).abs() < 1e-9);
+    assert!(peak(force("rear")) > 300.0);
+}
+
+#[test]
 fn half_car_axles_take_their_own_systems() {
     let (header, rows) = csv(&[
         "simulate",

@@ -9,9 +9,9 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use qvm_core::half_car::{
     half_car_frequency_response, half_car_linearisation, seat_comfort, simulate_half_car, Axle,
-    AxleSetup, HalfCarConfig, HalfCarRun, HalfCarSample, HalfCarVehicle,
+    AxleSettings, HalfCarConfig, HalfCarRun, HalfCarSample, HalfCarVehicle,
 };
-use qvm_core::{SimulationConfig, SystemKind};
+use qvm_core::{Actuator, SystemKind};
 
 /// A half car: body mass, pitch inertia, the axle distances a (front) and b (rear) from the
 /// centre of mass, and each axle's quarter-car parameters (default: the terrain half car of
@@ -166,46 +166,95 @@ impl PyHalfCar {
     }
 }
 
-/// The half car's run from a quarter car's `config` (system, law, solver, road) applied to
-/// both axles, the rear on `rear_system` when given.
+/// What a half-car run takes besides the quarter car's `config` (its road, solver, output
+/// interval, weight and tire contact): the axles' systems, laws and device settings, the
+/// speed, the seat and the end time.
+#[derive(FromPyObject, Default)]
+pub struct HalfCarKeywords {
+    #[pyo3(item)]
+    system: String,
+    #[pyo3(item)]
+    law: Option<String>,
+    #[pyo3(item)]
+    rear_system: Option<String>,
+    #[pyo3(item)]
+    rear_law: Option<String>,
+    #[pyo3(item)]
+    params: Vec<(String, f64)>,
+    #[pyo3(item)]
+    c_min: Option<f64>,
+    #[pyo3(item)]
+    c_max: Option<f64>,
+    #[pyo3(item)]
+    force_limit: Option<f64>,
+    #[pyo3(item)]
+    sample_rate: Option<f64>,
+    #[pyo3(item)]
+    low_damping: Option<(f64, f64)>,
+    #[pyo3(item)]
+    lag: Option<f64>,
+    #[pyo3(item)]
+    speed: Option<f64>,
+    #[pyo3(item)]
+    seat: Option<f64>,
+    #[pyo3(item)]
+    t_end: Option<f64>,
+}
+
+/// The half car's run: the axles' setups from `k` (each setting applies to every axle it can),
+/// the rest from the quarter car's `config`.
 fn half_config(
     config: &PyConfig,
     vehicle: &PyHalfCar,
-    rear_system: Option<&str>,
-    speed: Option<f64>,
-    seat: Option<f64>,
-    t_end: Option<f64>,
+    k: &HalfCarKeywords,
 ) -> PyResult<HalfCarConfig> {
     let q = &config.inner;
-    let setup = |cfg: &SimulationConfig| AxleSetup {
-        system: cfg.system,
-        gains: cfg.gains,
-        law: cfg.law.clone(),
-        damper: cfg.damper,
-        actuator: cfg.actuator,
-    };
-    let rear = match rear_system {
-        Some(s) => q.for_system(s.parse::<SystemKind>().map_err(value_error)?),
-        None => q.clone(),
-    };
     if q.y0 != [0.0; 4] {
         return Err(PyValueError::new_err(
             "invalid y0: applies to the quarter car; a half car starts at rest in equilibrium",
         ));
     }
-    let t_end = HalfCarConfig::end_time(&vehicle.inner, &q.road, t_end).map_err(value_error)?;
+    let system = |name: &str, field: &str| {
+        name.parse::<SystemKind>().map_err(|e| match field {
+            "" => value_error(e),
+            f => PyValueError::new_err(format!("invalid {f}: {e}")),
+        })
+    };
+    let params: Vec<(&str, f64)> = k.params.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+    let ideal = Actuator::default();
+    let settings = AxleSettings {
+        system: system(&k.system, "")?,
+        law: k.law.as_deref(),
+        rear_system: k
+            .rear_system
+            .as_deref()
+            .map(|s| system(s, "rear_system"))
+            .transpose()?,
+        rear_law: k.rear_law.as_deref(),
+        params: &params,
+        c_min: k.c_min,
+        c_max: k.c_max,
+        actuator: Actuator {
+            force_limit: k.force_limit.unwrap_or(ideal.force_limit),
+            sample_rate: k.sample_rate,
+            low_damping: k.low_damping,
+            lag: k.lag.unwrap_or(ideal.lag),
+        },
+    };
+    let [front, rear] = settings.setups().map_err(value_error)?;
+    let t_end = HalfCarConfig::end_time(&vehicle.inner, &q.road, k.t_end).map_err(value_error)?;
     HalfCarConfig {
         vehicle: vehicle.inner,
-        front: setup(q),
-        rear: setup(&rear),
+        front,
+        rear,
         road: q.road.clone(),
-        speed,
+        speed: k.speed,
         t_end,
         dt_out: q.dt_out,
         solver: q.solver,
         alpha: q.alpha,
         tire_contact: q.tire_contact,
-        seat: seat.unwrap_or(HalfCarConfig::DEFAULT_SEAT),
+        seat: k.seat.unwrap_or(HalfCarConfig::DEFAULT_SEAT),
     }
     .validated()
     .map_err(value_error)
@@ -256,17 +305,13 @@ fn summary_dict<'py>(py: Python<'py>, run: &HalfCarRun) -> PyResult<Bound<'py, P
 
 /// Run a half car: a dict with `t`, `columns`, `values` (shape (n, columns)) and `summary`.
 #[pyfunction]
-#[pyo3(signature = (config, vehicle, *, rear_system=None, speed=None, seat=None, t_end=None))]
 pub fn run_half_car<'py>(
     py: Python<'py>,
     config: PyRef<'_, PyConfig>,
     vehicle: PyRef<'_, PyHalfCar>,
-    rear_system: Option<&str>,
-    speed: Option<f64>,
-    seat: Option<f64>,
-    t_end: Option<f64>,
+    keywords: HalfCarKeywords,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let cfg = half_config(&config, &vehicle, rear_system, speed, seat, t_end)?;
+    let cfg = half_config(&config, &vehicle, &keywords)?;
     let run = py.detach(|| simulate_half_car(&cfg)).map_err(value_error)?;
     let d = PyDict::new(py);
     let columns = HalfCarSample::columns();
@@ -293,17 +338,14 @@ pub fn run_half_car<'py>(
 /// [z, theta, z_uf, z_ur, dz, dtheta, dz_uf, dz_ur], and the frequency response at `f` (Hz) to
 /// the front road with the rear's delayed by L / speed.
 #[pyfunction]
-#[pyo3(signature = (config, vehicle, f, *, rear_system=None, speed=None, seat=None))]
 pub fn half_car_linear<'py>(
     py: Python<'py>,
     config: PyRef<'_, PyConfig>,
     vehicle: PyRef<'_, PyHalfCar>,
     f: Vec<f64>,
-    rear_system: Option<&str>,
-    speed: Option<f64>,
-    seat: Option<f64>,
+    keywords: HalfCarKeywords,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let cfg = half_config(&config, &vehicle, rear_system, speed, seat, None)?;
+    let cfg = half_config(&config, &vehicle, &keywords)?;
     let (a, b) = half_car_linearisation(&cfg).map_err(value_error)?;
     let d = PyDict::new(py);
     let rows = |m: &dyn Fn(usize, usize) -> f64, r: usize, c: usize| {

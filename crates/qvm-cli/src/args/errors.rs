@@ -6,6 +6,9 @@ use qvm_core::QvmError;
 /// The flag that sets a core field.
 pub fn flag_for(field: &str) -> String {
     // A half car's axle field: the flag that sets it, for that axle.
+    if let Some(f @ ("law" | "system")) = field.strip_prefix("rear.") {
+        return format!("--rear-{f}");
+    }
     for axle in ["front", "rear"] {
         if let Some(f) = field.strip_prefix(&format!("{axle}.")) {
             return format!("{} (the {axle} axle)", flag_for(f));

@@ -30,6 +30,10 @@ pub struct HalfCarArgs {
     /// Half car: the rear axle's system (default: --system's), with --law where it runs there.
     #[arg(long, value_enum)]
     pub rear_system: Option<SystemArg>,
+    /// Half car: the rear axle's control law (default: --law where it runs on the rear's
+    /// system); law flags apply to each axle whose law has them.
+    #[arg(long)]
+    pub rear_law: Option<String>,
 }
 
 impl HalfCarArgs {
@@ -38,6 +42,7 @@ impl HalfCarArgs {
         let given = [
             ("--seat", self.seat.is_some()),
             ("--rear-system", self.rear_system.is_some()),
+            ("--rear-law", self.rear_law.is_some()),
         ];
         match given.iter().find(|(_, g)| *g) {
             Some((flag, _)) => Err(CliError::Usage(format!(

@@ -128,6 +128,14 @@ impl LawArgs {
         ]
     }
 
+    /// The law parameters given, by name.
+    pub fn given_values(&self) -> Vec<(&'static str, f64)> {
+        self.given()
+            .iter()
+            .filter_map(|(n, v)| v.map(|v| (*n, v)))
+            .collect()
+    }
+
     /// The law of a command that runs several systems (comfort, compare): checked on the
     /// semi-active system where the law runs there (so that the damper range applies), else on
     /// the active one; each system then runs it where it can ([`SimulationConfig::for_system`]).
@@ -144,11 +152,7 @@ impl LawArgs {
     /// The law of `system` with the parameters given; a law, parameter or damper range that
     /// does not apply to the run is refused, naming why.
     pub fn choice_for(&self, system: SystemKind) -> Result<LawChoice, CliError> {
-        let given: Vec<(&str, f64)> = self
-            .given()
-            .iter()
-            .filter_map(|(n, v)| v.map(|v| (*n, v)))
-            .collect();
+        let given = self.given_values();
         choose(
             system,
             self.law.as_deref(),

@@ -9,9 +9,7 @@ use crate::progress::TimeProgress;
 use crate::CliError;
 use clap::Args;
 use qvm_core::road::Iso8608;
-use qvm_core::{
-    simulate_with, Actuator, RoadInput, Sample, SimulationConfig, TireContact, Vehicle,
-};
+use qvm_core::{simulate_with, Actuator, Sample, SimulationConfig, TireContact};
 
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
@@ -19,9 +17,9 @@ pub struct SimulateArgs {
     pub(super) half: HalfCarArgs,
     /// Suspension system.
     #[arg(long, value_enum, default_value_t = SystemArg::Passive)]
-    system: SystemArg,
+    pub(super) system: SystemArg,
     #[command(flatten)]
-    law: LawArgs,
+    pub(super) law: LawArgs,
     #[command(flatten)]
     pub(super) road: RoadArgs,
     /// End time, s (default 4, or the time to drive a profile road).
@@ -29,9 +27,9 @@ pub struct SimulateArgs {
     pub(super) t_end: Option<f64>,
     /// Output interval, s.
     #[arg(long, default_value_t = SimulationConfig::DEFAULT_DT_OUT, allow_negative_numbers = true)]
-    dt_out: f64,
+    pub(super) dt_out: f64,
     #[command(flatten)]
-    solver: SolverArgs,
+    pub(super) solver: SolverArgs,
     #[command(flatten)]
     pub(super) vehicle: VehicleArgs,
     /// Print solver statistics on stderr.
@@ -40,58 +38,62 @@ pub struct SimulateArgs {
     /// bilateral: the paper's tire, which can pull (F_z < 0 is reported); unilateral: the
     /// wheel leaves the road when F_z would turn negative and flies until it touches down.
     #[arg(long, value_enum, default_value_t = TireArg::Bilateral)]
-    tire_contact: TireArg,
+    pub(super) tire_contact: TireArg,
     /// Largest actuator (active) or ON-state (semi-active) force, N (no limit by default).
     #[arg(long, allow_negative_numbers = true)]
-    force_limit: Option<f64>,
+    pub(super) force_limit: Option<f64>,
     /// The controller samples at this rate (Hz) and holds its command (zero-order hold).
     #[arg(long, allow_negative_numbers = true)]
-    sample_rate: Option<f64>,
+    pub(super) sample_rate: Option<f64>,
     /// Time constant of a first-order actuator lag, s.
     #[arg(long, default_value_t = Actuator::default().lag, allow_negative_numbers = true)]
-    lag: f64,
+    pub(super) lag: f64,
     /// Semi-active low state C1,C2 (c1 v + c2 v|v|) instead of the passive damper.
     #[arg(long, value_name = "C1,C2", value_parser = parse_pair, allow_hyphen_values = true)]
-    low_damping: Option<[f64; 2]>,
+    pub(super) low_damping: Option<[f64; 2]>,
 }
 
 /// Tire contact.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-enum TireArg {
+pub(super) enum TireArg {
     /// The paper's tire.
     Bilateral,
     /// The tire cannot pull.
     Unilateral,
 }
 
-pub fn run(a: SimulateArgs) -> Result<(), CliError> {
-    let half_car = a.half.model == ModelArg::HalfCar;
-    if !half_car {
-        a.half.check_quarter_car()?;
+impl TireArg {
+    pub(super) fn contact(self) -> TireContact {
+        match self {
+            TireArg::Bilateral => TireContact::Bilateral,
+            TireArg::Unilateral => TireContact::Unilateral,
+        }
     }
-    // A half car's road, vehicle and end time are its own; its axles take the rest of this
-    // run (on a stand-in flat road).
-    let half = if half_car {
-        Some(super::simulate_half_car::HalfCarInputs::of(&a)?)
-    } else {
-        None
-    };
-    let road = match &half {
-        Some(_) => RoadInput::Flat,
-        None => a.road.road(RoadArg::DoubleBump, Iso8608::default_road())?,
-    };
-    let t_end = match &half {
-        Some(h) => h.t_end,
-        None => SimulationConfig::end_time(&road, a.t_end),
-    };
+}
+
+impl SimulateArgs {
+    /// The actuator flags.
+    pub(super) fn actuator(&self) -> Actuator {
+        Actuator {
+            force_limit: self.force_limit.unwrap_or(Actuator::default().force_limit),
+            sample_rate: self.sample_rate,
+            low_damping: self.low_damping.map(|[c1, c2]| (c1, c2)),
+            lag: self.lag,
+        }
+    }
+}
+
+pub fn run(a: SimulateArgs) -> Result<(), CliError> {
+    if a.half.model == ModelArg::HalfCar {
+        return super::simulate_half_car::run(&a);
+    }
+    a.half.check_quarter_car()?;
+    let road = a.road.road(RoadArg::DoubleBump, Iso8608::default_road())?;
+    let t_end = SimulationConfig::end_time(&road, a.t_end);
     let choice = a.law.choice_for(a.system.into())?;
     let config = SimulationConfig {
         system: a.system.into(),
-        vehicle: if half_car {
-            Vehicle::paper()
-        } else {
-            a.vehicle.vehicle()?
-        },
+        vehicle: a.vehicle.vehicle()?,
         gains: choice.gains,
         law: choice.law,
         damper: choice.damper,
@@ -99,23 +101,12 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
         road,
         dt_out: a.dt_out,
         solver: a.solver.options(),
-        tire_contact: match a.tire_contact {
-            TireArg::Bilateral => TireContact::Bilateral,
-            TireArg::Unilateral => TireContact::Unilateral,
-        },
-        actuator: Actuator {
-            force_limit: a.force_limit.unwrap_or(Actuator::default().force_limit),
-            sample_rate: a.sample_rate,
-            low_damping: a.low_damping.map(|[c1, c2]| (c1, c2)),
-            lag: a.lag,
-        },
+        tire_contact: a.tire_contact.contact(),
+        actuator: a.actuator(),
         ..Default::default()
     }
     .validated()
     .map_err(|e| usage(&e))?;
-    if let Some(h) = half {
-        return super::simulate_half_car::run(&a, h, &config);
-    }
     let mut out = CsvOut::stdout();
     out.header(&Sample::COLUMNS)?;
     let mut progress = TimeProgress::new(config.t_end, "simulated");

@@ -7,68 +7,42 @@ use crate::output::{fmt_f64, CsvOut};
 use crate::progress::spinner;
 use crate::CliError;
 use qvm_core::half_car::{
-    seat_comfort, simulate_half_car, Axle, AxleSetup, HalfCarConfig, HalfCarSample, HalfCarVehicle,
+    seat_comfort, simulate_half_car, Axle, AxleSettings, HalfCarConfig, HalfCarSample,
 };
 use qvm_core::road::Iso8608;
-use qvm_core::{RoadInput, SimulationConfig, SystemKind};
+use qvm_core::SystemKind;
 
-/// What a half car takes from the flags beyond its axles' quarter-car run.
-pub struct HalfCarInputs {
-    vehicle: HalfCarVehicle,
-    road: RoadInput,
-    speed: Option<f64>,
-    /// The end time: `--t-end`, or when the rear wheel leaves a profile road, or 4 s.
-    pub t_end: f64,
-}
-
-impl HalfCarInputs {
-    /// The half car's vehicle, road, speed and end time from `a`.
-    pub fn of(a: &SimulateArgs) -> Result<Self, CliError> {
-        let (road, speed) = a
-            .road
-            .half_car_road(RoadArg::DoubleBump, Iso8608::default_road())?;
-        let vehicle = half_car_vehicle(&a.vehicle)?;
-        let t_end = HalfCarConfig::end_time(&vehicle, &road, a.t_end).map_err(|e| usage(&e))?;
-        Ok(HalfCarInputs {
-            vehicle,
-            road,
-            speed,
-            t_end,
-        })
-    }
-}
-
-/// Run the half car of `a`, whose quarter-car run (system, law, actuator, solver) is `quarter`:
-/// both axles take it, the rear on `--rear-system` when given.
-pub fn run(a: &SimulateArgs, h: HalfCarInputs, quarter: &SimulationConfig) -> Result<(), CliError> {
-    let HalfCarInputs {
-        vehicle,
-        road,
-        speed,
-        t_end,
-    } = h;
-    let setup = |cfg: &SimulationConfig| AxleSetup {
-        system: cfg.system,
-        gains: cfg.gains,
-        law: cfg.law.clone(),
-        damper: cfg.damper,
-        actuator: cfg.actuator,
+/// Run the half car of `a`: both axles take `--system`, `--law` and the device flags, the
+/// rear `--rear-system` and `--rear-law` when given; each flag applies to every axle it can.
+pub fn run(a: &SimulateArgs) -> Result<(), CliError> {
+    let (road, speed) = a
+        .road
+        .half_car_road(RoadArg::DoubleBump, Iso8608::default_road())?;
+    let vehicle = half_car_vehicle(&a.vehicle)?;
+    let t_end = HalfCarConfig::end_time(&vehicle, &road, a.t_end).map_err(|e| usage(&e))?;
+    let given = a.law.given_values();
+    let settings = AxleSettings {
+        system: a.system.into(),
+        law: a.law.law.as_deref(),
+        rear_system: a.half.rear_system.map(SystemKind::from),
+        rear_law: a.half.rear_law.as_deref(),
+        params: &given,
+        c_min: a.law.damper.c_min,
+        c_max: a.law.damper.c_max,
+        actuator: a.actuator(),
     };
-    let rear = match a.half.rear_system {
-        Some(s) => quarter.for_system(SystemKind::from(s)),
-        None => quarter.clone(),
-    };
+    let [front, rear] = settings.setups().map_err(|e| usage(&e))?;
     let config = HalfCarConfig {
         vehicle,
-        front: setup(quarter),
-        rear: setup(&rear),
+        front,
+        rear,
         t_end,
         road,
         speed,
-        dt_out: quarter.dt_out,
-        solver: quarter.solver,
-        alpha: quarter.alpha,
-        tire_contact: quarter.tire_contact,
+        dt_out: a.dt_out,
+        solver: a.solver.options(),
+        alpha: HalfCarConfig::default().alpha,
+        tire_contact: a.tire_contact.contact(),
         seat: a.half.seat.unwrap_or(HalfCarConfig::DEFAULT_SEAT),
     }
     .validated()

@@ -10,6 +10,7 @@ mod linear;
 mod model;
 mod run;
 mod sample;
+mod setup;
 mod vehicle;
 
 pub use comfort::{seat_comfort, SeatComfort, PITCH_FACTOR};
@@ -18,4 +19,5 @@ pub use linear::{half_car_frequency_response, half_car_linearisation, HalfCarRes
 pub use model::{AxleGuard, HalfCar, HalfMode, HalfState, AXLE_GUARDS};
 pub use run::{simulate_half_car, AxleSummary, HalfCarRun, HalfCarSummary};
 pub use sample::{AxleSample, HalfCarSample};
+pub use setup::AxleSettings;
 pub use vehicle::{Axle, HalfCarVehicle};

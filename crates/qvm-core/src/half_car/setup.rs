@@ -1,0 +1,166 @@
+//! Each axle's setup from one run's settings: a setting applies to every axle it can apply to,
+//! and is refused, named, when it applies to neither.
+
+use super::config::AxleSetup;
+use super::vehicle::Axle;
+use crate::error::{QvmError, Result};
+use crate::model::laws::{choose, law_named, LawInfo, SKYHOOK};
+use crate::model::{Actuator, SystemKind};
+
+/// A half-car run's law and device settings, as the front ends take them.
+#[derive(Debug, Clone)]
+pub struct AxleSettings<'a> {
+    /// Both axles' system.
+    pub system: SystemKind,
+    /// Both axles' law (the skyhook without one).
+    pub law: Option<&'a str>,
+    /// The rear axle's system, when it differs.
+    pub rear_system: Option<SystemKind>,
+    /// The rear axle's law, when it differs (else the front's where it runs on the rear's
+    /// system).
+    pub rear_law: Option<&'a str>,
+    /// The law parameters given, by name (the skyhook's `bs`, `bu` among them).
+    pub params: &'a [(&'a str, f64)],
+    /// The variable damper's range, where given.
+    pub c_min: Option<f64>,
+    /// The variable damper's range, where given.
+    pub c_max: Option<f64>,
+    /// The actuator settings given (the ideal actuator's values count as not given).
+    pub actuator: Actuator,
+}
+
+impl Default for AxleSettings<'_> {
+    /// The default run's system with the skyhook, nothing else given.
+    fn default() -> Self {
+        AxleSettings {
+            system: crate::run::SimulationConfig::default().system,
+            law: None,
+            rear_system: None,
+            rear_law: None,
+            params: &[],
+            c_min: None,
+            c_max: None,
+            actuator: Actuator::default(),
+        }
+    }
+}
+
+impl AxleSettings<'_> {
+    /// The system and law of `axle`.
+    fn system_and_law(&self, axle: Axle) -> Result<(SystemKind, Option<&str>)> {
+        match axle {
+            Axle::Front => Ok((self.system, self.law)),
+            Axle::Rear => {
+                let system = self.rear_system.unwrap_or(self.system);
+                let law = match (self.rear_law, self.law) {
+                    (Some(l), _) => Some(l),
+                    (None, Some(l)) if law_named(l)?.systems.contains(&system) => Some(l),
+                    _ => None,
+                };
+                Ok((system, law))
+            }
+        }
+    }
+
+    /// Both axles' setups; a setting that applies to neither is an error naming it.
+    ///
+    /// ```
+    /// use qvm_core::half_car::AxleSettings;
+    /// use qvm_core::SystemKind;
+    /// let s = AxleSettings { system: SystemKind::SemiActive, law: Some("hybrid"),
+    ///     rear_law: Some("add"), params: &[("blend", 0.3)], c_max: Some(5000.0), ..Default::default() };
+    /// let [front, rear] = s.setups().unwrap();
+    /// assert_eq!((front.law.info.name, rear.law.info.name), ("hybrid", "add"));
+    /// assert_eq!((front.damper.c_max, rear.damper.c_max), (5000.0, 5000.0));
+    /// let bad = AxleSettings { system: SystemKind::Passive, params: &[("blend", 0.3)], ..Default::default() };
+    /// assert!(bad.setups().unwrap_err().to_string().contains("blend"));
+    /// ```
+    pub fn setups(&self) -> Result<[AxleSetup; 2]> {
+        let ideal = Actuator::default();
+        let a = &self.actuator;
+        let actuator_given = [
+            ("force_limit", a.force_limit != ideal.force_limit),
+            ("sample_rate", a.sample_rate.is_some()),
+            ("lag", a.lag != ideal.lag),
+            ("low_damping", a.low_damping.is_some()),
+        ];
+        let mut used: Vec<&str> = Vec::new();
+        let mut out = Vec::with_capacity(2);
+        let mut described = Vec::with_capacity(2);
+        for axle in Axle::BOTH {
+            let (system, law) = self.system_and_law(axle)?;
+            let prefix = format!("{}.", axle.name());
+            let info: &LawInfo = match law {
+                Some(name) => law_named(name).map_err(|e| e.in_field(&prefix))?,
+                None => &SKYHOOK,
+            };
+            let controlled = system.uses_gains();
+            let params: Vec<(&str, f64)> = self
+                .params
+                .iter()
+                .copied()
+                .filter(|(n, _)| controlled && info.parameters.iter().any(|p| p.name == *n))
+                .collect();
+            let variable = system == SystemKind::SemiActive && !info.paper_device;
+            let range = |c: Option<f64>| if variable { c } else { None };
+            let choice = choose(system, law, &params, range(self.c_min), range(self.c_max))
+                .map_err(|e| e.in_field(&prefix))?;
+            // The actuator's settings where the axle has an actuator or the paper's device.
+            let has_actuator = controlled && !variable;
+            let dissipative = system == SystemKind::SemiActive && info.paper_device;
+            let actuator = Actuator {
+                force_limit: if has_actuator {
+                    a.force_limit
+                } else {
+                    ideal.force_limit
+                },
+                sample_rate: a.sample_rate.filter(|_| has_actuator),
+                lag: if has_actuator { a.lag } else { ideal.lag },
+                low_damping: a.low_damping.filter(|_| dissipative),
+            };
+            used.extend(params.iter().map(|(n, _)| *n));
+            if variable {
+                used.extend(["c_min", "c_max"]);
+            }
+            if has_actuator {
+                used.extend(["force_limit", "sample_rate", "lag"]);
+            }
+            if dissipative {
+                used.push("low_damping");
+            }
+            described.push(if controlled {
+                format!("the {} axle runs {} on {system}", axle.name(), info.name)
+            } else {
+                format!("the {} axle is {system}", axle.name())
+            });
+            out.push(AxleSetup {
+                system,
+                gains: choice.gains,
+                law: choice.law,
+                damper: choice.damper,
+                actuator,
+            });
+        }
+        let given = self.params.iter().map(|(n, _)| *n).chain(
+            [
+                ("c_min", self.c_min.is_some()),
+                ("c_max", self.c_max.is_some()),
+            ]
+            .into_iter()
+            .chain(actuator_given)
+            .filter(|(_, g)| *g)
+            .map(|(n, _)| n),
+        );
+        for name in given {
+            if !used.contains(&name) {
+                return Err(QvmError::Inconsistent {
+                    field: name.into(),
+                    reason: format!("applies to neither axle: {}", described.join(", ")),
+                });
+            }
+        }
+        let rear = out.pop().expect("two axles");
+        let front = out.pop().expect("two axles");
+        Ok([front, rear])
+    }
+}
