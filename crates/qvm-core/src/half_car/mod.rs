@@ -18,6 +18,6 @@ pub use config::{AxleSetup, HalfCarConfig};
 pub use linear::{half_car_frequency_response, half_car_linearisation, HalfCarResponse};
 pub use model::{AxleGuard, HalfCar, HalfMode, HalfState, AXLE_GUARDS};
 pub use run::{simulate_half_car, AxleSummary, HalfCarRun, HalfCarSummary};
-pub use sample::{AxleSample, HalfCarSample};
+pub use sample::HalfCarSample;
 pub use setup::AxleSettings;
 pub use vehicle::{Axle, HalfCarVehicle};

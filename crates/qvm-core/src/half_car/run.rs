@@ -8,7 +8,7 @@ use crate::error::Result;
 use crate::model::DeviceState;
 use crate::ode::{self, SolverReport, SolverStats, SolverStatus};
 use crate::run::summary::{intervals, EffortMeter};
-use crate::run::{ActuatorReport, Airborne, ContactLoss, Sample};
+use crate::run::{ActuatorReport, Airborne, ContactLoss};
 
 /// What one axle reports.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -122,14 +122,7 @@ fn summarise(
             let a = &s.axles[i];
             peak_travel = peak_travel.max(a.suspension_travel.abs());
             peak_tire = peak_tire.max(a.tire_force.abs());
-            // The effort meter needs the device force and the relative velocity only.
-            effort.add(&Sample {
-                t: s.t,
-                device_force: a.device_force,
-                body_velocity: a.body_velocity,
-                wheel_velocity: a.wheel_velocity,
-                ..Sample::default()
-            });
+            effort.add(a);
         }
         AxleSummary {
             switches: report

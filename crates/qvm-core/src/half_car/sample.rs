@@ -2,91 +2,7 @@
 
 use super::model::{HalfCar, HalfMode, HalfState};
 use super::vehicle::Axle;
-
-/// One axle's outputs at a sample.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct AxleSample {
-    /// Road height under the wheel, m.
-    pub road: f64,
-    /// Body displacement at the axle, m.
-    pub body_displacement: f64,
-    /// Body velocity at the axle, m/s.
-    pub body_velocity: f64,
-    /// Body vertical acceleration at the axle, m/s^2.
-    pub body_acceleration: f64,
-    /// Wheel displacement, m.
-    pub wheel_displacement: f64,
-    /// Wheel velocity, m/s.
-    pub wheel_velocity: f64,
-    /// Wheel acceleration, m/s^2.
-    pub wheel_acceleration: f64,
-    /// Suspension travel (body at the axle minus wheel), m.
-    pub suspension_travel: f64,
-    /// Tire deflection (wheel minus road), m.
-    pub tire_deflection: f64,
-    /// Device force on the body, N.
-    pub device_force: f64,
-    /// 1 active / ON, 0 passive / OFF, the ON weight while sliding.
-    pub device_on: f64,
-    /// Dynamic tire force, N.
-    pub tire_force: f64,
-    /// Vertical contact force on the road, N.
-    pub contact_force: f64,
-}
-
-impl AxleSample {
-    /// The signal names with units, without the axle's prefix, in field order.
-    pub const COLUMNS: [&'static str; 13] = [
-        "road_m",
-        "body_displacement_m",
-        "body_velocity_m_s",
-        "body_acceleration_m_s2",
-        "wheel_displacement_m",
-        "wheel_velocity_m_s",
-        "wheel_acceleration_m_s2",
-        "suspension_travel_m",
-        "tire_deflection_m",
-        "device_force_N",
-        "device_on",
-        "tire_force_N",
-        "contact_force_N",
-    ];
-
-    /// The signal names (the columns without their units), in field order.
-    pub const NAMES: [&'static str; 13] = [
-        "road",
-        "body_displacement",
-        "body_velocity",
-        "body_acceleration",
-        "wheel_displacement",
-        "wheel_velocity",
-        "wheel_acceleration",
-        "suspension_travel",
-        "tire_deflection",
-        "device_force",
-        "device_on",
-        "tire_force",
-        "contact_force",
-    ];
-
-    fn values(&self) -> [f64; 13] {
-        [
-            self.road,
-            self.body_displacement,
-            self.body_velocity,
-            self.body_acceleration,
-            self.wheel_displacement,
-            self.wheel_velocity,
-            self.wheel_acceleration,
-            self.suspension_travel,
-            self.tire_deflection,
-            self.device_force,
-            self.device_on,
-            self.tire_force,
-            self.contact_force,
-        ]
-    }
-}
+use crate::run::Sample;
 
 /// The half car's outputs at one time sample.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -99,8 +15,9 @@ pub struct HalfCarSample {
     pub pitch: [f64; 3],
     /// Vertical acceleration at the seat, `z̈ + x_seat θ̈`, m/s^2.
     pub seat_acceleration: f64,
-    /// The axles, front first.
-    pub axles: [AxleSample; 2],
+    /// The axles, front first, each as a quarter car's sample (its body is the body at the
+    /// axle).
+    pub axles: [Sample; 2],
 }
 
 /// The body's columns, after `t_s`.
@@ -138,7 +55,7 @@ impl HalfCarSample {
         out.extend(BODY_NAMES.iter().map(|c| c.to_string()));
         for axle in Axle::BOTH {
             out.extend(
-                AxleSample::NAMES
+                Sample::NAMES[1..]
                     .iter()
                     .map(|c| format!("{}_{c}", axle.name())),
             );
@@ -159,7 +76,7 @@ impl HalfCarSample {
         out.extend(BODY_COLUMNS.iter().map(|c| c.to_string()));
         for axle in Axle::BOTH {
             out.extend(
-                AxleSample::COLUMNS
+                Sample::COLUMNS[1..]
                     .iter()
                     .map(|c| format!("{}_{c}", axle.name())),
             );
@@ -174,7 +91,7 @@ impl HalfCarSample {
         out.extend(self.pitch);
         out.push(self.seat_acceleration);
         for a in &self.axles {
-            out.extend(a.values());
+            out.extend(&a.values()[1..]);
         }
         out
     }
@@ -195,7 +112,8 @@ pub(super) fn sample_of(
     let axles = [0, 1].map(|i| {
         let x = car.corner(y, i);
         let tire_force = f[i].tire;
-        AxleSample {
+        Sample {
+            t,
             road: heights[i],
             body_displacement: x[0],
             body_velocity: x[2],
