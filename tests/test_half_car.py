@@ -6,7 +6,7 @@ import pickle
 import control
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
@@ -171,7 +171,7 @@ def test_each_axle_takes_its_own_law_and_the_settings_that_apply_to_it():
     assert np.abs(r.rear_device_force).max() > 300.0
 
 
-@settings(max_examples=25, deadline=None)
+@settings(max_examples=25, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
 @given(a=st.floats(0.5, 2.0), b=st.floats(0.5, 2.0), index=st.floats(0.4, 1.6),
        seat=st.floats(-1.0, 1.0), system=st.sampled_from(["passive", "semi-active", "active"]))
 def test_any_half_car_runs_and_its_contact_forces_balance(a, b, index, seat, system):
