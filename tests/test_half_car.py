@@ -116,6 +116,28 @@ def test_result_fields_columns_and_pickling():
         r.pitch = 0
 
 
+def test_roads_under_both_wheels():
+    h = qvm_rs.HalfCar()
+    # The paper's double bump, given explicitly, is the default road: its bumps keep the paper's
+    # lengths, so the rear wheel meets them at 20 and 10 km/h.
+    np.testing.assert_array_equal(qvm_rs.simulate("passive", vehicle=h, road=qvm_rs.DoubleBump()).pitch,
+                                  qvm_rs.simulate("passive", vehicle=h).pitch)
+    # A bump crossed at a speed keeps it through pickling, and the rear meets it L / v later.
+    bump = qvm_rs.CosineBump(0.05, 0.5, length=1.0, speed=8.0)
+    back = pickle.loads(pickle.dumps(bump))
+    assert repr(back) == repr(bump) == "CosineBump([(0.05, 0.5, 0.125)], speed=8.0)"
+    r = qvm_rs.simulate("passive", vehicle=h, road=back, t_end=1.5)
+    lag = r.t[np.argmax(r.rear_road)] - r.t[np.argmax(r.front_road)]
+    assert lag == pytest.approx(h.wheelbase / 8.0, abs=1e-3)
+    # A longer paper bump is crossed more slowly: 0.5 s for the 1.39 m of bump 1 is 10 km/h.
+    slow = qvm_rs.simulate("passive", vehicle=h, road=qvm_rs.DoubleBump(duration1=0.5), t_end=1.8)
+    start = slow.t[np.argmax(slow.rear_road > 0)] - slow.t[1]
+    assert start == pytest.approx(0.5 + h.wheelbase / (10 / 3.6), abs=2e-3)
+    # A vehicle speed drives a sine road and bumps given by their durations.
+    r = qvm_rs.simulate("passive", vehicle=h, road=qvm_rs.Bumps([(0.05, 0.5, 0.25)]), speed=5.0, t_end=1.5)
+    assert r.t[np.argmax(r.rear_road)] - r.t[np.argmax(r.front_road)] == pytest.approx(h.wheelbase / 5.0, abs=1e-3)
+
+
 def test_bad_inputs_are_named():
     h = qvm_rs.HalfCar()
     cases = [

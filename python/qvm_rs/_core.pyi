@@ -18,6 +18,10 @@ HOOKE_JEEVES_DEFAULTS: Dict[str, Any]
 SYSTEMS: List[str]
 COLUMNS: List[str]
 SIGNALS: List[str]
+HALF_CAR_COLUMNS: List[str]
+HALF_CAR_SIGNALS: List[str]
+DEFAULT_SEAT: float
+PITCH_FACTOR: float
 
 class Vehicle:
     """Vehicle parameters (Table 1 by default); keyword arguments ms, mu, csh, csh1, csh2, ks,
@@ -40,6 +44,33 @@ class Vehicle:
     @staticmethod
     def field_names() -> List[str]: ...
     def to_dict(self) -> Dict[str, float]: ...
+
+class HalfCar:
+    """A half car: body mass, pitch inertia, the axle distances a and b from the centre of
+    mass, and each axle's quarter-car parameters as a dict (without ms)."""
+
+    mass: float
+    pitch_inertia: float
+    a: float
+    b: float
+    wheelbase: float
+    dynamic_index: float
+    front: Vehicle
+    rear: Vehicle
+    def __init__(
+        self,
+        *,
+        mass: Optional[float] = None,
+        pitch_inertia: Optional[float] = None,
+        a: Optional[float] = None,
+        b: Optional[float] = None,
+        front: Optional[Dict[str, float]] = None,
+        rear: Optional[Dict[str, float]] = None,
+    ) -> None: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+
+def run_half_car(config: "Config", vehicle: HalfCar, keywords: Dict[str, Any]) -> Dict[str, Any]: ...
+def half_car_linear(config: "Config", vehicle: HalfCar, f: List[float], keywords: Dict[str, Any]) -> Dict[str, Any]: ...
 
 class Road:
     duration: Optional[float]

@@ -14,3 +14,7 @@ def iso8608(params):
 
 def half_car(params):
     return _core.HalfCar(**params)
+
+
+def cosine_bump(height, start, duration, speed):
+    return _core.CosineBump(height, start, duration, speed=speed)

@@ -329,3 +329,59 @@ fn bad_inputs_are_named() {
         .to_string()
         .contains("front.ms"));
 }
+
+/// Each wheel's contact loss and flights: over a bump at 8 m/s both wheels leave the road, the
+/// rear a wheelbase over the speed after the front.
+#[test]
+fn each_wheel_reports_its_own_contact_loss_and_flights() {
+    use qvm_core::road::{BumpSequence, CosineBump};
+    use qvm_core::TireContact;
+    let bump = CosineBump::from_length(0.1, 0.3, 1.0, 8.0).unwrap();
+    let road = RoadInput::Bumps(BumpSequence::new(vec![bump]).unwrap());
+    let delay = HalfCarVehicle::default().wheelbase() / 8.0;
+    for contact in [TireContact::Bilateral, TireContact::Unilateral] {
+        let cfg = HalfCarConfig {
+            road: road.clone(),
+            t_end: 2.0,
+            tire_contact: contact,
+            ..Default::default()
+        };
+        let run = simulate_half_car(&cfg).unwrap();
+        assert!(run.summary.status.is_success());
+        let [front, rear] = &run.summary.axles;
+        let firsts = match contact {
+            TireContact::Bilateral => {
+                assert_eq!(
+                    (front.contact_loss.episodes, rear.contact_loss.episodes),
+                    (1, 1)
+                );
+                assert_eq!((front.airborne.episodes, rear.airborne.episodes), (0, 0));
+                // The contact force changes sign across each located instant.
+                for (i, loss) in [front, rear].iter().map(|a| a.contact_loss).enumerate() {
+                    let t = loss.first_time.unwrap();
+                    let k = (t / cfg.dt_out).floor() as usize;
+                    let (before, after) = (&run.samples[k].axles[i], &run.samples[k + 1].axles[i]);
+                    assert!(
+                        before.contact_force > 0.0 && after.contact_force < 0.0,
+                        "axle {i}"
+                    );
+                    assert!(loss.total_time > 0.0 && loss.total_time < 0.5);
+                }
+                [front.contact_loss.first_time, rear.contact_loss.first_time]
+            }
+            TireContact::Unilateral => {
+                assert_eq!((front.airborne.episodes, rear.airborne.episodes), (1, 1));
+                assert_eq!(
+                    (front.contact_loss.episodes, rear.contact_loss.episodes),
+                    (0, 0)
+                );
+                [front.airborne.first_time, rear.airborne.first_time]
+            }
+        };
+        let lag = firsts[1].unwrap() - firsts[0].unwrap();
+        assert!(
+            (lag - delay).abs() < 0.02 * delay,
+            "{contact:?}: {lag} against {delay}"
+        );
+    }
+}

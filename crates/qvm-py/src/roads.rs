@@ -61,6 +61,17 @@ impl PyRoad {
         let cls = slf.get_type().into_any();
         let name = slf.get_type().name()?.to_string();
         let me = slf.borrow();
+        if let (RoadInput::Bumps(seq), "CosineBump") = (&me.inner, name.as_str()) {
+            let b = seq.bumps()[0];
+            if let Some(v) = b.speed {
+                // Keyword-only speed: rebuilt by qvm_rs._pickle.cosine_bump.
+                let f = py.import("qvm_rs._pickle")?.getattr("cosine_bump")?;
+                let args = (b.height, b.start, b.duration, v)
+                    .into_pyobject(py)?
+                    .into_any();
+                return Ok((f, args));
+            }
+        }
         let args: Bound<'py, PyAny> = match (&me.inner, name.as_str()) {
             (RoadInput::Flat, _) => ().into_pyobject(py)?.into_any(),
             (RoadInput::Sine(s), _) => (s.amplitude, s.omega, s.phase)
@@ -129,7 +140,16 @@ impl PyRoad {
                         )
                     })
                     .collect();
-                format!("{name}([{}])", bumps.join(", "))
+                // A single bump's crossing speed (the double bump's follow from the paper's
+                // lengths, docs/half-car.md).
+                match seq.bumps() {
+                    [b] if b.speed.is_some() => format!(
+                        "{name}([{}], speed={})",
+                        bumps.join(", "),
+                        py_float(py, b.speed.unwrap_or(f64::NAN))
+                    ),
+                    _ => format!("{name}([{}])", bumps.join(", ")),
+                }
             }
             RoadInput::Profile(p) => format!(
                 "{name}(points={}, length={}, speed={}, duration={})",
@@ -162,10 +182,11 @@ fn bump(
 ) -> PyResult<CosineBump> {
     match (duration, length, speed) {
         (Some(d), None, None) => CosineBump::new(height, start, d),
+        (Some(d), None, Some(v)) => CosineBump::crossed_at(height, start, d, v),
         (None, Some(l), Some(v)) => CosineBump::from_length(height, start, l, v),
         _ => {
             return Err(PyValueError::new_err(
-                "give a bump either duration= or both length= (m) and speed= (m/s)",
+                "give a bump duration= (and optionally the speed= it is crossed at, m/s), or length= (m) and speed=",
             ))
         }
     }
@@ -209,9 +230,12 @@ impl PyDoubleBump {
         start2: f64,
         duration2: f64,
     ) -> PyResult<PyClassInitializer<Self>> {
-        let first = CosineBump::new(height1, start1, duration1).map_err(value_error)?;
-        let second = CosineBump::new(height2, start2, duration2).map_err(value_error)?;
-        let seq = BumpSequence::new(vec![first, second]).map_err(value_error)?;
+        let seq = BumpSequence::paper_shaped(
+            [height1, height2],
+            [start1, start2],
+            [duration1, duration2],
+        )
+        .map_err(value_error)?;
         Ok(road_subclass(PyDoubleBump, RoadInput::Bumps(seq)))
     }
 }

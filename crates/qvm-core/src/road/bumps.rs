@@ -50,6 +50,14 @@ impl CosineBump {
         })
     }
 
+    /// A bump of `duration` seconds crossed at `speed` m/s (its length is their product).
+    pub fn crossed_at(height: f64, start: f64, duration: f64, speed: f64) -> Result<Self> {
+        Ok(CosineBump {
+            speed: Some(require_positive("speed", speed)?),
+            ..Self::new(height, start, duration)?
+        })
+    }
+
     /// End time `start + duration`, s.
     pub fn end(&self) -> f64 {
         self.start + self.duration
@@ -133,6 +141,28 @@ impl BumpSequence {
                 },
             ],
         }
+    }
+
+    /// The lengths of the paper's bumps, m: 0.25 s at 20 km/h and 0.5 s at 10 km/h (1.39 m).
+    pub const PAPER_LENGTHS: [f64; 2] = [20.0 / 3.6 * 0.25, 10.0 / 3.6 * 0.5];
+
+    /// The paper's double bump with other heights, starts or durations. Each bump keeps the
+    /// paper's length, so its duration sets the speed it is crossed at (a half car's rear wheel
+    /// meets it a wheelbase over that speed later).
+    ///
+    /// ```
+    /// use qvm_core::road::BumpSequence;
+    /// let p = BumpSequence::paper_shaped([0.05, 0.1], [0.5, 2.0], [0.25, 0.5]).unwrap();
+    /// assert_eq!(p, BumpSequence::paper());
+    /// let slow = BumpSequence::paper_shaped([0.05, 0.1], [0.5, 2.0], [0.5, 0.5]).unwrap();
+    /// assert!((slow.bumps()[0].speed.unwrap() - 10.0 / 3.6).abs() < 1e-12);
+    /// ```
+    pub fn paper_shaped(heights: [f64; 2], starts: [f64; 2], durations: [f64; 2]) -> Result<Self> {
+        let bump = |i: usize| {
+            let d = require_positive("duration", durations[i])?;
+            CosineBump::crossed_at(heights[i], starts[i], d, Self::PAPER_LENGTHS[i] / d)
+        };
+        Self::new(vec![bump(0)?, bump(1)?])
     }
 
     /// The bumps, sorted by start time.
