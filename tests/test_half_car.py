@@ -206,3 +206,18 @@ def test_any_half_car_runs_and_its_contact_forces_balance(a, b, index, seat, sys
     g = 9.81
     assert r.front_contact_force[0] == pytest.approx(g * (590.0 * b / (a + b) + P.mu), rel=1e-12)
     assert r.rear_contact_force[0] == pytest.approx(g * (590.0 * a / (a + b) + P.mu), rel=1e-12)
+
+
+def test_plotting_takes_the_half_cars_signals():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from qvm_rs import plotting
+
+    r = qvm_rs.simulate("passive", vehicle=qvm_rs.HalfCar(), t_end=1.0)
+    ax = plotting.time_responses({"half car": r}, "pitch")
+    assert ax.get_ylabel() == "pitch, nose up [rad]"
+    np.testing.assert_array_equal(ax.lines[0].get_ydata(), r.pitch)
+    assert plotting.time_responses({"half car": r}, "rear_tire_force").get_ylabel() == "rear dynamic tire force [N]"
+    with pytest.raises(ValueError, match="has no signal 'pitch'"):
+        plotting.time_responses({"quarter": qvm_rs.simulate("passive")}, "pitch")

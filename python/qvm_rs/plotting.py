@@ -31,6 +31,22 @@ _LABELS = {
 }
 
 
+#: The half car's body signals; its axles' are the quarter car's with the axle's name.
+_HALF_CAR_LABELS = {
+    "bounce": ("bounce", "m"),
+    "bounce_velocity": ("bounce velocity", "m/s"),
+    "bounce_acceleration": ("bounce acceleration", "m/s²"),
+    "pitch": ("pitch, nose up", "rad"),
+    "pitch_velocity": ("pitch velocity", "rad/s"),
+    "pitch_acceleration": ("pitch acceleration", "rad/s²"),
+    "seat_acceleration": ("seat acceleration", "m/s²"),
+}
+_LABELS.update(_HALF_CAR_LABELS)
+for _axle in ("front", "rear"):
+    _LABELS.update({f"{_axle}_{k}": (f"{_axle} {name}", unit) for k, (name, unit) in list(_LABELS.items())
+                    if k not in _HALF_CAR_LABELS and not k.startswith(("front_", "rear_"))})
+
+
 def _axes(ax):
     if ax is None:
         import matplotlib.pyplot as plt
@@ -50,9 +66,11 @@ def time_responses(
 
     Parameters
     ----------
-    results : mapping of label to SimulationResult
+    results : mapping of label to SimulationResult or HalfCarResult
     signal : str
-        A signal name such as ``"body_acceleration"`` or ``"contact_force"``.
+        A signal name such as ``"body_acceleration"`` or ``"contact_force"``; for half cars
+        also ``"pitch"``, ``"seat_acceleration"``, ``"rear_tire_force"`` and the rest of
+        ``HALF_CAR_SIGNALS``.
     limits : sequence of float or (float, str)
         Horizontal reference lines (for example the comfort limit ±4 m/s²); a line given with
         a label is named in the legend, once per label.
@@ -63,6 +81,9 @@ def time_responses(
     """
     if signal not in _LABELS:
         raise ValueError(f"unknown signal {signal!r}: expected one of {', '.join(_LABELS)}")
+    for label, r in results.items():
+        if not hasattr(r, signal):
+            raise ValueError(f"the run {label!r} has no signal {signal!r} (a quarter car has no pitch or axles)")
     ax = _axes(ax)
     for label, r in results.items():
         ax.plot(r.t, getattr(r, signal), label=label, lw=1.2)
