@@ -103,7 +103,7 @@ def test_result_fields_columns_and_pickling():
     np.testing.assert_allclose(r.front_body_displacement, r.bounce + 1.0 * r.pitch, atol=1e-12)
     np.testing.assert_allclose(r.rear_body_displacement, r.bounce - 1.5 * r.pitch, atol=1e-12)
     assert r.front["switches"] > 0 and r.rear["switches"] > 0
-    assert r.front["injected"] < 1e-9
+    assert r.front["actuator"]["injected"] < 1e-9 * r.front["actuator"]["dissipated"]
     assert set(r.seat) == {"a_w_vertical", "a_w_pitch", "a_v", "band"}
     assert r.seat["a_v"] == pytest.approx(np.hypot(r.seat["a_w_vertical"], 0.4 * r.seat["a_w_pitch"]))
     assert r.to_pandas().columns[3] == "bounce_acceleration_m_s2"

@@ -2,6 +2,7 @@
 
 use crate::config::PyConfig;
 use crate::errors::value_error;
+use crate::reports;
 use crate::vehicle::PyVehicle;
 use numpy::{IntoPyArray, PyArray2};
 use pyo3::exceptions::{PyTypeError, PyValueError};
@@ -260,12 +261,16 @@ fn half_config(
     .map_err(value_error)
 }
 
-fn summary_dict<'py>(py: Python<'py>, run: &HalfCarRun) -> PyResult<Bound<'py, PyDict>> {
+fn summary_dict<'py>(
+    py: Python<'py>,
+    cfg: &HalfCarConfig,
+    run: &HalfCarRun,
+) -> PyResult<Bound<'py, PyDict>> {
     let s = &run.summary;
     let d = PyDict::new(py);
     d.set_item("success", s.status.is_success())?;
     d.set_item("status", s.status.code())?;
-    d.set_item("message", s.status.message())?;
+    d.set_item("message", cfg.solver.explain(&s.status, 0.0))?;
     d.set_item("t_final", s.t_final)?;
     d.set_item("nfev", s.stats.nfev)?;
     d.set_item("naccept", s.stats.naccept)?;
@@ -277,16 +282,11 @@ fn summary_dict<'py>(py: Python<'py>, run: &HalfCarRun) -> PyResult<Bound<'py, P
         x.set_item("switches", a.switches)?;
         x.set_item("slides", a.slides)?;
         x.set_item("sliding_time", a.sliding_time)?;
-        x.set_item("contact_loss_episodes", a.contact_loss.episodes)?;
-        x.set_item("contact_loss_time", a.contact_loss.total_time)?;
-        x.set_item("contact_loss_first", a.contact_loss.first_time)?;
-        x.set_item("airborne_episodes", a.airborne.episodes)?;
-        x.set_item("airborne_time", a.airborne.total_time)?;
+        x.set_item("contact_loss", reports::contact_loss(py, &a.contact_loss)?)?;
+        x.set_item("airborne", reports::airborne(py, &a.airborne)?)?;
         x.set_item("peak_travel", a.peak_travel)?;
         x.set_item("peak_tire_force", a.peak_tire_force)?;
-        x.set_item("dissipated", a.device.dissipated)?;
-        x.set_item("injected", a.device.injected)?;
-        x.set_item("peak_device_force", a.device.peak_force)?;
+        x.set_item("actuator", reports::actuator(py, &a.device)?)?;
         d.set_item(axle.name(), x)?;
     }
     match seat_comfort(&run.samples) {
@@ -328,7 +328,7 @@ pub fn run_half_car<'py>(
     d.set_item("columns", PyList::new(py, &columns)?)?;
     d.set_item("values", values)?;
     d.set_item("n", n)?;
-    d.set_item("summary", summary_dict(py, &run)?)?;
+    d.set_item("summary", summary_dict(py, &cfg, &run)?)?;
     d.set_item("wheelbase", cfg.vehicle.wheelbase())?;
     d.set_item("seat_position", cfg.seat)?;
     Ok(d)

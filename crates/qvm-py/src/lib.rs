@@ -13,6 +13,7 @@ mod half_car;
 mod laws;
 mod optimize;
 mod paper;
+mod reports;
 mod roads;
 mod run;
 mod sweep;

@@ -4,6 +4,7 @@
 use crate::analysis::weighting_of;
 use crate::config::PyConfig;
 use crate::errors::value_error;
+use crate::reports;
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::intern;
 use pyo3::prelude::*;
@@ -42,14 +43,7 @@ impl PyModeRecord {
         for (i, &k) in ModeRecord::DERIVED.iter().enumerate() {
             d.set_item(Sample::NAMES[k], block.get_item(i)?)?;
         }
-        let act = PyDict::new(py);
-        act.set_item("peak_force", effort.peak_force)?;
-        act.set_item("rms_force", effort.rms_force)?;
-        act.set_item("energy", effort.energy)?;
-        act.set_item("mean_power", effort.mean_power)?;
-        act.set_item("dissipated", effort.dissipated)?;
-        act.set_item("injected", effort.injected)?;
-        d.set_item("actuator", act)?;
+        d.set_item("actuator", reports::actuator(py, &effort)?)?;
         Ok(d)
     }
 
@@ -118,17 +112,11 @@ fn to_dict<'py>(
     d.set_item(intern!(py, "switches"), s.switches)?;
     d.set_item(intern!(py, "slides"), s.slides)?;
     d.set_item(intern!(py, "sliding_time"), s.sliding_time)?;
-    let loss = PyDict::new(py);
-    loss.set_item(intern!(py, "episodes"), s.contact_loss.episodes)?;
-    loss.set_item(intern!(py, "total_time"), s.contact_loss.total_time)?;
-    loss.set_item(intern!(py, "first_time"), s.contact_loss.first_time)?;
-    d.set_item(intern!(py, "contact_loss"), loss)?;
-    let air = PyDict::new(py);
-    air.set_item(intern!(py, "episodes"), s.airborne.episodes)?;
-    air.set_item(intern!(py, "total_time"), s.airborne.total_time)?;
-    air.set_item(intern!(py, "longest"), s.airborne.longest)?;
-    air.set_item(intern!(py, "first_time"), s.airborne.first_time)?;
-    d.set_item(intern!(py, "airborne"), air)?;
+    d.set_item(
+        intern!(py, "contact_loss"),
+        reports::contact_loss(py, &s.contact_loss)?,
+    )?;
+    d.set_item(intern!(py, "airborne"), reports::airborne(py, &s.airborne)?)?;
     d.set_item(intern!(py, "objective"), s.objective)?;
     d.set_item(
         intern!(py, "record"),

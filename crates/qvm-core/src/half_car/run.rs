@@ -131,11 +131,12 @@ fn summarise(
                 .filter(|tr| tr.from[i].device != tr.to[i].device)
                 .count(),
             slides: sliding.len(),
-            sliding_time: sliding.iter().map(|(a, b)| b - a).sum(),
+            // (A fold from +0: an empty f64 sum is -0.)
+            sliding_time: sliding.iter().fold(0.0, |acc, (a, b)| acc + (b - a)),
             contact_loss: losses[i],
             airborne: Airborne {
                 episodes: flights.len(),
-                total_time: flights.iter().map(|(a, b)| b - a).sum(),
+                total_time: flights.iter().fold(0.0, |acc, (a, b)| acc + (b - a)),
                 longest: flights.iter().map(|(a, b)| b - a).fold(0.0, f64::max),
                 first_time: flights.first().map(|f| f.0),
             },
