@@ -105,6 +105,10 @@ def test_result_fields_columns_and_pickling():
     assert r.front["switches"] > 0 and r.rear["switches"] > 0
     assert r.front["actuator"]["injected"] < 1e-9 * r.front["actuator"]["dissipated"]
     assert set(r.seat) == {"a_w_vertical", "a_w_pitch", "a_v", "band"}
+    # The axles report as a quarter car does.
+    assert set(r.front["contact_loss"]) == set(qvm_rs.simulate("passive").contact_loss)
+    assert set(r.rear["actuator"]) == set(qvm_rs.simulate("passive").actuator)
+    assert np.copysign(1.0, r.front["airborne"]["total_time"]) == 1.0
     assert r.seat["a_v"] == pytest.approx(np.hypot(r.seat["a_w_vertical"], 0.4 * r.seat["a_w_pitch"]))
     assert r.to_pandas().columns[3] == "bounce_acceleration_m_s2"
     back = pickle.loads(pickle.dumps(r))
@@ -158,6 +162,11 @@ def test_bad_inputs_are_named():
     for kw, exc, says in cases:
         with pytest.raises(exc, match=says):
             qvm_rs.simulate("passive", **kw)
+    for run in (lambda: qvm_rs.simulate_many([{"system": "passive", "vehicle": h}]),
+                lambda: qvm_rs.optimize("active", vehicle=h),
+                lambda: qvm_rs.objective("active", vehicle=h)):
+        with pytest.raises(TypeError, match="HalfCar runs through qvm_rs.simulate"):
+            run()
     with pytest.raises(ValueError, match="front.ms"):
         qvm_rs.HalfCar(front={"ms": 300.0})
     with pytest.raises(ValueError, match="rear.kt1"):

@@ -105,6 +105,9 @@ def _config(system: str = "passive", **kwargs: Any) -> "_core.Config":
         elif name == "road":
             kw[name] = _instance(name, value, Road, "a qvm_rs road (DoubleBump, Sine, ...)")
         elif name == "vehicle":
+            if isinstance(value, _core.HalfCar):
+                raise TypeError("vehicle: a qvm_rs.HalfCar runs through qvm_rs.simulate; this function takes a "
+                                "quarter car's qvm_rs.Vehicle")
             kw[name] = _instance(name, value, Vehicle, "a qvm_rs.Vehicle")
         elif name in ("tire_contact", "controller", "law"):
             kw[name] = _instance(name, value, str, "a name")
