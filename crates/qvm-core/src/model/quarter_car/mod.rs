@@ -1,9 +1,10 @@
 //! The quarter vehicle: body and wheel masses, the element laws, a device with its control law,
 //! a tire contact, on a road; its right-hand side, guards and monitor.
 
+mod variable_damper;
+
 use super::actuator::Actuator;
 use super::control::{ControlLaw, Measured, SlidingForce};
-use super::damper::DamperRange;
 use super::device::{equivalent_force, on_weight, Device, DeviceState, Forces};
 use super::elements::Elements;
 use super::skyhook::{Gains, Skyhook};
@@ -360,97 +361,6 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         OnOffRule.guard(mode.device, command, x[2] - x[3], || {
             self.equivalent_and_off(t, x, mode, lagged, coupling)
         })
-    }
-
-    /// An on-off law's switching factor times `v` at `(t, x)`, judged with the damper force
-    /// `d` (positive: `c_max` holds).
-    #[inline]
-    fn switching_product(&self, t: f64, x: &State, d: f64, coupling: f64) -> f64 {
-        let spring = self.elements.spring(x[0] - x[1]);
-        let m = Measured::of(x, self.measured_road(t));
-        let rel = m.relative_velocity();
-        let low = match self.device {
-            Device::VariableDamper(range) => range.low(rel),
-            _ => d,
-        };
-        let accel = |d: f64| (-spring + d) * self.inv_mass[0] + coupling;
-        self.law.switching_factor(&m, accel(d), accel(low)) * rel
-    }
-
-    /// The variable damper's equivalent (sliding) force and its two ends at `(t, x)`.
-    fn sliding_and_ends(
-        &self,
-        range: &DamperRange,
-        t: f64,
-        x: &State,
-        mode: Mode,
-        coupling: f64,
-    ) -> [f64; 3] {
-        let eq = self
-            .forces_coupled(
-                x,
-                mode.with(DeviceState::Sliding),
-                self.road.height(t),
-                None,
-                coupling,
-            )
-            .device;
-        let rel = x[2] - x[3];
-        [eq, range.high(rel), range.low(rel)]
-    }
-
-    /// The on-off law's guard: `a v` judged at `c_max` while ON, `-a v` judged at `c_min`
-    /// while OFF, and while sliding the product of the equivalent force's distances to both
-    /// ends (positive while it lies between them).
-    fn on_off_guard(
-        &self,
-        range: &DamperRange,
-        t: f64,
-        x: &State,
-        mode: Mode,
-        coupling: f64,
-    ) -> f64 {
-        let rel = x[2] - x[3];
-        match mode.device {
-            DeviceState::On => self.switching_product(t, x, range.high(rel), coupling),
-            DeviceState::Off => -self.switching_product(t, x, range.low(rel), coupling),
-            _ => {
-                let [eq, high, low] = self.sliding_and_ends(range, t, x, mode, coupling);
-                (eq - low) * (high - eq)
-            }
-        }
-    }
-
-    /// The on-off law's state after its guard crossed: sliding while the equivalent force
-    /// lies strictly between the ends (both sides push onto the surface), else the state whose
-    /// rule holds (the other one when both or neither do).
-    fn on_off_transition(
-        &self,
-        range: &DamperRange,
-        t: f64,
-        x: &State,
-        mode: Mode,
-        coupling: f64,
-    ) -> DeviceState {
-        let [eq, high, low] = self.sliding_and_ends(range, t, x, mode, coupling);
-        if mode.device == DeviceState::Sliding {
-            return if (eq - high).abs() <= (eq - low).abs() {
-                DeviceState::On
-            } else {
-                DeviceState::Off
-            };
-        }
-        if (eq - low) * (high - eq) > 0.0 {
-            return DeviceState::Sliding;
-        }
-        let on = self.switching_product(t, x, high, coupling) > 0.0;
-        let off = self.switching_product(t, x, low, coupling) <= 0.0;
-        match (on, off) {
-            (true, false) => DeviceState::On,
-            (false, true) => DeviceState::Off,
-            _ if mode.device == DeviceState::On => DeviceState::Off,
-            _ => DeviceState::On,
-        }
     }
 
     /// The tire's guard: the contact force on the road, or the lift above the free length.
