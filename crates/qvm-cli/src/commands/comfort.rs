@@ -1,11 +1,16 @@
 //! `qvm-cli comfort`: ISO 2631-1 ride comfort and road holding of each system.
 
-use crate::args::{usage, LawArgs, RoadArg, RoadArgs, SolverArgs, VehicleArgs};
+use crate::args::{
+    half_car_vehicle, usage, LawArgs, ModelArg, RoadArg, RoadArgs, SolverArgs, VehicleArgs,
+};
 use crate::output::{fmt_f64, CsvOut};
 use crate::progress::TimeProgress;
 use crate::CliError;
 use clap::Args;
-use qvm_core::analysis::comfort::{ride_comparison_observed, Weighting, RIDE_SYSTEMS};
+use qvm_core::analysis::comfort::{
+    comfort_band, ride_comparison_observed, Weighting, RIDE_SYSTEMS,
+};
+use qvm_core::half_car::{half_car_ride_comparison, Axle, AxleSettings, HalfCarConfig};
 use qvm_core::road::Iso8608;
 use qvm_core::SimulationConfig;
 
@@ -28,9 +33,25 @@ pub struct ComfortArgs {
     solver: SolverArgs,
     #[command(flatten)]
     vehicle: VehicleArgs,
+    /// Vehicle model: a half car reports ISO 2631-1 at the seat (vertical Wk, pitch We,
+    /// combined) and each axle's road holding.
+    #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
+    model: ModelArg,
+    #[arg(long, allow_negative_numbers = true, help = format!(
+        "Half car: seat position ahead of the centre of mass, m [default: {}]",
+        HalfCarConfig::DEFAULT_SEAT))]
+    seat: Option<f64>,
 }
 
 pub fn run(a: ComfortArgs) -> Result<(), CliError> {
+    if a.model == ModelArg::HalfCar {
+        return half_car(&a);
+    }
+    if a.seat.is_some() {
+        return Err(CliError::Usage(
+            "--seat applies to a half car; give --model half-car".into(),
+        ));
+    }
     let road = a.road.road(RoadArg::Iso8608, Iso8608::default_road())?;
     let (choice, system) = a.law.choice_for_comparison()?;
     let config = SimulationConfig {
@@ -97,6 +118,96 @@ pub fn run(a: ComfortArgs) -> Result<(), CliError> {
             fmt_f64(m.dynamic_load_ratio),
             fmt_f64(m.max_suspension_travel),
         ]);
+        out.row(&cells)?;
+    }
+    out.finish()
+}
+
+/// The half car's comfort at the seat and each axle's road holding, for each system.
+fn half_car(a: &ComfortArgs) -> Result<(), CliError> {
+    if a.weighting != Weighting::Wk {
+        return Err(CliError::Usage(
+            "--weighting applies to the quarter car; a half car's seat is weighted by ISO 2631-1's Wk (vertical) and We (pitch)".into(),
+        ));
+    }
+    let (road, speed) = a
+        .road
+        .half_car_road(RoadArg::Iso8608, Iso8608::default_road())?;
+    let vehicle = half_car_vehicle(&a.vehicle)?;
+    let (_, system) = a.law.choice_for_comparison()?;
+    let given = a.law.given_values();
+    let [front, rear] = AxleSettings {
+        system,
+        law: a.law.law.as_deref(),
+        params: &given,
+        c_min: a.law.damper.c_min,
+        c_max: a.law.damper.c_max,
+        ..Default::default()
+    }
+    .setups()
+    .map_err(|e| usage(&e))?;
+    let config = HalfCarConfig {
+        vehicle,
+        front,
+        rear,
+        t_end: HalfCarConfig::end_time(&vehicle, &road, a.t_end).map_err(|e| usage(&e))?,
+        road,
+        speed,
+        dt_out: a.dt_out,
+        solver: a.solver.options(),
+        seat: a.seat.unwrap_or(HalfCarConfig::DEFAULT_SEAT),
+        ..Default::default()
+    }
+    .validated()
+    .map_err(|e| usage(&e))?;
+    Weighting::Wk
+        .check_rate(1.0 / config.dt_out)
+        .map_err(|e| usage(&e))?;
+    let bar = crate::progress::spinner("simulating the half cars");
+    let rows = half_car_ride_comparison(&config).map_err(|e| usage(&e))?;
+    bar.finish_and_clear();
+    let mut out = CsvOut::stdout();
+    let mut header: Vec<String> = [
+        "system",
+        "law",
+        "a_w_vertical_m_s2",
+        "a_w_pitch_rad_s2",
+        "a_v_m_s2",
+        "comfort_band",
+    ]
+    .map(String::from)
+    .to_vec();
+    for axle in Axle::BOTH {
+        for c in [
+            "rms_dynamic_tire_load_N",
+            "dynamic_load_ratio",
+            "max_suspension_travel_m",
+        ] {
+            header.push(format!("{}_{c}", axle.name()));
+        }
+    }
+    out.header(&header.iter().map(String::as_str).collect::<Vec<_>>())?;
+    for (system, ride) in rows {
+        let law = if system.uses_gains() {
+            config.front.for_system(system).law.info.name
+        } else {
+            ""
+        };
+        let mut cells = vec![
+            system.name().to_string(),
+            law.to_string(),
+            fmt_f64(ride.seat.vertical.a_w),
+            fmt_f64(ride.seat.pitch.a_w),
+            fmt_f64(ride.seat.combined),
+            comfort_band(ride.seat.combined).to_string(),
+        ];
+        for m in &ride.axles {
+            cells.extend([
+                fmt_f64(m.rms_dynamic_tire_load),
+                fmt_f64(m.dynamic_load_ratio),
+                fmt_f64(m.max_suspension_travel),
+            ]);
+        }
         out.row(&cells)?;
     }
     out.finish()

@@ -1,10 +1,13 @@
 //! `qvm-cli compare`: the paper's section 6 comparison, per bump.
 
-use crate::args::{usage, LawArgs, SolverArgs, VehicleArgs};
+use crate::args::{half_car_vehicle, usage, LawArgs, ModelArg, SolverArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
-use qvm_core::paper::comparison::{compare, COMPARISON_COLUMNS, COMPARISON_DT_OUT};
+use qvm_core::half_car::{half_car_compare, AxleSettings, HalfCarConfig};
+use qvm_core::paper::comparison::{
+    compare, ComparisonRow, LimitRow, COMPARISON_COLUMNS, COMPARISON_DT_OUT,
+};
 use qvm_core::{SimulationConfig, SystemKind};
 
 #[derive(Debug, Args)]
@@ -18,9 +21,26 @@ pub struct CompareArgs {
     solver: SolverArgs,
     #[command(flatten)]
     vehicle: VehicleArgs,
+    /// Vehicle model: a half car compares the seat's, the body's and each wheel's signals
+    /// (both axles on each system), with the comfort limit at the seat and the safety limit at
+    /// each wheel.
+    #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
+    model: ModelArg,
+    #[arg(long, allow_negative_numbers = true, help = format!(
+        "Half car: seat position ahead of the centre of mass, m [default: {}]",
+        HalfCarConfig::DEFAULT_SEAT))]
+    seat: Option<f64>,
 }
 
 pub fn run(a: CompareArgs) -> Result<(), CliError> {
+    if a.model == ModelArg::HalfCar {
+        return half_car(&a);
+    }
+    if a.seat.is_some() {
+        return Err(CliError::Usage(
+            "--seat applies to a half car; give --model half-car".into(),
+        ));
+    }
     let (choice, system) = a.law.choice_for_comparison()?;
     let config = SimulationConfig {
         system,
@@ -46,9 +66,14 @@ pub fn run(a: CompareArgs) -> Result<(), CliError> {
             eprintln!("{system}: {}", config.for_system(system).law.info.name);
         }
     }
+    print(&c.rows, &c.limits)
+}
+
+/// The comparison's rows and its limits' rows as CSV.
+fn print(rows: &[ComparisonRow], limits: &[LimitRow]) -> Result<(), CliError> {
     let mut out = CsvOut::stdout();
     out.header(&COMPARISON_COLUMNS)?;
-    for r in &c.rows {
+    for r in rows {
         out.row(&[
             r.label(),
             r.bump.to_string(),
@@ -60,7 +85,7 @@ pub fn run(a: CompareArgs) -> Result<(), CliError> {
         ])?;
     }
     let flag = |b: bool| if b { "1" } else { "0" }.to_string();
-    for l in &c.limits {
+    for l in limits {
         out.row(&[
             l.label(),
             l.bump.to_string(),
@@ -72,4 +97,33 @@ pub fn run(a: CompareArgs) -> Result<(), CliError> {
         ])?;
     }
     out.finish()
+}
+
+/// The half car's comparison.
+fn half_car(a: &CompareArgs) -> Result<(), CliError> {
+    let (_, system) = a.law.choice_for_comparison()?;
+    let given = a.law.given_values();
+    let [front, rear] = AxleSettings {
+        system,
+        law: a.law.law.as_deref(),
+        params: &given,
+        c_min: a.law.damper.c_min,
+        c_max: a.law.damper.c_max,
+        ..Default::default()
+    }
+    .setups()
+    .map_err(|e| usage(&e))?;
+    let config = HalfCarConfig {
+        vehicle: half_car_vehicle(&a.vehicle)?,
+        front,
+        rear,
+        dt_out: a.dt_out,
+        solver: a.solver.options(),
+        seat: a.seat.unwrap_or(HalfCarConfig::DEFAULT_SEAT),
+        ..Default::default()
+    };
+    let bar = crate::progress::spinner("simulating the half cars");
+    let c = half_car_compare(&config).map_err(|e| usage(&e))?;
+    bar.finish_and_clear();
+    print(&c.rows, &c.limits)
 }

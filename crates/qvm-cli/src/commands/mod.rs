@@ -8,6 +8,7 @@ pub mod frequency;
 pub mod landscape;
 pub mod objective;
 pub mod optimize;
+mod optimize_half_car;
 pub mod report;
 mod report_markdown;
 pub mod simulate;

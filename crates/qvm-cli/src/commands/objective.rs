@@ -1,9 +1,10 @@
 //! `qvm-cli objective`: one evaluation of the paper's objective (Eq. 24).
 
-use crate::args::{usage, LawArgs, SolverArgs, SystemArg, VehicleArgs};
+use crate::args::{half_car_vehicle, usage, LawArgs, ModelArg, SolverArgs, SystemArg, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
+use qvm_core::half_car::{half_car_objective, AxleSettings, HalfCarConfig};
 use qvm_core::{objective, SimulationConfig, SystemKind};
 
 #[derive(Debug, Args)]
@@ -20,9 +21,16 @@ pub struct ObjectiveArgs {
     solver: SolverArgs,
     #[command(flatten)]
     vehicle: VehicleArgs,
+    /// Vehicle model: the half car's objective is the mean of its axles' (both take --system
+    /// and --law; the columns name each axle's parameters).
+    #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
+    model: ModelArg,
 }
 
 pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
+    if a.model == ModelArg::HalfCar {
+        return half_car(&a);
+    }
     let system: SystemKind = a.system.into();
     let choice = a.law.choice_for(system)?;
     let config = SimulationConfig {
@@ -62,6 +70,48 @@ pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
     let mut row = vec![system.name().to_string(), config.law.info.name.to_string()];
     row.extend(config.law.values.iter().map(|v| fmt_f64(*v)));
     row.extend([fmt_f64(config.alpha), fmt_f64(summary.objective)]);
+    out.row(&row)?;
+    out.finish()
+}
+
+/// The half car's objective, both axles on `--system` and `--law`.
+fn half_car(a: &ObjectiveArgs) -> Result<(), CliError> {
+    let given = a.law.given_values();
+    let [front, rear] = AxleSettings {
+        system: a.system.into(),
+        law: a.law.law.as_deref(),
+        params: &given,
+        c_min: a.law.damper.c_min,
+        c_max: a.law.damper.c_max,
+        ..Default::default()
+    }
+    .setups()
+    .map_err(|e| usage(&e))?;
+    let config = HalfCarConfig {
+        vehicle: half_car_vehicle(&a.vehicle)?,
+        front,
+        rear,
+        solver: a.solver.options(),
+        alpha: a.alpha,
+        ..Default::default()
+    };
+    let (f, status) = half_car_objective(&config).map_err(|e| usage(&e))?;
+    if !status.is_success() {
+        return Err(CliError::Runtime(config.solver.explain(&status, 0.0)));
+    }
+    let names = config.parameter_names();
+    let mut header = vec!["model", "system", "law"];
+    header.extend(names.iter().map(String::as_str));
+    header.extend(["alpha", "f"]);
+    let mut out = CsvOut::stdout();
+    out.header(&header)?;
+    let mut row = vec![
+        "half-car".to_string(),
+        config.front.system.name().to_string(),
+        config.front.law.info.name.to_string(),
+    ];
+    row.extend(config.values().iter().map(|v| fmt_f64(*v)));
+    row.extend([fmt_f64(config.alpha), fmt_f64(f)]);
     out.row(&row)?;
     out.finish()
 }

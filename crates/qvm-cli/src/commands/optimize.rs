@@ -1,15 +1,16 @@
 //! `qvm-cli optimize`: Hooke-Jeeves on the skyhook gains from Table 2's starts (or given ones).
 
+use super::optimize_half_car::HalfCarTuning;
 use crate::args::{
-    law_for, parse_numbers, usage, ControlledArg, DamperArgs, GainBoxArgs, RoadArg, RoadArgs,
-    SolverArgs, VehicleArgs,
+    law_for, parse_numbers, usage, ControlledArg, DamperArgs, GainBoxArgs, ModelArg, RoadArg,
+    RoadArgs, SolverArgs, VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
 use qvm_core::model::laws::LawSpec;
 use qvm_core::optimize::{HookeJeevesOptions, Iteration};
-use qvm_core::paper::{law_starts, tune_law, ObjectiveKind};
+use qvm_core::paper::{law_starts, tune_law, ObjectiveKind, TuneRow};
 use qvm_core::road::Iso8608;
 use qvm_core::SimulationConfig;
 
@@ -21,36 +22,40 @@ pub struct OptimizeArgs {
     /// A start point BS,BU, or one value per parameter of --law (repeatable); the three Table 2
     /// starts (the box's lower corner, centre and upper corner) by default.
     #[arg(long, value_name = "BS,BU", value_parser = parse_numbers, allow_hyphen_values = true)]
-    start: Vec<Vec<f64>>,
+    pub(super) start: Vec<Vec<f64>>,
     /// The law to tune (its parameters over its box): skyhook (the paper's gains) by default.
     #[arg(long)]
     law: Option<String>,
     #[command(flatten)]
-    damper: DamperArgs,
+    pub(super) damper: DamperArgs,
     #[command(flatten)]
-    gain_box: GainBoxArgs,
+    pub(super) gain_box: GainBoxArgs,
     /// Stop when the improvement between successive base points is below this.
     #[arg(long, default_value_t = HookeJeevesOptions::default().f_tol, allow_negative_numbers = true)]
-    f_tol: f64,
+    pub(super) f_tol: f64,
     /// Step shrink factor.
     #[arg(long, default_value_t = HookeJeevesOptions::default().shrink, allow_negative_numbers = true)]
-    shrink: f64,
+    pub(super) shrink: f64,
     /// One row per iteration (start, iteration, bs, bu, f) instead of one per start.
     #[arg(long)]
-    history: bool,
+    pub(super) history: bool,
     /// bump: the paper's objective on the double bump; weighted: ISO 2631-1 Wk comfort with a
     /// road-holding penalty, on an ISO 8608 road by default (class C, 15 m/s, 200 m, seed 1).
     #[arg(long, value_enum, default_value_t = ObjectiveArg::Bump)]
     objective: ObjectiveArg,
     #[command(flatten)]
-    road: RoadArgs,
+    pub(super) road: RoadArgs,
     /// End time, s (default 4, or the time to drive a profile road).
     #[arg(long, allow_negative_numbers = true)]
-    t_end: Option<f64>,
+    pub(super) t_end: Option<f64>,
     #[command(flatten)]
-    solver: SolverArgs,
+    pub(super) solver: SolverArgs,
     #[command(flatten)]
-    vehicle: VehicleArgs,
+    pub(super) vehicle: VehicleArgs,
+    /// Vehicle model: a half car tunes both axles' parameters at once (four gains for the
+    /// skyhook), from Table 2's starts on both axles.
+    #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
+    model: ModelArg,
 }
 
 /// What `optimize` minimises.
@@ -72,11 +77,19 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
         Some(iso) => (RoadArg::Iso8608, iso),
         None => (RoadArg::DoubleBump, Iso8608::default_road()),
     };
-    let road = a.road.road(default_road, iso_base)?;
     let system = a.system.into();
     let info = law_for(a.law.as_deref(), system)?;
     let law = LawSpec::with_defaults(info);
     law.check_system(system).map_err(|e| usage(&e))?;
+    if a.model == ModelArg::HalfCar {
+        if kind != ObjectiveKind::Bump {
+            return Err(CliError::Usage(
+                "--objective weighted applies to the quarter car; a half car is tuned on the paper's objective (--objective bump)".into(),
+            ));
+        }
+        return super::optimize_half_car::run(&a, HalfCarTuning { system, info, law });
+    }
+    let road = a.road.road(default_road, iso_base)?;
     let config = SimulationConfig {
         system,
         vehicle: a.vehicle.vehicle()?,
@@ -115,20 +128,7 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
         ..Default::default()
     };
     let bar = crate::progress::bar(starts.len() as u64, "starts");
-    let mut observer = |i: usize, it: &Iteration| {
-        bar.set_position(i as u64);
-        let at: Vec<String> = names
-            .iter()
-            .zip(&it.x)
-            .map(|(n, v)| format!("{n}={v:.4}"))
-            .collect();
-        bar.set_message(format!(
-            "iteration {} {} f={:.6}",
-            it.iteration,
-            at.join(" "),
-            it.f
-        ));
-    };
+    let mut observer = progress(&bar, &names);
     let rows =
         tune_law(&config, kind, &starts, &bounds, &opts, Some(&mut observer)).map_err(|e| {
             match usage(&e) {
@@ -140,11 +140,17 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
             }
         })?;
     bar.finish_and_clear();
+    print_rows(&names, &rows, a.history)
+}
+
+/// The tuning's rows as CSV: one per start, or with `history` one per iteration; a start from
+/// which no simulation succeeded is a failure (exit 1) after the rows.
+pub(super) fn print_rows(names: &[&str], rows: &[TuneRow], history: bool) -> Result<(), CliError> {
     let mut out = CsvOut::stdout();
     let numbers = |v: &[f64]| v.iter().map(|x| fmt_f64(*x)).collect::<Vec<_>>();
-    if a.history {
+    if history {
         let mut header = vec!["start", "iteration"];
-        header.extend(&names);
+        header.extend(names);
         header.push("f");
         out.header(&header)?;
         for (i, row) in rows.iter().enumerate() {
@@ -158,10 +164,10 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
     } else {
         let starts: Vec<String> = names.iter().map(|n| format!("start_{n}")).collect();
         let mut header: Vec<&str> = starts.iter().map(String::as_str).collect();
-        header.extend(&names);
+        header.extend(names);
         header.extend(["f", "iterations", "evaluations", "stop_reason"]);
         out.header(&header)?;
-        for row in &rows {
+        for row in rows {
             let r = &row.result;
             let mut cells = numbers(&row.start);
             cells.extend(numbers(&r.x));
@@ -187,5 +193,26 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
             "no simulation succeeded from start(s) {}",
             failed.join(" ")
         )))
+    }
+}
+
+/// The progress of a tuning on `bar`: the start, the iteration, the point and its objective.
+pub(super) fn progress<'a>(
+    bar: &'a indicatif::ProgressBar,
+    names: &'a [&'a str],
+) -> impl FnMut(usize, &Iteration) + 'a {
+    move |i: usize, it: &Iteration| {
+        bar.set_position(i as u64);
+        let at: Vec<String> = names
+            .iter()
+            .zip(&it.x)
+            .map(|(n, v)| format!("{n}={v:.4}"))
+            .collect();
+        bar.set_message(format!(
+            "iteration {} {} f={:.6}",
+            it.iteration,
+            at.join(" "),
+            it.f
+        ));
     }
 }

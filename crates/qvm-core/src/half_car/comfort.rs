@@ -1,8 +1,13 @@
 //! ISO 2631-1 at the half car's seat: vertical (Wk) and pitch (We), and their combination.
 
+use super::config::HalfCarConfig;
+use super::run::simulate_half_car;
 use super::sample::HalfCarSample;
-use crate::analysis::comfort::{assess, uniform_samples, ComfortMetrics, Weighting};
-use crate::error::Result;
+use crate::analysis::comfort::{
+    assess, ride_metrics, uniform_samples, ComfortMetrics, RideMetrics, Weighting, RIDE_SYSTEMS,
+};
+use crate::error::{QvmError, Result};
+use crate::model::SystemKind;
 
 /// The multiplying factor of pitch (`r_y`) at a seat surface for comfort, ISO 2631-1 8.2.3,
 /// m/rad (the vertical's is 1).
@@ -35,4 +40,55 @@ pub fn seat_comfort(samples: &[HalfCarSample]) -> Result<SeatComfort> {
         pitch,
         combined: vertical.a_w.hypot(PITCH_FACTOR * pitch.a_w),
     })
+}
+
+/// A half car's ride: the seat's comfort and each axle's (its body's Wk comfort, the RMS
+/// dynamic tire load and its ratio to the axle's static load, the largest travel).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HalfCarRide {
+    /// The seat.
+    pub seat: SeatComfort,
+    /// The axles, front first.
+    pub axles: [RideMetrics; 2],
+}
+
+/// The ride of one half-car run's samples; `static_loads` are the axles' `g (m_s,i + m_u,i)`.
+pub fn half_car_ride(samples: &[HalfCarSample], static_loads: [f64; 2]) -> Result<HalfCarRide> {
+    let seat = seat_comfort(samples)?;
+    let axle = |i: usize| {
+        let s: Vec<_> = samples.iter().map(|s| s.axles[i]).collect();
+        ride_metrics(&s, static_loads[i], Weighting::Wk)
+    };
+    Ok(HalfCarRide {
+        seat,
+        axles: [axle(0)?, axle(1)?],
+    })
+}
+
+/// The ride of [`RIDE_SYSTEMS`] as half cars: both axles on each system, with `config`'s law
+/// where it runs there (as [`crate::SimulationConfig::for_system`]). A failed run is an error
+/// naming the system.
+pub fn half_car_ride_comparison(config: &HalfCarConfig) -> Result<Vec<(SystemKind, HalfCarRide)>> {
+    Weighting::Wk.check_rate(1.0 / config.dt_out)?;
+    RIDE_SYSTEMS
+        .into_iter()
+        .map(|system| {
+            let cfg = HalfCarConfig {
+                front: config.front.for_system(system),
+                rear: config.rear.for_system(system),
+                ..config.clone()
+            };
+            let run = simulate_half_car(&cfg)?;
+            if !run.summary.status.is_success() {
+                return Err(QvmError::Numerical {
+                    reason: format!(
+                        "the {system} half car failed: {}",
+                        run.summary.status.message()
+                    ),
+                });
+            }
+            let loads = [0, 1].map(|i| cfg.vehicle.axle(super::Axle::BOTH[i]).static_tire_load());
+            Ok((system, half_car_ride(&run.samples, loads)?))
+        })
+        .collect()
 }

@@ -41,6 +41,29 @@ impl Default for AxleSetup {
     }
 }
 
+impl AxleSetup {
+    /// This axle on `system`, as [`SimulationConfig::for_system`]: with its law where the law
+    /// runs there, the skyhook where it does not, no law on a passive system.
+    pub fn for_system(&self, system: SystemKind) -> AxleSetup {
+        let cfg = SimulationConfig {
+            system: self.system,
+            gains: self.gains,
+            law: self.law.clone(),
+            damper: self.damper,
+            actuator: self.actuator,
+            ..Default::default()
+        }
+        .for_system(system);
+        AxleSetup {
+            system,
+            gains: cfg.gains,
+            law: cfg.law,
+            damper: cfg.damper,
+            actuator: cfg.actuator,
+        }
+    }
+}
+
 /// Everything that defines one half-car run. The default is the terrain half car
 /// ([`HalfCarVehicle::terrain`]) with passive non-linear axles on the paper's double bump, the
 /// rear wheel meeting each bump a wheelbase later at the bump's speed, 0-4 s at 1 ms, the seat

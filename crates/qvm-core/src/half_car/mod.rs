@@ -5,19 +5,25 @@
 //! so every device and law of the quarter car runs on either axle; the body couples them.
 
 mod comfort;
+mod comparison;
 mod config;
 mod linear;
 mod model;
 mod run;
 mod sample;
 mod setup;
+mod tuning;
 mod vehicle;
 
-pub use comfort::{seat_comfort, SeatComfort, PITCH_FACTOR};
+pub use comfort::{
+    half_car_ride, half_car_ride_comparison, seat_comfort, HalfCarRide, SeatComfort, PITCH_FACTOR,
+};
+pub use comparison::{half_car_compare, HalfCarComparison, HALF_CAR_COMPARED};
 pub use config::{AxleSetup, HalfCarConfig};
 pub use linear::{half_car_frequency_response, half_car_linearisation, HalfCarResponse};
 pub use model::{AxleGuard, HalfCar, HalfMode, HalfState, AXLE_GUARDS};
 pub use run::{simulate_half_car, AxleSummary, HalfCarRun, HalfCarSummary};
 pub use sample::HalfCarSample;
 pub use setup::AxleSettings;
+pub use tuning::{half_car_objective, tune_half_car};
 pub use vehicle::{Axle, HalfCarVehicle};

@@ -62,8 +62,8 @@ pub enum Statistic {
 /// One signal over one bump for the three systems.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ComparisonRow {
-    /// The signal.
-    pub signal: Signal,
+    /// The signal's name ([`Signal::name`], or a half car's signal).
+    pub signal: &'static str,
     /// Peak or RMS.
     pub statistic: Statistic,
     /// Bump number, from 1.
@@ -91,8 +91,8 @@ impl ComparisonRow {
     /// The row's name: the signal, with `_rms` for the RMS row.
     pub fn label(&self) -> String {
         match self.statistic {
-            Statistic::Peak => self.signal.name().to_string(),
-            Statistic::Rms => format!("{}_rms", self.signal.name()),
+            Statistic::Peak => self.signal.to_string(),
+            Statistic::Rms => format!("{}_rms", self.signal),
         }
     }
 
@@ -160,10 +160,23 @@ pub fn bump_windows(road: &RoadInput, t_end: f64) -> Vec<(f64, f64)> {
 }
 
 fn window_stat(samples: &[Sample], w: (f64, f64), last: bool, sig: Signal, stat: Statistic) -> f64 {
+    window_value(samples, w, last, |s| s.t, |s| sig.of(s), stat)
+}
+
+/// `stat` of `value` over the samples in window `w` (`[start, end)`, the last one closed),
+/// each at `time`.
+pub(crate) fn window_value<S>(
+    samples: &[S],
+    w: (f64, f64),
+    last: bool,
+    time: impl Fn(&S) -> f64,
+    value: impl Fn(&S) -> f64,
+    stat: Statistic,
+) -> f64 {
     let vals = samples
         .iter()
-        .filter(|s| s.t >= w.0 && (s.t < w.1 || (last && s.t <= w.1)))
-        .map(|s| sig.of(s));
+        .filter(|s| time(s) >= w.0 && (time(s) < w.1 || (last && time(s) <= w.1)))
+        .map(value);
     match stat {
         Statistic::Peak => vals.map(f64::abs).fold(0.0, f64::max),
         Statistic::Rms => {
@@ -175,6 +188,28 @@ fn window_stat(samples: &[Sample], w: (f64, f64), last: bool, sig: Signal, stat:
             }
         }
     }
+}
+
+/// A peak needs samples: at least 100 across the shortest bump of `road`.
+pub(crate) fn check_peak_resolution(road: &RoadInput, dt_out: f64) -> Result<()> {
+    if let RoadInput::Bumps(seq) = road {
+        let shortest = seq
+            .bumps()
+            .iter()
+            .map(|b| b.duration)
+            .fold(f64::INFINITY, f64::min);
+        if dt_out > shortest / 100.0 {
+            return Err(QvmError::invalid(
+                "dt_out",
+                dt_out,
+                &format!(
+                    "is too coarse for the peaks of a {shortest} s bump; use at most {} s",
+                    shortest / 100.0
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// The output interval of the comparison, s: fine enough for the peaks.
@@ -191,24 +226,7 @@ pub const COMPARISON_DT_OUT: f64 = 1e-4;
 /// assert_eq!(c.rows.len(), 2 * 4 * 2);
 /// ```
 pub fn compare(config: &SimulationConfig) -> Result<Comparison> {
-    // A peak needs samples: at least 100 across the shortest bump.
-    if let RoadInput::Bumps(seq) = &config.road {
-        let shortest = seq
-            .bumps()
-            .iter()
-            .map(|b| b.duration)
-            .fold(f64::INFINITY, f64::min);
-        if config.dt_out > shortest / 100.0 {
-            return Err(QvmError::invalid(
-                "dt_out",
-                config.dt_out,
-                &format!(
-                    "is too coarse for the peaks of a {shortest} s bump; use at most {} s",
-                    shortest / 100.0
-                ),
-            ));
-        }
-    }
+    check_peak_resolution(&config.road, config.dt_out)?;
     let systems = [
         SystemKind::Passive,
         SystemKind::Active,
@@ -236,7 +254,7 @@ pub fn compare(config: &SimulationConfig) -> Result<Comparison> {
         for st in [Statistic::Peak, Statistic::Rms] {
             for sig in Signal::ALL {
                 rows.push(ComparisonRow {
-                    signal: sig,
+                    signal: sig.name(),
                     statistic: st,
                     bump: i + 1,
                     passive: stat(0, sig, st),

@@ -1,0 +1,80 @@
+//! `qvm-cli optimize --model half-car`: Hooke-Jeeves on both axles' law parameters at once (the
+//! skyhook's four gains by default) from Table 2's starts on both axles.
+
+use super::optimize::{print_rows, progress, OptimizeArgs};
+use crate::args::{half_car_vehicle, usage, RoadArg};
+use crate::CliError;
+use qvm_core::half_car::{tune_half_car, AxleSetup, HalfCarConfig};
+use qvm_core::model::laws::{LawInfo, LawSpec};
+use qvm_core::optimize::{Bounds, HookeJeevesOptions};
+use qvm_core::paper::law_starts;
+use qvm_core::road::Iso8608;
+use qvm_core::SystemKind;
+
+/// The law both axles run, as `optimize` chose it.
+pub struct HalfCarTuning {
+    pub system: SystemKind,
+    pub info: &'static LawInfo,
+    pub law: LawSpec,
+}
+
+pub fn run(a: &OptimizeArgs, t: HalfCarTuning) -> Result<(), CliError> {
+    let (road, speed) = a
+        .road
+        .half_car_road(RoadArg::DoubleBump, Iso8608::default_road())?;
+    let vehicle = half_car_vehicle(&a.vehicle)?;
+    let setup = AxleSetup {
+        system: t.system,
+        law: t.law,
+        damper: a.damper.range_for(t.info, t.system)?,
+        ..Default::default()
+    };
+    let config = HalfCarConfig {
+        vehicle,
+        front: setup.clone(),
+        rear: setup,
+        t_end: HalfCarConfig::end_time(&vehicle, &road, a.t_end).map_err(|e| usage(&e))?,
+        road,
+        speed,
+        solver: a.solver.options(),
+        alpha: a.gain_box.alpha,
+        ..Default::default()
+    }
+    .validated()
+    .map_err(|e| usage(&e))?;
+    // Each axle's box (the skyhook's from --bs-max and --bu-max), front first.
+    let axle = a.gain_box.bounds_for(t.info)?;
+    let bounds = Bounds::new(
+        [axle.lower(), axle.lower()].concat(),
+        [axle.upper(), axle.upper()].concat(),
+    )
+    .map_err(|e| usage(&e))?;
+    let names = config.parameter_names();
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    let starts = if a.start.is_empty() {
+        law_starts(&bounds)
+    } else {
+        for s in &a.start {
+            if s.len() != names.len() {
+                return Err(CliError::Usage(format!(
+                    "invalid --start: a half car's start gives both axles' values ({}), got {}",
+                    names.join(","),
+                    s.len()
+                )));
+            }
+        }
+        a.start.clone()
+    };
+    let opts = HookeJeevesOptions {
+        f_tol: a.f_tol,
+        shrink: a.shrink,
+        record_history: a.history,
+        ..Default::default()
+    };
+    let bar = crate::progress::bar(starts.len() as u64, "starts");
+    let mut observer = progress(&bar, &names);
+    let rows = tune_half_car(&config, &starts, &bounds, &opts, Some(&mut observer))
+        .map_err(|e| usage(&e))?;
+    bar.finish_and_clear();
+    print_rows(&names, &rows, a.history)
+}

@@ -1,0 +1,181 @@
+//! The half car's objective and its tuning: Hooke-Jeeves on both axles' law parameters at once
+//! (the skyhook's four gains by default), from the paper's three starts on both axles.
+
+use super::config::{AxleSetup, HalfCarConfig};
+use super::model::HalfMode;
+use super::vehicle::Axle;
+use crate::error::{QvmError, Result};
+use crate::model::Gains;
+use crate::ode::{self, SolverStatus};
+use crate::optimize::{hooke_jeeves, Bounds, HookeJeevesOptions, Iteration};
+use crate::paper::{law_box, TuneRow};
+
+/// The objective (the mean of the axles' Eq. 24) over the run, and how the run ended; no
+/// samples are kept.
+///
+/// ```
+/// use qvm_core::half_car::{half_car_objective, simulate_half_car, HalfCarConfig};
+/// let cfg = HalfCarConfig::default();
+/// let (f, status) = half_car_objective(&cfg).unwrap();
+/// assert!(status.is_success());
+/// assert!((f - simulate_half_car(&cfg).unwrap().summary.objective).abs() < 1e-12 * f);
+/// ```
+pub fn half_car_objective(config: &HalfCarConfig) -> Result<(f64, SolverStatus)> {
+    let config = config.clone().validated()?;
+    let axles = [
+        config.axle_config(Axle::Front)?,
+        config.axle_config(Axle::Rear)?,
+    ];
+    let car = config.model(&axles)?;
+    let breakpoints = config.breakpoints(&[axles[0].road.clone(), axles[1].road.clone()]);
+    let y0 = car.at_rest(car.road_heights(0.0));
+    let report = ode::solve(
+        &car,
+        0.0,
+        config.t_end,
+        y0,
+        &config.solver,
+        config.t_end,
+        &breakpoints,
+        &mut |_, _, _: HalfMode| true,
+    )?;
+    let f = if report.t > 0.0 {
+        report.quadrature / report.t
+    } else {
+        0.0
+    };
+    Ok((f, report.status))
+}
+
+impl AxleSetup {
+    /// The names of the axle's tunable parameters (none for a passive axle).
+    pub fn parameter_names(&self) -> Vec<&'static str> {
+        if self.system.uses_gains() {
+            self.law.info.parameters.iter().map(|p| p.name).collect()
+        } else {
+            Vec::new()
+        }
+    }
+
+    /// The axle with its tunable parameters set to `x` (the gains, for the skyhook).
+    pub fn with_values(&self, x: &[f64]) -> AxleSetup {
+        let mut out = self.clone();
+        if self.law.is_skyhook() {
+            out.gains = Gains { bs: x[0], bu: x[1] };
+        } else {
+            out.law.values = x.to_vec();
+        }
+        out
+    }
+
+    /// The axle's tunable parameter values.
+    pub fn values(&self) -> Vec<f64> {
+        if !self.system.uses_gains() {
+            Vec::new()
+        } else if self.law.is_skyhook() {
+            vec![self.gains.bs, self.gains.bu]
+        } else {
+            self.law.values.clone()
+        }
+    }
+}
+
+impl HalfCarConfig {
+    /// Both axles' tunable parameters, front first, each named after its axle (`front_bs`).
+    pub fn parameter_names(&self) -> Vec<String> {
+        Axle::BOTH
+            .iter()
+            .flat_map(|&a| {
+                self.setup(a)
+                    .parameter_names()
+                    .into_iter()
+                    .map(move |n| format!("{}_{n}", a.name()))
+            })
+            .collect()
+    }
+
+    /// Both axles' tunable parameter values, front first.
+    pub fn values(&self) -> Vec<f64> {
+        [&self.front, &self.rear]
+            .iter()
+            .flat_map(|s| s.values())
+            .collect()
+    }
+
+    /// This run with both axles' tunable parameters set to `x`, front first.
+    pub fn with_values(&self, x: &[f64]) -> HalfCarConfig {
+        let n = self.front.values().len();
+        HalfCarConfig {
+            front: self.front.with_values(&x[..n]),
+            rear: self.rear.with_values(&x[n..]),
+            ..self.clone()
+        }
+    }
+
+    /// The search box of both axles' parameters: each axle's law box, front first.
+    pub fn tuning_box(&self) -> Result<Bounds> {
+        let (mut lo, mut hi) = (Vec::new(), Vec::new());
+        for axle in Axle::BOTH {
+            let s = self.setup(axle);
+            if s.system.uses_gains() {
+                let b =
+                    law_box(s.law.info).map_err(|e| e.in_field(&format!("{}.", axle.name())))?;
+                lo.extend_from_slice(b.lower());
+                hi.extend_from_slice(b.upper());
+            }
+        }
+        if lo.is_empty() {
+            return Err(QvmError::Inconsistent {
+                field: "system".into(),
+                reason: "neither axle has a controller to tune; use active or semi-active".into(),
+            });
+        }
+        Bounds::new(lo, hi)
+    }
+}
+
+/// Hooke-Jeeves on both axles' parameters of `config` from each start over `bounds` (the
+/// objective of [`half_car_objective`]; a failed run counts as non-finite).
+pub fn tune_half_car(
+    config: &HalfCarConfig,
+    starts: &[Vec<f64>],
+    bounds: &Bounds,
+    opts: &HookeJeevesOptions,
+    mut observer: Option<&mut crate::paper::StartObserver<'_>>,
+) -> Result<Vec<TuneRow>> {
+    let config = config.clone().validated()?;
+    let names = config.parameter_names();
+    for s in starts {
+        if s.len() != names.len() || s.len() != bounds.len() || !bounds.contains(s) {
+            return Err(QvmError::Inconsistent {
+                field: "start".into(),
+                reason: format!(
+                    "a start gives {} values ({}) within [{:?}] to [{:?}], got {s:?}",
+                    names.len(),
+                    names.join(", "),
+                    bounds.lower(),
+                    bounds.upper()
+                ),
+            });
+        }
+    }
+    let f = |x: &[f64]| match half_car_objective(&config.with_values(x)) {
+        Ok((f, status)) if status.is_success() => f,
+        _ => f64::NAN,
+    };
+    let mut rows = Vec::with_capacity(starts.len());
+    for (i, start) in starts.iter().enumerate() {
+        let mut obj = |x: &[f64]| f(x);
+        let mut per_start = |it: &Iteration| {
+            if let Some(o) = observer.as_deref_mut() {
+                o(i, it);
+            }
+        };
+        let result = hooke_jeeves(&mut obj, start, bounds, opts, Some(&mut per_start))?;
+        rows.push(TuneRow {
+            start: start.clone(),
+            result,
+        });
+    }
+    Ok(rows)
+}
