@@ -195,3 +195,111 @@ fn half_car_axles_take_their_own_systems() {
     );
     assert!(rows.iter().all(|r| r[on("rear")] == 0.0));
 }
+
+#[test]
+fn objective_optimize_compare_and_comfort_take_the_half_car() {
+    let (header, rows) = csv_text(&["objective", "--model", "half-car", "--system", "active"]);
+    assert_eq!(
+        header,
+        ["model", "system", "law", "front_bs", "front_bu", "rear_bs", "rear_bu", "alpha", "f"]
+    );
+    let f_default: f64 = rows[0][8].parse().unwrap();
+    assert!(f_default > 0.0 && f_default < 1.0);
+    let (header, rows) = csv_text(&[
+        "optimize",
+        "--model",
+        "half-car",
+        "--start",
+        "2500,1400,2500,1400",
+    ]);
+    assert_eq!(
+        &header[..4],
+        [
+            "start_front_bs",
+            "start_front_bu",
+            "start_rear_bs",
+            "start_rear_bu"
+        ]
+    );
+    assert_eq!(rows.len(), 1);
+    let f: f64 = rows[0][8].parse().unwrap();
+    assert!(
+        f < f_default,
+        "tuned {f} against the paper's gains' {f_default}"
+    );
+    let (header, rows) = csv_text(&["compare", "--model", "half-car", "--dt-out", "0.001"]);
+    assert_eq!(header[0], "signal");
+    assert_eq!(rows.len(), 2 * 6 * 2 + 2 * 3);
+    assert!(rows.iter().any(|r| r[0] == "rear_tire_force_rms"));
+    assert!(rows.iter().any(|r| r[0] == "front_safety_ok"));
+    let (header, rows) = csv_text(&["comfort", "--model", "half-car", "--length", "30"]);
+    assert_eq!(
+        &header[..5],
+        [
+            "system",
+            "law",
+            "a_w_vertical_m_s2",
+            "a_w_pitch_rad_s2",
+            "a_v_m_s2"
+        ]
+    );
+    assert_eq!(rows.len(), 4);
+    for (args, says) in [
+        (
+            &["optimize", "--model", "half-car", "--start", "1,2"][..],
+            "--start",
+        ),
+        (
+            &["optimize", "--model", "half-car", "--objective", "weighted"][..],
+            "--objective",
+        ),
+        (&["comfort", "--seat", "0.2"][..], "--seat"),
+        (&["compare", "--seat", "0.2"][..], "--seat"),
+        (
+            &["comfort", "--model", "half-car", "--weighting", "wd"][..],
+            "--weighting",
+        ),
+        (
+            &[
+                "objective",
+                "--model",
+                "half-car",
+                "--system",
+                "active",
+                "--ms",
+                "3",
+            ][..],
+            "--ms",
+        ),
+    ] {
+        qvm()
+            .args(args)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(says));
+    }
+}
+
+fn csv_text(args: &[&str]) -> (Vec<String>, Vec<Vec<String>>) {
+    let out = qvm()
+        .args(args)
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let text = String::from_utf8(out).unwrap();
+    let mut lines = text.lines();
+    let header = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    (
+        header,
+        lines
+            .map(|l| l.split(',').map(str::to_string).collect())
+            .collect(),
+    )
+}

@@ -385,3 +385,87 @@ fn each_wheel_reports_its_own_contact_loss_and_flights() {
         );
     }
 }
+
+/// The half car's objective is the mean of its axles' Eq. 24: on a decoupled car it is the
+/// mean of the two quarter cars' objectives.
+#[test]
+fn objective_of_a_decoupled_car_is_the_mean_of_its_quarter_cars() {
+    use qvm_core::half_car::half_car_objective;
+    use qvm_core::objective;
+    let cfg = HalfCarConfig {
+        vehicle: decoupled(),
+        front: axle(SystemKind::Active, None),
+        rear: axle(SystemKind::Active, None),
+        solver: tight(),
+        ..Default::default()
+    };
+    let (f, status) = half_car_objective(&cfg).unwrap();
+    assert!(status.is_success());
+    let v = cfg.vehicle;
+    let quarter = |ms: f64, road: RoadInput| {
+        objective(&SimulationConfig {
+            system: SystemKind::Active,
+            vehicle: Vehicle {
+                ms,
+                ..Vehicle::paper()
+            },
+            road,
+            solver: tight(),
+            ..Default::default()
+        })
+        .unwrap()
+        .objective
+    };
+    let road = RoadInput::double_bump();
+    let f_front = quarter(v.mass * v.b / v.wheelbase(), road.clone());
+    let f_rear = quarter(
+        v.mass * v.a / v.wheelbase(),
+        road.behind(v.wheelbase(), None).unwrap(),
+    );
+    let mean = 0.5 * (f_front + f_rear);
+    assert!((f - mean).abs() < 1e-7 * mean, "{f} against {mean}");
+}
+
+/// Tuning both axles' gains from a start improves on it, inside the box, and the tuned values
+/// are the run's.
+#[test]
+fn tuning_both_axles_improves_on_its_start() {
+    use qvm_core::half_car::{half_car_objective, tune_half_car};
+    use qvm_core::optimize::HookeJeevesOptions;
+    let cfg = HalfCarConfig {
+        front: axle(SystemKind::Active, None),
+        rear: axle(SystemKind::Active, None),
+        ..Default::default()
+    };
+    assert_eq!(
+        cfg.parameter_names(),
+        ["front_bs", "front_bu", "rear_bs", "rear_bu"]
+    );
+    let bounds = cfg.tuning_box().unwrap();
+    assert_eq!(bounds.upper(), &[5000.0, 2800.0, 5000.0, 2800.0][..]);
+    let start = vec![2500.0, 1400.0, 2500.0, 1400.0];
+    let rows = tune_half_car(
+        &cfg,
+        &[start.clone()],
+        &bounds,
+        &HookeJeevesOptions::default(),
+        None,
+    )
+    .unwrap();
+    let r = &rows[0].result;
+    let (f_start, _) = half_car_objective(&cfg.with_values(&start)).unwrap();
+    assert!(r.f < 0.95 * f_start, "{} from {f_start}", r.f);
+    assert!(bounds.contains(&r.x));
+    let (f_again, _) = half_car_objective(&cfg.with_values(&r.x)).unwrap();
+    assert_eq!(f_again, r.f);
+    assert!(tune_half_car(
+        &cfg,
+        &[vec![1.0, 2.0]],
+        &bounds,
+        &HookeJeevesOptions::default(),
+        None
+    )
+    .unwrap_err()
+    .to_string()
+    .contains("front_bs, front_bu, rear_bs, rear_bu"));
+}
