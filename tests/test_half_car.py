@@ -142,6 +142,21 @@ def test_roads_under_both_wheels():
     assert r.t[np.argmax(r.rear_road)] - r.t[np.argmax(r.front_road)] == pytest.approx(h.wheelbase / 5.0, abs=1e-3)
 
 
+def test_model_keyword_as_the_cli_names_it():
+    default = qvm_rs.simulate("passive", model="half-car", t_end=1.0)
+    assert isinstance(default, qvm_rs.HalfCarResult)
+    np.testing.assert_array_equal(default.pitch, qvm_rs.simulate("passive", vehicle=qvm_rs.HalfCar(), t_end=1.0).pitch)
+    assert isinstance(qvm_rs.simulate("passive", model="quarter-car", t_end=1.0), qvm_rs.SimulationResult)
+    with pytest.raises(ValueError, match="unknown model 'full-car'"):
+        qvm_rs.simulate("passive", model="full-car")
+    with pytest.raises(TypeError, match="half car's vehicle is a qvm_rs.HalfCar"):
+        qvm_rs.simulate("passive", model="half-car", vehicle=qvm_rs.Vehicle())
+    with pytest.raises(TypeError, match="model"):
+        qvm_rs.simulate("passive", model=2)
+    with pytest.raises(TypeError, match="quarter car's vehicle is a qvm_rs.Vehicle"):
+        qvm_rs.simulate("passive", model="quarter-car", vehicle=qvm_rs.HalfCar())
+
+
 def test_bad_inputs_are_named():
     h = qvm_rs.HalfCar()
     cases = [

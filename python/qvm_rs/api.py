@@ -58,6 +58,9 @@ def simulate(system: str = "passive", **kwargs: Any) -> Any:
         The variable damper's range (N s/m) for the semi-active laws but the paper's.
     road : Road, optional
         Default :class:`DoubleBump` (the paper's road).
+    model : {"quarter-car", "half-car"}
+        The vehicle model, as the CLI's ``--model`` (a :class:`HalfCar` vehicle implies
+        ``"half-car"``; the default half car is ``HalfCar()``).
     vehicle : Vehicle or HalfCar, optional
         Default Table 1. A :class:`HalfCar` runs the half car (both axles take ``system``,
         ``law`` and the actuator settings) and returns a :class:`HalfCarResult`; then
@@ -115,11 +118,32 @@ def simulate(system: str = "passive", **kwargs: Any) -> Any:
     >>> round(float(r.body_displacement.max()), 4)
     0.1306
     """
-    if isinstance(kwargs.get("vehicle"), HalfCar):
+    model = _model(kwargs.pop("model", None), kwargs.get("vehicle"))
+    if model == "half-car":
+        kwargs["vehicle"] = kwargs.get("vehicle") or HalfCar()
         return simulate_half_car(system, **kwargs)
     check_quarter_car(kwargs)
     cfg = _config(system, **kwargs)
     return SimulationResult._from_core(_core.run(cfg), system)
+
+
+#: The vehicle models, as the CLI's ``--model`` names them.
+MODELS: Tuple[str, ...] = ("quarter-car", "half-car")
+
+
+def _model(model: Any, vehicle: Any) -> str:
+    """The model of a run: ``model`` (the quarter car when not given), which a
+    :class:`HalfCar` vehicle implies."""
+    if model is None:
+        return "half-car" if isinstance(vehicle, HalfCar) else "quarter-car"
+    _instance("model", model, str, "'quarter-car' or 'half-car'")
+    if model not in MODELS:
+        raise ValueError(f"unknown model {model!r}: expected 'quarter-car' or 'half-car'")
+    if model == "half-car" and vehicle is not None and not isinstance(vehicle, HalfCar):
+        raise TypeError(f"vehicle: a half car's vehicle is a qvm_rs.HalfCar, got {type(vehicle).__name__}")
+    if model == "quarter-car" and isinstance(vehicle, HalfCar):
+        raise TypeError("vehicle: a quarter car's vehicle is a qvm_rs.Vehicle, got HalfCar (or give model='half-car')")
+    return model
 
 
 def simulate_many(params: Iterable[Dict[str, Any]], *, threads: Optional[int] = None) -> List[SimulationResult]:
