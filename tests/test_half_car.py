@@ -157,6 +157,34 @@ def test_model_keyword_as_the_cli_names_it():
         qvm_rs.simulate("passive", model="quarter-car", vehicle=qvm_rs.HalfCar())
 
 
+def test_objective_and_optimize_take_the_half_car():
+    h = qvm_rs.HalfCar()
+    f = qvm_rs.objective("active", 841.0, 2512.0, vehicle=h)
+    assert f == qvm_rs.simulate("active", vehicle=h).objective
+    assert qvm_rs.objective("active", model="half-car") == f
+    r = qvm_rs.optimize("active", model="half-car", max_iterations=15)
+    assert r.names == ("front_bs", "front_bu", "rear_bs", "rear_bu")
+    assert r.start == (2500.0, 1400.0, 2500.0, 1400.0)
+    assert r.x.shape == (4,) and r.history.shape[1] == 5
+    assert r.fun < qvm_rs.objective("active", *r.start[:2], vehicle=h)
+    assert qvm_rs.simulate("active", vehicle=h).objective > r.fun
+    with pytest.raises(ValueError, match="start must be"):
+        qvm_rs.optimize("active", model="half-car", start=(1.0, 2.0))
+    with pytest.raises(ValueError, match="'bump'"):
+        qvm_rs.optimize("active", model="half-car", objective="weighted")
+
+
+def test_compare_takes_the_half_car():
+    rows = qvm_rs.compare(model="half-car", dt_out=1e-3, seat=0.5)
+    cli_columns = set(qvm_rs._core.COMPARISON_COLUMNS)
+    assert set(rows[0]) == cli_columns
+    signals = {r["signal"] for r in rows}
+    assert {"seat_acceleration", "pitch_rms", "rear_tire_force", "front_safety_ok", "comfort_ok"} <= signals
+    peak = next(r for r in rows if r["signal"] == "pitch" and r["bump"] == 2)
+    run = qvm_rs.simulate("passive", vehicle=qvm_rs.HalfCar(), dt_out=1e-3)
+    assert peak["passive_peak"] == pytest.approx(np.abs(run.pitch[run.t >= 2.0]).max(), rel=1e-12)
+
+
 def test_bad_inputs_are_named():
     h = qvm_rs.HalfCar()
     cases = [
@@ -178,8 +206,7 @@ def test_bad_inputs_are_named():
         with pytest.raises(exc, match=says):
             qvm_rs.simulate("passive", **kw)
     for run in (lambda: qvm_rs.simulate_many([{"system": "passive", "vehicle": h}]),
-                lambda: qvm_rs.optimize("active", vehicle=h),
-                lambda: qvm_rs.objective("active", vehicle=h)):
+                lambda: qvm_rs.objective_grid("active", [1.0], [1.0], vehicle=h)):
         with pytest.raises(TypeError, match="HalfCar runs through qvm_rs.simulate"):
             run()
     with pytest.raises(ValueError, match="front.ms"):

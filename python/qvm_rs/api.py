@@ -11,7 +11,8 @@ from . import _core
 from ._core import Vehicle
 from ._inputs import _ALPHA, _BS, _BU, _HJ, _bounds, _config, _instance, _threads
 from .control import _comparison_system, laws
-from .half_car import HalfCar, check_quarter_car, simulate_half_car
+from .half_car import (HalfCar, check_quarter_car, half_car_compare, half_car_objective, optimize_half_car,
+                       simulate_half_car)
 from .results import OptimizeResult, SimulationResult
 
 #: The per-sample signals of a simulation, in CSV column order.
@@ -174,6 +175,10 @@ def objective(system: str, bs: Optional[float] = None, bu: Optional[float] = Non
     >>> round(objective("active", 841.0, 2512.0), 4)
     0.4284
     """
+    if _model(kwargs.pop("model", None), kwargs.get("vehicle")) == "half-car":
+        vehicle = kwargs.pop("vehicle", None) or HalfCar()
+        return half_car_objective(system, vehicle, bs=bs, bu=bu, alpha=alpha, **kwargs)
+    check_quarter_car(kwargs)
     f, ok, message = _core.objective_of(_config(system, bs=bs, bu=bu, alpha=alpha, **kwargs))
     if not ok:
         raise RuntimeError(f"the simulation failed: {message}")
@@ -253,6 +258,19 @@ def optimize(
     >>> r.success, [round(v) for v in r.x]
     (True, [1256, 2800])
     """
+    if _model(kwargs.pop("model", None), kwargs.get("vehicle")) == "half-car":
+        if objective != "bump":
+            raise ValueError("objective: a half car is tuned on the paper's objective ('bump'); "
+                             "'weighted' applies to the quarter car")
+        vehicle = kwargs.pop("vehicle", None) or HalfCar()
+        options = dict(f_tol=float(f_tol), step_tol=float(step_tol), shrink=float(shrink),
+                       initial_step=None if initial_step is None else [float(v) for v in initial_step],
+                       max_iterations=int(max_iterations), max_evaluations=int(max_evaluations))
+        d = optimize_half_car(system, vehicle, start=start, bounds=bounds, options=options,
+                              **({} if law is None else {"law": law}), alpha=alpha, **kwargs)
+        d["names"] = tuple(d["names"])
+        return OptimizeResult(**{k: v for k, v in d.items() if k not in ("lower", "upper")})
+    check_quarter_car(kwargs)
     name = _core.DEFAULT_LAW if law is None else _instance("law", law, str, "a law name such as 'add'")
     info = next((l for l in laws() if l["name"] == name.replace("_", "-")), None)
     if info is None:
@@ -300,9 +318,15 @@ def compare(*, bs: Optional[float] = None, bu: Optional[float] = None, dt_out: f
     ``body_displacement``, ``tire_force``, each also ``*_rms``; then ``comfort_ok`` and
     ``safety_ok``), ``bump``, the three systems' values and the reductions in percent against
     passive. ``law=`` runs a law on each controlled system it runs on (the paper's skyhook on
-    the other).
+    the other). ``model="half-car"`` (or a :class:`HalfCar` vehicle) compares half cars: the
+    seat's, the body's and each wheel's signals, with ``comfort_ok`` at the seat and
+    ``front_safety_ok``, ``rear_safety_ok`` (``seat=`` places the seat).
     """
     system = _comparison_system(kwargs.get("law"))
+    if _model(kwargs.pop("model", None), kwargs.get("vehicle")) == "half-car":
+        vehicle = kwargs.pop("vehicle", None) or HalfCar()
+        return half_car_compare(system, vehicle, bs=bs, bu=bu, dt_out=dt_out, **kwargs)
+    check_quarter_car(kwargs)
     rows, _windows = _core.compare_systems(_config(system, bs=bs, bu=bu, dt_out=dt_out, **kwargs))
     return rows
 

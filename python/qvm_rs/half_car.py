@@ -158,6 +158,44 @@ def half_car_linearisation(system: str = "passive-linear", vehicle: Optional[Hal
     return _core.half_car_linear(cfg, vehicle, freqs, keywords)
 
 
+def half_car_objective(system: str, vehicle: HalfCar, **kwargs: Any) -> float:
+    """The half car's objective: the mean of its axles' Eq. 24 (both axles take ``system``,
+    ``law`` and its parameters, the rear ``rear_system`` and ``rear_law`` when given). Raises
+    ``RuntimeError`` if the simulation fails numerically."""
+    keywords, rest = _keywords(system, dict(kwargs))
+    f, ok, message = _core.half_car_objective_of(_config("passive", **rest), vehicle, keywords)
+    if not ok:
+        raise RuntimeError(f"the simulation failed: {message}")
+    return f
+
+
+def optimize_half_car(system: str, vehicle: HalfCar, *, start: Any = None, bounds: Any = None,
+                      options: Optional[Dict[str, Any]] = None, **kwargs: Any) -> Dict[str, Any]:
+    """Hooke-Jeeves over both axles' law parameters at once (front first: ``front_bs``,
+    ``front_bu``, ``rear_bs``, ``rear_bu`` for the skyhook) within ``bounds`` (each axle's law
+    box by default), from ``start`` (the box's centre: Table 2's (2500, 1400) on both axles)."""
+    keywords, rest = _keywords(system, dict(kwargs))
+    cfg = _config("passive", **rest)
+    names, lower, upper = _core.half_car_tuning_box(cfg, vehicle, keywords)
+    if bounds is not None:
+        from ._inputs import _bounds
+
+        lower, upper = _bounds(bounds, names)
+    s = np.asarray([0.5 * (a + b) for a, b in zip(lower, upper)] if start is None else start, dtype=float)
+    if s.shape != (len(names),):
+        raise ValueError(f"start must be ({', '.join(names)}), got shape {s.shape}")
+    d = _core.optimize_half_car(cfg, vehicle, keywords, s.tolist(), lower, upper, **(options or {}))
+    d["start"] = tuple(float(v) for v in s)
+    return d
+
+
+def half_car_compare(system: str, vehicle: HalfCar, **kwargs: Any) -> list:
+    """The half car's section 6 comparison rows (both axles on each system)."""
+    keywords, rest = _keywords(system, dict(kwargs))
+    rows, _windows = _core.half_car_compare_rows(_config("passive", **rest), vehicle, keywords)
+    return rows
+
+
 def check_quarter_car(kwargs: Dict[str, Any]) -> None:
     """Refuses the half car's keywords on a quarter car."""
     for key in HALF_CAR_OPTIONS & kwargs.keys():

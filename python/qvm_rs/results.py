@@ -180,6 +180,8 @@ class OptimizeResult:
     history: np.ndarray = field(repr=False)
     start: Tuple[float, ...]
     non_finite_evaluations: int = 0
+    #: The parameters' names, for a half car (``front_bs``, ..., ``rear_bu``); empty otherwise.
+    names: Tuple[str, ...] = ()
 
     @property
     def status(self) -> int:

@@ -9,9 +9,11 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use qvm_core::half_car::{
-    half_car_frequency_response, half_car_linearisation, seat_comfort, simulate_half_car, Axle,
-    AxleSettings, HalfCarConfig, HalfCarRun, HalfCarSample, HalfCarVehicle,
+    half_car_frequency_response, half_car_linearisation, half_car_objective, seat_comfort,
+    simulate_half_car, tune_half_car, Axle, AxleSettings, HalfCarConfig, HalfCarRun, HalfCarSample,
+    HalfCarVehicle,
 };
+use qvm_core::optimize::{Bounds, HookeJeevesOptions};
 use qvm_core::{Actuator, SystemKind};
 
 /// A half car: body mass, pitch inertia, the axle distances a (front) and b (rear) from the
@@ -374,4 +376,101 @@ pub fn half_car_linear<'py>(
         d.set_item("seat_acceleration", col(|p| p.seat_acceleration))?;
     }
     Ok(d)
+}
+
+/// The half car's objective (the mean of its axles' Eq. 24): `(f, success, message)`.
+#[pyfunction]
+pub fn half_car_objective_of(
+    py: Python<'_>,
+    config: PyRef<'_, PyConfig>,
+    vehicle: PyRef<'_, PyHalfCar>,
+    keywords: HalfCarKeywords,
+) -> PyResult<(f64, bool, String)> {
+    let cfg = half_config(&config, &vehicle, &keywords)?;
+    let (f, status) = py
+        .detach(|| half_car_objective(&cfg))
+        .map_err(value_error)?;
+    Ok((f, status.is_success(), cfg.solver.explain(&status, 0.0)))
+}
+
+/// Hooke-Jeeves over both axles' law parameters (front first) from `start` within
+/// `[lower, upper]`; returns `optimize`'s dict with the parameters' `names`.
+#[pyfunction]
+#[pyo3(signature = (config, vehicle, keywords, start, lower, upper, *,
+    f_tol=HookeJeevesOptions::default().f_tol, step_tol=HookeJeevesOptions::default().step_tol,
+    shrink=HookeJeevesOptions::default().shrink, initial_step=None,
+    max_iterations=HookeJeevesOptions::default().max_iterations,
+    max_evaluations=HookeJeevesOptions::default().max_evaluations))]
+#[allow(clippy::too_many_arguments)]
+pub fn optimize_half_car<'py>(
+    py: Python<'py>,
+    config: PyRef<'_, PyConfig>,
+    vehicle: PyRef<'_, PyHalfCar>,
+    keywords: HalfCarKeywords,
+    start: Vec<f64>,
+    lower: Option<Vec<f64>>,
+    upper: Option<Vec<f64>>,
+    f_tol: f64,
+    step_tol: f64,
+    shrink: f64,
+    initial_step: Option<Vec<f64>>,
+    max_iterations: usize,
+    max_evaluations: usize,
+) -> PyResult<Bound<'py, PyDict>> {
+    let cfg = half_config(&config, &vehicle, &keywords)?;
+    let bounds = match (lower, upper) {
+        (Some(lo), Some(hi)) => Bounds::new(lo, hi).map_err(value_error)?,
+        _ => cfg.tuning_box().map_err(value_error)?,
+    };
+    let opts = HookeJeevesOptions {
+        initial_step,
+        shrink,
+        f_tol,
+        step_tol,
+        max_iterations,
+        max_evaluations,
+        record_history: true,
+    };
+    let rows = py
+        .detach(|| tune_half_car(&cfg, &[start], &bounds, &opts, None))
+        .map_err(value_error)?;
+    let d = crate::optimize::result_dict(py, &rows[0].result)?;
+    d.set_item("names", cfg.parameter_names())?;
+    d.set_item("lower", bounds.lower().to_vec())?;
+    d.set_item("upper", bounds.upper().to_vec())?;
+    Ok(d)
+}
+
+/// The names and box of both axles' tunable parameters, front first: `(names, lower, upper)`.
+#[pyfunction]
+pub fn half_car_tuning_box(
+    config: PyRef<'_, PyConfig>,
+    vehicle: PyRef<'_, PyHalfCar>,
+    keywords: HalfCarKeywords,
+) -> PyResult<(Vec<String>, Vec<f64>, Vec<f64>)> {
+    let cfg = half_config(&config, &vehicle, &keywords)?;
+    let b = cfg.tuning_box().map_err(value_error)?;
+    Ok((
+        cfg.parameter_names(),
+        b.lower().to_vec(),
+        b.upper().to_vec(),
+    ))
+}
+
+/// The half car's section 6 comparison: row dicts (the CLI's columns) and the bump windows.
+#[pyfunction]
+pub fn half_car_compare_rows<'py>(
+    py: Python<'py>,
+    config: PyRef<'_, PyConfig>,
+    vehicle: PyRef<'_, PyHalfCar>,
+    keywords: HalfCarKeywords,
+) -> PyResult<(Bound<'py, PyList>, Vec<(f64, f64)>)> {
+    let cfg = half_config(&config, &vehicle, &keywords)?;
+    let c = py
+        .detach(|| qvm_core::half_car::half_car_compare(&cfg))
+        .map_err(value_error)?;
+    Ok((
+        crate::paper::comparison_rows(py, &c.rows, &c.limits)?,
+        c.windows,
+    ))
 }

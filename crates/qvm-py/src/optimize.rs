@@ -46,7 +46,14 @@ pub fn optimize<'py>(
     let rows = py
         .detach(move || tune_law(&cfg, kind, &[start], &bounds, &opts, None))
         .map_err(value_error)?;
-    let r = &rows[0].result;
+    result_dict(py, &rows[0].result)
+}
+
+/// A search's outcome as `optimize` returns it.
+pub fn result_dict<'py>(
+    py: Python<'py>,
+    r: &qvm_core::optimize::OptimResult,
+) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("x", r.x.clone().into_pyarray(py))?;
     d.set_item("fun", r.f)?;

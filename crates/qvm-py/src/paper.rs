@@ -5,7 +5,7 @@ use crate::errors::value_error;
 use crate::vehicle::PyVehicle;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use qvm_core::paper::comparison::{compare, COMPARISON_COLUMNS};
+use qvm_core::paper::comparison::{compare, ComparisonRow, LimitRow, COMPARISON_COLUMNS};
 use qvm_core::paper::verification::sine_verification;
 use qvm_core::paper::LAW_COMPARISON_COLUMNS;
 use qvm_core::Vehicle;
@@ -18,11 +18,20 @@ pub fn compare_systems<'py>(
 ) -> PyResult<(Bound<'py, PyList>, Vec<(f64, f64)>)> {
     let cfg = config.inner.clone();
     let c = py.detach(move || compare(&cfg)).map_err(value_error)?;
+    Ok((comparison_rows(py, &c.rows, &c.limits)?, c.windows))
+}
+
+/// A comparison's rows and limits as row dicts with the CLI's column names.
+pub fn comparison_rows<'py>(
+    py: Python<'py>,
+    rows: &[ComparisonRow],
+    limits: &[LimitRow],
+) -> PyResult<Bound<'py, PyList>> {
     let list = PyList::empty(py);
     // The CLI's column names; a limit row has no reductions.
     let [signal, bump, passive, active, semi_active, active_pct, semi_active_pct] =
         COMPARISON_COLUMNS;
-    for r in &c.rows {
+    for r in rows {
         let d = PyDict::new(py);
         d.set_item(signal, r.label())?;
         d.set_item(bump, r.bump)?;
@@ -33,7 +42,7 @@ pub fn compare_systems<'py>(
         d.set_item(semi_active_pct, r.reduction_pct(r.semi_active))?;
         list.append(d)?;
     }
-    for l in &c.limits {
+    for l in limits {
         let d = PyDict::new(py);
         d.set_item(signal, l.label())?;
         d.set_item(bump, l.bump)?;
@@ -42,7 +51,7 @@ pub fn compare_systems<'py>(
         d.set_item(semi_active, l.semi_active)?;
         list.append(d)?;
     }
-    Ok((list, c.windows))
+    Ok(list)
 }
 
 /// The sine verification: a list of (rtol, max_abs_error_body, max_abs_error_wheel, nfev,
