@@ -446,7 +446,7 @@ fn tuning_both_axles_improves_on_its_start() {
     let start = vec![2500.0, 1400.0, 2500.0, 1400.0];
     let rows = tune_half_car(
         &cfg,
-        &[start.clone()],
+        std::slice::from_ref(&start),
         &bounds,
         &HookeJeevesOptions::default(),
         None,
