@@ -1,12 +1,12 @@
 //! ISO 2631-1 at the half car's seat: vertical (Wk) and pitch (We), and their combination.
 
 use super::config::HalfCarConfig;
-use super::run::simulate_half_car;
+use super::run::simulate_system;
 use super::sample::HalfCarSample;
 use crate::analysis::comfort::{
     assess, ride_metrics, uniform_samples, ComfortMetrics, RideMetrics, Weighting, RIDE_SYSTEMS,
 };
-use crate::error::{QvmError, Result};
+use crate::error::Result;
 use crate::model::SystemKind;
 
 /// The multiplying factor of pitch (`r_y`) at a seat surface for comfort, ISO 2631-1 8.2.3,
@@ -73,21 +73,8 @@ pub fn half_car_ride_comparison(config: &HalfCarConfig) -> Result<Vec<(SystemKin
     RIDE_SYSTEMS
         .into_iter()
         .map(|system| {
-            let cfg = HalfCarConfig {
-                front: config.front.for_system(system),
-                rear: config.rear.for_system(system),
-                ..config.clone()
-            };
-            let run = simulate_half_car(&cfg)?;
-            if !run.summary.status.is_success() {
-                return Err(QvmError::Numerical {
-                    reason: format!(
-                        "the {system} half car failed: {}",
-                        run.summary.status.message()
-                    ),
-                });
-            }
-            let loads = [0, 1].map(|i| cfg.vehicle.axle(super::Axle::BOTH[i]).static_tire_load());
+            let run = simulate_system(config, system)?;
+            let loads = super::Axle::BOTH.map(|a| config.vehicle.axle(a).static_tire_load());
             Ok((system, half_car_ride(&run.samples, loads)?))
         })
         .collect()

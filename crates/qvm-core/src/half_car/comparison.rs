@@ -3,10 +3,10 @@
 //! limit at each wheel.
 
 use super::config::HalfCarConfig;
-use super::run::{simulate_half_car, HalfCarRun};
+use super::run::{simulate_system, HalfCarRun};
 use super::sample::HalfCarSample;
 use super::vehicle::Axle;
-use crate::error::{QvmError, Result};
+use crate::error::Result;
 use crate::model::SystemKind;
 use crate::paper::comparison::{
     bump_windows, check_peak_resolution, window_value, ComparisonRow, LimitRow, Statistic,
@@ -58,21 +58,7 @@ pub fn half_car_compare(config: &HalfCarConfig) -> Result<HalfCarComparison> {
     ];
     let mut runs = Vec::with_capacity(3);
     for system in systems {
-        let cfg = HalfCarConfig {
-            front: config.front.for_system(system),
-            rear: config.rear.for_system(system),
-            ..config.clone()
-        };
-        let run = simulate_half_car(&cfg)?;
-        if !run.summary.status.is_success() {
-            return Err(QvmError::Numerical {
-                reason: format!(
-                    "the {system} half car failed: {}",
-                    run.summary.status.message()
-                ),
-            });
-        }
-        runs.push(run);
+        runs.push(simulate_system(config, system)?);
     }
     let runs: [HalfCarRun; 3] = runs.try_into().expect("three runs");
     let windows = bump_windows(&config.road, config.t_end);

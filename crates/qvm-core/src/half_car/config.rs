@@ -124,6 +124,16 @@ impl HalfCarConfig {
     /// The default seat position: above the centre of mass, m.
     pub const DEFAULT_SEAT: f64 = 0.0;
 
+    /// This run with both axles on `system` ([`AxleSetup::for_system`]), as the comparisons
+    /// run each system.
+    pub fn for_system(&self, system: SystemKind) -> HalfCarConfig {
+        HalfCarConfig {
+            front: self.front.for_system(system),
+            rear: self.rear.for_system(system),
+            ..self.clone()
+        }
+    }
+
     /// The axle's setup.
     pub fn setup(&self, axle: Axle) -> &AxleSetup {
         match axle {

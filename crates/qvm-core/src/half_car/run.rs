@@ -1,7 +1,7 @@
 //! One half-car run: the solve, the samples, and what each axle reports.
 
 use super::config::HalfCarConfig;
-use super::model::{HalfCar, HalfMode};
+use super::model::{HalfCar, HalfMode, HalfState};
 use super::sample::{sample_of, HalfCarSample};
 use super::vehicle::Axle;
 use crate::error::Result;
@@ -72,28 +72,12 @@ pub struct HalfCarRun {
 /// ```
 pub fn simulate_half_car(config: &HalfCarConfig) -> Result<HalfCarRun> {
     let config = config.clone().validated()?;
-    let axles = [
-        config.axle_config(Axle::Front)?,
-        config.axle_config(Axle::Rear)?,
-    ];
-    let car = config.model(&axles)?;
-    let breakpoints = config.breakpoints(&[axles[0].road.clone(), axles[1].road.clone()]);
-    let y0 = car.at_rest(car.road_heights(0.0));
     let mut samples = Vec::with_capacity(ode::output_len(0.0, config.t_end, config.dt_out));
-    let report = ode::solve(
-        &car,
-        0.0,
-        config.t_end,
-        y0,
-        &config.solver,
-        config.dt_out,
-        &breakpoints,
-        &mut |t, y, modes| {
-            samples.push(sample_of(&car, config.seat, t, y, modes));
-            true
-        },
-    )?;
-    let summary = summarise(&car, &report, &samples);
+    let (report, loads) = solve_half_car(&config, config.dt_out, |car, t, y, modes| {
+        samples.push(sample_of(car, config.seat, t, y, modes));
+        true
+    })?;
+    let summary = summarise(loads, &report, &samples);
     let start = report.transitions.first().map_or(report.mode, |tr| tr.from);
     let transitions = report.transitions.iter().map(|tr| (tr.t, tr.to)).collect();
     Ok(HalfCarRun {
@@ -104,13 +88,58 @@ pub fn simulate_half_car(config: &HalfCarConfig) -> Result<HalfCarRun> {
     })
 }
 
+/// `config` with both axles on `system`, run; a failed run is an error naming the system.
+pub(super) fn simulate_system(
+    config: &HalfCarConfig,
+    system: crate::SystemKind,
+) -> Result<HalfCarRun> {
+    let run = simulate_half_car(&config.for_system(system))?;
+    if !run.summary.status.is_success() {
+        return Err(crate::QvmError::Numerical {
+            reason: format!(
+                "the {system} half car failed: {}",
+                run.summary.status.message()
+            ),
+        });
+    }
+    Ok(run)
+}
+
+/// Solve the validated `config` from rest, handing each output point at `dt_out` to `sink`
+/// with the model; returns the report and the wheels' static loads.
+pub(super) fn solve_half_car(
+    config: &HalfCarConfig,
+    dt_out: f64,
+    mut sink: impl FnMut(&HalfCar<'_>, f64, &HalfState, HalfMode) -> bool,
+) -> Result<(SolverReport<8, HalfMode>, [f64; 2])> {
+    let axles = [
+        config.axle_config(Axle::Front)?,
+        config.axle_config(Axle::Rear)?,
+    ];
+    let car = config.model(&axles)?;
+    let breakpoints = config.breakpoints(&[axles[0].road.clone(), axles[1].road.clone()]);
+    let y0 = car.at_rest(car.road_heights(0.0));
+    let report = ode::solve(
+        &car,
+        0.0,
+        config.t_end,
+        y0,
+        &config.solver,
+        dt_out,
+        &breakpoints,
+        &mut |t, y, modes| sink(&car, t, y, modes),
+    )?;
+    let loads = [0, 1].map(|i| car.axles[i].vehicle().static_tire_load());
+    Ok((report, loads))
+}
+
 fn summarise(
-    car: &HalfCar<'_>,
+    loads: [f64; 2],
     report: &SolverReport<8, HalfMode>,
     samples: &[HalfCarSample],
 ) -> HalfCarSummary {
     let start = report.transitions.first().map_or(report.mode, |tr| tr.from);
-    let losses = contact_losses(car, report, samples);
+    let losses = contact_losses(loads, report, samples);
     let axles = [0, 1].map(|i| {
         let sliding = intervals(report, 0.0, start[i].device == DeviceState::Sliding, |m| {
             m[i].device == DeviceState::Sliding
@@ -163,7 +192,7 @@ fn summarise(
 /// forces: each change is the wheel whose contact force changes sign between the output
 /// samples around it (or, when both or neither do, the one nearer zero).
 fn contact_losses(
-    car: &HalfCar<'_>,
+    load: [f64; 2],
     report: &SolverReport<8, HalfMode>,
     samples: &[HalfCarSample],
 ) -> [ContactLoss; 2] {
@@ -179,7 +208,6 @@ fn contact_losses(
             loss[i].first_time = Some(first.t);
         }
     }
-    let load = [0, 1].map(|i| car.axles[i].vehicle().static_tire_load());
     for c in &report.crossings {
         let k = samples.partition_point(|s| s.t <= c.t);
         let (before, after) = (

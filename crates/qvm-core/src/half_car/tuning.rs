@@ -2,12 +2,13 @@
 //! (the skyhook's four gains by default), from the paper's three starts on both axles.
 
 use super::config::{AxleSetup, HalfCarConfig};
-use super::model::HalfMode;
+use super::run::solve_half_car;
 use super::vehicle::Axle;
 use crate::error::{QvmError, Result};
 use crate::model::Gains;
-use crate::ode::{self, SolverStatus};
-use crate::optimize::{hooke_jeeves, Bounds, HookeJeevesOptions, Iteration};
+use crate::ode::SolverStatus;
+use crate::optimize::{Bounds, HookeJeevesOptions};
+use crate::paper::tuning::search_from_starts;
 use crate::paper::{law_box, TuneRow};
 
 /// The objective (the mean of the axles' Eq. 24) over the run, and how the run ended; no
@@ -22,23 +23,7 @@ use crate::paper::{law_box, TuneRow};
 /// ```
 pub fn half_car_objective(config: &HalfCarConfig) -> Result<(f64, SolverStatus)> {
     let config = config.clone().validated()?;
-    let axles = [
-        config.axle_config(Axle::Front)?,
-        config.axle_config(Axle::Rear)?,
-    ];
-    let car = config.model(&axles)?;
-    let breakpoints = config.breakpoints(&[axles[0].road.clone(), axles[1].road.clone()]);
-    let y0 = car.at_rest(car.road_heights(0.0));
-    let report = ode::solve(
-        &car,
-        0.0,
-        config.t_end,
-        y0,
-        &config.solver,
-        config.t_end,
-        &breakpoints,
-        &mut |_, _, _: HalfMode| true,
-    )?;
+    let report = solve_half_car(&config, config.t_end, |_, _, _, _| true)?.0;
     let f = if report.t > 0.0 {
         report.quadrature / report.t
     } else {
@@ -141,7 +126,7 @@ pub fn tune_half_car(
     starts: &[Vec<f64>],
     bounds: &Bounds,
     opts: &HookeJeevesOptions,
-    mut observer: Option<&mut crate::paper::StartObserver<'_>>,
+    observer: Option<&mut crate::paper::StartObserver<'_>>,
 ) -> Result<Vec<TuneRow>> {
     let config = config.clone().validated()?;
     let names = config.parameter_names();
@@ -163,19 +148,5 @@ pub fn tune_half_car(
         Ok((f, status)) if status.is_success() => f,
         _ => f64::NAN,
     };
-    let mut rows = Vec::with_capacity(starts.len());
-    for (i, start) in starts.iter().enumerate() {
-        let mut obj = |x: &[f64]| f(x);
-        let mut per_start = |it: &Iteration| {
-            if let Some(o) = observer.as_deref_mut() {
-                o(i, it);
-            }
-        };
-        let result = hooke_jeeves(&mut obj, start, bounds, opts, Some(&mut per_start))?;
-        rows.push(TuneRow {
-            start: start.clone(),
-            result,
-        });
-    }
-    Ok(rows)
+    search_from_starts(&f, starts, bounds, opts, observer)
 }

@@ -5,7 +5,7 @@ pub mod comparison;
 mod law_comparison;
 mod objective;
 mod table2;
-mod tuning;
+pub(crate) mod tuning;
 pub mod verification;
 
 pub use law_comparison::{

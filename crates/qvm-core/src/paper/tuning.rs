@@ -58,7 +58,7 @@ pub fn tune_law(
     starts: &[Vec<f64>],
     bounds: &Bounds,
     opts: &HookeJeevesOptions,
-    mut observer: Option<&mut super::StartObserver<'_>>,
+    observer: Option<&mut super::StartObserver<'_>>,
 ) -> Result<Vec<TuneRow>> {
     if !matches!(config.system, SystemKind::Active | SystemKind::SemiActive) {
         return Err(QvmError::Inconsistent {
@@ -106,6 +106,18 @@ pub fn tune_law(
         Weighting::Wk.check_rate(1.0 / config.dt_out)?;
     }
     let f = gain_objective_kind(&config, kind);
+    search_from_starts(&f, starts, bounds, opts, observer)
+}
+
+/// Hooke-Jeeves on `f` from each start over `bounds`; `observer(start_index, iteration)` sees
+/// the progress.
+pub(crate) fn search_from_starts(
+    f: &dyn Fn(&[f64]) -> f64,
+    starts: &[Vec<f64>],
+    bounds: &Bounds,
+    opts: &HookeJeevesOptions,
+    mut observer: Option<&mut super::StartObserver<'_>>,
+) -> Result<Vec<TuneRow>> {
     let mut rows = Vec::with_capacity(starts.len());
     for (i, start) in starts.iter().enumerate() {
         let mut obj = |x: &[f64]| f(x);
