@@ -9,23 +9,10 @@ fn qvm() -> Command {
 }
 
 fn csv(args: &[&str]) -> (Vec<String>, Vec<Vec<f64>>) {
-    let out = qvm()
-        .args(args)
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    let text = String::from_utf8(out).unwrap();
-    let mut lines = text.lines();
-    let header = lines
-        .next()
-        .unwrap()
-        .split(',')
-        .map(str::to_string)
-        .collect();
-    let rows = lines
-        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+    let (header, rows) = csv_text(args);
+    let rows = rows
+        .iter()
+        .map(|r| r.iter().map(|v| v.parse().unwrap()).collect())
         .collect();
     (header, rows)
 }

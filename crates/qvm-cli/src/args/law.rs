@@ -3,6 +3,7 @@
 use super::usage;
 use crate::CliError;
 use clap::Args;
+use qvm_core::half_car::{AxleSettings, AxleSetup};
 use qvm_core::model::laws::{choose, damper_range, LawChoice, LawInfo, LAWS, SKYHOOK};
 use qvm_core::model::DamperRange;
 use qvm_core::{Gains, SystemKind};
@@ -134,6 +135,22 @@ impl LawArgs {
             .iter()
             .filter_map(|(n, v)| v.map(|v| (*n, v)))
             .collect()
+    }
+
+    /// A half car's axle setups on `system` from these flags, each applying to every axle it
+    /// can apply to.
+    pub fn half_car_setups(&self, system: SystemKind) -> Result<[AxleSetup; 2], CliError> {
+        let given = self.given_values();
+        AxleSettings {
+            system,
+            law: self.law.as_deref(),
+            params: &given,
+            c_min: self.damper.c_min,
+            c_max: self.damper.c_max,
+            ..Default::default()
+        }
+        .setups()
+        .map_err(|e| usage(&e))
     }
 
     /// The law of a command that runs several systems (comfort, compare): checked on the

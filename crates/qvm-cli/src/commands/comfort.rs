@@ -10,7 +10,7 @@ use clap::Args;
 use qvm_core::analysis::comfort::{
     comfort_band, ride_comparison_observed, Weighting, RIDE_SYSTEMS,
 };
-use qvm_core::half_car::{half_car_ride_comparison, Axle, AxleSettings, HalfCarConfig};
+use qvm_core::half_car::{half_car_ride_comparison, Axle, HalfCarConfig};
 use qvm_core::road::Iso8608;
 use qvm_core::SimulationConfig;
 
@@ -135,17 +135,7 @@ fn half_car(a: &ComfortArgs) -> Result<(), CliError> {
         .half_car_road(RoadArg::Iso8608, Iso8608::default_road())?;
     let vehicle = half_car_vehicle(&a.vehicle)?;
     let (_, system) = a.law.choice_for_comparison()?;
-    let given = a.law.given_values();
-    let [front, rear] = AxleSettings {
-        system,
-        law: a.law.law.as_deref(),
-        params: &given,
-        c_min: a.law.damper.c_min,
-        c_max: a.law.damper.c_max,
-        ..Default::default()
-    }
-    .setups()
-    .map_err(|e| usage(&e))?;
+    let [front, rear] = a.law.half_car_setups(system)?;
     let config = HalfCarConfig {
         vehicle,
         front,

@@ -4,7 +4,7 @@ use crate::args::{half_car_vehicle, usage, LawArgs, ModelArg, SolverArgs, Vehicl
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
-use qvm_core::half_car::{half_car_compare, AxleSettings, HalfCarConfig};
+use qvm_core::half_car::{half_car_compare, HalfCarConfig};
 use qvm_core::paper::comparison::{
     compare, ComparisonRow, LimitRow, COMPARISON_COLUMNS, COMPARISON_DT_OUT,
 };
@@ -102,17 +102,7 @@ fn print(rows: &[ComparisonRow], limits: &[LimitRow]) -> Result<(), CliError> {
 /// The half car's comparison.
 fn half_car(a: &CompareArgs) -> Result<(), CliError> {
     let (_, system) = a.law.choice_for_comparison()?;
-    let given = a.law.given_values();
-    let [front, rear] = AxleSettings {
-        system,
-        law: a.law.law.as_deref(),
-        params: &given,
-        c_min: a.law.damper.c_min,
-        c_max: a.law.damper.c_max,
-        ..Default::default()
-    }
-    .setups()
-    .map_err(|e| usage(&e))?;
+    let [front, rear] = a.law.half_car_setups(system)?;
     let config = HalfCarConfig {
         vehicle: half_car_vehicle(&a.vehicle)?,
         front,

@@ -4,7 +4,7 @@ use crate::args::{half_car_vehicle, usage, LawArgs, ModelArg, SolverArgs, System
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
-use qvm_core::half_car::{half_car_objective, AxleSettings, HalfCarConfig};
+use qvm_core::half_car::{half_car_objective, HalfCarConfig};
 use qvm_core::{objective, SimulationConfig, SystemKind};
 
 #[derive(Debug, Args)]
@@ -76,17 +76,7 @@ pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
 
 /// The half car's objective, both axles on `--system` and `--law`.
 fn half_car(a: &ObjectiveArgs) -> Result<(), CliError> {
-    let given = a.law.given_values();
-    let [front, rear] = AxleSettings {
-        system: a.system.into(),
-        law: a.law.law.as_deref(),
-        params: &given,
-        c_min: a.law.damper.c_min,
-        c_max: a.law.damper.c_max,
-        ..Default::default()
-    }
-    .setups()
-    .map_err(|e| usage(&e))?;
+    let [front, rear] = a.law.half_car_setups(a.system.into())?;
     let config = HalfCarConfig {
         vehicle: half_car_vehicle(&a.vehicle)?,
         front,

@@ -105,22 +105,8 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
     .map_err(|e| usage(&e))?;
     let bounds = a.gain_box.bounds_for(info)?;
     let names: Vec<&str> = info.parameters.iter().map(|p| p.name).collect();
-    let starts = if a.start.is_empty() {
-        law_starts(&bounds)
-    } else {
-        for s in &a.start {
-            if s.len() != names.len() {
-                return Err(CliError::Usage(format!(
-                    "invalid --start: the {} law takes {} values ({}), got {}",
-                    info.name,
-                    names.len(),
-                    names.join(","),
-                    s.len()
-                )));
-            }
-        }
-        a.start.clone()
-    };
+    let what = format!("the {} law takes {} values", info.name, names.len());
+    let starts = starts_or_table2(&a.start, &bounds, &names, &what)?;
     let opts = HookeJeevesOptions {
         f_tol: a.f_tol,
         shrink: a.shrink,
@@ -215,4 +201,27 @@ pub(super) fn progress<'a>(
             it.f
         ));
     }
+}
+
+/// The starts given (each of `names.len()` values, else a usage error saying `what` a start
+/// holds), or Table 2's: the box's lower corner, centre and upper corner.
+pub(super) fn starts_or_table2(
+    given: &[Vec<f64>],
+    bounds: &qvm_core::optimize::Bounds,
+    names: &[&str],
+    what: &str,
+) -> Result<Vec<Vec<f64>>, CliError> {
+    if given.is_empty() {
+        return Ok(law_starts(bounds));
+    }
+    for s in given {
+        if s.len() != names.len() {
+            return Err(CliError::Usage(format!(
+                "invalid --start: {what} ({}), got {}",
+                names.join(","),
+                s.len()
+            )));
+        }
+    }
+    Ok(given.to_vec())
 }

@@ -1,13 +1,12 @@
 //! `qvm-cli optimize --model half-car`: Hooke-Jeeves on both axles' law parameters at once (the
 //! skyhook's four gains by default) from Table 2's starts on both axles.
 
-use super::optimize::{print_rows, progress, OptimizeArgs};
+use super::optimize::{print_rows, progress, starts_or_table2, OptimizeArgs};
 use crate::args::{half_car_vehicle, usage, RoadArg};
 use crate::CliError;
 use qvm_core::half_car::{tune_half_car, AxleSetup, HalfCarConfig};
 use qvm_core::model::laws::{LawInfo, LawSpec};
 use qvm_core::optimize::{Bounds, HookeJeevesOptions};
-use qvm_core::paper::law_starts;
 use qvm_core::road::Iso8608;
 use qvm_core::SystemKind;
 
@@ -51,20 +50,12 @@ pub fn run(a: &OptimizeArgs, t: HalfCarTuning) -> Result<(), CliError> {
     .map_err(|e| usage(&e))?;
     let names = config.parameter_names();
     let names: Vec<&str> = names.iter().map(String::as_str).collect();
-    let starts = if a.start.is_empty() {
-        law_starts(&bounds)
-    } else {
-        for s in &a.start {
-            if s.len() != names.len() {
-                return Err(CliError::Usage(format!(
-                    "invalid --start: a half car's start gives both axles' values ({}), got {}",
-                    names.join(","),
-                    s.len()
-                )));
-            }
-        }
-        a.start.clone()
-    };
+    let starts = starts_or_table2(
+        &a.start,
+        &bounds,
+        &names,
+        "a half car's start gives both axles' values",
+    )?;
     let opts = HookeJeevesOptions {
         f_tol: a.f_tol,
         shrink: a.shrink,
