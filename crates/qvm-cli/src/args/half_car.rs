@@ -53,6 +53,36 @@ impl HalfCarArgs {
     }
 }
 
+/// The model and, for a half car, the seat: the flags of `compare` and `comfort`.
+#[derive(Debug, Args)]
+pub struct ModelSeatArgs {
+    /// Vehicle model (a half car: both axles take the law flags; docs/half-car.md).
+    #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
+    pub model: ModelArg,
+    #[arg(long, allow_negative_numbers = true, help = format!(
+        "Half car: seat position ahead of the centre of mass, m [default: {}]",
+        HalfCarConfig::DEFAULT_SEAT))]
+    pub seat: Option<f64>,
+}
+
+impl ModelSeatArgs {
+    /// Whether the run is a half car's; `--seat` on a quarter car is refused.
+    pub fn half_car(&self) -> Result<bool, CliError> {
+        match (self.model, self.seat) {
+            (ModelArg::HalfCar, _) => Ok(true),
+            (_, Some(_)) => Err(CliError::Usage(
+                "--seat applies to a half car; give --model half-car".into(),
+            )),
+            _ => Ok(false),
+        }
+    }
+
+    /// The seat position, m.
+    pub fn seat(&self) -> f64 {
+        self.seat.unwrap_or(HalfCarConfig::DEFAULT_SEAT)
+    }
+}
+
 /// A half car's vehicle file: the body keys and a table per axle.
 #[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -1,7 +1,7 @@
 //! `qvm-cli comfort`: ISO 2631-1 ride comfort and road holding of each system.
 
 use crate::args::{
-    half_car_vehicle, usage, LawArgs, ModelArg, RoadArg, RoadArgs, SolverArgs, VehicleArgs,
+    half_car_vehicle, usage, LawArgs, ModelSeatArgs, RoadArg, RoadArgs, SolverArgs, VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
 use crate::progress::TimeProgress;
@@ -33,24 +33,13 @@ pub struct ComfortArgs {
     solver: SolverArgs,
     #[command(flatten)]
     vehicle: VehicleArgs,
-    /// Vehicle model: a half car reports ISO 2631-1 at the seat (vertical Wk, pitch We,
-    /// combined) and each axle's road holding.
-    #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
-    model: ModelArg,
-    #[arg(long, allow_negative_numbers = true, help = format!(
-        "Half car: seat position ahead of the centre of mass, m [default: {}]",
-        HalfCarConfig::DEFAULT_SEAT))]
-    seat: Option<f64>,
+    #[command(flatten)]
+    half: ModelSeatArgs,
 }
 
 pub fn run(a: ComfortArgs) -> Result<(), CliError> {
-    if a.model == ModelArg::HalfCar {
+    if a.half.half_car()? {
         return half_car(&a);
-    }
-    if a.seat.is_some() {
-        return Err(CliError::Usage(
-            "--seat applies to a half car; give --model half-car".into(),
-        ));
     }
     let road = a.road.road(RoadArg::Iso8608, Iso8608::default_road())?;
     let (choice, system) = a.law.choice_for_comparison()?;
@@ -145,7 +134,7 @@ fn half_car(a: &ComfortArgs) -> Result<(), CliError> {
         speed,
         dt_out: a.dt_out,
         solver: a.solver.options(),
-        seat: a.seat.unwrap_or(HalfCarConfig::DEFAULT_SEAT),
+        seat: a.half.seat(),
         ..Default::default()
     }
     .validated()

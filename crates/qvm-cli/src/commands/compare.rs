@@ -1,6 +1,6 @@
 //! `qvm-cli compare`: the paper's section 6 comparison, per bump.
 
-use crate::args::{half_car_vehicle, usage, LawArgs, ModelArg, SolverArgs, VehicleArgs};
+use crate::args::{half_car_vehicle, usage, LawArgs, ModelSeatArgs, SolverArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
@@ -21,25 +21,13 @@ pub struct CompareArgs {
     solver: SolverArgs,
     #[command(flatten)]
     vehicle: VehicleArgs,
-    /// Vehicle model: a half car compares the seat's, the body's and each wheel's signals
-    /// (both axles on each system), with the comfort limit at the seat and the safety limit at
-    /// each wheel.
-    #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
-    model: ModelArg,
-    #[arg(long, allow_negative_numbers = true, help = format!(
-        "Half car: seat position ahead of the centre of mass, m [default: {}]",
-        HalfCarConfig::DEFAULT_SEAT))]
-    seat: Option<f64>,
+    #[command(flatten)]
+    half: ModelSeatArgs,
 }
 
 pub fn run(a: CompareArgs) -> Result<(), CliError> {
-    if a.model == ModelArg::HalfCar {
+    if a.half.half_car()? {
         return half_car(&a);
-    }
-    if a.seat.is_some() {
-        return Err(CliError::Usage(
-            "--seat applies to a half car; give --model half-car".into(),
-        ));
     }
     let (choice, system) = a.law.choice_for_comparison()?;
     let config = SimulationConfig {
@@ -109,7 +97,7 @@ fn half_car(a: &CompareArgs) -> Result<(), CliError> {
         rear,
         dt_out: a.dt_out,
         solver: a.solver.options(),
-        seat: a.seat.unwrap_or(HalfCarConfig::DEFAULT_SEAT),
+        seat: a.half.seat(),
         ..Default::default()
     };
     let bar = crate::progress::spinner("simulating the half cars");

@@ -58,6 +58,18 @@ pub struct OptimizeArgs {
     model: ModelArg,
 }
 
+impl OptimizeArgs {
+    /// The search's settings from the flags.
+    pub(super) fn search_options(&self) -> HookeJeevesOptions {
+        HookeJeevesOptions {
+            f_tol: self.f_tol,
+            shrink: self.shrink,
+            record_history: self.history,
+            ..Default::default()
+        }
+    }
+}
+
 /// What `optimize` minimises.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 enum ObjectiveArg {
@@ -107,12 +119,7 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
     let names: Vec<&str> = info.parameters.iter().map(|p| p.name).collect();
     let what = format!("the {} law takes {} values", info.name, names.len());
     let starts = starts_or_table2(&a.start, &bounds, &names, &what)?;
-    let opts = HookeJeevesOptions {
-        f_tol: a.f_tol,
-        shrink: a.shrink,
-        record_history: a.history,
-        ..Default::default()
-    };
+    let opts = a.search_options();
     let bar = crate::progress::bar(starts.len() as u64, "starts");
     let mut observer = progress(&bar, &names);
     let rows =

@@ -6,7 +6,7 @@ use crate::args::{half_car_vehicle, usage, RoadArg};
 use crate::CliError;
 use qvm_core::half_car::{tune_half_car, AxleSetup, HalfCarConfig};
 use qvm_core::model::laws::{LawInfo, LawSpec};
-use qvm_core::optimize::{Bounds, HookeJeevesOptions};
+use qvm_core::optimize::Bounds;
 use qvm_core::road::Iso8608;
 use qvm_core::SystemKind;
 
@@ -56,12 +56,7 @@ pub fn run(a: &OptimizeArgs, t: HalfCarTuning) -> Result<(), CliError> {
         &names,
         "a half car's start gives both axles' values",
     )?;
-    let opts = HookeJeevesOptions {
-        f_tol: a.f_tol,
-        shrink: a.shrink,
-        record_history: a.history,
-        ..Default::default()
-    };
+    let opts = a.search_options();
     let bar = crate::progress::bar(starts.len() as u64, "starts");
     let mut observer = progress(&bar, &names);
     let rows = tune_half_car(&config, &starts, &bounds, &opts, Some(&mut observer))
