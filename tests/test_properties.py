@@ -69,6 +69,38 @@ def test_simulate_applies_or_refuses_any_keyword(name, value, system):
     _finite_run(r)
 
 
+HALF_CAR_KEYWORDS = [*SIMULATE_KEYWORDS, "seat", "speed", "rear_system", "rear_law", "model"]
+
+
+@SETTINGS
+@given(name=st.sampled_from(HALF_CAR_KEYWORDS), value=ANY,
+       system=st.sampled_from(["passive", "passive-linear", "active", "semi-active"]))
+def test_half_car_applies_or_refuses_any_keyword(name, value, system):
+    kwargs = {"model": "half-car", **QUICK, name: value}
+    try:
+        r = qvm_rs.simulate(system, **kwargs)
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, name)
+        return
+    values = np.column_stack([r[s] for s in qvm_rs.HALF_CAR_SIGNALS])
+    assert np.isfinite(values).all()
+    if r.success:
+        assert math.isfinite(r.objective)
+
+
+@SETTINGS
+@given(name=st.sampled_from(["mass", "pitch_inertia", "a", "b", "front", "rear"]), value=ANY,
+       key=st.sampled_from(["ks1", "mu", "kt3", "csh2", "ms", "k"]))
+def test_half_car_parameters_are_checked(name, value, key):
+    arg = {key: value} if name in ("front", "rear") else value
+    try:
+        h = qvm_rs.HalfCar(**{name: arg})
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, name, f"{name}.{key}" if name in ("front", "rear") else name)
+        return
+    assert math.isfinite(h.mass * h.pitch_inertia * h.wheelbase)
+
+
 LAW_PARAMETER_PAIRS = [(law["name"], p["name"], system) for law in qvm_rs.laws() for p in law["parameters"]
                        for system in law["systems"] if system != "active-printed-sign"]
 

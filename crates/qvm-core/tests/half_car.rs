@@ -298,6 +298,13 @@ fn linearisation_of_the_decoupled_car_is_two_quarter_cars() {
 #[test]
 fn bad_inputs_are_named() {
     let err = |cfg: HalfCarConfig| simulate_half_car(&cfg).unwrap_err().to_string();
+    // An output grid too large to keep is refused before anything is allocated.
+    assert!(err(HalfCarConfig {
+        t_end: 0.05,
+        dt_out: 1e-12,
+        ..Default::default()
+    })
+    .contains("dt_out"));
     assert!(err(HalfCarConfig {
         seat: -1.5,
         ..Default::default()

@@ -4,7 +4,7 @@ use crate::config::PyConfig;
 use crate::errors::value_error;
 use crate::reports;
 use crate::vehicle::PyVehicle;
-use numpy::{IntoPyArray, PyArray2};
+use numpy::{IntoPyArray, PyArray2, PyArrayMethods};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -244,7 +244,13 @@ fn half_config(
             lag: k.lag.unwrap_or(ideal.lag),
         },
     };
-    let [front, rear] = settings.setups().map_err(value_error)?;
+    let [front, rear] = settings.setups().map_err(|e| match e.field() {
+        // The rear's law and system are Python's rear_law and rear_system.
+        "rear.law" | "rear.system" => {
+            PyValueError::new_err(e.to_string().replacen("rear.", "rear_", 1))
+        }
+        _ => value_error(e),
+    })?;
     let t_end = HalfCarConfig::end_time(&vehicle.inner, &q.road, k.t_end).map_err(value_error)?;
     HalfCarConfig {
         vehicle: vehicle.inner,
@@ -319,14 +325,7 @@ pub fn run_half_car<'py>(
     let columns = HalfCarSample::columns();
     let n = run.samples.len();
     let flat: Vec<f64> = run.samples.iter().flat_map(|s| s.values()).collect();
-    let values = PyArray2::from_vec2(
-        py,
-        &flat
-            .chunks(columns.len())
-            .map(<[f64]>::to_vec)
-            .collect::<Vec<_>>(),
-    )
-    .map_err(|e| PyValueError::new_err(e.to_string()))?;
+    let values = flat.into_pyarray(py).reshape([n, columns.len()])?;
     d.set_item("columns", PyList::new(py, &columns)?)?;
     d.set_item("values", values)?;
     d.set_item("n", n)?;

@@ -22,7 +22,7 @@ pub use comparison::{half_car_compare, HalfCarComparison, HALF_CAR_COMPARED};
 pub use config::{AxleSetup, HalfCarConfig};
 pub use linear::{half_car_frequency_response, half_car_linearisation, HalfCarResponse};
 pub use model::{AxleGuard, HalfCar, HalfMode, HalfState, AXLE_GUARDS};
-pub use run::{simulate_half_car, AxleSummary, HalfCarRun, HalfCarSummary};
+pub use run::{simulate_half_car, AxleSummary, HalfCarRun, HalfCarSummary, MAX_HALF_CAR_SAMPLES};
 pub use sample::HalfCarSample;
 pub use setup::AxleSettings;
 pub use tuning::{half_car_objective, tune_half_car};

@@ -59,7 +59,11 @@ pub struct HalfCarRun {
     pub transitions: Vec<(f64, HalfMode)>,
 }
 
-/// Run `config` and keep every sample.
+/// Largest output grid a half-car run keeps (2^22 samples of 36 values: 1.2 GB).
+pub const MAX_HALF_CAR_SAMPLES: usize = 1 << 22;
+
+/// Run `config` and keep every sample (at most [`MAX_HALF_CAR_SAMPLES`], refused before
+/// anything is allocated).
 ///
 /// ```
 /// use qvm_core::half_car::{simulate_half_car, HalfCarConfig};
@@ -72,7 +76,17 @@ pub struct HalfCarRun {
 /// ```
 pub fn simulate_half_car(config: &HalfCarConfig) -> Result<HalfCarRun> {
     let config = config.clone().validated()?;
-    let mut samples = Vec::with_capacity(ode::output_len(0.0, config.t_end, config.dt_out));
+    let n = ode::output_len(0.0, config.t_end, config.dt_out);
+    if n > MAX_HALF_CAR_SAMPLES {
+        return Err(crate::QvmError::invalid(
+            "dt_out",
+            config.dt_out,
+            &format!(
+                "gives {n} output samples, more than the {MAX_HALF_CAR_SAMPLES} a half-car run keeps in memory; use a larger dt_out or a shorter t_end"
+            ),
+        ));
+    }
+    let mut samples = Vec::with_capacity(n);
     let (report, loads) = solve_half_car(&config, config.dt_out, |car, t, y, modes| {
         samples.push(sample_of(car, config.seat, t, y, modes));
         true
