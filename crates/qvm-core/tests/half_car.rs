@@ -5,7 +5,7 @@ use qvm_core::half_car::{
     half_car_linearisation, simulate_half_car, AxleSetup, HalfCarConfig, HalfCarRun, HalfCarVehicle,
 };
 use qvm_core::model::laws::{law_named, LawSpec};
-use qvm_core::road::{Road, RoadInput, Sine};
+use qvm_core::road::{RoadInput, Sine};
 use qvm_core::{simulate, DeviceState, SimulationConfig, SolverOptions, SystemKind, Vehicle};
 
 fn tight() -> SolverOptions {
@@ -292,7 +292,6 @@ fn linearisation_of_the_decoupled_car_is_two_quarter_cars() {
         "the rear wheel does not move the front corner"
     );
     assert_eq!(b[(6, 1)], 0.0);
-    let _ = RoadInput::Flat.height(0.0);
 }
 
 #[test]

@@ -145,13 +145,7 @@ impl HalfCarConfig {
     /// The road under `axle`'s wheel.
     pub fn road_of(&self, axle: Axle) -> Result<RoadInput> {
         match axle {
-            Axle::Front => {
-                if self.speed.is_some() && matches!(self.road, RoadInput::Profile(_)) {
-                    // The rear's check names it; refuse it for the front as well.
-                    self.road.behind(self.vehicle.wheelbase(), self.speed)?;
-                }
-                Ok(self.road.clone())
-            }
+            Axle::Front => Ok(self.road.clone()),
             Axle::Rear => self.road.behind(self.vehicle.wheelbase(), self.speed),
         }
     }

@@ -71,8 +71,6 @@ pub struct HalfCar<'c> {
     /// The axles, front first, each with the body's static share as its `ms`.
     pub axles: [QuarterCar<'c, RoadInput, RunLaw>; 2],
     vehicle: HalfCarVehicle,
-    /// The axle positions ahead of the centre of mass, `[a, -b]`, m.
-    positions: [f64; 2],
     /// `1/m_f`, `1/m_r`: the body's inverse effective mass at each axle.
     inv_effective: [f64; 2],
     /// `c = 1/m - a b / I_y`: an axle's force's share of the other axle's acceleration.
@@ -98,7 +96,6 @@ impl<'c> HalfCar<'c> {
                 rear.at_axle_of(1.0 / inv_effective[1]),
             ],
             vehicle,
-            positions: [a, -b],
             inv_effective,
             // Exactly 0 at dynamic index 1 (I_y = m a b, as given).
             cross: (iy - m * a * b) / (m * iy),
@@ -109,11 +106,6 @@ impl<'c> HalfCar<'c> {
     /// The vehicle.
     pub fn vehicle(&self) -> &HalfCarVehicle {
         &self.vehicle
-    }
-
-    /// The axle positions ahead of the centre of mass, `[a, -b]`, m.
-    pub fn positions(&self) -> [f64; 2] {
-        self.positions
     }
 
     /// Axle `i`'s quarter-car state `[z_i, z_u,i, ż_i, ż_u,i]`.
@@ -254,11 +246,13 @@ impl OdeSystem<8> for HalfCar<'_> {
     #[inline]
     fn guard(&self, t: f64, y: &HalfState, modes: HalfMode, which: AxleGuard) -> Option<f64> {
         let i = which.axle.index();
-        if !self.axles[i].any_guard(modes[i]) {
-            return None;
-        }
-        let k = self.couplings(t, y, modes);
-        self.axles[i].guard_lagged(t, &self.corner(y, i), modes[i], which.guard, None, k[i])
+        // Only a switching device's guard depends on the other axle.
+        let k = if which.guard == Guard::Device && modes[i].device != DeviceState::Smooth {
+            self.couplings(t, y, modes)[i]
+        } else {
+            0.0
+        };
+        self.axles[i].guard_lagged(t, &self.corner(y, i), modes[i], which.guard, None, k)
     }
 
     fn guard_instant(&self, modes: HalfMode, which: AxleGuard) -> Option<f64> {
