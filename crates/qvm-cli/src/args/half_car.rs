@@ -17,16 +17,11 @@ pub enum ModelArg {
     HalfCar,
 }
 
-/// The flags only a half car has.
+/// The flags of `simulate`'s half car: the model and seat, and the rear axle's system and law.
 #[derive(Debug, Args)]
 pub struct HalfCarArgs {
-    /// Vehicle model.
-    #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
-    pub model: ModelArg,
-    #[arg(long, allow_negative_numbers = true, help = format!(
-        "Half car: seat position ahead of the centre of mass, m [default: {}]",
-        HalfCarConfig::DEFAULT_SEAT))]
-    pub seat: Option<f64>,
+    #[command(flatten)]
+    pub model_seat: ModelSeatArgs,
     /// Half car: the rear axle's system (default: --system's), with --law where it runs there.
     #[arg(long, value_enum)]
     pub rear_system: Option<SystemArg>,
@@ -37,10 +32,12 @@ pub struct HalfCarArgs {
 }
 
 impl HalfCarArgs {
-    /// Refuses the half car's flags on a quarter car.
-    pub fn check_quarter_car(&self) -> Result<(), CliError> {
+    /// Whether the run is a half car's; a half car's flag on a quarter car is refused.
+    pub fn half_car(&self) -> Result<bool, CliError> {
+        if self.model_seat.half_car()? {
+            return Ok(true);
+        }
         let given = [
-            ("--seat", self.seat.is_some()),
             ("--rear-system", self.rear_system.is_some()),
             ("--rear-law", self.rear_law.is_some()),
         ];
@@ -48,12 +45,12 @@ impl HalfCarArgs {
             Some((flag, _)) => Err(CliError::Usage(format!(
                 "{flag} applies to a half car; give --model half-car"
             ))),
-            None => Ok(()),
+            None => Ok(false),
         }
     }
 }
 
-/// The model and, for a half car, the seat: the flags of `compare` and `comfort`.
+/// The model and, for a half car, the seat (`simulate`, `compare`, `comfort`).
 #[derive(Debug, Args)]
 pub struct ModelSeatArgs {
     /// Vehicle model (a half car: both axles take the law flags; docs/half-car.md).

@@ -1,8 +1,7 @@
 //! `qvm-cli simulate`: the time series of one system on a road, streamed as CSV.
 
 use crate::args::{
-    parse_pair, usage, HalfCarArgs, LawArgs, ModelArg, RoadArg, RoadArgs, SolverArgs, SystemArg,
-    VehicleArgs,
+    parse_pair, usage, HalfCarArgs, LawArgs, RoadArg, RoadArgs, SolverArgs, SystemArg, VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
 use crate::progress::TimeProgress;
@@ -84,10 +83,9 @@ impl SimulateArgs {
 }
 
 pub fn run(a: SimulateArgs) -> Result<(), CliError> {
-    if a.half.model == ModelArg::HalfCar {
+    if a.half.half_car()? {
         return super::simulate_half_car::run(&a);
     }
-    a.half.check_quarter_car()?;
     let road = a.road.road(RoadArg::DoubleBump, Iso8608::default_road())?;
     let t_end = SimulationConfig::end_time(&road, a.t_end);
     let choice = a.law.choice_for(a.system.into())?;

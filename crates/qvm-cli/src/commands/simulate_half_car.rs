@@ -43,7 +43,7 @@ pub fn run(a: &SimulateArgs) -> Result<(), CliError> {
         solver: a.solver.options(),
         alpha: HalfCarConfig::default().alpha,
         tire_contact: a.tire_contact.contact(),
-        seat: a.half.seat.unwrap_or(HalfCarConfig::DEFAULT_SEAT),
+        seat: a.half.model_seat.seat(),
     }
     .validated()
     .map_err(|e| usage(&e))?;
