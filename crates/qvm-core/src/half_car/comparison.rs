@@ -9,8 +9,8 @@ use super::vehicle::Axle;
 use crate::error::Result;
 use crate::model::SystemKind;
 use crate::paper::comparison::{
-    bump_windows, check_peak_resolution, window_value, ComparisonRow, LimitRow, Statistic,
-    COMFORT_LIMIT, SAFETY_LIMIT_G,
+    bump_windows, check_peak_resolution, window_value, Comparison, ComparisonRow, LimitRow,
+    Statistic, COMFORT_LIMIT, SAFETY_LIMIT_G,
 };
 
 /// A signal of a half car's sample.
@@ -26,18 +26,10 @@ pub const HALF_CAR_COMPARED: [(&str, HalfCarSignal); 6] = [
     ("rear_tire_force", |s| s.axles[1].tire_force),
 ];
 
-/// The half car's comparison and the three runs it came from.
-#[derive(Debug, Clone, PartialEq)]
-pub struct HalfCarComparison {
-    /// Peak and RMS rows per signal and bump.
-    pub rows: Vec<ComparisonRow>,
-    /// Per bump: the comfort limit at the seat, the safety limit at each wheel.
-    pub limits: Vec<LimitRow>,
-    /// Each bump's window `[start, end)` from the front wheel's arrival, s.
-    pub windows: Vec<(f64, f64)>,
-    /// The runs: passive, active, semi-active.
-    pub runs: [HalfCarRun; 3],
-}
+/// The half car's comparison: per bump, the rows of [`HALF_CAR_COMPARED`], the comfort limit
+/// at the seat and the safety limit at each wheel; each bump's window runs from the front
+/// wheel's arrival.
+pub type HalfCarComparison = Comparison<HalfCarRun>;
 
 /// Run the passive, active and semi-active half cars of `config` (both axles on each system,
 /// with the law where it runs there) and compare them bump by bump. Each bump's window runs
@@ -100,7 +92,7 @@ pub fn half_car_compare(config: &HalfCarConfig) -> Result<HalfCarComparison> {
             });
         }
     }
-    Ok(HalfCarComparison {
+    Ok(Comparison {
         rows,
         limits,
         windows,

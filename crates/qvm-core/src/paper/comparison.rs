@@ -124,9 +124,10 @@ impl LimitRow {
     }
 }
 
-/// The comparison and the three runs it came from.
+/// The comparison and the three runs it came from (quarter-car runs by default; a half car's
+/// are [`crate::half_car::HalfCarRun`]).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Comparison {
+pub struct Comparison<R = Simulation> {
     /// Peak and RMS rows per signal and bump.
     pub rows: Vec<ComparisonRow>,
     /// Comfort and safety rows per bump.
@@ -134,7 +135,7 @@ pub struct Comparison {
     /// The time window of each bump `[start, end)`, s.
     pub windows: Vec<(f64, f64)>,
     /// The runs: passive, active, semi-active.
-    pub runs: [Simulation; 3],
+    pub runs: [R; 3],
 }
 
 /// Comfort limit on `|z̈_s|`, m/s^2 (the paper's section 6).
