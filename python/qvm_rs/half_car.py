@@ -32,7 +32,9 @@ _QUARTER_ONLY = {
 class HalfCarResult:
     """One half-car run: a numpy array per signal (``r.pitch``, ``r.front_tire_force``,
     ``r["rear_contact_force"]``), the solver's status, and per axle and at the seat what the
-    run reports (``r.front``, ``r.rear``, ``r.seat``)."""
+    run reports (``r.front``, ``r.rear``, ``r.seat``). ``r.seat`` holds ``a_w_vertical``,
+    ``a_w_pitch``, ``a_v`` and ``band``, or, when the output grid cannot carry ISO 2631-1's
+    weightings (a ``dt_out`` above 4 ms), the message saying so."""
 
     __slots__ = ("_d", "_signals")
 
@@ -120,9 +122,11 @@ def _keywords(system: str, kwargs: Dict[str, Any]) -> Tuple[Dict[str, Any], Dict
     }
     for k in ("law", "rear_system", "rear_law"):
         keywords[k] = given.pop(k, None)
-    for k in ("c_min", "c_max", "force_limit", "sample_rate", "lag", "speed", "seat", "t_end"):
-        value = given.pop(k, kwargs.get(k) if k == "t_end" else None)
-        keywords[k] = None if value is None else _number(k, value)
+    for k in ("c_min", "c_max", "force_limit", "sample_rate", "lag", "speed", "seat"):
+        keywords[k] = _number(k, given[k]) if k in given else None
+    # The run's t_end stays in the rest too; the half car reads it for its own end time.
+    t_end = kwargs.get("t_end")
+    keywords["t_end"] = None if t_end is None else _number("t_end", t_end)
     return keywords, kwargs
 
 
