@@ -172,6 +172,12 @@ def test_objective_and_optimize_take_the_half_car():
         qvm_rs.optimize("active", model="half-car", start=(1.0, 2.0))
     with pytest.raises(ValueError, match="'bump'"):
         qvm_rs.optimize("active", model="half-car", objective="weighted")
+    for run in (lambda: qvm_rs.objective("active", model="half-car", seat=0.4),
+                lambda: qvm_rs.optimize("active", model="half-car", seat=0.4)):
+        with pytest.raises(ValueError, match="invalid seat"):
+            run()
+    with pytest.raises(TypeError, match=r"\.seat"):
+        qvm_rs.comfort(qvm_rs.simulate("passive", model="half-car", t_end=0.5))
 
 
 def test_compare_takes_the_half_car():

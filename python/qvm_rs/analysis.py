@@ -49,7 +49,8 @@ def comfort(result: SimulationResult, weighting: str = _core.DEFAULT_WEIGHTING) 
     True
     """
     if not isinstance(result, SimulationResult):
-        raise TypeError(f"result must be a SimulationResult, got {type(result).__name__}")
+        hint = "; a half car's comfort at the seat is its result's .seat" if type(result).__name__ == "HalfCarResult" else ""
+        raise TypeError(f"result must be a SimulationResult, got {type(result).__name__}{hint}")
     return result._d["record"].ride_metrics(result.t, result.y, weighting)
 
 

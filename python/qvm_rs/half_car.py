@@ -162,10 +162,18 @@ def half_car_linearisation(system: str = "passive-linear", vehicle: Optional[Hal
     return _core.half_car_linear(cfg, vehicle, freqs, keywords)
 
 
+def _no_seat(kwargs: Dict[str, Any], what: str) -> None:
+    """Refuses ``seat`` where it has no effect (the objective is the axles')."""
+    if kwargs.get("seat") is not None:
+        raise ValueError(f"invalid seat: {what} uses the axles' objective, which no seat changes; "
+                         "give seat to simulate or compare")
+
+
 def half_car_objective(system: str, vehicle: HalfCar, **kwargs: Any) -> float:
     """The half car's objective: the mean of its axles' Eq. 24 (both axles take ``system``,
     ``law`` and its parameters, the rear ``rear_system`` and ``rear_law`` when given). Raises
     ``RuntimeError`` if the simulation fails numerically."""
+    _no_seat(kwargs, "the objective")
     keywords, rest = _keywords(system, dict(kwargs))
     f, ok, message = _core.half_car_objective_of(_config("passive", **rest), vehicle, keywords)
     if not ok:
@@ -178,6 +186,7 @@ def optimize_half_car(system: str, vehicle: HalfCar, *, start: Any = None, bound
     """Hooke-Jeeves over both axles' law parameters at once (front first: ``front_bs``,
     ``front_bu``, ``rear_bs``, ``rear_bu`` for the skyhook) within ``bounds`` (each axle's law
     box by default), from ``start`` (the box's centre: Table 2's (2500, 1400) on both axles)."""
+    _no_seat(kwargs, "the tuning")
     keywords, rest = _keywords(system, dict(kwargs))
     cfg = _config("passive", **rest)
     names, lower, upper = _core.half_car_tuning_box(cfg, vehicle, keywords)
