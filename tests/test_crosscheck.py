@@ -181,3 +181,45 @@ def test_linearisation_matches_eq21():
     A_printed, _ = qvm_rs.linearisation("active-printed-sign", bs=841, bu=2512)
     assert np.linalg.eigvals(A_act).real.max() < 0
     assert np.linalg.eigvals(A_printed).real.max() > 30
+
+
+def _sh_add_reference(alpha_x, c_min, c_max, t_eval):
+    """SH-ADD on the non-linear quarter car written out as its Filippov solution: the damper
+    force that holds s = ż_s + α_x z̈_s at zero, D_eq = F_s - m_s ż_s / α_x, projected onto
+    [-c_max v, -c_min v] (continuous, so no event is needed), with the objective's integrand
+    as a fifth state."""
+    g = 9.81
+
+    def rhs(t, x):
+        zs, zu, vs, vu, _ = x
+        d, v, de = zs - zu, vs - vu, zu - road(t)
+        fs = K1 * d + K2 * d**3
+        ft = T1 * de + T2 * de**2 - T3 * de**3
+        lo, hi = sorted((-c_max * v, -c_min * v))
+        force = min(max(fs - MS * vs / alpha_x, lo), hi)
+        a_s, a_u = (-fs + force) / MS, (fs - force - ft) / MU
+        return [vs, vu, a_s, a_u, (a_s / g) ** 2 + 5.0 * (a_u / g) ** 2]
+
+    y = np.zeros(5)
+    ys = []
+    for a, b in zip(BREAKS[:-1], BREAKS[1:]):
+        sel = t_eval[(t_eval >= a) & ((t_eval < b) | (b == BREAKS[-1]))]
+        sol = solve_ivp(rhs, (a, b), y, method="DOP853", rtol=1e-11, atol=1e-13, t_eval=sel, dense_output=True)
+        assert sol.success
+        ys.append(sol.y)
+        y = sol.sol(b)
+    return np.concatenate(ys, axis=1), y[4] / BREAKS[-1]
+
+
+@pytest.mark.parametrize("alpha_x", [0.1, 0.2378, 1.0])
+def test_sh_add_matches_its_projection_written_out_in_scipy(alpha_x):
+    c_min, c_max = qvm_rs.Vehicle().damper_range
+    t = np.linspace(0.0, 4.0, 4001)
+    y, f = _sh_add_reference(alpha_x, c_min, c_max, t)
+    r = qvm_rs.simulate("semi-active", law="sh-add", alpha_x=alpha_x, rtol=1e-10, atol=1e-12)
+    np.testing.assert_allclose(r.t, t, atol=1e-12)
+    for i, got in enumerate([r.body_displacement, r.wheel_displacement, r.body_velocity, r.wheel_velocity]):
+        scale = np.abs(y[i]).max()
+        assert np.abs(got - y[i]).max() < 1e-7 * scale, (i, np.abs(got - y[i]).max() / scale)
+    assert abs(r.objective - f) < 1e-7 * f, (r.objective, f)
+    assert r.slides > 0

@@ -87,7 +87,7 @@ def test_semi_active_laws_never_inject_power(name):
 def test_on_off_laws_switch_between_the_ends_and_slide():
     # On-off skyhook: c_max exactly where ż_s v > 0, c_min where ż_s v < 0, off the sliding arcs.
     r = qvm_rs.simulate("semi-active", law="skyhook-on-off", dt_out=5e-4)
-    c_min, c_max = qvm_rs._core.DEFAULT_DAMPER_RANGE
+    c_min, c_max = qvm_rs.Vehicle().damper_range
     v = r.body_velocity - r.wheel_velocity
     d = r.device_force
     on = (r.body_velocity * v > 1e-6) & (r.device_on == 1.0)
@@ -185,3 +185,17 @@ def test_settings_that_do_not_apply_to_gain_grids_and_comparisons_are_refused_or
     assert narrow[("skyhook", "semi-active")]["f"] == default[("skyhook", "semi-active")]["f"]
     with pytest.raises(ValueError, match="c_min"):
         qvm_rs.compare_laws(c_min=5000.0, c_max=3000.0)
+
+
+def test_the_damper_range_follows_the_vehicle():
+    soft = qvm_rs.Vehicle(csh1=1000.0)
+    assert soft.damper_range == (500.0, 2000.0)
+    assert qvm_rs.Vehicle().damper_range == (1741.0, 6964.0)
+    for kw, (lo, hi) in [({}, (500.0, 2000.0)), ({"c_max": 3000.0}, (500.0, 3000.0))]:
+        r = qvm_rs.simulate("semi-active", law="skyhook-on-off", vehicle=soft, dt_out=5e-4, **kw)
+        v = r.body_velocity - r.wheel_velocity
+        moving = np.abs(v) > 1e-6
+        c = -r.device_force[moving] / v[moving]
+        np.testing.assert_allclose([c.min(), c.max()], [lo, hi], rtol=1e-9)
+    with pytest.raises(ValueError, match="c_min.*2000"):
+        qvm_rs.simulate("semi-active", law="add", vehicle=soft, c_min=2500.0)

@@ -40,6 +40,8 @@ class Vehicle:
     kt2: float
     kt3: float
     static_tire_load: float
+    damper_range: Tuple[float, float]
+    """The variable damper's default (c_min, c_max) on this vehicle: csh1 / 2 to 2 csh1, N s/m."""
     def __init__(self, **params: float) -> None: ...
     @staticmethod
     def field_names() -> List[str]: ...

@@ -729,3 +729,117 @@ fn clairvoyant_prints_the_optimum_per_node() {
                 .and(predicate::str::contains("force limit 10 N")),
         );
 }
+
+/// The least and most `c = -D / v` of a CSV's `device` and `travel-rate` columns where the
+/// damper moves.
+fn damping_span(csv: &str, force: &str, body: &str, wheel: &str) -> (f64, f64) {
+    let r = rows(csv);
+    let col = |name: &str| r[0].iter().position(|c| c == name).unwrap();
+    let (d, vs, vu) = (col(force), col(body), col(wheel));
+    r[1..]
+        .iter()
+        .map(|row| {
+            let f = |i: usize| row[i].parse::<f64>().unwrap();
+            (f(d), f(vs) - f(vu))
+        })
+        .filter(|(_, v)| v.abs() > 1e-6)
+        .map(|(d, v)| -d / v)
+        .fold((f64::INFINITY, 0.0f64), |(lo, hi), c| {
+            (lo.min(c), hi.max(c))
+        })
+}
+
+#[test]
+fn the_damper_range_follows_the_vehicles_csh1() {
+    let csv = stdout_of(&[
+        "simulate",
+        "--system",
+        "semi-active",
+        "--law",
+        "skyhook-on-off",
+        "--csh1",
+        "1000",
+        "--dt-out",
+        "0.0005",
+    ]);
+    let (lo, hi) = damping_span(
+        &csv,
+        "device_force_N",
+        "body_velocity_m_s",
+        "wheel_velocity_m_s",
+    );
+    assert!(
+        (lo - 500.0).abs() < 1e-6 && (hi - 2000.0).abs() < 1e-5,
+        "[{lo}, {hi}]"
+    );
+    // A given end keeps the other at the vehicle's default.
+    let csv = stdout_of(&[
+        "simulate",
+        "--system",
+        "semi-active",
+        "--law",
+        "skyhook-on-off",
+        "--csh1",
+        "1000",
+        "--c-max",
+        "3000",
+        "--dt-out",
+        "0.0005",
+    ]);
+    let (lo, hi) = damping_span(
+        &csv,
+        "device_force_N",
+        "body_velocity_m_s",
+        "wheel_velocity_m_s",
+    );
+    assert!(
+        (lo - 500.0).abs() < 1e-6 && (hi - 3000.0).abs() < 1e-5,
+        "[{lo}, {hi}]"
+    );
+    assert_usage_errors(&[(
+        &[
+            "simulate",
+            "--system",
+            "semi-active",
+            "--law",
+            "add",
+            "--csh1",
+            "1000",
+            "--c-min",
+            "2500",
+        ],
+        "--c-max = 2000",
+    )]);
+}
+
+#[test]
+fn each_half_car_axles_damper_range_follows_its_csh1() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("car.toml");
+    std::fs::write(&path, "[front]\ncsh1 = 1000\n[rear]\ncsh1 = 3000\n").unwrap();
+    let csv = stdout_of(&[
+        "simulate",
+        "--model",
+        "half-car",
+        "--system",
+        "semi-active",
+        "--law",
+        "skyhook-on-off",
+        "--vehicle",
+        path.to_str().unwrap(),
+        "--dt-out",
+        "0.0005",
+    ]);
+    for (axle, expected) in [("front", (500.0, 2000.0)), ("rear", (1500.0, 6000.0))] {
+        let (lo, hi) = damping_span(
+            &csv,
+            &format!("{axle}_device_force_N"),
+            &format!("{axle}_body_velocity_m_s"),
+            &format!("{axle}_wheel_velocity_m_s"),
+        );
+        assert!(
+            (lo - expected.0).abs() < 1e-6 && (hi - expected.1).abs() < 1e-5,
+            "{axle}: [{lo}, {hi}]"
+        );
+    }
+}

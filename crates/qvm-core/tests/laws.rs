@@ -50,7 +50,7 @@ fn every_law_runs_on_each_of_its_systems() {
 
 #[test]
 fn semi_active_laws_dissipate_within_the_damper_range() {
-    let range = DamperRange::default();
+    let range = DamperRange::of_vehicle(&qvm_core::Vehicle::paper());
     for info in LAWS
         .iter()
         .filter(|l| l.systems.contains(&SystemKind::SemiActive))
@@ -113,7 +113,73 @@ fn only_the_laws_that_say_so_read_the_road() {
             ..m
         };
         let same = law.desired_force(&m) == law.desired_force(&moved)
-            && law.switching_factor(&m, 1.5, 0.5) == law.switching_factor(&moved, 1.5, 0.5);
+            && law.switching_factor(&m, 1.5) == law.switching_factor(&moved, 1.5);
         assert_eq!(!same, law.uses_road_height(), "{}", info.name);
     }
+}
+
+/// The least and most `c = -D / v` over the samples where the damper moves.
+fn damping_span(r: &Simulation) -> (f64, f64) {
+    r.samples
+        .iter()
+        .filter(|s| (s.body_velocity - s.wheel_velocity).abs() > 1e-6)
+        .map(|s| -s.device_force / (s.body_velocity - s.wheel_velocity))
+        .fold((f64::INFINITY, 0.0f64), |(lo, hi), c| {
+            (lo.min(c), hi.max(c))
+        })
+}
+
+#[test]
+fn the_damper_range_follows_the_vehicle() {
+    let soft = qvm_core::Vehicle {
+        csh1: 1000.0,
+        ..qvm_core::Vehicle::paper()
+    };
+    for (given, expected) in [
+        ((None, None), (500.0, 2000.0)),
+        ((Some(300.0), None), (300.0, 2000.0)),
+        ((None, Some(4000.0)), (500.0, 4000.0)),
+    ] {
+        let choice = qvm_core::model::laws::choose(
+            SystemKind::SemiActive,
+            Some("skyhook-on-off"),
+            &[],
+            given.0,
+            given.1,
+        )
+        .unwrap();
+        let cfg = SimulationConfig {
+            system: SystemKind::SemiActive,
+            vehicle: soft,
+            law: choice.law,
+            damper: choice.damper,
+            dt_out: 1e-4,
+            ..Default::default()
+        };
+        let (lo, hi) = damping_span(&simulate(&cfg).unwrap());
+        // An on-off law sits at the ends off its sliding arcs: both are reached, none passed.
+        assert!(
+            (lo - expected.0).abs() < 1e-9 * expected.0
+                && (hi - expected.1).abs() < 1e-9 * expected.1,
+            "{given:?}: c in [{lo}, {hi}], expected {expected:?}"
+        );
+    }
+    // A given end on the wrong side of the vehicle's other end is refused, naming both.
+    let choice =
+        qvm_core::model::laws::choose(SystemKind::SemiActive, Some("add"), &[], Some(2500.0), None)
+            .unwrap();
+    let err = SimulationConfig {
+        system: SystemKind::SemiActive,
+        vehicle: soft,
+        law: choice.law,
+        damper: choice.damper,
+        ..Default::default()
+    }
+    .validated()
+    .unwrap_err()
+    .to_string();
+    assert!(
+        err.contains("c_min") && err.contains("c_max = 2000"),
+        "{err}"
+    );
 }

@@ -193,3 +193,52 @@ fn failures_are_statuses_with_the_partial_trajectory() {
         .all(|s| s.values().iter().all(|v| v.is_finite())));
     assert!(run.summary.status.message().contains("max_steps"));
 }
+
+/// `y' = 1` from 0 (one exact step to the end), with a guard `(y - c)² - w²` in mode 0 that is
+/// negative only on `(c - w, c + w)`: a pair of crossings between two of the guard's samples.
+struct Dip {
+    c: f64,
+    w: f64,
+}
+
+impl OdeSystem<1> for Dip {
+    type Mode = u8;
+    type Guard = u8;
+    const GUARDS: &'static [u8] = &[0];
+    fn initial_mode(&self, _t: f64, _y: &SVector<f64, 1>) -> u8 {
+        0
+    }
+    fn derivative(&self, _t: f64, _y: &SVector<f64, 1>, _m: u8, _i: f64) -> (SVector<f64, 1>, f64) {
+        (SVector::from([1.0]), 0.0)
+    }
+    fn guard(&self, _t: f64, y: &SVector<f64, 1>, mode: u8, _w: u8) -> Option<f64> {
+        (mode == 0).then(|| (y[0] - self.c).powi(2) - self.w * self.w)
+    }
+    fn transition(&self, _t: f64, _y: &SVector<f64, 1>, _m: u8, _w: u8) -> u8 {
+        1
+    }
+}
+
+#[test]
+fn a_brief_excursion_of_a_guard_inside_one_step_is_found() {
+    // The step is [0, 1]; the guard is sampled at multiples of 1/8, and its excursion below
+    // zero, 0.02 wide at 0.53, lies between the samples at 0.5 and 0.625.
+    for (c, w) in [(0.53, 0.01), (0.56, 1e-3), (0.07, 0.02), (0.93, 0.01)] {
+        let opts = SolverOptions::default().first_step(1.0);
+        let rep = solve(
+            &Dip { c, w },
+            0.0,
+            1.0,
+            SVector::from([0.0]),
+            &opts,
+            1.0,
+            &[],
+            &mut |_, _, _| true,
+        )
+        .unwrap();
+        assert_eq!(rep.transitions.len(), 1, "c = {c}, w = {w}");
+        let tc = rep.transitions[0].t;
+        assert!((tc - (c - w)).abs() < 1e-12, "c = {c}, w = {w}: at {tc}");
+        assert_eq!(rep.mode, 1);
+    }
+}

@@ -96,13 +96,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         "CLAIRVOYANT_DT",
         qvm_core::analysis::clairvoyant::Clairvoyant::DEFAULT_DT,
     )?;
-    m.add(
-        "DEFAULT_DAMPER_RANGE",
-        (
-            qvm_core::model::DamperRange::DEFAULT_C_MIN,
-            qvm_core::model::DamperRange::DEFAULT_C_MAX,
-        ),
-    )?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
     m.add_function(wrap_pyfunction!(run::run_many, m)?)?;
     m.add_function(wrap_pyfunction!(run::objective_of, m)?)?;

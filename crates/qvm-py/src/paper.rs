@@ -95,7 +95,7 @@ pub fn compare_laws<'py>(
 ) -> PyResult<Bound<'py, PyList>> {
     // The range applies to the variable damper's laws, which the comparison includes.
     let cfg = qvm_core::SimulationConfig {
-        damper: qvm_core::model::DamperRange::given(c_min, c_max).map_err(value_error)?,
+        damper: qvm_core::model::DamperSetting::given(c_min, c_max).map_err(value_error)?,
         ..config.inner.clone()
     };
     let c = py

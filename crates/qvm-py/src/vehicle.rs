@@ -52,6 +52,14 @@ impl PyVehicle {
         self.inner.static_tire_load()
     }
 
+    /// The variable damper's default range on this vehicle, `(c_min, c_max)` in N s/m: half to
+    /// twice its `csh1`.
+    #[getter]
+    fn damper_range(&self) -> (f64, f64) {
+        let r = qvm_core::model::DamperRange::of_vehicle(&self.inner);
+        (r.c_min, r.c_max)
+    }
+
     fn __getattr__(&self, name: &str) -> PyResult<f64> {
         self.inner.get(name).ok_or_else(|| {
             pyo3::exceptions::PyAttributeError::new_err(format!(

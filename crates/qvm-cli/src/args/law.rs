@@ -5,8 +5,8 @@ use crate::CliError;
 use clap::Args;
 use qvm_core::half_car::{AxleSettings, AxleSetup};
 use qvm_core::model::laws::{choose, damper_range, LawChoice, LawInfo, LAWS, SKYHOOK};
-use qvm_core::model::DamperRange;
-use qvm_core::{Gains, SystemKind};
+use qvm_core::model::{DamperRange, DamperSetting};
+use qvm_core::{Gains, SystemKind, Vehicle};
 
 /// The skyhook gains; the paper's best when not given.
 #[derive(Debug, Args)]
@@ -83,24 +83,24 @@ pub struct LawArgs {
 #[derive(Debug, Args)]
 pub struct DamperArgs {
     #[arg(long, allow_negative_numbers = true, help = format!(
-        "Least damping of the variable damper (semi-active laws but the paper's), N s/m [default: {}]",
-        DamperRange::DEFAULT_C_MIN))]
+        "Least damping of the variable damper (semi-active laws but the paper's), N s/m [default: {} c_sh1 of the vehicle, {} for Table 1's]",
+        DamperRange::LOW_FRACTION, DamperRange::of_vehicle(&Vehicle::paper()).c_min))]
     pub c_min: Option<f64>,
     #[arg(long, allow_negative_numbers = true, help = format!(
-        "Most damping of the variable damper (semi-active laws but the paper's), N s/m [default: {}]",
-        DamperRange::DEFAULT_C_MAX))]
+        "Most damping of the variable damper (semi-active laws but the paper's), N s/m [default: {} c_sh1 of the vehicle, {} for Table 1's]",
+        DamperRange::HIGH_FRACTION, DamperRange::of_vehicle(&Vehicle::paper()).c_max))]
     pub c_max: Option<f64>,
 }
 
 impl DamperArgs {
     /// The range as given, for a command that runs every variable-damper law (controllers).
-    pub fn range(&self) -> Result<DamperRange, CliError> {
-        DamperRange::given(self.c_min, self.c_max).map_err(|e| usage(&e))
+    pub fn range(&self) -> Result<DamperSetting, CliError> {
+        DamperSetting::given(self.c_min, self.c_max).map_err(|e| usage(&e))
     }
 
     /// The range for `law` on `system`; a range given to a run without a variable damper is
     /// refused.
-    pub fn range_for(&self, law: &LawInfo, system: SystemKind) -> Result<DamperRange, CliError> {
+    pub fn range_for(&self, law: &LawInfo, system: SystemKind) -> Result<DamperSetting, CliError> {
         damper_range(law, system, self.c_min, self.c_max).map_err(|e| usage(&e))
     }
 }

@@ -5,7 +5,7 @@ use super::model::HalfCar;
 use super::vehicle::{Axle, HalfCarVehicle};
 use crate::error::{QvmError, Result};
 use crate::model::laws::LawSpec;
-use crate::model::{Actuator, DamperRange, Gains, SystemKind, TireContact};
+use crate::model::{Actuator, DamperSetting, Gains, SystemKind, TireContact};
 use crate::ode::SolverOptions;
 use crate::road::{Road, RoadInput};
 use crate::run::SimulationConfig;
@@ -21,7 +21,7 @@ pub struct AxleSetup {
     /// The control law.
     pub law: LawSpec,
     /// The variable damper's range.
-    pub damper: DamperRange,
+    pub damper: DamperSetting,
     /// Force limit, sampled control and semi-active low state (no lag: see
     /// [`HalfCarConfig::validated`]).
     pub actuator: Actuator,

@@ -71,7 +71,7 @@ impl AxleSettings<'_> {
     ///     rear_law: Some("add"), params: &[("blend", 0.3)], c_max: Some(5000.0), ..Default::default() };
     /// let [front, rear] = s.setups().unwrap();
     /// assert_eq!((front.law.info.name, rear.law.info.name), ("hybrid", "add"));
-    /// assert_eq!((front.damper.c_max, rear.damper.c_max), (5000.0, 5000.0));
+    /// assert_eq!((front.damper.c_max, rear.damper.c_max), (Some(5000.0), Some(5000.0)));
     /// let bad = AxleSettings { system: SystemKind::Passive, params: &[("blend", 0.3)], ..Default::default() };
     /// assert!(bad.setups().unwrap_err().to_string().contains("blend"));
     /// ```

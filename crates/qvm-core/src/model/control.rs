@@ -103,14 +103,8 @@ pub trait ControlLaw: Send + Sync {
         None
     }
     /// An on-off law's switching factor `a`: `c_max` while `a v > 0`. `body_acceleration` is
-    /// `z̈_s` with the damper in the state being judged, `low_acceleration` with the damper at
-    /// `c_min` (for laws that switch on the acceleration).
-    fn switching_factor(
-        &self,
-        _m: &Measured,
-        _body_acceleration: f64,
-        _low_acceleration: f64,
-    ) -> f64 {
+    /// `z̈_s` with the damper in the state being judged (for laws that switch on it).
+    fn switching_factor(&self, _m: &Measured, _body_acceleration: f64) -> f64 {
         0.0
     }
     /// The tunable parameters and their bounds.
@@ -130,12 +124,18 @@ pub struct LinearFeedback {
 
 /// What a variable damper's force holds at zero while an on-off law slides on its switching
 /// surface (Filippov's equivalent control).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum SlidingForce {
     /// The body acceleration (`ż_s` or `z̈_s` stays put): `D_eq = F_s`.
     BodyAcceleration,
     /// The wheel acceleration (`ż_u` stays put): `D_eq = F_s - F_t`.
     WheelAcceleration,
+    /// SH-ADD's `s = ż_s + α_x z̈_s` (`α_x > 0`): `z̈_s = -ż_s / α_x`, so
+    /// `D_eq = F_s - m_s ż_s / α_x`.
+    BodyVelocityAndAcceleration {
+        /// The crossover `α_x`, s.
+        alpha_x: f64,
+    },
 }
 
 impl<L: ControlLaw + ?Sized> ControlLaw for Box<L> {
@@ -159,8 +159,8 @@ impl<L: ControlLaw + ?Sized> ControlLaw for Box<L> {
         (**self).on_off()
     }
     #[inline(always)]
-    fn switching_factor(&self, m: &Measured, body_acceleration: f64, low_acceleration: f64) -> f64 {
-        (**self).switching_factor(m, body_acceleration, low_acceleration)
+    fn switching_factor(&self, m: &Measured, body_acceleration: f64) -> f64 {
+        (**self).switching_factor(m, body_acceleration)
     }
     fn parameters(&self) -> &'static [LawParameter] {
         (**self).parameters()

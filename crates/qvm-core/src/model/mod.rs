@@ -57,7 +57,7 @@ mod tire_contact;
 
 pub use actuator::Actuator;
 pub use control::{ControlLaw, LawParameter, LinearFeedback, Measured, SlidingForce};
-pub use damper::DamperRange;
+pub use damper::{DamperRange, DamperSetting};
 pub use device::{equivalent_force, on_weight, Device, DeviceState, Forces};
 pub use elements::{ElementForm, Elements};
 pub use lagged::{LagState, LaggedQuarterCar};

@@ -8,8 +8,9 @@ use super::{Crossing, OdeSystem};
 /// Consecutive zero-length restarts after which a run is declared Zeno.
 const MAX_ZERO_LENGTH_EVENTS: usize = 64;
 
-/// Locate where `g` turns negative in `(a, b]`, given `g(a) > 0 > g(b)`; returns the right end
-/// of the final bracket (a point just past the crossing).
+/// Locate where `g` turns negative in `(a, b]`, given `g(a) >= 0 > g(b)`; returns the right end
+/// of the final bracket, where `g < 0` strictly (a point just past the crossing, so that the
+/// transition sees the guard failed even where it rounds to zero at the root).
 fn locate(mut a: f64, mut ga: f64, mut b: f64, mut gb: f64, g: &mut dyn FnMut(f64) -> f64) -> f64 {
     // Illinois variant of regula falsi, with bisection when it stalls.
     let mut side = 0i8;
@@ -22,7 +23,7 @@ fn locate(mut a: f64, mut ga: f64, mut b: f64, mut gb: f64, g: &mut dyn FnMut(f6
             m = 0.5 * (a + b);
         }
         let gm = g(m);
-        if gm > 0.0 {
+        if gm >= 0.0 {
             a = m;
             ga = gm;
             if side == 1 {
@@ -85,9 +86,57 @@ fn locate_monitor<S: OdeSystem<N>, const N: usize>(
     }
 }
 
+/// Points at which each guard is sampled inside a step (as DifferentialEquations.jl's
+/// `interp_points`); a dip between two of them is caught by [`dip_below_zero`].
+pub(super) const GUARD_PROBES: usize = 8;
+
+/// Golden-section iterations at most in the search of a dip's minimum.
+const DIP_ITERATIONS: usize = 24;
+
+/// A point where `g` is negative in `(a, b)`, given samples `a`, `m`, `b` (equally spaced) of
+/// which `m` is the least and all are positive: a pair of crossings between samples. The
+/// search runs only where the parabola through the samples dips below half of `g(m)`, and
+/// stops at the first negative value.
+fn dip_below_zero(
+    a: (f64, f64),
+    m: (f64, f64),
+    b: (f64, f64),
+    g: &mut dyn FnMut(f64) -> f64,
+) -> Option<(f64, f64)> {
+    let curvature = a.1 - 2.0 * m.1 + b.1;
+    if curvature <= 0.0 || m.1 - (a.1 - b.1).powi(2) / (8.0 * curvature) >= 0.5 * m.1 {
+        return None;
+    }
+    // Golden section on [a, b] about the least value.
+    let r = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut lo, mut hi) = (a.0, b.0);
+    let mut x1 = hi - r * (hi - lo);
+    let mut x2 = lo + r * (hi - lo);
+    let (mut g1, mut g2) = (g(x1), g(x2));
+    for _ in 0..DIP_ITERATIONS {
+        if g1 < 0.0 {
+            return Some((x1, g1));
+        }
+        if g2 < 0.0 {
+            return Some((x2, g2));
+        }
+        if g1 < g2 {
+            (hi, x2, g2) = (x2, x1, g1);
+            x1 = hi - r * (hi - lo);
+            g1 = g(x1);
+        } else {
+            (lo, x1, g1) = (x1, x2, g2);
+            x2 = lo + r * (hi - lo);
+            g2 = g(x2);
+        }
+    }
+    None
+}
+
 /// The earliest guard of `mode` to turn negative during `step`, as `(time just past the
-/// crossing, guard)`. Each guard is checked at the quarter points of the step, so that a brief
-/// excursion is not missed.
+/// crossing, guard)`. Each guard is sampled at [`GUARD_PROBES`] points of the step, and a
+/// sampled local minimum is searched for a dip below zero, so that a brief excursion (a pair
+/// of crossings inside one step) is not missed.
 #[inline(always)]
 pub(super) fn earliest_guard_crossing<S: OdeSystem<N>, const N: usize>(
     sys: &S,
@@ -111,17 +160,31 @@ pub(super) fn earliest_guard_crossing<S: OdeSystem<N>, const N: usize>(
             let yt = step.at(tau);
             sys.guard(tau, &yt, mode, which).unwrap_or(1.0)
         };
+        let mut before: Option<(f64, f64)> = None;
         let mut prev = (t, g_start);
-        for j in 1..=4 {
-            let tau = if j == 4 {
+        for j in 1..=GUARD_PROBES {
+            let tau = if j == GUARD_PROBES {
                 t_new
             } else {
-                t + h * j as f64 / 4.0
+                t + h * j as f64 / GUARD_PROBES as f64
             };
             if event.is_some_and(|(te, _)| prev.0 >= te) {
                 break;
             }
             let g_tau = g(tau);
+            let dip = match before {
+                Some(b) if g_tau >= 0.0 && prev.1 > 0.0 && prev.1 < b.1 && prev.1 <= g_tau => {
+                    dip_below_zero(b, prev, (tau, g_tau), &mut g).map(|d| (b, d))
+                }
+                _ => None,
+            };
+            if let Some((left, (tm, gm))) = dip {
+                let te = locate(left.0, left.1, tm, gm, &mut g);
+                if event.is_none_or(|(best, _)| te < best) {
+                    event = Some((te, which));
+                }
+                break;
+            }
             if g_tau < 0.0 {
                 let left = if prev.1 > 0.0 {
                     Some(prev)
@@ -141,6 +204,7 @@ pub(super) fn earliest_guard_crossing<S: OdeSystem<N>, const N: usize>(
                 }
                 break;
             }
+            before = Some(prev);
             prev = (tau, g_tau);
         }
     }

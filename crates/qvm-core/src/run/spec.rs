@@ -5,7 +5,7 @@ use crate::error::{
     require_each, require_finite, require_non_negative, require_positive, QvmError, Result,
 };
 use crate::model::laws::{LawContext, LawSpec, RunLaw};
-use crate::model::{Actuator, DamperRange, Device, Gains, QuarterCar, SystemKind, TireContact};
+use crate::model::{Actuator, DamperSetting, Device, Gains, QuarterCar, SystemKind, TireContact};
 use crate::ode::SolverOptions;
 use crate::road::RoadInput;
 use crate::vehicle::Vehicle;
@@ -48,8 +48,9 @@ pub struct SimulationConfig {
     pub actuator: Actuator,
     /// The control law (the paper's skyhook, with `gains`, by default).
     pub law: LawSpec,
-    /// The variable damper's range, for the semi-active laws other than the paper's.
-    pub damper: DamperRange,
+    /// The variable damper's range, for the semi-active laws other than the paper's (the
+    /// vehicle's default, `c_sh1 / 2` to `2 c_sh1`, where not given).
+    pub damper: DamperSetting,
 }
 
 impl Default for SimulationConfig {
@@ -67,7 +68,7 @@ impl Default for SimulationConfig {
             tire_contact: TireContact::Bilateral,
             actuator: Actuator::default(),
             law: LawSpec::default(),
-            damper: DamperRange::default(),
+            damper: DamperSetting::default(),
         }
     }
 }
@@ -127,7 +128,7 @@ impl SimulationConfig {
         require_each("y0", &self.y0, require_finite)?;
         require_non_negative("alpha", self.alpha)?;
         self.actuator.validated()?;
-        self.damper.validated()?;
+        self.damper.range(&self.vehicle)?;
         self.law.validated()?;
         if !self.law.is_skyhook() {
             self.law.check_system(self.system)?;
@@ -191,7 +192,7 @@ impl SimulationConfig {
     pub fn device(&self) -> Device {
         match self.system.device() {
             Device::Dissipative if !self.law.info.paper_device => {
-                Device::VariableDamper(self.damper)
+                Device::VariableDamper(self.damper.resolve(&self.vehicle))
             }
             d => d,
         }

@@ -165,8 +165,8 @@ impl SweepBase {
             cfg.system,
             law_name.as_deref(),
             &all,
-            c_min.or(damper_given.then_some(cfg.damper.c_min)),
-            c_max.or(damper_given.then_some(cfg.damper.c_max)),
+            c_min.or(cfg.damper.c_min.filter(|_| damper_given)),
+            c_max.or(cfg.damper.c_max.filter(|_| damper_given)),
         )?;
         cfg.law = choice.law;
         cfg.gains = choice.gains;

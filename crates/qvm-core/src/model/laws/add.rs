@@ -24,7 +24,7 @@ impl SwitchingRule for Add {
         &INFO
     }
     #[inline]
-    fn factor(&self, _m: &Measured, body_acceleration: f64, _low: f64) -> f64 {
+    fn factor(&self, _m: &Measured, body_acceleration: f64) -> f64 {
         body_acceleration
     }
     fn sliding(&self) -> SlidingForce {

@@ -23,7 +23,7 @@ impl SwitchingRule for GroundhookOnOff {
         &INFO
     }
     #[inline]
-    fn factor(&self, m: &Measured, _body_acceleration: f64, _low: f64) -> f64 {
+    fn factor(&self, m: &Measured, _body_acceleration: f64) -> f64 {
         -m.wheel_velocity
     }
     fn sliding(&self) -> SlidingForce {

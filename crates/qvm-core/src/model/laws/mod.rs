@@ -28,7 +28,7 @@ pub use sh_add::ShAdd;
 pub use skyhook_on_off::SkyhookOnOff;
 
 use super::control::{ControlLaw, LawParameter, LinearFeedback, Measured, SlidingForce};
-use super::damper::DamperRange;
+use super::damper::DamperSetting;
 use super::skyhook::{Gains, Skyhook, SKYHOOK_PARAMETERS};
 use super::system::SystemKind;
 use crate::error::{QvmError, Result};
@@ -132,8 +132,8 @@ pub struct LawChoice {
     pub law: LawSpec,
     /// The skyhook's gains (the paper's best for another law).
     pub gains: Gains,
-    /// The variable damper's range.
-    pub damper: DamperRange,
+    /// The variable damper's range (the vehicle's default where not given).
+    pub damper: DamperSetting,
 }
 
 /// The law named `law` (the skyhook without a name) of `system`, with the parameters `given`
@@ -144,7 +144,7 @@ pub struct LawChoice {
 /// use qvm_core::model::laws::choose;
 /// use qvm_core::SystemKind;
 /// let c = choose(SystemKind::SemiActive, Some("add"), &[], None, Some(5000.0)).unwrap();
-/// assert_eq!((c.law.info.name, c.damper.c_max), ("add", 5000.0));
+/// assert_eq!((c.law.info.name, c.damper.c_max), ("add", Some(5000.0)));
 /// assert!(choose(SystemKind::Passive, Some("add"), &[], None, None).is_err());
 /// assert!(choose(SystemKind::Active, None, &[], Some(100.0), None).is_err());
 /// ```
@@ -182,7 +182,7 @@ pub fn damper_range(
     system: SystemKind,
     c_min: Option<f64>,
     c_max: Option<f64>,
-) -> Result<DamperRange> {
+) -> Result<DamperSetting> {
     let variable = system == SystemKind::SemiActive && !info.paper_device;
     for (field, v) in [("c_min", c_min), ("c_max", c_max)] {
         if v.is_some() && !variable {
@@ -195,7 +195,7 @@ pub fn damper_range(
             });
         }
     }
-    DamperRange::given(c_min, c_max)
+    DamperSetting::given(c_min, c_max)
 }
 
 /// A law with its parameter values, as a run specifies it.
@@ -438,9 +438,8 @@ impl ControlLaw for RunLaw {
         }
     }
     #[inline(always)]
-    fn switching_factor(&self, m: &Measured, body_acceleration: f64, low_acceleration: f64) -> f64 {
-        self.law()
-            .switching_factor(m, body_acceleration, low_acceleration)
+    fn switching_factor(&self, m: &Measured, body_acceleration: f64) -> f64 {
+        self.law().switching_factor(m, body_acceleration)
     }
     fn parameters(&self) -> &'static [LawParameter] {
         self.law().parameters()

@@ -9,9 +9,8 @@ use crate::model::control::{ControlLaw, LawParameter, Measured, SlidingForce};
 pub trait SwitchingRule: Send + Sync + 'static {
     /// The law's registry entry.
     fn info(&self) -> &'static LawInfo;
-    /// The switching factor `a` (`c_max` while `a v > 0`), with `z̈_s` in the state judged and
-    /// at `c_min`.
-    fn factor(&self, m: &Measured, body_acceleration: f64, low_acceleration: f64) -> f64;
+    /// The switching factor `a` (`c_max` while `a v > 0`), with `z̈_s` in the state judged.
+    fn factor(&self, m: &Measured, body_acceleration: f64) -> f64;
     /// What the damper holds still while it slides.
     fn sliding(&self) -> SlidingForce;
     /// The rule's parameter values, in the order of its registry entry.
@@ -38,8 +37,8 @@ impl<R: SwitchingRule> ControlLaw for OnOff<R> {
         Some(self.0.sliding())
     }
     #[inline]
-    fn switching_factor(&self, m: &Measured, body_acceleration: f64, low_acceleration: f64) -> f64 {
-        self.0.factor(m, body_acceleration, low_acceleration)
+    fn switching_factor(&self, m: &Measured, body_acceleration: f64) -> f64 {
+        self.0.factor(m, body_acceleration)
     }
     fn parameters(&self) -> &'static [LawParameter] {
         self.0.info().parameters

@@ -1,7 +1,8 @@
-//! SH-ADD (Savaresi & Spelta 2007): the on-off skyhook rule where `ż_s² - α_x² z̈_s² > 0`
-//! (slow motion), the ADD rule elsewhere; `α_x` sets the crossover, `1 / (2π α_x)` Hz. The
-//! choice of rule judges `z̈_s` with the damper at `c_min`: judged in the state it chooses, the
-//! choice can contradict itself on both sides of its surface (a relay in an algebraic loop).
+//! SH-ADD (Savaresi & Spelta 2007): the on-off skyhook rule where `ż_s² > α_x² z̈_s²` (slow
+//! motion), the ADD rule elsewhere; `α_x` sets the crossover, `1 / (2π α_x)` Hz. Both branches
+//! together are `c_max` while `(ż_s + α_x z̈_s) v > 0`: ADD's kind of surface with
+//! `s = ż_s + α_x z̈_s`, on which the damper slides with `z̈_s = -ż_s / α_x` (docs/laws.md).
+//! It is the on-off skyhook at `α_x = 0` and tends to ADD as `α_x → ∞`.
 
 use super::on_off::{OnOff, SwitchingRule};
 use super::{LawInfo, SEMI_ACTIVE};
@@ -24,8 +25,7 @@ const PARAMETERS: [LawParameter; 1] = [LawParameter {
 
 pub(super) static INFO: LawInfo = LawInfo {
     name: "sh-add",
-    summary:
-        "SH-ADD: on-off skyhook where ż_s² > α_x² z̈_s², ADD elsewhere (Savaresi & Spelta 2007)",
+    summary: "SH-ADD: on-off skyhook where ż_s² > α_x² z̈_s², ADD elsewhere, i.e. c_max if (ż_s + α_x z̈_s) v > 0 (Savaresi & Spelta 2007)",
     systems: SEMI_ACTIVE,
     parameters: &PARAMETERS,
     paper_device: false,
@@ -37,17 +37,18 @@ impl SwitchingRule for ShAdd {
         &INFO
     }
     #[inline]
-    fn factor(&self, m: &Measured, body_acceleration: f64, low_acceleration: f64) -> f64 {
-        // The rule is chosen on z̈_s at c_min (docs/laws.md).
-        let (v, a) = (m.body_velocity, self.alpha_x * low_acceleration);
-        if v * v > a * a {
-            v
-        } else {
-            body_acceleration
-        }
+    fn factor(&self, m: &Measured, body_acceleration: f64) -> f64 {
+        m.body_velocity + self.alpha_x * body_acceleration
     }
     fn sliding(&self) -> SlidingForce {
-        SlidingForce::BodyAcceleration
+        if self.alpha_x > 0.0 {
+            SlidingForce::BodyVelocityAndAcceleration {
+                alpha_x: self.alpha_x,
+            }
+        } else {
+            // s = ż_s: the on-off skyhook's surface.
+            SlidingForce::BodyAcceleration
+        }
     }
     fn values(&self) -> Vec<f64> {
         vec![self.alpha_x]

@@ -23,7 +23,7 @@ impl SwitchingRule for SkyhookOnOff {
         &INFO
     }
     #[inline]
-    fn factor(&self, m: &Measured, _body_acceleration: f64, _low: f64) -> f64 {
+    fn factor(&self, m: &Measured, _body_acceleration: f64) -> f64 {
         m.body_velocity
     }
     fn sliding(&self) -> SlidingForce {

@@ -292,6 +292,9 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
             (Device::VariableDamper(range), DeviceState::Sliding) => {
                 let eq = match self.law.on_off() {
                     Some(SlidingForce::WheelAcceleration) => spring - tire,
+                    Some(SlidingForce::BodyVelocityAndAcceleration { alpha_x }) => {
+                        spring - (coupling + x[2] / alpha_x) * self.body_mass[0]
+                    }
                     _ => spring - coupling * self.body_mass[0],
                 };
                 (eq, on_weight(eq, range.high(rel), range.low(rel)))

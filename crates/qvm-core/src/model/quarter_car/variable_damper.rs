@@ -4,7 +4,7 @@
 use super::{Mode, QuarterCar, State};
 use crate::model::control::{ControlLaw, Measured};
 use crate::model::damper::DamperRange;
-use crate::model::device::{Device, DeviceState};
+use crate::model::device::DeviceState;
 use crate::road::Road;
 
 impl<R: Road + ?Sized, L: ControlLaw> QuarterCar<'_, R, L> {
@@ -14,13 +14,8 @@ impl<R: Road + ?Sized, L: ControlLaw> QuarterCar<'_, R, L> {
     pub(super) fn switching_product(&self, t: f64, x: &State, d: f64, coupling: f64) -> f64 {
         let spring = self.elements.spring(x[0] - x[1]);
         let m = Measured::of(x, self.measured_road(t));
-        let rel = m.relative_velocity();
-        let low = match self.device {
-            Device::VariableDamper(range) => range.low(rel),
-            _ => d,
-        };
-        let accel = |d: f64| (-spring + d) * self.inv_mass[0] + coupling;
-        self.law.switching_factor(&m, accel(d), accel(low)) * rel
+        let accel = (-spring + d) * self.inv_mass[0] + coupling;
+        self.law.switching_factor(&m, accel) * m.relative_velocity()
     }
 
     /// The variable damper's equivalent (sliding) force and its two ends at `(t, x)`.
@@ -68,8 +63,8 @@ impl<R: Road + ?Sized, L: ControlLaw> QuarterCar<'_, R, L> {
     }
 
     /// The on-off law's state after its guard crossed: sliding while the equivalent force
-    /// lies strictly between the ends (both sides push onto the surface), else the state whose
-    /// rule holds (the other one when both or neither do).
+    /// lies strictly between the ends (both sides push onto the surface) or neither rule
+    /// holds, else the state whose rule holds (the other one when both do).
     pub(super) fn on_off_transition(
         &self,
         range: &DamperRange,
@@ -94,6 +89,10 @@ impl<R: Road + ?Sized, L: ControlLaw> QuarterCar<'_, R, L> {
         match (on, off) {
             (true, false) => DeviceState::On,
             (false, true) => DeviceState::Off,
+            // Neither rule holds: on a surface that moves with the damper's force (ADD's,
+            // SH-ADD's) the force that holds it lies between the ends, where the test above
+            // can round either way at the crossing.
+            (false, false) => DeviceState::Sliding,
             _ if mode.device == DeviceState::On => DeviceState::Off,
             _ => DeviceState::On,
         }
