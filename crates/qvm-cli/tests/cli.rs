@@ -751,51 +751,32 @@ fn damping_span(csv: &str, force: &str, body: &str, wheel: &str) -> (f64, f64) {
 
 #[test]
 fn the_damper_range_follows_the_vehicles_csh1() {
-    let csv = stdout_of(&[
-        "simulate",
-        "--system",
-        "semi-active",
-        "--law",
-        "skyhook-on-off",
-        "--csh1",
-        "1000",
-        "--dt-out",
-        "0.0005",
-    ]);
-    let (lo, hi) = damping_span(
-        &csv,
-        "device_force_N",
-        "body_velocity_m_s",
-        "wheel_velocity_m_s",
-    );
-    assert!(
-        (lo - 500.0).abs() < 1e-6 && (hi - 2000.0).abs() < 1e-5,
-        "[{lo}, {hi}]"
-    );
-    // A given end keeps the other at the vehicle's default.
-    let csv = stdout_of(&[
-        "simulate",
-        "--system",
-        "semi-active",
-        "--law",
-        "skyhook-on-off",
-        "--csh1",
-        "1000",
-        "--c-max",
-        "3000",
-        "--dt-out",
-        "0.0005",
-    ]);
-    let (lo, hi) = damping_span(
-        &csv,
-        "device_force_N",
-        "body_velocity_m_s",
-        "wheel_velocity_m_s",
-    );
-    assert!(
-        (lo - 500.0).abs() < 1e-6 && (hi - 3000.0).abs() < 1e-5,
-        "[{lo}, {hi}]"
-    );
+    // The vehicle's default, and a given end that keeps the other at the vehicle's default.
+    for (extra, hi_expected) in [(&[][..], 2000.0), (&["--c-max", "3000"][..], 3000.0)] {
+        let mut args = vec![
+            "simulate",
+            "--system",
+            "semi-active",
+            "--law",
+            "skyhook-on-off",
+            "--csh1",
+            "1000",
+            "--dt-out",
+            "0.0005",
+        ];
+        args.extend_from_slice(extra);
+        let csv = stdout_of(&args);
+        let (lo, hi) = damping_span(
+            &csv,
+            "device_force_N",
+            "body_velocity_m_s",
+            "wheel_velocity_m_s",
+        );
+        assert!(
+            (lo - 500.0).abs() < 1e-6 && (hi - hi_expected).abs() < 1e-5,
+            "{extra:?}: [{lo}, {hi}]"
+        );
+    }
     assert_usage_errors(&[(
         &[
             "simulate",
