@@ -99,9 +99,10 @@ const VALUES: [&str; 16] = [
 
 /// Runs `args`, reading at most 64 KiB of its output before closing the pipe (a stream that
 /// would go on is cut, as `| head` would); `None` if it is still busy after 20 s.
-fn run(args: &[String]) -> Option<(i32, String)> {
+fn run(args: &[String], cwd: &std::path::Path) -> Option<(i32, String)> {
     let mut child = Command::new(BIN)
         .args(args)
+        .current_dir(cwd)
         .stdin(Stdio::null())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -160,7 +161,8 @@ proptest! {
             }
         }
         args.push(format!("{flag}={}", VALUES[value]));
-        if let Some((code, stderr)) = run(&args) {
+        // In the temporary directory: a fuzzed relative --out lands there, not in the checkout.
+        if let Some((code, stderr)) = run(&args, dir.path()) {
             prop_assert!(
                 [0, 1, 2].contains(&code),
                 "{args:?}: exit {code}\n{stderr}"
