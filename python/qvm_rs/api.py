@@ -56,7 +56,8 @@ def simulate(system: str = "passive", **kwargs: Any) -> Any:
         The control law of an active or semi-active system (:func:`laws` lists them); default
         the paper's skyhook. Its parameters are keywords named after them (``blend=0.5``).
     c_min, c_max : float, optional
-        The variable damper's range (N s/m) for the semi-active laws but the paper's.
+        The variable damper's range (N s/m) for the semi-active laws but the paper's; an end
+        not given is the vehicle's default (``Vehicle(...).damper_range``: half to twice csh1).
     road : Road, optional
         Default :class:`DoubleBump` (the paper's road).
     model : {"quarter-car", "half-car"}

@@ -139,3 +139,34 @@ fn a_failed_point_is_a_nan_row_and_a_bad_point_is_refused() {
         assert!(err.contains(needle), "{err}");
     }
 }
+
+#[test]
+fn a_csh1_axis_moves_the_default_damper_range_with_it() {
+    let choice =
+        qvm_core::model::laws::choose(SystemKind::SemiActive, Some("add"), &[], None, None)
+            .unwrap();
+    let config = SimulationConfig {
+        system: SystemKind::SemiActive,
+        law: choice.law,
+        damper: choice.damper,
+        ..Default::default()
+    };
+    let base = SweepBase {
+        config: config.clone(),
+        iso: None,
+    };
+    let points = grid(&[numbers("csh1", &[1000.0])]).unwrap();
+    let f = run(&base, &points, &[Metric::F], Some(1))[0].values[0];
+    // The variable damper replaces the passive one, so csh1 acts through the range alone:
+    // the point is the run with 500-2000 given, not with Table 1's 1741-6964.
+    let with = |c_min: f64, c_max: f64| {
+        qvm_core::objective(&SimulationConfig {
+            damper: qvm_core::model::DamperSetting::given(Some(c_min), Some(c_max)).unwrap(),
+            ..config.clone()
+        })
+        .unwrap()
+        .objective
+    };
+    assert_eq!(f, with(500.0, 2000.0));
+    assert!((f - with(1741.0, 6964.0)).abs() > 0.1);
+}

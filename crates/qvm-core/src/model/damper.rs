@@ -120,22 +120,18 @@ impl DamperSetting {
         Ok(DamperSetting { c_min, c_max })
     }
 
-    /// Whether either end is given.
-    pub fn is_given(&self) -> bool {
-        self.c_min.is_some() || self.c_max.is_some()
-    }
-
     /// The range on `vehicle`: the given ends, the vehicle's default elsewhere; a given end on
     /// the wrong side of the vehicle's other end is refused, naming both.
     pub fn range(&self, vehicle: &Vehicle) -> Result<DamperRange> {
         let r = self.resolve(vehicle);
         if r.c_min > r.c_max {
+            let (lo, hi) = (DamperRange::LOW_FRACTION, DamperRange::HIGH_FRACTION);
             let (field, value, reason) = if self.c_min.is_some() {
                 let c_max = readable(r.c_max);
-                ("c_min", r.c_min, format!("must not exceed the default c_max = {c_max} (2 c_sh1 of the vehicle); give both ends"))
+                ("c_min", r.c_min, format!("must not exceed the default c_max = {c_max} ({hi} c_sh1 of the vehicle); give both ends"))
             } else {
                 let c_min = readable(r.c_min);
-                ("c_max", r.c_max, format!("must not be below the default c_min = {c_min} (c_sh1 / 2 of the vehicle); give both ends"))
+                ("c_max", r.c_max, format!("must not be below the default c_min = {c_min} ({lo} c_sh1 of the vehicle); give both ends"))
             };
             return Err(QvmError::invalid(field, value, &reason));
         }
