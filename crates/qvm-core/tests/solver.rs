@@ -221,8 +221,8 @@ impl OdeSystem<1> for Dip {
 
 #[test]
 fn a_brief_excursion_of_a_guard_inside_one_step_is_found() {
-    // The step is [0, 1]; the guard is sampled at multiples of 1/8, and its excursion below
-    // zero, 0.02 wide at 0.53, lies between the samples at 0.5 and 0.625.
+    // The step is [0, 1]; the guard is sampled at the quarters, and at the eighths where it
+    // nears zero; its excursion below zero (0.02 wide at 0.53, say) lies between samples.
     for (c, w) in [(0.53, 0.01), (0.56, 1e-3), (0.07, 0.02), (0.93, 0.01)] {
         let opts = SolverOptions::default().first_step(1.0);
         let rep = solve(

@@ -86,25 +86,34 @@ fn locate_monitor<S: OdeSystem<N>, const N: usize>(
     }
 }
 
-/// Points at which each guard is sampled inside a step (as DifferentialEquations.jl's
-/// `interp_points`); a dip between two of them is caught by [`dip_below_zero`].
-pub(super) const GUARD_PROBES: usize = 8;
+/// Points at which each guard is sampled inside every step.
+const COARSE_PROBES: usize = 4;
+
+/// Points at which a guard is sampled on the coarse intervals where it may dip to zero (as
+/// DifferentialEquations.jl's `interp_points`); a multiple of [`COARSE_PROBES`], so that the
+/// coarse samples are among them. A dip between two of them is caught by [`dip_below_zero`].
+/// (Measured against sampling every step finely: `benchmarks/guards.md`.)
+const FINE_PROBES: usize = 8;
 
 /// Golden-section iterations at most in the search of a dip's minimum.
 const DIP_ITERATIONS: usize = 24;
 
-/// A point where `g` is negative in `(a, b)`, given samples `a`, `m`, `b` (equally spaced) of
-/// which `m` is the least and all are positive: a pair of crossings between samples. The
-/// search runs only where the parabola through the samples dips below half of `g(m)`, and
-/// stops at the first negative value.
+/// A point where `g` is negative in `(a, b)`, given samples `a < m < b` in time of which `m`
+/// is the least and all are positive: a pair of crossings between samples. The search runs
+/// only where the parabola through the samples dips below half of `g(m)`, and stops at the
+/// first negative value.
 fn dip_below_zero(
     a: (f64, f64),
     m: (f64, f64),
     b: (f64, f64),
     g: &mut dyn FnMut(f64) -> f64,
 ) -> Option<(f64, f64)> {
-    let curvature = a.1 - 2.0 * m.1 + b.1;
-    if curvature <= 0.0 || m.1 - (a.1 - b.1).powi(2) / (8.0 * curvature) >= 0.5 * m.1 {
+    // The parabola c (t - t_m)² + s (t - t_m) + g(m) through the three samples.
+    let (da, db) = (a.0 - m.0, b.0 - m.0);
+    let (sa, sb) = ((a.1 - m.1) / da, (b.1 - m.1) / db);
+    let c = (sa - sb) / (da - db);
+    let slope = sa - c * da;
+    if c <= 0.0 || m.1 - slope * slope / (4.0 * c) >= 0.5 * m.1 {
         return None;
     }
     // Golden section on [a, b] about the least value.
@@ -134,9 +143,11 @@ fn dip_below_zero(
 }
 
 /// The earliest guard of `mode` to turn negative during `step`, as `(time just past the
-/// crossing, guard)`. Each guard is sampled at [`GUARD_PROBES`] points of the step, and a
-/// sampled local minimum is searched for a dip below zero, so that a brief excursion (a pair
-/// of crossings inside one step) is not missed.
+/// crossing, guard)`. Each guard is sampled at [`COARSE_PROBES`] points of the step, and
+/// finely on a coarse interval whose ends sum to less than the largest change between coarse
+/// samples (at that rate the guard could fall to zero and rise again inside it); a sampled
+/// local minimum is searched for a dip below zero. So a brief excursion (a pair of crossings
+/// inside one step) is not missed, and a guard far from zero costs the coarse samples alone.
 #[inline(always)]
 pub(super) fn earliest_guard_crossing<S: OdeSystem<N>, const N: usize>(
     sys: &S,
@@ -146,6 +157,13 @@ pub(super) fn earliest_guard_crossing<S: OdeSystem<N>, const N: usize>(
     let (t, y, h, t_new) = (step.t_old, &step.y_old, step.h, step.t_new);
     let mut event: Option<(f64, S::Guard)> = None;
     let guards: &[S::Guard] = if sys.has_guards(mode) { S::GUARDS } else { &[] };
+    let time = |j: usize| {
+        if j == FINE_PROBES {
+            t_new
+        } else {
+            t + h * j as f64 / FINE_PROBES as f64
+        }
+    };
     for &which in guards {
         if let Some(ti) = sys.guard_instant(mode, which) {
             if ti > t && ti <= t_new && event.is_none_or(|(best, _)| ti < best) {
@@ -160,18 +178,32 @@ pub(super) fn earliest_guard_crossing<S: OdeSystem<N>, const N: usize>(
             let yt = step.at(tau);
             sys.guard(tau, &yt, mode, which).unwrap_or(1.0)
         };
+        // Samples on the fine grid's indices: the coarse ones first, the rest near zero.
+        let mut samples = [0.0f64; FINE_PROBES + 1];
+        samples[0] = g_start;
+        let every = FINE_PROBES / COARSE_PROBES;
+        let mut spread = 0.0f64;
+        for j in (every..=FINE_PROBES).step_by(every) {
+            samples[j] = g(time(j));
+            spread = spread.max((samples[j] - samples[j - every]).abs());
+        }
+        // Refine each coarse interval where a dip to zero fits that rate.
+        let mut fine = [false; FINE_PROBES + 1];
+        for j in (every..=FINE_PROBES).step_by(every) {
+            if samples[j - every] + samples[j] < spread {
+                for i in j - every + 1..j {
+                    samples[i] = g(time(i));
+                    fine[i] = true;
+                }
+            }
+        }
         let mut before: Option<(f64, f64)> = None;
         let mut prev = (t, g_start);
-        for j in 1..=GUARD_PROBES {
-            let tau = if j == GUARD_PROBES {
-                t_new
-            } else {
-                t + h * j as f64 / GUARD_PROBES as f64
-            };
+        for j in (1..=FINE_PROBES).filter(|&j| j % every == 0 || fine[j]) {
             if event.is_some_and(|(te, _)| prev.0 >= te) {
                 break;
             }
-            let g_tau = g(tau);
+            let (tau, g_tau) = (time(j), samples[j]);
             let dip = match before {
                 Some(b) if g_tau >= 0.0 && prev.1 > 0.0 && prev.1 < b.1 && prev.1 <= g_tau => {
                     dip_below_zero(b, prev, (tau, g_tau), &mut g).map(|d| (b, d))
