@@ -109,7 +109,7 @@ def _config(system: str = "passive", **kwargs: Any) -> "_core.Config":
                 raise TypeError("vehicle: a qvm_rs.HalfCar runs through qvm_rs.simulate; this function takes a "
                                 "quarter car's qvm_rs.Vehicle")
             kw[name] = _instance(name, value, Vehicle, "a qvm_rs.Vehicle")
-        elif name in ("tire_contact", "controller", "law"):
+        elif name in ("tire_contact", "controller", "law", "plant"):
             kw[name] = _instance(name, value, str, "a name")
         elif name == "breakpoints":
             kw[name] = _instance(name, value, bool, "True or False")

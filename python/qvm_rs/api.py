@@ -58,6 +58,9 @@ def simulate(system: str = "passive", **kwargs: Any) -> Any:
     c_min, c_max : float, optional
         The variable damper's range (N s/m) for the semi-active laws but the paper's; an end
         not given is the vehicle's default (``Vehicle(...).damper_range``: half to twice csh1).
+    plant : {"non-linear", "linear"}
+        The quarter car's elements: the paper's non-linear ones (Eq. 12-14), or their tangent
+        at equilibrium (``k_s1``, ``c_sh1``, ``k_t1``), the plant of the clairvoyant bound.
     road : Road, optional
         Default :class:`DoubleBump` (the paper's road).
     model : {"quarter-car", "half-car"}

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any, Dict, List, Optional
+from typing import Any, Dict, List, Optional, Sequence
 
 import numpy as np
 
@@ -22,6 +22,17 @@ def laws() -> List[Dict[str, Any]]:
     ['skyhook', 'groundhook', 'hybrid', 'lqr']
     """
     return _core.laws()
+
+
+def _travel_limit(travel_limit: Any) -> Dict[str, Any]:
+    """The core's travel-limit keywords from ``"passive"``, a number of metres or None."""
+    if isinstance(travel_limit, str):
+        if travel_limit != "passive":
+            raise ValueError(f"travel_limit must be 'passive', a number of metres or None, got {travel_limit!r}")
+        return {}
+    if travel_limit is None:
+        return {"unlimited_travel": True}
+    return {"travel_limit": _number("travel_limit", travel_limit)}
 
 
 def clairvoyant(*, vehicle: Optional[Vehicle] = None, alpha: float = _ALPHA, road: Optional[Road] = None,
@@ -52,13 +63,7 @@ def clairvoyant(*, vehicle: Optional[Vehicle] = None, alpha: float = _ALPHA, roa
         kw["t_end"] = _number("t_end", t_end)
     if force_limit is not None:
         kw["force_limit"] = _number("force_limit", force_limit)
-    if isinstance(travel_limit, str):
-        if travel_limit != "passive":
-            raise ValueError(f"travel_limit must be 'passive', a number of metres or None, got {travel_limit!r}")
-    elif travel_limit is None:
-        kw["unlimited_travel"] = True
-    else:
-        kw["travel_limit"] = _number("travel_limit", travel_limit)
+    kw.update(_travel_limit(travel_limit))
     d = _core.clairvoyant(**kw)
     v = vehicle if vehicle is not None else Vehicle()
     force = np.append(d["force"], d["force"][-1])
@@ -75,19 +80,41 @@ def _comparison_system(law: Optional[str]) -> str:
     return "semi-active" if info is None or "semi-active" in info["systems"] else "active"
 
 
-def compare_laws(*, alpha: float = _ALPHA, vehicle: Optional[Vehicle] = None, c_min: Optional[float] = None,
-                 c_max: Optional[float] = None, rtol: Optional[float] = None,
+def compare_laws(*, alpha: float = _ALPHA, vehicle: Optional[Vehicle] = None, plants: Optional[Sequence[str]] = None,
+                 travel_limit: Any = "passive", contact: bool = True, force_limit: Optional[float] = None,
+                 c_min: Optional[float] = None, c_max: Optional[float] = None, c_box_min: Optional[float] = None,
+                 c_box_max: Optional[float] = None, rtol: Optional[float] = None,
                  atol: Optional[float] = None) -> List[Dict[str, Any]]:
-    """Every control law tuned on the paper's double bump (Hooke-Jeeves from its box's corners
-    and centre), against passive and the clairvoyant optimum: one row per law and system with
-    the CLI's columns (``qvm-cli controllers``): ``parameters`` (a dict), ``f``, ``gap_closed``
-    (the share of the passive-to-optimum gap, ``(f_passive - f) / (f_passive - f*)``), peak and
-    RMS body acceleration, peak dynamic tire force, travel, device energy and ``a_w_m_s2`` on
-    the default ISO 8608 road (None, with a ``note``, where it does not apply).
+    """Every control law tuned on the paper's double bump like for like (``qvm-cli
+    controllers``): one row per law, system and plant, against passive on the same plant and
+    the clairvoyant optimum.
 
-    ``c_min`` and ``c_max`` set the variable damper of the semi-active laws but the paper's.
+    Every law is tuned (Hooke-Jeeves from its box's corners, centre and defaults) under the
+    bound's limits: ``travel_limit`` (``"passive"``, the passive non-linear peak travel on the
+    bump, by default; metres; or None), ``contact`` (``F_z >= 0``) and ``force_limit`` (N).
+    Every semi-active law but the paper's own skyhook runs on the same variable damper and
+    tunes its range within ``[c_box_min, c_box_max]`` (by default ``c_sh1 / 10`` to
+    ``5 c_sh1``); ``c_min`` and ``c_max`` fix the range instead. ``plants`` is a list of
+    ``"linear"`` (``k_s1``, ``c_sh1``, ``k_t1``, where the optimum is a proven bound) and
+    ``"non-linear"``, both by default.
+
+    Each row has ``parameters`` (a dict, with the range as ``c_min`` and ``c_max``),
+    ``at_edge`` (the tuned parameters on an edge of their box), ``f``, ``gap_closed`` (the
+    share of the passive-to-optimum gap, ``(f_passive - f) / (f_passive - f*)``), the peaks,
+    ``min_contact_force_N``, the device's energies, ``active_constraints`` (the limits within
+    1 % of binding) and ``a_w_m_s2`` on the default ISO 8608 road (None, with a ``note``,
+    where it does not apply).
     """
     kw: Dict[str, Any] = {"alpha": alpha, "vehicle": vehicle, "rtol": rtol, "atol": atol}
     cfg = _config("semi-active", **{k: v for k, v in kw.items() if v is not None})
-    damper = {k: _number(k, v) for k, v in (("c_min", c_min), ("c_max", c_max)) if v is not None}
-    return _core.compare_laws(cfg, **damper)
+    setup: Dict[str, Any] = {"contact": _instance("contact", contact, bool, "True or False"),
+                             **_travel_limit(travel_limit)}
+    if plants is not None:
+        if isinstance(plants, str) or not all(isinstance(p, str) for p in plants):
+            raise TypeError(f"plants must be a list of 'linear' and 'non-linear', got {plants!r}")
+        setup["plants"] = list(plants)
+    for k, v in (("force_limit", force_limit), ("c_min", c_min), ("c_max", c_max),
+                 ("c_box_min", c_box_min), ("c_box_max", c_box_max)):
+        if v is not None:
+            setup[k] = _number(k, v)
+    return _core.compare_laws(cfg, **setup)

@@ -54,6 +54,7 @@ impl ControlLaw for BodyDamping {
             lower: 0.0,
             upper: 5000.0,
             default: 1000.0,
+            log_reference: None,
         }]
     }
     fn values(&self) -> Vec<f64> {

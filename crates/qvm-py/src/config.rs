@@ -42,7 +42,7 @@ fn controller(name: &str) -> PyResult<StepController> {
     max_steps=SolverOptions::default().max_steps, breakpoints=SolverOptions::default().use_breakpoints,
     y0=None, alpha=SimulationConfig::DEFAULT_ALPHA, controller="integral", tire_contact="bilateral",
     force_limit=None, sample_rate=None, low_damping=None, lag=Actuator::default().lag,
-    law=None, params=None, c_min=None, c_max=None))]
+    law=None, params=None, c_min=None, c_max=None, plant=qvm_core::model::Plant::default().name()))]
 #[allow(clippy::too_many_arguments)]
 pub fn config(
     system: &str,
@@ -70,6 +70,7 @@ pub fn config(
     params: Option<Vec<(String, f64)>>,
     c_min: Option<f64>,
     c_max: Option<f64>,
+    plant: &str,
 ) -> PyResult<PyConfig> {
     let tire_contact: qvm_core::TireContact = tire_contact.parse().map_err(value_error)?;
     let system: SystemKind = system.parse().map_err(value_error)?;
@@ -108,6 +109,7 @@ pub fn config(
         gains: choice.gains,
         law: choice.law,
         damper: choice.damper,
+        plant: plant.parse().map_err(value_error)?,
         t_end: SimulationConfig::end_time(&road, t_end),
         road,
         dt_out,

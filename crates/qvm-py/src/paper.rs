@@ -5,9 +5,11 @@ use crate::errors::value_error;
 use crate::vehicle::PyVehicle;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
+use qvm_core::analysis::clairvoyant::TravelLimit;
+use qvm_core::model::Plant;
 use qvm_core::paper::comparison::{compare, ComparisonRow, LimitRow, COMPARISON_COLUMNS};
 use qvm_core::paper::verification::sine_verification;
-use qvm_core::paper::LAW_COMPARISON_COLUMNS;
+use qvm_core::paper::{ComparisonSetup, RangeChoice, LAW_COMPARISON_COLUMNS};
 use qvm_core::Vehicle;
 
 /// The section 6 comparison: a list of row dicts and the bump windows.
@@ -82,26 +84,50 @@ pub fn verify(
         .collect())
 }
 
-/// Every law tuned on the double bump against passive and the clairvoyant optimum: a list of
-/// row dicts with the CLI's column names (`parameters` a dict, `a_w_m_s2` None where the run
-/// on the ISO road failed or for the optimum, and `note` says why).
+/// Every law tuned on the double bump under the bound's limits, on each plant, against passive
+/// and the clairvoyant optimum: a list of row dicts with the CLI's column names (`parameters` a
+/// dict, `at_edge` a dict of name to "lower" or "upper", `active_constraints` a list,
+/// `a_w_m_s2` None where the run on the ISO road failed or for the optimum, and `note` says
+/// why).
 #[pyfunction]
-#[pyo3(signature = (config, *, c_min=None, c_max=None))]
+#[pyo3(signature = (config, *, plants=None, travel_limit=None, unlimited_travel=false,
+    contact=true, force_limit=None, c_min=None, c_max=None, c_box_min=None, c_box_max=None))]
+#[allow(clippy::too_many_arguments)]
 pub fn compare_laws<'py>(
     py: Python<'py>,
     config: PyRef<'_, PyConfig>,
+    plants: Option<Vec<String>>,
+    travel_limit: Option<f64>,
+    unlimited_travel: bool,
+    contact: bool,
+    force_limit: Option<f64>,
     c_min: Option<f64>,
     c_max: Option<f64>,
+    c_box_min: Option<f64>,
+    c_box_max: Option<f64>,
 ) -> PyResult<Bound<'py, PyList>> {
-    // The range applies to the variable damper's laws, which the comparison includes.
-    let cfg = qvm_core::SimulationConfig {
-        damper: qvm_core::model::DamperSetting::given(c_min, c_max).map_err(value_error)?,
-        ..config.inner.clone()
+    let defaults = ComparisonSetup::default();
+    let plants = match plants {
+        Some(p) => p
+            .iter()
+            .map(|s| s.parse::<Plant>())
+            .collect::<qvm_core::Result<Vec<_>>>()
+            .map_err(value_error)?,
+        None => defaults.plants,
     };
+    let setup = ComparisonSetup {
+        plants,
+        travel_limit: TravelLimit::given(travel_limit, unlimited_travel).map_err(value_error)?,
+        contact,
+        force_limit,
+        damper: RangeChoice::given(c_min, c_max, c_box_min, c_box_max).map_err(value_error)?,
+    };
+    let cfg = config.inner.clone();
     let c = py
         .detach(move || {
             qvm_core::paper::compare_laws(
                 &cfg,
+                &setup,
                 &qvm_core::optimize::HookeJeevesOptions::default(),
                 None,
             )
@@ -109,28 +135,37 @@ pub fn compare_laws<'py>(
         .map_err(value_error)?;
     let optimum = c.optimum_row(&config.inner.vehicle);
     let list = PyList::empty(py);
-    let [law, system, device, parameters, f, gap, peak_acc, rms_acc, peak_tire, travel, dissipated, injected, a_w, note] =
+    let [law, system, device, plant, parameters, at_edge, f, gap, peak_acc, rms_acc, peak_tire, travel, contact_force, peak_force, dissipated, injected, active, a_w, note] =
         LAW_COMPARISON_COLUMNS;
-    for r in std::iter::once(&c.passive).chain(&c.rows).chain([&optimum]) {
+    for r in c.passive.iter().chain(&c.rows).chain([&optimum]) {
         let d = PyDict::new(py);
         d.set_item(law, r.law)?;
         d.set_item(system, r.system.name())?;
         d.set_item(device, r.device)?;
+        d.set_item(plant, r.plant.name())?;
         let p = PyDict::new(py);
         for (n, v) in &r.parameters {
             p.set_item(*n, *v)?;
         }
         d.set_item(parameters, p)?;
+        let e = PyDict::new(py);
+        for (n, v) in &r.at_edge {
+            e.set_item(*n, *v)?;
+        }
+        d.set_item(at_edge, e)?;
         d.set_item(f, r.f)?;
         d.set_item(gap, r.gap_closed)?;
         d.set_item(peak_acc, r.peak_body_acceleration)?;
         d.set_item(rms_acc, r.rms_body_acceleration)?;
         d.set_item(peak_tire, r.peak_dynamic_tire_force)?;
         d.set_item(travel, r.max_travel)?;
+        d.set_item(contact_force, r.min_contact_force)?;
+        d.set_item(peak_force, r.peak_device_force)?;
         d.set_item(dissipated, r.dissipated)?;
         d.set_item(injected, r.injected)?;
+        d.set_item(active, r.active_constraints.clone())?;
         d.set_item(a_w, r.a_w.as_ref().ok().copied())?;
-        d.set_item(note, r.a_w.as_ref().err().cloned().unwrap_or_default())?;
+        d.set_item(note, r.full_note())?;
         list.append(d)?;
     }
     Ok(list)

@@ -93,11 +93,6 @@ pub struct DamperArgs {
 }
 
 impl DamperArgs {
-    /// The range as given, for a command that runs every variable-damper law (controllers).
-    pub fn range(&self) -> Result<DamperSetting, CliError> {
-        DamperSetting::given(self.c_min, self.c_max).map_err(|e| usage(&e))
-    }
-
     /// The range for `law` on `system`; a range given to a run without a variable damper is
     /// refused.
     pub fn range_for(&self, law: &LawInfo, system: SystemKind) -> Result<DamperSetting, CliError> {

@@ -58,3 +58,8 @@ impl SystemArg {
         .find(|s| SystemKind::from(*s) == kind)
     }
 }
+
+/// `linear` or `non-linear`: a plant, by its name in the core.
+pub fn parse_plant(s: &str) -> Result<qvm_core::model::Plant, String> {
+    s.parse().map_err(|e: qvm_core::QvmError| e.to_string())
+}

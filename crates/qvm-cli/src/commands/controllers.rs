@@ -1,66 +1,122 @@
-//! `qvm-cli controllers`: every control law tuned on the paper's double bump, against passive
-//! and the clairvoyant optimum, one row per law and system.
+//! `qvm-cli controllers`: every control law tuned on the paper's double bump under the bound's
+//! limits, on both plants, against passive and the clairvoyant optimum, one row per law, system
+//! and plant.
 
-use crate::args::{usage, DamperArgs, SolverArgs, VehicleArgs};
+use crate::args::{parse_plant, usage, SolverArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
-use qvm_core::model::laws::SKYHOOK;
+use qvm_core::analysis::clairvoyant::TravelLimit;
+use qvm_core::model::Plant;
 use qvm_core::optimize::HookeJeevesOptions;
-use qvm_core::paper::{compare_laws, LawRow, LAW_COMPARISON_COLUMNS};
-use qvm_core::{SimulationConfig, SystemKind};
+use qvm_core::paper::{
+    compare_laws, ComparisonSetup, HardwareBox, LawRow, RangeChoice, LAW_COMPARISON_COLUMNS,
+};
+use qvm_core::{SimulationConfig, SystemKind, Vehicle};
 
 #[derive(Debug, Args)]
 pub struct ControllersArgs {
     /// Weight α of the wheel acceleration.
     #[arg(long, default_value_t = SimulationConfig::DEFAULT_ALPHA, allow_negative_numbers = true)]
     alpha: f64,
-    #[command(flatten)]
-    damper: DamperArgs,
+    /// The plant to tune and measure on: linear (k_s1, c_sh1, k_t1, where the bound is proven)
+    /// or non-linear; repeat for both [default: both].
+    #[arg(long, value_parser = parse_plant)]
+    plant: Vec<Plant>,
+    /// Travel limit of every law and the bound, m [default: the passive non-linear system's
+    /// peak travel on the double bump].
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        conflicts_with = "no_travel_limit"
+    )]
+    travel_limit: Option<f64>,
+    /// No travel limit.
+    #[arg(long)]
+    no_travel_limit: bool,
+    /// Let the contact force F_z go negative.
+    #[arg(long)]
+    no_contact: bool,
+    /// Largest device force magnitude, N (none by default).
+    #[arg(long, allow_negative_numbers = true)]
+    force_limit: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = format!(
+        "Least damping the semi-active laws may tune their range to, N s/m [default: {} c_sh1 of the vehicle, {} for Table 1's]",
+        HardwareBox::LOW_FRACTION, HardwareBox::LOW_FRACTION * Vehicle::paper().csh1))]
+    c_box_min: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = format!(
+        "Most damping the semi-active laws may tune their range to, N s/m [default: {} c_sh1 of the vehicle, {} for Table 1's]",
+        HardwareBox::HIGH_FRACTION, HardwareBox::HIGH_FRACTION * Vehicle::paper().csh1))]
+    c_box_max: Option<f64>,
+    /// Fix the least damping of every semi-active law's range instead of tuning it, N s/m
+    /// [default: tuned within the box].
+    #[arg(long, allow_negative_numbers = true)]
+    c_min: Option<f64>,
+    /// Fix the most damping of every semi-active law's range instead of tuning it, N s/m
+    /// [default: tuned within the box].
+    #[arg(long, allow_negative_numbers = true)]
+    c_max: Option<f64>,
     #[command(flatten)]
     solver: SolverArgs,
     #[command(flatten)]
     vehicle: VehicleArgs,
 }
 
-fn cells(r: &LawRow, note: &str) -> Vec<String> {
+fn cells(r: &LawRow) -> Vec<String> {
     let params: Vec<String> = r
         .parameters
         .iter()
         .map(|(n, v)| format!("{n}={}", fmt_f64(*v)))
         .collect();
+    let edges: Vec<String> = r.at_edge.iter().map(|(n, e)| format!("{n}={e}")).collect();
     vec![
         r.law.to_string(),
         r.system.name().to_string(),
         r.device.to_string(),
+        r.plant.name().to_string(),
         params.join(";"),
+        edges.join(";"),
         fmt_f64(r.f),
         fmt_f64(r.gap_closed),
         fmt_f64(r.peak_body_acceleration),
         fmt_f64(r.rms_body_acceleration),
         fmt_f64(r.peak_dynamic_tire_force),
         fmt_f64(r.max_travel),
+        fmt_f64(r.min_contact_force),
+        fmt_f64(r.peak_device_force),
         fmt_f64(r.dissipated),
         fmt_f64(r.injected),
+        r.active_constraints.join(";"),
         r.a_w.as_ref().map_or(String::new(), |a| fmt_f64(*a)),
-        match &r.a_w {
-            Err(why) if note.is_empty() => why.clone(),
-            Err(why) => format!("{note}; {why}"),
-            Ok(_) => note.to_string(),
-        },
+        r.full_note(),
     ]
 }
 
 pub fn run(a: ControllersArgs) -> Result<(), CliError> {
-    // The range applies to the variable damper's laws, which the comparison includes.
     let base = SimulationConfig {
         vehicle: a.vehicle.vehicle()?,
         alpha: a.alpha,
         solver: a.solver.options(),
-        damper: a.damper.range()?,
         ..Default::default()
     }
     .validated()
+    .map_err(|e| usage(&e))?;
+    let damper =
+        RangeChoice::given(a.c_min, a.c_max, a.c_box_min, a.c_box_max).map_err(|e| usage(&e))?;
+    let defaults = ComparisonSetup::default();
+    let setup = ComparisonSetup {
+        plants: if a.plant.is_empty() {
+            defaults.plants
+        } else {
+            a.plant
+        },
+        travel_limit: TravelLimit::given(a.travel_limit, a.no_travel_limit)
+            .map_err(|e| usage(&e))?,
+        contact: !a.no_contact,
+        force_limit: a.force_limit,
+        damper,
+    }
+    .validated(&base.vehicle)
     .map_err(|e| usage(&e))?;
     let bar = crate::progress::bar(0, "laws");
     let mut observer = |i: usize, n: usize, law: &str, system: SystemKind| {
@@ -68,22 +124,19 @@ pub fn run(a: ControllersArgs) -> Result<(), CliError> {
         bar.set_position(i as u64);
         bar.set_message(format!("{law} on {system}"));
     };
-    let c = compare_laws(&base, &HookeJeevesOptions::default(), Some(&mut observer))
-        .map_err(|e| CliError::Runtime(e.to_string()))?;
+    let c = compare_laws(
+        &base,
+        &setup,
+        &HookeJeevesOptions::default(),
+        Some(&mut observer),
+    )
+    .map_err(|e| CliError::Runtime(e.to_string()))?;
     bar.finish_and_clear();
     let mut out = CsvOut::stdout();
     out.header(&LAW_COMPARISON_COLUMNS)?;
-    out.row(&cells(&c.passive, "the reference"))?;
-    for r in &c.rows {
-        let note = if r.law == SKYHOOK.name {
-            "the paper's law"
-        } else if r.parameters.is_empty() && r.system == SystemKind::SemiActive {
-            "no parameters: the damper range decides"
-        } else {
-            ""
-        };
-        out.row(&cells(r, note))?;
+    for r in c.passive.iter().chain(&c.rows) {
+        out.row(&cells(r))?;
     }
-    out.row(&cells(&c.optimum_row(&base.vehicle), ""))?;
+    out.row(&cells(&c.optimum_row(&base.vehicle)))?;
     out.finish()
 }

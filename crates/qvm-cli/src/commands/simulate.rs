@@ -1,12 +1,14 @@
 //! `qvm-cli simulate`: the time series of one system on a road, streamed as CSV.
 
 use crate::args::{
-    parse_pair, usage, HalfCarArgs, LawArgs, RoadArg, RoadArgs, SolverArgs, SystemArg, VehicleArgs,
+    parse_pair, parse_plant, usage, HalfCarArgs, LawArgs, RoadArg, RoadArgs, SolverArgs, SystemArg,
+    VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
 use crate::progress::TimeProgress;
 use crate::CliError;
 use clap::Args;
+use qvm_core::model::Plant;
 use qvm_core::road::Iso8608;
 use qvm_core::{simulate_with, Actuator, Sample, SimulationConfig, TireContact};
 
@@ -50,6 +52,10 @@ pub struct SimulateArgs {
     /// Semi-active low state C1,C2 (c1 v + c2 v|v|) instead of the passive damper.
     #[arg(long, value_name = "C1,C2", value_parser = parse_pair, allow_hyphen_values = true)]
     pub(super) low_damping: Option<[f64; 2]>,
+    #[arg(long, value_parser = parse_plant, help = format!(
+        "The plant: non-linear (Eq. 12-14) or linear (their tangent k_s1, c_sh1, k_t1) [default: {}]",
+        Plant::default()))]
+    pub(super) plant: Option<Plant>,
 }
 
 /// Tire contact.
@@ -84,6 +90,12 @@ impl SimulateArgs {
 
 pub fn run(a: SimulateArgs) -> Result<(), CliError> {
     if a.half.half_car()? {
+        if a.plant.is_some() {
+            return Err(CliError::Usage(
+                "--plant applies to the quarter car; the half car runs on its non-linear elements"
+                    .into(),
+            ));
+        }
         return super::simulate_half_car::run(&a);
     }
     let road = a.road.road(RoadArg::DoubleBump, Iso8608::default_road())?;
@@ -101,6 +113,7 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
         solver: a.solver.options(),
         tire_contact: a.tire_contact.contact(),
         actuator: a.actuator(),
+        plant: a.plant.unwrap_or_default(),
         ..Default::default()
     }
     .validated()

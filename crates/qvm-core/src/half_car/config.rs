@@ -190,6 +190,7 @@ impl HalfCarConfig {
             actuator: s.actuator,
             law: s.law.clone(),
             damper: s.damper,
+            plant: crate::model::Plant::NonLinear,
         };
         let prefix = format!("{}.", axle.name());
         if s.actuator.lag != 0.0 {

@@ -148,5 +148,12 @@ pub fn tune_half_car(
         Ok((f, status)) if status.is_success() => f,
         _ => f64::NAN,
     };
-    search_from_starts(&f, starts, bounds, opts, observer)
+    search_from_starts(
+        &f,
+        starts,
+        bounds,
+        opts,
+        observer,
+        &crate::paper::SearchMap::default(),
+    )
 }

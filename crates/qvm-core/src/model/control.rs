@@ -59,6 +59,9 @@ pub struct LawParameter {
     pub upper: f64,
     /// The value a run uses when none is given.
     pub default: f64,
+    /// Where given, tuning searches on `log10(1 + x / r)` instead of `x`: a weight that
+    /// matters by its decade (the LQR's) is searched evenly over its decades.
+    pub log_reference: Option<f64>,
 }
 
 /// A control law: the desired device force on the body `D` (N) from the measured state.

@@ -10,6 +10,9 @@ pub enum ElementForm {
     Linear,
     /// `k_s1 d + k_s2 d³`, `c_sh1 v + c_sh2 v² sign v`, `k_t1 δ + k_t2 δ² - k_t3 δ³` (Eq. 12-14).
     NonLinear,
+    /// The non-linear laws' tangent at equilibrium, `k_s1 d`, `c_sh1 v`, `k_t1 δ`: the linear
+    /// plant of the LQR design and of the clairvoyant bound.
+    Tangent,
 }
 
 /// The element laws of one vehicle in one form.
@@ -44,6 +47,7 @@ impl Elements {
         match self.form {
             ElementForm::Linear => v.ks * d,
             ElementForm::NonLinear => v.ks1 * d + v.ks2 * d * d * d,
+            ElementForm::Tangent => v.ks1 * d,
         }
     }
 
@@ -54,6 +58,7 @@ impl Elements {
         match self.form {
             ElementForm::Linear => v.csh * rel,
             ElementForm::NonLinear => v.csh1 * rel + v.csh2 * rel * rel.abs(),
+            ElementForm::Tangent => v.csh1 * rel,
         }
     }
 
@@ -64,6 +69,7 @@ impl Elements {
         match self.form {
             ElementForm::Linear => v.kt * delta,
             ElementForm::NonLinear => delta * (v.kt1 + delta * (v.kt2 - v.kt3 * delta)),
+            ElementForm::Tangent => v.kt1 * delta,
         }
     }
 
@@ -73,6 +79,7 @@ impl Elements {
         match self.form {
             ElementForm::Linear => v.kt,
             ElementForm::NonLinear => v.kt1 + 2.0 * v.kt2 * delta - 3.0 * v.kt3 * delta * delta,
+            ElementForm::Tangent => v.kt1,
         }
     }
 
@@ -81,7 +88,7 @@ impl Elements {
         let v = &self.vehicle;
         match self.form {
             ElementForm::Linear => (v.ks, v.kt),
-            ElementForm::NonLinear => (v.ks1, v.kt1),
+            ElementForm::NonLinear | ElementForm::Tangent => (v.ks1, v.kt1),
         }
     }
 
@@ -89,7 +96,7 @@ impl Elements {
     pub fn linear_damping(&self) -> f64 {
         match self.form {
             ElementForm::Linear => self.vehicle.csh,
-            ElementForm::NonLinear => self.vehicle.csh1,
+            ElementForm::NonLinear | ElementForm::Tangent => self.vehicle.csh1,
         }
     }
 

@@ -79,6 +79,7 @@ pub const SKYHOOK_PARAMETERS: [LawParameter; 2] = [
         lower: 0.0,
         upper: 5000.0,
         default: 841.0,
+        log_reference: None,
     },
     LawParameter {
         name: "bu",
@@ -86,6 +87,7 @@ pub const SKYHOOK_PARAMETERS: [LawParameter; 2] = [
         lower: 0.0,
         upper: 2800.0,
         default: 2512.0,
+        log_reference: None,
     },
 ];
 

@@ -1,32 +1,42 @@
-//! The paper's question for every law: each tuned on the double bump by the paper's protocol,
-//! measured against passive and against the clairvoyant optimum, which no causal law beats.
-//! The share of the passive-to-optimum gap a law closes is `(f_passive - f) / (f_passive - f*)`.
+//! The paper's question for every law, like for like: each law tuned on the double bump by the
+//! paper's protocol under the bound's limits (the rattle space, `F_z >= 0`, optionally a force
+//! limit), every semi-active law on the same variable damper with its range tuned within one
+//! hardware box, on the linear plant where the clairvoyant optimum is a proven bound and on the
+//! non-linear plant beside it. The share of the passive-to-optimum gap a law closes is
+//! `(f_passive - f) / (f_passive - f*)`, with `f_passive` on the row's plant.
 
-use super::objective::ObjectiveKind;
-use super::tuning::{law_box, law_starts, tune_law};
+use super::comparison_setup::{ComparisonSetup, RangeChoice};
+use super::limits::{run_measure, Measure, RunLimits};
+use super::tuning::{law_box, law_starts, search_from_starts, SearchMap};
 use crate::analysis::clairvoyant::{Clairvoyant, ClairvoyantResult};
 use crate::analysis::comfort::{ride_metrics, Weighting};
-use crate::error::Result;
+use crate::error::{QvmError, Result};
 use crate::model::laws::{LawInfo, LawSpec, LAWS};
-use crate::optimize::HookeJeevesOptions;
+use crate::model::{DamperRange, DamperSetting, Plant};
+use crate::optimize::{Bounds, HookeJeevesOptions};
 use crate::road::{Iso8608, RoadInput};
-use crate::run::{simulate, Simulation, SimulationConfig};
+use crate::run::{simulate, SimulationConfig};
 use crate::SystemKind;
 
 /// The comparison's columns, as the CLI's CSV and Python's rows name them.
-pub const LAW_COMPARISON_COLUMNS: [&str; 14] = [
+pub const LAW_COMPARISON_COLUMNS: [&str; 19] = [
     "law",
     "system",
     "device",
+    "plant",
     "parameters",
+    "at_edge",
     "f",
     "gap_closed",
     "peak_body_acceleration_m_s2",
     "rms_body_acceleration_m_s2",
     "peak_dynamic_tire_force_N",
     "max_suspension_travel_m",
+    "min_contact_force_N",
+    "peak_device_force_N",
     "dissipated_J",
     "injected_J",
+    "active_constraints",
     "a_w_m_s2",
     "note",
 ];
@@ -40,8 +50,12 @@ pub struct LawRow {
     pub system: SystemKind,
     /// The device that produces its force.
     pub device: &'static str,
-    /// The tuned parameters by name (the laws without parameters run as they are).
+    /// The plant it is tuned and measured on.
+    pub plant: Plant,
+    /// The tuned parameters by name, with the variable damper's range as `c_min`, `c_max`.
     pub parameters: Vec<(&'static str, f64)>,
+    /// The tuned parameters that ended on an edge of their box: `(name, "lower" | "upper")`.
+    pub at_edge: Vec<(&'static str, &'static str)>,
     /// The paper's objective on the double bump.
     pub f: f64,
     /// The share of the passive-to-optimum gap closed.
@@ -54,6 +68,10 @@ pub struct LawRow {
     pub peak_dynamic_tire_force: f64,
     /// Largest suspension travel, m.
     pub max_travel: f64,
+    /// Smallest contact force `F_z`, N.
+    pub min_contact_force: f64,
+    /// Largest device force `|D|`, N.
+    pub peak_device_force: f64,
     /// Energy the device dissipated, J.
     pub dissipated: f64,
     /// Energy the device injected, J.
@@ -62,14 +80,38 @@ pub struct LawRow {
     /// m/s²; `Err` says why the run there failed (a law tuned on the bump can be unstable on a
     /// long road).
     pub a_w: std::result::Result<f64, String>,
+    /// The limits active at the row's optimum (within 1 % of binding), or violated.
+    pub active_constraints: Vec<&'static str>,
+    /// Whether every limit holds.
+    pub feasible: bool,
+    /// What the row is, where that needs saying (the paper's own device, a law with nothing
+    /// to tune, a violated limit).
+    pub note: String,
 }
 
-/// The comparison: a row per law and system, the passive reference and the optimum.
+impl LawRow {
+    /// The row's note with why `a_w` is missing, where it is.
+    pub fn full_note(&self) -> String {
+        join_note(
+            &self.note,
+            self.a_w.as_ref().err().map_or("", |w| w.as_str()),
+        )
+    }
+}
+
+/// The comparison: a row per law, system and plant, the passive reference on each plant and
+/// the optimum.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LawComparison {
-    /// The passive non-linear system.
-    pub passive: LawRow,
-    /// Every law on each of its systems, tuned.
+    /// The setup it ran with.
+    pub setup: ComparisonSetup,
+    /// The limits every law was tuned under (the travel limit resolved).
+    pub limits: RunLimits,
+    /// The hardware box of the damper range, N s/m, where the range was tuned.
+    pub hardware: Option<(f64, f64)>,
+    /// The passive system on each plant, in the order of `setup.plants`.
+    pub passive: Vec<LawRow>,
+    /// Every law on each of its systems and each plant, tuned.
     pub rows: Vec<LawRow>,
     /// The clairvoyant optimum on the double bump.
     pub optimum: ClairvoyantResult,
@@ -91,7 +133,9 @@ impl LawComparison {
             law: "clairvoyant",
             system: SystemKind::Active,
             device: "ideal actuator, the road known",
+            plant: Plant::Linear,
             parameters: Vec::new(),
+            at_edge: Vec::new(),
             f: o.f_star,
             // The optimum closes the whole gap by definition.
             gap_closed: 1.0,
@@ -99,13 +143,31 @@ impl LawComparison {
             rms_body_acceleration: (acc.iter().map(|x| x * x).sum::<f64>() / n as f64).sqrt(),
             peak_dynamic_tire_force: peak(&mut o.states.iter().map(|x| vehicle.kt1 * x[2])),
             max_travel: peak(&mut o.states.iter().map(|x| x[0])),
+            min_contact_force: o
+                .states
+                .iter()
+                .map(|x| vehicle.static_tire_load() - vehicle.kt1 * x[2])
+                .fold(f64::INFINITY, f64::min),
+            peak_device_force: peak(&mut o.force.iter().copied()),
             dissipated: -power.iter().filter(|p| **p < 0.0).sum::<f64>() * h,
             injected: power.iter().filter(|p| **p > 0.0).sum::<f64>() * h,
-            a_w: Err(format!(
-                "the optimum on the linear plant with the road known (travel <= {} m, F_z >= 0), solved on the double bump only; open-loop on the non-linear plant f = {}",
-                crate::error::readable(o.travel_limit.unwrap_or(f64::INFINITY)),
-                o.nonlinear_replay.f
-            )),
+            a_w: Err("solved on the double bump only".into()),
+            active_constraints: self.limits.active(&Measure {
+                f: o.f_star,
+                peak_travel: peak(&mut o.states.iter().map(|x| x[0])),
+                min_contact_force: o
+                    .states
+                    .iter()
+                    .map(|x| vehicle.static_tire_load() - vehicle.kt1 * x[2])
+                    .fold(f64::INFINITY, f64::min),
+                peak_force: peak(&mut o.force.iter().copied()),
+                static_load: vehicle.static_tire_load(),
+            }),
+            feasible: true,
+            note: format!(
+                "the bound: the best force on the linear plant with the road known, under the same limits; open-loop on the non-linear plant f = {}",
+                crate::error::readable(o.nonlinear_replay.f)
+            ),
         }
     }
 }
@@ -113,24 +175,127 @@ impl LawComparison {
 /// Progress of [`compare_laws`]: `(row index, rows in all, law, system)`.
 pub type LawObserver<'a> = dyn FnMut(usize, usize, &str, SystemKind) + 'a;
 
+/// A law's tunable vector: its parameters, then the damper range where it is tuned.
+struct Tunable {
+    cfg: SimulationConfig,
+    names: Vec<&'static str>,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    starts: Vec<Vec<f64>>,
+    n_law: usize,
+    range_tuned: bool,
+}
+
+impl Tunable {
+    fn new(cfg: SimulationConfig, hardware: Option<(f64, f64)>) -> Tunable {
+        let info = cfg.law.info;
+        let variable = matches!(cfg.device(), crate::model::Device::VariableDamper(_));
+        let law = law_box(info).ok();
+        let mut names: Vec<&'static str> = info.parameters.iter().map(|p| p.name).collect();
+        let (mut lower, mut upper) = law.as_ref().map_or((Vec::new(), Vec::new()), |b| {
+            (b.lower().to_vec(), b.upper().to_vec())
+        });
+        let n_law = names.len();
+        let mut default = cfg.law_values();
+        let range_tuned = variable && hardware.is_some();
+        if let (true, Some((lo, hi))) = (range_tuned, hardware) {
+            names.extend(["c_min", "c_max"]);
+            lower.extend([lo, lo]);
+            upper.extend([hi, hi]);
+            let d = DamperRange::of_vehicle(&cfg.vehicle);
+            default.extend([d.c_min.clamp(lo, hi), d.c_max.clamp(lo, hi)]);
+        }
+        let mut starts = match Bounds::new(lower.clone(), upper.clone()) {
+            Ok(b) if !lower.is_empty() => law_starts(&b),
+            _ => Vec::new(),
+        };
+        // The law's defaults on the vehicle's default range: the untuned setup is a start too.
+        if !lower.is_empty() && !starts.contains(&default) {
+            starts.push(default);
+        }
+        Tunable {
+            cfg,
+            names,
+            lower,
+            upper,
+            starts,
+            n_law,
+            range_tuned,
+        }
+    }
+
+    fn config(&self, x: &[f64]) -> SimulationConfig {
+        let mut cfg = if self.n_law > 0 {
+            self.cfg.with_law_values(&x[..self.n_law])
+        } else {
+            self.cfg.clone()
+        };
+        if self.range_tuned {
+            cfg.damper = DamperSetting {
+                c_min: Some(x[self.n_law]),
+                c_max: Some(x[self.n_law + 1]),
+            };
+        }
+        cfg
+    }
+
+    /// Deb's rule for the range too: `c_min > c_max` is a violation, not a failure.
+    fn score(&self, limits: &RunLimits, x: &[f64]) -> f64 {
+        if self.range_tuned && x[self.n_law] > x[self.n_law + 1] {
+            return super::limits::INFEASIBLE
+                + (x[self.n_law] - x[self.n_law + 1]) / x[self.n_law + 1];
+        }
+        limits.score(&self.config(x))
+    }
+
+    /// The best point of the searches from every start (the configuration as it is where
+    /// there is nothing to tune).
+    fn tune(&self, limits: &RunLimits, opts: &HookeJeevesOptions) -> Result<Vec<f64>> {
+        if self.starts.is_empty() {
+            return Ok(Vec::new());
+        }
+        let bounds = Bounds::new(self.lower.clone(), self.upper.clone())?;
+        let f = |x: &[f64]| self.score(limits, x);
+        let mut map = SearchMap::of(self.cfg.law.info);
+        map.references.resize(self.lower.len(), None);
+        let rows = search_from_starts(&f, &self.starts, &bounds, opts, None, &map)?;
+        rows.into_iter()
+            .filter(|r| r.result.f.is_finite())
+            .min_by(|a, b| a.result.f.total_cmp(&b.result.f))
+            .map(|r| r.result.x)
+            .ok_or_else(|| QvmError::Numerical {
+                reason: format!(
+                    "every run of the {} search on {} failed",
+                    self.cfg.law.info.name, self.cfg.system
+                ),
+            })
+    }
+
+    /// The parameters of `x` at an edge of their box.
+    fn edges(&self, x: &[f64]) -> Vec<(&'static str, &'static str)> {
+        let mut out = Vec::new();
+        for (i, &v) in x.iter().enumerate() {
+            let tol = 1e-9 * (self.upper[i] - self.lower[i]);
+            if v <= self.lower[i] + tol {
+                out.push((self.names[i], "lower"));
+            } else if v >= self.upper[i] - tol {
+                out.push((self.names[i], "upper"));
+            }
+        }
+        out
+    }
+}
+
+/// Measure `cfg` as a row of the comparison.
 fn row(
     law: &'static str,
     cfg: &SimulationConfig,
     iso: &RoadInput,
+    limits: &RunLimits,
     f_passive: f64,
     f_star: f64,
 ) -> Result<LawRow> {
-    let run: Simulation = simulate(cfg)?;
-    let failed = |what: &str, r: &Simulation| crate::QvmError::Numerical {
-        reason: format!(
-            "the {law} run on {} ({what}) failed: {}",
-            cfg.system,
-            r.summary.status.message()
-        ),
-    };
-    if !run.summary.status.is_success() {
-        return Err(failed("the double bump", &run));
-    }
+    let (m, run) = run_measure(cfg)?;
     let s = &run.samples;
     let peak = |f: fn(&crate::Sample) -> f64| s.iter().map(|x| f(x).abs()).fold(0.0, f64::max);
     let rms = (s.iter().map(|x| x.body_acceleration.powi(2)).sum::<f64>() / s.len() as f64).sqrt();
@@ -155,27 +320,44 @@ fn row(
             iso_run.summary.status.message()
         ))
     };
-    let f = run.summary.objective;
-    let names = cfg.law.info.parameters.iter().map(|p| p.name);
-    let parameters = if cfg.system.uses_gains() {
+    let mut parameters: Vec<(&'static str, f64)> = if cfg.system.uses_gains() {
+        let names = cfg.law.info.parameters.iter().map(|p| p.name);
         names.zip(cfg.law_values()).collect()
     } else {
         Vec::new()
     };
+    if let crate::model::Device::VariableDamper(r) = cfg.device() {
+        parameters.extend([("c_min", r.c_min), ("c_max", r.c_max)]);
+    }
+    let violation = limits.violation(&m);
     Ok(LawRow {
         law,
         system: cfg.system,
         device: cfg.device().name(),
+        plant: cfg.plant,
         parameters,
-        f,
-        gap_closed: (f_passive - f) / (f_passive - f_star),
+        at_edge: Vec::new(),
+        f: m.f,
+        gap_closed: (f_passive - m.f) / (f_passive - f_star),
         peak_body_acceleration: peak(|x| x.body_acceleration),
         rms_body_acceleration: rms,
         peak_dynamic_tire_force: peak(|x| x.tire_force),
-        max_travel: peak(|x| x.suspension_travel),
+        max_travel: m.peak_travel,
+        min_contact_force: m.min_contact_force,
+        peak_device_force: m.peak_force,
         dissipated: effort.dissipated,
         injected: effort.injected,
         a_w,
+        active_constraints: limits.active(&m),
+        feasible: violation == 0.0,
+        note: if violation > 0.0 {
+            format!(
+                "violates the limits (relative excess {})",
+                crate::error::readable(violation)
+            )
+        } else {
+            String::new()
+        },
     })
 }
 
@@ -191,13 +373,29 @@ pub fn law_pairs() -> Vec<(&'static LawInfo, SystemKind)> {
         .collect()
 }
 
-/// Tune every law on the double bump (`base` gives the vehicle, `α`, solver and damper range)
-/// and measure it; `observer` sees each row start.
+fn join_note(a: &str, b: &str) -> String {
+    match (a.is_empty(), b.is_empty()) {
+        (true, _) => b.to_string(),
+        (_, true) => a.to_string(),
+        _ => format!("{a}; {b}"),
+    }
+}
+
+/// Tune every law on the double bump under `setup` (`base` gives the vehicle, `α` and the
+/// solver) and measure it; `observer` sees each row start.
 pub fn compare_laws(
     base: &SimulationConfig,
+    setup: &ComparisonSetup,
     opts: &HookeJeevesOptions,
     mut observer: Option<&mut LawObserver<'_>>,
 ) -> Result<LawComparison> {
+    let setup = setup.clone().validated(&base.vehicle)?;
+    if base.damper != DamperSetting::default() {
+        return Err(QvmError::Inconsistent {
+            field: "c_min".into(),
+            reason: "the comparison's damper range is its setup's (fixed, or tuned within the hardware box)".into(),
+        });
+    }
     let base = SimulationConfig {
         road: RoadInput::double_bump(),
         t_end: SimulationConfig::DEFAULT_T_END,
@@ -208,52 +406,79 @@ pub fn compare_laws(
         alpha: base.alpha,
         road: base.road.clone(),
         t_end: base.t_end,
+        travel_limit: setup.travel_limit,
+        contact: setup.contact,
+        force_limit: setup.force_limit,
         ..Default::default()
     }
     .solve()?;
-    let iso = RoadInput::from(Iso8608::default_road().realise()?);
-    let passive_cfg = SimulationConfig {
-        system: SystemKind::Passive,
-        law: LawSpec::default(),
-        ..base.clone()
+    let limits = RunLimits {
+        travel: optimum.travel_limit,
+        contact: setup.contact,
+        force: setup.force_limit,
     };
-    let f_passive = crate::run::objective(&passive_cfg)?.objective;
-    let passive = row("passive", &passive_cfg, &iso, f_passive, optimum.f_star)?;
+    let (hardware, fixed) = match setup.damper {
+        RangeChoice::Tuned(b) => (Some(b.resolve(&base.vehicle)?), DamperSetting::default()),
+        RangeChoice::Fixed(d) => (None, d),
+    };
+    let iso = RoadInput::from(Iso8608::default_road().realise()?);
     let pairs = law_pairs();
-    let mut rows = Vec::with_capacity(pairs.len());
-    for (i, (info, system)) in pairs.iter().enumerate() {
-        if let Some(o) = observer.as_deref_mut() {
-            o(i, pairs.len(), info.name, *system);
-        }
-        let cfg = SimulationConfig {
-            system: *system,
-            law: LawSpec::with_defaults(info),
+    let total = pairs.len() * setup.plants.len();
+    let (mut passive, mut rows) = (Vec::new(), Vec::with_capacity(total));
+    for (p, &plant) in setup.plants.iter().enumerate() {
+        let on_plant = SimulationConfig {
+            plant,
+            damper: fixed,
             ..base.clone()
         };
-        let cfg = match law_box(info) {
-            Ok(bounds) => {
-                let tuned = tune_law(
-                    &cfg,
-                    ObjectiveKind::Bump,
-                    &law_starts(&bounds),
-                    &bounds,
-                    opts,
-                    None,
-                )?;
-                let best = tuned
-                    .iter()
-                    .filter(|r| r.result.f.is_finite())
-                    .min_by(|a, b| a.result.f.total_cmp(&b.result.f));
-                match best {
-                    Some(b) => cfg.with_law_values(&b.result.x),
-                    None => cfg,
-                }
-            }
-            Err(_) => cfg,
+        let passive_cfg = SimulationConfig {
+            system: SystemKind::Passive,
+            law: LawSpec::default(),
+            damper: DamperSetting::default(),
+            ..on_plant.clone()
         };
-        rows.push(row(info.name, &cfg, &iso, f_passive, optimum.f_star)?);
+        let f_passive = crate::run::objective(&passive_cfg)?.objective;
+        let mut reference = row(
+            "passive",
+            &passive_cfg,
+            &iso,
+            &limits,
+            f_passive,
+            optimum.f_star,
+        )?;
+        reference.note = join_note("the reference", &reference.note);
+        passive.push(reference);
+        for (i, (info, system)) in pairs.iter().enumerate() {
+            if let Some(o) = observer.as_deref_mut() {
+                o(p * pairs.len() + i, total, info.name, *system);
+            }
+            let t = Tunable::new(
+                SimulationConfig {
+                    system: *system,
+                    law: LawSpec::with_defaults(info),
+                    ..on_plant.clone()
+                },
+                hardware,
+            );
+            let x = t.tune(&limits, opts)?;
+            let cfg = t.config(&x);
+            let mut r = row(info.name, &cfg, &iso, &limits, f_passive, optimum.f_star)?;
+            r.at_edge = t.edges(&x);
+            let what = if info.paper_device && *system == SystemKind::SemiActive {
+                "the paper's own device (Eq. 19): its c is unbounded, not the variable damper's"
+            } else if t.starts.is_empty() {
+                "nothing to tune: the damper range decides"
+            } else {
+                ""
+            };
+            r.note = join_note(what, &r.note);
+            rows.push(r);
+        }
     }
     Ok(LawComparison {
+        setup,
+        limits,
+        hardware,
         passive,
         rows,
         optimum,

@@ -106,7 +106,52 @@ pub fn tune_law(
         Weighting::Wk.check_rate(1.0 / config.dt_out)?;
     }
     let f = gain_objective_kind(&config, kind);
-    search_from_starts(&f, starts, bounds, opts, observer)
+    let map = SearchMap::of(config.law.info);
+    search_from_starts(&f, starts, bounds, opts, observer, &map)
+}
+
+/// The coordinates a tuning search moves in: each parameter as it is, or `log10(1 + x / r)`
+/// where the parameter names a reference `r` ([`crate::model::LawParameter::log_reference`]).
+///
+/// ```
+/// use qvm_core::paper::SearchMap;
+/// let m = SearchMap { references: vec![None, Some(1.0)] };
+/// assert_eq!(m.to_search(&[5.0, 99.0]), vec![5.0, 2.0]);
+/// assert!((m.from_search(&[5.0, 2.0])[1] - 99.0).abs() < 1e-12);
+/// ```
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SearchMap {
+    /// Per coordinate: `None` as it is, `Some(r)` on `log10(1 + x / r)`.
+    pub references: Vec<Option<f64>>,
+}
+
+impl SearchMap {
+    /// The map of a law's parameters.
+    pub fn of(info: &LawInfo) -> SearchMap {
+        SearchMap {
+            references: info.parameters.iter().map(|p| p.log_reference).collect(),
+        }
+    }
+
+    fn each(&self, x: &[f64], f: impl Fn(f64, f64) -> f64) -> Vec<f64> {
+        x.iter()
+            .enumerate()
+            .map(|(i, &v)| match self.references.get(i).copied().flatten() {
+                Some(r) => f(v, r),
+                None => v,
+            })
+            .collect()
+    }
+
+    /// A point in the search's coordinates.
+    pub fn to_search(&self, x: &[f64]) -> Vec<f64> {
+        self.each(x, |v, r| (v / r).ln_1p() / std::f64::consts::LN_10)
+    }
+
+    /// A point of the search back in the parameters' own units.
+    pub fn from_search(&self, u: &[f64]) -> Vec<f64> {
+        self.each(u, |v, r| r * (v * std::f64::consts::LN_10).exp_m1())
+    }
 }
 
 /// Hooke-Jeeves on `f` from each start over `bounds`; `observer(start_index, iteration)` sees
@@ -117,16 +162,36 @@ pub(crate) fn search_from_starts(
     bounds: &Bounds,
     opts: &HookeJeevesOptions,
     mut observer: Option<&mut super::StartObserver<'_>>,
+    map: &SearchMap,
 ) -> Result<Vec<TuneRow>> {
     let mut rows = Vec::with_capacity(starts.len());
+    let box_u = Bounds::new(map.to_search(bounds.lower()), map.to_search(bounds.upper()))?;
     for (i, start) in starts.iter().enumerate() {
-        let mut obj = |x: &[f64]| f(x);
+        // The ends map back to the box's own ends exactly, as an edge flag needs.
+        let back = |u: &[f64]| bounds.project(&map.from_search(u));
+        let mut obj = |u: &[f64]| f(&back(u));
         let mut per_start = |it: &Iteration| {
             if let Some(o) = observer.as_deref_mut() {
-                o(i, it);
+                o(
+                    i,
+                    &Iteration {
+                        x: back(&it.x),
+                        ..it.clone()
+                    },
+                );
             }
         };
-        let result = hooke_jeeves(&mut obj, start, bounds, opts, Some(&mut per_start))?;
+        let mut result = hooke_jeeves(
+            &mut obj,
+            &map.to_search(start),
+            &box_u,
+            opts,
+            Some(&mut per_start),
+        )?;
+        result.x = back(&result.x);
+        for it in &mut result.history {
+            it.x = back(&it.x);
+        }
         rows.push(TuneRow {
             start: start.clone(),
             result,

@@ -5,7 +5,9 @@ use crate::error::{
     require_each, require_finite, require_non_negative, require_positive, QvmError, Result,
 };
 use crate::model::laws::{LawContext, LawSpec, RunLaw};
-use crate::model::{Actuator, DamperSetting, Device, Gains, QuarterCar, SystemKind, TireContact};
+use crate::model::{
+    Actuator, DamperSetting, Device, Gains, Plant, QuarterCar, SystemKind, TireContact,
+};
 use crate::ode::SolverOptions;
 use crate::road::RoadInput;
 use crate::vehicle::Vehicle;
@@ -51,6 +53,8 @@ pub struct SimulationConfig {
     /// The variable damper's range, for the semi-active laws other than the paper's (the
     /// vehicle's default, `c_sh1 / 2` to `2 c_sh1`, where not given).
     pub damper: DamperSetting,
+    /// The plant: the system's own elements, or their tangent at equilibrium.
+    pub plant: Plant,
 }
 
 impl Default for SimulationConfig {
@@ -69,6 +73,7 @@ impl Default for SimulationConfig {
             actuator: Actuator::default(),
             law: LawSpec::default(),
             damper: DamperSetting::default(),
+            plant: Plant::default(),
         }
     }
 }
@@ -99,6 +104,7 @@ impl SimulationConfig {
     pub fn validated(self) -> Result<Self> {
         self.vehicle.validated()?;
         Gains::new(self.gains.bs, self.gains.bu)?;
+        self.plant.elements(self.system)?;
         if !(self.t_end.is_finite() && self.t_end > 0.0 && self.t_end <= 1e9) {
             return Err(QvmError::invalid(
                 "t_end",
@@ -257,7 +263,7 @@ impl SimulationConfig {
     pub(crate) fn model(&self) -> Result<QuarterCar<'_, RoadInput, RunLaw>> {
         let law = self.control_law()?;
         Ok(QuarterCar::assemble(
-            crate::model::Elements::new(self.system.elements(), self.vehicle),
+            crate::model::Elements::new(self.plant.elements(self.system)?, self.vehicle),
             self.device(),
             law,
             self.vehicle,

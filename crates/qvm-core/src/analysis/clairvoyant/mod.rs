@@ -39,6 +39,29 @@ pub enum TravelLimit {
     Unlimited,
 }
 
+impl TravelLimit {
+    /// The limit from the settings given: a limit, none at all, or neither (passive's peak);
+    /// both are refused.
+    ///
+    /// ```
+    /// use qvm_core::analysis::clairvoyant::TravelLimit;
+    /// assert_eq!(TravelLimit::given(None, false).unwrap(), TravelLimit::PassivePeak);
+    /// assert_eq!(TravelLimit::given(Some(0.05), false).unwrap(), TravelLimit::Given(0.05));
+    /// assert!(TravelLimit::given(Some(0.05), true).is_err());
+    /// ```
+    pub fn given(limit: Option<f64>, unlimited: bool) -> Result<TravelLimit> {
+        match (limit, unlimited) {
+            (Some(_), true) => Err(QvmError::Inconsistent {
+                field: "travel_limit".into(),
+                reason: "give a travel limit or no travel limit, not both".into(),
+            }),
+            (Some(l), false) => Ok(TravelLimit::Given(l)),
+            (None, true) => Ok(TravelLimit::Unlimited),
+            (None, false) => Ok(TravelLimit::PassivePeak),
+        }
+    }
+}
+
 /// The clairvoyant problem.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Clairvoyant {

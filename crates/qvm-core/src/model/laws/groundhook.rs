@@ -17,6 +17,7 @@ const PARAMETERS: [LawParameter; 1] = [LawParameter {
     lower: 0.0,
     upper: 5000.0,
     default: 2500.0,
+    log_reference: None,
 }];
 
 pub(super) static INFO: LawInfo = LawInfo {

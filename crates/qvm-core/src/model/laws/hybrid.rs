@@ -22,6 +22,7 @@ const PARAMETERS: [LawParameter; 2] = [
         lower: 0.0,
         upper: 8000.0,
         default: 3353.0,
+        log_reference: None,
     },
     LawParameter {
         name: "blend",
@@ -29,6 +30,7 @@ const PARAMETERS: [LawParameter; 2] = [
         lower: 0.0,
         upper: 1.0,
         default: 0.25,
+        log_reference: None,
     },
 ];
 

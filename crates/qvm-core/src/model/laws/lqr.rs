@@ -23,15 +23,17 @@ const PARAMETERS: [LawParameter; 3] = [
         name: "q_travel",
         unit: "1/s^4",
         lower: 1.0,
-        upper: 1e5,
+        upper: 1e13,
         default: 1000.0,
+        log_reference: Some(1.0),
     },
     LawParameter {
         name: "q_tire",
         unit: "1/s^4",
         lower: 0.0,
-        upper: 1e6,
+        upper: 1e13,
         default: 0.0,
+        log_reference: Some(1.0),
     },
     LawParameter {
         name: "r_force",
@@ -39,6 +41,7 @@ const PARAMETERS: [LawParameter; 3] = [
         lower: 0.0,
         upper: 1e-2,
         default: 0.0,
+        log_reference: Some(1e-8),
     },
 ];
 

@@ -14,6 +14,7 @@ mod groundhook_on_off;
 mod hybrid;
 mod lqr;
 mod on_off;
+mod paper_clipped;
 mod sh_add;
 mod skyhook_on_off;
 
@@ -24,6 +25,7 @@ pub use groundhook_on_off::GroundhookOnOff;
 pub use hybrid::Hybrid;
 pub use lqr::Lqr;
 pub use on_off::{OnOff, SwitchingRule};
+pub use paper_clipped::PaperClipped;
 pub use sh_add::ShAdd;
 pub use skyhook_on_off::SkyhookOnOff;
 
@@ -93,6 +95,7 @@ pub static SKYHOOK: LawInfo = LawInfo {
 /// Every law, the paper's first.
 pub static LAWS: &[&LawInfo] = &[
     &SKYHOOK,
+    &paper_clipped::INFO,
     &groundhook::INFO,
     &hybrid::INFO,
     &lqr::INFO,

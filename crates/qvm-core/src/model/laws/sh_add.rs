@@ -21,7 +21,13 @@ const PARAMETERS: [LawParameter; 1] = [LawParameter {
     lower: 0.0,
     upper: 1.0,
     default: 0.1,
+    log_reference: None,
 }];
+
+/// The least positive `α_x`, s: the slide follows `z̈_s = -ż_s / α_x`, which an explicit
+/// solver resolves at steps of order `α_x`, and below this the crossover is above 1.6 kHz, where
+/// the law is the on-off skyhook (`α_x = 0`) but for that boundary layer (benchmarks/sh_add.md).
+pub const ALPHA_X_MIN: f64 = 1e-4;
 
 pub(super) static INFO: LawInfo = LawInfo {
     name: "sh-add",
@@ -29,7 +35,16 @@ pub(super) static INFO: LawInfo = LawInfo {
     systems: SEMI_ACTIVE,
     parameters: &PARAMETERS,
     paper_device: false,
-    build: |v, _| Ok(Box::new(OnOff(ShAdd { alpha_x: v[0] }))),
+    build: |v, _| {
+        if v[0] > 0.0 && v[0] < ALPHA_X_MIN {
+            return Err(crate::QvmError::invalid(
+                "alpha_x",
+                v[0],
+                &format!("must be 0 (the on-off skyhook) or at least {ALPHA_X_MIN} s: below it the slide is stiffer than the solver follows, and the law is the on-off skyhook above 1.6 kHz"),
+            ));
+        }
+        Ok(Box::new(OnOff(ShAdd { alpha_x: v[0] })))
+    },
 };
 
 impl SwitchingRule for ShAdd {
