@@ -134,10 +134,16 @@ pub fn compare_laws<'py>(
         })
         .map_err(value_error)?;
     let optimum = c.optimum_row(&config.inner.vehicle);
+    let semi_optimum = c.semi_active_optimum_row(&config.inner.vehicle);
     let list = PyList::empty(py);
-    let [law, system, device, plant, parameters, at_edge, f, gap, peak_acc, rms_acc, peak_tire, travel, contact_force, peak_force, dissipated, injected, active, a_w, note] =
+    let [law, system, device, plant, parameters, at_edge, f, gap, semi_gap, peak_acc, rms_acc, peak_tire, travel, contact_force, peak_force, dissipated, injected, active, a_w, note] =
         LAW_COMPARISON_COLUMNS;
-    for r in c.passive.iter().chain(&c.rows).chain([&optimum]) {
+    for r in c
+        .passive
+        .iter()
+        .chain(&c.rows)
+        .chain([&semi_optimum, &optimum])
+    {
         let d = PyDict::new(py);
         d.set_item(law, r.law)?;
         d.set_item(system, r.system.name())?;
@@ -155,6 +161,7 @@ pub fn compare_laws<'py>(
         d.set_item(at_edge, e)?;
         d.set_item(f, r.f)?;
         d.set_item(gap, r.gap_closed)?;
+        d.set_item(semi_gap, r.semi_active_gap_closed)?;
         d.set_item(peak_acc, r.peak_body_acceleration)?;
         d.set_item(rms_acc, r.rms_body_acceleration)?;
         d.set_item(peak_tire, r.peak_dynamic_tire_force)?;

@@ -78,6 +78,7 @@ fn cells(r: &LawRow) -> Vec<String> {
         edges.join(";"),
         fmt_f64(r.f),
         fmt_f64(r.gap_closed),
+        r.semi_active_gap_closed.map_or(String::new(), fmt_f64),
         fmt_f64(r.peak_body_acceleration),
         fmt_f64(r.rms_body_acceleration),
         fmt_f64(r.peak_dynamic_tire_force),
@@ -137,6 +138,7 @@ pub fn run(a: ControllersArgs) -> Result<(), CliError> {
     for r in c.passive.iter().chain(&c.rows) {
         out.row(&cells(r))?;
     }
+    out.row(&cells(&c.semi_active_optimum_row(&base.vehicle)))?;
     out.row(&cells(&c.optimum_row(&base.vehicle)))?;
     out.finish()
 }

@@ -8,7 +8,10 @@
 use super::comparison_setup::{ComparisonSetup, RangeChoice};
 use super::limits::{run_measure, Measure, RunLimits};
 use super::tuning::{law_box, law_starts, search_from_starts, SearchMap};
-use crate::analysis::clairvoyant::{Clairvoyant, ClairvoyantResult};
+use crate::analysis::clairvoyant::{
+    law_damping, Clairvoyant, ClairvoyantResult, DampingStart, SemiActiveClairvoyant,
+    SemiActiveOptimum, TravelLimit,
+};
 use crate::analysis::comfort::{ride_metrics, Weighting};
 use crate::error::{QvmError, Result};
 use crate::model::laws::{LawInfo, LawSpec, LAWS};
@@ -19,7 +22,7 @@ use crate::run::{simulate, SimulationConfig};
 use crate::SystemKind;
 
 /// The comparison's columns, as the CLI's CSV and Python's rows name them.
-pub const LAW_COMPARISON_COLUMNS: [&str; 19] = [
+pub const LAW_COMPARISON_COLUMNS: [&str; 20] = [
     "law",
     "system",
     "device",
@@ -28,6 +31,7 @@ pub const LAW_COMPARISON_COLUMNS: [&str; 19] = [
     "at_edge",
     "f",
     "gap_closed",
+    "semi_active_gap_closed",
     "peak_body_acceleration_m_s2",
     "rms_body_acceleration_m_s2",
     "peak_dynamic_tire_force_N",
@@ -60,6 +64,9 @@ pub struct LawRow {
     pub f: f64,
     /// The share of the passive-to-optimum gap closed.
     pub gap_closed: f64,
+    /// For a semi-active row, the share of the passive-to-semi-active-optimum gap closed,
+    /// `(f_passive - f) / (f_passive - f_semi)`.
+    pub semi_active_gap_closed: Option<f64>,
     /// Peak and RMS body acceleration, m/s².
     pub peak_body_acceleration: f64,
     /// RMS body acceleration, m/s².
@@ -115,6 +122,9 @@ pub struct LawComparison {
     pub rows: Vec<LawRow>,
     /// The clairvoyant optimum on the double bump.
     pub optimum: ClairvoyantResult,
+    /// The clairvoyant semi-active optimum on the same damper range (the hardware box where
+    /// the range is tuned), started from every semi-active row's own `c(t)`.
+    pub semi_active_optimum: SemiActiveOptimum,
 }
 
 impl LawComparison {
@@ -139,6 +149,7 @@ impl LawComparison {
             f: o.f_star,
             // The optimum closes the whole gap by definition.
             gap_closed: 1.0,
+            semi_active_gap_closed: None,
             peak_body_acceleration: peak(&mut acc.iter().copied()),
             rms_body_acceleration: (acc.iter().map(|x| x * x).sum::<f64>() / n as f64).sqrt(),
             peak_dynamic_tire_force: peak(&mut o.states.iter().map(|x| vehicle.kt1 * x[2])),
@@ -167,6 +178,70 @@ impl LawComparison {
             note: format!(
                 "the bound: the best force on the linear plant with the road known, under the same limits; open-loop on the non-linear plant f = {}",
                 crate::error::readable(o.nonlinear_replay.f)
+            ),
+        }
+    }
+}
+
+impl LawComparison {
+    /// The semi-active optimum as a row: its metrics at the nodes on the linear plant.
+    pub fn semi_active_optimum_row(&self, vehicle: &crate::Vehicle) -> LawRow {
+        let o = &self.semi_active_optimum;
+        let n = o.t.len();
+        let force: Vec<f64> = (0..n).map(|k| o.force(k)).collect();
+        let acc: Vec<f64> = (0..n)
+            .map(|k| (-vehicle.ks1 * o.states[k][0] + force[k]) / vehicle.ms)
+            .collect();
+        let power: Vec<f64> = (0..n - 1)
+            .map(|k| force[k] * (o.states[k][1] - o.states[k][3]))
+            .collect();
+        let h = o.t[1] - o.t[0];
+        let peak = |v: &mut dyn Iterator<Item = f64>| v.fold(0.0f64, |m, x| m.max(x.abs()));
+        let contact = o
+            .states
+            .iter()
+            .map(|x| vehicle.static_tire_load() - vehicle.kt1 * x[2])
+            .fold(f64::INFINITY, f64::min);
+        let travel = peak(&mut o.states.iter().map(|x| x[0]));
+        let f_passive = self
+            .passive
+            .iter()
+            .find(|r| r.plant == Plant::Linear)
+            .map_or(self.passive[0].f, |r| r.f);
+        LawRow {
+            law: "clairvoyant-semi-active",
+            system: SystemKind::SemiActive,
+            device: "variable damper, the road known",
+            plant: Plant::Linear,
+            parameters: vec![("c_min", o.range.c_min), ("c_max", o.range.c_max)],
+            at_edge: Vec::new(),
+            f: o.f,
+            gap_closed: (f_passive - o.f) / (f_passive - self.optimum.f_star),
+            semi_active_gap_closed: Some(1.0),
+            peak_body_acceleration: peak(&mut acc.iter().copied()),
+            rms_body_acceleration: (acc.iter().map(|x| x * x).sum::<f64>() / n as f64).sqrt(),
+            peak_dynamic_tire_force: peak(&mut o.states.iter().map(|x| vehicle.kt1 * x[2])),
+            max_travel: travel,
+            min_contact_force: contact,
+            peak_device_force: peak(&mut force.iter().copied()),
+            dissipated: -power.iter().filter(|p| **p < 0.0).sum::<f64>() * h,
+            injected: power.iter().filter(|p| **p > 0.0).sum::<f64>() * h,
+            a_w: Err("solved on the double bump only".into()),
+            active_constraints: self.limits.active(&Measure {
+                f: o.f,
+                peak_travel: travel,
+                min_contact_force: contact,
+                peak_force: peak(&mut force.iter().copied()),
+                static_load: vehicle.static_tire_load(),
+            }),
+            feasible: o.violation <= crate::analysis::clairvoyant::semi_active::TOLERANCE,
+            note: format!(
+                "the achievable semi-active optimum: the best c(t) in the range on the linear plant with the road known, under the same limits, from '{}' (of {} starts); replayed f = {} (non-linear plant {}); at dt/2 f = {}",
+                o.best_start,
+                o.starts.len(),
+                crate::error::readable(o.linear_replay.f),
+                crate::error::readable(o.nonlinear_replay.f),
+                o.halved_f.map_or("not solved".into(), crate::error::readable)
             ),
         }
     }
@@ -339,6 +414,7 @@ fn row(
         at_edge: Vec::new(),
         f: m.f,
         gap_closed: (f_passive - m.f) / (f_passive - f_star),
+        semi_active_gap_closed: None,
         peak_body_acceleration: peak(|x| x.body_acceleration),
         rms_body_acceleration: rms,
         peak_dynamic_tire_force: peak(|x| x.tire_force),
@@ -425,6 +501,7 @@ pub fn compare_laws(
     let pairs = law_pairs();
     let total = pairs.len() * setup.plants.len();
     let (mut passive, mut rows) = (Vec::new(), Vec::with_capacity(total));
+    let mut semi_active = Vec::new();
     for (p, &plant) in setup.plants.iter().enumerate() {
         let on_plant = SimulationConfig {
             plant,
@@ -462,6 +539,9 @@ pub fn compare_laws(
             );
             let x = t.tune(&limits, opts)?;
             let cfg = t.config(&x);
+            if matches!(cfg.device(), crate::model::Device::VariableDamper(_)) {
+                semi_active.push((rows.len(), cfg.clone()));
+            }
             let mut r = row(info.name, &cfg, &iso, &limits, f_passive, optimum.f_star)?;
             r.at_edge = t.edges(&x);
             let what = if info.paper_device && *system == SystemKind::SemiActive {
@@ -475,6 +555,28 @@ pub fn compare_laws(
             rows.push(r);
         }
     }
+    if let Some(o) = observer.as_deref_mut() {
+        o(
+            total,
+            total,
+            "clairvoyant-semi-active",
+            SystemKind::SemiActive,
+        );
+    }
+    let semi_active_optimum = semi_active_bound(
+        &base,
+        &setup,
+        &optimum,
+        hardware,
+        fixed,
+        &semi_active,
+        &rows,
+    )?;
+    for (i, _) in &semi_active {
+        let r = &mut rows[*i];
+        let f_passive = passive[setup.plants.iter().position(|p| *p == r.plant).unwrap_or(0)].f;
+        r.semi_active_gap_closed = Some((f_passive - r.f) / (f_passive - semi_active_optimum.f));
+    }
     Ok(LawComparison {
         setup,
         limits,
@@ -482,5 +584,63 @@ pub fn compare_laws(
         passive,
         rows,
         optimum,
+        semi_active_optimum,
     })
+}
+
+/// The semi-active optimum on the comparison's range, started from every semi-active row's
+/// `c(t)` on the linear plant.
+fn semi_active_bound(
+    base: &SimulationConfig,
+    setup: &ComparisonSetup,
+    optimum: &ClairvoyantResult,
+    hardware: Option<(f64, f64)>,
+    fixed: DamperSetting,
+    semi_active: &[(usize, SimulationConfig)],
+    rows: &[LawRow],
+) -> Result<SemiActiveOptimum> {
+    let problem = Clairvoyant {
+        vehicle: base.vehicle,
+        alpha: base.alpha,
+        road: base.road.clone(),
+        t_end: base.t_end,
+        travel_limit: optimum
+            .travel_limit
+            .map_or(TravelLimit::Unlimited, TravelLimit::Given),
+        contact: setup.contact,
+        force_limit: setup.force_limit,
+        ..Default::default()
+    };
+    let n = optimum.force.len();
+    let h = base.t_end / n as f64;
+    let starts = semi_active
+        .iter()
+        .filter_map(|(i, cfg)| {
+            let on_linear = SimulationConfig {
+                plant: Plant::Linear,
+                ..cfg.clone()
+            };
+            law_damping(&on_linear, h, n)
+                .ok()
+                .map(|damping| DampingStart {
+                    label: format!("{} tuned on the {} plant", rows[*i].law, rows[*i].plant),
+                    damping,
+                })
+        })
+        .collect();
+    SemiActiveClairvoyant {
+        problem,
+        damper: match hardware {
+            Some((lo, hi)) => DamperSetting {
+                c_min: Some(lo),
+                c_max: Some(hi),
+            },
+            None => fixed,
+        },
+        starts,
+        // The rows' own tuned c(t) are the laws' starts here.
+        library_starts: false,
+        ..Default::default()
+    }
+    .solve()
 }

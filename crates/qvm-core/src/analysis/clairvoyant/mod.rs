@@ -9,9 +9,11 @@
 //! optional force limit. The forces are then replayed open-loop through the adaptive solver, on
 //! the linear plant (which reproduces `f*`) and on the non-linear elements.
 
+pub mod damper_plant;
 pub mod discretise;
 mod qp;
 mod replay;
+pub mod semi_active;
 
 use crate::error::{require_positive, QvmError, Result};
 use crate::lq::{LinearPlant, LqWeights};
@@ -25,7 +27,10 @@ use clarabel::solver::SolverStatus as QpStatus;
 use discretise::Interval;
 use nalgebra::Vector4;
 use qp::Limits;
-use replay::Replay;
+use replay::{Held, Replay};
+pub use semi_active::{
+    law_damping, DampingStart, SemiActiveClairvoyant, SemiActiveOptimum, StartOutcome,
+};
 
 /// The travel limit of the optimum.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -256,7 +261,8 @@ impl Clairvoyant {
             .map(|(k, &u)| iv.cost(&Vector4::from(sol.states[k]), u, w[k]))
             .sum::<f64>()
             * scale;
-        let replay = |elements: Option<Elements>| self.replay(&sol.forces, h, elements);
+        let replay =
+            |elements: Option<Elements>| self.replay(Held::Force(&sol.forces), h, elements);
         Ok(ClairvoyantResult {
             linear_replay: replay(None)?,
             nonlinear_replay: replay(Some(Elements::new(ElementForm::NonLinear, self.vehicle)))?,
@@ -360,13 +366,13 @@ impl Clairvoyant {
         }
     }
 
-    /// The forces held over intervals of `h`, replayed through the adaptive solver.
-    fn replay(&self, force: &[f64], h: f64, elements: Option<Elements>) -> Result<ReplayRun> {
+    /// What is held over intervals of `h`, replayed through the adaptive solver.
+    fn replay(&self, held: Held<'_>, h: f64, elements: Option<Elements>) -> Result<ReplayRun> {
         let sys = Replay {
             vehicle: self.vehicle,
             elements,
             road: &self.road,
-            force,
+            held,
             h,
             alpha: self.alpha,
         };

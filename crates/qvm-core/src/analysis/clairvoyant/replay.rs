@@ -1,6 +1,6 @@
-//! A force trajectory replayed open-loop through the adaptive solver: the force is held over
-//! each interval (a mode per interval, its ends taken exactly), on the linear plant or on the
-//! non-linear elements.
+//! A force or damping trajectory replayed open-loop through the adaptive solver: the force, or
+//! the damper's `c` in `D = -c v`, is held over each interval (a mode per interval, its ends
+//! taken exactly), on the linear plant or on the non-linear elements.
 
 use crate::model::Elements;
 use crate::ode::OdeSystem;
@@ -8,13 +8,39 @@ use crate::road::Road;
 use crate::vehicle::{Vehicle, G};
 use nalgebra::SVector;
 
-/// The quarter car driven by a held force `force[k]` over `[k h, (k + 1) h)`.
+/// What is held over each interval.
+#[derive(Debug, Clone, Copy)]
+pub(super) enum Held<'a> {
+    /// The device force on the body, N.
+    Force(&'a [f64]),
+    /// The damper's `c`, N s/m.
+    Damping(&'a [f64]),
+}
+
+impl Held<'_> {
+    pub(super) fn len(&self) -> usize {
+        match self {
+            Held::Force(v) | Held::Damping(v) => v.len(),
+        }
+    }
+
+    /// The device force in interval `k` at relative velocity `v`.
+    #[inline]
+    pub(super) fn force(&self, k: usize, v: f64) -> f64 {
+        match self {
+            Held::Force(f) => f[k.min(f.len() - 1)],
+            Held::Damping(c) => -c[k.min(c.len() - 1)] * v,
+        }
+    }
+}
+
+/// The quarter car driven by what is held over `[k h, (k + 1) h)`.
 pub(super) struct Replay<'a, R: Road + ?Sized> {
     pub(super) vehicle: Vehicle,
     /// `None`: the linear plant (`k_s1`, `k_t1`); otherwise these element laws.
     pub(super) elements: Option<Elements>,
     pub(super) road: &'a R,
-    pub(super) force: &'a [f64],
+    pub(super) held: Held<'a>,
     pub(super) h: f64,
     pub(super) alpha: f64,
 }
@@ -34,7 +60,7 @@ impl<R: Road + ?Sized> Replay<'_, R> {
     /// Body and wheel accelerations at `x` in interval `k` with the road at `zr`.
     pub(super) fn accelerations(&self, x: &SVector<f64, 4>, k: usize, zr: f64) -> (f64, f64) {
         let (fs, ft) = self.spring_and_tire(x[0] - x[1], x[1] - zr);
-        let d = self.force[k.min(self.force.len() - 1)];
+        let d = self.held.force(k, x[2] - x[3]);
         ((-fs + d) / self.vehicle.ms, (fs - d - ft) / self.vehicle.mu)
     }
 }
@@ -68,7 +94,7 @@ impl<R: Road + ?Sized> OdeSystem<4> for Replay<'_, R> {
     }
 
     fn guard_instant(&self, k: usize, _which: IntervalEnd) -> Option<f64> {
-        (k + 1 < self.force.len()).then(|| (k + 1) as f64 * self.h)
+        (k + 1 < self.held.len()).then(|| (k + 1) as f64 * self.h)
     }
 
     fn transition(&self, _t: f64, _y: &SVector<f64, 4>, k: usize, _which: IntervalEnd) -> usize {

@@ -1,0 +1,548 @@
+//! The clairvoyant semi-active optimum: the damping trajectory `c(t)` in `[c_min, c_max]`,
+//! held over intervals of `dt`, that minimises the paper's objective on the linear plant with
+//! the road known in advance, under the same travel, contact and force limits as the active
+//! optimum. No damper in that range does better, up to the local optimality of a non-convex
+//! problem (`D = -c v`), which starts from every causal law's own `c(t)` and from constants
+//! make no worse than any of them.
+//!
+//! The plant is integrated by RK4 ([`super::damper_plant`]) with its exact discrete adjoint;
+//! the limits enter an augmented Lagrangian whose inner problems projected L-BFGS solves in
+//! the box. The result is replayed through the adaptive solver, and re-solved at `dt / 2`.
+
+use super::damper_plant::DamperPlant;
+use super::replay::Held;
+use super::{Clairvoyant, ReplayRun};
+use crate::error::{QvmError, Result};
+use crate::model::laws::{LawSpec, LAWS};
+use crate::model::{DamperRange, DamperSetting, Device, ElementForm, Elements, Plant};
+use crate::optimize::{projected_lbfgs, Bounds, LbfgsOptions};
+use crate::road::Road;
+use crate::run::{simulate, SimulationConfig};
+use crate::SystemKind;
+
+/// A start of the search: a damping trajectory on the intervals, named.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DampingStart {
+    /// Where it comes from (a law's name, or `constant c_min`, ...).
+    pub label: String,
+    /// `c` on each interval, N s/m.
+    pub damping: Vec<f64>,
+}
+
+/// What became of one start.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StartOutcome {
+    /// The start's label.
+    pub label: String,
+    /// The discrete objective of the start itself.
+    pub f_start: f64,
+    /// Its largest relative limit violation at the nodes.
+    pub violation_start: f64,
+    /// The objective its search reached.
+    pub f: f64,
+    /// The largest relative violation there.
+    pub violation: f64,
+}
+
+/// The semi-active problem: the active problem's road, horizon, interval and limits, and the
+/// damper's range.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SemiActiveClairvoyant {
+    /// Vehicle, `α`, road, horizon, interval and limits.
+    pub problem: Clairvoyant,
+    /// The damper's range (the vehicle's default where an end is not given).
+    pub damper: DamperSetting,
+    /// RK4 substeps per interval.
+    pub substeps: usize,
+    /// Starts besides the constants (and the library's laws, where `library_starts`).
+    pub starts: Vec<DampingStart>,
+    /// Start also from every variable-damper law of the library at its defaults.
+    pub library_starts: bool,
+    /// Re-solve at `dt / 2` from the optimum to measure the interval's effect.
+    pub halve: bool,
+}
+
+impl Default for SemiActiveClairvoyant {
+    fn default() -> Self {
+        SemiActiveClairvoyant {
+            problem: Clairvoyant::default(),
+            damper: DamperSetting::default(),
+            substeps: SemiActiveClairvoyant::DEFAULT_SUBSTEPS,
+            starts: Vec::new(),
+            library_starts: true,
+            halve: true,
+        }
+    }
+}
+
+/// The semi-active optimum.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SemiActiveOptimum {
+    /// The node times, s.
+    pub t: Vec<f64>,
+    /// The road height at the nodes, m.
+    pub road: Vec<f64>,
+    /// The state `[z_s - z_u, ż_s, z_u - z_r, ż_u]` at the nodes.
+    pub states: Vec<[f64; 4]>,
+    /// `c` held over each interval, N s/m.
+    pub damping: Vec<f64>,
+    /// The damper's range.
+    pub range: DamperRange,
+    /// The optimal objective.
+    pub f: f64,
+    /// The travel limit it respected, m.
+    pub travel_limit: Option<f64>,
+    /// The largest relative limit violation at the nodes.
+    pub violation: f64,
+    /// The start the optimum came from.
+    pub best_start: String,
+    /// Every start and what its search reached.
+    pub starts: Vec<StartOutcome>,
+    /// L-BFGS iterations over all starts.
+    pub iterations: usize,
+    /// `c(t)` replayed on the linear plant.
+    pub linear_replay: ReplayRun,
+    /// `c(t)` replayed on the non-linear elements.
+    pub nonlinear_replay: ReplayRun,
+    /// The objective re-solved at `dt / 2` from this optimum (`None` when not asked).
+    pub halved_f: Option<f64>,
+}
+
+impl SemiActiveOptimum {
+    /// The damper force on the body at node `k` with the `c` of interval `k`, N.
+    pub fn force(&self, k: usize) -> f64 {
+        let x = &self.states[k];
+        -self.damping[k.min(self.damping.len() - 1)] * (x[1] - x[3])
+    }
+}
+
+/// The limits at the nodes, each relative to its bound.
+#[derive(Debug, Clone, Copy)]
+struct NodeLimits {
+    travel: Option<f64>,
+    tire: Option<f64>,
+    force: Option<f64>,
+}
+
+/// The augmented Lagrangian's state: a multiplier per limit and node.
+struct Multipliers {
+    travel: Vec<f64>,
+    tire: Vec<f64>,
+    force: Vec<f64>,
+    rho: f64,
+}
+
+impl NodeLimits {
+    /// The relative excesses `g <= 0` at node `k` and their gradients, each as
+    /// `(g, dg/dx, dg/dc)`.
+    fn at(&self, k: usize, n: usize, x: &[f64; 4], c: f64) -> [(f64, [f64; 4], f64); 3] {
+        let none = (f64::NEG_INFINITY, [0.0; 4], 0.0);
+        let mut out = [none; 3];
+        if k == 0 {
+            return out;
+        }
+        if let Some(l) = self.travel {
+            out[0] = (
+                x[0].abs() / l - 1.0,
+                [x[0].signum() / l, 0.0, 0.0, 0.0],
+                0.0,
+            );
+        }
+        if let Some(d) = self.tire {
+            out[1] = (x[2] / d - 1.0, [0.0, 0.0, 1.0 / d, 0.0], 0.0);
+        }
+        if let (Some(f), true) = (self.force, k < n) {
+            let v = x[1] - x[3];
+            let s = v.signum() * c / f;
+            out[2] = (c * v.abs() / f - 1.0, [0.0, s, 0.0, -s], v.abs() / f);
+        }
+        out
+    }
+}
+
+impl SemiActiveClairvoyant {
+    /// The default RK4 substeps per interval: at 1 ms and `c = 5 c_sh1` the step's error is
+    /// below 1e-7 of the state per interval.
+    pub const DEFAULT_SUBSTEPS: usize = 2;
+
+    /// Solve the problem from every start and replay the best.
+    pub fn solve(&self) -> Result<SemiActiveOptimum> {
+        let p = &self.problem;
+        let n = p.validated()?;
+        if self.substeps == 0 {
+            return Err(QvmError::invalid("substeps", 0.0, "must be at least 1"));
+        }
+        let range = self.damper.range(&p.vehicle)?;
+        let h = p.t_end / n as f64;
+        let travel = match p.travel_limit {
+            super::TravelLimit::PassivePeak => Some(p.passive_peak_travel(h)?),
+            super::TravelLimit::Given(l) => Some(l),
+            super::TravelLimit::Unlimited => None,
+        };
+        let limits = NodeLimits {
+            travel,
+            tire: p
+                .contact
+                .then(|| p.vehicle.static_tire_load() / p.vehicle.kt1),
+            force: p.force_limit,
+        };
+        let mut starts = self.constant_starts(&range, n);
+        if self.library_starts {
+            starts.extend(self.law_starts(&range, h, n));
+        }
+        for s in &self.starts {
+            if s.damping.len() != n {
+                return Err(QvmError::Inconsistent {
+                    field: "starts".into(),
+                    reason: format!(
+                        "the start '{}' has {} values; the problem has {n} intervals",
+                        s.label,
+                        s.damping.len()
+                    ),
+                });
+            }
+            starts.push(DampingStart {
+                label: s.label.clone(),
+                damping: s
+                    .damping
+                    .iter()
+                    .map(|c| c.clamp(range.c_min, range.c_max))
+                    .collect(),
+            });
+        }
+        let solver = Solver::new(p, h, n, self.substeps, limits, range);
+        let mut outcomes = Vec::with_capacity(starts.len());
+        let mut screened = Vec::with_capacity(starts.len());
+        let mut iterations = 0;
+        for s in &starts {
+            let (f_start, violation_start) = solver.evaluate(&s.damping);
+            let (c, f, violation, it) = solver.search(&s.damping, SCREEN);
+            iterations += it;
+            outcomes.push(StartOutcome {
+                label: s.label.clone(),
+                f_start,
+                violation_start,
+                f,
+                violation,
+            });
+            screened.push((c, f, violation));
+        }
+        // The most promising screened starts are polished; the best polished one is the optimum.
+        let mut order: Vec<usize> = (0..screened.len()).collect();
+        order.sort_by(|&a, &b| {
+            let key = |i: usize| (screened[i].2 > SCREEN_TOLERANCE, screened[i].1);
+            let (ka, kb) = (key(a), key(b));
+            ka.0.cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
+        });
+        let mut best: Option<(Vec<f64>, f64, f64, String)> = None;
+        for &i in order.iter().take(POLISHED) {
+            let (c, f, violation, it) = solver.search(&screened[i].0, POLISH);
+            iterations += it;
+            if better(f, violation, best.as_ref().map(|b| (b.1, b.2))) {
+                best = Some((c, f, violation, outcomes[i].label.clone()));
+            }
+        }
+        let (c, f, violation, label) = best.ok_or_else(|| QvmError::Numerical {
+            reason: "the semi-active optimum has no start".into(),
+        })?;
+        let (states, _) = solver.plant.simulate(&c, &solver.w, [0.0; 4]);
+        let halved_f = if self.halve {
+            let half = SemiActiveClairvoyant {
+                problem: Clairvoyant {
+                    dt: h / 2.0,
+                    travel_limit: travel
+                        .map_or(super::TravelLimit::Unlimited, super::TravelLimit::Given),
+                    ..p.clone()
+                },
+                starts: vec![DampingStart {
+                    label: "the optimum at dt".into(),
+                    damping: c.iter().flat_map(|&v| [v, v]).collect(),
+                }],
+                halve: false,
+                ..self.clone()
+            };
+            let solver_half =
+                Solver::new(&half.problem, h / 2.0, 2 * n, self.substeps, limits, range);
+            Some(solver_half.search(&half.starts[0].damping, POLISH).1)
+        } else {
+            None
+        };
+        let replay = |e: Option<Elements>| p.replay(Held::Damping(&c), h, e);
+        Ok(SemiActiveOptimum {
+            t: (0..=n).map(|k| k as f64 * h).collect(),
+            road: (0..=n).map(|k| p.road.height(k as f64 * h)).collect(),
+            states,
+            linear_replay: replay(None)?,
+            nonlinear_replay: replay(Some(Elements::new(ElementForm::NonLinear, p.vehicle)))?,
+            damping: c,
+            range,
+            f,
+            travel_limit: travel,
+            violation,
+            best_start: label,
+            starts: outcomes,
+            iterations,
+            halved_f,
+        })
+    }
+
+    fn constant_starts(&self, range: &DamperRange, n: usize) -> Vec<DampingStart> {
+        [
+            ("constant c_min", range.c_min),
+            ("constant mid-range", 0.5 * (range.c_min + range.c_max)),
+            ("constant c_max", range.c_max),
+        ]
+        .into_iter()
+        .map(|(label, c)| DampingStart {
+            label: label.into(),
+            damping: vec![c; n],
+        })
+        .collect()
+    }
+
+    /// Every variable-damper law of the library at its defaults, on the linear plant.
+    fn law_starts(&self, range: &DamperRange, h: f64, n: usize) -> Vec<DampingStart> {
+        let p = &self.problem;
+        LAWS.iter()
+            .filter(|l| l.systems.contains(&SystemKind::SemiActive) && !l.paper_device)
+            .filter_map(|l| {
+                let cfg = SimulationConfig {
+                    system: SystemKind::SemiActive,
+                    vehicle: p.vehicle,
+                    alpha: p.alpha,
+                    road: p.road.clone(),
+                    t_end: p.t_end,
+                    law: LawSpec::with_defaults(l),
+                    damper: DamperSetting {
+                        c_min: Some(range.c_min),
+                        c_max: Some(range.c_max),
+                    },
+                    plant: Plant::Linear,
+                    ..Default::default()
+                };
+                law_damping(&cfg, h, n).ok().map(|damping| DampingStart {
+                    label: l.name.into(),
+                    damping,
+                })
+            })
+            .collect()
+    }
+}
+
+/// The `c` a semi-active run on a variable damper holds at the middle of each of `n`
+/// intervals of `h` (`-D / v`, the range's low end where `v` vanishes): a law's own `c(t)`, as
+/// a start of the optimum.
+pub fn law_damping(cfg: &SimulationConfig, h: f64, n: usize) -> Result<Vec<f64>> {
+    let range = match cfg.device() {
+        Device::VariableDamper(r) => r,
+        other => {
+            return Err(QvmError::Inconsistent {
+                field: "law".into(),
+                reason: format!(
+                    "{} runs on the {}; a damping trajectory needs the variable damper",
+                    cfg.law.info.name,
+                    other.name()
+                ),
+            })
+        }
+    };
+    let run = simulate(&SimulationConfig {
+        dt_out: h / 2.0,
+        t_end: h * n as f64,
+        ..cfg.clone()
+    })?;
+    if !run.summary.status.is_success() || run.samples.len() < 2 * n + 1 {
+        return Err(QvmError::Numerical {
+            reason: format!(
+                "the {} run for its damping failed: {}",
+                cfg.law.info.name,
+                run.summary.status.message()
+            ),
+        });
+    }
+    Ok((0..n)
+        .map(|k| {
+            let s = &run.samples[2 * k + 1];
+            let v = s.body_velocity - s.wheel_velocity;
+            if v.abs() > 1e-12 {
+                (-s.device_force / v).clamp(range.c_min, range.c_max)
+            } else {
+                range.c_min
+            }
+        })
+        .collect())
+}
+
+/// Feasible beats infeasible; then the lower objective, or the smaller violation.
+fn better(f: f64, violation: f64, best: Option<(f64, f64)>) -> bool {
+    let ok = |v: f64| v <= TOLERANCE;
+    match best {
+        None => f.is_finite(),
+        Some((bf, bv)) => match (ok(violation), ok(bv)) {
+            (true, false) => true,
+            (false, true) => false,
+            (true, true) => f < bf,
+            (false, false) => violation < bv,
+        },
+    }
+}
+
+/// The largest relative violation the optimum may keep at a node.
+pub const TOLERANCE: f64 = 1e-6;
+
+/// A search's budget: augmented-Lagrangian rounds and L-BFGS iterations per round.
+#[derive(Clone, Copy)]
+struct Budget {
+    rounds: usize,
+    iterations: usize,
+}
+
+const SCREEN: Budget = Budget {
+    rounds: 3,
+    iterations: 60,
+};
+const POLISH: Budget = Budget {
+    rounds: 10,
+    iterations: 400,
+};
+/// The screened starts that are polished.
+const POLISHED: usize = 2;
+/// The violation up to which a screened start competes on its objective.
+const SCREEN_TOLERANCE: f64 = 1e-3;
+
+struct Solver {
+    plant: DamperPlant,
+    w: Vec<f64>,
+    n: usize,
+    limits: NodeLimits,
+    range: DamperRange,
+}
+
+impl Solver {
+    fn new(
+        p: &Clairvoyant,
+        h: f64,
+        n: usize,
+        substeps: usize,
+        limits: NodeLimits,
+        range: DamperRange,
+    ) -> Solver {
+        let road: Vec<f64> = (0..=n).map(|k| p.road.height(k as f64 * h)).collect();
+        Solver {
+            plant: DamperPlant::new(&p.vehicle, p.alpha, h, n, substeps),
+            w: road.windows(2).map(|z| (z[1] - z[0]) / h).collect(),
+            n,
+            limits,
+            range,
+        }
+    }
+
+    /// The objective and the largest relative violation of `c`.
+    fn evaluate(&self, c: &[f64]) -> (f64, f64) {
+        let (states, f) = self.plant.simulate(c, &self.w, [0.0; 4]);
+        (f, self.violation(c, &states))
+    }
+
+    fn violation(&self, c: &[f64], states: &[[f64; 4]]) -> f64 {
+        states
+            .iter()
+            .enumerate()
+            .flat_map(|(k, x)| self.limits.at(k, self.n, x, c[k.min(self.n - 1)]))
+            .map(|(g, _, _)| g.max(0.0))
+            .fold(0.0, f64::max)
+    }
+
+    /// The augmented-Lagrangian search from `c0`: `(c, f, violation, iterations)`.
+    fn search(&self, c0: &[f64], budget: Budget) -> (Vec<f64>, f64, f64, usize) {
+        let span = self.range.c_max - self.range.c_min;
+        let to_c =
+            |u: &[f64]| -> Vec<f64> { u.iter().map(|&v| self.range.c_min + span * v).collect() };
+        if span <= 0.0 {
+            let (f, v) = self.evaluate(c0);
+            return (c0.to_vec(), f, v, 0);
+        }
+        let n = self.n;
+        let mut m = Multipliers {
+            travel: vec![0.0; n + 1],
+            tire: vec![0.0; n + 1],
+            force: vec![0.0; n + 1],
+            rho: 10.0,
+        };
+        let mut u: Vec<f64> = c0.iter().map(|&c| (c - self.range.c_min) / span).collect();
+        let bounds = Bounds::new(vec![0.0; n], vec![1.0; n]).expect("a unit box");
+        let mut iterations = 0;
+        let (mut f, mut violation) = self.evaluate(&to_c(&u));
+        let mut last_violation = f64::INFINITY;
+        for _ in 0..budget.rounds {
+            let mut fg = |u: &[f64], g: &mut [f64]| {
+                let c = to_c(u);
+                let limits = self.limits;
+                let mut penalty = |k: usize, x: &[f64; 4], ck: f64| {
+                    let mut value = 0.0;
+                    let (mut dx, mut dc) = ([0.0; 4], 0.0);
+                    for (j, (gk, gx, gc)) in limits.at(k, n, x, ck).into_iter().enumerate() {
+                        let mu = [&m.travel, &m.tire, &m.force][j][k];
+                        let shifted = gk + mu / m.rho;
+                        if shifted > 0.0 {
+                            value += 0.5 * m.rho * (shifted * shifted - (mu / m.rho).powi(2));
+                            let s = m.rho * shifted;
+                            for i in 0..4 {
+                                dx[i] += s * gx[i];
+                            }
+                            dc += s * gc;
+                        } else if mu > 0.0 {
+                            value -= 0.5 * mu * mu / m.rho;
+                        }
+                    }
+                    (value, dx, dc)
+                };
+                let v = self
+                    .plant
+                    .cost_and_gradient(&c, &self.w, [0.0; 4], &mut penalty, g);
+                g.iter_mut().for_each(|x| *x *= span);
+                v
+            };
+            let r = projected_lbfgs(
+                &mut fg,
+                &u,
+                &bounds,
+                &LbfgsOptions {
+                    max_iterations: budget.iterations,
+                    ..LbfgsOptions::default()
+                },
+            );
+            iterations += r.iterations;
+            u = r.x;
+            let c = to_c(&u);
+            let (states, fc) = self.plant.simulate(&c, &self.w, [0.0; 4]);
+            f = fc;
+            violation = self.violation(&c, &states);
+            if violation <= TOLERANCE {
+                break;
+            }
+            for (k, x) in states.iter().enumerate() {
+                for (j, (gk, _, _)) in self
+                    .limits
+                    .at(k, n, x, c[k.min(n - 1)])
+                    .into_iter()
+                    .enumerate()
+                {
+                    let rho = m.rho;
+                    let mu = match j {
+                        0 => &mut m.travel,
+                        1 => &mut m.tire,
+                        _ => &mut m.force,
+                    };
+                    if gk.is_finite() {
+                        mu[k] = (mu[k] + rho * gk).max(0.0);
+                    }
+                }
+            }
+            if violation > 0.25 * last_violation {
+                m.rho *= 10.0;
+            }
+            last_violation = violation;
+        }
+        (to_c(&u), f, violation, iterations)
+    }
+}
