@@ -106,3 +106,108 @@ def test_bad_clairvoyant_input_is_refused_naming_it(kwargs, match):
         qvm_rs.clairvoyant(**kwargs)
     with pytest.raises(TypeError, match="dt"):
         qvm_rs.clairvoyant(dt="0.001")
+
+
+# The semi-active optimum.
+
+def _ipopt_semi_active(vehicle, alpha, road_heights, h, c_min, c_max, travel, tire, c0, substeps):
+    """The semi-active problem written out in CasADi: c held per interval in the box, RK4 on
+    `substeps` equal substeps with the cost as a fifth state, travel and tire deflection limits
+    at the nodes; IPOPT from `c0`. Returns the optimal c and its objective."""
+    import casadi as ca
+
+    ms, mu, ks, kt = vehicle.ms, vehicle.mu, vehicle.ks1, vehicle.kt1
+    w = np.diff(road_heights) / h
+    n = w.size
+    T = n * h
+
+    def rate(x, c, wk):
+        v = x[1] - x[3]
+        a_s = (-ks * x[0] - c * v) / ms
+        a_u = (ks * x[0] + c * v - kt * x[2]) / mu
+        dx = ca.vertcat(x[1] - x[3], a_s, x[3] - wk, a_u)
+        return dx, (a_s ** 2 + alpha * a_u ** 2) / (G * G * T)
+
+    c = ca.SX.sym("c", n)
+    x = ca.SX.zeros(4)
+    q = 0
+    nodes = []
+    dt = h / substeps
+    for k in range(n):
+        for _ in range(substeps):
+            k1, q1 = rate(x, c[k], w[k])
+            k2, q2 = rate(x + dt / 2 * k1, c[k], w[k])
+            k3, q3 = rate(x + dt / 2 * k2, c[k], w[k])
+            k4, q4 = rate(x + dt * k3, c[k], w[k])
+            x = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+            q = q + dt / 6 * (q1 + 2 * q2 + 2 * q3 + q4)
+        nodes.append(x)
+    g = ca.vertcat(*[ca.vertcat(xk[0], xk[2]) for xk in nodes])
+    lbg = np.tile([-travel, -np.inf], n)
+    ubg = np.tile([travel, tire], n)
+    solver = ca.nlpsol("s", "ipopt", {"x": c, "f": q, "g": g},
+                       {"ipopt.print_level": 0, "print_time": False, "ipopt.tol": 1e-10,
+                        "ipopt.max_iter": 3000})
+    sol = solver(x0=c0, lbx=c_min, ubx=c_max, lbg=lbg, ubg=ubg)
+    assert solver.stats()["success"], solver.stats()["return_status"]
+    return np.asarray(sol["x"]).ravel(), float(sol["f"])
+
+
+@pytest.fixture(scope="module")
+def short_semi_active():
+    """The semi-active optimum on the first 1.2 s of the double bump at 10 ms."""
+    v = qvm_rs.Vehicle()
+    return v, qvm_rs.clairvoyant(device="semi-active", t_end=1.2, dt=1e-2)
+
+
+def test_ipopt_from_the_semi_active_optimum_finds_nothing_better(short_semi_active):
+    pytest.importorskip("casadi")
+    v, r = short_semi_active
+    road = qvm_rs.DoubleBump()
+    heights = np.asarray(road.height(r.t))
+    tire = v.static_tire_load / v.kt1
+    args = (v, 5.0, heights, r.t[1] - r.t[0], r.c_min, r.c_max, r.travel_limit, tire)
+    c_ip, f_ip = _ipopt_semi_active(*args, r.damping, qvm_rs._core.SEMI_ACTIVE_SUBSTEPS)
+    # Ours is a local optimum of the same discrete problem: IPOPT from it stays there.
+    assert f_ip == pytest.approx(r.f, rel=1e-5)
+    assert f_ip >= r.f * (1 - 1e-5)
+    # IPOPT from the mid-range constant reaches no better optimum than ours.
+    mid = np.full(r.damping.size, 0.5 * (r.c_min + r.c_max))
+    _, f_mid = _ipopt_semi_active(*args, mid, qvm_rs._core.SEMI_ACTIVE_SUBSTEPS)
+    assert r.f <= f_mid * (1 + 1e-4)
+
+
+def test_the_semi_active_optimum_replays_halves_and_keeps_its_limits(short_semi_active):
+    v, r = short_semi_active
+    assert r.violation <= 1e-6
+    assert np.all((r.damping >= r.c_min) & (r.damping <= r.c_max))
+    # The adaptive replay of the held c(t) (on the true road, not its velocity held per 10 ms
+    # interval) and the solve at dt/2 agree with the optimum to the interval's O(dt^2).
+    assert r.linear_replay["success"]
+    assert r.linear_replay["f"] == pytest.approx(r.f, rel=2e-2)
+    assert r.halved_f == pytest.approx(r.f, rel=2e-2)
+    # Between the nodes the travel overshoots its limit by at most 0.5 %, and F_z stays >= 0.
+    assert r.linear_replay["peak_travel"] <= 1.005 * r.travel_limit
+    assert r.linear_replay["min_contact_force"] >= 0.0
+    # The damper only dissipates, and the optimum is no worse than any start.
+    assert np.all(r.force * (r.body_velocity - r.wheel_velocity) <= 1e-9)
+    assert all(r.f <= s["f_start"] * (1 + 1e-9) for s in r.starts if s["violation_start"] <= 1e-6)
+
+
+def test_the_semi_active_optimum_lies_between_the_active_optimum_and_passive():
+    v = qvm_rs.Vehicle()
+    semi = qvm_rs.clairvoyant(device="semi-active", t_end=1.2, dt=5e-3, c_min=0.1 * v.csh1, c_max=5 * v.csh1)
+    active = qvm_rs.clairvoyant(t_end=1.2, dt=5e-3)
+    passive = qvm_rs.objective("passive", t_end=1.2, plant="linear")
+    assert active.f_star < semi.f < passive
+
+
+@pytest.mark.parametrize("kwargs, error, match", [
+    ({"device": "hydraulic"}, ValueError, "device"),
+    ({"c_min": 1000.0}, ValueError, "semi-active"),
+    ({"device": "semi-active", "c_min": 5000.0, "c_max": 3000.0}, ValueError, "c_min"),
+    ({"device": "semi-active", "c_max": "big"}, TypeError, "c_max"),
+])
+def test_bad_semi_active_input_is_refused_naming_it(kwargs, error, match):
+    with pytest.raises(error, match=match):
+        qvm_rs.clairvoyant(t_end=0.5, **kwargs)

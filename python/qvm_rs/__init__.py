@@ -40,7 +40,7 @@ from .control import clairvoyant, compare_laws, laws
 from ._core import HalfCar
 from .half_car import HALF_CAR_SIGNALS, HalfCarResult, half_car_linearisation
 from .sweeps import SWEEP_METRICS, SWEEP_PARAMETERS, pareto, sensitivity, sweep
-from .results import ClairvoyantResult, OptimizeResult, SimulationResult, SweepResult
+from .results import ClairvoyantResult, OptimizeResult, SemiActiveOptimumResult, SimulationResult, SweepResult
 
 __all__ = [
     "Vehicle",
@@ -59,6 +59,7 @@ __all__ = [
     "SimulationResult",
     "OptimizeResult",
     "ClairvoyantResult",
+    "SemiActiveOptimumResult",
     "SweepResult",
     "simulate",
     "simulate_many",

@@ -9,7 +9,7 @@ import numpy as np
 from . import _core
 from ._core import Road, Vehicle
 from ._inputs import _ALPHA, _config, _instance, _number
-from .results import ClairvoyantResult
+from .results import ClairvoyantResult, SemiActiveOptimumResult
 
 def laws() -> List[Dict[str, Any]]:
     """The control laws: ``name``, ``summary`` (with its source), ``systems``,
@@ -37,15 +37,23 @@ def _travel_limit(travel_limit: Any) -> Dict[str, Any]:
 
 def clairvoyant(*, vehicle: Optional[Vehicle] = None, alpha: float = _ALPHA, road: Optional[Road] = None,
                 t_end: Optional[float] = None, dt: float = _core.CLAIRVOYANT_DT, travel_limit: Any = "passive",
-                contact: bool = True, force_limit: Optional[float] = None) -> ClairvoyantResult:
-    """The clairvoyant optimum: the force trajectory ``F(t)``, held over intervals of ``dt``,
-    that minimises the paper's objective on the linear active plant (``k_s1``, ``k_t1``, no
-    damper) with the road known in advance. No causal law does better on that plant.
+                contact: bool = True, force_limit: Optional[float] = None, device: str = "actuator",
+                c_min: Optional[float] = None, c_max: Optional[float] = None) -> Any:
+    """The clairvoyant optimum on the linear plant (``k_s1``, ``k_t1``) with the road known in
+    advance, held over intervals of ``dt``.
+
+    ``device="actuator"`` (the default) gives the force trajectory ``F(t)`` of an ideal
+    actuator, a convex QP whose ``f_star`` no causal law beats on that plant
+    (:class:`ClairvoyantResult`). ``device="semi-active"`` gives the damping trajectory
+    ``c(t)`` in ``[c_min, c_max]`` (the vehicle's default range where not given) of a variable
+    damper, ``D = -c v``: a non-convex problem solved from constants and from every
+    variable-damper law's own ``c(t)``, the achievable semi-active optimum
+    (:class:`SemiActiveOptimumResult`).
 
     ``travel_limit`` is ``"passive"`` (the passive non-linear system's peak travel on the same
     road, the default), a limit in metres, or None; ``contact`` keeps ``F_z >= 0`` at every
-    node; ``force_limit`` bounds ``|F|`` (N). A set of limits that no force meets is a
-    ``ValueError`` naming them.
+    node; ``force_limit`` bounds the device force (N). A set of limits that no force meets is
+    a ``ValueError`` naming them.
 
     Examples
     --------
@@ -64,8 +72,21 @@ def clairvoyant(*, vehicle: Optional[Vehicle] = None, alpha: float = _ALPHA, roa
     if force_limit is not None:
         kw["force_limit"] = _number("force_limit", force_limit)
     kw.update(_travel_limit(travel_limit))
-    d = _core.clairvoyant(**kw)
     v = vehicle if vehicle is not None else Vehicle()
+    device = _instance("device", device, str, "'actuator' or 'semi-active'")
+    if device == "semi-active":
+        for k, val in (("c_min", c_min), ("c_max", c_max)):
+            if val is not None:
+                kw[k] = _number(k, val)
+        d = _core.clairvoyant_semi_active(**kw)
+        d["body_acceleration"] = (-v.ks1 * d["suspension_travel"] + d["force"]) / v.ms
+        return SemiActiveOptimumResult(**d)
+    if device != "actuator":
+        raise ValueError(f"device must be 'actuator' or 'semi-active', got {device!r}")
+    for k, val in (("c_min", c_min), ("c_max", c_max)):
+        if val is not None:
+            raise ValueError(f"{k} sets the variable damper of device='semi-active'; the actuator's optimum has no damper")
+    d = _core.clairvoyant(**kw)
     force = np.append(d["force"], d["force"][-1])
     d["body_acceleration"] = (-v.ks1 * d["suspension_travel"] + force) / v.ms
     return ClairvoyantResult(**d)
@@ -83,8 +104,8 @@ def _comparison_system(law: Optional[str]) -> str:
 def compare_laws(*, alpha: float = _ALPHA, vehicle: Optional[Vehicle] = None, plants: Optional[Sequence[str]] = None,
                  travel_limit: Any = "passive", contact: bool = True, force_limit: Optional[float] = None,
                  c_min: Optional[float] = None, c_max: Optional[float] = None, c_box_min: Optional[float] = None,
-                 c_box_max: Optional[float] = None, rtol: Optional[float] = None,
-                 atol: Optional[float] = None) -> List[Dict[str, Any]]:
+                 c_box_max: Optional[float] = None, dt: float = _core.CLAIRVOYANT_DT,
+                 rtol: Optional[float] = None, atol: Optional[float] = None) -> List[Dict[str, Any]]:
     """Every control law tuned on the paper's double bump like for like (``qvm-cli
     controllers``): one row per law, system and plant, against passive on the same plant and
     the clairvoyant optimum.
@@ -96,7 +117,9 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Optional[Vehicle] = None, pl
     tunes its range within ``[c_box_min, c_box_max]`` (by default ``c_sh1 / 10`` to
     ``5 c_sh1``); ``c_min`` and ``c_max`` fix the range instead. ``plants`` is a list of
     ``"linear"`` (``k_s1``, ``c_sh1``, ``k_t1``, where the optimum is a proven bound) and
-    ``"non-linear"``, both by default.
+    ``"non-linear"``, both by default. ``dt`` is the interval over which both optima (the
+    active one and the semi-active one, started from every semi-active row's ``c(t)``) hold
+    their force or damping.
 
     Each row has ``parameters`` (a dict, with the range as ``c_min`` and ``c_max``),
     ``at_edge`` (the tuned parameters on an edge of their box), ``f``, ``gap_closed`` (the
@@ -108,7 +131,7 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Optional[Vehicle] = None, pl
     kw: Dict[str, Any] = {"alpha": alpha, "vehicle": vehicle, "rtol": rtol, "atol": atol}
     cfg = _config("semi-active", **{k: v for k, v in kw.items() if v is not None})
     setup: Dict[str, Any] = {"contact": _instance("contact", contact, bool, "True or False"),
-                             **_travel_limit(travel_limit)}
+                             "dt": _number("dt", dt), **_travel_limit(travel_limit)}
     if plants is not None:
         if isinstance(plants, str) or not all(isinstance(p, str) for p in plants):
             raise TypeError(f"plants must be a list of 'linear' and 'non-linear', got {plants!r}")

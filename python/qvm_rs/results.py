@@ -4,7 +4,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Dict, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
 
@@ -191,6 +191,62 @@ class OptimizeResult:
     def __getitem__(self, key: str) -> Any:
         """``result["x"]``, as scipy's results allow."""
         return getattr(self, key)
+
+
+@dataclass(frozen=True, repr=False)
+class SemiActiveOptimumResult:
+    """The clairvoyant semi-active optimum: per node ``t``, ``road``, the state
+    ``suspension_travel``, ``body_velocity``, ``tire_deflection``, ``wheel_velocity``, the
+    damper ``force`` and ``body_acceleration``; per interval the held ``damping`` ``c(t)``
+    (N s/m) in ``[c_min, c_max]``; ``f`` (the best damping found on the linear plant with the
+    road known, under the same limits as the active optimum), the ``travel_limit`` (m, None for
+    none), the largest relative ``violation`` of the limits at the nodes, every start
+    (``starts``: ``label``, ``f_start``, ``violation_start``, ``f``, ``violation``) and the one
+    the optimum came from (``best_start``), ``c(t)`` replayed through the adaptive solver
+    (``linear_replay``, ``nonlinear_replay``), and ``halved_f``, the optimum re-solved at
+    ``dt / 2``."""
+
+    t: np.ndarray
+    road: np.ndarray
+    suspension_travel: np.ndarray
+    body_velocity: np.ndarray
+    tire_deflection: np.ndarray
+    wheel_velocity: np.ndarray
+    damping: np.ndarray
+    force: np.ndarray
+    f: float
+    c_min: float
+    c_max: float
+    travel_limit: Optional[float]
+    violation: float
+    best_start: str
+    starts: List[Dict[str, Any]]
+    iterations: int
+    linear_replay: Dict[str, Any]
+    nonlinear_replay: Dict[str, Any]
+    halved_f: Optional[float]
+    body_acceleration: np.ndarray = field(default=None)
+
+    def __repr__(self) -> str:
+        limit = "none" if self.travel_limit is None else f"{self.travel_limit:.4g} m"
+        return (f"SemiActiveOptimumResult(f={self.f:.6g}, c in [{self.c_min:.5g}, {self.c_max:.5g}] N s/m, "
+                f"intervals={self.damping.size}, travel_limit={limit}, best_start={self.best_start!r}, "
+                f"linear_replay_f={self.linear_replay['f']:.6g}, halved_f={self.halved_f})")
+
+    def __getitem__(self, key: str) -> Any:
+        return getattr(self, key)
+
+    def to_pandas(self):
+        """One row per node, with the CLI's column names (the last node holds the last ``c``)."""
+        import pandas as pd
+
+        damping = np.append(self.damping, self.damping[-1]) if self.damping.size else self.damping
+        return pd.DataFrame({
+            "t_s": self.t, "road_m": self.road, "suspension_travel_m": self.suspension_travel,
+            "body_velocity_m_s": self.body_velocity, "tire_deflection_m": self.tire_deflection,
+            "wheel_velocity_m_s": self.wheel_velocity, "damping_N_s_m": damping, "force_N": self.force,
+            "body_acceleration_m_s2": self.body_acceleration,
+        })
 
 
 @dataclass(frozen=True, repr=False)

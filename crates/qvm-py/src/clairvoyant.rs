@@ -4,10 +4,10 @@ use crate::errors::value_error;
 use crate::roads::PyRoad;
 use crate::vehicle::PyVehicle;
 use numpy::IntoPyArray;
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use qvm_core::analysis::clairvoyant::{Clairvoyant, ReplayRun, TravelLimit};
+use qvm_core::analysis::clairvoyant::{Clairvoyant, ReplayRun, SemiActiveClairvoyant, TravelLimit};
+use qvm_core::model::DamperSetting;
 use qvm_core::road::RoadInput;
 use qvm_core::{SimulationConfig, Vehicle};
 
@@ -46,17 +46,7 @@ pub fn clairvoyant<'py>(
         t_end: SimulationConfig::end_time(&road, t_end),
         road,
         dt,
-        // The passive peak unless a limit is given or the travel is unlimited.
-        travel_limit: match (travel_limit, unlimited_travel) {
-            (Some(_), true) => {
-                return Err(PyValueError::new_err(
-                    "give travel_limit or unlimited_travel, not both",
-                ))
-            }
-            (Some(l), false) => TravelLimit::Given(l),
-            (None, true) => TravelLimit::Unlimited,
-            (None, false) => TravelLimit::PassivePeak,
-        },
+        travel_limit: TravelLimit::given(travel_limit, unlimited_travel).map_err(value_error)?,
         contact,
         force_limit,
     };
@@ -82,5 +72,85 @@ pub fn clairvoyant<'py>(
     d.set_item("iterations", r.iterations)?;
     d.set_item("linear_replay", replay(py, &r.linear_replay)?)?;
     d.set_item("nonlinear_replay", replay(py, &r.nonlinear_replay)?)?;
+    Ok(d)
+}
+
+/// Solve the clairvoyant semi-active problem: `c(t)` in the damper's range; the arrays are per
+/// node (`damping` per interval, `force` per node with the interval's `c`).
+#[pyfunction]
+#[pyo3(signature = (*, vehicle=None, alpha=SimulationConfig::DEFAULT_ALPHA, road=None, t_end=None,
+    dt=Clairvoyant::DEFAULT_DT, travel_limit=None, unlimited_travel=false, contact=true,
+    force_limit=None, c_min=None, c_max=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn clairvoyant_semi_active<'py>(
+    py: Python<'py>,
+    vehicle: Option<PyRef<'_, PyVehicle>>,
+    alpha: f64,
+    road: Option<PyRef<'_, PyRoad>>,
+    t_end: Option<f64>,
+    dt: f64,
+    travel_limit: Option<f64>,
+    unlimited_travel: bool,
+    contact: bool,
+    force_limit: Option<f64>,
+    c_min: Option<f64>,
+    c_max: Option<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let road = road.map_or_else(RoadInput::double_bump, |r| r.inner.clone());
+    let problem = SemiActiveClairvoyant {
+        problem: Clairvoyant {
+            vehicle: vehicle.map_or_else(Vehicle::paper, |v| v.inner),
+            alpha,
+            t_end: SimulationConfig::end_time(&road, t_end),
+            road,
+            dt,
+            travel_limit: TravelLimit::given(travel_limit, unlimited_travel)
+                .map_err(value_error)?,
+            contact,
+            force_limit,
+        },
+        damper: DamperSetting::given(c_min, c_max).map_err(value_error)?,
+        ..Default::default()
+    };
+    let r = py.detach(move || problem.solve()).map_err(value_error)?;
+    let d = PyDict::new(py);
+    d.set_item("t", r.t.clone().into_pyarray(py))?;
+    d.set_item("road", r.road.clone().into_pyarray(py))?;
+    for (i, name) in [
+        "suspension_travel",
+        "body_velocity",
+        "tire_deflection",
+        "wheel_velocity",
+    ]
+    .iter()
+    .enumerate()
+    {
+        let col: Vec<f64> = r.states.iter().map(|x| x[i]).collect();
+        d.set_item(*name, col.into_pyarray(py))?;
+    }
+    d.set_item("damping", r.damping.clone().into_pyarray(py))?;
+    let force: Vec<f64> = (0..r.states.len()).map(|k| r.force(k)).collect();
+    d.set_item("force", force.into_pyarray(py))?;
+    d.set_item("f", r.f)?;
+    d.set_item("c_min", r.range.c_min)?;
+    d.set_item("c_max", r.range.c_max)?;
+    d.set_item("travel_limit", r.travel_limit)?;
+    d.set_item("violation", r.violation)?;
+    d.set_item("best_start", r.best_start.clone())?;
+    let starts = pyo3::types::PyList::empty(py);
+    for s in &r.starts {
+        let e = PyDict::new(py);
+        e.set_item("label", s.label.clone())?;
+        e.set_item("f_start", s.f_start)?;
+        e.set_item("violation_start", s.violation_start)?;
+        e.set_item("f", s.f)?;
+        e.set_item("violation", s.violation)?;
+        starts.append(e)?;
+    }
+    d.set_item("starts", starts)?;
+    d.set_item("iterations", r.iterations)?;
+    d.set_item("linear_replay", replay(py, &r.linear_replay)?)?;
+    d.set_item("nonlinear_replay", replay(py, &r.nonlinear_replay)?)?;
+    d.set_item("halved_f", r.halved_f)?;
     Ok(d)
 }

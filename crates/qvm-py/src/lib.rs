@@ -63,6 +63,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(config::config, m)?)?;
     m.add_function(wrap_pyfunction!(laws::laws, m)?)?;
     m.add_function(wrap_pyfunction!(clairvoyant::clairvoyant, m)?)?;
+    m.add_function(wrap_pyfunction!(clairvoyant::clairvoyant_semi_active, m)?)?;
     m.add_function(wrap_pyfunction!(paper::compare_laws, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_check, m)?)?;
@@ -95,6 +96,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add(
         "CLAIRVOYANT_DT",
         qvm_core::analysis::clairvoyant::Clairvoyant::DEFAULT_DT,
+    )?;
+    m.add(
+        "SEMI_ACTIVE_SUBSTEPS",
+        qvm_core::analysis::clairvoyant::SemiActiveClairvoyant::DEFAULT_SUBSTEPS,
     )?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
     m.add_function(wrap_pyfunction!(run::run_many, m)?)?;

@@ -91,7 +91,8 @@ pub fn verify(
 /// why).
 #[pyfunction]
 #[pyo3(signature = (config, *, plants=None, travel_limit=None, unlimited_travel=false,
-    contact=true, force_limit=None, c_min=None, c_max=None, c_box_min=None, c_box_max=None))]
+    contact=true, force_limit=None, c_min=None, c_max=None, c_box_min=None, c_box_max=None,
+    dt=qvm_core::analysis::clairvoyant::Clairvoyant::DEFAULT_DT))]
 #[allow(clippy::too_many_arguments)]
 pub fn compare_laws<'py>(
     py: Python<'py>,
@@ -105,6 +106,7 @@ pub fn compare_laws<'py>(
     c_max: Option<f64>,
     c_box_min: Option<f64>,
     c_box_max: Option<f64>,
+    dt: f64,
 ) -> PyResult<Bound<'py, PyList>> {
     let defaults = ComparisonSetup::default();
     let plants = match plants {
@@ -121,6 +123,7 @@ pub fn compare_laws<'py>(
         contact,
         force_limit,
         damper: RangeChoice::given(c_min, c_max, c_box_min, c_box_max).map_err(value_error)?,
+        dt,
     };
     let cfg = config.inner.clone();
     let c = py

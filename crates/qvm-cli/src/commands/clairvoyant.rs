@@ -1,16 +1,32 @@
-//! `qvm-cli clairvoyant`: the optimum with the road known in advance, one CSV row per node,
-//! and its objective and replays on stderr.
+//! `qvm-cli clairvoyant`: the optimum with the road known in advance (the actuator's force, or
+//! the variable damper's `c(t)`), one CSV row per node, and its objective and replays on
+//! stderr.
 
-use crate::args::{usage, RoadArg, RoadArgs, VehicleArgs};
+use crate::args::{usage, DamperArgs, RoadArg, RoadArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
-use qvm_core::analysis::clairvoyant::{Clairvoyant, TravelLimit};
+use qvm_core::analysis::clairvoyant::{Clairvoyant, SemiActiveClairvoyant, TravelLimit};
+use qvm_core::model::DamperSetting;
 use qvm_core::road::Iso8608;
 use qvm_core::SimulationConfig;
 
+/// Which device the optimum drives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum DeviceArg {
+    /// An ideal actuator: the force F(t) (a convex QP, a lower bound for any device).
+    Actuator,
+    /// A variable damper: c(t) in [c_min, c_max] (non-convex; the achievable semi-active optimum).
+    SemiActive,
+}
+
 #[derive(Debug, Args)]
 pub struct ClairvoyantArgs {
+    /// The device the optimum drives.
+    #[arg(long, value_enum, default_value_t = DeviceArg::Actuator)]
+    device: DeviceArg,
+    #[command(flatten)]
+    damper: DamperArgs,
     /// Weight α of the wheel acceleration.
     #[arg(long, default_value_t = SimulationConfig::DEFAULT_ALPHA, allow_negative_numbers = true)]
     alpha: f64,
@@ -50,14 +66,24 @@ pub fn run(a: ClairvoyantArgs) -> Result<(), CliError> {
         t_end: SimulationConfig::end_time(&road, a.t_end),
         road,
         dt: a.dt,
-        travel_limit: match (a.travel_limit, a.no_travel_limit) {
-            (Some(l), _) => TravelLimit::Given(l),
-            (None, true) => TravelLimit::Unlimited,
-            (None, false) => TravelLimit::PassivePeak,
-        },
+        travel_limit: TravelLimit::given(a.travel_limit, a.no_travel_limit)
+            .map_err(|e| usage(&e))?,
         contact: !a.no_contact,
         force_limit: a.force_limit,
     };
+    let damper = DamperSetting::given(a.damper.c_min, a.damper.c_max).map_err(|e| usage(&e))?;
+    if a.device == DeviceArg::SemiActive {
+        return semi_active(SemiActiveClairvoyant {
+            problem,
+            damper,
+            ..Default::default()
+        });
+    }
+    if damper != DamperSetting::default() {
+        return Err(CliError::Usage(
+            "--c-min and --c-max set the variable damper of --device semi-active; the actuator's optimum has no damper".into(),
+        ));
+    }
     let bar = crate::progress::spinner("solving the clairvoyant QP");
     // Limits that no force meets are a finding about the road, not a usage error: exit 1.
     let r = problem.solve().map_err(|e| usage(&e))?;
@@ -101,6 +127,72 @@ pub fn run(a: ClairvoyantArgs) -> Result<(), CliError> {
         fmt_f64(r.nonlinear_replay.f),
         fmt_f64(r.nonlinear_replay.peak_travel),
         fmt_f64(r.nonlinear_replay.min_contact_force)
+    );
+    Ok(())
+}
+
+/// The semi-active optimum: its nodes with `c(t)` as CSV, its starts and checks on stderr.
+fn semi_active(problem: SemiActiveClairvoyant) -> Result<(), CliError> {
+    let bar = crate::progress::spinner("solving the semi-active optimum from every start");
+    let r = problem.solve().map_err(|e| usage(&e))?;
+    bar.finish_and_clear();
+    let v = problem.problem.vehicle;
+    let mut out = CsvOut::stdout();
+    out.header(&[
+        "t_s",
+        "road_m",
+        "suspension_travel_m",
+        "body_velocity_m_s",
+        "tire_deflection_m",
+        "wheel_velocity_m_s",
+        "damping_N_s_m",
+        "force_N",
+        "body_acceleration_m_s2",
+        "wheel_acceleration_m_s2",
+        "contact_force_N",
+    ])?;
+    for (k, x) in r.states.iter().enumerate() {
+        let force = r.force(k);
+        let fs = v.ks1 * x[0];
+        out.row(&[
+            fmt_f64(r.t[k]),
+            fmt_f64(r.road[k]),
+            fmt_f64(x[0]),
+            fmt_f64(x[1]),
+            fmt_f64(x[2]),
+            fmt_f64(x[3]),
+            fmt_f64(r.damping[k.min(r.damping.len() - 1)]),
+            fmt_f64(force),
+            fmt_f64((-fs + force) / v.ms),
+            fmt_f64((fs - force - v.kt1 * x[2]) / v.mu),
+            fmt_f64(v.static_tire_load() - v.kt1 * x[2]),
+        ])?;
+    }
+    out.finish()?;
+    for s in &r.starts {
+        eprintln!(
+            "start={:?} f_start={} violation_start={} f_screened={} violation_screened={}",
+            s.label,
+            fmt_f64(s.f_start),
+            fmt_f64(s.violation_start),
+            fmt_f64(s.f),
+            fmt_f64(s.violation)
+        );
+    }
+    eprintln!(
+        "f={} best_start={:?} violation={} c_min={} c_max={} travel_limit_m={} iterations={} linear_replay_f={} linear_replay_peak_travel_m={} linear_replay_min_contact_force_N={} nonlinear_replay_f={} halved_dt_f={}",
+        fmt_f64(r.f),
+        r.best_start,
+        fmt_f64(r.violation),
+        fmt_f64(r.range.c_min),
+        fmt_f64(r.range.c_max),
+        r.travel_limit.map_or("none".into(), fmt_f64),
+        r.iterations,
+        fmt_f64(r.linear_replay.f),
+        fmt_f64(r.linear_replay.peak_travel),
+        fmt_f64(r.linear_replay.min_contact_force),
+        fmt_f64(r.nonlinear_replay.f),
+        r.halved_f.map_or("none".into(), fmt_f64)
     );
     Ok(())
 }

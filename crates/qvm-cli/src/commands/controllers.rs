@@ -6,7 +6,7 @@ use crate::args::{parse_plant, usage, SolverArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
-use qvm_core::analysis::clairvoyant::TravelLimit;
+use qvm_core::analysis::clairvoyant::{Clairvoyant, TravelLimit};
 use qvm_core::model::Plant;
 use qvm_core::optimize::HookeJeevesOptions;
 use qvm_core::paper::{
@@ -40,6 +40,9 @@ pub struct ControllersArgs {
     /// Largest device force magnitude, N (none by default).
     #[arg(long, allow_negative_numbers = true)]
     force_limit: Option<f64>,
+    /// Interval over which both optima hold their force or damping, s.
+    #[arg(long, default_value_t = Clairvoyant::DEFAULT_DT, allow_negative_numbers = true)]
+    dt: f64,
     #[arg(long, allow_negative_numbers = true, help = format!(
         "Least damping the semi-active laws may tune their range to, N s/m [default: {} c_sh1 of the vehicle, {} for Table 1's]",
         HardwareBox::LOW_FRACTION, HardwareBox::LOW_FRACTION * Vehicle::paper().csh1))]
@@ -116,6 +119,7 @@ pub fn run(a: ControllersArgs) -> Result<(), CliError> {
         contact: !a.no_contact,
         force_limit: a.force_limit,
         damper,
+        dt: a.dt,
     }
     .validated(&base.vehicle)
     .map_err(|e| usage(&e))?;

@@ -115,6 +115,8 @@ pub struct ComparisonSetup {
     pub force_limit: Option<f64>,
     /// The semi-active laws' damper range.
     pub damper: RangeChoice,
+    /// The interval of both optima, and of the sampled limits, s.
+    pub dt: f64,
 }
 
 impl Default for ComparisonSetup {
@@ -125,6 +127,7 @@ impl Default for ComparisonSetup {
             contact: true,
             force_limit: None,
             damper: RangeChoice::Tuned(HardwareBox::default()),
+            dt: crate::analysis::clairvoyant::Clairvoyant::DEFAULT_DT,
         }
     }
 }
@@ -143,6 +146,14 @@ impl ComparisonSetup {
         }
         if let Some(f) = self.force_limit {
             require_positive("force_limit", f)?;
+        }
+        require_positive("dt", self.dt)?;
+        if self.dt > 0.1 {
+            return Err(QvmError::invalid(
+                "dt",
+                self.dt,
+                "must be at most 0.1 s: the optima hold their force or damping over it, and the bump lasts 0.2 s",
+            ));
         }
         match self.damper {
             RangeChoice::Tuned(b) => {

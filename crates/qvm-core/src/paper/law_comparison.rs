@@ -477,15 +477,27 @@ pub fn compare_laws(
         t_end: SimulationConfig::DEFAULT_T_END,
         ..base.clone()
     };
+    // The rattle space is passive's peak as every row measures it, at the rows' samples.
+    let travel_limit = match setup.travel_limit {
+        TravelLimit::PassivePeak => {
+            let passive = SimulationConfig {
+                system: SystemKind::Passive,
+                law: LawSpec::default(),
+                ..base.clone()
+            };
+            TravelLimit::Given(run_measure(&passive)?.0.peak_travel)
+        }
+        given => given,
+    };
     let optimum = Clairvoyant {
         vehicle: base.vehicle,
         alpha: base.alpha,
         road: base.road.clone(),
         t_end: base.t_end,
-        travel_limit: setup.travel_limit,
+        travel_limit,
         contact: setup.contact,
         force_limit: setup.force_limit,
-        ..Default::default()
+        dt: setup.dt,
     }
     .solve()?;
     let limits = RunLimits {
@@ -609,7 +621,7 @@ fn semi_active_bound(
             .map_or(TravelLimit::Unlimited, TravelLimit::Given),
         contact: setup.contact,
         force_limit: setup.force_limit,
-        ..Default::default()
+        dt: setup.dt,
     };
     let n = optimum.force.len();
     let h = base.t_end / n as f64;
