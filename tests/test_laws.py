@@ -133,27 +133,71 @@ def test_cli_and_python_give_the_same_law_objective_and_tuning():
     assert r.fun <= qvm_rs.objective("active", law="hybrid")
 
 
-def test_cli_controllers_and_python_compare_laws_agree():
-    header, rows = _cli_rows("controllers")
+@pytest.fixture(scope="module")
+def fair():
+    """The fair comparison on the linear plant, with both optima at 5 ms."""
+    return qvm_rs.compare_laws(plants=["linear"], dt=5e-3)
+
+
+def test_cli_controllers_and_python_compare_laws_agree(fair):
+    header, rows = _cli_rows("controllers", "--plant", "linear", "--dt", "0.005")
     assert header == list(qvm_rs._core.LAW_COMPARISON_COLUMNS)
-    ours = qvm_rs.compare_laws()
-    assert [r[0] for r in rows] == [r["law"] for r in ours]
-    for cli, py in zip(rows, ours):
-        for column in ("f", "gap_closed", "peak_body_acceleration_m_s2", "max_suspension_travel_m"):
+    assert [r[0] for r in rows] == [r["law"] for r in fair]
+    for cli, py in zip(rows, fair):
+        for column in ("f", "gap_closed", "peak_body_acceleration_m_s2", "max_suspension_travel_m",
+                       "min_contact_force_N"):
             assert float(cli[header.index(column)]) == py[column], (py["law"], column)
-    by = {(r["law"], r["system"]): r for r in ours}
-    # The paper's law reproduces Table 2's optimum; the optimum closes the whole gap, and no
-    # law on the linear plant beats it (tested in test_clairvoyant); the shares are consistent.
-    assert by[("skyhook", "active")]["parameters"] == pytest.approx({"bs": 1256.2, "bu": 2800.0}, abs=0.1)
-    f_passive, f_star = by[("passive", "passive")]["f"], by[("clairvoyant", "active")]["f"]
-    for r in ours:
-        assert r["gap_closed"] == pytest.approx((f_passive - r["f"]) / (f_passive - f_star), rel=1e-12)
-        assert (r["a_w_m_s2"] is None) == bool(r["note"]) or r["law"] == "skyhook"
-    # Every semi-active row dissipates only: exactly for the variable damper (D = -c v); the
-    # paper's device to the event location's tolerance (its switches are located, not exact).
-    for r in ours:
+        assert cli[header.index("active_constraints")] == ";".join(py["active_constraints"])
+
+
+def test_the_comparison_is_like_for_like(fair):
+    by = {(r["law"], r["system"]): r for r in fair}
+    passive, semi, active = by[("passive", "passive")], by[("clairvoyant-semi-active", "semi-active")], \
+        by[("clairvoyant", "active")]
+    limit = qvm_rs.simulate("passive", dt_out=1e-3).suspension_travel
+    limit = float(np.max(np.abs(limit)))
+    box = (0.1 * qvm_rs.Vehicle().csh1, 5 * qvm_rs.Vehicle().csh1)
+    bounds = {l["name"]: {p["name"]: (p["lower"], p["upper"]) for p in l["parameters"]} for l in qvm_rs.laws()}
+    for r in fair:
+        assert r["plant"] == "linear"
+        # The shares are those of the row's plant.
+        assert r["gap_closed"] == pytest.approx((passive["f"] - r["f"]) / (passive["f"] - active["f"]), rel=1e-12)
+        if r["law"] in ("passive", "clairvoyant", "clairvoyant-semi-active"):
+            continue
+        # One rattle space and contact: a row is feasible, or says it is not.
+        feasible = r["max_suspension_travel_m"] <= limit * (1 + 1e-12) and r["min_contact_force_N"] >= 0
+        assert feasible == ("violates" not in r["note"]), r["law"]
+        if "travel" in r["active_constraints"]:
+            assert r["max_suspension_travel_m"] >= 0.99 * limit
+        # The edges flagged are the box's own.
+        own = dict(bounds[r["law"]], c_min=box, c_max=box)
+        for name, value in r["parameters"].items():
+            lo, hi = own[name]
+            assert lo <= value <= hi, (r["law"], name)
+            edge = r["at_edge"].get(name)
+            assert (edge == "lower") == (value <= lo + 1e-9 * (hi - lo)), (r["law"], name)
+            assert (edge == "upper") == (value >= hi - 1e-9 * (hi - lo)), (r["law"], name)
+        # One hardware: every semi-active law but the paper's own runs on the variable damper,
+        # its range tuned within the box, and only dissipates.
         if r["system"] == "semi-active":
-            assert r["injected_J"] <= (1e-6 if r["law"] == "skyhook" else 1e-12) * r["dissipated_J"], r["law"]
+            if r["law"] == "skyhook":
+                assert "own device" in r["note"] and r["semi_active_gap_closed"] is None
+                assert r["injected_J"] <= 1e-6 * r["dissipated_J"]
+                continue
+            assert r["device"] == "variable damper"
+            assert r["parameters"]["c_min"] <= r["parameters"]["c_max"]
+            assert r["injected_J"] <= 1e-12 * r["dissipated_J"]
+            # The semi-active optimum started from the row's own c(t): no worse than it, up
+            # to the 5 ms interval's discretisation.
+            if feasible:
+                assert semi["f"] <= r["f"] * (1 + 5e-3), r["law"]
+                assert r["semi_active_gap_closed"] == pytest.approx(
+                    (passive["f"] - r["f"]) / (passive["f"] - semi["f"]), rel=1e-12)
+        # No law beats the active bound on its plant.
+        if feasible:
+            assert r["f"] >= active["f"], r["law"]
+    assert active["f"] < semi["f"] < passive["f"]
+    assert semi["parameters"] == pytest.approx({"c_min": box[0], "c_max": box[1]})
 
 
 def test_multi_system_commands_run_a_law_where_it_runs():
@@ -178,13 +222,19 @@ def test_settings_that_do_not_apply_to_gain_grids_and_comparisons_are_refused_or
     # The gain grid varies the skyhook's gains: another law is refused, not silently fed bs, bu.
     with pytest.raises(ValueError, match="law"):
         qvm_rs.objective_grid("active", [0.0, 1.0], [0.0, 1.0], law="hybrid")
-    # The damper range of compare_laws reaches the variable-damper laws and only them.
-    narrow = {(r["law"], r["system"]): r for r in qvm_rs.compare_laws(c_max=3000.0)}
-    default = {(r["law"], r["system"]): r for r in qvm_rs.compare_laws()}
-    assert narrow[("add", "semi-active")]["f"] != default[("add", "semi-active")]["f"]
-    assert narrow[("skyhook", "semi-active")]["f"] == default[("skyhook", "semi-active")]["f"]
+    # A fixed range reaches every variable-damper law of compare_laws and only them; a box
+    # bounds a tuned range, and the two together are refused.
+    fixed = {(r["law"], r["system"]): r for r in qvm_rs.compare_laws(plants=["linear"], dt=1e-2, c_max=3000.0)}
+    assert fixed[("add", "semi-active")]["parameters"] == {"c_min": 1741.0, "c_max": 3000.0}
+    assert "c_min" not in fixed[("skyhook", "semi-active")]["parameters"]
     with pytest.raises(ValueError, match="c_min"):
         qvm_rs.compare_laws(c_min=5000.0, c_max=3000.0)
+    with pytest.raises(ValueError, match="c_box_min"):
+        qvm_rs.compare_laws(c_max=3000.0, c_box_min=500.0)
+    with pytest.raises(ValueError, match="plant"):
+        qvm_rs.compare_laws(plants=["rigid"])
+    with pytest.raises(TypeError, match="plants"):
+        qvm_rs.compare_laws(plants="linear")
 
 
 def test_the_damper_range_follows_the_vehicle():

@@ -126,7 +126,8 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Optional[Vehicle] = None, pl
     share of the passive-to-optimum gap, ``(f_passive - f) / (f_passive - f*)``), the peaks,
     ``min_contact_force_N``, the device's energies, ``active_constraints`` (the limits within
     1 % of binding) and ``a_w_m_s2`` on the default ISO 8608 road (None, with a ``note``,
-    where it does not apply).
+    where it does not apply). The semi-active optimum's row also holds its ``trajectory``
+    (per node ``t``, ``damping``, ``force``, ``body_acceleration``, ``suspension_travel``).
     """
     kw: Dict[str, Any] = {"alpha": alpha, "vehicle": vehicle, "rtol": rtol, "atol": atol}
     cfg = _config("semi-active", **{k: v for k, v in kw.items() if v is not None})

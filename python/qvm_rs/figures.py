@@ -214,10 +214,22 @@ def write_all(
     return written
 
 
+def _comparison_cell(v) -> str:
+    """A comparison cell as the CLI writes it: dicts as ``k=v;...``, lists joined by ``;``."""
+    if isinstance(v, dict):
+        return ";".join(f"{k}={x!r}" if not isinstance(x, str) else f"{k}={x}" for k, x in v.items())
+    if isinstance(v, list):
+        return ";".join(v)
+    if isinstance(v, str):
+        return v
+    return _cell(v)
+
+
 def _controllers(outdir: str) -> List[str]:
     """controllers.csv (qvm-cli controllers) and controllers.png: each law's share of the gap
-    between passive and the clairvoyant optimum, and the body acceleration of the best
-    semi-active law, the best active law and the optimum."""
+    between passive and the active optimum on the linear plant (and on the non-linear plant),
+    beside the semi-active optimum's, and the body acceleration of the best laws and of both
+    optima."""
     import matplotlib.pyplot as plt
 
     rows = qvm_rs.compare_laws()
@@ -227,42 +239,53 @@ def _controllers(outdir: str) -> List[str]:
         w = csv.writer(fh)
         w.writerow(columns)
         for r in rows:
-            params = ";".join(f"{k}={v!r}" for k, v in r["parameters"].items())
-            w.writerow([r["law"], r["system"], r["device"], params]
-                       + [_cell(r[c]) if c != "note" else r[c] for c in columns[4:]])
-    laws = [r for r in rows if r["law"] not in ("passive", "clairvoyant")]
-    fig, (bars, times) = plt.subplots(1, 2, figsize=(15, 5.5), gridspec_kw={"width_ratios": [1.1, 1]})
+            w.writerow([_comparison_cell(r[c]) for c in columns])
+    optima = {r["law"]: r for r in rows if r["law"].startswith("clairvoyant")}
+    linear = [r for r in rows if r["plant"] == "linear" and r["law"] not in ("passive", *optima)]
+    nonlinear = {(r["law"], r["system"]): r for r in rows if r["plant"] == "non-linear"}
+    fig, (bars, times) = plt.subplots(1, 2, figsize=(15, 6), gridspec_kw={"width_ratios": [1.1, 1]})
     colours = {"active": "tab:orange", "semi-active": "tab:green"}
-    labels = [f"{r['law']} ({r['system']})" for r in laws]
-    share = [100 * r["gap_closed"] for r in laws]
-    bars.barh(labels, share, color=[colours[r["system"]] for r in laws])
-    bars.axvline(0, color="k", lw=0.8)
-    optimum_line = bars.axvline(100, color="k", lw=0.8, ls="--")
+    labels = [f"{r['law']} ({r['system']}){'' if 'violates' not in r['note'] else ' *'}" for r in linear]
+    share = [100 * r["gap_closed"] for r in linear]
+    y = np.arange(len(linear))
+    bars.barh(y, np.clip(share, -60, None), color=[colours[r["system"]] for r in linear], label="linear plant")
+    other = [100 * nonlinear[(r["law"], r["system"])]["gap_closed"] if (r["law"], r["system"]) in nonlinear
+             else np.nan for r in linear]
+    bars.plot(np.clip(other, -60, None), y, "k|", ms=12, mew=2, label="the same law tuned on the non-linear plant")
+    bars.set_yticks(y, labels, fontsize=8)
+    bars.axvline(0, color="k", lw=0.8, label="passive")
+    semi = optima["clairvoyant-semi-active"]
+    bars.axvline(100 * semi["gap_closed"], color="tab:green", lw=1.2, ls="--",
+                 label=f"semi-active optimum (c in [{semi['parameters']['c_min']:.0f}, {semi['parameters']['c_max']:.0f}] N s/m)")
+    bars.axvline(100, color="k", lw=0.8, ls="--", label="active optimum (100 %)")
     bars.invert_yaxis()
-    bars.set_xlabel("share of the passive-to-optimum gap closed [%]")
-    bars.set_title("each law tuned on the double bump (paper's objective, α = 5)")
-    from matplotlib.patches import Patch
-
-    handles = [Patch(color=c, label=n) for n, c in colours.items()] + [optimum_line]
-    bars.legend(handles, [*colours, "the clairvoyant optimum (100 %)"], fontsize=8, loc="upper left")
+    bars.set_xlim(-60, 105)
+    bars.set_xlabel("share of the passive-to-active-optimum gap closed [%] (clipped at -60; * violates a limit)")
+    bars.set_title("each law tuned on the double bump within passive's travel, F_z >= 0")
+    bars.legend(fontsize=7, loc="lower right")
     bars.grid(True, axis="x", alpha=0.3)
 
     def best(system):
-        return min((r for r in laws if r["system"] == system), key=lambda r: r["f"])
+        ok = [r for r in linear if r["system"] == system and "violates" not in r["note"]]
+        return min(ok, key=lambda r: r["f"])
 
-    passive = qvm_rs.simulate("passive", dt_out=1e-3)
-    times.plot(passive.t, passive.body_acceleration, color="tab:blue", lw=1.0, label=f"passive: f = {rows[0]['f']:.3f}")
+    passive = qvm_rs.simulate("passive", dt_out=1e-3, plant="linear")
+    times.plot(passive.t, passive.body_acceleration, color="tab:blue", lw=1.0,
+               label=f"passive: f = {rows[0]['f']:.3f}")
     for system in ("semi-active", "active"):
         r = best(system)
-        run = qvm_rs.simulate(system, law=r["law"], dt_out=1e-3, **r["parameters"])
+        run = qvm_rs.simulate(system, law=r["law"], dt_out=1e-3, plant="linear", **r["parameters"])
         times.plot(run.t, run.body_acceleration, color=colours[system], lw=1.0,
                    label=f"best {system}: {r['law']}, f = {r['f']:.3f}")
+    path_semi = semi["trajectory"]
+    times.plot(path_semi["t"], path_semi["body_acceleration"], color="tab:green", lw=1.2, ls="--",
+               label=f"semi-active optimum: f = {semi['f']:.3f}")
     optimum = qvm_rs.clairvoyant()
     times.plot(optimum.t, optimum.body_acceleration, color="k", lw=1.2, ls="--",
-               label=f"clairvoyant optimum: f* = {optimum.f_star:.3f}")
+               label=f"active optimum: f* = {optimum.f_star:.3f}")
     times.set_xlabel("time [s]")
     times.set_ylabel("body acceleration [m/s²]")
-    times.set_title("the paper's double bump")
+    times.set_title("the paper's double bump, on the linear plant")
     times.legend(fontsize=8)
     times.grid(True, alpha=0.3)
     written = [path, _savefig(fig, os.path.join(outdir, "controllers.png"))]

@@ -37,7 +37,11 @@ fn quick(sub: &str, out: &str) -> Vec<(&'static str, String)> {
         "frequency" => v(&[("--points", "5")]),
         "clairvoyant" => v(&[("--t-end", "1"), ("--dt", "0.01")]),
         "sweep" => v(&[("--param", "bs=1,2"), ("--max-steps", "5000")]),
-        "controllers" => v(&[("--max-steps", "3000")]),
+        "controllers" => v(&[
+            ("--max-steps", "3000"),
+            ("--plant", "linear"),
+            ("--dt", "0.05"),
+        ]),
         "report" => {
             let mut r = v(&[("--length", "20"), ("--max-steps", "20000")]);
             r.push(("--out", out.to_string()));

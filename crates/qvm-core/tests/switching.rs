@@ -98,9 +98,14 @@ fn sh_add_is_the_on_off_skyhook_at_zero_and_tends_to_add() {
         (zero.switches, zero.slides),
         (skyhook.switches, skyhook.slides)
     );
-    // A tiny α_x differs from the skyhook by O(α_x).
-    let tiny = f("sh-add", &[("alpha_x", 1e-7)], 1e-9);
-    assert!((tiny - skyhook.objective).abs() < 1e-4 * skyhook.objective);
+    // The least α_x accepted differs from the skyhook by O(α_x); below it α_x is refused.
+    let least = qvm_core::model::laws::ALPHA_X_MIN;
+    let d = |a: f64| (f("sh-add", &[("alpha_x", a)], 1e-9) - skyhook.objective).abs();
+    let (d1, d10) = (d(least), d(10.0 * least));
+    assert!(d1 < 2e-3 * skyhook.objective, "{d1}");
+    assert!((5.0..20.0).contains(&(d10 / d1)), "{d10} / {d1}");
+    let refused = objective(&config(Some("sh-add"), &[("alpha_x", 1e-7)], 1e-9, 0.001));
+    assert!(refused.unwrap_err().to_string().contains("alpha_x"));
     // The distance to ADD falls as 1/α_x.
     let add = f("add", &[], 1e-9);
     let gaps: Vec<f64> = [10.0, 100.0, 1000.0, 1e4]

@@ -136,6 +136,7 @@ pub fn compare_laws<'py>(
             )
         })
         .map_err(value_error)?;
+    let cfg_vehicle = config.inner.vehicle;
     let optimum = c.optimum_row(&config.inner.vehicle);
     let semi_optimum = c.semi_active_optimum_row(&config.inner.vehicle);
     let list = PyList::empty(py);
@@ -176,7 +177,37 @@ pub fn compare_laws<'py>(
         d.set_item(active, r.active_constraints.clone())?;
         d.set_item(a_w, r.a_w.as_ref().ok().copied())?;
         d.set_item(note, r.full_note())?;
+        if std::ptr::eq(r, &semi_optimum) {
+            d.set_item(
+                "trajectory",
+                semi_trajectory(py, &c.semi_active_optimum, &cfg_vehicle)?,
+            )?;
+        }
         list.append(d)?;
     }
     Ok(list)
+}
+
+/// The semi-active optimum's arrays per node: `t`, `damping` (the last node takes the last
+/// interval's), `force`, `body_acceleration`, `suspension_travel`.
+fn semi_trajectory<'py>(
+    py: Python<'py>,
+    o: &qvm_core::analysis::clairvoyant::SemiActiveOptimum,
+    v: &Vehicle,
+) -> PyResult<Bound<'py, PyDict>> {
+    use numpy::IntoPyArray;
+    let n = o.states.len();
+    let force: Vec<f64> = (0..n).map(|k| o.force(k)).collect();
+    let d = PyDict::new(py);
+    d.set_item("t", o.t.clone().into_pyarray(py))?;
+    let damping: Vec<f64> = (0..n).map(|k| o.damping[k.min(n - 2)]).collect();
+    d.set_item("damping", damping.into_pyarray(py))?;
+    let acc: Vec<f64> = (0..n)
+        .map(|k| (-v.ks1 * o.states[k][0] + force[k]) / v.ms)
+        .collect();
+    d.set_item("body_acceleration", acc.into_pyarray(py))?;
+    let travel: Vec<f64> = o.states.iter().map(|x| x[0]).collect();
+    d.set_item("suspension_travel", travel.into_pyarray(py))?;
+    d.set_item("force", force.into_pyarray(py))?;
+    Ok(d)
 }

@@ -76,7 +76,7 @@ pub struct LawParameter {
 ///     fn desired_force(&self, m: &Measured) -> f64 { -self.0 * m.body_velocity }
 ///     fn force_scale(&self, m: &Measured) -> f64 { self.0 * m.body_velocity.abs() }
 ///     fn parameters(&self) -> &'static [LawParameter] {
-///         &[LawParameter { name: "c", unit: "N s/m", lower: 0.0, upper: 5000.0, default: 1000.0 }]
+///         &[LawParameter { name: "c", unit: "N s/m", lower: 0.0, upper: 5000.0, default: 1000.0, log_reference: None }]
 ///     }
 ///     fn values(&self) -> Vec<f64> { vec![self.0] }
 /// }

@@ -29,7 +29,7 @@ impl HardwareBox {
     /// ```
     /// use qvm_core::paper::HardwareBox;
     /// let b = HardwareBox::default().resolve(&qvm_core::Vehicle::paper()).unwrap();
-    /// assert_eq!(b, (348.2, 17410.0));
+    /// assert_eq!(b, (0.1 * 3482.0, 17410.0));
     /// assert!(HardwareBox { lower: Some(5e4), upper: None }.resolve(&qvm_core::Vehicle::paper()).is_err());
     /// ```
     pub fn resolve(&self, vehicle: &Vehicle) -> Result<(f64, f64)> {

@@ -26,7 +26,7 @@ pub use hybrid::Hybrid;
 pub use lqr::Lqr;
 pub use on_off::{OnOff, SwitchingRule};
 pub use paper_clipped::PaperClipped;
-pub use sh_add::ShAdd;
+pub use sh_add::{ShAdd, ALPHA_X_MIN};
 pub use skyhook_on_off::SkyhookOnOff;
 
 use super::control::{ControlLaw, LawParameter, LinearFeedback, Measured, SlidingForce};
