@@ -35,6 +35,10 @@ def rhs_factory(system, bs=841.0, bu=2512.0, zr=road):
         d, v, de = zs - zu, vs - vu, zu - zr(t)
         if system == "passive-linear":
             fs, ft, body = KS * d, KT * de, -CSH * v
+        elif system == "passive-tangent":
+            fs, ft, body = K1 * d, T1 * de, -C1 * v
+        elif system == "active-tangent":
+            fs, ft, body = K1 * d, T1 * de, -bs * vs + bu * vu
         else:
             fs = K1 * d + K2 * d**3
             ft = T1 * de + T2 * de**2 - T3 * de**3
@@ -81,6 +85,19 @@ def test_smooth_systems_match_scipy(system):
     assert rel_err(r.body_velocity, Y[2]) < 1e-6
     assert rel_err(r.body_acceleration, acc) < 1e-6
     assert rel_err(r.wheel_displacement, Y[1]) < 1e-6
+
+
+@pytest.mark.parametrize("system, reference", [("passive", "passive-tangent"), ("active", "active-tangent")])
+def test_the_linear_plant_is_the_tangent_written_out(system, reference):
+    # plant="linear": k_s1 d, c_sh1 v, k_t1 delta (the plant of the bound), not Eq. 7-9's rates.
+    r = qvm_rs.simulate(system, rtol=1e-10, atol=1e-13, dt_out=2e-3, plant="linear")
+    t, Y, acc = scipy_reference(reference, r.t)
+    assert rel_err(r.body_displacement, Y[0]) < 1e-6
+    assert rel_err(r.body_acceleration, acc) < 1e-6
+    with pytest.raises(ValueError, match="plant"):
+        qvm_rs.simulate("passive-linear", plant="linear")
+    with pytest.raises(ValueError, match="plant"):
+        qvm_rs.simulate(system, plant="rigid")
 
 
 def rk4_semi_active(bs, bu, h, t_end, every):

@@ -175,8 +175,9 @@ def test_the_comparison_is_like_for_like(fair):
             lo, hi = own[name]
             assert lo <= value <= hi, (r["law"], name)
             edge = r["at_edge"].get(name)
-            assert (edge == "lower") == (value <= lo + 1e-9 * (hi - lo)), (r["law"], name)
-            assert (edge == "upper") == (value >= hi - 1e-9 * (hi - lo)), (r["law"], name)
+            # Within 1e-4 of the box's width (the core's EDGE_SHARE).
+            assert (edge == "lower") == (value <= lo + 1e-4 * (hi - lo)), (r["law"], name)
+            assert (edge == "upper") == (value >= hi - 1e-4 * (hi - lo)), (r["law"], name)
         # One hardware: every semi-active law but the paper's own runs on the variable damper,
         # its range tuned within the box, and only dissipates.
         if r["system"] == "semi-active":

@@ -247,6 +247,10 @@ impl LawComparison {
     }
 }
 
+/// The share of a parameter's box, in the search's coordinates, within which a tuned value
+/// counts as on its edge (the pattern search stops a little short of an edge it presses on).
+pub const EDGE_SHARE: f64 = 1e-4;
+
 /// Progress of [`compare_laws`]: `(row index, rows in all, law, system)`.
 pub type LawObserver<'a> = dyn FnMut(usize, usize, &str, SystemKind) + 'a;
 
@@ -331,9 +335,7 @@ impl Tunable {
         }
         let bounds = Bounds::new(self.lower.clone(), self.upper.clone())?;
         let f = |x: &[f64]| self.score(limits, x);
-        let mut map = SearchMap::of(self.cfg.law.info);
-        map.references.resize(self.lower.len(), None);
-        let rows = search_from_starts(&f, &self.starts, &bounds, opts, None, &map)?;
+        let rows = search_from_starts(&f, &self.starts, &bounds, opts, None, &self.map())?;
         rows.into_iter()
             .filter(|r| r.result.f.is_finite())
             .min_by(|a, b| a.result.f.total_cmp(&b.result.f))
@@ -347,13 +349,27 @@ impl Tunable {
     }
 
     /// The parameters of `x` at an edge of their box.
+    /// The coordinates the search moves in: the law's, and the range as it is.
+    fn map(&self) -> SearchMap {
+        let mut map = SearchMap::of(self.cfg.law.info);
+        map.references.resize(self.lower.len(), None);
+        map
+    }
+
+    /// The parameters of `x` at an edge of their box, judged in the search's coordinates.
     fn edges(&self, x: &[f64]) -> Vec<(&'static str, &'static str)> {
+        let map = self.map();
+        let (u, lo, hi) = (
+            map.to_search(x),
+            map.to_search(&self.lower),
+            map.to_search(&self.upper),
+        );
         let mut out = Vec::new();
-        for (i, &v) in x.iter().enumerate() {
-            let tol = 1e-9 * (self.upper[i] - self.lower[i]);
-            if v <= self.lower[i] + tol {
+        for i in 0..u.len() {
+            let tol = EDGE_SHARE * (hi[i] - lo[i]);
+            if u[i] <= lo[i] + tol {
                 out.push((self.names[i], "lower"));
-            } else if v >= self.upper[i] - tol {
+            } else if u[i] >= hi[i] - tol {
                 out.push((self.names[i], "upper"));
             }
         }

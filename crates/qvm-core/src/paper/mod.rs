@@ -12,7 +12,7 @@ pub mod verification;
 
 pub use comparison_setup::{ComparisonSetup, HardwareBox, RangeChoice};
 pub use law_comparison::{
-    compare_laws, law_pairs, LawComparison, LawObserver, LawRow, LAW_COMPARISON_COLUMNS,
+    compare_laws, law_pairs, LawComparison, LawObserver, LawRow, EDGE_SHARE, LAW_COMPARISON_COLUMNS,
 };
 pub use limits::{Measure, RunLimits, ACTIVE_SHARE, INFEASIBLE};
 pub use objective::{gain_objective, gain_objective_kind, weighted_objective, ObjectiveKind};
