@@ -682,7 +682,83 @@ fn laws_apply_where_they_run_and_are_refused_elsewhere() {
         ),
         (&["clairvoyant", "--travel-limit", "0"], "--travel-limit"),
         (&["clairvoyant", "--dt", "1e-7"], "--dt"),
+        (&["clairvoyant", "--c-max", "5000"], "--c-min and --c-max"),
+        (
+            &["clairvoyant", "--device", "semi-active", "--c-min", "-1"],
+            "--c-min",
+        ),
+        (
+            &["controllers", "--c-max", "3000", "--c-box-min", "500"],
+            "--c-box-min",
+        ),
+        (&["controllers", "--c-box-min", "2e4"], "--c-box-min"),
+        (&["controllers", "--plant", "rigid"], "--plant"),
+        (&["controllers", "--dt", "1"], "--dt"),
+        (
+            &[
+                "simulate",
+                "--system",
+                "passive-linear",
+                "--plant",
+                "linear",
+            ],
+            "--plant",
+        ),
+        (
+            &["simulate", "--model", "half-car", "--plant", "linear"],
+            "--plant",
+        ),
     ]);
+}
+
+#[test]
+fn clairvoyant_semi_active_prints_c_within_its_range() {
+    let out = qvm()
+        .args([
+            "clairvoyant",
+            "--device",
+            "semi-active",
+            "--t-end",
+            "1.2",
+            "--dt",
+            "0.01",
+            "--c-max",
+            "5000",
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let csv = String::from_utf8(out.stdout).unwrap();
+    let r = rows(&csv);
+    let col = |name: &str| r[0].iter().position(|c| c == name).unwrap();
+    assert_eq!(r.len(), 1 + 121);
+    for row in &r[1..] {
+        let c: f64 = row[col("damping_N_s_m")].parse().unwrap();
+        assert!((1741.0..=5000.0).contains(&c), "{c}");
+        // D = -c v: the damper only dissipates.
+        let v: f64 = row[col("body_velocity_m_s")].parse::<f64>().unwrap()
+            - row[col("wheel_velocity_m_s")].parse::<f64>().unwrap();
+        let d: f64 = row[col("force_N")].parse().unwrap();
+        assert!(
+            (d + c * v).abs() <= 1e-9 * c * v.abs().max(1e-12),
+            "{d} {c} {v}"
+        );
+    }
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    let get = |key: &str| -> f64 {
+        stderr
+            .split_whitespace()
+            .find_map(|kv| kv.strip_prefix(key))
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    assert_eq!((get("c_min="), get("c_max=")), (1741.0, 5000.0));
+    assert!(get("violation=") <= 1e-6, "{stderr}");
+    assert!(
+        (get("linear_replay_f=") / get("f=") - 1.0).abs() < 2e-2,
+        "{stderr}"
+    );
 }
 
 #[test]
