@@ -583,7 +583,7 @@ pub fn compare_laws(
             rows.push(r);
         }
     }
-    if let Some(o) = observer.as_deref_mut() {
+    if let Some(o) = observer {
         o(
             total,
             total,
