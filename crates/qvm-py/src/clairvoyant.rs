@@ -21,6 +21,52 @@ fn replay<'py>(py: Python<'py>, r: &ReplayRun) -> PyResult<Bound<'py, PyDict>> {
     Ok(d)
 }
 
+/// The active problem from the keywords both optima take.
+#[allow(clippy::too_many_arguments)]
+fn problem(
+    vehicle: Option<PyRef<'_, PyVehicle>>,
+    alpha: f64,
+    road: Option<PyRef<'_, PyRoad>>,
+    t_end: Option<f64>,
+    dt: f64,
+    travel_limit: Option<f64>,
+    unlimited_travel: bool,
+    contact: bool,
+    force_limit: Option<f64>,
+) -> PyResult<Clairvoyant> {
+    let road = road.map_or_else(RoadInput::double_bump, |r| r.inner.clone());
+    Ok(Clairvoyant {
+        vehicle: vehicle.map_or_else(Vehicle::paper, |v| v.inner),
+        alpha,
+        t_end: SimulationConfig::end_time(&road, t_end),
+        road,
+        dt,
+        travel_limit: TravelLimit::given(travel_limit, unlimited_travel).map_err(value_error)?,
+        contact,
+        force_limit,
+    })
+}
+
+/// The node times, road heights and state columns into `d`.
+fn nodes_into(d: &Bound<'_, PyDict>, t: &[f64], road: &[f64], states: &[[f64; 4]]) -> PyResult<()> {
+    let py = d.py();
+    d.set_item("t", t.to_vec().into_pyarray(py))?;
+    d.set_item("road", road.to_vec().into_pyarray(py))?;
+    for (i, name) in [
+        "suspension_travel",
+        "body_velocity",
+        "tire_deflection",
+        "wheel_velocity",
+    ]
+    .iter()
+    .enumerate()
+    {
+        let col: Vec<f64> = states.iter().map(|x| x[i]).collect();
+        d.set_item(*name, col.into_pyarray(py))?;
+    }
+    Ok(())
+}
+
 /// Solve the clairvoyant problem; the arrays are per node (`force` per interval).
 #[pyfunction]
 #[pyo3(signature = (*, vehicle=None, alpha=SimulationConfig::DEFAULT_ALPHA, road=None, t_end=None,
@@ -39,33 +85,20 @@ pub fn clairvoyant<'py>(
     contact: bool,
     force_limit: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let road = road.map_or_else(RoadInput::double_bump, |r| r.inner.clone());
-    let problem = Clairvoyant {
-        vehicle: vehicle.map_or_else(Vehicle::paper, |v| v.inner),
+    let problem = problem(
+        vehicle,
         alpha,
-        t_end: SimulationConfig::end_time(&road, t_end),
         road,
+        t_end,
         dt,
-        travel_limit: TravelLimit::given(travel_limit, unlimited_travel).map_err(value_error)?,
+        travel_limit,
+        unlimited_travel,
         contact,
         force_limit,
-    };
+    )?;
     let r = py.detach(move || problem.solve()).map_err(value_error)?;
     let d = PyDict::new(py);
-    d.set_item("t", r.t.clone().into_pyarray(py))?;
-    d.set_item("road", r.road.clone().into_pyarray(py))?;
-    for (i, name) in [
-        "suspension_travel",
-        "body_velocity",
-        "tire_deflection",
-        "wheel_velocity",
-    ]
-    .iter()
-    .enumerate()
-    {
-        let col: Vec<f64> = r.states.iter().map(|x| x[i]).collect();
-        d.set_item(*name, col.into_pyarray(py))?;
-    }
+    nodes_into(&d, &r.t, &r.road, &r.states)?;
     d.set_item("force", r.force.clone().into_pyarray(py))?;
     d.set_item("f_star", r.f_star)?;
     d.set_item("travel_limit", r.travel_limit)?;
@@ -96,38 +129,24 @@ pub fn clairvoyant_semi_active<'py>(
     c_min: Option<f64>,
     c_max: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let road = road.map_or_else(RoadInput::double_bump, |r| r.inner.clone());
     let problem = SemiActiveClairvoyant {
-        problem: Clairvoyant {
-            vehicle: vehicle.map_or_else(Vehicle::paper, |v| v.inner),
+        problem: problem(
+            vehicle,
             alpha,
-            t_end: SimulationConfig::end_time(&road, t_end),
             road,
+            t_end,
             dt,
-            travel_limit: TravelLimit::given(travel_limit, unlimited_travel)
-                .map_err(value_error)?,
+            travel_limit,
+            unlimited_travel,
             contact,
             force_limit,
-        },
+        )?,
         damper: DamperSetting::given(c_min, c_max).map_err(value_error)?,
         ..Default::default()
     };
     let r = py.detach(move || problem.solve()).map_err(value_error)?;
     let d = PyDict::new(py);
-    d.set_item("t", r.t.clone().into_pyarray(py))?;
-    d.set_item("road", r.road.clone().into_pyarray(py))?;
-    for (i, name) in [
-        "suspension_travel",
-        "body_velocity",
-        "tire_deflection",
-        "wheel_velocity",
-    ]
-    .iter()
-    .enumerate()
-    {
-        let col: Vec<f64> = r.states.iter().map(|x| x[i]).collect();
-        d.set_item(*name, col.into_pyarray(py))?;
-    }
+    nodes_into(&d, &r.t, &r.road, &r.states)?;
     d.set_item("damping", r.damping.clone().into_pyarray(py))?;
     let force: Vec<f64> = (0..r.states.len()).map(|k| r.force(k)).collect();
     d.set_item("force", force.into_pyarray(py))?;

@@ -2,11 +2,11 @@
 //! the variable damper's `c(t)`), one CSV row per node, and its objective and replays on
 //! stderr.
 
-use crate::args::{usage, DamperArgs, RoadArg, RoadArgs, VehicleArgs};
+use crate::args::{usage, DamperArgs, LimitArgs, RoadArg, RoadArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
-use qvm_core::analysis::clairvoyant::{Clairvoyant, SemiActiveClairvoyant, TravelLimit};
+use qvm_core::analysis::clairvoyant::{Clairvoyant, SemiActiveClairvoyant};
 use qvm_core::model::DamperSetting;
 use qvm_core::road::Iso8608;
 use qvm_core::SimulationConfig;
@@ -33,22 +33,8 @@ pub struct ClairvoyantArgs {
     /// Interval over which the force is held, s.
     #[arg(long, default_value_t = Clairvoyant::DEFAULT_DT, allow_negative_numbers = true)]
     dt: f64,
-    /// Travel limit, m [default: the passive non-linear system's peak travel on the road].
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        conflicts_with = "no_travel_limit"
-    )]
-    travel_limit: Option<f64>,
-    /// No travel limit.
-    #[arg(long)]
-    no_travel_limit: bool,
-    /// Let the contact force F_z go negative (the bilateral tire's idealisation).
-    #[arg(long)]
-    no_contact: bool,
-    /// Largest force magnitude, N (none by default).
-    #[arg(long, allow_negative_numbers = true)]
-    force_limit: Option<f64>,
+    #[command(flatten)]
+    limits: LimitArgs,
     #[command(flatten)]
     road: RoadArgs,
     /// End time, s (default 4, or the time to drive a profile road).
@@ -66,10 +52,9 @@ pub fn run(a: ClairvoyantArgs) -> Result<(), CliError> {
         t_end: SimulationConfig::end_time(&road, a.t_end),
         road,
         dt: a.dt,
-        travel_limit: TravelLimit::given(a.travel_limit, a.no_travel_limit)
-            .map_err(|e| usage(&e))?,
-        contact: !a.no_contact,
-        force_limit: a.force_limit,
+        travel_limit: a.limits.travel()?,
+        contact: !a.limits.no_contact,
+        force_limit: a.limits.force_limit,
     };
     let damper = DamperSetting::given(a.damper.c_min, a.damper.c_max).map_err(|e| usage(&e))?;
     if a.device == DeviceArg::SemiActive {
@@ -88,36 +73,8 @@ pub fn run(a: ClairvoyantArgs) -> Result<(), CliError> {
     // Limits that no force meets are a finding about the road, not a usage error: exit 1.
     let r = problem.solve().map_err(|e| usage(&e))?;
     bar.finish_and_clear();
-    let v = problem.vehicle;
-    let mut out = CsvOut::stdout();
-    out.header(&[
-        "t_s",
-        "road_m",
-        "suspension_travel_m",
-        "body_velocity_m_s",
-        "tire_deflection_m",
-        "wheel_velocity_m_s",
-        "force_N",
-        "body_acceleration_m_s2",
-        "wheel_acceleration_m_s2",
-        "contact_force_N",
-    ])?;
-    for (k, x) in r.states.iter().enumerate() {
-        let (a_s, a_u) = r.accelerations(&v, k);
-        out.row(&[
-            fmt_f64(r.t[k]),
-            fmt_f64(r.road[k]),
-            fmt_f64(x[0]),
-            fmt_f64(x[1]),
-            fmt_f64(x[2]),
-            fmt_f64(x[3]),
-            fmt_f64(r.force[k.min(r.force.len() - 1)]),
-            fmt_f64(a_s),
-            fmt_f64(a_u),
-            fmt_f64(v.static_tire_load() - v.kt1 * x[2]),
-        ])?;
-    }
-    out.finish()?;
+    let force = |k: usize| r.force[k.min(r.force.len() - 1)];
+    write_nodes(&problem.vehicle, &r.t, &r.road, &r.states, None, &force)?;
     eprintln!(
         "f_star={} travel_limit_m={} iterations={} linear_replay_f={} nonlinear_replay_f={} nonlinear_replay_peak_travel_m={} nonlinear_replay_min_contact_force_N={}",
         fmt_f64(r.f_star),
@@ -136,39 +93,15 @@ fn semi_active(problem: SemiActiveClairvoyant) -> Result<(), CliError> {
     let bar = crate::progress::spinner("solving the semi-active optimum from every start");
     let r = problem.solve().map_err(|e| usage(&e))?;
     bar.finish_and_clear();
-    let v = problem.problem.vehicle;
-    let mut out = CsvOut::stdout();
-    out.header(&[
-        "t_s",
-        "road_m",
-        "suspension_travel_m",
-        "body_velocity_m_s",
-        "tire_deflection_m",
-        "wheel_velocity_m_s",
-        "damping_N_s_m",
-        "force_N",
-        "body_acceleration_m_s2",
-        "wheel_acceleration_m_s2",
-        "contact_force_N",
-    ])?;
-    for (k, x) in r.states.iter().enumerate() {
-        let force = r.force(k);
-        let fs = v.ks1 * x[0];
-        out.row(&[
-            fmt_f64(r.t[k]),
-            fmt_f64(r.road[k]),
-            fmt_f64(x[0]),
-            fmt_f64(x[1]),
-            fmt_f64(x[2]),
-            fmt_f64(x[3]),
-            fmt_f64(r.damping[k.min(r.damping.len() - 1)]),
-            fmt_f64(force),
-            fmt_f64((-fs + force) / v.ms),
-            fmt_f64((fs - force - v.kt1 * x[2]) / v.mu),
-            fmt_f64(v.static_tire_load() - v.kt1 * x[2]),
-        ])?;
-    }
-    out.finish()?;
+    let force = |k: usize| r.force(k);
+    write_nodes(
+        &problem.problem.vehicle,
+        &r.t,
+        &r.road,
+        &r.states,
+        Some(&r.damping),
+        &force,
+    )?;
     for s in &r.starts {
         eprintln!(
             "start={:?} f_start={} violation_start={} f_screened={} violation_screened={}",
@@ -195,4 +128,50 @@ fn semi_active(problem: SemiActiveClairvoyant) -> Result<(), CliError> {
         r.halved_f.map_or("none".into(), fmt_f64)
     );
     Ok(())
+}
+
+/// One CSV row per node: the state, the damping held from it (where given), the device force
+/// `force(k)` and what follows from them on the linear plant.
+fn write_nodes(
+    v: &qvm_core::Vehicle,
+    t: &[f64],
+    road: &[f64],
+    states: &[[f64; 4]],
+    damping: Option<&[f64]>,
+    force: &dyn Fn(usize) -> f64,
+) -> Result<(), CliError> {
+    let mut header = vec![
+        "t_s",
+        "road_m",
+        "suspension_travel_m",
+        "body_velocity_m_s",
+        "tire_deflection_m",
+        "wheel_velocity_m_s",
+    ];
+    if damping.is_some() {
+        header.push("damping_N_s_m");
+    }
+    header.extend([
+        "force_N",
+        "body_acceleration_m_s2",
+        "wheel_acceleration_m_s2",
+        "contact_force_N",
+    ]);
+    let mut out = CsvOut::stdout();
+    out.header(&header)?;
+    for (k, x) in states.iter().enumerate() {
+        let (f, fs) = (force(k), v.ks1 * x[0]);
+        let mut row = vec![t[k], road[k], x[0], x[1], x[2], x[3]];
+        if let Some(c) = damping {
+            row.push(c[k.min(c.len() - 1)]);
+        }
+        row.extend([
+            f,
+            (-fs + f) / v.ms,
+            (fs - f - v.kt1 * x[2]) / v.mu,
+            v.static_tire_load() - v.kt1 * x[2],
+        ]);
+        out.row(&row.into_iter().map(fmt_f64).collect::<Vec<_>>())?;
+    }
+    out.finish()
 }

@@ -2,11 +2,11 @@
 //! limits, on both plants, against passive and the clairvoyant optimum, one row per law, system
 //! and plant.
 
-use crate::args::{parse_plant, usage, SolverArgs, VehicleArgs};
+use crate::args::{parse_plant, usage, LimitArgs, SolverArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
-use qvm_core::analysis::clairvoyant::{Clairvoyant, TravelLimit};
+use qvm_core::analysis::clairvoyant::Clairvoyant;
 use qvm_core::model::Plant;
 use qvm_core::optimize::HookeJeevesOptions;
 use qvm_core::paper::{
@@ -23,23 +23,8 @@ pub struct ControllersArgs {
     /// or non-linear; repeat for both [default: both].
     #[arg(long, value_parser = parse_plant)]
     plant: Vec<Plant>,
-    /// Travel limit of every law and the bound, m [default: the passive non-linear system's
-    /// peak travel on the double bump].
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        conflicts_with = "no_travel_limit"
-    )]
-    travel_limit: Option<f64>,
-    /// No travel limit.
-    #[arg(long)]
-    no_travel_limit: bool,
-    /// Let the contact force F_z go negative.
-    #[arg(long)]
-    no_contact: bool,
-    /// Largest device force magnitude, N (none by default).
-    #[arg(long, allow_negative_numbers = true)]
-    force_limit: Option<f64>,
+    #[command(flatten)]
+    limits: LimitArgs,
     /// Interval over which both optima hold their force or damping, s.
     #[arg(long, default_value_t = Clairvoyant::DEFAULT_DT, allow_negative_numbers = true)]
     dt: f64,
@@ -114,10 +99,9 @@ pub fn run(a: ControllersArgs) -> Result<(), CliError> {
         } else {
             a.plant
         },
-        travel_limit: TravelLimit::given(a.travel_limit, a.no_travel_limit)
-            .map_err(|e| usage(&e))?,
-        contact: !a.no_contact,
-        force_limit: a.force_limit,
+        travel_limit: a.limits.travel()?,
+        contact: !a.limits.no_contact,
+        force_limit: a.limits.force_limit,
         damper,
         dt: a.dt,
     }
