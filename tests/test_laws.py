@@ -157,7 +157,8 @@ def test_the_comparison_is_like_for_like(fair):
     limit = qvm_rs.simulate("passive", dt_out=1e-3).suspension_travel
     limit = float(np.max(np.abs(limit)))
     box = (0.1 * qvm_rs.Vehicle().csh1, 5 * qvm_rs.Vehicle().csh1)
-    bounds = {l["name"]: {p["name"]: (p["lower"], p["upper"]) for p in l["parameters"]} for l in qvm_rs.laws()}
+    bounds = {l["name"]: {p["name"]: (p["lower"], p["upper"], p["log_reference"]) for p in l["parameters"]}
+              for l in qvm_rs.laws()}
     for r in fair:
         assert r["plant"] == "linear"
         # The shares are those of the row's plant.
@@ -170,14 +171,16 @@ def test_the_comparison_is_like_for_like(fair):
         if "travel" in r["active_constraints"]:
             assert r["max_suspension_travel_m"] >= 0.99 * limit
         # The edges flagged are the box's own.
-        own = dict(bounds[r["law"]], c_min=box, c_max=box)
+        own = dict(bounds[r["law"]], c_min=(*box, None), c_max=(*box, None))
         for name, value in r["parameters"].items():
-            lo, hi = own[name]
+            lo, hi, ref = own[name]
             assert lo <= value <= hi, (r["law"], name)
+            # Within 1e-4 of the box's width (the core's EDGE_SHARE), on log10(1 + x / ref)
+            # for a parameter searched on its decades.
+            u = (lambda x: x) if ref is None else (lambda x: math.log10(1 + x / ref))
             edge = r["at_edge"].get(name)
-            # Within 1e-4 of the box's width (the core's EDGE_SHARE).
-            assert (edge == "lower") == (value <= lo + 1e-4 * (hi - lo)), (r["law"], name)
-            assert (edge == "upper") == (value >= hi - 1e-4 * (hi - lo)), (r["law"], name)
+            assert (edge == "lower") == (u(value) <= u(lo) + 1e-4 * (u(hi) - u(lo))), (r["law"], name)
+            assert (edge == "upper") == (u(value) >= u(hi) - 1e-4 * (u(hi) - u(lo))), (r["law"], name)
         # One hardware: every semi-active law but the paper's own runs on the variable damper,
         # its range tuned within the box, and only dissipates.
         if r["system"] == "semi-active":

@@ -14,12 +14,13 @@ from .results import ClairvoyantResult, SemiActiveOptimumResult
 def laws() -> List[Dict[str, Any]]:
     """The control laws: ``name``, ``summary`` (with its source), ``systems``,
     ``semi_active_device`` and ``parameters`` (``name``, ``unit``, ``lower``, ``upper``,
-    ``default``).
+    ``default``, and ``log_reference``: where not None, tuning searches on
+    ``log10(1 + x / log_reference)``).
 
     Examples
     --------
     >>> [l["name"] for l in laws()][:4]
-    ['skyhook', 'groundhook', 'hybrid', 'lqr']
+    ['skyhook', 'paper-clipped', 'groundhook', 'hybrid']
     """
     return _core.laws()
 

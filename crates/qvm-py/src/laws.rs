@@ -34,6 +34,7 @@ pub fn laws(py: Python<'_>) -> PyResult<Bound<'_, PyList>> {
             pd.set_item("lower", p.lower)?;
             pd.set_item("upper", p.upper)?;
             pd.set_item("default", p.default)?;
+            pd.set_item("log_reference", p.log_reference)?;
             params.append(pd)?;
         }
         d.set_item("parameters", params)?;

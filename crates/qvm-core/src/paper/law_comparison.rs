@@ -236,12 +236,12 @@ impl LawComparison {
             }),
             feasible: o.violation <= crate::analysis::clairvoyant::semi_active::TOLERANCE,
             note: format!(
-                "the achievable semi-active optimum: the best c(t) in the range on the linear plant with the road known, under the same limits, from '{}' (of {} starts); replayed f = {} (non-linear plant {}); at dt/2 f = {}",
+                "the achievable semi-active optimum: the best c(t) found in the range on the linear plant with the road known, under the same limits, from '{}' (of {} starts); replayed f = {} (non-linear plant {}){}",
                 o.best_start,
                 o.starts.len(),
                 crate::error::readable(o.linear_replay.f),
                 crate::error::readable(o.nonlinear_replay.f),
-                o.halved_f.map_or("not solved".into(), crate::error::readable)
+                o.halved_f.map_or(String::new(), |f| format!("; at dt/2 f = {}", crate::error::readable(f)))
             ),
         }
     }
@@ -668,6 +668,8 @@ fn semi_active_bound(
         starts,
         // The rows' own tuned c(t) are the laws' starts here.
         library_starts: false,
+        // The interval's effect is verified on the optimum alone (`clairvoyant`), not here.
+        halve: false,
         ..Default::default()
     }
     .solve()
