@@ -77,7 +77,6 @@ def test_vehicle_and_roads():
         (lambda: qvm_rs.Vehicle(ms=-1.0), "ms"),
         (lambda: qvm_rs.Vehicle(kt=0.0), "kt"),
         (lambda: qvm_rs.Vehicle(mass=1.0), "mass"),
-        (lambda: qvm_rs.Vehicle(ms="heavy"), "ms"),
         (lambda: qvm_rs.simulate("hydro"), "system"),
         (lambda: qvm_rs.simulate("active", bs=-5.0), "bs"),
         (lambda: qvm_rs.simulate("active", stiffness=1.0), "stiffness"),
@@ -93,6 +92,7 @@ def test_vehicle_and_roads():
         (lambda: qvm_rs.CosineBump(0.05, 0.5, -0.25), "duration"),
         (lambda: qvm_rs.CosineBump(0.05, 0.5), "duration"),
         (lambda: qvm_rs.Sine(omega=0.0), "omega"),
+        (lambda: qvm_rs.DoubleBump().height([0.5, float("nan")]), r"t\[1\]"),
         (lambda: qvm_rs.Bumps([(0.05, 0.5, 1.0), (0.1, 1.0, 0.5)]), "bumps"),
         (lambda: qvm_rs.optimize("active", start=(6000.0, 100.0)), "start"),
         (lambda: qvm_rs.optimize("passive"), "system"),
@@ -104,6 +104,19 @@ def test_vehicle_and_roads():
 )
 def test_bad_input_raises_value_error_naming_the_argument(call, field):
     with pytest.raises(ValueError, match=field):
+        call()
+
+
+@pytest.mark.parametrize("call, field", [
+    (lambda: qvm_rs.Vehicle(ms="heavy"), "ms"),
+    (lambda: qvm_rs.Vehicle(ms=True), "ms.*bool"),
+    (lambda: qvm_rs.HalfCar(mass=True), "mass"),
+    (lambda: qvm_rs.HalfCar(a="long"), "a"),
+    (lambda: qvm_rs.HalfCar(front={"ms": False}), "front.ms.*bool"),
+])
+def test_a_value_of_the_wrong_type_is_a_type_error_naming_it(call, field):
+    # A bool is refused, not taken as 0 or 1.
+    with pytest.raises(TypeError, match=field):
         call()
 
 

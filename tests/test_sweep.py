@@ -50,10 +50,40 @@ def test_road_law_and_vehicle_parameters_apply_and_failures_are_nan_rows():
     ({"ms": [-1.0]}, ["f"], {}, ValueError, "ms"),
     ([{"bs": 1.0}, {"bu": 2.0}], ["f"], {}, ValueError, "params[1]"),
     ("bs", ["f"], {}, TypeError, "params"),
+    # Sizes: refused up front, before a point is built (a 10^10-point grid, an empty one).
+    ({"bs": np.zeros(100000), "bu": np.zeros(100000)}, ["f"], {}, ValueError, "at most 16777216"),
+    ({}, ["f"], {}, ValueError, "no axes"),
+    # Settings that would be ignored, and a client that is not one.
+    ({"bs": [1.0]}, ["f"], {"chunk_size": 10}, ValueError, "chunk_size"),
+    ({"bs": [1.0]}, ["f"], {"client": "tcp://x"}, TypeError, "client"),
 ])
 def test_bad_sweeps_are_refused_naming_the_input(params, metrics, run, error, word):
     with pytest.raises(error, match=word.replace("[", r"\[").replace("]", r"\]")):
         qvm_rs.sweep(params, metrics, **run)
+
+
+class _FakeClient:
+    """Has a client's map and gather, so that only the threads setting is at fault."""
+
+    def map(self, *args, **kwargs):
+        raise AssertionError("no task may be sent")
+
+    gather = map
+
+
+@pytest.mark.parametrize("problem, n, run, error, word", [
+    ({"names": ["bs"], "bounds": [[0.0, 1.0]]}, 2**40, {}, ValueError, "at most 16777216"),
+    ({"names": ["bs"], "bounds": [[0.0, 1.0]]}, 15, {}, ValueError, "power of 2"),
+    ({"names": ["bs", "bs"], "bounds": [[0.0, 1.0], [0.0, 2.0]]}, 8, {}, ValueError, "more than once"),
+    ({"names": ["bs"], "bounds": [[1.0, 0.0]]}, 8, {}, ValueError, "lower < upper"),
+    ({"names": ["bs"], "bounds": [["a", 1.0]]}, 8, {}, TypeError, "bounds"),
+    ({"names": ["mass"], "bounds": [[0.0, 1.0]]}, 8, {}, ValueError, "mass"),
+    ({"names": ["bs"], "bounds": [[0.0, 1.0]]}, 8, {"client": _FakeClient(), "threads": 2}, ValueError, "threads"),
+])
+def test_bad_sensitivity_studies_are_refused_before_any_run(problem, n, run, error, word):
+    pytest.importorskip("SALib")
+    with pytest.raises(error, match=word):
+        qvm_rs.sensitivity(problem, "f", n, system="active", **run)
 
 
 def test_every_public_class_and_the_exceptions_pickle():

@@ -17,6 +17,13 @@ SWEEP_METRICS: Tuple[str, ...] = tuple(_core.SWEEP_METRICS)
 
 SWEEP_PARAMETERS: Tuple[str, ...] = tuple(_core.SWEEP_PARAMETERS)
 
+#: The most points one sweep takes (the core's limit, as the CLI's).
+SWEEP_MAX_POINTS: int = int(_core.SWEEP_MAX_POINTS)
+
+
+def _too_many(n: int, what: str) -> ValueError:
+    return ValueError(f"{what} has {n} points; a sweep takes at most {SWEEP_MAX_POINTS} (2^24): use fewer values")
+
 
 def _sweep_points(params: Any) -> Tuple[List[str], List[List[Tuple[str, Any]]]]:
     """The points of ``params``: a dict of axes (their grid, the first axis slowest), or a
@@ -24,7 +31,13 @@ def _sweep_points(params: Any) -> Tuple[List[str], List[List[Tuple[str, Any]]]]:
     import itertools
 
     if isinstance(params, dict):
+        if not params:
+            raise ValueError("params has no axes: give at least one parameter and its values")
         names = [_instance("params", k, str, "parameter names") for k in params]
+        sizes = [np.size(v) for v in params.values()]
+        # The grid's size is checked before a value is converted or a point built.
+        if int(np.prod([float(n) for n in sizes])) > SWEEP_MAX_POINTS:
+            raise _too_many(int(np.prod([float(n) for n in sizes])), "the grid of params")
         axes = []
         for k, values in params.items():
             values = list(np.atleast_1d(np.asarray(values, dtype=object)))
@@ -38,6 +51,8 @@ def _sweep_points(params: Any) -> Tuple[List[str], List[List[Tuple[str, Any]]]]:
         raise TypeError(f"params must be a dict of axes, a sequence of dicts or a DataFrame, got {type(params).__name__}")
     if not params:
         raise ValueError("params has no points")
+    if len(params) > SWEEP_MAX_POINTS:
+        raise _too_many(len(params), "params")
     names = list(_instance("params[0]", params[0], dict, "a dict of parameter values"))
     points = []
     for i, p in enumerate(params):
@@ -105,6 +120,16 @@ def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRIC
     unknown = [m for m in metrics if m not in SWEEP_METRICS]
     if unknown or not metrics:
         raise ValueError(f"unknown metric(s) {unknown}; the metrics are {', '.join(SWEEP_METRICS)}")
+    if client is None and chunk_size is not None:
+        raise ValueError("chunk_size cuts a sweep into tasks for a Dask client; without client= the sweep runs "
+                         "in this process: leave chunk_size out, or give client=")
+    if client is not None:
+        if not (callable(getattr(client, "map", None)) and callable(getattr(client, "gather", None))):
+            raise TypeError(f"client must be a dask.distributed.Client (with map and gather), got "
+                            f"{type(client).__name__} {client!r}")
+        if threads is not None:
+            raise ValueError("threads applies to a sweep in this process; on a client each task runs on one "
+                             "thread of its worker: leave threads out, or client out")
     threads = _threads(threads)
     columns = _columns(names, points)
     if client is None:
@@ -172,12 +197,27 @@ def sensitivity(problem: Dict[str, Any], metric: str, n: int = 256, *, client: A
         raise ImportError("sensitivity needs SALib: pip install 'qvm-rs[sensitivity]'") from err
     _instance("problem", problem, dict, "a SALib problem dict with names and bounds")
     names = list(problem.get("names", []))
-    bounds = np.asarray(problem.get("bounds", []), dtype=float)
+    try:
+        bounds = np.asarray(problem.get("bounds", []), dtype=float)
+    except (TypeError, ValueError) as err:
+        raise TypeError(f"problem['bounds'] must be [lower, upper] pairs of numbers: {err}") from None
     if not names or bounds.shape != (len(names), 2):
         raise ValueError("problem needs 'names' and one [lower, upper] 'bounds' pair per name")
+    for name in names:
+        _instance("problem['names']", name, str, "parameter names")
+        _sweep_value(name, 0.0)
+    twice = sorted({x for x in names if names.count(x) > 1})
+    if twice:
+        raise ValueError(f"problem['names'] names {twice} more than once; each parameter is one axis")
+    for name, (lo, hi) in zip(names, bounds):
+        if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
+            raise ValueError(f"problem['bounds'] for {name!r} must be finite with lower < upper, got [{lo}, {hi}]")
     n = _integer("n", n, 2)
     if n & (n - 1):
         raise ValueError(f"n must be a power of 2 (Sobol sequences), got {n}")
+    # SALib's design has n (D + 2) points without second-order indices; refused before sampling.
+    if n * (len(names) + 2) > SWEEP_MAX_POINTS:
+        raise _too_many(n * (len(names) + 2), f"the Sobol design (n = {n}, {len(names)} parameters)")
     full = {"num_vars": len(names), "names": names, "bounds": bounds.tolist()}
     x = sobol_sample.sample(full, n, calc_second_order=False, seed=seed)
     points = [dict(zip(names, row)) for row in x]

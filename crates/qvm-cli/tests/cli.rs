@@ -148,12 +148,23 @@ fn optimize_history_and_custom_start_and_bounds() {
 
 #[test]
 fn objective_and_verify() {
+    // A passive system has no gains or law to print.
     let out = stdout_of(&["objective", "--system", "passive"]);
     let r = rows(&out);
-    assert_eq!(r[0], ["system", "bs", "bu", "alpha", "f"]);
+    assert_eq!(r[0], ["system", "alpha", "f"]);
     assert_eq!(r[1][0], "passive");
-    let f: f64 = r[1][4].parse().unwrap();
+    let f: f64 = r[1][2].parse().unwrap();
     assert!(f > 0.4 && f < 0.7);
+    // On the linear plant: another number, Eq. 12-14's tangent.
+    let lin = rows(&stdout_of(&[
+        "objective",
+        "--system",
+        "passive",
+        "--plant",
+        "linear",
+    ]));
+    let f_lin: f64 = lin[1][2].parse().unwrap();
+    assert!(f_lin != f && (0.4..0.7).contains(&f_lin));
     let out = stdout_of(&["verify", "--rtol", "1e-5,1e-8"]);
     let r = rows(&out);
     assert_eq!(
@@ -683,6 +694,11 @@ fn laws_apply_where_they_run_and_are_refused_elsewhere() {
         (&["clairvoyant", "--travel-limit", "0"], "--travel-limit"),
         (&["clairvoyant", "--dt", "1e-7"], "--dt"),
         (&["clairvoyant", "--c-max", "5000"], "--c-min and --c-max"),
+        (&["clairvoyant", "--dt", "0.5"], "too coarse"),
+        (
+            &["clairvoyant", "--device", "semi-active", "--dt", "0.1"],
+            "too coarse",
+        ),
         (
             &["clairvoyant", "--device", "semi-active", "--c-min", "-1"],
             "--c-min",

@@ -4,7 +4,27 @@
 
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
-use pyo3::types::{PyBytes, PyString};
+use pyo3::types::{PyBool, PyBytes, PyString};
+
+/// A real number: a bool, which Python counts as an int, is refused rather than taken as 0 or 1.
+pub struct Real(pub f64);
+
+impl<'a, 'py> FromPyObject<'a, 'py> for Real {
+    type Error = PyErr;
+    fn extract(obj: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        let kind = || {
+            obj.get_type()
+                .name()
+                .map_or_else(|_| "object".to_string(), |n| n.to_string())
+        };
+        if obj.is_instance_of::<PyBool>() {
+            return Err(PyTypeError::new_err("must be a real number, got bool"));
+        }
+        obj.extract::<f64>()
+            .map(Real)
+            .map_err(|_| PyTypeError::new_err(format!("must be a real number, got {}", kind())))
+    }
+}
 
 /// A sequence or 1-D array of real numbers.
 pub struct Reals(pub Vec<f64>);

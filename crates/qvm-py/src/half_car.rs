@@ -1,6 +1,7 @@
 //! `HalfCar` and the half car's run, linearisation and frequency response.
 
 use crate::config::PyConfig;
+use crate::convert::Real;
 use crate::errors::value_error;
 use crate::reports;
 use crate::vehicle::PyVehicle;
@@ -38,9 +39,12 @@ fn axle_keys(v: &mut HalfCarVehicle, axle: Axle, d: Option<&Bound<'_, PyAny>>) -
     })?;
     for (k, x) in d.iter() {
         let key: String = k.extract()?;
-        let value: f64 = x.extract().map_err(|_| {
-            PyTypeError::new_err(format!("{}.{key} must be a real number", axle.name()))
-        })?;
+        let value = x
+            .extract::<Real>()
+            .map_err(|e| {
+                PyTypeError::new_err(format!("{}.{key} {}", axle.name(), e.value(x.py())))
+            })?
+            .0;
         v.set_axle(axle, &key, value).map_err(value_error)?;
     }
     Ok(())
@@ -51,10 +55,10 @@ impl PyHalfCar {
     #[new]
     #[pyo3(signature = (*, mass=None, pitch_inertia=None, a=None, b=None, front=None, rear=None))]
     fn new(
-        mass: Option<f64>,
-        pitch_inertia: Option<f64>,
-        a: Option<f64>,
-        b: Option<f64>,
+        mass: Option<Real>,
+        pitch_inertia: Option<Real>,
+        a: Option<Real>,
+        b: Option<Real>,
         front: Option<&Bound<'_, PyAny>>,
         rear: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
@@ -65,7 +69,7 @@ impl PyHalfCar {
             ("a", a),
             ("b", b),
         ] {
-            if let Some(x) = value {
+            if let Some(Real(x)) = value {
                 v.set_body(key, x).map_err(value_error)?;
             }
         }

@@ -82,6 +82,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
             .map(|m| m.name())
             .collect::<Vec<_>>(),
     )?;
+    m.add("SWEEP_MAX_POINTS", qvm_core::sweep::MAX_POINTS)?;
     m.add(
         "SWEEP_DEFAULT_SYSTEM",
         qvm_core::sweep::DEFAULT_SYSTEM.name(),

@@ -21,11 +21,12 @@ pub struct PyRoad {
 #[pymethods]
 impl PyRoad {
     /// Road height at each time, m.
-    fn height<'py>(&self, py: Python<'py>, t: Reals) -> Bound<'py, PyArray1<f64>> {
-        t.0.iter()
-            .map(|&x| self.inner.height(x))
-            .collect::<Vec<f64>>()
-            .into_pyarray(py)
+    fn height<'py>(&self, py: Python<'py>, t: Reals) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        Ok(self
+            .inner
+            .heights_checked(&t.0)
+            .map_err(value_error)?
+            .into_pyarray(py))
     }
 
     /// Instants in (t0, t1) where the road's formula changes.

@@ -1,7 +1,7 @@
 //! `Vehicle`: the Table 1 parameters.
 
 use crate::errors::value_error;
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use qvm_core::Vehicle;
@@ -22,9 +22,10 @@ impl PyVehicle {
         if let Some(d) = params {
             for (k, v) in d.iter() {
                 let key: String = k.extract()?;
-                let value: f64 = v.extract().map_err(|_| {
-                    PyValueError::new_err(format!("invalid {key}: expected a number"))
-                })?;
+                let value = v
+                    .extract::<crate::convert::Real>()
+                    .map_err(|e| PyTypeError::new_err(format!("{key} {}", e.value(v.py()))))?
+                    .0;
                 inner.set(&key, value).map_err(value_error)?;
             }
         }

@@ -128,5 +128,21 @@ pub fn run(a: ControllersArgs) -> Result<(), CliError> {
     }
     out.row(&cells(&c.semi_active_optimum_row(&base.vehicle)))?;
     out.row(&cells(&c.optimum_row(&base.vehicle)))?;
-    out.finish()
+    out.finish()?;
+    let failed: Vec<String> = c
+        .rows
+        .iter()
+        .filter(|r| r.is_failed())
+        .map(|r| format!("{} on {} ({} plant)", r.law, r.system, r.plant))
+        .collect();
+    if failed.is_empty() {
+        Ok(())
+    } else {
+        Err(CliError::Runtime(format!(
+            "{} of {} rows failed, each with its reason in its note: {}",
+            failed.len(),
+            c.rows.len(),
+            failed.join(", ")
+        )))
+    }
 }

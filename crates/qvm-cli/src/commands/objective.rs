@@ -1,10 +1,13 @@
 //! `qvm-cli objective`: one evaluation of the paper's objective (Eq. 24).
 
-use crate::args::{half_car_vehicle, usage, LawArgs, ModelArg, SolverArgs, SystemArg, VehicleArgs};
+use crate::args::{
+    half_car_vehicle, parse_plant, usage, LawArgs, ModelArg, SolverArgs, SystemArg, VehicleArgs,
+};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
 use qvm_core::half_car::{half_car_objective, HalfCarConfig};
+use qvm_core::model::Plant;
 use qvm_core::{objective, SimulationConfig, SystemKind};
 
 #[derive(Debug, Args)]
@@ -21,6 +24,10 @@ pub struct ObjectiveArgs {
     solver: SolverArgs,
     #[command(flatten)]
     vehicle: VehicleArgs,
+    #[arg(long, value_parser = parse_plant, help = format!(
+        "The plant: non-linear (Eq. 12-14) or linear (their tangent k_s1, c_sh1, k_t1) [default: {}]",
+        Plant::default()))]
+    plant: Option<Plant>,
     /// Vehicle model: the half car's objective is the mean of its axles' (both take --system
     /// and --law; the columns name each axle's parameters).
     #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
@@ -29,6 +36,12 @@ pub struct ObjectiveArgs {
 
 pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
     if a.model == ModelArg::HalfCar {
+        if a.plant.is_some() {
+            return Err(CliError::Usage(
+                "--plant applies to the quarter car; the half car runs on its non-linear elements"
+                    .into(),
+            ));
+        }
         return half_car(&a);
     }
     let system: SystemKind = a.system.into();
@@ -41,6 +54,7 @@ pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
         damper: choice.damper,
         solver: a.solver.options(),
         alpha: a.alpha,
+        plant: a.plant.unwrap_or_default(),
         ..Default::default()
     };
     let summary = objective(&config).map_err(|e| usage(&e))?;
@@ -50,6 +64,16 @@ pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
         ));
     }
     let mut out = CsvOut::stdout();
+    if !system.uses_gains() {
+        // A passive system has no law and no gains to print.
+        out.header(&["system", "alpha", "f"])?;
+        out.row(&[
+            system.name().to_string(),
+            fmt_f64(config.alpha),
+            fmt_f64(summary.objective),
+        ])?;
+        return out.finish();
+    }
     if config.law.is_skyhook() {
         out.header(&["system", "bs", "bu", "alpha", "f"])?;
         out.row(&[

@@ -97,6 +97,38 @@ pub struct LawRow {
 }
 
 impl LawRow {
+    /// The row of a law whose tuning or measurement failed: NaN values and the reason.
+    pub fn failed(law: &'static str, cfg: &SimulationConfig, why: &str) -> LawRow {
+        LawRow {
+            law,
+            system: cfg.system,
+            device: cfg.device().name(),
+            plant: cfg.plant,
+            parameters: Vec::new(),
+            at_edge: Vec::new(),
+            f: f64::NAN,
+            gap_closed: f64::NAN,
+            semi_active_gap_closed: None,
+            peak_body_acceleration: f64::NAN,
+            rms_body_acceleration: f64::NAN,
+            peak_dynamic_tire_force: f64::NAN,
+            max_travel: f64::NAN,
+            min_contact_force: f64::NAN,
+            peak_device_force: f64::NAN,
+            dissipated: f64::NAN,
+            injected: f64::NAN,
+            a_w: Err(String::new()),
+            active_constraints: Vec::new(),
+            feasible: false,
+            note: format!("failed: {why}"),
+        }
+    }
+
+    /// Whether the row's law failed (its values are NaN and its note says why).
+    pub fn is_failed(&self) -> bool {
+        self.f.is_nan()
+    }
+
     /// The row's note with why `a_w` is missing, where it is.
     pub fn full_note(&self) -> String {
         join_note(
@@ -565,12 +597,21 @@ pub fn compare_laws(
                 },
                 hardware,
             );
-            let x = t.tune(&limits, opts)?;
-            let cfg = t.config(&x);
+            // A law that fails is a row that says why; the others are kept.
+            let tuned = t.tune(&limits, opts).and_then(|x| {
+                let cfg = t.config(&x);
+                row(info.name, &cfg, &iso, &limits, f_passive, optimum.f_star).map(|r| (x, cfg, r))
+            });
+            let (x, cfg, mut r) = match tuned {
+                Ok(done) => done,
+                Err(e) => {
+                    rows.push(LawRow::failed(info.name, &t.cfg, &e.to_string()));
+                    continue;
+                }
+            };
             if matches!(cfg.device(), crate::model::Device::VariableDamper(_)) {
                 semi_active.push((rows.len(), cfg.clone()));
             }
-            let mut r = row(info.name, &cfg, &iso, &limits, f_passive, optimum.f_star)?;
             r.at_edge = t.edges(&x);
             let what = if info.paper_device && *system == SystemKind::SemiActive {
                 "the paper's own device (Eq. 19): its c is unbounded, not the variable damper's"

@@ -29,6 +29,30 @@ impl RoadInput {
         RoadInput::Bumps(BumpSequence::paper())
     }
 
+    /// The heights at the times `t`; a time that is not finite is refused, naming its index.
+    ///
+    /// ```
+    /// let r = qvm_core::RoadInput::double_bump();
+    /// assert_eq!(r.heights_checked(&[0.0, 0.625]).unwrap(), vec![0.0, 0.05]);
+    /// assert!(r.heights_checked(&[0.5, f64::NAN]).unwrap_err().to_string().contains("t[1]"));
+    /// ```
+    pub fn heights_checked(&self, t: &[f64]) -> crate::error::Result<Vec<f64>> {
+        t.iter()
+            .enumerate()
+            .map(|(i, &x)| {
+                if x.is_finite() {
+                    Ok(self.height(x))
+                } else {
+                    Err(crate::error::QvmError::invalid(
+                        &format!("t[{i}]"),
+                        x,
+                        "a time must be finite",
+                    ))
+                }
+            })
+            .collect()
+    }
+
     /// The time the road takes to drive, when it has an end (profiles), s.
     pub fn duration(&self) -> Option<f64> {
         match self {

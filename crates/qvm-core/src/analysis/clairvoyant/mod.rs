@@ -44,6 +44,33 @@ pub enum TravelLimit {
     Unlimited,
 }
 
+/// How far the adaptive replay of an optimum on the linear plant may stray from the discrete
+/// optimum, relative: at the default 1 ms they agree to 1e-4, at 10 ms to 1 %; an interval too
+/// coarse for the road is refused by this check (at 0.5 s, f* = 7e-28 replayed as 11.1).
+pub const REPLAY_TOLERANCE: f64 = 0.05;
+
+/// `run`, if its objective agrees with the discrete optimum `f` to [`REPLAY_TOLERANCE`].
+fn check_replay(run: ReplayRun, f: f64, h: f64) -> Result<ReplayRun> {
+    if !run.status.is_success() || (run.f - f).abs() > REPLAY_TOLERANCE * run.f.abs().max(f.abs()) {
+        return Err(QvmError::invalid(
+            "dt",
+            h,
+            &format!(
+                "the optimum on intervals of {} s (f = {}) replays through the adaptive solver as f = {}{}: the interval is too coarse for the road; use a smaller dt",
+                crate::error::readable(h),
+                crate::error::readable(f),
+                crate::error::readable(run.f),
+                if run.status.is_success() {
+                    String::new()
+                } else {
+                    format!(" ({})", run.status.message())
+                }
+            ),
+        ));
+    }
+    Ok(run)
+}
+
 impl TravelLimit {
     /// The limit from the settings given: a limit, none at all, or neither (passive's peak);
     /// both are refused.
@@ -263,8 +290,9 @@ impl Clairvoyant {
             * scale;
         let replay =
             |elements: Option<Elements>| self.replay(Held::Force(&sol.forces), h, elements);
+        let linear_replay = check_replay(replay(None)?, f_star, h)?;
         Ok(ClairvoyantResult {
-            linear_replay: replay(None)?,
+            linear_replay,
             nonlinear_replay: replay(Some(Elements::new(ElementForm::NonLinear, self.vehicle)))?,
             t,
             road,

@@ -268,11 +268,12 @@ impl SemiActiveClairvoyant {
             None
         };
         let replay = |e: Option<Elements>| p.replay(Held::Damping(&c), h, e);
+        let linear_replay = super::check_replay(replay(None)?, f, h)?;
         Ok(SemiActiveOptimum {
             t: (0..=n).map(|k| k as f64 * h).collect(),
             road: (0..=n).map(|k| p.road.height(k as f64 * h)).collect(),
             states,
-            linear_replay: replay(None)?,
+            linear_replay,
             nonlinear_replay: replay(Some(Elements::new(ElementForm::NonLinear, p.vehicle)))?,
             damping: c,
             range,
