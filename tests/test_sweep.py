@@ -56,6 +56,8 @@ def test_road_law_and_vehicle_parameters_apply_and_failures_are_nan_rows():
     # Settings that would be ignored, and a client that is not one.
     ({"bs": [1.0]}, ["f"], {"chunk_size": 10}, ValueError, "chunk_size"),
     ({"bs": [1.0]}, ["f"], {"client": "tcp://x"}, TypeError, "client"),
+    # A comfort metric on an output too coarse for its weighting: refused up front.
+    ({"bs": [1.0]}, ["a_w"], {"dt_out": 0.01}, ValueError, "dt_out"),
 ])
 def test_bad_sweeps_are_refused_naming_the_input(params, metrics, run, error, word):
     with pytest.raises(error, match=word.replace("[", r"\[").replace("]", r"\]")):

@@ -93,3 +93,6 @@ __all__ = [
 ]
 
 __version__ = _core.__version__
+
+# The __future__ import binds this name; it is no part of the package.
+del annotations

@@ -28,7 +28,8 @@ struct Cli {
 enum Command {
     /// Time series of one system on a road.
     Simulate(simulate::SimulateArgs),
-    /// Hooke-Jeeves optimisation of the skyhook gains (b_s, b_u): the paper's Table 2.
+    /// Hooke-Jeeves on a law's parameters (by default the skyhook's gains b_s, b_u: the
+    /// paper's Table 2), on the quarter car or the half car.
     Optimize(optimize::OptimizeArgs),
     /// One evaluation of the objective f = (1/T) ∫ (z̈_s/g)^2 + α (z̈_u/g)^2 dt.
     Objective(objective::ObjectiveArgs),

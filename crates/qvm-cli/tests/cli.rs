@@ -709,6 +709,16 @@ fn laws_apply_where_they_run_and_are_refused_elsewhere() {
         ),
         (&["controllers", "--c-box-min", "2e4"], "--c-box-min"),
         (&["controllers", "--plant", "rigid"], "--plant"),
+        (
+            &["sweep", "--param", "bs=1,2", "--param", "bs=3,4"],
+            "named twice",
+        ),
+        (
+            &[
+                "sweep", "--param", "bs=1", "--metric", "a_w", "--dt-out", "0.01",
+            ],
+            "--dt-out",
+        ),
         (&["controllers", "--dt", "1"], "--dt"),
         (
             &[

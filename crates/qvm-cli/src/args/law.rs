@@ -46,7 +46,11 @@ fn law_parameter_help(name: &str) -> String {
         .expect("the law has the parameter");
     format!(
         "Law parameter {name}, {} ({}) [default: {}]",
-        p.unit,
+        if p.unit == "-" {
+            "dimensionless"
+        } else {
+            p.unit
+        },
         laws.iter().map(|l| l.name).collect::<Vec<_>>().join(", "),
         p.default
     )

@@ -10,9 +10,9 @@ pub enum SystemArg {
     PassiveLinear,
     /// Passive with the non-linear spring, damper and tire (Eq. 15).
     Passive,
-    /// Active skyhook actuator (Eq. 16-18, sign as docs/model.md).
+    /// Active: an actuator, the skyhook (Eq. 16-18, sign as docs/model.md) or --law.
     Active,
-    /// Semi-active on-off skyhook (Eq. 19).
+    /// Semi-active: the paper's on-off skyhook (Eq. 19), or --law on the variable damper.
     SemiActive,
 }
 
@@ -30,9 +30,9 @@ impl From<SystemArg> for SystemKind {
 /// A controlled system whose gains can be optimised.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum ControlledArg {
-    /// Active skyhook actuator.
+    /// Active: an actuator (the skyhook, or --law).
     Active,
-    /// Semi-active on-off skyhook.
+    /// Semi-active: the paper's on-off skyhook (Eq. 19), or --law on the variable damper.
     SemiActive,
 }
 

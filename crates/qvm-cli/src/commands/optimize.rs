@@ -1,4 +1,5 @@
-//! `qvm-cli optimize`: Hooke-Jeeves on the skyhook gains from Table 2's starts (or given ones).
+//! `qvm-cli optimize`: Hooke-Jeeves on a law's parameters (the skyhook gains by default) from
+//! Table 2's starts or the box's corners and centre (or given ones).
 
 use super::optimize_half_car::HalfCarTuning;
 use crate::args::{

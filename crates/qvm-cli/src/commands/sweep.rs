@@ -181,6 +181,21 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
             (names, grid(&axes).map_err(|e| usage(&e))?)
         }
     };
+    // One axis per parameter: a name given twice would leave one of its values unused.
+    if let Some(twice) = names
+        .iter()
+        .enumerate()
+        .find_map(|(i, n)| names[..i].contains(n).then_some(n))
+    {
+        let flag = if a.points.is_some() {
+            "--points"
+        } else {
+            "--param"
+        };
+        return Err(CliError::Usage(format!(
+            "invalid {flag}: '{twice}' is named twice; give each parameter once, with all its values"
+        )));
+    }
     let kind = a.road.road.unwrap_or(RoadArg::DoubleBump);
     let road = a.road.road(RoadArg::DoubleBump, Iso8608::default_road())?;
     let iso = match kind {

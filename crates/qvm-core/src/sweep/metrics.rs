@@ -64,6 +64,15 @@ impl Metric {
         }
     }
 
+    /// Whether the metric comes from ISO 2631-1's weighted comfort, which needs an output
+    /// rate the weighting can follow.
+    pub fn needs_comfort(self) -> bool {
+        matches!(
+            self,
+            Metric::AW | Metric::Vdv | Metric::Mtvv | Metric::TireLoadRatio
+        )
+    }
+
     /// Whether the metric needs the run's samples (not only its summary).
     fn needs_samples(self) -> bool {
         !matches!(
@@ -116,12 +125,7 @@ pub(super) fn measure(cfg: &SimulationConfig, metrics: &[Metric]) -> (Vec<f64>, 
     };
     let ride = metrics
         .iter()
-        .any(|m| {
-            matches!(
-                m,
-                Metric::AW | Metric::Vdv | Metric::Mtvv | Metric::TireLoadRatio
-            )
-        })
+        .any(|m| m.needs_comfort())
         .then(|| ride_metrics(&run.samples, cfg.vehicle.static_tire_load(), Weighting::Wk));
     let ride = match ride.transpose() {
         Ok(r) => r,

@@ -94,6 +94,21 @@ pub fn sweep(
             reason: "name at least one metric".into(),
         });
     }
+    // A comfort metric needs an output rate the Wk weighting can follow: refused up front, as
+    // `comfort` refuses it, not as a numerical failure of every point.
+    if let Some(m) = metrics.iter().find(|m| m.needs_comfort()) {
+        let dt = base.config.dt_out;
+        crate::analysis::comfort::Weighting::Wk
+            .check_rate(1.0 / dt)
+            .map_err(|e| QvmError::Inconsistent {
+                field: "dt_out".into(),
+                reason: format!(
+                    "{} s is too coarse for the metric {}: {e}",
+                    crate::error::readable(dt),
+                    m.name()
+                ),
+            })?;
+    }
     let pool = crate::batch::pool(threads)?;
     let named = |k: usize, e: QvmError| QvmError::Inconsistent {
         field: match &e {

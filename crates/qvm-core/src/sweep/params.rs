@@ -178,6 +178,25 @@ impl SweepBase {
                 .iter()
                 .any(|(k, _)| ROAD_PARAMETERS.contains(&k.as_str()))
         }) {
+            // A road driven faster than one output interval is the road's fault, not dt_out's.
+            let drive = iso.length / iso.speed;
+            if drive.is_finite() && drive < cfg.dt_out {
+                let field = if point.iter().any(|(k, _)| k == "length") {
+                    "length"
+                } else {
+                    "speed"
+                };
+                return Err(QvmError::Inconsistent {
+                    field: field.into(),
+                    reason: format!(
+                        "{} m at {} m/s is driven in {} s, less than one output interval dt_out = {} s: a longer road or a lower speed",
+                        crate::error::readable(iso.length),
+                        crate::error::readable(iso.speed),
+                        crate::error::readable(drive),
+                        crate::error::readable(cfg.dt_out)
+                    ),
+                });
+            }
             if realise {
                 let road = RoadInput::from(iso.realise()?);
                 cfg.t_end = SimulationConfig::end_time(&road, None);

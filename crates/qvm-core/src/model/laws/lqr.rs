@@ -69,9 +69,20 @@ impl Lqr {
         let p = LinearPlant::new(vehicle, alpha, weights);
         let c = vehicle.csh1;
         let k0 = RowVector4::new(0.0, c, 0.0, -c);
+        // The failure is blamed on the weight farthest outside its box, in decades.
+        let values = [weights.q_travel, weights.q_tire, weights.r];
+        let outside = |i: usize| {
+            let (q, b) = (values[i], &PARAMETERS[i]);
+            let r = b.log_reference.unwrap_or(1.0);
+            let u = |x: f64| (x / r).ln_1p();
+            (u(q) - u(b.upper)).max(u(b.lower) - u(q)).max(0.0)
+        };
+        let worst = (0..3)
+            .max_by(|&a, &b| outside(a).total_cmp(&outside(b)))
+            .unwrap_or(0);
         let (_, k) = solve_care(&p.a, &p.b, &p.q, &p.n, p.r, &k0).map_err(|e| {
             crate::QvmError::Inconsistent {
-                field: "q_travel".into(),
+                field: PARAMETERS[worst].name.into(),
                 reason: format!(
                     "the LQR design failed for q_travel = {}, q_tire = {}, r_force = {} ({e}); weights far outside the box ({}) make the Riccati equation ill-conditioned",
                     crate::error::readable(weights.q_travel),

@@ -334,9 +334,14 @@ impl LawSpec {
                     p.name,
                     v,
                     &format!(
-                        "must be finite and at least {} {}",
+                        "must be finite and at least {}{}",
                         crate::error::readable(p.lower),
-                        p.unit
+                        // A dimensionless parameter's unit is "-", which is not printed.
+                        if p.unit == "-" {
+                            String::new()
+                        } else {
+                            format!(" {}", p.unit)
+                        }
                     ),
                 ));
             }
