@@ -192,11 +192,12 @@ def write_all(
         keys = ["a_w", "vdv", "mtvv", "crest_factor", "comfort_band", "rms_dynamic_tire_load",
                 "dynamic_load_ratio", "max_suspension_travel"]
         # The CLI's column names, with units (qvm-cli comfort).
-        w.writerow(["system", "a_w_m_s2", "vdv_m_s1_75", "mtvv_m_s2", "crest_factor", "comfort_band",
+        w.writerow(["system", "law", "a_w_m_s2", "vdv_m_s1_75", "mtvv_m_s2", "crest_factor", "comfort_band",
                     "rms_dynamic_tire_load_N", "dynamic_load_ratio", "max_suspension_travel_m"])
-        for label, r in iso_runs.items():
-            m = qvm_rs.comfort(r)
-            w.writerow([label] + [m[k] if isinstance(m[k], str) else repr(float(m[k])) for k in keys])
+        for name, label in SYSTEM_LABELS:
+            m = qvm_rs.comfort(iso_runs[label])
+            law = qvm_rs._core.DEFAULT_LAW if name in ("active", "semi-active") else ""
+            w.writerow([label, law] + [m[k] if isinstance(m[k], str) else repr(float(m[k])) for k in keys])
     written.append(path)
 
     written += _controllers(outdir)

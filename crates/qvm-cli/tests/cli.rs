@@ -351,6 +351,7 @@ fn iso_road_simulate_and_comfort() {
         r[0],
         [
             "system",
+            "law",
             "a_w_m_s2",
             "vdv_m_s1_75",
             "mtvv_m_s2",
@@ -366,11 +367,13 @@ fn iso_road_simulate_and_comfort() {
         systems,
         ["passive-linear", "passive", "active", "semi-active"]
     );
+    let laws: Vec<&str> = r[1..].iter().map(|x| x[1].as_str()).collect();
+    assert_eq!(laws, ["", "", "skyhook", "skyhook"]);
     for x in &r[1..] {
-        let a_w: f64 = x[1].parse().unwrap();
-        let mtvv: f64 = x[3].parse().unwrap();
+        let a_w: f64 = x[2].parse().unwrap();
+        let mtvv: f64 = x[4].parse().unwrap();
         assert!(a_w > 0.0 && mtvv >= a_w);
-        assert!(x[5].contains("uncomfortable"));
+        assert!(x[6].contains("uncomfortable"));
     }
 }
 

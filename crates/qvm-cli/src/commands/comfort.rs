@@ -69,13 +69,9 @@ pub fn run(a: ComfortArgs) -> Result<(), CliError> {
     .map_err(|e| CliError::Runtime(e.to_string()))?;
     progress.finish();
     let mut out = CsvOut::stdout();
-    // With --law, a column says which law each system ran (the paper's skyhook where the law
-    // does not run).
-    let law_column = a.law.law.is_some();
-    let mut header = vec!["system"];
-    if law_column {
-        header.push("law");
-    }
+    // A column says which law each system ran (the paper's skyhook where --law does not run),
+    // with or without --law: one schema.
+    let mut header = vec!["system", "law"];
     header.extend([
         "a_w_m_s2",
         "vdv_m_s1_75",
@@ -89,14 +85,12 @@ pub fn run(a: ComfortArgs) -> Result<(), CliError> {
     out.header(&header)?;
     for (system, m) in rows {
         let mut cells = vec![system.name().to_string()];
-        if law_column {
-            let cfg = config.for_system(system);
-            cells.push(if system.uses_gains() {
-                cfg.law.info.name.to_string()
-            } else {
-                String::new()
-            });
-        }
+        let cfg = config.for_system(system);
+        cells.push(if system.uses_gains() {
+            cfg.law.info.name.to_string()
+        } else {
+            String::new()
+        });
         cells.extend([
             fmt_f64(m.comfort.a_w),
             fmt_f64(m.comfort.vdv),

@@ -621,6 +621,14 @@ pub fn compare_laws(
                 ""
             };
             r.note = join_note(what, &r.note);
+            // No row claims more than the bound without saying why it can.
+            if r.gap_closed > 1.0 {
+                let why = match r.plant {
+                    Plant::Linear => "below the active optimum f*, which bounds every feasible law on this plant: the limits do not hold here",
+                    Plant::NonLinear => "below the active optimum f*, which is a bound on the linear plant only",
+                };
+                r.note = join_note(&r.note, why);
+            }
             rows.push(r);
         }
     }
