@@ -223,6 +223,11 @@ def test_bad_inputs_are_named():
         qvm_rs.HalfCar(front=qvm_rs.Vehicle())
     with pytest.raises(ValueError, match="pitch_inertia"):
         qvm_rs.HalfCar(pitch_inertia=0.0)
+    # Implausible bodies are refused up front with the plausible range, not run into a stall.
+    with pytest.raises(ValueError, match="pitch_inertia.*plausible 0.2 to 5"):
+        qvm_rs.HalfCar(pitch_inertia=1e-9)
+    with pytest.raises(ValueError, match="wheelbase.*plausible 0.5 to 20 m"):
+        qvm_rs.HalfCar(a=1e6, b=1e6)
     with pytest.raises(ValueError, match="front.system"):
         qvm_rs.half_car_linearisation("semi-active", speed=5.0, f=[1.0])
     with pytest.raises(ValueError, match="rear.system"):

@@ -34,16 +34,16 @@ def _sweep_points(params: Any) -> Tuple[List[str], List[List[Tuple[str, Any]]]]:
         if not params:
             raise ValueError("params has no axes: give at least one parameter and its values")
         names = [_instance("params", k, str, "parameter names") for k in params]
-        sizes = [np.size(v) for v in params.values()]
-        # The grid's size is checked before a value is converted or a point built.
-        if int(np.prod([float(n) for n in sizes])) > SWEEP_MAX_POINTS:
-            raise _too_many(int(np.prod([float(n) for n in sizes])), "the grid of params")
         axes = []
         for k, values in params.items():
             values = list(np.atleast_1d(np.asarray(values, dtype=object)))
             if not values:
                 raise ValueError(f"params[{k!r}] has no values")
             axes.append([_sweep_value(k, v) for v in values])
+        # The grid's size is checked on its axes, before a point of the grid is built.
+        size = int(np.prod([float(len(a)) for a in axes]))
+        if size > SWEEP_MAX_POINTS:
+            raise _too_many(size, "the grid of params")
         return names, [list(zip(names, combo)) for combo in itertools.product(*axes)]
     if hasattr(params, "to_dict") and hasattr(params, "columns"):
         params = params.to_dict("records")

@@ -70,6 +70,12 @@ impl HalfCarVehicle {
     pub const DEFAULT_WHEELBASE: f64 = 2.4;
     /// The default dynamic index `I_y / (m a b)`.
     pub const DEFAULT_DYNAMIC_INDEX: f64 = 0.8;
+    /// The plausible wheelbases, m: from a small cart to a long truck.
+    pub const WHEELBASE_RANGE: (f64, f64) = (0.5, 20.0);
+    /// The plausible dynamic indices: road vehicles lie near 0.8-1.2, and a factor of four
+    /// beyond either end is still a body; outside, the pitch mode is far stiffer or softer
+    /// than the axles and a run stalls on it.
+    pub const DYNAMIC_INDEX_RANGE: (f64, f64) = (0.2, 5.0);
 
     /// The default terrain half car (docs/half-car.md): both axles are Table 1's quarter car,
     /// so the body is `2 m_s = 590 kg` with its centre of mass midway on a 2.4 m wheelbase,
@@ -163,6 +169,35 @@ impl HalfCarVehicle {
             ("b", self.b),
         ] {
             require_positive(name, v)?;
+        }
+        let (lo, hi) = Self::WHEELBASE_RANGE;
+        let l = self.wheelbase();
+        if !(lo..=hi).contains(&l) {
+            return Err(QvmError::invalid(
+                if self.a >= self.b { "a" } else { "b" },
+                if self.a >= self.b { self.a } else { self.b },
+                &format!(
+                    "gives the wheelbase a + b = {} m, outside the plausible {lo} to {hi} m",
+                    crate::error::readable(l)
+                ),
+            ));
+        }
+        let (lo, hi) = Self::DYNAMIC_INDEX_RANGE;
+        let index = self.dynamic_index();
+        if !(lo..=hi).contains(&index) {
+            return Err(QvmError::invalid(
+                "pitch_inertia",
+                self.pitch_inertia,
+                &format!(
+                    "gives the dynamic index pitch_inertia / (mass a b) = {} with mass = {} kg, a = {} m, b = {} m, outside the plausible {lo} to {hi} (pitch_inertia {} to {} kg m^2 here)",
+                    crate::error::readable(index),
+                    crate::error::readable(self.mass),
+                    crate::error::readable(self.a),
+                    crate::error::readable(self.b),
+                    crate::error::readable(lo * self.mass * self.a * self.b),
+                    crate::error::readable(hi * self.mass * self.a * self.b)
+                ),
+            ));
         }
         for axle in Axle::BOTH {
             self.axle(axle)
