@@ -215,10 +215,15 @@ def write_all(
     return written
 
 
+def _rust_float(x: float) -> str:
+    """``x`` as the CLI writes it (Rust's shortest form: ``4.2e-7``, not Python's ``4.2e-07``)."""
+    return repr(float(x)).replace("e+", "e").replace("e-0", "e-")
+
+
 def _comparison_cell(v) -> str:
     """A comparison cell as the CLI writes it: dicts as ``k=v;...``, lists joined by ``;``."""
     if isinstance(v, dict):
-        return ";".join(f"{k}={x!r}" if not isinstance(x, str) else f"{k}={x}" for k, x in v.items())
+        return ";".join(f"{k}={_rust_float(x)}" if not isinstance(x, str) else f"{k}={x}" for k, x in v.items())
     if isinstance(v, list):
         return ";".join(v)
     if isinstance(v, str):
