@@ -223,6 +223,9 @@ def test_bad_inputs_are_named():
         qvm_rs.HalfCar(front=qvm_rs.Vehicle())
     with pytest.raises(ValueError, match="pitch_inertia"):
         qvm_rs.HalfCar(pitch_inertia=0.0)
+    # The linear plant is the quarter car's, as the CLI says.
+    with pytest.raises(ValueError, match="plant"):
+        qvm_rs.simulate("active", vehicle=qvm_rs.HalfCar(), plant="linear")
     # Implausible bodies are refused up front with the plausible range, not run into a stall.
     with pytest.raises(ValueError, match="pitch_inertia.*plausible 0.2 to 5"):
         qvm_rs.HalfCar(pitch_inertia=1e-9)

@@ -109,6 +109,11 @@ def _keywords(system: str, kwargs: Dict[str, Any]) -> Tuple[Dict[str, Any], Dict
     for key, why in _QUARTER_ONLY.items():
         if key in kwargs:
             raise ValueError(f"invalid {key}: applies to the quarter car; {why}")
+    # The half car runs on its non-linear elements: the linear plant is the quarter car's.
+    plant = kwargs.pop("plant", None)
+    if plant is not None and plant != "non-linear":
+        raise ValueError(f"invalid plant = {plant!r}: plant='linear' applies to the quarter car; the half car "
+                         "runs on its non-linear elements")
     given = {k: kwargs.pop(k) for k in list(kwargs) if k in HALF_CAR_OPTIONS | _AXLE_OPTIONS}
     given = {k: v for k, v in given.items() if v is not None}
     for k in ("law", "rear_system", "rear_law"):

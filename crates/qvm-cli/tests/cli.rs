@@ -713,6 +713,27 @@ fn laws_apply_where_they_run_and_are_refused_elsewhere() {
         (&["controllers", "--c-box-min", "2e4"], "--c-box-min"),
         (&["controllers", "--plant", "rigid"], "--plant"),
         (
+            &["controllers", "--plant", "linear", "--plant", "linear"],
+            "twice",
+        ),
+        (&["controllers", "--c-box-max", "1e300"], "--c-box-max"),
+        (
+            &[
+                "simulate",
+                "--system",
+                "semi-active",
+                "--law",
+                "add",
+                "--c-max",
+                "1e300",
+            ],
+            "--c-max",
+        ),
+        (
+            &["controllers", "--plant", "linear", "--dt", "0.07"],
+            "--dt = 0.07",
+        ),
+        (
             &["sweep", "--param", "bs=1,2", "--param", "bs=3,4"],
             "named twice",
         ),
@@ -788,6 +809,25 @@ fn clairvoyant_semi_active_prints_c_within_its_range() {
         (get("linear_replay_f=") / get("f=") - 1.0).abs() < 2e-2,
         "{stderr}"
     );
+    // Limits that no damping meets are a failure (exit 1) naming them, as for the actuator.
+    qvm()
+        .args([
+            "clairvoyant",
+            "--device",
+            "semi-active",
+            "--t-end",
+            "1.2",
+            "--dt",
+            "0.01",
+            "--force-limit",
+            "1",
+        ])
+        .assert()
+        .code(1)
+        .stderr(
+            predicate::str::contains("infeasible")
+                .and(predicate::str::contains("the force limit 1 N")),
+        );
 }
 
 #[test]

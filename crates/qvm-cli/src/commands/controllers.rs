@@ -113,13 +113,15 @@ pub fn run(a: ControllersArgs) -> Result<(), CliError> {
         bar.set_position(i as u64);
         bar.set_message(format!("{law} on {system}"));
     };
+    // Bad settings found only while comparing (an interval too coarse for the road) exit 2;
+    // numerical failures and infeasible limits exit 1.
     let c = compare_laws(
         &base,
         &setup,
         &HookeJeevesOptions::default(),
         Some(&mut observer),
     )
-    .map_err(|e| CliError::Runtime(e.to_string()))?;
+    .map_err(|e| usage(&e))?;
     bar.finish_and_clear();
     let mut out = CsvOut::stdout();
     out.header(&LAW_COMPARISON_COLUMNS)?;

@@ -36,9 +36,9 @@ pub struct ObjectiveArgs {
 
 pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
     if a.model == ModelArg::HalfCar {
-        if a.plant.is_some() {
+        if a.plant == Some(Plant::Linear) {
             return Err(CliError::Usage(
-                "--plant applies to the quarter car; the half car runs on its non-linear elements"
+                "--plant linear applies to the quarter car; the half car runs on its non-linear elements"
                     .into(),
             ));
         }

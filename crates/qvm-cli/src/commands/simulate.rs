@@ -90,9 +90,9 @@ impl SimulateArgs {
 
 pub fn run(a: SimulateArgs) -> Result<(), CliError> {
     if a.half.half_car()? {
-        if a.plant.is_some() {
+        if a.plant == Some(Plant::Linear) {
             return Err(CliError::Usage(
-                "--plant applies to the quarter car; the half car runs on its non-linear elements"
+                "--plant linear applies to the quarter car; the half car runs on its non-linear elements"
                     .into(),
             ));
         }

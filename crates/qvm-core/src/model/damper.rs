@@ -34,6 +34,8 @@ impl DamperRange {
     pub const LOW_FRACTION: f64 = 0.5;
     /// The default most damping as a multiple of the vehicle's `c_sh1`.
     pub const HIGH_FRACTION: f64 = 2.0;
+    /// The most damping a range may have, as a fraction of the vehicle's `c_sh1`.
+    pub const MAX_FRACTION: f64 = 100.0;
 
     /// The default range of `vehicle`: `c_sh1 / 2` to `2 c_sh1`.
     pub fn of_vehicle(vehicle: &Vehicle) -> Self {
@@ -77,7 +79,8 @@ impl DamperRange {
     #[inline(always)]
     pub fn clip(&self, desired: f64, rel: f64) -> f64 {
         let (a, b) = (self.high(rel), self.low(rel));
-        desired.clamp(a.min(b), a.max(b))
+        // max and min, not clamp: a state gone NaN gives NaN ends, on which clamp panics.
+        desired.max(a.min(b)).min(a.max(b))
     }
 }
 
@@ -134,6 +137,18 @@ impl DamperSetting {
                 ("c_max", r.c_max, format!("must not be below the default c_min = {c_min} ({lo} c_sh1 of the vehicle); give both ends"))
             };
             return Err(QvmError::invalid(field, value, &reason));
+        }
+        let most = DamperRange::MAX_FRACTION * vehicle.csh1;
+        if r.c_max > most {
+            return Err(QvmError::invalid(
+                "c_max",
+                r.c_max,
+                &format!(
+                    "must be at most {} c_sh1 of the vehicle ({} N s/m): beyond, the damper locks the suspension and its runs are too stiff to follow",
+                    DamperRange::MAX_FRACTION,
+                    readable(most)
+                ),
+            ));
         }
         r.validated()
     }

@@ -43,6 +43,18 @@ impl HardwareBox {
             self.upper
                 .unwrap_or(HardwareBox::HIGH_FRACTION * vehicle.csh1),
         )?;
+        let most = crate::model::DamperRange::MAX_FRACTION * vehicle.csh1;
+        if hi > most {
+            return Err(QvmError::invalid(
+                "c_box_max",
+                hi,
+                &format!(
+                    "must be at most {} c_sh1 of the vehicle ({} N s/m): beyond, the damper locks the suspension",
+                    crate::model::DamperRange::MAX_FRACTION,
+                    crate::error::readable(most)
+                ),
+            ));
+        }
         if lo >= hi {
             return Err(QvmError::invalid(
                 if self.lower.is_some() { "c_box_min" } else { "c_box_max" },
@@ -135,6 +147,17 @@ impl Default for ComparisonSetup {
 impl ComparisonSetup {
     /// Check every field for `vehicle`; the error names it.
     pub fn validated(self, vehicle: &Vehicle) -> Result<Self> {
+        if let Some(p) = self
+            .plants
+            .iter()
+            .enumerate()
+            .find_map(|(i, p)| self.plants[..i].contains(p).then_some(p))
+        {
+            return Err(QvmError::Inconsistent {
+                field: "plant".into(),
+                reason: format!("names the {p} plant twice; give each plant once"),
+            });
+        }
         if self.plants.is_empty() {
             return Err(QvmError::Inconsistent {
                 field: "plant".into(),

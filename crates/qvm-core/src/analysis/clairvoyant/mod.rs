@@ -50,11 +50,11 @@ pub enum TravelLimit {
 pub const REPLAY_TOLERANCE: f64 = 0.05;
 
 /// `run`, if its objective agrees with the discrete optimum `f` to [`REPLAY_TOLERANCE`].
-fn check_replay(run: ReplayRun, f: f64, h: f64) -> Result<ReplayRun> {
+fn check_replay(run: ReplayRun, f: f64, h: f64, dt: f64) -> Result<ReplayRun> {
     if !run.status.is_success() || (run.f - f).abs() > REPLAY_TOLERANCE * run.f.abs().max(f.abs()) {
         return Err(QvmError::invalid(
             "dt",
-            h,
+            dt,
             &format!(
                 "the optimum on intervals of {} s (f = {}) replays through the adaptive solver as f = {}{}: the interval is too coarse for the road; use a smaller dt",
                 crate::error::readable(h),
@@ -290,7 +290,7 @@ impl Clairvoyant {
             * scale;
         let replay =
             |elements: Option<Elements>| self.replay(Held::Force(&sol.forces), h, elements);
-        let linear_replay = check_replay(replay(None)?, f_star, h)?;
+        let linear_replay = check_replay(replay(None)?, f_star, h, self.dt)?;
         Ok(ClairvoyantResult {
             linear_replay,
             nonlinear_replay: replay(Some(Elements::new(ElementForm::NonLinear, self.vehicle)))?,

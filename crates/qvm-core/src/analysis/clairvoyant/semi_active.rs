@@ -243,8 +243,40 @@ impl SemiActiveClairvoyant {
             }
         }
         let (c, f, violation, label) = best.ok_or_else(|| QvmError::Numerical {
-            reason: "the semi-active optimum has no start".into(),
+            reason: "every start of the semi-active optimum failed".into(),
         })?;
+        // Limits that no damping meets are a finding about the road, named as the active
+        // optimum names them.
+        if violation > TOLERANCE {
+            let mut named = Vec::new();
+            if p.travel_limit != super::TravelLimit::Unlimited {
+                named.push(format!(
+                    "the travel limit {} m",
+                    crate::error::readable(travel.unwrap_or(0.0))
+                ));
+            }
+            if p.contact {
+                named.push("F_z >= 0".into());
+            }
+            if let Some(fl) = p.force_limit {
+                named.push(format!("the force limit {} N", crate::error::readable(fl)));
+            }
+            return Err(QvmError::Infeasible {
+                field: if p.force_limit.is_some() {
+                    "force_limit"
+                } else {
+                    "travel_limit"
+                }
+                .into(),
+                reason: format!(
+                    "no damping in [{}, {}] N s/m meets {} on this road (the best found exceeds them by {} of a limit); loosen travel_limit, force_limit or contact, or widen the range",
+                    crate::error::readable(range.c_min),
+                    crate::error::readable(range.c_max),
+                    named.join(" with "),
+                    crate::error::readable(violation)
+                ),
+            });
+        }
         let (states, _) = solver.plant.simulate(&c, &solver.w, [0.0; 4]);
         let halved_f = if self.halve {
             let half = SemiActiveClairvoyant {
@@ -268,7 +300,7 @@ impl SemiActiveClairvoyant {
             None
         };
         let replay = |e: Option<Elements>| p.replay(Held::Damping(&c), h, e);
-        let linear_replay = super::check_replay(replay(None)?, f, h)?;
+        let linear_replay = super::check_replay(replay(None)?, f, h, p.dt)?;
         Ok(SemiActiveOptimum {
             t: (0..=n).map(|k| k as f64 * h).collect(),
             road: (0..=n).map(|k| p.road.height(k as f64 * h)).collect(),
