@@ -37,10 +37,13 @@ fn quick(sub: &str, out: &str) -> Vec<(&'static str, String)> {
         "frequency" => v(&[("--points", "5")]),
         "clairvoyant" => v(&[("--t-end", "1"), ("--dt", "0.01")]),
         "sweep" => v(&[("--param", "bs=1,2"), ("--max-steps", "5000")]),
+        // A force limit no trajectory meets ends each case quickly (exit 1) once every flag
+        // is parsed and checked.
         "controllers" => v(&[
             ("--max-steps", "3000"),
             ("--plant", "linear"),
             ("--dt", "0.05"),
+            ("--force-limit", "1"),
         ]),
         "report" => {
             let mut r = v(&[("--length", "20"), ("--max-steps", "20000")]);
