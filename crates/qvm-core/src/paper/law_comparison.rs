@@ -6,137 +6,20 @@
 //! `(f_passive - f) / (f_passive - f*)`, with `f_passive` on the row's plant.
 
 use super::comparison_setup::{ComparisonSetup, RangeChoice};
+use super::law_row::{join_note, row, LawRow};
 use super::limits::{run_measure, Measure, RunLimits};
-use super::tuning::{law_box, law_starts, search_from_starts, SearchMap};
+use super::tunable::Tunable;
 use crate::analysis::clairvoyant::{
     law_damping, Clairvoyant, ClairvoyantResult, DampingStart, SemiActiveClairvoyant,
     SemiActiveOptimum, TravelLimit,
 };
-use crate::analysis::comfort::{ride_metrics, Weighting};
 use crate::error::{QvmError, Result};
 use crate::model::laws::{LawInfo, LawSpec, LAWS};
-use crate::model::{DamperRange, DamperSetting, Plant};
-use crate::optimize::{Bounds, HookeJeevesOptions};
+use crate::model::{DamperSetting, Plant};
+use crate::optimize::HookeJeevesOptions;
 use crate::road::{Iso8608, RoadInput};
-use crate::run::{simulate, SimulationConfig};
+use crate::run::SimulationConfig;
 use crate::SystemKind;
-
-/// The comparison's columns, as the CLI's CSV and Python's rows name them.
-pub const LAW_COMPARISON_COLUMNS: [&str; 20] = [
-    "law",
-    "system",
-    "device",
-    "plant",
-    "parameters",
-    "at_edge",
-    "f",
-    "gap_closed",
-    "semi_active_gap_closed",
-    "peak_body_acceleration_m_s2",
-    "rms_body_acceleration_m_s2",
-    "peak_dynamic_tire_force_N",
-    "max_suspension_travel_m",
-    "min_contact_force_N",
-    "peak_device_force_N",
-    "dissipated_J",
-    "injected_J",
-    "active_constraints",
-    "a_w_m_s2",
-    "note",
-];
-
-/// One row of the comparison.
-#[derive(Debug, Clone, PartialEq)]
-pub struct LawRow {
-    /// The law's name (`passive` for the passive system).
-    pub law: &'static str,
-    /// The system it runs on.
-    pub system: SystemKind,
-    /// The device that produces its force.
-    pub device: &'static str,
-    /// The plant it is tuned and measured on.
-    pub plant: Plant,
-    /// The tuned parameters by name, with the variable damper's range as `c_min`, `c_max`.
-    pub parameters: Vec<(&'static str, f64)>,
-    /// The tuned parameters that ended on an edge of their box: `(name, "lower" | "upper")`.
-    pub at_edge: Vec<(&'static str, &'static str)>,
-    /// The paper's objective on the double bump.
-    pub f: f64,
-    /// The share of the passive-to-optimum gap closed.
-    pub gap_closed: f64,
-    /// For a semi-active row, the share of the passive-to-semi-active-optimum gap closed,
-    /// `(f_passive - f) / (f_passive - f_semi)`.
-    pub semi_active_gap_closed: Option<f64>,
-    /// Peak and RMS body acceleration, m/s².
-    pub peak_body_acceleration: f64,
-    /// RMS body acceleration, m/s².
-    pub rms_body_acceleration: f64,
-    /// Peak dynamic tire force, N.
-    pub peak_dynamic_tire_force: f64,
-    /// Largest suspension travel, m.
-    pub max_travel: f64,
-    /// Smallest contact force `F_z`, N.
-    pub min_contact_force: f64,
-    /// Largest device force `|D|`, N.
-    pub peak_device_force: f64,
-    /// Energy the device dissipated, J.
-    pub dissipated: f64,
-    /// Energy the device injected, J.
-    pub injected: f64,
-    /// ISO 2631-1 `a_w` (Wk) on the default ISO 8608 road (class C) with the same settings,
-    /// m/s²; `Err` says why the run there failed (a law tuned on the bump can be unstable on a
-    /// long road).
-    pub a_w: std::result::Result<f64, String>,
-    /// The limits active at the row's optimum (within 1 % of binding), or violated.
-    pub active_constraints: Vec<&'static str>,
-    /// Whether every limit holds.
-    pub feasible: bool,
-    /// What the row is, where that needs saying (the paper's own device, a law with nothing
-    /// to tune, a violated limit).
-    pub note: String,
-}
-
-impl LawRow {
-    /// The row of a law whose tuning or measurement failed: NaN values and the reason.
-    pub fn failed(law: &'static str, cfg: &SimulationConfig, why: &str) -> LawRow {
-        LawRow {
-            law,
-            system: cfg.system,
-            device: cfg.device().name(),
-            plant: cfg.plant,
-            parameters: Vec::new(),
-            at_edge: Vec::new(),
-            f: f64::NAN,
-            gap_closed: f64::NAN,
-            semi_active_gap_closed: None,
-            peak_body_acceleration: f64::NAN,
-            rms_body_acceleration: f64::NAN,
-            peak_dynamic_tire_force: f64::NAN,
-            max_travel: f64::NAN,
-            min_contact_force: f64::NAN,
-            peak_device_force: f64::NAN,
-            dissipated: f64::NAN,
-            injected: f64::NAN,
-            a_w: Err(String::new()),
-            active_constraints: Vec::new(),
-            feasible: false,
-            note: format!("failed: {why}"),
-        }
-    }
-
-    /// Whether the row's law failed (its values are NaN and its note says why).
-    pub fn is_failed(&self) -> bool {
-        self.f.is_nan()
-    }
-
-    /// The row's note with why `a_w` is missing, where it is.
-    pub fn full_note(&self) -> String {
-        join_note(
-            &self.note,
-            self.a_w.as_ref().err().map_or("", |w| w.as_str()),
-        )
-    }
-}
 
 /// The comparison: a row per law, system and plant, the passive reference on each plant and
 /// the optimum.
@@ -279,211 +162,8 @@ impl LawComparison {
     }
 }
 
-/// The share of a parameter's box, in the search's coordinates, within which a tuned value
-/// counts as on its edge (the pattern search stops a little short of an edge it presses on).
-pub const EDGE_SHARE: f64 = 1e-4;
-
 /// Progress of [`compare_laws`]: `(row index, rows in all, law, system)`.
 pub type LawObserver<'a> = dyn FnMut(usize, usize, &str, SystemKind) + 'a;
-
-/// A law's tunable vector: its parameters, then the damper range where it is tuned.
-struct Tunable {
-    cfg: SimulationConfig,
-    names: Vec<&'static str>,
-    lower: Vec<f64>,
-    upper: Vec<f64>,
-    starts: Vec<Vec<f64>>,
-    n_law: usize,
-    range_tuned: bool,
-}
-
-impl Tunable {
-    fn new(cfg: SimulationConfig, hardware: Option<(f64, f64)>) -> Tunable {
-        let info = cfg.law.info;
-        let variable = matches!(cfg.device(), crate::model::Device::VariableDamper(_));
-        let law = law_box(info).ok();
-        let mut names: Vec<&'static str> = info.parameters.iter().map(|p| p.name).collect();
-        let (mut lower, mut upper) = law.as_ref().map_or((Vec::new(), Vec::new()), |b| {
-            (b.lower().to_vec(), b.upper().to_vec())
-        });
-        let n_law = names.len();
-        let mut default = cfg.law_values();
-        let range_tuned = variable && hardware.is_some();
-        if let (true, Some((lo, hi))) = (range_tuned, hardware) {
-            names.extend(["c_min", "c_max"]);
-            lower.extend([lo, lo]);
-            upper.extend([hi, hi]);
-            let d = DamperRange::of_vehicle(&cfg.vehicle);
-            default.extend([d.c_min.clamp(lo, hi), d.c_max.clamp(lo, hi)]);
-        }
-        let mut starts = match Bounds::new(lower.clone(), upper.clone()) {
-            Ok(b) if !lower.is_empty() => law_starts(&b),
-            _ => Vec::new(),
-        };
-        // The law's defaults on the vehicle's default range: the untuned setup is a start too.
-        if !lower.is_empty() && !starts.contains(&default) {
-            starts.push(default);
-        }
-        Tunable {
-            cfg,
-            names,
-            lower,
-            upper,
-            starts,
-            n_law,
-            range_tuned,
-        }
-    }
-
-    fn config(&self, x: &[f64]) -> SimulationConfig {
-        let mut cfg = if self.n_law > 0 {
-            self.cfg.with_law_values(&x[..self.n_law])
-        } else {
-            self.cfg.clone()
-        };
-        if self.range_tuned {
-            cfg.damper = DamperSetting {
-                c_min: Some(x[self.n_law]),
-                c_max: Some(x[self.n_law + 1]),
-            };
-        }
-        cfg
-    }
-
-    /// Deb's rule for the range too: `c_min > c_max` is a violation, not a failure.
-    fn score(&self, limits: &RunLimits, x: &[f64]) -> f64 {
-        if self.range_tuned && x[self.n_law] > x[self.n_law + 1] {
-            return super::limits::INFEASIBLE
-                + (x[self.n_law] - x[self.n_law + 1]) / x[self.n_law + 1];
-        }
-        limits.score(&self.config(x))
-    }
-
-    /// The best point of the searches from every start (the configuration as it is where
-    /// there is nothing to tune).
-    fn tune(&self, limits: &RunLimits, opts: &HookeJeevesOptions) -> Result<Vec<f64>> {
-        if self.starts.is_empty() {
-            return Ok(Vec::new());
-        }
-        let bounds = Bounds::new(self.lower.clone(), self.upper.clone())?;
-        let f = |x: &[f64]| self.score(limits, x);
-        let rows = search_from_starts(&f, &self.starts, &bounds, opts, None, &self.map())?;
-        rows.into_iter()
-            .filter(|r| r.result.f.is_finite())
-            .min_by(|a, b| a.result.f.total_cmp(&b.result.f))
-            .map(|r| r.result.x)
-            .ok_or_else(|| QvmError::Numerical {
-                reason: format!(
-                    "every run of the {} search on {} failed",
-                    self.cfg.law.info.name, self.cfg.system
-                ),
-            })
-    }
-
-    /// The parameters of `x` at an edge of their box.
-    /// The coordinates the search moves in: the law's, and the range as it is.
-    fn map(&self) -> SearchMap {
-        let mut map = SearchMap::of(self.cfg.law.info);
-        map.references.resize(self.lower.len(), None);
-        map
-    }
-
-    /// The parameters of `x` at an edge of their box, judged in the search's coordinates.
-    fn edges(&self, x: &[f64]) -> Vec<(&'static str, &'static str)> {
-        let map = self.map();
-        let (u, lo, hi) = (
-            map.to_search(x),
-            map.to_search(&self.lower),
-            map.to_search(&self.upper),
-        );
-        let mut out = Vec::new();
-        for i in 0..u.len() {
-            let tol = EDGE_SHARE * (hi[i] - lo[i]);
-            if u[i] <= lo[i] + tol {
-                out.push((self.names[i], "lower"));
-            } else if u[i] >= hi[i] - tol {
-                out.push((self.names[i], "upper"));
-            }
-        }
-        out
-    }
-}
-
-/// Measure `cfg` as a row of the comparison.
-fn row(
-    law: &'static str,
-    cfg: &SimulationConfig,
-    iso: &RoadInput,
-    limits: &RunLimits,
-    f_passive: f64,
-    f_star: f64,
-) -> Result<LawRow> {
-    let (m, run) = run_measure(cfg)?;
-    let s = &run.samples;
-    let peak = |f: fn(&crate::Sample) -> f64| s.iter().map(|x| f(x).abs()).fold(0.0, f64::max);
-    let rms = (s.iter().map(|x| x.body_acceleration.powi(2)).sum::<f64>() / s.len() as f64).sqrt();
-    let effort = run.summary.actuator.unwrap_or_default();
-    let iso_cfg = SimulationConfig {
-        road: iso.clone(),
-        t_end: SimulationConfig::end_time(iso, None),
-        ..cfg.clone()
-    };
-    let iso_run = simulate(&iso_cfg)?;
-    let a_w = if iso_run.summary.status.is_success() {
-        Ok(ride_metrics(
-            &iso_run.samples,
-            cfg.vehicle.static_tire_load(),
-            Weighting::Wk,
-        )?
-        .comfort
-        .a_w)
-    } else {
-        Err(format!(
-            "on the ISO 8608 road: {}",
-            iso_run.summary.status.message()
-        ))
-    };
-    let mut parameters: Vec<(&'static str, f64)> = if cfg.system.uses_gains() {
-        let names = cfg.law.info.parameters.iter().map(|p| p.name);
-        names.zip(cfg.law_values()).collect()
-    } else {
-        Vec::new()
-    };
-    if let crate::model::Device::VariableDamper(r) = cfg.device() {
-        parameters.extend([("c_min", r.c_min), ("c_max", r.c_max)]);
-    }
-    let violation = limits.violation(&m);
-    Ok(LawRow {
-        law,
-        system: cfg.system,
-        device: cfg.device().name(),
-        plant: cfg.plant,
-        parameters,
-        at_edge: Vec::new(),
-        f: m.f,
-        gap_closed: (f_passive - m.f) / (f_passive - f_star),
-        semi_active_gap_closed: None,
-        peak_body_acceleration: peak(|x| x.body_acceleration),
-        rms_body_acceleration: rms,
-        peak_dynamic_tire_force: peak(|x| x.tire_force),
-        max_travel: m.peak_travel,
-        min_contact_force: m.min_contact_force,
-        peak_device_force: m.peak_force,
-        dissipated: effort.dissipated,
-        injected: effort.injected,
-        a_w,
-        active_constraints: limits.active(&m),
-        feasible: violation == 0.0,
-        note: if violation > 0.0 {
-            format!(
-                "violates the limits (relative excess {})",
-                crate::error::readable(violation)
-            )
-        } else {
-            String::new()
-        },
-    })
-}
 
 /// The law/system pairs of the comparison, in registry order.
 pub fn law_pairs() -> Vec<(&'static LawInfo, SystemKind)> {
@@ -495,14 +175,6 @@ pub fn law_pairs() -> Vec<(&'static LawInfo, SystemKind)> {
                 .map(move |s| (*l, *s))
         })
         .collect()
-}
-
-fn join_note(a: &str, b: &str) -> String {
-    match (a.is_empty(), b.is_empty()) {
-        (true, _) => b.to_string(),
-        (_, true) => a.to_string(),
-        _ => format!("{a}; {b}"),
-    }
 }
 
 /// Tune every law on the double bump under `setup` (`base` gives the vehicle, `α` and the
