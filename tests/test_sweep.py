@@ -134,9 +134,35 @@ def test_a_dask_cluster_gives_the_same_sweep_bit_for_bit(processes):
         remote = qvm_rs.sweep(params, ["f", "a_w", "nfev"], client=client, chunk_size=5, **run)
         with pytest.raises(ValueError, match="point 1"):
             qvm_rs.sweep({"ms": [-1.0]}, ["f"], client=client)
+        # A setting given for every point need reach only one of the whole sweep, not of each
+        # chunk; one that reaches none is refused before any chunk is sent.
+        mixed = qvm_rs.sweep({"system": ["passive", "active"]}, ["f"], client=client, chunk_size=1, bs=100.0)
+        with pytest.raises(ValueError, match="bs: reaches no point"):
+            qvm_rs.sweep({"system": ["passive"]}, ["f"], client=client, bs=100.0)
+    np.testing.assert_array_equal(mixed["f"], qvm_rs.sweep({"system": ["passive", "active"]}, ["f"], bs=100.0)["f"])
     for m in local.metrics:
         np.testing.assert_array_equal(remote.metrics[m], local.metrics[m])
     assert list(remote.status) == list(local.status)
+
+
+def test_the_settings_given_for_every_point_reach_the_points_they_fit_or_are_refused():
+    f = lambda params, **run: qvm_rs.sweep(params, ["f"], **run)["f"]  # noqa: E731
+    # A law axis keeps the given parameters of the laws that have them.
+    assert f({"law": ["hybrid", "add"]}, system="semi-active", blend=0.9)[0] == \
+        f({"blend": [0.9]}, system="semi-active", law="hybrid")[0]
+    assert f({"law": ["skyhook", "lqr"]}, bs=100.0)[0] == f({"bs": [100.0]})[0]
+    assert f({"law": ["skyhook", "add"]}, system="semi-active", c_max=5000.0)[1] == \
+        f({"c_max": [5000.0]}, system="semi-active", law="add")[0]
+    for params, run, name in [
+        ({"system": ["passive"]}, {"bs": 100.0}, "bs"),
+        ({"law": ["skyhook", "add"]}, {"system": "semi-active", "law": "add"}, "law"),
+        ({"law": ["skyhook"]}, {"system": "semi-active", "c_max": 5000.0}, "c_max"),
+        ({"bs": [1.0, 2.0]}, {"bs": 100.0}, "bs"),
+        ({"ms": [250.0]}, {"blend": 0.5}, "blend"),
+        ({"law": ["add", "skyhook"]}, {"system": "semi-active", "blend": 0.5}, "blend"),
+    ]:
+        with pytest.raises(ValueError, match=f"invalid {name}: reaches no point"):
+            qvm_rs.sweep(params, ["f"], **run)
 
 
 def test_a_hand_made_set_has_its_known_front():

@@ -8,7 +8,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from . import _core
-from ._inputs import _config, _instance, _integer, _threads
+from ._inputs import _config, _instance, _integer, _number, _threads
 from .results import SweepResult
 
 #: The metrics a sweep reports, and the parameters it varies.
@@ -83,16 +83,30 @@ def _columns(names: List[str], points: List[List[Tuple[str, Any]]]) -> List[Any]
     return columns
 
 
-def _sweep_chunk(run: Dict[str, Any], names: List[str], columns: List[Any], metrics: List[str],
-                 threads: Optional[int]) -> Tuple[np.ndarray, List[Optional[str]]]:
-    """One chunk of a sweep: the task a Dask worker runs (module level, so that it pickles).
+_LAW_KEYS = frozenset(("law", "c_min", "c_max", *_core.LAW_PARAMETERS))
+
+
+def _base(run: Dict[str, Any]) -> Tuple[Any, Dict[str, Any], Any]:
+    """The sweep's base run, the law settings given for every point (applied to the points
+    they fit, and refused by the core if they fit none) and the ISO road it varies.
     ``run`` is shared by the chunks of a threaded cluster, so it is not changed."""
     run = dict(run)
+    law = {k: run.pop(k) for k in list(run) if k in _LAW_KEYS and run[k] is not None}
+    given = {"law": _instance("law", law.pop("law"), str, "a law name") if "law" in law else None,
+             "c_min": _number("c_min", law.pop("c_min")) if "c_min" in law else None,
+             "c_max": _number("c_max", law.pop("c_max")) if "c_max" in law else None,
+             "params": [(k, _number(k, v)) for k, v in law.items()]}
     system = run.pop("system", _core.SWEEP_DEFAULT_SYSTEM)
     road = run.get("road")
-    cfg = _config(system, **run)
-    iso = road if isinstance(road, _core.Iso8608Road) else None
-    return _core.sweep(cfg, names, columns, metrics, iso=iso, threads=threads)
+    return _config(system, **run), given, road if isinstance(road, _core.Iso8608Road) else None
+
+
+def _sweep_chunk(run: Dict[str, Any], names: List[str], columns: List[Any], metrics: List[str],
+                 threads: Optional[int], part: bool = False) -> Tuple[np.ndarray, List[Optional[str]]]:
+    """One chunk of a sweep (``part``: of a sweep checked whole): the task a Dask worker runs
+    (module level, so that it pickles)."""
+    cfg, given, iso = _base(run)
+    return _core.sweep(cfg, names, columns, metrics, given=given, iso=iso, threads=threads, part=part)
 
 
 def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRICS), *, client: Any = None, chunk_size: Optional[int] = None,
@@ -141,13 +155,11 @@ def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRIC
         size = chunk_size if chunk_size is not None else max(-(-n // 100), min(n, 2000), 1)
         size = _integer("chunk_size", size, 1)
         # Every point is checked here first, as in-process (one cheap pass, no runs).
-        local = dict(run)
-        road = local.get("road")
-        _core.sweep_check(_config(local.pop("system", _core.SWEEP_DEFAULT_SYSTEM), **local), names, columns,
-                          iso=road if isinstance(road, _core.Iso8608Road) else None)
+        cfg, given, iso = _base(run)
+        _core.sweep_check(cfg, names, columns, given=given, iso=iso)
         parts_in = [[c[i:i + size] for c in columns] for i in range(0, n, size)]
         futures = client.map(_sweep_chunk, [run] * len(parts_in), [names] * len(parts_in), parts_in,
-                             [metrics] * len(parts_in), [1] * len(parts_in), pure=False)
+                             [metrics] * len(parts_in), [1] * len(parts_in), [True] * len(parts_in), pure=False)
         parts = client.gather(futures)
         values = np.concatenate([p[0] for p in parts]) if parts else np.zeros((0, len(metrics)))
         failures = [f for p in parts for f in p[1]]

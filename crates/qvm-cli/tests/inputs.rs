@@ -287,3 +287,113 @@ fn silently_wrong_inputs_are_refused() {
     assert_eq!(run(&swapped), run(&straight));
     refused(&["compare", "--dt-out", "0.01"], "--dt-out");
 }
+
+/// Class 2 in a sweep: a law flag applies to every point it fits (a law axis keeps it), and
+/// one that fits no point is refused naming it.
+#[test]
+fn sweep_flags_reach_the_points_they_fit_or_are_refused() {
+    let f_of = |args: &[&str]| -> Vec<String> {
+        stdout(args)
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').rev().nth(1).unwrap().to_string())
+            .collect()
+    };
+    // Kept on a law axis: the hybrid at blend 0.9 is the hybrid point of a blend axis.
+    let kept = f_of(&[
+        "sweep",
+        "--system",
+        "semi-active",
+        "--blend",
+        "0.9",
+        "--param",
+        "law=hybrid,add",
+    ]);
+    let swept = f_of(&[
+        "sweep",
+        "--system",
+        "semi-active",
+        "--param",
+        "law=hybrid",
+        "--param",
+        "blend=0.9",
+    ]);
+    assert_eq!(kept[0], swept[0]);
+    // The skyhook's gain on a law axis, and the range on the laws that have a variable damper.
+    let bs = f_of(&["sweep", "--bs", "100", "--param", "law=skyhook,lqr"]);
+    assert_eq!(bs[0], f_of(&["sweep", "--param", "bs=100"])[0]);
+    let c = f_of(&[
+        "sweep",
+        "--system",
+        "semi-active",
+        "--c-max",
+        "5000",
+        "--param",
+        "law=skyhook,add",
+    ]);
+    let add = f_of(&[
+        "sweep",
+        "--system",
+        "semi-active",
+        "--law",
+        "add",
+        "--param",
+        "c_max=5000",
+    ]);
+    assert_eq!(c[1], add[0]);
+    for (args, flag) in [
+        (
+            &["sweep", "--param", "system=passive", "--bs", "100"][..],
+            "--bs",
+        ),
+        (
+            &[
+                "sweep",
+                "--system",
+                "semi-active",
+                "--law",
+                "add",
+                "--param",
+                "law=skyhook,add",
+            ],
+            "--law",
+        ),
+        (
+            &[
+                "sweep",
+                "--system",
+                "semi-active",
+                "--c-max",
+                "5000",
+                "--param",
+                "law=skyhook",
+            ],
+            "--c-max",
+        ),
+        (&["sweep", "--bs", "100", "--param", "bs=1,2"], "--bs"),
+        (
+            &["sweep", "--blend", "0.5", "--param", "ms=250,300"],
+            "--blend",
+        ),
+        (
+            &[
+                "sweep",
+                "--system",
+                "semi-active",
+                "--blend",
+                "0.5",
+                "--param",
+                "law=add,skyhook",
+            ],
+            "--blend",
+        ),
+    ] {
+        qvm()
+            .args(args)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(format!(
+                "invalid {flag}: reaches no point"
+            )));
+    }
+}

@@ -32,6 +32,7 @@ fn a_gain_sweep_is_the_objective_grid_in_any_thread_count() {
             system: SystemKind::Active,
             ..Default::default()
         },
+        law: Default::default(),
         iso: None,
     };
     let (bs, bu) = ([0.0, 1000.0, 2500.0], [500.0, 2800.0]);
@@ -54,6 +55,7 @@ fn road_vehicle_and_law_parameters_apply() {
             dt_out: 2e-3,
             ..Default::default()
         },
+        law: Default::default(),
         iso: Some(Iso8608 {
             length: 100.0,
             ..Iso8608::default_road()
@@ -107,6 +109,7 @@ fn a_failed_point_is_a_nan_row_and_a_bad_point_is_refused() {
             solver: SolverOptions::default().max_steps(20),
             ..Default::default()
         },
+        law: Default::default(),
         iso: None,
     };
     let rows = run(
@@ -153,6 +156,10 @@ fn a_csh1_axis_moves_the_default_damper_range_with_it() {
     };
     let base = SweepBase {
         config: config.clone(),
+        law: qvm_core::sweep::GivenLaw {
+            law: Some("add".into()),
+            ..Default::default()
+        },
         iso: None,
     };
     let points = grid(&[numbers("csh1", &[1000.0])]).unwrap();

@@ -5,7 +5,9 @@ use crate::errors::value_error;
 use crate::roads::PyIso8608Road;
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
-use qvm_core::sweep::{sweep as run_sweep, Metric, Point, SweepBase, Value};
+use qvm_core::sweep::{
+    check, sweep as run_sweep, sweep_part, GivenLaw, Metric, Point, SweepBase, Value,
+};
 
 /// A column of points: numbers (a float array) or names.
 #[derive(FromPyObject)]
@@ -39,40 +41,58 @@ fn points_of_columns(names: Vec<String>, columns: Vec<Column>) -> PyResult<Vec<P
     Ok(points)
 }
 
-fn base_of(config: &PyConfig, iso: Option<PyRef<'_, PyIso8608Road>>) -> SweepBase {
+/// The law settings given for every point: the law, its parameters by name, the range.
+#[derive(FromPyObject, Default)]
+pub struct Given {
+    #[pyo3(item)]
+    law: Option<String>,
+    #[pyo3(item)]
+    params: Vec<(String, f64)>,
+    #[pyo3(item)]
+    c_min: Option<f64>,
+    #[pyo3(item)]
+    c_max: Option<f64>,
+}
+
+fn base_of(
+    config: &PyConfig,
+    given: Option<Given>,
+    iso: Option<PyRef<'_, PyIso8608Road>>,
+) -> SweepBase {
+    let g = given.unwrap_or_default();
     SweepBase {
         config: config.inner.clone(),
+        law: GivenLaw {
+            law: g.law,
+            params: g.params,
+            c_min: g.c_min,
+            c_max: g.c_max,
+        },
         iso: iso.map(|r| r.spec.clone()),
     }
 }
 
-/// Checks every point without running any (a `ValueError` naming the first that cannot be
-/// applied): what a distributed sweep does before it sends its chunks.
+/// Checks every point without running any, and that every given law setting reaches one (a
+/// `ValueError` naming the first that fails): what a distributed sweep does before it sends
+/// its chunks.
 #[pyfunction]
-#[pyo3(signature = (config, names, columns, *, iso=None))]
+#[pyo3(signature = (config, names, columns, *, given=None, iso=None))]
 pub fn sweep_check(
     config: PyRef<'_, PyConfig>,
     names: Vec<String>,
     columns: Vec<Column>,
+    given: Option<Given>,
     iso: Option<PyRef<'_, PyIso8608Road>>,
 ) -> PyResult<()> {
-    let base = base_of(&config, iso);
-    for (k, p) in points_of_columns(names, columns)?.iter().enumerate() {
-        base.apply_with(p, false).map_err(|e| {
-            value_error(qvm_core::QvmError::Inconsistent {
-                field: e.field().to_string(),
-                reason: format!("point {}: {e}", k + 1),
-            })
-        })?;
-    }
-    Ok(())
+    let base = base_of(&config, given, iso);
+    check(&base, &points_of_columns(names, columns)?).map_err(value_error)
 }
 
 /// Every point of the columns `names` (numbers or names, one value per point) from `config` (whose ISO road `iso`, if
 /// given, the road parameters vary): the metrics as an array of shape (points, metrics) and
 /// each point's failure (None for success).
 #[pyfunction]
-#[pyo3(signature = (config, names, columns, metrics, *, iso=None, threads=None))]
+#[pyo3(signature = (config, names, columns, metrics, *, given=None, iso=None, threads=None, part=false))]
 #[allow(clippy::too_many_arguments)]
 pub fn sweep<'py>(
     py: Python<'py>,
@@ -80,8 +100,10 @@ pub fn sweep<'py>(
     names: Vec<String>,
     columns: Vec<Column>,
     metrics: Vec<String>,
+    given: Option<Given>,
     iso: Option<PyRef<'_, PyIso8608Road>>,
     threads: Option<usize>,
+    part: bool,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, Vec<Option<String>>)> {
     let metrics: Vec<Metric> = metrics
         .iter()
@@ -89,12 +111,13 @@ pub fn sweep<'py>(
         .collect::<Result<_, _>>()
         .map_err(value_error)?;
     let points = points_of_columns(names, columns)?;
-    let base = base_of(&config, iso);
+    let base = base_of(&config, given, iso);
     let n_metrics = metrics.len();
     let (values, failures) = py
         .detach(move || {
             let (mut values, mut failures) = (Vec::new(), Vec::new());
-            run_sweep(&base, &points, &metrics, threads, &mut |rows| {
+            let run = if part { sweep_part } else { run_sweep };
+            run(&base, &points, &metrics, threads, &mut |rows| {
                 for r in rows {
                     values.extend_from_slice(&r.values);
                     failures.push(r.failure.clone());

@@ -6,7 +6,7 @@ use crate::CliError;
 use clap::Args;
 use qvm_core::road::Iso8608;
 use qvm_core::sweep::{
-    grid, parameter_names_all, sweep, Metric, Point, SweepBase, Value, DEFAULT_METRICS,
+    grid, parameter_names_all, sweep, GivenLaw, Metric, Point, SweepBase, Value, DEFAULT_METRICS,
     DEFAULT_SYSTEM,
 };
 use qvm_core::SimulationConfig;
@@ -202,15 +202,22 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         RoadArg::Iso8608 => Some(a.road.iso.iso(Iso8608::default_road())?),
         _ => None,
     };
-    let system = a.system.into();
-    let choice = a.law.choice_for(system)?;
+    // The law flags apply to every point they fit, and are refused if they fit none.
+    let law = GivenLaw {
+        law: a.law.law.clone(),
+        params: a
+            .law
+            .given_values()
+            .into_iter()
+            .map(|(n, v)| (n.to_string(), v))
+            .collect(),
+        c_min: a.law.damper.c_min,
+        c_max: a.law.damper.c_max,
+    };
     let base = SweepBase {
         config: SimulationConfig {
-            system,
+            system: a.system.into(),
             vehicle: a.vehicle.vehicle()?,
-            gains: choice.gains,
-            law: choice.law,
-            damper: choice.damper,
             t_end: SimulationConfig::end_time(&road, a.t_end),
             road,
             dt_out: a.dt_out,
@@ -220,6 +227,7 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         }
         .validated()
         .map_err(|e| usage(&e))?,
+        law,
         iso,
     };
     let mut out = CsvOut::stdout();

@@ -3,9 +3,11 @@
 //! point that fails numerically gets NaN metrics and its status, and the sweep goes on; the
 //! results come in input order whatever the thread count.
 
+mod given;
 mod metrics;
 mod params;
 
+pub use given::GivenLaw;
 pub use metrics::Metric;
 pub use params::{parameter_names_all, SweepBase, Value, ROAD_PARAMETERS};
 
@@ -63,6 +65,45 @@ pub fn grid(axes: &[(String, Vec<Value>)]) -> Result<Vec<Point>> {
         .collect())
 }
 
+/// An error of point `k` (from 0) as the sweep's, naming the point.
+fn at_point(k: usize, e: QvmError) -> QvmError {
+    let field = match &e {
+        QvmError::InvalidParameter { field, .. } | QvmError::Inconsistent { field, .. } => {
+            field.clone()
+        }
+        _ => "param".into(),
+    };
+    QvmError::Inconsistent {
+        field,
+        reason: format!("point {}: {e}", k + 1),
+    }
+}
+
+/// Checks every point without running any (roads are checked, not realised), and that every
+/// given law setting reaches a point: an error names the first that fails.
+pub fn check(base: &SweepBase, points: &[Point]) -> Result<()> {
+    check_points(base, points, true)
+}
+
+/// [`check`], with the given settings' reach checked when `whole` (the points are the whole
+/// sweep, not one of its parts).
+fn check_points(base: &SweepBase, points: &[Point], whole: bool) -> Result<()> {
+    let mut reached = vec![false; base.law.names().len()];
+    let mut laws: Vec<String> = Vec::new();
+    for (k, p) in points.iter().enumerate() {
+        let (cfg, took) = base.apply_reached(p, false).map_err(|e| at_point(k, e))?;
+        reached.iter_mut().zip(took).for_each(|(r, t)| *r |= t);
+        let law = cfg.law.info.name.to_string();
+        if cfg.system.uses_gains() && !laws.contains(&law) {
+            laws.push(law);
+        }
+    }
+    if whole {
+        base.law.check_reached(&reached, &laws)?;
+    }
+    Ok(())
+}
+
 /// One row of a sweep: the metrics of a point and its status (`None` for success).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepRow {
@@ -81,6 +122,29 @@ pub fn sweep(
     metrics: &[Metric],
     threads: Option<usize>,
     done: &mut dyn FnMut(&[SweepRow]) -> Result<()>,
+) -> Result<()> {
+    run(base, points, metrics, threads, done, true)
+}
+
+/// [`sweep`] of a part of a sweep whose whole was [`check`]ed (a distributed sweep's chunk):
+/// a given setting need not reach a point of this part.
+pub fn sweep_part(
+    base: &SweepBase,
+    points: &[Point],
+    metrics: &[Metric],
+    threads: Option<usize>,
+    done: &mut dyn FnMut(&[SweepRow]) -> Result<()>,
+) -> Result<()> {
+    run(base, points, metrics, threads, done, false)
+}
+
+fn run(
+    base: &SweepBase,
+    points: &[Point],
+    metrics: &[Metric],
+    threads: Option<usize>,
+    done: &mut dyn FnMut(&[SweepRow]) -> Result<()>,
+    whole: bool,
 ) -> Result<()> {
     if points.len() > MAX_POINTS {
         return Err(QvmError::Inconsistent {
@@ -110,26 +174,14 @@ pub fn sweep(
             })?;
     }
     let pool = crate::batch::pool(threads)?;
-    let named = |k: usize, e: QvmError| QvmError::Inconsistent {
-        field: match &e {
-            QvmError::InvalidParameter { field, .. } | QvmError::Inconsistent { field, .. } => {
-                field.clone()
-            }
-            _ => "param".into(),
-        },
-        reason: format!("point {}: {e}", k + 1),
-    };
-    // Every point is checked before any runs (roads are only checked here, not realised).
-    for (k, p) in points.iter().enumerate() {
-        base.apply_with(p, false).map_err(|e| named(k, e))?;
-    }
+    check_points(base, points, whole)?;
     // Blocks keep the output streaming and the configurations of one block in memory.
     const BLOCK: usize = 256;
     for (b, block) in points.chunks(BLOCK).enumerate() {
         let configs: Vec<_> = block
             .iter()
             .enumerate()
-            .map(|(i, p)| base.apply(p).map_err(|e| named(b * BLOCK + i, e)))
+            .map(|(i, p)| base.apply(p).map_err(|e| at_point(b * BLOCK + i, e)))
             .collect::<Result<_>>()?;
         let rows: Vec<SweepRow> = pool.install(|| {
             configs

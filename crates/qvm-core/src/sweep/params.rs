@@ -1,7 +1,8 @@
 //! Swept parameters by the names the CLI and Python give them, applied to a run.
 
+use super::given::{GivenLaw, Reached};
 use crate::error::{QvmError, Result};
-use crate::model::laws::{choose, parameter_names};
+use crate::model::laws::parameter_names;
 use crate::road::{Iso8608, RoadClass, RoadInput};
 use crate::run::SimulationConfig;
 use crate::vehicle::Vehicle;
@@ -39,12 +40,15 @@ pub fn parameter_names_all() -> Vec<&'static str> {
     names
 }
 
-/// What a sweep's points start from: a run, and the ISO 8608 road it drives when the road is
-/// swept (its realisation is then made per point).
+/// What a sweep's points start from: a run, the law settings given for every point, and the
+/// ISO 8608 road it drives when the road is swept (its realisation is then made per point).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepBase {
-    /// The run every point changes.
+    /// The run every point changes; its law, gains and damper range are not read: each
+    /// point's come from `law` and the point.
     pub config: SimulationConfig,
+    /// The law settings of every point.
+    pub law: GivenLaw,
     /// The ISO 8608 road of the run, when its parameters are swept.
     pub iso: Option<Iso8608>,
 }
@@ -81,6 +85,15 @@ impl SweepBase {
     /// false (the point's run then keeps the base's road): the cheap check of every point
     /// before a sweep starts.
     pub fn apply_with(&self, point: &[(String, Value)], realise: bool) -> Result<SimulationConfig> {
+        self.apply_reached(point, realise).map(|(cfg, _)| cfg)
+    }
+
+    /// [`SweepBase::apply_with`], with which of the given law settings the point took.
+    pub(crate) fn apply_reached(
+        &self,
+        point: &[(String, Value)],
+        realise: bool,
+    ) -> Result<(SimulationConfig, Reached)> {
         let known = parameter_names_all();
         let mut cfg = self.config.clone();
         let mut law = None;
@@ -133,46 +146,13 @@ impl SweepBase {
                 k => given.push((k, number(k, value)?)),
             }
         }
-        // The law: the point's, or the base's with its values, then the point's parameters.
-        let base_values: Vec<(&str, f64)> = if law.is_none() && !cfg.law.is_skyhook() {
-            cfg.law
-                .info
-                .parameters
-                .iter()
-                .map(|p| p.name)
-                .zip(cfg.law.values.iter().copied())
-                .filter(|(n, _)| !given.iter().any(|(g, _)| g == n))
-                .collect()
-        } else {
-            Vec::new()
-        };
-        let law_name = law
-            .clone()
-            .or_else(|| (!cfg.law.is_skyhook()).then(|| cfg.law.info.name.to_string()));
-        let skyhook_base = [("bs", cfg.gains.bs), ("bu", cfg.gains.bu)];
-        let mut all: Vec<(&str, f64)> = base_values;
-        if law_name.is_none() && cfg.system.uses_gains() {
-            all.extend(
-                skyhook_base
-                    .iter()
-                    .filter(|(n, _)| !given.iter().any(|(g, _)| g == n))
-                    .copied(),
-            );
-        }
-        all.extend(given.iter().copied());
-        let damper_given = c_min.is_some() || c_max.is_some();
-        let choice = choose(
-            cfg.system,
-            law_name.as_deref(),
-            &all,
-            c_min.or(cfg.damper.c_min.filter(|_| damper_given)),
-            c_max.or(cfg.damper.c_max.filter(|_| damper_given)),
-        )?;
+        // The law: the point's or the given one, with the given settings that fit it.
+        let (choice, reached) =
+            self.law
+                .resolve(cfg.system, law.as_deref(), &given, c_min, c_max)?;
         cfg.law = choice.law;
         cfg.gains = choice.gains;
-        if damper_given {
-            cfg.damper = choice.damper;
-        }
+        cfg.damper = choice.damper;
         if let Some(iso) = iso.filter(|_| {
             point
                 .iter()
@@ -214,6 +194,6 @@ impl SweepBase {
                 ),
             });
         }
-        cfg.validated()
+        Ok((cfg.validated()?, reached))
     }
 }
