@@ -72,10 +72,13 @@ def test_passive_linear_run_matches_scipy_on_the_same_equations():
     # The rear wheel meets each bump a wheelbase later at the bump's speed (20, then 10 km/h).
     delays = (h.wheelbase / (20 / 3.6), h.wheelbase / (10 / 3.6))
     rear = qvm_rs.Bumps([(0.05, 0.5 + delays[0], 0.25), (0.1, 2.0 + delays[1], 0.5)])
-    breaks = sorted(set(front.breakpoints(0, 4)) | set(rear.breakpoints(0, 4)))
+    # The run ends 1.5 s after the rear wheel leaves bump 2, as the quarter car's 4 s after bump 2.
+    end = 2.0 + delays[1] + 0.5 + 1.5
+    assert r.t[-1] == pytest.approx(end, abs=1e-12)
+    breaks = sorted(set(front.breakpoints(0, end)) | set(rear.breakpoints(0, end)))
     y = np.zeros(8)
     t_all, y_all = [], []
-    edges = [0.0, *breaks, 4.0]
+    edges = [0.0, *breaks, end]
     for t0, t1 in zip(edges[:-1], edges[1:]):
         sol = solve_ivp(lambda t, y: A @ y + B @ np.array([front.height([t])[0], rear.height([t])[0]]),
                         (t0, t1), y, rtol=1e-11, atol=1e-13, dense_output=True)
@@ -95,7 +98,8 @@ def test_passive_linear_run_matches_scipy_on_the_same_equations():
 def test_result_fields_columns_and_pickling():
     h = qvm_rs.HalfCar(a=1.0, b=1.5, rear={"ks1": 20000.0})
     r = qvm_rs.simulate("semi-active", vehicle=h, law="add", seat=0.4)
-    assert r.success and r.t.shape == (4001,)
+    # A 2.5 m wheelbase: the rear wheel leaves bump 2 at 2 + 2.5 / (10 / 3.6) + 0.5 = 3.4 s.
+    assert r.success and r.t.shape == (4901,)
     assert r.columns == tuple(qvm_rs._core.HALF_CAR_COLUMNS)
     np.testing.assert_allclose(r.seat_acceleration, r.bounce_acceleration + 0.4 * r.pitch_acceleration, rtol=1e-12,
                                atol=1e-12)
@@ -115,7 +119,7 @@ def test_result_fields_columns_and_pickling():
     np.testing.assert_array_equal(back.pitch, r.pitch)
     assert pickle.loads(pickle.dumps(h)) == h
     assert "HalfCar(mass=590.0" in repr(h) and "differ" in repr(h)
-    assert repr(r).startswith("HalfCarResult(n=4001, success=True")
+    assert repr(r).startswith("HalfCarResult(n=4901, success=True")
     with pytest.raises(AttributeError):
         r.pitch = 0
 
@@ -201,6 +205,8 @@ def test_bad_inputs_are_named():
         (dict(vehicle=h, seat="front"), TypeError, "seat"),
         (dict(vehicle=h, road=qvm_rs.Sine()), ValueError, "speed"),
         (dict(vehicle=h, road=qvm_rs.Flat(), speed=3.0), ValueError, "speed"),
+        # The paper's bumps carry their speeds: a vehicle speed would move the rear's alone.
+        (dict(vehicle=h, speed=8.0), ValueError, "speed: bump 1 is crossed at its own speed"),
         (dict(vehicle=h, road=qvm_rs.Bumps([(0.05, 0.5, 0.25)])), ValueError, "bump 1"),
         (dict(vehicle=h, rear_system="hover"), ValueError, "rear_system"),
         (dict(vehicle=h, blend=0.4), ValueError, "blend: applies to neither axle"),

@@ -73,8 +73,9 @@ def simulate(system: str = "passive", **kwargs: Any) -> Any:
         in time (a sine; bumps without their own speed), and ``seat`` (m ahead of the centre of
         mass) places the seat.
     t_end, dt_out : float
-        Horizon and output interval, s (default: 4 s, or the time to drive a profile road such
-        as :class:`Iso8608Road`; 1 ms output).
+        Horizon and output interval, s (default: 4 s, or 1.5 s after the last bump under any
+        wheel when that is later, or the time to drive a profile road such as
+        :class:`Iso8608Road`; 1 ms output).
     rtol, atol, max_step, first_step, max_steps
         Solver settings (scipy's meaning).
     breakpoints : bool

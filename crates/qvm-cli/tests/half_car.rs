@@ -30,7 +30,9 @@ fn half_car_columns_rows_and_the_rear_wheels_delay() {
     ] {
         assert!(header.iter().any(|h| h == c), "{c}");
     }
-    assert_eq!(rows.len(), 4001);
+    // The window holds the rear wheel's bump 2 (2 + 0.864 to 3.364 s) and 1.5 s of settling.
+    assert_eq!(rows.len(), 4865);
+    assert!((rows[4864][0] - 4.864).abs() < 1e-12);
     let col = |name: &str| header.iter().position(|h| h == name).unwrap();
     let (front, rear) = (col("front_road_m"), col("rear_road_m"));
     // Bump 1 peaks under the front wheel at 0.625 s, under the rear 2.4 m / (20 km/h) later.
@@ -98,6 +100,10 @@ fn flags_of_the_other_model_are_refused() {
         (
             &["simulate", "--model", "half-car", "--road", "sine"][..],
             "--speed",
+        ),
+        (
+            &["simulate", "--model", "half-car", "--speed", "8"][..],
+            "--speed: bump 1 is crossed at its own speed",
         ),
         (
             &[

@@ -62,7 +62,7 @@ fn dynamic_index_one_splits_into_two_quarter_cars() {
             rear: axle(system, law),
             road: road.clone(),
             speed,
-            t_end: 3.0,
+            t_end: Some(3.0),
             solver: tight(),
             ..Default::default()
         };
@@ -124,7 +124,7 @@ fn symmetric(system: SystemKind, wavelength: f64) -> HalfCarRun {
         rear: axle(system, None),
         road: RoadInput::Sine(Sine::new(0.02, omega, 0.0).unwrap()),
         speed: Some(speed),
-        t_end: 2.0,
+        t_end: Some(2.0),
         vehicle: v,
         ..Default::default()
     })
@@ -155,7 +155,7 @@ fn passive_energy_never_grows_on_a_flat_road() {
     let cfg = HalfCarConfig {
         front: axle(SystemKind::PassiveLinear, None),
         rear: axle(SystemKind::PassiveLinear, None),
-        t_end: 4.0,
+        t_end: Some(4.0),
         solver: tight(),
         ..Default::default()
     };
@@ -299,7 +299,7 @@ fn bad_inputs_are_named() {
     let err = |cfg: HalfCarConfig| simulate_half_car(&cfg).unwrap_err().to_string();
     // An output grid too large to keep is refused before anything is allocated.
     assert!(err(HalfCarConfig {
-        t_end: 0.05,
+        t_end: Some(0.05),
         dt_out: 1e-12,
         ..Default::default()
     })
@@ -348,7 +348,7 @@ fn each_wheel_reports_its_own_contact_loss_and_flights() {
     for contact in [TireContact::Bilateral, TireContact::Unilateral] {
         let cfg = HalfCarConfig {
             road: road.clone(),
-            t_end: 2.0,
+            t_end: Some(2.0),
             tire_contact: contact,
             ..Default::default()
         };
@@ -393,7 +393,7 @@ fn each_wheel_reports_its_own_contact_loss_and_flights() {
 }
 
 /// The half car's objective is the mean of its axles' Eq. 24: on a decoupled car it is the
-/// mean of the two quarter cars' objectives.
+/// mean of the two quarter cars' objectives over its window.
 #[test]
 fn objective_of_a_decoupled_car_is_the_mean_of_its_quarter_cars() {
     use qvm_core::half_car::half_car_objective;
@@ -416,6 +416,7 @@ fn objective_of_a_decoupled_car_is_the_mean_of_its_quarter_cars() {
                 ..Vehicle::paper()
             },
             road,
+            t_end: cfg.end().unwrap(),
             solver: tight(),
             ..Default::default()
         })

@@ -255,14 +255,13 @@ fn half_config(
         }
         _ => value_error(e),
     })?;
-    let t_end = HalfCarConfig::end_time(&vehicle.inner, &q.road, k.t_end).map_err(value_error)?;
     HalfCarConfig {
         vehicle: vehicle.inner,
         front,
         rear,
         road: q.road.clone(),
         speed: k.speed,
-        t_end,
+        t_end: k.t_end,
         dt_out: q.dt_out,
         solver: q.solver,
         alpha: q.alpha,
@@ -348,8 +347,10 @@ pub fn half_car_linear<'py>(
     config: PyRef<'_, PyConfig>,
     vehicle: PyRef<'_, PyHalfCar>,
     f: Vec<f64>,
-    keywords: HalfCarKeywords,
+    mut keywords: HalfCarKeywords,
 ) -> PyResult<Bound<'py, PyDict>> {
+    // The speed is the frequency response's, not the run's road's.
+    let speed = keywords.speed.take();
     let cfg = half_config(&config, &vehicle, &keywords)?;
     let (a, b) = half_car_linearisation(&cfg).map_err(value_error)?;
     let d = PyDict::new(py);
@@ -369,7 +370,7 @@ pub fn half_car_linear<'py>(
             .map_err(|e| PyValueError::new_err(e.to_string()))?,
     )?;
     if !f.is_empty() {
-        let r = half_car_frequency_response(&cfg, &f).map_err(value_error)?;
+        let r = half_car_frequency_response(&cfg, speed, &f).map_err(value_error)?;
         d.set_item("f", f.into_pyarray(py))?;
         let col = |get: fn(&qvm_core::half_car::HalfCarResponse) -> numpy::Complex64| {
             r.iter().map(get).collect::<Vec<_>>().into_pyarray(py)

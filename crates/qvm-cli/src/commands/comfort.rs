@@ -123,7 +123,7 @@ fn half_car(a: &ComfortArgs) -> Result<(), CliError> {
         vehicle,
         front,
         rear,
-        t_end: HalfCarConfig::end_time(&vehicle, &road, a.t_end).map_err(|e| usage(&e))?,
+        t_end: a.t_end,
         road,
         speed,
         dt_out: a.dt_out,

@@ -46,7 +46,8 @@ pub struct OptimizeArgs {
     objective: ObjectiveArg,
     #[command(flatten)]
     pub(super) road: RoadArgs,
-    /// End time, s (default 4, or the time to drive a profile road).
+    /// End time, s (default 4, or 1.5 s after the last bump when later; a half car: after
+    /// its rear wheel's; a profile road: the time to drive it).
     #[arg(long, allow_negative_numbers = true)]
     pub(super) t_end: Option<f64>,
     #[command(flatten)]

@@ -32,7 +32,7 @@ pub fn run(a: &OptimizeArgs, t: HalfCarTuning) -> Result<(), CliError> {
         vehicle,
         front: setup.clone(),
         rear: setup,
-        t_end: HalfCarConfig::end_time(&vehicle, &road, a.t_end).map_err(|e| usage(&e))?,
+        t_end: a.t_end,
         road,
         speed,
         solver: a.solver.options(),

@@ -19,7 +19,6 @@ pub fn run(a: &SimulateArgs) -> Result<(), CliError> {
         .road
         .half_car_road(RoadArg::DoubleBump, Iso8608::default_road())?;
     let vehicle = half_car_vehicle(&a.vehicle)?;
-    let t_end = HalfCarConfig::end_time(&vehicle, &road, a.t_end).map_err(|e| usage(&e))?;
     let given = a.law.given_values();
     let settings = AxleSettings {
         system: a.system.into(),
@@ -36,7 +35,7 @@ pub fn run(a: &SimulateArgs) -> Result<(), CliError> {
         vehicle,
         front,
         rear,
-        t_end,
+        t_end: a.t_end,
         road,
         speed,
         dt_out: a.dt_out,

@@ -53,7 +53,7 @@ pub fn half_car_compare(config: &HalfCarConfig) -> Result<HalfCarComparison> {
         runs.push(simulate_system(config, system)?);
     }
     let runs: [HalfCarRun; 3] = runs.try_into().expect("three runs");
-    let windows = bump_windows(&config.road, config.t_end);
+    let windows = bump_windows(&config.road, config.end()?);
     let (mut rows, mut limits) = (Vec::new(), Vec::new());
     let safety = Axle::BOTH.map(|a| SAFETY_LIMIT_G * config.vehicle.axle(a).static_tire_load());
     for (i, w) in windows.iter().enumerate() {

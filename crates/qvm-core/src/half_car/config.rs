@@ -66,7 +66,8 @@ impl AxleSetup {
 
 /// Everything that defines one half-car run. The default is the terrain half car
 /// ([`HalfCarVehicle::terrain`]) with passive non-linear axles on the paper's double bump, the
-/// rear wheel meeting each bump a wheelbase later at the bump's speed, 0-4 s at 1 ms, the seat
+/// rear wheel meeting each bump a wheelbase later at the bump's speed, at 1 ms until both
+/// wheels have settled after bump 2 (0-4.864 s, [`HalfCarConfig::end_time`]), the seat
 /// above the centre of mass.
 ///
 /// ```
@@ -88,8 +89,8 @@ pub struct HalfCarConfig {
     /// The vehicle's speed for a road given in time (a sine, bumps without their own speed),
     /// m/s; `None`: each bump's own speed.
     pub speed: Option<f64>,
-    /// End time, s.
-    pub t_end: f64,
+    /// End time, s; `None`: from the road, as [`HalfCarConfig::end_time`] gives it.
+    pub t_end: Option<f64>,
     /// Output interval, s.
     pub dt_out: f64,
     /// Solver settings.
@@ -110,7 +111,7 @@ impl Default for HalfCarConfig {
             rear: AxleSetup::default(),
             road: RoadInput::double_bump(),
             speed: None,
-            t_end: SimulationConfig::DEFAULT_T_END,
+            t_end: None,
             dt_out: SimulationConfig::DEFAULT_DT_OUT,
             solver: SolverOptions::default(),
             alpha: SimulationConfig::DEFAULT_ALPHA,
@@ -150,9 +151,28 @@ impl HalfCarConfig {
         }
     }
 
-    /// The end time on `road` for a half car: `t_end` when given, else when the rear wheel
-    /// leaves a road that has an end (a profile), else the default 4 s.
-    pub fn end_time(vehicle: &HalfCarVehicle, road: &RoadInput, t_end: Option<f64>) -> Result<f64> {
+    /// The run's end time, s: `t_end`, or the road's ([`HalfCarConfig::end_time`]).
+    pub fn end(&self) -> Result<f64> {
+        Self::end_time(&self.vehicle, &self.road, self.speed, self.t_end)
+    }
+
+    /// The end time on `road` at `speed` for a half car: `t_end` when given, else when the
+    /// rear wheel leaves a road that has an end (a profile), else the quarter car's default
+    /// window ([`SimulationConfig::settled_after`]) after the last bump under either wheel.
+    ///
+    /// ```
+    /// use qvm_core::half_car::{HalfCarConfig, HalfCarVehicle};
+    /// use qvm_core::RoadInput;
+    /// // The rear wheel ends bump 2 at 2 + 2.4 m / (10 km/h) + 0.5 = 3.364 s; 1.5 s of settling.
+    /// let t = HalfCarConfig::end_time(&HalfCarVehicle::terrain(), &RoadInput::double_bump(), None, None);
+    /// assert!((t.unwrap() - 4.864).abs() < 1e-12);
+    /// ```
+    pub fn end_time(
+        vehicle: &HalfCarVehicle,
+        road: &RoadInput,
+        speed: Option<f64>,
+        t_end: Option<f64>,
+    ) -> Result<f64> {
         if let Some(t) = t_end {
             return Ok(t);
         }
@@ -168,6 +188,13 @@ impl HalfCarConfig {
                     })
                 }
             }
+            RoadInput::Bumps(_) => {
+                let rear = road.behind(vehicle.wheelbase(), speed)?;
+                let last = [rear.last_bump_end(), road.last_bump_end()];
+                Ok(SimulationConfig::settled_after(
+                    last.into_iter().flatten().reduce(f64::max),
+                ))
+            }
             _ => Ok(SimulationConfig::DEFAULT_T_END),
         }
     }
@@ -181,7 +208,7 @@ impl HalfCarConfig {
             vehicle: self.vehicle.axle(axle),
             gains: s.gains,
             road: self.road_of(axle)?,
-            t_end: self.t_end,
+            t_end: self.end()?,
             dt_out: self.dt_out,
             solver: self.solver,
             y0: [0.0; 4],
@@ -238,10 +265,10 @@ impl HalfCarConfig {
     }
 
     /// The breakpoints of both wheels' roads in `(0, t_end)`, sorted.
-    pub(super) fn breakpoints(&self, roads: &[RoadInput; 2]) -> Vec<f64> {
+    pub(super) fn breakpoints(&self, roads: &[RoadInput; 2], t_end: f64) -> Vec<f64> {
         let mut b: Vec<f64> = roads
             .iter()
-            .flat_map(|r| r.breakpoints(0.0, self.t_end))
+            .flat_map(|r| r.breakpoints(0.0, t_end))
             .collect();
         b.sort_by(f64::total_cmp);
         b.dedup();

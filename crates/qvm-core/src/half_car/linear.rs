@@ -86,16 +86,19 @@ pub struct HalfCarResponse {
 }
 
 /// The response at each frequency (Hz) to the front road, the rear road being the front's
-/// `L / V` later, `e^{-jωL/V}` (`config.speed` gives `V`).
+/// `L / V` later, `e^{-jωL/V}` at the vehicle's speed `V` (m/s; the run's own road and speed
+/// are not read: the response is to a road of every frequency).
 pub fn half_car_frequency_response(
     config: &HalfCarConfig,
+    speed: Option<f64>,
     frequencies: &[f64],
 ) -> Result<Vec<HalfCarResponse>> {
     crate::analysis::frequency::check_frequency_count(frequencies.len())?;
-    let speed = config.speed.ok_or_else(|| QvmError::Inconsistent {
+    let speed = speed.ok_or_else(|| QvmError::Inconsistent {
         field: "speed".into(),
         reason: "the frequency response needs the vehicle's speed (m/s): the rear road is the front's a wheelbase over it later".into(),
     })?;
+    require_positive("speed", speed)?;
     let (a, b) = half_car_linearisation(config)?;
     let delay = config.vehicle.wheelbase() / speed;
     let ac = a.map(|v| Complex::new(v, 0.0));

@@ -69,14 +69,14 @@ pub const MAX_HALF_CAR_SAMPLES: usize = 1 << 22;
 /// use qvm_core::half_car::{simulate_half_car, HalfCarConfig};
 /// let run = simulate_half_car(&HalfCarConfig::default()).unwrap();
 /// assert!(run.summary.status.is_success());
-/// assert_eq!(run.samples.len(), 4001);
+/// assert_eq!(run.samples.len(), 4865);
 /// // The rear wheel meets bump 1 (0.5 s at the front) 2.4 m / (20 km/h) = 0.432 s later.
 /// let s = &run.samples[700];
 /// assert!(s.axles[0].road > 0.0 && s.axles[1].road == 0.0);
 /// ```
 pub fn simulate_half_car(config: &HalfCarConfig) -> Result<HalfCarRun> {
     let config = config.clone().validated()?;
-    let n = ode::output_len(0.0, config.t_end, config.dt_out);
+    let n = ode::output_len(0.0, config.end()?, config.dt_out);
     if n > MAX_HALF_CAR_SAMPLES {
         return Err(crate::QvmError::invalid(
             "dt_out",
@@ -131,12 +131,13 @@ pub(super) fn solve_half_car(
         config.axle_config(Axle::Rear)?,
     ];
     let car = config.model(&axles)?;
-    let breakpoints = config.breakpoints(&[axles[0].road.clone(), axles[1].road.clone()]);
+    let t_end = axles[0].t_end;
+    let breakpoints = config.breakpoints(&[axles[0].road.clone(), axles[1].road.clone()], t_end);
     let y0 = car.at_rest(car.road_heights(0.0));
     let report = ode::solve(
         &car,
         0.0,
-        config.t_end,
+        t_end,
         y0,
         &config.solver,
         dt_out,

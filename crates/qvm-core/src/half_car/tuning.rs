@@ -23,7 +23,7 @@ use crate::paper::{law_box, TuneRow};
 /// ```
 pub fn half_car_objective(config: &HalfCarConfig) -> Result<(f64, SolverStatus)> {
     let config = config.clone().validated()?;
-    let report = solve_half_car(&config, config.t_end, |_, _, _, _| true)?.0;
+    let report = solve_half_car(&config, config.end()?, |_, _, _, _| true)?.0;
     let f = if report.t > 0.0 {
         report.quadrature / report.t
     } else {

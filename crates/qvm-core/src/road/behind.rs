@@ -65,6 +65,16 @@ fn bumps_behind(b: &BumpSequence, distance: f64, speed: Option<f64>) -> Result<B
         .iter()
         .enumerate()
         .map(|(i, bump)| {
+            if let (Some(_), Some(own)) = (speed, bump.speed) {
+                return Err(QvmError::Inconsistent {
+                    field: "speed".into(),
+                    reason: format!(
+                        "bump {} is crossed at its own speed ({} m/s), under both wheels; leave the speed out, or give bumps by their duration alone",
+                        i + 1,
+                        crate::error::readable(own)
+                    ),
+                });
+            }
             let v = speed.or(bump.speed).ok_or_else(|| QvmError::Inconsistent {
                 field: "speed".into(),
                 reason: format!(

@@ -53,6 +53,14 @@ impl RoadInput {
             .collect()
     }
 
+    /// When the last bump of a bump road ends, s.
+    pub fn last_bump_end(&self) -> Option<f64> {
+        match self {
+            RoadInput::Bumps(b) => b.bumps().iter().map(|b| b.end()).reduce(f64::max),
+            _ => None,
+        }
+    }
+
     /// The time the road takes to drive, when it has an end (profiles), s.
     pub fn duration(&self) -> Option<f64> {
         match self {

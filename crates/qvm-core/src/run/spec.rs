@@ -86,18 +86,33 @@ impl SimulationConfig {
     /// The default weight `α` of the wheel acceleration (Eq. 24).
     pub const DEFAULT_ALPHA: f64 = 5.0;
 
+    /// The settling time a default window leaves after the road's last bump, s: the paper's
+    /// window ends 1.5 s after its bump 2.
+    pub const DEFAULT_SETTLING: f64 = 1.5;
+
     /// The end time of a run on `road`: `t_end` when given, else the time to drive a road that
-    /// has an end (a profile), else the default 4 s.
+    /// has an end (a profile), else the default 4 s, made longer where a bump ends less than
+    /// [`Self::DEFAULT_SETTLING`] before it (no bump is cut off).
     ///
     /// ```
-    /// use qvm_core::{RoadInput, SimulationConfig};
+    /// use qvm_core::{road::{BumpSequence, CosineBump}, RoadInput, SimulationConfig};
     /// assert_eq!(SimulationConfig::end_time(&RoadInput::double_bump(), None), 4.0);
     /// assert_eq!(SimulationConfig::end_time(&RoadInput::Flat, Some(2.5)), 2.5);
+    /// let late = BumpSequence::new(vec![CosineBump::new(0.05, 6.0, 0.3).unwrap()]).unwrap();
+    /// assert!((SimulationConfig::end_time(&RoadInput::Bumps(late), None) - 7.8).abs() < 1e-12);
     /// ```
     pub fn end_time(road: &RoadInput, t_end: Option<f64>) -> f64 {
         t_end
             .or_else(|| road.duration())
-            .unwrap_or(SimulationConfig::DEFAULT_T_END)
+            .unwrap_or_else(|| Self::settled_after(road.last_bump_end()))
+    }
+
+    /// The default window on roads whose last bump ends at `last` (s): 4 s, or the settling
+    /// time after it when that is longer.
+    pub fn settled_after(last: Option<f64>) -> f64 {
+        last.map_or(Self::DEFAULT_T_END, |t| {
+            Self::DEFAULT_T_END.max(t + Self::DEFAULT_SETTLING)
+        })
     }
 
     /// Check every field; the error names it.
