@@ -485,3 +485,11 @@ def test_unwrapped_phase_starts_within_half_a_turn():
     h = qvm_rs.frequency_response("active", f)["body_acceleration"]
     assert abs(plotting.unwrapped_phase(h, near=179.0)[0] - 180.0) < 20.0
     assert abs(plotting.unwrapped_phase(h, near=-179.0)[0] + 180.0) < 20.0
+
+
+def test_a_tire_past_its_laws_range_is_named():
+    # Table 1's tire law stiffens for -0.5026 <= delta <= 1.7415 m; class H compresses it beyond.
+    r = qvm_rs.simulate("passive", road=qvm_rs.Iso8608Road(road_class="H"))
+    assert not r.success
+    assert "outside the -0.5026 to 1.7415 m" in r.message and r.range_exit in r.message
+    assert qvm_rs.simulate("passive").range_exit is None

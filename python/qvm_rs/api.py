@@ -3,6 +3,7 @@ the section 6 comparison and the section 3 verification. Every default is the co
 
 from __future__ import annotations
 
+import warnings
 from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
 
 import numpy as np
@@ -130,7 +131,15 @@ def simulate(system: str = "passive", **kwargs: Any) -> Any:
         return simulate_half_car(system, **kwargs)
     check_quarter_car(kwargs)
     cfg = _config(system, **kwargs)
-    return SimulationResult._from_core(_core.run(cfg), system)
+    return _warned(SimulationResult._from_core(_core.run(cfg), system))
+
+
+def _warned(result: SimulationResult) -> SimulationResult:
+    """``result``, with a ``RuntimeWarning`` where it ran but its tire left the range of its law
+    (a failed run says so in its ``message``)."""
+    if result.success and result.range_exit is not None:
+        warnings.warn(result.range_exit, RuntimeWarning, stacklevel=3)
+    return result
 
 
 #: The vehicle models, as the CLI's ``--model`` names them.
@@ -166,7 +175,7 @@ def simulate_many(params: Iterable[Dict[str, Any]], *, threads: Optional[int] = 
     params = list(params)
     cfgs = [_config(**p) for p in params]
     out = _core.run_many(cfgs, _threads(threads))
-    return [SimulationResult._from_core(d, p.get("system", "passive")) for d, p in zip(out, params)]
+    return [_warned(SimulationResult._from_core(d, p.get("system", "passive"))) for d, p in zip(out, params)]
 
 
 def objective(system: str, bs: Optional[float] = None, bu: Optional[float] = None, *, alpha: float = _ALPHA,

@@ -397,3 +397,21 @@ fn sweep_flags_reach_the_points_they_fit_or_are_refused() {
             )));
     }
 }
+
+/// Class 1 on a rough road: a run that drives the tire past its law's range fails naming the
+/// tire and the range, in every command that runs it.
+#[test]
+fn a_tire_past_its_laws_range_is_named() {
+    for args in [
+        &["simulate", "--road", "iso8608", "--class", "H"][..],
+        &["comfort", "--class", "H"],
+    ] {
+        qvm()
+            .args(args)
+            .assert()
+            .code(1)
+            .stderr(predicate::str::contains(
+                "the tire deflection reached -0.5096 m at t = 2.5880 s, outside the -0.5026 to 1.7415 m",
+            ));
+    }
+}

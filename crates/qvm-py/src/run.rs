@@ -101,10 +101,7 @@ fn to_dict<'py>(
     let s = &run.summary;
     d.set_item(intern!(py, "status"), s.status.code())?;
     d.set_item(intern!(py, "success"), s.status.is_success())?;
-    d.set_item(
-        intern!(py, "message"),
-        config.solver.explain(&s.status, 0.0),
-    )?;
+    d.set_item(intern!(py, "message"), s.explain(&config.solver))?;
     d.set_item(intern!(py, "t_final"), s.t_final)?;
     d.set_item(intern!(py, "nfev"), s.stats.nfev)?;
     d.set_item(intern!(py, "naccept"), s.stats.naccept)?;
@@ -117,6 +114,10 @@ fn to_dict<'py>(
         reports::contact_loss(py, &s.contact_loss)?,
     )?;
     d.set_item(intern!(py, "airborne"), reports::airborne(py, &s.airborne)?)?;
+    d.set_item(
+        intern!(py, "range_exit"),
+        s.range_exit.map(|e| e.to_string()),
+    )?;
     d.set_item(intern!(py, "objective"), s.objective)?;
     d.set_item(
         intern!(py, "record"),

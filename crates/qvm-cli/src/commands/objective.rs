@@ -59,9 +59,7 @@ pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
     };
     let summary = objective(&config).map_err(|e| usage(&e))?;
     if !summary.status.is_success() {
-        return Err(CliError::Runtime(
-            config.solver.explain(&summary.status, 0.0),
-        ));
+        return Err(CliError::Runtime(summary.explain(&config.solver)));
     }
     let mut out = CsvOut::stdout();
     if !system.uses_gains() {

@@ -499,7 +499,7 @@ pub fn ride_comparison_observed(
             if !run.summary.status.is_success() {
                 return Err(QvmError::Inconsistent {
                     field: system.name().into(),
-                    reason: format!("the run failed: {}", run.summary.status.message()),
+                    reason: format!("the run failed: {}", run.summary.message()),
                 });
             }
             let m = ride_metrics(&run.samples, cfg.vehicle.static_tire_load(), weighting)?;

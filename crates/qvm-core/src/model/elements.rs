@@ -115,3 +115,31 @@ impl Elements {
         d
     }
 }
+
+impl Elements {
+    /// The tire deflections `δ` between which the tire's law stiffens (`dF_t/dδ > 0`), m:
+    /// beyond them the non-linear polynomial (Eq. 12) softens as the tire is deformed, which no
+    /// tire does, and the run is no longer physical. `None` where the law is linear.
+    ///
+    /// ```
+    /// use qvm_core::model::{ElementForm, Elements};
+    /// let (lo, hi) = Elements::new(ElementForm::NonLinear, qvm_core::Vehicle::paper()).tire_range().unwrap();
+    /// assert!((lo + 0.50259).abs() < 1e-4 && (hi - 1.74144).abs() < 1e-4);
+    /// ```
+    pub fn tire_range(&self) -> Option<(f64, f64)> {
+        let v = &self.vehicle;
+        if self.form != ElementForm::NonLinear || (v.kt2 == 0.0 && v.kt3 == 0.0) {
+            return None;
+        }
+        if v.kt3 == 0.0 {
+            // kt1 + 2 kt2 δ vanishes below, only.
+            return Some((-v.kt1 / (2.0 * v.kt2), f64::INFINITY));
+        }
+        // The roots of kt1 + 2 kt2 δ - 3 kt3 δ².
+        let root = (v.kt2 * v.kt2 + 3.0 * v.kt1 * v.kt3).sqrt();
+        Some((
+            (v.kt2 - root) / (3.0 * v.kt3),
+            (v.kt2 + root) / (3.0 * v.kt3),
+        ))
+    }
+}

@@ -239,7 +239,7 @@ pub fn compare(config: &SimulationConfig) -> Result<Comparison> {
         if !run.summary.status.is_success() {
             return Err(QvmError::Inconsistent {
                 field: system.name().into(),
-                reason: format!("the run failed: {}", run.summary.status.message()),
+                reason: format!("the run failed: {}", run.summary.message()),
             });
         }
         runs.push(run);

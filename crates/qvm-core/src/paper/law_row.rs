@@ -157,7 +157,7 @@ pub(super) fn row(
     } else {
         Err(format!(
             "on the ISO 8608 road: {}",
-            iso_run.summary.status.message()
+            iso_run.summary.message()
         ))
     };
     let mut parameters: Vec<(&'static str, f64)> = if cfg.system.uses_gains() {

@@ -112,7 +112,7 @@ pub fn run_measure(cfg: &SimulationConfig) -> Result<(Measure, Simulation)> {
                 "the {} run on {} failed: {}",
                 cfg.law.info.name,
                 cfg.system,
-                run.summary.status.message()
+                run.summary.message()
             ),
         });
     }

@@ -3,6 +3,7 @@
 
 mod execute;
 mod modes;
+mod range;
 mod sample;
 mod simulate;
 mod spec;
@@ -11,6 +12,7 @@ mod states;
 pub(crate) mod summary;
 
 pub use modes::ModeRecord;
+pub use range::RangeExit;
 pub use sample::Sample;
 pub use simulate::{objective, simulate, simulate_observed, simulate_with, Simulation, GRAVITY};
 pub use spec::SimulationConfig;

@@ -1,6 +1,7 @@
 //! The entry points: a streamed run, a run with all its samples, and the objective.
 
 use super::execute::{each_sample, solve_run};
+use super::range::RangeWatch;
 use super::sample::{sample_at, Sample};
 use super::spec::SimulationConfig;
 use super::states::kept_samples;
@@ -26,6 +27,7 @@ pub fn simulate_with(
     let car = config.model()?;
     let mut peak = 0.0f64;
     let mut effort = EffortMeter::default();
+    let mut watch = RangeWatch::new(&config);
     let (summary, _) = solve_run(
         &config,
         &car,
@@ -33,12 +35,14 @@ pub fn simulate_with(
             let s = sample_at(&car, t, x, mode, lagged);
             peak = peak.max(s.body_displacement.abs());
             effort.add(&s);
+            watch.check(t, s.tire_deflection);
             sink(&s)
         }),
     )?;
     Ok(RunSummary {
         actuator: Some(effort.finish()),
         peak_body_displacement: peak,
+        range_exit: watch.exit,
         ..summary
     })
 }
@@ -89,6 +93,7 @@ pub fn simulate_observed(config: &SimulationConfig, at: &mut dyn FnMut(f64)) -> 
 /// assert!(f > 0.1 && f < 1.0);
 /// ```
 pub fn objective(config: &SimulationConfig) -> Result<RunSummary> {
+    let given = config;
     let config = SimulationConfig {
         dt_out: config.t_end,
         ..config.clone()
@@ -104,8 +109,18 @@ pub fn objective(config: &SimulationConfig) -> Result<RunSummary> {
             true
         }),
     )?;
+    // A failed run keeps no samples to tell where the tire left its law's range: run again
+    // with them (failures are rare, and this costs only them).
+    let range_exit = if summary.status.is_success() {
+        None
+    } else {
+        super::states::simulate_states(given)
+            .ok()
+            .and_then(|r| r.summary.range_exit)
+    };
     Ok(RunSummary {
         peak_body_displacement: peak,
+        range_exit,
         ..summary
     })
 }

@@ -2,6 +2,7 @@
 
 use super::execute::solve_run;
 use super::modes::ModeRecord;
+use super::range::RangeWatch;
 use super::sample::Sample;
 use super::spec::SimulationConfig;
 use super::state_rows::{RowSlices, Rows};
@@ -120,11 +121,22 @@ pub fn simulate_states(config: &SimulationConfig) -> Result<StateRun> {
         states.truncate(4 * len);
     }
     let peak = peak_abs(&states[..len]);
+    let mut watch = RangeWatch::new(&config);
+    if watch.is_active() {
+        let z_u = &states[len..2 * len];
+        for (&t, &z) in t.iter().zip(z_u) {
+            watch.check(t, z - crate::road::Road::height(&config.road, t));
+            if !watch.is_active() {
+                break;
+            }
+        }
+    }
     Ok(StateRun {
         t,
         states,
         summary: RunSummary {
             peak_body_displacement: peak,
+            range_exit: watch.exit,
             ..summary
         },
         record: ModeRecord { lagged, ..record },

@@ -117,6 +117,31 @@ pub struct RunSummary {
     pub objective: f64,
     /// Peak of `|z_s|`, m, over the output samples.
     pub peak_body_displacement: f64,
+    /// The first output sample at which the tire left the range its law holds on, if it did
+    /// (not watched by [`objective`], which keeps no samples).
+    pub range_exit: Option<super::RangeExit>,
+}
+
+impl RunSummary {
+    /// How the run ended, in words ([`SolverOptions::explain`]), with where the tire left the
+    /// range of its law, when it did.
+    ///
+    /// [`SolverOptions::explain`]: crate::ode::SolverOptions::explain
+    pub fn explain(&self, solver: &crate::ode::SolverOptions) -> String {
+        let message = solver.explain(&self.status, 0.0);
+        match &self.range_exit {
+            Some(exit) => format!("{message}; {exit}"),
+            None => message,
+        }
+    }
+
+    /// How the run ended, in words, with where the tire left the range of its law.
+    pub fn message(&self) -> String {
+        match &self.range_exit {
+            Some(exit) => format!("{}; {exit}", self.status.message()),
+            None => self.status.message(),
+        }
+    }
 }
 
 /// Intervals during which `inside(mode)` holds, from the transitions.
@@ -209,5 +234,6 @@ pub(super) fn summarise<const N: usize>(
             0.0
         },
         peak_body_displacement: 0.0,
+        range_exit: None,
     }
 }

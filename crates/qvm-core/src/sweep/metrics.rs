@@ -114,13 +114,13 @@ pub(super) fn measure(cfg: &SimulationConfig, metrics: &[Metric]) -> (Vec<f64>, 
                     .collect(),
                 None,
             ),
-            Ok(s) => (nan(), Some(s.status.message())),
+            Ok(s) => (nan(), Some(s.message())),
             Err(e) => (nan(), Some(e.to_string())),
         };
     }
     let run = match simulate(cfg) {
         Ok(r) if r.summary.status.is_success() => r,
-        Ok(r) => return (nan(), Some(r.summary.status.message())),
+        Ok(r) => return (nan(), Some(r.summary.message())),
         Err(e) => return (nan(), Some(e.to_string())),
     };
     let ride = metrics

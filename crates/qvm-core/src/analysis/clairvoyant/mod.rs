@@ -235,7 +235,7 @@ impl Clairvoyant {
             return Err(QvmError::Numerical {
                 reason: format!(
                     "the passive run that sets the default travel limit failed: {}",
-                    run.summary.status.message()
+                    run.summary.message()
                 ),
             });
         }

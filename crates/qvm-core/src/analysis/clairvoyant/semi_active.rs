@@ -389,7 +389,7 @@ pub fn law_damping(cfg: &SimulationConfig, h: f64, n: usize) -> Result<Vec<f64>>
             reason: format!(
                 "the {} run for its damping failed: {}",
                 cfg.law.info.name,
-                run.summary.status.message()
+                run.summary.message()
             ),
         });
     }
