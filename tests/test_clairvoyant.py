@@ -97,6 +97,8 @@ def test_the_optimum_bounds_every_law_on_the_linear_plant():
     ({"travel_limit": 0.001, "force_limit": 10.0, "contact": False, "t_end": 1.0, "dt": 2e-3},
      "travel limit 0.001 m with the force limit 10 N"),
     ({"travel_limit": 0.0}, "travel_limit"),
+    # Held only at the nodes by chattering forces: 1 m of travel between them.
+    ({"travel_limit": 0.001}, "travel_limit = 0.001: is held only at the optimum's nodes"),
     ({"travel_limit": "tight"}, "travel_limit"),
     ({"dt": 1e-7}, "dt"),
     ({"dt": -1.0}, "dt"),

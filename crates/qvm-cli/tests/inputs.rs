@@ -415,3 +415,21 @@ fn a_tire_past_its_laws_range_is_named() {
             ));
     }
 }
+
+/// Class 3: a travel limit held only at the optimum's nodes, by forces that chatter between
+/// them, is refused naming it; one the road allows is kept.
+#[test]
+fn a_travel_limit_too_tight_for_the_road_is_refused() {
+    for limit in ["1e-7", "0.001"] {
+        qvm()
+            .args(["clairvoyant", "--travel-limit", limit])
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(format!(
+                "invalid --travel-limit = {limit}"
+            )))
+            .stderr(predicate::str::contains("loosen --travel-limit"));
+    }
+    let out = stdout(&["clairvoyant", "--travel-limit", "0.01"]);
+    assert!(out.lines().count() > 4000, "the optimum's rows");
+}

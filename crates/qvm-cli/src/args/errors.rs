@@ -39,6 +39,7 @@ pub fn flags_of(reason: &str) -> String {
         .iter()
         .fold(flags_in(reason), |r, f| {
             r.replace(&format!("loosen {f}"), &format!("loosen {}", flag_for(f)))
+                .replace(&format!(", {f}"), &format!(", {}", flag_for(f)))
                 .replace(&format!("or {f}"), &format!("or {}", flag_for(f)))
         })
         .replace("--contact", "--no-contact")
@@ -74,7 +75,7 @@ pub fn usage(e: &QvmError) -> CliError {
             "invalid {} = {}: {}",
             flag_for(field),
             qvm_core::error::readable(*value),
-            flags_in(reason)
+            flags_of(reason)
         ),
         QvmError::Inconsistent { field, reason } => {
             format!("invalid {}: {reason}", flag_for(field))

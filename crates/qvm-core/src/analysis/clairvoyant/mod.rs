@@ -49,8 +49,23 @@ pub enum TravelLimit {
 /// coarse for the road is refused by this check (at 0.5 s, f* = 7e-28 replayed as 11.1).
 pub const REPLAY_TOLERANCE: f64 = 0.05;
 
-/// `run`, if its objective agrees with the discrete optimum `f` to [`REPLAY_TOLERANCE`].
-fn check_replay(run: ReplayRun, f: f64, h: f64, dt: f64) -> Result<ReplayRun> {
+/// `run`, if its objective agrees with the discrete optimum `f` to [`REPLAY_TOLERANCE`] and its
+/// peak travel keeps the limit `travel` to the same tolerance.
+fn check_replay(run: ReplayRun, f: f64, h: f64, dt: f64, travel: Option<f64>) -> Result<ReplayRun> {
+    // The limits hold at the nodes; a limit far tighter than the road's travel is held there
+    // only by forces that chatter between them (1 mm: f* = 4e8, 1 m of travel replayed).
+    if let Some(l) = travel.filter(|l| run.peak_travel > l * (1.0 + REPLAY_TOLERANCE)) {
+        return Err(QvmError::invalid(
+            "travel_limit",
+            l,
+            &format!(
+                "is held only at the optimum's nodes, {} s apart, by forces that chatter between them: replayed through the adaptive solver its travel reaches {} m (f = {}); the limit is too tight for this road: loosen travel_limit",
+                crate::error::readable(h),
+                crate::error::readable(run.peak_travel),
+                crate::error::readable(run.f)
+            ),
+        ));
+    }
     if !run.status.is_success() || (run.f - f).abs() > REPLAY_TOLERANCE * run.f.abs().max(f.abs()) {
         return Err(QvmError::invalid(
             "dt",
@@ -290,7 +305,7 @@ impl Clairvoyant {
             * scale;
         let replay =
             |elements: Option<Elements>| self.replay(Held::Force(&sol.forces), h, elements);
-        let linear_replay = check_replay(replay(None)?, f_star, h, self.dt)?;
+        let linear_replay = check_replay(replay(None)?, f_star, h, self.dt, travel)?;
         Ok(ClairvoyantResult {
             linear_replay,
             nonlinear_replay: replay(Some(Elements::new(ElementForm::NonLinear, self.vehicle)))?,

@@ -300,7 +300,7 @@ impl SemiActiveClairvoyant {
             None
         };
         let replay = |e: Option<Elements>| p.replay(Held::Damping(&c), h, e);
-        let linear_replay = super::check_replay(replay(None)?, f, h, p.dt)?;
+        let linear_replay = super::check_replay(replay(None)?, f, h, p.dt, travel)?;
         Ok(SemiActiveOptimum {
             t: (0..=n).map(|k| k as f64 * h).collect(),
             road: (0..=n).map(|k| p.road.height(k as f64 * h)).collect(),
