@@ -22,6 +22,8 @@ HALF_CAR_COLUMNS: List[str]
 HALF_CAR_SIGNALS: List[str]
 DEFAULT_SEAT: float
 PITCH_FACTOR: float
+COMFORT_LIMIT: float
+SAFETY_LIMIT_G: float
 
 class Vehicle:
     """Vehicle parameters (Table 1 by default); keyword arguments ms, mu, csh, csh1, csh2, ks,

@@ -35,7 +35,7 @@ from typing import Dict, List, Optional, Sequence
 import numpy as np
 
 import qvm_rs
-from qvm_rs import PAPER_TABLE2, half_car_figures, plotting
+from qvm_rs import PAPER_TABLE2, _core, half_car_figures, plotting
 
 SYSTEM_LABELS = (("passive", "passive"), ("active", "active"), ("semi-active", "semi-active"))
 
@@ -47,11 +47,75 @@ def _gains(name: str, bs: float, bu: float) -> dict:
 
 def _savefig(fig, path: str) -> str:
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    # bbox "tight" keeps figure legends placed below the axes (tight_layout ignores them).
+    fig.savefig(path, dpi=110, bbox_inches="tight", pad_inches=0.1)
     import matplotlib.pyplot as plt
 
     plt.close(fig)
     return path
+
+
+#: Reference lines: the paper's limits, the static load and contact loss, each its own style.
+LIMIT_STYLE = {"color": "firebrick", "ls": "--", "lw": 1.1}
+STATIC_STYLE = {"color": "0.45", "ls": "-.", "lw": 1.1}
+CONTACT_STYLE = {"color": "k", "ls": ":", "lw": 1.6}
+#: Section 6's limits, the core's: comfort |body acceleration| < 4 m/s², road holding
+#: |F_z - static| < 1.4 g (m_s + m_u).
+COMFORT_LIMIT = float(_core.COMFORT_LIMIT)
+SAFETY_LIMIT_G = float(_core.SAFETY_LIMIT_G)
+
+
+def comparison_panels(static: float):
+    """Figs. 12-15: (file, signal, title, reference lines) with the section 6 limits. The
+    tire panel plots the total force F_z, so contact is lost at 0 N; the lower road-holding
+    bound, static - 1.4 static < 0, cannot be reached and is not drawn."""
+    comfort = f"comfort limit |body acceleration| = {COMFORT_LIMIT:g} m/s²"
+    upper = SAFETY_LIMIT_G
+    return [
+        ("fig12_body_acceleration.png", "body_acceleration", "Fig. 12: body acceleration",
+         ((-COMFORT_LIMIT, comfort, LIMIT_STYLE), (COMFORT_LIMIT, comfort, LIMIT_STYLE))),
+        ("fig13_body_velocity.png", "body_velocity", "Fig. 13: body velocity", ()),
+        ("fig14_body_displacement.png", "body_displacement", "Fig. 14: body displacement", ()),
+        ("fig15_vertical_tire_force.png", "contact_force", "Fig. 15: vertical tire force",
+         ((static * (1 + upper), f"road-holding limit: static + {upper:g} g (m_s + m_u) = {static * (1 + upper):.0f} N",
+           LIMIT_STYLE),
+          (static, f"static tire load g (m_s + m_u) = {static:.0f} N", STATIC_STYLE),
+          (0.0, f"F_z = 0 N: the wheel loses contact (the lower road-holding bound, "
+                f"{static * (1 - upper):.0f} N, cannot be reached)", CONTACT_STYLE))),
+    ]
+
+
+def _pad_ylim(ax, pad: float = 0.06):
+    """Room around every line, the reference lines too, so that none lies on the frame."""
+    ys = [np.asarray(line.get_ydata(), dtype=float) for line in ax.get_lines()]
+    lo, hi = min(np.nanmin(y) for y in ys), max(np.nanmax(y) for y in ys)
+    ax.set_ylim(lo - pad * (hi - lo), hi + pad * (hi - lo))
+
+
+def comparison_figure(runs, panels):
+    """comparison.png: Figs. 12-15 in a 2 x 2 grid, one legend below the panels (off the data)."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 2, figsize=(12, 7))
+    for ax, (_, signal, title, limits) in zip(axes.flat, panels):
+        plotting.time_responses(runs, signal, ax=ax, limits=limits, legend=False)
+        ax.set_title(title)
+        _pad_ylim(ax)
+    fig.tight_layout()
+    handles: Dict[str, object] = {}
+    for ax in axes.flat:
+        for h, label in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(label, h)
+    systems = [label for label in handles if label in runs]
+    others = [label for label in handles if label not in runs]
+    # Two rows below the panels: the systems, then the reference lines.
+    first = fig.legend([handles[k] for k in systems], systems, loc="upper center", bbox_to_anchor=(0.5, 0.0),
+                       ncol=max(1, len(systems)), fontsize=9, frameon=False)
+    if others:
+        height = first.get_window_extent(plotting.renderer_of(fig)).height / fig.bbox.height
+        fig.legend([handles[k] for k in others], others, loc="upper center", bbox_to_anchor=(0.5, -height),
+                   ncol=2, fontsize=9, frameon=False)
+    return fig
 
 
 def write_all(
@@ -86,37 +150,17 @@ def write_all(
     ax.set_title("Fig. 11: ground excitation (double cosine bump)")
     written.append(_savefig(fig, os.path.join(outdir, "fig11_road.png")))
 
-    static = qvm_rs.Vehicle().static_tire_load
-    panels = [
-        (
-            "fig12_body_acceleration.png",
-            "body_acceleration",
-            "Fig. 12: body acceleration",
-            ((-4.0, "comfort limit ±4 m/s²"), (4.0, "comfort limit ±4 m/s²")),
-        ),
-        ("fig13_body_velocity.png", "body_velocity", "Fig. 13: body velocity", ()),
-        ("fig14_body_displacement.png", "body_displacement", "Fig. 14: body displacement", ()),
-        (
-            "fig15_vertical_tire_force.png",
-            "contact_force",
-            "Fig. 15: vertical tire force",
-            (
-                (static * (1 - 1.4), "road-holding limits: static ± 1.4 g (m_s + m_u)"),
-                (static, "static tire load"),
-                (static * (1 + 1.4), "road-holding limits: static ± 1.4 g (m_s + m_u)"),
-            ),
-        ),
-    ]
+    panels = comparison_panels(qvm_rs.Vehicle().static_tire_load)
     for fname, signal, title, limits in panels:
         fig, ax = plt.subplots(figsize=(7, 4))
-        plotting.time_responses(runs, signal, ax=ax, limits=limits)
+        plotting.time_responses(runs, signal, ax=ax, limits=limits, legend=False)
         ax.set_title(f"{title} (b_s = {bs:g}, b_u = {bu:g})")
+        _pad_ylim(ax)
+        fig.tight_layout()
+        plotting.legend_clear_of_data(ax, fontsize=8)
         written.append(_savefig(fig, os.path.join(outdir, fname)))
 
-    fig, axes = plt.subplots(2, 2, figsize=(12, 7))
-    for ax, (_, signal, title, limits) in zip(axes.flat, panels):
-        plotting.time_responses(runs, signal, ax=ax, limits=limits)
-        ax.set_title(title)
+    fig = comparison_figure(runs, panels)
     written.append(_savefig(fig, os.path.join(outdir, "comparison.png")))
 
     table = qvm_rs.paper_table2(system)
@@ -231,14 +275,133 @@ def _comparison_cell(v) -> str:
     return _cell(v)
 
 
-def _controllers(outdir: str) -> List[str]:
+#: Bar and line colours of the two controlled systems.
+SYSTEM_COLOURS = {"active": "tab:orange", "semi-active": "tab:green"}
+
+
+def share_label(v: float) -> str:
+    """A law's share of the gap in per cent as its bar is labelled (more digits near 0)."""
+    return f"{v:+.1f} %" if v == 0 or abs(v) >= 0.05 else f"{v:+.2g} %"
+
+
+def law_share_bars(rows, loss_ax, gain_ax) -> Dict[str, float]:
+    """Each law's share of the passive-to-optimum gap on the linear plant as a labelled bar:
+    gains (>= 0) on ``gain_ax`` (linear, 0 to 100 %+), losses on ``loss_ax`` (symmetric log,
+    so that a law far worse than passive does not dwarf the rest); the same law tuned on the
+    non-linear plant as a tick. The two axes share y. Returns {bar label: share in %}."""
+    optima = {r["law"]: r for r in rows if r["law"].startswith("clairvoyant")}
+    linear = [r for r in rows if r["plant"] == "linear" and r["law"] not in ("passive", *optima)]
+    nonlinear = {(r["law"], r["system"]): r["gap_closed"] for r in rows if r["plant"] == "non-linear"}
+    labels = [f"{r['law']} ({r['system']}){' *' if 'violates' in r['note'] else ''}" for r in linear]
+    share = np.array([100 * r["gap_closed"] for r in linear], dtype=float)
+    other = np.array([100 * nonlinear.get((r["law"], r["system"]), np.nan) for r in linear], dtype=float)
+    colours = np.array([SYSTEM_COLOURS.get(r["system"], "tab:grey") for r in linear], dtype=object)
+    y = np.arange(len(linear))
+    for ax, keep, mark in ((gain_ax, share >= 0, other >= 0), (loss_ax, share < 0, other < 0)):
+        sign = 1.0 if ax is gain_ax else -1.0
+        if keep.any():
+            ax.barh(y[keep], share[keep], height=0.7, color=list(colours[keep]))
+        ax.plot(other[mark], y[mark], "k|", ms=12, mew=2)
+        # Each value beyond the end of its bar or its tick, whichever lies further out.
+        for k in np.flatnonzero(keep):
+            end = share[k] if not mark[k] else sign * max(sign * share[k], sign * other[k])
+            ax.annotate(share_label(share[k]), (end, y[k]), xytext=(5 * sign, 0), textcoords="offset points",
+                        ha="left" if sign > 0 else "right", va="center", fontsize=8)
+        ax.grid(True, axis="x", alpha=0.3)
+    # Losses: symmetric log below -10 %, with room to the left of the worst for its label.
+    worst = max([10.0] + [-v for v in np.concatenate([share, other]) if np.isfinite(v) and v < 0])
+    loss_ax.set_xscale("symlog", linthresh=10.0, linscale=1.0)
+    loss_ax.set_xlim(-10 ** (np.log10(worst) + 1.2), 0.0)
+    loss_ax.set_yticks(y, labels, fontsize=8)
+    loss_ax.set_ylim(len(linear) - 0.5, -0.5)
+    loss_ax.set_xlabel("loss: worse than passive [%]\n(linear to -10 %, logarithmic beyond)")
+    loss_ax.set_title("losses")
+    if not (share < 0).any():
+        loss_ax.text(0.5, 0.5, "no law is worse than passive", transform=loss_ax.transAxes, ha="center")
+    semi = optima.get("clairvoyant-semi-active")
+    if semi is not None:
+        gain_ax.axvline(100 * semi["gap_closed"], color="tab:green", lw=1.2, ls="--")
+    gain_ax.axvline(100, color="k", lw=0.8, ls="--")
+    gain_ax.set_xlim(0.0, max(112.0, 1.12 * np.nanmax(np.concatenate([share, other, [0.0]]))))
+    gain_ax.tick_params(axis="y", left=False, labelleft=False)
+    gain_ax.set_xlabel("gain: share of the passive-to-active-optimum gap closed [%]")
+    gain_ax.set_title("gains")
+    return dict(zip(labels, share))
+
+
+def share_legend_handles(rows):
+    """The legend of :func:`law_share_bars`: the systems' bars, the tick and the optima."""
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    handles = [Patch(color=c, label=f"{system}, tuned on the linear plant") for system, c in SYSTEM_COLOURS.items()]
+    handles.append(Line2D([], [], color="k", marker="|", ls="none", ms=12, mew=2,
+                          label="the same law tuned on the non-linear plant"))
+    semi = next((r for r in rows if r["law"] == "clairvoyant-semi-active"), None)
+    if semi is not None:
+        handles.append(Line2D([], [], color="tab:green", lw=1.2, ls="--", label=(
+            f"semi-active optimum, {100 * semi['gap_closed']:.1f} % "
+            f"(c in [{semi['parameters']['c_min']:.0f}, {semi['parameters']['c_max']:.0f}] N s/m)")))
+    handles.append(Line2D([], [], color="k", lw=0.8, ls="--", label="active optimum, 100 %"))
+    handles.append(Line2D([], [], ls="none", label="* after a law's name: it violates a limit"))
+    return handles
+
+
+def controllers_figure(rows, passive, optimum):
+    """controllers.png: the labelled shares (losses and gains on their own scales) and the body
+    acceleration of passive, the best semi-active and active laws and both optima."""
+    import matplotlib.pyplot as plt
+
+    fig, (loss_ax, gain_ax, times) = plt.subplots(1, 3, figsize=(17, 6.5),
+                                                  gridspec_kw={"width_ratios": [0.7, 0.9, 1.15]})
+    gain_ax.sharey(loss_ax)
+    law_share_bars(rows, loss_ax, gain_ax)
+    linear = [r for r in rows if r["plant"] == "linear"]
+
+    def best(system):
+        ok = [r for r in linear if r["system"] == system and not r["law"].startswith("clairvoyant")
+              and "violates" not in r["note"]]
+        return min(ok, key=lambda r: r["f"]) if ok else None
+
+    times.plot(passive.t, passive.body_acceleration, color="tab:blue", lw=1.0,
+               label=f"passive: f = {next(r for r in linear if r['law'] == 'passive')['f']:.3f}")
+    for system in ("semi-active", "active"):
+        r = best(system)
+        if r is None:
+            continue
+        run = qvm_rs.simulate(system, law=r["law"], dt_out=1e-3, plant="linear", **r["parameters"])
+        times.plot(run.t, run.body_acceleration, color=SYSTEM_COLOURS[system], lw=1.0,
+                   label=f"best {system}: {r['law']}, f = {r['f']:.3f}")
+    semi = next((r for r in rows if r["law"] == "clairvoyant-semi-active"), None)
+    if semi is not None:
+        times.plot(semi["trajectory"]["t"], semi["trajectory"]["body_acceleration"], color="tab:green",
+                   lw=1.2, ls="--", label=f"semi-active optimum: f = {semi['f']:.3f}")
+    times.plot(optimum.t, optimum.body_acceleration, color="k", lw=1.2, ls="--",
+               label=f"active optimum: f* = {optimum.f_star:.3f}")
+    times.set_xlabel("time [s]")
+    times.set_ylabel("body acceleration [m/s²]")
+    times.set_title("body acceleration on the paper's double bump, linear plant")
+    times.grid(True, alpha=0.3)
+    fig.suptitle("each law tuned on the double bump within passive's travel, F_z >= 0: "
+                 "its share of the gap between passive (0 %) and the clairvoyant active optimum (100 %)",
+                 fontsize=11)
+    fig.tight_layout()
+    plotting.legend_clear_of_data(times, fontsize=8)
+    # The bars' legend below both bar panels, off the bars.
+    left, right = loss_ax.get_position().x0, gain_ax.get_position().x1
+    fig.legend(handles=share_legend_handles(rows), loc="upper center", bbox_to_anchor=(0.5 * (left + right), 0.0),
+               ncol=2, fontsize=8, frameon=False)
+    return fig
+
+
+def _controllers(outdir: str, rows=None) -> List[str]:
     """controllers.csv (qvm-cli controllers) and controllers.png: each law's share of the gap
     between passive and the active optimum on the linear plant (and on the non-linear plant),
     beside the semi-active optimum's, and the body acceleration of the best laws and of both
-    optima."""
+    optima; clairvoyant.png: the optimum's force, travel and tire force."""
     import matplotlib.pyplot as plt
 
-    rows = qvm_rs.compare_laws()
+    rows = qvm_rs.compare_laws() if rows is None else rows
     columns = list(qvm_rs._core.LAW_COMPARISON_COLUMNS)
     path = os.path.join(outdir, "controllers.csv")
     with open(path, "w", newline="") as fh:
@@ -246,54 +409,9 @@ def _controllers(outdir: str) -> List[str]:
         w.writerow(columns)
         for r in rows:
             w.writerow([_comparison_cell(r[c]) for c in columns])
-    optima = {r["law"]: r for r in rows if r["law"].startswith("clairvoyant")}
-    linear = [r for r in rows if r["plant"] == "linear" and r["law"] not in ("passive", *optima)]
-    nonlinear = {(r["law"], r["system"]): r for r in rows if r["plant"] == "non-linear"}
-    fig, (bars, times) = plt.subplots(1, 2, figsize=(15, 6), gridspec_kw={"width_ratios": [1.1, 1]})
-    colours = {"active": "tab:orange", "semi-active": "tab:green"}
-    labels = [f"{r['law']} ({r['system']}){'' if 'violates' not in r['note'] else ' *'}" for r in linear]
-    share = [100 * r["gap_closed"] for r in linear]
-    y = np.arange(len(linear))
-    bars.barh(y, np.clip(share, -60, None), color=[colours[r["system"]] for r in linear], label="linear plant")
-    other = [100 * nonlinear[(r["law"], r["system"])]["gap_closed"] if (r["law"], r["system"]) in nonlinear
-             else np.nan for r in linear]
-    bars.plot(np.clip(other, -60, None), y, "k|", ms=12, mew=2, label="the same law tuned on the non-linear plant")
-    bars.set_yticks(y, labels, fontsize=8)
-    bars.axvline(0, color="k", lw=0.8, label="passive")
-    semi = optima["clairvoyant-semi-active"]
-    bars.axvline(100 * semi["gap_closed"], color="tab:green", lw=1.2, ls="--",
-                 label=f"semi-active optimum (c in [{semi['parameters']['c_min']:.0f}, {semi['parameters']['c_max']:.0f}] N s/m)")
-    bars.axvline(100, color="k", lw=0.8, ls="--", label="active optimum (100 %)")
-    bars.invert_yaxis()
-    bars.set_xlim(-60, 105)
-    bars.set_xlabel("share of the passive-to-active-optimum gap closed [%] (clipped at -60; * violates a limit)")
-    bars.set_title("each law tuned on the double bump within passive's travel, F_z >= 0")
-    bars.legend(fontsize=7, loc="lower right")
-    bars.grid(True, axis="x", alpha=0.3)
-
-    def best(system):
-        ok = [r for r in linear if r["system"] == system and "violates" not in r["note"]]
-        return min(ok, key=lambda r: r["f"])
-
     passive = qvm_rs.simulate("passive", dt_out=1e-3, plant="linear")
-    times.plot(passive.t, passive.body_acceleration, color="tab:blue", lw=1.0,
-               label=f"passive: f = {rows[0]['f']:.3f}")
-    for system in ("semi-active", "active"):
-        r = best(system)
-        run = qvm_rs.simulate(system, law=r["law"], dt_out=1e-3, plant="linear", **r["parameters"])
-        times.plot(run.t, run.body_acceleration, color=colours[system], lw=1.0,
-                   label=f"best {system}: {r['law']}, f = {r['f']:.3f}")
-    path_semi = semi["trajectory"]
-    times.plot(path_semi["t"], path_semi["body_acceleration"], color="tab:green", lw=1.2, ls="--",
-               label=f"semi-active optimum: f = {semi['f']:.3f}")
     optimum = qvm_rs.clairvoyant()
-    times.plot(optimum.t, optimum.body_acceleration, color="k", lw=1.2, ls="--",
-               label=f"active optimum: f* = {optimum.f_star:.3f}")
-    times.set_xlabel("time [s]")
-    times.set_ylabel("body acceleration [m/s²]")
-    times.set_title("the paper's double bump, on the linear plant")
-    times.legend(fontsize=8)
-    times.grid(True, alpha=0.3)
+    fig = controllers_figure(rows, passive, optimum)
     written = [path, _savefig(fig, os.path.join(outdir, "controllers.png"))]
 
     # The optimum itself: its force, travel within the limit, and contact force.
@@ -323,55 +441,133 @@ def _controllers(outdir: str) -> List[str]:
 
 
 #: The sweeps of the Pareto figure: label, system, axes (each law's parameters, or the damper
-#: range for the on-off laws, or the passive damper and spring for the envelope).
+#: range for the on-off laws, or the passive damper and spring for the envelope); passive,
+#: then the active laws, then the semi-active ones (the legend's order).
 PARETO_SWEEPS = (
     ("passive (c_sh1 x k_s1)", "passive", {"csh1": np.linspace(500, 9000, 10), "ks1": [8000.0, 15302.0, 30000.0]}),
     ("active skyhook", "active", {"bs": np.linspace(0, 5000, 6), "bu": np.linspace(0, 2800, 6)}),
     ("active hybrid", "active", {"law": ["hybrid"], "gain": np.linspace(500, 8000, 6), "blend": np.linspace(0, 1, 6)}),
     ("active LQR", "active", {"law": ["lqr"], "q_travel": [1.0, 1e2, 1e3, 1e4], "q_tire": [0.0, 1e4, 1e5, 1e6]}),
-    ("semi-active skyhook (Eq. 19)", "semi-active", {"bs": np.linspace(0, 5000, 6), "bu": np.linspace(0, 2800, 6)}),
-    ("semi-active hybrid, clipped", "semi-active", {"law": ["hybrid"], "gain": np.linspace(500, 8000, 6), "blend": np.linspace(0, 1, 6)}),
     ("active groundhook", "active", {"law": ["groundhook"], "bg": np.linspace(0, 5000, 8)}),
-    ("semi-active LQR, clipped", "semi-active", {"law": ["lqr"], "q_travel": [1.0, 1e2, 1e3, 1e4], "q_tire": [0.0, 1e4, 1e5, 1e6]}),
+    ("semi-active skyhook (Eq. 19)", "semi-active", {"bs": np.linspace(0, 5000, 6), "bu": np.linspace(0, 2800, 6)}),
     ("semi-active skyhook, clipped", "semi-active", {"law": ["skyhook-clipped"], "bs": np.linspace(0, 10000, 8)}),
     ("semi-active skyhook, on-off", "semi-active", {"law": ["skyhook-on-off"], "c_max": np.linspace(2000, 10000, 5), "c_min": [500.0, 1741.0]}),
+    ("semi-active hybrid, clipped", "semi-active", {"law": ["hybrid"], "gain": np.linspace(500, 8000, 6), "blend": np.linspace(0, 1, 6)}),
+    ("semi-active LQR, clipped", "semi-active", {"law": ["lqr"], "q_travel": [1.0, 1e2, 1e3, 1e4], "q_tire": [0.0, 1e4, 1e5, 1e6]}),
     ("semi-active groundhook, on-off", "semi-active", {"law": ["groundhook-on-off"], "c_max": np.linspace(2000, 10000, 5), "c_min": [500.0, 1741.0]}),
     ("semi-active ADD", "semi-active", {"law": ["add"], "c_max": np.linspace(2000, 10000, 5), "c_min": [500.0, 1741.0]}),
     ("semi-active SH-ADD", "semi-active", {"law": ["sh-add"], "alpha_x": [0.02, 0.05, 0.1, 0.2], "c_max": [4000.0, 7000.0, 10000.0]}),
 )
 
+#: Colour and marker of each front: every pair distinct, active filled on solid lines,
+#: semi-active hollow on dashed ones, the passive envelope a thick grey line.
+PARETO_STYLES = {
+    "passive (c_sh1 x k_s1)": ("0.35", ""),
+    "active skyhook": ("tab:blue", "o"),
+    "active hybrid": ("tab:orange", "^"),
+    "active LQR": ("tab:green", "D"),
+    "active groundhook": ("tab:red", "v"),
+    "semi-active skyhook (Eq. 19)": ("tab:purple", "o"),
+    "semi-active skyhook, clipped": ("tab:brown", "s"),
+    "semi-active skyhook, on-off": ("tab:pink", "^"),
+    "semi-active hybrid, clipped": ("tab:olive", "D"),
+    "semi-active LQR, clipped": ("tab:cyan", "v"),
+    "semi-active groundhook, on-off": ("tab:gray", "P"),
+    "semi-active ADD": ("navy", "<"),
+    "semi-active SH-ADD": ("teal", "h"),
+}
 
-def _pareto(outdir: str, road=None) -> List[str]:
-    """pareto.png: comfort (a_w) against road holding (RMS dynamic tire load over static) on
-    the ISO 8608 road, each law's front over its parameters and the passive envelope, with
-    the paper's gains marked."""
+#: The active gains marked on the Pareto figure: (b_s, b_u), label, marker style.
+PARETO_OPTIMA = (
+    ((841.0, 2512.0), "active, the paper's optimum (841, 2512)",
+     {"marker": "X", "color": "crimson", "mec": "k", "ms": 13}),
+    ((1256.2, 2800.0), "active, qvm's Table 2 optimum (1256, 2800)",
+     {"marker": "*", "color": "gold", "mec": "k", "ms": 19}),
+)
+
+
+def pareto_figure(road=None, sweeps=PARETO_SWEEPS, window=(0.3, 1.0, 0.07, 0.16)):
+    """The Pareto figure (see :func:`_pareto`) on ``road`` from ``sweeps``; returns the figure.
+    ``window`` is (x_min, x_max, y_min, y_max); a front entirely outside it says so."""
     import matplotlib.pyplot as plt
 
     road = qvm_rs.Iso8608Road() if road is None else road
     fig, ax = plt.subplots(figsize=(10, 6.5))
-    ax.set_prop_cycle(color=plt.cm.tab20(np.linspace(0, 1, 20)))
-    # The window around the passive envelope; a front entirely outside it says so.
-    xmax, ymax = 1.0, 0.16
-    for label, system, axes in PARETO_SWEEPS:
+    xmin, xmax, ymin, ymax = window
+    for label, system, axes in sweeps:
         r = qvm_rs.sweep(axes, ["a_w", "tire_load_ratio"], system=system, road=road)
         front = qvm_rs.pareto(r, ["a_w", "tire_load_ratio"])
-        style = "k--" if system == "passive" else ("-o" if system == "active" else "-s")
+        colour, marker = PARETO_STYLES.get(label, ("k", "o"))
         inside = (front["a_w"] <= xmax) & (front["tire_load_ratio"] <= ymax)
         if not inside.any() and len(front):
             label += f" (off the plot: a_w >= {front['a_w'].min():.2g})"
-        ax.plot(front["a_w"], front["tire_load_ratio"], style, ms=3, lw=1.2, label=label)
-    for (bs, bu), text in (((841.0, 2512.0), "paper's optimum (841, 2512)"),
-                           ((1256.2, 2800.0), "qvm's Table 2 optimum (1256, 2800)")):
+        if system == "passive":
+            style = {"color": colour, "ls": "-", "lw": 2.5, "alpha": 0.7}
+        else:
+            style = {"color": colour, "marker": marker, "ms": 6, "lw": 1.2, "ls": "-" if system == "active" else "--",
+                     "mfc": colour if system == "active" else "white", "mew": 1.4}
+        ax.plot(front["a_w"], front["tire_load_ratio"], label=label, **style)
+    for (bs, bu), text, style in PARETO_OPTIMA:
         m = qvm_rs.comfort(qvm_rs.simulate("active", bs=bs, bu=bu, road=road))
-        ax.plot(m["a_w"], m["dynamic_load_ratio"], "*", ms=13, mec="k", label=f"active, {text}")
-    ax.set_xlim(0.3, xmax)
-    ax.set_ylim(0.07, ymax)
+        ax.plot(m["a_w"], m["dynamic_load_ratio"], ls="none", label=text, **style)
+    ax.set_xlim(xmin, xmax)
+    ax.set_ylim(ymin, ymax)
     ax.set_xlabel("ride comfort: ISO 2631-1 a_w (Wk) [m/s²]")
     ax.set_ylabel("road holding: RMS dynamic tire load / static load [-]")
     ax.set_title(f"Pareto fronts on ISO 8608 class C, {road.length:g} m at {road.speed:g} m/s (lower-left is better)")
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
-    return [_savefig(fig, os.path.join(outdir, "pareto.png"))]
+    ax.legend(fontsize=8, loc="center left", bbox_to_anchor=(1.01, 0.5), labelspacing=0.8)
+    _zoom_on_cluster(ax)
+    return fig
+
+
+def _zoom_on_cluster(ax, radius: float = 0.03, fronts: int = 3):
+    """An inset magnifying the densest spot where ``fronts`` or more fronts' points lie within
+    ``radius`` (in axes fractions) of one another, placed in a corner clear of the data."""
+    from matplotlib.transforms import Bbox
+
+    to_axes = ax.transAxes.inverted()
+    points = []
+    for k, line in enumerate(ax.get_lines()):
+        xy = to_axes.transform(ax.transData.transform(line.get_xydata()))
+        points += [(k, p) for p in xy if np.all((p >= 0) & (p <= 1))]
+    best = []
+    for _, p in points:
+        near = [(k, q) for k, q in points if np.hypot(*(q - p)) <= radius]
+        if len({k for k, _ in near}) >= fronts and len(near) > len(best):
+            best = near
+    if not best:
+        return None
+    lo = np.min([q for _, q in best], axis=0) - radius / 3
+    hi = np.max([q for _, q in best], axis=0) + radius / 3
+    (x0, y0), (x1, y1) = ax.transData.inverted().transform(ax.transAxes.transform([lo, hi]))
+    data = plotting.data_paths(ax)
+    for bounds in ([0.6, 0.04, 0.37, 0.3], [0.6, 0.66, 0.37, 0.3], [0.03, 0.04, 0.37, 0.3], [0.03, 0.66, 0.37, 0.3]):
+        box = ax.transAxes.transform_bbox(Bbox.from_bounds(*bounds))
+        if plotting.overlaps(box, data, pad=4.0) == 0:
+            break
+    else:
+        return None
+    inset = ax.inset_axes(bounds)
+    for line in ax.get_lines():
+        inset.plot(line.get_xdata(), line.get_ydata(), color=line.get_color(), ls=line.get_linestyle(),
+                   lw=line.get_linewidth(), marker=line.get_marker(), ms=1.3 * line.get_markersize(),
+                   mfc=line.get_markerfacecolor(), mec=line.get_markeredgecolor(), mew=line.get_markeredgewidth(),
+                   alpha=line.get_alpha())
+    inset.set_xlim(x0, x1)
+    inset.set_ylim(y0, y1)
+    inset.tick_params(labelsize=7)
+    inset.grid(True, alpha=0.3)
+    inset.set_title("zoom", fontsize=8)
+    ax.indicate_inset_zoom(inset, edgecolor="0.4")
+    return inset
+
+
+def _pareto(outdir: str, road=None) -> List[str]:
+    """pareto.png: comfort (a_w) against road holding (RMS dynamic tire load over static) on
+    the ISO 8608 road, each law's front over its parameters and the passive envelope, with
+    the paper's gains and qvm's Table 2 optimum marked."""
+    return [_savefig(pareto_figure(road), os.path.join(outdir, "pareto.png"))]
 
 
 def _cell(v) -> str:

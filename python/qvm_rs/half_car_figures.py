@@ -32,6 +32,7 @@ def _arrivals(h: "qvm_rs.HalfCar"):
 
 def half_car_figure(outdir: str, save) -> str:
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import MultipleLocator
 
     h = qvm_rs.HalfCar()
     runs = {name: qvm_rs.simulate(name, vehicle=h) for name, _ in SYSTEMS}
@@ -58,11 +59,17 @@ def half_car_figure(outdir: str, save) -> str:
     for text, t in _arrivals(h):
         axes[0].annotate(text, (t, 1.0), xycoords=("data", "axes fraction"), rotation=90, fontsize=7,
                          va="top", ha="right", color="0.35")
+    # The whole run, however long the default window is.
+    axes[-1].set_xlim(min(r.t[0] for r in runs.values()), max(r.t[-1] for r in runs.values()))
+    axes[-1].xaxis.set_major_locator(MultipleLocator(0.5))
     axes[-1].set_xlabel("time t [s]")
-    axes[0].legend(fontsize=8, loc="upper right")
     axes[0].set_title(f"Half car on the double bump: wheelbase {h.wheelbase:g} m, dynamic index "
                       f"{h.dynamic_index:.2g}, seat above the centre of mass\n"
                       "(dashed: the front wheel meets a bump, dotted: the rear)")
+    fig.tight_layout()
+    # One legend for all panels, below them (off the data).
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="upper center", bbox_to_anchor=(0.5, 0.0),
+               ncol=len(SYSTEMS), fontsize=9, frameon=False)
     return save(fig, os.path.join(outdir, "half_car.png"))
 
 

@@ -61,6 +61,7 @@ def time_responses(
     *,
     ax=None,
     limits: Sequence[float] = (),
+    legend: bool = True,
 ) -> "Axes":
     """Plot ``signal`` against time for several runs on one axis.
 
@@ -71,9 +72,12 @@ def time_responses(
         A signal name such as ``"body_acceleration"`` or ``"contact_force"``; for half cars
         also ``"pitch"``, ``"seat_acceleration"``, ``"rear_tire_force"`` and the rest of
         ``HALF_CAR_SIGNALS``.
-    limits : sequence of float or (float, str)
+    limits : sequence of float, (float, str) or (float, str, dict)
         Horizontal reference lines (for example the comfort limit ±4 m/s²); a line given with
-        a label is named in the legend, once per label.
+        a label is named in the legend, once per label; a dict sets its style (``axhline``
+        keywords; grey dotted by default).
+    legend : bool
+        Draw the legend, in a corner of the axes clear of the curves (:func:`legend_clear_of_data`).
 
     Returns
     -------
@@ -89,17 +93,99 @@ def time_responses(
         ax.plot(r.t, getattr(r, signal), label=label, lw=1.2)
     named = set()
     for limit in limits:
-        y, label = limit if isinstance(limit, tuple) else (limit, None)
+        y, label, style = (tuple(limit) + (None, None))[:3] if isinstance(limit, tuple) else (limit, None, None)
         shown = label if label is not None and label not in named else "_nolegend_"
         named.add(label)
-        ax.axhline(y, color="grey", ls=":", lw=1, label=shown)
+        ax.axhline(y, **{"color": "grey", "ls": ":", "lw": 1, **(style or {})}, label=shown)
     name, unit = _LABELS[signal]
     ax.set_xlabel("time [s]")
     ax.set_ylabel(f"{name} [{unit}]")
     ax.grid(True, alpha=0.3)
-    if results:
-        ax.legend()
+    if results and legend:
+        legend_clear_of_data(ax)
     return ax
+
+
+#: Where :func:`legend_clear_of_data` tries the legend, in order.
+LEGEND_LOCATIONS = ("upper right", "upper left", "lower right", "lower left", "upper center",
+                    "lower center", "center right", "center left")
+
+
+def _is_reference(line) -> bool:
+    """A line spanning the axes (``axhline``/``axvline``) rather than data."""
+    return line.get_transform() != line.axes.transData
+
+
+def data_paths(ax, *, references: bool = False):
+    """The display-space paths of the lines on ``ax`` (data curves, or with ``references``
+    the axhline/axvline ones), each with the half-size of its markers in pixels."""
+    out = []
+    for line in ax.get_lines():
+        if not line.get_visible() or _is_reference(line) != references or len(line.get_xdata()) == 0:
+            continue
+        path = line.get_transform().transform_path(line.get_path())
+        marker = 0.0 if line.get_marker() in (None, "", "None", " ") else line.get_markersize()
+        joined = line.get_linestyle() not in ("None", "", " ")
+        out.append((path, 0.5 * marker * ax.figure.dpi / 72.0, joined))
+    return out
+
+
+def overlaps(box, paths, pad: float = 2.0) -> int:
+    """How many of ``paths`` (from :func:`data_paths`) enter the display box ``box``: a
+    curve by any segment, markers alone by any marker."""
+    hits = 0
+    for path, half, joined in paths:
+        b = box.padded(pad + half)
+        if joined:
+            hits += bool(path.intersects_bbox(b, filled=False))
+        else:
+            v = path.vertices
+            hits += bool(np.any((v[:, 0] >= b.x0) & (v[:, 0] <= b.x1) & (v[:, 1] >= b.y0) & (v[:, 1] <= b.y1)))
+    return hits
+
+
+def renderer_of(fig):
+    """The figure's renderer (an Agg canvas is attached where the figure has none that renders)."""
+    if not hasattr(fig.canvas, "get_renderer"):
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        FigureCanvasAgg(fig)
+    return fig.canvas.get_renderer()
+
+
+def _clearest(ax, locations, kwargs):
+    """The best of ``locations`` for the legend: (overlaps with data, with references), loc."""
+    renderer = renderer_of(ax.figure)
+    data, refs = data_paths(ax), data_paths(ax, references=True)
+    best = None
+    for loc in locations:
+        box = ax.legend(loc=loc, **kwargs).get_window_extent(renderer)
+        score = (overlaps(box, data), overlaps(box, refs))
+        if best is None or score < best[0]:
+            best = (score, loc)
+        if score == (0, 0):
+            break
+    return best
+
+
+def legend_clear_of_data(ax, *, headroom: bool = True, **kwargs):
+    """Draw the legend of ``ax`` in the first of :data:`LEGEND_LOCATIONS` where it covers no
+    data curve (and, if possible, no reference line). Where every spot covers data, raise the
+    top of a linear y axis to make room above the curves (``headroom``), else put the legend
+    outside the axes on the right. Lay the figure out first: the check is in display space."""
+    (hits, _), loc = _clearest(ax, LEGEND_LOCATIONS, kwargs)
+    if hits == 0:
+        return ax.legend(loc=loc, **kwargs)
+    if headroom and ax.get_yscale() == "linear" and not ax.yaxis_inverted():
+        lo, hi = ax.get_ylim()
+        height = ax.get_legend().get_window_extent(renderer_of(ax.figure)).height
+        share = min(0.6, (height + 12.0) / ax.bbox.height)
+        ax.set_ylim(lo, lo + (hi - lo) / (1.0 - share))
+        (hits, _), loc = _clearest(ax, ("upper right", "upper left", "upper center"), kwargs)
+        if hits == 0:
+            return ax.legend(loc=loc, **kwargs)
+        ax.set_ylim(lo, hi)
+    return ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), **kwargs)
 
 
 def optimisation_paths(

@@ -46,6 +46,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         qvm_core::half_car::HalfCarConfig::DEFAULT_SEAT,
     )?;
     m.add("PITCH_FACTOR", qvm_core::half_car::PITCH_FACTOR)?;
+    m.add("COMFORT_LIMIT", qvm_core::paper::comparison::COMFORT_LIMIT)?;
+    m.add("SAFETY_LIMIT_G", qvm_core::paper::comparison::SAFETY_LIMIT_G)?;
     m.add_class::<roads::PyRoad>()?;
     m.add_class::<roads::PyCosineBump>()?;
     m.add_class::<roads::PyDoubleBump>()?;
