@@ -11,6 +11,7 @@ LANDSCAPE_GRID: List[int]
 GAIN_BOX: List[Tuple[float, float]]
 DEFAULT_GAINS: Tuple[float, float]
 DEFAULT_ALPHA: float
+DEFAULT_SYSTEM: str
 DEFAULT_WEIGHTING: str
 COMPARISON_DT_OUT: float
 VERIFICATION_RTOLS: List[float]

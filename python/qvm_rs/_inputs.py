@@ -80,7 +80,7 @@ def _reals(name: str, value: Any) -> List[float]:
     return np.atleast_1d(arr).astype(float).tolist()
 
 
-def _config(system: str = "passive", **kwargs: Any) -> "_core.Config":
+def _config(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> "_core.Config":
     """The core configuration: only the options given are passed on (the core holds the
     defaults), each checked for its type here (``TypeError`` naming it) and for its value in the
     core (``ValueError`` naming it)."""

@@ -44,13 +44,14 @@ DEFAULT_GAINS: Tuple[float, float] = (_BS, _BU)
 COMPARISON_DT_OUT: float = _core.COMPARISON_DT_OUT
 
 
-def simulate(system: str = "passive", **kwargs: Any) -> Any:
+def simulate(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> Any:
     """Simulate one system.
 
     Parameters
     ----------
     system : str
-        ``"passive-linear"``, ``"passive"`` (non-linear), ``"active"`` or ``"semi-active"``.
+        ``"passive-linear"``, ``"passive"`` (non-linear), ``"active"`` (the default, as in
+        every command), ``"semi-active"`` or ``"active-printed-sign"``.
     bs, bu : float
         Skyhook gains (N s/m) of Eq. 16; default the paper's best 841, 2512.
     law : str, optional
@@ -175,10 +176,10 @@ def simulate_many(params: Iterable[Dict[str, Any]], *, threads: Optional[int] = 
     params = list(params)
     cfgs = [_config(**p) for p in params]
     out = _core.run_many(cfgs, _threads(threads))
-    return [_warned(SimulationResult._from_core(d, p.get("system", "passive"))) for d, p in zip(out, params)]
+    return [_warned(SimulationResult._from_core(d, p.get("system", _core.DEFAULT_SYSTEM))) for d, p in zip(out, params)]
 
 
-def objective(system: str, bs: Optional[float] = None, bu: Optional[float] = None, *, alpha: float = _ALPHA,
+def objective(system: str = _core.DEFAULT_SYSTEM, bs: Optional[float] = None, bu: Optional[float] = None, *, alpha: float = _ALPHA,
               **kwargs: Any) -> float:
     """The objective ``f = (1/T) int_0^T (z_s''/g)^2 + alpha (z_u''/g)^2 dt`` (Eq. 24 made precise).
 
@@ -231,7 +232,7 @@ def objective_grid(
 
 
 def optimize(
-    system: str = "active",
+    system: str = _core.DEFAULT_SYSTEM,
     *,
     law: Optional[str] = None,
     alpha: float = _ALPHA,
@@ -319,7 +320,7 @@ def optimize(
     return OptimizeResult(start=tuple(float(v) for v in s), **d)
 
 
-def paper_table2(system: str = "active", *, alpha: float = _ALPHA, **kwargs: Any) -> List[OptimizeResult]:
+def paper_table2(system: str = _core.DEFAULT_SYSTEM, *, alpha: float = _ALPHA, **kwargs: Any) -> List[OptimizeResult]:
     """The paper's Table 2 protocol: :func:`optimize` from (0, 0), (2500, 1400) and (5000, 2800)."""
     return [optimize(system, alpha=alpha, start=s, **kwargs) for s in TABLE2_STARTS]
 

@@ -96,7 +96,7 @@ def _base(run: Dict[str, Any]) -> Tuple[Any, Dict[str, Any], Any]:
              "c_min": _number("c_min", law.pop("c_min")) if "c_min" in law else None,
              "c_max": _number("c_max", law.pop("c_max")) if "c_max" in law else None,
              "params": [(k, _number(k, v)) for k, v in law.items()]}
-    system = run.pop("system", _core.SWEEP_DEFAULT_SYSTEM)
+    system = run.pop("system", _core.DEFAULT_SYSTEM)
     road = run.get("road")
     return _config(system, **run), given, road if isinstance(road, _core.Iso8608Road) else None
 

@@ -222,7 +222,7 @@ fn usage_errors_exit_2_naming_the_flag() {
         (&["optimize", "--start", "9000,1"], "--start"),
         (&["optimize", "--start", "1"], "--start"),
         (&["optimize", "--alpha", "-1"], "--alpha"),
-        (&["objective"], "--system"),
+        (&["objective", "--system", "hydro"], "--system"),
         (
             &["simulate", "--vehicle", "/nonexistent/car.toml"],
             "--vehicle",
@@ -461,7 +461,7 @@ fn frequency_response_rows_and_modes() {
     let assert = qvm()
         .args([
             "frequency",
-            "--points",
+            "--frequencies",
             "5",
             "--f-min",
             "0.01",

@@ -34,7 +34,7 @@ fn quick(sub: &str, out: &str) -> Vec<(&'static str, String)> {
             ("--max-steps", "5000"),
         ]),
         "comfort" => v(&[("--length", "20"), ("--max-steps", "20000")]),
-        "frequency" => v(&[("--points", "5")]),
+        "frequency" => v(&[("--frequencies", "5")]),
         "clairvoyant" => v(&[("--t-end", "1"), ("--dt", "0.01")]),
         "sweep" => v(&[("--param", "bs=1,2"), ("--max-steps", "5000")]),
         // A force limit no trajectory meets ends each case quickly (exit 1) once every flag

@@ -44,7 +44,10 @@ fn sizes_that_would_not_fit_are_refused_naming_the_flags() {
             "--bs-steps/--bu-steps",
         );
     }
-    refused(&["frequency", "--points", "100000000000"], "--points");
+    refused(
+        &["frequency", "--frequencies", "100000000000"],
+        "--frequencies",
+    );
     refused(
         &[
             "landscape",
@@ -403,7 +406,9 @@ fn sweep_flags_reach_the_points_they_fit_or_are_refused() {
 #[test]
 fn a_tire_past_its_laws_range_is_named() {
     for args in [
-        &["simulate", "--road", "iso8608", "--class", "H"][..],
+        &[
+            "simulate", "--system", "passive", "--road", "iso8608", "--class", "H",
+        ][..],
         &["comfort", "--class", "H"],
     ] {
         qvm()

@@ -47,7 +47,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     )?;
     m.add("PITCH_FACTOR", qvm_core::half_car::PITCH_FACTOR)?;
     m.add("COMFORT_LIMIT", qvm_core::paper::comparison::COMFORT_LIMIT)?;
-    m.add("SAFETY_LIMIT_G", qvm_core::paper::comparison::SAFETY_LIMIT_G)?;
+    m.add(
+        "SAFETY_LIMIT_G",
+        qvm_core::paper::comparison::SAFETY_LIMIT_G,
+    )?;
     m.add_class::<roads::PyRoad>()?;
     m.add_class::<roads::PyCosineBump>()?;
     m.add_class::<roads::PyDoubleBump>()?;
@@ -85,10 +88,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
             .collect::<Vec<_>>(),
     )?;
     m.add("SWEEP_MAX_POINTS", qvm_core::sweep::MAX_POINTS)?;
-    m.add(
-        "SWEEP_DEFAULT_SYSTEM",
-        qvm_core::sweep::DEFAULT_SYSTEM.name(),
-    )?;
+    m.add("DEFAULT_SYSTEM", qvm_core::SystemKind::DEFAULT.name())?;
     m.add_function(wrap_pyfunction!(laws::law_box, m)?)?;
     m.add("LAW_PARAMETERS", laws::names())?;
     m.add("DEFAULT_LAW", qvm_core::model::laws::SKYHOOK.name)?;

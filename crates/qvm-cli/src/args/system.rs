@@ -14,6 +14,8 @@ pub enum SystemArg {
     Active,
     /// Semi-active: the paper's on-off skyhook (Eq. 19), or --law on the variable damper.
     SemiActive,
+    /// Active with the sign printed in Eq. 18 (-F_a on the body): unstable, kept to show it.
+    ActivePrintedSign,
 }
 
 impl From<SystemArg> for SystemKind {
@@ -23,7 +25,25 @@ impl From<SystemArg> for SystemKind {
             SystemArg::Passive => SystemKind::Passive,
             SystemArg::Active => SystemKind::Active,
             SystemArg::SemiActive => SystemKind::SemiActive,
+            SystemArg::ActivePrintedSign => SystemKind::ActivePrintedSign,
         }
+    }
+}
+
+impl Default for SystemArg {
+    /// The core's default system.
+    fn default() -> Self {
+        SystemArg::of(SystemKind::DEFAULT).expect("every system has a flag")
+    }
+}
+
+impl Default for ControlledArg {
+    /// The core's default system.
+    fn default() -> Self {
+        [ControlledArg::Active, ControlledArg::SemiActive]
+            .into_iter()
+            .find(|s| SystemKind::from(*s) == SystemKind::DEFAULT)
+            .expect("the default system has a controller")
     }
 }
 
@@ -46,13 +66,14 @@ impl From<ControlledArg> for SystemKind {
 }
 
 impl SystemArg {
-    /// The flag's value for a core system (the printed-sign variant has no flag).
+    /// The flag's value for a core system.
     pub fn of(kind: SystemKind) -> Option<Self> {
         [
             SystemArg::PassiveLinear,
             SystemArg::Passive,
             SystemArg::Active,
             SystemArg::SemiActive,
+            SystemArg::ActivePrintedSign,
         ]
         .into_iter()
         .find(|s| SystemKind::from(*s) == kind)

@@ -30,8 +30,8 @@ pub struct FrequencyArgs {
     #[arg(long, default_value_t = DEFAULT_BAND.1, allow_negative_numbers = true)]
     f_max: f64,
     /// Number of frequencies, logarithmically spaced.
-    #[arg(long, default_value_t = DEFAULT_BAND.2)]
-    points: usize,
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_BAND.2)]
+    frequencies: usize,
     #[command(flatten)]
     vehicle: VehicleArgs,
 }
@@ -43,16 +43,16 @@ pub fn run(a: FrequencyArgs) -> Result<(), CliError> {
     };
     let f_min = positive_bound("--f-min", a.f_min)?;
     let f_max = positive_bound("--f-max", a.f_max)?;
-    if f_max <= f_min || a.points < 2 {
+    if f_max <= f_min || a.frequencies < 2 {
         return Err(CliError::Usage(format!(
-            "invalid --f-min/--f-max/--points: need f_min < f_max and at least 2 points, got {f_min}, {f_max}, {}",
-            a.points
+            "invalid --f-min/--f-max/--frequencies: need f_min < f_max and at least 2 frequencies, got {f_min}, {f_max}, {}",
+            a.frequencies
         )));
     }
-    qvm_core::analysis::frequency::check_frequency_count(a.points).map_err(|e| usage(&e))?;
+    qvm_core::analysis::frequency::check_frequency_count(a.frequencies).map_err(|e| usage(&e))?;
     let vehicle = a.vehicle.vehicle()?;
     let g = a.gains.gains_for(system)?;
-    let f = log_frequencies(f_min, f_max, a.points);
+    let f = log_frequencies(f_min, f_max, a.frequencies);
     let rows = frequency_response(system, &vehicle, g, &f).map_err(|e| usage(&e))?;
     for (name, m) in ["body bounce", "wheel hop"]
         .iter()

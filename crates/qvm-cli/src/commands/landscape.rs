@@ -9,7 +9,7 @@ use qvm_core::SimulationConfig;
 #[derive(Debug, Args)]
 pub struct LandscapeArgs {
     /// The controlled system.
-    #[arg(long, value_enum, default_value_t = ControlledArg::Active)]
+    #[arg(long, value_enum, default_value_t = ControlledArg::default())]
     system: ControlledArg,
     /// Number of b_s values from 0 to --bs-max.
     #[arg(long, default_value_t = qvm_core::paper::LANDSCAPE_GRID[0])]

@@ -13,7 +13,7 @@ use qvm_core::{objective, SimulationConfig, SystemKind};
 #[derive(Debug, Args)]
 pub struct ObjectiveArgs {
     /// Suspension system.
-    #[arg(long, value_enum)]
+    #[arg(long, value_enum, default_value_t = SystemArg::default())]
     system: SystemArg,
     #[command(flatten)]
     law: LawArgs,

@@ -18,7 +18,7 @@ use qvm_core::SimulationConfig;
 #[derive(Debug, Args)]
 pub struct OptimizeArgs {
     /// The controlled system.
-    #[arg(long, value_enum, default_value_t = ControlledArg::Active)]
+    #[arg(long, value_enum, default_value_t = ControlledArg::default())]
     system: ControlledArg,
     /// A start point BS,BU, or one value per parameter of --law (repeatable); the three Table 2
     /// starts (the box's lower corner, centre and upper corner) by default.

@@ -17,7 +17,7 @@ pub struct SimulateArgs {
     #[command(flatten)]
     pub(super) half: HalfCarArgs,
     /// Suspension system.
-    #[arg(long, value_enum, default_value_t = SystemArg::Passive)]
+    #[arg(long, value_enum, default_value_t = SystemArg::default())]
     pub(super) system: SystemArg,
     #[command(flatten)]
     pub(super) law: LawArgs,

@@ -7,7 +7,6 @@ use clap::Args;
 use qvm_core::road::Iso8608;
 use qvm_core::sweep::{
     grid, parameter_names_all, sweep, GivenLaw, Metric, Point, SweepBase, Value, DEFAULT_METRICS,
-    DEFAULT_SYSTEM,
 };
 use qvm_core::SimulationConfig;
 use std::path::PathBuf;
@@ -30,7 +29,7 @@ pub struct SweepArgs {
     metric: String,
     /// The system of every point (a `system` parameter overrides it).
     #[arg(long, value_enum,
-        default_value_t = SystemArg::of(DEFAULT_SYSTEM).expect("the default has a flag"))]
+        default_value_t = SystemArg::default())]
     system: SystemArg,
     #[command(flatten)]
     law: LawArgs,

@@ -90,7 +90,7 @@ pub const MAX_FREQUENCIES: usize = 1 << 24;
 pub fn check_frequency_count(n: usize) -> Result<()> {
     if n > MAX_FREQUENCIES {
         return Err(QvmError::invalid(
-            "points",
+            "frequencies",
             n as f64,
             &format!("must be at most {MAX_FREQUENCIES}"),
         ));

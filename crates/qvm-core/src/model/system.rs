@@ -31,6 +31,10 @@ pub enum SystemKind {
 
 impl SystemKind {
     /// All systems with their names.
+    /// The system of a run that names none, in every command and function: the active, the
+    /// paper's subject.
+    pub const DEFAULT: SystemKind = SystemKind::Active;
+
     pub const ALL: [SystemKind; 5] = [
         SystemKind::PassiveLinear,
         SystemKind::Passive,

@@ -20,6 +20,7 @@ use crate::optimize::HookeJeevesOptions;
 use crate::road::{Iso8608, RoadInput};
 use crate::run::SimulationConfig;
 use crate::SystemKind;
+use rayon::prelude::*;
 
 /// The comparison: a row per law, system and plant, the passive reference on each plant and
 /// the optimum.
@@ -162,7 +163,7 @@ impl LawComparison {
     }
 }
 
-/// Progress of [`compare_laws`]: `(row index, rows in all, law, system)`.
+/// Progress of [`compare_laws`]: `(rows done, rows in all, the law just done, its system)`.
 pub type LawObserver<'a> = dyn FnMut(usize, usize, &str, SystemKind) + 'a;
 
 /// The law/system pairs of the comparison, in registry order.
@@ -178,7 +179,7 @@ pub fn law_pairs() -> Vec<(&'static LawInfo, SystemKind)> {
 }
 
 /// Tune every law on the double bump under `setup` (`base` gives the vehicle, `α` and the
-/// solver) and measure it; `observer` sees each row start.
+/// solver) and measure it, the rows on all cores; `observer` sees each row as it is done.
 pub fn compare_laws(
     base: &SimulationConfig,
     setup: &ComparisonSetup,
@@ -232,9 +233,9 @@ pub fn compare_laws(
     let iso = RoadInput::from(Iso8608::default_road().realise()?);
     let pairs = law_pairs();
     let total = pairs.len() * setup.plants.len();
-    let (mut passive, mut rows) = (Vec::new(), Vec::with_capacity(total));
-    let mut semi_active = Vec::new();
-    for (p, &plant) in setup.plants.iter().enumerate() {
+    let mut passive = Vec::new();
+    let mut plants = Vec::new();
+    for &plant in &setup.plants {
         let on_plant = SimulationConfig {
             plant,
             damper: fixed,
@@ -257,52 +258,82 @@ pub fn compare_laws(
         )?;
         reference.note = join_note("the reference", &reference.note);
         passive.push(reference);
-        for (i, (info, system)) in pairs.iter().enumerate() {
-            if let Some(o) = observer.as_deref_mut() {
-                o(p * pairs.len() + i, total, info.name, *system);
-            }
-            let t = Tunable::new(
-                SimulationConfig {
-                    system: *system,
-                    law: LawSpec::with_defaults(info),
-                    ..on_plant.clone()
-                },
-                hardware,
-            );
-            // A law that fails is a row that says why; the others are kept.
-            let tuned = t.tune(&limits, opts).and_then(|x| {
-                let cfg = t.config(&x);
-                row(info.name, &cfg, &iso, &limits, f_passive, optimum.f_star).map(|r| (x, cfg, r))
-            });
-            let (x, cfg, mut r) = match tuned {
-                Ok(done) => done,
-                Err(e) => {
-                    rows.push(LawRow::failed(info.name, &t.cfg, &e.to_string()));
-                    continue;
-                }
+        plants.push((on_plant, f_passive));
+    }
+    // Every row is tuned on its own, on all cores; the observer sees each as it is done, on
+    // the calling thread.
+    let jobs: Vec<(usize, usize)> = (0..plants.len())
+        .flat_map(|p| (0..pairs.len()).map(move |i| (p, i)))
+        .collect();
+    let tune_row = |&(p, i): &(usize, usize)| {
+        let (info, system) = pairs[i];
+        let (on_plant, f_passive) = &plants[p];
+        let t = Tunable::new(
+            SimulationConfig {
+                system,
+                law: LawSpec::with_defaults(info),
+                ..on_plant.clone()
+            },
+            hardware,
+        );
+        // A law that fails is a row that says why; the others are kept.
+        let tuned = t.tune(&limits, opts).and_then(|x| {
+            let cfg = t.config(&x);
+            row(info.name, &cfg, &iso, &limits, *f_passive, optimum.f_star).map(|r| (x, cfg, r))
+        });
+        let (x, cfg, mut r) = match tuned {
+            Ok(done) => done,
+            Err(e) => return (LawRow::failed(info.name, &t.cfg, &e.to_string()), None),
+        };
+        r.at_edge = t.edges(&x);
+        let what = if info.paper_device && system == SystemKind::SemiActive {
+            "the paper's own device (Eq. 19): its c is unbounded, not the variable damper's"
+        } else if t.starts.is_empty() {
+            "nothing to tune: the damper range decides"
+        } else {
+            ""
+        };
+        r.note = join_note(what, &r.note);
+        // No row claims more than the bound without saying why it can.
+        if r.gap_closed > 1.0 {
+            let why = match r.plant {
+                Plant::Linear => "below the active optimum f*, which bounds every feasible law on this plant: the limits do not hold here",
+                Plant::NonLinear => "below the active optimum f*, which is a bound on the linear plant only",
             };
-            if matches!(cfg.device(), crate::model::Device::VariableDamper(_)) {
-                semi_active.push((rows.len(), cfg.clone()));
-            }
-            r.at_edge = t.edges(&x);
-            let what = if info.paper_device && *system == SystemKind::SemiActive {
-                "the paper's own device (Eq. 19): its c is unbounded, not the variable damper's"
-            } else if t.starts.is_empty() {
-                "nothing to tune: the damper range decides"
-            } else {
-                ""
-            };
-            r.note = join_note(what, &r.note);
-            // No row claims more than the bound without saying why it can.
-            if r.gap_closed > 1.0 {
-                let why = match r.plant {
-                    Plant::Linear => "below the active optimum f*, which bounds every feasible law on this plant: the limits do not hold here",
-                    Plant::NonLinear => "below the active optimum f*, which is a bound on the linear plant only",
-                };
-                r.note = join_note(&r.note, why);
-            }
-            rows.push(r);
+            r.note = join_note(&r.note, why);
         }
+        let variable = matches!(cfg.device(), crate::model::Device::VariableDamper(_));
+        (r, variable.then_some(cfg))
+    };
+    let (sender, done) = std::sync::mpsc::channel::<usize>();
+    let tuned: Vec<(LawRow, Option<SimulationConfig>)> = std::thread::scope(|scope| {
+        let worker = scope.spawn(|| {
+            jobs.par_iter()
+                .map(|job| {
+                    let out = tune_row(job);
+                    // The receiver outlives the work; a send cannot fail before it ends.
+                    let _ = sender.send(job.1);
+                    out
+                })
+                .collect()
+        });
+        let mut finished = 0;
+        while finished < jobs.len() {
+            let Ok(i) = done.recv() else { break };
+            finished += 1;
+            if let Some(o) = observer.as_deref_mut() {
+                o(finished, total, pairs[i].0.name, pairs[i].1);
+            }
+        }
+        worker.join().expect("a law's tuning panicked")
+    });
+    let mut rows = Vec::with_capacity(total);
+    let mut semi_active = Vec::new();
+    for (r, variable) in tuned {
+        if let Some(cfg) = variable {
+            semi_active.push((rows.len(), cfg));
+        }
+        rows.push(r);
     }
     if let Some(o) = observer {
         o(

@@ -17,9 +17,6 @@ use rayon::prelude::*;
 /// The metric a sweep reports when none is named: the paper's objective.
 pub const DEFAULT_METRICS: [Metric; 1] = [Metric::F];
 
-/// The system of a sweep's points when neither the run nor a `system` parameter names one.
-pub const DEFAULT_SYSTEM: crate::SystemKind = crate::SystemKind::Active;
-
 /// One point: a value per parameter, by name.
 pub type Point = Vec<(String, Value)>;
 

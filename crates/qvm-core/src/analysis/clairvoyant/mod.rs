@@ -52,20 +52,6 @@ pub const REPLAY_TOLERANCE: f64 = 0.05;
 /// `run`, if its objective agrees with the discrete optimum `f` to [`REPLAY_TOLERANCE`] and its
 /// peak travel keeps the limit `travel` to the same tolerance.
 fn check_replay(run: ReplayRun, f: f64, h: f64, dt: f64, travel: Option<f64>) -> Result<ReplayRun> {
-    // The limits hold at the nodes; a limit far tighter than the road's travel is held there
-    // only by forces that chatter between them (1 mm: f* = 4e8, 1 m of travel replayed).
-    if let Some(l) = travel.filter(|l| run.peak_travel > l * (1.0 + REPLAY_TOLERANCE)) {
-        return Err(QvmError::invalid(
-            "travel_limit",
-            l,
-            &format!(
-                "is held only at the optimum's nodes, {} s apart, by forces that chatter between them: replayed through the adaptive solver its travel reaches {} m (f = {}); the limit is too tight for this road: loosen travel_limit",
-                crate::error::readable(h),
-                crate::error::readable(run.peak_travel),
-                crate::error::readable(run.f)
-            ),
-        ));
-    }
     if !run.status.is_success() || (run.f - f).abs() > REPLAY_TOLERANCE * run.f.abs().max(f.abs()) {
         return Err(QvmError::invalid(
             "dt",
@@ -80,6 +66,20 @@ fn check_replay(run: ReplayRun, f: f64, h: f64, dt: f64, travel: Option<f64>) ->
                 } else {
                     format!(" ({})", run.status.message())
                 }
+            ),
+        ));
+    }
+    // The limits hold at the nodes; a limit far tighter than the road's travel is held there
+    // only by forces that chatter between them (1 mm: f* = 4e8, 1 m of travel replayed).
+    if let Some(l) = travel.filter(|l| run.peak_travel > l * (1.0 + REPLAY_TOLERANCE)) {
+        return Err(QvmError::invalid(
+            "travel_limit",
+            l,
+            &format!(
+                "is held only at the optimum's nodes, {} s apart, by forces that chatter between them: replayed through the adaptive solver its travel reaches {} m (f = {}); the limit is too tight for this road: loosen travel_limit",
+                crate::error::readable(h),
+                crate::error::readable(run.peak_travel),
+                crate::error::readable(run.f)
             ),
         ));
     }

@@ -19,6 +19,7 @@ use crate::optimize::{projected_lbfgs, Bounds, LbfgsOptions};
 use crate::road::Road;
 use crate::run::{simulate, SimulationConfig};
 use crate::SystemKind;
+use rayon::prelude::*;
 
 /// A start of the search: a damping trajectory on the intervals, named.
 #[derive(Debug, Clone, PartialEq)]
@@ -214,9 +215,18 @@ impl SemiActiveClairvoyant {
         let mut outcomes = Vec::with_capacity(starts.len());
         let mut screened = Vec::with_capacity(starts.len());
         let mut iterations = 0;
-        for s in &starts {
-            let (f_start, violation_start) = solver.evaluate(&s.damping);
-            let (c, f, violation, it) = solver.search(&s.damping, SCREEN);
+        // The starts are screened on all cores, each on its own; the results keep their order.
+        let searched: Vec<_> = starts
+            .par_iter()
+            .map(|s| {
+                (
+                    solver.evaluate(&s.damping),
+                    solver.search(&s.damping, SCREEN),
+                )
+            })
+            .collect();
+        for (s, ((f_start, violation_start), (c, f, violation, it))) in starts.iter().zip(searched)
+        {
             iterations += it;
             outcomes.push(StartOutcome {
                 label: s.label.clone(),
@@ -235,8 +245,14 @@ impl SemiActiveClairvoyant {
             ka.0.cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
         });
         let mut best: Option<(Vec<f64>, f64, f64, String)> = None;
-        for &i in order.iter().take(POLISHED) {
-            let (c, f, violation, it) = solver.search(&screened[i].0, POLISH);
+        let polished: Vec<_> = order
+            .iter()
+            .take(POLISHED)
+            .collect::<Vec<_>>()
+            .par_iter()
+            .map(|&&i| (i, solver.search(&screened[i].0, POLISH)))
+            .collect();
+        for (i, (c, f, violation, it)) in polished {
             iterations += it;
             if better(f, violation, best.as_ref().map(|b| (b.1, b.2))) {
                 best = Some((c, f, violation, outcomes[i].label.clone()));
