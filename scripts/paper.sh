@@ -7,13 +7,13 @@ cd "$(dirname "$0")/.."
 out=${1:-out}
 mkdir -p "$out"
 
-# A cold start builds for about 3 min on 2 cores, a second run for seconds (benchmarks/build.md).
+# From cold the builds take about 2.5 min on 2 cores and the job 40 s; a second run about 1 min
+# (benchmarks/build.md).
 echo "== Building qvm-cli (release; about 2 min from cold)"
 cargo build --release -p qvm-cli
 echo "== Installing the Python package into .venv (the extension reuses the CLI's compiled core)"
 python3 -m venv .venv
-.venv/bin/pip install --disable-pip-version-check --progress-bar off ".[plot]" \
-    | grep -v "^Requirement already satisfied" || true
+.venv/bin/pip install --disable-pip-version-check --progress-bar off ".[plot]"
 
 echo "== Table 2 (qvm-cli optimize --alpha 5)"
 target/release/qvm-cli optimize --alpha 5 | tee "$out/optimize.csv"

@@ -228,7 +228,16 @@ def test_settings_that_do_not_apply_to_gain_grids_and_comparisons_are_refused_or
         qvm_rs.objective_grid("active", [0.0, 1.0], [0.0, 1.0], law="hybrid")
     # A fixed range reaches every variable-damper law of compare_laws and only them; a box
     # bounds a tuned range, and the two together are refused.
-    fixed = {(r["law"], r["system"]): r for r in qvm_rs.compare_laws(plants=["linear"], dt=1e-2, c_max=3000.0)}
+    steps = []
+    rows = qvm_rs.compare_laws(plants=["linear"], dt=1e-2, c_max=3000.0, progress=lambda *a: steps.append(a))
+    fixed = {(r["law"], r["system"]): r for r in rows}
+    # The progress callback sees every law row done, in order of completion, then the bound.
+    n = steps[0][1]
+    assert len(rows) == n + 3  # passive, the law rows, and the two optima
+    assert [s[0] for s in steps] == list(range(1, n + 1)) + [n]
+    assert all(s[1] == n for s in steps) and steps[-1][2].startswith("clairvoyant-semi-active")
+    with pytest.raises(TypeError, match="progress"):
+        qvm_rs.compare_laws(progress="yes")
     assert fixed[("add", "semi-active")]["parameters"] == {"c_min": 1741.0, "c_max": 3000.0}
     assert "c_min" not in fixed[("skyhook", "semi-active")]["parameters"]
     with pytest.raises(ValueError, match="c_min"):

@@ -206,3 +206,81 @@ def test_sweep_applies_or_refuses_any_axis(name, values, system):
     assert len(r) == len(values)
     ok = r.success
     assert np.all(np.isfinite(r["f"][ok])) and np.all(np.isnan(r["f"][~ok]))
+
+
+# The study entry points: each keyword, of any type and value, is applied or refused naming it.
+SWEEP_KEYWORDS = ["metrics", "threads", "chunk_size", "client", "progress", "law", "c_min", "c_max", "bs",
+                  "blend", "system"]
+
+
+@SETTINGS
+@given(name=st.sampled_from(SWEEP_KEYWORDS), value=ANY)
+def test_sweep_applies_or_refuses_any_keyword(name, value):
+    kwargs = {"system": "semi-active", **QUICK, name: value}
+    metrics = kwargs.pop("metrics", ["f"])
+    try:
+        r = qvm_rs.sweep({"ms": [250.0, 300.0]}, metrics, **kwargs)
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, name, "metric", "law", "point")
+        return
+    assert len(r) == 2
+
+
+@SETTINGS
+@given(key=st.sampled_from(["names", "bounds", "n", "metric", "seed", "progress"]), value=ANY)
+def test_sensitivity_applies_or_refuses_any_argument(key, value):
+    problem = {"names": ["ms", "bs"], "bounds": [[250.0, 350.0], [0.0, 3000.0]]}
+    args = {"metric": "f", "n": 4, "seed": 0, "progress": None}
+    if key in problem:
+        problem[key] = value
+    else:
+        args[key] = value
+    try:
+        s = qvm_rs.sensitivity(problem, args.pop("metric"), system="active", t_end=0.8, max_steps=20_000, **args)
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, key, "problem", "metric", "ImportError")
+        return
+    assert len(s["S1"]) == 2
+
+
+_FRONT = qvm_rs.sweep({"bs": [0.0, 1000.0, 3000.0]}, ["f", "max_travel"], system="active", **QUICK)
+
+
+@SETTINGS
+@given(objectives=st.one_of(ANY, st.lists(st.sampled_from(["f", "max_travel", "a_w", ""]), max_size=3)))
+def test_pareto_applies_or_refuses_any_objectives(objectives):
+    try:
+        front = qvm_rs.pareto(_FRONT, objectives)
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, "objectives")
+        return
+    assert 1 <= len(front) <= 3
+
+
+@SETTINGS
+@given(name=st.sampled_from(["vehicle", "alpha", "road", "t_end", "dt", "travel_limit", "contact", "force_limit",
+                             "device", "c_min", "c_max", "progress"]), value=ANY)
+def test_clairvoyant_applies_or_refuses_any_keyword(name, value):
+    kwargs = {"t_end": 0.5, "dt": 0.01, name: value}
+    try:
+        r = qvm_rs.clairvoyant(**kwargs)
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, name, "travel_limit", "dt", "infeasible")
+        return
+    assert math.isfinite(r.f) if hasattr(r, "f") else math.isfinite(r.f_star)
+
+
+# A force limit no trajectory meets ends each comparison quickly, once its inputs are checked.
+QUICK_LAWS = {"plants": ["linear"], "dt": 0.05, "force_limit": 1.0}
+
+
+@settings(max_examples=25, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
+@given(name=st.sampled_from(["alpha", "vehicle", "travel_limit", "contact", "c_min", "c_max", "c_box_min",
+                             "c_box_max", "rtol", "atol", "progress"]), value=ANY)
+def test_compare_laws_applies_or_refuses_any_keyword(name, value):
+    try:
+        rows = qvm_rs.compare_laws(**{**QUICK_LAWS, name: value})
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, name, "force_limit", "infeasible", "travel_limit")
+        return
+    assert rows

@@ -220,3 +220,16 @@ def test_every_linear_law_passes_through_the_invariant_point(law, params):
     passive = qvm_rs.linearisation("passive")
     z3 = np.linalg.solve(1j * 2 * w * np.eye(4) - passive[0], passive[1])
     assert abs(abs(z2[0]) - abs(z3[0])) > 1e-6
+
+
+def test_long_calls_report_progress():
+    steps = []
+    r = qvm_rs.sweep({"bs": np.linspace(0, 3000, 600)}, ["f"], progress=lambda *a: steps.append(a))
+    # One report per block of the core's, the last at every point done.
+    assert steps[-1] == (600, 600, "points") and [s[0] for s in steps] == sorted(s[0] for s in steps)
+    assert len(r) == 600
+    seen = []
+    qvm_rs.clairvoyant(t_end=0.5, dt=0.01, progress=lambda *a: seen.append(a))
+    assert [s[:2] for s in seen] == [(0, 1), (1, 1)] and seen[1][2].startswith("f* = ")
+    with pytest.raises(TypeError, match="progress"):
+        qvm_rs.sweep({"bs": [1.0]}, ["f"], progress=3)

@@ -12,6 +12,7 @@ GAIN_BOX: List[Tuple[float, float]]
 DEFAULT_GAINS: Tuple[float, float]
 DEFAULT_ALPHA: float
 DEFAULT_SYSTEM: str
+MAX_THREADS: int
 DEFAULT_WEIGHTING: str
 COMPARISON_DT_OUT: float
 VERIFICATION_RTOLS: List[float]

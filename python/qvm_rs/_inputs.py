@@ -5,6 +5,7 @@ values and holds every default."""
 from __future__ import annotations
 
 import inspect
+import math
 import numbers
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
@@ -129,8 +130,10 @@ def _config(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> "_core.Config"
 def _threads(threads: Optional[int]) -> Optional[int]:
     if threads is None:
         return None
-    if isinstance(threads, bool) or int(threads) != threads or threads < 1:
-        raise ValueError(f"threads must be a positive integer or None, got {threads!r}")
+    if isinstance(threads, bool) or not isinstance(threads, numbers.Real):
+        raise TypeError(f"threads must be a positive integer or None, got {type(threads).__name__} {threads!r}")
+    if not math.isfinite(threads) or int(threads) != threads or not 1 <= threads <= _core.MAX_THREADS:
+        raise ValueError(f"threads must be a whole number from 1 to {_core.MAX_THREADS}, or None, got {threads!r}")
     return int(threads)
 
 

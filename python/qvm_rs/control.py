@@ -9,6 +9,7 @@ import numpy as np
 from . import _core
 from ._core import Road, Vehicle
 from ._inputs import _ALPHA, _config, _instance, _number
+from ._progress import reporter
 from .results import ClairvoyantResult, SemiActiveOptimumResult
 
 def laws() -> List[Dict[str, Any]]:
@@ -39,7 +40,7 @@ def _travel_limit(travel_limit: Any) -> Dict[str, Any]:
 def clairvoyant(*, vehicle: Optional[Vehicle] = None, alpha: float = _ALPHA, road: Optional[Road] = None,
                 t_end: Optional[float] = None, dt: float = _core.CLAIRVOYANT_DT, travel_limit: Any = "passive",
                 contact: bool = True, force_limit: Optional[float] = None, device: str = "actuator",
-                c_min: Optional[float] = None, c_max: Optional[float] = None) -> Any:
+                c_min: Optional[float] = None, c_max: Optional[float] = None, progress: Any = None) -> Any:
     """The clairvoyant optimum on the linear plant (``k_s1``, ``k_t1``) with the road known in
     advance, held over intervals of ``dt``.
 
@@ -55,6 +56,9 @@ def clairvoyant(*, vehicle: Optional[Vehicle] = None, alpha: float = _ALPHA, roa
     road, the default), a limit in metres, or None; ``contact`` keeps ``F_z >= 0`` at every
     node; ``force_limit`` bounds the device force (N). A set of limits that no force meets is
     a ``ValueError`` naming them.
+
+    ``progress=True`` puts a line on stderr as the solve starts and ends (a callable
+    ``progress(done, total, what)`` receives both instead): on a long road it takes minutes.
 
     Examples
     --------
@@ -75,11 +79,16 @@ def clairvoyant(*, vehicle: Optional[Vehicle] = None, alpha: float = _ALPHA, roa
     kw.update(_travel_limit(travel_limit))
     v = vehicle if vehicle is not None else Vehicle()
     device = _instance("device", device, str, "'actuator' or 'semi-active'")
+    report = reporter(progress, "clairvoyant")
     if device == "semi-active":
         for k, val in (("c_min", c_min), ("c_max", c_max)):
             if val is not None:
                 kw[k] = _number(k, val)
+        if report:
+            report(0, 1, "searching the damping (augmented Lagrangian from every start)")
         d = _core.clairvoyant_semi_active(**kw)
+        if report:
+            report(1, 1, f"f = {d['f']:.6g}")
         d["body_acceleration"] = (-v.ks1 * d["suspension_travel"] + d["force"]) / v.ms
         return SemiActiveOptimumResult(**d)
     if device != "actuator":
@@ -87,7 +96,11 @@ def clairvoyant(*, vehicle: Optional[Vehicle] = None, alpha: float = _ALPHA, roa
     for k, val in (("c_min", c_min), ("c_max", c_max)):
         if val is not None:
             raise ValueError(f"{k} sets the variable damper of device='semi-active'; the actuator's optimum has no damper")
+    if report:
+        report(0, 1, "solving the QP (Clarabel)")
     d = _core.clairvoyant(**kw)
+    if report:
+        report(1, 1, f"f* = {d['f_star']:.6g}")
     force = np.append(d["force"], d["force"][-1])
     d["body_acceleration"] = (-v.ks1 * d["suspension_travel"] + force) / v.ms
     return ClairvoyantResult(**d)
@@ -106,7 +119,8 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Optional[Vehicle] = None, pl
                  travel_limit: Any = "passive", contact: bool = True, force_limit: Optional[float] = None,
                  c_min: Optional[float] = None, c_max: Optional[float] = None, c_box_min: Optional[float] = None,
                  c_box_max: Optional[float] = None, dt: float = _core.CLAIRVOYANT_DT,
-                 rtol: Optional[float] = None, atol: Optional[float] = None) -> List[Dict[str, Any]]:
+                 rtol: Optional[float] = None, atol: Optional[float] = None,
+                 progress: Any = None) -> List[Dict[str, Any]]:
     """Every control law tuned on the paper's double bump like for like (``qvm-cli
     controllers``): one row per law, system and plant, against passive on the same plant and
     the clairvoyant optimum.
@@ -129,6 +143,8 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Optional[Vehicle] = None, pl
     1 % of binding) and ``a_w_m_s2`` on the default ISO 8608 road (None, with a ``note``,
     where it does not apply). The semi-active optimum's row also holds its ``trajectory``
     (per node ``t``, ``damping``, ``force``, ``body_acceleration``, ``suspension_travel``).
+    ``progress=True`` keeps a line on stderr up to date as the rows are done (a callable
+    ``progress(done, total, what)`` receives each instead).
     """
     kw: Dict[str, Any] = {"alpha": alpha, "vehicle": vehicle, "rtol": rtol, "atol": atol}
     cfg = _config("semi-active", **{k: v for k, v in kw.items() if v is not None})
@@ -142,4 +158,4 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Optional[Vehicle] = None, pl
                  ("c_box_min", c_box_min), ("c_box_max", c_box_max)):
         if v is not None:
             setup[k] = _number(k, v)
-    return _core.compare_laws(cfg, **setup)
+    return _core.compare_laws(cfg, progress=reporter(progress, "compare_laws"), **setup)

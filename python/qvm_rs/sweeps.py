@@ -9,6 +9,7 @@ import numpy as np
 
 from . import _core
 from ._inputs import _config, _instance, _integer, _number, _threads
+from ._progress import reporter
 from .results import SweepResult
 
 #: The metrics a sweep reports, and the parameters it varies.
@@ -110,7 +111,7 @@ def _sweep_chunk(run: Dict[str, Any], names: List[str], columns: List[Any], metr
 
 
 def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRICS), *, client: Any = None, chunk_size: Optional[int] = None,
-          threads: Optional[int] = None, **run: Any) -> SweepResult:
+          threads: Optional[int] = None, progress: Any = None, **run: Any) -> SweepResult:
     """A design study: the ``metrics`` of every point of ``params``, in input order.
 
     ``params`` is a dict of axes (``{"bs": np.linspace(0, 5000, 51), "ms": [250, 295, 350]}``,
@@ -127,8 +128,12 @@ def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRIC
     batch on a worker;
     the result is the same, bit for bit. A point that fails numerically has NaN metrics and
     its status; a point that cannot be applied is a ``ValueError`` naming it, before any runs.
+    ``progress=True`` keeps a line on stderr up to date (points done in process, chunks done on
+    a client); a callable ``progress(done, total, what)`` receives each step instead.
     """
     names, points = _sweep_points(params)
+    if not isinstance(metrics, (str, Sequence, np.ndarray)):
+        raise TypeError(f"metrics must be a metric name or a sequence of them, got {type(metrics).__name__} {metrics!r}")
     metrics = [_instance("metrics", m, str, "metric names") for m in
                ([metrics] if isinstance(metrics, str) else list(metrics))]
     unknown = [m for m in metrics if m not in SWEEP_METRICS]
@@ -145,9 +150,12 @@ def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRIC
             raise ValueError("threads applies to a sweep in this process; on a client each task runs on one "
                              "thread of its worker: leave threads out, or client out")
     threads = _threads(threads)
+    report = reporter(progress, "sweep")
     columns = _columns(names, points)
     if client is None:
-        values, failures = _sweep_chunk(run, names, columns, metrics, threads)
+        cfg, given, iso = _base(run)
+        values, failures = _core.sweep(cfg, names, columns, metrics, given=given, iso=iso, threads=threads,
+                                       progress=report)
     else:
         n = len(points)
         # About 100 tasks of at least 2000 points, so that each outweighs Dask's overhead per
@@ -160,6 +168,11 @@ def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRIC
         parts_in = [[c[i:i + size] for c in columns] for i in range(0, n, size)]
         futures = client.map(_sweep_chunk, [run] * len(parts_in), [names] * len(parts_in), parts_in,
                              [metrics] * len(parts_in), [1] * len(parts_in), [True] * len(parts_in), pure=False)
+        if report:
+            from distributed import as_completed
+
+            for done, _ in enumerate(as_completed(futures), 1):
+                report(done, len(futures), "chunks")
         parts = client.gather(futures)
         values = np.concatenate([p[0] for p in parts]) if parts else np.zeros((0, len(metrics)))
         failures = [f for p in parts for f in p[1]]
@@ -174,6 +187,9 @@ def pareto(result: SweepResult, objectives: Sequence[str] = ("a_w", "tire_load_r
     first objective: no other point is at least as good in every objective and better in one.
     Points that failed (NaN) are left out."""
     _instance("result", result, SweepResult, "a SweepResult (from sweep)")
+    if not isinstance(objectives, (str, Sequence, np.ndarray)):
+        raise TypeError(f"objectives must be a metric name or a sequence of them, got {type(objectives).__name__} "
+                        f"{objectives!r}")
     objectives = [objectives] if isinstance(objectives, str) else list(objectives)
     if len(objectives) < 1:
         raise ValueError("objectives must name at least one metric of the sweep")
@@ -195,12 +211,12 @@ def pareto(result: SweepResult, objectives: Sequence[str] = ("a_w", "tire_load_r
 
 
 def sensitivity(problem: Dict[str, Any], metric: str, n: int = 256, *, client: Any = None,
-                seed: Optional[int] = 0, **run: Any) -> Dict[str, Any]:
+                seed: Optional[int] = 0, progress: Any = None, **run: Any) -> Dict[str, Any]:
     """Sobol sensitivity indices of ``metric`` to the parameters of a SALib ``problem``
     (``{"names": [...], "bounds": [[lo, hi], ...]}``, names as :func:`sweep` takes them):
     SALib's Sobol sampler (``n`` base samples, a power of 2), :func:`sweep` (with ``client=``
     on a Dask cluster), SALib's analyser. Returns ``names`` and SALib's ``S1``, ``S1_conf``,
-    ``ST`` and ``ST_conf`` arrays, plus the ``sweep`` result. Needs ``pip install
+    ``ST`` and ``ST_conf`` arrays, plus the ``sweep`` result; ``progress`` is the sweep's. Needs ``pip install
     qvm-rs[sensitivity]``."""
     try:
         from SALib.analyze import sobol as sobol_analyze
@@ -208,7 +224,10 @@ def sensitivity(problem: Dict[str, Any], metric: str, n: int = 256, *, client: A
     except ImportError as err:  # pragma: no cover - the extra is missing
         raise ImportError("sensitivity needs SALib: pip install 'qvm-rs[sensitivity]'") from err
     _instance("problem", problem, dict, "a SALib problem dict with names and bounds")
-    names = list(problem.get("names", []))
+    names = problem.get("names", [])
+    if isinstance(names, str) or not isinstance(names, (Sequence, np.ndarray)):
+        raise TypeError(f"problem['names'] must be a list of parameter names, got {type(names).__name__} {names!r}")
+    names = list(names)
     try:
         bounds = np.asarray(problem.get("bounds", []), dtype=float)
     except (TypeError, ValueError) as err:
@@ -233,10 +252,13 @@ def sensitivity(problem: Dict[str, Any], metric: str, n: int = 256, *, client: A
     full = {"num_vars": len(names), "names": names, "bounds": bounds.tolist()}
     x = sobol_sample.sample(full, n, calc_second_order=False, seed=seed)
     points = [dict(zip(names, row)) for row in x]
-    result = sweep(points, [metric], client=client, **run)
+    result = sweep(points, [metric], client=client, progress=progress, **run)
     y = result.metrics[metric]
     if not np.all(np.isfinite(y)):
         raise RuntimeError(f"{int((~np.isfinite(y)).sum())} of {y.size} runs failed; the indices need every run")
+    if np.ptp(y) == 0.0:
+        raise ValueError(f"metric {metric} is {y[0]:g} at every point of the design: it has no variance to "
+                         f"apportion, and the indices are undefined (a longer run, or wider bounds)")
     s = sobol_analyze.analyze(full, y, calc_second_order=False, seed=seed)
     return {"names": names, "S1": np.asarray(s["S1"]), "S1_conf": np.asarray(s["S1_conf"]),
             "ST": np.asarray(s["ST"]), "ST_conf": np.asarray(s["ST_conf"]), "sweep": result}

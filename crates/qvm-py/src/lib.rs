@@ -13,6 +13,7 @@ mod half_car;
 mod laws;
 mod optimize;
 mod paper;
+mod progress;
 mod reports;
 mod roads;
 mod run;
@@ -88,6 +89,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
             .collect::<Vec<_>>(),
     )?;
     m.add("SWEEP_MAX_POINTS", qvm_core::sweep::MAX_POINTS)?;
+    m.add("MAX_THREADS", qvm_core::batch::MAX_THREADS)?;
     m.add("DEFAULT_SYSTEM", qvm_core::SystemKind::DEFAULT.name())?;
     m.add_function(wrap_pyfunction!(laws::law_box, m)?)?;
     m.add("LAW_PARAMETERS", laws::names())?;

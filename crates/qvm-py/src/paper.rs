@@ -2,6 +2,7 @@
 
 use crate::config::PyConfig;
 use crate::errors::value_error;
+use crate::progress::report;
 use crate::vehicle::PyVehicle;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -10,7 +11,7 @@ use qvm_core::model::Plant;
 use qvm_core::paper::comparison::{compare, ComparisonRow, LimitRow, COMPARISON_COLUMNS};
 use qvm_core::paper::verification::sine_verification;
 use qvm_core::paper::{ComparisonSetup, RangeChoice, LAW_COMPARISON_COLUMNS};
-use qvm_core::Vehicle;
+use qvm_core::{SystemKind, Vehicle};
 
 /// The section 6 comparison: a list of row dicts and the bump windows.
 #[pyfunction]
@@ -92,7 +93,7 @@ pub fn verify(
 #[pyfunction]
 #[pyo3(signature = (config, *, plants=None, travel_limit=None, unlimited_travel=false,
     contact=true, force_limit=None, c_min=None, c_max=None, c_box_min=None, c_box_max=None,
-    dt=qvm_core::analysis::clairvoyant::Clairvoyant::DEFAULT_DT))]
+    dt=qvm_core::analysis::clairvoyant::Clairvoyant::DEFAULT_DT, progress=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn compare_laws<'py>(
     py: Python<'py>,
@@ -107,6 +108,7 @@ pub fn compare_laws<'py>(
     c_box_min: Option<f64>,
     c_box_max: Option<f64>,
     dt: f64,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyList>> {
     let defaults = ComparisonSetup::default();
     let plants = match plants {
@@ -126,16 +128,29 @@ pub fn compare_laws<'py>(
         dt,
     };
     let cfg = config.inner.clone();
+    let mut callback_error: Option<PyErr> = None;
     let c = py
-        .detach(move || {
+        .detach(|| {
+            let mut observer = |done: usize, total: usize, law: &str, system: SystemKind| {
+                report(
+                    &progress,
+                    &mut callback_error,
+                    done,
+                    total,
+                    &format!("{law} on {system}"),
+                )
+            };
             qvm_core::paper::compare_laws(
                 &cfg,
                 &setup,
                 &qvm_core::optimize::HookeJeevesOptions::default(),
-                None,
+                Some(&mut observer),
             )
         })
         .map_err(value_error)?;
+    if let Some(e) = callback_error {
+        return Err(e);
+    }
     let cfg_vehicle = config.inner.vehicle;
     let optimum = c.optimum_row(&config.inner.vehicle);
     let semi_optimum = c.semi_active_optimum_row(&config.inner.vehicle);

@@ -2,6 +2,7 @@
 
 use crate::config::PyConfig;
 use crate::errors::value_error;
+use crate::progress::report;
 use crate::roads::PyIso8608Road;
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
@@ -92,7 +93,7 @@ pub fn sweep_check(
 /// given, the road parameters vary): the metrics as an array of shape (points, metrics) and
 /// each point's failure (None for success).
 #[pyfunction]
-#[pyo3(signature = (config, names, columns, metrics, *, given=None, iso=None, threads=None, part=false))]
+#[pyo3(signature = (config, names, columns, metrics, *, given=None, iso=None, threads=None, part=false, progress=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn sweep<'py>(
     py: Python<'py>,
@@ -104,6 +105,7 @@ pub fn sweep<'py>(
     iso: Option<PyRef<'_, PyIso8608Road>>,
     threads: Option<usize>,
     part: bool,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, Vec<Option<String>>)> {
     let metrics: Vec<Metric> = metrics
         .iter()
@@ -113,8 +115,10 @@ pub fn sweep<'py>(
     let points = points_of_columns(names, columns)?;
     let base = base_of(&config, given, iso);
     let n_metrics = metrics.len();
+    let total = points.len();
+    let mut callback_error: Option<PyErr> = None;
     let (values, failures) = py
-        .detach(move || {
+        .detach(|| {
             let (mut values, mut failures) = (Vec::new(), Vec::new());
             let run = if part { sweep_part } else { run_sweep };
             run(&base, &points, &metrics, threads, &mut |rows| {
@@ -122,11 +126,21 @@ pub fn sweep<'py>(
                     values.extend_from_slice(&r.values);
                     failures.push(r.failure.clone());
                 }
+                report(
+                    &progress,
+                    &mut callback_error,
+                    failures.len(),
+                    total,
+                    "points",
+                );
                 Ok(())
             })
             .map(|()| (values, failures))
         })
         .map_err(value_error)?;
+    if let Some(e) = callback_error {
+        return Err(e);
+    }
     let n = failures.len();
     Ok((values.into_pyarray(py).reshape([n, n_metrics])?, failures))
 }

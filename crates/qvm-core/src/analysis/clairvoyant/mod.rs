@@ -71,7 +71,8 @@ fn check_replay(run: ReplayRun, f: f64, h: f64, dt: f64, travel: Option<f64>) ->
     }
     // The limits hold at the nodes; a limit far tighter than the road's travel is held there
     // only by forces that chatter between them (1 mm: f* = 4e8, 1 m of travel replayed).
-    if let Some(l) = travel.filter(|l| run.peak_travel > l * (1.0 + REPLAY_TOLERANCE)) {
+    // (A micrometre absolute: a road that has not yet risen gives passive's peak, 0.)
+    if let Some(l) = travel.filter(|l| run.peak_travel > l * (1.0 + REPLAY_TOLERANCE) + 1e-6) {
         return Err(QvmError::invalid(
             "travel_limit",
             l,
