@@ -87,11 +87,11 @@ pub struct LawArgs {
 #[derive(Debug, Args)]
 pub struct DamperArgs {
     #[arg(long, allow_negative_numbers = true, help = format!(
-        "Least damping of the variable damper (semi-active laws but the paper's), N s/m [default: {} c_sh1 of the vehicle, {} for Table 1's]",
+        "Least damping of the variable damper (the semi-active laws but the paper's skyhook, and clairvoyant --device semi-active), N s/m [default: {} c_sh1 of the vehicle, {} for Table 1's]",
         DamperRange::LOW_FRACTION, DamperRange::of_vehicle(&Vehicle::paper()).c_min))]
     pub c_min: Option<f64>,
     #[arg(long, allow_negative_numbers = true, help = format!(
-        "Most damping of the variable damper (semi-active laws but the paper's), N s/m [default: {} c_sh1 of the vehicle, {} for Table 1's]",
+        "Most damping of the variable damper (the semi-active laws but the paper's skyhook, and clairvoyant --device semi-active), N s/m [default: {} c_sh1 of the vehicle, {} for Table 1's]",
         DamperRange::HIGH_FRACTION, DamperRange::of_vehicle(&Vehicle::paper()).c_max))]
     pub c_max: Option<f64>,
 }
