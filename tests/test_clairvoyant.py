@@ -194,6 +194,11 @@ def test_the_semi_active_optimum_replays_halves_and_keeps_its_limits(short_semi_
     # The damper only dissipates, and the optimum is no worse than any start.
     assert np.all(r.force * (r.body_velocity - r.wheel_velocity) <= 1e-9)
     assert all(r.f <= s["f_start"] * (1 + 1e-9) for s in r.starts if s["violation_start"] <= 1e-6)
+    # Every variable-damper law of the library is a start, or says why it is not.
+    dampers = {law["name"] for law in qvm_rs.laws()
+               if "semi-active" in law["systems"] and str(law["semi_active_device"]).startswith("variable")}
+    labels = {s["label"] for s in r.starts} | {why.split(":")[0] for why in r.skipped_starts}
+    assert dampers <= labels, dampers - labels
 
 
 def test_the_semi_active_optimum_lies_between_the_active_optimum_and_passive():

@@ -204,7 +204,8 @@ class SemiActiveOptimumResult:
     road known, under the same limits as the active optimum), the ``travel_limit`` (m, None for
     none), the largest relative ``violation`` of the limits at the nodes, every start
     (``starts``: ``label``, ``f_start``, ``violation_start``, ``f``, ``violation``) and the one
-    the optimum came from (``best_start``), ``c(t)`` replayed through the adaptive solver
+    the optimum came from (``best_start``), the library's laws that gave no start and why
+    (``skipped_starts``), ``c(t)`` replayed through the adaptive solver
     (``linear_replay``, ``nonlinear_replay``), and ``halved_f``, the optimum re-solved at
     ``dt / 2``."""
 
@@ -223,6 +224,7 @@ class SemiActiveOptimumResult:
     violation: float
     best_start: str
     starts: List[Dict[str, Any]]
+    skipped_starts: List[str]
     iterations: int
     linear_replay: Dict[str, Any]
     nonlinear_replay: Dict[str, Any]

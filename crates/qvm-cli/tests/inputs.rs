@@ -438,3 +438,54 @@ fn a_travel_limit_too_tight_for_the_road_is_refused() {
     let out = stdout(&["clairvoyant", "--travel-limit", "0.01"]);
     assert!(out.lines().count() > 4000, "the optimum's rows");
 }
+
+/// Class 2 for the vehicle: a Table 1 flag that no element law of the command's runs reads is
+/// refused naming it; one that is read changes the run.
+#[test]
+fn vehicle_flags_no_run_reads_are_refused() {
+    for (args, flag) in [
+        (
+            &["objective", "--system", "passive", "--ks", "30000"][..],
+            "--ks",
+        ),
+        (&["simulate", "--system", "active", "--kt", "1e5"], "--kt"),
+        (
+            &["objective", "--system", "passive-linear", "--ks1", "30000"],
+            "--ks1",
+        ),
+        (
+            &[
+                "objective",
+                "--system",
+                "passive",
+                "--plant",
+                "linear",
+                "--kt3",
+                "5",
+            ],
+            "--kt3",
+        ),
+        (&["optimize", "--csh", "4000"], "--csh"),
+        (&["compare", "--kt", "2e5"], "--kt"),
+        (&["frequency", "--ks2", "10"], "--ks2"),
+        (&["clairvoyant", "--ks", "5e4"], "--ks"),
+    ] {
+        qvm()
+            .args(args)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(format!(
+                "invalid {flag}: it is a parameter of the"
+            )));
+    }
+    let f = |args: &[&str]| stdout(args).lines().nth(1).unwrap().to_string();
+    let base = f(&["objective", "--system", "passive"]);
+    assert_ne!(
+        base,
+        f(&["objective", "--system", "passive", "--ks1", "20000"])
+    );
+    assert_ne!(
+        f(&["objective", "--system", "passive-linear"]),
+        f(&["objective", "--system", "passive-linear", "--ks", "30000"])
+    );
+}

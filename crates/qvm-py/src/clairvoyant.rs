@@ -167,6 +167,7 @@ pub fn clairvoyant_semi_active<'py>(
         starts.append(e)?;
     }
     d.set_item("starts", starts)?;
+    d.set_item("skipped_starts", r.skipped_starts.clone())?;
     d.set_item("iterations", r.iterations)?;
     d.set_item("linear_replay", replay(py, &r.linear_replay)?)?;
     d.set_item("nonlinear_replay", replay(py, &r.nonlinear_replay)?)?;

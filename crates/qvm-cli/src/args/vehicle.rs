@@ -3,6 +3,7 @@
 use super::usage;
 use crate::CliError;
 use clap::Args;
+use qvm_core::model::ElementForm;
 use qvm_core::Vehicle;
 use serde::Deserialize;
 use std::path::PathBuf;
@@ -140,6 +141,37 @@ impl VehicleArgs {
             kt2: self.kt2,
             kt3: self.kt3,
         }
+    }
+
+    /// [`VehicleArgs::vehicle`] for a command whose runs use the element laws `forms`: a
+    /// flag that none of them reads is refused, naming it and the forms that do read it.
+    pub fn vehicle_for(&self, forms: &[ElementForm]) -> Result<Vehicle, CliError> {
+        let read =
+            |k: &str| ["ms", "mu"].contains(&k) || forms.iter().any(|f| f.fields().contains(&k));
+        let all = [
+            ElementForm::Linear,
+            ElementForm::NonLinear,
+            ElementForm::Tangent,
+        ];
+        if let Some((k, _)) = self
+            .flags()
+            .entries()
+            .into_iter()
+            .find(|(k, v)| v.is_some() && !read(k))
+        {
+            let readers: Vec<&str> = all
+                .iter()
+                .filter(|f| f.fields().contains(&k))
+                .map(|f| f.name())
+                .collect();
+            let runs: Vec<&str> = forms.iter().map(|f| f.name()).collect();
+            return Err(CliError::Usage(format!(
+                "invalid --{k}: it is a parameter of the {} element laws, and this command runs the {} ones (--system passive-linear runs the linear laws, the others the non-linear; --plant linear their tangent)",
+                readers.join(" and "),
+                runs.join(" and ")
+            )));
+        }
+        self.vehicle()
     }
 
     /// Defaults < file < flags, each value checked with its key or flag named.

@@ -47,8 +47,12 @@ pub struct ClairvoyantArgs {
 
 pub fn run(a: ClairvoyantArgs) -> Result<(), CliError> {
     let road = a.road.road(RoadArg::DoubleBump, Iso8608::default_road())?;
+    // The optimum is the linear plant's, and it replays on the non-linear elements too.
     let problem = Clairvoyant {
-        vehicle: a.vehicle.vehicle()?,
+        vehicle: a.vehicle.vehicle_for(&[
+            qvm_core::model::ElementForm::Tangent,
+            qvm_core::model::ElementForm::NonLinear,
+        ])?,
         alpha: a.alpha,
         t_end: SimulationConfig::end_time(&road, a.t_end),
         road,
@@ -112,6 +116,9 @@ fn semi_active(problem: SemiActiveClairvoyant) -> Result<(), CliError> {
             fmt_f64(s.f),
             fmt_f64(s.violation)
         );
+    }
+    for why in &r.skipped_starts {
+        eprintln!("note: no start from the law {why}");
     }
     eprintln!(
         "f={} best_start={:?} violation={} c_min={} c_max={} travel_limit_m={} iterations={} linear_replay_f={} linear_replay_peak_travel_m={} linear_replay_min_contact_force_N={} nonlinear_replay_f={} halved_dt_f={}",

@@ -30,9 +30,12 @@ pub fn run(a: CompareArgs) -> Result<(), CliError> {
         return half_car(&a);
     }
     let (choice, system) = a.law.choice_for_comparison()?;
+    // Passive, active and semi-active, all on the non-linear elements.
     let config = SimulationConfig {
         system,
-        vehicle: a.vehicle.vehicle()?,
+        vehicle: a
+            .vehicle
+            .vehicle_for(&[qvm_core::model::ElementForm::NonLinear])?,
         gains: choice.gains,
         law: choice.law,
         damper: choice.damper,

@@ -82,8 +82,12 @@ fn cells(r: &LawRow) -> Vec<String> {
 }
 
 pub fn run(a: ControllersArgs) -> Result<(), CliError> {
+    // The rows run on the plants asked for; the optima replay on the non-linear elements too.
     let base = SimulationConfig {
-        vehicle: a.vehicle.vehicle()?,
+        vehicle: a.vehicle.vehicle_for(&[
+            qvm_core::model::ElementForm::NonLinear,
+            qvm_core::model::ElementForm::Tangent,
+        ])?,
         alpha: a.alpha,
         solver: a.solver.options(),
         ..Default::default()

@@ -50,7 +50,12 @@ pub fn run(a: FrequencyArgs) -> Result<(), CliError> {
         )));
     }
     qvm_core::analysis::frequency::check_frequency_count(a.frequencies).map_err(|e| usage(&e))?;
-    let vehicle = a.vehicle.vehicle()?;
+    // Passive-linear's own laws, or the linear parts of the active system's.
+    let form = match system {
+        SystemKind::PassiveLinear => qvm_core::model::ElementForm::Linear,
+        _ => qvm_core::model::ElementForm::Tangent,
+    };
+    let vehicle = a.vehicle.vehicle_for(&[form])?;
     let g = a.gains.gains_for(system)?;
     let f = log_frequencies(f_min, f_max, a.frequencies);
     let rows = frequency_response(system, &vehicle, g, &f).map_err(|e| usage(&e))?;

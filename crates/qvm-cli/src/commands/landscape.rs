@@ -38,7 +38,9 @@ fn linspace(lower: f64, upper: f64, steps: usize) -> Vec<f64> {
 pub fn run(a: LandscapeArgs) -> Result<(), CliError> {
     let config = SimulationConfig {
         system: a.system.into(),
-        vehicle: a.vehicle.vehicle()?,
+        vehicle: a
+            .vehicle
+            .vehicle_for(&[qvm_core::SystemKind::from(a.system).elements()])?,
         solver: a.solver.options(),
         alpha: a.gain_box.alpha,
         ..Default::default()

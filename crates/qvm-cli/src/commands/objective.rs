@@ -46,9 +46,14 @@ pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
     }
     let system: SystemKind = a.system.into();
     let choice = a.law.choice_for(system)?;
+    let form = a
+        .plant
+        .unwrap_or_default()
+        .elements(system)
+        .map_err(|e| usage(&e))?;
     let config = SimulationConfig {
         system,
-        vehicle: a.vehicle.vehicle()?,
+        vehicle: a.vehicle.vehicle_for(&[form])?,
         gains: choice.gains,
         law: choice.law,
         damper: choice.damper,

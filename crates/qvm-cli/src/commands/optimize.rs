@@ -106,7 +106,7 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
     let road = a.road.road(default_road, iso_base)?;
     let config = SimulationConfig {
         system,
-        vehicle: a.vehicle.vehicle()?,
+        vehicle: a.vehicle.vehicle_for(&[system.elements()])?,
         solver: a.solver.options(),
         alpha: a.gain_box.alpha,
         t_end: SimulationConfig::end_time(&road, a.t_end),

@@ -102,9 +102,14 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
     let road = a.road.road(RoadArg::DoubleBump, Iso8608::default_road())?;
     let t_end = SimulationConfig::end_time(&road, a.t_end);
     let choice = a.law.choice_for(a.system.into())?;
+    let form = a
+        .plant
+        .unwrap_or_default()
+        .elements(a.system.into())
+        .map_err(|e| usage(&e))?;
     let config = SimulationConfig {
         system: a.system.into(),
-        vehicle: a.vehicle.vehicle()?,
+        vehicle: a.vehicle.vehicle_for(&[form])?,
         gains: choice.gains,
         law: choice.law,
         damper: choice.damper,

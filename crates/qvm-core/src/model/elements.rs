@@ -15,6 +15,31 @@ pub enum ElementForm {
     Tangent,
 }
 
+impl ElementForm {
+    /// The vehicle parameters this form's element laws read (the masses aside).
+    ///
+    /// ```
+    /// use qvm_core::model::ElementForm;
+    /// assert_eq!(ElementForm::Tangent.fields(), ["csh1", "ks1", "kt1"]);
+    /// ```
+    pub fn fields(self) -> &'static [&'static str] {
+        match self {
+            ElementForm::Linear => &["csh", "ks", "kt"],
+            ElementForm::NonLinear => &["csh1", "csh2", "ks1", "ks2", "kt1", "kt2", "kt3"],
+            ElementForm::Tangent => &["csh1", "ks1", "kt1"],
+        }
+    }
+
+    /// The form's name, for messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            ElementForm::Linear => "linear (Eq. 7-9)",
+            ElementForm::NonLinear => "non-linear (Eq. 12-14)",
+            ElementForm::Tangent => "linear plant's (k_s1, c_sh1, k_t1)",
+        }
+    }
+}
+
 /// The element laws of one vehicle in one form.
 ///
 /// ```

@@ -99,6 +99,8 @@ pub struct SemiActiveOptimum {
     pub best_start: String,
     /// Every start and what its search reached.
     pub starts: Vec<StartOutcome>,
+    /// The library's laws that gave no start, each with why (its run failed).
+    pub skipped_starts: Vec<String>,
     /// L-BFGS iterations over all starts.
     pub iterations: usize,
     /// `c(t)` replayed on the linear plant.
@@ -188,8 +190,11 @@ impl SemiActiveClairvoyant {
             force: p.force_limit,
         };
         let mut starts = self.constant_starts(&range, n);
+        let mut skipped_starts = Vec::new();
         if self.library_starts {
-            starts.extend(self.law_starts(&range, h, n));
+            let (laws, skipped) = self.law_starts(&range, h, n);
+            starts.extend(laws);
+            skipped_starts = skipped;
         }
         for s in &self.starts {
             if s.damping.len() != n {
@@ -330,6 +335,7 @@ impl SemiActiveClairvoyant {
             violation,
             best_start: label,
             starts: outcomes,
+            skipped_starts,
             iterations,
             halved_f,
         })
@@ -349,10 +355,18 @@ impl SemiActiveClairvoyant {
         .collect()
     }
 
-    /// Every variable-damper law of the library at its defaults, on the linear plant.
-    fn law_starts(&self, range: &DamperRange, h: f64, n: usize) -> Vec<DampingStart> {
+    /// Every variable-damper law of the library at its defaults, on the linear plant, and the
+    /// laws whose run gave none, with why.
+    fn law_starts(
+        &self,
+        range: &DamperRange,
+        h: f64,
+        n: usize,
+    ) -> (Vec<DampingStart>, Vec<String>) {
         let p = &self.problem;
-        LAWS.iter()
+        let mut skipped = Vec::new();
+        let starts = LAWS
+            .iter()
             .filter(|l| l.systems.contains(&SystemKind::SemiActive) && !l.paper_device)
             .filter_map(|l| {
                 let cfg = SimulationConfig {
@@ -369,12 +383,19 @@ impl SemiActiveClairvoyant {
                     plant: Plant::Linear,
                     ..Default::default()
                 };
-                law_damping(&cfg, h, n).ok().map(|damping| DampingStart {
-                    label: l.name.into(),
-                    damping,
-                })
+                match law_damping(&cfg, h, n) {
+                    Ok(damping) => Some(DampingStart {
+                        label: l.name.into(),
+                        damping,
+                    }),
+                    Err(e) => {
+                        skipped.push(format!("{}: {e}", l.name));
+                        None
+                    }
+                }
             })
-            .collect()
+            .collect();
+        (starts, skipped)
     }
 }
 
