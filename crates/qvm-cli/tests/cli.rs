@@ -629,8 +629,9 @@ fn explicit_iso_length_applies_to_the_weighted_objective() {
 fn laws_apply_where_they_run_and_are_refused_elsewhere() {
     let out = stdout_of(&["objective", "--system", "semi-active", "--law", "add"]);
     let r = rows(&out);
-    assert_eq!(r[0], ["system", "law", "alpha", "f"]);
-    assert_eq!(r[1][1], "add");
+    // A law on the variable damper says its range: Table 1's c_sh1 / 2 to 2 c_sh1.
+    assert_eq!(r[0], ["system", "law", "c_min", "c_max", "alpha", "f"]);
+    assert_eq!(r[1][1..4], ["add", "1741.0", "6964.0"]);
     // A law's parameter changes the run; the damper range does too.
     let f = |extra: &[&str]| {
         let mut args = vec!["objective", "--system", "semi-active", "--law", "hybrid"];

@@ -88,14 +88,25 @@ pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
         ])?;
         return out.finish();
     }
-    // Another law: its name and parameters instead of the skyhook's gains.
+    // Another law: its name and parameters instead of the skyhook's gains, and the variable
+    // damper's range where it runs on one.
     let params = config.law.info.parameters;
+    let range = match config.device() {
+        qvm_core::model::Device::VariableDamper(r) => Some(r),
+        _ => None,
+    };
     let mut header = vec!["system", "law"];
     header.extend(params.iter().map(|p| p.name));
+    if range.is_some() {
+        header.extend(["c_min", "c_max"]);
+    }
     header.extend(["alpha", "f"]);
     out.header(&header)?;
     let mut row = vec![system.name().to_string(), config.law.info.name.to_string()];
     row.extend(config.law.values.iter().map(|v| fmt_f64(*v)));
+    if let Some(r) = range {
+        row.extend([fmt_f64(r.c_min), fmt_f64(r.c_max)]);
+    }
     row.extend([fmt_f64(config.alpha), fmt_f64(summary.objective)]);
     out.row(&row)?;
     out.finish()
