@@ -131,7 +131,11 @@ def test_a_dask_cluster_gives_the_same_sweep_bit_for_bit(processes):
     local = qvm_rs.sweep(params, ["f", "a_w", "nfev"], **run)
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=processes,
                                   dashboard_address=None) as cluster, distributed.Client(cluster) as client:
-        remote = qvm_rs.sweep(params, ["f", "a_w", "nfev"], client=client, chunk_size=5, **run)
+        chunks = []
+        remote = qvm_rs.sweep(params, ["f", "a_w", "nfev"], client=client, chunk_size=5,
+                              progress=lambda *a: chunks.append(a), **run)
+        # 12 points in chunks of 5: three tasks, each reported as it is done.
+        assert chunks == [(1, 3, "chunks"), (2, 3, "chunks"), (3, 3, "chunks")]
         with pytest.raises(ValueError, match="point 1"):
             qvm_rs.sweep({"ms": [-1.0]}, ["f"], client=client)
         # A setting given for every point need reach only one of the whole sweep, not of each
