@@ -237,3 +237,20 @@ def test_long_calls_report_progress():
     assert [s[:2] for s in seen] == [(0, 1), (1, 1)] and seen[1][2].startswith("f* = ")
     with pytest.raises(TypeError, match="progress"):
         qvm_rs.sweep({"bs": [1.0]}, ["f"], progress=3)
+
+
+def test_sweep_checks_what_its_runs_read_before_any_run():
+    # A law's own check is an input error before any run, not a numerical failure per point.
+    with pytest.raises(ValueError, match="blend = 1.5"):
+        qvm_rs.sweep({"gain": [1.0, 2.0]}, ["f"], law="hybrid", blend=1.5)
+    # A vehicle parameter no point's run reads would give the same row at every value.
+    with pytest.raises(ValueError, match="ks: no point's run reads it"):
+        qvm_rs.sweep({"ks": [1000.0, 50000.0]}, ["f"])
+    with pytest.raises(ValueError, match="metric: f is named twice"):
+        qvm_rs.sweep({"bs": [1.0]}, ["f", "f"])
+    with pytest.raises(TypeError, match="progress must be a callable progress"):
+        qvm_rs.sweep({"bs": [1.0]}, ["f"], progress=lambda done: None)
+    # Progress moves during a small sweep too (blocks of 16 points at least).
+    steps = []
+    qvm_rs.sweep({"bs": np.linspace(0, 3000, 40)}, ["f"], progress=lambda *a: steps.append(a))
+    assert [s[0] for s in steps] == [16, 32, 40]

@@ -416,7 +416,7 @@ fn a_tire_past_its_laws_range_is_named() {
             .assert()
             .code(1)
             .stderr(predicate::str::contains(
-                "the tire deflection reached -0.5096 m at t = 2.5880 s, outside the -0.5026 to 1.7415 m",
+                "the tire deflection reached -0.5096 m at t = 2.5880 s (the first output sample past it), outside the -0.5026 to 1.7415 m",
             ));
     }
 }
@@ -475,7 +475,7 @@ fn vehicle_flags_no_run_reads_are_refused() {
             .assert()
             .code(2)
             .stderr(predicate::str::contains(format!(
-                "invalid {flag}: it is a parameter of the"
+                "invalid {flag}: no run of this command reads it"
             )));
     }
     let f = |args: &[&str]| stdout(args).lines().nth(1).unwrap().to_string();
@@ -488,4 +488,112 @@ fn vehicle_flags_no_run_reads_are_refused() {
         f(&["objective", "--system", "passive-linear"]),
         f(&["objective", "--system", "passive-linear", "--ks", "30000"])
     );
+}
+
+/// The review's cases: a flag its runs do not read, a flag an axis replaces, a law's own check
+/// in a sweep, an unstable frequency response, and the old flag names, each refused naming it.
+#[test]
+fn flags_the_runs_do_not_read_or_that_an_axis_replaces_are_refused() {
+    for (args, says) in [
+        (
+            &["objective", "--csh1", "1000"][..],
+            "invalid --csh1: no run of this command reads it",
+        ),
+        (
+            &[
+                "objective",
+                "--system",
+                "semi-active",
+                "--law",
+                "skyhook-on-off",
+                "--csh2",
+                "1",
+            ],
+            "invalid --csh2: no run",
+        ),
+        (
+            &["frequency", "--system", "active", "--csh1", "1"],
+            "invalid --csh1: no run",
+        ),
+        (
+            &["sweep", "--param", "bs=841", "--csh", "1"],
+            "invalid --csh: no run",
+        ),
+        (
+            &["sweep", "--param", "ks=1000,50000"],
+            "invalid --param ks: no point's run reads it",
+        ),
+        (
+            &["sweep", "--param", "bs=1,2", "--law", "groundhook"],
+            "invalid --param bs: point 1",
+        ),
+        (
+            &[
+                "sweep", "--law", "hybrid", "--blend", "1.5", "--param", "gain=1,2",
+            ],
+            "invalid --blend: point 1: invalid blend = 1.5",
+        ),
+        (
+            &[
+                "sweep",
+                "--road",
+                "iso8608",
+                "--gd-n0",
+                "1e-4",
+                "--param",
+                "class=A,B",
+            ],
+            "invalid --gd-n0: the sweep varies class",
+        ),
+        (
+            &[
+                "sweep", "--road", "iso8608", "--seed", "3", "--param", "seed=1,2",
+            ],
+            "invalid --seed",
+        ),
+        (
+            &["sweep", "--metric", "f,f", "--param", "bs=1"],
+            "invalid --metric: f is named twice",
+        ),
+        (&["sweep", "--param", "bs=1:2:1"], "N = 1 takes one value"),
+        (
+            &[
+                "frequency",
+                "--system",
+                "active",
+                "--bs",
+                "0",
+                "--bu",
+                "5000",
+            ],
+            "invalid --bs: the closed loop with b_s = 0 and b_u = 5000 N s/m is unstable",
+        ),
+        (&["frequency", "--points", "3"], "--frequencies N"),
+    ] {
+        qvm()
+            .args(args)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(says));
+    }
+    // What the runs do read still applies: a variable damper's c_sh1 sets its default range,
+    // and passive-linear's k_s is swept.
+    let f = |args: &[&str]| stdout(args).lines().nth(1).unwrap().to_string();
+    let on_off = [
+        "objective",
+        "--system",
+        "semi-active",
+        "--law",
+        "skyhook-on-off",
+    ];
+    assert_ne!(f(&on_off), f(&[&on_off[..], &["--csh1", "2000"]].concat()));
+    let ks = stdout(&[
+        "sweep",
+        "--system",
+        "passive-linear",
+        "--param",
+        "ks=30000,60000",
+    ]);
+    let rows: Vec<&str> = ks.lines().skip(1).collect();
+    assert_ne!(rows[0].split(',').nth(1), rows[1].split(',').nth(1));
 }

@@ -15,7 +15,14 @@ pub fn report(
     if let (Some(callback), None) = (progress, error.as_ref()) {
         Python::attach(|py| {
             if let Err(e) = callback.call1(py, (done, total, what)) {
-                *error = Some(e);
+                // A callback of the wrong shape is the argument's fault: say so.
+                *error = Some(if e.is_instance_of::<pyo3::exceptions::PyTypeError>(py) {
+                    pyo3::exceptions::PyTypeError::new_err(format!(
+                        "progress must be a callable progress(done, total, what): {e}"
+                    ))
+                } else {
+                    e
+                });
             }
         });
     }

@@ -86,7 +86,9 @@ pub fn sweep_check(
     iso: Option<PyRef<'_, PyIso8608Road>>,
 ) -> PyResult<()> {
     let base = base_of(&config, given, iso);
-    check(&base, &points_of_columns(names, columns)?).map_err(value_error)
+    check(&base, &points_of_columns(names, columns)?)
+        .map(|_| ())
+        .map_err(value_error)
 }
 
 /// Every point of the columns `names` (numbers or names, one value per point) from `config` (whose ISO road `iso`, if

@@ -50,9 +50,10 @@ impl Default for ControlledArg {
 /// A controlled system whose gains can be optimised.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum ControlledArg {
-    /// Active: an actuator (the skyhook, or --law).
+    /// Active: an actuator (the skyhook, or --law where the command takes one).
     Active,
-    /// Semi-active: the paper's on-off skyhook (Eq. 19), or --law on the variable damper.
+    /// Semi-active: the paper's on-off skyhook (Eq. 19), or --law (where the command takes one)
+    /// on the variable damper.
     SemiActive,
 }
 

@@ -144,34 +144,28 @@ impl VehicleArgs {
     }
 
     /// [`VehicleArgs::vehicle`] for a command whose runs use the element laws `forms`: a
-    /// flag that none of them reads is refused, naming it and the forms that do read it.
+    /// flag that none of them reads is refused, naming it.
     pub fn vehicle_for(&self, forms: &[ElementForm]) -> Result<Vehicle, CliError> {
-        let read =
-            |k: &str| ["ms", "mu"].contains(&k) || forms.iter().any(|f| f.fields().contains(&k));
-        let all = [
-            ElementForm::Linear,
-            ElementForm::NonLinear,
-            ElementForm::Tangent,
-        ];
-        if let Some((k, _)) = self
+        let mut fields = vec!["ms", "mu"];
+        fields.extend(forms.iter().flat_map(|f| f.fields().iter().copied()));
+        self.check_read(&fields)?;
+        self.vehicle()
+    }
+
+    /// Refuses a flag given that is not among the `fields` the command's runs read.
+    pub fn check_read(&self, fields: &[&str]) -> Result<(), CliError> {
+        match self
             .flags()
             .entries()
             .into_iter()
-            .find(|(k, v)| v.is_some() && !read(k))
+            .find(|(k, v)| v.is_some() && !fields.contains(k))
         {
-            let readers: Vec<&str> = all
-                .iter()
-                .filter(|f| f.fields().contains(&k))
-                .map(|f| f.name())
-                .collect();
-            let runs: Vec<&str> = forms.iter().map(|f| f.name()).collect();
-            return Err(CliError::Usage(format!(
-                "invalid --{k}: it is a parameter of the {} element laws, and this command runs the {} ones (--system passive-linear runs the linear laws, the others the non-linear; --plant linear their tangent)",
-                readers.join(" and "),
-                runs.join(" and ")
-            )));
+            Some((k, _)) => Err(CliError::Usage(format!(
+                "invalid --{k}: no run of this command reads it; they read {}. (--system passive-linear runs the linear laws (c_sh, k_s, k_t), the others the non-linear, --plant linear their tangent; an actuator has no damper)",
+                fields.join(", ")
+            ))),
+            None => Ok(()),
         }
-        self.vehicle()
     }
 
     /// Defaults < file < flags, each value checked with its key or flag named.

@@ -30,11 +30,11 @@ pub struct ControllersArgs {
     dt: f64,
     #[arg(long, allow_negative_numbers = true, help = format!(
         "Least damping the semi-active laws may tune their range to, N s/m [default: {} c_sh1 of the vehicle, {} for Table 1's]",
-        HardwareBox::LOW_FRACTION, HardwareBox::LOW_FRACTION * Vehicle::paper().csh1))]
+        HardwareBox::LOW_FRACTION, qvm_core::error::readable(HardwareBox::LOW_FRACTION * Vehicle::paper().csh1)))]
     c_box_min: Option<f64>,
     #[arg(long, allow_negative_numbers = true, help = format!(
         "Most damping the semi-active laws may tune their range to, N s/m [default: {} c_sh1 of the vehicle, {} for Table 1's]",
-        HardwareBox::HIGH_FRACTION, HardwareBox::HIGH_FRACTION * Vehicle::paper().csh1))]
+        HardwareBox::HIGH_FRACTION, qvm_core::error::readable(HardwareBox::HIGH_FRACTION * Vehicle::paper().csh1)))]
     c_box_max: Option<f64>,
     /// Fix the least damping of every semi-active law's range instead of tuning it, N s/m
     /// [default: tuned within the box].

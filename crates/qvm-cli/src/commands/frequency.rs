@@ -32,6 +32,9 @@ pub struct FrequencyArgs {
     /// Number of frequencies, logarithmically spaced.
     #[arg(long, value_name = "N", default_value_t = DEFAULT_BAND.2)]
     frequencies: usize,
+    /// The old name of --frequencies, refused with a pointer to it.
+    #[arg(long, hide = true)]
+    points: Option<String>,
     #[command(flatten)]
     vehicle: VehicleArgs,
 }
@@ -41,6 +44,11 @@ pub fn run(a: FrequencyArgs) -> Result<(), CliError> {
         LinearArg::PassiveLinear => SystemKind::PassiveLinear,
         LinearArg::Active => SystemKind::Active,
     };
+    if a.points.is_some() {
+        return Err(CliError::Usage(
+            "invalid --points: frequency counts its frequencies with --frequencies N (--points is sweep's design file)".into(),
+        ));
+    }
     let f_min = positive_bound("--f-min", a.f_min)?;
     let f_max = positive_bound("--f-max", a.f_max)?;
     if f_max <= f_min || a.frequencies < 2 {
@@ -50,12 +58,16 @@ pub fn run(a: FrequencyArgs) -> Result<(), CliError> {
         )));
     }
     qvm_core::analysis::frequency::check_frequency_count(a.frequencies).map_err(|e| usage(&e))?;
-    // Passive-linear's own laws, or the linear parts of the active system's.
-    let form = match system {
-        SystemKind::PassiveLinear => qvm_core::model::ElementForm::Linear,
-        _ => qvm_core::model::ElementForm::Tangent,
+    // Passive-linear's own laws, or the linear parts of the active system's (no damper).
+    let vehicle = match system {
+        SystemKind::PassiveLinear => a
+            .vehicle
+            .vehicle_for(&[qvm_core::model::ElementForm::Linear])?,
+        _ => {
+            a.vehicle.check_read(&["ms", "mu", "ks1", "kt1"])?;
+            a.vehicle.vehicle()?
+        }
     };
-    let vehicle = a.vehicle.vehicle_for(&[form])?;
     let g = a.gains.gains_for(system)?;
     let f = log_frequencies(f_min, f_max, a.frequencies);
     let rows = frequency_response(system, &vehicle, g, &f).map_err(|e| usage(&e))?;

@@ -38,15 +38,14 @@ fn linspace(lower: f64, upper: f64, steps: usize) -> Vec<f64> {
 pub fn run(a: LandscapeArgs) -> Result<(), CliError> {
     let config = SimulationConfig {
         system: a.system.into(),
-        vehicle: a
-            .vehicle
-            .vehicle_for(&[qvm_core::SystemKind::from(a.system).elements()])?,
+        vehicle: a.vehicle.vehicle()?,
         solver: a.solver.options(),
         alpha: a.gain_box.alpha,
         ..Default::default()
     }
     .validated()
     .map_err(|e| usage(&e))?;
+    a.vehicle.check_read(&config.vehicle_fields())?;
     for (flag, n) in [("--bs-steps", a.bs_steps), ("--bu-steps", a.bu_steps)] {
         if n < 2 {
             return Err(CliError::Usage(format!(

@@ -46,14 +46,9 @@ pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
     }
     let system: SystemKind = a.system.into();
     let choice = a.law.choice_for(system)?;
-    let form = a
-        .plant
-        .unwrap_or_default()
-        .elements(system)
-        .map_err(|e| usage(&e))?;
     let config = SimulationConfig {
         system,
-        vehicle: a.vehicle.vehicle_for(&[form])?,
+        vehicle: a.vehicle.vehicle()?,
         gains: choice.gains,
         law: choice.law,
         damper: choice.damper,
@@ -62,6 +57,7 @@ pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
         plant: a.plant.unwrap_or_default(),
         ..Default::default()
     };
+    a.vehicle.check_read(&config.vehicle_fields())?;
     let summary = objective(&config).map_err(|e| usage(&e))?;
     if !summary.status.is_success() {
         return Err(CliError::Runtime(summary.explain(&config.solver)));

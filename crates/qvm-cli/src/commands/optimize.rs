@@ -106,7 +106,7 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
     let road = a.road.road(default_road, iso_base)?;
     let config = SimulationConfig {
         system,
-        vehicle: a.vehicle.vehicle_for(&[system.elements()])?,
+        vehicle: a.vehicle.vehicle()?,
         solver: a.solver.options(),
         alpha: a.gain_box.alpha,
         t_end: SimulationConfig::end_time(&road, a.t_end),
@@ -117,6 +117,7 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
     }
     .validated()
     .map_err(|e| usage(&e))?;
+    a.vehicle.check_read(&config.vehicle_fields())?;
     let bounds = a.gain_box.bounds_for(info)?;
     let names: Vec<&str> = info.parameters.iter().map(|p| p.name).collect();
     let what = format!("the {} law takes {} values", info.name, names.len());

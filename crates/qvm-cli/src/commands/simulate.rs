@@ -102,14 +102,9 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
     let road = a.road.road(RoadArg::DoubleBump, Iso8608::default_road())?;
     let t_end = SimulationConfig::end_time(&road, a.t_end);
     let choice = a.law.choice_for(a.system.into())?;
-    let form = a
-        .plant
-        .unwrap_or_default()
-        .elements(a.system.into())
-        .map_err(|e| usage(&e))?;
     let config = SimulationConfig {
         system: a.system.into(),
-        vehicle: a.vehicle.vehicle_for(&[form])?,
+        vehicle: a.vehicle.vehicle()?,
         gains: choice.gains,
         law: choice.law,
         damper: choice.damper,
@@ -124,6 +119,7 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
     }
     .validated()
     .map_err(|e| usage(&e))?;
+    a.vehicle.check_read(&config.vehicle_fields())?;
     let mut out = CsvOut::stdout();
     out.header(&Sample::COLUMNS)?;
     let mut progress = TimeProgress::new(config.t_end, "simulated");

@@ -35,8 +35,8 @@ pub struct SweepArgs {
     law: LawArgs,
     #[command(flatten)]
     road: RoadArgs,
-    /// End time, s (default 4, or 1.5 s after the last bump when later; a half car: after
-    /// its rear wheel's; a profile road: the time to drive it).
+    /// End time, s (default 4, or 1.5 s after the last bump when later; a profile road: the
+    /// time to drive it).
     #[arg(long, allow_negative_numbers = true)]
     t_end: Option<f64>,
     /// Output interval, s.
@@ -90,6 +90,11 @@ fn axis(spec: &str) -> Result<(String, Vec<Value>), CliError> {
             .ok()
             .filter(|n| *n >= 1 && *n <= qvm_core::sweep::MAX_POINTS)
             .ok_or_else(|| bad("N must be a whole number from 1 to 2^24"))?;
+        if n == 1 && lo != hi {
+            return Err(bad(
+                "N = 1 takes one value: give LO:LO:1, or N >= 2 to reach HI",
+            ));
+        }
         let values = (0..n)
             .map(|k| {
                 let x = if n == 1 {
@@ -196,6 +201,42 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
             "invalid {flag}: '{twice}' is named twice; give each parameter once, with all its values"
         )));
     }
+    // A road flag whose quantity is also swept would be overridden at every point.
+    let iso = &a.road.iso;
+    for (axis, flags) in [
+        (
+            "class",
+            [
+                ("--class", iso.class.is_some()),
+                ("--gd-n0", iso.gd_n0.is_some()),
+            ],
+        ),
+        (
+            "gd_n0",
+            [
+                ("--class", iso.class.is_some()),
+                ("--gd-n0", iso.gd_n0.is_some()),
+            ],
+        ),
+        ("seed", [("--seed", iso.seed.is_some()), ("--seed", false)]),
+        (
+            "speed",
+            [("--speed", iso.speed.is_some()), ("--speed", false)],
+        ),
+        (
+            "length",
+            [("--length", iso.length.is_some()), ("--length", false)],
+        ),
+    ] {
+        if let Some((flag, _)) = flags
+            .iter()
+            .find(|(_, given)| *given && names.iter().any(|n| n == axis))
+        {
+            return Err(CliError::Usage(format!(
+                "invalid {flag}: the sweep varies {axis} at every point, which replaces it; leave {flag} out, or the axis"
+            )));
+        }
+    }
     let kind = a.road.road.unwrap_or(RoadArg::DoubleBump);
     let road = a.road.road(RoadArg::DoubleBump, Iso8608::default_road())?;
     let iso = match kind {
@@ -230,6 +271,23 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         law,
         iso,
     };
+    // An error about a swept parameter names its axis (or the design's column), not a flag.
+    let source = match &a.points {
+        Some(path) => format!("--points {} column", path.display()),
+        None => "--param".to_string(),
+    };
+    let named = |e: qvm_core::QvmError| match &e {
+        qvm_core::QvmError::Inconsistent { field, reason }
+            if names.contains(field)
+                && (reason.starts_with("point ") || reason.starts_with("no point's run")) =>
+        {
+            CliError::Usage(format!("invalid {source} {field}: {reason}"))
+        }
+        _ => usage(&e),
+    };
+    // The vehicle flags must be read by some point's run, as the swept parameters must.
+    let read = qvm_core::sweep::check(&base, &points).map_err(named)?;
+    a.vehicle.check_read(&read)?;
     let mut out = CsvOut::stdout();
     let mut header: Vec<&str> = names.iter().map(String::as_str).collect();
     header.extend(metrics.iter().map(|m| m.name()));

@@ -114,6 +114,19 @@ pub fn frequency_response(
 ) -> Result<Vec<FrequencyPoint>> {
     check_frequency_count(frequencies.len())?;
     let (a, b, kt) = system_matrices(kind, vehicle, gains)?;
+    // An unstable loop has no steady state to respond with.
+    if let Some(p) = a.complex_eigenvalues().iter().find(|p| p.re > 0.0) {
+        return Err(QvmError::Inconsistent {
+            field: "bs".into(),
+            reason: format!(
+                "the closed loop with b_s = {} and b_u = {} N s/m is unstable (a pole at {:.4} {:+.4}i 1/s): it has no frequency response; gains that stabilise it",
+                crate::error::readable(gains.bs),
+                crate::error::readable(gains.bu),
+                p.re,
+                p.im
+            ),
+        });
+    }
     let ac = a.map(|v| Complex::new(v, 0.0));
     let bc = b.map(|v| Complex::new(v, 0.0));
     frequencies

@@ -21,7 +21,7 @@ impl std::fmt::Display for RangeExit {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "the {} deflection reached {:.4} m at t = {:.4} s, outside the {:.4} to {:.4} m on which its non-linear law (Eq. 12) stiffens; beyond it the fitted polynomial softens as the tire deforms, and the run is not physical: a smoother road or a lower speed, or the linear plant (plant = linear)",
+            "the {} deflection reached {:.4} m at t = {:.4} s (the first output sample past it), outside the {:.4} to {:.4} m on which its non-linear law (Eq. 12) stiffens; beyond it the fitted polynomial softens as the tire deforms, and the run is not physical (a rough road, or a law that destabilises the car, takes it there)",
             self.element, self.value, self.t, self.range.0, self.range.1
         )
     }

@@ -219,6 +219,36 @@ impl SimulationConfig {
         }
     }
 
+    /// The vehicle parameters this run reads: the masses, its spring's and tire's, and its
+    /// device's damping (an actuator has no damper; a variable damper reads `c_sh1` for its
+    /// default range and its bound).
+    ///
+    /// ```
+    /// use qvm_core::{SimulationConfig, SystemKind};
+    /// let active = SimulationConfig { system: SystemKind::Active, ..Default::default() };
+    /// assert_eq!(active.vehicle_fields(), ["ms", "mu", "ks1", "ks2", "kt1", "kt2", "kt3"]);
+    /// ```
+    pub fn vehicle_fields(&self) -> Vec<&'static str> {
+        let form = self
+            .plant
+            .elements(self.system)
+            .unwrap_or(self.system.elements());
+        let damping = |k: &&str| k.starts_with("csh");
+        let mut fields = vec!["ms", "mu"];
+        fields.extend(form.fields().iter().filter(|k| !damping(k)));
+        let damper = form.fields().iter().copied().filter(|k| damping(k));
+        match self.device() {
+            Device::PassiveDamper | Device::Dissipative => fields.extend(damper),
+            Device::VariableDamper(_) => fields.push("csh1"),
+            Device::Actuator | Device::PrintedSignActuator => {
+                if crate::model::laws::reads_passive_damping(self.law.info) {
+                    fields.push("csh1");
+                }
+            }
+        }
+        fields
+    }
+
     /// This configuration on `system`: with its law where the law runs there, with the
     /// paper's skyhook (and its gains) on a controlled system where it does not, and with no
     /// law on a passive one. Multi-system comparisons run each of their systems through it.

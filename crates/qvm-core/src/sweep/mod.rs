@@ -76,20 +76,30 @@ fn at_point(k: usize, e: QvmError) -> QvmError {
     }
 }
 
-/// Checks every point without running any (roads are checked, not realised), and that every
-/// given law setting reaches a point: an error names the first that fails.
-pub fn check(base: &SweepBase, points: &[Point]) -> Result<()> {
+/// Checks every point without running any (roads are checked, not realised), that every
+/// given law setting reaches a point and that every swept vehicle parameter is read by one: an
+/// error names the first that fails. Returns the vehicle parameters the points read.
+pub fn check(base: &SweepBase, points: &[Point]) -> Result<Vec<&'static str>> {
     check_points(base, points, true)
 }
 
 /// [`check`], with the given settings' reach checked when `whole` (the points are the whole
 /// sweep, not one of its parts).
-fn check_points(base: &SweepBase, points: &[Point], whole: bool) -> Result<()> {
+fn check_points(base: &SweepBase, points: &[Point], whole: bool) -> Result<Vec<&'static str>> {
     let mut reached = vec![false; base.law.names().len()];
     let mut laws: Vec<String> = Vec::new();
+    let mut read: Vec<&'static str> = Vec::new();
     for (k, p) in points.iter().enumerate() {
         let (cfg, took) = base.apply_reached(p, false).map_err(|e| at_point(k, e))?;
+        // The law is built too: its own checks (a blend above 1, an LQR without a solution)
+        // are input errors, not numerical failures of the runs.
+        cfg.model().map_err(|e| at_point(k, e))?;
         reached.iter_mut().zip(took).for_each(|(r, t)| *r |= t);
+        for f in cfg.vehicle_fields() {
+            if !read.contains(&f) {
+                read.push(f);
+            }
+        }
         let law = cfg.law.info.name.to_string();
         if cfg.system.uses_gains() && !laws.contains(&law) {
             laws.push(law);
@@ -97,8 +107,26 @@ fn check_points(base: &SweepBase, points: &[Point], whole: bool) -> Result<()> {
     }
     if whole {
         base.law.check_reached(&reached, &laws)?;
+        // A swept vehicle parameter that no point's run reads would give the same row at
+        // every value.
+        let vehicle = crate::vehicle::Vehicle::field_names();
+        if let Some(name) = points
+            .first()
+            .into_iter()
+            .flatten()
+            .map(|(n, _)| n.as_str())
+            .find(|n| vehicle.contains(n) && !read.contains(n))
+        {
+            return Err(QvmError::Inconsistent {
+                field: name.into(),
+                reason: format!(
+                    "no point's run reads it: they read {}; an axis of it would give the same row at every value",
+                    read.join(", ")
+                ),
+            });
+        }
     }
-    Ok(())
+    Ok(read)
 }
 
 /// One row of a sweep: the metrics of a point and its status (`None` for success).
@@ -155,6 +183,16 @@ fn run(
             reason: "name at least one metric".into(),
         });
     }
+    if let Some(twice) = metrics
+        .iter()
+        .enumerate()
+        .find_map(|(i, m)| metrics[..i].contains(m).then_some(m))
+    {
+        return Err(QvmError::Inconsistent {
+            field: "metric".into(),
+            reason: format!("{} is named twice; name each metric once", twice.name()),
+        });
+    }
     // A comfort metric needs an output rate the Wk weighting can follow: refused up front, as
     // `comfort` refuses it, not as a numerical failure of every point.
     if let Some(m) = metrics.iter().find(|m| m.needs_comfort()) {
@@ -172,13 +210,14 @@ fn run(
     }
     let pool = crate::batch::pool(threads)?;
     check_points(base, points, whole)?;
-    // Blocks keep the output streaming and the configurations of one block in memory.
-    const BLOCK: usize = 256;
-    for (b, block) in points.chunks(BLOCK).enumerate() {
+    // Blocks keep the output streaming (and its progress moving: about 100 of them, of 16 to
+    // 256 points) and the configurations of one block in memory.
+    let block_size = (points.len() / 100).clamp(16, 256);
+    for (b, block) in points.chunks(block_size).enumerate() {
         let configs: Vec<_> = block
             .iter()
             .enumerate()
-            .map(|(i, p)| base.apply(p).map_err(|e| at_point(b * BLOCK + i, e)))
+            .map(|(i, p)| base.apply(p).map_err(|e| at_point(b * block_size + i, e)))
             .collect::<Result<_>>()?;
         let rows: Vec<SweepRow> = pool.install(|| {
             configs

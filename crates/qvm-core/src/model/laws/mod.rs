@@ -114,6 +114,16 @@ pub static LAWS: &[&LawInfo] = &[
 /// assert!(qvm_core::model::laws::law_named("karnopp").is_err());
 /// ```
 pub fn law_named(name: &str) -> Result<&'static LawInfo> {
+    law_named_in(name)
+}
+
+/// Whether the law reads the vehicle's passive damping `c_sh1` on an actuator (the LQR starts
+/// its Riccati iteration from the passive damper's gain).
+pub fn reads_passive_damping(info: &LawInfo) -> bool {
+    std::ptr::eq(info, &lqr::INFO)
+}
+
+fn law_named_in(name: &str) -> Result<&'static LawInfo> {
     let name = name.replace('_', "-");
     LAWS.iter()
         .copied()
