@@ -359,9 +359,11 @@ fn iso_road_simulate_and_comfort() {
             "comfort_band",
             "rms_dynamic_tire_load_N",
             "dynamic_load_ratio",
-            "max_suspension_travel_m"
+            "max_suspension_travel_m",
+            "status"
         ]
     );
+    assert!(r[1..].iter().all(|x| x[10] == "success"));
     let systems: Vec<&str> = r[1..].iter().map(|x| x[0].as_str()).collect();
     assert_eq!(
         systems,

@@ -597,3 +597,26 @@ fn flags_the_runs_do_not_read_or_that_an_axis_replaces_are_refused() {
     let rows: Vec<&str> = ks.lines().skip(1).collect();
     assert_ne!(rows[0].split(',').nth(1), rows[1].split(',').nth(1));
 }
+
+/// A failed system keeps its comfort row, NaN with its status, and the others are printed; the
+/// exit is 1.
+#[test]
+fn comfort_keeps_the_rows_of_the_systems_that_ran() {
+    let out = qvm()
+        .args(["comfort", "--class", "H", "--length", "50"])
+        .assert()
+        .code(1)
+        .stderr(predicate::str::contains("1 of 4 systems failed"))
+        .get_output()
+        .stdout
+        .clone();
+    let out = String::from_utf8(out).unwrap();
+    let rows: Vec<&str> = out.lines().skip(1).collect();
+    assert_eq!(rows.len(), 4);
+    let active = rows.iter().find(|r| r.starts_with("active,")).unwrap();
+    assert!(
+        active.contains(",NaN,") && active.contains("the run failed"),
+        "{active}"
+    );
+    assert!(rows.iter().filter(|r| r.contains(",success")).count() == 3);
+}

@@ -81,9 +81,12 @@ pub fn run(a: ComfortArgs) -> Result<(), CliError> {
         "rms_dynamic_tire_load_N",
         "dynamic_load_ratio",
         "max_suspension_travel_m",
+        "status",
     ]);
     out.header(&header)?;
-    for (system, m) in rows {
+    // A system whose run failed keeps its row, NaN with its status; the others are printed.
+    let mut failed = Vec::new();
+    for (system, outcome) in rows {
         let mut cells = vec![system.name().to_string()];
         let cfg = config.for_system(system);
         cells.push(if system.uses_gains() {
@@ -91,19 +94,44 @@ pub fn run(a: ComfortArgs) -> Result<(), CliError> {
         } else {
             String::new()
         });
-        cells.extend([
-            fmt_f64(m.comfort.a_w),
-            fmt_f64(m.comfort.vdv),
-            fmt_f64(m.comfort.mtvv),
-            fmt_f64(m.comfort.crest_factor),
-            m.comfort.band.to_string(),
-            fmt_f64(m.rms_dynamic_tire_load),
-            fmt_f64(m.dynamic_load_ratio),
-            fmt_f64(m.max_suspension_travel),
-        ]);
+        match outcome {
+            Ok(m) => cells.extend([
+                fmt_f64(m.comfort.a_w),
+                fmt_f64(m.comfort.vdv),
+                fmt_f64(m.comfort.mtvv),
+                fmt_f64(m.comfort.crest_factor),
+                m.comfort.band.to_string(),
+                fmt_f64(m.rms_dynamic_tire_load),
+                fmt_f64(m.dynamic_load_ratio),
+                fmt_f64(m.max_suspension_travel),
+                "success".into(),
+            ]),
+            Err(why) => {
+                let nan = fmt_f64(f64::NAN);
+                cells.extend([
+                    nan.clone(),
+                    nan.clone(),
+                    nan.clone(),
+                    nan.clone(),
+                    String::new(),
+                ]);
+                cells.extend([nan.clone(), nan.clone(), nan, why.clone()]);
+                failed.push(format!("{system}: {why}"));
+            }
+        }
         out.row(&cells)?;
     }
-    out.finish()
+    out.finish()?;
+    if failed.is_empty() {
+        Ok(())
+    } else {
+        Err(CliError::Runtime(format!(
+            "{} of {} systems failed (their status column says why): {}",
+            failed.len(),
+            RIDE_SYSTEMS.len(),
+            failed.join("; ")
+        )))
+    }
 }
 
 /// The half car's comfort at the seat and each axle's road holding, for each system.

@@ -463,13 +463,16 @@ pub fn ride_metrics_of(
     })
 }
 
+/// One system's ride: its metrics, or why its run failed (the other systems keep theirs).
+pub type RideOutcome = std::result::Result<RideMetrics, String>;
+
 /// Ride metrics of passive linear, passive, active and semi-active with `config`'s vehicle,
-/// gains, road and output interval (its `system` is ignored). A failed run is an error naming
-/// the system.
+/// gains, road and output interval (its `system` is ignored). A failed run is that system's
+/// outcome, saying why; a bad input is an error.
 pub fn ride_comparison(
     config: &crate::SimulationConfig,
     weighting: Weighting,
-) -> Result<Vec<(crate::SystemKind, RideMetrics)>> {
+) -> Result<Vec<(crate::SystemKind, RideOutcome)>> {
     ride_comparison_observed(config, weighting, &mut |_, _| ())
 }
 
@@ -487,7 +490,7 @@ pub fn ride_comparison_observed(
     config: &crate::SimulationConfig,
     weighting: Weighting,
     at: &mut dyn FnMut(usize, f64),
-) -> Result<Vec<(crate::SystemKind, RideMetrics)>> {
+) -> Result<Vec<(crate::SystemKind, RideOutcome)>> {
     let fs = 1.0 / config.dt_out;
     weighting.check_rate(fs)?;
     RIDE_SYSTEMS
@@ -497,12 +500,13 @@ pub fn ride_comparison_observed(
             let cfg = config.for_system(system);
             let run = crate::run::simulate_observed(&cfg, &mut |t| at(i, t))?;
             if !run.summary.status.is_success() {
-                return Err(QvmError::Inconsistent {
-                    field: system.name().into(),
-                    reason: format!("the run failed: {}", run.summary.message()),
-                });
+                return Ok((
+                    system,
+                    Err(format!("the run failed: {}", run.summary.message())),
+                ));
             }
-            let m = ride_metrics(&run.samples, cfg.vehicle.static_tire_load(), weighting)?;
+            let m = ride_metrics(&run.samples, cfg.vehicle.static_tire_load(), weighting)
+                .map_err(|e| e.to_string());
             Ok((system, m))
         })
         .collect()
