@@ -246,6 +246,8 @@ def test_sweep_checks_what_its_runs_read_before_any_run():
     # A vehicle parameter no point's run reads would give the same row at every value.
     with pytest.raises(ValueError, match="ks: no point's run reads it"):
         qvm_rs.sweep({"ks": [1000.0, 50000.0]}, ["f"])
+    with pytest.raises(ValueError, match="alpha weighs the wheel acceleration"):
+        qvm_rs.optimize("active", objective="weighted", alpha=50.0)
     with pytest.raises(ValueError, match="metric: f is named twice"):
         qvm_rs.sweep({"bs": [1.0]}, ["f", "f"])
     with pytest.raises(TypeError, match="progress must be a callable progress"):

@@ -90,7 +90,8 @@ def _config(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> "_core.Config"
         return _core.config(system)
     unknown = kwargs.keys() - _OPTIONS
     if unknown:
-        raise ValueError(f"unknown option(s) {sorted(unknown)}; the options are {sorted(_OPTIONS)}")
+        raise ValueError(f"unknown option(s) {sorted(unknown)}; the options are {sorted(_OPTIONS)} (and, where the "
+                         f"function runs a half car, model, seat, speed, rear_system and rear_law)")
     kw: Dict[str, Any] = {}
     params: List[Tuple[str, float]] = []
     for name, value in kwargs.items():

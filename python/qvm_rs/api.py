@@ -235,7 +235,7 @@ def optimize(
     system: str = _core.DEFAULT_SYSTEM,
     *,
     law: Optional[str] = None,
-    alpha: float = _ALPHA,
+    alpha: Optional[float] = None,
     start: Optional[Sequence[float]] = None,
     bounds: Optional[Sequence[Sequence[float]]] = None,
     f_tol: float = _HJ["f_tol"],
@@ -273,6 +273,11 @@ def optimize(
     >>> r.success, [round(v) for v in r.x]
     (True, [1256, 2800])
     """
+    # The weighted objective has no α: one given to it would be ignored.
+    if alpha is not None and objective == "weighted":
+        raise ValueError("alpha weighs the wheel acceleration in the paper's objective ('bump'); the weighted "
+                         "objective (ISO 2631-1 a_w with a road-holding penalty) has none: leave alpha out")
+    alpha = _ALPHA if alpha is None else alpha
     if _model(kwargs.pop("model", None), kwargs.get("vehicle")) == "half-car":
         if objective != "bump":
             raise ValueError("objective: a half car is tuned on the paper's objective ('bump'); "

@@ -569,6 +569,10 @@ fn flags_the_runs_do_not_read_or_that_an_axis_replaces_are_refused() {
             "invalid --bs: the closed loop with b_s = 0 and b_u = 5000 N s/m is unstable",
         ),
         (&["frequency", "--points", "3"], "--frequencies N"),
+        (
+            &["optimize", "--objective", "weighted", "--alpha", "50"],
+            "invalid --alpha: it weighs the wheel acceleration in the paper's objective",
+        ),
     ] {
         qvm()
             .args(args)

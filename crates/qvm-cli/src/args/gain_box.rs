@@ -11,9 +11,10 @@ use qvm_core::SimulationConfig;
 /// The objective weight and the box of Eq. 25 the gains live in.
 #[derive(Debug, Args)]
 pub struct GainBoxArgs {
-    /// Weight α of the wheel acceleration.
-    #[arg(long, default_value_t = SimulationConfig::DEFAULT_ALPHA, allow_negative_numbers = true)]
-    pub alpha: f64,
+    #[arg(long = "alpha", value_name = "ALPHA", allow_negative_numbers = true, help = format!(
+        "Weight α of the wheel acceleration in the paper's objective [default: {}]",
+        SimulationConfig::DEFAULT_ALPHA))]
+    pub alpha_given: Option<f64>,
     #[arg(long, allow_negative_numbers = true, help = format!(
         "Upper bound of b_s, N s/m [default: {}]", SKYHOOK_PARAMETERS[0].upper))]
     pub bs_max: Option<f64>,
@@ -23,6 +24,11 @@ pub struct GainBoxArgs {
 }
 
 impl GainBoxArgs {
+    /// The weight α: as given, or the core's default.
+    pub fn alpha(&self) -> f64 {
+        self.alpha_given.unwrap_or(SimulationConfig::DEFAULT_ALPHA)
+    }
+
     /// The box `[0, bs_max] x [0, bu_max]`.
     pub fn bounds(&self) -> Result<Bounds, CliError> {
         Bounds::new(

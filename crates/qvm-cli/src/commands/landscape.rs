@@ -40,7 +40,7 @@ pub fn run(a: LandscapeArgs) -> Result<(), CliError> {
         system: a.system.into(),
         vehicle: a.vehicle.vehicle()?,
         solver: a.solver.options(),
-        alpha: a.gain_box.alpha,
+        alpha: a.gain_box.alpha(),
         ..Default::default()
     }
     .validated()

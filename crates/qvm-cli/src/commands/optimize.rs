@@ -103,12 +103,17 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
         }
         return super::optimize_half_car::run(&a, HalfCarTuning { system, info, law });
     }
+    if kind == ObjectiveKind::Weighted && a.gain_box.alpha_given.is_some() {
+        return Err(CliError::Usage(
+            "invalid --alpha: it weighs the wheel acceleration in the paper's objective (--objective bump); the weighted objective (ISO 2631-1 a_w with a road-holding penalty) has none: leave --alpha out".into(),
+        ));
+    }
     let road = a.road.road(default_road, iso_base)?;
     let config = SimulationConfig {
         system,
         vehicle: a.vehicle.vehicle()?,
         solver: a.solver.options(),
-        alpha: a.gain_box.alpha,
+        alpha: a.gain_box.alpha(),
         t_end: SimulationConfig::end_time(&road, a.t_end),
         road,
         damper: a.damper.range_for(info, system)?,

@@ -36,7 +36,7 @@ pub fn run(a: &OptimizeArgs, t: HalfCarTuning) -> Result<(), CliError> {
         road,
         speed,
         solver: a.solver.options(),
-        alpha: a.gain_box.alpha,
+        alpha: a.gain_box.alpha(),
         ..Default::default()
     }
     .validated()
