@@ -569,6 +569,29 @@ fn flags_the_runs_do_not_read_or_that_an_axis_replaces_are_refused() {
             "invalid --bs: the closed loop with b_s = 0 and b_u = 5000 N s/m is unstable",
         ),
         (&["frequency", "--points", "3"], "--frequencies N"),
+        (&["verify", "--csh1", "1"], "invalid --csh1: no run"),
+        (
+            &[
+                "clairvoyant",
+                "--no-travel-limit",
+                "--csh1",
+                "1",
+                "--t-end",
+                "1",
+            ],
+            "invalid --csh1: no run",
+        ),
+        (
+            &[
+                "controllers",
+                "--plant",
+                "linear",
+                "--no-travel-limit",
+                "--csh2",
+                "1",
+            ],
+            "invalid --csh2: no run",
+        ),
         (
             &["optimize", "--objective", "weighted", "--alpha", "50"],
             "invalid --alpha: it weighs the wheel acceleration in the paper's objective",

@@ -162,7 +162,13 @@ impl VehicleArgs {
         {
             Some((k, _)) => Err(CliError::Usage(format!(
                 "invalid --{k}: no run of this command reads it; they read {}. (--system passive-linear runs the linear laws (c_sh, k_s, k_t), the others the non-linear, --plant linear their tangent; an actuator has no damper)",
-                fields.join(", ")
+                fields
+                    .iter()
+                    .enumerate()
+                    .filter(|(i, f)| !fields[..*i].contains(f))
+                    .map(|(_, f)| *f)
+                    .collect::<Vec<_>>()
+                    .join(", ")
             ))),
             None => Ok(()),
         }

@@ -6,7 +6,7 @@ use crate::args::{usage, DamperArgs, LimitArgs, RoadArg, RoadArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
-use qvm_core::analysis::clairvoyant::{Clairvoyant, SemiActiveClairvoyant};
+use qvm_core::analysis::clairvoyant::{Clairvoyant, SemiActiveClairvoyant, TravelLimit};
 use qvm_core::model::DamperSetting;
 use qvm_core::road::Iso8608;
 use qvm_core::SimulationConfig;
@@ -47,12 +47,18 @@ pub struct ClairvoyantArgs {
 
 pub fn run(a: ClairvoyantArgs) -> Result<(), CliError> {
     let road = a.road.road(RoadArg::DoubleBump, Iso8608::default_road())?;
-    // The optimum is the linear plant's, and it replays on the non-linear elements too.
+    // The optimum is the linear plant's and replays on the non-linear spring and tire; the
+    // passive run that sets the default travel limit reads the damper, and so does a variable
+    // damper's default range.
+    let mut read = vec!["ms", "mu", "ks1", "ks2", "kt1", "kt2", "kt3"];
+    if a.limits.travel()? == TravelLimit::PassivePeak {
+        read.extend(["csh1", "csh2"]);
+    } else if a.device == DeviceArg::SemiActive {
+        read.push("csh1");
+    }
+    a.vehicle.check_read(&read)?;
     let problem = Clairvoyant {
-        vehicle: a.vehicle.vehicle_for(&[
-            qvm_core::model::ElementForm::Tangent,
-            qvm_core::model::ElementForm::NonLinear,
-        ])?,
+        vehicle: a.vehicle.vehicle()?,
         alpha: a.alpha,
         t_end: SimulationConfig::end_time(&road, a.t_end),
         road,

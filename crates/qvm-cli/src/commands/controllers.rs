@@ -82,12 +82,25 @@ fn cells(r: &LawRow) -> Vec<String> {
 }
 
 pub fn run(a: ControllersArgs) -> Result<(), CliError> {
-    // The rows run on the plants asked for; the optima replay on the non-linear elements too.
+    // The rows run on the plants asked for (passive's reads every element there), the optima
+    // replay on the non-linear spring and tire, and passive's non-linear run sets the default
+    // travel limit.
+    let plants = if a.plant.is_empty() {
+        ComparisonSetup::default().plants
+    } else {
+        a.plant.clone()
+    };
+    let mut read = vec!["ms", "mu", "ks1", "ks2", "kt1", "kt2", "kt3"];
+    for p in &plants {
+        let form = p.elements(SystemKind::Passive).map_err(|e| usage(&e))?;
+        read.extend(form.fields());
+    }
+    if a.limits.travel()? == qvm_core::analysis::clairvoyant::TravelLimit::PassivePeak {
+        read.extend(["csh1", "csh2"]);
+    }
+    a.vehicle.check_read(&read)?;
     let base = SimulationConfig {
-        vehicle: a.vehicle.vehicle_for(&[
-            qvm_core::model::ElementForm::NonLinear,
-            qvm_core::model::ElementForm::Tangent,
-        ])?,
+        vehicle: a.vehicle.vehicle()?,
         alpha: a.alpha,
         solver: a.solver.options(),
         ..Default::default()

@@ -16,7 +16,10 @@ pub struct VerifyArgs {
 }
 
 pub fn run(a: VerifyArgs) -> Result<(), CliError> {
-    let vehicle = a.vehicle.vehicle()?;
+    // The verification runs the linear passive system only.
+    let vehicle = a
+        .vehicle
+        .vehicle_for(&[qvm_core::model::ElementForm::Linear])?;
     for r in &a.rtol {
         if !(r.is_finite() && *r > 0.0) {
             return Err(CliError::Usage(format!(
