@@ -647,3 +647,31 @@ fn comfort_keeps_the_rows_of_the_systems_that_ran() {
     );
     assert!(rows.iter().filter(|r| r.contains(",success")).count() == 3);
 }
+
+/// An infeasible semi-active optimum offers to loosen only the limits in force.
+#[test]
+fn infeasible_limits_name_only_those_in_force() {
+    let err = qvm()
+        .args([
+            "clairvoyant",
+            "--device",
+            "semi-active",
+            "--travel-limit",
+            "1e-3",
+            "--t-end",
+            "1",
+            "--dt",
+            "0.01",
+        ])
+        .assert()
+        .code(1)
+        .get_output()
+        .stderr
+        .clone();
+    let err = String::from_utf8(err).unwrap();
+    assert!(
+        err.contains("loosen --travel-limit or --no-contact, or widen the range"),
+        "{err}"
+    );
+    assert!(!err.contains("--force-limit"), "{err}");
+}

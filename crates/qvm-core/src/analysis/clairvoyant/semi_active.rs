@@ -269,19 +269,35 @@ impl SemiActiveClairvoyant {
         // Limits that no damping meets are a finding about the road, named as the active
         // optimum names them.
         if violation > TOLERANCE {
-            let mut named = Vec::new();
+            // Only the limits in force are named, and offered to loosen.
+            let (mut named, mut loosen) = (Vec::new(), Vec::new());
             if p.travel_limit != super::TravelLimit::Unlimited {
                 named.push(format!(
                     "the travel limit {} m",
                     crate::error::readable(travel.unwrap_or(0.0))
                 ));
+                loosen.push("travel_limit");
             }
             if p.contact {
                 named.push("F_z >= 0".into());
+                loosen.push("contact");
             }
             if let Some(fl) = p.force_limit {
                 named.push(format!("the force limit {} N", crate::error::readable(fl)));
+                loosen.push("force_limit");
             }
+            let loosen = match loosen.split_last() {
+                Some((last, [])) => format!("loosen {last}"),
+                Some((last, rest)) => format!("loosen {} or {last}", rest.join(", ")),
+                None => {
+                    return Err(QvmError::Numerical {
+                        reason: format!(
+                            "the semi-active optimum breaks no limit, yet its search ended {} outside them",
+                            crate::error::readable(violation)
+                        ),
+                    })
+                }
+            };
             return Err(QvmError::Infeasible {
                 field: if p.force_limit.is_some() {
                     "force_limit"
@@ -290,11 +306,11 @@ impl SemiActiveClairvoyant {
                 }
                 .into(),
                 reason: format!(
-                    "no damping in [{}, {}] N s/m meets {} on this road (the best found exceeds them by {} of a limit); loosen travel_limit, force_limit or contact, or widen the range",
+                    "no damping in [{}, {}] N s/m meets {} on this road (the best found breaks one by {:.3}%); {loosen}, or widen the range",
                     crate::error::readable(range.c_min),
                     crate::error::readable(range.c_max),
                     named.join(" with "),
-                    crate::error::readable(violation)
+                    100.0 * violation
                 ),
             });
         }
