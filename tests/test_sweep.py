@@ -248,6 +248,11 @@ def test_sweep_checks_what_its_runs_read_before_any_run():
         qvm_rs.sweep({"ks": [1000.0, 50000.0]}, ["f"])
     with pytest.raises(ValueError, match="alpha weighs the wheel acceleration"):
         qvm_rs.optimize("active", objective="weighted", alpha=50.0)
+    with pytest.raises(ValueError, match="airborne_time measures the flights of a unilateral tire"):
+        qvm_rs.sweep({"bs": [1.0]}, ["airborne_time"])
+    flights = qvm_rs.sweep({"kt": [40000.0]}, ["airborne_time"], system="passive-linear", tire_contact="unilateral",
+                           vehicle=qvm_rs.Vehicle(ms=150.0))
+    assert flights["airborne_time"][0] > 0.0
     with pytest.raises(ValueError, match="metric: f is named twice"):
         qvm_rs.sweep({"bs": [1.0]}, ["f", "f"])
     with pytest.raises(TypeError, match="progress must be a callable progress"):

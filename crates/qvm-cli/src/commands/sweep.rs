@@ -23,8 +23,8 @@ pub struct SweepArgs {
     #[arg(long, value_name = "FILE.csv")]
     points: Option<PathBuf>,
     /// The metrics, comma-separated: f, a_w, vdv, mtvv, tire_load_ratio,
-    /// peak_body_acceleration, max_travel, contact_loss_time, airborne_time, device_energy,
-    /// nfev.
+    /// peak_body_acceleration, max_travel, contact_loss_time, device_energy, nfev (and, for a
+    /// unilateral tire in Python, airborne_time).
     #[arg(long, default_value_t = DEFAULT_METRICS.map(|m| m.name()).join(","))]
     metric: String,
     /// The system of every point (a `system` parameter overrides it).

@@ -193,6 +193,15 @@ fn run(
             reason: format!("{} is named twice; name each metric once", twice.name()),
         });
     }
+    // Flights are the unilateral tire's: on a bilateral one the metric is 0 whatever happens.
+    if metrics.contains(&Metric::AirborneTime)
+        && base.config.tire_contact == crate::model::TireContact::Bilateral
+    {
+        return Err(QvmError::Inconsistent {
+            field: "metric".into(),
+            reason: "airborne_time measures the flights of a unilateral tire, and this sweep's tire is bilateral (its loss of contact is contact_loss_time); in Python give tire_contact='unilateral'".into(),
+        });
+    }
     // A comfort metric needs an output rate the Wk weighting can follow: refused up front, as
     // `comfort` refuses it, not as a numerical failure of every point.
     if let Some(m) = metrics.iter().find(|m| m.needs_comfort()) {
