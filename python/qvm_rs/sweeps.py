@@ -120,7 +120,8 @@ def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRIC
     ``law`` and its parameters, ``c_min``, ``c_max``, ``alpha``, the vehicle's, and the ISO
     8608 road's ``class``, ``seed``, ``speed``, ``length``, ``gd_n0`` when ``road`` is an
     :class:`Iso8608Road`); metrics are :data:`SWEEP_METRICS`. ``run`` holds the settings of
-    every point (``system="semi-active"``, ``road=...``, any :func:`simulate` keyword).
+    every point (``system="semi-active"``, ``road=...``, any quarter-car keyword of
+    :func:`simulate`; a sweep runs the quarter car).
 
     Without ``client`` it runs in this process on ``threads`` threads (all cores), with the
     GIL released. With a ``dask.distributed.Client`` it is cut into chunks of ``chunk_size``

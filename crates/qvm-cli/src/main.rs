@@ -97,7 +97,7 @@ fn main() -> ExitCode {
             ExitCode::from(2)
         }
         Err(CliError::Runtime(m)) => {
-            eprintln!("error: {m}");
+            eprintln!("error: {}", args::flags_of(&m));
             ExitCode::from(1)
         }
     }

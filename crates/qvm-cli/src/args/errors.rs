@@ -47,13 +47,24 @@ pub fn flags_of(reason: &str) -> String {
 
 /// A core reason with the run parameters it names as the CLI's flags (`t_end` as `--t-end`).
 fn flags_in(reason: &str) -> String {
-    ["t_end", "dt_out", "c_max", "c_min", "bs", "bu"]
-        .iter()
-        .fold(reason.to_string(), |r, f| {
-            r.replace(&format!("{f} ="), &format!("{} =", flag_for(f)))
-                .replace(&format!("longer {f}"), &format!("longer {}", flag_for(f)))
-                .replace(&format!("smaller {f}"), &format!("smaller {}", flag_for(f)))
-        })
+    [
+        "t_end",
+        "dt_out",
+        "c_max",
+        "c_min",
+        "bs",
+        "bu",
+        "max_steps",
+        "rtol",
+        "atol",
+    ]
+    .iter()
+    .fold(reason.to_string(), |r, f| {
+        r.replace(&format!("raise {f}"), &format!("raise {}", flag_for(f)))
+            .replace(&format!("{f} ="), &format!("{} =", flag_for(f)))
+            .replace(&format!("longer {f}"), &format!("longer {}", flag_for(f)))
+            .replace(&format!("smaller {f}"), &format!("smaller {}", flag_for(f)))
+    })
 }
 
 /// A core error as the CLI's: an input error as a usage error naming the flag (exit 2); a

@@ -314,7 +314,11 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         for row in rows {
             let mut cells: Vec<String> = points[next].iter().map(|(_, v)| v.to_string()).collect();
             cells.extend(row.values.iter().map(|v| fmt_f64(*v)));
-            cells.push(row.failure.clone().unwrap_or_else(|| "success".into()));
+            cells.push(
+                row.failure
+                    .as_deref()
+                    .map_or_else(|| "success".into(), crate::args::flags_of),
+            );
             failed += usize::from(row.failure.is_some());
             next += 1;
             if let Err(e) = out.row(&cells) {

@@ -8,7 +8,7 @@ use qvm_core::paper::verification::{sine_verification, VERIFICATION_RTOLS};
 
 #[derive(Debug, Args)]
 pub struct VerifyArgs {
-    /// Relative tolerances to check (comma separated).
+    /// Relative tolerances to check, comma separated (--rtol 1e-3,1e-6).
     #[arg(long, value_delimiter = ',', default_values_t = VERIFICATION_RTOLS)]
     rtol: Vec<f64>,
     #[command(flatten)]

@@ -97,9 +97,18 @@ impl std::str::FromStr for Metric {
 }
 
 /// The metrics of one run and its solver status (`None`: success). A run that fails
-/// numerically gives NaN metrics and its status.
+/// numerically gives NaN metrics (but the evaluations it took) and its status.
 pub(super) fn measure(cfg: &SimulationConfig, metrics: &[Metric]) -> (Vec<f64>, Option<String>) {
     let nan = || vec![f64::NAN; metrics.len()];
+    let failed = |s: &crate::run::RunSummary| {
+        metrics
+            .iter()
+            .map(|m| match m {
+                Metric::Nfev => s.stats.nfev as f64,
+                _ => f64::NAN,
+            })
+            .collect::<Vec<_>>()
+    };
     if !metrics.iter().any(|m| m.needs_samples()) {
         return match objective(cfg) {
             Ok(s) if s.status.is_success() => (
@@ -114,13 +123,13 @@ pub(super) fn measure(cfg: &SimulationConfig, metrics: &[Metric]) -> (Vec<f64>, 
                     .collect(),
                 None,
             ),
-            Ok(s) => (nan(), Some(s.message())),
+            Ok(s) => (failed(&s), Some(s.message())),
             Err(e) => (nan(), Some(e.to_string())),
         };
     }
     let run = match simulate(cfg) {
         Ok(r) if r.summary.status.is_success() => r,
-        Ok(r) => return (nan(), Some(r.summary.message())),
+        Ok(r) => return (failed(&r.summary), Some(r.summary.message())),
         Err(e) => return (nan(), Some(e.to_string())),
     };
     let ride = metrics
