@@ -122,7 +122,9 @@ def test_law_settings_that_do_not_apply_are_refused_naming_them(kwargs, words):
 
 def test_cli_and_python_give_the_same_law_objective_and_tuning():
     header, rows = _cli_rows("objective", "--system", "semi-active", "--law", "hybrid", "--blend", "0.4")
-    assert header == ["system", "law", "gain", "blend", "alpha", "f"]
+    # On the variable damper the row says its range (Table 1's c_sh1 / 2 to 2 c_sh1).
+    assert header == ["system", "law", "gain", "blend", "c_min", "c_max", "alpha", "f"]
+    assert [float(rows[0][header.index(k)]) for k in ("c_min", "c_max")] == [1741.0, 6964.0]
     f = qvm_rs.objective("semi-active", law="hybrid", blend=0.4)
     assert float(rows[0][-1]) == f
     header, rows = _cli_rows("optimize", "--system", "active", "--law", "hybrid", "--start", "4000,0.5")
