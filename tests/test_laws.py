@@ -130,7 +130,8 @@ def test_cli_and_python_give_the_same_law_objective_and_tuning():
     header, rows = _cli_rows("optimize", "--system", "active", "--law", "hybrid", "--start", "4000,0.5")
     r = qvm_rs.optimize("active", law="hybrid", start=(4000, 0.5))
     assert [float(rows[0][header.index(k)]) for k in ("gain", "blend", "f")] == [*r.x, r.fun]
-    assert r.history.shape[1] == 3 and r.start == (4000.0, 0.5)
+    assert r.history.shape[1] == 3 and r.start == (4000.0, 0.5) and r.names == ("gain", "blend")
+    assert qvm_rs.optimize("active", max_iterations=1).names == ("bs", "bu")
     # Tuning beats the law's defaults.
     assert r.fun <= qvm_rs.objective("active", law="hybrid")
 

@@ -322,7 +322,7 @@ def optimize(
         max_evaluations=int(max_evaluations),
         objective=objective,
     )
-    return OptimizeResult(start=tuple(float(v) for v in s), **d)
+    return OptimizeResult(start=tuple(float(v) for v in s), names=tuple(names), **d)
 
 
 def paper_table2(system: str = _core.DEFAULT_SYSTEM, *, alpha: float = _ALPHA, **kwargs: Any) -> List[OptimizeResult]:

@@ -182,7 +182,7 @@ class OptimizeResult:
     history: np.ndarray = field(repr=False)
     start: Tuple[float, ...]
     non_finite_evaluations: int = 0
-    #: The parameters' names, for a half car (``front_bs``, ..., ``rear_bu``); empty otherwise.
+    #: The parameters' names, in the order of ``x`` (a half car's ``front_bs``, ..., ``rear_bu``).
     names: Tuple[str, ...] = ()
 
     @property
