@@ -261,3 +261,12 @@ def test_sweep_checks_what_its_runs_read_before_any_run():
     steps = []
     qvm_rs.sweep({"bs": np.linspace(0, 3000, 40)}, ["f"], progress=lambda *a: steps.append(a))
     assert [s[0] for s in steps] == [16, 32, 40]
+
+
+def test_a_dataframe_of_points_keeps_its_index():
+    pd = pytest.importorskip("pandas")
+    design = pd.DataFrame({"bs": [0.0, 1000.0, 3000.0]}, index=[5, 7, 9])
+    r = qvm_rs.sweep(design, ["f", "max_travel"], system="active")
+    assert list(r.to_pandas().index) == [5, 7, 9]
+    front = qvm_rs.pareto(r, ["f", "max_travel"])
+    assert set(front.to_pandas().index) <= {5, 7, 9}

@@ -306,6 +306,8 @@ class SweepResult:
     params: Dict[str, np.ndarray]
     metrics: Dict[str, np.ndarray]
     status: np.ndarray
+    #: The index of a DataFrame of points, which :meth:`to_pandas` keeps (None: 0, 1, ...).
+    index: Any = None
 
     def __len__(self) -> int:
         return int(self.status.size)
@@ -332,4 +334,4 @@ class SweepResult:
         """One row per point: the parameters, the metrics and the status (the CLI's columns)."""
         import pandas as pd
 
-        return pd.DataFrame({**self.params, **self.metrics, "status": self.status})
+        return pd.DataFrame({**self.params, **self.metrics, "status": self.status}, index=self.index)

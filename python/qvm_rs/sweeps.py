@@ -132,6 +132,7 @@ def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRIC
     ``progress=True`` keeps a line on stderr up to date (points done in process, chunks done on
     a client); a callable ``progress(done, total, what)`` receives each step instead.
     """
+    index = params.index if hasattr(params, "to_dict") and hasattr(params, "index") else None
     names, points = _sweep_points(params)
     if not isinstance(metrics, (str, Sequence, np.ndarray)):
         raise TypeError(f"metrics must be a metric name or a sequence of them, got {type(metrics).__name__} {metrics!r}")
@@ -180,7 +181,7 @@ def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRIC
     params_out = {k: (c if isinstance(c, np.ndarray) else np.array(c, dtype=object)) for k, c in zip(names, columns)}
     status = np.array(["success" if f is None else f for f in failures], dtype=object)
     return SweepResult(params=params_out, metrics={m: values[:, j].copy() for j, m in enumerate(metrics)},
-                       status=status)
+                       status=status, index=index)
 
 
 def pareto(result: SweepResult, objectives: Sequence[str] = ("a_w", "tire_load_ratio")) -> SweepResult:
@@ -208,7 +209,8 @@ def pareto(result: SweepResult, objectives: Sequence[str] = ("a_w", "tire_load_r
                 kept.append(int(i))
     idx = np.array(kept, dtype=int)
     return SweepResult(params={k: v[idx] for k, v in result.params.items()},
-                       metrics={k: v[idx] for k, v in result.metrics.items()}, status=result.status[idx])
+                       metrics={k: v[idx] for k, v in result.metrics.items()}, status=result.status[idx],
+                       index=None if result.index is None else result.index[idx])
 
 
 def sensitivity(problem: Dict[str, Any], metric: str, n: int = 256, *, client: Any = None,
