@@ -571,6 +571,10 @@ fn flags_the_runs_do_not_read_or_that_an_axis_replaces_are_refused() {
         (&["frequency", "--points", "3"], "--frequencies N"),
         (&["verify", "--csh1", "1"], "invalid --csh1: no run"),
         (
+            &["report", "--out", "unused.md", "--csh", "1"],
+            "invalid --csh: no run",
+        ),
+        (
             &[
                 "clairvoyant",
                 "--no-travel-limit",

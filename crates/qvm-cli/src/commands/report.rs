@@ -38,6 +38,12 @@ pub fn run(a: ReportArgs) -> Result<(), CliError> {
     }
     .validated()
     .map_err(|e| usage(&e))?;
+    // The vehicle flags must be read by one of the report's systems.
+    let read: Vec<&str> = super::report_markdown::SYSTEMS
+        .iter()
+        .flat_map(|s| bumps.for_system(*s).vehicle_fields())
+        .collect();
+    a.vehicle.check_read(&read)?;
     let spec = a.road.iso(Iso8608::default_road())?;
     let road = RoadInput::from(spec.realise().map_err(|e| usage(&e))?);
     let iso = SimulationConfig {

@@ -10,7 +10,7 @@ use qvm_core::{simulate, Simulation, SimulationConfig, SystemKind};
 use std::fmt::Write as _;
 use std::path::Path;
 
-const SYSTEMS: [SystemKind; 3] = [
+pub(super) const SYSTEMS: [SystemKind; 3] = [
     SystemKind::Passive,
     SystemKind::Active,
     SystemKind::SemiActive,
