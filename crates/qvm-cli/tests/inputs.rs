@@ -679,3 +679,19 @@ fn infeasible_limits_name_only_those_in_force() {
     );
     assert!(!err.contains("--force-limit"), "{err}");
 }
+
+/// The half car names the tire that leaves its law's range, and which axle's.
+#[test]
+fn a_half_cars_tire_past_its_laws_range_is_named() {
+    qvm()
+        .args([
+            "simulate", "--model", "half-car", "--road", "iso8608", "--class", "H", "--length",
+            "50",
+        ])
+        .assert()
+        .code(1)
+        .stderr(predicate::str::contains(
+            "the front tire deflection reached",
+        ))
+        .stderr(predicate::str::contains("outside the -0.5026 to 1.7415 m"));
+}

@@ -281,7 +281,7 @@ fn summary_dict<'py>(
     let d = PyDict::new(py);
     d.set_item("success", s.status.is_success())?;
     d.set_item("status", s.status.code())?;
-    d.set_item("message", cfg.solver.explain(&s.status, 0.0))?;
+    d.set_item("message", s.explain(&cfg.solver))?;
     d.set_item("t_final", s.t_final)?;
     d.set_item("nfev", s.stats.nfev)?;
     d.set_item("naccept", s.stats.naccept)?;

@@ -105,11 +105,12 @@ pub fn run(a: &SimulateArgs) -> Result<(), CliError> {
             );
         }
     }
+    if let (true, Some(exit)) = (summary.status.is_success(), summary.range_exit) {
+        eprintln!("warning: {exit}");
+    }
     if summary.status.is_success() {
         Ok(())
     } else {
-        Err(CliError::Runtime(
-            config.solver.explain(&summary.status, 0.0),
-        ))
+        Err(CliError::Runtime(summary.explain(&config.solver)))
     }
 }

@@ -44,6 +44,19 @@ pub struct HalfCarSummary {
     pub objective: f64,
     /// The axles, front first.
     pub axles: [AxleSummary; 2],
+    /// The first output sample at which a tire left the range its law holds on, if one did.
+    pub range_exit: Option<crate::run::RangeExit>,
+}
+
+impl HalfCarSummary {
+    /// How the run ended, in words, with where a tire left the range of its law.
+    pub fn explain(&self, solver: &crate::ode::SolverOptions) -> String {
+        let message = solver.explain(&self.status, 0.0);
+        match &self.range_exit {
+            Some(exit) => format!("{message}; {exit}"),
+            None => message,
+        }
+    }
 }
 
 /// A half-car run with all its samples.
@@ -91,7 +104,26 @@ pub fn simulate_half_car(config: &HalfCarConfig) -> Result<HalfCarRun> {
         samples.push(sample_of(car, config.seat, t, y, modes));
         true
     })?;
-    let summary = summarise(loads, &report, &samples);
+    let mut summary = summarise(loads, &report, &samples);
+    // Where a tire first left the range its law stiffens on (docs/model.md), either axle.
+    summary.range_exit = Axle::BOTH
+        .iter()
+        .enumerate()
+        .filter_map(|(i, &axle)| {
+            let cfg = config.axle_config(axle).ok()?;
+            let form = cfg.plant.elements(cfg.system).ok()?;
+            let (lo, hi) = crate::model::Elements::new(form, cfg.vehicle).tire_range()?;
+            let s = samples
+                .iter()
+                .find(|s| !(lo..=hi).contains(&s.axles[i].tire_deflection))?;
+            Some(crate::run::RangeExit {
+                element: if i == 0 { "front tire" } else { "rear tire" },
+                t: s.t,
+                value: s.axles[i].tire_deflection,
+                range: (lo, hi),
+            })
+        })
+        .min_by(|a, b| a.t.total_cmp(&b.t));
     let start = report.transitions.first().map_or(report.mode, |tr| tr.from);
     let transitions = report.transitions.iter().map(|tr| (tr.t, tr.to)).collect();
     Ok(HalfCarRun {
@@ -112,7 +144,7 @@ pub(super) fn simulate_system(
         return Err(crate::QvmError::Numerical {
             reason: format!(
                 "the {system} half car failed: {}",
-                run.summary.status.message()
+                run.summary.explain(&config.solver)
             ),
         });
     }
@@ -200,6 +232,7 @@ fn summarise(
             0.0
         },
         axles,
+        range_exit: None,
     }
 }
 
