@@ -695,3 +695,15 @@ fn a_half_cars_tire_past_its_laws_range_is_named() {
         ))
         .stderr(predicate::str::contains("outside the -0.5026 to 1.7415 m"));
 }
+
+/// comfort warns, per system, of what its runs warn of: a tire that would pull on the road.
+#[test]
+fn comfort_warns_of_a_negative_contact_force() {
+    qvm()
+        .args(["comfort", "--class", "G", "--length", "50"])
+        .assert()
+        .success()
+        .stderr(predicate::str::contains(
+            "warning: passive: the contact force F_z is negative",
+        ));
+}

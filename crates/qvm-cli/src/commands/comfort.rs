@@ -94,7 +94,10 @@ pub fn run(a: ComfortArgs) -> Result<(), CliError> {
         } else {
             String::new()
         });
-        match outcome {
+        for w in &outcome.warnings {
+            eprintln!("warning: {system}: {w}");
+        }
+        match outcome.metrics {
             Ok(m) => cells.extend([
                 fmt_f64(m.comfort.a_w),
                 fmt_f64(m.comfort.vdv),

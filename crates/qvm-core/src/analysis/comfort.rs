@@ -463,8 +463,15 @@ pub fn ride_metrics_of(
     })
 }
 
-/// One system's ride: its metrics, or why its run failed (the other systems keep theirs).
-pub type RideOutcome = std::result::Result<RideMetrics, String>;
+/// One system's ride: its metrics, or why its run failed (the other systems keep theirs), and
+/// what its run warns of (a negative contact force, a tire past its law's range).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RideOutcome {
+    /// The metrics, or why the run failed.
+    pub metrics: std::result::Result<RideMetrics, String>,
+    /// The run's warnings.
+    pub warnings: Vec<String>,
+}
 
 /// Ride metrics of passive linear, passive, active and semi-active with `config`'s vehicle,
 /// gains, road and output interval (its `system` is ignored). A failed run is that system's
@@ -500,14 +507,29 @@ pub fn ride_comparison_observed(
             let cfg = config.for_system(system);
             let run = crate::run::simulate_observed(&cfg, &mut |t| at(i, t))?;
             if !run.summary.status.is_success() {
+                let metrics = Err(format!("the run failed: {}", run.summary.message()));
                 return Ok((
                     system,
-                    Err(format!("the run failed: {}", run.summary.message())),
+                    RideOutcome {
+                        metrics,
+                        warnings: Vec::new(),
+                    },
                 ));
             }
-            let m = ride_metrics(&run.samples, cfg.vehicle.static_tire_load(), weighting)
+            let mut warnings = Vec::new();
+            let loss = &run.summary.contact_loss;
+            if loss.episodes > 0 {
+                warnings.push(format!(
+                    "the contact force F_z is negative (the tire would pull on the road) in {} episode(s), {:.4} s in all",
+                    loss.episodes, loss.total_time
+                ));
+            }
+            if let Some(exit) = run.summary.range_exit {
+                warnings.push(exit.to_string());
+            }
+            let metrics = ride_metrics(&run.samples, cfg.vehicle.static_tire_load(), weighting)
                 .map_err(|e| e.to_string());
-            Ok((system, m))
+            Ok((system, RideOutcome { metrics, warnings }))
         })
         .collect()
 }
