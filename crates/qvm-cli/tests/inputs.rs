@@ -707,3 +707,24 @@ fn comfort_warns_of_a_negative_contact_force() {
             "warning: passive: the contact force F_z is negative",
         ));
 }
+
+/// A design's empty cell leaves its parameter out of that point: one design mixes passive and
+/// controlled points.
+#[test]
+fn a_designs_empty_cell_leaves_the_parameter_out() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("mix.csv");
+    std::fs::write(&path, "system,bs\nactive,100\npassive,\n").unwrap();
+    let out = stdout(&["sweep", "--points", path.to_str().unwrap()]);
+    let rows: Vec<&str> = out.lines().collect();
+    assert_eq!(rows[0], "system,bs,f,status");
+    assert!(
+        rows[2].starts_with("passive,,") && rows[2].ends_with(",success"),
+        "{out}"
+    );
+    let passive = stdout(&["objective", "--system", "passive"]);
+    assert_eq!(
+        rows[2].split(',').nth(2),
+        passive.lines().nth(1).unwrap().split(',').last()
+    );
+}

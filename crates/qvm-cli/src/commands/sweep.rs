@@ -19,7 +19,7 @@ pub struct SweepArgs {
     #[arg(long, value_name = "NAME=VALUES", conflicts_with = "points")]
     param: Vec<String>,
     /// The points as a CSV file whose header names the parameters (a design, such as a Sobol
-    /// sample), instead of --param.
+    /// sample), instead of --param; an empty cell leaves that parameter out of its point.
     #[arg(long, value_name = "FILE.csv")]
     points: Option<PathBuf>,
     /// The metrics, comma-separated: f, a_w, vdv, mtvv, tire_load_ratio,
@@ -141,10 +141,14 @@ fn read_points(path: &PathBuf) -> Result<(Vec<String>, Vec<Point>), CliError> {
             CliError::Usage(format!("invalid --points {}: {e}", where_(i as u64 + 2)))
         })?;
         points.push(
+            // An empty cell is a parameter that does not apply at this point (bs where the
+            // system is passive): the point leaves it out.
             names
                 .iter()
                 .cloned()
-                .zip(record.iter().map(value))
+                .zip(record.iter())
+                .filter(|(_, cell)| !cell.trim().is_empty())
+                .map(|(n, cell)| (n, value(cell)))
                 .collect(),
         );
         if points.len() > qvm_core::sweep::MAX_POINTS {
@@ -312,7 +316,15 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
             }
         }
         for row in rows {
-            let mut cells: Vec<String> = points[next].iter().map(|(_, v)| v.to_string()).collect();
+            let mut cells: Vec<String> = names
+                .iter()
+                .map(|n| {
+                    points[next]
+                        .iter()
+                        .find(|(k, _)| k == n)
+                        .map_or(String::new(), |(_, v)| v.to_string())
+                })
+                .collect();
             cells.extend(row.values.iter().map(|v| fmt_f64(*v)));
             cells.push(
                 row.failure

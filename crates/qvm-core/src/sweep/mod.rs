@@ -111,8 +111,7 @@ fn check_points(base: &SweepBase, points: &[Point], whole: bool) -> Result<Vec<&
         // every value.
         let vehicle = crate::vehicle::Vehicle::field_names();
         if let Some(name) = points
-            .first()
-            .into_iter()
+            .iter()
             .flatten()
             .map(|(n, _)| n.as_str())
             .find(|n| vehicle.contains(n) && !read.contains(n))
