@@ -725,6 +725,6 @@ fn a_designs_empty_cell_leaves_the_parameter_out() {
     let passive = stdout(&["objective", "--system", "passive"]);
     assert_eq!(
         rows[2].split(',').nth(2),
-        passive.lines().nth(1).unwrap().split(',').last()
+        passive.lines().nth(1).unwrap().split(',').next_back()
     );
 }
