@@ -493,3 +493,20 @@ def test_a_tire_past_its_laws_range_is_named():
     assert not r.success
     assert "outside the -0.5026 to 1.7415 m" in r.message and r.range_exit in r.message
     assert qvm_rs.simulate("passive").range_exit is None
+
+
+def test_the_stub_declares_every_export_of_the_native_module():
+    import inspect
+    import re
+
+    stub = (ROOT / "python" / "qvm_rs" / "_core.pyi").read_text()
+    exports = [n for n in dir(qvm_rs._core) if not n.startswith("__")]
+    missing = [n for n in exports if not re.search(rf"^(def|class) {n}\b|^{n}:", stub, re.M)]
+    assert not missing, f"_core.pyi lacks {missing}"
+    # Each function's parameters are the stub's, by name.
+    for n in exports:
+        f = getattr(qvm_rs._core, n)
+        if callable(f) and not isinstance(f, type) and f.__text_signature__:
+            declared = re.search(rf"^def {n}\((.*?)\) ->", stub, re.M | re.S).group(1)
+            for p in inspect.signature(f).parameters:
+                assert re.search(rf"\b{p}\b", declared), f"{n}: {p} is not in the stub"

@@ -1,6 +1,6 @@
 """Type stubs of the native module qvm_rs._core (PyO3)."""
 
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 import numpy.typing as npt
@@ -26,6 +26,16 @@ DEFAULT_SEAT: float
 PITCH_FACTOR: float
 COMFORT_LIMIT: float
 SAFETY_LIMIT_G: float
+DEFAULT_LAW: str
+LAW_PARAMETERS: List[str]
+COMPARISON_COLUMNS: List[str]
+LAW_COMPARISON_COLUMNS: List[str]
+CLAIRVOYANT_DT: float
+SEMI_ACTIVE_SUBSTEPS: int
+SWEEP_METRICS: List[str]
+SWEEP_DEFAULT_METRICS: List[str]
+SWEEP_PARAMETERS: List[str]
+SWEEP_MAX_POINTS: int
 
 class Vehicle:
     """Vehicle parameters (Table 1 by default); keyword arguments ms, mu, csh, csh1, csh2, ks,
@@ -77,6 +87,28 @@ class HalfCar:
 
 def run_half_car(config: "Config", vehicle: HalfCar, keywords: Dict[str, Any]) -> Dict[str, Any]: ...
 def half_car_linear(config: "Config", vehicle: HalfCar, f: List[float], keywords: Dict[str, Any]) -> Dict[str, Any]: ...
+def half_car_objective_of(config: "Config", vehicle: HalfCar, keywords: Dict[str, Any]) -> Tuple[float, bool, str]: ...
+def half_car_compare_rows(
+    config: "Config", vehicle: HalfCar, keywords: Dict[str, Any]
+) -> Tuple[List[Dict[str, Any]], List[Tuple[float, float]]]: ...
+def half_car_tuning_box(
+    config: "Config", vehicle: HalfCar, keywords: Dict[str, Any]
+) -> Tuple[List[str], List[float], List[float]]: ...
+def optimize_half_car(
+    config: "Config",
+    vehicle: HalfCar,
+    keywords: Dict[str, Any],
+    start: List[float],
+    lower: List[float],
+    upper: List[float],
+    *,
+    f_tol: float = ...,
+    step_tol: float = ...,
+    shrink: float = ...,
+    initial_step: Optional[List[float]] = None,
+    max_iterations: int = ...,
+    max_evaluations: int = ...,
+) -> Dict[str, Any]: ...
 
 class Road:
     duration: Optional[float]
@@ -170,6 +202,11 @@ def config(
     sample_rate: Optional[float] = None,
     low_damping: Optional[Tuple[float, float]] = None,
     lag: float = ...,
+    law: Optional[str] = None,
+    params: Optional[List[Tuple[str, float]]] = None,
+    c_min: Optional[float] = None,
+    c_max: Optional[float] = None,
+    plant: str = ...,
 ) -> Config: ...
 class ModeRecord:
     def derive(self, t: np.ndarray, y: np.ndarray) -> Dict[str, Any]: ...
@@ -198,9 +235,70 @@ def optimize(
 def objective_road(objective: str) -> Optional[Iso8608Road]: ...
 def compare_systems(config: Config) -> Tuple[List[Dict[str, Any]], List[Tuple[float, float]]]: ...
 def verify(rtols: List[float], vehicle: Optional[Vehicle] = None) -> List[Tuple[float, float, float, int, bool, str]]: ...
-def linearisation(
-    system: str, *, bs: Optional[float] = ..., bu: Optional[float] = ..., vehicle: Optional[Vehicle] = None
-) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+def linearisation(config: Config) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
 def frequency_response(
     system: str, f: Optional[List[float]] = ..., *, bs: Optional[float] = ..., bu: Optional[float] = ..., vehicle: Optional[Vehicle] = None
 ) -> Dict[str, Any]: ...
+def laws() -> List[Dict[str, Any]]: ...
+def law_box(name: str) -> Tuple[List[float], List[float]]: ...
+def clairvoyant(
+    *,
+    vehicle: Optional[Vehicle] = None,
+    alpha: float = ...,
+    road: Optional[Road] = None,
+    t_end: Optional[float] = None,
+    dt: float = ...,
+    travel_limit: Optional[float] = None,
+    unlimited_travel: bool = False,
+    contact: bool = True,
+    force_limit: Optional[float] = None,
+) -> Dict[str, Any]: ...
+def clairvoyant_semi_active(
+    *,
+    vehicle: Optional[Vehicle] = None,
+    alpha: float = ...,
+    road: Optional[Road] = None,
+    t_end: Optional[float] = None,
+    dt: float = ...,
+    travel_limit: Optional[float] = None,
+    unlimited_travel: bool = False,
+    contact: bool = True,
+    force_limit: Optional[float] = None,
+    c_min: Optional[float] = None,
+    c_max: Optional[float] = None,
+) -> Dict[str, Any]: ...
+def compare_laws(
+    config: Config,
+    *,
+    plants: Optional[List[str]] = None,
+    travel_limit: Optional[float] = None,
+    unlimited_travel: bool = False,
+    contact: bool = True,
+    force_limit: Optional[float] = None,
+    c_min: Optional[float] = None,
+    c_max: Optional[float] = None,
+    c_box_min: Optional[float] = None,
+    c_box_max: Optional[float] = None,
+    dt: float = ...,
+    progress: Optional[Callable[[int, int, str], None]] = None,
+) -> List[Dict[str, Any]]: ...
+def sweep(
+    config: Config,
+    names: List[str],
+    columns: List[Any],
+    metrics: List[str],
+    *,
+    given: Optional[Dict[str, Any]] = None,
+    iso: Optional[Iso8608Road] = None,
+    threads: Optional[int] = None,
+    part: bool = False,
+    progress: Optional[Callable[[int, int, str], None]] = None,
+) -> Tuple[npt.NDArray[np.float64], List[Optional[str]]]: ...
+def sweep_check(
+    config: Config,
+    names: List[str],
+    columns: List[Any],
+    *,
+    given: Optional[Dict[str, Any]] = None,
+    iso: Optional[Iso8608Road] = None,
+) -> None: ...

@@ -35,7 +35,7 @@ fn controller(name: &str) -> PyResult<StepController> {
 
 /// Build and validate a configuration.
 #[pyfunction]
-#[pyo3(signature = (system="passive", *, bs=None, bu=None,
+#[pyo3(signature = (system=qvm_core::SystemKind::DEFAULT.name(), *, bs=None, bu=None,
     road=None, vehicle=None, t_end=None,
     dt_out=SimulationConfig::DEFAULT_DT_OUT, rtol=SolverOptions::default().rtol,
     atol=SolverOptions::default().atol, max_step=None, first_step=None,
