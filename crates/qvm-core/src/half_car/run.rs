@@ -51,11 +51,7 @@ pub struct HalfCarSummary {
 impl HalfCarSummary {
     /// How the run ended, in words, with where a tire left the range of its law.
     pub fn explain(&self, solver: &crate::ode::SolverOptions) -> String {
-        let message = solver.explain(&self.status, 0.0);
-        match &self.range_exit {
-            Some(exit) => format!("{message}; {exit}"),
-            None => message,
-        }
+        crate::run::RangeExit::appended(solver.explain(&self.status, 0.0), self.range_exit.as_ref())
     }
 }
 

@@ -29,15 +29,6 @@ impl ElementForm {
             ElementForm::Tangent => &["csh1", "ks1", "kt1"],
         }
     }
-
-    /// The form's name, for messages.
-    pub fn name(self) -> &'static str {
-        match self {
-            ElementForm::Linear => "linear (Eq. 7-9)",
-            ElementForm::NonLinear => "non-linear (Eq. 12-14)",
-            ElementForm::Tangent => "linear plant's (k_s1, c_sh1, k_t1)",
-        }
-    }
 }
 
 /// The element laws of one vehicle in one form.

@@ -27,6 +27,16 @@ impl std::fmt::Display for RangeExit {
     }
 }
 
+impl RangeExit {
+    /// `message`, followed by where the tire left its range when `exit` says it did.
+    pub fn appended(message: String, exit: Option<&RangeExit>) -> String {
+        match exit {
+            Some(exit) => format!("{message}; {exit}"),
+            None => message,
+        }
+    }
+}
+
 /// Watches a run's tire deflection at its output samples for the first [`RangeExit`].
 pub(super) struct RangeWatch {
     range: Option<(f64, f64)>,

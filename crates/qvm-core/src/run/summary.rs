@@ -128,19 +128,12 @@ impl RunSummary {
     ///
     /// [`SolverOptions::explain`]: crate::ode::SolverOptions::explain
     pub fn explain(&self, solver: &crate::ode::SolverOptions) -> String {
-        let message = solver.explain(&self.status, 0.0);
-        match &self.range_exit {
-            Some(exit) => format!("{message}; {exit}"),
-            None => message,
-        }
+        super::RangeExit::appended(solver.explain(&self.status, 0.0), self.range_exit.as_ref())
     }
 
     /// How the run ended, in words, with where the tire left the range of its law.
     pub fn message(&self) -> String {
-        match &self.range_exit {
-            Some(exit) => format!("{}; {exit}", self.status.message()),
-            None => self.status.message(),
-        }
+        super::RangeExit::appended(self.status.message(), self.range_exit.as_ref())
     }
 }
 

@@ -69,7 +69,7 @@ impl GivenLaw {
         let mut range = |given: Option<f64>, point: Option<f64>| {
             let fits = variable && point.is_none();
             if given.is_some() {
-                reached.push(fits && given.is_some());
+                reached.push(fits);
             }
             point.or(given.filter(|_| fits))
         };

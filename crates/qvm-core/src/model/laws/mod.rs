@@ -114,16 +114,6 @@ pub static LAWS: &[&LawInfo] = &[
 /// assert!(qvm_core::model::laws::law_named("karnopp").is_err());
 /// ```
 pub fn law_named(name: &str) -> Result<&'static LawInfo> {
-    law_named_in(name)
-}
-
-/// Whether the law reads the vehicle's passive damping `c_sh1` on an actuator (the LQR starts
-/// its Riccati iteration from the passive damper's gain).
-pub fn reads_passive_damping(info: &LawInfo) -> bool {
-    std::ptr::eq(info, &lqr::INFO)
-}
-
-fn law_named_in(name: &str) -> Result<&'static LawInfo> {
     let name = name.replace('_', "-");
     LAWS.iter()
         .copied()
@@ -135,6 +125,12 @@ fn law_named_in(name: &str) -> Result<&'static LawInfo> {
                 LAWS.iter().map(|l| l.name).collect::<Vec<_>>().join(", ")
             ),
         })
+}
+
+/// Whether the law reads the vehicle's passive damping `c_sh1` on an actuator (the LQR starts
+/// its Riccati iteration from the passive damper's gain).
+pub fn reads_passive_damping(info: &LawInfo) -> bool {
+    std::ptr::eq(info, &lqr::INFO)
 }
 
 /// What a run's law settings come to: the law with its values, the skyhook's gains and the
