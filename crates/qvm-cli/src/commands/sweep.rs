@@ -6,7 +6,8 @@ use crate::CliError;
 use clap::Args;
 use qvm_core::road::Iso8608;
 use qvm_core::sweep::{
-    grid, parameter_names_all, sweep, GivenLaw, Metric, Point, SweepBase, Value, DEFAULT_METRICS,
+    grid, parameter_names_all, sweep_part, GivenLaw, Metric, Point, SweepBase, Value,
+    DEFAULT_METRICS,
 };
 use qvm_core::SimulationConfig;
 use std::path::PathBuf;
@@ -304,7 +305,8 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
     let mut failed = 0usize;
     // A write that fails (the reader closed the pipe) stops the sweep with its own error.
     let mut write_error: Option<CliError> = None;
-    let result = sweep(&base, &points, &metrics, a.threads, &mut |rows| {
+    // The points were checked above: they are run without a second check.
+    let result = sweep_part(&base, &points, &metrics, a.threads, &mut |rows| {
         if !header_written {
             header_written = true;
             if let Err(e) = out.header(&header) {

@@ -80,12 +80,6 @@ fn at_point(k: usize, e: QvmError) -> QvmError {
 /// given law setting reaches a point and that every swept vehicle parameter is read by one: an
 /// error names the first that fails. Returns the vehicle parameters the points read.
 pub fn check(base: &SweepBase, points: &[Point]) -> Result<Vec<&'static str>> {
-    check_points(base, points, true)
-}
-
-/// [`check`], with the given settings' reach checked when `whole` (the points are the whole
-/// sweep, not one of its parts).
-fn check_points(base: &SweepBase, points: &[Point], whole: bool) -> Result<Vec<&'static str>> {
     let mut reached = vec![false; base.law.names().len()];
     let mut laws: Vec<String> = Vec::new();
     let mut read: Vec<&'static str> = Vec::new();
@@ -105,25 +99,23 @@ fn check_points(base: &SweepBase, points: &[Point], whole: bool) -> Result<Vec<&
             laws.push(law);
         }
     }
-    if whole {
-        base.law.check_reached(&reached, &laws)?;
-        // A swept vehicle parameter that no point's run reads would give the same row at
-        // every value.
-        let vehicle = crate::vehicle::Vehicle::field_names();
-        if let Some(name) = points
-            .iter()
-            .flatten()
-            .map(|(n, _)| n.as_str())
-            .find(|n| vehicle.contains(n) && !read.contains(n))
-        {
-            return Err(QvmError::Inconsistent {
-                field: name.into(),
-                reason: format!(
-                    "no point's run reads it: they read {}; an axis of it would give the same row at every value",
-                    read.join(", ")
-                ),
-            });
-        }
+    base.law.check_reached(&reached, &laws)?;
+    // A swept vehicle parameter that no point's run reads would give the same row at every
+    // value.
+    let vehicle = crate::vehicle::Vehicle::field_names();
+    if let Some(name) = points
+        .iter()
+        .flatten()
+        .map(|(n, _)| n.as_str())
+        .find(|n| vehicle.contains(n) && !read.contains(n))
+    {
+        return Err(QvmError::Inconsistent {
+            field: name.into(),
+            reason: format!(
+                "no point's run reads it: they read {}; an axis of it would give the same row at every value",
+                read.join(", ")
+            ),
+        });
     }
     Ok(read)
 }
@@ -150,8 +142,9 @@ pub fn sweep(
     run(base, points, metrics, threads, done, true)
 }
 
-/// [`sweep`] of a part of a sweep whose whole was [`check`]ed (a distributed sweep's chunk):
-/// a given setting need not reach a point of this part.
+/// [`sweep`] of points that [`check`] accepted, as a whole or as part of a whole (a distributed
+/// sweep's chunk): they are not checked again (a given setting need not reach a point of a
+/// part).
 pub fn sweep_part(
     base: &SweepBase,
     points: &[Point],
@@ -168,7 +161,7 @@ fn run(
     metrics: &[Metric],
     threads: Option<usize>,
     done: &mut dyn FnMut(&[SweepRow]) -> Result<()>,
-    whole: bool,
+    checked_here: bool,
 ) -> Result<()> {
     if points.len() > MAX_POINTS {
         return Err(QvmError::Inconsistent {
@@ -217,7 +210,10 @@ fn run(
             })?;
     }
     let pool = crate::batch::pool(threads)?;
-    check_points(base, points, whole)?;
+    // Every point is checked before any runs, unless the caller's `check` already did.
+    if checked_here {
+        check(base, points)?;
+    }
     // Blocks keep the output streaming (and its progress moving: about 100 of them, of 16 to
     // 256 points) and the configurations of one block in memory.
     let block_size = (points.len() / 100).clamp(16, 256);
