@@ -10,7 +10,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 import qvm_rs
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -304,13 +303,14 @@ def test_figures_command_writes_files(tmp_path):
         assert p.stat().st_size > 100
         if expected.endswith(".png"):
             assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    table = list(csv.DictReader(open(tmp_path / "table2.csv")))
+    table = list(csv.DictReader((tmp_path / "table2.csv").open()))
     assert len(table) == 3 and table[1]["paper_bs"] == "841.0"
-    laws = list(csv.DictReader(open(tmp_path / "controllers.csv")))
+    laws = list(csv.DictReader((tmp_path / "controllers.csv").open()))
     assert laws[0]["law"] == "passive" and laws[-1]["law"] == "clairvoyant" and float(laws[-1]["gap_closed"]) == 1.0
-    land = list(csv.DictReader(open(tmp_path / "landscape.csv")))
+    land = list(csv.DictReader((tmp_path / "landscape.csv").open()))
     assert len(land) == 48 and all(np.isfinite(float(x["f"])) for x in land)
-    bad = subprocess.run([sys.executable, "-m", "qvm_rs.figures", str(tmp_path), "--grid", "1", "1"], capture_output=True, text=True, env=env)
+    bad = subprocess.run([sys.executable, "-m", "qvm_rs.figures", str(tmp_path), "--grid", "1", "1"], check=False,
+                         capture_output=True, text=True, env=env)
     assert bad.returncode == 2 and "grid" in bad.stderr
 
 
@@ -319,7 +319,7 @@ def test_plot_helpers_return_what_they_drew():
     from qvm_rs import plotting
 
     runs = {"passive": qvm_rs.simulate("passive", dt_out=0.01), "active": qvm_rs.simulate("active", dt_out=0.01)}
-    fig, ax = plt.subplots()
+    _, ax = plt.subplots()
     assert plotting.time_responses(runs, "body_acceleration", ax=ax, limits=(-4, 4)) is ax
     lines = ax.get_lines()
     assert len(lines) == 4
@@ -330,11 +330,11 @@ def test_plot_helpers_return_what_they_drew():
     with pytest.raises(ValueError, match="signal"):
         plotting.time_responses(runs, "speed", ax=ax)
     # Labelled limits are named in the legend once per label; unlabelled ones are not.
-    fig, ax = plt.subplots()
+    _, ax = plt.subplots()
     plotting.time_responses(runs, "body_acceleration", ax=ax, limits=((-4, "comfort"), (4, "comfort"), 1.0))
     assert [t.get_text() for t in ax.get_legend().get_texts()] == ["passive", "active", "comfort"]
     bs, bu = np.linspace(0, 5000, 4), np.linspace(0, 2800, 3)
-    fig, ax = plt.subplots()
+    _fig, ax = plt.subplots()
     assert plotting.landscape(bs, bu, qvm_rs.objective_grid("active", bs, bu), ax=ax, optima=[(841, 2800), (10, 10)]) is ax
     assert [t.get_text() for t in ax.get_legend().get_texts()] == ["optimum"]
     with pytest.raises(ValueError, match="shape"):
@@ -354,7 +354,7 @@ def test_frequency_response_matches_the_linearisation():
     (f1, z1), (f2, z2) = r["modes"]
     assert f1 < f2 and z1 > 0 and z2 > 0
     eig = np.linalg.eigvals(A)
-    assert sorted(np.abs(eig) / (2 * np.pi))[0] == pytest.approx(f1, rel=1e-9)
+    assert min(np.abs(eig) / (2 * np.pi)) == pytest.approx(f1, rel=1e-9)
     with pytest.raises(ValueError, match="frequency"):
         qvm_rs.frequency_response("semi-active")
 
@@ -495,18 +495,8 @@ def test_a_tire_past_its_laws_range_is_named():
     assert qvm_rs.simulate("passive").range_exit is None
 
 
-def test_the_stub_declares_every_export_of_the_native_module():
-    import inspect
-    import re
-
-    stub = (ROOT / "python" / "qvm_rs" / "_core.pyi").read_text()
-    exports = [n for n in dir(qvm_rs._core) if not n.startswith("__")]
-    missing = [n for n in exports if not re.search(rf"^(def|class) {n}\b|^{n}:", stub, re.M)]
-    assert not missing, f"_core.pyi lacks {missing}"
-    # Each function's parameters are the stub's, by name.
-    for n in exports:
-        f = getattr(qvm_rs._core, n)
-        if callable(f) and not isinstance(f, type) and f.__text_signature__:
-            declared = re.search(rf"^def {n}\((.*?)\) ->", stub, re.M | re.S).group(1)
-            for p in inspect.signature(f).parameters:
-                assert re.search(rf"\b{p}\b", declared), f"{n}: {p} is not in the stub"
+def test_the_stub_matches_the_native_module():
+    # mypy's stubtest: every export is declared, with the runtime's parameters and defaults.
+    r = subprocess.run([sys.executable, "-m", "mypy.stubtest", "qvm_rs._core"], check=False,
+                       capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stdout[-4000:]

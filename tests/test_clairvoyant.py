@@ -3,9 +3,8 @@ advance (scipy's matrix exponential, a Riccati recursion and a backward sweep fo
 
 import numpy as np
 import pytest
-import scipy.linalg
-
 import qvm_rs
+import scipy.linalg
 
 G = 9.81
 
@@ -82,7 +81,7 @@ def test_the_limits_bind_and_the_replay_reproduces_the_optimum():
     assert abs(r.linear_replay["f"] / r.f_star - 1) < 5e-3
     assert r.nonlinear_replay["success"] and r.nonlinear_replay["f"] > r.f_star
     df = r.to_pandas()
-    assert list(df.columns)[0] == "t_s" and len(df) == r.t.size
+    assert next(iter(df.columns)) == "t_s" and len(df) == r.t.size
 
 
 def test_the_optimum_bounds_every_law_on_the_linear_plant():
@@ -169,7 +168,7 @@ def test_ipopt_from_the_semi_active_optimum_finds_nothing_better(short_semi_acti
     heights = np.asarray(road.height(r.t))
     tire = v.static_tire_load / v.kt1
     args = (v, 5.0, heights, r.t[1] - r.t[0], r.c_min, r.c_max, r.travel_limit, tire)
-    c_ip, f_ip = _ipopt_semi_active(*args, r.damping, qvm_rs._core.SEMI_ACTIVE_SUBSTEPS)
+    _c_ip, f_ip = _ipopt_semi_active(*args, r.damping, qvm_rs._core.SEMI_ACTIVE_SUBSTEPS)
     # Ours is a local optimum of the same discrete problem: IPOPT from it stays there.
     assert f_ip == pytest.approx(r.f, rel=1e-5)
     assert f_ip >= r.f * (1 - 1e-5)
@@ -180,7 +179,7 @@ def test_ipopt_from_the_semi_active_optimum_finds_nothing_better(short_semi_acti
 
 
 def test_the_semi_active_optimum_replays_halves_and_keeps_its_limits(short_semi_active):
-    v, r = short_semi_active
+    _v, r = short_semi_active
     assert r.violation <= 1e-6
     assert np.all((r.damping >= r.c_min) & (r.damping <= r.c_max))
     # The adaptive replay of the held c(t) (on the true road, not its velocity held per 10 ms

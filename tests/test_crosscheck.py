@@ -6,11 +6,10 @@ import math
 
 import numpy as np
 import pytest
+import qvm_rs
 import scipy
 from scipy.integrate import solve_ivp
 from scipy.linalg import expm
-
-import qvm_rs
 
 # Table 1, written out independently of the package.
 MS, MU = 295.0, 39.0
@@ -91,7 +90,7 @@ def test_smooth_systems_match_scipy(system):
 def test_the_linear_plant_is_the_tangent_written_out(system, reference):
     # plant="linear": k_s1 d, c_sh1 v, k_t1 delta (the plant of the bound), not Eq. 7-9's rates.
     r = qvm_rs.simulate(system, rtol=1e-10, atol=1e-13, dt_out=2e-3, plant="linear")
-    t, Y, acc = scipy_reference(reference, r.t)
+    _t, Y, acc = scipy_reference(reference, r.t)
     assert rel_err(r.body_displacement, Y[0]) < 1e-6
     assert rel_err(r.body_acceleration, acc) < 1e-6
     with pytest.raises(ValueError, match="plant"):
@@ -113,7 +112,7 @@ def rk4_semi_active(bs, bu, h, t_end, every):
         body = fa if fa * fsh <= 0 else -fsh
         return vs, vu, (-fs + body) / MS, (fs - body - ft) / MU
 
-    n = int(round(t_end / h))
+    n = round(t_end / h)
     x = [0.0, 0.0, 0.0, 0.0]
     out = []
     for i in range(n + 1):

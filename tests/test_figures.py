@@ -11,11 +11,10 @@ import pytest
 os.environ.setdefault("MPLBACKEND", "Agg")
 matplotlib = pytest.importorskip("matplotlib")
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.colors import to_rgba  # noqa: E402
-
-import qvm_rs  # noqa: E402
-from qvm_rs import figures, half_car_figures, plotting  # noqa: E402
+import matplotlib.pyplot as plt
+import qvm_rs
+from matplotlib.colors import to_rgba
+from qvm_rs import figures, half_car_figures, plotting
 
 
 @pytest.fixture(autouse=True)

@@ -6,11 +6,10 @@ import pickle
 import control
 import numpy as np
 import pytest
+import qvm_rs
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
-
-import qvm_rs
 
 P = qvm_rs.Vehicle()  # Table 1
 
@@ -198,21 +197,21 @@ def test_compare_takes_the_half_car():
 def test_bad_inputs_are_named():
     h = qvm_rs.HalfCar()
     cases = [
-        (dict(seat=0.3), ValueError, "seat"),
-        (dict(rear_system="active"), ValueError, "rear_system"),
-        (dict(vehicle=h, y0=[0, 0, 0, 0]), ValueError, "y0"),
-        (dict(vehicle=h, seat=2.0), ValueError, "seat"),
-        (dict(vehicle=h, seat="front"), TypeError, "seat"),
-        (dict(vehicle=h, road=qvm_rs.Sine()), ValueError, "speed"),
-        (dict(vehicle=h, road=qvm_rs.Flat(), speed=3.0), ValueError, "speed"),
+        ({"seat": 0.3}, ValueError, "seat"),
+        ({"rear_system": "active"}, ValueError, "rear_system"),
+        ({"vehicle": h, "y0": [0, 0, 0, 0]}, ValueError, "y0"),
+        ({"vehicle": h, "seat": 2.0}, ValueError, "seat"),
+        ({"vehicle": h, "seat": "front"}, TypeError, "seat"),
+        ({"vehicle": h, "road": qvm_rs.Sine()}, ValueError, "speed"),
+        ({"vehicle": h, "road": qvm_rs.Flat(), "speed": 3.0}, ValueError, "speed"),
         # The paper's bumps carry their speeds: a vehicle speed would move the rear's alone.
-        (dict(vehicle=h, speed=8.0), ValueError, "speed: bump 1 is crossed at its own speed"),
-        (dict(vehicle=h, road=qvm_rs.Bumps([(0.05, 0.5, 0.25)])), ValueError, "bump 1"),
-        (dict(vehicle=h, rear_system="hover"), ValueError, "rear_system"),
-        (dict(vehicle=h, blend=0.4), ValueError, "blend: applies to neither axle"),
-        (dict(vehicle=h, rear_law="add"), ValueError, "rear"),
-        (dict(vehicle=h, rear_law=3), TypeError, "rear_law"),
-        (dict(vehicle=h, c_max="x"), TypeError, "c_max"),
+        ({"vehicle": h, "speed": 8.0}, ValueError, "speed: bump 1 is crossed at its own speed"),
+        ({"vehicle": h, "road": qvm_rs.Bumps([(0.05, 0.5, 0.25)])}, ValueError, "bump 1"),
+        ({"vehicle": h, "rear_system": "hover"}, ValueError, "rear_system"),
+        ({"vehicle": h, "blend": 0.4}, ValueError, "blend: applies to neither axle"),
+        ({"vehicle": h, "rear_law": "add"}, ValueError, "rear"),
+        ({"vehicle": h, "rear_law": 3}, TypeError, "rear_law"),
+        ({"vehicle": h, "c_max": "x"}, TypeError, "c_max"),
     ]
     for kw, exc, says in cases:
         with pytest.raises(exc, match=says):

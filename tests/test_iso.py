@@ -2,9 +2,8 @@
 
 import numpy as np
 import pytest
-from scipy import signal
-
 import qvm_rs
+from scipy import signal
 
 
 def test_welch_psd_of_a_long_class_c_road_lies_in_the_class_and_has_slope_w():
@@ -61,7 +60,7 @@ def test_bad_input(call, field):
 def analog_weighting(f, f1, f2, f3, f4, q4, step):
     """ISO 2631-1 Annex A written out with numpy, independently of the package."""
     s = 2j * np.pi * np.asarray(f)
-    w = lambda x: 2 * np.pi * x  # noqa: E731
+    w = lambda x: 2 * np.pi * x
     q1 = 1 / np.sqrt(2)
     h = s**2 / (s**2 + w(f1) * s / q1 + w(f1) ** 2)
     h *= w(f2) ** 2 / (s**2 + w(f2) * s / q1 + w(f2) ** 2)
@@ -96,7 +95,7 @@ def test_weighting_gains_and_a_weighted_sine():
 
 
 def _wd_ba():
-    w = lambda x: 2 * np.pi * x  # noqa: E731
+    w = lambda x: 2 * np.pi * x
     q1 = 1 / np.sqrt(2)
     num = np.polymul(np.polymul([1, 0, 0], [w(100) ** 2]), [1 / w(2.0), 1])
     den = np.polymul(np.polymul([1, w(0.4) / q1, w(0.4) ** 2], [1, w(100) / q1, w(100) ** 2]),
@@ -107,7 +106,7 @@ def _wd_ba():
 def test_comfort_of_a_simulation():
     road = qvm_rs.Iso8608Road("C", 15.0, 150.0, seed=1)
     runs = {s: qvm_rs.simulate(s, road=road) for s in ("passive", "active", "semi-active")}
-    for name, r in runs.items():
+    for r in runs.values():
         m = qvm_rs.comfort(r)
         fs = 1.0 / (r.t[1] - r.t[0])
         # 150 m at 15 m/s ends on the 1 ms grid: every sample counts.

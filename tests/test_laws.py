@@ -5,16 +5,15 @@ import math
 
 import numpy as np
 import pytest
-import scipy.linalg
-
 import qvm_rs
+import scipy.linalg
 from test_api import _cli_rows
 
 LAWS = {law["name"]: law for law in qvm_rs.laws()}
 
 
 def test_the_registry_lists_every_law_with_its_parameters():
-    assert list(LAWS)[0] == "skyhook"
+    assert next(iter(LAWS)) == "skyhook"
     assert {"groundhook", "hybrid", "lqr", "skyhook-on-off", "skyhook-clipped", "groundhook-on-off",
             "add", "sh-add"} <= set(LAWS)
     for law in LAWS.values():
@@ -57,7 +56,7 @@ def test_lqr_gain_matches_scipy_solve_continuous_are(q_travel, q_tire, r_force, 
     x = scipy.linalg.solve_continuous_are(a, b, q, r, s=n)
     expected = np.linalg.solve(r, b.T @ x + n.T).ravel()
     lin = qvm_rs.linearisation("active", law="lqr", q_travel=q_travel, q_tire=q_tire, r_force=r_force, alpha=alpha)
-    got, k = _lqr_gain_of(lin, v)
+    got, _k = _lqr_gain_of(lin, v)
     np.testing.assert_allclose(got, expected, rtol=1e-9, atol=1e-9 * np.abs(expected).max())
     # The same law's force in a run: D = -K x at every sample.
     run = qvm_rs.simulate("active", law="lqr", q_travel=q_travel, q_tire=q_tire, r_force=r_force, alpha=alpha,
@@ -180,7 +179,7 @@ def test_the_comparison_is_like_for_like(fair):
             assert lo <= value <= hi, (r["law"], name)
             # Within 1e-4 of the box's width (the core's EDGE_SHARE), on log10(1 + x / ref)
             # for a parameter searched on its decades.
-            u = (lambda x: x) if ref is None else (lambda x: math.log10(1 + x / ref))
+            u = (lambda x: x) if ref is None else (lambda x, ref=ref: math.log10(1 + x / ref))
             edge = r["at_edge"].get(name)
             assert (edge == "lower") == (u(value) <= u(lo) + 1e-4 * (u(hi) - u(lo))), (r["law"], name)
             assert (edge == "upper") == (u(value) >= u(hi) - 1e-4 * (u(hi) - u(lo))), (r["law"], name)

@@ -9,10 +9,9 @@ import numpy as np
 import pytest
 
 hypothesis = pytest.importorskip("hypothesis")
-from hypothesis import HealthCheck, given, settings  # noqa: E402
-from hypothesis import strategies as st  # noqa: E402
-
-import qvm_rs  # noqa: E402
+import qvm_rs
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 # Derandomised: CI sees the same examples every run (run with --hypothesis-seed to explore).
 SETTINGS = settings(max_examples=60, deadline=None, derandomize=True,

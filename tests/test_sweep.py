@@ -5,7 +5,6 @@ import pickle
 
 import numpy as np
 import pytest
-
 import qvm_rs
 
 GAINS = {"bs": [0.0, 1000.0, 2500.0], "bu": [500.0, 2800.0]}
@@ -150,7 +149,7 @@ def test_a_dask_cluster_gives_the_same_sweep_bit_for_bit(processes):
 
 
 def test_the_settings_given_for_every_point_reach_the_points_they_fit_or_are_refused():
-    f = lambda params, **run: qvm_rs.sweep(params, ["f"], **run)["f"]  # noqa: E731
+    f = lambda params, **run: qvm_rs.sweep(params, ["f"], **run)["f"]
     # A law axis keeps the given parameters of the laws that have them.
     assert f({"law": ["hybrid", "add"]}, system="semi-active", blend=0.9)[0] == \
         f({"blend": [0.9]}, system="semi-active", law="hybrid")[0]

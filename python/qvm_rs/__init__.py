@@ -17,8 +17,27 @@ Examples
 from __future__ import annotations
 
 from . import _core
-from ._core import Bumps, CosineBump, DoubleBump, Flat, Iso8608Road, ProfileRoad, Road, Sine, Vehicle
-from .analysis import comfort, frequency_response, iso8608_class_limits, linearisation, weight, weighting_gain
+from ._core import (
+    Bumps,
+    CosineBump,
+    DoubleBump,
+    Flat,
+    HalfCar,
+    Iso8608Road,
+    ProfileRoad,
+    Road,
+    Sine,
+    Vehicle,
+)
+from ._inputs import LAW_PARAMETERS
+from .analysis import (
+    comfort,
+    frequency_response,
+    iso8608_class_limits,
+    linearisation,
+    weight,
+    weighting_gain,
+)
 from .api import (
     COMPARISON_DT_OUT,
     DEFAULT_GAINS,
@@ -35,61 +54,65 @@ from .api import (
     simulate_many,
     verify,
 )
-from ._inputs import LAW_PARAMETERS
 from .control import clairvoyant, compare_laws, laws
-from ._core import HalfCar
 from .half_car import HALF_CAR_SIGNALS, HalfCarResult, half_car_linearisation
+from .results import (
+    ClairvoyantResult,
+    OptimizeResult,
+    SemiActiveOptimumResult,
+    SimulationResult,
+    SweepResult,
+)
 from .sweeps import SWEEP_METRICS, SWEEP_PARAMETERS, pareto, sensitivity, sweep
-from .results import ClairvoyantResult, OptimizeResult, SemiActiveOptimumResult, SimulationResult, SweepResult
 
 __all__ = [
-    "Vehicle",
-    "HalfCar",
-    "HalfCarResult",
+    "COMPARISON_DT_OUT",
+    "DEFAULT_GAINS",
     "HALF_CAR_SIGNALS",
-    "half_car_linearisation",
-    "Road",
-    "DoubleBump",
-    "CosineBump",
-    "Bumps",
-    "Sine",
-    "Flat",
-    "Iso8608Road",
-    "ProfileRoad",
-    "SimulationResult",
-    "OptimizeResult",
-    "ClairvoyantResult",
-    "SemiActiveOptimumResult",
-    "SweepResult",
-    "simulate",
-    "simulate_many",
-    "sweep",
-    "pareto",
-    "sensitivity",
+    "LAW_PARAMETERS",
+    "PAPER_TABLE2",
+    "SIGNALS",
     "SWEEP_METRICS",
     "SWEEP_PARAMETERS",
-    "laws",
+    "SYSTEMS",
+    "TABLE2_STARTS",
+    "Bumps",
+    "ClairvoyantResult",
+    "CosineBump",
+    "DoubleBump",
+    "Flat",
+    "HalfCar",
+    "HalfCarResult",
+    "Iso8608Road",
+    "OptimizeResult",
+    "ProfileRoad",
+    "Road",
+    "SemiActiveOptimumResult",
+    "SimulationResult",
+    "Sine",
+    "SweepResult",
+    "Vehicle",
     "clairvoyant",
-    "LAW_PARAMETERS",
+    "comfort",
+    "compare",
+    "compare_laws",
+    "frequency_response",
+    "half_car_linearisation",
+    "iso8608_class_limits",
+    "laws",
+    "linearisation",
     "objective",
     "objective_grid",
     "optimize",
     "paper_table2",
-    "compare",
-    "compare_laws",
+    "pareto",
+    "sensitivity",
+    "simulate",
+    "simulate_many",
+    "sweep",
     "verify",
-    "linearisation",
-    "comfort",
-    "frequency_response",
-    "weighting_gain",
     "weight",
-    "iso8608_class_limits",
-    "SIGNALS",
-    "SYSTEMS",
-    "TABLE2_STARTS",
-    "PAPER_TABLE2",
-    "DEFAULT_GAINS",
-    "COMPARISON_DT_OUT",
+    "weighting_gain",
 ]
 
 __version__ = _core.__version__

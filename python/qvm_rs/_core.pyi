@@ -1,42 +1,63 @@
 """Type stubs of the native module qvm_rs._core (PyO3)."""
 
-from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
+from collections.abc import Sequence
+from typing import Any, Callable, final
+
+from typing_extensions import Self, disjoint_base
 
 import numpy as np
 import numpy.typing as npt
 
+__all__ = [
+    "Vehicle", "HalfCar", "run_half_car", "half_car_linear", "half_car_objective_of",
+    "optimize_half_car", "half_car_tuning_box", "half_car_compare_rows", "HALF_CAR_COLUMNS",
+    "HALF_CAR_SIGNALS", "DEFAULT_SEAT", "PITCH_FACTOR", "COMFORT_LIMIT", "SAFETY_LIMIT_G",
+    "Road", "CosineBump", "DoubleBump", "Bumps", "Sine", "Flat", "Iso8608Road", "ProfileRoad",
+    "iso8608_class_limits", "weighting_gain", "weight", "frequency_response", "Config",
+    "ModeRecord", "config", "laws", "clairvoyant", "clairvoyant_semi_active", "compare_laws",
+    "sweep", "sweep_check", "SWEEP_METRICS", "SWEEP_PARAMETERS", "SWEEP_DEFAULT_METRICS",
+    "SWEEP_MAX_POINTS", "MAX_THREADS", "DEFAULT_SYSTEM", "law_box", "LAW_PARAMETERS",
+    "DEFAULT_LAW", "LAW_COMPARISON_COLUMNS", "CLAIRVOYANT_DT", "SEMI_ACTIVE_SUBSTEPS", "run",
+    "run_many", "objective_of", "grid", "optimize", "compare_systems", "verify",
+    "linearisation", "objective_road", "TABLE2_STARTS", "LANDSCAPE_GRID", "GAIN_BOX",
+    "DEFAULT_GAINS", "DEFAULT_ALPHA", "DEFAULT_WEIGHTING", "COMPARISON_DT_OUT",
+    "VERIFICATION_RTOLS", "HOOKE_JEEVES_DEFAULTS", "SYSTEMS", "COLUMNS", "COMPARISON_COLUMNS",
+    "SIGNALS", "__version__",
+]
+
 __version__: str
-TABLE2_STARTS: List[List[float]]
-LANDSCAPE_GRID: List[int]
-GAIN_BOX: List[Tuple[float, float]]
-DEFAULT_GAINS: Tuple[float, float]
+TABLE2_STARTS: list[list[float]]
+LANDSCAPE_GRID: list[int]
+GAIN_BOX: list[tuple[float, float]]
+DEFAULT_GAINS: tuple[float, float]
 DEFAULT_ALPHA: float
 DEFAULT_SYSTEM: str
 MAX_THREADS: int
 DEFAULT_WEIGHTING: str
 COMPARISON_DT_OUT: float
-VERIFICATION_RTOLS: List[float]
-HOOKE_JEEVES_DEFAULTS: Dict[str, Any]
-SYSTEMS: List[str]
-COLUMNS: List[str]
-SIGNALS: List[str]
-HALF_CAR_COLUMNS: List[str]
-HALF_CAR_SIGNALS: List[str]
+VERIFICATION_RTOLS: list[float]
+HOOKE_JEEVES_DEFAULTS: dict[str, Any]
+SYSTEMS: list[str]
+COLUMNS: list[str]
+SIGNALS: list[str]
+HALF_CAR_COLUMNS: list[str]
+HALF_CAR_SIGNALS: list[str]
 DEFAULT_SEAT: float
 PITCH_FACTOR: float
 COMFORT_LIMIT: float
 SAFETY_LIMIT_G: float
 DEFAULT_LAW: str
-LAW_PARAMETERS: List[str]
-COMPARISON_COLUMNS: List[str]
-LAW_COMPARISON_COLUMNS: List[str]
+LAW_PARAMETERS: list[str]
+COMPARISON_COLUMNS: list[str]
+LAW_COMPARISON_COLUMNS: list[str]
 CLAIRVOYANT_DT: float
 SEMI_ACTIVE_SUBSTEPS: int
-SWEEP_METRICS: List[str]
-SWEEP_DEFAULT_METRICS: List[str]
-SWEEP_PARAMETERS: List[str]
+SWEEP_METRICS: list[str]
+SWEEP_DEFAULT_METRICS: list[str]
+SWEEP_PARAMETERS: list[str]
 SWEEP_MAX_POINTS: int
 
+@final
 class Vehicle:
     """Vehicle parameters (Table 1 by default); keyword arguments ms, mu, csh, csh1, csh2, ks,
     ks1, ks2, kt, kt1, kt2, kt3. Invalid values raise ValueError naming the parameter."""
@@ -54,13 +75,14 @@ class Vehicle:
     kt2: float
     kt3: float
     static_tire_load: float
-    damper_range: Tuple[float, float]
+    damper_range: tuple[float, float]
     """The variable damper's default (c_min, c_max) on this vehicle: csh1 / 2 to 2 csh1, N s/m."""
-    def __init__(self, **params: float) -> None: ...
+    def __new__(cls, **params: float) -> Self: ...
     @staticmethod
-    def field_names() -> List[str]: ...
-    def to_dict(self) -> Dict[str, float]: ...
+    def field_names() -> list[str]: ...
+    def to_dict(self) -> dict[str, float]: ...
 
+@final
 class HalfCar:
     """A half car: body mass, pitch inertia, the axle distances a and b from the centre of
     mass, and each axle's quarter-car parameters as a dict (without ms)."""
@@ -73,232 +95,245 @@ class HalfCar:
     dynamic_index: float
     front: Vehicle
     rear: Vehicle
-    def __init__(
-        self,
+    def __new__(
+        cls,
         *,
-        mass: Optional[float] = None,
-        pitch_inertia: Optional[float] = None,
-        a: Optional[float] = None,
-        b: Optional[float] = None,
-        front: Optional[Dict[str, float]] = None,
-        rear: Optional[Dict[str, float]] = None,
-    ) -> None: ...
-    def to_dict(self) -> Dict[str, Any]: ...
+        mass: float | None = None,
+        pitch_inertia: float | None = None,
+        a: float | None = None,
+        b: float | None = None,
+        front: dict[str, float] | None = None,
+        rear: dict[str, float] | None = None,
+    ) -> Self: ...
+    def to_dict(self) -> dict[str, Any]: ...
 
-def run_half_car(config: "Config", vehicle: HalfCar, keywords: Dict[str, Any]) -> Dict[str, Any]: ...
-def half_car_linear(config: "Config", vehicle: HalfCar, f: List[float], keywords: Dict[str, Any]) -> Dict[str, Any]: ...
-def half_car_objective_of(config: "Config", vehicle: HalfCar, keywords: Dict[str, Any]) -> Tuple[float, bool, str]: ...
+def run_half_car(config: Config, vehicle: HalfCar, keywords: dict[str, Any]) -> dict[str, Any]: ...
+def half_car_linear(config: Config, vehicle: HalfCar, f: list[float], keywords: dict[str, Any]) -> dict[str, Any]: ...
+def half_car_objective_of(config: Config, vehicle: HalfCar, keywords: dict[str, Any]) -> tuple[float, bool, str]: ...
 def half_car_compare_rows(
-    config: "Config", vehicle: HalfCar, keywords: Dict[str, Any]
-) -> Tuple[List[Dict[str, Any]], List[Tuple[float, float]]]: ...
+    config: Config, vehicle: HalfCar, keywords: dict[str, Any]
+) -> tuple[list[dict[str, Any]], list[tuple[float, float]]]: ...
 def half_car_tuning_box(
-    config: "Config", vehicle: HalfCar, keywords: Dict[str, Any]
-) -> Tuple[List[str], List[float], List[float]]: ...
+    config: Config, vehicle: HalfCar, keywords: dict[str, Any]
+) -> tuple[list[str], list[float], list[float]]: ...
 def optimize_half_car(
-    config: "Config",
+    config: Config,
     vehicle: HalfCar,
-    keywords: Dict[str, Any],
-    start: List[float],
-    lower: List[float],
-    upper: List[float],
+    keywords: dict[str, Any],
+    start: list[float],
+    lower: list[float],
+    upper: list[float],
     *,
     f_tol: float = ...,
     step_tol: float = ...,
     shrink: float = ...,
-    initial_step: Optional[List[float]] = None,
+    initial_step: list[float] | None = None,
     max_iterations: int = ...,
     max_evaluations: int = ...,
-) -> Dict[str, Any]: ...
+) -> dict[str, Any]: ...
 
+@disjoint_base
 class Road:
-    duration: Optional[float]
+    duration: float | None
     def height(self, t: Sequence[float]) -> npt.NDArray[np.float64]: ...
-    def profile(self) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
-    def breakpoints(self, t0: float, t1: float) -> List[float]: ...
+    def profile(self) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+    def breakpoints(self, t0: float, t1: float) -> list[float]: ...
 
+@final
 class CosineBump(Road):
-    def __init__(
-        self,
+    def __new__(
+        cls,
         height: float,
         start: float,
-        duration: Optional[float] = None,
+        duration: float | None = None,
         *,
-        length: Optional[float] = None,
-        speed: Optional[float] = None,
-    ) -> None: ...
+        length: float | None = None,
+        speed: float | None = None,
+    ) -> Self: ...
 
+@final
 class DoubleBump(Road):
-    def __init__(
-        self,
+    def __new__(
+        cls,
         height1: float = ...,
         height2: float = ...,
         start1: float = ...,
         duration1: float = ...,
         start2: float = ...,
         duration2: float = ...,
-    ) -> None: ...
+    ) -> Self: ...
 
+@final
 class Bumps(Road):
-    def __init__(self, bumps: Sequence[Tuple[float, float, float]]) -> None: ...
+    def __new__(cls, bumps: Sequence[tuple[float, float, float]]) -> Self: ...
 
+@final
 class Sine(Road):
-    def __init__(self, amplitude: float = ..., omega: float = ..., phase: float = ...) -> None: ...
+    def __new__(cls, amplitude: float = ..., omega: float = ..., phase: float = ...) -> Self: ...
 
+@final
 class Flat(Road):
-    def __init__(self) -> None: ...
+    def __new__(cls) -> Self: ...
 
+@final
 class Iso8608Road(Road):
+    speed: float
+    length: float
+    seed: int
     rms_height: float
     gd_n0: float
     waviness: float
     n_min: float
     n_max: float
-    def __init__(
-        self,
-        road_class: Optional[str] = ...,
+    def __new__(
+        cls,
+        road_class: str | None = ...,
         speed: float = ...,
         length: float = ...,
-        seed: int = ...,
+        seed: int | None = None,
         *,
-        gd_n0: Optional[float] = None,
+        gd_n0: float | None = None,
         waviness: float = ...,
         n_min: float = ...,
         n_max: float = ...,
-        speed_end: Optional[float] = None,
-        harmonics: Optional[int] = None,
-    ) -> None: ...
+        speed_end: float | None = None,
+        harmonics: int | None = None,
+    ) -> Self: ...
 
+@final
 class ProfileRoad(Road):
-    def __init__(
-        self, distance: Sequence[float], height: Sequence[float], speed: float, speed_end: Optional[float] = None
-    ) -> None: ...
+    def __new__(
+        cls, distance: Sequence[float], height: Sequence[float], speed: float, speed_end: float | None = None
+    ) -> Self: ...
 
-def iso8608_class_limits(road_class: str) -> Tuple[float, float, float]: ...
-def weighting_gain(weighting: str, f: List[float]) -> npt.NDArray[np.float64]: ...
-def weight(signal: List[float], fs: float, weighting: str) -> npt.NDArray[np.float64]: ...
+def iso8608_class_limits(road_class: str) -> tuple[float, float, float]: ...
+def weighting_gain(weighting: str, f: list[float]) -> npt.NDArray[np.float64]: ...
+def weight(signal: list[float], fs: float, weighting: str) -> npt.NDArray[np.float64]: ...
 
+@final
 class Config: ...
 
 def config(
     system: str = ...,
     *,
-    bs: Optional[float] = ...,
-    bu: Optional[float] = ...,
-    road: Optional[Road] = None,
-    vehicle: Optional[Vehicle] = None,
-    t_end: Optional[float] = ...,
+    bs: float | None = ...,
+    bu: float | None = ...,
+    road: Road | None = None,
+    vehicle: Vehicle | None = None,
+    t_end: float | None = ...,
     dt_out: float = ...,
     rtol: float = ...,
     atol: float = ...,
-    max_step: Optional[float] = None,
-    first_step: Optional[float] = None,
+    max_step: float | None = None,
+    first_step: float | None = None,
     max_steps: int = ...,
     breakpoints: bool = ...,
-    y0: Optional[List[float]] = None,
+    y0: list[float] | None = None,
     alpha: float = ...,
     controller: str = ...,
     tire_contact: str = ...,
-    force_limit: Optional[float] = None,
-    sample_rate: Optional[float] = None,
-    low_damping: Optional[Tuple[float, float]] = None,
+    force_limit: float | None = None,
+    sample_rate: float | None = None,
+    low_damping: tuple[float, float] | None = None,
     lag: float = ...,
-    law: Optional[str] = None,
-    params: Optional[List[Tuple[str, float]]] = None,
-    c_min: Optional[float] = None,
-    c_max: Optional[float] = None,
+    law: str | None = None,
+    params: list[tuple[str, float]] | None = None,
+    c_min: float | None = None,
+    c_max: float | None = None,
     plant: str = ...,
 ) -> Config: ...
+@final
 class ModeRecord:
-    def derive(self, t: np.ndarray, y: np.ndarray) -> Dict[str, Any]: ...
-    def ride_metrics(self, t: np.ndarray, y: np.ndarray, weighting: str) -> Dict[str, Any]: ...
+    def derive(self, t: np.ndarray, y: np.ndarray) -> dict[str, Any]: ...
+    def ride_metrics(self, t: np.ndarray, y: np.ndarray, weighting: str) -> dict[str, Any]: ...
 
-def run(config: Config) -> Dict[str, Any]: ...
-def run_many(configs: List[Config], threads: Optional[int] = None) -> List[Dict[str, Any]]: ...
-def objective_of(config: Config) -> Tuple[float, bool, str]: ...
+def run(config: Config) -> dict[str, Any]: ...
+def run_many(configs: list[Config], threads: int | None = None) -> list[dict[str, Any]]: ...
+def objective_of(config: Config) -> tuple[float, bool, str]: ...
 def grid(
-    config: Config, bs_values: List[float], bu_values: List[float], threads: Optional[int] = None
-) -> Tuple[npt.NDArray[np.float64], int]: ...
+    config: Config, bs_values: list[float], bu_values: list[float], threads: int | None = None
+) -> tuple[npt.NDArray[np.float64], int]: ...
 def optimize(
     config: Config,
-    start: List[float],
-    lower: List[float],
-    upper: List[float],
+    start: list[float],
+    lower: list[float],
+    upper: list[float],
     *,
     f_tol: float = ...,
     step_tol: float = ...,
     shrink: float = ...,
-    initial_step: Optional[List[float]] = None,
+    initial_step: list[float] | None = None,
     max_iterations: int = ...,
     max_evaluations: int = ...,
     objective: str = ...,
-) -> Dict[str, Any]: ...
-def objective_road(objective: str) -> Optional[Iso8608Road]: ...
-def compare_systems(config: Config) -> Tuple[List[Dict[str, Any]], List[Tuple[float, float]]]: ...
-def verify(rtols: List[float], vehicle: Optional[Vehicle] = None) -> List[Tuple[float, float, float, int, bool, str]]: ...
-def linearisation(config: Config) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+) -> dict[str, Any]: ...
+def objective_road(objective: str) -> Iso8608Road | None: ...
+def compare_systems(config: Config) -> tuple[list[dict[str, Any]], list[tuple[float, float]]]: ...
+def verify(rtols: list[float], vehicle: Vehicle | None = None) -> list[tuple[float, float, float, int, bool, str]]: ...
+def linearisation(config: Config) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
 def frequency_response(
-    system: str, f: Optional[List[float]] = ..., *, bs: Optional[float] = ..., bu: Optional[float] = ..., vehicle: Optional[Vehicle] = None
-) -> Dict[str, Any]: ...
-def laws() -> List[Dict[str, Any]]: ...
-def law_box(name: str) -> Tuple[List[float], List[float]]: ...
+    system: str, f: list[float] | None = ..., *, bs: float | None = ..., bu: float | None = ..., vehicle: Vehicle | None = None
+) -> dict[str, Any]: ...
+def laws() -> list[dict[str, Any]]: ...
+def law_box(name: str) -> tuple[list[float], list[float]]: ...
 def clairvoyant(
     *,
-    vehicle: Optional[Vehicle] = None,
+    vehicle: Vehicle | None = None,
     alpha: float = ...,
-    road: Optional[Road] = None,
-    t_end: Optional[float] = None,
+    road: Road | None = None,
+    t_end: float | None = None,
     dt: float = ...,
-    travel_limit: Optional[float] = None,
+    travel_limit: float | None = None,
     unlimited_travel: bool = False,
     contact: bool = True,
-    force_limit: Optional[float] = None,
-) -> Dict[str, Any]: ...
+    force_limit: float | None = None,
+) -> dict[str, Any]: ...
 def clairvoyant_semi_active(
     *,
-    vehicle: Optional[Vehicle] = None,
+    vehicle: Vehicle | None = None,
     alpha: float = ...,
-    road: Optional[Road] = None,
-    t_end: Optional[float] = None,
+    road: Road | None = None,
+    t_end: float | None = None,
     dt: float = ...,
-    travel_limit: Optional[float] = None,
+    travel_limit: float | None = None,
     unlimited_travel: bool = False,
     contact: bool = True,
-    force_limit: Optional[float] = None,
-    c_min: Optional[float] = None,
-    c_max: Optional[float] = None,
-) -> Dict[str, Any]: ...
+    force_limit: float | None = None,
+    c_min: float | None = None,
+    c_max: float | None = None,
+) -> dict[str, Any]: ...
 def compare_laws(
     config: Config,
     *,
-    plants: Optional[List[str]] = None,
-    travel_limit: Optional[float] = None,
+    plants: list[str] | None = None,
+    travel_limit: float | None = None,
     unlimited_travel: bool = False,
     contact: bool = True,
-    force_limit: Optional[float] = None,
-    c_min: Optional[float] = None,
-    c_max: Optional[float] = None,
-    c_box_min: Optional[float] = None,
-    c_box_max: Optional[float] = None,
+    force_limit: float | None = None,
+    c_min: float | None = None,
+    c_max: float | None = None,
+    c_box_min: float | None = None,
+    c_box_max: float | None = None,
     dt: float = ...,
-    progress: Optional[Callable[[int, int, str], None]] = None,
-) -> List[Dict[str, Any]]: ...
+    progress: Callable[[int, int, str], None] | None = None,
+) -> list[dict[str, Any]]: ...
 def sweep(
     config: Config,
-    names: List[str],
-    columns: List[Any],
-    metrics: List[str],
+    names: list[str],
+    columns: list[Any],
+    metrics: list[str],
     *,
-    given: Optional[Dict[str, Any]] = None,
-    iso: Optional[Iso8608Road] = None,
-    threads: Optional[int] = None,
+    given: dict[str, Any] | None = None,
+    iso: Iso8608Road | None = None,
+    threads: int | None = None,
     part: bool = False,
-    progress: Optional[Callable[[int, int, str], None]] = None,
-) -> Tuple[npt.NDArray[np.float64], List[Optional[str]]]: ...
+    progress: Callable[[int, int, str], None] | None = None,
+) -> tuple[npt.NDArray[np.float64], list[str | None]]: ...
 def sweep_check(
     config: Config,
-    names: List[str],
-    columns: List[Any],
+    names: list[str],
+    columns: list[Any],
     *,
-    given: Optional[Dict[str, Any]] = None,
-    iso: Optional[Iso8608Road] = None,
+    given: dict[str, Any] | None = None,
+    iso: Iso8608Road | None = None,
 ) -> None: ...

@@ -7,7 +7,8 @@ from __future__ import annotations
 import inspect
 import math
 import numbers
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -28,7 +29,7 @@ _HJ = dict(_core.HOOKE_JEEVES_DEFAULTS)
 
 
 #: The law parameters taken as keywords (``blend=0.5``), each passed to the core by name.
-LAW_PARAMETERS: Tuple[str, ...] = tuple(n for n in _core.LAW_PARAMETERS if n not in ("bs", "bu"))
+LAW_PARAMETERS: tuple[str, ...] = tuple(n for n in _core.LAW_PARAMETERS if n not in ("bs", "bu"))
 
 #: The simulation options :func:`simulate` takes besides ``system``: the core's own keywords.
 _OPTIONS = frozenset(p for p in inspect.signature(_core.config).parameters
@@ -63,7 +64,7 @@ def _integer(name: str, value: Any, lowest: int) -> int:
     return int(value)
 
 
-def _numbers(name: str, value: Any, length: int, what: str) -> List[float]:
+def _numbers(name: str, value: Any, length: int, what: str) -> list[float]:
     if isinstance(value, (str, bytes)) or not isinstance(value, (Sequence, np.ndarray)):
         raise TypeError(f"{name} must be a sequence of {length} numbers {what}, got {type(value).__name__}")
     values = [_number(f"{name}[{i}]", v) for i, v in enumerate(np.asarray(value, dtype=object).ravel())]
@@ -72,7 +73,7 @@ def _numbers(name: str, value: Any, length: int, what: str) -> List[float]:
     return values
 
 
-def _reals(name: str, value: Any) -> List[float]:
+def _reals(name: str, value: Any) -> list[float]:
     """A number or a one-dimensional array of real numbers as a list (``TypeError`` naming
     ``name`` for anything else)."""
     arr = np.asarray(value)
@@ -81,7 +82,7 @@ def _reals(name: str, value: Any) -> List[float]:
     return np.atleast_1d(arr).astype(float).tolist()
 
 
-def _config(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> "_core.Config":
+def _config(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> _core.Config:
     """The core configuration: only the options given are passed on (the core holds the
     defaults), each checked for its type here (``TypeError`` naming it) and for its value in the
     core (``ValueError`` naming it)."""
@@ -92,8 +93,8 @@ def _config(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> "_core.Config"
     if unknown:
         raise ValueError(f"unknown option(s) {sorted(unknown)}; the options are {sorted(_OPTIONS)} (and, where the "
                          f"function runs a half car, model, seat, speed, rear_system and rear_law)")
-    kw: Dict[str, Any] = {}
-    params: List[Tuple[str, float]] = []
+    kw: dict[str, Any] = {}
+    params: list[tuple[str, float]] = []
     for name, value in kwargs.items():
         if name in LAW_PARAMETERS:
             if value is not None:
@@ -128,7 +129,7 @@ def _config(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> "_core.Config"
     return _core.config(system, **kw)
 
 
-def _threads(threads: Optional[int]) -> Optional[int]:
+def _threads(threads: int | None) -> int | None:
     if threads is None:
         return None
     if isinstance(threads, bool) or not isinstance(threads, numbers.Real):
@@ -138,7 +139,7 @@ def _threads(threads: Optional[int]) -> Optional[int]:
     return int(threads)
 
 
-def _bounds(bounds: Sequence[Sequence[float]], names: Sequence[str] = ("bs", "bu")) -> Tuple[List[float], List[float]]:
+def _bounds(bounds: Sequence[Sequence[float]], names: Sequence[str] = ("bs", "bu")) -> tuple[list[float], list[float]]:
     b = np.asarray(bounds, dtype=float)
     if b.shape != (len(names), 2):
         pairs = ", ".join(f"({n}_min, {n}_max)" for n in names)

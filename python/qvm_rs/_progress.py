@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import sys
 import time
-from typing import Any, Callable, Optional
+from typing import Any, Callable
 
 Reporter = Callable[[int, int, str], None]
 
@@ -28,7 +28,7 @@ class _Line:
         sys.stderr.flush()
 
 
-def reporter(progress: Any, what: str) -> Optional[Reporter]:
+def reporter(progress: Any, what: str) -> Reporter | None:
     """The reporter that ``progress`` asks for, for work described as ``what``."""
     if progress is None or progress is False:
         return None

@@ -3,7 +3,7 @@ classes, the linearisation and the frequency response."""
 
 from __future__ import annotations
 
-from typing import Any, Dict, Optional, Tuple
+from typing import Any
 
 import numpy as np
 
@@ -12,8 +12,9 @@ from ._core import Vehicle
 from ._inputs import LAW_PARAMETERS, _config, _instance, _number, _reals
 from .results import SimulationResult
 
-def linearisation(system: str, *, bs: Optional[float] = None, bu: Optional[float] = None,
-                  vehicle: Optional[Vehicle] = None, **law: Any):
+
+def linearisation(system: str, *, bs: float | None = None, bu: float | None = None,
+                  vehicle: Vehicle | None = None, **law: Any):
     """``(A, b)`` of ``x' = A x + b z_r`` for a linear system (Eq. 21 for ``passive-linear``).
 
     For ``passive`` and ``active`` this is the linearisation about equilibrium (linear terms of
@@ -27,7 +28,7 @@ def linearisation(system: str, *, bs: Optional[float] = None, bu: Optional[float
     return _core.linearisation(_config(system, bs=bs, bu=bu, vehicle=vehicle, **law))
 
 
-def comfort(result: SimulationResult, weighting: str = _core.DEFAULT_WEIGHTING) -> Dict[str, Any]:
+def comfort(result: SimulationResult, weighting: str = _core.DEFAULT_WEIGHTING) -> dict[str, Any]:
     """ISO 2631-1 ride comfort and road holding of a simulation.
 
     The body acceleration is weighted causally with ``weighting`` (``"Wk"`` vertical,
@@ -64,7 +65,7 @@ def weight(signal, fs: float, weighting: str = _core.DEFAULT_WEIGHTING) -> np.nd
     return _core.weight(_reals("signal", signal), _number("fs", fs), _instance("weighting", weighting, str, "a name"))
 
 
-def iso8608_class_limits(road_class: str) -> Tuple[float, float, float]:
+def iso8608_class_limits(road_class: str) -> tuple[float, float, float]:
     """``(lower, mean, upper)`` of ``Gd(n0)`` (m³) for an ISO 8608 class ``"A"``-``"H"``."""
     return _core.iso8608_class_limits(road_class)
 
@@ -73,10 +74,10 @@ def frequency_response(
     system: str = "passive-linear",
     f=None,
     *,
-    bs: Optional[float] = None,
-    bu: Optional[float] = None,
-    vehicle: Optional[Vehicle] = None,
-) -> Dict[str, Any]:
+    bs: float | None = None,
+    bu: float | None = None,
+    vehicle: Vehicle | None = None,
+) -> dict[str, Any]:
     """Frequency response from the road of ``"passive-linear"`` or ``"active"`` (the active law
     with the linear parts of the spring and tire).
 

@@ -4,7 +4,8 @@ the section 6 comparison and the section 3 verification. Every default is the co
 from __future__ import annotations
 
 import warnings
-from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
+from collections.abc import Iterable, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -12,24 +13,30 @@ from . import _core
 from ._core import Vehicle
 from ._inputs import _ALPHA, _BS, _BU, _HJ, _bounds, _config, _instance, _threads
 from .control import _comparison_system, laws
-from .half_car import (HalfCar, check_quarter_car, half_car_compare, half_car_objective, optimize_half_car,
-                       simulate_half_car)
+from .half_car import (
+    HalfCar,
+    check_quarter_car,
+    half_car_compare,
+    half_car_objective,
+    optimize_half_car,
+    simulate_half_car,
+)
 from .results import OptimizeResult, SimulationResult
 
 #: The per-sample signals of a simulation, in CSV column order.
-SIGNALS: Tuple[str, ...] = tuple(_core.SIGNALS)
+SIGNALS: tuple[str, ...] = tuple(_core.SIGNALS)
 
 
 #: System names accepted by ``simulate`` (``active-printed-sign`` is the paper's unstable sign).
-SYSTEMS: Tuple[str, ...] = tuple(_core.SYSTEMS)
+SYSTEMS: tuple[str, ...] = tuple(_core.SYSTEMS)
 
 
 #: The three starts of the paper's Table 2.
-TABLE2_STARTS: Tuple[Tuple[float, float], ...] = tuple(tuple(s) for s in _core.TABLE2_STARTS)
+TABLE2_STARTS: tuple[tuple[float, float], ...] = tuple(tuple(s) for s in _core.TABLE2_STARTS)
 
 
 #: The paper's Table 2: start, optimum (bs, bu), f and iterations.
-PAPER_TABLE2: Tuple[Dict[str, Any], ...] = (
+PAPER_TABLE2: tuple[dict[str, Any], ...] = (
     {"start": (0.0, 0.0), "x": (1895.0, 2181.0), "fun": 0.516, "nit": 232},
     {"start": (2500.0, 1400.0), "x": (841.0, 2512.0), "fun": 0.457, "nit": 221},
     {"start": (5000.0, 2800.0), "x": (1198.0, 2607.0), "fun": 0.505, "nit": 201},
@@ -37,7 +44,7 @@ PAPER_TABLE2: Tuple[Dict[str, Any], ...] = (
 
 
 #: The paper's best gains ``(b_s, b_u)`` (Table 2), the default of every function.
-DEFAULT_GAINS: Tuple[float, float] = (_BS, _BU)
+DEFAULT_GAINS: tuple[float, float] = (_BS, _BU)
 
 
 #: The output interval of the section 6 comparison, s.
@@ -144,7 +151,7 @@ def _warned(result: SimulationResult) -> SimulationResult:
 
 
 #: The vehicle models, as the CLI's ``--model`` names them.
-MODELS: Tuple[str, ...] = ("quarter-car", "half-car")
+MODELS: tuple[str, ...] = ("quarter-car", "half-car")
 
 
 def _model(model: Any, vehicle: Any) -> str:
@@ -162,7 +169,7 @@ def _model(model: Any, vehicle: Any) -> str:
     return model
 
 
-def simulate_many(params: Iterable[Dict[str, Any]], *, threads: Optional[int] = None) -> List[SimulationResult]:
+def simulate_many(params: Iterable[dict[str, Any]], *, threads: int | None = None) -> list[SimulationResult]:
     """Run many simulations in parallel; each dict holds the arguments of :func:`simulate`.
 
     The results are in input order and do not depend on ``threads`` (``None``: all cores).
@@ -179,7 +186,7 @@ def simulate_many(params: Iterable[Dict[str, Any]], *, threads: Optional[int] = 
     return [_warned(SimulationResult._from_core(d, p.get("system", _core.DEFAULT_SYSTEM))) for d, p in zip(out, params)]
 
 
-def objective(system: str = _core.DEFAULT_SYSTEM, bs: Optional[float] = None, bu: Optional[float] = None, *, alpha: float = _ALPHA,
+def objective(system: str = _core.DEFAULT_SYSTEM, bs: float | None = None, bu: float | None = None, *, alpha: float = _ALPHA,
               **kwargs: Any) -> float:
     """The objective ``f = (1/T) int_0^T (z_s''/g)^2 + alpha (z_u''/g)^2 dt`` (Eq. 24 made precise).
 
@@ -206,7 +213,7 @@ def objective_grid(
     bu_values: Sequence[float],
     *,
     alpha: float = 5.0,
-    threads: Optional[int] = None,
+    threads: int | None = None,
     **kwargs: Any,
 ) -> np.ndarray:
     """The objective over a grid: array of shape ``(len(bs_values), len(bu_values))``.
@@ -234,14 +241,14 @@ def objective_grid(
 def optimize(
     system: str = _core.DEFAULT_SYSTEM,
     *,
-    law: Optional[str] = None,
-    alpha: Optional[float] = None,
-    start: Optional[Sequence[float]] = None,
-    bounds: Optional[Sequence[Sequence[float]]] = None,
+    law: str | None = None,
+    alpha: float | None = None,
+    start: Sequence[float] | None = None,
+    bounds: Sequence[Sequence[float]] | None = None,
     f_tol: float = _HJ["f_tol"],
     step_tol: float = _HJ["step_tol"],
     shrink: float = _HJ["shrink"],
-    initial_step: Optional[Sequence[float]] = None,
+    initial_step: Sequence[float] | None = None,
     max_iterations: int = _HJ["max_iterations"],
     max_evaluations: int = _HJ["max_evaluations"],
     objective: str = "bump",
@@ -283,9 +290,9 @@ def optimize(
             raise ValueError("objective: a half car is tuned on the paper's objective ('bump'); "
                              "'weighted' applies to the quarter car")
         vehicle = kwargs.pop("vehicle", None) or HalfCar()
-        options = dict(f_tol=float(f_tol), step_tol=float(step_tol), shrink=float(shrink),
-                       initial_step=None if initial_step is None else [float(v) for v in initial_step],
-                       max_iterations=int(max_iterations), max_evaluations=int(max_evaluations))
+        options = {"f_tol": float(f_tol), "step_tol": float(step_tol), "shrink": float(shrink),
+                       "initial_step": None if initial_step is None else [float(v) for v in initial_step],
+                       "max_iterations": int(max_iterations), "max_evaluations": int(max_evaluations)}
         d = optimize_half_car(system, vehicle, start=start, bounds=bounds, options=options,
                               **({} if law is None else {"law": law}), alpha=alpha, **kwargs)
         d["names"] = tuple(d["names"])
@@ -325,13 +332,13 @@ def optimize(
     return OptimizeResult(start=tuple(float(v) for v in s), names=tuple(names), **d)
 
 
-def paper_table2(system: str = _core.DEFAULT_SYSTEM, *, alpha: float = _ALPHA, **kwargs: Any) -> List[OptimizeResult]:
+def paper_table2(system: str = _core.DEFAULT_SYSTEM, *, alpha: float = _ALPHA, **kwargs: Any) -> list[OptimizeResult]:
     """The paper's Table 2 protocol: :func:`optimize` from (0, 0), (2500, 1400) and (5000, 2800)."""
     return [optimize(system, alpha=alpha, start=s, **kwargs) for s in TABLE2_STARTS]
 
 
-def compare(*, bs: Optional[float] = None, bu: Optional[float] = None, dt_out: float = _core.COMPARISON_DT_OUT,
-            **kwargs: Any) -> List[Dict[str, Any]]:
+def compare(*, bs: float | None = None, bu: float | None = None, dt_out: float = _core.COMPARISON_DT_OUT,
+            **kwargs: Any) -> list[dict[str, Any]]:
     """The paper's section 6 comparison of passive, active and semi-active, per bump.
 
     Returns rows with ``signal`` (``body_acceleration``, ``body_velocity``,
@@ -351,7 +358,7 @@ def compare(*, bs: Optional[float] = None, bu: Optional[float] = None, dt_out: f
     return rows
 
 
-def verify(rtols: Sequence[float] = tuple(_core.VERIFICATION_RTOLS), *, vehicle: Optional[Vehicle] = None) -> List[Dict[str, float]]:
+def verify(rtols: Sequence[float] = tuple(_core.VERIFICATION_RTOLS), *, vehicle: Vehicle | None = None) -> list[dict[str, float]]:
     """The section 3 verification: passive linear under ``0.1 sin(2t)`` against the closed form.
 
     Each row has ``rtol``, the largest errors of the body and the wheel, ``nfev``, and

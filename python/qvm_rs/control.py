@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from typing import Any, Dict, List, Optional, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -12,7 +13,8 @@ from ._inputs import _ALPHA, _config, _instance, _number
 from ._progress import reporter
 from .results import ClairvoyantResult, SemiActiveOptimumResult
 
-def laws() -> List[Dict[str, Any]]:
+
+def laws() -> list[dict[str, Any]]:
     """The control laws: ``name``, ``summary`` (with its source), ``systems``,
     ``semi_active_device`` and ``parameters`` (``name``, ``unit``, ``lower``, ``upper``,
     ``default``, and ``log_reference``: where not None, tuning searches on
@@ -26,7 +28,7 @@ def laws() -> List[Dict[str, Any]]:
     return _core.laws()
 
 
-def _travel_limit(travel_limit: Any) -> Dict[str, Any]:
+def _travel_limit(travel_limit: Any) -> dict[str, Any]:
     """The core's travel-limit keywords from ``"passive"``, a number of metres or None."""
     if isinstance(travel_limit, str):
         if travel_limit != "passive":
@@ -37,10 +39,10 @@ def _travel_limit(travel_limit: Any) -> Dict[str, Any]:
     return {"travel_limit": _number("travel_limit", travel_limit)}
 
 
-def clairvoyant(*, vehicle: Optional[Vehicle] = None, alpha: float = _ALPHA, road: Optional[Road] = None,
-                t_end: Optional[float] = None, dt: float = _core.CLAIRVOYANT_DT, travel_limit: Any = "passive",
-                contact: bool = True, force_limit: Optional[float] = None, device: str = "actuator",
-                c_min: Optional[float] = None, c_max: Optional[float] = None, progress: Any = None) -> Any:
+def clairvoyant(*, vehicle: Vehicle | None = None, alpha: float = _ALPHA, road: Road | None = None,
+                t_end: float | None = None, dt: float = _core.CLAIRVOYANT_DT, travel_limit: Any = "passive",
+                contact: bool = True, force_limit: float | None = None, device: str = "actuator",
+                c_min: float | None = None, c_max: float | None = None, progress: Any = None) -> Any:
     """The clairvoyant optimum on the linear plant (``k_s1``, ``k_t1``) with the road known in
     advance, held over intervals of ``dt``.
 
@@ -66,7 +68,7 @@ def clairvoyant(*, vehicle: Optional[Vehicle] = None, alpha: float = _ALPHA, roa
     >>> round(r.f_star, 4), abs(r.linear_replay["f"] / r.f_star - 1) < 1e-3
     (0.0611, True)
     """
-    kw: Dict[str, Any] = {"alpha": _number("alpha", alpha), "dt": _number("dt", dt),
+    kw: dict[str, Any] = {"alpha": _number("alpha", alpha), "dt": _number("dt", dt),
                           "contact": _instance("contact", contact, bool, "True or False")}
     if vehicle is not None:
         kw["vehicle"] = _instance("vehicle", vehicle, Vehicle, "a qvm_rs.Vehicle")
@@ -106,7 +108,7 @@ def clairvoyant(*, vehicle: Optional[Vehicle] = None, alpha: float = _ALPHA, roa
     return ClairvoyantResult(**d)
 
 
-def _comparison_system(law: Optional[str]) -> str:
+def _comparison_system(law: str | None) -> str:
     """The controlled system a multi-system comparison checks its settings on: semi-active
     where the law runs there (so that the damper range applies), else active."""
     if law is None:
@@ -115,12 +117,12 @@ def _comparison_system(law: Optional[str]) -> str:
     return "semi-active" if info is None or "semi-active" in info["systems"] else "active"
 
 
-def compare_laws(*, alpha: float = _ALPHA, vehicle: Optional[Vehicle] = None, plants: Optional[Sequence[str]] = None,
-                 travel_limit: Any = "passive", contact: bool = True, force_limit: Optional[float] = None,
-                 c_min: Optional[float] = None, c_max: Optional[float] = None, c_box_min: Optional[float] = None,
-                 c_box_max: Optional[float] = None, dt: float = _core.CLAIRVOYANT_DT,
-                 rtol: Optional[float] = None, atol: Optional[float] = None,
-                 progress: Any = None) -> List[Dict[str, Any]]:
+def compare_laws(*, alpha: float = _ALPHA, vehicle: Vehicle | None = None, plants: Sequence[str] | None = None,
+                 travel_limit: Any = "passive", contact: bool = True, force_limit: float | None = None,
+                 c_min: float | None = None, c_max: float | None = None, c_box_min: float | None = None,
+                 c_box_max: float | None = None, dt: float = _core.CLAIRVOYANT_DT,
+                 rtol: float | None = None, atol: float | None = None,
+                 progress: Any = None) -> list[dict[str, Any]]:
     """Every control law tuned on the paper's double bump like for like (``qvm-cli
     controllers``): one row per law, system and plant, against passive on the same plant and
     the clairvoyant optimum.
@@ -146,9 +148,9 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Optional[Vehicle] = None, pl
     ``progress=True`` keeps a line on stderr up to date as the rows are done (a callable
     ``progress(done, total, what)`` receives each instead).
     """
-    kw: Dict[str, Any] = {"alpha": alpha, "vehicle": vehicle, "rtol": rtol, "atol": atol}
+    kw: dict[str, Any] = {"alpha": alpha, "vehicle": vehicle, "rtol": rtol, "atol": atol}
     cfg = _config("semi-active", **{k: v for k, v in kw.items() if v is not None})
-    setup: Dict[str, Any] = {"contact": _instance("contact", contact, bool, "True or False"),
+    setup: dict[str, Any] = {"contact": _instance("contact", contact, bool, "True or False"),
                              "dt": _number("dt", dt), **_travel_limit(travel_limit)}
     if plants is not None:
         if isinstance(plants, str) or not all(isinstance(p, str) for p in plants):

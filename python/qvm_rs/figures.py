@@ -30,7 +30,7 @@ import argparse
 import csv
 import os
 import sys
-from typing import Dict, List, Optional, Sequence
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -80,8 +80,8 @@ def comparison_panels(static: float):
          ((static * (1 + upper), f"road-holding limit: static + {upper:g} g (m_s + m_u) = {static * (1 + upper):.0f} N",
            LIMIT_STYLE),
           (static, f"static tire load g (m_s + m_u) = {static:.0f} N", STATIC_STYLE),
-          (0.0, f"F_z = 0 N: the wheel loses contact (the lower road-holding bound, "
-                f"{static * (1 - upper):.0f} N, cannot be reached)", CONTACT_STYLE))),
+          (0.0, (f"F_z = 0 N: the wheel loses contact (the lower road-holding bound, "
+                f"{static * (1 - upper):.0f} N, cannot be reached)"), CONTACT_STYLE))),
     ]
 
 
@@ -102,7 +102,7 @@ def comparison_figure(runs, panels):
         ax.set_title(title)
         _pad_ylim(ax)
     fig.tight_layout()
-    handles: Dict[str, object] = {}
+    handles: dict[str, object] = {}
     for ax in axes.flat:
         for h, label in zip(*ax.get_legend_handles_labels()):
             handles.setdefault(label, h)
@@ -125,8 +125,8 @@ def write_all(
     bu: float = qvm_rs.DEFAULT_GAINS[1],
     grid: Sequence[int] = tuple(qvm_rs._core.LANDSCAPE_GRID),
     system: str = "active",
-    threads: Optional[int] = None,
-) -> List[str]:
+    threads: int | None = None,
+) -> list[str]:
     """Write every figure and table into ``outdir``; returns the paths written."""
     import matplotlib
 
@@ -136,8 +136,8 @@ def write_all(
     if len(grid) != 2 or min(grid) < 2:
         raise ValueError(f"grid must be two sizes >= 2, got {grid!r}")
     os.makedirs(outdir, exist_ok=True)
-    written: List[str] = []
-    runs: Dict[str, qvm_rs.SimulationResult] = {
+    written: list[str] = []
+    runs: dict[str, qvm_rs.SimulationResult] = {
         label: qvm_rs.simulate(name, dt_out=qvm_rs.COMPARISON_DT_OUT, **_gains(name, bs, bu))
         for name, label in SYSTEM_LABELS
     }
@@ -284,7 +284,7 @@ def share_label(v: float) -> str:
     return f"{v:+.1f} %" if v == 0 or abs(v) >= 0.05 else f"{v:+.2g} %"
 
 
-def law_share_bars(rows, loss_ax, gain_ax) -> Dict[str, float]:
+def law_share_bars(rows, loss_ax, gain_ax) -> dict[str, float]:
     """Each law's share of the passive-to-optimum gap on the linear plant as a labelled bar:
     gains (>= 0) on ``gain_ax`` (linear, 0 to 100 %+), losses on ``loss_ax`` (symmetric log,
     so that a law far worse than passive does not dwarf the rest); the same law tuned on the
@@ -394,7 +394,7 @@ def controllers_figure(rows, passive, optimum):
     return fig
 
 
-def _controllers(outdir: str, rows=None) -> List[str]:
+def _controllers(outdir: str, rows=None) -> list[str]:
     """controllers.csv (qvm-cli controllers) and controllers.png: each law's share of the gap
     between passive and the active optimum on the linear plant (and on the non-linear plant),
     beside the semi-active optimum's, and the body acceleration of the best laws and of both
@@ -563,7 +563,7 @@ def _zoom_on_cluster(ax, radius: float = 0.03, fronts: int = 3):
     return inset
 
 
-def _pareto(outdir: str, road=None) -> List[str]:
+def _pareto(outdir: str, road=None) -> list[str]:
     """pareto.png: comfort (a_w) against road holding (RMS dynamic tire load over static) on
     the ISO 8608 road, each law's front over its parameters and the passive envelope, with
     the paper's gains and qvm's Table 2 optimum marked."""
@@ -578,7 +578,7 @@ def _cell(v) -> str:
     return repr(float(v))
 
 
-def main(argv: Optional[Sequence[str]] = None) -> int:
+def main(argv: Sequence[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m qvm_rs.figures", description=__doc__.splitlines()[0])
     p.add_argument("outdir", help="folder to write the PNG and CSV files into")
     p.add_argument("--bs", type=float, default=qvm_rs.DEFAULT_GAINS[0], help="b_s of the comparison (default: the paper's best)")

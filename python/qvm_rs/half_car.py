@@ -4,7 +4,8 @@ after the front (docs/half-car.md). :func:`qvm_rs.simulate` runs it when ``vehic
 
 from __future__ import annotations
 
-from typing import Any, Dict, Optional, Sequence, Tuple
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -13,7 +14,7 @@ from ._core import HalfCar
 from ._inputs import LAW_PARAMETERS, _config, _instance, _number, _numbers, _reals
 
 #: The half car's signals, in CSV column order (``t``, the body's, then ``front_*``, ``rear_*``).
-HALF_CAR_SIGNALS: Tuple[str, ...] = tuple(_core.HALF_CAR_SIGNALS)
+HALF_CAR_SIGNALS: tuple[str, ...] = tuple(_core.HALF_CAR_SIGNALS)
 
 #: The keywords only a half car takes.
 HALF_CAR_OPTIONS = frozenset(("rear_system", "rear_law", "speed", "seat"))
@@ -38,7 +39,7 @@ class HalfCarResult:
 
     __slots__ = ("_d", "_signals")
 
-    def __init__(self, d: Dict[str, Any]):
+    def __init__(self, d: dict[str, Any]):
         values = d["values"]
         values.setflags(write=False)
         object.__setattr__(self, "_d", d)
@@ -71,7 +72,7 @@ class HalfCarResult:
         return sorted(set(HALF_CAR_SIGNALS) | set(self._d["summary"]) | {"to_pandas", "columns", "wheelbase"})
 
     @property
-    def columns(self) -> Tuple[str, ...]:
+    def columns(self) -> tuple[str, ...]:
         """The CSV column names with units, as the CLI prints them."""
         return tuple(self._d["columns"])
 
@@ -102,7 +103,7 @@ class HalfCarResult:
         return pd.DataFrame(self._d["values"], columns=list(self.columns))
 
 
-def _keywords(system: str, kwargs: Dict[str, Any]) -> Tuple[Dict[str, Any], Dict[str, Any]]:
+def _keywords(system: str, kwargs: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
     """The half car's own keywords with the axles' law and device settings (each axle takes
     those that apply to it), and the rest, which configure the run as a quarter car's do."""
     _instance("system", system, str, "a name such as 'passive'")
@@ -150,8 +151,8 @@ def simulate_half_car(system: str, vehicle: HalfCar, **kwargs: Any) -> HalfCarRe
     return HalfCarResult(_core.run_half_car(cfg, vehicle, keywords))
 
 
-def half_car_linearisation(system: str = "passive-linear", vehicle: Optional[HalfCar] = None, f: Any = None,
-                           **kwargs: Any) -> Dict[str, np.ndarray]:
+def half_car_linearisation(system: str = "passive-linear", vehicle: HalfCar | None = None, f: Any = None,
+                           **kwargs: Any) -> dict[str, np.ndarray]:
     """The half car's linearisation about equilibrium: ``A`` (8 x 8) and ``B`` (8 x 2, the front
     road's column first) in the states ``[z, theta, z_uf, z_ur, dz, dtheta, dz_uf, dz_ur]``, and
     at the frequencies ``f`` (Hz) the complex response of ``bounce``, ``pitch`` and
@@ -167,7 +168,7 @@ def half_car_linearisation(system: str = "passive-linear", vehicle: Optional[Hal
     return _core.half_car_linear(cfg, vehicle, freqs, keywords)
 
 
-def _no_seat(kwargs: Dict[str, Any], what: str) -> None:
+def _no_seat(kwargs: dict[str, Any], what: str) -> None:
     """Refuses ``seat`` where it has no effect (the objective is the axles')."""
     if kwargs.get("seat") is not None:
         raise ValueError(f"invalid seat: {what} uses the axles' objective, which no seat changes; "
@@ -187,7 +188,7 @@ def half_car_objective(system: str, vehicle: HalfCar, **kwargs: Any) -> float:
 
 
 def optimize_half_car(system: str, vehicle: HalfCar, *, start: Any = None, bounds: Any = None,
-                      options: Optional[Dict[str, Any]] = None, **kwargs: Any) -> Dict[str, Any]:
+                      options: dict[str, Any] | None = None, **kwargs: Any) -> dict[str, Any]:
     """Hooke-Jeeves over both axles' law parameters at once (front first: ``front_bs``,
     ``front_bu``, ``rear_bs``, ``rear_bu`` for the skyhook) within ``bounds`` (each axle's law
     box by default), from ``start`` (the box's centre: Table 2's (2500, 1400) on both axles)."""
@@ -214,10 +215,10 @@ def half_car_compare(system: str, vehicle: HalfCar, **kwargs: Any) -> list:
     return rows
 
 
-def check_quarter_car(kwargs: Dict[str, Any]) -> None:
+def check_quarter_car(kwargs: dict[str, Any]) -> None:
     """Refuses the half car's keywords on a quarter car."""
     for key in HALF_CAR_OPTIONS & kwargs.keys():
         raise ValueError(f"invalid {key}: applies to a half car; give vehicle=qvm_rs.HalfCar(...)")
 
 
-__all__: Sequence[str] = ("HalfCar", "HalfCarResult", "HALF_CAR_SIGNALS", "half_car_linearisation")
+__all__: Sequence[str] = ("HALF_CAR_SIGNALS", "HalfCar", "HalfCarResult", "half_car_linearisation")

@@ -11,7 +11,6 @@
 from __future__ import annotations
 
 import os
-from typing import List
 
 import numpy as np
 
@@ -21,7 +20,7 @@ import qvm_rs
 SYSTEMS = (("passive", "k-"), ("active", "C0-"), ("semi-active", "C3-"))
 
 
-def _arrivals(h: "qvm_rs.HalfCar"):
+def _arrivals(h: qvm_rs.HalfCar):
     """When each wheel meets each of the paper's bumps: (label, time) pairs."""
     out = []
     for k, (start, speed) in enumerate(((0.5, 20 / 3.6), (2.0, 10 / 3.6)), start=1):
@@ -91,7 +90,7 @@ def pitch_phase_figure(outdir: str, save) -> str:
     colors = plt.cm.viridis(np.linspace(0, 0.9, len(instants)))
     lift = 0.45
     for t, c in zip(instants, colors):
-        k = int(round(t / 1e-3))
+        k = round(t / 1e-3)
         x_cm = speed * t - h.a  # the front axle at the distance driven
         xf, xr = x_cm + h.a, x_cm - h.b
         zf, zr = r.front_body_displacement[k], r.rear_body_displacement[k]
@@ -121,6 +120,6 @@ def pitch_phase_figure(outdir: str, save) -> str:
     return save(fig, os.path.join(outdir, "pitch_phase.png"))
 
 
-def write(outdir: str, save) -> List[str]:
+def write(outdir: str, save) -> list[str]:
     """Both figures into ``outdir`` through ``save(fig, path)``; returns the paths."""
     return [half_car_figure(outdir, save), pitch_phase_figure(outdir, save)]

@@ -5,7 +5,8 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Dict, Mapping, Optional, Sequence, Tuple
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -62,7 +63,7 @@ def time_responses(
     ax=None,
     limits: Sequence[float] = (),
     legend: bool = True,
-) -> "Axes":
+) -> Axes:
     """Plot ``signal`` against time for several runs on one axis.
 
     Parameters
@@ -190,7 +191,7 @@ def legend_clear_of_data(ax, *, headroom: bool = True, **kwargs):
 
 def optimisation_paths(
     results: Sequence[OptimizeResult], *, ax=None, paper: bool = True
-) -> "Axes":
+) -> Axes:
     """Plot the base points of Hooke-Jeeves runs in the (bs, bu) plane, start to optimum,
     with the paper's Table 2 optima as crosses when ``paper`` is set. Returns the axes."""
     ax = _axes(ax)
@@ -216,8 +217,8 @@ def landscape(
     *,
     ax=None,
     levels: int = 30,
-    optima: Optional[Sequence[Sequence[float]]] = None,
-) -> "Axes":
+    optima: Sequence[Sequence[float]] | None = None,
+) -> Axes:
     """Contour plot of the objective ``f`` of shape ``(len(bs_values), len(bu_values))`` with
     optional optima marked (named "optimum" in the legend). Returns the axes."""
     ax = _axes(ax)
@@ -239,9 +240,9 @@ def landscape(
     return ax
 
 
-def road_profile(results: Mapping[str, SimulationResult], *, ax=None) -> "Axes":
+def road_profile(results: Mapping[str, SimulationResult], *, ax=None) -> Axes:
     """The road input z_r(t) of the first run (Fig. 11). Returns the axes."""
-    first: Dict[str, SimulationResult] = dict(list(results.items())[:1])
+    first: dict[str, SimulationResult] = dict(list(results.items())[:1])
     ax = _axes(ax)
     for r in first.values():
         ax.plot(r.t, r.road, color="k", lw=1.5)
@@ -275,7 +276,7 @@ def welch_psd(z: np.ndarray, fs: float, nperseg: int = 4096):
     return np.fft.rfftfreq(nperseg, 1.0 / fs), psd
 
 
-def road_psd(road, *, ax=None, classes: Sequence[str] = ("A", "B", "C", "D", "E", "F", "G", "H"), nperseg: int = 4096) -> "Axes":
+def road_psd(road, *, ax=None, classes: Sequence[str] = ("A", "B", "C", "D", "E", "F", "G", "H"), nperseg: int = 4096) -> Axes:
     """Welch PSD of a profile road (for example :class:`qvm_rs.Iso8608Road`) against the ISO
     8608 class limits. Returns the axes."""
     ax = _axes(ax)
@@ -286,7 +287,7 @@ def road_psd(road, *, ax=None, classes: Sequence[str] = ("A", "B", "C", "D", "E"
     ax.loglog(n[keep], g[keep], color="k", lw=1.0, label="realisation (Welch)")
     band = np.logspace(np.log10(0.01), np.log10(10.0), 50)
     for c in classes:
-        lo, mean, hi = iso8608_class_limits(c)
+        _lo, mean, hi = iso8608_class_limits(c)
         ax.loglog(band, hi * (band / 0.1) ** -2, color="grey", lw=0.6, ls="--")
         ax.text(7.0, mean * (7.0 / 0.1) ** -2, c, fontsize=8, color="grey", va="center")
     ax.set_xlim(0.01, 10.0)
@@ -314,7 +315,7 @@ def unwrapped_phase(h: np.ndarray, near: float = 0.0) -> np.ndarray:
     return ph - 360.0 * np.round((ph[0] - near) / 360.0) if ph.size else ph
 
 
-def bode(responses: Mapping[str, dict], signal: str = "body_acceleration", *, axes=None) -> Tuple["Axes", "Axes"]:
+def bode(responses: Mapping[str, dict], signal: str = "body_acceleration", *, axes=None) -> tuple[Axes, Axes]:
     """Bode plot (gain and phase against frequency) of ``signal`` for several
     :func:`qvm_rs.frequency_response` results. ``axes`` is a pair (gain, phase) or None;
     returns the pair."""

@@ -4,7 +4,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any
 
 import numpy as np
 
@@ -12,7 +12,7 @@ from . import _core
 
 
 def _derived_signal(name: str, doc: str) -> property:
-    def get(self: "SimulationResult") -> np.ndarray:
+    def get(self: SimulationResult) -> np.ndarray:
         return self._signals()[name]
 
     get.__doc__ = doc
@@ -20,7 +20,7 @@ def _derived_signal(name: str, doc: str) -> property:
 
 
 def _state_row(row: int, doc: str) -> property:
-    def get(self: "SimulationResult") -> np.ndarray:
+    def get(self: SimulationResult) -> np.ndarray:
         return self.y[row]
 
     get.__doc__ = doc
@@ -28,14 +28,14 @@ def _state_row(row: int, doc: str) -> property:
 
 
 def _field(name: str, doc: str) -> property:
-    def get(self: "SimulationResult") -> Any:
+    def get(self: SimulationResult) -> Any:
         return self._d[name]
 
     get.__doc__ = doc
     return property(get)
 
 
-def _rebuild_simulation(d: Dict[str, Any], signals: Dict[str, Any]) -> "SimulationResult":
+def _rebuild_simulation(d: dict[str, Any], signals: dict[str, Any]) -> SimulationResult:
     r = SimulationResult(d)
     r._cache.update(signals)
     return r
@@ -57,7 +57,7 @@ class SimulationResult:
     ``contact_loss``.
     """
 
-    __slots__ = ("_d", "_cache")
+    __slots__ = ("_cache", "_d")
 
     #: The scalar and dict fields, in ``repr`` order.
     _FIELDS = (
@@ -77,7 +77,7 @@ class SimulationResult:
         "system",
     )
 
-    def __init__(self, d: Dict[str, Any]):
+    def __init__(self, d: dict[str, Any]):
         object.__setattr__(self, "_d", d)
         object.__setattr__(self, "_cache", {})
 
@@ -135,13 +135,13 @@ class SimulationResult:
     contact_force = _derived_signal("contact_force", "Vertical contact force ``F_z``, N.")
 
     @property
-    def actuator(self) -> Dict[str, float]:
+    def actuator(self) -> dict[str, float]:
         """Effort and energy of the device: ``peak_force``, ``rms_force``, ``energy`` (net work
         on the masses), ``mean_power``, ``dissipated`` and ``injected`` (trapezoidal rule over
         the samples)."""
         return self._signals()["actuator"]
 
-    def _signals(self) -> Dict[str, Any]:
+    def _signals(self) -> dict[str, Any]:
         cache = self._cache
         if not cache:
             # (The core hands the derived arrays over read-only, as it does t and y.)
@@ -149,7 +149,7 @@ class SimulationResult:
         return cache
 
     @classmethod
-    def _from_core(cls, d: Dict[str, Any], system: str) -> "SimulationResult":
+    def _from_core(cls, d: dict[str, Any], system: str) -> SimulationResult:
         d["system"] = system
         return cls(d)
 
@@ -180,10 +180,10 @@ class OptimizeResult:
     message: str
     stop_reason: str
     history: np.ndarray = field(repr=False)
-    start: Tuple[float, ...]
+    start: tuple[float, ...]
     non_finite_evaluations: int = 0
     #: The parameters' names, in the order of ``x`` (a half car's ``front_bs``, ..., ``rear_bu``).
-    names: Tuple[str, ...] = ()
+    names: tuple[str, ...] = ()
 
     @property
     def status(self) -> int:
@@ -220,15 +220,15 @@ class SemiActiveOptimumResult:
     f: float
     c_min: float
     c_max: float
-    travel_limit: Optional[float]
+    travel_limit: float | None
     violation: float
     best_start: str
-    starts: List[Dict[str, Any]]
-    skipped_starts: List[str]
+    starts: list[dict[str, Any]]
+    skipped_starts: list[str]
     iterations: int
-    linear_replay: Dict[str, Any]
-    nonlinear_replay: Dict[str, Any]
-    halved_f: Optional[float]
+    linear_replay: dict[str, Any]
+    nonlinear_replay: dict[str, Any]
+    halved_f: float | None
     body_acceleration: np.ndarray = field(default=None)
 
     def __repr__(self) -> str:
@@ -270,10 +270,10 @@ class ClairvoyantResult:
     wheel_velocity: np.ndarray
     force: np.ndarray
     f_star: float
-    travel_limit: Optional[float]
+    travel_limit: float | None
     iterations: int
-    linear_replay: Dict[str, Any]
-    nonlinear_replay: Dict[str, Any]
+    linear_replay: dict[str, Any]
+    nonlinear_replay: dict[str, Any]
     body_acceleration: np.ndarray = field(default=None)
 
     def __repr__(self) -> str:
@@ -303,8 +303,8 @@ class SweepResult:
     (``metrics[name]``, NaN where the point failed), and ``status`` per point (``"success"`` or
     why the run failed), in the order of the points."""
 
-    params: Dict[str, np.ndarray]
-    metrics: Dict[str, np.ndarray]
+    params: dict[str, np.ndarray]
+    metrics: dict[str, np.ndarray]
     status: np.ndarray
     #: The index of a DataFrame of points, which :meth:`to_pandas` keeps (None: 0, 1, ...).
     index: Any = None

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import numbers
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -13,10 +14,10 @@ from ._progress import reporter
 from .results import SweepResult
 
 #: The metrics a sweep reports, and the parameters it varies.
-SWEEP_METRICS: Tuple[str, ...] = tuple(_core.SWEEP_METRICS)
+SWEEP_METRICS: tuple[str, ...] = tuple(_core.SWEEP_METRICS)
 
 
-SWEEP_PARAMETERS: Tuple[str, ...] = tuple(_core.SWEEP_PARAMETERS)
+SWEEP_PARAMETERS: tuple[str, ...] = tuple(_core.SWEEP_PARAMETERS)
 
 #: The most points one sweep takes (the core's limit, as the CLI's).
 SWEEP_MAX_POINTS: int = int(_core.SWEEP_MAX_POINTS)
@@ -26,7 +27,7 @@ def _too_many(n: int, what: str) -> ValueError:
     return ValueError(f"{what} has {n} points; a sweep takes at most {SWEEP_MAX_POINTS} (2^24): use fewer values")
 
 
-def _sweep_points(params: Any) -> Tuple[List[str], List[List[Tuple[str, Any]]]]:
+def _sweep_points(params: Any) -> tuple[list[str], list[list[tuple[str, Any]]]]:
     """The points of ``params``: a dict of axes (their grid, the first axis slowest), or a
     sequence of dicts or a pandas DataFrame (explicit points, such as a Sobol design)."""
     import itertools
@@ -74,7 +75,7 @@ def _sweep_value(name: str, value: Any) -> Any:
     return float(value)
 
 
-def _columns(names: List[str], points: List[List[Tuple[str, Any]]]) -> List[Any]:
+def _columns(names: list[str], points: list[list[tuple[str, Any]]]) -> list[Any]:
     """The points as one column per parameter: a float array where every value is a number,
     else a list of names (compact to send, quick to convert)."""
     columns = []
@@ -87,7 +88,7 @@ def _columns(names: List[str], points: List[List[Tuple[str, Any]]]) -> List[Any]
 _LAW_KEYS = frozenset(("law", "c_min", "c_max", *_core.LAW_PARAMETERS))
 
 
-def _base(run: Dict[str, Any]) -> Tuple[Any, Dict[str, Any], Any]:
+def _base(run: dict[str, Any]) -> tuple[Any, dict[str, Any], Any]:
     """The sweep's base run, the law settings given for every point (applied to the points
     they fit, and refused by the core if they fit none) and the ISO road it varies.
     ``run`` is shared by the chunks of a threaded cluster, so it is not changed."""
@@ -102,16 +103,16 @@ def _base(run: Dict[str, Any]) -> Tuple[Any, Dict[str, Any], Any]:
     return _config(system, **run), given, road if isinstance(road, _core.Iso8608Road) else None
 
 
-def _sweep_chunk(run: Dict[str, Any], names: List[str], columns: List[Any], metrics: List[str],
-                 threads: Optional[int], part: bool = False) -> Tuple[np.ndarray, List[Optional[str]]]:
+def _sweep_chunk(run: dict[str, Any], names: list[str], columns: list[Any], metrics: list[str],
+                 threads: int | None, part: bool = False) -> tuple[np.ndarray, list[str | None]]:
     """One chunk of a sweep (``part``: of a sweep checked whole): the task a Dask worker runs
     (module level, so that it pickles)."""
     cfg, given, iso = _base(run)
     return _core.sweep(cfg, names, columns, metrics, given=given, iso=iso, threads=threads, part=part)
 
 
-def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRICS), *, client: Any = None, chunk_size: Optional[int] = None,
-          threads: Optional[int] = None, progress: Any = None, **run: Any) -> SweepResult:
+def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRICS), *, client: Any = None, chunk_size: int | None = None,
+          threads: int | None = None, progress: Any = None, **run: Any) -> SweepResult:
     """A design study: the ``metrics`` of every point of ``params``, in input order.
 
     ``params`` is a dict of axes (``{"bs": np.linspace(0, 5000, 51), "ms": [250, 295, 350]}``,
@@ -202,19 +203,19 @@ def pareto(result: SweepResult, objectives: Sequence[str] = ("a_w", "tire_load_r
     ok = np.flatnonzero(np.all(np.isfinite(f), axis=1))
     # Sorted by the objectives in turn, a point is kept unless an earlier kept one dominates it.
     order = ok[np.lexsort(f[ok].T[::-1])]
-    kept: List[int] = []
+    kept: list[int] = []
     for i in order:
-        if not any(np.all(f[j] <= f[i]) and np.any(f[j] < f[i]) for j in kept):
-            if not any(np.array_equal(f[j], f[i]) for j in kept):
-                kept.append(int(i))
+        dominated = any(np.all(f[j] <= f[i]) and np.any(f[j] < f[i]) for j in kept)
+        if not dominated and not any(np.array_equal(f[j], f[i]) for j in kept):
+            kept.append(int(i))
     idx = np.array(kept, dtype=int)
     return SweepResult(params={k: v[idx] for k, v in result.params.items()},
                        metrics={k: v[idx] for k, v in result.metrics.items()}, status=result.status[idx],
                        index=None if result.index is None else result.index[idx])
 
 
-def sensitivity(problem: Dict[str, Any], metric: str, n: int = 256, *, client: Any = None,
-                seed: Optional[int] = 0, progress: Any = None, **run: Any) -> Dict[str, Any]:
+def sensitivity(problem: dict[str, Any], metric: str, n: int = 256, *, client: Any = None,
+                seed: int | None = 0, progress: Any = None, **run: Any) -> dict[str, Any]:
     """Sobol sensitivity indices of ``metric`` to the parameters of a SALib ``problem``
     (``{"names": [...], "bounds": [[lo, hi], ...]}``, names as :func:`sweep` takes them):
     SALib's Sobol sampler (``n`` base samples, a power of 2), :func:`sweep` (with ``client=``

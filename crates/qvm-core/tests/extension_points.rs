@@ -6,7 +6,7 @@ use qvm_core::model::{
     ControlLaw, Device, DeviceState, ElementForm, Elements, LawParameter, Measured, Mode,
     QuarterCar,
 };
-use qvm_core::ode::{solve, OdeSystem, SolverOptions};
+use qvm_core::ode::{solve, OdeSystem, Problem, SolverOptions};
 use qvm_core::road::{BumpSequence, Delayed, Road};
 use qvm_core::{simulate, Gains, SimulationConfig, SystemKind, Vehicle};
 
@@ -67,12 +67,8 @@ fn samples<S: OdeSystem<4, Mode = Mode>>(car: &S, road: &dyn Road) -> Vec<(f64, 
     let mut out = Vec::new();
     let rep = solve(
         car,
-        0.0,
-        4.0,
-        [0.0; 4].into(),
+        &Problem::new(0.0, 4.0, [0.0; 4].into(), 1e-3).breakpoints(&road.breakpoints(0.0, 4.0)),
         &SolverOptions::default(),
-        1e-3,
-        &road.breakpoints(0.0, 4.0),
         &mut |t, y, m| {
             out.push((t, [y[0], y[1], y[2], y[3]], m));
             true

@@ -2,7 +2,7 @@
 
 use approx::assert_relative_eq;
 use nalgebra::SVector;
-use qvm_core::ode::{solve, NoGuard, OdeSystem, SolverOptions, StepController};
+use qvm_core::ode::{solve, NoGuard, OdeSystem, Problem, SolverOptions, StepController};
 use qvm_core::paper::verification::{sine_verification, SineResponse};
 use qvm_core::road::Sine;
 use qvm_core::{simulate, SimulationConfig, SolverStatus, SystemKind, Vehicle};
@@ -151,12 +151,8 @@ fn harmonic_oscillator_dense_output_and_quadrature() {
     let mut count = 0;
     let rep = solve(
         &Exponential,
-        0.0,
-        7.0,
-        SVector::from([0.0, 1.0]),
+        &Problem::new(0.0, 7.0, SVector::from([0.0, 1.0]), 0.013),
         &opts,
-        0.013,
-        &[],
         &mut |t, y, _| {
             worst = worst
                 .max((y[0] - t.sin()).abs())
@@ -227,12 +223,8 @@ fn a_brief_excursion_of_a_guard_inside_one_step_is_found() {
         let opts = SolverOptions::default().first_step(1.0);
         let rep = solve(
             &Dip { c, w },
-            0.0,
-            1.0,
-            SVector::from([0.0]),
+            &Problem::new(0.0, 1.0, SVector::from([0.0]), 1.0),
             &opts,
-            1.0,
-            &[],
             &mut |_, _, _| true,
         )
         .unwrap();

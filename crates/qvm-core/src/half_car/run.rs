@@ -164,12 +164,8 @@ pub(super) fn solve_half_car(
     let y0 = car.at_rest(car.road_heights(0.0));
     let report = ode::solve(
         &car,
-        0.0,
-        t_end,
-        y0,
+        &ode::Problem::new(0.0, t_end, y0, dt_out).breakpoints(&breakpoints),
         &config.solver,
-        dt_out,
-        &breakpoints,
         &mut |t, y, modes| sink(&car, t, y, modes),
     )?;
     let loads = [0, 1].map(|i| car.axles[i].vehicle().static_tire_load());

@@ -4,9 +4,10 @@ use super::controller::ControllerState;
 use super::dense::Interpolant;
 use super::events::{earliest_guard_crossing, MonitorTracker, ZenoGuard};
 use super::output::{Callback, GridTimes, Output, OutputGrid, Sink};
+use super::problem::Problem;
 use super::tableau::{A, B, C, E};
 use super::*;
-use crate::error::{require_each, require_finite, require_positive, QvmError, Result};
+use crate::error::Result;
 use nalgebra::SVector;
 
 /// `y + h Σ c_j k_j`, summed so that only the newest stage's term waits for its evaluation:
@@ -34,14 +35,12 @@ fn rms_norm<const N: usize>(x: &SVector<f64, N>) -> f64 {
     mean_square(x).sqrt()
 }
 
-/// Hairer's starting-step rule, as scipy's `select_initial_step` (order 4, one evaluation).
-#[allow(clippy::too_many_arguments)]
+/// Hairer's starting-step rule, as scipy's `select_initial_step` (order 4, one evaluation),
+/// from `(t0, y0)` with derivative `f0` in `mode`.
 fn initial_step<S: OdeSystem<N>, const N: usize>(
     sys: &S,
     mode: S::Mode,
-    t0: f64,
-    y0: &SVector<f64, N>,
-    f0: &SVector<f64, N>,
+    (t0, y0, f0): (f64, &SVector<f64, N>, &SVector<f64, N>),
     t_bound: f64,
     opts: &SolverOptions,
 ) -> f64 {
@@ -66,46 +65,26 @@ fn initial_step<S: OdeSystem<N>, const N: usize>(
     (100.0 * h0).min(h1).min(interval).min(opts.max_step)
 }
 
-/// Integrate `sys` from `(t0, y0)` to `t_end`, calling `sink(t, y, mode)` on the output grid
-/// `t0, t0 + dt_out, ..., t_end` (from the dense output). `breakpoints` are instants where the
-/// right-hand side is not smooth; steps land on them exactly when
-/// [`SolverOptions::use_breakpoints`] is set. The sink returns `false` to stop the run.
+/// Integrate `sys` over `problem`, calling `sink(t, y, mode)` on the output grid
+/// `t0, t0 + dt_out, ..., t_end` (from the dense output). The sink returns `false` to stop the
+/// run.
 ///
 /// Invalid settings are an `Err`; a numerical failure is `Ok` with a failed
 /// [`SolverReport::status`] after the samples up to that point have been emitted.
-#[allow(clippy::too_many_arguments)]
 pub fn solve<S: OdeSystem<N>, const N: usize>(
     sys: &S,
-    t0: f64,
-    t_end: f64,
-    y0: SVector<f64, N>,
+    problem: &Problem<'_, N>,
     opts: &SolverOptions,
-    dt_out: f64,
-    breakpoints: &[f64],
     sink: &mut Sink<'_, N, S::Mode>,
 ) -> Result<SolverReport<N, S::Mode>> {
-    solve_to(
-        sys,
-        t0,
-        t_end,
-        y0,
-        opts,
-        dt_out,
-        breakpoints,
-        &mut Callback(sink),
-    )
+    solve_to(sys, problem, opts, &mut Callback(sink))
 }
 
 /// [`solve`] with the samples going to an [`Output`].
-#[allow(clippy::too_many_arguments)]
 pub fn solve_to<S, O, const N: usize>(
     sys: &S,
-    t0: f64,
-    t_end: f64,
-    y0: SVector<f64, N>,
+    problem: &Problem<'_, N>,
     opts: &SolverOptions,
-    dt_out: f64,
-    breakpoints: &[f64],
     sink: &mut O,
 ) -> Result<SolverReport<N, S::Mode>>
 where
@@ -113,233 +92,328 @@ where
     O: Output<N, S::Mode>,
 {
     let opts = opts.validated()?;
-    check_run(t0, t_end, dt_out, &y0, &opts)?;
-    let bps = breakpoints_inside(breakpoints, t0, t_end, &opts);
-    let mut next_bp = 0usize;
-
-    let mut grid = OutputGrid::new(t0, t_end, dt_out);
-    let mut t = t0;
-    let mut y = y0;
-    let mut mode = sys.initial_mode(t0, &y0);
-    let mut stats = SolverStats::default();
-    let mut f = sys.rhs(t, &y, mode);
-    stats.nfev += 1;
-    let mut h_abs = match opts.first_step {
-        Some(h) => h,
-        None => {
-            stats.nfev += 1;
-            initial_step(sys, mode, t, &y, &f, t_end, &opts)
+    problem.check(&opts)?;
+    let mut run = Run::start(sys, problem, &opts);
+    if let Some(t_first) = run.grid.take_until(run.t) {
+        if !sink.sample(t_first, &run.y, run.mode) {
+            run.status = SolverStatus::Interrupted { t: run.t };
         }
-    };
-    let mut transitions = Vec::new();
-    let mut monitor = MonitorTracker::start(sys, t, &y, mode);
-    let mut controller = ControllerState::new(opts.controller);
-    let mut zeno = ZenoGuard::default();
-    let mut quadrature = 0.0;
-    let mut status = SolverStatus::Success;
+    }
+    while run.status.is_success() && run.t < problem.t_end {
+        run.step(sys, &opts, sink);
+    }
+    // An event at the end time leaves the last sample, taken in the mode that begins there.
+    if run.status.is_success() {
+        if let Some(t_last) = run.grid.take_until(run.t) {
+            if !sink.sample(t_last, &run.y, run.mode) {
+                run.status = SolverStatus::Interrupted { t: run.t };
+            }
+        }
+    }
+    Ok(run.report())
+}
 
-    if let Some(t_first) = grid.take_until(t) {
-        if !sink.sample(t_first, &y, mode) {
-            status = SolverStatus::Interrupted { t };
+/// The state of a run between accepted steps.
+struct Run<const N: usize, M> {
+    t: f64,
+    y: SVector<f64, N>,
+    /// The derivative at `(t, y)` (the next step's first stage).
+    f: SVector<f64, N>,
+    mode: M,
+    /// The proposed size of the next step.
+    h_abs: f64,
+    t_end: f64,
+    bps: Vec<f64>,
+    next_bp: usize,
+    grid: OutputGrid,
+    stats: SolverStats,
+    transitions: Vec<Transition<M>>,
+    monitor: MonitorTracker,
+    controller: ControllerState,
+    zeno: ZenoGuard,
+    quadrature: f64,
+    status: SolverStatus,
+}
+
+impl<const N: usize, M: Copy + PartialEq + std::fmt::Debug> Run<N, M> {
+    /// The run at its start: the initial mode, derivative and step size.
+    fn start<S: OdeSystem<N, Mode = M>>(
+        sys: &S,
+        problem: &Problem<'_, N>,
+        opts: &SolverOptions,
+    ) -> Self {
+        let (t, y) = (problem.t0, problem.y0);
+        let mode = sys.initial_mode(t, &y);
+        let mut stats = SolverStats::default();
+        let f = sys.rhs(t, &y, mode);
+        stats.nfev += 1;
+        let h_abs = match opts.first_step {
+            Some(h) => h,
+            None => {
+                stats.nfev += 1;
+                initial_step(sys, mode, (t, &y, &f), problem.t_end, opts)
+            }
+        };
+        Self {
+            t,
+            y,
+            f,
+            mode,
+            h_abs,
+            t_end: problem.t_end,
+            bps: problem.breakpoints_inside(opts),
+            next_bp: 0,
+            grid: OutputGrid::new(t, problem.t_end, problem.dt_out),
+            stats,
+            transitions: Vec::new(),
+            monitor: MonitorTracker::start(sys, t, &y, mode),
+            controller: ControllerState::new(opts.controller),
+            zeno: ZenoGuard::default(),
+            quadrature: 0.0,
+            status: SolverStatus::Success,
         }
     }
 
-    while status.is_success() && t < t_end {
-        if stats.naccept >= opts.max_steps {
-            status = SolverStatus::TooManySteps {
-                t,
+    /// One accepted step: its samples, then the event it meets (a restart) or its end; a
+    /// failure sets the status.
+    #[inline(always)]
+    fn step<S, O>(&mut self, sys: &S, opts: &SolverOptions, sink: &mut O)
+    where
+        S: OdeSystem<N, Mode = M>,
+        O: Output<N, M>,
+    {
+        if self.stats.naccept >= opts.max_steps {
+            self.status = SolverStatus::TooManySteps {
+                t: self.t,
                 max_steps: opts.max_steps,
             };
-            break;
+            return;
         }
-        let stop = bps.get(next_bp).copied().unwrap_or(t_end);
-        // The stages live here, in the loop, so that nothing copies them.
+        let stop = self.bps.get(self.next_bp).copied().unwrap_or(self.t_end);
+        // The stages live here, in the step, so that nothing copies them.
         let mut k = [SVector::<f64, N>::zeros(); 7];
         let mut stage_y = [SVector::<f64, N>::zeros(); 6];
         let mut stage_g = [0.0f64; 6];
-        let Some(trial) = trial_steps(
-            sys,
-            (t, &y, &f),
-            mode,
-            stop,
-            &mut h_abs,
-            &opts,
-            &mut controller,
-            monitor.active(),
-            &mut stats,
-            (&mut k, &mut stage_y, &mut stage_g),
-        ) else {
-            status = SolverStatus::StepSizeUnderflow { t };
-            break;
+        let Some(trial) = self.trial(sys, opts, stop, (&mut k, &mut stage_y, &mut stage_g)) else {
+            self.status = SolverStatus::StepSizeUnderflow { t: self.t };
+            return;
         };
-        stats.naccept += 1;
-        h_abs *= controller.accept_factor(trial.err_squared, trial.rejected);
-        let (t_new, h) = (trial.t_new, trial.h);
+        self.stats.naccept += 1;
+        self.h_abs *= self
+            .controller
+            .accept_factor(trial.err_squared, trial.rejected);
         let step = Interpolant {
-            t_old: t,
-            h,
-            t_new,
-            y_old: y,
+            t_old: self.t,
+            h: trial.h,
+            t_new: trial.t_new,
+            y_old: self.y,
             y_new: trial.y_new,
             k: &k,
             dense: std::cell::OnceCell::new(),
         };
-
-        let event = earliest_guard_crossing(sys, &step, mode);
-        let t_reached = event.map_or(t_new, |(te, _)| te);
+        let event = earliest_guard_crossing(sys, &step, self.mode);
+        let t_reached = event.map_or(trial.t_new, |(te, _)| te);
         // Samples on (t, t_reached], or (t, te) before an event: a sample at the event's
         // instant shows the mode that begins there (a sampled controller's new force).
-        let until = event.map_or(t_new, |(te, _)| te.next_down());
-        let stopped = sink.step_samples(
-            &mut GridTimes {
-                grid: &mut grid,
-                until,
-            },
-            &step,
-            mode,
-        );
-        if let Some(ts) = stopped {
-            status = SolverStatus::Interrupted { t: ts };
+        let until = event.map_or(trial.t_new, |(te, _)| te.next_down());
+        let mut times = GridTimes {
+            grid: &mut self.grid,
+            until,
+        };
+        if let Some(ts) = sink.step_samples(&mut times, &step, self.mode) {
+            self.status = SolverStatus::Interrupted { t: ts };
         }
-        monitor.after_step(sys, &step, mode, t_reached, &stage_g, trial.monitor_end);
-
+        let (t_old, mode) = (self.t, self.mode);
+        self.monitor
+            .after_step(sys, &step, mode, t_reached, &stage_g, trial.monitor_end);
         match event {
             Some((te, which)) => {
-                let y_event = step.at(te);
-                if te > t {
-                    quadrature += gauss_quadrature(sys, &step, mode, t, te, &mut stats);
-                }
-                if zeno.restart_is_zeno(t, te) {
-                    status = SolverStatus::Zeno { t: te };
-                    t = te;
-                    y = y_event;
-                    break;
-                }
-                let probe = if te > t {
-                    y_event
-                } else {
-                    step.dense(t + h / 16.0)
-                };
-                let new_mode = sys.transition(te, &probe, mode, which);
-                transitions.push(Transition {
-                    t: te,
-                    from: mode,
-                    to: new_mode,
-                });
-                mode = new_mode;
-                t = te;
-                y = sys.project(te, &y_event, mode);
-                monitor.restart(sys, t, &y, mode);
-                f = sys.rhs(t, &y, mode);
-                stats.nfev += 1;
-                if t >= stop && next_bp < bps.len() && stop < t_end {
-                    next_bp += 1;
+                if !self.restart(sys, &step, (te, which), stop) {
+                    return;
                 }
             }
             None => {
-                for (i, ki) in k.iter().take(6).enumerate() {
-                    if B[i] != 0.0 {
-                        quadrature += h * B[i] * sys.integrand(t + C[i] * h, &stage_y[i], ki, mode);
-                    }
-                }
-                zeno.step_completed();
-                t = t_new;
-                y = trial.y_new;
-                f = trial.f_new;
-                if t_new == stop && stop < t_end {
-                    next_bp += 1;
+                step_quadrature(
+                    sys,
+                    (t_old, trial.h),
+                    (&k, &stage_y),
+                    mode,
+                    &mut self.quadrature,
+                );
+                self.zeno.step_completed();
+                (self.t, self.y, self.f) = (trial.t_new, trial.y_new, trial.f_new);
+                if trial.t_new == stop && stop < self.t_end {
+                    self.next_bp += 1;
                     // The right-hand side may change at a breakpoint: start afresh from it.
-                    f = sys.rhs(t, &y, mode);
-                    stats.nfev += 1;
+                    self.f = sys.rhs(self.t, &self.y, self.mode);
+                    self.stats.nfev += 1;
                 }
             }
         }
-        let magnitude = y.amax();
+        let magnitude = self.y.amax();
         if magnitude.is_nan() || magnitude > opts.divergence_limit {
-            status = SolverStatus::Diverged { t, magnitude };
+            self.status = SolverStatus::Diverged {
+                t: self.t,
+                magnitude,
+            };
         }
     }
 
-    // An event at the end time leaves the last sample, taken in the mode that begins there.
-    if status.is_success() {
-        if let Some(t_last) = grid.take_until(t) {
-            if !sink.sample(t_last, &y, mode) {
-                status = SolverStatus::Interrupted { t };
+    /// Ends the step at guard `which`'s crossing `te` and restarts in the mode the system
+    /// picks there; `false` when the restarts pile up at one instant (Zeno), which ends the run.
+    fn restart<S: OdeSystem<N, Mode = M>>(
+        &mut self,
+        sys: &S,
+        step: &Interpolant<'_, N>,
+        (te, which): (f64, S::Guard),
+        stop: f64,
+    ) -> bool {
+        let (t, mode) = (self.t, self.mode);
+        let y_event = step.at(te);
+        if te > t {
+            self.quadrature += gauss_quadrature(sys, step, mode, t, te, &mut self.stats);
+        }
+        if self.zeno.restart_is_zeno(t, te) {
+            self.status = SolverStatus::Zeno { t: te };
+            (self.t, self.y) = (te, y_event);
+            return false;
+        }
+        let probe = if te > t {
+            y_event
+        } else {
+            step.dense(t + step.h / 16.0)
+        };
+        let new_mode = sys.transition(te, &probe, mode, which);
+        self.transitions.push(Transition {
+            t: te,
+            from: mode,
+            to: new_mode,
+        });
+        self.mode = new_mode;
+        self.t = te;
+        self.y = sys.project(te, &y_event, new_mode);
+        self.monitor.restart(sys, te, &self.y, new_mode);
+        self.f = sys.rhs(te, &self.y, new_mode);
+        self.stats.nfev += 1;
+        if te >= stop && self.next_bp < self.bps.len() && stop < self.t_end {
+            self.next_bp += 1;
+        }
+        true
+    }
+
+    /// Trial steps from the run's `(t, y)` with derivative `f` until one passes the error test (`None` when
+    /// the step size underflows). `h_abs` comes in as the proposed size and leaves as the size of
+    /// the accepted step; no step passes `stop`.
+    #[inline(always)]
+    fn trial<S: OdeSystem<N, Mode = M>>(
+        &mut self,
+        sys: &S,
+        opts: &SolverOptions,
+        stop: f64,
+        (k, stage_y, stage_g): Stages<'_, N>,
+    ) -> Option<Trial<N>> {
+        let (t, y, f, mode) = (self.t, &self.y, &self.f, self.mode);
+        let has_monitor = self.monitor.active();
+        let min_step = 10.0 * (t.next_up() - t).abs();
+        self.h_abs = self.h_abs.min(opts.max_step).max(min_step);
+        let mut rejected = false;
+        let mut monitor_end = 0.0f64;
+        loop {
+            if self.h_abs < min_step {
+                return None;
             }
+            let mut t_new = t + self.h_abs;
+            if t_new > stop {
+                t_new = stop;
+            }
+            let h = t_new - t;
+            self.h_abs = h.abs();
+            k[0] = *f;
+            stage_y[0] = *y;
+            // The stage times and the end, and the system's input there, all ahead of the stages.
+            let mut times = [t_new; 6];
+            for s in 1..6 {
+                times[s - 1] = t + C[s] * h;
+            }
+            let mut inputs = [0.0; 6];
+            sys.inputs(&times, &mut inputs);
+            for s in 1..6 {
+                stage_y[s] = advance(y, h, &k[..s], &A[s][..s]);
+                let (ts, input) = (times[s - 1], inputs[s - 1]);
+                if has_monitor {
+                    (k[s], stage_g[s]) = sys.derivative(ts, &stage_y[s], mode, input);
+                } else {
+                    k[s] = sys.derivative(ts, &stage_y[s], mode, input).0;
+                }
+            }
+            let y_new = advance(y, h, &k[..6], &B);
+            // h over the error scale, computed while the last stage is evaluated.
+            let h_over_scale = y.zip_map(&y_new, |a, b| {
+                h / (opts.atol + a.abs().max(b.abs()) * opts.rtol)
+            });
+            let f_new = if has_monitor {
+                let (f_new, g_new) = sys.derivative(t_new, &y_new, mode, inputs[5]);
+                monitor_end = g_new;
+                f_new
+            } else {
+                sys.derivative(t_new, &y_new, mode, inputs[5]).0
+            };
+            k[6] = f_new;
+            self.stats.nfev += 6;
+            let mut e = SVector::<f64, N>::zeros();
+            for (kj, ej) in k.iter().zip(E.iter()) {
+                e += kj * *ej;
+            }
+            // The squared norm decides (‖err‖ < 1 as ‖err‖² < 1), and the integral controller
+            // takes its factor from the square, so no square root delays the next step.
+            let err_squared = mean_square(&e.component_mul(&h_over_scale));
+            if err_squared < 1.0 {
+                return Some(Trial {
+                    t_new,
+                    h,
+                    y_new,
+                    f_new,
+                    monitor_end,
+                    err_squared,
+                    rejected,
+                });
+            }
+            self.stats.nreject += 1;
+            self.h_abs *= self.controller.reject_factor(err_squared);
+            rejected = true;
         }
     }
 
-    Ok(SolverReport {
-        status,
-        t,
-        y,
-        mode,
-        stats,
-        quadrature,
-        transitions,
-        monitor_negative_at_start: monitor.negative_at_start,
-        crossings: monitor.crossings,
-    })
-}
-
-/// Checks the run's interval, output interval, initial state and first step.
-fn check_run<const N: usize>(
-    t0: f64,
-    t_end: f64,
-    dt_out: f64,
-    y0: &SVector<f64, N>,
-    opts: &SolverOptions,
-) -> Result<()> {
-    if !t0.is_finite() {
-        return Err(QvmError::invalid("t0", t0, "must be finite"));
-    }
-    if !(t_end.is_finite() && t_end > t0) {
-        return Err(QvmError::invalid(
-            "t_end",
-            t_end,
-            "must be finite and greater than the start time",
-        ));
-    }
-    require_positive("dt_out", dt_out)?;
-    // Grid indices stay exact in an f64 (2^52 samples is beyond any output anyway).
-    if (t_end - t0) / dt_out >= (1u64 << 52) as f64 {
-        return Err(QvmError::invalid(
-            "dt_out",
-            dt_out,
-            &format!(
-                "gives more than 2^52 output samples over {} s; use a larger dt_out",
-                crate::error::readable(t_end - t0)
-            ),
-        ));
-    }
-    require_each("y0", y0.as_slice(), require_finite)?;
-    if let Some(h) = opts.first_step {
-        if h > t_end - t0 {
-            return Err(QvmError::invalid(
-                "first_step",
-                h,
-                "must not exceed the integration interval",
-            ));
+    fn report(self) -> SolverReport<N, M> {
+        SolverReport {
+            status: self.status,
+            t: self.t,
+            y: self.y,
+            mode: self.mode,
+            stats: self.stats,
+            quadrature: self.quadrature,
+            transitions: self.transitions,
+            monitor_negative_at_start: self.monitor.negative_at_start,
+            crossings: self.monitor.crossings,
         }
     }
-    Ok(())
 }
 
-/// The breakpoints strictly inside `(t0, t_end)`, sorted and unique (none when the options
-/// ignore breakpoints).
-fn breakpoints_inside(breakpoints: &[f64], t0: f64, t_end: f64, opts: &SolverOptions) -> Vec<f64> {
-    let mut bps: Vec<f64> = if opts.use_breakpoints {
-        breakpoints
-            .iter()
-            .copied()
-            .filter(|b| b.is_finite() && *b > t0 && *b < t_end)
-            .collect()
-    } else {
-        Vec::new()
-    };
-    bps.sort_by(f64::total_cmp);
-    bps.dedup();
-    bps
+/// Adds the quadrature over a whole step `(t, h)` to `sum`, term by term, with the method's own
+/// weights at its stages.
+#[inline(always)]
+fn step_quadrature<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    (t, h): (f64, f64),
+    (k, stage_y): (&[SVector<f64, N>; 7], &[SVector<f64, N>; 6]),
+    mode: S::Mode,
+    sum: &mut f64,
+) {
+    for (i, ki) in k.iter().take(6).enumerate() {
+        if B[i] != 0.0 {
+            *sum += h * B[i] * sys.integrand(t + C[i] * h, &stage_y[i], ki, mode);
+        }
+    }
 }
 
 /// An accepted trial step: its end, error and the monitor's value there.
@@ -360,93 +434,6 @@ type Stages<'s, const N: usize> = (
     &'s mut [SVector<f64, N>; 6],
     &'s mut [f64; 6],
 );
-
-/// Trial steps from `(t, y)` with derivative `f` until one passes the error test (`None` when
-/// the step size underflows). `h_abs` comes in as the proposed size and leaves as the size of
-/// the accepted step; no step passes `stop`.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn trial_steps<S: OdeSystem<N>, const N: usize>(
-    sys: &S,
-    (t, y, f): (f64, &SVector<f64, N>, &SVector<f64, N>),
-    mode: S::Mode,
-    stop: f64,
-    h_abs: &mut f64,
-    opts: &SolverOptions,
-    controller: &mut ControllerState,
-    has_monitor: bool,
-    stats: &mut SolverStats,
-    (k, stage_y, stage_g): Stages<'_, N>,
-) -> Option<Trial<N>> {
-    let min_step = 10.0 * (t.next_up() - t).abs();
-    *h_abs = h_abs.min(opts.max_step).max(min_step);
-    let mut rejected = false;
-    let mut monitor_end = 0.0f64;
-    loop {
-        if *h_abs < min_step {
-            return None;
-        }
-        let mut t_new = t + *h_abs;
-        if t_new > stop {
-            t_new = stop;
-        }
-        let h = t_new - t;
-        *h_abs = h.abs();
-        k[0] = *f;
-        stage_y[0] = *y;
-        // The stage times and the end, and the system's input there, all ahead of the stages.
-        let mut times = [t_new; 6];
-        for s in 1..6 {
-            times[s - 1] = t + C[s] * h;
-        }
-        let mut inputs = [0.0; 6];
-        sys.inputs(&times, &mut inputs);
-        for s in 1..6 {
-            stage_y[s] = advance(y, h, &k[..s], &A[s][..s]);
-            let (ts, input) = (times[s - 1], inputs[s - 1]);
-            if has_monitor {
-                (k[s], stage_g[s]) = sys.derivative(ts, &stage_y[s], mode, input);
-            } else {
-                k[s] = sys.derivative(ts, &stage_y[s], mode, input).0;
-            }
-        }
-        let y_new = advance(y, h, &k[..6], &B);
-        // h over the error scale, computed while the last stage is evaluated.
-        let h_over_scale = y.zip_map(&y_new, |a, b| {
-            h / (opts.atol + a.abs().max(b.abs()) * opts.rtol)
-        });
-        let f_new = if has_monitor {
-            let (f_new, g_new) = sys.derivative(t_new, &y_new, mode, inputs[5]);
-            monitor_end = g_new;
-            f_new
-        } else {
-            sys.derivative(t_new, &y_new, mode, inputs[5]).0
-        };
-        k[6] = f_new;
-        stats.nfev += 6;
-        let mut e = SVector::<f64, N>::zeros();
-        for (kj, ej) in k.iter().zip(E.iter()) {
-            e += kj * *ej;
-        }
-        // The squared norm decides (‖err‖ < 1 as ‖err‖² < 1), and the integral controller
-        // takes its factor from the square, so no square root delays the next step.
-        let err_squared = mean_square(&e.component_mul(&h_over_scale));
-        if err_squared < 1.0 {
-            return Some(Trial {
-                t_new,
-                h,
-                y_new,
-                f_new,
-                monitor_end,
-                err_squared,
-                rejected,
-            });
-        }
-        stats.nreject += 1;
-        *h_abs *= controller.reject_factor(err_squared);
-        rejected = true;
-    }
-}
 
 /// 3-point Gauss-Legendre quadrature of the integrand over `[a, b]` inside one step (used for a
 /// step cut short at an event, where the method's own weights do not apply).

@@ -35,6 +35,7 @@ mod driver;
 mod events;
 mod options;
 mod output;
+mod problem;
 mod report;
 mod root;
 mod tableau;
@@ -44,6 +45,7 @@ pub use dense::Interpolant;
 pub use driver::{solve, solve_to};
 pub use options::SolverOptions;
 pub use output::{output_len, GridTimes, Output, Sink};
+pub use problem::Problem;
 pub use report::{Crossing, SolverReport, SolverStats, SolverStatus, Transition};
 
 use nalgebra::SVector;
@@ -56,7 +58,7 @@ use nalgebra::SVector;
 ///
 /// ```
 /// use nalgebra::SVector;
-/// use qvm_core::ode::{solve, NoGuard, OdeSystem, SolverOptions};
+/// use qvm_core::ode::{solve, NoGuard, OdeSystem, Problem, SolverOptions};
 /// struct Decay;
 /// impl OdeSystem<1> for Decay {
 ///     type Mode = ();
@@ -69,7 +71,8 @@ use nalgebra::SVector;
 /// }
 /// let opts = SolverOptions::default().rtol(1e-10).atol(1e-12);
 /// let mut last = 0.0;
-/// let rep = solve(&Decay, 0.0, 1.0, SVector::from([1.0]), &opts, 0.5, &[], &mut |_, y, _| {
+/// let run = Problem::new(0.0, 1.0, SVector::from([1.0]), 0.5);
+/// let rep = solve(&Decay, &run, &opts, &mut |_, y, _| {
 ///     last = y[0];
 ///     true
 /// })

@@ -55,24 +55,16 @@ where
         let y0 = crate::model::LagState::from([x0[0], x0[1], x0[2], x0[3], f0]);
         let report = ode::solve_to(
             &lagged,
-            0.0,
-            config.t_end,
-            y0,
+            &ode::Problem::new(0.0, config.t_end, y0, config.dt_out).breakpoints(&breakpoints),
             &config.solver,
-            config.dt_out,
-            &breakpoints,
             out,
         )?;
         (summarise(&report, 0.0, start), report.transitions)
     } else {
         let report = ode::solve_to(
             car,
-            0.0,
-            config.t_end,
-            x0,
+            &ode::Problem::new(0.0, config.t_end, x0, config.dt_out).breakpoints(&breakpoints),
             &config.solver,
-            config.dt_out,
-            &breakpoints,
             out,
         )?;
         (summarise(&report, 0.0, start), report.transitions)

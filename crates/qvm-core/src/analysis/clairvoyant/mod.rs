@@ -436,12 +436,9 @@ impl Clairvoyant {
         };
         let report = ode::solve(
             &sys,
-            0.0,
-            self.t_end,
-            y0,
+            &ode::Problem::new(0.0, self.t_end, y0, h)
+                .breakpoints(&self.road.breakpoints(0.0, self.t_end)),
             &SolverOptions::default().rtol(1e-9).atol(1e-12),
-            h,
-            &self.road.breakpoints(0.0, self.t_end),
             &mut sink,
         )?;
         Ok(ReplayRun {

@@ -1,0 +1,46 @@
+"""The docs name the code as it is: docs/architecture.md's module tree against the files."""
+
+import re
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+CORE = ROOT / "crates" / "qvm-core" / "src"
+
+
+def _tree():
+    """The modules docs/architecture.md's tree names, as paths under the core's src/."""
+    text = (ROOT / "docs" / "architecture.md").read_text()
+    block = re.search(r"```\nqvm-core/src/\n(.*?)```", text, re.DOTALL).group(1)
+    names, parents = [], []
+    for line in block.splitlines():
+        depth = (len(line) - len(line.lstrip(" "))) // 2 - 1
+        name = line.split()[0]
+        parents = parents[:depth]
+        names.append("/".join([*parents, name.rstrip("/")]))
+        if name.endswith("/"):
+            parents.append(name.rstrip("/"))
+    return names
+
+
+def _module(path):
+    return CORE / f"{path}.rs" if (CORE / f"{path}.rs").exists() else CORE / path / "mod.rs"
+
+
+def test_every_module_the_architecture_names_exists():
+    missing = [n for n in _tree() if not _module(n).exists()]
+    assert not missing, f"docs/architecture.md names modules that do not exist: {missing}"
+
+
+def test_the_architecture_names_every_module_of_the_core():
+    named = set(_tree())
+    files = [p.relative_to(CORE).with_suffix("").as_posix() for p in CORE.rglob("*.rs")]
+    modules = {f.removesuffix("/mod") for f in files if f != "lib"}
+    assert not modules - named, f"docs/architecture.md leaves out {sorted(modules - named)}"
+
+
+def test_the_binding_files_the_architecture_names_are_the_binding_crate():
+    text = (ROOT / "docs" / "architecture.md").read_text()
+    listed = re.search(r"The binding crate has one file per concern \((.*?)\)", text, re.DOTALL).group(1)
+    named = set(re.findall(r"`(\w+)`", listed)) | {"lib"}
+    files = {p.stem for p in (ROOT / "crates" / "qvm-py" / "src").glob("*.rs")}
+    assert named == files, (sorted(named - files), sorted(files - named))
