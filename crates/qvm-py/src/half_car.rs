@@ -327,7 +327,7 @@ pub fn run_half_car<'py>(
     let d = PyDict::new(py);
     let columns = HalfCarSample::columns();
     let n = run.samples.len();
-    let flat: Vec<f64> = run.samples.iter().flat_map(|s| s.values()).collect();
+    let flat = HalfCarSample::rows(&run.samples);
     let values = flat.into_pyarray(py).reshape([n, columns.len()])?;
     d.set_item("columns", PyList::new(py, &columns)?)?;
     d.set_item("values", values)?;

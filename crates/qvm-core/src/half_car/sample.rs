@@ -84,14 +84,29 @@ impl HalfCarSample {
         out
     }
 
+    /// The number of columns.
+    pub const WIDTH: usize = 1 + BODY_COLUMNS.len() + 2 * (Sample::COLUMNS.len() - 1);
+
     /// The values in the order of [`HalfCarSample::columns`].
-    pub fn values(&self) -> Vec<f64> {
-        let mut out = vec![self.t];
-        out.extend(self.bounce);
-        out.extend(self.pitch);
-        out.push(self.seat_acceleration);
-        for a in &self.axles {
-            out.extend(&a.values()[1..]);
+    pub fn values(&self) -> [f64; Self::WIDTH] {
+        let mut out = [0.0; Self::WIDTH];
+        out[0] = self.t;
+        out[1..4].copy_from_slice(&self.bounce);
+        out[4..7].copy_from_slice(&self.pitch);
+        out[7] = self.seat_acceleration;
+        let per_axle = Sample::COLUMNS.len() - 1;
+        for (i, a) in self.axles.iter().enumerate() {
+            let at = 1 + BODY_COLUMNS.len() + i * per_axle;
+            out[at..at + per_axle].copy_from_slice(&a.values()[1..]);
+        }
+        out
+    }
+
+    /// The values of `samples`, row after row.
+    pub fn rows(samples: &[HalfCarSample]) -> Vec<f64> {
+        let mut out = Vec::with_capacity(samples.len() * Self::WIDTH);
+        for s in samples {
+            out.extend_from_slice(&s.values());
         }
         out
     }
