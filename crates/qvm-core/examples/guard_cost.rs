@@ -61,7 +61,6 @@ fn main() {
         let cfg = SimulationConfig {
             system,
             law: choice.law,
-            gains: choice.gains,
             damper: choice.damper,
             ..Default::default()
         };

@@ -116,11 +116,11 @@ pub fn objective_grid_observed(
     done: &(dyn Fn() + Sync),
 ) -> Result<ObjectiveGrid> {
     check_grid_size(bs.len(), bu.len())?;
-    if !config.law.is_skyhook() {
+    if !config.law.has_gains() {
         return Err(QvmError::Inconsistent {
             field: "law".into(),
             reason: format!(
-                "the grid varies the skyhook's gains (bs, bu); the {} law's parameters vary in a sweep",
+                "the grid varies the skyhook gains (bs, bu); the {} law's parameters vary in a sweep",
                 config.law.info.name
             ),
         });

@@ -138,7 +138,7 @@ fn energy_bookkeeping_closes() {
         let r = simulate(&SimulationConfig {
             system,
             actuator,
-            gains: Gains::new(1500.0, 900.0).unwrap(),
+            law: qvm_core::model::laws::LawSpec::skyhook(Gains::new(1500.0, 900.0).unwrap()),
             road: RoadInput::Flat,
             y0: [0.05, -0.02, 0.4, -0.6],
             t_end: 3.0,

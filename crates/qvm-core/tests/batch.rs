@@ -41,7 +41,7 @@ fn simulate_many_keeps_order_and_values() {
         .iter()
         .map(|&(bs, bu)| SimulationConfig {
             system: SystemKind::SemiActive,
-            gains: Gains { bs, bu },
+            law: qvm_core::model::laws::LawSpec::skyhook(Gains { bs, bu }),
             ..Default::default()
         })
         .collect();

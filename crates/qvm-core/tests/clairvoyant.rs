@@ -69,7 +69,6 @@ fn no_causal_law_beats_the_optimum_on_the_linear_plant() {
             system: SystemKind::Active,
             vehicle,
             law: c.law,
-            gains: c.gains,
             ..Default::default()
         })
         .unwrap()

@@ -7,11 +7,10 @@ use qvm_core::{simulate, Simulation, SimulationConfig, SystemKind};
 
 fn run(name: &str, system: SystemKind) -> Simulation {
     let info = law_named(name).unwrap();
-    let (law, gains) = LawSpec::given(info, system, &[]).unwrap();
+    let law = LawSpec::given(info, system, &[]).unwrap();
     let cfg = SimulationConfig {
         system,
         law,
-        gains,
         ..Default::default()
     }
     .validated()
@@ -97,7 +96,6 @@ fn only_the_laws_that_say_so_read_the_road() {
     let ctx = qvm_core::model::laws::LawContext {
         vehicle: qvm_core::Vehicle::paper(),
         alpha: 5.0,
-        gains: qvm_core::Gains::paper_best(),
     };
     for info in LAWS {
         let law = LawSpec::with_defaults(info).build(&ctx).unwrap();

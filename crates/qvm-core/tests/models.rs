@@ -84,7 +84,7 @@ fn peak(samples: &[Sample], f: impl Fn(&Sample) -> f64) -> f64 {
 fn run(kind: SystemKind, gains: Gains, rtol: f64) -> qvm_core::Simulation {
     simulate(&SimulationConfig {
         system: kind,
-        gains,
+        law: qvm_core::model::laws::LawSpec::skyhook(gains),
         solver: SolverOptions::default().rtol(rtol).atol(rtol * 1e-3),
         ..Default::default()
     })
@@ -144,7 +144,7 @@ fn semi_active_slides_soundly_at_two_gain_sets() {
         let reference = rk4_semi_active(gains, h, 4.0, every);
         let fine = simulate(&SimulationConfig {
             system: SystemKind::SemiActive,
-            gains,
+            law: qvm_core::model::laws::LawSpec::skyhook(gains),
             dt_out: dt,
             solver: SolverOptions::default().rtol(1e-9).atol(1e-12),
             ..Default::default()
@@ -285,7 +285,7 @@ fn contact_loss_report_agrees_with_a_finely_sampled_contact_force() {
     ] {
         let cfg = SimulationConfig {
             system: kind,
-            gains,
+            law: qvm_core::model::laws::LawSpec::skyhook(gains),
             dt_out: 1e-5,
             ..Default::default()
         };
@@ -379,17 +379,17 @@ fn bad_input_names_the_field() {
         ),
         (
             SimulationConfig {
-                gains: Gains { bs: -5.0, bu: 0.0 },
+                law: qvm_core::model::laws::LawSpec::skyhook(Gains { bs: -5.0, bu: 0.0 }),
                 ..base.clone()
             },
             "bs",
         ),
         (
             SimulationConfig {
-                gains: Gains {
+                law: qvm_core::model::laws::LawSpec::skyhook(Gains {
                     bs: 1.0,
                     bu: f64::NAN,
-                },
+                }),
                 ..base.clone()
             },
             "bu",

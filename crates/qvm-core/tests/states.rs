@@ -38,7 +38,7 @@ fn configs() -> Vec<(&'static str, SimulationConfig)> {
             "semi-active switching, unilateral tire",
             SimulationConfig {
                 system: SystemKind::SemiActive,
-                gains: Gains::new(2500.0, 1400.0).unwrap(),
+                law: qvm_core::model::laws::LawSpec::skyhook(Gains::new(2500.0, 1400.0).unwrap()),
                 tire_contact: TireContact::Unilateral,
                 ..base.clone()
             },

@@ -12,7 +12,6 @@ fn config(law: Option<&str>, given: &[(&str, f64)], rtol: f64, dt_out: f64) -> S
     SimulationConfig {
         system: SystemKind::SemiActive,
         law: choice.law,
-        gains: choice.gains,
         damper: choice.damper,
         dt_out,
         solver: SolverOptions::default().rtol(rtol),

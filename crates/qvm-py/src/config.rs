@@ -106,7 +106,6 @@ pub fn config(
     let inner = SimulationConfig {
         system,
         vehicle: vehicle.map_or_else(Vehicle::paper, |v| v.inner),
-        gains: choice.gains,
         law: choice.law,
         damper: choice.damper,
         plant: plant.parse().map_err(value_error)?,

@@ -3,7 +3,7 @@
 use super::usage;
 use crate::CliError;
 use clap::Args;
-use qvm_core::model::laws::{LawInfo, SKYHOOK};
+use qvm_core::model::laws::{LawInfo, DEFAULT_LAW, LAWS};
 use qvm_core::model::SKYHOOK_PARAMETERS;
 use qvm_core::optimize::Bounds;
 use qvm_core::SimulationConfig;
@@ -29,39 +29,36 @@ impl GainBoxArgs {
         self.alpha_given.unwrap_or(SimulationConfig::DEFAULT_ALPHA)
     }
 
-    /// The box `[0, bs_max] x [0, bu_max]`.
+    /// The box `[0, bs_max] x [0, bu_max]` (the default law's, Eq. 25).
     pub fn bounds(&self) -> Result<Bounds, CliError> {
-        Bounds::new(
-            vec![SKYHOOK_PARAMETERS[0].lower, SKYHOOK_PARAMETERS[1].lower],
-            vec![
-                positive_bound(
-                    "--bs-max",
-                    self.bs_max.unwrap_or(SKYHOOK_PARAMETERS[0].upper),
-                )?,
-                positive_bound(
-                    "--bu-max",
-                    self.bu_max.unwrap_or(SKYHOOK_PARAMETERS[1].upper),
-                )?,
-            ],
-        )
-        .map_err(|e| usage(&e))
+        self.bounds_for(DEFAULT_LAW)
     }
 
-    /// The search box of `law`: the gain box for the skyhook, the law's own box otherwise
-    /// (where `--bs-max` and `--bu-max` do not apply).
+    /// The search box of `law`: its own box, with `--bs-max` and `--bu-max` as the upper
+    /// bounds of its gains `b_s`, `b_u` where given (refused for a law without that gain).
     pub fn bounds_for(&self, law: &LawInfo) -> Result<Bounds, CliError> {
-        if std::ptr::eq(law, &SKYHOOK) {
-            return self.bounds();
-        }
-        for (flag, v) in [("--bs-max", self.bs_max), ("--bu-max", self.bu_max)] {
-            if v.is_some() {
+        let own = qvm_core::paper::law_box(law).map_err(|e| usage(&e))?;
+        let mut upper = own.upper().to_vec();
+        for (flag, name, v) in [
+            ("--bs-max", "bs", self.bs_max),
+            ("--bu-max", "bu", self.bu_max),
+        ] {
+            let Some(v) = v else { continue };
+            let Some(i) = law.parameters.iter().position(|p| p.name == name) else {
+                let owners: Vec<&str> = LAWS
+                    .iter()
+                    .filter(|l| l.parameters.iter().any(|p| p.name == name))
+                    .map(|l| l.name)
+                    .collect();
                 return Err(CliError::Usage(format!(
-                    "invalid {flag}: applies to the skyhook's gains; the {} law is tuned over its own box",
+                    "invalid {flag}: applies to the laws with the gain {name} ({}); the {} law is tuned over its own box",
+                    owners.join(", "),
                     law.name
                 )));
-            }
+            };
+            upper[i] = positive_bound(flag, v)?;
         }
-        qvm_core::paper::law_box(law).map_err(|e| usage(&e))
+        Bounds::new(own.lower().to_vec(), upper).map_err(|e| usage(&e))
     }
 }
 

@@ -4,7 +4,9 @@ use super::usage;
 use crate::CliError;
 use clap::Args;
 use qvm_core::half_car::{AxleSettings, AxleSetup};
-use qvm_core::model::laws::{choose, damper_range, LawChoice, LawInfo, LAWS, SKYHOOK};
+use qvm_core::model::laws::{
+    choose, damper_range, parameter_names, LawChoice, LawInfo, LawSpec, DEFAULT_LAW, LAWS,
+};
 use qvm_core::model::{DamperRange, DamperSetting};
 use qvm_core::{Gains, SystemKind, Vehicle};
 
@@ -25,10 +27,68 @@ impl GainArgs {
         self.gains_for(SystemKind::Active)
     }
 
+    /// The paper's skyhook with these gains, for a command whose runs include a controlled system.
+    pub fn skyhook(&self) -> Result<LawSpec, CliError> {
+        let g = self.gains()?;
+        LawSpec::given(
+            DEFAULT_LAW,
+            SystemKind::Active,
+            &[("bs", g.bs), ("bu", g.bu)],
+        )
+        .map_err(|e| usage(&e))
+    }
+
     /// The validated gains of `system`; a gain given to a system without a controller is
     /// refused.
     pub fn gains_for(&self, system: SystemKind) -> Result<Gains, CliError> {
         Gains::given_for(system, self.bs, self.bu).map_err(|e| usage(&e))
+    }
+}
+
+/// Every law parameter of the registry as a flag (`--bs`, `--blend`, `--q-travel`, ...), with
+/// the values given by the parameter's name.
+#[derive(Debug, Clone, Default)]
+pub struct LawParameterArgs {
+    pub given: Vec<(&'static str, f64)>,
+}
+
+/// A name clap keeps for the process's lifetime (made once per parameter, at start-up).
+fn kept(name: String) -> &'static str {
+    Box::leak(name.into_boxed_str())
+}
+
+impl clap::FromArgMatches for LawParameterArgs {
+    fn from_arg_matches(m: &clap::ArgMatches) -> Result<Self, clap::Error> {
+        let mut out = Self::default();
+        out.update_from_arg_matches(m)?;
+        Ok(out)
+    }
+
+    fn update_from_arg_matches(&mut self, m: &clap::ArgMatches) -> Result<(), clap::Error> {
+        self.given = parameter_names()
+            .into_iter()
+            .filter_map(|name| m.get_one::<f64>(name).map(|v| (name, *v)))
+            .collect();
+        Ok(())
+    }
+}
+
+impl Args for LawParameterArgs {
+    fn augment_args(cmd: clap::Command) -> clap::Command {
+        parameter_names().into_iter().fold(cmd, |cmd, name| {
+            cmd.arg(
+                clap::Arg::new(name)
+                    .long(kept(name.replace('_', "-")))
+                    .value_name(kept(name.to_uppercase()))
+                    .value_parser(clap::value_parser!(f64))
+                    .allow_negative_numbers(true)
+                    .help(law_parameter_help(name)),
+            )
+        })
+    }
+
+    fn augment_args_for_update(cmd: clap::Command) -> clap::Command {
+        Self::augment_args(cmd)
     }
 }
 
@@ -61,24 +121,10 @@ fn law_parameter_help(name: &str) -> String {
 pub struct LawArgs {
     #[arg(long, help = format!(
         "Control law of the active or semi-active system: {} [default: {}]",
-        LAWS.iter().map(|l| l.name).collect::<Vec<_>>().join(", "), SKYHOOK.name))]
+        LAWS.iter().map(|l| l.name).collect::<Vec<_>>().join(", "), DEFAULT_LAW.name))]
     pub law: Option<String>,
     #[command(flatten)]
-    pub gains: GainArgs,
-    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("bg"))]
-    pub bg: Option<f64>,
-    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("gain"))]
-    pub gain: Option<f64>,
-    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("blend"))]
-    pub blend: Option<f64>,
-    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("q_travel"))]
-    pub q_travel: Option<f64>,
-    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("q_tire"))]
-    pub q_tire: Option<f64>,
-    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("r_force"))]
-    pub r_force: Option<f64>,
-    #[arg(long, allow_negative_numbers = true, help = law_parameter_help("alpha_x"))]
-    pub alpha_x: Option<f64>,
+    pub params: LawParameterArgs,
     #[command(flatten)]
     pub damper: DamperArgs,
 }
@@ -113,27 +159,9 @@ pub fn law_for(name: Option<&str>, system: SystemKind) -> Result<&'static LawInf
 }
 
 impl LawArgs {
-    /// Every law parameter flag's value, by the parameter's name.
-    pub fn given(&self) -> [(&'static str, Option<f64>); 9] {
-        [
-            ("bs", self.gains.bs),
-            ("bu", self.gains.bu),
-            ("bg", self.bg),
-            ("gain", self.gain),
-            ("blend", self.blend),
-            ("q_travel", self.q_travel),
-            ("q_tire", self.q_tire),
-            ("r_force", self.r_force),
-            ("alpha_x", self.alpha_x),
-        ]
-    }
-
     /// The law parameters given, by name.
     pub fn given_values(&self) -> Vec<(&'static str, f64)> {
-        self.given()
-            .iter()
-            .filter_map(|(n, v)| v.map(|v| (*n, v)))
-            .collect()
+        self.params.given.clone()
     }
 
     /// A half car's axle setups on `system` from these flags, each applying to every axle it
@@ -193,21 +221,12 @@ mod tests {
 
     #[test]
     fn every_law_parameter_of_the_registry_has_a_flag() {
-        // A law added to the registry with a new parameter needs its flag here.
-        let cli = Cli::parse_from(["qvm-cli"]);
-        let names: Vec<&str> = cli.law.given().iter().map(|(n, _)| *n).collect();
-        assert_eq!(names, qvm_core::model::laws::parameter_names());
-        for name in names {
+        // Each parameter of the registry parses from its flag, under its name.
+        for name in qvm_core::model::laws::parameter_names() {
             let flag = format!("--{}", name.replace('_', "-"));
-            let parsed = Cli::parse_from(["qvm-cli", &flag, "1.5"]);
-            assert!(
-                parsed
-                    .law
-                    .given()
-                    .iter()
-                    .any(|(n, v)| *n == name && *v == Some(1.5)),
-                "{flag}"
-            );
+            let parsed = Cli::parse_from(["qvm-cli", &flag, "-1.5"]);
+            assert_eq!(parsed.law.given_values(), [(name, -1.5)], "{flag}");
         }
+        assert!(Cli::parse_from(["qvm-cli"]).law.given_values().is_empty());
     }
 }

@@ -46,7 +46,6 @@ pub fn run(a: ComfortArgs) -> Result<(), CliError> {
     let config = SimulationConfig {
         system,
         vehicle: a.vehicle.vehicle()?,
-        gains: choice.gains,
         law: choice.law,
         damper: choice.damper,
         t_end: SimulationConfig::end_time(&road, a.t_end),

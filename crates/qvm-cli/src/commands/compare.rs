@@ -36,7 +36,6 @@ pub fn run(a: CompareArgs) -> Result<(), CliError> {
         vehicle: a
             .vehicle
             .vehicle_for(&[qvm_core::model::ElementForm::NonLinear])?,
-        gains: choice.gains,
         law: choice.law,
         damper: choice.damper,
         dt_out: a.dt_out,

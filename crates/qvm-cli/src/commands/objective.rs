@@ -49,7 +49,6 @@ pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
     let config = SimulationConfig {
         system,
         vehicle: a.vehicle.vehicle()?,
-        gains: choice.gains,
         law: choice.law,
         damper: choice.damper,
         solver: a.solver.options(),
@@ -73,32 +72,28 @@ pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
         ])?;
         return out.finish();
     }
-    if config.law.is_skyhook() {
-        out.header(&["system", "bs", "bu", "alpha", "f"])?;
-        out.row(&[
-            system.name().to_string(),
-            fmt_f64(config.gains.bs),
-            fmt_f64(config.gains.bu),
-            fmt_f64(config.alpha),
-            fmt_f64(summary.objective),
-        ])?;
-        return out.finish();
-    }
-    // Another law: its name and parameters instead of the skyhook's gains, and the variable
-    // damper's range where it runs on one.
+    // The law's parameters, after its name where one was named, and the variable damper's
+    // range where it runs on one.
+    let named = !config.law.is_default_law();
     let params = config.law.info.parameters;
     let range = match config.device() {
         qvm_core::model::Device::VariableDamper(r) => Some(r),
         _ => None,
     };
-    let mut header = vec!["system", "law"];
+    let mut header = vec!["system"];
+    if named {
+        header.push("law");
+    }
     header.extend(params.iter().map(|p| p.name));
     if range.is_some() {
         header.extend(["c_min", "c_max"]);
     }
     header.extend(["alpha", "f"]);
     out.header(&header)?;
-    let mut row = vec![system.name().to_string(), config.law.info.name.to_string()];
+    let mut row = vec![system.name().to_string()];
+    if named {
+        row.push(config.law.info.name.to_string());
+    }
     row.extend(config.law.values.iter().map(|v| fmt_f64(*v)));
     if let Some(r) = range {
         row.extend([fmt_f64(r.c_min), fmt_f64(r.c_max)]);

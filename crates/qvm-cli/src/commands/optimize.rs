@@ -134,7 +134,7 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
         tune_law(&config, kind, &starts, &bounds, &opts, Some(&mut observer)).map_err(|e| {
             match usage(&e) {
                 // The box comes from --bs-max and --bu-max: name them too.
-                CliError::Usage(m) if e.field() == "start" && config.law.is_skyhook() => {
+                CliError::Usage(m) if e.field() == "start" && config.law.has_gains() => {
                     CliError::Usage(format!("{m} (the box of --bs-max and --bu-max)"))
                 }
                 other => other,

@@ -32,7 +32,7 @@ pub fn run(a: ReportArgs) -> Result<(), CliError> {
         .join(" ");
     let bumps = SimulationConfig {
         vehicle: a.vehicle.vehicle()?,
-        gains: a.gains.gains()?,
+        law: a.gains.skyhook()?,
         solver: a.solver.options(),
         ..Default::default()
     }

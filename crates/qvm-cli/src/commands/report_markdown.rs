@@ -139,8 +139,8 @@ pub fn write_report(
     let _ = writeln!(
         md,
         "| gains b_s, b_u | {}, {} N s/m |",
-        fmt_short(bumps.gains.bs),
-        fmt_short(bumps.gains.bu)
+        fmt_short(bumps.law.values[0]),
+        fmt_short(bumps.law.values[1])
     );
     let _ = writeln!(
         md,

@@ -105,7 +105,6 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
     let config = SimulationConfig {
         system: a.system.into(),
         vehicle: a.vehicle.vehicle()?,
-        gains: choice.gains,
         law: choice.law,
         damper: choice.damper,
         t_end,

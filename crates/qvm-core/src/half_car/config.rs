@@ -5,7 +5,7 @@ use super::model::HalfCar;
 use super::vehicle::{Axle, HalfCarVehicle};
 use crate::error::{QvmError, Result};
 use crate::model::laws::LawSpec;
-use crate::model::{Actuator, DamperSetting, Gains, SystemKind, TireContact};
+use crate::model::{Actuator, DamperSetting, SystemKind, TireContact};
 use crate::ode::SolverOptions;
 use crate::road::{Road, RoadInput};
 use crate::run::SimulationConfig;
@@ -16,8 +16,6 @@ use crate::run::SimulationConfig;
 pub struct AxleSetup {
     /// The system form of the axle.
     pub system: SystemKind,
-    /// The skyhook gains (the paper's law).
-    pub gains: Gains,
     /// The control law.
     pub law: LawSpec,
     /// The variable damper's range.
@@ -33,7 +31,6 @@ impl Default for AxleSetup {
         let quarter = SimulationConfig::default();
         AxleSetup {
             system: quarter.system,
-            gains: quarter.gains,
             law: quarter.law,
             damper: quarter.damper,
             actuator: quarter.actuator,
@@ -47,7 +44,6 @@ impl AxleSetup {
     pub fn for_system(&self, system: SystemKind) -> AxleSetup {
         let cfg = SimulationConfig {
             system: self.system,
-            gains: self.gains,
             law: self.law.clone(),
             damper: self.damper,
             actuator: self.actuator,
@@ -56,7 +52,6 @@ impl AxleSetup {
         .for_system(system);
         AxleSetup {
             system,
-            gains: cfg.gains,
             law: cfg.law,
             damper: cfg.damper,
             actuator: cfg.actuator,
@@ -206,7 +201,6 @@ impl HalfCarConfig {
         let cfg = SimulationConfig {
             system: s.system,
             vehicle: self.vehicle.axle(axle),
-            gains: s.gains,
             road: self.road_of(axle)?,
             t_end: self.end()?,
             dt_out: self.dt_out,

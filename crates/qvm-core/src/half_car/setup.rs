@@ -135,7 +135,6 @@ impl AxleSettings<'_> {
             });
             out.push(AxleSetup {
                 system,
-                gains: choice.gains,
                 law: choice.law,
                 damper: choice.damper,
                 actuator,

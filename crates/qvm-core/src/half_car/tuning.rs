@@ -5,7 +5,6 @@ use super::config::{AxleSetup, HalfCarConfig};
 use super::run::solve_half_car;
 use super::vehicle::Axle;
 use crate::error::{QvmError, Result};
-use crate::model::Gains;
 use crate::ode::SolverStatus;
 use crate::optimize::{Bounds, HookeJeevesOptions};
 use crate::paper::tuning::search_from_starts;
@@ -42,14 +41,10 @@ impl AxleSetup {
         }
     }
 
-    /// The axle with its tunable parameters set to `x` (the gains, for the skyhook).
+    /// The axle with its tunable parameters set to `x`.
     pub fn with_values(&self, x: &[f64]) -> AxleSetup {
         let mut out = self.clone();
-        if self.law.is_skyhook() {
-            out.gains = Gains { bs: x[0], bu: x[1] };
-        } else {
-            out.law.values = x.to_vec();
-        }
+        out.law.values = x.to_vec();
         out
     }
 
@@ -57,8 +52,6 @@ impl AxleSetup {
     pub fn values(&self) -> Vec<f64> {
         if !self.system.uses_gains() {
             Vec::new()
-        } else if self.law.is_skyhook() {
-            vec![self.gains.bs, self.gains.bu]
         } else {
             self.law.values.clone()
         }

@@ -105,6 +105,15 @@ pub struct Skyhook {
     pub gains: Gains,
 }
 
+impl Skyhook {
+    /// The law with the gains `[b_s, b_u]` (validated).
+    pub fn of(values: &[f64]) -> Result<Self> {
+        Ok(Skyhook {
+            gains: Gains::new(values[0], values[1])?,
+        })
+    }
+}
+
 impl ControlLaw for Skyhook {
     fn name(&self) -> &'static str {
         "skyhook"

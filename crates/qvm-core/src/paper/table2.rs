@@ -88,7 +88,7 @@ pub fn optimize_gains(
     opts: &HookeJeevesOptions,
     observer: Option<&mut StartObserver<'_>>,
 ) -> Result<Vec<Table2Row>> {
-    if !config.law.is_skyhook() {
+    if !config.law.has_gains() {
         return Err(QvmError::Inconsistent {
             field: "law".into(),
             reason: format!(

@@ -5,15 +5,13 @@ use crate::error::{
     require_each, require_finite, require_non_negative, require_positive, QvmError, Result,
 };
 use crate::model::laws::{LawContext, LawSpec, RunLaw};
-use crate::model::{
-    Actuator, DamperSetting, Device, Gains, Plant, QuarterCar, SystemKind, TireContact,
-};
+use crate::model::{Actuator, DamperSetting, Device, Plant, QuarterCar, SystemKind, TireContact};
 use crate::ode::SolverOptions;
 use crate::road::RoadInput;
 use crate::vehicle::Vehicle;
 
 /// Everything that defines one run. [`SimulationConfig::default`] is the paper's setting:
-/// passive non-linear system, `b_s = 841`, `b_u = 2512`, double bump, 0-4 s, 1 ms output,
+/// passive non-linear system, the skyhook at `b_s = 841`, `b_u = 2512`, double bump, 0-4 s, 1 ms output,
 /// `rtol = 1e-6`, `atol = 1e-9`, `α = 5`.
 ///
 /// ```
@@ -29,8 +27,6 @@ pub struct SimulationConfig {
     pub system: SystemKind,
     /// The vehicle.
     pub vehicle: Vehicle,
-    /// Skyhook gains (used by the active and semi-active systems).
-    pub gains: Gains,
     /// The road.
     pub road: RoadInput,
     /// End time, s (the run starts at 0).
@@ -48,7 +44,8 @@ pub struct SimulationConfig {
     pub tire_contact: TireContact,
     /// Actuator limits, sampled control, semi-active low state.
     pub actuator: Actuator,
-    /// The control law (the paper's skyhook, with `gains`, by default).
+    /// The control law and its parameter values (the paper's skyhook at Table 2's best by
+    /// default).
     pub law: LawSpec,
     /// The variable damper's range, for the semi-active laws other than the paper's (the
     /// vehicle's default, `c_sh1 / 2` to `2 c_sh1`, where not given).
@@ -62,7 +59,6 @@ impl Default for SimulationConfig {
         SimulationConfig {
             system: SystemKind::Passive,
             vehicle: Vehicle::paper(),
-            gains: Gains::paper_best(),
             road: RoadInput::double_bump(),
             t_end: SimulationConfig::DEFAULT_T_END,
             dt_out: SimulationConfig::DEFAULT_DT_OUT,
@@ -118,7 +114,6 @@ impl SimulationConfig {
     /// Check every field; the error names it.
     pub fn validated(self) -> Result<Self> {
         self.vehicle.validated()?;
-        Gains::new(self.gains.bs, self.gains.bu)?;
         self.plant.elements(self.system)?;
         if !(self.t_end.is_finite() && self.t_end > 0.0 && self.t_end <= 1e9) {
             return Err(QvmError::invalid(
@@ -151,7 +146,7 @@ impl SimulationConfig {
         self.actuator.validated()?;
         self.damper.range(&self.vehicle)?;
         self.law.validated()?;
-        if !self.law.is_skyhook() {
+        if self.system.uses_gains() || !self.law.is_default_law() {
             self.law.check_system(self.system)?;
         }
         self.check_actuator_applies()?;
@@ -265,25 +260,16 @@ impl SimulationConfig {
         }
     }
 
-    /// This configuration with the law's tunable parameters set to `x` (the gains, for the
-    /// paper's skyhook).
+    /// This configuration with the law's tunable parameters set to `x`.
     pub fn with_law_values(&self, x: &[f64]) -> SimulationConfig {
         let mut cfg = self.clone();
-        if self.law.is_skyhook() {
-            cfg.gains = Gains { bs: x[0], bu: x[1] };
-        } else {
-            cfg.law.values = x.to_vec();
-        }
+        cfg.law.values = x.to_vec();
         cfg
     }
 
-    /// The values of the law's tunable parameters (the gains, for the paper's skyhook).
+    /// The values of the law's tunable parameters.
     pub fn law_values(&self) -> Vec<f64> {
-        if self.law.is_skyhook() {
-            vec![self.gains.bs, self.gains.bu]
-        } else {
-            self.law.values.clone()
-        }
+        self.law.values.clone()
     }
 
     /// The run's control law, built (and, for a model-based law, designed).
@@ -291,7 +277,6 @@ impl SimulationConfig {
         self.law.build(&LawContext {
             vehicle: self.vehicle,
             alpha: self.alpha,
-            gains: self.gains,
         })
     }
 

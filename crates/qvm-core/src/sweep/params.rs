@@ -151,7 +151,6 @@ impl SweepBase {
             self.law
                 .resolve(cfg.system, law.as_deref(), &given, c_min, c_max)?;
         cfg.law = choice.law;
-        cfg.gains = choice.gains;
         cfg.damper = choice.damper;
         if let Some(iso) = iso.filter(|_| {
             point

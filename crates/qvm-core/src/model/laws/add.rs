@@ -16,7 +16,7 @@ pub(super) static INFO: LawInfo = LawInfo {
     systems: SEMI_ACTIVE,
     parameters: &[],
     paper_device: false,
-    build: |_, _| Ok(Box::new(OnOff(Add))),
+    build: |_, _| Ok(super::RunLaw::boxed(OnOff(Add))),
 };
 
 impl SwitchingRule for Add {

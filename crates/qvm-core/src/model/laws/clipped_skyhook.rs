@@ -26,7 +26,7 @@ pub(super) static INFO: LawInfo = LawInfo {
     systems: SEMI_ACTIVE,
     parameters: &PARAMETERS,
     paper_device: false,
-    build: |v, _| Ok(Box::new(ClippedSkyhook { bs: v[0] })),
+    build: |v, _| Ok(super::RunLaw::boxed(ClippedSkyhook { bs: v[0] })),
 };
 
 impl ControlLaw for ClippedSkyhook {

@@ -26,7 +26,7 @@ pub(super) static INFO: LawInfo = LawInfo {
     systems: ACTIVE,
     parameters: &PARAMETERS,
     paper_device: false,
-    build: |v, _| Ok(Box::new(Groundhook { bg: v[0] })),
+    build: |v, _| Ok(super::RunLaw::boxed(Groundhook { bg: v[0] })),
 };
 
 impl ControlLaw for Groundhook {

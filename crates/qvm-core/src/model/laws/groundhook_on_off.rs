@@ -15,7 +15,7 @@ pub(super) static INFO: LawInfo = LawInfo {
     systems: SEMI_ACTIVE,
     parameters: &[],
     paper_device: false,
-    build: |_, _| Ok(Box::new(OnOff(GroundhookOnOff))),
+    build: |_, _| Ok(super::RunLaw::boxed(OnOff(GroundhookOnOff))),
 };
 
 impl SwitchingRule for GroundhookOnOff {

@@ -44,7 +44,7 @@ pub(super) static INFO: LawInfo = LawInfo {
         if v[1] > 1.0 {
             return Err(crate::QvmError::invalid("blend", v[1], "must be from 0 to 1"));
         }
-        Ok(Box::new(Hybrid {
+        Ok(super::RunLaw::boxed(Hybrid {
             gain: v[0],
             blend: v[1],
         }))

@@ -58,7 +58,7 @@ pub(super) static INFO: LawInfo = LawInfo {
             r: v[2],
         }
         .validated()?;
-        Ok(Box::new(Lqr::design(&ctx.vehicle, ctx.alpha, weights)?))
+        Ok(super::RunLaw::boxed(Lqr::design(&ctx.vehicle, ctx.alpha, weights)?))
     },
 };
 

@@ -43,12 +43,11 @@ pub struct LawContext {
     pub vehicle: Vehicle,
     /// The objective's weight `α` on the wheel acceleration.
     pub alpha: f64,
-    /// The paper's skyhook gains (the skyhook's parameters).
-    pub gains: Gains,
 }
 
-/// How a law is made from its parameter values.
-pub type BuildLaw = fn(&[f64], &LawContext) -> Result<Box<dyn ControlLaw>>;
+/// How a law is made from its parameter values: directly dispatched where the core has a
+/// direct form of it, boxed otherwise ([`RunLaw::boxed`]).
+pub type BuildLaw = fn(&[f64], &LawContext) -> Result<RunLaw>;
 
 /// One law of the registry.
 pub struct LawInfo {
@@ -89,7 +88,7 @@ pub static SKYHOOK: LawInfo = LawInfo {
     systems: &[SystemKind::Active, SystemKind::SemiActive, SystemKind::ActivePrintedSign],
     parameters: &SKYHOOK_PARAMETERS,
     paper_device: true,
-    build: |_, ctx| Ok(Box::new(Skyhook { gains: ctx.gains })),
+    build: |v, _| Ok(RunLaw::Skyhook(Skyhook::of(v)?)),
 };
 
 /// Every law, the paper's first.
@@ -133,14 +132,12 @@ pub fn reads_passive_damping(info: &LawInfo) -> bool {
     std::ptr::eq(info, &lqr::INFO)
 }
 
-/// What a run's law settings come to: the law with its values, the skyhook's gains and the
-/// variable damper's range.
+/// What a run's law settings come to: the law with its values and the variable damper's
+/// range.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LawChoice {
     /// The law with its parameter values.
     pub law: LawSpec,
-    /// The skyhook's gains (the paper's best for another law).
-    pub gains: Gains,
     /// The variable damper's range (the vehicle's default where not given).
     pub damper: DamperSetting,
 }
@@ -179,9 +176,9 @@ pub fn choose(
         }
         None => &SKYHOOK,
     };
-    let (law, gains) = LawSpec::given(info, system, given)?;
+    let law = LawSpec::given(info, system, given)?;
     let damper = damper_range(info, system, c_min, c_max)?;
-    Ok(LawChoice { law, gains, damper })
+    Ok(LawChoice { law, damper })
 }
 
 /// The variable damper's range for `info` on `system`, from `c_min` and `c_max` where given;
@@ -212,40 +209,55 @@ pub fn damper_range(
 pub struct LawSpec {
     /// The law.
     pub info: &'static LawInfo,
-    /// Its parameter values, in the order of its parameters (the skyhook's are the run's
-    /// gains, and this is empty).
+    /// Its parameter values, in the order of its parameters.
     pub values: Vec<f64>,
 }
 
+/// The law of a run that names none: the paper's skyhook at its best gains (Table 2). A
+/// passive run carries it unused.
+pub static DEFAULT_LAW: &LawInfo = &SKYHOOK;
+
 impl Default for LawSpec {
     fn default() -> Self {
-        LawSpec {
-            info: &SKYHOOK,
-            values: Vec::new(),
-        }
+        LawSpec::with_defaults(DEFAULT_LAW)
     }
 }
 
 impl LawSpec {
     /// The law `info` with its default parameters.
     pub fn with_defaults(info: &'static LawInfo) -> Self {
-        let values = if std::ptr::eq(info, &SKYHOOK) {
-            Vec::new()
-        } else {
-            info.parameters.iter().map(|p| p.default).collect()
-        };
+        let values = info.parameters.iter().map(|p| p.default).collect();
         LawSpec { info, values }
     }
 
+    /// The paper's skyhook with the gains `g`.
+    pub fn skyhook(g: Gains) -> Self {
+        LawSpec {
+            info: &SKYHOOK,
+            values: vec![g.bs, g.bu],
+        }
+    }
+
+    /// Whether the law's parameters are the skyhook gains `b_s`, `b_u` (the parameters of the
+    /// gain grid and of Table 2).
+    pub fn has_gains(&self) -> bool {
+        self.info.parameters.iter().map(|p| p.name).eq(["bs", "bu"])
+    }
+
+    /// Whether this is the law a run carries when it names none (which a passive run ignores).
+    pub fn is_default_law(&self) -> bool {
+        std::ptr::eq(self.info, DEFAULT_LAW)
+    }
+
     /// The law `info` on `system` with the parameters `given` by name (the others at their
-    /// defaults), and the run's gains (the given `bs`, `bu` for the skyhook, the paper's best
-    /// otherwise). A parameter the law does not have is refused, naming the laws that have it.
+    /// defaults). A parameter the law does not have is refused, naming the laws that have it,
+    /// and so is any parameter given to a system without a controller.
     ///
     /// ```
     /// use qvm_core::model::laws::{law_named, LawSpec};
     /// use qvm_core::SystemKind;
     /// let hybrid = law_named("hybrid").unwrap();
-    /// let (spec, _) = LawSpec::given(hybrid, SystemKind::Active, &[("blend", 0.5)]).unwrap();
+    /// let spec = LawSpec::given(hybrid, SystemKind::Active, &[("blend", 0.5)]).unwrap();
     /// assert_eq!(spec.values, [3353.0, 0.5]);
     /// let err = LawSpec::given(hybrid, SystemKind::Active, &[("bg", 1.0)]).unwrap_err();
     /// assert!(err.to_string().contains("bg applies to the groundhook law"));
@@ -254,10 +266,17 @@ impl LawSpec {
         info: &'static LawInfo,
         system: SystemKind,
         given: &[(&str, f64)],
-    ) -> Result<(LawSpec, Gains)> {
+    ) -> Result<LawSpec> {
         let spec = LawSpec::with_defaults(info);
-        if !spec.is_skyhook() || system.uses_gains() {
+        if system.uses_gains() || !spec.is_default_law() {
             spec.check_system(system)?;
+        } else if let Some((name, _)) = given.first() {
+            return Err(QvmError::Inconsistent {
+                field: (*name).into(),
+                reason: format!(
+                    "applies to the active and semi-active systems; {system} has no controller"
+                ),
+            });
         }
         for (name, _) in given {
             if !info.parameters.iter().any(|p| p.name == *name) {
@@ -296,34 +315,17 @@ impl LawSpec {
                 .find(|(n, _)| *n == p.name)
                 .map_or(p.default, |(_, v)| *v)
         };
-        if spec.is_skyhook() {
-            let gains = Gains::given_for(
-                system,
-                given.iter().find(|(n, _)| *n == "bs").map(|(_, v)| *v),
-                given.iter().find(|(n, _)| *n == "bu").map(|(_, v)| *v),
-            )?;
-            return Ok((spec, gains));
-        }
         let spec = LawSpec {
             info,
             values: info.parameters.iter().map(value).collect(),
         };
         spec.validated()?;
-        Ok((spec, Gains::paper_best()))
-    }
-
-    /// Whether this is the paper's skyhook (whose parameters are the run's gains).
-    pub fn is_skyhook(&self) -> bool {
-        std::ptr::eq(self.info, &SKYHOOK)
+        Ok(spec)
     }
 
     /// Checks the values against the law's parameters (count, finiteness, bounds' lower end).
     pub fn validated(&self) -> Result<&Self> {
-        let expected = if self.is_skyhook() {
-            0
-        } else {
-            self.info.parameters.len()
-        };
+        let expected = self.info.parameters.len();
         if self.values.len() != expected {
             return Err(QvmError::Inconsistent {
                 field: "law".into(),
@@ -383,10 +385,7 @@ impl LawSpec {
 
     /// The law itself.
     pub fn build(&self, ctx: &LawContext) -> Result<RunLaw> {
-        if self.is_skyhook() {
-            return Ok(RunLaw::Skyhook(Skyhook { gains: ctx.gains }));
-        }
-        Ok(RunLaw::Registered((self.info.build)(&self.values, ctx)?))
+        (self.info.build)(&self.values, ctx)
     }
 }
 
@@ -401,8 +400,8 @@ pub fn parameter_names() -> Vec<&'static str> {
     names
 }
 
-/// A run's law: the paper's skyhook called directly (the path of every paper run), any other
-/// through the registry's box.
+/// A run's law, as its registry entry built it: the paper's skyhook called directly (the path
+/// of every paper run), any other law through a box.
 pub enum RunLaw {
     /// The paper's skyhook.
     Skyhook(Skyhook),
@@ -411,6 +410,11 @@ pub enum RunLaw {
 }
 
 impl RunLaw {
+    /// `law`, called through a box.
+    pub fn boxed(law: impl ControlLaw + 'static) -> Self {
+        RunLaw::Registered(Box::new(law))
+    }
+
     #[inline(always)]
     fn law(&self) -> &dyn ControlLaw {
         match self {

@@ -20,7 +20,7 @@ pub(super) static INFO: LawInfo = LawInfo {
     parameters: &SKYHOOK_PARAMETERS,
     paper_device: false,
     build: |v, _| {
-        Ok(Box::new(PaperClipped {
+        Ok(super::RunLaw::boxed(PaperClipped {
             gains: Gains::new(v[0], v[1])?,
         }))
     },

@@ -43,7 +43,7 @@ pub(super) static INFO: LawInfo = LawInfo {
                 &format!("must be 0 (the on-off skyhook) or at least {ALPHA_X_MIN} s: below it the slide is stiffer than the solver follows, and the law is the on-off skyhook above 1.6 kHz"),
             ));
         }
-        Ok(Box::new(OnOff(ShAdd { alpha_x: v[0] })))
+        Ok(super::RunLaw::boxed(OnOff(ShAdd { alpha_x: v[0] })))
     },
 };
 

@@ -15,7 +15,7 @@ pub(super) static INFO: LawInfo = LawInfo {
     systems: SEMI_ACTIVE,
     parameters: &[],
     paper_device: false,
-    build: |_, _| Ok(Box::new(OnOff(SkyhookOnOff))),
+    build: |_, _| Ok(super::RunLaw::boxed(OnOff(SkyhookOnOff))),
 };
 
 impl SwitchingRule for SkyhookOnOff {
