@@ -271,7 +271,7 @@ def test_any_half_car_runs_and_its_contact_forces_balance(a, b, index, seat, sys
     h = qvm_rs.HalfCar(a=a, b=b, pitch_inertia=index * 590.0 * a * b)
     r = qvm_rs.simulate(system, vehicle=h, seat=seat, t_end=1.5, dt_out=0.005)
     assert r.success
-    assert np.isfinite(r._d["values"]).all()
+    assert np.isfinite(r.to_pandas().to_numpy()).all()
     # At rest the axles carry the body's weight split by a and b, plus their wheels.
     g = 9.81
     assert r.front_contact_force[0] == pytest.approx(g * (590.0 * b / (a + b) + P.mu), rel=1e-12)

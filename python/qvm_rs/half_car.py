@@ -35,23 +35,47 @@ class HalfCarResult:
     ``r["rear_contact_force"]``), the solver's status, and per axle and at the seat what the
     run reports (``r.front``, ``r.rear``, ``r.seat``). ``r.seat`` holds ``a_w_vertical``,
     ``a_w_pitch``, ``a_v`` and ``band``, or, when the output grid cannot carry ISO 2631-1's
-    weightings (a ``dt_out`` above 4 ms), the message saying so."""
+    weightings (a ``dt_out`` above 4 ms), the message saying so.
 
-    __slots__ = ("_d", "_signals")
+    The run keeps its states; the other signals and what the axles and the seat report are
+    derived from them when first asked for, as a quarter car's are."""
+
+    __slots__ = ("_d", "_derived")
+
+    #: What the axles and the seat report, derived with the signals.
+    _SAMPLED = ("front", "rear", "seat")
 
     def __init__(self, d: dict[str, Any]):
-        values = d["values"]
-        values.setflags(write=False)
         object.__setattr__(self, "_d", d)
-        object.__setattr__(self, "_signals", {n: values[:, i] for i, n in enumerate(HALF_CAR_SIGNALS)})
+        object.__setattr__(self, "_derived", None)
+
+    def _full(self) -> dict[str, Any]:
+        """The signals by name and the summary with the axles' and the seat's reports."""
+        derived = object.__getattribute__(self, "_derived")
+        if derived is None:
+            d = object.__getattribute__(self, "_d")
+            if "values" in d:
+                values, sampled = d["values"], {}
+            else:
+                out = d["record"].derive(d["t"], d["states"])
+                values, sampled = out["values"], out["summary"]
+            values.setflags(write=False)
+            derived = {"values": values, "summary": {**d["summary"], **sampled},
+                       "signals": {n: values[:, i] for i, n in enumerate(HALF_CAR_SIGNALS)}}
+            object.__setattr__(self, "_derived", derived)
+        return derived
 
     def __getattr__(self, name: str) -> Any:
-        signals = object.__getattribute__(self, "_signals")
-        if name in signals:
-            return signals[name]
-        summary = object.__getattribute__(self, "_d")["summary"]
-        if name in summary:
-            return summary[name]
+        d = object.__getattribute__(self, "_d")
+        if name == "t":
+            return d["t"] if "t" in d else self._full()["signals"]["t"]
+        if name in d["summary"]:
+            return d["summary"][name]
+        full = self._full()
+        if name in full["signals"]:
+            return full["signals"][name]
+        if name in full["summary"]:
+            return full["summary"][name]
         raise AttributeError(f"HalfCarResult has no attribute {name!r}; the signals are {list(HALF_CAR_SIGNALS)}")
 
     def __getitem__(self, key: str) -> Any:
@@ -66,10 +90,14 @@ class HalfCarResult:
         raise AttributeError(f"HalfCarResult is read-only (cannot set {name!r})")
 
     def __reduce__(self):
-        return (HalfCarResult, (self._d,))
+        # Pickled with its samples: the record that derives them stays in this process.
+        full = self._full()
+        d = {k: v for k, v in self._d.items() if k not in ("record", "states", "t")}
+        return (HalfCarResult, ({**d, "values": full["values"], "summary": full["summary"]},))
 
     def __dir__(self):
-        return sorted(set(HALF_CAR_SIGNALS) | set(self._d["summary"]) | {"to_pandas", "columns", "wheelbase"})
+        return sorted(set(HALF_CAR_SIGNALS) | set(self._d["summary"]) | set(self._SAMPLED)
+                      | {"to_pandas", "columns", "wheelbase"})
 
     @property
     def columns(self) -> tuple[str, ...]:
@@ -87,7 +115,7 @@ class HalfCarResult:
         return self._d["seat_position"]
 
     def __repr__(self) -> str:
-        s = self._d["summary"]
+        s = self._full()["summary"]
         seat = s["seat"]
         a_v = f"{seat['a_v']:.4g}" if isinstance(seat, dict) else "n/a"
         return (f"HalfCarResult(n={self._d['n']}, success={s['success']}, objective={s['objective']:.6g}, "
@@ -100,7 +128,7 @@ class HalfCarResult:
         """
         import pandas as pd
 
-        return pd.DataFrame(self._d["values"], columns=list(self.columns))
+        return pd.DataFrame(self._full()["values"], columns=list(self.columns))
 
 
 def _keywords(system: str, kwargs: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:

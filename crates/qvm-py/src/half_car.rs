@@ -5,14 +5,14 @@ use crate::convert::Real;
 use crate::errors::value_error;
 use crate::reports;
 use crate::vehicle::PyVehicle;
-use numpy::{IntoPyArray, PyArray2, PyArrayMethods};
+use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use qvm_core::half_car::{
     half_car_frequency_response, half_car_linearisation, half_car_objective, seat_comfort,
-    simulate_half_car, tune_half_car, Axle, AxleSettings, HalfCarConfig, HalfCarRun, HalfCarSample,
-    HalfCarVehicle,
+    simulate_half_car_states, tune_half_car, Axle, AxleSettings, HalfCarConfig, HalfCarRecord,
+    HalfCarRun, HalfCarSample, HalfCarVehicle,
 };
 use qvm_core::optimize::{Bounds, HookeJeevesOptions};
 use qvm_core::{Actuator, SystemKind};
@@ -272,12 +272,12 @@ fn half_config(
     .map_err(value_error)
 }
 
-fn summary_dict<'py>(
+/// What a run reports that needs no sample: its status, counters and objective.
+fn brief_dict<'py>(
     py: Python<'py>,
     cfg: &HalfCarConfig,
-    run: &HalfCarRun,
+    s: &qvm_core::half_car::HalfCarSummary,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let s = &run.summary;
     let d = PyDict::new(py);
     d.set_item("success", s.status.is_success())?;
     d.set_item("status", s.status.code())?;
@@ -287,6 +287,13 @@ fn summary_dict<'py>(
     d.set_item("naccept", s.stats.naccept)?;
     d.set_item("nreject", s.stats.nreject)?;
     d.set_item("objective", s.objective)?;
+    Ok(d)
+}
+
+/// What each axle and the seat report, from the run's samples.
+fn sampled_dict<'py>(py: Python<'py>, run: &HalfCarRun) -> PyResult<Bound<'py, PyDict>> {
+    let s = &run.summary;
+    let d = PyDict::new(py);
     for axle in Axle::BOTH {
         let a = &s.axles[axle.index()];
         let x = PyDict::new(py);
@@ -314,7 +321,41 @@ fn summary_dict<'py>(
     Ok(d)
 }
 
-/// Run a half car: a dict with `t`, `columns`, `values` (shape (n, columns)) and `summary`.
+/// What a half-car run's states do not tell (its modes, its solver report) and its
+/// configuration: derives its samples and what they report from its states.
+#[pyclass(name = "HalfCarRecord", module = "qvm_rs", frozen)]
+pub struct PyHalfCarRecord {
+    config: HalfCarConfig,
+    record: HalfCarRecord,
+}
+
+#[pymethods]
+impl PyHalfCarRecord {
+    /// The samples (`values`, shape (n, columns)) and what each axle and the seat report
+    /// (`summary`), from the run's times `t` and states `y` (shape (n, 8)).
+    fn derive<'py>(
+        &self,
+        py: Python<'py>,
+        t: PyReadonlyArray1<'py, f64>,
+        y: PyReadonlyArray2<'py, f64>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let run = self
+            .record
+            .derive(&self.config, t.as_slice()?, y.as_slice()?)
+            .map_err(value_error)?;
+        let n = run.samples.len();
+        let values = HalfCarSample::rows(&run.samples)
+            .into_pyarray(py)
+            .reshape([n, HalfCarSample::WIDTH])?;
+        let d = PyDict::new(py);
+        d.set_item("values", values)?;
+        d.set_item("summary", sampled_dict(py, &run)?)?;
+        Ok(d)
+    }
+}
+
+/// Run a half car: a dict with `t`, `states` (shape (n, 8)), `columns`, what the run reports
+/// without its samples (`summary`) and the `record` that derives them.
 #[pyfunction]
 pub fn run_half_car<'py>(
     py: Python<'py>,
@@ -323,18 +364,25 @@ pub fn run_half_car<'py>(
     keywords: HalfCarKeywords,
 ) -> PyResult<Bound<'py, PyDict>> {
     let cfg = half_config(&config, &vehicle, &keywords)?;
-    let run = py.detach(|| simulate_half_car(&cfg)).map_err(value_error)?;
+    let run = py
+        .detach(|| simulate_half_car_states(&cfg))
+        .map_err(value_error)?;
     let d = PyDict::new(py);
-    let columns = HalfCarSample::columns();
-    let n = run.samples.len();
-    let flat = HalfCarSample::rows(&run.samples);
-    let values = flat.into_pyarray(py).reshape([n, columns.len()])?;
-    d.set_item("columns", PyList::new(py, &columns)?)?;
-    d.set_item("values", values)?;
+    let n = run.t.len();
+    d.set_item("columns", PyList::new(py, HalfCarSample::columns())?)?;
+    d.set_item("t", run.t.into_pyarray(py))?;
+    d.set_item("states", run.states.into_pyarray(py).reshape([n, 8])?)?;
     d.set_item("n", n)?;
-    d.set_item("summary", summary_dict(py, &cfg, &run)?)?;
+    d.set_item("summary", brief_dict(py, &cfg, &run.record.brief())?)?;
     d.set_item("wheelbase", cfg.vehicle.wheelbase())?;
     d.set_item("seat_position", cfg.seat)?;
+    d.set_item(
+        "record",
+        PyHalfCarRecord {
+            config: cfg,
+            record: run.record,
+        },
+    )?;
     Ok(d)
 }
 

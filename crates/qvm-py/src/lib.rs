@@ -28,6 +28,7 @@ use qvm_core::{Sample, SystemKind};
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<vehicle::PyVehicle>()?;
     m.add_class::<half_car::PyHalfCar>()?;
+    m.add_class::<half_car::PyHalfCarRecord>()?;
     m.add_function(wrap_pyfunction!(half_car::run_half_car, m)?)?;
     m.add_function(wrap_pyfunction!(half_car::half_car_linear, m)?)?;
     m.add_function(wrap_pyfunction!(half_car::half_car_objective_of, m)?)?;

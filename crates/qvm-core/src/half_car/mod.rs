@@ -12,6 +12,7 @@ mod model;
 mod run;
 mod sample;
 mod setup;
+mod states;
 mod tuning;
 mod vehicle;
 
@@ -25,5 +26,6 @@ pub use model::{AxleGuard, HalfCar, HalfMode, HalfState, AXLE_GUARDS};
 pub use run::{simulate_half_car, AxleSummary, HalfCarRun, HalfCarSummary, MAX_HALF_CAR_SAMPLES};
 pub use sample::HalfCarSample;
 pub use setup::AxleSettings;
+pub use states::{simulate_half_car_states, HalfCarRecord, HalfCarStates};
 pub use tuning::{half_car_objective, tune_half_car};
 pub use vehicle::{Axle, HalfCarVehicle};

@@ -103,6 +103,11 @@ impl<'c> HalfCar<'c> {
         }
     }
 
+    /// Each wheel's static tire load, front first, N.
+    pub fn static_loads(&self) -> [f64; 2] {
+        [0, 1].map(|i| self.axles[i].vehicle().static_tire_load())
+    }
+
     /// The vehicle.
     pub fn vehicle(&self) -> &HalfCarVehicle {
         &self.vehicle

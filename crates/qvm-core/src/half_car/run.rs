@@ -2,7 +2,7 @@
 
 use super::config::HalfCarConfig;
 use super::model::{HalfCar, HalfMode, HalfState};
-use super::sample::{sample_of, HalfCarSample};
+use super::sample::HalfCarSample;
 use super::vehicle::Axle;
 use crate::error::Result;
 use crate::model::DeviceState;
@@ -84,50 +84,8 @@ pub const MAX_HALF_CAR_SAMPLES: usize = 1 << 22;
 /// assert!(s.axles[0].road > 0.0 && s.axles[1].road == 0.0);
 /// ```
 pub fn simulate_half_car(config: &HalfCarConfig) -> Result<HalfCarRun> {
-    let config = config.clone().validated()?;
-    let n = ode::output_len(0.0, config.end()?, config.dt_out);
-    if n > MAX_HALF_CAR_SAMPLES {
-        return Err(crate::QvmError::invalid(
-            "dt_out",
-            config.dt_out,
-            &format!(
-                "gives {n} output samples, more than the {MAX_HALF_CAR_SAMPLES} a half-car run keeps in memory; use a larger dt_out or a shorter t_end"
-            ),
-        ));
-    }
-    let mut samples = Vec::with_capacity(n);
-    let (report, loads) = solve_half_car(&config, config.dt_out, |car, t, y, modes| {
-        samples.push(sample_of(car, config.seat, t, y, modes));
-        true
-    })?;
-    let mut summary = summarise(loads, &report, &samples);
-    // Where a tire first left the range its law stiffens on (docs/model.md), either axle.
-    summary.range_exit = Axle::BOTH
-        .iter()
-        .enumerate()
-        .filter_map(|(i, &axle)| {
-            let cfg = config.axle_config(axle).ok()?;
-            let form = cfg.plant.elements(cfg.system).ok()?;
-            let (lo, hi) = crate::model::Elements::new(form, cfg.vehicle).tire_range()?;
-            let s = samples
-                .iter()
-                .find(|s| !(lo..=hi).contains(&s.axles[i].tire_deflection))?;
-            Some(crate::run::RangeExit {
-                element: if i == 0 { "front tire" } else { "rear tire" },
-                t: s.t,
-                value: s.axles[i].tire_deflection,
-                range: (lo, hi),
-            })
-        })
-        .min_by(|a, b| a.t.total_cmp(&b.t));
-    let start = report.transitions.first().map_or(report.mode, |tr| tr.from);
-    let transitions = report.transitions.iter().map(|tr| (tr.t, tr.to)).collect();
-    Ok(HalfCarRun {
-        samples,
-        summary,
-        start,
-        transitions,
-    })
+    let run = super::states::simulate_half_car_states(config)?;
+    run.record.derive(config, &run.t, &run.states)
 }
 
 /// `config` with both axles on `system`, run; a failed run is an error naming the system.
@@ -154,6 +112,37 @@ pub(super) fn solve_half_car(
     dt_out: f64,
     mut sink: impl FnMut(&HalfCar<'_>, f64, &HalfState, HalfMode) -> bool,
 ) -> Result<(SolverReport<8, HalfMode>, [f64; 2])> {
+    with_model(config, |car, problem| {
+        let report = ode::solve(
+            car,
+            &problem.with_dt_out(dt_out),
+            &config.solver,
+            &mut |t, y, modes| sink(car, t, y, modes),
+        )?;
+        Ok((report, car.static_loads()))
+    })
+}
+
+/// The half car's problem from rest on the run's window: its end, its start and both wheels'
+/// breakpoints.
+pub(super) struct HalfCarProblem {
+    t_end: f64,
+    y0: HalfState,
+    breakpoints: Vec<f64>,
+}
+
+impl HalfCarProblem {
+    /// The problem sampled every `dt_out`.
+    pub(super) fn with_dt_out(&self, dt_out: f64) -> ode::Problem<'_, 8> {
+        ode::Problem::new(0.0, self.t_end, self.y0, dt_out).breakpoints(&self.breakpoints)
+    }
+}
+
+/// `f` of the validated `config`'s model (each axle's law built once) and its problem.
+pub(super) fn with_model<T>(
+    config: &HalfCarConfig,
+    f: impl FnOnce(&HalfCar<'_>, &HalfCarProblem) -> Result<T>,
+) -> Result<T> {
     let axles = [
         config.axle_config(Axle::Front)?,
         config.axle_config(Axle::Rear)?,
@@ -162,17 +151,17 @@ pub(super) fn solve_half_car(
     let t_end = axles[0].t_end;
     let breakpoints = config.breakpoints(&[axles[0].road.clone(), axles[1].road.clone()], t_end);
     let y0 = car.at_rest(car.road_heights(0.0));
-    let report = ode::solve(
+    f(
         &car,
-        &ode::Problem::new(0.0, t_end, y0, dt_out).breakpoints(&breakpoints),
-        &config.solver,
-        &mut |t, y, modes| sink(&car, t, y, modes),
-    )?;
-    let loads = [0, 1].map(|i| car.axles[i].vehicle().static_tire_load());
-    Ok((report, loads))
+        &HalfCarProblem {
+            t_end,
+            y0,
+            breakpoints,
+        },
+    )
 }
 
-fn summarise(
+pub(super) fn summarise(
     loads: [f64; 2],
     report: &SolverReport<8, HalfMode>,
     samples: &[HalfCarSample],
