@@ -9,7 +9,7 @@ import numpy as np
 import numpy.typing as npt
 
 __all__ = [
-    "Vehicle", "HalfCar", "run_half_car", "half_car_linear", "half_car_objective_of",
+    "Vehicle", "HalfCar", "HalfCarRecord", "run_half_car", "half_car_linear", "half_car_objective_of",
     "optimize_half_car", "half_car_tuning_box", "half_car_compare_rows", "HALF_CAR_COLUMNS",
     "HALF_CAR_SIGNALS", "DEFAULT_SEAT", "PITCH_FACTOR", "COMFORT_LIMIT", "SAFETY_LIMIT_G",
     "Road", "CosineBump", "DoubleBump", "Bumps", "Sine", "Flat", "Iso8608Road", "ProfileRoad",
@@ -106,6 +106,10 @@ class HalfCar:
         rear: dict[str, float] | None = None,
     ) -> Self: ...
     def to_dict(self) -> dict[str, Any]: ...
+
+@final
+class HalfCarRecord:
+    def derive(self, t: np.ndarray, y: np.ndarray) -> dict[str, Any]: ...
 
 def run_half_car(config: Config, vehicle: HalfCar, keywords: dict[str, Any]) -> dict[str, Any]: ...
 def half_car_linear(config: Config, vehicle: HalfCar, f: list[float], keywords: dict[str, Any]) -> dict[str, Any]: ...
