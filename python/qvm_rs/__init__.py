@@ -63,6 +63,7 @@ from .results import (
     SimulationResult,
     SweepResult,
 )
+from .roads import road, roads
 from .sweeps import SWEEP_METRICS, SWEEP_PARAMETERS, pareto, sensitivity, sweep
 
 __all__ = [
@@ -106,6 +107,8 @@ __all__ = [
     "optimize",
     "paper_table2",
     "pareto",
+    "road",
+    "roads",
     "sensitivity",
     "simulate",
     "simulate_many",

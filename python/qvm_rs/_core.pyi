@@ -71,6 +71,8 @@ __all__ = [
     "objective_road",
     "optimize",
     "optimize_half_car",
+    "road",
+    "roads",
     "run",
     "run_half_car",
     "run_many",
@@ -266,6 +268,10 @@ class ProfileRoad(Road):
         cls, distance: Sequence[float], height: Sequence[float], speed: float, speed_end: float | None = None
     ) -> Self: ...
 
+def road(
+    kind: str, params: list[tuple[str, float]] | None = None, profile: tuple[list[float], list[float]] | None = None
+) -> Road: ...
+def roads() -> list[dict[str, Any]]: ...
 def iso8608_class_limits(road_class: str) -> tuple[float, float, float]: ...
 def weighting_gain(weighting: str, f: list[float]) -> npt.NDArray[np.float64]: ...
 def weight(signal: list[float], fs: float, weighting: str) -> npt.NDArray[np.float64]: ...

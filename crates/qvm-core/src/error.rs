@@ -110,6 +110,23 @@ impl QvmError {
         }
     }
 
+    /// The same error with the field of an invalid value renamed by `rename` (`start` to
+    /// `start1`).
+    pub fn renamed(self, rename: impl Fn(&str) -> String) -> Self {
+        match self {
+            QvmError::InvalidParameter {
+                field,
+                value,
+                reason,
+            } => QvmError::InvalidParameter {
+                field: rename(&field),
+                value,
+                reason,
+            },
+            other => other,
+        }
+    }
+
     /// The name of the offending field or key.
     pub fn field(&self) -> &str {
         match self {

@@ -165,3 +165,121 @@ fn a_rear_wheel_meets_the_front_wheels_bump_a_delay_later() {
     );
     assert!(Delayed::new(&front, -1.0).is_err());
 }
+
+/// A road kind written outside the core: a rectangular pothole of a depth over a time,
+/// smoothed by nothing (its edges are breakpoints).
+#[derive(Debug)]
+struct Pothole {
+    depth: f64,
+    start: f64,
+    duration: f64,
+}
+
+static POTHOLE: qvm_core::road::RoadKind = qvm_core::road::RoadKind {
+    name: "pothole",
+    summary: "a rectangular pothole",
+    parameters: &[
+        qvm_core::road::RoadParameter {
+            name: "depth",
+            unit: "m",
+            summary: "depth",
+            default: Some(0.02),
+        },
+        qvm_core::road::RoadParameter {
+            name: "start",
+            unit: "s",
+            summary: "start",
+            default: Some(0.5),
+        },
+        qvm_core::road::RoadParameter {
+            name: "duration",
+            unit: "s",
+            summary: "duration",
+            default: Some(0.1),
+        },
+    ],
+    by_distance: false,
+    build: |v, _| {
+        Ok(qvm_core::RoadInput::open(Pothole {
+            depth: v[0],
+            start: v[1],
+            duration: v[2],
+        }))
+    },
+};
+
+impl Road for Pothole {
+    fn height(&self, t: f64) -> f64 {
+        if t >= self.start && t < self.start + self.duration {
+            -self.depth
+        } else {
+            0.0
+        }
+    }
+    fn breakpoints(&self, t0: f64, t1: f64) -> Vec<f64> {
+        [self.start, self.start + self.duration]
+            .into_iter()
+            .filter(|&b| b > t0 && b < t1)
+            .collect()
+    }
+}
+
+impl qvm_core::road::OpenRoad for Pothole {
+    fn kind(&self) -> &'static qvm_core::road::RoadKind {
+        &POTHOLE
+    }
+    fn values(&self) -> Vec<f64> {
+        vec![self.depth, self.start, self.duration]
+    }
+    fn behind(&self, distance: f64, speed: Option<f64>) -> qvm_core::Result<qvm_core::RoadInput> {
+        let v = speed.expect("a pothole given in time needs the speed");
+        Ok(qvm_core::RoadInput::open(Pothole {
+            start: self.start + distance / v,
+            ..*self
+        }))
+    }
+}
+
+#[test]
+fn a_road_kind_from_outside_the_core_runs_under_the_quarter_and_the_half_car() {
+    let road = POTHOLE
+        .road(&[("depth", 0.03)], &Default::default())
+        .unwrap();
+    assert_eq!(road.height(0.55), -0.03);
+    assert!(POTHOLE
+        .road(&[("speed", 1.0)], &Default::default())
+        .is_err());
+    // The quarter car lands on both edges and ends at rest on the level road again.
+    let cfg = SimulationConfig {
+        system: SystemKind::PassiveLinear,
+        road: road.clone(),
+        t_end: 6.0,
+        ..Default::default()
+    };
+    let run = simulate(&cfg).unwrap();
+    assert!(run.summary.status.is_success());
+    let dip = run
+        .samples
+        .iter()
+        .map(|s| s.wheel_displacement)
+        .fold(0.0, f64::min);
+    assert!(dip < -0.01, "{dip}");
+    assert!(run.samples.last().unwrap().body_displacement.abs() < 1e-5);
+    // The half car's rear wheel meets it a wheelbase over the speed later.
+    let half = qvm_core::half_car::HalfCarConfig {
+        road,
+        speed: Some(5.0),
+        ..Default::default()
+    };
+    let h = qvm_core::half_car::simulate_half_car(&half).unwrap();
+    let delay = half.vehicle.wheelbase() / 5.0;
+    for s in &h.samples {
+        let since = s.t - delay;
+        let front_then = if (0.5..0.6).contains(&since) {
+            -0.03
+        } else {
+            0.0
+        };
+        assert_eq!(s.axles[1].road, front_then, "t = {}", s.t);
+    }
+}

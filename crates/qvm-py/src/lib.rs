@@ -62,6 +62,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<roads::PyIso8608Road>()?;
     m.add_class::<roads::PyProfileRoad>()?;
     m.add_function(wrap_pyfunction!(roads::iso8608_class_limits, m)?)?;
+    m.add_function(wrap_pyfunction!(roads::road, m)?)?;
+    m.add_function(wrap_pyfunction!(roads::roads, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::weighting_gain, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::weight, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::frequency_response, m)?)?;

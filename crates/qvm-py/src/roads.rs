@@ -8,7 +8,8 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use pyo3::{PyClass, PyClassInitializer};
 use qvm_core::road::{
-    BumpSequence, CosineBump, DistanceProfile, Iso8608, Road, RoadClass, RoadInput, Sine,
+    road_named, BumpSequence, CosineBump, DistanceProfile, Iso8608, Road, RoadClass, RoadData,
+    RoadInput, RoadKind, Sine, ROADS,
 };
 
 /// A road input z_r(t). Build one with `DoubleBump`, `CosineBump`, `Bumps`, `Sine` or `Flat`.
@@ -16,6 +17,9 @@ use qvm_core::road::{
 #[derive(Clone)]
 pub struct PyRoad {
     pub inner: RoadInput,
+    /// The registry kind and values it was built from, by `qvm_rs.road` (its repr and
+    /// pickle then come from them).
+    pub spec: Option<(&'static RoadKind, Vec<f64>)>,
 }
 
 #[pymethods]
@@ -73,6 +77,22 @@ impl PyRoad {
                 return Ok((f, args));
             }
         }
+        if let Some((kind, values)) = me.registry_spec() {
+            // Rebuilt from its kind's registry entry by qvm_rs._core.road.
+            let f = py.import("qvm_rs._core")?.getattr("road")?;
+            // A measured road's samples are its data, beside its values.
+            let profile = match &me.inner {
+                RoadInput::Profile(p) if std::ptr::eq(kind, &qvm_core::road::MEASURED) => {
+                    let (x, z) = p.samples();
+                    Some((x.to_vec(), z.to_vec()))
+                }
+                _ => None,
+            };
+            let args = (kind.name, given_values(kind, &values), profile)
+                .into_pyobject(py)?
+                .into_any();
+            return Ok((f, args));
+        }
         let args: Bound<'py, PyAny> = match (&me.inner, name.as_str()) {
             (RoadInput::Flat, _) => ().into_pyobject(py)?.into_any(),
             (RoadInput::Sine(s), _) => (s.amplitude, s.omega, s.phase)
@@ -110,6 +130,7 @@ impl PyRoad {
                     .into_pyobject(py)?
                     .into_any()
             }
+            (RoadInput::Open(_), _) => unreachable!("rebuilt from the registry above"),
         };
         Ok((cls, args))
     }
@@ -120,6 +141,14 @@ impl PyRoad {
         let py = slf.py();
         let name = slf.get_type().name()?;
         let me = slf.borrow();
+        if let Some((kind, values)) = me.registry_spec() {
+            let values: Vec<String> = given_values(kind, &values)
+                .iter()
+                .map(|(n, v)| format!("{n}={}", py_float(py, *v)))
+                .collect();
+            let args = std::iter::once(format!("'{}'", kind.name)).chain(values);
+            return Ok(format!("road({})", args.collect::<Vec<_>>().join(", ")));
+        }
         Ok(match &me.inner {
             RoadInput::Flat => format!("{name}()"),
             RoadInput::Sine(s) => format!(
@@ -159,6 +188,7 @@ impl PyRoad {
                 py_float(py, p.travel().speed),
                 py_float(py, p.duration())
             ),
+            RoadInput::Open(_) => unreachable!("described from the registry above"),
         })
     }
 }
@@ -171,7 +201,11 @@ pub fn py_float(py: Python<'_>, x: f64) -> String {
 }
 
 fn road_subclass<T: PyClass<BaseType = PyRoad>>(t: T, road: RoadInput) -> PyClassInitializer<T> {
-    PyClassInitializer::from(PyRoad { inner: road }).add_subclass(t)
+    PyClassInitializer::from(PyRoad {
+        inner: road,
+        spec: None,
+    })
+    .add_subclass(t)
 }
 
 fn bump(
@@ -465,4 +499,83 @@ impl PyFlat {
     fn new() -> PyClassInitializer<Self> {
         road_subclass(PyFlat, RoadInput::Flat)
     }
+}
+
+impl PyRoad {
+    /// The registry kind and values of a road built by `qvm_rs.road`, or of a road of a kind
+    /// beyond the classes (which knows its own).
+    fn registry_spec(&self) -> Option<(&'static RoadKind, Vec<f64>)> {
+        match (&self.spec, &self.inner) {
+            (Some(spec), _) => Some(spec.clone()),
+            (None, RoadInput::Open(r)) => Some((r.kind(), r.values())),
+            _ => None,
+        }
+    }
+}
+
+/// A kind's parameter values by name (those left out omitted).
+fn given_values(kind: &RoadKind, values: &[f64]) -> Vec<(&'static str, f64)> {
+    kind.parameters
+        .iter()
+        .zip(values)
+        .filter(|(_, v)| !v.is_nan())
+        .map(|(p, v)| (p.name, *v))
+        .collect()
+}
+
+/// The road of the registry's kind `kind` with its parameters by name (the others at their
+/// defaults), and a measured road's `profile` as (distance, height).
+#[pyfunction]
+#[pyo3(signature = (kind, params=None, profile=None))]
+pub fn road(
+    kind: &str,
+    params: Option<Vec<(String, f64)>>,
+    profile: Option<(Vec<f64>, Vec<f64>)>,
+) -> PyResult<PyRoad> {
+    let kind = road_named(kind).map_err(value_error)?;
+    let params = params.unwrap_or_default();
+    let given: Vec<(&str, f64)> = params.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+    let data = RoadData {
+        profile: profile.as_ref().map(|(x, z)| (x.as_slice(), z.as_slice())),
+    };
+    if data.profile.is_some() && !std::ptr::eq(kind, &qvm_core::road::MEASURED) {
+        return Err(PyValueError::new_err(format!(
+            "invalid profile: applies to the measured road, not to {}",
+            kind.name
+        )));
+    }
+    let values = kind.values(&given, None).map_err(value_error)?;
+    Ok(PyRoad {
+        inner: (kind.build)(&values, &data).map_err(value_error)?,
+        spec: Some((kind, values)),
+    })
+}
+
+/// The registry's road kinds: name, summary, whether a wheel behind reads it by distance, and
+/// each parameter's name, unit, summary and default.
+#[pyfunction]
+pub fn roads(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
+    ROADS
+        .iter()
+        .map(|k| {
+            let d = PyDict::new(py);
+            d.set_item("name", k.name)?;
+            d.set_item("summary", k.summary)?;
+            d.set_item("by_distance", k.by_distance)?;
+            let params = k
+                .parameters
+                .iter()
+                .map(|p| {
+                    let x = PyDict::new(py);
+                    x.set_item("name", p.name)?;
+                    x.set_item("unit", p.unit)?;
+                    x.set_item("summary", p.summary)?;
+                    x.set_item("default", p.default)?;
+                    Ok(x)
+                })
+                .collect::<PyResult<Vec<_>>>()?;
+            d.set_item("parameters", params)?;
+            Ok(d)
+        })
+        .collect()
 }

@@ -1,185 +1,271 @@
-//! The road flags: the kind of road, ISO 8608's parameters, a measured profile file.
+//! The road flags: the kind of road (`--road`, from the core's registry), every road kind's
+//! parameters as flags, ISO 8608's class, and a measured profile's file.
 
 use super::usage;
 use crate::CliError;
-use clap::{Args, ValueEnum};
-use qvm_core::road::{DistanceProfile, Iso8608, RoadClass};
+use clap::Args;
+use qvm_core::road::{
+    road_named, road_parameter_names, Iso8608, RoadClass, RoadData, RoadKind, ISO8608, MEASURED,
+    ROADS,
+};
 use qvm_core::{QvmError, RoadInput};
 use std::path::PathBuf;
 
-/// A road input.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum RoadArg {
-    /// The paper's double cosine bump (Eq. 23, Table 3).
-    DoubleBump,
-    /// The verification sine `0.1 sin(2t)` (section 3).
-    Sine,
-    /// A flat road.
-    Flat,
-    /// An ISO 8608 random road (--class or --gd-n0, --speed, --length, --seed).
-    Iso8608,
-    /// A measured profile from --profile FILE.csv (columns distance_m, height_m).
-    Measured,
+/// A name clap keeps for the process's lifetime (made once per parameter, at start-up).
+fn kept(name: String) -> &'static str {
+    Box::leak(name.into_boxed_str())
 }
 
-/// The default of an ISO 8608 flag, from the core, in its help text.
-fn iso_help(what: &str, value: impl std::fmt::Display) -> String {
-    format!("{what} [default: {value}]")
+/// The flag of a road parameter.
+fn flag(name: &str) -> String {
+    format!("--{}", name.replace('_', "-"))
 }
 
-/// The road and, for ISO 8608 and measured roads, their parameters.
+/// Every road kind's parameters as flags (`--amplitude`, `--length`, `--ramp-height`, ...),
+/// with the values given by the parameter's name.
+#[derive(Debug, Clone, Default)]
+pub struct RoadParameterArgs {
+    pub given: Vec<(&'static str, f64)>,
+}
+
+impl clap::FromArgMatches for RoadParameterArgs {
+    fn from_arg_matches(m: &clap::ArgMatches) -> Result<Self, clap::Error> {
+        let mut out = Self::default();
+        out.update_from_arg_matches(m)?;
+        Ok(out)
+    }
+
+    fn update_from_arg_matches(&mut self, m: &clap::ArgMatches) -> Result<(), clap::Error> {
+        self.given = road_parameter_names()
+            .into_iter()
+            .filter_map(|name| m.get_one::<f64>(name).map(|v| (name, *v)))
+            .collect();
+        Ok(())
+    }
+}
+
+impl Args for RoadParameterArgs {
+    fn augment_args(cmd: clap::Command) -> clap::Command {
+        road_parameter_names().into_iter().fold(cmd, |cmd, name| {
+            cmd.arg(
+                clap::Arg::new(name)
+                    .long(kept(name.replace('_', "-")))
+                    .value_name(kept(name.to_uppercase()))
+                    .value_parser(clap::value_parser!(f64))
+                    .allow_negative_numbers(true)
+                    .help(parameter_help(name)),
+            )
+        })
+    }
+
+    fn augment_args_for_update(cmd: clap::Command) -> clap::Command {
+        Self::augment_args(cmd)
+    }
+}
+
+/// The road kinds that have the parameter `name`.
+fn kinds_with(name: &str) -> Vec<&'static RoadKind> {
+    ROADS
+        .iter()
+        .copied()
+        .filter(|k| k.parameters.iter().any(|p| p.name == name))
+        .collect()
+}
+
+/// The help of a road parameter's flag: what it is, its unit, its roads and its default.
+fn parameter_help(name: &str) -> String {
+    let kinds = kinds_with(name);
+    let p = kinds[0]
+        .parameters
+        .iter()
+        .find(|p| p.name == name)
+        .expect("the kind has the parameter");
+    let unit = if p.unit == "-" {
+        String::new()
+    } else {
+        format!(", {}", p.unit)
+    };
+    let default = p
+        .default
+        .map_or_else(String::new, |d| format!(" [default: {d}]"));
+    let roads: Vec<String> = kinds.iter().map(|k| format!("--road {}", k.name)).collect();
+    let mut first = p.summary.to_string();
+    if let Some(c) = first.get_mut(0..1) {
+        c.make_ascii_uppercase();
+    }
+    format!("{first}{unit} ({}){default}", roads.join(", "))
+}
+
+/// The road and, for each kind, its parameters.
 #[derive(Debug, Clone, Args)]
 pub struct RoadArgs {
-    /// Road input.
-    #[arg(long, value_enum)]
-    pub road: Option<RoadArg>,
+    #[arg(long, value_name = "ROAD", help = format!(
+        "Road input: {}",
+        ROADS.iter().map(|k| format!("{} ({})", k.name, k.summary)).collect::<Vec<_>>().join("; ")))]
+    pub road: Option<String>,
     #[command(flatten)]
     pub iso: IsoArgs,
-    /// CSV file of a measured profile (header, then distance_m,height_m rows).
+    /// CSV file of a measured profile (header, then distance_m,height_m rows; --road measured).
     #[arg(long, value_name = "FILE.csv")]
     pub profile: Option<PathBuf>,
 }
 
-/// An ISO 8608 road's parameters and the speed along a road given by distance. A flag that is
-/// not given keeps the value of the command's default ISO road.
+/// The road kinds' parameters, and ISO 8608's class. A parameter that is not given keeps the
+/// value of the command's default road.
 #[derive(Debug, Clone, Args)]
 pub struct IsoArgs {
-    #[arg(long, help = iso_help(
-        "ISO 8608 class, A (very good) to H (very poor)",
-        format!("{:?}", Iso8608::DEFAULT_CLASS)))]
+    #[arg(long, help = format!(
+        "ISO 8608 class, A (very good) to H (very poor): sets gd_n0 (--road iso8608) [default: {:?}]",
+        Iso8608::DEFAULT_CLASS))]
     pub class: Option<String>,
-    /// Explicit ISO 8608 Gd(n0) in m^3 (overrides --class).
-    #[arg(long, allow_negative_numbers = true)]
-    pub gd_n0: Option<f64>,
-    #[arg(long, allow_negative_numbers = true,
-        help = iso_help("ISO 8608 waviness w", Iso8608::default_road().waviness))]
-    pub waviness: Option<f64>,
-    #[arg(long, allow_negative_numbers = true, help = iso_help(
-        "Lower end of the spatial-frequency band, cycles/m", Iso8608::default_road().n_min))]
-    pub n_min: Option<f64>,
-    #[arg(long, allow_negative_numbers = true, help = iso_help(
-        "Upper end of the spatial-frequency band, cycles/m", Iso8608::default_road().n_max))]
-    pub n_max: Option<f64>,
-    #[arg(long, allow_negative_numbers = true,
-        help = iso_help("Vehicle speed on a profile road, m/s", Iso8608::default_road().speed))]
-    pub speed: Option<f64>,
-    /// Speed at the end of the road (a constant acceleration from --speed), m/s.
-    #[arg(long, allow_negative_numbers = true)]
-    pub speed_end: Option<f64>,
-    #[arg(long, allow_negative_numbers = true, help = iso_help(
-        "Length of an ISO 8608 road, m (200 for optimize --objective weighted)",
-        Iso8608::default_road().length))]
-    pub length: Option<f64>,
-    #[arg(long, help = iso_help("Seed of the ISO 8608 road's phases", Iso8608::default_road().seed))]
-    pub seed: Option<u64>,
+    #[command(flatten)]
+    pub params: RoadParameterArgs,
 }
 
 impl IsoArgs {
-    /// The ISO 8608 specification: `base` with the flags given applied over it.
+    /// Whether the road parameter `name` was given (`class` for --class).
+    pub fn is_given(&self, name: &str) -> bool {
+        match name {
+            "class" => self.class.is_some(),
+            _ => self.params.given.iter().any(|(n, _)| *n == name),
+        }
+    }
+
+    /// The parameters given, with --class as `gd_n0` where --gd-n0 is not given.
+    fn given(&self) -> Result<Vec<(&'static str, f64)>, CliError> {
+        let mut given = self.params.given.clone();
+        if let Some(c) = &self.class {
+            let class: RoadClass = c
+                .parse()
+                .map_err(|e: QvmError| CliError::Usage(format!("invalid --class: {e}")))?;
+            if !self.is_given("gd_n0") {
+                given.push(("gd_n0", class.gd_n0()));
+            }
+        }
+        Ok(given)
+    }
+
+    /// The ISO 8608 specification: `base` with the flags given applied over it; a flag of
+    /// another road kind is refused.
     pub fn iso(&self, base: Iso8608) -> Result<Iso8608, CliError> {
-        let class_gd_n0 = match &self.class {
-            Some(c) => Some(
-                c.parse::<RoadClass>()
-                    .map_err(|e: QvmError| CliError::Usage(format!("invalid --class: {e}")))?
-                    .gd_n0(),
-            ),
-            None => None,
-        };
+        check_applies(&self.params.given, self.class.is_some(), false, &ISO8608)?;
+        let values = ISO8608
+            .values(&self.given()?, Some(&base.values()))
+            .map_err(|e| usage(&e))?;
         Ok(Iso8608 {
-            gd_n0: self.gd_n0.or(class_gd_n0).unwrap_or(base.gd_n0),
-            waviness: self.waviness.unwrap_or(base.waviness),
-            n_min: self.n_min.unwrap_or(base.n_min),
-            n_max: self.n_max.unwrap_or(base.n_max),
-            length: self.length.unwrap_or(base.length),
-            speed: self.speed.unwrap_or(base.speed),
-            speed_end: self.speed_end.or(base.speed_end),
-            seed: self.seed.unwrap_or(base.seed),
             harmonics: base.harmonics,
+            ..Iso8608::of_values(&values).map_err(|e| usage(&e))?
         })
     }
 }
 
-impl RoadArgs {
-    /// The flags given that set a road's parameters, with the roads they apply to.
-    fn given(&self) -> [(&'static str, bool, &'static [RoadArg]); 10] {
-        let i = &self.iso;
-        const ISO: &[RoadArg] = &[RoadArg::Iso8608];
-        const BY_DISTANCE: &[RoadArg] = &[RoadArg::Iso8608, RoadArg::Measured];
-        [
-            ("--class", i.class.is_some(), ISO),
-            ("--gd-n0", i.gd_n0.is_some(), ISO),
-            ("--waviness", i.waviness.is_some(), ISO),
-            ("--n-min", i.n_min.is_some(), ISO),
-            ("--n-max", i.n_max.is_some(), ISO),
-            ("--length", i.length.is_some(), ISO),
-            ("--seed", i.seed.is_some(), ISO),
-            ("--speed", i.speed.is_some(), BY_DISTANCE),
-            ("--speed-end", i.speed_end.is_some(), BY_DISTANCE),
-            ("--profile", self.profile.is_some(), &[RoadArg::Measured]),
-        ]
+/// Refuses a road flag that does not apply to the road `kind`, naming the roads it applies to.
+fn check_applies(
+    given: &[(&str, f64)],
+    class: bool,
+    profile: bool,
+    kind: &RoadKind,
+) -> Result<(), CliError> {
+    let mut flags: Vec<(String, Vec<&RoadKind>)> = given
+        .iter()
+        .map(|(n, _)| (flag(n), kinds_with(n)))
+        .collect();
+    if class {
+        flags.push(("--class".into(), vec![&ISO8608]));
     }
-
-    /// Refuses a road flag that does not apply to the road `kind`.
-    fn check_applies(&self, kind: RoadArg) -> Result<(), CliError> {
-        for (flag, given, roads) in self.given() {
-            if given && !roads.contains(&kind) {
-                let names: Vec<String> = roads
-                    .iter()
-                    .map(|r| {
-                        r.to_possible_value()
-                            .map_or_else(String::new, |v| v.get_name().to_string())
-                    })
-                    .collect();
-                return Err(CliError::Usage(format!(
-                    "{flag} applies to --road {}, not to the road here ({})",
-                    names.join(" or --road "),
-                    kind.to_possible_value()
-                        .map_or_else(String::new, |v| v.get_name().to_string())
-                )));
-            }
+    if profile {
+        flags.push(("--profile".into(), vec![&MEASURED]));
+    }
+    for (flag, kinds) in flags {
+        if !kinds.iter().any(|k| std::ptr::eq(*k, kind)) {
+            let names: Vec<&str> = kinds.iter().map(|k| k.name).collect();
+            return Err(CliError::Usage(format!(
+                "{flag} applies to --road {}, not to the road here ({})",
+                names.join(" or --road "),
+                kind.name
+            )));
         }
-        Ok(())
+    }
+    Ok(())
+}
+
+impl RoadArgs {
+    /// The road kind: --road, or `default`.
+    pub fn kind(&self, default: &'static RoadKind) -> Result<&'static RoadKind, CliError> {
+        match &self.road {
+            Some(name) => {
+                road_named(name).map_err(|e| CliError::Usage(format!("invalid --road: {e}")))
+            }
+            None => Ok(default),
+        }
     }
 
     /// A half car's road and the vehicle's speed on a road given in time (`--speed` on a sine,
-    /// the double bump or a flat road; a profile is driven at its own `--speed`).
+    /// the double bump or a flat road; a road given over distance is driven at its own
+    /// `--speed`).
     pub fn half_car_road(
         &self,
-        default: RoadArg,
+        default: &'static RoadKind,
         iso_base: Iso8608,
     ) -> Result<(RoadInput, Option<f64>), CliError> {
-        let kind = self.road.unwrap_or(default);
-        if matches!(kind, RoadArg::Iso8608 | RoadArg::Measured) {
+        if self.kind(default)?.by_distance {
             return Ok((self.road(default, iso_base)?, None));
         }
         let mut rest = self.clone();
-        let speed = rest.iso.speed.take();
+        let speed = rest
+            .iso
+            .params
+            .given
+            .iter()
+            .find(|(n, _)| *n == "speed")
+            .map(|(_, v)| *v);
+        rest.iso.params.given.retain(|(n, _)| *n != "speed");
         Ok((rest.road(default, iso_base)?, speed))
     }
 
     /// The road, `default` when --road is not given; an ISO 8608 road starts from `iso_base`.
     /// A road flag that does not apply to that road is refused.
-    pub fn road(&self, default: RoadArg, iso_base: Iso8608) -> Result<RoadInput, CliError> {
-        let kind = self.road.unwrap_or(default);
-        self.check_applies(kind)?;
-        Ok(match kind {
-            RoadArg::DoubleBump => RoadInput::double_bump(),
-            RoadArg::Sine => RoadInput::Sine(qvm_core::road::Sine::paper()),
-            RoadArg::Flat => RoadInput::Flat,
-            RoadArg::Iso8608 => {
-                RoadInput::from(self.iso.iso(iso_base)?.realise().map_err(|e| usage(&e))?)
+    pub fn road(
+        &self,
+        default: &'static RoadKind,
+        iso_base: Iso8608,
+    ) -> Result<RoadInput, CliError> {
+        let kind = self.kind(default)?;
+        check_applies(
+            &self.iso.params.given,
+            self.iso.class.is_some(),
+            self.profile.is_some(),
+            kind,
+        )?;
+        let given = self.iso.given()?;
+        if std::ptr::eq(kind, &ISO8608) {
+            return Ok(RoadInput::from(
+                self.iso.iso(iso_base)?.realise().map_err(|e| usage(&e))?,
+            ));
+        }
+        let profile = match (std::ptr::eq(kind, &MEASURED), &self.profile) {
+            (true, Some(path)) => Some((path, read_profile(path)?)),
+            (true, None) => {
+                return Err(CliError::Usage(
+                    "--road measured needs --profile FILE.csv".into(),
+                ))
             }
-            RoadArg::Measured => {
-                let path = self.profile.as_ref().ok_or_else(|| {
-                    CliError::Usage("--road measured needs --profile FILE.csv".into())
-                })?;
-                let (xs, zs) = read_profile(path)?;
-                let speed = self.iso.speed.unwrap_or(iso_base.speed);
-                RoadInput::from(
-                    DistanceProfile::from_samples(xs, zs, speed, self.iso.speed_end)
-                        .map_err(|e| profile_error(path, &e))?,
-                )
-            }
+            _ => None,
+        };
+        // A measured profile is driven at the ISO road's speed unless --speed is given.
+        let base = std::ptr::eq(kind, &MEASURED)
+            .then(|| vec![iso_base.speed, iso_base.speed_end.unwrap_or(f64::NAN)]);
+        let values = kind
+            .values(&given, base.as_deref())
+            .map_err(|e| usage(&e))?;
+        let data = RoadData {
+            profile: profile
+                .as_ref()
+                .map(|(_, (x, z))| (x.as_slice(), z.as_slice())),
+        };
+        (kind.build)(&values, &data).map_err(|e| match &profile {
+            Some((path, _)) => profile_error(path, &e),
+            None => usage(&e),
         })
     }
 }

@@ -2,13 +2,14 @@
 //! the variable damper's `c(t)`), one CSV row per node, and its objective and replays on
 //! stderr.
 
-use crate::args::{usage, DamperArgs, LimitArgs, RoadArg, RoadArgs, VehicleArgs};
+use crate::args::{usage, DamperArgs, LimitArgs, RoadArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
 use qvm_core::analysis::clairvoyant::{Clairvoyant, SemiActiveClairvoyant, TravelLimit};
 use qvm_core::model::DamperSetting;
 use qvm_core::road::Iso8608;
+use qvm_core::road::DOUBLE_BUMP;
 use qvm_core::SimulationConfig;
 
 /// Which device the optimum drives.
@@ -46,7 +47,7 @@ pub struct ClairvoyantArgs {
 }
 
 pub fn run(a: ClairvoyantArgs) -> Result<(), CliError> {
-    let road = a.road.road(RoadArg::DoubleBump, Iso8608::default_road())?;
+    let road = a.road.road(&DOUBLE_BUMP, Iso8608::default_road())?;
     // The optimum is the linear plant's and replays on the non-linear spring and tire; the
     // passive run that sets the default travel limit reads the damper, and so does a variable
     // damper's default range.

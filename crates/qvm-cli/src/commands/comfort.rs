@@ -1,7 +1,7 @@
 //! `qvm-cli comfort`: ISO 2631-1 ride comfort and road holding of each system.
 
 use crate::args::{
-    half_car_vehicle, usage, LawArgs, ModelSeatArgs, RoadArg, RoadArgs, SolverArgs, VehicleArgs,
+    half_car_vehicle, usage, LawArgs, ModelSeatArgs, RoadArgs, SolverArgs, VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
 use crate::progress::TimeProgress;
@@ -12,6 +12,7 @@ use qvm_core::analysis::comfort::{
 };
 use qvm_core::half_car::{half_car_ride_comparison, Axle, HalfCarConfig};
 use qvm_core::road::Iso8608;
+use qvm_core::road::ISO8608;
 use qvm_core::SimulationConfig;
 
 #[derive(Debug, Args)]
@@ -41,7 +42,7 @@ pub fn run(a: ComfortArgs) -> Result<(), CliError> {
     if a.half.half_car()? {
         return half_car(&a);
     }
-    let road = a.road.road(RoadArg::Iso8608, Iso8608::default_road())?;
+    let road = a.road.road(&ISO8608, Iso8608::default_road())?;
     let (choice, system) = a.law.choice_for_comparison()?;
     let config = SimulationConfig {
         system,
@@ -143,9 +144,7 @@ fn half_car(a: &ComfortArgs) -> Result<(), CliError> {
             "--weighting applies to the quarter car; a half car's seat is weighted by ISO 2631-1's Wk (vertical) and We (pitch)".into(),
         ));
     }
-    let (road, speed) = a
-        .road
-        .half_car_road(RoadArg::Iso8608, Iso8608::default_road())?;
+    let (road, speed) = a.road.half_car_road(&ISO8608, Iso8608::default_road())?;
     let vehicle = half_car_vehicle(&a.vehicle)?;
     let (_, system) = a.law.choice_for_comparison()?;
     let [front, rear] = a.law.half_car_setups(system)?;

@@ -3,8 +3,8 @@
 
 use super::optimize_half_car::HalfCarTuning;
 use crate::args::{
-    law_for, parse_numbers, usage, ControlledArg, DamperArgs, GainBoxArgs, ModelArg, RoadArg,
-    RoadArgs, SolverArgs, VehicleArgs,
+    law_for, parse_numbers, usage, ControlledArg, DamperArgs, GainBoxArgs, ModelArg, RoadArgs,
+    SolverArgs, VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
@@ -13,6 +13,7 @@ use qvm_core::model::laws::LawSpec;
 use qvm_core::optimize::{HookeJeevesOptions, Iteration};
 use qvm_core::paper::{law_starts, tune_law, ObjectiveKind, TuneRow};
 use qvm_core::road::Iso8608;
+use qvm_core::road::{DOUBLE_BUMP, ISO8608};
 use qvm_core::SimulationConfig;
 
 #[derive(Debug, Args)]
@@ -88,8 +89,8 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
     };
     // The objective's own road unless another is named; ISO flags apply over it.
     let (default_road, iso_base) = match kind.default_iso_road() {
-        Some(iso) => (RoadArg::Iso8608, iso),
-        None => (RoadArg::DoubleBump, Iso8608::default_road()),
+        Some(iso) => (&ISO8608, iso),
+        None => (&DOUBLE_BUMP, Iso8608::default_road()),
     };
     let system = a.system.into();
     let info = law_for(a.law.as_deref(), system)?;

@@ -2,12 +2,13 @@
 //! skyhook's four gains by default) from Table 2's starts on both axles.
 
 use super::optimize::{print_rows, progress, starts_or_table2, OptimizeArgs};
-use crate::args::{half_car_vehicle, usage, RoadArg};
+use crate::args::{half_car_vehicle, usage};
 use crate::CliError;
 use qvm_core::half_car::{tune_half_car, AxleSetup, HalfCarConfig};
 use qvm_core::model::laws::{LawInfo, LawSpec};
 use qvm_core::optimize::Bounds;
 use qvm_core::road::Iso8608;
+use qvm_core::road::DOUBLE_BUMP;
 use qvm_core::SystemKind;
 
 /// The law both axles run, as `optimize` chose it.
@@ -20,7 +21,7 @@ pub struct HalfCarTuning {
 pub fn run(a: &OptimizeArgs, t: HalfCarTuning) -> Result<(), CliError> {
     let (road, speed) = a
         .road
-        .half_car_road(RoadArg::DoubleBump, Iso8608::default_road())?;
+        .half_car_road(&DOUBLE_BUMP, Iso8608::default_road())?;
     let vehicle = half_car_vehicle(&a.vehicle)?;
     let setup = AxleSetup {
         system: t.system,

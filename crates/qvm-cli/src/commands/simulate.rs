@@ -1,7 +1,7 @@
 //! `qvm-cli simulate`: the time series of one system on a road, streamed as CSV.
 
 use crate::args::{
-    parse_pair, parse_plant, usage, HalfCarArgs, LawArgs, RoadArg, RoadArgs, SolverArgs, SystemArg,
+    parse_pair, parse_plant, usage, HalfCarArgs, LawArgs, RoadArgs, SolverArgs, SystemArg,
     VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
@@ -10,6 +10,7 @@ use crate::CliError;
 use clap::Args;
 use qvm_core::model::Plant;
 use qvm_core::road::Iso8608;
+use qvm_core::road::DOUBLE_BUMP;
 use qvm_core::{simulate_with, Actuator, Sample, SimulationConfig, TireContact};
 
 #[derive(Debug, Args)]
@@ -99,7 +100,7 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
         }
         return super::simulate_half_car::run(&a);
     }
-    let road = a.road.road(RoadArg::DoubleBump, Iso8608::default_road())?;
+    let road = a.road.road(&DOUBLE_BUMP, Iso8608::default_road())?;
     let t_end = SimulationConfig::end_time(&road, a.t_end);
     let choice = a.law.choice_for(a.system.into())?;
     let config = SimulationConfig {

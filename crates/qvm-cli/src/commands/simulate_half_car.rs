@@ -2,7 +2,7 @@
 //! report with --stats.
 
 use super::simulate::SimulateArgs;
-use crate::args::{half_car_vehicle, usage, RoadArg};
+use crate::args::{half_car_vehicle, usage};
 use crate::output::{fmt_f64, CsvOut};
 use crate::progress::spinner;
 use crate::CliError;
@@ -10,6 +10,7 @@ use qvm_core::half_car::{
     seat_comfort, simulate_half_car, Axle, AxleSettings, HalfCarConfig, HalfCarSample,
 };
 use qvm_core::road::Iso8608;
+use qvm_core::road::DOUBLE_BUMP;
 use qvm_core::SystemKind;
 
 /// Run the half car of `a`: both axles take `--system`, `--law` and the device flags, the
@@ -17,7 +18,7 @@ use qvm_core::SystemKind;
 pub fn run(a: &SimulateArgs) -> Result<(), CliError> {
     let (road, speed) = a
         .road
-        .half_car_road(RoadArg::DoubleBump, Iso8608::default_road())?;
+        .half_car_road(&DOUBLE_BUMP, Iso8608::default_road())?;
     let vehicle = half_car_vehicle(&a.vehicle)?;
     let given = a.law.given_values();
     let settings = AxleSettings {

@@ -1,10 +1,11 @@
 //! `qvm-cli sweep`: a design study, one CSV row of metrics per point, streamed.
 
-use crate::args::{usage, LawArgs, RoadArg, RoadArgs, SolverArgs, SystemArg, VehicleArgs};
+use crate::args::{usage, LawArgs, RoadArgs, SolverArgs, SystemArg, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
 use qvm_core::road::Iso8608;
+use qvm_core::road::{DOUBLE_BUMP, ISO8608};
 use qvm_core::sweep::{
     grid, parameter_names_all, sweep_part, GivenLaw, Metric, Point, SweepBase, Value,
     DEFAULT_METRICS,
@@ -212,25 +213,28 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         (
             "class",
             [
-                ("--class", iso.class.is_some()),
-                ("--gd-n0", iso.gd_n0.is_some()),
+                ("--class", iso.is_given("class")),
+                ("--gd-n0", iso.is_given("gd_n0")),
             ],
         ),
         (
             "gd_n0",
             [
-                ("--class", iso.class.is_some()),
-                ("--gd-n0", iso.gd_n0.is_some()),
+                ("--class", iso.is_given("class")),
+                ("--gd-n0", iso.is_given("gd_n0")),
             ],
         ),
-        ("seed", [("--seed", iso.seed.is_some()), ("--seed", false)]),
+        (
+            "seed",
+            [("--seed", iso.is_given("seed")), ("--seed", false)],
+        ),
         (
             "speed",
-            [("--speed", iso.speed.is_some()), ("--speed", false)],
+            [("--speed", iso.is_given("speed")), ("--speed", false)],
         ),
         (
             "length",
-            [("--length", iso.length.is_some()), ("--length", false)],
+            [("--length", iso.is_given("length")), ("--length", false)],
         ),
     ] {
         if let Some((flag, _)) = flags
@@ -242,11 +246,11 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
             )));
         }
     }
-    let kind = a.road.road.unwrap_or(RoadArg::DoubleBump);
-    let road = a.road.road(RoadArg::DoubleBump, Iso8608::default_road())?;
-    let iso = match kind {
-        RoadArg::Iso8608 => Some(a.road.iso.iso(Iso8608::default_road())?),
-        _ => None,
+    let kind = a.road.kind(&DOUBLE_BUMP)?;
+    let road = a.road.road(&DOUBLE_BUMP, Iso8608::default_road())?;
+    let iso = match std::ptr::eq(kind, &ISO8608) {
+        true => Some(a.road.iso.iso(Iso8608::default_road())?),
+        false => None,
     };
     // The law flags apply to every point they fit, and are refused if they fit none.
     let law = GivenLaw {

@@ -152,7 +152,7 @@ impl HalfCarRecord {
     /// left its range (each axle's summary is its default until derived).
     pub fn brief(&self) -> HalfCarSummary {
         let mut s = summarise(self.loads, &self.report, &[]);
-        s.range_exit = self.range_exit.clone();
+        s.range_exit = self.range_exit;
         s
     }
 
@@ -206,7 +206,7 @@ impl HalfCarRecord {
             })
             .collect::<Vec<_>>();
         let mut summary = summarise(self.loads, &self.report, &samples);
-        summary.range_exit = self.range_exit.clone();
+        summary.range_exit = self.range_exit;
         Ok(HalfCarRun {
             samples,
             summary,

@@ -54,6 +54,7 @@ impl RoadInput {
                 }
                 RoadInput::from(p.behind(distance))
             }
+            RoadInput::Open(r) => r.behind(distance, speed)?,
         })
     }
 }

@@ -30,14 +30,36 @@ pub struct CosineBump {
 }
 
 impl CosineBump {
-    /// A bump of `height` starting at `start` and lasting `duration` seconds.
+    /// The latest a bump may end, s (a run lasts at most 1e9 s, and its window runs on after
+    /// the last bump).
+    pub const LATEST_END: f64 = 1e8;
+
+    /// A bump of `height` starting at `start` and lasting `duration` seconds, ending by
+    /// [`CosineBump::LATEST_END`].
     pub fn new(height: f64, start: f64, duration: f64) -> Result<Self> {
-        Ok(CosineBump {
+        let bump = CosineBump {
             height: require_finite("height", height)?,
             start: require_non_negative("start", start)?,
             duration: require_positive("duration", duration)?,
             speed: None,
-        })
+        };
+        if bump.end() > Self::LATEST_END {
+            let (field, value) = if start > duration {
+                ("start", start)
+            } else {
+                ("duration", duration)
+            };
+            return Err(QvmError::invalid(
+                field,
+                value,
+                &format!(
+                    "puts the bump's end at {} s, after the latest, {} s",
+                    crate::error::readable(bump.end()),
+                    crate::error::readable(Self::LATEST_END)
+                ),
+            ));
+        }
+        Ok(bump)
     }
 
     /// A bump of `length` metres crossed at `speed` m/s, starting at `start` seconds.
@@ -156,11 +178,16 @@ impl BumpSequence {
     /// assert_eq!(p, BumpSequence::paper());
     /// let slow = BumpSequence::paper_shaped([0.05, 0.1], [0.5, 2.0], [0.5, 0.5]).unwrap();
     /// assert!((slow.bumps()[0].speed.unwrap() - 10.0 / 3.6).abs() < 1e-12);
+    /// let e = BumpSequence::paper_shaped([0.05, 0.1], [0.5, f64::NAN], [0.25, 0.5]).unwrap_err();
+    /// assert_eq!(e.field(), "start2");
     /// ```
     pub fn paper_shaped(heights: [f64; 2], starts: [f64; 2], durations: [f64; 2]) -> Result<Self> {
+        // An invalid value is named with its bump's number (`start1`).
         let bump = |i: usize| {
-            let d = require_positive("duration", durations[i])?;
+            let d = require_positive("duration", durations[i])
+                .map_err(|e| e.renamed(|f| format!("{f}{}", i + 1)))?;
             CosineBump::crossed_at(heights[i], starts[i], d, Self::PAPER_LENGTHS[i] / d)
+                .map_err(|e| e.renamed(|f| format!("{f}{}", i + 1)))
         };
         Self::new(vec![bump(0)?, bump(1)?])
     }

@@ -11,7 +11,7 @@ use crate::error::{QvmError, Result};
 /// assert_eq!(r.breakpoints(0.0, 4.0).len(), 4);
 /// assert!("cobbles".parse::<RoadInput>().is_err());
 /// ```
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub enum RoadInput {
     /// `z_r = 0`.
     Flat,
@@ -21,6 +21,23 @@ pub enum RoadInput {
     Bumps(BumpSequence),
     /// A height profile over distance (ISO 8608 random road or measured), shared cheaply.
     Profile(std::sync::Arc<DistanceProfile>),
+    /// A road of any other registered kind ([`super::OpenRoad`]).
+    Open(std::sync::Arc<dyn super::OpenRoad>),
+}
+
+impl PartialEq for RoadInput {
+    fn eq(&self, other: &Self) -> bool {
+        match (self, other) {
+            (RoadInput::Flat, RoadInput::Flat) => true,
+            (RoadInput::Sine(a), RoadInput::Sine(b)) => a == b,
+            (RoadInput::Bumps(a), RoadInput::Bumps(b)) => a == b,
+            (RoadInput::Profile(a), RoadInput::Profile(b)) => a == b,
+            (RoadInput::Open(a), RoadInput::Open(b)) => {
+                std::ptr::eq(a.kind(), b.kind()) && a.values() == b.values()
+            }
+            _ => false,
+        }
+    }
 }
 
 impl RoadInput {
@@ -57,6 +74,7 @@ impl RoadInput {
     pub fn last_bump_end(&self) -> Option<f64> {
         match self {
             RoadInput::Bumps(b) => b.bumps().iter().map(|b| b.end()).reduce(f64::max),
+            RoadInput::Open(r) => r.last_bump_end(),
             _ => None,
         }
     }
@@ -65,6 +83,7 @@ impl RoadInput {
     pub fn duration(&self) -> Option<f64> {
         match self {
             RoadInput::Profile(p) => Some(p.duration()),
+            RoadInput::Open(r) => r.duration(),
             _ => None,
         }
     }
@@ -78,17 +97,9 @@ impl From<DistanceProfile> for RoadInput {
 
 impl std::str::FromStr for RoadInput {
     type Err = QvmError;
+    /// The road kind `s` at its defaults.
     fn from_str(s: &str) -> Result<Self> {
-        match s {
-            "double-bump" => Ok(Self::double_bump()),
-            "sine" => Ok(RoadInput::Sine(Sine::paper())),
-            "flat" => Ok(RoadInput::Flat),
-            _ => Err(QvmError::UnknownName {
-                kind: "road".into(),
-                name: s.into(),
-                expected: "double-bump, sine, flat".into(),
-            }),
-        }
+        super::road_named(s)?.road(&[], &Default::default())
     }
 }
 
@@ -100,6 +111,7 @@ impl Road for RoadInput {
             RoadInput::Sine(s) => s.height(t),
             RoadInput::Bumps(b) => b.height(t),
             RoadInput::Profile(p) => p.height(t),
+            RoadInput::Open(r) => r.height(t),
         }
     }
     #[inline(always)]
@@ -109,6 +121,7 @@ impl Road for RoadInput {
             RoadInput::Sine(s) => s.heights(ts, out),
             RoadInput::Bumps(b) => b.heights(ts, out),
             RoadInput::Profile(p) => p.heights(ts, out),
+            RoadInput::Open(r) => r.heights(ts, out),
         }
     }
     fn breakpoints(&self, t0: f64, t1: f64) -> Vec<f64> {
@@ -117,6 +130,7 @@ impl Road for RoadInput {
             RoadInput::Sine(s) => s.breakpoints(t0, t1),
             RoadInput::Bumps(b) => b.breakpoints(t0, t1),
             RoadInput::Profile(p) => p.breakpoints(t0, t1),
+            RoadInput::Open(r) => r.breakpoints(t0, t1),
         }
     }
 }

@@ -176,6 +176,53 @@ impl Iso8608 {
         Iso8608::class(Iso8608::DEFAULT_CLASS, 15.0, 500.0, 1)
     }
 
+    /// The road of the registry's values (`gd_n0, waviness, n_min, n_max, length, speed,
+    /// speed_end, seed`; `speed_end` `NaN` for a constant speed), validated.
+    ///
+    /// ```
+    /// use qvm_core::road::Iso8608;
+    /// let r = Iso8608::default_road();
+    /// assert_eq!(Iso8608::of_values(&r.values()).unwrap(), r);
+    /// assert!(Iso8608::of_values(&[256e-6, 2.0, 0.011, 2.83, 500.0, 15.0, f64::NAN, 1.5]).is_err());
+    /// ```
+    pub fn of_values(v: &[f64]) -> Result<Self> {
+        let seed = v[7];
+        if !(seed.fract() == 0.0 && (0.0..=9007199254740992.0).contains(&seed)) {
+            return Err(QvmError::invalid(
+                "seed",
+                seed,
+                "must be an integer from 0 to 2^53",
+            ));
+        }
+        let spec = Iso8608 {
+            gd_n0: v[0],
+            waviness: v[1],
+            n_min: v[2],
+            n_max: v[3],
+            length: v[4],
+            speed: v[5],
+            speed_end: super::kinds::optional(v[6]),
+            seed: seed as u64,
+            harmonics: None,
+        };
+        spec.validated()?;
+        Ok(spec)
+    }
+
+    /// The values of the registry's parameters ([`Iso8608::of_values`]).
+    pub fn values(&self) -> Vec<f64> {
+        vec![
+            self.gd_n0,
+            self.waviness,
+            self.n_min,
+            self.n_max,
+            self.length,
+            self.speed,
+            self.speed_end.unwrap_or(f64::NAN),
+            self.seed as f64,
+        ]
+    }
+
     /// Check every field; the error names it.
     pub fn validated(&self) -> Result<&Self> {
         require_positive("gd_n0", self.gd_n0)?;

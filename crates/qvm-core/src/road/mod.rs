@@ -11,7 +11,10 @@ mod delayed;
 mod flat;
 mod input;
 mod iso8608;
+mod kinds;
+mod open;
 mod profile;
+mod ramp;
 mod sine;
 mod travel;
 
@@ -20,7 +23,13 @@ pub use delayed::Delayed;
 pub use flat::Flat;
 pub use input::RoadInput;
 pub use iso8608::{Iso8608, RoadClass, SplitMix64, N0};
+pub use kinds::{
+    optional, road_named, road_parameter_names, BuildRoad, RoadData, RoadKind, RoadParameter,
+    DOUBLE_BUMP, FLAT, ISO8608, MEASURED, ROADS, SINE,
+};
+pub use open::OpenRoad;
 pub use profile::DistanceProfile;
+pub use ramp::Ramp;
 pub use sine::Sine;
 pub use travel::Travel;
 

@@ -1,0 +1,320 @@
+//! The registry of road kinds: each with its name, its parameters (units and defaults) and
+//! its builder, as a law is registered. The CLI's road flags and Python's `qvm_rs.road` read
+//! it; a new kind is a module of `road/` and one line in [`ROADS`].
+
+use super::{BumpSequence, DistanceProfile, Iso8608, RoadInput, Sine};
+use crate::error::{QvmError, Result};
+
+/// A parameter of a road kind.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RoadParameter {
+    /// The name (the CLI's flag with `-` for `_`, Python's keyword).
+    pub name: &'static str,
+    /// Its unit (`-` for none).
+    pub unit: &'static str,
+    /// What it is, in a few words.
+    pub summary: &'static str,
+    /// Its default; `None` where leaving it out means something of its own (a constant speed
+    /// without `speed_end`).
+    pub default: Option<f64>,
+}
+
+/// What a road is built from besides its parameters: a measured profile's samples.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct RoadData<'a> {
+    /// Distance (m) and height (m) of a measured profile.
+    pub profile: Option<(&'a [f64], &'a [f64])>,
+}
+
+/// How a road is made from its parameter values (in the order of its parameters, `NaN` for
+/// one left out that has no default) and its data.
+pub type BuildRoad = fn(&[f64], &RoadData<'_>) -> Result<RoadInput>;
+
+/// One kind of road.
+pub struct RoadKind {
+    /// The name in the CLI (`--road`) and Python (`qvm_rs.road(name)`).
+    pub name: &'static str,
+    /// What it is, in a line, with its source.
+    pub summary: &'static str,
+    /// Its parameters.
+    pub parameters: &'static [RoadParameter],
+    /// How a wheel behind reads it: `true` for a road given over distance (each wheel meets
+    /// it where it is), `false` for one given in time (a wheel behind meets it a delay later,
+    /// the wheelbase over the speed).
+    pub by_distance: bool,
+    /// The road from its values.
+    pub build: BuildRoad,
+}
+
+impl std::fmt::Debug for RoadKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name)
+    }
+}
+
+impl PartialEq for RoadKind {
+    fn eq(&self, other: &Self) -> bool {
+        self.name == other.name
+    }
+}
+
+const fn parameter(
+    name: &'static str,
+    unit: &'static str,
+    summary: &'static str,
+    default: Option<f64>,
+) -> RoadParameter {
+    RoadParameter {
+        name,
+        unit,
+        summary,
+        default,
+    }
+}
+
+/// The flat road.
+pub static FLAT: RoadKind = RoadKind {
+    name: "flat",
+    summary: "a flat road, z_r = 0",
+    parameters: &[],
+    by_distance: false,
+    build: |_, _| Ok(RoadInput::Flat),
+};
+
+/// The paper's verification sine (section 3) and any other.
+pub static SINE: RoadKind = RoadKind {
+    name: "sine",
+    summary: "z_r = amplitude sin(omega t + phase); 0.1 sin(2t) is the paper's verification input (section 3)",
+    parameters: &[
+        parameter("amplitude", "m", "amplitude", Some(0.1)),
+        parameter("omega", "rad/s", "angular frequency", Some(2.0)),
+        parameter("phase", "rad", "phase", Some(0.0)),
+    ],
+    by_distance: false,
+    build: |v, _| Ok(RoadInput::Sine(Sine::new(v[0], v[1], v[2])?)),
+};
+
+/// The paper's double cosine bump (Eq. 23, Table 3).
+pub static DOUBLE_BUMP: RoadKind = RoadKind {
+    name: "double-bump",
+    summary: "two cosine bumps (Eq. 23, Table 3): 5 cm at 0.5-0.75 s, 10 cm at 2-2.5 s by default, crossed at 20 and 10 km/h",
+    parameters: &[
+        parameter("height1", "m", "height of bump 1", Some(0.05)),
+        parameter("start1", "s", "start of bump 1", Some(0.5)),
+        parameter("duration1", "s", "duration of bump 1", Some(0.25)),
+        parameter("height2", "m", "height of bump 2", Some(0.1)),
+        parameter("start2", "s", "start of bump 2", Some(2.0)),
+        parameter("duration2", "s", "duration of bump 2", Some(0.5)),
+    ],
+    by_distance: false,
+    build: |v, _| {
+        Ok(RoadInput::Bumps(BumpSequence::paper_shaped(
+            [v[0], v[3]],
+            [v[1], v[4]],
+            [v[2], v[5]],
+        )?))
+    },
+};
+
+/// An ISO 8608 random road, by harmonic superposition.
+pub static ISO8608: RoadKind = RoadKind {
+    name: "iso8608",
+    summary:
+        "an ISO 8608 random road by harmonic superposition (class C, 500 m at 15 m/s by default)",
+    parameters: &[
+        parameter(
+            "gd_n0",
+            "m^3",
+            "Gd(n0), the class's level (class C: 256e-6)",
+            Some(256e-6),
+        ),
+        parameter("waviness", "-", "waviness w", Some(2.0)),
+        parameter("n_min", "cycles/m", "lower end of the band", Some(0.011)),
+        parameter("n_max", "cycles/m", "upper end of the band", Some(2.83)),
+        parameter("length", "m", "length", Some(500.0)),
+        parameter("speed", "m/s", "speed at the start", Some(15.0)),
+        parameter(
+            "speed_end",
+            "m/s",
+            "speed at the end (constant speed without it)",
+            None,
+        ),
+        parameter("seed", "-", "seed of the phases (an integer)", Some(1.0)),
+    ],
+    by_distance: true,
+    build: |v, _| {
+        let spec = Iso8608::of_values(v)?;
+        Ok(RoadInput::from(spec.realise()?))
+    },
+};
+
+/// A measured profile: heights over distance, driven at a speed.
+pub static MEASURED: RoadKind = RoadKind {
+    name: "measured",
+    summary: "a measured profile (distance_m, height_m), interpolated by a natural cubic spline",
+    parameters: &[
+        parameter("speed", "m/s", "speed at the start", Some(15.0)),
+        parameter(
+            "speed_end",
+            "m/s",
+            "speed at the end (constant speed without it)",
+            None,
+        ),
+    ],
+    by_distance: true,
+    build: |v, data| {
+        let (x, z) = data.profile.ok_or_else(|| QvmError::Inconsistent {
+            field: "profile".into(),
+            reason: "a measured road needs its profile: distances (m) and heights (m)".into(),
+        })?;
+        Ok(RoadInput::from(DistanceProfile::from_samples(
+            x.to_vec(),
+            z.to_vec(),
+            v[0],
+            optional(v[1]),
+        )?))
+    },
+};
+
+/// Every road kind.
+pub static ROADS: &[&RoadKind] = &[
+    &DOUBLE_BUMP,
+    &SINE,
+    &FLAT,
+    &ISO8608,
+    &MEASURED,
+    &super::ramp::KIND,
+];
+
+/// A value left out (`NaN`) as `None`.
+pub fn optional(v: f64) -> Option<f64> {
+    (!v.is_nan()).then_some(v)
+}
+
+/// The road kind called `name` (`_` and `-` alike).
+///
+/// ```
+/// let k = qvm_core::road::road_named("double_bump").unwrap();
+/// assert_eq!(k.parameters.len(), 6);
+/// assert!(qvm_core::road::road_named("cobbles").is_err());
+/// ```
+pub fn road_named(name: &str) -> Result<&'static RoadKind> {
+    let name = name.replace('_', "-");
+    ROADS
+        .iter()
+        .copied()
+        .find(|k| k.name == name)
+        .ok_or_else(|| QvmError::UnknownName {
+            kind: "road".into(),
+            name,
+            expected: ROADS.iter().map(|k| k.name).collect::<Vec<_>>().join(", "),
+        })
+}
+
+/// Every parameter name of every road kind, once each, in registry order.
+pub fn road_parameter_names() -> Vec<&'static str> {
+    let mut names: Vec<&'static str> = Vec::new();
+    for p in ROADS.iter().flat_map(|k| k.parameters.iter()) {
+        if !names.contains(&p.name) {
+            names.push(p.name);
+        }
+    }
+    names
+}
+
+impl RoadKind {
+    /// The values of this kind's parameters from those `given` by name over `base` (its
+    /// defaults when `None`); a parameter this kind does not have is refused, naming the
+    /// kinds that have it.
+    pub fn values(&self, given: &[(&str, f64)], base: Option<&[f64]>) -> Result<Vec<f64>> {
+        for (name, _) in given {
+            if !self.parameters.iter().any(|p| p.name == *name) {
+                let owners: Vec<&str> = ROADS
+                    .iter()
+                    .filter(|k| k.parameters.iter().any(|p| p.name == *name))
+                    .map(|k| k.name)
+                    .collect();
+                return Err(QvmError::Inconsistent {
+                    field: (*name).into(),
+                    reason: format!(
+                        "applies to the {} road{}, not to {}",
+                        owners.join(" and "),
+                        if owners.len() > 1 { "s" } else { "" },
+                        self.name
+                    ),
+                });
+            }
+        }
+        Ok(self
+            .parameters
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                given
+                    .iter()
+                    .rev()
+                    .find(|(n, _)| *n == p.name)
+                    .map(|(_, v)| *v)
+                    .or_else(|| base.map(|b| b[i]))
+                    .or(p.default)
+                    .unwrap_or(f64::NAN)
+            })
+            .collect())
+    }
+
+    /// The road with the parameters `given` by name (the others at their defaults).
+    ///
+    /// ```
+    /// use qvm_core::road::{road_named, Road};
+    /// let ramp = road_named("ramp").unwrap();
+    /// let r = ramp.road(&[("ramp_height", 0.02)], &Default::default()).unwrap();
+    /// assert_eq!(r.height(10.0), 0.02);
+    /// ```
+    pub fn road(&self, given: &[(&str, f64)], data: &RoadData<'_>) -> Result<RoadInput> {
+        (self.build)(&self.values(given, None)?, data)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_registrys_defaults_are_the_roads_own() {
+        let at_defaults = |k: &RoadKind| k.road(&[], &RoadData::default()).unwrap();
+        assert_eq!(at_defaults(&FLAT), RoadInput::Flat);
+        assert_eq!(at_defaults(&SINE), RoadInput::Sine(Sine::paper()));
+        assert_eq!(at_defaults(&DOUBLE_BUMP), RoadInput::double_bump());
+        let iso = ISO8608.values(&[], None).unwrap();
+        assert_eq!(
+            Iso8608::of_values(&iso).unwrap(),
+            Iso8608::default_road(),
+            "{iso:?}"
+        );
+        assert_eq!(
+            at_defaults(&ISO8608),
+            RoadInput::from(Iso8608::default_road().realise().unwrap())
+        );
+    }
+
+    #[test]
+    fn a_parameter_of_another_kind_is_refused_naming_the_kinds_that_have_it() {
+        let e = SINE
+            .values(&[("speed", 10.0)], None)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("applies to the iso8608 and measured roads, not to sine"),
+            "{e}"
+        );
+        assert!(MEASURED.road(&[], &RoadData::default()).is_err());
+    }
+
+    #[test]
+    fn every_kind_is_named_once_and_each_parameter_has_a_unit() {
+        for (i, k) in ROADS.iter().enumerate() {
+            assert!(ROADS[..i].iter().all(|o| o.name != k.name), "{}", k.name);
+            assert!(k.parameters.iter().all(|p| !p.unit.is_empty()));
+        }
+    }
+}

@@ -1,0 +1,46 @@
+"""Roads by the kind the core registers them under: ``road("ramp", ramp_height=0.02)``, and
+the list of kinds with their parameters (``roads()``). The classes ``Sine``, ``DoubleBump``,
+``Iso8608Road`` and the others are the same roads with their own signatures."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from . import _core
+from ._core import Road
+from ._inputs import _instance, _number, _reals
+
+
+def roads() -> list[dict[str, Any]]:
+    """The road kinds: ``name``, ``summary``, ``by_distance`` (a wheel behind meets it where
+    it is, rather than a delay later) and ``parameters`` (``name``, ``unit``, ``summary``,
+    ``default``).
+
+    Examples
+    --------
+    >>> [k["name"] for k in roads()]
+    ['double-bump', 'sine', 'flat', 'iso8608', 'measured', 'ramp']
+    """
+    return _core.roads()
+
+
+def road(kind: str, profile: Any = None, **params: float) -> Road:
+    """The road of the registered ``kind`` with its parameters by keyword (the others at their
+    defaults); a measured road takes ``profile=(distance, height)`` in metres.
+
+    Examples
+    --------
+    >>> r = road("ramp", ramp_height=0.02, ramp_start=1.0)
+    >>> r
+    road('ramp', ramp_height=0.02, ramp_start=1.0, ramp_duration=0.25)
+    >>> float(r.height([0.5, 1.125, 3.0])[1])
+    0.01
+    """
+    _instance("kind", kind, str, "a road kind's name, such as 'sine'")
+    values = [(name, _number(name, v)) for name, v in params.items()]
+    data = None
+    if profile is not None:
+        if not (isinstance(profile, (tuple, list)) and len(profile) == 2):
+            raise TypeError("profile must be (distance, height), two sequences of metres")
+        data = (_reals("profile distance", profile[0]), _reals("profile height", profile[1]))
+    return _core.road(kind, values, data)
