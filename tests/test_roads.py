@@ -87,3 +87,16 @@ def test_the_cli_takes_every_kind_and_its_parameters_from_the_registry():
     header = sine[0].split(",")
     road = [float(row.split(",")[header.index("road_m")]) for row in sine[1:]]
     np.testing.assert_allclose(road, 0.05 * np.sin(2.0 * np.array([0.0, 0.25, 0.5, 0.75, 1.0])), atol=1e-12)
+
+
+def test_a_sweep_varies_any_road_kinds_parameters_and_each_point_is_the_lone_run():
+    # The default road (the paper's double bump) and a ramp, each varied by its own parameters.
+    r = qvm_rs.sweep({"height2": [0.05, 0.1]}, ["f"], system="active")
+    for h, f in zip([0.05, 0.1], r.metrics["f"]):
+        assert f == qvm_rs.objective("active", road=qvm_rs.road("double-bump", height2=h))
+    ramp = qvm_rs.road("ramp", ramp_start=0.3)
+    r = qvm_rs.sweep({"ramp_height": [0.02, 0.06]}, ["f"], system="active", road=ramp)
+    assert r.metrics["f"][1] == qvm_rs.objective("active", road=qvm_rs.road("ramp", ramp_start=0.3,
+                                                                           ramp_height=0.06))
+    with pytest.raises(ValueError, match="speed.*not to double-bump"):
+        qvm_rs.sweep({"speed": [10.0]}, ["f"], system="active")

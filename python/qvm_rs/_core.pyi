@@ -390,7 +390,7 @@ def sweep(
     metrics: list[str],
     *,
     given: dict[str, Any] | None = None,
-    iso: Iso8608Road | None = None,
+    road: Road | None = None,
     threads: int | None = None,
     part: bool = False,
     progress: Callable[[int, int, str], None] | None = None,
@@ -401,5 +401,5 @@ def sweep_check(
     columns: list[Any],
     *,
     given: dict[str, Any] | None = None,
-    iso: Iso8608Road | None = None,
+    road: Road | None = None,
 ) -> None: ...

@@ -90,7 +90,8 @@ _LAW_KEYS = frozenset(("law", "c_min", "c_max", *_core.LAW_PARAMETERS))
 
 def _base(run: dict[str, Any]) -> tuple[Any, dict[str, Any], Any]:
     """The sweep's base run, the law settings given for every point (applied to the points
-    they fit, and refused by the core if they fit none) and the ISO road it varies.
+    they fit, and refused by the core if they fit none) and the road whose parameters it may
+    vary.
     ``run`` is shared by the chunks of a threaded cluster, so it is not changed."""
     run = dict(run)
     law = {k: run.pop(k) for k in list(run) if k in _LAW_KEYS and run[k] is not None}
@@ -100,15 +101,15 @@ def _base(run: dict[str, Any]) -> tuple[Any, dict[str, Any], Any]:
              "params": [(k, _number(k, v)) for k, v in law.items()]}
     system = run.pop("system", _core.DEFAULT_SYSTEM)
     road = run.get("road")
-    return _config(system, **run), given, road if isinstance(road, _core.Iso8608Road) else None
+    return _config(system, **run), given, road if isinstance(road, _core.Road) else None
 
 
 def _sweep_chunk(run: dict[str, Any], names: list[str], columns: list[Any], metrics: list[str],
                  threads: int | None, part: bool = False) -> tuple[np.ndarray, list[str | None]]:
     """One chunk of a sweep (``part``: of a sweep checked whole): the task a Dask worker runs
     (module level, so that it pickles)."""
-    cfg, given, iso = _base(run)
-    return _core.sweep(cfg, names, columns, metrics, given=given, iso=iso, threads=threads, part=part)
+    cfg, given, road = _base(run)
+    return _core.sweep(cfg, names, columns, metrics, given=given, road=road, threads=threads, part=part)
 
 
 def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRICS), *, client: Any = None, chunk_size: int | None = None,
@@ -156,8 +157,8 @@ def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRIC
     report = reporter(progress, "sweep")
     columns = _columns(names, points)
     if client is None:
-        cfg, given, iso = _base(run)
-        values, failures = _core.sweep(cfg, names, columns, metrics, given=given, iso=iso, threads=threads,
+        cfg, given, road = _base(run)
+        values, failures = _core.sweep(cfg, names, columns, metrics, given=given, road=road, threads=threads,
                                        progress=report)
     else:
         n = len(points)
@@ -166,8 +167,8 @@ def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRIC
         size = chunk_size if chunk_size is not None else max(-(-n // 100), min(n, 2000), 1)
         size = _integer("chunk_size", size, 1)
         # Every point is checked here first, as in-process (one cheap pass, no runs).
-        cfg, given, iso = _base(run)
-        _core.sweep_check(cfg, names, columns, given=given, iso=iso)
+        cfg, given, road = _base(run)
+        _core.sweep_check(cfg, names, columns, given=given, road=road)
         parts_in = [[c[i:i + size] for c in columns] for i in range(0, n, size)]
         futures = client.map(_sweep_chunk, [run] * len(parts_in), [names] * len(parts_in), parts_in,
                              [metrics] * len(parts_in), [1] * len(parts_in), [True] * len(parts_in), pure=False)

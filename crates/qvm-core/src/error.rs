@@ -110,8 +110,8 @@ impl QvmError {
         }
     }
 
-    /// The same error with the field of an invalid value renamed by `rename` (`start` to
-    /// `start1`).
+    /// The same error with the field of an invalid or inconsistent value renamed by `rename`
+    /// (`start` to `start1`).
     pub fn renamed(self, rename: impl Fn(&str) -> String) -> Self {
         match self {
             QvmError::InvalidParameter {
@@ -121,6 +121,10 @@ impl QvmError {
             } => QvmError::InvalidParameter {
                 field: rename(&field),
                 value,
+                reason,
+            },
+            QvmError::Inconsistent { field, reason } => QvmError::Inconsistent {
+                field: rename(&field),
                 reason,
             },
             other => other,

@@ -3,7 +3,7 @@
 
 use qvm_core::batch::objective_grid;
 use qvm_core::road::Iso8608;
-use qvm_core::sweep::{grid, sweep, Metric, SweepBase, SweepRow, Value};
+use qvm_core::sweep::{grid, sweep, Metric, SweepBase, SweepRow, SweptRoad, Value};
 use qvm_core::{SimulationConfig, SolverOptions, SystemKind};
 
 fn numbers(name: &str, v: &[f64]) -> (String, Vec<Value>) {
@@ -33,7 +33,7 @@ fn a_gain_sweep_is_the_objective_grid_in_any_thread_count() {
             ..Default::default()
         },
         law: Default::default(),
-        iso: None,
+        road: None,
     };
     let (bs, bu) = ([0.0, 1000.0, 2500.0], [500.0, 2800.0]);
     let points = grid(&[numbers("bs", &bs), numbers("bu", &bu)]).unwrap();
@@ -56,10 +56,10 @@ fn road_vehicle_and_law_parameters_apply() {
             ..Default::default()
         },
         law: Default::default(),
-        iso: Some(Iso8608 {
+        road: Some(SweptRoad::iso(&Iso8608 {
             length: 100.0,
             ..Iso8608::default_road()
-        }),
+        })),
     };
     let classes = (
         "class".to_string(),
@@ -88,7 +88,7 @@ fn road_vehicle_and_law_parameters_apply() {
     ];
     let rows = run(
         &SweepBase {
-            iso: None,
+            road: None,
             ..base.clone()
         },
         &points,
@@ -110,7 +110,7 @@ fn a_failed_point_is_a_nan_row_and_a_bad_point_is_refused() {
             ..Default::default()
         },
         law: Default::default(),
-        iso: None,
+        road: None,
     };
     let rows = run(
         &base,
@@ -160,7 +160,7 @@ fn a_csh1_axis_moves_the_default_damper_range_with_it() {
             law: Some("add".into()),
             ..Default::default()
         },
-        iso: None,
+        road: None,
     };
     let points = grid(&[numbers("csh1", &[1000.0])]).unwrap();
     let f = run(&base, &points, &[Metric::F], Some(1))[0].values[0];
@@ -176,4 +176,68 @@ fn a_csh1_axis_moves_the_default_damper_range_with_it() {
     };
     assert_eq!(f, with(500.0, 2000.0));
     assert!((f - with(1741.0, 6964.0)).abs() > 0.1);
+}
+
+#[test]
+fn any_road_kinds_parameters_sweep_and_each_point_is_the_lone_run() {
+    use qvm_core::road::{DOUBLE_BUMP, RAMP_KIND};
+    let system = SystemKind::Active;
+    let on = |kind: &'static qvm_core::road::RoadKind| SweepBase {
+        config: SimulationConfig {
+            system,
+            road: kind.road(&[], &Default::default()).unwrap(),
+            ..Default::default()
+        },
+        law: Default::default(),
+        road: Some(SweptRoad {
+            kind,
+            values: kind.values(&[], None).unwrap(),
+        }),
+    };
+    let alone = |kind: &'static qvm_core::road::RoadKind, given: &[(&str, f64)]| {
+        let road = kind.road(given, &Default::default()).unwrap();
+        let cfg = SimulationConfig {
+            system,
+            t_end: SimulationConfig::end_time(&road, None),
+            road,
+            ..Default::default()
+        };
+        qvm_core::objective(&cfg).unwrap().objective
+    };
+    let heights = [0.05, 0.1, 0.15];
+    let rows = run(
+        &on(&DOUBLE_BUMP),
+        &grid(&[numbers("height2", &heights)]).unwrap(),
+        &[Metric::F],
+        Some(1),
+    );
+    for (row, h) in rows.iter().zip(heights) {
+        assert_eq!(
+            row.values[0],
+            alone(&DOUBLE_BUMP, &[("height2", h)]),
+            "height2 {h}"
+        );
+    }
+    let rows = run(
+        &on(&RAMP_KIND),
+        &grid(&[numbers("ramp_height", &[0.02, 0.08])]).unwrap(),
+        &[Metric::F],
+        Some(1),
+    );
+    assert_eq!(
+        rows[1].values[0],
+        alone(&RAMP_KIND, &[("ramp_height", 0.08)])
+    );
+    assert!(rows[0].values[0] < rows[1].values[0]);
+    // A parameter the run's road does not have is refused, naming it.
+    let e = qvm_core::sweep::check(
+        &on(&DOUBLE_BUMP),
+        &grid(&[numbers("speed", &[10.0])]).unwrap(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("speed") && e.contains("not to double-bump"),
+        "{e}"
+    );
 }

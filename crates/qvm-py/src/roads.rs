@@ -504,7 +504,7 @@ impl PyFlat {
 impl PyRoad {
     /// The registry kind and values of a road built by `qvm_rs.road`, or of a road of a kind
     /// beyond the classes (which knows its own).
-    fn registry_spec(&self) -> Option<(&'static RoadKind, Vec<f64>)> {
+    pub fn registry_spec(&self) -> Option<(&'static RoadKind, Vec<f64>)> {
         match (&self.spec, &self.inner) {
             (Some(spec), _) => Some(spec.clone()),
             (None, RoadInput::Open(r)) => Some((r.kind(), r.values())),

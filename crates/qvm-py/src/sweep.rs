@@ -3,11 +3,11 @@
 use crate::config::PyConfig;
 use crate::errors::value_error;
 use crate::progress::report;
-use crate::roads::PyIso8608Road;
+use crate::roads::{PyIso8608Road, PyRoad};
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use qvm_core::sweep::{
-    check, sweep as run_sweep, sweep_part, GivenLaw, Metric, Point, SweepBase, Value,
+    check, sweep as run_sweep, sweep_part, GivenLaw, Metric, Point, SweepBase, SweptRoad, Value,
 };
 
 /// A column of points: numbers (a float array) or names.
@@ -55,11 +55,7 @@ pub struct Given {
     c_max: Option<f64>,
 }
 
-fn base_of(
-    config: &PyConfig,
-    given: Option<Given>,
-    iso: Option<PyRef<'_, PyIso8608Road>>,
-) -> SweepBase {
+fn base_of(config: &PyConfig, given: Option<Given>, road: Option<&Bound<'_, PyRoad>>) -> SweepBase {
     let g = given.unwrap_or_default();
     SweepBase {
         config: config.inner.clone(),
@@ -69,7 +65,8 @@ fn base_of(
             c_min: g.c_min,
             c_max: g.c_max,
         },
-        iso: iso.map(|r| r.spec.clone()),
+        // A run that names no road takes the core's default, whose values are known.
+        road: road.map_or_else(|| Some(SweptRoad::default_road()), swept_road),
     }
 }
 
@@ -77,25 +74,25 @@ fn base_of(
 /// `ValueError` naming the first that fails): what a distributed sweep does before it sends
 /// its chunks.
 #[pyfunction]
-#[pyo3(signature = (config, names, columns, *, given=None, iso=None))]
+#[pyo3(signature = (config, names, columns, *, given=None, road=None))]
 pub fn sweep_check(
     config: PyRef<'_, PyConfig>,
     names: Vec<String>,
     columns: Vec<Column>,
     given: Option<Given>,
-    iso: Option<PyRef<'_, PyIso8608Road>>,
+    road: Option<Bound<'_, PyRoad>>,
 ) -> PyResult<()> {
-    let base = base_of(&config, given, iso);
+    let base = base_of(&config, given, road.as_ref());
     check(&base, &points_of_columns(names, columns)?)
         .map(|_| ())
         .map_err(value_error)
 }
 
-/// Every point of the columns `names` (numbers or names, one value per point) from `config` (whose ISO road `iso`, if
+/// Every point of the columns `names` (numbers or names, one value per point) from `config` (whose road `road`, if
 /// given, the road parameters vary): the metrics as an array of shape (points, metrics) and
 /// each point's failure (None for success).
 #[pyfunction]
-#[pyo3(signature = (config, names, columns, metrics, *, given=None, iso=None, threads=None, part=false, progress=None))]
+#[pyo3(signature = (config, names, columns, metrics, *, given=None, road=None, threads=None, part=false, progress=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn sweep<'py>(
     py: Python<'py>,
@@ -104,7 +101,7 @@ pub fn sweep<'py>(
     columns: Vec<Column>,
     metrics: Vec<String>,
     given: Option<Given>,
-    iso: Option<PyRef<'_, PyIso8608Road>>,
+    road: Option<Bound<'_, PyRoad>>,
     threads: Option<usize>,
     part: bool,
     progress: Option<Py<PyAny>>,
@@ -115,7 +112,7 @@ pub fn sweep<'py>(
         .collect::<Result<_, _>>()
         .map_err(value_error)?;
     let points = points_of_columns(names, columns)?;
-    let base = base_of(&config, given, iso);
+    let base = base_of(&config, given, road.as_ref());
     let n_metrics = metrics.len();
     let total = points.len();
     let mut callback_error: Option<PyErr> = None;
@@ -145,4 +142,15 @@ pub fn sweep<'py>(
     }
     let n = failures.len();
     Ok((values.into_pyarray(py).reshape([n, n_metrics])?, failures))
+}
+
+/// A road's kind and values, for a sweep that varies them: an `Iso8608Road`'s, or those of a
+/// road made by `qvm_rs.road` (`None` for the other classes' roads).
+fn swept_road(road: &Bound<'_, PyRoad>) -> Option<SweptRoad> {
+    if let Ok(iso) = road.cast::<PyIso8608Road>() {
+        return Some(SweptRoad::iso(&iso.borrow().spec));
+    }
+    road.borrow()
+        .registry_spec()
+        .map(|(kind, values)| SweptRoad { kind, values })
 }

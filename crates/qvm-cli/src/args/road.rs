@@ -8,6 +8,7 @@ use qvm_core::road::{
     road_named, road_parameter_names, Iso8608, RoadClass, RoadData, RoadKind, ISO8608, MEASURED,
     ROADS,
 };
+use qvm_core::sweep::SweptRoad;
 use qvm_core::{QvmError, RoadInput};
 use std::path::PathBuf;
 
@@ -152,10 +153,7 @@ impl IsoArgs {
         let values = ISO8608
             .values(&self.given()?, Some(&base.values()))
             .map_err(|e| usage(&e))?;
-        Ok(Iso8608 {
-            harmonics: base.harmonics,
-            ..Iso8608::of_values(&values).map_err(|e| usage(&e))?
-        })
+        Iso8608::of_values(&values).map_err(|e| usage(&e))
     }
 }
 
@@ -221,6 +219,24 @@ impl RoadArgs {
             .map(|(_, v)| *v);
         rest.iso.params.given.retain(|(n, _)| *n != "speed");
         Ok((rest.road(default, iso_base)?, speed))
+    }
+
+    /// The road's kind and values, for a sweep that varies them (`None` for a measured
+    /// profile, whose samples are not among its values).
+    pub fn swept(
+        &self,
+        default: &'static RoadKind,
+        iso_base: Iso8608,
+    ) -> Result<Option<SweptRoad>, CliError> {
+        let kind = self.kind(default)?;
+        if std::ptr::eq(kind, &MEASURED) {
+            return Ok(None);
+        }
+        let base = std::ptr::eq(kind, &ISO8608).then(|| iso_base.values());
+        let values = kind
+            .values(&self.iso.given()?, base.as_deref())
+            .map_err(|e| usage(&e))?;
+        Ok(Some(SweptRoad { kind, values }))
     }
 
     /// The road, `default` when --road is not given; an ISO 8608 road starts from `iso_base`.

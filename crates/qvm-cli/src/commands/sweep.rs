@@ -5,7 +5,7 @@ use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
 use qvm_core::road::Iso8608;
-use qvm_core::road::{DOUBLE_BUMP, ISO8608};
+use qvm_core::road::DOUBLE_BUMP;
 use qvm_core::sweep::{
     grid, parameter_names_all, sweep_part, GivenLaw, Metric, Point, SweepBase, Value,
     DEFAULT_METRICS,
@@ -207,51 +207,23 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
             "invalid {flag}: '{twice}' is named twice; give each parameter once, with all its values"
         )));
     }
-    // A road flag whose quantity is also swept would be overridden at every point.
+    // A road flag whose quantity is also swept would be overridden at every point (a class
+    // sets gd_n0).
     let iso = &a.road.iso;
-    for (axis, flags) in [
-        (
-            "class",
-            [
-                ("--class", iso.is_given("class")),
-                ("--gd-n0", iso.is_given("gd_n0")),
-            ],
-        ),
-        (
-            "gd_n0",
-            [
-                ("--class", iso.is_given("class")),
-                ("--gd-n0", iso.is_given("gd_n0")),
-            ],
-        ),
-        (
-            "seed",
-            [("--seed", iso.is_given("seed")), ("--seed", false)],
-        ),
-        (
-            "speed",
-            [("--speed", iso.is_given("speed")), ("--speed", false)],
-        ),
-        (
-            "length",
-            [("--length", iso.is_given("length")), ("--length", false)],
-        ),
-    ] {
-        if let Some((flag, _)) = flags
-            .iter()
-            .find(|(_, given)| *given && names.iter().any(|n| n == axis))
-        {
+    for axis in &names {
+        let sets: &[&str] = match axis.as_str() {
+            "class" | "gd_n0" => &["class", "gd_n0"],
+            other => &[other],
+        };
+        if let Some(flag) = sets.iter().find(|n| iso.is_given(n)) {
+            let flag = format!("--{}", flag.replace('_', "-"));
             return Err(CliError::Usage(format!(
                 "invalid {flag}: the sweep varies {axis} at every point, which replaces it; leave {flag} out, or the axis"
             )));
         }
     }
-    let kind = a.road.kind(&DOUBLE_BUMP)?;
     let road = a.road.road(&DOUBLE_BUMP, Iso8608::default_road())?;
-    let iso = match std::ptr::eq(kind, &ISO8608) {
-        true => Some(a.road.iso.iso(Iso8608::default_road())?),
-        false => None,
-    };
+    let swept = a.road.swept(&DOUBLE_BUMP, Iso8608::default_road())?;
     // The law flags apply to every point they fit, and are refused if they fit none.
     let law = GivenLaw {
         law: a.law.law.clone(),
@@ -278,7 +250,7 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         .validated()
         .map_err(|e| usage(&e))?,
         law,
-        iso,
+        road: swept,
     };
     // An error about a swept parameter names its axis (or the design's column), not a flag.
     let source = match &a.points {

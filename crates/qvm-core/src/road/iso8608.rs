@@ -177,13 +177,15 @@ impl Iso8608 {
     }
 
     /// The road of the registry's values (`gd_n0, waviness, n_min, n_max, length, speed,
-    /// speed_end, seed`; `speed_end` `NaN` for a constant speed), validated.
+    /// speed_end, seed, harmonics`; `speed_end` and `harmonics` `NaN` when left out),
+    /// validated.
     ///
     /// ```
     /// use qvm_core::road::Iso8608;
     /// let r = Iso8608::default_road();
     /// assert_eq!(Iso8608::of_values(&r.values()).unwrap(), r);
-    /// assert!(Iso8608::of_values(&[256e-6, 2.0, 0.011, 2.83, 500.0, 15.0, f64::NAN, 1.5]).is_err());
+    /// let nan = f64::NAN;
+    /// assert!(Iso8608::of_values(&[256e-6, 2.0, 0.011, 2.83, 500.0, 15.0, nan, 1.5, nan]).is_err());
     /// ```
     pub fn of_values(v: &[f64]) -> Result<Self> {
         let seed = v[7];
@@ -194,6 +196,18 @@ impl Iso8608 {
                 "must be an integer from 0 to 2^53",
             ));
         }
+        let harmonics = match v[8] {
+            h if h.is_nan() => None,
+            // (The range is validated's.)
+            h if h.fract() == 0.0 && (0.0..=9e15).contains(&h) => Some(h as usize),
+            h => {
+                return Err(QvmError::invalid(
+                    "harmonics",
+                    h,
+                    "must be a whole number between 1 and 1048576",
+                ))
+            }
+        };
         let spec = Iso8608 {
             gd_n0: v[0],
             waviness: v[1],
@@ -203,7 +217,7 @@ impl Iso8608 {
             speed: v[5],
             speed_end: super::kinds::optional(v[6]),
             seed: seed as u64,
-            harmonics: None,
+            harmonics,
         };
         spec.validated()?;
         Ok(spec)
@@ -220,6 +234,7 @@ impl Iso8608 {
             self.speed,
             self.speed_end.unwrap_or(f64::NAN),
             self.seed as f64,
+            self.harmonics.map_or(f64::NAN, |h| h as f64),
         ]
     }
 

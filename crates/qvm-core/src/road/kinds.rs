@@ -140,6 +140,12 @@ pub static ISO8608: RoadKind = RoadKind {
             None,
         ),
         parameter("seed", "-", "seed of the phases (an integer)", Some(1.0)),
+        parameter(
+            "harmonics",
+            "-",
+            "number of harmonics (without it: orthogonal over the road, at most 2048)",
+            None,
+        ),
     ],
     by_distance: true,
     build: |v, _| {

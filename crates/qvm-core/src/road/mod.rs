@@ -29,7 +29,7 @@ pub use kinds::{
 };
 pub use open::OpenRoad;
 pub use profile::DistanceProfile;
-pub use ramp::Ramp;
+pub use ramp::{Ramp, KIND as RAMP_KIND};
 pub use sine::Sine;
 pub use travel::Travel;
 

@@ -9,7 +9,7 @@ mod params;
 
 pub use given::GivenLaw;
 pub use metrics::Metric;
-pub use params::{parameter_names_all, SweepBase, Value, ROAD_PARAMETERS};
+pub use params::{parameter_names_all, road_parameters, SweepBase, SweptRoad, Value};
 
 use crate::error::{QvmError, Result};
 use rayon::prelude::*;

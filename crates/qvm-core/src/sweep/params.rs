@@ -3,7 +3,9 @@
 use super::given::{GivenLaw, Reached};
 use crate::error::{QvmError, Result};
 use crate::model::laws::parameter_names;
-use crate::road::{Iso8608, RoadClass, RoadInput};
+use crate::road::{
+    road_parameter_names, Iso8608, RoadClass, RoadData, RoadKind, DOUBLE_BUMP, ISO8608,
+};
 use crate::run::SimulationConfig;
 use crate::vehicle::Vehicle;
 use crate::SystemKind;
@@ -26,18 +28,67 @@ impl std::fmt::Display for Value {
     }
 }
 
-/// The road parameters a sweep varies on an ISO 8608 road.
-pub const ROAD_PARAMETERS: [&str; 5] = ["class", "seed", "speed", "length", "gd_n0"];
+/// The road parameters a sweep varies: every road kind's (the registry's), and ISO 8608's
+/// class (which sets `gd_n0`).
+pub fn road_parameters() -> Vec<&'static str> {
+    let mut names = vec!["class"];
+    names.extend(road_parameter_names());
+    names
+}
 
 /// Every name a sweep takes: the system and law, every law parameter, the damper range, every
-/// vehicle parameter, the objective's weight and the ISO 8608 road's.
+/// vehicle parameter, the objective's weight and every road kind's parameters.
 pub fn parameter_names_all() -> Vec<&'static str> {
     let mut names = vec!["system", "law"];
     names.extend(parameter_names());
     names.extend(["c_min", "c_max", "alpha"]);
     names.extend(Vehicle::field_names());
-    names.extend(ROAD_PARAMETERS);
+    names.extend(road_parameters());
     names
+}
+
+/// The road of a sweep's run as its registry kind and values, when its parameters are swept
+/// (the road is then built again per point).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweptRoad {
+    /// The road's kind.
+    pub kind: &'static RoadKind,
+    /// Its values, in the order of its kind's parameters.
+    pub values: Vec<f64>,
+}
+
+impl SweptRoad {
+    /// The kind and values of the road a run takes when it names none (the paper's double
+    /// bump, [`SimulationConfig::default`]'s).
+    ///
+    /// ```
+    /// use qvm_core::sweep::SweptRoad;
+    /// let r = SweptRoad::default_road();
+    /// let road = r.kind.road(&[], &Default::default()).unwrap();
+    /// assert_eq!(road, qvm_core::SimulationConfig::default().road);
+    /// ```
+    pub fn default_road() -> Self {
+        SweptRoad {
+            kind: &DOUBLE_BUMP,
+            values: DOUBLE_BUMP
+                .values(&[], None)
+                .expect("the double bump's defaults"),
+        }
+    }
+
+    /// An ISO 8608 road's kind and values.
+    pub fn iso(spec: &Iso8608) -> Self {
+        SweptRoad {
+            kind: &ISO8608,
+            values: spec.values(),
+        }
+    }
+
+    /// The value of parameter `name`, for the road kinds that have it.
+    fn value(&self, name: &str) -> Option<f64> {
+        let i = self.kind.parameters.iter().position(|p| p.name == name)?;
+        Some(self.values[i])
+    }
 }
 
 /// What a sweep's points start from: a run, the law settings given for every point, and the
@@ -49,8 +100,9 @@ pub struct SweepBase {
     pub config: SimulationConfig,
     /// The law settings of every point.
     pub law: GivenLaw,
-    /// The ISO 8608 road of the run, when its parameters are swept.
-    pub iso: Option<Iso8608>,
+    /// The road of the run as its kind and values, when its parameters are swept (`None`
+    /// for a road without a kind's values, such as a measured profile).
+    pub road: Option<SweptRoad>,
 }
 
 fn number(name: &str, v: &Value) -> Result<f64> {
@@ -99,7 +151,8 @@ impl SweepBase {
         let mut law = None;
         let mut given: Vec<(&str, f64)> = Vec::new();
         let (mut c_min, mut c_max) = (None, None);
-        let mut iso = self.iso.clone();
+        let mut road_given: Vec<(&str, f64)> = Vec::new();
+        let roads = road_parameters();
         for (key, value) in point {
             let key = key.as_str();
             if !known.contains(&key) {
@@ -108,14 +161,6 @@ impl SweepBase {
                     name: key.into(),
                     expected: known.join(", "),
                 });
-            }
-            fn road<'i>(iso: &'i mut Option<Iso8608>, key: &str) -> Result<&'i mut Iso8608> {
-                iso.as_mut().ok_or_else(|| QvmError::Inconsistent {
-                    field: key.into(),
-                    reason:
-                        "sweeps the ISO 8608 road: run on --road iso8608 (road=Iso8608Road(...))"
-                            .into(),
-                })
             }
             match key {
                 "system" => cfg.system = name(key, value)?.parse()?,
@@ -128,18 +173,9 @@ impl SweepBase {
                         Value::Name(n) => n.parse()?,
                         Value::Number(x) => x.to_string().parse()?,
                     };
-                    road(&mut iso, key)?.gd_n0 = class.gd_n0();
+                    road_given.push(("gd_n0", class.gd_n0()));
                 }
-                "seed" => {
-                    let s = number(key, value)?;
-                    if !(s >= 0.0 && s.fract() == 0.0 && s < 2f64.powi(64)) {
-                        return Err(QvmError::invalid(key, s, "must be a whole number >= 0"));
-                    }
-                    road(&mut iso, key)?.seed = s as u64;
-                }
-                "speed" => road(&mut iso, key)?.speed = number(key, value)?,
-                "length" => road(&mut iso, key)?.length = number(key, value)?,
-                "gd_n0" => road(&mut iso, key)?.gd_n0 = number(key, value)?,
+                k if roads.contains(&k) => road_given.push((k, number(k, value)?)),
                 k if Vehicle::field_names().contains(&k) => {
                     cfg.vehicle.set(k, number(k, value)?)?
                 }
@@ -152,13 +188,37 @@ impl SweepBase {
                 .resolve(cfg.system, law.as_deref(), &given, c_min, c_max)?;
         cfg.law = choice.law;
         cfg.damper = choice.damper;
-        if let Some(iso) = iso.filter(|_| {
-            point
+        if !road_given.is_empty() {
+            let field = point
                 .iter()
-                .any(|(k, _)| ROAD_PARAMETERS.contains(&k.as_str()))
-        }) {
+                .map(|(k, _)| k.as_str())
+                .find(|k| roads.contains(k))
+                .unwrap_or("road");
+            let base = self.road.as_ref().ok_or_else(|| QvmError::Inconsistent {
+                field: field.into(),
+                reason: "sweeps a road parameter: run on a road of a registered kind that has it (--road KIND, or road=qvm_rs.road(kind, ...) or an Iso8608Road)".into(),
+            })?;
+            let swept = SweptRoad {
+                kind: base.kind,
+                // (A class sets gd_n0: an error about it names the axis the point gave.)
+                values: base
+                    .kind
+                    .values(&road_given, Some(&base.values))
+                    .map_err(|e| {
+                        let by_class = point.iter().any(|(k, _)| k == "class")
+                            && !point.iter().any(|(k, _)| k == "gd_n0");
+                        e.renamed(|f| {
+                            if by_class && f == "gd_n0" {
+                                "class".into()
+                            } else {
+                                f.into()
+                            }
+                        })
+                    })?,
+            };
             // A road driven faster than one output interval is the road's fault, not dt_out's.
-            let drive = iso.length / iso.speed;
+            let (length, speed) = (swept.value("length"), swept.value("speed"));
+            let drive = length.unwrap_or(f64::NAN) / speed.unwrap_or(f64::NAN);
             if drive.is_finite() && drive < cfg.dt_out {
                 let field = if point.iter().any(|(k, _)| k == "length") {
                     "length"
@@ -169,19 +229,20 @@ impl SweepBase {
                     field: field.into(),
                     reason: format!(
                         "{} m at {} m/s is driven in {} s, less than one output interval dt_out = {} s: a longer road or a lower speed",
-                        crate::error::readable(iso.length),
-                        crate::error::readable(iso.speed),
+                        crate::error::readable(length.unwrap_or(f64::NAN)),
+                        crate::error::readable(speed.unwrap_or(f64::NAN)),
                         crate::error::readable(drive),
                         crate::error::readable(cfg.dt_out)
                     ),
                 });
             }
-            if realise {
-                let road = RoadInput::from(iso.realise()?);
+            if realise || !std::ptr::eq(swept.kind, &ISO8608) {
+                let road = (swept.kind.build)(&swept.values, &RoadData::default())?;
                 cfg.t_end = SimulationConfig::end_time(&road, None);
                 cfg.road = road;
             } else {
-                iso.validated()?;
+                // The cheap check: an ISO road's values without its realisation.
+                Iso8608::of_values(&swept.values)?;
             }
         }
         if !matches!(cfg.system, SystemKind::Active | SystemKind::SemiActive) && law.is_some() {
