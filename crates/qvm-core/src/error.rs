@@ -84,19 +84,6 @@ impl QvmError {
     /// The same error with its field named inside `prefix` (`front.` + `ks1`).
     pub fn in_field(self, prefix: &str) -> Self {
         match self {
-            QvmError::InvalidParameter {
-                field,
-                value,
-                reason,
-            } => QvmError::InvalidParameter {
-                field: format!("{prefix}{field}"),
-                value,
-                reason,
-            },
-            QvmError::Inconsistent { field, reason } => QvmError::Inconsistent {
-                field: format!("{prefix}{field}"),
-                reason,
-            },
             QvmError::UnknownName {
                 kind,
                 name,
@@ -106,7 +93,7 @@ impl QvmError {
                 name: format!("{prefix}{name}"),
                 expected,
             },
-            other => other,
+            other => other.renamed(|field| format!("{prefix}{field}")),
         }
     }
 

@@ -1,5 +1,6 @@
 //! The control law flags: the skyhook's gains, a law and its parameters, the damper range.
 
+use super::number_flags::{FlagNames, NumberFlags};
 use super::usage;
 use crate::CliError;
 use clap::Args;
@@ -45,50 +46,19 @@ impl GainArgs {
     }
 }
 
-/// Every law parameter of the registry as a flag (`--bs`, `--blend`, `--q-travel`, ...), with
-/// the values given by the parameter's name.
-#[derive(Debug, Clone, Default)]
-pub struct LawParameterArgs {
-    pub given: Vec<(&'static str, f64)>,
-}
+/// Every law parameter of the registry as a flag (`--bs`, `--blend`, `--q-travel`, ...).
+pub type LawParameterArgs = NumberFlags<LawParameters>;
 
-/// A name clap keeps for the process's lifetime (made once per parameter, at start-up).
-fn kept(name: String) -> &'static str {
-    Box::leak(name.into_boxed_str())
-}
+/// The law registry's parameters, as flags.
+#[derive(Debug, Clone)]
+pub struct LawParameters;
 
-impl clap::FromArgMatches for LawParameterArgs {
-    fn from_arg_matches(m: &clap::ArgMatches) -> Result<Self, clap::Error> {
-        let mut out = Self::default();
-        out.update_from_arg_matches(m)?;
-        Ok(out)
+impl FlagNames for LawParameters {
+    fn names() -> Vec<&'static str> {
+        parameter_names()
     }
-
-    fn update_from_arg_matches(&mut self, m: &clap::ArgMatches) -> Result<(), clap::Error> {
-        self.given = parameter_names()
-            .into_iter()
-            .filter_map(|name| m.get_one::<f64>(name).map(|v| (name, *v)))
-            .collect();
-        Ok(())
-    }
-}
-
-impl Args for LawParameterArgs {
-    fn augment_args(cmd: clap::Command) -> clap::Command {
-        parameter_names().into_iter().fold(cmd, |cmd, name| {
-            cmd.arg(
-                clap::Arg::new(name)
-                    .long(kept(name.replace('_', "-")))
-                    .value_name(kept(name.to_uppercase()))
-                    .value_parser(clap::value_parser!(f64))
-                    .allow_negative_numbers(true)
-                    .help(law_parameter_help(name)),
-            )
-        })
-    }
-
-    fn augment_args_for_update(cmd: clap::Command) -> clap::Command {
-        Self::augment_args(cmd)
+    fn help(name: &str) -> String {
+        law_parameter_help(name)
     }
 }
 

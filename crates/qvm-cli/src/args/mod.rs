@@ -5,6 +5,7 @@ mod gain_box;
 mod half_car;
 mod law;
 mod limits;
+mod number_flags;
 mod parse;
 mod road;
 mod solver;

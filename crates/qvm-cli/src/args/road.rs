@@ -1,6 +1,7 @@
 //! The road flags: the kind of road (`--road`, from the core's registry), every road kind's
 //! parameters as flags, ISO 8608's class, and a measured profile's file.
 
+use super::number_flags::{FlagNames, NumberFlags};
 use super::usage;
 use crate::CliError;
 use clap::Args;
@@ -12,55 +13,24 @@ use qvm_core::sweep::SweptRoad;
 use qvm_core::{QvmError, RoadInput};
 use std::path::PathBuf;
 
-/// A name clap keeps for the process's lifetime (made once per parameter, at start-up).
-fn kept(name: String) -> &'static str {
-    Box::leak(name.into_boxed_str())
-}
-
 /// The flag of a road parameter.
 fn flag(name: &str) -> String {
     format!("--{}", name.replace('_', "-"))
 }
 
-/// Every road kind's parameters as flags (`--amplitude`, `--length`, `--ramp-height`, ...),
-/// with the values given by the parameter's name.
-#[derive(Debug, Clone, Default)]
-pub struct RoadParameterArgs {
-    pub given: Vec<(&'static str, f64)>,
-}
+/// Every road kind's parameters as flags (`--amplitude`, `--length`, `--ramp-height`, ...).
+pub type RoadParameterArgs = NumberFlags<RoadParameters>;
 
-impl clap::FromArgMatches for RoadParameterArgs {
-    fn from_arg_matches(m: &clap::ArgMatches) -> Result<Self, clap::Error> {
-        let mut out = Self::default();
-        out.update_from_arg_matches(m)?;
-        Ok(out)
+/// The road registry's parameters, as flags.
+#[derive(Debug, Clone)]
+pub struct RoadParameters;
+
+impl FlagNames for RoadParameters {
+    fn names() -> Vec<&'static str> {
+        road_parameter_names()
     }
-
-    fn update_from_arg_matches(&mut self, m: &clap::ArgMatches) -> Result<(), clap::Error> {
-        self.given = road_parameter_names()
-            .into_iter()
-            .filter_map(|name| m.get_one::<f64>(name).map(|v| (name, *v)))
-            .collect();
-        Ok(())
-    }
-}
-
-impl Args for RoadParameterArgs {
-    fn augment_args(cmd: clap::Command) -> clap::Command {
-        road_parameter_names().into_iter().fold(cmd, |cmd, name| {
-            cmd.arg(
-                clap::Arg::new(name)
-                    .long(kept(name.replace('_', "-")))
-                    .value_name(kept(name.to_uppercase()))
-                    .value_parser(clap::value_parser!(f64))
-                    .allow_negative_numbers(true)
-                    .help(parameter_help(name)),
-            )
-        })
-    }
-
-    fn augment_args_for_update(cmd: clap::Command) -> clap::Command {
-        Self::augment_args(cmd)
+    fn help(name: &str) -> String {
+        parameter_help(name)
     }
 }
 

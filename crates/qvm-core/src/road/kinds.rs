@@ -72,6 +72,15 @@ const fn parameter(
     }
 }
 
+/// The speed along a road given over distance, at its start and its end.
+const SPEED: RoadParameter = parameter("speed", "m/s", "speed at the start", Some(15.0));
+const SPEED_END: RoadParameter = parameter(
+    "speed_end",
+    "m/s",
+    "speed at the end (constant speed without it)",
+    None,
+);
+
 /// The flat road.
 pub static FLAT: RoadKind = RoadKind {
     name: "flat",
@@ -132,13 +141,8 @@ pub static ISO8608: RoadKind = RoadKind {
         parameter("n_min", "cycles/m", "lower end of the band", Some(0.011)),
         parameter("n_max", "cycles/m", "upper end of the band", Some(2.83)),
         parameter("length", "m", "length", Some(500.0)),
-        parameter("speed", "m/s", "speed at the start", Some(15.0)),
-        parameter(
-            "speed_end",
-            "m/s",
-            "speed at the end (constant speed without it)",
-            None,
-        ),
+        SPEED,
+        SPEED_END,
         parameter("seed", "-", "seed of the phases (an integer)", Some(1.0)),
         parameter(
             "harmonics",
@@ -158,15 +162,7 @@ pub static ISO8608: RoadKind = RoadKind {
 pub static MEASURED: RoadKind = RoadKind {
     name: "measured",
     summary: "a measured profile (distance_m, height_m), interpolated by a natural cubic spline",
-    parameters: &[
-        parameter("speed", "m/s", "speed at the start", Some(15.0)),
-        parameter(
-            "speed_end",
-            "m/s",
-            "speed at the end (constant speed without it)",
-            None,
-        ),
-    ],
+    parameters: &[SPEED, SPEED_END],
     by_distance: true,
     build: |v, data| {
         let (x, z) = data.profile.ok_or_else(|| QvmError::Inconsistent {
