@@ -100,3 +100,18 @@ def test_a_sweep_varies_any_road_kinds_parameters_and_each_point_is_the_lone_run
                                                                            ramp_height=0.06))
     with pytest.raises(ValueError, match="speed.*not to double-bump"):
         qvm_rs.sweep({"speed": [10.0]}, ["f"], system="active")
+    # A given end time holds for every point whose road is built again.
+    r = qvm_rs.sweep({"height2": [0.08]}, ["f"], system="active", t_end=6.0)
+    assert r.metrics["f"][0] == qvm_rs.objective("active", road=qvm_rs.road("double-bump", height2=0.08), t_end=6.0)
+    assert r.metrics["f"][0] != qvm_rs.objective("active", road=qvm_rs.road("double-bump", height2=0.08))
+    # A measured road's samples are not among its values: its speed is not swept.
+    measured = qvm_rs.road("measured", profile=([0.0, 10.0, 20.0], [0.0, 0.01, 0.0]), speed=5.0)
+    with pytest.raises(ValueError, match="run on a road of a registered kind"):
+        qvm_rs.sweep({"speed": [4.0]}, ["f"], system="active", road=measured)
+
+
+def test_a_half_car_results_times_and_states_are_read_only():
+    r = qvm_rs.simulate("passive", vehicle=qvm_rs.HalfCar())
+    with pytest.raises(ValueError, match="read-only"):
+        r.t[0] = 1.0
+    assert r.pitch.shape == r.t.shape

@@ -46,6 +46,10 @@ class HalfCarResult:
     _SAMPLED = ("front", "rear", "seat")
 
     def __init__(self, d: dict[str, Any]):
+        # The times and states are what the samples are derived from: read-only.
+        for key in ("t", "states"):
+            if key in d:
+                d[key].setflags(write=False)
         object.__setattr__(self, "_d", d)
         object.__setattr__(self, "_derived", None)
 

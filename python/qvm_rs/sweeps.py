@@ -98,7 +98,8 @@ def _base(run: dict[str, Any]) -> tuple[Any, dict[str, Any], Any]:
     given = {"law": _instance("law", law.pop("law"), str, "a law name") if "law" in law else None,
              "c_min": _number("c_min", law.pop("c_min")) if "c_min" in law else None,
              "c_max": _number("c_max", law.pop("c_max")) if "c_max" in law else None,
-             "params": [(k, _number(k, v)) for k, v in law.items()]}
+             "params": [(k, _number(k, v)) for k, v in law.items()],
+             "t_end": None if run.get("t_end") is None else _number("t_end", run["t_end"])}
     system = run.pop("system", _core.DEFAULT_SYSTEM)
     road = run.get("road")
     return _config(system, **run), given, road if isinstance(road, _core.Road) else None

@@ -231,6 +231,9 @@ impl qvm_core::road::OpenRoad for Pothole {
     fn values(&self) -> Vec<f64> {
         vec![self.depth, self.start, self.duration]
     }
+    fn last_bump_end(&self) -> Option<f64> {
+        Some(self.start + self.duration)
+    }
     fn behind(&self, distance: f64, speed: Option<f64>) -> qvm_core::Result<qvm_core::RoadInput> {
         let v = speed.expect("a pothole given in time needs the speed");
         Ok(qvm_core::RoadInput::open(Pothole {
@@ -282,4 +285,11 @@ fn a_road_kind_from_outside_the_core_runs_under_the_quarter_and_the_half_car() {
         };
         assert_eq!(s.axles[1].road, front_then, "t = {}", s.t);
     }
+    // Both wheels settle after a late pothole: the window runs 1.5 s past the rear wheel's.
+    let late = POTHOLE
+        .road(&[("start", 3.0)], &Default::default())
+        .unwrap();
+    let end = qvm_core::half_car::HalfCarConfig::end_time(&half.vehicle, &late, Some(5.0), None);
+    assert!((end.unwrap() - (3.1 + delay + 1.5)).abs() < 1e-12);
+    assert_eq!(qvm_core::SimulationConfig::end_time(&late, None), 3.1 + 1.5);
 }

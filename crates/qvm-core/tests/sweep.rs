@@ -34,6 +34,7 @@ fn a_gain_sweep_is_the_objective_grid_in_any_thread_count() {
         },
         law: Default::default(),
         road: None,
+        t_end: None,
     };
     let (bs, bu) = ([0.0, 1000.0, 2500.0], [500.0, 2800.0]);
     let points = grid(&[numbers("bs", &bs), numbers("bu", &bu)]).unwrap();
@@ -60,6 +61,7 @@ fn road_vehicle_and_law_parameters_apply() {
             length: 100.0,
             ..Iso8608::default_road()
         })),
+        t_end: None,
     };
     let classes = (
         "class".to_string(),
@@ -89,6 +91,7 @@ fn road_vehicle_and_law_parameters_apply() {
     let rows = run(
         &SweepBase {
             road: None,
+            t_end: None,
             ..base.clone()
         },
         &points,
@@ -111,6 +114,7 @@ fn a_failed_point_is_a_nan_row_and_a_bad_point_is_refused() {
         },
         law: Default::default(),
         road: None,
+        t_end: None,
     };
     let rows = run(
         &base,
@@ -161,6 +165,7 @@ fn a_csh1_axis_moves_the_default_damper_range_with_it() {
             ..Default::default()
         },
         road: None,
+        t_end: None,
     };
     let points = grid(&[numbers("csh1", &[1000.0])]).unwrap();
     let f = run(&base, &points, &[Metric::F], Some(1))[0].values[0];
@@ -193,6 +198,7 @@ fn any_road_kinds_parameters_sweep_and_each_point_is_the_lone_run() {
             kind,
             values: kind.values(&[], None).unwrap(),
         }),
+        t_end: None,
     };
     let alone = |kind: &'static qvm_core::road::RoadKind, given: &[(&str, f64)]| {
         let road = kind.road(given, &Default::default()).unwrap();

@@ -453,12 +453,15 @@ fn seed_of(seed: Option<&Bound<'_, PyAny>>) -> PyResult<u64> {
             s.get_type().name()?
         )));
     }
-    s.extract::<u64>().map_err(|_| {
-        PyValueError::new_err(format!(
-            "invalid seed = {s}: must be an integer from 0 to {}",
-            u64::MAX
-        ))
-    })
+    s.extract::<u64>()
+        .ok()
+        .filter(|v| *v <= Iso8608::MAX_SEED)
+        .ok_or_else(|| {
+            PyValueError::new_err(format!(
+                "invalid seed = {s}: must be an integer from 0 to {}",
+                Iso8608::MAX_SEED
+            ))
+        })
 }
 
 /// A measured profile (distances in m, strictly increasing; heights in m), driven at `speed`.

@@ -42,7 +42,8 @@ fn points_of_columns(names: Vec<String>, columns: Vec<Column>) -> PyResult<Vec<P
     Ok(points)
 }
 
-/// The law settings given for every point: the law, its parameters by name, the range.
+/// The settings given for every point: the law, its parameters by name, the range, and the
+/// end time (where given; a point whose road is built again takes it).
 #[derive(FromPyObject, Default)]
 pub struct Given {
     #[pyo3(item)]
@@ -53,6 +54,8 @@ pub struct Given {
     c_min: Option<f64>,
     #[pyo3(item)]
     c_max: Option<f64>,
+    #[pyo3(item)]
+    t_end: Option<f64>,
 }
 
 fn base_of(config: &PyConfig, given: Option<Given>, road: Option<&Bound<'_, PyRoad>>) -> SweepBase {
@@ -67,6 +70,7 @@ fn base_of(config: &PyConfig, given: Option<Given>, road: Option<&Bound<'_, PyRo
         },
         // A run that names no road takes the core's default, whose values are known.
         road: road.map_or_else(|| Some(SweptRoad::default_road()), swept_road),
+        t_end: g.t_end,
     }
 }
 
@@ -150,7 +154,9 @@ fn swept_road(road: &Bound<'_, PyRoad>) -> Option<SweptRoad> {
     if let Ok(iso) = road.cast::<PyIso8608Road>() {
         return Some(SweptRoad::iso(&iso.borrow().spec));
     }
+    // (A measured road's samples are not among its values: it is not swept.)
     road.borrow()
         .registry_spec()
+        .filter(|(kind, _)| !std::ptr::eq(*kind, &qvm_core::road::MEASURED))
         .map(|(kind, values)| SweptRoad { kind, values })
 }

@@ -251,6 +251,7 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         .map_err(|e| usage(&e))?,
         law,
         road: swept,
+        t_end: a.t_end,
     };
     // An error about a swept parameter names its axis (or the design's column), not a flag.
     let source = match &a.points {

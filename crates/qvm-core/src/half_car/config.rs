@@ -190,6 +190,18 @@ impl HalfCarConfig {
                     last.into_iter().flatten().reduce(f64::max),
                 ))
             }
+            RoadInput::Open(r) => {
+                let rear = road.behind(vehicle.wheelbase(), speed)?;
+                match (r.duration(), rear.duration()) {
+                    (Some(a), Some(b)) => Ok(a.max(b)),
+                    _ => {
+                        let last = [rear.last_bump_end(), road.last_bump_end()];
+                        Ok(SimulationConfig::settled_after(
+                            last.into_iter().flatten().reduce(f64::max),
+                        ))
+                    }
+                }
+            }
             _ => Ok(SimulationConfig::DEFAULT_T_END),
         }
     }

@@ -32,8 +32,10 @@ impl PartialEq for RoadInput {
             (RoadInput::Sine(a), RoadInput::Sine(b)) => a == b,
             (RoadInput::Bumps(a), RoadInput::Bumps(b)) => a == b,
             (RoadInput::Profile(a), RoadInput::Profile(b)) => a == b,
+            // (A value left out is NaN: the values compare by their bits.)
             (RoadInput::Open(a), RoadInput::Open(b)) => {
-                std::ptr::eq(a.kind(), b.kind()) && a.values() == b.values()
+                let bits = |v: Vec<f64>| v.into_iter().map(f64::to_bits).collect::<Vec<_>>();
+                std::ptr::eq(a.kind(), b.kind()) && bits(a.values()) == bits(b.values())
             }
             _ => false,
         }

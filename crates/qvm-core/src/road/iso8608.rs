@@ -168,6 +168,9 @@ impl Iso8608 {
         }
     }
 
+    /// The largest seed, 2^53 - 1: every seed is then exact as a parameter value (an f64).
+    pub const MAX_SEED: u64 = (1 << 53) - 1;
+
     /// The class of [`Iso8608::default_road`].
     pub const DEFAULT_CLASS: RoadClass = RoadClass::C;
 
@@ -188,12 +191,18 @@ impl Iso8608 {
     /// assert!(Iso8608::of_values(&[256e-6, 2.0, 0.011, 2.83, 500.0, 15.0, nan, 1.5, nan]).is_err());
     /// ```
     pub fn of_values(v: &[f64]) -> Result<Self> {
+        if v.len() != 9 {
+            return Err(QvmError::Inconsistent {
+                field: "road".into(),
+                reason: format!("an ISO 8608 road takes 9 values, got {}", v.len()),
+            });
+        }
         let seed = v[7];
-        if !(seed.fract() == 0.0 && (0.0..=9007199254740992.0).contains(&seed)) {
+        if !(seed.fract() == 0.0 && seed >= 0.0 && seed <= Self::MAX_SEED as f64) {
             return Err(QvmError::invalid(
                 "seed",
                 seed,
-                "must be an integer from 0 to 2^53",
+                &format!("must be an integer from 0 to {}", Self::MAX_SEED),
             ));
         }
         let harmonics = match v[8] {
@@ -240,6 +249,13 @@ impl Iso8608 {
 
     /// Check every field; the error names it.
     pub fn validated(&self) -> Result<&Self> {
+        if self.seed > Self::MAX_SEED {
+            return Err(QvmError::invalid(
+                "seed",
+                self.seed as f64,
+                &format!("must be an integer from 0 to {}", Self::MAX_SEED),
+            ));
+        }
         require_positive("gd_n0", self.gd_n0)?;
         if self.gd_n0 > 1.0 {
             return Err(QvmError::invalid(

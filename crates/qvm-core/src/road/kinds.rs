@@ -229,6 +229,17 @@ impl RoadKind {
     /// defaults when `None`); a parameter this kind does not have is refused, naming the
     /// kinds that have it.
     pub fn values(&self, given: &[(&str, f64)], base: Option<&[f64]>) -> Result<Vec<f64>> {
+        if let Some(b) = base.filter(|b| b.len() != self.parameters.len()) {
+            return Err(QvmError::Inconsistent {
+                field: "road".into(),
+                reason: format!(
+                    "{} takes {} parameter values, got {}",
+                    self.name,
+                    self.parameters.len(),
+                    b.len()
+                ),
+            });
+        }
         for (name, _) in given {
             if !self.parameters.iter().any(|p| p.name == *name) {
                 let owners: Vec<&str> = ROADS

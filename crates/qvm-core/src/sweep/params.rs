@@ -103,6 +103,9 @@ pub struct SweepBase {
     /// The road of the run as its kind and values, when its parameters are swept (`None`
     /// for a road without a kind's values, such as a measured profile).
     pub road: Option<SweptRoad>,
+    /// The end time given for every point (`None`: each point's road sets it, as a lone run's
+    /// does).
+    pub t_end: Option<f64>,
 }
 
 fn number(name: &str, v: &Value) -> Result<f64> {
@@ -238,7 +241,7 @@ impl SweepBase {
             }
             if realise || !std::ptr::eq(swept.kind, &ISO8608) {
                 let road = (swept.kind.build)(&swept.values, &RoadData::default())?;
-                cfg.t_end = SimulationConfig::end_time(&road, None);
+                cfg.t_end = SimulationConfig::end_time(&road, self.t_end);
                 cfg.road = road;
             } else {
                 // The cheap check: an ISO road's values without its realisation.

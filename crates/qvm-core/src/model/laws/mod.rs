@@ -385,6 +385,7 @@ impl LawSpec {
 
     /// The law itself.
     pub fn build(&self, ctx: &LawContext) -> Result<RunLaw> {
+        self.validated()?;
         (self.info.build)(&self.values, ctx)
     }
 }
