@@ -104,6 +104,13 @@ def test_a_sweep_varies_any_road_kinds_parameters_and_each_point_is_the_lone_run
     r = qvm_rs.sweep({"height2": [0.08]}, ["f"], system="active", t_end=6.0)
     assert r.metrics["f"][0] == qvm_rs.objective("active", road=qvm_rs.road("double-bump", height2=0.08), t_end=6.0)
     assert r.metrics["f"][0] != qvm_rs.objective("active", road=qvm_rs.road("double-bump", height2=0.08))
+    # The classes that are one kind at their values sweep as that kind.
+    r = qvm_rs.sweep({"height2": [0.08]}, ["f"], system="active", road=qvm_rs.DoubleBump(height1=0.03))
+    assert r.metrics["f"][0] == qvm_rs.objective("active", road=qvm_rs.DoubleBump(height1=0.03, height2=0.08))
+    r = qvm_rs.sweep({"amplitude": [0.02]}, ["f"], system="active", road=qvm_rs.Sine(omega=3.0), t_end=3.0)
+    assert r.metrics["f"][0] == qvm_rs.objective("active", road=qvm_rs.Sine(0.02, 3.0), t_end=3.0)
+    with pytest.raises(ValueError, match="run on a road of a registered kind"):
+        qvm_rs.sweep({"height2": [0.08]}, ["f"], system="active", road=qvm_rs.Bumps([(0.05, 0.5, 0.25)]))
     # A measured road's samples are not among its values: its speed is not swept.
     measured = qvm_rs.road("measured", profile=([0.0, 10.0, 20.0], [0.0, 0.01, 0.0]), speed=5.0)
     with pytest.raises(ValueError, match="run on a road of a registered kind"):

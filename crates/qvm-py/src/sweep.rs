@@ -3,7 +3,7 @@
 use crate::config::PyConfig;
 use crate::errors::value_error;
 use crate::progress::report;
-use crate::roads::{PyIso8608Road, PyRoad};
+use crate::roads::{PyDoubleBump, PyFlat, PyIso8608Road, PyRoad, PySine};
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use qvm_core::sweep::{
@@ -148,11 +148,32 @@ pub fn sweep<'py>(
     Ok((values.into_pyarray(py).reshape([n, n_metrics])?, failures))
 }
 
-/// A road's kind and values, for a sweep that varies them: an `Iso8608Road`'s, or those of a
-/// road made by `qvm_rs.road` (`None` for the other classes' roads).
+/// A road's kind and values, for a sweep that varies them: those of a road made by
+/// `qvm_rs.road`, or of the classes that are one kind at their values (`Iso8608Road`,
+/// `DoubleBump`, `Sine`, `Flat`); `None` for a measured profile and for bumps of any shape.
 fn swept_road(road: &Bound<'_, PyRoad>) -> Option<SweptRoad> {
+    use qvm_core::road::{DOUBLE_BUMP, FLAT, SINE};
+    use qvm_core::RoadInput;
     if let Ok(iso) = road.cast::<PyIso8608Road>() {
         return Some(SweptRoad::iso(&iso.borrow().spec));
+    }
+    // A class's road is taken as its kind's at these values where they build it again exactly.
+    let inner = &road.borrow().inner;
+    let of = |kind: &'static qvm_core::road::RoadKind, values: Vec<f64>| {
+        let again = (kind.build)(&values, &Default::default()).ok()?;
+        (again == *inner).then_some(SweptRoad { kind, values })
+    };
+    match inner {
+        RoadInput::Bumps(seq) if road.cast::<PyDoubleBump>().is_ok() => {
+            let b = seq.bumps();
+            let values = b[..2].iter().flat_map(|b| [b.height, b.start, b.duration]);
+            return of(&DOUBLE_BUMP, values.collect());
+        }
+        RoadInput::Sine(s) if road.cast::<PySine>().is_ok() => {
+            return of(&SINE, vec![s.amplitude, s.omega, s.phase]);
+        }
+        RoadInput::Flat if road.cast::<PyFlat>().is_ok() => return of(&FLAT, Vec::new()),
+        _ => {}
     }
     // (A measured road's samples are not among its values: it is not swept.)
     road.borrow()
