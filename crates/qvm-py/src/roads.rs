@@ -9,7 +9,7 @@ use pyo3::types::PyDict;
 use pyo3::{PyClass, PyClassInitializer};
 use qvm_core::road::{
     road_named, BumpSequence, CosineBump, DistanceProfile, Iso8608, Road, RoadClass, RoadData,
-    RoadInput, RoadKind, Sine, ROADS,
+    RoadInput, RoadKind, Sine, DOUBLE_BUMP, ROADS, SINE,
 };
 
 /// A road input z_r(t). Build one with `DoubleBump`, `CosineBump`, `Bumps`, `Sine` or `Flat`.
@@ -256,7 +256,9 @@ pub struct PyDoubleBump;
 #[pymethods]
 impl PyDoubleBump {
     #[new]
-    #[pyo3(signature = (height1=0.05, height2=0.1, start1=0.5, duration1=0.25, start2=2.0, duration2=0.5))]
+    #[pyo3(signature = (height1=DOUBLE_BUMP.default_of("height1"), height2=DOUBLE_BUMP.default_of("height2"),
+        start1=DOUBLE_BUMP.default_of("start1"), duration1=DOUBLE_BUMP.default_of("duration1"),
+        start2=DOUBLE_BUMP.default_of("start2"), duration2=DOUBLE_BUMP.default_of("duration2")))]
     fn new(
         height1: f64,
         height2: f64,
@@ -301,7 +303,8 @@ pub struct PySine;
 #[pymethods]
 impl PySine {
     #[new]
-    #[pyo3(signature = (amplitude=0.1, omega=2.0, phase=0.0))]
+    #[pyo3(signature = (amplitude=SINE.default_of("amplitude"), omega=SINE.default_of("omega"),
+        phase=SINE.default_of("phase")))]
     fn new(amplitude: f64, omega: f64, phase: f64) -> PyResult<PyClassInitializer<Self>> {
         let s = Sine::new(amplitude, omega, phase).map_err(value_error)?;
         Ok(road_subclass(PySine, RoadInput::Sine(s)))

@@ -275,6 +275,21 @@ impl RoadKind {
             .collect())
     }
 
+    /// The default of parameter `name` (`NaN` for a parameter without one, or not of this
+    /// kind).
+    ///
+    /// ```
+    /// assert_eq!(qvm_core::road::SINE.default_of("omega"), 2.0);
+    /// assert!(qvm_core::road::ISO8608.default_of("speed_end").is_nan());
+    /// ```
+    pub fn default_of(&self, name: &str) -> f64 {
+        self.parameters
+            .iter()
+            .find(|p| p.name == name)
+            .and_then(|p| p.default)
+            .unwrap_or(f64::NAN)
+    }
+
     /// The road with the parameters `given` by name (the others at their defaults).
     ///
     /// ```
