@@ -147,26 +147,32 @@ impl BumpSequence {
     /// The paper's road (Eq. 23, Table 3): 0.05 m from 0.5 to 0.75 s (20 km/h) and 0.1 m from
     /// 2.0 to 2.5 s (10 km/h), flat elsewhere.
     pub fn paper() -> Self {
+        let bump = |i: usize| CosineBump {
+            height: Self::PAPER_HEIGHTS[i],
+            start: Self::PAPER_STARTS[i],
+            duration: Self::PAPER_DURATIONS[i],
+            speed: Some(Self::PAPER_SPEEDS[i]),
+        };
         BumpSequence {
-            bumps: vec![
-                CosineBump {
-                    height: 0.05,
-                    start: 0.5,
-                    duration: 0.25,
-                    speed: Some(20.0 / 3.6),
-                },
-                CosineBump {
-                    height: 0.1,
-                    start: 2.0,
-                    duration: 0.5,
-                    speed: Some(10.0 / 3.6),
-                },
-            ],
+            bumps: vec![bump(0), bump(1)],
         }
     }
 
+    /// The paper's bumps' heights (m), starts (s), durations (s) and speeds (m/s, 20 and
+    /// 10 km/h): the double bump's defaults (the road registry's too).
+    pub const PAPER_HEIGHTS: [f64; 2] = [0.05, 0.1];
+    /// See [`BumpSequence::PAPER_HEIGHTS`].
+    pub const PAPER_STARTS: [f64; 2] = [0.5, 2.0];
+    /// See [`BumpSequence::PAPER_HEIGHTS`].
+    pub const PAPER_DURATIONS: [f64; 2] = [0.25, 0.5];
+    /// See [`BumpSequence::PAPER_HEIGHTS`].
+    pub const PAPER_SPEEDS: [f64; 2] = [20.0 / 3.6, 10.0 / 3.6];
+
     /// The lengths of the paper's bumps, m: 0.25 s at 20 km/h and 0.5 s at 10 km/h (1.39 m).
-    pub const PAPER_LENGTHS: [f64; 2] = [20.0 / 3.6 * 0.25, 10.0 / 3.6 * 0.5];
+    pub const PAPER_LENGTHS: [f64; 2] = [
+        Self::PAPER_SPEEDS[0] * Self::PAPER_DURATIONS[0],
+        Self::PAPER_SPEEDS[1] * Self::PAPER_DURATIONS[1],
+    ];
 
     /// The paper's double bump with other heights, starts or durations. Each bump keeps the
     /// paper's length, so its duration sets the speed it is crossed at (a half car's rear wheel

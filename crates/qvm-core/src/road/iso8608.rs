@@ -68,9 +68,15 @@ impl RoadClass {
         RoadClass::H,
     ];
 
-    /// The class's geometric-mean `Gd(n0)`, m^3.
-    pub fn gd_n0(self) -> f64 {
-        16e-6 * 4f64.powi(self as i32)
+    /// The class's geometric-mean `Gd(n0)`, m^3: `16e-6 4^k` for class `k` (A = 0).
+    pub const fn gd_n0(self) -> f64 {
+        let mut g = 16e-6;
+        let mut k = self as i32;
+        while k > 0 {
+            g *= 4.0;
+            k -= 1;
+        }
+        g
     }
 
     /// The class limits of `Gd(n0)` (the factor-2 points around the mean), m^3.
@@ -157,9 +163,9 @@ impl Iso8608 {
     pub fn class(class: RoadClass, speed: f64, length: f64, seed: u64) -> Self {
         Iso8608 {
             gd_n0: class.gd_n0(),
-            waviness: 2.0,
-            n_min: 0.011,
-            n_max: 2.83,
+            waviness: Self::DEFAULT_WAVINESS,
+            n_min: Self::DEFAULT_BAND.0,
+            n_max: Self::DEFAULT_BAND.1,
             length,
             speed,
             speed_end: None,
@@ -174,9 +180,26 @@ impl Iso8608 {
     /// The class of [`Iso8608::default_road`].
     pub const DEFAULT_CLASS: RoadClass = RoadClass::C;
 
-    /// The default road of the front ends: 500 m of class C at 15 m/s, seed 1.
+    /// ISO 8608's waviness of its classes.
+    pub const DEFAULT_WAVINESS: f64 = 2.0;
+    /// The default band `(n_min, n_max)`, cycles/m.
+    pub const DEFAULT_BAND: (f64, f64) = (0.011, 2.83);
+    /// The default road's speed (m/s), length (m) and seed.
+    pub const DEFAULT_SPEED: f64 = 15.0;
+    /// See [`Iso8608::DEFAULT_SPEED`].
+    pub const DEFAULT_LENGTH: f64 = 500.0;
+    /// See [`Iso8608::DEFAULT_SPEED`].
+    pub const DEFAULT_SEED: u64 = 1;
+
+    /// The default road of the front ends: 500 m of class C at 15 m/s, seed 1 (the road
+    /// registry's defaults too).
     pub fn default_road() -> Self {
-        Iso8608::class(Iso8608::DEFAULT_CLASS, 15.0, 500.0, 1)
+        Iso8608::class(
+            Iso8608::DEFAULT_CLASS,
+            Self::DEFAULT_SPEED,
+            Self::DEFAULT_LENGTH,
+            Self::DEFAULT_SEED,
+        )
     }
 
     /// The road of the registry's values (`gd_n0, waviness, n_min, n_max, length, speed,

@@ -3,6 +3,10 @@
 //! it; a new kind is a module of `road/` and one line in [`ROADS`].
 
 use super::{BumpSequence, DistanceProfile, Iso8608, RoadInput, Sine};
+
+const PAPER_HEIGHTS: [f64; 2] = BumpSequence::PAPER_HEIGHTS;
+const PAPER_STARTS: [f64; 2] = BumpSequence::PAPER_STARTS;
+const PAPER_DURATIONS: [f64; 2] = BumpSequence::PAPER_DURATIONS;
 use crate::error::{QvmError, Result};
 
 /// A parameter of a road kind.
@@ -73,7 +77,12 @@ const fn parameter(
 }
 
 /// The speed along a road given over distance, at its start and its end.
-const SPEED: RoadParameter = parameter("speed", "m/s", "speed at the start", Some(15.0));
+const SPEED: RoadParameter = parameter(
+    "speed",
+    "m/s",
+    "speed at the start",
+    Some(Iso8608::DEFAULT_SPEED),
+);
 const SPEED_END: RoadParameter = parameter(
     "speed_end",
     "m/s",
@@ -95,9 +104,9 @@ pub static SINE: RoadKind = RoadKind {
     name: "sine",
     summary: "z_r = amplitude sin(omega t + phase); 0.1 sin(2t) is the paper's verification input (section 3)",
     parameters: &[
-        parameter("amplitude", "m", "amplitude", Some(0.1)),
-        parameter("omega", "rad/s", "angular frequency", Some(2.0)),
-        parameter("phase", "rad", "phase", Some(0.0)),
+        parameter("amplitude", "m", "amplitude", Some(Sine::PAPER.amplitude)),
+        parameter("omega", "rad/s", "angular frequency", Some(Sine::PAPER.omega)),
+        parameter("phase", "rad", "phase", Some(Sine::PAPER.phase)),
     ],
     by_distance: false,
     build: |v, _| Ok(RoadInput::Sine(Sine::new(v[0], v[1], v[2])?)),
@@ -108,12 +117,12 @@ pub static DOUBLE_BUMP: RoadKind = RoadKind {
     name: "double-bump",
     summary: "two cosine bumps (Eq. 23, Table 3): 5 cm at 0.5-0.75 s, 10 cm at 2-2.5 s by default, crossed at 20 and 10 km/h",
     parameters: &[
-        parameter("height1", "m", "height of bump 1", Some(0.05)),
-        parameter("start1", "s", "start of bump 1", Some(0.5)),
-        parameter("duration1", "s", "duration of bump 1", Some(0.25)),
-        parameter("height2", "m", "height of bump 2", Some(0.1)),
-        parameter("start2", "s", "start of bump 2", Some(2.0)),
-        parameter("duration2", "s", "duration of bump 2", Some(0.5)),
+        parameter("height1", "m", "height of bump 1", Some(PAPER_HEIGHTS[0])),
+        parameter("start1", "s", "start of bump 1", Some(PAPER_STARTS[0])),
+        parameter("duration1", "s", "duration of bump 1", Some(PAPER_DURATIONS[0])),
+        parameter("height2", "m", "height of bump 2", Some(PAPER_HEIGHTS[1])),
+        parameter("start2", "s", "start of bump 2", Some(PAPER_STARTS[1])),
+        parameter("duration2", "s", "duration of bump 2", Some(PAPER_DURATIONS[1])),
     ],
     by_distance: false,
     build: |v, _| {
@@ -134,16 +143,36 @@ pub static ISO8608: RoadKind = RoadKind {
         parameter(
             "gd_n0",
             "m^3",
-            "Gd(n0), the class's level (class C: 256e-6)",
-            Some(256e-6),
+            "Gd(n0), the class's level (class C, the default: 256e-6)",
+            Some(Iso8608::DEFAULT_CLASS.gd_n0()),
         ),
-        parameter("waviness", "-", "waviness w", Some(2.0)),
-        parameter("n_min", "cycles/m", "lower end of the band", Some(0.011)),
-        parameter("n_max", "cycles/m", "upper end of the band", Some(2.83)),
-        parameter("length", "m", "length", Some(500.0)),
+        parameter(
+            "waviness",
+            "-",
+            "waviness w",
+            Some(Iso8608::DEFAULT_WAVINESS),
+        ),
+        parameter(
+            "n_min",
+            "cycles/m",
+            "lower end of the band",
+            Some(Iso8608::DEFAULT_BAND.0),
+        ),
+        parameter(
+            "n_max",
+            "cycles/m",
+            "upper end of the band",
+            Some(Iso8608::DEFAULT_BAND.1),
+        ),
+        parameter("length", "m", "length", Some(Iso8608::DEFAULT_LENGTH)),
         SPEED,
         SPEED_END,
-        parameter("seed", "-", "seed of the phases (an integer)", Some(1.0)),
+        parameter(
+            "seed",
+            "-",
+            "seed of the phases (an integer)",
+            Some(Iso8608::DEFAULT_SEED as f64),
+        ),
         parameter(
             "harmonics",
             "-",

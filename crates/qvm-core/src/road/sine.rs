@@ -31,13 +31,17 @@ impl Sine {
         })
     }
 
-    /// The verification input of the paper's section 3, `z_r = 0.1 sin(2 t)`.
+    /// The verification input of the paper's section 3, `z_r = 0.1 sin(2 t)`: the sine
+    /// road's defaults (the road registry's too).
+    pub const PAPER: Sine = Sine {
+        amplitude: 0.1,
+        omega: 2.0,
+        phase: 0.0,
+    };
+
+    /// [`Sine::PAPER`].
     pub fn paper() -> Self {
-        Sine {
-            amplitude: 0.1,
-            omega: 2.0,
-            phase: 0.0,
-        }
+        Self::PAPER
     }
 }
 
