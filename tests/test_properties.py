@@ -143,6 +143,27 @@ def test_iso_road_arguments_are_checked(name, value):
     assert len(repr(road)) < 200
 
 
+#: Every (kind, parameter) of the road registry, and a parameter of no kind.
+ROAD_PARAMETER_PAIRS = [(k["name"], p["name"]) for k in qvm_rs.roads() for p in k["parameters"]] + [("sine", "ramp_height")]
+
+
+@SETTINGS
+@given(pair=st.sampled_from(ROAD_PARAMETER_PAIRS), value=ANY)
+def test_every_road_parameter_is_applied_or_refused(pair, value):
+    kind, name = pair
+    # (An ISO 8608 road of 50 m realises quickly; a measured road takes a short profile.)
+    extra = {"length": 50.0} if kind == "iso8608" and name != "length" else {}
+    if kind == "measured":
+        extra["profile"] = ([0.0, 1.0, 2.0], [0.0, 0.01, 0.0])
+    try:
+        road = qvm_rs.road(kind, **extra, **{name: value})
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, name)
+        return
+    assert np.all(np.isfinite(road.height(np.linspace(0.0, 3.0, 31))))
+    assert repr(road).startswith(f"road('{kind}'") and len(repr(road)) < 400
+
+
 @SETTINGS
 @given(kind=st.sampled_from(["bumps", "distance", "height", "t"]), value=ANY)
 def test_road_sequences_are_checked(kind, value):
