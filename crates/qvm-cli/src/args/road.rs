@@ -191,6 +191,20 @@ impl RoadArgs {
         Ok((rest.road(default, iso_base)?, speed))
     }
 
+    /// The values of `kind` from the flags given over its base: the command's ISO road for
+    /// ISO 8608 and (its speeds) for a measured profile, the kind's defaults otherwise.
+    fn values(&self, kind: &'static RoadKind, iso_base: &Iso8608) -> Result<Vec<f64>, CliError> {
+        let base = if std::ptr::eq(kind, &ISO8608) {
+            Some(iso_base.values())
+        } else if std::ptr::eq(kind, &MEASURED) {
+            Some(vec![iso_base.speed, iso_base.speed_end.unwrap_or(f64::NAN)])
+        } else {
+            None
+        };
+        kind.values(&self.iso.given()?, base.as_deref())
+            .map_err(|e| usage(&e))
+    }
+
     /// The road's kind and values, for a sweep that varies them (`None` for a measured
     /// profile, whose samples are not among its values).
     pub fn swept(
@@ -202,10 +216,7 @@ impl RoadArgs {
         if std::ptr::eq(kind, &MEASURED) {
             return Ok(None);
         }
-        let base = std::ptr::eq(kind, &ISO8608).then(|| iso_base.values());
-        let values = kind
-            .values(&self.iso.given()?, base.as_deref())
-            .map_err(|e| usage(&e))?;
+        let values = self.values(kind, &iso_base)?;
         Ok(Some(SweptRoad { kind, values }))
     }
 
@@ -223,12 +234,6 @@ impl RoadArgs {
             self.profile.is_some(),
             kind,
         )?;
-        let given = self.iso.given()?;
-        if std::ptr::eq(kind, &ISO8608) {
-            return Ok(RoadInput::from(
-                self.iso.iso(iso_base)?.realise().map_err(|e| usage(&e))?,
-            ));
-        }
         let profile = match (std::ptr::eq(kind, &MEASURED), &self.profile) {
             (true, Some(path)) => Some((path, read_profile(path)?)),
             (true, None) => {
@@ -238,12 +243,7 @@ impl RoadArgs {
             }
             _ => None,
         };
-        // A measured profile is driven at the ISO road's speed unless --speed is given.
-        let base = std::ptr::eq(kind, &MEASURED)
-            .then(|| vec![iso_base.speed, iso_base.speed_end.unwrap_or(f64::NAN)]);
-        let values = kind
-            .values(&given, base.as_deref())
-            .map_err(|e| usage(&e))?;
+        let values = self.values(kind, &iso_base)?;
         let data = RoadData {
             profile: profile
                 .as_ref()
