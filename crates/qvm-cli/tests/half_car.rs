@@ -296,3 +296,113 @@ fn csv_text(args: &[&str]) -> (Vec<String>, Vec<Vec<String>>) {
             .collect(),
     )
 }
+
+/// `frequency --model half-car` on a half car of dynamic index 1 (Table 1 on each axle): each
+/// corner's columns are the quarter car's `frequency`, the rear's gains at once and its phase
+/// a wheelbase over the speed later.
+#[test]
+fn half_car_frequency_decouples_into_the_quarter_cars() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("hc.toml");
+    // I_y = m a b with the default m = 590 kg, a = b = 1.2 m.
+    std::fs::write(&path, "pitch_inertia = 849.6\n").unwrap();
+    let band = ["--frequencies", "12", "--f-min", "0.5", "--f-max", "30"];
+    let mut args = vec!["frequency", "--model", "half-car", "--speed", "8"];
+    args.extend(["--vehicle", path.to_str().unwrap()]);
+    args.extend(band);
+    let (half_header, half) = csv(&args);
+    let mut args = vec!["frequency"];
+    args.extend(band);
+    let (quarter_header, quarter) = csv(&args);
+    assert_eq!(half_header.len(), 1 + 2 * (3 + 2 * 4));
+    for (q, name) in quarter_header.iter().enumerate().skip(1) {
+        for (corner, delay) in [("front", 0.0), ("rear", 2.4 / 8.0)] {
+            let c = half_header
+                .iter()
+                .position(|h| *h == format!("{corner}_{name}"))
+                .unwrap_or_else(|| panic!("{corner}_{name}"));
+            for (h, r) in half.iter().zip(&quarter) {
+                let want = if name.ends_with("phase_deg") {
+                    let p = r[q] - 360.0 * h[0] * delay;
+                    // The same angle, wrapped to (-180, 180].
+                    p - 360.0 * ((p - h[c]) / 360.0).round()
+                } else {
+                    r[q]
+                };
+                assert!(
+                    (h[c] - want).abs() <= 1e-8 * want.abs().max(1.0),
+                    "{corner}_{name} at {} Hz: {} against {want}",
+                    h[0],
+                    h[c]
+                );
+            }
+        }
+    }
+}
+
+/// `landscape --model half-car` gives at each cell the half car's `objective` at those gains.
+#[test]
+fn half_car_landscape_is_its_objective_at_each_cell() {
+    let (header, rows) = csv(&[
+        "landscape",
+        "--model",
+        "half-car",
+        "--system",
+        "semi-active",
+        "--bs-steps",
+        "2",
+        "--bu-steps",
+        "2",
+        "--threads",
+        "2",
+    ]);
+    assert_eq!(header, ["bs", "bu", "f"]);
+    assert_eq!(rows.len(), 4);
+    for r in &rows {
+        let (bs, bu) = (r[0].to_string(), r[1].to_string());
+        let (h, one) = csv_text(&[
+            "objective",
+            "--model",
+            "half-car",
+            "--system",
+            "semi-active",
+            "--bs",
+            &bs,
+            "--bu",
+            &bu,
+        ]);
+        assert_eq!(h.last().unwrap(), "f");
+        let f: f64 = one[0].last().unwrap().parse().unwrap();
+        assert_eq!(f, r[2], "({bs}, {bu})");
+    }
+}
+
+/// The door's refusals on the CLI: a speed for the quarter car's lone wheel, no speed for the
+/// half car's response, a passive half car's gain grid, and the seat on a quarter car.
+#[test]
+fn model_flags_that_do_not_apply_are_refused() {
+    for (args, said) in [
+        (
+            &["frequency", "--speed", "10"][..],
+            "invalid --speed: applies to a model whose wheels follow",
+        ),
+        (
+            &["frequency", "--model", "half-car"][..],
+            "invalid --speed: the frequency response needs the vehicle's speed",
+        ),
+        (
+            &["frequency", "--seat", "0.2"][..],
+            "--seat applies to a half car",
+        ),
+        (
+            &["landscape", "--model", "half-car", "--ms", "300"][..],
+            "--ms sets the quarter car",
+        ),
+    ] {
+        qvm()
+            .args(args)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(said));
+    }
+}

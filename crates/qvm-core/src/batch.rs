@@ -2,8 +2,8 @@
 //! results do not depend on the number of threads.
 
 use crate::error::{QvmError, Result};
-use crate::paper::gain_objective;
 use crate::run::{simulate, Simulation, SimulationConfig};
+use crate::vehicle_model::{objective_fn, positions, VehicleModel};
 use rayon::prelude::*;
 
 /// The most worker threads a batch starts.
@@ -87,8 +87,8 @@ pub fn check_grid_size(n_bs: usize, n_bu: usize) -> Result<()> {
     }
 }
 
-/// Evaluate the objective of `config` at every `(b_s, b_u)` of the grid, on `threads` threads
-/// (all cores when `None`).
+/// Evaluate the objective of `model` at every `(b_s, b_u)` of the grid (on every corner
+/// that has them), on `threads` threads (all cores when `None`).
 ///
 /// ```
 /// use qvm_core::{batch::objective_grid, SimulationConfig, SystemKind};
@@ -98,33 +98,36 @@ pub fn check_grid_size(n_bs: usize, n_bu: usize) -> Result<()> {
 /// assert_eq!(g.failures, 0);
 /// ```
 pub fn objective_grid(
-    config: &SimulationConfig,
+    model: &dyn VehicleModel,
     bs: &[f64],
     bu: &[f64],
     threads: Option<usize>,
 ) -> Result<ObjectiveGrid> {
-    objective_grid_observed(config, bs, bu, threads, &|| ())
+    objective_grid_observed(model, bs, bu, threads, &|| ())
 }
 
 /// [`objective_grid`], calling `done()` after each point (from the worker threads), for a
 /// progress display.
 pub fn objective_grid_observed(
-    config: &SimulationConfig,
+    model: &dyn VehicleModel,
     bs: &[f64],
     bu: &[f64],
     threads: Option<usize>,
     done: &(dyn Fn() + Sync),
 ) -> Result<ObjectiveGrid> {
     check_grid_size(bs.len(), bu.len())?;
-    if !config.law.has_gains() {
-        return Err(QvmError::Inconsistent {
-            field: "law".into(),
-            reason: format!(
-                "the grid varies the skyhook gains (bs, bu); the {} law's parameters vary in a sweep",
-                config.law.info.name
+    model.check()?;
+    let (at_bs, at_bu) = match (positions(model, "bs"), positions(model, "bu")) {
+        (Ok(s), Ok(u)) => (s, u),
+        (Err(e), _) | (_, Err(e)) => {
+            return Err(QvmError::Inconsistent {
+                field: "law".into(),
+                reason: format!(
+                "the grid varies the skyhook gains (bs, bu): {e}; other parameters vary in a sweep"
             ),
-        });
-    }
+            })
+        }
+    };
     if bs.is_empty() || bu.is_empty() {
         return Err(QvmError::Inconsistent {
             field: if bs.is_empty() {
@@ -145,14 +148,17 @@ pub fn objective_grid_observed(
             ));
         }
     }
-    let config = config.clone().validated()?;
-    let f = gain_objective(&config);
+    let f = objective_fn(model);
+    let base = model.values();
     let n = bu.len();
     let values: Vec<f64> = pool(threads)?.install(|| {
         (0..bs.len() * n)
             .into_par_iter()
             .map(|k| {
-                let v = f(&[bs[k / n], bu[k % n]]);
+                let mut x = base.clone();
+                at_bs.iter().for_each(|&i| x[i] = bs[k / n]);
+                at_bu.iter().for_each(|&i| x[i] = bu[k % n]);
+                let v = f(&x);
                 done();
                 v
             })

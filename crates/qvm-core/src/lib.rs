@@ -42,6 +42,7 @@ pub mod paper;
 pub mod road;
 pub mod run;
 pub mod sweep;
+pub mod vehicle_model;
 
 pub mod vehicle;
 

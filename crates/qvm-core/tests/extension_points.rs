@@ -293,3 +293,110 @@ fn a_road_kind_from_outside_the_core_runs_under_the_quarter_and_the_half_car() {
     assert!((end.unwrap() - (3.1 + delay + 1.5)).abs() < 1e-12);
     assert_eq!(qvm_core::SimulationConfig::end_time(&late, None), 3.1 + 1.5);
 }
+
+/// A vehicle model written outside the core: one mass on a spring `k` with a skyhook damper
+/// `bs` and a second spring `bu` to the road, H(s) = (k + bu) / (m s^2 + bs s + k + bu). Its
+/// objective is the body acceleration's squared gain summed over three frequencies.
+struct Bouncer {
+    m: f64,
+    k: f64,
+    x: [f64; 2],
+}
+
+impl Bouncer {
+    const BAND: [f64; 3] = [1.0, 2.0, 5.0];
+
+    fn gain(&self, x: &[f64], f: f64) -> nalgebra::Complex<f64> {
+        let s = nalgebra::Complex::new(0.0, 2.0 * std::f64::consts::PI * f);
+        let k = self.k + x[1];
+        nalgebra::Complex::new(k, 0.0) / (s * s * self.m + s * x[0] + k)
+    }
+}
+
+impl qvm_core::vehicle_model::VehicleModel for Bouncer {
+    fn name(&self) -> &'static str {
+        "bouncer"
+    }
+    fn corners(&self) -> Vec<&'static str> {
+        Vec::new()
+    }
+    fn check(&self) -> qvm_core::Result<()> {
+        if self.m > 0.0 {
+            Ok(())
+        } else {
+            Err(qvm_core::QvmError::invalid("m", self.m, "must be positive"))
+        }
+    }
+    fn parameter_names(&self) -> Vec<String> {
+        vec!["bs".into(), "bu".into()]
+    }
+    fn values(&self) -> Vec<f64> {
+        self.x.to_vec()
+    }
+    fn tuning_box(&self) -> qvm_core::Result<qvm_core::optimize::Bounds> {
+        qvm_core::optimize::Bounds::new(vec![100.0, 0.0], vec![5000.0, 20000.0])
+    }
+    fn objective_at(&self, x: &[f64]) -> qvm_core::Result<(f64, qvm_core::SolverStatus)> {
+        let f = Self::BAND
+            .iter()
+            .map(|&f| (self.gain(x, f) * (2.0 * std::f64::consts::PI * f).powi(2)).norm_sqr())
+            .sum();
+        Ok((f, qvm_core::SolverStatus::Success))
+    }
+    fn linear_model(&self) -> qvm_core::Result<qvm_core::analysis::linear_model::LinearModel> {
+        use qvm_core::analysis::linear_model::{LinearModel, LinearOutput};
+        let (m, k) = (self.m, self.k + self.x[1]);
+        Ok(LinearModel {
+            a: nalgebra::DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -k / m, -self.x[0] / m]),
+            road: nalgebra::DMatrix::from_column_slice(2, 1, &[0.0, k / m]),
+            behind: vec![0.0],
+            outputs: vec![LinearOutput::of_states("body", "", 2, 1, &[(0, 1.0)], 0)],
+            mode_names: vec!["bounce".into()],
+            parameters: vec![("bs".into(), self.x[0]), ("bu".into(), self.x[1])],
+            corners: Vec::new(),
+        })
+    }
+}
+
+#[test]
+fn a_vehicle_model_from_outside_the_core_runs_through_the_door() {
+    use qvm_core::vehicle_model::VehicleModel;
+    let model = Bouncer {
+        m: 300.0,
+        k: 20000.0,
+        x: [1500.0, 0.0],
+    };
+    // The frequency response is its transfer function, and its mode the pair of poles.
+    let f = [0.3, 1.3, 8.0];
+    let rows = model.linear_model().unwrap().response(None, &f).unwrap();
+    for r in &rows {
+        let h = model.gain(&model.x, r.f);
+        assert!((r.gains[0] - h).norm() < 1e-12 * h.norm(), "{} Hz", r.f);
+    }
+    let mode = &model.linear_model().unwrap().modes()[0];
+    let wn = (20000.0f64 / 300.0).sqrt();
+    assert!((mode.natural_frequency - wn / (2.0 * std::f64::consts::PI)).abs() < 1e-12);
+    assert!((mode.damping_ratio - 1500.0 / (2.0 * 300.0 * wn)).abs() < 1e-12);
+    // The objective grid is its objective at every cell.
+    let (bs, bu) = ([500.0, 2000.0, 4000.0], [0.0, 10000.0]);
+    let grid = qvm_core::batch::objective_grid(&model, &bs, &bu, Some(2)).unwrap();
+    for (i, b_s) in bs.iter().enumerate() {
+        for (j, b_u) in bu.iter().enumerate() {
+            assert_eq!(grid.at(i, j), model.objective_at(&[*b_s, *b_u]).unwrap().0);
+        }
+    }
+    // Tuning improves on its start inside the box.
+    let bounds = model.tuning_box().unwrap();
+    let start = vec![1500.0, 5000.0];
+    let rows = qvm_core::vehicle_model::tune(
+        &model,
+        std::slice::from_ref(&start),
+        &bounds,
+        &Default::default(),
+        None,
+    )
+    .unwrap();
+    let r = &rows[0].result;
+    assert!(r.f < model.objective_at(&start).unwrap().0);
+    assert!(bounds.contains(&r.x));
+}

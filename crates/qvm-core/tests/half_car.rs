@@ -437,8 +437,9 @@ fn objective_of_a_decoupled_car_is_the_mean_of_its_quarter_cars() {
 /// are the run's.
 #[test]
 fn tuning_both_axles_improves_on_its_start() {
-    use qvm_core::half_car::{half_car_objective, tune_half_car};
+    use qvm_core::half_car::half_car_objective;
     use qvm_core::optimize::HookeJeevesOptions;
+    use qvm_core::vehicle_model::tune;
     let cfg = HalfCarConfig {
         front: axle(SystemKind::Active, None),
         rear: axle(SystemKind::Active, None),
@@ -451,7 +452,7 @@ fn tuning_both_axles_improves_on_its_start() {
     let bounds = cfg.tuning_box().unwrap();
     assert_eq!(bounds.upper(), &[5000.0, 2800.0, 5000.0, 2800.0][..]);
     let start = vec![2500.0, 1400.0, 2500.0, 1400.0];
-    let rows = tune_half_car(
+    let rows = tune(
         &cfg,
         std::slice::from_ref(&start),
         &bounds,
@@ -465,7 +466,7 @@ fn tuning_both_axles_improves_on_its_start() {
     assert!(bounds.contains(&r.x));
     let (f_again, _) = half_car_objective(&cfg.with_values(&r.x)).unwrap();
     assert_eq!(f_again, r.f);
-    assert!(tune_half_car(
+    assert!(tune(
         &cfg,
         &[vec![1.0, 2.0]],
         &bounds,

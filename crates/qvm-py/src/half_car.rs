@@ -11,8 +11,8 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use qvm_core::half_car::{
     half_car_frequency_response, half_car_linearisation, half_car_objective, seat_comfort,
-    simulate_half_car_states, tune_half_car, Axle, AxleSettings, HalfCarConfig, HalfCarRecord,
-    HalfCarRun, HalfCarSample, HalfCarVehicle,
+    simulate_half_car_states, Axle, AxleSettings, HalfCarConfig, HalfCarRecord, HalfCarRun,
+    HalfCarSample, HalfCarVehicle,
 };
 use qvm_core::optimize::{Bounds, HookeJeevesOptions};
 use qvm_core::{Actuator, SystemKind};
@@ -484,7 +484,7 @@ pub fn optimize_half_car<'py>(
         record_history: true,
     };
     let rows = py
-        .detach(|| tune_half_car(&cfg, &[start], &bounds, &opts, None))
+        .detach(|| qvm_core::vehicle_model::tune(&cfg, &[start], &bounds, &opts, None))
         .map_err(value_error)?;
     let d = crate::optimize::result_dict(py, &rows[0].result)?;
     d.set_item("names", cfg.parameter_names())?;

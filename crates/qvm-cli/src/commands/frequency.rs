@@ -1,11 +1,15 @@
-//! `qvm-cli frequency`: the frequency response of a linear model from the road, and its modes.
+//! `qvm-cli frequency`: the frequency response of a linear vehicle model from the road, and
+//! its modes (any model through [`VehicleModel::linear_model`]).
 
-use crate::args::{positive_bound, usage, GainArgs, VehicleArgs};
+use crate::args::{half_car_vehicle, positive_bound, usage, GainArgs, ModelSeatArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
-use qvm_core::analysis::frequency::{frequency_response, log_frequencies, modes, DEFAULT_BAND};
-use qvm_core::SystemKind;
+use qvm_core::analysis::frequency::{log_frequencies, DEFAULT_BAND};
+use qvm_core::half_car::{AxleSetup, HalfCarConfig};
+use qvm_core::model::laws::LawSpec;
+use qvm_core::vehicle_model::VehicleModel;
+use qvm_core::{SimulationConfig, SystemKind};
 
 /// A linear system.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -37,6 +41,12 @@ pub struct FrequencyArgs {
     points: Option<String>,
     #[command(flatten)]
     vehicle: VehicleArgs,
+    #[command(flatten)]
+    model: ModelSeatArgs,
+    /// Half car: the speed, m/s, at which the rear wheel meets the front's road a wheelbase
+    /// later.
+    #[arg(long, allow_negative_numbers = true)]
+    speed: Option<f64>,
 }
 
 pub fn run(a: FrequencyArgs) -> Result<(), CliError> {
@@ -58,48 +68,58 @@ pub fn run(a: FrequencyArgs) -> Result<(), CliError> {
         )));
     }
     qvm_core::analysis::frequency::check_frequency_count(a.frequencies).map_err(|e| usage(&e))?;
-    // Passive-linear's own laws, or the linear parts of the active system's (no damper).
-    let vehicle = match system {
-        SystemKind::PassiveLinear => a
-            .vehicle
-            .vehicle_for(&[qvm_core::model::ElementForm::Linear])?,
-        _ => {
-            a.vehicle.check_read(&["ms", "mu", "ks1", "kt1"])?;
-            a.vehicle.vehicle()?
-        }
-    };
     let g = a.gains.gains_for(system)?;
+    let law = LawSpec::skyhook(g);
+    let model: Box<dyn VehicleModel> = if a.model.half_car()? {
+        let axle = AxleSetup {
+            system,
+            law,
+            ..Default::default()
+        };
+        Box::new(HalfCarConfig {
+            vehicle: half_car_vehicle(&a.vehicle)?,
+            front: axle.clone(),
+            rear: axle,
+            seat: a.model.seat(),
+            ..Default::default()
+        })
+    } else {
+        // Passive-linear's own laws, or the linear parts of the active system's (no damper).
+        let vehicle = match system {
+            SystemKind::PassiveLinear => a
+                .vehicle
+                .vehicle_for(&[qvm_core::model::ElementForm::Linear])?,
+            _ => {
+                a.vehicle.check_read(&["ms", "mu", "ks1", "kt1"])?;
+                a.vehicle.vehicle()?
+            }
+        };
+        Box::new(SimulationConfig {
+            system,
+            vehicle,
+            law,
+            ..Default::default()
+        })
+    };
+    let linear = model.linear_model().map_err(|e| usage(&e))?;
     let f = log_frequencies(f_min, f_max, a.frequencies);
-    let rows = frequency_response(system, &vehicle, g, &f).map_err(|e| usage(&e))?;
-    for (name, m) in ["body bounce", "wheel hop"]
-        .iter()
-        .zip(modes(system, &vehicle, g).map_err(|e| usage(&e))?)
-    {
+    let rows = linear.response(a.speed, &f).map_err(|e| usage(&e))?;
+    for m in linear.modes() {
         eprintln!(
-            "{name}: natural frequency {:.4} Hz, damping ratio {:.4}",
-            m.natural_frequency, m.damping_ratio
+            "{}: natural frequency {:.4} Hz, damping ratio {:.4}",
+            m.name, m.natural_frequency, m.damping_ratio
         );
     }
+    let mut header = vec!["f_Hz".to_string()];
+    for o in &linear.outputs {
+        header.push(format!("{}_gain{}", o.name, o.gain_unit));
+        header.push(format!("{}_phase_deg", o.name));
+    }
     let mut out = CsvOut::stdout();
-    out.header(&[
-        "f_Hz",
-        "body_displacement_gain",
-        "body_displacement_phase_deg",
-        "body_acceleration_gain_1_s2",
-        "body_acceleration_phase_deg",
-        "suspension_travel_gain",
-        "suspension_travel_phase_deg",
-        "tire_force_gain_N_m",
-        "tire_force_phase_deg",
-    ])?;
+    out.header(&header.iter().map(String::as_str).collect::<Vec<_>>())?;
     for p in rows {
         let mut cells = vec![fmt_f64(p.f)];
-        for h in [
-            p.body_displacement,
-            p.body_acceleration,
-            p.suspension_travel,
-            p.tire_force,
-        ] {
+        for h in p.gains {
             cells.push(fmt_f64(h.norm()));
             cells.push(fmt_f64(h.arg().to_degrees()));
         }

@@ -1,9 +1,13 @@
 //! `qvm-cli landscape`: the objective over a regular grid of the gain box, in parallel.
 
-use crate::args::{usage, ControlledArg, GainBoxArgs, SolverArgs, VehicleArgs};
+use crate::args::{
+    half_car_vehicle, usage, ControlledArg, GainBoxArgs, ModelArg, SolverArgs, VehicleArgs,
+};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
+use qvm_core::half_car::{AxleSetup, HalfCarConfig};
+use qvm_core::vehicle_model::VehicleModel;
 use qvm_core::SimulationConfig;
 
 #[derive(Debug, Args)]
@@ -26,6 +30,10 @@ pub struct LandscapeArgs {
     solver: SolverArgs,
     #[command(flatten)]
     vehicle: VehicleArgs,
+    /// Vehicle model: a half car takes the gains on both axles, its objective the mean of its
+    /// axles' (docs/half-car.md).
+    #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
+    model: ModelArg,
 }
 
 /// `steps` values from `lower` to `upper`, both included.
@@ -36,16 +44,36 @@ fn linspace(lower: f64, upper: f64, steps: usize) -> Vec<f64> {
 }
 
 pub fn run(a: LandscapeArgs) -> Result<(), CliError> {
-    let config = SimulationConfig {
-        system: a.system.into(),
-        vehicle: a.vehicle.vehicle()?,
-        solver: a.solver.options(),
-        alpha: a.gain_box.alpha(),
-        ..Default::default()
-    }
-    .validated()
-    .map_err(|e| usage(&e))?;
-    a.vehicle.check_read(&config.vehicle_fields())?;
+    let model: Box<dyn VehicleModel> = match a.model {
+        ModelArg::QuarterCar => {
+            let config = SimulationConfig {
+                system: a.system.into(),
+                vehicle: a.vehicle.vehicle()?,
+                solver: a.solver.options(),
+                alpha: a.gain_box.alpha(),
+                ..Default::default()
+            }
+            .validated()
+            .map_err(|e| usage(&e))?;
+            a.vehicle.check_read(&config.vehicle_fields())?;
+            Box::new(config)
+        }
+        ModelArg::HalfCar => {
+            let axle = AxleSetup::default().for_system(a.system.into());
+            Box::new(
+                HalfCarConfig {
+                    vehicle: half_car_vehicle(&a.vehicle)?,
+                    front: axle.clone(),
+                    rear: axle,
+                    solver: a.solver.options(),
+                    alpha: a.gain_box.alpha(),
+                    ..Default::default()
+                }
+                .validated()
+                .map_err(|e| usage(&e))?,
+            )
+        }
+    };
     for (flag, n) in [("--bs-steps", a.bs_steps), ("--bu-steps", a.bu_steps)] {
         if n < 2 {
             return Err(CliError::Usage(format!(
@@ -69,7 +97,7 @@ pub fn run(a: LandscapeArgs) -> Result<(), CliError> {
     let bu = linspace(bounds.lower()[1], bounds.upper()[1], a.bu_steps);
     let bar = crate::progress::bar((bs.len() * bu.len()) as u64, "grid points");
     let grid =
-        qvm_core::batch::objective_grid_observed(&config, &bs, &bu, a.threads, &|| bar.inc(1))
+        qvm_core::batch::objective_grid_observed(&*model, &bs, &bu, a.threads, &|| bar.inc(1))
             .map_err(|e| usage(&e))?;
     bar.finish_and_clear();
     let mut out = CsvOut::stdout();

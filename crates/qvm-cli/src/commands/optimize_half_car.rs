@@ -4,11 +4,12 @@
 use super::optimize::{print_rows, progress, starts_or_table2, OptimizeArgs};
 use crate::args::{half_car_vehicle, usage};
 use crate::CliError;
-use qvm_core::half_car::{tune_half_car, AxleSetup, HalfCarConfig};
+use qvm_core::half_car::{AxleSetup, HalfCarConfig};
 use qvm_core::model::laws::{LawInfo, LawSpec};
 use qvm_core::optimize::Bounds;
 use qvm_core::road::Iso8608;
 use qvm_core::road::DOUBLE_BUMP;
+use qvm_core::vehicle_model::tune;
 use qvm_core::SystemKind;
 
 /// The law both axles run, as `optimize` chose it.
@@ -60,8 +61,8 @@ pub fn run(a: &OptimizeArgs, t: HalfCarTuning) -> Result<(), CliError> {
     let opts = a.search_options();
     let bar = crate::progress::bar(starts.len() as u64, "starts");
     let mut observer = progress(&bar, &names);
-    let rows = tune_half_car(&config, &starts, &bounds, &opts, Some(&mut observer))
-        .map_err(|e| usage(&e))?;
+    let rows =
+        tune(&config, &starts, &bounds, &opts, Some(&mut observer)).map_err(|e| usage(&e))?;
     bar.finish_and_clear();
     print_rows(&names, &rows, a.history)
 }

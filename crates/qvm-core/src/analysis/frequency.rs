@@ -5,12 +5,12 @@
 //! `H(jω) = c (jω I - A)^-1 b + d`. The outputs are body displacement, body acceleration,
 //! suspension travel and dynamic tire force.
 
-use crate::error::{require_positive, QvmError, Result};
-use crate::model::QuarterCar;
-use crate::road::Flat;
-use crate::{Gains, SystemKind, Vehicle};
-use nalgebra::{Complex, Matrix4, SVector};
-use std::f64::consts::PI;
+pub use super::linear_model::ModeShape;
+use super::linear_model::{LinearModel, LinearOutput};
+use crate::error::{QvmError, Result};
+use crate::model::laws::LawSpec;
+use crate::{Gains, SimulationConfig, SystemKind, Vehicle};
+use nalgebra::{Complex, DMatrix};
 
 /// The complex type of the responses.
 pub type Complex64 = Complex<f64>;
@@ -28,38 +28,6 @@ pub struct FrequencyPoint {
     pub suspension_travel: Complex<f64>,
     /// `F_t / z_r`, N/m.
     pub tire_force: Complex<f64>,
-}
-
-/// A vibration mode from the eigenvalues of `A`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ModeShape {
-    /// Undamped natural frequency `|λ| / 2π`, Hz.
-    pub natural_frequency: f64,
-    /// Damping ratio `-Re λ / |λ|`.
-    pub damping_ratio: f64,
-}
-
-fn system_matrices(
-    kind: SystemKind,
-    vehicle: &Vehicle,
-    gains: Gains,
-) -> Result<(Matrix4<f64>, SVector<f64, 4>, f64)> {
-    if !matches!(kind, SystemKind::PassiveLinear | SystemKind::Active) {
-        return Err(QvmError::Inconsistent {
-            field: "system".into(),
-            reason: format!("the frequency response is for passive-linear or active, not {kind}"),
-        });
-    }
-    let vehicle = vehicle.validated()?;
-    let gains = Gains::new(gains.bs, gains.bu)?;
-    let car = QuarterCar::new(kind, vehicle, gains, &Flat);
-    let (a, b) = car.linearisation().expect("linear system");
-    let kt = if kind == SystemKind::PassiveLinear {
-        vehicle.kt
-    } else {
-        vehicle.kt1
-    };
-    Ok((a, b, kt))
 }
 
 /// The default band of a frequency response: 200 frequencies from 0.1 to 50 Hz.
@@ -98,6 +66,97 @@ pub fn check_frequency_count(n: usize) -> Result<()> {
     Ok(())
 }
 
+/// The linear model of `config`'s quarter car about equilibrium: its linearisation (a passive
+/// system, its elements' tangent; an actuator with a linear law) with the body's displacement and
+/// acceleration, the suspension travel and the dynamic tire force as outputs.
+///
+/// ```
+/// use qvm_core::{analysis::frequency::quarter_linear_model, SimulationConfig, SystemKind};
+/// let cfg = SimulationConfig { system: SystemKind::PassiveLinear, ..Default::default() };
+/// let m = quarter_linear_model(&cfg).unwrap();
+/// assert_eq!(m.outputs[3].name, "tire_force");
+/// let semi = SimulationConfig { system: SystemKind::SemiActive, ..Default::default() };
+/// assert!(quarter_linear_model(&semi).is_err()); // a switching device
+/// ```
+pub fn quarter_linear_model(config: &SimulationConfig) -> Result<LinearModel> {
+    let config = config.clone().validated()?;
+    let car = config.model()?;
+    let (a, b) = car
+        .linearisation()
+        .ok_or_else(|| not_linear(&config, "system"))?;
+    let kt = car.elements().linear_rates().1;
+    let parameters = if config.system.uses_gains() {
+        config
+            .law
+            .info
+            .parameters
+            .iter()
+            .map(|p| p.name.to_string())
+            .zip(config.law.values.iter().copied())
+            .collect()
+    } else {
+        Vec::new()
+    };
+    Ok(LinearModel {
+        a: DMatrix::from_iterator(4, 4, a.iter().copied()),
+        road: DMatrix::from_column_slice(4, 1, b.as_slice()),
+        behind: vec![0.0],
+        outputs: corner_outputs("", 4, 1, &[(0, 1.0)], 1, 0, kt),
+        mode_names: vec!["body bounce".into(), "wheel hop".into()],
+        parameters,
+        corners: Vec::new(),
+    })
+}
+
+/// The refusal of a run with no linearisation, naming `field`.
+pub(crate) fn not_linear(config: &SimulationConfig, field: &str) -> QvmError {
+    QvmError::Inconsistent {
+        field: field.into(),
+        reason: format!(
+            "the linearisation needs a passive system (its elements' tangent) or an actuator with a linear law; this is {} with the {} law",
+            config.system, config.law.info.name
+        ),
+    }
+}
+
+/// A corner's outputs, named with `prefix`: its body point (the states and weights `body`),
+/// its wheel's state `wheel` (the velocities `n / 2` later) and its road input `road`.
+pub(crate) fn corner_outputs(
+    prefix: &str,
+    n: usize,
+    roads: usize,
+    body: &[(usize, f64)],
+    wheel: usize,
+    road: usize,
+    kt: f64,
+) -> Vec<LinearOutput> {
+    let name = |s: &str| format!("{prefix}{s}");
+    let travel: Vec<(usize, f64)> = body.iter().copied().chain([(wheel, -1.0)]).collect();
+    vec![
+        LinearOutput::of_states(name("body_displacement"), "", n, roads, body, 0),
+        LinearOutput::of_states(name("body_acceleration"), "_1_s2", n, roads, body, 2),
+        LinearOutput::of_states(name("suspension_travel"), "", n, roads, &travel, 0),
+        LinearOutput::of_states(name("tire_force"), "_N_m", n, roads, &[(wheel, kt)], 0)
+            .with_road(road, -kt),
+    ]
+}
+
+fn quarter(kind: SystemKind, vehicle: &Vehicle, gains: Gains) -> Result<LinearModel> {
+    if !matches!(kind, SystemKind::PassiveLinear | SystemKind::Active) {
+        return Err(QvmError::Inconsistent {
+            field: "system".into(),
+            reason: format!("the frequency response is for passive-linear or active, not {kind}"),
+        });
+    }
+    let gains = Gains::new(gains.bs, gains.bu)?;
+    quarter_linear_model(&SimulationConfig {
+        system: kind,
+        vehicle: *vehicle,
+        law: LawSpec::skyhook(gains),
+        ..Default::default()
+    })
+}
+
 /// The response at each frequency (Hz) of `kind` (passive linear, or active with the linear
 /// parts `k_s1`, `k_t1` of the spring and tire).
 ///
@@ -113,41 +172,17 @@ pub fn frequency_response(
     frequencies: &[f64],
 ) -> Result<Vec<FrequencyPoint>> {
     check_frequency_count(frequencies.len())?;
-    let (a, b, kt) = system_matrices(kind, vehicle, gains)?;
-    // An unstable loop has no steady state to respond with.
-    if let Some(p) = a.complex_eigenvalues().iter().find(|p| p.re > 0.0) {
-        return Err(QvmError::Inconsistent {
-            field: "bs".into(),
-            reason: format!(
-                "the closed loop with b_s = {} and b_u = {} N s/m is unstable (a pole at {:.4} {:+.4}i 1/s): it has no frequency response; gains that stabilise it",
-                crate::error::readable(gains.bs),
-                crate::error::readable(gains.bu),
-                p.re,
-                p.im
-            ),
-        });
-    }
-    let ac = a.map(|v| Complex::new(v, 0.0));
-    let bc = b.map(|v| Complex::new(v, 0.0));
-    frequencies
-        .iter()
-        .map(|&f| {
-            require_positive("frequency", f)?;
-            let jw = Complex::new(0.0, 2.0 * PI * f);
-            let m = Matrix4::<Complex<f64>>::identity() * jw - ac;
-            let x = m.lu().solve(&bc).ok_or_else(|| QvmError::Inconsistent {
-                field: "frequency".into(),
-                reason: format!("{f} Hz is an undamped natural frequency"),
-            })?;
-            Ok(FrequencyPoint {
-                f,
-                body_displacement: x[0],
-                body_acceleration: x[0] * jw * jw,
-                suspension_travel: x[0] - x[1],
-                tire_force: (x[1] - Complex::new(1.0, 0.0)) * kt,
-            })
+    let rows = quarter(kind, vehicle, gains)?.response(None, frequencies)?;
+    Ok(rows
+        .into_iter()
+        .map(|r| FrequencyPoint {
+            f: r.f,
+            body_displacement: r.gains[0],
+            body_acceleration: r.gains[1],
+            suspension_travel: r.gains[2],
+            tire_force: r.gains[3],
         })
-        .collect()
+        .collect())
 }
 
 /// The two modes (body bounce first, then wheel hop), from the eigenvalues of `A`.
@@ -158,21 +193,5 @@ pub fn frequency_response(
 /// assert!(m[0].natural_frequency < m[1].natural_frequency);
 /// ```
 pub fn modes(kind: SystemKind, vehicle: &Vehicle, gains: Gains) -> Result<Vec<ModeShape>> {
-    let (a, _, _) = system_matrices(kind, vehicle, gains)?;
-    let mut eig: Vec<Complex<f64>> = a.complex_eigenvalues().iter().copied().collect();
-    // One of each conjugate pair (or both real roots of an overdamped mode, paired by size).
-    eig.sort_by(|p, q| p.norm().total_cmp(&q.norm()));
-    let mut out: Vec<ModeShape> = eig
-        .chunks(2)
-        .map(|pair| {
-            let wn = (pair[0].norm() * pair[1].norm()).sqrt();
-            let zeta = -(pair[0].re + pair[1].re) / (2.0 * wn);
-            ModeShape {
-                natural_frequency: wn / (2.0 * PI),
-                damping_ratio: zeta,
-            }
-        })
-        .collect();
-    out.sort_by(|p, q| p.natural_frequency.total_cmp(&q.natural_frequency));
-    Ok(out)
+    Ok(quarter(kind, vehicle, gains)?.modes())
 }

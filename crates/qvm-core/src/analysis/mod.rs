@@ -4,3 +4,4 @@
 pub mod clairvoyant;
 pub mod comfort;
 pub mod frequency;
+pub mod linear_model;

@@ -3,9 +3,10 @@
 
 use super::config::HalfCarConfig;
 use super::vehicle::Axle;
-use crate::error::{require_positive, QvmError, Result};
-use nalgebra::{Complex, SMatrix, SVector};
-use std::f64::consts::PI;
+use crate::analysis::frequency::corner_outputs;
+use crate::analysis::linear_model::{LinearModel, LinearOutput};
+use crate::error::{QvmError, Result};
+use nalgebra::{Complex, DMatrix, SMatrix};
 
 /// `A` (8 x 8) and `B` (8 x 2, the front road's column first).
 pub type HalfCarMatrices = (SMatrix<f64, 8, 8>, SMatrix<f64, 8, 2>);
@@ -41,7 +42,7 @@ pub fn half_car_linearisation(config: &HalfCarConfig) -> Result<HalfCarMatrices>
         let (aq, bq) = cfg.linearisation()?.ok_or_else(|| QvmError::Inconsistent {
             field: format!("{}.system", axle.name()),
             reason: format!(
-                "the linearisation needs linear axles (passive-linear, or active with a linear law); the {} axle is {} with the {} law",
+                "the linearisation needs passive axles (their elements' tangent) or actuators with a linear law; the {} axle is {} with the {} law",
                 axle.name(),
                 cfg.system,
                 cfg.law.info.name
@@ -72,6 +73,73 @@ pub fn half_car_linearisation(config: &HalfCarConfig) -> Result<HalfCarMatrices>
     Ok((a, b))
 }
 
+/// The linear model of `config`'s half car: its linearisation, the rear wheel a wheelbase
+/// behind the front, with the bounce, the pitch and the seat's acceleration, then each axle's
+/// corner outputs (`front_body_displacement`, ..., `rear_tire_force`).
+///
+/// ```
+/// use qvm_core::half_car::{half_car_linear_model, AxleSetup, HalfCarConfig};
+/// use qvm_core::SystemKind;
+/// let linear = AxleSetup { system: SystemKind::PassiveLinear, ..Default::default() };
+/// let cfg = HalfCarConfig { front: linear.clone(), rear: linear, ..Default::default() };
+/// let m = half_car_linear_model(&cfg).unwrap();
+/// assert_eq!(m.behind, vec![0.0, 2.4]);
+/// assert_eq!(m.outputs[3].name, "front_body_displacement");
+/// ```
+pub fn half_car_linear_model(config: &HalfCarConfig) -> Result<LinearModel> {
+    let config = config.clone().validated()?;
+    let (a, b) = half_car_linearisation(&config)?;
+    let v = config.vehicle;
+    let mut outputs = vec![
+        LinearOutput::of_states("bounce", "", 8, 2, &[(0, 1.0)], 0),
+        LinearOutput::of_states("pitch", "_rad_m", 8, 2, &[(1, 1.0)], 0),
+        LinearOutput::of_states(
+            "seat_acceleration",
+            "_1_s2",
+            8,
+            2,
+            &[(4, 1.0), (5, config.seat)],
+            1,
+        ),
+    ];
+    let mut parameters = Vec::new();
+    for (axle, x) in Axle::BOTH.into_iter().zip([v.a, -v.b]) {
+        let i = axle.index();
+        let cfg = config.axle_config(axle)?;
+        let kt = cfg.model()?.elements().linear_rates().1;
+        outputs.extend(corner_outputs(
+            &format!("{}_", axle.name()),
+            8,
+            2,
+            &[(0, 1.0), (1, x)],
+            2 + i,
+            i,
+            kt,
+        ));
+        let setup = config.setup(axle);
+        parameters.extend(
+            setup
+                .parameter_names()
+                .into_iter()
+                .map(|n| format!("{}_{n}", axle.name()))
+                .zip(setup.values()),
+        );
+    }
+    Ok(LinearModel {
+        a: DMatrix::from_iterator(8, 8, a.iter().copied()),
+        road: DMatrix::from_iterator(8, 2, b.iter().copied()),
+        behind: vec![0.0, v.wheelbase()],
+        outputs,
+        // Sorted by frequency the body's two modes come first; an overdamped pair of real
+        // roots is paired by size, so the wheels' modes are not told apart by axle.
+        mode_names: ["body 1", "body 2", "wheel hop 1", "wheel hop 2"]
+            .map(String::from)
+            .to_vec(),
+        parameters,
+        corners: Axle::BOTH.iter().map(|a| a.name()).collect(),
+    })
+}
+
 /// The complex gains from the front road's height at one frequency.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HalfCarResponse {
@@ -94,36 +162,20 @@ pub fn half_car_frequency_response(
     frequencies: &[f64],
 ) -> Result<Vec<HalfCarResponse>> {
     crate::analysis::frequency::check_frequency_count(frequencies.len())?;
-    let speed = speed.ok_or_else(|| QvmError::Inconsistent {
-        field: "speed".into(),
-        reason: "the frequency response needs the vehicle's speed (m/s): the rear road is the front's a wheelbase over it later".into(),
-    })?;
-    require_positive("speed", speed)?;
-    let (a, b) = half_car_linearisation(config)?;
-    let delay = config.vehicle.wheelbase() / speed;
-    let ac = a.map(|v| Complex::new(v, 0.0));
-    let seat = config.seat;
-    frequencies
-        .iter()
-        .map(|&f| {
-            require_positive("frequency", f)?;
-            let w = 2.0 * PI * f;
-            let jw = Complex::new(0.0, w);
-            let rear = Complex::from_polar(1.0, -w * delay);
-            let u: SVector<Complex<f64>, 8> =
-                b.column(0).map(|v| Complex::new(v, 0.0)) + b.column(1).map(|v| rear * v);
-            let m = SMatrix::<Complex<f64>, 8, 8>::identity() * jw - ac;
-            let y = m.lu().solve(&u).ok_or_else(|| QvmError::Inconsistent {
-                field: "frequency".into(),
-                reason: format!("{f} Hz is an undamped natural frequency"),
-            })?;
-            // ÿ = jω ẏ-rows: the accelerations are jω times the velocities y[4], y[5].
-            Ok(HalfCarResponse {
-                f,
-                bounce: y[0],
-                pitch: y[1],
-                seat_acceleration: jw * (y[4] + y[5] * seat),
-            })
+    if speed.is_none() {
+        return Err(QvmError::Inconsistent {
+            field: "speed".into(),
+            reason: "the frequency response needs the vehicle's speed (m/s): the rear road is the front's a wheelbase over it later".into(),
+        });
+    }
+    let rows = half_car_linear_model(config)?.response(speed, frequencies)?;
+    Ok(rows
+        .into_iter()
+        .map(|r| HalfCarResponse {
+            f: r.f,
+            bounce: r.gains[0],
+            pitch: r.gains[1],
+            seat_acceleration: r.gains[2],
         })
-        .collect()
+        .collect())
 }

@@ -21,11 +21,13 @@ pub use comfort::{
 };
 pub use comparison::{half_car_compare, HalfCarComparison, HALF_CAR_COMPARED};
 pub use config::{AxleSetup, HalfCarConfig};
-pub use linear::{half_car_frequency_response, half_car_linearisation, HalfCarResponse};
+pub use linear::{
+    half_car_frequency_response, half_car_linear_model, half_car_linearisation, HalfCarResponse,
+};
 pub use model::{AxleGuard, HalfCar, HalfMode, HalfState, AXLE_GUARDS};
 pub use run::{simulate_half_car, AxleSummary, HalfCarRun, HalfCarSummary, MAX_HALF_CAR_SAMPLES};
 pub use sample::HalfCarSample;
 pub use setup::AxleSettings;
 pub use states::{simulate_half_car_states, HalfCarRecord, HalfCarStates};
-pub use tuning::{half_car_objective, tune_half_car};
+pub use tuning::half_car_objective;
 pub use vehicle::{Axle, HalfCarVehicle};

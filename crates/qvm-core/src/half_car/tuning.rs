@@ -1,14 +1,13 @@
-//! The half car's objective and its tuning: Hooke-Jeeves on both axles' law parameters at once
-//! (the skyhook's four gains by default), from the paper's three starts on both axles.
+//! The half car's objective and its tunable parameters: both axles' law parameters at once
+//! (the skyhook's four gains by default), tuned through [`crate::vehicle_model::tune`].
 
 use super::config::{AxleSetup, HalfCarConfig};
 use super::run::solve_half_car;
 use super::vehicle::Axle;
 use crate::error::{QvmError, Result};
 use crate::ode::SolverStatus;
-use crate::optimize::{Bounds, HookeJeevesOptions};
-use crate::paper::tuning::search_from_starts;
-use crate::paper::{law_box, TuneRow};
+use crate::optimize::Bounds;
+use crate::paper::law_box;
 
 /// The objective (the mean of the axles' Eq. 24) over the run, and how the run ended; no
 /// samples are kept.
@@ -110,43 +109,4 @@ impl HalfCarConfig {
         }
         Bounds::new(lo, hi)
     }
-}
-
-/// Hooke-Jeeves on both axles' parameters of `config` from each start over `bounds` (the
-/// objective of [`half_car_objective`]; a failed run counts as non-finite).
-pub fn tune_half_car(
-    config: &HalfCarConfig,
-    starts: &[Vec<f64>],
-    bounds: &Bounds,
-    opts: &HookeJeevesOptions,
-    observer: Option<&mut crate::paper::StartObserver<'_>>,
-) -> Result<Vec<TuneRow>> {
-    let config = config.clone().validated()?;
-    let names = config.parameter_names();
-    for s in starts {
-        if s.len() != names.len() || s.len() != bounds.len() || !bounds.contains(s) {
-            return Err(QvmError::Inconsistent {
-                field: "start".into(),
-                reason: format!(
-                    "a start gives {} values ({}) within [{:?}] to [{:?}], got {s:?}",
-                    names.len(),
-                    names.join(", "),
-                    bounds.lower(),
-                    bounds.upper()
-                ),
-            });
-        }
-    }
-    let f = |x: &[f64]| match half_car_objective(&config.with_values(x)) {
-        Ok((f, status)) if status.is_success() => f,
-        _ => f64::NAN,
-    };
-    search_from_starts(
-        &f,
-        starts,
-        bounds,
-        opts,
-        observer,
-        &crate::paper::SearchMap::default(),
-    )
 }

@@ -1,0 +1,118 @@
+//! The one door for vehicle models: what every model-generic entry point asks of a model
+//! (its corners, its tunable parameters and objective, its linearisation), so that the quarter
+//! car, the half car and a model from outside the core run through the same code.
+
+mod half;
+mod quarter;
+
+use crate::analysis::linear_model::LinearModel;
+use crate::error::{QvmError, Result};
+use crate::ode::SolverStatus;
+use crate::optimize::{Bounds, HookeJeevesOptions};
+use crate::paper::tuning::search_from_starts;
+use crate::paper::{SearchMap, StartObserver, TuneRow};
+
+/// A vehicle model with its run settings: the quarter car ([`crate::SimulationConfig`]), the
+/// half car ([`crate::half_car::HalfCarConfig`]), or one from outside the core.
+pub trait VehicleModel: Send + Sync {
+    /// The model's name, as `--model` and `model=` spell it.
+    fn name(&self) -> &'static str;
+
+    /// The corners' names, front first: the prefixes of their outputs and parameters (none
+    /// for a model of one corner).
+    fn corners(&self) -> Vec<&'static str>;
+
+    /// An error naming the first setting that is out of range or inconsistent.
+    fn check(&self) -> Result<()>;
+
+    /// The tunable parameters, each after its corner's name where the model has several
+    /// (`front_bs`).
+    fn parameter_names(&self) -> Vec<String>;
+
+    /// The tunable parameters' values, in [`VehicleModel::parameter_names`]' order.
+    fn values(&self) -> Vec<f64>;
+
+    /// The box the parameters are tuned in.
+    fn tuning_box(&self) -> Result<Bounds>;
+
+    /// The objective with the tunable parameters at `x`, and how its run ended.
+    fn objective_at(&self, x: &[f64]) -> Result<(f64, SolverStatus)>;
+
+    /// The linearisation about equilibrium with its named outputs, or an error naming what
+    /// is not linear.
+    fn linear_model(&self) -> Result<LinearModel>;
+}
+
+/// The positions of the parameter `name` in `model`'s parameters: the parameter itself, or
+/// the same parameter of every corner that has it (`bs` is `front_bs` and `rear_bs`).
+///
+/// ```
+/// use qvm_core::half_car::HalfCarConfig;
+/// use qvm_core::vehicle_model::positions;
+/// let half = HalfCarConfig { front: Default::default(), ..Default::default() };
+/// let active = qvm_core::half_car::AxleSetup { system: qvm_core::SystemKind::Active, ..Default::default() };
+/// let half = HalfCarConfig { front: active.clone(), rear: active, ..half };
+/// assert_eq!(positions(&half, "bu").unwrap(), [1, 3]);
+/// assert!(positions(&half, "c_max").is_err());
+/// ```
+pub fn positions(model: &dyn VehicleModel, name: &str) -> Result<Vec<usize>> {
+    let names = model.parameter_names();
+    let corners = model.corners();
+    let at: Vec<usize> = names
+        .iter()
+        .enumerate()
+        .filter(|(_, n)| n.as_str() == name || corners.iter().any(|c| **n == format!("{c}_{name}")))
+        .map(|(i, _)| i)
+        .collect();
+    if at.is_empty() {
+        return Err(QvmError::Inconsistent {
+            field: name.into(),
+            reason: format!(
+                "is not a tunable parameter of this {} (its parameters: {})",
+                model.name(),
+                if names.is_empty() {
+                    "none".to_string()
+                } else {
+                    names.join(", ")
+                }
+            ),
+        });
+    }
+    Ok(at)
+}
+
+/// The objective as a function of the parameters: a run that fails counts as non-finite, so
+/// that a search never accepts it.
+pub fn objective_fn(model: &dyn VehicleModel) -> impl Fn(&[f64]) -> f64 + '_ {
+    move |x: &[f64]| match model.objective_at(x) {
+        Ok((f, status)) if status.is_success() => f,
+        _ => f64::NAN,
+    }
+}
+
+/// Hooke-Jeeves on `model`'s parameters from each start over `bounds`.
+pub fn tune(
+    model: &dyn VehicleModel,
+    starts: &[Vec<f64>],
+    bounds: &Bounds,
+    opts: &HookeJeevesOptions,
+    observer: Option<&mut StartObserver<'_>>,
+) -> Result<Vec<TuneRow>> {
+    let names = model.parameter_names();
+    for s in starts {
+        if s.len() != names.len() || s.len() != bounds.len() || !bounds.contains(s) {
+            return Err(QvmError::Inconsistent {
+                field: "start".into(),
+                reason: format!(
+                    "a start gives {} values ({}) within [{:?}] to [{:?}], got {s:?}",
+                    names.len(),
+                    names.join(", "),
+                    bounds.lower(),
+                    bounds.upper()
+                ),
+            });
+        }
+    }
+    let f = objective_fn(model);
+    search_from_starts(&f, starts, bounds, opts, observer, &SearchMap::default())
+}

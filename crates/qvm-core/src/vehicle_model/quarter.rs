@@ -1,0 +1,59 @@
+//! The quarter car through the door: one corner, its law's parameters, Eq. (24) and its
+//! linearisation.
+
+use super::VehicleModel;
+use crate::analysis::frequency::quarter_linear_model;
+use crate::analysis::linear_model::LinearModel;
+use crate::error::Result;
+use crate::ode::SolverStatus;
+use crate::optimize::Bounds;
+use crate::paper::law_box;
+use crate::run::{objective, SimulationConfig};
+
+impl VehicleModel for SimulationConfig {
+    fn name(&self) -> &'static str {
+        "quarter-car"
+    }
+
+    fn corners(&self) -> Vec<&'static str> {
+        Vec::new()
+    }
+
+    fn check(&self) -> Result<()> {
+        self.clone().validated().map(|_| ())
+    }
+
+    fn parameter_names(&self) -> Vec<String> {
+        if self.system.uses_gains() {
+            self.law
+                .info
+                .parameters
+                .iter()
+                .map(|p| p.name.to_string())
+                .collect()
+        } else {
+            Vec::new()
+        }
+    }
+
+    fn values(&self) -> Vec<f64> {
+        if self.system.uses_gains() {
+            self.law_values()
+        } else {
+            Vec::new()
+        }
+    }
+
+    fn tuning_box(&self) -> Result<Bounds> {
+        law_box(self.law.info)
+    }
+
+    fn objective_at(&self, x: &[f64]) -> Result<(f64, SolverStatus)> {
+        let s = objective(&self.with_law_values(x))?;
+        Ok((s.objective, s.status))
+    }
+
+    fn linear_model(&self) -> Result<LinearModel> {
+        quarter_linear_model(self)
+    }
+}

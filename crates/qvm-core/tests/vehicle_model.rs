@@ -1,0 +1,173 @@
+//! The one door for vehicle models: the half car's frequency response and objective grid, run
+//! through [`VehicleModel`], are the quarter cars' they decouple into at dynamic index 1, and
+//! the door refuses what a model does not have, naming it.
+
+use nalgebra::Complex;
+use qvm_core::batch::objective_grid;
+use qvm_core::half_car::{AxleSetup, HalfCarConfig, HalfCarVehicle};
+use qvm_core::model::laws::LawSpec;
+use qvm_core::vehicle_model::{positions, VehicleModel};
+use qvm_core::{objective, Gains, SimulationConfig, SolverOptions, SystemKind, Vehicle};
+use std::f64::consts::PI;
+
+/// Dynamic index 1 with the centre of mass off the middle, identical Table 1 axles.
+fn decoupled() -> HalfCarVehicle {
+    let (m, a, b) = (600.0, 1.0, 1.5);
+    HalfCarVehicle {
+        mass: m,
+        pitch_inertia: m * a * b,
+        a,
+        b,
+        front: Vehicle::paper(),
+        rear: Vehicle::paper(),
+    }
+}
+
+fn half_car(system: SystemKind, gains: Gains) -> HalfCarConfig {
+    let axle = AxleSetup {
+        system,
+        law: LawSpec::skyhook(gains),
+        ..Default::default()
+    };
+    HalfCarConfig {
+        vehicle: decoupled(),
+        front: axle.clone(),
+        rear: axle,
+        solver: SolverOptions::default().rtol(1e-10).atol(1e-12),
+        ..Default::default()
+    }
+}
+
+fn close(a: Complex<f64>, b: Complex<f64>, tol: f64) -> bool {
+    (a - b).norm() <= tol * b.norm().max(1e-300)
+}
+
+/// Each corner's response of the decoupled half car is its axle's quarter car's: the front's
+/// at once, the rear's a wheelbase over the speed later, at every frequency of the band.
+#[test]
+fn half_car_frequency_response_is_its_quarter_cars_at_dynamic_index_one() {
+    let speed = 7.5;
+    let f: Vec<f64> = qvm_core::analysis::frequency::log_frequencies(0.2, 40.0, 60);
+    for (system, gains) in [
+        (SystemKind::PassiveLinear, Gains::paper_best()),
+        (SystemKind::Active, Gains::paper_best()),
+        (SystemKind::Active, Gains::new(3000.0, 300.0).unwrap()),
+    ] {
+        let half = half_car(system, gains);
+        let model = half.linear_model().unwrap();
+        let rows = model.response(Some(speed), &f).unwrap();
+        for (k, axle) in qvm_core::half_car::Axle::BOTH.into_iter().enumerate() {
+            let quarter = half.axle_config(axle).unwrap();
+            let q = quarter.linear_model().unwrap();
+            let q_rows = q.response(None, &f).unwrap();
+            let delay = k as f64 * half.vehicle.wheelbase() / speed;
+            for (out, name) in q.outputs.iter().enumerate() {
+                let col = model
+                    .outputs
+                    .iter()
+                    .position(|o| o.name == format!("{}_{}", axle.name(), name.name))
+                    .unwrap();
+                for (r, qr) in rows.iter().zip(&q_rows) {
+                    let shift = Complex::from_polar(1.0, -2.0 * PI * r.f * delay);
+                    assert!(
+                        close(r.gains[col], qr.gains[out] * shift, 1e-9),
+                        "{system} {} at {} Hz: {} against {}",
+                        model.outputs[col].name,
+                        r.f,
+                        r.gains[col],
+                        qr.gains[out] * shift
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// The objective grid of a decoupled half car is, cell by cell, the mean of its two quarter
+/// cars' objectives, the rear on the road a wheelbase behind; and it is the half car's own
+/// objective at each cell.
+#[test]
+fn half_car_objective_grid_is_the_mean_of_its_quarter_cars() {
+    let half = half_car(SystemKind::Active, Gains::paper_best());
+    let (bs, bu) = ([400.0, 2500.0], [1000.0, 2800.0]);
+    let grid = objective_grid(&half, &bs, &bu, Some(2)).unwrap();
+    assert_eq!(grid.failures, 0);
+    for (i, b_s) in bs.iter().enumerate() {
+        for (j, b_u) in bu.iter().enumerate() {
+            let x = [*b_s, *b_u, *b_s, *b_u];
+            assert_eq!(grid.at(i, j), half.objective_at(&x).unwrap().0);
+            let quarters: Vec<f64> = qvm_core::half_car::Axle::BOTH
+                .iter()
+                .map(|&axle| {
+                    let q = half
+                        .axle_config(axle)
+                        .unwrap()
+                        .with_law_values(&[*b_s, *b_u]);
+                    objective(&q).unwrap().objective
+                })
+                .collect();
+            let mean = 0.5 * (quarters[0] + quarters[1]);
+            assert!(
+                (grid.at(i, j) - mean).abs() < 1e-7 * mean,
+                "({b_s}, {b_u}): {} against {mean}",
+                grid.at(i, j)
+            );
+        }
+    }
+}
+
+/// The quarter car's grid through the door is the objective at each cell, bit for bit.
+#[test]
+fn quarter_car_grid_through_the_door_is_its_objective() {
+    let cfg = SimulationConfig {
+        system: SystemKind::SemiActive,
+        ..Default::default()
+    };
+    let grid = objective_grid(&cfg, &[0.0, 3000.0], &[500.0], Some(1)).unwrap();
+    for (i, b_s) in [0.0, 3000.0].iter().enumerate() {
+        let f = objective(&cfg.with_law_values(&[*b_s, 500.0]))
+            .unwrap()
+            .objective;
+        assert_eq!(grid.at(i, 0), f);
+    }
+}
+
+/// What a model does not have is refused, named: a passive half car's gains, a speed for a
+/// lone wheel, no speed for a half car, a switching system's linearisation.
+#[test]
+fn the_door_refuses_what_a_model_lacks() {
+    let passive = HalfCarConfig::default();
+    let e = objective_grid(&passive, &[1.0], &[1.0], Some(1)).unwrap_err();
+    assert!(e.to_string().contains("bs"), "{e}");
+    assert!(positions(&passive, "bs").is_err());
+    let f = [1.0];
+    let quarter = SimulationConfig {
+        system: SystemKind::PassiveLinear,
+        ..Default::default()
+    };
+    let e = quarter
+        .linear_model()
+        .unwrap()
+        .response(Some(10.0), &f)
+        .unwrap_err();
+    assert_eq!(e.field(), "speed");
+    let half = half_car(SystemKind::PassiveLinear, Gains::paper_best());
+    let e = half.linear_model().unwrap().response(None, &f).unwrap_err();
+    assert_eq!(e.field(), "speed");
+    let semi = SimulationConfig {
+        system: SystemKind::SemiActive,
+        ..Default::default()
+    };
+    let e = semi.linear_model().unwrap_err();
+    assert!(e.to_string().contains("semi-active"), "{e}");
+    let e = HalfCarConfig {
+        rear: AxleSetup {
+            system: SystemKind::SemiActive,
+            ..Default::default()
+        },
+        ..Default::default()
+    }
+    .linear_model()
+    .unwrap_err();
+    assert!(e.to_string().contains("rear.system"), "{e}");
+}
