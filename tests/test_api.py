@@ -355,8 +355,14 @@ def test_frequency_response_matches_the_linearisation():
     assert f1 < f2 and z1 > 0 and z2 > 0
     eig = np.linalg.eigvals(A)
     assert min(np.abs(eig) / (2 * np.pi)) == pytest.approx(f1, rel=1e-9)
-    with pytest.raises(ValueError, match="frequency"):
+    with pytest.raises(ValueError, match="linearisation needs a passive system .* this is semi-active"):
         qvm_rs.frequency_response("semi-active")
+    # The passive system's response is its elements' tangent: the linear parts ks1, csh1, kt1.
+    p = qvm_rs.Vehicle()
+    tangent = qvm_rs.Vehicle(ks=p.ks1, csh=p.csh1, kt=p.kt1)
+    r = qvm_rs.frequency_response("passive", f)
+    lin = qvm_rs.frequency_response("passive-linear", f, vehicle=tangent)
+    np.testing.assert_allclose(r["tire_force"], lin["tire_force"], rtol=1e-12)
 
 
 def test_unilateral_tire_lifts_off_where_the_bilateral_one_pulls():

@@ -63,6 +63,62 @@ def test_frequency_response_matches_python_control_with_the_wheelbase_delay(seat
         np.testing.assert_allclose(lin[name], total[k], rtol=1e-9, atol=1e-12 * np.abs(total[k]).max())
 
 
+def test_every_corner_output_of_the_frequency_response_matches_python_control():
+    h = qvm_rs.HalfCar(mass=640.0, pitch_inertia=700.0, a=1.1, b=1.4)
+    speed, seat = 9.0, 0.4
+    f = np.logspace(-1, 1.5, 30)
+    r = qvm_rs.frequency_response("passive-linear", f, vehicle=h, speed=speed, seat=seat)
+    A, B = hand_built(h)
+    rows, feed, names = [], [], []
+    for i, (corner, x) in enumerate((("front", h.a), ("rear", -h.b))):
+        body = np.eye(8)[0] + x * np.eye(8)[1]
+        wheel = np.eye(8)[2 + i]
+        road = np.eye(2)[i]
+        # Displacement, acceleration (from the state equation), travel, and the tire force.
+        rows += [body, A[4] + x * A[5], body - wheel, P.kt * wheel]
+        feed += [np.zeros(2), B[4] + x * B[5], np.zeros(2), -P.kt * road]
+        names += [f"{corner}_{n}" for n in ("body_displacement", "body_acceleration", "suspension_travel",
+                                            "tire_force")]
+    sys = control.ss(A, B, np.vstack(rows), np.vstack(feed))
+    w = 2 * np.pi * f
+    resp = control.frequency_response(sys, w)
+    H = resp.magnitude * np.exp(1j * resp.phase)
+    total = H[:, 0, :] + H[:, 1, :] * np.exp(-1j * w * h.wheelbase / speed)
+    for k, name in enumerate(names):
+        np.testing.assert_allclose(r[name], total[k], rtol=1e-9, atol=1e-12 * np.abs(total[k]).max())
+    # Two body modes below the two wheel hops, as the eigenvalues of A give them.
+    modes = r["modes"]
+    assert len(modes) == 4 and modes[1][0] < 5.0 < modes[2][0]
+    lowest = min(abs(np.linalg.eigvals(A))) / (2 * np.pi)
+    assert modes[0][0] == pytest.approx(lowest, rel=1e-9)
+
+
+def test_half_car_objective_grid_is_its_objective_at_each_cell():
+    h = qvm_rs.HalfCar()
+    bs, bu = [300.0, 1800.0], [900.0, 2500.0]
+    grid = qvm_rs.objective_grid("semi-active", bs, bu, vehicle=h, threads=2)
+    assert grid.shape == (2, 2)
+    for i, b_s in enumerate(bs):
+        for j, b_u in enumerate(bu):
+            assert grid[i, j] == qvm_rs.objective("semi-active", b_s, b_u, vehicle=h)
+
+
+def test_frequency_response_refuses_what_the_model_lacks():
+    h = qvm_rs.HalfCar()
+    for call, exc, says in [
+        (lambda: qvm_rs.frequency_response("passive-linear", [1.0], speed=10.0), ValueError, "speed: applies"),
+        (lambda: qvm_rs.frequency_response("passive-linear", [1.0], seat=0.2), ValueError, "seat: applies"),
+        (lambda: qvm_rs.frequency_response("passive-linear", [1.0], vehicle=h), ValueError, "speed"),
+        (lambda: qvm_rs.frequency_response("semi-active", [1.0], vehicle=h, speed=5.0), ValueError,
+         "front.system"),
+        (lambda: qvm_rs.frequency_response("passive-linear", [1.0], vehicle=h, speed="fast"), TypeError, "speed"),
+        (lambda: qvm_rs.objective_grid("active", [1.0], [1.0], vehicle=h, seat=0.3), ValueError, "seat"),
+        (lambda: qvm_rs.objective_grid("passive", [1.0], [1.0], vehicle=h), ValueError, "bs"),
+    ]:
+        with pytest.raises(exc, match=says):
+            call()
+
+
 def test_passive_linear_run_matches_scipy_on_the_same_equations():
     h = qvm_rs.HalfCar()
     r = qvm_rs.simulate("passive-linear", vehicle=h, rtol=1e-10, atol=1e-12)
@@ -216,10 +272,8 @@ def test_bad_inputs_are_named():
     for kw, exc, says in cases:
         with pytest.raises(exc, match=says):
             qvm_rs.simulate("passive", **kw)
-    for run in (lambda: qvm_rs.simulate_many([{"system": "passive", "vehicle": h}]),
-                lambda: qvm_rs.objective_grid("active", [1.0], [1.0], vehicle=h)):
-        with pytest.raises(TypeError, match="HalfCar runs through qvm_rs.simulate"):
-            run()
+    with pytest.raises(TypeError, match="HalfCar runs through qvm_rs.simulate"):
+        qvm_rs.simulate_many([{"system": "passive", "vehicle": h}])
     with pytest.raises(ValueError, match="front.ms"):
         qvm_rs.HalfCar(front={"ms": 300.0})
     with pytest.raises(ValueError, match="rear.kt1"):

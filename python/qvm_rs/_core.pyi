@@ -57,8 +57,7 @@ __all__ = [
     "compare_laws",
     "compare_systems",
     "config",
-    "frequency_response",
-    "grid",
+        "grid",
     "half_car_compare_rows",
     "half_car_linear",
     "half_car_objective_of",
@@ -66,6 +65,7 @@ __all__ = [
     "iso8608_class_limits",
     "law_box",
     "laws",
+    "linear_response",
     "linearisation",
     "objective_of",
     "objective_road",
@@ -317,7 +317,13 @@ def run(config: Config) -> dict[str, Any]: ...
 def run_many(configs: list[Config], threads: int | None = None) -> list[dict[str, Any]]: ...
 def objective_of(config: Config) -> tuple[float, bool, str]: ...
 def grid(
-    config: Config, bs_values: list[float], bu_values: list[float], threads: int | None = None
+    config: Config,
+    bs_values: list[float],
+    bu_values: list[float],
+    threads: int | None = None,
+    *,
+    vehicle: HalfCar | None = None,
+    keywords: dict[str, Any] | None = None,
 ) -> tuple[npt.NDArray[np.float64], int]: ...
 def optimize(
     config: Config,
@@ -337,8 +343,13 @@ def objective_road(objective: str) -> Iso8608Road | None: ...
 def compare_systems(config: Config) -> tuple[list[dict[str, Any]], list[tuple[float, float]]]: ...
 def verify(rtols: list[float], vehicle: Vehicle | None = None) -> list[tuple[float, float, float, int, bool, str]]: ...
 def linearisation(config: Config) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
-def frequency_response(
-    system: str, f: list[float] | None = ..., *, bs: float | None = ..., bu: float | None = ..., vehicle: Vehicle | None = None
+def linear_response(
+    config: Config,
+    f: list[float] | None = None,
+    *,
+    vehicle: HalfCar | None = None,
+    keywords: dict[str, Any] | None = None,
+    speed: float | None = None,
 ) -> dict[str, Any]: ...
 def laws() -> list[dict[str, Any]]: ...
 def law_box(name: str) -> tuple[list[float], list[float]]: ...

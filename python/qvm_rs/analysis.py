@@ -8,8 +8,9 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._core import Vehicle
+from ._core import HalfCar, Vehicle
 from ._inputs import LAW_PARAMETERS, _config, _instance, _number, _reals
+from .half_car import _keywords
 from .results import SimulationResult
 
 
@@ -76,23 +77,42 @@ def frequency_response(
     *,
     bs: float | None = None,
     bu: float | None = None,
-    vehicle: Vehicle | None = None,
+    vehicle: Vehicle | HalfCar | None = None,
+    speed: float | None = None,
+    seat: float | None = None,
 ) -> dict[str, Any]:
-    """Frequency response from the road of ``"passive-linear"`` or ``"active"`` (the active law
-    with the linear parts of the spring and tire).
+    """Frequency response from the road of a linear model: ``"passive-linear"``, ``"passive"``
+    (its elements' tangent at equilibrium) or ``"active"`` (the skyhook on the linear parts of
+    the spring and tire).
 
     Returns a dict with ``f`` (Hz), the complex responses ``body_displacement``,
     ``body_acceleration`` (1/s²), ``suspension_travel`` and ``tire_force`` (N/m) per unit road
-    height, and ``modes``: ``[(natural frequency Hz, damping ratio)]`` for body bounce and
-    wheel hop.
+    height, and ``modes``: ``[(natural frequency Hz, damping ratio)]``, lowest first (body
+    bounce and wheel hop).
+
+    A :class:`HalfCar` ``vehicle`` gives the half car's response to the front road, the rear
+    wheel meeting it a wheelbase over ``speed`` (m/s) later: ``bounce``, ``pitch`` (rad/m),
+    ``seat_acceleration`` (the seat ``seat`` m ahead of the centre of mass), and each axle's
+    outputs after its name (``front_tire_force``, ``rear_suspension_travel``, ...); both axles
+    take ``system``, ``bs`` and ``bu``.
 
     Examples
     --------
     >>> r = frequency_response("passive-linear", [0.01])
     >>> round(abs(r["body_displacement"][0]), 3)
     1.0
+    >>> h = frequency_response("passive-linear", [0.01], vehicle=HalfCar(), speed=10.0)
+    >>> round(abs(h["rear_body_displacement"][0]), 3)
+    1.0
     """
     # Without f, the core's default band (200 frequencies from 0.1 to 50 Hz).
     freqs = None if f is None else _reals("f", f)
     gains = {k: _number(k, v) for k, v in (("bs", bs), ("bu", bu)) if v is not None}
-    return _core.frequency_response(system, freqs, vehicle=vehicle, **gains)
+    at = None if speed is None else _number("speed", speed)
+    if isinstance(vehicle, HalfCar):
+        given = {**gains, "seat": seat}
+        keywords, rest = _keywords(system, given)
+        return _core.linear_response(_config("passive", **rest), freqs, vehicle=vehicle, keywords=keywords, speed=at)
+    if seat is not None:
+        raise ValueError("invalid seat: applies to a half car; give vehicle=qvm_rs.HalfCar(...)")
+    return _core.linear_response(_config(system, vehicle=vehicle, **gains), freqs, speed=at)

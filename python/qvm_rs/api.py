@@ -15,6 +15,8 @@ from ._inputs import _ALPHA, _BS, _BU, _HJ, _bounds, _config, _instance, _thread
 from .control import _comparison_system, laws
 from .half_car import (
     HalfCar,
+    _keywords,
+    _no_seat,
     check_quarter_car,
     half_car_compare,
     half_car_objective,
@@ -218,7 +220,9 @@ def objective_grid(
 ) -> np.ndarray:
     """The objective over a grid: array of shape ``(len(bs_values), len(bu_values))``.
 
-    Cells whose simulation failed are NaN, with a ``RuntimeWarning``.
+    Cells whose simulation failed are NaN, with a ``RuntimeWarning``. A :class:`HalfCar`
+    ``vehicle`` (or ``model="half-car"``) gives the half car's objective, both axles taking the
+    gains of each cell.
 
     Examples
     --------
@@ -229,8 +233,17 @@ def objective_grid(
     bu = np.asarray(bu_values, dtype=float)
     if bs.ndim != 1 or bu.ndim != 1:
         raise ValueError("bs_values and bu_values must be one-dimensional")
-    cfg = _config(system, alpha=alpha, **kwargs)
-    f, failures = _core.grid(cfg, bs.tolist(), bu.tolist(), _threads(threads))
+    if _model(kwargs.pop("model", None), kwargs.get("vehicle")) == "half-car":
+        # Both axles take the gains of each cell; the objective is the mean of the axles'.
+        vehicle = kwargs.pop("vehicle", None) or HalfCar()
+        _no_seat(kwargs, "the grid")
+        keywords, rest = _keywords(system, dict(kwargs))
+        cfg = _config("passive", alpha=alpha, **rest)
+        f, failures = _core.grid(cfg, bs.tolist(), bu.tolist(), _threads(threads), vehicle=vehicle, keywords=keywords)
+    else:
+        check_quarter_car(kwargs)
+        cfg = _config(system, alpha=alpha, **kwargs)
+        f, failures = _core.grid(cfg, bs.tolist(), bu.tolist(), _threads(threads))
     if failures:
         import warnings
 

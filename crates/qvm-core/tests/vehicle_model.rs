@@ -171,3 +171,29 @@ fn the_door_refuses_what_a_model_lacks() {
     .unwrap_err();
     assert!(e.to_string().contains("rear.system"), "{e}");
 }
+
+/// The decoupled half car's modes are its two quarter cars' modes, the body's and the wheels'.
+#[test]
+fn half_car_modes_are_its_quarter_cars_at_dynamic_index_one() {
+    for system in [SystemKind::PassiveLinear, SystemKind::Active] {
+        let half = half_car(system, Gains::paper_best());
+        let mut want: Vec<(f64, f64)> = qvm_core::half_car::Axle::BOTH
+            .iter()
+            .flat_map(|&a| half.axle_config(a).unwrap().linear_model().unwrap().modes())
+            .map(|m| (m.natural_frequency, m.damping_ratio))
+            .collect();
+        want.sort_by(|p, q| p.0.total_cmp(&q.0));
+        let got = half.linear_model().unwrap().modes();
+        assert_eq!(got.len(), 4);
+        for (g, w) in got.iter().zip(&want) {
+            assert!(
+                (g.natural_frequency - w.0).abs() < 1e-9 * w.0
+                    && (g.damping_ratio - w.1).abs() < 1e-9,
+                "{system} {}: ({}, {}) against {w:?}",
+                g.name,
+                g.natural_frequency,
+                g.damping_ratio
+            );
+        }
+    }
+}

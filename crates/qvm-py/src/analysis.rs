@@ -2,14 +2,14 @@
 
 use crate::config::PyConfig;
 use crate::errors::value_error;
-use crate::vehicle::PyVehicle;
+use crate::half_car::{vehicle_model, HalfCarKeywords, PyHalfCar};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use qvm_core::analysis::comfort::Weighting;
 use qvm_core::analysis::frequency::{log_frequencies, DEFAULT_BAND};
-use qvm_core::{Gains, SystemKind, Vehicle};
+use qvm_core::analysis::linear_model::LinearModel;
 
 pub fn weighting_of(name: &str) -> PyResult<Weighting> {
     name.parse().map_err(value_error)
@@ -62,50 +62,49 @@ pub fn linearisation<'py>(
     ))
 }
 
-/// Frequency response of a linear system at `f` (Hz): a dict of complex arrays and the modes.
-#[pyfunction]
-#[pyo3(signature = (system, f=None, *, bs=None, bu=None, vehicle=None))]
-pub fn frequency_response<'py>(
+/// The response of `model` at `f` (Hz; the core's default band without it): `f`, each named
+/// output as a complex array, and `modes` as `(natural frequency, damping ratio)`.
+pub(crate) fn response_dict<'py>(
     py: Python<'py>,
-    system: &str,
+    model: &LinearModel,
+    speed: Option<f64>,
     f: Option<Vec<f64>>,
-    bs: Option<f64>,
-    bu: Option<f64>,
-    vehicle: Option<PyRef<'_, PyVehicle>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let kind: SystemKind = system.parse().map_err(value_error)?;
-    let v = vehicle.map_or_else(Vehicle::paper, |v| v.inner);
-    let g = Gains::given_for(kind, bs, bu).map_err(value_error)?;
     let (f_min, f_max, n) = DEFAULT_BAND;
     let f = f.unwrap_or_else(|| log_frequencies(f_min, f_max, n));
-    let rows =
-        qvm_core::analysis::frequency::frequency_response(kind, &v, g, &f).map_err(value_error)?;
+    let rows = py
+        .detach(|| model.response(speed, &f))
+        .map_err(value_error)?;
     let d = PyDict::new(py);
-    d.set_item("f", f.clone().into_pyarray(py))?;
-    let col = |get: fn(
-        &qvm_core::analysis::frequency::FrequencyPoint,
-    ) -> qvm_core::analysis::frequency::Complex64| {
+    d.set_item("f", f.into_pyarray(py))?;
+    for (k, o) in model.outputs.iter().enumerate() {
         // nalgebra and numpy share num-complex: the values cross as complex128.
-        rows.iter().map(get).collect::<Vec<numpy::Complex64>>()
-    };
-    d.set_item(
-        "body_displacement",
-        col(|p| p.body_displacement).into_pyarray(py),
-    )?;
-    d.set_item(
-        "body_acceleration",
-        col(|p| p.body_acceleration).into_pyarray(py),
-    )?;
-    d.set_item(
-        "suspension_travel",
-        col(|p| p.suspension_travel).into_pyarray(py),
-    )?;
-    d.set_item("tire_force", col(|p| p.tire_force).into_pyarray(py))?;
-    let modes = qvm_core::analysis::frequency::modes(kind, &v, g).map_err(value_error)?;
-    let m: Vec<(f64, f64)> = modes
+        let col: Vec<numpy::Complex64> = rows.iter().map(|r| r.gains[k]).collect();
+        d.set_item(&o.name, col.into_pyarray(py))?;
+    }
+    let modes: Vec<(f64, f64)> = model
+        .modes()
         .iter()
         .map(|m| (m.natural_frequency, m.damping_ratio))
         .collect();
-    d.set_item("modes", m)?;
+    d.set_item("modes", modes)?;
     Ok(d)
+}
+
+/// The frequency response of the run's model (the quarter car of `config`, or the half car of
+/// `vehicle` with its axles' `keywords`) at `f` (Hz), a wheel behind meeting the road at
+/// `speed` (m/s).
+#[pyfunction]
+#[pyo3(signature = (config, f=None, *, vehicle=None, keywords=None, speed=None))]
+pub fn linear_response<'py>(
+    py: Python<'py>,
+    config: PyRef<'_, PyConfig>,
+    f: Option<Vec<f64>>,
+    vehicle: Option<PyRef<'_, PyHalfCar>>,
+    keywords: Option<HalfCarKeywords>,
+    speed: Option<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let model = vehicle_model(&config, vehicle.as_deref(), keywords)?;
+    let linear = model.linear_model().map_err(value_error)?;
+    response_dict(py, &linear, speed, f)
 }

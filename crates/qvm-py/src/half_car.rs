@@ -10,11 +10,12 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use qvm_core::half_car::{
-    half_car_frequency_response, half_car_linearisation, half_car_objective, seat_comfort,
+    half_car_linear_model, half_car_linearisation, half_car_objective, seat_comfort,
     simulate_half_car_states, Axle, AxleSettings, HalfCarConfig, HalfCarRecord, HalfCarRun,
     HalfCarSample, HalfCarVehicle,
 };
 use qvm_core::optimize::{Bounds, HookeJeevesOptions};
+use qvm_core::vehicle_model::VehicleModel;
 use qvm_core::{Actuator, SystemKind};
 
 /// A half car: body mass, pitch inertia, the axle distances a (front) and b (rear) from the
@@ -272,6 +273,22 @@ fn half_config(
     .map_err(value_error)
 }
 
+/// The run's vehicle model: the quarter car of `config`, or with a `HalfCar` the half car
+/// whose axles take `keywords`.
+pub(crate) fn vehicle_model(
+    config: &PyConfig,
+    vehicle: Option<&PyHalfCar>,
+    keywords: Option<HalfCarKeywords>,
+) -> PyResult<Box<dyn VehicleModel>> {
+    match (vehicle, keywords) {
+        (None, None) => Ok(Box::new(config.inner.clone())),
+        (Some(v), Some(k)) => Ok(Box::new(half_config(config, v, &k)?)),
+        _ => Err(PyTypeError::new_err(
+            "a half car's model takes both its HalfCar and its axles' keywords",
+        )),
+    }
+}
+
 /// What a run reports that needs no sample: its status, counters and objective.
 fn brief_dict<'py>(
     py: Python<'py>,
@@ -418,14 +435,8 @@ pub fn half_car_linear<'py>(
             .map_err(|e| PyValueError::new_err(e.to_string()))?,
     )?;
     if !f.is_empty() {
-        let r = half_car_frequency_response(&cfg, speed, &f).map_err(value_error)?;
-        d.set_item("f", f.into_pyarray(py))?;
-        let col = |get: fn(&qvm_core::half_car::HalfCarResponse) -> numpy::Complex64| {
-            r.iter().map(get).collect::<Vec<_>>().into_pyarray(py)
-        };
-        d.set_item("bounce", col(|p| p.bounce))?;
-        d.set_item("pitch", col(|p| p.pitch))?;
-        d.set_item("seat_acceleration", col(|p| p.seat_acceleration))?;
+        let linear = half_car_linear_model(&cfg).map_err(value_error)?;
+        d.update(crate::analysis::response_dict(py, &linear, speed, Some(f))?.as_mapping())?;
     }
     Ok(d)
 }

@@ -66,7 +66,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(roads::roads, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::weighting_gain, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::weight, m)?)?;
-    m.add_function(wrap_pyfunction!(analysis::frequency_response, m)?)?;
+    m.add_function(wrap_pyfunction!(analysis::linear_response, m)?)?;
     m.add_class::<config::PyConfig>()?;
     m.add_class::<run::PyModeRecord>()?;
     m.add_function(wrap_pyfunction!(config::config, m)?)?;

@@ -4,6 +4,7 @@
 use crate::analysis::weighting_of;
 use crate::config::PyConfig;
 use crate::errors::value_error;
+use crate::half_car::{vehicle_model, HalfCarKeywords, PyHalfCar};
 use crate::reports;
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::intern;
@@ -165,20 +166,24 @@ pub fn objective_of(py: Python<'_>, config: PyRef<'_, PyConfig>) -> PyResult<(f6
     Ok((s.objective, s.status.is_success(), s.status.message()))
 }
 
-/// The objective over a (bs, bu) grid: an array of shape (len(bs_values), len(bu_values)).
+/// The objective over a (bs, bu) grid, on every corner that has them, of the run's model (the
+/// quarter car of `config`, or the half car of `vehicle` with its axles' `keywords`): an array
+/// of shape (len(bs_values), len(bu_values)).
 #[pyfunction]
-#[pyo3(signature = (config, bs_values, bu_values, threads=None))]
+#[pyo3(signature = (config, bs_values, bu_values, threads=None, *, vehicle=None, keywords=None))]
 pub fn grid<'py>(
     py: Python<'py>,
     config: PyRef<'_, PyConfig>,
     bs_values: Vec<f64>,
     bu_values: Vec<f64>,
     threads: Option<usize>,
+    vehicle: Option<PyRef<'_, PyHalfCar>>,
+    keywords: Option<HalfCarKeywords>,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, usize)> {
-    let cfg = config.inner.clone();
+    let model = vehicle_model(&config, vehicle.as_deref(), keywords)?;
     let (nb, nu) = (bs_values.len(), bu_values.len());
     let g = py
-        .detach(move || objective_grid(&cfg, &bs_values, &bu_values, threads))
+        .detach(move || objective_grid(&*model, &bs_values, &bu_values, threads))
         .map_err(value_error)?;
     let arr = g.f.into_pyarray(py).reshape([nb, nu])?;
     Ok((arr, g.failures))

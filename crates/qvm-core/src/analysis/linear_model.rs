@@ -205,18 +205,25 @@ impl LinearModel {
         })
     }
 
-    /// The modes from the eigenvalues of `A`, one per conjugate pair (or per pair of real roots
-    /// of an overdamped mode, paired by size), lowest natural frequency first.
+    /// The modes from the eigenvalues of `A`, lowest natural frequency first: one per
+    /// conjugate pair, and the real roots of overdamped modes paired from the outside in (the
+    /// smallest with the largest), which pairs each wheel's two roots when the wheels' modes
+    /// are alike.
     pub fn modes(&self) -> Vec<ModeShape> {
-        let mut eig: Vec<Complex<f64>> = self.a.complex_eigenvalues().iter().copied().collect();
-        eig.sort_by(|p, q| p.norm().total_cmp(&q.norm()));
+        let eig: Vec<Complex<f64>> = self.a.complex_eigenvalues().iter().copied().collect();
+        let mode = |p: Complex<f64>, q: Complex<f64>| {
+            let wn = (p.norm() * q.norm()).sqrt();
+            (wn / (2.0 * PI), -(p.re + q.re) / (2.0 * wn))
+        };
         let mut out: Vec<(f64, f64)> = eig
-            .chunks(2)
-            .map(|pair| {
-                let wn = (pair[0].norm() * pair[1].norm()).sqrt();
-                (wn / (2.0 * PI), -(pair[0].re + pair[1].re) / (2.0 * wn))
-            })
+            .iter()
+            .filter(|p| p.im > 0.0)
+            .map(|p| mode(*p, p.conj()))
             .collect();
+        let mut real: Vec<Complex<f64>> = eig.iter().filter(|p| p.im == 0.0).copied().collect();
+        real.sort_by(|p, q| p.norm().total_cmp(&q.norm()));
+        let half = real.len() / 2;
+        out.extend((0..half).map(|i| mode(real[i], real[real.len() - 1 - i])));
         out.sort_by(|p, q| p.0.total_cmp(&q.0));
         out.into_iter()
             .enumerate()
