@@ -140,9 +140,17 @@ def test_a_dask_cluster_gives_the_same_sweep_bit_for_bit(processes):
         # A setting given for every point need reach only one of the whole sweep, not of each
         # chunk; one that reaches none is refused before any chunk is sent.
         mixed = qvm_rs.sweep({"system": ["passive", "active"]}, ["f"], client=client, chunk_size=1, bs=100.0)
+        # A half car's sweep crosses to the workers with its vehicle and seat.
+        half = {"vehicle": qvm_rs.HalfCar(a=1.0, b=1.4), "seat": 0.3, "system": "semi-active"}
+        half_remote = qvm_rs.sweep({"bs": [300.0, 2000.0, 4000.0]}, ["f", "max_travel"], client=client,
+                                   chunk_size=2, **half)
         with pytest.raises(ValueError, match="bs: reaches no point"):
             qvm_rs.sweep({"system": ["passive"]}, ["f"], client=client, bs=100.0)
     np.testing.assert_array_equal(mixed["f"], qvm_rs.sweep({"system": ["passive", "active"]}, ["f"], bs=100.0)["f"])
+    half_local = qvm_rs.sweep({"bs": [300.0, 2000.0, 4000.0]}, ["f", "max_travel"], **half)
+    assert list(half_remote.metrics) == ["f", "front_max_travel", "rear_max_travel"]
+    for m in half_local.metrics:
+        np.testing.assert_array_equal(half_remote.metrics[m], half_local.metrics[m])
     for m in local.metrics:
         np.testing.assert_array_equal(remote.metrics[m], local.metrics[m])
     assert list(remote.status) == list(local.status)
@@ -269,3 +277,26 @@ def test_a_dataframe_of_points_keeps_its_index():
     assert list(r.to_pandas().index) == [5, 7, 9]
     front = qvm_rs.pareto(r, ["f", "max_travel"])
     assert set(front.to_pandas().index) <= {5, 7, 9}
+
+
+def test_a_half_car_sweep_is_its_runs_point_by_point():
+    h = qvm_rs.HalfCar(mass=620.0, a=1.1, b=1.3)
+    points = {"bs": [400.0, 2600.0], "ks1": [15302.0, 21000.0]}
+    r = qvm_rs.sweep(points, ["f", "a_w", "max_travel", "device_energy"], system="semi-active", vehicle=h,
+                     seat=0.4, threads=2)
+    assert list(r.metrics) == ["f", "a_w", "front_max_travel", "rear_max_travel", "front_device_energy",
+                               "rear_device_energy"]
+    for k, (bs, ks1) in enumerate(zip(r.params["bs"], r.params["ks1"])):
+        axles = {"ks1": float(ks1)}
+        v = qvm_rs.HalfCar(mass=620.0, a=1.1, b=1.3, front=axles, rear=axles)
+        run = qvm_rs.simulate("semi-active", vehicle=v, bs=float(bs), seat=0.4)
+        assert r["f"][k] == run.objective
+        assert r["a_w"][k] == pytest.approx(run.seat["a_w_vertical"], rel=1e-12)
+        for i, axle in enumerate(("front", "rear")):
+            assert r[f"{axle}_max_travel"][k] == np.abs(run[f"{axle}_suspension_travel"]).max()
+    # The body's keys are a half car's; speed and seat are refused on a quarter car.
+    for call, says in [(lambda: qvm_rs.sweep({"mass": [500.0]}, ["f"]), "half car"),
+                       (lambda: qvm_rs.sweep({"bs": [1.0]}, ["f"], system="active", seat=0.2), "seat"),
+                       (lambda: qvm_rs.sweep({"ms": [300.0]}, ["f"], vehicle=h), "ms")]:
+        with pytest.raises(ValueError, match=says):
+            call()

@@ -405,7 +405,7 @@ def sweep(
     threads: int | None = None,
     part: bool = False,
     progress: Callable[[int, int, str], None] | None = None,
-) -> tuple[npt.NDArray[np.float64], list[str | None]]: ...
+) -> tuple[npt.NDArray[np.float64], list[str | None], list[str]]: ...
 def sweep_check(
     config: Config,
     names: list[str],

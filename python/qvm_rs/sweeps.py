@@ -99,14 +99,25 @@ def _base(run: dict[str, Any]) -> tuple[Any, dict[str, Any], Any]:
              "c_min": _number("c_min", law.pop("c_min")) if "c_min" in law else None,
              "c_max": _number("c_max", law.pop("c_max")) if "c_max" in law else None,
              "params": [(k, _number(k, v)) for k, v in law.items()],
-             "t_end": None if run.get("t_end") is None else _number("t_end", run["t_end"])}
+             "t_end": None if run.get("t_end") is None else _number("t_end", run["t_end"]),
+             "half_car": None}
+    if isinstance(run.get("vehicle"), _core.HalfCar):
+        # The points run on this half car: both axles take each point's system and law.
+        given["half_car"] = {"vehicle": run.pop("vehicle"),
+                             **{k: None if run.get(k) is None else _number(k, run.pop(k)) for k in ("speed", "seat")}}
+        run.pop("speed", None)
+        run.pop("seat", None)
+    else:
+        for k in ("speed", "seat"):
+            if run.get(k) is not None:
+                raise ValueError(f"invalid {k}: applies to a half car; give vehicle=qvm_rs.HalfCar(...)")
     system = run.pop("system", _core.DEFAULT_SYSTEM)
     road = run.get("road")
     return _config(system, **run), given, road if isinstance(road, _core.Road) else None
 
 
 def _sweep_chunk(run: dict[str, Any], names: list[str], columns: list[Any], metrics: list[str],
-                 threads: int | None, part: bool = False) -> tuple[np.ndarray, list[str | None]]:
+                 threads: int | None, part: bool = False) -> tuple[np.ndarray, list[str | None], list[str]]:
     """One chunk of a sweep (``part``: of a sweep checked whole): the task a Dask worker runs
     (module level, so that it pickles)."""
     cfg, given, road = _base(run)
@@ -124,7 +135,13 @@ def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRIC
     8608 road's ``class``, ``seed``, ``speed``, ``length``, ``gd_n0`` when ``road`` is an
     :class:`Iso8608Road`); metrics are :data:`SWEEP_METRICS`. ``run`` holds the settings of
     every point (``system="semi-active"``, ``road=...``, any quarter-car keyword of
-    :func:`simulate`; a sweep runs the quarter car).
+    :func:`simulate`).
+
+    With ``vehicle=qvm_rs.HalfCar(...)`` (and ``speed``, ``seat`` as in :func:`simulate`) the
+    points run on that half car: both axles take each point's system and law, a vehicle key
+    such as ``ks1`` sets both axles and ``mass``, ``pitch_inertia``, ``a``, ``b`` the body. Its
+    objective ``f`` is the mean of the axles', ``a_w``, ``vdv`` and ``mtvv`` are the seat's,
+    and a corner's metric comes once per axle (``front_max_travel``, ``rear_max_travel``).
 
     Without ``client`` it runs in this process on ``threads`` threads (all cores), with the
     GIL released. With a ``dask.distributed.Client`` it is cut into chunks of ``chunk_size``
@@ -159,8 +176,8 @@ def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRIC
     columns = _columns(names, points)
     if client is None:
         cfg, given, road = _base(run)
-        values, failures = _core.sweep(cfg, names, columns, metrics, given=given, road=road, threads=threads,
-                                       progress=report)
+        values, failures, out_columns = _core.sweep(cfg, names, columns, metrics, given=given, road=road,
+                                                    threads=threads, progress=report)
     else:
         n = len(points)
         # About 100 tasks of at least 2000 points, so that each outweighs Dask's overhead per
@@ -179,11 +196,12 @@ def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRIC
             for done, _ in enumerate(as_completed(futures), 1):
                 report(done, len(futures), "chunks")
         parts = client.gather(futures)
-        values = np.concatenate([p[0] for p in parts]) if parts else np.zeros((0, len(metrics)))
+        out_columns = parts[0][2] if parts else list(metrics)
+        values = np.concatenate([p[0] for p in parts]) if parts else np.zeros((0, len(out_columns)))
         failures = [f for p in parts for f in p[1]]
     params_out = {k: (c if isinstance(c, np.ndarray) else np.array(c, dtype=object)) for k, c in zip(names, columns)}
     status = np.array(["success" if f is None else f for f in failures], dtype=object)
-    return SweepResult(params=params_out, metrics={m: values[:, j].copy() for j, m in enumerate(metrics)},
+    return SweepResult(params=params_out, metrics={m: values[:, j].copy() for j, m in enumerate(out_columns)},
                        status=status, index=index)
 
 

@@ -406,3 +406,44 @@ fn model_flags_that_do_not_apply_are_refused() {
             .stderr(predicate::str::contains(said));
     }
 }
+
+/// `sweep --model half-car`: each row's objective is the half car's `objective` at its
+/// point, and a corner's metric comes once per axle.
+#[test]
+fn half_car_sweep_is_its_objective_point_by_point() {
+    let (header, rows) = csv_text(&[
+        "sweep",
+        "--model",
+        "half-car",
+        "--system",
+        "active",
+        "--param",
+        "bs=500,2500",
+        "--metric",
+        "f,max_travel",
+        "--threads",
+        "2",
+    ]);
+    assert_eq!(
+        header,
+        ["bs", "f", "front_max_travel", "rear_max_travel", "status"]
+    );
+    for r in &rows {
+        assert_eq!(r[4], "success");
+        let (_, one) = csv_text(&[
+            "objective",
+            "--model",
+            "half-car",
+            "--system",
+            "active",
+            "--bs",
+            &r[0],
+        ]);
+        assert_eq!(one[0].last().unwrap(), &r[1], "bs = {}", r[0]);
+    }
+    qvm()
+        .args(["sweep", "--param", "mass=500,600"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("is a half car's body"));
+}

@@ -35,6 +35,7 @@ fn a_gain_sweep_is_the_objective_grid_in_any_thread_count() {
         law: Default::default(),
         road: None,
         t_end: None,
+        half_car: None,
     };
     let (bs, bu) = ([0.0, 1000.0, 2500.0], [500.0, 2800.0]);
     let points = grid(&[numbers("bs", &bs), numbers("bu", &bu)]).unwrap();
@@ -62,6 +63,7 @@ fn road_vehicle_and_law_parameters_apply() {
             ..Iso8608::default_road()
         })),
         t_end: None,
+        half_car: None,
     };
     let classes = (
         "class".to_string(),
@@ -115,6 +117,7 @@ fn a_failed_point_is_a_nan_row_and_a_bad_point_is_refused() {
         law: Default::default(),
         road: None,
         t_end: None,
+        half_car: None,
     };
     let rows = run(
         &base,
@@ -166,6 +169,7 @@ fn a_csh1_axis_moves_the_default_damper_range_with_it() {
         },
         road: None,
         t_end: None,
+        half_car: None,
     };
     let points = grid(&[numbers("csh1", &[1000.0])]).unwrap();
     let f = run(&base, &points, &[Metric::F], Some(1))[0].values[0];
@@ -199,6 +203,7 @@ fn any_road_kinds_parameters_sweep_and_each_point_is_the_lone_run() {
             values: kind.values(&[], None).unwrap(),
         }),
         t_end: None,
+        half_car: None,
     };
     let alone = |kind: &'static qvm_core::road::RoadKind, given: &[(&str, f64)]| {
         let road = kind.road(given, &Default::default()).unwrap();
@@ -246,4 +251,150 @@ fn any_road_kinds_parameters_sweep_and_each_point_is_the_lone_run() {
         e.contains("speed") && e.contains("not to double-bump"),
         "{e}"
     );
+}
+
+/// A half car of dynamic index 1 with its seat over the front axle: its sweep's rows are its
+/// two quarter cars' (the front's comfort at the seat, each corner's metrics its axle's, the
+/// objective their mean), point by point, for gains and a vehicle key of both axles.
+#[test]
+fn a_half_car_sweep_is_its_quarter_cars_at_dynamic_index_one() {
+    use qvm_core::half_car::{Axle, HalfCarConfig, HalfCarVehicle};
+    use qvm_core::sweep::HalfCarFrame;
+    let (m, a, b) = (600.0, 1.0, 1.5);
+    let vehicle = HalfCarVehicle {
+        mass: m,
+        pitch_inertia: m * a * b,
+        a,
+        b,
+        ..Default::default()
+    };
+    let solver = SolverOptions::default().rtol(1e-10).atol(1e-12);
+    let config = SimulationConfig {
+        system: SystemKind::SemiActive,
+        dt_out: 2e-3,
+        solver,
+        ..Default::default()
+    };
+    let half = SweepBase {
+        config: config.clone(),
+        law: Default::default(),
+        road: None,
+        t_end: None,
+        half_car: Some(HalfCarFrame {
+            vehicle,
+            speed: None,
+            seat: a,
+        }),
+    };
+    let points = grid(&[
+        numbers("bs", &[300.0, 2500.0]),
+        numbers("ks1", &[15302.0, 20000.0]),
+    ])
+    .unwrap();
+    let metrics = [
+        Metric::F,
+        Metric::AW,
+        Metric::MaxTravel,
+        Metric::TireLoadRatio,
+        Metric::PeakBodyAcceleration,
+        Metric::DeviceEnergy,
+    ];
+    assert_eq!(
+        half.columns(&metrics),
+        [
+            "f",
+            "a_w",
+            "front_max_travel",
+            "rear_max_travel",
+            "front_tire_load_ratio",
+            "rear_tire_load_ratio",
+            "front_peak_body_acceleration",
+            "rear_peak_body_acceleration",
+            "front_device_energy",
+            "rear_device_energy"
+        ]
+    );
+    let rows = run(&half, &points, &metrics, Some(2));
+    let frame = HalfCarConfig {
+        vehicle,
+        solver,
+        dt_out: config.dt_out,
+        ..Default::default()
+    };
+    let per_axle: Vec<Vec<SweepRow>> = Axle::BOTH
+        .iter()
+        .map(|&axle| {
+            let quarter = SweepBase {
+                config: SimulationConfig {
+                    system: SystemKind::SemiActive,
+                    ..frame.axle_config(axle).unwrap()
+                },
+                law: Default::default(),
+                road: None,
+                t_end: Some(frame.end().unwrap()),
+                half_car: None,
+            };
+            run(&quarter, &points, &metrics, Some(2))
+        })
+        .collect();
+    let close = |x: f64, y: f64, what: &str| {
+        assert!(
+            (x - y).abs() <= 1e-6 * y.abs().max(1e-9),
+            "{what}: {x} against {y}"
+        );
+    };
+    for (k, row) in rows.iter().enumerate() {
+        assert!(row.failure.is_none());
+        let (front, rear) = (&per_axle[0][k].values, &per_axle[1][k].values);
+        close(row.values[0], 0.5 * (front[0] + rear[0]), "f");
+        close(
+            row.values[1],
+            front[1],
+            "a_w at the seat over the front axle",
+        );
+        for (i, name) in [
+            "max_travel",
+            "tire_load_ratio",
+            "peak_body_acceleration",
+            "device_energy",
+        ]
+        .iter()
+        .enumerate()
+        {
+            close(
+                row.values[2 + 2 * i],
+                front[2 + i],
+                &format!("front_{name}, point {k}"),
+            );
+            close(
+                row.values[3 + 2 * i],
+                rear[2 + i],
+                &format!("rear_{name}, point {k}"),
+            );
+        }
+    }
+    // The half car's body keys are refused on a quarter car, and ms on a half car.
+    let quarter = SweepBase {
+        half_car: None,
+        ..half.clone()
+    };
+    let mut none = |_: &[SweepRow]| Ok(());
+    let e = sweep(
+        &quarter,
+        &grid(&[numbers("mass", &[500.0])]).unwrap(),
+        &[Metric::F],
+        Some(1),
+        &mut none,
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("half car"), "{e}");
+    let e = sweep(
+        &half,
+        &grid(&[numbers("ms", &[300.0])]).unwrap(),
+        &[Metric::F],
+        Some(1),
+        &mut none,
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("ms"), "{e}");
 }

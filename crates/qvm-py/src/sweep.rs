@@ -2,12 +2,14 @@
 
 use crate::config::PyConfig;
 use crate::errors::value_error;
+use crate::half_car::PyHalfCar;
 use crate::progress::report;
 use crate::roads::{PyDoubleBump, PyFlat, PyIso8608Road, PyRoad, PySine};
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use qvm_core::sweep::{
-    check, sweep as run_sweep, sweep_part, GivenLaw, Metric, Point, SweepBase, SweptRoad, Value,
+    check, sweep as run_sweep, sweep_part, GivenLaw, HalfCarFrame, Metric, Point, SweepBase,
+    SweptRoad, Value,
 };
 
 /// A column of points: numbers (a float array) or names.
@@ -56,6 +58,20 @@ pub struct Given {
     c_max: Option<f64>,
     #[pyo3(item)]
     t_end: Option<f64>,
+    /// The half car the points run on, if they run on one.
+    #[pyo3(item)]
+    half_car: Option<HalfFrame>,
+}
+
+/// A half car a sweep runs on: its vehicle, its speed on a road given in time, its seat.
+#[derive(FromPyObject)]
+pub struct HalfFrame {
+    #[pyo3(item)]
+    vehicle: Py<PyHalfCar>,
+    #[pyo3(item)]
+    speed: Option<f64>,
+    #[pyo3(item)]
+    seat: Option<f64>,
 }
 
 fn base_of(config: &PyConfig, given: Option<Given>, road: Option<&Bound<'_, PyRoad>>) -> SweepBase {
@@ -71,6 +87,14 @@ fn base_of(config: &PyConfig, given: Option<Given>, road: Option<&Bound<'_, PyRo
         // A run that names no road takes the core's default, whose values are known.
         road: road.map_or_else(|| Some(SweptRoad::default_road()), swept_road),
         t_end: g.t_end,
+        half_car: g.half_car.map(|h| {
+            let d = HalfCarFrame::default();
+            HalfCarFrame {
+                vehicle: h.vehicle.get().inner,
+                speed: h.speed.or(d.speed),
+                seat: h.seat.unwrap_or(d.seat),
+            }
+        }),
     }
 }
 
@@ -93,8 +117,9 @@ pub fn sweep_check(
 }
 
 /// Every point of the columns `names` (numbers or names, one value per point) from `config` (whose road `road`, if
-/// given, the road parameters vary): the metrics as an array of shape (points, metrics) and
-/// each point's failure (None for success).
+/// given, the road parameters vary): the metrics as an array of shape (points, columns), each
+/// point's failure (None for success) and the columns' names (a half car's corner metrics
+/// once per corner).
 #[pyfunction]
 #[pyo3(signature = (config, names, columns, metrics, *, given=None, road=None, threads=None, part=false, progress=None))]
 #[allow(clippy::too_many_arguments)]
@@ -109,7 +134,7 @@ pub fn sweep<'py>(
     threads: Option<usize>,
     part: bool,
     progress: Option<Py<PyAny>>,
-) -> PyResult<(Bound<'py, PyArray2<f64>>, Vec<Option<String>>)> {
+) -> PyResult<(Bound<'py, PyArray2<f64>>, Vec<Option<String>>, Vec<String>)> {
     let metrics: Vec<Metric> = metrics
         .iter()
         .map(|m| m.parse())
@@ -117,7 +142,8 @@ pub fn sweep<'py>(
         .map_err(value_error)?;
     let points = points_of_columns(names, columns)?;
     let base = base_of(&config, given, road.as_ref());
-    let n_metrics = metrics.len();
+    let columns = base.columns(&metrics);
+    let n_metrics = columns.len();
     let total = points.len();
     let mut callback_error: Option<PyErr> = None;
     let (values, failures) = py
@@ -145,7 +171,11 @@ pub fn sweep<'py>(
         return Err(e);
     }
     let n = failures.len();
-    Ok((values.into_pyarray(py).reshape([n, n_metrics])?, failures))
+    Ok((
+        values.into_pyarray(py).reshape([n, n_metrics])?,
+        failures,
+        columns,
+    ))
 }
 
 /// A road's kind and values, for a sweep that varies them: those of a road made by

@@ -1,13 +1,15 @@
 //! `qvm-cli sweep`: a design study, one CSV row of metrics per point, streamed.
 
-use crate::args::{usage, LawArgs, RoadArgs, SolverArgs, SystemArg, VehicleArgs};
+use crate::args::{
+    half_car_vehicle, usage, LawArgs, ModelSeatArgs, RoadArgs, SolverArgs, SystemArg, VehicleArgs,
+};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
 use qvm_core::road::Iso8608;
 use qvm_core::road::DOUBLE_BUMP;
 use qvm_core::sweep::{
-    grid, parameter_names_all, sweep_part, GivenLaw, Metric, Point, SweepBase, Value,
+    grid, parameter_names_all, sweep_part, GivenLaw, HalfCarFrame, Metric, Point, SweepBase, Value,
     DEFAULT_METRICS,
 };
 use qvm_core::SimulationConfig;
@@ -54,6 +56,8 @@ pub struct SweepArgs {
     solver: SolverArgs,
     #[command(flatten)]
     vehicle: VehicleArgs,
+    #[command(flatten)]
+    model: ModelSeatArgs,
 }
 
 /// A value as given: a number where it parses as one, else a name.
@@ -222,8 +226,24 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
             )));
         }
     }
-    let road = a.road.road(&DOUBLE_BUMP, Iso8608::default_road())?;
+    // A half car's rear wheel follows a road given in time at the vehicle's --speed.
+    let half_car = a.model.half_car()?;
+    let (road, speed) = if half_car {
+        a.road
+            .half_car_road(&DOUBLE_BUMP, Iso8608::default_road())?
+    } else {
+        (a.road.road(&DOUBLE_BUMP, Iso8608::default_road())?, None)
+    };
     let swept = a.road.swept(&DOUBLE_BUMP, Iso8608::default_road())?;
+    let frame = if half_car {
+        Some(HalfCarFrame {
+            vehicle: half_car_vehicle(&a.vehicle)?,
+            speed,
+            seat: a.model.seat(),
+        })
+    } else {
+        None
+    };
     // The law flags apply to every point they fit, and are refused if they fit none.
     let law = GivenLaw {
         law: a.law.law.clone(),
@@ -252,6 +272,7 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         law,
         road: swept,
         t_end: a.t_end,
+        half_car: frame,
     };
     // An error about a swept parameter names its axis (or the design's column), not a flag.
     let source = match &a.points {
@@ -271,8 +292,9 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
     let read = qvm_core::sweep::check(&base, &points).map_err(named)?;
     a.vehicle.check_read(&read)?;
     let mut out = CsvOut::stdout();
+    let columns = base.columns(&metrics);
     let mut header: Vec<&str> = names.iter().map(String::as_str).collect();
-    header.extend(metrics.iter().map(|m| m.name()));
+    header.extend(columns.iter().map(String::as_str));
     header.push("status");
     // The header goes out with the first rows: a point refused before any runs leaves no
     // output but the error.

@@ -96,9 +96,38 @@ impl std::str::FromStr for Metric {
     }
 }
 
+/// A point's run as a sweep measures it: the quarter car's or the half car's.
+pub(crate) trait Measured: Send + Sync {
+    /// Builds its laws: a law's own refusals are input errors, not numerical failures.
+    fn check(&self) -> Result<()>;
+    /// The metrics in the columns' order and the run's status (`None`: success).
+    fn measure(&self, metrics: &[Metric]) -> (Vec<f64>, Option<String>);
+}
+
+impl Measured for SimulationConfig {
+    fn check(&self) -> Result<()> {
+        self.model().map(|_| ())
+    }
+    fn measure(&self, metrics: &[Metric]) -> (Vec<f64>, Option<String>) {
+        measure(self, metrics)
+    }
+}
+
+impl Measured for crate::half_car::HalfCarConfig {
+    fn check(&self) -> Result<()> {
+        for axle in crate::half_car::Axle::BOTH {
+            self.axle_config(axle)?.model()?;
+        }
+        Ok(())
+    }
+    fn measure(&self, metrics: &[Metric]) -> (Vec<f64>, Option<String>) {
+        super::half_car::measure(self, metrics)
+    }
+}
+
 /// The metrics of one run and its solver status (`None`: success). A run that fails
 /// numerically gives NaN metrics (but the evaluations it took) and its status.
-pub(super) fn measure(cfg: &SimulationConfig, metrics: &[Metric]) -> (Vec<f64>, Option<String>) {
+fn measure(cfg: &SimulationConfig, metrics: &[Metric]) -> (Vec<f64>, Option<String>) {
     let nan = || vec![f64::NAN; metrics.len()];
     let failed = |s: &crate::run::RunSummary| {
         metrics

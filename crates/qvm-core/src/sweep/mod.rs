@@ -4,10 +4,12 @@
 //! results come in input order whatever the thread count.
 
 mod given;
+mod half_car;
 mod metrics;
 mod params;
 
 pub use given::GivenLaw;
+pub use half_car::HalfCarFrame;
 pub use metrics::Metric;
 pub use params::{parameter_names_all, road_parameters, SweepBase, SweptRoad, Value};
 
@@ -84,10 +86,10 @@ pub fn check(base: &SweepBase, points: &[Point]) -> Result<Vec<&'static str>> {
     let mut laws: Vec<String> = Vec::new();
     let mut read: Vec<&'static str> = Vec::new();
     for (k, p) in points.iter().enumerate() {
-        let (cfg, took) = base.apply_reached(p, false).map_err(|e| at_point(k, e))?;
+        let (run, cfg, took) = base.run_of(p, false).map_err(|e| at_point(k, e))?;
         // The law is built too: its own checks (a blend above 1, an LQR without a solution)
         // are input errors, not numerical failures of the runs.
-        cfg.model().map_err(|e| at_point(k, e))?;
+        run.check().map_err(|e| at_point(k, e))?;
         reached.iter_mut().zip(took).for_each(|(r, t)| *r |= t);
         for f in cfg.vehicle_fields() {
             if !read.contains(&f) {
@@ -218,16 +220,20 @@ fn run(
     // 256 points) and the configurations of one block in memory.
     let block_size = (points.len() / 100).clamp(16, 256);
     for (b, block) in points.chunks(block_size).enumerate() {
-        let configs: Vec<_> = block
+        let configs: Vec<Box<dyn metrics::Measured>> = block
             .iter()
             .enumerate()
-            .map(|(i, p)| base.apply(p).map_err(|e| at_point(b * block_size + i, e)))
+            .map(|(i, p)| {
+                base.run_of(p, true)
+                    .map(|(run, _, _)| run)
+                    .map_err(|e| at_point(b * block_size + i, e))
+            })
             .collect::<Result<_>>()?;
         let rows: Vec<SweepRow> = pool.install(|| {
             configs
                 .par_iter()
-                .map(|cfg| {
-                    let (values, failure) = metrics::measure(cfg, metrics);
+                .map(|run| {
+                    let (values, failure) = run.measure(metrics);
                     SweepRow { values, failure }
                 })
                 .collect()

@@ -1,7 +1,10 @@
 //! Swept parameters by the names the CLI and Python give them, applied to a run.
 
 use super::given::{GivenLaw, Reached};
+use super::half_car::HalfCarFrame;
+use super::metrics::{Measured, Metric};
 use crate::error::{QvmError, Result};
+use crate::half_car::HalfCarVehicle;
 use crate::model::laws::parameter_names;
 use crate::road::{
     road_parameter_names, Iso8608, RoadClass, RoadData, RoadKind, DOUBLE_BUMP, ISO8608,
@@ -43,6 +46,7 @@ pub fn parameter_names_all() -> Vec<&'static str> {
     names.extend(parameter_names());
     names.extend(["c_min", "c_max", "alpha"]);
     names.extend(Vehicle::field_names());
+    names.extend(HalfCarVehicle::BODY_KEYS);
     names.extend(road_parameters());
     names
 }
@@ -106,6 +110,8 @@ pub struct SweepBase {
     /// The end time given for every point (`None`: each point's road sets it, as a lone run's
     /// does).
     pub t_end: Option<f64>,
+    /// The half car the points run on (`None`: the quarter car of `config`).
+    pub half_car: Option<HalfCarFrame>,
 }
 
 fn number(name: &str, v: &Value) -> Result<f64> {
@@ -140,21 +146,49 @@ impl SweepBase {
     /// false (the point's run then keeps the base's road): the cheap check of every point
     /// before a sweep starts.
     pub fn apply_with(&self, point: &[(String, Value)], realise: bool) -> Result<SimulationConfig> {
-        self.apply_reached(point, realise).map(|(cfg, _)| cfg)
+        self.apply_reached(point, realise).map(|(cfg, _, _)| cfg)
     }
 
-    /// [`SweepBase::apply_with`], with which of the given law settings the point took.
-    pub(crate) fn apply_reached(
+    /// The run of one point as the sweep measures it: the quarter car's [`SweepBase::apply`],
+    /// or the half car built from it; with the quarter car's run and which of the given law
+    /// settings the point took.
+    pub(crate) fn run_of(
         &self,
         point: &[(String, Value)],
         realise: bool,
-    ) -> Result<(SimulationConfig, Reached)> {
+    ) -> Result<(Box<dyn Measured>, SimulationConfig, Reached)> {
+        let (cfg, vehicle, reached) = self.apply_reached(point, realise)?;
+        let run: Box<dyn Measured> = match &self.half_car {
+            None => Box::new(cfg.clone()),
+            Some(frame) => Box::new(frame.config(&cfg, &vehicle, self.t_end)?),
+        };
+        Ok((run, cfg, reached))
+    }
+
+    /// The columns of `metrics` on this sweep's model: one per metric, a corner's metric once
+    /// per corner of a half car (`front_max_travel`, `rear_max_travel`).
+    pub fn columns(&self, metrics: &[Metric]) -> Vec<String> {
+        match self.half_car {
+            None => metrics.iter().map(|m| m.name().to_string()).collect(),
+            Some(_) => super::half_car::columns(metrics),
+        }
+    }
+
+    /// [`SweepBase::apply_with`], with the vehicle values the point gave and which of the
+    /// given law settings the point took.
+    #[allow(clippy::type_complexity)]
+    pub(crate) fn apply_reached<'p>(
+        &self,
+        point: &'p [(String, Value)],
+        realise: bool,
+    ) -> Result<(SimulationConfig, Vec<(&'p str, f64)>, Reached)> {
         let known = parameter_names_all();
         let mut cfg = self.config.clone();
         let mut law = None;
         let mut given: Vec<(&str, f64)> = Vec::new();
         let (mut c_min, mut c_max) = (None, None);
         let mut road_given: Vec<(&str, f64)> = Vec::new();
+        let mut vehicle: Vec<(&str, f64)> = Vec::new();
         let roads = road_parameters();
         for (key, value) in point {
             let key = key.as_str();
@@ -180,7 +214,18 @@ impl SweepBase {
                 }
                 k if roads.contains(&k) => road_given.push((k, number(k, value)?)),
                 k if Vehicle::field_names().contains(&k) => {
-                    cfg.vehicle.set(k, number(k, value)?)?
+                    let x = number(k, value)?;
+                    cfg.vehicle.set(k, x)?;
+                    vehicle.push((k, x));
+                }
+                k if HalfCarVehicle::BODY_KEYS.contains(&k) => {
+                    if self.half_car.is_none() {
+                        return Err(QvmError::Inconsistent {
+                            field: k.into(),
+                            reason: "is a half car's body: sweep it on a half car (--model half-car, or vehicle=qvm_rs.HalfCar())".into(),
+                        });
+                    }
+                    vehicle.push((k, number(k, value)?));
                 }
                 k => given.push((k, number(k, value)?)),
             }
@@ -257,6 +302,6 @@ impl SweepBase {
                 ),
             });
         }
-        Ok((cfg.validated()?, reached))
+        Ok((cfg.validated()?, vehicle, reached))
     }
 }

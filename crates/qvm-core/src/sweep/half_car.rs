@@ -1,0 +1,179 @@
+//! A sweep of half cars: each point's run, given as a quarter car's (its system, law, damper,
+//! weight, road), on both axles of a half car, and the half car's metrics, a corner's after
+//! the corner's name (`front_max_travel`).
+
+use super::metrics::Metric;
+use crate::error::{QvmError, Result};
+use crate::half_car::{
+    half_car_objective, half_car_ride, simulate_half_car, Axle, AxleSetup, HalfCarConfig,
+    HalfCarVehicle,
+};
+use crate::run::SimulationConfig;
+
+/// The half car a sweep's points run on: its body and axles, the speed at which its rear
+/// wheel follows on a road given in time, and its seat.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HalfCarFrame {
+    /// The vehicle; a point's body keys (`mass`, `pitch_inertia`, `a`, `b`) change its body
+    /// and its quarter-car keys (`ks1`, ...) both axles.
+    pub vehicle: HalfCarVehicle,
+    /// The vehicle's speed for a road given in time, m/s.
+    pub speed: Option<f64>,
+    /// The seat, m ahead of the centre of mass.
+    pub seat: f64,
+}
+
+impl Default for HalfCarFrame {
+    fn default() -> Self {
+        let d = HalfCarConfig::default();
+        HalfCarFrame {
+            vehicle: d.vehicle,
+            speed: d.speed,
+            seat: d.seat,
+        }
+    }
+}
+
+impl HalfCarFrame {
+    /// The half car of a point: `point` (the quarter car's run of the point) on both axles,
+    /// with the point's vehicle values `vehicle` applied and its end time `t_end`.
+    pub(super) fn config(
+        &self,
+        point: &SimulationConfig,
+        vehicle: &[(&str, f64)],
+        t_end: Option<f64>,
+    ) -> Result<HalfCarConfig> {
+        let mut v = self.vehicle;
+        for &(name, value) in vehicle {
+            if HalfCarVehicle::BODY_KEYS.contains(&name) {
+                v.set_body(name, value)?;
+            } else if name == "ms" {
+                return Err(QvmError::Inconsistent {
+                    field: "ms".into(),
+                    reason: "a half car's body mass is its mass, shared by the axles by a and b: sweep mass, a or b".into(),
+                });
+            } else {
+                for axle in Axle::BOTH {
+                    v.set_axle(axle, name, value)?;
+                }
+            }
+        }
+        let axle = AxleSetup {
+            system: point.system,
+            law: point.law.clone(),
+            damper: point.damper,
+            actuator: point.actuator,
+        };
+        HalfCarConfig {
+            vehicle: v,
+            front: axle.clone(),
+            rear: axle,
+            road: point.road.clone(),
+            speed: self.speed,
+            t_end,
+            dt_out: point.dt_out,
+            solver: point.solver,
+            alpha: point.alpha,
+            tire_contact: point.tire_contact,
+            seat: self.seat,
+        }
+        .validated()
+    }
+}
+
+/// Whether a metric is a corner's (one column per corner) rather than the whole vehicle's.
+pub(super) fn per_corner(m: Metric) -> bool {
+    !matches!(
+        m,
+        Metric::F | Metric::AW | Metric::Vdv | Metric::Mtvv | Metric::Nfev
+    )
+}
+
+/// The half car's columns of `metrics`: a corner's metric once per corner, front first.
+pub(super) fn columns(metrics: &[Metric]) -> Vec<String> {
+    metrics
+        .iter()
+        .flat_map(|&m| {
+            if per_corner(m) {
+                Axle::BOTH
+                    .iter()
+                    .map(|a| format!("{}_{}", a.name(), m.name()))
+                    .collect()
+            } else {
+                vec![m.name().to_string()]
+            }
+        })
+        .collect()
+}
+
+/// The metrics of one half-car run in [`columns`]' order and its status (`None`: success):
+/// the objective is the mean of the axles' Eq. 24, the comfort the seat's vertical (Wk), a
+/// corner's metrics its axle's. A run that fails gives NaN (but its evaluations).
+pub(super) fn measure(cfg: &HalfCarConfig, metrics: &[Metric]) -> (Vec<f64>, Option<String>) {
+    let width = columns(metrics).len();
+    if metrics == [Metric::F] {
+        return match half_car_objective(cfg) {
+            Ok((f, s)) if s.is_success() => (vec![f], None),
+            Ok((_, s)) => (vec![f64::NAN], Some(cfg.solver.explain(&s, 0.0))),
+            Err(e) => (vec![f64::NAN], Some(e.to_string())),
+        };
+    }
+    let run = match simulate_half_car(cfg) {
+        Ok(r) => r,
+        Err(e) => return (vec![f64::NAN; width], Some(e.to_string())),
+    };
+    let s = &run.summary;
+    if !s.status.is_success() {
+        let values = metrics
+            .iter()
+            .flat_map(|&m| {
+                let v = if m == Metric::Nfev {
+                    s.stats.nfev as f64
+                } else {
+                    f64::NAN
+                };
+                vec![v; if per_corner(m) { 2 } else { 1 }]
+            })
+            .collect();
+        return (values, Some(s.explain(&cfg.solver)));
+    }
+    let loads = Axle::BOTH.map(|a| cfg.vehicle.axle(a).static_tire_load());
+    let ride = match metrics
+        .iter()
+        .any(|m| m.needs_comfort())
+        .then(|| half_car_ride(&run.samples, loads))
+        .transpose()
+    {
+        Ok(r) => r,
+        Err(e) => return (vec![f64::NAN; width], Some(e.to_string())),
+    };
+    let corner = |m: Metric, i: usize| {
+        let a = &s.axles[i];
+        match m {
+            Metric::TireLoadRatio => ride
+                .as_ref()
+                .map_or(f64::NAN, |r| r.axles[i].dynamic_load_ratio),
+            Metric::PeakBodyAcceleration => run
+                .samples
+                .iter()
+                .map(|x| x.axles[i].body_acceleration.abs())
+                .fold(0.0, f64::max),
+            Metric::MaxTravel => a.peak_travel,
+            Metric::ContactLossTime => a.contact_loss.total_time,
+            Metric::AirborneTime => a.airborne.total_time,
+            _ => a.device.energy,
+        }
+    };
+    let values = metrics
+        .iter()
+        .flat_map(|&m| match m {
+            Metric::F => vec![s.objective],
+            Metric::AW => vec![ride.as_ref().map_or(f64::NAN, |r| r.seat.vertical.a_w)],
+            Metric::Vdv => vec![ride.as_ref().map_or(f64::NAN, |r| r.seat.vertical.vdv)],
+            Metric::Mtvv => vec![ride.as_ref().map_or(f64::NAN, |r| r.seat.vertical.mtvv)],
+            Metric::Nfev => vec![s.stats.nfev as f64],
+            m => vec![corner(m, 0), corner(m, 1)],
+        })
+        .collect();
+    (values, None)
+}
