@@ -345,3 +345,25 @@ def test_plotting_takes_the_half_cars_signals():
     assert plotting.time_responses({"half car": r}, "rear_tire_force").get_ylabel() == "rear dynamic tire force [N]"
     with pytest.raises(ValueError, match="has no signal 'pitch'"):
         plotting.time_responses({"quarter": qvm_rs.simulate("passive")}, "pitch")
+
+
+def test_half_car_clairvoyant_is_its_quarter_cars_at_dynamic_index_one():
+    m, a, b = 600.0, 1.0, 1.5
+    h = qvm_rs.HalfCar(mass=m, pitch_inertia=m * a * b, a=a, b=b)
+    r = qvm_rs.clairvoyant(vehicle=h, dt=0.005, travel_limit=0.06)
+    assert "intervals=980" in repr(r) and r.travel_limit == 0.06
+    # The rear wheel meets each bump a wheelbase later at the bump's speed (20, then 10 km/h).
+    delays = (h.wheelbase / (20 / 3.6), h.wheelbase / (10 / 3.6))
+    end = 2.0 + delays[1] + 0.5 + 1.5
+    rear_road = qvm_rs.Bumps([(0.05, 0.5 + delays[0], 0.25), (0.1, 2.0 + delays[1], 0.5)])
+    quarters = [qvm_rs.clairvoyant(vehicle=qvm_rs.Vehicle(ms=ms), road=road, t_end=end, dt=0.005, travel_limit=0.06)
+                for ms, road in ((m * b / (a + b), qvm_rs.DoubleBump()), (m * a / (a + b), rear_road))]
+    assert r.f_star == pytest.approx(0.5 * (quarters[0].f_star + quarters[1].f_star), rel=1e-7)
+    for axle, q in zip(("front", "rear"), quarters):
+        np.testing.assert_allclose(r[f"{axle}_force"], q.force, atol=1e-4 * np.abs(q.force).max())
+        # (After the bumps a static offset costs nothing: the solvers' ends differ by a micrometre.)
+        np.testing.assert_allclose(r[f"{axle}_suspension_travel"], q.suspension_travel, atol=1e-5)
+    with pytest.raises(ValueError, match="semi-active optimum is the quarter car's"):
+        qvm_rs.clairvoyant(vehicle=h, device="semi-active")
+    with pytest.raises(ValueError, match="speed: applies to a half car"):
+        qvm_rs.clairvoyant(speed=5.0)

@@ -67,6 +67,7 @@ __all__ = [
     "laws",
     "linear_response",
     "linearisation",
+    "model_optimum",
     "objective_of",
     "objective_road",
     "optimize",
@@ -353,6 +354,17 @@ def linear_response(
 ) -> dict[str, Any]: ...
 def laws() -> list[dict[str, Any]]: ...
 def law_box(name: str) -> tuple[list[float], list[float]]: ...
+def model_optimum(
+    config: Config,
+    *,
+    vehicle: HalfCar | None = None,
+    keywords: dict[str, Any] | None = None,
+    dt: float = ...,
+    travel_limit: float | None = None,
+    unlimited_travel: bool = False,
+    contact: bool = True,
+    force_limit: float | None = None,
+) -> dict[str, Any]: ...
 def clairvoyant(
     *,
     vehicle: Vehicle | None = None,

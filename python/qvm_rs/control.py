@@ -39,12 +39,46 @@ def _travel_limit(travel_limit: Any) -> dict[str, Any]:
     return {"travel_limit": _number("travel_limit", travel_limit)}
 
 
+def _half_car_optimum(vehicle: Any, *, alpha: float, road: Road | None, t_end: float | None, dt: float,
+                      travel_limit: Any, contact: bool, force_limit: float | None, device: str,
+                      c_min: float | None, c_max: float | None, speed: float | None, progress: Any) -> Any:
+    """The half car's clairvoyant optimum through the door for vehicle models."""
+    from .half_car import _keywords
+    from .results import ModelOptimumResult
+
+    if _instance("device", device, str, "'actuator' or 'semi-active'") != "actuator":
+        raise ValueError("device: the semi-active optimum is the quarter car's; a half car's optimum is the actuator's")
+    for k, val in (("c_min", c_min), ("c_max", c_max)):
+        if val is not None:
+            raise ValueError(f"{k} sets the variable damper of device='semi-active'; the actuator's optimum has no damper")
+    keywords, rest = _keywords("active", {"speed": speed, "t_end": t_end})
+    cfg = _config("passive", alpha=alpha, road=road, t_end=t_end)
+    kw: dict[str, Any] = {"dt": _number("dt", dt), "contact": _instance("contact", contact, bool, "True or False")}
+    if force_limit is not None:
+        kw["force_limit"] = _number("force_limit", force_limit)
+    kw.update(_travel_limit(travel_limit))
+    report = reporter(progress, "clairvoyant")
+    if report:
+        report(0, 1, "solving the half car's QP (Clarabel)")
+    d = _core.model_optimum(cfg, vehicle=vehicle, keywords=keywords, **kw)
+    if report:
+        report(1, 1, f"f* = {d['f_star']:.6g}")
+    return ModelOptimumResult(d)
+
+
 def clairvoyant(*, vehicle: Vehicle | None = None, alpha: float = _ALPHA, road: Road | None = None,
                 t_end: float | None = None, dt: float = _core.CLAIRVOYANT_DT, travel_limit: Any = "passive",
                 contact: bool = True, force_limit: float | None = None, device: str = "actuator",
-                c_min: float | None = None, c_max: float | None = None, progress: Any = None) -> Any:
+                c_min: float | None = None, c_max: float | None = None, speed: float | None = None,
+                progress: Any = None) -> Any:
     """The clairvoyant optimum on the linear plant (``k_s1``, ``k_t1``) with the road known in
     advance, held over intervals of ``dt``.
+
+    A :class:`HalfCar` ``vehicle`` gives the half car's optimum (:class:`ModelOptimumResult`):
+    a force at each axle minimising the mean of the axles' objectives, each wheel's travel
+    within the limit (``"passive"``: the largest of the passive half car's) and its tire
+    pressing on the road; ``speed`` (m/s) drives a road given in time. Its replay is on the
+    linear plant with the roads eight times finer.
 
     ``device="actuator"`` (the default) gives the force trajectory ``F(t)`` of an ideal
     actuator, a convex QP whose ``f_star`` no causal law beats on that plant
@@ -68,6 +102,12 @@ def clairvoyant(*, vehicle: Vehicle | None = None, alpha: float = _ALPHA, road: 
     >>> round(r.f_star, 4), abs(r.linear_replay["f"] / r.f_star - 1) < 1e-3
     (0.0611, True)
     """
+    if isinstance(vehicle, _core.HalfCar):
+        return _half_car_optimum(vehicle, alpha=alpha, road=road, t_end=t_end, dt=dt, travel_limit=travel_limit,
+                                 contact=contact, force_limit=force_limit, device=device, c_min=c_min, c_max=c_max,
+                                 speed=speed, progress=progress)
+    if speed is not None:
+        raise ValueError("invalid speed: applies to a half car, whose rear wheel follows; give vehicle=qvm_rs.HalfCar(...)")
     kw: dict[str, Any] = {"alpha": _number("alpha", alpha), "dt": _number("dt", dt),
                           "contact": _instance("contact", contact, bool, "True or False")}
     if vehicle is not None:

@@ -335,3 +335,38 @@ class SweepResult:
         import pandas as pd
 
         return pd.DataFrame({**self.params, **self.metrics, "status": self.status}, index=self.index)
+
+
+class ModelOptimumResult:
+    """The clairvoyant optimum of a vehicle model of several corners: per node ``t``, each
+    corner's ``front_road``, ``front_suspension_travel``, ..., per interval its held
+    ``front_force``, ...; ``f_star`` (the model's objective, the mean of its corners'), the
+    ``travel_limit`` it respected (m, None for none), ``iterations``, and the forces replayed on
+    the linear plant with the roads eight times finer (``replay_f``, ``replay_peak_travel``)."""
+
+    def __init__(self, d: dict[str, Any]) -> None:
+        self._d = d
+
+    def __getattr__(self, name: str) -> Any:
+        d = self.__dict__.get("_d", {})
+        if name in d:
+            return d[name]
+        raise AttributeError(f"ModelOptimumResult has no attribute {name!r}; it has {', '.join(d)}")
+
+    def __getitem__(self, key: str) -> Any:
+        return self._d[key]
+
+    def keys(self) -> list[str]:
+        """The names of the arrays and values."""
+        return list(self._d)
+
+    def __repr__(self) -> str:
+        limit = "none" if self.travel_limit is None else f"{self.travel_limit:.4g} m"
+        return (f"ModelOptimumResult(f_star={self.f_star:.6g}, intervals={self.t.size - 1}, travel_limit={limit}, "
+                f"replay_f={self.replay_f:.6g})")
+
+    def __getstate__(self) -> dict[str, Any]:
+        return self._d
+
+    def __setstate__(self, d: dict[str, Any]) -> None:
+        self._d = d

@@ -447,3 +447,76 @@ fn half_car_sweep_is_its_objective_point_by_point() {
         .code(2)
         .stderr(predicate::str::contains("is a half car's body"));
 }
+
+/// `clairvoyant --model half-car`: a force, a road and a travel per axle at every node, the
+/// travel within the limit, and the semi-active optimum refused.
+#[test]
+fn half_car_clairvoyant_gives_each_axle_its_force() {
+    let out = qvm()
+        .args([
+            "clairvoyant",
+            "--model",
+            "half-car",
+            "--dt",
+            "0.01",
+            "--travel-limit",
+            "0.06",
+        ])
+        .assert()
+        .success();
+    let stderr = String::from_utf8(out.get_output().stderr.clone()).unwrap();
+    assert!(
+        stderr.contains("f_star=") && stderr.contains("travel_limit_m=0.06"),
+        "{stderr}"
+    );
+    let (header, rows) = csv(&[
+        "clairvoyant",
+        "--model",
+        "half-car",
+        "--dt",
+        "0.01",
+        "--travel-limit",
+        "0.06",
+    ]);
+    assert_eq!(
+        header,
+        [
+            "t_s",
+            "front_road_m",
+            "rear_road_m",
+            "front_suspension_travel_m",
+            "rear_suspension_travel_m",
+            "front_force_N",
+            "rear_force_N"
+        ]
+    );
+    assert!(rows
+        .iter()
+        .all(|r| r[3].abs() <= 0.06 * (1.0 + 1e-6) && r[4].abs() <= 0.06 * (1.0 + 1e-6)));
+    // The rear wheel meets the highest bump (bump 2, at 10 km/h) a wheelbase later.
+    let peak = |c: usize| {
+        rows.iter()
+            .max_by(|a, b| a[c].total_cmp(&b[c]))
+            .map(|r| r[0])
+            .unwrap()
+    };
+    assert!((peak(1) - 2.25).abs() < 0.006, "{}", peak(1));
+    assert!(
+        (peak(2) - peak(1) - 2.4 / (10.0 / 3.6)).abs() < 0.011,
+        "{}",
+        peak(2)
+    );
+    qvm()
+        .args([
+            "clairvoyant",
+            "--model",
+            "half-car",
+            "--device",
+            "semi-active",
+        ])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains(
+            "the semi-active optimum is the quarter car's",
+        ));
+}

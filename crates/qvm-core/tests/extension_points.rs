@@ -297,6 +297,7 @@ fn a_road_kind_from_outside_the_core_runs_under_the_quarter_and_the_half_car() {
 /// A vehicle model written outside the core: one mass on a spring `k` with a skyhook damper
 /// `bs` and a second spring `bu` to the road, H(s) = (k + bu) / (m s^2 + bs s + k + bu). Its
 /// objective is the body acceleration's squared gain summed over three frequencies.
+#[derive(Clone, Copy)]
 struct Bouncer {
     m: f64,
     k: f64,
@@ -350,10 +351,37 @@ impl qvm_core::vehicle_model::VehicleModel for Bouncer {
             a: nalgebra::DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -k / m, -self.x[0] / m]),
             road: nalgebra::DMatrix::from_column_slice(2, 1, &[0.0, k / m]),
             behind: vec![0.0],
-            outputs: vec![LinearOutput::of_states("body", "", 2, 1, &[(0, 1.0)], 0)],
+            force: nalgebra::DMatrix::from_column_slice(2, 1, &[0.0, 1.0 / m]),
+            static_loads: vec![m * 9.81],
+            // Its spring to the road is its suspension and its tire at once.
+            outputs: vec![
+                LinearOutput::of_states("body_displacement", "", 2, 1, &[(0, 1.0)], 0),
+                LinearOutput::of_states("suspension_travel", "", 2, 1, &[(0, 1.0)], 0)
+                    .with_road(0, -1.0),
+                LinearOutput::of_states("tire_force", "_N_m", 2, 1, &[(0, k)], 0).with_road(0, -k),
+            ],
             mode_names: vec!["bounce".into()],
             parameters: vec![("bs".into(), self.x[0]), ("bu".into(), self.x[1])],
             corners: Vec::new(),
+        })
+    }
+    fn actuated(&self) -> qvm_core::Result<qvm_core::analysis::linear_model::LinearModel> {
+        Bouncer {
+            x: [0.0, 0.0],
+            ..*self
+        }
+        .linear_model()
+    }
+    fn wheel_roads(&self) -> qvm_core::Result<(Vec<qvm_core::RoadInput>, f64)> {
+        Ok((vec![qvm_core::RoadInput::double_bump()], 4.0))
+    }
+    fn alpha(&self) -> f64 {
+        5.0
+    }
+    fn passive_travel(&self, _dt_out: f64) -> qvm_core::Result<f64> {
+        Err(qvm_core::QvmError::Inconsistent {
+            field: "travel_limit".into(),
+            reason: "a bouncer has no passive system: give a travel limit".into(),
         })
     }
 }
@@ -399,4 +427,32 @@ fn a_vehicle_model_from_outside_the_core_runs_through_the_door() {
     let r = &rows[0].result;
     assert!(r.f < model.objective_at(&start).unwrap().0);
     assert!(bounds.contains(&r.x));
+    // The clairvoyant optimum of its force: free forces do better than forces held near zero,
+    // and a limit it gives is kept; the passive travel it lacks is its error.
+    use qvm_core::analysis::clairvoyant::TravelLimit;
+    use qvm_core::vehicle_model::clairvoyant::{optimum, OptimumLimits};
+    let limits = OptimumLimits {
+        dt: 0.01,
+        travel: TravelLimit::Unlimited,
+        contact: false,
+        force_limit: None,
+    };
+    let free = optimum(&model, &limits).unwrap();
+    let held = optimum(
+        &model,
+        &OptimumLimits {
+            force_limit: Some(1.0),
+            ..limits
+        },
+    )
+    .unwrap();
+    assert!(
+        free.f_star < 0.5 * held.f_star,
+        "{} {}",
+        free.f_star,
+        held.f_star
+    );
+    assert!(held.forces[0].iter().all(|u| u.abs() <= 1.0 + 1e-6));
+    let e = optimum(&model, &OptimumLimits::default()).unwrap_err();
+    assert!(e.to_string().contains("passive system"), "{e}");
 }

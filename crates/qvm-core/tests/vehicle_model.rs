@@ -197,3 +197,97 @@ fn half_car_modes_are_its_quarter_cars_at_dynamic_index_one() {
         }
     }
 }
+
+/// The clairvoyant optimum through the door, on the quarter car, is the quarter car's own QP
+/// (in other coordinates): the same `f*` and the same forces, with each limit.
+#[test]
+fn the_doors_optimum_of_the_quarter_car_is_its_own_qp() {
+    use qvm_core::analysis::clairvoyant::{Clairvoyant, TravelLimit};
+    use qvm_core::vehicle_model::clairvoyant::{optimum, OptimumLimits};
+    for (travel, force_limit) in [
+        (TravelLimit::PassivePeak, None),
+        (TravelLimit::Given(0.05), Some(1500.0)),
+        (TravelLimit::Unlimited, None),
+    ] {
+        let dt = 0.01;
+        let own = Clairvoyant {
+            dt,
+            travel_limit: travel,
+            force_limit,
+            ..Default::default()
+        }
+        .solve()
+        .unwrap();
+        let door = optimum(
+            &SimulationConfig::default(),
+            &OptimumLimits {
+                dt,
+                travel,
+                force_limit,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        assert_eq!(door.travel_limit, own.travel_limit);
+        assert!(
+            (door.f_star - own.f_star).abs() < 1e-7 * own.f_star,
+            "{travel:?}: {} against {}",
+            door.f_star,
+            own.f_star
+        );
+        let peak = own.force.iter().map(|f| f.abs()).fold(0.0, f64::max);
+        for (a, b) in door.forces[0].iter().zip(&own.force) {
+            assert!((a - b).abs() < 1e-4 * peak, "{travel:?}: {a} against {b}");
+        }
+        // The finer replay agrees with the optimum, as the adaptive one does.
+        assert!((door.replay_f - door.f_star).abs() < 0.05 * door.f_star);
+        if let Some(f) = force_limit {
+            assert!(door.forces[0].iter().all(|u| u.abs() <= f * (1.0 + 1e-6)));
+        }
+    }
+}
+
+/// At dynamic index 1 the half car's optimum is its two quarter cars' optima, each corner's
+/// forces its axle's, the rear on the road a wheelbase behind, `f*` their mean.
+#[test]
+fn the_half_cars_optimum_is_its_quarter_cars_at_dynamic_index_one() {
+    use qvm_core::analysis::clairvoyant::{Clairvoyant, TravelLimit};
+    use qvm_core::half_car::Axle;
+    use qvm_core::vehicle_model::clairvoyant::{optimum, OptimumLimits};
+    let half = half_car(SystemKind::Active, Gains::paper_best());
+    let limits = OptimumLimits {
+        dt: 0.005,
+        travel: TravelLimit::Given(0.06),
+        ..Default::default()
+    };
+    let door = optimum(&half, &limits).unwrap();
+    assert_eq!(door.forces.len(), 2);
+    let mut mean = 0.0;
+    for axle in Axle::BOTH {
+        let q = half.axle_config(axle).unwrap();
+        let own = Clairvoyant {
+            vehicle: q.vehicle,
+            road: q.road.clone(),
+            t_end: q.t_end,
+            dt: limits.dt,
+            travel_limit: limits.travel,
+            ..Default::default()
+        }
+        .solve()
+        .unwrap();
+        mean += 0.5 * own.f_star;
+        let peak = own.force.iter().map(|f| f.abs()).fold(0.0, f64::max);
+        for (a, b) in door.forces[axle.index()].iter().zip(&own.force) {
+            assert!(
+                (a - b).abs() < 1e-4 * peak,
+                "{}: {a} against {b}",
+                axle.name()
+            );
+        }
+    }
+    assert!(
+        (door.f_star - mean).abs() < 1e-7 * mean,
+        "{} against {mean}",
+        door.f_star
+    );
+}

@@ -174,3 +174,54 @@ pub fn clairvoyant_semi_active<'py>(
     d.set_item("halved_f", r.halved_f)?;
     Ok(d)
 }
+
+/// The clairvoyant optimum of the run's model (the quarter car of `config`, or the half car
+/// of `vehicle` with its axles' `keywords`) through the door for vehicle models: per node
+/// `t`, each corner's `{corner}_road` and `{corner}_suspension_travel`, per interval its
+/// `{corner}_force`, and `f_star`, `travel_limit`, `iterations`, `replay_f`,
+/// `replay_peak_travel`.
+#[pyfunction]
+#[pyo3(signature = (config, *, vehicle=None, keywords=None, dt=Clairvoyant::DEFAULT_DT,
+    travel_limit=None, unlimited_travel=false, contact=true, force_limit=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn model_optimum<'py>(
+    py: Python<'py>,
+    config: PyRef<'_, crate::config::PyConfig>,
+    vehicle: Option<PyRef<'_, crate::half_car::PyHalfCar>>,
+    keywords: Option<crate::half_car::HalfCarKeywords>,
+    dt: f64,
+    travel_limit: Option<f64>,
+    unlimited_travel: bool,
+    contact: bool,
+    force_limit: Option<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    use qvm_core::vehicle_model::clairvoyant::{optimum, OptimumLimits};
+    let model = crate::half_car::vehicle_model(&config, vehicle.as_deref(), keywords)?;
+    let limits = OptimumLimits {
+        dt,
+        travel: TravelLimit::given(travel_limit, unlimited_travel).map_err(value_error)?,
+        contact,
+        force_limit,
+    };
+    let r = py
+        .detach(|| optimum(&*model, &limits))
+        .map_err(value_error)?;
+    let corners = model.corners();
+    let name = |i: usize, what: &str| match corners.get(i) {
+        Some(c) => format!("{c}_{what}"),
+        None => what.to_string(),
+    };
+    let d = PyDict::new(py);
+    d.set_item("t", r.t.clone().into_pyarray(py))?;
+    for (i, ((z, x), f)) in r.roads.iter().zip(&r.travel).zip(&r.forces).enumerate() {
+        d.set_item(name(i, "road"), z.clone().into_pyarray(py))?;
+        d.set_item(name(i, "suspension_travel"), x.clone().into_pyarray(py))?;
+        d.set_item(name(i, "force"), f.clone().into_pyarray(py))?;
+    }
+    d.set_item("f_star", r.f_star)?;
+    d.set_item("travel_limit", r.travel_limit)?;
+    d.set_item("iterations", r.iterations)?;
+    d.set_item("replay_f", r.replay_f)?;
+    d.set_item("replay_peak_travel", r.replay_peak_travel)?;
+    Ok(d)
+}

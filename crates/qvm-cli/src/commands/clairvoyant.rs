@@ -2,7 +2,9 @@
 //! the variable damper's `c(t)`), one CSV row per node, and its objective and replays on
 //! stderr.
 
-use crate::args::{usage, DamperArgs, LimitArgs, RoadArgs, VehicleArgs};
+use crate::args::{
+    half_car_vehicle, usage, DamperArgs, LimitArgs, ModelArg, RoadArgs, VehicleArgs,
+};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
@@ -44,9 +46,16 @@ pub struct ClairvoyantArgs {
     t_end: Option<f64>,
     #[command(flatten)]
     vehicle: VehicleArgs,
+    /// Vehicle model: a half car's optimum has a force at each axle and minimises the mean of
+    /// its axles' objectives (the actuator only).
+    #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
+    model: ModelArg,
 }
 
 pub fn run(a: ClairvoyantArgs) -> Result<(), CliError> {
+    if a.model == ModelArg::HalfCar {
+        return half_car(&a);
+    }
     let road = a.road.road(&DOUBLE_BUMP, Iso8608::default_road())?;
     // The optimum is the linear plant's and replays on the non-linear spring and tire; the
     // passive run that sets the default travel limit reads the damper, and so does a variable
@@ -189,4 +198,70 @@ fn write_nodes(
         out.row(&row.into_iter().map(fmt_f64).collect::<Vec<_>>())?;
     }
     out.finish()
+}
+
+/// The half car's optimum through the door for vehicle models: one force per axle, one CSV
+/// row per node with each axle's road, travel and force.
+fn half_car(a: &ClairvoyantArgs) -> Result<(), CliError> {
+    use qvm_core::half_car::{Axle, HalfCarConfig};
+    use qvm_core::vehicle_model::clairvoyant::{optimum, OptimumLimits};
+    if a.device == DeviceArg::SemiActive {
+        return Err(CliError::Usage(
+            "--device semi-active: the semi-active optimum is the quarter car's; a half car's optimum is the actuator's".into(),
+        ));
+    }
+    if DamperSetting::given(a.damper.c_min, a.damper.c_max).map_err(|e| usage(&e))?
+        != DamperSetting::default()
+    {
+        return Err(CliError::Usage(
+            "--c-min and --c-max set the variable damper of --device semi-active; the actuator's optimum has no damper".into(),
+        ));
+    }
+    let (road, speed) = a
+        .road
+        .half_car_road(&DOUBLE_BUMP, Iso8608::default_road())?;
+    let config = HalfCarConfig {
+        vehicle: half_car_vehicle(&a.vehicle)?,
+        road,
+        speed,
+        t_end: a.t_end,
+        alpha: a.alpha,
+        ..Default::default()
+    }
+    .validated()
+    .map_err(|e| usage(&e))?;
+    let limits = OptimumLimits {
+        dt: a.dt,
+        travel: a.limits.travel()?,
+        contact: !a.limits.no_contact,
+        force_limit: a.limits.force_limit,
+    };
+    let bar = crate::progress::spinner("solving the half car's clairvoyant QP");
+    let r = optimum(&config, &limits).map_err(|e| usage(&e))?;
+    bar.finish_and_clear();
+    let mut header = vec!["t_s".to_string()];
+    for what in ["road_m", "suspension_travel_m", "force_N"] {
+        header.extend(Axle::BOTH.iter().map(|x| format!("{}_{what}", x.name())));
+    }
+    let mut out = CsvOut::stdout();
+    out.header(&header.iter().map(String::as_str).collect::<Vec<_>>())?;
+    for (k, t) in r.t.iter().enumerate() {
+        let mut row = vec![*t];
+        row.extend(r.roads.iter().map(|z| z[k]));
+        row.extend(r.travel.iter().map(|d| d[k]));
+        row.extend(r.forces.iter().map(|f| f[k.min(f.len() - 1)]));
+        if !out.row_f64(&row) {
+            break;
+        }
+    }
+    out.finish()?;
+    eprintln!(
+        "f_star={} travel_limit_m={} iterations={} replay_f={} replay_peak_travel_m={}",
+        fmt_f64(r.f_star),
+        r.travel_limit.map_or("none".into(), fmt_f64),
+        r.iterations,
+        fmt_f64(r.replay_f),
+        fmt_f64(r.replay_peak_travel)
+    );
+    Ok(())
 }

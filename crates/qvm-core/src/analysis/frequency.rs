@@ -101,6 +101,12 @@ pub fn quarter_linear_model(config: &SimulationConfig) -> Result<LinearModel> {
         a: DMatrix::from_iterator(4, 4, a.iter().copied()),
         road: DMatrix::from_column_slice(4, 1, b.as_slice()),
         behind: vec![0.0],
+        force: DMatrix::from_column_slice(
+            4,
+            1,
+            &[0.0, 0.0, 1.0 / config.vehicle.ms, -1.0 / config.vehicle.mu],
+        ),
+        static_loads: vec![config.vehicle.static_tire_load()],
         outputs: corner_outputs("", 4, 1, &[(0, 1.0)], 1, 0, kt),
         mode_names: vec!["body bounce".into(), "wheel hop".into()],
         parameters,

@@ -60,6 +60,11 @@ pub struct LinearModel {
     pub road: DMatrix<f64>,
     /// How far behind the first wheel each wheel meets the road, m (0 for the first).
     pub behind: Vec<f64>,
+    /// n x (corners): column `i` is a force pair at corner `i`, up on the body and down on
+    /// the wheel, N (an actuator's force there).
+    pub force: DMatrix<f64>,
+    /// Each corner's static tire load `g (m_s,i + m_u,i)`, N.
+    pub static_loads: Vec<f64>,
     /// The outputs, in column order.
     pub outputs: Vec<LinearOutput>,
     /// The names of the modes, lowest frequency first (`body bounce`, `wheel hop`).
@@ -91,6 +96,27 @@ pub struct ModeShape {
 }
 
 impl LinearModel {
+    /// The output `name` of `corner` (its prefix; a model of one corner has none), or an
+    /// error naming it.
+    pub fn corner_output(&self, corner: usize, name: &str) -> Result<&LinearOutput> {
+        let full = match self.corners.get(corner) {
+            Some(c) => format!("{c}_{name}"),
+            None => name.to_string(),
+        };
+        self.outputs
+            .iter()
+            .find(|o| o.name == full)
+            .ok_or_else(|| QvmError::Inconsistent {
+                field: "model".into(),
+                reason: format!("the linear model has no output {full}"),
+            })
+    }
+
+    /// The number of corners: one force column each.
+    pub fn corner_count(&self) -> usize {
+        self.force.ncols()
+    }
+
     /// Whether a wheel meets the road behind another, so that the response needs a speed.
     pub fn needs_speed(&self) -> bool {
         self.behind.iter().any(|d| *d != 0.0)

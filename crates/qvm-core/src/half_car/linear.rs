@@ -103,9 +103,16 @@ pub fn half_car_linear_model(config: &HalfCarConfig) -> Result<LinearModel> {
         ),
     ];
     let mut parameters = Vec::new();
+    let mut force = DMatrix::zeros(8, 2);
+    let mut static_loads = Vec::new();
     for (axle, x) in Axle::BOTH.into_iter().zip([v.a, -v.b]) {
         let i = axle.index();
         let cfg = config.axle_config(axle)?;
+        // A force pair at the axle: up on the body at x, down on the wheel.
+        force[(4, i)] = 1.0 / v.mass;
+        force[(5, i)] = x / v.pitch_inertia;
+        force[(6 + i, i)] = -1.0 / cfg.vehicle.mu;
+        static_loads.push(cfg.vehicle.static_tire_load());
         let kt = cfg.model()?.elements().linear_rates().1;
         outputs.extend(corner_outputs(
             &format!("{}_", axle.name()),
@@ -129,6 +136,8 @@ pub fn half_car_linear_model(config: &HalfCarConfig) -> Result<LinearModel> {
         a: DMatrix::from_iterator(8, 8, a.iter().copied()),
         road: DMatrix::from_iterator(8, 2, b.iter().copied()),
         behind: vec![0.0, v.wheelbase()],
+        force,
+        static_loads,
         outputs,
         // Sorted by frequency the body's two modes come first; an overdamped pair of real
         // roots is paired by size, so the wheels' modes are not told apart by axle.

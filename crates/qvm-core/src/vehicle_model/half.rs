@@ -3,10 +3,15 @@
 
 use super::VehicleModel;
 use crate::analysis::linear_model::LinearModel;
-use crate::error::Result;
-use crate::half_car::{half_car_linear_model, half_car_objective, Axle, HalfCarConfig};
+use crate::error::{QvmError, Result};
+use crate::half_car::{
+    half_car_linear_model, half_car_objective, simulate_half_car, Axle, AxleSetup, HalfCarConfig,
+};
+use crate::model::laws::LawSpec;
 use crate::ode::SolverStatus;
 use crate::optimize::Bounds;
+use crate::road::RoadInput;
+use crate::{Gains, SystemKind};
 
 impl VehicleModel for HalfCarConfig {
     fn name(&self) -> &'static str {
@@ -39,5 +44,56 @@ impl VehicleModel for HalfCarConfig {
 
     fn linear_model(&self) -> Result<LinearModel> {
         half_car_linear_model(self)
+    }
+
+    fn actuated(&self) -> Result<LinearModel> {
+        let axle = AxleSetup {
+            system: SystemKind::Active,
+            law: LawSpec::skyhook(Gains::new(0.0, 0.0)?),
+            ..Default::default()
+        };
+        half_car_linear_model(&HalfCarConfig {
+            front: axle.clone(),
+            rear: axle,
+            ..self.clone()
+        })
+    }
+
+    fn wheel_roads(&self) -> Result<(Vec<RoadInput>, f64)> {
+        Ok((
+            Axle::BOTH
+                .iter()
+                .map(|&a| self.road_of(a))
+                .collect::<Result<_>>()?,
+            self.end()?,
+        ))
+    }
+
+    fn alpha(&self) -> f64 {
+        self.alpha
+    }
+
+    fn passive_travel(&self, dt_out: f64) -> Result<f64> {
+        let passive = HalfCarConfig {
+            front: AxleSetup::default(),
+            rear: AxleSetup::default(),
+            dt_out,
+            ..self.clone()
+        };
+        let run = simulate_half_car(&passive)?;
+        if !run.summary.status.is_success() {
+            return Err(QvmError::Numerical {
+                reason: format!(
+                    "the passive run that sets the default travel limit failed: {}",
+                    run.summary.explain(&passive.solver)
+                ),
+            });
+        }
+        Ok(run
+            .summary
+            .axles
+            .iter()
+            .map(|a| a.peak_travel)
+            .fold(0.0, f64::max))
     }
 }

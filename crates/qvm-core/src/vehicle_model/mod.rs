@@ -2,6 +2,7 @@
 //! (its corners, its tunable parameters and objective, its linearisation), so that the quarter
 //! car, the half car and a model from outside the core run through the same code.
 
+pub mod clairvoyant;
 mod half;
 mod quarter;
 
@@ -11,6 +12,7 @@ use crate::ode::SolverStatus;
 use crate::optimize::{Bounds, HookeJeevesOptions};
 use crate::paper::tuning::search_from_starts;
 use crate::paper::{SearchMap, StartObserver, TuneRow};
+use crate::road::RoadInput;
 
 /// A vehicle model with its run settings: the quarter car ([`crate::SimulationConfig`]), the
 /// half car ([`crate::half_car::HalfCarConfig`]), or one from outside the core.
@@ -41,6 +43,21 @@ pub trait VehicleModel: Send + Sync {
     /// The linearisation about equilibrium with its named outputs, or an error naming what
     /// is not linear.
     fn linear_model(&self) -> Result<LinearModel>;
+
+    /// The linear active plant: this vehicle with an ideal actuator at every corner and no
+    /// law (the springs' and tires' linear rates, no damper), whose forces are
+    /// [`LinearModel::force`]'s columns.
+    fn actuated(&self) -> Result<LinearModel>;
+
+    /// The road under each wheel, front first, and the run's end time, s.
+    fn wheel_roads(&self) -> Result<(Vec<RoadInput>, f64)>;
+
+    /// The weight `α` of the wheels' acceleration in the objective.
+    fn alpha(&self) -> f64;
+
+    /// The largest suspension travel of any corner when every corner is passive (the paper's
+    /// non-linear passive system) on this run's road, sampled every `dt_out`, m.
+    fn passive_travel(&self, dt_out: f64) -> Result<f64>;
 }
 
 /// The positions of the parameter `name` in `model`'s parameters: the parameter itself, or

@@ -2,13 +2,18 @@
 //! linearisation.
 
 use super::VehicleModel;
+use crate::analysis::clairvoyant::Clairvoyant;
 use crate::analysis::frequency::quarter_linear_model;
 use crate::analysis::linear_model::LinearModel;
 use crate::error::Result;
+use crate::model::laws::LawSpec;
+use crate::model::Actuator;
 use crate::ode::SolverStatus;
 use crate::optimize::Bounds;
 use crate::paper::law_box;
+use crate::road::RoadInput;
 use crate::run::{objective, SimulationConfig};
+use crate::{Gains, SystemKind};
 
 impl VehicleModel for SimulationConfig {
     fn name(&self) -> &'static str {
@@ -55,5 +60,32 @@ impl VehicleModel for SimulationConfig {
 
     fn linear_model(&self) -> Result<LinearModel> {
         quarter_linear_model(self)
+    }
+
+    fn actuated(&self) -> Result<LinearModel> {
+        quarter_linear_model(&SimulationConfig {
+            system: SystemKind::Active,
+            law: LawSpec::skyhook(Gains::new(0.0, 0.0)?),
+            actuator: Actuator::default(),
+            ..self.clone()
+        })
+    }
+
+    fn wheel_roads(&self) -> Result<(Vec<RoadInput>, f64)> {
+        Ok((vec![self.road.clone()], self.t_end))
+    }
+
+    fn alpha(&self) -> f64 {
+        self.alpha
+    }
+
+    fn passive_travel(&self, dt_out: f64) -> Result<f64> {
+        Clairvoyant {
+            vehicle: self.vehicle,
+            road: self.road.clone(),
+            t_end: self.t_end,
+            ..Default::default()
+        }
+        .passive_peak_travel(dt_out)
     }
 }
