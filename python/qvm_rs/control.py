@@ -52,7 +52,7 @@ def _half_car_optimum(vehicle: Any, *, alpha: float, road: Road | None, t_end: f
         if val is not None:
             raise ValueError(f"{k} sets the variable damper of device='semi-active'; the actuator's optimum has no damper")
     keywords, rest = _keywords("active", {"speed": speed, "t_end": t_end})
-    cfg = _config("passive", alpha=alpha, road=road, t_end=t_end)
+    cfg = _config("passive", alpha=alpha, road=road, **rest)
     kw: dict[str, Any] = {"dt": _number("dt", dt), "contact": _instance("contact", contact, bool, "True or False")}
     if force_limit is not None:
         kw["force_limit"] = _number("force_limit", force_limit)
