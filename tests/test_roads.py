@@ -122,3 +122,52 @@ def test_a_half_car_results_times_and_states_are_read_only():
     with pytest.raises(ValueError, match="read-only"):
         r.t[0] = 1.0
     assert r.pitch.shape == r.t.shape
+
+
+def test_a_profile_given_as_a_callable_is_the_same_road_as_its_samples():
+    def f(x):
+        return 0.03 * np.sin(2 * np.pi * x / 9.0) * np.exp(-x / 60.0)
+
+    x = np.linspace(0.0, 120.0, 4801)
+    samples = qvm_rs.road("measured", profile=(x, f(x)), speed=8.0)
+    function = qvm_rs.road("measured", profile=f, speed=8.0)
+    assert repr(function).startswith("road('measured', profile=<function") and "speed=8.0" in repr(function)
+    np.testing.assert_allclose(function.height([0.0, 1.0, 5.0]), f(8.0 * np.array([0.0, 1.0, 5.0])), rtol=1e-15)
+    a = qvm_rs.simulate("passive", road=samples, t_end=4.0)
+    b = qvm_rs.simulate("passive", road=function, t_end=4.0)
+    assert a.success and b.success
+    # The spline of 2.5 cm samples is the function to about 1e-9 m.
+    np.testing.assert_allclose(b.body_displacement, a.body_displacement, atol=1e-7)
+    # The half car's rear wheel reads it a wheelbase behind, and f(0) before its start.
+    h = qvm_rs.simulate("passive", road=function, t_end=2.0, vehicle=qvm_rs.HalfCar())
+    delay = qvm_rs.HalfCar().wheelbase / 8.0
+    later = h.t >= delay
+    np.testing.assert_allclose(h.rear_road[later], f(8.0 * (h.t[later] - delay)), rtol=1e-12, atol=1e-15)
+    assert np.all(h.rear_road[~later] == f(0.0))
+
+
+def test_a_callable_profile_is_checked_and_its_failure_fails_the_run(monkeypatch):
+    for profile, kw, error, says in [
+        (lambda x: np.nan, {}, ValueError, "finite"),
+        (lambda x: "flat", {}, TypeError, "not a number"),
+        (lambda x: 0.0, {"speed_end": 5.0}, ValueError, "speed_end"),
+        (lambda x: 0.0, {"speed": -1.0}, ValueError, "speed"),
+        (3.0, {}, TypeError, "profile"),
+    ]:
+        with pytest.raises(error, match=says):
+            qvm_rs.road("measured", profile=profile, **kw)
+    with pytest.raises(ValueError, match="applies to the measured road"):
+        qvm_rs.road("sine", profile=lambda x: 0.0)
+    with pytest.raises(TypeError, match="does not pickle"):
+        pickle.dumps(qvm_rs.road("measured", profile=lambda x: 0.0))
+    seen = []
+    monkeypatch.setattr("sys.unraisablehook", lambda u: seen.append(u.exc_value))
+
+    def off_the_map(x):
+        if 20.0 < x < 90.0:
+            raise KeyError("no survey here")
+        return 0.0
+
+    r = qvm_rs.simulate("passive", road=qvm_rs.road("measured", profile=off_the_map, speed=10.0), t_end=4.0)
+    assert not r.success and r.t_final < 2.01
+    assert len(seen) == 1 and isinstance(seen[0], KeyError)

@@ -26,7 +26,12 @@ def roads() -> list[dict[str, Any]]:
 
 def road(kind: str, profile: Any = None, **params: float) -> Road:
     """The road of the registered ``kind`` with its parameters by keyword (the others at their
-    defaults); a measured road takes ``profile=(distance, height)`` in metres.
+    defaults); a measured road takes ``profile=(distance, height)`` in metres, interpolated
+    by a natural cubic spline at native speed, or ``profile=f``, a callable of the distance
+    (m) giving the height (m), called by the solver at every evaluation (a Python call each,
+    far slower; ``f(0)`` before the start). An exception in ``f`` during a run is reported by
+    Python's hook for unraisable exceptions and fails the run. A callable road does not
+    pickle, and has no ``speed_end``.
 
     Examples
     --------
@@ -39,8 +44,10 @@ def road(kind: str, profile: Any = None, **params: float) -> Road:
     _instance("kind", kind, str, "a road kind's name, such as 'sine'")
     values = [(name, _number(name, v)) for name, v in params.items()]
     data = None
+    if callable(profile):
+        return _core.road(kind, values, function=profile)
     if profile is not None:
         if not (isinstance(profile, (tuple, list)) and len(profile) == 2):
-            raise TypeError("profile must be (distance, height), two sequences of metres")
+            raise TypeError("profile must be (distance, height), two sequences of metres, or a callable of distance")
         data = (_reals("profile distance", profile[0]), _reals("profile height", profile[1]))
     return _core.road(kind, values, data)

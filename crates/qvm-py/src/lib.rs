@@ -9,6 +9,7 @@ mod clairvoyant;
 mod config;
 mod convert;
 mod errors;
+mod function_road;
 mod half_car;
 mod laws;
 mod optimize;

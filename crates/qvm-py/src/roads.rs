@@ -77,6 +77,13 @@ impl PyRoad {
                 return Ok((f, args));
             }
         }
+        if let (RoadInput::Open(r), None) = (&me.inner, &me.spec) {
+            if std::ptr::eq(r.kind(), &qvm_core::road::MEASURED) {
+                return Err(pyo3::exceptions::PyTypeError::new_err(
+                    "a road whose profile is a Python callable does not pickle; give the profile as (distance, height) samples",
+                ));
+            }
+        }
         if let Some((kind, values)) = me.registry_spec() {
             // Rebuilt from its kind's registry entry by qvm_rs._core.road.
             let f = py.import("qvm_rs._core")?.getattr("road")?;
@@ -146,7 +153,16 @@ impl PyRoad {
                 .iter()
                 .map(|(n, v)| format!("{n}={}", py_float(py, *v)))
                 .collect();
-            let args = std::iter::once(format!("'{}'", kind.name)).chain(values);
+            // A measured road given as a callable shows it (its Debug is `profile=<...>`).
+            let function = match (&me.inner, &me.spec) {
+                (RoadInput::Open(r), None) if std::ptr::eq(kind, &qvm_core::road::MEASURED) => {
+                    Some(format!("{r:?}"))
+                }
+                _ => None,
+            };
+            let args = std::iter::once(format!("'{}'", kind.name))
+                .chain(function)
+                .chain(values);
             return Ok(format!("road({})", args.collect::<Vec<_>>().join(", ")));
         }
         Ok(match &me.inner {
@@ -532,15 +548,20 @@ fn given_values(kind: &RoadKind, values: &[f64]) -> Vec<(&'static str, f64)> {
 /// The road of the registry's kind `kind` with its parameters by name (the others at their
 /// defaults), and a measured road's `profile` as (distance, height).
 #[pyfunction]
-#[pyo3(signature = (kind, params=None, profile=None))]
+#[pyo3(signature = (kind, params=None, profile=None, function=None))]
 pub fn road(
+    py: Python<'_>,
     kind: &str,
     params: Option<Vec<(String, f64)>>,
     profile: Option<(Vec<f64>, Vec<f64>)>,
+    function: Option<Py<PyAny>>,
 ) -> PyResult<PyRoad> {
     let kind = road_named(kind).map_err(value_error)?;
     let params = params.unwrap_or_default();
     let given: Vec<(&str, f64)> = params.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+    if let Some(f) = function {
+        return function_road(py, kind, &given, f);
+    }
     let data = RoadData {
         profile: profile.as_ref().map(|(x, z)| (x.as_slice(), z.as_slice())),
     };
@@ -554,6 +575,33 @@ pub fn road(
     Ok(PyRoad {
         inner: (kind.build)(&values, &data).map_err(value_error)?,
         spec: Some((kind, values)),
+    })
+}
+
+/// A measured road whose profile is the callable `f` of distance, at the kind's speed (no
+/// `speed_end`: a callable has no length to slow down over).
+fn function_road(
+    py: Python<'_>,
+    kind: &'static RoadKind,
+    given: &[(&str, f64)],
+    f: Py<PyAny>,
+) -> PyResult<PyRoad> {
+    if !std::ptr::eq(kind, &qvm_core::road::MEASURED) {
+        return Err(PyValueError::new_err(format!(
+            "invalid profile: applies to the measured road, not to {}",
+            kind.name
+        )));
+    }
+    if given.iter().any(|(n, _)| *n == "speed_end") {
+        return Err(PyValueError::new_err(
+            "invalid speed_end: a profile given as a callable has no length to slow down over; give the profile as (distance, height) samples",
+        ));
+    }
+    let values = kind.values(given, None).map_err(value_error)?;
+    let road = crate::function_road::FunctionRoad::new(py, f, values[0])?;
+    Ok(PyRoad {
+        inner: RoadInput::open(road),
+        spec: None,
     })
 }
 
