@@ -367,3 +367,104 @@ def test_half_car_clairvoyant_is_its_quarter_cars_at_dynamic_index_one():
         qvm_rs.clairvoyant(vehicle=h, device="semi-active")
     with pytest.raises(ValueError, match="speed: applies to a half car"):
         qvm_rs.clairvoyant(speed=5.0)
+
+
+def test_half_car_clairvoyant_matches_least_squares_on_the_coupled_body():
+    """At dynamic index 0.8 (the default half car, coupled), the unconstrained optimum is a
+    least-squares problem: written here from the equations with scipy's expm on a grid five
+    times finer and the trapezoid rule, and solved by numpy."""
+    from scipy.linalg import expm
+
+    h = qvm_rs.HalfCar()
+    p = qvm_rs.Vehicle()
+    m, iy, a, b, L = h.mass, h.pitch_inertia, h.a, h.b, h.wheelbase
+    ks, kt, mu, alpha, g = p.ks1, p.kt1, p.mu, 5.0, 9.81
+    # Bump 1 under both wheels, and their settling.
+    t_end = 1.6
+    r = qvm_rs.clairvoyant(vehicle=h, dt=0.005, t_end=t_end, travel_limit=None, contact=False)
+    n_int = int(np.ceil(t_end / 0.005 - 1e-9))
+    dt = t_end / n_int
+    assert r.t.size == n_int + 1 and r.t[-1] == pytest.approx(t_end)
+
+    def road(t, delays):
+        z = np.zeros_like(t)
+        for (height, start, duration), d in zip(((0.05, 0.5, 0.25), (0.1, 2.0, 0.5)), delays):
+            s = (t - start - d) / duration
+            on = (s >= 0) & (s <= 1)
+            z[on] += 0.5 * height * (1 - np.cos(2 * np.pi * s[on]))
+        return z
+
+    nodes = np.arange(n_int + 1) * dt
+    roads = [road(nodes, (0.0, 0.0)), road(nodes, (L / (20 / 3.6), L / (10 / 3.6)))]
+    np.testing.assert_allclose(r.front_road, roads[0], atol=1e-15)
+    np.testing.assert_allclose(r.rear_road, roads[1], atol=1e-12)
+    # States [z, th, zuf, zur, dz, dth, duf, dur, zrf, zrr]; inputs [uf, ur, wf, wr].
+    A = np.zeros((10, 10))
+    B = np.zeros((10, 4))
+    A[:4, 4:8] = np.eye(4)
+    acc = np.zeros((4, 14))  # rows: body at front, body at rear, wheel front, wheel rear
+    for i, x in enumerate((a, -b)):
+        f = np.zeros(10)  # the spring's force on the body at the axle
+        f[0], f[1], f[2 + i] = -ks, -ks * x, ks
+        A[4] += f / m
+        A[5] += x * f / iy
+        A[6 + i] = -f / mu
+        A[6 + i, 2 + i] -= kt / mu
+        A[6 + i, 8 + i] += kt / mu
+        B[4, i] += 1 / m
+        B[5, i] += x / iy
+        B[6 + i, i] = -1 / mu
+        B[8 + i, 2 + i] = 1.0
+    for i, x in enumerate((a, -b)):
+        acc[i, :10] = A[4] + x * A[5]
+        acc[i, 10:] = B[4] + x * B[5]
+        acc[2 + i, :10] = A[6 + i]
+        acc[2 + i, 10:] = B[6 + i]
+    weights = np.array([1.0, 1.0, alpha, alpha]) / (2 * g * g)
+    slopes = np.diff(np.array(roads), axis=1) / dt  # (2, n_int)
+
+    def least_squares(fine):
+        """f* and the forces of the optimum with the cost by the trapezoid rule on a grid
+        `fine` times finer than the intervals (exact between its points)."""
+        hf = dt / fine
+        big = expm(np.block([[A, B], [np.zeros((4, 14))]]) * hf)
+        Ad, Bd = big[:10, :10], big[:10, 10:]
+
+        def trajectory(u):
+            """The accelerations at the start and end of each fine step, forces u (n_int, 2)."""
+            x = np.zeros(10)
+            out = np.empty((n_int * fine, 2, 4))
+            for k in range(n_int):
+                v = np.concatenate([u[k], slopes[:, k]])
+                for j in range(fine):
+                    y0 = acc[:, :10] @ x + acc[:, 10:] @ v
+                    x = Ad @ x + Bd @ v
+                    out[k * fine + j] = (y0, acc[:, :10] @ x + acc[:, 10:] @ v)
+            return out
+
+        # Affine in the forces; by time invariance the response to a force held in interval
+        # k is the response to one held in interval 0, shifted by k intervals.
+        zero = trajectory(np.zeros((n_int, 2)))
+        w = np.sqrt(np.tile(weights, n_int * fine * 2) * 0.5 * hf / t_end)
+        G = np.zeros((n_int * fine * 2 * 4, 2 * n_int))
+        for i in range(2):
+            unit = np.zeros((n_int, 2))
+            unit[0, i] = 1.0
+            single = (trajectory(unit) - zero).reshape(n_int * fine, 8)
+            for k in range(n_int):
+                shifted = np.zeros_like(single)
+                shifted[k * fine:] = single[: (n_int - k) * fine]
+                G[:, 2 * k + i] = shifted.reshape(-1) * w
+        y0 = zero.reshape(-1) * w
+        u, *_ = np.linalg.lstsq(G, -y0, rcond=None)
+        return float(((G @ u + y0) ** 2).sum()), u.reshape(n_int, 2)
+
+    # The trapezoid rule's error falls as the step squared: Richardson's extrapolation of
+    # the two grids is the exact cost's optimum.
+    f5, _ = least_squares(5)
+    f10, forces = least_squares(10)
+    assert abs(f10 - r.f_star) < 0.5 * abs(f5 - r.f_star)
+    assert r.f_star == pytest.approx(f10 + (f10 - f5) / 3, rel=1e-4)
+    peak = np.abs(forces).max()
+    for i, axle in enumerate(("front", "rear")):
+        np.testing.assert_allclose(r[f"{axle}_force"], forces[:, i], atol=0.02 * peak)

@@ -297,6 +297,8 @@ def test_a_half_car_sweep_is_its_runs_point_by_point():
     # The body's keys are a half car's; speed and seat are refused on a quarter car.
     for call, says in [(lambda: qvm_rs.sweep({"mass": [500.0]}, ["f"]), "half car"),
                        (lambda: qvm_rs.sweep({"bs": [1.0]}, ["f"], system="active", seat=0.2), "seat"),
-                       (lambda: qvm_rs.sweep({"ms": [300.0]}, ["f"], vehicle=h), "ms")]:
+                       (lambda: qvm_rs.sweep({"ms": [300.0]}, ["f"], vehicle=h), "ms"),
+                       (lambda: qvm_rs.sweep({"bs": [1.0]}, ["f"], vehicle=h, y0=[0.01, 0, 0, 0]), "y0"),
+                       (lambda: qvm_rs.sweep({"bs": [1.0]}, ["f"], vehicle=h, plant="linear"), "plant")]:
         with pytest.raises(ValueError, match=says):
             call()

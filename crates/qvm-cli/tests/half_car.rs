@@ -441,6 +441,53 @@ fn half_car_sweep_is_its_objective_point_by_point() {
         ]);
         assert_eq!(one[0].last().unwrap(), &r[1], "bs = {}", r[0]);
     }
+    // A half car's vehicle file, and a road given in time at the vehicle's --speed.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("hc.toml");
+    std::fs::write(&path, "mass = 640\na = 1.1\nb = 1.4\n[rear]\nks1 = 20000\n").unwrap();
+    let p = path.to_str().unwrap();
+    let (_, swept) = csv_text(&[
+        "sweep",
+        "--model",
+        "half-car",
+        "--vehicle",
+        p,
+        "--param",
+        "bs=900",
+        "--system",
+        "active",
+    ]);
+    let (_, one) = csv_text(&[
+        "objective",
+        "--model",
+        "half-car",
+        "--vehicle",
+        p,
+        "--bs",
+        "900",
+        "--system",
+        "active",
+    ]);
+    assert_eq!(swept[0][1], *one[0].last().unwrap());
+    let (header, sine) = csv_text(&[
+        "sweep",
+        "--model",
+        "half-car",
+        "--road",
+        "sine",
+        "--speed",
+        "10",
+        "--t-end",
+        "3",
+        "--param",
+        "amplitude=0.01,0.02",
+        "--system",
+        "active",
+    ]);
+    assert_eq!(header, ["amplitude", "f", "status"]);
+    // The linear-ish response: twice the amplitude, about four times the objective.
+    let f: Vec<f64> = sine.iter().map(|r| r[1].parse().unwrap()).collect();
+    assert!((f[1] / f[0] - 4.0).abs() < 0.1, "{f:?}");
     qvm()
         .args(["sweep", "--param", "mass=500,600"])
         .assert()

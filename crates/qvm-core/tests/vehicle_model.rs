@@ -172,11 +172,18 @@ fn the_door_refuses_what_a_model_lacks() {
     assert!(e.to_string().contains("rear.system"), "{e}");
 }
 
-/// The decoupled half car's modes are its two quarter cars' modes, the body's and the wheels'.
+/// The decoupled half car's modes are its two quarter cars' modes, the body's and the wheels',
+/// also where both wheels' hops (passive) or the bodies too (b_s = 5000) are overdamped, so
+/// that their real roots must be paired by the degree of freedom they move.
 #[test]
 fn half_car_modes_are_its_quarter_cars_at_dynamic_index_one() {
-    for system in [SystemKind::PassiveLinear, SystemKind::Active] {
-        let half = half_car(system, Gains::paper_best());
+    for (system, gains) in [
+        (SystemKind::PassiveLinear, Gains::paper_best()),
+        (SystemKind::Active, Gains::paper_best()),
+        (SystemKind::Active, Gains::new(5000.0, 2512.0).unwrap()),
+        (SystemKind::Active, Gains::new(8000.0, 0.0).unwrap()),
+    ] {
+        let half = half_car(system, gains);
         let mut want: Vec<(f64, f64)> = qvm_core::half_car::Axle::BOTH
             .iter()
             .flat_map(|&a| half.axle_config(a).unwrap().linear_model().unwrap().modes())
@@ -204,6 +211,17 @@ fn half_car_modes_are_its_quarter_cars_at_dynamic_index_one() {
 fn the_doors_optimum_of_the_quarter_car_is_its_own_qp() {
     use qvm_core::analysis::clairvoyant::{Clairvoyant, TravelLimit};
     use qvm_core::vehicle_model::clairvoyant::{optimum, OptimumLimits};
+    // A limit held only at the nodes, by chattering forces, is refused as the quarter car's.
+    let tight = OptimumLimits {
+        dt: 0.01,
+        travel: TravelLimit::Given(0.005),
+        ..Default::default()
+    };
+    let e = optimum(&SimulationConfig::default(), &tight).unwrap_err();
+    assert!(
+        e.field() == "travel_limit" && e.to_string().contains("chatter"),
+        "{e}"
+    );
     for (travel, force_limit) in [
         (TravelLimit::PassivePeak, None),
         (TravelLimit::Given(0.05), Some(1500.0)),
@@ -239,8 +257,13 @@ fn the_doors_optimum_of_the_quarter_car_is_its_own_qp() {
         for (a, b) in door.forces[0].iter().zip(&own.force) {
             assert!((a - b).abs() < 1e-4 * peak, "{travel:?}: {a} against {b}");
         }
-        // The finer replay agrees with the optimum, as the adaptive one does.
-        assert!((door.replay_f - door.f_star).abs() < 0.05 * door.f_star);
+        // The finer replay is the quarter car's adaptive one on the linear plant, to 0.5 %.
+        assert!(
+            (door.replay_f - own.linear_replay.f).abs() < 5e-3 * own.linear_replay.f,
+            "{travel:?}: {} against {}",
+            door.replay_f,
+            own.linear_replay.f
+        );
         if let Some(f) = force_limit {
             assert!(door.forces[0].iter().all(|u| u.abs() <= f * (1.0 + 1e-6)));
         }

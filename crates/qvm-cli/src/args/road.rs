@@ -176,10 +176,20 @@ impl RoadArgs {
         default: &'static RoadKind,
         iso_base: Iso8608,
     ) -> Result<(RoadInput, Option<f64>), CliError> {
-        if self.kind(default)?.by_distance {
-            return Ok((self.road(default, iso_base)?, None));
-        }
+        let (rest, speed) = self.half_car_split(default)?;
+        Ok((rest.road(default, iso_base)?, speed))
+    }
+
+    /// A half car's road flags without the vehicle's `--speed` on a road given in time, and
+    /// that speed: the road's own flags, and the speed at which the rear wheel follows.
+    pub fn half_car_split(
+        &self,
+        default: &'static RoadKind,
+    ) -> Result<(RoadArgs, Option<f64>), CliError> {
         let mut rest = self.clone();
+        if self.kind(default)?.by_distance {
+            return Ok((rest, None));
+        }
         let speed = rest
             .iso
             .params
@@ -188,7 +198,7 @@ impl RoadArgs {
             .find(|(n, _)| *n == "speed")
             .map(|(_, v)| *v);
         rest.iso.params.given.retain(|(n, _)| *n != "speed");
-        Ok((rest.road(default, iso_base)?, speed))
+        Ok((rest, speed))
     }
 
     /// The values of `kind` from the flags given over its base: the command's ISO road for

@@ -228,13 +228,13 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
     }
     // A half car's rear wheel follows a road given in time at the vehicle's --speed.
     let half_car = a.model.half_car()?;
-    let (road, speed) = if half_car {
-        a.road
-            .half_car_road(&DOUBLE_BUMP, Iso8608::default_road())?
+    let (road_args, speed) = if half_car {
+        a.road.half_car_split(&DOUBLE_BUMP)?
     } else {
-        (a.road.road(&DOUBLE_BUMP, Iso8608::default_road())?, None)
+        (a.road.clone(), None)
     };
-    let swept = a.road.swept(&DOUBLE_BUMP, Iso8608::default_road())?;
+    let road = road_args.road(&DOUBLE_BUMP, Iso8608::default_road())?;
+    let swept = road_args.swept(&DOUBLE_BUMP, Iso8608::default_road())?;
     let frame = if half_car {
         Some(HalfCarFrame {
             vehicle: half_car_vehicle(&a.vehicle)?,
@@ -259,7 +259,12 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
     let base = SweepBase {
         config: SimulationConfig {
             system: a.system.into(),
-            vehicle: a.vehicle.vehicle()?,
+            // A half car's vehicle is its frame's (its file was read above).
+            vehicle: if half_car {
+                qvm_core::Vehicle::paper()
+            } else {
+                a.vehicle.vehicle()?
+            },
             t_end: SimulationConfig::end_time(&road, a.t_end),
             road,
             dt_out: a.dt_out,

@@ -232,24 +232,59 @@ impl LinearModel {
     }
 
     /// The modes from the eigenvalues of `A`, lowest natural frequency first: one per
-    /// conjugate pair, and the real roots of overdamped modes paired from the outside in (the
-    /// smallest with the largest), which pairs each wheel's two roots when the wheels' modes
-    /// are alike.
+    /// conjugate pair, and the real roots of overdamped modes paired by their eigenvectors,
+    /// the two whose motions (the first half of the states, the positions) are the most alike
+    /// first: the two roots of one overdamped degree of freedom move it alike.
     pub fn modes(&self) -> Vec<ModeShape> {
         let eig: Vec<Complex<f64>> = self.a.complex_eigenvalues().iter().copied().collect();
-        let mode = |p: Complex<f64>, q: Complex<f64>| {
-            let wn = (p.norm() * q.norm()).sqrt();
-            (wn / (2.0 * PI), -(p.re + q.re) / (2.0 * wn))
+        let mode = |p: f64, q: f64| {
+            let wn = (p.abs() * q.abs()).sqrt();
+            (wn / (2.0 * PI), -(p + q) / (2.0 * wn))
         };
         let mut out: Vec<(f64, f64)> = eig
             .iter()
             .filter(|p| p.im > 0.0)
-            .map(|p| mode(*p, p.conj()))
+            .map(|p| {
+                let wn = p.norm();
+                (wn / (2.0 * PI), -p.re / wn)
+            })
             .collect();
-        let mut real: Vec<Complex<f64>> = eig.iter().filter(|p| p.im == 0.0).copied().collect();
-        real.sort_by(|p, q| p.norm().total_cmp(&q.norm()));
-        let half = real.len() / 2;
-        out.extend((0..half).map(|i| mode(real[i], real[real.len() - 1 - i])));
+        let n = self.a.nrows();
+        let positions = (n / 2).max(1);
+        // Each real root's motion: the null vector of A - λI, its positions normalised.
+        let motion = |l: f64| -> DVector<f64> {
+            let svd = (&self.a - DMatrix::identity(n, n) * l).svd(false, true);
+            let k = svd.singular_values.imin();
+            let v = svd.v_t.map_or_else(
+                || DVector::zeros(positions),
+                |vt| vt.row(k).transpose().rows(0, positions).into_owned(),
+            );
+            let norm = v.norm();
+            if norm > 0.0 {
+                v / norm
+            } else {
+                v
+            }
+        };
+        let mut real: Vec<(f64, DVector<f64>)> = eig
+            .iter()
+            .filter(|p| p.im == 0.0)
+            .map(|p| (p.re, motion(p.re)))
+            .collect();
+        while real.len() >= 2 {
+            let mut best = (0, 1, -1.0);
+            for i in 0..real.len() {
+                for j in i + 1..real.len() {
+                    let alike = real[i].1.dot(&real[j].1).abs();
+                    if alike > best.2 {
+                        best = (i, j, alike);
+                    }
+                }
+            }
+            let (q, _) = real.remove(best.1);
+            let (p, _) = real.remove(best.0);
+            out.push(mode(p, q));
+        }
         out.sort_by(|p, q| p.0.total_cmp(&q.0));
         out.into_iter()
             .enumerate()

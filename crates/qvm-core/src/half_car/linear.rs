@@ -139,11 +139,8 @@ pub fn half_car_linear_model(config: &HalfCarConfig) -> Result<LinearModel> {
         force,
         static_loads,
         outputs,
-        // Sorted by frequency the body's two modes come first; an overdamped pair of real
-        // roots is paired by size, so the wheels' modes are not told apart by axle.
-        mode_names: ["body 1", "body 2", "wheel hop 1", "wheel hop 2"]
-            .map(String::from)
-            .to_vec(),
+        // Named by rank ("mode 1" lowest): a strong law moves a wheel's mode below the body's.
+        mode_names: Vec::new(),
         parameters,
         corners: Axle::BOTH.iter().map(|a| a.name()).collect(),
     })

@@ -43,6 +43,21 @@ impl HalfCarFrame {
         vehicle: &[(&str, f64)],
         t_end: Option<f64>,
     ) -> Result<HalfCarConfig> {
+        // What a quarter car's run has and a half car's has not is refused, not dropped.
+        if point.y0 != [0.0; 4] {
+            return Err(QvmError::Inconsistent {
+                field: "y0".into(),
+                reason: "applies to the quarter car; a half car starts at rest in equilibrium"
+                    .into(),
+            });
+        }
+        if point.plant != crate::model::Plant::NonLinear {
+            return Err(QvmError::Inconsistent {
+                field: "plant".into(),
+                reason: "applies to the quarter car; the half car runs on its non-linear elements"
+                    .into(),
+            });
+        }
         let mut v = self.vehicle;
         for &(name, value) in vehicle {
             if HalfCarVehicle::BODY_KEYS.contains(&name) {

@@ -120,12 +120,36 @@ impl Augmented {
             row.rows_mut(n, roads).copy_from(d);
             row
         };
+        // The rows below take a position output's rate to be free of the inputs (a model that
+        // breaks it is refused, not solved wrongly); the wheel's position is the body's less
+        // the travel, and a road term of a position has no acceleration between the nodes,
+        // where each road is linear.
+        let positional = |c: &DVector<f64>, what: &str| -> Result<()> {
+            let leak =
+                (c.transpose() * &m.road).abs().max() + (c.transpose() * &m.force).abs().max();
+            let scale = c.abs().max() * (m.road.abs().max() + m.force.abs().max());
+            if leak > 1e-12 * scale {
+                return Err(QvmError::Inconsistent {
+                    field: "model".into(),
+                    reason: format!("its output {what} is not a position: its rate takes the road or the force directly"),
+                });
+            }
+            Ok(())
+        };
         let rows = (0..corners)
             .map(|i| {
                 let body = m.corner_output(i, "body_displacement")?;
                 let travel = m.corner_output(i, "suspension_travel")?;
                 let tire = m.corner_output(i, "tire_force")?;
+                if body.order != 0 || travel.order != 0 || tire.order != 0 {
+                    return Err(QvmError::Inconsistent {
+                        field: "model".into(),
+                        reason: format!("corner {}'s body displacement, suspension travel and tire force must be of its states and roads, not their rates", i + 1),
+                    });
+                }
                 let wheel = &body.state - &travel.state;
+                positional(&body.state, &body.name)?;
+                positional(&wheel, "wheel displacement")?;
                 Ok(CornerRows {
                     body: accel(&body.state),
                     wheel: accel(&wheel),
@@ -253,6 +277,19 @@ pub fn optimum(model: &dyn VehicleModel, limits: &OptimumLimits) -> Result<Model
                 crate::error::readable(h),
                 crate::error::readable(sol.f),
                 crate::error::readable(replay_f)
+            ),
+        ));
+    }
+    // The limits hold at the nodes; one held only by forces that chatter between them shows
+    // in the finer replay's travel (as the quarter car's check_replay refuses it).
+    if let Some(l) = travel.filter(|l| replay_peak_travel > l * (1.0 + REPLAY_TOLERANCE) + 1e-6) {
+        return Err(QvmError::invalid(
+            "travel_limit",
+            l,
+            &format!(
+                "is held only at the optimum's nodes, {} s apart, by forces that chatter between them: replayed with the roads eight times finer its travel reaches {} m; the limit is too tight for this road: loosen travel_limit",
+                crate::error::readable(h),
+                crate::error::readable(replay_peak_travel)
             ),
         ));
     }
