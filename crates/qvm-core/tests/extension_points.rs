@@ -378,6 +378,33 @@ impl qvm_core::vehicle_model::VehicleModel for Bouncer {
     fn alpha(&self) -> f64 {
         5.0
     }
+    fn columns(&self) -> Vec<String> {
+        vec!["t_s".into(), "body_displacement_m".into()]
+    }
+    fn stream(
+        &self,
+        row: &mut dyn FnMut(&[f64]) -> bool,
+    ) -> qvm_core::Result<qvm_core::vehicle_model::RunReport> {
+        // Its run by semi-implicit Euler on the double bump, 0.1 ms steps, a row every 10 ms.
+        use qvm_core::road::Road;
+        let road = qvm_core::RoadInput::double_bump();
+        let (m, k) = (self.m, self.k + self.x[1]);
+        let (mut z, mut v, h) = (0.0, 0.0, 1e-4);
+        for i in 0..=40_000 {
+            let t = i as f64 * h;
+            if i % 100 == 0 && !row(&[t, z]) {
+                break;
+            }
+            v += h * (-k * (z - road.height(t)) - self.x[0] * v) / m;
+            z += h * v;
+        }
+        Ok(qvm_core::vehicle_model::RunReport {
+            failure: None,
+            stats: Vec::new(),
+            contact_loss: Vec::new(),
+            range_exit: None,
+        })
+    }
     fn passive_travel(&self, _dt_out: f64) -> qvm_core::Result<f64> {
         Err(qvm_core::QvmError::Inconsistent {
             field: "travel_limit".into(),
@@ -455,4 +482,16 @@ fn a_vehicle_model_from_outside_the_core_runs_through_the_door() {
     assert!(held.forces[0].iter().all(|u| u.abs() <= 1.0 + 1e-6));
     let e = optimum(&model, &OptimumLimits::default()).unwrap_err();
     assert!(e.to_string().contains("passive system"), "{e}");
+    // Its run's rows follow its columns; the body rides over bump 2 (10 cm) and settles.
+    let mut rows: Vec<Vec<f64>> = Vec::new();
+    model
+        .stream(&mut |r| {
+            rows.push(r.to_vec());
+            true
+        })
+        .unwrap();
+    assert!(rows.iter().all(|r| r.len() == model.columns().len()));
+    let peak = rows.iter().map(|r| r[1]).fold(0.0, f64::max);
+    assert!(peak > 0.09 && peak < 0.2, "{peak}");
+    assert!(rows.last().unwrap()[1].abs() < 5e-3, "{:?}", rows.last());
 }

@@ -11,7 +11,8 @@ use clap::Args;
 use qvm_core::model::Plant;
 use qvm_core::road::Iso8608;
 use qvm_core::road::DOUBLE_BUMP;
-use qvm_core::{simulate_with, Actuator, Sample, SimulationConfig, TireContact};
+use qvm_core::vehicle_model::{ReportLine, Stat, VehicleModel};
+use qvm_core::{Actuator, SimulationConfig, TireContact};
 
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
@@ -90,16 +91,8 @@ impl SimulateArgs {
     }
 }
 
-pub fn run(a: SimulateArgs) -> Result<(), CliError> {
-    if a.half.half_car()? {
-        if a.plant == Some(Plant::Linear) {
-            return Err(CliError::Usage(
-                "--plant linear applies to the quarter car; the half car runs on its non-linear elements"
-                    .into(),
-            ));
-        }
-        return super::simulate_half_car::run(&a);
-    }
+/// The quarter car of `a`.
+fn quarter_car(a: &SimulateArgs) -> Result<SimulationConfig, CliError> {
     let road = a.road.road(&DOUBLE_BUMP, Iso8608::default_road())?;
     let t_end = SimulationConfig::end_time(&road, a.t_end);
     let choice = a.law.choice_for(a.system.into())?;
@@ -120,63 +113,74 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
     .validated()
     .map_err(|e| usage(&e))?;
     a.vehicle.check_read(&config.vehicle_fields())?;
+    Ok(config)
+}
+
+/// A report line as `label: name=value ...` (or `label: note`).
+fn report_line(line: &ReportLine) -> String {
+    let values: Vec<String> = line
+        .values
+        .iter()
+        .map(|(n, v)| match v {
+            Stat::Count(c) => format!("{n}={c}"),
+            Stat::Value(x) => format!("{n}={}", fmt_f64(*x)),
+        })
+        .chain(line.note.clone())
+        .collect();
+    match &line.label {
+        Some(l) => format!("{l}: {}", values.join(" ")),
+        None => values.join(" "),
+    }
+}
+
+pub fn run(a: SimulateArgs) -> Result<(), CliError> {
+    let model: Box<dyn VehicleModel> = if a.half.half_car()? {
+        if a.plant == Some(Plant::Linear) {
+            return Err(CliError::Usage(
+                "--plant linear applies to the quarter car; the half car runs on its non-linear elements"
+                    .into(),
+            ));
+        }
+        Box::new(super::simulate_half_car::config(&a)?)
+    } else {
+        Box::new(quarter_car(&a)?)
+    };
+    let (_, t_end) = model.wheel_roads().map_err(|e| usage(&e))?;
+    let columns = model.columns();
     let mut out = CsvOut::stdout();
-    out.header(&Sample::COLUMNS)?;
-    let mut progress = TimeProgress::new(config.t_end, "simulated");
-    let summary = simulate_with(&config, &mut |s| {
-        progress.at(s.t);
-        out.row_f64(&s.values())
-    })
-    .map_err(|e| usage(&e))?;
+    out.header(&columns.iter().map(String::as_str).collect::<Vec<_>>())?;
+    let mut progress = TimeProgress::new(t_end, "simulated");
+    let report = model
+        .stream(&mut |row| {
+            progress.at(row[0]);
+            out.row_f64(row)
+        })
+        .map_err(|e| usage(&e))?;
     progress.finish();
     out.finish()?;
     if a.stats {
-        eprintln!(
-            "nfev={} accepted={} rejected={} switches={} slides={} sliding_s={} contact_loss_s={}",
-            summary.stats.nfev,
-            summary.stats.naccept,
-            summary.stats.nreject,
-            summary.switches,
-            summary.slides,
-            fmt_f64(summary.sliding_time),
-            fmt_f64(summary.contact_loss.total_time)
-        );
-        let e = summary
-            .actuator
-            .expect("a simulated run reports its effort");
-        eprintln!(
-            "device_peak_force_N={} device_rms_force_N={} device_energy_J={} device_mean_power_W={} dissipated_J={} injected_J={}",
-            fmt_f64(e.peak_force),
-            fmt_f64(e.rms_force),
-            fmt_f64(e.energy),
-            fmt_f64(e.mean_power),
-            fmt_f64(e.dissipated),
-            fmt_f64(e.injected)
-        );
-        if a.tire_contact == TireArg::Unilateral {
+        for line in &report.stats {
+            eprintln!("{}", report_line(line));
+        }
+    }
+    for (corner, loss) in &report.contact_loss {
+        if loss.episodes > 0 {
+            let whose = corner.map_or("the contact force F_z".to_string(), |c| {
+                format!("the {c} wheel's contact force F_z")
+            });
             eprintln!(
-                "airborne={} airborne_s={} longest_flight_s={}",
-                summary.airborne.episodes,
-                fmt_f64(summary.airborne.total_time),
-                fmt_f64(summary.airborne.longest)
+                "warning: {whose} is negative (the tire would pull on the road) in {} episode(s), {} s in all, first at t = {} s",
+                loss.episodes,
+                fmt_f64(loss.total_time),
+                fmt_f64(loss.first_time.unwrap_or(0.0))
             );
         }
     }
-    if summary.contact_loss.episodes > 0 {
-        eprintln!(
-            "warning: the contact force F_z is negative (the tire would pull on the road) in {} \
-             episode(s), {} s in all, first at t = {} s",
-            summary.contact_loss.episodes,
-            fmt_f64(summary.contact_loss.total_time),
-            fmt_f64(summary.contact_loss.first_time.unwrap_or(0.0))
-        );
-    }
-    if let (true, Some(exit)) = (summary.status.is_success(), summary.range_exit) {
+    if let (None, Some(exit)) = (&report.failure, &report.range_exit) {
         eprintln!("warning: {exit}");
     }
-    if summary.status.is_success() {
-        Ok(())
-    } else {
-        Err(CliError::Runtime(summary.explain(&config.solver)))
+    match report.failure {
+        None => Ok(()),
+        Some(why) => Err(CliError::Runtime(why)),
     }
 }

@@ -2,10 +2,12 @@
 //! the mean of the axles' Eq. (24) and the linearisation with the rear a wheelbase behind.
 
 use super::VehicleModel;
+use super::{ReportLine, RunReport, Stat};
 use crate::analysis::linear_model::LinearModel;
 use crate::error::{QvmError, Result};
 use crate::half_car::{
-    half_car_linear_model, half_car_objective, simulate_half_car, Axle, AxleSetup, HalfCarConfig,
+    half_car_linear_model, half_car_objective, seat_comfort, simulate_half_car, Axle, AxleSetup,
+    HalfCarConfig, HalfCarSample,
 };
 use crate::model::laws::LawSpec;
 use crate::ode::SolverStatus;
@@ -14,6 +16,65 @@ use crate::road::RoadInput;
 use crate::{Gains, SystemKind};
 
 impl VehicleModel for HalfCarConfig {
+    fn columns(&self) -> Vec<String> {
+        HalfCarSample::columns()
+    }
+
+    fn stream(&self, row: &mut dyn FnMut(&[f64]) -> bool) -> Result<RunReport> {
+        let run = simulate_half_car(self)?;
+        for s in &run.samples {
+            if !row(&s.values()) {
+                break;
+            }
+        }
+        let s = &run.summary;
+        let mut stats = vec![ReportLine::of(vec![
+            ("nfev", Stat::Count(s.stats.nfev)),
+            ("accepted", Stat::Count(s.stats.naccept)),
+            ("rejected", Stat::Count(s.stats.nreject)),
+            ("objective", Stat::Value(s.objective)),
+        ])];
+        for axle in Axle::BOTH {
+            let a = &s.axles[axle.index()];
+            stats.push(
+                ReportLine::of(vec![
+                    ("switches", Stat::Count(a.switches)),
+                    ("slides", Stat::Count(a.slides)),
+                    ("sliding_s", Stat::Value(a.sliding_time)),
+                    ("contact_loss_s", Stat::Value(a.contact_loss.total_time)),
+                    ("airborne_s", Stat::Value(a.airborne.total_time)),
+                    ("peak_travel_m", Stat::Value(a.peak_travel)),
+                    ("peak_tire_force_N", Stat::Value(a.peak_tire_force)),
+                    ("dissipated_J", Stat::Value(a.device.dissipated)),
+                    ("injected_J", Stat::Value(a.device.injected)),
+                ])
+                .labelled(axle.name()),
+            );
+        }
+        stats.push(match seat_comfort(&run.samples) {
+            Ok(c) => ReportLine::of(vec![
+                ("a_w_vertical_m_s2", Stat::Value(c.vertical.a_w)),
+                ("a_w_pitch_rad_s2", Stat::Value(c.pitch.a_w)),
+                ("a_v_m_s2", Stat::Value(c.combined)),
+            ])
+            .labelled("seat"),
+            Err(e) => ReportLine {
+                label: Some("seat".into()),
+                values: Vec::new(),
+                note: Some(format!("no ISO 2631 values: {e}")),
+            },
+        });
+        Ok(RunReport {
+            failure: (!s.status.is_success()).then(|| s.explain(&self.solver)),
+            stats,
+            contact_loss: Axle::BOTH
+                .iter()
+                .map(|a| (Some(a.name()), s.axles[a.index()].contact_loss))
+                .collect(),
+            range_exit: s.range_exit,
+        })
+    }
+
     fn name(&self) -> &'static str {
         "half-car"
     }

@@ -5,6 +5,9 @@
 pub mod clairvoyant;
 mod half;
 mod quarter;
+mod report;
+
+pub use report::{ReportLine, RunReport, Stat};
 
 use crate::analysis::linear_model::LinearModel;
 use crate::error::{QvmError, Result};
@@ -58,6 +61,14 @@ pub trait VehicleModel: Send + Sync {
     /// The largest suspension travel of any corner when every corner is passive (the paper's
     /// non-linear passive system) on this run's road, sampled every `dt_out`, m.
     fn passive_travel(&self, dt_out: f64) -> Result<f64>;
+
+    /// The names of the run's signals with their units, in the order of its rows (`t_s`
+    /// first; a corner's after its name, `front_tire_force_N`).
+    fn columns(&self) -> Vec<String>;
+
+    /// Run the model, handing each output row to `row` (which returns `false` to stop), and
+    /// what the run reports.
+    fn stream(&self, row: &mut dyn FnMut(&[f64]) -> bool) -> Result<RunReport>;
 }
 
 /// The positions of the parameter `name` in `model`'s parameters: the parameter itself, or

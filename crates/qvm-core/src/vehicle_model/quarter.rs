@@ -2,20 +2,64 @@
 //! linearisation.
 
 use super::VehicleModel;
+use super::{ReportLine, RunReport, Stat};
 use crate::analysis::clairvoyant::Clairvoyant;
 use crate::analysis::frequency::quarter_linear_model;
 use crate::analysis::linear_model::LinearModel;
 use crate::error::Result;
 use crate::model::laws::LawSpec;
 use crate::model::Actuator;
+use crate::model::TireContact;
 use crate::ode::SolverStatus;
 use crate::optimize::Bounds;
 use crate::paper::law_box;
 use crate::road::RoadInput;
-use crate::run::{objective, SimulationConfig};
+use crate::run::{objective, simulate_with, Sample, SimulationConfig};
 use crate::{Gains, SystemKind};
 
 impl VehicleModel for SimulationConfig {
+    fn columns(&self) -> Vec<String> {
+        Sample::COLUMNS.iter().map(|c| c.to_string()).collect()
+    }
+
+    fn stream(&self, row: &mut dyn FnMut(&[f64]) -> bool) -> Result<RunReport> {
+        let s = simulate_with(self, &mut |x| row(&x.values()))?;
+        let e = s.actuator.expect("a simulated run reports its effort");
+        let mut stats = vec![
+            ReportLine::of(vec![
+                ("nfev", Stat::Count(s.stats.nfev)),
+                ("accepted", Stat::Count(s.stats.naccept)),
+                ("rejected", Stat::Count(s.stats.nreject)),
+                ("switches", Stat::Count(s.switches)),
+                ("slides", Stat::Count(s.slides)),
+                ("sliding_s", Stat::Value(s.sliding_time)),
+                ("contact_loss_s", Stat::Value(s.contact_loss.total_time)),
+            ]),
+            ReportLine::of(vec![
+                ("device_peak_force_N", Stat::Value(e.peak_force)),
+                ("device_rms_force_N", Stat::Value(e.rms_force)),
+                ("device_energy_J", Stat::Value(e.energy)),
+                ("device_mean_power_W", Stat::Value(e.mean_power)),
+                ("dissipated_J", Stat::Value(e.dissipated)),
+                ("injected_J", Stat::Value(e.injected)),
+            ]),
+        ];
+        // Flights are the unilateral tire's.
+        if self.tire_contact == TireContact::Unilateral {
+            stats.push(ReportLine::of(vec![
+                ("airborne", Stat::Count(s.airborne.episodes)),
+                ("airborne_s", Stat::Value(s.airborne.total_time)),
+                ("longest_flight_s", Stat::Value(s.airborne.longest)),
+            ]));
+        }
+        Ok(RunReport {
+            failure: (!s.status.is_success()).then(|| s.explain(&self.solver)),
+            stats,
+            contact_loss: vec![(None, s.contact_loss)],
+            range_exit: s.range_exit,
+        })
+    }
+
     fn name(&self) -> &'static str {
         "quarter-car"
     }
