@@ -272,7 +272,7 @@ def test_bad_inputs_are_named():
     for kw, exc, says in cases:
         with pytest.raises(exc, match=says):
             qvm_rs.simulate("passive", **kw)
-    with pytest.raises(TypeError, match="HalfCar runs through qvm_rs.simulate"):
+    with pytest.raises(TypeError, match="quarter car's qvm_rs.Vehicle; a qvm_rs.HalfCar runs through"):
         qvm_rs.simulate_many([{"system": "passive", "vehicle": h}])
     with pytest.raises(ValueError, match="front.ms"):
         qvm_rs.HalfCar(front={"ms": 300.0})
@@ -468,3 +468,15 @@ def test_half_car_clairvoyant_matches_least_squares_on_the_coupled_body():
     peak = np.abs(forces).max()
     for i, axle in enumerate(("front", "rear")):
         np.testing.assert_allclose(r[f"{axle}_force"], forces[:, i], atol=0.02 * peak)
+
+
+def test_linearisation_takes_a_half_car():
+    h = qvm_rs.HalfCar(mass=640.0, pitch_inertia=700.0, a=1.1, b=1.4)
+    A, B = qvm_rs.linearisation("passive-linear", vehicle=h)
+    want_a, want_b = hand_built(h)
+    np.testing.assert_allclose(A, want_a, rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(B, want_b, rtol=1e-12, atol=1e-9)
+    A, _ = qvm_rs.linearisation("active", vehicle=h, bs=1000.0, bu=2000.0)
+    assert A.shape == (8, 8)
+    with pytest.raises(ValueError, match="system"):
+        qvm_rs.linearisation("semi-active", vehicle=h)

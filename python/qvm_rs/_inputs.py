@@ -109,8 +109,9 @@ def _config(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> _core.Config:
             kw[name] = _instance(name, value, Road, "a qvm_rs road (DoubleBump, Sine, ...)")
         elif name == "vehicle":
             if isinstance(value, _core.HalfCar):
-                raise TypeError("vehicle: a qvm_rs.HalfCar runs through qvm_rs.simulate; this function takes a "
-                                "quarter car's qvm_rs.Vehicle")
+                raise TypeError("vehicle: this function takes a quarter car's qvm_rs.Vehicle; a qvm_rs.HalfCar "
+                                "runs through qvm_rs.simulate, objective, optimize, compare, linearisation, "
+                                "frequency_response, objective_grid, sweep and clairvoyant")
             kw[name] = _instance(name, value, Vehicle, "a qvm_rs.Vehicle")
         elif name in ("tire_contact", "controller", "law", "plant"):
             kw[name] = _instance(name, value, str, "a name")

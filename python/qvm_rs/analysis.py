@@ -15,13 +15,20 @@ from .results import SimulationResult
 
 
 def linearisation(system: str, *, bs: float | None = None, bu: float | None = None,
-                  vehicle: Vehicle | None = None, **law: Any):
+                  vehicle: Vehicle | HalfCar | None = None, **law: Any):
     """``(A, b)`` of ``x' = A x + b z_r`` for a linear system (Eq. 21 for ``passive-linear``).
 
     For ``passive`` and ``active`` this is the linearisation about equilibrium (linear terms of
     the spring and tire; the damper's linear part); ``law=`` and its parameters choose a linear
-    law of the active system (``"lqr"``, ``"hybrid"``, ``"groundhook"``).
+    law of the active system (``"lqr"``, ``"hybrid"``, ``"groundhook"``). A :class:`HalfCar`
+    ``vehicle`` gives the half car's ``(A, B)``, 8 x 8 and 8 x 2 (the front road's column
+    first), both axles on ``system``, as :func:`half_car_linearisation`.
     """
+    if isinstance(vehicle, HalfCar):
+        from .half_car import half_car_linearisation
+
+        lin = half_car_linearisation(system, vehicle, bs=bs, bu=bu, **law)
+        return lin["A"], lin["B"]
     unknown = law.keys() - {"law", "alpha", *LAW_PARAMETERS}
     if unknown:
         raise ValueError(f"unknown option(s) {sorted(unknown)}; the options are bs, bu, vehicle, law, alpha "
