@@ -17,6 +17,14 @@ def test_the_registry_lists_every_kind_with_its_parameters():
     assert kinds["iso8608"]["by_distance"] and not kinds["ramp"]["by_distance"]
     speed_end = next(p for p in kinds["iso8608"]["parameters"] if p["name"] == "speed_end")
     assert speed_end["default"] is None and speed_end["unit"] == "m/s"
+    # A span for studies and sliders, around the default where there is one.
+    assert speed_end["span"] == (1.0, 40.0)
+    for k in kinds.values():
+        for p in k["parameters"]:
+            lo, hi = p["span"]
+            assert lo < hi and (p["default"] is None or lo <= p["default"] <= hi), (k["name"], p)
+    gd = next(p for p in kinds["iso8608"]["parameters"] if p["name"] == "gd_n0")
+    assert gd["span"] == (qvm_rs.iso8608_class_limits("A")[1], qvm_rs.iso8608_class_limits("H")[1])
 
 
 def test_each_kind_at_its_defaults_is_the_roads_own():

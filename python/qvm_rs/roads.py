@@ -14,7 +14,8 @@ from ._inputs import _instance, _number, _reals
 def roads() -> list[dict[str, Any]]:
     """The road kinds: ``name``, ``summary``, ``by_distance`` (a wheel behind meets it where
     it is, rather than a delay later) and ``parameters`` (``name``, ``unit``, ``summary``,
-    ``default``).
+    ``default``, and ``span``: the ``(low, high)`` a study or a slider covers by default, not a
+    limit).
 
     Examples
     --------

@@ -606,7 +606,7 @@ fn function_road(
 }
 
 /// The registry's road kinds: name, summary, whether a wheel behind reads it by distance, and
-/// each parameter's name, unit, summary and default.
+/// each parameter's name, unit, summary, default and span (what a study or a slider covers).
 #[pyfunction]
 pub fn roads(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
     ROADS
@@ -625,6 +625,7 @@ pub fn roads(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
                     x.set_item("unit", p.unit)?;
                     x.set_item("summary", p.summary)?;
                     x.set_item("default", p.default)?;
+                    x.set_item("span", p.span)?;
                     Ok(x)
                 })
                 .collect::<PyResult<Vec<_>>>()?;

@@ -2,7 +2,7 @@
 //! its builder, as a law is registered. The CLI's road flags and Python's `qvm_rs.road` read
 //! it; a new kind is a module of `road/` and one line in [`ROADS`].
 
-use super::{BumpSequence, DistanceProfile, Iso8608, RoadInput, Sine};
+use super::{BumpSequence, DistanceProfile, Iso8608, RoadClass, RoadInput, Sine};
 
 const PAPER_HEIGHTS: [f64; 2] = BumpSequence::PAPER_HEIGHTS;
 const PAPER_STARTS: [f64; 2] = BumpSequence::PAPER_STARTS;
@@ -21,6 +21,9 @@ pub struct RoadParameter {
     /// Its default; `None` where leaving it out means something of its own (a constant speed
     /// without `speed_end`).
     pub default: Option<f64>,
+    /// The span a study or a slider covers by default, low to high: not a limit (a value
+    /// beyond it is taken where the road is valid), as a law parameter's box is.
+    pub span: (f64, f64),
 }
 
 /// What a road is built from besides its parameters: a measured profile's samples.
@@ -67,14 +70,21 @@ const fn parameter(
     unit: &'static str,
     summary: &'static str,
     default: Option<f64>,
+    span: (f64, f64),
 ) -> RoadParameter {
     RoadParameter {
         name,
         unit,
         summary,
         default,
+        span,
     }
 }
+
+/// The speeds a study covers: walking pace to 144 km/h, m/s.
+const SPEEDS: (f64, f64) = (1.0, 40.0);
+/// A bump's or a ramp's heights, m.
+const HEIGHTS: (f64, f64) = (0.0, 0.2);
 
 /// The speed along a road given over distance, at its start and its end.
 const SPEED: RoadParameter = parameter(
@@ -82,12 +92,14 @@ const SPEED: RoadParameter = parameter(
     "m/s",
     "speed at the start",
     Some(Iso8608::DEFAULT_SPEED),
+    SPEEDS,
 );
 const SPEED_END: RoadParameter = parameter(
     "speed_end",
     "m/s",
     "speed at the end (constant speed without it)",
     None,
+    SPEEDS,
 );
 
 /// The flat road.
@@ -104,9 +116,9 @@ pub static SINE: RoadKind = RoadKind {
     name: "sine",
     summary: "z_r = amplitude sin(omega t + phase); 0.1 sin(2t) is the paper's verification input (section 3)",
     parameters: &[
-        parameter("amplitude", "m", "amplitude", Some(Sine::PAPER.amplitude)),
-        parameter("omega", "rad/s", "angular frequency", Some(Sine::PAPER.omega)),
-        parameter("phase", "rad", "phase", Some(Sine::PAPER.phase)),
+        parameter("amplitude", "m", "amplitude", Some(Sine::PAPER.amplitude), HEIGHTS),
+        parameter("omega", "rad/s", "angular frequency", Some(Sine::PAPER.omega), (0.5, 100.0)),
+        parameter("phase", "rad", "phase", Some(Sine::PAPER.phase), (-std::f64::consts::PI, std::f64::consts::PI)),
     ],
     by_distance: false,
     build: |v, _| Ok(RoadInput::Sine(Sine::new(v[0], v[1], v[2])?)),
@@ -117,12 +129,12 @@ pub static DOUBLE_BUMP: RoadKind = RoadKind {
     name: "double-bump",
     summary: "two cosine bumps (Eq. 23, Table 3): 5 cm at 0.5-0.75 s, 10 cm at 2-2.5 s by default, crossed at 20 and 10 km/h",
     parameters: &[
-        parameter("height1", "m", "height of bump 1", Some(PAPER_HEIGHTS[0])),
-        parameter("start1", "s", "start of bump 1", Some(PAPER_STARTS[0])),
-        parameter("duration1", "s", "duration of bump 1", Some(PAPER_DURATIONS[0])),
-        parameter("height2", "m", "height of bump 2", Some(PAPER_HEIGHTS[1])),
-        parameter("start2", "s", "start of bump 2", Some(PAPER_STARTS[1])),
-        parameter("duration2", "s", "duration of bump 2", Some(PAPER_DURATIONS[1])),
+        parameter("height1", "m", "height of bump 1", Some(PAPER_HEIGHTS[0]), HEIGHTS),
+        parameter("start1", "s", "start of bump 1", Some(PAPER_STARTS[0]), (0.0, 1.5)),
+        parameter("duration1", "s", "duration of bump 1", Some(PAPER_DURATIONS[0]), (0.05, 1.25)),
+        parameter("height2", "m", "height of bump 2", Some(PAPER_HEIGHTS[1]), HEIGHTS),
+        parameter("start2", "s", "start of bump 2", Some(PAPER_STARTS[1]), (1.0, 10.0)),
+        parameter("duration2", "s", "duration of bump 2", Some(PAPER_DURATIONS[1]), (0.05, 2.0)),
     ],
     by_distance: false,
     build: |v, _| {
@@ -145,26 +157,36 @@ pub static ISO8608: RoadKind = RoadKind {
             "m^3",
             "Gd(n0), the class's level (class C, the default: 256e-6)",
             Some(Iso8608::DEFAULT_CLASS.gd_n0()),
+            (RoadClass::A.gd_n0(), RoadClass::H.gd_n0()),
         ),
         parameter(
             "waviness",
             "-",
             "waviness w",
             Some(Iso8608::DEFAULT_WAVINESS),
+            (1.5, 3.0),
         ),
         parameter(
             "n_min",
             "cycles/m",
             "lower end of the band",
             Some(Iso8608::DEFAULT_BAND.0),
+            (0.005, 0.1),
         ),
         parameter(
             "n_max",
             "cycles/m",
             "upper end of the band",
             Some(Iso8608::DEFAULT_BAND.1),
+            (1.0, 10.0),
         ),
-        parameter("length", "m", "length", Some(Iso8608::DEFAULT_LENGTH)),
+        parameter(
+            "length",
+            "m",
+            "length",
+            Some(Iso8608::DEFAULT_LENGTH),
+            (10.0, 2000.0),
+        ),
         SPEED,
         SPEED_END,
         parameter(
@@ -172,12 +194,14 @@ pub static ISO8608: RoadKind = RoadKind {
             "-",
             "seed of the phases (an integer)",
             Some(Iso8608::DEFAULT_SEED as f64),
+            (0.0, Iso8608::MAX_SEED as f64),
         ),
         parameter(
             "harmonics",
             "-",
             "number of harmonics (without it: orthogonal over the road, at most 2048)",
             None,
+            (64.0, 4096.0),
         ),
     ],
     by_distance: true,
@@ -352,6 +376,30 @@ mod tests {
             at_defaults(&ISO8608),
             RoadInput::from(Iso8608::default_road().realise().unwrap())
         );
+    }
+
+    /// Every parameter's span holds its default, and each end of it builds the road (the
+    /// others at their defaults): a slider or a study across the span never leaves the road.
+    #[test]
+    fn every_span_holds_its_default_and_builds_the_road_at_both_ends() {
+        let x: Vec<f64> = (0..=400).map(|i| 5.0 * i as f64).collect();
+        let z = vec![0.0; x.len()];
+        let data = RoadData {
+            profile: Some((&x, &z)),
+        };
+        for kind in ROADS {
+            for p in kind.parameters {
+                let (lo, hi) = p.span;
+                assert!(lo < hi, "{}.{}", kind.name, p.name);
+                if let Some(d) = p.default {
+                    assert!((lo..=hi).contains(&d), "{}.{}: {d}", kind.name, p.name);
+                }
+                for end in [lo, hi] {
+                    kind.road(&[(p.name, end)], &data)
+                        .unwrap_or_else(|e| panic!("{}.{} = {end}: {e}", kind.name, p.name));
+                }
+            }
+        }
     }
 
     #[test]
