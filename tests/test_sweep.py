@@ -302,3 +302,14 @@ def test_a_half_car_sweep_is_its_runs_point_by_point():
                        (lambda: qvm_rs.sweep({"bs": [1.0]}, ["f"], vehicle=h, plant="linear"), "plant")]:
         with pytest.raises(ValueError, match=says):
             call()
+
+
+def test_a_half_car_sweeps_each_axle_on_its_own():
+    h = qvm_rs.HalfCar()
+    r = qvm_rs.sweep({"front_bs": [500.0, 2500.0], "rear_bs": [500.0, 2500.0]}, ["f"], system="active", vehicle=h)
+    both = qvm_rs.sweep({"bs": [500.0, 2500.0]}, ["f"], system="active", vehicle=h)
+    # Equal gains on the two axles are the gain of both; unequal ones differ from either.
+    assert r["f"][0] == both["f"][0] and r["f"][3] == both["f"][1]
+    assert len({*r["f"]}) == 4
+    with pytest.raises(ValueError, match="front axle's bs"):
+        qvm_rs.sweep({"front_bs": [1.0]}, ["f"], system="active")

@@ -398,3 +398,127 @@ fn a_half_car_sweep_is_its_quarter_cars_at_dynamic_index_one() {
     .unwrap_err();
     assert!(e.to_string().contains("ms"), "{e}");
 }
+
+/// One axle's parameters sweep on their own: on a half car of dynamic index 1, sweeping the
+/// front's `b_s` and `k_s1` moves the front corner as its quarter car and leaves the rear's
+/// metrics where they were; a quarter car refuses them.
+#[test]
+fn a_half_car_sweeps_one_axle_at_a_time() {
+    use qvm_core::half_car::{Axle, HalfCarConfig, HalfCarVehicle};
+    use qvm_core::sweep::HalfCarFrame;
+    let (m, a, b) = (600.0, 1.0, 1.5);
+    let vehicle = HalfCarVehicle {
+        mass: m,
+        pitch_inertia: m * a * b,
+        a,
+        b,
+        ..Default::default()
+    };
+    let solver = SolverOptions::default().rtol(1e-10).atol(1e-12);
+    let config = SimulationConfig {
+        system: SystemKind::Active,
+        dt_out: 2e-3,
+        solver,
+        ..Default::default()
+    };
+    let half = SweepBase {
+        config: config.clone(),
+        law: Default::default(),
+        road: None,
+        t_end: None,
+        half_car: Some(HalfCarFrame {
+            vehicle,
+            speed: None,
+            seat: 0.0,
+        }),
+    };
+    let points = grid(&[
+        numbers("front_bs", &[300.0, 3000.0]),
+        numbers("front_ks1", &[15302.0, 25000.0]),
+    ])
+    .unwrap();
+    let metrics = [Metric::MaxTravel, Metric::DeviceEnergy];
+    let rows = run(&half, &points, &metrics, Some(2));
+    let frame = HalfCarConfig {
+        vehicle,
+        solver,
+        dt_out: config.dt_out,
+        ..Default::default()
+    };
+    let rear = frame.axle_config(Axle::Rear).unwrap();
+    let rear_quarter = SweepBase {
+        config: SimulationConfig {
+            system: SystemKind::Active,
+            ..rear
+        },
+        law: Default::default(),
+        road: None,
+        t_end: Some(frame.end().unwrap()),
+        half_car: None,
+    };
+    let rear_alone = &run(
+        &rear_quarter,
+        &grid(&[numbers("bs", &[841.0])]).unwrap(),
+        &metrics,
+        Some(1),
+    )[0];
+    let front_quarter = SweepBase {
+        config: SimulationConfig {
+            system: SystemKind::Active,
+            ..frame.axle_config(Axle::Front).unwrap()
+        },
+        law: Default::default(),
+        road: None,
+        t_end: Some(frame.end().unwrap()),
+        half_car: None,
+    };
+    let front_points = grid(&[
+        numbers("bs", &[300.0, 3000.0]),
+        numbers("ks1", &[15302.0, 25000.0]),
+    ])
+    .unwrap();
+    let front_alone = run(&front_quarter, &front_points, &metrics, Some(2));
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-6 * y.abs();
+    for (k, row) in rows.iter().enumerate() {
+        // Columns: front_max_travel, rear_max_travel, front_device_energy, rear_device_energy.
+        assert!(
+            close(row.values[0], front_alone[k].values[0]),
+            "point {k}: {row:?}"
+        );
+        assert!(
+            close(row.values[2], front_alone[k].values[1]),
+            "point {k}: {row:?}"
+        );
+        assert!(
+            close(row.values[1], rear_alone.values[0]),
+            "point {k}: {row:?}"
+        );
+        assert!(
+            close(row.values[3], rear_alone.values[1]),
+            "point {k}: {row:?}"
+        );
+    }
+    let mut none = |_: &[SweepRow]| Ok(());
+    let quarter = SweepBase {
+        half_car: None,
+        ..half.clone()
+    };
+    let e = sweep(
+        &quarter,
+        &grid(&[numbers("rear_bs", &[1.0])]).unwrap(),
+        &[Metric::F],
+        Some(1),
+        &mut none,
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("rear axle's bs"), "{e}");
+    let e = sweep(
+        &half,
+        &grid(&[numbers("front_blend", &[0.5])]).unwrap(),
+        &[Metric::F],
+        Some(1),
+        &mut none,
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("has no blend"), "{e}");
+}

@@ -3,12 +3,14 @@
 //! the corner's name (`front_max_travel`).
 
 use super::metrics::Metric;
+use super::params::PointValues;
 use crate::error::{QvmError, Result};
 use crate::half_car::{
     half_car_objective, half_car_ride, simulate_half_car, Axle, AxleSetup, HalfCarConfig,
     HalfCarVehicle,
 };
 use crate::run::SimulationConfig;
+use crate::vehicle::Vehicle;
 
 /// The half car a sweep's points run on: its body and axles, the speed at which its rear
 /// wheel follows on a road given in time, and its seat.
@@ -40,9 +42,10 @@ impl HalfCarFrame {
     pub(super) fn config(
         &self,
         point: &SimulationConfig,
-        vehicle: &[(&str, f64)],
+        values: &PointValues<'_>,
         t_end: Option<f64>,
     ) -> Result<HalfCarConfig> {
+        let vehicle = &values.vehicle;
         // What a quarter car's run has and a half car's has not is refused, not dropped.
         if point.y0 != [0.0; 4] {
             return Err(QvmError::Inconsistent {
@@ -79,10 +82,39 @@ impl HalfCarFrame {
             damper: point.damper,
             actuator: point.actuator,
         };
+        let mut setups = [axle.clone(), axle];
+        // One axle's values override what both axles take.
+        for &(which, name, value) in &values.axles {
+            let field = format!("{}_{name}", which.name());
+            if Vehicle::field_names().contains(&name) {
+                v.set_axle(which, name, value)
+                    .map_err(|e| e.renamed(|_| field.clone()))?;
+                continue;
+            }
+            let s = &mut setups[which.index()];
+            let at = s
+                .law
+                .info
+                .parameters
+                .iter()
+                .position(|p| p.name == name)
+                .filter(|_| s.system.uses_gains())
+                .ok_or_else(|| QvmError::Inconsistent {
+                    field: field.clone(),
+                    reason: format!(
+                        "the {} axle runs {} with the {} law, which has no {name}",
+                        which.name(),
+                        s.system,
+                        s.law.info.name
+                    ),
+                })?;
+            s.law.values[at] = value;
+        }
+        let [front, rear] = setups;
         HalfCarConfig {
             vehicle: v,
-            front: axle.clone(),
-            rear: axle,
+            front,
+            rear,
             road: point.road.clone(),
             speed: self.speed,
             t_end,
@@ -191,4 +223,35 @@ pub(super) fn measure(cfg: &HalfCarConfig, metrics: &[Metric]) -> (Vec<f64>, Opt
         })
         .collect();
     (values, None)
+}
+
+/// A name of one axle's law parameter or vehicle key (`front_bs`, `rear_ks1`): the axle and
+/// the name without it.
+pub(super) fn axle_parameter(name: &str) -> Option<(Axle, &str)> {
+    Axle::BOTH.into_iter().find_map(|a| {
+        let rest = name.strip_prefix(a.name())?.strip_prefix('_')?;
+        let known = crate::model::laws::parameter_names().contains(&rest)
+            || (Vehicle::field_names().contains(&rest) && rest != "ms");
+        known.then_some((a, rest))
+    })
+}
+
+/// Every axle's law parameters and vehicle keys, front first (`front_bs`, ..., `rear_kt3`).
+pub(super) fn axle_parameter_names() -> Vec<&'static str> {
+    static NAMES: std::sync::OnceLock<Vec<&'static str>> = std::sync::OnceLock::new();
+    NAMES
+        .get_or_init(|| {
+            let own: Vec<&str> = crate::model::laws::parameter_names()
+                .into_iter()
+                .chain(Vehicle::field_names().into_iter().filter(|n| *n != "ms"))
+                .collect();
+            Axle::BOTH
+                .iter()
+                .flat_map(|a| {
+                    own.iter()
+                        .map(move |n| &*Box::leak(format!("{}_{n}", a.name()).into_boxed_str()))
+                })
+                .collect()
+        })
+        .clone()
 }

@@ -1,7 +1,7 @@
 //! Swept parameters by the names the CLI and Python give them, applied to a run.
 
 use super::given::{GivenLaw, Reached};
-use super::half_car::HalfCarFrame;
+use super::half_car::{axle_parameter, HalfCarFrame};
 use super::metrics::{Measured, Metric};
 use crate::error::{QvmError, Result};
 use crate::half_car::HalfCarVehicle;
@@ -47,6 +47,7 @@ pub fn parameter_names_all() -> Vec<&'static str> {
     names.extend(["c_min", "c_max", "alpha"]);
     names.extend(Vehicle::field_names());
     names.extend(HalfCarVehicle::BODY_KEYS);
+    names.extend(super::half_car::axle_parameter_names());
     names.extend(road_parameters());
     names
 }
@@ -93,6 +94,16 @@ impl SweptRoad {
         let i = self.kind.parameters.iter().position(|p| p.name == name)?;
         Some(self.values[i])
     }
+}
+
+/// The values of a point that a half car takes beyond the quarter car's run: vehicle keys
+/// (both axles, or the body) and one axle's law parameters and vehicle keys (`front_bs`).
+#[derive(Debug, Default)]
+pub(crate) struct PointValues<'p> {
+    /// Vehicle keys of both axles or the body.
+    pub(crate) vehicle: Vec<(&'p str, f64)>,
+    /// One axle's law parameter or vehicle key, by its name without the axle's.
+    pub(crate) axles: Vec<(crate::half_car::Axle, &'p str, f64)>,
 }
 
 /// What a sweep's points start from: a run, the law settings given for every point, and the
@@ -157,10 +168,10 @@ impl SweepBase {
         point: &[(String, Value)],
         realise: bool,
     ) -> Result<(Box<dyn Measured>, SimulationConfig, Reached)> {
-        let (cfg, vehicle, reached) = self.apply_reached(point, realise)?;
+        let (cfg, values, reached) = self.apply_reached(point, realise)?;
         let run: Box<dyn Measured> = match &self.half_car {
             None => Box::new(cfg.clone()),
-            Some(frame) => Box::new(frame.config(&cfg, &vehicle, self.t_end)?),
+            Some(frame) => Box::new(frame.config(&cfg, &values, self.t_end)?),
         };
         Ok((run, cfg, reached))
     }
@@ -181,14 +192,14 @@ impl SweepBase {
         &self,
         point: &'p [(String, Value)],
         realise: bool,
-    ) -> Result<(SimulationConfig, Vec<(&'p str, f64)>, Reached)> {
+    ) -> Result<(SimulationConfig, PointValues<'p>, Reached)> {
         let known = parameter_names_all();
         let mut cfg = self.config.clone();
         let mut law = None;
         let mut given: Vec<(&str, f64)> = Vec::new();
         let (mut c_min, mut c_max) = (None, None);
         let mut road_given: Vec<(&str, f64)> = Vec::new();
-        let mut vehicle: Vec<(&str, f64)> = Vec::new();
+        let mut values = PointValues::default();
         let roads = road_parameters();
         for (key, value) in point {
             let key = key.as_str();
@@ -216,7 +227,7 @@ impl SweepBase {
                 k if Vehicle::field_names().contains(&k) => {
                     let x = number(k, value)?;
                     cfg.vehicle.set(k, x)?;
-                    vehicle.push((k, x));
+                    values.vehicle.push((k, x));
                 }
                 k if HalfCarVehicle::BODY_KEYS.contains(&k) => {
                     if self.half_car.is_none() {
@@ -225,7 +236,19 @@ impl SweepBase {
                             reason: "is a half car's body: sweep it on a half car (--model half-car, or vehicle=qvm_rs.HalfCar())".into(),
                         });
                     }
-                    vehicle.push((k, number(k, value)?));
+                    values.vehicle.push((k, number(k, value)?));
+                }
+                k if axle_parameter(k).is_some() => {
+                    let Some((axle, name)) = axle_parameter(k) else {
+                        unreachable!()
+                    };
+                    if self.half_car.is_none() {
+                        return Err(QvmError::Inconsistent {
+                            field: k.into(),
+                            reason: format!("is the {} axle's {name}: sweep it on a half car (--model half-car, or vehicle=qvm_rs.HalfCar()), or sweep {name}", axle.name()),
+                        });
+                    }
+                    values.axles.push((axle, name, number(k, value)?));
                 }
                 k => given.push((k, number(k, value)?)),
             }
@@ -302,6 +325,6 @@ impl SweepBase {
                 ),
             });
         }
-        Ok((cfg.validated()?, vehicle, reached))
+        Ok((cfg.validated()?, values, reached))
     }
 }
