@@ -258,34 +258,8 @@ fn any_road_kinds_parameters_sweep_and_each_point_is_the_lone_run() {
 /// objective their mean), point by point, for gains and a vehicle key of both axles.
 #[test]
 fn a_half_car_sweep_is_its_quarter_cars_at_dynamic_index_one() {
-    use qvm_core::half_car::{Axle, HalfCarConfig, HalfCarVehicle};
-    use qvm_core::sweep::HalfCarFrame;
-    let (m, a, b) = (600.0, 1.0, 1.5);
-    let vehicle = HalfCarVehicle {
-        mass: m,
-        pitch_inertia: m * a * b,
-        a,
-        b,
-        ..Default::default()
-    };
-    let solver = SolverOptions::default().rtol(1e-10).atol(1e-12);
-    let config = SimulationConfig {
-        system: SystemKind::SemiActive,
-        dt_out: 2e-3,
-        solver,
-        ..Default::default()
-    };
-    let half = SweepBase {
-        config: config.clone(),
-        law: Default::default(),
-        road: None,
-        t_end: None,
-        half_car: Some(HalfCarFrame {
-            vehicle,
-            speed: None,
-            seat: a,
-        }),
-    };
+    use qvm_core::half_car::Axle;
+    let (half, frame) = decoupled_half_sweep(SystemKind::SemiActive, 1.0);
     let points = grid(&[
         numbers("bs", &[300.0, 2500.0]),
         numbers("ks1", &[15302.0, 20000.0]),
@@ -315,25 +289,10 @@ fn a_half_car_sweep_is_its_quarter_cars_at_dynamic_index_one() {
         ]
     );
     let rows = run(&half, &points, &metrics, Some(2));
-    let frame = HalfCarConfig {
-        vehicle,
-        solver,
-        dt_out: config.dt_out,
-        ..Default::default()
-    };
     let per_axle: Vec<Vec<SweepRow>> = Axle::BOTH
         .iter()
         .map(|&axle| {
-            let quarter = SweepBase {
-                config: SimulationConfig {
-                    system: SystemKind::SemiActive,
-                    ..frame.axle_config(axle).unwrap()
-                },
-                law: Default::default(),
-                road: None,
-                t_end: Some(frame.end().unwrap()),
-                half_car: None,
-            };
+            let quarter = axle_sweep(&frame, axle, SystemKind::SemiActive);
             run(&quarter, &points, &metrics, Some(2))
         })
         .collect();
@@ -404,34 +363,8 @@ fn a_half_car_sweep_is_its_quarter_cars_at_dynamic_index_one() {
 /// metrics where they were; a quarter car refuses them.
 #[test]
 fn a_half_car_sweeps_one_axle_at_a_time() {
-    use qvm_core::half_car::{Axle, HalfCarConfig, HalfCarVehicle};
-    use qvm_core::sweep::HalfCarFrame;
-    let (m, a, b) = (600.0, 1.0, 1.5);
-    let vehicle = HalfCarVehicle {
-        mass: m,
-        pitch_inertia: m * a * b,
-        a,
-        b,
-        ..Default::default()
-    };
-    let solver = SolverOptions::default().rtol(1e-10).atol(1e-12);
-    let config = SimulationConfig {
-        system: SystemKind::Active,
-        dt_out: 2e-3,
-        solver,
-        ..Default::default()
-    };
-    let half = SweepBase {
-        config: config.clone(),
-        law: Default::default(),
-        road: None,
-        t_end: None,
-        half_car: Some(HalfCarFrame {
-            vehicle,
-            speed: None,
-            seat: 0.0,
-        }),
-    };
+    use qvm_core::half_car::Axle;
+    let (half, frame) = decoupled_half_sweep(SystemKind::Active, 0.0);
     let points = grid(&[
         numbers("front_bs", &[300.0, 3000.0]),
         numbers("front_ks1", &[15302.0, 25000.0]),
@@ -439,39 +372,14 @@ fn a_half_car_sweeps_one_axle_at_a_time() {
     .unwrap();
     let metrics = [Metric::MaxTravel, Metric::DeviceEnergy];
     let rows = run(&half, &points, &metrics, Some(2));
-    let frame = HalfCarConfig {
-        vehicle,
-        solver,
-        dt_out: config.dt_out,
-        ..Default::default()
-    };
-    let rear = frame.axle_config(Axle::Rear).unwrap();
-    let rear_quarter = SweepBase {
-        config: SimulationConfig {
-            system: SystemKind::Active,
-            ..rear
-        },
-        law: Default::default(),
-        road: None,
-        t_end: Some(frame.end().unwrap()),
-        half_car: None,
-    };
+    let rear_quarter = axle_sweep(&frame, Axle::Rear, SystemKind::Active);
     let rear_alone = &run(
         &rear_quarter,
         &grid(&[numbers("bs", &[841.0])]).unwrap(),
         &metrics,
         Some(1),
     )[0];
-    let front_quarter = SweepBase {
-        config: SimulationConfig {
-            system: SystemKind::Active,
-            ..frame.axle_config(Axle::Front).unwrap()
-        },
-        law: Default::default(),
-        road: None,
-        t_end: Some(frame.end().unwrap()),
-        half_car: None,
-    };
+    let front_quarter = axle_sweep(&frame, Axle::Front, SystemKind::Active);
     let front_points = grid(&[
         numbers("bs", &[300.0, 3000.0]),
         numbers("ks1", &[15302.0, 25000.0]),
@@ -521,4 +429,65 @@ fn a_half_car_sweeps_one_axle_at_a_time() {
     )
     .unwrap_err();
     assert!(e.to_string().contains("has no blend"), "{e}");
+}
+
+/// A sweep on a half car of dynamic index 1 (its centre of mass off the middle, Table 1's
+/// axles) at tight tolerances, on `system`, with the seat at `seat`; and that half car's run.
+fn decoupled_half_sweep(
+    system: SystemKind,
+    seat: f64,
+) -> (SweepBase, qvm_core::half_car::HalfCarConfig) {
+    use qvm_core::half_car::{HalfCarConfig, HalfCarVehicle};
+    use qvm_core::sweep::HalfCarFrame;
+    let (m, a, b) = (600.0, 1.0, 1.5);
+    let vehicle = HalfCarVehicle {
+        mass: m,
+        pitch_inertia: m * a * b,
+        a,
+        b,
+        ..Default::default()
+    };
+    let solver = SolverOptions::default().rtol(1e-10).atol(1e-12);
+    let config = SimulationConfig {
+        system,
+        dt_out: 2e-3,
+        solver,
+        ..Default::default()
+    };
+    let frame = HalfCarConfig {
+        vehicle,
+        solver,
+        dt_out: config.dt_out,
+        ..Default::default()
+    };
+    let base = SweepBase {
+        config,
+        law: Default::default(),
+        road: None,
+        t_end: None,
+        half_car: Some(HalfCarFrame {
+            vehicle,
+            speed: None,
+            seat,
+        }),
+    };
+    (base, frame)
+}
+
+/// The quarter-car sweep of `axle` of `frame` on `system`, over the half car's horizon.
+fn axle_sweep(
+    frame: &qvm_core::half_car::HalfCarConfig,
+    axle: qvm_core::half_car::Axle,
+    system: SystemKind,
+) -> SweepBase {
+    SweepBase {
+        config: SimulationConfig {
+            system,
+            ..frame.axle_config(axle).unwrap()
+        },
+        law: Default::default(),
+        road: None,
+        t_end: Some(frame.end().unwrap()),
+        half_car: None,
+    }
 }

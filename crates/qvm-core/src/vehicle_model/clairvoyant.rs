@@ -12,16 +12,14 @@
 //! with the roads sampled eight times finer, which checks that `dt` resolves them.
 
 use super::VehicleModel;
+use crate::analysis::clairvoyant::qp::clarabel;
 use crate::analysis::clairvoyant::{TravelLimit, REPLAY_TOLERANCE};
 use crate::analysis::linear_model::LinearModel;
 use crate::error::{require_positive, QvmError, Result};
 use crate::road::{Road, RoadInput};
 use crate::vehicle::G;
 use clarabel::algebra::CscMatrix;
-use clarabel::solver::{
-    DefaultSettings, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus, SupportedConeT,
-    ZeroConeT,
-};
+use clarabel::solver::SolverStatus;
 use nalgebra::{DMatrix, DVector};
 
 /// The limits of the optimum and its interval.
@@ -438,22 +436,11 @@ impl Qp<'_> {
             }
         }
         let a = CscMatrix::new_from_triplets(row, n, ai, aj, av);
-        let mut cones: Vec<SupportedConeT<f64>> = vec![ZeroConeT(n_eq)];
-        if row > n_eq {
-            cones.push(NonnegativeConeT(row - n_eq));
-        }
-        let settings = DefaultSettings {
-            verbose: false,
-            ..DefaultSettings::default()
-        };
-        let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).map_err(|e| {
-            QvmError::Inconsistent {
-                field: "clairvoyant".into(),
-                reason: format!("the QP could not be set up: {e:?}"),
-            }
+        let found = clarabel(&p, &q, &a, &b, n_eq).ok_or_else(|| QvmError::Inconsistent {
+            field: "clairvoyant".into(),
+            reason: "the QP solver refused the problem's data".into(),
         })?;
-        solver.solve();
-        match solver.solution.status {
+        match found.status {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {}
             SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
                 return Err(QvmError::Infeasible {
@@ -468,7 +455,7 @@ impl Qp<'_> {
                 })
             }
         }
-        let v = &solver.solution.x;
+        let v = &found.x;
         let sv = DVector::from_iterator(n_s, v[..n_s].iter().copied());
         let uv = DVector::from_iterator(n - n_s, v[n_s..].iter().copied());
         // f* from the interval costs themselves, the slopes' constant term included.
@@ -490,7 +477,7 @@ impl Qp<'_> {
             s: sv,
             u: uv,
             f,
-            iterations: solver.solution.iterations,
+            iterations: found.iterations,
         })
     }
 }

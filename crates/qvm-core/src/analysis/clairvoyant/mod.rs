@@ -11,7 +11,7 @@
 
 pub mod damper_plant;
 pub mod discretise;
-mod qp;
+pub(crate) mod qp;
 mod replay;
 pub mod semi_active;
 

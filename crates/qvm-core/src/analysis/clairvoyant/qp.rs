@@ -113,33 +113,54 @@ pub(super) fn solve(
         }
     }
     let a = CscMatrix::new_from_triplets(row, n, ai, aj, av);
+    let Some(sol) = clarabel(&p, &q, &a, &b, n_eq) else {
+        return QpSolution {
+            status: SolverStatus::NumericalError,
+            states: Vec::new(),
+            forces: Vec::new(),
+            iterations: 0,
+        };
+    };
+    let v = &sol.x;
+    QpSolution {
+        status: sol.status,
+        states: (0..=n_int)
+            .map(|k| [v[x(k, 0)], v[x(k, 1)], v[x(k, 2)], v[x(k, 3)]])
+            .collect(),
+        forces: (0..n_int).map(|k| v[u(k)]).collect(),
+        iterations: sol.iterations,
+    }
+}
+
+/// What Clarabel found: its status, the variables and its iterations.
+pub(crate) struct Found {
+    pub(crate) status: SolverStatus,
+    pub(crate) x: Vec<f64>,
+    pub(crate) iterations: u32,
+}
+
+/// `min ½ vᵀ P v + qᵀ v` subject to `A v + s = b` with `s = 0` on the first `n_eq` rows and
+/// `s >= 0` on the rest, by Clarabel without its log; `None` where it refuses the data.
+pub(crate) fn clarabel(
+    p: &CscMatrix<f64>,
+    q: &[f64],
+    a: &CscMatrix<f64>,
+    b: &[f64],
+    n_eq: usize,
+) -> Option<Found> {
     let mut cones: Vec<SupportedConeT<f64>> = vec![ZeroConeT(n_eq)];
-    if row > n_eq {
-        cones.push(NonnegativeConeT(row - n_eq));
+    if b.len() > n_eq {
+        cones.push(NonnegativeConeT(b.len() - n_eq));
     }
     let settings = DefaultSettings {
         verbose: false,
         ..DefaultSettings::default()
     };
-    let mut solver = match DefaultSolver::new(&p, &q, &a, &b, &cones, settings) {
-        Ok(s) => s,
-        Err(_) => {
-            return QpSolution {
-                status: SolverStatus::NumericalError,
-                states: Vec::new(),
-                forces: Vec::new(),
-                iterations: 0,
-            }
-        }
-    };
+    let mut solver = DefaultSolver::new(p, q, a, b, &cones, settings).ok()?;
     solver.solve();
-    let v = &solver.solution.x;
-    QpSolution {
+    Some(Found {
         status: solver.solution.status,
-        states: (0..=n_int)
-            .map(|k| [v[x(k, 0)], v[x(k, 1)], v[x(k, 2)], v[x(k, 3)]])
-            .collect(),
-        forces: (0..n_int).map(|k| v[u(k)]).collect(),
+        x: solver.solution.x.clone(),
         iterations: solver.solution.iterations,
-    }
+    })
 }
