@@ -142,13 +142,13 @@ def test_a_dask_cluster_gives_the_same_sweep_bit_for_bit(processes):
         mixed = qvm_rs.sweep({"system": ["passive", "active"]}, ["f"], client=client, chunk_size=1, bs=100.0)
         # A half car's sweep crosses to the workers with its vehicle and seat.
         half = {"vehicle": qvm_rs.HalfCar(a=1.0, b=1.4), "seat": 0.3, "system": "semi-active"}
-        half_remote = qvm_rs.sweep({"bs": [300.0, 2000.0, 4000.0]}, ["f", "max_travel"], client=client,
+        half_remote = qvm_rs.sweep({"bs": [300.0, 2000.0, 4000.0]}, ["f", "a_w", "max_travel"], client=client,
                                    chunk_size=2, **half)
         with pytest.raises(ValueError, match="bs: reaches no point"):
             qvm_rs.sweep({"system": ["passive"]}, ["f"], client=client, bs=100.0)
     np.testing.assert_array_equal(mixed["f"], qvm_rs.sweep({"system": ["passive", "active"]}, ["f"], bs=100.0)["f"])
-    half_local = qvm_rs.sweep({"bs": [300.0, 2000.0, 4000.0]}, ["f", "max_travel"], **half)
-    assert list(half_remote.metrics) == ["f", "front_max_travel", "rear_max_travel"]
+    half_local = qvm_rs.sweep({"bs": [300.0, 2000.0, 4000.0]}, ["f", "a_w", "max_travel"], **half)
+    assert list(half_remote.metrics) == ["f", "a_w", "front_max_travel", "rear_max_travel"]
     for m in half_local.metrics:
         np.testing.assert_array_equal(half_remote.metrics[m], half_local.metrics[m])
     for m in local.metrics:
@@ -297,6 +297,8 @@ def test_a_half_car_sweep_is_its_runs_point_by_point():
     # The body's keys are a half car's; speed and seat are refused on a quarter car.
     for call, says in [(lambda: qvm_rs.sweep({"mass": [500.0]}, ["f"]), "half car"),
                        (lambda: qvm_rs.sweep({"bs": [1.0]}, ["f"], system="active", seat=0.2), "seat"),
+                       (lambda: qvm_rs.sweep({"bs": [1.0]}, ["f", "max_travel"], vehicle=h, seat=0.2),
+                        "seat: places the seat of the comfort metrics"),
                        (lambda: qvm_rs.sweep({"ms": [300.0]}, ["f"], vehicle=h), "ms"),
                        (lambda: qvm_rs.sweep({"bs": [1.0]}, ["f"], vehicle=h, y0=[0.01, 0, 0, 0]), "y0"),
                        (lambda: qvm_rs.sweep({"bs": [1.0]}, ["f"], vehicle=h, plant="linear"), "plant")]:

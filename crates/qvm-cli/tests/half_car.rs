@@ -249,6 +249,12 @@ fn objective_optimize_compare_and_comfort_take_the_half_car() {
         (&["comfort", "--seat", "0.2"][..], "--seat"),
         (&["compare", "--seat", "0.2"][..], "--seat"),
         (
+            &[
+                "sweep", "--model", "half-car", "--seat", "0.2", "--param", "bs=1",
+            ][..],
+            "invalid --seat: places the seat of the comfort metrics",
+        ),
+        (
             &["comfort", "--model", "half-car", "--weighting", "wd"][..],
             "--weighting",
         ),

@@ -387,6 +387,7 @@ impl qvm_core::vehicle_model::VehicleModel for Bouncer {
     fn stream(
         &self,
         row: &mut dyn FnMut(&[f64]) -> bool,
+        _stats: bool,
     ) -> qvm_core::Result<qvm_core::vehicle_model::RunReport> {
         // Its run by semi-implicit Euler on the double bump, 0.1 ms steps, a row every 10 ms.
         use qvm_core::road::Road;
@@ -488,10 +489,13 @@ fn a_vehicle_model_from_outside_the_core_runs_through_the_door() {
     // Its run's rows follow its columns; the body rides over bump 2 (10 cm) and settles.
     let mut rows: Vec<Vec<f64>> = Vec::new();
     model
-        .stream(&mut |r| {
-            rows.push(r.to_vec());
-            true
-        })
+        .stream(
+            &mut |r| {
+                rows.push(r.to_vec());
+                true
+            },
+            false,
+        )
         .unwrap();
     assert!(rows.iter().all(|r| r.len() == model.columns().len()));
     let peak = rows.iter().map(|r| r[1]).fold(0.0, f64::max);

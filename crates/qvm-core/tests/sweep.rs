@@ -259,7 +259,7 @@ fn any_road_kinds_parameters_sweep_and_each_point_is_the_lone_run() {
 #[test]
 fn a_half_car_sweep_is_its_quarter_cars_at_dynamic_index_one() {
     use qvm_core::half_car::Axle;
-    let (half, frame) = decoupled_half_sweep(SystemKind::SemiActive, 1.0);
+    let (half, frame) = decoupled_half_sweep(SystemKind::SemiActive, Some(1.0));
     let points = grid(&[
         numbers("bs", &[300.0, 2500.0]),
         numbers("ks1", &[15302.0, 20000.0]),
@@ -350,12 +350,22 @@ fn a_half_car_sweep_is_its_quarter_cars_at_dynamic_index_one() {
     let e = sweep(
         &half,
         &grid(&[numbers("ms", &[300.0])]).unwrap(),
-        &[Metric::F],
+        &[Metric::AW],
         Some(1),
         &mut none,
     )
     .unwrap_err();
     assert!(e.to_string().contains("ms"), "{e}");
+    // A seat is refused where no comfort metric reads it.
+    let e = sweep(
+        &half,
+        &grid(&[numbers("bs", &[300.0])]).unwrap(),
+        &[Metric::F, Metric::MaxTravel],
+        Some(1),
+        &mut none,
+    )
+    .unwrap_err();
+    assert_eq!(e.field(), "seat", "{e}");
 }
 
 /// One axle's parameters sweep on their own: on a half car of dynamic index 1, sweeping the
@@ -364,7 +374,7 @@ fn a_half_car_sweep_is_its_quarter_cars_at_dynamic_index_one() {
 #[test]
 fn a_half_car_sweeps_one_axle_at_a_time() {
     use qvm_core::half_car::Axle;
-    let (half, frame) = decoupled_half_sweep(SystemKind::Active, 0.0);
+    let (half, frame) = decoupled_half_sweep(SystemKind::Active, None);
     let points = grid(&[
         numbers("front_bs", &[300.0, 3000.0]),
         numbers("front_ks1", &[15302.0, 25000.0]),
@@ -435,7 +445,7 @@ fn a_half_car_sweeps_one_axle_at_a_time() {
 /// axles) at tight tolerances, on `system`, with the seat at `seat`; and that half car's run.
 fn decoupled_half_sweep(
     system: SystemKind,
-    seat: f64,
+    seat: Option<f64>,
 ) -> (SweepBase, qvm_core::half_car::HalfCarConfig) {
     use qvm_core::half_car::{HalfCarConfig, HalfCarVehicle};
     use qvm_core::sweep::HalfCarFrame;

@@ -92,7 +92,7 @@ fn base_of(config: &PyConfig, given: Option<Given>, road: Option<&Bound<'_, PyRo
             HalfCarFrame {
                 vehicle: h.vehicle.get().inner,
                 speed: h.speed.or(d.speed),
-                seat: h.seat.unwrap_or(d.seat),
+                seat: h.seat,
             }
         }),
     }

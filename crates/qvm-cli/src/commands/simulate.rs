@@ -151,10 +151,13 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
     out.header(&columns.iter().map(String::as_str).collect::<Vec<_>>())?;
     let mut progress = TimeProgress::new(t_end, "simulated");
     let report = model
-        .stream(&mut |row| {
-            progress.at(row[0]);
-            out.row_f64(row)
-        })
+        .stream(
+            &mut |row| {
+                progress.at(row[0]);
+                out.row_f64(row)
+            },
+            a.stats,
+        )
         .map_err(|e| usage(&e))?;
     progress.finish();
     out.finish()?;

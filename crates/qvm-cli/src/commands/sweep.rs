@@ -239,7 +239,7 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         Some(HalfCarFrame {
             vehicle: half_car_vehicle(&a.vehicle)?,
             speed,
-            seat: a.model.seat(),
+            seat: a.model.seat,
         })
     } else {
         None

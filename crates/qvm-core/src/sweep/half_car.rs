@@ -21,8 +21,9 @@ pub struct HalfCarFrame {
     pub vehicle: HalfCarVehicle,
     /// The vehicle's speed for a road given in time, m/s.
     pub speed: Option<f64>,
-    /// The seat, m ahead of the centre of mass.
-    pub seat: f64,
+    /// The seat, m ahead of the centre of mass, where given (the half car's default
+    /// otherwise); only the seat's comfort metrics read it.
+    pub seat: Option<f64>,
 }
 
 impl Default for HalfCarFrame {
@@ -31,7 +32,7 @@ impl Default for HalfCarFrame {
         HalfCarFrame {
             vehicle: d.vehicle,
             speed: d.speed,
-            seat: d.seat,
+            seat: None,
         }
     }
 }
@@ -122,7 +123,7 @@ impl HalfCarFrame {
             solver: point.solver,
             alpha: point.alpha,
             tire_contact: point.tire_contact,
-            seat: self.seat,
+            seat: self.seat.unwrap_or(HalfCarConfig::DEFAULT_SEAT),
         }
         .validated()
     }

@@ -196,6 +196,17 @@ fn run(
             reason: "airborne_time measures the flights of a unilateral tire, and this sweep's tire is bilateral (its loss of contact is contact_loss_time); in Python give tire_contact='unilateral'".into(),
         });
     }
+    // A seat given for a sweep that measures no comfort at the seat would change no number.
+    if base.half_car.as_ref().is_some_and(|f| f.seat.is_some())
+        && !metrics
+            .iter()
+            .any(|m| matches!(m, Metric::AW | Metric::Vdv | Metric::Mtvv))
+    {
+        return Err(QvmError::Inconsistent {
+            field: "seat".into(),
+            reason: "places the seat of the comfort metrics a_w, vdv and mtvv, and this sweep measures none of them: name one, or leave the seat out".into(),
+        });
+    }
     // A comfort metric needs an output rate the Wk weighting can follow: refused up front, as
     // `comfort` refuses it, not as a numerical failure of every point.
     if let Some(m) = metrics.iter().find(|m| m.needs_comfort()) {

@@ -13,7 +13,7 @@
 
 use super::VehicleModel;
 use crate::analysis::clairvoyant::qp::clarabel;
-use crate::analysis::clairvoyant::{TravelLimit, REPLAY_TOLERANCE};
+use crate::analysis::clairvoyant::{intervals, TravelLimit, REPLAY_TOLERANCE};
 use crate::analysis::linear_model::LinearModel;
 use crate::error::{require_positive, QvmError, Result};
 use crate::road::{Road, RoadInput};
@@ -214,16 +214,7 @@ pub fn optimum(model: &dyn VehicleModel, limits: &OptimumLimits) -> Result<Model
     }
     let plant = model.actuated()?;
     let (roads, t_end) = model.wheel_roads()?;
-    let intervals = (t_end / limits.dt - 1e-9).ceil().max(1.0);
-    let max = crate::analysis::clairvoyant::Clairvoyant::MAX_INTERVALS;
-    if intervals > max as f64 {
-        return Err(QvmError::invalid(
-            "dt",
-            limits.dt,
-            &format!("gives {intervals} intervals over {t_end} s; the QP takes at most {max}: use a larger dt"),
-        ));
-    }
-    let n_int = intervals as usize;
+    let n_int = intervals(t_end, limits.dt)?;
     let h = t_end / n_int as f64;
     let travel = match limits.travel {
         TravelLimit::PassivePeak => Some(model.passive_travel(h)?),

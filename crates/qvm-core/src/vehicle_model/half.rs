@@ -20,7 +20,7 @@ impl VehicleModel for HalfCarConfig {
         HalfCarSample::columns()
     }
 
-    fn stream(&self, row: &mut dyn FnMut(&[f64]) -> bool) -> Result<RunReport> {
+    fn stream(&self, row: &mut dyn FnMut(&[f64]) -> bool, stats: bool) -> Result<RunReport> {
         let run = simulate_half_car(self)?;
         for s in &run.samples {
             if !row(&s.values()) {
@@ -28,7 +28,7 @@ impl VehicleModel for HalfCarConfig {
             }
         }
         let s = &run.summary;
-        let mut stats = vec![ReportLine::of(vec![
+        let mut lines = vec![ReportLine::of(vec![
             ("nfev", Stat::Count(s.stats.nfev)),
             ("accepted", Stat::Count(s.stats.naccept)),
             ("rejected", Stat::Count(s.stats.nreject)),
@@ -36,7 +36,7 @@ impl VehicleModel for HalfCarConfig {
         ])];
         for axle in Axle::BOTH {
             let a = &s.axles[axle.index()];
-            stats.push(
+            lines.push(
                 ReportLine::of(vec![
                     ("switches", Stat::Count(a.switches)),
                     ("slides", Stat::Count(a.slides)),
@@ -51,22 +51,27 @@ impl VehicleModel for HalfCarConfig {
                 .labelled(axle.name()),
             );
         }
-        stats.push(match seat_comfort(&run.samples) {
-            Ok(c) => ReportLine::of(vec![
-                ("a_w_vertical_m_s2", Stat::Value(c.vertical.a_w)),
-                ("a_w_pitch_rad_s2", Stat::Value(c.pitch.a_w)),
-                ("a_v_m_s2", Stat::Value(c.combined)),
-            ])
-            .labelled("seat"),
-            Err(e) => ReportLine {
-                label: Some("seat".into()),
-                values: Vec::new(),
-                note: Some(format!("no ISO 2631 values: {e}")),
-            },
-        });
+        // The seat's comfort weighs every sample: only when the stats are asked for.
+        if stats {
+            lines.push(match seat_comfort(&run.samples) {
+                Ok(c) => ReportLine::of(vec![
+                    ("a_w_vertical_m_s2", Stat::Value(c.vertical.a_w)),
+                    ("a_w_pitch_rad_s2", Stat::Value(c.pitch.a_w)),
+                    ("a_v_m_s2", Stat::Value(c.combined)),
+                ])
+                .labelled("seat"),
+                Err(e) => ReportLine {
+                    label: Some("seat".into()),
+                    values: Vec::new(),
+                    note: Some(format!("no ISO 2631 values: {e}")),
+                },
+            });
+        } else {
+            lines.clear();
+        }
         Ok(RunReport {
             failure: (!s.status.is_success()).then(|| s.explain(&self.solver)),
-            stats,
+            stats: lines,
             contact_loss: Axle::BOTH
                 .iter()
                 .map(|a| (Some(a.name()), s.axles[a.index()].contact_loss))

@@ -67,8 +67,9 @@ pub trait VehicleModel: Send + Sync {
     fn columns(&self) -> Vec<String>;
 
     /// Run the model, handing each output row to `row` (which returns `false` to stop), and
-    /// what the run reports.
-    fn stream(&self, row: &mut dyn FnMut(&[f64]) -> bool) -> Result<RunReport>;
+    /// what the run reports; its counters and summaries only with `stats` (some cost work:
+    /// the half car's seat comfort).
+    fn stream(&self, row: &mut dyn FnMut(&[f64]) -> bool, stats: bool) -> Result<RunReport>;
 }
 
 /// The positions of the parameter `name` in `model`'s parameters: the parameter itself, or

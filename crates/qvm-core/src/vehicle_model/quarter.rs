@@ -22,10 +22,10 @@ impl VehicleModel for SimulationConfig {
         Sample::COLUMNS.iter().map(|c| c.to_string()).collect()
     }
 
-    fn stream(&self, row: &mut dyn FnMut(&[f64]) -> bool) -> Result<RunReport> {
+    fn stream(&self, row: &mut dyn FnMut(&[f64]) -> bool, stats: bool) -> Result<RunReport> {
         let s = simulate_with(self, &mut |x| row(&x.values()))?;
         let e = s.actuator.expect("a simulated run reports its effort");
-        let mut stats = vec![
+        let mut lines = vec![
             ReportLine::of(vec![
                 ("nfev", Stat::Count(s.stats.nfev)),
                 ("accepted", Stat::Count(s.stats.naccept)),
@@ -45,8 +45,10 @@ impl VehicleModel for SimulationConfig {
             ]),
         ];
         // Flights are the unilateral tire's.
-        if self.tire_contact == TireContact::Unilateral {
-            stats.push(ReportLine::of(vec![
+        if !stats {
+            lines.clear();
+        } else if self.tire_contact == TireContact::Unilateral {
+            lines.push(ReportLine::of(vec![
                 ("airborne", Stat::Count(s.airborne.episodes)),
                 ("airborne_s", Stat::Value(s.airborne.total_time)),
                 ("longest_flight_s", Stat::Value(s.airborne.longest)),
@@ -54,7 +56,7 @@ impl VehicleModel for SimulationConfig {
         }
         Ok(RunReport {
             failure: (!s.status.is_success()).then(|| s.explain(&self.solver)),
-            stats,
+            stats: lines,
             contact_loss: vec![(None, s.contact_loss)],
             range_exit: s.range_exit,
         })

@@ -154,6 +154,25 @@ impl Default for Clairvoyant {
     }
 }
 
+/// The number of intervals of at most `dt` over `t_end` (at least one), refused beyond
+/// [`Clairvoyant::MAX_INTERVALS`] naming `dt`.
+pub(crate) fn intervals(t_end: f64, dt: f64) -> Result<usize> {
+    let n = (t_end / dt - 1e-9).ceil().max(1.0);
+    if n > Clairvoyant::MAX_INTERVALS as f64 {
+        return Err(QvmError::invalid(
+            "dt",
+            dt,
+            &format!(
+                "gives {} intervals over {} s; the QP takes at most {}: use a larger dt",
+                crate::error::readable(n),
+                crate::error::readable(t_end),
+                Clairvoyant::MAX_INTERVALS
+            ),
+        ));
+    }
+    Ok(n as usize)
+}
+
 /// A replay of the optimal forces through the adaptive solver.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ReplayRun {
@@ -213,19 +232,7 @@ impl Clairvoyant {
                 "must be finite and positive",
             ));
         }
-        let n = (self.t_end / self.dt - 1e-9).ceil().max(1.0);
-        if n > Clairvoyant::MAX_INTERVALS as f64 {
-            return Err(QvmError::invalid(
-                "dt",
-                self.dt,
-                &format!(
-                    "gives {} intervals over {} s; the QP takes at most {}: use a larger dt",
-                    crate::error::readable(n),
-                    crate::error::readable(self.t_end),
-                    Clairvoyant::MAX_INTERVALS
-                ),
-            ));
-        }
+        let n = intervals(self.t_end, self.dt)?;
         if let TravelLimit::Given(l) = self.travel_limit {
             // A zero limit locks the suspension at the nodes; with the force held between them
             // that only chatters (the sampled plant's zero at -1).
@@ -234,7 +241,7 @@ impl Clairvoyant {
         if let Some(f) = self.force_limit {
             require_positive("force_limit", f)?;
         }
-        Ok(n as usize)
+        Ok(n)
     }
 
     /// The passive non-linear system's peak travel on the problem's road, m.
