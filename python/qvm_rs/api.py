@@ -18,7 +18,6 @@ from .half_car import (
     _keywords,
     _no_seat,
     check_quarter_car,
-    half_car_compare,
     half_car_objective,
     optimize_half_car,
     simulate_half_car,
@@ -365,7 +364,9 @@ def compare(*, bs: float | None = None, bu: float | None = None, dt_out: float =
     system = _comparison_system(kwargs.get("law"))
     if _model(kwargs.pop("model", None), kwargs.get("vehicle")) == "half-car":
         vehicle = kwargs.pop("vehicle", None) or HalfCar()
-        return half_car_compare(system, vehicle, bs=bs, bu=bu, dt_out=dt_out, **kwargs)
+        keywords, rest = _keywords(system, dict(kwargs, bs=bs, bu=bu, dt_out=dt_out))
+        rows, _windows = _core.compare_systems(_config("passive", **rest), vehicle=vehicle, keywords=keywords)
+        return rows
     check_quarter_car(kwargs)
     rows, _windows = _core.compare_systems(_config(system, bs=bs, bu=bu, dt_out=dt_out, **kwargs))
     return rows

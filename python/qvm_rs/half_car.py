@@ -240,13 +240,6 @@ def optimize_half_car(system: str, vehicle: HalfCar, *, start: Any = None, bound
     return d
 
 
-def half_car_compare(system: str, vehicle: HalfCar, **kwargs: Any) -> list:
-    """The half car's section 6 comparison rows (both axles on each system)."""
-    keywords, rest = _keywords(system, dict(kwargs))
-    rows, _windows = _core.half_car_compare_rows(_config("passive", **rest), vehicle, keywords)
-    return rows
-
-
 def check_quarter_car(kwargs: dict[str, Any]) -> None:
     """Refuses the half car's keywords on a quarter car."""
     for key in HALF_CAR_OPTIONS & kwargs.keys():

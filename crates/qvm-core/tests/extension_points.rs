@@ -382,24 +382,34 @@ impl qvm_core::vehicle_model::VehicleModel for Bouncer {
         5.0
     }
     fn columns(&self) -> Vec<String> {
-        vec!["t_s".into(), "body_displacement_m".into()]
+        [
+            "t_s",
+            "body_displacement_m",
+            "body_acceleration_m_s2",
+            "suspension_travel_m",
+            "tire_force_N",
+        ]
+        .map(String::from)
+        .to_vec()
     }
     fn stream(
         &self,
         row: &mut dyn FnMut(&[f64]) -> bool,
         _stats: bool,
     ) -> qvm_core::Result<qvm_core::vehicle_model::RunReport> {
-        // Its run by semi-implicit Euler on the double bump, 0.1 ms steps, a row every 10 ms.
+        // Its run by semi-implicit Euler on the double bump, 0.1 ms steps, a row every 1 ms.
         use qvm_core::road::Road;
         let road = qvm_core::RoadInput::double_bump();
         let (m, k) = (self.m, self.k + self.x[1]);
         let (mut z, mut v, h) = (0.0, 0.0, 1e-4);
         for i in 0..=40_000 {
             let t = i as f64 * h;
-            if i % 100 == 0 && !row(&[t, z]) {
+            let travel = z - road.height(t);
+            let a = (-k * travel - self.x[0] * v) / m;
+            if i % 10 == 0 && !row(&[t, z, a, travel, -k * travel]) {
                 break;
             }
-            v += h * (-k * (z - road.height(t)) - self.x[0] * v) / m;
+            v += h * a;
             z += h * v;
         }
         Ok(qvm_core::vehicle_model::RunReport {
@@ -408,6 +418,40 @@ impl qvm_core::vehicle_model::VehicleModel for Bouncer {
             contact_loss: Vec::new(),
             range_exit: None,
         })
+    }
+    fn on_system(
+        &self,
+        _system: qvm_core::SystemKind,
+    ) -> Box<dyn qvm_core::vehicle_model::VehicleModel> {
+        // Its one damper is its system.
+        Box::new(*self)
+    }
+    fn laws(&self) -> Vec<Option<&'static str>> {
+        vec![Some("skyhook")]
+    }
+    fn dt_out(&self) -> f64 {
+        1e-3
+    }
+    fn static_loads(&self) -> Vec<f64> {
+        vec![self.m * 9.81]
+    }
+    fn compared(&self) -> Vec<(&'static str, String)> {
+        vec![
+            ("body_displacement", "body_displacement_m".into()),
+            ("body_acceleration", "body_acceleration_m_s2".into()),
+        ]
+    }
+    fn comfort_axes(
+        &self,
+        weighting: qvm_core::analysis::comfort::Weighting,
+    ) -> qvm_core::Result<Vec<qvm_core::vehicle_model::ComfortAxis>> {
+        Ok(vec![qvm_core::vehicle_model::ComfortAxis {
+            name: "vertical",
+            column: "body_acceleration_m_s2".into(),
+            unit: "m_s2",
+            weighting,
+            factor: 1.0,
+        }])
     }
     fn passive_travel(&self, _dt_out: f64) -> qvm_core::Result<f64> {
         Err(qvm_core::QvmError::Inconsistent {
@@ -501,4 +545,50 @@ fn a_vehicle_model_from_outside_the_core_runs_through_the_door() {
     let peak = rows.iter().map(|r| r[1]).fold(0.0, f64::max);
     assert!(peak > 0.09 && peak < 0.2, "{peak}");
     assert!(rows.last().unwrap()[1].abs() < 5e-3, "{:?}", rows.last());
+    // The section 6 comparison reads its signals per bump: bump 2's peak body displacement is
+    // the largest over [start of bump 2, end], its systems are one, and its limits are its
+    // body's 4 m/s^2 and its one wheel's 1.4 static loads.
+    let c = qvm_core::vehicle_model::comparison::compare(&model).unwrap();
+    let starts: Vec<f64> = match qvm_core::RoadInput::double_bump() {
+        qvm_core::RoadInput::Bumps(b) => b.bumps().iter().map(|b| b.start).collect(),
+        _ => unreachable!(),
+    };
+    let in_bump_2 = rows.iter().filter(|r| r[0] >= starts[1]);
+    let peak_2 = in_bump_2.map(|r| r[1].abs()).fold(0.0, f64::max);
+    let row = c
+        .rows
+        .iter()
+        .find(|r| r.bump == 2 && r.label() == "body_displacement")
+        .unwrap();
+    assert_eq!(row.passive, peak_2);
+    assert_eq!((row.active, row.semi_active), (peak_2, peak_2));
+    let labels: Vec<String> = c.limits.iter().map(|l| l.label()).collect();
+    assert_eq!(
+        labels,
+        ["comfort_ok", "safety_ok", "comfort_ok", "safety_ok"]
+    );
+    let acc_2 = rows.iter().filter(|r| r[0] >= starts[1]);
+    let peak_acc = acc_2.map(|r| r[2].abs()).fold(0.0, f64::max);
+    assert_eq!(c.limits[2].passive, peak_acc < 4.0);
+    // Its ride: Wk on its body acceleration, and its one wheel's dynamic load.
+    use qvm_core::analysis::comfort::{assess, Weighting};
+    use qvm_core::vehicle_model::ride::{ride_columns, ride_comparison, RideValue};
+    let ride = ride_comparison(&model, Weighting::Wk, &mut |_, _| ()).unwrap();
+    let axes = model.comfort_axes(Weighting::Wk).unwrap();
+    let columns = ride_columns(&model, &axes);
+    let values = ride[1].1.values.as_ref().unwrap();
+    let value = |name: &str| match values[columns.iter().position(|c| c == name).unwrap()] {
+        RideValue::Number(x) => x,
+        RideValue::Band(_) => f64::NAN,
+    };
+    let acc: Vec<f64> = rows.iter().map(|r| r[2]).collect();
+    let a_w = assess(&acc, 1000.0, Weighting::Wk).unwrap().a_w;
+    assert!((value("a_w_m_s2") - a_w).abs() <= 1e-9 * a_w, "{a_w}");
+    let n = rows.len() as f64;
+    let rms = (rows.iter().map(|r| r[4] * r[4]).sum::<f64>() / n).sqrt();
+    assert!((value("rms_dynamic_tire_load_N") - rms).abs() <= 1e-12 * rms);
+    assert_eq!(
+        value("dynamic_load_ratio"),
+        value("rms_dynamic_tire_load_N") / (300.0 * 9.81)
+    );
 }

@@ -519,21 +519,3 @@ pub fn half_car_tuning_box(
         b.upper().to_vec(),
     ))
 }
-
-/// The half car's section 6 comparison: row dicts (the CLI's columns) and the bump windows.
-#[pyfunction]
-pub fn half_car_compare_rows<'py>(
-    py: Python<'py>,
-    config: PyRef<'_, PyConfig>,
-    vehicle: PyRef<'_, PyHalfCar>,
-    keywords: HalfCarKeywords,
-) -> PyResult<(Bound<'py, PyList>, Vec<(f64, f64)>)> {
-    let cfg = half_config(&config, &vehicle, &keywords)?;
-    let c = py
-        .detach(|| qvm_core::half_car::half_car_compare(&cfg))
-        .map_err(value_error)?;
-    Ok((
-        crate::paper::comparison_rows(py, &c.rows, &c.limits)?,
-        c.windows,
-    ))
-}

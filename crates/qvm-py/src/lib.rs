@@ -35,7 +35,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(half_car::half_car_objective_of, m)?)?;
     m.add_function(wrap_pyfunction!(half_car::optimize_half_car, m)?)?;
     m.add_function(wrap_pyfunction!(half_car::half_car_tuning_box, m)?)?;
-    m.add_function(wrap_pyfunction!(half_car::half_car_compare_rows, m)?)?;
     m.add(
         "HALF_CAR_COLUMNS",
         qvm_core::half_car::HalfCarSample::columns(),

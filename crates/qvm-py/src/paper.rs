@@ -2,25 +2,31 @@
 
 use crate::config::PyConfig;
 use crate::errors::value_error;
+use crate::half_car::{vehicle_model, HalfCarKeywords, PyHalfCar};
 use crate::progress::report;
 use crate::vehicle::PyVehicle;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use qvm_core::analysis::clairvoyant::TravelLimit;
 use qvm_core::model::Plant;
-use qvm_core::paper::comparison::{compare, ComparisonRow, LimitRow, COMPARISON_COLUMNS};
+use qvm_core::paper::comparison::{ComparisonRow, LimitRow, COMPARISON_COLUMNS};
 use qvm_core::paper::verification::sine_verification;
 use qvm_core::paper::{ComparisonSetup, RangeChoice, LAW_COMPARISON_COLUMNS};
+use qvm_core::vehicle_model::comparison::compare;
 use qvm_core::{SystemKind, Vehicle};
 
-/// The section 6 comparison: a list of row dicts and the bump windows.
+/// The section 6 comparison of the run's model (the quarter car of `config`, or the half car
+/// of `vehicle` with its axles' `keywords`): a list of row dicts and the bump windows.
 #[pyfunction]
+#[pyo3(signature = (config, *, vehicle=None, keywords=None))]
 pub fn compare_systems<'py>(
     py: Python<'py>,
     config: PyRef<'_, PyConfig>,
+    vehicle: Option<PyRef<'_, PyHalfCar>>,
+    keywords: Option<HalfCarKeywords>,
 ) -> PyResult<(Bound<'py, PyList>, Vec<(f64, f64)>)> {
-    let cfg = config.inner.clone();
-    let c = py.detach(move || compare(&cfg)).map_err(value_error)?;
+    let model = vehicle_model(&config, vehicle.as_deref(), keywords)?;
+    let c = py.detach(move || compare(&*model)).map_err(value_error)?;
     Ok((comparison_rows(py, &c.rows, &c.limits)?, c.windows))
 }
 

@@ -4,10 +4,10 @@ use crate::args::{half_car_vehicle, usage, LawArgs, ModelSeatArgs, SolverArgs, V
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
-use qvm_core::half_car::{half_car_compare, HalfCarConfig};
-use qvm_core::paper::comparison::{
-    compare, ComparisonRow, LimitRow, COMPARISON_COLUMNS, COMPARISON_DT_OUT,
-};
+use qvm_core::half_car::HalfCarConfig;
+use qvm_core::paper::comparison::{ComparisonRow, LimitRow, COMPARISON_COLUMNS, COMPARISON_DT_OUT};
+use qvm_core::vehicle_model::comparison::compare;
+use qvm_core::vehicle_model::VehicleModel;
 use qvm_core::{SimulationConfig, SystemKind};
 
 #[derive(Debug, Args)]
@@ -26,34 +26,53 @@ pub struct CompareArgs {
 }
 
 pub fn run(a: CompareArgs) -> Result<(), CliError> {
-    if a.half.half_car()? {
-        return half_car(&a);
-    }
     let (choice, system) = a.law.choice_for_comparison()?;
-    // Passive, active and semi-active, all on the non-linear elements.
-    let config = SimulationConfig {
-        system,
-        vehicle: a
-            .vehicle
-            .vehicle_for(&[qvm_core::model::ElementForm::NonLinear])?,
-        law: choice.law,
-        damper: choice.damper,
-        dt_out: a.dt_out,
-        solver: a.solver.options(),
-        ..Default::default()
-    }
-    .validated()
-    .map_err(|e| usage(&e))?;
-    let c = compare(&config).map_err(|e| match e {
-        qvm_core::QvmError::Inconsistent { field, reason } => {
-            CliError::Runtime(format!("{field}: {reason}"))
-        }
-        other => usage(&other),
-    })?;
+    let model: Box<dyn VehicleModel> = if a.half.half_car()? {
+        let [front, rear] = a.law.half_car_setups(system)?;
+        Box::new(
+            HalfCarConfig {
+                vehicle: half_car_vehicle(&a.vehicle)?,
+                front,
+                rear,
+                dt_out: a.dt_out,
+                solver: a.solver.options(),
+                seat: a.half.seat(),
+                ..Default::default()
+            }
+            .validated()
+            .map_err(|e| usage(&e))?,
+        )
+    } else {
+        // Passive, active and semi-active, all on the non-linear elements.
+        Box::new(
+            SimulationConfig {
+                system,
+                vehicle: a
+                    .vehicle
+                    .vehicle_for(&[qvm_core::model::ElementForm::NonLinear])?,
+                law: choice.law,
+                damper: choice.damper,
+                dt_out: a.dt_out,
+                solver: a.solver.options(),
+                ..Default::default()
+            }
+            .validated()
+            .map_err(|e| usage(&e))?,
+        )
+    };
+    let bar = crate::progress::spinner("simulating passive, active and semi-active");
+    let c = compare(&*model).map_err(|e| usage(&e))?;
+    bar.finish_and_clear();
     if a.law.law.is_some() {
         // Which law each controlled column ran: the law where it runs, the skyhook elsewhere.
         for system in [SystemKind::Active, SystemKind::SemiActive] {
-            eprintln!("{system}: {}", config.for_system(system).law.info.name);
+            let laws: Vec<&str> = model
+                .on_system(system)
+                .laws()
+                .into_iter()
+                .flatten()
+                .collect();
+            eprintln!("{system}: {}", laws.join(", "));
         }
     }
     print(&c.rows, &c.limits)
@@ -87,23 +106,4 @@ fn print(rows: &[ComparisonRow], limits: &[LimitRow]) -> Result<(), CliError> {
         ])?;
     }
     out.finish()
-}
-
-/// The half car's comparison.
-fn half_car(a: &CompareArgs) -> Result<(), CliError> {
-    let (_, system) = a.law.choice_for_comparison()?;
-    let [front, rear] = a.law.half_car_setups(system)?;
-    let config = HalfCarConfig {
-        vehicle: half_car_vehicle(&a.vehicle)?,
-        front,
-        rear,
-        dt_out: a.dt_out,
-        solver: a.solver.options(),
-        seat: a.half.seat(),
-        ..Default::default()
-    };
-    let bar = crate::progress::spinner("simulating the half cars");
-    let c = half_car_compare(&config).map_err(|e| usage(&e))?;
-    bar.finish_and_clear();
-    print(&c.rows, &c.limits)
 }

@@ -450,86 +450,36 @@ pub fn ride_metrics_of(
         &suspension_travel[..n],
     );
     let comfort = assess(body_acceleration, 1.0 / dt_out, weighting)?;
-    let n = tire_force.len().max(1) as f64;
-    let rms_ft = (tire_force.iter().map(|f| f * f).sum::<f64>() / n).sqrt();
+    let (rms_ft, ratio, travel) = road_holding(tire_force, suspension_travel, static_load)?;
     Ok(RideMetrics {
         comfort,
         rms_dynamic_tire_load: rms_ft,
-        dynamic_load_ratio: rms_ft / static_load,
-        max_suspension_travel: suspension_travel
-            .iter()
-            .map(|v| v.abs())
-            .fold(0.0, f64::max),
+        dynamic_load_ratio: ratio,
+        max_suspension_travel: travel,
     })
 }
 
-/// One system's ride: its metrics, or why its run failed (the other systems keep theirs), and
-/// what its run warns of (a negative contact force, a tire past its law's range).
-#[derive(Debug, Clone, PartialEq)]
-pub struct RideOutcome {
-    /// The metrics, or why the run failed.
-    pub metrics: std::result::Result<RideMetrics, String>,
-    /// The run's warnings.
-    pub warnings: Vec<String>,
+/// Road holding and travel of one wheel: the RMS of its dynamic tire force `F_t`, that over
+/// its static load, and the largest `|z_s - z_u|`.
+pub fn road_holding(
+    tire_force: &[f64],
+    suspension_travel: &[f64],
+    static_load: f64,
+) -> Result<(f64, f64, f64)> {
+    require_positive("static_load", static_load)?;
+    let n = tire_force.len().max(1) as f64;
+    let rms_ft = (tire_force.iter().map(|f| f * f).sum::<f64>() / n).sqrt();
+    let travel = suspension_travel
+        .iter()
+        .map(|v| v.abs())
+        .fold(0.0, f64::max);
+    Ok((rms_ft, rms_ft / static_load, travel))
 }
 
-/// Ride metrics of passive linear, passive, active and semi-active with `config`'s vehicle,
-/// gains, road and output interval (its `system` is ignored). A failed run is that system's
-/// outcome, saying why; a bad input is an error.
-pub fn ride_comparison(
-    config: &crate::SimulationConfig,
-    weighting: Weighting,
-) -> Result<Vec<(crate::SystemKind, RideOutcome)>> {
-    ride_comparison_observed(config, weighting, &mut |_, _| ())
-}
-
-/// The systems [`ride_comparison`] runs, in order.
+/// The systems [`crate::vehicle_model::ride::ride_comparison`] runs, in order.
 pub const RIDE_SYSTEMS: [crate::SystemKind; 4] = [
     crate::SystemKind::PassiveLinear,
     crate::SystemKind::Passive,
     crate::SystemKind::Active,
     crate::SystemKind::SemiActive,
 ];
-
-/// [`ride_comparison`], calling `at(i, t)` with the index of the system in [`RIDE_SYSTEMS`]
-/// and each sample's time, for a progress display.
-pub fn ride_comparison_observed(
-    config: &crate::SimulationConfig,
-    weighting: Weighting,
-    at: &mut dyn FnMut(usize, f64),
-) -> Result<Vec<(crate::SystemKind, RideOutcome)>> {
-    let fs = 1.0 / config.dt_out;
-    weighting.check_rate(fs)?;
-    RIDE_SYSTEMS
-        .into_iter()
-        .enumerate()
-        .map(|(i, system)| {
-            let cfg = config.for_system(system);
-            let run = crate::run::simulate_observed(&cfg, &mut |t| at(i, t))?;
-            if !run.summary.status.is_success() {
-                let metrics = Err(format!("the run failed: {}", run.summary.message()));
-                return Ok((
-                    system,
-                    RideOutcome {
-                        metrics,
-                        warnings: Vec::new(),
-                    },
-                ));
-            }
-            let mut warnings = Vec::new();
-            let loss = &run.summary.contact_loss;
-            if loss.episodes > 0 {
-                warnings.push(format!(
-                    "the contact force F_z is negative (the tire would pull on the road) in {} episode(s), {:.4} s in all",
-                    loss.episodes, loss.total_time
-                ));
-            }
-            if let Some(exit) = run.summary.range_exit {
-                warnings.push(exit.to_string());
-            }
-            let metrics = ride_metrics(&run.samples, cfg.vehicle.static_tire_load(), weighting)
-                .map_err(|e| e.to_string());
-            Ok((system, RideOutcome { metrics, warnings }))
-        })
-        .collect()
-}

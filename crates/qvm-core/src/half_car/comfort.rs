@@ -1,13 +1,10 @@
 //! ISO 2631-1 at the half car's seat: vertical (Wk) and pitch (We), and their combination.
 
-use super::config::HalfCarConfig;
-use super::run::simulate_system;
 use super::sample::HalfCarSample;
 use crate::analysis::comfort::{
-    assess, ride_metrics, uniform_samples, ComfortMetrics, RideMetrics, Weighting, RIDE_SYSTEMS,
+    assess, ride_metrics, uniform_samples, ComfortMetrics, RideMetrics, Weighting,
 };
 use crate::error::Result;
-use crate::model::SystemKind;
 
 /// The multiplying factor of pitch (`r_y`) at a seat surface for comfort, ISO 2631-1 8.2.3,
 /// m/rad (the vertical's is 1).
@@ -63,19 +60,4 @@ pub fn half_car_ride(samples: &[HalfCarSample], static_loads: [f64; 2]) -> Resul
         seat,
         axles: [axle(0)?, axle(1)?],
     })
-}
-
-/// The ride of [`RIDE_SYSTEMS`] as half cars: both axles on each system, with `config`'s law
-/// where it runs there (as [`crate::SimulationConfig::for_system`]). A failed run is an error
-/// naming the system.
-pub fn half_car_ride_comparison(config: &HalfCarConfig) -> Result<Vec<(SystemKind, HalfCarRide)>> {
-    Weighting::Wk.check_rate(1.0 / config.dt_out)?;
-    RIDE_SYSTEMS
-        .into_iter()
-        .map(|system| {
-            let run = simulate_system(config, system)?;
-            let loads = super::Axle::BOTH.map(|a| config.vehicle.axle(a).static_tire_load());
-            Ok((system, half_car_ride(&run.samples, loads)?))
-        })
-        .collect()
 }

@@ -5,7 +5,6 @@
 //! so every device and law of the quarter car runs on either axle; the body couples them.
 
 mod comfort;
-mod comparison;
 mod config;
 mod linear;
 mod model;
@@ -16,10 +15,7 @@ mod states;
 mod tuning;
 mod vehicle;
 
-pub use comfort::{
-    half_car_ride, half_car_ride_comparison, seat_comfort, HalfCarRide, SeatComfort, PITCH_FACTOR,
-};
-pub use comparison::{half_car_compare, HalfCarComparison, HALF_CAR_COMPARED};
+pub use comfort::{half_car_ride, seat_comfort, HalfCarRide, SeatComfort, PITCH_FACTOR};
 pub use config::{AxleSetup, HalfCarConfig};
 pub use linear::{
     half_car_frequency_response, half_car_linear_model, half_car_linearisation, HalfCarResponse,

@@ -88,23 +88,6 @@ pub fn simulate_half_car(config: &HalfCarConfig) -> Result<HalfCarRun> {
     run.record.derive(config, &run.t, &run.states)
 }
 
-/// `config` with both axles on `system`, run; a failed run is an error naming the system.
-pub(super) fn simulate_system(
-    config: &HalfCarConfig,
-    system: crate::SystemKind,
-) -> Result<HalfCarRun> {
-    let run = simulate_half_car(&config.for_system(system))?;
-    if !run.summary.status.is_success() {
-        return Err(crate::QvmError::Numerical {
-            reason: format!(
-                "the {system} half car failed: {}",
-                run.summary.explain(&config.solver)
-            ),
-        });
-    }
-    Ok(run)
-}
-
 /// Solve the validated `config` from rest, handing each output point at `dt_out` to `sink`
 /// with the model; returns the report and the wheels' static loads.
 pub(super) fn solve_half_car(

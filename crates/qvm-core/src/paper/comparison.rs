@@ -1,54 +1,10 @@
-//! The paper's section 6 comparison: passive (non-linear) against active and semi-active, per
-//! bump, with the comfort and safety limits it quotes.
+//! The paper's section 6 comparison's terms: its rows per bump, the comfort and safety limits
+//! it quotes and the windows it reads them over. [`crate::vehicle_model::comparison`] runs it
+//! on any model.
 
 use crate::error::Result;
 use crate::road::RoadInput;
-use crate::run::{simulate, Sample, Simulation, SimulationConfig};
-use crate::vehicle::G;
-use crate::{QvmError, SystemKind};
-
-/// A compared signal.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Signal {
-    /// Body acceleration `z̈_s`.
-    BodyAcceleration,
-    /// Body velocity `ż_s`.
-    BodyVelocity,
-    /// Body displacement `z_s`.
-    BodyDisplacement,
-    /// Dynamic tire force `F_t` (the vertical tire force less the static load).
-    TireForce,
-}
-
-impl Signal {
-    /// All signals, in the paper's order (Figs. 12-15).
-    pub const ALL: [Signal; 4] = [
-        Signal::BodyAcceleration,
-        Signal::BodyVelocity,
-        Signal::BodyDisplacement,
-        Signal::TireForce,
-    ];
-
-    /// The name used in CSV files.
-    pub fn name(self) -> &'static str {
-        match self {
-            Signal::BodyAcceleration => "body_acceleration",
-            Signal::BodyVelocity => "body_velocity",
-            Signal::BodyDisplacement => "body_displacement",
-            Signal::TireForce => "tire_force",
-        }
-    }
-
-    /// The value of this signal in a sample.
-    pub fn of(self, s: &Sample) -> f64 {
-        match self {
-            Signal::BodyAcceleration => s.body_acceleration,
-            Signal::BodyVelocity => s.body_velocity,
-            Signal::BodyDisplacement => s.body_displacement,
-            Signal::TireForce => s.tire_force,
-        }
-    }
-}
+use crate::QvmError;
 
 /// Peak (max |x|) or root mean square over a window.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -62,7 +18,7 @@ pub enum Statistic {
 /// One signal over one bump for the three systems.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ComparisonRow {
-    /// The signal's name ([`Signal::name`], or a half car's signal).
+    /// The signal's name, as the model names it ([`crate::vehicle_model::VehicleModel::compared`]).
     pub signal: &'static str,
     /// Peak or RMS.
     pub statistic: Statistic,
@@ -103,10 +59,11 @@ impl ComparisonRow {
 }
 
 /// Whether each system meets a limit over one bump.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct LimitRow {
-    /// `comfort` (`|z̈_s| < 4 m/s^2`) or `safety` (`|F_z - F_static| < 1.4 g (m_s + m_u)`).
-    pub limit: &'static str,
+    /// `comfort` (`|z̈_s| < 4 m/s^2` on the vertical comfort signal) or a wheel's `safety`
+    /// (`|F_z - F_static| < 1.4 g (m_s + m_u)`), after its corner where the model has several.
+    pub limit: String,
     /// Bump number, from 1.
     pub bump: usize,
     /// Passive meets it.
@@ -122,20 +79,6 @@ impl LimitRow {
     pub fn label(&self) -> String {
         format!("{}_ok", self.limit)
     }
-}
-
-/// The comparison and the three runs it came from (quarter-car runs by default; a half car's
-/// are [`crate::half_car::HalfCarRun`]).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Comparison<R = Simulation> {
-    /// Peak and RMS rows per signal and bump.
-    pub rows: Vec<ComparisonRow>,
-    /// Comfort and safety rows per bump.
-    pub limits: Vec<LimitRow>,
-    /// The time window of each bump `[start, end)`, s.
-    pub windows: Vec<(f64, f64)>,
-    /// The runs: passive, active, semi-active.
-    pub runs: [R; 3],
 }
 
 /// Comfort limit on `|z̈_s|`, m/s^2 (the paper's section 6).
@@ -160,13 +103,9 @@ pub fn bump_windows(road: &RoadInput, t_end: f64) -> Vec<(f64, f64)> {
     }
 }
 
-fn window_stat(samples: &[Sample], w: (f64, f64), last: bool, sig: Signal, stat: Statistic) -> f64 {
-    window_value(samples, w, last, |s| s.t, |s| sig.of(s), stat)
-}
-
 /// `stat` of `value` over the samples in window `w` (`[start, end)`, the last one closed),
 /// each at `time`.
-pub(crate) fn window_value<S>(
+pub fn window_value<S>(
     samples: &[S],
     w: (f64, f64),
     last: bool,
@@ -192,7 +131,7 @@ pub(crate) fn window_value<S>(
 }
 
 /// A peak needs samples: at least 100 across the shortest bump of `road`.
-pub(crate) fn check_peak_resolution(road: &RoadInput, dt_out: f64) -> Result<()> {
+pub fn check_peak_resolution(road: &RoadInput, dt_out: f64) -> Result<()> {
     if let RoadInput::Bumps(seq) = road {
         let shortest = seq
             .bumps()
@@ -215,75 +154,3 @@ pub(crate) fn check_peak_resolution(road: &RoadInput, dt_out: f64) -> Result<()>
 
 /// The output interval of the comparison, s: fine enough for the peaks.
 pub const COMPARISON_DT_OUT: f64 = 1e-4;
-
-/// Run passive (non-linear), active and semi-active with `config`'s vehicle, gains, road and
-/// solver settings (its `system` is ignored) and compare them bump by bump. A run that fails is
-/// an error naming the system and the solver's message.
-///
-/// ```
-/// use qvm_core::{paper::comparison::compare, SimulationConfig};
-/// let c = compare(&SimulationConfig::default()).unwrap();
-/// assert_eq!(c.windows.len(), 2);
-/// assert_eq!(c.rows.len(), 2 * 4 * 2);
-/// ```
-pub fn compare(config: &SimulationConfig) -> Result<Comparison> {
-    check_peak_resolution(&config.road, config.dt_out)?;
-    let systems = [
-        SystemKind::Passive,
-        SystemKind::Active,
-        SystemKind::SemiActive,
-    ];
-    let mut runs = Vec::with_capacity(3);
-    for system in systems {
-        let run = simulate(&config.for_system(system))?;
-        if !run.summary.status.is_success() {
-            return Err(QvmError::Inconsistent {
-                field: system.name().into(),
-                reason: format!("the run failed: {}", run.summary.message()),
-            });
-        }
-        runs.push(run);
-    }
-    let runs: [Simulation; 3] = runs.try_into().expect("three runs");
-    let windows = bump_windows(&config.road, config.t_end);
-    let mut rows = Vec::new();
-    let mut limits = Vec::new();
-    let safety = SAFETY_LIMIT_G * G * config.vehicle.total_mass();
-    for (i, w) in windows.iter().enumerate() {
-        let last = i + 1 == windows.len();
-        let stat = |k: usize, sig, st| window_stat(&runs[k].samples, *w, last, sig, st);
-        for st in [Statistic::Peak, Statistic::Rms] {
-            for sig in Signal::ALL {
-                rows.push(ComparisonRow {
-                    signal: sig.name(),
-                    statistic: st,
-                    bump: i + 1,
-                    passive: stat(0, sig, st),
-                    active: stat(1, sig, st),
-                    semi_active: stat(2, sig, st),
-                });
-            }
-        }
-        let ok = |k: usize, sig, limit: f64| stat(k, sig, Statistic::Peak) < limit;
-        limits.push(LimitRow {
-            limit: "comfort",
-            bump: i + 1,
-            passive: ok(0, Signal::BodyAcceleration, COMFORT_LIMIT),
-            active: ok(1, Signal::BodyAcceleration, COMFORT_LIMIT),
-            semi_active: ok(2, Signal::BodyAcceleration, COMFORT_LIMIT),
-        });
-        limits.push(LimitRow {
-            limit: "safety",
-            bump: i + 1,
-            passive: ok(0, Signal::TireForce, safety),
-            active: ok(1, Signal::TireForce, safety),
-            semi_active: ok(2, Signal::TireForce, safety),
-        });
-    }
-    Ok(Comparison {
-        rows,
-        limits,
-        windows,
-        runs,
-    })
-}

@@ -1,13 +1,14 @@
 //! The half car through the door: two corners (`front_`, `rear_`), both axles' parameters,
 //! the mean of the axles' Eq. (24) and the linearisation with the rear a wheelbase behind.
 
-use super::VehicleModel;
+use super::{ComfortAxis, VehicleModel};
 use super::{ReportLine, RunReport, Stat};
+use crate::analysis::comfort::Weighting;
 use crate::analysis::linear_model::LinearModel;
 use crate::error::{QvmError, Result};
 use crate::half_car::{
     half_car_linear_model, half_car_objective, seat_comfort, simulate_half_car, Axle, AxleSetup,
-    HalfCarConfig, HalfCarSample,
+    HalfCarConfig, HalfCarSample, PITCH_FACTOR,
 };
 use crate::model::laws::LawSpec;
 use crate::ode::SolverStatus;
@@ -161,5 +162,63 @@ impl VehicleModel for HalfCarConfig {
             .iter()
             .map(|a| a.peak_travel)
             .fold(0.0, f64::max))
+    }
+
+    fn on_system(&self, system: SystemKind) -> Box<dyn VehicleModel> {
+        Box::new(self.for_system(system))
+    }
+
+    fn laws(&self) -> Vec<Option<&'static str>> {
+        [&self.front, &self.rear]
+            .map(|a| a.system.uses_gains().then_some(a.law.info.name))
+            .to_vec()
+    }
+
+    fn dt_out(&self) -> f64 {
+        self.dt_out
+    }
+
+    fn static_loads(&self) -> Vec<f64> {
+        Axle::BOTH
+            .map(|a| self.vehicle.axle(a).static_tire_load())
+            .to_vec()
+    }
+
+    fn compared(&self) -> Vec<(&'static str, String)> {
+        [
+            ("seat_acceleration", "seat_acceleration_m_s2"),
+            ("bounce_acceleration", "bounce_acceleration_m_s2"),
+            ("pitch_acceleration", "pitch_acceleration_rad_s2"),
+            ("pitch", "pitch_rad"),
+            ("front_tire_force", "front_tire_force_N"),
+            ("rear_tire_force", "rear_tire_force_N"),
+        ]
+        .map(|(n, c)| (n, c.to_string()))
+        .to_vec()
+    }
+
+    fn comfort_axes(&self, weighting: Weighting) -> Result<Vec<ComfortAxis>> {
+        if weighting != Weighting::Wk {
+            return Err(QvmError::Inconsistent {
+                field: "weighting".into(),
+                reason: "applies to the quarter car; a half car's seat is weighted by ISO 2631-1's Wk (vertical) and We (pitch)".into(),
+            });
+        }
+        Ok(vec![
+            ComfortAxis {
+                name: "vertical",
+                column: "seat_acceleration_m_s2".into(),
+                unit: "m_s2",
+                weighting: Weighting::Wk,
+                factor: 1.0,
+            },
+            ComfortAxis {
+                name: "pitch",
+                column: "pitch_acceleration_rad_s2".into(),
+                unit: "rad_s2",
+                weighting: Weighting::We,
+                factor: PITCH_FACTOR,
+            },
+        ])
     }
 }

@@ -3,12 +3,18 @@
 //! car, the half car and a model from outside the core run through the same code.
 
 pub mod clairvoyant;
+pub mod comparison;
 mod half;
 mod quarter;
 mod report;
+pub mod ride;
+mod table;
 
 pub use report::{ReportLine, RunReport, Stat};
+pub use ride::ComfortAxis;
+pub use table::Table;
 
+use crate::analysis::comfort::Weighting;
 use crate::analysis::linear_model::LinearModel;
 use crate::error::{QvmError, Result};
 use crate::ode::SolverStatus;
@@ -16,6 +22,7 @@ use crate::optimize::{Bounds, HookeJeevesOptions};
 use crate::paper::tuning::search_from_starts;
 use crate::paper::{SearchMap, StartObserver, TuneRow};
 use crate::road::RoadInput;
+use crate::SystemKind;
 
 /// A vehicle model with its run settings: the quarter car ([`crate::SimulationConfig`]), the
 /// half car ([`crate::half_car::HalfCarConfig`]), or one from outside the core.
@@ -70,6 +77,44 @@ pub trait VehicleModel: Send + Sync {
     /// what the run reports; its counters and summaries only with `stats` (some cost work:
     /// the half car's seat comfort).
     fn stream(&self, row: &mut dyn FnMut(&[f64]) -> bool, stats: bool) -> Result<RunReport>;
+
+    /// This model with every corner on `system`: with its law where the law runs on that
+    /// system, the paper's skyhook elsewhere (as [`crate::SimulationConfig::for_system`]).
+    fn on_system(&self, system: SystemKind) -> Box<dyn VehicleModel>;
+
+    /// The law each corner runs, by its registry name (`None` where its system runs none).
+    fn laws(&self) -> Vec<Option<&'static str>>;
+
+    /// The interval of the run's rows, s.
+    fn dt_out(&self) -> f64;
+
+    /// Each corner's static tire load `g (m_s + m_u)`, N, front first.
+    fn static_loads(&self) -> Vec<f64>;
+
+    /// The signals the paper's section 6 comparison tabulates: each one's name and its
+    /// column in [`VehicleModel::columns`].
+    fn compared(&self) -> Vec<(&'static str, String)>;
+
+    /// The ISO 2631-1 axes its comfort is assessed on, the vertical first (the comfort limit's
+    /// signal), with `weighting` where the model lets it be chosen, or an error saying why
+    /// it does not apply.
+    fn comfort_axes(&self, weighting: Weighting) -> Result<Vec<ComfortAxis>>;
+}
+
+/// The column of `signal` (a column name after its unit, `tire_force_N`) at `corner`: the
+/// name itself for a model of one corner.
+pub fn corner_column(corner: Option<&str>, signal: &str) -> String {
+    corner.map_or_else(|| signal.to_string(), |c| format!("{c}_{signal}"))
+}
+
+/// The corners as [`corner_column`] takes them: one unnamed corner where the model names none.
+pub fn corner_prefixes(model: &dyn VehicleModel) -> Vec<Option<&'static str>> {
+    let corners = model.corners();
+    if corners.is_empty() {
+        vec![None]
+    } else {
+        corners.into_iter().map(Some).collect()
+    }
 }
 
 /// The positions of the parameter `name` in `model`'s parameters: the parameter itself, or

@@ -1,9 +1,10 @@
 //! The quarter car through the door: one corner, its law's parameters, Eq. (24) and its
 //! linearisation.
 
-use super::VehicleModel;
+use super::{ComfortAxis, VehicleModel};
 use super::{ReportLine, RunReport, Stat};
 use crate::analysis::clairvoyant::Clairvoyant;
+use crate::analysis::comfort::Weighting;
 use crate::analysis::frequency::quarter_linear_model;
 use crate::analysis::linear_model::LinearModel;
 use crate::error::Result;
@@ -133,5 +134,42 @@ impl VehicleModel for SimulationConfig {
             ..Default::default()
         }
         .passive_peak_travel(dt_out)
+    }
+
+    fn on_system(&self, system: SystemKind) -> Box<dyn VehicleModel> {
+        Box::new(self.for_system(system))
+    }
+
+    fn laws(&self) -> Vec<Option<&'static str>> {
+        vec![self.system.uses_gains().then_some(self.law.info.name)]
+    }
+
+    fn dt_out(&self) -> f64 {
+        self.dt_out
+    }
+
+    fn static_loads(&self) -> Vec<f64> {
+        vec![self.vehicle.static_tire_load()]
+    }
+
+    fn compared(&self) -> Vec<(&'static str, String)> {
+        [
+            ("body_acceleration", "body_acceleration_m_s2"),
+            ("body_velocity", "body_velocity_m_s"),
+            ("body_displacement", "body_displacement_m"),
+            ("tire_force", "tire_force_N"),
+        ]
+        .map(|(n, c)| (n, c.to_string()))
+        .to_vec()
+    }
+
+    fn comfort_axes(&self, weighting: Weighting) -> Result<Vec<ComfortAxis>> {
+        Ok(vec![ComfortAxis {
+            name: "vertical",
+            column: "body_acceleration_m_s2".into(),
+            unit: "m_s2",
+            weighting,
+            factor: 1.0,
+        }])
     }
 }
