@@ -480,3 +480,25 @@ def test_linearisation_takes_a_half_car():
     assert A.shape == (8, 8)
     with pytest.raises(ValueError, match="system"):
         qvm_rs.linearisation("semi-active", vehicle=h)
+
+
+def test_compare_laws_tunes_each_law_on_both_axles_under_the_rattle_space():
+    rows = qvm_rs.compare_laws(vehicle=qvm_rs.HalfCar(), progress=False)
+    passive, optimum = rows[0], rows[-1]
+    assert (passive["law"], optimum["law"], optimum["gap_closed"]) == ("passive", "clairvoyant", 1.0)
+    # The passive row is the half car's own objective, and its peak travel is the limit.
+    assert passive["f"] == pytest.approx(qvm_rs.objective("passive", vehicle=qvm_rs.HalfCar()), rel=1e-9)
+    limit = passive["max_suspension_travel_m"]
+    skyhook = next(r for r in rows if (r["law"], r["system"]) == ("skyhook", "active"))
+    assert set(skyhook["parameters"]) == {"front_bs", "front_bu", "rear_bs", "rear_bu"}
+    for r in rows[1:-1]:
+        assert r["f"] > optimum["f"], r
+        if r["feasible"]:
+            assert r["max_suspension_travel_m"] <= limit * (1 + 1e-9), r
+            assert r["gap_closed"] == pytest.approx((passive["f"] - r["f"]) / (passive["f"] - optimum["f"]))
+
+
+@pytest.mark.parametrize("kw", [{"plants": ["linear"]}, {"c_box_max": 9000.0}])
+def test_compare_laws_refuses_what_only_the_quarter_car_has(kw):
+    with pytest.raises(ValueError, match="quarter car"):
+        qvm_rs.compare_laws(vehicle=qvm_rs.HalfCar(), **kw)

@@ -66,6 +66,32 @@ def _half_car_optimum(vehicle: Any, *, alpha: float, road: Road | None, t_end: f
     return ModelOptimumResult(d)
 
 
+def _half_car_laws(vehicle: Any, *, alpha: float, plants: Sequence[str] | None, travel_limit: Any, contact: bool,
+                   force_limit: float | None, c_min: float | None, c_max: float | None, c_box_min: float | None,
+                   c_box_max: float | None, dt: float, rtol: float | None, atol: float | None,
+                   progress: Any) -> list[dict[str, Any]]:
+    """The half car's law comparison through the door for vehicle models: each law on both
+    axles, on its non-linear plant."""
+    from .half_car import _keywords
+
+    if plants is not None and list(plants) != ["non-linear"]:
+        raise ValueError(f"invalid plants = {plants!r}: the half car runs on its non-linear elements; "
+                         "plants='linear' applies to the quarter car")
+    for k, val in (("c_box_min", c_box_min), ("c_box_max", c_box_max)):
+        if val is not None:
+            raise ValueError(f"invalid {k}: applies to the quarter car, which tunes its semi-active range; the half "
+                             "car's semi-active laws run on a fixed range (c_min, c_max)")
+    given = {k: v for k, v in (("c_min", c_min), ("c_max", c_max), ("rtol", rtol), ("atol", atol)) if v is not None}
+    keywords, rest = _keywords("passive", given)
+    cfg = _config("passive", alpha=alpha, **rest)
+    kw: dict[str, Any] = {"dt": _number("dt", dt), "contact": _instance("contact", contact, bool, "True or False")}
+    if force_limit is not None:
+        kw["force_limit"] = _number("force_limit", force_limit)
+    kw.update(_travel_limit(travel_limit))
+    return _core.model_compare_laws(cfg, vehicle=vehicle, keywords=keywords,
+                                    progress=reporter(progress, "compare_laws"), **kw)
+
+
 def clairvoyant(*, vehicle: Vehicle | None = None, alpha: float = _ALPHA, road: Road | None = None,
                 t_end: float | None = None, dt: float = _core.CLAIRVOYANT_DT, travel_limit: Any = "passive",
                 contact: bool = True, force_limit: float | None = None, device: str = "actuator",
@@ -157,7 +183,7 @@ def _comparison_system(law: str | None) -> str:
     return "semi-active" if info is None or "semi-active" in info["systems"] else "active"
 
 
-def compare_laws(*, alpha: float = _ALPHA, vehicle: Vehicle | None = None, plants: Sequence[str] | None = None,
+def compare_laws(*, alpha: float = _ALPHA, vehicle: Vehicle | _core.HalfCar | None = None, plants: Sequence[str] | None = None,
                  travel_limit: Any = "passive", contact: bool = True, force_limit: float | None = None,
                  c_min: float | None = None, c_max: float | None = None, c_box_min: float | None = None,
                  c_box_max: float | None = None, dt: float = _core.CLAIRVOYANT_DT,
@@ -187,7 +213,17 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Vehicle | None = None, plant
     (per node ``t``, ``damping``, ``force``, ``body_acceleration``, ``suspension_travel``).
     ``progress=True`` keeps a line on stderr up to date as the rows are done (a callable
     ``progress(done, total, what)`` receives each instead).
+
+    A :class:`HalfCar` ``vehicle`` runs each law on both axles through the door for vehicle
+    models (``qvm-cli controllers --model half-car``): on its non-linear plant, the parameters
+    per axle (``front_bs``), the semi-active laws on a fixed range (``c_min``, ``c_max``),
+    against its own clairvoyant optimum; the rows have ``max_suspension_travel_m``,
+    ``min_contact_force_N`` and ``peak_device_force_N`` over both axles and ``feasible``.
     """
+    if isinstance(vehicle, _core.HalfCar):
+        return _half_car_laws(vehicle, alpha=alpha, plants=plants, travel_limit=travel_limit, contact=contact,
+                              force_limit=force_limit, c_min=c_min, c_max=c_max, c_box_min=c_box_min,
+                              c_box_max=c_box_max, dt=dt, rtol=rtol, atol=atol, progress=progress)
     kw: dict[str, Any] = {"alpha": alpha, "vehicle": vehicle, "rtol": rtol, "atol": atol}
     cfg = _config("semi-active", **{k: v for k, v in kw.items() if v is not None})
     setup: dict[str, Any] = {"contact": _instance("contact", contact, bool, "True or False"),

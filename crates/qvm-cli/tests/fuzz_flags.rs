@@ -42,7 +42,7 @@ fn quick(sub: &str, out: &str) -> Vec<(&'static str, String)> {
         "controllers" => v(&[
             ("--max-steps", "3000"),
             ("--plant", "linear"),
-            ("--dt", "0.05"),
+            ("--dt", "0.02"),
             ("--force-limit", "1"),
         ]),
         "report" => {

@@ -573,3 +573,57 @@ fn half_car_clairvoyant_gives_each_axle_its_force() {
             "the semi-active optimum is the quarter car's",
         ));
 }
+
+#[test]
+fn half_car_controllers_tune_every_law_on_both_axles_against_its_bound() {
+    let (header, rows) = csv_text(&["controllers", "--model", "half-car"]);
+    assert_eq!(
+        header[..6],
+        ["law", "system", "parameters", "at_edge", "f", "gap_closed"]
+    );
+    assert_eq!(rows.first().unwrap()[0], "passive");
+    let last = rows.last().unwrap();
+    assert_eq!((last[0].as_str(), last[5].as_str()), ("clairvoyant", "1.0"));
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let f = |r: &Vec<String>| r[col("f")].parse::<f64>().unwrap();
+    let travel = |r: &Vec<String>| r[col("max_suspension_travel_m")].parse::<f64>().unwrap();
+    // Passive sets the rattle space; every law is tuned at both axles and the bound is below
+    // every row on its plant's limits.
+    let limit = travel(&rows[0]);
+    let skyhook = rows
+        .iter()
+        .find(|r| r[0] == "skyhook" && r[1] == "active")
+        .unwrap();
+    for p in ["front_bs=", "front_bu=", "rear_bs=", "rear_bu="] {
+        assert!(skyhook[col("parameters")].contains(p), "{skyhook:?}");
+    }
+    for r in &rows[1..rows.len() - 1] {
+        let feasible = !r[col("note")].contains("infeasible");
+        if feasible {
+            assert!(travel(r) <= limit * (1.0 + 1e-9), "{r:?}");
+        }
+        assert!(f(r) > f(last), "{r:?}");
+    }
+    // Passive's row is the half car's own objective of its passive system.
+    let (h, passive) = csv_text(&["objective", "--model", "half-car", "--system", "passive"]);
+    let own: f64 = passive[0][h.iter().position(|c| c == "f").unwrap()]
+        .parse()
+        .unwrap();
+    assert!(
+        (f(&rows[0]) - own).abs() < 1e-9 * own,
+        "{} {own}",
+        f(&rows[0])
+    );
+}
+
+#[test]
+fn half_car_controllers_refuse_what_only_the_quarter_car_has() {
+    for (args, why) in [
+        (vec!["--plant", "linear"], "non-linear elements"),
+        (vec!["--c-box-max", "9000"], "fixed range"),
+    ] {
+        let mut cmd = qvm();
+        cmd.args(["controllers", "--model", "half-car"]).args(&args);
+        cmd.assert().code(2).stderr(predicate::str::contains(why));
+    }
+}

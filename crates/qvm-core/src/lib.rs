@@ -39,6 +39,7 @@ pub mod model;
 pub mod ode;
 pub mod optimize;
 pub mod paper;
+pub mod parallel;
 pub mod road;
 pub mod run;
 pub mod sweep;

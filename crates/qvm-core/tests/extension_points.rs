@@ -453,6 +453,35 @@ impl qvm_core::vehicle_model::VehicleModel for Bouncer {
             factor: 1.0,
         }])
     }
+    fn with_law(
+        &self,
+        _law: qvm_core::model::laws::LawSpec,
+        _system: qvm_core::SystemKind,
+    ) -> Box<dyn qvm_core::vehicle_model::VehicleModel> {
+        Box::new(*self)
+    }
+    fn measure_at(&self, x: &[f64]) -> qvm_core::Result<qvm_core::paper::Measure> {
+        let at = Bouncer {
+            x: [x[0], x[1]],
+            ..*self
+        };
+        let (mut travel, mut force) = (0.0f64, 0.0f64);
+        at.stream(
+            &mut |r| {
+                travel = travel.max(r[3].abs());
+                force = force.max(r[4].abs());
+                true
+            },
+            false,
+        )?;
+        Ok(qvm_core::paper::Measure {
+            f: at.objective_at(x)?.0,
+            peak_travel: travel,
+            min_contact_force: self.m * 9.81 - force,
+            peak_force: force,
+            static_load: self.m * 9.81,
+        })
+    }
     fn passive_travel(&self, _dt_out: f64) -> qvm_core::Result<f64> {
         Err(qvm_core::QvmError::Inconsistent {
             field: "travel_limit".into(),
@@ -570,6 +599,31 @@ fn a_vehicle_model_from_outside_the_core_runs_through_the_door() {
     let acc_2 = rows.iter().filter(|r| r[0] >= starts[1]);
     let peak_acc = acc_2.map(|r| r[2].abs()).fold(0.0, f64::max);
     assert_eq!(c.limits[2].passive, peak_acc < 4.0);
+    // The law comparison tunes it under the limits: better than its own start, named by it.
+    use qvm_core::vehicle_model::laws::{law_row, Reference};
+    let skyhook = qvm_core::model::laws::LawSpec::default().info;
+    let reference = Reference {
+        limits: qvm_core::paper::RunLimits {
+            travel: Some(0.2),
+            contact: false,
+            force: None,
+        },
+        f_passive: model.objective_at(&start).unwrap().0,
+        f_star: 0.0,
+    };
+    let tuned = law_row(
+        &model,
+        skyhook,
+        qvm_core::SystemKind::Active,
+        &reference,
+        &Default::default(),
+    );
+    assert!(
+        tuned.measure.f < reference.f_passive && tuned.feasible,
+        "{tuned:?}"
+    );
+    assert_eq!(tuned.parameters[0].0, "bs");
+    assert!(tuned.gap_closed > 0.0 && tuned.gap_closed < 1.0);
     // Its ride: Wk on its body acceleration, and its one wheel's dynamic load.
     use qvm_core::analysis::comfort::{assess, Weighting};
     use qvm_core::vehicle_model::ride::{ride_columns, ride_comparison, RideValue};

@@ -314,3 +314,119 @@ fn the_half_cars_optimum_is_its_quarter_cars_at_dynamic_index_one() {
         door.f_star
     );
 }
+
+/// The law comparison through the door: at dynamic index 1 the half car's passive row, its
+/// bound and a tuned law are its two quarter cars' (the objective is their mean, and the
+/// travel limit holds on both axles at once).
+#[test]
+fn the_half_cars_law_comparison_is_its_quarter_cars_at_dynamic_index_one() {
+    use qvm_core::analysis::clairvoyant::{Clairvoyant, TravelLimit};
+    use qvm_core::half_car::Axle;
+    use qvm_core::model::laws::LawSpec;
+    use qvm_core::optimize::HookeJeevesOptions;
+    use qvm_core::paper::RunLimits;
+    use qvm_core::vehicle_model::laws::{law_row, Reference};
+    let half = half_car(SystemKind::Passive, Gains::paper_best());
+    let quarters: Vec<SimulationConfig> = Axle::BOTH
+        .iter()
+        .map(|&a| half.axle_config(a).unwrap())
+        .collect();
+    let mean = |f: &dyn Fn(&SimulationConfig) -> f64| 0.5 * (f(&quarters[0]) + f(&quarters[1]));
+    // Passive: the mean of the axles' objectives, the larger of their travels.
+    let passive = half.measure_at(&[]).unwrap();
+    let f_passive = mean(&|q| objective(q).unwrap().objective);
+    assert!(
+        (passive.f - f_passive).abs() < 1e-6 * f_passive,
+        "{} {f_passive}",
+        passive.f
+    );
+    let travel = quarters
+        .iter()
+        .map(|q| qvm_core::paper::run_measure(q).unwrap().0.peak_travel)
+        .fold(0.0, f64::max);
+    assert!((passive.peak_travel - travel).abs() < 1e-6 * travel);
+    // The bound under that rattle space: the mean of the axles' own optima.
+    let limit = 0.95 * travel;
+    let f_star = mean(&|q| {
+        Clairvoyant {
+            vehicle: q.vehicle,
+            road: q.road.clone(),
+            t_end: q.t_end,
+            dt: 0.005,
+            travel_limit: TravelLimit::Given(limit),
+            contact: true,
+            ..Default::default()
+        }
+        .solve()
+        .unwrap()
+        .f_star
+    });
+    let door = qvm_core::vehicle_model::clairvoyant::optimum(
+        &half,
+        &qvm_core::vehicle_model::clairvoyant::OptimumLimits {
+            dt: 0.005,
+            travel: TravelLimit::Given(limit),
+            contact: true,
+            force_limit: None,
+        },
+    )
+    .unwrap();
+    assert!(
+        (door.f_star - f_star).abs() < 1e-6 * f_star,
+        "{} {f_star}",
+        door.f_star
+    );
+    // The skyhook tuned on both axles at once does as well as each axle tuned alone, within
+    // the search's resolution, and keeps the rattle space on both.
+    let reference = |f_passive| Reference {
+        limits: RunLimits {
+            travel: Some(limit),
+            contact: true,
+            force: None,
+        },
+        f_passive,
+        f_star,
+    };
+    let skyhook = LawSpec::default().info;
+    let opts = HookeJeevesOptions::default();
+    let both = law_row(
+        &half,
+        skyhook,
+        SystemKind::Active,
+        &reference(passive.f),
+        &opts,
+    );
+    assert!(both.feasible, "{both:?}");
+    assert!(both.measure.peak_travel <= limit);
+    let alone = mean(&|q| {
+        law_row(q, skyhook, SystemKind::Active, &reference(f_passive), &opts)
+            .measure
+            .f
+    });
+    assert!(
+        (both.measure.f - alone).abs() < 5e-3 * alone,
+        "both axles {} against each alone {alone}",
+        both.measure.f
+    );
+    // Its tuned parameters, run on the axles' quarter cars, give its objective.
+    let x: Vec<f64> = both.parameters.iter().map(|p| p.1).collect();
+    let at = 0.5
+        * Axle::BOTH
+            .iter()
+            .map(|&a| {
+                let q = quarters[a.index()].clone();
+                let q = SimulationConfig {
+                    system: SystemKind::Active,
+                    ..q
+                };
+                objective(&q.with_law_values(&x[2 * a.index()..2 * a.index() + 2]))
+                    .unwrap()
+                    .objective
+            })
+            .sum::<f64>();
+    assert!(
+        (both.measure.f - at).abs() < 1e-6 * at,
+        "{} {at}",
+        both.measure.f
+    );
+}

@@ -75,6 +75,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(clairvoyant::model_optimum, m)?)?;
     m.add_function(wrap_pyfunction!(clairvoyant::clairvoyant_semi_active, m)?)?;
     m.add_function(wrap_pyfunction!(paper::compare_laws, m)?)?;
+    m.add_function(wrap_pyfunction!(paper::model_compare_laws, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_check, m)?)?;
     m.add(

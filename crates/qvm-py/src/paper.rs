@@ -13,6 +13,7 @@ use qvm_core::paper::comparison::{ComparisonRow, LimitRow, COMPARISON_COLUMNS};
 use qvm_core::paper::verification::sine_verification;
 use qvm_core::paper::{ComparisonSetup, RangeChoice, LAW_COMPARISON_COLUMNS};
 use qvm_core::vehicle_model::comparison::compare;
+use qvm_core::vehicle_model::laws::{LawLimits, MODEL_LAW_COLUMNS};
 use qvm_core::{SystemKind, Vehicle};
 
 /// The section 6 comparison of the run's model (the quarter car of `config`, or the half car
@@ -204,6 +205,95 @@ pub fn compare_laws<'py>(
                 semi_trajectory(py, &c.semi_active_optimum, &cfg_vehicle)?,
             )?;
         }
+        list.append(d)?;
+    }
+    Ok(list)
+}
+
+/// The law comparison of the run's model through the one door (the half car of `vehicle`
+/// with its axles' `keywords`): every law at every corner tuned on its non-linear plant under
+/// the limits, against passive and its clairvoyant optimum; row dicts with the CLI's columns
+/// (`parameters` and `at_edge` dicts, `active_constraints` a list, `feasible`).
+#[pyfunction]
+#[pyo3(signature = (config, *, vehicle=None, keywords=None, travel_limit=None,
+    unlimited_travel=false, contact=true, force_limit=None,
+    dt=qvm_core::analysis::clairvoyant::Clairvoyant::DEFAULT_DT, progress=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn model_compare_laws<'py>(
+    py: Python<'py>,
+    config: PyRef<'_, PyConfig>,
+    vehicle: Option<PyRef<'_, PyHalfCar>>,
+    keywords: Option<HalfCarKeywords>,
+    travel_limit: Option<f64>,
+    unlimited_travel: bool,
+    contact: bool,
+    force_limit: Option<f64>,
+    dt: f64,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<Bound<'py, PyList>> {
+    let model = vehicle_model(&config, vehicle.as_deref(), keywords)?;
+    let limits = LawLimits {
+        travel: TravelLimit::given(travel_limit, unlimited_travel).map_err(value_error)?,
+        contact,
+        force_limit,
+        dt,
+    };
+    let mut callback_error: Option<PyErr> = None;
+    let c = py
+        .detach(|| {
+            let mut observer = |done: usize, total: usize, law: &str, system: SystemKind| {
+                report(
+                    &progress,
+                    &mut callback_error,
+                    done,
+                    total,
+                    &format!("{law} on {system}"),
+                )
+            };
+            qvm_core::vehicle_model::laws::compare_laws(
+                &*model,
+                &limits,
+                &qvm_core::optimize::HookeJeevesOptions::default(),
+                Some(&mut observer),
+            )
+        })
+        .map_err(value_error)?;
+    if let Some(e) = callback_error {
+        return Err(e);
+    }
+    let list = PyList::empty(py);
+    let [law, system, parameters, at_edge, f, gap, travel, contact_force, peak_force, active, note] =
+        MODEL_LAW_COLUMNS;
+    for r in std::iter::once(&c.passive)
+        .chain(&c.rows)
+        .chain(std::iter::once(&c.optimum_row))
+    {
+        let d = PyDict::new(py);
+        d.set_item(law, r.law)?;
+        d.set_item(system, r.system.name())?;
+        let p = PyDict::new(py);
+        for (n, v) in &r.parameters {
+            p.set_item(n, *v)?;
+        }
+        d.set_item(parameters, p)?;
+        let e = PyDict::new(py);
+        for (n, v) in &r.at_edge {
+            e.set_item(n, *v)?;
+        }
+        d.set_item(at_edge, e)?;
+        let m = &r.measure;
+        d.set_item(f, m.f)?;
+        d.set_item(gap, r.gap_closed)?;
+        d.set_item(travel, m.peak_travel)?;
+        // The optimum reports no contact force: None, as its note says.
+        d.set_item(
+            contact_force,
+            (!m.min_contact_force.is_nan()).then_some(m.min_contact_force),
+        )?;
+        d.set_item(peak_force, m.peak_force)?;
+        d.set_item(active, r.active_constraints.clone())?;
+        d.set_item("feasible", r.feasible)?;
+        d.set_item(note, r.note.clone())?;
         list.append(d)?;
     }
     Ok(list)

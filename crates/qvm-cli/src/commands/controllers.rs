@@ -2,16 +2,21 @@
 //! limits, on both plants, against passive and the clairvoyant optimum, one row per law, system
 //! and plant.
 
-use crate::args::{parse_plant, usage, LimitArgs, SolverArgs, VehicleArgs};
+use crate::args::{
+    half_car_vehicle, parse_plant, usage, LimitArgs, ModelArg, SolverArgs, VehicleArgs,
+};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
 use qvm_core::analysis::clairvoyant::Clairvoyant;
+use qvm_core::half_car::{AxleSetup, HalfCarConfig};
+use qvm_core::model::DamperSetting;
 use qvm_core::model::Plant;
 use qvm_core::optimize::HookeJeevesOptions;
 use qvm_core::paper::{
     compare_laws, ComparisonSetup, HardwareBox, LawRow, RangeChoice, LAW_COMPARISON_COLUMNS,
 };
+use qvm_core::vehicle_model::laws::{LawLimits, ModelLawRow, MODEL_LAW_COLUMNS};
 use qvm_core::{SimulationConfig, SystemKind, Vehicle};
 
 #[derive(Debug, Args)]
@@ -48,6 +53,10 @@ pub struct ControllersArgs {
     solver: SolverArgs,
     #[command(flatten)]
     vehicle: VehicleArgs,
+    /// Vehicle model: a half car runs each law on both axles, tuned together on its
+    /// non-linear plant against its own clairvoyant optimum (docs/half-car.md).
+    #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
+    model: ModelArg,
 }
 
 fn cells(r: &LawRow) -> Vec<String> {
@@ -82,6 +91,9 @@ fn cells(r: &LawRow) -> Vec<String> {
 }
 
 pub fn run(a: ControllersArgs) -> Result<(), CliError> {
+    if a.model == ModelArg::HalfCar {
+        return half_car(&a);
+    }
     // The rows run on the plants asked for (passive's reads every element there), the optima
     // replay on the non-linear spring and tire, and passive's non-linear run sets the default
     // travel limit.
@@ -153,6 +165,116 @@ pub fn run(a: ControllersArgs) -> Result<(), CliError> {
         .iter()
         .filter(|r| r.is_failed())
         .map(|r| format!("{} on {} ({} plant)", r.law, r.system, r.plant))
+        .collect();
+    if failed.is_empty() {
+        Ok(())
+    } else {
+        Err(CliError::Runtime(format!(
+            "{} of {} rows failed, each with its reason in its note: {}",
+            failed.len(),
+            c.rows.len(),
+            failed.join(", ")
+        )))
+    }
+}
+
+/// A row of a model's comparison through the door.
+fn model_cells(r: &ModelLawRow) -> Vec<String> {
+    let params: Vec<String> = r
+        .parameters
+        .iter()
+        .map(|(n, v)| format!("{n}={}", fmt_f64(*v)))
+        .collect();
+    let edges: Vec<String> = r.at_edge.iter().map(|(n, e)| format!("{n}={e}")).collect();
+    let m = &r.measure;
+    let infeasible = if r.feasible || m.f.is_nan() {
+        ""
+    } else {
+        "infeasible: its best point breaks a limit"
+    };
+    vec![
+        r.law.to_string(),
+        r.system.name().to_string(),
+        params.join(";"),
+        edges.join(";"),
+        fmt_f64(m.f),
+        fmt_f64(r.gap_closed),
+        fmt_f64(m.peak_travel),
+        // The optimum keeps F_z >= 0 at its nodes and reports no contact force.
+        if m.min_contact_force.is_nan() && !m.f.is_nan() {
+            String::new()
+        } else {
+            fmt_f64(m.min_contact_force)
+        },
+        fmt_f64(m.peak_force),
+        r.active_constraints.join(";"),
+        qvm_core::paper::join_note(infeasible, &r.note),
+    ]
+}
+
+/// The half car's law comparison: each law on both axles through the one door.
+fn half_car(a: &ControllersArgs) -> Result<(), CliError> {
+    if a.plant.contains(&Plant::Linear) {
+        return Err(CliError::Usage(
+            "--plant linear applies to the quarter car; the half car runs on its non-linear elements".into(),
+        ));
+    }
+    if a.c_box_min.is_some() || a.c_box_max.is_some() {
+        return Err(CliError::Usage(
+            "--c-box-min and --c-box-max apply to the quarter car, which tunes its semi-active range; the half car's semi-active laws run on a fixed range (--c-min, --c-max)".into(),
+        ));
+    }
+    let axle = AxleSetup {
+        damper: DamperSetting {
+            c_min: a.c_min,
+            c_max: a.c_max,
+        },
+        ..Default::default()
+    };
+    let model = HalfCarConfig {
+        vehicle: half_car_vehicle(&a.vehicle)?,
+        front: axle.clone(),
+        rear: axle,
+        alpha: a.alpha,
+        solver: a.solver.options(),
+        ..Default::default()
+    }
+    .validated()
+    .map_err(|e| usage(&e))?;
+    let limits = LawLimits {
+        travel: a.limits.travel()?,
+        contact: !a.limits.no_contact,
+        force_limit: a.limits.force_limit,
+        dt: a.dt,
+    };
+    let bar = crate::progress::bar(0, "laws");
+    let mut observer = |i: usize, n: usize, law: &str, system: SystemKind| {
+        bar.set_length(n as u64);
+        bar.set_position(i as u64);
+        bar.set_message(format!("{law} on {system}"));
+    };
+    let c = qvm_core::vehicle_model::laws::compare_laws(
+        &model,
+        &limits,
+        &HookeJeevesOptions::default(),
+        Some(&mut observer),
+    )
+    .map_err(|e| usage(&e))?;
+    bar.finish_and_clear();
+    let mut out = CsvOut::stdout();
+    out.header(&MODEL_LAW_COLUMNS)?;
+    for r in std::iter::once(&c.passive)
+        .chain(&c.rows)
+        .chain(std::iter::once(&c.optimum_row))
+    {
+        out.row(&model_cells(r))?;
+    }
+    out.finish()?;
+    let failed: Vec<String> = c
+        .rows
+        .iter()
+        .filter(|r| r.measure.f.is_nan())
+        .map(|r| format!("{} on {}", r.law, r.system))
         .collect();
     if failed.is_empty() {
         Ok(())

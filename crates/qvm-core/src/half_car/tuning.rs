@@ -40,10 +40,12 @@ impl AxleSetup {
         }
     }
 
-    /// The axle with its tunable parameters set to `x`.
+    /// The axle with its tunable parameters set to `x` (a passive axle has none).
     pub fn with_values(&self, x: &[f64]) -> AxleSetup {
         let mut out = self.clone();
-        out.law.values = x.to_vec();
+        if self.system.uses_gains() {
+            out.law.values = x.to_vec();
+        }
         out
     }
 

@@ -33,6 +33,16 @@ impl HardwareBox {
     /// assert!(HardwareBox { lower: Some(5e4), upper: None }.resolve(&qvm_core::Vehicle::paper()).is_err());
     /// ```
     pub fn resolve(&self, vehicle: &Vehicle) -> Result<(f64, f64)> {
+        // A default edge is a share of c_sh1: without damping there is no default box.
+        if (self.lower.is_none() || self.upper.is_none())
+            && vehicle.csh1.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater)
+        {
+            return Err(QvmError::invalid(
+                "csh1",
+                vehicle.csh1,
+                "sets the default hardware box of the semi-active range (a share of c_sh1) and must be positive; give c_box_min and c_box_max, or a positive c_sh1",
+            ));
+        }
         let lo = require_positive(
             "c_box_min",
             self.lower

@@ -20,7 +20,6 @@ use crate::optimize::HookeJeevesOptions;
 use crate::road::{Iso8608, RoadInput};
 use crate::run::SimulationConfig;
 use crate::SystemKind;
-use rayon::prelude::*;
 
 /// The comparison: a row per law, system and plant, the passive reference on each plant and
 /// the optimum.
@@ -305,28 +304,13 @@ pub fn compare_laws(
         let variable = matches!(cfg.device(), crate::model::Device::VariableDamper(_));
         (r, variable.then_some(cfg))
     };
-    let (sender, done) = std::sync::mpsc::channel::<usize>();
-    let tuned: Vec<(LawRow, Option<SimulationConfig>)> = std::thread::scope(|scope| {
-        let worker = scope.spawn(|| {
-            jobs.par_iter()
-                .map(|job| {
-                    let out = tune_row(job);
-                    // The receiver outlives the work; a send cannot fail before it ends.
-                    let _ = sender.send(job.1);
-                    out
-                })
-                .collect()
-        });
-        let mut finished = 0;
-        while finished < jobs.len() {
-            let Ok(i) = done.recv() else { break };
-            finished += 1;
+    let tuned: Vec<(LawRow, Option<SimulationConfig>)> =
+        crate::parallel::map_observed(&jobs, tune_row, &mut |finished, job| {
             if let Some(o) = observer.as_deref_mut() {
-                o(finished, total, pairs[i].0.name, pairs[i].1);
+                let (info, system) = pairs[jobs[job].1];
+                o(finished, total, info.name, system);
             }
-        }
-        worker.join().expect("a law's tuning panicked")
-    });
+        });
     let mut rows = Vec::with_capacity(total);
     let mut semi_active = Vec::new();
     for (r, variable) in tuned {

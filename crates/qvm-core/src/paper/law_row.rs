@@ -202,7 +202,8 @@ pub(super) fn row(
     })
 }
 
-pub(super) fn join_note(a: &str, b: &str) -> String {
+/// Two notes as one, `a; b`, either of them possibly empty.
+pub fn join_note(a: &str, b: &str) -> String {
     match (a.is_empty(), b.is_empty()) {
         (true, _) => b.to_string(),
         (_, true) => a.to_string(),

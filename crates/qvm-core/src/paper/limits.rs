@@ -33,6 +33,17 @@ pub struct Measure {
 }
 
 impl Measure {
+    /// The measure of a run that failed: every value NaN.
+    pub fn failed() -> Measure {
+        Measure {
+            f: f64::NAN,
+            peak_travel: f64::NAN,
+            min_contact_force: f64::NAN,
+            peak_force: f64::NAN,
+            static_load: f64::NAN,
+        }
+    }
+
     /// The measure of a finished run.
     pub fn of(run: &Simulation, static_load: f64) -> Measure {
         let s = &run.samples;

@@ -8,14 +8,14 @@ mod law_row;
 mod limits;
 mod objective;
 mod table2;
-mod tunable;
+pub(crate) mod tunable;
 pub(crate) mod tuning;
 pub mod verification;
 
 pub use comparison_setup::{ComparisonSetup, HardwareBox, RangeChoice};
 pub use law_comparison::{compare_laws, law_pairs, LawComparison, LawObserver};
-pub use law_row::{LawRow, LAW_COMPARISON_COLUMNS};
-pub use limits::{Measure, RunLimits, ACTIVE_SHARE, INFEASIBLE};
+pub use law_row::{join_note, LawRow, LAW_COMPARISON_COLUMNS};
+pub use limits::{run_measure, Measure, RunLimits, ACTIVE_SHARE, INFEASIBLE};
 pub use objective::{gain_objective, gain_objective_kind, weighted_objective, ObjectiveKind};
 pub use table2::{
     gain_box, optimize_gains, table2, table2_starts_in, StartObserver, Table2Row, LANDSCAPE_GRID,

@@ -107,7 +107,6 @@ impl Tunable {
             })
     }
 
-    /// The parameters of `x` at an edge of their box.
     /// The coordinates the search moves in: the law's, and the range as it is.
     fn map(&self) -> SearchMap {
         let mut map = SearchMap::of(self.cfg.law.info);
@@ -117,21 +116,30 @@ impl Tunable {
 
     /// The parameters of `x` at an edge of their box, judged in the search's coordinates.
     pub(super) fn edges(&self, x: &[f64]) -> Vec<(&'static str, &'static str)> {
-        let map = self.map();
-        let (u, lo, hi) = (
-            map.to_search(x),
-            map.to_search(&self.lower),
-            map.to_search(&self.upper),
-        );
-        let mut out = Vec::new();
-        for i in 0..u.len() {
-            let tol = EDGE_SHARE * (hi[i] - lo[i]);
-            if u[i] <= lo[i] + tol {
-                out.push((self.names[i], "lower"));
-            } else if u[i] >= hi[i] - tol {
-                out.push((self.names[i], "upper"));
-            }
-        }
-        out
+        at_edges(&self.map(), &self.lower, &self.upper, x)
+            .into_iter()
+            .map(|(i, side)| (self.names[i], side))
+            .collect()
     }
+}
+
+/// The coordinates of `x` at an edge of the box `lower..upper`, and which edge, judged in
+/// `map`'s coordinates (within [`EDGE_SHARE`] of the box).
+pub(crate) fn at_edges(
+    map: &SearchMap,
+    lower: &[f64],
+    upper: &[f64],
+    x: &[f64],
+) -> Vec<(usize, &'static str)> {
+    let (u, lo, hi) = (map.to_search(x), map.to_search(lower), map.to_search(upper));
+    let mut out = Vec::new();
+    for i in 0..u.len() {
+        let tol = EDGE_SHARE * (hi[i] - lo[i]);
+        if u[i] <= lo[i] + tol {
+            out.push((i, "lower"));
+        } else if u[i] >= hi[i] - tol {
+            out.push((i, "upper"));
+        }
+    }
+    out
 }

@@ -13,6 +13,7 @@ use crate::half_car::{
 use crate::model::laws::LawSpec;
 use crate::ode::SolverStatus;
 use crate::optimize::Bounds;
+use crate::paper::Measure;
 use crate::road::RoadInput;
 use crate::{Gains, SystemKind};
 
@@ -220,5 +221,44 @@ impl VehicleModel for HalfCarConfig {
                 factor: PITCH_FACTOR,
             },
         ])
+    }
+
+    fn with_law(&self, law: LawSpec, system: SystemKind) -> Box<dyn VehicleModel> {
+        let on = |a: &AxleSetup| AxleSetup {
+            system,
+            law: law.clone(),
+            ..a.clone()
+        };
+        Box::new(HalfCarConfig {
+            front: on(&self.front),
+            rear: on(&self.rear),
+            ..self.clone()
+        })
+    }
+
+    fn measure_at(&self, x: &[f64]) -> Result<Measure> {
+        let cfg = self.with_values(x);
+        let run = simulate_half_car(&cfg)?;
+        let s = &run.summary;
+        if !s.status.is_success() {
+            return Err(QvmError::Numerical {
+                reason: format!("the half car's run failed: {}", s.explain(&cfg.solver)),
+            });
+        }
+        let samples = run.samples.iter().flat_map(|s| s.axles.iter());
+        Ok(Measure {
+            f: s.objective,
+            peak_travel: s.axles.iter().map(|a| a.peak_travel).fold(0.0, f64::max),
+            min_contact_force: samples
+                .clone()
+                .map(|a| a.contact_force)
+                .fold(f64::INFINITY, f64::min),
+            peak_force: samples.map(|a| a.device_force.abs()).fold(0.0, f64::max),
+            // The lighter wheel's load scales the contact violation.
+            static_load: self
+                .static_loads()
+                .into_iter()
+                .fold(f64::INFINITY, f64::min),
+        })
     }
 }

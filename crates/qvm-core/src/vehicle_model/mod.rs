@@ -5,6 +5,7 @@
 pub mod clairvoyant;
 pub mod comparison;
 mod half;
+pub mod laws;
 mod quarter;
 mod report;
 pub mod ride;
@@ -17,10 +18,11 @@ pub use table::Table;
 use crate::analysis::comfort::Weighting;
 use crate::analysis::linear_model::LinearModel;
 use crate::error::{QvmError, Result};
+use crate::model::laws::LawSpec;
 use crate::ode::SolverStatus;
 use crate::optimize::{Bounds, HookeJeevesOptions};
 use crate::paper::tuning::search_from_starts;
-use crate::paper::{SearchMap, StartObserver, TuneRow};
+use crate::paper::{Measure, SearchMap, StartObserver, TuneRow};
 use crate::road::RoadInput;
 use crate::SystemKind;
 
@@ -99,6 +101,15 @@ pub trait VehicleModel: Send + Sync {
     /// signal), with `weighting` where the model lets it be chosen, or an error saying why
     /// it does not apply.
     fn comfort_axes(&self, weighting: Weighting) -> Result<Vec<ComfortAxis>>;
+
+    /// This model with `law` on `system` at every corner (each corner keeps its device's
+    /// settings).
+    fn with_law(&self, law: LawSpec, system: SystemKind) -> Box<dyn VehicleModel>;
+
+    /// What a run with the tunable parameters at `x` gives against the law comparison's
+    /// limits: its objective, and the largest travel, the smallest contact force and the
+    /// largest device force over every corner; a run that fails is an error saying why.
+    fn measure_at(&self, x: &[f64]) -> Result<Measure>;
 }
 
 /// The column of `signal` (a column name after its unit, `tire_force_N`) at `corner`: the

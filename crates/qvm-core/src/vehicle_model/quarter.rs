@@ -13,7 +13,7 @@ use crate::model::Actuator;
 use crate::model::TireContact;
 use crate::ode::SolverStatus;
 use crate::optimize::Bounds;
-use crate::paper::law_box;
+use crate::paper::{law_box, run_measure, Measure};
 use crate::road::RoadInput;
 use crate::run::{objective, simulate_with, Sample, SimulationConfig};
 use crate::{Gains, SystemKind};
@@ -171,5 +171,22 @@ impl VehicleModel for SimulationConfig {
             weighting,
             factor: 1.0,
         }])
+    }
+
+    fn with_law(&self, law: LawSpec, system: SystemKind) -> Box<dyn VehicleModel> {
+        Box::new(SimulationConfig {
+            system,
+            law,
+            ..self.clone()
+        })
+    }
+
+    fn measure_at(&self, x: &[f64]) -> Result<Measure> {
+        let cfg = if self.system.uses_gains() {
+            self.with_law_values(x)
+        } else {
+            self.clone()
+        };
+        Ok(run_measure(&cfg)?.0)
     }
 }
