@@ -304,3 +304,95 @@ def test_compare_laws_applies_or_refuses_any_keyword(name, value):
         _check_raised(err, name, "force_limit", "infeasible", "travel_limit")
         return
     assert rows
+
+
+# The half car through the door: each entry point's keywords, of any type and value, are
+# applied or refused naming them.
+@SETTINGS
+@given(name=st.sampled_from(["speed", "seat", "bs", "bu", "f"]), value=ANY,
+       system=st.sampled_from(["passive-linear", "active", "semi-active"]))
+def test_half_car_frequency_response_applies_or_refuses_any_keyword(name, value, system):
+    kwargs = {"f": [0.5, 2.0], name: value}
+    try:
+        h = qvm_rs.frequency_response(system, vehicle=qvm_rs.HalfCar(), **kwargs)
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, name, "frequenc", "linear")
+        return
+    gains = [np.asarray(v) for k, v in h.items() if k != "f" and np.iscomplexobj(np.asarray(v))]
+    assert gains and all(np.isfinite(g).all() for g in gains)
+
+
+HALF_SWEEP_AXES = ["front_bs", "rear_bu", "front_ks1", "rear_mu", "mass", "pitch_inertia", "a", "b", "bs", "seat",
+                   "speed", "ms", "y0", "plant"]
+
+
+@SETTINGS
+@given(name=st.sampled_from(HALF_SWEEP_AXES), values=st.lists(ANY, min_size=1, max_size=2),
+       system=st.sampled_from(["passive", "active", "semi-active"]))
+def test_half_car_sweep_applies_or_refuses_any_axis(name, values, system):
+    try:
+        r = qvm_rs.sweep({name: values}, ["f", "max_travel"], vehicle=qvm_rs.HalfCar(), system=system, **QUICK)
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, name)
+        return
+    assert len(r) == len(values)
+    ok = r.success
+    assert np.all(np.isfinite(r["f"][ok])) and np.all(np.isnan(r["f"][~ok]))
+
+
+@SETTINGS
+@given(name=st.sampled_from(["seat", "speed", "bs", "law", "rear_law", "rear_system", "threads", "metrics"]),
+       value=ANY)
+def test_half_car_sweep_applies_or_refuses_any_keyword(name, value):
+    kwargs = {"system": "active", **QUICK, name: value}
+    metrics = kwargs.pop("metrics", ["f", "a_w"])
+    try:
+        r = qvm_rs.sweep({"front_bs": [500.0, 2000.0]}, metrics, vehicle=qvm_rs.HalfCar(), **kwargs)
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, name, "metric", "law", "point")
+        return
+    assert len(r) == 2
+
+
+@settings(max_examples=20, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
+@given(name=st.sampled_from(["seat", "bs", "bu", "law", "dt_out", "rear_law", "speed"]), value=ANY)
+def test_half_car_compare_applies_or_refuses_any_keyword(name, value):
+    kwargs = {"dt_out": 2e-3, name: value}
+    try:
+        rows = qvm_rs.compare(vehicle=qvm_rs.HalfCar(), **kwargs)
+    except RuntimeError as err:
+        # A law that destabilises the half car (the skyhook without b_s) fails its run.
+        assert "run failed" in str(err), err
+        return
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, name, "peaks")
+        return
+    assert all(math.isfinite(r["passive_peak"]) for r in rows if "passive_peak" in r and not isinstance(
+        r["passive_peak"], bool))
+
+
+@settings(max_examples=20, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
+@given(name=st.sampled_from(["alpha", "contact", "c_min", "c_max", "plants", "rtol", "c_box_min"]), value=ANY)
+def test_half_car_compare_laws_applies_or_refuses_any_keyword(name, value):
+    # A force limit no trajectory meets within passive's rattle space ends each comparison at
+    # its bound, once its inputs are checked (the quarter car's test fuzzes the shared
+    # travel_limit and dt).
+    kwargs = {"dt": 0.02, "force_limit": 1.0, name: value}
+    try:
+        rows = qvm_rs.compare_laws(vehicle=qvm_rs.HalfCar(), **kwargs)
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, name, "force_limit", "infeasible", "travel_limit")
+        return
+    assert rows
+
+
+@SETTINGS
+@given(height=ANY, speed=ANY)
+def test_a_callable_profile_applies_or_refuses_what_it_returns(height, speed):
+    try:
+        road = qvm_rs.road("measured", profile=lambda x: height, speed=speed)
+        r = qvm_rs.simulate("passive", road=road, **QUICK)
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, "profile", "speed", "height", "road")
+        return
+    _finite_run(r)

@@ -74,6 +74,8 @@ def _half_car_laws(vehicle: Any, *, alpha: float, plants: Sequence[str] | None, 
     axles, on its non-linear plant."""
     from .half_car import _keywords
 
+    if plants is not None and (isinstance(plants, str) or not isinstance(plants, Sequence)):
+        raise TypeError(f"plants must be a list of 'linear' and 'non-linear', got {plants!r}")
     if plants is not None and list(plants) != ["non-linear"]:
         raise ValueError(f"invalid plants = {plants!r}: the half car runs on its non-linear elements; "
                          "plants='linear' applies to the quarter car")

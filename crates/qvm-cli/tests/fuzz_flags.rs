@@ -54,6 +54,41 @@ fn quick(sub: &str, out: &str) -> Vec<(&'static str, String)> {
     }
 }
 
+/// Settings that keep a half car's run short, per subcommand that takes `--model`.
+fn quick_half_car(sub: &str) -> Vec<(&'static str, String)> {
+    let v = |pairs: &[(&'static str, &str)]| {
+        pairs
+            .iter()
+            .map(|(f, x)| (*f, x.to_string()))
+            .collect::<Vec<_>>()
+    };
+    match sub {
+        "optimize" => v(&[("--start", "2500,1400,2500,1400"), ("--max-steps", "3000")]),
+        "frequency" => v(&[("--frequencies", "5"), ("--speed", "10")]),
+        "sweep" => v(&[("--param", "front_bs=1,2"), ("--max-steps", "5000")]),
+        // Fine enough for the half car's bound where a fuzzed limit makes it feasible.
+        "controllers" => v(&[
+            ("--max-steps", "3000"),
+            ("--dt", "0.005"),
+            ("--force-limit", "1"),
+        ]),
+        _ => quick(sub, ""),
+    }
+}
+
+const HALF_CAR_SUBCOMMANDS: [&str; 10] = [
+    "simulate",
+    "objective",
+    "optimize",
+    "compare",
+    "landscape",
+    "comfort",
+    "frequency",
+    "clairvoyant",
+    "sweep",
+    "controllers",
+];
+
 const SUBCOMMANDS: [&str; 12] = [
     "simulate",
     "objective",
@@ -174,6 +209,30 @@ proptest! {
                 [0, 1, 2].contains(&code),
                 "{args:?}: exit {code}\n{stderr}"
             );
+            prop_assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+            if code == 2 {
+                prop_assert!(stderr.contains(flag.as_str()), "{args:?} does not name {flag}: {stderr}");
+            }
+        }
+    }
+
+    #[test]
+    fn every_half_car_flag_is_applied_or_refused_naming_it(sub in 0..HALF_CAR_SUBCOMMANDS.len(), pick in 0usize..64, value in 0..VALUES.len()) {
+        let sub = HALF_CAR_SUBCOMMANDS[sub];
+        let listed: Vec<String> = flags(sub).into_iter().filter(|f| f != "--model").collect();
+        prop_assume!(!listed.is_empty());
+        let flag = &listed[pick % listed.len()];
+        let dir = tempfile::tempdir().unwrap();
+        let mut args = vec![sub.to_string(), "--model".into(), "half-car".into()];
+        for (f, v) in quick_half_car(sub) {
+            if f != flag.as_str() {
+                args.push(f.to_string());
+                args.push(v);
+            }
+        }
+        args.push(format!("{flag}={}", VALUES[value]));
+        if let Some((code, stderr)) = run(&args, dir.path()) {
+            prop_assert!([0, 1, 2].contains(&code), "{args:?}: exit {code}\n{stderr}");
             prop_assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
             if code == 2 {
                 prop_assert!(stderr.contains(flag.as_str()), "{args:?} does not name {flag}: {stderr}");

@@ -146,6 +146,34 @@ pub(crate) fn require_positive(field: &str, value: f64) -> Result<f64> {
     }
 }
 
+/// The magnitudes a vehicle parameter may take in SI units: beyond them the model's products
+/// and the eigenvalue solver overflow double precision (a stiffness of 1e300 N/m has no
+/// representable natural frequency).
+pub const PHYSICAL_RANGE: (f64, f64) = (1e-30, 1e30);
+
+/// `value` must be a vehicle parameter qvm can compute with: finite, greater than 0 where
+/// `positive` (else at least 0), and within [`PHYSICAL_RANGE`].
+pub(crate) fn require_physical(field: &str, value: f64, positive: bool) -> Result<f64> {
+    let value = if positive {
+        require_positive(field, value)?
+    } else {
+        require_non_negative(field, value)?
+    };
+    let (lo, hi) = PHYSICAL_RANGE;
+    if value > hi || (positive && value < lo) {
+        return Err(QvmError::invalid(
+            field,
+            value,
+            &format!(
+                "is outside the {} to {} (in SI units) a vehicle parameter may take: beyond, the model's products overflow double precision",
+                readable(if positive { lo } else { 0.0 }),
+                readable(hi)
+            ),
+        ));
+    }
+    Ok(value)
+}
+
 /// `value` must be finite and at least 0.
 pub(crate) fn require_non_negative(field: &str, value: f64) -> Result<f64> {
     if value.is_finite() && value >= 0.0 {

@@ -1,6 +1,6 @@
 //! Vehicle parameters: Table 1 of the paper.
 
-use crate::error::{require_non_negative, require_positive, QvmError, Result};
+use crate::error::{require_physical, QvmError, Result};
 
 /// Standard gravity used for the static tire load and the objective, m/s^2.
 pub const G: f64 = 9.81;
@@ -55,7 +55,7 @@ impl Default for Vehicle {
 }
 
 /// What a field must satisfy.
-#[derive(Clone, Copy)]
+#[derive(Clone, Copy, PartialEq, Eq)]
 enum Rule {
     Positive,
     NonNegative,
@@ -196,10 +196,7 @@ impl Vehicle {
 }
 
 fn check(name: &str, rule: Rule, value: f64) -> Result<f64> {
-    match rule {
-        Rule::Positive => require_positive(name, value),
-        Rule::NonNegative => require_non_negative(name, value),
-    }
+    require_physical(name, value, rule == Rule::Positive)
 }
 
 #[cfg(test)]

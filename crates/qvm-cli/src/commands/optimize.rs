@@ -131,18 +131,21 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
     let opts = a.search_options();
     let bar = crate::progress::bar(starts.len() as u64, "starts");
     let mut observer = progress(&bar, &names);
-    let rows =
-        tune_law(&config, kind, &starts, &bounds, &opts, Some(&mut observer)).map_err(|e| {
-            match usage(&e) {
-                // The box comes from --bs-max and --bu-max: name them too.
-                CliError::Usage(m) if e.field() == "start" && config.law.has_gains() => {
-                    CliError::Usage(format!("{m} (the box of --bs-max and --bu-max)"))
-                }
-                other => other,
-            }
-        })?;
+    let rows = tune_law(&config, kind, &starts, &bounds, &opts, Some(&mut observer))
+        .map_err(|e| tuning_error(&e, config.law.has_gains()))?;
     bar.finish_and_clear();
     print_rows(&names, &rows, a.history)
+}
+
+/// A tuning's error as the CLI's: a start outside the box of a law with gains names the flags
+/// the box comes from, --bs-max and --bu-max, too.
+pub(super) fn tuning_error(e: &qvm_core::QvmError, gains: bool) -> CliError {
+    match usage(e) {
+        CliError::Usage(m) if e.field() == "start" && gains => {
+            CliError::Usage(format!("{m} (the box of --bs-max and --bu-max)"))
+        }
+        other => other,
+    }
 }
 
 /// The tuning's rows as CSV: one per start, or with `history` one per iteration; a start from

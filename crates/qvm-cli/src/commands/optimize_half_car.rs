@@ -1,7 +1,7 @@
 //! `qvm-cli optimize --model half-car`: Hooke-Jeeves on both axles' law parameters at once (the
 //! skyhook's four gains by default) from Table 2's starts on both axles.
 
-use super::optimize::{print_rows, progress, starts_or_table2, OptimizeArgs};
+use super::optimize::{print_rows, progress, starts_or_table2, tuning_error, OptimizeArgs};
 use crate::args::{half_car_vehicle, usage};
 use crate::CliError;
 use qvm_core::half_car::{AxleSetup, HalfCarConfig};
@@ -61,8 +61,8 @@ pub fn run(a: &OptimizeArgs, t: HalfCarTuning) -> Result<(), CliError> {
     let opts = a.search_options();
     let bar = crate::progress::bar(starts.len() as u64, "starts");
     let mut observer = progress(&bar, &names);
-    let rows =
-        tune(&config, &starts, &bounds, &opts, Some(&mut observer)).map_err(|e| usage(&e))?;
+    let rows = tune(&config, &starts, &bounds, &opts, Some(&mut observer))
+        .map_err(|e| tuning_error(&e, config.front.law.has_gains()))?;
     bar.finish_and_clear();
     print_rows(&names, &rows, a.history)
 }

@@ -1,7 +1,7 @@
 //! The half car's parameters: a body with mass, pitch inertia and two axle positions, and per
 //! axle the quarter car's wheel, spring, damper and tire.
 
-use crate::error::{require_positive, QvmError, Result};
+use crate::error::{require_physical, require_positive, QvmError, Result};
 use crate::vehicle::Vehicle;
 
 /// Front or rear.
@@ -140,7 +140,7 @@ impl HalfCarVehicle {
                 })
             }
         };
-        *slot = require_positive(name, value)?;
+        *slot = require_physical(name, value, true)?;
         Ok(())
     }
 

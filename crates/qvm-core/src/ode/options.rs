@@ -106,6 +106,13 @@ impl SolverOptions {
     /// Check every setting; the error names the setting.
     pub fn validated(self) -> Result<Self> {
         require_positive("rtol", self.rtol)?;
+        if self.rtol >= 1.0 {
+            return Err(QvmError::invalid(
+                "rtol",
+                self.rtol,
+                "must be below 1: a relative tolerance of 100 % or more controls nothing",
+            ));
+        }
         require_non_negative("atol", self.atol)?;
         if self.max_step.is_nan() || self.max_step <= 0.0 {
             return Err(QvmError::invalid(

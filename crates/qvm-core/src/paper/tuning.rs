@@ -81,26 +81,7 @@ pub fn tune_law(
             ),
         });
     }
-    for s in starts {
-        if s.len() != bounds.len() || !bounds.contains(s) {
-            let show = |v: &[f64]| {
-                v.iter()
-                    .map(|x| crate::error::readable(*x))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            };
-            return Err(QvmError::Inconsistent {
-                field: "start".into(),
-                reason: format!(
-                    "({}) must lie within the bounds [{}] to [{}] of ({})",
-                    show(s),
-                    show(bounds.lower()),
-                    show(bounds.upper()),
-                    names.join(", ")
-                ),
-            });
-        }
-    }
+    check_starts(starts, bounds, &names)?;
     let config = config.clone().validated()?;
     if kind == ObjectiveKind::Weighted {
         Weighting::Wk.check_rate(1.0 / config.dt_out)?;
@@ -152,6 +133,40 @@ impl SearchMap {
     pub fn from_search(&self, u: &[f64]) -> Vec<f64> {
         self.each(u, |v, r| r * (v * std::f64::consts::LN_10).exp_m1())
     }
+}
+
+/// An error naming the first start that does not give one value per parameter `names` within
+/// `bounds`.
+pub(crate) fn check_starts<S: AsRef<str>>(
+    starts: &[Vec<f64>],
+    bounds: &Bounds,
+    names: &[S],
+) -> Result<()> {
+    let show = |v: &[f64]| {
+        v.iter()
+            .map(|x| crate::error::readable(*x))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    for s in starts {
+        if s.len() != names.len() || s.len() != bounds.len() || !bounds.contains(s) {
+            return Err(QvmError::Inconsistent {
+                field: "start".into(),
+                reason: format!(
+                    "({}) must lie within the bounds [{}] to [{}] of ({})",
+                    show(s),
+                    show(bounds.lower()),
+                    show(bounds.upper()),
+                    names
+                        .iter()
+                        .map(AsRef::as_ref)
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            });
+        }
+    }
+    Ok(())
 }
 
 /// Hooke-Jeeves on `f` from each start over `bounds`; `observer(start_index, iteration)` sees

@@ -1,6 +1,7 @@
 //! The road under a wheel that runs behind another: a half car's rear wheel meets what the
 //! front wheel met a wheelbase earlier.
 
+use super::bumps::Overlap;
 use super::{BumpSequence, CosineBump, RoadInput, Sine};
 use crate::error::{require_positive, QvmError, Result};
 
@@ -89,8 +90,15 @@ fn bumps_behind(b: &BumpSequence, distance: f64, speed: Option<f64>) -> Result<B
             })
         })
         .collect::<Result<Vec<_>>>()?;
-    BumpSequence::new(shifted).map_err(|e| QvmError::Inconsistent {
-        field: "speed".into(),
-        reason: format!("under the rear wheel the bumps overlap ({e}); they are too close for the speeds they are crossed at"),
-    })
+    // Bumps crossed at different speeds shift by different delays.
+    if let Some(o) = Overlap::of(&shifted) {
+        return Err(QvmError::Inconsistent {
+            field: o.field(),
+            reason: format!(
+                "under the rear wheel, a wheelbase behind, {}: they are too close for the speeds they are crossed at; start them further apart, or cross them at closer speeds",
+                o.describe()
+            ),
+        });
+    }
+    BumpSequence::new(shifted)
 }

@@ -124,23 +124,58 @@ pub struct BumpSequence {
     bumps: Vec<CosineBump>,
 }
 
+/// Two bumps that overlap, by their places in the order given (from 1), and where.
+pub(crate) struct Overlap {
+    first: usize,
+    second: usize,
+    start: f64,
+    end: f64,
+}
+
+impl Overlap {
+    /// The first pair of `bumps` that overlaps in time, if any.
+    pub(crate) fn of(bumps: &[CosineBump]) -> Option<Overlap> {
+        let mut order: Vec<usize> = (0..bumps.len()).collect();
+        order.sort_by(|&i, &j| bumps[i].start.total_cmp(&bumps[j].start));
+        order.windows(2).find_map(|w| {
+            let (a, b) = (&bumps[w[0]], &bumps[w[1]]);
+            (b.start < a.end()).then(|| Overlap {
+                first: w[0].min(w[1]) + 1,
+                second: w[0].max(w[1]) + 1,
+                start: b.start,
+                end: a.end(),
+            })
+        })
+    }
+
+    /// The field to name: the later-given bump's start.
+    pub(crate) fn field(&self) -> String {
+        format!("start{}", self.second)
+    }
+
+    /// The overlap in words.
+    pub(crate) fn describe(&self) -> String {
+        format!(
+            "bumps {} and {} overlap: the bump starting at {} s overlaps the one ending at {} s",
+            self.first,
+            self.second,
+            crate::error::readable(self.start),
+            crate::error::readable(self.end)
+        )
+    }
+}
+
 impl BumpSequence {
     /// Bumps sorted by start time; overlapping bumps are rejected.
+    /// An overlap names the start of the later-given bump of the pair (`start2`).
     pub fn new(mut bumps: Vec<CosineBump>) -> Result<Self> {
-        bumps.sort_by(|a, b| a.start.total_cmp(&b.start));
-        for pair in bumps.windows(2) {
-            if pair[1].start < pair[0].end() {
-                return Err(QvmError::Inconsistent {
-                    field: "bumps".into(),
-                    reason: format!(
-                        "the bump starting at {} s overlaps the one ending at {} s; \
-                         give bumps that follow each other",
-                        pair[1].start,
-                        pair[0].end()
-                    ),
-                });
-            }
+        if let Some(o) = Overlap::of(&bumps) {
+            return Err(QvmError::Inconsistent {
+                field: o.field(),
+                reason: format!("{}; give bumps that follow each other", o.describe()),
+            });
         }
+        bumps.sort_by(|a, b| a.start.total_cmp(&b.start));
         Ok(BumpSequence { bumps })
     }
 

@@ -126,6 +126,18 @@ impl HalfCarFrame {
             seat: self.seat.unwrap_or(HalfCarConfig::DEFAULT_SEAT),
         }
         .validated()
+        // An axle's setting as the sweep names it (`front_bs`), not as the half car does.
+        .map_err(|e| {
+            e.renamed(|f| {
+                Axle::BOTH
+                    .iter()
+                    .find_map(|a| {
+                        f.strip_prefix(&format!("{}.", a.name()))
+                            .map(|rest| format!("{}_{rest}", a.name()))
+                    })
+                    .unwrap_or_else(|| f.to_string())
+            })
+        })
     }
 }
 

@@ -241,7 +241,10 @@ pub fn optimum(model: &dyn VehicleModel, limits: &OptimumLimits) -> Result<Model
         contact: limits.contact,
         force: limits.force_limit,
     };
-    let sol = qp.solve()?;
+    let sol = match qp.solve() {
+        Err(QvmError::Infeasible { .. }) => return Err(qp.infeasible()),
+        other => other?,
+    };
     let ns = aug.states();
     let forces: Vec<Vec<f64>> = (0..aug.corners)
         .map(|i| (0..n_int).map(|k| sol.u[k * aug.corners + i]).collect())
@@ -296,6 +299,7 @@ pub fn optimum(model: &dyn VehicleModel, limits: &OptimumLimits) -> Result<Model
 }
 
 /// The QP's data.
+#[derive(Clone, Copy)]
 struct Qp<'a> {
     aug: &'a Augmented,
     plant: &'a LinearModel,
@@ -318,6 +322,61 @@ struct Solution {
 }
 
 impl Qp<'_> {
+    /// The error of an infeasible QP, naming the limits that make it so: the first that is
+    /// infeasible alone, else the first such pair, else all of them.
+    fn infeasible(&self) -> QvmError {
+        let present: Vec<&str> = [
+            ("travel_limit", self.travel.is_some()),
+            ("contact", self.contact),
+            ("force_limit", self.force.is_some()),
+        ]
+        .into_iter()
+        .filter_map(|(name, on)| on.then_some(name))
+        .collect();
+        let feasible = |names: &[&str]| {
+            let only = Qp {
+                travel: self.travel.filter(|_| names.contains(&"travel_limit")),
+                contact: self.contact && names.contains(&"contact"),
+                force: self.force.filter(|_| names.contains(&"force_limit")),
+                ..*self
+            };
+            !matches!(only.solve(), Err(QvmError::Infeasible { .. }))
+        };
+        let pairs = present
+            .iter()
+            .enumerate()
+            .flat_map(|(i, a)| present[i + 1..].iter().map(move |b| vec![*a, *b]));
+        let culprits = present
+            .iter()
+            .map(|n| vec![*n])
+            .chain(pairs)
+            .find(|names| !feasible(names))
+            .unwrap_or_else(|| present.clone());
+        let describe = |name: &str| match name {
+            "travel_limit" => format!(
+                "the travel limit {} m",
+                crate::error::readable(self.travel.unwrap_or(0.0))
+            ),
+            "contact" => "F_z >= 0 at every wheel".to_string(),
+            _ => format!(
+                "the force limit {} N at every corner",
+                crate::error::readable(self.force.unwrap_or(0.0))
+            ),
+        };
+        QvmError::Infeasible {
+            field: culprits[0].into(),
+            reason: format!(
+                "no force trajectory meets {} on this road; loosen {}",
+                culprits
+                    .iter()
+                    .map(|c| describe(c))
+                    .collect::<Vec<_>>()
+                    .join(" with "),
+                culprits.join(" or ")
+            ),
+        }
+    }
+
     /// The road slopes held over interval `k`.
     fn slopes(&self, k: usize) -> Vec<f64> {
         self.heights
@@ -434,15 +493,17 @@ impl Qp<'_> {
         match found.status {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {}
             SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
+                // Named by `infeasible`, which finds the limits that make it so.
                 return Err(QvmError::Infeasible {
-                    field: if self.travel.is_some() { "travel_limit" } else { "contact" }.into(),
-                    reason: "no force trajectory meets the travel limit and F_z >= 0 at every corner on this road; loosen travel_limit, or contact".into(),
+                    field: "limits".into(),
+                    reason: String::new(),
                 })
             }
             other => {
-                return Err(QvmError::Inconsistent {
-                    field: "clairvoyant".into(),
-                    reason: format!("the QP solver stopped without an optimum: {other:?}"),
+                return Err(QvmError::Numerical {
+                    reason: format!(
+                        "the QP solver (Clarabel) stopped without an optimum ({other:?}); limits that leave almost no room, or vehicle parameters far from any vehicle's, do this: loosen travel_limit or force_limit"
+                    ),
                 })
             }
         }

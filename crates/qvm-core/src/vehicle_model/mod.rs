@@ -21,7 +21,7 @@ use crate::error::{QvmError, Result};
 use crate::model::laws::LawSpec;
 use crate::ode::SolverStatus;
 use crate::optimize::{Bounds, HookeJeevesOptions};
-use crate::paper::tuning::search_from_starts;
+use crate::paper::tuning::{check_starts, search_from_starts};
 use crate::paper::{Measure, SearchMap, StartObserver, TuneRow};
 use crate::road::RoadInput;
 use crate::SystemKind;
@@ -183,21 +183,7 @@ pub fn tune(
     opts: &HookeJeevesOptions,
     observer: Option<&mut StartObserver<'_>>,
 ) -> Result<Vec<TuneRow>> {
-    let names = model.parameter_names();
-    for s in starts {
-        if s.len() != names.len() || s.len() != bounds.len() || !bounds.contains(s) {
-            return Err(QvmError::Inconsistent {
-                field: "start".into(),
-                reason: format!(
-                    "a start gives {} values ({}) within [{:?}] to [{:?}], got {s:?}",
-                    names.len(),
-                    names.join(", "),
-                    bounds.lower(),
-                    bounds.upper()
-                ),
-            });
-        }
-    }
+    check_starts(starts, bounds, &model.parameter_names())?;
     let f = objective_fn(model);
     search_from_starts(&f, starts, bounds, opts, observer, &SearchMap::default())
 }

@@ -291,17 +291,43 @@ impl Clairvoyant {
             force: self.force_limit,
         };
         let scale = 1.0 / (self.t_end * G * G);
-        let sol = qp::solve(&iv, &w, [0.0; 4], limits, scale);
+        let mut sol = qp::solve(&iv, &w, [0.0; 4], limits, scale);
         match sol.status {
             QpStatus::Solved | QpStatus::AlmostSolved => {}
             QpStatus::PrimalInfeasible | QpStatus::AlmostPrimalInfeasible => {
                 return Err(self.infeasible(&iv, &w, limits, scale));
             }
             other => {
-                return Err(QvmError::Inconsistent {
-                    field: "clairvoyant".into(),
-                    reason: format!("the QP solver stopped without an optimum: {other:?}"),
-                })
+                // A limit too loose to bind can upset the solver's scaling (a travel limit of
+                // 1e9 m): the optimum without the limits is the optimum with them wherever it
+                // keeps them.
+                let free = qp::solve(
+                    &iv,
+                    &w,
+                    [0.0; 4],
+                    Limits {
+                        travel: None,
+                        force: None,
+                        ..limits
+                    },
+                    scale,
+                );
+                let keeps = free
+                    .states
+                    .iter()
+                    .all(|x| travel.is_none_or(|l| x[0].abs() <= l))
+                    && free
+                        .forces
+                        .iter()
+                        .all(|u| self.force_limit.is_none_or(|l| u.abs() <= l));
+                if !(matches!(free.status, QpStatus::Solved | QpStatus::AlmostSolved) && keeps) {
+                    return Err(QvmError::Numerical {
+                        reason: format!(
+                            "the QP solver (Clarabel) stopped without an optimum ({other:?}); limits that leave almost no room, or vehicle parameters far from any vehicle's, do this: loosen travel_limit or force_limit"
+                        ),
+                    });
+                }
+                sol = free;
             }
         }
         let f_star = sol
