@@ -138,15 +138,7 @@ pub fn compare_laws<'py>(
     let mut callback_error: Option<PyErr> = None;
     let c = py
         .detach(|| {
-            let mut observer = |done: usize, total: usize, law: &str, system: SystemKind| {
-                report(
-                    &progress,
-                    &mut callback_error,
-                    done,
-                    total,
-                    &format!("{law} on {system}"),
-                )
-            };
+            let mut observer = law_report(&progress, &mut callback_error);
             qvm_core::paper::compare_laws(
                 &cfg,
                 &setup,
@@ -241,15 +233,7 @@ pub fn model_compare_laws<'py>(
     let mut callback_error: Option<PyErr> = None;
     let c = py
         .detach(|| {
-            let mut observer = |done: usize, total: usize, law: &str, system: SystemKind| {
-                report(
-                    &progress,
-                    &mut callback_error,
-                    done,
-                    total,
-                    &format!("{law} on {system}"),
-                )
-            };
+            let mut observer = law_report(&progress, &mut callback_error);
             qvm_core::vehicle_model::laws::compare_laws(
                 &*model,
                 &limits,
@@ -297,6 +281,22 @@ pub fn model_compare_laws<'py>(
         list.append(d)?;
     }
     Ok(list)
+}
+
+/// A law comparison's progress for `progress`, keeping the first error its callback raises.
+fn law_report<'a>(
+    progress: &'a Option<Py<PyAny>>,
+    callback_error: &'a mut Option<PyErr>,
+) -> impl FnMut(usize, usize, &str, SystemKind) + 'a {
+    move |done, total, law, system| {
+        report(
+            progress,
+            callback_error,
+            done,
+            total,
+            &format!("{law} on {system}"),
+        )
+    }
 }
 
 /// The semi-active optimum's arrays per node: `t`, `damping` (the last node takes the last

@@ -59,6 +59,28 @@ pub struct ControllersArgs {
     model: ModelArg,
 }
 
+/// The progress of a law comparison on `bar`: the rows done and the law just done.
+fn law_progress(bar: &indicatif::ProgressBar) -> impl FnMut(usize, usize, &str, SystemKind) + '_ {
+    |i, n, law, system| {
+        bar.set_length(n as u64);
+        bar.set_position(i as u64);
+        bar.set_message(format!("{law} on {system}"));
+    }
+}
+
+/// Exit 1 naming the rows that failed, each with its reason in its note.
+fn failures(failed: Vec<String>, rows: usize) -> Result<(), CliError> {
+    if failed.is_empty() {
+        Ok(())
+    } else {
+        Err(CliError::Runtime(format!(
+            "{} of {rows} rows failed, each with its reason in its note: {}",
+            failed.len(),
+            failed.join(", ")
+        )))
+    }
+}
+
 fn cells(r: &LawRow) -> Vec<String> {
     let params: Vec<String> = r
         .parameters
@@ -137,11 +159,7 @@ pub fn run(a: ControllersArgs) -> Result<(), CliError> {
     .validated(&base.vehicle)
     .map_err(|e| usage(&e))?;
     let bar = crate::progress::bar(0, "laws");
-    let mut observer = |i: usize, n: usize, law: &str, system: SystemKind| {
-        bar.set_length(n as u64);
-        bar.set_position(i as u64);
-        bar.set_message(format!("{law} on {system}"));
-    };
+    let mut observer = law_progress(&bar);
     // Bad settings found only while comparing (an interval too coarse for the road) exit 2;
     // numerical failures and infeasible limits exit 1.
     let c = compare_laws(
@@ -166,16 +184,7 @@ pub fn run(a: ControllersArgs) -> Result<(), CliError> {
         .filter(|r| r.is_failed())
         .map(|r| format!("{} on {} ({} plant)", r.law, r.system, r.plant))
         .collect();
-    if failed.is_empty() {
-        Ok(())
-    } else {
-        Err(CliError::Runtime(format!(
-            "{} of {} rows failed, each with its reason in its note: {}",
-            failed.len(),
-            c.rows.len(),
-            failed.join(", ")
-        )))
-    }
+    failures(failed, c.rows.len())
 }
 
 /// A row of a model's comparison through the door.
@@ -248,11 +257,7 @@ fn half_car(a: &ControllersArgs) -> Result<(), CliError> {
         dt: a.dt,
     };
     let bar = crate::progress::bar(0, "laws");
-    let mut observer = |i: usize, n: usize, law: &str, system: SystemKind| {
-        bar.set_length(n as u64);
-        bar.set_position(i as u64);
-        bar.set_message(format!("{law} on {system}"));
-    };
+    let mut observer = law_progress(&bar);
     let c = qvm_core::vehicle_model::laws::compare_laws(
         &model,
         &limits,
@@ -276,14 +281,5 @@ fn half_car(a: &ControllersArgs) -> Result<(), CliError> {
         .filter(|r| r.measure.f.is_nan())
         .map(|r| format!("{} on {}", r.law, r.system))
         .collect();
-    if failed.is_empty() {
-        Ok(())
-    } else {
-        Err(CliError::Runtime(format!(
-            "{} of {} rows failed, each with its reason in its note: {}",
-            failed.len(),
-            c.rows.len(),
-            failed.join(", ")
-        )))
-    }
+    failures(failed, c.rows.len())
 }

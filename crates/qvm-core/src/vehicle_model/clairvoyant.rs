@@ -363,18 +363,7 @@ impl Qp<'_> {
                 crate::error::readable(self.force.unwrap_or(0.0))
             ),
         };
-        QvmError::Infeasible {
-            field: culprits[0].into(),
-            reason: format!(
-                "no force trajectory meets {} on this road; loosen {}",
-                culprits
-                    .iter()
-                    .map(|c| describe(c))
-                    .collect::<Vec<_>>()
-                    .join(" with "),
-                culprits.join(" or ")
-            ),
-        }
+        crate::analysis::clairvoyant::infeasible_error(&culprits, describe)
     }
 
     /// The road slopes held over interval `k`.

@@ -429,18 +429,7 @@ impl Clairvoyant {
                 pair.unwrap_or_else(|| present.iter().map(|p| p.0).collect())
             }
         };
-        QvmError::Infeasible {
-            field: culprits[0].into(),
-            reason: format!(
-                "no force trajectory meets {} on this road; loosen {}",
-                culprits
-                    .iter()
-                    .map(|c| describe(c))
-                    .collect::<Vec<_>>()
-                    .join(" with "),
-                culprits.join(" or ")
-            ),
-        }
+        infeasible_error(&culprits, describe)
     }
 
     /// What is held over intervals of `h`, replayed through the adaptive solver.
@@ -480,5 +469,22 @@ impl Clairvoyant {
             peak_travel,
             min_contact_force: min_contact,
         })
+    }
+}
+
+/// The error of an infeasible optimum: the limits `culprits` that make it so, each `describe`d,
+/// and which to loosen.
+pub(crate) fn infeasible_error(culprits: &[&str], describe: impl Fn(&str) -> String) -> QvmError {
+    QvmError::Infeasible {
+        field: culprits[0].into(),
+        reason: format!(
+            "no force trajectory meets {} on this road; loosen {}",
+            culprits
+                .iter()
+                .map(|c| describe(c))
+                .collect::<Vec<_>>()
+                .join(" with "),
+            culprits.join(" or ")
+        ),
     }
 }
