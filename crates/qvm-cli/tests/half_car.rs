@@ -627,3 +627,54 @@ fn half_car_controllers_refuse_what_only_the_quarter_car_has() {
         cmd.assert().code(2).stderr(predicate::str::contains(why));
     }
 }
+
+#[test]
+fn half_car_report_tabulates_both_axles_and_the_seat() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("half.md");
+    qvm()
+        .args(["report", "--model", "half-car", "--length", "100", "--out"])
+        .arg(&out)
+        .assert()
+        .success();
+    let md = std::fs::read_to_string(&out).unwrap();
+    for figure in [
+        "bumps_acceleration",
+        "bumps_front_tire_force",
+        "bumps_rear_tire_force",
+        "iso_acceleration",
+    ] {
+        assert!(
+            dir.path().join(format!("half_{figure}.svg")).exists(),
+            "{figure}"
+        );
+    }
+    let row = |table: &str, system: &str| -> Vec<String> {
+        let at = md.find(table).unwrap();
+        md[at..]
+            .lines()
+            .find(|l| l.starts_with(&format!("| {system} |")))
+            .unwrap()
+            .split('|')
+            .map(|c| c.trim().to_string())
+            .collect()
+    };
+    // The passive half car's front travel on the bumps is its simulation's, to the printed digits.
+    let (header, rows) = csv(&["simulate", "--model", "half-car", "--system", "passive"]);
+    let col = header
+        .iter()
+        .position(|h| h == "front_suspension_travel_m")
+        .unwrap();
+    let travel = rows.iter().map(|r| r[col].abs()).fold(0.0, f64::max);
+    let bumps = row("## The paper's double bump", "passive");
+    assert!(md.contains("front max suspension travel, m") && md.contains("peak seat acceleration"));
+    assert_eq!(bumps[7], format!("{travel:.4}"), "{bumps:?}");
+    // The ISO road's seat comfort is the comfort command's.
+    let (h, comfort) = csv_text(&["comfort", "--model", "half-car", "--length", "100"]);
+    let passive = comfort.iter().find(|r| r[0] == "passive").unwrap();
+    let a_v: f64 = passive[h.iter().position(|c| c == "a_v_m_s2").unwrap()]
+        .parse()
+        .unwrap();
+    let iso = row("## ISO 8608 road", "passive");
+    assert_eq!(iso[4], format!("{a_v:.3}"), "{iso:?}");
+}

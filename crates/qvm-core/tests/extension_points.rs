@@ -453,6 +453,9 @@ impl qvm_core::vehicle_model::VehicleModel for Bouncer {
             factor: 1.0,
         }])
     }
+    fn vehicle_parameters(&self) -> Vec<(String, f64, &'static str)> {
+        vec![("m".into(), self.m, "kg"), ("k".into(), self.k, "N/m")]
+    }
     fn with_law(
         &self,
         _law: qvm_core::model::laws::LawSpec,

@@ -1,12 +1,16 @@
 //! `qvm-cli report`: one markdown file with SVG figures comparing passive, active and
 //! semi-active on the paper's bumps and on an ISO 8608 road.
 
-use super::report_markdown::write_report;
-use crate::args::{usage, GainArgs, IsoArgs, SolverArgs, VehicleArgs};
+use super::report_markdown::{write_report, Settings};
+use crate::args::{
+    half_car_vehicle, usage, GainArgs, IsoArgs, ModelSeatArgs, SolverArgs, VehicleArgs,
+};
 use crate::output::fmt_short;
 use crate::CliError;
 use clap::Args;
+use qvm_core::half_car::{AxleSetup, HalfCarConfig};
 use qvm_core::road::{Iso8608, RoadInput};
+use qvm_core::vehicle_model::VehicleModel;
 use qvm_core::SimulationConfig;
 
 #[derive(Debug, Args)]
@@ -23,6 +27,8 @@ pub struct ReportArgs {
     solver: SolverArgs,
     #[command(flatten)]
     vehicle: VehicleArgs,
+    #[command(flatten)]
+    half: ModelSeatArgs,
 }
 
 pub fn run(a: ReportArgs) -> Result<(), CliError> {
@@ -30,26 +36,56 @@ pub fn run(a: ReportArgs) -> Result<(), CliError> {
         .map(|s| if s.contains(' ') { format!("'{s}'") } else { s })
         .collect::<Vec<_>>()
         .join(" ");
-    let bumps = SimulationConfig {
-        vehicle: a.vehicle.vehicle()?,
-        law: a.gains.skyhook()?,
-        solver: a.solver.options(),
-        ..Default::default()
-    }
-    .validated()
-    .map_err(|e| usage(&e))?;
-    // The vehicle flags must be read by one of the report's systems.
-    let read: Vec<&str> = super::report_markdown::SYSTEMS
-        .iter()
-        .flat_map(|s| bumps.for_system(*s).vehicle_fields())
-        .collect();
-    a.vehicle.check_read(&read)?;
+    let law = a.gains.skyhook()?;
+    let gains = (law.values[0], law.values[1]);
+    let solver = a.solver.options();
     let spec = a.road.iso(Iso8608::default_road())?;
     let road = RoadInput::from(spec.realise().map_err(|e| usage(&e))?);
-    let iso = SimulationConfig {
-        t_end: SimulationConfig::end_time(&road, None),
-        road,
-        ..bumps.clone()
+    // The report runs the model on the double bump and on the ISO road (read by distance,
+    // under a half car's rear wheel too).
+    let (bumps, iso): (Box<dyn VehicleModel>, Box<dyn VehicleModel>) = if a.half.half_car()? {
+        let axle = AxleSetup {
+            law,
+            ..Default::default()
+        };
+        let half = HalfCarConfig {
+            vehicle: half_car_vehicle(&a.vehicle)?,
+            front: axle.clone(),
+            rear: axle,
+            solver,
+            seat: a.half.seat(),
+            ..Default::default()
+        }
+        .validated()
+        .map_err(|e| usage(&e))?;
+        let iso = HalfCarConfig {
+            road: road.clone(),
+            ..half.clone()
+        }
+        .validated()
+        .map_err(|e| usage(&e))?;
+        (Box::new(half), Box::new(iso))
+    } else {
+        let bumps = SimulationConfig {
+            vehicle: a.vehicle.vehicle()?,
+            law,
+            solver,
+            ..Default::default()
+        }
+        .validated()
+        .map_err(|e| usage(&e))?;
+        // The vehicle flags must be read by one of the report's systems.
+        let read: Vec<&str> = super::report_markdown::SYSTEMS
+            .iter()
+            .flat_map(|s| bumps.for_system(*s).vehicle_fields())
+            .collect();
+        a.vehicle.check_read(&read)?;
+        let iso = SimulationConfig {
+            t_end: SimulationConfig::end_time(&road, None),
+            road,
+            ..bumps.clone()
+        };
+        (Box::new(bumps), Box::new(iso))
     };
     let class = a
         .road
@@ -68,7 +104,14 @@ pub fn run(a: ReportArgs) -> Result<(), CliError> {
         fmt_short(spec.n_min),
         fmt_short(spec.n_max)
     );
-    for path in write_report(&a.out, &bumps, &iso, &description, &command)? {
+    let settings = Settings {
+        gains,
+        solver: &solver,
+        actuator: &qvm_core::model::Actuator::default(),
+        iso_description: &description,
+        command: &command,
+    };
+    for path in write_report(&a.out, &*bumps, &*iso, &settings)? {
         eprintln!("{path}");
     }
     Ok(())

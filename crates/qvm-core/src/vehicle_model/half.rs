@@ -47,6 +47,9 @@ impl VehicleModel for HalfCarConfig {
                     ("airborne_s", Stat::Value(a.airborne.total_time)),
                     ("peak_travel_m", Stat::Value(a.peak_travel)),
                     ("peak_tire_force_N", Stat::Value(a.peak_tire_force)),
+                    ("device_peak_force_N", Stat::Value(a.device.peak_force)),
+                    ("device_rms_force_N", Stat::Value(a.device.rms_force)),
+                    ("device_mean_power_W", Stat::Value(a.device.mean_power)),
                     ("dissipated_J", Stat::Value(a.device.dissipated)),
                     ("injected_J", Stat::Value(a.device.injected)),
                 ])
@@ -260,5 +263,32 @@ impl VehicleModel for HalfCarConfig {
                 .into_iter()
                 .fold(f64::INFINITY, f64::min),
         })
+    }
+
+    fn vehicle_parameters(&self) -> Vec<(String, f64, &'static str)> {
+        let v = &self.vehicle;
+        let mut out = vec![
+            ("mass".to_string(), v.mass, "kg"),
+            ("pitch_inertia".to_string(), v.pitch_inertia, "kg m²"),
+            ("a".to_string(), v.a, "m"),
+            ("b".to_string(), v.b, "m"),
+        ];
+        out.push(("seat".to_string(), self.seat, "m"));
+        // An axle's sprung mass is the body's static share, not a parameter of its own.
+        for axle in Axle::BOTH {
+            let a = v.axle(axle);
+            for n in crate::Vehicle::field_names()
+                .into_iter()
+                .filter(|n| *n != "ms")
+            {
+                let value = a.get(n).expect("a field of the vehicle");
+                out.push((
+                    format!("{}_{n}", axle.name()),
+                    value,
+                    crate::Vehicle::unit(n).unwrap_or(""),
+                ));
+            }
+        }
+        out
     }
 }

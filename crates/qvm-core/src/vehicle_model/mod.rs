@@ -102,6 +102,10 @@ pub trait VehicleModel: Send + Sync {
     /// it does not apply.
     fn comfort_axes(&self, weighting: Weighting) -> Result<Vec<ComfortAxis>>;
 
+    /// The vehicle's parameters with their units, as a report lists them (a corner's after its
+    /// name).
+    fn vehicle_parameters(&self) -> Vec<(String, f64, &'static str)>;
+
     /// This model with `law` on `system` at every corner (each corner keeps its device's
     /// settings).
     fn with_law(&self, law: LawSpec, system: SystemKind) -> Box<dyn VehicleModel>;

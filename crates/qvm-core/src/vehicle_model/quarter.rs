@@ -189,4 +189,14 @@ impl VehicleModel for SimulationConfig {
         };
         Ok(run_measure(&cfg)?.0)
     }
+
+    fn vehicle_parameters(&self) -> Vec<(String, f64, &'static str)> {
+        crate::Vehicle::field_names()
+            .into_iter()
+            .map(|n| {
+                let value = self.vehicle.get(n).expect("a field of the vehicle");
+                (n.to_string(), value, crate::Vehicle::unit(n).unwrap_or(""))
+            })
+            .collect()
+    }
 }

@@ -83,13 +83,17 @@ pub fn ride(
     axes: &[ComfortAxis],
     at: &mut dyn FnMut(f64),
 ) -> Result<Ride> {
-    let table = Table::of(model, at)?;
+    Ok(ride_of(model, axes, &Table::of(model, at)?))
+}
+
+/// The ride of `table`, a run of `model`, on `axes`.
+pub fn ride_of(model: &dyn VehicleModel, axes: &[ComfortAxis], table: &Table) -> Ride {
     let report = &table.report;
     if let Some(why) = &report.failure {
-        return Ok(Ride {
+        return Ride {
             values: Err(format!("the run failed: {why}")),
             warnings: Vec::new(),
-        });
+        };
     }
     let mut warnings = Vec::new();
     for (corner, loss) in &report.contact_loss {
@@ -105,10 +109,10 @@ pub fn ride(
     if let Some(exit) = report.range_exit {
         warnings.push(exit.to_string());
     }
-    Ok(Ride {
-        values: values(model, axes, &table).map_err(|e| e.to_string()),
+    Ride {
+        values: values(model, axes, table).map_err(|e| e.to_string()),
         warnings,
-    })
+    }
 }
 
 fn values(model: &dyn VehicleModel, axes: &[ComfortAxis], table: &Table) -> Result<Vec<RideValue>> {

@@ -18,6 +18,15 @@ pub struct Table {
 impl Table {
     /// Run `model`, calling `at(t)` at each row for a progress display.
     pub fn of(model: &dyn VehicleModel, at: &mut dyn FnMut(f64)) -> Result<Table> {
+        Self::with_stats(model, false, at)
+    }
+
+    /// [`Table::of`], its report holding the run's counters and summaries where `stats`.
+    pub fn with_stats(
+        model: &dyn VehicleModel,
+        stats: bool,
+        at: &mut dyn FnMut(f64),
+    ) -> Result<Table> {
         let columns = model.columns();
         let mut rows = Vec::new();
         let report = model.stream(
@@ -26,7 +35,7 @@ impl Table {
                 rows.extend_from_slice(r);
                 true
             },
-            false,
+            stats,
         )?;
         Ok(Table {
             columns,
