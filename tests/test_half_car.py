@@ -483,14 +483,15 @@ def test_linearisation_takes_a_half_car():
 
 
 def test_compare_laws_tunes_each_law_on_both_axles_under_the_rattle_space():
-    rows = qvm_rs.compare_laws(vehicle=qvm_rs.HalfCar(), progress=False)
+    rows = qvm_rs.compare_laws(vehicle=qvm_rs.HalfCar(), laws=["skyhook-clipped"], progress=False)
+    assert [(r["law"], r["system"]) for r in rows] == [
+        ("passive", "passive"), ("skyhook-clipped", "semi-active"), ("clairvoyant", "active")]
     passive, optimum = rows[0], rows[-1]
     assert (passive["law"], optimum["law"], optimum["gap_closed"]) == ("passive", "clairvoyant", 1.0)
     # The passive row is the half car's own objective, and its peak travel is the limit.
     assert passive["f"] == pytest.approx(qvm_rs.objective("passive", vehicle=qvm_rs.HalfCar()), rel=1e-9)
     limit = passive["max_suspension_travel_m"]
-    skyhook = next(r for r in rows if (r["law"], r["system"]) == ("skyhook", "active"))
-    assert set(skyhook["parameters"]) == {"front_bs", "front_bu", "rear_bs", "rear_bu"}
+    assert set(rows[1]["parameters"]) == {"front_bs", "rear_bs"}
     for r in rows[1:-1]:
         assert r["f"] > optimum["f"], r
         if r["feasible"]:

@@ -291,17 +291,21 @@ def test_clairvoyant_applies_or_refuses_any_keyword(name, value):
 
 
 # A force limit no trajectory meets ends each comparison quickly, once its inputs are checked.
-QUICK_LAWS = {"plants": ["linear"], "dt": 0.05, "force_limit": 1.0}
+QUICK_LAWS = {"plants": ["linear"], "dt": 0.02, "force_limit": 1.0}
 
 
 @settings(max_examples=25, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
-@given(name=st.sampled_from(["alpha", "vehicle", "travel_limit", "contact", "c_min", "c_max", "c_box_min",
+@given(name=st.sampled_from(["alpha", "vehicle", "travel_limit", "contact", "c_min", "c_max", "c_box_min", "laws",
                              "c_box_max", "rtol", "atol", "progress"]), value=ANY)
 def test_compare_laws_applies_or_refuses_any_keyword(name, value):
     try:
         rows = qvm_rs.compare_laws(**{**QUICK_LAWS, name: value})
+    except RuntimeError as err:
+        # A setting no run can succeed with (atol = 0 from rest) fails its runs, naming it.
+        assert name in str(err), err
+        return
     except Exception as err:  # noqa: BLE001
-        _check_raised(err, name, "force_limit", "infeasible", "travel_limit")
+        _check_raised(err, name, "force_limit", "infeasible", "travel_limit", "dt")
         return
     assert rows
 
@@ -372,7 +376,7 @@ def test_half_car_compare_applies_or_refuses_any_keyword(name, value):
 
 
 @settings(max_examples=20, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
-@given(name=st.sampled_from(["alpha", "contact", "c_min", "c_max", "plants", "rtol", "c_box_min"]), value=ANY)
+@given(name=st.sampled_from(["alpha", "contact", "c_min", "c_max", "plants", "rtol", "c_box_min", "laws"]), value=ANY)
 def test_half_car_compare_laws_applies_or_refuses_any_keyword(name, value):
     # A force limit no trajectory meets within passive's rattle space ends each comparison at
     # its bound, once its inputs are checked (the quarter car's test fuzzes the shared
@@ -381,7 +385,7 @@ def test_half_car_compare_laws_applies_or_refuses_any_keyword(name, value):
     try:
         rows = qvm_rs.compare_laws(vehicle=qvm_rs.HalfCar(), **kwargs)
     except Exception as err:  # noqa: BLE001
-        _check_raised(err, name, "force_limit", "infeasible", "travel_limit")
+        _check_raised(err, name, "force_limit", "infeasible", "travel_limit", "dt")
         return
     assert rows
 

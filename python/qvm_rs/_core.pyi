@@ -406,6 +406,7 @@ def compare_laws(
     c_box_min: float | None = None,
     c_box_max: float | None = None,
     dt: float = ...,
+    laws: list[str] | None = None,
     progress: Callable[[int, int, str], None] | None = None,
 ) -> list[dict[str, Any]]: ...
 def model_compare_laws(
@@ -418,6 +419,7 @@ def model_compare_laws(
     contact: bool = True,
     force_limit: float | None = None,
     dt: float = ...,
+    laws: list[str] | None = None,
     progress: Callable[[int, int, str], None] | None = None,
 ) -> list[dict[str, Any]]: ...
 def sweep(

@@ -69,7 +69,7 @@ def _half_car_optimum(vehicle: Any, *, alpha: float, road: Road | None, t_end: f
 def _half_car_laws(vehicle: Any, *, alpha: float, plants: Sequence[str] | None, travel_limit: Any, contact: bool,
                    force_limit: float | None, c_min: float | None, c_max: float | None, c_box_min: float | None,
                    c_box_max: float | None, dt: float, rtol: float | None, atol: float | None,
-                   progress: Any) -> list[dict[str, Any]]:
+                   laws: list[str] | None, progress: Any) -> list[dict[str, Any]]:
     """The half car's law comparison through the door for vehicle models: each law on both
     axles, on its non-linear plant."""
     from .half_car import _keywords
@@ -90,7 +90,7 @@ def _half_car_laws(vehicle: Any, *, alpha: float, plants: Sequence[str] | None, 
     if force_limit is not None:
         kw["force_limit"] = _number("force_limit", force_limit)
     kw.update(_travel_limit(travel_limit))
-    return _core.model_compare_laws(cfg, vehicle=vehicle, keywords=keywords,
+    return _core.model_compare_laws(cfg, vehicle=vehicle, keywords=keywords, laws=laws,
                                     progress=reporter(progress, "compare_laws"), **kw)
 
 
@@ -189,7 +189,7 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Vehicle | _core.HalfCar | No
                  travel_limit: Any = "passive", contact: bool = True, force_limit: float | None = None,
                  c_min: float | None = None, c_max: float | None = None, c_box_min: float | None = None,
                  c_box_max: float | None = None, dt: float = _core.CLAIRVOYANT_DT,
-                 rtol: float | None = None, atol: float | None = None,
+                 rtol: float | None = None, atol: float | None = None, laws: Sequence[str] | None = None,
                  progress: Any = None) -> list[dict[str, Any]]:
     """Every control law tuned on the paper's double bump like for like (``qvm-cli
     controllers``): one row per law, system and plant, against passive on the same plant and
@@ -213,6 +213,7 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Vehicle | _core.HalfCar | No
     1 % of binding) and ``a_w_m_s2`` on the default ISO 8608 road (None, with a ``note``,
     where it does not apply). The semi-active optimum's row also holds its ``trajectory``
     (per node ``t``, ``damping``, ``force``, ``body_acceleration``, ``suspension_travel``).
+    ``laws`` (names, as :func:`laws` lists them) compares only those, every law by default.
     ``progress=True`` keeps a line on stderr up to date as the rows are done (a callable
     ``progress(done, total, what)`` receives each instead).
 
@@ -222,10 +223,14 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Vehicle | _core.HalfCar | No
     against its own clairvoyant optimum; the rows have ``max_suspension_travel_m``,
     ``min_contact_force_N`` and ``peak_device_force_N`` over both axles and ``feasible``.
     """
+    if laws is not None:
+        if isinstance(laws, str) or not isinstance(laws, Sequence) or not all(isinstance(n, str) for n in laws):
+            raise TypeError(f"laws must be a list of law names, got {laws!r}")
+        laws = list(laws)
     if isinstance(vehicle, _core.HalfCar):
         return _half_car_laws(vehicle, alpha=alpha, plants=plants, travel_limit=travel_limit, contact=contact,
                               force_limit=force_limit, c_min=c_min, c_max=c_max, c_box_min=c_box_min,
-                              c_box_max=c_box_max, dt=dt, rtol=rtol, atol=atol, progress=progress)
+                              c_box_max=c_box_max, dt=dt, rtol=rtol, atol=atol, laws=laws, progress=progress)
     kw: dict[str, Any] = {"alpha": alpha, "vehicle": vehicle, "rtol": rtol, "atol": atol}
     cfg = _config("semi-active", **{k: v for k, v in kw.items() if v is not None})
     setup: dict[str, Any] = {"contact": _instance("contact", contact, bool, "True or False"),
@@ -238,4 +243,4 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Vehicle | _core.HalfCar | No
                  ("c_box_min", c_box_min), ("c_box_max", c_box_max)):
         if v is not None:
             setup[k] = _number(k, v)
-    return _core.compare_laws(cfg, progress=reporter(progress, "compare_laws"), **setup)
+    return _core.compare_laws(cfg, laws=laws, progress=reporter(progress, "compare_laws"), **setup)

@@ -126,8 +126,10 @@ def write_all(
     grid: Sequence[int] = tuple(qvm_rs._core.LANDSCAPE_GRID),
     system: str = "active",
     threads: int | None = None,
+    laws: Sequence[str] | None = None,
 ) -> list[str]:
-    """Write every figure and table into ``outdir``; returns the paths written."""
+    """Write every figure and table into ``outdir``; returns the paths written. ``laws``
+    limits the law comparison to those laws (every law by default)."""
     import matplotlib
 
     matplotlib.use("Agg", force=False)
@@ -244,7 +246,7 @@ def write_all(
             w.writerow([label, law] + [m[k] if isinstance(m[k], str) else repr(float(m[k])) for k in keys])
     written.append(path)
 
-    written += _controllers(outdir)
+    written += _controllers(outdir, laws=laws)
     written += _pareto(outdir)
     written += half_car_figures.write(outdir, _savefig)
 
@@ -394,14 +396,14 @@ def controllers_figure(rows, passive, optimum):
     return fig
 
 
-def _controllers(outdir: str, rows=None) -> list[str]:
+def _controllers(outdir: str, rows=None, laws: Sequence[str] | None = None) -> list[str]:
     """controllers.csv (qvm-cli controllers) and controllers.png: each law's share of the gap
     between passive and the active optimum on the linear plant (and on the non-linear plant),
     beside the semi-active optimum's, and the body acceleration of the best laws and of both
     optima; clairvoyant.png: the optimum's force, travel and tire force."""
     import matplotlib.pyplot as plt
 
-    rows = qvm_rs.compare_laws() if rows is None else rows
+    rows = qvm_rs.compare_laws(laws=laws) if rows is None else rows
     columns = list(qvm_rs._core.LAW_COMPARISON_COLUMNS)
     path = os.path.join(outdir, "controllers.csv")
     with open(path, "w", newline="") as fh:
@@ -588,9 +590,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--system", default="active", choices=["active", "semi-active"],
                    help="system of the optimisation and landscape (default active)")
     p.add_argument("--threads", type=int, default=None, help="threads for the landscape")
+    p.add_argument("--laws", nargs="+", default=None, help="the laws of the law comparison (default: every law)")
     a = p.parse_args(argv)
     try:
-        paths = write_all(a.outdir, bs=a.bs, bu=a.bu, grid=a.grid, system=a.system, threads=a.threads)
+        paths = write_all(a.outdir, bs=a.bs, bu=a.bu, grid=a.grid, system=a.system, threads=a.threads,
+                          laws=a.laws)
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

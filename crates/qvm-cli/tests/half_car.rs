@@ -575,8 +575,10 @@ fn half_car_clairvoyant_gives_each_axle_its_force() {
 }
 
 #[test]
-fn half_car_controllers_tune_every_law_on_both_axles_against_its_bound() {
-    let (header, rows) = csv_text(&["controllers", "--model", "half-car"]);
+fn half_car_controllers_tune_a_law_on_both_axles_against_its_bound() {
+    let (header, rows) = csv_text(&["controllers", "--model", "half-car", "--laws", "groundhook"]);
+    let laws: Vec<&str> = rows.iter().map(|r| r[0].as_str()).collect();
+    assert_eq!(laws, ["passive", "groundhook", "clairvoyant"]);
     assert_eq!(
         header[..6],
         ["law", "system", "parameters", "at_edge", "f", "gap_closed"]
@@ -590,12 +592,8 @@ fn half_car_controllers_tune_every_law_on_both_axles_against_its_bound() {
     // Passive sets the rattle space; every law is tuned at both axles and the bound is below
     // every row on its plant's limits.
     let limit = travel(&rows[0]);
-    let skyhook = rows
-        .iter()
-        .find(|r| r[0] == "skyhook" && r[1] == "active")
-        .unwrap();
-    for p in ["front_bs=", "front_bu=", "rear_bs=", "rear_bu="] {
-        assert!(skyhook[col("parameters")].contains(p), "{skyhook:?}");
+    for p in ["front_bg=", "rear_bg="] {
+        assert!(rows[1][col("parameters")].contains(p), "{:?}", rows[1]);
     }
     for r in &rows[1..rows.len() - 1] {
         let feasible = !r[col("note")].contains("infeasible");

@@ -13,7 +13,7 @@ use qvm_core::paper::comparison::{ComparisonRow, LimitRow, COMPARISON_COLUMNS};
 use qvm_core::paper::verification::sine_verification;
 use qvm_core::paper::{ComparisonSetup, RangeChoice, LAW_COMPARISON_COLUMNS};
 use qvm_core::vehicle_model::comparison::compare;
-use qvm_core::vehicle_model::laws::{LawLimits, MODEL_LAW_COLUMNS};
+use qvm_core::vehicle_model::laws::{LawSetup, MODEL_LAW_COLUMNS};
 use qvm_core::{SystemKind, Vehicle};
 
 /// The section 6 comparison of the run's model (the quarter car of `config`, or the half car
@@ -100,7 +100,7 @@ pub fn verify(
 #[pyfunction]
 #[pyo3(signature = (config, *, plants=None, travel_limit=None, unlimited_travel=false,
     contact=true, force_limit=None, c_min=None, c_max=None, c_box_min=None, c_box_max=None,
-    dt=qvm_core::analysis::clairvoyant::Clairvoyant::DEFAULT_DT, progress=None))]
+    dt=qvm_core::analysis::clairvoyant::Clairvoyant::DEFAULT_DT, laws=None, progress=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn compare_laws<'py>(
     py: Python<'py>,
@@ -115,6 +115,7 @@ pub fn compare_laws<'py>(
     c_box_min: Option<f64>,
     c_box_max: Option<f64>,
     dt: f64,
+    laws: Option<Vec<String>>,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyList>> {
     let defaults = ComparisonSetup::default();
@@ -133,6 +134,7 @@ pub fn compare_laws<'py>(
         force_limit,
         damper: RangeChoice::given(c_min, c_max, c_box_min, c_box_max).map_err(value_error)?,
         dt,
+        laws: chosen_laws(laws)?,
     };
     let cfg = config.inner.clone();
     let mut callback_error: Option<PyErr> = None;
@@ -209,7 +211,7 @@ pub fn compare_laws<'py>(
 #[pyfunction]
 #[pyo3(signature = (config, *, vehicle=None, keywords=None, travel_limit=None,
     unlimited_travel=false, contact=true, force_limit=None,
-    dt=qvm_core::analysis::clairvoyant::Clairvoyant::DEFAULT_DT, progress=None))]
+    dt=qvm_core::analysis::clairvoyant::Clairvoyant::DEFAULT_DT, laws=None, progress=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn model_compare_laws<'py>(
     py: Python<'py>,
@@ -221,14 +223,16 @@ pub fn model_compare_laws<'py>(
     contact: bool,
     force_limit: Option<f64>,
     dt: f64,
+    laws: Option<Vec<String>>,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyList>> {
     let model = vehicle_model(&config, vehicle.as_deref(), keywords)?;
-    let limits = LawLimits {
+    let limits = LawSetup {
         travel: TravelLimit::given(travel_limit, unlimited_travel).map_err(value_error)?,
         contact,
         force_limit,
         dt,
+        laws: chosen_laws(laws)?,
     };
     let mut callback_error: Option<PyErr> = None;
     let c = py
@@ -281,6 +285,24 @@ pub fn model_compare_laws<'py>(
         list.append(d)?;
     }
     Ok(list)
+}
+
+/// The laws named in `laws` from the registry (`None`: every law); an unknown name is a
+/// `ValueError` naming `laws`.
+fn chosen_laws(
+    laws: Option<Vec<String>>,
+) -> PyResult<Option<Vec<&'static qvm_core::model::laws::LawInfo>>> {
+    laws.map(|names| {
+        names
+            .iter()
+            .map(|n| {
+                qvm_core::model::laws::law_named(n).map_err(|e| {
+                    pyo3::exceptions::PyValueError::new_err(format!("invalid laws: {e}"))
+                })
+            })
+            .collect()
+    })
+    .transpose()
 }
 
 /// A law comparison's progress for `progress`, keeping the first error its callback raises.

@@ -16,7 +16,7 @@ use qvm_core::optimize::HookeJeevesOptions;
 use qvm_core::paper::{
     compare_laws, ComparisonSetup, HardwareBox, LawRow, RangeChoice, LAW_COMPARISON_COLUMNS,
 };
-use qvm_core::vehicle_model::laws::{LawLimits, ModelLawRow, MODEL_LAW_COLUMNS};
+use qvm_core::vehicle_model::laws::{LawSetup, ModelLawRow, MODEL_LAW_COLUMNS};
 use qvm_core::{SimulationConfig, SystemKind, Vehicle};
 
 #[derive(Debug, Args)]
@@ -53,10 +53,30 @@ pub struct ControllersArgs {
     solver: SolverArgs,
     #[command(flatten)]
     vehicle: VehicleArgs,
+    /// The laws to compare, by name, comma-separated [default: every law of the registry].
+    #[arg(long, value_delimiter = ',')]
+    laws: Vec<String>,
     /// Vehicle model: a half car runs each law on both axles, tuned together on its
     /// non-linear plant against its own clairvoyant optimum (docs/half-car.md).
     #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
     model: ModelArg,
+}
+
+/// The laws of `--laws` from the registry (`None`: every law).
+fn chosen_laws(
+    names: &[String],
+) -> Result<Option<Vec<&'static qvm_core::model::laws::LawInfo>>, CliError> {
+    if names.is_empty() {
+        return Ok(None);
+    }
+    names
+        .iter()
+        .map(|n| {
+            qvm_core::model::laws::law_named(n)
+                .map_err(|e| CliError::Usage(format!("invalid --laws: {e}")))
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .map(Some)
 }
 
 /// The progress of a law comparison on `bar`: the rows done and the law just done.
@@ -155,6 +175,7 @@ pub fn run(a: ControllersArgs) -> Result<(), CliError> {
         force_limit: a.limits.force_limit,
         damper,
         dt: a.dt,
+        laws: chosen_laws(&a.laws)?,
     }
     .validated(&base.vehicle)
     .map_err(|e| usage(&e))?;
@@ -250,11 +271,12 @@ fn half_car(a: &ControllersArgs) -> Result<(), CliError> {
     }
     .validated()
     .map_err(|e| usage(&e))?;
-    let limits = LawLimits {
+    let limits = LawSetup {
         travel: a.limits.travel()?,
         contact: !a.limits.no_contact,
         force_limit: a.limits.force_limit,
         dt: a.dt,
+        laws: chosen_laws(&a.laws)?,
     };
     let bar = crate::progress::bar(0, "laws");
     let mut observer = law_progress(&bar);

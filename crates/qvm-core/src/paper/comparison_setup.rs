@@ -139,6 +139,8 @@ pub struct ComparisonSetup {
     pub damper: RangeChoice,
     /// The interval of both optima, and of the sampled limits, s.
     pub dt: f64,
+    /// The laws compared (every law of the registry where `None`).
+    pub laws: Option<Vec<&'static crate::model::laws::LawInfo>>,
 }
 
 impl Default for ComparisonSetup {
@@ -150,6 +152,7 @@ impl Default for ComparisonSetup {
             force_limit: None,
             damper: RangeChoice::Tuned(HardwareBox::default()),
             dt: crate::analysis::clairvoyant::Clairvoyant::DEFAULT_DT,
+            laws: None,
         }
     }
 }

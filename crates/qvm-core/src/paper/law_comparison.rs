@@ -167,7 +167,13 @@ pub type LawObserver<'a> = dyn FnMut(usize, usize, &str, SystemKind) + 'a;
 
 /// The law/system pairs of the comparison, in registry order.
 pub fn law_pairs() -> Vec<(&'static LawInfo, SystemKind)> {
+    law_pairs_of(None)
+}
+
+/// The pairs of `laws` (every law where `None`), in registry order.
+pub fn law_pairs_of(laws: Option<&[&'static LawInfo]>) -> Vec<(&'static LawInfo, SystemKind)> {
     LAWS.iter()
+        .filter(|l| laws.is_none_or(|given| given.iter().any(|g| g.name == l.name)))
         .flat_map(|l| {
             l.systems
                 .iter()
@@ -230,7 +236,7 @@ pub fn compare_laws(
         RangeChoice::Fixed(d) => (None, d),
     };
     let iso = RoadInput::from(Iso8608::default_road().realise()?);
-    let pairs = law_pairs();
+    let pairs = law_pairs_of(setup.laws.as_deref());
     let total = pairs.len() * setup.plants.len();
     let mut passive = Vec::new();
     let mut plants = Vec::new();

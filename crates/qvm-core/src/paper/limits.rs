@@ -123,7 +123,7 @@ pub fn run_measure(cfg: &SimulationConfig) -> Result<(Measure, Simulation)> {
                 "the {} run on {} failed: {}",
                 cfg.law.info.name,
                 cfg.system,
-                run.summary.message()
+                run.summary.explain(&cfg.solver)
             ),
         });
     }

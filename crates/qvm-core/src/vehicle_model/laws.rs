@@ -12,12 +12,12 @@ use crate::model::laws::{LawInfo, LawSpec};
 use crate::optimize::HookeJeevesOptions;
 use crate::paper::tunable::at_edges;
 use crate::paper::tuning::search_from_starts;
-use crate::paper::{law_pairs, law_starts, Measure, RunLimits, SearchMap, INFEASIBLE};
+use crate::paper::{law_pairs_of, law_starts, Measure, RunLimits, SearchMap, INFEASIBLE};
 use crate::SystemKind;
 
-/// The limits every law is tuned under, as the bound's.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct LawLimits {
+/// The limits every law is tuned under, as the bound's, and the laws compared.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LawSetup {
     /// The travel limit of every corner (passive's peak over every corner by default).
     pub travel: TravelLimit,
     /// `F_z >= 0` at every wheel.
@@ -26,6 +26,8 @@ pub struct LawLimits {
     pub force_limit: Option<f64>,
     /// The interval over which the optimum holds its forces, s.
     pub dt: f64,
+    /// The laws compared (every law of the registry where `None`).
+    pub laws: Option<Vec<&'static LawInfo>>,
 }
 
 /// The columns of the comparison's rows, as the CLI's CSV names them.
@@ -88,7 +90,7 @@ pub type ModelLawObserver<'a> = dyn FnMut(usize, usize, &str, SystemKind) + 'a;
 /// rows on all cores; a law whose tuning fails is a row that says why.
 pub fn compare_laws(
     model: &dyn VehicleModel,
-    limits: &LawLimits,
+    limits: &LawSetup,
     opts: &HookeJeevesOptions,
     mut observer: Option<&mut ModelLawObserver<'_>>,
 ) -> Result<ModelLawComparison> {
@@ -119,7 +121,7 @@ pub fn compare_laws(
         f_passive: passive.f,
         f_star: optimum.f_star,
     };
-    let pairs = law_pairs();
+    let pairs = law_pairs_of(limits.laws.as_deref());
     let tune = |&(info, system): &(&'static LawInfo, SystemKind)| {
         law_row(model, info, system, &reference, opts)
     };
