@@ -1,0 +1,21 @@
+//! The core's integration tests, one binary: each module is one concern (a shared binary
+//! compiles and links the core and its generics once, not once per file).
+
+mod actuator;
+mod batch;
+mod clairvoyant;
+mod element_range;
+mod extension_points;
+mod frequency;
+mod half_car;
+mod iso;
+mod laws;
+mod liftoff;
+mod models;
+mod optimize;
+mod semi_active;
+mod solver;
+mod states;
+mod sweep;
+mod switching;
+mod vehicle_model;
