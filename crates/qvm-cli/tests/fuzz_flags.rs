@@ -9,14 +9,13 @@ use std::time::{Duration, Instant};
 
 const BIN: &str = env!("CARGO_BIN_EXE_qvm-cli");
 
+/// Flag and value pairs as the runs take them.
+fn v(pairs: &[(&'static str, &str)]) -> Vec<(&'static str, String)> {
+    pairs.iter().map(|(f, x)| (*f, x.to_string())).collect()
+}
+
 /// Settings that keep every run short, per subcommand; a fuzzed flag replaces its own.
 fn quick(sub: &str, out: &str) -> Vec<(&'static str, String)> {
-    let v = |pairs: &[(&'static str, &str)]| {
-        pairs
-            .iter()
-            .map(|(f, x)| (*f, x.to_string()))
-            .collect::<Vec<_>>()
-    };
     match sub {
         "simulate" => v(&[
             ("--t-end", "0.2"),
@@ -56,12 +55,6 @@ fn quick(sub: &str, out: &str) -> Vec<(&'static str, String)> {
 
 /// Settings that keep a half car's run short, per subcommand that takes `--model`.
 fn quick_half_car(sub: &str) -> Vec<(&'static str, String)> {
-    let v = |pairs: &[(&'static str, &str)]| {
-        pairs
-            .iter()
-            .map(|(f, x)| (*f, x.to_string()))
-            .collect::<Vec<_>>()
-    };
     match sub {
         "optimize" => v(&[("--start", "2500,1400,2500,1400"), ("--max-steps", "3000")]),
         "frequency" => v(&[("--frequencies", "5"), ("--speed", "10")]),
@@ -175,6 +168,25 @@ fn run(args: &[String], cwd: &std::path::Path) -> Option<(i32, String)> {
     }
 }
 
+/// Runs `args` in `cwd`: exit 0 or 1, or 2 with a message that names `flag`; never a panic.
+fn applied_or_refused(
+    args: &[String],
+    flag: &str,
+    cwd: &std::path::Path,
+) -> Result<(), TestCaseError> {
+    if let Some((code, stderr)) = run(args, cwd) {
+        prop_assert!([0, 1, 2].contains(&code), "{args:?}: exit {code}\n{stderr}");
+        prop_assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+        if code == 2 {
+            prop_assert!(
+                stderr.contains(flag),
+                "{args:?} does not name {flag}: {stderr}"
+            );
+        }
+    }
+    Ok(())
+}
+
 proptest! {
     // A fixed seed keeps CI repeatable; set PROPTEST_RNG_SEED to another number to explore.
     #![proptest_config(ProptestConfig {
@@ -204,16 +216,7 @@ proptest! {
         }
         args.push(format!("{flag}={}", VALUES[value]));
         // In the temporary directory: a fuzzed relative --out lands there, not in the checkout.
-        if let Some((code, stderr)) = run(&args, dir.path()) {
-            prop_assert!(
-                [0, 1, 2].contains(&code),
-                "{args:?}: exit {code}\n{stderr}"
-            );
-            prop_assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
-            if code == 2 {
-                prop_assert!(stderr.contains(flag.as_str()), "{args:?} does not name {flag}: {stderr}");
-            }
-        }
+        applied_or_refused(&args, flag, dir.path())?;
     }
 
     #[test]
@@ -231,12 +234,6 @@ proptest! {
             }
         }
         args.push(format!("{flag}={}", VALUES[value]));
-        if let Some((code, stderr)) = run(&args, dir.path()) {
-            prop_assert!([0, 1, 2].contains(&code), "{args:?}: exit {code}\n{stderr}");
-            prop_assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
-            if code == 2 {
-                prop_assert!(stderr.contains(flag.as_str()), "{args:?} does not name {flag}: {stderr}");
-            }
-        }
+        applied_or_refused(&args, flag, dir.path())?;
     }
 }
