@@ -272,7 +272,7 @@ def test_figures_command_writes_files(tmp_path):
     pytest.importorskip("matplotlib")
     env = dict(os.environ, MPLBACKEND="Agg")
     out = subprocess.run(
-        [sys.executable, "-m", "qvm_rs.figures", str(tmp_path), "--grid", "8", "6", "--laws", "skyhook", "lqr"],
+        [sys.executable, "-m", "qvm_rs.figures", str(tmp_path), "--grid", "8", "6", "--laws", "skyhook,lqr"],
         check=True,
         capture_output=True,
         text=True,

@@ -503,3 +503,14 @@ def test_compare_laws_tunes_each_law_on_both_axles_under_the_rattle_space():
 def test_compare_laws_refuses_what_only_the_quarter_car_has(kw):
     with pytest.raises(ValueError, match="quarter car"):
         qvm_rs.compare_laws(vehicle=qvm_rs.HalfCar(), **kw)
+
+
+def test_compare_laws_applies_a_fixed_damper_range_to_both_axles():
+    # skyhook-on-off has nothing to tune: its row is the half car's run on the range given.
+    hc = qvm_rs.HalfCar()
+    rows = qvm_rs.compare_laws(vehicle=hc, laws=["skyhook-on-off"], c_min=500.0, c_max=3000.0, progress=False)
+    row = rows[1]
+    own = qvm_rs.objective("semi-active", vehicle=hc, law="skyhook-on-off", c_min=500.0, c_max=3000.0)
+    assert row["f"] == pytest.approx(own, rel=1e-9)
+    default = qvm_rs.objective("semi-active", vehicle=hc, law="skyhook-on-off")
+    assert abs(own - default) > 1e-3 * default

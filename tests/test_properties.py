@@ -378,10 +378,9 @@ def test_half_car_compare_applies_or_refuses_any_keyword(name, value):
 @settings(max_examples=20, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
 @given(name=st.sampled_from(["alpha", "contact", "c_min", "c_max", "plants", "rtol", "c_box_min", "laws"]), value=ANY)
 def test_half_car_compare_laws_applies_or_refuses_any_keyword(name, value):
-    # A force limit no trajectory meets within passive's rattle space ends each comparison at
-    # its bound, once its inputs are checked (the quarter car's test fuzzes the shared
-    # travel_limit and dt).
-    kwargs = {"dt": 0.02, "force_limit": 1.0, name: value}
+    # One law without parameters to tune keeps each comparison short (the quarter car's test
+    # fuzzes the shared travel_limit and dt).
+    kwargs = {"dt": 0.005, "laws": ["skyhook-on-off"], name: value}
     try:
         rows = qvm_rs.compare_laws(vehicle=qvm_rs.HalfCar(), **kwargs)
     except Exception as err:  # noqa: BLE001

@@ -590,7 +590,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--system", default="active", choices=["active", "semi-active"],
                    help="system of the optimisation and landscape (default active)")
     p.add_argument("--threads", type=int, default=None, help="threads for the landscape")
-    p.add_argument("--laws", nargs="+", default=None, help="the laws of the law comparison (default: every law)")
+    p.add_argument("--laws", type=lambda v: v.split(","), default=None,
+                   help="the laws of the law comparison, comma-separated as qvm-cli controllers --laws "
+                        "(default: every law)")
     a = p.parse_args(argv)
     try:
         paths = write_all(a.outdir, bs=a.bs, bu=a.bu, grid=a.grid, system=a.system, threads=a.threads,

@@ -65,11 +65,17 @@ fn quick_half_car(sub: &str) -> Vec<(&'static str, String)> {
             ("--dt", "0.005"),
             ("--force-limit", "1"),
         ]),
+        "report" => v(&[
+            ("--length", "20"),
+            ("--max-steps", "20000"),
+            ("--out", "half.md"),
+        ]),
         _ => quick(sub, ""),
     }
 }
 
-const HALF_CAR_SUBCOMMANDS: [&str; 10] = [
+const HALF_CAR_SUBCOMMANDS: [&str; 11] = [
+    "report",
     "simulate",
     "objective",
     "optimize",

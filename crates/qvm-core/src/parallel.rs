@@ -20,7 +20,9 @@ pub fn map_observed<J: Sync, R: Send>(
 ) -> Vec<R> {
     let (sender, finished) = std::sync::mpsc::channel::<usize>();
     std::thread::scope(|scope| {
-        let worker = scope.spawn(|| {
+        // The worker owns the sender: a job that panics drops it, which ends the wait below.
+        let f = &f;
+        let worker = scope.spawn(move || {
             jobs.par_iter()
                 .enumerate()
                 .map(|(i, job)| {

@@ -66,12 +66,13 @@ pub fn run(a: CompareArgs) -> Result<(), CliError> {
     if a.law.law.is_some() {
         // Which law each controlled column ran: the law where it runs, the skyhook elsewhere.
         for system in [SystemKind::Active, SystemKind::SemiActive] {
-            let laws: Vec<&str> = model
+            let mut laws: Vec<&str> = model
                 .on_system(system)
                 .laws()
                 .into_iter()
                 .flatten()
                 .collect();
+            laws.dedup();
             eprintln!("{system}: {}", laws.join(", "));
         }
     }

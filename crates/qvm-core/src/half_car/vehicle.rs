@@ -1,7 +1,7 @@
 //! The half car's parameters: a body with mass, pitch inertia and two axle positions, and per
 //! axle the quarter car's wheel, spring, damper and tire.
 
-use crate::error::{require_physical, require_positive, QvmError, Result};
+use crate::error::{require_physical, QvmError, Result};
 use crate::vehicle::Vehicle;
 
 /// Front or rear.
@@ -168,7 +168,7 @@ impl HalfCarVehicle {
             ("a", self.a),
             ("b", self.b),
         ] {
-            require_positive(name, v)?;
+            require_physical(name, v, true)?;
         }
         let (lo, hi) = Self::WHEELBASE_RANGE;
         let l = self.wheelbase();

@@ -243,6 +243,9 @@ pub fn optimum(model: &dyn VehicleModel, limits: &OptimumLimits) -> Result<Model
     };
     let sol = match qp.solve() {
         Err(QvmError::Infeasible { .. }) => return Err(qp.infeasible()),
+        Err(QvmError::Numerical { reason }) => qp
+            .without_loose_limits()
+            .ok_or(QvmError::Numerical { reason })?,
         other => other?,
     };
     let ns = aug.states();
@@ -346,6 +349,11 @@ impl Qp<'_> {
             .iter()
             .enumerate()
             .flat_map(|(i, a)| present[i + 1..].iter().map(move |b| vec![*a, *b]));
+        if present.is_empty() {
+            return QvmError::Numerical {
+                reason: "the clairvoyant QP without limits is infeasible: its dynamics admit no trajectory".into(),
+            };
+        }
         let culprits = present
             .iter()
             .map(|n| vec![*n])
@@ -364,6 +372,33 @@ impl Qp<'_> {
             ),
         };
         crate::analysis::clairvoyant::infeasible_error(&culprits, describe)
+    }
+
+    /// A limit too loose to bind can upset the solver's scaling (a travel limit of 1e9 m): the
+    /// optimum without the travel and force limits, where it keeps them, is the optimum with
+    /// them.
+    fn without_loose_limits(&self) -> Option<Solution> {
+        if self.travel.is_none() && self.force.is_none() {
+            return None;
+        }
+        let free = Qp {
+            travel: None,
+            force: None,
+            ..*self
+        }
+        .solve()
+        .ok()?;
+        let ns = self.aug.states();
+        let nodes = self.heights.first().map_or(0, Vec::len);
+        let travel_kept = self.travel.is_none_or(|l| {
+            self.aug.rows.iter().all(|r| {
+                (0..nodes).all(|k| r.travel.rows(0, ns).dot(&free.s.rows(k * ns, ns)).abs() <= l)
+            })
+        });
+        let force_kept = self
+            .force
+            .is_none_or(|l| free.u.iter().all(|u| u.abs() <= l));
+        (travel_kept && force_kept).then_some(free)
     }
 
     /// The road slopes held over interval `k`.

@@ -248,20 +248,34 @@ impl VehicleModel for HalfCarConfig {
                 reason: format!("the half car's run failed: {}", s.explain(&cfg.solver)),
             });
         }
-        let samples = run.samples.iter().flat_map(|s| s.axles.iter());
+        let loads = self.static_loads();
+        // The wheel nearest to lifting, relative to its own static load, sets the contact
+        // measure; the largest travel and device force are any corner's.
+        let (min_contact_force, static_load) = Axle::BOTH
+            .iter()
+            .map(|a| {
+                let i = a.index();
+                let least = run
+                    .samples
+                    .iter()
+                    .map(|s| s.axles[i].contact_force)
+                    .fold(f64::INFINITY, f64::min);
+                (least, loads[i])
+            })
+            .min_by(|x, y| (x.0 / x.1).total_cmp(&(y.0 / y.1)))
+            .expect("two axles");
+        let peak_force = run
+            .samples
+            .iter()
+            .flat_map(|s| s.axles.iter())
+            .map(|a| a.device_force.abs())
+            .fold(0.0, f64::max);
         Ok(Measure {
             f: s.objective,
             peak_travel: s.axles.iter().map(|a| a.peak_travel).fold(0.0, f64::max),
-            min_contact_force: samples
-                .clone()
-                .map(|a| a.contact_force)
-                .fold(f64::INFINITY, f64::min),
-            peak_force: samples.map(|a| a.device_force.abs()).fold(0.0, f64::max),
-            // The lighter wheel's load scales the contact violation.
-            static_load: self
-                .static_loads()
-                .into_iter()
-                .fold(f64::INFINITY, f64::min),
+            min_contact_force,
+            peak_force,
+            static_load,
         })
     }
 

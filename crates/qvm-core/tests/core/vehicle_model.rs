@@ -430,3 +430,46 @@ fn the_half_cars_law_comparison_is_its_quarter_cars_at_dynamic_index_one() {
         both.measure.f
     );
 }
+
+/// A travel limit too loose to bind is no limit: both optima equal the unlimited one (the
+/// quarter car's QP stops unsolved at 1e9 m and falls back to the free optimum).
+#[test]
+fn a_travel_limit_that_cannot_bind_leaves_the_optimum_unlimited() {
+    use qvm_core::analysis::clairvoyant::{Clairvoyant, TravelLimit};
+    use qvm_core::vehicle_model::clairvoyant::{optimum, OptimumLimits};
+    let quarter = SimulationConfig {
+        t_end: 1.0,
+        ..Default::default()
+    };
+    let at = |travel| {
+        let door = optimum(
+            &quarter,
+            &OptimumLimits {
+                dt: 0.01,
+                travel,
+                contact: false,
+                force_limit: None,
+            },
+        )
+        .unwrap()
+        .f_star;
+        let own = Clairvoyant {
+            t_end: 1.0,
+            dt: 0.01,
+            travel_limit: travel,
+            contact: false,
+            ..Default::default()
+        }
+        .solve()
+        .unwrap()
+        .f_star;
+        (door, own)
+    };
+    let (door, own) = at(TravelLimit::Unlimited);
+    let (door_loose, own_loose) = at(TravelLimit::Given(1e9));
+    assert!(
+        (door_loose - door).abs() < 1e-6 * door,
+        "{door_loose} {door}"
+    );
+    assert!((own_loose - own).abs() < 1e-6 * own, "{own_loose} {own}");
+}
