@@ -418,6 +418,8 @@ def model_compare_laws(
     unlimited_travel: bool = False,
     contact: bool = True,
     force_limit: float | None = None,
+    c_min: float | None = None,
+    c_max: float | None = None,
     dt: float = ...,
     laws: list[str] | None = None,
     progress: Callable[[int, int, str], None] | None = None,

@@ -83,16 +83,13 @@ def _half_car_laws(vehicle: Any, *, alpha: float, plants: Sequence[str] | None, 
         if val is not None:
             raise ValueError(f"invalid {k}: applies to the quarter car, which tunes its semi-active range; the half "
                              "car's semi-active laws run on a fixed range (c_min, c_max)")
-    given = {k: v for k, v in (("c_min", c_min), ("c_max", c_max), ("rtol", rtol), ("atol", atol)) if v is not None}
-    # The fixed range is the variable damper's: set on axles with a variable-damper law, which
-    # each row then replaces by its own law on its own system (passive leaves the damper out).
-    ranged = {"c_min", "c_max"} & given.keys()
-    keywords, rest = _keywords("semi-active" if ranged else "passive",
-                               {**given, "law": "skyhook-clipped"} if ranged else given)
+    given = {k: v for k, v in (("rtol", rtol), ("atol", atol)) if v is not None}
+    keywords, rest = _keywords("passive", given)
     cfg = _config("passive", alpha=alpha, **rest)
     kw: dict[str, Any] = {"dt": _number("dt", dt), "contact": _instance("contact", contact, bool, "True or False")}
-    if force_limit is not None:
-        kw["force_limit"] = _number("force_limit", force_limit)
+    for k, val in (("force_limit", force_limit), ("c_min", c_min), ("c_max", c_max)):
+        if val is not None:
+            kw[k] = _number(k, val)
     kw.update(_travel_limit(travel_limit))
     return _core.model_compare_laws(cfg, vehicle=vehicle, keywords=keywords, laws=laws,
                                     progress=reporter(progress, "compare_laws"), **kw)

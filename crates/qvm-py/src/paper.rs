@@ -210,7 +210,7 @@ pub fn compare_laws<'py>(
 /// (`parameters` and `at_edge` dicts, `active_constraints` a list, `feasible`).
 #[pyfunction]
 #[pyo3(signature = (config, *, vehicle=None, keywords=None, travel_limit=None,
-    unlimited_travel=false, contact=true, force_limit=None,
+    unlimited_travel=false, contact=true, force_limit=None, c_min=None, c_max=None,
     dt=qvm_core::analysis::clairvoyant::Clairvoyant::DEFAULT_DT, laws=None, progress=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn model_compare_laws<'py>(
@@ -222,6 +222,8 @@ pub fn model_compare_laws<'py>(
     unlimited_travel: bool,
     contact: bool,
     force_limit: Option<f64>,
+    c_min: Option<f64>,
+    c_max: Option<f64>,
     dt: f64,
     laws: Option<Vec<String>>,
     progress: Option<Py<PyAny>>,
@@ -233,6 +235,7 @@ pub fn model_compare_laws<'py>(
         force_limit,
         dt,
         laws: chosen_laws(laws)?,
+        damper: qvm_core::model::DamperSetting { c_min, c_max },
     };
     let mut callback_error: Option<PyErr> = None;
     let c = py

@@ -78,18 +78,14 @@ pub fn run(a: ComfortArgs) -> Result<(), CliError> {
         )
     };
     let axes = model.comfort_axes(a.weighting).map_err(|e| usage(&e))?;
-    for axis in &axes {
-        axis.weighting
-            .check_rate(1.0 / model.dt_out())
-            .map_err(|e| usage(&e))?;
-    }
-    // Inputs are valid from here on: what fails now is a run.
     let t_end = model.wheel_roads().map_err(|e| usage(&e))?.1;
     let mut progress = TimeProgress::new(RIDE_SYSTEMS.len() as f64 * t_end, "simulated");
+    // The comparison checks its inputs (the sampling rate for each axis's weighting) before it
+    // runs; a run that fails is its system's row.
     let rows = ride_comparison(&*model, a.weighting, &mut |i, t| {
         progress.at(i as f64 * t_end + t)
     })
-    .map_err(|e| CliError::Runtime(e.to_string()))?;
+    .map_err(|e| usage(&e))?;
     progress.finish();
     let mut out = CsvOut::stdout();
     // A column says which law each system ran (the paper's skyhook where --law does not run),

@@ -9,7 +9,7 @@ use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
 use qvm_core::analysis::clairvoyant::Clairvoyant;
-use qvm_core::half_car::{AxleSetup, HalfCarConfig};
+use qvm_core::half_car::HalfCarConfig;
 use qvm_core::model::DamperSetting;
 use qvm_core::model::Plant;
 use qvm_core::optimize::HookeJeevesOptions;
@@ -254,17 +254,8 @@ fn half_car(a: &ControllersArgs) -> Result<(), CliError> {
             "--c-box-min and --c-box-max apply to the quarter car, which tunes its semi-active range; the half car's semi-active laws run on a fixed range (--c-min, --c-max)".into(),
         ));
     }
-    let axle = AxleSetup {
-        damper: DamperSetting {
-            c_min: a.c_min,
-            c_max: a.c_max,
-        },
-        ..Default::default()
-    };
     let model = HalfCarConfig {
         vehicle: half_car_vehicle(&a.vehicle)?,
-        front: axle.clone(),
-        rear: axle,
         alpha: a.alpha,
         solver: a.solver.options(),
         ..Default::default()
@@ -277,6 +268,10 @@ fn half_car(a: &ControllersArgs) -> Result<(), CliError> {
         force_limit: a.limits.force_limit,
         dt: a.dt,
         laws: chosen_laws(&a.laws)?,
+        damper: DamperSetting {
+            c_min: a.c_min,
+            c_max: a.c_max,
+        },
     };
     let bar = crate::progress::bar(0, "laws");
     let mut observer = law_progress(&bar);

@@ -11,6 +11,7 @@ use crate::half_car::{
     HalfCarConfig, HalfCarSample, PITCH_FACTOR,
 };
 use crate::model::laws::LawSpec;
+use crate::model::DamperSetting;
 use crate::ode::SolverStatus;
 use crate::optimize::Bounds;
 use crate::paper::Measure;
@@ -226,10 +227,16 @@ impl VehicleModel for HalfCarConfig {
         ])
     }
 
-    fn with_law(&self, law: LawSpec, system: SystemKind) -> Box<dyn VehicleModel> {
+    fn with_law(
+        &self,
+        law: LawSpec,
+        system: SystemKind,
+        damper: DamperSetting,
+    ) -> Box<dyn VehicleModel> {
         let on = |a: &AxleSetup| AxleSetup {
             system,
             law: law.clone(),
+            damper,
             ..a.clone()
         };
         Box::new(HalfCarConfig {

@@ -9,6 +9,7 @@ use super::VehicleModel;
 use crate::analysis::clairvoyant::TravelLimit;
 use crate::error::{readable, Result};
 use crate::model::laws::{LawInfo, LawSpec};
+use crate::model::DamperSetting;
 use crate::optimize::HookeJeevesOptions;
 use crate::paper::tunable::at_edges;
 use crate::paper::tuning::search_from_starts;
@@ -28,6 +29,9 @@ pub struct LawSetup {
     pub dt: f64,
     /// The laws compared (every law of the registry where `None`).
     pub laws: Option<Vec<&'static LawInfo>>,
+    /// The variable damper's range of every semi-active law (the vehicle's default where a
+    /// bound is `None`).
+    pub damper: DamperSetting,
 }
 
 /// The columns of the comparison's rows, as the CLI's CSV names them.
@@ -95,6 +99,7 @@ pub fn compare_laws(
     mut observer: Option<&mut ModelLawObserver<'_>>,
 ) -> Result<ModelLawComparison> {
     model.check()?;
+    DamperSetting::given(limits.damper.c_min, limits.damper.c_max)?;
     let passive_model = model.on_system(SystemKind::Passive);
     let passive = passive_model.measure_at(&[])?;
     // The rattle space is passive's peak as every row measures it.
@@ -123,7 +128,7 @@ pub fn compare_laws(
     };
     let pairs = law_pairs_of(limits.laws.as_deref());
     let tune = |&(info, system): &(&'static LawInfo, SystemKind)| {
-        law_row(model, info, system, &reference, opts)
+        law_row(model, info, system, limits.damper, &reference, opts)
     };
     let rows = crate::parallel::map_observed(&pairs, tune, &mut |n, i| {
         if let Some(o) = observer.as_deref_mut() {
@@ -192,16 +197,17 @@ impl Reference {
     }
 }
 
-/// `info` on `system` at every corner of `model`, tuned under `reference`'s limits and
-/// measured; a tuning that fails is a row that says why.
+/// `info` on `system` with the damper range `damper` at every corner of `model`, tuned under
+/// `reference`'s limits and measured; a tuning that fails is a row that says why.
 pub fn law_row(
     model: &dyn VehicleModel,
     info: &'static LawInfo,
     system: SystemKind,
+    damper: DamperSetting,
     reference: &Reference,
     opts: &HookeJeevesOptions,
 ) -> ModelLawRow {
-    let m = model.with_law(LawSpec::with_defaults(info), system);
+    let m = model.with_law(LawSpec::with_defaults(info), system, damper);
     match tuned(&*m, info, &reference.limits, opts) {
         Ok((x, measure, at_edge)) => {
             let names = m.parameter_names();

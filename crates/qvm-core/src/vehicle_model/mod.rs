@@ -19,6 +19,7 @@ use crate::analysis::comfort::Weighting;
 use crate::analysis::linear_model::LinearModel;
 use crate::error::{QvmError, Result};
 use crate::model::laws::LawSpec;
+use crate::model::DamperSetting;
 use crate::ode::SolverStatus;
 use crate::optimize::{Bounds, HookeJeevesOptions};
 use crate::paper::tuning::{check_starts, search_from_starts};
@@ -106,9 +107,14 @@ pub trait VehicleModel: Send + Sync {
     /// name).
     fn vehicle_parameters(&self) -> Vec<(String, f64, &'static str)>;
 
-    /// This model with `law` on `system` at every corner (each corner keeps its device's
-    /// settings).
-    fn with_law(&self, law: LawSpec, system: SystemKind) -> Box<dyn VehicleModel>;
+    /// This model with `law` on `system` and the variable damper's range `damper` at every
+    /// corner (each corner keeps its actuator's settings).
+    fn with_law(
+        &self,
+        law: LawSpec,
+        system: SystemKind,
+        damper: DamperSetting,
+    ) -> Box<dyn VehicleModel>;
 
     /// What a run with the tunable parameters at `x` gives against the law comparison's
     /// limits: its objective, and the largest travel, the smallest contact force and the

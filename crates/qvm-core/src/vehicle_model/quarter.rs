@@ -9,8 +9,8 @@ use crate::analysis::frequency::quarter_linear_model;
 use crate::analysis::linear_model::LinearModel;
 use crate::error::Result;
 use crate::model::laws::LawSpec;
-use crate::model::Actuator;
 use crate::model::TireContact;
+use crate::model::{Actuator, DamperSetting};
 use crate::ode::SolverStatus;
 use crate::optimize::Bounds;
 use crate::paper::{law_box, run_measure, Measure};
@@ -173,10 +173,16 @@ impl VehicleModel for SimulationConfig {
         }])
     }
 
-    fn with_law(&self, law: LawSpec, system: SystemKind) -> Box<dyn VehicleModel> {
+    fn with_law(
+        &self,
+        law: LawSpec,
+        system: SystemKind,
+        damper: DamperSetting,
+    ) -> Box<dyn VehicleModel> {
         Box::new(SimulationConfig {
             system,
             law,
+            damper,
             ..self.clone()
         })
     }

@@ -460,6 +460,7 @@ impl qvm_core::vehicle_model::VehicleModel for Bouncer {
         &self,
         _law: qvm_core::model::laws::LawSpec,
         _system: qvm_core::SystemKind,
+        _damper: qvm_core::model::DamperSetting,
     ) -> Box<dyn qvm_core::vehicle_model::VehicleModel> {
         Box::new(*self)
     }
@@ -618,6 +619,7 @@ fn a_vehicle_model_from_outside_the_core_runs_through_the_door() {
         &model,
         skyhook,
         qvm_core::SystemKind::Active,
+        Default::default(),
         &reference,
         &Default::default(),
     );

@@ -23,7 +23,7 @@ fn axle(system: SystemKind, law: Option<&str>) -> AxleSetup {
 }
 
 /// A vehicle of dynamic index 1 with the centre of mass off the middle and identical axles.
-fn decoupled() -> HalfCarVehicle {
+pub(crate) fn decoupled() -> HalfCarVehicle {
     let (m, a, b) = (600.0, 1.0, 1.5);
     HalfCarVehicle {
         mass: m,

@@ -4,24 +4,13 @@
 
 use nalgebra::Complex;
 use qvm_core::batch::objective_grid;
-use qvm_core::half_car::{AxleSetup, HalfCarConfig, HalfCarVehicle};
+use qvm_core::half_car::{AxleSetup, HalfCarConfig};
 use qvm_core::model::laws::LawSpec;
 use qvm_core::vehicle_model::{positions, VehicleModel};
-use qvm_core::{objective, Gains, SimulationConfig, SolverOptions, SystemKind, Vehicle};
+use qvm_core::{objective, Gains, SimulationConfig, SolverOptions, SystemKind};
 use std::f64::consts::PI;
 
-/// Dynamic index 1 with the centre of mass off the middle, identical Table 1 axles.
-fn decoupled() -> HalfCarVehicle {
-    let (m, a, b) = (600.0, 1.0, 1.5);
-    HalfCarVehicle {
-        mass: m,
-        pitch_inertia: m * a * b,
-        a,
-        b,
-        front: Vehicle::paper(),
-        rear: Vehicle::paper(),
-    }
-}
+use super::half_car::decoupled;
 
 fn half_car(system: SystemKind, gains: Gains) -> HalfCarConfig {
     let axle = AxleSetup {
@@ -393,15 +382,23 @@ fn the_half_cars_law_comparison_is_its_quarter_cars_at_dynamic_index_one() {
         &half,
         skyhook,
         SystemKind::Active,
+        Default::default(),
         &reference(passive.f),
         &opts,
     );
     assert!(both.feasible, "{both:?}");
     assert!(both.measure.peak_travel <= limit);
     let alone = mean(&|q| {
-        law_row(q, skyhook, SystemKind::Active, &reference(f_passive), &opts)
-            .measure
-            .f
+        law_row(
+            q,
+            skyhook,
+            SystemKind::Active,
+            Default::default(),
+            &reference(f_passive),
+            &opts,
+        )
+        .measure
+        .f
     });
     assert!(
         (both.measure.f - alone).abs() < 5e-3 * alone,
