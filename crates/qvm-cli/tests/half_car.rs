@@ -78,7 +78,51 @@ fn half_car_vehicle_file_sets_body_and_axles() {
         .args(["simulate", "--vehicle", p])
         .assert()
         .code(2)
-        .stderr(predicate::str::contains("mass").and(predicate::str::contains("--model half-car")));
+        .stderr(
+            predicate::str::contains("key mass").and(predicate::str::contains("--model half-car")),
+        );
+}
+
+/// A vehicle flag applies to both axles of a half car, as the file's key without a table does,
+/// and the same key in both tables gives the same run.
+#[test]
+fn a_vehicle_flag_sets_both_axles_of_a_half_car() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("hc.toml");
+    let p = path.to_str().unwrap();
+    let run = |extra: &[&str]| {
+        let mut args = vec!["objective", "--model", "half-car", "--system", "active"];
+        args.extend_from_slice(extra);
+        csv_text(&args).1[0].last().unwrap().clone()
+    };
+    std::fs::write(&path, "[front]\nks1 = 30000\n[rear]\nks1 = 30000\n").unwrap();
+    let tables = run(&["--vehicle", p]);
+    assert_eq!(run(&["--ks1", "30000"]), tables);
+    std::fs::write(&path, "ks1 = 30000\n").unwrap();
+    assert_eq!(run(&["--vehicle", p]), tables);
+    assert_ne!(run(&[]), tables);
+    // A key that no run of the command reads is refused on either model, and an unknown model
+    // is refused with the registry's names.
+    for model in ["quarter-car", "half-car"] {
+        qvm()
+            .args(["compare", "--model", model, "--csh", "1"])
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(
+                "invalid --csh: no run of this command reads it",
+            ));
+    }
+    qvm()
+        .args(["simulate", "--model", "full-car"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("quarter-car").and(predicate::str::contains("half-car")));
+    std::fs::write(&path, "[front]\nks1 = \"soft\"\n").unwrap();
+    qvm()
+        .args(["simulate", "--model", "half-car", "--vehicle", p])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("key front.ks1: expected a number"));
 }
 
 #[test]
@@ -398,11 +442,11 @@ fn model_flags_that_do_not_apply_are_refused() {
         ),
         (
             &["frequency", "--seat", "0.2"][..],
-            "--seat applies to a half car",
+            "invalid --seat: applies to a model with a body (--model half-car)",
         ),
         (
             &["landscape", "--model", "half-car", "--ms", "300"][..],
-            "--ms sets the quarter car",
+            "invalid --ms: a half car's body mass is the body's `mass`",
         ),
     ] {
         qvm()

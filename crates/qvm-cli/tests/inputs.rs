@@ -566,7 +566,7 @@ fn flags_the_runs_do_not_read_or_that_an_axis_replaces_are_refused() {
                 "--bu",
                 "5000",
             ],
-            "invalid --bs: the closed loop with bs = 0 and bu = 5000 is unstable",
+            "invalid --bs: the closed loop with --bs = 0 and --bu = 5000 is unstable",
         ),
         (&["frequency", "--points", "3"], "--frequencies N"),
         (&["verify", "--csh1", "1"], "invalid --csh1: no run"),

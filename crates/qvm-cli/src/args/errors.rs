@@ -43,6 +43,7 @@ pub fn flags_of(reason: &str) -> String {
                 .replace(&format!("or {f}"), &format!("or {}", flag_for(f)))
         })
         .replace("--contact", "--no-contact")
+        .replace("(model ", "(--model ")
 }
 
 /// A core reason with the run parameters it names as the CLI's flags (`t_end` as `--t-end`).
@@ -89,7 +90,7 @@ pub fn usage(e: &QvmError) -> CliError {
             flags_of(reason)
         ),
         QvmError::Inconsistent { field, reason } => {
-            format!("invalid {}: {reason}", flag_for(field))
+            format!("invalid {}: {}", flag_for(field), flags_of(reason))
         }
         other => other.to_string(),
     })

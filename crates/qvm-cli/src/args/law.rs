@@ -4,11 +4,11 @@ use super::number_flags::{FlagNames, NumberFlags};
 use super::usage;
 use crate::CliError;
 use clap::Args;
-use qvm_core::half_car::{AxleSettings, AxleSetup};
 use qvm_core::model::laws::{
     choose, damper_range, parameter_names, LawChoice, LawInfo, LawSpec, DEFAULT_LAW, LAWS,
 };
 use qvm_core::model::{DamperRange, DamperSetting};
+use qvm_core::vehicle_model::ModelSpec;
 use qvm_core::{Gains, SystemKind, Vehicle};
 
 /// The skyhook gains; the paper's best when not given.
@@ -129,25 +129,21 @@ pub fn law_for(name: Option<&str>, system: SystemKind) -> Result<&'static LawInf
 }
 
 impl LawArgs {
-    /// The law parameters given, by name.
-    pub fn given_values(&self) -> Vec<(&'static str, f64)> {
-        self.params.given.clone()
-    }
-
-    /// A half car's axle setups on `system` from these flags, each applying to every axle it
-    /// can apply to.
-    pub fn half_car_setups(&self, system: SystemKind) -> Result<[AxleSetup; 2], CliError> {
-        let given = self.given_values();
-        AxleSettings {
+    /// A model's settings with these law flags on `system`, the rest the defaults.
+    pub fn spec(&self, system: SystemKind) -> ModelSpec<'_> {
+        ModelSpec {
             system,
             law: self.law.as_deref(),
-            params: &given,
+            params: &self.params.given,
             c_min: self.damper.c_min,
             c_max: self.damper.c_max,
             ..Default::default()
         }
-        .setups()
-        .map_err(|e| usage(&e))
+    }
+
+    /// The law parameters given, by name.
+    pub fn given_values(&self) -> Vec<(&'static str, f64)> {
+        self.params.given.clone()
     }
 
     /// The law of a command that runs several systems (comfort, compare): checked on the

@@ -2,9 +2,9 @@
 
 mod errors;
 mod gain_box;
-mod half_car;
 mod law;
 mod limits;
+mod model;
 mod number_flags;
 mod parse;
 mod road;
@@ -14,9 +14,9 @@ mod vehicle;
 
 pub use errors::*;
 pub use gain_box::*;
-pub use half_car::*;
 pub use law::*;
 pub use limits::*;
+pub use model::*;
 pub use parse::*;
 pub use road::*;
 pub use solver::*;

@@ -3,16 +3,18 @@
 use super::usage;
 use crate::CliError;
 use clap::Args;
+use qvm_core::half_car::HalfCarVehicle;
 use qvm_core::model::ElementForm;
+use qvm_core::vehicle_model::{quarter_vehicle, VehicleKey};
 use qvm_core::Vehicle;
-use serde::Deserialize;
 use std::path::PathBuf;
 
 /// The vehicle: Table 1, a TOML file, then single-parameter flags (later wins).
 #[derive(Debug, Clone, Args)]
 pub struct VehicleArgs {
     /// TOML file with any of the Table 1 keys (ms, mu, csh, csh1, csh2, ks, ks1, ks2, kt, kt1,
-    /// kt2, kt3); missing keys keep the paper's values.
+    /// kt2, kt3); missing keys keep the paper's values. A half car's: its body keys (mass,
+    /// pitch_inertia, a, b), the keys of both axles, and [front] and [rear] tables.
     #[arg(long, value_name = "FILE.toml")]
     pub vehicle: Option<PathBuf>,
     /// Sprung mass m_s, kg.
@@ -53,53 +55,11 @@ pub struct VehicleArgs {
     pub kt3: Option<f64>,
 }
 
-/// The keys of a vehicle file; unknown keys are rejected.
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(super) struct VehicleFile {
-    ms: Option<f64>,
-    mu: Option<f64>,
-    csh: Option<f64>,
-    csh1: Option<f64>,
-    csh2: Option<f64>,
-    ks: Option<f64>,
-    ks1: Option<f64>,
-    ks2: Option<f64>,
-    kt: Option<f64>,
-    kt1: Option<f64>,
-    kt2: Option<f64>,
-    kt3: Option<f64>,
-}
-
-impl VehicleFile {
-    pub(super) fn entries(&self) -> [(&'static str, Option<f64>); 12] {
-        [
-            ("ms", self.ms),
-            ("mu", self.mu),
-            ("csh", self.csh),
-            ("csh1", self.csh1),
-            ("csh2", self.csh2),
-            ("ks", self.ks),
-            ("ks1", self.ks1),
-            ("ks2", self.ks2),
-            ("kt", self.kt),
-            ("kt1", self.kt1),
-            ("kt2", self.kt2),
-            ("kt3", self.kt3),
-        ]
-    }
-}
-
-/// The keys of a half car's vehicle file that a quarter car's does not have.
-const HALF_CAR_KEYS: [&str; 6] = ["front", "rear", "mass", "pitch_inertia", "a", "b"];
-
-/// A `--vehicle` TOML file, its syntax and key errors with line and column.
-pub(super) fn read_toml<T: serde::de::DeserializeOwned>(
-    path: &std::path::Path,
-) -> Result<T, CliError> {
+/// A `--vehicle` TOML file, its syntax errors with line and column.
+fn read_toml(path: &std::path::Path) -> Result<toml::Table, CliError> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| CliError::Usage(format!("--vehicle: cannot read {}: {e}", path.display())))?;
-    toml::from_str(&text).map_err(|e| {
+    text.parse::<toml::Table>().map_err(|e| {
         // Where in the file: line and column of the span the parser names.
         let at = e.span().map_or(String::new(), |span| {
             let before = &text[..span.start.min(text.len())];
@@ -115,48 +75,90 @@ pub(super) fn read_toml<T: serde::de::DeserializeOwned>(
     })
 }
 
+/// A file's numbers as vehicle keys: a top-level key as it is, a table's as `table.key`.
+fn file_keys(path: &std::path::Path) -> Result<Vec<VehicleKey>, CliError> {
+    let source = path.display().to_string();
+    let number = |key: &str, v: &toml::Value| match v {
+        toml::Value::Float(x) => Ok(*x),
+        toml::Value::Integer(i) => Ok(*i as f64),
+        other => Err(CliError::Usage(format!(
+            "--vehicle {source}: key {key}: expected a number, got {} {other}",
+            other.type_str()
+        ))),
+    };
+    let mut keys = Vec::new();
+    for (key, value) in read_toml(path)? {
+        let mut push = |key: String, v: &toml::Value| -> Result<(), CliError> {
+            keys.push(VehicleKey {
+                value: number(&key, v)?,
+                key,
+                source: Some(source.clone()),
+            });
+            Ok(())
+        };
+        match &value {
+            toml::Value::Table(table) => {
+                for (inner, v) in table {
+                    push(format!("{key}.{inner}"), v)?;
+                }
+            }
+            v => push(key, v)?,
+        }
+    }
+    Ok(keys)
+}
+
 impl VehicleArgs {
-    /// The quarter-car flags given (`--ms`, ...), by flag.
-    pub fn flags_given(&self) -> Vec<String> {
-        self.flags()
-            .entries()
-            .iter()
-            .filter(|(_, v)| v.is_some())
-            .map(|(k, _)| format!("--{k}"))
-            .collect()
+    /// The Table 1 flags, by key.
+    fn flags(&self) -> [(&'static str, Option<f64>); 12] {
+        [
+            ("ms", self.ms),
+            ("mu", self.mu),
+            ("csh", self.csh),
+            ("csh1", self.csh1),
+            ("csh2", self.csh2),
+            ("ks", self.ks),
+            ("ks1", self.ks1),
+            ("ks2", self.ks2),
+            ("kt", self.kt),
+            ("kt1", self.kt1),
+            ("kt2", self.kt2),
+            ("kt3", self.kt3),
+        ]
     }
 
-    pub(super) fn flags(&self) -> VehicleFile {
-        VehicleFile {
-            ms: self.ms,
-            mu: self.mu,
-            csh: self.csh,
-            csh1: self.csh1,
-            csh2: self.csh2,
-            ks: self.ks,
-            ks1: self.ks1,
-            ks2: self.ks2,
-            kt: self.kt,
-            kt1: self.kt1,
-            kt2: self.kt2,
-            kt3: self.kt3,
-        }
+    /// The vehicle keys given: the file's, then the flags' (later wins).
+    pub fn keys(&self) -> Result<Vec<VehicleKey>, CliError> {
+        let mut keys = match &self.vehicle {
+            Some(path) => file_keys(path)?,
+            None => Vec::new(),
+        };
+        keys.extend(
+            self.flags()
+                .into_iter()
+                .filter_map(|(k, v)| v.map(|x| VehicleKey::given(k, x))),
+        );
+        Ok(keys)
     }
 
     /// [`VehicleArgs::vehicle`] for a command whose runs use the element laws `forms`: a
     /// flag that none of them reads is refused, naming it.
     pub fn vehicle_for(&self, forms: &[ElementForm]) -> Result<Vehicle, CliError> {
+        self.check_forms(forms)?;
+        self.vehicle()
+    }
+
+    /// Refuses a flag that none of the element laws `forms` (nor the masses) reads.
+    pub fn check_forms(&self, forms: &[ElementForm]) -> Result<(), CliError> {
         let mut fields = vec!["ms", "mu"];
         fields.extend(forms.iter().flat_map(|f| f.fields().iter().copied()));
-        self.check_read(&fields)?;
-        self.vehicle()
+        self.check_read(&fields)
     }
 
     /// Refuses a flag given that is not among the `fields` the command's runs read.
     pub fn check_read(&self, fields: &[&str]) -> Result<(), CliError> {
         match self
             .flags()
-            .entries()
             .into_iter()
             .find(|(k, v)| v.is_some() && !fields.contains(k))
         {
@@ -174,29 +176,16 @@ impl VehicleArgs {
         }
     }
 
-    /// Defaults < file < flags, each value checked with its key or flag named.
+    /// The quarter car: Table 1 < file < flags, each value checked with its key or flag named.
     pub fn vehicle(&self) -> Result<Vehicle, CliError> {
-        let mut v = Vehicle::paper();
-        if let Some(path) = &self.vehicle {
-            let file: VehicleFile = read_toml(path).map_err(|e| match e {
-                CliError::Usage(m) if HALF_CAR_KEYS.iter().any(|k| m.contains(&format!("`{k}`"))) => {
-                    CliError::Usage(format!("{m} ([front], [rear] and the body keys are a half car's: give --model half-car)"))
-                }
-                e => e,
-            })?;
-            for (key, value) in file.entries() {
-                if let Some(x) = value {
-                    v.set(key, x).map_err(|e| {
-                        CliError::Usage(format!("--vehicle {}: key {key}: {e}", path.display()))
-                    })?;
-                }
-            }
-        }
-        for (key, value) in self.flags().entries() {
-            if let Some(x) = value {
-                v.set(key, x).map_err(|e| usage(&e))?;
-            }
-        }
-        Ok(v)
+        quarter_vehicle(&self.keys()?).map_err(|e| usage(&e))
     }
+}
+
+/// The half car: the default terrain half car < file < flags (a flag sets both axles).
+pub fn half_car_vehicle(v: &VehicleArgs) -> Result<HalfCarVehicle, CliError> {
+    let keys = v.keys()?;
+    qvm_core::vehicle_model::half_car_vehicle(&keys)
+        .and_then(HalfCarVehicle::validated)
+        .map_err(|e| usage(&e))
 }

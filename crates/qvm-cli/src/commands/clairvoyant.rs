@@ -2,9 +2,7 @@
 //! the variable damper's `c(t)`), one CSV row per node, and its objective and replays on
 //! stderr.
 
-use crate::args::{
-    half_car_vehicle, usage, DamperArgs, LimitArgs, ModelArg, RoadArgs, VehicleArgs,
-};
+use crate::args::{usage, DamperArgs, LimitArgs, ModelArgs, RoadArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
@@ -46,15 +44,15 @@ pub struct ClairvoyantArgs {
     t_end: Option<f64>,
     #[command(flatten)]
     vehicle: VehicleArgs,
-    /// Vehicle model: a half car's optimum has a force at each axle and minimises the mean of
-    /// its axles' objectives (the actuator only).
-    #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
-    model: ModelArg,
+    /// The model: a model of several corners has a force at each corner and minimises the
+    /// mean of its corners' objectives (the actuator only).
+    #[command(flatten)]
+    model: ModelArgs,
 }
 
 pub fn run(a: ClairvoyantArgs) -> Result<(), CliError> {
-    if a.model == ModelArg::HalfCar {
-        return half_car(&a);
+    if !a.model.is_quarter_car() {
+        return of_model(&a);
     }
     let road = a.road.road(&DOUBLE_BUMP, Iso8608::default_road())?;
     // The optimum is the linear plant's and replays on the non-linear spring and tire; the
@@ -200,14 +198,14 @@ fn write_nodes(
     out.finish()
 }
 
-/// The half car's optimum through the door for vehicle models: one force per axle, one CSV
-/// row per node with each axle's road, travel and force.
-fn half_car(a: &ClairvoyantArgs) -> Result<(), CliError> {
-    use qvm_core::half_car::{Axle, HalfCarConfig};
+/// The optimum of a model of several corners through the door for vehicle models: one force
+/// per corner, one CSV row per node with each corner's road, travel and force.
+fn of_model(a: &ClairvoyantArgs) -> Result<(), CliError> {
     use qvm_core::vehicle_model::clairvoyant::{optimum, OptimumLimits};
+    use qvm_core::vehicle_model::ModelSpec;
     if a.device == DeviceArg::SemiActive {
         return Err(CliError::Usage(
-            "--device semi-active: the semi-active optimum is the quarter car's; a half car's optimum is the actuator's".into(),
+            "--device semi-active: the semi-active optimum is the quarter car's; a model of several corners has the actuator's".into(),
         ));
     }
     if DamperSetting::given(a.damper.c_min, a.damper.c_max).map_err(|e| usage(&e))?
@@ -218,30 +216,32 @@ fn half_car(a: &ClairvoyantArgs) -> Result<(), CliError> {
         ));
     }
     let (road, speed) = a
-        .road
-        .half_car_road(&DOUBLE_BUMP, Iso8608::default_road())?;
-    let config = HalfCarConfig {
-        vehicle: half_car_vehicle(&a.vehicle)?,
-        road,
-        speed,
-        t_end: a.t_end,
-        alpha: a.alpha,
-        ..Default::default()
-    }
-    .validated()
-    .map_err(|e| usage(&e))?;
+        .model
+        .road(&a.road, &DOUBLE_BUMP, Iso8608::default_road())?;
+    let model = a.model.build(
+        &a.vehicle,
+        ModelSpec {
+            road,
+            speed,
+            t_end: a.t_end,
+            alpha: a.alpha,
+            ..Default::default()
+        },
+    )?;
+    // The optimum's plant is the linear one: the masses, the springs' and tires' rates.
+    a.vehicle.check_read(&["ms", "mu", "ks1", "kt1"])?;
     let limits = OptimumLimits {
         dt: a.dt,
         travel: a.limits.travel()?,
         contact: !a.limits.no_contact,
         force_limit: a.limits.force_limit,
     };
-    let bar = crate::progress::spinner("solving the half car's clairvoyant QP");
-    let r = optimum(&config, &limits).map_err(|e| usage(&e))?;
+    let bar = crate::progress::spinner("solving the clairvoyant QP");
+    let r = optimum(&*model, &limits).map_err(|e| usage(&e))?;
     bar.finish_and_clear();
     let mut header = vec!["t_s".to_string()];
     for what in ["road_m", "suspension_travel_m", "force_N"] {
-        header.extend(Axle::BOTH.iter().map(|x| format!("{}_{what}", x.name())));
+        header.extend(model.corners().iter().map(|c| format!("{c}_{what}")));
     }
     let mut out = CsvOut::stdout();
     out.header(&header.iter().map(String::as_str).collect::<Vec<_>>())?;

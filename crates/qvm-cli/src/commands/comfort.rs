@@ -1,18 +1,15 @@
 //! `qvm-cli comfort`: ISO 2631-1 ride comfort and road holding of each system.
 
-use crate::args::{
-    half_car_vehicle, usage, LawArgs, ModelSeatArgs, RoadArgs, SolverArgs, VehicleArgs,
-};
+use crate::args::{usage, LawArgs, ModelArgs, RoadArgs, SeatArgs, SolverArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::progress::TimeProgress;
 use crate::CliError;
 use clap::Args;
 use qvm_core::analysis::comfort::{Weighting, RIDE_SYSTEMS};
-use qvm_core::half_car::HalfCarConfig;
 use qvm_core::road::Iso8608;
 use qvm_core::road::ISO8608;
 use qvm_core::vehicle_model::ride::{ride_columns, ride_comparison, RideValue};
-use qvm_core::vehicle_model::VehicleModel;
+use qvm_core::vehicle_model::ModelSpec;
 use qvm_core::SimulationConfig;
 
 #[derive(Debug, Args)]
@@ -35,48 +32,26 @@ pub struct ComfortArgs {
     #[command(flatten)]
     vehicle: VehicleArgs,
     #[command(flatten)]
-    half: ModelSeatArgs,
+    model: ModelArgs,
+    #[command(flatten)]
+    seat: SeatArgs,
 }
 
 pub fn run(a: ComfortArgs) -> Result<(), CliError> {
-    let (choice, system) = a.law.choice_for_comparison()?;
-    let model: Box<dyn VehicleModel> = if a.half.half_car()? {
-        let (road, speed) = a.road.half_car_road(&ISO8608, Iso8608::default_road())?;
-        let [front, rear] = a.law.half_car_setups(system)?;
-        Box::new(
-            HalfCarConfig {
-                vehicle: half_car_vehicle(&a.vehicle)?,
-                front,
-                rear,
-                t_end: a.t_end,
-                road,
-                speed,
-                dt_out: a.dt_out,
-                solver: a.solver.options(),
-                seat: a.half.seat(),
-                ..Default::default()
-            }
-            .validated()
-            .map_err(|e| usage(&e))?,
-        )
-    } else {
-        let road = a.road.road(&ISO8608, Iso8608::default_road())?;
-        Box::new(
-            SimulationConfig {
-                system,
-                vehicle: a.vehicle.vehicle()?,
-                law: choice.law,
-                damper: choice.damper,
-                t_end: SimulationConfig::end_time(&road, a.t_end),
-                road,
-                dt_out: a.dt_out,
-                solver: a.solver.options(),
-                ..Default::default()
-            }
-            .validated()
-            .map_err(|e| usage(&e))?,
-        )
-    };
+    let (_, system) = a.law.choice_for_comparison()?;
+    let (road, speed) = a.model.road(&a.road, &ISO8608, Iso8608::default_road())?;
+    let model = a.model.build(
+        &a.vehicle,
+        ModelSpec {
+            t_end: a.t_end,
+            road,
+            speed,
+            dt_out: a.dt_out,
+            solver: a.solver.options(),
+            seat: a.seat.seat,
+            ..a.law.spec(system)
+        },
+    )?;
     let axes = model.comfort_axes(a.weighting).map_err(|e| usage(&e))?;
     let t_end = model.wheel_roads().map_err(|e| usage(&e))?.1;
     let mut progress = TimeProgress::new(RIDE_SYSTEMS.len() as f64 * t_end, "simulated");

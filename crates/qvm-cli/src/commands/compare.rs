@@ -1,14 +1,13 @@
 //! `qvm-cli compare`: the paper's section 6 comparison, per bump.
 
-use crate::args::{half_car_vehicle, usage, LawArgs, ModelSeatArgs, SolverArgs, VehicleArgs};
+use crate::args::{usage, LawArgs, ModelArgs, SeatArgs, SolverArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
-use qvm_core::half_car::HalfCarConfig;
 use qvm_core::paper::comparison::{ComparisonRow, LimitRow, COMPARISON_COLUMNS, COMPARISON_DT_OUT};
 use qvm_core::vehicle_model::comparison::compare;
-use qvm_core::vehicle_model::VehicleModel;
-use qvm_core::{SimulationConfig, SystemKind};
+use qvm_core::vehicle_model::ModelSpec;
+use qvm_core::SystemKind;
 
 #[derive(Debug, Args)]
 pub struct CompareArgs {
@@ -22,44 +21,25 @@ pub struct CompareArgs {
     #[command(flatten)]
     vehicle: VehicleArgs,
     #[command(flatten)]
-    half: ModelSeatArgs,
+    model: ModelArgs,
+    #[command(flatten)]
+    seat: SeatArgs,
 }
 
 pub fn run(a: CompareArgs) -> Result<(), CliError> {
-    let (choice, system) = a.law.choice_for_comparison()?;
-    let model: Box<dyn VehicleModel> = if a.half.half_car()? {
-        let [front, rear] = a.law.half_car_setups(system)?;
-        Box::new(
-            HalfCarConfig {
-                vehicle: half_car_vehicle(&a.vehicle)?,
-                front,
-                rear,
-                dt_out: a.dt_out,
-                solver: a.solver.options(),
-                seat: a.half.seat(),
-                ..Default::default()
-            }
-            .validated()
-            .map_err(|e| usage(&e))?,
-        )
-    } else {
-        // Passive, active and semi-active, all on the non-linear elements.
-        Box::new(
-            SimulationConfig {
-                system,
-                vehicle: a
-                    .vehicle
-                    .vehicle_for(&[qvm_core::model::ElementForm::NonLinear])?,
-                law: choice.law,
-                damper: choice.damper,
-                dt_out: a.dt_out,
-                solver: a.solver.options(),
-                ..Default::default()
-            }
-            .validated()
-            .map_err(|e| usage(&e))?,
-        )
-    };
+    // Passive, active and semi-active, all on the non-linear elements.
+    a.vehicle
+        .check_forms(&[qvm_core::model::ElementForm::NonLinear])?;
+    let (_, system) = a.law.choice_for_comparison()?;
+    let model = a.model.build(
+        &a.vehicle,
+        ModelSpec {
+            dt_out: a.dt_out,
+            solver: a.solver.options(),
+            seat: a.seat.seat,
+            ..a.law.spec(system)
+        },
+    )?;
     let bar = crate::progress::spinner("simulating passive, active and semi-active");
     let c = compare(&*model).map_err(|e| usage(&e))?;
     bar.finish_and_clear();

@@ -2,14 +2,11 @@
 //! limits, on both plants, against passive and the clairvoyant optimum, one row per law, system
 //! and plant.
 
-use crate::args::{
-    half_car_vehicle, parse_plant, usage, LimitArgs, ModelArg, SolverArgs, VehicleArgs,
-};
+use crate::args::{parse_plant, usage, LimitArgs, ModelArgs, SolverArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
 use qvm_core::analysis::clairvoyant::Clairvoyant;
-use qvm_core::half_car::HalfCarConfig;
 use qvm_core::model::DamperSetting;
 use qvm_core::model::Plant;
 use qvm_core::optimize::HookeJeevesOptions;
@@ -56,10 +53,10 @@ pub struct ControllersArgs {
     /// The laws to compare, by name, comma-separated [default: every law of the registry].
     #[arg(long, value_delimiter = ',')]
     laws: Vec<String>,
-    /// Vehicle model: a half car runs each law on both axles, tuned together on its
-    /// non-linear plant against its own clairvoyant optimum (docs/half-car.md).
-    #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
-    model: ModelArg,
+    /// The model: a model of several corners runs each law at every corner, tuned together
+    /// on its non-linear plant against its own clairvoyant optimum (docs/half-car.md).
+    #[command(flatten)]
+    model: ModelArgs,
 }
 
 /// The laws of `--laws` from the registry (`None`: every law).
@@ -133,8 +130,8 @@ fn cells(r: &LawRow) -> Vec<String> {
 }
 
 pub fn run(a: ControllersArgs) -> Result<(), CliError> {
-    if a.model == ModelArg::HalfCar {
-        return half_car(&a);
+    if !a.model.is_quarter_car() {
+        return of_model(&a);
     }
     // The rows run on the plants asked for (passive's reads every element there), the optima
     // replay on the non-linear spring and tire, and passive's non-linear run sets the default
@@ -242,26 +239,30 @@ fn model_cells(r: &ModelLawRow) -> Vec<String> {
     ]
 }
 
-/// The half car's law comparison: each law on both axles through the one door.
-fn half_car(a: &ControllersArgs) -> Result<(), CliError> {
-    if a.plant.contains(&Plant::Linear) {
-        return Err(CliError::Usage(
-            "--plant linear applies to the quarter car; the half car runs on its non-linear elements".into(),
-        ));
-    }
+/// The law comparison of a model of several corners: each law at every corner through the one
+/// door.
+fn of_model(a: &ControllersArgs) -> Result<(), CliError> {
     if a.c_box_min.is_some() || a.c_box_max.is_some() {
         return Err(CliError::Usage(
-            "--c-box-min and --c-box-max apply to the quarter car, which tunes its semi-active range; the half car's semi-active laws run on a fixed range (--c-min, --c-max)".into(),
+            "--c-box-min and --c-box-max apply to the quarter car, which tunes its semi-active range; a model of several corners runs its semi-active laws on a fixed range (--c-min, --c-max)".into(),
         ));
     }
-    let model = HalfCarConfig {
-        vehicle: half_car_vehicle(&a.vehicle)?,
-        alpha: a.alpha,
-        solver: a.solver.options(),
-        ..Default::default()
-    }
-    .validated()
-    .map_err(|e| usage(&e))?;
+    let plant = if a.plant.contains(&Plant::Linear) {
+        Plant::Linear
+    } else {
+        Plant::NonLinear
+    };
+    let model = a.model.build(
+        &a.vehicle,
+        qvm_core::vehicle_model::ModelSpec {
+            alpha: a.alpha,
+            solver: a.solver.options(),
+            plant,
+            ..Default::default()
+        },
+    )?;
+    a.vehicle
+        .check_forms(&[qvm_core::model::ElementForm::NonLinear])?;
     let limits = LawSetup {
         travel: a.limits.travel()?,
         contact: !a.limits.no_contact,
@@ -276,7 +277,7 @@ fn half_car(a: &ControllersArgs) -> Result<(), CliError> {
     let bar = crate::progress::bar(0, "laws");
     let mut observer = law_progress(&bar);
     let c = qvm_core::vehicle_model::laws::compare_laws(
-        &model,
+        &*model,
         &limits,
         &HookeJeevesOptions::default(),
         Some(&mut observer),

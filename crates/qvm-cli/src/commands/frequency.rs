@@ -1,15 +1,13 @@
 //! `qvm-cli frequency`: the frequency response of a linear vehicle model from the road, and
 //! its modes (any model through [`VehicleModel::linear_model`]).
 
-use crate::args::{half_car_vehicle, positive_bound, usage, GainArgs, ModelSeatArgs, VehicleArgs};
+use crate::args::{positive_bound, usage, GainArgs, ModelArgs, SeatArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
 use qvm_core::analysis::frequency::{log_frequencies, DEFAULT_BAND};
-use qvm_core::half_car::{AxleSetup, HalfCarConfig};
-use qvm_core::model::laws::LawSpec;
-use qvm_core::vehicle_model::VehicleModel;
-use qvm_core::{SimulationConfig, SystemKind};
+use qvm_core::vehicle_model::ModelSpec;
+use qvm_core::SystemKind;
 
 /// A linear system.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -42,9 +40,11 @@ pub struct FrequencyArgs {
     #[command(flatten)]
     vehicle: VehicleArgs,
     #[command(flatten)]
-    model: ModelSeatArgs,
-    /// Half car: the speed, m/s, at which the rear wheel meets the front's road a wheelbase
-    /// later.
+    model: ModelArgs,
+    #[command(flatten)]
+    seat: SeatArgs,
+    /// A model whose wheels follow one another (half-car): the speed, m/s, at which the rear
+    /// wheel meets the front's road a wheelbase later.
     #[arg(long, allow_negative_numbers = true)]
     speed: Option<f64>,
 }
@@ -69,38 +69,23 @@ pub fn run(a: FrequencyArgs) -> Result<(), CliError> {
     }
     qvm_core::analysis::frequency::check_frequency_count(a.frequencies).map_err(|e| usage(&e))?;
     let g = a.gains.gains_for(system)?;
-    let law = LawSpec::skyhook(g);
-    let model: Box<dyn VehicleModel> = if a.model.half_car()? {
-        let axle = AxleSetup {
+    // Passive-linear's own laws, or the linear parts of the active system's (no damper).
+    match system {
+        SystemKind::PassiveLinear => a
+            .vehicle
+            .check_forms(&[qvm_core::model::ElementForm::Linear])?,
+        _ => a.vehicle.check_read(&["ms", "mu", "ks1", "kt1"])?,
+    }
+    let gains = [("bs", g.bs), ("bu", g.bu)];
+    let model = a.model.build(
+        &a.vehicle,
+        ModelSpec {
             system,
-            law,
+            params: if system.uses_gains() { &gains } else { &[] },
+            seat: a.seat.seat,
             ..Default::default()
-        };
-        Box::new(HalfCarConfig {
-            vehicle: half_car_vehicle(&a.vehicle)?,
-            front: axle.clone(),
-            rear: axle,
-            seat: a.model.seat(),
-            ..Default::default()
-        })
-    } else {
-        // Passive-linear's own laws, or the linear parts of the active system's (no damper).
-        let vehicle = match system {
-            SystemKind::PassiveLinear => a
-                .vehicle
-                .vehicle_for(&[qvm_core::model::ElementForm::Linear])?,
-            _ => {
-                a.vehicle.check_read(&["ms", "mu", "ks1", "kt1"])?;
-                a.vehicle.vehicle()?
-            }
-        };
-        Box::new(SimulationConfig {
-            system,
-            vehicle,
-            law,
-            ..Default::default()
-        })
-    };
+        },
+    )?;
     let linear = model.linear_model().map_err(|e| usage(&e))?;
     let f = log_frequencies(f_min, f_max, a.frequencies);
     let rows = linear.response(a.speed, &f).map_err(|e| usage(&e))?;

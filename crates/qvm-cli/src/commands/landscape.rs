@@ -1,14 +1,10 @@
 //! `qvm-cli landscape`: the objective over a regular grid of the gain box, in parallel.
 
-use crate::args::{
-    half_car_vehicle, usage, ControlledArg, GainBoxArgs, ModelArg, SolverArgs, VehicleArgs,
-};
+use crate::args::{usage, ControlledArg, GainBoxArgs, ModelArgs, SolverArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
-use qvm_core::half_car::{AxleSetup, HalfCarConfig};
-use qvm_core::vehicle_model::VehicleModel;
-use qvm_core::SimulationConfig;
+use qvm_core::vehicle_model::ModelSpec;
 
 #[derive(Debug, Args)]
 pub struct LandscapeArgs {
@@ -30,10 +26,10 @@ pub struct LandscapeArgs {
     solver: SolverArgs,
     #[command(flatten)]
     vehicle: VehicleArgs,
-    /// Vehicle model: a half car takes the gains on both axles, its objective the mean of its
-    /// axles' (docs/half-car.md).
-    #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
-    model: ModelArg,
+    /// The model: a model of several corners takes the gains at every corner, its objective
+    /// the mean of its corners' (docs/half-car.md).
+    #[command(flatten)]
+    model: ModelArgs,
 }
 
 /// `steps` values from `lower` to `upper`, both included.
@@ -44,36 +40,16 @@ fn linspace(lower: f64, upper: f64, steps: usize) -> Vec<f64> {
 }
 
 pub fn run(a: LandscapeArgs) -> Result<(), CliError> {
-    let model: Box<dyn VehicleModel> = match a.model {
-        ModelArg::QuarterCar => {
-            let config = SimulationConfig {
-                system: a.system.into(),
-                vehicle: a.vehicle.vehicle()?,
-                solver: a.solver.options(),
-                alpha: a.gain_box.alpha(),
-                ..Default::default()
-            }
-            .validated()
-            .map_err(|e| usage(&e))?;
-            a.vehicle.check_read(&config.vehicle_fields())?;
-            Box::new(config)
-        }
-        ModelArg::HalfCar => {
-            let axle = AxleSetup::default().for_system(a.system.into());
-            Box::new(
-                HalfCarConfig {
-                    vehicle: half_car_vehicle(&a.vehicle)?,
-                    front: axle.clone(),
-                    rear: axle,
-                    solver: a.solver.options(),
-                    alpha: a.gain_box.alpha(),
-                    ..Default::default()
-                }
-                .validated()
-                .map_err(|e| usage(&e))?,
-            )
-        }
-    };
+    let model = a.model.build(
+        &a.vehicle,
+        ModelSpec {
+            system: a.system.into(),
+            solver: a.solver.options(),
+            alpha: a.gain_box.alpha(),
+            ..Default::default()
+        },
+    )?;
+    a.vehicle.check_read(&model.vehicle_reads())?;
     for (flag, n) in [("--bs-steps", a.bs_steps), ("--bu-steps", a.bu_steps)] {
         if n < 2 {
             return Err(CliError::Usage(format!(

@@ -1,13 +1,11 @@
 //! `qvm-cli objective`: one evaluation of the paper's objective (Eq. 24).
 
-use crate::args::{
-    half_car_vehicle, parse_plant, usage, LawArgs, ModelArg, SolverArgs, SystemArg, VehicleArgs,
-};
+use crate::args::{parse_plant, usage, LawArgs, ModelArgs, SolverArgs, SystemArg, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
-use qvm_core::half_car::{half_car_objective, HalfCarConfig};
 use qvm_core::model::Plant;
+use qvm_core::vehicle_model::ModelSpec;
 use qvm_core::{objective, SimulationConfig, SystemKind};
 
 #[derive(Debug, Args)]
@@ -28,21 +26,15 @@ pub struct ObjectiveArgs {
         "The plant: non-linear (Eq. 12-14) or linear (their tangent k_s1, c_sh1, k_t1) [default: {}]",
         Plant::default()))]
     plant: Option<Plant>,
-    /// Vehicle model: the half car's objective is the mean of its axles' (both take --system
-    /// and --law; the columns name each axle's parameters).
-    #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
-    model: ModelArg,
+    /// The model: a model of several corners has the mean of its corners' objectives (each
+    /// takes --system and --law; the columns name each corner's parameters).
+    #[command(flatten)]
+    model: ModelArgs,
 }
 
 pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
-    if a.model == ModelArg::HalfCar {
-        if a.plant == Some(Plant::Linear) {
-            return Err(CliError::Usage(
-                "--plant linear applies to the quarter car; the half car runs on its non-linear elements"
-                    .into(),
-            ));
-        }
-        return half_car(&a);
+    if !a.model.is_quarter_car() {
+        return of_model(&a);
     }
     let system: SystemKind = a.system.into();
     let choice = a.law.choice_for(system)?;
@@ -103,34 +95,39 @@ pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
     out.finish()
 }
 
-/// The half car's objective, both axles on `--system` and `--law`.
-fn half_car(a: &ObjectiveArgs) -> Result<(), CliError> {
-    let [front, rear] = a.law.half_car_setups(a.system.into())?;
-    let config = HalfCarConfig {
-        vehicle: half_car_vehicle(&a.vehicle)?,
-        front,
-        rear,
-        solver: a.solver.options(),
-        alpha: a.alpha,
-        ..Default::default()
-    };
-    let (f, status) = half_car_objective(&config).map_err(|e| usage(&e))?;
+/// The objective of a model of several corners, each on `--system` and `--law`, with the
+/// corners' parameters named after them.
+fn of_model(a: &ObjectiveArgs) -> Result<(), CliError> {
+    let system: SystemKind = a.system.into();
+    let model = a.model.build(
+        &a.vehicle,
+        ModelSpec {
+            solver: a.solver.options(),
+            alpha: a.alpha,
+            plant: a.plant.unwrap_or_default(),
+            ..a.law.spec(system)
+        },
+    )?;
+    a.vehicle.check_read(&model.vehicle_reads())?;
+    let (f, status) = model.objective_at(&model.values()).map_err(|e| usage(&e))?;
     if !status.is_success() {
-        return Err(CliError::Runtime(config.solver.explain(&status, 0.0)));
+        return Err(CliError::Runtime(a.solver.options().explain(&status, 0.0)));
     }
-    let names = config.parameter_names();
+    let names = model.parameter_names();
     let mut header = vec!["model", "system", "law"];
     header.extend(names.iter().map(String::as_str));
     header.extend(["alpha", "f"]);
     let mut out = CsvOut::stdout();
     out.header(&header)?;
+    let law = model.laws().first().copied().flatten();
     let mut row = vec![
-        "half-car".to_string(),
-        config.front.system.name().to_string(),
-        config.front.law.info.name.to_string(),
+        model.name().to_string(),
+        system.name().to_string(),
+        law.unwrap_or(qvm_core::model::laws::DEFAULT_LAW.name)
+            .to_string(),
     ];
-    row.extend(config.values().iter().map(|v| fmt_f64(*v)));
-    row.extend([fmt_f64(config.alpha), fmt_f64(f)]);
+    row.extend(model.values().iter().map(|v| fmt_f64(*v)));
+    row.extend([fmt_f64(model.alpha()), fmt_f64(f)]);
     out.row(&row)?;
     out.finish()
 }

@@ -1,9 +1,8 @@
 //! `qvm-cli optimize`: Hooke-Jeeves on a law's parameters (the skyhook gains by default) from
 //! Table 2's starts or the box's corners and centre (or given ones).
 
-use super::optimize_half_car::HalfCarTuning;
 use crate::args::{
-    law_for, parse_numbers, usage, ControlledArg, DamperArgs, GainBoxArgs, ModelArg, RoadArgs,
+    law_for, parse_numbers, usage, ControlledArg, DamperArgs, GainBoxArgs, ModelArgs, RoadArgs,
     SolverArgs, VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
@@ -27,7 +26,7 @@ pub struct OptimizeArgs {
     pub(super) start: Vec<Vec<f64>>,
     /// The law to tune (its parameters over its box): skyhook (the paper's gains) by default.
     #[arg(long)]
-    law: Option<String>,
+    pub(super) law: Option<String>,
     #[command(flatten)]
     pub(super) damper: DamperArgs,
     #[command(flatten)]
@@ -55,10 +54,10 @@ pub struct OptimizeArgs {
     pub(super) solver: SolverArgs,
     #[command(flatten)]
     pub(super) vehicle: VehicleArgs,
-    /// Vehicle model: a half car tunes both axles' parameters at once (four gains for the
-    /// skyhook), from Table 2's starts on both axles.
-    #[arg(long, value_enum, default_value_t = ModelArg::QuarterCar)]
-    model: ModelArg,
+    /// The model: a model of several corners tunes every corner's parameters at once (a
+    /// half car's four gains for the skyhook) from Table 2's starts at every corner.
+    #[command(flatten)]
+    pub(super) model: ModelArgs,
 }
 
 impl OptimizeArgs {
@@ -96,13 +95,13 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
     let info = law_for(a.law.as_deref(), system)?;
     let law = LawSpec::with_defaults(info);
     law.check_system(system).map_err(|e| usage(&e))?;
-    if a.model == ModelArg::HalfCar {
+    if !a.model.is_quarter_car() {
         if kind != ObjectiveKind::Bump {
             return Err(CliError::Usage(
                 "--objective weighted applies to the quarter car; a half car is tuned on the paper's objective (--objective bump)".into(),
             ));
         }
-        return super::optimize_half_car::run(&a, HalfCarTuning { system, info, law });
+        return super::optimize_model::run(&a, system, info);
     }
     if kind == ObjectiveKind::Weighted && a.gain_box.alpha_given.is_some() {
         return Err(CliError::Usage(

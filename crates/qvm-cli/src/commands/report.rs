@@ -2,16 +2,13 @@
 //! semi-active on the paper's bumps and on an ISO 8608 road.
 
 use super::report_markdown::{write_report, Settings};
-use crate::args::{
-    half_car_vehicle, usage, GainArgs, IsoArgs, ModelSeatArgs, SolverArgs, VehicleArgs,
-};
+use crate::args::{usage, GainArgs, IsoArgs, ModelArgs, SeatArgs, SolverArgs, VehicleArgs};
 use crate::output::fmt_short;
 use crate::CliError;
 use clap::Args;
-use qvm_core::half_car::{AxleSetup, HalfCarConfig};
 use qvm_core::road::{Iso8608, RoadInput};
-use qvm_core::vehicle_model::VehicleModel;
-use qvm_core::SimulationConfig;
+use qvm_core::vehicle_model::ModelSpec;
+use qvm_core::SystemKind;
 
 #[derive(Debug, Args)]
 pub struct ReportArgs {
@@ -28,7 +25,9 @@ pub struct ReportArgs {
     #[command(flatten)]
     vehicle: VehicleArgs,
     #[command(flatten)]
-    half: ModelSeatArgs,
+    model: ModelArgs,
+    #[command(flatten)]
+    seat: SeatArgs,
 }
 
 pub fn run(a: ReportArgs) -> Result<(), CliError> {
@@ -43,50 +42,27 @@ pub fn run(a: ReportArgs) -> Result<(), CliError> {
     let road = RoadInput::from(spec.realise().map_err(|e| usage(&e))?);
     // The report runs the model on the double bump and on the ISO road (read by distance,
     // under a half car's rear wheel too).
-    let (bumps, iso): (Box<dyn VehicleModel>, Box<dyn VehicleModel>) = if a.half.half_car()? {
-        let axle = AxleSetup {
-            law,
-            ..Default::default()
-        };
-        let half = HalfCarConfig {
-            vehicle: half_car_vehicle(&a.vehicle)?,
-            front: axle.clone(),
-            rear: axle,
-            solver,
-            seat: a.half.seat(),
-            ..Default::default()
-        }
-        .validated()
-        .map_err(|e| usage(&e))?;
-        let iso = HalfCarConfig {
-            road: road.clone(),
-            ..half.clone()
-        }
-        .validated()
-        .map_err(|e| usage(&e))?;
-        (Box::new(half), Box::new(iso))
-    } else {
-        let bumps = SimulationConfig {
-            vehicle: a.vehicle.vehicle()?,
-            law,
-            solver,
-            ..Default::default()
-        }
-        .validated()
-        .map_err(|e| usage(&e))?;
-        // The vehicle flags must be read by one of the report's systems.
-        let read: Vec<&str> = super::report_markdown::SYSTEMS
-            .iter()
-            .flat_map(|s| bumps.for_system(*s).vehicle_fields())
-            .collect();
-        a.vehicle.check_read(&read)?;
-        let iso = SimulationConfig {
-            t_end: SimulationConfig::end_time(&road, None),
-            road,
-            ..bumps.clone()
-        };
-        (Box::new(bumps), Box::new(iso))
+    let given = [("bs", gains.0), ("bu", gains.1)];
+    let on = |road: RoadInput| {
+        a.model.build(
+            &a.vehicle,
+            ModelSpec {
+                system: SystemKind::Active,
+                params: &given,
+                road,
+                solver,
+                seat: a.seat.seat,
+                ..Default::default()
+            },
+        )
     };
+    let (bumps, iso) = (on(RoadInput::double_bump())?, on(road)?);
+    // The vehicle flags must be read by one of the report's systems.
+    let read: Vec<&str> = super::report_markdown::SYSTEMS
+        .iter()
+        .flat_map(|s| bumps.on_system(*s).vehicle_reads())
+        .collect();
+    a.vehicle.check_read(&read)?;
     let class = a
         .road
         .class

@@ -1,8 +1,8 @@
 //! `qvm-cli simulate`: the time series of one system on a road, streamed as CSV.
 
 use crate::args::{
-    parse_pair, parse_plant, usage, HalfCarArgs, LawArgs, RoadArgs, SolverArgs, SystemArg,
-    VehicleArgs,
+    parse_pair, parse_plant, usage, LawArgs, ModelArgs, RearArgs, RoadArgs, SeatArgs, SolverArgs,
+    SystemArg, VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
 use crate::progress::TimeProgress;
@@ -11,13 +11,17 @@ use clap::Args;
 use qvm_core::model::Plant;
 use qvm_core::road::Iso8608;
 use qvm_core::road::DOUBLE_BUMP;
-use qvm_core::vehicle_model::{ReportLine, Stat, VehicleModel};
+use qvm_core::vehicle_model::{ModelSpec, ReportLine, Stat};
 use qvm_core::{Actuator, SimulationConfig, TireContact};
 
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
     #[command(flatten)]
-    pub(super) half: HalfCarArgs,
+    pub(super) model: ModelArgs,
+    #[command(flatten)]
+    pub(super) seat: SeatArgs,
+    #[command(flatten)]
+    pub(super) rear: RearArgs,
     /// Suspension system.
     #[arg(long, value_enum, default_value_t = SystemArg::default())]
     pub(super) system: SystemArg,
@@ -91,31 +95,6 @@ impl SimulateArgs {
     }
 }
 
-/// The quarter car of `a`.
-fn quarter_car(a: &SimulateArgs) -> Result<SimulationConfig, CliError> {
-    let road = a.road.road(&DOUBLE_BUMP, Iso8608::default_road())?;
-    let t_end = SimulationConfig::end_time(&road, a.t_end);
-    let choice = a.law.choice_for(a.system.into())?;
-    let config = SimulationConfig {
-        system: a.system.into(),
-        vehicle: a.vehicle.vehicle()?,
-        law: choice.law,
-        damper: choice.damper,
-        t_end,
-        road,
-        dt_out: a.dt_out,
-        solver: a.solver.options(),
-        tire_contact: a.tire_contact.contact(),
-        actuator: a.actuator(),
-        plant: a.plant.unwrap_or_default(),
-        ..Default::default()
-    }
-    .validated()
-    .map_err(|e| usage(&e))?;
-    a.vehicle.check_read(&config.vehicle_fields())?;
-    Ok(config)
-}
-
 /// A report line as `label: name=value ...` (or `label: note`).
 fn report_line(line: &ReportLine) -> String {
     let values: Vec<String> = line
@@ -134,17 +113,27 @@ fn report_line(line: &ReportLine) -> String {
 }
 
 pub fn run(a: SimulateArgs) -> Result<(), CliError> {
-    let model: Box<dyn VehicleModel> = if a.half.half_car()? {
-        if a.plant == Some(Plant::Linear) {
-            return Err(CliError::Usage(
-                "--plant linear applies to the quarter car; the half car runs on its non-linear elements"
-                    .into(),
-            ));
-        }
-        Box::new(super::simulate_half_car::config(&a)?)
-    } else {
-        Box::new(quarter_car(&a)?)
-    };
+    let (road, speed) = a
+        .model
+        .road(&a.road, &DOUBLE_BUMP, Iso8608::default_road())?;
+    let corner_laws = a.rear.corner_laws();
+    let model = a.model.build(
+        &a.vehicle,
+        ModelSpec {
+            actuator: a.actuator(),
+            corner_laws: &corner_laws,
+            road,
+            speed,
+            t_end: a.t_end,
+            dt_out: a.dt_out,
+            solver: a.solver.options(),
+            tire_contact: a.tire_contact.contact(),
+            plant: a.plant.unwrap_or_default(),
+            seat: a.seat.seat,
+            ..a.law.spec(a.system.into())
+        },
+    )?;
+    a.vehicle.check_read(&model.vehicle_reads())?;
     let (_, t_end) = model.wheel_roads().map_err(|e| usage(&e))?;
     let columns = model.columns();
     let mut out = CsvOut::stdout();

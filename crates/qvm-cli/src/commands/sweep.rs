@@ -1,7 +1,8 @@
 //! `qvm-cli sweep`: a design study, one CSV row of metrics per point, streamed.
 
 use crate::args::{
-    half_car_vehicle, usage, LawArgs, ModelSeatArgs, RoadArgs, SolverArgs, SystemArg, VehicleArgs,
+    half_car_vehicle, usage, LawArgs, ModelArgs, RoadArgs, SeatArgs, SolverArgs, SystemArg,
+    VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
@@ -57,7 +58,9 @@ pub struct SweepArgs {
     #[command(flatten)]
     vehicle: VehicleArgs,
     #[command(flatten)]
-    model: ModelSeatArgs,
+    model: ModelArgs,
+    #[command(flatten)]
+    seat: SeatArgs,
 }
 
 /// A value as given: a number where it parses as one, else a name.
@@ -227,7 +230,12 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         }
     }
     // A half car's rear wheel follows a road given in time at the vehicle's --speed.
-    let half_car = a.model.half_car()?;
+    let half_car = !a.model.is_quarter_car();
+    if !half_car && a.seat.seat.is_some() {
+        return Err(CliError::Usage(
+            "invalid --seat: applies to a model with a body (half-car); the quarter car has one corner".into(),
+        ));
+    }
     let (road_args, speed) = if half_car {
         a.road.half_car_split(&DOUBLE_BUMP)?
     } else {
@@ -239,7 +247,7 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         Some(HalfCarFrame {
             vehicle: half_car_vehicle(&a.vehicle)?,
             speed,
-            seat: a.model.seat,
+            seat: a.seat.seat,
         })
     } else {
         None

@@ -160,6 +160,40 @@ impl HalfCarVehicle {
             .map_err(|e| e.in_field(&format!("{}.", axle.name())))
     }
 
+    /// Sets a key: the body's (`mass`), one axle's (`front.ks1`), or both axles' (`ks1`).
+    pub fn set(&mut self, key: &str, x: f64) -> Result<()> {
+        if let Some((corner, name)) = key.split_once('.') {
+            let axle = match corner {
+                "front" => Axle::Front,
+                "rear" => Axle::Rear,
+                other => {
+                    return Err(QvmError::UnknownName {
+                        kind: "half-car vehicle table".into(),
+                        name: other.into(),
+                        expected: "front, rear".into(),
+                    })
+                }
+            };
+            return self.set_axle(axle, name, x);
+        }
+        if Self::BODY_KEYS.contains(&key) {
+            return self.set_body(key, x);
+        }
+        if key == "ms" {
+            return Err(QvmError::Inconsistent {
+                field: "ms".into(),
+                reason: "a half car's body mass is the body's `mass`, shared by the axles by a and b; set mass, a and b instead".into(),
+            });
+        }
+        // Checked once, named as given, then set on both axles.
+        let mut probe = self.front;
+        probe.set(key, x)?;
+        for axle in Axle::BOTH {
+            self.set_axle(axle, key, x)?;
+        }
+        Ok(())
+    }
+
     /// Check every field; the error names it.
     pub fn validated(self) -> Result<Self> {
         for (name, v) in [

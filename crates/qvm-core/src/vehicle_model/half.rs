@@ -1,17 +1,18 @@
 //! The half car through the door: two corners (`front_`, `rear_`), both axles' parameters,
 //! the mean of the axles' Eq. (24) and the linearisation with the rear a wheelbase behind.
 
+use super::build::{refuse, ModelInfo, ModelSpec, VehicleKey};
 use super::{ComfortAxis, VehicleModel};
 use super::{ReportLine, RunReport, Stat};
 use crate::analysis::comfort::Weighting;
 use crate::analysis::linear_model::LinearModel;
 use crate::error::{QvmError, Result};
 use crate::half_car::{
-    half_car_linear_model, half_car_objective, seat_comfort, simulate_half_car, Axle, AxleSetup,
-    HalfCarConfig, HalfCarSample, PITCH_FACTOR,
+    half_car_linear_model, half_car_objective, seat_comfort, simulate_half_car, Axle, AxleSettings,
+    AxleSetup, HalfCarConfig, HalfCarSample, HalfCarVehicle, PITCH_FACTOR,
 };
 use crate::model::laws::LawSpec;
-use crate::model::DamperSetting;
+use crate::model::{DamperSetting, Plant};
 use crate::ode::SolverStatus;
 use crate::optimize::Bounds;
 use crate::paper::Measure;
@@ -19,6 +20,19 @@ use crate::road::RoadInput;
 use crate::{Gains, SystemKind};
 
 impl VehicleModel for HalfCarConfig {
+    fn vehicle_reads(&self) -> Vec<&'static str> {
+        let mut keys = HalfCarVehicle::BODY_KEYS.to_vec();
+        for axle in Axle::BOTH {
+            let fields = self.axle_config(axle).map(|c| c.vehicle_fields());
+            for k in fields.unwrap_or_default() {
+                if !keys.contains(&k) {
+                    keys.push(k);
+                }
+            }
+        }
+        keys
+    }
+
     fn columns(&self) -> Vec<String> {
         HalfCarSample::columns()
     }
@@ -312,4 +326,76 @@ impl VehicleModel for HalfCarConfig {
         }
         out
     }
+}
+
+/// The half car in the registry of models.
+pub(super) static MODEL: ModelInfo = ModelInfo {
+    name: "half-car",
+    summary: "A half car: bounce and pitch, the rear wheel a wheelbase behind (docs/half-car.md).",
+    corners: &["front", "rear"],
+    follows: true,
+    build,
+};
+
+/// The half car of `s`: each setting applies to every axle it fits (a vehicle key without an
+/// axle's name to both), the rear's own system and law where given.
+fn build(s: &ModelSpec) -> Result<Box<dyn VehicleModel>> {
+    refuse(
+        "plant",
+        s.plant == Plant::Linear,
+        "linear applies to the quarter car; the half car runs on its non-linear elements",
+    )?;
+    let (mut rear_system, mut rear_law) = (None, None);
+    for c in s.corner_laws {
+        match c.corner {
+            "rear" => (rear_system, rear_law) = (c.system, c.law),
+            "front" => refuse(
+                "front.system",
+                true,
+                "the front axle runs the model's system and law; give the rear's own",
+            )?,
+            other => {
+                return Err(QvmError::UnknownName {
+                    kind: "half-car corner".into(),
+                    name: other.into(),
+                    expected: "rear".into(),
+                })
+            }
+        }
+    }
+    let vehicle = half_car_vehicle(s.vehicle)?;
+    let [front, rear] = AxleSettings {
+        system: s.system,
+        law: s.law,
+        rear_system,
+        rear_law,
+        params: s.params,
+        c_min: s.c_min,
+        c_max: s.c_max,
+        actuator: s.actuator,
+    }
+    .setups()?;
+    let config = HalfCarConfig {
+        vehicle,
+        front,
+        rear,
+        road: s.road.clone(),
+        speed: s.speed,
+        t_end: s.t_end,
+        dt_out: s.dt_out,
+        solver: s.solver,
+        alpha: s.alpha,
+        tire_contact: s.tire_contact,
+        seat: s.seat.unwrap_or(HalfCarConfig::DEFAULT_SEAT),
+    };
+    Ok(Box::new(config.validated()?))
+}
+
+/// The default half car with `keys` set ([`HalfCarVehicle::set`]), later keys winning.
+pub fn half_car_vehicle(keys: &[VehicleKey]) -> Result<HalfCarVehicle> {
+    let mut v = HalfCarVehicle::default();
+    for k in keys {
+        k.apply(|key, x| v.set(key, x))?;
+    }
+    Ok(v)
 }

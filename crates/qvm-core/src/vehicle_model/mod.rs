@@ -2,6 +2,7 @@
 //! (its corners, its tunable parameters and objective, its linearisation), so that the quarter
 //! car, the half car and a model from outside the core run through the same code.
 
+pub mod build;
 pub mod clairvoyant;
 pub mod comparison;
 mod half;
@@ -11,6 +12,9 @@ mod report;
 pub mod ride;
 mod table;
 
+pub use build::{model_named, CornerLaw, ModelInfo, ModelSpec, VehicleKey, DEFAULT_MODEL, MODELS};
+pub use half::half_car_vehicle;
+pub use quarter::quarter_vehicle;
 pub use report::{ReportLine, RunReport, Stat};
 pub use ride::ComfortAxis;
 pub use table::Table;
@@ -106,6 +110,10 @@ pub trait VehicleModel: Send + Sync {
     /// The vehicle's parameters with their units, as a report lists them (a corner's after its
     /// name).
     fn vehicle_parameters(&self) -> Vec<(String, f64, &'static str)>;
+
+    /// The vehicle keys its runs read, a corner's without its corner's name (`ks1`): the front
+    /// ends refuse a key that no run of a command reads.
+    fn vehicle_reads(&self) -> Vec<&'static str>;
 
     /// This model with `law` on `system` and the variable damper's range `damper` at every
     /// corner (each corner keeps its actuator's settings).

@@ -1,14 +1,16 @@
 //! The quarter car through the door: one corner, its law's parameters, Eq. (24) and its
 //! linearisation.
 
+use super::build::{refuse, ModelInfo, ModelSpec, VehicleKey};
 use super::{ComfortAxis, VehicleModel};
 use super::{ReportLine, RunReport, Stat};
 use crate::analysis::clairvoyant::Clairvoyant;
 use crate::analysis::comfort::Weighting;
 use crate::analysis::frequency::quarter_linear_model;
 use crate::analysis::linear_model::LinearModel;
-use crate::error::Result;
-use crate::model::laws::LawSpec;
+use crate::error::{QvmError, Result};
+use crate::half_car::HalfCarVehicle;
+use crate::model::laws::{choose, LawSpec};
 use crate::model::TireContact;
 use crate::model::{Actuator, DamperSetting};
 use crate::ode::SolverStatus;
@@ -19,6 +21,10 @@ use crate::run::{objective, simulate_with, Sample, SimulationConfig};
 use crate::{Gains, SystemKind};
 
 impl VehicleModel for SimulationConfig {
+    fn vehicle_reads(&self) -> Vec<&'static str> {
+        self.vehicle_fields()
+    }
+
     fn columns(&self) -> Vec<String> {
         Sample::COLUMNS.iter().map(|c| c.to_string()).collect()
     }
@@ -205,4 +211,70 @@ impl VehicleModel for SimulationConfig {
             })
             .collect()
     }
+}
+
+/// The quarter car in the registry of models.
+pub(super) static MODEL: ModelInfo = ModelInfo {
+    name: "quarter-car",
+    summary: "The paper's quarter car: one corner (docs/model.md).",
+    corners: &[],
+    follows: false,
+    build,
+};
+
+/// The quarter car of `s`: a half car's settings are refused, naming the model that has them.
+fn build(s: &ModelSpec) -> Result<Box<dyn VehicleModel>> {
+    refuse(
+        "seat",
+        s.seat.is_some(),
+        "applies to a model with a body (model half-car); the quarter car has none",
+    )?;
+    if let Some(c) = s.corner_laws.first() {
+        let what = if c.system.is_some() { "system" } else { "law" };
+        refuse(
+            &format!("{}.{what}", c.corner),
+            true,
+            "applies to a model of several corners (model half-car); the quarter car has one",
+        )?;
+    }
+    refuse(
+        "speed",
+        s.speed.is_some(),
+        "applies to a model whose wheels follow one another; the quarter car's road carries its own speed",
+    )?;
+    let vehicle = quarter_vehicle(s.vehicle)?;
+    let choice = choose(s.system, s.law, s.params, s.c_min, s.c_max)?;
+    let config = SimulationConfig {
+        system: s.system,
+        vehicle,
+        law: choice.law,
+        damper: choice.damper,
+        t_end: SimulationConfig::end_time(&s.road, s.t_end),
+        road: s.road.clone(),
+        dt_out: s.dt_out,
+        solver: s.solver,
+        alpha: s.alpha,
+        tire_contact: s.tire_contact,
+        actuator: s.actuator,
+        plant: s.plant,
+        ..Default::default()
+    };
+    Ok(Box::new(config.validated()?))
+}
+
+/// Table 1 with `keys` set, later keys winning; a half car's key is refused, naming it.
+pub fn quarter_vehicle(keys: &[VehicleKey]) -> Result<crate::Vehicle> {
+    let mut vehicle = crate::Vehicle::paper();
+    for k in keys {
+        k.apply(|key, x| {
+            if key.contains('.') || HalfCarVehicle::BODY_KEYS.contains(&key) {
+                return Err(QvmError::Inconsistent {
+                    field: key.into(),
+                    reason: "is a half car's key (model half-car: [front], [rear], mass, pitch_inertia, a, b); the quarter car has one corner".into(),
+                });
+            }
+            vehicle.set(key, x)
+        })?;
+    }
+    Ok(vehicle)
 }

@@ -456,6 +456,9 @@ impl qvm_core::vehicle_model::VehicleModel for Bouncer {
     fn vehicle_parameters(&self) -> Vec<(String, f64, &'static str)> {
         vec![("m".into(), self.m, "kg"), ("k".into(), self.k, "N/m")]
     }
+    fn vehicle_reads(&self) -> Vec<&'static str> {
+        vec!["m", "k"]
+    }
     fn with_law(
         &self,
         _law: qvm_core::model::laws::LawSpec,

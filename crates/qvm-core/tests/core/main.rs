@@ -11,6 +11,7 @@ mod half_car;
 mod iso;
 mod laws;
 mod liftoff;
+mod model_registry;
 mod models;
 mod optimize;
 mod semi_active;

@@ -1,0 +1,105 @@
+//! The vehicle model's flags (`--model`, `--seat`, the rear axle's own system and law) and the
+//! one call that builds any model of the core's registry from a command's settings.
+
+use super::{usage, RoadArgs, SystemArg, VehicleArgs};
+use crate::CliError;
+use clap::builder::{PossibleValue, PossibleValuesParser};
+use clap::Args;
+use qvm_core::half_car::HalfCarConfig;
+use qvm_core::road::{Iso8608, RoadInput, RoadKind};
+use qvm_core::vehicle_model::{
+    model_named, CornerLaw, ModelInfo, ModelSpec, VehicleModel, DEFAULT_MODEL, MODELS,
+};
+
+/// The registry's models as `--model`'s values, each with its summary.
+fn models() -> PossibleValuesParser {
+    PossibleValuesParser::new(
+        MODELS
+            .iter()
+            .map(|m| PossibleValue::new(m.name).help(m.summary)),
+    )
+}
+
+/// The vehicle model.
+#[derive(Debug, Args)]
+pub struct ModelArgs {
+    /// Vehicle model: each law, device and vehicle flag applies to every corner it fits.
+    #[arg(long, default_value = DEFAULT_MODEL.name, value_parser = models())]
+    pub model: String,
+}
+
+/// The seat, for the commands whose outputs it changes.
+#[derive(Debug, Args)]
+pub struct SeatArgs {
+    #[arg(long, allow_negative_numbers = true, help = format!(
+        "Seat position ahead of the centre of mass of a model with a body (half-car), m [default: {}]",
+        HalfCarConfig::DEFAULT_SEAT))]
+    pub seat: Option<f64>,
+}
+
+impl ModelArgs {
+    /// The model's registry entry.
+    pub fn info(&self) -> &'static ModelInfo {
+        model_named(&self.model).expect("clap checks the model's name")
+    }
+
+    /// Whether the model is the default quarter car.
+    pub fn is_quarter_car(&self) -> bool {
+        self.info() == DEFAULT_MODEL
+    }
+
+    /// The model of `spec` with the vehicle of `vehicle`.
+    pub fn build(
+        &self,
+        vehicle: &VehicleArgs,
+        spec: ModelSpec,
+    ) -> Result<Box<dyn VehicleModel>, CliError> {
+        let keys = vehicle.keys()?;
+        let spec = ModelSpec {
+            vehicle: &keys,
+            ..spec
+        };
+        (self.info().build)(&spec).map_err(|e| usage(&e))
+    }
+
+    /// The road of `road`'s flags and, for a model whose wheels follow one another on a road
+    /// given in time, the vehicle's `--speed`.
+    pub fn road(
+        &self,
+        road: &RoadArgs,
+        default: &'static RoadKind,
+        iso_base: Iso8608,
+    ) -> Result<(RoadInput, Option<f64>), CliError> {
+        if self.info().follows {
+            road.half_car_road(default, iso_base)
+        } else {
+            Ok((road.road(default, iso_base)?, None))
+        }
+    }
+}
+
+/// The rear axle's own system and law (`simulate`).
+#[derive(Debug, Args)]
+pub struct RearArgs {
+    /// The rear axle's system, of a model with one (half-car; default: --system's).
+    #[arg(long, value_enum)]
+    pub rear_system: Option<SystemArg>,
+    /// The rear axle's control law (default: --law where it runs on the rear's system); the law
+    /// flags apply to each axle whose law has them.
+    #[arg(long)]
+    pub rear_law: Option<String>,
+}
+
+impl RearArgs {
+    /// The rear corner's own system and law, where given.
+    pub fn corner_laws(&self) -> Vec<CornerLaw<'_>> {
+        if self.rear_system.is_none() && self.rear_law.is_none() {
+            return Vec::new();
+        }
+        vec![CornerLaw {
+            corner: "rear",
+            system: self.rear_system.map(Into::into),
+            law: self.rear_law.as_deref(),
+        }]
+    }
+}

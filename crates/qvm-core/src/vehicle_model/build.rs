@@ -1,0 +1,197 @@
+//! Building a model: the registry of vehicle models and the settings every front end gives
+//! them. Each model applies each setting to every corner it fits, or refuses it naming why, so
+//! that the CLI's `--model` and Python's `model=` build any model through one call.
+
+use super::VehicleModel;
+use crate::error::{QvmError, Result};
+use crate::model::{Actuator, Plant, TireContact};
+use crate::ode::SolverOptions;
+use crate::road::RoadInput;
+use crate::run::SimulationConfig;
+use crate::SystemKind;
+
+/// A vehicle parameter given by key: a corner's (`ks1` sets every corner, `front.ks1` one) or
+/// the body's (`mass`), and where it was given, for its error (a file; `None` for a flag).
+#[derive(Debug, Clone, PartialEq)]
+pub struct VehicleKey {
+    /// The key, a corner's after the corner's name and a dot.
+    pub key: String,
+    /// Its value, in the key's SI unit.
+    pub value: f64,
+    /// Where it was given (`car.toml`), or `None`.
+    pub source: Option<String>,
+}
+
+impl VehicleKey {
+    /// A key given as a flag or keyword.
+    pub fn given(key: &str, value: f64) -> Self {
+        VehicleKey {
+            key: key.into(),
+            value,
+            source: None,
+        }
+    }
+
+    /// Sets the key with `set`; an error names the key and where it was given.
+    pub fn apply(&self, set: impl FnOnce(&str, f64) -> Result<()>) -> Result<()> {
+        set(&self.key, self.value).map_err(|e| match &self.source {
+            Some(src) => QvmError::Inconsistent {
+                field: "vehicle".into(),
+                reason: format!(
+                    "{src}: key {}: {}",
+                    self.key,
+                    match &e {
+                        QvmError::Inconsistent { reason, .. } => reason.clone(),
+                        e => e.to_string(),
+                    }
+                ),
+            },
+            None => e,
+        })
+    }
+}
+
+/// A corner's own system or law, where it differs from the model's.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CornerLaw<'a> {
+    /// The corner's name (`rear`).
+    pub corner: &'a str,
+    /// Its system, where it differs.
+    pub system: Option<SystemKind>,
+    /// Its law, where it differs (else the model's where that runs on the corner's system).
+    pub law: Option<&'a str>,
+}
+
+/// A run's settings as every front end gives them, each applied to every corner it fits.
+#[derive(Debug, Clone)]
+pub struct ModelSpec<'a> {
+    /// Every corner's system.
+    pub system: SystemKind,
+    /// Every corner's law by its registry name (the skyhook without one).
+    pub law: Option<&'a str>,
+    /// The law parameters given, by name (the skyhook's `bs`, `bu` among them).
+    pub params: &'a [(&'a str, f64)],
+    /// The variable damper's least damping, where given, N s/m.
+    pub c_min: Option<f64>,
+    /// The variable damper's most damping, where given, N s/m.
+    pub c_max: Option<f64>,
+    /// The actuator settings (the ideal actuator's values count as not given).
+    pub actuator: Actuator,
+    /// Corners whose system or law differ from the model's.
+    pub corner_laws: &'a [CornerLaw<'a>],
+    /// The vehicle's parameters that differ from the model's defaults, later keys winning.
+    pub vehicle: &'a [VehicleKey],
+    /// The road under the first wheel.
+    pub road: RoadInput,
+    /// The vehicle's speed on a road given in time, for a model whose wheels follow one
+    /// another (m/s); `None`: the road's own.
+    pub speed: Option<f64>,
+    /// End time, s; `None`: from the road.
+    pub t_end: Option<f64>,
+    /// Output interval, s.
+    pub dt_out: f64,
+    /// Solver settings.
+    pub solver: SolverOptions,
+    /// Weight `α` of the wheels' acceleration in the objective.
+    pub alpha: f64,
+    /// Bilateral or unilateral tires.
+    pub tire_contact: TireContact,
+    /// The plant's elements.
+    pub plant: Plant,
+    /// The seat's position ahead of the centre of mass (m), for a model with a body.
+    pub seat: Option<f64>,
+}
+
+impl Default for ModelSpec<'_> {
+    /// The default run's settings: nothing given.
+    fn default() -> Self {
+        let d = SimulationConfig::default();
+        ModelSpec {
+            system: d.system,
+            law: None,
+            params: &[],
+            c_min: None,
+            c_max: None,
+            actuator: d.actuator,
+            corner_laws: &[],
+            vehicle: &[],
+            road: d.road,
+            speed: None,
+            t_end: None,
+            dt_out: d.dt_out,
+            solver: d.solver,
+            alpha: d.alpha,
+            tire_contact: d.tire_contact,
+            plant: d.plant,
+            seat: None,
+        }
+    }
+}
+
+/// A vehicle model of the registry: its name, its corners and its builder.
+pub struct ModelInfo {
+    /// The name, as `--model` and `model=` spell it.
+    pub name: &'static str,
+    /// One line on what it models.
+    pub summary: &'static str,
+    /// Its corners' names, front first (none for a model of one corner).
+    pub corners: &'static [&'static str],
+    /// Whether its wheels follow one another on the road, so that a road given in time needs
+    /// the vehicle's speed.
+    pub follows: bool,
+    /// The model of these settings, or an error naming the first that does not apply.
+    pub build: fn(&ModelSpec) -> Result<Box<dyn VehicleModel>>,
+}
+
+impl std::fmt::Debug for ModelInfo {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name)
+    }
+}
+
+impl PartialEq for ModelInfo {
+    fn eq(&self, other: &Self) -> bool {
+        self.name == other.name
+    }
+}
+
+/// Every vehicle model, the default first.
+pub static MODELS: &[&ModelInfo] = &[&super::quarter::MODEL, &super::half::MODEL];
+
+/// The default model: the paper's quarter car.
+pub static DEFAULT_MODEL: &ModelInfo = &super::quarter::MODEL;
+
+/// The model named `name`.
+///
+/// ```
+/// use qvm_core::vehicle_model::build::{model_named, ModelSpec};
+/// use qvm_core::SystemKind;
+/// let half = model_named("half-car").unwrap();
+/// assert_eq!(half.corners, ["front", "rear"]);
+/// let active = ModelSpec { system: SystemKind::Active, ..Default::default() };
+/// let model = (half.build)(&active).unwrap();
+/// assert_eq!(model.parameter_names(), ["front_bs", "front_bu", "rear_bs", "rear_bu"]);
+/// assert!(model_named("full").unwrap_err().to_string().contains("quarter-car, half-car"));
+/// ```
+pub fn model_named(name: &str) -> Result<&'static ModelInfo> {
+    MODELS
+        .iter()
+        .copied()
+        .find(|m| m.name == name)
+        .ok_or_else(|| QvmError::UnknownName {
+            kind: "vehicle model".into(),
+            name: name.into(),
+            expected: MODELS.iter().map(|m| m.name).collect::<Vec<_>>().join(", "),
+        })
+}
+
+/// An error naming `field` with `why` when it is `given`.
+pub(super) fn refuse(field: &str, given: bool, why: &str) -> Result<()> {
+    if given {
+        return Err(QvmError::Inconsistent {
+            field: field.into(),
+            reason: why.into(),
+        });
+    }
+    Ok(())
+}
