@@ -97,6 +97,7 @@ COMPARISON_DT_OUT: float
 VERIFICATION_RTOLS: list[float]
 HOOKE_JEEVES_DEFAULTS: dict[str, Any]
 SYSTEMS: list[str]
+MODELS: list[str]
 COLUMNS: list[str]
 SIGNALS: list[str]
 HALF_CAR_COLUMNS: list[str]

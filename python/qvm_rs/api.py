@@ -152,7 +152,7 @@ def _warned(result: SimulationResult) -> SimulationResult:
 
 
 #: The vehicle models, as the CLI's ``--model`` names them.
-MODELS: tuple[str, ...] = ("quarter-car", "half-car")
+MODELS: tuple[str, ...] = tuple(_core.MODELS)
 
 
 def _model(model: Any, vehicle: Any) -> str:
@@ -160,9 +160,10 @@ def _model(model: Any, vehicle: Any) -> str:
     :class:`HalfCar` vehicle implies."""
     if model is None:
         return "half-car" if isinstance(vehicle, HalfCar) else "quarter-car"
-    _instance("model", model, str, "'quarter-car' or 'half-car'")
+    expected = " or ".join(repr(m) for m in MODELS)
+    _instance("model", model, str, expected)
     if model not in MODELS:
-        raise ValueError(f"unknown model {model!r}: expected 'quarter-car' or 'half-car'")
+        raise ValueError(f"unknown model {model!r}: expected {expected}")
     if model == "half-car" and vehicle is not None and not isinstance(vehicle, HalfCar):
         raise TypeError(f"vehicle: a half car's vehicle is a qvm_rs.HalfCar, got {type(vehicle).__name__}")
     if model == "quarter-car" and isinstance(vehicle, HalfCar):
