@@ -1,7 +1,38 @@
 //! CSV on stdout through a locked, buffered writer; a closed pipe ends the output quietly.
 
 use crate::CliError;
-use std::io::{self, BufWriter, StdoutLock, Write};
+use std::cell::RefCell;
+use std::io::{self, BufWriter, Write};
+use std::rc::Rc;
+
+thread_local! {
+    /// Where [`capture`] collects the CSV written on this thread instead of stdout.
+    static CAPTURED: RefCell<Option<Rc<RefCell<Vec<u8>>>>> = const { RefCell::new(None) };
+}
+
+/// A writer into a captured buffer.
+struct Captured(Rc<RefCell<Vec<u8>>>);
+
+impl Write for Captured {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        self.0.borrow_mut().extend_from_slice(buf);
+        Ok(buf.len())
+    }
+    fn flush(&mut self) -> io::Result<()> {
+        Ok(())
+    }
+}
+
+/// Runs `f` with the CSV it writes collected instead of printed, and gives that text: for a
+/// program that embeds the CLI.
+pub fn capture<R>(f: impl FnOnce() -> R) -> (R, String) {
+    let buffer = Rc::new(RefCell::new(Vec::new()));
+    let before = CAPTURED.with(|c| c.replace(Some(buffer.clone())));
+    let out = f();
+    CAPTURED.with(|c| c.replace(before));
+    let text = String::from_utf8_lossy(&buffer.borrow()).into_owned();
+    (out, text)
+}
 
 /// Shortest round-trip text of a float (`1e-10`, `0.001`, `841.0`).
 pub fn fmt_f64(v: f64) -> String {
@@ -34,7 +65,7 @@ pub fn fmt_short(v: f64) -> String {
 
 /// A CSV writer on stdout that remembers the first write error.
 pub struct CsvOut {
-    writer: csv::Writer<BufWriter<StdoutLock<'static>>>,
+    writer: csv::Writer<Box<dyn Write>>,
     error: Option<io::Error>,
     buffer: Vec<String>,
 }
@@ -57,11 +88,12 @@ fn io_of(e: csv::Error) -> io::Error {
 impl CsvOut {
     /// A writer on the process's stdout.
     pub fn stdout() -> Self {
+        let sink: Box<dyn Write> = match CAPTURED.with(|c| c.borrow().clone()) {
+            Some(buffer) => Box::new(Captured(buffer)),
+            None => Box::new(BufWriter::with_capacity(1 << 16, io::stdout().lock())),
+        };
         CsvOut {
-            writer: csv::Writer::from_writer(BufWriter::with_capacity(
-                1 << 16,
-                io::stdout().lock(),
-            )),
+            writer: csv::Writer::from_writer(sink),
             error: None,
             buffer: Vec::new(),
         }

@@ -155,7 +155,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     defaults.set_item("max_evaluations", hj.max_evaluations)?;
     m.add("HOOKE_JEEVES_DEFAULTS", defaults)?;
     m.add("SYSTEMS", SystemKind::ALL.map(|k| k.name()).to_vec())?;
-    let models: Vec<&str> = qvm_core::vehicle_model::MODELS.iter().map(|m| m.name).collect();
+    let models: Vec<&str> = qvm_core::vehicle_model::models()
+        .iter()
+        .map(|m| m.name)
+        .collect();
     m.add("MODELS", models)?;
     m.add("COLUMNS", Sample::COLUMNS.to_vec())?;
     m.add(

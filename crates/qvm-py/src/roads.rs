@@ -9,7 +9,7 @@ use pyo3::types::PyDict;
 use pyo3::{PyClass, PyClassInitializer};
 use qvm_core::road::{
     road_named, BumpSequence, CosineBump, DistanceProfile, Iso8608, Road, RoadClass, RoadData,
-    RoadInput, RoadKind, Sine, DOUBLE_BUMP, ROADS, SINE,
+    RoadInput, RoadKind, Sine, DOUBLE_BUMP, SINE,
 };
 
 /// A road input z_r(t). Build one with `DoubleBump`, `CosineBump`, `Bumps`, `Sine` or `Flat`.
@@ -609,7 +609,7 @@ fn function_road(
 /// each parameter's name, unit, summary, default and span (what a study or a slider covers).
 #[pyfunction]
 pub fn roads(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
-    ROADS
+    qvm_core::road::roads()
         .iter()
         .map(|k| {
             let d = PyDict::new(py);

@@ -8,14 +8,14 @@ use clap::Args;
 use qvm_core::half_car::HalfCarConfig;
 use qvm_core::road::{Iso8608, RoadInput, RoadKind};
 use qvm_core::vehicle_model::{
-    model_named, CornerLaw, ModelInfo, ModelSpec, VehicleModel, DEFAULT_MODEL, MODELS,
+    model_named, models, CornerLaw, ModelInfo, ModelSpec, VehicleModel, DEFAULT_MODEL,
 };
 
 /// The registry's models as `--model`'s values, each with its summary.
-fn models() -> PossibleValuesParser {
+fn model_names() -> PossibleValuesParser {
     PossibleValuesParser::new(
-        MODELS
-            .iter()
+        models()
+            .into_iter()
             .map(|m| PossibleValue::new(m.name).help(m.summary)),
     )
 }
@@ -24,7 +24,7 @@ fn models() -> PossibleValuesParser {
 #[derive(Debug, Args)]
 pub struct ModelArgs {
     /// Vehicle model: each law, device and vehicle flag applies to every corner it fits.
-    #[arg(long, default_value = DEFAULT_MODEL.name, value_parser = models())]
+    #[arg(long, default_value = DEFAULT_MODEL.name, value_parser = model_names())]
     pub model: String,
 }
 

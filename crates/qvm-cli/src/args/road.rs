@@ -6,8 +6,8 @@ use super::usage;
 use crate::CliError;
 use clap::Args;
 use qvm_core::road::{
-    road_named, road_parameter_names, Iso8608, RoadClass, RoadData, RoadKind, ISO8608, MEASURED,
-    ROADS,
+    road_named, road_parameter_names, roads, Iso8608, RoadClass, RoadData, RoadKind, ISO8608,
+    MEASURED,
 };
 use qvm_core::sweep::SweptRoad;
 use qvm_core::{QvmError, RoadInput};
@@ -36,9 +36,8 @@ impl FlagNames for RoadParameters {
 
 /// The road kinds that have the parameter `name`.
 fn kinds_with(name: &str) -> Vec<&'static RoadKind> {
-    ROADS
-        .iter()
-        .copied()
+    roads()
+        .into_iter()
         .filter(|k| k.parameters.iter().any(|p| p.name == name))
         .collect()
 }
@@ -72,7 +71,7 @@ fn parameter_help(name: &str) -> String {
 pub struct RoadArgs {
     #[arg(long, value_name = "ROAD", help = format!(
         "Road input: {}",
-        ROADS.iter().map(|k| format!("{} ({})", k.name, k.summary)).collect::<Vec<_>>().join("; ")))]
+        roads().iter().map(|k| format!("{} ({})", k.name, k.summary)).collect::<Vec<_>>().join("; ")))]
     pub road: Option<String>,
     #[command(flatten)]
     pub iso: IsoArgs,

@@ -241,6 +241,33 @@ pub static ROADS: &[&RoadKind] = &[
     &super::ramp::KIND,
 ];
 
+/// The road kinds registered from outside the core.
+static REGISTERED: std::sync::RwLock<Vec<&'static RoadKind>> = std::sync::RwLock::new(Vec::new());
+
+/// Adds a road kind from outside the core (for a program that embeds the CLI, say), after the
+/// core's; a name already taken is refused.
+pub fn register_road(kind: &'static RoadKind) -> Result<()> {
+    let mut registered = REGISTERED.write().unwrap_or_else(|e| e.into_inner());
+    if ROADS
+        .iter()
+        .chain(registered.iter())
+        .any(|k| k.name == kind.name)
+    {
+        return Err(QvmError::Inconsistent {
+            field: "road".into(),
+            reason: format!("a road kind is already called {}", kind.name),
+        });
+    }
+    registered.push(kind);
+    Ok(())
+}
+
+/// Every road kind: the core's ([`ROADS`]), then those registered.
+pub fn roads() -> Vec<&'static RoadKind> {
+    let registered = REGISTERED.read().unwrap_or_else(|e| e.into_inner());
+    ROADS.iter().chain(registered.iter()).copied().collect()
+}
+
 /// A value left out (`NaN`) as `None`.
 pub fn optional(v: f64) -> Option<f64> {
     (!v.is_nan()).then_some(v)
@@ -255,21 +282,22 @@ pub fn optional(v: f64) -> Option<f64> {
 /// ```
 pub fn road_named(name: &str) -> Result<&'static RoadKind> {
     let name = name.replace('_', "-");
-    ROADS
+    let kinds = roads();
+    kinds
         .iter()
         .copied()
         .find(|k| k.name == name)
         .ok_or_else(|| QvmError::UnknownName {
             kind: "road".into(),
             name,
-            expected: ROADS.iter().map(|k| k.name).collect::<Vec<_>>().join(", "),
+            expected: kinds.iter().map(|k| k.name).collect::<Vec<_>>().join(", "),
         })
 }
 
 /// Every parameter name of every road kind, once each, in registry order.
 pub fn road_parameter_names() -> Vec<&'static str> {
     let mut names: Vec<&'static str> = Vec::new();
-    for p in ROADS.iter().flat_map(|k| k.parameters.iter()) {
+    for p in roads().iter().flat_map(|k| k.parameters.iter()) {
         if !names.contains(&p.name) {
             names.push(p.name);
         }
@@ -295,7 +323,7 @@ impl RoadKind {
         }
         for (name, _) in given {
             if !self.parameters.iter().any(|p| p.name == *name) {
-                let owners: Vec<&str> = ROADS
+                let owners: Vec<&str> = roads()
                     .iter()
                     .filter(|k| k.parameters.iter().any(|p| p.name == *name))
                     .map(|k| k.name)

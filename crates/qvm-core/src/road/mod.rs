@@ -24,8 +24,8 @@ pub use flat::Flat;
 pub use input::RoadInput;
 pub use iso8608::{Iso8608, RoadClass, SplitMix64, N0};
 pub use kinds::{
-    optional, road_named, road_parameter_names, BuildRoad, RoadData, RoadKind, RoadParameter,
-    DOUBLE_BUMP, FLAT, ISO8608, MEASURED, ROADS, SINE,
+    optional, register_road, road_named, road_parameter_names, roads, BuildRoad, RoadData,
+    RoadKind, RoadParameter, DOUBLE_BUMP, FLAT, ISO8608, MEASURED, ROADS, SINE,
 };
 pub use open::OpenRoad;
 pub use profile::DistanceProfile;

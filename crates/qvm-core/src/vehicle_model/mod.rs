@@ -12,7 +12,10 @@ mod report;
 pub mod ride;
 mod table;
 
-pub use build::{model_named, CornerLaw, ModelInfo, ModelSpec, VehicleKey, DEFAULT_MODEL, MODELS};
+pub use build::{
+    model_named, models, register, CornerLaw, ModelInfo, ModelSpec, VehicleKey, DEFAULT_MODEL,
+    MODELS,
+};
 pub use half::half_car_vehicle;
 pub use quarter::quarter_vehicle;
 pub use report::{ReportLine, RunReport, Stat};
