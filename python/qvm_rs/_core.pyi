@@ -27,6 +27,7 @@ __all__ = [
     "LAW_COMPARISON_COLUMNS",
     "LAW_PARAMETERS",
     "MAX_THREADS",
+    "MODELS",
     "PITCH_FACTOR",
     "SAFETY_LIMIT_G",
     "SEMI_ACTIVE_SUBSTEPS",
@@ -59,19 +60,19 @@ __all__ = [
     "config",
     "grid",
     "half_car_linear",
-    "half_car_objective_of",
-    "half_car_tuning_box",
     "iso8608_class_limits",
     "law_box",
     "laws",
     "linear_response",
     "linearisation",
     "model_compare_laws",
+    "model_objective",
+    "model_optimize",
     "model_optimum",
+    "model_tuning_box",
     "objective_of",
     "objective_road",
     "optimize",
-    "optimize_half_car",
     "road",
     "roads",
     "run",
@@ -171,15 +172,12 @@ class HalfCar:
 class HalfCarRecord:
     def derive(self, t: np.ndarray, y: np.ndarray) -> dict[str, Any]: ...
 
-def run_half_car(config: Config, vehicle: HalfCar, keywords: dict[str, Any]) -> dict[str, Any]: ...
-def half_car_linear(config: Config, vehicle: HalfCar, f: list[float], keywords: dict[str, Any]) -> dict[str, Any]: ...
-def half_car_objective_of(config: Config, vehicle: HalfCar, keywords: dict[str, Any]) -> tuple[float, bool, str]: ...
-def half_car_tuning_box(
-    config: Config, vehicle: HalfCar, keywords: dict[str, Any]
-) -> tuple[list[str], list[float], list[float]]: ...
-def optimize_half_car(
+def run_half_car(config: Config, keywords: dict[str, Any]) -> dict[str, Any]: ...
+def half_car_linear(config: Config, f: list[float], keywords: dict[str, Any]) -> dict[str, Any]: ...
+def model_objective(config: Config, keywords: dict[str, Any]) -> tuple[float, bool, str]: ...
+def model_tuning_box(config: Config, keywords: dict[str, Any]) -> tuple[list[str], list[float], list[float]]: ...
+def model_optimize(
     config: Config,
-    vehicle: HalfCar,
     keywords: dict[str, Any],
     start: list[float],
     lower: list[float],
@@ -324,7 +322,6 @@ def grid(
     bu_values: list[float],
     threads: int | None = None,
     *,
-    vehicle: HalfCar | None = None,
     keywords: dict[str, Any] | None = None,
 ) -> tuple[npt.NDArray[np.float64], int]: ...
 def optimize(
@@ -343,7 +340,7 @@ def optimize(
 ) -> dict[str, Any]: ...
 def objective_road(objective: str) -> Iso8608Road | None: ...
 def compare_systems(
-    config: Config, *, vehicle: HalfCar | None = None, keywords: dict[str, Any] | None = None
+    config: Config, *, keywords: dict[str, Any] | None = None
 ) -> tuple[list[dict[str, Any]], list[tuple[float, float]]]: ...
 def verify(rtols: list[float], vehicle: Vehicle | None = None) -> list[tuple[float, float, float, int, bool, str]]: ...
 def linearisation(config: Config) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
@@ -351,7 +348,6 @@ def linear_response(
     config: Config,
     f: list[float] | None = None,
     *,
-    vehicle: HalfCar | None = None,
     keywords: dict[str, Any] | None = None,
     speed: float | None = None,
 ) -> dict[str, Any]: ...
@@ -360,7 +356,6 @@ def law_box(name: str) -> tuple[list[float], list[float]]: ...
 def model_optimum(
     config: Config,
     *,
-    vehicle: HalfCar | None = None,
     keywords: dict[str, Any] | None = None,
     dt: float = ...,
     travel_limit: float | None = None,
@@ -413,7 +408,6 @@ def compare_laws(
 def model_compare_laws(
     config: Config,
     *,
-    vehicle: HalfCar | None = None,
     keywords: dict[str, Any] | None = None,
     travel_limit: float | None = None,
     unlimited_travel: bool = False,

@@ -118,8 +118,8 @@ def frequency_response(
     at = None if speed is None else _number("speed", speed)
     if isinstance(vehicle, HalfCar):
         given = {**gains, "seat": seat}
-        keywords, rest = _keywords(system, given)
-        return _core.linear_response(_config("passive", **rest), freqs, vehicle=vehicle, keywords=keywords, speed=at)
+        keywords, rest = _keywords(system, given, vehicle)
+        return _core.linear_response(_config("passive", **rest), freqs, keywords=keywords, speed=at)
     if seat is not None:
         raise ValueError("invalid seat: applies to a half car; give vehicle=qvm_rs.HalfCar(...)")
     return _core.linear_response(_config(system, vehicle=vehicle, **gains), freqs, speed=at)

@@ -237,9 +237,9 @@ def objective_grid(
         # Both axles take the gains of each cell; the objective is the mean of the axles'.
         vehicle = kwargs.pop("vehicle", None) or HalfCar()
         _no_seat(kwargs, "the grid")
-        keywords, rest = _keywords(system, dict(kwargs))
+        keywords, rest = _keywords(system, dict(kwargs), vehicle)
         cfg = _config("passive", alpha=alpha, **rest)
-        f, failures = _core.grid(cfg, bs.tolist(), bu.tolist(), _threads(threads), vehicle=vehicle, keywords=keywords)
+        f, failures = _core.grid(cfg, bs.tolist(), bu.tolist(), _threads(threads), keywords=keywords)
     else:
         check_quarter_car(kwargs)
         cfg = _config(system, alpha=alpha, **kwargs)
@@ -365,8 +365,8 @@ def compare(*, bs: float | None = None, bu: float | None = None, dt_out: float =
     system = _comparison_system(kwargs.get("law"))
     if _model(kwargs.pop("model", None), kwargs.get("vehicle")) == "half-car":
         vehicle = kwargs.pop("vehicle", None) or HalfCar()
-        keywords, rest = _keywords(system, dict(kwargs, bs=bs, bu=bu, dt_out=dt_out))
-        rows, _windows = _core.compare_systems(_config("passive", **rest), vehicle=vehicle, keywords=keywords)
+        keywords, rest = _keywords(system, dict(kwargs, bs=bs, bu=bu, dt_out=dt_out), vehicle)
+        rows, _windows = _core.compare_systems(_config("passive", **rest), keywords=keywords)
         return rows
     check_quarter_car(kwargs)
     rows, _windows = _core.compare_systems(_config(system, bs=bs, bu=bu, dt_out=dt_out, **kwargs))

@@ -51,7 +51,7 @@ def _half_car_optimum(vehicle: Any, *, alpha: float, road: Road | None, t_end: f
     for k, val in (("c_min", c_min), ("c_max", c_max)):
         if val is not None:
             raise ValueError(f"{k} sets the variable damper of device='semi-active'; the actuator's optimum has no damper")
-    keywords, rest = _keywords("active", {"speed": speed, "t_end": t_end})
+    keywords, rest = _keywords("active", {"speed": speed, "t_end": t_end}, vehicle)
     cfg = _config("passive", alpha=alpha, road=road, **rest)
     kw: dict[str, Any] = {"dt": _number("dt", dt), "contact": _instance("contact", contact, bool, "True or False")}
     if force_limit is not None:
@@ -60,7 +60,7 @@ def _half_car_optimum(vehicle: Any, *, alpha: float, road: Road | None, t_end: f
     report = reporter(progress, "clairvoyant")
     if report:
         report(0, 1, "solving the half car's QP (Clarabel)")
-    d = _core.model_optimum(cfg, vehicle=vehicle, keywords=keywords, **kw)
+    d = _core.model_optimum(cfg, keywords=keywords, **kw)
     if report:
         report(1, 1, f"f* = {d['f_star']:.6g}")
     return ModelOptimumResult(d)
@@ -84,14 +84,14 @@ def _half_car_laws(vehicle: Any, *, alpha: float, plants: Sequence[str] | None, 
             raise ValueError(f"invalid {k}: applies to the quarter car, which tunes its semi-active range; the half "
                              "car's semi-active laws run on a fixed range (c_min, c_max)")
     given = {k: v for k, v in (("rtol", rtol), ("atol", atol)) if v is not None}
-    keywords, rest = _keywords("passive", given)
+    keywords, rest = _keywords("passive", given, vehicle)
     cfg = _config("passive", alpha=alpha, **rest)
     kw: dict[str, Any] = {"dt": _number("dt", dt), "contact": _instance("contact", contact, bool, "True or False")}
     for k, val in (("force_limit", force_limit), ("c_min", c_min), ("c_max", c_max)):
         if val is not None:
             kw[k] = _number(k, val)
     kw.update(_travel_limit(travel_limit))
-    return _core.model_compare_laws(cfg, vehicle=vehicle, keywords=keywords, laws=laws,
+    return _core.model_compare_laws(cfg, keywords=keywords, laws=laws,
                                     progress=reporter(progress, "compare_laws"), **kw)
 
 

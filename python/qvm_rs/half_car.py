@@ -135,9 +135,24 @@ class HalfCarResult:
         return pd.DataFrame(self._full()["values"], columns=list(self.columns))
 
 
-def _keywords(system: str, kwargs: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
-    """The half car's own keywords with the axles' law and device settings (each axle takes
-    those that apply to it), and the rest, which configure the run as a quarter car's do."""
+def _vehicle_keys(vehicle: Any) -> list[tuple[str, float]]:
+    """A vehicle's parameters as the core's keys: a table's after its name (``front.ks1``)."""
+    if vehicle is None:
+        return []
+    keys: list[tuple[str, float]] = []
+    for key, value in vehicle.to_dict().items():
+        if isinstance(value, dict):
+            keys.extend((f"{key}.{k}", float(v)) for k, v in value.items())
+        else:
+            keys.append((key, float(value)))
+    return keys
+
+
+def _keywords(system: str, kwargs: dict[str, Any], vehicle: Any = None,
+              model: str = "half-car") -> tuple[dict[str, Any], dict[str, Any]]:
+    """The model's own keywords (its name, its vehicle's keys) with the corners' law and device
+    settings (each corner takes those that apply to it), and the rest, which configure the run
+    as a quarter car's do."""
     _instance("system", system, str, "a name such as 'passive'")
     for key, why in _QUARTER_ONLY.items():
         if key in kwargs:
@@ -154,7 +169,7 @@ def _keywords(system: str, kwargs: dict[str, Any]) -> tuple[dict[str, Any], dict
             _instance(k, given[k], str, "a name")
     params = [(n, _number(n, given.pop(n))) for n in ("bs", "bu", *LAW_PARAMETERS) if n in given]
     keywords = {
-        "system": system, "params": params,
+        "model": model, "vehicle": _vehicle_keys(vehicle), "system": system, "params": params,
         "low_damping": tuple(_numbers("low_damping", given.pop("low_damping"), 2, "(c1, c2)"))
         if "low_damping" in given else None,
     }
@@ -178,9 +193,9 @@ def simulate_half_car(system: str, vehicle: HalfCar, **kwargs: Any) -> HalfCarRe
     (a sine; bumps without their own speed) and ``seat`` (m ahead of the centre of mass, within
     the wheelbase) places the seat.
     """
-    keywords, rest = _keywords(system, dict(kwargs))
+    keywords, rest = _keywords(system, dict(kwargs), vehicle)
     cfg = _config("passive", **rest)
-    return HalfCarResult(_core.run_half_car(cfg, vehicle, keywords))
+    return HalfCarResult(_core.run_half_car(cfg, keywords))
 
 
 def half_car_linearisation(system: str = "passive-linear", vehicle: HalfCar | None = None, f: Any = None,
@@ -194,10 +209,10 @@ def half_car_linearisation(system: str = "passive-linear", vehicle: HalfCar | No
     with a linear law.
     """
     vehicle = HalfCar() if vehicle is None else _instance("vehicle", vehicle, HalfCar, "a qvm_rs.HalfCar")
-    keywords, rest = _keywords(system, dict(kwargs))
+    keywords, rest = _keywords(system, dict(kwargs), vehicle)
     cfg = _config("passive", **rest)
     freqs = [] if f is None else _reals("f", f)
-    return _core.half_car_linear(cfg, vehicle, freqs, keywords)
+    return _core.half_car_linear(cfg, freqs, keywords)
 
 
 def _no_seat(kwargs: dict[str, Any], what: str) -> None:
@@ -212,8 +227,8 @@ def half_car_objective(system: str, vehicle: HalfCar, **kwargs: Any) -> float:
     ``law`` and its parameters, the rear ``rear_system`` and ``rear_law`` when given). Raises
     ``RuntimeError`` if the simulation fails numerically."""
     _no_seat(kwargs, "the objective")
-    keywords, rest = _keywords(system, dict(kwargs))
-    f, ok, message = _core.half_car_objective_of(_config("passive", **rest), vehicle, keywords)
+    keywords, rest = _keywords(system, dict(kwargs), vehicle)
+    f, ok, message = _core.model_objective(_config("passive", **rest), keywords)
     if not ok:
         raise RuntimeError(f"the simulation failed: {message}")
     return f
@@ -225,9 +240,9 @@ def optimize_half_car(system: str, vehicle: HalfCar, *, start: Any = None, bound
     ``front_bu``, ``rear_bs``, ``rear_bu`` for the skyhook) within ``bounds`` (each axle's law
     box by default), from ``start`` (the box's centre: Table 2's (2500, 1400) on both axles)."""
     _no_seat(kwargs, "the tuning")
-    keywords, rest = _keywords(system, dict(kwargs))
+    keywords, rest = _keywords(system, dict(kwargs), vehicle)
     cfg = _config("passive", **rest)
-    names, lower, upper = _core.half_car_tuning_box(cfg, vehicle, keywords)
+    names, lower, upper = _core.model_tuning_box(cfg, keywords)
     if bounds is not None:
         from ._inputs import _bounds
 
@@ -235,7 +250,7 @@ def optimize_half_car(system: str, vehicle: HalfCar, *, start: Any = None, bound
     s = np.asarray([0.5 * (a + b) for a, b in zip(lower, upper)] if start is None else start, dtype=float)
     if s.shape != (len(names),):
         raise ValueError(f"start must be ({', '.join(names)}), got shape {s.shape}")
-    d = _core.optimize_half_car(cfg, vehicle, keywords, s.tolist(), lower, upper, **(options or {}))
+    d = _core.model_optimize(cfg, keywords, s.tolist(), lower, upper, **(options or {}))
     d["start"] = tuple(float(v) for v in s)
     return d
 

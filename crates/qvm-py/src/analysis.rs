@@ -2,7 +2,7 @@
 
 use crate::config::PyConfig;
 use crate::errors::value_error;
-use crate::half_car::{vehicle_model, HalfCarKeywords, PyHalfCar};
+use crate::model::{vehicle_model, ModelKeywords};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -95,16 +95,15 @@ pub(crate) fn response_dict<'py>(
 /// `vehicle` with its axles' `keywords`) at `f` (Hz), a wheel behind meeting the road at
 /// `speed` (m/s).
 #[pyfunction]
-#[pyo3(signature = (config, f=None, *, vehicle=None, keywords=None, speed=None))]
+#[pyo3(signature = (config, f=None, *, keywords=None, speed=None))]
 pub fn linear_response<'py>(
     py: Python<'py>,
     config: PyRef<'_, PyConfig>,
     f: Option<Vec<f64>>,
-    vehicle: Option<PyRef<'_, PyHalfCar>>,
-    keywords: Option<HalfCarKeywords>,
+    keywords: Option<ModelKeywords>,
     speed: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let model = vehicle_model(&config, vehicle.as_deref(), keywords)?;
+    let model = vehicle_model(&config, keywords)?;
     let linear = model.linear_model().map_err(value_error)?;
     response_dict(py, &linear, speed, f)
 }

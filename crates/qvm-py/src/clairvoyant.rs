@@ -181,14 +181,13 @@ pub fn clairvoyant_semi_active<'py>(
 /// `{corner}_force`, and `f_star`, `travel_limit`, `iterations`, `replay_f`,
 /// `replay_peak_travel`.
 #[pyfunction]
-#[pyo3(signature = (config, *, vehicle=None, keywords=None, dt=Clairvoyant::DEFAULT_DT,
+#[pyo3(signature = (config, *, keywords=None, dt=Clairvoyant::DEFAULT_DT,
     travel_limit=None, unlimited_travel=false, contact=true, force_limit=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn model_optimum<'py>(
     py: Python<'py>,
     config: PyRef<'_, crate::config::PyConfig>,
-    vehicle: Option<PyRef<'_, crate::half_car::PyHalfCar>>,
-    keywords: Option<crate::half_car::HalfCarKeywords>,
+    keywords: Option<crate::model::ModelKeywords>,
     dt: f64,
     travel_limit: Option<f64>,
     unlimited_travel: bool,
@@ -196,7 +195,7 @@ pub fn model_optimum<'py>(
     force_limit: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     use qvm_core::vehicle_model::clairvoyant::{optimum, OptimumLimits};
-    let model = crate::half_car::vehicle_model(&config, vehicle.as_deref(), keywords)?;
+    let model = crate::model::vehicle_model(&config, keywords)?;
     let limits = OptimumLimits {
         dt,
         travel: TravelLimit::given(travel_limit, unlimited_travel).map_err(value_error)?,

@@ -3,6 +3,7 @@
 use crate::config::PyConfig;
 use crate::convert::Real;
 use crate::errors::value_error;
+use crate::model::{with_spec, ModelKeywords};
 use crate::reports;
 use crate::vehicle::PyVehicle;
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
@@ -10,13 +11,10 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use qvm_core::half_car::{
-    half_car_linear_model, half_car_linearisation, half_car_objective, seat_comfort,
-    simulate_half_car_states, Axle, AxleSettings, HalfCarConfig, HalfCarRecord, HalfCarRun,
-    HalfCarSample, HalfCarVehicle,
+    half_car_linear_model, half_car_linearisation, seat_comfort, simulate_half_car_states, Axle,
+    HalfCarConfig, HalfCarRecord, HalfCarRun, HalfCarSample, HalfCarVehicle,
 };
-use qvm_core::optimize::{Bounds, HookeJeevesOptions};
-use qvm_core::vehicle_model::VehicleModel;
-use qvm_core::{Actuator, SystemKind};
+use qvm_core::vehicle_model::half_car_config;
 
 /// A half car: body mass, pitch inertia, the axle distances a (front) and b (rear) from the
 /// centre of mass, and each axle's quarter-car parameters (default: the terrain half car of
@@ -174,119 +172,9 @@ impl PyHalfCar {
     }
 }
 
-/// What a half-car run takes besides the quarter car's `config` (its road, solver, output
-/// interval, weight and tire contact): the axles' systems, laws and device settings, the
-/// speed, the seat and the end time.
-#[derive(FromPyObject, Default)]
-pub struct HalfCarKeywords {
-    #[pyo3(item)]
-    system: String,
-    #[pyo3(item)]
-    law: Option<String>,
-    #[pyo3(item)]
-    rear_system: Option<String>,
-    #[pyo3(item)]
-    rear_law: Option<String>,
-    #[pyo3(item)]
-    params: Vec<(String, f64)>,
-    #[pyo3(item)]
-    c_min: Option<f64>,
-    #[pyo3(item)]
-    c_max: Option<f64>,
-    #[pyo3(item)]
-    force_limit: Option<f64>,
-    #[pyo3(item)]
-    sample_rate: Option<f64>,
-    #[pyo3(item)]
-    low_damping: Option<(f64, f64)>,
-    #[pyo3(item)]
-    lag: Option<f64>,
-    #[pyo3(item)]
-    speed: Option<f64>,
-    #[pyo3(item)]
-    seat: Option<f64>,
-    #[pyo3(item)]
-    t_end: Option<f64>,
-}
-
-/// The half car's run: the axles' setups from `k` (each setting applies to every axle it can),
-/// the rest from the quarter car's `config`.
-fn half_config(
-    config: &PyConfig,
-    vehicle: &PyHalfCar,
-    k: &HalfCarKeywords,
-) -> PyResult<HalfCarConfig> {
-    let q = &config.inner;
-    if q.y0 != [0.0; 4] {
-        return Err(PyValueError::new_err(
-            "invalid y0: applies to the quarter car; a half car starts at rest in equilibrium",
-        ));
-    }
-    let system = |name: &str, field: &str| {
-        name.parse::<SystemKind>().map_err(|e| match field {
-            "" => value_error(e),
-            f => PyValueError::new_err(format!("invalid {f}: {e}")),
-        })
-    };
-    let params: Vec<(&str, f64)> = k.params.iter().map(|(n, v)| (n.as_str(), *v)).collect();
-    let ideal = Actuator::default();
-    let settings = AxleSettings {
-        system: system(&k.system, "")?,
-        law: k.law.as_deref(),
-        rear_system: k
-            .rear_system
-            .as_deref()
-            .map(|s| system(s, "rear_system"))
-            .transpose()?,
-        rear_law: k.rear_law.as_deref(),
-        params: &params,
-        c_min: k.c_min,
-        c_max: k.c_max,
-        actuator: Actuator {
-            force_limit: k.force_limit.unwrap_or(ideal.force_limit),
-            sample_rate: k.sample_rate,
-            low_damping: k.low_damping,
-            lag: k.lag.unwrap_or(ideal.lag),
-        },
-    };
-    let [front, rear] = settings.setups().map_err(|e| match e.field() {
-        // The rear's law and system are Python's rear_law and rear_system.
-        "rear.law" | "rear.system" => {
-            PyValueError::new_err(e.to_string().replacen("rear.", "rear_", 1))
-        }
-        _ => value_error(e),
-    })?;
-    HalfCarConfig {
-        vehicle: vehicle.inner,
-        front,
-        rear,
-        road: q.road.clone(),
-        speed: k.speed,
-        t_end: k.t_end,
-        dt_out: q.dt_out,
-        solver: q.solver,
-        alpha: q.alpha,
-        tire_contact: q.tire_contact,
-        seat: k.seat.unwrap_or(HalfCarConfig::DEFAULT_SEAT),
-    }
-    .validated()
-    .map_err(value_error)
-}
-
-/// The run's vehicle model: the quarter car of `config`, or with a `HalfCar` the half car
-/// whose axles take `keywords`.
-pub(crate) fn vehicle_model(
-    config: &PyConfig,
-    vehicle: Option<&PyHalfCar>,
-    keywords: Option<HalfCarKeywords>,
-) -> PyResult<Box<dyn VehicleModel>> {
-    match (vehicle, keywords) {
-        (None, None) => Ok(Box::new(config.inner.clone())),
-        (Some(v), Some(k)) => Ok(Box::new(half_config(config, v, &k)?)),
-        _ => Err(PyTypeError::new_err(
-            "a half car's model takes both its HalfCar and its axles' keywords",
-        )),
-    }
+/// The half car of `keywords` over the quarter car's `config`.
+fn half_config(config: &PyConfig, keywords: &ModelKeywords) -> PyResult<HalfCarConfig> {
+    with_spec(config, keywords, half_car_config)
 }
 
 /// What a run reports that needs no sample: its status, counters and objective.
@@ -377,10 +265,9 @@ impl PyHalfCarRecord {
 pub fn run_half_car<'py>(
     py: Python<'py>,
     config: PyRef<'_, PyConfig>,
-    vehicle: PyRef<'_, PyHalfCar>,
-    keywords: HalfCarKeywords,
+    keywords: ModelKeywords,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let cfg = half_config(&config, &vehicle, &keywords)?;
+    let cfg = half_config(&config, &keywords)?;
     let run = py
         .detach(|| simulate_half_car_states(&cfg))
         .map_err(value_error)?;
@@ -410,13 +297,12 @@ pub fn run_half_car<'py>(
 pub fn half_car_linear<'py>(
     py: Python<'py>,
     config: PyRef<'_, PyConfig>,
-    vehicle: PyRef<'_, PyHalfCar>,
     f: Vec<f64>,
-    mut keywords: HalfCarKeywords,
+    mut keywords: ModelKeywords,
 ) -> PyResult<Bound<'py, PyDict>> {
     // The speed is the frequency response's, not the run's road's.
-    let speed = keywords.speed.take();
-    let cfg = half_config(&config, &vehicle, &keywords)?;
+    let speed = keywords.take_speed();
+    let cfg = half_config(&config, &keywords)?;
     let (a, b) = half_car_linearisation(&cfg).map_err(value_error)?;
     let d = PyDict::new(py);
     let rows = |m: &dyn Fn(usize, usize) -> f64, r: usize, c: usize| {
@@ -439,83 +325,4 @@ pub fn half_car_linear<'py>(
         d.update(crate::analysis::response_dict(py, &linear, speed, Some(f))?.as_mapping())?;
     }
     Ok(d)
-}
-
-/// The half car's objective (the mean of its axles' Eq. 24): `(f, success, message)`.
-#[pyfunction]
-pub fn half_car_objective_of(
-    py: Python<'_>,
-    config: PyRef<'_, PyConfig>,
-    vehicle: PyRef<'_, PyHalfCar>,
-    keywords: HalfCarKeywords,
-) -> PyResult<(f64, bool, String)> {
-    let cfg = half_config(&config, &vehicle, &keywords)?;
-    let (f, status) = py
-        .detach(|| half_car_objective(&cfg))
-        .map_err(value_error)?;
-    Ok((f, status.is_success(), cfg.solver.explain(&status, 0.0)))
-}
-
-/// Hooke-Jeeves over both axles' law parameters (front first) from `start` within
-/// `[lower, upper]`; returns `optimize`'s dict with the parameters' `names`.
-#[pyfunction]
-#[pyo3(signature = (config, vehicle, keywords, start, lower, upper, *,
-    f_tol=HookeJeevesOptions::default().f_tol, step_tol=HookeJeevesOptions::default().step_tol,
-    shrink=HookeJeevesOptions::default().shrink, initial_step=None,
-    max_iterations=HookeJeevesOptions::default().max_iterations,
-    max_evaluations=HookeJeevesOptions::default().max_evaluations))]
-#[allow(clippy::too_many_arguments)]
-pub fn optimize_half_car<'py>(
-    py: Python<'py>,
-    config: PyRef<'_, PyConfig>,
-    vehicle: PyRef<'_, PyHalfCar>,
-    keywords: HalfCarKeywords,
-    start: Vec<f64>,
-    lower: Option<Vec<f64>>,
-    upper: Option<Vec<f64>>,
-    f_tol: f64,
-    step_tol: f64,
-    shrink: f64,
-    initial_step: Option<Vec<f64>>,
-    max_iterations: usize,
-    max_evaluations: usize,
-) -> PyResult<Bound<'py, PyDict>> {
-    let cfg = half_config(&config, &vehicle, &keywords)?;
-    let bounds = match (lower, upper) {
-        (Some(lo), Some(hi)) => Bounds::new(lo, hi).map_err(value_error)?,
-        _ => cfg.tuning_box().map_err(value_error)?,
-    };
-    let opts = HookeJeevesOptions {
-        initial_step,
-        shrink,
-        f_tol,
-        step_tol,
-        max_iterations,
-        max_evaluations,
-        record_history: true,
-    };
-    let rows = py
-        .detach(|| qvm_core::vehicle_model::tune(&cfg, &[start], &bounds, &opts, None))
-        .map_err(value_error)?;
-    let d = crate::optimize::result_dict(py, &rows[0].result)?;
-    d.set_item("names", cfg.parameter_names())?;
-    d.set_item("lower", bounds.lower().to_vec())?;
-    d.set_item("upper", bounds.upper().to_vec())?;
-    Ok(d)
-}
-
-/// The names and box of both axles' tunable parameters, front first: `(names, lower, upper)`.
-#[pyfunction]
-pub fn half_car_tuning_box(
-    config: PyRef<'_, PyConfig>,
-    vehicle: PyRef<'_, PyHalfCar>,
-    keywords: HalfCarKeywords,
-) -> PyResult<(Vec<String>, Vec<f64>, Vec<f64>)> {
-    let cfg = half_config(&config, &vehicle, &keywords)?;
-    let b = cfg.tuning_box().map_err(value_error)?;
-    Ok((
-        cfg.parameter_names(),
-        b.lower().to_vec(),
-        b.upper().to_vec(),
-    ))
 }

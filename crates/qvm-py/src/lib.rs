@@ -12,6 +12,8 @@ mod errors;
 mod function_road;
 mod half_car;
 mod laws;
+mod model;
+mod model_tuning;
 mod optimize;
 mod paper;
 mod progress;
@@ -32,9 +34,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<half_car::PyHalfCarRecord>()?;
     m.add_function(wrap_pyfunction!(half_car::run_half_car, m)?)?;
     m.add_function(wrap_pyfunction!(half_car::half_car_linear, m)?)?;
-    m.add_function(wrap_pyfunction!(half_car::half_car_objective_of, m)?)?;
-    m.add_function(wrap_pyfunction!(half_car::optimize_half_car, m)?)?;
-    m.add_function(wrap_pyfunction!(half_car::half_car_tuning_box, m)?)?;
+    m.add_function(wrap_pyfunction!(model_tuning::model_objective, m)?)?;
+    m.add_function(wrap_pyfunction!(model_tuning::model_optimize, m)?)?;
+    m.add_function(wrap_pyfunction!(model_tuning::model_tuning_box, m)?)?;
     m.add(
         "HALF_CAR_COLUMNS",
         qvm_core::half_car::HalfCarSample::columns(),

@@ -2,7 +2,7 @@
 
 use crate::config::PyConfig;
 use crate::errors::value_error;
-use crate::half_car::{vehicle_model, HalfCarKeywords, PyHalfCar};
+use crate::model::{vehicle_model, ModelKeywords};
 use crate::progress::report;
 use crate::vehicle::PyVehicle;
 use pyo3::prelude::*;
@@ -19,14 +19,13 @@ use qvm_core::{SystemKind, Vehicle};
 /// The section 6 comparison of the run's model (the quarter car of `config`, or the half car
 /// of `vehicle` with its axles' `keywords`): a list of row dicts and the bump windows.
 #[pyfunction]
-#[pyo3(signature = (config, *, vehicle=None, keywords=None))]
+#[pyo3(signature = (config, *, keywords=None))]
 pub fn compare_systems<'py>(
     py: Python<'py>,
     config: PyRef<'_, PyConfig>,
-    vehicle: Option<PyRef<'_, PyHalfCar>>,
-    keywords: Option<HalfCarKeywords>,
+    keywords: Option<ModelKeywords>,
 ) -> PyResult<(Bound<'py, PyList>, Vec<(f64, f64)>)> {
-    let model = vehicle_model(&config, vehicle.as_deref(), keywords)?;
+    let model = vehicle_model(&config, keywords)?;
     let c = py.detach(move || compare(&*model)).map_err(value_error)?;
     Ok((comparison_rows(py, &c.rows, &c.limits)?, c.windows))
 }
@@ -209,15 +208,14 @@ pub fn compare_laws<'py>(
 /// the limits, against passive and its clairvoyant optimum; row dicts with the CLI's columns
 /// (`parameters` and `at_edge` dicts, `active_constraints` a list, `feasible`).
 #[pyfunction]
-#[pyo3(signature = (config, *, vehicle=None, keywords=None, travel_limit=None,
+#[pyo3(signature = (config, *, keywords=None, travel_limit=None,
     unlimited_travel=false, contact=true, force_limit=None, c_min=None, c_max=None,
     dt=qvm_core::analysis::clairvoyant::Clairvoyant::DEFAULT_DT, laws=None, progress=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn model_compare_laws<'py>(
     py: Python<'py>,
     config: PyRef<'_, PyConfig>,
-    vehicle: Option<PyRef<'_, PyHalfCar>>,
-    keywords: Option<HalfCarKeywords>,
+    keywords: Option<ModelKeywords>,
     travel_limit: Option<f64>,
     unlimited_travel: bool,
     contact: bool,
@@ -228,7 +226,7 @@ pub fn model_compare_laws<'py>(
     laws: Option<Vec<String>>,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyList>> {
-    let model = vehicle_model(&config, vehicle.as_deref(), keywords)?;
+    let model = vehicle_model(&config, keywords)?;
     let limits = LawSetup {
         travel: TravelLimit::given(travel_limit, unlimited_travel).map_err(value_error)?,
         contact,

@@ -4,7 +4,7 @@
 use crate::analysis::weighting_of;
 use crate::config::PyConfig;
 use crate::errors::value_error;
-use crate::half_car::{vehicle_model, HalfCarKeywords, PyHalfCar};
+use crate::model::{vehicle_model, ModelKeywords};
 use crate::reports;
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::intern;
@@ -170,17 +170,16 @@ pub fn objective_of(py: Python<'_>, config: PyRef<'_, PyConfig>) -> PyResult<(f6
 /// quarter car of `config`, or the half car of `vehicle` with its axles' `keywords`): an array
 /// of shape (len(bs_values), len(bu_values)).
 #[pyfunction]
-#[pyo3(signature = (config, bs_values, bu_values, threads=None, *, vehicle=None, keywords=None))]
+#[pyo3(signature = (config, bs_values, bu_values, threads=None, *, keywords=None))]
 pub fn grid<'py>(
     py: Python<'py>,
     config: PyRef<'_, PyConfig>,
     bs_values: Vec<f64>,
     bu_values: Vec<f64>,
     threads: Option<usize>,
-    vehicle: Option<PyRef<'_, PyHalfCar>>,
-    keywords: Option<HalfCarKeywords>,
+    keywords: Option<ModelKeywords>,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, usize)> {
-    let model = vehicle_model(&config, vehicle.as_deref(), keywords)?;
+    let model = vehicle_model(&config, keywords)?;
     let (nb, nu) = (bs_values.len(), bu_values.len());
     let g = py
         .detach(move || objective_grid(&*model, &bs_values, &bu_values, threads))

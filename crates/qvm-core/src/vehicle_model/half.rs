@@ -337,9 +337,13 @@ pub(super) static MODEL: ModelInfo = ModelInfo {
     build,
 };
 
+fn build(s: &ModelSpec) -> Result<Box<dyn VehicleModel>> {
+    Ok(Box::new(half_car_config(s)?))
+}
+
 /// The half car of `s`: each setting applies to every axle it fits (a vehicle key without an
 /// axle's name to both), the rear's own system and law where given.
-fn build(s: &ModelSpec) -> Result<Box<dyn VehicleModel>> {
+pub fn half_car_config(s: &ModelSpec) -> Result<HalfCarConfig> {
     refuse(
         "plant",
         s.plant == Plant::Linear,
@@ -388,7 +392,7 @@ fn build(s: &ModelSpec) -> Result<Box<dyn VehicleModel>> {
         tire_contact: s.tire_contact,
         seat: s.seat.unwrap_or(HalfCarConfig::DEFAULT_SEAT),
     };
-    Ok(Box::new(config.validated()?))
+    config.validated()
 }
 
 /// The default half car with `keys` set ([`HalfCarVehicle::set`]), later keys winning.

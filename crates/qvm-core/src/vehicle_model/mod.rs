@@ -16,7 +16,7 @@ pub use build::{
     model_named, models, register, CornerLaw, ModelInfo, ModelSpec, VehicleKey, DEFAULT_MODEL,
     MODELS,
 };
-pub use half::half_car_vehicle;
+pub use half::{half_car_config, half_car_vehicle};
 pub use quarter::quarter_vehicle;
 pub use report::{ReportLine, RunReport, Stat};
 pub use ride::ComfortAxis;

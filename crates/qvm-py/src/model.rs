@@ -1,0 +1,148 @@
+//! A vehicle model of the core's registry from Python's settings: the model's name, its
+//! vehicle's keys and the keywords each corner takes where they apply.
+
+use crate::config::PyConfig;
+use crate::errors::value_error;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use qvm_core::vehicle_model::{model_named, CornerLaw, ModelSpec, VehicleKey, VehicleModel};
+use qvm_core::{Actuator, QvmError, SystemKind};
+
+/// What a model's run takes besides the quarter car's `config` (its road, solver, output
+/// interval, weight and tire contact): the model, its vehicle's keys, the corners' systems,
+/// laws and device settings, the speed, the seat and the end time.
+#[derive(FromPyObject)]
+pub struct ModelKeywords {
+    #[pyo3(item)]
+    model: String,
+    #[pyo3(item)]
+    vehicle: Vec<(String, f64)>,
+    #[pyo3(item)]
+    system: String,
+    #[pyo3(item)]
+    law: Option<String>,
+    #[pyo3(item)]
+    rear_system: Option<String>,
+    #[pyo3(item)]
+    rear_law: Option<String>,
+    #[pyo3(item)]
+    params: Vec<(String, f64)>,
+    #[pyo3(item)]
+    c_min: Option<f64>,
+    #[pyo3(item)]
+    c_max: Option<f64>,
+    #[pyo3(item)]
+    force_limit: Option<f64>,
+    #[pyo3(item)]
+    sample_rate: Option<f64>,
+    #[pyo3(item)]
+    low_damping: Option<(f64, f64)>,
+    #[pyo3(item)]
+    lag: Option<f64>,
+    #[pyo3(item)]
+    speed: Option<f64>,
+    #[pyo3(item)]
+    seat: Option<f64>,
+    #[pyo3(item)]
+    t_end: Option<f64>,
+}
+
+impl ModelKeywords {
+    /// The speed, taken out (a frequency response's, not the run's road's).
+    pub(crate) fn take_speed(&mut self) -> Option<f64> {
+        self.speed.take()
+    }
+}
+
+/// A core error in Python's names: a corner's own law and system are `rear_law` and
+/// `rear_system`.
+fn python_error(e: QvmError) -> PyErr {
+    match e.field() {
+        "rear.law" | "rear.system" => {
+            PyValueError::new_err(e.to_string().replacen("rear.", "rear_", 1))
+        }
+        _ => value_error(e),
+    }
+}
+
+/// `f` of the settings of `k` over the quarter car's `config`.
+pub(crate) fn with_spec<R>(
+    config: &PyConfig,
+    k: &ModelKeywords,
+    f: impl FnOnce(&ModelSpec) -> qvm_core::Result<R>,
+) -> PyResult<R> {
+    let q = &config.inner;
+    if q.y0 != [0.0; 4] {
+        return Err(PyValueError::new_err(format!(
+            "invalid y0: applies to the quarter car; a {} starts at rest in equilibrium",
+            k.model
+        )));
+    }
+    let system = |name: &str, field: &str| {
+        name.parse::<SystemKind>().map_err(|e| match field {
+            "" => value_error(e),
+            f => PyValueError::new_err(format!("invalid {f}: {e}")),
+        })
+    };
+    let params: Vec<(&str, f64)> = k.params.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+    let keys: Vec<VehicleKey> = k
+        .vehicle
+        .iter()
+        .map(|(key, v)| VehicleKey::given(key, *v))
+        .collect();
+    let rear_system = k
+        .rear_system
+        .as_deref()
+        .map(|s| system(s, "rear_system"))
+        .transpose()?;
+    let corner_laws: Vec<CornerLaw> = if rear_system.is_some() || k.rear_law.is_some() {
+        vec![CornerLaw {
+            corner: "rear",
+            system: rear_system,
+            law: k.rear_law.as_deref(),
+        }]
+    } else {
+        Vec::new()
+    };
+    let ideal = Actuator::default();
+    let spec = ModelSpec {
+        system: system(&k.system, "")?,
+        law: k.law.as_deref(),
+        params: &params,
+        c_min: k.c_min,
+        c_max: k.c_max,
+        actuator: Actuator {
+            force_limit: k.force_limit.unwrap_or(ideal.force_limit),
+            sample_rate: k.sample_rate,
+            low_damping: k.low_damping,
+            lag: k.lag.unwrap_or(ideal.lag),
+        },
+        corner_laws: &corner_laws,
+        vehicle: &keys,
+        road: q.road.clone(),
+        speed: k.speed,
+        t_end: k.t_end,
+        dt_out: q.dt_out,
+        solver: q.solver,
+        alpha: q.alpha,
+        tire_contact: q.tire_contact,
+        plant: q.plant,
+        seat: k.seat,
+    };
+    f(&spec).map_err(python_error)
+}
+
+/// The run's vehicle model: the quarter car of `config` without `keywords`, else the model
+/// they name, built by the registry.
+pub(crate) fn vehicle_model(
+    config: &PyConfig,
+    keywords: Option<ModelKeywords>,
+) -> PyResult<Box<dyn VehicleModel>> {
+    match keywords {
+        None => Ok(Box::new(config.inner.clone())),
+        Some(k) => {
+            let info = model_named(&k.model).map_err(value_error)?;
+            with_spec(config, &k, |spec| (info.build)(spec))
+        }
+    }
+}
