@@ -228,11 +228,12 @@ fn an_outside_model_runs_through_every_command_that_takes_a_model() {
     // The commands with a paper format for the quarter car give the same numbers through the
     // generic path.
     let f = |args: &[&str]| last(&csv(args));
-    let objective = ["objective", "--system", "active", "--bs", "1500"];
-    assert_eq!(
-        f(&[&objective[..], &["--model", "twin"]].concat()),
-        f(&objective)
-    );
+    for objective in [
+        &["objective", "--system", "active", "--bs", "1500"][..],
+        &["objective", "--system", "passive"],
+    ] {
+        assert_eq!(f(&[objective, &["--model", "twin"]].concat()), f(objective));
+    }
     let twin = csv(&["optimize", "--model", "twin", "--start", "2500,1400"]);
     let quarter = csv(&["optimize", "--start", "2500,1400"]);
     let row = |out: &str| -> Vec<f64> {

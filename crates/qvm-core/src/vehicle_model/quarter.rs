@@ -107,7 +107,12 @@ impl VehicleModel for SimulationConfig {
     }
 
     fn objective_at(&self, x: &[f64]) -> Result<(f64, SolverStatus)> {
-        let s = objective(&self.with_law_values(x))?;
+        // A passive system has no parameters: its objective is its own.
+        let s = if self.system.uses_gains() {
+            objective(&self.with_law_values(x))?
+        } else {
+            objective(self)?
+        };
         Ok((s.objective, s.status))
     }
 

@@ -25,6 +25,27 @@ fn every_model_builds_from_the_default_settings_under_its_name() {
 }
 
 #[test]
+fn every_model_has_its_objective_at_its_own_values_on_every_system() {
+    // A passive model has no parameters; its objective at none is its own run's.
+    for info in MODELS {
+        for system in [
+            SystemKind::Passive,
+            SystemKind::Active,
+            SystemKind::SemiActive,
+        ] {
+            let spec = ModelSpec {
+                system,
+                ..Default::default()
+            };
+            let model = (info.build)(&spec).unwrap();
+            let (f, status) = model.objective_at(&model.values()).unwrap();
+            assert!(status.is_success() && f > 0.0, "{} {system}", info.name);
+            assert_eq!(model.values().is_empty(), system == SystemKind::Passive);
+        }
+    }
+}
+
+#[test]
 fn the_quarter_car_of_the_settings_is_the_config_they_describe() {
     // A law by name with a parameter and a damper range, and a vehicle key.
     let params = [("blend", 0.3)];
