@@ -40,6 +40,7 @@ pub mod ode;
 pub mod optimize;
 pub mod paper;
 pub mod parallel;
+pub mod registry;
 pub mod road;
 pub mod run;
 pub mod sweep;

@@ -8,6 +8,7 @@ const PAPER_HEIGHTS: [f64; 2] = BumpSequence::PAPER_HEIGHTS;
 const PAPER_STARTS: [f64; 2] = BumpSequence::PAPER_STARTS;
 const PAPER_DURATIONS: [f64; 2] = BumpSequence::PAPER_DURATIONS;
 use crate::error::{QvmError, Result};
+use crate::registry::{Named, Registry};
 
 /// A parameter of a road kind.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -241,31 +242,24 @@ pub static ROADS: &[&RoadKind] = &[
     &super::ramp::KIND,
 ];
 
-/// The road kinds registered from outside the core.
-static REGISTERED: std::sync::RwLock<Vec<&'static RoadKind>> = std::sync::RwLock::new(Vec::new());
+/// The core's road kinds and those registered from outside it.
+static REGISTRY: Registry<RoadKind> = Registry::new("road", ROADS);
+
+impl Named for RoadKind {
+    fn name(&self) -> &'static str {
+        self.name
+    }
+}
 
 /// Adds a road kind from outside the core (for a program that embeds the CLI, say), after the
 /// core's; a name already taken is refused.
 pub fn register_road(kind: &'static RoadKind) -> Result<()> {
-    let mut registered = REGISTERED.write().unwrap_or_else(|e| e.into_inner());
-    if ROADS
-        .iter()
-        .chain(registered.iter())
-        .any(|k| k.name == kind.name)
-    {
-        return Err(QvmError::Inconsistent {
-            field: "road".into(),
-            reason: format!("a road kind is already called {}", kind.name),
-        });
-    }
-    registered.push(kind);
-    Ok(())
+    REGISTRY.add(kind)
 }
 
 /// Every road kind: the core's ([`ROADS`]), then those registered.
 pub fn roads() -> Vec<&'static RoadKind> {
-    let registered = REGISTERED.read().unwrap_or_else(|e| e.into_inner());
-    ROADS.iter().chain(registered.iter()).copied().collect()
+    REGISTRY.all()
 }
 
 /// A value left out (`NaN`) as `None`.
@@ -281,17 +275,7 @@ pub fn optional(v: f64) -> Option<f64> {
 /// assert!(qvm_core::road::road_named("cobbles").is_err());
 /// ```
 pub fn road_named(name: &str) -> Result<&'static RoadKind> {
-    let name = name.replace('_', "-");
-    let kinds = roads();
-    kinds
-        .iter()
-        .copied()
-        .find(|k| k.name == name)
-        .ok_or_else(|| QvmError::UnknownName {
-            kind: "road".into(),
-            name,
-            expected: kinds.iter().map(|k| k.name).collect::<Vec<_>>().join(", "),
-        })
+    REGISTRY.named(&name.replace('_', "-"))
 }
 
 /// Every parameter name of every road kind, once each, in registry order.

@@ -6,6 +6,7 @@ use super::VehicleModel;
 use crate::error::{QvmError, Result};
 use crate::model::{Actuator, Plant, TireContact};
 use crate::ode::SolverOptions;
+use crate::registry::{Named, Registry};
 use crate::road::RoadInput;
 use crate::run::SimulationConfig;
 use crate::SystemKind;
@@ -158,31 +159,24 @@ impl PartialEq for ModelInfo {
 /// Every vehicle model, the default first.
 pub static MODELS: &[&ModelInfo] = &[&super::quarter::MODEL, &super::half::MODEL];
 
-/// The models registered from outside the core.
-static REGISTERED: std::sync::RwLock<Vec<&'static ModelInfo>> = std::sync::RwLock::new(Vec::new());
+/// The core's models and those registered from outside it.
+static REGISTRY: Registry<ModelInfo> = Registry::new("vehicle model", MODELS);
+
+impl Named for ModelInfo {
+    fn name(&self) -> &'static str {
+        self.name
+    }
+}
 
 /// Adds a model from outside the core (for a program that embeds the CLI, say), after the
 /// core's; a name already taken is refused.
 pub fn register(info: &'static ModelInfo) -> Result<()> {
-    let mut registered = REGISTERED.write().unwrap_or_else(|e| e.into_inner());
-    if MODELS
-        .iter()
-        .chain(registered.iter())
-        .any(|m| m.name == info.name)
-    {
-        return Err(QvmError::Inconsistent {
-            field: "model".into(),
-            reason: format!("a model is already called {}", info.name),
-        });
-    }
-    registered.push(info);
-    Ok(())
+    REGISTRY.add(info)
 }
 
 /// Every vehicle model: the core's ([`MODELS`]), then those registered.
 pub fn models() -> Vec<&'static ModelInfo> {
-    let registered = REGISTERED.read().unwrap_or_else(|e| e.into_inner());
-    MODELS.iter().chain(registered.iter()).copied().collect()
+    REGISTRY.all()
 }
 
 /// The default model: the paper's quarter car.
@@ -201,16 +195,7 @@ pub static DEFAULT_MODEL: &ModelInfo = &super::quarter::MODEL;
 /// assert!(model_named("full").unwrap_err().to_string().contains("quarter-car, half-car"));
 /// ```
 pub fn model_named(name: &str) -> Result<&'static ModelInfo> {
-    let models = models();
-    models
-        .iter()
-        .copied()
-        .find(|m| m.name == name)
-        .ok_or_else(|| QvmError::UnknownName {
-            kind: "vehicle model".into(),
-            name: name.into(),
-            expected: models.iter().map(|m| m.name).collect::<Vec<_>>().join(", "),
-        })
+    REGISTRY.named(name)
 }
 
 /// An error naming `field` with `why` when it is `given`.
