@@ -64,18 +64,7 @@ impl HalfCarFrame {
         }
         let mut v = self.vehicle;
         for &(name, value) in vehicle {
-            if HalfCarVehicle::BODY_KEYS.contains(&name) {
-                v.set_body(name, value)?;
-            } else if name == "ms" {
-                return Err(QvmError::Inconsistent {
-                    field: "ms".into(),
-                    reason: "a half car's body mass is its mass, shared by the axles by a and b: sweep mass, a or b".into(),
-                });
-            } else {
-                for axle in Axle::BOTH {
-                    v.set_axle(axle, name, value)?;
-                }
-            }
+            v.set(name, value)?;
         }
         let axle = AxleSetup {
             system: point.system,
