@@ -211,6 +211,23 @@ impl<'c> HalfCar<'c> {
     fn couplings(&self, t: f64, y: &HalfState, modes: HalfMode) -> [f64; 2] {
         self.forces(y, modes, self.road_heights(t)).1
     }
+
+    /// The coupling axle `i`'s decisions see at `(t, y)`, as [`HalfCar::couplings`] gives it:
+    /// from the other axle's own forces alone unless that axle slides too (its force then
+    /// depends on this axle's, and both are solved together).
+    #[inline]
+    fn coupling_of(&self, t: f64, y: &HalfState, modes: HalfMode, i: usize) -> f64 {
+        let j = 1 - i;
+        if self.cross == 0.0 {
+            return 0.0;
+        }
+        if modes[j].device == DeviceState::Sliding {
+            return self.couplings(t, y, modes)[i];
+        }
+        let car = &self.axles[j];
+        let f = car.forces_coupled(&self.corner(y, j), modes[j], car.road.height(t), None, 0.0);
+        self.cross * (f.device - f.spring)
+    }
 }
 
 impl OdeSystem<8> for HalfCar<'_> {
@@ -253,7 +270,7 @@ impl OdeSystem<8> for HalfCar<'_> {
         let i = which.axle.index();
         // Only a switching device's guard depends on the other axle.
         let k = if which.guard == Guard::Device && modes[i].device != DeviceState::Smooth {
-            self.couplings(t, y, modes)[i]
+            self.coupling_of(t, y, modes, i)
         } else {
             0.0
         };
