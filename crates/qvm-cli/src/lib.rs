@@ -10,11 +10,12 @@
 
 mod args;
 mod commands;
+mod generate;
 mod output;
 mod progress;
 mod svg;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 use commands::*;
 use std::ffi::OsString;
 
@@ -62,6 +63,10 @@ enum Command {
     /// A markdown report with SVG figures: passive, active and semi-active on the paper's
     /// bumps and on an ISO 8608 road (comfort, road holding, travel, actuator effort).
     Report(report::ReportArgs),
+    /// The completion script of a shell (bash, zsh, fish, elvish, powershell), on stdout.
+    Completions(generate::CompletionsArgs),
+    /// The man page in roff (of a subcommand when named), on stdout: `qvm-cli man | man -l -`.
+    Man(generate::ManArgs),
 }
 
 /// What went wrong, and so the exit code.
@@ -107,6 +112,8 @@ where
         Command::Controllers(a) => controllers::run(a),
         Command::Clairvoyant(a) => clairvoyant::run(a),
         Command::Sweep(a) => sweep::run(a),
+        Command::Completions(a) => generate::completions(a, Cli::command()),
+        Command::Man(a) => generate::man(a, Cli::command()),
     };
     match result {
         Ok(()) | Err(CliError::ClosedPipe) => 0,
