@@ -17,7 +17,7 @@ from ._inputs import LAW_PARAMETERS, _config, _instance, _number, _numbers, _rea
 HALF_CAR_SIGNALS: tuple[str, ...] = tuple(_core.HALF_CAR_SIGNALS)
 
 #: The keywords only a half car takes.
-HALF_CAR_OPTIONS = frozenset(("rear_system", "rear_law", "speed", "seat"))
+HALF_CAR_OPTIONS = frozenset(("rear_system", "rear_law", "speed", "seat", "seat_y", "track"))
 
 #: The law and device keywords, which each axle takes where they apply (the rest configure the run).
 _AXLE_OPTIONS = frozenset(("law", "bs", "bu", "c_min", "c_max", "force_limit", "sample_rate", "low_damping", "lag",
@@ -164,7 +164,7 @@ def _keywords(system: str, kwargs: dict[str, Any], vehicle: Any = None,
                          "runs on its non-linear elements")
     given = {k: kwargs.pop(k) for k in list(kwargs) if k in HALF_CAR_OPTIONS | _AXLE_OPTIONS}
     given = {k: v for k, v in given.items() if v is not None}
-    for k in ("law", "rear_system", "rear_law"):
+    for k in ("law", "rear_system", "rear_law", "track"):
         if k in given:
             _instance(k, given[k], str, "a name")
     params = [(n, _number(n, given.pop(n))) for n in ("bs", "bu", *LAW_PARAMETERS) if n in given]
@@ -173,9 +173,9 @@ def _keywords(system: str, kwargs: dict[str, Any], vehicle: Any = None,
         "low_damping": tuple(_numbers("low_damping", given.pop("low_damping"), 2, "(c1, c2)"))
         if "low_damping" in given else None,
     }
-    for k in ("law", "rear_system", "rear_law"):
+    for k in ("law", "rear_system", "rear_law", "track"):
         keywords[k] = given.pop(k, None)
-    for k in ("c_min", "c_max", "force_limit", "sample_rate", "lag", "speed", "seat"):
+    for k in ("c_min", "c_max", "force_limit", "sample_rate", "lag", "speed", "seat", "seat_y"):
         keywords[k] = _number(k, given[k]) if k in given else None
     # The run's t_end stays in the rest too; the half car reads it for its own end time.
     t_end = kwargs.get("t_end")

@@ -113,7 +113,7 @@ fn a_vehicle_flag_sets_both_axles_of_a_half_car() {
             ));
     }
     qvm()
-        .args(["simulate", "--model", "full-car"])
+        .args(["simulate", "--model", "truck"])
         .assert()
         .code(2)
         .stderr(predicate::str::contains("quarter-car").and(predicate::str::contains("half-car")));

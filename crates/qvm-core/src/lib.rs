@@ -33,6 +33,7 @@
 pub mod analysis;
 pub mod batch;
 pub mod error;
+pub mod full_car;
 pub mod half_car;
 pub mod lq;
 pub mod model;

@@ -44,6 +44,10 @@ pub struct ModelKeywords {
     #[pyo3(item)]
     seat: Option<f64>,
     #[pyo3(item)]
+    seat_y: Option<f64>,
+    #[pyo3(item)]
+    track: Option<String>,
+    #[pyo3(item)]
     t_end: Option<f64>,
 }
 
@@ -128,6 +132,13 @@ pub(crate) fn with_spec<R>(
         tire_contact: q.tire_contact,
         plant: q.plant,
         seat: k.seat,
+        seat_y: k.seat_y,
+        track: k
+            .track
+            .as_deref()
+            .map(str::parse)
+            .transpose()
+            .map_err(|e: QvmError| PyValueError::new_err(format!("invalid track: {e}")))?,
     };
     f(&spec).map_err(python_error)
 }

@@ -168,12 +168,22 @@ impl HalfCarConfig {
         speed: Option<f64>,
         t_end: Option<f64>,
     ) -> Result<f64> {
+        Self::end_time_behind(vehicle.wheelbase(), road, speed, t_end)
+    }
+
+    /// [`HalfCarConfig::end_time`] for wheels `wheelbase` (m) behind the first ones.
+    pub fn end_time_behind(
+        wheelbase: f64,
+        road: &RoadInput,
+        speed: Option<f64>,
+        t_end: Option<f64>,
+    ) -> Result<f64> {
         if let Some(t) = t_end {
             return Ok(t);
         }
         match road {
             RoadInput::Profile(p) => {
-                let t = p.behind(vehicle.wheelbase()).duration();
+                let t = p.behind(wheelbase).duration();
                 if t.is_finite() {
                     Ok(t)
                 } else {
@@ -184,14 +194,14 @@ impl HalfCarConfig {
                 }
             }
             RoadInput::Bumps(_) => {
-                let rear = road.behind(vehicle.wheelbase(), speed)?;
+                let rear = road.behind(wheelbase, speed)?;
                 let last = [rear.last_bump_end(), road.last_bump_end()];
                 Ok(SimulationConfig::settled_after(
                     last.into_iter().flatten().reduce(f64::max),
                 ))
             }
             RoadInput::Open(r) => {
-                let rear = road.behind(vehicle.wheelbase(), speed)?;
+                let rear = road.behind(wheelbase, speed)?;
                 match (r.duration(), rear.duration()) {
                     (Some(a), Some(b)) => Ok(a.max(b)),
                     _ => {

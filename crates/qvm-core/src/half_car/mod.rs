@@ -21,6 +21,7 @@ pub use linear::{
     half_car_frequency_response, half_car_linear_model, half_car_linearisation, HalfCarResponse,
 };
 pub use model::{AxleGuard, HalfCar, HalfMode, HalfState, AXLE_GUARDS};
+pub(crate) use run::corner_summaries;
 pub use run::{simulate_half_car, AxleSummary, HalfCarRun, HalfCarSummary, MAX_HALF_CAR_SAMPLES};
 pub use sample::HalfCarSample;
 pub use setup::AxleSettings;

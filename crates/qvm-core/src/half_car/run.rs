@@ -5,10 +5,10 @@ use super::model::{HalfCar, HalfMode, HalfState};
 use super::sample::HalfCarSample;
 use super::vehicle::Axle;
 use crate::error::Result;
-use crate::model::DeviceState;
+use crate::model::{DeviceState, Mode};
 use crate::ode::{self, SolverReport, SolverStats, SolverStatus};
 use crate::run::summary::{intervals, EffortMeter};
-use crate::run::{ActuatorReport, Airborne, ContactLoss};
+use crate::run::{ActuatorReport, Airborne, ContactLoss, Sample};
 
 /// What one axle reports.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -149,9 +149,33 @@ pub(super) fn summarise(
     report: &SolverReport<8, HalfMode>,
     samples: &[HalfCarSample],
 ) -> HalfCarSummary {
+    let span = report.t;
+    HalfCarSummary {
+        status: report.status,
+        t_final: report.t,
+        stats: report.stats,
+        objective: if span > 0.0 {
+            report.quadrature / span
+        } else {
+            0.0
+        },
+        axles: corner_summaries(loads, report, samples, |s| &s.axles),
+        range_exit: None,
+    }
+}
+
+/// What each of a model's `C` corners reports over its run: its switches and slides from the
+/// modes, its flights, its contact loss, and its peaks and effort over the samples (each
+/// sample's corners by `corners`).
+pub(crate) fn corner_summaries<S, const N: usize, const C: usize>(
+    loads: [f64; C],
+    report: &SolverReport<N, [Mode; C]>,
+    samples: &[S],
+    corners: impl Fn(&S) -> &[Sample; C],
+) -> [AxleSummary; C] {
     let start = report.transitions.first().map_or(report.mode, |tr| tr.from);
-    let losses = contact_losses(loads, report, samples);
-    let axles = [0, 1].map(|i| {
+    let losses = contact_losses(loads, report, samples, &corners);
+    std::array::from_fn(|i| {
         let sliding = intervals(report, 0.0, start[i].device == DeviceState::Sliding, |m| {
             m[i].device == DeviceState::Sliding
         });
@@ -159,7 +183,7 @@ pub(super) fn summarise(
         let mut effort = EffortMeter::default();
         let (mut peak_travel, mut peak_tire) = (0.0f64, 0.0f64);
         for s in samples {
-            let a = &s.axles[i];
+            let a = &corners(s)[i];
             peak_travel = peak_travel.max(a.suspension_travel.abs());
             peak_tire = peak_tire.max(a.tire_force.abs());
             effort.add(a);
@@ -184,61 +208,52 @@ pub(super) fn summarise(
             peak_tire_force: peak_tire,
             device: effort.finish(),
         }
-    });
-    let span = report.t;
-    HalfCarSummary {
-        status: report.status,
-        t_final: report.t,
-        stats: report.stats,
-        objective: if span > 0.0 {
-            report.quadrature / span
-        } else {
-            0.0
-        },
-        axles,
-        range_exit: None,
-    }
+    })
 }
 
 /// Each wheel's contact loss from the located sign changes of the product of the contact
 /// forces: each change is the wheel whose contact force changes sign between the output
 /// samples around it (or, when both or neither do, the one nearer zero).
-fn contact_losses(
-    load: [f64; 2],
-    report: &SolverReport<8, HalfMode>,
-    samples: &[HalfCarSample],
-) -> [ContactLoss; 2] {
-    let mut loss = [ContactLoss::default(); 2];
-    let Some(first) = samples.first() else {
+fn contact_losses<S, const N: usize, const C: usize>(
+    load: [f64; C],
+    report: &SolverReport<N, [Mode; C]>,
+    samples: &[S],
+    corners: &impl Fn(&S) -> &[Sample; C],
+) -> [ContactLoss; C] {
+    let mut loss = [ContactLoss::default(); C];
+    let Some(first) = samples.first().map(corners) else {
         return loss;
     };
-    let mut negative_since: [Option<f64>; 2] =
-        [0, 1].map(|i| (first.axles[i].contact_force < 0.0).then_some(first.t));
+    let mut negative_since: [Option<f64>; C] =
+        std::array::from_fn(|i| (first[i].contact_force < 0.0).then_some(first[i].t));
     for (i, since) in negative_since.iter().enumerate() {
         if since.is_some() {
             loss[i].episodes = 1;
-            loss[i].first_time = Some(first.t);
+            loss[i].first_time = Some(first[i].t);
         }
     }
     for c in &report.crossings {
-        let k = samples.partition_point(|s| s.t <= c.t);
+        let k = samples.partition_point(|s| corners(s)[0].t <= c.t);
         let (before, after) = (
-            &samples[k.saturating_sub(1)],
-            &samples[k.min(samples.len() - 1)],
+            corners(&samples[k.saturating_sub(1)]),
+            corners(&samples[k.min(samples.len() - 1)]),
         );
-        let flips = [0, 1]
-            .map(|i| (before.axles[i].contact_force < 0.0) != (after.axles[i].contact_force < 0.0));
-        let wheel = match flips {
-            [true, false] => 0,
-            [false, true] => 1,
+        let flips: Vec<usize> = (0..C)
+            .filter(|&i| (before[i].contact_force < 0.0) != (after[i].contact_force < 0.0))
+            .collect();
+        let wheel = match flips[..] {
+            [only] => only,
             _ => {
-                let near = if c.t - before.t <= after.t - c.t {
+                // Both or neither flipped between the samples: the one nearer to zero.
+                let near = if c.t - before[0].t <= after[0].t - c.t {
                     before
                 } else {
                     after
                 };
-                let rel = |i: usize| near.axles[i].contact_force.abs() / load[i];
-                usize::from(rel(1) < rel(0))
+                let rel = |i: usize| near[i].contact_force.abs() / load[i];
+                (0..C)
+                    .min_by(|&a, &b| rel(a).total_cmp(&rel(b)))
+                    .expect("a corner")
             }
         };
         match negative_since[wheel].take() {
@@ -250,7 +265,7 @@ fn contact_losses(
             }
         }
     }
-    for i in 0..2 {
+    for i in 0..C {
         if let Some(s) = negative_since[i] {
             loss[i].total_time += report.t - s;
         }

@@ -101,6 +101,10 @@ pub struct ModelSpec<'a> {
     pub plant: Plant,
     /// The seat's position ahead of the centre of mass (m), for a model with a body.
     pub seat: Option<f64>,
+    /// The seat's position left of the centreline (m), for a model with two tracks.
+    pub seat_y: Option<f64>,
+    /// The tracks the road lies on, for a model with two tracks (the other is flat).
+    pub track: Option<crate::full_car::Track>,
 }
 
 impl Default for ModelSpec<'_> {
@@ -125,6 +129,8 @@ impl Default for ModelSpec<'_> {
             tire_contact: d.tire_contact,
             plant: d.plant,
             seat: None,
+            seat_y: None,
+            track: None,
         }
     }
 }
@@ -157,7 +163,11 @@ impl PartialEq for ModelInfo {
 }
 
 /// Every vehicle model, the default first.
-pub static MODELS: &[&ModelInfo] = &[&super::quarter::MODEL, &super::half::MODEL];
+pub static MODELS: &[&ModelInfo] = &[
+    &super::quarter::MODEL,
+    &super::half::MODEL,
+    &super::full::MODEL,
+];
 
 /// The core's models and those registered from outside it.
 static REGISTRY: Registry<ModelInfo> = Registry::new("vehicle model", MODELS);

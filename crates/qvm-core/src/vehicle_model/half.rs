@@ -345,6 +345,16 @@ fn build(s: &ModelSpec) -> Result<Box<dyn VehicleModel>> {
 /// axle's name to both), the rear's own system and law where given.
 pub fn half_car_config(s: &ModelSpec) -> Result<HalfCarConfig> {
     refuse(
+        "seat_y",
+        s.seat_y.is_some(),
+        "applies to a model with two tracks (model full-car); the half car has one track",
+    )?;
+    refuse(
+        "track",
+        s.track.is_some(),
+        "applies to a model with two tracks (model full-car); the half car has one track",
+    )?;
+    refuse(
         "plant",
         s.plant == Plant::Linear,
         "linear applies to the quarter car; the half car runs on its non-linear elements",

@@ -5,6 +5,7 @@
 pub mod build;
 pub mod clairvoyant;
 pub mod comparison;
+mod full;
 mod half;
 pub mod laws;
 mod quarter;
@@ -16,6 +17,7 @@ pub use build::{
     model_named, models, register, CornerLaw, ModelInfo, ModelSpec, VehicleKey, DEFAULT_MODEL,
     MODELS,
 };
+pub use full::full_car_config;
 pub use half::{half_car_config, half_car_vehicle};
 pub use quarter::quarter_vehicle;
 pub use report::{ReportLine, RunReport, Stat};

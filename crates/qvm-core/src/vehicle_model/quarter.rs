@@ -230,6 +230,16 @@ pub(super) static MODEL: ModelInfo = ModelInfo {
 /// The quarter car of `s`: a half car's settings are refused, naming the model that has them.
 fn build(s: &ModelSpec) -> Result<Box<dyn VehicleModel>> {
     refuse(
+        "seat_y",
+        s.seat_y.is_some(),
+        "applies to a model with two tracks (model full-car); the quarter car has one corner",
+    )?;
+    refuse(
+        "track",
+        s.track.is_some(),
+        "applies to a model with two tracks (model full-car); the quarter car has one corner",
+    )?;
+    refuse(
         "seat",
         s.seat.is_some(),
         "applies to a model with a body (model half-car); the quarter car has none",

@@ -7,6 +7,7 @@ mod clairvoyant;
 mod element_range;
 mod extension_points;
 mod frequency;
+mod full_car;
 mod half_car;
 mod iso;
 mod laws;

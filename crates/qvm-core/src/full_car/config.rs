@@ -1,0 +1,278 @@
+//! One full-car run's specification: the vehicle, each corner's system and law, the road and
+//! the tracks it lies on, the seat, and the run's settings.
+
+use super::model::FullCar;
+use super::vehicle::{Corner, FullCarVehicle};
+use crate::error::{QvmError, Result};
+use crate::half_car::{AxleSetup, HalfCarConfig};
+use crate::model::TireContact;
+use crate::ode::SolverOptions;
+use crate::optimize::Bounds;
+use crate::paper::law_box;
+use crate::road::RoadInput;
+use crate::run::SimulationConfig;
+use crate::SystemKind;
+
+/// The tracks a road lies on; the other track is flat.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Track {
+    /// Both tracks: the car heaves and pitches and does not roll.
+    #[default]
+    Both,
+    /// The left track alone (the twist test: the wheels on one side).
+    Left,
+    /// The right track alone.
+    Right,
+}
+
+impl Track {
+    /// Every track choice.
+    pub const ALL: [Track; 3] = [Track::Both, Track::Left, Track::Right];
+
+    /// The name in the CLI and Python.
+    pub fn name(self) -> &'static str {
+        match self {
+            Track::Both => "both",
+            Track::Left => "left",
+            Track::Right => "right",
+        }
+    }
+
+    /// Whether the road lies under `corner`.
+    pub fn covers(self, corner: Corner) -> bool {
+        match self {
+            Track::Both => true,
+            Track::Left => corner.is_left(),
+            Track::Right => !corner.is_left(),
+        }
+    }
+}
+
+impl std::str::FromStr for Track {
+    type Err = QvmError;
+    fn from_str(s: &str) -> Result<Self> {
+        Track::ALL
+            .into_iter()
+            .find(|t| t.name() == s)
+            .ok_or_else(|| QvmError::UnknownName {
+                kind: "track".into(),
+                name: s.into(),
+                expected: "both, left, right".into(),
+            })
+    }
+}
+
+/// One full-car run.
+#[derive(Debug, Clone)]
+pub struct FullCarConfig {
+    /// The vehicle.
+    pub vehicle: FullCarVehicle,
+    /// Each corner's system and law, in [`Corner::ALL`]'s order.
+    pub corners: [AxleSetup; 4],
+    /// The road under the front wheels of the tracks it lies on.
+    pub road: RoadInput,
+    /// The tracks the road lies on.
+    pub track: Track,
+    /// The vehicle's speed for a road given in time, m/s; `None`: each bump's own speed.
+    pub speed: Option<f64>,
+    /// End time, s; `None`: from the road, as the half car's ([`HalfCarConfig::end_time`]).
+    pub t_end: Option<f64>,
+    /// Output interval, s.
+    pub dt_out: f64,
+    /// Solver settings.
+    pub solver: SolverOptions,
+    /// Weight `α` of the wheel accelerations in the objective.
+    pub alpha: f64,
+    /// Bilateral or unilateral tires (every wheel).
+    pub tire_contact: TireContact,
+    /// The seat's position `(x ahead, y left)` of the centre of mass, m.
+    pub seat: [f64; 2],
+}
+
+impl Default for FullCarConfig {
+    fn default() -> Self {
+        let half = HalfCarConfig::default();
+        FullCarConfig {
+            vehicle: FullCarVehicle::default(),
+            corners: std::array::from_fn(|_| AxleSetup::default()),
+            road: half.road,
+            track: Track::default(),
+            speed: half.speed,
+            t_end: None,
+            dt_out: half.dt_out,
+            solver: half.solver,
+            alpha: half.alpha,
+            tire_contact: half.tire_contact,
+            seat: FullCarConfig::DEFAULT_SEAT,
+        }
+    }
+}
+
+impl FullCarConfig {
+    /// The default seat: above the centre of mass, m.
+    pub const DEFAULT_SEAT: [f64; 2] = [0.0, 0.0];
+
+    /// This run with every corner on `system` ([`AxleSetup::for_system`]).
+    pub fn for_system(&self, system: SystemKind) -> FullCarConfig {
+        FullCarConfig {
+            corners: self.corners.clone().map(|c| c.for_system(system)),
+            ..self.clone()
+        }
+    }
+
+    /// The road under `corner`'s wheel: the run's road (a wheelbase later at the rear) on the
+    /// tracks it lies on, flat on the other.
+    pub fn road_of(&self, corner: Corner) -> Result<RoadInput> {
+        if !self.track.covers(corner) {
+            return Ok(RoadInput::Flat);
+        }
+        match corner.axle() {
+            crate::half_car::Axle::Front => Ok(self.road.clone()),
+            crate::half_car::Axle::Rear => self.road.behind(self.vehicle.wheelbase(), self.speed),
+        }
+    }
+
+    /// The run's end time, s: `t_end`, or the half car's on this road.
+    pub fn end(&self) -> Result<f64> {
+        HalfCarConfig::end_time_behind(self.vehicle.wheelbase(), &self.road, self.speed, self.t_end)
+    }
+
+    /// The quarter-car run of `corner`: its wheel and elements with the body's static share
+    /// as `ms`, its system and law, its road. Its errors name the corner (`front_left.` +
+    /// field).
+    pub fn corner_config(&self, corner: Corner) -> Result<SimulationConfig> {
+        let s = &self.corners[corner.index()];
+        let cfg = SimulationConfig {
+            system: s.system,
+            vehicle: self.vehicle.corner(corner),
+            road: self.road_of(corner)?,
+            t_end: self.end()?,
+            dt_out: self.dt_out,
+            solver: self.solver,
+            y0: [0.0; 4],
+            alpha: self.alpha,
+            tire_contact: self.tire_contact,
+            actuator: s.actuator,
+            law: s.law.clone(),
+            damper: s.damper,
+            plant: crate::model::Plant::NonLinear,
+        };
+        let prefix = format!("{}.", corner.name());
+        if s.actuator.lag != 0.0 {
+            return Err(QvmError::Inconsistent {
+                field: format!("{prefix}lag"),
+                reason:
+                    "the full car has no actuator-lag state; the lag applies to the quarter car"
+                        .into(),
+            });
+        }
+        let shared = [
+            "t_end",
+            "dt_out",
+            "rtol",
+            "atol",
+            "alpha",
+            "first_step",
+            "max_step",
+            "max_steps",
+        ];
+        cfg.validated().map_err(|e| {
+            if shared.contains(&e.field()) {
+                e
+            } else {
+                e.in_field(&prefix)
+            }
+        })
+    }
+
+    /// Check every field; the error names it.
+    pub fn validated(self) -> Result<Self> {
+        let v = self.vehicle.validated()?;
+        let [x, y] = self.seat;
+        if !(x.is_finite() && (-v.b..=v.a).contains(&x)) {
+            return Err(QvmError::invalid(
+                "seat",
+                x,
+                &format!("must lie within the wheelbase, from -b = {} to a = {} m ahead of the centre of mass", -v.b, v.a),
+            ));
+        }
+        let half = 0.5 * v.track_front.min(v.track_rear);
+        if !(y.is_finite() && y.abs() <= half) {
+            return Err(QvmError::invalid(
+                "seat_y",
+                y,
+                &format!(
+                    "must lie within the narrower track, at most {half} m from the centreline"
+                ),
+            ));
+        }
+        for c in Corner::ALL {
+            self.corner_config(c)?;
+        }
+        Ok(self)
+    }
+
+    /// The corners' runs and, from them, the model (each law built once).
+    pub(super) fn model<'c>(&self, corners: &'c [SimulationConfig; 4]) -> Result<FullCar<'c>> {
+        let cars = [
+            corners[0].model()?,
+            corners[1].model()?,
+            corners[2].model()?,
+            corners[3].model()?,
+        ];
+        Ok(FullCar::new(self.vehicle, cars, self.alpha))
+    }
+
+    /// The tunable parameters: each corner's law parameters after the corner's name.
+    pub fn parameter_names(&self) -> Vec<String> {
+        Corner::ALL
+            .iter()
+            .flat_map(|&c| {
+                self.corners[c.index()]
+                    .parameter_names()
+                    .into_iter()
+                    .map(move |n| format!("{}_{n}", c.name()))
+            })
+            .collect()
+    }
+
+    /// The tunable parameters' values, in [`FullCarConfig::parameter_names`]' order.
+    pub fn values(&self) -> Vec<f64> {
+        self.corners.iter().flat_map(|s| s.values()).collect()
+    }
+
+    /// This run with the tunable parameters at `x`.
+    pub fn with_values(&self, x: &[f64]) -> FullCarConfig {
+        let mut at = 0;
+        let corners = self.corners.clone().map(|s| {
+            let n = s.values().len();
+            let out = s.with_values(&x[at..at + n]);
+            at += n;
+            out
+        });
+        FullCarConfig {
+            corners,
+            ..self.clone()
+        }
+    }
+
+    /// The box of the tunable parameters: each corner's law box.
+    pub fn tuning_box(&self) -> Result<Bounds> {
+        let (mut lo, mut hi) = (Vec::new(), Vec::new());
+        for c in Corner::ALL {
+            let s = &self.corners[c.index()];
+            if s.system.uses_gains() {
+                let b = law_box(s.law.info).map_err(|e| e.in_field(&format!("{}.", c.name())))?;
+                lo.extend_from_slice(b.lower());
+                hi.extend_from_slice(b.upper());
+            }
+        }
+        if lo.is_empty() {
+            return Err(QvmError::Inconsistent {
+                field: "system".into(),
+                reason: "no corner has a controller to tune; use active or semi-active".into(),
+            });
+        }
+        Bounds::new(lo, hi)
+    }
+}

@@ -1,0 +1,424 @@
+//! The full car through the door: four corners (`front_left_`, ...), every corner's law
+//! parameters, the mean of the corners' Eq. (24), and the seat's ISO 2631-1 comfort in
+//! vertical, pitch and roll.
+
+use super::build::{refuse, ModelInfo, ModelSpec};
+use super::{ComfortAxis, VehicleModel};
+use super::{ReportLine, RunReport, Stat};
+use crate::analysis::comfort::Weighting;
+use crate::analysis::linear_model::LinearModel;
+use crate::error::{QvmError, Result};
+use crate::full_car::{
+    full_car_linear_model, full_car_objective, full_car_seat_comfort, simulate_full_car, Corner,
+    FullCarConfig, FullCarSample, FullCarVehicle, ROLL_FACTOR,
+};
+use crate::half_car::{Axle, AxleSettings, AxleSetup, PITCH_FACTOR};
+use crate::model::laws::LawSpec;
+use crate::model::{DamperSetting, Plant};
+use crate::ode::SolverStatus;
+use crate::optimize::Bounds;
+use crate::paper::Measure;
+use crate::road::RoadInput;
+use crate::{Gains, SystemKind};
+
+impl VehicleModel for FullCarConfig {
+    fn name(&self) -> &'static str {
+        "full-car"
+    }
+
+    fn corners(&self) -> Vec<&'static str> {
+        Corner::ALL.iter().map(|c| c.name()).collect()
+    }
+
+    fn check(&self) -> Result<()> {
+        self.clone().validated().map(|_| ())
+    }
+
+    fn parameter_names(&self) -> Vec<String> {
+        FullCarConfig::parameter_names(self)
+    }
+
+    fn values(&self) -> Vec<f64> {
+        FullCarConfig::values(self)
+    }
+
+    fn tuning_box(&self) -> Result<Bounds> {
+        FullCarConfig::tuning_box(self)
+    }
+
+    fn objective_at(&self, x: &[f64]) -> Result<(f64, SolverStatus)> {
+        full_car_objective(&self.with_values(x))
+    }
+
+    fn linear_model(&self) -> Result<LinearModel> {
+        full_car_linear_model(self)
+    }
+
+    fn actuated(&self) -> Result<LinearModel> {
+        let corner = AxleSetup {
+            system: SystemKind::Active,
+            law: LawSpec::skyhook(Gains::new(0.0, 0.0)?),
+            ..Default::default()
+        };
+        full_car_linear_model(&FullCarConfig {
+            corners: std::array::from_fn(|_| corner.clone()),
+            ..self.clone()
+        })
+    }
+
+    fn wheel_roads(&self) -> Result<(Vec<RoadInput>, f64)> {
+        Ok((
+            Corner::ALL
+                .iter()
+                .map(|&c| self.road_of(c))
+                .collect::<Result<_>>()?,
+            self.end()?,
+        ))
+    }
+
+    fn alpha(&self) -> f64 {
+        self.alpha
+    }
+
+    fn passive_travel(&self, dt_out: f64) -> Result<f64> {
+        let passive = FullCarConfig {
+            corners: std::array::from_fn(|_| AxleSetup::default()),
+            dt_out,
+            ..self.clone()
+        };
+        let run = simulate_full_car(&passive)?;
+        if !run.summary.status.is_success() {
+            return Err(QvmError::Numerical {
+                reason: format!(
+                    "the passive run that sets the default travel limit failed: {}",
+                    run.summary.explain(&passive.solver)
+                ),
+            });
+        }
+        Ok(run
+            .summary
+            .corners
+            .iter()
+            .map(|c| c.peak_travel)
+            .fold(0.0, f64::max))
+    }
+
+    fn columns(&self) -> Vec<String> {
+        FullCarSample::columns()
+    }
+
+    fn stream(&self, row: &mut dyn FnMut(&[f64]) -> bool, stats: bool) -> Result<RunReport> {
+        let run = simulate_full_car(self)?;
+        for s in &run.samples {
+            if !row(&s.values()) {
+                break;
+            }
+        }
+        let s = &run.summary;
+        let mut lines = vec![ReportLine::of(vec![
+            ("nfev", Stat::Count(s.stats.nfev)),
+            ("accepted", Stat::Count(s.stats.naccept)),
+            ("rejected", Stat::Count(s.stats.nreject)),
+            ("objective", Stat::Value(s.objective)),
+        ])];
+        for c in Corner::ALL {
+            let a = &s.corners[c.index()];
+            lines.push(
+                ReportLine::of(vec![
+                    ("switches", Stat::Count(a.switches)),
+                    ("slides", Stat::Count(a.slides)),
+                    ("sliding_s", Stat::Value(a.sliding_time)),
+                    ("contact_loss_s", Stat::Value(a.contact_loss.total_time)),
+                    ("airborne_s", Stat::Value(a.airborne.total_time)),
+                    ("peak_travel_m", Stat::Value(a.peak_travel)),
+                    ("peak_tire_force_N", Stat::Value(a.peak_tire_force)),
+                    ("device_peak_force_N", Stat::Value(a.device.peak_force)),
+                    ("device_rms_force_N", Stat::Value(a.device.rms_force)),
+                    ("device_mean_power_W", Stat::Value(a.device.mean_power)),
+                    ("dissipated_J", Stat::Value(a.device.dissipated)),
+                    ("injected_J", Stat::Value(a.device.injected)),
+                ])
+                .labelled(c.name()),
+            );
+        }
+        if stats {
+            lines.push(match full_car_seat_comfort(&run.samples) {
+                Ok(c) => ReportLine::of(vec![
+                    ("a_w_vertical_m_s2", Stat::Value(c.vertical.a_w)),
+                    ("a_w_pitch_rad_s2", Stat::Value(c.pitch.a_w)),
+                    ("a_w_roll_rad_s2", Stat::Value(c.roll.a_w)),
+                    ("a_v_m_s2", Stat::Value(c.combined)),
+                ])
+                .labelled("seat"),
+                Err(e) => ReportLine {
+                    label: Some("seat".into()),
+                    values: Vec::new(),
+                    note: Some(format!("no ISO 2631 values: {e}")),
+                },
+            });
+        } else {
+            lines.clear();
+        }
+        Ok(RunReport {
+            failure: (!s.status.is_success()).then(|| s.explain(&self.solver)),
+            stats: lines,
+            contact_loss: Corner::ALL
+                .iter()
+                .map(|c| (Some(c.name()), s.corners[c.index()].contact_loss))
+                .collect(),
+            range_exit: None,
+        })
+    }
+
+    fn on_system(&self, system: SystemKind) -> Box<dyn VehicleModel> {
+        Box::new(self.for_system(system))
+    }
+
+    fn laws(&self) -> Vec<Option<&'static str>> {
+        self.corners
+            .iter()
+            .map(|a| a.system.uses_gains().then_some(a.law.info.name))
+            .collect()
+    }
+
+    fn dt_out(&self) -> f64 {
+        self.dt_out
+    }
+
+    fn static_loads(&self) -> Vec<f64> {
+        Corner::ALL
+            .map(|c| self.vehicle.corner(c).static_tire_load())
+            .to_vec()
+    }
+
+    fn compared(&self) -> Vec<(&'static str, String)> {
+        let mut out = [
+            ("seat_acceleration", "seat_acceleration_m_s2"),
+            ("heave_acceleration", "heave_acceleration_m_s2"),
+            ("pitch_acceleration", "pitch_acceleration_rad_s2"),
+            ("roll_acceleration", "roll_acceleration_rad_s2"),
+            ("pitch", "pitch_rad"),
+            ("roll", "roll_rad"),
+        ]
+        .map(|(n, c)| (n, c.to_string()))
+        .to_vec();
+        for (n, c) in [
+            ("front_left_tire_force", "front_left_tire_force_N"),
+            ("front_right_tire_force", "front_right_tire_force_N"),
+            ("rear_left_tire_force", "rear_left_tire_force_N"),
+            ("rear_right_tire_force", "rear_right_tire_force_N"),
+        ] {
+            out.push((n, c.to_string()));
+        }
+        out
+    }
+
+    fn comfort_axes(&self, weighting: Weighting) -> Result<Vec<ComfortAxis>> {
+        if weighting != Weighting::Wk {
+            return Err(QvmError::Inconsistent {
+                field: "weighting".into(),
+                reason: "applies to the quarter car; a full car's seat is weighted by ISO 2631-1's Wk (vertical) and We (pitch, roll)".into(),
+            });
+        }
+        let axis = |name, column: &str, unit, weighting, factor| ComfortAxis {
+            name,
+            column: column.into(),
+            unit,
+            weighting,
+            factor,
+        };
+        Ok(vec![
+            axis(
+                "vertical",
+                "seat_acceleration_m_s2",
+                "m_s2",
+                Weighting::Wk,
+                1.0,
+            ),
+            axis(
+                "pitch",
+                "pitch_acceleration_rad_s2",
+                "rad_s2",
+                Weighting::We,
+                PITCH_FACTOR,
+            ),
+            axis(
+                "roll",
+                "roll_acceleration_rad_s2",
+                "rad_s2",
+                Weighting::We,
+                ROLL_FACTOR,
+            ),
+        ])
+    }
+
+    fn vehicle_parameters(&self) -> Vec<(String, f64, &'static str)> {
+        let v = &self.vehicle;
+        let mut out = vec![
+            ("mass".to_string(), v.mass, "kg"),
+            ("pitch_inertia".to_string(), v.pitch_inertia, "kg m²"),
+            ("roll_inertia".to_string(), v.roll_inertia, "kg m²"),
+            ("a".to_string(), v.a, "m"),
+            ("b".to_string(), v.b, "m"),
+            ("track_front".to_string(), v.track_front, "m"),
+            ("track_rear".to_string(), v.track_rear, "m"),
+            ("seat".to_string(), self.seat[0], "m"),
+            ("seat_y".to_string(), self.seat[1], "m"),
+        ];
+        // A corner's sprung mass is the body's static share, not a parameter of its own.
+        for c in Corner::ALL {
+            let q = v.corner(c);
+            for n in crate::Vehicle::field_names()
+                .into_iter()
+                .filter(|n| *n != "ms")
+            {
+                out.push((
+                    format!("{}_{n}", c.name()),
+                    q.get(n).expect("a field of the vehicle"),
+                    crate::Vehicle::unit(n).unwrap_or(""),
+                ));
+            }
+        }
+        out
+    }
+
+    fn vehicle_reads(&self) -> Vec<&'static str> {
+        let mut keys = FullCarVehicle::BODY_KEYS.to_vec();
+        for c in Corner::ALL {
+            let fields = self.corner_config(c).map(|q| q.vehicle_fields());
+            for k in fields.unwrap_or_default() {
+                if !keys.contains(&k) {
+                    keys.push(k);
+                }
+            }
+        }
+        keys
+    }
+
+    fn with_law(
+        &self,
+        law: LawSpec,
+        system: SystemKind,
+        damper: DamperSetting,
+    ) -> Box<dyn VehicleModel> {
+        Box::new(FullCarConfig {
+            corners: self.corners.clone().map(|a| AxleSetup {
+                system,
+                law: law.clone(),
+                damper,
+                ..a
+            }),
+            ..self.clone()
+        })
+    }
+
+    fn measure_at(&self, x: &[f64]) -> Result<Measure> {
+        let cfg = self.with_values(x);
+        let run = simulate_full_car(&cfg)?;
+        let s = &run.summary;
+        if !s.status.is_success() {
+            return Err(QvmError::Numerical {
+                reason: format!("the full car's run failed: {}", s.explain(&cfg.solver)),
+            });
+        }
+        let loads = self.static_loads();
+        // The wheel nearest to lifting, relative to its own static load, sets the contact
+        // measure; the largest travel and device force are any corner's.
+        let (min_contact_force, static_load) = (0..4)
+            .map(|i| {
+                let least = run
+                    .samples
+                    .iter()
+                    .map(|s| s.corners[i].contact_force)
+                    .fold(f64::INFINITY, f64::min);
+                (least, loads[i])
+            })
+            .min_by(|x, y| (x.0 / x.1).total_cmp(&(y.0 / y.1)))
+            .expect("four corners");
+        let peak_force = run
+            .samples
+            .iter()
+            .flat_map(|s| s.corners.iter())
+            .map(|a| a.device_force.abs())
+            .fold(0.0, f64::max);
+        Ok(Measure {
+            f: s.objective,
+            peak_travel: s.corners.iter().map(|a| a.peak_travel).fold(0.0, f64::max),
+            min_contact_force,
+            peak_force,
+            static_load,
+        })
+    }
+}
+
+/// The full car in the registry of models.
+pub(super) static MODEL: ModelInfo = ModelInfo {
+    name: "full-car",
+    summary:
+        "A full car: heave, pitch and roll on four corners, a road per track (docs/full-car.md).",
+    corners: &["front_left", "front_right", "rear_left", "rear_right"],
+    follows: true,
+    build,
+};
+
+fn build(s: &ModelSpec) -> Result<Box<dyn VehicleModel>> {
+    Ok(Box::new(full_car_config(s)?))
+}
+
+/// The full car of `s`: each setting applies to every corner it fits (the law flags per axle,
+/// the rear's own system and law to both rear corners; a vehicle key without a table to every
+/// corner).
+pub fn full_car_config(s: &ModelSpec) -> Result<FullCarConfig> {
+    refuse(
+        "plant",
+        s.plant == Plant::Linear,
+        "linear applies to the quarter car; the full car runs on its non-linear elements",
+    )?;
+    let (mut rear_system, mut rear_law) = (None, None);
+    for c in s.corner_laws {
+        match c.corner {
+            "rear" => (rear_system, rear_law) = (c.system, c.law),
+            other => {
+                return Err(QvmError::UnknownName {
+                    kind: "full-car axle with its own law".into(),
+                    name: other.into(),
+                    expected: "rear".into(),
+                })
+            }
+        }
+    }
+    let mut vehicle = FullCarVehicle::default();
+    for k in s.vehicle {
+        k.apply(|key, x| vehicle.set(key, x))?;
+    }
+    let [front, rear] = AxleSettings {
+        system: s.system,
+        law: s.law,
+        rear_system,
+        rear_law,
+        params: s.params,
+        c_min: s.c_min,
+        c_max: s.c_max,
+        actuator: s.actuator,
+    }
+    .setups()?;
+    let default = FullCarConfig::DEFAULT_SEAT;
+    let corners = Corner::ALL.map(|c| match c.axle() {
+        Axle::Front => front.clone(),
+        Axle::Rear => rear.clone(),
+    });
+    let config = FullCarConfig {
+        vehicle,
+        corners,
+        road: s.road.clone(),
+        track: s.track.unwrap_or_default(),
+        speed: s.speed,
+        t_end: s.t_end,
+        dt_out: s.dt_out,
+        solver: s.solver,
+        alpha: s.alpha,
+        tire_contact: s.tire_contact,
+        seat: [s.seat.unwrap_or(default[0]), s.seat_y.unwrap_or(default[1])],
+    };
+    config.validated()
+}

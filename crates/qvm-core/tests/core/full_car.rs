@@ -1,0 +1,230 @@
+//! The full car: on one road under both tracks it is two half cars side by side (no roll); a
+//! bump under one track rolls it, and its mirror rolls it back; its linearisation is the one
+//! assembled independently from the masses, springs, dampers and tires.
+
+use nalgebra::DMatrix;
+use qvm_core::full_car::{
+    full_car_linear_model, full_car_objective, simulate_full_car, Corner, FullCarConfig,
+    FullCarVehicle, Track,
+};
+use qvm_core::half_car::{simulate_half_car, AxleSetup, HalfCarConfig, HalfCarVehicle};
+use qvm_core::vehicle_model::{model_named, ModelSpec};
+use qvm_core::{SolverOptions, SystemKind};
+
+fn tight() -> SolverOptions {
+    SolverOptions::default().rtol(1e-10).atol(1e-12)
+}
+
+fn on(system: SystemKind) -> [AxleSetup; 4] {
+    std::array::from_fn(|_| AxleSetup::default().for_system(system))
+}
+
+#[test]
+fn on_one_road_under_both_tracks_the_full_car_is_two_half_cars() {
+    let full = FullCarVehicle::terrain();
+    let half = HalfCarVehicle {
+        mass: 0.5 * full.mass,
+        pitch_inertia: 0.5 * full.pitch_inertia,
+        a: full.a,
+        b: full.b,
+        front: full.corners[0],
+        rear: full.corners[2],
+    };
+    for system in [
+        SystemKind::Passive,
+        SystemKind::Active,
+        SystemKind::SemiActive,
+    ] {
+        let f = simulate_full_car(&FullCarConfig {
+            corners: on(system),
+            solver: tight(),
+            ..Default::default()
+        })
+        .unwrap();
+        let h = simulate_half_car(&HalfCarConfig {
+            vehicle: half,
+            front: AxleSetup::default().for_system(system),
+            rear: AxleSetup::default().for_system(system),
+            solver: tight(),
+            ..Default::default()
+        })
+        .unwrap();
+        assert!(f.summary.status.is_success() && h.summary.status.is_success());
+        assert_eq!(f.samples.len(), h.samples.len());
+        let mut worst = 0.0f64;
+        for (a, b) in f.samples.iter().zip(&h.samples) {
+            // Both sides are the same numbers: the body does not roll at all.
+            assert_eq!(a.roll, [0.0; 3], "{system} t = {}", a.t);
+            assert_eq!(a.corners[0].values(), a.corners[1].values());
+            for (fc, hc) in [(0, 0), (2, 1)] {
+                let (x, y) = (a.corners[fc], b.axles[hc]);
+                worst = worst
+                    .max((x.body_displacement - y.body_displacement).abs())
+                    .max((x.wheel_displacement - y.wheel_displacement).abs())
+                    .max((x.tire_force - y.tire_force).abs() * 1e-5);
+            }
+            worst = worst.max((a.pitch[0] - b.pitch[0]).abs());
+        }
+        assert!(worst < 1e-8, "{system}: {worst:e}");
+        assert!((f.summary.objective - h.summary.objective).abs() < 1e-7 * h.summary.objective);
+    }
+}
+
+#[test]
+fn a_bump_under_one_track_rolls_the_car_and_its_mirror_rolls_it_back() {
+    let run = |track| {
+        simulate_full_car(&FullCarConfig {
+            corners: on(SystemKind::SemiActive),
+            track,
+            ..Default::default()
+        })
+        .unwrap()
+    };
+    let (left, right) = (run(Track::Left), run(Track::Right));
+    assert!(left.summary.status.is_success() && right.summary.status.is_success());
+    // The left wheels meet the bumps, the right ones a flat road; the body rolls left up.
+    let peak_roll = left
+        .samples
+        .iter()
+        .map(|s| s.roll[0])
+        .fold(f64::MIN, f64::max);
+    assert!(peak_roll > 1e-3, "{peak_roll}");
+    assert!(left.samples.iter().all(|s| s.corners[1].road == 0.0));
+    // Mirrored: the same run with left and right exchanged and the roll negated.
+    assert_eq!(left.samples.len(), right.samples.len());
+    for (l, r) in left.samples.iter().zip(&right.samples) {
+        let scale = 1e-9 * (1.0 + peak_roll);
+        assert!((l.roll[0] + r.roll[0]).abs() < scale, "t = {}", l.t);
+        assert!((l.heave[0] - r.heave[0]).abs() < 1e-9);
+        assert!((l.corners[0].tire_force - r.corners[1].tire_force).abs() < 1e-4);
+        assert!((l.corners[2].suspension_travel - r.corners[3].suspension_travel).abs() < 1e-9);
+    }
+    // The semi-active corners switch on the bumped side and on the other, through the body.
+    let s = &left.summary;
+    assert!(s.corners[0].switches > 0 && s.corners[1].switches > 0);
+}
+
+#[test]
+fn the_linearisation_is_the_one_assembled_from_masses_springs_dampers_and_tires() {
+    let linear = AxleSetup {
+        system: SystemKind::PassiveLinear,
+        ..Default::default()
+    };
+    let mut v = FullCarVehicle::terrain();
+    v.track_rear = 1.4;
+    v.b = 1.3;
+    v.corners[3].ks = 25000.0;
+    let cfg = FullCarConfig {
+        vehicle: v,
+        corners: std::array::from_fn(|_| linear.clone()),
+        ..Default::default()
+    };
+    let model = full_car_linear_model(&cfg).unwrap();
+    // M q'' + C q' + K q = road terms, q = [z, θ, φ, z_u1..4].
+    let n = 7;
+    let mut m = DMatrix::<f64>::zeros(n, n);
+    let (mut c, mut k) = (DMatrix::<f64>::zeros(n, n), DMatrix::<f64>::zeros(n, n));
+    m[(0, 0)] = v.mass;
+    m[(1, 1)] = v.pitch_inertia;
+    m[(2, 2)] = v.roll_inertia;
+    let mut b = DMatrix::<f64>::zeros(n, 4);
+    for corner in Corner::ALL {
+        let i = corner.index();
+        let q = v.corners[i];
+        let (x, y) = v.position(corner);
+        m[(3 + i, 3 + i)] = q.mu;
+        // The suspension acts on (body at the corner) - (wheel).
+        let mut d = DMatrix::<f64>::zeros(n, 1);
+        d[(0, 0)] = 1.0;
+        d[(1, 0)] = x;
+        d[(2, 0)] = y;
+        d[(3 + i, 0)] = -1.0;
+        k += &d * d.transpose() * q.ks;
+        c += &d * d.transpose() * q.csh;
+        k[(3 + i, 3 + i)] += q.kt;
+        b[(3 + i, i)] = q.kt;
+    }
+    let minv = m.clone().try_inverse().unwrap();
+    let mut a = DMatrix::<f64>::zeros(2 * n, 2 * n);
+    for r in 0..n {
+        a[(r, n + r)] = 1.0;
+    }
+    a.view_mut((n, 0), (n, n)).copy_from(&(-&minv * &k));
+    a.view_mut((n, n), (n, n)).copy_from(&(-&minv * &c));
+    let road = {
+        let mut out = DMatrix::<f64>::zeros(2 * n, 4);
+        out.view_mut((n, 0), (n, 4)).copy_from(&(&minv * &b));
+        out
+    };
+    let scale = a.abs().max();
+    assert!(
+        (&model.a - &a).abs().max() < 1e-12 * scale,
+        "{}",
+        &model.a - &a
+    );
+    assert!((&model.road - &road).abs().max() < 1e-12 * road.abs().max());
+    // Seven modes: heave, pitch, roll and four wheel hops.
+    assert_eq!(model.modes().len(), 7);
+}
+
+#[test]
+fn the_full_car_enters_through_the_registry_and_tunes_every_corner() {
+    let info = model_named("full-car").unwrap();
+    let model = (info.build)(&ModelSpec {
+        system: SystemKind::Active,
+        ..Default::default()
+    })
+    .unwrap();
+    assert_eq!(model.corners(), info.corners);
+    let names = model.parameter_names();
+    assert_eq!(names.len(), 8);
+    assert_eq!(names[0], "front_left_bs");
+    let (f, status) = model.objective_at(&model.values()).unwrap();
+    assert!(status.is_success() && f > 0.0);
+    // Its objective is the mean of the corners': on one road, the half car's.
+    let half = (model_named("half-car").unwrap().build)(&ModelSpec {
+        system: SystemKind::Active,
+        ..Default::default()
+    })
+    .unwrap();
+    let (h, _) = half.objective_at(&half.values()).unwrap();
+    assert!((f - h).abs() < 1e-4 * h, "{f} {h}");
+    let cfg = FullCarConfig {
+        corners: on(SystemKind::Active),
+        ..Default::default()
+    };
+    assert_eq!(full_car_objective(&cfg).unwrap().0, f);
+    // What a model of one track does not take is refused on it, and the full car's on others.
+    let e = (info.build)(&ModelSpec {
+        seat_y: Some(2.0),
+        ..Default::default()
+    })
+    .err()
+    .unwrap();
+    assert!(e.to_string().contains("seat_y"), "{e}");
+    for other in ["quarter-car", "half-car"] {
+        let e = (model_named(other).unwrap().build)(&ModelSpec {
+            track: Some(Track::Left),
+            ..Default::default()
+        })
+        .err()
+        .unwrap();
+        assert!(e.to_string().contains("two tracks"), "{other}: {e}");
+    }
+}
+
+#[test]
+fn a_symmetric_semi_active_car_at_the_default_tolerance_switches_alike_on_both_sides() {
+    // Mirror corners cross their guards at the same instant and change together; sliding
+    // corners' forces are solved in each axle's sum and difference, exactly mirrored.
+    let run = simulate_full_car(&FullCarConfig {
+        corners: on(SystemKind::SemiActive),
+        ..Default::default()
+    })
+    .unwrap();
+    assert!(run.samples.iter().all(|s| s.roll == [0.0; 3]));
+    let c = &run.summary.corners;
+    assert!(c[0].switches > 0 && c[0].slides > 0);
+    assert_eq!((c[0].switches, c[0].slides), (c[1].switches, c[1].slides));
+    assert_eq!((c[2].switches, c[2].slides), (c[3].switches, c[3].slides));
+}
