@@ -206,8 +206,8 @@ def test_model_keyword_as_the_cli_names_it():
     assert isinstance(default, qvm_rs.HalfCarResult)
     np.testing.assert_array_equal(default.pitch, qvm_rs.simulate("passive", vehicle=qvm_rs.HalfCar(), t_end=1.0).pitch)
     assert isinstance(qvm_rs.simulate("passive", model="quarter-car", t_end=1.0), qvm_rs.SimulationResult)
-    with pytest.raises(ValueError, match="unknown model 'full-car'"):
-        qvm_rs.simulate("passive", model="full-car")
+    with pytest.raises(ValueError, match="unknown model 'truck'"):
+        qvm_rs.simulate("passive", model="truck")
     with pytest.raises(TypeError, match="half car's vehicle is a qvm_rs.HalfCar"):
         qvm_rs.simulate("passive", model="half-car", vehicle=qvm_rs.Vehicle())
     with pytest.raises(TypeError, match="model"):

@@ -41,6 +41,7 @@ from .analysis import (
 from .api import (
     COMPARISON_DT_OUT,
     DEFAULT_GAINS,
+    MODELS,
     PAPER_TABLE2,
     SIGNALS,
     SYSTEMS,
@@ -52,12 +53,14 @@ from .api import (
     paper_table2,
     simulate,
     simulate_many,
+    simulate_model,
     verify,
 )
 from .control import clairvoyant, compare_laws, laws
 from .half_car import HALF_CAR_SIGNALS, HalfCarResult, half_car_linearisation
 from .results import (
     ClairvoyantResult,
+    ModelRunResult,
     OptimizeResult,
     SemiActiveOptimumResult,
     SimulationResult,
@@ -71,6 +74,7 @@ __all__ = [
     "DEFAULT_GAINS",
     "HALF_CAR_SIGNALS",
     "LAW_PARAMETERS",
+    "MODELS",
     "PAPER_TABLE2",
     "SIGNALS",
     "SWEEP_METRICS",
@@ -85,6 +89,7 @@ __all__ = [
     "HalfCar",
     "HalfCarResult",
     "Iso8608Road",
+    "ModelRunResult",
     "OptimizeResult",
     "ProfileRoad",
     "Road",
@@ -112,6 +117,7 @@ __all__ = [
     "sensitivity",
     "simulate",
     "simulate_many",
+    "simulate_model",
     "sweep",
     "verify",
     "weight",

@@ -22,7 +22,7 @@ from .half_car import (
     optimize_half_car,
     simulate_half_car,
 )
-from .results import OptimizeResult, SimulationResult
+from .results import ModelRunResult, OptimizeResult, SimulationResult
 
 #: The per-sample signals of a simulation, in CSV column order.
 SIGNALS: tuple[str, ...] = tuple(_core.SIGNALS)
@@ -138,6 +138,8 @@ def simulate(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> Any:
     if model == "half-car":
         kwargs["vehicle"] = kwargs.get("vehicle") or HalfCar()
         return simulate_half_car(system, **kwargs)
+    if model != "quarter-car":
+        return simulate_model(model, system, **kwargs)
     check_quarter_car(kwargs)
     cfg = _config(system, **kwargs)
     return _warned(SimulationResult._from_core(_core.run(cfg), system))
@@ -155,6 +157,22 @@ def _warned(result: SimulationResult) -> SimulationResult:
 MODELS: tuple[str, ...] = tuple(_core.MODELS)
 
 
+def _default_vehicle(model: str) -> Any:
+    """The default vehicle of a model of several corners: ``HalfCar()``, or none (the core's)."""
+    return HalfCar() if model == "half-car" else None
+
+
+def simulate_model(model: str, system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> ModelRunResult:
+    """Run any model of the registry (``MODELS``) through the door: each corner takes
+    ``system``, ``law`` and the device keywords it fits, ``vehicle`` is a dict of the model's
+    keys (``{"mass": 1200, "front": {"ks1": 3e4}, "rear_left": {"csh1": 1500}}``), and
+    ``track`` (``"both"``, ``"left"``, ``"right"``), ``seat`` and ``seat_y`` apply where the
+    model has them. Returns a :class:`ModelRunResult` of the model's columns."""
+    vehicle = kwargs.pop("vehicle", None)
+    keywords, rest = _keywords(system, dict(kwargs), vehicle, model)
+    return ModelRunResult(_core.model_run(_config("passive", **rest), keywords))
+
+
 def _model(model: Any, vehicle: Any) -> str:
     """The model of a run: ``model`` (the quarter car when not given), which a
     :class:`HalfCar` vehicle implies."""
@@ -166,6 +184,9 @@ def _model(model: Any, vehicle: Any) -> str:
         raise ValueError(f"unknown model {model!r}: expected {expected}")
     if model == "half-car" and vehicle is not None and not isinstance(vehicle, HalfCar):
         raise TypeError(f"vehicle: a half car's vehicle is a qvm_rs.HalfCar, got {type(vehicle).__name__}")
+    if model not in ("quarter-car", "half-car") and vehicle is not None and not isinstance(vehicle, dict):
+        raise TypeError(f"vehicle: a {model}'s vehicle is a dict of its keys ({{'mass': 1200, 'front': {{'ks1': 3e4}}}}), "
+                        f"got {type(vehicle).__name__}")
     if model == "quarter-car" and isinstance(vehicle, HalfCar):
         raise TypeError("vehicle: a quarter car's vehicle is a qvm_rs.Vehicle, got HalfCar (or give model='half-car')")
     return model
@@ -199,9 +220,10 @@ def objective(system: str = _core.DEFAULT_SYSTEM, bs: float | None = None, bu: f
     >>> round(objective("active", 841.0, 2512.0), 4)
     0.4284
     """
-    if _model(kwargs.pop("model", None), kwargs.get("vehicle")) == "half-car":
-        vehicle = kwargs.pop("vehicle", None) or HalfCar()
-        return half_car_objective(system, vehicle, bs=bs, bu=bu, alpha=alpha, **kwargs)
+    model = _model(kwargs.pop("model", None), kwargs.get("vehicle"))
+    if model != "quarter-car":
+        vehicle = kwargs.pop("vehicle", None) or _default_vehicle(model)
+        return half_car_objective(system, vehicle, bs=bs, bu=bu, alpha=alpha, model=model, **kwargs)
     check_quarter_car(kwargs)
     f, ok, message = _core.objective_of(_config(system, bs=bs, bu=bu, alpha=alpha, **kwargs))
     if not ok:
@@ -233,11 +255,12 @@ def objective_grid(
     bu = np.asarray(bu_values, dtype=float)
     if bs.ndim != 1 or bu.ndim != 1:
         raise ValueError("bs_values and bu_values must be one-dimensional")
-    if _model(kwargs.pop("model", None), kwargs.get("vehicle")) == "half-car":
-        # Both axles take the gains of each cell; the objective is the mean of the axles'.
-        vehicle = kwargs.pop("vehicle", None) or HalfCar()
+    model = _model(kwargs.pop("model", None), kwargs.get("vehicle"))
+    if model != "quarter-car":
+        # Every corner takes the gains of each cell; the objective is the mean of the corners'.
+        vehicle = kwargs.pop("vehicle", None) or _default_vehicle(model)
         _no_seat(kwargs, "the grid")
-        keywords, rest = _keywords(system, dict(kwargs), vehicle)
+        keywords, rest = _keywords(system, dict(kwargs), vehicle, model)
         cfg = _config("passive", alpha=alpha, **rest)
         f, failures = _core.grid(cfg, bs.tolist(), bu.tolist(), _threads(threads), keywords=keywords)
     else:
@@ -298,15 +321,16 @@ def optimize(
         raise ValueError("alpha weighs the wheel acceleration in the paper's objective ('bump'); the weighted "
                          "objective (ISO 2631-1 a_w with a road-holding penalty) has none: leave alpha out")
     alpha = _ALPHA if alpha is None else alpha
-    if _model(kwargs.pop("model", None), kwargs.get("vehicle")) == "half-car":
+    model = _model(kwargs.pop("model", None), kwargs.get("vehicle"))
+    if model != "quarter-car":
         if objective != "bump":
-            raise ValueError("objective: a half car is tuned on the paper's objective ('bump'); "
+            raise ValueError(f"objective: a {model} is tuned on the paper's objective ('bump'); "
                              "'weighted' applies to the quarter car")
-        vehicle = kwargs.pop("vehicle", None) or HalfCar()
+        vehicle = kwargs.pop("vehicle", None) or _default_vehicle(model)
         options = {"f_tol": float(f_tol), "step_tol": float(step_tol), "shrink": float(shrink),
                        "initial_step": None if initial_step is None else [float(v) for v in initial_step],
                        "max_iterations": int(max_iterations), "max_evaluations": int(max_evaluations)}
-        d = optimize_half_car(system, vehicle, start=start, bounds=bounds, options=options,
+        d = optimize_half_car(system, vehicle, start=start, bounds=bounds, options=options, model=model,
                               **({} if law is None else {"law": law}), alpha=alpha, **kwargs)
         d["names"] = tuple(d["names"])
         return OptimizeResult(**{k: v for k, v in d.items() if k not in ("lower", "upper")})
@@ -363,9 +387,10 @@ def compare(*, bs: float | None = None, bu: float | None = None, dt_out: float =
     ``front_safety_ok``, ``rear_safety_ok`` (``seat=`` places the seat).
     """
     system = _comparison_system(kwargs.get("law"))
-    if _model(kwargs.pop("model", None), kwargs.get("vehicle")) == "half-car":
-        vehicle = kwargs.pop("vehicle", None) or HalfCar()
-        keywords, rest = _keywords(system, dict(kwargs, bs=bs, bu=bu, dt_out=dt_out), vehicle)
+    model = _model(kwargs.pop("model", None), kwargs.get("vehicle"))
+    if model != "quarter-car":
+        vehicle = kwargs.pop("vehicle", None) or _default_vehicle(model)
+        keywords, rest = _keywords(system, dict(kwargs, bs=bs, bu=bu, dt_out=dt_out), vehicle, model)
         rows, _windows = _core.compare_systems(_config("passive", **rest), keywords=keywords)
         return rows
     check_quarter_car(kwargs)

@@ -139,8 +139,9 @@ def _vehicle_keys(vehicle: Any) -> list[tuple[str, float]]:
     """A vehicle's parameters as the core's keys: a table's after its name (``front.ks1``)."""
     if vehicle is None:
         return []
+    given = vehicle if isinstance(vehicle, dict) else vehicle.to_dict()
     keys: list[tuple[str, float]] = []
-    for key, value in vehicle.to_dict().items():
+    for key, value in given.items():
         if isinstance(value, dict):
             keys.extend((f"{key}.{k}", float(v)) for k, v in value.items())
         else:
@@ -216,31 +217,32 @@ def half_car_linearisation(system: str = "passive-linear", vehicle: HalfCar | No
 
 
 def _no_seat(kwargs: dict[str, Any], what: str) -> None:
-    """Refuses ``seat`` where it has no effect (the objective is the axles')."""
-    if kwargs.get("seat") is not None:
-        raise ValueError(f"invalid seat: {what} uses the axles' objective, which no seat changes; "
-                         "give seat to simulate or compare")
+    """Refuses ``seat`` and ``seat_y`` where they have no effect (the objective is the corners')."""
+    for key in ("seat", "seat_y"):
+        if kwargs.get(key) is not None:
+            raise ValueError(f"invalid {key}: {what} uses the corners' objective, which no seat changes; "
+                             f"give {key} to simulate or compare")
 
 
-def half_car_objective(system: str, vehicle: HalfCar, **kwargs: Any) -> float:
+def half_car_objective(system: str, vehicle: Any, *, model: str = "half-car", **kwargs: Any) -> float:
     """The half car's objective: the mean of its axles' Eq. 24 (both axles take ``system``,
     ``law`` and its parameters, the rear ``rear_system`` and ``rear_law`` when given). Raises
     ``RuntimeError`` if the simulation fails numerically."""
     _no_seat(kwargs, "the objective")
-    keywords, rest = _keywords(system, dict(kwargs), vehicle)
+    keywords, rest = _keywords(system, dict(kwargs), vehicle, model)
     f, ok, message = _core.model_objective(_config("passive", **rest), keywords)
     if not ok:
         raise RuntimeError(f"the simulation failed: {message}")
     return f
 
 
-def optimize_half_car(system: str, vehicle: HalfCar, *, start: Any = None, bounds: Any = None,
-                      options: dict[str, Any] | None = None, **kwargs: Any) -> dict[str, Any]:
+def optimize_half_car(system: str, vehicle: Any, *, start: Any = None, bounds: Any = None,
+                      options: dict[str, Any] | None = None, model: str = "half-car", **kwargs: Any) -> dict[str, Any]:
     """Hooke-Jeeves over both axles' law parameters at once (front first: ``front_bs``,
     ``front_bu``, ``rear_bs``, ``rear_bu`` for the skyhook) within ``bounds`` (each axle's law
     box by default), from ``start`` (the box's centre: Table 2's (2500, 1400) on both axles)."""
     _no_seat(kwargs, "the tuning")
-    keywords, rest = _keywords(system, dict(kwargs), vehicle)
+    keywords, rest = _keywords(system, dict(kwargs), vehicle, model)
     cfg = _config("passive", **rest)
     names, lower, upper = _core.model_tuning_box(cfg, keywords)
     if bounds is not None:
@@ -255,9 +257,15 @@ def optimize_half_car(system: str, vehicle: HalfCar, *, start: Any = None, bound
     return d
 
 
+#: The keywords of a model with two tracks alone.
+_TWO_TRACK_OPTIONS = frozenset(("seat_y", "track"))
+
+
 def check_quarter_car(kwargs: dict[str, Any]) -> None:
-    """Refuses the half car's keywords on a quarter car."""
-    for key in HALF_CAR_OPTIONS & kwargs.keys():
+    """Refuses the keywords of the models of several corners on a quarter car."""
+    for key in sorted(HALF_CAR_OPTIONS & kwargs.keys()):
+        if key in _TWO_TRACK_OPTIONS:
+            raise ValueError(f"invalid {key}: applies to a model with two tracks; give model='full-car'")
         raise ValueError(f"invalid {key}: applies to a half car; give vehicle=qvm_rs.HalfCar(...)")
 
 

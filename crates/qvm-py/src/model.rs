@@ -157,3 +157,52 @@ pub(crate) fn vehicle_model(
         }
     }
 }
+
+/// Any model's run through the door: a dict with its `columns`, its rows as `values` (shape
+/// (n, columns)), what it reports (`report`: a dict per labelled line, `"run"` for the
+/// unlabelled) and, for a run that failed, why (`failure`; its rows stop there).
+#[pyfunction]
+pub fn model_run<'py>(
+    py: Python<'py>,
+    config: PyRef<'_, PyConfig>,
+    keywords: ModelKeywords,
+) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+    use numpy::{IntoPyArray, PyArrayMethods};
+    use qvm_core::vehicle_model::Stat;
+    let model = vehicle_model(&config, Some(keywords))?;
+    let columns = model.columns();
+    let width = columns.len();
+    let mut values: Vec<f64> = Vec::new();
+    let report = py
+        .detach(|| {
+            model.stream(
+                &mut |row| {
+                    values.extend_from_slice(row);
+                    true
+                },
+                true,
+            )
+        })
+        .map_err(value_error)?;
+    let d = pyo3::types::PyDict::new(py);
+    let n = values.len() / width;
+    d.set_item("columns", columns)?;
+    d.set_item("values", values.into_pyarray(py).reshape([n, width])?)?;
+    let lines = pyo3::types::PyDict::new(py);
+    for line in &report.stats {
+        let entry = pyo3::types::PyDict::new(py);
+        for (name, v) in &line.values {
+            match v {
+                Stat::Count(c) => entry.set_item(name, *c)?,
+                Stat::Value(x) => entry.set_item(name, *x)?,
+            }
+        }
+        if let Some(note) = &line.note {
+            entry.set_item("note", note)?;
+        }
+        lines.set_item(line.label.as_deref().unwrap_or("run"), entry)?;
+    }
+    d.set_item("report", lines)?;
+    d.set_item("failure", report.failure)?;
+    Ok(d)
+}

@@ -5,6 +5,7 @@ use super::{usage, RoadArgs, SystemArg, VehicleArgs};
 use crate::CliError;
 use clap::builder::{PossibleValue, PossibleValuesParser};
 use clap::Args;
+use qvm_core::full_car::{FullCarConfig, Track};
 use qvm_core::half_car::HalfCarConfig;
 use qvm_core::road::{Iso8608, RoadInput, RoadKind};
 use qvm_core::vehicle_model::{
@@ -32,9 +33,26 @@ pub struct ModelArgs {
 #[derive(Debug, Args)]
 pub struct SeatArgs {
     #[arg(long, allow_negative_numbers = true, help = format!(
-        "Seat position ahead of the centre of mass of a model with a body (half-car), m [default: {}]",
+        "Seat position ahead of the centre of mass of a model with a body (half-car, full-car), m [default: {}]",
         HalfCarConfig::DEFAULT_SEAT))]
     pub seat: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, help = format!(
+        "Seat position left of the centreline of a model with two tracks (full-car), m [default: {}]",
+        FullCarConfig::DEFAULT_SEAT[1]))]
+    pub seat_y: Option<f64>,
+}
+
+/// The tracks the road lies on, for a model with two tracks.
+#[derive(Debug, Args)]
+pub struct TrackArgs {
+    /// The tracks the road lies on, of a model with two (full-car): both, or the left or right
+    /// alone with the other flat (the twist test) [default: both].
+    #[arg(long, value_parser = parse_track)]
+    pub track: Option<Track>,
+}
+
+fn parse_track(s: &str) -> Result<Track, String> {
+    s.parse().map_err(|e: qvm_core::QvmError| e.to_string())
 }
 
 impl ModelArgs {

@@ -1,6 +1,8 @@
 //! `qvm-cli comfort`: ISO 2631-1 ride comfort and road holding of each system.
 
-use crate::args::{usage, LawArgs, ModelArgs, RoadArgs, SeatArgs, SolverArgs, VehicleArgs};
+use crate::args::{
+    usage, LawArgs, ModelArgs, RoadArgs, SeatArgs, SolverArgs, TrackArgs, VehicleArgs,
+};
 use crate::output::{fmt_f64, CsvOut};
 use crate::progress::TimeProgress;
 use crate::CliError;
@@ -35,6 +37,8 @@ pub struct ComfortArgs {
     model: ModelArgs,
     #[command(flatten)]
     seat: SeatArgs,
+    #[command(flatten)]
+    track: TrackArgs,
 }
 
 pub fn run(a: ComfortArgs) -> Result<(), CliError> {
@@ -49,6 +53,8 @@ pub fn run(a: ComfortArgs) -> Result<(), CliError> {
             dt_out: a.dt_out,
             solver: a.solver.options(),
             seat: a.seat.seat,
+            seat_y: a.seat.seat_y,
+            track: a.track.track,
             ..a.law.spec(system)
         },
     )?;

@@ -37,6 +37,7 @@ pub fn run(a: CompareArgs) -> Result<(), CliError> {
             dt_out: a.dt_out,
             solver: a.solver.options(),
             seat: a.seat.seat,
+            seat_y: a.seat.seat_y,
             ..a.law.spec(system)
         },
     )?;

@@ -83,6 +83,7 @@ pub fn run(a: FrequencyArgs) -> Result<(), CliError> {
             system,
             params: if system.uses_gains() { &gains } else { &[] },
             seat: a.seat.seat,
+            seat_y: a.seat.seat_y,
             ..Default::default()
         },
     )?;

@@ -52,6 +52,7 @@ pub fn run(a: ReportArgs) -> Result<(), CliError> {
                 road,
                 solver,
                 seat: a.seat.seat,
+                seat_y: a.seat.seat_y,
                 ..Default::default()
             },
         )

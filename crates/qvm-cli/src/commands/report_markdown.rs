@@ -135,6 +135,7 @@ fn before(corner: Option<&str>) -> String {
 fn ride_heading(
     column: &str,
     axes: &[qvm_core::vehicle_model::ComfortAxis],
+    corners: &[&str],
 ) -> Option<(String, usize)> {
     let unit = |u: &str| {
         match u {
@@ -156,9 +157,12 @@ fn ride_heading(
             return Some((format!("MTVV, {}", unit(a.unit)), 3));
         }
     }
-    let (corner, rest) = ["front_", "rear_"]
+    let (corner, rest) = corners
         .iter()
-        .find_map(|c| column.strip_prefix(c).map(|r| (c.replace('_', " "), r)))
+        .find_map(|c| {
+            let r = column.strip_prefix(c)?.strip_prefix('_')?;
+            Some((format!("{} ", c.replace('_', " ")), r))
+        })
         .unwrap_or((String::new(), column));
     let heading = match rest {
         "vdv_m_s1_75" => "VDV, m/s^1.75",
@@ -336,7 +340,7 @@ pub fn write_report(
     let shown: Vec<(usize, String, usize)> = columns
         .iter()
         .enumerate()
-        .filter_map(|(k, c)| ride_heading(c, &axes).map(|(h, d)| (k, h, d)))
+        .filter_map(|(k, c)| ride_heading(c, &axes, &iso.corners()).map(|(h, d)| (k, h, d)))
         .collect();
     let _ = writeln!(md, "## ISO 8608 road, ISO 2631-1 comfort\n");
     let _ = writeln!(

@@ -2,7 +2,7 @@
 
 use crate::args::{
     parse_pair, parse_plant, usage, LawArgs, ModelArgs, RearArgs, RoadArgs, SeatArgs, SolverArgs,
-    SystemArg, VehicleArgs,
+    SystemArg, TrackArgs, VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
 use crate::progress::TimeProgress;
@@ -20,6 +20,8 @@ pub struct SimulateArgs {
     pub(super) model: ModelArgs,
     #[command(flatten)]
     pub(super) seat: SeatArgs,
+    #[command(flatten)]
+    pub(super) track: TrackArgs,
     #[command(flatten)]
     pub(super) rear: RearArgs,
     /// Suspension system.
@@ -130,6 +132,8 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
             tire_contact: a.tire_contact.contact(),
             plant: a.plant.unwrap_or_default(),
             seat: a.seat.seat,
+            seat_y: a.seat.seat_y,
+            track: a.track.track,
             ..a.law.spec(a.system.into())
         },
     )?;

@@ -230,6 +230,18 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         }
     }
     // A half car's rear wheel follows a road given in time at the vehicle's --speed.
+    // A sweep's points run on the quarter car or on a half car's frame (sweep::HalfCarFrame).
+    if !["quarter-car", "half-car"].contains(&a.model.model.as_str()) {
+        return Err(CliError::Usage(format!(
+            "invalid --model {}: a sweep runs the quarter car or the half car",
+            a.model.model
+        )));
+    }
+    if a.seat.seat_y.is_some() {
+        return Err(CliError::Usage(
+            "invalid --seat-y: applies to a model with two tracks (full-car), which a sweep does not run".into(),
+        ));
+    }
     let half_car = !a.model.is_quarter_car();
     if !half_car && a.seat.seat.is_some() {
         return Err(CliError::Usage(

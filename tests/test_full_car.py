@@ -1,0 +1,81 @@
+"""The full car in Python: one road under both tracks gives the half car's numbers without
+roll, a road under one track rolls it and its mirror rolls it back, the vehicle's keys apply
+at the corners they name, and the CLI prints the same numbers."""
+
+import csv
+import io
+import subprocess
+
+import numpy as np
+import pytest
+import qvm_rs
+from test_api import _cli
+
+
+def test_both_tracks_give_the_half_cars_numbers_and_no_roll():
+    full = qvm_rs.simulate_model("full-car", "semi-active")
+    assert full.success and len(full) == 4865
+    np.testing.assert_array_equal(full["roll_rad"], 0.0)
+    np.testing.assert_array_equal(full["front_left_tire_force_N"], full["front_right_tire_force_N"])
+    # Switching alike on both sides, as mirror corners must.
+    assert full.report["front_left"]["switches"] == full.report["front_right"]["switches"] > 0
+    # The objective is the mean of the corners': the half car's of half the body.
+    f_full = qvm_rs.objective("active", model="full-car")
+    f_half = qvm_rs.objective("active", model="half-car")
+    assert f_full == pytest.approx(f_half, rel=1e-4)
+
+
+def test_a_road_under_one_track_rolls_the_car_and_its_mirror_rolls_it_back():
+    left = qvm_rs.simulate("semi-active", model="full-car", track="left")
+    right = qvm_rs.simulate("semi-active", model="full-car", track="right")
+    assert left["roll_rad"].max() > 1e-3
+    np.testing.assert_array_equal(left["front_right_road_m"], 0.0)
+    np.testing.assert_allclose(left["roll_rad"], -right["roll_rad"], atol=1e-9)
+    np.testing.assert_allclose(left["front_left_tire_force_N"], right["front_right_tire_force_N"], atol=1e-4)
+    # The seat's comfort takes the roll, with ISO 2631-1's seat-surface factor 0.63.
+    seat = left.report["seat"]
+    combined = np.sqrt(seat["a_w_vertical_m_s2"] ** 2 + (0.40 * seat["a_w_pitch_rad_s2"]) ** 2
+                       + (0.63 * seat["a_w_roll_rad_s2"]) ** 2)
+    assert seat["a_w_roll_rad_s2"] > 0 and seat["a_v_m_s2"] == pytest.approx(combined, rel=1e-12)
+
+
+def test_vehicle_keys_apply_at_the_corners_they_name():
+    base = qvm_rs.simulate_model("full-car", "passive", dt_out=0.01)
+    rear = qvm_rs.simulate_model("full-car", "passive", dt_out=0.01, vehicle={"rear": {"ks1": 30000.0}})
+    one = qvm_rs.simulate_model("full-car", "passive", dt_out=0.01, vehicle={"rear_left": {"ks1": 30000.0}})
+    np.testing.assert_array_equal(rear["front_left_suspension_travel_m"][:40], base["front_left_suspension_travel_m"][:40])
+    assert not np.array_equal(rear["rear_left_suspension_travel_m"], base["rear_left_suspension_travel_m"])
+    np.testing.assert_array_equal(rear["rear_left_suspension_travel_m"], rear["rear_right_suspension_travel_m"])
+    # One corner's stiffer spring rolls the body.
+    assert np.abs(one["roll_rad"]).max() > 0
+    with pytest.raises(ValueError, match="ms"):
+        qvm_rs.simulate_model("full-car", vehicle={"ms": 300.0})
+    with pytest.raises(ValueError, match="middle"):
+        qvm_rs.simulate_model("full-car", vehicle={"middle": {"ks1": 1.0}})
+
+
+def test_what_a_model_does_not_have_is_refused_naming_it():
+    with pytest.raises(TypeError, match="dict of its keys"):
+        qvm_rs.simulate(model="full-car", vehicle=qvm_rs.HalfCar())
+    with pytest.raises(ValueError, match="invalid track"):
+        qvm_rs.simulate(track="left")
+    with pytest.raises(ValueError, match="two tracks"):
+        qvm_rs.simulate(vehicle=qvm_rs.HalfCar(), seat_y=0.2)
+    with pytest.raises(ValueError, match="seat_y"):
+        qvm_rs.objective("active", model="full-car", seat_y=0.2)
+    with pytest.raises(ValueError, match="seat_y"):
+        qvm_rs.simulate_model("full-car", seat_y=5.0)
+
+
+def test_the_generic_run_is_the_half_cars_own_and_the_clis():
+    # The door's run of the half car gives the numbers of its own result, bit for bit.
+    door = qvm_rs.simulate_model("half-car", "semi-active")
+    own = qvm_rs.simulate("semi-active", vehicle=qvm_rs.HalfCar())
+    assert door.columns == own.columns
+    np.testing.assert_array_equal(door.values, own.to_pandas().to_numpy())
+    out = subprocess.run([_cli(), "simulate", "--model", "full-car", "--system", "active", "--track", "right",
+                          "--dt-out", "0.01"], check=True, capture_output=True, text=True).stdout
+    rows = list(csv.reader(io.StringIO(out)))
+    r = qvm_rs.simulate_model("full-car", "active", track="right", dt_out=0.01)
+    assert rows[0] == list(r.columns)
+    np.testing.assert_array_equal(np.array(rows[1:], dtype=float), r.values)
