@@ -53,9 +53,14 @@ fn quick(sub: &str, out: &str) -> Vec<(&'static str, String)> {
     }
 }
 
-/// Settings that keep a half car's run short, per subcommand that takes `--model`.
-fn quick_half_car(sub: &str) -> Vec<(&'static str, String)> {
+/// Settings that keep a run of `model` (a half or a full car) short, per subcommand that takes
+/// `--model`.
+fn quick_model(sub: &str, model: &str) -> Vec<(&'static str, String)> {
     match sub {
+        "optimize" if model == "full-car" => v(&[
+            ("--start", "2500,1400,2500,1400,2500,1400,2500,1400"),
+            ("--max-steps", "3000"),
+        ]),
         "optimize" => v(&[("--start", "2500,1400,2500,1400"), ("--max-steps", "3000")]),
         "frequency" => v(&[("--frequencies", "5"), ("--speed", "10")]),
         "sweep" => v(&[("--param", "front_bs=1,2"), ("--max-steps", "5000")]),
@@ -226,14 +231,17 @@ proptest! {
     }
 
     #[test]
-    fn every_half_car_flag_is_applied_or_refused_naming_it(sub in 0..HALF_CAR_SUBCOMMANDS.len(), pick in 0usize..64, value in 0..VALUES.len()) {
+    fn every_flag_of_a_model_of_several_corners_is_applied_or_refused_naming_it(model in 0..2usize, sub in 0..HALF_CAR_SUBCOMMANDS.len(), pick in 0usize..64, value in 0..VALUES.len()) {
+        let model = ["half-car", "full-car"][model];
         let sub = HALF_CAR_SUBCOMMANDS[sub];
+        // A sweep runs the quarter and the half car: --model full-car is its refusal.
+        prop_assume!(!(model == "full-car" && sub == "sweep"));
         let listed: Vec<String> = flags(sub).into_iter().filter(|f| f != "--model").collect();
         prop_assume!(!listed.is_empty());
         let flag = &listed[pick % listed.len()];
         let dir = tempfile::tempdir().unwrap();
-        let mut args = vec![sub.to_string(), "--model".into(), "half-car".into()];
-        for (f, v) in quick_half_car(sub) {
+        let mut args = vec![sub.to_string(), "--model".into(), model.into()];
+        for (f, v) in quick_model(sub, model) {
             if f != flag.as_str() {
                 args.push(f.to_string());
                 args.push(v);

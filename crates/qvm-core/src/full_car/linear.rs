@@ -108,6 +108,45 @@ pub fn full_car_linear_model(config: &FullCarConfig) -> Result<LinearModel> {
                 .zip(setup.values()),
         );
     }
+    // Each anti-roll bar: a force κ (d_l - d_r) in parallel with the left spring and its
+    // negation with the right one, the travels d = (body at the corner) - (wheel).
+    for (axle, (left, right)) in [
+        (
+            crate::half_car::Axle::Front,
+            (Corner::FrontLeft, Corner::FrontRight),
+        ),
+        (
+            crate::half_car::Axle::Rear,
+            (Corner::RearLeft, Corner::RearRight),
+        ),
+    ] {
+        let rate = v.bar_rate(axle);
+        if rate == 0.0 {
+            continue;
+        }
+        let travel = |c: Corner| {
+            let (x, y) = v.position(c);
+            let mut row = [0.0; 14];
+            row[0] = 1.0;
+            row[1] = x;
+            row[2] = y;
+            row[3 + c.index()] = -1.0;
+            row
+        };
+        let (tl, tr) = (travel(left), travel(right));
+        for (c, sign) in [(left, 1.0), (right, -1.0)] {
+            let (x, y) = v.position(c);
+            let lever = [1.0, x, y];
+            let mu = config.vehicle.corners[c.index()].mu;
+            for col in 0..n {
+                let g = sign * rate * (tl[col] - tr[col]);
+                for k in 0..3 {
+                    a[(7 + k, col)] -= lever[k] * g / inertia[k];
+                }
+                a[(10 + c.index(), col)] += g / mu;
+            }
+        }
+    }
     let l = v.wheelbase();
     Ok(LinearModel {
         a,

@@ -19,8 +19,11 @@
 //! linear solve that holds several sliding corners' forces together.
 
 use super::vehicle::{Corner, FullCarVehicle};
+use crate::half_car::Axle;
 use crate::model::laws::RunLaw;
-use crate::model::{Device, DeviceState, Forces, Guard, Mode, QuarterCar, State, TireContact};
+use crate::model::{
+    Coupling, Device, DeviceState, Forces, Guard, Mode, QuarterCar, State, TireContact,
+};
 use crate::ode::OdeSystem;
 use crate::road::{Road, RoadInput};
 use crate::vehicle::G;
@@ -87,6 +90,8 @@ pub struct FullCar<'c> {
     positions: [(f64, f64); 4],
     /// `W_ij`: the body's acceleration at corner `i` per unit force at corner `j`.
     w: [[f64; 4]; 4],
+    /// Each axle's anti-roll bar as a rate on the difference of its corners' travels, N/m.
+    bar_rates: [f64; 2],
     /// The weight `α` of the wheel accelerations in the objective.
     pub alpha: f64,
 }
@@ -119,6 +124,7 @@ impl<'c> FullCar<'c> {
             vehicle,
             positions,
             w,
+            bar_rates: [vehicle.bar_rate(Axle::Front), vehicle.bar_rate(Axle::Rear)],
             alpha,
         }
     }
@@ -180,6 +186,29 @@ impl<'c> FullCar<'c> {
         y
     }
 
+    /// The anti-roll bars' forces at the corners `x`, in parallel with their springs: `κ (d_l -
+    /// d_r)` on an axle's left corner and its negation on the right, `d` the travel.
+    #[inline(always)]
+    fn bars(&self, x: &[State; 4]) -> [f64; 4] {
+        let pair = |rate: f64, l: usize, r: usize| {
+            if rate == 0.0 {
+                return 0.0;
+            }
+            rate * ((x[l][0] - x[l][1]) - (x[r][0] - x[r][1]))
+        };
+        let front = pair(self.bar_rates[0], 0, 1);
+        let rear = pair(self.bar_rates[1], 2, 3);
+        [front, -front, rear, -rear]
+    }
+
+    /// Every corner's state and the bars' forces at `y`.
+    #[inline(always)]
+    fn corners_at(&self, y: &FullState) -> ([State; 4], [f64; 4]) {
+        let x: [State; 4] = std::array::from_fn(|i| self.corner(y, i));
+        let bars = self.bars(&x);
+        (x, bars)
+    }
+
     /// The coupling of corner `i` from the other corners' forces `f`: `Σ_{j≠i} W_ij F_j`,
     /// summed in a mirror-symmetric order.
     #[inline(always)]
@@ -198,9 +227,13 @@ impl<'c> FullCar<'c> {
         modes: FullMode,
         heights: [f64; 4],
     ) -> ([Forces; 4], [f64; 4]) {
-        let x: [State; 4] = std::array::from_fn(|i| self.corner(y, i));
+        let (x, bars) = self.corners_at(y);
         let at = |i: usize, coupling: f64| {
-            self.corners[i].forces_coupled(&x[i], modes[i], heights[i], None, coupling)
+            let c = Coupling {
+                body: coupling,
+                spring: bars[i],
+            };
+            self.corners[i].forces_coupled(&x[i], modes[i], heights[i], None, c)
         };
         let mut f: [Forces; 4] = std::array::from_fn(|i| at(i, 0.0));
         let sliding: [bool; 4] = std::array::from_fn(|i| modes[i].device == DeviceState::Sliding);
@@ -274,9 +307,14 @@ impl<'c> FullCar<'c> {
         if (0..4).any(|j| j != i && modes[j].device == DeviceState::Sliding) {
             return self.couplings(t, y, modes)[i];
         }
+        let (x, bars) = self.corners_at(y);
         let [m, s, o] = OTHERS[i].map(|j| {
             let car = &self.corners[j];
-            let f = car.forces_coupled(&self.corner(y, j), modes[j], car.road.height(t), None, 0.0);
+            let c = Coupling {
+                body: 0.0,
+                spring: bars[j],
+            };
+            let f = car.forces_coupled(&x[j], modes[j], car.road.height(t), None, c);
             self.w[i][j] * (f.device - f.spring)
         });
         m + (s + o)
@@ -290,7 +328,14 @@ impl OdeSystem<14> for FullCar<'_> {
 
     fn initial_mode(&self, t: f64, y: &FullState) -> FullMode {
         let k = self.couplings(t, y, [Mode::SMOOTH; 4]);
-        std::array::from_fn(|i| self.corners[i].initial_mode_coupled(t, &self.corner(y, i), k[i]))
+        let (x, bars) = self.corners_at(y);
+        std::array::from_fn(|i| {
+            let c = Coupling {
+                body: k[i],
+                spring: bars[i],
+            };
+            self.corners[i].initial_mode_coupled(t, &x[i], c)
+        })
     }
 
     #[inline(always)]
@@ -340,7 +385,12 @@ impl OdeSystem<14> for FullCar<'_> {
         } else {
             0.0
         };
-        self.corners[i].guard_lagged(t, &self.corner(y, i), modes[i], which.guard, None, k)
+        let (x, bars) = self.corners_at(y);
+        let c = Coupling {
+            body: k,
+            spring: bars[i],
+        };
+        self.corners[i].guard_lagged(t, &x[i], modes[i], which.guard, None, c)
     }
 
     fn guard_instant(&self, modes: FullMode, which: CornerGuard) -> Option<f64> {
@@ -352,15 +402,13 @@ impl OdeSystem<14> for FullCar<'_> {
         let i = which.corner.index();
         let k = self.couplings(t, y, modes);
         let mut next = modes;
+        let (x, bars) = self.corners_at(y);
         let to = |c: usize| {
-            self.corners[c].transition_lagged(
-                t,
-                &self.corner(y, c),
-                modes[c],
-                which.guard,
-                None,
-                k[c],
-            )
+            let coupling = Coupling {
+                body: k[c],
+                spring: bars[c],
+            };
+            self.corners[c].transition_lagged(t, &x[c], modes[c], which.guard, None, coupling)
         };
         next[i] = to(i);
         // A mirror corner in exactly this corner's state crosses at this very instant: both
@@ -369,7 +417,8 @@ impl OdeSystem<14> for FullCar<'_> {
         let m = OTHERS[i][0];
         let twin = modes[m] == modes[i]
             && k[m] == k[i]
-            && self.corner(y, m) == self.corner(y, i)
+            && x[m] == x[i]
+            && bars[m] == bars[i]
             && self.corners[m].road.height(t) == self.corners[i].road.height(t);
         if twin {
             next[m] = to(m);

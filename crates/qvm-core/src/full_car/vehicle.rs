@@ -78,6 +78,10 @@ pub struct FullCarVehicle {
     /// Each corner's wheel, elements and (unused: the body's share) `ms`, in [`Corner::ALL`]'s
     /// order.
     pub corners: [Vehicle; 4],
+    /// The front anti-roll bar's torsional stiffness, N m/rad (0: none).
+    pub arb_front: f64,
+    /// The rear anti-roll bar's torsional stiffness, N m/rad (0: none).
+    pub arb_rear: f64,
 }
 
 impl Default for FullCarVehicle {
@@ -93,7 +97,7 @@ impl FullCarVehicle {
     /// The default roll radius of gyration as a share of the track (docs/full-car.md).
     pub const DEFAULT_ROLL_GYRATION: f64 = 0.4;
     /// The body's keys.
-    pub const BODY_KEYS: [&'static str; 7] = [
+    pub const BODY_KEYS: [&'static str; 9] = [
         "mass",
         "pitch_inertia",
         "roll_inertia",
@@ -101,7 +105,12 @@ impl FullCarVehicle {
         "b",
         "track_front",
         "track_rear",
+        "arb_front",
+        "arb_rear",
     ];
+
+    /// The keys that may be zero: the anti-roll bars.
+    const MAY_BE_ZERO: [&'static str; 2] = ["arb_front", "arb_rear"];
 
     /// The terrain full car: Table 1 at every corner, the half car's wheelbase and dynamic
     /// index, a body mass that gives every corner the quarter car's static load, a 1.5 m
@@ -121,6 +130,8 @@ impl FullCarVehicle {
             track_front: t,
             track_rear: t,
             corners: [quarter; 4],
+            arb_front: 0.0,
+            arb_rear: 0.0,
         }
     }
 
@@ -145,6 +156,15 @@ impl FullCarVehicle {
         )
     }
 
+    /// The anti-roll bar of `axle` as the rate of the force it puts on its corners per metre of
+    /// the difference of their travels: `K / t²`, N/m.
+    pub fn bar_rate(&self, axle: Axle) -> f64 {
+        match axle {
+            Axle::Front => self.arb_front / (self.track_front * self.track_front),
+            Axle::Rear => self.arb_rear / (self.track_rear * self.track_rear),
+        }
+    }
+
     /// The corner as a quarter car: its wheel and elements with the body's static share at it
     /// as `ms` (the axle's share `m b / L` or `m a / L`, halved between the sides).
     pub fn corner(&self, c: Corner) -> Vehicle {
@@ -162,7 +182,7 @@ impl FullCarVehicle {
     /// (`front.ks1`: both its corners) or every corner's (`ks1`).
     pub fn set(&mut self, key: &str, x: f64) -> Result<()> {
         if let Some(slot) = self.body_slot(key) {
-            *slot = require_physical(key, x, true)?;
+            *slot = require_physical(key, x, !Self::MAY_BE_ZERO.contains(&key))?;
             return Ok(());
         }
         let (corners, name): (Vec<Corner>, &str) = match key.split_once('.') {
@@ -210,6 +230,8 @@ impl FullCarVehicle {
             "b" => &mut self.b,
             "track_front" => &mut self.track_front,
             "track_rear" => &mut self.track_rear,
+            "arb_front" => &mut self.arb_front,
+            "arb_rear" => &mut self.arb_rear,
             _ => return None,
         })
     }
@@ -220,7 +242,7 @@ impl FullCarVehicle {
         let mut copy = self;
         for key in Self::BODY_KEYS {
             let v = *copy.body_slot(key).expect("a body key");
-            require_physical(key, v, true)?;
+            require_physical(key, v, !Self::MAY_BE_ZERO.contains(&key))?;
         }
         HalfCarVehicle {
             mass: self.mass,

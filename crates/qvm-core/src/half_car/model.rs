@@ -25,7 +25,9 @@
 
 use super::vehicle::{Axle, HalfCarVehicle};
 use crate::model::laws::RunLaw;
-use crate::model::{Device, DeviceState, Forces, Guard, Mode, QuarterCar, State, TireContact};
+use crate::model::{
+    Coupling, Device, DeviceState, Forces, Guard, Mode, QuarterCar, State, TireContact,
+};
 use crate::ode::OdeSystem;
 use crate::road::{Road, RoadInput};
 use crate::vehicle::G;
@@ -154,7 +156,13 @@ impl<'c> HalfCar<'c> {
     ) -> ([Forces; 2], [f64; 2]) {
         let x = [self.corner(y, 0), self.corner(y, 1)];
         let at = |i: usize, coupling: f64| {
-            self.axles[i].forces_coupled(&x[i], modes[i], heights[i], None, coupling)
+            self.axles[i].forces_coupled(
+                &x[i],
+                modes[i],
+                heights[i],
+                None,
+                Coupling::body(coupling),
+            )
         };
         let mut f = [at(0, 0.0), at(1, 0.0)];
         let sliding = [0, 1].map(|i| modes[i].device == DeviceState::Sliding);
@@ -225,7 +233,13 @@ impl<'c> HalfCar<'c> {
             return self.couplings(t, y, modes)[i];
         }
         let car = &self.axles[j];
-        let f = car.forces_coupled(&self.corner(y, j), modes[j], car.road.height(t), None, 0.0);
+        let f = car.forces_coupled(
+            &self.corner(y, j),
+            modes[j],
+            car.road.height(t),
+            None,
+            Coupling::NONE,
+        );
         self.cross * (f.device - f.spring)
     }
 }
@@ -237,7 +251,9 @@ impl OdeSystem<8> for HalfCar<'_> {
 
     fn initial_mode(&self, t: f64, y: &HalfState) -> HalfMode {
         let k = self.couplings(t, y, [Mode::SMOOTH; 2]);
-        [0, 1].map(|i| self.axles[i].initial_mode_coupled(t, &self.corner(y, i), k[i]))
+        [0, 1].map(|i| {
+            self.axles[i].initial_mode_coupled(t, &self.corner(y, i), Coupling::body(k[i]))
+        })
     }
 
     #[inline(always)]
@@ -274,7 +290,14 @@ impl OdeSystem<8> for HalfCar<'_> {
         } else {
             0.0
         };
-        self.axles[i].guard_lagged(t, &self.corner(y, i), modes[i], which.guard, None, k)
+        self.axles[i].guard_lagged(
+            t,
+            &self.corner(y, i),
+            modes[i],
+            which.guard,
+            None,
+            Coupling::body(k),
+        )
     }
 
     fn guard_instant(&self, modes: HalfMode, which: AxleGuard) -> Option<f64> {
@@ -292,7 +315,7 @@ impl OdeSystem<8> for HalfCar<'_> {
             modes[i],
             which.guard,
             None,
-            k[i],
+            Coupling::body(k[i]),
         );
         next
     }

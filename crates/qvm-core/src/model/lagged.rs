@@ -1,7 +1,7 @@
 //! A controlled quarter car whose device force follows the command through a first-order lag.
 
 use super::control::ControlLaw;
-use super::quarter_car::{Guard, Mode, QuarterCar, State};
+use super::quarter_car::{Coupling, Guard, Mode, QuarterCar, State};
 use crate::ode::OdeSystem;
 use crate::road::Road;
 use nalgebra::SVector;
@@ -67,7 +67,8 @@ impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<5> for LaggedQuarterCar<'_, '_, 
 
     fn guard(&self, t: f64, y: &LagState, mode: Mode, which: Guard) -> Option<f64> {
         let (x, f) = split(y);
-        self.car.guard_lagged(t, &x, mode, which, Some(f), 0.0)
+        self.car
+            .guard_lagged(t, &x, mode, which, Some(f), Coupling::NONE)
     }
 
     fn guard_instant(&self, mode: Mode, which: Guard) -> Option<f64> {
@@ -76,7 +77,8 @@ impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<5> for LaggedQuarterCar<'_, '_, 
 
     fn transition(&self, t: f64, y: &LagState, mode: Mode, which: Guard) -> Mode {
         let (x, f) = split(y);
-        self.car.transition_lagged(t, &x, mode, which, Some(f), 0.0)
+        self.car
+            .transition_lagged(t, &x, mode, which, Some(f), Coupling::NONE)
     }
 
     fn project(&self, t: f64, y: &LagState, mode: Mode) -> LagState {

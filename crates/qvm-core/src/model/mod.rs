@@ -63,6 +63,7 @@ pub use device::{equivalent_force, on_weight, Device, DeviceState, Forces};
 pub use elements::{ElementForm, Elements};
 pub use lagged::{LagState, LaggedQuarterCar};
 pub use plant::Plant;
+pub(crate) use quarter_car::Coupling;
 pub use quarter_car::{Guard, Mode, QuarterCar, State};
 pub use skyhook::{Gains, Skyhook, SKYHOOK_PARAMETERS};
 pub use system::SystemKind;

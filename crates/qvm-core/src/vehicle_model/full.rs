@@ -262,6 +262,8 @@ impl VehicleModel for FullCarConfig {
             ("b".to_string(), v.b, "m"),
             ("track_front".to_string(), v.track_front, "m"),
             ("track_rear".to_string(), v.track_rear, "m"),
+            ("arb_front".to_string(), v.arb_front, "N m/rad"),
+            ("arb_rear".to_string(), v.arb_rear, "N m/rad"),
             ("seat".to_string(), self.seat[0], "m"),
             ("seat_y".to_string(), self.seat[1], "m"),
         ];

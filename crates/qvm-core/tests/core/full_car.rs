@@ -114,6 +114,8 @@ fn the_linearisation_is_the_one_assembled_from_masses_springs_dampers_and_tires(
     v.track_rear = 1.4;
     v.b = 1.3;
     v.corners[3].ks = 25000.0;
+    v.arb_front = 20000.0;
+    v.arb_rear = 8000.0;
     let cfg = FullCarConfig {
         vehicle: v,
         corners: std::array::from_fn(|_| linear.clone()),
@@ -144,6 +146,32 @@ fn the_linearisation_is_the_one_assembled_from_masses_springs_dampers_and_tires(
         k[(3 + i, 3 + i)] += q.kt;
         b[(3 + i, i)] = q.kt;
     }
+    // An anti-roll bar of torsional stiffness K is a spring K / t² on the difference of its
+    // corners' travels.
+    for (left, right, bar, t) in [
+        (
+            Corner::FrontLeft,
+            Corner::FrontRight,
+            v.arb_front,
+            v.track_front,
+        ),
+        (
+            Corner::RearLeft,
+            Corner::RearRight,
+            v.arb_rear,
+            v.track_rear,
+        ),
+    ] {
+        let mut d = DMatrix::<f64>::zeros(n, 1);
+        for (c, sign) in [(left, 1.0), (right, -1.0)] {
+            let (x, y) = v.position(c);
+            d[(0, 0)] += sign;
+            d[(1, 0)] += sign * x;
+            d[(2, 0)] += sign * y;
+            d[(3 + c.index(), 0)] -= sign;
+        }
+        k += &d * d.transpose() * (bar / (t * t));
+    }
     let minv = m.clone().try_inverse().unwrap();
     let mut a = DMatrix::<f64>::zeros(2 * n, 2 * n);
     for r in 0..n {
@@ -165,6 +193,43 @@ fn the_linearisation_is_the_one_assembled_from_masses_springs_dampers_and_tires(
     assert!((&model.road - &road).abs().max() < 1e-12 * road.abs().max());
     // Seven modes: heave, pitch, roll and four wheel hops.
     assert_eq!(model.modes().len(), 7);
+}
+
+#[test]
+fn anti_roll_bars_stiffen_the_roll_and_leave_a_car_that_does_not_roll_alone() {
+    let run = |arb: f64, track: Track| {
+        let mut vehicle = FullCarVehicle::terrain();
+        vehicle.arb_front = arb;
+        vehicle.arb_rear = arb;
+        simulate_full_car(&FullCarConfig {
+            vehicle,
+            corners: on(SystemKind::SemiActive),
+            track,
+            ..Default::default()
+        })
+        .unwrap()
+    };
+    // On one road under both tracks the bars never twist: the run is the same numbers.
+    let (free, barred) = (run(0.0, Track::Both), run(30000.0, Track::Both));
+    assert_eq!(free.samples, barred.samples);
+    // Under one track they resist the difference of the sides' travels, and carry more of the
+    // bumped side's load across to the flat side's wheel.
+    let twist = |r: &qvm_core::full_car::FullCarRun| {
+        r.samples
+            .iter()
+            .map(|s| (s.corners[0].suspension_travel - s.corners[1].suspension_travel).abs())
+            .fold(0.0, f64::max)
+    };
+    let (free, barred) = (run(0.0, Track::Left), run(30000.0, Track::Left));
+    assert!(barred.summary.status.is_success());
+    assert!(
+        twist(&barred) < 0.8 * twist(&free),
+        "{} {}",
+        twist(&barred),
+        twist(&free)
+    );
+    let flat_side = |r: &qvm_core::full_car::FullCarRun| r.summary.corners[1].peak_tire_force;
+    assert!(flat_side(&barred) > flat_side(&free));
 }
 
 #[test]

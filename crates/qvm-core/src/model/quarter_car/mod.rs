@@ -63,6 +63,30 @@ impl Guard {
     pub const ALL: [Guard; 3] = [Guard::Device, Guard::TireContact, Guard::ControllerSample];
 }
 
+/// What a corner of a larger vehicle takes from the rest of it (zero in the quarter car): the
+/// body's acceleration at the corner from everything but this corner's spring and device, and
+/// a force its spring carries besides its own (an anti-roll bar's), N.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct Coupling {
+    /// The body's acceleration at the corner from the rest of the vehicle, m/s^2.
+    pub(crate) body: f64,
+    /// A force in parallel with the spring, positive as the spring's, N.
+    pub(crate) spring: f64,
+}
+
+impl Coupling {
+    /// Nothing from the rest: the quarter car.
+    pub(crate) const NONE: Coupling = Coupling {
+        body: 0.0,
+        spring: 0.0,
+    };
+
+    /// The body's acceleration `body` from the rest, nothing in parallel with the spring.
+    pub(crate) fn body(body: f64) -> Coupling {
+        Coupling { body, spring: 0.0 }
+    }
+}
+
 /// A quarter vehicle on a road: the right-hand side and its derived outputs.
 ///
 /// ```
@@ -249,7 +273,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
     /// force follows an actuator-lag state `lagged` instead of the command when given.
     #[inline(always)]
     pub fn forces(&self, x: &State, mode: Mode, road_height: f64, lagged: Option<f64>) -> Forces {
-        self.forces_coupled(x, mode, road_height, lagged, 0.0)
+        self.forces_coupled(x, mode, road_height, lagged, Coupling::NONE)
     }
 
     /// [`QuarterCar::forces`] with `coupling`, the body's acceleration at the axle from
@@ -262,9 +286,9 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         mode: Mode,
         road_height: f64,
         lagged: Option<f64>,
-        coupling: f64,
+        coupling: Coupling,
     ) -> Forces {
-        let spring = self.elements.spring(x[0] - x[1]);
+        let spring = self.elements.spring(x[0] - x[1]) + coupling.spring;
         let tire = if mode.airborne {
             self.vehicle.static_tire_load()
         } else {
@@ -279,7 +303,8 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
             (Device::Dissipative, DeviceState::Off) => (self.off_force(rel), 0.0),
             (Device::Dissipative, DeviceState::Sliding) => {
                 let [mb, total] = self.body_mass;
-                let eq = equivalent_force(spring, tire + self.vehicle.mu * coupling, mb, total);
+                let eq =
+                    equivalent_force(spring, tire + self.vehicle.mu * coupling.body, mb, total);
                 (eq, on_weight(eq, command(), self.off_force(rel)))
             }
             (Device::Dissipative, _) => (command(), 1.0),
@@ -293,9 +318,9 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
                 let eq = match self.law.on_off() {
                     Some(SlidingForce::WheelAcceleration) => spring - tire,
                     Some(SlidingForce::BodyVelocityAndAcceleration { alpha_x }) => {
-                        spring - (coupling + x[2] / alpha_x) * self.body_mass[0]
+                        spring - (coupling.body + x[2] / alpha_x) * self.body_mass[0]
                     }
-                    _ => spring - coupling * self.body_mass[0],
+                    _ => spring - coupling.body * self.body_mass[0],
                 };
                 (eq, on_weight(eq, range.high(rel), range.low(rel)))
             }
@@ -330,7 +355,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         x: &State,
         mode: Mode,
         lagged: Option<f64>,
-        coupling: f64,
+        coupling: Coupling,
     ) -> (f64, f64) {
         let eq = self
             .forces_coupled(
@@ -352,7 +377,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         x: &State,
         mode: Mode,
         lagged: Option<f64>,
-        coupling: f64,
+        coupling: Coupling,
     ) -> Option<f64> {
         if mode.device == DeviceState::Smooth {
             return None;
@@ -386,7 +411,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         x: &State,
         mode: Mode,
         lagged: Option<f64>,
-        coupling: f64,
+        coupling: Coupling,
     ) -> DeviceState {
         if let Device::VariableDamper(range) = self.device {
             return self.on_off_transition(&range, t, x, mode, coupling);
@@ -420,7 +445,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         mode: Mode,
         which: Guard,
         lagged: Option<f64>,
-        coupling: f64,
+        coupling: Coupling,
     ) -> Option<f64> {
         match which {
             Guard::Device => self.device_guard(t, x, mode, lagged, coupling),
@@ -446,7 +471,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         mode: Mode,
         which: Guard,
         lagged: Option<f64>,
-        coupling: f64,
+        coupling: Coupling,
     ) -> Mode {
         let mut next = mode;
         match which {
@@ -469,7 +494,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
     }
 
     /// The mode at `(t, x)` with `coupling` (see [`QuarterCar::forces_coupled`]).
-    pub(crate) fn initial_mode_coupled(&self, t: f64, x: &State, coupling: f64) -> Mode {
+    pub(crate) fn initial_mode_coupled(&self, t: f64, x: &State, coupling: Coupling) -> Mode {
         let desired = self.desired_force(x, self.measured_road(t));
         let device = match self.device {
             Device::Dissipative => OnOffRule.initial(desired, x[2] - x[3]),
@@ -499,7 +524,7 @@ impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<4> for QuarterCar<'_, R, L> {
     const GUARDS: &'static [Guard] = &Guard::ALL;
 
     fn initial_mode(&self, t: f64, x: &State) -> Mode {
-        self.initial_mode_coupled(t, x, 0.0)
+        self.initial_mode_coupled(t, x, Coupling::NONE)
     }
 
     #[inline(always)]
@@ -535,7 +560,7 @@ impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<4> for QuarterCar<'_, R, L> {
 
     #[inline(always)]
     fn guard(&self, t: f64, x: &State, mode: Mode, which: Guard) -> Option<f64> {
-        self.guard_lagged(t, x, mode, which, None, 0.0)
+        self.guard_lagged(t, x, mode, which, None, Coupling::NONE)
     }
 
     #[inline(always)]
@@ -544,7 +569,7 @@ impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<4> for QuarterCar<'_, R, L> {
     }
 
     fn transition(&self, t: f64, x: &State, mode: Mode, which: Guard) -> Mode {
-        self.transition_lagged(t, x, mode, which, None, 0.0)
+        self.transition_lagged(t, x, mode, which, None, Coupling::NONE)
     }
 
     fn project(&self, _t: f64, x: &State, mode: Mode) -> State {
@@ -599,9 +624,10 @@ mod tests {
                                 held: 10.0,
                                 sample: 3,
                             };
-                            let some = Guard::ALL
-                                .iter()
-                                .any(|&w| car.guard_lagged(0.6, &x, mode, w, None, 0.0).is_some());
+                            let some = Guard::ALL.iter().any(|&w| {
+                                car.guard_lagged(0.6, &x, mode, w, None, Coupling::NONE)
+                                    .is_some()
+                            });
                             assert_eq!(car.any_guard(mode), some, "{kind:?} {contact:?} {mode:?}");
                         }
                     }

@@ -11,10 +11,16 @@ impl<R: Road + ?Sized, L: ControlLaw> QuarterCar<'_, R, L> {
     /// An on-off law's switching factor times `v` at `(t, x)`, judged with the damper force
     /// `d` (positive: `c_max` holds).
     #[inline]
-    pub(super) fn switching_product(&self, t: f64, x: &State, d: f64, coupling: f64) -> f64 {
-        let spring = self.elements.spring(x[0] - x[1]);
+    pub(super) fn switching_product(
+        &self,
+        t: f64,
+        x: &State,
+        d: f64,
+        coupling: super::Coupling,
+    ) -> f64 {
+        let spring = self.elements.spring(x[0] - x[1]) + coupling.spring;
         let m = Measured::of(x, self.measured_road(t));
-        let accel = (-spring + d) * self.inv_mass[0] + coupling;
+        let accel = (-spring + d) * self.inv_mass[0] + coupling.body;
         self.law.switching_factor(&m, accel) * m.relative_velocity()
     }
 
@@ -25,7 +31,7 @@ impl<R: Road + ?Sized, L: ControlLaw> QuarterCar<'_, R, L> {
         t: f64,
         x: &State,
         mode: Mode,
-        coupling: f64,
+        coupling: super::Coupling,
     ) -> [f64; 3] {
         let eq = self
             .forces_coupled(
@@ -49,7 +55,7 @@ impl<R: Road + ?Sized, L: ControlLaw> QuarterCar<'_, R, L> {
         t: f64,
         x: &State,
         mode: Mode,
-        coupling: f64,
+        coupling: super::Coupling,
     ) -> f64 {
         let rel = x[2] - x[3];
         match mode.device {
@@ -71,7 +77,7 @@ impl<R: Road + ?Sized, L: ControlLaw> QuarterCar<'_, R, L> {
         t: f64,
         x: &State,
         mode: Mode,
-        coupling: f64,
+        coupling: super::Coupling,
     ) -> DeviceState {
         let [eq, high, low] = self.sliding_and_ends(range, t, x, mode, coupling);
         if mode.device == DeviceState::Sliding {
