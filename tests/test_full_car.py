@@ -39,6 +39,19 @@ def test_a_road_under_one_track_rolls_the_car_and_its_mirror_rolls_it_back():
     assert seat["a_w_roll_rad_s2"] > 0 and seat["a_v_m_s2"] == pytest.approx(combined, rel=1e-12)
 
 
+def test_the_right_track_lies_the_track_offset_behind():
+    # The double bump at its own speed: 2 m behind, the right wheels meet each bump 2 / v later.
+    r = qvm_rs.simulate_model("full-car", "passive", track_offset=2.0)
+    left, right, t = r["front_left_road_m"], r["front_right_road_m"], r.t
+    first = t[np.argmax(left > 0)]
+    assert t[np.argmax(right > 0)] > first
+    assert np.abs(r["roll_rad"]).max() > 1e-3
+    with pytest.raises(ValueError, match="track_offset"):
+        qvm_rs.simulate_model("full-car", track="left", track_offset=1.0)
+    with pytest.raises(ValueError, match="track_offset"):
+        qvm_rs.simulate(track_offset=1.0)
+
+
 def test_vehicle_keys_apply_at_the_corners_they_name():
     base = qvm_rs.simulate_model("full-car", "passive", dt_out=0.01)
     rear = qvm_rs.simulate_model("full-car", "passive", dt_out=0.01, vehicle={"rear": {"ks1": 30000.0}})

@@ -48,6 +48,8 @@ pub struct ModelKeywords {
     #[pyo3(item)]
     track: Option<String>,
     #[pyo3(item)]
+    track_offset: Option<f64>,
+    #[pyo3(item)]
     t_end: Option<f64>,
 }
 
@@ -139,6 +141,7 @@ pub(crate) fn with_spec<R>(
             .map(str::parse)
             .transpose()
             .map_err(|e: QvmError| PyValueError::new_err(format!("invalid track: {e}")))?,
+        track_offset: k.track_offset,
     };
     f(&spec).map_err(python_error)
 }

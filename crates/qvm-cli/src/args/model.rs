@@ -49,6 +49,10 @@ pub struct TrackArgs {
     /// alone with the other flat (the twist test) [default: both].
     #[arg(long, value_parser = parse_track)]
     pub track: Option<Track>,
+    /// How far behind the left track's the right track's road lies, of a model with two tracks
+    /// (full-car): its wheels meet each bump this much later, m [default: 0].
+    #[arg(long, allow_negative_numbers = true)]
+    pub track_offset: Option<f64>,
 }
 
 fn parse_track(s: &str) -> Result<Track, String> {

@@ -55,6 +55,7 @@ pub fn run(a: ComfortArgs) -> Result<(), CliError> {
             seat: a.seat.seat,
             seat_y: a.seat.seat_y,
             track: a.track.track,
+            track_offset: a.track.track_offset,
             ..a.law.spec(system)
         },
     )?;

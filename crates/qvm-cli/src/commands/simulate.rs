@@ -134,6 +134,7 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
             seat: a.seat.seat,
             seat_y: a.seat.seat_y,
             track: a.track.track,
+            track_offset: a.track.track_offset,
             ..a.law.spec(a.system.into())
         },
     )?;

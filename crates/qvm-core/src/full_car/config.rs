@@ -73,6 +73,9 @@ pub struct FullCarConfig {
     pub road: RoadInput,
     /// The tracks the road lies on.
     pub track: Track,
+    /// How far behind the left track's the right track's road lies, m: the right wheels meet
+    /// each bump this much later (0: side by side).
+    pub track_offset: f64,
     /// The vehicle's speed for a road given in time, m/s; `None`: each bump's own speed.
     pub speed: Option<f64>,
     /// End time, s; `None`: from the road, as the half car's ([`HalfCarConfig::end_time`]).
@@ -97,6 +100,7 @@ impl Default for FullCarConfig {
             corners: std::array::from_fn(|_| AxleSetup::default()),
             road: half.road,
             track: Track::default(),
+            track_offset: 0.0,
             speed: half.speed,
             t_end: None,
             dt_out: half.dt_out,
@@ -126,15 +130,26 @@ impl FullCarConfig {
         if !self.track.covers(corner) {
             return Ok(RoadInput::Flat);
         }
-        match corner.axle() {
-            crate::half_car::Axle::Front => Ok(self.road.clone()),
-            crate::half_car::Axle::Rear => self.road.behind(self.vehicle.wheelbase(), self.speed),
+        let axle = match corner.axle() {
+            crate::half_car::Axle::Front => 0.0,
+            crate::half_car::Axle::Rear => self.vehicle.wheelbase(),
+        };
+        let side = if corner.is_left() {
+            0.0
+        } else {
+            self.track_offset
+        };
+        if axle + side == 0.0 {
+            return Ok(self.road.clone());
         }
+        self.road.behind(axle + side, self.speed)
     }
 
-    /// The run's end time, s: `t_end`, or the half car's on this road.
+    /// The run's end time, s: `t_end`, or the half car's on this road with the last wheel to
+    /// meet it (the rear right, a wheelbase and the track offset behind).
     pub fn end(&self) -> Result<f64> {
-        HalfCarConfig::end_time_behind(self.vehicle.wheelbase(), &self.road, self.speed, self.t_end)
+        let last = self.vehicle.wheelbase() + self.track_offset;
+        HalfCarConfig::end_time_behind(last, &self.road, self.speed, self.t_end)
     }
 
     /// The quarter-car run of `corner`: its wheel and elements with the body's static share
@@ -188,6 +203,22 @@ impl FullCarConfig {
     /// Check every field; the error names it.
     pub fn validated(self) -> Result<Self> {
         let v = self.vehicle.validated()?;
+        if !(self.track_offset.is_finite() && (0.0..=1e3).contains(&self.track_offset)) {
+            return Err(QvmError::invalid(
+                "track_offset",
+                self.track_offset,
+                "must be from 0 to 1000 m: how far behind the left track the right track's road lies",
+            ));
+        }
+        if self.track_offset != 0.0 && self.track != Track::Both {
+            return Err(QvmError::Inconsistent {
+                field: "track_offset".into(),
+                reason: format!(
+                    "offsets the right track's road from the left's; with the road on the {} track alone there is no other to offset",
+                    self.track.name()
+                ),
+            });
+        }
         let [x, y] = self.seat;
         if !(x.is_finite() && (-v.b..=v.a).contains(&x)) {
             return Err(QvmError::invalid(

@@ -105,6 +105,9 @@ pub struct ModelSpec<'a> {
     pub seat_y: Option<f64>,
     /// The tracks the road lies on, for a model with two tracks (the other is flat).
     pub track: Option<crate::full_car::Track>,
+    /// How far behind the left track's the right track's road lies (m), for a model with two
+    /// tracks.
+    pub track_offset: Option<f64>,
 }
 
 impl Default for ModelSpec<'_> {
@@ -131,6 +134,7 @@ impl Default for ModelSpec<'_> {
             seat: None,
             seat_y: None,
             track: None,
+            track_offset: None,
         }
     }
 }

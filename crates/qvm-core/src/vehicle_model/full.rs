@@ -414,6 +414,7 @@ pub fn full_car_config(s: &ModelSpec) -> Result<FullCarConfig> {
         corners,
         road: s.road.clone(),
         track: s.track.unwrap_or_default(),
+        track_offset: s.track_offset.unwrap_or(0.0),
         speed: s.speed,
         t_end: s.t_end,
         dt_out: s.dt_out,

@@ -355,6 +355,11 @@ pub fn half_car_config(s: &ModelSpec) -> Result<HalfCarConfig> {
         "applies to a model with two tracks (model full-car); the half car has one track",
     )?;
     refuse(
+        "track_offset",
+        s.track_offset.is_some(),
+        "applies to a model with two tracks (model full-car); the half car has one track",
+    )?;
+    refuse(
         "plant",
         s.plant == Plant::Linear,
         "linear applies to the quarter car; the half car runs on its non-linear elements",

@@ -240,6 +240,11 @@ fn build(s: &ModelSpec) -> Result<Box<dyn VehicleModel>> {
         "applies to a model with two tracks (model full-car); the quarter car has one corner",
     )?;
     refuse(
+        "track_offset",
+        s.track_offset.is_some(),
+        "applies to a model with two tracks (model full-car); the quarter car has one corner",
+    )?;
+    refuse(
         "seat",
         s.seat.is_some(),
         "applies to a model with a body (model half-car); the quarter car has none",

@@ -105,6 +105,51 @@ fn a_bump_under_one_track_rolls_the_car_and_its_mirror_rolls_it_back() {
 }
 
 #[test]
+fn the_right_tracks_road_lies_the_track_offset_behind_the_lefts() {
+    let run = |offset: f64| {
+        simulate_full_car(&FullCarConfig {
+            corners: on(SystemKind::Passive),
+            track_offset: offset,
+            speed: Some(5.0),
+            road: qvm_core::RoadInput::Sine(
+                qvm_core::road::Sine::new(0.02, 2.0 * std::f64::consts::PI, 0.0).unwrap(),
+            ),
+            t_end: Some(2.0),
+            ..Default::default()
+        })
+        .unwrap()
+    };
+    // Side by side, the run on one road under both tracks; 1.5 m behind at 5 m/s, 0.3 s later.
+    let (side, offset) = (run(0.0), run(1.5));
+    assert!(side.samples.iter().all(|s| s.roll == [0.0; 3]));
+    // A sine read behind is the same sine a phase later.
+    let road = |t: f64| 0.02 * (2.0 * std::f64::consts::PI * t).sin();
+    for s in &offset.samples {
+        assert!((s.corners[0].road - road(s.t)).abs() < 1e-12, "t = {}", s.t);
+        assert!(
+            (s.corners[1].road - road(s.t - 0.3)).abs() < 1e-12,
+            "t = {}",
+            s.t
+        );
+        assert!(
+            (s.corners[3].road - road(s.t - 0.3 - 2.4 / 5.0)).abs() < 1e-12,
+            "t = {}",
+            s.t
+        );
+    }
+    assert!(offset.samples.iter().any(|s| s.roll[0].abs() > 1e-3));
+    // An offset with the road under one track alone has nothing to offset.
+    let e = FullCarConfig {
+        track: Track::Left,
+        track_offset: 1.0,
+        ..Default::default()
+    }
+    .validated()
+    .unwrap_err();
+    assert!(e.to_string().contains("track_offset"), "{e}");
+}
+
+#[test]
 fn the_linearisation_is_the_one_assembled_from_masses_springs_dampers_and_tires() {
     let linear = AxleSetup {
         system: SystemKind::PassiveLinear,
