@@ -251,7 +251,19 @@ impl FullCarConfig {
             corners[2].model()?,
             corners[3].model()?,
         ];
-        Ok(FullCar::new(self.vehicle, cars, self.alpha))
+        // Mirror corners alike in all but their roads may cross their guards together.
+        let alike = |l: &SimulationConfig, r: &SimulationConfig| {
+            l.vehicle == r.vehicle
+                && l.system == r.system
+                && l.law == r.law
+                && l.damper == r.damper
+                && l.actuator == r.actuator
+        };
+        let pairs = [
+            alike(&corners[0], &corners[1]),
+            alike(&corners[2], &corners[3]),
+        ];
+        Ok(FullCar::new(self.vehicle, cars, self.alpha, pairs))
     }
 
     /// The tunable parameters: each corner's law parameters after the corner's name.

@@ -15,8 +15,7 @@
 //!
 //! The state is `[z, θ, φ, z_u,1..4, ż, θ̇, φ̇, ż_u,1..4]`, corners in [`Corner::ALL`]'s order.
 //! Body coordinates keep a car on a road that is the same under both tracks symmetric: the
-//! left and right forces are the same numbers and `φ̈` is 0, but for the rounding of the one
-//! linear solve that holds several sliding corners' forces together.
+//! left and right forces are the same numbers and `φ̈` is exactly 0 (docs/full-car.md).
 
 use super::vehicle::{Corner, FullCarVehicle};
 use crate::half_car::Axle;
@@ -68,6 +67,37 @@ pub const CORNER_GUARDS: [CornerGuard; 12] = guards();
 /// over them in this order are exactly mirrored.
 const OTHERS: [[usize; 3]; 4] = [[1, 2, 3], [0, 3, 2], [3, 0, 1], [2, 1, 0]];
 
+/// `P = J⁺ᵀ M J⁺` of the body `J` (corner heights per heave, pitch, roll) and `M` (its mass and
+/// inertias), made exactly mirror-symmetric (each entry copied to its mirror's).
+fn least_forces(v: &FullCarVehicle, positions: &[(f64, f64); 4]) -> [[f64; 4]; 4] {
+    let j = SMatrix::<f64, 4, 3>::from_fn(|i, k| match k {
+        0 => 1.0,
+        1 => positions[i].0,
+        _ => positions[i].1,
+    });
+    let m = SMatrix::<f64, 3, 3>::from_diagonal(&SVector::from([
+        v.mass,
+        v.pitch_inertia,
+        v.roll_inertia,
+    ]));
+    let pinv = (j.transpose() * j)
+        .try_inverse()
+        .expect("four corners not on one line")
+        * j.transpose();
+    let p = pinv.transpose() * m * pinv;
+    let mirror = [1, 0, 3, 2];
+    std::array::from_fn(|i| {
+        std::array::from_fn(|k| {
+            // The left corners' rows are the canonical ones.
+            if i % 2 == 0 {
+                p[(i, k)]
+            } else {
+                p[(mirror[i], mirror[k])]
+            }
+        })
+    })
+}
+
 /// `A x = b` solved in each axle's sum and difference of its two corners, so that a mirrored
 /// system gives the exactly mirrored solution (and a symmetric one a symmetric solution): the
 /// change of basis and back are exact, and partial pivoting sees the same magnitudes.
@@ -92,6 +122,12 @@ pub struct FullCar<'c> {
     w: [[f64; 4]; 4],
     /// Each axle's anti-roll bar as a rate on the difference of its corners' travels, N/m.
     bar_rates: [f64; 2],
+    /// `P = J⁺ᵀ M J⁺`: the least corner forces that give the body corner accelerations `a`
+    /// (`F = P a`, exact where `a` is a rigid body's), for four corners holding their body's
+    /// acceleration at once (four conditions on three degrees of freedom).
+    least: [[f64; 4]; 4],
+    /// Whether each corner's setup is its mirror corner's (a twin may cross with it).
+    alike: [bool; 4],
     /// The weight `α` of the wheel accelerations in the objective.
     pub alpha: f64,
 }
@@ -103,6 +139,7 @@ impl<'c> FullCar<'c> {
         vehicle: FullCarVehicle,
         corners: [QuarterCar<'c, RoadInput, RunLaw>; 4],
         alpha: f64,
+        alike: [bool; 2],
     ) -> Self {
         let positions = Corner::ALL.map(|c| vehicle.position(c));
         let w = std::array::from_fn(|i| {
@@ -125,6 +162,8 @@ impl<'c> FullCar<'c> {
             positions,
             w,
             bar_rates: [vehicle.bar_rate(Axle::Front), vehicle.bar_rate(Axle::Rear)],
+            least: least_forces(&vehicle, &positions),
+            alike: [alike[0], alike[0], alike[1], alike[1]],
             alpha,
         }
     }
@@ -237,7 +276,21 @@ impl<'c> FullCar<'c> {
         };
         let mut f: [Forces; 4] = std::array::from_fn(|i| at(i, 0.0));
         let sliding: [bool; 4] = std::array::from_fn(|i| modes[i].device == DeviceState::Sliding);
-        if sliding.iter().any(|s| *s) {
+        if self.all_hold_their_body(&sliding, &f, &at) {
+            // Four corners each holding its body's acceleration: four conditions on three
+            // degrees of freedom, met by a one-parameter family of forces (a warp that moves
+            // the wheels alone). The least forces F = P a meet them; a_i = (p_i - S_i) W_ii is
+            // each corner's target (its D_i = p_i - k_i / W_ii).
+            let a: [f64; 4] = std::array::from_fn(|i| (f[i].device - f[i].spring) * self.w[i][i]);
+            let mut held = f;
+            for i in 0..4 {
+                let [m, s, o] = OTHERS[i].map(|j| self.least[i][j] * a[j]);
+                held[i].device = f[i].spring + (self.least[i][i] * a[i] + (m + (s + o)));
+            }
+            for i in 0..4 {
+                f[i] = at(i, self.coupling(&held, i));
+            }
+        } else if sliding.iter().any(|s| *s) {
             // A sliding corner's force is affine in its coupling, D_i = p_i + q_i k_i, and its
             // coupling is the other corners' forces: one linear system for the sliding ones.
             let mut a = SMatrix::<f64, 4, 4>::identity();
@@ -260,7 +313,7 @@ impl<'c> FullCar<'c> {
             }
             let d = mirror_solve(&a, &rhs).unwrap_or(rhs);
             let mut held = f;
-            for i in 0..4 {
+            for i in (0..4).filter(|&i| sliding[i]) {
                 held[i].device = d[i];
             }
             for i in (0..4).filter(|&i| sliding[i]) {
@@ -269,6 +322,23 @@ impl<'c> FullCar<'c> {
         }
         let k = std::array::from_fn(|i| self.coupling(&f, i));
         (f, k)
+    }
+
+    /// Whether all four corners slide holding their body's acceleration (a variable damper's
+    /// sliding force `p_i - k_i / W_ii`: its coupling's coefficient is minus the effective mass).
+    #[inline]
+    fn all_hold_their_body(
+        &self,
+        sliding: &[bool; 4],
+        f: &[Forces; 4],
+        at: &impl Fn(usize, f64) -> Forces,
+    ) -> bool {
+        sliding.iter().all(|s| *s)
+            && (0..4).all(|i| {
+                let mass = 1.0 / self.w[i][i];
+                let q = at(i, 1.0).device - f[i].device;
+                (q + mass).abs() <= 1e-9 * mass
+            })
     }
 
     /// The body's heave, pitch and roll accelerations, the body's at each corner and the
@@ -415,7 +485,8 @@ impl OdeSystem<14> for FullCar<'_> {
         // change together (one after the other, a projection between them would tell them
         // apart).
         let m = OTHERS[i][0];
-        let twin = modes[m] == modes[i]
+        let twin = self.alike[i]
+            && modes[m] == modes[i]
             && k[m] == k[i]
             && x[m] == x[i]
             && bars[m] == bars[i]

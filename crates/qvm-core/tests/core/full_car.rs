@@ -71,6 +71,28 @@ fn on_one_road_under_both_tracks_the_full_car_is_two_half_cars() {
 }
 
 #[test]
+fn variable_damper_laws_run_symmetric_and_every_sliding_corner_holds_its_body() {
+    // On a variable damper the sliding laws hold their corner's body acceleration; with all
+    // four corners sliding that is four conditions on three degrees of freedom, met by the
+    // least forces. The runs succeed and stay exactly symmetric.
+    for law in ["skyhook-on-off", "add", "sh-add"] {
+        let setup = qvm_core::vehicle_model::ModelSpec {
+            system: SystemKind::SemiActive,
+            law: Some(law),
+            ..Default::default()
+        };
+        let cfg = qvm_core::vehicle_model::full_car_config(&setup).unwrap();
+        let run = simulate_full_car(&cfg).unwrap();
+        assert!(run.summary.status.is_success(), "{law}");
+        assert!(run.samples.iter().all(|s| s.roll == [0.0; 3]), "{law}");
+        let c = &run.summary.corners;
+        assert_eq!(c[0], c[1], "{law}");
+        assert_eq!(c[2], c[3], "{law}");
+        assert!(c.iter().all(|c| c.switches > 0), "{law}");
+    }
+}
+
+#[test]
 fn a_bump_under_one_track_rolls_the_car_and_its_mirror_rolls_it_back() {
     let run = |track| {
         simulate_full_car(&FullCarConfig {
