@@ -287,9 +287,7 @@ impl<'c> FullCar<'c> {
                 let [m, s, o] = OTHERS[i].map(|j| self.least[i][j] * a[j]);
                 held[i].device = f[i].spring + (self.least[i][i] * a[i] + (m + (s + o)));
             }
-            for i in 0..4 {
-                f[i] = at(i, self.coupling(&held, i));
-            }
+            f = std::array::from_fn(|i| at(i, self.coupling(&held, i)));
         } else if sliding.iter().any(|s| *s) {
             // A sliding corner's force is affine in its coupling, D_i = p_i + q_i k_i, and its
             // coupling is the other corners' forces: one linear system for the sliding ones.
