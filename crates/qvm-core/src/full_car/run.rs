@@ -7,6 +7,7 @@ use super::vehicle::Corner;
 use crate::error::{QvmError, Result};
 use crate::half_car::AxleSummary;
 use crate::ode::{self, SolverReport, SolverStats, SolverStatus};
+use crate::run::ContactLoss;
 use crate::road::Road;
 
 /// Everything a full-car run reports besides its samples.
@@ -111,7 +112,12 @@ pub fn simulate_full_car(config: &FullCarConfig) -> Result<FullCarRun> {
         samples.push(sample_of(car, config.seat, t, y, modes));
         true
     })?;
-    let corners = crate::half_car::corner_summaries(loads, &report, &samples, |s| &s.corners);
+    let mut corners = crate::half_car::corner_summaries(loads, &report, &samples, |s| &s.corners);
+    // One monitor (the product of the four contact forces) cannot tell mirror wheels that lift
+    // together (the product of a pair's is a square): each wheel's loss from its samples.
+    for (i, c) in corners.iter_mut().enumerate() {
+        c.contact_loss = sampled_contact_loss(&samples, i);
+    }
     Ok(FullCarRun {
         summary: FullCarSummary {
             status: report.status,
@@ -122,6 +128,36 @@ pub fn simulate_full_car(config: &FullCarConfig) -> Result<FullCarRun> {
         },
         samples,
     })
+}
+
+/// Corner `i`'s loss of contact (`F_z < 0`) from the samples: its episodes, with each crossing
+/// placed by linear interpolation between the samples around it.
+fn sampled_contact_loss(samples: &[FullCarSample], i: usize) -> ContactLoss {
+    let mut loss = ContactLoss::default();
+    let mut since: Option<f64> = None;
+    let mut prev: Option<(f64, f64)> = None;
+    for s in samples {
+        let (t, fz) = (s.t, s.corners[i].contact_force);
+        let crossing = |(t0, f0): (f64, f64)| t0 + (t - t0) * f0 / (f0 - fz);
+        match (prev, fz < 0.0, since) {
+            (None, true, _) => since = Some(t),
+            (Some(p), true, None) => since = Some(crossing(p)),
+            (Some(p), false, Some(start)) => {
+                loss.total_time += crossing(p) - start;
+                since = None;
+            }
+            _ => {}
+        }
+        if fz < 0.0 && prev.is_none_or(|(_, f)| f >= 0.0) {
+            loss.episodes += 1;
+            loss.first_time.get_or_insert(since.expect("an episode has begun"));
+        }
+        prev = Some((t, fz));
+    }
+    if let (Some(start), Some((t, _))) = (since, prev) {
+        loss.total_time += t - start;
+    }
+    loss
 }
 
 fn objective_of(report: &SolverReport<14, FullMode>) -> f64 {

@@ -127,6 +127,39 @@ fn a_bump_under_one_track_rolls_the_car_and_its_mirror_rolls_it_back() {
 }
 
 #[test]
+fn mirror_wheels_that_pull_on_the_road_together_report_their_contact_loss() {
+    // A stiff, light car on a tall double bump at both tracks: the paper's bilateral tires pull
+    // (F_z < 0) at both wheels of an axle at once.
+    let mut vehicle = FullCarVehicle::terrain();
+    vehicle.mass = 400.0;
+    vehicle.pitch_inertia = 0.8 * 400.0 * 1.2 * 1.2;
+    let bumps = qvm_core::road::BumpSequence::new(vec![
+        qvm_core::road::CosineBump::new(0.12, 0.5, 0.25).unwrap(),
+    ])
+    .unwrap();
+    let run = simulate_full_car(&FullCarConfig {
+        vehicle,
+        corners: on(SystemKind::Passive),
+        road: qvm_core::RoadInput::Bumps(bumps),
+        speed: Some(10.0),
+        ..Default::default()
+    })
+    .unwrap();
+    let sampled = |i: usize| {
+        let dt = run.samples[1].t - run.samples[0].t;
+        run.samples.iter().filter(|s| s.corners[i].contact_force < 0.0).count() as f64 * dt
+    };
+    for i in 0..4 {
+        let loss = run.summary.corners[i].contact_loss;
+        assert!(loss.episodes > 0 && loss.total_time > 0.0, "corner {i}: {loss:?}");
+        // The interpolated time is the samples' count to within a sample interval per episode.
+        let dt = run.samples[1].t - run.samples[0].t;
+        assert!((loss.total_time - sampled(i)).abs() <= 2.0 * dt * loss.episodes as f64, "{i}");
+    }
+    assert_eq!(run.summary.corners[0].contact_loss, run.summary.corners[1].contact_loss);
+}
+
+#[test]
 fn the_right_tracks_road_lies_the_track_offset_behind_the_lefts() {
     let run = |offset: f64| {
         simulate_full_car(&FullCarConfig {
