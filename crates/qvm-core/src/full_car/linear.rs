@@ -25,6 +25,15 @@ use nalgebra::{DMatrix, SMatrix};
 /// ```
 pub fn full_car_linear_model(config: &FullCarConfig) -> Result<LinearModel> {
     let config = config.clone().validated()?;
+    if config.track != super::config::Track::Both {
+        return Err(QvmError::Inconsistent {
+            field: "track".into(),
+            reason: format!(
+                "the linear model's response is to one road under every wheel; the road on the {} track alone is a run's setting",
+                config.track.name()
+            ),
+        });
+    }
     let v = config.vehicle;
     let (n, roads) = (14, 4);
     let mut a = DMatrix::<f64>::zeros(n, n);
@@ -147,11 +156,12 @@ pub fn full_car_linear_model(config: &FullCarConfig) -> Result<LinearModel> {
             }
         }
     }
-    let l = v.wheelbase();
+    // Each wheel meets the road a wheelbase (the rears) and the track offset (the rights) later.
+    let (l, o) = (v.wheelbase(), config.track_offset);
     Ok(LinearModel {
         a,
         road: b,
-        behind: vec![0.0, 0.0, l, l],
+        behind: vec![0.0, o, l, l + o],
         force,
         static_loads,
         outputs,

@@ -7,8 +7,8 @@ use super::vehicle::Corner;
 use crate::error::{QvmError, Result};
 use crate::half_car::AxleSummary;
 use crate::ode::{self, SolverReport, SolverStats, SolverStatus};
-use crate::run::ContactLoss;
 use crate::road::Road;
+use crate::run::ContactLoss;
 
 /// Everything a full-car run reports besides its samples.
 #[derive(Debug, Clone, PartialEq)]
@@ -150,7 +150,8 @@ fn sampled_contact_loss(samples: &[FullCarSample], i: usize) -> ContactLoss {
         }
         if fz < 0.0 && prev.is_none_or(|(_, f)| f >= 0.0) {
             loss.episodes += 1;
-            loss.first_time.get_or_insert(since.expect("an episode has begun"));
+            loss.first_time
+                .get_or_insert(since.expect("an episode has begun"));
         }
         prev = Some((t, fz));
     }

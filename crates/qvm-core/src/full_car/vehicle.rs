@@ -78,9 +78,10 @@ pub struct FullCarVehicle {
     /// Each corner's wheel, elements and (unused: the body's share) `ms`, in [`Corner::ALL`]'s
     /// order.
     pub corners: [Vehicle; 4],
-    /// The front anti-roll bar's torsional stiffness, N m/rad (0: none).
+    /// The front anti-roll bar's roll stiffness at the wheels, N m per radian of body roll with
+    /// the wheels held (0: none).
     pub arb_front: f64,
-    /// The rear anti-roll bar's torsional stiffness, N m/rad (0: none).
+    /// The rear anti-roll bar's roll stiffness at the wheels, N m/rad (0: none).
     pub arb_rear: f64,
 }
 

@@ -133,10 +133,11 @@ fn mirror_wheels_that_pull_on_the_road_together_report_their_contact_loss() {
     let mut vehicle = FullCarVehicle::terrain();
     vehicle.mass = 400.0;
     vehicle.pitch_inertia = 0.8 * 400.0 * 1.2 * 1.2;
-    let bumps = qvm_core::road::BumpSequence::new(vec![
-        qvm_core::road::CosineBump::new(0.12, 0.5, 0.25).unwrap(),
-    ])
-    .unwrap();
+    let bumps =
+        qvm_core::road::BumpSequence::new(vec![
+            qvm_core::road::CosineBump::new(0.12, 0.5, 0.25).unwrap()
+        ])
+        .unwrap();
     let run = simulate_full_car(&FullCarConfig {
         vehicle,
         corners: on(SystemKind::Passive),
@@ -147,16 +148,29 @@ fn mirror_wheels_that_pull_on_the_road_together_report_their_contact_loss() {
     .unwrap();
     let sampled = |i: usize| {
         let dt = run.samples[1].t - run.samples[0].t;
-        run.samples.iter().filter(|s| s.corners[i].contact_force < 0.0).count() as f64 * dt
+        run.samples
+            .iter()
+            .filter(|s| s.corners[i].contact_force < 0.0)
+            .count() as f64
+            * dt
     };
     for i in 0..4 {
         let loss = run.summary.corners[i].contact_loss;
-        assert!(loss.episodes > 0 && loss.total_time > 0.0, "corner {i}: {loss:?}");
+        assert!(
+            loss.episodes > 0 && loss.total_time > 0.0,
+            "corner {i}: {loss:?}"
+        );
         // The interpolated time is the samples' count to within a sample interval per episode.
         let dt = run.samples[1].t - run.samples[0].t;
-        assert!((loss.total_time - sampled(i)).abs() <= 2.0 * dt * loss.episodes as f64, "{i}");
+        assert!(
+            (loss.total_time - sampled(i)).abs() <= 2.0 * dt * loss.episodes as f64,
+            "{i}"
+        );
     }
-    assert_eq!(run.summary.corners[0].contact_loss, run.summary.corners[1].contact_loss);
+    assert_eq!(
+        run.summary.corners[0].contact_loss,
+        run.summary.corners[1].contact_loss
+    );
 }
 
 #[test]
@@ -293,6 +307,23 @@ fn the_linearisation_is_the_one_assembled_from_masses_springs_dampers_and_tires(
     assert!((&model.road - &road).abs().max() < 1e-12 * road.abs().max());
     // Seven modes: heave, pitch, roll and four wheel hops.
     assert_eq!(model.modes().len(), 7);
+    // The right wheels meet the road the track offset later; a road on one track alone is a
+    // run's setting, not the response's.
+    let offset = full_car_linear_model(&FullCarConfig {
+        track_offset: 0.7,
+        ..cfg.clone()
+    })
+    .unwrap();
+    assert_eq!(
+        offset.behind,
+        vec![0.0, 0.7, v.wheelbase(), v.wheelbase() + 0.7]
+    );
+    let e = full_car_linear_model(&FullCarConfig {
+        track: Track::Left,
+        ..cfg
+    })
+    .unwrap_err();
+    assert!(e.to_string().contains("invalid track"), "{e}");
 }
 
 #[test]
