@@ -52,6 +52,33 @@ def test_the_right_track_lies_the_track_offset_behind():
         qvm_rs.simulate(track_offset=1.0)
 
 
+def test_a_profile_of_two_tracks_runs_each_under_its_wheels(tmp_path):
+    x = np.arange(0.0, 40.25, 0.25)
+
+    def bump(height, start):
+        inside = (x >= start) & (x < start + 5.0)
+        return np.where(inside, 0.5 * height * (1 - np.cos(2 * np.pi * (x - start) / 5.0)), 0.0)
+
+    zl, zr = bump(0.02, 5.0), bump(-0.03, 20.0)
+    left = qvm_rs.road("measured", profile=(x, zl), speed=10.0)
+    right = qvm_rs.road("measured", profile=(x, zr), speed=10.0)
+    r = qvm_rs.simulate_model("full-car", "passive", road=left, road_right=right)
+    assert r["front_left_road_m"].max() == pytest.approx(0.02, abs=1e-4)
+    assert r["front_right_road_m"].min() == pytest.approx(-0.03, abs=1e-4)
+    with pytest.raises(ValueError, match="two tracks"):
+        qvm_rs.simulate(road=left, road_right=right)
+    with pytest.raises(TypeError, match="road_right"):
+        qvm_rs.simulate_model("full-car", road_right="flat")
+    # The CLI reads the two tracks from one file's columns and gives the same numbers.
+    path = tmp_path / "two.csv"
+    path.write_text("distance_m,left_height_m,right_height_m\n"
+                    + "".join(f"{d!r},{a!r},{b!r}\n" for d, a, b in zip(x.tolist(), zl.tolist(), zr.tolist())))
+    out = subprocess.run([_cli(), "simulate", "--model", "full-car", "--system", "passive", "--road", "measured",
+                          "--profile", str(path), "--speed", "10"], check=True, capture_output=True, text=True).stdout
+    rows = list(csv.reader(io.StringIO(out)))
+    np.testing.assert_array_equal(np.array(rows[1:], dtype=float), r.values)
+
+
 def test_vehicle_keys_apply_at_the_corners_they_name():
     base = qvm_rs.simulate_model("full-car", "passive", dt_out=0.01)
     rear = qvm_rs.simulate_model("full-car", "passive", dt_out=0.01, vehicle={"rear": {"ks1": 30000.0}})

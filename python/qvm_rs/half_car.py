@@ -17,7 +17,8 @@ from ._inputs import LAW_PARAMETERS, _config, _instance, _number, _numbers, _rea
 HALF_CAR_SIGNALS: tuple[str, ...] = tuple(_core.HALF_CAR_SIGNALS)
 
 #: The keywords only a half car takes.
-HALF_CAR_OPTIONS = frozenset(("rear_system", "rear_law", "speed", "seat", "seat_y", "track", "track_offset"))
+HALF_CAR_OPTIONS = frozenset(("rear_system", "rear_law", "speed", "seat", "seat_y", "track", "track_offset",
+                              "road_right"))
 
 #: The law and device keywords, which each axle takes where they apply (the rest configure the run).
 _AXLE_OPTIONS = frozenset(("law", "bs", "bu", "c_min", "c_max", "force_limit", "sample_rate", "low_damping", "lag",
@@ -176,6 +177,9 @@ def _keywords(system: str, kwargs: dict[str, Any], vehicle: Any = None,
     }
     for k in ("law", "rear_system", "rear_law", "track"):
         keywords[k] = given.pop(k, None)
+    road_right = given.pop("road_right", None)
+    keywords["road_right"] = None if road_right is None else _instance("road_right", road_right, _core.Road,
+                                                                       "a qvm_rs road (qvm_rs.road(...))")
     for k in ("c_min", "c_max", "force_limit", "sample_rate", "lag", "speed", "seat", "seat_y", "track_offset"):
         keywords[k] = _number(k, given[k]) if k in given else None
     # The run's t_end stays in the rest too; the half car reads it for its own end time.
@@ -258,7 +262,7 @@ def optimize_half_car(system: str, vehicle: Any, *, start: Any = None, bounds: A
 
 
 #: The keywords of a model with two tracks alone.
-_TWO_TRACK_OPTIONS = frozenset(("seat_y", "track", "track_offset"))
+_TWO_TRACK_OPTIONS = frozenset(("seat_y", "track", "track_offset", "road_right"))
 
 
 def check_quarter_car(kwargs: dict[str, Any]) -> None:

@@ -50,6 +50,8 @@ pub struct ModelKeywords {
     #[pyo3(item)]
     track_offset: Option<f64>,
     #[pyo3(item)]
+    road_right: Option<Py<crate::roads::PyRoad>>,
+    #[pyo3(item)]
     t_end: Option<f64>,
 }
 
@@ -142,6 +144,7 @@ pub(crate) fn with_spec<R>(
             .transpose()
             .map_err(|e: QvmError| PyValueError::new_err(format!("invalid track: {e}")))?,
         track_offset: k.track_offset,
+        road_right: k.road_right.as_ref().map(|r| r.get().inner.clone()),
     };
     f(&spec).map_err(python_error)
 }

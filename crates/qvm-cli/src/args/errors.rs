@@ -28,6 +28,7 @@ pub fn flag_for(field: &str) -> String {
         "start" | "start[0]" | "start[1]" => "--start".into(),
         f if f.starts_with("bounds") => "--bs-max/--bu-max".into(),
         "n_min/n_max" => "--n-min/--n-max".into(),
+        "road_right" => "--profile (its right_height_m)".into(),
         f => format!("--{}", f.replace('_', "-")),
     }
 }

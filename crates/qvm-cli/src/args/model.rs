@@ -84,6 +84,22 @@ impl ModelArgs {
         (self.info().build)(&spec).map_err(|e| usage(&e))
     }
 
+    /// [`ModelArgs::road`] with the right track's own road, where `--profile` gives two tracks.
+    pub fn road_tracks(
+        &self,
+        road: &RoadArgs,
+        default: &'static RoadKind,
+        iso_base: Iso8608,
+    ) -> Result<(RoadInput, Option<f64>, Option<RoadInput>), CliError> {
+        let (rest, speed) = if self.info().follows {
+            road.half_car_split(default)?
+        } else {
+            (road.clone(), None)
+        };
+        let (left, right) = rest.tracks(default, iso_base)?;
+        Ok((left, speed, right))
+    }
+
     /// The road of `road`'s flags and, for a model whose wheels follow one another on a road
     /// given in time, the vehicle's `--speed`.
     pub fn road(

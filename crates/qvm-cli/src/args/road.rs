@@ -75,7 +75,8 @@ pub struct RoadArgs {
     pub road: Option<String>,
     #[command(flatten)]
     pub iso: IsoArgs,
-    /// CSV file of a measured profile (header, then distance_m,height_m rows; --road measured).
+    /// CSV file of a measured profile (header, then distance_m,height_m rows; --road measured);
+    /// distance_m,left_height_m,right_height_m for two tracks (--model full-car).
     #[arg(long, value_name = "FILE.csv")]
     pub profile: Option<PathBuf>,
 }
@@ -236,6 +237,12 @@ impl RoadArgs {
         default: &'static RoadKind,
         iso_base: Iso8608,
     ) -> Result<RoadInput, CliError> {
+        let kind = self.checked_kind(default)?;
+        self.build(kind, iso_base, Side::Only)
+    }
+
+    /// The road's kind, with every road flag given checked to apply to it.
+    fn checked_kind(&self, default: &'static RoadKind) -> Result<&'static RoadKind, CliError> {
         let kind = self.kind(default)?;
         check_applies(
             &self.iso.params.given,
@@ -243,8 +250,51 @@ impl RoadArgs {
             self.profile.is_some(),
             kind,
         )?;
+        Ok(kind)
+    }
+
+    /// The left and right tracks' roads: of a profile with two tracks (`left_height_m`,
+    /// `right_height_m`), each track's; otherwise the one road and no other.
+    pub fn tracks(
+        &self,
+        default: &'static RoadKind,
+        iso_base: Iso8608,
+    ) -> Result<(RoadInput, Option<RoadInput>), CliError> {
+        let kind = self.checked_kind(default)?;
+        let two = match (std::ptr::eq(kind, &MEASURED), &self.profile) {
+            (true, Some(path)) => read_profile(path)?.2.is_some(),
+            _ => false,
+        };
+        if !two {
+            return Ok((self.road(default, iso_base)?, None));
+        }
+        Ok((
+            self.build(kind, iso_base.clone(), Side::Left)?,
+            Some(self.build(kind, iso_base, Side::Right)?),
+        ))
+    }
+
+    fn build(
+        &self,
+        kind: &'static RoadKind,
+        iso_base: Iso8608,
+        side: Side,
+    ) -> Result<RoadInput, CliError> {
         let profile = match (std::ptr::eq(kind, &MEASURED), &self.profile) {
-            (true, Some(path)) => Some((path, read_profile(path)?)),
+            (true, Some(path)) => {
+                let (x, z, right) = read_profile(path)?;
+                let z = match (side, right) {
+                    (Side::Only, Some(_)) => {
+                        return Err(CliError::Usage(format!(
+                            "--profile {}: a profile of two tracks (left_height_m, right_height_m) is a model's with two tracks: give --model full-car to simulate or comfort",
+                            path.display()
+                        )))
+                    }
+                    (Side::Right, Some(r)) => r,
+                    _ => z,
+                };
+                Some((path, (x, z)))
+            }
             (true, None) => {
                 return Err(CliError::Usage(
                     "--road measured needs --profile FILE.csv".into(),
@@ -265,7 +315,22 @@ impl RoadArgs {
     }
 }
 
-fn read_profile(path: &std::path::Path) -> Result<(Vec<f64>, Vec<f64>), CliError> {
+/// Which of a profile's tracks to build.
+#[derive(Clone, Copy)]
+enum Side {
+    /// A profile of one track (a file of two is refused).
+    Only,
+    /// The left track (or the one).
+    Left,
+    /// The right track.
+    Right,
+}
+
+/// A profile's distances and heights: `height_m`, or `left_height_m` and `right_height_m` for
+/// one of two tracks (the right's then given too).
+type Profile = (Vec<f64>, Vec<f64>, Option<Vec<f64>>);
+
+fn read_profile(path: &std::path::Path) -> Result<Profile, CliError> {
     let bad = |m: String| CliError::Usage(format!("--profile {}: {m}", path.display()));
     // Flexible: a row of the wrong width gets this function's message, with its line.
     let mut reader = csv::ReaderBuilder::new()
@@ -274,16 +339,24 @@ fn read_profile(path: &std::path::Path) -> Result<(Vec<f64>, Vec<f64>), CliError
         .map_err(|e| bad(e.to_string()))?;
     // The header is required, and names the columns.
     let header = reader.headers().map_err(|e| bad(e.to_string()))?.clone();
-    let column = |name: &str| {
-        header.iter().position(|h| h.trim() == name).ok_or_else(|| {
-            bad(format!(
-                "line 1: the header must name the columns distance_m and height_m, got '{}'",
-                header.iter().collect::<Vec<_>>().join(",")
-            ))
-        })
+    let find = |name: &str| header.iter().position(|h| h.trim() == name);
+    let missing = || {
+        bad(format!(
+            "line 1: the header must name the columns distance_m and height_m (or left_height_m and right_height_m for two tracks), got '{}'",
+            header.iter().collect::<Vec<_>>().join(",")
+        ))
     };
-    let (cx, cz) = (column("distance_m")?, column("height_m")?);
-    let (mut xs, mut zs) = (Vec::new(), Vec::new());
+    let cx = find("distance_m").ok_or_else(missing)?;
+    let (cz, cr) = match (
+        find("height_m"),
+        find("left_height_m"),
+        find("right_height_m"),
+    ) {
+        (Some(z), None, None) => (z, None),
+        (None, Some(l), Some(r)) => (l, Some(r)),
+        _ => return Err(missing()),
+    };
+    let (mut xs, mut zs, mut rs) = (Vec::new(), Vec::new(), Vec::new());
     for (i, rec) in reader.records().enumerate() {
         let rec = rec.map_err(|e| bad(e.to_string()))?;
         let line = i + 2;
@@ -304,8 +377,11 @@ fn read_profile(path: &std::path::Path) -> Result<(Vec<f64>, Vec<f64>), CliError
         };
         xs.push(num(cx)?);
         zs.push(num(cz)?);
+        if let Some(r) = cr {
+            rs.push(num(r)?);
+        }
     }
-    Ok((xs, zs))
+    Ok((xs, zs, cr.map(|_| rs)))
 }
 
 /// A core error about a profile's samples (`distance[i]`, `height[i]`) as the file's line.

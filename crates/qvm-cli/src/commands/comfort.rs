@@ -43,7 +43,9 @@ pub struct ComfortArgs {
 
 pub fn run(a: ComfortArgs) -> Result<(), CliError> {
     let (_, system) = a.law.choice_for_comparison()?;
-    let (road, speed) = a.model.road(&a.road, &ISO8608, Iso8608::default_road())?;
+    let (road, speed, road_right) =
+        a.model
+            .road_tracks(&a.road, &ISO8608, Iso8608::default_road())?;
     let model = a.model.build(
         &a.vehicle,
         ModelSpec {
@@ -56,6 +58,7 @@ pub fn run(a: ComfortArgs) -> Result<(), CliError> {
             seat_y: a.seat.seat_y,
             track: a.track.track,
             track_offset: a.track.track_offset,
+            road_right,
             ..a.law.spec(system)
         },
     )?;

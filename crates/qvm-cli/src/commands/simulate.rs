@@ -115,9 +115,9 @@ fn report_line(line: &ReportLine) -> String {
 }
 
 pub fn run(a: SimulateArgs) -> Result<(), CliError> {
-    let (road, speed) = a
-        .model
-        .road(&a.road, &DOUBLE_BUMP, Iso8608::default_road())?;
+    let (road, speed, road_right) =
+        a.model
+            .road_tracks(&a.road, &DOUBLE_BUMP, Iso8608::default_road())?;
     let corner_laws = a.rear.corner_laws();
     let model = a.model.build(
         &a.vehicle,
@@ -135,6 +135,7 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
             seat_y: a.seat.seat_y,
             track: a.track.track,
             track_offset: a.track.track_offset,
+            road_right,
             ..a.law.spec(a.system.into())
         },
     )?;

@@ -76,6 +76,9 @@ pub struct FullCarConfig {
     /// How far behind the left track's the right track's road lies, m: the right wheels meet
     /// each bump this much later (0: side by side).
     pub track_offset: f64,
+    /// The right track's own road (a measured profile's right track), when it is not the
+    /// left's; `road` is then the left track's.
+    pub road_right: Option<RoadInput>,
     /// The vehicle's speed for a road given in time, m/s; `None`: each bump's own speed.
     pub speed: Option<f64>,
     /// End time, s; `None`: from the road, as the half car's ([`HalfCarConfig::end_time`]).
@@ -101,6 +104,7 @@ impl Default for FullCarConfig {
             road: half.road,
             track: Track::default(),
             track_offset: 0.0,
+            road_right: None,
             speed: half.speed,
             t_end: None,
             dt_out: half.dt_out,
@@ -134,22 +138,28 @@ impl FullCarConfig {
             crate::half_car::Axle::Front => 0.0,
             crate::half_car::Axle::Rear => self.vehicle.wheelbase(),
         };
-        let side = if corner.is_left() {
-            0.0
-        } else {
-            self.track_offset
+        let (road, side) = match (&self.road_right, corner.is_left()) {
+            (_, true) => (&self.road, 0.0),
+            (Some(right), false) => (right, 0.0),
+            (None, false) => (&self.road, self.track_offset),
         };
         if axle + side == 0.0 {
-            return Ok(self.road.clone());
+            return Ok(road.clone());
         }
-        self.road.behind(axle + side, self.speed)
+        road.behind(axle + side, self.speed)
     }
 
     /// The run's end time, s: `t_end`, or the half car's on this road with the last wheel to
     /// meet it (the rear right, a wheelbase and the track offset behind).
     pub fn end(&self) -> Result<f64> {
         let last = self.vehicle.wheelbase() + self.track_offset;
-        HalfCarConfig::end_time_behind(last, &self.road, self.speed, self.t_end)
+        let left = HalfCarConfig::end_time_behind(last, &self.road, self.speed, self.t_end)?;
+        match &self.road_right {
+            None => Ok(left),
+            Some(right) => Ok(left.max(HalfCarConfig::end_time_behind(
+                last, right, self.speed, self.t_end,
+            )?)),
+        }
     }
 
     /// The quarter-car run of `corner`: its wheel and elements with the body's static share
@@ -209,6 +219,17 @@ impl FullCarConfig {
                 self.track_offset,
                 "must be from 0 to 1000 m: how far behind the left track the right track's road lies",
             ));
+        }
+        if self.road_right.is_some() && (self.track != Track::Both || self.track_offset != 0.0) {
+            return Err(QvmError::Inconsistent {
+                field: if self.track != Track::Both {
+                    "track"
+                } else {
+                    "track_offset"
+                }
+                .into(),
+                reason: "the right track has a road of its own (a profile of two tracks): give the track's roads in it".into(),
+            });
         }
         if self.track_offset != 0.0 && self.track != Track::Both {
             return Err(QvmError::Inconsistent {

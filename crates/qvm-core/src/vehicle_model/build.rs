@@ -108,6 +108,9 @@ pub struct ModelSpec<'a> {
     /// How far behind the left track's the right track's road lies (m), for a model with two
     /// tracks.
     pub track_offset: Option<f64>,
+    /// The right track's own road (a measured profile's), for a model with two tracks; `road`
+    /// is then the left track's.
+    pub road_right: Option<RoadInput>,
 }
 
 impl Default for ModelSpec<'_> {
@@ -135,6 +138,7 @@ impl Default for ModelSpec<'_> {
             seat_y: None,
             track: None,
             track_offset: None,
+            road_right: None,
         }
     }
 }

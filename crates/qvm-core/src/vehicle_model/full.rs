@@ -415,6 +415,7 @@ pub fn full_car_config(s: &ModelSpec) -> Result<FullCarConfig> {
         road: s.road.clone(),
         track: s.track.unwrap_or_default(),
         track_offset: s.track_offset.unwrap_or(0.0),
+        road_right: s.road_right.clone(),
         speed: s.speed,
         t_end: s.t_end,
         dt_out: s.dt_out,

@@ -360,6 +360,11 @@ pub fn half_car_config(s: &ModelSpec) -> Result<HalfCarConfig> {
         "applies to a model with two tracks (model full-car); the half car has one track",
     )?;
     refuse(
+        "road_right",
+        s.road_right.is_some(),
+        "a road of its own under the right track applies to a model with two tracks (model full-car); the half car has one track",
+    )?;
+    refuse(
         "plant",
         s.plant == Plant::Linear,
         "linear applies to the quarter car; the half car runs on its non-linear elements",

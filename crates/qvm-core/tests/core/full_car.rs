@@ -219,6 +219,57 @@ fn the_right_tracks_road_lies_the_track_offset_behind_the_lefts() {
 }
 
 #[test]
+fn the_right_track_may_have_a_road_of_its_own() {
+    // Densely sampled: a bump of 0.02 m from 5 to 10 m, a dip of 0.03 m from 20 to 25 m.
+    let profile = |z: f64, from: f64| {
+        let x: Vec<f64> = (0..=160).map(|k| 0.25 * k as f64).collect();
+        let h = x
+            .iter()
+            .map(|&d| {
+                if (from..from + 5.0).contains(&d) {
+                    0.5 * z * (1.0 - (2.0 * std::f64::consts::PI * (d - from) / 5.0).cos())
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        qvm_core::RoadInput::from(
+            qvm_core::road::DistanceProfile::from_samples(x, h, 10.0, None).unwrap(),
+        )
+    };
+    let cfg = FullCarConfig {
+        corners: on(SystemKind::Passive),
+        road: profile(0.02, 5.0),
+        road_right: Some(profile(-0.03, 20.0)),
+        ..Default::default()
+    };
+    let run = simulate_full_car(&cfg).unwrap();
+    let peak = |i: usize, sign: f64| {
+        run.samples
+            .iter()
+            .map(|s| sign * s.corners[i].road)
+            .fold(f64::MIN, f64::max)
+    };
+    assert!((peak(0, 1.0) - 0.02).abs() < 1e-4 && (peak(1, -1.0) - 0.03).abs() < 1e-4);
+    // The rear right wheel meets the right track's dip, not the left's bump.
+    assert!((peak(3, -1.0) - 0.03).abs() < 1e-4 && peak(3, 1.0) < 1e-4);
+    assert!(run.samples.iter().any(|s| s.roll[0].abs() > 1e-3));
+    for bad in [
+        FullCarConfig {
+            track: Track::Left,
+            ..cfg.clone()
+        },
+        FullCarConfig {
+            track_offset: 1.0,
+            ..cfg.clone()
+        },
+    ] {
+        let e = bad.validated().unwrap_err().to_string();
+        assert!(e.contains("a road of its own"), "{e}");
+    }
+}
+
+#[test]
 fn the_linearisation_is_the_one_assembled_from_masses_springs_dampers_and_tires() {
     let linear = AxleSetup {
         system: SystemKind::PassiveLinear,
