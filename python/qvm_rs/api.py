@@ -73,9 +73,12 @@ def simulate(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> Any:
         at equilibrium (``k_s1``, ``c_sh1``, ``k_t1``), the plant of the clairvoyant bound.
     road : Road, optional
         Default :class:`DoubleBump` (the paper's road).
-    model : {"quarter-car", "half-car"}
-        The vehicle model, as the CLI's ``--model`` (a :class:`HalfCar` vehicle implies
-        ``"half-car"``; the default half car is ``HalfCar()``).
+    model : {"quarter-car", "half-car", "full-car"}
+        The vehicle model, as the CLI's ``--model`` (``MODELS``; a :class:`HalfCar` vehicle
+        implies ``"half-car"``; the default half car is ``HalfCar()``). ``"full-car"`` returns a
+        :class:`ModelRunResult` (:func:`simulate_model`, docs/full-car.md); its ``vehicle`` is a
+        dict of its keys, and ``track``, ``track_offset``, ``road_right`` and ``seat_y`` place its
+        roads and seat.
     vehicle : Vehicle or HalfCar, optional
         Default Table 1. A :class:`HalfCar` runs the half car (both axles take ``system``,
         ``law`` and the actuator settings) and returns a :class:`HalfCarResult`; then

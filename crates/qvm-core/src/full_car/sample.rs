@@ -2,6 +2,7 @@
 
 use super::model::{FullCar, FullMode, FullState};
 use super::vehicle::Corner;
+use crate::half_car::corner_sample;
 use crate::run::Sample;
 
 /// The full car's outputs at one time sample.
@@ -91,23 +92,8 @@ pub(super) fn sample_of(
     let (q, body, wheels) = car.accelerations(&f);
     let corners = std::array::from_fn(|i| {
         let x = car.corner(y, i);
-        let tire_force = f[i].tire;
-        Sample {
-            t,
-            road: heights[i],
-            body_displacement: x[0],
-            body_velocity: x[2],
-            body_acceleration: body[i],
-            wheel_displacement: x[1],
-            wheel_velocity: x[3],
-            wheel_acceleration: wheels[i],
-            suspension_travel: x[0] - x[1],
-            tire_deflection: x[1] - heights[i],
-            device_force: f[i].device,
-            device_on: f[i].device_on,
-            tire_force,
-            contact_force: car.corners[i].contact_force(tire_force),
-        }
+        let contact = car.corners[i].contact_force(f[i].tire);
+        corner_sample(t, &x, heights[i], &f[i], [body[i], wheels[i]], contact)
     });
     FullCarSample {
         t,

@@ -23,6 +23,7 @@ pub use linear::{
 pub use model::{AxleGuard, HalfCar, HalfMode, HalfState, AXLE_GUARDS};
 pub(crate) use run::corner_summaries;
 pub use run::{simulate_half_car, AxleSummary, HalfCarRun, HalfCarSummary, MAX_HALF_CAR_SAMPLES};
+pub(crate) use sample::corner_sample;
 pub use sample::HalfCarSample;
 pub use setup::AxleSettings;
 pub use states::{simulate_half_car_states, HalfCarRecord, HalfCarStates};

@@ -112,6 +112,34 @@ impl HalfCarSample {
     }
 }
 
+/// A corner's sample at `t`: its state `x` on a road at `height`, its forces `f`, its body's and
+/// wheel's accelerations and its contact force.
+pub(crate) fn corner_sample(
+    t: f64,
+    x: &crate::model::State,
+    height: f64,
+    f: &crate::model::Forces,
+    [body, wheel]: [f64; 2],
+    contact_force: f64,
+) -> Sample {
+    Sample {
+        t,
+        road: height,
+        body_displacement: x[0],
+        body_velocity: x[2],
+        body_acceleration: body,
+        wheel_displacement: x[1],
+        wheel_velocity: x[3],
+        wheel_acceleration: wheel,
+        suspension_travel: x[0] - x[1],
+        tire_deflection: x[1] - height,
+        device_force: f.device,
+        device_on: f.device_on,
+        tire_force: f.tire,
+        contact_force,
+    }
+}
+
 /// The sample of `car` at `(t, y)` in `modes`, with the seat `seat` ahead of the centre of
 /// mass.
 pub(super) fn sample_of(
@@ -126,23 +154,8 @@ pub(super) fn sample_of(
     let (body, wheels) = car.accelerations(&f);
     let axles = [0, 1].map(|i| {
         let x = car.corner(y, i);
-        let tire_force = f[i].tire;
-        Sample {
-            t,
-            road: heights[i],
-            body_displacement: x[0],
-            body_velocity: x[2],
-            body_acceleration: body[i],
-            wheel_displacement: x[1],
-            wheel_velocity: x[3],
-            wheel_acceleration: wheels[i],
-            suspension_travel: x[0] - x[1],
-            tire_deflection: x[1] - heights[i],
-            device_force: f[i].device,
-            device_on: f[i].device_on,
-            tire_force,
-            contact_force: car.axles[i].contact_force(tire_force),
-        }
+        let contact = car.axles[i].contact_force(f[i].tire);
+        corner_sample(t, &x, heights[i], &f[i], [body[i], wheels[i]], contact)
     });
     let (z, theta) = car.bounce_pitch([y[0], y[1]]);
     let (dz, dtheta) = car.bounce_pitch([y[4], y[5]]);

@@ -3,8 +3,9 @@
 //! vertical, pitch and roll.
 
 use super::build::{refuse, ModelInfo, ModelSpec};
+use super::corners::{corner_line, corner_parameters, measure_over, run_line, seat_line};
+use super::RunReport;
 use super::{ComfortAxis, VehicleModel};
-use super::{ReportLine, RunReport, Stat};
 use crate::analysis::comfort::Weighting;
 use crate::analysis::linear_model::LinearModel;
 use crate::error::{QvmError, Result};
@@ -115,47 +116,19 @@ impl VehicleModel for FullCarConfig {
             }
         }
         let s = &run.summary;
-        let mut lines = vec![ReportLine::of(vec![
-            ("nfev", Stat::Count(s.stats.nfev)),
-            ("accepted", Stat::Count(s.stats.naccept)),
-            ("rejected", Stat::Count(s.stats.nreject)),
-            ("objective", Stat::Value(s.objective)),
-        ])];
+        let mut lines = vec![run_line(&s.stats, s.objective)];
         for c in Corner::ALL {
-            let a = &s.corners[c.index()];
-            lines.push(
-                ReportLine::of(vec![
-                    ("switches", Stat::Count(a.switches)),
-                    ("slides", Stat::Count(a.slides)),
-                    ("sliding_s", Stat::Value(a.sliding_time)),
-                    ("contact_loss_s", Stat::Value(a.contact_loss.total_time)),
-                    ("airborne_s", Stat::Value(a.airborne.total_time)),
-                    ("peak_travel_m", Stat::Value(a.peak_travel)),
-                    ("peak_tire_force_N", Stat::Value(a.peak_tire_force)),
-                    ("device_peak_force_N", Stat::Value(a.device.peak_force)),
-                    ("device_rms_force_N", Stat::Value(a.device.rms_force)),
-                    ("device_mean_power_W", Stat::Value(a.device.mean_power)),
-                    ("dissipated_J", Stat::Value(a.device.dissipated)),
-                    ("injected_J", Stat::Value(a.device.injected)),
-                ])
-                .labelled(c.name()),
-            );
+            lines.push(corner_line(&s.corners[c.index()], c.name()));
         }
         if stats {
-            lines.push(match full_car_seat_comfort(&run.samples) {
-                Ok(c) => ReportLine::of(vec![
-                    ("a_w_vertical_m_s2", Stat::Value(c.vertical.a_w)),
-                    ("a_w_pitch_rad_s2", Stat::Value(c.pitch.a_w)),
-                    ("a_w_roll_rad_s2", Stat::Value(c.roll.a_w)),
-                    ("a_v_m_s2", Stat::Value(c.combined)),
-                ])
-                .labelled("seat"),
-                Err(e) => ReportLine {
-                    label: Some("seat".into()),
-                    values: Vec::new(),
-                    note: Some(format!("no ISO 2631 values: {e}")),
-                },
-            });
+            lines.push(seat_line(full_car_seat_comfort(&run.samples).map(|c| {
+                vec![
+                    ("a_w_vertical_m_s2", c.vertical.a_w),
+                    ("a_w_pitch_rad_s2", c.pitch.a_w),
+                    ("a_w_roll_rad_s2", c.roll.a_w),
+                    ("a_v_m_s2", c.combined),
+                ]
+            })));
         } else {
             lines.clear();
         }
@@ -267,20 +240,9 @@ impl VehicleModel for FullCarConfig {
             ("seat".to_string(), self.seat[0], "m"),
             ("seat_y".to_string(), self.seat[1], "m"),
         ];
-        // A corner's sprung mass is the body's static share, not a parameter of its own.
-        for c in Corner::ALL {
-            let q = v.corner(c);
-            for n in crate::Vehicle::field_names()
-                .into_iter()
-                .filter(|n| *n != "ms")
-            {
-                out.push((
-                    format!("{}_{n}", c.name()),
-                    q.get(n).expect("a field of the vehicle"),
-                    crate::Vehicle::unit(n).unwrap_or(""),
-                ));
-            }
-        }
+        out.extend(corner_parameters(
+            Corner::ALL.into_iter().map(|c| (c.name(), v.corner(c))),
+        ));
         out
     }
 
@@ -323,33 +285,12 @@ impl VehicleModel for FullCarConfig {
                 reason: format!("the full car's run failed: {}", s.explain(&cfg.solver)),
             });
         }
-        let loads = self.static_loads();
-        // The wheel nearest to lifting, relative to its own static load, sets the contact
-        // measure; the largest travel and device force are any corner's.
-        let (min_contact_force, static_load) = (0..4)
-            .map(|i| {
-                let least = run
-                    .samples
-                    .iter()
-                    .map(|s| s.corners[i].contact_force)
-                    .fold(f64::INFINITY, f64::min);
-                (least, loads[i])
-            })
-            .min_by(|x, y| (x.0 / x.1).total_cmp(&(y.0 / y.1)))
-            .expect("four corners");
-        let peak_force = run
-            .samples
-            .iter()
-            .flat_map(|s| s.corners.iter())
-            .map(|a| a.device_force.abs())
-            .fold(0.0, f64::max);
-        Ok(Measure {
-            f: s.objective,
-            peak_travel: s.corners.iter().map(|a| a.peak_travel).fold(0.0, f64::max),
-            min_contact_force,
-            peak_force,
-            static_load,
-        })
+        Ok(measure_over(
+            s.objective,
+            &s.corners,
+            run.samples.iter().map(|x| &x.corners),
+            &self.static_loads(),
+        ))
     }
 }
 

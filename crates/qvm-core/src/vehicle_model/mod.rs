@@ -5,6 +5,7 @@
 pub mod build;
 pub mod clairvoyant;
 pub mod comparison;
+mod corners;
 mod full;
 mod half;
 pub mod laws;
