@@ -87,6 +87,36 @@ def test_half_car_applies_or_refuses_any_keyword(name, value, system):
         assert math.isfinite(r.objective)
 
 
+FULL_CAR_KEYWORDS = [*HALF_CAR_KEYWORDS, "seat_y", "track", "track_offset", "road_right"]
+
+
+@SETTINGS
+@given(name=st.sampled_from(FULL_CAR_KEYWORDS), value=ANY,
+       system=st.sampled_from(["passive", "passive-linear", "active", "semi-active"]))
+def test_full_car_applies_or_refuses_any_keyword(name, value, system):
+    kwargs = {"model": "full-car", **QUICK, name: value}
+    try:
+        r = qvm_rs.simulate(system, **kwargs)
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, name)
+        return
+    assert np.isfinite(r.values).all()
+    if r.success:
+        assert math.isfinite(r.report["run"]["objective"])
+
+
+@SETTINGS
+@given(key=st.sampled_from([*qvm_rs.Vehicle().to_dict(), "mass", "roll_inertia", "track_front", "arb_rear", "ms",
+                            "front.ks1", "rear_left.csh1", "middle.ks1"]), value=ANY)
+def test_full_car_vehicle_keys_are_checked(key, value):
+    try:
+        r = qvm_rs.simulate_model("full-car", vehicle={key: value}, **QUICK)
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, key.split(".")[0], key.split(".")[-1])
+        return
+    assert np.isfinite(r.values).all()
+
+
 @SETTINGS
 @given(name=st.sampled_from(["mass", "pitch_inertia", "a", "b", "front", "rear"]), value=ANY,
        key=st.sampled_from(["ks1", "mu", "kt3", "csh2", "ms", "k"]))

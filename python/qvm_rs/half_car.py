@@ -143,10 +143,13 @@ def _vehicle_keys(vehicle: Any) -> list[tuple[str, float]]:
     given = vehicle if isinstance(vehicle, dict) else vehicle.to_dict()
     keys: list[tuple[str, float]] = []
     for key, value in given.items():
+        _instance("vehicle key", key, str, "a key's name such as 'ks1'")
         if isinstance(value, dict):
-            keys.extend((f"{key}.{k}", float(v)) for k, v in value.items())
+            for k, v in value.items():
+                _instance(f"vehicle[{key!r}] key", k, str, "a key's name such as 'ks1'")
+                keys.append((f"{key}.{k}", _number(f"vehicle[{key!r}][{k!r}]", v)))
         else:
-            keys.append((key, float(value)))
+            keys.append((key, _number(f"vehicle[{key!r}]", value)))
     return keys
 
 
