@@ -83,7 +83,9 @@ def test_vehicle_keys_apply_at_the_corners_they_name():
     base = qvm_rs.simulate_model("full-car", "passive", dt_out=0.01)
     rear = qvm_rs.simulate_model("full-car", "passive", dt_out=0.01, vehicle={"rear": {"ks1": 30000.0}})
     one = qvm_rs.simulate_model("full-car", "passive", dt_out=0.01, vehicle={"rear_left": {"ks1": 30000.0}})
-    np.testing.assert_array_equal(rear["front_left_suspension_travel_m"][:40], base["front_left_suspension_travel_m"][:40])
+    front = qvm_rs.simulate_model("full-car", "passive", dt_out=0.01, vehicle={"front": {"ks1": 30000.0}})
+    assert not np.array_equal(front["front_left_suspension_travel_m"], base["front_left_suspension_travel_m"])
+    np.testing.assert_array_equal(front["front_left_suspension_travel_m"], front["front_right_suspension_travel_m"])
     assert not np.array_equal(rear["rear_left_suspension_travel_m"], base["rear_left_suspension_travel_m"])
     np.testing.assert_array_equal(rear["rear_left_suspension_travel_m"], rear["rear_right_suspension_travel_m"])
     # One corner's stiffer spring rolls the body.

@@ -178,10 +178,12 @@ pub fn model_run<'py>(
     let model = vehicle_model(&config, Some(keywords))?;
     let columns = model.columns();
     let width = columns.len();
-    // The rows' room up front (capped: a model refuses a grid too large for memory itself): a
-    // growing buffer of the full car's 2.4 MB cost three times its run (benchmarks/half_car_wall.md).
+    // The rows' room up front, capped at the largest grid a model keeps (it refuses a larger one
+    // itself): a growing buffer cost three times the full car's run (benchmarks/half_car_wall.md).
     let (_, t_end) = model.wheel_roads().map_err(value_error)?;
-    let rows = ((t_end / model.dt_out()).floor() + 2.0).min((1u64 << 22) as f64) as usize;
+    let most =
+        qvm_core::half_car::MAX_HALF_CAR_SAMPLES.max(qvm_core::full_car::MAX_FULL_CAR_SAMPLES);
+    let rows = ((t_end / model.dt_out()).floor() + 2.0).min(most as f64) as usize;
     let mut values: Vec<f64> = Vec::with_capacity(rows * width);
     let report = py
         .detach(|| {

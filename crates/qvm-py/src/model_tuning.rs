@@ -67,15 +67,14 @@ pub fn model_optimize<'py>(
         (Some(lo), Some(hi)) => Bounds::new(lo, hi).map_err(value_error)?,
         _ => model.tuning_box().map_err(value_error)?,
     };
-    let opts = HookeJeevesOptions {
+    let opts = crate::optimize::search_options(
         initial_step,
         shrink,
         f_tol,
         step_tol,
         max_iterations,
         max_evaluations,
-        record_history: true,
-    };
+    );
     let rows = py
         .detach(|| qvm_core::vehicle_model::tune(&*model, &[start], &bounds, &opts, None))
         .map_err(value_error)?;

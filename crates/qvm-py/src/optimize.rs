@@ -34,7 +34,30 @@ pub fn optimize<'py>(
     let kind: ObjectiveKind = objective.parse().map_err(value_error)?;
     let cfg = config.inner.clone();
     let bounds = Bounds::new(lower, upper).map_err(value_error)?;
-    let opts = HookeJeevesOptions {
+    let opts = search_options(
+        initial_step,
+        shrink,
+        f_tol,
+        step_tol,
+        max_iterations,
+        max_evaluations,
+    );
+    let rows = py
+        .detach(move || tune_law(&cfg, kind, &[start], &bounds, &opts, None))
+        .map_err(value_error)?;
+    result_dict(py, &rows[0].result)
+}
+
+/// The search's settings as the keywords give them, its history kept (`optimize`'s `history`).
+pub fn search_options(
+    initial_step: Option<Vec<f64>>,
+    shrink: f64,
+    f_tol: f64,
+    step_tol: f64,
+    max_iterations: usize,
+    max_evaluations: usize,
+) -> HookeJeevesOptions {
+    HookeJeevesOptions {
         initial_step,
         shrink,
         f_tol,
@@ -42,11 +65,7 @@ pub fn optimize<'py>(
         max_iterations,
         max_evaluations,
         record_history: true,
-    };
-    let rows = py
-        .detach(move || tune_law(&cfg, kind, &[start], &bounds, &opts, None))
-        .map_err(value_error)?;
-    result_dict(py, &rows[0].result)
+    }
 }
 
 /// A search's outcome as `optimize` returns it.

@@ -166,48 +166,17 @@ impl FullCarConfig {
     /// as `ms`, its system and law, its road. Its errors name the corner (`front_left.` +
     /// field).
     pub fn corner_config(&self, corner: Corner) -> Result<SimulationConfig> {
-        let s = &self.corners[corner.index()];
-        let cfg = SimulationConfig {
-            system: s.system,
+        let base = SimulationConfig {
             vehicle: self.vehicle.corner(corner),
             road: self.road_of(corner)?,
             t_end: self.end()?,
             dt_out: self.dt_out,
             solver: self.solver,
-            y0: [0.0; 4],
             alpha: self.alpha,
             tire_contact: self.tire_contact,
-            actuator: s.actuator,
-            law: s.law.clone(),
-            damper: s.damper,
-            plant: crate::model::Plant::NonLinear,
+            ..Default::default()
         };
-        let prefix = format!("{}.", corner.name());
-        if s.actuator.lag != 0.0 {
-            return Err(QvmError::Inconsistent {
-                field: format!("{prefix}lag"),
-                reason:
-                    "the full car has no actuator-lag state; the lag applies to the quarter car"
-                        .into(),
-            });
-        }
-        let shared = [
-            "t_end",
-            "dt_out",
-            "rtol",
-            "atol",
-            "alpha",
-            "first_step",
-            "max_step",
-            "max_steps",
-        ];
-        cfg.validated().map_err(|e| {
-            if shared.contains(&e.field()) {
-                e
-            } else {
-                e.in_field(&prefix)
-            }
-        })
+        self.corners[corner.index()].corner_run(base, corner.name(), "full car")
     }
 
     /// Check every field; the error names it.

@@ -219,48 +219,17 @@ impl HalfCarConfig {
     /// The quarter-car run of `axle`: its wheel and elements with the body's static share as
     /// `ms`, its system and law, its road. Its errors name the axle (`front.` + field).
     pub fn axle_config(&self, axle: Axle) -> Result<SimulationConfig> {
-        let s = self.setup(axle);
-        let cfg = SimulationConfig {
-            system: s.system,
+        let base = SimulationConfig {
             vehicle: self.vehicle.axle(axle),
             road: self.road_of(axle)?,
             t_end: self.end()?,
             dt_out: self.dt_out,
             solver: self.solver,
-            y0: [0.0; 4],
             alpha: self.alpha,
             tire_contact: self.tire_contact,
-            actuator: s.actuator,
-            law: s.law.clone(),
-            damper: s.damper,
-            plant: crate::model::Plant::NonLinear,
+            ..Default::default()
         };
-        let prefix = format!("{}.", axle.name());
-        if s.actuator.lag != 0.0 {
-            return Err(QvmError::Inconsistent {
-                field: format!("{prefix}lag"),
-                reason:
-                    "the half car has no actuator-lag state; the lag applies to the quarter car"
-                        .into(),
-            });
-        }
-        let shared = [
-            "t_end",
-            "dt_out",
-            "rtol",
-            "atol",
-            "alpha",
-            "first_step",
-            "max_step",
-            "max_steps",
-        ];
-        cfg.validated().map_err(|e| {
-            if shared.contains(&e.field()) {
-                e
-            } else {
-                e.in_field(&prefix)
-            }
-        })
+        self.setup(axle).corner_run(base, axle.name(), "half car")
     }
 
     /// Check every field; the error names it.
@@ -295,5 +264,53 @@ impl HalfCarConfig {
     pub(super) fn model<'c>(&self, axles: &'c [SimulationConfig; 2]) -> Result<HalfCar<'c>> {
         let cars = [axles[0].model()?, axles[1].model()?];
         Ok(HalfCar::new(self.vehicle, cars, self.alpha))
+    }
+}
+
+impl AxleSetup {
+    /// The quarter-car run of a corner `name` of a `model` with this system, law and device
+    /// on `base` (its vehicle, road and the run's shared settings), validated: its errors name
+    /// the corner (`front.` + field) but for the run's shared settings.
+    pub(crate) fn corner_run(
+        &self,
+        base: SimulationConfig,
+        name: &str,
+        model: &str,
+    ) -> Result<SimulationConfig> {
+        let prefix = format!("{name}.");
+        if self.actuator.lag != 0.0 {
+            return Err(QvmError::Inconsistent {
+                field: format!("{prefix}lag"),
+                reason: format!(
+                    "the {model} has no actuator-lag state; the lag applies to the quarter car"
+                ),
+            });
+        }
+        let cfg = SimulationConfig {
+            system: self.system,
+            actuator: self.actuator,
+            law: self.law.clone(),
+            damper: self.damper,
+            plant: crate::model::Plant::NonLinear,
+            y0: [0.0; 4],
+            ..base
+        };
+        let shared = [
+            "t_end",
+            "dt_out",
+            "rtol",
+            "atol",
+            "alpha",
+            "first_step",
+            "max_step",
+            "max_steps",
+        ];
+        cfg.validated().map_err(|e| {
+            if shared.contains(&e.field()) {
+                e
+            } else {
+                e.in_field(&prefix)
+            }
+        })
     }
 }

@@ -4,6 +4,7 @@
 
 use super::VehicleModel;
 use crate::error::{QvmError, Result};
+use crate::half_car::{AxleSettings, AxleSetup};
 use crate::model::{Actuator, Plant, TireContact};
 use crate::ode::SolverOptions;
 use crate::registry::{Named, Registry};
@@ -140,6 +141,50 @@ impl Default for ModelSpec<'_> {
             track_offset: None,
             road_right: None,
         }
+    }
+}
+
+impl ModelSpec<'_> {
+    /// The front and rear axles' setups of a model with two axles (`model`, for messages):
+    /// every axle on the spec's system and law, the rear on its own where given; a model
+    /// without a linear plant refuses it.
+    pub(super) fn axle_setups(&self, model: &str) -> Result<[AxleSetup; 2]> {
+        refuse(
+            "plant",
+            self.plant == Plant::Linear,
+            &format!(
+                "linear applies to the quarter car; the {model} runs on its non-linear elements"
+            ),
+        )?;
+        let (mut rear_system, mut rear_law) = (None, None);
+        for c in self.corner_laws {
+            match c.corner {
+                "rear" => (rear_system, rear_law) = (c.system, c.law),
+                "front" => refuse(
+                    "front.system",
+                    true,
+                    "the front axle runs the model's system and law; give the rear's own",
+                )?,
+                other => {
+                    return Err(QvmError::UnknownName {
+                        kind: format!("{model} axle with its own law"),
+                        name: other.into(),
+                        expected: "rear".into(),
+                    })
+                }
+            }
+        }
+        AxleSettings {
+            system: self.system,
+            law: self.law,
+            rear_system,
+            rear_law,
+            params: self.params,
+            c_min: self.c_min,
+            c_max: self.c_max,
+            actuator: self.actuator,
+        }
+        .setups()
     }
 }
 

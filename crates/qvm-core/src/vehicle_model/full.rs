@@ -2,7 +2,7 @@
 //! parameters, the mean of the corners' Eq. (24), and the seat's ISO 2631-1 comfort in
 //! vertical, pitch and roll.
 
-use super::build::{refuse, ModelInfo, ModelSpec};
+use super::build::{ModelInfo, ModelSpec};
 use super::corners::{corner_line, corner_parameters, measure_over, run_line, seat_line};
 use super::RunReport;
 use super::{ComfortAxis, VehicleModel};
@@ -13,9 +13,9 @@ use crate::full_car::{
     full_car_linear_model, full_car_objective, full_car_seat_comfort, simulate_full_car, Corner,
     FullCarConfig, FullCarSample, FullCarVehicle, ROLL_FACTOR,
 };
-use crate::half_car::{Axle, AxleSettings, AxleSetup, PITCH_FACTOR};
+use crate::half_car::{Axle, AxleSetup, PITCH_FACTOR};
 use crate::model::laws::LawSpec;
-use crate::model::{DamperSetting, Plant};
+use crate::model::DamperSetting;
 use crate::ode::SolverStatus;
 use crate::optimize::Bounds;
 use crate::paper::Measure;
@@ -312,39 +312,11 @@ fn build(s: &ModelSpec) -> Result<Box<dyn VehicleModel>> {
 /// the rear's own system and law to both rear corners; a vehicle key without a table to every
 /// corner).
 pub fn full_car_config(s: &ModelSpec) -> Result<FullCarConfig> {
-    refuse(
-        "plant",
-        s.plant == Plant::Linear,
-        "linear applies to the quarter car; the full car runs on its non-linear elements",
-    )?;
-    let (mut rear_system, mut rear_law) = (None, None);
-    for c in s.corner_laws {
-        match c.corner {
-            "rear" => (rear_system, rear_law) = (c.system, c.law),
-            other => {
-                return Err(QvmError::UnknownName {
-                    kind: "full-car axle with its own law".into(),
-                    name: other.into(),
-                    expected: "rear".into(),
-                })
-            }
-        }
-    }
+    let [front, rear] = s.axle_setups("full car")?;
     let mut vehicle = FullCarVehicle::default();
     for k in s.vehicle {
         k.apply(|key, x| vehicle.set(key, x))?;
     }
-    let [front, rear] = AxleSettings {
-        system: s.system,
-        law: s.law,
-        rear_system,
-        rear_law,
-        params: s.params,
-        c_min: s.c_min,
-        c_max: s.c_max,
-        actuator: s.actuator,
-    }
-    .setups()?;
     let default = FullCarConfig::DEFAULT_SEAT;
     let corners = Corner::ALL.map(|c| match c.axle() {
         Axle::Front => front.clone(),

@@ -9,11 +9,11 @@ use crate::analysis::comfort::Weighting;
 use crate::analysis::linear_model::LinearModel;
 use crate::error::{QvmError, Result};
 use crate::half_car::{
-    half_car_linear_model, half_car_objective, seat_comfort, simulate_half_car, Axle, AxleSettings,
-    AxleSetup, HalfCarConfig, HalfCarSample, HalfCarVehicle, PITCH_FACTOR,
+    half_car_linear_model, half_car_objective, seat_comfort, simulate_half_car, Axle, AxleSetup,
+    HalfCarConfig, HalfCarSample, HalfCarVehicle, PITCH_FACTOR,
 };
 use crate::model::laws::LawSpec;
-use crate::model::{DamperSetting, Plant};
+use crate::model::DamperSetting;
 use crate::ode::SolverStatus;
 use crate::optimize::Bounds;
 use crate::paper::Measure;
@@ -302,41 +302,8 @@ pub fn half_car_config(s: &ModelSpec) -> Result<HalfCarConfig> {
         s.road_right.is_some(),
         "a road of its own under the right track applies to a model with two tracks (model full-car); the half car has one track",
     )?;
-    refuse(
-        "plant",
-        s.plant == Plant::Linear,
-        "linear applies to the quarter car; the half car runs on its non-linear elements",
-    )?;
-    let (mut rear_system, mut rear_law) = (None, None);
-    for c in s.corner_laws {
-        match c.corner {
-            "rear" => (rear_system, rear_law) = (c.system, c.law),
-            "front" => refuse(
-                "front.system",
-                true,
-                "the front axle runs the model's system and law; give the rear's own",
-            )?,
-            other => {
-                return Err(QvmError::UnknownName {
-                    kind: "half-car corner".into(),
-                    name: other.into(),
-                    expected: "rear".into(),
-                })
-            }
-        }
-    }
+    let [front, rear] = s.axle_setups("half car")?;
     let vehicle = half_car_vehicle(s.vehicle)?;
-    let [front, rear] = AxleSettings {
-        system: s.system,
-        law: s.law,
-        rear_system,
-        rear_law,
-        params: s.params,
-        c_min: s.c_min,
-        c_max: s.c_max,
-        actuator: s.actuator,
-    }
-    .setups()?;
     let config = HalfCarConfig {
         vehicle,
         front,
