@@ -18,7 +18,7 @@ HALF_CAR_SIGNALS: tuple[str, ...] = tuple(_core.HALF_CAR_SIGNALS)
 
 #: The keywords only a half car takes.
 HALF_CAR_OPTIONS = frozenset(("rear_system", "rear_law", "speed", "seat", "seat_y", "track", "track_offset",
-                              "road_right"))
+                              "road_right", "coherence"))
 
 #: The law and device keywords, which each axle takes where they apply (the rest configure the run).
 _AXLE_OPTIONS = frozenset(("law", "bs", "bu", "c_min", "c_max", "force_limit", "sample_rate", "low_damping", "lag",
@@ -169,7 +169,7 @@ def _keywords(system: str, kwargs: dict[str, Any], vehicle: Any = None,
                          "runs on its non-linear elements")
     given = {k: kwargs.pop(k) for k in list(kwargs) if k in HALF_CAR_OPTIONS | _AXLE_OPTIONS}
     given = {k: v for k, v in given.items() if v is not None}
-    for k in ("law", "rear_system", "rear_law", "track"):
+    for k in ("law", "rear_system", "rear_law", "track", "coherence"):
         if k in given:
             _instance(k, given[k], str, "a name")
     params = [(n, _number(n, given.pop(n))) for n in ("bs", "bu", *LAW_PARAMETERS) if n in given]
@@ -178,7 +178,7 @@ def _keywords(system: str, kwargs: dict[str, Any], vehicle: Any = None,
         "low_damping": tuple(_numbers("low_damping", given.pop("low_damping"), 2, "(c1, c2)"))
         if "low_damping" in given else None,
     }
-    for k in ("law", "rear_system", "rear_law", "track"):
+    for k in ("law", "rear_system", "rear_law", "track", "coherence"):
         keywords[k] = given.pop(k, None)
     road_right = given.pop("road_right", None)
     keywords["road_right"] = None if road_right is None else _instance("road_right", road_right, _core.Road,
@@ -265,7 +265,7 @@ def optimize_half_car(system: str, vehicle: Any, *, start: Any = None, bounds: A
 
 
 #: The keywords of a model with two tracks alone.
-_TWO_TRACK_OPTIONS = frozenset(("seat_y", "track", "track_offset", "road_right"))
+_TWO_TRACK_OPTIONS = frozenset(("seat_y", "track", "track_offset", "road_right", "coherence"))
 
 
 def check_quarter_car(kwargs: dict[str, Any]) -> None:

@@ -52,6 +52,8 @@ pub struct ModelKeywords {
     #[pyo3(item)]
     road_right: Option<Py<crate::roads::PyRoad>>,
     #[pyo3(item)]
+    coherence: Option<String>,
+    #[pyo3(item)]
     t_end: Option<f64>,
 }
 
@@ -145,6 +147,12 @@ pub(crate) fn with_spec<R>(
             .map_err(|e: QvmError| PyValueError::new_err(format!("invalid track: {e}")))?,
         track_offset: k.track_offset,
         road_right: k.road_right.as_ref().map(|r| r.get().inner.clone()),
+        coherence: k
+            .coherence
+            .as_deref()
+            .map(str::parse)
+            .transpose()
+            .map_err(|e: QvmError| PyValueError::new_err(format!("invalid coherence: {e}")))?,
     };
     f(&spec).map_err(python_error)
 }

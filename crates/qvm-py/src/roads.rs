@@ -8,8 +8,8 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use pyo3::{PyClass, PyClassInitializer};
 use qvm_core::road::{
-    road_named, BumpSequence, CosineBump, DistanceProfile, Iso8608, Road, RoadClass, RoadData,
-    RoadInput, RoadKind, Sine, DOUBLE_BUMP, SINE,
+    road_named, BumpSequence, Coherence, CosineBump, DistanceProfile, Iso8608, Road, RoadClass,
+    RoadData, RoadInput, RoadKind, Sine, DOUBLE_BUMP, SINE,
 };
 
 /// A road input z_r(t). Build one with `DoubleBump`, `CosineBump`, `Bumps`, `Sine` or `Flat`.
@@ -408,6 +408,50 @@ impl PyIso8608Road {
     #[getter]
     fn n_max(&self) -> f64 {
         self.spec.n_max
+    }
+
+    /// The two tracks `separation` m apart (distance, left height, right height), m: the left
+    /// is this road's profile, the right drawn with `coherence` (docs/full-car.md).
+    #[pyo3(signature = (separation, coherence=Coherence::default().name()))]
+    fn tracks<'py>(
+        &self,
+        py: Python<'py>,
+        separation: f64,
+        coherence: &str,
+    ) -> PyResult<(
+        Bound<'py, PyArray1<f64>>,
+        Bound<'py, PyArray1<f64>>,
+        Bound<'py, PyArray1<f64>>,
+    )> {
+        let c: Coherence = coherence.parse().map_err(value_error)?;
+        let [l, r] = self
+            .spec
+            .realise_tracks(separation, c)
+            .map_err(value_error)?;
+        let (x, zl) = l.samples();
+        Ok((
+            x.to_vec().into_pyarray(py),
+            zl.to_vec().into_pyarray(py),
+            r.samples().1.to_vec().into_pyarray(py),
+        ))
+    }
+
+    /// The coherence of its two tracks `separation` m apart at the wavenumbers `n`
+    /// (cycles/m): the cross-spectrum over the spectrum.
+    #[pyo3(signature = (n, separation, coherence=Coherence::default().name()))]
+    fn coherence<'py>(
+        &self,
+        py: Python<'py>,
+        n: Reals,
+        separation: f64,
+        coherence: &str,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let c: Coherence = coherence.parse().map_err(value_error)?;
+        Ok(n.0
+            .iter()
+            .map(|&n| c.at(self.spec.waviness, n, separation))
+            .collect::<Vec<_>>()
+            .into_pyarray(py))
     }
 
     /// Pickling: the specification, rebuilt (and realised again, identically) by

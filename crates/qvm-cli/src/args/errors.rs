@@ -62,11 +62,28 @@ fn flags_in(reason: &str) -> String {
     ]
     .iter()
     .fold(reason.to_string(), |r, f| {
+        let r = replace_word(&r, &format!("{f} ="), &format!("{} =", flag_for(f)));
         r.replace(&format!("raise {f}"), &format!("raise {}", flag_for(f)))
-            .replace(&format!("{f} ="), &format!("{} =", flag_for(f)))
             .replace(&format!("longer {f}"), &format!("longer {}", flag_for(f)))
             .replace(&format!("smaller {f}"), &format!("smaller {}", flag_for(f)))
     })
+}
+
+/// `text` with `from` replaced where it starts a word (`bs =`, not `front_left_bs =`).
+fn replace_word(text: &str, from: &str, to: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(i) = rest.find(from) {
+        let starts = rest[..i]
+            .chars()
+            .next_back()
+            .is_none_or(|c| !(c.is_alphanumeric() || c == '_'));
+        out.push_str(&rest[..i]);
+        out.push_str(if starts { to } else { from });
+        rest = &rest[i + from.len()..];
+    }
+    out.push_str(rest);
+    out
 }
 
 /// A core error as the CLI's: an input error as a usage error naming the flag (exit 2); a

@@ -7,7 +7,7 @@ use clap::builder::{PossibleValue, PossibleValuesParser};
 use clap::Args;
 use qvm_core::full_car::{FullCarConfig, Track};
 use qvm_core::half_car::HalfCarConfig;
-use qvm_core::road::{Iso8608, RoadInput, RoadKind};
+use qvm_core::road::{Coherence, Iso8608, RoadInput, RoadKind};
 use qvm_core::vehicle_model::{
     model_named, models, CornerLaw, ModelInfo, ModelSpec, VehicleModel, DEFAULT_MODEL,
 };
@@ -53,6 +53,16 @@ pub struct TrackArgs {
     /// (full-car): its wheels meet each bump this much later, m [default: 0].
     #[arg(long, allow_negative_numbers = true)]
     pub track_offset: Option<f64>,
+    /// How a random road's right track relates to its left one, of a model with two tracks
+    /// (full-car) on an iso8608 road under both: isotropic (Robson's isotropic surface, the
+    /// coherence falling with wavenumber and the front track width) or identical [default:
+    /// isotropic].
+    #[arg(long, value_parser = parse_coherence)]
+    pub coherence: Option<Coherence>,
+}
+
+fn parse_coherence(s: &str) -> Result<Coherence, String> {
+    s.parse().map_err(|e: qvm_core::QvmError| e.to_string())
 }
 
 fn parse_track(s: &str) -> Result<Track, String> {

@@ -58,6 +58,7 @@ pub fn run(a: ComfortArgs) -> Result<(), CliError> {
             seat_y: a.seat.seat_y,
             track: a.track.track,
             track_offset: a.track.track_offset,
+            coherence: a.track.coherence,
             road_right,
             ..a.law.spec(system)
         },

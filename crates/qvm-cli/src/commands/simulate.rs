@@ -135,6 +135,7 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
             seat_y: a.seat.seat_y,
             track: a.track.track,
             track_offset: a.track.track_offset,
+            coherence: a.track.coherence,
             road_right,
             ..a.law.spec(a.system.into())
         },

@@ -9,7 +9,7 @@ use crate::model::TireContact;
 use crate::ode::SolverOptions;
 use crate::optimize::Bounds;
 use crate::paper::law_box;
-use crate::road::RoadInput;
+use crate::road::{Coherence, RoadInput};
 use crate::run::SimulationConfig;
 use crate::SystemKind;
 
@@ -79,6 +79,10 @@ pub struct FullCarConfig {
     /// The right track's own road (a measured profile's right track), when it is not the
     /// left's; `road` is then the left track's.
     pub road_right: Option<RoadInput>,
+    /// How a random road's right track relates to its left one, when the road lies under both
+    /// tracks and the right has no road of its own: the right track is drawn at the front track
+    /// width's separation ([`crate::road::Coherence`]).
+    pub coherence: Coherence,
     /// The vehicle's speed for a road given in time, m/s; `None`: each bump's own speed.
     pub speed: Option<f64>,
     /// End time, s; `None`: from the road, as the half car's ([`HalfCarConfig::end_time`]).
@@ -105,6 +109,7 @@ impl Default for FullCarConfig {
             track: Track::default(),
             track_offset: 0.0,
             road_right: None,
+            coherence: Coherence::default(),
             speed: half.speed,
             t_end: None,
             dt_out: half.dt_out,
@@ -138,7 +143,8 @@ impl FullCarConfig {
             crate::half_car::Axle::Front => 0.0,
             crate::half_car::Axle::Rear => self.vehicle.wheelbase(),
         };
-        let (road, side) = match (&self.road_right, corner.is_left()) {
+        let right = self.right_road()?;
+        let (road, side) = match (&right, corner.is_left()) {
             (_, true) => (&self.road, 0.0),
             (Some(right), false) => (right, 0.0),
             (None, false) => (&self.road, self.track_offset),
@@ -149,12 +155,34 @@ impl FullCarConfig {
         road.behind(axle + side, self.speed)
     }
 
+    /// Whether the road is a random road's realisation under both tracks with no road of its
+    /// own on the right: its right track then follows [`FullCarConfig::coherence`].
+    pub fn coherence_applies(&self) -> bool {
+        self.track == Track::Both
+            && self.road_right.is_none()
+            && random_origin(&self.road).is_some()
+    }
+
+    /// The right track's own road: `road_right`, or the random road's right track drawn with the
+    /// isotropic coherence.
+    pub fn right_road(&self) -> Result<Option<RoadInput>> {
+        if self.road_right.is_some() {
+            return Ok(self.road_right.clone());
+        }
+        match random_origin(&self.road) {
+            Some(o) if self.track == Track::Both && self.coherence == Coherence::Isotropic => Ok(
+                Some(RoadInput::Profile(o.right_track(self.vehicle.track_front)?)),
+            ),
+            _ => Ok(None),
+        }
+    }
+
     /// The run's end time, s: `t_end`, or the half car's on this road with the last wheel to
     /// meet it (the rear right, a wheelbase and the track offset behind).
     pub fn end(&self) -> Result<f64> {
         let last = self.vehicle.wheelbase() + self.track_offset;
         let left = HalfCarConfig::end_time_behind(last, &self.road, self.speed, self.t_end)?;
-        match &self.road_right {
+        match &self.right_road()? {
             None => Ok(left),
             Some(right) => Ok(left.max(HalfCarConfig::end_time_behind(
                 last, right, self.speed, self.t_end,
@@ -198,6 +226,15 @@ impl FullCarConfig {
                 }
                 .into(),
                 reason: "the right track has a road of its own (a profile of two tracks): give the track's roads in it".into(),
+            });
+        }
+        if self.track_offset != 0.0
+            && self.coherence_applies()
+            && self.coherence == Coherence::Isotropic
+        {
+            return Err(QvmError::Inconsistent {
+                field: "track_offset".into(),
+                reason: "lays the left track's road behind on the right; a random road's right track is its own, drawn with the isotropic coherence: give coherence identical to offset the left's road".into(),
             });
         }
         if self.track_offset != 0.0 && self.track != Track::Both {
@@ -307,5 +344,13 @@ impl FullCarConfig {
             });
         }
         Bounds::new(lo, hi)
+    }
+}
+
+/// The spectrum of a random road's realisation.
+fn random_origin(road: &RoadInput) -> Option<&crate::road::RandomOrigin> {
+    match road {
+        RoadInput::Profile(p) => p.origin(),
+        _ => None,
     }
 }

@@ -369,6 +369,16 @@ impl Iso8608 {
     /// The realisation on a grid of spacing `1/(16 n_max)` (at least 1000 intervals), as a
     /// drivable profile.
     pub fn realise(&self) -> Result<DistanceProfile> {
+        let (grid, harmonics, _) = self.harmonics()?;
+        let mut z = vec![0.0; grid.intervals + 1];
+        for h in &harmonics {
+            add_harmonic(&mut z, h.amp, h.n, h.phase, grid.dx);
+        }
+        grid.profile(self, z)
+    }
+
+    /// The grid, the harmonics with their phases, and the generator after drawing them.
+    pub(super) fn harmonics(&self) -> Result<(Grid, Vec<Harmonic>, SplitMix64)> {
         self.validated()?;
         let intervals = ((self.length * 16.0 * self.n_max).ceil() as usize).max(1000);
         if intervals > 50_000_000 {
@@ -396,8 +406,8 @@ impl Iso8608 {
             });
         }
         let dx = self.length / intervals as f64;
-        let mut z = vec![0.0; intervals + 1];
         let mut rng = SplitMix64::new(self.seed);
+        let mut harmonics = Vec::with_capacity(count);
         for k in 0..count {
             let a = self.n_min + k as f64 * dn;
             let amp = (2.0 * self.band_power(a, a + dn)).sqrt();
@@ -410,24 +420,55 @@ impl Iso8608 {
                     ),
                 });
             }
-            let n = a + 0.5 * dn;
             let phase = 2.0 * PI * rng.next_f64();
-            // Rotate the phasor by 2 pi n dx per point (re-anchored every 1024 points).
-            let (sd, cd) = (2.0 * PI * n * dx).sin_cos();
-            let mut j = 0;
-            while j <= intervals {
-                let (mut s, mut c) = (2.0 * PI * n * (j as f64 * dx) + phase).sin_cos();
-                let end = (j + 1024).min(intervals + 1);
-                for zj in &mut z[j..end] {
-                    *zj += amp * c;
-                    let c_next = c * cd - s * sd;
-                    s = s * cd + c * sd;
-                    c = c_next;
-                }
-                j = end;
-            }
+            harmonics.push(Harmonic {
+                amp,
+                n: a + 0.5 * dn,
+                phase,
+            });
         }
-        let xs: Vec<f64> = (0..=intervals).map(|j| j as f64 * dx).collect();
-        DistanceProfile::from_samples(xs, z, self.speed, self.speed_end)
+        Ok((Grid { intervals, dx }, harmonics, rng))
+    }
+}
+
+/// The grid a realisation is computed on.
+pub(super) struct Grid {
+    pub(super) intervals: usize,
+    pub(super) dx: f64,
+}
+
+impl Grid {
+    /// The profile of the heights `z` on this grid, remembering `spec` as its origin.
+    pub(super) fn profile(&self, spec: &Iso8608, z: Vec<f64>) -> Result<DistanceProfile> {
+        let xs: Vec<f64> = (0..=self.intervals).map(|j| j as f64 * self.dx).collect();
+        Ok(
+            DistanceProfile::from_samples(xs, z, spec.speed, spec.speed_end)?
+                .with_origin(super::two_track::RandomOrigin::new(spec.clone())),
+        )
+    }
+}
+
+/// One cosine of a realisation: amplitude (m), wavenumber (cycles/m), phase.
+pub(super) struct Harmonic {
+    pub(super) amp: f64,
+    pub(super) n: f64,
+    pub(super) phase: f64,
+}
+
+/// Add `amp cos(2π n x + phase)` at the grid's points `x = j dx`.
+pub(super) fn add_harmonic(z: &mut [f64], amp: f64, n: f64, phase: f64, dx: f64) {
+    // Rotate the phasor by 2 pi n dx per point (re-anchored every 1024 points).
+    let (sd, cd) = (2.0 * PI * n * dx).sin_cos();
+    let mut j = 0;
+    while j < z.len() {
+        let (mut s, mut c) = (2.0 * PI * n * (j as f64 * dx) + phase).sin_cos();
+        let end = (j + 1024).min(z.len());
+        for zj in &mut z[j..end] {
+            *zj += amp * c;
+            let c_next = c * cd - s * sd;
+            s = s * cd + c * sd;
+            c = c_next;
+        }
+        j = end;
     }
 }

@@ -17,6 +17,7 @@ mod profile;
 mod ramp;
 mod sine;
 mod travel;
+mod two_track;
 
 pub use bumps::{BumpSequence, CosineBump};
 pub use delayed::Delayed;
@@ -32,6 +33,7 @@ pub use profile::DistanceProfile;
 pub use ramp::{Ramp, KIND as RAMP_KIND};
 pub use sine::Sine;
 pub use travel::Travel;
+pub use two_track::{Coherence, RandomOrigin};
 
 /// A vertical road input as a function of time.
 ///

@@ -33,6 +33,8 @@ pub struct DistanceProfile {
     /// How far behind the front of the vehicle the wheel that reads it runs, m (0 but for a
     /// half car's rear wheel).
     behind: f64,
+    /// The spectrum of a random road's realisation, from which its right track is drawn.
+    origin: Option<std::sync::Arc<super::two_track::RandomOrigin>>,
 }
 
 impl DistanceProfile {
@@ -79,7 +81,24 @@ impl DistanceProfile {
             uniform_dx: uniform.then_some(dx),
             travel,
             behind: 0.0,
+            origin: None,
         })
+    }
+
+    /// This profile as the realisation of a random road's spectrum.
+    pub(super) fn with_origin(
+        self,
+        origin: std::sync::Arc<super::two_track::RandomOrigin>,
+    ) -> Self {
+        DistanceProfile {
+            origin: Some(origin),
+            ..self
+        }
+    }
+
+    /// The spectrum this profile realises, for a random road (its right track draws on it).
+    pub fn origin(&self) -> Option<&super::two_track::RandomOrigin> {
+        self.origin.as_deref()
     }
 
     /// The knots `(distance, height)`.

@@ -112,6 +112,8 @@ pub struct ModelSpec<'a> {
     /// The right track's own road (a measured profile's), for a model with two tracks; `road`
     /// is then the left track's.
     pub road_right: Option<RoadInput>,
+    /// How a random road's right track relates to its left one, for a model with two tracks.
+    pub coherence: Option<crate::road::Coherence>,
 }
 
 impl Default for ModelSpec<'_> {
@@ -140,6 +142,7 @@ impl Default for ModelSpec<'_> {
             track: None,
             track_offset: None,
             road_right: None,
+            coherence: None,
         }
     }
 }

@@ -329,6 +329,7 @@ pub fn full_car_config(s: &ModelSpec) -> Result<FullCarConfig> {
         track: s.track.unwrap_or_default(),
         track_offset: s.track_offset.unwrap_or(0.0),
         road_right: s.road_right.clone(),
+        coherence: s.coherence.unwrap_or_default(),
         speed: s.speed,
         t_end: s.t_end,
         dt_out: s.dt_out,
@@ -337,5 +338,17 @@ pub fn full_car_config(s: &ModelSpec) -> Result<FullCarConfig> {
         tire_contact: s.tire_contact,
         seat: [s.seat.unwrap_or(default[0]), s.seat_y.unwrap_or(default[1])],
     };
+    if s.coherence.is_some() && !config.coherence_applies() {
+        return Err(QvmError::Inconsistent {
+            field: "coherence".into(),
+            reason: if config.track != crate::full_car::Track::Both {
+                format!("relates the two tracks' random roads; with the road on the {} track alone the other is flat", config.track.name())
+            } else if config.road_right.is_some() {
+                "relates the two tracks of a random road; the right track has a road of its own (a profile of two tracks)".into()
+            } else {
+                "relates the two tracks of a random road (iso8608); this road is not one".into()
+            },
+        });
+    }
     config.validated()
 }

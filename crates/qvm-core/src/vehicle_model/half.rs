@@ -298,6 +298,11 @@ pub fn half_car_config(s: &ModelSpec) -> Result<HalfCarConfig> {
         "applies to a model with two tracks (model full-car); the half car has one track",
     )?;
     refuse(
+        "coherence",
+        s.coherence.is_some(),
+        "relates a random road's two tracks, of a model with two tracks (model full-car); the half car has one track",
+    )?;
+    refuse(
         "road_right",
         s.road_right.is_some(),
         "a road of its own under the right track applies to a model with two tracks (model full-car); the half car has one track",

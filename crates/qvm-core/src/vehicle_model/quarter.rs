@@ -245,6 +245,11 @@ fn build(s: &ModelSpec) -> Result<Box<dyn VehicleModel>> {
         "applies to a model with two tracks (model full-car); the quarter car has one corner",
     )?;
     refuse(
+        "coherence",
+        s.coherence.is_some(),
+        "relates a random road's two tracks, of a model with two tracks (model full-car); the quarter car has one corner",
+    )?;
+    refuse(
         "road_right",
         s.road_right.is_some(),
         "a road of its own under the right track applies to a model with two tracks (model full-car); the quarter car has one corner",

@@ -1,0 +1,100 @@
+//! `--model full-car` on a random road: its right track is drawn with the isotropic coherence,
+//! or is the left's with `--coherence identical`, and `--coherence` is refused where it does not
+//! apply.
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+fn qvm() -> Command {
+    Command::cargo_bin("qvm-cli").unwrap()
+}
+
+/// The column `name` of `simulate`'s CSV for `args`.
+fn column(args: &[&str], name: &str) -> Vec<f64> {
+    let out = qvm().arg("simulate").args(args).assert().success();
+    let text = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+    let mut lines = text.lines();
+    let i = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .position(|h| h == name)
+        .unwrap();
+    lines
+        .map(|l| l.split(',').nth(i).unwrap().parse().unwrap())
+        .collect()
+}
+
+const ISO: [&str; 7] = [
+    "--model", "full-car", "--road", "iso8608", "--length", "60", "--system",
+];
+
+#[test]
+fn a_random_road_rolls_the_car_unless_its_tracks_are_identical() {
+    let iso = [&ISO[..], &["passive"]].concat();
+    let roll = column(&iso, "roll_rad");
+    assert!(roll.iter().any(|r| r.abs() > 1e-3));
+    let same = [&iso[..], &["--coherence", "identical"]].concat();
+    assert!(column(&same, "roll_rad").iter().all(|r| *r == 0.0));
+    let (left, right) = (
+        column(&iso, "front_left_road_m"),
+        column(&iso, "front_right_road_m"),
+    );
+    assert_eq!(left.len(), right.len());
+    assert_ne!(left, right);
+    // Identical tracks give the left track's road under both wheels.
+    assert_eq!(column(&same, "front_right_road_m"), left);
+}
+
+#[test]
+fn coherence_is_refused_where_it_does_not_apply() {
+    for (args, why) in [
+        (
+            &["--coherence", "isotropic"][..],
+            "of a model with two tracks (--model full-car)",
+        ),
+        (
+            &["--model", "full-car", "--coherence", "isotropic"],
+            "this road is not one",
+        ),
+        (
+            &[
+                "--model",
+                "full-car",
+                "--road",
+                "iso8608",
+                "--track",
+                "left",
+                "--coherence",
+                "identical",
+            ],
+            "with the road on the left track alone",
+        ),
+        (
+            &[
+                "--model",
+                "full-car",
+                "--road",
+                "iso8608",
+                "--track-offset",
+                "0.5",
+            ],
+            "give coherence identical",
+        ),
+        (
+            &["--model", "half-car", "--coherence", "isotropic"],
+            "coherence",
+        ),
+        (
+            &["--model", "full-car", "--coherence", "cobbles"],
+            "isotropic, identical",
+        ),
+    ] {
+        qvm()
+            .arg("simulate")
+            .args(args)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(why));
+    }
+}
