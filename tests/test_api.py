@@ -297,6 +297,9 @@ def test_figures_command_writes_files(tmp_path):
         "controllers.csv",
         "clairvoyant.png",
         "pareto.png",
+        "full_car.png",
+        "anti_roll_bars.png",
+        "anti_roll_bars.csv",
     ]:
         assert expected in names
         p = tmp_path / expected

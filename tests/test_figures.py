@@ -3,6 +3,7 @@ scale (controllers.png), legends leave the data alone and the tire-force lines m
 say (comparison.png), the half car is drawn to its run's end, and the Pareto figure's optima
 and fronts can be told apart. Small inputs, so that this runs in seconds."""
 
+import csv
 import os
 
 import numpy as np
@@ -14,7 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import qvm_rs
 from matplotlib.colors import to_rgba
-from qvm_rs import figures, half_car_figures, plotting
+from qvm_rs import figures, full_car_figures, half_car_figures, plotting
 
 
 @pytest.fixture(autouse=True)
@@ -189,6 +190,30 @@ def test_the_half_car_figure_covers_the_whole_run(tmp_path):
             if not plotting._is_reference(line):
                 assert line.get_xdata()[-1] == pytest.approx(t_end)
     _assert_legends_clear(fig)
+
+
+def test_the_full_car_figures_cover_the_twist_test_and_the_bar_study(tmp_path):
+    figs = []
+    full_car_figures.full_car_figure(str(tmp_path), lambda fig, path: figs.append(fig) or path)
+    (fig,) = figs
+    t_end = qvm_rs.simulate_model("full-car", "passive", track="left")["t_s"][-1]
+    for ax in fig.axes:
+        assert ax.get_xlim()[1] >= t_end
+    _assert_legends_clear(fig)
+    # The study's rows are the runs' own numbers, each system at each stiffness.
+    road = qvm_rs.Iso8608Road("C", length=80.0, seed=2)
+    rows = full_car_figures.anti_roll_bar_study((0.0, 40e3), road=road, systems=("passive",))
+    assert [(r["system"], r["arb_N_m_rad"]) for r in rows] == [("passive", 0.0), ("passive", 40e3)]
+    r = qvm_rs.simulate_model("full-car", "passive", road=road, seat=0.3, seat_y=0.35,
+                              vehicle={"arb_front": 40e3, "arb_rear": 40e3})
+    assert rows[1]["a_v_m_s2"] == r.report["seat"]["a_v_m_s2"]
+    assert rows[1]["rms_roll_rad"] == pytest.approx(np.sqrt(np.mean(r["roll_rad"] ** 2)), rel=1e-15)
+    # On a road of two tracks the bars change the roll.
+    assert rows[0]["rms_roll_rad"] != rows[1]["rms_roll_rad"] > 0
+    written = full_car_figures.anti_roll_bars_figure(str(tmp_path), figures._savefig, rows)
+    assert [os.path.basename(p) for p in written] == ["anti_roll_bars.csv", "anti_roll_bars.png"]
+    with open(written[0]) as fh:
+        assert len(list(csv.DictReader(fh))) == 2
 
 
 def test_the_pareto_figure_tells_optima_and_fronts_apart():

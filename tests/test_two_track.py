@@ -31,7 +31,7 @@ def test_the_isotropic_coherence_is_the_bessel_form(waviness):
 
 def test_at_coherence_one_the_tracks_are_identical():
     road = qvm_rs.Iso8608Road("C", length=200.0, seed=3)
-    x, left, right = road.tracks(0.0)
+    _, left, right = road.tracks(0.0)
     np.testing.assert_array_equal(left, right)
     np.testing.assert_array_equal(left, road.profile()[1])
     _, l2, r2 = road.tracks(1.5, coherence="identical")

@@ -20,6 +20,9 @@ Files written to OUTDIR:
 * ``half_car.png`` and ``pitch_phase.png``: the half car on the double bump (bounce, pitch, the
   seat's acceleration, both tire forces) and a sketch of the pitch phase between its axles
   (:mod:`qvm_rs.half_car_figures`);
+* ``full_car.png``, ``anti_roll_bars.png`` and ``anti_roll_bars.csv``: the full car's twist
+  test, and its anti-roll bars swept on a class C road of two tracks
+  (:mod:`qvm_rs.full_car_figures`);
 * ``table2.csv`` (qvm's optimum per start next to the paper's), ``compare.csv`` (section 6),
   ``landscape.csv`` (bs, bu, f).
 """
@@ -35,7 +38,7 @@ from collections.abc import Sequence
 import numpy as np
 
 import qvm_rs
-from qvm_rs import PAPER_TABLE2, _core, half_car_figures, plotting
+from qvm_rs import PAPER_TABLE2, _core, full_car_figures, half_car_figures, plotting
 
 SYSTEM_LABELS = (("passive", "passive"), ("active", "active"), ("semi-active", "semi-active"))
 
@@ -249,6 +252,7 @@ def write_all(
     written += _controllers(outdir, laws=laws)
     written += _pareto(outdir)
     written += half_car_figures.write(outdir, _savefig)
+    written += full_car_figures.write(outdir, _savefig)
 
     path = os.path.join(outdir, "landscape.csv")
     with open(path, "w", newline="") as fh:
