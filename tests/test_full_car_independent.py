@@ -125,6 +125,11 @@ def road_height(bumps, t):
     )
 
 
+def dead_band(d, play):
+    """The part of d beyond ±play."""
+    return d - play if d > play else d + play if d < -play else 0.0
+
+
 def full_car(vehicle, roads, system="passive", gains=PAPER_GAINS):
     """The 14 equations of docs/full-car.md, state [z, th, ph, zu1..4, dz, dth, dph, dzu1..4],
     with the paper's non-linear spring, tire and (passive) damper or (active) the skyhook of
@@ -138,6 +143,7 @@ def full_car(vehicle, roads, system="passive", gains=PAPER_GAINS):
         for k in ("ks1", "ks2", "csh1", "csh2", "kt1", "kt2", "kt3", "mu")
     )
     kf, kr = bar_rates(vehicle, g)
+    play = (vehicle.get("arb_front_play", 0.0), vehicle.get("arb_rear_play", 0.0))
     bs, bu = gains
     passive = system == "passive"
 
@@ -147,9 +153,10 @@ def full_car(vehicle, roads, system="passive", gains=PAPER_GAINS):
         zs = [z + x[i] * th + y[i] * ph for i in range(4)]
         vs = [dz + x[i] * dth + y[i] * dph for i in range(4)]
         travel = [zs[i] - s[3 + i] for i in range(4)]
-        # The bar: K (d_l - d_r) / t^2 in parallel with the left spring, its negation right.
-        bf = kf * (travel[0] - travel[1])
-        br = kr * (travel[2] - travel[3])
+        # The bar: K (d_l - d_r) / t^2 in parallel with the left spring, its negation right,
+        # the difference taken beyond the drop links' free play.
+        bf = kf * dead_band(travel[0] - travel[1], play[0])
+        br = kr * dead_band(travel[2] - travel[3], play[1])
         bar = (bf, -bf, br, -br)
         force, tire, wheel_acc = [0.0] * 4, [0.0] * 4, [0.0] * 4
         for i in range(4):
@@ -200,6 +207,11 @@ RUN_CASES = {
         "vehicle": {"arb_front": 30000.0, "arb_rear": 20000.0},
         "seat": 0.4,
         "seat_y": 0.3,
+    },
+    "passive-left-bars-play": {
+        "system": "passive",
+        "track": "left",
+        "vehicle": {"arb_front": 30000.0, "arb_rear": 20000.0, "arb_front_play": 0.005, "arb_rear_play": 0.01},
     },
     "passive-both-offset": {"system": "passive", "track": "both", "track_offset": 0.6},
     "active-left": {"system": "active", "track": "left"},

@@ -35,6 +35,17 @@ pub fn full_car_linear_model(config: &FullCarConfig) -> Result<LinearModel> {
         });
     }
     let v = config.vehicle;
+    for (key, play) in [
+        ("arb_front_play", v.arb_front_play),
+        ("arb_rear_play", v.arb_rear_play),
+    ] {
+        if play > 0.0 {
+            return Err(QvmError::Inconsistent {
+                field: key.into(),
+                reason: "a bar's free play is a kink the linear model has no tangent through (at rest, within the play, the bar carries nothing): set it to 0".into(),
+            });
+        }
+    }
     let (n, roads) = (14, 4);
     let mut a = DMatrix::<f64>::zeros(n, n);
     let mut b = DMatrix::<f64>::zeros(n, roads);

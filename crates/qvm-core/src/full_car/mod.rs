@@ -16,7 +16,9 @@ mod vehicle;
 pub use comfort::{full_car_seat_comfort, FullCarSeatComfort, ROLL_FACTOR};
 pub use config::{FullCarConfig, Track};
 pub use linear::full_car_linear_model;
-pub use model::{CornerGuard, FullCar, FullMode, FullState, CORNER_GUARDS};
+pub use model::{
+    BarMode, CornerGuard, FullCar, FullGuard, FullMode, FullState, CORNER_GUARDS, FULL_GUARDS,
+};
 pub use run::{
     full_car_objective, simulate_full_car, FullCarRun, FullCarSummary, MAX_FULL_CAR_SAMPLES,
 };

@@ -31,8 +31,39 @@ use nalgebra::{SMatrix, SVector};
 /// The full car's state.
 pub type FullState = SVector<f64, 14>;
 
-/// Every corner's mode.
-pub type FullMode = [Mode; 4];
+/// Where an anti-roll bar with drop-link free play stands: within its play (carrying
+/// nothing), or engaged beyond it. A bar without play is always `Within` and always engaged.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BarMode {
+    /// Within the play.
+    Within,
+    /// Engaged, the left corner's travel the more by more than the play.
+    Above,
+    /// Engaged, the right corner's travel the more by more than the play.
+    Below,
+}
+
+/// Every corner's mode and each anti-roll bar's (front, rear); indexing gives a corner's.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FullMode {
+    /// Each corner's mode, in [`Corner::ALL`]'s order.
+    pub corners: [Mode; 4],
+    /// Each axle's bar.
+    pub bars: [BarMode; 2],
+}
+
+impl std::ops::Index<usize> for FullMode {
+    type Output = Mode;
+    fn index(&self, i: usize) -> &Mode {
+        &self.corners[i]
+    }
+}
+
+impl std::ops::IndexMut<usize> for FullMode {
+    fn index_mut(&mut self, i: usize) -> &mut Mode {
+        &mut self.corners[i]
+    }
+}
 
 /// A guard of one corner.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -61,6 +92,44 @@ const fn guards() -> [CornerGuard; 12] {
 
 /// Every corner guard, corner after corner.
 pub const CORNER_GUARDS: [CornerGuard; 12] = guards();
+
+/// A guard of the full car: a corner's, or an anti-roll bar's edge of its free play.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FullGuard {
+    /// A corner's guard.
+    Corner(CornerGuard),
+    /// Axle `axle`'s bar (0 front, 1 rear) at the upper (`+play`) or lower (`-play`) edge of
+    /// its play.
+    Bar {
+        /// The axle.
+        axle: usize,
+        /// The upper edge.
+        upper: bool,
+    },
+}
+
+const fn full_guards() -> [FullGuard; 16] {
+    let mut out = [FullGuard::Bar {
+        axle: 0,
+        upper: true,
+    }; 16];
+    let mut i = 0;
+    while i < 12 {
+        out[i] = FullGuard::Corner(CORNER_GUARDS[i]);
+        i += 1;
+    }
+    while i < 16 {
+        out[i] = FullGuard::Bar {
+            axle: (i - 12) / 2,
+            upper: i % 2 == 0,
+        };
+        i += 1;
+    }
+    out
+}
+
+/// Every guard: the corners', then the bars' edges.
+pub const FULL_GUARDS: [FullGuard; 16] = full_guards();
 
 /// The other corners of each corner in an order that a left-right mirror maps onto the
 /// mirror corner's: its mirror, the other axle's on its side, the other axle's opposite. Sums
@@ -122,6 +191,8 @@ pub struct FullCar<'c> {
     w: [[f64; 4]; 4],
     /// Each axle's anti-roll bar as a rate on the difference of its corners' travels, N/m.
     bar_rates: [f64; 2],
+    /// Each bar's drop-link free play in that difference, m.
+    bar_plays: [f64; 2],
     /// `P = J⁺ᵀ M J⁺`: the least corner forces that give the body corner accelerations `a`
     /// (`F = P a`, exact where `a` is a rigid body's), for four corners holding their body's
     /// acceleration at once (four conditions on three degrees of freedom).
@@ -162,6 +233,7 @@ impl<'c> FullCar<'c> {
             positions,
             w,
             bar_rates: [vehicle.bar_rate(Axle::Front), vehicle.bar_rate(Axle::Rear)],
+            bar_plays: [vehicle.bar_play(Axle::Front), vehicle.bar_play(Axle::Rear)],
             least: least_forces(&vehicle, &positions),
             alike: [alike[0], alike[0], alike[1], alike[1]],
             alpha,
@@ -225,26 +297,54 @@ impl<'c> FullCar<'c> {
         y
     }
 
-    /// The anti-roll bars' forces at the corners `x`, in parallel with their springs: `κ (d_l -
-    /// d_r)` on an axle's left corner and its negation on the right, `d` the travel.
+    /// The difference of the travels of axle `k`'s corners `x` (left minus right), m.
     #[inline(always)]
-    fn bars(&self, x: &[State; 4]) -> [f64; 4] {
-        let pair = |rate: f64, l: usize, r: usize| {
+    fn bar_travel(x: &[State; 4], k: usize) -> f64 {
+        let (l, r) = (2 * k, 2 * k + 1);
+        (x[l][0] - x[l][1]) - (x[r][0] - x[r][1])
+    }
+
+    /// The anti-roll bars' forces at the corners `x` in the bars' `modes`, in parallel with
+    /// their springs: `κ Δ` on an axle's left corner and its negation on the right, `Δ` the
+    /// difference of the travels taken beyond the free play (`Δ ∓ play` engaged, none within).
+    #[inline(always)]
+    fn bars(&self, x: &[State; 4], modes: [BarMode; 2]) -> [f64; 4] {
+        let pair = |k: usize| {
+            let rate = self.bar_rates[k];
             if rate == 0.0 {
                 return 0.0;
             }
-            rate * ((x[l][0] - x[l][1]) - (x[r][0] - x[r][1]))
+            let (d, play) = (Self::bar_travel(x, k), self.bar_plays[k]);
+            match modes[k] {
+                BarMode::Within if play > 0.0 => 0.0,
+                BarMode::Within => rate * d,
+                BarMode::Above => rate * (d - play),
+                BarMode::Below => rate * (d + play),
+            }
         };
-        let front = pair(self.bar_rates[0], 0, 1);
-        let rear = pair(self.bar_rates[1], 2, 3);
+        let (front, rear) = (pair(0), pair(1));
         [front, -front, rear, -rear]
     }
 
-    /// Every corner's state and the bars' forces at `y`.
+    /// Each bar's mode at the corners `x`: within its play or engaged beyond it.
+    fn bar_modes(&self, x: &[State; 4]) -> [BarMode; 2] {
+        std::array::from_fn(|k| {
+            let (d, play) = (Self::bar_travel(x, k), self.bar_plays[k]);
+            if play > 0.0 && d > play {
+                BarMode::Above
+            } else if play > 0.0 && d < -play {
+                BarMode::Below
+            } else {
+                BarMode::Within
+            }
+        })
+    }
+
+    /// Every corner's state and the bars' forces at `y` in the bars' `modes`.
     #[inline(always)]
-    fn corners_at(&self, y: &FullState) -> ([State; 4], [f64; 4]) {
+    fn corners_at(&self, y: &FullState, modes: [BarMode; 2]) -> ([State; 4], [f64; 4]) {
         let x: [State; 4] = std::array::from_fn(|i| self.corner(y, i));
-        let bars = self.bars(&x);
+        let bars = self.bars(&x, modes);
         (x, bars)
     }
 
@@ -266,7 +366,7 @@ impl<'c> FullCar<'c> {
         modes: FullMode,
         heights: [f64; 4],
     ) -> ([Forces; 4], [f64; 4]) {
-        let (x, bars) = self.corners_at(y);
+        let (x, bars) = self.corners_at(y, modes.bars);
         let at = |i: usize, coupling: f64| {
             let c = Coupling {
                 body: coupling,
@@ -375,7 +475,7 @@ impl<'c> FullCar<'c> {
         if (0..4).any(|j| j != i && modes[j].device == DeviceState::Sliding) {
             return self.couplings(t, y, modes)[i];
         }
-        let (x, bars) = self.corners_at(y);
+        let (x, bars) = self.corners_at(y, modes.bars);
         let [m, s, o] = OTHERS[i].map(|j| {
             let car = &self.corners[j];
             let c = Coupling {
@@ -391,19 +491,27 @@ impl<'c> FullCar<'c> {
 
 impl OdeSystem<14> for FullCar<'_> {
     type Mode = FullMode;
-    type Guard = CornerGuard;
-    const GUARDS: &'static [CornerGuard] = &CORNER_GUARDS;
+    type Guard = FullGuard;
+    const GUARDS: &'static [FullGuard] = &FULL_GUARDS;
 
     fn initial_mode(&self, t: f64, y: &FullState) -> FullMode {
-        let k = self.couplings(t, y, [Mode::SMOOTH; 4]);
-        let (x, bars) = self.corners_at(y);
-        std::array::from_fn(|i| {
-            let c = Coupling {
-                body: k[i],
-                spring: bars[i],
-            };
-            self.corners[i].initial_mode_coupled(t, &x[i], c)
-        })
+        let x: [State; 4] = std::array::from_fn(|i| self.corner(y, i));
+        let smooth = FullMode {
+            corners: [Mode::SMOOTH; 4],
+            bars: self.bar_modes(&x),
+        };
+        let k = self.couplings(t, y, smooth);
+        let bars = self.bars(&x, smooth.bars);
+        FullMode {
+            corners: std::array::from_fn(|i| {
+                let c = Coupling {
+                    body: k[i],
+                    spring: bars[i],
+                };
+                self.corners[i].initial_mode_coupled(t, &x[i], c)
+            }),
+            bars: smooth.bars,
+        }
     }
 
     #[inline(always)]
@@ -442,10 +550,30 @@ impl OdeSystem<14> for FullCar<'_> {
     #[inline(always)]
     fn has_guards(&self, modes: FullMode) -> bool {
         (0..4).any(|i| self.corners[i].any_guard(modes[i]))
+            || self.bar_plays.iter().any(|p| *p > 0.0)
     }
 
     #[inline]
-    fn guard(&self, t: f64, y: &FullState, modes: FullMode, which: CornerGuard) -> Option<f64> {
+    fn guard(&self, t: f64, y: &FullState, modes: FullMode, which: FullGuard) -> Option<f64> {
+        let which = match which {
+            FullGuard::Corner(c) => c,
+            FullGuard::Bar { axle, upper } => {
+                let play = self.bar_plays[axle];
+                if play == 0.0 {
+                    return None;
+                }
+                let x: [State; 4] = std::array::from_fn(|i| self.corner(y, i));
+                let d = Self::bar_travel(&x, axle);
+                // Positive while the bar stays on its side of the edge.
+                return match (modes.bars[axle], upper) {
+                    (BarMode::Within, true) => Some(play - d),
+                    (BarMode::Within, false) => Some(d + play),
+                    (BarMode::Above, true) => Some(d - play),
+                    (BarMode::Below, false) => Some(-play - d),
+                    _ => None,
+                };
+            }
+        };
         let i = which.corner.index();
         // Only a switching device's guard depends on the other corners.
         let k = if which.guard == Guard::Device && modes[i].device != DeviceState::Smooth {
@@ -453,7 +581,7 @@ impl OdeSystem<14> for FullCar<'_> {
         } else {
             0.0
         };
-        let (x, bars) = self.corners_at(y);
+        let (x, bars) = self.corners_at(y, modes.bars);
         let c = Coupling {
             body: k,
             spring: bars[i],
@@ -461,16 +589,34 @@ impl OdeSystem<14> for FullCar<'_> {
         self.corners[i].guard_lagged(t, &x[i], modes[i], which.guard, None, c)
     }
 
-    fn guard_instant(&self, modes: FullMode, which: CornerGuard) -> Option<f64> {
-        let i = which.corner.index();
-        self.corners[i].instant_of(modes[i], which.guard)
+    fn guard_instant(&self, modes: FullMode, which: FullGuard) -> Option<f64> {
+        match which {
+            FullGuard::Corner(c) => {
+                let i = c.corner.index();
+                self.corners[i].instant_of(modes[i], c.guard)
+            }
+            FullGuard::Bar { .. } => None,
+        }
     }
 
-    fn transition(&self, t: f64, y: &FullState, modes: FullMode, which: CornerGuard) -> FullMode {
+    fn transition(&self, t: f64, y: &FullState, modes: FullMode, which: FullGuard) -> FullMode {
+        let which = match which {
+            FullGuard::Corner(c) => c,
+            FullGuard::Bar { axle, upper } => {
+                // Across an edge of the play: engaged from within, within from engaged.
+                let mut next = modes;
+                next.bars[axle] = match (modes.bars[axle], upper) {
+                    (BarMode::Within, true) => BarMode::Above,
+                    (BarMode::Within, false) => BarMode::Below,
+                    _ => BarMode::Within,
+                };
+                return next;
+            }
+        };
         let i = which.corner.index();
         let k = self.couplings(t, y, modes);
         let mut next = modes;
-        let (x, bars) = self.corners_at(y);
+        let (x, bars) = self.corners_at(y, modes.bars);
         let to = |c: usize| {
             let coupling = Coupling {
                 body: k[c],

@@ -1,7 +1,7 @@
 //! One full-car run: the solve, the samples, what each corner reports, and the objective.
 
 use super::config::FullCarConfig;
-use super::model::{FullCar, FullMode, FullState};
+use super::model::{BarMode, FullCar, FullMode, FullState};
 use super::sample::{sample_of, FullCarSample};
 use super::vehicle::Corner;
 use crate::error::{QvmError, Result};
@@ -23,6 +23,8 @@ pub struct FullCarSummary {
     pub objective: f64,
     /// The corners, in [`Corner::ALL`]'s order.
     pub corners: [AxleSummary; 4],
+    /// How many times each anti-roll bar (front, rear) took up its free play and engaged.
+    pub bar_engagements: [usize; 2],
 }
 
 impl FullCarSummary {
@@ -125,6 +127,15 @@ pub fn simulate_full_car(config: &FullCarConfig) -> Result<FullCarRun> {
             stats: report.stats,
             objective: objective_of(&report),
             corners,
+            bar_engagements: std::array::from_fn(|k| {
+                report
+                    .transitions
+                    .iter()
+                    .filter(|tr| {
+                        tr.from.bars[k] == BarMode::Within && tr.to.bars[k] != BarMode::Within
+                    })
+                    .count()
+            }),
         },
         samples,
     })

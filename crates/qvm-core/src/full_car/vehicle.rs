@@ -83,6 +83,11 @@ pub struct FullCarVehicle {
     pub arb_front: f64,
     /// The rear anti-roll bar's roll stiffness at the wheels, N m/rad (0: none).
     pub arb_rear: f64,
+    /// The front bar's drop-link free play: the bar carries nothing while its corners' travels
+    /// differ by less than this either way, m (0: none).
+    pub arb_front_play: f64,
+    /// The rear bar's drop-link free play, m (0: none).
+    pub arb_rear_play: f64,
 }
 
 impl Default for FullCarVehicle {
@@ -98,7 +103,7 @@ impl FullCarVehicle {
     /// The default roll radius of gyration as a share of the track (docs/full-car.md).
     pub const DEFAULT_ROLL_GYRATION: f64 = 0.4;
     /// The body's keys.
-    pub const BODY_KEYS: [&'static str; 9] = [
+    pub const BODY_KEYS: [&'static str; 11] = [
         "mass",
         "pitch_inertia",
         "roll_inertia",
@@ -108,10 +113,13 @@ impl FullCarVehicle {
         "track_rear",
         "arb_front",
         "arb_rear",
+        "arb_front_play",
+        "arb_rear_play",
     ];
 
-    /// The keys that may be zero: the anti-roll bars.
-    const MAY_BE_ZERO: [&'static str; 2] = ["arb_front", "arb_rear"];
+    /// The keys that may be zero: the anti-roll bars and their free play.
+    const MAY_BE_ZERO: [&'static str; 4] =
+        ["arb_front", "arb_rear", "arb_front_play", "arb_rear_play"];
 
     /// The terrain full car: Table 1 at every corner, the half car's wheelbase and dynamic
     /// index, a body mass that gives every corner the quarter car's static load, a 1.5 m
@@ -133,6 +141,8 @@ impl FullCarVehicle {
             corners: [quarter; 4],
             arb_front: 0.0,
             arb_rear: 0.0,
+            arb_front_play: 0.0,
+            arb_rear_play: 0.0,
         }
     }
 
@@ -163,6 +173,14 @@ impl FullCarVehicle {
         match axle {
             Axle::Front => self.arb_front / (self.track_front * self.track_front),
             Axle::Rear => self.arb_rear / (self.track_rear * self.track_rear),
+        }
+    }
+
+    /// The drop-link free play of `axle`'s anti-roll bar, m.
+    pub fn bar_play(&self, axle: Axle) -> f64 {
+        match axle {
+            Axle::Front => self.arb_front_play,
+            Axle::Rear => self.arb_rear_play,
         }
     }
 
@@ -233,6 +251,8 @@ impl FullCarVehicle {
             "track_rear" => &mut self.track_rear,
             "arb_front" => &mut self.arb_front,
             "arb_rear" => &mut self.arb_rear,
+            "arb_front_play" => &mut self.arb_front_play,
+            "arb_rear_play" => &mut self.arb_rear_play,
             _ => return None,
         })
     }
@@ -264,6 +284,27 @@ impl FullCarVehicle {
                     t,
                     "must be a plausible track width, 0.5 to 5 m",
                 ));
+            }
+        }
+        for (key, play, bar) in [
+            ("arb_front_play", self.arb_front_play, self.arb_front),
+            ("arb_rear_play", self.arb_rear_play, self.arb_rear),
+        ] {
+            if play > 0.1 {
+                return Err(QvmError::invalid(
+                    key,
+                    play,
+                    "must be at most 0.1 m: a drop link's free play in the difference of the sides' travels",
+                ));
+            }
+            if play > 0.0 && bar == 0.0 {
+                return Err(QvmError::Inconsistent {
+                    field: key.into(),
+                    reason: format!(
+                        "is the free play of an anti-roll bar, and the axle has none: set {}",
+                        key.trim_end_matches("_play")
+                    ),
+                });
             }
         }
         for c in Corner::ALL {

@@ -167,12 +167,15 @@ pub(super) fn summarise(
 /// What each of a model's `C` corners reports over its run: its switches and slides from the
 /// modes, its flights, its contact loss, and its peaks and effort over the samples (each
 /// sample's corners by `corners`).
-pub(crate) fn corner_summaries<S, const N: usize, const C: usize>(
+pub(crate) fn corner_summaries<S, M, const N: usize, const C: usize>(
     loads: [f64; C],
-    report: &SolverReport<N, [Mode; C]>,
+    report: &SolverReport<N, M>,
     samples: &[S],
     corners: impl Fn(&S) -> &[Sample; C],
-) -> [AxleSummary; C] {
+) -> [AxleSummary; C]
+where
+    M: Copy + std::ops::Index<usize, Output = Mode>,
+{
     let start = report.transitions.first().map_or(report.mode, |tr| tr.from);
     let losses = contact_losses(loads, report, samples, &corners);
     std::array::from_fn(|i| {
@@ -214,12 +217,15 @@ pub(crate) fn corner_summaries<S, const N: usize, const C: usize>(
 /// Each wheel's contact loss from the located sign changes of the product of the contact
 /// forces: each change is the wheel whose contact force changes sign between the output
 /// samples around it (or, when both or neither do, the one nearer zero).
-fn contact_losses<S, const N: usize, const C: usize>(
+fn contact_losses<S, M, const N: usize, const C: usize>(
     load: [f64; C],
-    report: &SolverReport<N, [Mode; C]>,
+    report: &SolverReport<N, M>,
     samples: &[S],
     corners: &impl Fn(&S) -> &[Sample; C],
-) -> [ContactLoss; C] {
+) -> [ContactLoss; C]
+where
+    M: Copy + std::ops::Index<usize, Output = Mode>,
+{
     let mut loss = [ContactLoss::default(); C];
     let Some(first) = samples.first().map(corners) else {
         return loss;

@@ -4,8 +4,8 @@
 
 use super::build::{ModelInfo, ModelSpec};
 use super::corners::{corner_line, corner_parameters, measure_over, run_line, seat_line};
-use super::RunReport;
 use super::{ComfortAxis, VehicleModel};
+use super::{ReportLine, RunReport, Stat};
 use crate::analysis::comfort::Weighting;
 use crate::analysis::linear_model::LinearModel;
 use crate::error::{QvmError, Result};
@@ -119,6 +119,15 @@ impl VehicleModel for FullCarConfig {
         let mut lines = vec![run_line(&s.stats, s.objective)];
         for c in Corner::ALL {
             lines.push(corner_line(&s.corners[c.index()], c.name()));
+        }
+        if self.vehicle.arb_front_play > 0.0 || self.vehicle.arb_rear_play > 0.0 {
+            lines.push(
+                ReportLine::of(vec![
+                    ("front_engagements", Stat::Count(s.bar_engagements[0])),
+                    ("rear_engagements", Stat::Count(s.bar_engagements[1])),
+                ])
+                .labelled("anti_roll_bars"),
+            );
         }
         if stats {
             lines.push(seat_line(full_car_seat_comfort(&run.samples).map(|c| {

@@ -475,3 +475,105 @@ fn a_symmetric_semi_active_car_at_the_default_tolerance_switches_alike_on_both_s
     assert_eq!((c[0].switches, c[0].slides), (c[1].switches, c[1].slides));
     assert_eq!((c[2].switches, c[2].slides), (c[3].switches, c[3].slides));
 }
+
+/// The passive car on the twist test with anti-roll bars of free play `play` (front, rear).
+fn with_play(play: [f64; 2], track: Track, dt_out: f64) -> qvm_core::full_car::FullCarRun {
+    let mut vehicle = FullCarVehicle::terrain();
+    vehicle.arb_front = 30000.0;
+    vehicle.arb_rear = 20000.0;
+    vehicle.arb_front_play = play[0];
+    vehicle.arb_rear_play = play[1];
+    simulate_full_car(&FullCarConfig {
+        vehicle,
+        corners: on(SystemKind::Passive),
+        track,
+        dt_out,
+        ..Default::default()
+    })
+    .unwrap()
+}
+
+#[test]
+fn a_bar_engages_beyond_its_free_play_and_the_solver_meets_every_engagement() {
+    // A play wider than any twist: the bars never engage, and the car is the one without bars.
+    let wide = with_play([0.1, 0.1], Track::Left, 1e-3);
+    let mut none = FullCarVehicle::terrain();
+    none.arb_front = 0.0;
+    let bare = simulate_full_car(&FullCarConfig {
+        vehicle: none,
+        corners: on(SystemKind::Passive),
+        track: Track::Left,
+        ..Default::default()
+    })
+    .unwrap();
+    assert_eq!(wide.summary.bar_engagements, [0, 0]);
+    assert_eq!(wide.samples, bare.samples);
+    // With 5 and 10 mm of play, each engagement the densely sampled travels show is one the
+    // solver met, and it met no other.
+    let play = [0.005, 0.01];
+    let run = with_play(play, Track::Left, 1e-4);
+    assert!(run.summary.status.is_success());
+    for (k, (l, r)) in [(0, 1), (2, 3)].into_iter().enumerate() {
+        let beyond: Vec<bool> = run
+            .samples
+            .iter()
+            .map(|s| {
+                let d = s.corners[l].suspension_travel - s.corners[r].suspension_travel;
+                d.abs() > play[k]
+            })
+            .collect();
+        let sampled = beyond.windows(2).filter(|w| !w[0] && w[1]).count();
+        assert!(sampled >= 3, "axle {k}: {sampled}");
+        assert_eq!(run.summary.bar_engagements[k], sampled, "axle {k}");
+    }
+    // The play changes the run: within it the bar carries nothing.
+    let tight = with_play([0.0, 0.0], Track::Left, 1e-4);
+    let roll = |r: &qvm_core::full_car::FullCarRun| {
+        r.samples.iter().map(|s| s.roll[0]).collect::<Vec<_>>()
+    };
+    let gap = roll(&run)
+        .iter()
+        .zip(roll(&tight))
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(gap > 1e-3, "{gap}");
+    // Mirrored, the bars engage on the other side of their play: the roll is negated.
+    let mirror = with_play(play, Track::Right, 1e-4);
+    assert_eq!(mirror.summary.bar_engagements, run.summary.bar_engagements);
+    let peak = roll(&run).iter().fold(0.0f64, |m, r| m.max(r.abs()));
+    for (a, b) in roll(&run).iter().zip(roll(&mirror)) {
+        assert!((a + b).abs() <= 1e-9 * peak, "{a} {b}");
+    }
+}
+
+#[test]
+fn a_bars_free_play_is_checked_and_the_linear_model_refuses_it() {
+    let mut v = FullCarVehicle::terrain();
+    v.arb_front_play = 0.005;
+    let e = FullCarConfig {
+        vehicle: v,
+        ..Default::default()
+    }
+    .validated()
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("arb_front_play") && e.contains("set arb_front"),
+        "{e}"
+    );
+    v.arb_front = 1e4;
+    v.arb_front_play = 0.2;
+    let e = v.validated().unwrap_err().to_string();
+    assert!(e.contains("at most 0.1 m"), "{e}");
+    v.arb_front_play = 0.005;
+    let e = full_car_linear_model(&FullCarConfig {
+        vehicle: v,
+        ..Default::default()
+    })
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("arb_front_play") && e.contains("no tangent"),
+        "{e}"
+    );
+}
