@@ -556,3 +556,61 @@ def test_roll_frequency_hand_formula(tmp_path, bars):
         barless = cli_frequency(tmp_path, {"csh": 1.0}, "--speed", 10, "--frequencies", 2)
         plain = parse_modes(barless.stderr)[:, 0]
         assert nearest > plain.min() and np.isclose(plain[:2], printed[:2], atol=PRINTED).all()
+
+
+# ---------------------------------------------------------------------------------------------
+# Energy on a flat road
+
+
+def energy(r, vehicle):
+    """The full car's mechanical energy from qvm's signals, with the potentials of the elements
+    written out again: the body's and wheels' kinetic energy, the springs' ∫F_s, the tires'
+    ∫F_t and the bars' K Δ² / (2 t²) beyond their play."""
+    g = body(vehicle)
+    ks1, ks2, kt1, kt2, kt3, mu = (corner_values(vehicle, k) for k in ("ks1", "ks2", "kt1", "kt2", "kt3", "mu"))
+    e = 0.5 * (g["m"] * r["heave_velocity_m_s"] ** 2 + g["iy"] * r["pitch_velocity_rad_s"] ** 2
+               + g["ix"] * r["roll_velocity_rad_s"] ** 2)
+    travel = {}
+    for i, c in enumerate(CORNERS):
+        d = r[f"{c}_suspension_travel_m"]
+        delta = r[f"{c}_wheel_displacement_m"] - r[f"{c}_road_m"]
+        travel[c] = d
+        e = e + 0.5 * mu[i] * r[f"{c}_wheel_velocity_m_s"] ** 2
+        e = e + 0.5 * ks1[i] * d**2 + 0.25 * ks2[i] * d**4
+        e = e + 0.5 * kt1[i] * delta**2 + kt2[i] * delta**3 / 3 - 0.25 * kt3[i] * delta**4
+    plays = (vehicle.get("arb_front_play", 0.0), vehicle.get("arb_rear_play", 0.0))
+    for (left, right), rate, play in zip(((0, 1), (2, 3)), bar_rates(vehicle, g), plays):
+        beyond = np.maximum(np.abs(travel[CORNERS[left]] - travel[CORNERS[right]]) - play, 0.0)
+        e = e + 0.5 * rate * beyond**2
+    return e
+
+
+BARS_WITH_PLAY = {"arb_front": 30000.0, "arb_rear": 20000.0, "arb_front_play": 0.005, "arb_rear_play": 0.01}
+
+
+@pytest.mark.parametrize(
+    ("system", "law"),
+    [("passive", None), ("semi-active", "skyhook-on-off"), ("semi-active", "skyhook-clipped"),
+     ("semi-active", "add"), ("semi-active", "sh-add"), ("semi-active", "groundhook-on-off")],
+)
+def test_energy_never_grows_on_a_flat_road(system, law):
+    """Once the last wheel has left the twist test's bumps the road is flat: a dissipative car
+    (passive dampers, a variable damper's dissipative laws, conservative bars with play) loses
+    energy at every sample, at the default tolerance."""
+    kw = {} if law is None else {"law": law}
+    r = qvm_rs.simulate(system, model="full-car", track="left", vehicle=BARS_WITH_PLAY, **kw)
+    assert r.success, r.message
+    g = body(BARS_WITH_PLAY)
+    last = max(s + d for bumps in double_bump_roads("left", 0.0, g["L"]) for _, s, d in bumps)
+    flat = r["t_s"] > last
+    assert all(np.all(r[f"{c}_road_m"][flat] == 0.0) for c in CORNERS)
+    e = energy(r, BARS_WITH_PLAY)[flat]
+    # The device's power D v_rel is never positive (the flow that changes E).
+    for c in CORNERS:
+        v_rel = r[f"{c}_body_velocity_m_s"][flat] - r[f"{c}_wheel_velocity_m_s"][flat]
+        assert np.all(r[f"{c}_device_force_N"][flat] * v_rel <= 1e-9 * e[0])
+    rises = np.diff(e)
+    assert e[-1] < 0.5 * e[0]
+    # Not a rise beyond the rounding of the samples' own arithmetic (the active skyhook's
+    # actuator, which may inject energy, rises by 6e-4 of E here).
+    assert rises.max() <= 1e-12 * e[0], (rises.max(), e[0])
