@@ -121,3 +121,18 @@ def test_the_generic_run_is_the_half_cars_own_and_the_clis():
     r = qvm_rs.simulate_model("full-car", "active", track="right", dt_out=0.01)
     assert rows[0] == list(r.columns)
     np.testing.assert_array_equal(np.array(rows[1:], dtype=float), r.values)
+
+
+def test_a_sweep_runs_the_full_car_through_the_door():
+    r = qvm_rs.sweep({"arb_front": [0.0, 30000.0]}, ["f", "a_w", "max_travel"], model="full-car", system="passive",
+                     track="left", seat_y=0.3)
+    assert list(r.metrics) == ["f", "a_w", "front_left_max_travel", "front_right_max_travel", "rear_left_max_travel",
+                               "rear_right_max_travel"]
+    for k, bar in enumerate((0.0, 30000.0)):
+        own = qvm_rs.simulate_model("full-car", "passive", track="left", seat_y=0.3, vehicle={"arb_front": bar})
+        assert r.metrics["f"][k] == own.report["run"]["objective"]
+        assert r.metrics["a_w"][k] == own.report["seat"]["a_w_vertical_m_s2"]
+        assert r.metrics["rear_left_max_travel"][k] == own.report["rear_left"]["peak_travel_m"]
+    # Two tracks' keywords need the model with two.
+    with pytest.raises(ValueError, match="invalid track: applies to a model with two tracks"):
+        qvm_rs.sweep({"bs": [900.0]}, track="left")

@@ -100,17 +100,39 @@ def _base(run: dict[str, Any]) -> tuple[Any, dict[str, Any], Any]:
              "c_max": _number("c_max", law.pop("c_max")) if "c_max" in law else None,
              "params": [(k, _number(k, v)) for k, v in law.items()],
              "t_end": None if run.get("t_end") is None else _number("t_end", run["t_end"]),
-             "half_car": None}
+             "half_car": None, "model": None}
+    model = run.pop("model", None)
+    if model is not None:
+        _instance("model", model, str, "a model name such as 'full-car'")
+    if model is not None and model not in ("quarter-car", "half-car"):
+        # The points run on that model through the one door, each corner on the point's law.
+        from .half_car import _vehicle_keys
+
+        frame = {"name": model, "vehicle": _vehicle_keys(run.pop("vehicle", None))}
+        for k in ("speed", "seat", "seat_y", "track_offset"):
+            frame[k] = None if run.get(k) is None else _number(k, run.pop(k))
+        for k in ("track", "coherence"):
+            frame[k] = None if run.get(k) is None else _instance(k, run.pop(k), str, "a name")
+        for k in ("speed", "seat", "seat_y", "track_offset", "track", "coherence"):
+            run.pop(k, None)
+        given["model"] = frame
+    elif model == "half-car" and run.get("vehicle") is None:
+        run["vehicle"] = _core.HalfCar()
+    if given["model"] is None:
+        for k in ("seat_y", "track", "track_offset", "coherence"):
+            if run.get(k) is not None:
+                raise ValueError(f"invalid {k}: applies to a model with two tracks; give model='full-car'")
     if isinstance(run.get("vehicle"), _core.HalfCar):
         # The points run on this half car: both axles take each point's system and law.
         given["half_car"] = {"vehicle": run.pop("vehicle"),
                              **{k: None if run.get(k) is None else _number(k, run.pop(k)) for k in ("speed", "seat")}}
         run.pop("speed", None)
         run.pop("seat", None)
-    else:
+    elif given["model"] is None:
         for k in ("speed", "seat"):
             if run.get(k) is not None:
-                raise ValueError(f"invalid {k}: applies to a half car; give vehicle=qvm_rs.HalfCar(...)")
+                raise ValueError(f"invalid {k}: applies to a model with a body; give vehicle=qvm_rs.HalfCar(...) "
+                                 "or model='full-car'")
     system = run.pop("system", _core.DEFAULT_SYSTEM)
     road = run.get("road")
     return _config(system, **run), given, road if isinstance(road, _core.Road) else None
@@ -142,6 +164,11 @@ def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRIC
     such as ``ks1`` sets both axles and ``mass``, ``pitch_inertia``, ``a``, ``b`` the body. Its
     objective ``f`` is the mean of the axles', ``a_w``, ``vdv`` and ``mtvv`` are the seat's,
     and a corner's metric comes once per axle (``front_max_travel``, ``rear_max_travel``).
+    With ``model="full-car"`` (and ``vehicle`` a dict of its keys, ``speed``, ``seat``,
+    ``seat_y``, ``track``, ``track_offset``, ``coherence`` as in :func:`simulate`) they run on
+    the full car through the one door: every corner takes the point's system and law, its body
+    keys (``roll_inertia``, ``arb_front``, ...) are parameters, and a corner's metric comes once
+    per corner (``front_left_max_travel``, ...).
 
     Without ``client`` it runs in this process on ``threads`` threads (all cores), with the
     GIL released. With a ``dask.distributed.Client`` it is cut into chunks of ``chunk_size``

@@ -98,3 +98,47 @@ fn coherence_is_refused_where_it_does_not_apply() {
             .stderr(predicate::str::contains(why));
     }
 }
+
+#[test]
+fn a_full_car_sweep_gives_each_points_objective() {
+    let out = qvm()
+        .args([
+            "sweep",
+            "--model",
+            "full-car",
+            "--system",
+            "active",
+            "--param",
+            "bs=500,1000",
+        ])
+        .assert()
+        .success();
+    let text = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+    let rows: Vec<&str> = text.lines().collect();
+    assert_eq!(rows[0], "bs,f,status");
+    for (row, bs) in rows[1..].iter().zip(["500", "1000"]) {
+        let out = qvm()
+            .args([
+                "objective",
+                "--model",
+                "full-car",
+                "--system",
+                "active",
+                "--bs",
+                bs,
+            ])
+            .assert()
+            .success();
+        let own = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+        let f = own.lines().nth(1).unwrap().rsplit(',').next().unwrap();
+        assert_eq!(*row, format!("{bs},{f},success"));
+    }
+    // The tracks' flags apply to the model with two, and are refused elsewhere.
+    qvm()
+        .args(["sweep", "--param", "bs=500", "--track", "left"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains(
+            "--track: applies to a model with two tracks",
+        ));
+}

@@ -8,9 +8,10 @@ use crate::roads::{PyDoubleBump, PyFlat, PyIso8608Road, PyRoad, PySine};
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use qvm_core::sweep::{
-    check, sweep as run_sweep, sweep_part, GivenLaw, HalfCarFrame, Metric, Point, SweepBase,
-    SweptRoad, Value,
+    check, sweep as run_sweep, sweep_part, GivenLaw, HalfCarFrame, Metric, ModelFrame, Point,
+    SweepBase, SweptRoad, Value,
 };
+use qvm_core::vehicle_model::{model_named, VehicleKey};
 
 /// A column of points: numbers (a float array) or names.
 #[derive(FromPyObject)]
@@ -61,6 +62,63 @@ pub struct Given {
     /// The half car the points run on, if they run on one.
     #[pyo3(item)]
     half_car: Option<HalfFrame>,
+    /// Another model the points run on through the one door, if they run on one.
+    #[pyo3(item)]
+    model: Option<DoorFrame>,
+}
+
+/// A model of the registry a sweep runs on: its name, vehicle keys and settings.
+#[derive(FromPyObject)]
+pub struct DoorFrame {
+    #[pyo3(item)]
+    name: String,
+    #[pyo3(item)]
+    vehicle: Vec<(String, f64)>,
+    #[pyo3(item)]
+    speed: Option<f64>,
+    #[pyo3(item)]
+    seat: Option<f64>,
+    #[pyo3(item)]
+    seat_y: Option<f64>,
+    #[pyo3(item)]
+    track: Option<String>,
+    #[pyo3(item)]
+    track_offset: Option<f64>,
+    #[pyo3(item)]
+    coherence: Option<String>,
+}
+
+impl DoorFrame {
+    /// The core's frame; an unknown model, track or coherence is a `ValueError`.
+    fn frame(self) -> PyResult<ModelFrame> {
+        let named = |what: &str, e: qvm_core::QvmError| {
+            pyo3::exceptions::PyValueError::new_err(format!("invalid {what}: {e}"))
+        };
+        Ok(ModelFrame {
+            vehicle: self
+                .vehicle
+                .iter()
+                .map(|(k, v)| VehicleKey::given(k, *v))
+                .collect(),
+            speed: self.speed,
+            seat: self.seat,
+            seat_y: self.seat_y,
+            track: self
+                .track
+                .as_deref()
+                .map(str::parse)
+                .transpose()
+                .map_err(|e| named("track", e))?,
+            track_offset: self.track_offset,
+            coherence: self
+                .coherence
+                .as_deref()
+                .map(str::parse)
+                .transpose()
+                .map_err(|e| named("coherence", e))?,
+            ..ModelFrame::of(model_named(&self.name).map_err(|e| named("model", e))?)
+        })
+    }
 }
 
 /// A half car a sweep runs on: its vehicle, its speed on a road given in time, its seat.
@@ -74,9 +132,14 @@ pub struct HalfFrame {
     seat: Option<f64>,
 }
 
-fn base_of(config: &PyConfig, given: Option<Given>, road: Option<&Bound<'_, PyRoad>>) -> SweepBase {
-    let g = given.unwrap_or_default();
-    SweepBase {
+fn base_of(
+    config: &PyConfig,
+    given: Option<Given>,
+    road: Option<&Bound<'_, PyRoad>>,
+) -> PyResult<SweepBase> {
+    let mut g = given.unwrap_or_default();
+    let model = g.model.take().map(DoorFrame::frame).transpose()?;
+    Ok(SweepBase {
         config: config.inner.clone(),
         law: GivenLaw {
             law: g.law,
@@ -95,7 +158,8 @@ fn base_of(config: &PyConfig, given: Option<Given>, road: Option<&Bound<'_, PyRo
                 seat: h.seat,
             }
         }),
-    }
+        model,
+    })
 }
 
 /// Checks every point without running any, and that every given law setting reaches one (a
@@ -110,7 +174,7 @@ pub fn sweep_check(
     given: Option<Given>,
     road: Option<Bound<'_, PyRoad>>,
 ) -> PyResult<()> {
-    let base = base_of(&config, given, road.as_ref());
+    let base = base_of(&config, given, road.as_ref())?;
     check(&base, &points_of_columns(names, columns)?)
         .map(|_| ())
         .map_err(value_error)
@@ -141,7 +205,7 @@ pub fn sweep<'py>(
         .collect::<Result<_, _>>()
         .map_err(value_error)?;
     let points = points_of_columns(names, columns)?;
-    let base = base_of(&config, given, road.as_ref());
+    let base = base_of(&config, given, road.as_ref())?;
     let columns = base.columns(&metrics);
     let n_metrics = columns.len();
     let total = points.len();

@@ -2,7 +2,7 @@
 
 use crate::args::{
     half_car_vehicle, usage, LawArgs, ModelArgs, RoadArgs, SeatArgs, SolverArgs, SystemArg,
-    VehicleArgs,
+    TrackArgs, VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
@@ -10,8 +10,8 @@ use clap::Args;
 use qvm_core::road::Iso8608;
 use qvm_core::road::DOUBLE_BUMP;
 use qvm_core::sweep::{
-    grid, parameter_names_all, sweep_part, GivenLaw, HalfCarFrame, Metric, Point, SweepBase, Value,
-    DEFAULT_METRICS,
+    grid, parameter_names_all, sweep_part, GivenLaw, HalfCarFrame, Metric, ModelFrame, Point,
+    SweepBase, Value, DEFAULT_METRICS,
 };
 use qvm_core::SimulationConfig;
 use std::path::PathBuf;
@@ -61,6 +61,8 @@ pub struct SweepArgs {
     model: ModelArgs,
     #[command(flatten)]
     seat: SeatArgs,
+    #[command(flatten)]
+    track: TrackArgs,
 }
 
 /// A value as given: a number where it parses as one, else a name.
@@ -229,26 +231,31 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
             )));
         }
     }
-    // A half car's rear wheel follows a road given in time at the vehicle's --speed.
-    // A sweep's points run on the quarter car or on a half car's frame (sweep::HalfCarFrame).
-    if !["quarter-car", "half-car"].contains(&a.model.model.as_str()) {
-        return Err(CliError::Usage(format!(
-            "invalid --model {}: a sweep runs the quarter car or the half car",
-            a.model.model
-        )));
+    // A sweep's points run on the quarter car, on a half car's frame (sweep::HalfCarFrame),
+    // or on any other model through the one door (sweep::ModelFrame).
+    let quarter = a.model.is_quarter_car();
+    let half_car = a.model.model == "half-car";
+    let door = !quarter && !half_car;
+    if !door {
+        for (given, flag) in [
+            (a.seat.seat_y.is_some(), "--seat-y"),
+            (a.track.track.is_some(), "--track"),
+            (a.track.track_offset.is_some(), "--track-offset"),
+            (a.track.coherence.is_some(), "--coherence"),
+        ] {
+            if given {
+                return Err(CliError::Usage(format!(
+                    "invalid {flag}: applies to a model with two tracks (--model full-car)"
+                )));
+            }
+        }
     }
-    if a.seat.seat_y.is_some() {
+    if quarter && a.seat.seat.is_some() {
         return Err(CliError::Usage(
-            "invalid --seat-y: applies to a model with two tracks (full-car), which a sweep does not run".into(),
+            "invalid --seat: applies to a model with a body (half-car, full-car); the quarter car has one corner".into(),
         ));
     }
-    let half_car = !a.model.is_quarter_car();
-    if !half_car && a.seat.seat.is_some() {
-        return Err(CliError::Usage(
-            "invalid --seat: applies to a model with a body (half-car); the quarter car has one corner".into(),
-        ));
-    }
-    let (road_args, speed) = if half_car {
+    let (road_args, speed) = if a.model.info().follows {
         a.road.half_car_split(&DOUBLE_BUMP)?
     } else {
         (a.road.clone(), None)
@@ -260,6 +267,20 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
             vehicle: half_car_vehicle(&a.vehicle)?,
             speed,
             seat: a.seat.seat,
+        })
+    } else {
+        None
+    };
+    let model = if door {
+        Some(ModelFrame {
+            vehicle: a.vehicle.keys()?,
+            speed,
+            seat: a.seat.seat,
+            seat_y: a.seat.seat_y,
+            track: a.track.track,
+            track_offset: a.track.track_offset,
+            coherence: a.track.coherence,
+            ..ModelFrame::of(a.model.info())
         })
     } else {
         None
@@ -279,8 +300,8 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
     let base = SweepBase {
         config: SimulationConfig {
             system: a.system.into(),
-            // A half car's vehicle is its frame's (its file was read above).
-            vehicle: if half_car {
+            // A half car's or another model's vehicle is its frame's (its file was read above).
+            vehicle: if !quarter {
                 qvm_core::Vehicle::paper()
             } else {
                 a.vehicle.vehicle()?
@@ -298,6 +319,7 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         road: swept,
         t_end: a.t_end,
         half_car: frame,
+        model,
     };
     // An error about a swept parameter names its axis (or the design's column), not a flag.
     let source = match &a.points {

@@ -6,11 +6,13 @@
 mod given;
 mod half_car;
 mod metrics;
+mod model;
 mod params;
 
 pub use given::GivenLaw;
 pub use half_car::HalfCarFrame;
 pub use metrics::Metric;
+pub use model::ModelFrame;
 pub use params::{parameter_names_all, road_parameters, SweepBase, SweptRoad, Value};
 
 use crate::error::{QvmError, Result};
@@ -197,7 +199,11 @@ fn run(
         });
     }
     // A seat given for a sweep that measures no comfort at the seat would change no number.
-    if base.half_car.as_ref().is_some_and(|f| f.seat.is_some())
+    if (base.half_car.as_ref().is_some_and(|f| f.seat.is_some())
+        || base
+            .model
+            .as_ref()
+            .is_some_and(|f| f.seat.is_some() || f.seat_y.is_some()))
         && !metrics
             .iter()
             .any(|m| matches!(m, Metric::AW | Metric::Vdv | Metric::Mtvv))

@@ -4,6 +4,7 @@ use super::given::{GivenLaw, Reached};
 use super::half_car::{axle_parameter, HalfCarFrame};
 use super::metrics::{Measured, Metric};
 use crate::error::{QvmError, Result};
+use crate::full_car::FullCarVehicle;
 use crate::half_car::HalfCarVehicle;
 use crate::model::laws::parameter_names;
 use crate::road::{
@@ -47,6 +48,11 @@ pub fn parameter_names_all() -> Vec<&'static str> {
     names.extend(["c_min", "c_max", "alpha"]);
     names.extend(Vehicle::field_names());
     names.extend(HalfCarVehicle::BODY_KEYS);
+    names.extend(
+        FullCarVehicle::BODY_KEYS
+            .into_iter()
+            .filter(|k| !HalfCarVehicle::BODY_KEYS.contains(k)),
+    );
     names.extend(super::half_car::axle_parameter_names());
     names.extend(road_parameters());
     names
@@ -121,8 +127,11 @@ pub struct SweepBase {
     /// The end time given for every point (`None`: each point's road sets it, as a lone run's
     /// does).
     pub t_end: Option<f64>,
-    /// The half car the points run on (`None`: the quarter car of `config`).
+    /// The half car the points run on (`None`: the quarter car of `config`, or `model`).
     pub half_car: Option<HalfCarFrame>,
+    /// Another model of the registry the points run on, through the one door (`None`: the
+    /// quarter car of `config`, or `half_car`).
+    pub model: Option<super::model::ModelFrame>,
 }
 
 fn number(name: &str, v: &Value) -> Result<f64> {
@@ -169,19 +178,28 @@ impl SweepBase {
         realise: bool,
     ) -> Result<(Box<dyn Measured>, SimulationConfig, Reached)> {
         let (cfg, values, reached) = self.apply_reached(point, realise)?;
-        let run: Box<dyn Measured> = match &self.half_car {
-            None => Box::new(cfg.clone()),
-            Some(frame) => Box::new(frame.config(&cfg, &values, self.t_end)?),
-        };
+        let run: Box<dyn Measured> =
+            match (&self.half_car, &self.model) {
+                (Some(_), Some(_)) => return Err(QvmError::Inconsistent {
+                    field: "model".into(),
+                    reason:
+                        "a sweep runs one model: a half car's frame or another model's, not both"
+                            .into(),
+                }),
+                (Some(frame), None) => Box::new(frame.config(&cfg, &values, self.t_end)?),
+                (None, Some(frame)) => Box::new(frame.model_of(&cfg, &values, self.t_end)?),
+                (None, None) => Box::new(cfg.clone()),
+            };
         Ok((run, cfg, reached))
     }
 
     /// The columns of `metrics` on this sweep's model: one per metric, a corner's metric once
     /// per corner of a half car (`front_max_travel`, `rear_max_travel`).
     pub fn columns(&self, metrics: &[Metric]) -> Vec<String> {
-        match self.half_car {
-            None => metrics.iter().map(|m| m.name().to_string()).collect(),
-            Some(_) => super::half_car::columns(metrics),
+        match (&self.half_car, &self.model) {
+            (Some(_), _) => super::half_car::columns(metrics),
+            (None, Some(frame)) => frame.columns(metrics),
+            (None, None) => metrics.iter().map(|m| m.name().to_string()).collect(),
         }
     }
 
@@ -229,11 +247,13 @@ impl SweepBase {
                     cfg.vehicle.set(k, x)?;
                     values.vehicle.push((k, x));
                 }
-                k if HalfCarVehicle::BODY_KEYS.contains(&k) => {
-                    if self.half_car.is_none() {
+                k if HalfCarVehicle::BODY_KEYS.contains(&k)
+                    || FullCarVehicle::BODY_KEYS.contains(&k) =>
+                {
+                    if self.half_car.is_none() && self.model.is_none() {
                         return Err(QvmError::Inconsistent {
                             field: k.into(),
-                            reason: "is a half car's body: sweep it on a half car (--model half-car, or vehicle=qvm_rs.HalfCar())".into(),
+                            reason: "is a vehicle body's: sweep it on a model with a body (--model half-car or full-car, or vehicle=qvm_rs.HalfCar(), model='full-car')".into(),
                         });
                     }
                     values.vehicle.push((k, number(k, value)?));
@@ -242,7 +262,7 @@ impl SweepBase {
                     let Some((axle, name)) = axle_parameter(k) else {
                         unreachable!()
                     };
-                    if self.half_car.is_none() {
+                    if self.half_car.is_none() && self.model.is_none() {
                         return Err(QvmError::Inconsistent {
                             field: k.into(),
                             reason: format!("is the {} axle's {name}: sweep it on a half car (--model half-car, or vehicle=qvm_rs.HalfCar()), or sweep {name}", axle.name()),

@@ -36,6 +36,7 @@ fn a_gain_sweep_is_the_objective_grid_in_any_thread_count() {
         road: None,
         t_end: None,
         half_car: None,
+        model: None,
     };
     let (bs, bu) = ([0.0, 1000.0, 2500.0], [500.0, 2800.0]);
     let points = grid(&[numbers("bs", &bs), numbers("bu", &bu)]).unwrap();
@@ -64,6 +65,7 @@ fn road_vehicle_and_law_parameters_apply() {
         })),
         t_end: None,
         half_car: None,
+        model: None,
     };
     let classes = (
         "class".to_string(),
@@ -118,6 +120,7 @@ fn a_failed_point_is_a_nan_row_and_a_bad_point_is_refused() {
         road: None,
         t_end: None,
         half_car: None,
+        model: None,
     };
     let rows = run(
         &base,
@@ -170,6 +173,7 @@ fn a_csh1_axis_moves_the_default_damper_range_with_it() {
         road: None,
         t_end: None,
         half_car: None,
+        model: None,
     };
     let points = grid(&[numbers("csh1", &[1000.0])]).unwrap();
     let f = run(&base, &points, &[Metric::F], Some(1))[0].values[0];
@@ -204,6 +208,7 @@ fn any_road_kinds_parameters_sweep_and_each_point_is_the_lone_run() {
         }),
         t_end: None,
         half_car: None,
+        model: None,
     };
     let alone = |kind: &'static qvm_core::road::RoadKind, given: &[(&str, f64)]| {
         let road = kind.road(given, &Default::default()).unwrap();
@@ -335,6 +340,7 @@ fn a_half_car_sweep_is_its_quarter_cars_at_dynamic_index_one() {
     // The half car's body keys are refused on a quarter car, and ms on a half car.
     let quarter = SweepBase {
         half_car: None,
+        model: None,
         ..half.clone()
     };
     let mut none = |_: &[SweepRow]| Ok(());
@@ -419,6 +425,7 @@ fn a_half_car_sweeps_one_axle_at_a_time() {
     let mut none = |_: &[SweepRow]| Ok(());
     let quarter = SweepBase {
         half_car: None,
+        model: None,
         ..half.clone()
     };
     let e = sweep(
@@ -480,6 +487,7 @@ fn decoupled_half_sweep(
             speed: None,
             seat,
         }),
+        model: None,
     };
     (base, frame)
 }
@@ -499,5 +507,126 @@ fn axle_sweep(
         road: None,
         t_end: Some(frame.end().unwrap()),
         half_car: None,
+        model: None,
     }
+}
+
+/// The full car's frame: its points go through the registry's builder.
+fn full_car_base(system: SystemKind, track: qvm_core::full_car::Track) -> SweepBase {
+    SweepBase {
+        config: SimulationConfig {
+            system,
+            ..Default::default()
+        },
+        law: Default::default(),
+        road: None,
+        t_end: None,
+        half_car: None,
+        model: Some(qvm_core::sweep::ModelFrame {
+            track: Some(track),
+            seat_y: Some(0.3),
+            ..qvm_core::sweep::ModelFrame::of(
+                qvm_core::vehicle_model::model_named("full-car").unwrap(),
+            )
+        }),
+    }
+}
+
+#[test]
+fn a_full_car_sweep_is_its_models_own_run_at_every_point() {
+    use qvm_core::full_car::{simulate_full_car, Corner, FullCarConfig, FullCarVehicle, Track};
+    use qvm_core::half_car::AxleSetup;
+    let base = full_car_base(SystemKind::Passive, Track::Left);
+    let metrics = [
+        Metric::F,
+        Metric::AW,
+        Metric::MaxTravel,
+        Metric::ContactLossTime,
+    ];
+    assert_eq!(
+        base.columns(&metrics),
+        [
+            "f",
+            "a_w",
+            "front_left_max_travel",
+            "front_right_max_travel",
+            "rear_left_max_travel",
+            "rear_right_max_travel",
+            "front_left_contact_loss_time",
+            "front_right_contact_loss_time",
+            "rear_left_contact_loss_time",
+            "rear_right_contact_loss_time",
+        ]
+    );
+    let bars = [0.0, 30000.0];
+    let points = grid(&[
+        numbers("arb_front", &bars),
+        numbers("ks1", &[15302.0, 20000.0]),
+    ])
+    .unwrap();
+    let rows = run(&base, &points, &metrics, Some(2));
+    for (k, row) in rows.iter().enumerate() {
+        assert!(row.failure.is_none(), "{:?}", row.failure);
+        let mut vehicle = FullCarVehicle::terrain();
+        vehicle.arb_front = bars[k / 2];
+        for c in &mut vehicle.corners {
+            c.ks1 = [15302.0, 20000.0][k % 2];
+        }
+        let own = simulate_full_car(&FullCarConfig {
+            vehicle,
+            corners: std::array::from_fn(|_| AxleSetup::default().for_system(SystemKind::Passive)),
+            track: Track::Left,
+            seat: [0.0, 0.3],
+            ..Default::default()
+        })
+        .unwrap();
+        let s = &own.summary;
+        assert_eq!(row.values[0], s.objective, "point {k}");
+        let seat = qvm_core::full_car::full_car_seat_comfort(&own.samples).unwrap();
+        assert_eq!(row.values[1], seat.vertical.a_w, "point {k}");
+        for c in Corner::ALL {
+            assert_eq!(row.values[2 + c.index()], s.corners[c.index()].peak_travel);
+            assert_eq!(
+                row.values[6 + c.index()],
+                s.corners[c.index()].contact_loss.total_time
+            );
+        }
+    }
+    // The bar changes the twist test's run.
+    assert_ne!(rows[0].values[2..6], rows[2].values[2..6]);
+    // The objective alone takes the model's own objective (and a seat, which only comfort
+    // reads, is refused with it).
+    let mut bare = base.clone();
+    bare.model.as_mut().unwrap().seat_y = None;
+    let f = run(&bare, &points[..1], &[Metric::F], Some(1));
+    assert_eq!(f[0].values[0], rows[0].values[0]);
+}
+
+#[test]
+fn a_full_car_sweep_refuses_what_does_not_apply() {
+    let base = full_car_base(SystemKind::Active, qvm_core::full_car::Track::Both);
+    let bad = |points: Vec<Vec<(String, Value)>>| {
+        qvm_core::sweep::check(&base, &points)
+            .unwrap_err()
+            .to_string()
+    };
+    let e = bad(vec![vec![("front_bs".into(), Value::Number(900.0))]]);
+    assert!(e.contains("front_bs") && e.contains("sweep bs"), "{e}");
+    let e = bad(vec![vec![("arb_front_play".into(), Value::Number(0.01))]]);
+    assert!(
+        e.contains("arb_front_play") && e.contains("set arb_front"),
+        "{e}"
+    );
+    // On the quarter car, a body's key is refused naming the models that have one.
+    let quarter = SweepBase {
+        model: None,
+        ..base.clone()
+    };
+    let e = qvm_core::sweep::check(
+        &quarter,
+        &[vec![("roll_inertia".into(), Value::Number(400.0))]],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("roll_inertia") && e.contains("full-car"), "{e}");
 }
