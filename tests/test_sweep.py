@@ -294,8 +294,8 @@ def test_a_half_car_sweep_is_its_runs_point_by_point():
         assert r["a_w"][k] == pytest.approx(run.seat["a_w_vertical"], rel=1e-12)
         for i, axle in enumerate(("front", "rear")):
             assert r[f"{axle}_max_travel"][k] == np.abs(run[f"{axle}_suspension_travel"]).max()
-    # The body's keys are a half car's; speed and seat are refused on a quarter car.
-    for call, says in [(lambda: qvm_rs.sweep({"mass": [500.0]}, ["f"]), "half car"),
+    # The body's keys are a model with a body's; speed and seat are refused on a quarter car.
+    for call, says in [(lambda: qvm_rs.sweep({"mass": [500.0]}, ["f"]), "sweep it on a model with a body"),
                        (lambda: qvm_rs.sweep({"bs": [1.0]}, ["f"], system="active", seat=0.2), "seat"),
                        (lambda: qvm_rs.sweep({"bs": [1.0]}, ["f", "max_travel"], vehicle=h, seat=0.2),
                         "seat: places the seat of the comfort metrics"),
