@@ -542,7 +542,9 @@ fn half_car_sweep_is_its_objective_point_by_point() {
         .args(["sweep", "--param", "mass=500,600"])
         .assert()
         .code(2)
-        .stderr(predicate::str::contains("is a vehicle body's: sweep it on a model with a body"));
+        .stderr(predicate::str::contains(
+            "is a vehicle body's: sweep it on a model with a body",
+        ));
 }
 
 /// `clairvoyant --model half-car`: a force, a road and a travel per axle at every node, the
