@@ -352,7 +352,10 @@ fn a_half_car_sweep_is_its_quarter_cars_at_dynamic_index_one() {
         &mut none,
     )
     .unwrap_err();
-    assert!(e.to_string().contains("sweep it on a model with a body"), "{e}");
+    assert!(
+        e.to_string().contains("sweep it on a model with a body"),
+        "{e}"
+    );
     let e = sweep(
         &half,
         &grid(&[numbers("ms", &[300.0])]).unwrap(),
