@@ -136,3 +136,28 @@ def test_a_sweep_runs_the_full_car_through_the_door():
     # Two tracks' keywords need the model with two.
     with pytest.raises(ValueError, match="invalid track: applies to a model with two tracks"):
         qvm_rs.sweep({"bs": [900.0]}, track="left")
+
+
+def test_each_corner_may_run_its_own_system_and_law():
+    every = {c: "sh-add" for c in ("front_left", "front_right", "rear_left", "rear_right")}
+    own = qvm_rs.simulate_model("full-car", "semi-active", corner_law=every)
+    same = qvm_rs.simulate_model("full-car", "semi-active", law="sh-add")
+    np.testing.assert_array_equal(own.values, same.values)
+    # One corner passive, one on its own law: the others keep the run's.
+    mixed = qvm_rs.simulate_model("full-car", "semi-active", track="left", law="skyhook-on-off",
+                                  corner_system={"front_left": "passive"}, corner_law={"rear_right": "add"})
+    assert mixed.success
+    assert mixed.report["front_left"]["switches"] == 0
+    assert mixed.report["rear_left"]["switches"] > 0
+    alone = qvm_rs.simulate_model("full-car", "semi-active", track="left", law="skyhook-on-off")
+    assert not np.array_equal(mixed["front_left_device_force_N"], alone["front_left_device_force_N"])
+    # A corner the model does not have, a law that does not run on its corner's system, and a
+    # model of one axle per law are refused, naming them.
+    for kwargs, says in [({"corner_law": {"middle": "add"}}, "middle"),
+                         ({"corner_system": {"front_left": "active"}, "corner_law": {"front_left": "add"}},
+                          "front_left"),
+                         ({"corner_system": {"front_left": 3}}, "corner_system")]:
+        with pytest.raises((ValueError, TypeError), match=says):
+            qvm_rs.simulate_model("full-car", "semi-active", **kwargs)
+    with pytest.raises(ValueError, match="front_left"):
+        qvm_rs.simulate_model("half-car", "semi-active", corner_law={"front_left": "add"})

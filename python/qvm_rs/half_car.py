@@ -18,7 +18,7 @@ HALF_CAR_SIGNALS: tuple[str, ...] = tuple(_core.HALF_CAR_SIGNALS)
 
 #: The keywords only a half car takes.
 HALF_CAR_OPTIONS = frozenset(("rear_system", "rear_law", "speed", "seat", "seat_y", "track", "track_offset",
-                              "road_right", "coherence"))
+                              "road_right", "coherence", "corner_system", "corner_law"))
 
 #: The law and device keywords, which each axle takes where they apply (the rest configure the run).
 _AXLE_OPTIONS = frozenset(("law", "bs", "bu", "c_min", "c_max", "force_limit", "sample_rate", "low_damping", "lag",
@@ -180,6 +180,7 @@ def _keywords(system: str, kwargs: dict[str, Any], vehicle: Any = None,
     }
     for k in ("law", "rear_system", "rear_law", "track", "coherence"):
         keywords[k] = given.pop(k, None)
+    keywords["corners"] = _corners(given.pop("corner_system", None), given.pop("corner_law", None))
     road_right = given.pop("road_right", None)
     keywords["road_right"] = None if road_right is None else _instance("road_right", road_right, _core.Road,
                                                                        "a qvm_rs road (qvm_rs.road(...))")
@@ -189,6 +190,21 @@ def _keywords(system: str, kwargs: dict[str, Any], vehicle: Any = None,
     t_end = kwargs.get("t_end")
     keywords["t_end"] = None if t_end is None else _number("t_end", t_end)
     return keywords, kwargs
+
+
+def _corners(systems: Any, laws: Any) -> list[tuple[str, str | None, str | None]]:
+    """The corners with their own system or law, from ``corner_system`` and ``corner_law``
+    (dicts of corner name to name)."""
+    own: dict[str, list[str | None]] = {}
+    for key, given, at in (("corner_system", systems, 0), ("corner_law", laws, 1)):
+        if given is None:
+            continue
+        _instance(key, given, dict, "a dict of corner name to name, such as {'front_left': 'passive'}")
+        for corner, name in given.items():
+            _instance(f"{key}[{corner!r}]", corner, str, "a corner name")
+            _instance(f"{key}[{corner!r}]", name, str, "a name")
+            own.setdefault(corner, [None, None])[at] = name
+    return [(c, s, law) for c, (s, law) in own.items()]
 
 
 def simulate_half_car(system: str, vehicle: HalfCar, **kwargs: Any) -> HalfCarResult:
@@ -265,7 +281,8 @@ def optimize_half_car(system: str, vehicle: Any, *, start: Any = None, bounds: A
 
 
 #: The keywords of a model with two tracks alone.
-_TWO_TRACK_OPTIONS = frozenset(("seat_y", "track", "track_offset", "road_right", "coherence"))
+_TWO_TRACK_OPTIONS = frozenset(("seat_y", "track", "track_offset", "road_right", "coherence", "corner_system",
+                                "corner_law"))
 
 
 def check_quarter_car(kwargs: dict[str, Any]) -> None:

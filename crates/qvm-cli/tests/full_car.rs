@@ -142,3 +142,48 @@ fn a_full_car_sweep_gives_each_points_objective() {
             "--track: applies to a model with two tracks",
         ));
 }
+
+#[test]
+fn a_corner_takes_its_own_system_and_law() {
+    let every = [
+        "--corner-law",
+        "front_left=add",
+        "--corner-law",
+        "front_right=add",
+        "--corner-law",
+        "rear_left=add",
+        "--corner-law",
+        "rear_right=add",
+    ];
+    let base = ["--model", "full-car", "--system", "semi-active"];
+    let own = column(
+        &[&base[..], &every[..]].concat(),
+        "rear_left_device_force_N",
+    );
+    let same = column(
+        &[&base[..], &["--law", "add"]].concat(),
+        "rear_left_device_force_N",
+    );
+    assert_eq!(own, same);
+    // A passive corner has no device to command; the others keep the run's law.
+    let one = [&base[..], &["--corner-system", "front_left=passive"]].concat();
+    assert!(column(&one, "front_left_device_on")
+        .iter()
+        .all(|on| *on == 0.0));
+    assert!(column(&one, "rear_left_device_on")
+        .iter()
+        .any(|on| *on > 0.0));
+    for (args, why) in [
+        (&["--corner-law", "front_left"][..], "expected CORNER=VALUE"),
+        (&["--corner-system", "front_left=fast"], "front_left=fast"),
+        (&["--corner-law", "middle=add"], "middle"),
+    ] {
+        qvm()
+            .arg("simulate")
+            .args(base)
+            .args(args)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(why));
+    }
+}

@@ -25,6 +25,9 @@ pub struct ModelKeywords {
     rear_system: Option<String>,
     #[pyo3(item)]
     rear_law: Option<String>,
+    /// Corners with their own system or law: (corner, system or None, law or None).
+    #[pyo3(item)]
+    corners: Vec<(String, Option<String>, Option<String>)>,
     #[pyo3(item)]
     params: Vec<(String, f64)>,
     #[pyo3(item)]
@@ -105,7 +108,7 @@ pub(crate) fn with_spec<R>(
         .as_deref()
         .map(|s| system(s, "rear_system"))
         .transpose()?;
-    let corner_laws: Vec<CornerLaw> = if rear_system.is_some() || k.rear_law.is_some() {
+    let mut corner_laws: Vec<CornerLaw> = if rear_system.is_some() || k.rear_law.is_some() {
         vec![CornerLaw {
             corner: "rear",
             system: rear_system,
@@ -114,6 +117,16 @@ pub(crate) fn with_spec<R>(
     } else {
         Vec::new()
     };
+    for (corner, own, law) in &k.corners {
+        corner_laws.push(CornerLaw {
+            corner,
+            system: own
+                .as_deref()
+                .map(|s| system(s, &format!("corner_system[{corner:?}]")))
+                .transpose()?,
+            law: law.as_deref(),
+        });
+    }
     let ideal = Actuator::default();
     let spec = ModelSpec {
         system: system(&k.system, "")?,

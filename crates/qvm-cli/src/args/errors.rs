@@ -14,6 +14,15 @@ pub fn flag_for(field: &str) -> String {
             return format!("{} (the {axle} axle)", flag_for(f));
         }
     }
+    // A corner's field of a model of several corners: the flag that sets it, for that corner.
+    for corner in qvm_core::vehicle_model::models()
+        .iter()
+        .flat_map(|m| m.corners.iter())
+    {
+        if let Some(f) = field.strip_prefix(&format!("{corner}.")) {
+            return format!("{} (the {corner} corner)", flag_for(f));
+        }
+    }
     match field {
         "t_end" => "--t-end".into(),
         "dt_out" => "--dt-out".into(),

@@ -136,18 +136,71 @@ pub struct RearArgs {
     /// flags apply to each axle whose law has them.
     #[arg(long)]
     pub rear_law: Option<String>,
+    /// One corner's own system, of a model of several corners (full-car): CORNER=SYSTEM, such as
+    /// front_left=passive; repeatable.
+    #[arg(long, value_name = "CORNER=SYSTEM")]
+    pub corner_system: Vec<String>,
+    /// One corner's own control law (default: its axle's where it runs on the corner's system):
+    /// CORNER=LAW, such as rear_right=sh-add; repeatable.
+    #[arg(long, value_name = "CORNER=LAW")]
+    pub corner_law: Vec<String>,
 }
 
 impl RearArgs {
-    /// The rear corner's own system and law, where given.
-    pub fn corner_laws(&self) -> Vec<CornerLaw<'_>> {
-        if self.rear_system.is_none() && self.rear_law.is_none() {
-            return Vec::new();
+    /// The rear axle's and each named corner's own system and law, where given.
+    pub fn corner_laws<'a>(&'a self) -> Result<Vec<CornerLaw<'a>>, CliError> {
+        let mut out = Vec::new();
+        if self.rear_system.is_some() || self.rear_law.is_some() {
+            out.push(CornerLaw {
+                corner: "rear",
+                system: self.rear_system.map(Into::into),
+                law: self.rear_law.as_deref(),
+            });
         }
-        vec![CornerLaw {
-            corner: "rear",
-            system: self.rear_system.map(Into::into),
-            law: self.rear_law.as_deref(),
-        }]
+        let split = |flag: &str, given: &'a str| -> Result<(&'a str, &'a str), CliError> {
+            given
+                .split_once('=')
+                .map(|(c, v)| (c.trim(), v.trim()))
+                .ok_or_else(|| {
+                    CliError::Usage(format!(
+                        "invalid --{flag} '{given}': expected CORNER=VALUE, such as front_left=passive"
+                    ))
+                })
+        };
+        for given in &self.corner_system {
+            let (corner, system) = split("corner-system", given)?;
+            let system: qvm_core::SystemKind =
+                system.parse().map_err(|e: qvm_core::QvmError| {
+                    CliError::Usage(format!("invalid --corner-system '{given}': {e}"))
+                })?;
+            out.push(CornerLaw {
+                corner,
+                system: Some(system),
+                law: None,
+            });
+        }
+        for given in &self.corner_law {
+            let (corner, law) = split("corner-law", given)?;
+            match out.iter_mut().find(|c| {
+                c.corner == corner && c.system.is_some() && c.law.is_none() && c.corner != "rear"
+            }) {
+                Some(c) => c.law = Some(law),
+                None => out.push(CornerLaw {
+                    corner,
+                    system: None,
+                    law: Some(law),
+                }),
+            }
+        }
+        // The same corner twice would leave one of its values unused.
+        for (i, c) in out.iter().enumerate() {
+            if out[..i].iter().any(|d| d.corner == c.corner) {
+                return Err(CliError::Usage(format!(
+                    "invalid --corner-system/--corner-law: {} is given twice; give each corner once",
+                    c.corner
+                )));
+            }
+        }
+        Ok(out)
     }
 }

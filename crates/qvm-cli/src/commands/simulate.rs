@@ -118,7 +118,7 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
     let (road, speed, road_right) =
         a.model
             .road_tracks(&a.road, &DOUBLE_BUMP, Iso8608::default_road())?;
-    let corner_laws = a.rear.corner_laws();
+    let corner_laws = a.rear.corner_laws()?;
     let model = a.model.build(
         &a.vehicle,
         ModelSpec {

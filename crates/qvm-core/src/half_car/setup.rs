@@ -45,19 +45,24 @@ impl Default for AxleSettings<'_> {
     }
 }
 
-impl AxleSettings<'_> {
+impl<'a> AxleSettings<'a> {
+    /// The law of a unit (an axle or a corner) on `system` with its own law `own`: its own, or
+    /// the run's where that runs on `system`, or none (the skyhook).
+    pub fn law_on(&self, system: SystemKind, own: Option<&'a str>) -> Result<Option<&'a str>> {
+        match (own, self.law) {
+            (Some(l), _) => Ok(Some(l)),
+            (None, Some(l)) if law_named(l)?.systems.contains(&system) => Ok(Some(l)),
+            _ => Ok(None),
+        }
+    }
+
     /// The system and law of `axle`.
     fn system_and_law(&self, axle: Axle) -> Result<(SystemKind, Option<&str>)> {
         match axle {
             Axle::Front => Ok((self.system, self.law)),
             Axle::Rear => {
                 let system = self.rear_system.unwrap_or(self.system);
-                let law = match (self.rear_law, self.law) {
-                    (Some(l), _) => Some(l),
-                    (None, Some(l)) if law_named(l)?.systems.contains(&system) => Some(l),
-                    _ => None,
-                };
-                Ok((system, law))
+                Ok((system, self.law_on(system, self.rear_law)?))
             }
         }
     }
@@ -76,6 +81,23 @@ impl AxleSettings<'_> {
     /// assert!(bad.setups().unwrap_err().to_string().contains("blend"));
     /// ```
     pub fn setups(&self) -> Result<[AxleSetup; 2]> {
+        let units = [
+            ("front", self.system_and_law(Axle::Front)?),
+            ("rear", self.system_and_law(Axle::Rear)?),
+        ];
+        let mut out = self.setups_of(&units, "axle")?;
+        let rear = out.pop().expect("two axles");
+        let front = out.pop().expect("two axles");
+        Ok([front, rear])
+    }
+
+    /// The setups of units (a model's axles or corners, `kind`) each on its own system and
+    /// law; a setting that applies to none of them is an error naming it.
+    pub fn setups_of(
+        &self,
+        units: &[(&str, (SystemKind, Option<&str>))],
+        kind: &str,
+    ) -> Result<Vec<AxleSetup>> {
         let ideal = Actuator::default();
         let a = &self.actuator;
         let actuator_given = [
@@ -85,11 +107,10 @@ impl AxleSettings<'_> {
             ("low_damping", a.low_damping.is_some()),
         ];
         let mut used: Vec<&str> = Vec::new();
-        let mut out = Vec::with_capacity(2);
-        let mut described = Vec::with_capacity(2);
-        for axle in Axle::BOTH {
-            let (system, law) = self.system_and_law(axle)?;
-            let prefix = format!("{}.", axle.name());
+        let mut out = Vec::with_capacity(units.len());
+        let mut described = Vec::with_capacity(units.len());
+        for &(unit, (system, law)) in units {
+            let prefix = format!("{unit}.");
             let info: &LawInfo = match law {
                 Some(name) => law_named(name).map_err(|e| e.in_field(&prefix))?,
                 None => &SKYHOOK,
@@ -129,9 +150,9 @@ impl AxleSettings<'_> {
                 used.push("low_damping");
             }
             described.push(if controlled {
-                format!("the {} axle runs {} on {system}", axle.name(), info.name)
+                format!("the {unit} {kind} runs {} on {system}", info.name)
             } else {
-                format!("the {} axle is {system}", axle.name())
+                format!("the {unit} {kind} is {system}")
             });
             out.push(AxleSetup {
                 system,
@@ -152,14 +173,17 @@ impl AxleSettings<'_> {
         );
         for name in given {
             if !used.contains(&name) {
+                let none = if units.len() == 2 {
+                    format!("neither {kind}")
+                } else {
+                    format!("no {kind}")
+                };
                 return Err(QvmError::Inconsistent {
                     field: name.into(),
-                    reason: format!("applies to neither axle: {}", described.join(", ")),
+                    reason: format!("applies to {none}: {}", described.join(", ")),
                 });
             }
         }
-        let rear = out.pop().expect("two axles");
-        let front = out.pop().expect("two axles");
-        Ok([front, rear])
+        Ok(out)
     }
 }

@@ -191,6 +191,80 @@ impl ModelSpec<'_> {
     }
 }
 
+impl<'a> ModelSpec<'a> {
+    /// Each corner's setup of a model of several corners on two axles (`corners`: each
+    /// corner's name and axle, front first; `model`, for messages): every corner on the spec's
+    /// system and law, a rear corner on the rear's own where given (`rear`), and a corner on
+    /// its own where given (its name). A setting that applies to no corner is refused.
+    pub(super) fn corner_setups(
+        &self,
+        model: &str,
+        corners: &[(&'a str, crate::half_car::Axle)],
+    ) -> Result<Vec<AxleSetup>> {
+        refuse(
+            "plant",
+            self.plant == Plant::Linear,
+            &format!(
+                "linear applies to the quarter car; the {model} runs on its non-linear elements"
+            ),
+        )?;
+        let names: Vec<&str> = corners.iter().map(|c| c.0).collect();
+        let mut rear: Option<&CornerLaw> = None;
+        for c in self.corner_laws {
+            match c.corner {
+                "rear" => rear = Some(c),
+                "front" => refuse(
+                    "front.system",
+                    true,
+                    "the front axle runs the model's system and law; give the rear's own, or a corner's",
+                )?,
+                name if names.contains(&name) => {}
+                other => {
+                    return Err(QvmError::UnknownName {
+                        kind: format!("{model} axle or corner with its own law"),
+                        name: other.into(),
+                        expected: format!("rear, {}", names.join(", ")),
+                    })
+                }
+            }
+        }
+        let settings = AxleSettings {
+            system: self.system,
+            law: self.law,
+            rear_system: None,
+            rear_law: None,
+            params: self.params,
+            c_min: self.c_min,
+            c_max: self.c_max,
+            actuator: self.actuator,
+        };
+        let mut units = Vec::with_capacity(corners.len());
+        for &(name, axle) in corners {
+            // The axle's system and law, then the corner's own over them.
+            let (mut system, mut law) = (self.system, self.law);
+            if let (crate::half_car::Axle::Rear, Some(r)) = (axle, rear) {
+                system = r.system.unwrap_or(system);
+                law = settings.law_on(system, r.law)?;
+            }
+            if let Some(own) = self.corner_laws.iter().find(|c| c.corner == name) {
+                system = own.system.unwrap_or(system);
+                law = match own.law {
+                    Some(l) => Some(l),
+                    None if law.is_some_and(|l| {
+                        crate::model::laws::law_named(l).is_ok_and(|i| i.systems.contains(&system))
+                    }) =>
+                    {
+                        law
+                    }
+                    None => settings.law_on(system, None)?,
+                };
+            }
+            units.push((name, (system, law)));
+        }
+        settings.setups_of(&units, "corner")
+    }
+}
+
 /// A vehicle model of the registry: its name, its corners and its builder.
 pub struct ModelInfo {
     /// The name, as `--model` and `model=` spell it.

@@ -321,16 +321,14 @@ fn build(s: &ModelSpec) -> Result<Box<dyn VehicleModel>> {
 /// the rear's own system and law to both rear corners; a vehicle key without a table to every
 /// corner).
 pub fn full_car_config(s: &ModelSpec) -> Result<FullCarConfig> {
-    let [front, rear] = s.axle_setups("full car")?;
+    let corners: Vec<(&str, Axle)> = Corner::ALL.iter().map(|c| (c.name(), c.axle())).collect();
+    let setups = s.corner_setups("full car", &corners)?;
     let mut vehicle = FullCarVehicle::default();
     for k in s.vehicle {
         k.apply(|key, x| vehicle.set(key, x))?;
     }
     let default = FullCarConfig::DEFAULT_SEAT;
-    let corners = Corner::ALL.map(|c| match c.axle() {
-        Axle::Front => front.clone(),
-        Axle::Rear => rear.clone(),
-    });
+    let corners: [AxleSetup; 4] = std::array::from_fn(|i| setups[i].clone());
     let config = FullCarConfig {
         vehicle,
         corners,
