@@ -4,6 +4,7 @@ at the corners they name, and the CLI prints the same numbers."""
 
 import csv
 import io
+import pickle
 import subprocess
 
 import numpy as np
@@ -161,3 +162,22 @@ def test_each_corner_may_run_its_own_system_and_law():
             qvm_rs.simulate_model("full-car", "semi-active", **kwargs)
     with pytest.raises(ValueError, match="front_left"):
         qvm_rs.simulate_model("half-car", "semi-active", corner_law={"front_left": "add"})
+
+
+def test_a_full_car_vehicle_is_its_keys():
+    car = qvm_rs.FullCar(mass=1300.0, arb_front=2e4, ks1=2e4, front_left={"ks1": 2.5e4}, rear={"mu": 45.0})
+    # The more specific table wins, whatever the keywords' order.
+    assert car == qvm_rs.FullCar(front_left={"ks1": 2.5e4}, rear={"mu": 45.0}, ks1=2e4, arb_front=2e4, mass=1300.0)
+    assert (car.corner("front_left").ks1, car.corner("front_right").ks1, car.corner("rear_left").mu) == (2.5e4, 2e4, 45.0)
+    # Its ms is the body's static share at the corner.
+    assert car.corner("front_left").ms == pytest.approx(1300.0 * car.b / car.wheelbase / 2)
+    assert pickle.loads(pickle.dumps(car)) == car
+    assert repr(car).startswith("FullCar(mass=1300.0, a=1.2, b=1.2")
+    # It implies the full car, and runs as its keys do.
+    r = qvm_rs.simulate("passive", vehicle=car, track="left")
+    same = qvm_rs.simulate_model("full-car", "passive", track="left", vehicle=car.to_dict())
+    np.testing.assert_array_equal(r.values, same.values)
+    with pytest.raises(TypeError, match="FullCar"):
+        qvm_rs.simulate("passive", model="half-car", vehicle=car)
+    with pytest.raises(ValueError, match="'colour': expected one of mass, pitch_inertia"):
+        qvm_rs.FullCar(colour=1.0)

@@ -87,7 +87,8 @@ def test_half_car_applies_or_refuses_any_keyword(name, value, system):
         assert math.isfinite(r.objective)
 
 
-FULL_CAR_KEYWORDS = [*HALF_CAR_KEYWORDS, "seat_y", "track", "track_offset", "road_right"]
+FULL_CAR_KEYWORDS = [*HALF_CAR_KEYWORDS, "seat_y", "track", "track_offset", "road_right", "coherence",
+                     "corner_system", "corner_law"]
 
 
 @SETTINGS
@@ -128,6 +129,24 @@ def test_half_car_parameters_are_checked(name, value, key):
         _check_raised(err, name, f"{name}.{key}" if name in ("front", "rear") else name)
         return
     assert math.isfinite(h.mass * h.pitch_inertia * h.wheelbase)
+
+
+@SETTINGS
+@given(name=st.sampled_from(["mass", "roll_inertia", "track_rear", "arb_front", "arb_front_play", "ks1", "ms",
+                             "front", "rear_left", "middle", "colour"]), value=ANY,
+       key=st.sampled_from(["ks1", "mu", "kt3", "ms", "k"]))
+def test_full_car_parameters_are_checked(name, value, key):
+    tables = ("front", "rear_left", "middle")
+    arg = {key: value} if name in tables else value
+    try:
+        car = qvm_rs.FullCar(**{name: arg})
+    except Exception as err:  # noqa: BLE001
+        _check_raised(err, name, f"{name}.{key}" if name in tables else name)
+        return
+    assert math.isfinite(car.mass * car.roll_inertia * car.wheelbase)
+    # What it took is what a run reads, and what it says it is.
+    again = qvm_rs.FullCar(**car.to_dict())
+    assert again == car
 
 
 LAW_PARAMETER_PAIRS = [(law["name"], p["name"], system) for law in qvm_rs.laws() for p in law["parameters"]

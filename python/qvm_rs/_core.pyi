@@ -44,6 +44,7 @@ __all__ = [
     "CosineBump",
     "DoubleBump",
     "Flat",
+    "FullCar",
     "HalfCar",
     "HalfCarRecord",
     "Iso8608Road",
@@ -167,6 +168,27 @@ class HalfCar:
         front: dict[str, float] | None = None,
         rear: dict[str, float] | None = None,
     ) -> Self: ...
+    def to_dict(self) -> dict[str, Any]: ...
+
+@final
+class FullCar:
+    """A full car: the body's keys, a quarter-car key for every corner, and a dict of keys per
+    axle or corner (the more specific wins)."""
+
+    mass: float
+    pitch_inertia: float
+    roll_inertia: float
+    a: float
+    b: float
+    track_front: float
+    track_rear: float
+    arb_front: float
+    arb_rear: float
+    arb_front_play: float
+    arb_rear_play: float
+    wheelbase: float
+    def __new__(cls, **keys: float | dict[str, float]) -> Self: ...
+    def corner(self, name: str) -> Vehicle: ...
     def to_dict(self) -> dict[str, Any]: ...
 
 @final

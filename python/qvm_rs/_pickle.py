@@ -16,5 +16,9 @@ def half_car(params):
     return _core.HalfCar(**params)
 
 
+def full_car(params):
+    return _core.FullCar(**params)
+
+
 def cosine_bump(height, start, duration, speed):
     return _core.CosineBump(height, start, duration, speed=speed)

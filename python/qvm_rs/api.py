@@ -180,6 +180,8 @@ def _model(model: Any, vehicle: Any) -> str:
     """The model of a run: ``model`` (the quarter car when not given), which a
     :class:`HalfCar` vehicle implies."""
     if model is None:
+        if isinstance(vehicle, _core.FullCar):
+            return "full-car"
         return "half-car" if isinstance(vehicle, HalfCar) else "quarter-car"
     expected = " or ".join(repr(m) for m in MODELS)
     _instance("model", model, str, expected)
@@ -187,7 +189,9 @@ def _model(model: Any, vehicle: Any) -> str:
         raise ValueError(f"unknown model {model!r}: expected {expected}")
     if model == "half-car" and vehicle is not None and not isinstance(vehicle, HalfCar):
         raise TypeError(f"vehicle: a half car's vehicle is a qvm_rs.HalfCar, got {type(vehicle).__name__}")
-    if model not in ("quarter-car", "half-car") and vehicle is not None and not isinstance(vehicle, dict):
+    if model != "full-car" and isinstance(vehicle, _core.FullCar):
+        raise TypeError(f"vehicle: a {model}'s vehicle is not a qvm_rs.FullCar (or give model='full-car')")
+    if model not in ("quarter-car", "half-car") and vehicle is not None and not isinstance(vehicle, (dict, _core.FullCar)):
         raise TypeError(f"vehicle: a {model}'s vehicle is a dict of its keys ({{'mass': 1200, 'front': {{'ks1': 3e4}}}}), "
                         f"got {type(vehicle).__name__}")
     if model == "quarter-car" and isinstance(vehicle, HalfCar):

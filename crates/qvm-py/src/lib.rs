@@ -9,6 +9,7 @@ mod clairvoyant;
 mod config;
 mod convert;
 mod errors;
+mod full_car;
 mod function_road;
 mod half_car;
 mod laws;
@@ -31,6 +32,7 @@ use qvm_core::{Sample, SystemKind};
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<vehicle::PyVehicle>()?;
     m.add_class::<half_car::PyHalfCar>()?;
+    m.add_class::<full_car::PyFullCar>()?;
     m.add_class::<half_car::PyHalfCarRecord>()?;
     m.add_function(wrap_pyfunction!(half_car::run_half_car, m)?)?;
     m.add_function(wrap_pyfunction!(half_car::half_car_linear, m)?)?;

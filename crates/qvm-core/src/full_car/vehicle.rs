@@ -176,6 +176,12 @@ impl FullCarVehicle {
         }
     }
 
+    /// A body key's value (`mass`, `arb_front`), if `key` is one of [`FullCarVehicle::BODY_KEYS`].
+    pub fn body_value(&self, key: &str) -> Option<f64> {
+        let mut copy = *self;
+        copy.body_slot(key).map(|v| *v)
+    }
+
     /// The drop-link free play of `axle`'s anti-roll bar, m.
     pub fn bar_play(&self, axle: Axle) -> f64 {
         match axle {
@@ -222,6 +228,18 @@ impl FullCarVehicle {
             }
             None => (Corner::ALL.to_vec(), key),
         };
+        if !key.contains('.') && !Vehicle::field_names().contains(&name) {
+            return Err(QvmError::UnknownName {
+                kind: "full-car vehicle key".into(),
+                name: key.into(),
+                expected: Self::BODY_KEYS
+                    .iter()
+                    .chain(Vehicle::field_names().iter().filter(|n| **n != "ms"))
+                    .copied()
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            });
+        }
         if name == "ms" {
             return Err(QvmError::Inconsistent {
                 field: key.into(),

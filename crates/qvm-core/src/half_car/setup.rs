@@ -7,6 +7,9 @@ use crate::error::{QvmError, Result};
 use crate::model::laws::{choose, law_named, LawInfo, SKYHOOK};
 use crate::model::{Actuator, SystemKind};
 
+/// A unit's name, where its system and law were given, and its system and law.
+pub type Unit<'u> = (&'u str, &'u str, (SystemKind, Option<&'u str>));
+
 /// A half-car run's law and device settings, as the front ends take them.
 #[derive(Debug, Clone)]
 pub struct AxleSettings<'a> {
@@ -82,8 +85,8 @@ impl<'a> AxleSettings<'a> {
     /// ```
     pub fn setups(&self) -> Result<[AxleSetup; 2]> {
         let units = [
-            ("front", self.system_and_law(Axle::Front)?),
-            ("rear", self.system_and_law(Axle::Rear)?),
+            ("front", "front", self.system_and_law(Axle::Front)?),
+            ("rear", "rear", self.system_and_law(Axle::Rear)?),
         ];
         let mut out = self.setups_of(&units, "axle")?;
         let rear = out.pop().expect("two axles");
@@ -91,13 +94,10 @@ impl<'a> AxleSettings<'a> {
         Ok([front, rear])
     }
 
-    /// The setups of units (a model's axles or corners, `kind`) each on its own system and
-    /// law; a setting that applies to none of them is an error naming it.
-    pub fn setups_of(
-        &self,
-        units: &[(&str, (SystemKind, Option<&str>))],
-        kind: &str,
-    ) -> Result<Vec<AxleSetup>> {
+    /// The setups of units (a model's axles or corners, `kind`), each with its name, where its
+    /// system and law were given (the name an error about them starts with: `rear`, a corner's)
+    /// and its system and law; a setting that applies to none of them is an error naming it.
+    pub fn setups_of(&self, units: &[Unit<'_>], kind: &str) -> Result<Vec<AxleSetup>> {
         let ideal = Actuator::default();
         let a = &self.actuator;
         let actuator_given = [
@@ -109,8 +109,8 @@ impl<'a> AxleSettings<'a> {
         let mut used: Vec<&str> = Vec::new();
         let mut out = Vec::with_capacity(units.len());
         let mut described = Vec::with_capacity(units.len());
-        for &(unit, (system, law)) in units {
-            let prefix = format!("{unit}.");
+        for &(unit, source, (system, law)) in units {
+            let prefix = format!("{source}.");
             let info: &LawInfo = match law {
                 Some(name) => law_named(name).map_err(|e| e.in_field(&prefix))?,
                 None => &SKYHOOK,

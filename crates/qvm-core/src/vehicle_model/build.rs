@@ -242,11 +242,13 @@ impl<'a> ModelSpec<'a> {
         for &(name, axle) in corners {
             // The axle's system and law, then the corner's own over them.
             let (mut system, mut law) = (self.system, self.law);
+            let mut source = axle.name();
             if let (crate::half_car::Axle::Rear, Some(r)) = (axle, rear) {
                 system = r.system.unwrap_or(system);
                 law = settings.law_on(system, r.law)?;
             }
             if let Some(own) = self.corner_laws.iter().find(|c| c.corner == name) {
+                source = name;
                 system = own.system.unwrap_or(system);
                 law = match own.law {
                     Some(l) => Some(l),
@@ -259,7 +261,7 @@ impl<'a> ModelSpec<'a> {
                     None => settings.law_on(system, None)?,
                 };
             }
-            units.push((name, (system, law)));
+            units.push((name, source, (system, law)));
         }
         settings.setups_of(&units, "corner")
     }
