@@ -75,6 +75,7 @@ fn flags_in(reason: &str) -> String {
         r.replace(&format!("raise {f}"), &format!("raise {}", flag_for(f)))
             .replace(&format!("longer {f}"), &format!("longer {}", flag_for(f)))
             .replace(&format!("smaller {f}"), &format!("smaller {}", flag_for(f)))
+            .replace(&format!("shorter {f}"), &format!("shorter {}", flag_for(f)))
     })
 }
 

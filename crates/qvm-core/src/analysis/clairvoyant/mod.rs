@@ -163,7 +163,7 @@ pub(crate) fn intervals(t_end: f64, dt: f64) -> Result<usize> {
             "dt",
             dt,
             &format!(
-                "gives {} intervals over {} s; the QP takes at most {}: use a larger dt",
+                "gives {} intervals over {} s; the QP takes at most {}: use a larger dt or a shorter t_end",
                 crate::error::readable(n),
                 crate::error::readable(t_end),
                 Clairvoyant::MAX_INTERVALS
