@@ -134,9 +134,14 @@ def test_a_sweep_runs_the_full_car_through_the_door():
         assert r.metrics["f"][k] == own.report["run"]["objective"]
         assert r.metrics["a_w"][k] == own.report["seat"]["a_w_vertical_m_s2"]
         assert r.metrics["rear_left_max_travel"][k] == own.report["rear_left"]["peak_travel_m"]
-    # Two tracks' keywords need the model with two.
+    # Two tracks' keywords need the model with two, and a model takes its own vehicle.
     with pytest.raises(ValueError, match="invalid track: applies to a model with two tracks"):
         qvm_rs.sweep({"bs": [900.0]}, track="left")
+    with pytest.raises(TypeError, match="vehicle"):
+        qvm_rs.sweep({"bs": [900.0]}, model="full-car", vehicle=qvm_rs.HalfCar())
+    # A FullCar vehicle implies the model.
+    car = qvm_rs.sweep({"bs": [900.0]}, system="active", vehicle=qvm_rs.FullCar())
+    assert car.metrics["f"][0] == qvm_rs.objective("active", bs=900.0, model="full-car")
 
 
 def test_each_corner_may_run_its_own_system_and_law():
@@ -162,6 +167,11 @@ def test_each_corner_may_run_its_own_system_and_law():
             qvm_rs.simulate_model("full-car", "semi-active", **kwargs)
     with pytest.raises(ValueError, match="front_left"):
         qvm_rs.simulate_model("half-car", "semi-active", corner_law={"front_left": "add"})
+    # A run's law that every corner overrides, and the rear given twice, are refused.
+    with pytest.raises(ValueError, match="law: applies to no corner"):
+        qvm_rs.simulate_model("full-car", "semi-active", law="add", corner_law=every)
+    with pytest.raises(ValueError, match="given twice"):
+        qvm_rs.simulate_model("full-car", "semi-active", rear_system="passive", corner_system={"rear": "active"})
 
 
 def test_a_full_car_vehicle_is_its_keys():

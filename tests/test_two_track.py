@@ -23,6 +23,9 @@ def test_the_isotropic_coherence_is_the_bessel_form(waviness):
     np.testing.assert_array_equal(road.coherence(n, 0.0), 1.0)
     assert np.all(np.diff(g) <= 0) and g[0] > 0.99 and g[-1] < 1e-30
     np.testing.assert_array_equal(road.coherence(n, 1.5, coherence="identical"), 1.0)
+    for bad in ((n, -1.0), (n, float("nan")), ([-0.1], 1.5)):
+        with pytest.raises(ValueError, match="separation|n = "):
+            road.coherence(*bad)
     # For w = 2, x K_1(x).
     if waviness == 2.0:
         x = 2 * np.pi * n * 1.5

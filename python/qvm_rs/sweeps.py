@@ -11,6 +11,8 @@ import numpy as np
 from . import _core
 from ._inputs import _config, _instance, _integer, _number, _threads
 from ._progress import reporter
+from .api import _model
+from .half_car import _vehicle_keys
 from .results import SweepResult
 
 #: The metrics a sweep reports, and the parameters it varies.
@@ -101,13 +103,10 @@ def _base(run: dict[str, Any]) -> tuple[Any, dict[str, Any], Any]:
              "params": [(k, _number(k, v)) for k, v in law.items()],
              "t_end": None if run.get("t_end") is None else _number("t_end", run["t_end"]),
              "half_car": None, "model": None}
-    model = run.pop("model", None)
-    if model is not None:
-        _instance("model", model, str, "a model name such as 'full-car'")
-    if model is not None and model not in ("quarter-car", "half-car"):
+    # The model and its vehicle as a run takes them (a HalfCar or FullCar vehicle implies its model).
+    model = _model(run.pop("model", None), run.get("vehicle"))
+    if model not in ("quarter-car", "half-car"):
         # The points run on that model through the one door, each corner on the point's law.
-        from .half_car import _vehicle_keys
-
         frame = {"name": model, "vehicle": _vehicle_keys(run.pop("vehicle", None))}
         for k in ("speed", "seat", "seat_y", "track_offset"):
             frame[k] = None if run.get(k) is None else _number(k, run.pop(k))

@@ -447,11 +447,12 @@ impl PyIso8608Road {
         coherence: &str,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let c: Coherence = coherence.parse().map_err(value_error)?;
-        Ok(n.0
-            .iter()
-            .map(|&n| c.at(self.spec.waviness, n, separation))
-            .collect::<Vec<_>>()
-            .into_pyarray(py))
+        let g: Vec<f64> =
+            n.0.iter()
+                .map(|&n| c.checked_at(self.spec.waviness, n, separation))
+                .collect::<qvm_core::Result<_>>()
+                .map_err(value_error)?;
+        Ok(g.into_pyarray(py))
     }
 
     /// Pickling: the specification, rebuilt (and realised again, identically) by

@@ -158,14 +158,20 @@ impl RearArgs {
             });
         }
         let split = |flag: &str, given: &'a str| -> Result<(&'a str, &'a str), CliError> {
-            given
+            let (corner, value) = given
                 .split_once('=')
                 .map(|(c, v)| (c.trim(), v.trim()))
                 .ok_or_else(|| {
                     CliError::Usage(format!(
                         "invalid --{flag} '{given}': expected CORNER=VALUE, such as front_left=passive"
                     ))
-                })
+                })?;
+            if matches!(corner, "front" | "rear") {
+                return Err(CliError::Usage(format!(
+                    "invalid --{flag} '{given}': names a corner, such as {corner}_left; an axle's own is --rear-system and --rear-law"
+                )));
+            }
+            Ok((corner, value))
         };
         for given in &self.corner_system {
             let (corner, system) = split("corner-system", given)?;

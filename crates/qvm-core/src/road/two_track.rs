@@ -8,12 +8,14 @@
 //! `x = 0` to 0; `x K_1(x)` for ISO 8608's `w = 2`). The right track's harmonic `k` is the
 //! left's, of the same amplitude, with its phase turned by `±acos γ_k`, the sign drawn from the
 //! seed after the left's phases: each track has the spectrum exactly, and each harmonic's
-//! cross-spectrum is `γ_k e^{±i acos γ_k}` times it, whose mean over the signs is `γ_k` (the
-//! magnitude-squared coherence `γ²` is what `scipy.signal.coherence` estimates).
+//! cross-spectrum is `e^{±i acos γ_k}` times it, whose mean over the signs is `γ_k`. Over the
+//! many harmonics in an estimator's frequency bin (or many seeds), the pair's
+//! magnitude-squared coherence is `γ²`, which is what `scipy.signal.coherence` estimates; one
+//! harmonic alone is fully coherent.
 
 use super::{DistanceProfile, Iso8608};
 use crate::error::{QvmError, Result};
-use std::sync::{Arc, OnceLock};
+use std::sync::{Arc, Mutex};
 
 /// How a random road's right track relates to its left one.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -48,10 +50,24 @@ impl Coherence {
     /// assert_eq!(Coherence::Identical.at(2.0, 0.5, 1.5), 1.0);
     /// ```
     pub fn at(self, waviness: f64, n: f64, separation: f64) -> f64 {
+        debug_assert!(separation >= 0.0 && n >= 0.0);
         match self {
             Coherence::Identical => 1.0,
             Coherence::Isotropic => isotropic(waviness, n, separation),
         }
+    }
+}
+
+impl Coherence {
+    /// [`Coherence::at`] of inputs checked: a wavenumber and a separation must be finite and
+    /// not negative (the error names them).
+    pub fn checked_at(self, waviness: f64, n: f64, separation: f64) -> Result<f64> {
+        for (field, x) in [("n", n), ("separation", separation)] {
+            if !(x.is_finite() && x >= 0.0) {
+                return Err(QvmError::invalid(field, x, "must be finite and at least 0"));
+            }
+        }
+        Ok(self.at(waviness, n, separation))
     }
 }
 
@@ -87,11 +103,12 @@ fn isotropic(waviness: f64, n: f64, separation: f64) -> f64 {
 }
 
 /// What a realised ISO 8608 road keeps to draw its right track: its spectrum, and the right
-/// track last drawn (a model builds its run once per evaluation; the track is drawn once).
+/// tracks drawn so far by separation (a run asks for its right track at every corner and its
+/// end; each separation's is drawn once).
 #[derive(Debug)]
 pub struct RandomOrigin {
     spec: Iso8608,
-    right: OnceLock<(u64, Arc<DistanceProfile>)>,
+    right: Mutex<Vec<(u64, Arc<DistanceProfile>)>>,
 }
 
 impl PartialEq for RandomOrigin {
@@ -105,7 +122,7 @@ impl RandomOrigin {
     pub(super) fn new(spec: Iso8608) -> Arc<Self> {
         Arc::new(RandomOrigin {
             spec,
-            right: OnceLock::new(),
+            right: Mutex::new(Vec::new()),
         })
     }
 
@@ -116,14 +133,22 @@ impl RandomOrigin {
 
     /// The right track `separation` metres from this left one, with the isotropic coherence.
     pub fn right_track(&self, separation: f64) -> Result<Arc<DistanceProfile>> {
-        if let Some((bits, p)) = self.right.get() {
-            if *bits == separation.to_bits() {
-                return Ok(p.clone());
-            }
+        let key = separation.to_bits();
+        let drawn = |cache: &Vec<(u64, Arc<DistanceProfile>)>| {
+            cache
+                .iter()
+                .find(|(k, _)| *k == key)
+                .map(|(_, p)| p.clone())
+        };
+        if let Some(p) = drawn(&self.right.lock().expect("not poisoned")) {
+            return Ok(p);
         }
-        let [_, right] = self.spec.realise_tracks(separation, Coherence::Isotropic)?;
-        let right = Arc::new(right);
-        let _ = self.right.set((separation.to_bits(), right.clone()));
+        let right = Arc::new(self.spec.right_track(separation)?);
+        let mut cache = self.right.lock().expect("not poisoned");
+        if let Some(p) = drawn(&cache) {
+            return Ok(p);
+        }
+        cache.push((key, right.clone()));
         Ok(right)
     }
 }
@@ -156,15 +181,23 @@ impl Iso8608 {
             ));
         }
         let left = self.realise()?;
-        if coherence == Coherence::Identical {
-            return Ok([left.clone(), left]);
+        match coherence {
+            Coherence::Identical => Ok([left.clone(), left]),
+            Coherence::Isotropic => Ok([left, self.right_track(separation)?]),
         }
+    }
+
+    /// The right track `separation` metres from [`Iso8608::realise`]'s left one, with the
+    /// isotropic coherence.
+    fn right_track(&self, separation: f64) -> Result<DistanceProfile> {
         let (grid, harmonics, mut rng) = self.harmonics()?;
         let mut z = vec![0.0; grid.intervals + 1];
         for h in &harmonics {
             // The left's harmonic turned by ±acos γ (the sign drawn): the amplitude, so the
-            // spectrum, is the left's, and the cross-spectrum's real part is γ times it.
-            let delta = coherence.at(self.waviness, h.n, separation).acos();
+            // spectrum, is the left's, and the cross-spectrum's mean over the signs is γ times it.
+            let delta = Coherence::Isotropic
+                .at(self.waviness, h.n, separation)
+                .acos();
             let turn = if rng.next_u64() >> 63 == 0 {
                 delta
             } else {
@@ -172,7 +205,6 @@ impl Iso8608 {
             };
             super::iso8608::add_harmonic(&mut z, h.amp, h.n, h.phase + turn, grid.dx);
         }
-        let right = grid.profile(self, z)?;
-        Ok([left, right])
+        grid.profile(self, z)
     }
 }

@@ -58,6 +58,15 @@ impl ModelFrame {
         values: &PointValues<'_>,
         t_end: Option<f64>,
     ) -> Result<ModelPoint> {
+        if self.model.corners.is_empty() {
+            return Err(QvmError::Inconsistent {
+                field: "model".into(),
+                reason: format!(
+                    "{} has one corner: a sweep runs such a model as the quarter car",
+                    self.model.name
+                ),
+            });
+        }
         if point.y0 != [0.0; 4] {
             return Err(QvmError::Inconsistent {
                 field: "y0".into(),
@@ -222,11 +231,11 @@ fn measure(
     let t = column("t_s");
     let loads = model.static_loads();
     // The seat's vertical axis, and each corner's tire force and travel.
-    let seat = match model.comfort_axes(Weighting::Wk) {
-        Ok(axes) => column(&axes[0].column),
-        Err(e) => return (vec![f64::NAN; width], Some(e.to_string())),
-    };
     let ride = if metrics.iter().any(|m| m.needs_comfort()) {
+        let seat = match model.comfort_axes(Weighting::Wk) {
+            Ok(axes) => column(&axes[0].column),
+            Err(e) => return (vec![f64::NAN; width], Some(e.to_string())),
+        };
         let each: Result<Vec<_>> = corners
             .iter()
             .enumerate()

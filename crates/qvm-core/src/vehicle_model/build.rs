@@ -210,7 +210,14 @@ impl<'a> ModelSpec<'a> {
         )?;
         let names: Vec<&str> = corners.iter().map(|c| c.0).collect();
         let mut rear: Option<&CornerLaw> = None;
-        for c in self.corner_laws {
+        for (i, c) in self.corner_laws.iter().enumerate() {
+            if self.corner_laws[..i].iter().any(|d| d.corner == c.corner) {
+                return Err(QvmError::Inconsistent {
+                    field: format!("{}.system", c.corner),
+                    reason: "is given twice; give each axle's or corner's own system and law once"
+                        .into(),
+                });
+            }
             match c.corner {
                 "rear" => rear = Some(c),
                 "front" => refuse(
@@ -238,31 +245,71 @@ impl<'a> ModelSpec<'a> {
             c_max: self.c_max,
             actuator: self.actuator,
         };
-        let mut units = Vec::with_capacity(corners.len());
-        for &(name, axle) in corners {
-            // The axle's system and law, then the corner's own over them.
-            let (mut system, mut law) = (self.system, self.law);
-            let mut source = axle.name();
-            if let (crate::half_car::Axle::Rear, Some(r)) = (axle, rear) {
-                system = r.system.unwrap_or(system);
-                law = settings.law_on(system, r.law)?;
-            }
-            if let Some(own) = self.corner_laws.iter().find(|c| c.corner == name) {
-                source = name;
-                system = own.system.unwrap_or(system);
-                law = match own.law {
-                    Some(l) => Some(l),
-                    None if law.is_some_and(|l| {
-                        crate::model::laws::law_named(l).is_ok_and(|i| i.systems.contains(&system))
-                    }) =>
-                    {
-                        law
-                    }
-                    None => settings.law_on(system, None)?,
-                };
-            }
-            units.push((name, source, (system, law)));
+        // Where each unit's system and law come from: the run, the rear axle's own, its own.
+        #[derive(PartialEq)]
+        enum From {
+            Run,
+            Rear,
+            Own,
+            Nowhere,
         }
+        let runs_on = |l: &str, system: SystemKind| {
+            crate::model::laws::law_named(l).map(|i| i.systems.contains(&system))
+        };
+        let mut units = Vec::with_capacity(corners.len());
+        let mut origins = Vec::with_capacity(corners.len());
+        for &(name, axle) in corners {
+            let rear = rear.filter(|_| axle == crate::half_car::Axle::Rear);
+            let own = self.corner_laws.iter().find(|c| c.corner == name);
+            let (system, system_from) =
+                match (own.and_then(|c| c.system), rear.and_then(|r| r.system)) {
+                    (Some(s), _) => (s, From::Own),
+                    (None, Some(s)) => (s, From::Rear),
+                    (None, None) => (self.system, From::Run),
+                };
+            // The corner's own law, else its axle's where it runs on the corner's system, else
+            // the run's where it does, else none (the skyhook).
+            let (law, law_from) = match (own.and_then(|c| c.law), rear.and_then(|r| r.law)) {
+                (Some(l), _) => (Some(l), From::Own),
+                (None, Some(l)) if own.is_none() || runs_on(l, system)? => (Some(l), From::Rear),
+                _ => match self.law {
+                    Some(l) if runs_on(l, system)? || (own.is_none() && rear.is_none()) => {
+                        (Some(l), From::Run)
+                    }
+                    _ => (None, From::Nowhere),
+                },
+            };
+            let source = match (&system_from, &law_from) {
+                (From::Own, _) | (_, From::Own) => name,
+                (From::Rear, _) | (_, From::Rear) => "rear",
+                _ => axle.name(),
+            };
+            units.push((name, source, (system, law)));
+            origins.push((system_from, law_from));
+        }
+        // A run's or rear axle's system or law that no corner runs would change nothing.
+        let unused = |field: &str, given: bool, used: bool| {
+            refuse(
+                field,
+                given && !used,
+                "applies to no corner: every corner it would reach runs its own",
+            )
+        };
+        unused(
+            "law",
+            self.law.is_some(),
+            origins.iter().any(|(_, l)| *l == From::Run),
+        )?;
+        unused(
+            "rear.system",
+            rear.is_some_and(|r| r.system.is_some()),
+            origins.iter().any(|(s, _)| *s == From::Rear),
+        )?;
+        unused(
+            "rear.law",
+            rear.is_some_and(|r| r.law.is_some()),
+            origins.iter().any(|(_, l)| *l == From::Rear),
+        )?;
         settings.setups_of(&units, "corner")
     }
 }

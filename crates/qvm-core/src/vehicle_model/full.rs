@@ -246,6 +246,8 @@ impl VehicleModel for FullCarConfig {
             ("track_rear".to_string(), v.track_rear, "m"),
             ("arb_front".to_string(), v.arb_front, "N m/rad"),
             ("arb_rear".to_string(), v.arb_rear, "N m/rad"),
+            ("arb_front_play".to_string(), v.arb_front_play, "m"),
+            ("arb_rear_play".to_string(), v.arb_rear_play, "m"),
             ("seat".to_string(), self.seat[0], "m"),
             ("seat_y".to_string(), self.seat[1], "m"),
         ];

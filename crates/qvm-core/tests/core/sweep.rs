@@ -597,6 +597,58 @@ fn a_full_car_sweep_is_its_models_own_run_at_every_point() {
     }
     // The bar changes the twist test's run.
     assert_ne!(rows[0].values[2..6], rows[2].values[2..6]);
+    // The other metrics, at one point: each corner's from its run's samples and summary.
+    let more = [
+        Metric::Vdv,
+        Metric::TireLoadRatio,
+        Metric::PeakBodyAcceleration,
+        Metric::DeviceEnergy,
+        Metric::Nfev,
+    ];
+    let row = &run(&base, &points[3..], &more, Some(1))[0];
+    let mut vehicle = FullCarVehicle::terrain();
+    vehicle.arb_front = bars[1];
+    for c in &mut vehicle.corners {
+        c.ks1 = 20000.0;
+    }
+    let own = simulate_full_car(&FullCarConfig {
+        vehicle,
+        corners: std::array::from_fn(|_| AxleSetup::default().for_system(SystemKind::Passive)),
+        track: Track::Left,
+        seat: [0.0, 0.3],
+        ..Default::default()
+    })
+    .unwrap();
+    let seat = qvm_core::full_car::full_car_seat_comfort(&own.samples).unwrap();
+    assert_eq!(row.values[0], seat.vertical.vdv);
+    for c in Corner::ALL {
+        let i = c.index();
+        let tire: Vec<f64> = own
+            .samples
+            .iter()
+            .map(|s| s.corners[i].tire_force)
+            .collect();
+        let rms = (tire.iter().map(|f| f * f).sum::<f64>() / tire.len() as f64).sqrt();
+        let load = own.summary.corners[i].device.energy;
+        let ratio = row.values[1 + i];
+        let static_load = FullCarVehicle::terrain().corner(c).static_tire_load();
+        assert!(
+            (ratio - rms / static_load).abs() <= 1e-3 * ratio,
+            "{c:?}: {ratio}"
+        );
+        let peak = own
+            .samples
+            .iter()
+            .map(|s| s.corners[i].body_acceleration.abs())
+            .fold(0.0, f64::max);
+        assert_eq!(row.values[5 + i], peak, "{c:?}");
+        // The device's work: what it put in less what it took out, its energy to rounding.
+        assert!(
+            (row.values[9 + i] - load).abs() <= 1e-9 * load.abs(),
+            "{c:?}"
+        );
+    }
+    assert_eq!(row.values[13], own.summary.stats.nfev as f64);
     // The objective alone takes the model's own objective (and a seat, which only comfort
     // reads, is refused with it).
     let mut bare = base.clone();
