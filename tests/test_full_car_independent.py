@@ -7,11 +7,8 @@ response and modes through python-control. Nothing here reads the model from qvm
 """
 
 import math
-import os
 import re
-import shutil
 import subprocess
-from pathlib import Path
 
 import control
 import numpy as np
@@ -19,8 +16,8 @@ import pytest
 import qvm_rs
 import scipy.linalg
 from scipy.integrate import solve_ivp
+from test_api import _cli as cli
 
-ROOT = Path(__file__).resolve().parents[1]
 CORNERS = ("front_left", "front_right", "rear_left", "rear_right")
 
 # Table 1 (docs/model.md): the non-linear elements and the linear ones of Eq. 7-9.
@@ -323,20 +320,6 @@ def state_space(vehicle, system, gains=PAPER_GAINS, seat=(0.0, 0.0)):
         own[i] = -kt[i]
         add(f"{c}_tire_force", kt[i] * np.eye(14)[3 + i], own)
     return control.ss(a, b, np.array(rows), np.array(feed)), names
-
-
-def cli():
-    explicit = os.environ.get("QVM_CLI")
-    if explicit:
-        return explicit
-    for profile in ("release", "debug"):
-        p = ROOT / "target" / profile / "qvm-cli"
-        if p.exists():
-            return str(p)
-    found = shutil.which("qvm-cli")
-    if found:
-        return found
-    pytest.skip("qvm-cli is not built")
 
 
 def cli_frequency(tmp_path, vehicle, *args, check=True):

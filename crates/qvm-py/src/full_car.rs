@@ -152,15 +152,8 @@ impl PyFullCar {
             d.set_item(key, self.inner.body_value(key))?;
         }
         for c in Corner::ALL {
-            let t = PyDict::new(py);
             let q = self.inner.corners[c.index()];
-            for name in qvm_core::Vehicle::field_names()
-                .iter()
-                .filter(|n| **n != "ms")
-            {
-                t.set_item(name, q.get(name))?;
-            }
-            d.set_item(c.name(), t)?;
+            d.set_item(c.name(), crate::vehicle::corner_table(py, &q)?)?;
         }
         Ok(d)
     }

@@ -133,14 +133,7 @@ impl PyHalfCar {
         d.set_item("a", v.a)?;
         d.set_item("b", v.b)?;
         for (axle, q) in [(Axle::Front, v.front), (Axle::Rear, v.rear)] {
-            let t = PyDict::new(py);
-            for name in qvm_core::Vehicle::field_names()
-                .iter()
-                .filter(|n| **n != "ms")
-            {
-                t.set_item(name, q.get(name))?;
-            }
-            d.set_item(axle.name(), t)?;
+            d.set_item(axle.name(), crate::vehicle::corner_table(py, &q)?)?;
         }
         Ok(d)
     }

@@ -86,3 +86,12 @@ impl PyVehicle {
         format!("Vehicle({})", parts.join(", "))
     }
 }
+
+/// A corner's quarter-car parameters as a dict, without `ms` (a body's share, not a key).
+pub fn corner_table<'py>(py: Python<'py>, q: &Vehicle) -> PyResult<Bound<'py, PyDict>> {
+    let t = PyDict::new(py);
+    for name in Vehicle::field_names().iter().filter(|n| **n != "ms") {
+        t.set_item(name, q.get(name))?;
+    }
+    Ok(t)
+}

@@ -148,17 +148,22 @@ impl Default for ModelSpec<'_> {
 }
 
 impl ModelSpec<'_> {
-    /// The front and rear axles' setups of a model with two axles (`model`, for messages):
-    /// every axle on the spec's system and law, the rear on its own where given; a model
-    /// without a linear plant refuses it.
-    pub(super) fn axle_setups(&self, model: &str) -> Result<[AxleSetup; 2]> {
+    /// The linear plant, which only the quarter car has, refused on `model`.
+    fn refuse_linear_plant(&self, model: &str) -> Result<()> {
         refuse(
             "plant",
             self.plant == Plant::Linear,
             &format!(
                 "linear applies to the quarter car; the {model} runs on its non-linear elements"
             ),
-        )?;
+        )
+    }
+
+    /// The front and rear axles' setups of a model with two axles (`model`, for messages):
+    /// every axle on the spec's system and law, the rear on its own where given; a model
+    /// without a linear plant refuses it.
+    pub(super) fn axle_setups(&self, model: &str) -> Result<[AxleSetup; 2]> {
+        self.refuse_linear_plant(model)?;
         let (mut rear_system, mut rear_law) = (None, None);
         for c in self.corner_laws {
             match c.corner {
@@ -201,13 +206,7 @@ impl<'a> ModelSpec<'a> {
         model: &str,
         corners: &[(&'a str, crate::half_car::Axle)],
     ) -> Result<Vec<AxleSetup>> {
-        refuse(
-            "plant",
-            self.plant == Plant::Linear,
-            &format!(
-                "linear applies to the quarter car; the {model} runs on its non-linear elements"
-            ),
-        )?;
+        self.refuse_linear_plant(model)?;
         let names: Vec<&str> = corners.iter().map(|c| c.0).collect();
         let mut rear: Option<&CornerLaw> = None;
         for (i, c) in self.corner_laws.iter().enumerate() {
