@@ -107,7 +107,7 @@ def test_full_car_applies_or_refuses_any_keyword(name, value, system):
 
 
 @SETTINGS
-@given(key=st.sampled_from([*qvm_rs.Vehicle().to_dict(), "mass", "roll_inertia", "track_front", "arb_rear", "ms",
+@given(key=st.sampled_from([*qvm_rs.Vehicle().to_dict(), "mass", "roll_inertia", "track_front", "arb_rear", "arb_rear_play", "ms",
                             "front.ks1", "rear_left.csh1", "middle.ks1"]), value=ANY)
 def test_full_car_vehicle_keys_are_checked(key, value):
     try:

@@ -64,3 +64,15 @@ impl<'a, 'py> FromPyObject<'a, 'py> for Triples {
         sequence(obj, "(height, start, duration) triples of real numbers").map(Triples)
     }
 }
+
+/// A keyword's name parsed by the core (`track`, `coherence`), where given; a name it does not
+/// know is a `ValueError` naming the keyword.
+pub fn parsed<T: std::str::FromStr<Err = qvm_core::QvmError>>(
+    keyword: &str,
+    given: Option<&str>,
+) -> PyResult<Option<T>> {
+    given
+        .map(str::parse)
+        .transpose()
+        .map_err(|e| pyo3::exceptions::PyValueError::new_err(format!("invalid {keyword}: {e}")))
+}

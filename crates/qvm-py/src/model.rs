@@ -152,20 +152,10 @@ pub(crate) fn with_spec<R>(
         plant: q.plant,
         seat: k.seat,
         seat_y: k.seat_y,
-        track: k
-            .track
-            .as_deref()
-            .map(str::parse)
-            .transpose()
-            .map_err(|e: QvmError| PyValueError::new_err(format!("invalid track: {e}")))?,
+        track: crate::convert::parsed("track", k.track.as_deref())?,
         track_offset: k.track_offset,
         road_right: k.road_right.as_ref().map(|r| r.get().inner.clone()),
-        coherence: k
-            .coherence
-            .as_deref()
-            .map(str::parse)
-            .transpose()
-            .map_err(|e: QvmError| PyValueError::new_err(format!("invalid coherence: {e}")))?,
+        coherence: crate::convert::parsed("coherence", k.coherence.as_deref())?,
     };
     f(&spec).map_err(python_error)
 }

@@ -91,9 +91,6 @@ pub struct DoorFrame {
 impl DoorFrame {
     /// The core's frame; an unknown model, track or coherence is a `ValueError`.
     fn frame(self) -> PyResult<ModelFrame> {
-        let named = |what: &str, e: qvm_core::QvmError| {
-            pyo3::exceptions::PyValueError::new_err(format!("invalid {what}: {e}"))
-        };
         Ok(ModelFrame {
             vehicle: self
                 .vehicle
@@ -103,20 +100,10 @@ impl DoorFrame {
             speed: self.speed,
             seat: self.seat,
             seat_y: self.seat_y,
-            track: self
-                .track
-                .as_deref()
-                .map(str::parse)
-                .transpose()
-                .map_err(|e| named("track", e))?,
+            track: crate::convert::parsed("track", self.track.as_deref())?,
             track_offset: self.track_offset,
-            coherence: self
-                .coherence
-                .as_deref()
-                .map(str::parse)
-                .transpose()
-                .map_err(|e| named("coherence", e))?,
-            ..ModelFrame::of(model_named(&self.name).map_err(|e| named("model", e))?)
+            coherence: crate::convert::parsed("coherence", self.coherence.as_deref())?,
+            ..ModelFrame::of(model_named(&self.name).map_err(value_error)?)
         })
     }
 }

@@ -297,11 +297,10 @@ impl<'c> FullCar<'c> {
         y
     }
 
-    /// The difference of the travels of axle `k`'s corners `x` (left minus right), m.
+    /// The difference of an axle's travels, its left corner `l`'s less its right's `r`, m.
     #[inline(always)]
-    fn bar_travel(x: &[State; 4], k: usize) -> f64 {
-        let (l, r) = (2 * k, 2 * k + 1);
-        (x[l][0] - x[l][1]) - (x[r][0] - x[r][1])
+    fn bar_travel(l: &State, r: &State) -> f64 {
+        (l[0] - l[1]) - (r[0] - r[1])
     }
 
     /// The anti-roll bars' forces at the corners `x` in the bars' `modes`, in parallel with
@@ -314,7 +313,10 @@ impl<'c> FullCar<'c> {
             if rate == 0.0 {
                 return 0.0;
             }
-            let (d, play) = (Self::bar_travel(x, k), self.bar_plays[k]);
+            let (d, play) = (
+                Self::bar_travel(&x[2 * k], &x[2 * k + 1]),
+                self.bar_plays[k],
+            );
             match modes[k] {
                 BarMode::Within if play > 0.0 => 0.0,
                 BarMode::Within => rate * d,
@@ -329,7 +331,10 @@ impl<'c> FullCar<'c> {
     /// Each bar's mode at the corners `x`: within its play or engaged beyond it.
     fn bar_modes(&self, x: &[State; 4]) -> [BarMode; 2] {
         std::array::from_fn(|k| {
-            let (d, play) = (Self::bar_travel(x, k), self.bar_plays[k]);
+            let (d, play) = (
+                Self::bar_travel(&x[2 * k], &x[2 * k + 1]),
+                self.bar_plays[k],
+            );
             if play > 0.0 && d > play {
                 BarMode::Above
             } else if play > 0.0 && d < -play {
@@ -562,8 +567,9 @@ impl OdeSystem<14> for FullCar<'_> {
                 if play == 0.0 {
                     return None;
                 }
-                let x: [State; 4] = std::array::from_fn(|i| self.corner(y, i));
-                let d = Self::bar_travel(&x, axle);
+                // The axle's two corners alone.
+                let (l, r) = (self.corner(y, 2 * axle), self.corner(y, 2 * axle + 1));
+                let d = Self::bar_travel(&l, &r);
                 // Positive while the bar stays on its side of the edge.
                 return match (modes.bars[axle], upper) {
                     (BarMode::Within, true) => Some(play - d),

@@ -130,29 +130,9 @@ impl HalfCarFrame {
     }
 }
 
-/// Whether a metric is a corner's (one column per corner) rather than the whole vehicle's.
-pub(super) fn per_corner(m: Metric) -> bool {
-    !matches!(
-        m,
-        Metric::F | Metric::AW | Metric::Vdv | Metric::Mtvv | Metric::Nfev
-    )
-}
-
 /// The half car's columns of `metrics`: a corner's metric once per corner, front first.
 pub(super) fn columns(metrics: &[Metric]) -> Vec<String> {
-    metrics
-        .iter()
-        .flat_map(|&m| {
-            if per_corner(m) {
-                Axle::BOTH
-                    .iter()
-                    .map(|a| format!("{}_{}", a.name(), m.name()))
-                    .collect()
-            } else {
-                vec![m.name().to_string()]
-            }
-        })
-        .collect()
+    super::metrics::corner_columns(metrics, &Axle::BOTH.map(|a| a.name()))
 }
 
 /// The metrics of one half-car run in [`columns`]' order and its status (`None`: success):
@@ -181,7 +161,7 @@ pub(super) fn measure(cfg: &HalfCarConfig, metrics: &[Metric]) -> (Vec<f64>, Opt
                 } else {
                     f64::NAN
                 };
-                vec![v; if per_corner(m) { 2 } else { 1 }]
+                vec![v; if m.per_corner() { 2 } else { 1 }]
             })
             .collect();
         return (values, Some(s.explain(&cfg.solver)));

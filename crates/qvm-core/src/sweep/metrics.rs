@@ -64,6 +64,15 @@ impl Metric {
         }
     }
 
+    /// Whether the metric is a corner's (one column per corner of a model of several) rather
+    /// than the whole vehicle's.
+    pub fn per_corner(self) -> bool {
+        !matches!(
+            self,
+            Metric::F | Metric::AW | Metric::Vdv | Metric::Mtvv | Metric::Nfev
+        )
+    }
+
     /// Whether the metric comes from ISO 2631-1's weighted comfort, which needs an output
     /// rate the weighting can follow.
     pub fn needs_comfort(self) -> bool {
@@ -94,6 +103,24 @@ impl std::str::FromStr for Metric {
                 expected: Metric::ALL.map(|m| m.name()).join(", "),
             })
     }
+}
+
+/// The columns of `metrics` on a model of the `corners` named: a corner's metric once per
+/// corner after its name (`front_max_travel`), the others once.
+pub(super) fn corner_columns(metrics: &[Metric], corners: &[&str]) -> Vec<String> {
+    metrics
+        .iter()
+        .flat_map(|&m| {
+            if m.per_corner() {
+                corners
+                    .iter()
+                    .map(|c| format!("{c}_{}", m.name()))
+                    .collect()
+            } else {
+                vec![m.name().to_string()]
+            }
+        })
+        .collect()
 }
 
 /// A point's run as a sweep measures it: the quarter car's or the half car's.

@@ -133,26 +133,8 @@ impl ModelFrame {
 
     /// The columns of `metrics`: a corner's metric once per corner, in the model's order.
     pub(super) fn columns(&self, metrics: &[Metric]) -> Vec<String> {
-        metrics
-            .iter()
-            .flat_map(|&m| {
-                if per_corner(m) {
-                    self.model
-                        .corners
-                        .iter()
-                        .map(|c| format!("{c}_{}", m.name()))
-                        .collect()
-                } else {
-                    vec![m.name().to_string()]
-                }
-            })
-            .collect()
+        super::metrics::corner_columns(metrics, self.model.corners)
     }
-}
-
-/// Whether a metric is a corner's (one column per corner) rather than the whole vehicle's.
-fn per_corner(m: Metric) -> bool {
-    super::half_car::per_corner(m)
 }
 
 /// A point's model, as a sweep measures it.
@@ -178,7 +160,7 @@ fn measure(
     let corners = model.corners();
     let width = metrics
         .iter()
-        .map(|&m| if per_corner(m) { corners.len() } else { 1 })
+        .map(|&m| if m.per_corner() { corners.len() } else { 1 })
         .sum();
     if metrics == [Metric::F] {
         return match model.objective_at(&model.values()) {
@@ -219,7 +201,7 @@ fn measure(
                 } else {
                     f64::NAN
                 };
-                vec![v; if per_corner(m) { corners.len() } else { 1 }]
+                vec![v; if m.per_corner() { corners.len() } else { 1 }]
             })
             .collect();
         return (values, Some(why));

@@ -567,22 +567,26 @@ fn a_full_car_sweep_is_its_models_own_run_at_every_point() {
         numbers("ks1", &[15302.0, 20000.0]),
     ])
     .unwrap();
-    let rows = run(&base, &points, &metrics, Some(2));
-    for (k, row) in rows.iter().enumerate() {
-        assert!(row.failure.is_none(), "{:?}", row.failure);
+    // The model's own run of a point: its bar and every corner's ks1.
+    let own_run = |bar: f64, ks1: f64| {
         let mut vehicle = FullCarVehicle::terrain();
-        vehicle.arb_front = bars[k / 2];
+        vehicle.arb_front = bar;
         for c in &mut vehicle.corners {
-            c.ks1 = [15302.0, 20000.0][k % 2];
+            c.ks1 = ks1;
         }
-        let own = simulate_full_car(&FullCarConfig {
+        simulate_full_car(&FullCarConfig {
             vehicle,
             corners: std::array::from_fn(|_| AxleSetup::default().for_system(SystemKind::Passive)),
             track: Track::Left,
             seat: [0.0, 0.3],
             ..Default::default()
         })
-        .unwrap();
+        .unwrap()
+    };
+    let rows = run(&base, &points, &metrics, Some(2));
+    for (k, row) in rows.iter().enumerate() {
+        assert!(row.failure.is_none(), "{:?}", row.failure);
+        let own = own_run(bars[k / 2], [15302.0, 20000.0][k % 2]);
         let s = &own.summary;
         assert_eq!(row.values[0], s.objective, "point {k}");
         let seat = qvm_core::full_car::full_car_seat_comfort(&own.samples).unwrap();
@@ -606,19 +610,7 @@ fn a_full_car_sweep_is_its_models_own_run_at_every_point() {
         Metric::Nfev,
     ];
     let row = &run(&base, &points[3..], &more, Some(1))[0];
-    let mut vehicle = FullCarVehicle::terrain();
-    vehicle.arb_front = bars[1];
-    for c in &mut vehicle.corners {
-        c.ks1 = 20000.0;
-    }
-    let own = simulate_full_car(&FullCarConfig {
-        vehicle,
-        corners: std::array::from_fn(|_| AxleSetup::default().for_system(SystemKind::Passive)),
-        track: Track::Left,
-        seat: [0.0, 0.3],
-        ..Default::default()
-    })
-    .unwrap();
+    let own = own_run(bars[1], 20000.0);
     let seat = qvm_core::full_car::full_car_seat_comfort(&own.samples).unwrap();
     assert_eq!(row.values[0], seat.vertical.vdv);
     for c in Corner::ALL {
@@ -629,7 +621,7 @@ fn a_full_car_sweep_is_its_models_own_run_at_every_point() {
             .map(|s| s.corners[i].tire_force)
             .collect();
         let rms = (tire.iter().map(|f| f * f).sum::<f64>() / tire.len() as f64).sqrt();
-        let load = own.summary.corners[i].device.energy;
+        let energy = own.summary.corners[i].device.energy;
         let ratio = row.values[1 + i];
         let static_load = FullCarVehicle::terrain().corner(c).static_tire_load();
         assert!(
@@ -644,7 +636,7 @@ fn a_full_car_sweep_is_its_models_own_run_at_every_point() {
         assert_eq!(row.values[5 + i], peak, "{c:?}");
         // The device's work: what it put in less what it took out, its energy to rounding.
         assert!(
-            (row.values[9 + i] - load).abs() <= 1e-9 * load.abs(),
+            (row.values[9 + i] - energy).abs() <= 1e-9 * energy.abs(),
             "{c:?}"
         );
     }
