@@ -3,6 +3,12 @@
 
 use crate::error::{require_non_negative, QvmError, Result};
 
+/// `f` saturated at `±limit`, in one lane or several.
+#[inline(always)]
+pub(crate) fn saturated<T: crate::ode::Real>(f: T, limit: T) -> T {
+    f.clamp(-limit, limit)
+}
+
 /// Actuator and controller settings; the default is the paper's ideal device.
 ///
 /// ```
@@ -66,7 +72,7 @@ impl Actuator {
         } else {
             desired()
         };
-        f.clamp(-self.force_limit, self.force_limit)
+        saturated(f, self.force_limit)
     }
 
     /// The next sample instant after sample number `sample`, as a guard (`None` when the

@@ -1,6 +1,7 @@
 //! The suspension's passive elements: the spring (Eq. 8 or 13), the damper (Eq. 9 or 14) and
 //! the tire (Eq. 7 or 12), in the paper's linear or non-linear form.
 
+use crate::ode::Real;
 use crate::vehicle::Vehicle;
 
 /// Which form of the element laws a system uses.
@@ -31,6 +32,69 @@ impl ElementForm {
     }
 }
 
+/// The coefficients the element laws of a form read: the spring's `[k_1, k_3]`, the damper's
+/// `[c_1, c_2]` and the tire's `[k_1, k_2, k_3]` (the linear forms read the first of each), in
+/// numbers of one lane or several ([`Real`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Coefficients<T> {
+    pub(crate) spring: [T; 2],
+    pub(crate) damper: [T; 2],
+    pub(crate) tire: [T; 3],
+}
+
+impl ElementForm {
+    /// Spring force `F_s(d)` with the coefficients `k`.
+    #[inline(always)]
+    pub(crate) fn spring<T: Real>(self, k: &Coefficients<T>, d: T) -> T {
+        let [k1, k3] = k.spring;
+        match self {
+            ElementForm::NonLinear => k1 * d + k3 * d * d * d,
+            ElementForm::Linear | ElementForm::Tangent => k1 * d,
+        }
+    }
+
+    /// Damper force `F_sh(v)` with the coefficients `k`.
+    #[inline(always)]
+    pub(crate) fn damper<T: Real>(self, k: &Coefficients<T>, rel: T) -> T {
+        let [c1, c2] = k.damper;
+        match self {
+            ElementForm::NonLinear => c1 * rel + c2 * rel * rel.abs(),
+            ElementForm::Linear | ElementForm::Tangent => c1 * rel,
+        }
+    }
+
+    /// Dynamic tire force `F_t(δ)` with the coefficients `k`.
+    #[inline(always)]
+    pub(crate) fn tire<T: Real>(self, k: &Coefficients<T>, delta: T) -> T {
+        let [k1, k2, k3] = k.tire;
+        match self {
+            ElementForm::NonLinear => delta * (k1 + delta * (k2 - k3 * delta)),
+            ElementForm::Linear | ElementForm::Tangent => k1 * delta,
+        }
+    }
+
+    /// The coefficients of `v`'s laws in this form.
+    fn coefficients(self, v: &Vehicle) -> Coefficients<f64> {
+        match self {
+            ElementForm::Linear => Coefficients {
+                spring: [v.ks, 0.0],
+                damper: [v.csh, 0.0],
+                tire: [v.kt, 0.0, 0.0],
+            },
+            ElementForm::NonLinear => Coefficients {
+                spring: [v.ks1, v.ks2],
+                damper: [v.csh1, v.csh2],
+                tire: [v.kt1, v.kt2, v.kt3],
+            },
+            ElementForm::Tangent => Coefficients {
+                spring: [v.ks1, 0.0],
+                damper: [v.csh1, 0.0],
+                tire: [v.kt1, 0.0, 0.0],
+            },
+        }
+    }
+}
+
 /// The element laws of one vehicle in one form.
 ///
 /// ```
@@ -43,12 +107,22 @@ impl ElementForm {
 pub struct Elements {
     form: ElementForm,
     vehicle: Vehicle,
+    coefficients: Coefficients<f64>,
 }
 
 impl Elements {
     /// The laws of `vehicle` in `form`.
     pub fn new(form: ElementForm, vehicle: Vehicle) -> Self {
-        Elements { form, vehicle }
+        Elements {
+            form,
+            vehicle,
+            coefficients: form.coefficients(&vehicle),
+        }
+    }
+
+    /// The coefficients its laws read.
+    pub(crate) fn coefficients(&self) -> &Coefficients<f64> {
+        &self.coefficients
     }
 
     /// The form.
@@ -59,34 +133,19 @@ impl Elements {
     /// Spring force `F_s(d)`, `d = z_s - z_u`.
     #[inline]
     pub fn spring(&self, d: f64) -> f64 {
-        let v = &self.vehicle;
-        match self.form {
-            ElementForm::Linear => v.ks * d,
-            ElementForm::NonLinear => v.ks1 * d + v.ks2 * d * d * d,
-            ElementForm::Tangent => v.ks1 * d,
-        }
+        self.form.spring(&self.coefficients, d)
     }
 
     /// Damper force `F_sh(v)`, `v = ż_s - ż_u`.
     #[inline]
     pub fn damper(&self, rel: f64) -> f64 {
-        let v = &self.vehicle;
-        match self.form {
-            ElementForm::Linear => v.csh * rel,
-            ElementForm::NonLinear => v.csh1 * rel + v.csh2 * rel * rel.abs(),
-            ElementForm::Tangent => v.csh1 * rel,
-        }
+        self.form.damper(&self.coefficients, rel)
     }
 
     /// Dynamic tire force `F_t(δ)`, `δ = z_u - z_r`.
     #[inline]
     pub fn tire(&self, delta: f64) -> f64 {
-        let v = &self.vehicle;
-        match self.form {
-            ElementForm::Linear => v.kt * delta,
-            ElementForm::NonLinear => delta * (v.kt1 + delta * (v.kt2 - v.kt3 * delta)),
-            ElementForm::Tangent => v.kt1 * delta,
-        }
+        self.form.tire(&self.coefficients, delta)
     }
 
     /// `dF_t/dδ`.

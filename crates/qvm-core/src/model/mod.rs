@@ -64,6 +64,7 @@ pub use elements::{ElementForm, Elements};
 pub use lagged::{LagState, LaggedQuarterCar};
 pub use plant::Plant;
 pub(crate) use quarter_car::Coupling;
+pub(crate) use quarter_car::QuarterCarLanes;
 pub use quarter_car::{Guard, Mode, QuarterCar, State};
 pub use skyhook::{Gains, Skyhook, SKYHOOK_PARAMETERS};
 pub use system::SystemKind;

@@ -4,6 +4,12 @@ use super::control::{ControlLaw, LawParameter, LinearFeedback, Measured};
 use super::system::SystemKind;
 use crate::error::{require_non_negative, QvmError, Result};
 
+/// Eq. (16)'s force `-b_s ż_s + b_u ż_u` with the gains `[b_s, b_u]`, in one lane or several.
+#[inline(always)]
+pub(crate) fn skyhook_force<T: crate::ode::Real>([bs, bu]: [T; 2], body_velocity: T, wheel_velocity: T) -> T {
+    -bs * body_velocity + bu * wheel_velocity
+}
+
 /// Skyhook gains `b_s`, `b_u` of Eq. (16), N s/m.
 ///
 /// ```
@@ -121,7 +127,11 @@ impl ControlLaw for Skyhook {
 
     #[inline(always)]
     fn desired_force(&self, m: &Measured) -> f64 {
-        -self.gains.bs * m.body_velocity + self.gains.bu * m.wheel_velocity
+        skyhook_force(
+            [self.gains.bs, self.gains.bu],
+            m.body_velocity,
+            m.wheel_velocity,
+        )
     }
 
     #[inline]

@@ -13,7 +13,7 @@ use nalgebra::SVector;
 /// `y + h Σ c_j k_j`, summed so that only the newest stage's term waits for its evaluation:
 /// `(y + h Σ_{j<last} c_j k_j) + (c_last h) k_last`.
 #[inline(always)]
-fn advance<const N: usize>(
+pub(super) fn advance<const N: usize>(
     y: &SVector<f64, N>,
     h: f64,
     k: &[SVector<f64, N>],
@@ -27,8 +27,26 @@ fn advance<const N: usize>(
     (y + earlier * h) + k[last] * (c[last] * h)
 }
 
-fn mean_square<const N: usize>(x: &SVector<f64, N>) -> f64 {
+/// The mean square of `x`'s components, summed in their order.
+pub(super) fn mean_square<const N: usize>(x: &SVector<f64, N>) -> f64 {
     x.iter().map(|v| v * v).sum::<f64>() / N as f64
+}
+
+/// `h` over the error scale `atol + rtol max(|a|, |b|)` of a component that goes from `a` to
+/// `b`.
+#[inline(always)]
+pub(super) fn error_weight(h: f64, a: f64, b: f64, opts: &SolverOptions) -> f64 {
+    h / (opts.atol + a.abs().max(b.abs()) * opts.rtol)
+}
+
+/// A trial's five interior stage times and its end, `t + c_s h` and `t_new`.
+#[inline(always)]
+pub(super) fn stage_times(t: f64, h: f64, t_new: f64) -> [f64; 6] {
+    let mut times = [t_new; 6];
+    for s in 1..6 {
+        times[s - 1] = t + C[s] * h;
+    }
+    times
 }
 
 fn rms_norm<const N: usize>(x: &SVector<f64, N>) -> f64 {
@@ -93,49 +111,75 @@ where
 {
     let opts = opts.validated()?;
     problem.check(&opts)?;
-    let mut run = Run::start(sys, problem, &opts);
-    if let Some(t_first) = run.grid.take_until(run.t) {
-        if !sink.sample(t_first, &run.y, run.mode) {
-            run.status = SolverStatus::Interrupted { t: run.t };
-        }
-    }
-    while run.status.is_success() && run.t < problem.t_end {
+    let mut run = Run::begin(sys, problem, &opts, sink);
+    while run.running() {
         run.step(sys, &opts, sink);
     }
-    // An event at the end time leaves the last sample, taken in the mode that begins there.
-    if run.status.is_success() {
-        if let Some(t_last) = run.grid.take_until(run.t) {
-            if !sink.sample(t_last, &run.y, run.mode) {
-                run.status = SolverStatus::Interrupted { t: run.t };
-            }
-        }
-    }
-    Ok(run.report())
+    Ok(run.end(sink))
 }
 
 /// The state of a run between accepted steps.
-struct Run<const N: usize, M> {
-    t: f64,
-    y: SVector<f64, N>,
+pub(super) struct Run<const N: usize, M> {
+    pub(super) t: f64,
+    pub(super) y: SVector<f64, N>,
     /// The derivative at `(t, y)` (the next step's first stage).
-    f: SVector<f64, N>,
-    mode: M,
+    pub(super) f: SVector<f64, N>,
+    pub(super) mode: M,
     /// The proposed size of the next step.
     h_abs: f64,
     t_end: f64,
     bps: Vec<f64>,
     next_bp: usize,
     grid: OutputGrid,
-    stats: SolverStats,
+    pub(super) stats: SolverStats,
     transitions: Vec<Transition<M>>,
-    monitor: MonitorTracker,
+    pub(super) monitor: MonitorTracker,
     controller: ControllerState,
     zeno: ZenoGuard,
     quadrature: f64,
-    status: SolverStatus,
+    pub(super) status: SolverStatus,
 }
 
 impl<const N: usize, M: Copy + PartialEq + std::fmt::Debug> Run<N, M> {
+    /// The run at its start, with its first sample taken.
+    pub(super) fn begin<S, O>(
+        sys: &S,
+        problem: &Problem<'_, N>,
+        opts: &SolverOptions,
+        sink: &mut O,
+    ) -> Self
+    where
+        S: OdeSystem<N, Mode = M>,
+        O: Output<N, M>,
+    {
+        let mut run = Run::start(sys, problem, opts);
+        if let Some(t_first) = run.grid.take_until(run.t) {
+            if !sink.sample(t_first, &run.y, run.mode) {
+                run.status = SolverStatus::Interrupted { t: run.t };
+            }
+        }
+        run
+    }
+
+    /// Whether the run goes on: it has not failed and not reached its end.
+    #[inline(always)]
+    pub(super) fn running(&self) -> bool {
+        self.status.is_success() && self.t < self.t_end
+    }
+
+    /// The run's report, after its last sample.
+    pub(super) fn end<O: Output<N, M>>(mut self, sink: &mut O) -> SolverReport<N, M> {
+        // An event at the end time leaves the last sample, taken in the mode that begins there.
+        if self.status.is_success() {
+            if let Some(t_last) = self.grid.take_until(self.t) {
+                if !sink.sample(t_last, &self.y, self.mode) {
+                    self.status = SolverStatus::Interrupted { t: self.t };
+                }
+            }
+        }
+        self.report()
+    }
+
     /// The run at its start: the initial mode, derivative and step size.
     fn start<S: OdeSystem<N, Mode = M>>(
         sys: &S,
@@ -182,22 +226,80 @@ impl<const N: usize, M: Copy + PartialEq + std::fmt::Debug> Run<N, M> {
         S: OdeSystem<N, Mode = M>,
         O: Output<N, M>,
     {
+        let Some(begun) = self.begin_step(opts) else {
+            return;
+        };
+        // The stages live here, in the step, so that nothing copies them.
+        let mut k = [SVector::<f64, N>::zeros(); 7];
+        let mut stage_y = [SVector::<f64, N>::zeros(); 6];
+        let mut stage_g = [0.0f64; 6];
+        let Some(trial) = self.trial(sys, opts, begun, (&mut k, &mut stage_y, &mut stage_g)) else {
+            self.status = SolverStatus::StepSizeUnderflow { t: self.t };
+            return;
+        };
+        self.finish_step(sys, opts, sink, trial, (&k, &stage_y, &stage_g), begun.stop);
+    }
+
+    /// Before a step's trials: `None` (with the status set) when the step budget is spent, else
+    /// the point no step passes and the smallest step, with the proposed size clamped to them.
+    #[inline(always)]
+    pub(super) fn begin_step(&mut self, opts: &SolverOptions) -> Option<Begun> {
         if self.stats.naccept >= opts.max_steps {
             self.status = SolverStatus::TooManySteps {
                 t: self.t,
                 max_steps: opts.max_steps,
             };
-            return;
+            return None;
         }
         let stop = self.bps.get(self.next_bp).copied().unwrap_or(self.t_end);
-        // The stages live here, in the step, so that nothing copies them.
-        let mut k = [SVector::<f64, N>::zeros(); 7];
-        let mut stage_y = [SVector::<f64, N>::zeros(); 6];
-        let mut stage_g = [0.0f64; 6];
-        let Some(trial) = self.trial(sys, opts, stop, (&mut k, &mut stage_y, &mut stage_g)) else {
-            self.status = SolverStatus::StepSizeUnderflow { t: self.t };
-            return;
-        };
+        let min_step = 10.0 * (self.t.next_up() - self.t).abs();
+        self.h_abs = self.h_abs.min(opts.max_step).max(min_step);
+        Some(Begun {
+            stop,
+            min_step,
+            rejected: false,
+        })
+    }
+
+    /// The next trial's end and signed size from the proposed size, or `None` when it has
+    /// underflowed.
+    #[inline(always)]
+    pub(super) fn attempt(&mut self, begun: &Begun) -> Option<(f64, f64)> {
+        if self.h_abs < begun.min_step {
+            return None;
+        }
+        let mut t_new = self.t + self.h_abs;
+        if t_new > begun.stop {
+            t_new = begun.stop;
+        }
+        let h = t_new - self.t;
+        self.h_abs = h.abs();
+        Some((t_new, h))
+    }
+
+    /// A trial with squared error norm `err_squared` failed: shrink the step.
+    #[inline(always)]
+    pub(super) fn reject(&mut self, begun: &mut Begun, err_squared: f64) {
+        self.stats.nreject += 1;
+        self.h_abs *= self.controller.reject_factor(err_squared);
+        begun.rejected = true;
+    }
+
+    /// The accepted `trial` with its stages: the next step size, the samples, then the event it
+    /// meets (a restart) or its end.
+    #[inline(always)]
+    pub(super) fn finish_step<S, O>(
+        &mut self,
+        sys: &S,
+        opts: &SolverOptions,
+        sink: &mut O,
+        trial: Trial<N>,
+        (k, stage_y, stage_g): (&[SVector<f64, N>; 7], &[SVector<f64, N>; 6], &[f64; 6]),
+        stop: f64,
+    ) where
+        S: OdeSystem<N, Mode = M>,
+        O: Output<N, M>,
+    {
         self.stats.naccept += 1;
         self.h_abs *= self
             .controller
@@ -208,7 +310,7 @@ impl<const N: usize, M: Copy + PartialEq + std::fmt::Debug> Run<N, M> {
             t_new: trial.t_new,
             y_old: self.y,
             y_new: trial.y_new,
-            k: &k,
+            k,
             dense: std::cell::OnceCell::new(),
         };
         let event = earliest_guard_crossing(sys, &step, self.mode);
@@ -225,7 +327,7 @@ impl<const N: usize, M: Copy + PartialEq + std::fmt::Debug> Run<N, M> {
         }
         let (t_old, mode) = (self.t, self.mode);
         self.monitor
-            .after_step(sys, &step, mode, t_reached, &stage_g, trial.monitor_end);
+            .after_step(sys, &step, mode, t_reached, stage_g, trial.monitor_end);
         match event {
             Some((te, which)) => {
                 if !self.restart(sys, &step, (te, which), stop) {
@@ -236,7 +338,7 @@ impl<const N: usize, M: Copy + PartialEq + std::fmt::Debug> Run<N, M> {
                 step_quadrature(
                     sys,
                     (t_old, trial.h),
-                    (&k, &stage_y),
+                    (k, stage_y),
                     mode,
                     &mut self.quadrature,
                 );
@@ -301,40 +403,26 @@ impl<const N: usize, M: Copy + PartialEq + std::fmt::Debug> Run<N, M> {
         true
     }
 
-    /// Trial steps from the run's `(t, y)` with derivative `f` until one passes the error test (`None` when
-    /// the step size underflows). `h_abs` comes in as the proposed size and leaves as the size of
-    /// the accepted step; no step passes `stop`.
+    /// Trial steps from the run's `(t, y)` with derivative `f` until one passes the error test
+    /// (`None` when the step size underflows). `h_abs` comes in as the proposed size and leaves
+    /// as the size of the accepted step; no step passes `begun.stop`.
     #[inline(always)]
     fn trial<S: OdeSystem<N, Mode = M>>(
         &mut self,
         sys: &S,
         opts: &SolverOptions,
-        stop: f64,
+        mut begun: Begun,
         (k, stage_y, stage_g): Stages<'_, N>,
     ) -> Option<Trial<N>> {
-        let (t, y, f, mode) = (self.t, &self.y, &self.f, self.mode);
         let has_monitor = self.monitor.active();
-        let min_step = 10.0 * (t.next_up() - t).abs();
-        self.h_abs = self.h_abs.min(opts.max_step).max(min_step);
-        let mut rejected = false;
         let mut monitor_end = 0.0f64;
         loop {
-            if self.h_abs < min_step {
-                return None;
-            }
-            let mut t_new = t + self.h_abs;
-            if t_new > stop {
-                t_new = stop;
-            }
-            let h = t_new - t;
-            self.h_abs = h.abs();
+            let (t_new, h) = self.attempt(&begun)?;
+            let (t, y, f, mode) = (self.t, &self.y, &self.f, self.mode);
             k[0] = *f;
             stage_y[0] = *y;
             // The stage times and the end, and the system's input there, all ahead of the stages.
-            let mut times = [t_new; 6];
-            for s in 1..6 {
-                times[s - 1] = t + C[s] * h;
-            }
+            let times = stage_times(t, h, t_new);
             let mut inputs = [0.0; 6];
             sys.inputs(&times, &mut inputs);
             for s in 1..6 {
@@ -348,9 +436,7 @@ impl<const N: usize, M: Copy + PartialEq + std::fmt::Debug> Run<N, M> {
             }
             let y_new = advance(y, h, &k[..6], &B);
             // h over the error scale, computed while the last stage is evaluated.
-            let h_over_scale = y.zip_map(&y_new, |a, b| {
-                h / (opts.atol + a.abs().max(b.abs()) * opts.rtol)
-            });
+            let h_over_scale = y.zip_map(&y_new, |a, b| error_weight(h, a, b, opts));
             let f_new = if has_monitor {
                 let (f_new, g_new) = sys.derivative(t_new, &y_new, mode, inputs[5]);
                 monitor_end = g_new;
@@ -375,12 +461,10 @@ impl<const N: usize, M: Copy + PartialEq + std::fmt::Debug> Run<N, M> {
                     f_new,
                     monitor_end,
                     err_squared,
-                    rejected,
+                    rejected: begun.rejected,
                 });
             }
-            self.stats.nreject += 1;
-            self.h_abs *= self.controller.reject_factor(err_squared);
-            rejected = true;
+            self.reject(&mut begun, err_squared);
         }
     }
 
@@ -417,14 +501,30 @@ fn step_quadrature<S: OdeSystem<N>, const N: usize>(
 }
 
 /// An accepted trial step: its end, error and the monitor's value there.
-struct Trial<const N: usize> {
-    t_new: f64,
-    h: f64,
-    y_new: SVector<f64, N>,
-    f_new: SVector<f64, N>,
-    monitor_end: f64,
-    err_squared: f64,
+pub(super) struct Trial<const N: usize> {
+    pub(super) t_new: f64,
+    pub(super) h: f64,
+    pub(super) y_new: SVector<f64, N>,
+    pub(super) f_new: SVector<f64, N>,
+    pub(super) monitor_end: f64,
+    pub(super) err_squared: f64,
+    pub(super) rejected: bool,
+}
+
+/// A step under way: the point no trial passes, the smallest step, and whether a trial was
+/// rejected.
+#[derive(Clone, Copy)]
+pub(super) struct Begun {
+    pub(super) stop: f64,
+    min_step: f64,
     rejected: bool,
+}
+
+impl Begun {
+    /// Whether a trial of this step was rejected.
+    pub(super) fn rejected(&self) -> bool {
+        self.rejected
+    }
 }
 
 /// A trial step's stage derivatives, stage states and the monitor's values there, filled in

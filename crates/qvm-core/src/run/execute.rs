@@ -32,6 +32,15 @@ impl<F: FnMut(f64, &State, Mode, Option<f64>) -> bool> ode::Output<5, Mode> for 
     }
 }
 
+/// Where `config`'s run starts, the road's height there, and the road's breakpoints: the run
+/// starts from rest in static equilibrium on the road as it is at t = 0, plus y0 (for a road
+/// that starts at height 0, as the paper's bumps do, that is y0 itself).
+pub(super) fn start_of(config: &SimulationConfig) -> (State, f64, Vec<f64>) {
+    let h0 = config.road.height(0.0);
+    let x0 = State::from(config.y0) + State::new(h0, h0, 0.0, 0.0);
+    (x0, h0, config.road.breakpoints(0.0, config.t_end))
+}
+
 /// Solve `config` (validated) for `car`, handing each output point to `out`; returns the
 /// summary without the sample statistics, and the modes (without a lag record).
 pub(super) fn solve_run<O>(
@@ -42,11 +51,7 @@ pub(super) fn solve_run<O>(
 where
     O: ode::Output<4, Mode> + ode::Output<5, Mode>,
 {
-    let breakpoints = config.road.breakpoints(0.0, config.t_end);
-    // The run starts from rest in static equilibrium on the road as it is at t = 0, plus y0
-    // (for a road that starts at height 0, as the paper's bumps do, that is y0 itself).
-    let h0 = config.road.height(0.0);
-    let x0 = State::from(config.y0) + State::new(h0, h0, 0.0, 0.0);
+    let (x0, h0, breakpoints) = start_of(config);
     let start = car.initial_mode(0.0, &x0);
     let lag = config.actuator.lag;
     let (summary, transitions) = if lag > 0.0 && config.system.uses_gains() {

@@ -2,6 +2,7 @@
 //! the objective.
 
 mod execute;
+mod lanes;
 mod modes;
 mod range;
 mod sample;
@@ -11,6 +12,7 @@ mod state_rows;
 mod states;
 pub(crate) mod summary;
 
+pub use lanes::objectives;
 pub use modes::ModeRecord;
 pub use range::RangeExit;
 pub use sample::Sample;

@@ -93,22 +93,36 @@ pub fn simulate_observed(config: &SimulationConfig, at: &mut dyn FnMut(f64)) -> 
 /// assert!(f > 0.1 && f < 1.0);
 /// ```
 pub fn objective(config: &SimulationConfig) -> Result<RunSummary> {
-    let given = config;
-    let config = SimulationConfig {
-        dt_out: config.t_end,
-        ..config.clone()
-    }
-    .validated()?;
-    let car = config.model()?;
+    let run = objective_config(config)?;
+    let car = run.model()?;
     let mut peak = 0.0f64;
     let (summary, _) = solve_run(
-        &config,
+        &run,
         &car,
         &mut each_sample(|_, x, _, _| {
             peak = peak.max(x[0].abs());
             true
         }),
     )?;
+    Ok(objective_summary(config, summary, peak))
+}
+
+/// The objective's run of `config`: validated, with no samples between its ends.
+pub(super) fn objective_config(config: &SimulationConfig) -> Result<SimulationConfig> {
+    SimulationConfig {
+        dt_out: config.t_end,
+        ..config.clone()
+    }
+    .validated()
+}
+
+/// The objective's summary of the run of `given` from its solve's `summary` and the largest
+/// body displacement of its samples.
+pub(super) fn objective_summary(
+    given: &SimulationConfig,
+    summary: RunSummary,
+    peak: f64,
+) -> RunSummary {
     // A failed run keeps no samples to tell where the tire left its law's range: run again
     // with them (failures are rare, and this costs only them).
     let range_exit = if summary.status.is_success() {
@@ -118,11 +132,11 @@ pub fn objective(config: &SimulationConfig) -> Result<RunSummary> {
             .ok()
             .and_then(|r| r.summary.range_exit)
     };
-    Ok(RunSummary {
+    RunSummary {
         peak_body_displacement: peak,
         range_exit,
         ..summary
-    })
+    }
 }
 
 /// Gravity as used by the objective, m/s^2.

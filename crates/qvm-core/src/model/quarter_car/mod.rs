@@ -1,7 +1,10 @@
 //! The quarter vehicle: body and wheel masses, the element laws, a device with its control law,
 //! a tire contact, on a road; its right-hand side, guards and monitor.
 
+mod lanes;
 mod variable_damper;
+
+pub(crate) use lanes::QuarterCarLanes;
 
 use super::actuator::Actuator;
 use super::control::{ControlLaw, Measured, SlidingForce};
@@ -85,6 +88,13 @@ impl Coupling {
     pub(crate) fn body(body: f64) -> Coupling {
         Coupling { body, spring: 0.0 }
     }
+}
+
+/// Body and wheel accelerations from the spring, device and tire forces and `[1/m_s, 1/m_u]`,
+/// in one lane or several.
+#[inline(always)]
+fn body_and_wheel<T: crate::ode::Real>(spring: T, device: T, tire: T, [inv_ms, inv_mu]: [T; 2]) -> (T, T) {
+    ((-spring + device) * inv_ms, (spring - device - tire) * inv_mu)
 }
 
 /// A quarter vehicle on a road: the right-hand side and its derived outputs.
@@ -341,10 +351,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
             let a = -forces.tire * inv_total;
             (a, a)
         } else {
-            (
-                (-forces.spring + forces.device) * inv_ms,
-                (forces.spring - forces.device - forces.tire) * inv_mu,
-            )
+            body_and_wheel(forces.spring, forces.device, forces.tire, [inv_ms, inv_mu])
         }
     }
 

@@ -1,0 +1,165 @@
+//! Many runs' objectives at once: the runs that never switch go through SIMD lanes
+//! ([`crate::ode::solve_lanes`]), the others alone; each summary is [`objective`]'s bit for bit.
+
+use super::execute::start_of;
+use super::simulate::{objective, objective_config, objective_summary};
+use super::spec::SimulationConfig;
+use super::summary::{summarise, RunSummary};
+use crate::error::Result;
+use crate::model::{Mode, QuarterCar, QuarterCarLanes, State};
+use crate::ode::{self, LaneWidth, Occupancy, OdeSystem};
+
+/// The objective's one output: the largest body displacement of its samples (its ends).
+#[derive(Clone, Copy, Default)]
+struct Peak(f64);
+
+impl ode::Output<4, Mode> for Peak {
+    #[inline]
+    fn sample(&mut self, _t: f64, x: &State, _mode: Mode) -> bool {
+        self.0 = self.0.max(x[0].abs());
+        true
+    }
+}
+
+/// [`objective`] of every configuration, with the runs that never switch (the passive damper,
+/// and the ideal continuous actuator with the paper's skyhook, on the bilateral tire) in
+/// `width`'s lanes, and how busy the lanes were.
+///
+/// ```
+/// use qvm_core::{objective, objectives, ode::LaneWidth, SimulationConfig, SystemKind};
+/// let base = SimulationConfig { system: SystemKind::Active, ..Default::default() };
+/// let cfgs: Vec<_> = [100.0, 900.0, 2500.0].map(|bs| base.with_law_values(&[bs, 2512.0])).to_vec();
+/// let (lanes, _) = objectives(&cfgs, LaneWidth::Four);
+/// for (l, c) in lanes.iter().zip(&cfgs) {
+///     assert_eq!(l.as_ref().unwrap(), &objective(c).unwrap());
+/// }
+/// ```
+pub fn objectives(
+    configs: &[SimulationConfig],
+    width: LaneWidth,
+) -> (Vec<Result<RunSummary>>, Occupancy) {
+    match width.lanes() {
+        4 => in_lanes::<4>(configs),
+        8 => in_lanes::<8>(configs),
+        _ => (configs.iter().map(objective).collect(), Occupancy::default()),
+    }
+}
+
+fn in_lanes<const L: usize>(
+    configs: &[SimulationConfig],
+) -> (Vec<Result<RunSummary>>, Occupancy) {
+    let runs: Vec<Option<SimulationConfig>> = configs
+        .iter()
+        .map(|c| {
+            objective_config(c)
+                .ok()
+                .filter(|r| r.actuator.lag == 0.0 || !r.system.uses_gains())
+        })
+        .collect();
+    let cars: Vec<Option<QuarterCar<'_, _, _>>> = runs
+        .iter()
+        .map(|r| {
+            r.as_ref()
+                .and_then(|r| r.model().ok())
+                .filter(|car| car.lane_kind().is_some())
+        })
+        .collect();
+    let starts: Vec<Option<(State, Vec<f64>)>> = runs
+        .iter()
+        .zip(&cars)
+        .map(|(r, car)| {
+            car.as_ref()?;
+            let (x0, _, bps) = start_of(r.as_ref()?);
+            Some((x0, bps))
+        })
+        .collect();
+    // Batches of one kind and one solver's settings.
+    let mut batches: Vec<(usize, Vec<usize>)> = Vec::new();
+    for (i, car) in cars.iter().enumerate() {
+        let Some(car) = car else { continue };
+        let same = |&(j, _): &(usize, Vec<usize>)| {
+            cars[j].as_ref().unwrap().lane_kind() == car.lane_kind()
+                && runs[j].as_ref().unwrap().solver == runs[i].as_ref().unwrap().solver
+        };
+        match batches.iter_mut().find(|b| same(b)) {
+            Some(b) => b.1.push(i),
+            None => batches.push((i, vec![i])),
+        }
+    }
+    let mut out: Vec<Option<Result<RunSummary>>> = (0..configs.len()).map(|_| None).collect();
+    let mut occupancy = Occupancy::default();
+    for (first, members) in &batches {
+        let kind = cars[*first].as_ref().unwrap().lane_kind().unwrap();
+        let jobs: Vec<_> = members
+            .iter()
+            .map(|&i| {
+                let (run, (x0, bps)) = (runs[i].as_ref().unwrap(), starts[i].as_ref().unwrap());
+                let problem =
+                    ode::Problem::new(0.0, run.t_end, *x0, run.dt_out).breakpoints(bps);
+                (cars[i].as_ref().unwrap(), problem)
+            })
+            .collect();
+        let mut peaks = vec![Peak::default(); jobs.len()];
+        let mut pack = QuarterCarLanes::<L>::new(kind);
+        let solver = &runs[*first].as_ref().unwrap().solver;
+        let Ok((reports, used)) = ode::solve_lanes(&mut pack, &jobs, solver, &mut peaks) else {
+            continue;
+        };
+        occupancy.add(used);
+        for ((&i, report), peak) in members.iter().zip(reports).zip(&peaks) {
+            let Ok(report) = report else { continue };
+            let car = cars[i].as_ref().unwrap();
+            let x0 = starts[i].as_ref().unwrap().0;
+            let summary = summarise(&report, 0.0, car.initial_mode(0.0, &x0));
+            out[i] = Some(Ok(objective_summary(&configs[i], summary, peak.0)));
+        }
+    }
+    // Everything else (and anything the lanes refused) alone.
+    let results = out
+        .into_iter()
+        .zip(configs)
+        .map(|(r, c)| r.unwrap_or_else(|| objective(c)))
+        .collect();
+    (results, occupancy)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::SystemKind;
+
+    fn grid(system: SystemKind) -> Vec<SimulationConfig> {
+        let base = SimulationConfig {
+            system,
+            ..Default::default()
+        };
+        let mut out = Vec::new();
+        for bs in [0.0, 300.0, 841.0, 2000.0, 5000.0] {
+            for bu in [0.0, 1000.0, 2512.0] {
+                out.push(if system.uses_gains() {
+                    base.with_law_values(&[bs, bu])
+                } else {
+                    base.clone()
+                });
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn lanes_give_the_lone_summaries_bit_for_bit() {
+        for system in [SystemKind::Active, SystemKind::Passive, SystemKind::PassiveLinear] {
+            let cfgs = grid(system);
+            for width in [LaneWidth::Four, LaneWidth::Eight] {
+                let (got, used) = objectives(&cfgs, width);
+                assert!(used.busy > 0, "{system:?} ran in lanes");
+                for (g, c) in got.iter().zip(&cfgs) {
+                    let want = objective(c).unwrap();
+                    let g = g.as_ref().unwrap();
+                    assert_eq!(g.objective.to_bits(), want.objective.to_bits());
+                    assert_eq!(g, &want, "{system:?} {width}");
+                }
+            }
+        }
+    }
+}
