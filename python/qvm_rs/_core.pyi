@@ -350,6 +350,7 @@ def grid(
     bu_values: list[float],
     threads: int | None = None,
     *,
+    lanes: str | None = None,
     keywords: dict[str, Any] | None = None,
 ) -> tuple[npt.NDArray[np.float64], int]: ...
 def optimize(
@@ -456,6 +457,7 @@ def sweep(
     given: dict[str, Any] | None = None,
     road: Road | None = None,
     threads: int | None = None,
+    lanes: str | None = None,
     part: bool = False,
     progress: Callable[[int, int, str], None] | None = None,
 ) -> tuple[npt.NDArray[np.float64], list[str | None], list[str]]: ...

@@ -140,6 +140,17 @@ def _threads(threads: int | None) -> int | None:
     return int(threads)
 
 
+def _lanes(lanes: Any) -> str | None:
+    """A ``lanes`` keyword: ``"auto"``, 1, 4 or 8 (None: the core's default, auto)."""
+    if lanes is None:
+        return None
+    if isinstance(lanes, bool) or not isinstance(lanes, (str, numbers.Integral)):
+        raise TypeError(f"lanes must be 'auto', 1, 4 or 8, got {type(lanes).__name__} {lanes!r}")
+    if str(lanes) not in ("auto", "1", "4", "8"):
+        raise ValueError(f"lanes must be 'auto', 1, 4 or 8, got {lanes!r}")
+    return str(lanes)
+
+
 def _bounds(bounds: Sequence[Sequence[float]], names: Sequence[str] = ("bs", "bu")) -> tuple[list[float], list[float]]:
     b = np.asarray(bounds, dtype=float)
     if b.shape != (len(names), 2):

@@ -11,7 +11,7 @@ import numpy as np
 
 from . import _core
 from ._core import Vehicle
-from ._inputs import _ALPHA, _BS, _BU, _HJ, _bounds, _config, _instance, _threads
+from ._inputs import _ALPHA, _BS, _BU, _HJ, _bounds, _config, _instance, _lanes, _threads
 from .control import _comparison_system, laws
 from .half_car import (
     HalfCar,
@@ -245,6 +245,7 @@ def objective_grid(
     *,
     alpha: float = 5.0,
     threads: int | None = None,
+    lanes: int | str | None = None,
     **kwargs: Any,
 ) -> np.ndarray:
     """The objective over a grid: array of shape ``(len(bs_values), len(bu_values))``.
@@ -252,6 +253,10 @@ def objective_grid(
     Cells whose simulation failed are NaN, with a ``RuntimeWarning``. A :class:`HalfCar`
     ``vehicle`` (or ``model="half-car"``) gives the half car's objective, both axles taking the
     gains of each cell.
+
+    ``lanes`` (``"auto"``, the default; 1, 4 or 8) runs the quarter car's runs that never
+    switch (active with the ideal actuator and the paper's skyhook) several at once in SIMD
+    lanes; every width gives the same bits (docs/performance.md).
 
     Examples
     --------
@@ -269,11 +274,12 @@ def objective_grid(
         _no_seat(kwargs, "the grid")
         keywords, rest = _keywords(system, dict(kwargs), vehicle, model)
         cfg = _config("passive", alpha=alpha, **rest)
-        f, failures = _core.grid(cfg, bs.tolist(), bu.tolist(), _threads(threads), keywords=keywords)
+        f, failures = _core.grid(cfg, bs.tolist(), bu.tolist(), _threads(threads), lanes=_lanes(lanes),
+                                 keywords=keywords)
     else:
         check_quarter_car(kwargs)
         cfg = _config(system, alpha=alpha, **kwargs)
-        f, failures = _core.grid(cfg, bs.tolist(), bu.tolist(), _threads(threads))
+        f, failures = _core.grid(cfg, bs.tolist(), bu.tolist(), _threads(threads), lanes=_lanes(lanes))
     if failures:
         import warnings
 

@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._inputs import _config, _instance, _integer, _number, _threads
+from ._inputs import _config, _instance, _integer, _lanes, _number, _threads
 from ._progress import reporter
 from .api import _model
 from .half_car import _vehicle_keys
@@ -138,15 +138,18 @@ def _base(run: dict[str, Any]) -> tuple[Any, dict[str, Any], Any]:
 
 
 def _sweep_chunk(run: dict[str, Any], names: list[str], columns: list[Any], metrics: list[str],
-                 threads: int | None, part: bool = False) -> tuple[np.ndarray, list[str | None], list[str]]:
+                 threads: int | None, part: bool = False,
+                 lanes: str | None = None) -> tuple[np.ndarray, list[str | None], list[str]]:
     """One chunk of a sweep (``part``: of a sweep checked whole): the task a Dask worker runs
     (module level, so that it pickles)."""
     cfg, given, road = _base(run)
-    return _core.sweep(cfg, names, columns, metrics, given=given, road=road, threads=threads, part=part)
+    return _core.sweep(cfg, names, columns, metrics, given=given, road=road, threads=threads, lanes=lanes,
+                       part=part)
 
 
 def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRICS), *, client: Any = None, chunk_size: int | None = None,
-          threads: int | None = None, progress: Any = None, **run: Any) -> SweepResult:
+          threads: int | None = None, lanes: int | str | None = None, progress: Any = None,
+          **run: Any) -> SweepResult:
     """A design study: the ``metrics`` of every point of ``params``, in input order.
 
     ``params`` is a dict of axes (``{"bs": np.linspace(0, 5000, 51), "ms": [250, 295, 350]}``,
@@ -198,12 +201,13 @@ def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRIC
             raise ValueError("threads applies to a sweep in this process; on a client each task runs on one "
                              "thread of its worker: leave threads out, or client out")
     threads = _threads(threads)
+    lanes = _lanes(lanes)
     report = reporter(progress, "sweep")
     columns = _columns(names, points)
     if client is None:
         cfg, given, road = _base(run)
         values, failures, out_columns = _core.sweep(cfg, names, columns, metrics, given=given, road=road,
-                                                    threads=threads, progress=report)
+                                                    threads=threads, lanes=lanes, progress=report)
     else:
         n = len(points)
         # About 100 tasks of at least 2000 points, so that each outweighs Dask's overhead per
@@ -215,7 +219,8 @@ def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRIC
         _core.sweep_check(cfg, names, columns, given=given, road=road)
         parts_in = [[c[i:i + size] for c in columns] for i in range(0, n, size)]
         futures = client.map(_sweep_chunk, [run] * len(parts_in), [names] * len(parts_in), parts_in,
-                             [metrics] * len(parts_in), [1] * len(parts_in), [True] * len(parts_in), pure=False)
+                             [metrics] * len(parts_in), [1] * len(parts_in), [True] * len(parts_in),
+                             [lanes] * len(parts_in), pure=False)
         if report:
             from distributed import as_completed
 

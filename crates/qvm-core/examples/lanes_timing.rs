@@ -12,13 +12,23 @@ fn main() {
     let side = (points as f64).sqrt().round() as usize;
     println!("| system | points | alone, µs/point | lanes (4), µs/point | lanes (8), µs/point | 4 / alone | 8 / alone | occupancy (4) |");
     println!("|---|---|---|---|---|---|---|---|");
-    for system in [SystemKind::Active, SystemKind::Passive, SystemKind::SemiActive] {
-        let base = SimulationConfig { system, ..Default::default() };
+    for system in [
+        SystemKind::Active,
+        SystemKind::Passive,
+        SystemKind::SemiActive,
+    ] {
+        let base = SimulationConfig {
+            system,
+            ..Default::default()
+        };
         let cfgs: Vec<SimulationConfig> = (0..side * side)
             .map(|k| {
                 let (i, j) = (k / side, k % side);
                 if system.uses_gains() {
-                    base.with_law_values(&[5000.0 * i as f64 / (side - 1) as f64, 5000.0 * j as f64 / (side - 1) as f64])
+                    base.with_law_values(&[
+                        5000.0 * i as f64 / (side - 1) as f64,
+                        5000.0 * j as f64 / (side - 1) as f64,
+                    ])
                 } else {
                     base.clone()
                 }
@@ -28,7 +38,10 @@ fn main() {
         let (mut alone, mut four, mut eight, mut occ) = (Vec::new(), Vec::new(), Vec::new(), 0.0);
         for _ in 0..rounds {
             let t = Instant::now();
-            let a: Vec<f64> = cfgs.iter().map(|c| objective(c).unwrap().objective).collect();
+            let a: Vec<f64> = cfgs
+                .iter()
+                .map(|c| objective(c).unwrap().objective)
+                .collect();
             alone.push(t.elapsed().as_secs_f64() / n);
             let t = Instant::now();
             let (l, used) = objectives(&cfgs, LaneWidth::Four);
@@ -49,7 +62,14 @@ fn main() {
         let (a, f, e) = (med(&mut alone), med(&mut four), med(&mut eight));
         println!(
             "| {} | {} | {:.2} | {:.2} | {:.2} | {:.3} | {:.3} | {:.3} |",
-            system.name(), cfgs.len(), a * 1e6, f * 1e6, e * 1e6, f / a, e / a, occ
+            system.name(),
+            cfgs.len(),
+            a * 1e6,
+            f * 1e6,
+            e * 1e6,
+            f / a,
+            e / a,
+            occ
         );
     }
 }

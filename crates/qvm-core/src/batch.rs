@@ -2,8 +2,9 @@
 //! results do not depend on the number of threads.
 
 use crate::error::{QvmError, Result};
+use crate::ode::LaneWidth;
 use crate::run::{simulate, Simulation, SimulationConfig};
-use crate::vehicle_model::{objective_fn, positions, VehicleModel};
+use crate::vehicle_model::{positions, VehicleModel};
 use rayon::prelude::*;
 
 /// The most worker threads a batch starts.
@@ -103,16 +104,18 @@ pub fn objective_grid(
     bu: &[f64],
     threads: Option<usize>,
 ) -> Result<ObjectiveGrid> {
-    objective_grid_observed(model, bs, bu, threads, &|| ())
+    objective_grid_observed(model, bs, bu, threads, LaneWidth::default(), &|| ())
 }
 
-/// [`objective_grid`], calling `done()` after each point (from the worker threads), for a
+/// [`objective_grid`] with the smooth runs in SIMD lanes of `lanes` (each point's value is the
+/// lone run's bit for bit), calling `done()` after each point (from the worker threads), for a
 /// progress display.
 pub fn objective_grid_observed(
     model: &dyn VehicleModel,
     bs: &[f64],
     bu: &[f64],
     threads: Option<usize>,
+    lanes: LaneWidth,
     done: &(dyn Fn() + Sync),
 ) -> Result<ObjectiveGrid> {
     check_grid_size(bs.len(), bu.len())?;
@@ -148,19 +151,31 @@ pub fn objective_grid_observed(
             ));
         }
     }
-    let f = objective_fn(model);
     let base = model.values();
     let n = bu.len();
+    let xs: Vec<Vec<f64>> = (0..bs.len() * n)
+        .map(|k| {
+            let mut x = base.clone();
+            at_bs.iter().for_each(|&i| x[i] = bs[k / n]);
+            at_bu.iter().for_each(|&i| x[i] = bu[k % n]);
+            x
+        })
+        .collect();
+    // Chunks of a few batches each, so that every thread keeps its lanes full.
+    let chunk = 8 * lanes.lanes();
     let values: Vec<f64> = pool(threads)?.install(|| {
-        (0..bs.len() * n)
-            .into_par_iter()
-            .map(|k| {
-                let mut x = base.clone();
-                at_bs.iter().for_each(|&i| x[i] = bs[k / n]);
-                at_bu.iter().for_each(|&i| x[i] = bu[k % n]);
-                let v = f(&x);
-                done();
-                v
+        xs.par_chunks(chunk)
+            .flat_map_iter(|part| {
+                let values: Vec<f64> = model
+                    .objectives_at(part, lanes)
+                    .into_iter()
+                    .map(|r| match r {
+                        Ok((f, status)) if status.is_success() => f,
+                        _ => f64::NAN,
+                    })
+                    .collect();
+                part.iter().for_each(|_| done());
+                values
             })
             .collect()
     });

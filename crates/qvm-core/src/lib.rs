@@ -54,7 +54,7 @@ pub use model::{Actuator, DeviceState, Gains, Mode, SystemKind, TireContact};
 pub use ode::{SolverOptions, SolverStatus, StepController};
 pub use road::RoadInput;
 pub use run::{
-    objective, objectives, simulate, simulate_states, simulate_with, ActuatorReport, ModeRecord, RunSummary,
-    Sample, Simulation, SimulationConfig, StateRun,
+    objective, objectives, simulate, simulate_states, simulate_with, ActuatorReport, ModeRecord,
+    RunSummary, Sample, Simulation, SimulationConfig, StateRun,
 };
 pub use vehicle::Vehicle;

@@ -10,7 +10,7 @@ use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyA
 use pyo3::intern;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use qvm_core::batch::objective_grid;
+use qvm_core::batch::objective_grid_observed;
 use qvm_core::{objective, simulate_states, ModeRecord, Sample, SimulationConfig, StateRun};
 
 /// What a run's states do not tell (its modes, an actuator lag's force) and its configuration:
@@ -170,19 +170,27 @@ pub fn objective_of(py: Python<'_>, config: PyRef<'_, PyConfig>) -> PyResult<(f6
 /// quarter car of `config`, or the half car of `vehicle` with its axles' `keywords`): an array
 /// of shape (len(bs_values), len(bu_values)).
 #[pyfunction]
-#[pyo3(signature = (config, bs_values, bu_values, threads=None, *, keywords=None))]
+#[pyo3(signature = (config, bs_values, bu_values, threads=None, *, lanes=None, keywords=None))]
 pub fn grid<'py>(
     py: Python<'py>,
     config: PyRef<'_, PyConfig>,
     bs_values: Vec<f64>,
     bu_values: Vec<f64>,
     threads: Option<usize>,
+    lanes: Option<String>,
     keywords: Option<ModelKeywords>,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, usize)> {
     let model = vehicle_model(&config, keywords)?;
+    let lanes = qvm_core::run::lane_width(
+        crate::convert::parsed("lanes", lanes.as_deref())?,
+        model.runs_in_lanes(),
+    )
+    .map_err(value_error)?;
     let (nb, nu) = (bs_values.len(), bu_values.len());
     let g = py
-        .detach(move || objective_grid(&*model, &bs_values, &bu_values, threads))
+        .detach(move || {
+            objective_grid_observed(&*model, &bs_values, &bu_values, threads, lanes, &|| ())
+        })
         .map_err(value_error)?;
     let arr = g.f.into_pyarray(py).reshape([nb, nu])?;
     Ok((arr, g.failures))

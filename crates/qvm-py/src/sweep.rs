@@ -146,6 +146,7 @@ fn base_of(
             }
         }),
         model,
+        lanes: Default::default(),
     })
 }
 
@@ -172,7 +173,7 @@ pub fn sweep_check(
 /// point's failure (None for success) and the columns' names (a half car's corner metrics
 /// once per corner).
 #[pyfunction]
-#[pyo3(signature = (config, names, columns, metrics, *, given=None, road=None, threads=None, part=false, progress=None))]
+#[pyo3(signature = (config, names, columns, metrics, *, given=None, road=None, threads=None, lanes=None, part=false, progress=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn sweep<'py>(
     py: Python<'py>,
@@ -183,6 +184,7 @@ pub fn sweep<'py>(
     given: Option<Given>,
     road: Option<Bound<'_, PyRoad>>,
     threads: Option<usize>,
+    lanes: Option<String>,
     part: bool,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, Vec<Option<String>>, Vec<String>)> {
@@ -192,7 +194,11 @@ pub fn sweep<'py>(
         .collect::<Result<_, _>>()
         .map_err(value_error)?;
     let points = points_of_columns(names, columns)?;
-    let base = base_of(&config, given, road.as_ref())?;
+    let mut base = base_of(&config, given, road.as_ref())?;
+    // A part of a distributed sweep takes the width the whole was given.
+    let lanes = crate::convert::parsed("lanes", lanes.as_deref())?;
+    base.lanes = qvm_core::run::lane_width(lanes, part || base.lanes_apply(&points, &metrics))
+        .map_err(value_error)?;
     let columns = base.columns(&metrics);
     let n_metrics = columns.len();
     let total = points.len();

@@ -24,3 +24,8 @@ pub fn parse_pair(s: &str) -> Result<[f64; 2], String> {
     };
     Ok([num(parts[0])?, num(parts[1])?])
 }
+
+/// A `--lanes` value: `auto`, `1`, `4` or `8`.
+pub fn parse_lanes(s: &str) -> Result<qvm_core::ode::LaneWidth, String> {
+    s.parse().map_err(|e: qvm_core::QvmError| e.to_string())
+}

@@ -22,6 +22,11 @@ pub struct LandscapeArgs {
     /// Worker threads (all cores by default).
     #[arg(long)]
     threads: Option<usize>,
+    /// SIMD lanes for the quarter car's runs that never switch (passive; active with the
+    /// ideal actuator and the paper's skyhook): auto (the widest the CPU has), 1 (each run
+    /// alone), 4 or 8. Every width gives the same bits. [default: auto]
+    #[arg(long, value_parser = crate::args::parse_lanes)]
+    lanes: Option<qvm_core::ode::LaneWidth>,
     #[command(flatten)]
     solver: SolverArgs,
     #[command(flatten)]
@@ -68,13 +73,16 @@ pub fn run(a: LandscapeArgs) -> Result<(), CliError> {
         }
         other => usage(&other),
     })?;
+    let lanes = qvm_core::run::lane_width(a.lanes, model.runs_in_lanes()).map_err(|e| usage(&e))?;
     let bounds = a.gain_box.bounds()?;
     let bs = linspace(bounds.lower()[0], bounds.upper()[0], a.bs_steps);
     let bu = linspace(bounds.lower()[1], bounds.upper()[1], a.bu_steps);
     let bar = crate::progress::bar((bs.len() * bu.len()) as u64, "grid points");
     let grid =
-        qvm_core::batch::objective_grid_observed(&*model, &bs, &bu, a.threads, &|| bar.inc(1))
-            .map_err(|e| usage(&e))?;
+        qvm_core::batch::objective_grid_observed(&*model, &bs, &bu, a.threads, lanes, &|| {
+            bar.inc(1)
+        })
+        .map_err(|e| usage(&e))?;
     bar.finish_and_clear();
     let mut out = CsvOut::stdout();
     out.header(&["bs", "bu", "f"])?;

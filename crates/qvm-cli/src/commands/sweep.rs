@@ -53,6 +53,11 @@ pub struct SweepArgs {
     /// Worker threads (all cores by default).
     #[arg(long)]
     threads: Option<usize>,
+    /// SIMD lanes for the quarter car's runs that never switch (passive; active with the
+    /// ideal actuator and the paper's skyhook): auto (the widest the CPU has), 1 (each run
+    /// alone), 4 or 8. Every width gives the same bits. [default: auto]
+    #[arg(long, value_parser = crate::args::parse_lanes)]
+    lanes: Option<qvm_core::ode::LaneWidth>,
     #[command(flatten)]
     solver: SolverArgs,
     #[command(flatten)]
@@ -297,7 +302,7 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         c_min: a.law.damper.c_min,
         c_max: a.law.damper.c_max,
     };
-    let base = SweepBase {
+    let mut base = SweepBase {
         config: SimulationConfig {
             system: a.system.into(),
             // A half car's or another model's vehicle is its frame's (its file was read above).
@@ -320,6 +325,7 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         t_end: a.t_end,
         half_car: frame,
         model,
+        lanes: Default::default(),
     };
     // An error about a swept parameter names its axis (or the design's column), not a flag.
     let source = match &a.points {
@@ -338,6 +344,8 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
     // The vehicle flags must be read by some point's run, as the swept parameters must.
     let read = qvm_core::sweep::check(&base, &points).map_err(named)?;
     a.vehicle.check_read(&read)?;
+    base.lanes = qvm_core::run::lane_width(a.lanes, base.lanes_apply(&points, &metrics))
+        .map_err(|e| usage(&e))?;
     let mut out = CsvOut::stdout();
     let columns = base.columns(&metrics);
     let mut header: Vec<&str> = names.iter().map(String::as_str).collect();

@@ -6,7 +6,11 @@ use crate::error::{require_non_negative, QvmError, Result};
 
 /// Eq. (16)'s force `-b_s ż_s + b_u ż_u` with the gains `[b_s, b_u]`, in one lane or several.
 #[inline(always)]
-pub(crate) fn skyhook_force<T: crate::ode::Real>([bs, bu]: [T; 2], body_velocity: T, wheel_velocity: T) -> T {
+pub(crate) fn skyhook_force<T: crate::ode::Real>(
+    [bs, bu]: [T; 2],
+    body_velocity: T,
+    wheel_velocity: T,
+) -> T {
     -bs * body_velocity + bu * wheel_velocity
 }
 

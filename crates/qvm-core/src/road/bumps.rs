@@ -88,8 +88,22 @@ impl CosineBump {
     /// The bump's formula, for `t` inside it.
     #[inline]
     fn inside(&self, t: f64) -> f64 {
-        0.5 * self.height * (1.0 - cos_turns((t - self.start) / self.duration))
+        let u = bump_phase(self.start, self.duration, t);
+        bump_height(self.height, cos_turns(u))
     }
+}
+
+/// A bump's phase `(t - start) / duration` at `t`, in one lane or several.
+#[inline(always)]
+pub(crate) fn bump_phase<T: crate::ode::Real>(start: T, duration: T, t: T) -> T {
+    (t - start) / duration
+}
+
+/// A bump's height `H/2 (1 - c)` where its phase's cosine is `c = cos(2π u)`, in one lane or
+/// several.
+#[inline(always)]
+pub(crate) fn bump_height<T: crate::ode::Real>(height: T, c: T) -> T {
+    T::splat(0.5) * height * (T::splat(1.0) - c)
 }
 
 impl Road for CosineBump {
@@ -251,6 +265,27 @@ impl BumpSequence {
         2 * self.bumps.len()
     }
 
+    /// The one piece that holds all of `ts`, as [`Road::heights`] finds it (`None` when they
+    /// straddle pieces or one is NaN).
+    #[inline(always)]
+    fn one_piece(&self, ts: &[f64]) -> Option<usize> {
+        let (lo, hi) = ts
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &t| {
+                (lo.min(t), hi.max(t))
+            });
+        let piece = self.piece(lo);
+        (!ts.iter().any(|t| t.is_nan()) && piece == self.piece(hi)).then_some(piece)
+    }
+
+    /// The bump under all of `ts`: `Some(None)` on a flat piece, `None` when they straddle
+    /// pieces.
+    #[inline(always)]
+    pub(crate) fn bump_under(&self, ts: &[f64]) -> Option<Option<&CosineBump>> {
+        let piece = self.one_piece(ts)?;
+        Some((piece % 2 == 1).then(|| &self.bumps[piece / 2]))
+    }
+
     /// The height at `t` on `piece`.
     #[inline(always)]
     fn height_on(&self, piece: usize, t: f64) -> f64 {
@@ -269,20 +304,17 @@ impl Road for BumpSequence {
     }
     #[inline(always)]
     fn heights(&self, ts: &[f64], out: &mut [f64]) {
-        let (lo, hi) = ts
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &t| {
-                (lo.min(t), hi.max(t))
-            });
-        let piece = self.piece(lo);
-        if ts.iter().any(|t| t.is_nan()) || piece != self.piece(hi) {
-            for (o, &t) in out.iter_mut().zip(ts) {
-                *o = self.height(t);
+        match self.one_piece(ts) {
+            None => {
+                for (o, &t) in out.iter_mut().zip(ts) {
+                    *o = self.height(t);
+                }
             }
-        } else {
             // Every time lies in [lo, hi], on one piece.
-            for (o, &t) in out.iter_mut().zip(ts) {
-                *o = self.height_on(piece, t);
+            Some(piece) => {
+                for (o, &t) in out.iter_mut().zip(ts) {
+                    *o = self.height_on(piece, t);
+                }
             }
         }
     }

@@ -10,6 +10,7 @@
 // The kernel coefficients as fdlibm publishes them (they round to the same doubles).
 #![allow(clippy::excessive_precision)]
 
+use crate::ode::{Lane, Real};
 use std::f64::consts::TAU;
 
 const S1: f64 = -1.666_666_666_666_663_243_48e-1;
@@ -26,46 +27,71 @@ const C4: f64 = -2.755_731_435_139_066_330_35e-7;
 const C5: f64 = 2.087_572_321_298_174_827_90e-9;
 const C6: f64 = -1.135_964_755_778_819_482_65e-11;
 
-/// `sin x` for `|x| <= π/4` (musl `__sin` with no tail).
-#[inline]
-fn kernel_sin(x: f64) -> f64 {
+/// `sin x` for `|x| <= π/4` (musl `__sin` with no tail), in one lane or several.
+#[inline(always)]
+fn kernel_sin<T: Real>(x: T) -> T {
+    let c = T::splat;
     let z = x * x;
     let w = z * z;
-    let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
+    let r = c(S2) + z * (c(S3) + z * c(S4)) + z * w * (c(S5) + z * c(S6));
     let v = z * x;
-    x + v * (S1 + z * r)
+    x + v * (c(S1) + z * r)
 }
 
-/// `cos x` for `|x| <= π/4` (musl `__cos` with no tail).
-#[inline]
-fn kernel_cos(x: f64) -> f64 {
+/// `cos x` for `|x| <= π/4` (musl `__cos` with no tail), in one lane or several.
+#[inline(always)]
+fn kernel_cos<T: Real>(x: T) -> T {
+    let c = T::splat;
     let z = x * x;
     let w = z * z;
-    let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
-    let hz = 0.5 * z;
-    let one_minus = 1.0 - hz;
-    one_minus + (((1.0 - one_minus) - hz) + z * r)
+    let r = z * (c(C1) + z * (c(C2) + z * c(C3))) + w * w * (c(C4) + z * (c(C5) + z * c(C6)));
+    let hz = c(0.5) * z;
+    let one_minus = c(1.0) - hz;
+    one_minus + (((c(1.0) - one_minus) - hz) + z * r)
+}
+
+// Rounds 4u to the nearest integer by the 1.5 * 2^52 shift (no libm call on baseline x86-64);
+// q / 4 is exact, and so is the difference, for the |u| < 2^49 that matter here.
+const SHIFT: f64 = 6_755_399_441_055_744.0;
+
+/// The shifted `4u` and the reduced argument `x = 2π r`, `u = q/4 + r`.
+#[inline(always)]
+fn reduced<T: Real>(u: T) -> (T, T) {
+    let shifted = T::splat(4.0) * u + T::splat(SHIFT);
+    let q = shifted - T::splat(SHIFT);
+    let r = u - T::splat(0.25) * q;
+    (shifted, T::splat(TAU) * r)
+}
+
+/// The quadrant picks the kernel and the sign without a branch: both kernels are evaluated
+/// (they overlap), then selected by bit masks. Quadrants 1 and 3 take the sine, 1 and 2
+/// negate. The shifted value's last mantissa bits are those of 2^51 + q, so they give
+/// q mod 4 with no conversion to an integer (which keeps the function vectorisable).
+#[inline(always)]
+fn select(shifted: f64, c: f64, s: f64) -> f64 {
+    let quadrant = shifted.to_bits();
+    let take_sin = (quadrant & 1).wrapping_neg();
+    let negate = ((quadrant.wrapping_add(1) >> 1) & 1) << 63;
+    f64::from_bits(((c.to_bits() & !take_sin) | (s.to_bits() & take_sin)) ^ negate)
 }
 
 /// `cos(2π u)`, accurate to about an ulp for moderate `|u|` (the bumps use `0 <= u <= 1`).
 #[inline(always)]
 pub(crate) fn cos_turns(u: f64) -> f64 {
-    // Round 4u to the nearest integer by the 1.5 * 2^52 shift (no libm call on baseline x86-64);
-    // q / 4 is exact, and so is the difference, for the |u| < 2^49 that matter here.
-    const SHIFT: f64 = 6_755_399_441_055_744.0;
-    let shifted = 4.0 * u + SHIFT;
-    let q = shifted - SHIFT;
-    let r = u - 0.25 * q;
-    let x = TAU * r;
-    // The quadrant picks the kernel and the sign without a branch: both kernels are evaluated
-    // (they overlap), then selected by bit masks. Quadrants 1 and 3 take the sine, 1 and 2
-    // negate. The shifted value's last mantissa bits are those of 2^51 + q, so they give
-    // q mod 4 with no conversion to an integer (which keeps the function vectorisable).
-    let quadrant = shifted.to_bits();
-    let take_sin = (quadrant & 1).wrapping_neg();
-    let negate = ((quadrant.wrapping_add(1) >> 1) & 1) << 63;
-    let (c, s) = (kernel_cos(x).to_bits(), kernel_sin(x).to_bits());
-    f64::from_bits(((c & !take_sin) | (s & take_sin)) ^ negate)
+    let (shifted, x) = reduced(u);
+    select(shifted, kernel_cos(x), kernel_sin(x))
+}
+
+/// [`cos_turns`] in every lane: the same operations, lane by lane.
+#[inline(always)]
+pub(crate) fn cos_turns_lanes<const L: usize>(u: Lane<L>) -> Lane<L> {
+    let (shifted, x) = reduced(u);
+    let (c, s) = (kernel_cos(x), kernel_sin(x));
+    let mut out = [0.0; L];
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = select(shifted.at(i), c.at(i), s.at(i));
+    }
+    Lane(out)
 }
 
 #[cfg(test)]

@@ -12,6 +12,7 @@ mod flat;
 mod input;
 mod iso8608;
 mod kinds;
+mod lanes;
 mod open;
 mod profile;
 mod ramp;
@@ -28,6 +29,7 @@ pub use kinds::{
     optional, register_road, road_named, road_parameter_names, roads, BuildRoad, RoadData,
     RoadKind, RoadParameter, DOUBLE_BUMP, FLAT, ISO8608, MEASURED, ROADS, SINE,
 };
+pub(crate) use lanes::lane_heights;
 pub use open::OpenRoad;
 pub use profile::DistanceProfile;
 pub use ramp::{Ramp, KIND as RAMP_KIND};

@@ -41,13 +41,38 @@ pub fn objectives(
     match width.lanes() {
         4 => in_lanes::<4>(configs),
         8 => in_lanes::<8>(configs),
-        _ => (configs.iter().map(objective).collect(), Occupancy::default()),
+        _ => (
+            configs.iter().map(objective).collect(),
+            Occupancy::default(),
+        ),
     }
 }
 
-fn in_lanes<const L: usize>(
-    configs: &[SimulationConfig],
-) -> (Vec<Result<RunSummary>>, Occupancy) {
+/// Whether `config`'s objective runs in lanes: it never switches (the passive damper, or the
+/// ideal continuous actuator with the paper's skyhook, on the bilateral tire, with no lag).
+pub fn runs_in_lanes(config: &SimulationConfig) -> bool {
+    objective_config(config)
+        .ok()
+        .filter(|r| r.actuator.lag == 0.0 || !r.system.uses_gains())
+        .is_some_and(|r| r.model().is_ok_and(|car| car.lane_kind().is_some()))
+}
+
+/// The lanes of a batch from those `given` (the core's default when none): a width given
+/// where no run can take lanes (`applies` false) is refused, naming the field.
+pub fn lane_width(given: Option<LaneWidth>, applies: bool) -> Result<LaneWidth> {
+    match given {
+        Some(w) if w != LaneWidth::Widest && w != LaneWidth::One && !applies => {
+            Err(crate::error::QvmError::Inconsistent {
+                field: "lanes".into(),
+                reason: "batches only the quarter car's runs that never switch (the passive damper, or the ideal continuous actuator with the paper's skyhook, on the bilateral tire), measured by their objective's summary alone (f, nfev, contact_loss_time); these runs all run alone, so leave it out".into(),
+            })
+        }
+        Some(w) => Ok(w),
+        None => Ok(LaneWidth::default()),
+    }
+}
+
+fn in_lanes<const L: usize>(configs: &[SimulationConfig]) -> (Vec<Result<RunSummary>>, Occupancy) {
     let runs: Vec<Option<SimulationConfig>> = configs
         .iter()
         .map(|c| {
@@ -56,6 +81,7 @@ fn in_lanes<const L: usize>(
                 .filter(|r| r.actuator.lag == 0.0 || !r.system.uses_gains())
         })
         .collect();
+    // (`runs_in_lanes` is this filter and the car's kind, one configuration at a time.)
     let cars: Vec<Option<QuarterCar<'_, _, _>>> = runs
         .iter()
         .map(|r| {
@@ -94,8 +120,7 @@ fn in_lanes<const L: usize>(
             .iter()
             .map(|&i| {
                 let (run, (x0, bps)) = (runs[i].as_ref().unwrap(), starts[i].as_ref().unwrap());
-                let problem =
-                    ode::Problem::new(0.0, run.t_end, *x0, run.dt_out).breakpoints(bps);
+                let problem = ode::Problem::new(0.0, run.t_end, *x0, run.dt_out).breakpoints(bps);
                 (cars[i].as_ref().unwrap(), problem)
             })
             .collect();
@@ -148,7 +173,11 @@ mod tests {
 
     #[test]
     fn lanes_give_the_lone_summaries_bit_for_bit() {
-        for system in [SystemKind::Active, SystemKind::Passive, SystemKind::PassiveLinear] {
+        for system in [
+            SystemKind::Active,
+            SystemKind::Passive,
+            SystemKind::PassiveLinear,
+        ] {
             let cfgs = grid(system);
             for width in [LaneWidth::Four, LaneWidth::Eight] {
                 let (got, used) = objectives(&cfgs, width);

@@ -12,7 +12,7 @@ mod state_rows;
 mod states;
 pub(crate) mod summary;
 
-pub use lanes::objectives;
+pub use lanes::{lane_width, objectives, runs_in_lanes};
 pub use modes::ModeRecord;
 pub use range::RangeExit;
 pub use sample::Sample;

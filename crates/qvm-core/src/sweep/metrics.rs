@@ -129,6 +129,10 @@ pub(crate) trait Measured: Send + Sync {
     fn check(&self) -> Result<()>;
     /// The metrics in the columns' order and the run's status (`None`: success).
     fn measure(&self, metrics: &[Metric]) -> (Vec<f64>, Option<String>);
+    /// The quarter car's run, whose summary-only metrics may come from SIMD lanes.
+    fn quarter_car(&self) -> Option<&SimulationConfig> {
+        None
+    }
 }
 
 impl Measured for SimulationConfig {
@@ -137,6 +141,9 @@ impl Measured for SimulationConfig {
     }
     fn measure(&self, metrics: &[Metric]) -> (Vec<f64>, Option<String>) {
         measure(self, metrics)
+    }
+    fn quarter_car(&self) -> Option<&SimulationConfig> {
+        Some(self)
     }
 }
 
@@ -152,40 +159,55 @@ impl Measured for crate::half_car::HalfCarConfig {
     }
 }
 
+/// Whether every metric comes from the objective's summary (no samples).
+pub(super) fn summary_only(metrics: &[Metric]) -> bool {
+    !metrics.iter().any(|m| m.needs_samples())
+}
+
+/// A failed run's metrics: NaN, but the evaluations it took.
+fn failed(metrics: &[Metric], s: &crate::run::RunSummary) -> Vec<f64> {
+    metrics
+        .iter()
+        .map(|m| match m {
+            Metric::Nfev => s.stats.nfev as f64,
+            _ => f64::NAN,
+        })
+        .collect()
+}
+
+/// The [`summary_only`] metrics of an objective's run, and its status (`None`: success).
+pub(super) fn summary_values(
+    metrics: &[Metric],
+    run: Result<crate::run::RunSummary>,
+) -> (Vec<f64>, Option<String>) {
+    match run {
+        Ok(s) if s.status.is_success() => (
+            metrics
+                .iter()
+                .map(|m| match m {
+                    Metric::F => s.objective,
+                    Metric::ContactLossTime => s.contact_loss.total_time,
+                    Metric::AirborneTime => s.airborne.total_time,
+                    _ => s.stats.nfev as f64,
+                })
+                .collect(),
+            None,
+        ),
+        Ok(s) => (failed(metrics, &s), Some(s.message())),
+        Err(e) => (vec![f64::NAN; metrics.len()], Some(e.to_string())),
+    }
+}
+
 /// The metrics of one run and its solver status (`None`: success). A run that fails
 /// numerically gives NaN metrics (but the evaluations it took) and its status.
 fn measure(cfg: &SimulationConfig, metrics: &[Metric]) -> (Vec<f64>, Option<String>) {
     let nan = || vec![f64::NAN; metrics.len()];
-    let failed = |s: &crate::run::RunSummary| {
-        metrics
-            .iter()
-            .map(|m| match m {
-                Metric::Nfev => s.stats.nfev as f64,
-                _ => f64::NAN,
-            })
-            .collect::<Vec<_>>()
-    };
-    if !metrics.iter().any(|m| m.needs_samples()) {
-        return match objective(cfg) {
-            Ok(s) if s.status.is_success() => (
-                metrics
-                    .iter()
-                    .map(|m| match m {
-                        Metric::F => s.objective,
-                        Metric::ContactLossTime => s.contact_loss.total_time,
-                        Metric::AirborneTime => s.airborne.total_time,
-                        _ => s.stats.nfev as f64,
-                    })
-                    .collect(),
-                None,
-            ),
-            Ok(s) => (failed(&s), Some(s.message())),
-            Err(e) => (nan(), Some(e.to_string())),
-        };
+    if summary_only(metrics) {
+        return summary_values(metrics, objective(cfg));
     }
     let run = match simulate(cfg) {
         Ok(r) if r.summary.status.is_success() => r,
-        Ok(r) => return (failed(&r.summary), Some(r.summary.message())),
+        Ok(r) => return (failed(metrics, &r.summary), Some(r.summary.message())),
         Err(e) => return (nan(), Some(e.to_string())),
     };
     let ride = metrics

@@ -16,6 +16,7 @@ pub use model::ModelFrame;
 pub use params::{parameter_names_all, road_parameters, SweepBase, SweptRoad, Value};
 
 use crate::error::{QvmError, Result};
+use crate::run::{objectives, SimulationConfig};
 use rayon::prelude::*;
 
 /// The metric a sweep reports when none is named: the paper's objective.
@@ -122,6 +123,19 @@ pub fn check(base: &SweepBase, points: &[Point]) -> Result<Vec<&'static str>> {
         });
     }
     Ok(read)
+}
+
+impl SweepBase {
+    /// Whether any of `points` runs in SIMD lanes when measured by `metrics`: a quarter car's
+    /// smooth run measured by its summary alone ([`crate::run::runs_in_lanes`]).
+    pub fn lanes_apply(&self, points: &[Point], metrics: &[Metric]) -> bool {
+        metrics::summary_only(metrics)
+            && points.iter().any(|p| {
+                self.run_of(p, false).is_ok_and(|(run, _, _)| {
+                    run.quarter_car().is_some_and(crate::run::runs_in_lanes)
+                })
+            })
+    }
 }
 
 /// One row of a sweep: the metrics of a point and its status (`None` for success).
@@ -246,14 +260,24 @@ fn run(
                     .map_err(|e| at_point(b * block_size + i, e))
             })
             .collect::<Result<_>>()?;
-        let rows: Vec<SweepRow> = pool.install(|| {
-            configs
-                .par_iter()
-                .map(|run| {
-                    let (values, failure) = run.measure(metrics);
-                    SweepRow { values, failure }
+        let row = |(values, failure)| SweepRow { values, failure };
+        let quarter: Option<Vec<SimulationConfig>> =
+            configs.iter().map(|c| c.quarter_car().cloned()).collect();
+        let rows: Vec<SweepRow> = pool.install(|| match quarter {
+            // The quarter car's summary metrics: its smooth runs in SIMD lanes.
+            Some(runs) if metrics::summary_only(metrics) && base.lanes.lanes() > 1 => runs
+                .par_chunks(8 * base.lanes.lanes())
+                .flat_map_iter(|part| {
+                    objectives(part, base.lanes)
+                        .0
+                        .into_iter()
+                        .map(|r| row(metrics::summary_values(metrics, r)))
                 })
-                .collect()
+                .collect(),
+            _ => configs
+                .par_iter()
+                .map(|run| row(run.measure(metrics)))
+                .collect(),
         });
         done(&rows)?;
     }

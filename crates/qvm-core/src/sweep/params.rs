@@ -132,6 +132,9 @@ pub struct SweepBase {
     /// Another model of the registry the points run on, through the one door (`None`: the
     /// quarter car of `config`, or `half_car`).
     pub model: Option<super::model::ModelFrame>,
+    /// The SIMD lanes the quarter car's smooth runs take, where every metric comes from the
+    /// run's summary (each row the lone run's bit for bit).
+    pub lanes: crate::ode::LaneWidth,
 }
 
 fn number(name: &str, v: &Value) -> Result<f64> {

@@ -63,6 +63,22 @@ pub trait VehicleModel: Send + Sync {
     /// The objective with the tunable parameters at `x`, and how its run ended.
     fn objective_at(&self, x: &[f64]) -> Result<(f64, SolverStatus)>;
 
+    /// [`VehicleModel::objective_at`] at each of `xs`, bit for bit, with the runs a model can
+    /// batch in SIMD lanes of `lanes` (the quarter car's smooth runs); one by one by default.
+    fn objectives_at(
+        &self,
+        xs: &[Vec<f64>],
+        lanes: crate::ode::LaneWidth,
+    ) -> Vec<Result<(f64, SolverStatus)>> {
+        let _ = lanes;
+        xs.iter().map(|x| self.objective_at(x)).collect()
+    }
+
+    /// Whether [`VehicleModel::objectives_at`] batches this model's runs in lanes.
+    fn runs_in_lanes(&self) -> bool {
+        false
+    }
+
     /// The linearisation about equilibrium with its named outputs, or an error naming what
     /// is not linear.
     fn linear_model(&self) -> Result<LinearModel>;

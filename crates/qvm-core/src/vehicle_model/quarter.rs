@@ -13,7 +13,7 @@ use crate::half_car::HalfCarVehicle;
 use crate::model::laws::{choose, LawSpec};
 use crate::model::TireContact;
 use crate::model::{Actuator, DamperSetting};
-use crate::ode::SolverStatus;
+use crate::ode::{LaneWidth, SolverStatus};
 use crate::optimize::Bounds;
 use crate::paper::{law_box, run_measure, Measure};
 use crate::road::RoadInput;
@@ -107,13 +107,21 @@ impl VehicleModel for SimulationConfig {
     }
 
     fn objective_at(&self, x: &[f64]) -> Result<(f64, SolverStatus)> {
-        // A passive system has no parameters: its objective is its own.
-        let s = if self.system.uses_gains() {
-            objective(&self.with_law_values(x))?
-        } else {
-            objective(self)?
-        };
+        let s = objective(&self.at_law_values(x))?;
         Ok((s.objective, s.status))
+    }
+
+    fn objectives_at(&self, xs: &[Vec<f64>], lanes: LaneWidth) -> Vec<Result<(f64, SolverStatus)>> {
+        let configs: Vec<SimulationConfig> = xs.iter().map(|x| self.at_law_values(x)).collect();
+        crate::run::objectives(&configs, lanes)
+            .0
+            .into_iter()
+            .map(|s| s.map(|s| (s.objective, s.status)))
+            .collect()
+    }
+
+    fn runs_in_lanes(&self) -> bool {
+        crate::run::runs_in_lanes(self)
     }
 
     fn linear_model(&self) -> Result<LinearModel> {
@@ -228,6 +236,18 @@ pub(super) static MODEL: ModelInfo = ModelInfo {
 };
 
 /// The quarter car of `s`: a half car's settings are refused, naming the model that has them.
+impl SimulationConfig {
+    /// The run with the law's parameters at `x`; a passive system has none, and its run is
+    /// its own.
+    fn at_law_values(&self, x: &[f64]) -> SimulationConfig {
+        if self.system.uses_gains() {
+            self.with_law_values(x)
+        } else {
+            self.clone()
+        }
+    }
+}
+
 fn build(s: &ModelSpec) -> Result<Box<dyn VehicleModel>> {
     refuse(
         "seat_y",

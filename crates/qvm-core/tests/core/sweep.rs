@@ -37,6 +37,7 @@ fn a_gain_sweep_is_the_objective_grid_in_any_thread_count() {
         t_end: None,
         half_car: None,
         model: None,
+        lanes: Default::default(),
     };
     let (bs, bu) = ([0.0, 1000.0, 2500.0], [500.0, 2800.0]);
     let points = grid(&[numbers("bs", &bs), numbers("bu", &bu)]).unwrap();
@@ -66,6 +67,7 @@ fn road_vehicle_and_law_parameters_apply() {
         t_end: None,
         half_car: None,
         model: None,
+        lanes: Default::default(),
     };
     let classes = (
         "class".to_string(),
@@ -121,6 +123,7 @@ fn a_failed_point_is_a_nan_row_and_a_bad_point_is_refused() {
         t_end: None,
         half_car: None,
         model: None,
+        lanes: Default::default(),
     };
     let rows = run(
         &base,
@@ -174,6 +177,7 @@ fn a_csh1_axis_moves_the_default_damper_range_with_it() {
         t_end: None,
         half_car: None,
         model: None,
+        lanes: Default::default(),
     };
     let points = grid(&[numbers("csh1", &[1000.0])]).unwrap();
     let f = run(&base, &points, &[Metric::F], Some(1))[0].values[0];
@@ -209,6 +213,7 @@ fn any_road_kinds_parameters_sweep_and_each_point_is_the_lone_run() {
         t_end: None,
         half_car: None,
         model: None,
+        lanes: Default::default(),
     };
     let alone = |kind: &'static qvm_core::road::RoadKind, given: &[(&str, f64)]| {
         let road = kind.road(given, &Default::default()).unwrap();
@@ -341,6 +346,7 @@ fn a_half_car_sweep_is_its_quarter_cars_at_dynamic_index_one() {
     let quarter = SweepBase {
         half_car: None,
         model: None,
+        lanes: Default::default(),
         ..half.clone()
     };
     let mut none = |_: &[SweepRow]| Ok(());
@@ -429,6 +435,7 @@ fn a_half_car_sweeps_one_axle_at_a_time() {
     let quarter = SweepBase {
         half_car: None,
         model: None,
+        lanes: Default::default(),
         ..half.clone()
     };
     let e = sweep(
@@ -491,6 +498,7 @@ fn decoupled_half_sweep(
             seat,
         }),
         model: None,
+        lanes: Default::default(),
     };
     (base, frame)
 }
@@ -511,6 +519,7 @@ fn axle_sweep(
         t_end: Some(frame.end().unwrap()),
         half_car: None,
         model: None,
+        lanes: Default::default(),
     }
 }
 
@@ -532,6 +541,7 @@ fn full_car_base(system: SystemKind, track: qvm_core::full_car::Track) -> SweepB
                 qvm_core::vehicle_model::model_named("full-car").unwrap(),
             )
         }),
+        lanes: Default::default(),
     }
 }
 
@@ -667,6 +677,7 @@ fn a_full_car_sweep_refuses_what_does_not_apply() {
     // On the quarter car, a body's key is refused naming the models that have one.
     let quarter = SweepBase {
         model: None,
+        lanes: Default::default(),
         ..base.clone()
     };
     let e = qvm_core::sweep::check(

@@ -11,7 +11,7 @@ use crate::model::laws::RunLaw;
 use crate::model::skyhook::skyhook_force;
 use crate::model::tire_contact::TireContact;
 use crate::ode::{Lane, LaneSystem, Real};
-use crate::road::Road;
+use crate::road::{lane_heights, Road, RoadInput};
 
 /// What the lanes' runs share, which a batch must hold alike: the element form and whether an
 /// actuator (rather than the passive damper) acts.
@@ -21,9 +21,10 @@ pub(crate) struct LaneKind {
     active: bool,
 }
 
-/// `L` quarter cars' parameters, lane by lane.
-pub(crate) struct QuarterCarLanes<const L: usize> {
+/// `L` quarter cars' parameters and roads, lane by lane.
+pub(crate) struct QuarterCarLanes<'r, const L: usize> {
     kind: LaneKind,
+    roads: [Option<&'r RoadInput>; L],
     k: Coefficients<Lane<L>>,
     inv_mass: [Lane<L>; 2],
     load: Lane<L>,
@@ -41,21 +42,21 @@ impl<R: Road + ?Sized> QuarterCar<'_, R, RunLaw> {
             (Device::Actuator, RunLaw::Skyhook(_)) => true,
             _ => return None,
         };
-        (self.tire_contact == TireContact::Bilateral && self.actuator.sample_rate.is_none()).then_some(
-            LaneKind {
+        (self.tire_contact == TireContact::Bilateral && self.actuator.sample_rate.is_none())
+            .then_some(LaneKind {
                 form: self.elements.form(),
                 active,
-            },
-        )
+            })
     }
 }
 
-impl<const L: usize> QuarterCarLanes<L> {
+impl<const L: usize> QuarterCarLanes<'_, L> {
     /// Lanes for runs of `kind`, each empty until set.
     pub(crate) fn new(kind: LaneKind) -> Self {
         let zero = Lane::splat(0.0);
         QuarterCarLanes {
             kind,
+            roads: [None; L],
             k: Coefficients {
                 spring: [zero; 2],
                 damper: [zero; 2],
@@ -69,11 +70,16 @@ impl<const L: usize> QuarterCarLanes<L> {
     }
 }
 
-impl<'r, R: Road + ?Sized, const L: usize> LaneSystem<QuarterCar<'r, R, RunLaw>, 4, L>
-    for QuarterCarLanes<L>
+impl<'r, const L: usize> LaneSystem<QuarterCar<'r, RoadInput, RunLaw>, 4, L>
+    for QuarterCarLanes<'r, L>
 {
-    fn set(&mut self, i: usize, car: &QuarterCar<'r, R, RunLaw>) {
-        debug_assert_eq!(car.lane_kind(), Some(self.kind), "a car of the batch's kind");
+    fn set(&mut self, i: usize, car: &QuarterCar<'r, RoadInput, RunLaw>) {
+        debug_assert_eq!(
+            car.lane_kind(),
+            Some(self.kind),
+            "a car of the batch's kind"
+        );
+        self.roads[i] = Some(car.road);
         let k = car.elements.coefficients();
         for (lane, v) in self.k.spring.iter_mut().zip(k.spring) {
             lane.0[i] = v;
@@ -92,6 +98,15 @@ impl<'r, R: Road + ?Sized, const L: usize> LaneSystem<QuarterCar<'r, R, RunLaw>,
             self.gains[1].0[i] = s.gains.bu;
         }
         self.limit.0[i] = car.actuator.force_limit;
+    }
+
+    fn clear(&mut self, i: usize) {
+        self.roads[i] = None;
+    }
+
+    #[inline(always)]
+    fn inputs(&self, times: &[Lane<L>; 6], out: &mut [Lane<L>; 6]) {
+        lane_heights(&self.roads, times, out);
     }
 
     #[inline(always)]

@@ -93,8 +93,16 @@ impl Coupling {
 /// Body and wheel accelerations from the spring, device and tire forces and `[1/m_s, 1/m_u]`,
 /// in one lane or several.
 #[inline(always)]
-fn body_and_wheel<T: crate::ode::Real>(spring: T, device: T, tire: T, [inv_ms, inv_mu]: [T; 2]) -> (T, T) {
-    ((-spring + device) * inv_ms, (spring - device - tire) * inv_mu)
+fn body_and_wheel<T: crate::ode::Real>(
+    spring: T,
+    device: T,
+    tire: T,
+    [inv_ms, inv_mu]: [T; 2],
+) -> (T, T) {
+    (
+        (-spring + device) * inv_ms,
+        (spring - device - tire) * inv_mu,
+    )
 }
 
 /// A quarter vehicle on a road: the right-hand side and its derived outputs.

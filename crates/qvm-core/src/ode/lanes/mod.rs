@@ -16,12 +16,12 @@ mod stages;
 
 pub use real::{Lane, Real};
 
-use super::driver::{mean_square, stage_times, Begun, Run, Trial};
+use super::driver::{mean_square, Begun, Run, Trial};
 use super::output::Output;
 use super::{OdeSystem, Problem, SolverOptions, SolverReport, SolverStatus};
 use crate::error::{QvmError, Result};
 use nalgebra::SVector;
-use stages::{stages_on, LaneStart};
+use stages::{stages_on, LaneStages, LaneStart};
 
 /// A system's right-hand side in `L` lanes, each lane holding one system's parameters.
 ///
@@ -31,6 +31,11 @@ use stages::{stages_on, LaneStart};
 pub trait LaneSystem<S: OdeSystem<N>, const N: usize, const L: usize> {
     /// Lane `i` takes `sys`'s parameters.
     fn set(&mut self, i: usize, sys: &S);
+    /// Lane `i` holds no run any more.
+    fn clear(&mut self, i: usize);
+    /// The system's inputs at the lanes' stage times `times[s][lane]`, into `out` (each lane
+    /// the lone system's [`OdeSystem::inputs`] bit for bit; an empty lane's are any).
+    fn inputs(&self, times: &[Lane<L>; 6], out: &mut [Lane<L>; 6]);
     /// The derivative and the monitor's value in every lane at the states `y` (component by
     /// component) with the inputs `input`.
     fn derivative(&self, y: &[Lane<L>; N], input: Lane<L>) -> ([Lane<L>; N], Lane<L>);
@@ -162,6 +167,7 @@ where
     let mut slots: [Option<Slot<N, S::Mode>>; L] = std::array::from_fn(|_| None);
     let mut next = 0;
     let mut occupancy = Occupancy::default();
+    let mut st = LaneStages::<N, L>::new();
     loop {
         // Every lane gets a trial to make: its run's next, or the next job's first.
         for (lane, slot) in slots.iter_mut().enumerate() {
@@ -179,6 +185,7 @@ where
                 }
                 // The step budget is spent, or the step size underflowed.
                 let s = slot.take().expect("the lane has a run");
+                pack.clear(lane);
                 let mut run = s.run;
                 if s.begun.is_some() {
                     run.status = SolverStatus::StepSizeUnderflow { t: run.t };
@@ -191,10 +198,11 @@ where
         }
         // The lanes' starts, structure of arrays; an empty lane computes on zeros.
         let mut start = LaneStart {
+            t: Lane::splat(0.0),
+            t_new: Lane::splat(0.0),
             y: [Lane::splat(0.0); N],
             f: [Lane::splat(0.0); N],
             h: Lane::splat(0.0),
-            inputs: [Lane::splat(0.0); 6],
         };
         for (lane, slot) in slots.iter().enumerate() {
             let Some(s) = slot else { continue };
@@ -204,17 +212,12 @@ where
                 start.f[c].0[lane] = s.run.f[c];
             }
             start.h.0[lane] = h;
-            let mut inputs = [0.0; 6];
-            jobs[s.job]
-                .0
-                .inputs(&stage_times(s.run.t, h, t_new), &mut inputs);
-            for (i, v) in inputs.into_iter().enumerate() {
-                start.inputs[i].0[lane] = v;
-            }
+            start.t.0[lane] = s.run.t;
+            start.t_new.0[lane] = t_new;
             occupancy.busy += 1;
         }
         occupancy.total += L as u64;
-        let st = stages_on(arch, pack, &start, &opts);
+        stages_on(arch, pack, &start, &opts, &mut st);
         for (lane, slot) in slots.iter_mut().enumerate() {
             let Some(s) = slot.as_mut() else { continue };
             s.run.stats.nfev += 6;
@@ -249,11 +252,18 @@ where
             };
             let stop = begun.stop;
             let (sys, job) = (jobs[s.job].0, s.job);
-            s.run
-                .finish_step(sys, &opts, &mut outputs[job], trial, (&k, &stage_y, &stage_g), stop);
+            s.run.finish_step(
+                sys,
+                &opts,
+                &mut outputs[job],
+                trial,
+                (&k, &stage_y, &stage_g),
+                stop,
+            );
             s.begun = None;
             if !s.run.running() {
                 let s = slot.take().expect("the lane has a run");
+                pack.clear(lane);
                 reports[s.job] = Some(Ok(s.run.end(&mut outputs[s.job])));
             }
         }
@@ -311,4 +321,3 @@ where
     }
     None
 }
-

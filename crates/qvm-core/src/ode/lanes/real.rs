@@ -7,7 +7,12 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 /// `f64` operation lane by lane (no fused multiply-add), so a lane's result is the lone
 /// computation's bit for bit.
 pub trait Real:
-    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
 {
     /// `v` in every lane.
     fn splat(v: f64) -> Self;
@@ -95,6 +100,16 @@ impl<const L: usize> Real for Lane<L> {
     }
     #[inline(always)]
     fn clamp(self, lo: Self, hi: Self) -> Self {
-        Lane(std::array::from_fn(|i| self.0[i].clamp(lo.0[i], hi.0[i])))
+        // `f64::clamp`'s own steps, without its `lo <= hi` check (callers validate the bounds).
+        Lane(std::array::from_fn(|i| {
+            let mut x = self.0[i];
+            if x < lo.0[i] {
+                x = lo.0[i];
+            }
+            if x > hi.0[i] {
+                x = hi.0[i];
+            }
+            x
+        }))
     }
 }

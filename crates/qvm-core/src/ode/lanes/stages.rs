@@ -3,7 +3,7 @@
 
 use super::real::{Lane, Real};
 use super::LaneSystem;
-use crate::ode::tableau::{A, B, E};
+use crate::ode::tableau::{A, B, C, E};
 use crate::ode::{OdeSystem, SolverOptions};
 
 /// A trial's stages in every lane: derivatives, states, the monitor, the new state and the
@@ -17,75 +17,94 @@ pub(super) struct LaneStages<const N: usize, const L: usize> {
     pub(super) weighted_error: [Lane<L>; N],
 }
 
-/// What a trial starts from in every lane: the state, its derivative, the signed step and the
-/// input at each stage after the first.
+/// What a trial starts from in every lane: its time and end, the state, its derivative and
+/// the signed step.
 pub(super) struct LaneStart<const N: usize, const L: usize> {
+    pub(super) t: Lane<L>,
+    pub(super) t_new: Lane<L>,
     pub(super) y: [Lane<L>; N],
     pub(super) f: [Lane<L>; N],
     pub(super) h: Lane<L>,
-    pub(super) inputs: [Lane<L>; 6],
 }
 
-/// `y + h Σ c_j k_j`, in `driver::advance`'s order.
+/// `y + h Σ c_j k_j`, in `driver::advance`'s order, into `out`.
 #[inline(always)]
 fn advance<const N: usize, const L: usize>(
+    out: &mut [Lane<L>; N],
     y: &[Lane<L>; N],
     h: Lane<L>,
     k: &[[Lane<L>; N]],
     c: &[f64],
-) -> [Lane<L>; N] {
+) {
     let last = k.len() - 1;
-    std::array::from_fn(|i| {
-        let mut earlier = Lane::splat(0.0);
-        for (kj, cj) in k[..last].iter().zip(c) {
-            earlier = earlier + kj[i] * Lane::splat(*cj);
+    let mut earlier = [Lane::splat(0.0); N];
+    for (kj, cj) in k[..last].iter().zip(c) {
+        let cj = Lane::splat(*cj);
+        for i in 0..N {
+            earlier[i] = earlier[i] + kj[i] * cj;
         }
-        (y[i] + earlier * h) + k[last][i] * (Lane::splat(c[last]) * h)
-    })
+    }
+    let ch = Lane::splat(c[last]) * h;
+    for i in 0..N {
+        out[i] = (y[i] + earlier[i] * h) + k[last][i] * ch;
+    }
 }
 
-/// The stages of one trial in every lane.
+/// The stages of one trial in every lane, into `out`.
 #[inline(always)]
 pub(super) fn stages<P, S, const N: usize, const L: usize>(
     pack: &P,
     start: &LaneStart<N, L>,
     opts: &SolverOptions,
-) -> LaneStages<N, L>
-where
+    out: &mut LaneStages<N, L>,
+) where
     S: OdeSystem<N>,
     P: LaneSystem<S, N, L>,
 {
-    let zero = [Lane::splat(0.0); N];
-    let mut k = [zero; 7];
-    let mut y = [zero; 6];
-    let mut g = [Lane::splat(0.0); 6];
-    k[0] = start.f;
-    y[0] = start.y;
+    // The stage times and the end (`driver::stage_times`), and the inputs there.
+    let mut times = [start.t_new; 6];
     for s in 1..6 {
-        y[s] = advance(&start.y, start.h, &k[..s], &A[s][..s]);
-        (k[s], g[s]) = pack.derivative(&y[s], start.inputs[s - 1]);
+        times[s - 1] = start.t + Lane::splat(C[s]) * start.h;
     }
-    let y_new = advance(&start.y, start.h, &k[..6], &B);
+    let mut inputs = [Lane::splat(0.0); 6];
+    pack.inputs(&times, &mut inputs);
+    out.k[0] = start.f;
+    out.y[0] = start.y;
+    for s in 1..6 {
+        advance(&mut out.y[s], &start.y, start.h, &out.k[..s], &A[s][..s]);
+        (out.k[s], out.g[s]) = pack.derivative(&out.y[s], inputs[s - 1]);
+    }
+    advance(&mut out.y_new, &start.y, start.h, &out.k[..6], &B);
     let (atol, rtol) = (Lane::splat(opts.atol), Lane::splat(opts.rtol));
-    let h_over_scale: [Lane<L>; N] = std::array::from_fn(|i| {
-        start.h / (atol + start.y[i].abs().max(y_new[i].abs()) * rtol)
-    });
-    let (f_new, g_end) = pack.derivative(&y_new, start.inputs[5]);
-    k[6] = f_new;
-    let weighted_error = std::array::from_fn(|i| {
-        let mut e = Lane::splat(0.0);
-        for (kj, ej) in k.iter().zip(E.iter()) {
-            e = e + kj[i] * Lane::splat(*ej);
+    let mut h_over_scale = [Lane::splat(0.0); N];
+    for i in 0..N {
+        h_over_scale[i] = start.h / (atol + start.y[i].abs().max(out.y_new[i].abs()) * rtol);
+    }
+    (out.k[6], out.g_end) = pack.derivative(&out.y_new, inputs[5]);
+    let mut e = [Lane::splat(0.0); N];
+    for (kj, ej) in out.k.iter().zip(E.iter()) {
+        let ej = Lane::splat(*ej);
+        for i in 0..N {
+            e[i] = e[i] + kj[i] * ej;
         }
-        e * h_over_scale[i]
-    });
-    LaneStages {
-        k,
-        y,
-        g,
-        y_new,
-        g_end,
-        weighted_error,
+    }
+    for i in 0..N {
+        out.weighted_error[i] = e[i] * h_over_scale[i];
+    }
+}
+
+impl<const N: usize, const L: usize> LaneStages<N, L> {
+    /// Room for a trial's stages.
+    pub(super) fn new() -> Self {
+        let zero = [Lane::splat(0.0); N];
+        LaneStages {
+            k: [zero; 7],
+            y: [zero; 6],
+            g: [Lane::splat(0.0); 6],
+            y_new: zero,
+            g_end: Lane::splat(0.0),
+            weighted_error: zero,
+        }
     }
 }
 
@@ -97,8 +116,8 @@ pub(super) fn stages_on<P, S, const N: usize, const L: usize>(
     pack: &P,
     start: &LaneStart<N, L>,
     opts: &SolverOptions,
-) -> LaneStages<N, L>
-where
+    out: &mut LaneStages<N, L>,
+) where
     S: OdeSystem<N>,
     P: LaneSystem<S, N, L>,
 {
@@ -106,14 +125,15 @@ where
         pack: &'a P,
         start: &'a LaneStart<N, L>,
         opts: &'a SolverOptions,
+        out: &'a mut LaneStages<N, L>,
     }
     impl<P, const N: usize, const L: usize> Op<'_, P, N, L> {
         #[inline(always)]
-        fn run<S: OdeSystem<N>>(self) -> LaneStages<N, L>
+        fn run<S: OdeSystem<N>>(self)
         where
             P: LaneSystem<S, N, L>,
         {
-            stages(self.pack, self.start, self.opts)
+            stages(self.pack, self.start, self.opts, self.out)
         }
     }
     struct Dispatch<'a, P, S, const N: usize, const L: usize>(
@@ -125,14 +145,19 @@ where
         S: OdeSystem<N>,
         P: LaneSystem<S, N, L>,
     {
-        type Output = LaneStages<N, L>;
+        type Output = ();
         #[inline(always)]
         fn with_simd<Simd: pulp::Simd>(self, _: Simd) -> Self::Output {
             self.0.run::<S>()
         }
     }
     arch.dispatch(Dispatch::<P, S, N, L>(
-        Op { pack, start, opts },
+        Op {
+            pack,
+            start,
+            opts,
+            out,
+        },
         std::marker::PhantomData,
     ))
 }
