@@ -38,9 +38,18 @@ pub fn objectives(
     configs: &[SimulationConfig],
     width: LaneWidth,
 ) -> (Vec<Result<RunSummary>>, Occupancy) {
+    objectives_on(configs, width, pulp::Arch::new())
+}
+
+/// [`objectives`] with the lanes' stages compiled for `arch`.
+fn objectives_on(
+    configs: &[SimulationConfig],
+    width: LaneWidth,
+    arch: pulp::Arch,
+) -> (Vec<Result<RunSummary>>, Occupancy) {
     match width.lanes() {
-        4 => in_lanes::<4>(configs),
-        8 => in_lanes::<8>(configs),
+        4 => in_lanes::<4>(configs, arch),
+        8 => in_lanes::<8>(configs, arch),
         _ => (
             configs.iter().map(objective).collect(),
             Occupancy::default(),
@@ -51,10 +60,14 @@ pub fn objectives(
 /// Whether `config`'s objective runs in lanes: it never switches (the passive damper, or the
 /// ideal continuous actuator with the paper's skyhook, on the bilateral tire, with no lag).
 pub fn runs_in_lanes(config: &SimulationConfig) -> bool {
+    lane_run(config).is_some_and(|r| r.model().is_ok_and(|car| car.lane_kind().is_some()))
+}
+
+/// The objective's run of `config` when it has no actuator lag (a lag is a fifth state).
+fn lane_run(config: &SimulationConfig) -> Option<SimulationConfig> {
     objective_config(config)
         .ok()
         .filter(|r| r.actuator.lag == 0.0 || !r.system.uses_gains())
-        .is_some_and(|r| r.model().is_ok_and(|car| car.lane_kind().is_some()))
 }
 
 /// The lanes of a batch from those `given` (the core's default when none): a width given
@@ -72,16 +85,11 @@ pub fn lane_width(given: Option<LaneWidth>, applies: bool) -> Result<LaneWidth> 
     }
 }
 
-fn in_lanes<const L: usize>(configs: &[SimulationConfig]) -> (Vec<Result<RunSummary>>, Occupancy) {
-    let runs: Vec<Option<SimulationConfig>> = configs
-        .iter()
-        .map(|c| {
-            objective_config(c)
-                .ok()
-                .filter(|r| r.actuator.lag == 0.0 || !r.system.uses_gains())
-        })
-        .collect();
-    // (`runs_in_lanes` is this filter and the car's kind, one configuration at a time.)
+fn in_lanes<const L: usize>(
+    configs: &[SimulationConfig],
+    arch: pulp::Arch,
+) -> (Vec<Result<RunSummary>>, Occupancy) {
+    let runs: Vec<Option<SimulationConfig>> = configs.iter().map(lane_run).collect();
     let cars: Vec<Option<QuarterCar<'_, _, _>>> = runs
         .iter()
         .map(|r| {
@@ -127,7 +135,8 @@ fn in_lanes<const L: usize>(configs: &[SimulationConfig]) -> (Vec<Result<RunSumm
         let mut peaks = vec![Peak::default(); jobs.len()];
         let mut pack = QuarterCarLanes::<L>::new(kind);
         let solver = &runs[*first].as_ref().unwrap().solver;
-        let Ok((reports, used)) = ode::solve_lanes(&mut pack, &jobs, solver, &mut peaks) else {
+        let Ok((reports, used)) = ode::solve_lanes_on(arch, &mut pack, &jobs, solver, &mut peaks)
+        else {
             continue;
         };
         occupancy.add(used);
@@ -169,6 +178,18 @@ mod tests {
             }
         }
         out
+    }
+
+    /// The baseline build of the stages (SSE2) and the widest this CPU has give the same bits.
+    #[test]
+    fn every_instruction_set_gives_the_same_bits() {
+        let cfgs = grid(SystemKind::Active);
+        let (widest, _) = objectives_on(&cfgs, LaneWidth::Four, pulp::Arch::new());
+        let (baseline, used) = objectives_on(&cfgs, LaneWidth::Four, pulp::Arch::Scalar);
+        assert!(used.busy > 0);
+        for (a, b) in widest.iter().zip(&baseline) {
+            assert_eq!(a.as_ref().unwrap(), b.as_ref().unwrap());
+        }
     }
 
     #[test]

@@ -10,6 +10,7 @@ mod frequency;
 mod full_car;
 mod half_car;
 mod iso;
+mod lanes;
 mod laws;
 mod liftoff;
 mod model_registry;

@@ -153,7 +153,27 @@ pub fn solve_lanes<P, S, O, const N: usize, const L: usize>(
     jobs: &[(&S, Problem<'_, N>)],
     opts: &SolverOptions,
     outputs: &mut [O],
-) -> Result<(Vec<Result<SolverReport<N, S::Mode>>>, Occupancy)>
+) -> Result<LaneReports<N, S::Mode>>
+where
+    S: OdeSystem<N>,
+    P: LaneSystem<S, N, L>,
+    O: Output<N, S::Mode>,
+{
+    solve_lanes_on(pulp::Arch::new(), pack, jobs, opts, outputs)
+}
+
+/// Each job's report (or why it was refused) and the lanes' occupancy.
+pub type LaneReports<const N: usize, M> = (Vec<Result<SolverReport<N, M>>>, Occupancy);
+
+/// [`solve_lanes`] with the stages compiled for `arch` (the tests compare the baseline's bits
+/// with the widest unit's).
+pub(crate) fn solve_lanes_on<P, S, O, const N: usize, const L: usize>(
+    arch: pulp::Arch,
+    pack: &mut P,
+    jobs: &[(&S, Problem<'_, N>)],
+    opts: &SolverOptions,
+    outputs: &mut [O],
+) -> Result<LaneReports<N, S::Mode>>
 where
     S: OdeSystem<N>,
     P: LaneSystem<S, N, L>,
@@ -161,7 +181,6 @@ where
 {
     assert_eq!(jobs.len(), outputs.len(), "one output per job");
     let opts = opts.validated()?;
-    let arch = pulp::Arch::new();
     let mut reports: Vec<Option<Result<SolverReport<N, S::Mode>>>> =
         (0..jobs.len()).map(|_| None).collect();
     let mut slots: [Option<Slot<N, S::Mode>>; L] = std::array::from_fn(|_| None);
