@@ -244,7 +244,8 @@ where
                 st.weighted_error[c].at(lane)
             }));
             let begun = s.begun.as_mut().expect("a trial is under way");
-            if !(err_squared < 1.0) {
+            // The lone trial accepts `err_squared < 1.0`: anything else (NaN too) is rejected.
+            if err_squared >= 1.0 || err_squared.is_nan() {
                 s.run.reject(begun, err_squared);
                 continue;
             }

@@ -1,6 +1,9 @@
 //! One trial step of every lane at once, in structure-of-arrays form: the lone trial's stages
 //! (`driver::Run::trial`) with the same operations in the same order, lane by lane.
 
+// The stages index several arrays by one component in step; index loops say that plainly.
+#![allow(clippy::needless_range_loop)]
+
 use super::real::{Lane, Real};
 use super::LaneSystem;
 use crate::ode::tableau::{A, B, C, E};
