@@ -42,7 +42,7 @@ def test_a_sweep_is_the_same_bits_at_every_width():
     with pytest.raises(ValueError, match="lanes"):
         qvm_rs.sweep(params, ["a_w"], system="active", lanes=4)
     with pytest.raises(ValueError, match="lanes"):
-        qvm_rs.sweep(params, ["f"], system="semi-active", lanes=4)
+        qvm_rs.sweep(params, ["f"], system="active", lanes=4, lag=0.01)
 
 
 def test_the_dask_path_runs_its_chunks_in_lanes():
@@ -61,12 +61,12 @@ def test_a_bad_width_names_the_keyword(bad, error):
 
 
 def test_a_width_where_no_run_takes_lanes_is_refused():
-    with pytest.raises(ValueError, match="lanes.*never switch"):
-        qvm_rs.objective_grid("semi-active", BS, BU, lanes=4)
+    with pytest.raises(ValueError, match="lanes.*paper's skyhook"):
+        qvm_rs.objective_grid("semi-active", BS, BU, lanes=4, law="groundhook", bg=1000.0)
     with pytest.raises(ValueError, match="lanes"):
         qvm_rs.objective_grid("active", BS, BU, lanes=8, vehicle=qvm_rs.HalfCar())
     # 'auto' and 1 apply everywhere.
-    qvm_rs.objective_grid("semi-active", BS[:2], BU[:2], lanes="auto")
+    qvm_rs.objective_grid("active", BS[:2], BU[:2], lanes="auto", vehicle=qvm_rs.HalfCar())
 
 
 def test_the_cli_landscape_is_the_same_bytes_at_every_width():
@@ -79,7 +79,7 @@ def test_the_cli_landscape_is_the_same_bytes_at_every_width():
     assert landscape() == alone
     rows = list(csv.reader(io.StringIO(alone)))
     assert rows[0] == ["bs", "bu", "f"] and len(rows) == 21
-    refused = subprocess.run([_cli(), "landscape", "--system", "semi-active", "--lanes", "4"],
+    refused = subprocess.run([_cli(), "landscape", "--system", "semi-active", "--law", "sh-add", "--lanes", "4"],
                              check=False, capture_output=True, text=True)
     assert refused.returncode == 2 and "--lanes" in refused.stderr
 

@@ -4,7 +4,7 @@
 use crate::error::{QvmError, Result};
 use crate::ode::LaneWidth;
 use crate::run::{simulate, Simulation, SimulationConfig};
-use crate::vehicle_model::{positions, VehicleModel};
+use crate::vehicle_model::{objective_value, positions, VehicleModel};
 use rayon::prelude::*;
 
 /// The most worker threads a batch starts.
@@ -169,10 +169,7 @@ pub fn objective_grid_observed(
                 let values: Vec<f64> = model
                     .objectives_at(part, lanes)
                     .into_iter()
-                    .map(|r| match r {
-                        Ok((f, status)) if status.is_success() => f,
-                        _ => f64::NAN,
-                    })
+                    .map(objective_value)
                     .collect();
                 part.iter().for_each(|_| done());
                 values

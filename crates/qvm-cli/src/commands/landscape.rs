@@ -22,8 +22,8 @@ pub struct LandscapeArgs {
     /// Worker threads (all cores by default).
     #[arg(long)]
     threads: Option<usize>,
-    /// SIMD lanes for the quarter car's runs that never switch (passive; active with the
-    /// ideal actuator and the paper's skyhook): auto (the widest the CPU has), 1 (each run
+    /// SIMD lanes for the quarter car's runs of the passive damper or the paper's skyhook (on
+    /// the actuator or the on-off damper, no lag): auto (the widest the CPU has), 1 (each run
     /// alone), 4 or 8. Every width gives the same bits. [default: auto]
     #[arg(long, value_parser = crate::args::parse_lanes)]
     lanes: Option<qvm_core::ode::LaneWidth>,

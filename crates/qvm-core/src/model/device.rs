@@ -75,6 +75,17 @@ pub struct Forces {
 /// acceleration): `D_eq = F_s - F_t m_s / (m_s + m_u)`.
 #[inline]
 pub fn equivalent_force(spring: f64, tire: f64, ms: f64, total_mass: f64) -> f64 {
+    equivalent_force_of(spring, tire, ms, total_mass)
+}
+
+/// [`equivalent_force`] in one lane or several.
+#[inline(always)]
+pub(crate) fn equivalent_force_of<T: crate::ode::Real>(
+    spring: T,
+    tire: T,
+    ms: T,
+    total_mass: T,
+) -> T {
     spring - tire * ms / total_mass
 }
 

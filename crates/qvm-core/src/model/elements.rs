@@ -32,6 +32,12 @@ impl ElementForm {
     }
 }
 
+/// The quadratic damper's force `c1 v + c2 v |v|` (Eq. 14), in one lane or several.
+#[inline(always)]
+pub(crate) fn quadratic_damper<T: Real>([c1, c2]: [T; 2], rel: T) -> T {
+    c1 * rel + c2 * rel * rel.abs()
+}
+
 /// The coefficients the element laws of a form read: the spring's `[k_1, k_3]`, the damper's
 /// `[c_1, c_2]` and the tire's `[k_1, k_2, k_3]` (the linear forms read the first of each), in
 /// numbers of one lane or several ([`Real`]).
@@ -58,7 +64,7 @@ impl ElementForm {
     pub(crate) fn damper<T: Real>(self, k: &Coefficients<T>, rel: T) -> T {
         let [c1, c2] = k.damper;
         match self {
-            ElementForm::NonLinear => c1 * rel + c2 * rel * rel.abs(),
+            ElementForm::NonLinear => quadratic_damper([c1, c2], rel),
             ElementForm::Linear | ElementForm::Tangent => c1 * rel,
         }
     }

@@ -3,6 +3,7 @@
 use super::controller::ControllerState;
 use super::dense::Interpolant;
 use super::events::{earliest_guard_crossing, MonitorTracker, ZenoGuard};
+use super::lanes::Real;
 use super::output::{Callback, GridTimes, Output, OutputGrid, Sink};
 use super::problem::Problem;
 use super::tableau::{A, B, C, E};
@@ -13,7 +14,7 @@ use nalgebra::SVector;
 /// `y + h Σ c_j k_j`, summed so that only the newest stage's term waits for its evaluation:
 /// `(y + h Σ_{j<last} c_j k_j) + (c_last h) k_last`.
 #[inline(always)]
-pub(super) fn advance<const N: usize>(
+fn advance<const N: usize>(
     y: &SVector<f64, N>,
     h: f64,
     k: &[SVector<f64, N>],
@@ -33,20 +34,27 @@ pub(super) fn mean_square<const N: usize>(x: &SVector<f64, N>) -> f64 {
 }
 
 /// `h` over the error scale `atol + rtol max(|a|, |b|)` of a component that goes from `a` to
-/// `b`.
+/// `b`, in one lane or several.
 #[inline(always)]
-pub(super) fn error_weight(h: f64, a: f64, b: f64, opts: &SolverOptions) -> f64 {
-    h / (opts.atol + a.abs().max(b.abs()) * opts.rtol)
+pub(super) fn error_weight<T: Real>(h: T, a: T, b: T, opts: &SolverOptions) -> T {
+    h / (T::splat(opts.atol) + a.abs().max(b.abs()) * T::splat(opts.rtol))
 }
 
-/// A trial's five interior stage times and its end, `t + c_s h` and `t_new`.
+/// A trial's five interior stage times and its end, `t + c_s h` and `t_new`, in one lane or
+/// several.
 #[inline(always)]
-pub(super) fn stage_times(t: f64, h: f64, t_new: f64) -> [f64; 6] {
+pub(super) fn stage_times<T: Real>(t: T, h: T, t_new: T) -> [T; 6] {
     let mut times = [t_new; 6];
     for s in 1..6 {
-        times[s - 1] = t + C[s] * h;
+        times[s - 1] = t + T::splat(C[s]) * h;
     }
     times
+}
+
+/// Whether a trial with squared error norm `err_squared` passes (NaN does not).
+#[inline(always)]
+pub(super) fn passes(err_squared: f64) -> bool {
+    err_squared < 1.0
 }
 
 fn rms_norm<const N: usize>(x: &SVector<f64, N>) -> f64 {
@@ -453,7 +461,7 @@ impl<const N: usize, M: Copy + PartialEq + std::fmt::Debug> Run<N, M> {
             // The squared norm decides (‖err‖ < 1 as ‖err‖² < 1), and the integral controller
             // takes its factor from the square, so no square root delays the next step.
             let err_squared = mean_square(&e.component_mul(&h_over_scale));
-            if err_squared < 1.0 {
+            if passes(err_squared) {
                 return Some(Trial {
                     t_new,
                     h,

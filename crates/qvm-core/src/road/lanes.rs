@@ -20,9 +20,13 @@ pub(crate) fn lane_heights<const L: usize>(
     let mut cosine = [false; L];
     for (lane, road) in roads.iter().enumerate() {
         let ts: [f64; 6] = std::array::from_fn(|s| times[s].at(lane));
-        match road {
-            // A step never crosses a bump's ends (they are breakpoints): one piece holds all.
-            Some(RoadInput::Bumps(b)) if let Some(under) = b.bump_under(&ts) => {
+        // A step never crosses a bump's ends (they are breakpoints): one piece holds all.
+        let piece = match road {
+            Some(RoadInput::Bumps(b)) => b.bump_under(&ts),
+            _ => None,
+        };
+        match (road, piece) {
+            (_, Some(under)) => {
                 cosine[lane] = true;
                 if let Some(bump) = under {
                     (height[lane], start[lane], duration[lane]) =
@@ -30,14 +34,14 @@ pub(crate) fn lane_heights<const L: usize>(
                     on[lane] = true;
                 }
             }
-            Some(r) => {
+            (Some(r), None) => {
                 let mut hs = [0.0; 6];
                 r.heights(&ts, &mut hs);
                 for s in 0..6 {
                     out[s].0[lane] = hs[s];
                 }
             }
-            None => {
+            (None, None) => {
                 for o in out.iter_mut() {
                     o.0[lane] = 0.0;
                 }

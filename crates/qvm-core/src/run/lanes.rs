@@ -1,29 +1,18 @@
-//! Many runs' objectives at once: the runs that never switch go through SIMD lanes
-//! ([`crate::ode::solve_lanes`]), the others alone; each summary is [`objective`]'s bit for bit.
+//! Many runs' objectives at once: the quarter car's runs with the passive damper or the paper's
+//! skyhook go through SIMD lanes ([`crate::ode::solve_lanes`]), the others alone; each summary
+//! is [`objective`]'s bit for bit.
 
 use super::execute::start_of;
-use super::simulate::{objective, objective_config, objective_summary};
+use super::simulate::{objective, objective_config, objective_summary, Peak};
 use super::spec::SimulationConfig;
 use super::summary::{summarise, RunSummary};
 use crate::error::Result;
-use crate::model::{Mode, QuarterCar, QuarterCarLanes, State};
+use crate::model::{QuarterCar, QuarterCarLanes, State};
 use crate::ode::{self, LaneWidth, Occupancy, OdeSystem};
 
-/// The objective's one output: the largest body displacement of its samples (its ends).
-#[derive(Clone, Copy, Default)]
-struct Peak(f64);
-
-impl ode::Output<4, Mode> for Peak {
-    #[inline]
-    fn sample(&mut self, _t: f64, x: &State, _mode: Mode) -> bool {
-        self.0 = self.0.max(x[0].abs());
-        true
-    }
-}
-
-/// [`objective`] of every configuration, with the runs that never switch (the passive damper,
-/// and the ideal continuous actuator with the paper's skyhook, on the bilateral tire) in
-/// `width`'s lanes, and how busy the lanes were.
+/// [`objective`] of every configuration, with the runs of the passive damper and of the
+/// paper's skyhook on the actuator or the paper's on-off damper (either tire, a continuous or
+/// sampled controller, no lag) in `width`'s lanes, and how busy the lanes were.
 ///
 /// ```
 /// use qvm_core::{objective, objectives, ode::LaneWidth, SimulationConfig, SystemKind};
@@ -57,8 +46,8 @@ fn objectives_on(
     }
 }
 
-/// Whether `config`'s objective runs in lanes: it never switches (the passive damper, or the
-/// ideal continuous actuator with the paper's skyhook, on the bilateral tire, with no lag).
+/// Whether `config`'s objective runs in lanes: the passive damper, or the paper's skyhook on
+/// the actuator or the on-off damper, with no actuator lag.
 pub fn runs_in_lanes(config: &SimulationConfig) -> bool {
     lane_run(config).is_some_and(|r| r.model().is_ok_and(|car| car.lane_kind().is_some()))
 }
@@ -77,7 +66,7 @@ pub fn lane_width(given: Option<LaneWidth>, applies: bool) -> Result<LaneWidth> 
         Some(w) if w != LaneWidth::Widest && w != LaneWidth::One && !applies => {
             Err(crate::error::QvmError::Inconsistent {
                 field: "lanes".into(),
-                reason: "batches only the quarter car's runs that never switch (the passive damper, or the ideal continuous actuator with the paper's skyhook, on the bilateral tire), measured by their objective's summary alone (f, nfev, contact_loss_time); these runs all run alone, so leave it out".into(),
+                reason: "batches only the quarter car's runs of the passive damper or of the paper's skyhook law (on the actuator or the paper's on-off damper, with no actuator lag), measured by their objective's summary alone (f, nfev, contact_loss_time, airborne_time); these runs all run alone, so leave it out".into(),
             })
         }
         Some(w) => Ok(w),
@@ -85,6 +74,8 @@ pub fn lane_width(given: Option<LaneWidth>, applies: bool) -> Result<LaneWidth> 
     }
 }
 
+/// [`objectives`] in batches of `L` lanes, one per kind of car and solver settings, and the
+/// rest alone.
 fn in_lanes<const L: usize>(
     configs: &[SimulationConfig],
     arch: pulp::Arch,
@@ -160,6 +151,7 @@ fn in_lanes<const L: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::road::RoadInput;
     use crate::SystemKind;
 
     fn grid(system: SystemKind) -> Vec<SimulationConfig> {
@@ -178,6 +170,91 @@ mod tests {
             }
         }
         out
+    }
+
+    /// Every sample a run takes, as bits, with its mode.
+    #[derive(Default)]
+    struct Record(Vec<([u64; 5], crate::model::Mode)>);
+
+    impl ode::Output<4, crate::model::Mode> for Record {
+        fn sample(&mut self, t: f64, x: &State, mode: crate::model::Mode) -> bool {
+            let y = x.as_slice();
+            self.0
+                .push(([t, y[0], y[1], y[2], y[3]].map(f64::to_bits), mode));
+            true
+        }
+    }
+
+    /// The solver itself in lanes against `solve_to`: the whole report (final state, counters,
+    /// transitions, monitor crossings, quadrature) and every sample of a fine output grid, on
+    /// runs that switch, slide, lose contact and fly.
+    #[test]
+    fn the_lanes_solver_is_the_lone_solver_sample_for_sample() {
+        use crate::road::{BumpSequence, CosineBump};
+        let high = RoadInput::Bumps(
+            BumpSequence::new(vec![CosineBump::new(0.2, 0.3, 0.15).unwrap()]).unwrap(),
+        );
+        let mut cfgs = Vec::new();
+        for (system, contact) in [
+            (SystemKind::Active, crate::TireContact::Bilateral),
+            (SystemKind::SemiActive, crate::TireContact::Bilateral),
+            (SystemKind::SemiActive, crate::TireContact::Unilateral),
+            (SystemKind::Active, crate::TireContact::Unilateral),
+            (SystemKind::Passive, crate::TireContact::Bilateral),
+        ] {
+            for bs in [300.0, 2500.0] {
+                let base = SimulationConfig {
+                    system,
+                    tire_contact: contact,
+                    road: if contact == crate::TireContact::Unilateral {
+                        high.clone()
+                    } else {
+                        SimulationConfig::default().road
+                    },
+                    dt_out: 0.004,
+                    ..Default::default()
+                };
+                cfgs.push(if system.uses_gains() {
+                    base.with_law_values(&[bs, 1800.0])
+                } else {
+                    base
+                });
+            }
+        }
+        let cfgs: Vec<SimulationConfig> =
+            cfgs.into_iter().map(|c| c.validated().unwrap()).collect();
+        let cars: Vec<_> = cfgs.iter().map(|c| c.model().unwrap()).collect();
+        let starts: Vec<_> = cfgs.iter().map(start_of).collect();
+        let problems: Vec<_> = cfgs
+            .iter()
+            .zip(&starts)
+            .map(|(c, (x0, _, bps))| {
+                ode::Problem::new(0.0, c.t_end, *x0, c.dt_out).breakpoints(bps)
+            })
+            .collect();
+        let solver = cfgs[0].solver;
+        let mut flew = false;
+        for kind in [
+            cars[0].lane_kind(),
+            cars[2].lane_kind(),
+            cars[8].lane_kind(),
+        ] {
+            let members: Vec<usize> = (0..cars.len())
+                .filter(|&i| cars[i].lane_kind() == kind)
+                .collect();
+            let jobs: Vec<_> = members.iter().map(|&i| (&cars[i], problems[i])).collect();
+            let mut records: Vec<Record> = members.iter().map(|_| Record::default()).collect();
+            let mut pack = QuarterCarLanes::<4>::new(kind.unwrap());
+            let (reports, _) = ode::solve_lanes(&mut pack, &jobs, &solver, &mut records).unwrap();
+            for ((&i, report), record) in members.iter().zip(reports).zip(&records) {
+                let mut alone = Record::default();
+                let want = ode::solve_to(&cars[i], &problems[i], &solver, &mut alone).unwrap();
+                assert_eq!(report.unwrap(), want, "run {i}");
+                assert_eq!(record.0, alone.0, "run {i}'s samples");
+                flew |= want.transitions.iter().any(|tr| tr.to.airborne);
+            }
+        }
+        assert!(flew, "a run flew");
     }
 
     /// The baseline build of the stages (SSE2) and the widest this CPU has give the same bits.

@@ -7,6 +7,7 @@ use super::spec::SimulationConfig;
 use super::states::kept_samples;
 use super::summary::{EffortMeter, RunSummary};
 use crate::error::Result;
+use crate::model::Mode;
 use crate::vehicle::G;
 
 /// Run `config`, handing each output sample to `sink` as it is produced (nothing is kept in
@@ -95,16 +96,29 @@ pub fn simulate_observed(config: &SimulationConfig, at: &mut dyn FnMut(f64)) -> 
 pub fn objective(config: &SimulationConfig) -> Result<RunSummary> {
     let run = objective_config(config)?;
     let car = run.model()?;
-    let mut peak = 0.0f64;
-    let (summary, _) = solve_run(
-        &run,
-        &car,
-        &mut each_sample(|_, x, _, _| {
-            peak = peak.max(x[0].abs());
-            true
-        }),
-    )?;
-    Ok(objective_summary(config, summary, peak))
+    let mut peak = Peak::default();
+    let (summary, _) = solve_run(&run, &car, &mut peak)?;
+    Ok(objective_summary(config, summary, peak.0))
+}
+
+/// The objective's one output: the largest body displacement `|z_s|` of its samples (its ends).
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct Peak(pub(super) f64);
+
+impl crate::ode::Output<4, Mode> for Peak {
+    #[inline]
+    fn sample(&mut self, _t: f64, x: &crate::model::State, _mode: Mode) -> bool {
+        self.0 = self.0.max(x[0].abs());
+        true
+    }
+}
+
+impl crate::ode::Output<5, Mode> for Peak {
+    #[inline]
+    fn sample(&mut self, _t: f64, y: &crate::model::LagState, _mode: Mode) -> bool {
+        self.0 = self.0.max(y[0].abs());
+        true
+    }
 }
 
 /// The objective's run of `config`: validated, with no samples between its ends.

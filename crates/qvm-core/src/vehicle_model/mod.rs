@@ -209,7 +209,12 @@ pub fn positions(model: &dyn VehicleModel, name: &str) -> Result<Vec<usize>> {
 /// The objective as a function of the parameters: a run that fails counts as non-finite, so
 /// that a search never accepts it.
 pub fn objective_fn(model: &dyn VehicleModel) -> impl Fn(&[f64]) -> f64 + '_ {
-    move |x: &[f64]| match model.objective_at(x) {
+    move |x: &[f64]| objective_value(model.objective_at(x))
+}
+
+/// An objective's value for an optimiser or a grid: NaN for a run that failed or was refused.
+pub fn objective_value(run: Result<(f64, SolverStatus)>) -> f64 {
+    match run {
         Ok((f, status)) if status.is_success() => f,
         _ => f64::NAN,
     }

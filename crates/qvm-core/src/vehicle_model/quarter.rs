@@ -235,7 +235,6 @@ pub(super) static MODEL: ModelInfo = ModelInfo {
     build,
 };
 
-/// The quarter car of `s`: a half car's settings are refused, naming the model that has them.
 impl SimulationConfig {
     /// The run with the law's parameters at `x`; a passive system has none, and its run is
     /// its own.
@@ -248,6 +247,7 @@ impl SimulationConfig {
     }
 }
 
+/// The quarter car of `s`: a half car's settings are refused, naming the model that has them.
 fn build(s: &ModelSpec) -> Result<Box<dyn VehicleModel>> {
     refuse(
         "seat_y",

@@ -1,5 +1,6 @@
 //! Runs in SIMD lanes against the same runs alone: identical bits for every summary, whatever
-//! the mix of a batch (issue: sweeps in SIMD lanes).
+//! the mix of a batch: runs that switch, slide, lose contact or fly, sampled controllers,
+//! failures, roads and tolerances (issue: sweeps in SIMD lanes).
 
 use proptest::prelude::*;
 use qvm_core::model::Actuator;
@@ -20,6 +21,7 @@ fn run() -> impl Strategy<Value = SimulationConfig> {
         Just(SystemKind::Passive),
         Just(SystemKind::PassiveLinear),
         Just(SystemKind::SemiActive),
+        Just(SystemKind::SemiActive),
     ];
     let roads = prop_oneof![Just(0usize), Just(1usize), Just(2usize), Just(3usize),];
     (
@@ -32,10 +34,22 @@ fn run() -> impl Strategy<Value = SimulationConfig> {
             any::<bool>(),
             prop_oneof![4 => Just(None), 1 => Just(Some(40usize)), 1 => Just(Some(300usize))],
         ),
-        (prop_oneof![Just(None), Just(Some(800.0f64))], any::<bool>()),
+        (
+            prop_oneof![Just(None), Just(Some(800.0f64))],
+            any::<bool>(),
+            prop_oneof![3 => Just(None), 1 => Just(Some(200.0f64))],
+            prop_oneof![3 => Just(None), 1 => Just(Some((300.0f64, 100.0f64)))],
+        ),
     )
         .prop_map(
-            |(system, (bs, bu), scale, (road, height, duration, seed), solver, (limit, lift))| {
+            |(
+                system,
+                (bs, bu),
+                scale,
+                (road, height, duration, seed),
+                solver,
+                (limit, lift, sample_rate, low_damping),
+            )| {
                 let p = Vehicle::paper();
                 let vehicle = Vehicle {
                     ms: p.ms * scale[0],
@@ -88,9 +102,11 @@ fn run() -> impl Strategy<Value = SimulationConfig> {
                         force_limit: limit
                             .filter(|_| system.uses_gains())
                             .unwrap_or(f64::INFINITY),
+                        sample_rate: sample_rate.filter(|_| system.uses_gains()),
+                        low_damping: low_damping.filter(|_| system == SystemKind::SemiActive),
                         ..Actuator::default()
                     },
-                    tire_contact: if lift && height > 0.2 {
+                    tire_contact: if lift && height > 0.1 {
                         TireContact::Unilateral
                     } else {
                         TireContact::Bilateral
@@ -120,22 +136,23 @@ impl WithGains for SimulationConfig {
 fn same_as_alone(cfgs: &[SimulationConfig], width: LaneWidth) {
     let (lanes, used) = objectives(cfgs, width);
     assert_eq!(lanes.len(), cfgs.len());
-    // The smooth runs did go through the lanes.
+    // The runs that lanes take did go through them.
     let smooth = cfgs.iter().filter(|c| runs_in_lanes(c)).count();
-    assert_eq!(used.busy > 0, smooth > 0, "{smooth} smooth runs");
+    assert_eq!(used.busy > 0, smooth > 0, "{smooth} runs for the lanes");
     if std::env::var_os("QVM_LANES_TALLY").is_some() {
         let failed = lanes
             .iter()
             .filter(|r| r.as_ref().is_ok_and(|s| !s.status.is_success()))
             .count();
         let errors = lanes.iter().filter(|r| r.is_err()).count();
+        let ok: Vec<_> = lanes.iter().filter_map(|r| r.as_ref().ok()).collect();
+        let slid = ok.iter().filter(|s| s.slides > 0).count();
+        let flew = ok.iter().filter(|s| s.airborne.episodes > 0).count();
+        let lost = ok.iter().filter(|s| s.contact_loss.episodes > 0).count();
         eprintln!(
-            "{} runs: {smooth} smooth, {failed} failed, {errors} refused",
+            "{} runs: {smooth} in lanes, {failed} failed, {errors} refused, {slid} slid, {flew} flew, {lost} lost contact",
             cfgs.len()
         );
-        for e in lanes.iter().filter_map(|r| r.as_ref().err()) {
-            eprintln!("refused: {e}");
-        }
     }
     for (k, (got, cfg)) in lanes.iter().zip(cfgs).enumerate() {
         match (got, objective(cfg)) {
@@ -152,8 +169,8 @@ fn same_as_alone(cfgs: &[SimulationConfig], width: LaneWidth) {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
 
-    /// Mixed batches: smooth runs in lanes beside switching ones alone, failures (a step budget
-    /// spent) among them, lanes of very different step counts.
+    /// Mixed batches: every system, switching and sliding and flying runs beside smooth ones,
+    /// failures (a step budget spent) among them, lanes of very different step counts.
     #[test]
     fn a_batch_gives_each_runs_lone_bits(cfgs in prop::collection::vec(run(), 1..14)) {
         same_as_alone(&cfgs, LaneWidth::Four);

@@ -9,7 +9,7 @@ pub(crate) use lanes::QuarterCarLanes;
 use super::actuator::Actuator;
 use super::control::{ControlLaw, Measured, SlidingForce};
 use super::device::{equivalent_force, on_weight, Device, DeviceState, Forces};
-use super::elements::Elements;
+use super::elements::{quadratic_damper, Elements};
 use super::skyhook::{Gains, Skyhook};
 use super::switching::OnOffRule;
 use super::system::SystemKind;
@@ -263,7 +263,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
     #[inline]
     fn off_force(&self, rel: f64) -> f64 {
         match self.actuator.low_damping {
-            Some((c1, c2)) => -(c1 * rel + c2 * rel * rel.abs()),
+            Some((c1, c2)) => -quadratic_damper([c1, c2], rel),
             None => -self.elements.damper(rel),
         }
     }

@@ -8,15 +8,15 @@
 //! lone run's bit for bit. A lane whose run ends takes the next run at once (refill), so lanes
 //! do not idle behind the slowest.
 //!
-//! Lanes take smooth systems only: a run that starts in a mode with guards is no job for them
-//! (the caller runs it alone).
+//! Events (guard crossings, restarts, mode changes) are the lone driver's too, per lane, after
+//! the lane's accepted trial; the lane's next trial is in its new mode.
 
 mod real;
 mod stages;
 
 pub use real::{Lane, Real};
 
-use super::driver::{mean_square, Begun, Run, Trial};
+use super::driver::{mean_square, passes, Begun, Run, Trial};
 use super::output::Output;
 use super::{OdeSystem, Problem, SolverOptions, SolverReport, SolverStatus};
 use crate::error::{QvmError, Result};
@@ -25,14 +25,16 @@ use stages::{stages_on, LaneStages, LaneStart};
 
 /// A system's right-hand side in `L` lanes, each lane holding one system's parameters.
 ///
-/// Contract: lane `i`'s derivative and monitor after [`LaneSystem::set`]`(i, sys)` are
-/// `sys.derivative(t, y, mode, input)`'s bit for bit, at any `t` and in the mode the run starts
-/// in (the property tests check it).
+/// Contract: lane `i`'s derivative and monitor after [`LaneSystem::set`]`(i, sys)` and
+/// [`LaneSystem::mode`]`(i, mode)` are `sys.derivative(t, y, mode, input)`'s bit for bit, at
+/// any `t` (the property tests check it).
 pub trait LaneSystem<S: OdeSystem<N>, const N: usize, const L: usize> {
     /// Lane `i` takes `sys`'s parameters.
     fn set(&mut self, i: usize, sys: &S);
     /// Lane `i` holds no run any more.
     fn clear(&mut self, i: usize);
+    /// Lane `i`'s run is in `mode` (told before every trial).
+    fn mode(&mut self, i: usize, mode: S::Mode);
     /// The system's inputs at the lanes' stage times `times[s][lane]`, into `out` (each lane
     /// the lone system's [`OdeSystem::inputs`] bit for bit; an empty lane's are any).
     fn inputs(&self, times: &[Lane<L>; 6], out: &mut [Lane<L>; 6]);
@@ -147,7 +149,6 @@ struct Slot<const N: usize, M> {
 /// Solve every job `(system, problem)` in `L` lanes, job `j`'s samples going to `outputs[j]`:
 /// each report is [`super::solve_to`]'s for that job alone, bit for bit.
 ///
-/// A job whose system has guards in its starting mode is refused (`Err` in its place).
 pub fn solve_lanes<P, S, O, const N: usize, const L: usize>(
     pack: &mut P,
     jobs: &[(&S, Problem<'_, N>)],
@@ -162,7 +163,7 @@ where
     solve_lanes_on(pulp::Arch::new(), pack, jobs, opts, outputs)
 }
 
-/// Each job's report (or why it was refused) and the lanes' occupancy.
+/// Each job's report (or why its problem was refused) and the lanes' occupancy.
 pub type LaneReports<const N: usize, M> = (Vec<Result<SolverReport<N, M>>>, Occupancy);
 
 /// [`solve_lanes`] with the stages compiled for `arch` (the tests compare the baseline's bits
@@ -232,6 +233,7 @@ where
             }
             start.h.0[lane] = h;
             start.t.0[lane] = s.run.t;
+            pack.mode(lane, s.run.mode);
             start.t_new.0[lane] = t_new;
             occupancy.busy += 1;
         }
@@ -244,8 +246,7 @@ where
                 st.weighted_error[c].at(lane)
             }));
             let begun = s.begun.as_mut().expect("a trial is under way");
-            // The lone trial accepts `err_squared < 1.0`: anything else (NaN too) is rejected.
-            if err_squared >= 1.0 || err_squared.is_nan() {
+            if !passes(err_squared) {
                 s.run.reject(begun, err_squared);
                 continue;
             }
@@ -320,13 +321,6 @@ where
             continue;
         }
         let run = Run::begin(*sys, problem, opts, &mut outputs[j]);
-        if sys.has_guards(run.mode) {
-            reports[j] = Some(Err(QvmError::Inconsistent {
-                field: "lanes".into(),
-                reason: "a run with guards (switching, contact, sampling) runs alone".into(),
-            }));
-            continue;
-        }
         if !run.running() {
             reports[j] = Some(Ok(run.end(&mut outputs[j])));
             continue;

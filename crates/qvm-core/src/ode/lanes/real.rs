@@ -18,7 +18,10 @@ pub trait Real:
     fn splat(v: f64) -> Self;
     /// `|x|`.
     fn abs(self) -> Self;
-    /// `x` clamped to `[lo, hi]`, as [`f64::clamp`].
+    /// The larger of `x` and `o`, as [`f64::max`].
+    fn max(self, o: Self) -> Self;
+    /// `x` clamped to `[lo, hi]`, as [`f64::clamp`] (the bounds are the caller's, validated
+    /// `lo <= hi`).
     fn clamp(self, lo: Self, hi: Self) -> Self;
 }
 
@@ -30,6 +33,10 @@ impl Real for f64 {
     #[inline(always)]
     fn abs(self) -> Self {
         f64::abs(self)
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        f64::max(self, o)
     }
     #[inline(always)]
     fn clamp(self, lo: Self, hi: Self) -> Self {
@@ -56,12 +63,6 @@ impl<const L: usize> Lane<L> {
     #[inline(always)]
     fn zip(self, o: Self, f: impl Fn(f64, f64) -> f64) -> Self {
         Lane(std::array::from_fn(|i| f(self.0[i], o.0[i])))
-    }
-
-    /// The lane-wise `max`, as [`f64::max`].
-    #[inline(always)]
-    pub fn max(self, o: Self) -> Self {
-        self.zip(o, f64::max)
     }
 }
 
@@ -97,6 +98,10 @@ impl<const L: usize> Real for Lane<L> {
     #[inline(always)]
     fn abs(self) -> Self {
         self.map(f64::abs)
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        self.zip(o, f64::max)
     }
     #[inline(always)]
     fn clamp(self, lo: Self, hi: Self) -> Self {

@@ -6,7 +6,8 @@
 
 use super::real::{Lane, Real};
 use super::LaneSystem;
-use crate::ode::tableau::{A, B, C, E};
+use crate::ode::driver::{error_weight, stage_times};
+use crate::ode::tableau::{A, B, E};
 use crate::ode::{OdeSystem, SolverOptions};
 
 /// A trial's stages in every lane: derivatives, states, the monitor, the new state and the
@@ -30,7 +31,8 @@ pub(super) struct LaneStart<const N: usize, const L: usize> {
     pub(super) h: Lane<L>,
 }
 
-/// `y + h Σ c_j k_j`, in `driver::advance`'s order, into `out`.
+/// `y + h Σ c_j k_j` in `driver::advance`'s order (its stages in nalgebra's layout, these in
+/// lanes'), into `out`.
 #[inline(always)]
 fn advance<const N: usize, const L: usize>(
     out: &mut [Lane<L>; N],
@@ -64,11 +66,8 @@ pub(super) fn stages<P, S, const N: usize, const L: usize>(
     S: OdeSystem<N>,
     P: LaneSystem<S, N, L>,
 {
-    // The stage times and the end (`driver::stage_times`), and the inputs there.
-    let mut times = [start.t_new; 6];
-    for s in 1..6 {
-        times[s - 1] = start.t + Lane::splat(C[s]) * start.h;
-    }
+    // The stage times and the end, and the inputs there.
+    let times = stage_times(start.t, start.h, start.t_new);
     let mut inputs = [Lane::splat(0.0); 6];
     pack.inputs(&times, &mut inputs);
     out.k[0] = start.f;
@@ -78,10 +77,9 @@ pub(super) fn stages<P, S, const N: usize, const L: usize>(
         (out.k[s], out.g[s]) = pack.derivative(&out.y[s], inputs[s - 1]);
     }
     advance(&mut out.y_new, &start.y, start.h, &out.k[..6], &B);
-    let (atol, rtol) = (Lane::splat(opts.atol), Lane::splat(opts.rtol));
     let mut h_over_scale = [Lane::splat(0.0); N];
     for i in 0..N {
-        h_over_scale[i] = start.h / (atol + start.y[i].abs().max(out.y_new[i].abs()) * rtol);
+        h_over_scale[i] = error_weight(start.h, start.y[i], out.y_new[i], opts);
     }
     (out.k[6], out.g_end) = pack.derivative(&out.y_new, inputs[5]);
     let mut e = [Lane::splat(0.0); N];
@@ -124,25 +122,13 @@ pub(super) fn stages_on<P, S, const N: usize, const L: usize>(
     S: OdeSystem<N>,
     P: LaneSystem<S, N, L>,
 {
-    struct Op<'a, P, const N: usize, const L: usize> {
+    struct Dispatch<'a, P, S, const N: usize, const L: usize> {
         pack: &'a P,
         start: &'a LaneStart<N, L>,
         opts: &'a SolverOptions,
         out: &'a mut LaneStages<N, L>,
+        system: std::marker::PhantomData<fn(&S)>,
     }
-    impl<P, const N: usize, const L: usize> Op<'_, P, N, L> {
-        #[inline(always)]
-        fn run<S: OdeSystem<N>>(self)
-        where
-            P: LaneSystem<S, N, L>,
-        {
-            stages(self.pack, self.start, self.opts, self.out)
-        }
-    }
-    struct Dispatch<'a, P, S, const N: usize, const L: usize>(
-        Op<'a, P, N, L>,
-        std::marker::PhantomData<fn(&S)>,
-    );
     impl<P, S, const N: usize, const L: usize> pulp::WithSimd for Dispatch<'_, P, S, N, L>
     where
         S: OdeSystem<N>,
@@ -151,16 +137,14 @@ pub(super) fn stages_on<P, S, const N: usize, const L: usize>(
         type Output = ();
         #[inline(always)]
         fn with_simd<Simd: pulp::Simd>(self, _: Simd) -> Self::Output {
-            self.0.run::<S>()
+            stages(self.pack, self.start, self.opts, self.out)
         }
     }
-    arch.dispatch(Dispatch::<P, S, N, L>(
-        Op {
-            pack,
-            start,
-            opts,
-            out,
-        },
-        std::marker::PhantomData,
-    ))
+    arch.dispatch(Dispatch::<P, S, N, L> {
+        pack,
+        start,
+        opts,
+        out,
+        system: std::marker::PhantomData,
+    })
 }
