@@ -62,7 +62,7 @@ def test_a_bad_width_names_the_keyword(bad, error):
 
 def test_a_width_where_no_run_takes_lanes_is_refused():
     with pytest.raises(ValueError, match="lanes.*paper's skyhook"):
-        qvm_rs.objective_grid("semi-active", BS, BU, lanes=4, law="groundhook", bg=1000.0)
+        qvm_rs.objective_grid("active", BS, BU, lanes=4, lag=0.01)
     with pytest.raises(ValueError, match="lanes"):
         qvm_rs.objective_grid("active", BS, BU, lanes=8, vehicle=qvm_rs.HalfCar())
     # 'auto' and 1 apply everywhere.
@@ -79,7 +79,7 @@ def test_the_cli_landscape_is_the_same_bytes_at_every_width():
     assert landscape() == alone
     rows = list(csv.reader(io.StringIO(alone)))
     assert rows[0] == ["bs", "bu", "f"] and len(rows) == 21
-    refused = subprocess.run([_cli(), "landscape", "--system", "semi-active", "--law", "sh-add", "--lanes", "4"],
+    refused = subprocess.run([_cli(), "landscape", "--model", "half-car", "--lanes", "4"],
                              check=False, capture_output=True, text=True)
     assert refused.returncode == 2 and "--lanes" in refused.stderr
 

@@ -66,7 +66,7 @@ pub fn lane_width(given: Option<LaneWidth>, applies: bool) -> Result<LaneWidth> 
         Some(w) if w != LaneWidth::Widest && w != LaneWidth::One && !applies => {
             Err(crate::error::QvmError::Inconsistent {
                 field: "lanes".into(),
-                reason: "batches only the quarter car's runs of the passive damper or of the paper's skyhook law (on the actuator or the paper's on-off damper, with no actuator lag), measured by their objective's summary alone (f, nfev, contact_loss_time, airborne_time); these runs all run alone, so leave it out".into(),
+                reason: "batches only the quarter car's runs of the passive damper or of the paper's skyhook law (on the actuator or the paper's on-off damper, with no actuator lag), measured by their objective's summary alone (the metrics f and nfev, and the times of lost contact and of flight); these runs all run alone, so leave it out".into(),
             })
         }
         Some(w) => Ok(w),
