@@ -23,7 +23,7 @@ count() {
   valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bin" one "$1" "$2" 2500 >/dev/null 2>"$tmp"
   grep -o 'Collected : [0-9]*' "$tmp" | awk '{print $3}'
 }
-for system in active passive; do
+for system in active passive semi-active; do
   a=$(count 1 $system) b=$(count 4 $system) c=$(count 8 $system)
   awk -v s=$system -v a=$a -v b=$b -v c=$c 'BEGIN { printf "| %s | %d | %d | %d | %.3f | %.3f |\n", s, a, b, c, b / a, c / a }'
 done
