@@ -144,6 +144,19 @@ def test_a_sweep_runs_the_full_car_through_the_door():
     assert car.metrics["f"][0] == qvm_rs.objective("active", bs=900.0, model="full-car")
 
 
+def test_a_full_car_sweep_takes_one_axles_law_parameter():
+    r = qvm_rs.sweep({"front_bs": [300.0, 3000.0], "rear_bs": [300.0, 3000.0]}, ["f"], model="full-car",
+                     system="active")
+    same = qvm_rs.sweep({"bs": [300.0, 3000.0]}, ["f"], model="full-car", system="active")
+    # Equal axles are the run-wide gain; unequal ones are not interchangeable (the rear
+    # wheels meet the bumps later). Each corner's force follows its axle's gain exactly: the
+    # core's test checks it sample by sample.
+    assert r.metrics["f"][0] == same.metrics["f"][0] and r.metrics["f"][3] == same.metrics["f"][1]
+    assert r.metrics["f"][1] != r.metrics["f"][2]
+    with pytest.raises(ValueError, match="front_bs.*applies to no corner"):
+        qvm_rs.sweep({"front_bs": [300.0]}, ["f"], model="full-car", system="passive")
+
+
 def test_each_corner_may_run_its_own_system_and_law():
     every = {c: "sh-add" for c in ("front_left", "front_right", "rear_left", "rear_right")}
     own = qvm_rs.simulate_model("full-car", "semi-active", corner_law=every)

@@ -7,8 +7,8 @@ use crate::error::{QvmError, Result};
 use crate::model::laws::{choose, law_named, LawInfo, SKYHOOK};
 use crate::model::{Actuator, SystemKind};
 
-/// A unit's name, where its system and law were given, and its system and law.
-pub type Unit<'u> = (&'u str, &'u str, (SystemKind, Option<&'u str>));
+/// A unit's name, its axle's, where its system and law were given, and its system and law.
+pub type Unit<'u> = (&'u str, &'u str, &'u str, (SystemKind, Option<&'u str>));
 
 /// A half-car run's law and device settings, as the front ends take them.
 #[derive(Debug, Clone)]
@@ -22,7 +22,9 @@ pub struct AxleSettings<'a> {
     /// The rear axle's law, when it differs (else the front's where it runs on the rear's
     /// system).
     pub rear_law: Option<&'a str>,
-    /// The law parameters given, by name (the skyhook's `bs`, `bu` among them).
+    /// The law parameters given, by name (the skyhook's `bs`, `bu` among them): for every
+    /// unit, or for one axle's (`rear.bs`) or one corner's (`front_left.bs`), which override
+    /// the run's.
     pub params: &'a [(&'a str, f64)],
     /// The variable damper's range, where given.
     pub c_min: Option<f64>,
@@ -85,8 +87,8 @@ impl<'a> AxleSettings<'a> {
     /// ```
     pub fn setups(&self) -> Result<[AxleSetup; 2]> {
         let units = [
-            ("front", "front", self.system_and_law(Axle::Front)?),
-            ("rear", "rear", self.system_and_law(Axle::Rear)?),
+            ("front", "front", "front", self.system_and_law(Axle::Front)?),
+            ("rear", "rear", "rear", self.system_and_law(Axle::Rear)?),
         ];
         let mut out = self.setups_of(&units, "axle")?;
         let rear = out.pop().expect("two axles");
@@ -109,19 +111,28 @@ impl<'a> AxleSettings<'a> {
         let mut used: Vec<&str> = Vec::new();
         let mut out = Vec::with_capacity(units.len());
         let mut described = Vec::with_capacity(units.len());
-        for &(unit, source, (system, law)) in units {
+        for &(unit, axle, source, (system, law)) in units {
             let prefix = format!("{source}.");
             let info: &LawInfo = match law {
                 Some(name) => law_named(name).map_err(|e| e.in_field(&prefix))?,
                 None => &SKYHOOK,
             };
             let controlled = system.uses_gains();
-            let params: Vec<(&str, f64)> = self
-                .params
-                .iter()
-                .copied()
-                .filter(|(n, _)| controlled && info.parameters.iter().any(|p| p.name == *n))
-                .collect();
+            // Each of the law's parameters: the unit's own value, else its axle's, else the run's.
+            let mut params: Vec<(&str, f64)> = Vec::new();
+            for p in info.parameters.iter().filter(|_| controlled) {
+                let own = [format!("{unit}.{}", p.name), format!("{axle}.{}", p.name)];
+                let given = self
+                    .params
+                    .iter()
+                    .find(|(n, _)| *n == own[0])
+                    .or_else(|| self.params.iter().find(|(n, _)| *n == own[1]))
+                    .or_else(|| self.params.iter().find(|(n, _)| *n == p.name));
+                if let Some(&(name, v)) = given {
+                    used.push(name);
+                    params.push((p.name, v));
+                }
+            }
             let variable = system == SystemKind::SemiActive && !info.paper_device;
             let range = |c: Option<f64>| if variable { c } else { None };
             let choice = choose(system, law, &params, range(self.c_min), range(self.c_max))
@@ -139,7 +150,6 @@ impl<'a> AxleSettings<'a> {
                 lag: if has_actuator { a.lag } else { ideal.lag },
                 low_damping: a.low_damping.filter(|_| dissipative),
             };
-            used.extend(params.iter().map(|(n, _)| *n));
             if variable {
                 used.extend(["c_min", "c_max"]);
             }

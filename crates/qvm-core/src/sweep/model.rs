@@ -78,20 +78,17 @@ impl ModelFrame {
         }
         let mut keys = self.vehicle.clone();
         keys.extend(values.vehicle.iter().map(|&(k, x)| VehicleKey::given(k, x)));
+        // One axle's law parameter (`front_bs`) goes to both its corners, as `front.bs`.
+        let mut axle_params: Vec<(String, f64)> = Vec::new();
         for &(axle, name, x) in &values.axles {
-            if !Vehicle::field_names().contains(&name) {
-                return Err(QvmError::Inconsistent {
-                    field: format!("{}_{name}", axle.name()),
-                    reason: format!(
-                        "sweeps one axle's law parameter, which the {} takes for every corner: sweep {name}",
-                        self.model.name
-                    ),
-                });
+            if Vehicle::field_names().contains(&name) {
+                keys.push(VehicleKey::given(&format!("{}.{name}", axle.name()), x));
+            } else {
+                axle_params.push((format!("{}.{name}", axle.name()), x));
             }
-            keys.push(VehicleKey::given(&format!("{}.{name}", axle.name()), x));
         }
         let gains = point.system.uses_gains();
-        let params: Vec<(&str, f64)> = if gains {
+        let mut params: Vec<(&str, f64)> = if gains {
             point
                 .law
                 .info
@@ -103,6 +100,13 @@ impl ModelFrame {
         } else {
             Vec::new()
         };
+        // The point's own value of a parameter that both axles set reaches no corner.
+        params.retain(|(name, _)| {
+            !["front", "rear"]
+                .iter()
+                .all(|a| axle_params.iter().any(|(n, _)| *n == format!("{a}.{name}")))
+        });
+        params.extend(axle_params.iter().map(|(n, x)| (n.as_str(), *x)));
         let semi = point.system == crate::SystemKind::SemiActive;
         let spec = ModelSpec {
             system: point.system,
@@ -128,7 +132,19 @@ impl ModelFrame {
             road_right: None,
             coherence: self.coherence,
         };
-        Ok(ModelPoint((self.model.build)(&spec)?, point.solver))
+        // An axle's setting as the sweep names it (`front_bs`), not as the model does.
+        let model = (self.model.build)(&spec).map_err(|e| {
+            e.renamed(|f| {
+                ["front.", "rear."]
+                    .iter()
+                    .find_map(|a| {
+                        f.strip_prefix(a)
+                            .map(|rest| format!("{}_{rest}", &a[..a.len() - 1]))
+                    })
+                    .unwrap_or_else(|| f.to_string())
+            })
+        })?;
+        Ok(ModelPoint(model, point.solver))
     }
 
     /// The columns of `metrics`: a corner's metric once per corner, in the model's order.

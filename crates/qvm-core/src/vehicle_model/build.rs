@@ -283,7 +283,7 @@ impl<'a> ModelSpec<'a> {
                 (From::Rear, _) | (_, From::Rear) => "rear",
                 _ => axle.name(),
             };
-            units.push((name, source, (system, law)));
+            units.push((name, axle.name(), source, (system, law)));
             origins.push((system_from, law_from));
         }
         // A run's or rear axle's system or law that no corner runs would change nothing.

@@ -667,8 +667,15 @@ fn a_full_car_sweep_refuses_what_does_not_apply() {
             .unwrap_err()
             .to_string()
     };
-    let e = bad(vec![vec![("front_bs".into(), Value::Number(900.0))]]);
-    assert!(e.contains("front_bs") && e.contains("sweep bs"), "{e}");
+    // One axle's law parameter applies to a controlled corner only.
+    let passive = full_car_base(SystemKind::Passive, qvm_core::full_car::Track::Both);
+    let e = qvm_core::sweep::check(&passive, &[vec![("front_bs".into(), Value::Number(900.0))]])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("front_bs") && e.contains("applies to no corner"),
+        "{e}"
+    );
     let e = bad(vec![vec![("arb_front_play".into(), Value::Number(0.01))]]);
     assert!(
         e.contains("arb_front_play") && e.contains("set arb_front"),
@@ -687,4 +694,71 @@ fn a_full_car_sweep_refuses_what_does_not_apply() {
     .unwrap_err()
     .to_string();
     assert!(e.contains("roll_inertia") && e.contains("full-car"), "{e}");
+}
+
+/// One axle's law parameter in a full-car sweep reaches both corners of that axle and no
+/// other: equal axles are the run-wide parameter bit for bit, and each corner's actuator force
+/// is the skyhook of its own axle's gain at every sample.
+#[test]
+fn a_full_car_sweep_takes_one_axles_law_parameter() {
+    let base = full_car_base(SystemKind::Active, qvm_core::full_car::Track::Both);
+    let mut bare = base.clone();
+    bare.model.as_mut().unwrap().seat_y = None;
+    let axles = grid(&[
+        numbers("front_bs", &[300.0, 3000.0]),
+        numbers("rear_bs", &[300.0, 3000.0]),
+    ])
+    .unwrap();
+    let rows = run(&bare, &axles, &[Metric::F], Some(1));
+    let both = grid(&[numbers("bs", &[300.0, 3000.0])]).unwrap();
+    let same = run(&bare, &both, &[Metric::F], Some(1));
+    assert_eq!(rows[0].values[0].to_bits(), same[0].values[0].to_bits());
+    assert_eq!(rows[3].values[0].to_bits(), same[1].values[0].to_bits());
+    assert_ne!(
+        rows[1].values[0], rows[2].values[0],
+        "the axles' gains are not interchangeable"
+    );
+    // Each corner's force, through the door with the same settings.
+    let info = qvm_core::vehicle_model::model_named("full-car").unwrap();
+    for (params, front, rear) in [
+        (
+            vec![("front.bs", 300.0), ("rear.bs", 3000.0)],
+            300.0,
+            3000.0,
+        ),
+        (vec![("bs", 1200.0), ("rear_left.bs", 50.0)], 1200.0, 50.0),
+    ] {
+        let spec = qvm_core::vehicle_model::ModelSpec {
+            system: SystemKind::Active,
+            params: &params,
+            ..Default::default()
+        };
+        let model = (info.build)(&spec).unwrap();
+        let columns = model.columns();
+        let at = |name: &str| columns.iter().position(|c| c == name).unwrap();
+        let mut checked = 0;
+        model
+            .stream(
+                &mut |row| {
+                    for (corner, bs) in [
+                        ("front_left", front),
+                        ("front_right", front),
+                        ("rear_left", rear),
+                        (
+                            "rear_right",
+                            if params[0].0 == "bs" { 1200.0 } else { rear },
+                        ),
+                    ] {
+                        let v = |s: &str| row[at(&format!("{corner}_{s}"))];
+                        let want = -bs * v("body_velocity_m_s") + 2512.0 * v("wheel_velocity_m_s");
+                        assert_eq!(v("device_force_N"), want, "{corner} at {}", row[0]);
+                    }
+                    checked += 1;
+                    true
+                },
+                false,
+            )
+            .unwrap();
+        assert!(checked > 1000);
+    }
 }
