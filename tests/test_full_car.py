@@ -157,6 +157,30 @@ def test_a_full_car_sweep_takes_one_axles_law_parameter():
         qvm_rs.sweep({"front_bs": [300.0]}, ["f"], model="full-car", system="passive")
 
 
+def test_an_axle_or_corner_may_take_its_own_law_parameter():
+    r = qvm_rs.simulate_model("full-car", "active", corner_params={"front": {"bs": 300.0}, "rear_left": {"bs": 3000.0}})
+    # Each corner's actuator force is the skyhook of its own gain, sample by sample.
+    for corner, bs in [("front_left", 300.0), ("front_right", 300.0), ("rear_left", 3000.0), ("rear_right", 841.0)]:
+        want = -bs * r[f"{corner}_body_velocity_m_s"] + 2512.0 * r[f"{corner}_wheel_velocity_m_s"]
+        np.testing.assert_array_equal(r[f"{corner}_device_force_N"], want)
+    # The same through a sweep's axle axes, and the half car's axles take it too.
+    s = qvm_rs.sweep({"front_bs": [300.0], "rear_bs": [3000.0]}, ["f"], model="full-car", system="active")
+    both = qvm_rs.simulate_model("full-car", "active", corner_params={"front": {"bs": 300.0}, "rear": {"bs": 3000.0}})
+    assert s.metrics["f"][0] == both.report["run"]["objective"]
+    half = qvm_rs.simulate("active", vehicle=qvm_rs.HalfCar(), corner_params={"rear": {"bu": 100.0}})
+    assert half.objective != qvm_rs.simulate("active", vehicle=qvm_rs.HalfCar()).objective
+    for bad, error, says in [({"middle": {"bs": 1.0}}, ValueError, "middle"),
+                             ({"front": {"bs": "x"}}, TypeError, r"corner_params\['front'\]\['bs'\]"),
+                             ({"front": 3}, TypeError, r"corner_params\['front'\]"),
+                             ({"front": {"blend": 0.3}}, ValueError, "corner_params")]:
+        with pytest.raises(error, match=says):
+            qvm_rs.simulate_model("full-car", "active", corner_params=bad)
+    with pytest.raises(ValueError, match="applies to no corner"):
+        qvm_rs.simulate_model("full-car", "passive", corner_params={"front": {"bs": 1.0}})
+    with pytest.raises(ValueError, match="corner_params"):
+        qvm_rs.simulate("active", corner_params={"front": {"bs": 1.0}})
+
+
 def test_each_corner_may_run_its_own_system_and_law():
     every = {c: "sh-add" for c in ("front_left", "front_right", "rear_left", "rear_right")}
     own = qvm_rs.simulate_model("full-car", "semi-active", corner_law=every)

@@ -18,7 +18,7 @@ HALF_CAR_SIGNALS: tuple[str, ...] = tuple(_core.HALF_CAR_SIGNALS)
 
 #: The keywords only a half car takes.
 HALF_CAR_OPTIONS = frozenset(("rear_system", "rear_law", "speed", "seat", "seat_y", "track", "track_offset",
-                              "road_right", "coherence", "corner_system", "corner_law"))
+                              "road_right", "coherence", "corner_system", "corner_law", "corner_params"))
 
 #: The law and device keywords, which each axle takes where they apply (the rest configure the run).
 _AXLE_OPTIONS = frozenset(("law", "bs", "bu", "c_min", "c_max", "force_limit", "sample_rate", "low_damping", "lag",
@@ -173,6 +173,7 @@ def _keywords(system: str, kwargs: dict[str, Any], vehicle: Any = None,
         if k in given:
             _instance(k, given[k], str, "a name")
     params = [(n, _number(n, given.pop(n))) for n in ("bs", "bu", *LAW_PARAMETERS) if n in given]
+    params += _corner_params(given.pop("corner_params", None))
     keywords = {
         "model": model, "vehicle": _vehicle_keys(vehicle), "system": system, "params": params,
         "low_damping": tuple(_numbers("low_damping", given.pop("low_damping"), 2, "(c1, c2)"))
@@ -190,6 +191,22 @@ def _keywords(system: str, kwargs: dict[str, Any], vehicle: Any = None,
     t_end = kwargs.get("t_end")
     keywords["t_end"] = None if t_end is None else _number("t_end", t_end)
     return keywords, kwargs
+
+
+def _corner_params(given: Any) -> list[tuple[str, float]]:
+    """An axle's or corner's own law parameters, from ``corner_params`` (a dict of axle or
+    corner name to a dict of parameter to value), as the core names them (``front.bs``)."""
+    if given is None:
+        return []
+    _instance("corner_params", given, dict, "a dict of axle or corner to parameters, such as {'front': {'bs': 500}}")
+    out = []
+    for unit, values in given.items():
+        _instance(f"corner_params[{unit!r}]", unit, str, "an axle or corner name")
+        _instance(f"corner_params[{unit!r}]", values, dict, "a dict of parameter to value, such as {'bs': 500}")
+        for name, value in values.items():
+            _instance(f"corner_params[{unit!r}]", name, str, "a law parameter's name")
+            out.append((f"{unit}.{name}", _number(f"corner_params[{unit!r}][{name!r}]", value)))
+    return out
 
 
 def _corners(systems: Any, laws: Any) -> list[tuple[str, str | None, str | None]]:

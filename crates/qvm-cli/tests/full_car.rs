@@ -187,3 +187,45 @@ fn a_corner_takes_its_own_system_and_law() {
             .stderr(predicate::str::contains(why));
     }
 }
+
+#[test]
+fn an_axle_or_corner_takes_its_own_law_parameter() {
+    let args = [
+        "--model",
+        "full-car",
+        "--system",
+        "active",
+        "--corner-param",
+        "front.bs=300",
+        "--corner-param",
+        "rear_left.bs=3000",
+    ];
+    // Each corner's actuator force is the skyhook of its own gain (the run's bs elsewhere).
+    for (corner, bs) in [
+        ("front_left", 300.0),
+        ("front_right", 300.0),
+        ("rear_left", 3000.0),
+        ("rear_right", 841.0),
+    ] {
+        let force = column(&args, &format!("{corner}_device_force_N"));
+        let body = column(&args, &format!("{corner}_body_velocity_m_s"));
+        let wheel = column(&args, &format!("{corner}_wheel_velocity_m_s"));
+        for ((f, b), w) in force.iter().zip(&body).zip(&wheel) {
+            // Printed with all their digits, the CSV's numbers are the run's.
+            assert_eq!(*f, -bs * b + 2512.0 * w, "{corner}");
+        }
+    }
+    for (given, says) in [
+        ("middle.bs=1", "middle"),
+        ("front.bs=x", "not a number"),
+        ("bs=1", "names an axle or corner and a parameter"),
+        ("front.bs", "UNIT.NAME=VALUE"),
+        ("front.blend=0.3", "--corner-param front.blend"),
+    ] {
+        qvm()
+            .args(["simulate", "--model", "full-car", "--corner-param", given])
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(says));
+    }
+}

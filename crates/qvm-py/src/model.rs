@@ -70,9 +70,22 @@ impl ModelKeywords {
 /// A core error in Python's names: a corner's own law and system are `rear_law` and
 /// `rear_system`.
 fn python_error(e: QvmError) -> PyErr {
-    match e.field() {
+    let field = e.field().to_string();
+    match field.as_str() {
         "rear.law" | "rear.system" => {
             PyValueError::new_err(e.to_string().replacen("rear.", "rear_", 1))
+        }
+        // An axle's or corner's own law parameter: the keyword that gave it.
+        f if f
+            .split_once('.')
+            .is_some_and(|(_, p)| qvm_core::model::laws::parameter_names().contains(&p)) =>
+        {
+            let (unit, p) = f.split_once('.').expect("a dotted name");
+            PyValueError::new_err(e.to_string().replacen(
+                f,
+                &format!("corner_params[{unit:?}][{p:?}]"),
+                1,
+            ))
         }
         _ => value_error(e),
     }

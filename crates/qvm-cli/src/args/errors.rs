@@ -9,6 +9,12 @@ pub fn flag_for(field: &str) -> String {
     if let Some(f @ ("law" | "system")) = field.strip_prefix("rear.") {
         return format!("--rear-{f}");
     }
+    // An axle's or corner's own law parameter (`front.bs`): --corner-param sets it.
+    if let Some((_, p)) = field.split_once('.') {
+        if qvm_core::model::laws::parameter_names().contains(&p) {
+            return format!("--corner-param {field}");
+        }
+    }
     for axle in ["front", "rear"] {
         if let Some(f) = field.strip_prefix(&format!("{axle}.")) {
             return format!("{} (the {axle} axle)", flag_for(f));

@@ -144,9 +144,38 @@ pub struct RearArgs {
     /// CORNER=LAW, such as rear_right=sh-add; repeatable.
     #[arg(long, value_name = "CORNER=LAW")]
     pub corner_law: Vec<String>,
+    /// One axle's or corner's own value of a law parameter, of a model of several corners:
+    /// UNIT.NAME=VALUE, such as front.bs=500 (both front corners) or rear_left.bu=1800;
+    /// repeatable. It overrides the run's (--bs) there.
+    #[arg(long, value_name = "UNIT.NAME=VALUE")]
+    pub corner_param: Vec<String>,
 }
 
 impl RearArgs {
+    /// The axles' and corners' own law parameters, as the core names them (`front.bs`).
+    pub fn corner_params(&self) -> Result<Vec<(&str, f64)>, CliError> {
+        self.corner_param
+            .iter()
+            .map(|given| {
+                let bad =
+                    |why: &str| CliError::Usage(format!("invalid --corner-param '{given}': {why}"));
+                let (name, value) = given
+                    .split_once('=')
+                    .ok_or_else(|| bad("expected UNIT.NAME=VALUE, such as front.bs=500"))?;
+                if !name.contains('.') {
+                    return Err(bad(
+                        "names an axle or corner and a parameter, such as front.bs",
+                    ));
+                }
+                let value: f64 = value
+                    .trim()
+                    .parse()
+                    .map_err(|_| bad("its value is not a number"))?;
+                Ok((name.trim(), value))
+            })
+            .collect()
+    }
+
     /// The rear axle's and each named corner's own system and law, where given.
     pub fn corner_laws<'a>(&'a self) -> Result<Vec<CornerLaw<'a>>, CliError> {
         let mut out = Vec::new();

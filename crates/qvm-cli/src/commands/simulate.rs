@@ -119,6 +119,9 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
         a.model
             .road_tracks(&a.road, &DOUBLE_BUMP, Iso8608::default_road())?;
     let corner_laws = a.rear.corner_laws()?;
+    let base = a.law.spec(a.system.into());
+    let mut params = base.params.to_vec();
+    params.extend(a.rear.corner_params()?);
     let model = a.model.build(
         &a.vehicle,
         ModelSpec {
@@ -137,7 +140,8 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
             track_offset: a.track.track_offset,
             coherence: a.track.coherence,
             road_right,
-            ..a.law.spec(a.system.into())
+            params: &params,
+            ..base
         },
     )?;
     a.vehicle.check_read(&model.vehicle_reads())?;

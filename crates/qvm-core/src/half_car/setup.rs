@@ -182,6 +182,21 @@ impl<'a> AxleSettings<'a> {
             .map(|(n, _)| n),
         );
         for name in given {
+            if let Some((unit, _)) = name.split_once('.') {
+                if !units.iter().any(|u| u.0 == unit || u.1 == unit) {
+                    let mut names: Vec<&str> = Vec::new();
+                    for n in units.iter().map(|u| u.1).chain(units.iter().map(|u| u.0)) {
+                        if !names.contains(&n) {
+                            names.push(n);
+                        }
+                    }
+                    return Err(QvmError::UnknownName {
+                        kind: format!("axle or {kind} of this model, in {name},"),
+                        name: unit.into(),
+                        expected: names.join(", "),
+                    });
+                }
+            }
             if !used.contains(&name) {
                 let none = if units.len() == 2 {
                     format!("neither {kind}")
