@@ -33,6 +33,12 @@ def test_a_sweep_is_the_same_bits_at_every_width():
         assert got.metrics["f"].tobytes() == alone.metrics["f"].tobytes()
         assert np.array_equal(got.metrics["nfev"], alone.metrics["nfev"])
         assert list(got.status) == list(alone.status)
+    # The law library on the actuator.
+    for law, axis in [("groundhook", "bg"), ("hybrid", "blend"), ("lqr", "q_tire")]:
+        values = {"bg": [500.0, 4000.0], "blend": [0.1, 0.9], "q_tire": [0.0, 1e5]}[axis]
+        alone = qvm_rs.sweep({axis: values}, ["f"], system="active", law=law, lanes=1)
+        got = qvm_rs.sweep({axis: values}, ["f"], system="active", law=law, lanes=4)
+        assert got.metrics["f"].tobytes() == alone.metrics["f"].tobytes(), law
     # The passive car over its vehicle's parameters.
     vehicle = {"ms": [220.0, 295.0, 380.0], "csh1": [600.0, 1385.4, 2500.0]}
     alone = qvm_rs.sweep(vehicle, ["f", "contact_loss_time"], system="passive", lanes=1)
@@ -61,7 +67,7 @@ def test_a_bad_width_names_the_keyword(bad, error):
 
 
 def test_a_width_where_no_run_takes_lanes_is_refused():
-    with pytest.raises(ValueError, match="lanes.*paper's skyhook"):
+    with pytest.raises(ValueError, match="lanes.*on-off damper"):
         qvm_rs.objective_grid("active", BS, BU, lanes=4, lag=0.01)
     with pytest.raises(ValueError, match="lanes"):
         qvm_rs.objective_grid("active", BS, BU, lanes=8, vehicle=qvm_rs.HalfCar())

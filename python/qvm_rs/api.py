@@ -254,9 +254,9 @@ def objective_grid(
     ``vehicle`` (or ``model="half-car"``) gives the half car's objective, both axles taking the
     gains of each cell.
 
-    ``lanes`` (``"auto"``, the default; 1, 4 or 8) runs the quarter car's runs of the paper's
-    skyhook (on the actuator or the on-off damper, no lag) several at once in SIMD lanes;
-    every width gives the same bits (docs/performance.md).
+    ``lanes`` (``"auto"``, the default; 1, 4 or 8) runs the quarter car's runs of the actuator
+    (with the skyhook, groundhook, hybrid or LQR law) or of the paper's on-off damper, with no
+    lag, several at once in SIMD lanes; every width gives the same bits (docs/performance.md).
 
     Examples
     --------

@@ -22,9 +22,10 @@ pub struct LandscapeArgs {
     /// Worker threads (all cores by default).
     #[arg(long)]
     threads: Option<usize>,
-    /// SIMD lanes for the quarter car's runs of the passive damper or the paper's skyhook (on
-    /// the actuator or the on-off damper, no lag): auto (the widest the CPU has), 1 (each run
-    /// alone), 4 or 8. Every width gives the same bits. [default: auto]
+    /// SIMD lanes for the quarter car's runs of the passive damper, the actuator with the
+    /// skyhook, groundhook, hybrid or LQR law, or the paper's on-off damper (no lag): auto (the
+    /// widest the CPU has), 1 (each run alone), 4 or 8. Every width gives the same bits.
+    /// [default: auto]
     #[arg(long, value_parser = crate::args::parse_lanes)]
     lanes: Option<qvm_core::ode::LaneWidth>,
     #[command(flatten)]

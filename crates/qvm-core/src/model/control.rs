@@ -95,6 +95,11 @@ pub trait ControlLaw: Send + Sync {
     fn linear_feedback(&self) -> Option<LinearFeedback> {
         None
     }
+    /// The law's force in SIMD lanes, bit for bit its `desired_force` (`None`: its runs go
+    /// alone).
+    fn lane_force(&self) -> Option<super::lane_law::LaneForce> {
+        None
+    }
     /// Whether the law reads [`Measured::road_height`]; a law that does not sees 0 there in
     /// its guards (the registry's test checks that each law's force ignores it).
     fn uses_road_height(&self) -> bool {
@@ -154,6 +159,9 @@ impl<L: ControlLaw + ?Sized> ControlLaw for Box<L> {
     }
     fn linear_feedback(&self) -> Option<LinearFeedback> {
         (**self).linear_feedback()
+    }
+    fn lane_force(&self) -> Option<super::lane_law::LaneForce> {
+        (**self).lane_force()
     }
     fn uses_road_height(&self) -> bool {
         (**self).uses_road_height()

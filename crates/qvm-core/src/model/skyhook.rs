@@ -14,6 +14,13 @@ pub(crate) fn skyhook_force<T: crate::ode::Real>(
     -bs * body_velocity + bu * wheel_velocity
 }
 
+/// [`skyhook_force`] with the coefficients `[b_s, b_u, _, _]`.
+#[inline(always)]
+fn skyhook_formula<T: crate::ode::Real>(k: &[T; 4], m: &super::Measures<T>) -> T {
+    skyhook_force([k[0], k[1]], m[2], m[3])
+}
+super::lane_law::lane_formula!(SkyhookFormula, skyhook_formula);
+
 /// Skyhook gains `b_s`, `b_u` of Eq. (16), N s/m.
 ///
 /// ```
@@ -147,6 +154,14 @@ impl ControlLaw for Skyhook {
         Some(LinearFeedback {
             state: [0.0, 0.0, -self.gains.bs, self.gains.bu],
             road: 0.0,
+        })
+    }
+
+    fn lane_force(&self) -> Option<super::LaneForce> {
+        Some(super::LaneForce {
+            name: "skyhook",
+            formula: &SkyhookFormula,
+            coefficients: [self.gains.bs, self.gains.bu, 0.0, 0.0],
         })
     }
 

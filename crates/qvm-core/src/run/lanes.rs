@@ -1,5 +1,5 @@
-//! Many runs' objectives at once: the quarter car's runs with the passive damper or the paper's
-//! skyhook go through SIMD lanes ([`crate::ode::solve_lanes`]), the others alone; each summary
+//! Many runs' objectives at once: the quarter car's runs with the passive damper or a law with a
+//! lane form go through SIMD lanes ([`crate::ode::solve_lanes`]), the others alone; each summary
 //! is [`objective`]'s bit for bit.
 
 use super::execute::start_of;
@@ -10,9 +10,10 @@ use crate::error::Result;
 use crate::model::{QuarterCar, QuarterCarLanes, State};
 use crate::ode::{self, LaneWidth, Occupancy, OdeSystem};
 
-/// [`objective`] of every configuration, with the runs of the passive damper and of the
-/// paper's skyhook on the actuator or the paper's on-off damper (either tire, a continuous or
-/// sampled controller, no lag) in `width`'s lanes, and how busy the lanes were.
+/// [`objective`] of every configuration, with the runs of the passive damper, of the actuator
+/// with a law that has a lane form (the skyhook, groundhook, hybrid, LQR) and of the paper's
+/// on-off damper with the skyhook (either tire, a continuous or sampled controller, no lag) in
+/// `width`'s lanes, and how busy the lanes were.
 ///
 /// ```
 /// use qvm_core::{objective, objectives, ode::LaneWidth, SimulationConfig, SystemKind};
@@ -46,8 +47,8 @@ fn objectives_on(
     }
 }
 
-/// Whether `config`'s objective runs in lanes: the passive damper, or the paper's skyhook on
-/// the actuator or the on-off damper, with no actuator lag.
+/// Whether `config`'s objective runs in lanes: the passive damper, the actuator with a law
+/// that has a lane form, or the paper's on-off damper with the skyhook, with no actuator lag.
 pub fn runs_in_lanes(config: &SimulationConfig) -> bool {
     lane_run(config).is_some_and(|r| r.model().is_ok_and(|car| car.lane_kind().is_some()))
 }
@@ -66,7 +67,7 @@ pub fn lane_width(given: Option<LaneWidth>, applies: bool) -> Result<LaneWidth> 
         Some(w) if w != LaneWidth::Widest && w != LaneWidth::One && !applies => {
             Err(crate::error::QvmError::Inconsistent {
                 field: "lanes".into(),
-                reason: "batches only the quarter car's runs of the passive damper or of the paper's skyhook law (on the actuator or the paper's on-off damper, with no actuator lag), measured by their objective's summary alone (the metrics f and nfev, and the times of lost contact and of flight); these runs all run alone, so leave it out".into(),
+                reason: "batches only the quarter car's runs of the passive damper, of the actuator with the skyhook, groundhook, hybrid or LQR law, or of the paper's on-off damper with the skyhook (with no actuator lag), measured by their objective's summary alone (the metrics f and nfev, and the times of lost contact and of flight); these runs all run alone, so leave it out".into(),
             })
         }
         Some(w) => Ok(w),
@@ -79,7 +80,10 @@ pub fn lane_width(given: Option<LaneWidth>, applies: bool) -> Result<LaneWidth> 
 fn in_lanes<const L: usize>(
     configs: &[SimulationConfig],
     arch: pulp::Arch,
-) -> (Vec<Result<RunSummary>>, Occupancy) {
+) -> (Vec<Result<RunSummary>>, Occupancy)
+where
+    crate::ode::Lane<L>: crate::model::lane_law::LaneWidthOf,
+{
     let runs: Vec<Option<SimulationConfig>> = configs.iter().map(lane_run).collect();
     let cars: Vec<Option<QuarterCar<'_, _, _>>> = runs
         .iter()

@@ -40,6 +40,12 @@ fn run() -> impl Strategy<Value = SimulationConfig> {
             prop_oneof![3 => Just(None), 1 => Just(Some(200.0f64))],
             prop_oneof![3 => Just(None), 1 => Just(Some((300.0f64, 100.0f64)))],
         ),
+        prop_oneof![
+            3 => Just("skyhook"),
+            1 => Just("groundhook"),
+            1 => Just("hybrid"),
+            1 => Just("lqr")
+        ],
     )
         .prop_map(
             |(
@@ -49,6 +55,7 @@ fn run() -> impl Strategy<Value = SimulationConfig> {
                 (road, height, duration, seed),
                 solver,
                 (limit, lift, sample_rate, low_damping),
+                law,
             )| {
                 let p = Vehicle::paper();
                 let vehicle = Vehicle {
@@ -113,22 +120,34 @@ fn run() -> impl Strategy<Value = SimulationConfig> {
                     },
                     ..Default::default()
                 }
-                .with_law_values_for(bs, bu)
+                .with_law(law, bs, bu)
             },
         )
 }
 
-trait WithGains {
-    fn with_law_values_for(self, bs: f64, bu: f64) -> Self;
+trait WithLaw {
+    fn with_law(self, law: &str, a: f64, b: f64) -> Self;
 }
 
-impl WithGains for SimulationConfig {
-    fn with_law_values_for(self, bs: f64, bu: f64) -> Self {
-        if self.system.uses_gains() {
-            self.with_law_values(&[bs, bu])
-        } else {
-            self
+impl WithLaw for SimulationConfig {
+    /// The skyhook at the gains `(a, b)`, or on the active system another law of the library
+    /// with its parameters from them (groundhook `b_g = a`, hybrid `G = a`, `β = b / 5000`, the
+    /// LQR at its defaults).
+    fn with_law(self, law: &str, a: f64, b: f64) -> Self {
+        if !self.system.uses_gains() {
+            return self;
         }
+        if law == "skyhook" || self.system != SystemKind::Active {
+            return self.with_law_values(&[a, b]);
+        }
+        let info = qvm_core::model::laws::law_named(law).unwrap();
+        let mut spec = qvm_core::model::laws::LawSpec::with_defaults(info);
+        match law {
+            "groundhook" => spec.values[0] = a,
+            "hybrid" => spec.values = vec![a, b / 5000.0],
+            _ => {}
+        }
+        SimulationConfig { law: spec, ..self }
     }
 }
 

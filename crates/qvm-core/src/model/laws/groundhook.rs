@@ -4,6 +4,13 @@
 use super::{LawInfo, ACTIVE};
 use crate::model::control::{ControlLaw, LawParameter, LinearFeedback, Measured};
 
+/// `b_g ż_u` with the coefficients `[b_g, _, _, _]`, in one lane or several.
+#[inline(always)]
+fn groundhook_force<T: crate::ode::Real>(k: &[T; 4], m: &crate::model::Measures<T>) -> T {
+    k[0] * m[3]
+}
+crate::model::lane_law::lane_formula!(GroundhookFormula, groundhook_force);
+
 /// The groundhook law `D = b_g ż_u`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Groundhook {
@@ -35,7 +42,7 @@ impl ControlLaw for Groundhook {
     }
     #[inline]
     fn desired_force(&self, m: &Measured) -> f64 {
-        self.bg * m.wheel_velocity
+        groundhook_force(&[self.bg, 0.0, 0.0, 0.0], &m.measures())
     }
     fn force_scale(&self, m: &Measured) -> f64 {
         self.bg * m.wheel_velocity.abs()
@@ -44,6 +51,13 @@ impl ControlLaw for Groundhook {
         Some(LinearFeedback {
             state: [0.0, 0.0, 0.0, self.bg],
             road: 0.0,
+        })
+    }
+    fn lane_force(&self) -> Option<crate::model::LaneForce> {
+        Some(crate::model::LaneForce {
+            name: INFO.name,
+            formula: &GroundhookFormula,
+            coefficients: [self.bg, 0.0, 0.0, 0.0],
         })
     }
     fn parameters(&self) -> &'static [LawParameter] {

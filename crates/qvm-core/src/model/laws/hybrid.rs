@@ -5,6 +5,13 @@
 use super::{LawInfo, BOTH};
 use crate::model::control::{ControlLaw, LawParameter, LinearFeedback, Measured};
 
+/// `G (-β ż_s + (1 - β) ż_u)` with the coefficients `[G, β, _, _]`, in one lane or several.
+#[inline(always)]
+fn hybrid_force<T: crate::ode::Real>(k: &[T; 4], m: &crate::model::Measures<T>) -> T {
+    k[0] * (-k[1] * m[2] + (T::splat(1.0) - k[1]) * m[3])
+}
+crate::model::lane_law::lane_formula!(HybridFormula, hybrid_force);
+
 /// The hybrid law.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Hybrid {
@@ -57,7 +64,14 @@ impl ControlLaw for Hybrid {
     }
     #[inline]
     fn desired_force(&self, m: &Measured) -> f64 {
-        self.gain * (-self.blend * m.body_velocity + (1.0 - self.blend) * m.wheel_velocity)
+        hybrid_force(&[self.gain, self.blend, 0.0, 0.0], &m.measures())
+    }
+    fn lane_force(&self) -> Option<crate::model::LaneForce> {
+        Some(crate::model::LaneForce {
+            name: INFO.name,
+            formula: &HybridFormula,
+            coefficients: [self.gain, self.blend, 0.0, 0.0],
+        })
     }
     fn force_scale(&self, m: &Measured) -> f64 {
         self.gain

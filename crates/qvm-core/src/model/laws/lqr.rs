@@ -108,17 +108,27 @@ impl Lqr {
     }
 }
 
+/// `-(k_0 (z_s - z_u) + k_1 ż_s + k_2 (z_u - z_r) + k_3 ż_u)`, in one lane or several.
+#[inline(always)]
+fn lqr_force<T: crate::ode::Real>(k: &[T; 4], m: &crate::model::Measures<T>) -> T {
+    -(k[0] * (m[0] - m[1]) + k[1] * m[2] + k[2] * (m[1] - m[4]) + k[3] * m[3])
+}
+crate::model::lane_law::lane_formula!(LqrFormula, lqr_force);
+
 impl ControlLaw for Lqr {
     fn name(&self) -> &'static str {
         INFO.name
     }
     #[inline]
     fn desired_force(&self, m: &Measured) -> f64 {
-        let k = &self.gain;
-        -(k[0] * (m.body_displacement - m.wheel_displacement)
-            + k[1] * m.body_velocity
-            + k[2] * (m.wheel_displacement - m.road_height)
-            + k[3] * m.wheel_velocity)
+        lqr_force(&self.gain, &m.measures())
+    }
+    fn lane_force(&self) -> Option<crate::model::LaneForce> {
+        Some(crate::model::LaneForce {
+            name: INFO.name,
+            formula: &LqrFormula,
+            coefficients: self.gain,
+        })
     }
     fn force_scale(&self, m: &Measured) -> f64 {
         let k = &self.gain;

@@ -442,6 +442,9 @@ impl ControlLaw for RunLaw {
     fn linear_feedback(&self) -> Option<LinearFeedback> {
         self.law().linear_feedback()
     }
+    fn lane_force(&self) -> Option<crate::model::LaneForce> {
+        self.law().lane_force()
+    }
     #[inline(always)]
     fn uses_road_height(&self) -> bool {
         match self {

@@ -1,14 +1,15 @@
-//! The quarter car's right-hand side in SIMD lanes: the passive damper, the actuator and the
-//! paper's on-off damper with the paper's skyhook, on either tire, continuous or sampled; each
-//! lane in its own mode. Each lane is the lone right-hand side's arithmetic in its order (the
+//! The quarter car's right-hand side in SIMD lanes: the passive damper, the actuator with any
+//! law that has a lane form, and the paper's on-off damper with the paper's skyhook, on either
+//! tire, continuous or sampled; each lane in its own mode. Each lane is the lone right-hand side's arithmetic in its order (the
 //! same generic element, law, device and acceleration functions, the mode's by selection).
 
 use super::{body_and_wheel, Mode, QuarterCar};
 use crate::model::actuator::saturated;
+use crate::model::control::ControlLaw;
 use crate::model::device::{equivalent_force_of, Device, DeviceState};
 use crate::model::elements::{quadratic_damper, Coefficients, ElementForm};
+use crate::model::lane_law::{LaneFormula, LaneWidthOf};
 use crate::model::laws::RunLaw;
-use crate::model::skyhook::skyhook_force;
 use crate::ode::{Lane, LaneSystem, Real};
 use crate::road::{lane_heights, Road, RoadInput};
 
@@ -22,12 +23,13 @@ enum LaneDevice {
     Dissipative,
 }
 
-/// What a batch's runs share: the element form, the device, whether the controller samples
-/// (and holds its command), and whether the OFF state has its own damping.
+/// What a batch's runs share: the element form, the device, the law (by name), whether the
+/// controller samples (and holds its command), and whether the OFF state has its own damping.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) struct LaneKind {
     form: ElementForm,
     device: LaneDevice,
+    law: Option<&'static str>,
     sampled: bool,
     low_damping: bool,
 }
@@ -42,7 +44,9 @@ pub(crate) struct QuarterCarLanes<'r, const L: usize> {
     /// `m_s` and `m_s + m_u` as the sliding force reads them, and `m_u`.
     masses: [Lane<L>; 3],
     load: Lane<L>,
-    gains: [Lane<L>; 2],
+    /// The law's formula and each lane's coefficients.
+    formula: Option<&'static dyn LaneFormula>,
+    coefficients: [Lane<L>; 4],
     limit: Lane<L>,
     low: [Lane<L>; 2],
     /// Each lane's mode: OFF, sliding, airborne, and the held command.
@@ -54,17 +58,21 @@ pub(crate) struct QuarterCarLanes<'r, const L: usize> {
 
 impl<R: Road + ?Sized> QuarterCar<'_, R, RunLaw> {
     /// The kind of batch the car's runs join, or `None` for a device or law the lanes do not
-    /// have (another law than the paper's skyhook, a variable damper): those run alone.
+    /// have (a law without a lane form, a variable damper): those run alone.
     pub(crate) fn lane_kind(&self) -> Option<LaneKind> {
-        let device = match (self.device, &self.law) {
-            (Device::PassiveDamper, _) => LaneDevice::Passive,
-            (Device::Actuator, RunLaw::Skyhook(_)) => LaneDevice::Actuator,
-            (Device::Dissipative, RunLaw::Skyhook(_)) => LaneDevice::Dissipative,
+        let lane_law = self.law.lane_force();
+        let (device, law) = match (self.device, &self.law, lane_law) {
+            (Device::PassiveDamper, _, _) => (LaneDevice::Passive, None),
+            (Device::Actuator, _, Some(f)) => (LaneDevice::Actuator, Some(f.name)),
+            (Device::Dissipative, RunLaw::Skyhook(_), Some(f)) => {
+                (LaneDevice::Dissipative, Some(f.name))
+            }
             _ => return None,
         };
         Some(LaneKind {
             form: self.elements.form(),
             device,
+            law,
             sampled: self.actuator.sample_rate.is_some(),
             low_damping: self.actuator.low_damping.is_some(),
         })
@@ -86,7 +94,8 @@ impl<const L: usize> QuarterCarLanes<'_, L> {
             inv_mass: [zero; 3],
             masses: [zero; 3],
             load: zero,
-            gains: [zero; 2],
+            formula: None,
+            coefficients: [zero; 4],
             limit: zero,
             low: [zero; 2],
             off: [false; L],
@@ -107,6 +116,8 @@ fn select<const L: usize>(pick: &[bool; L], a: Lane<L>, b: Lane<L>) -> Lane<L> {
 
 impl<'r, const L: usize> LaneSystem<QuarterCar<'r, RoadInput, RunLaw>, 4, L>
     for QuarterCarLanes<'r, L>
+where
+    Lane<L>: LaneWidthOf,
 {
     fn set(&mut self, i: usize, car: &QuarterCar<'r, RoadInput, RunLaw>) {
         debug_assert_eq!(
@@ -130,11 +141,12 @@ impl<'r, const L: usize> LaneSystem<QuarterCar<'r, RoadInput, RunLaw>, 4, L>
             &[car.body_mass[0], car.body_mass[1], car.vehicle.mu],
         );
         self.load.0[i] = car.vehicle.static_tire_load();
-        let gains = match &car.law {
-            RunLaw::Skyhook(s) => [s.gains.bs, s.gains.bu],
-            RunLaw::Registered(_) => [0.0; 2],
-        };
-        put(&mut self.gains, &gains);
+        let law = car.law.lane_force().filter(|_| self.kind.law.is_some());
+        self.formula = law.map(|f| f.formula);
+        put(
+            &mut self.coefficients,
+            &law.map_or([0.0; 4], |f| f.coefficients),
+        );
         self.limit.0[i] = car.actuator.force_limit;
         put(
             &mut self.low,
@@ -167,10 +179,11 @@ impl<'r, const L: usize> LaneSystem<QuarterCar<'r, RoadInput, RunLaw>, 4, L>
         let tire = select(&self.airborne, self.load, form.tire(&self.k, y[1] - road));
         let rel = y[2] - y[3];
         let command = || {
-            let wanted = if self.kind.sampled {
-                self.held
-            } else {
-                skyhook_force(self.gains, y[2], y[3])
+            let wanted = match (self.kind.sampled, self.formula) {
+                (false, Some(formula)) => {
+                    Lane::force(formula, &self.coefficients, &[y[0], y[1], y[2], y[3], road])
+                }
+                _ => self.held,
             };
             saturated(wanted, self.limit)
         };
