@@ -339,6 +339,9 @@ def optimize(
         if objective != "bump":
             raise ValueError(f"objective: a {model} is tuned on the paper's objective ('bump'); "
                              "'weighted' applies to the quarter car")
+        if "corner_params" in kwargs:
+            raise ValueError("corner_params: the search sets every corner's law parameters itself; give its "
+                             "start= instead")
         vehicle = kwargs.pop("vehicle", None) or _default_vehicle(model)
         options = {"f_tol": float(f_tol), "step_tol": float(step_tol), "shrink": float(shrink),
                        "initial_step": None if initial_step is None else [float(v) for v in initial_step],

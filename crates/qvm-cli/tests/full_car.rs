@@ -221,6 +221,8 @@ fn an_axle_or_corner_takes_its_own_law_parameter() {
         ("bs=1", "names an axle or corner and a parameter"),
         ("front.bs", "UNIT.NAME=VALUE"),
         ("front.blend=0.3", "--corner-param front.blend"),
+        ("front.ks1=1", "no law's parameter"),
+        ("front_left.bs=-1", "--corner-param front_left.bs = -1"),
     ] {
         qvm()
             .args(["simulate", "--model", "full-car", "--corner-param", given])

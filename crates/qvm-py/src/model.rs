@@ -76,14 +76,12 @@ fn python_error(e: QvmError) -> PyErr {
             PyValueError::new_err(e.to_string().replacen("rear.", "rear_", 1))
         }
         // An axle's or corner's own law parameter: the keyword that gave it.
-        f if f
-            .split_once('.')
-            .is_some_and(|(_, p)| qvm_core::model::laws::parameter_names().contains(&p)) =>
-        {
-            let (unit, p) = f.split_once('.').expect("a dotted name");
+        f if f.starts_with("corner_params.") => {
+            let own = &f["corner_params.".len()..];
+            let (unit, p) = own.split_once('.').unwrap_or((own, ""));
             PyValueError::new_err(e.to_string().replacen(
                 f,
-                &format!("corner_params[{unit:?}][{p:?}]"),
+                &format!("corner_params['{unit}']['{p}']"),
                 1,
             ))
         }

@@ -10,10 +10,8 @@ pub fn flag_for(field: &str) -> String {
         return format!("--rear-{f}");
     }
     // An axle's or corner's own law parameter (`front.bs`): --corner-param sets it.
-    if let Some((_, p)) = field.split_once('.') {
-        if qvm_core::model::laws::parameter_names().contains(&p) {
-            return format!("--corner-param {field}");
-        }
+    if let Some(own) = field.strip_prefix("corner_params.") {
+        return format!("--corner-param {own}");
     }
     for axle in ["front", "rear"] {
         if let Some(f) = field.strip_prefix(&format!("{axle}.")) {

@@ -7,6 +7,12 @@ use crate::error::{QvmError, Result};
 use crate::model::laws::{choose, law_named, LawInfo, SKYHOOK};
 use crate::model::{Actuator, SystemKind};
 
+/// The field an error about an axle's or corner's own law parameter `name` (`front.bs`) names:
+/// `corner_params.front.bs` (the CLI's `--corner-param`, Python's `corner_params`).
+pub fn own_param_field(name: &str) -> String {
+    format!("corner_params.{name}")
+}
+
 /// A unit's name, its axle's, where its system and law were given, and its system and law.
 pub type Unit<'u> = (&'u str, &'u str, &'u str, (SystemKind, Option<&'u str>));
 
@@ -108,6 +114,7 @@ impl<'a> AxleSettings<'a> {
             ("lag", a.lag != ideal.lag),
             ("low_damping", a.low_damping.is_some()),
         ];
+        self.check_own_params(units, kind)?;
         let mut used: Vec<&str> = Vec::new();
         let mut out = Vec::with_capacity(units.len());
         let mut described = Vec::with_capacity(units.len());
@@ -120,6 +127,7 @@ impl<'a> AxleSettings<'a> {
             let controlled = system.uses_gains();
             // Each of the law's parameters: the unit's own value, else its axle's, else the run's.
             let mut params: Vec<(&str, f64)> = Vec::new();
+            let mut own_names: Vec<(&str, &str)> = Vec::new();
             for p in info.parameters.iter().filter(|_| controlled) {
                 let own = [format!("{unit}.{}", p.name), format!("{axle}.{}", p.name)];
                 let given = self
@@ -131,12 +139,19 @@ impl<'a> AxleSettings<'a> {
                 if let Some(&(name, v)) = given {
                     used.push(name);
                     params.push((p.name, v));
+                    if name != p.name {
+                        own_names.push((p.name, name));
+                    }
                 }
             }
             let variable = system == SystemKind::SemiActive && !info.paper_device;
             let range = |c: Option<f64>| if variable { c } else { None };
+            // An error about an own value names it; about the run's, the unit it reached.
             let choice = choose(system, law, &params, range(self.c_min), range(self.c_max))
-                .map_err(|e| e.in_field(&prefix))?;
+                .map_err(|e| match own_names.iter().find(|(p, _)| *p == e.field()) {
+                    Some((_, name)) => e.renamed(|_| own_param_field(name)),
+                    None => e.in_field(&prefix),
+                })?;
             // The actuator's settings where the axle has an actuator or the paper's device.
             let has_actuator = controlled && !variable;
             let dissipative = system == SystemKind::SemiActive && info.paper_device;
@@ -182,33 +197,62 @@ impl<'a> AxleSettings<'a> {
             .map(|(n, _)| n),
         );
         for name in given {
-            if let Some((unit, _)) = name.split_once('.') {
-                if !units.iter().any(|u| u.0 == unit || u.1 == unit) {
-                    let mut names: Vec<&str> = Vec::new();
-                    for n in units.iter().map(|u| u.1).chain(units.iter().map(|u| u.0)) {
-                        if !names.contains(&n) {
-                            names.push(n);
-                        }
-                    }
-                    return Err(QvmError::UnknownName {
-                        kind: format!("axle or {kind} of this model, in {name},"),
-                        name: unit.into(),
-                        expected: names.join(", "),
-                    });
-                }
-            }
             if !used.contains(&name) {
                 let none = if units.len() == 2 {
                     format!("neither {kind}")
                 } else {
                     format!("no {kind}")
                 };
+                let field = if name.contains('.') {
+                    own_param_field(name)
+                } else {
+                    name.into()
+                };
                 return Err(QvmError::Inconsistent {
-                    field: name.into(),
+                    field,
                     reason: format!("applies to {none}: {}", described.join(", ")),
                 });
             }
         }
         Ok(out)
+    }
+
+    /// The axles' and units' own law parameters (`front.bs`): each names an axle or unit of
+    /// these `units` and a law's parameter, once.
+    fn check_own_params(&self, units: &[Unit<'_>], kind: &str) -> Result<()> {
+        let mut names: Vec<&str> = Vec::new();
+        for n in units.iter().map(|u| u.1).chain(units.iter().map(|u| u.0)) {
+            if !names.contains(&n) {
+                names.push(n);
+            }
+        }
+        let laws = crate::model::laws::parameter_names();
+        for (i, (name, _)) in self.params.iter().enumerate() {
+            let Some((unit, param)) = name.split_once('.') else {
+                continue;
+            };
+            let refuse = |reason: String| {
+                Err(QvmError::Inconsistent {
+                    field: own_param_field(name),
+                    reason,
+                })
+            };
+            if !names.contains(&unit) {
+                return refuse(format!(
+                    "names no axle or {kind} of this model: it has {}",
+                    names.join(", ")
+                ));
+            }
+            if !laws.contains(&param) {
+                return refuse(format!(
+                    "{param} is no law's parameter: they are {}",
+                    laws.join(", ")
+                ));
+            }
+            if self.params[..i].iter().any(|(n, _)| n == name) {
+                return refuse("is given twice; give each once".into());
+            }
+        }
+        Ok(())
     }
 }

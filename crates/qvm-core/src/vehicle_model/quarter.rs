@@ -287,6 +287,13 @@ fn build(s: &ModelSpec) -> Result<Box<dyn VehicleModel>> {
             "applies to a model of several corners (model half-car); the quarter car has one",
         )?;
     }
+    if let Some((name, _)) = s.params.iter().find(|(n, _)| n.contains('.')) {
+        refuse(
+            &crate::half_car::own_param_field(name),
+            true,
+            "gives an axle or corner its own value, on a model of several corners (model half-car or full-car); the quarter car has one corner",
+        )?;
+    }
     refuse(
         "speed",
         s.speed.is_some(),
