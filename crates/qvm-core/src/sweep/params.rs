@@ -276,6 +276,19 @@ impl SweepBase {
                 k => given.push((k, number(k, value)?)),
             }
         }
+        // A law parameter that both axles' own values override would change no number.
+        if let Some((k, _)) = given.iter().find(|(k, _)| {
+            crate::half_car::Axle::BOTH
+                .iter()
+                .all(|a| values.axles.iter().any(|(b, n, _)| b == a && n == k))
+        }) {
+            return Err(QvmError::Inconsistent {
+                field: (*k).into(),
+                reason: format!(
+                    "both axles' own values (front_{k}, rear_{k}) override it at this point: sweep {k} or theirs"
+                ),
+            });
+        }
         // The law: the point's or the given one, with the given settings that fit it.
         let (choice, reached) =
             self.law
