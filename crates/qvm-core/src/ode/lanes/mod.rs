@@ -148,7 +148,6 @@ struct Slot<const N: usize, M> {
 
 /// Solve every job `(system, problem)` in `L` lanes, job `j`'s samples going to `outputs[j]`:
 /// each report is [`super::solve_to`]'s for that job alone, bit for bit.
-///
 pub fn solve_lanes<P, S, O, const N: usize, const L: usize>(
     pack: &mut P,
     jobs: &[(&S, Problem<'_, N>)],
