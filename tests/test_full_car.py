@@ -179,8 +179,11 @@ def test_an_axle_or_corner_may_take_its_own_law_parameter():
         qvm_rs.simulate_model("full-car", "passive", corner_params={"front": {"bs": 1.0}})
     with pytest.raises(ValueError, match="corner_params"):
         qvm_rs.simulate("active", corner_params={"front": {"bs": 1.0}})
+    # A search or grid sets every corner's parameters itself: it refuses them.
     with pytest.raises(ValueError, match="corner_params.*start"):
         qvm_rs.optimize("active", model="full-car", corner_params={"front": {"bs": 1.0}})
+    with pytest.raises(ValueError, match="corner_params: the grid"):
+        qvm_rs.objective_grid("active", [100.0], [100.0], model="full-car", corner_params={"front": {"bs": 1.0}})
     for bad, says in [({"front": {"bs": 300.0}, "front_left": {"bs": -1.0}}, r"corner_params\['front_left'\]\['bs'\] = -1"),
                       ({"front": {"ks1": 1.0}}, "no law's parameter")]:
         with pytest.raises(ValueError, match=says):

@@ -96,3 +96,23 @@ def test_the_cli_sweep_is_the_same_bytes_at_every_width():
                                "bu=2512", "--metric", "f,nfev", *extra],
                               check=True, capture_output=True, text=True).stdout
     assert sweep("--lanes", "4") == sweep("--lanes", "1")
+
+
+def test_any_lanes_value_is_applied_or_refused_naming_it():
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+
+    alone = qvm_rs.objective_grid("active", BS[:3], BU[:2], lanes=1)
+
+    @settings(max_examples=40, deadline=None)
+    @given(st.one_of(st.sampled_from(["auto", 1, 4, 8, "4"]), st.integers(-3, 20), st.floats(allow_nan=True),
+                     st.text(max_size=4), st.booleans(), st.none()))
+    def check(lanes):
+        try:
+            got = qvm_rs.objective_grid("active", BS[:3], BU[:2], lanes=lanes)
+        except (ValueError, TypeError) as e:
+            assert "lanes" in str(e)
+            return
+        assert got.tobytes() == alone.tobytes(), lanes
+
+    check()

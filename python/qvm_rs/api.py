@@ -16,6 +16,7 @@ from .control import _comparison_system, laws
 from .half_car import (
     HalfCar,
     _keywords,
+    _no_corner_params,
     _no_seat,
     check_quarter_car,
     half_car_objective,
@@ -272,6 +273,7 @@ def objective_grid(
         # Every corner takes the gains of each cell; the objective is the mean of the corners'.
         vehicle = kwargs.pop("vehicle", None) or _default_vehicle(model)
         _no_seat(kwargs, "the grid")
+        _no_corner_params(kwargs, "the grid")
         keywords, rest = _keywords(system, dict(kwargs), vehicle, model)
         cfg = _config("passive", alpha=alpha, **rest)
         f, failures = _core.grid(cfg, bs.tolist(), bu.tolist(), _threads(threads), lanes=_lanes(lanes),
@@ -339,9 +341,6 @@ def optimize(
         if objective != "bump":
             raise ValueError(f"objective: a {model} is tuned on the paper's objective ('bump'); "
                              "'weighted' applies to the quarter car")
-        if "corner_params" in kwargs:
-            raise ValueError("corner_params: the search sets every corner's law parameters itself; give its "
-                             "start= instead")
         vehicle = kwargs.pop("vehicle", None) or _default_vehicle(model)
         options = {"f_tol": float(f_tol), "step_tol": float(step_tol), "shrink": float(shrink),
                        "initial_step": None if initial_step is None else [float(v) for v in initial_step],

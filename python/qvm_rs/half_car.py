@@ -264,6 +264,13 @@ def _no_seat(kwargs: dict[str, Any], what: str) -> None:
                              f"give {key} to simulate or compare")
 
 
+def _no_corner_params(kwargs: dict[str, Any], what: str) -> None:
+    """Refuses ``corner_params`` where ``what`` sets every corner's law parameters itself."""
+    if kwargs.get("corner_params") is not None:
+        raise ValueError(f"invalid corner_params: {what} sets every corner's law parameters itself; give "
+                         f"them to simulate, objective or compare")
+
+
 def half_car_objective(system: str, vehicle: Any, *, model: str = "half-car", **kwargs: Any) -> float:
     """The half car's objective: the mean of its axles' Eq. 24 (both axles take ``system``,
     ``law`` and its parameters, the rear ``rear_system`` and ``rear_law`` when given). Raises
@@ -282,6 +289,7 @@ def optimize_half_car(system: str, vehicle: Any, *, start: Any = None, bounds: A
     ``front_bu``, ``rear_bs``, ``rear_bu`` for the skyhook) within ``bounds`` (each axle's law
     box by default), from ``start`` (the box's centre: Table 2's (2500, 1400) on both axles)."""
     _no_seat(kwargs, "the tuning")
+    _no_corner_params(kwargs, "the tuning (give its start= instead)")
     keywords, rest = _keywords(system, dict(kwargs), vehicle, model)
     cfg = _config("passive", **rest)
     names, lower, upper = _core.model_tuning_box(cfg, keywords)

@@ -76,8 +76,8 @@ fn python_error(e: QvmError) -> PyErr {
             PyValueError::new_err(e.to_string().replacen("rear.", "rear_", 1))
         }
         // An axle's or corner's own law parameter: the keyword that gave it.
-        f if f.starts_with("corner_params.") => {
-            let own = &f["corner_params.".len()..];
+        f if f.starts_with(qvm_core::half_car::OWN_PARAM_FIELD) => {
+            let own = &f[qvm_core::half_car::OWN_PARAM_FIELD.len()..];
             let (unit, p) = own.split_once('.').unwrap_or((own, ""));
             PyValueError::new_err(e.to_string().replacen(
                 f,

@@ -181,11 +181,11 @@ pub fn grid<'py>(
     keywords: Option<ModelKeywords>,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, usize)> {
     let model = vehicle_model(&config, keywords)?;
-    let lanes = qvm_core::run::lane_width(
-        crate::convert::parsed("lanes", lanes.as_deref())?,
-        model.runs_in_lanes(),
-    )
-    .map_err(value_error)?;
+    let lanes =
+        qvm_core::run::lane_width(crate::convert::parsed("lanes", lanes.as_deref())?, || {
+            model.runs_in_lanes()
+        })
+        .map_err(value_error)?;
     let (nb, nu) = (bs_values.len(), bu_values.len());
     let g = py
         .detach(move || {

@@ -197,7 +197,7 @@ pub fn sweep<'py>(
     let mut base = base_of(&config, given, road.as_ref())?;
     // A part of a distributed sweep takes the width the whole was given.
     let lanes = crate::convert::parsed("lanes", lanes.as_deref())?;
-    base.lanes = qvm_core::run::lane_width(lanes, part || base.lanes_apply(&points, &metrics))
+    base.lanes = qvm_core::run::lane_width(lanes, || part || base.lanes_apply(&points, &metrics))
         .map_err(value_error)?;
     let columns = base.columns(&metrics);
     let n_metrics = columns.len();

@@ -10,7 +10,7 @@ pub fn flag_for(field: &str) -> String {
         return format!("--rear-{f}");
     }
     // An axle's or corner's own law parameter (`front.bs`): --corner-param sets it.
-    if let Some(own) = field.strip_prefix("corner_params.") {
+    if let Some(own) = field.strip_prefix(qvm_core::half_car::OWN_PARAM_FIELD) {
         return format!("--corner-param {own}");
     }
     for axle in ["front", "rear"] {

@@ -74,7 +74,8 @@ pub fn run(a: LandscapeArgs) -> Result<(), CliError> {
         }
         other => usage(&other),
     })?;
-    let lanes = qvm_core::run::lane_width(a.lanes, model.runs_in_lanes()).map_err(|e| usage(&e))?;
+    let lanes =
+        qvm_core::run::lane_width(a.lanes, || model.runs_in_lanes()).map_err(|e| usage(&e))?;
     let bounds = a.gain_box.bounds()?;
     let bs = linspace(bounds.lower()[0], bounds.upper()[0], a.bs_steps);
     let bu = linspace(bounds.lower()[1], bounds.upper()[1], a.bu_steps);

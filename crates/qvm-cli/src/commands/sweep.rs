@@ -345,7 +345,7 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
     // The vehicle flags must be read by some point's run, as the swept parameters must.
     let read = qvm_core::sweep::check(&base, &points).map_err(named)?;
     a.vehicle.check_read(&read)?;
-    base.lanes = qvm_core::run::lane_width(a.lanes, base.lanes_apply(&points, &metrics))
+    base.lanes = qvm_core::run::lane_width(a.lanes, || base.lanes_apply(&points, &metrics))
         .map_err(|e| usage(&e))?;
     let mut out = CsvOut::stdout();
     let columns = base.columns(&metrics);

@@ -25,7 +25,7 @@ pub(crate) use run::corner_summaries;
 pub use run::{simulate_half_car, AxleSummary, HalfCarRun, HalfCarSummary, MAX_HALF_CAR_SAMPLES};
 pub(crate) use sample::corner_sample;
 pub use sample::HalfCarSample;
-pub use setup::{own_param_field, AxleSettings, Unit};
+pub use setup::{own_param_field, AxleSettings, Unit, OWN_PARAM_FIELD};
 pub use states::{simulate_half_car_states, HalfCarRecord, HalfCarStates};
 pub use tuning::half_car_objective;
 pub use vehicle::{Axle, HalfCarVehicle};

@@ -7,10 +7,13 @@ use crate::error::{QvmError, Result};
 use crate::model::laws::{choose, law_named, LawInfo, SKYHOOK};
 use crate::model::{Actuator, SystemKind};
 
-/// The field an error about an axle's or corner's own law parameter `name` (`front.bs`) names:
-/// `corner_params.front.bs` (the CLI's `--corner-param`, Python's `corner_params`).
+/// What the field of an error about an axle's or corner's own law parameter starts with
+/// (`corner_params.front.bs`: the CLI's `--corner-param`, Python's `corner_params`).
+pub const OWN_PARAM_FIELD: &str = "corner_params.";
+
+/// The field an error about an axle's or corner's own law parameter `name` (`front.bs`) names.
 pub fn own_param_field(name: &str) -> String {
-    format!("corner_params.{name}")
+    format!("{OWN_PARAM_FIELD}{name}")
 }
 
 /// A unit's name, its axle's, where its system and law were given, and its system and law.

@@ -61,10 +61,11 @@ fn lane_run(config: &SimulationConfig) -> Option<SimulationConfig> {
 }
 
 /// The lanes of a batch from those `given` (the core's default when none): a width given
-/// where no run can take lanes (`applies` false) is refused, naming the field.
-pub fn lane_width(given: Option<LaneWidth>, applies: bool) -> Result<LaneWidth> {
+/// where no run can take lanes (`applies()` false, asked only then) is refused, naming the
+/// field.
+pub fn lane_width(given: Option<LaneWidth>, applies: impl FnOnce() -> bool) -> Result<LaneWidth> {
     match given {
-        Some(w) if w != LaneWidth::Widest && w != LaneWidth::One && !applies => {
+        Some(w) if w != LaneWidth::Widest && w != LaneWidth::One && !applies() => {
             Err(crate::error::QvmError::Inconsistent {
                 field: "lanes".into(),
                 reason: "batches only the quarter car's runs of the passive damper, of the actuator with the skyhook, groundhook, hybrid or LQR law, or of the paper's on-off damper with the skyhook (with no actuator lag), measured by their objective's summary alone (the metrics f and nfev, and the times of lost contact and of flight); these runs all run alone, so leave it out".into(),

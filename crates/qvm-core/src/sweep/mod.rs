@@ -261,11 +261,15 @@ fn run(
             })
             .collect::<Result<_>>()?;
         let row = |(values, failure)| SweepRow { values, failure };
+        // The quarter car's summary metrics: its runs in SIMD lanes.
         let quarter: Option<Vec<SimulationConfig>> =
-            configs.iter().map(|c| c.quarter_car().cloned()).collect();
+            if metrics::summary_only(metrics) && base.lanes.lanes() > 1 {
+                configs.iter().map(|c| c.quarter_car().cloned()).collect()
+            } else {
+                None
+            };
         let rows: Vec<SweepRow> = pool.install(|| match quarter {
-            // The quarter car's summary metrics: its smooth runs in SIMD lanes.
-            Some(runs) if metrics::summary_only(metrics) && base.lanes.lanes() > 1 => runs
+            Some(runs) => runs
                 .par_chunks(8 * base.lanes.lanes())
                 .flat_map_iter(|part| {
                     objectives(part, base.lanes)

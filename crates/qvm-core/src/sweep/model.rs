@@ -135,7 +135,9 @@ impl ModelFrame {
         // An axle's setting as the sweep names it (`front_bs`), not as the model does.
         let model = (self.model.build)(&spec).map_err(|e| {
             e.renamed(|f| {
-                let f = f.strip_prefix("corner_params.").unwrap_or(f);
+                let f = f
+                    .strip_prefix(crate::half_car::OWN_PARAM_FIELD)
+                    .unwrap_or(f);
                 ["front.", "rear."]
                     .iter()
                     .find_map(|a| {
