@@ -58,6 +58,7 @@ from .api import (
     verify,
 )
 from .control import clairvoyant, compare_laws, laws
+from .dyno import DYNO_ELEMENTS, DynoResult, dyno
 from .half_car import HALF_CAR_SIGNALS, HalfCarResult, half_car_linearisation
 from .results import (
     ClairvoyantResult,
@@ -73,6 +74,7 @@ from .sweeps import SWEEP_METRICS, SWEEP_PARAMETERS, pareto, sensitivity, sweep
 __all__ = [
     "COMPARISON_DT_OUT",
     "DEFAULT_GAINS",
+    "DYNO_ELEMENTS",
     "HALF_CAR_SIGNALS",
     "LAW_PARAMETERS",
     "MODELS",
@@ -85,6 +87,7 @@ __all__ = [
     "Bumps",
     "ClairvoyantResult",
     "CosineBump",
+    "DynoResult",
     "DoubleBump",
     "Flat",
     "FullCar",
@@ -104,6 +107,7 @@ __all__ = [
     "comfort",
     "compare",
     "compare_laws",
+    "dyno",
     "frequency_response",
     "half_car_linearisation",
     "iso8608_class_limits",

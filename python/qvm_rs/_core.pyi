@@ -335,7 +335,21 @@ def config(
     c_min: float | None = None,
     c_max: float | None = None,
     plant: str = ...,
+    damper_table: tuple[list[float], list[float]] | None = None,
+    spring_table: tuple[list[float], list[float]] | None = None,
 ) -> Config: ...
+def dyno(
+    config: Config,
+    element: str,
+    *,
+    amplitude: float = ...,
+    frequency: float = ...,
+    cycles: float = ...,
+    points: int = ...,
+    levels: list[float] | None = None,
+) -> dict[str, Any]: ...
+
+DYNO_ELEMENTS: list[str]
 @final
 class ModeRecord:
     def derive(self, t: np.ndarray, y: np.ndarray) -> dict[str, Any]: ...

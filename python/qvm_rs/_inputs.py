@@ -4,10 +4,12 @@ values and holds every default."""
 
 from __future__ import annotations
 
+import csv
 import inspect
 import math
 import numbers
-from collections.abc import Sequence
+import os
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -82,6 +84,39 @@ def _reals(name: str, value: Any) -> list[float]:
     return np.atleast_1d(arr).astype(float).tolist()
 
 
+#: A measured element's table: its keyword, its abscissa's column and the force's.
+_TABLES = {"damper_table": "velocity_m_s", "spring_table": "displacement_m"}
+
+
+def _table(name: str, value: Any) -> tuple[list[float], list[float]]:
+    """A measured element's rows ``(x, force)`` from a pair of sequences, a mapping (a dict or a
+    pandas DataFrame) with the columns ``velocity_m_s`` (``displacement_m`` for a spring) and
+    ``force_N``, or the path of a CSV file with those columns, as ``qvm-cli`` reads it."""
+    column = _TABLES[name]
+    if isinstance(value, (str, os.PathLike)):
+        with open(value, newline="") as f:
+            rows = list(csv.DictReader(f))
+        if not rows or column not in rows[0] or "force_N" not in rows[0]:
+            raise ValueError(f"{name}: the file {os.fspath(value)!r} must have a header naming the columns {column} "
+                             "and force_N, and rows")
+        try:
+            return [float(r[column]) for r in rows], [float(r["force_N"]) for r in rows]
+        except (TypeError, ValueError) as e:
+            raise ValueError(f"{name}: the file {os.fspath(value)!r} has a value that is not a number: {e}") from None
+    if isinstance(value, Mapping) or hasattr(value, "columns"):
+        missing = [c for c in (column, "force_N") if c not in value]
+        if missing:
+            raise ValueError(f"{name} must have the columns {column} and force_N; missing {missing}")
+        x, force = value[column], value["force_N"]
+    elif isinstance(value, (Sequence, np.ndarray)) and not isinstance(value, bytes) and len(value) == 2:
+        x, force = value
+    else:
+        raise TypeError(f"{name} must be a pair (x, force) of sequences, a mapping or DataFrame with the columns "
+                        f"{column} and force_N, or a CSV file's path; got {type(value).__name__}")
+    xs, fs = _reals(f"{name}.{column}", x), _reals(f"{name}.force_N", force)
+    return xs, fs
+
+
 def _config(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> _core.Config:
     """The core configuration: only the options given are passed on (the core holds the
     defaults), each checked for its type here (``TypeError`` naming it) and for its value in the
@@ -123,6 +158,8 @@ def _config(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> _core.Config:
             kw[name] = _numbers(name, value, 4, "[z_s, z_u, dz_s/dt, dz_u/dt]")
         elif name == "low_damping":
             kw[name] = tuple(_numbers(name, value, 2, "(c1, c2)"))
+        elif name in _TABLES:
+            kw[name] = _table(name, value)
         else:
             kw[name] = value
     if params:

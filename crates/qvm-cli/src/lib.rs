@@ -54,6 +54,9 @@ enum Command {
     /// Every control law tuned on the paper's double bump, against passive and the clairvoyant
     /// optimum: the share of the gap each closes, comfort, road holding, travel, energy.
     Controllers(controllers::ControllersArgs),
+    /// A dyno test of a suspension element: its force against displacement and velocity over
+    /// a sinusoidal stroke (a damper's or spring's law or table, a variable damper's levels).
+    Device(device::DeviceArgs),
     /// The clairvoyant optimum: the force trajectory that no causal law beats, with the road
     /// known in advance, on the linear active plant.
     Clairvoyant(clairvoyant::ClairvoyantArgs),
@@ -111,6 +114,7 @@ where
         Command::Report(a) => report::run(a),
         Command::Controllers(a) => controllers::run(a),
         Command::Clairvoyant(a) => clairvoyant::run(a),
+        Command::Device(a) => device::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Completions(a) => generate::completions(a, Cli::command()),
         Command::Man(a) => generate::man(a, Cli::command()),

@@ -6,6 +6,7 @@ use crate::vehicle::PyVehicle;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use qvm_core::model::laws::choose;
+use qvm_core::model::{ElementTable, Hardware, TableKind};
 use qvm_core::road::RoadInput;
 use qvm_core::{Actuator, SimulationConfig, SolverOptions, StepController, SystemKind, Vehicle};
 
@@ -42,7 +43,8 @@ fn controller(name: &str) -> PyResult<StepController> {
     max_steps=SolverOptions::default().max_steps, breakpoints=SolverOptions::default().use_breakpoints,
     y0=None, alpha=SimulationConfig::DEFAULT_ALPHA, controller="integral", tire_contact="bilateral",
     force_limit=None, sample_rate=None, low_damping=None, lag=Actuator::default().lag,
-    law=None, params=None, c_min=None, c_max=None, plant=qvm_core::model::Plant::default().name()))]
+    law=None, params=None, c_min=None, c_max=None, plant=qvm_core::model::Plant::default().name(),
+    damper_table=None, spring_table=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn config(
     system: &str,
@@ -71,7 +73,18 @@ pub fn config(
     c_min: Option<f64>,
     c_max: Option<f64>,
     plant: &str,
+    damper_table: Option<(Vec<f64>, Vec<f64>)>,
+    spring_table: Option<(Vec<f64>, Vec<f64>)>,
 ) -> PyResult<PyConfig> {
+    let table = |kind, t: Option<(Vec<f64>, Vec<f64>)>| {
+        t.map(|(x, f)| ElementTable::new(kind, &x, &f).map(std::sync::Arc::new))
+            .transpose()
+            .map_err(value_error)
+    };
+    let hardware = Hardware {
+        damper: table(TableKind::Damper, damper_table)?,
+        spring: table(TableKind::Spring, spring_table)?,
+    };
     let tire_contact: qvm_core::TireContact = tire_contact.parse().map_err(value_error)?;
     let system: SystemKind = system.parse().map_err(value_error)?;
     let y0 = match y0 {
@@ -122,6 +135,7 @@ pub fn config(
             low_damping,
             lag,
         },
+        hardware,
     }
     .validated()
     .map_err(value_error)?;

@@ -8,6 +8,7 @@ mod analysis;
 mod clairvoyant;
 mod config;
 mod convert;
+mod dyno;
 mod errors;
 mod full_car;
 mod function_road;
@@ -75,6 +76,11 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<config::PyConfig>()?;
     m.add_class::<run::PyModeRecord>()?;
     m.add_function(wrap_pyfunction!(config::config, m)?)?;
+    m.add_function(wrap_pyfunction!(dyno::dyno, m)?)?;
+    m.add(
+        "DYNO_ELEMENTS",
+        qvm_core::analysis::dyno::DynoElement::ALL.map(|e| e.name()),
+    )?;
     m.add_function(wrap_pyfunction!(laws::laws, m)?)?;
     m.add_function(wrap_pyfunction!(clairvoyant::clairvoyant, m)?)?;
     m.add_function(wrap_pyfunction!(clairvoyant::model_optimum, m)?)?;

@@ -160,6 +160,7 @@ pub(crate) fn with_spec<R>(
         solver: q.solver,
         alpha: q.alpha,
         tire_contact: q.tire_contact,
+        hardware: q.hardware.clone(),
         plant: q.plant,
         seat: k.seat,
         seat_y: k.seat_y,

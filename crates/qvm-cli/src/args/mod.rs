@@ -2,6 +2,7 @@
 
 mod errors;
 mod gain_box;
+mod hardware;
 mod law;
 mod limits;
 mod model;
@@ -14,6 +15,7 @@ mod vehicle;
 
 pub use errors::*;
 pub use gain_box::*;
+pub use hardware::*;
 pub use law::*;
 pub use limits::*;
 pub use model::*;

@@ -4,6 +4,7 @@ pub mod clairvoyant;
 pub mod comfort;
 pub mod compare;
 pub mod controllers;
+pub mod device;
 pub mod frequency;
 pub mod landscape;
 pub mod objective;

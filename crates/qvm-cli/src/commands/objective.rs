@@ -1,6 +1,8 @@
 //! `qvm-cli objective`: one evaluation of the paper's objective (Eq. 24).
 
-use crate::args::{parse_plant, usage, LawArgs, ModelArgs, SolverArgs, SystemArg, VehicleArgs};
+use crate::args::{
+    parse_plant, usage, HardwareArgs, LawArgs, ModelArgs, SolverArgs, SystemArg, VehicleArgs,
+};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
@@ -22,6 +24,8 @@ pub struct ObjectiveArgs {
     solver: SolverArgs,
     #[command(flatten)]
     vehicle: VehicleArgs,
+    #[command(flatten)]
+    hardware: HardwareArgs,
     #[arg(long, value_parser = parse_plant, help = format!(
         "The plant: non-linear (Eq. 12-14) or linear (their tangent k_s1, c_sh1, k_t1) [default: {}]",
         Plant::default()))]
@@ -46,6 +50,7 @@ pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
         solver: a.solver.options(),
         alpha: a.alpha,
         plant: a.plant.unwrap_or_default(),
+        hardware: a.hardware.hardware()?,
         ..Default::default()
     };
     a.vehicle.check_read(&config.vehicle_fields())?;
@@ -105,6 +110,7 @@ fn of_model(a: &ObjectiveArgs) -> Result<(), CliError> {
             solver: a.solver.options(),
             alpha: a.alpha,
             plant: a.plant.unwrap_or_default(),
+            hardware: a.hardware.hardware()?,
             ..a.law.spec(system)
         },
     )?;

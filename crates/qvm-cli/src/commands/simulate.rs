@@ -1,8 +1,8 @@
 //! `qvm-cli simulate`: the time series of one system on a road, streamed as CSV.
 
 use crate::args::{
-    parse_pair, parse_plant, usage, LawArgs, ModelArgs, RearArgs, RoadArgs, SeatArgs, SolverArgs,
-    SystemArg, TrackArgs, VehicleArgs,
+    parse_pair, parse_plant, usage, HardwareArgs, LawArgs, ModelArgs, RearArgs, RoadArgs, SeatArgs,
+    SolverArgs, SystemArg, TrackArgs, VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
 use crate::progress::TimeProgress;
@@ -42,6 +42,8 @@ pub struct SimulateArgs {
     pub(super) solver: SolverArgs,
     #[command(flatten)]
     pub(super) vehicle: VehicleArgs,
+    #[command(flatten)]
+    pub(super) hardware: HardwareArgs,
     /// Print solver statistics on stderr.
     #[arg(long)]
     pub(super) stats: bool,
@@ -133,6 +135,7 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
             dt_out: a.dt_out,
             solver: a.solver.options(),
             tire_contact: a.tire_contact.contact(),
+            hardware: a.hardware.hardware()?,
             plant: a.plant.unwrap_or_default(),
             seat: a.seat.seat,
             seat_y: a.seat.seat_y,

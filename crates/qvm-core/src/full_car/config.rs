@@ -95,6 +95,8 @@ pub struct FullCarConfig {
     pub alpha: f64,
     /// Bilateral or unilateral tires (every wheel).
     pub tire_contact: TireContact,
+    /// Measured elements at every corner in place of the paper's laws.
+    pub hardware: crate::model::Hardware,
     /// The seat's position `(x ahead, y left)` of the centre of mass, m.
     pub seat: [f64; 2],
 }
@@ -116,6 +118,7 @@ impl Default for FullCarConfig {
             solver: half.solver,
             alpha: half.alpha,
             tire_contact: half.tire_contact,
+            hardware: half.hardware,
             seat: FullCarConfig::DEFAULT_SEAT,
         }
     }
@@ -202,6 +205,7 @@ impl FullCarConfig {
             solver: self.solver,
             alpha: self.alpha,
             tire_contact: self.tire_contact,
+            hardware: self.hardware.clone(),
             ..Default::default()
         };
         self.corners[corner.index()].corner_run(base, corner.name(), "full car")

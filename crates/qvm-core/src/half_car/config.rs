@@ -94,6 +94,8 @@ pub struct HalfCarConfig {
     pub alpha: f64,
     /// Bilateral or unilateral tires (both wheels).
     pub tire_contact: TireContact,
+    /// Measured elements at both axles in place of the paper's laws.
+    pub hardware: crate::model::Hardware,
     /// Seat position ahead of the centre of mass, m (negative: behind), within the wheelbase.
     pub seat: f64,
 }
@@ -111,6 +113,7 @@ impl Default for HalfCarConfig {
             solver: SolverOptions::default(),
             alpha: SimulationConfig::DEFAULT_ALPHA,
             tire_contact: TireContact::Bilateral,
+            hardware: Default::default(),
             seat: HalfCarConfig::DEFAULT_SEAT,
         }
     }
@@ -227,6 +230,7 @@ impl HalfCarConfig {
             solver: self.solver,
             alpha: self.alpha,
             tire_contact: self.tire_contact,
+            hardware: self.hardware.clone(),
             ..Default::default()
         };
         self.setup(axle).corner_run(base, axle.name(), "half car")

@@ -1,8 +1,10 @@
 //! The suspension's passive elements: the spring (Eq. 8 or 13), the damper (Eq. 9 or 14) and
 //! the tire (Eq. 7 or 12), in the paper's linear or non-linear form.
 
+use super::hardware::{ElementTable, Hardware};
 use crate::ode::Real;
 use crate::vehicle::Vehicle;
+use std::sync::Arc;
 
 /// Which form of the element laws a system uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -109,11 +111,15 @@ impl ElementForm {
 /// assert!((e.spring(0.01) - (15302.0 * 0.01 + 2728.0 * 1e-6)).abs() < 1e-12);
 /// assert_eq!(Elements::new(ElementForm::Linear, qvm_core::Vehicle::paper()).tire(0.01), 2014.41);
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Elements {
     form: ElementForm,
     vehicle: Vehicle,
     coefficients: Coefficients<f64>,
+    /// A measured spring in place of the form's law.
+    spring_table: Option<Arc<ElementTable>>,
+    /// A measured damper in place of the form's law.
+    damper_table: Option<Arc<ElementTable>>,
 }
 
 impl Elements {
@@ -123,7 +129,31 @@ impl Elements {
             form,
             vehicle,
             coefficients: form.coefficients(&vehicle),
+            spring_table: None,
+            damper_table: None,
         }
+    }
+
+    /// With the measured elements of `hardware` in place of the form's laws; in the tangent
+    /// form, their tangents at 0.
+    pub fn with_hardware(mut self, hardware: &Hardware) -> Self {
+        if self.form == ElementForm::Tangent {
+            if let Some(t) = &hardware.spring {
+                self.coefficients.spring = [t.slope(0.0), 0.0];
+            }
+            if let Some(t) = &hardware.damper {
+                self.coefficients.damper = [t.slope(0.0), 0.0];
+            }
+        } else {
+            self.spring_table = hardware.spring.clone();
+            self.damper_table = hardware.damper.clone();
+        }
+        self
+    }
+
+    /// Whether a measured element replaces a law (such elements run alone, not in lanes).
+    pub(crate) fn has_tables(&self) -> bool {
+        self.spring_table.is_some() || self.damper_table.is_some()
     }
 
     /// The coefficients its laws read.
@@ -139,13 +169,19 @@ impl Elements {
     /// Spring force `F_s(d)`, `d = z_s - z_u`.
     #[inline]
     pub fn spring(&self, d: f64) -> f64 {
-        self.form.spring(&self.coefficients, d)
+        match &self.spring_table {
+            Some(t) => t.force(d),
+            None => self.form.spring(&self.coefficients, d),
+        }
     }
 
     /// Damper force `F_sh(v)`, `v = ż_s - ż_u`.
     #[inline]
     pub fn damper(&self, rel: f64) -> f64 {
-        self.form.damper(&self.coefficients, rel)
+        match &self.damper_table {
+            Some(t) => t.force(rel),
+            None => self.form.damper(&self.coefficients, rel),
+        }
     }
 
     /// Dynamic tire force `F_t(δ)`, `δ = z_u - z_r`.
@@ -166,18 +202,22 @@ impl Elements {
 
     /// The linear spring and tire rates `(k_s, k_t)` about equilibrium.
     pub fn linear_rates(&self) -> (f64, f64) {
-        let v = &self.vehicle;
-        match self.form {
-            ElementForm::Linear => (v.ks, v.kt),
-            ElementForm::NonLinear | ElementForm::Tangent => (v.ks1, v.kt1),
-        }
+        let kt = match self.form {
+            ElementForm::Linear => self.vehicle.kt,
+            ElementForm::NonLinear | ElementForm::Tangent => self.vehicle.kt1,
+        };
+        let ks = match &self.spring_table {
+            Some(t) => t.slope(0.0),
+            None => self.coefficients.spring[0],
+        };
+        (ks, kt)
     }
 
     /// The damper's linear rate about `v = 0`.
     pub fn linear_damping(&self) -> f64 {
-        match self.form {
-            ElementForm::Linear => self.vehicle.csh,
-            ElementForm::NonLinear | ElementForm::Tangent => self.vehicle.csh1,
+        match &self.damper_table {
+            Some(t) => t.slope(0.0),
+            None => self.coefficients.damper[0],
         }
     }
 

@@ -5,7 +5,9 @@ use crate::error::{
     require_each, require_finite, require_non_negative, require_positive, QvmError, Result,
 };
 use crate::model::laws::{LawContext, LawSpec, RunLaw};
-use crate::model::{Actuator, DamperSetting, Device, Plant, QuarterCar, SystemKind, TireContact};
+use crate::model::{
+    Actuator, DamperSetting, Device, Hardware, Plant, QuarterCar, SystemKind, TireContact,
+};
 use crate::ode::SolverOptions;
 use crate::road::RoadInput;
 use crate::vehicle::Vehicle;
@@ -52,6 +54,8 @@ pub struct SimulationConfig {
     pub damper: DamperSetting,
     /// The plant: the system's own elements, or their tangent at equilibrium.
     pub plant: Plant,
+    /// Measured elements in place of the paper's spring and damper laws (none by default).
+    pub hardware: Hardware,
 }
 
 impl Default for SimulationConfig {
@@ -70,6 +74,7 @@ impl Default for SimulationConfig {
             law: LawSpec::default(),
             damper: DamperSetting::default(),
             plant: Plant::default(),
+            hardware: Hardware::default(),
         }
     }
 }
@@ -150,7 +155,34 @@ impl SimulationConfig {
             self.law.check_system(self.system)?;
         }
         self.check_actuator_applies()?;
+        self.check_hardware_applies()?;
         Ok(self)
+    }
+
+    /// Refuses a damper table where the device has no passive damper (an actuator, a
+    /// variable damper) or where the low state replaces it.
+    fn check_hardware_applies(&self) -> Result<()> {
+        let h = self.hardware.clone().validated()?;
+        if h.damper.is_none() {
+            return Ok(());
+        }
+        let reason = match self.device() {
+            Device::PassiveDamper => return Ok(()),
+            Device::Dissipative if self.actuator.low_damping.is_none() => return Ok(()),
+            Device::Dissipative => "low_damping replaces the passive damper in the semi-active OFF state; give one of them".to_string(),
+            Device::VariableDamper(_) => format!(
+                "applies to the passive damper and the paper's semi-active OFF state; the {} law runs on a variable damper, set by c_min and c_max",
+                self.law.info.name
+            ),
+            Device::Actuator | Device::PrintedSignActuator => format!(
+                "applies to the passive damper and the paper's semi-active OFF state; {} has an actuator and no passive damper",
+                self.system
+            ),
+        };
+        Err(QvmError::Inconsistent {
+            field: "damper_table".into(),
+            reason,
+        })
     }
 
     /// Refuses actuator settings that the system's device does not have: a passive damper has
@@ -229,10 +261,16 @@ impl SimulationConfig {
             .elements(self.system)
             .unwrap_or(self.system.elements());
         let damping = |k: &&str| k.starts_with("csh");
+        let spring = |k: &&str| k.starts_with("ks");
         let mut fields = vec!["ms", "mu"];
-        fields.extend(form.fields().iter().filter(|k| !damping(k)));
+        fields.extend(
+            form.fields()
+                .iter()
+                .filter(|k| !(damping(k) || spring(k) && self.hardware.spring.is_some())),
+        );
         let damper = form.fields().iter().copied().filter(|k| damping(k));
         match self.device() {
+            Device::PassiveDamper | Device::Dissipative if self.hardware.damper.is_some() => {}
             Device::PassiveDamper | Device::Dissipative => fields.extend(damper),
             Device::VariableDamper(_) => fields.push("csh1"),
             Device::Actuator | Device::PrintedSignActuator => {
@@ -275,9 +313,22 @@ impl SimulationConfig {
     /// The run's control law, built (and, for a model-based law, designed).
     pub fn control_law(&self) -> Result<RunLaw> {
         self.law.build(&LawContext {
-            vehicle: self.vehicle,
+            vehicle: self.design_vehicle(),
             alpha: self.alpha,
         })
+    }
+
+    /// The vehicle a model-based law is designed on: with a measured spring's or damper's
+    /// tangent at 0 as its linear rates `k_s1`, `c_sh1`.
+    fn design_vehicle(&self) -> crate::Vehicle {
+        let mut v = self.vehicle;
+        if let Some(t) = &self.hardware.spring {
+            (v.ks, v.ks1) = (t.slope(0.0), t.slope(0.0));
+        }
+        if let Some(t) = &self.hardware.damper {
+            (v.csh, v.csh1) = (t.slope(0.0), t.slope(0.0));
+        }
+        v
     }
 
     /// The run's linearisation `ẋ = A x + b z_r` about equilibrium (with its law's linear
@@ -293,7 +344,8 @@ impl SimulationConfig {
     pub(crate) fn model(&self) -> Result<QuarterCar<'_, RoadInput, RunLaw>> {
         let law = self.control_law()?;
         Ok(QuarterCar::assemble(
-            crate::model::Elements::new(self.plant.elements(self.system)?, self.vehicle),
+            crate::model::Elements::new(self.plant.elements(self.system)?, self.vehicle)
+                .with_hardware(&self.hardware),
             self.device(),
             law,
             self.vehicle,

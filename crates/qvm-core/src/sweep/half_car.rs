@@ -112,6 +112,7 @@ impl HalfCarFrame {
             solver: point.solver,
             alpha: point.alpha,
             tire_contact: point.tire_contact,
+            hardware: point.hardware.clone(),
             seat: self.seat.unwrap_or(HalfCarConfig::DEFAULT_SEAT),
         }
         .validated()

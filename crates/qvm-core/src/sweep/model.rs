@@ -124,6 +124,7 @@ impl ModelFrame {
             solver: point.solver,
             alpha: point.alpha,
             tire_contact: point.tire_contact,
+            hardware: point.hardware.clone(),
             plant: point.plant,
             seat: self.seat,
             seat_y: self.seat_y,

@@ -98,6 +98,8 @@ pub struct ModelSpec<'a> {
     pub alpha: f64,
     /// Bilateral or unilateral tires.
     pub tire_contact: TireContact,
+    /// Measured elements at every corner in place of the paper's spring and damper laws.
+    pub hardware: crate::model::Hardware,
     /// The plant's elements.
     pub plant: Plant,
     /// The seat's position ahead of the centre of mass (m), for a model with a body.
@@ -136,6 +138,7 @@ impl Default for ModelSpec<'_> {
             solver: d.solver,
             alpha: d.alpha,
             tire_contact: d.tire_contact,
+            hardware: d.hardware,
             plant: d.plant,
             seat: None,
             seat_y: None,

@@ -345,6 +345,7 @@ pub fn full_car_config(s: &ModelSpec) -> Result<FullCarConfig> {
         solver: s.solver,
         alpha: s.alpha,
         tire_contact: s.tire_contact,
+        hardware: s.hardware.clone(),
         seat: [s.seat.unwrap_or(default[0]), s.seat_y.unwrap_or(default[1])],
     };
     if s.coherence.is_some() && !config.coherence_applies() {

@@ -320,6 +320,7 @@ pub fn half_car_config(s: &ModelSpec) -> Result<HalfCarConfig> {
         solver: s.solver,
         alpha: s.alpha,
         tire_contact: s.tire_contact,
+        hardware: s.hardware.clone(),
         seat: s.seat.unwrap_or(HalfCarConfig::DEFAULT_SEAT),
     };
     config.validated()

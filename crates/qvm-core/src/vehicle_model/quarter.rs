@@ -312,6 +312,7 @@ fn build(s: &ModelSpec) -> Result<Box<dyn VehicleModel>> {
         solver: s.solver,
         alpha: s.alpha,
         tire_contact: s.tire_contact,
+        hardware: s.hardware.clone(),
         actuator: s.actuator,
         plant: s.plant,
         ..Default::default()

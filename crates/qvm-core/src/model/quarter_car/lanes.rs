@@ -58,8 +58,11 @@ pub(crate) struct QuarterCarLanes<'r, const L: usize> {
 
 impl<R: Road + ?Sized> QuarterCar<'_, R, RunLaw> {
     /// The kind of batch the car's runs join, or `None` for a device or law the lanes do not
-    /// have (a law without a lane form, a variable damper): those run alone.
+    /// have (a law without a lane form, a variable damper, a measured element): those run alone.
     pub(crate) fn lane_kind(&self) -> Option<LaneKind> {
+        if self.elements.has_tables() {
+            return None;
+        }
         let lane_law = self.law.lane_force();
         let (device, law) = match (self.device, &self.law, lane_law) {
             (Device::PassiveDamper, _, _) => (LaneDevice::Passive, None),

@@ -113,7 +113,7 @@ fn body_and_wheel<T: crate::ode::Real>(
 /// let f = car.forces(&[0.01, 0.0, 0.0, 0.0].into(), qvm_core::Mode::SMOOTH, 0.0, None);
 /// assert!((f.spring - (15302.0 * 0.01 + 2728.0 * 1e-6)).abs() < 1e-12);
 /// ```
-#[derive(Clone, Copy)]
+#[derive(Clone)]
 pub struct QuarterCar<'r, R: Road + ?Sized, L: ControlLaw = Skyhook> {
     elements: Elements,
     device: Device,
@@ -161,6 +161,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         vehicle: Vehicle,
         road: &'r R,
     ) -> Self {
+        let liftoff_deflection = elements.free_length_deflection();
         QuarterCar {
             elements,
             device,
@@ -175,7 +176,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
             road,
             alpha: 5.0,
             tire_contact: TireContact::Bilateral,
-            liftoff_deflection: elements.free_length_deflection(),
+            liftoff_deflection,
             actuator: Actuator::default(),
         }
     }

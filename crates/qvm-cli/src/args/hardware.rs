@@ -1,0 +1,112 @@
+//! The measured-element flags: a damper's or spring's dyno table from a CSV file.
+
+use super::usage;
+use crate::CliError;
+use clap::Args;
+use qvm_core::model::{ElementTable, Hardware, TableKind};
+use qvm_core::QvmError;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// Measured elements in place of the paper's laws.
+#[derive(Debug, Clone, Args)]
+pub struct HardwareArgs {
+    /// The damper from its dyno table: a CSV file with the columns velocity_m_s (positive in
+    /// rebound) and force_N, in rows of increasing velocity through 0, 0. Interpolated by a
+    /// monotone cubic (scipy's PCHIP), linear beyond its rows.
+    #[arg(long, value_name = "FILE.csv")]
+    pub damper_table: Option<PathBuf>,
+    /// The spring from its table: a CSV file with the columns displacement_m (travel from
+    /// static equilibrium, positive in rebound) and force_N (the dynamic force), through 0, 0.
+    #[arg(long, value_name = "FILE.csv")]
+    pub spring_table: Option<PathBuf>,
+}
+
+impl HardwareArgs {
+    /// The tables given, read and checked.
+    pub fn hardware(&self) -> Result<Hardware, CliError> {
+        let read = |path: &Option<PathBuf>, kind| {
+            path.as_deref()
+                .map(|p| read_table(p, kind).map(Arc::new))
+                .transpose()
+        };
+        Ok(Hardware {
+            damper: read(&self.damper_table, TableKind::Damper)?,
+            spring: read(&self.spring_table, TableKind::Spring)?,
+        })
+    }
+}
+
+/// The flag of a table's kind.
+fn flag(kind: TableKind) -> String {
+    format!("--{}", kind.field().replace('_', "-"))
+}
+
+/// A table file: its header names the abscissa's and the force's columns.
+fn read_table(path: &Path, kind: TableKind) -> Result<ElementTable, CliError> {
+    let bad = |m: String| CliError::Usage(format!("{} {}: {m}", flag(kind), path.display()));
+    let mut reader = csv::ReaderBuilder::new()
+        .flexible(true)
+        .from_path(path)
+        .map_err(|e| bad(e.to_string()))?;
+    let header = reader.headers().map_err(|e| bad(e.to_string()))?.clone();
+    let find = |name: &str| header.iter().position(|h| h.trim() == name);
+    let (Some(cx), Some(cf)) = (find(kind.abscissa()), find(kind.force())) else {
+        return Err(bad(format!(
+            "line 1: the header must name the columns {} and {}, got '{}'",
+            kind.abscissa(),
+            kind.force(),
+            header.iter().collect::<Vec<_>>().join(",")
+        )));
+    };
+    let (mut xs, mut fs) = (Vec::new(), Vec::new());
+    for (i, rec) in reader.records().enumerate() {
+        let rec = rec.map_err(|e| bad(e.to_string()))?;
+        let line = i + 2;
+        if rec.len() != header.len() {
+            return Err(bad(format!(
+                "line {line}: expected {} columns, as the header, got {}",
+                header.len(),
+                rec.len()
+            )));
+        }
+        let num = |k: usize| {
+            rec[k]
+                .trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| bad(format!("line {line}: '{}' is not a finite number", &rec[k])))
+        };
+        xs.push(num(cx)?);
+        fs.push(num(cf)?);
+    }
+    ElementTable::new(kind, &xs, &fs).map_err(|e| table_error(path, kind, &e))
+}
+
+/// A core error about a table's row (`damper_table.force[i]`) as the file's line.
+fn table_error(path: &Path, kind: TableKind, e: &QvmError) -> CliError {
+    let field = e.field();
+    let row = field
+        .split_once('[')
+        .and_then(|(_, rest)| rest.trim_end_matches(']').parse::<usize>().ok());
+    match (row, e) {
+        (Some(i), QvmError::InvalidParameter { value, reason, .. }) => {
+            let column = field
+                .split('[')
+                .next()
+                .and_then(|f| f.rsplit('.').next())
+                .unwrap_or(field);
+            CliError::Usage(format!(
+                "{} {}: line {}: {column} = {value}: {reason}",
+                flag(kind),
+                path.display(),
+                i + 2,
+            ))
+        }
+        (_, QvmError::Inconsistent { reason, .. }) => {
+            CliError::Usage(format!("{} {}: {reason}", flag(kind), path.display()))
+        }
+        _ => usage(e),
+    }
+}

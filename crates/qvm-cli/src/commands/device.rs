@@ -1,0 +1,119 @@
+//! `qvm-cli device`: a dyno test of a suspension element, its force against displacement and
+//! velocity as CSV.
+
+use crate::args::{parse_numbers, usage, HardwareArgs, SystemArg, VehicleArgs};
+use crate::output::{fmt_f64, CsvOut};
+use crate::CliError;
+use clap::Args;
+use qvm_core::analysis::dyno::{dyno, DynoElement, Stroke};
+use qvm_core::SimulationConfig;
+
+#[derive(Debug, Args)]
+pub struct DeviceArgs {
+    /// The element: damper, spring or variable-damper.
+    #[arg(long, default_value = "damper")]
+    element: String,
+    /// The system whose element laws the element follows (passive-linear: Eq. 7-9; the others
+    /// Eq. 12-14).
+    #[arg(long, value_enum, default_value_t = SystemArg::Passive)]
+    system: SystemArg,
+    /// The stroke's amplitude, m.
+    #[arg(long, default_value_t = Stroke::default().amplitude, allow_negative_numbers = true)]
+    amplitude: f64,
+    /// The stroke's frequency, Hz.
+    #[arg(long, default_value_t = Stroke::default().frequency, allow_negative_numbers = true)]
+    frequency: f64,
+    /// Cycles driven.
+    #[arg(long, default_value_t = Stroke::default().cycles, allow_negative_numbers = true)]
+    cycles: f64,
+    /// Samples per cycle.
+    #[arg(long, default_value_t = Stroke::default().points)]
+    points: usize,
+    /// Command levels (a variable damper's damping, N s/m; default its range's ends).
+    #[arg(long, value_name = "C,C,...", value_parser = parse_numbers, allow_hyphen_values = true)]
+    levels: Option<std::vec::Vec<f64>>,
+    /// The variable damper's least damping, N s/m (default c_sh1 / 2).
+    #[arg(long, allow_negative_numbers = true)]
+    c_min: Option<f64>,
+    /// The variable damper's most damping, N s/m (default 2 c_sh1).
+    #[arg(long, allow_negative_numbers = true)]
+    c_max: Option<f64>,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+    #[command(flatten)]
+    hardware: HardwareArgs,
+}
+
+pub fn run(a: DeviceArgs) -> Result<(), CliError> {
+    let element: DynoElement = a.element.parse().map_err(|e| usage(&e))?;
+    if element != DynoElement::VariableDamper {
+        if let Some(f) = [("c-min", a.c_min), ("c-max", a.c_max)]
+            .iter()
+            .find_map(|(f, v)| v.map(|_| f))
+        {
+            return Err(CliError::Usage(format!(
+                "invalid --{f}: sets the variable damper's range; --element {} has none",
+                element.name()
+            )));
+        }
+    }
+    let config = SimulationConfig {
+        system: a.system.into(),
+        vehicle: a.vehicle.vehicle()?,
+        damper: qvm_core::model::DamperSetting {
+            c_min: a.c_min,
+            c_max: a.c_max,
+        },
+        hardware: a.hardware.hardware()?,
+        ..Default::default()
+    };
+    let reads: Vec<&str> = match element {
+        DynoElement::Spring => config
+            .vehicle_fields()
+            .into_iter()
+            .filter(|k| k.starts_with("ks"))
+            .collect(),
+        DynoElement::Damper => config
+            .vehicle_fields()
+            .into_iter()
+            .filter(|k| k.starts_with("csh"))
+            .collect(),
+        DynoElement::VariableDamper => vec!["csh1"],
+    };
+    a.vehicle.check_read(&reads)?;
+    if element != DynoElement::Spring && a.hardware.spring_table.is_some() {
+        return Err(CliError::Usage(format!(
+            "invalid --spring-table: --element {} does not read the spring",
+            element.name()
+        )));
+    }
+    if element != DynoElement::Damper && a.hardware.damper_table.is_some() {
+        return Err(CliError::Usage(format!(
+            "invalid --damper-table: --element {} does not read the passive damper",
+            element.name()
+        )));
+    }
+    let stroke = Stroke {
+        amplitude: a.amplitude,
+        frequency: a.frequency,
+        cycles: a.cycles,
+        points: a.points,
+    };
+    let rows = dyno(
+        &config,
+        element,
+        stroke,
+        a.levels.as_deref().unwrap_or_default(),
+    )
+    .map_err(|e| usage(&e))?;
+    let mut header = vec!["time_s", "displacement_m", "velocity_m_s", "force_N"];
+    header.extend(element.level_column());
+    let mut out = CsvOut::stdout();
+    out.header(&header)?;
+    for r in &rows {
+        let mut row = vec![r.time, r.displacement, r.velocity, r.force];
+        row.extend(r.level);
+        out.row(&row.iter().map(|v| fmt_f64(*v)).collect::<Vec<_>>())?;
+    }
+    out.finish()
+}

@@ -1,0 +1,229 @@
+//! A dyno test of a run's suspension element: the element driven through a sinusoidal stroke,
+//! its force against displacement and velocity, as a damper dyno measures it.
+
+use crate::error::{require_positive, QvmError, Result};
+use crate::model::{Device, Elements};
+use crate::run::SimulationConfig;
+use std::f64::consts::TAU;
+
+/// Which element the dyno drives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DynoElement {
+    /// The run's damper: the paper's law (Eq. 9 or 14) or its table.
+    Damper,
+    /// The run's spring: the paper's law (Eq. 8 or 13) or its table.
+    Spring,
+    /// The variable damper at fixed damping levels, N s/m (its range's ends by default).
+    VariableDamper,
+}
+
+impl DynoElement {
+    /// Every element, by name.
+    pub const ALL: [DynoElement; 3] = [
+        DynoElement::Damper,
+        DynoElement::Spring,
+        DynoElement::VariableDamper,
+    ];
+
+    /// The name in the CLI and Python.
+    pub fn name(self) -> &'static str {
+        match self {
+            DynoElement::Damper => "damper",
+            DynoElement::Spring => "spring",
+            DynoElement::VariableDamper => "variable-damper",
+        }
+    }
+
+    /// The name and unit of its command levels' column, where it has levels.
+    pub fn level_column(self) -> Option<&'static str> {
+        match self {
+            DynoElement::VariableDamper => Some("damping_N_s_m"),
+            DynoElement::Damper | DynoElement::Spring => None,
+        }
+    }
+}
+
+impl std::str::FromStr for DynoElement {
+    type Err = QvmError;
+    fn from_str(s: &str) -> Result<Self> {
+        DynoElement::ALL
+            .into_iter()
+            .find(|e| e.name() == s.replace('_', "-"))
+            .ok_or_else(|| QvmError::UnknownName {
+                kind: "dyno element".into(),
+                name: s.into(),
+                expected: DynoElement::ALL.map(|e| e.name()).join(", "),
+            })
+    }
+}
+
+/// The stroke `x(t) = A sin(2π f t)` and its sampling. The default: 50 mm at 1.5 Hz (a peak
+/// velocity of 0.47 m/s), one cycle of 200 samples.
+///
+/// ```
+/// use qvm_core::analysis::dyno::Stroke;
+/// let s = Stroke::default();
+/// assert!((s.peak_velocity() - 0.05 * std::f64::consts::TAU * 1.5).abs() < 1e-15);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stroke {
+    /// Amplitude `A`, m.
+    pub amplitude: f64,
+    /// Frequency `f`, Hz.
+    pub frequency: f64,
+    /// Cycles driven.
+    pub cycles: f64,
+    /// Samples per cycle.
+    pub points: usize,
+}
+
+impl Default for Stroke {
+    fn default() -> Self {
+        Stroke {
+            amplitude: 0.05,
+            frequency: 1.5,
+            cycles: 1.0,
+            points: 200,
+        }
+    }
+}
+
+impl Stroke {
+    /// The peak velocity `2π f A`, m/s.
+    pub fn peak_velocity(&self) -> f64 {
+        TAU * self.frequency * self.amplitude
+    }
+
+    /// Check every field; the error names it.
+    pub fn validated(self) -> Result<Self> {
+        require_positive("amplitude", self.amplitude)?;
+        require_positive("frequency", self.frequency)?;
+        require_positive("cycles", self.cycles)?;
+        if self.cycles > 1e4 {
+            return Err(QvmError::invalid(
+                "cycles",
+                self.cycles,
+                "must be at most 10000",
+            ));
+        }
+        if !(4..=100_000).contains(&self.points) {
+            return Err(QvmError::invalid(
+                "points",
+                self.points as f64,
+                "must be from 4 to 100000 samples per cycle",
+            ));
+        }
+        Ok(self)
+    }
+}
+
+/// One sample of a dyno test.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DynoRow {
+    /// Time, s.
+    pub time: f64,
+    /// The stroke's displacement (the suspension's travel `d`, positive in rebound), m.
+    pub displacement: f64,
+    /// Its velocity `v`, m/s.
+    pub velocity: f64,
+    /// The element's force, positive resisting rebound (as `F_s`, `F_sh`), N.
+    pub force: f64,
+    /// The command level it ran at, where the element has levels.
+    pub level: Option<f64>,
+}
+
+/// The dyno test of `element` of `config`'s suspension over `stroke`, at each of `levels` (a
+/// variable damper's damping, its range's ends where none are given): the rows of each level in
+/// turn. An element the run does not have, or levels for one without them, are refused.
+///
+/// ```
+/// use qvm_core::analysis::dyno::{dyno, DynoElement, Stroke};
+/// let rows = dyno(&Default::default(), DynoElement::Damper, Stroke::default(), &[]).unwrap();
+/// let peak = rows.iter().map(|r| r.force).fold(0.0, f64::max);
+/// let v = Stroke::default().peak_velocity();
+/// assert!((peak - (1741.0 * v + 1200.0 * v * v)).abs() < 1e-9 * peak.abs() + 1.0);
+/// ```
+pub fn dyno(
+    config: &SimulationConfig,
+    element: DynoElement,
+    stroke: Stroke,
+    levels: &[f64],
+) -> Result<Vec<DynoRow>> {
+    let stroke = stroke.validated()?;
+    let config = config.clone().validated()?;
+    let elements = Elements::new(config.plant.elements(config.system)?, config.vehicle)
+        .with_hardware(&config.hardware);
+    let device = config.device();
+    if element.level_column().is_none() && !levels.is_empty() {
+        return Err(QvmError::Inconsistent {
+            field: "levels".into(),
+            reason: format!(
+                "apply to an element with command levels (the variable-damper); the {} has none",
+                element.name()
+            ),
+        });
+    }
+    let levels: Vec<Option<f64>> = match element {
+        DynoElement::Spring => vec![None],
+        DynoElement::Damper => {
+            if matches!(device, Device::Actuator | Device::PrintedSignActuator) {
+                return Err(QvmError::Inconsistent {
+                    field: "element".into(),
+                    reason: format!(
+                        "damper: {} has an actuator and no passive damper; give system passive",
+                        config.system
+                    ),
+                });
+            }
+            vec![None]
+        }
+        DynoElement::VariableDamper => {
+            let range = config.damper.resolve(&config.vehicle);
+            let given = if levels.is_empty() {
+                vec![range.c_min, range.c_max]
+            } else {
+                levels.to_vec()
+            };
+            for (i, &c) in given.iter().enumerate() {
+                if !(c.is_finite() && c >= range.c_min && c <= range.c_max) {
+                    return Err(QvmError::invalid(
+                        &format!("levels[{i}]"),
+                        c,
+                        &format!(
+                            "must lie in the variable damper's range {} to {} N s/m (c_min, c_max)",
+                            crate::error::readable(range.c_min),
+                            crate::error::readable(range.c_max)
+                        ),
+                    ));
+                }
+            }
+            given.into_iter().map(Some).collect()
+        }
+    };
+    let n = (stroke.cycles * stroke.points as f64).round() as usize;
+    let w = TAU * stroke.frequency;
+    let dt = 1.0 / (stroke.frequency * stroke.points as f64);
+    let mut rows = Vec::with_capacity(levels.len() * (n + 1));
+    for level in levels {
+        for k in 0..=n {
+            let t = k as f64 * dt;
+            let (x, v) = (
+                stroke.amplitude * (w * t).sin(),
+                stroke.amplitude * w * (w * t).cos(),
+            );
+            let force = match (element, level) {
+                (DynoElement::Spring, _) => elements.spring(x),
+                (DynoElement::Damper, _) => elements.damper(v),
+                (DynoElement::VariableDamper, c) => c.unwrap_or(0.0) * v,
+            };
+            rows.push(DynoRow {
+                time: t,
+                displacement: x,
+                velocity: v,
+                force,
+                level,
+            });
+        }
+    }
+    Ok(rows)
+}

@@ -1,0 +1,56 @@
+//! The dyno test of a configuration's element.
+
+use crate::config::PyConfig;
+use crate::errors::value_error;
+use numpy::IntoPyArray;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use qvm_core::analysis::dyno::{dyno as run_dyno, DynoElement, Stroke};
+
+/// The dyno test of `element` of the configuration: a dict of arrays (time, displacement,
+/// velocity, force, and level where the element has levels) and the level column's name.
+#[pyfunction]
+#[pyo3(signature = (config, element, *, amplitude=Stroke::default().amplitude,
+    frequency=Stroke::default().frequency, cycles=Stroke::default().cycles,
+    points=Stroke::default().points, levels=None))]
+pub fn dyno<'py>(
+    py: Python<'py>,
+    config: PyRef<'_, PyConfig>,
+    element: &str,
+    amplitude: f64,
+    frequency: f64,
+    cycles: f64,
+    points: usize,
+    levels: Option<Vec<f64>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let element: DynoElement = element.parse().map_err(value_error)?;
+    let stroke = Stroke {
+        amplitude,
+        frequency,
+        cycles,
+        points,
+    };
+    let rows = run_dyno(
+        &config.inner,
+        element,
+        stroke,
+        levels.as_deref().unwrap_or_default(),
+    )
+    .map_err(value_error)?;
+    let d = PyDict::new(py);
+    let column = |f: fn(&qvm_core::analysis::dyno::DynoRow) -> f64| {
+        rows.iter().map(f).collect::<Vec<f64>>().into_pyarray(py)
+    };
+    d.set_item("time", column(|r| r.time))?;
+    d.set_item("displacement", column(|r| r.displacement))?;
+    d.set_item("velocity", column(|r| r.velocity))?;
+    d.set_item("force", column(|r| r.force))?;
+    if let Some(name) = element.level_column() {
+        d.set_item(
+            "level",
+            column(|r| r.level.expect("a level element's rows carry their level")),
+        )?;
+        d.set_item("level_column", name)?;
+    }
+    Ok(d)
+}
