@@ -13,6 +13,7 @@ use qvm_core::analysis::dyno::{dyno as run_dyno, DynoElement, Stroke};
 #[pyo3(signature = (config, element, *, amplitude=Stroke::default().amplitude,
     frequency=Stroke::default().frequency, cycles=Stroke::default().cycles,
     points=Stroke::default().points, levels=None))]
+#[allow(clippy::too_many_arguments)]
 pub fn dyno<'py>(
     py: Python<'py>,
     config: PyRef<'_, PyConfig>,

@@ -163,7 +163,7 @@ impl VehicleArgs {
             .find(|(k, v)| v.is_some() && !fields.contains(k))
         {
             Some((k, _)) => Err(CliError::Usage(format!(
-                "invalid --{k}: no run of this command reads it; they read {}. (--system passive-linear runs the linear laws (c_sh, k_s, k_t), the others the non-linear, --plant linear their tangent; an actuator has no damper)",
+                "invalid --{k}: no run of this command reads it; they read {}. (--system passive-linear runs the linear laws (c_sh, k_s, k_t), the others the non-linear, --plant linear their tangent; an actuator has no damper; a --damper-table or --spring-table replaces its element's keys)",
                 fields
                     .iter()
                     .enumerate()

@@ -24,6 +24,10 @@ pub struct Pchip {
     /// Each interval's power-form coefficients `[c3, c2, c1, c0]` in `s = x - x_k`, as scipy's
     /// `CubicHermiteSpline` builds them.
     c: Vec<[f64; 4]>,
+    /// The same cubic about the interval's right knot, `[e3, e2, e1, e0]` in `r = x - x_{k+1}`:
+    /// each half of an interval is evaluated from its nearer knot, so that a knot's value and
+    /// the sign of the curve beside a zero at a knot are kept to rounding.
+    e: Vec<[f64; 4]>,
 }
 
 /// Why a curve cannot be built: the index of the first knot at fault and the reason.
@@ -107,10 +111,17 @@ impl Pchip {
             d[0] = edge_slope(h[0], h[1], m[0], m[1]);
             d[n - 1] = edge_slope(h[n - 2], h[n - 3], m[n - 2], m[n - 3]);
         }
-        let c = (0..n - 1)
+        let c: Vec<[f64; 4]> = (0..n - 1)
             .map(|k| {
                 let t = (d[k] + d[k + 1] - 2.0 * m[k]) / h[k];
                 [t / h[k], (m[k] - d[k]) / h[k] - t, d[k], y[k]]
+            })
+            .collect();
+        // Taylor's expansion at the right knot: p''(h)/2 = 3 c3 h + c2, p'(h) = d_{k+1}.
+        let e = (0..n - 1)
+            .map(|k| {
+                let [c3, c2, _, _] = c[k];
+                [c3, 3.0 * c3 * h[k] + c2, d[k + 1], y[k + 1]]
             })
             .collect();
         Ok(Pchip {
@@ -118,6 +129,7 @@ impl Pchip {
             y: y.to_vec(),
             d,
             c,
+            e,
         })
     }
 
@@ -144,12 +156,16 @@ impl Pchip {
         if v < self.x[0] {
             return self.y[0] + self.d[0] * (v - self.x[0]);
         }
-        if v > self.x[n - 1] {
+        if v >= self.x[n - 1] {
             return self.y[n - 1] + self.d[n - 1] * (v - self.x[n - 1]);
         }
         let k = self.interval(v);
-        let [c3, c2, c1, c0] = self.c[k];
-        let s = v - self.x[k];
+        let (s, r) = (v - self.x[k], v - self.x[k + 1]);
+        let ([c3, c2, c1, c0], s) = if s <= -r {
+            (self.c[k], s)
+        } else {
+            (self.e[k], r)
+        };
         ((c3 * s + c2) * s + c1) * s + c0
     }
 
@@ -163,8 +179,12 @@ impl Pchip {
             return self.d[n - 1];
         }
         let k = self.interval(v);
-        let [c3, c2, c1, _] = self.c[k];
-        let s = v - self.x[k];
+        let (s, r) = (v - self.x[k], v - self.x[k + 1]);
+        let ([c3, c2, c1, _], s) = if s <= -r {
+            (self.c[k], s)
+        } else {
+            (self.e[k], r)
+        };
         (3.0 * c3 * s + 2.0 * c2) * s + c1
     }
 }

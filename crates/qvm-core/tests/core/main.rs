@@ -9,6 +9,7 @@ mod extension_points;
 mod frequency;
 mod full_car;
 mod half_car;
+mod hardware;
 mod iso;
 mod lanes;
 mod laws;
