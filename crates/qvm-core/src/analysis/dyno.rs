@@ -139,9 +139,9 @@ pub struct DynoRow {
 /// ```
 /// use qvm_core::analysis::dyno::{dyno, DynoElement, Stroke};
 /// let rows = dyno(&Default::default(), DynoElement::Damper, Stroke::default(), &[]).unwrap();
-/// let peak = rows.iter().map(|r| r.force).fold(0.0, f64::max);
+/// // The first sample is at the peak velocity: Eq. 14 there.
 /// let v = Stroke::default().peak_velocity();
-/// assert!((peak - (1741.0 * v + 1200.0 * v * v)).abs() < 1e-9 * peak.abs() + 1.0);
+/// assert!((rows[0].force - (3482.0 * v + 580.0 * v * v)).abs() < 1e-9);
 /// ```
 pub fn dyno(
     config: &SimulationConfig,
