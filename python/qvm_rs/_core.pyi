@@ -20,6 +20,7 @@ __all__ = [
     "DEFAULT_SYSTEM",
     "DEFAULT_WEIGHTING",
     "DYNO_ELEMENTS",
+    "END_STOP_VALUES",
     "GAIN_BOX",
     "HALF_CAR_COLUMNS",
     "HALF_CAR_SIGNALS",
@@ -339,6 +340,8 @@ def config(
     plant: str = ...,
     damper_table: tuple[list[float], list[float]] | None = None,
     spring_table: tuple[list[float], list[float]] | None = None,
+    bump_stop: list[tuple[str, float]] | None = None,
+    rebound_stop: list[tuple[str, float]] | None = None,
 ) -> Config: ...
 def dyno(
     config: Config,
@@ -352,6 +355,7 @@ def dyno(
 ) -> dict[str, Any]: ...
 
 DYNO_ELEMENTS: list[str]
+END_STOP_VALUES: list[str]
 @final
 class ModeRecord:
     def derive(self, t: np.ndarray, y: np.ndarray) -> dict[str, Any]: ...

@@ -117,6 +117,26 @@ def _table(name: str, value: Any) -> tuple[list[float], list[float]]:
     return xs, fs
 
 
+#: An end stop's values, in the order a list gives them (the core's).
+_STOP_VALUES: tuple[str, ...] = tuple(_core.END_STOP_VALUES)
+
+
+def _stop(name: str, value: Any) -> list[tuple[str, float]]:
+    """An end stop's values by name: from a dict (``{"gap": 0.06, "k1": 2e5}``) or a sequence
+    ``(gap, k1[, k3[, damping]])``; the core checks them and holds the defaults."""
+    if isinstance(value, Mapping):
+        unknown = [k for k in value if k not in _STOP_VALUES]
+        if unknown:
+            raise ValueError(f"{name}: unknown value(s) {unknown}; a stop takes {', '.join(_STOP_VALUES)}")
+        return [(k, _number(f"{name}['{k}']", v)) for k, v in value.items()]
+    if isinstance(value, (str, bytes)) or not isinstance(value, (Sequence, np.ndarray)):
+        raise TypeError(f"{name} must be a dict of {', '.join(_STOP_VALUES)} or a sequence (gap, k1[, k3[, damping]]), "
+                        f"got {type(value).__name__}")
+    if not 2 <= len(value) <= len(_STOP_VALUES):
+        raise ValueError(f"{name} takes 2 to 4 values (gap, k1[, k3[, damping]]), got {len(value)}")
+    return [(k, _number(f"{name}[{i}]", v)) for i, (k, v) in enumerate(zip(_STOP_VALUES, value))]
+
+
 def _config(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> _core.Config:
     """The core configuration: only the options given are passed on (the core holds the
     defaults), each checked for its type here (``TypeError`` naming it) and for its value in the
@@ -160,6 +180,8 @@ def _config(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> _core.Config:
             kw[name] = tuple(_numbers(name, value, 2, "(c1, c2)"))
         elif name in _TABLES:
             kw[name] = _table(name, value)
+        elif name in ("bump_stop", "rebound_stop"):
+            kw[name] = _stop(name, value)
         else:
             kw[name] = value
     if params:

@@ -6,7 +6,7 @@ use crate::vehicle::PyVehicle;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use qvm_core::model::laws::choose;
-use qvm_core::model::{ElementTable, Hardware, TableKind};
+use qvm_core::model::{ElementTable, EndStop, EndStops, Hardware, TableKind};
 use qvm_core::road::RoadInput;
 use qvm_core::{Actuator, SimulationConfig, SolverOptions, StepController, SystemKind, Vehicle};
 
@@ -44,7 +44,7 @@ fn controller(name: &str) -> PyResult<StepController> {
     y0=None, alpha=SimulationConfig::DEFAULT_ALPHA, controller="integral", tire_contact="bilateral",
     force_limit=None, sample_rate=None, low_damping=None, lag=Actuator::default().lag,
     law=None, params=None, c_min=None, c_max=None, plant=qvm_core::model::Plant::default().name(),
-    damper_table=None, spring_table=None))]
+    damper_table=None, spring_table=None, bump_stop=None, rebound_stop=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn config(
     system: &str,
@@ -75,7 +75,18 @@ pub fn config(
     plant: &str,
     damper_table: Option<(Vec<f64>, Vec<f64>)>,
     spring_table: Option<(Vec<f64>, Vec<f64>)>,
+    bump_stop: Option<Vec<(String, f64)>>,
+    rebound_stop: Option<Vec<(String, f64)>>,
 ) -> PyResult<PyConfig> {
+    let stop = |field: &str, given: Option<Vec<(String, f64)>>| {
+        given
+            .map(|v| {
+                let named: Vec<(&str, f64)> = v.iter().map(|(n, x)| (n.as_str(), *x)).collect();
+                EndStop::named(field, &named)
+            })
+            .transpose()
+            .map_err(value_error)
+    };
     let table = |kind, t: Option<(Vec<f64>, Vec<f64>)>| {
         t.map(|(x, f)| ElementTable::new(kind, &x, &f).map(std::sync::Arc::new))
             .transpose()
@@ -84,6 +95,10 @@ pub fn config(
     let hardware = Hardware {
         damper: table(TableKind::Damper, damper_table)?,
         spring: table(TableKind::Spring, spring_table)?,
+        stops: EndStops {
+            bump: stop("bump_stop", bump_stop)?,
+            rebound: stop("rebound_stop", rebound_stop)?,
+        },
     };
     let tire_contact: qvm_core::TireContact = tire_contact.parse().map_err(value_error)?;
     let system: SystemKind = system.parse().map_err(value_error)?;

@@ -77,6 +77,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<run::PyModeRecord>()?;
     m.add_function(wrap_pyfunction!(config::config, m)?)?;
     m.add_function(wrap_pyfunction!(dyno::dyno, m)?)?;
+    m.add("END_STOP_VALUES", qvm_core::model::EndStop::NAMES)?;
     m.add(
         "DYNO_ELEMENTS",
         qvm_core::analysis::dyno::DynoElement::ALL.map(|e| e.name()),

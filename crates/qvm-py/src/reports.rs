@@ -3,7 +3,7 @@
 use pyo3::intern;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use qvm_core::run::{ActuatorReport, Airborne, ContactLoss};
+use qvm_core::run::{ActuatorReport, Airborne, ContactLoss, StopReport};
 
 /// `episodes`, `total_time`, `first_time` of `F_z < 0`.
 pub fn contact_loss<'py>(py: Python<'py>, c: &ContactLoss) -> PyResult<Bound<'py, PyDict>> {
@@ -21,6 +21,19 @@ pub fn airborne<'py>(py: Python<'py>, a: &Airborne) -> PyResult<Bound<'py, PyDic
     d.set_item(intern!(py, "total_time"), a.total_time)?;
     d.set_item(intern!(py, "longest"), a.longest)?;
     d.set_item(intern!(py, "first_time"), a.first_time)?;
+    Ok(d)
+}
+
+/// Each stop's `episodes`, `total_time`, `first_time` of contact: `bump`, `rebound`.
+pub fn stops<'py>(py: Python<'py>, s: &StopReport) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for (side, c) in [("bump", &s.bump), ("rebound", &s.rebound)] {
+        let e = PyDict::new(py);
+        e.set_item(intern!(py, "episodes"), c.episodes)?;
+        e.set_item(intern!(py, "total_time"), c.total_time)?;
+        e.set_item(intern!(py, "first_time"), c.first_time)?;
+        d.set_item(side, e)?;
+    }
     Ok(d)
 }
 

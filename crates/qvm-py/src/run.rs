@@ -115,6 +115,7 @@ fn to_dict<'py>(
         reports::contact_loss(py, &s.contact_loss)?,
     )?;
     d.set_item(intern!(py, "airborne"), reports::airborne(py, &s.airborne)?)?;
+    d.set_item(intern!(py, "stops"), reports::stops(py, &s.stops)?)?;
     d.set_item(
         intern!(py, "range_exit"),
         s.range_exit.map(|e| e.to_string()),

@@ -42,6 +42,10 @@ pub fn flag_for(field: &str) -> String {
         f if f.starts_with("bounds") => "--bs-max/--bu-max".into(),
         "n_min/n_max" => "--n-min/--n-max".into(),
         "road_right" => "--profile (its right_height_m)".into(),
+        f if f.starts_with("bump_stop.") || f.starts_with("rebound_stop.") => {
+            let (stop, value) = f.split_once('.').unwrap_or((f, ""));
+            format!("--{} (its {})", stop.replace('_', "-"), value.to_uppercase())
+        }
         f => format!("--{}", f.replace('_', "-")),
     }
 }

@@ -1,9 +1,9 @@
 //! The measured-element flags: a damper's or spring's dyno table from a CSV file.
 
-use super::usage;
+use super::{parse_numbers, usage};
 use crate::CliError;
 use clap::Args;
-use qvm_core::model::{ElementTable, Hardware, TableKind};
+use qvm_core::model::{ElementTable, EndStop, EndStops, Hardware, TableKind};
 use qvm_core::QvmError;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -20,6 +20,14 @@ pub struct HardwareArgs {
     /// static equilibrium, positive in rebound) and force_N (the dynamic force), through 0, 0.
     #[arg(long, value_name = "FILE.csv")]
     pub spring_table: Option<PathBuf>,
+    /// A bump (compression) stop: free for GAP m of compression, then the push
+    /// K1 e + K3 e^3 + DAMPING de/dt on the penetration e (N/m, N/m^3, N s/m; K3 and DAMPING 0
+    /// by default), which never pulls.
+    #[arg(long, value_name = "GAP,K1[,K3[,DAMPING]]", value_parser = parse_numbers, allow_hyphen_values = true)]
+    pub bump_stop: Option<std::vec::Vec<f64>>,
+    /// A rebound stop: free for GAP m of extension, then as --bump-stop.
+    #[arg(long, value_name = "GAP,K1[,K3[,DAMPING]]", value_parser = parse_numbers, allow_hyphen_values = true)]
+    pub rebound_stop: Option<std::vec::Vec<f64>>,
 }
 
 impl HardwareArgs {
@@ -33,8 +41,21 @@ impl HardwareArgs {
         Ok(Hardware {
             damper: read(&self.damper_table, TableKind::Damper)?,
             spring: read(&self.spring_table, TableKind::Spring)?,
+            stops: EndStops {
+                bump: stop("bump_stop", &self.bump_stop)?,
+                rebound: stop("rebound_stop", &self.rebound_stop)?,
+            },
         })
     }
+}
+
+/// A stop from its flag's values.
+fn stop(field: &str, values: &Option<Vec<f64>>) -> Result<Option<EndStop>, CliError> {
+    values
+        .as_deref()
+        .map(|v| EndStop::listed(field, v))
+        .transpose()
+        .map_err(|e| usage(&e))
 }
 
 /// The flag of a table's kind.

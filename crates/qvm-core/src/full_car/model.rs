@@ -74,16 +74,16 @@ pub struct CornerGuard {
     pub guard: Guard,
 }
 
-const fn guards() -> [CornerGuard; 12] {
+const fn guards() -> [CornerGuard; 4 * Guard::ALL.len()] {
     let mut out = [CornerGuard {
         corner: Corner::FrontLeft,
         guard: Guard::Device,
-    }; 12];
+    }; 4 * Guard::ALL.len()];
     let mut i = 0;
-    while i < 12 {
+    while i < 4 * Guard::ALL.len() {
         out[i] = CornerGuard {
-            corner: Corner::ALL[i / 3],
-            guard: Guard::ALL[i % 3],
+            corner: Corner::ALL[i / Guard::ALL.len()],
+            guard: Guard::ALL[i % Guard::ALL.len()],
         };
         i += 1;
     }
@@ -91,7 +91,7 @@ const fn guards() -> [CornerGuard; 12] {
 }
 
 /// Every corner guard, corner after corner.
-pub const CORNER_GUARDS: [CornerGuard; 12] = guards();
+pub const CORNER_GUARDS: [CornerGuard; 4 * Guard::ALL.len()] = guards();
 
 /// A guard of the full car: a corner's, or an anti-roll bar's edge of its free play.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -108,19 +108,20 @@ pub enum FullGuard {
     },
 }
 
-const fn full_guards() -> [FullGuard; 16] {
+const fn full_guards() -> [FullGuard; 4 * Guard::ALL.len() + 4] {
     let mut out = [FullGuard::Bar {
         axle: 0,
         upper: true,
-    }; 16];
+    }; 4 * Guard::ALL.len() + 4];
+    let corners = 4 * Guard::ALL.len();
     let mut i = 0;
-    while i < 12 {
+    while i < corners {
         out[i] = FullGuard::Corner(CORNER_GUARDS[i]);
         i += 1;
     }
-    while i < 16 {
+    while i < corners + 4 {
         out[i] = FullGuard::Bar {
-            axle: (i - 12) / 2,
+            axle: (i - corners) / 2,
             upper: i % 2 == 0,
         };
         i += 1;
@@ -129,7 +130,7 @@ const fn full_guards() -> [FullGuard; 16] {
 }
 
 /// Every guard: the corners', then the bars' edges.
-pub const FULL_GUARDS: [FullGuard; 16] = full_guards();
+pub const FULL_GUARDS: [FullGuard; 4 * Guard::ALL.len() + 4] = full_guards();
 
 /// The other corners of each corner in an order that a left-right mirror maps onto the
 /// mirror corner's: its mirror, the other axle's on its side, the other axle's opposite. Sums

@@ -49,16 +49,20 @@ pub struct AxleGuard {
     pub guard: Guard,
 }
 
-const fn guards() -> [AxleGuard; 6] {
+const fn guards() -> [AxleGuard; 2 * Guard::ALL.len()] {
     let mut out = [AxleGuard {
         axle: Axle::Front,
         guard: Guard::Device,
-    }; 6];
+    }; 2 * Guard::ALL.len()];
     let mut i = 0;
-    while i < 6 {
+    while i < 2 * Guard::ALL.len() {
         out[i] = AxleGuard {
-            axle: if i < 3 { Axle::Front } else { Axle::Rear },
-            guard: Guard::ALL[i % 3],
+            axle: if i < Guard::ALL.len() {
+                Axle::Front
+            } else {
+                Axle::Rear
+            },
+            guard: Guard::ALL[i % Guard::ALL.len()],
         };
         i += 1;
     }
@@ -66,7 +70,7 @@ const fn guards() -> [AxleGuard; 6] {
 }
 
 /// Every axle guard, the front's first.
-pub const AXLE_GUARDS: [AxleGuard; 6] = guards();
+pub const AXLE_GUARDS: [AxleGuard; 2 * Guard::ALL.len()] = guards();
 
 /// The half car: a body and two axles, each a quarter car on its own road.
 pub struct HalfCar<'c> {

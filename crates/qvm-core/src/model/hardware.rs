@@ -1,6 +1,7 @@
 //! Measured hardware in place of the paper's element laws: a damper from its dyno's
-//! force–velocity table and a spring from its force–displacement table.
+//! force–velocity table and a spring from its force–displacement table; and the end stops.
 
+use super::end_stop::EndStops;
 use super::pchip::{Pchip, PchipError};
 use crate::error::{QvmError, Result};
 use std::sync::Arc;
@@ -154,35 +155,27 @@ impl ElementTable {
 }
 
 /// The measured elements fitted in place of the paper's laws (none by default): each replaces
-/// its element's law in the run's every form, and its tangent at 0 is the linear plant's rate.
+/// its element's law in the run's every form, and its tangent at 0 is the linear plant's rate;
+/// and the end stops, in parallel with the spring (none by default).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Hardware {
     /// The damper's force–velocity table.
     pub damper: Option<Arc<ElementTable>>,
     /// The spring's force–displacement table.
     pub spring: Option<Arc<ElementTable>>,
+    /// The bump and rebound stops.
+    pub stops: EndStops,
 }
 
 impl Hardware {
     /// No table: the paper's laws.
     pub fn is_none(&self) -> bool {
-        self.damper.is_none() && self.spring.is_none()
+        self.damper.is_none() && self.spring.is_none() && !self.stops.any()
     }
 
-    /// The fields of the tables given.
-    pub fn given(&self) -> Vec<&'static str> {
-        [
-            (&self.damper, TableKind::Damper),
-            (&self.spring, TableKind::Spring),
-        ]
-        .into_iter()
-        .filter(|(t, _)| t.is_some())
-        .map(|(_, k)| k.field())
-        .collect()
-    }
-
-    /// Each table is of its own element.
+    /// Each table is of its own element, each stop checked.
     pub fn validated(self) -> Result<Self> {
+        self.stops.validated()?;
         for (t, kind) in [
             (&self.damper, TableKind::Damper),
             (&self.spring, TableKind::Spring),

@@ -46,6 +46,7 @@ mod control;
 mod damper;
 mod device;
 mod elements;
+mod end_stop;
 mod hardware;
 mod lagged;
 pub(crate) mod lane_law;
@@ -64,6 +65,7 @@ pub use control::{ControlLaw, LawParameter, LinearFeedback, Measured, SlidingFor
 pub use damper::{DamperRange, DamperSetting};
 pub use device::{equivalent_force, on_weight, Device, DeviceState, Forces};
 pub use elements::{ElementForm, Elements};
+pub use end_stop::{EndStop, EndStops, StopContact};
 pub use hardware::{ElementTable, Hardware, TableKind};
 pub use lagged::{LagState, LaggedQuarterCar};
 pub use lane_law::{LaneForce, LaneFormula, Measures};

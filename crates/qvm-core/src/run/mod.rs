@@ -19,4 +19,4 @@ pub use sample::Sample;
 pub use simulate::{objective, simulate, simulate_observed, simulate_with, Simulation, GRAVITY};
 pub use spec::SimulationConfig;
 pub use states::{simulate_states, StateRun};
-pub use summary::{ActuatorReport, Airborne, ContactLoss, RunSummary};
+pub use summary::{ActuatorReport, Airborne, ContactLoss, RunSummary, StopContacts, StopReport};

@@ -2,7 +2,7 @@
 //! loss, flights, and the device's effort.
 
 use super::sample::Sample;
-use crate::model::{DeviceState, Mode};
+use crate::model::{DeviceState, Mode, StopContact};
 use crate::ode::{SolverReport, SolverStats, SolverStatus};
 
 /// Contact loss: intervals where the contact force `F_z` is negative (the wheel would have to
@@ -89,6 +89,37 @@ pub struct Airborne {
     pub first_time: Option<f64>,
 }
 
+/// The contacts of one end stop.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StopContacts {
+    /// Number of engagements.
+    pub episodes: usize,
+    /// Total time engaged, s.
+    pub total_time: f64,
+    /// First engagement, s.
+    pub first_time: Option<f64>,
+}
+
+impl StopContacts {
+    /// The contacts of the intervals `during`.
+    pub(crate) fn of(during: &[(f64, f64)]) -> Self {
+        StopContacts {
+            episodes: during.len(),
+            total_time: during.iter().map(|(a, b)| b - a).fold(0.0, |acc, d| acc + d),
+            first_time: during.first().map(|f| f.0),
+        }
+    }
+}
+
+/// The end stops' contacts: bump, then rebound.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StopReport {
+    /// The bump (compression) stop's.
+    pub bump: StopContacts,
+    /// The rebound stop's.
+    pub rebound: StopContacts,
+}
+
 /// Everything a run reports besides its samples.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunSummary {
@@ -110,6 +141,8 @@ pub struct RunSummary {
     pub contact_loss: ContactLoss,
     /// Airborne phases (unilateral tire).
     pub airborne: Airborne,
+    /// The end stops' contacts.
+    pub stops: StopReport,
     /// Effort and energy of the device, from the output samples; `None` when the run kept
     /// only its states ([`simulate_states`], [`objective`]): [`StateRun::derive`] computes it.
     pub actuator: Option<ActuatorReport>,
@@ -172,6 +205,13 @@ pub(super) fn summarise<const N: usize>(
         m.device == DeviceState::Sliding
     });
     let flights = intervals(report, t0, start.airborne, |m| m.airborne);
+    let contacts = |side: StopContact| {
+        StopContacts::of(&intervals(report, t0, start.stop == side, |m| m.stop == side))
+    };
+    let stops = StopReport {
+        bump: contacts(StopContact::Bump),
+        rebound: contacts(StopContact::Rebound),
+    };
     let switches = report
         .transitions
         .iter()
@@ -220,6 +260,7 @@ pub(super) fn summarise<const N: usize>(
             .fold(0.0, |acc, d| acc + d),
         contact_loss: loss,
         airborne,
+        stops,
         actuator: None,
         objective: if span > 0.0 {
             report.quadrature / span

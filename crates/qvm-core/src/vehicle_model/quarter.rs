@@ -51,6 +51,14 @@ impl VehicleModel for SimulationConfig {
                 ("injected_J", Stat::Value(e.injected)),
             ]),
         ];
+        if stats && self.hardware.stops.any() {
+            lines.push(ReportLine::of(vec![
+                ("bump_stop_contacts", Stat::Count(s.stops.bump.episodes)),
+                ("bump_stop_s", Stat::Value(s.stops.bump.total_time)),
+                ("rebound_stop_contacts", Stat::Count(s.stops.rebound.episodes)),
+                ("rebound_stop_s", Stat::Value(s.stops.rebound.total_time)),
+            ]));
+        }
         // Flights are the unilateral tire's.
         if !stats {
             lines.clear();

@@ -35,6 +35,7 @@ fn linear_tables(v: &Vehicle) -> Hardware {
     Hardware {
         damper: Some(damper(&line(v.csh, 0.2))),
         spring: Some(spring(&line(v.ks, 0.02))),
+        stops: Default::default(),
     }
 }
 
@@ -65,6 +66,7 @@ fn tables_of_the_linear_laws_are_the_linear_laws() {
             hardware: Hardware {
                 damper: Some(damper(&line(c, 0.2))),
                 spring: Some(spring(&line(k, 0.02))),
+                stops: Default::default(),
             },
             ..base.clone()
         };
@@ -95,6 +97,7 @@ fn the_half_car_takes_the_tables_at_both_axles() {
         hardware: Hardware {
             damper: Some(damper(&line(vehicle.front.csh1, 0.3))),
             spring: None,
+            stops: Default::default(),
         },
         ..base.clone()
     };
@@ -108,6 +111,7 @@ fn the_half_car_takes_the_tables_at_both_axles() {
         hardware: Hardware {
             damper: Some(damper(&line(0.5 * vehicle.front.csh1, 0.3))),
             spring: None,
+            stops: Default::default(),
         },
         ..base
     };
@@ -131,6 +135,7 @@ fn a_model_based_law_is_designed_on_the_tables_tangent() {
         hardware: Hardware {
             damper: None,
             spring: Some(spring(&line(v.ks1, 0.02))),
+            stops: Default::default(),
         },
         ..base.clone()
     };
@@ -143,6 +148,7 @@ fn a_model_based_law_is_designed_on_the_tables_tangent() {
         hardware: Hardware {
             damper: Some(damper(&line(v.csh1, 0.2))),
             spring: Some(spring(&line(2.0 * v.ks1, 0.02))),
+            stops: Default::default(),
         },
         ..base
     };
@@ -217,6 +223,7 @@ fn a_table_that_is_not_a_dampers_is_refused_naming_its_row() {
         hardware: Hardware {
             damper: Some(spring(&line(1000.0, 0.1))),
             spring: None,
+            stops: Default::default(),
         },
         ..Default::default()
     };

@@ -60,7 +60,7 @@ impl<R: Road + ?Sized> QuarterCar<'_, R, RunLaw> {
     /// The kind of batch the car's runs join, or `None` for a device or law the lanes do not
     /// have (a law without a lane form, a variable damper, a measured element): those run alone.
     pub(crate) fn lane_kind(&self) -> Option<LaneKind> {
-        if self.elements.has_tables() {
+        if self.elements.has_tables() || self.stops.any() {
             return None;
         }
         let lane_law = self.law.lane_force();

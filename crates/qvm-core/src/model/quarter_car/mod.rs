@@ -10,6 +10,7 @@ use super::actuator::Actuator;
 use super::control::{ControlLaw, Measured, SlidingForce};
 use super::device::{equivalent_force, on_weight, Device, DeviceState, Forces};
 use super::elements::{quadratic_damper, Elements};
+use super::end_stop::{EndStops, StopContact};
 use super::skyhook::{Gains, Skyhook};
 use super::switching::OnOffRule;
 use super::system::SystemKind;
@@ -34,6 +35,8 @@ pub struct Mode {
     pub held: f64,
     /// Index of the last controller sample.
     pub sample: u64,
+    /// The end stop engaged, if any.
+    pub stop: StopContact,
 }
 
 impl Mode {
@@ -43,6 +46,7 @@ impl Mode {
         airborne: false,
         held: 0.0,
         sample: 0,
+        stop: StopContact::Free,
     };
 
     fn with(self, device: DeviceState) -> Mode {
@@ -59,11 +63,18 @@ pub enum Guard {
     TireContact,
     /// The sampled controller's next sample instant.
     ControllerSample,
+    /// An end stop's engagement or release.
+    EndStop,
 }
 
 impl Guard {
     /// Every guard, in the order the solver checks them.
-    pub const ALL: [Guard; 3] = [Guard::Device, Guard::TireContact, Guard::ControllerSample];
+    pub const ALL: [Guard; 4] = [
+        Guard::Device,
+        Guard::TireContact,
+        Guard::ControllerSample,
+        Guard::EndStop,
+    ];
 }
 
 /// What a corner of a larger vehicle takes from the rest of it (zero in the quarter car): the
@@ -135,6 +146,8 @@ pub struct QuarterCar<'r, R: Road + ?Sized, L: ControlLaw = Skyhook> {
     liftoff_deflection: f64,
     /// Actuator limits, sampling and the semi-active low state.
     pub actuator: Actuator,
+    /// The end stops.
+    pub stops: EndStops,
 }
 
 impl<'r, R: Road + ?Sized> QuarterCar<'r, R, Skyhook> {
@@ -178,6 +191,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
             tire_contact: TireContact::Bilateral,
             liftoff_deflection,
             actuator: Actuator::default(),
+            stops: EndStops::default(),
         }
     }
 
@@ -220,6 +234,12 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
     /// With actuator limits, sampling or a semi-active low state.
     pub fn with_actuator(mut self, actuator: Actuator) -> Self {
         self.actuator = actuator;
+        self
+    }
+
+    /// With end stops.
+    pub fn with_stops(mut self, stops: EndStops) -> Self {
+        self.stops = stops;
         self
     }
 
@@ -307,7 +327,10 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         lagged: Option<f64>,
         coupling: Coupling,
     ) -> Forces {
-        let spring = self.elements.spring(x[0] - x[1]) + coupling.spring;
+        let mut spring = self.elements.spring(x[0] - x[1]) + coupling.spring;
+        if mode.stop != StopContact::Free {
+            spring += self.stops.force(mode.stop, x[0] - x[1], x[2] - x[3]);
+        }
         let tire = if mode.airborne {
             self.vehicle.static_tire_load()
         } else {
@@ -450,6 +473,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         mode.device != DeviceState::Smooth
             || self.tire_contact == TireContact::Unilateral
             || self.actuator.sample_rate.is_some()
+            || self.stops.any()
     }
 
     /// Guard `which`, with the device force given by a lag state when `lagged` is set.
@@ -467,6 +491,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
             Guard::Device => self.device_guard(t, x, mode, lagged, coupling),
             Guard::TireContact => self.contact_guard(t, x, mode),
             Guard::ControllerSample => self.actuator.sample_guard(t, mode.sample),
+            Guard::EndStop => self.stops.guard(mode.stop, x[0] - x[1]),
         }
     }
 
@@ -475,7 +500,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
     pub(crate) fn instant_of(&self, mode: Mode, which: Guard) -> Option<f64> {
         match which {
             Guard::ControllerSample => self.actuator.sample_instant(mode.sample),
-            Guard::Device | Guard::TireContact => None,
+            Guard::Device | Guard::TireContact | Guard::EndStop => None,
         }
     }
 
@@ -493,6 +518,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         match which {
             Guard::Device => next.device = self.device_transition(t, x, mode, lagged, coupling),
             Guard::TireContact => next.airborne = !mode.airborne,
+            Guard::EndStop => next.stop = self.stops.after_crossing(mode.stop, x[0] - x[1]),
             Guard::ControllerSample => {
                 // A controller sample: hold the new command and re-decide the device state.
                 next.sample += 1;
@@ -530,6 +556,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
             airborne,
             held: desired,
             sample: 0,
+            stop: self.stops.initial(x[0] - x[1]),
         }
     }
 }
@@ -639,6 +666,7 @@ mod tests {
                                 airborne,
                                 held: 10.0,
                                 sample: 3,
+                                stop: StopContact::Free,
                             };
                             let some = Guard::ALL.iter().any(|&w| {
                                 car.guard_lagged(0.6, &x, mode, w, None, Coupling::NONE)

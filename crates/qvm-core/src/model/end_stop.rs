@@ -1,0 +1,205 @@
+//! End stops: a bump (compression) and a rebound stop that engage after a free gap of travel
+//! and push back progressively, with optional damping; engagement and release are guards.
+
+use crate::error::{require_non_negative, QvmError, Result};
+
+/// One stop: free for `gap` of travel, then the push `k1 e + k3 e³ + c ė` on the penetration
+/// `e` (never a pull: where the damping would pull on release, the push is 0).
+///
+/// ```
+/// use qvm_core::model::EndStop;
+/// let s = EndStop { gap: 0.05, k1: 1e5, k3: 0.0, damping: 500.0 };
+/// assert_eq!(s.push(0.01, 0.0), 1000.0);
+/// assert_eq!(s.push(0.01, -10.0), 0.0); // damping never pulls
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EndStop {
+    /// The free travel before the stop engages, m.
+    pub gap: f64,
+    /// The push's linear rate, N/m.
+    pub k1: f64,
+    /// The push's cubic rate, N/m³.
+    pub k3: f64,
+    /// The damping while engaged, N s/m.
+    pub damping: f64,
+}
+
+impl EndStop {
+    /// The stop's values by name, in the order a list gives them: `gap` and `k1` required,
+    /// `k3` and `damping` 0 where not given.
+    pub const NAMES: [&'static str; 4] = ["gap", "k1", "k3", "damping"];
+
+    /// The stop `field` (`bump_stop`) from its values by name ([`EndStop::NAMES`]), checked.
+    ///
+    /// ```
+    /// use qvm_core::model::EndStop;
+    /// let s = EndStop::named("bump_stop", &[("gap", 0.06), ("k1", 2e5)]).unwrap();
+    /// assert_eq!((s.k3, s.damping), (0.0, 0.0));
+    /// assert!(EndStop::named("bump_stop", &[("gap", 0.06)]).unwrap_err().to_string().contains("k1"));
+    /// ```
+    pub fn named(field: &str, values: &[(&str, f64)]) -> Result<Self> {
+        let mut v = [None; 4];
+        for &(name, x) in values {
+            let i = Self::NAMES.iter().position(|n| *n == name).ok_or_else(|| {
+                QvmError::UnknownName {
+                    kind: format!("{field} value"),
+                    name: name.into(),
+                    expected: Self::NAMES.join(", "),
+                }
+            })?;
+            if v[i].replace(x).is_some() {
+                return Err(QvmError::Inconsistent {
+                    field: format!("{field}.{name}"),
+                    reason: "is given twice".into(),
+                });
+            }
+        }
+        let required = |i: usize| {
+            v[i].ok_or_else(|| QvmError::Inconsistent {
+                field: format!("{field}.{}", Self::NAMES[i]),
+                reason: format!(
+                    "is required: a stop is GAP,K1[,K3[,DAMPING]] ({})",
+                    Self::NAMES.join(", ")
+                ),
+            })
+        };
+        EndStop {
+            gap: required(0)?,
+            k1: required(1)?,
+            k3: v[2].unwrap_or(0.0),
+            damping: v[3].unwrap_or(0.0),
+        }
+        .validated(field)
+    }
+
+    /// The stop `field` from its values in the order of [`EndStop::NAMES`] (two to four).
+    pub fn listed(field: &str, values: &[f64]) -> Result<Self> {
+        if !(2..=4).contains(&values.len()) {
+            return Err(QvmError::Inconsistent {
+                field: field.into(),
+                reason: format!(
+                    "takes 2 to 4 values GAP,K1[,K3[,DAMPING]], got {}",
+                    values.len()
+                ),
+            });
+        }
+        let named: Vec<(&str, f64)> = Self::NAMES.iter().copied().zip(values.iter().copied()).collect();
+        Self::named(field, &named)
+    }
+
+    /// The push at penetration `e >= 0` closing at the rate `rate`, N.
+    #[inline]
+    pub fn push(&self, e: f64, rate: f64) -> f64 {
+        (self.k1 * e + self.k3 * e * e * e + self.damping * rate).max(0.0)
+    }
+
+    /// The elastic energy stored at penetration `e`, J.
+    pub fn energy(&self, e: f64) -> f64 {
+        0.5 * self.k1 * e * e + 0.25 * self.k3 * e.powi(4)
+    }
+
+    /// Check every field, named `field.gap`, ...
+    pub fn validated(self, field: &str) -> Result<Self> {
+        require_non_negative(&format!("{field}.gap"), self.gap)?;
+        require_non_negative(&format!("{field}.k1"), self.k1)?;
+        require_non_negative(&format!("{field}.k3"), self.k3)?;
+        require_non_negative(&format!("{field}.damping"), self.damping)?;
+        if self.k1 == 0.0 && self.k3 == 0.0 {
+            return Err(QvmError::Inconsistent {
+                field: format!("{field}.k1"),
+                reason: "and k3 are both 0: a stop needs a rate that stops the travel".into(),
+            });
+        }
+        Ok(self)
+    }
+}
+
+/// Which stop is engaged.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum StopContact {
+    /// Neither: the travel lies between the gaps.
+    #[default]
+    Free,
+    /// The bump stop (compression, travel below `-gap`).
+    Bump,
+    /// The rebound stop (extension, travel above `gap`).
+    Rebound,
+}
+
+/// The stops fitted (none by default).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EndStops {
+    /// The bump (compression) stop.
+    pub bump: Option<EndStop>,
+    /// The rebound stop.
+    pub rebound: Option<EndStop>,
+}
+
+impl EndStops {
+    /// The field of each stop in every front end.
+    pub const FIELDS: [&'static str; 2] = ["bump_stop", "rebound_stop"];
+
+    /// Whether any stop is fitted.
+    #[inline(always)]
+    pub fn any(&self) -> bool {
+        self.bump.is_some() || self.rebound.is_some()
+    }
+
+    /// Check each stop.
+    pub fn validated(self) -> Result<Self> {
+        if let Some(s) = self.bump {
+            s.validated("bump_stop")?;
+        }
+        if let Some(s) = self.rebound {
+            s.validated("rebound_stop")?;
+        }
+        Ok(self)
+    }
+
+    /// The force of the stop engaged in `contact`, positive as the spring's `F_s`, at travel
+    /// `d = z_s - z_u` and its rate `v`.
+    #[inline]
+    pub fn force(&self, contact: StopContact, d: f64, v: f64) -> f64 {
+        match (contact, self.bump, self.rebound) {
+            (StopContact::Bump, Some(s), _) => -s.push(-d - s.gap, -v),
+            (StopContact::Rebound, _, Some(s)) => s.push(d - s.gap, v),
+            _ => 0.0,
+        }
+    }
+
+    /// The guard of `contact` at travel `d`, positive while it holds: free, the distance to the
+    /// nearer stop; engaged, the penetration. `None` without stops.
+    #[inline]
+    pub fn guard(&self, contact: StopContact, d: f64) -> Option<f64> {
+        match contact {
+            StopContact::Free => {
+                let bump = self.bump.map(|s| s.gap + d);
+                let rebound = self.rebound.map(|s| s.gap - d);
+                match (bump, rebound) {
+                    (Some(a), Some(b)) => Some(a.min(b)),
+                    (a, b) => a.or(b),
+                }
+            }
+            StopContact::Bump => self.bump.map(|s| -d - s.gap),
+            StopContact::Rebound => self.rebound.map(|s| d - s.gap),
+        }
+    }
+
+    /// The contact after the guard of `contact` crossed at travel `d`.
+    pub fn after_crossing(&self, contact: StopContact, d: f64) -> StopContact {
+        match contact {
+            StopContact::Free if d < 0.0 => StopContact::Bump,
+            StopContact::Free => StopContact::Rebound,
+            StopContact::Bump | StopContact::Rebound => StopContact::Free,
+        }
+    }
+
+    /// The contact at travel `d`.
+    pub fn initial(&self, d: f64) -> StopContact {
+        match (self.bump, self.rebound) {
+            (Some(s), _) if -d > s.gap => StopContact::Bump,
+            (_, Some(s)) if d > s.gap => StopContact::Rebound,
+            _ => StopContact::Free,
+        }
+    }
+}
