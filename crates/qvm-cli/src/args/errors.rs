@@ -44,7 +44,11 @@ pub fn flag_for(field: &str) -> String {
         "road_right" => "--profile (its right_height_m)".into(),
         f if f.starts_with("bump_stop.") || f.starts_with("rebound_stop.") => {
             let (stop, value) = f.split_once('.').unwrap_or((f, ""));
-            format!("--{} (its {})", stop.replace('_', "-"), value.to_uppercase())
+            format!(
+                "--{} (its {})",
+                stop.replace('_', "-"),
+                value.to_uppercase()
+            )
         }
         f => format!("--{}", f.replace('_', "-")),
     }

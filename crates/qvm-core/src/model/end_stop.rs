@@ -83,7 +83,11 @@ impl EndStop {
                 ),
             });
         }
-        let named: Vec<(&str, f64)> = Self::NAMES.iter().copied().zip(values.iter().copied()).collect();
+        let named: Vec<(&str, f64)> = Self::NAMES
+            .iter()
+            .copied()
+            .zip(values.iter().copied())
+            .collect();
         Self::named(field, &named)
     }
 

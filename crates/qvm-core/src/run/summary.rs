@@ -105,7 +105,10 @@ impl StopContacts {
     pub(crate) fn of(during: &[(f64, f64)]) -> Self {
         StopContacts {
             episodes: during.len(),
-            total_time: during.iter().map(|(a, b)| b - a).fold(0.0, |acc, d| acc + d),
+            total_time: during
+                .iter()
+                .map(|(a, b)| b - a)
+                .fold(0.0, |acc, d| acc + d),
             first_time: during.first().map(|f| f.0),
         }
     }
@@ -206,7 +209,9 @@ pub(super) fn summarise<const N: usize>(
     });
     let flights = intervals(report, t0, start.airborne, |m| m.airborne);
     let contacts = |side: StopContact| {
-        StopContacts::of(&intervals(report, t0, start.stop == side, |m| m.stop == side))
+        StopContacts::of(&intervals(report, t0, start.stop == side, |m| {
+            m.stop == side
+        }))
     };
     let stops = StopReport {
         bump: contacts(StopContact::Bump),

@@ -55,7 +55,10 @@ impl VehicleModel for SimulationConfig {
             lines.push(ReportLine::of(vec![
                 ("bump_stop_contacts", Stat::Count(s.stops.bump.episodes)),
                 ("bump_stop_s", Stat::Value(s.stops.bump.total_time)),
-                ("rebound_stop_contacts", Stat::Count(s.stops.rebound.episodes)),
+                (
+                    "rebound_stop_contacts",
+                    Stat::Count(s.stops.rebound.episodes),
+                ),
                 ("rebound_stop_s", Stat::Value(s.stops.rebound.total_time)),
             ]));
         }

@@ -276,3 +276,99 @@ proptest! {
         }
     }
 }
+
+/// A decoupled half car (dynamic index 1) with the same stops and damper table at both axles is
+/// the two quarter cars with them: the door hands each corner its hardware.
+#[test]
+fn a_decoupled_half_car_with_stops_is_two_quarter_cars_with_them() {
+    use qvm_core::model::{EndStop, EndStops};
+    use qvm_core::{simulate, RoadInput, SolverOptions};
+    let hardware = Hardware {
+        damper: Some(damper(&[
+            [-1.0, -2500.0],
+            [-0.1, -400.0],
+            [0.0, 0.0],
+            [0.1, 600.0],
+            [1.0, 3500.0],
+        ])),
+        spring: None,
+        stops: EndStops {
+            bump: Some(EndStop {
+                gap: 0.02,
+                k1: 2e5,
+                k3: 4e7,
+                damping: 1500.0,
+            }),
+            rebound: Some(EndStop {
+                gap: 0.03,
+                k1: 1e5,
+                k3: 0.0,
+                damping: 0.0,
+            }),
+        },
+    };
+    let tight = SolverOptions::default().rtol(1e-10).atol(1e-12);
+    for system in [SystemKind::Passive, SystemKind::SemiActive] {
+        let axle = AxleSetup {
+            system,
+            ..Default::default()
+        };
+        let cfg = HalfCarConfig {
+            vehicle: super::half_car::decoupled(),
+            front: axle.clone(),
+            rear: axle,
+            t_end: Some(3.5),
+            solver: tight,
+            hardware: hardware.clone(),
+            ..Default::default()
+        };
+        let run = qvm_core::half_car::simulate_half_car(&cfg).unwrap();
+        assert!(run.summary.status.is_success());
+        let v = cfg.vehicle;
+        let road = RoadInput::double_bump();
+        for (i, (ms, road)) in [
+            (v.mass * v.b / v.wheelbase(), road.clone()),
+            (
+                v.mass * v.a / v.wheelbase(),
+                road.behind(v.wheelbase(), None).unwrap(),
+            ),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let quarter = simulate(&SimulationConfig {
+                system,
+                vehicle: Vehicle {
+                    ms,
+                    ..Vehicle::paper()
+                },
+                road,
+                t_end: 3.5,
+                solver: tight,
+                hardware: hardware.clone(),
+                ..Default::default()
+            })
+            .unwrap();
+            let s = &quarter.summary.stops;
+            assert!(
+                s.bump.episodes > 0,
+                "{system} axle {i}: the bump stop is reached"
+            );
+            let scale = quarter
+                .samples
+                .iter()
+                .map(|s| s.suspension_travel.abs())
+                .fold(0.0, f64::max);
+            let worst = run
+                .samples
+                .iter()
+                .zip(&quarter.samples)
+                .map(|(h, q)| (h.axles[i].suspension_travel - q.suspension_travel).abs())
+                .fold(0.0, f64::max);
+            assert!(
+                worst < 1e-6 * scale,
+                "{system} axle {i}: {worst:e} of {scale:e}"
+            );
+        }
+    }
+}

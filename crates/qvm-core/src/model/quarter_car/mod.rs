@@ -645,28 +645,46 @@ mod tests {
     fn any_guard_is_false_only_without_guards() {
         let road = BumpSequence::paper();
         let x = State::new(0.01, 0.005, 0.2, -0.1);
+        let stop = EndStops {
+            bump: None,
+            rebound: Some(crate::model::EndStop {
+                gap: 0.05,
+                k1: 1e5,
+                k3: 0.0,
+                damping: 0.0,
+            }),
+        };
         for kind in SystemKind::ALL {
             for contact in [TireContact::Bilateral, TireContact::Unilateral] {
-                for sample_rate in [None, Some(200.0)] {
+                for (sample_rate, stops) in [
+                    (None, EndStops::default()),
+                    (Some(200.0), EndStops::default()),
+                    (None, stop),
+                ] {
                     let car = QuarterCar::new(kind, Vehicle::paper(), Gains::paper_best(), &road)
                         .with_tire_contact(contact)
                         .with_actuator(Actuator {
                             sample_rate,
                             ..Actuator::default()
-                        });
+                        })
+                        .with_stops(stops);
                     for device in [
                         DeviceState::Smooth,
                         DeviceState::On,
                         DeviceState::Off,
                         DeviceState::Sliding,
                     ] {
-                        for airborne in [false, true] {
+                        for (airborne, stop_at) in [
+                            (false, StopContact::Free),
+                            (true, StopContact::Free),
+                            (false, StopContact::Rebound),
+                        ] {
                             let mode = Mode {
                                 device,
                                 airborne,
                                 held: 10.0,
                                 sample: 3,
-                                stop: StopContact::Free,
+                                stop: stop_at,
                             };
                             let some = Guard::ALL.iter().any(|&w| {
                                 car.guard_lagged(0.6, &x, mode, w, None, Coupling::NONE)

@@ -1,0 +1,167 @@
+"""End stops against an independent scipy integration with events: the same engagements and
+releases at the same times, the same travel; the energy balance closes; a stop the run never
+reaches changes nothing."""
+
+import math
+import subprocess
+
+import numpy as np
+import pytest
+import qvm_rs
+from scipy.integrate import solve_ivp
+from test_api import _cli
+from test_crosscheck import BREAKS, C1, C2, K1, K2, MS, MU, T1, T2, T3, road
+
+# A bump stop 20 mm from equilibrium with damping, and an undamped rebound stop at 30 mm.
+BUMP = {"gap": 0.02, "k1": 2.0e5, "k3": 4.0e7, "damping": 1500.0}
+REBOUND = {"gap": 0.03, "k1": 1.0e5, "k3": 0.0, "damping": 0.0}
+
+
+def road_rate(t):
+    if 0.5 <= t <= 0.75:
+        return 0.025 * 8.0 * math.pi * math.sin(8.0 * math.pi * t)
+    if 2.0 <= t <= 2.5:
+        return 0.05 * 4.0 * math.pi * math.sin(4.0 * math.pi * t)
+    return 0.0
+
+
+def push(s, e, rate):
+    return max(0.0, s["k1"] * e + s["k3"] * e**3 + s["damping"] * rate)
+
+
+def stop_force(mode, d, v):
+    """The stops' force, positive as the spring's."""
+    if mode == "bump":
+        return -push(BUMP, -d - BUMP["gap"], -v)
+    if mode == "rebound":
+        return push(REBOUND, d - REBOUND["gap"], v)
+    return 0.0
+
+
+def rhs(mode):
+    def f(t, x):
+        zs, zu, vs, vu = x
+        d, v, de = zs - zu, vs - vu, zu - road(t)
+        fs = K1 * d + K2 * d**3 + stop_force(mode, d, v)
+        ft = T1 * de + T2 * de**2 - T3 * de**3
+        body = -(C1 * v + C2 * v * abs(v))
+        return [vs, vu, (-fs + body) / MS, (fs - body - ft) / MU]
+
+    return f
+
+
+def events(mode):
+    """Terminal events that end `mode`: free, reaching either stop; engaged, leaving it."""
+    if mode == "free":
+        evs = [lambda t, x: BUMP["gap"] + x[0] - x[1], lambda t, x: REBOUND["gap"] - (x[0] - x[1])]
+    elif mode == "bump":
+        evs = [lambda t, x: -(x[0] - x[1]) - BUMP["gap"]]
+    else:
+        evs = [lambda t, x: (x[0] - x[1]) - REBOUND["gap"]]
+    for e in evs:
+        e.terminal, e.direction = True, -1
+    return evs
+
+
+def scipy_run(t_eval):
+    """DOP853 restarted at every road breakpoint and every engagement and release; each
+    segment's dense output gives the samples in it."""
+    y, mode, switches, segments = np.zeros(4), "free", [], []
+    for a, b in zip(BREAKS[:-1], BREAKS[1:]):
+        t0 = a
+        while t0 < b:
+            sol = solve_ivp(rhs(mode), (t0, b), y, method="DOP853", rtol=1e-12, atol=1e-14, dense_output=True,
+                            events=events(mode))
+            assert sol.success
+            segments.append((t0, sol.t[-1], sol.sol))
+            y, t0 = sol.y[:, -1], sol.t[-1]
+            if sol.status == 1:
+                d = y[0] - y[1]
+                mode = ("bump" if d < 0 else "rebound") if mode == "free" else "free"
+                switches.append((t0, mode))
+    Y = np.empty((4, t_eval.size))
+    for i, t in enumerate(t_eval):
+        _, _, f = next(s for s in segments if s[0] <= t <= s[1])
+        Y[:, i] = f(t)
+    return Y, switches
+
+
+def qvm_run(dt_out=1e-3, **kw):
+    return qvm_rs.simulate("passive", bump_stop=BUMP, rebound_stop=REBOUND, rtol=1e-10, atol=1e-12, dt_out=dt_out,
+                           **kw)
+
+
+def test_the_stops_engage_and_release_where_scipys_events_do():
+    r = qvm_run()
+    Y, switches = scipy_run(r.t)
+    travel = Y[0] - Y[1]
+    assert np.max(np.abs(r.suspension_travel - travel)) < 1e-7 * np.max(np.abs(travel))
+    np.testing.assert_allclose(r.body_velocity, Y[2], rtol=0, atol=1e-7 * np.max(np.abs(Y[2])))
+    for side in ("bump", "rebound"):
+        starts = [te for te, m in switches if m == side]
+        assert r.stops[side]["episodes"] == len(starts) > 0
+        assert r.stops[side]["first_time"] == pytest.approx(starts[0], abs=1e-8)
+    # Each contact's time: from each engagement to the release after it.
+    spans = {"bump": 0.0, "rebound": 0.0}
+    for (ta, ma), (tb, _) in zip(switches, switches[1:] + [(4.0, "free")]):
+        if ma != "free":
+            spans[ma] += tb - ta
+    for side, total in spans.items():
+        assert r.stops[side]["total_time"] == pytest.approx(total, abs=1e-7)
+    # The stop holds the compression short of the free run's, past its gap.
+    free = qvm_rs.simulate("passive", rtol=1e-10, atol=1e-12)
+    assert free.suspension_travel.min() + 5e-3 < r.suspension_travel.min() < -BUMP["gap"]
+
+
+def test_the_energy_balance_closes_with_elastic_stops():
+    undamped = {**BUMP, "damping": 0.0}
+    dt = 1e-4
+    r = qvm_rs.simulate("passive", bump_stop=undamped, rebound_stop=REBOUND, rtol=1e-11, atol=1e-13, dt_out=dt)
+    d, de = r.suspension_travel, r.tire_deflection
+    pen_b, pen_r = np.maximum(-d - undamped["gap"], 0.0), np.maximum(d - REBOUND["gap"], 0.0)
+    energy = (0.5 * MS * r.body_velocity**2 + 0.5 * MU * r.wheel_velocity**2
+              + 0.5 * K1 * d**2 + 0.25 * K2 * d**4
+              + 0.5 * T1 * de**2 + T2 * de**3 / 3.0 - 0.25 * T3 * de**4
+              + 0.5 * undamped["k1"] * pen_b**2 + 0.25 * undamped["k3"] * pen_b**4
+              + 0.5 * REBOUND["k1"] * pen_r**2)
+    # The damper's power and the road's: d/dt E = D v - F_t dz_r/dt.
+    v = r.body_velocity - r.wheel_velocity
+    power = r.device_force * v - r.tire_force * np.array([road_rate(t) for t in r.t])
+    work = np.concatenate([[0.0], np.cumsum(0.5 * (power[1:] + power[:-1]) * dt)])
+    assert r.stops["bump"]["episodes"] > 0
+    assert np.max(np.abs(energy - energy[0] - work)) < 1e-5 * np.max(energy)
+
+
+def test_a_stop_the_run_never_reaches_changes_nothing():
+    free = qvm_rs.simulate("semi-active")
+    far = qvm_rs.simulate("semi-active", bump_stop=(0.5, 1e6), rebound_stop=(0.5, 1e6, 0.0, 1e4))
+    assert far.stops["bump"]["episodes"] == far.stops["rebound"]["episodes"] == 0
+    np.testing.assert_array_equal(far.y, free.y)
+    assert far.objective == free.objective and far.nfev == free.nfev
+
+
+def test_a_stop_is_refused_naming_its_value():
+    with pytest.raises(ValueError, match=r"bump_stop.k1 = -1: must be"):
+        qvm_rs.simulate("passive", bump_stop=(0.02, -1.0))
+    with pytest.raises(ValueError, match="bump_stop.k1: and k3 are both 0"):
+        qvm_rs.simulate("passive", bump_stop={"gap": 0.02, "k1": 0.0})
+    with pytest.raises(ValueError, match="bump_stop.k1: is required"):
+        qvm_rs.simulate("passive", bump_stop={"gap": 0.02})
+    with pytest.raises(ValueError, match="unknown value"):
+        qvm_rs.simulate("passive", bump_stop={"gap": 0.02, "k": 1.0})
+    with pytest.raises(ValueError, match="takes 2 to 4 values"):
+        qvm_rs.simulate("passive", rebound_stop=(0.02,))
+    with pytest.raises(TypeError, match="rebound_stop must be a dict"):
+        qvm_rs.simulate("passive", rebound_stop=0.02)
+    r = subprocess.run([_cli(), "simulate", "--bump-stop", "0.02,-5"], capture_output=True, text=True, check=False)
+    assert r.returncode == 2 and "--bump-stop (its K1) = -5" in r.stderr
+
+
+def test_the_cli_reports_the_contacts_as_python_does():
+    r = subprocess.run([_cli(), "simulate", "--system", "passive", "--bump-stop", "0.02,2e5,4e7,1500", "--stats"],
+                       capture_output=True, text=True, check=True)
+    line = next(x for x in r.stderr.splitlines() if x.startswith("bump_stop_contacts"))
+    stats = dict(kv.split("=") for kv in line.split())
+    p = qvm_rs.simulate("passive", bump_stop=(0.02, 2e5, 4e7, 1500))
+    assert int(stats["bump_stop_contacts"]) == p.stops["bump"]["episodes"] > 0
+    assert float(stats["bump_stop_s"]) == p.stops["bump"]["total_time"]
