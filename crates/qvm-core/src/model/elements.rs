@@ -116,10 +116,43 @@ pub struct Elements {
     form: ElementForm,
     vehicle: Vehicle,
     coefficients: Coefficients<f64>,
-    /// A measured spring in place of the form's law.
-    spring_table: Option<Arc<ElementTable>>,
-    /// A measured damper in place of the form's law.
-    damper_table: Option<Arc<ElementTable>>,
+    /// The spring's law: the form's, or its table.
+    spring_law: Law,
+    /// The damper's law: the form's, or its table.
+    damper_law: Law,
+    /// The measured spring and damper, where their law is [`Law::Table`].
+    tables: [Option<Arc<ElementTable>>; 2],
+}
+
+/// One element's law, decided once: the form's polynomial or its first term, or a table. A
+/// plain byte, as the form is, so that the solver's loop decides it once too.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Law {
+    /// The non-linear form's polynomial.
+    NonLinear,
+    /// The first term alone (the linear and tangent forms).
+    Linear,
+    /// A measured element.
+    Table,
+}
+
+impl Law {
+    fn of(form: ElementForm) -> Law {
+        match form {
+            ElementForm::NonLinear => Law::NonLinear,
+            ElementForm::Linear | ElementForm::Tangent => Law::Linear,
+        }
+    }
+}
+
+/// The table of a law that is one (cold and out of line: the laws' own path stays as tight).
+#[cold]
+#[inline(never)]
+fn table_force(table: &Option<Arc<ElementTable>>, x: f64) -> f64 {
+    table
+        .as_deref()
+        .expect("a table law keeps its table")
+        .force(x)
 }
 
 impl Elements {
@@ -129,8 +162,9 @@ impl Elements {
             form,
             vehicle,
             coefficients: form.coefficients(&vehicle),
-            spring_table: None,
-            damper_table: None,
+            spring_law: Law::of(form),
+            damper_law: Law::of(form),
+            tables: [None, None],
         }
     }
 
@@ -145,15 +179,20 @@ impl Elements {
                 self.coefficients.damper = [t.slope(0.0), 0.0];
             }
         } else {
-            self.spring_table = hardware.spring.clone();
-            self.damper_table = hardware.damper.clone();
+            if hardware.spring.is_some() {
+                self.spring_law = Law::Table;
+            }
+            if hardware.damper.is_some() {
+                self.damper_law = Law::Table;
+            }
+            self.tables = [hardware.spring.clone(), hardware.damper.clone()];
         }
         self
     }
 
     /// Whether a measured element replaces a law (such elements run alone, not in lanes).
     pub(crate) fn has_tables(&self) -> bool {
-        self.spring_table.is_some() || self.damper_table.is_some()
+        self.tables.iter().any(Option::is_some)
     }
 
     /// The coefficients its laws read.
@@ -169,18 +208,20 @@ impl Elements {
     /// Spring force `F_s(d)`, `d = z_s - z_u`.
     #[inline]
     pub fn spring(&self, d: f64) -> f64 {
-        match &self.spring_table {
-            Some(t) => t.force(d),
-            None => self.form.spring(&self.coefficients, d),
+        match &self.spring_law {
+            Law::NonLinear => ElementForm::NonLinear.spring(&self.coefficients, d),
+            Law::Linear => ElementForm::Linear.spring(&self.coefficients, d),
+            Law::Table => table_force(&self.tables[0], d),
         }
     }
 
     /// Damper force `F_sh(v)`, `v = ż_s - ż_u`.
     #[inline]
     pub fn damper(&self, rel: f64) -> f64 {
-        match &self.damper_table {
-            Some(t) => t.force(rel),
-            None => self.form.damper(&self.coefficients, rel),
+        match &self.damper_law {
+            Law::NonLinear => ElementForm::NonLinear.damper(&self.coefficients, rel),
+            Law::Linear => ElementForm::Linear.damper(&self.coefficients, rel),
+            Law::Table => table_force(&self.tables[1], rel),
         }
     }
 
@@ -206,7 +247,7 @@ impl Elements {
             ElementForm::Linear => self.vehicle.kt,
             ElementForm::NonLinear | ElementForm::Tangent => self.vehicle.kt1,
         };
-        let ks = match &self.spring_table {
+        let ks = match &self.tables[0] {
             Some(t) => t.slope(0.0),
             None => self.coefficients.spring[0],
         };
@@ -215,7 +256,7 @@ impl Elements {
 
     /// The damper's linear rate about `v = 0`.
     pub fn linear_damping(&self) -> f64 {
-        match &self.damper_table {
+        match &self.tables[1] {
             Some(t) => t.slope(0.0),
             None => self.coefficients.damper[0],
         }

@@ -161,8 +161,8 @@ impl EndStops {
     }
 
     /// The force of the stop engaged in `contact`, positive as the spring's `F_s`, at travel
-    /// `d = z_s - z_u` and its rate `v`.
-    #[inline]
+    /// `d = z_s - z_u` and its rate `v` (out of line, as the path of a run without stops).
+    #[inline(never)]
     pub fn force(&self, contact: StopContact, d: f64, v: f64) -> f64 {
         match (contact, self.bump, self.rebound) {
             (StopContact::Bump, Some(s), _) => -s.push(-d - s.gap, -v),
