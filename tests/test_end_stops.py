@@ -165,3 +165,15 @@ def test_the_cli_reports_the_contacts_as_python_does():
     p = qvm_rs.simulate("passive", bump_stop=(0.02, 2e5, 4e7, 1500))
     assert int(stats["bump_stop_contacts"]) == p.stops["bump"]["episodes"] > 0
     assert float(stats["bump_stop_s"]) == p.stops["bump"]["total_time"]
+
+
+def test_each_axle_reports_its_stops_contacts():
+    h = qvm_rs.simulate("passive", model="half-car", bump_stop=(0.02, 2e5))
+    for axle in (h.front, h.rear):
+        assert axle["stops"]["bump"]["episodes"] > 0 and axle["stops"]["rebound"]["episodes"] == 0
+    plain = qvm_rs.simulate("passive", model="half-car")
+    assert plain.front["stops"]["bump"] == {"episodes": 0, "total_time": 0.0, "first_time": None}
+    r = subprocess.run([_cli(), "simulate", "--model", "full-car", "--bump-stop", "0.02,2e5", "--stats",
+                        "--dt-out", "0.01"], capture_output=True, text=True, check=True)
+    corners = [x for x in r.stderr.splitlines() if x.startswith(("front_left:", "rear_right:"))]
+    assert len(corners) == 2 and all("bump_stop_contacts=0" not in x for x in corners)

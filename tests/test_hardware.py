@@ -62,7 +62,8 @@ def tables(draw):
 def test_any_monotone_table_is_scipys_pchip_and_dissipative(table, amplitude):
     x, f = table
     r = qvm_rs.dyno(damper_table=(x, f), amplitude=amplitude, points=400)
-    want = reference(x, f, r.velocity)
+    with np.errstate(divide="ignore", over="ignore"):  # scipy's slopes of a steep, short row
+        want = reference(x, f, r.velocity)
     np.testing.assert_allclose(r.force, want, rtol=0, atol=1e-12 * max(np.abs(want).max(), 1.0))
     assert np.all(r.force * r.velocity >= 0)
 
@@ -150,6 +151,15 @@ def test_a_table_applies_where_its_element_is_and_is_refused_elsewhere():
         qvm_rs.dyno("damper", levels=[1000.0])
     with pytest.raises(ValueError, match="levels\\[0\\]"):
         qvm_rs.dyno("variable-damper", levels=[1e6])
+
+
+def test_a_comparison_fits_the_table_to_the_systems_with_a_damper():
+    rows = qvm_rs.compare(damper_table=(VELOCITY, FORCE))
+    plain = qvm_rs.compare()
+    for r, p in zip(rows, plain):
+        assert r["active_peak"] == p["active_peak"]
+    assert any(r["passive_peak"] != p["passive_peak"] for r, p in zip(rows, plain))
+    assert any(r["semi_active_peak"] != p["semi_active_peak"] for r, p in zip(rows, plain))
 
 
 def test_a_table_that_is_not_a_dampers_is_refused_naming_its_row(tmp_path):

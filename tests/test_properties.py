@@ -51,7 +51,7 @@ QUICK = {"t_end": 0.05, "max_steps": 20_000}
 SIMULATE_KEYWORDS = ["bs", "bu", "t_end", "dt_out", "rtol", "atol", "alpha", "lag", "force_limit",
                      "sample_rate", "max_step", "first_step", "max_steps", "y0", "road", "vehicle",
                      "tire_contact", "controller", "low_damping", "breakpoints", "law", "c_min", "c_max",
-                     *qvm_rs.LAW_PARAMETERS]
+                     "damper_table", "spring_table", "bump_stop", "rebound_stop", *qvm_rs.LAW_PARAMETERS]
 
 
 @SETTINGS

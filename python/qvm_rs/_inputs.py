@@ -94,8 +94,11 @@ def _table(name: str, value: Any) -> tuple[list[float], list[float]]:
     ``force_N``, or the path of a CSV file with those columns, as ``qvm-cli`` reads it."""
     column = _TABLES[name]
     if isinstance(value, (str, os.PathLike)):
-        with open(value, newline="") as f:
-            rows = list(csv.DictReader(f))
+        try:
+            with open(value, newline="") as f:
+                rows = list(csv.DictReader(f))
+        except (OSError, UnicodeDecodeError, csv.Error) as e:
+            raise ValueError(f"{name}: cannot read the file {os.fspath(value)!r}: {e}") from None
         if not rows or column not in rows[0] or "force_N" not in rows[0]:
             raise ValueError(f"{name}: the file {os.fspath(value)!r} must have a header naming the columns {column} "
                              "and force_N, and rows")

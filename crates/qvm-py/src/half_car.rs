@@ -200,6 +200,7 @@ fn sampled_dict<'py>(py: Python<'py>, run: &HalfCarRun) -> PyResult<Bound<'py, P
         x.set_item("sliding_time", a.sliding_time)?;
         x.set_item("contact_loss", reports::contact_loss(py, &a.contact_loss)?)?;
         x.set_item("airborne", reports::airborne(py, &a.airborne)?)?;
+        x.set_item("stops", reports::stops(py, &a.stops)?)?;
         x.set_item("peak_travel", a.peak_travel)?;
         x.set_item("peak_tire_force", a.peak_tire_force)?;
         x.set_item("actuator", reports::actuator(py, &a.device)?)?;

@@ -23,6 +23,8 @@ pub struct AxleSummary {
     pub contact_loss: ContactLoss,
     /// Flights of the unilateral tire.
     pub airborne: Airborne,
+    /// The end stops' contacts.
+    pub stops: crate::run::StopReport,
     /// Largest `|travel|` over the samples, m.
     pub peak_travel: f64,
     /// Largest `|F_t|` (dynamic tire force) over the samples, N.
@@ -183,6 +185,15 @@ where
             m[i].device == DeviceState::Sliding
         });
         let flights = intervals(report, 0.0, start[i].airborne, |m| m[i].airborne);
+        let contacts = |side: crate::model::StopContact| {
+            crate::run::StopContacts::of(&intervals(report, 0.0, start[i].stop == side, |m| {
+                m[i].stop == side
+            }))
+        };
+        let stops = crate::run::StopReport {
+            bump: contacts(crate::model::StopContact::Bump),
+            rebound: contacts(crate::model::StopContact::Rebound),
+        };
         let mut effort = EffortMeter::default();
         let (mut peak_travel, mut peak_tire) = (0.0f64, 0.0f64);
         for s in samples {
@@ -207,6 +218,7 @@ where
                 longest: flights.iter().map(|(a, b)| b - a).fold(0.0, f64::max),
                 first_time: flights.first().map(|f| f.0),
             },
+            stops,
             peak_travel,
             peak_tire_force: peak_tire,
             device: effort.finish(),

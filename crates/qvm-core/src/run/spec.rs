@@ -285,17 +285,23 @@ impl SimulationConfig {
     /// This configuration on `system`: with its law where the law runs there, with the
     /// paper's skyhook (and its gains) on a controlled system where it does not, and with no
     /// law on a passive one. Multi-system comparisons run each of their systems through it.
+    /// A damper table stays where the system has the passive damper: the active system runs
+    /// its actuator instead, a variable damper its range.
     pub fn for_system(&self, system: SystemKind) -> SimulationConfig {
         let law = if self.law.info.systems.contains(&system) {
             self.law.clone()
         } else {
             LawSpec::default()
         };
-        SimulationConfig {
+        let mut cfg = SimulationConfig {
             system,
             law,
             ..self.clone()
+        };
+        if !matches!(cfg.device(), Device::PassiveDamper | Device::Dissipative) {
+            cfg.hardware.damper = None;
         }
+        cfg
     }
 
     /// This configuration with the law's tunable parameters set to `x`.

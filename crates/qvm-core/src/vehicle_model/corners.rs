@@ -27,6 +27,11 @@ pub(super) fn corner_line(a: &AxleSummary, name: &str) -> ReportLine {
         ("sliding_s", Stat::Value(a.sliding_time)),
         ("contact_loss_s", Stat::Value(a.contact_loss.total_time)),
         ("airborne_s", Stat::Value(a.airborne.total_time)),
+        ("bump_stop_contacts", Stat::Count(a.stops.bump.episodes)),
+        (
+            "rebound_stop_contacts",
+            Stat::Count(a.stops.rebound.episodes),
+        ),
         ("peak_travel_m", Stat::Value(a.peak_travel)),
         ("peak_tire_force_N", Stat::Value(a.peak_tire_force)),
         ("device_peak_force_N", Stat::Value(a.device.peak_force)),
