@@ -132,6 +132,14 @@ def test_the_energy_balance_closes_with_elastic_stops():
     assert np.max(np.abs(energy - energy[0] - work)) < 1e-5 * np.max(energy)
 
 
+def test_the_stop_reports_its_deepest_penetration_and_the_energy_it_holds_there():
+    r = qvm_run()
+    e = float(np.max(-r.suspension_travel - BUMP["gap"]))
+    b = r.stops["bump"]
+    assert b["peak_penetration"] == pytest.approx(e, rel=1e-15) and e > 0
+    assert b["peak_energy"] == pytest.approx(0.5 * BUMP["k1"] * e**2 + 0.25 * BUMP["k3"] * e**4, rel=1e-14)
+
+
 def test_a_stop_the_run_never_reaches_changes_nothing():
     free = qvm_rs.simulate("semi-active")
     far = qvm_rs.simulate("semi-active", bump_stop=(0.5, 1e6), rebound_stop=(0.5, 1e6, 0.0, 1e4))
@@ -165,6 +173,7 @@ def test_the_cli_reports_the_contacts_as_python_does():
     p = qvm_rs.simulate("passive", bump_stop=(0.02, 2e5, 4e7, 1500))
     assert int(stats["bump_stop_contacts"]) == p.stops["bump"]["episodes"] > 0
     assert float(stats["bump_stop_s"]) == p.stops["bump"]["total_time"]
+    assert float(stats["bump_stop_energy_J"]) == p.stops["bump"]["peak_energy"] > 0
 
 
 def test_each_axle_reports_its_stops_contacts():
@@ -172,7 +181,11 @@ def test_each_axle_reports_its_stops_contacts():
     for axle in (h.front, h.rear):
         assert axle["stops"]["bump"]["episodes"] > 0 and axle["stops"]["rebound"]["episodes"] == 0
     plain = qvm_rs.simulate("passive", model="half-car")
-    assert plain.front["stops"]["bump"] == {"episodes": 0, "total_time": 0.0, "first_time": None}
+    assert plain.front["stops"]["bump"] == {"episodes": 0, "total_time": 0.0, "first_time": None,
+                                            "peak_penetration": 0.0, "peak_energy": 0.0}
+    e = max(0.0, float(np.max(-h.front_suspension_travel - 0.02)))
+    assert h.front["stops"]["bump"]["peak_penetration"] == e > 0
+    assert h.front["stops"]["bump"]["peak_energy"] == pytest.approx(0.5 * 2e5 * e**2, rel=1e-14)
     r = subprocess.run([_cli(), "simulate", "--model", "full-car", "--bump-stop", "0.02,2e5", "--stats",
                         "--dt-out", "0.01"], capture_output=True, text=True, check=True)
     corners = [x for x in r.stderr.splitlines() if x.startswith(("front_left:", "rear_right:"))]

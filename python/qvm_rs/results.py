@@ -115,8 +115,9 @@ class SimulationResult:
     sliding_time = _field("sliding_time", "Time spent sliding, s.")
     contact_loss = _field("contact_loss", "``episodes``, ``total_time`` and ``first_time`` of ``F_z < 0``.")
     airborne = _field("airborne", "``episodes``, ``total_time``, ``longest`` and ``first_time`` of flights.")
-    stops = _field("stops", "Each end stop's contacts (``bump``, ``rebound``): ``episodes``, ``total_time`` and "
-                   "``first_time``.")
+    stops = _field("stops", "Each end stop's contacts (``bump``, ``rebound``): ``episodes``, ``total_time``, "
+                   "``first_time``, and its deepest ``peak_penetration`` (m) over the samples with the "
+                   "``peak_energy`` (J) it holds there.")
     range_exit = _field("range_exit", "Where the tire first left the range its non-linear law holds on (None if it "
                         "did not): a run past it is not physical.")
     objective = _field("objective", "The objective of Eq. 24 over the time reached.")

@@ -24,7 +24,8 @@ pub fn airborne<'py>(py: Python<'py>, a: &Airborne) -> PyResult<Bound<'py, PyDic
     Ok(d)
 }
 
-/// Each stop's `episodes`, `total_time`, `first_time` of contact: `bump`, `rebound`.
+/// Each stop's `episodes`, `total_time`, `first_time` of contact, and its `peak_penetration`
+/// and `peak_energy` over the samples: `bump`, `rebound`.
 pub fn stops<'py>(py: Python<'py>, s: &StopReport) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     for (side, c) in [("bump", &s.bump), ("rebound", &s.rebound)] {
@@ -32,6 +33,8 @@ pub fn stops<'py>(py: Python<'py>, s: &StopReport) -> PyResult<Bound<'py, PyDict
         e.set_item(intern!(py, "episodes"), c.episodes)?;
         e.set_item(intern!(py, "total_time"), c.total_time)?;
         e.set_item(intern!(py, "first_time"), c.first_time)?;
+        e.set_item(intern!(py, "peak_penetration"), c.peak_penetration)?;
+        e.set_item(intern!(py, "peak_energy"), c.peak_energy)?;
         d.set_item(side, e)?;
     }
     Ok(d)

@@ -114,7 +114,10 @@ pub fn simulate_full_car(config: &FullCarConfig) -> Result<FullCarRun> {
         samples.push(sample_of(car, config.seat, t, y, modes));
         true
     })?;
-    let mut corners = crate::half_car::corner_summaries(loads, &report, &samples, |s| &s.corners);
+    let mut corners =
+        crate::half_car::corner_summaries(loads, &report, &samples, &config.hardware.stops, |s| {
+            &s.corners
+        });
     // One monitor (the product of the four contact forces) cannot tell mirror wheels that lift
     // together (the product of a pair's is a square): each wheel's loss from its samples.
     for (i, c) in corners.iter_mut().enumerate() {

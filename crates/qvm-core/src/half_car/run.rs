@@ -150,6 +150,7 @@ pub(super) fn summarise(
     loads: [f64; 2],
     report: &SolverReport<8, HalfMode>,
     samples: &[HalfCarSample],
+    stops: &crate::model::EndStops,
 ) -> HalfCarSummary {
     let span = report.t;
     HalfCarSummary {
@@ -161,18 +162,19 @@ pub(super) fn summarise(
         } else {
             0.0
         },
-        axles: corner_summaries(loads, report, samples, |s| &s.axles),
+        axles: corner_summaries(loads, report, samples, stops, |s| &s.axles),
         range_exit: None,
     }
 }
 
 /// What each of a model's `C` corners reports over its run: its switches and slides from the
-/// modes, its flights, its contact loss, and its peaks and effort over the samples (each
-/// sample's corners by `corners`).
+/// modes, its flights and its contacts with `stops`, its contact loss, and its peaks and effort
+/// over the samples (each sample's corners by `corners`).
 pub(crate) fn corner_summaries<S, M, const N: usize, const C: usize>(
     loads: [f64; C],
     report: &SolverReport<N, M>,
     samples: &[S],
+    stops: &crate::model::EndStops,
     corners: impl Fn(&S) -> &[Sample; C],
 ) -> [AxleSummary; C]
 where
@@ -190,10 +192,15 @@ where
                 m[i].stop == side
             }))
         };
+        let peaks = crate::run::summary::peak_penetrations(
+            stops,
+            samples.iter().map(|s| corners(s)[i].suspension_travel),
+        );
         let stops = crate::run::StopReport {
             bump: contacts(crate::model::StopContact::Bump),
             rebound: contacts(crate::model::StopContact::Rebound),
-        };
+        }
+        .with_peaks(stops, peaks);
         let mut effort = EffortMeter::default();
         let (mut peak_travel, mut peak_tire) = (0.0f64, 0.0f64);
         for s in samples {

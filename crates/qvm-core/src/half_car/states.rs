@@ -151,7 +151,7 @@ impl HalfCarRecord {
     /// The summary's parts that need no sample: status, counters, objective and where a tire
     /// left its range (each axle's summary is its default until derived).
     pub fn brief(&self) -> HalfCarSummary {
-        let mut s = summarise(self.loads, &self.report, &[]);
+        let mut s = summarise(self.loads, &self.report, &[], &Default::default());
         s.range_exit = self.range_exit;
         s
     }
@@ -205,7 +205,7 @@ impl HalfCarRecord {
                 )
             })
             .collect::<Vec<_>>();
-        let mut summary = summarise(self.loads, &self.report, &samples);
+        let mut summary = summarise(self.loads, &self.report, &samples, &config.hardware.stops);
         summary.range_exit = self.range_exit;
         Ok(HalfCarRun {
             samples,

@@ -198,6 +198,14 @@ impl EndStops {
         }
     }
 
+    /// The penetrations `[bump, rebound]` at travel `d` (0 where a stop is free or absent).
+    pub fn penetrations(&self, d: f64) -> [f64; 2] {
+        [
+            self.bump.map_or(0.0, |s| (-d - s.gap).max(0.0)),
+            self.rebound.map_or(0.0, |s| (d - s.gap).max(0.0)),
+        ]
+    }
+
     /// The contact at travel `d`.
     pub fn initial(&self, d: f64) -> StopContact {
         match (self.bump, self.rebound) {

@@ -121,6 +121,14 @@ pub fn simulate_states(config: &SimulationConfig) -> Result<StateRun> {
         states.truncate(4 * len);
     }
     let peak = peak_abs(&states[..len]);
+    let stops = &config.hardware.stops;
+    let stop_peaks = super::summary::peak_penetrations(
+        stops,
+        states[..len]
+            .iter()
+            .zip(&states[len..2 * len])
+            .map(|(s, u)| s - u),
+    );
     let mut watch = RangeWatch::new(&config);
     if watch.is_active() {
         let z_u = &states[len..2 * len];
@@ -137,6 +145,7 @@ pub fn simulate_states(config: &SimulationConfig) -> Result<StateRun> {
         summary: RunSummary {
             peak_body_displacement: peak,
             range_exit: watch.exit,
+            stops: summary.stops.with_peaks(stops, stop_peaks),
             ..summary
         },
         record: ModeRecord { lagged, ..record },

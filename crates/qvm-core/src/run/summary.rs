@@ -98,6 +98,11 @@ pub struct StopContacts {
     pub total_time: f64,
     /// First engagement, s.
     pub first_time: Option<f64>,
+    /// The deepest penetration over the output samples, m (0 where no run kept samples).
+    pub peak_penetration: f64,
+    /// The elastic energy the stop holds at that penetration, J: what it absorbs on its
+    /// hardest contact, as a bump stop is rated.
+    pub peak_energy: f64,
 }
 
 impl StopContacts {
@@ -110,8 +115,36 @@ impl StopContacts {
                 .map(|(a, b)| b - a)
                 .fold(0.0, |acc, d| acc + d),
             first_time: during.first().map(|f| f.0),
+            peak_penetration: 0.0,
+            peak_energy: 0.0,
         }
     }
+}
+
+impl StopReport {
+    /// With the deepest penetrations `[bump, rebound]` of `stops` over a run's samples.
+    pub(crate) fn with_peaks(self, stops: &crate::model::EndStops, peaks: [f64; 2]) -> Self {
+        let side = |c: StopContacts, s: Option<crate::model::EndStop>, e: f64| StopContacts {
+            peak_penetration: e,
+            peak_energy: s.map_or(0.0, |s| s.energy(e)),
+            ..c
+        };
+        StopReport {
+            bump: side(self.bump, stops.bump, peaks[0]),
+            rebound: side(self.rebound, stops.rebound, peaks[1]),
+        }
+    }
+}
+
+/// The deepest penetrations `[bump, rebound]` over the travels `d`.
+pub(crate) fn peak_penetrations(
+    stops: &crate::model::EndStops,
+    travels: impl Iterator<Item = f64>,
+) -> [f64; 2] {
+    travels.fold([0.0; 2], |[b, r], d| {
+        let [pb, pr] = stops.penetrations(d);
+        [b.max(pb), r.max(pr)]
+    })
 }
 
 /// The end stops' contacts: bump, then rebound.

@@ -56,10 +56,23 @@ impl VehicleModel for SimulationConfig {
                 ("bump_stop_contacts", Stat::Count(s.stops.bump.episodes)),
                 ("bump_stop_s", Stat::Value(s.stops.bump.total_time)),
                 (
+                    "bump_stop_peak_m",
+                    Stat::Value(s.stops.bump.peak_penetration),
+                ),
+                ("bump_stop_energy_J", Stat::Value(s.stops.bump.peak_energy)),
+                (
                     "rebound_stop_contacts",
                     Stat::Count(s.stops.rebound.episodes),
                 ),
                 ("rebound_stop_s", Stat::Value(s.stops.rebound.total_time)),
+                (
+                    "rebound_stop_peak_m",
+                    Stat::Value(s.stops.rebound.peak_penetration),
+                ),
+                (
+                    "rebound_stop_energy_J",
+                    Stat::Value(s.stops.rebound.peak_energy),
+                ),
             ]));
         }
         // Flights are the unilateral tire's.
