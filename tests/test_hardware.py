@@ -153,8 +153,16 @@ def test_a_table_applies_where_its_element_is_and_is_refused_elsewhere():
         qvm_rs.dyno("variable-damper", levels=[1e6])
 
 
-def test_a_comparison_fits_the_table_to_the_systems_with_a_damper():
+def test_a_comparison_fits_the_table_to_the_systems_with_a_damper(tmp_path):
+    path = tmp_path / "damper.csv"
+    path.write_text("velocity_m_s,force_N\n" + "".join(f"{v},{f}\n" for v, f in zip(VELOCITY, FORCE)))
+    out = subprocess.run([_cli(), "compare", "--damper-table", str(path)], check=True, capture_output=True,
+                         text=True).stdout.splitlines()
     rows = qvm_rs.compare(damper_table=(VELOCITY, FORCE))
+    header = out[0].split(",")
+    first = dict(zip(header, out[1].split(",")))
+    assert float(first["passive_peak"]) == rows[0]["passive_peak"]
+    assert float(first["semi_active_peak"]) == rows[0]["semi_active_peak"]
     plain = qvm_rs.compare()
     for r, p in zip(rows, plain):
         assert r["active_peak"] == p["active_peak"]

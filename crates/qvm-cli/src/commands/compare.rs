@@ -1,6 +1,6 @@
 //! `qvm-cli compare`: the paper's section 6 comparison, per bump.
 
-use crate::args::{usage, LawArgs, ModelArgs, SeatArgs, SolverArgs, VehicleArgs};
+use crate::args::{usage, HardwareArgs, LawArgs, ModelArgs, SeatArgs, SolverArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
@@ -21,6 +21,8 @@ pub struct CompareArgs {
     #[command(flatten)]
     vehicle: VehicleArgs,
     #[command(flatten)]
+    hardware: HardwareArgs,
+    #[command(flatten)]
     model: ModelArgs,
     #[command(flatten)]
     seat: SeatArgs,
@@ -38,6 +40,7 @@ pub fn run(a: CompareArgs) -> Result<(), CliError> {
             solver: a.solver.options(),
             seat: a.seat.seat,
             seat_y: a.seat.seat_y,
+            hardware: a.hardware.hardware()?,
             ..a.law.spec(system)
         },
     )?;

@@ -2,8 +2,8 @@
 //! Table 2's starts or the box's corners and centre (or given ones).
 
 use crate::args::{
-    law_for, parse_numbers, usage, ControlledArg, DamperArgs, GainBoxArgs, ModelArgs, RoadArgs,
-    SolverArgs, VehicleArgs,
+    law_for, parse_numbers, usage, ControlledArg, DamperArgs, GainBoxArgs, HardwareArgs, ModelArgs,
+    RoadArgs, SolverArgs, VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
@@ -54,6 +54,8 @@ pub struct OptimizeArgs {
     pub(super) solver: SolverArgs,
     #[command(flatten)]
     pub(super) vehicle: VehicleArgs,
+    #[command(flatten)]
+    pub(super) hardware: HardwareArgs,
     /// The model: a model of several corners tunes every corner's parameters at once (a
     /// half car's four gains for the skyhook) from Table 2's starts at every corner.
     #[command(flatten)]
@@ -118,6 +120,7 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
         road,
         damper: a.damper.range_for(info, system)?,
         law,
+        hardware: a.hardware.hardware()?,
         ..Default::default()
     }
     .validated()
