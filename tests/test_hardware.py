@@ -195,3 +195,30 @@ def test_a_table_that_is_not_a_dampers_is_refused_naming_its_row(tmp_path):
     assert r.returncode == 2 and "invalid --ks1" in r.stderr
     r = subprocess.run([_cli(), "simulate", "--spring-table", str(bad)], capture_output=True, text=True, check=False)
     assert r.returncode == 2 and "the header must name the columns displacement_m and force_N" in r.stderr
+
+
+def test_a_vehicle_file_carries_the_tables_and_stops_as_the_flags_do(tmp_path):
+    car = tmp_path / "car.toml"
+    car.write_text("ms = 300.0\n[damper_table]\nvelocity_m_s = " + str(VELOCITY) + "\nforce_N = " + str(FORCE)
+                   + "\n[rebound_stop]\ngap = 0.02\nk1 = 2e5\ndamping = 800\n")
+    damper = tmp_path / "damper.csv"
+    damper.write_text("velocity_m_s,force_N\n" + "".join(f"{v},{f}\n" for v, f in zip(VELOCITY, FORCE)))
+
+    def f(*args):
+        out = subprocess.run([_cli(), "objective", "--system", "passive", *args], check=True, capture_output=True,
+                             text=True).stdout.splitlines()
+        return float(out[1].split(",")[-1])
+
+    from_file = f("--vehicle", str(car))
+    assert from_file == f("--ms", "300", "--damper-table", str(damper), "--rebound-stop", "0.02,2e5,0,800")
+    assert from_file == qvm_rs.objective("passive", vehicle=qvm_rs.Vehicle(ms=300.0), damper_table=(VELOCITY, FORCE),
+                                         rebound_stop={"gap": 0.02, "k1": 2e5, "damping": 800})
+    # A flag wins over the file.
+    assert f("--vehicle", str(car), "--rebound-stop", "0.5,2e5") == f("--ms", "300", "--damper-table", str(damper))
+    # A command that does not take hardware refuses the file's.
+    r = subprocess.run([_cli(), "landscape", "--vehicle", str(car), "--bs-steps", "2", "--bu-steps", "2"],
+                       capture_output=True, text=True, check=False)
+    assert r.returncode == 2 and "[damper_table]: measured hardware applies to" in r.stderr
+    car.write_text("[bump_stop]\ngap = 0.02\nk4 = 1.0\n")
+    r = subprocess.run([_cli(), "simulate", "--vehicle", str(car)], capture_output=True, text=True, check=False)
+    assert r.returncode == 2 and "[bump_stop]" in r.stderr and "k4" in r.stderr

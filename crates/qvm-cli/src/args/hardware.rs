@@ -1,6 +1,6 @@
 //! The measured-element flags: a damper's or spring's dyno table from a CSV file.
 
-use super::{parse_numbers, usage};
+use super::{parse_numbers, usage, VehicleArgs};
 use crate::CliError;
 use clap::Args;
 use qvm_core::model::{ElementTable, EndStop, EndStops, Hardware, TableKind};
@@ -31,22 +31,108 @@ pub struct HardwareArgs {
 }
 
 impl HardwareArgs {
-    /// The tables given, read and checked.
-    pub fn hardware(&self) -> Result<Hardware, CliError> {
+    /// The tables and stops given: the `--vehicle` file's sections, then the flags (a flag
+    /// wins), read and checked.
+    pub fn hardware(&self, vehicle: &VehicleArgs) -> Result<Hardware, CliError> {
+        let file = match &vehicle.vehicle {
+            Some(path) => file_hardware(path)?,
+            None => Hardware::default(),
+        };
         let read = |path: &Option<PathBuf>, kind| {
             path.as_deref()
                 .map(|p| read_table(p, kind).map(Arc::new))
                 .transpose()
         };
         Ok(Hardware {
-            damper: read(&self.damper_table, TableKind::Damper)?,
-            spring: read(&self.spring_table, TableKind::Spring)?,
+            damper: read(&self.damper_table, TableKind::Damper)?.or(file.damper),
+            spring: read(&self.spring_table, TableKind::Spring)?.or(file.spring),
             stops: EndStops {
-                bump: stop("bump_stop", &self.bump_stop)?,
-                rebound: stop("rebound_stop", &self.rebound_stop)?,
+                bump: stop("bump_stop", &self.bump_stop)?.or(file.stops.bump),
+                rebound: stop("rebound_stop", &self.rebound_stop)?.or(file.stops.rebound),
             },
         })
     }
+}
+
+/// A vehicle file's hardware sections: `[damper_table]` and `[spring_table]` with their columns
+/// as arrays, `[bump_stop]` and `[rebound_stop]` with their values by name.
+fn file_hardware(path: &Path) -> Result<Hardware, CliError> {
+    let source = path.display();
+    let table = super::vehicle::read_toml(path)?;
+    let bad =
+        |section: &str, m: String| CliError::Usage(format!("--vehicle {source}: [{section}]: {m}"));
+    let section = |name: &str| -> Result<Option<&toml::Table>, CliError> {
+        match table.get(name) {
+            None => Ok(None),
+            Some(toml::Value::Table(t)) => Ok(Some(t)),
+            Some(other) => Err(bad(
+                name,
+                format!("expected a table, got {}", other.type_str()),
+            )),
+        }
+    };
+    let number = |section: &str, key: &str, v: &toml::Value| match v {
+        toml::Value::Float(x) => Ok(*x),
+        toml::Value::Integer(i) => Ok(*i as f64),
+        other => Err(bad(
+            section,
+            format!("{key}: expected a number, got {}", other.type_str()),
+        )),
+    };
+    let mut hardware = Hardware::default();
+    for kind in [TableKind::Damper, TableKind::Spring] {
+        let name = kind.field();
+        let Some(t) = section(name)? else { continue };
+        if let Some(k) = t
+            .keys()
+            .find(|k| *k != kind.abscissa() && *k != kind.force())
+        {
+            return Err(bad(
+                name,
+                format!(
+                    "unknown key {k}: the table takes {} and {}",
+                    kind.abscissa(),
+                    kind.force()
+                ),
+            ));
+        }
+        let column = |key: &str| -> Result<Vec<f64>, CliError> {
+            match t.get(key) {
+                Some(toml::Value::Array(a)) => a.iter().map(|v| number(name, key, v)).collect(),
+                Some(other) => Err(bad(
+                    name,
+                    format!(
+                        "{key}: expected an array of numbers, got {}",
+                        other.type_str()
+                    ),
+                )),
+                None => Err(bad(
+                    name,
+                    format!("needs the arrays {} and {}", kind.abscissa(), kind.force()),
+                )),
+            }
+        };
+        let (x, f) = (column(kind.abscissa())?, column(kind.force())?);
+        let t = ElementTable::new(kind, &x, &f).map_err(|e| bad(name, e.to_string()))?;
+        match kind {
+            TableKind::Damper => hardware.damper = Some(Arc::new(t)),
+            TableKind::Spring => hardware.spring = Some(Arc::new(t)),
+        }
+    }
+    for name in EndStops::FIELDS {
+        let Some(t) = section(name)? else { continue };
+        let values = t
+            .iter()
+            .map(|(k, v)| Ok((k.as_str(), number(name, k, v)?)))
+            .collect::<Result<Vec<_>, CliError>>()?;
+        let s = EndStop::named(name, &values).map_err(|e| bad(name, e.to_string()))?;
+        if name == "bump_stop" {
+            hardware.stops.bump = Some(s);
+        } else {
+            hardware.stops.rebound = Some(s);
+        }
+    }
+    Ok(hardware)
 }
 
 /// A stop from its flag's values.

@@ -53,10 +53,18 @@ pub struct VehicleArgs {
     /// Non-linear tire, cubic part k_t3, N/m^3.
     #[arg(long, allow_negative_numbers = true)]
     pub kt3: Option<f64>,
+    /// Whether the command reads the file's measured hardware ([damper_table], [bump_stop],
+    /// ...; `HardwareArgs`): a command that does not refuses them.
+    #[arg(skip)]
+    pub takes_hardware: bool,
 }
 
+/// The sections of a vehicle file that hold measured hardware, not vehicle keys.
+pub const HARDWARE_SECTIONS: [&str; 4] =
+    ["damper_table", "spring_table", "bump_stop", "rebound_stop"];
+
 /// A `--vehicle` TOML file, its syntax errors with line and column.
-fn read_toml(path: &std::path::Path) -> Result<toml::Table, CliError> {
+pub(super) fn read_toml(path: &std::path::Path) -> Result<toml::Table, CliError> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| CliError::Usage(format!("--vehicle: cannot read {}: {e}", path.display())))?;
     text.parse::<toml::Table>().map_err(|e| {
@@ -76,7 +84,7 @@ fn read_toml(path: &std::path::Path) -> Result<toml::Table, CliError> {
 }
 
 /// A file's numbers as vehicle keys: a top-level key as it is, a table's as `table.key`.
-fn file_keys(path: &std::path::Path) -> Result<Vec<VehicleKey>, CliError> {
+fn file_keys(path: &std::path::Path, takes_hardware: bool) -> Result<Vec<VehicleKey>, CliError> {
     let source = path.display().to_string();
     let number = |key: &str, v: &toml::Value| match v {
         toml::Value::Float(x) => Ok(*x),
@@ -88,6 +96,14 @@ fn file_keys(path: &std::path::Path) -> Result<Vec<VehicleKey>, CliError> {
     };
     let mut keys = Vec::new();
     for (key, value) in read_toml(path)? {
+        if HARDWARE_SECTIONS.contains(&key.as_str()) {
+            if takes_hardware {
+                continue;
+            }
+            return Err(CliError::Usage(format!(
+                "--vehicle {source}: [{key}]: measured hardware applies to simulate, objective, optimize, compare and device; leave it out here"
+            )));
+        }
         let mut push = |key: String, v: &toml::Value| -> Result<(), CliError> {
             keys.push(VehicleKey {
                 value: number(&key, v)?,
@@ -130,7 +146,7 @@ impl VehicleArgs {
     /// The vehicle keys given: the file's, then the flags' (later wins).
     pub fn keys(&self) -> Result<Vec<VehicleKey>, CliError> {
         let mut keys = match &self.vehicle {
-            Some(path) => file_keys(path)?,
+            Some(path) => file_keys(path, self.takes_hardware)?,
             None => Vec::new(),
         };
         keys.extend(

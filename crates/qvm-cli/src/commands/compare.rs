@@ -28,7 +28,9 @@ pub struct CompareArgs {
     seat: SeatArgs,
 }
 
-pub fn run(a: CompareArgs) -> Result<(), CliError> {
+pub fn run(mut a: CompareArgs) -> Result<(), CliError> {
+    // The vehicle file's hardware sections are this command's.
+    a.vehicle.takes_hardware = true;
     // Passive, active and semi-active, all on the non-linear elements.
     a.vehicle
         .check_forms(&[qvm_core::model::ElementForm::NonLinear])?;
@@ -40,7 +42,7 @@ pub fn run(a: CompareArgs) -> Result<(), CliError> {
             solver: a.solver.options(),
             seat: a.seat.seat,
             seat_y: a.seat.seat_y,
-            hardware: a.hardware.hardware()?,
+            hardware: a.hardware.hardware(&a.vehicle)?,
             ..a.law.spec(system)
         },
     )?;

@@ -44,7 +44,9 @@ pub struct DeviceArgs {
     hardware: HardwareArgs,
 }
 
-pub fn run(a: DeviceArgs) -> Result<(), CliError> {
+pub fn run(mut a: DeviceArgs) -> Result<(), CliError> {
+    // The vehicle file's hardware sections are this command's.
+    a.vehicle.takes_hardware = true;
     let element: DynoElement = a.element.parse().map_err(|e| usage(&e))?;
     if element != DynoElement::VariableDamper {
         if let Some(f) = [("c-min", a.c_min), ("c-max", a.c_max)]
@@ -64,7 +66,7 @@ pub fn run(a: DeviceArgs) -> Result<(), CliError> {
             c_min: a.c_min,
             c_max: a.c_max,
         },
-        hardware: a.hardware.hardware()?,
+        hardware: a.hardware.hardware(&a.vehicle)?,
         ..Default::default()
     };
     let reads: Vec<&str> = match element {

@@ -36,7 +36,9 @@ pub struct ObjectiveArgs {
     model: ModelArgs,
 }
 
-pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
+pub fn run(mut a: ObjectiveArgs) -> Result<(), CliError> {
+    // The vehicle file's hardware sections are this command's.
+    a.vehicle.takes_hardware = true;
     if !a.model.is_quarter_car() {
         return of_model(&a);
     }
@@ -50,7 +52,7 @@ pub fn run(a: ObjectiveArgs) -> Result<(), CliError> {
         solver: a.solver.options(),
         alpha: a.alpha,
         plant: a.plant.unwrap_or_default(),
-        hardware: a.hardware.hardware()?,
+        hardware: a.hardware.hardware(&a.vehicle)?,
         ..Default::default()
     };
     a.vehicle.check_read(&config.vehicle_fields())?;
@@ -110,7 +112,7 @@ fn of_model(a: &ObjectiveArgs) -> Result<(), CliError> {
             solver: a.solver.options(),
             alpha: a.alpha,
             plant: a.plant.unwrap_or_default(),
-            hardware: a.hardware.hardware()?,
+            hardware: a.hardware.hardware(&a.vehicle)?,
             ..a.law.spec(system)
         },
     )?;

@@ -83,7 +83,9 @@ enum ObjectiveArg {
     Weighted,
 }
 
-pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
+pub fn run(mut a: OptimizeArgs) -> Result<(), CliError> {
+    // The vehicle file's hardware sections are this command's.
+    a.vehicle.takes_hardware = true;
     let kind = match a.objective {
         ObjectiveArg::Bump => ObjectiveKind::Bump,
         ObjectiveArg::Weighted => ObjectiveKind::Weighted,
@@ -120,7 +122,7 @@ pub fn run(a: OptimizeArgs) -> Result<(), CliError> {
         road,
         damper: a.damper.range_for(info, system)?,
         law,
-        hardware: a.hardware.hardware()?,
+        hardware: a.hardware.hardware(&a.vehicle)?,
         ..Default::default()
     }
     .validated()

@@ -28,7 +28,7 @@ pub fn run(a: &OptimizeArgs, system: SystemKind, info: &'static LawInfo) -> Resu
             t_end: a.t_end,
             solver: a.solver.options(),
             alpha: a.gain_box.alpha(),
-            hardware: a.hardware.hardware()?,
+            hardware: a.hardware.hardware(&a.vehicle)?,
             ..Default::default()
         },
     )?;

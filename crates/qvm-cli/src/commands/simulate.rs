@@ -116,7 +116,9 @@ fn report_line(line: &ReportLine) -> String {
     }
 }
 
-pub fn run(a: SimulateArgs) -> Result<(), CliError> {
+pub fn run(mut a: SimulateArgs) -> Result<(), CliError> {
+    // The vehicle file's hardware sections are this command's.
+    a.vehicle.takes_hardware = true;
     let (road, speed, road_right) =
         a.model
             .road_tracks(&a.road, &DOUBLE_BUMP, Iso8608::default_road())?;
@@ -135,7 +137,7 @@ pub fn run(a: SimulateArgs) -> Result<(), CliError> {
             dt_out: a.dt_out,
             solver: a.solver.options(),
             tire_contact: a.tire_contact.contact(),
-            hardware: a.hardware.hardware()?,
+            hardware: a.hardware.hardware(&a.vehicle)?,
             plant: a.plant.unwrap_or_default(),
             seat: a.seat.seat,
             seat_y: a.seat.seat_y,
