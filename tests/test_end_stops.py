@@ -190,3 +190,10 @@ def test_each_axle_reports_its_stops_contacts():
                         "--dt-out", "0.01"], capture_output=True, text=True, check=True)
     corners = [x for x in r.stderr.splitlines() if x.startswith(("front_left:", "rear_right:"))]
     assert len(corners) == 2 and all("bump_stop_contacts=0" not in x for x in corners)
+
+
+def test_a_linearisation_refuses_the_stops():
+    with pytest.raises(TypeError, match="bump_stop"):
+        qvm_rs.frequency_response("passive-linear", bump_stop=(0.02, 2e5))
+    with pytest.raises(ValueError, match="rebound_stop: acts beyond its gap"):
+        qvm_rs.half_car_linearisation(rebound_stop=(0.02, 2e5))

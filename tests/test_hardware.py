@@ -143,8 +143,17 @@ def test_a_table_applies_where_its_element_is_and_is_refused_elsewhere():
     assert f_off != qvm_rs.objective("semi-active")
     half = qvm_rs.simulate("passive", model="half-car", damper_table=table)
     assert half.success and qvm_rs.simulate("passive", model="half-car").objective != half.objective
-    with pytest.raises(ValueError, match="rear.damper_table|damper_table"):
-        qvm_rs.simulate("passive", model="half-car", rear_system="active", damper_table=table)
+    # The vehicle's table fits the corners with a passive damper: the front, not the active rear.
+    mixed = qvm_rs.simulate("passive", model="half-car", rear_system="active", damper_table=table)
+    plain = qvm_rs.simulate("passive", model="half-car", rear_system="active")
+    assert mixed.success and np.max(np.abs(mixed.front_suspension_travel - plain.front_suspension_travel)) > 1e-3
+    with pytest.raises(ValueError, match="damper_table: .* no corner of the half car has one"):
+        qvm_rs.simulate("active", model="half-car", damper_table=table)
+    with pytest.raises(ValueError, match="damper_table: .* no corner of the full car has one"):
+        qvm_rs.simulate("active", model="full-car", damper_table=table)
+    # A half car's comparison takes it too.
+    rows = qvm_rs.compare(vehicle=qvm_rs.HalfCar(), damper_table=table)
+    assert rows != qvm_rs.compare(vehicle=qvm_rs.HalfCar())
     with pytest.raises(ValueError, match="invalid damper_table: element 'spring' does not read the damper"):
         qvm_rs.dyno("spring", damper_table=table)
     with pytest.raises(ValueError, match="levels"):

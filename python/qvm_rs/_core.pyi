@@ -19,6 +19,7 @@ __all__ = [
     "DEFAULT_SEAT",
     "DEFAULT_SYSTEM",
     "DEFAULT_WEIGHTING",
+    "DYNO_DEFAULTS",
     "DYNO_ELEMENTS",
     "END_STOP_VALUES",
     "GAIN_BOX",
@@ -356,6 +357,7 @@ def dyno(
 
 DYNO_ELEMENTS: list[str]
 END_STOP_VALUES: list[str]
+DYNO_DEFAULTS: tuple[str, str]
 @final
 class ModeRecord:
     def derive(self, t: np.ndarray, y: np.ndarray) -> dict[str, Any]: ...

@@ -96,7 +96,7 @@ def _table(name: str, value: Any) -> tuple[list[float], list[float]]:
     if isinstance(value, (str, os.PathLike)):
         try:
             with open(value, newline="") as f:
-                rows = list(csv.DictReader(f))
+                rows = [{(k or "").strip(): v for k, v in r.items()} for r in csv.DictReader(f)]
         except (OSError, UnicodeDecodeError, csv.Error) as e:
             raise ValueError(f"{name}: cannot read the file {os.fspath(value)!r}: {e}") from None
         if not rows or column not in rows[0] or "force_N" not in rows[0]:

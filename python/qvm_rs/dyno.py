@@ -17,6 +17,9 @@ if TYPE_CHECKING:
 #: The dyno's elements.
 DYNO_ELEMENTS: tuple[str, ...] = tuple(_core.DYNO_ELEMENTS)
 
+#: The element and the system a dyno test takes when none is named (the core's).
+_ELEMENT, _SYSTEM = _core.DYNO_DEFAULTS
+
 
 @dataclass(frozen=True, repr=False)
 class DynoResult:
@@ -69,7 +72,7 @@ class DynoResult:
         return ax_d, ax_v
 
 
-def dyno(element: str = "damper", *, system: str = "passive", amplitude: float | None = None,
+def dyno(element: str = _ELEMENT, *, system: str = _SYSTEM, amplitude: float | None = None,
          frequency: float | None = None, cycles: float | None = None, points: int | None = None,
          levels: Any = None, vehicle: Any = None, c_min: float | None = None, c_max: float | None = None,
          damper_table: Any = None, spring_table: Any = None) -> DynoResult:

@@ -79,6 +79,13 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(dyno::dyno, m)?)?;
     m.add("END_STOP_VALUES", qvm_core::model::EndStop::NAMES)?;
     m.add(
+        "DYNO_DEFAULTS",
+        (
+            qvm_core::analysis::dyno::DynoElement::DEFAULT.name(),
+            qvm_core::analysis::dyno::DynoElement::DEFAULT_SYSTEM.name(),
+        ),
+    )?;
+    m.add(
         "DYNO_ELEMENTS",
         qvm_core::analysis::dyno::DynoElement::ALL.map(|e| e.name()),
     )?;

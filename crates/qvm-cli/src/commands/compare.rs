@@ -31,9 +31,6 @@ pub struct CompareArgs {
 pub fn run(mut a: CompareArgs) -> Result<(), CliError> {
     // The vehicle file's hardware sections are this command's.
     a.vehicle.takes_hardware = true;
-    // Passive, active and semi-active, all on the non-linear elements.
-    a.vehicle
-        .check_forms(&[qvm_core::model::ElementForm::NonLinear])?;
     let (_, system) = a.law.choice_for_comparison()?;
     let model = a.model.build(
         &a.vehicle,
@@ -46,6 +43,17 @@ pub fn run(mut a: CompareArgs) -> Result<(), CliError> {
             ..a.law.spec(system)
         },
     )?;
+    // Passive, active and semi-active, all on the non-linear elements: a flag that none of
+    // them reads (a table's element's keys among them) is refused.
+    let reads: Vec<&str> = [
+        SystemKind::Passive,
+        SystemKind::Active,
+        SystemKind::SemiActive,
+    ]
+    .into_iter()
+    .flat_map(|s| model.on_system(s).vehicle_reads())
+    .collect();
+    a.vehicle.check_read(&reads)?;
     let bar = crate::progress::spinner("simulating passive, active and semi-active");
     let c = compare(&*model).map_err(|e| usage(&e))?;
     bar.finish_and_clear();

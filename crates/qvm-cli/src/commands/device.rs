@@ -11,11 +11,11 @@ use qvm_core::SimulationConfig;
 #[derive(Debug, Args)]
 pub struct DeviceArgs {
     /// The element: damper, spring or variable-damper.
-    #[arg(long, default_value = "damper")]
+    #[arg(long, default_value = DynoElement::DEFAULT.name())]
     element: String,
     /// The system whose element laws the element follows (passive-linear: Eq. 7-9; the others
     /// Eq. 12-14).
-    #[arg(long, value_enum, default_value_t = SystemArg::Passive)]
+    #[arg(long, value_enum, default_value_t = SystemArg::of(DynoElement::DEFAULT_SYSTEM).expect("every system has a flag"))]
     system: SystemArg,
     /// The stroke's amplitude, m.
     #[arg(long, default_value_t = Stroke::default().amplitude, allow_negative_numbers = true)]
@@ -32,11 +32,13 @@ pub struct DeviceArgs {
     /// Command levels (a variable damper's damping, N s/m; default its range's ends).
     #[arg(long, value_name = "C,C,...", value_parser = parse_numbers, allow_hyphen_values = true)]
     levels: Option<std::vec::Vec<f64>>,
-    /// The variable damper's least damping, N s/m (default c_sh1 / 2).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_negative_numbers = true, help = format!(
+        "The variable damper's least damping, N s/m [default: {} c_sh1]",
+        qvm_core::model::DamperRange::LOW_FRACTION))]
     c_min: Option<f64>,
-    /// The variable damper's most damping, N s/m (default 2 c_sh1).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_negative_numbers = true, help = format!(
+        "The variable damper's most damping, N s/m [default: {} c_sh1]",
+        qvm_core::model::DamperRange::HIGH_FRACTION))]
     c_max: Option<f64>,
     #[command(flatten)]
     vehicle: VehicleArgs,
@@ -59,6 +61,12 @@ pub fn run(mut a: DeviceArgs) -> Result<(), CliError> {
             )));
         }
     }
+    let hardware = a.hardware.hardware(&a.vehicle)?;
+    if hardware.stops.any() {
+        return Err(CliError::Usage(
+            "invalid --bump-stop/--rebound-stop: the dyno drives one element (--element); a stop acts in a run (simulate)".into(),
+        ));
+    }
     let config = SimulationConfig {
         system: a.system.into(),
         vehicle: a.vehicle.vehicle()?,
@@ -66,7 +74,7 @@ pub fn run(mut a: DeviceArgs) -> Result<(), CliError> {
             c_min: a.c_min,
             c_max: a.c_max,
         },
-        hardware: a.hardware.hardware(&a.vehicle)?,
+        hardware,
         ..Default::default()
     };
     let reads: Vec<&str> = match element {

@@ -18,6 +18,13 @@ pub enum DynoElement {
 }
 
 impl DynoElement {
+    /// The element a dyno test drives when none is named.
+    pub const DEFAULT: DynoElement = DynoElement::Damper;
+
+    /// The system whose element laws a dyno test follows when none is named: the passive
+    /// non-linear (Eq. 12-14).
+    pub const DEFAULT_SYSTEM: crate::SystemKind = crate::SystemKind::Passive;
+
     /// Every element, by name.
     pub const ALL: [DynoElement; 3] = [
         DynoElement::Damper,

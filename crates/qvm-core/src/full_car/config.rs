@@ -130,10 +130,15 @@ impl FullCarConfig {
 
     /// This run with every corner on `system` ([`AxleSetup::for_system`]).
     pub fn for_system(&self, system: SystemKind) -> FullCarConfig {
-        FullCarConfig {
+        let mut cfg = FullCarConfig {
             corners: self.corners.clone().map(|c| c.for_system(system)),
             ..self.clone()
+        };
+        // A comparison's system without a passive damper at any corner runs without the table.
+        if !cfg.corners.iter().any(|c| c.has_passive_damper()) {
+            cfg.hardware.damper = None;
         }
+        cfg
     }
 
     /// The road under `corner`'s wheel: the run's road (a wheelbase later at the rear) on the
@@ -268,9 +273,11 @@ impl FullCarConfig {
                 ),
             ));
         }
-        for c in Corner::ALL {
-            self.corner_config(c)?;
-        }
+        let runs = Corner::ALL
+            .iter()
+            .map(|&c| self.corner_config(c))
+            .collect::<Result<Vec<_>>>()?;
+        SimulationConfig::refuse_unfitted_damper_table(&self.hardware, &runs, "full car")?;
         Ok(self)
     }
 

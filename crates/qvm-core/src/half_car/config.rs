@@ -57,6 +57,20 @@ impl AxleSetup {
             actuator: cfg.actuator,
         }
     }
+
+    /// Whether its device has the passive damper (a damper table's place).
+    pub(crate) fn has_passive_damper(&self) -> bool {
+        let cfg = SimulationConfig {
+            system: self.system,
+            law: self.law.clone(),
+            damper: self.damper,
+            ..Default::default()
+        };
+        matches!(
+            cfg.device(),
+            crate::model::Device::PassiveDamper | crate::model::Device::Dissipative
+        )
+    }
 }
 
 /// Everything that defines one half-car run. The default is the terrain half car
@@ -126,11 +140,16 @@ impl HalfCarConfig {
     /// This run with both axles on `system` ([`AxleSetup::for_system`]), as the comparisons
     /// run each system.
     pub fn for_system(&self, system: SystemKind) -> HalfCarConfig {
-        HalfCarConfig {
+        let mut cfg = HalfCarConfig {
             front: self.front.for_system(system),
             rear: self.rear.for_system(system),
             ..self.clone()
+        };
+        // A comparison's system without a passive damper at any axle runs without the table.
+        if !(cfg.front.has_passive_damper() || cfg.rear.has_passive_damper()) {
+            cfg.hardware.damper = None;
         }
+        cfg
     }
 
     /// The axle's setup.
@@ -247,9 +266,9 @@ impl HalfCarConfig {
                 &format!("must lie within the wheelbase, from -b = {} to a = {a} m ahead of the centre of mass", -b),
             ));
         }
-        for axle in Axle::BOTH {
-            self.axle_config(axle)?;
-        }
+        let runs = Axle::BOTH.map(|a| self.axle_config(a));
+        let runs: Vec<SimulationConfig> = runs.into_iter().collect::<Result<_>>()?;
+        SimulationConfig::refuse_unfitted_damper_table(&self.hardware, &runs, "half car")?;
         Ok(self)
     }
 
@@ -290,7 +309,7 @@ impl AxleSetup {
                 ),
             });
         }
-        let cfg = SimulationConfig {
+        let mut cfg = SimulationConfig {
             system: self.system,
             actuator: self.actuator,
             law: self.law.clone(),
@@ -299,6 +318,8 @@ impl AxleSetup {
             y0: [0.0; 4],
             ..base
         };
+        // The vehicle's damper table, at the corners that have a passive damper.
+        cfg.keep_damper_table_where_it_fits();
         let shared = [
             "t_end",
             "dt_out",

@@ -149,6 +149,18 @@ impl EndStops {
         self.bump.is_some() || self.rebound.is_some()
     }
 
+    /// Refuses stops in a linearisation: they act beyond their gaps, where the linear model
+    /// about equilibrium does not hold.
+    pub fn refuse_in_linearisation(&self) -> Result<()> {
+        match (self.bump, self.rebound) {
+            (None, None) => Ok(()),
+            (b, _) => Err(QvmError::Inconsistent {
+                field: if b.is_some() { "bump_stop" } else { "rebound_stop" }.into(),
+                reason: "acts beyond its gap, where the linearisation about equilibrium does not hold; leave the stops out (the linear model is the one inside the gaps)".into(),
+            }),
+        }
+    }
+
     /// Check each stop.
     pub fn validated(self) -> Result<Self> {
         if let Some(s) = self.bump {

@@ -298,10 +298,33 @@ impl SimulationConfig {
             law,
             ..self.clone()
         };
-        if !matches!(cfg.device(), Device::PassiveDamper | Device::Dissipative) {
-            cfg.hardware.damper = None;
-        }
+        cfg.keep_damper_table_where_it_fits();
         cfg
+    }
+
+    /// Drops the damper table where the device has no passive damper (an actuator, a variable
+    /// damper): a vehicle's table fits the systems and corners that have one.
+    pub(crate) fn keep_damper_table_where_it_fits(&mut self) {
+        if !matches!(self.device(), Device::PassiveDamper | Device::Dissipative) {
+            self.hardware.damper = None;
+        }
+    }
+
+    /// Refuses a damper table given to a vehicle none of whose `runs` (its corners') keeps it.
+    pub(crate) fn refuse_unfitted_damper_table(
+        given: &crate::model::Hardware,
+        runs: &[SimulationConfig],
+        model: &str,
+    ) -> Result<()> {
+        if given.damper.is_some() && runs.iter().all(|r| r.hardware.damper.is_none()) {
+            return Err(QvmError::Inconsistent {
+                field: "damper_table".into(),
+                reason: format!(
+                    "applies to the passive damper and the paper's semi-active OFF state; no corner of the {model} has one (each runs an actuator or a variable damper)"
+                ),
+            });
+        }
+        Ok(())
     }
 
     /// This configuration with the law's tunable parameters set to `x`.
@@ -342,6 +365,7 @@ impl SimulationConfig {
     pub fn linearisation(
         &self,
     ) -> Result<Option<(nalgebra::Matrix4<f64>, nalgebra::SVector<f64, 4>)>> {
+        self.hardware.stops.refuse_in_linearisation()?;
         Ok(self.model()?.linearisation())
     }
 

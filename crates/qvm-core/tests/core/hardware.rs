@@ -77,6 +77,18 @@ fn tables_of_the_linear_laws_are_the_linear_laws() {
             "{system}: {a:?} {b:?}"
         );
         assert_eq!(a.switches, b.switches, "{system}");
+        // The tables are read: half the damper's slope is another car.
+        let soft = SimulationConfig {
+            hardware: Hardware {
+                damper: Some(damper(&line(0.5 * c, 0.2))),
+                ..tables.hardware.clone()
+            },
+            ..tables.clone()
+        };
+        assert!(
+            !close(objective(&soft).unwrap().objective, a.objective, 1e-3),
+            "{system}"
+        );
     }
 }
 
@@ -141,6 +153,30 @@ fn a_model_based_law_is_designed_on_the_tables_tangent() {
     };
     let (a, b) = (objective(&base).unwrap(), objective(&tables).unwrap());
     assert!(close(a.objective, b.objective, 1e-9), "{a:?} {b:?}");
+    // The design reads the table: one twice as stiff designs the law of a vehicle with twice
+    // the k_s1 (the LQR's closed loop here does not depend on k_s1, its gains do).
+    let stiff_lqr = SimulationConfig {
+        hardware: Hardware {
+            damper: None,
+            spring: Some(spring(&line(2.0 * v.ks1, 0.02))),
+            stops: Default::default(),
+        },
+        ..base.clone()
+    };
+    let stiff_vehicle = SimulationConfig {
+        vehicle: Vehicle {
+            ks1: 2.0 * v.ks1,
+            ..v
+        },
+        ..base.clone()
+    };
+    let law = |c: &SimulationConfig| {
+        use qvm_core::model::ControlLaw;
+        c.control_law().unwrap().linear_feedback().unwrap().state
+    };
+    let (k, k2, k0) = (law(&stiff_lqr), law(&stiff_vehicle), law(&base));
+    assert!((0..4).all(|i| close(k[i], k2[i], 1e-9)), "{k:?} {k2:?}");
+    assert!(!close(k[0], k0[0], 1e-3), "{k:?} {k0:?}");
     // The linearisation reads the tangent: a table twice as stiff doubles k_s in A.
     let stiff = SimulationConfig {
         system: SystemKind::Passive,
