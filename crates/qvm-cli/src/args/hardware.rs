@@ -152,43 +152,19 @@ fn flag(kind: TableKind) -> String {
 /// A table file: its header names the abscissa's and the force's columns.
 fn read_table(path: &Path, kind: TableKind) -> Result<ElementTable, CliError> {
     let bad = |m: String| CliError::Usage(format!("{} {}: {m}", flag(kind), path.display()));
-    let mut reader = csv::ReaderBuilder::new()
-        .flexible(true)
-        .from_path(path)
-        .map_err(|e| bad(e.to_string()))?;
-    let header = reader.headers().map_err(|e| bad(e.to_string()))?.clone();
-    let find = |name: &str| header.iter().position(|h| h.trim() == name);
-    let (Some(cx), Some(cf)) = (find(kind.abscissa()), find(kind.force())) else {
-        return Err(bad(format!(
-            "line 1: the header must name the columns {} and {}, got '{}'",
-            kind.abscissa(),
-            kind.force(),
-            header.iter().collect::<Vec<_>>().join(",")
-        )));
-    };
-    let (mut xs, mut fs) = (Vec::new(), Vec::new());
-    for (i, rec) in reader.records().enumerate() {
-        let rec = rec.map_err(|e| bad(e.to_string()))?;
-        let line = i + 2;
-        if rec.len() != header.len() {
-            return Err(bad(format!(
-                "line {line}: expected {} columns, as the header, got {}",
-                header.len(),
-                rec.len()
-            )));
+    let cols = super::csv_file::columns(path, &bad, |header| {
+        let find = |name: &str| header.iter().position(|h| h.trim() == name);
+        match (find(kind.abscissa()), find(kind.force())) {
+            (Some(x), Some(f)) => Ok(vec![x, f]),
+            _ => Err(bad(format!(
+                "line 1: the header must name the columns {} and {}, got '{}'",
+                kind.abscissa(),
+                kind.force(),
+                header.iter().collect::<Vec<_>>().join(",")
+            ))),
         }
-        let num = |k: usize| {
-            rec[k]
-                .trim()
-                .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| bad(format!("line {line}: '{}' is not a finite number", &rec[k])))
-        };
-        xs.push(num(cx)?);
-        fs.push(num(cf)?);
-    }
-    ElementTable::new(kind, &xs, &fs).map_err(|e| table_error(path, kind, &e))
+    })?;
+    ElementTable::new(kind, &cols[0], &cols[1]).map_err(|e| table_error(path, kind, &e))
 }
 
 /// A core error about a table's row (`damper_table.force[i]`) as the file's line.

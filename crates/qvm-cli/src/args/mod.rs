@@ -1,5 +1,6 @@
 //! Shared flag groups and their conversion into qvm-core settings, one concern a file.
 
+mod csv_file;
 mod errors;
 mod gain_box;
 mod hardware;

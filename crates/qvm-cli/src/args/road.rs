@@ -332,56 +332,33 @@ type Profile = (Vec<f64>, Vec<f64>, Option<Vec<f64>>);
 
 fn read_profile(path: &std::path::Path) -> Result<Profile, CliError> {
     let bad = |m: String| CliError::Usage(format!("--profile {}: {m}", path.display()));
-    // Flexible: a row of the wrong width gets this function's message, with its line.
-    let mut reader = csv::ReaderBuilder::new()
-        .flexible(true)
-        .from_path(path)
-        .map_err(|e| bad(e.to_string()))?;
-    // The header is required, and names the columns.
-    let header = reader.headers().map_err(|e| bad(e.to_string()))?.clone();
-    let find = |name: &str| header.iter().position(|h| h.trim() == name);
-    let missing = || {
-        bad(format!(
-            "line 1: the header must name the columns distance_m and height_m (or left_height_m and right_height_m for two tracks), got '{}'",
-            header.iter().collect::<Vec<_>>().join(",")
-        ))
-    };
-    let cx = find("distance_m").ok_or_else(missing)?;
-    let (cz, cr) = match (
-        find("height_m"),
-        find("left_height_m"),
-        find("right_height_m"),
-    ) {
-        (Some(z), None, None) => (z, None),
-        (None, Some(l), Some(r)) => (l, Some(r)),
-        _ => return Err(missing()),
-    };
-    let (mut xs, mut zs, mut rs) = (Vec::new(), Vec::new(), Vec::new());
-    for (i, rec) in reader.records().enumerate() {
-        let rec = rec.map_err(|e| bad(e.to_string()))?;
-        let line = i + 2;
-        if rec.len() != header.len() {
-            return Err(bad(format!(
-                "line {line}: expected {} columns, as the header, got {}",
-                header.len(),
-                rec.len()
-            )));
-        }
-        let num = |k: usize| {
-            rec[k]
-                .trim()
-                .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| bad(format!("line {line}: '{}' is not a finite number", &rec[k])))
+    let mut two = false;
+    let mut cols = super::csv_file::columns(path, &bad, |header| {
+        let find = |name: &str| header.iter().position(|h| h.trim() == name);
+        let missing = || {
+            bad(format!(
+                "line 1: the header must name the columns distance_m and height_m (or left_height_m and right_height_m for two tracks), got '{}'",
+                header.iter().collect::<Vec<_>>().join(",")
+            ))
         };
-        xs.push(num(cx)?);
-        zs.push(num(cz)?);
-        if let Some(r) = cr {
-            rs.push(num(r)?);
+        let cx = find("distance_m").ok_or_else(missing)?;
+        match (
+            find("height_m"),
+            find("left_height_m"),
+            find("right_height_m"),
+        ) {
+            (Some(z), None, None) => Ok(vec![cx, z]),
+            (None, Some(l), Some(r)) => {
+                two = true;
+                Ok(vec![cx, l, r])
+            }
+            _ => Err(missing()),
         }
-    }
-    Ok((xs, zs, cr.map(|_| rs)))
+    })?;
+    let right = two.then(|| cols.pop().unwrap_or_default());
+    let zs = cols.pop().unwrap_or_default();
+    let xs = cols.pop().unwrap_or_default();
+    Ok((xs, zs, right))
 }
 
 /// A core error about a profile's samples (`distance[i]`, `height[i]`) as the file's line.
