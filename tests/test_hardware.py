@@ -225,9 +225,28 @@ def test_a_vehicle_file_carries_the_tables_and_stops_as_the_flags_do(tmp_path):
     # A flag wins over the file.
     assert f("--vehicle", str(car), "--rebound-stop", "0.5,2e5") == f("--ms", "300", "--damper-table", str(damper))
     # A command that does not take hardware refuses the file's.
-    r = subprocess.run([_cli(), "landscape", "--vehicle", str(car), "--bs-steps", "2", "--bu-steps", "2"],
+    r = subprocess.run([_cli(), "frequency", "--vehicle", str(car), "--frequencies", "5"],
                        capture_output=True, text=True, check=False)
     assert r.returncode == 2 and "[damper_table]: measured hardware applies to" in r.stderr
     car.write_text("[bump_stop]\ngap = 0.02\nk4 = 1.0\n")
     r = subprocess.run([_cli(), "simulate", "--vehicle", str(car)], capture_output=True, text=True, check=False)
     assert r.returncode == 2 and "[bump_stop]" in r.stderr and "k4" in r.stderr
+
+
+def test_the_clis_grid_and_sweep_take_the_table_as_pythons_do(tmp_path):
+    path = tmp_path / "damper.csv"
+    path.write_text("velocity_m_s,force_N\n" + "".join(f"{v},{f}\n" for v, f in zip(VELOCITY, FORCE)))
+    out = subprocess.run([_cli(), "sweep", "--system", "semi-active", "--param", "bs=500,2500", "--metric", "f",
+                          "--damper-table", str(path)], check=True, capture_output=True, text=True).stdout.splitlines()
+    f_cli = [float(line.split(",")[1]) for line in out[1:]]
+    r = qvm_rs.sweep({"bs": [500, 2500]}, ["f"], system="semi-active", damper_table=(VELOCITY, FORCE))
+    assert f_cli == list(r.metrics["f"])
+    # A softer damper: with the knee's 8000 N s/m near v = 0 the OFF state Zenos at (5000, 0), as
+    # Table 1's damper does with c_sh1 = 8000 (a failure the grid reports, exit 1).
+    soft = [0.5 * f for f in FORCE]
+    path.write_text("velocity_m_s,force_N\n" + "".join(f"{v},{f}\n" for v, f in zip(VELOCITY, soft)))
+    out = subprocess.run([_cli(), "landscape", "--system", "semi-active", "--bs-steps", "2", "--bu-steps", "2",
+                          "--damper-table", str(path)], check=True, capture_output=True, text=True).stdout.splitlines()
+    grid = qvm_rs.objective_grid("semi-active", [0.0, 5000.0], [0.0, 2800.0], damper_table=(VELOCITY, soft))
+    cells = {(float(b), float(u)): float(f) for b, u, f in (line.split(",") for line in out[1:])}
+    assert cells[(0.0, 2800.0)] == grid[0, 1] != qvm_rs.objective_grid("semi-active", [0.0], [2800.0])[0, 0]

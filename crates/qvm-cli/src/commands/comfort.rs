@@ -1,7 +1,7 @@
 //! `qvm-cli comfort`: ISO 2631-1 ride comfort and road holding of each system.
 
 use crate::args::{
-    usage, LawArgs, ModelArgs, RoadArgs, SeatArgs, SolverArgs, TrackArgs, VehicleArgs,
+    usage, HardwareArgs, LawArgs, ModelArgs, RoadArgs, SeatArgs, SolverArgs, TrackArgs, VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
 use crate::progress::TimeProgress;
@@ -34,6 +34,8 @@ pub struct ComfortArgs {
     #[command(flatten)]
     vehicle: VehicleArgs,
     #[command(flatten)]
+    hardware: HardwareArgs,
+    #[command(flatten)]
     model: ModelArgs,
     #[command(flatten)]
     seat: SeatArgs,
@@ -41,7 +43,9 @@ pub struct ComfortArgs {
     track: TrackArgs,
 }
 
-pub fn run(a: ComfortArgs) -> Result<(), CliError> {
+pub fn run(mut a: ComfortArgs) -> Result<(), CliError> {
+    // The vehicle file's hardware sections are this command's.
+    a.vehicle.takes_hardware = true;
     let (_, system) = a.law.choice_for_comparison()?;
     let (road, speed, road_right) =
         a.model
@@ -60,6 +64,7 @@ pub fn run(a: ComfortArgs) -> Result<(), CliError> {
             track_offset: a.track.track_offset,
             coherence: a.track.coherence,
             road_right,
+            hardware: a.hardware.hardware(&a.vehicle)?,
             ..a.law.spec(system)
         },
     )?;

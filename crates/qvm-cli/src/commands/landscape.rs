@@ -1,6 +1,8 @@
 //! `qvm-cli landscape`: the objective over a regular grid of the gain box, in parallel.
 
-use crate::args::{usage, ControlledArg, GainBoxArgs, ModelArgs, SolverArgs, VehicleArgs};
+use crate::args::{
+    usage, ControlledArg, GainBoxArgs, HardwareArgs, ModelArgs, SolverArgs, VehicleArgs,
+};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
@@ -32,6 +34,8 @@ pub struct LandscapeArgs {
     solver: SolverArgs,
     #[command(flatten)]
     vehicle: VehicleArgs,
+    #[command(flatten)]
+    hardware: HardwareArgs,
     /// The model: a model of several corners takes the gains at every corner, its objective
     /// the mean of its corners' (docs/half-car.md).
     #[command(flatten)]
@@ -45,13 +49,16 @@ fn linspace(lower: f64, upper: f64, steps: usize) -> Vec<f64> {
         .collect()
 }
 
-pub fn run(a: LandscapeArgs) -> Result<(), CliError> {
+pub fn run(mut a: LandscapeArgs) -> Result<(), CliError> {
+    // The vehicle file's hardware sections are this command's.
+    a.vehicle.takes_hardware = true;
     let model = a.model.build(
         &a.vehicle,
         ModelSpec {
             system: a.system.into(),
             solver: a.solver.options(),
             alpha: a.gain_box.alpha(),
+            hardware: a.hardware.hardware(&a.vehicle)?,
             ..Default::default()
         },
     )?;

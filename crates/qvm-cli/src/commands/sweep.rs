@@ -1,8 +1,8 @@
 //! `qvm-cli sweep`: a design study, one CSV row of metrics per point, streamed.
 
 use crate::args::{
-    half_car_vehicle, usage, LawArgs, ModelArgs, RoadArgs, SeatArgs, SolverArgs, SystemArg,
-    TrackArgs, VehicleArgs,
+    half_car_vehicle, usage, HardwareArgs, LawArgs, ModelArgs, RoadArgs, SeatArgs, SolverArgs,
+    SystemArg, TrackArgs, VehicleArgs,
 };
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
@@ -63,6 +63,8 @@ pub struct SweepArgs {
     solver: SolverArgs,
     #[command(flatten)]
     vehicle: VehicleArgs,
+    #[command(flatten)]
+    hardware: HardwareArgs,
     #[command(flatten)]
     model: ModelArgs,
     #[command(flatten)]
@@ -184,7 +186,9 @@ fn read_points(path: &PathBuf) -> Result<(Vec<String>, Vec<Point>), CliError> {
     Ok((names, points))
 }
 
-pub fn run(a: SweepArgs) -> Result<(), CliError> {
+pub fn run(mut a: SweepArgs) -> Result<(), CliError> {
+    // The vehicle file's hardware sections are this command's.
+    a.vehicle.takes_hardware = true;
     let metrics: Vec<Metric> = a
         .metric
         .split(',')
@@ -317,6 +321,7 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
             dt_out: a.dt_out,
             alpha: a.alpha,
             solver: a.solver.options(),
+            hardware: a.hardware.hardware(&a.vehicle)?,
             ..Default::default()
         }
         .validated()
