@@ -159,14 +159,20 @@ impl Pchip {
         if v >= self.x[n - 1] {
             return self.y[n - 1] + self.d[n - 1] * (v - self.x[n - 1]);
         }
+        let ([c3, c2, c1, c0], s) = self.local(v);
+        ((c3 * s + c2) * s + c1) * s + c0
+    }
+
+    /// The power form about the knot of `v`'s interval nearer to it, and `v`'s offset from it.
+    #[inline]
+    fn local(&self, v: f64) -> ([f64; 4], f64) {
         let k = self.interval(v);
         let (s, r) = (v - self.x[k], v - self.x[k + 1]);
-        let ([c3, c2, c1, c0], s) = if s <= -r {
+        if s <= -r {
             (self.c[k], s)
         } else {
             (self.e[k], r)
-        };
-        ((c3 * s + c2) * s + c1) * s + c0
+        }
     }
 
     /// The curve's slope at `v`.
@@ -178,13 +184,7 @@ impl Pchip {
         if v >= self.x[n - 1] {
             return self.d[n - 1];
         }
-        let k = self.interval(v);
-        let (s, r) = (v - self.x[k], v - self.x[k + 1]);
-        let ([c3, c2, c1, _], s) = if s <= -r {
-            (self.c[k], s)
-        } else {
-            (self.e[k], r)
-        };
+        let ([c3, c2, c1, _], s) = self.local(v);
         (3.0 * c3 * s + 2.0 * c2) * s + c1
     }
 }
