@@ -68,7 +68,7 @@ pub fn lane_width(given: Option<LaneWidth>, applies: impl FnOnce() -> bool) -> R
         Some(w) if w != LaneWidth::Widest && w != LaneWidth::One && !applies() => {
             Err(crate::error::QvmError::Inconsistent {
                 field: "lanes".into(),
-                reason: "batches only the quarter car's runs of the passive damper, of the actuator with the skyhook, groundhook, hybrid or LQR law, or of the paper's on-off damper with the skyhook (with no actuator lag), measured by their objective's summary alone (the metrics f and nfev, and the times of lost contact and of flight); these runs all run alone, so leave it out".into(),
+                reason: "batches only the quarter car's runs of the passive damper, of the actuator with the skyhook, groundhook, hybrid or LQR law, or of the paper's on-off damper with the skyhook (with no actuator lag, dyno table or end stop), measured by their objective's summary alone (the metrics f and nfev, and the times of lost contact and of flight); these runs all run alone, so leave it out".into(),
             })
         }
         Some(w) => Ok(w),
