@@ -41,6 +41,7 @@ __all__ = [
     "SWEEP_PARAMETERS",
     "SYSTEMS",
     "TABLE2_STARTS",
+    "TABLE_COLUMNS",
     "VERIFICATION_RTOLS",
     "Bumps",
     "Config",
@@ -357,6 +358,7 @@ def dyno(
 
 DYNO_ELEMENTS: list[str]
 END_STOP_VALUES: list[str]
+TABLE_COLUMNS: list[tuple[str, str, str]]
 DYNO_DEFAULTS: tuple[str, str]
 @final
 class ModeRecord:

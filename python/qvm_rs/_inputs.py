@@ -84,39 +84,39 @@ def _reals(name: str, value: Any) -> list[float]:
     return np.atleast_1d(arr).astype(float).tolist()
 
 
-#: A measured element's table: its keyword, its abscissa's column and the force's.
-_TABLES = {"damper_table": "velocity_m_s", "spring_table": "displacement_m"}
+#: A measured element's table: its keyword, and its abscissa's and force's columns (the core's).
+_TABLES = {name: (x, force) for name, x, force in _core.TABLE_COLUMNS}
 
 
 def _table(name: str, value: Any) -> tuple[list[float], list[float]]:
     """A measured element's rows ``(x, force)`` from a pair of sequences, a mapping (a dict or a
     pandas DataFrame) with the columns ``velocity_m_s`` (``displacement_m`` for a spring) and
     ``force_N``, or the path of a CSV file with those columns, as ``qvm-cli`` reads it."""
-    column = _TABLES[name]
+    column, force_column = _TABLES[name]
     if isinstance(value, (str, os.PathLike)):
         try:
             with open(value, newline="") as f:
                 rows = [{(k or "").strip(): v for k, v in r.items()} for r in csv.DictReader(f)]
         except (OSError, UnicodeDecodeError, csv.Error) as e:
             raise ValueError(f"{name}: cannot read the file {os.fspath(value)!r}: {e}") from None
-        if not rows or column not in rows[0] or "force_N" not in rows[0]:
+        if not rows or column not in rows[0] or force_column not in rows[0]:
             raise ValueError(f"{name}: the file {os.fspath(value)!r} must have a header naming the columns {column} "
-                             "and force_N, and rows")
+                             f"and {force_column}, and rows")
         try:
-            return [float(r[column]) for r in rows], [float(r["force_N"]) for r in rows]
+            return [float(r[column]) for r in rows], [float(r[force_column]) for r in rows]
         except (TypeError, ValueError) as e:
             raise ValueError(f"{name}: the file {os.fspath(value)!r} has a value that is not a number: {e}") from None
     if isinstance(value, Mapping) or hasattr(value, "columns"):
-        missing = [c for c in (column, "force_N") if c not in value]
+        missing = [c for c in (column, force_column) if c not in value]
         if missing:
-            raise ValueError(f"{name} must have the columns {column} and force_N; missing {missing}")
-        x, force = value[column], value["force_N"]
+            raise ValueError(f"{name} must have the columns {column} and {force_column}; missing {missing}")
+        x, force = value[column], value[force_column]
     elif isinstance(value, (Sequence, np.ndarray)) and not isinstance(value, bytes) and len(value) == 2:
         x, force = value
     else:
         raise TypeError(f"{name} must be a pair (x, force) of sequences, a mapping or DataFrame with the columns "
-                        f"{column} and force_N, or a CSV file's path; got {type(value).__name__}")
-    xs, fs = _reals(f"{name}.{column}", x), _reals(f"{name}.force_N", force)
+                        f"{column} and {force_column}, or a CSV file's path; got {type(value).__name__}")
+    xs, fs = _reals(f"{name}.{column}", x), _reals(f"{name}.{force_column}", force)
     return xs, fs
 
 

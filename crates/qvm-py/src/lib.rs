@@ -79,6 +79,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(dyno::dyno, m)?)?;
     m.add("END_STOP_VALUES", qvm_core::model::EndStop::NAMES)?;
     m.add(
+        "TABLE_COLUMNS",
+        qvm_core::model::TableKind::ALL.map(|k| (k.field(), k.abscissa(), k.force())),
+    )?;
+    m.add(
         "DYNO_DEFAULTS",
         (
             qvm_core::analysis::dyno::DynoElement::DEFAULT.name(),

@@ -80,7 +80,7 @@ fn file_hardware(path: &Path) -> Result<Hardware, CliError> {
         )),
     };
     let mut hardware = Hardware::default();
-    for kind in [TableKind::Damper, TableKind::Spring] {
+    for kind in TableKind::ALL {
         let name = kind.field();
         let Some(t) = section(name)? else { continue };
         if let Some(k) = t

@@ -59,10 +59,6 @@ pub struct VehicleArgs {
     pub takes_hardware: bool,
 }
 
-/// The sections of a vehicle file that hold measured hardware, not vehicle keys.
-pub const HARDWARE_SECTIONS: [&str; 4] =
-    ["damper_table", "spring_table", "bump_stop", "rebound_stop"];
-
 /// A `--vehicle` TOML file, its syntax errors with line and column.
 pub(super) fn read_toml(path: &std::path::Path) -> Result<toml::Table, CliError> {
     let text = std::fs::read_to_string(path)
@@ -96,7 +92,8 @@ fn file_keys(path: &std::path::Path, takes_hardware: bool) -> Result<Vec<Vehicle
     };
     let mut keys = Vec::new();
     for (key, value) in read_toml(path)? {
-        if HARDWARE_SECTIONS.contains(&key.as_str()) {
+        // The sections that hold measured hardware, not vehicle keys.
+        if qvm_core::model::Hardware::FIELDS.contains(&key.as_str()) {
             if takes_hardware {
                 continue;
             }

@@ -18,11 +18,14 @@ pub enum TableKind {
 }
 
 impl TableKind {
+    /// Both kinds, the damper's first.
+    pub const ALL: [TableKind; 2] = [TableKind::Damper, TableKind::Spring];
+
     /// The field that names the table in every front end.
     pub fn field(self) -> &'static str {
         match self {
-            TableKind::Damper => "damper_table",
-            TableKind::Spring => "spring_table",
+            TableKind::Damper => Hardware::FIELDS[0],
+            TableKind::Spring => Hardware::FIELDS[1],
         }
     }
 
@@ -168,10 +171,14 @@ pub struct Hardware {
 }
 
 impl Hardware {
-    /// No table: the paper's laws.
-    pub fn is_none(&self) -> bool {
-        self.damper.is_none() && self.spring.is_none() && !self.stops.any()
-    }
+    /// The fields of every piece of hardware, as every front end names them (a vehicle file's
+    /// sections): the tables', then the stops'.
+    pub const FIELDS: [&'static str; 4] = [
+        "damper_table",
+        "spring_table",
+        EndStops::FIELDS[0],
+        EndStops::FIELDS[1],
+    ];
 
     /// Each table is of its own element, each stop checked.
     pub fn validated(self) -> Result<Self> {
