@@ -154,8 +154,20 @@ def test_a_table_applies_where_its_element_is_and_is_refused_elsewhere():
     # A half car's comparison takes it too.
     rows = qvm_rs.compare(vehicle=qvm_rs.HalfCar(), damper_table=table)
     assert rows != qvm_rs.compare(vehicle=qvm_rs.HalfCar())
-    with pytest.raises(ValueError, match="invalid damper_table: element 'spring' does not read the damper"):
+    with pytest.raises(ValueError, match="invalid damper_table: the damper's table applies to the damper; the dyno "
+                                         "drives the spring"):
         qvm_rs.dyno("spring", damper_table=table)
+    with pytest.raises(ValueError, match="invalid c_max: the variable damper's range applies to the variable-damper"):
+        qvm_rs.dyno("damper", c_max=3000.0)
+    # The range sets the variable damper's default levels, in Python as in the CLI.
+    assert qvm_rs.dyno("variable-damper", c_min=1000.0, c_max=5000.0).levels == [1000.0, 5000.0]
+    out = subprocess.run([_cli(), "device", "--element", "variable-damper", "--c-min", "1000", "--c-max", "5000",
+                          "--points", "4"], check=True, capture_output=True, text=True).stdout.splitlines()
+    assert sorted({float(line.split(",")[-1]) for line in out[1:]}) == [1000.0, 5000.0]
+    for args, flag in ((["--bump-stop", "0.02,1e5"], "--bump-stop"), (["--element", "spring", "--damper-table", "x.csv"],
+                                                                        "--damper-table")):
+        r = subprocess.run([_cli(), "device", *args], capture_output=True, text=True, check=False)
+        assert r.returncode == 2 and flag in r.stderr
     with pytest.raises(ValueError, match="levels"):
         qvm_rs.dyno("damper", levels=[1000.0])
     with pytest.raises(ValueError, match="levels\\[0\\]"):

@@ -448,3 +448,18 @@ def test_a_callable_profile_applies_or_refuses_what_it_returns(height, speed):
         _check_raised(err, "profile", "speed", "height", "road")
         return
     _finite_run(r)
+
+
+DYNO_KEYWORDS = ["amplitude", "frequency", "cycles", "points", "levels", "vehicle", "c_min", "c_max", "system",
+                 "damper_table", "spring_table"]
+
+
+@SETTINGS
+@given(name=st.sampled_from(DYNO_KEYWORDS), value=ANY, element=st.sampled_from(list(qvm_rs.DYNO_ELEMENTS)))
+def test_the_dyno_applies_or_refuses_any_keyword(name, value, element):
+    try:
+        r = qvm_rs.dyno(element, **{name: value})
+    except Exception as err:  # noqa: BLE001 - the property is about which exceptions
+        _check_raised(err, name)
+        return
+    assert np.isfinite(r.force).all() and np.isfinite(r.velocity).all()

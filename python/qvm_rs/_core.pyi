@@ -354,6 +354,8 @@ def dyno(
     cycles: float = ...,
     points: int = ...,
     levels: list[float] | None = None,
+    c_min: float | None = None,
+    c_max: float | None = None,
 ) -> dict[str, Any]: ...
 
 DYNO_ELEMENTS: list[str]

@@ -93,16 +93,12 @@ def dyno(element: str = _ELEMENT, *, system: str = _SYSTEM, amplitude: float | N
     """
     if not isinstance(element, str):
         raise TypeError(f"element must be a name ({', '.join(DYNO_ELEMENTS)}), got {type(element).__name__}")
-    if element != "variable-damper":
-        for k, v in (("c_min", c_min), ("c_max", c_max)):
-            if v is not None:
-                raise ValueError(f"invalid {k}: sets the variable damper's range; element {element!r} has none")
-    for k, v, reads in (("damper_table", damper_table, "damper"), ("spring_table", spring_table, "spring")):
-        if v is not None and element != reads:
-            raise ValueError(f"invalid {k}: element {element!r} does not read the {reads}")
-    run = {k: v for k, v in (("vehicle", vehicle), ("c_min", c_min), ("c_max", c_max), ("damper_table", damper_table),
-                             ("spring_table", spring_table)) if v is not None}
+    run = {k: v for k, v in (("vehicle", vehicle), ("damper_table", damper_table), ("spring_table", spring_table))
+           if v is not None}
     kw: dict[str, Any] = {}
+    for k, v in (("c_min", c_min), ("c_max", c_max)):
+        if v is not None:
+            kw[k] = _number(k, v)
     for k, v in (("amplitude", amplitude), ("frequency", frequency), ("cycles", cycles)):
         if v is not None:
             kw[k] = _number(k, v)

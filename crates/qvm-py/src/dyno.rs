@@ -7,12 +7,13 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use qvm_core::analysis::dyno::{dyno as run_dyno, DynoElement, Stroke};
 
-/// The dyno test of `element` of the configuration: a dict of arrays (time, displacement,
+/// The dyno test of `element` of the configuration (with the variable damper's range `c_min`,
+/// `c_max`): a dict of arrays (time, displacement,
 /// velocity, force, and level where the element has levels) and the level column's name.
 #[pyfunction]
 #[pyo3(signature = (config, element, *, amplitude=Stroke::default().amplitude,
     frequency=Stroke::default().frequency, cycles=Stroke::default().cycles,
-    points=Stroke::default().points, levels=None))]
+    points=Stroke::default().points, levels=None, c_min=None, c_max=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn dyno<'py>(
     py: Python<'py>,
@@ -23,7 +24,14 @@ pub fn dyno<'py>(
     cycles: f64,
     points: usize,
     levels: Option<Vec<f64>>,
+    c_min: Option<f64>,
+    c_max: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
+    // The variable damper's range, set as the CLI's flags set it (the run's law has none).
+    let config = qvm_core::SimulationConfig {
+        damper: qvm_core::model::DamperSetting { c_min, c_max },
+        ..config.inner.clone()
+    };
     let element: DynoElement = element.parse().map_err(value_error)?;
     let stroke = Stroke {
         amplitude,
@@ -32,7 +40,7 @@ pub fn dyno<'py>(
         points,
     };
     let rows = run_dyno(
-        &config.inner,
+        &config,
         element,
         stroke,
         levels.as_deref().unwrap_or_default(),

@@ -50,23 +50,7 @@ pub fn run(mut a: DeviceArgs) -> Result<(), CliError> {
     // The vehicle file's hardware sections are this command's.
     a.vehicle.takes_hardware = true;
     let element: DynoElement = a.element.parse().map_err(|e| usage(&e))?;
-    if element != DynoElement::VariableDamper {
-        if let Some(f) = [("c-min", a.c_min), ("c-max", a.c_max)]
-            .iter()
-            .find_map(|(f, v)| v.map(|_| f))
-        {
-            return Err(CliError::Usage(format!(
-                "invalid --{f}: sets the variable damper's range; --element {} has none",
-                element.name()
-            )));
-        }
-    }
     let hardware = a.hardware.hardware(&a.vehicle)?;
-    if hardware.stops.any() {
-        return Err(CliError::Usage(
-            "invalid --bump-stop/--rebound-stop: the dyno drives one element (--element); a stop acts in a run (simulate)".into(),
-        ));
-    }
     let config = SimulationConfig {
         system: a.system.into(),
         vehicle: a.vehicle.vehicle()?,
@@ -91,18 +75,6 @@ pub fn run(mut a: DeviceArgs) -> Result<(), CliError> {
         DynoElement::VariableDamper => vec!["csh1"],
     };
     a.vehicle.check_read(&reads)?;
-    if element != DynoElement::Spring && a.hardware.spring_table.is_some() {
-        return Err(CliError::Usage(format!(
-            "invalid --spring-table: --element {} does not read the spring",
-            element.name()
-        )));
-    }
-    if element != DynoElement::Damper && a.hardware.damper_table.is_some() {
-        return Err(CliError::Usage(format!(
-            "invalid --damper-table: --element {} does not read the passive damper",
-            element.name()
-        )));
-    }
     let stroke = Stroke {
         amplitude: a.amplitude,
         frequency: a.frequency,

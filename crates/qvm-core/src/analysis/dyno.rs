@@ -96,6 +96,9 @@ impl Default for Stroke {
 }
 
 impl Stroke {
+    /// The most samples a test keeps.
+    pub const MAX_SAMPLES: f64 = 1e7;
+
     /// The peak velocity `2π f A`, m/s.
     pub fn peak_velocity(&self) -> f64 {
         TAU * self.frequency * self.amplitude
@@ -120,6 +123,17 @@ impl Stroke {
                 "must be from 4 to 100000 samples per cycle",
             ));
         }
+        if self.cycles * self.points as f64 > Self::MAX_SAMPLES {
+            return Err(QvmError::invalid(
+                "cycles",
+                self.cycles,
+                &format!(
+                    "gives {} samples at {} per cycle, more than a dyno test keeps (1e7): fewer cycles or points",
+                    crate::error::readable(self.cycles * self.points as f64),
+                    self.points
+                ),
+            ));
+        }
         Ok(self)
     }
 }
@@ -141,7 +155,8 @@ pub struct DynoRow {
 
 /// The dyno test of `element` of `config`'s suspension over `stroke`, at each of `levels` (a
 /// variable damper's damping, its range's ends where none are given): the rows of each level in
-/// turn. An element the run does not have, or levels for one without them, are refused.
+/// turn. An element the run does not have, and a setting the element does not read (levels,
+/// a range, another element's table, a stop), are refused.
 ///
 /// ```
 /// use qvm_core::analysis::dyno::{dyno, DynoElement, Stroke};
@@ -161,13 +176,49 @@ pub fn dyno(
     let elements = Elements::new(config.plant.elements(config.system)?, config.vehicle)
         .with_hardware(&config.hardware);
     let device = config.device();
-    if element.level_column().is_none() && !levels.is_empty() {
+    let h = &config.hardware;
+    let range_field = if config.damper.c_min.is_some() {
+        "c_min"
+    } else {
+        "c_max"
+    };
+    let range_given = config.damper.c_min.or(config.damper.c_max).is_some();
+    let unread = [
+        (
+            "levels",
+            element.level_column().is_none() && !levels.is_empty(),
+            "levels apply to an element with command levels (the variable-damper)",
+        ),
+        (
+            range_field,
+            element != DynoElement::VariableDamper && range_given,
+            "the variable damper's range applies to the variable-damper",
+        ),
+        (
+            "damper_table",
+            element != DynoElement::Damper && h.damper.is_some(),
+            "the damper's table applies to the damper",
+        ),
+        (
+            "spring_table",
+            element != DynoElement::Spring && h.spring.is_some(),
+            "the spring's table applies to the spring",
+        ),
+        (
+            "bump_stop",
+            h.stops.bump.is_some(),
+            "a stop acts in a run (simulate), not on the dyno",
+        ),
+        (
+            "rebound_stop",
+            h.stops.rebound.is_some(),
+            "a stop acts in a run (simulate), not on the dyno",
+        ),
+    ];
+    if let Some((field, _, why)) = unread.iter().find(|u| u.1) {
         return Err(QvmError::Inconsistent {
-            field: "levels".into(),
-            reason: format!(
-                "apply to an element with command levels (the variable-damper); the {} has none",
-                element.name()
-            ),
+            field: (*field).into(),
+            reason: format!("{why}; the dyno drives the {}", element.name()),
         });
     }
     let levels: Vec<Option<f64>> = match element {
