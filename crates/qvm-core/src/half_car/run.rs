@@ -187,20 +187,12 @@ where
             m[i].device == DeviceState::Sliding
         });
         let flights = intervals(report, 0.0, start[i].airborne, |m| m[i].airborne);
-        let contacts = |side: crate::model::StopContact| {
-            crate::run::StopContacts::of(&intervals(report, 0.0, start[i].stop == side, |m| {
-                m[i].stop == side
-            }))
-        };
         let peaks = crate::run::summary::peak_penetrations(
             stops,
             samples.iter().map(|s| corners(s)[i].suspension_travel),
         );
-        let stops = crate::run::StopReport {
-            bump: contacts(crate::model::StopContact::Bump),
-            rebound: contacts(crate::model::StopContact::Rebound),
-        }
-        .with_peaks(stops, peaks);
+        let stops = crate::run::StopReport::of_modes(report, 0.0, start[i].stop, |m| m[i].stop)
+            .with_peaks(stops, peaks);
         let mut effort = EffortMeter::default();
         let (mut peak_travel, mut peak_tire) = (0.0f64, 0.0f64);
         for s in samples {

@@ -107,7 +107,7 @@ pub struct StopContacts {
 
 impl StopContacts {
     /// The contacts of the intervals `during`.
-    pub(crate) fn of(during: &[(f64, f64)]) -> Self {
+    fn of(during: &[(f64, f64)]) -> Self {
         StopContacts {
             episodes: during.len(),
             total_time: during
@@ -122,6 +122,25 @@ impl StopContacts {
 }
 
 impl StopReport {
+    /// Each stop's contacts from a run's transitions, its stop contact by `stop_of` (starting
+    /// at `t0` in `start`).
+    pub(crate) fn of_modes<const N: usize, M>(
+        report: &SolverReport<N, M>,
+        t0: f64,
+        start: StopContact,
+        stop_of: impl Fn(&M) -> StopContact,
+    ) -> Self {
+        let contacts = |side: StopContact| {
+            StopContacts::of(&intervals(report, t0, start == side, |m| {
+                stop_of(m) == side
+            }))
+        };
+        StopReport {
+            bump: contacts(StopContact::Bump),
+            rebound: contacts(StopContact::Rebound),
+        }
+    }
+
     /// With the deepest penetrations `[bump, rebound]` of `stops` over a run's samples.
     pub(crate) fn with_peaks(self, stops: &crate::model::EndStops, peaks: [f64; 2]) -> Self {
         let side = |c: StopContacts, s: Option<crate::model::EndStop>, e: f64| StopContacts {
@@ -241,15 +260,7 @@ pub(super) fn summarise<const N: usize>(
         m.device == DeviceState::Sliding
     });
     let flights = intervals(report, t0, start.airborne, |m| m.airborne);
-    let contacts = |side: StopContact| {
-        StopContacts::of(&intervals(report, t0, start.stop == side, |m| {
-            m.stop == side
-        }))
-    };
-    let stops = StopReport {
-        bump: contacts(StopContact::Bump),
-        rebound: contacts(StopContact::Rebound),
-    };
+    let stops = StopReport::of_modes(report, t0, start.stop, |m| m.stop);
     let switches = report
         .transitions
         .iter()
