@@ -108,6 +108,27 @@ def test_the_stops_engage_and_release_where_scipys_events_do():
             spans[ma] += tb - ta
     for side, total in spans.items():
         assert r.stops[side]["total_time"] == pytest.approx(total, abs=1e-7)
+    # The deepest penetration over the samples, and the energy it holds, from scipy's travel.
+    e_bump, e_rebound = np.max(-travel - BUMP["gap"]), np.max(travel - REBOUND["gap"])
+    assert r.stops["bump"]["peak_penetration"] == pytest.approx(e_bump, rel=1e-5)
+    assert r.stops["bump"]["peak_energy"] == pytest.approx(
+        0.5 * BUMP["k1"] * e_bump**2 + 0.25 * BUMP["k3"] * e_bump**4, rel=1e-5)
+    assert r.stops["rebound"]["peak_energy"] == pytest.approx(0.5 * REBOUND["k1"] * e_rebound**2, rel=1e-5)
+
+
+def test_at_the_default_tolerance_the_stops_still_engage_where_scipys_events_do():
+    r = qvm_rs.simulate("passive", bump_stop=BUMP, rebound_stop=REBOUND)
+    Y, switches = scipy_run(r.t)
+    travel = Y[0] - Y[1]
+    # rtol 1e-6: the travel to 1e-4 of its peak, every engagement and release to 10 us.
+    assert np.max(np.abs(r.suspension_travel - travel)) < 1e-4 * np.max(np.abs(travel))
+    for side in ("bump", "rebound"):
+        starts = [te for te, m in switches if m == side]
+        assert r.stops[side]["episodes"] == len(starts)
+        assert r.stops[side]["first_time"] == pytest.approx(starts[0], abs=1e-5)
+    # Table 2's tuned gains on the semi-active car: the stops are reached and the run holds.
+    semi = qvm_rs.simulate("semi-active", bs=1256.2, bu=2800.0, bump_stop=BUMP, rebound_stop=REBOUND)
+    assert semi.success and semi.stops["bump"]["episodes"] > 0
     # The stop holds the compression short of the free run's, past its gap.
     free = qvm_rs.simulate("passive", rtol=1e-10, atol=1e-12)
     assert free.suspension_travel.min() + 5e-3 < r.suspension_travel.min() < -BUMP["gap"]
@@ -130,14 +151,6 @@ def test_the_energy_balance_closes_with_elastic_stops():
     work = np.concatenate([[0.0], np.cumsum(0.5 * (power[1:] + power[:-1]) * dt)])
     assert r.stops["bump"]["episodes"] > 0
     assert np.max(np.abs(energy - energy[0] - work)) < 1e-5 * np.max(energy)
-
-
-def test_the_stop_reports_its_deepest_penetration_and_the_energy_it_holds_there():
-    r = qvm_run()
-    e = float(np.max(-r.suspension_travel - BUMP["gap"]))
-    b = r.stops["bump"]
-    assert b["peak_penetration"] == pytest.approx(e, rel=1e-15) and e > 0
-    assert b["peak_energy"] == pytest.approx(0.5 * BUMP["k1"] * e**2 + 0.25 * BUMP["k3"] * e**4, rel=1e-14)
 
 
 def test_a_stop_the_run_never_reaches_changes_nothing():
@@ -186,10 +199,13 @@ def test_each_axle_reports_its_stops_contacts():
     e = max(0.0, float(np.max(-h.front_suspension_travel - 0.02)))
     assert h.front["stops"]["bump"]["peak_penetration"] == e > 0
     assert h.front["stops"]["bump"]["peak_energy"] == pytest.approx(0.5 * 2e5 * e**2, rel=1e-14)
-    r = subprocess.run([_cli(), "simulate", "--model", "full-car", "--bump-stop", "0.02,2e5", "--stats",
+    r = subprocess.run([_cli(), "simulate", "--model", "full-car", "--system", "passive", "--bump-stop", "0.02,2e5", "--stats",
                         "--dt-out", "0.01"], capture_output=True, text=True, check=True)
-    corners = [x for x in r.stderr.splitlines() if x.startswith(("front_left:", "rear_right:"))]
-    assert len(corners) == 2 and all("bump_stop_contacts=0" not in x for x in corners)
+    lines = {x.split(":")[0]: dict(kv.split("=") for kv in x.split(": ", 1)[1].split())
+             for x in r.stderr.splitlines() if x.startswith(("front_left:", "rear_right:"))}
+    f = qvm_rs.simulate("passive", model="full-car", bump_stop=(0.02, 2e5), dt_out=0.01)
+    for corner in ("front_left", "rear_right"):
+        assert int(lines[corner]["bump_stop_contacts"]) == f.report[corner]["bump_stop_contacts"] > 0
 
 
 def test_a_linearisation_refuses_the_stops():
