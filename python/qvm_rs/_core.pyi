@@ -344,6 +344,8 @@ def config(
     spring_table: tuple[list[float], list[float]] | None = None,
     bump_stop: list[tuple[str, float]] | None = None,
     rebound_stop: list[tuple[str, float]] | None = None,
+    mr_damper: str | None = None,
+    mr_voltage: float | None = None,
 ) -> Config: ...
 def dyno(
     config: Config,

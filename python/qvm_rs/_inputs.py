@@ -42,7 +42,7 @@ _FLOATS = frozenset(("dt_out", "rtol", "atol", "alpha", "lag"))
 
 
 _OPTIONAL_FLOATS = frozenset(("bs", "bu", "t_end", "max_step", "first_step", "force_limit", "sample_rate",
-                              "c_min", "c_max"))
+                              "c_min", "c_max", "mr_voltage"))
 
 
 def _number(name: str, value: Any) -> float:
@@ -171,7 +171,7 @@ def _config(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> _core.Config:
                                 "runs through qvm_rs.simulate, objective, optimize, compare, linearisation, "
                                 "frequency_response, objective_grid, sweep and clairvoyant")
             kw[name] = _instance(name, value, Vehicle, "a qvm_rs.Vehicle")
-        elif name in ("tire_contact", "controller", "law", "plant"):
+        elif name in ("tire_contact", "controller", "law", "plant", "mr_damper"):
             kw[name] = _instance(name, value, str, "a name")
         elif name == "breakpoints":
             kw[name] = _instance(name, value, bool, "True or False")

@@ -6,7 +6,7 @@ use crate::vehicle::PyVehicle;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use qvm_core::model::laws::choose;
-use qvm_core::model::{ElementTable, EndStop, EndStops, Hardware, TableKind};
+use qvm_core::model::{ElementTable, EndStop, EndStops, Hardware, MrDamper, TableKind};
 use qvm_core::road::RoadInput;
 use qvm_core::{Actuator, SimulationConfig, SolverOptions, StepController, SystemKind, Vehicle};
 
@@ -44,7 +44,8 @@ fn controller(name: &str) -> PyResult<StepController> {
     y0=None, alpha=SimulationConfig::DEFAULT_ALPHA, controller="integral", tire_contact="bilateral",
     force_limit=None, sample_rate=None, low_damping=None, lag=Actuator::default().lag,
     law=None, params=None, c_min=None, c_max=None, plant=qvm_core::model::Plant::default().name(),
-    damper_table=None, spring_table=None, bump_stop=None, rebound_stop=None))]
+    damper_table=None, spring_table=None, bump_stop=None, rebound_stop=None, mr_damper=None,
+    mr_voltage=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn config(
     system: &str,
@@ -77,7 +78,24 @@ pub fn config(
     spring_table: Option<(Vec<f64>, Vec<f64>)>,
     bump_stop: Option<Vec<(String, f64)>>,
     rebound_stop: Option<Vec<(String, f64)>>,
+    mr_damper: Option<&str>,
+    mr_voltage: Option<f64>,
 ) -> PyResult<PyConfig> {
+    let mr_damper = match (mr_damper, mr_voltage) {
+        (None, None) => None,
+        (None, Some(_)) => {
+            return Err(PyValueError::new_err(
+                "mr_voltage: is the MR damper's fixed voltage; give mr_damper too",
+            ))
+        }
+        (Some(name), v) => {
+            let mut mr = MrDamper::named(name).map_err(value_error)?;
+            if let Some(v) = v {
+                mr.voltage = v;
+            }
+            Some(mr.validated().map_err(value_error)?)
+        }
+    };
     let stop = |field: &str, given: Option<Vec<(String, f64)>>| {
         given
             .map(|v| {
@@ -99,6 +117,7 @@ pub fn config(
             bump: stop("bump_stop", bump_stop)?,
             rebound: stop("rebound_stop", rebound_stop)?,
         },
+        mr_damper,
     };
     let tire_contact: qvm_core::TireContact = tire_contact.parse().map_err(value_error)?;
     let system: SystemKind = system.parse().map_err(value_error)?;

@@ -3,7 +3,7 @@
 use super::{parse_numbers, usage, VehicleArgs};
 use crate::CliError;
 use clap::Args;
-use qvm_core::model::{ElementTable, EndStop, EndStops, Hardware, TableKind};
+use qvm_core::model::{ElementTable, EndStop, EndStops, Hardware, MrDamper, TableKind};
 use qvm_core::QvmError;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -28,6 +28,15 @@ pub struct HardwareArgs {
     /// A rebound stop: free for GAP m of extension, then as --bump-stop.
     #[arg(long, value_name = "GAP,K1[,K3[,DAMPING]]", value_parser = parse_numbers, allow_hyphen_values = true)]
     pub rebound_stop: Option<std::vec::Vec<f64>>,
+    /// A magnetorheological damper in place of the damper (passive) or the variable damper
+    /// (semi-active): bouc-wen (Spencer et al. 1997, hysteretic) or tanh (its algebraic form).
+    /// A semi-active law commands its voltage through the inverse model; its command follows
+    /// a first-order filter (docs/hardware.md).
+    #[arg(long, value_name = "MODEL")]
+    pub mr_damper: Option<String>,
+    /// The MR damper's fixed voltage on a passive run, V (from 0 to its 2.25 V; 0 by default).
+    #[arg(long, value_name = "V", requires = "mr_damper")]
+    pub mr_voltage: Option<f64>,
 }
 
 impl HardwareArgs {
@@ -50,7 +59,20 @@ impl HardwareArgs {
                 bump: stop("bump_stop", &self.bump_stop)?.or(file.stops.bump),
                 rebound: stop("rebound_stop", &self.rebound_stop)?.or(file.stops.rebound),
             },
+            mr_damper: self.mr_damper()?,
         })
+    }
+
+    /// The MR damper named, at its fixed voltage where given.
+    fn mr_damper(&self) -> Result<Option<MrDamper>, CliError> {
+        let Some(name) = &self.mr_damper else {
+            return Ok(None);
+        };
+        let mut mr = MrDamper::named(name).map_err(|e| usage(&e))?;
+        if let Some(v) = self.mr_voltage {
+            mr.voltage = v;
+        }
+        mr.validated().map(Some).map_err(|e| usage(&e))
     }
 }
 

@@ -80,7 +80,7 @@ pub fn check_frequency_count(n: usize) -> Result<()> {
 /// ```
 pub fn quarter_linear_model(config: &SimulationConfig) -> Result<LinearModel> {
     let config = config.clone().validated()?;
-    config.hardware.stops.refuse_in_linearisation()?;
+    config.hardware.refuse_in_linearisation()?;
     let car = config.model()?;
     let (a, b) = car
         .linearisation()

@@ -273,6 +273,7 @@ impl FullCarConfig {
                 ),
             ));
         }
+        self.hardware.refuse_mr_damper_on("full car")?;
         let runs = Corner::ALL
             .iter()
             .map(|&c| self.corner_config(c))

@@ -25,7 +25,7 @@ use nalgebra::{DMatrix, SMatrix};
 /// ```
 pub fn full_car_linear_model(config: &FullCarConfig) -> Result<LinearModel> {
     let config = config.clone().validated()?;
-    config.hardware.stops.refuse_in_linearisation()?;
+    config.hardware.refuse_in_linearisation()?;
     if config.track != super::config::Track::Both {
         return Err(QvmError::Inconsistent {
             field: "track".into(),

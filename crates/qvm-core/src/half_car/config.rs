@@ -266,6 +266,7 @@ impl HalfCarConfig {
                 &format!("must lie within the wheelbase, from -b = {} to a = {a} m ahead of the centre of mass", -b),
             ));
         }
+        self.hardware.refuse_mr_damper_on("half car")?;
         let runs = Axle::BOTH.map(|a| self.axle_config(a));
         let runs: Vec<SimulationConfig> = runs.into_iter().collect::<Result<_>>()?;
         SimulationConfig::refuse_unfitted_damper_table(&self.hardware, &runs, "half car")?;

@@ -29,7 +29,7 @@ pub type HalfCarMatrices = (SMatrix<f64, 8, 8>, SMatrix<f64, 8, 2>);
 /// ```
 pub fn half_car_linearisation(config: &HalfCarConfig) -> Result<HalfCarMatrices> {
     let config = config.clone().validated()?;
-    config.hardware.stops.refuse_in_linearisation()?;
+    config.hardware.refuse_in_linearisation()?;
     let v = config.vehicle;
     let positions = [v.a, -v.b];
     let mut a = SMatrix::<f64, 8, 8>::zeros();

@@ -2,6 +2,7 @@
 //! force–velocity table and a spring from its force–displacement table; and the end stops.
 
 use super::end_stop::EndStops;
+use super::mr_damper::MrDamper;
 use super::pchip::{Pchip, PchipError};
 use crate::error::{QvmError, Result};
 use std::sync::Arc;
@@ -168,6 +169,8 @@ pub struct Hardware {
     pub spring: Option<Arc<ElementTable>>,
     /// The bump and rebound stops.
     pub stops: EndStops,
+    /// An MR damper in place of the damper or the variable damper.
+    pub mr_damper: Option<MrDamper>,
 }
 
 impl Hardware {
@@ -180,9 +183,36 @@ impl Hardware {
         EndStops::FIELDS[1],
     ];
 
+    /// Refuses what a linearisation about equilibrium cannot hold: the stops, and an MR
+    /// damper (hysteretic, its command clipped).
+    pub fn refuse_in_linearisation(&self) -> Result<()> {
+        self.stops.refuse_in_linearisation()?;
+        if self.mr_damper.is_some() {
+            return Err(QvmError::Inconsistent {
+                field: "mr_damper".into(),
+                reason: "is hysteretic and its command is clipped to its range, which no linear model holds; leave it out of the linearisation".into(),
+            });
+        }
+        Ok(())
+    }
+
+    /// Refuses an MR damper on a vehicle of more than one corner (`model`).
+    pub fn refuse_mr_damper_on(&self, model: &str) -> Result<()> {
+        if self.mr_damper.is_some() {
+            return Err(QvmError::Inconsistent {
+                field: "mr_damper".into(),
+                reason: format!("runs on the quarter car; the {model}'s corners do not take it"),
+            });
+        }
+        Ok(())
+    }
+
     /// Each table is of its own element, each stop checked.
     pub fn validated(self) -> Result<Self> {
         self.stops.validated()?;
+        if let Some(mr) = self.mr_damper {
+            mr.validated()?;
+        }
         for (t, kind) in [
             (&self.damper, TableKind::Damper),
             (&self.spring, TableKind::Spring),

@@ -8,27 +8,44 @@ use crate::model::{Mode, QuarterCar, State};
 use crate::ode::{self, OdeSystem};
 use crate::road::{Road, RoadInput};
 
-/// The samples of [`solve_run`] as a callback `(t, x, mode, lagged device force) -> keep going`,
-/// for both the plain and the lagged (five-state) model.
+pub(super) use super::mr::{Drive, DrivenState};
+
+/// The samples of [`solve_run`] as a callback `(t, x, mode, drive) -> keep going`, for the
+/// plain, the lagged (five-state) and the MR damper's model.
 pub(super) struct SampleCallback<F>(F);
 
-pub(super) fn each_sample<F: FnMut(f64, &State, Mode, Option<f64>) -> bool>(
+pub(super) fn each_sample<F: FnMut(f64, &State, Mode, Option<Drive>) -> bool>(
     f: F,
 ) -> SampleCallback<F> {
     SampleCallback(f)
 }
 
-impl<F: FnMut(f64, &State, Mode, Option<f64>) -> bool> ode::Output<4, Mode> for SampleCallback<F> {
+impl<F: FnMut(f64, &State, Mode, Option<Drive>) -> bool> ode::Output<4, Mode>
+    for SampleCallback<F>
+{
     #[inline]
     fn sample(&mut self, t: f64, x: &State, mode: Mode) -> bool {
         (self.0)(t, x, mode, None)
     }
 }
 
-impl<F: FnMut(f64, &State, Mode, Option<f64>) -> bool> ode::Output<5, Mode> for SampleCallback<F> {
+impl<F: FnMut(f64, &State, Mode, Option<Drive>) -> bool> ode::Output<5, Mode>
+    for SampleCallback<F>
+{
     #[inline]
     fn sample(&mut self, t: f64, y: &crate::model::LagState, mode: Mode) -> bool {
-        (self.0)(t, &State::new(y[0], y[1], y[2], y[3]), mode, Some(y[4]))
+        let x = State::new(y[0], y[1], y[2], y[3]);
+        (self.0)(t, &x, mode, Some(Drive::force(y[4])))
+    }
+}
+
+impl<F: FnMut(f64, &State, Mode, Option<Drive>) -> bool> ode::Output<6, Mode>
+    for SampleCallback<F>
+{
+    #[inline]
+    fn sample(&mut self, t: f64, y: &DrivenState, mode: Mode) -> bool {
+        let x = State::new(y[0], y[1], y[2], y[3]);
+        (self.0)(t, &x, mode, Some(Drive::of(y)))
     }
 }
 
@@ -49,12 +66,15 @@ pub(super) fn solve_run<O>(
     out: &mut O,
 ) -> Result<(RunSummary, ModeRecord)>
 where
-    O: ode::Output<4, Mode> + ode::Output<5, Mode>,
+    O: ode::Output<4, Mode> + ode::Output<5, Mode> + ode::Output<6, Mode>,
 {
     let (x0, h0, breakpoints) = start_of(config);
     let start = car.initial_mode(0.0, &x0);
+    if let Some(mr) = config.hardware.mr_damper {
+        return super::mr::solve(config, car, mr, (x0, h0, &breakpoints), out);
+    }
     let lag = config.actuator.lag;
-    let (summary, transitions) = if lag > 0.0 && config.system.uses_gains() {
+    if lag > 0.0 && config.system.uses_gains() {
         let lagged = crate::model::LaggedQuarterCar { car, tau: lag };
         let f0 = car.commanded_force(&x0, start, h0);
         let y0 = crate::model::LagState::from([x0[0], x0[1], x0[2], x0[3], f0]);
@@ -64,7 +84,7 @@ where
             &config.solver,
             out,
         )?;
-        (summarise(&report, 0.0, start), report.transitions)
+        Ok(summarise_solve(&report, start))
     } else {
         let report = ode::solve_to(
             car,
@@ -72,12 +92,21 @@ where
             &config.solver,
             out,
         )?;
-        (summarise(&report, 0.0, start), report.transitions)
-    };
+        Ok(summarise_solve(&report, start))
+    }
+}
+
+/// A solve's summary (without the sample statistics) and its modes (without the columns
+/// the states do not tell).
+pub(super) fn summarise_solve<const N: usize>(
+    report: &ode::SolverReport<N, Mode>,
+    start: Mode,
+) -> (RunSummary, ModeRecord) {
     let record = ModeRecord {
         start,
-        transitions: transitions.into_iter().map(|tr| (tr.t, tr.to)).collect(),
+        transitions: report.transitions.iter().map(|tr| (tr.t, tr.to)).collect(),
         lagged: None,
+        on_weight: None,
     };
-    Ok((summary, record))
+    (summarise(report, 0.0, start), record)
 }

@@ -58,6 +58,7 @@ fn lane_run(config: &SimulationConfig) -> Option<SimulationConfig> {
     objective_config(config)
         .ok()
         .filter(|r| r.actuator.lag == 0.0 || !r.system.uses_gains())
+        .filter(|r| r.hardware.mr_damper.is_none())
 }
 
 /// The lanes of a batch from those `given` (the core's default when none): a width given

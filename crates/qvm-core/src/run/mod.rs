@@ -4,6 +4,7 @@
 mod execute;
 mod lanes;
 mod modes;
+mod mr;
 mod range;
 mod sample;
 mod simulate;

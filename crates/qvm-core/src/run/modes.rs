@@ -1,6 +1,7 @@
 //! The discrete part of a run (its modes and an actuator lag's force) and the signals derived
 //! from the states with it.
 
+use super::mr::Drive;
 use super::sample::{sample_on_road, Sample};
 use super::spec::SimulationConfig;
 use super::summary::{ActuatorReport, EffortMeter};
@@ -15,6 +16,8 @@ pub struct ModeRecord {
     pub(super) start: Mode,
     pub(super) transitions: Vec<(f64, Mode)>,
     pub(super) lagged: Option<Vec<f64>>,
+    /// An MR damper's command as its ON weight at each sample.
+    pub(super) on_weight: Option<Vec<f64>>,
 }
 
 impl ModeRecord {
@@ -95,8 +98,11 @@ impl ModeRecord {
             for (i, (&tk, &road)) in ts.iter().zip(heights.iter()).enumerate() {
                 let k = first + i;
                 let x = State::new(z_s[i], z_u[i], v_s[i], v_u[i]);
-                let lagged = self.lagged.as_ref().map(|l| l[k]);
-                let s = sample_on_road(&car, tk, road, &x, modes.at(tk), lagged);
+                let drive = self.lagged.as_ref().map(|l| Drive {
+                    force: l[k],
+                    on: self.on_weight.as_ref().map(|w| w[k]),
+                });
+                let s = sample_on_road(&car, tk, road, &x, modes.at(tk), drive);
                 effort.add(&s);
                 f(k, &s);
             }
@@ -116,7 +122,8 @@ impl ModeRecord {
                 ),
             });
         }
-        if self.lagged.as_ref().is_some_and(|l| l.len() != n) {
+        let other_length = |c: &Option<Vec<f64>>| c.as_ref().is_some_and(|l| l.len() != n);
+        if other_length(&self.lagged) || other_length(&self.on_weight) {
             return Err(QvmError::Inconsistent {
                 field: "t".into(),
                 reason: format!("{n} times for a run of another length; give the run's own"),

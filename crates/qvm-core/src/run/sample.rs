@@ -1,5 +1,6 @@
 //! The outputs at one time sample, and their CSV columns.
 
+use super::mr::Drive;
 use crate::model::{ControlLaw, Mode, QuarterCar, State};
 use crate::road::Road;
 
@@ -96,15 +97,16 @@ impl Sample {
     }
 }
 
-/// The sample of `car` at `(t, x)` in `mode` (with an actuator lag's force `lagged`).
+/// The sample of `car` at `(t, x)` in `mode` (with the device's force and weight `drive`
+/// where the states do not give them).
 pub(super) fn sample_at<R: Road + ?Sized, L: ControlLaw>(
     car: &QuarterCar<'_, R, L>,
     t: f64,
     x: &State,
     mode: Mode,
-    lagged: Option<f64>,
+    drive: Option<Drive>,
 ) -> Sample {
-    sample_on_road(car, t, car.road.height(t), x, mode, lagged)
+    sample_on_road(car, t, car.road.height(t), x, mode, drive)
 }
 
 /// [`sample_at`] with the road's height at `t` given.
@@ -115,9 +117,9 @@ pub(super) fn sample_on_road<R: Road + ?Sized, L: ControlLaw>(
     road: f64,
     x: &State,
     mode: Mode,
-    lagged: Option<f64>,
+    drive: Option<Drive>,
 ) -> Sample {
-    let forces = car.forces(x, mode, road, lagged);
+    let forces = car.forces(x, mode, road, drive.map(|d| d.force));
     let (body_acceleration, wheel_acceleration) = car.accelerations(&forces, mode);
     Sample {
         t,
@@ -131,7 +133,7 @@ pub(super) fn sample_on_road<R: Road + ?Sized, L: ControlLaw>(
         suspension_travel: x[0] - x[1],
         tire_deflection: x[1] - road,
         device_force: forces.device,
-        device_on: forces.device_on,
+        device_on: drive.and_then(|d| d.on).unwrap_or(forces.device_on),
         tire_force: forces.tire,
         contact_force: car.contact_force(forces.tire),
     }

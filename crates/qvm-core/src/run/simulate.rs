@@ -33,8 +33,8 @@ pub fn simulate_with(
     let (summary, _) = solve_run(
         &config,
         &car,
-        &mut each_sample(|t, x, mode, lagged| {
-            let s = sample_at(&car, t, x, mode, lagged);
+        &mut each_sample(|t, x, mode, drive| {
+            let s = sample_at(&car, t, x, mode, drive);
             peak = peak.max(s.body_displacement.abs());
             let [b, r] = config.hardware.stops.penetrations(s.suspension_travel);
             stop_peaks = [stop_peaks[0].max(b), stop_peaks[1].max(r)];
@@ -120,6 +120,14 @@ impl crate::ode::Output<4, Mode> for Peak {
 impl crate::ode::Output<5, Mode> for Peak {
     #[inline]
     fn sample(&mut self, _t: f64, y: &crate::model::LagState, _mode: Mode) -> bool {
+        self.0 = self.0.max(y[0].abs());
+        true
+    }
+}
+
+impl crate::ode::Output<6, Mode> for Peak {
+    #[inline]
+    fn sample(&mut self, _t: f64, y: &super::mr::DrivenState, _mode: Mode) -> bool {
         self.0 = self.0.max(y[0].abs());
         true
     }

@@ -156,6 +156,7 @@ impl SimulationConfig {
         }
         self.check_actuator_applies()?;
         self.check_hardware_applies()?;
+        super::mr::check_applies(&self)?;
         Ok(self)
     }
 
@@ -365,7 +366,7 @@ impl SimulationConfig {
     pub fn linearisation(
         &self,
     ) -> Result<Option<(nalgebra::Matrix4<f64>, nalgebra::SVector<f64, 4>)>> {
-        self.hardware.stops.refuse_in_linearisation()?;
+        self.hardware.refuse_in_linearisation()?;
         Ok(self.model()?.linearisation())
     }
 
@@ -376,7 +377,12 @@ impl SimulationConfig {
         Ok(QuarterCar::assemble(
             crate::model::Elements::new(self.plant.elements(self.system)?, self.vehicle)
                 .with_hardware(&self.hardware),
-            self.device(),
+            // An MR damper's force is produced as an actuator's (crate::model::MrQuarterCar).
+            if self.hardware.mr_damper.is_some() {
+                Device::Actuator
+            } else {
+                self.device()
+            },
             law,
             self.vehicle,
             &self.road,

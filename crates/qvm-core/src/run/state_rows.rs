@@ -17,8 +17,10 @@ pub(super) struct RowSlices<'r> {
     pub(super) z_u: &'r mut [f64],
     pub(super) v_s: &'r mut [f64],
     pub(super) v_u: &'r mut [f64],
-    /// The lag's force state, for the five-state model.
+    /// The lag's force state (five states), or the MR damper's force (six).
     pub(super) lagged: Option<&'r mut [f64]>,
+    /// The MR damper's ON weight (six states).
+    pub(super) on_weight: Option<&'r mut [f64]>,
 }
 
 impl RowSlices<'_> {
@@ -32,9 +34,14 @@ impl RowSlices<'_> {
             self.v_s[j],
             self.v_u[j],
         ) = (t, y[0], y[1], y[2], y[3]);
-        if N == 5 {
+        if N >= 5 {
             if let Some(col) = self.lagged.as_mut() {
-                col[j] = y[N - 1];
+                col[j] = y[4];
+            }
+        }
+        if N == 6 {
+            if let Some(col) = self.on_weight.as_mut() {
+                col[j] = y[5];
             }
         }
     }
@@ -55,6 +62,7 @@ impl Rows<'_> {
             v_s: &mut all.v_s[start..end],
             v_u: &mut all.v_u[start..end],
             lagged: all.lagged.as_deref_mut().map(|l| &mut l[start..end]),
+            on_weight: all.on_weight.as_deref_mut().map(|l| &mut l[start..end]),
         }
     }
 }

@@ -89,8 +89,10 @@ pub fn simulate_states(config: &SimulationConfig) -> Result<StateRun> {
     let car = config.model()?;
     let mut t = vec![0.0; n];
     let mut states = vec![0.0; 4 * n];
-    let lag = config.actuator.lag > 0.0 && config.system.uses_gains();
+    let mr = config.hardware.mr_damper.is_some();
+    let lag = config.actuator.lag > 0.0 && config.system.uses_gains() || mr;
     let mut lagged = lag.then(|| vec![0.0; n]);
+    let mut on_weight = mr.then(|| vec![0.0; n]);
     let (summary, record, len) = {
         let (z_s, rest) = states.split_at_mut(n);
         let (z_u, rest) = rest.split_at_mut(n);
@@ -103,6 +105,7 @@ pub fn simulate_states(config: &SimulationConfig) -> Result<StateRun> {
                 v_s,
                 v_u,
                 lagged: lagged.as_deref_mut(),
+                on_weight: on_weight.as_deref_mut(),
             },
             len: 0,
         };
@@ -110,7 +113,7 @@ pub fn simulate_states(config: &SimulationConfig) -> Result<StateRun> {
         (summary, record, rows.len)
     };
     t.truncate(len);
-    if let Some(col) = lagged.as_mut() {
+    for col in [lagged.as_mut(), on_weight.as_mut()].into_iter().flatten() {
         col.truncate(len);
     }
     if len < n {
@@ -148,7 +151,11 @@ pub fn simulate_states(config: &SimulationConfig) -> Result<StateRun> {
             stops: summary.stops.with_peaks(stops, stop_peaks),
             ..summary
         },
-        record: ModeRecord { lagged, ..record },
+        record: ModeRecord {
+            lagged,
+            on_weight,
+            ..record
+        },
     })
 }
 

@@ -1,0 +1,124 @@
+//! A quarter car on an MR damper: the damper's voltage and internal states beside the four
+//! of the car, the law's force turned into a command by the damper's inverse model.
+
+use super::control::ControlLaw;
+use super::mr_damper::{MrDamper, MrState};
+use super::quarter_car::{Coupling, Guard, Mode, QuarterCar, State};
+use crate::ode::OdeSystem;
+use crate::road::Road;
+use nalgebra::SVector;
+
+/// The state `[z_s, z_u, ż_s, ż_u, u, z, y]`: the car's, then the damper's ([`MrState`]).
+pub type MrCarState = SVector<f64, 7>;
+
+/// A quarter car whose device is an MR damper. The car is assembled with an actuator that
+/// produces the damper's force; the damper's command is the law's force through the inverse
+/// model, or a fixed voltage where no law runs (`passive`).
+pub struct MrQuarterCar<'c, 'r, R: Road + ?Sized, L: ControlLaw> {
+    /// The car, whose actuator produces the damper's force.
+    pub car: &'c QuarterCar<'r, R, L>,
+    /// The damper.
+    pub damper: MrDamper,
+    /// The damper runs at its fixed voltage, not at a law's command.
+    pub passive: bool,
+}
+
+/// The car's state and the damper's.
+#[inline(always)]
+pub fn split(y: &MrCarState) -> (State, MrState) {
+    (State::new(y[0], y[1], y[2], y[3]), [y[4], y[5], y[6]])
+}
+
+impl<R: Road + ?Sized, L: ControlLaw> MrQuarterCar<'_, '_, R, L> {
+    /// The force of the damper on the body at `y`, N.
+    #[inline(always)]
+    pub fn device_force(&self, y: &MrCarState) -> f64 {
+        let (x, s) = split(y);
+        -self.damper.force(x[0] - x[1], x[2] - x[3], &s)
+    }
+
+    /// The command, V, at `(x, mode)` on a road at `road_height`.
+    #[inline(always)]
+    pub fn command(&self, x: &State, mode: Mode, road_height: f64) -> f64 {
+        if self.passive {
+            return self.damper.voltage;
+        }
+        // The law's force on the body; the damper resists with its opposite.
+        let wanted = -self.car.commanded_force(x, mode, road_height);
+        self.damper.command(wanted, x[0] - x[1], x[2] - x[3])
+    }
+
+    /// The state at rest at `x` (the damper's voltage where it starts).
+    pub fn initial_state(&self, x: &State, road_height: f64) -> MrCarState {
+        let mode = self.car.initial_mode(0.0, x);
+        let s = self
+            .damper
+            .at_rest(x[0] - x[1], self.command(x, mode, road_height));
+        MrCarState::from([x[0], x[1], x[2], x[3], s[0], s[1], s[2]])
+    }
+}
+
+impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<7> for MrQuarterCar<'_, '_, R, L> {
+    type Mode = Mode;
+    type Guard = Guard;
+    const GUARDS: &'static [Guard] = &Guard::ALL;
+
+    fn initial_mode(&self, t: f64, y: &MrCarState) -> Mode {
+        self.car.initial_mode(t, &split(y).0)
+    }
+
+    #[inline]
+    fn input(&self, t: f64) -> f64 {
+        self.car.road.height(t)
+    }
+
+    #[inline]
+    fn inputs(&self, ts: &[f64], out: &mut [f64]) {
+        self.car.road.heights(ts, out);
+    }
+
+    #[inline]
+    fn derivative(&self, _t: f64, y: &MrCarState, mode: Mode, zr: f64) -> (MrCarState, f64) {
+        let (x, s) = split(y);
+        let (d, v) = (x[0] - x[1], x[2] - x[3]);
+        let forces = self
+            .car
+            .forces(&x, mode, zr, Some(-self.damper.force(d, v, &s)));
+        let (a_s, a_u) = self.car.accelerations(&forces, mode);
+        let ds = self.damper.rates(d, v, &s, self.command(&x, mode, zr));
+        let contact = self.car.contact_force(forces.tire);
+        (
+            MrCarState::from([x[2], x[3], a_s, a_u, ds[0], ds[1], ds[2]]),
+            contact,
+        )
+    }
+
+    fn integrand(&self, t: f64, y: &MrCarState, dy: &MrCarState, mode: Mode) -> f64 {
+        let dx = State::new(dy[0], dy[1], dy[2], dy[3]);
+        self.car.integrand(t, &split(y).0, &dx, mode)
+    }
+
+    fn has_guards(&self, mode: Mode) -> bool {
+        self.car.any_guard(mode)
+    }
+
+    fn guard(&self, t: f64, y: &MrCarState, mode: Mode, which: Guard) -> Option<f64> {
+        let f = self.device_force(y);
+        self.car
+            .guard_lagged(t, &split(y).0, mode, which, Some(f), Coupling::NONE)
+    }
+
+    fn guard_instant(&self, mode: Mode, which: Guard) -> Option<f64> {
+        self.car.instant_of(mode, which)
+    }
+
+    fn transition(&self, t: f64, y: &MrCarState, mode: Mode, which: Guard) -> Mode {
+        let f = self.device_force(y);
+        self.car
+            .transition_lagged(t, &split(y).0, mode, which, Some(f), Coupling::NONE)
+    }
+
+    fn monitor(&self, t: f64, y: &MrCarState, mode: Mode) -> Option<f64> {
+        self.car.monitor(t, &split(y).0, mode)
+    }
+}

@@ -1,0 +1,161 @@
+//! A run on an MR damper: where the damper fits, and its solve, whose samples carry the
+//! damper's force on the body and its command as the device's ON weight.
+
+use super::execute::summarise_solve;
+use super::modes::ModeRecord;
+use super::spec::SimulationConfig;
+use super::summary::RunSummary;
+use crate::error::{QvmError, Result};
+use crate::model::laws::RunLaw;
+use crate::model::{Actuator, Mode, MrDamper, MrQuarterCar, QuarterCar, State, SystemKind};
+use crate::ode::{self, OdeSystem};
+use crate::road::RoadInput;
+use nalgebra::SVector;
+
+/// A sample's state with what drives the device: `[z_s, z_u, ż_s, ż_u, D, on]`.
+pub(crate) type DrivenState = SVector<f64, 6>;
+
+/// What the states do not tell about the device at a sample: the force on the body of a
+/// lagged actuator or an MR damper, and the MR damper's command as a share of its range.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Drive {
+    /// The device's force on the body, N.
+    pub(crate) force: f64,
+    /// The device's ON weight, where the state gives it.
+    pub(crate) on: Option<f64>,
+}
+
+impl Drive {
+    /// A lag's force.
+    pub(crate) fn force(force: f64) -> Drive {
+        Drive { force, on: None }
+    }
+
+    /// The force and weight of a driven state.
+    pub(crate) fn of(y: &DrivenState) -> Drive {
+        Drive {
+            force: y[4],
+            on: Some(y[5]),
+        }
+    }
+}
+
+/// Refuses an MR damper where it does not fit: it replaces the passive damper or the
+/// semi-active device, and takes a law's force through its inverse model.
+pub(super) fn check_applies(config: &SimulationConfig) -> Result<()> {
+    let Some(mr) = config.hardware.mr_damper else {
+        return Ok(());
+    };
+    let refuse = |field: &str, reason: String| {
+        Err(QvmError::Inconsistent {
+            field: field.into(),
+            reason,
+        })
+    };
+    match config.system {
+        SystemKind::Passive | SystemKind::PassiveLinear => {}
+        SystemKind::SemiActive => {
+            if mr.voltage != MrDamper::VOLTAGE {
+                return refuse(
+                    "mr_damper.voltage",
+                    format!(
+                        "is the fixed command of a passive run; on the semi-active system the {} law commands the damper",
+                        config.law.info.name
+                    ),
+                );
+            }
+            if crate::model::ControlLaw::on_off(&config.control_law()?).is_some() {
+                return refuse(
+                    "mr_damper",
+                    format!(
+                        "takes a law's force through its inverse model; the {} law switches between a variable damper's ends: give a law that asks for a force ({})",
+                        config.law.info.name,
+                        force_laws(config).join(", ")
+                    ),
+                );
+            }
+        }
+        other => {
+            return refuse(
+                "mr_damper",
+                format!("is a semi-active device; {other} has an actuator: give system passive or semi-active"),
+            )
+        }
+    }
+    let a = &config.actuator;
+    let ideal = Actuator::default();
+    let given = [
+        ("damper_table", config.hardware.damper.is_some()),
+        ("c_min", config.damper.c_min.is_some()),
+        ("c_max", config.damper.c_max.is_some()),
+        ("lag", a.lag != ideal.lag),
+        ("force_limit", a.force_limit != ideal.force_limit),
+        ("low_damping", a.low_damping.is_some()),
+    ];
+    if let Some((field, _)) = given.iter().find(|g| g.1) {
+        return refuse(
+            field,
+            format!("does not apply with an MR damper: the damper replaces the damper and the variable damper, and its command follows its own filter (mr_damper.lag_rate); leave {field} out"),
+        );
+    }
+    Ok(())
+}
+
+/// The semi-active laws that ask for a force (not an on-off switch), by name.
+fn force_laws(config: &SimulationConfig) -> Vec<&'static str> {
+    let context = crate::model::laws::LawContext {
+        vehicle: config.vehicle,
+        alpha: config.alpha,
+    };
+    crate::model::laws::LAWS
+        .iter()
+        .filter(|l| l.systems.contains(&SystemKind::SemiActive))
+        .filter(|l| {
+            let defaults: Vec<f64> = l.parameters.iter().map(|p| p.default).collect();
+            (l.build)(&defaults, &context)
+                .is_ok_and(|law| crate::model::ControlLaw::on_off(&law).is_none())
+        })
+        .map(|l| l.name)
+        .collect()
+}
+
+/// The output of a seven-state run as driven states to `out`.
+struct Driven<'a, 'c, 'r, O> {
+    car: &'a MrQuarterCar<'c, 'r, RoadInput, RunLaw>,
+    out: &'a mut O,
+}
+
+impl<O: ode::Output<6, Mode>> ode::Output<7, Mode> for Driven<'_, '_, '_, O> {
+    #[inline]
+    fn sample(&mut self, t: f64, y: &SVector<f64, 7>, mode: Mode) -> bool {
+        let on = y[4] / self.car.damper.max_voltage;
+        let f = self.car.device_force(y);
+        let driven = DrivenState::from([y[0], y[1], y[2], y[3], f, on]);
+        self.out.sample(t, &driven, mode)
+    }
+}
+
+/// Solve `config`'s run on `mr` (the car `car` with an actuator producing its force) from
+/// `start`'s state, road height and breakpoints, handing driven states to `out`.
+pub(super) fn solve<O: ode::Output<6, Mode>>(
+    config: &SimulationConfig,
+    car: &QuarterCar<'_, RoadInput, RunLaw>,
+    mr: MrDamper,
+    (x0, h0, breakpoints): (State, f64, &[f64]),
+    out: &mut O,
+) -> Result<(RunSummary, ModeRecord)> {
+    let system = MrQuarterCar {
+        car,
+        damper: mr,
+        passive: !config.system.uses_gains(),
+    };
+    let y0 = system.initial_state(&x0, h0);
+    let start = system.initial_mode(0.0, &y0);
+    let report = ode::solve_to(
+        &system,
+        &ode::Problem::new(0.0, config.t_end, y0, config.dt_out).breakpoints(breakpoints),
+        &config.solver,
+        &mut Driven { car: &system, out },
+    )?;
+    Ok(summarise_solve(&report, start))
+}
