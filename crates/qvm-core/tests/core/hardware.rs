@@ -36,6 +36,7 @@ fn linear_tables(v: &Vehicle) -> Hardware {
         damper: Some(damper(&line(v.csh, 0.2))),
         spring: Some(spring(&line(v.ks, 0.02))),
         stops: Default::default(),
+        mr_damper: None,
     }
 }
 
@@ -67,6 +68,7 @@ fn tables_of_the_linear_laws_are_the_linear_laws() {
                 damper: Some(damper(&line(c, 0.2))),
                 spring: Some(spring(&line(k, 0.02))),
                 stops: Default::default(),
+                mr_damper: None,
             },
             ..base.clone()
         };
@@ -110,6 +112,7 @@ fn the_half_car_takes_the_tables_at_both_axles() {
             damper: Some(damper(&line(vehicle.front.csh1, 0.3))),
             spring: None,
             stops: Default::default(),
+            mr_damper: None,
         },
         ..base.clone()
     };
@@ -124,6 +127,7 @@ fn the_half_car_takes_the_tables_at_both_axles() {
             damper: Some(damper(&line(0.5 * vehicle.front.csh1, 0.3))),
             spring: None,
             stops: Default::default(),
+            mr_damper: None,
         },
         ..base
     };
@@ -148,6 +152,7 @@ fn a_model_based_law_is_designed_on_the_tables_tangent() {
             damper: None,
             spring: Some(spring(&line(v.ks1, 0.02))),
             stops: Default::default(),
+            mr_damper: None,
         },
         ..base.clone()
     };
@@ -160,6 +165,7 @@ fn a_model_based_law_is_designed_on_the_tables_tangent() {
             damper: None,
             spring: Some(spring(&line(2.0 * v.ks1, 0.02))),
             stops: Default::default(),
+            mr_damper: None,
         },
         ..base.clone()
     };
@@ -185,6 +191,7 @@ fn a_model_based_law_is_designed_on_the_tables_tangent() {
             damper: Some(damper(&line(v.csh1, 0.2))),
             spring: Some(spring(&line(2.0 * v.ks1, 0.02))),
             stops: Default::default(),
+            mr_damper: None,
         },
         ..base
     };
@@ -260,6 +267,7 @@ fn a_table_that_is_not_a_dampers_is_refused_naming_its_row() {
             damper: Some(spring(&line(1000.0, 0.1))),
             spring: None,
             stops: Default::default(),
+            mr_damper: None,
         },
         ..Default::default()
     };
@@ -342,6 +350,7 @@ fn a_decoupled_half_car_with_stops_is_two_quarter_cars_with_them() {
                 damping: 0.0,
             }),
         },
+        mr_damper: None,
     };
     let tight = SolverOptions::default().rtol(1e-10).atol(1e-12);
     for system in [SystemKind::Passive, SystemKind::SemiActive] {
