@@ -10,7 +10,7 @@ use qvm_core::SimulationConfig;
 
 #[derive(Debug, Args)]
 pub struct DeviceArgs {
-    /// The element: damper, spring or variable-damper.
+    /// The element: damper, spring, variable-damper or mr-damper (the run's --mr-damper).
     #[arg(long, default_value = DynoElement::DEFAULT.name())]
     element: String,
     /// The system whose element laws the element follows (passive-linear: Eq. 7-9; the others
@@ -29,7 +29,8 @@ pub struct DeviceArgs {
     /// Samples per cycle.
     #[arg(long, default_value_t = Stroke::default().points)]
     points: usize,
-    /// Command levels (a variable damper's damping, N s/m; default its range's ends).
+    /// Command levels: a variable damper's damping, N s/m, or an MR damper's voltage, V (default
+    /// the range's ends).
     #[arg(long, value_name = "C,C,...", value_parser = parse_numbers, allow_hyphen_values = true)]
     levels: Option<std::vec::Vec<f64>>,
     #[arg(long, allow_negative_numbers = true, help = format!(
@@ -73,6 +74,7 @@ pub fn run(mut a: DeviceArgs) -> Result<(), CliError> {
             .filter(|k| k.starts_with("csh"))
             .collect(),
         DynoElement::VariableDamper => vec!["csh1"],
+        DynoElement::MrDamper => vec![],
     };
     a.vehicle.check_read(&reads)?;
     let stroke = Stroke {

@@ -15,6 +15,8 @@ pub enum DynoElement {
     Spring,
     /// The variable damper at fixed damping levels, N s/m (its range's ends by default).
     VariableDamper,
+    /// The run's MR damper at fixed voltages, V (0 and its largest by default), from rest.
+    MrDamper,
 }
 
 impl DynoElement {
@@ -26,10 +28,11 @@ impl DynoElement {
     pub const DEFAULT_SYSTEM: crate::SystemKind = crate::SystemKind::Passive;
 
     /// Every element, by name.
-    pub const ALL: [DynoElement; 3] = [
+    pub const ALL: [DynoElement; 4] = [
         DynoElement::Damper,
         DynoElement::Spring,
         DynoElement::VariableDamper,
+        DynoElement::MrDamper,
     ];
 
     /// The name in the CLI and Python.
@@ -38,6 +41,7 @@ impl DynoElement {
             DynoElement::Damper => "damper",
             DynoElement::Spring => "spring",
             DynoElement::VariableDamper => "variable-damper",
+            DynoElement::MrDamper => "mr-damper",
         }
     }
 
@@ -45,6 +49,7 @@ impl DynoElement {
     pub fn level_column(self) -> Option<&'static str> {
         match self {
             DynoElement::VariableDamper => Some("damping_N_s_m"),
+            DynoElement::MrDamper => Some("voltage_V"),
             DynoElement::Damper | DynoElement::Spring => None,
         }
     }
@@ -187,7 +192,7 @@ pub fn dyno(
         (
             "levels",
             element.level_column().is_none() && !levels.is_empty(),
-            "levels apply to an element with command levels (the variable-damper)",
+            "levels apply to an element with command levels (the variable-damper, the mr-damper)",
         ),
         (
             range_field,
@@ -203,6 +208,11 @@ pub fn dyno(
             "spring_table",
             element != DynoElement::Spring && h.spring.is_some(),
             "the spring's table applies to the spring",
+        ),
+        (
+            "mr_damper",
+            element != DynoElement::MrDamper && h.mr_damper.is_some(),
+            "the MR damper applies to the mr-damper",
         ),
         (
             "bump_stop",
@@ -257,12 +267,50 @@ pub fn dyno(
             }
             given.into_iter().map(Some).collect()
         }
+        DynoElement::MrDamper => {
+            let Some(mr) = h.mr_damper else {
+                return Err(QvmError::Inconsistent {
+                    field: "element".into(),
+                    reason:
+                        "mr-damper: the run has no MR damper; give mr_damper (bouc-wen or tanh)"
+                            .into(),
+                });
+            };
+            let given = if levels.is_empty() {
+                vec![0.0, mr.max_voltage]
+            } else {
+                levels.to_vec()
+            };
+            for (i, &u) in given.iter().enumerate() {
+                if !(u.is_finite() && (0.0..=mr.max_voltage).contains(&u)) {
+                    return Err(QvmError::invalid(
+                        &format!("levels[{i}]"),
+                        u,
+                        &format!(
+                            "must lie in the MR damper's command range 0 to {} V",
+                            crate::error::readable(mr.max_voltage)
+                        ),
+                    ));
+                }
+            }
+            given.into_iter().map(Some).collect()
+        }
     };
     let n = (stroke.cycles * stroke.points as f64).round() as usize;
     let w = TAU * stroke.frequency;
     let dt = 1.0 / (stroke.frequency * stroke.points as f64);
     let mut rows = Vec::with_capacity(levels.len() * (n + 1));
     for level in levels {
+        let mr_forces = match (element, h.mr_damper, level) {
+            (DynoElement::MrDamper, Some(mr), Some(u)) => Some(super::mr_dyno::forces(
+                &mr,
+                u,
+                (stroke.amplitude, w),
+                (n, dt),
+                &config.solver,
+            )?),
+            _ => None,
+        };
         for k in 0..=n {
             let t = k as f64 * dt;
             let (x, v) = (
@@ -273,6 +321,7 @@ pub fn dyno(
                 (DynoElement::Spring, _) => elements.spring(x),
                 (DynoElement::Damper, _) => elements.damper(v),
                 (DynoElement::VariableDamper, c) => c.unwrap_or(0.0) * v,
+                (DynoElement::MrDamper, _) => mr_forces.as_ref().map_or(0.0, |f| f[k]),
             };
             rows.push(DynoRow {
                 time: t,

@@ -6,3 +6,4 @@ pub mod comfort;
 pub mod dyno;
 pub mod frequency;
 pub mod linear_model;
+mod mr_dyno;

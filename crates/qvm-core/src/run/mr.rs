@@ -128,7 +128,8 @@ struct Driven<'a, 'c, 'r, O> {
 impl<O: ode::Output<6, Mode>> ode::Output<7, Mode> for Driven<'_, '_, '_, O> {
     #[inline]
     fn sample(&mut self, t: f64, y: &SVector<f64, 7>, mode: Mode) -> bool {
-        let on = y[4] / self.car.damper.max_voltage;
+        // The filter keeps u in the range; its interpolant may round a hair outside.
+        let on = (y[4] / self.car.damper.max_voltage).clamp(0.0, 1.0);
         let f = self.car.device_force(y);
         let driven = DrivenState::from([y[0], y[1], y[2], y[3], f, on]);
         self.out.sample(t, &driven, mode)

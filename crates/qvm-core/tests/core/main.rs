@@ -16,6 +16,7 @@ mod laws;
 mod liftoff;
 mod model_registry;
 mod models;
+mod mr_damper;
 mod optimize;
 mod semi_active;
 mod solver;

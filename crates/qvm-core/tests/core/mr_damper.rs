@@ -1,0 +1,148 @@
+//! The MR damper: its dyno loops dissipate, its runs keep their energy account and converge,
+//! the states of a run give its samples, and it is refused where it does not fit.
+
+use qvm_core::analysis::dyno::{dyno, DynoElement, Stroke};
+use qvm_core::model::{Hardware, MrDamper};
+use qvm_core::{objective, simulate, simulate_states, SimulationConfig, SystemKind};
+
+fn on_mr(system: SystemKind, model: &str, voltage: f64) -> SimulationConfig {
+    SimulationConfig {
+        system,
+        hardware: Hardware {
+            mr_damper: Some(MrDamper {
+                voltage,
+                ..MrDamper::named(model).unwrap()
+            }),
+            ..Hardware::default()
+        },
+        ..Default::default()
+    }
+}
+
+/// Net work of the force over the last cycle of a dyno test, `∮ F dx` (trapezoids), J.
+fn loop_work(rows: &[qvm_core::analysis::dyno::DynoRow], points: usize) -> f64 {
+    let last = &rows[rows.len() - points - 1..];
+    last.windows(2)
+        .map(|w| 0.5 * (w[0].force + w[1].force) * (w[1].displacement - w[0].displacement))
+        .sum()
+}
+
+#[test]
+fn every_dyno_loop_dissipates_and_more_voltage_dissipates_more() {
+    let stroke = Stroke {
+        cycles: 3.0,
+        points: 2000,
+        ..Stroke::default()
+    };
+    for model in ["bouc-wen", "tanh"] {
+        let cfg = on_mr(SystemKind::Passive, model, 0.0);
+        let mut last = 0.0;
+        for u in [0.0, 0.5, 1.0, 2.25] {
+            let rows = dyno(&cfg, DynoElement::MrDamper, stroke, &[u]).unwrap();
+            assert_eq!(rows.len(), 6001);
+            let w = loop_work(&rows, 2000);
+            assert!(w > last, "{model} at {u} V: {w} J after {last} J");
+            last = w;
+        }
+        // At the top voltage the loop holds the yield force over the stroke: more than
+        // 2 α z_max 2 A, nearly.
+        let bw = qvm_core::model::BoucWen::SPENCER_1997;
+        let yield_force = (bw.alpha[0] + bw.alpha[1] * 2.25) * bw.z_max();
+        assert!(last > 0.8 * yield_force * 4.0 * 0.05, "{model}: {last} J");
+    }
+}
+
+#[test]
+fn a_run_on_the_mr_damper_keeps_its_energy_account_and_weight() {
+    for (system, model, u) in [
+        (SystemKind::Passive, "bouc-wen", 1.0),
+        (SystemKind::Passive, "tanh", 2.25),
+        (SystemKind::SemiActive, "bouc-wen", 0.0),
+        (SystemKind::SemiActive, "tanh", 0.0),
+    ] {
+        let cfg = on_mr(system, model, u);
+        let run = simulate(&cfg).unwrap();
+        assert!(run.summary.status.is_success(), "{system:?} {model}");
+        let e = run.summary.actuator.unwrap();
+        assert!((e.energy - (e.injected - e.dissipated)).abs() < 1e-9 * e.dissipated);
+        // Hysteresis and the accumulator return a little energy; the damper dissipates.
+        assert!(
+            e.injected < 0.01 * e.dissipated,
+            "{system:?} {model}: {e:?}"
+        );
+        let w = u / MrDamper::MAX_VOLTAGE;
+        for s in &run.samples {
+            assert!((0.0..=1.0).contains(&s.device_on), "{s:?}");
+            if system == SystemKind::Passive {
+                assert!((s.device_on - w).abs() < 1e-12, "the fixed voltage: {s:?}");
+            }
+        }
+        // The kept states give the same samples.
+        let states = simulate_states(&cfg).unwrap();
+        assert_eq!(states.derive(&cfg).unwrap().0, run.samples);
+    }
+}
+
+#[test]
+fn the_objective_on_the_mr_damper_converges_with_the_tolerance() {
+    for (system, model) in [
+        (SystemKind::Passive, "bouc-wen"),
+        (SystemKind::SemiActive, "tanh"),
+    ] {
+        let cfg = on_mr(system, model, 0.0);
+        let f = objective(&cfg).unwrap().objective;
+        let mut fine = cfg.clone();
+        fine.solver = fine.solver.rtol(1e-10).atol(1e-13);
+        let f_fine = objective(&fine).unwrap().objective;
+        assert!(
+            (f - f_fine).abs() < 1e-5 * f_fine,
+            "{system:?} {model}: {f} against {f_fine}"
+        );
+    }
+}
+
+#[test]
+fn the_voltage_changes_the_passive_run_and_the_command_the_semi_active() {
+    let soft = objective(&on_mr(SystemKind::Passive, "bouc-wen", 0.0)).unwrap();
+    let hard = objective(&on_mr(SystemKind::Passive, "bouc-wen", 2.25)).unwrap();
+    assert!(hard.objective > 1.5 * soft.objective, "{soft:?} {hard:?}");
+    let semi = simulate(&on_mr(SystemKind::SemiActive, "bouc-wen", 0.0)).unwrap();
+    let weights: Vec<f64> = semi.samples.iter().map(|s| s.device_on).collect();
+    assert!(weights.iter().any(|&w| w > 0.99) && weights.iter().any(|&w| w < 0.01));
+}
+
+#[test]
+fn the_mr_damper_is_refused_where_it_does_not_fit() {
+    let refused = |cfg: SimulationConfig, field: &str| {
+        let e = cfg.validated().unwrap_err();
+        assert_eq!(e.field(), field, "{e}");
+    };
+    refused(on_mr(SystemKind::Active, "tanh", 0.0), "mr_damper");
+    refused(
+        on_mr(SystemKind::SemiActive, "tanh", 1.0),
+        "mr_damper.voltage",
+    );
+    let mut on_off = on_mr(SystemKind::SemiActive, "tanh", 0.0);
+    on_off.law = qvm_core::model::laws::choose(
+        SystemKind::SemiActive,
+        Some("skyhook-on-off"),
+        &[],
+        None,
+        None,
+    )
+    .unwrap()
+    .law;
+    refused(on_off, "mr_damper");
+    let mut lag = on_mr(SystemKind::SemiActive, "tanh", 0.0);
+    lag.actuator.lag = 0.01;
+    refused(lag, "lag");
+    let mut range = on_mr(SystemKind::SemiActive, "tanh", 0.0);
+    range.damper.c_max = Some(5000.0);
+    refused(range, "c_max");
+    let cfg = on_mr(SystemKind::Passive, "tanh", 0.0);
+    assert_eq!(
+        cfg.linearisation().unwrap_err().field(),
+        "mr_damper",
+        "no linear model holds it"
+    );
+}
