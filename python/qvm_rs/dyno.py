@@ -57,7 +57,7 @@ class DynoResult:
         ax_d, ax_v = axes
         groups = [(None, np.ones(self.time.size, dtype=bool))] if self.level is None else \
             [(c, self.level == c) for c in self.levels]
-        unit = {"damping_N_s_m": "N s/m"}.get(self.level_name or "", "")
+        unit = {"damping_N_s_m": "N s/m", "voltage_V": "V"}.get(self.level_name or "", "")
         for c, pick in groups:
             label = None if c is None else f"{c:g} {unit}".strip()
             ax_d.plot(self.displacement[pick] * 1e3, self.force[pick], label=label)
@@ -75,15 +75,18 @@ class DynoResult:
 def dyno(element: str = _ELEMENT, *, system: str = _SYSTEM, amplitude: float | None = None,
          frequency: float | None = None, cycles: float | None = None, points: int | None = None,
          levels: Any = None, vehicle: Any = None, c_min: float | None = None, c_max: float | None = None,
-         damper_table: Any = None, spring_table: Any = None) -> DynoResult:
-    """A dyno test: ``element`` (``"damper"``, ``"spring"`` or ``"variable-damper"``) driven
+         damper_table: Any = None, spring_table: Any = None, mr_damper: str | None = None) -> DynoResult:
+    """A dyno test: ``element`` (``"damper"``, ``"spring"``, ``"variable-damper"`` or
+    ``"mr-damper"``) driven
     through the stroke ``x = amplitude sin(2 pi frequency t)`` for ``cycles`` cycles of ``points``
     samples (the core's defaults: 50 mm, 1.5 Hz, one cycle of 200), as ``qvm-cli device``.
 
     The element follows ``system``'s laws (``"passive-linear"``: Eq. 7-9, else Eq. 12-14) of
     ``vehicle``, or the measured ``damper_table`` / ``spring_table`` (as :func:`simulate` takes
     them). A variable damper runs at each of ``levels`` (damping, N s/m; default its range's
-    ends ``c_min``, ``c_max``). ``DynoResult.plot()`` draws the loops.
+    ends ``c_min``, ``c_max``), the MR damper ``mr_damper`` (``"bouc-wen"`` or ``"tanh"``) at
+    each of ``levels`` (voltage, V; default 0 and its largest), from rest. ``DynoResult.plot()``
+    draws the loops.
 
     Examples
     --------
@@ -93,8 +96,8 @@ def dyno(element: str = _ELEMENT, *, system: str = _SYSTEM, amplitude: float | N
     """
     if not isinstance(element, str):
         raise TypeError(f"element must be a name ({', '.join(DYNO_ELEMENTS)}), got {type(element).__name__}")
-    run = {k: v for k, v in (("vehicle", vehicle), ("damper_table", damper_table), ("spring_table", spring_table))
-           if v is not None}
+    run = {k: v for k, v in (("vehicle", vehicle), ("damper_table", damper_table), ("spring_table", spring_table),
+                             ("mr_damper", mr_damper)) if v is not None}
     kw: dict[str, Any] = {}
     for k, v in (("c_min", c_min), ("c_max", c_max)):
         if v is not None:

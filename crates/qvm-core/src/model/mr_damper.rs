@@ -128,7 +128,7 @@ impl TanhModel {
 
     /// `v0` least-squares fitted to [`BoucWen::SPENCER_1997`]'s loops of the default dyno
     /// stroke at 0 and 2.25 V (`benchmarks/mr_fit.py`), m/s.
-    pub const V0_OF_SPENCER_1997: f64 = 0.02;
+    pub const V0_OF_SPENCER_1997: f64 = 0.0387;
 
     /// `F = F0 + u F1` at `(d, v)`: the parts `(F0, F1)`.
     #[inline(always)]
