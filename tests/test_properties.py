@@ -51,7 +51,8 @@ QUICK = {"t_end": 0.05, "max_steps": 20_000}
 SIMULATE_KEYWORDS = ["bs", "bu", "t_end", "dt_out", "rtol", "atol", "alpha", "lag", "force_limit",
                      "sample_rate", "max_step", "first_step", "max_steps", "y0", "road", "vehicle",
                      "tire_contact", "controller", "low_damping", "breakpoints", "law", "c_min", "c_max",
-                     "damper_table", "spring_table", "bump_stop", "rebound_stop", *qvm_rs.LAW_PARAMETERS]
+                     "damper_table", "spring_table", "bump_stop", "rebound_stop", "mr_damper", "mr_voltage",
+                     *qvm_rs.LAW_PARAMETERS]
 
 
 @SETTINGS
@@ -451,15 +452,18 @@ def test_a_callable_profile_applies_or_refuses_what_it_returns(height, speed):
 
 
 DYNO_KEYWORDS = ["amplitude", "frequency", "cycles", "points", "levels", "vehicle", "c_min", "c_max", "system",
-                 "damper_table", "spring_table"]
+                 "damper_table", "spring_table", "mr_damper"]
 
 
 @SETTINGS
 @given(name=st.sampled_from(DYNO_KEYWORDS), value=ANY, element=st.sampled_from(list(qvm_rs.DYNO_ELEMENTS)))
 def test_the_dyno_applies_or_refuses_any_keyword(name, value, element):
+    # The MR damper's element needs its damper; a keyword that conflicts with it may be refused
+    # under either name.
+    mr = {"mr_damper": "tanh"} if element == "mr-damper" and name != "mr_damper" else {}
     try:
-        r = qvm_rs.dyno(element, **{name: value})
+        r = qvm_rs.dyno(element, **mr, **{name: value})
     except Exception as err:  # noqa: BLE001 - the property is about which exceptions
-        _check_raised(err, name)
+        _check_raised(err, name, *mr)
         return
     assert np.isfinite(r.force).all() and np.isfinite(r.velocity).all()

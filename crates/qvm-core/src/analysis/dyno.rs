@@ -103,6 +103,13 @@ impl Default for Stroke {
 impl Stroke {
     /// The most samples a test keeps.
     pub const MAX_SAMPLES: f64 = 1e7;
+    /// The largest amplitude, m.
+    pub const MAX_AMPLITUDE: f64 = 10.0;
+    /// The largest peak velocity, m/s.
+    pub const MAX_VELOCITY: f64 = 100.0;
+    /// The most stroke `4 A cycles` an MR damper is driven through, m: each metre of
+    /// Bouc–Wen stroke costs the explicit solver about 3e4 steps (benchmarks/mr_damper.md).
+    pub const MAX_MR_TRAVEL: f64 = 20.0;
 
     /// The peak velocity `2π f A`, m/s.
     pub fn peak_velocity(&self) -> f64 {
@@ -113,6 +120,24 @@ impl Stroke {
     pub fn validated(self) -> Result<Self> {
         require_positive("amplitude", self.amplitude)?;
         require_positive("frequency", self.frequency)?;
+        if self.amplitude > Self::MAX_AMPLITUDE {
+            return Err(QvmError::invalid(
+                "amplitude",
+                self.amplitude,
+                "must be at most 10 m (a suspension's stroke)",
+            ));
+        }
+        if self.peak_velocity() > Self::MAX_VELOCITY {
+            return Err(QvmError::invalid(
+                "frequency",
+                self.frequency,
+                &format!(
+                    "gives a peak velocity 2 pi f A = {} m/s, more than the {} m/s a dyno test drives: a lower frequency or amplitude",
+                    crate::error::readable(self.peak_velocity()),
+                    Self::MAX_VELOCITY
+                ),
+            ));
+        }
         require_positive("cycles", self.cycles)?;
         if self.cycles > 1e4 {
             return Err(QvmError::invalid(
@@ -276,6 +301,18 @@ pub fn dyno(
                             .into(),
                 });
             };
+            let travel = 4.0 * stroke.amplitude * stroke.cycles;
+            if travel > Stroke::MAX_MR_TRAVEL {
+                return Err(QvmError::invalid(
+                    "cycles",
+                    stroke.cycles,
+                    &format!(
+                        "drives the MR damper through {} m of stroke (4 A cycles), more than its dyno test follows ({} m; each metre of its Bouc-Wen states costs about 3e4 solver steps): fewer cycles or a smaller amplitude",
+                        crate::error::readable(travel),
+                        Stroke::MAX_MR_TRAVEL
+                    ),
+                ));
+            }
             let given = if levels.is_empty() {
                 vec![0.0, mr.max_voltage]
             } else {

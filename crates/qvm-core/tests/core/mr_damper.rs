@@ -146,3 +146,34 @@ fn the_mr_damper_is_refused_where_it_does_not_fit() {
         "no linear model holds it"
     );
 }
+
+#[test]
+fn the_dyno_refuses_a_stroke_it_cannot_drive() {
+    let cfg = on_mr(SystemKind::Passive, "bouc-wen", 0.0);
+    let long = Stroke {
+        cycles: 101.0,
+        ..Stroke::default()
+    };
+    let e = dyno(&cfg, DynoElement::MrDamper, long, &[]).unwrap_err();
+    assert_eq!(e.field(), "cycles", "{e}");
+    // Every element: a stroke beyond a suspension's, or too fast for a dyno.
+    for stroke in [
+        Stroke {
+            amplitude: 11.0,
+            ..Stroke::default()
+        },
+        Stroke {
+            frequency: 400.0,
+            ..Stroke::default()
+        },
+    ] {
+        let e = dyno(
+            &SimulationConfig::default(),
+            DynoElement::Damper,
+            stroke,
+            &[],
+        )
+        .unwrap_err();
+        assert!(["amplitude", "frequency"].contains(&e.field()), "{e}");
+    }
+}
