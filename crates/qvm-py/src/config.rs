@@ -89,7 +89,8 @@ pub fn config(
             ))
         }
         (Some(name), v) => {
-            let mut mr = MrDamper::named(name).map_err(value_error)?;
+            let mut mr = MrDamper::named(name)
+                .map_err(|e| PyValueError::new_err(format!("mr_damper: {e}")))?;
             if let Some(v) = v {
                 mr.voltage = v;
             }

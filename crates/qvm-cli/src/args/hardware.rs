@@ -68,7 +68,8 @@ impl HardwareArgs {
         let Some(name) = &self.mr_damper else {
             return Ok(None);
         };
-        let mut mr = MrDamper::named(name).map_err(|e| usage(&e))?;
+        let mut mr = MrDamper::named(name)
+            .map_err(|e| CliError::Usage(format!("invalid --mr-damper {name}: {e}")))?;
         if let Some(v) = self.mr_voltage {
             mr.voltage = v;
         }
