@@ -79,10 +79,15 @@ def scipy_run(t_eval):
                 d = y[0] - y[1]
                 mode = ("bump" if d < 0 else "rebound") if mode == "free" else "free"
                 switches.append((t0, mode))
+    # Each sample from the first segment that holds it.
     Y = np.empty((4, t_eval.size))
-    for i, t in enumerate(t_eval):
-        _, _, f = next(s for s in segments if s[0] <= t <= s[1])
-        Y[:, i] = f(t)
+    todo = np.ones(t_eval.size, bool)
+    for a, b, f in segments:
+        pick = todo & (t_eval >= a) & (t_eval <= b)
+        if pick.any():
+            Y[:, pick] = f(t_eval[pick])
+            todo &= ~pick
+    assert not todo.any()
     return Y, switches
 
 
@@ -195,7 +200,7 @@ def test_each_axle_reports_its_stops_contacts():
         assert axle["stops"]["bump"]["episodes"] > 0 and axle["stops"]["rebound"]["episodes"] == 0
     plain = qvm_rs.simulate("passive", model="half-car")
     assert plain.front["stops"]["bump"] == {"episodes": 0, "total_time": 0.0, "first_time": None,
-                                            "peak_penetration": 0.0, "peak_energy": 0.0}
+                                            "peak_penetration": 0.0, "peak_energy": 0.0, "dissipated": 0.0}
     e = max(0.0, float(np.max(-h.front_suspension_travel - 0.02)))
     assert h.front["stops"]["bump"]["peak_penetration"] == e > 0
     assert h.front["stops"]["bump"]["peak_energy"] == pytest.approx(0.5 * 2e5 * e**2, rel=1e-14)
@@ -213,3 +218,31 @@ def test_a_linearisation_refuses_the_stops():
         qvm_rs.frequency_response("passive-linear", bump_stop=(0.02, 2e5))
     with pytest.raises(ValueError, match="rebound_stop: acts beyond its gap"):
         qvm_rs.half_car_linearisation(rebound_stop=(0.02, 2e5))
+
+
+def test_the_energy_a_stop_dissipates_is_scipys():
+    """The work done on each stop less the elastic energy it keeps: its damping's dissipation,
+    against the same integral over scipy's solution on a grid ten times finer than qvm's."""
+    r = qvm_run(dt_out=1e-4)
+    t = np.linspace(0.0, 4.0, 200_001)
+    Y, _ = scipy_run(t)
+    d, v = Y[0] - Y[1], Y[2] - Y[3]
+    for side, stop in (("bump", BUMP), ("rebound", REBOUND)):
+        e, rate = (-d - stop["gap"], -v) if side == "bump" else (d - stop["gap"], v)
+        engaged = e > 0
+        power = np.where(engaged, np.maximum(0.0, stop["k1"] * e + stop["k3"] * e**3 + stop["damping"] * rate) * rate,
+                         0.0)
+        held = stop["k1"] * max(e[-1], 0) ** 2 / 2 + stop["k3"] * max(e[-1], 0) ** 4 / 4
+        expected = np.trapezoid(power, t) - held
+        got = r.stops[side]["dissipated"]
+        if stop["damping"] > 0:
+            assert expected > 1.0
+            assert got == pytest.approx(expected, rel=3e-3)
+        else:
+            # An undamped stop gives back what it takes.
+            assert abs(got) < 1e-5 * r.stops[side]["peak_energy"]
+            assert abs(expected) < 1e-5 * r.stops[side]["peak_energy"]
+    # At the default output step (1 ms) the trapezoids straddle the damping's jump at each
+    # engagement: within 3 %.
+    coarse = qvm_rs.simulate("passive", bump_stop=BUMP, rebound_stop=REBOUND).stops["bump"]["dissipated"]
+    assert coarse == pytest.approx(r.stops["bump"]["dissipated"], rel=3e-2)

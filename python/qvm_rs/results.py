@@ -117,7 +117,7 @@ class SimulationResult:
     airborne = _field("airborne", "``episodes``, ``total_time``, ``longest`` and ``first_time`` of flights.")
     stops = _field("stops", "Each end stop's contacts (``bump``, ``rebound``): ``episodes``, ``total_time``, "
                    "``first_time``, and its deepest ``peak_penetration`` (m) over the samples with the "
-                   "``peak_energy`` (J) it holds there.")
+                   "``peak_energy`` (J) it holds there, and the energy it ``dissipated`` (J).")
     range_exit = _field("range_exit", "Where the tire first left the range its non-linear law holds on (None if it "
                         "did not): a run past it is not physical.")
     objective = _field("objective", "The objective of Eq. 24 over the time reached.")

@@ -25,7 +25,7 @@ pub fn airborne<'py>(py: Python<'py>, a: &Airborne) -> PyResult<Bound<'py, PyDic
 }
 
 /// Each stop's `episodes`, `total_time`, `first_time` of contact, and its `peak_penetration`
-/// and `peak_energy` over the samples: `bump`, `rebound`.
+/// and `peak_energy` over the samples, and the energy it `dissipated`: `bump`, `rebound`.
 pub fn stops<'py>(py: Python<'py>, s: &StopReport) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     for (side, c) in [("bump", &s.bump), ("rebound", &s.rebound)] {
@@ -35,6 +35,7 @@ pub fn stops<'py>(py: Python<'py>, s: &StopReport) -> PyResult<Bound<'py, PyDict
         e.set_item(intern!(py, "first_time"), c.first_time)?;
         e.set_item(intern!(py, "peak_penetration"), c.peak_penetration)?;
         e.set_item(intern!(py, "peak_energy"), c.peak_energy)?;
+        e.set_item(intern!(py, "dissipated"), c.dissipated)?;
         d.set_item(side, e)?;
     }
     Ok(d)

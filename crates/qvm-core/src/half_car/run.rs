@@ -187,12 +187,13 @@ where
             m[i].device == DeviceState::Sliding
         });
         let flights = intervals(report, 0.0, start[i].airborne, |m| m[i].airborne);
-        let peaks = crate::run::summary::peak_penetrations(
-            stops,
-            samples.iter().map(|s| corners(s)[i].suspension_travel),
-        );
+        let mut meter = crate::run::summary::StopMeter::new(stops);
+        for s in samples {
+            let a = &corners(s)[i];
+            meter.add(a.t, a.suspension_travel, a.body_velocity - a.wheel_velocity);
+        }
         let stops = crate::run::StopReport::of_modes(report, 0.0, start[i].stop, |m| m[i].stop)
-            .with_peaks(stops, peaks);
+            .with_samples(&meter);
         let mut effort = EffortMeter::default();
         let (mut peak_travel, mut peak_tire) = (0.0f64, 0.0f64);
         for s in samples {

@@ -218,6 +218,20 @@ impl EndStops {
         ]
     }
 
+    /// The power `[bump, rebound]` the suspension delivers into each stop at travel `d` and
+    /// rate `v`, W: the push times the penetration's rate, where the stop is engaged.
+    pub fn powers(&self, d: f64, v: f64) -> [f64; 2] {
+        let [b, r] = self.penetrations(d);
+        [
+            self.bump
+                .filter(|_| b > 0.0)
+                .map_or(0.0, |s| s.push(b, -v) * -v),
+            self.rebound
+                .filter(|_| r > 0.0)
+                .map_or(0.0, |s| s.push(r, v) * v),
+        ]
+    }
+
     /// The contact at travel `d`.
     pub fn initial(&self, d: f64) -> StopContact {
         match (self.bump, self.rebound) {

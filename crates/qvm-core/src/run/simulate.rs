@@ -27,7 +27,7 @@ pub fn simulate_with(
     let config = config.clone().validated()?;
     let car = config.model()?;
     let mut peak = 0.0f64;
-    let mut stop_peaks = [0.0f64; 2];
+    let mut stop_meter = super::summary::StopMeter::new(&config.hardware.stops);
     let mut effort = EffortMeter::default();
     let mut watch = RangeWatch::new(&config);
     let (summary, _) = solve_run(
@@ -36,8 +36,7 @@ pub fn simulate_with(
         &mut each_sample(|t, x, mode, drive| {
             let s = sample_at(&car, t, x, mode, drive);
             peak = peak.max(s.body_displacement.abs());
-            let [b, r] = config.hardware.stops.penetrations(s.suspension_travel);
-            stop_peaks = [stop_peaks[0].max(b), stop_peaks[1].max(r)];
+            stop_meter.add(t, s.suspension_travel, s.body_velocity - s.wheel_velocity);
             effort.add(&s);
             watch.check(t, s.tire_deflection);
             sink(&s)
@@ -47,7 +46,7 @@ pub fn simulate_with(
         actuator: Some(effort.finish()),
         peak_body_displacement: peak,
         range_exit: watch.exit,
-        stops: summary.stops.with_peaks(&config.hardware.stops, stop_peaks),
+        stops: summary.stops.with_samples(&stop_meter),
         ..summary
     })
 }

@@ -125,13 +125,12 @@ pub fn simulate_states(config: &SimulationConfig) -> Result<StateRun> {
     }
     let peak = peak_abs(&states[..len]);
     let stops = &config.hardware.stops;
-    let stop_peaks = super::summary::peak_penetrations(
-        stops,
-        states[..len]
-            .iter()
-            .zip(&states[len..2 * len])
-            .map(|(s, u)| s - u),
-    );
+    let mut stop_meter = super::summary::StopMeter::new(stops);
+    for (k, &tk) in t.iter().enumerate() {
+        let (z_s, z_u) = (states[k], states[len + k]);
+        let (v_s, v_u) = (states[2 * len + k], states[3 * len + k]);
+        stop_meter.add(tk, z_s - z_u, v_s - v_u);
+    }
     let mut watch = RangeWatch::new(&config);
     if watch.is_active() {
         let z_u = &states[len..2 * len];
@@ -148,7 +147,7 @@ pub fn simulate_states(config: &SimulationConfig) -> Result<StateRun> {
         summary: RunSummary {
             peak_body_displacement: peak,
             range_exit: watch.exit,
-            stops: summary.stops.with_peaks(stops, stop_peaks),
+            stops: summary.stops.with_samples(&stop_meter),
             ..summary
         },
         record: ModeRecord {

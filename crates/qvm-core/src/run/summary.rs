@@ -103,6 +103,10 @@ pub struct StopContacts {
     /// The elastic energy the stop holds at that penetration, J: what it absorbs on its
     /// hardest contact, as a bump stop is rated.
     pub peak_energy: f64,
+    /// The energy the stop took out of the suspension over the samples, J: the work done on
+    /// it (trapezoids over the samples) less the elastic energy it holds at the last one,
+    /// what its damping dissipated.
+    pub dissipated: f64,
 }
 
 impl StopContacts {
@@ -117,6 +121,7 @@ impl StopContacts {
             first_time: during.first().map(|f| f.0),
             peak_penetration: 0.0,
             peak_energy: 0.0,
+            dissipated: 0.0,
         }
     }
 }
@@ -141,29 +146,61 @@ impl StopReport {
         }
     }
 
-    /// With the deepest penetrations `[bump, rebound]` of `stops` over a run's samples.
-    pub(crate) fn with_peaks(self, stops: &crate::model::EndStops, peaks: [f64; 2]) -> Self {
-        let side = |c: StopContacts, s: Option<crate::model::EndStop>, e: f64| StopContacts {
-            peak_penetration: e,
-            peak_energy: s.map_or(0.0, |s| s.energy(e)),
+    /// With what `meter` measured of the stops over a run's samples.
+    pub(crate) fn with_samples(self, meter: &StopMeter) -> Self {
+        let stops = &meter.stops;
+        let side = |c: StopContacts, s: Option<crate::model::EndStop>, i: usize| StopContacts {
+            peak_penetration: meter.peaks[i],
+            peak_energy: s.map_or(0.0, |s| s.energy(meter.peaks[i])),
+            dissipated: meter.work[i] - s.map_or(0.0, |s| s.energy(meter.last_penetration[i])),
             ..c
         };
         StopReport {
-            bump: side(self.bump, stops.bump, peaks[0]),
-            rebound: side(self.rebound, stops.rebound, peaks[1]),
+            bump: side(self.bump, stops.bump, 0),
+            rebound: side(self.rebound, stops.rebound, 1),
         }
     }
 }
 
-/// The deepest penetrations `[bump, rebound]` over the travels `d`.
-pub(crate) fn peak_penetrations(
-    stops: &crate::model::EndStops,
-    travels: impl Iterator<Item = f64>,
-) -> [f64; 2] {
-    travels.fold([0.0; 2], |[b, r], d| {
-        let [pb, pr] = stops.penetrations(d);
-        [b.max(pb), r.max(pr)]
-    })
+/// The stops over a run's samples `(t, d, v)`: the deepest penetrations, the work done on
+/// each (trapezoids of its power), and the penetration at the last sample; `[bump, rebound]`.
+#[derive(Debug, Clone)]
+pub(crate) struct StopMeter {
+    stops: crate::model::EndStops,
+    peaks: [f64; 2],
+    work: [f64; 2],
+    last_penetration: [f64; 2],
+    last: Option<(f64, [f64; 2])>,
+}
+
+impl StopMeter {
+    pub(crate) fn new(stops: &crate::model::EndStops) -> Self {
+        StopMeter {
+            stops: *stops,
+            peaks: [0.0; 2],
+            work: [0.0; 2],
+            last_penetration: [0.0; 2],
+            last: None,
+        }
+    }
+
+    /// The sample at `t` with travel `d` and its rate `v`.
+    #[inline]
+    pub(crate) fn add(&mut self, t: f64, d: f64, v: f64) {
+        if !self.stops.any() {
+            return;
+        }
+        let e = self.stops.penetrations(d);
+        let p = self.stops.powers(d, v);
+        for i in 0..2 {
+            self.peaks[i] = self.peaks[i].max(e[i]);
+            if let Some((t0, p0)) = self.last {
+                self.work[i] += 0.5 * (p0[i] + p[i]) * (t - t0);
+            }
+        }
+        self.last_penetration = e;
+        self.last = Some((t, p));
+    }
 }
 
 /// The end stops' contacts: bump, then rebound.

@@ -61,6 +61,10 @@ impl VehicleModel for SimulationConfig {
                 ),
                 ("bump_stop_energy_J", Stat::Value(s.stops.bump.peak_energy)),
                 (
+                    "bump_stop_dissipated_J",
+                    Stat::Value(s.stops.bump.dissipated),
+                ),
+                (
                     "rebound_stop_contacts",
                     Stat::Count(s.stops.rebound.episodes),
                 ),
@@ -72,6 +76,10 @@ impl VehicleModel for SimulationConfig {
                 (
                     "rebound_stop_energy_J",
                     Stat::Value(s.stops.rebound.peak_energy),
+                ),
+                (
+                    "rebound_stop_dissipated_J",
+                    Stat::Value(s.stops.rebound.dissipated),
                 ),
             ]));
         }
