@@ -99,6 +99,12 @@ def test_a_passive_run_at_a_fixed_voltage_is_scipys():
     force = np.array([bw_rates(zs - zu, vs - vu, u, z, y)[2] for zs, zu, vs, vu, u, z, y in ref.T])
     assert np.abs(r.device_force + force).max() < 1e-6 * np.abs(force).max()
     assert np.allclose(r.device_on, 1.0 / U_MAX)
+    # The stiff method on the same run.
+    ro = qvm_rs.simulate("passive", mr_damper="bouc-wen", mr_voltage=1.0, dt_out=0.01, t_end=3.0, rtol=1e-9,
+                         atol=1e-12, method="rodas4")
+    assert ro.success
+    assert np.abs(ro.body_displacement - ref[0]).max() < 1e-6 * peak
+    assert np.abs(ro.device_force + force).max() < 1e-6 * np.abs(force).max()
 
 
 def test_the_skyhook_commands_the_damper_through_the_tanh_inverse():
@@ -147,3 +153,14 @@ def test_refusals_name_the_field(kwargs, field):
 def test_the_half_car_refuses_the_mr_damper():
     with pytest.raises(ValueError, match="mr_damper"):
         qvm_rs.simulate("passive", model="half-car", mr_damper="tanh")
+
+
+def test_rodas4_takes_fewer_evaluations_and_refuses_events():
+    # At the default tolerance, far fewer evaluations than the explicit method.
+    dp, ro = (qvm_rs.simulate("passive", mr_damper="bouc-wen", method=m) for m in ("dopri5", "rodas4"))
+    assert ro.nfev < 0.5 * dp.nfev
+    assert ro.objective == pytest.approx(dp.objective, rel=1e-5)
+    with pytest.raises(ValueError, match="method"):
+        qvm_rs.simulate("passive", bump_stop=(0.02, 2e5), method="rodas4")
+    with pytest.raises(ValueError, match="method"):
+        qvm_rs.simulate("passive", method="radau")

@@ -346,6 +346,7 @@ def config(
     rebound_stop: list[tuple[str, float]] | None = None,
     mr_damper: str | None = None,
     mr_voltage: float | None = None,
+    method: str = ...,
 ) -> Config: ...
 def dyno(
     config: Config,

@@ -171,7 +171,7 @@ def _config(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> _core.Config:
                                 "runs through qvm_rs.simulate, objective, optimize, compare, linearisation, "
                                 "frequency_response, objective_grid, sweep and clairvoyant")
             kw[name] = _instance(name, value, Vehicle, "a qvm_rs.Vehicle")
-        elif name in ("tire_contact", "controller", "law", "plant", "mr_damper"):
+        elif name in ("tire_contact", "controller", "law", "plant", "mr_damper", "method"):
             kw[name] = _instance(name, value, str, "a name")
         elif name == "breakpoints":
             kw[name] = _instance(name, value, bool, "True or False")

@@ -45,7 +45,7 @@ fn controller(name: &str) -> PyResult<StepController> {
     force_limit=None, sample_rate=None, low_damping=None, lag=Actuator::default().lag,
     law=None, params=None, c_min=None, c_max=None, plant=qvm_core::model::Plant::default().name(),
     damper_table=None, spring_table=None, bump_stop=None, rebound_stop=None, mr_damper=None,
-    mr_voltage=None))]
+    mr_voltage=None, method=qvm_core::ode::Method::default().name()))]
 #[allow(clippy::too_many_arguments)]
 pub fn config(
     system: &str,
@@ -80,7 +80,11 @@ pub fn config(
     rebound_stop: Option<Vec<(String, f64)>>,
     mr_damper: Option<&str>,
     mr_voltage: Option<f64>,
+    method: &str,
 ) -> PyResult<PyConfig> {
+    let method: qvm_core::ode::Method = method
+        .parse()
+        .map_err(|e| PyValueError::new_err(format!("method: {e}")))?;
     let mr_damper = match (mr_damper, mr_voltage) {
         (None, None) => None,
         (None, Some(_)) => {
@@ -136,7 +140,8 @@ pub fn config(
         .atol(atol)
         .max_steps(max_steps)
         .use_breakpoints(breakpoints)
-        .controller(self::controller(controller)?);
+        .controller(self::controller(controller)?)
+        .method(method);
     if let Some(h) = max_step {
         solver = solver.max_step(h);
     }

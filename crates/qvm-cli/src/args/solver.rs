@@ -1,6 +1,7 @@
 //! The solver flags.
 
 use clap::Args;
+use qvm_core::ode::Method;
 use qvm_core::SolverOptions;
 
 /// Solver settings.
@@ -21,6 +22,14 @@ pub struct SolverArgs {
     /// Ignore the road's breakpoints (only to reproduce solvers that do; bumps may be missed).
     #[arg(long)]
     pub no_breakpoints: bool,
+    /// The integration method: dopri5 (explicit, with events) or rodas4 (L-stable Rosenbrock,
+    /// for the MR damper's stiff Bouc-Wen states; runs without events).
+    #[arg(long, default_value = Method::default().name(), value_parser = parse_method)]
+    pub method: Method,
+}
+
+fn parse_method(s: &str) -> Result<Method, String> {
+    s.parse().map_err(|e: qvm_core::QvmError| e.to_string())
 }
 
 impl SolverArgs {
@@ -29,7 +38,8 @@ impl SolverArgs {
             .rtol(self.rtol)
             .atol(self.atol)
             .max_steps(self.max_steps)
-            .use_breakpoints(!self.no_breakpoints);
+            .use_breakpoints(!self.no_breakpoints)
+            .method(self.method);
         if let Some(h) = self.max_step {
             o = o.max_step(h);
         }

@@ -119,6 +119,9 @@ where
 {
     let opts = opts.validated()?;
     problem.check(&opts)?;
+    if opts.method == super::Method::Rodas4 {
+        return super::rosenbrock::solve_to(sys, problem, &opts, sink);
+    }
     let mut run = Run::begin(sys, problem, &opts, sink);
     while run.running() {
         run.step(sys, &opts, sink);

@@ -39,6 +39,7 @@ mod output;
 mod problem;
 mod report;
 mod root;
+mod rosenbrock;
 mod tableau;
 
 pub use controller::StepController;
@@ -46,7 +47,7 @@ pub use dense::Interpolant;
 pub use driver::{solve, solve_to};
 pub(crate) use lanes::solve_lanes_on;
 pub use lanes::{solve_lanes, Lane, LaneReports, LaneSystem, LaneWidth, Occupancy, Real};
-pub use options::SolverOptions;
+pub use options::{Method, SolverOptions};
 pub use output::{output_len, GridTimes, Output, Sink};
 pub use problem::Problem;
 pub use report::{Crossing, SolverReport, SolverStats, SolverStatus, Transition};

@@ -29,6 +29,45 @@ pub struct SolverOptions {
     pub use_breakpoints: bool,
     /// A state component larger than this in magnitude ends the run as diverged.
     pub divergence_limit: f64,
+    /// The integration method.
+    pub method: Method,
+}
+
+/// The integration method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Method {
+    /// Dormand–Prince 5(4), explicit, with events (the default).
+    #[default]
+    DormandPrince,
+    /// RODAS4, the L-stable Rosenbrock method of order 4(3) for stiff devices, without events.
+    Rodas4,
+}
+
+impl Method {
+    /// Every method, the default first.
+    pub const ALL: [Method; 2] = [Method::DormandPrince, Method::Rodas4];
+
+    /// The name in the CLI and Python.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::DormandPrince => "dopri5",
+            Method::Rodas4 => "rodas4",
+        }
+    }
+}
+
+impl std::str::FromStr for Method {
+    type Err = QvmError;
+    fn from_str(s: &str) -> Result<Self> {
+        Method::ALL
+            .into_iter()
+            .find(|m| m.name() == s)
+            .ok_or_else(|| QvmError::UnknownName {
+                kind: "method".into(),
+                name: s.into(),
+                expected: Method::ALL.map(Method::name).join(", "),
+            })
+    }
 }
 
 impl Default for SolverOptions {
@@ -42,6 +81,7 @@ impl Default for SolverOptions {
             controller: StepController::Integral,
             use_breakpoints: true,
             divergence_limit: 1e6,
+            method: Method::DormandPrince,
         }
     }
 }
@@ -75,6 +115,11 @@ impl SolverOptions {
     /// Set the controller.
     pub fn controller(mut self, controller: StepController) -> Self {
         self.controller = controller;
+        self
+    }
+    /// Set the method.
+    pub fn method(mut self, method: Method) -> Self {
+        self.method = method;
         self
     }
     /// Land on breakpoints (default) or ignore them.

@@ -59,6 +59,7 @@ fn lane_run(config: &SimulationConfig) -> Option<SimulationConfig> {
         .ok()
         .filter(|r| r.actuator.lag == 0.0 || !r.system.uses_gains())
         .filter(|r| r.hardware.mr_damper.is_none())
+        .filter(|r| r.solver.method == crate::ode::Method::DormandPrince)
 }
 
 /// The lanes of a batch from those `given` (the core's default when none): a width given

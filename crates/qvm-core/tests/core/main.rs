@@ -18,6 +18,7 @@ mod model_registry;
 mod models;
 mod mr_damper;
 mod optimize;
+mod rosenbrock;
 mod semi_active;
 mod solver;
 mod states;
