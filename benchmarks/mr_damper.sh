@@ -13,7 +13,12 @@ for args in "--system passive" \
   "--system passive --mr-damper tanh --mr-voltage 2.25" \
   "--system semi-active" \
   "--system semi-active --mr-damper bouc-wen" \
-  "--system semi-active --mr-damper tanh"; do
+  "--system semi-active --mr-damper tanh" \
+  "--system passive --method rodas4" \
+  "--system passive --mr-damper bouc-wen --method rodas4" \
+  "--system passive --mr-damper bouc-wen --mr-voltage 2.25 --method rodas4" \
+  "--system semi-active --mr-damper bouc-wen --method rodas4" \
+  "--system semi-active --mr-damper tanh --method rodas4"; do
   n=$("$cli" simulate $args --stats 2>&1 >/dev/null | grep -oE 'nfev=[0-9]+' | cut -d= -f2)
   echo "\"$args\",$n,$(python3 -c "print(f'{$n/$base:.1f}')")"
 done
