@@ -52,7 +52,7 @@ SIMULATE_KEYWORDS = ["bs", "bu", "t_end", "dt_out", "rtol", "atol", "alpha", "la
                      "sample_rate", "max_step", "first_step", "max_steps", "y0", "road", "vehicle",
                      "tire_contact", "controller", "low_damping", "breakpoints", "law", "c_min", "c_max",
                      "damper_table", "spring_table", "bump_stop", "rebound_stop", "mr_damper", "mr_voltage",
-                     *qvm_rs.LAW_PARAMETERS]
+                     "method", *qvm_rs.LAW_PARAMETERS]
 
 
 @SETTINGS

@@ -95,9 +95,7 @@ pub fn config(
         (Some(name), v) => {
             let mut mr = MrDamper::named(name)
                 .map_err(|e| PyValueError::new_err(format!("mr_damper: {e}")))?;
-            if let Some(v) = v {
-                mr.voltage = v;
-            }
+            mr.voltage = v;
             Some(mr.validated().map_err(value_error)?)
         }
     };

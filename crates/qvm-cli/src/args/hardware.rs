@@ -70,9 +70,7 @@ impl HardwareArgs {
         };
         let mut mr = MrDamper::named(name)
             .map_err(|e| CliError::Usage(format!("invalid --mr-damper {name}: {e}")))?;
-        if let Some(v) = self.mr_voltage {
-            mr.voltage = v;
-        }
+        mr.voltage = self.mr_voltage;
         mr.validated().map(Some).map_err(|e| usage(&e))
     }
 }

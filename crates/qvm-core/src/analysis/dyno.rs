@@ -240,6 +240,11 @@ pub fn dyno(
             "the MR damper applies to the mr-damper",
         ),
         (
+            "mr_voltage",
+            h.mr_damper.is_some_and(|m| m.voltage.is_some()),
+            "the MR damper's fixed voltage is a passive run's; the dyno's levels set its voltage",
+        ),
+        (
             "bump_stop",
             h.stops.bump.is_some(),
             "a stop acts in a run (simulate), not on the dyno",

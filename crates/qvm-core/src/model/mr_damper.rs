@@ -217,8 +217,9 @@ pub struct MrDamper {
     pub max_voltage: f64,
     /// The filter's rate `η`, 1/s (Spencer et al.'s 190 1/s: a 5.3 ms time constant).
     pub lag_rate: f64,
-    /// The fixed voltage of a passive run, V (a law commands it otherwise).
-    pub voltage: f64,
+    /// The fixed voltage of a passive run where given, V ([`MrDamper::VOLTAGE`] where not; a
+    /// law commands it otherwise).
+    pub voltage: Option<f64>,
 }
 
 impl MrDamper {
@@ -238,7 +239,7 @@ impl MrDamper {
             inverse: TanhModel::of_bouc_wen(&BoucWen::SPENCER_1997),
             max_voltage: Self::MAX_VOLTAGE,
             lag_rate: Self::LAG_RATE,
-            voltage: Self::VOLTAGE,
+            voltage: None,
         })
     }
 
@@ -247,11 +248,12 @@ impl MrDamper {
         let field = |f: &str| format!("mr_damper.{f}");
         require_positive(&field("max_voltage"), self.max_voltage)?;
         require_positive(&field("lag_rate"), self.lag_rate)?;
-        require_non_negative(&field("voltage"), self.voltage)?;
-        if self.voltage > self.max_voltage {
+        let voltage = self.fixed_voltage();
+        require_non_negative(&field("voltage"), voltage)?;
+        if voltage > self.max_voltage {
             return Err(QvmError::invalid(
                 &field("voltage"),
-                self.voltage,
+                voltage,
                 &format!(
                     "must not exceed max_voltage = {} V",
                     crate::error::readable(self.max_voltage)
@@ -259,6 +261,11 @@ impl MrDamper {
             ));
         }
         Ok(self)
+    }
+
+    /// The voltage of a passive run, V.
+    pub fn fixed_voltage(&self) -> f64 {
+        self.voltage.unwrap_or(Self::VOLTAGE)
     }
 
     /// The state at rest at travel `d` with the voltage `u`.
@@ -334,7 +341,12 @@ mod tests {
     #[test]
     fn refusals_name_the_field() {
         let mr = MrDamper::named("tanh").unwrap();
-        let e = MrDamper { voltage: 3.0, ..mr }.validated().unwrap_err();
+        let e = MrDamper {
+            voltage: Some(3.0),
+            ..mr
+        }
+        .validated()
+        .unwrap_err();
         assert!(e.to_string().contains("mr_damper.voltage"), "{e}");
         let e = MrDamper {
             lag_rate: 0.0,

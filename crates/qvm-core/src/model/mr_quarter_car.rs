@@ -41,7 +41,7 @@ impl<R: Road + ?Sized, L: ControlLaw> MrQuarterCar<'_, '_, R, L> {
     #[inline(always)]
     pub fn command(&self, x: &State, mode: Mode, road_height: f64) -> f64 {
         if self.passive {
-            return self.damper.voltage;
+            return self.damper.fixed_voltage();
         }
         // The law's force on the body; the damper resists with its opposite.
         let wanted = -self.car.commanded_force(x, mode, road_height);

@@ -63,7 +63,7 @@ fn rms_norm<const N: usize>(x: &SVector<f64, N>) -> f64 {
 
 /// Hairer's starting-step rule, as scipy's `select_initial_step` (order 4, one evaluation),
 /// from `(t0, y0)` with derivative `f0` in `mode`.
-fn initial_step<S: OdeSystem<N>, const N: usize>(
+pub(super) fn initial_step<S: OdeSystem<N>, const N: usize>(
     sys: &S,
     mode: S::Mode,
     (t0, y0, f0): (f64, &SVector<f64, N>, &SVector<f64, N>),

@@ -178,6 +178,13 @@ impl SolverOptions {
             }
         }
         require_positive("divergence_limit", self.divergence_limit)?;
+        if self.method == Method::Rodas4 && self.controller != StepController::Integral {
+            return Err(QvmError::Inconsistent {
+                field: "controller".into(),
+                reason: "applies to dopri5; rodas4 has its own step control (the error's 4th root)"
+                    .into(),
+            });
+        }
         Ok(self)
     }
 }

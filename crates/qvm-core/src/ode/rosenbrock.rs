@@ -2,8 +2,8 @@
 //! Wanner (Solving ODEs II, §IV.7; the coefficients of their rodas.f), for stiff devices (the
 //! MR damper's Bouc–Wen states): the exact Jacobian by forward differences each step, its time
 //! derivative for the non-autonomous road. It lands on breakpoints and the output grid (cubic
-//! Hermite dense output) and follows the monitor's sign; it does not locate guards, and a
-//! system with guards is refused.
+//! Hermite dense output) and follows the monitor's sign (probed at quarters of each step); it
+//! does not locate guards, and a system with guards is refused.
 
 use super::output::OutputGrid;
 use super::{Crossing, OdeSystem, Output, Problem, SolverOptions, SolverReport, SolverStats};
@@ -136,10 +136,13 @@ where
     let mut negative = monitor_start.is_some_and(|g| g < 0.0);
     let mut crossings = Vec::new();
     let mut quadrature = 0.0;
-    let mut h = opts
-        .first_step
-        .unwrap_or(1e-4 * (problem.t_end - t))
-        .min(opts.max_step);
+    let mut h = match opts.first_step {
+        Some(h) => h,
+        None => {
+            stats.nfev += 1;
+            super::driver::initial_step(sys, mode, (t, &y, &f), problem.t_end, opts)
+        }
+    };
     let mut rejected = false;
     let mut jacobian: Option<(SMatrix<f64, N, N>, SVector<f64, N>)> = None;
     while status.is_success() && t < problem.t_end {
@@ -264,24 +267,36 @@ where
             let fg = rhs(tg, &yg, &mut stats);
             quadrature += half * sys.integrand(tg, &yg, &fg, mode);
         }
-        // The monitor's sign changes, located by bisection on the interpolant.
-        if let Some(g_new) = sys.monitor(t_new, &y_new, mode) {
-            if (g_new < 0.0) != negative {
-                let (mut a, mut b) = (t, t_new);
-                for _ in 0..60 {
-                    let m = 0.5 * (a + b);
-                    let gm = sys.monitor(m, &step.at(m), mode).unwrap_or(0.0);
-                    if (gm < 0.0) == negative {
-                        a = m;
-                    } else {
-                        b = m;
+        // The monitor's sign changes: probed at quarters of the step (so that a brief excursion
+        // inside a long step is seen), each located by bisection on the interpolant.
+        if monitor_start.is_some() {
+            let mut left = t;
+            for q in 1..=4 {
+                let tau = if q == 4 {
+                    t_new
+                } else {
+                    t + 0.25 * q as f64 * (t_new - t)
+                };
+                let y_tau = if q == 4 { y_new } else { step.at(tau) };
+                let g = sys.monitor(tau, &y_tau, mode).unwrap_or(0.0);
+                if (g < 0.0) != negative {
+                    let (mut a, mut b) = (left, tau);
+                    for _ in 0..60 {
+                        let m = 0.5 * (a + b);
+                        let gm = sys.monitor(m, &step.at(m), mode).unwrap_or(0.0);
+                        if (gm < 0.0) == negative {
+                            a = m;
+                        } else {
+                            b = m;
+                        }
                     }
+                    negative = g < 0.0;
+                    crossings.push(Crossing {
+                        t: b,
+                        downward: negative,
+                    });
                 }
-                negative = g_new < 0.0;
-                crossings.push(Crossing {
-                    t: b,
-                    downward: negative,
-                });
+                left = tau;
             }
         }
         let h_done = t_new - t;

@@ -55,7 +55,7 @@ pub(super) fn check_applies(config: &SimulationConfig) -> Result<()> {
     match config.system {
         SystemKind::Passive | SystemKind::PassiveLinear => {}
         SystemKind::SemiActive => {
-            if mr.voltage != MrDamper::VOLTAGE {
+            if mr.voltage.is_some() {
                 return refuse(
                     "mr_damper.voltage",
                     format!(

@@ -270,6 +270,10 @@ impl SimulationConfig {
                 .filter(|k| !(damping(k) || spring(k) && self.hardware.spring.is_some())),
         );
         let damper = form.fields().iter().copied().filter(|k| damping(k));
+        if self.hardware.mr_damper.is_some() {
+            // The MR damper replaces the passive damper and the variable damper.
+            return fields;
+        }
         match self.device() {
             Device::PassiveDamper | Device::Dissipative if self.hardware.damper.is_some() => {}
             Device::PassiveDamper | Device::Dissipative => fields.extend(damper),

@@ -104,8 +104,8 @@ pub struct StopContacts {
     /// hardest contact, as a bump stop is rated.
     pub peak_energy: f64,
     /// The energy the stop took out of the suspension over the samples, J: the work done on
-    /// it (trapezoids over the samples) less the elastic energy it holds at the last one,
-    /// what its damping dissipated.
+    /// it (trapezoids over the samples) less the elastic energy it gained from the first sample
+    /// to the last, what its damping dissipated.
     pub dissipated: f64,
 }
 
@@ -152,7 +152,10 @@ impl StopReport {
         let side = |c: StopContacts, s: Option<crate::model::EndStop>, i: usize| StopContacts {
             peak_penetration: meter.peaks[i],
             peak_energy: s.map_or(0.0, |s| s.energy(meter.peaks[i])),
-            dissipated: meter.work[i] - s.map_or(0.0, |s| s.energy(meter.last_penetration[i])),
+            dissipated: meter.work[i]
+                - s.map_or(0.0, |s| {
+                    s.energy(meter.last_penetration[i]) - s.energy(meter.first_penetration[i])
+                }),
             ..c
         };
         StopReport {
@@ -169,6 +172,7 @@ pub(crate) struct StopMeter {
     stops: crate::model::EndStops,
     peaks: [f64; 2],
     work: [f64; 2],
+    first_penetration: [f64; 2],
     last_penetration: [f64; 2],
     last: Option<(f64, [f64; 2])>,
 }
@@ -179,6 +183,7 @@ impl StopMeter {
             stops: *stops,
             peaks: [0.0; 2],
             work: [0.0; 2],
+            first_penetration: [0.0; 2],
             last_penetration: [0.0; 2],
             last: None,
         }
@@ -192,6 +197,9 @@ impl StopMeter {
         }
         let e = self.stops.penetrations(d);
         let p = self.stops.powers(d, v);
+        if self.last.is_none() {
+            self.first_penetration = e;
+        }
         for i in 0..2 {
             self.peaks[i] = self.peaks[i].max(e[i]);
             if let Some((t0, p0)) = self.last {

@@ -10,7 +10,7 @@ fn on_mr(system: SystemKind, model: &str, voltage: f64) -> SimulationConfig {
         system,
         hardware: Hardware {
             mr_damper: Some(MrDamper {
-                voltage,
+                voltage: (voltage != 0.0).then_some(voltage),
                 ..MrDamper::named(model).unwrap()
             }),
             ..Hardware::default()
@@ -145,6 +145,15 @@ fn the_mr_damper_is_refused_where_it_does_not_fit() {
         "mr_damper",
         "no linear model holds it"
     );
+}
+
+#[test]
+fn the_mr_damper_reads_no_passive_damping_and_the_dyno_no_fixed_voltage() {
+    let cfg = on_mr(SystemKind::Passive, "bouc-wen", 0.0);
+    assert!(cfg.vehicle_fields().iter().all(|k| !k.starts_with("csh")));
+    let fixed = on_mr(SystemKind::Passive, "bouc-wen", 1.0);
+    let e = dyno(&fixed, DynoElement::MrDamper, Stroke::default(), &[]).unwrap_err();
+    assert_eq!(e.field(), "mr_voltage", "{e}");
 }
 
 #[test]

@@ -110,3 +110,34 @@ fn rodas4_refuses_a_run_with_events() {
     let e = objective(&cfg).unwrap_err();
     assert_eq!(e.field(), "method", "{e}");
 }
+
+#[test]
+fn rodas4_finds_the_contact_losses_dormand_prince_finds() {
+    // A heavy wheel on the stiff damper leaves the road's contact (bilateral tire: F_z < 0).
+    let mut cfg = SimulationConfig {
+        system: SystemKind::Passive,
+        vehicle: qvm_core::Vehicle {
+            mu: 80.0,
+            ..qvm_core::Vehicle::paper()
+        },
+        hardware: Hardware {
+            mr_damper: Some(MrDamper {
+                voltage: Some(2.25),
+                ..MrDamper::named("bouc-wen").unwrap()
+            }),
+            ..Hardware::default()
+        },
+        ..Default::default()
+    };
+    let explicit = objective(&cfg).unwrap().contact_loss;
+    cfg.solver = cfg.solver.method(Method::Rodas4);
+    let stiff = objective(&cfg).unwrap().contact_loss;
+    assert!(explicit.episodes > 0);
+    assert_eq!(stiff.episodes, explicit.episodes);
+    assert!((stiff.total_time - explicit.total_time).abs() < 1e-6);
+    // Its own step control: the PI controller is dopri5's.
+    cfg.solver = cfg
+        .solver
+        .controller(qvm_core::ode::StepController::ProportionalIntegral { beta: 0.04 });
+    assert_eq!(objective(&cfg).unwrap_err().field(), "controller");
+}
