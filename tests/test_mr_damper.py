@@ -138,9 +138,9 @@ def test_the_energy_account_of_a_run():
 
 @pytest.mark.parametrize(("kwargs", "field"), [
     ({"system": "active", "mr_damper": "tanh"}, "mr_damper"),
-    ({"system": "semi-active", "mr_damper": "tanh", "mr_voltage": 1.0}, "mr_damper.voltage"),
+    ({"system": "semi-active", "mr_damper": "tanh", "mr_voltage": 1.0}, "mr_voltage"),
     ({"system": "semi-active", "law": "skyhook-on-off", "mr_damper": "tanh"}, "mr_damper"),
-    ({"system": "passive", "mr_damper": "tanh", "mr_voltage": 3.0}, "mr_damper.voltage"),
+    ({"system": "passive", "mr_damper": "tanh", "mr_voltage": 3.0}, "mr_voltage"),
     ({"system": "passive", "mr_voltage": 1.0}, "mr_voltage"),
     ({"system": "passive", "mr_damper": "bingham"}, "MR damper model"),
     ({"system": "semi-active", "mr_damper": "tanh", "lag": 0.01}, "lag"),

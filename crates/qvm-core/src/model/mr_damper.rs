@@ -229,8 +229,6 @@ impl MrDamper {
     pub const LAG_RATE: f64 = 190.0;
     /// The voltage of a passive run when none is given, V: the damper unpowered.
     pub const VOLTAGE: f64 = 0.0;
-    /// The fields of its settings, as every front end names them.
-    pub const FIELDS: [&'static str; 4] = ["model", "voltage", "max_voltage", "lag_rate"];
 
     /// The damper of model `name` with the published range and filter.
     pub fn named(name: &str) -> Result<MrDamper> {
@@ -249,10 +247,11 @@ impl MrDamper {
         require_positive(&field("max_voltage"), self.max_voltage)?;
         require_positive(&field("lag_rate"), self.lag_rate)?;
         let voltage = self.fixed_voltage();
-        require_non_negative(&field("voltage"), voltage)?;
+        // The fixed voltage is a front end's own input (`mr_voltage`).
+        require_non_negative("mr_voltage", voltage)?;
         if voltage > self.max_voltage {
             return Err(QvmError::invalid(
-                &field("voltage"),
+                "mr_voltage",
                 voltage,
                 &format!(
                     "must not exceed max_voltage = {} V",
@@ -347,7 +346,7 @@ mod tests {
         }
         .validated()
         .unwrap_err();
-        assert!(e.to_string().contains("mr_damper.voltage"), "{e}");
+        assert!(e.to_string().contains("mr_voltage"), "{e}");
         let e = MrDamper {
             lag_rate: 0.0,
             ..mr

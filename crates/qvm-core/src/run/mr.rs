@@ -57,7 +57,7 @@ pub(super) fn check_applies(config: &SimulationConfig) -> Result<()> {
         SystemKind::SemiActive => {
             if mr.voltage.is_some() {
                 return refuse(
-                    "mr_damper.voltage",
+                    "mr_voltage",
                     format!(
                         "is the fixed command of a passive run; on the semi-active system the {} law commands the damper",
                         config.law.info.name
@@ -99,6 +99,20 @@ pub(super) fn check_applies(config: &SimulationConfig) -> Result<()> {
         );
     }
     Ok(())
+}
+
+/// A comparison's run of one system keeps the MR damper where it fits, as a damper table: the
+/// passive systems at its fixed voltage, the semi-active one under its law; an actuator
+/// system runs its actuator.
+pub(super) fn keep_where_it_fits(config: &mut SimulationConfig) {
+    let Some(mr) = config.hardware.mr_damper.as_mut() else {
+        return;
+    };
+    match config.system {
+        SystemKind::Passive | SystemKind::PassiveLinear => {}
+        SystemKind::SemiActive => mr.voltage = None,
+        _ => config.hardware.mr_damper = None,
+    }
 }
 
 /// The semi-active laws that ask for a force (not an on-off switch), by name.

@@ -304,6 +304,7 @@ impl SimulationConfig {
             ..self.clone()
         };
         cfg.keep_damper_table_where_it_fits();
+        super::mr::keep_where_it_fits(&mut cfg);
         cfg
     }
 

@@ -118,10 +118,7 @@ fn the_mr_damper_is_refused_where_it_does_not_fit() {
         assert_eq!(e.field(), field, "{e}");
     };
     refused(on_mr(SystemKind::Active, "tanh", 0.0), "mr_damper");
-    refused(
-        on_mr(SystemKind::SemiActive, "tanh", 1.0),
-        "mr_damper.voltage",
-    );
+    refused(on_mr(SystemKind::SemiActive, "tanh", 1.0), "mr_voltage");
     let mut on_off = on_mr(SystemKind::SemiActive, "tanh", 0.0);
     on_off.law = qvm_core::model::laws::choose(
         SystemKind::SemiActive,
@@ -185,4 +182,19 @@ fn the_dyno_refuses_a_stroke_it_cannot_drive() {
         .unwrap_err();
         assert!(["amplitude", "frequency"].contains(&e.field()), "{e}");
     }
+}
+
+#[test]
+fn a_comparison_keeps_the_mr_damper_where_it_fits() {
+    let cfg = on_mr(SystemKind::Passive, "tanh", 1.0);
+    assert_eq!(
+        cfg.for_system(SystemKind::Passive).hardware.mr_damper,
+        cfg.hardware.mr_damper
+    );
+    let semi = cfg.for_system(SystemKind::SemiActive);
+    assert_eq!(semi.hardware.mr_damper.unwrap().voltage, None);
+    assert!(semi.validated().is_ok());
+    let active = cfg.for_system(SystemKind::Active);
+    assert!(active.hardware.mr_damper.is_none());
+    assert!(active.validated().is_ok());
 }
