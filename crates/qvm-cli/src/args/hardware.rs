@@ -34,8 +34,9 @@ pub struct HardwareArgs {
     /// a first-order filter (docs/hardware.md).
     #[arg(long, value_name = "MODEL")]
     pub mr_damper: Option<String>,
-    /// The MR damper's fixed voltage on a passive run, V (from 0 to its 2.25 V; 0 by default).
-    #[arg(long, value_name = "V", requires = "mr_damper")]
+    #[arg(long, value_name = "V", requires = "mr_damper", help = format!(
+        "The MR damper's fixed voltage on a passive run, V (from 0 to its {} V) [default: {}]",
+        MrDamper::MAX_VOLTAGE, MrDamper::VOLTAGE))]
     pub mr_voltage: Option<f64>,
 }
 

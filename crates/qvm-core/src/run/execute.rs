@@ -8,7 +8,7 @@ use crate::model::{Mode, QuarterCar, State};
 use crate::ode::{self, OdeSystem};
 use crate::road::{Road, RoadInput};
 
-pub(super) use super::mr::{Drive, DrivenState};
+pub(super) use super::sample::{Drive, DrivenState};
 
 /// The samples of [`solve_run`] as a callback `(t, x, mode, drive) -> keep going`, for the
 /// plain, the lagged (five-state) and the MR damper's model.

@@ -1,8 +1,7 @@
 //! The discrete part of a run (its modes and an actuator lag's force) and the signals derived
 //! from the states with it.
 
-use super::mr::Drive;
-use super::sample::{sample_on_road, Sample};
+use super::sample::{sample_on_road, Drive, Sample};
 use super::spec::SimulationConfig;
 use super::summary::{ActuatorReport, EffortMeter};
 use crate::error::{QvmError, Result};

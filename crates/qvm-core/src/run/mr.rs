@@ -3,6 +3,7 @@
 
 use super::execute::summarise_solve;
 use super::modes::ModeRecord;
+use super::sample::DrivenState;
 use super::spec::SimulationConfig;
 use super::summary::RunSummary;
 use crate::error::{QvmError, Result};
@@ -11,34 +12,6 @@ use crate::model::{Actuator, Mode, MrDamper, MrQuarterCar, QuarterCar, State, Sy
 use crate::ode::{self, OdeSystem};
 use crate::road::RoadInput;
 use nalgebra::SVector;
-
-/// A sample's state with what drives the device: `[z_s, z_u, ż_s, ż_u, D, on]`.
-pub(crate) type DrivenState = SVector<f64, 6>;
-
-/// What the states do not tell about the device at a sample: the force on the body of a
-/// lagged actuator or an MR damper, and the MR damper's command as a share of its range.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Drive {
-    /// The device's force on the body, N.
-    pub(crate) force: f64,
-    /// The device's ON weight, where the state gives it.
-    pub(crate) on: Option<f64>,
-}
-
-impl Drive {
-    /// A lag's force.
-    pub(crate) fn force(force: f64) -> Drive {
-        Drive { force, on: None }
-    }
-
-    /// The force and weight of a driven state.
-    pub(crate) fn of(y: &DrivenState) -> Drive {
-        Drive {
-            force: y[4],
-            on: Some(y[5]),
-        }
-    }
-}
 
 /// Refuses an MR damper where it does not fit: it replaces the passive damper or the
 /// semi-active device, and takes a law's force through its inverse model.

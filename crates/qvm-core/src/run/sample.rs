@@ -1,8 +1,36 @@
-//! The outputs at one time sample, and their CSV columns.
+//! The outputs at one time sample, their CSV columns, and what drives the device there.
 
-use super::mr::Drive;
 use crate::model::{ControlLaw, Mode, QuarterCar, State};
 use crate::road::Road;
+use nalgebra::SVector;
+
+/// A sample's state with what drives the device: `[z_s, z_u, ż_s, ż_u, D, on]`.
+pub(crate) type DrivenState = SVector<f64, 6>;
+
+/// What the states do not tell about the device at a sample: the force on the body of a
+/// lagged actuator or an MR damper, and the MR damper's command as a share of its range.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Drive {
+    /// The device's force on the body, N.
+    pub(crate) force: f64,
+    /// The device's ON weight, where the state gives it.
+    pub(crate) on: Option<f64>,
+}
+
+impl Drive {
+    /// A lag's force.
+    pub(crate) fn force(force: f64) -> Drive {
+        Drive { force, on: None }
+    }
+
+    /// The force and weight of a driven state.
+    pub(crate) fn of(y: &DrivenState) -> Drive {
+        Drive {
+            force: y[4],
+            on: Some(y[5]),
+        }
+    }
+}
 
 /// The outputs at one time sample (docs/model.md, Outputs). Accelerations come from the model's own
 /// right-hand side; `device_force` is the force of the damper or actuator on the body (the

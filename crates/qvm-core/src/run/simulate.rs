@@ -126,7 +126,7 @@ impl crate::ode::Output<5, Mode> for Peak {
 
 impl crate::ode::Output<6, Mode> for Peak {
     #[inline]
-    fn sample(&mut self, _t: f64, y: &super::mr::DrivenState, _mode: Mode) -> bool {
+    fn sample(&mut self, _t: f64, y: &super::sample::DrivenState, _mode: Mode) -> bool {
         self.0 = self.0.max(y[0].abs());
         true
     }

@@ -126,7 +126,7 @@ pub fn simulate_states(config: &SimulationConfig) -> Result<StateRun> {
     let peak = peak_abs(&states[..len]);
     let stops = &config.hardware.stops;
     let mut stop_meter = super::summary::StopMeter::new(stops);
-    for (k, &tk) in t.iter().enumerate() {
+    for (k, &tk) in t.iter().enumerate().filter(|_| stops.any()) {
         let (z_s, z_u) = (states[k], states[len + k]);
         let (v_s, v_u) = (states[2 * len + k], states[3 * len + k]);
         stop_meter.add(tk, z_s - z_u, v_s - v_u);
