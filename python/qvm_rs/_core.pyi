@@ -347,6 +347,8 @@ def config(
     mr_damper: str | None = None,
     mr_voltage: float | None = None,
     method: str = ...,
+    damper_tables: list[tuple[list[float], list[float]]] | None = None,
+    damper_levels: list[float] | None = None,
 ) -> Config: ...
 def dyno(
     config: Config,
@@ -359,6 +361,8 @@ def dyno(
     levels: list[float] | None = None,
     c_min: float | None = None,
     c_max: float | None = None,
+    damper_tables: list[tuple[list[float], list[float]]] | None = None,
+    damper_levels: list[float] | None = None,
 ) -> dict[str, Any]: ...
 
 DYNO_ELEMENTS: list[str]

@@ -120,6 +120,15 @@ def _table(name: str, value: Any) -> tuple[list[float], list[float]]:
     return xs, fs
 
 
+def _tables(name: str, value: Any) -> list[tuple[list[float], list[float]]]:
+    """A variable damper's band: a sequence of damper tables, soft to hard, each as
+    :func:`_table` reads a ``damper_table``."""
+    if isinstance(value, (str, bytes, os.PathLike, Mapping)) or not isinstance(value, (Sequence, np.ndarray)):
+        raise TypeError(f"{name} must be a sequence of two or more damper tables, soft to hard (each as damper_table "
+                        f"takes it), got {type(value).__name__}")
+    return [_table("damper_table", t) for t in value]
+
+
 #: An end stop's values, in the order a list gives them (the core's).
 _STOP_VALUES: tuple[str, ...] = tuple(_core.END_STOP_VALUES)
 
@@ -183,6 +192,10 @@ def _config(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> _core.Config:
             kw[name] = tuple(_numbers(name, value, 2, "(c1, c2)"))
         elif name in _TABLES:
             kw[name] = _table(name, value)
+        elif name == "damper_tables":
+            kw[name] = _tables(name, value)
+        elif name == "damper_levels":
+            kw[name] = _reals(name, value)
         elif name in ("bump_stop", "rebound_stop"):
             kw[name] = _stop(name, value)
         else:

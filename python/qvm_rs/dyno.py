@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from . import _core
-from ._inputs import _config, _integer, _number, _reals
+from ._inputs import _config, _integer, _number, _reals, _tables
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -68,16 +68,18 @@ class DynoResult:
             ax.grid(alpha=0.3)
             ax.axhline(0, color="0.6", lw=0.6)
             if self.level is not None:
-                ax.legend(title="damping")
+                ax.legend(title={"damping_N_s_m": "damping", "voltage_V": "voltage"}.get(self.level_name or "",
+                                                                                       "level"))
         return ax_d, ax_v
 
 
 def dyno(element: str = _ELEMENT, *, system: str = _SYSTEM, amplitude: float | None = None,
          frequency: float | None = None, cycles: float | None = None, points: int | None = None,
          levels: Any = None, vehicle: Any = None, c_min: float | None = None, c_max: float | None = None,
-         damper_table: Any = None, spring_table: Any = None, mr_damper: str | None = None) -> DynoResult:
-    """A dyno test: ``element`` (``"damper"``, ``"spring"``, ``"variable-damper"`` or
-    ``"mr-damper"``) driven
+         damper_table: Any = None, spring_table: Any = None, mr_damper: str | None = None,
+         damper_tables: Any = None, damper_levels: Any = None) -> DynoResult:
+    """A dyno test: ``element`` (``"damper"``, ``"spring"``, ``"variable-damper"``,
+    ``"mr-damper"`` or ``"damper-band"``) driven
     through the stroke ``x = amplitude sin(2 pi frequency t)`` for ``cycles`` cycles of ``points``
     samples (the core's defaults: 50 mm, 1.5 Hz, one cycle of 200), as ``qvm-cli device``.
 
@@ -85,8 +87,9 @@ def dyno(element: str = _ELEMENT, *, system: str = _SYSTEM, amplitude: float | N
     ``vehicle``, or the measured ``damper_table`` / ``spring_table`` (as :func:`simulate` takes
     them). A variable damper runs at each of ``levels`` (damping, N s/m; default its range's
     ends ``c_min``, ``c_max``), the MR damper ``mr_damper`` (``"bouc-wen"`` or ``"tanh"``) at
-    each of ``levels`` (voltage, V; default 0 and its largest), from rest. ``DynoResult.plot()``
-    draws the loops.
+    each of ``levels`` (voltage, V; default 0 and its largest), from rest; a measured band
+    ``damper_tables`` (soft to hard, at ``damper_levels``) at each of ``levels`` (default its
+    tables' levels). ``DynoResult.plot()`` draws the loops.
 
     Examples
     --------
@@ -99,6 +102,11 @@ def dyno(element: str = _ELEMENT, *, system: str = _SYSTEM, amplitude: float | N
     run = {k: v for k, v in (("vehicle", vehicle), ("damper_table", damper_table), ("spring_table", spring_table),
                              ("mr_damper", mr_damper)) if v is not None}
     kw: dict[str, Any] = {}
+    # The band is the dyno's to drive, as c_min and c_max are (the run's law has none).
+    if damper_tables is not None:
+        kw["damper_tables"] = _tables("damper_tables", damper_tables)
+    if damper_levels is not None:
+        kw["damper_levels"] = _reals("damper_levels", damper_levels)
     for k, v in (("c_min", c_min), ("c_max", c_max)):
         if v is not None:
             kw[k] = _number(k, v)

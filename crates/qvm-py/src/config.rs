@@ -6,7 +6,7 @@ use crate::vehicle::PyVehicle;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use qvm_core::model::laws::choose;
-use qvm_core::model::{ElementTable, EndStop, EndStops, Hardware, MrDamper, TableKind};
+use qvm_core::model::{DamperBand, ElementTable, EndStop, EndStops, Hardware, MrDamper, TableKind};
 use qvm_core::road::RoadInput;
 use qvm_core::{Actuator, SimulationConfig, SolverOptions, StepController, SystemKind, Vehicle};
 
@@ -34,6 +34,24 @@ fn controller(name: &str) -> PyResult<StepController> {
     }
 }
 
+/// A variable damper's band from its tables' rows, soft to hard, at their levels.
+pub(crate) fn band(
+    tables: Option<Vec<(Vec<f64>, Vec<f64>)>>,
+    levels: Option<Vec<f64>>,
+) -> PyResult<Option<std::sync::Arc<DamperBand>>> {
+    let Some(tables) = tables else {
+        return match levels {
+            None => Ok(None),
+            Some(_) => Err(PyValueError::new_err(
+                "damper_levels: are the levels of damper_tables; give damper_tables too",
+            )),
+        };
+    };
+    DamperBand::of_rows(&tables, levels)
+        .map(|b| Some(std::sync::Arc::new(b)))
+        .map_err(value_error)
+}
+
 /// Build and validate a configuration.
 #[pyfunction]
 #[pyo3(signature = (system=qvm_core::SystemKind::DEFAULT.name(), *, bs=None, bu=None,
@@ -45,7 +63,8 @@ fn controller(name: &str) -> PyResult<StepController> {
     force_limit=None, sample_rate=None, low_damping=None, lag=Actuator::default().lag,
     law=None, params=None, c_min=None, c_max=None, plant=qvm_core::model::Plant::default().name(),
     damper_table=None, spring_table=None, bump_stop=None, rebound_stop=None, mr_damper=None,
-    mr_voltage=None, method=qvm_core::ode::Method::default().name()))]
+    mr_voltage=None, method=qvm_core::ode::Method::default().name(), damper_tables=None,
+    damper_levels=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn config(
     system: &str,
@@ -81,6 +100,8 @@ pub fn config(
     mr_damper: Option<&str>,
     mr_voltage: Option<f64>,
     method: &str,
+    damper_tables: Option<Vec<(Vec<f64>, Vec<f64>)>>,
+    damper_levels: Option<Vec<f64>>,
 ) -> PyResult<PyConfig> {
     let method: qvm_core::ode::Method = method
         .parse()
@@ -121,6 +142,7 @@ pub fn config(
             rebound: stop("rebound_stop", rebound_stop)?,
         },
         mr_damper,
+        damper_band: band(damper_tables, damper_levels)?,
     };
     let tire_contact: qvm_core::TireContact = tire_contact.parse().map_err(value_error)?;
     let system: SystemKind = system.parse().map_err(value_error)?;

@@ -13,7 +13,8 @@ use qvm_core::analysis::dyno::{dyno as run_dyno, DynoElement, Stroke};
 #[pyfunction]
 #[pyo3(signature = (config, element, *, amplitude=Stroke::default().amplitude,
     frequency=Stroke::default().frequency, cycles=Stroke::default().cycles,
-    points=Stroke::default().points, levels=None, c_min=None, c_max=None))]
+    points=Stroke::default().points, levels=None, c_min=None, c_max=None, damper_tables=None,
+    damper_levels=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn dyno<'py>(
     py: Python<'py>,
@@ -26,12 +27,16 @@ pub fn dyno<'py>(
     levels: Option<Vec<f64>>,
     c_min: Option<f64>,
     c_max: Option<f64>,
+    damper_tables: Option<Vec<(Vec<f64>, Vec<f64>)>>,
+    damper_levels: Option<Vec<f64>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    // The variable damper's range, set as the CLI's flags set it (the run's law has none).
-    let config = qvm_core::SimulationConfig {
+    // The variable damper's range and band, set as the CLI's flags set them (the run's law has
+    // none).
+    let mut config = qvm_core::SimulationConfig {
         damper: qvm_core::model::DamperSetting { c_min, c_max },
         ..config.inner.clone()
     };
+    config.hardware.damper_band = crate::config::band(damper_tables, damper_levels)?;
     let element: DynoElement = element.parse().map_err(value_error)?;
     let stroke = Stroke {
         amplitude,

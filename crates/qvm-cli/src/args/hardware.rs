@@ -3,7 +3,9 @@
 use super::{parse_numbers, usage, VehicleArgs};
 use crate::CliError;
 use clap::Args;
-use qvm_core::model::{ElementTable, EndStop, EndStops, Hardware, MrDamper, TableKind};
+use qvm_core::model::{
+    DamperBand, ElementTable, EndStop, EndStops, Hardware, MrDamper, MrModel, TableKind,
+};
 use qvm_core::QvmError;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -28,6 +30,15 @@ pub struct HardwareArgs {
     /// A rebound stop: free for GAP m of extension, then as --bump-stop.
     #[arg(long, value_name = "GAP,K1[,K3[,DAMPING]]", value_parser = parse_numbers, allow_hyphen_values = true)]
     pub rebound_stop: Option<std::vec::Vec<f64>>,
+    /// A variable damper measured on its dyno: two or more tables as --damper-table takes them,
+    /// soft to hard (one per command level). A semi-active law with a variable damper then
+    /// produces any force between the softest and the hardest curve, in place of c_min, c_max.
+    #[arg(long, value_name = "SOFT.csv,...,HARD.csv", value_delimiter = ',', num_args = 1..)]
+    pub damper_tables: Option<Vec<PathBuf>>,
+    /// The command level of each of --damper-tables, increasing (a current, for example)
+    /// [default: 0, 1, ...]; the signal device_on is the command as a share of their span.
+    #[arg(long, value_name = "L,...", value_parser = parse_numbers, requires = "damper_tables", allow_hyphen_values = true)]
+    pub damper_levels: Option<std::vec::Vec<f64>>,
     /// A magnetorheological damper in place of the damper (passive) or the variable damper
     /// (semi-active): bouc-wen (Spencer et al. 1997, hysteretic) or tanh (its algebraic form).
     /// A semi-active law commands its voltage through the inverse model; its command follows
@@ -60,8 +71,23 @@ impl HardwareArgs {
                 bump: stop("bump_stop", &self.bump_stop)?.or(file.stops.bump),
                 rebound: stop("rebound_stop", &self.rebound_stop)?.or(file.stops.rebound),
             },
-            mr_damper: self.mr_damper()?,
+            mr_damper: self.mr_damper()?.or(file.mr_damper),
+            damper_band: self.damper_band()?.or(file.damper_band),
         })
+    }
+
+    /// The band of the tables given, at their levels.
+    fn damper_band(&self) -> Result<Option<Arc<DamperBand>>, CliError> {
+        let Some(paths) = &self.damper_tables else {
+            return Ok(None);
+        };
+        let tables = paths
+            .iter()
+            .map(|p| read_table(p, TableKind::Damper))
+            .collect::<Result<Vec<_>, _>>()?;
+        DamperBand::new(tables, self.damper_levels.clone())
+            .map(|b| Some(Arc::new(b)))
+            .map_err(|e| usage(&e))
     }
 
     /// The MR damper named, at its fixed voltage where given.
@@ -77,7 +103,9 @@ impl HardwareArgs {
 }
 
 /// A vehicle file's hardware sections: `[damper_table]` and `[spring_table]` with their columns
-/// as arrays, `[bump_stop]` and `[rebound_stop]` with their values by name.
+/// as arrays, `[bump_stop]` and `[rebound_stop]` with their values by name, `[[damper_tables]]`
+/// (a band's tables, soft to hard, each with its optional `level`) and `[mr_damper]` (`model`,
+/// `voltage`).
 fn file_hardware(path: &Path) -> Result<Hardware, CliError> {
     let source = path.display();
     let table = super::vehicle::read_toml(path)?;
@@ -101,20 +129,21 @@ fn file_hardware(path: &Path) -> Result<Hardware, CliError> {
             format!("{key}: expected a number, got {}", other.type_str()),
         )),
     };
-    let mut hardware = Hardware::default();
-    for kind in TableKind::ALL {
-        let name = kind.field();
-        let Some(t) = section(name)? else { continue };
-        if let Some(k) = t
-            .keys()
-            .find(|k| *k != kind.abscissa() && *k != kind.force())
-        {
+    // One table's columns (and, in a band, its level) from its section `t`, named `name`.
+    let element_table = |name: &str,
+                         t: &toml::Table,
+                         kind: TableKind,
+                         level: bool|
+     -> Result<(ElementTable, Option<f64>), CliError> {
+        let known = |k: &str| k == kind.abscissa() || k == kind.force() || level && k == "level";
+        if let Some(k) = t.keys().find(|k| !known(k)) {
             return Err(bad(
                 name,
                 format!(
-                    "unknown key {k}: the table takes {} and {}",
+                    "unknown key {k}: the table takes {} and {}{}",
                     kind.abscissa(),
-                    kind.force()
+                    kind.force(),
+                    if level { ", and its level" } else { "" }
                 ),
             ));
         }
@@ -135,11 +164,97 @@ fn file_hardware(path: &Path) -> Result<Hardware, CliError> {
             }
         };
         let (x, f) = (column(kind.abscissa())?, column(kind.force())?);
-        let t = ElementTable::new(kind, &x, &f).map_err(|e| bad(name, e.to_string()))?;
+        let table = ElementTable::new(kind, &x, &f).map_err(|e| bad(name, e.to_string()))?;
+        let level = t
+            .get("level")
+            .map(|v| number(name, "level", v))
+            .transpose()?;
+        Ok((table, level))
+    };
+    let mut hardware = Hardware::default();
+    for kind in TableKind::ALL {
+        let name = kind.field();
+        let Some(t) = section(name)? else { continue };
+        let (t, _) = element_table(name, t, kind, false)?;
         match kind {
             TableKind::Damper => hardware.damper = Some(Arc::new(t)),
             TableKind::Spring => hardware.spring = Some(Arc::new(t)),
         }
+    }
+    if let Some(band) = table.get(DamperBand::FIELD) {
+        let name = DamperBand::FIELD;
+        let toml::Value::Array(entries) = band else {
+            return Err(bad(
+                name,
+                format!(
+                    "expected an array of tables ([[{name}]] sections), got {}",
+                    band.type_str()
+                ),
+            ));
+        };
+        let mut tables = Vec::new();
+        let mut levels = Vec::new();
+        for (k, e) in entries.iter().enumerate() {
+            let entry = format!("{name}[{k}]");
+            let toml::Value::Table(t) = e else {
+                return Err(bad(
+                    &entry,
+                    format!("expected a table, got {}", e.type_str()),
+                ));
+            };
+            let (t, level) = element_table(&entry, t, TableKind::Damper, true)?;
+            tables.push(t);
+            levels.push(level);
+        }
+        let levels = match levels.iter().filter(|l| l.is_some()).count() {
+            0 => None,
+            n if n == levels.len() => Some(levels.into_iter().flatten().collect()),
+            _ => {
+                return Err(bad(
+                    name,
+                    "gives a level to some tables only: give each table its level, or none".into(),
+                ))
+            }
+        };
+        let b = DamperBand::new(tables, levels).map_err(|e| bad(name, e.to_string()))?;
+        hardware.damper_band = Some(Arc::new(b));
+    }
+    if let Some(t) = section(MrDamper::FIELD)? {
+        let name = MrDamper::FIELD;
+        if let Some(k) = t.keys().find(|k| *k != "model" && *k != "voltage") {
+            return Err(bad(
+                name,
+                format!(
+                    "unknown key {k}: the section takes model ({}) and voltage",
+                    MrModel::NAMES.join(" or ")
+                ),
+            ));
+        }
+        let model = match t.get("model") {
+            Some(toml::Value::String(m)) => m,
+            Some(other) => {
+                return Err(bad(
+                    name,
+                    format!(
+                        "model: expected a string ({}), got {}",
+                        MrModel::NAMES.join(" or "),
+                        other.type_str()
+                    ),
+                ))
+            }
+            None => {
+                return Err(bad(
+                    name,
+                    format!("needs the model ({})", MrModel::NAMES.join(" or ")),
+                ))
+            }
+        };
+        let mut mr = MrDamper::named(model).map_err(|e| bad(name, e.to_string()))?;
+        mr.voltage = t
+            .get("voltage")
+            .map(|v| number(name, "voltage", v))
+            .transpose()?;
+        hardware.mr_damper = Some(mr.validated().map_err(|e| bad(name, e.to_string()))?);
     }
     for name in EndStops::FIELDS {
         let Some(t) = section(name)? else { continue };

@@ -74,7 +74,7 @@ pub fn run(mut a: DeviceArgs) -> Result<(), CliError> {
             .filter(|k| k.starts_with("csh"))
             .collect(),
         DynoElement::VariableDamper => vec!["csh1"],
-        DynoElement::MrDamper => vec![],
+        DynoElement::MrDamper | DynoElement::DamperBand => vec![],
     };
     a.vehicle.check_read(&reads)?;
     let stroke = Stroke {

@@ -307,6 +307,9 @@ pub fn run(mut a: SweepArgs) -> Result<(), CliError> {
         c_min: a.law.damper.c_min,
         c_max: a.law.damper.c_max,
     };
+    let mut hardware = a.hardware.hardware(&a.vehicle)?;
+    // A variable damper's band fits a point by the point's law, and is checked there.
+    let band = hardware.damper_band.take();
     let mut base = SweepBase {
         config: SimulationConfig {
             system: a.system.into(),
@@ -321,10 +324,14 @@ pub fn run(mut a: SweepArgs) -> Result<(), CliError> {
             dt_out: a.dt_out,
             alpha: a.alpha,
             solver: a.solver.options(),
-            hardware: a.hardware.hardware(&a.vehicle)?,
+            hardware,
             ..Default::default()
         }
         .validated()
+        .map(|mut c| {
+            c.hardware.damper_band = band;
+            c
+        })
         .map_err(|e| usage(&e))?,
         law,
         road: swept,

@@ -17,6 +17,9 @@ pub enum DynoElement {
     VariableDamper,
     /// The run's MR damper at fixed voltages, V (0 and its largest by default), from rest.
     MrDamper,
+    /// The variable damper's measured band at fixed command levels (its tables' by default),
+    /// between its curves.
+    DamperBand,
 }
 
 impl DynoElement {
@@ -28,11 +31,12 @@ impl DynoElement {
     pub const DEFAULT_SYSTEM: crate::SystemKind = crate::SystemKind::Passive;
 
     /// Every element, by name.
-    pub const ALL: [DynoElement; 4] = [
+    pub const ALL: [DynoElement; 5] = [
         DynoElement::Damper,
         DynoElement::Spring,
         DynoElement::VariableDamper,
         DynoElement::MrDamper,
+        DynoElement::DamperBand,
     ];
 
     /// The name in the CLI and Python.
@@ -42,6 +46,7 @@ impl DynoElement {
             DynoElement::Spring => "spring",
             DynoElement::VariableDamper => "variable-damper",
             DynoElement::MrDamper => "mr-damper",
+            DynoElement::DamperBand => "damper-band",
         }
     }
 
@@ -50,6 +55,7 @@ impl DynoElement {
         match self {
             DynoElement::VariableDamper => Some("damping_N_s_m"),
             DynoElement::MrDamper => Some("voltage_V"),
+            DynoElement::DamperBand => Some("level"),
             DynoElement::Damper | DynoElement::Spring => None,
         }
     }
@@ -202,7 +208,13 @@ pub fn dyno(
     levels: &[f64],
 ) -> Result<Vec<DynoRow>> {
     let stroke = stroke.validated()?;
-    let config = config.clone().validated()?;
+    // The dyno drives a band's curves directly, whatever the run's law: the run is checked
+    // without it.
+    let band = config.hardware.damper_band.clone();
+    let mut config = config.clone();
+    config.hardware.damper_band = None;
+    let mut config = config.validated()?;
+    config.hardware.damper_band = band;
     let elements = Elements::new(config.plant.elements(config.system)?, config.vehicle)
         .with_hardware(&config.hardware);
     let device = config.device();
@@ -243,6 +255,11 @@ pub fn dyno(
             "mr_voltage",
             h.mr_damper.is_some_and(|m| m.voltage.is_some()),
             "the MR damper's fixed voltage is a passive run's; the dyno's levels set its voltage",
+        ),
+        (
+            crate::model::DamperBand::FIELD,
+            element != DynoElement::DamperBand && h.damper_band.is_some(),
+            "the variable damper's tables apply to the damper-band",
         ),
         (
             "bump_stop",
@@ -337,6 +354,37 @@ pub fn dyno(
             }
             given.into_iter().map(Some).collect()
         }
+        DynoElement::DamperBand => {
+            let Some(band) = &h.damper_band else {
+                return Err(QvmError::Inconsistent {
+                    field: "element".into(),
+                    reason: format!(
+                        "damper-band: the run has no measured variable damper; give {}",
+                        crate::model::DamperBand::FIELD
+                    ),
+                });
+            };
+            let given = if levels.is_empty() {
+                band.levels().to_vec()
+            } else {
+                levels.to_vec()
+            };
+            let span = (band.levels()[0], band.levels()[band.levels().len() - 1]);
+            for (i, &l) in given.iter().enumerate() {
+                if band.force_at(l, 0.0).is_none() {
+                    return Err(QvmError::invalid(
+                        &format!("levels[{i}]"),
+                        l,
+                        &format!(
+                            "must lie in the tables' levels, {} to {}",
+                            crate::error::readable(span.0),
+                            crate::error::readable(span.1)
+                        ),
+                    ));
+                }
+            }
+            given.into_iter().map(Some).collect()
+        }
     };
     let n = (stroke.cycles * stroke.points as f64).round() as usize;
     let w = TAU * stroke.frequency;
@@ -364,6 +412,11 @@ pub fn dyno(
                 (DynoElement::Damper, _) => elements.damper(v),
                 (DynoElement::VariableDamper, c) => c.unwrap_or(0.0) * v,
                 (DynoElement::MrDamper, _) => mr_forces.as_ref().map_or(0.0, |f| f[k]),
+                (DynoElement::DamperBand, l) => h
+                    .damper_band
+                    .as_ref()
+                    .and_then(|b| b.force_at(l.unwrap_or(0.0), v))
+                    .unwrap_or(0.0),
             };
             rows.push(DynoRow {
                 time: t,

@@ -278,7 +278,7 @@ impl FullCarConfig {
             .iter()
             .map(|&c| self.corner_config(c))
             .collect::<Result<Vec<_>>>()?;
-        SimulationConfig::refuse_unfitted_damper_table(&self.hardware, &runs, "full car")?;
+        SimulationConfig::refuse_unfitted_hardware(&self.hardware, &runs, "full car")?;
         Ok(self)
     }
 

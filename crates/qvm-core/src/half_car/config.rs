@@ -269,7 +269,7 @@ impl HalfCarConfig {
         self.hardware.refuse_mr_damper_on("half car")?;
         let runs = Axle::BOTH.map(|a| self.axle_config(a));
         let runs: Vec<SimulationConfig> = runs.into_iter().collect::<Result<_>>()?;
-        SimulationConfig::refuse_unfitted_damper_table(&self.hardware, &runs, "half car")?;
+        SimulationConfig::refuse_unfitted_hardware(&self.hardware, &runs, "half car")?;
         Ok(self)
     }
 
@@ -320,7 +320,7 @@ impl AxleSetup {
             ..base
         };
         // The vehicle's damper table, at the corners that have a passive damper.
-        cfg.keep_damper_table_where_it_fits();
+        cfg.keep_hardware_where_it_fits();
         let shared = [
             "t_end",
             "dt_out",

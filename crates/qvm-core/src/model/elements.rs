@@ -1,6 +1,7 @@
 //! The suspension's passive elements: the spring (Eq. 8 or 13), the damper (Eq. 9 or 14) and
 //! the tire (Eq. 7 or 12), in the paper's linear or non-linear form.
 
+use super::damper_band::DamperBand;
 use super::hardware::{ElementTable, Hardware};
 use crate::ode::Real;
 use crate::vehicle::Vehicle;
@@ -122,6 +123,8 @@ pub struct Elements {
     damper_law: Law,
     /// The measured spring and damper, where their law is [`Law::Table`].
     tables: [Option<Arc<ElementTable>>; 2],
+    /// The variable damper's measured band, in place of its range.
+    band: Option<Arc<DamperBand>>,
 }
 
 /// One element's law, decided once: the form's polynomial or its first term, or a table. A
@@ -165,6 +168,7 @@ impl Elements {
             spring_law: Law::of(form),
             damper_law: Law::of(form),
             tables: [None, None],
+            band: None,
         }
     }
 
@@ -187,12 +191,19 @@ impl Elements {
             }
             self.tables = [hardware.spring.clone(), hardware.damper.clone()];
         }
+        self.band = hardware.damper_band.clone();
         self
     }
 
     /// Whether a measured element replaces a law (such elements run alone, not in lanes).
     pub(crate) fn has_tables(&self) -> bool {
-        self.tables.iter().any(Option::is_some)
+        self.tables.iter().any(Option::is_some) || self.band.is_some()
+    }
+
+    /// The variable damper's measured band, where fitted.
+    #[inline]
+    pub fn band(&self) -> Option<&DamperBand> {
+        self.band.as_deref()
     }
 
     /// The coefficients its laws read.

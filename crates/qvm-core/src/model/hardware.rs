@@ -1,6 +1,8 @@
 //! Measured hardware in place of the paper's element laws: a damper from its dyno's
-//! force–velocity table and a spring from its force–displacement table; and the end stops.
+//! force–velocity table and a spring from its force–displacement table; a variable damper from
+//! two or more such tables ([`DamperBand`]); the end stops; and the MR damper.
 
+use super::damper_band::DamperBand;
 use super::end_stop::EndStops;
 use super::mr_damper::MrDamper;
 use super::pchip::{Pchip, PchipError};
@@ -171,26 +173,42 @@ pub struct Hardware {
     pub stops: EndStops,
     /// An MR damper in place of the damper or the variable damper.
     pub mr_damper: Option<MrDamper>,
+    /// The variable damper's band from its tables, in place of its range `c_min`, `c_max`.
+    pub damper_band: Option<Arc<DamperBand>>,
 }
 
 impl Hardware {
     /// The fields of every piece of hardware, as every front end names them (a vehicle file's
     /// sections): the tables', then the stops'.
-    pub const FIELDS: [&'static str; 4] = [
+    pub const FIELDS: [&'static str; 6] = [
         "damper_table",
         "spring_table",
         EndStops::FIELDS[0],
         EndStops::FIELDS[1],
+        DamperBand::FIELD,
+        MrDamper::FIELD,
     ];
 
     /// Refuses what a linearisation about equilibrium cannot hold: the stops, and an MR
     /// damper (hysteretic, its command clipped).
     pub fn refuse_in_linearisation(&self) -> Result<()> {
         self.stops.refuse_in_linearisation()?;
+        self.refuse_band_in_linearisation()?;
         if self.mr_damper.is_some() {
             return Err(QvmError::Inconsistent {
                 field: "mr_damper".into(),
                 reason: "is hysteretic and its command is clipped to its range, which no linear model holds; leave it out of the linearisation".into(),
+            });
+        }
+        Ok(())
+    }
+
+    /// Refuses a variable damper's band in a linearisation (its ends are not linear).
+    fn refuse_band_in_linearisation(&self) -> Result<()> {
+        if self.damper_band.is_some() {
+            return Err(QvmError::Inconsistent {
+                field: DamperBand::FIELD.into(),
+                reason: "bound a variable damper's force by measured curves, which no linear model holds; leave them out of the linearisation".into(),
             });
         }
         Ok(())

@@ -44,6 +44,7 @@
 mod actuator;
 mod control;
 mod damper;
+mod damper_band;
 mod device;
 mod elements;
 mod end_stop;
@@ -65,6 +66,7 @@ mod tire_contact;
 pub use actuator::Actuator;
 pub use control::{ControlLaw, LawParameter, LinearFeedback, Measured, SlidingForce};
 pub use damper::{DamperRange, DamperSetting};
+pub use damper_band::DamperBand;
 pub use device::{equivalent_force, on_weight, Device, DeviceState, Forces};
 pub use elements::{ElementForm, Elements};
 pub use end_stop::{EndStop, EndStops, StopContact};

@@ -223,6 +223,10 @@ pub struct MrDamper {
 }
 
 impl MrDamper {
+    /// The field that names the damper in every front end (a vehicle file's section).
+    pub const FIELD: &'static str = "mr_damper";
+    /// The field of its fixed voltage.
+    pub const VOLTAGE_FIELD: &'static str = "mr_voltage";
     /// The published command range's top, V.
     pub const MAX_VOLTAGE: f64 = 2.25;
     /// The published filter rate, 1/s.

@@ -198,6 +198,12 @@ pub fn compare_laws(
             reason: "the comparison's damper range is its setup's (fixed, or tuned within the hardware box)".into(),
         });
     }
+    if base.hardware.damper_band.is_some() {
+        return Err(QvmError::Inconsistent {
+            field: crate::model::DamperBand::FIELD.into(),
+            reason: "bound the variable damper by measured curves; the law comparison tunes a linear range c_min, c_max and bounds it by the semi-active optimum on that range: run the band's laws with simulate, objective or sweep".into(),
+        });
+    }
     let base = SimulationConfig {
         road: RoadInput::double_bump(),
         t_end: SimulationConfig::DEFAULT_T_END,

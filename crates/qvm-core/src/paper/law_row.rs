@@ -167,7 +167,10 @@ pub(super) fn row(
         Vec::new()
     };
     if let crate::model::Device::VariableDamper(r) = cfg.device() {
-        parameters.extend([("c_min", r.c_min), ("c_max", r.c_max)]);
+        // A measured band, where fitted, sets the ends instead.
+        if cfg.hardware.damper_band.is_none() {
+            parameters.extend([("c_min", r.c_min), ("c_max", r.c_max)]);
+        }
     }
     let violation = limits.violation(&m);
     Ok(LawRow {

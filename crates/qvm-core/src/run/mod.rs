@@ -1,6 +1,7 @@
 //! Running a model: the run specification, per-sample outputs, statistics, derived signals and
 //! the objective.
 
+mod damper_band;
 mod execute;
 mod lanes;
 mod modes;

@@ -59,6 +59,10 @@ pub(super) fn check_applies(config: &SimulationConfig) -> Result<()> {
     let ideal = Actuator::default();
     let given = [
         ("damper_table", config.hardware.damper.is_some()),
+        (
+            crate::model::DamperBand::FIELD,
+            config.hardware.damper_band.is_some(),
+        ),
         ("c_min", config.damper.c_min.is_some()),
         ("c_max", config.damper.c_max.is_some()),
         ("lag", a.lag != ideal.lag),

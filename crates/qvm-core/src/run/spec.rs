@@ -157,6 +157,7 @@ impl SimulationConfig {
         self.check_actuator_applies()?;
         self.check_hardware_applies()?;
         super::mr::check_applies(&self)?;
+        super::damper_band::check_applies(&self)?;
         Ok(self)
     }
 
@@ -277,6 +278,7 @@ impl SimulationConfig {
         match self.device() {
             Device::PassiveDamper | Device::Dissipative if self.hardware.damper.is_some() => {}
             Device::PassiveDamper | Device::Dissipative => fields.extend(damper),
+            Device::VariableDamper(_) if self.hardware.damper_band.is_some() => {}
             Device::VariableDamper(_) => fields.push("csh1"),
             Device::Actuator | Device::PrintedSignActuator => {
                 if crate::model::laws::reads_passive_damping(self.law.info) {
@@ -303,21 +305,24 @@ impl SimulationConfig {
             law,
             ..self.clone()
         };
-        cfg.keep_damper_table_where_it_fits();
+        cfg.keep_hardware_where_it_fits();
         super::mr::keep_where_it_fits(&mut cfg);
         cfg
     }
 
     /// Drops the damper table where the device has no passive damper (an actuator, a variable
-    /// damper): a vehicle's table fits the systems and corners that have one.
-    pub(crate) fn keep_damper_table_where_it_fits(&mut self) {
+    /// damper), and the variable damper's band where it has none: a vehicle's table fits the
+    /// systems and corners that have its device.
+    pub(crate) fn keep_hardware_where_it_fits(&mut self) {
         if !matches!(self.device(), Device::PassiveDamper | Device::Dissipative) {
             self.hardware.damper = None;
         }
+        super::damper_band::keep_where_it_fits(self);
     }
 
-    /// Refuses a damper table given to a vehicle none of whose `runs` (its corners') keeps it.
-    pub(crate) fn refuse_unfitted_damper_table(
+    /// Refuses a damper table or a band given to a vehicle none of whose `runs` (its corners')
+    /// keeps it.
+    pub(crate) fn refuse_unfitted_hardware(
         given: &crate::model::Hardware,
         runs: &[SimulationConfig],
         model: &str,
@@ -327,6 +332,14 @@ impl SimulationConfig {
                 field: "damper_table".into(),
                 reason: format!(
                     "applies to the passive damper and the paper's semi-active OFF state; no corner of the {model} has one (each runs an actuator or a variable damper)"
+                ),
+            });
+        }
+        if given.damper_band.is_some() && runs.iter().all(|r| r.hardware.damper_band.is_none()) {
+            return Err(QvmError::Inconsistent {
+                field: crate::model::DamperBand::FIELD.into(),
+                reason: format!(
+                    "are a variable damper's curves; no corner of the {model} has one: give a variable-damper law"
                 ),
             });
         }

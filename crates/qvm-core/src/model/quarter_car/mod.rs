@@ -8,6 +8,7 @@ pub(crate) use lanes::QuarterCarLanes;
 
 use super::actuator::Actuator;
 use super::control::{ControlLaw, Measured, SlidingForce};
+use super::damper::DamperRange;
 use super::device::{equivalent_force, on_weight, Device, DeviceState, Forces};
 use super::elements::{quadratic_damper, Elements};
 use super::end_stop::{EndStops, StopContact};
@@ -280,6 +281,16 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         lagged.unwrap_or_else(|| self.commanded_force(x, mode, road_height))
     }
 
+    /// The variable damper's ends `[high, low]` on the body at `rel`: its measured band's
+    /// curves where fitted, else `range`'s.
+    #[inline(always)]
+    pub(super) fn ends(&self, range: &DamperRange, rel: f64) -> [f64; 2] {
+        match self.elements.band() {
+            Some(band) => band.ends(rel),
+            None => [range.high(rel), range.low(rel)],
+        }
+    }
+
     /// The semi-active OFF force on the body at relative velocity `rel`.
     #[inline]
     fn off_force(&self, rel: f64) -> f64 {
@@ -350,12 +361,18 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
                 (eq, on_weight(eq, command(), self.off_force(rel)))
             }
             (Device::Dissipative, _) => (command(), 1.0),
-            (Device::VariableDamper(range), DeviceState::Smooth) => {
-                let d = range.clip(command(), rel);
-                (d, on_weight(d, range.high(rel), range.low(rel)))
-            }
-            (Device::VariableDamper(range), DeviceState::On) => (range.high(rel), 1.0),
-            (Device::VariableDamper(range), DeviceState::Off) => (range.low(rel), 0.0),
+            (Device::VariableDamper(range), DeviceState::Smooth) => match self.elements.band() {
+                Some(band) => {
+                    let d = band.clip(command(), rel);
+                    (d, band.command(d, rel))
+                }
+                None => {
+                    let d = range.clip(command(), rel);
+                    (d, on_weight(d, range.high(rel), range.low(rel)))
+                }
+            },
+            (Device::VariableDamper(range), DeviceState::On) => (self.ends(&range, rel)[0], 1.0),
+            (Device::VariableDamper(range), DeviceState::Off) => (self.ends(&range, rel)[1], 0.0),
             (Device::VariableDamper(range), DeviceState::Sliding) => {
                 let eq = match self.law.on_off() {
                     Some(SlidingForce::WheelAcceleration) => spring - tire,
@@ -364,7 +381,8 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
                     }
                     _ => spring - coupling.body * self.body_mass[0],
                 };
-                (eq, on_weight(eq, range.high(rel), range.low(rel)))
+                let [high, low] = self.ends(&range, rel);
+                (eq, on_weight(eq, high, low))
             }
         };
         Forces {
@@ -541,7 +559,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         let device = match self.device {
             Device::Dissipative => OnOffRule.initial(desired, x[2] - x[3]),
             Device::VariableDamper(range) if self.law.on_off().is_some() => {
-                if self.switching_product(t, x, range.high(x[2] - x[3]), coupling) > 0.0 {
+                if self.switching_product(t, x, self.ends(&range, x[2] - x[3])[0], coupling) > 0.0 {
                     DeviceState::On
                 } else {
                     DeviceState::Off

@@ -42,8 +42,8 @@ impl<R: Road + ?Sized, L: ControlLaw> QuarterCar<'_, R, L> {
                 coupling,
             )
             .device;
-        let rel = x[2] - x[3];
-        [eq, range.high(rel), range.low(rel)]
+        let [high, low] = self.ends(range, x[2] - x[3]);
+        [eq, high, low]
     }
 
     /// The on-off law's guard: `a v` judged at `c_max` while ON, `-a v` judged at `c_min`
@@ -57,10 +57,10 @@ impl<R: Road + ?Sized, L: ControlLaw> QuarterCar<'_, R, L> {
         mode: Mode,
         coupling: super::Coupling,
     ) -> f64 {
-        let rel = x[2] - x[3];
+        let [high, low] = self.ends(range, x[2] - x[3]);
         match mode.device {
-            DeviceState::On => self.switching_product(t, x, range.high(rel), coupling),
-            DeviceState::Off => -self.switching_product(t, x, range.low(rel), coupling),
+            DeviceState::On => self.switching_product(t, x, high, coupling),
+            DeviceState::Off => -self.switching_product(t, x, low, coupling),
             _ => {
                 let [eq, high, low] = self.sliding_and_ends(range, t, x, mode, coupling);
                 (eq - low) * (high - eq)
