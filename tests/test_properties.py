@@ -52,7 +52,7 @@ SIMULATE_KEYWORDS = ["bs", "bu", "t_end", "dt_out", "rtol", "atol", "alpha", "la
                      "sample_rate", "max_step", "first_step", "max_steps", "y0", "road", "vehicle",
                      "tire_contact", "controller", "low_damping", "breakpoints", "law", "c_min", "c_max",
                      "damper_table", "spring_table", "bump_stop", "rebound_stop", "mr_damper", "mr_voltage",
-                     "method", *qvm_rs.LAW_PARAMETERS]
+                     "method", "damper_tables", "damper_levels", *qvm_rs.LAW_PARAMETERS]
 
 
 @SETTINGS
@@ -452,7 +452,7 @@ def test_a_callable_profile_applies_or_refuses_what_it_returns(height, speed):
 
 
 DYNO_KEYWORDS = ["amplitude", "frequency", "cycles", "points", "levels", "vehicle", "c_min", "c_max", "system",
-                 "damper_table", "spring_table", "mr_damper"]
+                 "damper_table", "spring_table", "mr_damper", "damper_tables", "damper_levels"]
 
 
 @SETTINGS
@@ -461,6 +461,8 @@ def test_the_dyno_applies_or_refuses_any_keyword(name, value, element):
     # The MR damper's element needs its damper; a keyword that conflicts with it may be refused
     # under either name.
     mr = {"mr_damper": "tanh"} if element == "mr-damper" and name != "mr_damper" else {}
+    if element == "damper-band" and name != "damper_tables":
+        mr = {"damper_tables": [([-1, 0, 1], [-1e3, 0, 1e3]), ([-1, 0, 1], [-3e3, 0, 3e3])]}
     try:
         r = qvm_rs.dyno(element, **mr, **{name: value})
     except Exception as err:  # noqa: BLE001 - the property is about which exceptions

@@ -171,7 +171,7 @@ impl DamperBand {
     pub fn force_at(&self, level: f64, rel: f64) -> Option<f64> {
         let k = self.levels.windows(2).position(|w| level <= w[1])?;
         let (lo, hi) = (self.levels[k], self.levels[k + 1]);
-        if !(level >= lo) {
+        if level < lo {
             return None;
         }
         let (a, b) = (self.tables[k].force(rel), self.tables[k + 1].force(rel));

@@ -37,6 +37,7 @@ fn linear_tables(v: &Vehicle) -> Hardware {
         spring: Some(spring(&line(v.ks, 0.02))),
         stops: Default::default(),
         mr_damper: None,
+        damper_band: None,
     }
 }
 
@@ -69,6 +70,7 @@ fn tables_of_the_linear_laws_are_the_linear_laws() {
                 spring: Some(spring(&line(k, 0.02))),
                 stops: Default::default(),
                 mr_damper: None,
+                damper_band: None,
             },
             ..base.clone()
         };
@@ -113,6 +115,7 @@ fn the_half_car_takes_the_tables_at_both_axles() {
             spring: None,
             stops: Default::default(),
             mr_damper: None,
+            damper_band: None,
         },
         ..base.clone()
     };
@@ -128,6 +131,7 @@ fn the_half_car_takes_the_tables_at_both_axles() {
             spring: None,
             stops: Default::default(),
             mr_damper: None,
+            damper_band: None,
         },
         ..base
     };
@@ -153,6 +157,7 @@ fn a_model_based_law_is_designed_on_the_tables_tangent() {
             spring: Some(spring(&line(v.ks1, 0.02))),
             stops: Default::default(),
             mr_damper: None,
+            damper_band: None,
         },
         ..base.clone()
     };
@@ -166,6 +171,7 @@ fn a_model_based_law_is_designed_on_the_tables_tangent() {
             spring: Some(spring(&line(2.0 * v.ks1, 0.02))),
             stops: Default::default(),
             mr_damper: None,
+            damper_band: None,
         },
         ..base.clone()
     };
@@ -192,6 +198,7 @@ fn a_model_based_law_is_designed_on_the_tables_tangent() {
             spring: Some(spring(&line(2.0 * v.ks1, 0.02))),
             stops: Default::default(),
             mr_damper: None,
+            damper_band: None,
         },
         ..base
     };
@@ -268,6 +275,7 @@ fn a_table_that_is_not_a_dampers_is_refused_naming_its_row() {
             spring: None,
             stops: Default::default(),
             mr_damper: None,
+            damper_band: None,
         },
         ..Default::default()
     };
@@ -351,6 +359,7 @@ fn a_decoupled_half_car_with_stops_is_two_quarter_cars_with_them() {
             }),
         },
         mr_damper: None,
+        damper_band: None,
     };
     let tight = SolverOptions::default().rtol(1e-10).atol(1e-12);
     for system in [SystemKind::Passive, SystemKind::SemiActive] {

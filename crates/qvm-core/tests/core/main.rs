@@ -4,6 +4,7 @@
 mod actuator;
 mod batch;
 mod clairvoyant;
+mod damper_band;
 mod element_range;
 mod extension_points;
 mod frequency;

@@ -1,0 +1,186 @@
+"""A variable damper measured on its dyno: two or more tables, soft to hard. Checked against an
+independent scipy integration on scipy's PCHIP, against the linear range it generalises, and
+for what it refuses."""
+
+import re
+import subprocess
+
+import numpy as np
+import pytest
+import qvm_rs
+from scipy.integrate import solve_ivp
+from scipy.interpolate import PchipInterpolator
+from test_api import _cli
+from test_crosscheck import BREAKS, K1, K2, MS, MU, T1, T2, T3, rel_err, road
+from test_hardware import reference
+
+V = [-1.0, -0.3, -0.1, 0.0, 0.1, 0.3, 1.0]
+# A digressive soft curve and a harder one with a different knee: not multiples of each other.
+SOFT = [-700.0, -330.0, -150.0, 0.0, 260.0, 520.0, 1100.0]
+HARD = [-2000.0, -950.0, -420.0, 0.0, 700.0, 1400.0, 2900.0]
+BS = 3000.0
+
+
+def band_rhs(bs):
+    """The quarter car (Eq. 12-13) with the continuous skyhook -bs zs' clipped to the band between
+    scipy's PCHIP curves, written out here."""
+    # scipy's PCHIP inside the rows, continued by the line of its end slope (as reference()).
+    curves = []
+    for force in (SOFT, HARD):
+        p = PchipInterpolator(V, force)
+        curves.append((p, p.derivative()(V[0]), p.derivative()(V[-1]), force))
+
+    def curve(c, v):
+        p, lo, hi, f = c
+        if v < V[0]:
+            return f[0] + lo * (v - V[0])
+        if v > V[-1]:
+            return f[-1] + hi * (v - V[-1])
+        return float(p(v))
+
+    def rhs(t, x):
+        zs, zu, vs, vu = x
+        d, v, de = zs - zu, vs - vu, zu - road(t)
+        fs = K1 * d + K2 * d**3
+        ft = T1 * de + T2 * de**2 - T3 * de**3
+        ends = -curve(curves[0], v), -curve(curves[1], v)
+        body = min(max(-bs * vs, min(ends)), max(ends))
+        return [vs, vu, (-fs + body) / MS, (fs - body - ft) / MU]
+
+    return rhs
+
+
+def scipy_band(t_eval, bs=BS):
+    rhs = band_rhs(bs)
+    y, ys = np.zeros(4), []
+    for a, b in zip(BREAKS[:-1], BREAKS[1:]):
+        sel = t_eval[(t_eval >= a) & ((t_eval < b) | (b == BREAKS[-1]))]
+        sol = solve_ivp(rhs, (a, b), y, method="DOP853", rtol=1e-11, atol=1e-13, t_eval=sel, dense_output=True)
+        assert sol.success
+        ys.append(sol.y)
+        y = sol.sol(b)
+    return np.concatenate(ys, axis=1)
+
+
+def test_a_clipped_law_on_the_band_is_scipys_on_the_same_pchip_curves():
+    r = qvm_rs.simulate("semi-active", law="skyhook-clipped", bs=BS, damper_tables=[(V, SOFT), (V, HARD)],
+                        rtol=1e-10, atol=1e-13, dt_out=2e-3)
+    assert r.success
+    Y = scipy_band(r.t)
+    assert rel_err(r.body_displacement, Y[0]) < 1e-6
+    assert rel_err(r.body_velocity, Y[2]) < 1e-6
+    assert rel_err(r.wheel_velocity, Y[3]) < 1e-6
+    # The band is met: the law's wish is clipped on a good share of the run.
+    rel = r.body_velocity - r.wheel_velocity
+    hard = -reference(np.array(V), np.array(HARD), rel)
+    soft = -reference(np.array(V), np.array(SOFT), rel)
+    at_an_end = np.isclose(r.device_force, hard, atol=1e-6) | np.isclose(r.device_force, soft, atol=1e-6)
+    assert 0.1 < np.mean(at_an_end[np.abs(rel) > 1e-3]) < 0.9
+
+
+@pytest.mark.parametrize("law, tol", [
+    # The clip's kinks are not events: the step sizes follow the curves' last bits, so the runs
+    # agree to the solver's accuracy, at a tight tolerance.
+    ("skyhook-clipped", 1e-7),
+    ("skyhook-on-off", 1e-9),
+    ("groundhook-on-off", 1e-9),
+])
+def test_a_band_of_two_lines_is_the_range_they_draw(law, tol):
+    # PCHIP through collinear rows is the line, so c_min v and c_max v as tables are the range:
+    # switching and sliding included.
+    c_min, c_max = 1741.0, 6964.0
+    v = [-1.0, 0.0, 1.0]
+    tables = [(v, [-c_min, 0.0, c_min]), (v, [-c_max, 0.0, c_max])]
+    solver = dict(rtol=1e-10, atol=1e-13) if tol > 1e-9 else {}
+    a = qvm_rs.simulate("semi-active", law=law, damper_tables=tables, **solver)
+    b = qvm_rs.simulate("semi-active", law=law, c_min=c_min, c_max=c_max, **solver)
+    assert a.success and b.success
+    assert a.switches == b.switches and a.slides == b.slides
+    # The command, a ratio of forces, is compared where the velocity is not near 0.
+    moving = np.abs(b.body_velocity - b.wheel_velocity) > 1e-2
+    for name in ("body_acceleration", "wheel_velocity", "device_force", "device_on"):
+        x, y = getattr(a, name), getattr(b, name)
+        if name == "device_on":
+            x, y = x[moving], y[moving]
+        assert np.max(np.abs(x - y)) <= tol * np.max(np.abs(y)), name
+    assert abs(a.objective - b.objective) < tol * b.objective
+
+
+def test_the_command_is_read_off_the_curves_at_their_levels():
+    # Three lines at the levels 0, 1 and 3 A: a force between the first two is at a level in
+    # (0, 1), between the last two in (1, 3); device_on is the level over the span 3.
+    c = [1000.0, 3000.0, 4000.0]
+    levels = [0.0, 1.0, 3.0]
+    v = [-1.0, 0.0, 1.0]
+    tables = [(v, [-k, 0.0, k]) for k in c]
+    r = qvm_rs.simulate("semi-active", law="skyhook-clipped", damper_tables=tables, damper_levels=levels)
+    assert r.success
+    rel = r.body_velocity - r.wheel_velocity
+    pick = np.abs(rel) > 1e-3
+    damping = -r.device_force[pick] / rel[pick]
+    level = np.interp(damping, c, levels)
+    np.testing.assert_allclose(r.device_on[pick], level / 3.0, rtol=0, atol=1e-9)
+    assert np.any((level > 0.05) & (level < 0.95)) and np.any((level > 1.05) & (level < 2.95))
+
+
+@pytest.mark.parametrize("law", ["skyhook-clipped", "skyhook-on-off", "add"])
+def test_the_band_only_dissipates_at_every_sample(law):
+    # At the default tolerance, densely sampled: D v <= 0 wherever the damper acts.
+    r = qvm_rs.simulate("semi-active", law=law, damper_tables=[(V, SOFT), (V, HARD)], dt_out=2e-4)
+    assert r.success
+    rel = r.body_velocity - r.wheel_velocity
+    power = r.device_force * rel
+    assert np.max(power) <= 1e-9 * np.max(np.abs(power))
+
+
+def test_the_cli_and_a_vehicle_file_give_pythons_band(tmp_path):
+    files = []
+    for name, force in (("soft", SOFT), ("hard", HARD)):
+        p = tmp_path / f"{name}.csv"
+        p.write_text("velocity_m_s,force_N\n" + "".join(f"{x},{f}\n" for x, f in zip(V, force)))
+        files.append(str(p))
+    levels = [0.0, 2.0]
+    py = qvm_rs.objective("semi-active", law="skyhook-on-off", damper_tables=[(V, SOFT), (V, HARD)],
+                          damper_levels=levels)
+    base = [_cli(), "objective", "--system", "semi-active", "--law", "skyhook-on-off"]
+    out = subprocess.run([*base, "--damper-tables", ",".join(files), "--damper-levels", "0,2"],
+                         check=True, capture_output=True, text=True).stdout.splitlines()
+    assert out[0] == "system,law,alpha,f"  # no c_min, c_max: the band replaces them
+    assert float(out[1].split(",")[-1]) == py
+    toml = tmp_path / "car.toml"
+    toml.write_text("".join(
+        f"[[damper_tables]]\nlevel = {lv}\nvelocity_m_s = {V}\nforce_N = {f}\n"
+        for lv, f in zip(levels, (SOFT, HARD))))
+    out = subprocess.run([*base, "--vehicle", str(toml)], check=True, capture_output=True, text=True).stdout
+    assert float(out.splitlines()[1].split(",")[-1]) == py
+
+
+def test_the_dyno_draws_the_curves_and_between_them():
+    r = qvm_rs.dyno("damper-band", damper_tables=[(V, SOFT), (V, HARD)], levels=[0.0, 0.25, 1.0])
+    assert r.levels == [0.0, 0.25, 1.0]
+    for level, weight in ((0.0, 0.0), (0.25, 0.25), (1.0, 1.0)):
+        pick = r.level == level
+        v = r.velocity[pick]
+        soft, hard = reference(np.array(V), np.array(SOFT), v), reference(np.array(V), np.array(HARD), v)
+        np.testing.assert_allclose(r.force[pick], soft + weight * (hard - soft), rtol=1e-12, atol=1e-9)
+
+
+@pytest.mark.parametrize("kw, field", [
+    (dict(damper_tables=[(V, HARD), (V, SOFT)]), "damper_tables[1]"),
+    (dict(damper_tables=[(V, SOFT)]), "damper_tables"),
+    (dict(damper_tables=[(V, SOFT), (V, HARD)], damper_levels=[0.0]), "damper_levels"),
+    (dict(damper_tables=[(V, SOFT), (V, HARD)], damper_levels=[1.0, 1.0]), "damper_levels[1]"),
+    (dict(damper_tables=[(V, SOFT), (V, HARD)], c_min=1000.0), "c_min"),
+    (dict(damper_tables=[(V, SOFT), (V, [-1, 0, -1, 0, 1, 2, 3])]), "damper_tables[1].force[2]"),
+    (dict(damper_tables=[(V, SOFT), (V, HARD)], mr_damper="tanh"), "damper_tables"),
+])
+def test_a_band_is_refused_naming_the_field(kw, field):
+    with pytest.raises(ValueError, match="invalid " + re.escape(field) + r"(:| =)"):
+        qvm_rs.simulate("semi-active", law="skyhook-clipped", **kw)
+
+
+@pytest.mark.parametrize("system, law", [("passive", None), ("active", None), ("semi-active", None)])
+def test_a_band_is_refused_where_the_run_has_no_variable_damper(system, law):
+    with pytest.raises(ValueError, match="damper_tables: are a variable damper's curves"):
+        qvm_rs.simulate(system, law=law, damper_tables=[(V, SOFT), (V, HARD)])
+
