@@ -184,3 +184,26 @@ def test_a_band_is_refused_where_the_run_has_no_variable_damper(system, law):
     with pytest.raises(ValueError, match="damper_tables: are a variable damper's curves"):
         qvm_rs.simulate(system, law=law, damper_tables=[(V, SOFT), (V, HARD)])
 
+
+
+def test_a_sweep_point_on_the_band_is_its_lone_run():
+    tables = [(V, SOFT), (V, HARD)]
+    r = qvm_rs.sweep({"bs": [1000.0, 2000.0]}, system="semi-active", law="skyhook-clipped", damper_tables=tables)
+    lone = [qvm_rs.objective("semi-active", law="skyhook-clipped", bs=b, damper_tables=tables) for b in (1000.0, 2000.0)]
+    assert list(r["f"]) == lone
+    # The band is checked at each point: one whose law runs on the paper's device is refused.
+    with pytest.raises(ValueError, match="point 1: invalid damper_tables"):
+        qvm_rs.sweep({"bs": [1000.0]}, system="semi-active", damper_tables=tables)
+
+
+@pytest.mark.parametrize("model", ["half-car", "full-car"])
+def test_the_models_of_several_corners_take_the_band_through_the_door(model):
+    c_min, c_max = 1741.0, 6964.0
+    v = [-1.0, 0.0, 1.0]
+    lines = [(v, [-c_min, 0.0, c_min]), (v, [-c_max, 0.0, c_max])]
+    a = qvm_rs.simulate_model(model, "semi-active", law="skyhook-on-off", damper_tables=lines)
+    b = qvm_rs.simulate_model(model, "semi-active", law="skyhook-on-off", c_min=c_min, c_max=c_max)
+    f = [r.report["run"]["objective"] for r in (a, b)]
+    assert abs(f[0] - f[1]) <= 1e-9 * f[1]
+    with pytest.raises(ValueError, match=f"damper_tables: are a variable damper's curves; no corner of the {model[:4]}"):
+        qvm_rs.simulate_model(model, "passive", damper_tables=lines)

@@ -11,7 +11,7 @@ import numpy as np
 
 from . import _core
 from ._core import HalfCar
-from ._inputs import LAW_PARAMETERS, _config, _instance, _number, _numbers, _reals
+from ._inputs import LAW_PARAMETERS, _config, _instance, _number, _numbers, _reals, _tables
 
 #: The half car's signals, in CSV column order (``t``, the body's, then ``front_*``, ``rear_*``).
 HALF_CAR_SIGNALS: tuple[str, ...] = tuple(_core.HALF_CAR_SIGNALS)
@@ -187,6 +187,10 @@ def _keywords(system: str, kwargs: dict[str, Any], vehicle: Any = None,
                                                                        "a qvm_rs road (qvm_rs.road(...))")
     for k in ("c_min", "c_max", "force_limit", "sample_rate", "lag", "speed", "seat", "seat_y", "track_offset"):
         keywords[k] = _number(k, given[k]) if k in given else None
+    # A variable damper's band is the corners' (the quarter car that carries the run has none).
+    tables, levels = kwargs.pop("damper_tables", None), kwargs.pop("damper_levels", None)
+    keywords["damper_tables"] = None if tables is None else _tables("damper_tables", tables)
+    keywords["damper_levels"] = None if levels is None else _reals("damper_levels", levels)
     # The run's t_end stays in the rest too; the half car reads it for its own end time.
     t_end = kwargs.get("t_end")
     keywords["t_end"] = None if t_end is None else _number("t_end", t_end)

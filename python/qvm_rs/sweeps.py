@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._inputs import _config, _instance, _integer, _lanes, _number, _threads
+from ._inputs import _config, _instance, _integer, _lanes, _number, _reals, _tables, _threads
 from ._progress import reporter
 from .api import _model
 from .half_car import _vehicle_keys
@@ -103,6 +103,10 @@ def _base(run: dict[str, Any]) -> tuple[Any, dict[str, Any], Any]:
              "params": [(k, _number(k, v)) for k, v in law.items()],
              "t_end": None if run.get("t_end") is None else _number("t_end", run["t_end"]),
              "half_car": None, "model": None}
+    # A variable damper's band fits a point by the point's law: the core checks it there.
+    tables, levels = run.pop("damper_tables", None), run.pop("damper_levels", None)
+    given["damper_tables"] = None if tables is None else _tables("damper_tables", tables)
+    given["damper_levels"] = None if levels is None else _reals("damper_levels", levels)
     # The model and its vehicle as a run takes them (a HalfCar or FullCar vehicle implies its model).
     model = _model(run.pop("model", None), run.get("vehicle"))
     if model not in ("quarter-car", "half-car"):

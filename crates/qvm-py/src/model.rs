@@ -58,6 +58,11 @@ pub struct ModelKeywords {
     coherence: Option<String>,
     #[pyo3(item)]
     t_end: Option<f64>,
+    /// A variable damper's band (its corners take it where they have one).
+    #[pyo3(item)]
+    damper_tables: Option<Vec<(Vec<f64>, Vec<f64>)>>,
+    #[pyo3(item)]
+    damper_levels: Option<Vec<f64>>,
 }
 
 impl ModelKeywords {
@@ -160,7 +165,10 @@ pub(crate) fn with_spec<R>(
         solver: q.solver,
         alpha: q.alpha,
         tire_contact: q.tire_contact,
-        hardware: q.hardware.clone(),
+        hardware: qvm_core::model::Hardware {
+            damper_band: crate::config::band(k.damper_tables.clone(), k.damper_levels.clone())?,
+            ..q.hardware.clone()
+        },
         plant: q.plant,
         seat: k.seat,
         seat_y: k.seat_y,

@@ -65,6 +65,11 @@ pub struct Given {
     /// Another model the points run on through the one door, if they run on one.
     #[pyo3(item)]
     model: Option<DoorFrame>,
+    /// A variable damper's band, checked at each point (whose law decides its device).
+    #[pyo3(item)]
+    damper_tables: Option<Vec<(Vec<f64>, Vec<f64>)>>,
+    #[pyo3(item)]
+    damper_levels: Option<Vec<f64>>,
 }
 
 /// A model of the registry a sweep runs on: its name, vehicle keys and settings.
@@ -126,8 +131,10 @@ fn base_of(
 ) -> PyResult<SweepBase> {
     let mut g = given.unwrap_or_default();
     let model = g.model.take().map(DoorFrame::frame).transpose()?;
+    let mut config = config.inner.clone();
+    config.hardware.damper_band = crate::config::band(g.damper_tables, g.damper_levels)?;
     Ok(SweepBase {
-        config: config.inner.clone(),
+        config,
         law: GivenLaw {
             law: g.law,
             params: g.params,

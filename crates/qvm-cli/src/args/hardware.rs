@@ -61,7 +61,7 @@ impl HardwareArgs {
         };
         let read = |path: &Option<PathBuf>, kind| {
             path.as_deref()
-                .map(|p| read_table(p, kind).map(Arc::new))
+                .map(|p| read_table(p, kind, &flag(kind)).map(Arc::new))
                 .transpose()
         };
         Ok(Hardware {
@@ -83,7 +83,7 @@ impl HardwareArgs {
         };
         let tables = paths
             .iter()
-            .map(|p| read_table(p, TableKind::Damper))
+            .map(|p| read_table(p, TableKind::Damper, "--damper-tables"))
             .collect::<Result<Vec<_>, _>>()?;
         DamperBand::new(tables, self.damper_levels.clone())
             .map(|b| Some(Arc::new(b)))
@@ -286,9 +286,9 @@ fn flag(kind: TableKind) -> String {
     format!("--{}", kind.field().replace('_', "-"))
 }
 
-/// A table file: its header names the abscissa's and the force's columns.
-fn read_table(path: &Path, kind: TableKind) -> Result<ElementTable, CliError> {
-    let bad = |m: String| CliError::Usage(format!("{} {}: {m}", flag(kind), path.display()));
+/// A table file given to `flag`: its header names the abscissa's and the force's columns.
+fn read_table(path: &Path, kind: TableKind, flag: &str) -> Result<ElementTable, CliError> {
+    let bad = |m: String| CliError::Usage(format!("{flag} {}: {m}", path.display()));
     let cols = super::csv_file::columns(path, &bad, |header| {
         let find = |name: &str| header.iter().position(|h| h.trim() == name);
         match (find(kind.abscissa()), find(kind.force())) {
@@ -301,11 +301,11 @@ fn read_table(path: &Path, kind: TableKind) -> Result<ElementTable, CliError> {
             ))),
         }
     })?;
-    ElementTable::new(kind, &cols[0], &cols[1]).map_err(|e| table_error(path, kind, &e))
+    ElementTable::new(kind, &cols[0], &cols[1]).map_err(|e| table_error(path, flag, &e))
 }
 
 /// A core error about a table's row (`damper_table.force[i]`) as the file's line.
-fn table_error(path: &Path, kind: TableKind, e: &QvmError) -> CliError {
+fn table_error(path: &Path, flag: &str, e: &QvmError) -> CliError {
     let field = e.field();
     let row = field
         .split_once('[')
@@ -318,14 +318,13 @@ fn table_error(path: &Path, kind: TableKind, e: &QvmError) -> CliError {
                 .and_then(|f| f.rsplit('.').next())
                 .unwrap_or(field);
             CliError::Usage(format!(
-                "{} {}: line {}: {column} = {value}: {reason}",
-                flag(kind),
+                "{flag} {}: line {}: {column} = {value}: {reason}",
                 path.display(),
                 i + 2,
             ))
         }
         (_, QvmError::Inconsistent { reason, .. }) => {
-            CliError::Usage(format!("{} {}: {reason}", flag(kind), path.display()))
+            CliError::Usage(format!("{flag} {}: {reason}", path.display()))
         }
         _ => usage(e),
     }

@@ -16,8 +16,8 @@ use crate::error::{readable, QvmError, Result};
 /// ```
 /// use qvm_core::model::{DamperBand, ElementTable};
 /// let v = [-1.0, 0.0, 1.0];
-/// let soft = ElementTable::damper(&v, &[-500.0, 0.0, 1000.0]).unwrap();
-/// let hard = ElementTable::damper(&v, &[-2000.0, 0.0, 4000.0]).unwrap();
+/// let soft = ElementTable::damper(&v, &[-1000.0, 0.0, 1000.0]).unwrap();
+/// let hard = ElementTable::damper(&v, &[-4000.0, 0.0, 4000.0]).unwrap();
 /// let band = DamperBand::new(vec![soft, hard], None).unwrap();
 /// // Forces on the body (D = -F): the hard and the soft curve.
 /// assert_eq!(band.ends(0.5), [-2000.0, -500.0]);
