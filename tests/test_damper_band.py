@@ -91,7 +91,7 @@ def test_a_band_of_two_lines_is_the_range_they_draw(law, tol):
     c_min, c_max = 1741.0, 6964.0
     v = [-1.0, 0.0, 1.0]
     tables = [(v, [-c_min, 0.0, c_min]), (v, [-c_max, 0.0, c_max])]
-    solver = dict(rtol=1e-10, atol=1e-13) if tol > 1e-9 else {}
+    solver = {"rtol": 1e-10, "atol": 1e-13} if tol > 1e-9 else {}
     a = qvm_rs.simulate("semi-active", law=law, damper_tables=tables, **solver)
     b = qvm_rs.simulate("semi-active", law=law, c_min=c_min, c_max=c_max, **solver)
     assert a.success and b.success
@@ -166,13 +166,13 @@ def test_the_dyno_draws_the_curves_and_between_them():
 
 
 @pytest.mark.parametrize("kw, field", [
-    (dict(damper_tables=[(V, HARD), (V, SOFT)]), "damper_tables[1]"),
-    (dict(damper_tables=[(V, SOFT)]), "damper_tables"),
-    (dict(damper_tables=[(V, SOFT), (V, HARD)], damper_levels=[0.0]), "damper_levels"),
-    (dict(damper_tables=[(V, SOFT), (V, HARD)], damper_levels=[1.0, 1.0]), "damper_levels[1]"),
-    (dict(damper_tables=[(V, SOFT), (V, HARD)], c_min=1000.0), "c_min"),
-    (dict(damper_tables=[(V, SOFT), (V, [-1, 0, -1, 0, 1, 2, 3])]), "damper_tables[1].force[2]"),
-    (dict(damper_tables=[(V, SOFT), (V, HARD)], mr_damper="tanh"), "damper_tables"),
+    ({"damper_tables": [(V, HARD), (V, SOFT)]}, "damper_tables[1]"),
+    ({"damper_tables": [(V, SOFT)]}, "damper_tables"),
+    ({"damper_tables": [(V, SOFT), (V, HARD)], "damper_levels": [0.0]}, "damper_levels"),
+    ({"damper_tables": [(V, SOFT), (V, HARD)], "damper_levels": [1.0, 1.0]}, "damper_levels[1]"),
+    ({"damper_tables": [(V, SOFT), (V, HARD)], "c_min": 1000.0}, "c_min"),
+    ({"damper_tables": [(V, SOFT), (V, [-1, 0, -1, 0, 1, 2, 3])]}, "damper_tables[1].force[2]"),
+    ({"damper_tables": [(V, SOFT), (V, HARD)], "mr_damper": "tanh"}, "damper_tables"),
 ])
 def test_a_band_is_refused_naming_the_field(kw, field):
     with pytest.raises(ValueError, match="invalid " + re.escape(field) + r"(:| =)"):
