@@ -207,3 +207,48 @@ def test_the_models_of_several_corners_take_the_band_through_the_door(model):
     assert abs(f[0] - f[1]) <= 1e-9 * f[1]
     with pytest.raises(ValueError, match=f"damper_tables: are a variable damper's curves; no corner of the {model[:4]}"):
         qvm_rs.simulate_model(model, "passive", damper_tables=lines)
+
+
+def _column(rows, name):
+    return [r[name] for r in rows if not r["signal"].endswith("_ok")]
+
+
+def test_a_comparison_runs_each_system_on_its_own_hardware():
+    # One hardware: the passive run on its dyno damper, the semi-active on its band, whatever
+    # the law's system; a piece is refused only where no compared run has its device.
+    table = (V, SOFT)
+    band = [(V, SOFT), (V, HARD)]
+    both = qvm_rs.compare(law="skyhook-on-off", damper_table=table, damper_tables=band)
+    passive_only = qvm_rs.compare(damper_table=table)
+    band_only = qvm_rs.compare(law="skyhook-on-off", damper_tables=band)
+    plain = qvm_rs.compare(law="skyhook-on-off")
+    assert _column(both, "passive_peak") == _column(passive_only, "passive_peak")
+    assert _column(both, "semi_active_peak") == _column(band_only, "semi_active_peak")
+    assert _column(both, "passive_peak") != _column(plain, "passive_peak")
+    assert _column(both, "semi_active_peak") != _column(plain, "semi_active_peak")
+    # An actuator-only law's comparison keeps the table at passive.
+    lqr = qvm_rs.compare(law="lqr", damper_table=table)
+    assert _column(lqr, "passive_peak") == _column(passive_only, "passive_peak")
+    with pytest.raises(ValueError, match="damper_tables: are a variable damper's curves; the skyhook law"):
+        qvm_rs.compare(damper_tables=band)
+
+
+def test_the_clis_comparisons_fit_the_hardware_as_pythons_do(tmp_path):
+    files = []
+    for name, force in (("soft", SOFT), ("hard", HARD)):
+        p = tmp_path / f"{name}.csv"
+        p.write_text("velocity_m_s,force_N\n" + "".join(f"{x},{f}\n" for x, f in zip(V, force)))
+        files.append(str(p))
+    args = ["--law", "skyhook-on-off", "--damper-table", files[0], "--damper-tables", ",".join(files)]
+    out = subprocess.run([_cli(), "compare", *args], check=True, capture_output=True, text=True).stdout
+    rows = out.splitlines()
+    header = rows[0].split(",")
+    py = qvm_rs.compare(law="skyhook-on-off", damper_table=(V, SOFT), damper_tables=[(V, SOFT), (V, HARD)])
+    first = dict(zip(header, rows[1].split(",")))
+    assert float(first["passive_peak"]) == py[0]["passive_peak"]
+    assert float(first["semi_active_peak"]) == py[0]["semi_active_peak"]
+    for command in ("comfort", "report"):
+        extra = ["--out", str(tmp_path / "r.md")] if command == "report" else args[:2]
+        done = subprocess.run([_cli(), command, *extra, "--damper-table", files[0]], check=False, capture_output=True,
+                              text=True)
+        assert done.returncode == 0, done.stderr

@@ -129,6 +129,28 @@ def _tables(name: str, value: Any) -> list[tuple[list[float], list[float]]]:
     return [_table("damper_table", t) for t in value]
 
 
+def _device_hardware(kwargs: dict[str, Any]) -> dict[str, Any]:
+    """The device's hardware taken out of ``kwargs`` and checked for its type: the damper's
+    table, a variable damper's band and the MR damper, which a comparison fits to each
+    system's run that has the device."""
+    out: dict[str, Any] = {}
+    for name in ("damper_table", "damper_tables", "damper_levels", "mr_damper", "mr_voltage"):
+        value = kwargs.pop(name, None)
+        if value is None:
+            continue
+        if name == "damper_table":
+            out[name] = _table(name, value)
+        elif name == "damper_tables":
+            out[name] = _tables(name, value)
+        elif name == "damper_levels":
+            out[name] = _reals(name, value)
+        elif name == "mr_damper":
+            out[name] = _instance(name, value, str, "a name")
+        else:
+            out[name] = _number(name, value)
+    return out
+
+
 #: An end stop's values, in the order a list gives them (the core's).
 _STOP_VALUES: tuple[str, ...] = tuple(_core.END_STOP_VALUES)
 

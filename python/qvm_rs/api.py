@@ -11,7 +11,18 @@ import numpy as np
 
 from . import _core
 from ._core import Vehicle
-from ._inputs import _ALPHA, _BS, _BU, _HJ, _bounds, _config, _instance, _lanes, _threads
+from ._inputs import (
+    _ALPHA,
+    _BS,
+    _BU,
+    _HJ,
+    _bounds,
+    _config,
+    _device_hardware,
+    _instance,
+    _lanes,
+    _threads,
+)
 from .control import _comparison_system, laws
 from .half_car import (
     HalfCar,
@@ -403,13 +414,15 @@ def compare(*, bs: float | None = None, bu: float | None = None, dt_out: float =
     """
     system = _comparison_system(kwargs.get("law"))
     model = _model(kwargs.pop("model", None), kwargs.get("vehicle"))
+    # One hardware for the three runs: each piece at the runs that have its device.
+    hardware = _device_hardware(kwargs)
     if model != "quarter-car":
         vehicle = kwargs.pop("vehicle", None) or _default_vehicle(model)
         keywords, rest = _keywords(system, dict(kwargs, bs=bs, bu=bu, dt_out=dt_out), vehicle, model)
-        rows, _windows = _core.compare_systems(_config("passive", **rest), keywords=keywords)
+        rows, _windows = _core.compare_systems(_config("passive", **rest), keywords=keywords, **hardware)
         return rows
     check_quarter_car(kwargs)
-    rows, _windows = _core.compare_systems(_config(system, bs=bs, bu=bu, dt_out=dt_out, **kwargs))
+    rows, _windows = _core.compare_systems(_config(system, bs=bs, bu=bu, dt_out=dt_out, **kwargs), **hardware)
     return rows
 
 

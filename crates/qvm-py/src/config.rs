@@ -34,6 +34,49 @@ fn controller(name: &str) -> PyResult<StepController> {
     }
 }
 
+/// A measured element of `kind` from its rows, where given.
+fn table(
+    kind: TableKind,
+    t: Option<(Vec<f64>, Vec<f64>)>,
+) -> PyResult<Option<std::sync::Arc<ElementTable>>> {
+    t.map(|(x, f)| ElementTable::new(kind, &x, &f).map(std::sync::Arc::new))
+        .transpose()
+        .map_err(value_error)
+}
+
+/// The MR damper named, at its fixed voltage where given.
+fn mr(name: Option<&str>, voltage: Option<f64>) -> PyResult<Option<MrDamper>> {
+    match (name, voltage) {
+        (None, None) => Ok(None),
+        (None, Some(_)) => Err(PyValueError::new_err(
+            "mr_voltage: is the MR damper's fixed voltage; give mr_damper too",
+        )),
+        (Some(name), v) => {
+            let mut mr = MrDamper::named(name)
+                .map_err(|e| PyValueError::new_err(format!("mr_damper: {e}")))?;
+            mr.voltage = v;
+            Ok(Some(mr.validated().map_err(value_error)?))
+        }
+    }
+}
+
+/// The hardware of a device: the damper's table, the variable damper's band and the MR
+/// damper, where given (a comparison fits each to the runs that have its device).
+pub(crate) fn device_hardware(
+    damper_table: Option<(Vec<f64>, Vec<f64>)>,
+    damper_tables: Option<Vec<(Vec<f64>, Vec<f64>)>>,
+    damper_levels: Option<Vec<f64>>,
+    mr_damper: Option<&str>,
+    mr_voltage: Option<f64>,
+) -> PyResult<Hardware> {
+    Ok(Hardware {
+        damper: table(TableKind::Damper, damper_table)?,
+        damper_band: band(damper_tables, damper_levels)?,
+        mr_damper: mr(mr_damper, mr_voltage)?,
+        ..Hardware::default()
+    })
+}
+
 /// A variable damper's band from its tables' rows, soft to hard, at their levels.
 pub(crate) fn band(
     tables: Option<Vec<(Vec<f64>, Vec<f64>)>>,
@@ -106,31 +149,13 @@ pub fn config(
     let method: qvm_core::ode::Method = method
         .parse()
         .map_err(|e| PyValueError::new_err(format!("method: {e}")))?;
-    let mr_damper = match (mr_damper, mr_voltage) {
-        (None, None) => None,
-        (None, Some(_)) => {
-            return Err(PyValueError::new_err(
-                "mr_voltage: is the MR damper's fixed voltage; give mr_damper too",
-            ))
-        }
-        (Some(name), v) => {
-            let mut mr = MrDamper::named(name)
-                .map_err(|e| PyValueError::new_err(format!("mr_damper: {e}")))?;
-            mr.voltage = v;
-            Some(mr.validated().map_err(value_error)?)
-        }
-    };
+    let mr_damper = mr(mr_damper, mr_voltage)?;
     let stop = |field: &str, given: Option<Vec<(String, f64)>>| {
         given
             .map(|v| {
                 let named: Vec<(&str, f64)> = v.iter().map(|(n, x)| (n.as_str(), *x)).collect();
                 EndStop::named(field, &named)
             })
-            .transpose()
-            .map_err(value_error)
-    };
-    let table = |kind, t: Option<(Vec<f64>, Vec<f64>)>| {
-        t.map(|(x, f)| ElementTable::new(kind, &x, &f).map(std::sync::Arc::new))
             .transpose()
             .map_err(value_error)
     };

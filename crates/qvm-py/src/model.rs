@@ -5,6 +5,7 @@ use crate::config::PyConfig;
 use crate::errors::value_error;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use qvm_core::model::Hardware;
 use qvm_core::vehicle_model::{model_named, CornerLaw, ModelSpec, VehicleKey, VehicleModel};
 use qvm_core::{Actuator, QvmError, SystemKind};
 
@@ -191,6 +192,39 @@ pub(crate) fn vehicle_model(
         Some(k) => {
             let info = model_named(&k.model).map_err(value_error)?;
             with_spec(config, &k, |spec| (info.build)(spec))
+        }
+    }
+}
+
+/// The base of a comparison of `systems`: [`vehicle_model`] with the device's hardware
+/// `given` besides the run's, each piece fitted to the systems' runs that have its device.
+pub(crate) fn compared_model(
+    config: &PyConfig,
+    keywords: Option<ModelKeywords>,
+    systems: &[SystemKind],
+    given: Hardware,
+) -> PyResult<Box<dyn VehicleModel>> {
+    let merged = |h: &Hardware| Hardware {
+        damper: given.damper.clone().or(h.damper.clone()),
+        damper_band: given.damper_band.clone().or(h.damper_band.clone()),
+        mr_damper: given.mr_damper.or(h.mr_damper),
+        ..h.clone()
+    };
+    match keywords {
+        // The comparison checks the quarter car on each system.
+        None => Ok(Box::new(qvm_core::SimulationConfig {
+            hardware: merged(&config.inner.hardware),
+            ..config.inner.clone()
+        })),
+        Some(k) => {
+            let info = model_named(&k.model).map_err(value_error)?;
+            with_spec(config, &k, |spec| {
+                let spec = ModelSpec {
+                    hardware: merged(&spec.hardware),
+                    ..spec.clone()
+                };
+                qvm_core::vehicle_model::compared::build_compared(info.build, &spec, systems)
+            })
         }
     }
 }

@@ -2,7 +2,7 @@
 
 use crate::config::PyConfig;
 use crate::errors::value_error;
-use crate::model::{vehicle_model, ModelKeywords};
+use crate::model::{compared_model, vehicle_model, ModelKeywords};
 use crate::progress::report;
 use crate::vehicle::PyVehicle;
 use pyo3::prelude::*;
@@ -12,20 +12,36 @@ use qvm_core::model::Plant;
 use qvm_core::paper::comparison::{ComparisonRow, LimitRow, COMPARISON_COLUMNS};
 use qvm_core::paper::verification::sine_verification;
 use qvm_core::paper::{ComparisonSetup, RangeChoice, LAW_COMPARISON_COLUMNS};
-use qvm_core::vehicle_model::comparison::compare;
+use qvm_core::vehicle_model::comparison::{compare, COMPARED_SYSTEMS};
 use qvm_core::vehicle_model::laws::{LawSetup, MODEL_LAW_COLUMNS};
 use qvm_core::{SystemKind, Vehicle};
 
 /// The section 6 comparison of the run's model (the quarter car of `config`, or the half car
-/// of `vehicle` with its axles' `keywords`): a list of row dicts and the bump windows.
+/// of `vehicle` with its axles' `keywords`): a list of row dicts and the bump windows. The
+/// device's hardware given here (a damper table, a band, an MR damper) is fitted to each
+/// compared system's run that has the device.
 #[pyfunction]
-#[pyo3(signature = (config, *, keywords=None))]
+#[pyo3(signature = (config, *, keywords=None, damper_table=None, damper_tables=None,
+    damper_levels=None, mr_damper=None, mr_voltage=None))]
+#[allow(clippy::too_many_arguments)]
 pub fn compare_systems<'py>(
     py: Python<'py>,
     config: PyRef<'_, PyConfig>,
     keywords: Option<ModelKeywords>,
+    damper_table: Option<(Vec<f64>, Vec<f64>)>,
+    damper_tables: Option<Vec<(Vec<f64>, Vec<f64>)>>,
+    damper_levels: Option<Vec<f64>>,
+    mr_damper: Option<&str>,
+    mr_voltage: Option<f64>,
 ) -> PyResult<(Bound<'py, PyList>, Vec<(f64, f64)>)> {
-    let model = vehicle_model(&config, keywords)?;
+    let given = crate::config::device_hardware(
+        damper_table,
+        damper_tables,
+        damper_levels,
+        mr_damper,
+        mr_voltage,
+    )?;
+    let model = compared_model(&config, keywords, &COMPARED_SYSTEMS, given)?;
     let c = py.detach(move || compare(&*model)).map_err(value_error)?;
     Ok((comparison_rows(py, &c.rows, &c.limits)?, c.windows))
 }

@@ -94,6 +94,23 @@ impl ModelArgs {
         (self.info().build)(&spec).map_err(|e| usage(&e))
     }
 
+    /// The model of `spec` as the base of a comparison of `systems`: its hardware fitted to
+    /// each system's run that has the device (`vehicle_model::compared`).
+    pub fn build_compared(
+        &self,
+        vehicle: &VehicleArgs,
+        spec: ModelSpec,
+        systems: &[qvm_core::SystemKind],
+    ) -> Result<Box<dyn VehicleModel>, CliError> {
+        let keys = vehicle.keys()?;
+        let spec = ModelSpec {
+            vehicle: &keys,
+            ..spec
+        };
+        qvm_core::vehicle_model::compared::build_compared(self.info().build, &spec, systems)
+            .map_err(|e| usage(&e))
+    }
+
     /// [`ModelArgs::road`] with the right track's own road, where `--profile` gives two tracks.
     pub fn road_tracks(
         &self,

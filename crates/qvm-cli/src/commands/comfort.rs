@@ -50,7 +50,7 @@ pub fn run(mut a: ComfortArgs) -> Result<(), CliError> {
     let (road, speed, road_right) =
         a.model
             .road_tracks(&a.road, &ISO8608, Iso8608::default_road())?;
-    let model = a.model.build(
+    let model = a.model.build_compared(
         &a.vehicle,
         ModelSpec {
             t_end: a.t_end,
@@ -67,6 +67,7 @@ pub fn run(mut a: ComfortArgs) -> Result<(), CliError> {
             hardware: a.hardware.hardware(&a.vehicle)?,
             ..a.law.spec(system)
         },
+        &RIDE_SYSTEMS,
     )?;
     let axes = model.comfort_axes(a.weighting).map_err(|e| usage(&e))?;
     let t_end = model.wheel_roads().map_err(|e| usage(&e))?.1;

@@ -32,7 +32,7 @@ pub fn run(mut a: CompareArgs) -> Result<(), CliError> {
     // The vehicle file's hardware sections are this command's.
     a.vehicle.takes_hardware = true;
     let (_, system) = a.law.choice_for_comparison()?;
-    let model = a.model.build(
+    let model = a.model.build_compared(
         &a.vehicle,
         ModelSpec {
             dt_out: a.dt_out,
@@ -42,6 +42,7 @@ pub fn run(mut a: CompareArgs) -> Result<(), CliError> {
             hardware: a.hardware.hardware(&a.vehicle)?,
             ..a.law.spec(system)
         },
+        &qvm_core::vehicle_model::comparison::COMPARED_SYSTEMS,
     )?;
     // Passive, active and semi-active, all on the non-linear elements: a flag that none of
     // them reads (a table's element's keys among them) is refused.

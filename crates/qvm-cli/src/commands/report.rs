@@ -2,7 +2,9 @@
 //! semi-active on the paper's bumps and on an ISO 8608 road.
 
 use super::report_markdown::{write_report, Settings};
-use crate::args::{usage, GainArgs, IsoArgs, ModelArgs, SeatArgs, SolverArgs, VehicleArgs};
+use crate::args::{
+    usage, GainArgs, HardwareArgs, IsoArgs, ModelArgs, SeatArgs, SolverArgs, VehicleArgs,
+};
 use crate::output::fmt_short;
 use crate::CliError;
 use clap::Args;
@@ -28,9 +30,14 @@ pub struct ReportArgs {
     model: ModelArgs,
     #[command(flatten)]
     seat: SeatArgs,
+    #[command(flatten)]
+    hardware: HardwareArgs,
 }
 
-pub fn run(a: ReportArgs) -> Result<(), CliError> {
+pub fn run(mut a: ReportArgs) -> Result<(), CliError> {
+    // The vehicle file's hardware sections are this command's.
+    a.vehicle.takes_hardware = true;
+    let hardware = a.hardware.hardware(&a.vehicle)?;
     let command = std::env::args()
         .map(|s| if s.contains(' ') { format!("'{s}'") } else { s })
         .collect::<Vec<_>>()
@@ -44,7 +51,7 @@ pub fn run(a: ReportArgs) -> Result<(), CliError> {
     // under a half car's rear wheel too).
     let given = [("bs", gains.0), ("bu", gains.1)];
     let on = |road: RoadInput| {
-        a.model.build(
+        a.model.build_compared(
             &a.vehicle,
             ModelSpec {
                 system: SystemKind::Active,
@@ -53,8 +60,10 @@ pub fn run(a: ReportArgs) -> Result<(), CliError> {
                 solver,
                 seat: a.seat.seat,
                 seat_y: a.seat.seat_y,
+                hardware: hardware.clone(),
                 ..Default::default()
             },
+            &super::report_markdown::SYSTEMS,
         )
     };
     let (bumps, iso) = (on(RoadInput::double_bump())?, on(road)?);

@@ -134,9 +134,13 @@ impl FullCarConfig {
             corners: self.corners.clone().map(|c| c.for_system(system)),
             ..self.clone()
         };
-        // A comparison's system without a passive damper at any corner runs without the table.
+        // A comparison's system without a passive damper at any corner runs without the table,
+        // and one without a variable damper without the band.
         if !cfg.corners.iter().any(|c| c.has_passive_damper()) {
             cfg.hardware.damper = None;
+        }
+        if !cfg.corners.iter().any(|c| c.has_variable_damper()) {
+            cfg.hardware.damper_band = None;
         }
         cfg
     }

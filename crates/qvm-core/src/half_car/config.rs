@@ -58,18 +58,28 @@ impl AxleSetup {
         }
     }
 
-    /// Whether its device has the passive damper (a damper table's place).
-    pub(crate) fn has_passive_damper(&self) -> bool {
-        let cfg = SimulationConfig {
+    /// Its device, as a quarter car's run of its system and law has it.
+    fn device(&self) -> crate::model::Device {
+        SimulationConfig {
             system: self.system,
             law: self.law.clone(),
             damper: self.damper,
             ..Default::default()
-        };
+        }
+        .device()
+    }
+
+    /// Whether its device has the passive damper (a damper table's place).
+    pub(crate) fn has_passive_damper(&self) -> bool {
         matches!(
-            cfg.device(),
+            self.device(),
             crate::model::Device::PassiveDamper | crate::model::Device::Dissipative
         )
+    }
+
+    /// Whether its device is a variable damper (a band's place).
+    pub(crate) fn has_variable_damper(&self) -> bool {
+        matches!(self.device(), crate::model::Device::VariableDamper(_))
     }
 }
 
@@ -145,9 +155,13 @@ impl HalfCarConfig {
             rear: self.rear.for_system(system),
             ..self.clone()
         };
-        // A comparison's system without a passive damper at any axle runs without the table.
+        // A comparison's system without a passive damper at any axle runs without the table,
+        // and one without a variable damper without the band.
         if !(cfg.front.has_passive_damper() || cfg.rear.has_passive_damper()) {
             cfg.hardware.damper = None;
+        }
+        if !(cfg.front.has_variable_damper() || cfg.rear.has_variable_damper()) {
+            cfg.hardware.damper_band = None;
         }
         cfg
     }

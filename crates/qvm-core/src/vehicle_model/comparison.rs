@@ -43,7 +43,7 @@ pub struct Comparison {
 /// assert_eq!(c.rows.len(), 2 * 4 * 2);
 /// ```
 pub fn compare(model: &dyn VehicleModel) -> Result<Comparison> {
-    model.check()?;
+    super::compared::check_compared(model, &COMPARED_SYSTEMS)?;
     let (roads, t_end) = model.wheel_roads()?;
     check_peak_resolution(&roads[0], model.dt_out())?;
     let comfort = model.comfort_axes(Weighting::default())?.remove(0).column;

@@ -156,6 +156,17 @@ impl VehicleModel for FullCarConfig {
         Box::new(self.for_system(system))
     }
 
+    fn hardware(&self) -> Option<&crate::model::Hardware> {
+        Some(&self.hardware)
+    }
+
+    fn with_hardware(&self, hardware: &crate::model::Hardware) -> Option<Box<dyn VehicleModel>> {
+        Some(Box::new(FullCarConfig {
+            hardware: hardware.clone(),
+            ..self.clone()
+        }))
+    }
+
     fn laws(&self) -> Vec<Option<&'static str>> {
         self.corners
             .iter()

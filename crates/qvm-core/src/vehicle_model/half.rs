@@ -160,6 +160,17 @@ impl VehicleModel for HalfCarConfig {
         Box::new(self.for_system(system))
     }
 
+    fn hardware(&self) -> Option<&crate::model::Hardware> {
+        Some(&self.hardware)
+    }
+
+    fn with_hardware(&self, hardware: &crate::model::Hardware) -> Option<Box<dyn VehicleModel>> {
+        Some(Box::new(HalfCarConfig {
+            hardware: hardware.clone(),
+            ..self.clone()
+        }))
+    }
+
     fn laws(&self) -> Vec<Option<&'static str>> {
         [&self.front, &self.rear]
             .map(|a| a.system.uses_gains().then_some(a.law.info.name))

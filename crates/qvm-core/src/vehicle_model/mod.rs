@@ -4,6 +4,7 @@
 
 pub mod build;
 pub mod clairvoyant;
+pub mod compared;
 pub mod comparison;
 mod corners;
 mod full;
@@ -110,6 +111,17 @@ pub trait VehicleModel: Send + Sync {
     /// This model with every corner on `system`: with its law where the law runs on that
     /// system, the paper's skyhook elsewhere (as [`crate::SimulationConfig::for_system`]).
     fn on_system(&self, system: SystemKind) -> Box<dyn VehicleModel>;
+
+    /// The measured hardware its corners take (`None`: a model that takes none).
+    fn hardware(&self) -> Option<&crate::model::Hardware> {
+        None
+    }
+
+    /// This model with `hardware` in place of its own, unchecked (`None`: a model that takes
+    /// none).
+    fn with_hardware(&self, _hardware: &crate::model::Hardware) -> Option<Box<dyn VehicleModel>> {
+        None
+    }
 
     /// The law each corner runs, by its registry name (`None` where its system runs none).
     fn laws(&self) -> Vec<Option<&'static str>>;

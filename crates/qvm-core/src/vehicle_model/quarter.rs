@@ -191,6 +191,17 @@ impl VehicleModel for SimulationConfig {
         Box::new(self.for_system(system))
     }
 
+    fn hardware(&self) -> Option<&crate::model::Hardware> {
+        Some(&self.hardware)
+    }
+
+    fn with_hardware(&self, hardware: &crate::model::Hardware) -> Option<Box<dyn VehicleModel>> {
+        Some(Box::new(SimulationConfig {
+            hardware: hardware.clone(),
+            ..self.clone()
+        }))
+    }
+
     fn laws(&self) -> Vec<Option<&'static str>> {
         vec![self.system.uses_gains().then_some(self.law.info.name)]
     }

@@ -153,7 +153,7 @@ pub fn ride_comparison(
     weighting: Weighting,
     at: &mut dyn FnMut(usize, f64),
 ) -> Result<Vec<(SystemKind, Ride)>> {
-    model.check()?;
+    super::compared::check_compared(model, &RIDE_SYSTEMS)?;
     let axes = model.comfort_axes(weighting)?;
     for axis in &axes {
         axis.weighting.check_rate(1.0 / model.dt_out())?;

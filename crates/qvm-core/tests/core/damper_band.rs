@@ -137,3 +137,40 @@ proptest! {
         prop_assert!(band.force_at(last + 1e-9 * (1.0 + last.abs()), v).is_none());
     }
 }
+
+#[test]
+fn a_comparison_fits_each_device_hardware_to_the_runs_with_the_device() {
+    use qvm_core::vehicle_model::comparison::compare;
+    let table = Arc::new(line(2500.0));
+    // The LQR runs on the active system here, whose actuator has no damper: the passive run
+    // keeps the table, and the passive column is the table's.
+    let lqr = |hardware: Hardware| SimulationConfig {
+        system: SystemKind::Active,
+        law: LawSpec::with_defaults(law_named("lqr").unwrap()),
+        hardware,
+        ..Default::default()
+    };
+    let with = Hardware {
+        damper: Some(table.clone()),
+        ..Hardware::default()
+    };
+    let passive = SimulationConfig {
+        hardware: with.clone(),
+        ..Default::default()
+    };
+    let a = compare(&lqr(with)).unwrap();
+    let b = compare(&passive).unwrap();
+    let plain = compare(&lqr(Hardware::default())).unwrap();
+    assert_eq!(a.rows[0].passive, b.rows[0].passive);
+    assert_ne!(a.rows[0].passive, plain.rows[0].passive);
+    assert_eq!(a.rows[0].active, plain.rows[0].active);
+    // A band no compared run has a variable damper for is refused, with the semi-active run's
+    // reason.
+    let e = compare(&SimulationConfig {
+        hardware: band(&[1500.0, 6000.0], None),
+        ..Default::default()
+    })
+    .unwrap_err();
+    assert_eq!(e.field(), "damper_tables");
+    assert!(e.to_string().contains("paper's own device"), "{e}");
+}
