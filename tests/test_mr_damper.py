@@ -4,11 +4,13 @@ on the dyno and on the quarter car, passive at a fixed voltage and semi-active u
 skyhook through the inverse model. And the refusals."""
 
 import math
+import subprocess
 
 import numpy as np
 import pytest
 import qvm_rs
 from scipy.integrate import solve_ivp
+from test_api import _cli
 from test_crosscheck import BREAKS, K1, K2, MS, MU, T1, T2, T3, road
 
 # Spencer, Dyke, Sain, Carlson (1997), Table 1, from N and cm to SI.
@@ -164,3 +166,27 @@ def test_rodas4_takes_fewer_evaluations_and_refuses_events():
         qvm_rs.simulate("passive", bump_stop=(0.02, 2e5), method="rodas4")
     with pytest.raises(ValueError, match="method"):
         qvm_rs.simulate("passive", method="radau")
+
+
+def test_the_clis_objective_reports_no_range_the_mr_damper_does_not_have():
+    out = subprocess.run([_cli(), "objective", "--system", "semi-active", "--law", "skyhook-clipped",
+                          "--mr-damper", "tanh"], check=True, capture_output=True, text=True).stdout.splitlines()
+    assert out[0] == "system,law,bs,alpha,f"
+    f = qvm_rs.objective("semi-active", law="skyhook-clipped", mr_damper="tanh")
+    assert float(out[1].split(",")[-1]) == f
+
+
+def test_a_vehicle_file_carries_the_mr_damper_as_the_flags_do(tmp_path):
+    car = tmp_path / "car.toml"
+    car.write_text('ms = 300.0\n[mr_damper]\nmodel = "tanh"\nvoltage = 1.0\n')
+    base = [_cli(), "objective", "--system", "passive"]
+    by_file = subprocess.run([*base, "--vehicle", str(car)], check=True, capture_output=True, text=True).stdout
+    by_flags = subprocess.run([*base, "--ms", "300", "--mr-damper", "tanh", "--mr-voltage", "1.0"], check=True,
+                              capture_output=True, text=True).stdout
+    assert by_file == by_flags
+    f = qvm_rs.objective("passive", mr_damper="tanh", mr_voltage=1.0, vehicle=qvm_rs.Vehicle(ms=300.0))
+    assert float(by_file.splitlines()[1].split(",")[-1]) == f
+    car.write_text('[mr_damper]\nmodel = "tanh"\ncurrent = 1.0\n')
+    bad = subprocess.run([*base, "--vehicle", str(car)], check=False, capture_output=True, text=True)
+    assert bad.returncode == 2
+    assert "[mr_damper]: unknown key current: the section takes model (bouc-wen or tanh) and voltage" in bad.stderr

@@ -72,15 +72,10 @@ pub fn run(mut a: ObjectiveArgs) -> Result<(), CliError> {
         return out.finish();
     }
     // The law's parameters, after its name where one was named, and the variable damper's
-    // range where it runs on one (a measured band has no such range).
+    // range where it runs on one (a measured band or an MR damper has no such range).
     let named = !config.law.is_default_law();
     let params = config.law.info.parameters;
-    let range = match config.device() {
-        qvm_core::model::Device::VariableDamper(r) if config.hardware.damper_band.is_none() => {
-            Some(r)
-        }
-        _ => None,
-    };
+    let range = config.damper_range();
     let mut header = vec!["system"];
     if named {
         header.push("law");

@@ -166,11 +166,8 @@ pub(super) fn row(
     } else {
         Vec::new()
     };
-    if let crate::model::Device::VariableDamper(r) = cfg.device() {
-        // A measured band, where fitted, sets the ends instead.
-        if cfg.hardware.damper_band.is_none() {
-            parameters.extend([("c_min", r.c_min), ("c_max", r.c_max)]);
-        }
+    if let Some(r) = cfg.damper_range() {
+        parameters.extend([("c_min", r.c_min), ("c_max", r.c_max)]);
     }
     let violation = limits.violation(&m);
     Ok(LawRow {

@@ -248,6 +248,19 @@ impl SimulationConfig {
         }
     }
 
+    /// The variable damper's linear range, where the run's device is one set by it (not by a
+    /// measured band, nor replaced by an MR damper).
+    pub fn damper_range(&self) -> Option<crate::model::DamperRange> {
+        match self.device() {
+            Device::VariableDamper(r)
+                if self.hardware.damper_band.is_none() && self.hardware.mr_damper.is_none() =>
+            {
+                Some(r)
+            }
+            _ => None,
+        }
+    }
+
     /// The vehicle parameters this run reads: the masses, its spring's and tire's, and its
     /// device's damping (an actuator has no damper; a variable damper reads `c_sh1` for its
     /// default range and its bound).
