@@ -216,7 +216,13 @@ def _sh_add_reference(alpha_x, c_min, c_max, t_eval):
         a_s, a_u = (-fs + force) / MS, (fs - force - ft) / MU
         return [vs, vu, a_s, a_u, (a_s / g) ** 2 + 5.0 * (a_u / g) ** 2]
 
-    y = np.zeros(5)
+    Y, y = by_road_pieces(rhs, np.zeros(5), t_eval)
+    return Y, y[4] / BREAKS[-1]
+
+
+def by_road_pieces(rhs, y, t_eval):
+    """DOP853 at tight tolerances restarted at every road breakpoint: the states at t_eval and
+    at the end."""
     ys = []
     for a, b in zip(BREAKS[:-1], BREAKS[1:]):
         sel = t_eval[(t_eval >= a) & ((t_eval < b) | (b == BREAKS[-1]))]
@@ -224,7 +230,7 @@ def _sh_add_reference(alpha_x, c_min, c_max, t_eval):
         assert sol.success
         ys.append(sol.y)
         y = sol.sol(b)
-    return np.concatenate(ys, axis=1), y[4] / BREAKS[-1]
+    return np.concatenate(ys, axis=1), y
 
 
 @pytest.mark.parametrize("alpha_x", [0.1, 0.2378, 1.0])

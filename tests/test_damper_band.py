@@ -8,10 +8,9 @@ import subprocess
 import numpy as np
 import pytest
 import qvm_rs
-from scipy.integrate import solve_ivp
 from scipy.interpolate import PchipInterpolator
 from test_api import _cli
-from test_crosscheck import BREAKS, K1, K2, MS, MU, T1, T2, T3, rel_err, road
+from test_crosscheck import K1, K2, MS, MU, T1, T2, T3, by_road_pieces, rel_err, road
 from test_hardware import reference
 
 V = [-1.0, -0.3, -0.1, 0.0, 0.1, 0.3, 1.0]
@@ -51,15 +50,7 @@ def band_rhs(bs):
 
 
 def scipy_band(t_eval, bs=BS):
-    rhs = band_rhs(bs)
-    y, ys = np.zeros(4), []
-    for a, b in zip(BREAKS[:-1], BREAKS[1:]):
-        sel = t_eval[(t_eval >= a) & ((t_eval < b) | (b == BREAKS[-1]))]
-        sol = solve_ivp(rhs, (a, b), y, method="DOP853", rtol=1e-11, atol=1e-13, t_eval=sel, dense_output=True)
-        assert sol.success
-        ys.append(sol.y)
-        y = sol.sol(b)
-    return np.concatenate(ys, axis=1)
+    return by_road_pieces(band_rhs(bs), np.zeros(4), t_eval)[0]
 
 
 def test_a_clipped_law_on_the_band_is_scipys_on_the_same_pchip_curves():
@@ -133,12 +124,18 @@ def test_the_band_only_dissipates_at_every_sample(law):
     assert np.max(power) <= 1e-9 * np.max(np.abs(power))
 
 
-def test_the_cli_and_a_vehicle_file_give_pythons_band(tmp_path):
+def _table_files(folder):
+    """The soft and the hard table as CSV files in `folder`, as a dyno writes them."""
     files = []
     for name, force in (("soft", SOFT), ("hard", HARD)):
-        p = tmp_path / f"{name}.csv"
+        p = folder / f"{name}.csv"
         p.write_text("velocity_m_s,force_N\n" + "".join(f"{x},{f}\n" for x, f in zip(V, force)))
         files.append(str(p))
+    return files
+
+
+def test_the_cli_and_a_vehicle_file_give_pythons_band(tmp_path):
+    files = _table_files(tmp_path)
     levels = [0.0, 2.0]
     py = qvm_rs.objective("semi-active", law="skyhook-on-off", damper_tables=[(V, SOFT), (V, HARD)],
                           damper_levels=levels)
@@ -234,11 +231,7 @@ def test_a_comparison_runs_each_system_on_its_own_hardware():
 
 
 def test_the_clis_comparisons_fit_the_hardware_as_pythons_do(tmp_path):
-    files = []
-    for name, force in (("soft", SOFT), ("hard", HARD)):
-        p = tmp_path / f"{name}.csv"
-        p.write_text("velocity_m_s,force_N\n" + "".join(f"{x},{f}\n" for x, f in zip(V, force)))
-        files.append(str(p))
+    files = _table_files(tmp_path)
     args = ["--law", "skyhook-on-off", "--damper-table", files[0], "--damper-tables", ",".join(files)]
     out = subprocess.run([_cli(), "compare", *args], check=True, capture_output=True, text=True).stdout
     rows = out.splitlines()
