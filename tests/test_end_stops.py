@@ -3,14 +3,17 @@ releases at the same times, the same travel; the energy balance closes; a stop t
 reaches changes nothing."""
 
 import math
+import re
 import subprocess
 
 import numpy as np
 import pytest
 import qvm_rs
 from scipy.integrate import solve_ivp
+from scipy.interpolate import PchipInterpolator
 from test_api import _cli
 from test_crosscheck import BREAKS, C1, C2, K1, K2, MS, MU, T1, T2, T3, road
+from test_hardware import reference
 
 # A bump stop 20 mm from equilibrium with damping, and an undamped rebound stop at 30 mm.
 BUMP = {"gap": 0.02, "k1": 2.0e5, "k3": 4.0e7, "damping": 1500.0}
@@ -25,24 +28,37 @@ def road_rate(t):
     return 0.0
 
 
+# A bump stop whose push is a measured table: progressive, with the same gap and damping.
+TABLE_BUMP = {"gap": 0.02, "damping": 1500.0, "penetration_m": [0.0, 0.004, 0.01, 0.02],
+              "force_N": [0.0, 600.0, 2600.0, 9000.0]}
+
+
+def elastic(s, e):
+    """A stop's elastic push: its polynomial, or scipy's PCHIP of its table continued by the
+    line of its end slope."""
+    if "penetration_m" in s:
+        return float(reference(np.array(s["penetration_m"]), np.array(s["force_N"]), np.array([e]))[0])
+    return s["k1"] * e + s["k3"] * e**3
+
+
 def push(s, e, rate):
-    return max(0.0, s["k1"] * e + s["k3"] * e**3 + s["damping"] * rate)
+    return max(0.0, elastic(s, e) + s["damping"] * rate)
 
 
-def stop_force(mode, d, v):
+def stop_force(mode, d, v, bump=BUMP):
     """The stops' force, positive as the spring's."""
     if mode == "bump":
-        return -push(BUMP, -d - BUMP["gap"], -v)
+        return -push(bump, -d - bump["gap"], -v)
     if mode == "rebound":
         return push(REBOUND, d - REBOUND["gap"], v)
     return 0.0
 
 
-def rhs(mode):
+def rhs(mode, bump=BUMP):
     def f(t, x):
         zs, zu, vs, vu = x
         d, v, de = zs - zu, vs - vu, zu - road(t)
-        fs = K1 * d + K2 * d**3 + stop_force(mode, d, v)
+        fs = K1 * d + K2 * d**3 + stop_force(mode, d, v, bump)
         ft = T1 * de + T2 * de**2 - T3 * de**3
         body = -(C1 * v + C2 * v * abs(v))
         return [vs, vu, (-fs + body) / MS, (fs - body - ft) / MU]
@@ -50,12 +66,12 @@ def rhs(mode):
     return f
 
 
-def events(mode):
+def events(mode, bump=BUMP):
     """Terminal events that end `mode`: free, reaching either stop; engaged, leaving it."""
     if mode == "free":
-        evs = [lambda t, x: BUMP["gap"] + x[0] - x[1], lambda t, x: REBOUND["gap"] - (x[0] - x[1])]
+        evs = [lambda t, x: bump["gap"] + x[0] - x[1], lambda t, x: REBOUND["gap"] - (x[0] - x[1])]
     elif mode == "bump":
-        evs = [lambda t, x: -(x[0] - x[1]) - BUMP["gap"]]
+        evs = [lambda t, x: -(x[0] - x[1]) - bump["gap"]]
     else:
         evs = [lambda t, x: (x[0] - x[1]) - REBOUND["gap"]]
     for e in evs:
@@ -63,15 +79,15 @@ def events(mode):
     return evs
 
 
-def scipy_run(t_eval):
+def scipy_run(t_eval, bump=BUMP):
     """DOP853 restarted at every road breakpoint and every engagement and release; each
     segment's dense output gives the samples in it."""
     y, mode, switches, segments = np.zeros(4), "free", [], []
     for a, b in zip(BREAKS[:-1], BREAKS[1:]):
         t0 = a
         while t0 < b:
-            sol = solve_ivp(rhs(mode), (t0, b), y, method="DOP853", rtol=1e-12, atol=1e-14, dense_output=True,
-                            events=events(mode))
+            sol = solve_ivp(rhs(mode, bump), (t0, b), y, method="DOP853", rtol=1e-12, atol=1e-14, dense_output=True,
+                            events=events(mode, bump))
             assert sol.success
             segments.append((t0, sol.t[-1], sol.sol))
             y, t0 = sol.y[:, -1], sol.t[-1]
@@ -171,12 +187,12 @@ def test_a_stop_is_refused_naming_its_value():
         qvm_rs.simulate("passive", bump_stop=(0.02, -1.0))
     with pytest.raises(ValueError, match="bump_stop.k1: and k3 are both 0"):
         qvm_rs.simulate("passive", bump_stop={"gap": 0.02, "k1": 0.0})
-    with pytest.raises(ValueError, match="bump_stop.k1: is required"):
+    with pytest.raises(ValueError, match="bump_stop.k1: and k3 are both 0 or not given"):
         qvm_rs.simulate("passive", bump_stop={"gap": 0.02})
     with pytest.raises(ValueError, match="unknown value"):
         qvm_rs.simulate("passive", bump_stop={"gap": 0.02, "k": 1.0})
-    with pytest.raises(ValueError, match="takes 2 to 4 values"):
-        qvm_rs.simulate("passive", rebound_stop=(0.02,))
+    with pytest.raises(ValueError, match="takes 1 to 4 values"):
+        qvm_rs.simulate("passive", rebound_stop=(0.02, 1e5, 0.0, 0.0, 1.0))
     with pytest.raises(TypeError, match="rebound_stop must be a dict"):
         qvm_rs.simulate("passive", rebound_stop=0.02)
     r = subprocess.run([_cli(), "simulate", "--bump-stop", "0.02,-5"], capture_output=True, text=True, check=False)
@@ -246,3 +262,58 @@ def test_the_energy_a_stop_dissipates_is_scipys():
     # engagement: within 3 %.
     coarse = qvm_rs.simulate("passive", bump_stop=BUMP, rebound_stop=REBOUND).stops["bump"]["dissipated"]
     assert coarse == pytest.approx(r.stops["bump"]["dissipated"], rel=3e-2)
+
+
+def test_a_tabular_stop_engages_and_pushes_as_scipys_pchip():
+    r = qvm_rs.simulate("passive", bump_stop=TABLE_BUMP, rebound_stop=REBOUND, rtol=1e-10, atol=1e-12, dt_out=1e-3)
+    assert r.success
+    Y, switches = scipy_run(r.t, TABLE_BUMP)
+    travel = Y[0] - Y[1]
+    assert np.max(np.abs(r.suspension_travel - travel)) < 1e-7 * np.max(np.abs(travel))
+    starts = [te for te, m in switches if m == "bump"]
+    assert r.stops["bump"]["episodes"] == len(starts) > 0
+    assert r.stops["bump"]["first_time"] == pytest.approx(starts[0], abs=1e-8)
+    # The energy it holds at its deepest: the area under scipy's PCHIP of the table.
+    e = np.max(-travel - TABLE_BUMP["gap"])
+    assert 0.004 < e < 0.02  # inside the table, past its first row
+    area = PchipInterpolator(TABLE_BUMP["penetration_m"], TABLE_BUMP["force_N"]).integrate(0.0, e)
+    assert r.stops["bump"]["peak_energy"] == pytest.approx(area, rel=1e-5)
+
+
+def test_a_tabular_stop_of_a_line_is_the_linear_stop():
+    # PCHIP through collinear rows is the line k1 e, beyond the rows too.
+    line = {"gap": 0.02, "damping": 1500.0, "penetration_m": [0.0, 0.001, 0.003], "force_N": [0.0, 200.0, 600.0]}
+    a = qvm_rs.simulate("passive", bump_stop=line)
+    b = qvm_rs.simulate("passive", bump_stop={"gap": 0.02, "k1": 2e5, "damping": 1500.0})
+    assert a.stops["bump"]["peak_penetration"] > 0.003  # beyond the rows
+    assert np.max(np.abs(a.body_acceleration - b.body_acceleration)) < 1e-9 * np.max(np.abs(b.body_acceleration))
+    assert a.stops["bump"]["peak_energy"] == pytest.approx(b.stops["bump"]["peak_energy"], rel=1e-12)
+
+
+@pytest.mark.parametrize("stop, field", [
+    ({"gap": 0.02, "penetration_m": [0.0, 0.01]}, "bump_stop"),
+    ({"gap": 0.02, "k1": 1e5, "penetration_m": [0.0, 0.01], "force_N": [0.0, 1e3]}, "bump_stop.k1"),
+    ({"gap": 0.02, "penetration_m": [0.001, 0.01], "force_N": [0.0, 1e3]}, "bump_stop.table"),
+    ({"gap": 0.02, "penetration_m": [0.0, 0.01, 0.02], "force_N": [0.0, 1e3, 500.0]}, "bump_stop.force[2]"),
+    ({"gap": 0.02}, "bump_stop.k1"),
+    ({"gap": -0.02, "penetration_m": [0.0, 0.01], "force_N": [0.0, 1e3]}, "bump_stop.gap"),
+])
+def test_a_tabular_stop_is_refused_naming_its_field(stop, field):
+    with pytest.raises(ValueError, match=re.escape(field)):
+        qvm_rs.simulate("passive", bump_stop=stop)
+
+
+def test_the_cli_and_a_vehicle_file_take_the_stops_table_as_python_does(tmp_path):
+    table = tmp_path / "push.csv"
+    table.write_text("penetration_m,force_N\n" + "".join(
+        f"{x},{f}\n" for x, f in zip(TABLE_BUMP["penetration_m"], TABLE_BUMP["force_N"])))
+    py = qvm_rs.objective("passive", bump_stop=TABLE_BUMP)
+    base = [_cli(), "objective", "--system", "passive"]
+    out = subprocess.run([*base, "--bump-stop", "0.02,0,0,1500", "--bump-stop-table", str(table)], check=True,
+                         capture_output=True, text=True).stdout
+    assert float(out.splitlines()[1].split(",")[-1]) == py
+    car = tmp_path / "car.toml"
+    car.write_text("[bump_stop]\ngap = 0.02\ndamping = 1500.0\n"
+                   f"penetration_m = {TABLE_BUMP['penetration_m']}\nforce_N = {TABLE_BUMP['force_N']}\n")
+    out = subprocess.run([*base, "--vehicle", str(car)], check=True, capture_output=True, text=True).stdout
+    assert float(out.splitlines()[1].split(",")[-1]) == py

@@ -21,6 +21,7 @@ __all__ = [
     "DEFAULT_WEIGHTING",
     "DYNO_DEFAULTS",
     "DYNO_ELEMENTS",
+    "END_STOP_TABLE_COLUMNS",
     "END_STOP_VALUES",
     "GAIN_BOX",
     "HALF_CAR_COLUMNS",
@@ -349,6 +350,8 @@ def config(
     method: str = ...,
     damper_tables: list[tuple[list[float], list[float]]] | None = None,
     damper_levels: list[float] | None = None,
+    bump_stop_table: tuple[list[float], list[float]] | None = None,
+    rebound_stop_table: tuple[list[float], list[float]] | None = None,
 ) -> Config: ...
 def dyno(
     config: Config,
@@ -367,6 +370,7 @@ def dyno(
 
 DYNO_ELEMENTS: list[str]
 END_STOP_VALUES: list[str]
+END_STOP_TABLE_COLUMNS: list[str]
 TABLE_COLUMNS: list[tuple[str, str, str]]
 DYNO_DEFAULTS: tuple[str, str]
 @final

@@ -35,7 +35,8 @@ LAW_PARAMETERS: tuple[str, ...] = tuple(n for n in _core.LAW_PARAMETERS if n not
 
 #: The simulation options :func:`simulate` takes besides ``system``: the core's own keywords.
 _OPTIONS = frozenset(p for p in inspect.signature(_core.config).parameters
-                     if p not in ("system", "params")) | frozenset(LAW_PARAMETERS)
+                     if p not in ("system", "params", "bump_stop_table", "rebound_stop_table"))
+_OPTIONS |= frozenset(LAW_PARAMETERS)
 
 
 _FLOATS = frozenset(("dt_out", "rtol", "atol", "alpha", "lag"))
@@ -151,24 +152,35 @@ def _device_hardware(kwargs: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-#: An end stop's values, in the order a list gives them (the core's).
+#: An end stop's values, in the order a list gives them, and its push's table's columns (the core's).
 _STOP_VALUES: tuple[str, ...] = tuple(_core.END_STOP_VALUES)
+_STOP_TABLE: tuple[str, ...] = tuple(_core.END_STOP_TABLE_COLUMNS)
 
 
-def _stop(name: str, value: Any) -> list[tuple[str, float]]:
-    """An end stop's values by name: from a dict (``{"gap": 0.06, "k1": 2e5}``) or a sequence
-    ``(gap, k1[, k3[, damping]])``; the core checks them and holds the defaults."""
+def _stop(name: str, value: Any) -> tuple[list[tuple[str, float]], tuple[list[float], list[float]] | None]:
+    """An end stop's values by name, and its push's table where given: from a dict
+    (``{"gap": 0.06, "k1": 2e5}``, or ``{"gap": 0.06, "penetration_m": [...], "force_N": [...]}``)
+    or a sequence ``(gap[, k1[, k3[, damping]]])``; the core checks them and holds the defaults."""
     if isinstance(value, Mapping):
-        unknown = [k for k in value if k not in _STOP_VALUES]
+        unknown = [k for k in value if k not in _STOP_VALUES + _STOP_TABLE]
         if unknown:
-            raise ValueError(f"{name}: unknown value(s) {unknown}; a stop takes {', '.join(_STOP_VALUES)}")
-        return [(k, _number(f"{name}['{k}']", v)) for k, v in value.items()]
+            raise ValueError(f"{name}: unknown value(s) {unknown}; a stop takes {', '.join(_STOP_VALUES)}, "
+                             f"or its push's table {' and '.join(_STOP_TABLE)}")
+        given = [c for c in _STOP_TABLE if c in value]
+        if len(given) == 1:
+            raise ValueError(f"{name}: a table of the push needs both {' and '.join(_STOP_TABLE)}")
+        table = None
+        if given:
+            table = (_reals(f"{name}['{_STOP_TABLE[0]}']", value[_STOP_TABLE[0]]),
+                     _reals(f"{name}['{_STOP_TABLE[1]}']", value[_STOP_TABLE[1]]))
+        values = [(k, _number(f"{name}['{k}']", v)) for k, v in value.items() if k not in _STOP_TABLE]
+        return values, table
     if isinstance(value, (str, bytes)) or not isinstance(value, (Sequence, np.ndarray)):
         raise TypeError(f"{name} must be a dict of {', '.join(_STOP_VALUES)} or a sequence (gap, k1[, k3[, damping]]), "
                         f"got {type(value).__name__}")
-    if not 2 <= len(value) <= len(_STOP_VALUES):
-        raise ValueError(f"{name} takes 2 to 4 values (gap, k1[, k3[, damping]]), got {len(value)}")
-    return [(k, _number(f"{name}[{i}]", v)) for i, (k, v) in enumerate(zip(_STOP_VALUES, value))]
+    if not 1 <= len(value) <= len(_STOP_VALUES):
+        raise ValueError(f"{name} takes 1 to 4 values (gap[, k1[, k3[, damping]]]), got {len(value)}")
+    return [(k, _number(f"{name}[{i}]", v)) for i, (k, v) in enumerate(zip(_STOP_VALUES, value))], None
 
 
 def _config(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> _core.Config:
@@ -219,7 +231,9 @@ def _config(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> _core.Config:
         elif name == "damper_levels":
             kw[name] = _reals(name, value)
         elif name in ("bump_stop", "rebound_stop"):
-            kw[name] = _stop(name, value)
+            kw[name], table = _stop(name, value)
+            if table is not None:
+                kw[f"{name}_table"] = table
         else:
             kw[name] = value
     if params:

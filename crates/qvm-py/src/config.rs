@@ -107,7 +107,7 @@ pub(crate) fn band(
     law=None, params=None, c_min=None, c_max=None, plant=qvm_core::model::Plant::default().name(),
     damper_table=None, spring_table=None, bump_stop=None, rebound_stop=None, mr_damper=None,
     mr_voltage=None, method=qvm_core::ode::Method::default().name(), damper_tables=None,
-    damper_levels=None))]
+    damper_levels=None, bump_stop_table=None, rebound_stop_table=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn config(
     system: &str,
@@ -145,26 +145,38 @@ pub fn config(
     method: &str,
     damper_tables: Option<Vec<(Vec<f64>, Vec<f64>)>>,
     damper_levels: Option<Vec<f64>>,
+    bump_stop_table: Option<(Vec<f64>, Vec<f64>)>,
+    rebound_stop_table: Option<(Vec<f64>, Vec<f64>)>,
 ) -> PyResult<PyConfig> {
     let method: qvm_core::ode::Method = method
         .parse()
         .map_err(|e| PyValueError::new_err(format!("method: {e}")))?;
     let mr_damper = mr(mr_damper, mr_voltage)?;
-    let stop = |field: &str, given: Option<Vec<(String, f64)>>| {
-        given
-            .map(|v| {
-                let named: Vec<(&str, f64)> = v.iter().map(|(n, x)| (n.as_str(), *x)).collect();
-                EndStop::named(field, &named)
-            })
-            .transpose()
+    let stop =
+        |field: &str, given: Option<Vec<(String, f64)>>, table: Option<(Vec<f64>, Vec<f64>)>| {
+            let Some(v) = given else {
+                return match table {
+                    None => Ok(None),
+                    Some(_) => Err(PyValueError::new_err(format!(
+                        "{field}_table: is the push of {field}; give {field} (its gap) too"
+                    ))),
+                };
+            };
+            let named: Vec<(&str, f64)> = v.iter().map(|(n, x)| (n.as_str(), *x)).collect();
+            let s = EndStop::named(field, &named).map_err(value_error)?;
+            match table {
+                None => s.validated(field),
+                Some((x, f)) => s.with_table(field, &x, &f),
+            }
+            .map(Some)
             .map_err(value_error)
-    };
+        };
     let hardware = Hardware {
         damper: table(TableKind::Damper, damper_table)?,
         spring: table(TableKind::Spring, spring_table)?,
         stops: EndStops {
-            bump: stop("bump_stop", bump_stop)?,
-            rebound: stop("rebound_stop", rebound_stop)?,
+            bump: stop("bump_stop", bump_stop, bump_stop_table)?,
+            rebound: stop("rebound_stop", rebound_stop, rebound_stop_table)?,
         },
         mr_damper,
         damper_band: band(damper_tables, damper_levels)?,

@@ -79,6 +79,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(dyno::dyno, m)?)?;
     m.add("END_STOP_VALUES", qvm_core::model::EndStop::NAMES)?;
     m.add(
+        "END_STOP_TABLE_COLUMNS",
+        qvm_core::model::EndStop::TABLE_COLUMNS,
+    )?;
+    m.add(
         "TABLE_COLUMNS",
         qvm_core::model::TableKind::ALL.map(|k| (k.field(), k.abscissa(), k.force())),
     )?;

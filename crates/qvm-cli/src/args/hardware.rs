@@ -24,12 +24,20 @@ pub struct HardwareArgs {
     pub spring_table: Option<PathBuf>,
     /// A bump (compression) stop: free for GAP m of compression, then the push
     /// K1 e + K3 e^3 + DAMPING de/dt on the penetration e (N/m, N/m^3, N s/m; K3 and DAMPING 0
-    /// by default), which never pulls.
-    #[arg(long, value_name = "GAP,K1[,K3[,DAMPING]]", value_parser = parse_numbers, allow_hyphen_values = true)]
+    /// by default), which never pulls; K1 and K3 are left out (or 0) with --bump-stop-table.
+    #[arg(long, value_name = "GAP[,K1[,K3[,DAMPING]]]", value_parser = parse_numbers, allow_hyphen_values = true)]
     pub bump_stop: Option<std::vec::Vec<f64>>,
     /// A rebound stop: free for GAP m of extension, then as --bump-stop.
-    #[arg(long, value_name = "GAP,K1[,K3[,DAMPING]]", value_parser = parse_numbers, allow_hyphen_values = true)]
+    #[arg(long, value_name = "GAP[,K1[,K3[,DAMPING]]]", value_parser = parse_numbers, allow_hyphen_values = true)]
     pub rebound_stop: Option<std::vec::Vec<f64>>,
+    /// The bump stop's push from its table, in place of K1 and K3: a CSV file with the columns
+    /// penetration_m (beyond the gap) and force_N, from 0, 0 and never falling; monotone cubic
+    /// between the rows, linear beyond. --bump-stop GAP[,0,0,DAMPING] gives the gap.
+    #[arg(long, value_name = "FILE.csv", requires = "bump_stop")]
+    pub bump_stop_table: Option<PathBuf>,
+    /// The rebound stop's push from its table, as --bump-stop-table.
+    #[arg(long, value_name = "FILE.csv", requires = "rebound_stop")]
+    pub rebound_stop_table: Option<PathBuf>,
     /// A variable damper measured on its dyno: two or more tables as --damper-table takes them,
     /// soft to hard (one per command level). A semi-active law with a variable damper then
     /// produces any force between the softest and the hardest curve, in place of c_min, c_max.
@@ -68,8 +76,10 @@ impl HardwareArgs {
             damper: read(&self.damper_table, TableKind::Damper)?.or(file.damper),
             spring: read(&self.spring_table, TableKind::Spring)?.or(file.spring),
             stops: EndStops {
-                bump: stop("bump_stop", &self.bump_stop)?.or(file.stops.bump),
-                rebound: stop("rebound_stop", &self.rebound_stop)?.or(file.stops.rebound),
+                bump: stop("bump_stop", &self.bump_stop, &self.bump_stop_table)?
+                    .or(file.stops.bump),
+                rebound: stop("rebound_stop", &self.rebound_stop, &self.rebound_stop_table)?
+                    .or(file.stops.rebound),
             },
             mr_damper: self.mr_damper()?.or(file.mr_damper),
             damper_band: self.damper_band()?.or(file.damper_band),
@@ -258,11 +268,45 @@ fn file_hardware(path: &Path) -> Result<Hardware, CliError> {
     }
     for name in EndStops::FIELDS {
         let Some(t) = section(name)? else { continue };
+        let columns = EndStop::TABLE_COLUMNS;
         let values = t
             .iter()
+            .filter(|(k, _)| !columns.contains(&k.as_str()))
             .map(|(k, v)| Ok((k.as_str(), number(name, k, v)?)))
             .collect::<Result<Vec<_>, CliError>>()?;
-        let s = EndStop::named(name, &values).map_err(|e| bad(name, e.to_string()))?;
+        let mut s = EndStop::named(name, &values).map_err(|e| bad(name, e.to_string()))?;
+        // A table of the push: both columns as arrays.
+        let column = |key: &str| -> Result<Option<Vec<f64>>, CliError> {
+            match t.get(key) {
+                None => Ok(None),
+                Some(toml::Value::Array(a)) => a
+                    .iter()
+                    .map(|v| number(name, key, v))
+                    .collect::<Result<_, _>>()
+                    .map(Some),
+                Some(other) => Err(bad(
+                    name,
+                    format!(
+                        "{key}: expected an array of numbers, got {}",
+                        other.type_str()
+                    ),
+                )),
+            }
+        };
+        s = match (column(columns[0])?, column(columns[1])?) {
+            (Some(x), Some(f)) => s.with_table(name, &x, &f),
+            (None, None) => s.validated(name),
+            _ => {
+                return Err(bad(
+                    name,
+                    format!(
+                        "a table of the push needs both arrays {} and {}",
+                        columns[0], columns[1]
+                    ),
+                ))
+            }
+        }
+        .map_err(|e| bad(name, e.to_string()))?;
         if name == "bump_stop" {
             hardware.stops.bump = Some(s);
         } else {
@@ -272,13 +316,35 @@ fn file_hardware(path: &Path) -> Result<Hardware, CliError> {
     Ok(hardware)
 }
 
-/// A stop from its flag's values.
-fn stop(field: &str, values: &Option<Vec<f64>>) -> Result<Option<EndStop>, CliError> {
-    values
-        .as_deref()
-        .map(|v| EndStop::listed(field, v))
-        .transpose()
-        .map_err(|e| usage(&e))
+/// A stop from its flag's values, with its push's table where given.
+fn stop(
+    field: &str,
+    values: &Option<Vec<f64>>,
+    table: &Option<PathBuf>,
+) -> Result<Option<EndStop>, CliError> {
+    let Some(v) = values.as_deref() else {
+        return Ok(None);
+    };
+    let s = EndStop::listed(field, v).map_err(|e| usage(&e))?;
+    let Some(path) = table else {
+        return s.validated(field).map(Some).map_err(|e| usage(&e));
+    };
+    let flag = format!("--{}-table", field.replace('_', "-"));
+    let [x, f] = EndStop::TABLE_COLUMNS;
+    let bad = |m: String| CliError::Usage(format!("{flag} {}: {m}", path.display()));
+    let cols = super::csv_file::columns(path, &bad, |header| {
+        let find = |name: &str| header.iter().position(|h| h.trim() == name);
+        match (find(x), find(f)) {
+            (Some(a), Some(b)) => Ok(vec![a, b]),
+            _ => Err(bad(format!(
+                "line 1: the header must name the columns {x} and {f}, got '{}'",
+                header.iter().collect::<Vec<_>>().join(",")
+            ))),
+        }
+    })?;
+    s.with_table(field, &cols[0], &cols[1])
+        .map(Some)
+        .map_err(|e| table_error(path, &flag, &e))
 }
 
 /// The flag of a table's kind.

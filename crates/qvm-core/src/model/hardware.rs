@@ -227,7 +227,7 @@ impl Hardware {
 
     /// Each table is of its own element, each stop checked.
     pub fn validated(self) -> Result<Self> {
-        self.stops.validated()?;
+        self.stops.clone().validated()?;
         if let Some(mr) = self.mr_damper {
             mr.validated()?;
         }

@@ -175,6 +175,30 @@ impl Pchip {
         }
     }
 
+    /// The area under the curve from the first knot to `v >= x[0]`: each cubic piece by
+    /// two-point Gauss–Legendre (exact for a cubic), the line beyond the last knot by its
+    /// trapezoid.
+    pub fn integral(&self, v: f64) -> f64 {
+        let gauss = |a: f64, b: f64| {
+            let (m, h) = (0.5 * (a + b), 0.5 * (b - a));
+            let o = h / 3f64.sqrt();
+            h * (self.value(m - o) + self.value(m + o))
+        };
+        let n = self.x.len();
+        let mut area = 0.0;
+        for k in 0..n - 1 {
+            let (a, b) = (self.x[k], self.x[k + 1]);
+            if v <= a {
+                break;
+            }
+            area += gauss(a, b.min(v));
+        }
+        if v > self.x[n - 1] {
+            area += 0.5 * (self.y[n - 1] + self.value(v)) * (v - self.x[n - 1]);
+        }
+        area
+    }
+
     /// The curve's slope at `v`.
     pub fn slope(&self, v: f64) -> f64 {
         let n = self.x.len();

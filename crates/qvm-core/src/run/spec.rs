@@ -421,6 +421,6 @@ impl SimulationConfig {
         .with_alpha(self.alpha)
         .with_tire_contact(self.tire_contact)
         .with_actuator(self.actuator)
-        .with_stops(self.hardware.stops))
+        .with_stops(self.hardware.stops.clone()))
     }
 }

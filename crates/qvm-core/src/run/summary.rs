@@ -149,7 +149,7 @@ impl StopReport {
     /// With what `meter` measured of the stops over a run's samples.
     pub(crate) fn with_samples(self, meter: &StopMeter) -> Self {
         let stops = &meter.stops;
-        let side = |c: StopContacts, s: Option<crate::model::EndStop>, i: usize| StopContacts {
+        let side = |c: StopContacts, s: Option<&crate::model::EndStop>, i: usize| StopContacts {
             peak_penetration: meter.peaks[i],
             peak_energy: s.map_or(0.0, |s| s.energy(meter.peaks[i])),
             dissipated: meter.work[i]
@@ -159,8 +159,8 @@ impl StopReport {
             ..c
         };
         StopReport {
-            bump: side(self.bump, stops.bump, 0),
-            rebound: side(self.rebound, stops.rebound, 1),
+            bump: side(self.bump, stops.bump.as_ref(), 0),
+            rebound: side(self.rebound, stops.rebound.as_ref(), 1),
         }
     }
 }
@@ -180,7 +180,7 @@ pub(crate) struct StopMeter {
 impl StopMeter {
     pub(crate) fn new(stops: &crate::model::EndStops) -> Self {
         StopMeter {
-            stops: *stops,
+            stops: stops.clone(),
             peaks: [0.0; 2],
             work: [0.0; 2],
             first_penetration: [0.0; 2],

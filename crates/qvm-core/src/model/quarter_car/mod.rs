@@ -670,6 +670,7 @@ mod tests {
                 k1: 1e5,
                 k3: 0.0,
                 damping: 0.0,
+                table: None,
             }),
         };
         for kind in SystemKind::ALL {
@@ -677,7 +678,7 @@ mod tests {
                 for (sample_rate, stops) in [
                     (None, EndStops::default()),
                     (Some(200.0), EndStops::default()),
-                    (None, stop),
+                    (None, stop.clone()),
                 ] {
                     let car = QuarterCar::new(kind, Vehicle::paper(), Gains::paper_best(), &road)
                         .with_tire_contact(contact)
