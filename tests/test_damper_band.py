@@ -97,20 +97,23 @@ def test_a_band_of_two_lines_is_the_range_they_draw(law, tol):
     assert abs(a.objective - b.objective) < tol * b.objective
 
 
-def test_the_command_is_read_off_the_curves_at_their_levels():
+@pytest.mark.parametrize("law", ["skyhook-clipped", "add", "groundhook-on-off"])
+def test_the_command_is_read_off_the_curves_at_their_levels(law):
     # Three lines at the levels 0, 1 and 3 A: a force between the first two is at a level in
-    # (0, 1), between the last two in (1, 3); device_on is the level over the span 3.
+    # (0, 1), between the last two in (1, 3); device_on is the level over the span 3, while a
+    # law clips, switches or slides.
     c = [1000.0, 3000.0, 4000.0]
     levels = [0.0, 1.0, 3.0]
     v = [-1.0, 0.0, 1.0]
     tables = [(v, [-k, 0.0, k]) for k in c]
-    r = qvm_rs.simulate("semi-active", law="skyhook-clipped", damper_tables=tables, damper_levels=levels)
+    r = qvm_rs.simulate("semi-active", law=law, damper_tables=tables, damper_levels=levels)
     assert r.success
     rel = r.body_velocity - r.wheel_velocity
     pick = np.abs(rel) > 1e-3
     damping = -r.device_force[pick] / rel[pick]
     level = np.interp(damping, c, levels)
     np.testing.assert_allclose(r.device_on[pick], level / 3.0, rtol=0, atol=1e-9)
+    # Levels inside both spans: the clipped law's force, the on-off laws' sliding force.
     assert np.any((level > 0.05) & (level < 0.95)) and np.any((level > 1.05) & (level < 2.95))
 
 
@@ -150,6 +153,23 @@ def test_the_cli_and_a_vehicle_file_give_pythons_band(tmp_path):
         for lv, f in zip(levels, (SOFT, HARD))))
     out = subprocess.run([*base, "--vehicle", str(toml)], check=True, capture_output=True, text=True).stdout
     assert float(out.splitlines()[1].split(",")[-1]) == py
+    # The levels reach the command: three lines at uneven levels, whose device_on the Python
+    # test above holds to an independent interpolation.
+    c, uneven = [1000.0, 3000.0, 4000.0], [0.0, 1.0, 3.0]
+    lines = []
+    for k in c:
+        p = tmp_path / f"line{k:.0f}.csv"
+        p.write_text(f"velocity_m_s,force_N\n-1,{-k}\n0,0\n1,{k}\n")
+        lines.append(str(p))
+    sim = [_cli(), "simulate", "--system", "semi-active", "--law", "skyhook-clipped", "--damper-tables", ",".join(lines)]
+    rows = [subprocess.run(sim + extra, check=True, capture_output=True, text=True).stdout.splitlines()
+            for extra in (["--damper-levels", "0,1,3"], [])]
+    column = rows[0][0].split(",").index("device_on")
+    on = [np.array([float(r.split(",")[column]) for r in out[1:]]) for out in rows]
+    tables = [([-1.0, 0.0, 1.0], [-k, 0.0, k]) for k in c]
+    py_on = qvm_rs.simulate("semi-active", law="skyhook-clipped", damper_tables=tables, damper_levels=uneven).device_on
+    np.testing.assert_allclose(on[0], py_on, rtol=0, atol=1e-12)
+    assert np.max(np.abs(on[0] - on[1])) > 0.05  # the default levels 0, 1, 2 read other commands
 
 
 def test_the_dyno_draws_the_curves_and_between_them():
@@ -245,3 +265,19 @@ def test_the_clis_comparisons_fit_the_hardware_as_pythons_do(tmp_path):
         done = subprocess.run([_cli(), command, *extra, "--damper-table", files[0]], check=False, capture_output=True,
                               text=True)
         assert done.returncode == 0, done.stderr
+
+
+def test_a_band_is_refused_where_no_run_can_have_it_and_read_where_it_is(tmp_path):
+    band = [(V, SOFT), (V, HARD)]
+    with pytest.raises(ValueError, match="damper_tables: are measured curves; the linear plant"):
+        qvm_rs.simulate("semi-active", law="skyhook-clipped", plant="linear", damper_tables=band)
+    files = _table_files(tmp_path)
+    for command in (["report", "--out", str(tmp_path / "r.md")], ["landscape", "--bs-steps", "2", "--bu-steps", "2"]):
+        done = subprocess.run([_cli(), *command, "--damper-tables", ",".join(files)], check=False,
+                              capture_output=True, text=True)
+        assert done.returncode == 2 and "runs the paper's skyhook" in done.stderr, done.stderr
+    # The LQR's design reads c_sh1 on a band too: the flag is applied, not refused.
+    lqr = [_cli(), "objective", "--system", "semi-active", "--law", "lqr", "--damper-tables", ",".join(files)]
+    f = [float(subprocess.run(lqr + extra, check=True, capture_output=True, text=True).stdout.splitlines()[1]
+               .split(",")[-1]) for extra in ([], ["--csh1", "1000"])]
+    assert f[0] != f[1]

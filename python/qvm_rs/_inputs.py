@@ -89,11 +89,12 @@ def _reals(name: str, value: Any) -> list[float]:
 _TABLES = {name: (x, force) for name, x, force in _core.TABLE_COLUMNS}
 
 
-def _table(name: str, value: Any) -> tuple[list[float], list[float]]:
+def _table(name: str, value: Any, kind: str | None = None) -> tuple[list[float], list[float]]:
     """A measured element's rows ``(x, force)`` from a pair of sequences, a mapping (a dict or a
     pandas DataFrame) with the columns ``velocity_m_s`` (``displacement_m`` for a spring) and
-    ``force_N``, or the path of a CSV file with those columns, as ``qvm-cli`` reads it."""
-    column, force_column = _TABLES[name]
+    ``force_N``, or the path of a CSV file with those columns, as ``qvm-cli`` reads it; ``kind``
+    is the element's table keyword where ``name`` is not (a band's ``damper_tables[1]``)."""
+    column, force_column = _TABLES[kind or name]
     if isinstance(value, (str, os.PathLike)):
         try:
             with open(value, newline="") as f:
@@ -127,7 +128,7 @@ def _tables(name: str, value: Any) -> list[tuple[list[float], list[float]]]:
     if isinstance(value, (str, bytes, os.PathLike, Mapping)) or not isinstance(value, (Sequence, np.ndarray)):
         raise TypeError(f"{name} must be a sequence of two or more damper tables, soft to hard (each as damper_table "
                         f"takes it), got {type(value).__name__}")
-    return [_table("damper_table", t) for t in value]
+    return [_table(f"{name}[{k}]", t, "damper_table") for k, t in enumerate(value)]
 
 
 def _device_hardware(kwargs: dict[str, Any]) -> dict[str, Any]:

@@ -86,6 +86,17 @@ impl HardwareArgs {
         })
     }
 
+    /// Refuses a variable damper's band on a command whose runs have no variable damper
+    /// (`command`, which runs the paper's skyhook only).
+    pub fn refuse_band(hardware: &Hardware, command: &str) -> Result<(), CliError> {
+        if hardware.damper_band.is_some() {
+            return Err(CliError::Usage(format!(
+                "invalid --damper-tables (or a vehicle file's [[damper_tables]]): {command} runs the paper's skyhook, whose semi-active device (Eq. 19) has no variable damper; compare, comfort, simulate, objective, optimize and sweep take the band with a variable-damper --law"
+            )));
+        }
+        Ok(())
+    }
+
     /// The band of the tables given, at their levels.
     fn damper_band(&self) -> Result<Option<Arc<DamperBand>>, CliError> {
         let Some(paths) = &self.damper_tables else {

@@ -52,13 +52,15 @@ fn linspace(lower: f64, upper: f64, steps: usize) -> Vec<f64> {
 pub fn run(mut a: LandscapeArgs) -> Result<(), CliError> {
     // The vehicle file's hardware sections are this command's.
     a.vehicle.takes_hardware = true;
+    let hardware = a.hardware.hardware(&a.vehicle)?;
+    HardwareArgs::refuse_band(&hardware, "landscape")?;
     let model = a.model.build(
         &a.vehicle,
         ModelSpec {
             system: a.system.into(),
             solver: a.solver.options(),
             alpha: a.gain_box.alpha(),
-            hardware: a.hardware.hardware(&a.vehicle)?,
+            hardware,
             ..Default::default()
         },
     )?;

@@ -38,6 +38,7 @@ pub fn run(mut a: ReportArgs) -> Result<(), CliError> {
     // The vehicle file's hardware sections are this command's.
     a.vehicle.takes_hardware = true;
     let hardware = a.hardware.hardware(&a.vehicle)?;
+    HardwareArgs::refuse_band(&hardware, "report")?;
     let command = std::env::args()
         .map(|s| if s.contains(' ') { format!("'{s}'") } else { s })
         .collect::<Vec<_>>()

@@ -229,7 +229,7 @@ pub fn dyno(
         (
             "levels",
             element.level_column().is_none() && !levels.is_empty(),
-            "levels apply to an element with command levels (the variable-damper, the mr-damper)",
+            "levels apply to an element with command levels (the variable-damper, the mr-damper, the damper-band)",
         ),
         (
             range_field,
@@ -358,10 +358,9 @@ pub fn dyno(
             let Some(band) = &h.damper_band else {
                 return Err(QvmError::Inconsistent {
                     field: "element".into(),
-                    reason: format!(
-                        "damper-band: the run has no measured variable damper; give {}",
-                        crate::model::DamperBand::FIELD
-                    ),
+                    reason:
+                    "damper-band: the run has no measured variable damper; give its dyno tables, soft to hard"
+                        .into(),
                 });
             };
             let given = if levels.is_empty() {

@@ -10,8 +10,9 @@ use crate::error::{readable, QvmError, Result};
 /// command level.
 ///
 /// Each table is a damper's [`ElementTable`] (monotone, dissipative, through 0). Each must be at
-/// least as hard as the one before at every velocity: checked at every table's rows, at 8 points
-/// between each pair of them, and on the slopes of the linear continuations beyond.
+/// least as hard as the one before: checked at every table's rows, at 8 points between each
+/// pair of them, and on the slopes of the linear continuations beyond (a sample: two cubics
+/// that cross and cross back between the points pass).
 ///
 /// ```
 /// use qvm_core::model::{DamperBand, ElementTable};
@@ -108,7 +109,7 @@ impl DamperBand {
         let n = Self::CHECKS_PER_INTERVAL;
         let between = knots
             .windows(2)
-            .flat_map(|w| (1..n).map(move |i| w[0] + (w[1] - w[0]) * i as f64 / n as f64));
+            .flat_map(|w| (1..=n).map(move |i| w[0] + (w[1] - w[0]) * i as f64 / (n + 1) as f64));
         let softer_at = |v: f64| (hard.force(v) - soft.force(v)) * v.signum() < 0.0;
         let (lo, hi) = (knots[0], knots[knots.len() - 1]);
         let beyond = [

@@ -34,10 +34,16 @@ pub(super) fn check_applies(config: &SimulationConfig) -> Result<()> {
                 format!(
                     "are a variable damper's curves; {} has {}: give system semi-active with a variable-damper law",
                     config.system,
-                    if d == Device::PassiveDamper { "a passive damper (a damper_table sets it)" } else { "an actuator" }
+                    if d == Device::PassiveDamper { "a passive damper (a damper table sets it)" } else { "an actuator" }
                 ),
             )
         }
+    }
+    if config.plant == crate::model::Plant::Linear {
+        return refuse(
+            DamperBand::FIELD,
+            "are measured curves; the linear plant runs on the elements' tangents at equilibrium, which a band's ends are not: give c_min and c_max for the linear plant, or run the band on the non-linear plant".into(),
+        );
     }
     for (field, given) in [
         ("c_min", config.damper.c_min.is_some()),

@@ -291,7 +291,13 @@ impl SimulationConfig {
         match self.device() {
             Device::PassiveDamper | Device::Dissipative if self.hardware.damper.is_some() => {}
             Device::PassiveDamper | Device::Dissipative => fields.extend(damper),
-            Device::VariableDamper(_) if self.hardware.damper_band.is_some() => {}
+            // A band replaces the default range, which reads c_sh1; a model-based law's design
+            // still does.
+            Device::VariableDamper(_) if self.hardware.damper_band.is_some() => {
+                if crate::model::laws::reads_passive_damping(self.law.info) {
+                    fields.push("csh1");
+                }
+            }
             Device::VariableDamper(_) => fields.push("csh1"),
             Device::Actuator | Device::PrintedSignActuator => {
                 if crate::model::laws::reads_passive_damping(self.law.info) {
@@ -352,7 +358,7 @@ impl SimulationConfig {
             return Err(QvmError::Inconsistent {
                 field: crate::model::DamperBand::FIELD.into(),
                 reason: format!(
-                    "are a variable damper's curves; no corner of the {model} has one: give a variable-damper law"
+                    "are a variable damper's curves; no corner of the {model} has one: give system semi-active with a variable-damper law"
                 ),
             });
         }

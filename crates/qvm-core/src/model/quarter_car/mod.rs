@@ -381,8 +381,11 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
                     }
                     _ => spring - coupling.body * self.body_mass[0],
                 };
-                let [high, low] = self.ends(&range, rel);
-                (eq, on_weight(eq, high, low))
+                let on = match self.elements.band() {
+                    Some(band) => band.command(eq, rel),
+                    None => on_weight(eq, range.high(rel), range.low(rel)),
+                };
+                (eq, on)
             }
         };
         Forces {
