@@ -42,6 +42,19 @@ pub fn flag_for(field: &str) -> String {
         f if f.starts_with("bounds") => "--bs-max/--bu-max".into(),
         "n_min/n_max" => "--n-min/--n-max".into(),
         "road_right" => "--profile (its right_height_m)".into(),
+        // Hardware may come from the flags or the --vehicle file's sections.
+        "damper_table" | "spring_table" | "mr_damper" => {
+            format!(
+                "--{} (or the vehicle file's [{field}])",
+                field.replace('_', "-")
+            )
+        }
+        "damper_tables" => "--damper-tables (or the vehicle file's [[damper_tables]])".into(),
+        "mr_voltage" => "--mr-voltage (or the vehicle file's [mr_damper] voltage)".into(),
+        f if f.starts_with("damper_tables[") => {
+            let k = f.trim_start_matches("damper_tables[").trim_end_matches(']');
+            format!("--damper-tables (its table {k}, from 0)")
+        }
         f if f.starts_with("bump_stop.") || f.starts_with("rebound_stop.") => {
             let (stop, value) = f.split_once('.').unwrap_or((f, ""));
             format!(
