@@ -156,14 +156,30 @@ impl DamperBand {
     /// band's ends, as [`super::DamperRange::high`] and [`super::DamperRange::low`].
     #[inline]
     pub fn ends(&self, rel: f64) -> [f64; 2] {
-        let hard = &self.tables[self.tables.len() - 1];
-        [-hard.force(rel), -self.tables[0].force(rel)]
+        [self.high(rel), self.low(rel)]
+    }
+
+    /// The hardest curve's force on the body at `rel`: the band's high end alone.
+    #[inline]
+    pub fn high(&self, rel: f64) -> f64 {
+        -self.tables[self.tables.len() - 1].force(rel)
+    }
+
+    /// The softest curve's force on the body at `rel`: the band's low end alone.
+    #[inline]
+    pub fn low(&self, rel: f64) -> f64 {
+        -self.tables[0].force(rel)
     }
 
     /// The producible force on the body nearest `desired` at `rel`.
     #[inline]
     pub fn clip(&self, desired: f64, rel: f64) -> f64 {
-        let [a, b] = self.ends(rel);
+        Self::clip_within(desired, self.ends(rel))
+    }
+
+    /// `desired` clipped to the ends `[high, low]` ([`DamperBand::ends`]).
+    #[inline]
+    pub fn clip_within(desired: f64, [a, b]: [f64; 2]) -> f64 {
         desired.max(a.min(b)).min(a.max(b))
     }
 
@@ -184,19 +200,30 @@ impl DamperBand {
     /// force, clamped to the band; 1 where the curves meet (at `v = 0`), as
     /// [`super::on_weight`] gives.
     pub fn command(&self, device: f64, rel: f64) -> f64 {
-        let f = -device;
-        let (first, last) = (self.levels[0], self.levels[self.levels.len() - 1]);
-        let s = rel.signum();
-        let mut below = self.tables[0].force(rel);
-        if (f - below) * s <= 0.0 {
-            return if below == -self.ends(rel)[0] {
-                1.0
-            } else {
-                0.0
-            };
+        self.command_within(device, rel, self.ends(rel))
+    }
+
+    /// [`DamperBand::command`] with the band's ends at `rel` known ([`DamperBand::ends`]): two
+    /// tables need no other curve.
+    #[inline]
+    pub fn command_within(&self, device: f64, rel: f64, [high, low]: [f64; 2]) -> f64 {
+        let n = self.tables.len();
+        if n == 2 {
+            return super::device::on_weight(device, high, low);
         }
-        for k in 1..self.tables.len() {
-            let above = self.tables[k].force(rel);
+        let f = -device;
+        let (first, last) = (self.levels[0], self.levels[n - 1]);
+        let s = rel.signum();
+        let mut below = -low;
+        if (f - below) * s <= 0.0 {
+            return if below == -high { 1.0 } else { 0.0 };
+        }
+        for k in 1..n {
+            let above = if k == n - 1 {
+                -high
+            } else {
+                self.tables[k].force(rel)
+            };
             if (f - above) * s <= 0.0 && above != below {
                 let level = self.levels[k - 1]
                     + (self.levels[k] - self.levels[k - 1]) * (f - below) / (above - below);

@@ -9,6 +9,7 @@ pub(crate) use lanes::QuarterCarLanes;
 use super::actuator::Actuator;
 use super::control::{ControlLaw, Measured, SlidingForce};
 use super::damper::DamperRange;
+use super::damper_band::DamperBand;
 use super::device::{equivalent_force, on_weight, Device, DeviceState, Forces};
 use super::elements::{quadratic_damper, Elements};
 use super::end_stop::{EndStops, StopContact};
@@ -291,6 +292,22 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         }
     }
 
+    /// The variable damper's high end alone (see [`QuarterCar::ends`]).
+    #[inline(always)]
+    pub(super) fn high_end(&self, range: &DamperRange, rel: f64) -> f64 {
+        self.elements
+            .band()
+            .map_or_else(|| range.high(rel), |b| b.high(rel))
+    }
+
+    /// The variable damper's low end alone (see [`QuarterCar::ends`]).
+    #[inline(always)]
+    pub(super) fn low_end(&self, range: &DamperRange, rel: f64) -> f64 {
+        self.elements
+            .band()
+            .map_or_else(|| range.low(rel), |b| b.low(rel))
+    }
+
     /// The semi-active OFF force on the body at relative velocity `rel`.
     #[inline]
     fn off_force(&self, rel: f64) -> f64 {
@@ -363,16 +380,17 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
             (Device::Dissipative, _) => (command(), 1.0),
             (Device::VariableDamper(range), DeviceState::Smooth) => match self.elements.band() {
                 Some(band) => {
-                    let d = band.clip(command(), rel);
-                    (d, band.command(d, rel))
+                    let ends = band.ends(rel);
+                    let d = DamperBand::clip_within(command(), ends);
+                    (d, band.command_within(d, rel, ends))
                 }
                 None => {
                     let d = range.clip(command(), rel);
                     (d, on_weight(d, range.high(rel), range.low(rel)))
                 }
             },
-            (Device::VariableDamper(range), DeviceState::On) => (self.ends(&range, rel)[0], 1.0),
-            (Device::VariableDamper(range), DeviceState::Off) => (self.ends(&range, rel)[1], 0.0),
+            (Device::VariableDamper(range), DeviceState::On) => (self.high_end(&range, rel), 1.0),
+            (Device::VariableDamper(range), DeviceState::Off) => (self.low_end(&range, rel), 0.0),
             (Device::VariableDamper(range), DeviceState::Sliding) => {
                 let eq = match self.law.on_off() {
                     Some(SlidingForce::WheelAcceleration) => spring - tire,
@@ -382,7 +400,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
                     _ => spring - coupling.body * self.body_mass[0],
                 };
                 let on = match self.elements.band() {
-                    Some(band) => band.command(eq, rel),
+                    Some(band) => band.command_within(eq, rel, band.ends(rel)),
                     None => on_weight(eq, range.high(rel), range.low(rel)),
                 };
                 (eq, on)
@@ -562,7 +580,8 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
         let device = match self.device {
             Device::Dissipative => OnOffRule.initial(desired, x[2] - x[3]),
             Device::VariableDamper(range) if self.law.on_off().is_some() => {
-                if self.switching_product(t, x, self.ends(&range, x[2] - x[3])[0], coupling) > 0.0 {
+                if self.switching_product(t, x, self.high_end(&range, x[2] - x[3]), coupling) > 0.0
+                {
                     DeviceState::On
                 } else {
                     DeviceState::Off

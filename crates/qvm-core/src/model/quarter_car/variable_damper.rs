@@ -57,10 +57,10 @@ impl<R: Road + ?Sized, L: ControlLaw> QuarterCar<'_, R, L> {
         mode: Mode,
         coupling: super::Coupling,
     ) -> f64 {
-        let [high, low] = self.ends(range, x[2] - x[3]);
+        let rel = x[2] - x[3];
         match mode.device {
-            DeviceState::On => self.switching_product(t, x, high, coupling),
-            DeviceState::Off => -self.switching_product(t, x, low, coupling),
+            DeviceState::On => self.switching_product(t, x, self.high_end(range, rel), coupling),
+            DeviceState::Off => -self.switching_product(t, x, self.low_end(range, rel), coupling),
             _ => {
                 let [eq, high, low] = self.sliding_and_ends(range, t, x, mode, coupling);
                 (eq - low) * (high - eq)
