@@ -2,6 +2,8 @@
 releases at the same times, the same travel; the energy balance closes; a stop the run never
 reaches changes nothing."""
 
+import csv
+import io
 import math
 import re
 import subprocess
@@ -317,3 +319,30 @@ def test_the_cli_and_a_vehicle_file_take_the_stops_table_as_python_does(tmp_path
                    f"penetration_m = {TABLE_BUMP['penetration_m']}\nforce_N = {TABLE_BUMP['force_N']}\n")
     out = subprocess.run([*base, "--vehicle", str(car)], check=True, capture_output=True, text=True).stdout
     assert float(out.splitlines()[1].split(",")[-1]) == py
+
+
+def test_with_stops_the_law_comparisons_rattle_space_is_theirs():
+    # The optima keep inside the stops' free travel; the laws' runs meet the stops, unconstrained.
+    stops = {"bump_stop": (0.03, 2e5), "rebound_stop": (0.04, 2e5)}
+    rows = qvm_rs.compare_laws(laws=["skyhook-clipped"], plants=["linear"], dt=0.004, **stops)
+    by = {r["law"]: r for r in rows}
+    assert by["clairvoyant"]["max_suspension_travel_m"] == pytest.approx(0.03, rel=1e-6)
+    assert by["clairvoyant-semi-active"]["max_suspension_travel_m"] <= 0.03 * (1 + 1e-6)
+    assert "end stops' free travel 0.03 m" in by["clairvoyant"]["note"]
+    for name in ("passive", "skyhook-clipped"):
+        r = by[name]
+        assert r["max_suspension_travel_m"] > 0.03  # into the bump stop
+        assert not any("travel" in c for c in r["active_constraints"])
+    # The row is its lone run with the stops fitted, at its tuned parameters.
+    p = by["skyhook-clipped"]["parameters"]
+    lone = qvm_rs.objective("semi-active", law="skyhook-clipped", plant="linear", **p, **stops)
+    assert by["skyhook-clipped"]["f"] == pytest.approx(lone, rel=1e-12)
+    with pytest.raises(ValueError, match="travel_limit: is set by the end stops"):
+        qvm_rs.compare_laws(laws=["skyhook-clipped"], travel_limit=0.05, **stops)
+    # The CLI's controllers take the stops as Python does.
+    out = subprocess.run([_cli(), "controllers", "--laws", "skyhook-clipped", "--plant", "linear", "--dt", "0.004",
+                          "--bump-stop", "0.03,2e5", "--rebound-stop", "0.04,2e5"], check=True, capture_output=True,
+                         text=True).stdout
+    cli = {r["law"]: float(r["f"]) for r in csv.DictReader(io.StringIO(out))}
+    assert cli["skyhook-clipped"] == by["skyhook-clipped"]["f"]
+    assert cli["clairvoyant"] == by["clairvoyant"]["f"]

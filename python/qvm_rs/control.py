@@ -69,7 +69,8 @@ def _half_car_optimum(vehicle: Any, *, alpha: float, road: Road | None, t_end: f
 def _half_car_laws(vehicle: Any, *, alpha: float, plants: Sequence[str] | None, travel_limit: Any, contact: bool,
                    force_limit: float | None, c_min: float | None, c_max: float | None, c_box_min: float | None,
                    c_box_max: float | None, dt: float, rtol: float | None, atol: float | None,
-                   laws: list[str] | None, progress: Any) -> list[dict[str, Any]]:
+                   laws: list[str] | None, progress: Any, bump_stop: Any = None,
+                   rebound_stop: Any = None) -> list[dict[str, Any]]:
     """The half car's law comparison through the door for vehicle models: each law on both
     axles, on its non-linear plant."""
     from .half_car import _keywords
@@ -83,7 +84,8 @@ def _half_car_laws(vehicle: Any, *, alpha: float, plants: Sequence[str] | None, 
         if val is not None:
             raise ValueError(f"invalid {k}: applies to the quarter car, which tunes its semi-active range; the half "
                              "car's semi-active laws run on a fixed range (c_min, c_max)")
-    given = {k: v for k, v in (("rtol", rtol), ("atol", atol)) if v is not None}
+    given = {k: v for k, v in (("rtol", rtol), ("atol", atol), ("bump_stop", bump_stop),
+                                ("rebound_stop", rebound_stop)) if v is not None}
     keywords, rest = _keywords("passive", given, vehicle)
     cfg = _config("passive", alpha=alpha, **rest)
     kw: dict[str, Any] = {"dt": _number("dt", dt), "contact": _instance("contact", contact, bool, "True or False")}
@@ -191,7 +193,7 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Vehicle | _core.HalfCar | No
                  c_min: float | None = None, c_max: float | None = None, c_box_min: float | None = None,
                  c_box_max: float | None = None, dt: float = _core.CLAIRVOYANT_DT,
                  rtol: float | None = None, atol: float | None = None, laws: Sequence[str] | None = None,
-                 progress: Any = None) -> list[dict[str, Any]]:
+                 progress: Any = None, bump_stop: Any = None, rebound_stop: Any = None) -> list[dict[str, Any]]:
     """Every control law tuned on the paper's double bump like for like (``qvm-cli
     controllers``): one row per law, system and plant, against passive on the same plant and
     the clairvoyant optimum.
@@ -215,6 +217,10 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Vehicle | _core.HalfCar | No
     where it does not apply). The semi-active optimum's row also holds its ``trajectory``
     (per node ``t``, ``damping``, ``force``, ``body_acceleration``, ``suspension_travel``).
     ``laws`` (names, as :func:`laws` lists them) compares only those, every law by default.
+    ``bump_stop`` and ``rebound_stop`` (as :func:`simulate` takes them) fit end stops to every
+    run; the stops are then the rattle space: the optima keep inside their free travel (the
+    smaller gap), the laws' runs meet the stops themselves, and a ``travel_limit`` in metres is
+    refused.
     ``progress=True`` keeps a line on stderr up to date as the rows are done (a callable
     ``progress(done, total, what)`` receives each instead).
 
@@ -231,8 +237,10 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Vehicle | _core.HalfCar | No
     if isinstance(vehicle, _core.HalfCar):
         return _half_car_laws(vehicle, alpha=alpha, plants=plants, travel_limit=travel_limit, contact=contact,
                               force_limit=force_limit, c_min=c_min, c_max=c_max, c_box_min=c_box_min,
-                              c_box_max=c_box_max, dt=dt, rtol=rtol, atol=atol, laws=laws, progress=progress)
-    kw: dict[str, Any] = {"alpha": alpha, "vehicle": vehicle, "rtol": rtol, "atol": atol}
+                              c_box_max=c_box_max, dt=dt, rtol=rtol, atol=atol, laws=laws, progress=progress,
+                              bump_stop=bump_stop, rebound_stop=rebound_stop)
+    kw: dict[str, Any] = {"alpha": alpha, "vehicle": vehicle, "rtol": rtol, "atol": atol,
+                          "bump_stop": bump_stop, "rebound_stop": rebound_stop}
     cfg = _config("semi-active", **{k: v for k, v in kw.items() if v is not None})
     setup: dict[str, Any] = {"contact": _instance("contact", contact, bool, "True or False"),
                              "dt": _number("dt", dt), **_travel_limit(travel_limit)}

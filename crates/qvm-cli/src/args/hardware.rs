@@ -22,22 +22,8 @@ pub struct HardwareArgs {
     /// static equilibrium, positive in rebound) and force_N (the dynamic force), through 0, 0.
     #[arg(long, value_name = "FILE.csv")]
     pub spring_table: Option<PathBuf>,
-    /// A bump (compression) stop: free for GAP m of compression, then the push
-    /// K1 e + K3 e^3 + DAMPING de/dt on the penetration e (N/m, N/m^3, N s/m; K3 and DAMPING 0
-    /// by default), which never pulls; K1 and K3 are left out (or 0) with --bump-stop-table.
-    #[arg(long, value_name = "GAP[,K1[,K3[,DAMPING]]]", value_parser = parse_numbers, allow_hyphen_values = true)]
-    pub bump_stop: Option<std::vec::Vec<f64>>,
-    /// A rebound stop: free for GAP m of extension, then as --bump-stop.
-    #[arg(long, value_name = "GAP[,K1[,K3[,DAMPING]]]", value_parser = parse_numbers, allow_hyphen_values = true)]
-    pub rebound_stop: Option<std::vec::Vec<f64>>,
-    /// The bump stop's push from its table, in place of K1 and K3: a CSV file with the columns
-    /// penetration_m (beyond the gap) and force_N, from 0, 0 and never falling; monotone cubic
-    /// between the rows, linear beyond. --bump-stop GAP[,0,0,DAMPING] gives the gap.
-    #[arg(long, value_name = "FILE.csv", requires = "bump_stop")]
-    pub bump_stop_table: Option<PathBuf>,
-    /// The rebound stop's push from its table, as --bump-stop-table.
-    #[arg(long, value_name = "FILE.csv", requires = "rebound_stop")]
-    pub rebound_stop_table: Option<PathBuf>,
+    #[command(flatten)]
+    pub stops: StopArgs,
     /// A variable damper measured on its dyno: two or more tables as --damper-table takes them,
     /// soft to hard (one per command level). A semi-active law with a variable damper then
     /// produces any force between the softest and the hardest curve, in place of c_min, c_max.
@@ -59,6 +45,37 @@ pub struct HardwareArgs {
     pub mr_voltage: Option<f64>,
 }
 
+/// The end stops' flags.
+#[derive(Debug, Clone, Args)]
+pub struct StopArgs {
+    /// A bump (compression) stop: free for GAP m of compression, then the push
+    /// K1 e + K3 e^3 + DAMPING de/dt on the penetration e (N/m, N/m^3, N s/m; K3 and DAMPING 0
+    /// by default), which never pulls; K1 and K3 are left out (or 0) with --bump-stop-table.
+    #[arg(long, value_name = "GAP[,K1[,K3[,DAMPING]]]", value_parser = parse_numbers, allow_hyphen_values = true)]
+    pub bump_stop: Option<std::vec::Vec<f64>>,
+    /// A rebound stop: free for GAP m of extension, then as --bump-stop.
+    #[arg(long, value_name = "GAP[,K1[,K3[,DAMPING]]]", value_parser = parse_numbers, allow_hyphen_values = true)]
+    pub rebound_stop: Option<std::vec::Vec<f64>>,
+    /// The bump stop's push from its table, in place of K1 and K3: a CSV file with the columns
+    /// penetration_m (beyond the gap) and force_N, from 0, 0 and never falling; monotone cubic
+    /// between the rows, linear beyond. --bump-stop GAP[,0,0,DAMPING] gives the gap.
+    #[arg(long, value_name = "FILE.csv", requires = "bump_stop")]
+    pub bump_stop_table: Option<PathBuf>,
+    /// The rebound stop's push from its table, as --bump-stop-table.
+    #[arg(long, value_name = "FILE.csv", requires = "rebound_stop")]
+    pub rebound_stop_table: Option<PathBuf>,
+}
+
+impl StopArgs {
+    /// The stops given by the flags (none where a flag is not given).
+    pub fn stops(&self) -> Result<EndStops, CliError> {
+        Ok(EndStops {
+            bump: stop("bump_stop", &self.bump_stop, &self.bump_stop_table)?,
+            rebound: stop("rebound_stop", &self.rebound_stop, &self.rebound_stop_table)?,
+        })
+    }
+}
+
 impl HardwareArgs {
     /// The tables and stops given: the `--vehicle` file's sections, then the flags (a flag
     /// wins), read and checked.
@@ -75,11 +92,12 @@ impl HardwareArgs {
         Ok(Hardware {
             damper: read(&self.damper_table, TableKind::Damper)?.or(file.damper),
             spring: read(&self.spring_table, TableKind::Spring)?.or(file.spring),
-            stops: EndStops {
-                bump: stop("bump_stop", &self.bump_stop, &self.bump_stop_table)?
-                    .or(file.stops.bump),
-                rebound: stop("rebound_stop", &self.rebound_stop, &self.rebound_stop_table)?
-                    .or(file.stops.rebound),
+            stops: {
+                let flags = self.stops.stops()?;
+                EndStops {
+                    bump: flags.bump.or(file.stops.bump),
+                    rebound: flags.rebound.or(file.stops.rebound),
+                }
             },
             mr_damper: self.mr_damper()?.or(file.mr_damper),
             damper_band: self.damper_band()?.or(file.damper_band),

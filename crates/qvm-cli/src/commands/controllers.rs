@@ -2,7 +2,7 @@
 //! limits, on both plants, against passive and the clairvoyant optimum, one row per law, system
 //! and plant.
 
-use crate::args::{parse_plant, usage, LimitArgs, ModelArgs, SolverArgs, VehicleArgs};
+use crate::args::{parse_plant, usage, LimitArgs, ModelArgs, SolverArgs, StopArgs, VehicleArgs};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
@@ -57,6 +57,10 @@ pub struct ControllersArgs {
     /// on its non-linear plant against its own clairvoyant optimum (docs/half-car.md).
     #[command(flatten)]
     model: ModelArgs,
+    /// End stops at every corner: the comparison's rattle space is then theirs (the bound
+    /// keeps inside their free travel, the laws meet them; docs/hardware.md).
+    #[command(flatten)]
+    stops: StopArgs,
 }
 
 /// The laws of `--laws` from the registry (`None`: every law).
@@ -154,6 +158,10 @@ pub fn run(a: ControllersArgs) -> Result<(), CliError> {
         vehicle: a.vehicle.vehicle()?,
         alpha: a.alpha,
         solver: a.solver.options(),
+        hardware: qvm_core::model::Hardware {
+            stops: a.stops.stops()?,
+            ..Default::default()
+        },
         ..Default::default()
     }
     .validated()
@@ -258,6 +266,10 @@ fn of_model(a: &ControllersArgs) -> Result<(), CliError> {
             alpha: a.alpha,
             solver: a.solver.options(),
             plant,
+            hardware: qvm_core::model::Hardware {
+                stops: a.stops.stops()?,
+                ..Default::default()
+            },
             ..Default::default()
         },
     )?;

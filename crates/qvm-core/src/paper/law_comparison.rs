@@ -43,6 +43,18 @@ pub struct LawComparison {
 }
 
 impl LawComparison {
+    /// Where end stops set the rattle space, what the bounds keep to: the stops' free travel,
+    /// which the laws' runs may pass into the stops.
+    fn inside_the_stops(&self) -> String {
+        match (self.limits.travel, self.optimum.travel_limit) {
+            (None, Some(l)) => format!(
+                " and inside the end stops' free travel {} m (the laws meet the stops themselves)",
+                crate::error::readable(l)
+            ),
+            _ => String::new(),
+        }
+    }
+
     /// The optimum as a row: its metrics at the nodes on the linear plant (it has no device
     /// energy of a damper, and is solved on the double bump only).
     pub fn optimum_row(&self, vehicle: &crate::Vehicle) -> LawRow {
@@ -91,7 +103,8 @@ impl LawComparison {
             }),
             feasible: true,
             note: format!(
-                "the bound: the best force on the linear plant with the road known, under the same limits; open-loop on the non-linear plant f = {}",
+                "the bound: the best force on the linear plant with the road known, under the same limits{}; open-loop on the non-linear plant f = {}",
+                self.inside_the_stops(),
                 crate::error::readable(o.nonlinear_replay.f)
             ),
         }
@@ -151,7 +164,8 @@ impl LawComparison {
             }),
             feasible: o.violation <= crate::analysis::clairvoyant::semi_active::TOLERANCE,
             note: format!(
-                "the achievable semi-active optimum: the best c(t) found in the range on the linear plant with the road known, under the same limits, from '{}' (of {} starts); replayed f = {} (non-linear plant {}){}",
+                "the achievable semi-active optimum: the best c(t) found in the range on the linear plant with the road known, under the same limits{}, from '{}' (of {} starts); replayed f = {} (non-linear plant {}){}",
+                self.inside_the_stops(),
                 o.best_start,
                 o.starts.len(),
                 crate::error::readable(o.linear_replay.f),
@@ -209,8 +223,10 @@ pub fn compare_laws(
         t_end: SimulationConfig::DEFAULT_T_END,
         ..base.clone()
     };
-    // The rattle space is passive's peak as every row measures it, at the rows' samples.
-    let travel_limit = match setup.travel_limit {
+    // The rattle space is passive's peak as every row measures it, at the rows' samples; with
+    // end stops, the stops' free travel on the bound, and the stops themselves on the rows.
+    let (travel_setting, rows_limited) = setup.travel_limit.with_stops(&base.hardware.stops)?;
+    let travel_limit = match travel_setting {
         TravelLimit::PassivePeak => {
             let passive = SimulationConfig {
                 system: SystemKind::Passive,
@@ -233,7 +249,7 @@ pub fn compare_laws(
     }
     .solve()?;
     let limits = RunLimits {
-        travel: optimum.travel_limit,
+        travel: optimum.travel_limit.filter(|_| rows_limited),
         contact: setup.contact,
         force: setup.force_limit,
     };
@@ -308,6 +324,7 @@ pub fn compare_laws(
         // No row claims more than the bound without saying why it can.
         if r.gap_closed > 1.0 {
             let why = match r.plant {
+                _ if limits.travel.is_none() && optimum.travel_limit.is_some() => "below the active optimum f*, which keeps inside the end stops' free travel that this law's run passes",
                 Plant::Linear => "below the active optimum f*, which bounds every feasible law on this plant: the limits do not hold here",
                 Plant::NonLinear => "below the active optimum f*, which is a bound on the linear plant only",
             };

@@ -102,8 +102,14 @@ pub fn compare_laws(
     DamperSetting::given(limits.damper.c_min, limits.damper.c_max)?;
     let passive_model = model.on_system(SystemKind::Passive);
     let passive = passive_model.measure_at(&[])?;
-    // The rattle space is passive's peak as every row measures it.
-    let travel = match limits.travel {
+    // The rattle space is passive's peak as every row measures it; with end stops, the stops'
+    // free travel on the bound, and the stops themselves on the rows.
+    let stops = model
+        .hardware()
+        .map(|h| h.stops.clone())
+        .unwrap_or_default();
+    let (travel_setting, rows_limited) = limits.travel.with_stops(&stops)?;
+    let travel = match travel_setting {
         TravelLimit::PassivePeak => TravelLimit::Given(passive.peak_travel),
         given => given,
     };
@@ -117,7 +123,7 @@ pub fn compare_laws(
         },
     )?;
     let run_limits = RunLimits {
-        travel: optimum.travel_limit,
+        travel: optimum.travel_limit.filter(|_| rows_limited),
         contact: limits.contact,
         force: limits.force_limit,
     };

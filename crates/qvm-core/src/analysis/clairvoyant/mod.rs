@@ -108,6 +108,38 @@ impl TravelLimit {
             (None, false) => Ok(TravelLimit::PassivePeak),
         }
     }
+
+    /// The rattle space of a comparison on a suspension with `stops`: without stops this
+    /// limit, on the bound and the runs alike. With them the stops are the hardware that
+    /// limits the travel: the bound keeps inside their free travel (the smaller gap), and the
+    /// runs meet the stops themselves, unconstrained (`false`). A limit given beside the stops
+    /// is refused; none at all stays none.
+    ///
+    /// ```
+    /// use qvm_core::analysis::clairvoyant::TravelLimit;
+    /// use qvm_core::model::{EndStop, EndStops};
+    /// let stop = |gap| Some(EndStop { gap, k1: 2e5, k3: 0.0, damping: 0.0, table: None });
+    /// let stops = EndStops { bump: stop(0.03), rebound: stop(0.05) };
+    /// assert_eq!(TravelLimit::PassivePeak.with_stops(&stops).unwrap(), (TravelLimit::Given(0.03), false));
+    /// assert_eq!(TravelLimit::PassivePeak.with_stops(&EndStops::default()).unwrap(), (TravelLimit::PassivePeak, true));
+    /// assert!(TravelLimit::Given(0.04).with_stops(&stops).is_err());
+    /// ```
+    pub fn with_stops(self, stops: &crate::model::EndStops) -> Result<(TravelLimit, bool)> {
+        let Some(free) = stops.free_travel() else {
+            return Ok((self, true));
+        };
+        match self {
+            TravelLimit::PassivePeak => Ok((TravelLimit::Given(free), false)),
+            TravelLimit::Unlimited => Ok((TravelLimit::Unlimited, false)),
+            TravelLimit::Given(_) => Err(QvmError::Inconsistent {
+                field: "travel_limit".into(),
+                reason: format!(
+                    "is set by the end stops here: the bound keeps inside their free travel ({} m) and the runs meet the stops; leave travel_limit out, or the stops",
+                    crate::error::readable(free)
+                ),
+            }),
+        }
+    }
 }
 
 /// The clairvoyant problem.
