@@ -296,9 +296,11 @@ def test_a_tabular_stop_of_a_line_is_the_linear_stop():
     ({"gap": 0.02, "penetration_m": [0.0, 0.01]}, "bump_stop"),
     ({"gap": 0.02, "k1": 1e5, "penetration_m": [0.0, 0.01], "force_N": [0.0, 1e3]}, "bump_stop.k1"),
     ({"gap": 0.02, "penetration_m": [0.001, 0.01], "force_N": [0.0, 1e3]}, "bump_stop.table"),
-    ({"gap": 0.02, "penetration_m": [0.0, 0.01, 0.02], "force_N": [0.0, 1e3, 500.0]}, "bump_stop.force[2]"),
+    ({"gap": 0.02, "penetration_m": [0.0, 0.01, 0.02], "force_N": [0.0, 1e3, 500.0]}, "bump_stop.force_N[2]"),
     ({"gap": 0.02}, "bump_stop.k1"),
     ({"gap": -0.02, "penetration_m": [0.0, 0.01], "force_N": [0.0, 1e3]}, "bump_stop.gap"),
+    # PCHIP's end slope is 0 here: beyond its rows the stop would push no harder.
+    ({"gap": 0.02, "penetration_m": [0.0, 0.01, 0.02], "force_N": [0.0, 1e3, 1.1e3]}, "bump_stop.table"),
 ])
 def test_a_tabular_stop_is_refused_naming_its_field(stop, field):
     with pytest.raises(ValueError, match=re.escape(field)):
@@ -346,3 +348,12 @@ def test_with_stops_the_law_comparisons_rattle_space_is_theirs():
     cli = {r["law"]: float(r["f"]) for r in csv.DictReader(io.StringIO(out))}
     assert cli["skyhook-clipped"] == by["skyhook-clipped"]["f"]
     assert cli["clairvoyant"] == by["clairvoyant"]["f"]
+    # Through the door: the half car's bound keeps inside the stops too.
+    half = {r["law"]: r for r in qvm_rs.compare_laws(vehicle=qvm_rs.HalfCar(), laws=["skyhook-clipped"], dt=0.004,
+                                                      **stops)}
+    assert half["clairvoyant"]["max_suspension_travel_m"] == pytest.approx(0.03, rel=1e-6)
+    assert "end stops' free travel 0.03 m" in half["clairvoyant"]["note"]
+    assert half["passive"]["max_suspension_travel_m"] > 0.03
+    # No free travel is the stop's fault, not the travel limit's.
+    with pytest.raises(ValueError, match="bump_stop.gap = 0: leaves no free travel"):
+        qvm_rs.compare_laws(laws=["skyhook-clipped"], bump_stop=(0.0, 2e5))

@@ -88,20 +88,24 @@ impl EndStop {
     }
 
     /// This stop with its elastic push from the table `penetration` (m, from 0) against `force`
-    /// (N, from 0, never falling), in place of `k1` and `k3`; an error names the row as
-    /// `field.force[k]`.
+    /// (N, from 0, never falling, still rising at its end), in place of `k1` and `k3`; an error
+    /// names the row as `field.force_N[k]`.
     pub fn with_table(self, field: &str, penetration: &[f64], force: &[f64]) -> Result<Self> {
         let curve = Pchip::new(penetration, force).map_err(|e| match e {
             PchipError::Shape(reason) => QvmError::Inconsistent {
                 field: format!("{field}.table"),
                 reason,
             },
-            PchipError::Abscissa(k, reason) => {
-                QvmError::invalid(&format!("{field}.penetration[{k}]"), penetration[k], reason)
-            }
-            PchipError::Ordinate(k) => {
-                QvmError::invalid(&format!("{field}.force[{k}]"), force[k], "must be finite")
-            }
+            PchipError::Abscissa(k, reason) => QvmError::invalid(
+                &format!("{field}.{}[{k}]", Self::TABLE_COLUMNS[0]),
+                penetration[k],
+                reason,
+            ),
+            PchipError::Ordinate(k) => QvmError::invalid(
+                &format!("{field}.{}[{k}]", Self::TABLE_COLUMNS[1]),
+                force[k],
+                "must be finite",
+            ),
         })?;
         if penetration[0] != 0.0 || force[0] != 0.0 {
             return Err(QvmError::Inconsistent {
@@ -115,13 +119,23 @@ impl EndStop {
         }
         if let Some(k) = (1..force.len()).find(|&k| force[k] < force[k - 1]) {
             return Err(QvmError::invalid(
-                &format!("{field}.force[{k}]"),
+                &format!("{field}.{}[{k}]", Self::TABLE_COLUMNS[1]),
                 force[k],
                 &format!(
                     "is less than the previous row's {} N: a stop's push must not fall as it is compressed",
                     readable(force[k - 1])
                 ),
             ));
+        }
+        let last = penetration[penetration.len() - 1];
+        if curve.slope(last) <= 0.0 {
+            return Err(QvmError::Inconsistent {
+                field: format!("{field}.table"),
+                reason: format!(
+                    "continues beyond its last row ({} m) with the slope 0 (the monotone cubic's end slope), so the stop would not stop the travel there: add a row further in, or let the last rows rise as steeply as those before",
+                    readable(last)
+                ),
+            });
         }
         EndStop {
             table: Some(Arc::new(curve)),

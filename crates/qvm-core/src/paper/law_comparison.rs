@@ -42,17 +42,22 @@ pub struct LawComparison {
     pub semi_active_optimum: SemiActiveOptimum,
 }
 
+/// Where end stops set the rattle space (the runs unlimited on travel, the bound at `bound`),
+/// what a bound's note adds: the stops' free travel it keeps inside.
+pub fn inside_the_stops(runs: &RunLimits, bound: Option<f64>) -> String {
+    match (runs.travel, bound) {
+        (None, Some(l)) => format!(
+            " and inside the end stops' free travel {} m (the laws meet the stops themselves)",
+            crate::error::readable(l)
+        ),
+        _ => String::new(),
+    }
+}
+
 impl LawComparison {
-    /// Where end stops set the rattle space, what the bounds keep to: the stops' free travel,
-    /// which the laws' runs may pass into the stops.
+    /// [`inside_the_stops`] of this comparison.
     fn inside_the_stops(&self) -> String {
-        match (self.limits.travel, self.optimum.travel_limit) {
-            (None, Some(l)) => format!(
-                " and inside the end stops' free travel {} m (the laws meet the stops themselves)",
-                crate::error::readable(l)
-            ),
-            _ => String::new(),
-        }
+        inside_the_stops(&self.limits, self.optimum.travel_limit)
     }
 
     /// The optimum as a row: its metrics at the nodes on the linear plant (it has no device
@@ -324,7 +329,11 @@ pub fn compare_laws(
         // No row claims more than the bound without saying why it can.
         if r.gap_closed > 1.0 {
             let why = match r.plant {
-                _ if limits.travel.is_none() && optimum.travel_limit.is_some() => "below the active optimum f*, which keeps inside the end stops' free travel that this law's run passes",
+                _ if limits.travel.is_none()
+                    && optimum.travel_limit.is_some_and(|l| r.max_travel > l) =>
+                {
+                    "below the active optimum f*, which keeps inside the end stops' free travel that this law's run passes"
+                }
                 Plant::Linear => "below the active optimum f*, which bounds every feasible law on this plant: the limits do not hold here",
                 Plant::NonLinear => "below the active optimum f*, which is a bound on the linear plant only",
             };

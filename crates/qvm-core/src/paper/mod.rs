@@ -13,7 +13,9 @@ pub(crate) mod tuning;
 pub mod verification;
 
 pub use comparison_setup::{ComparisonSetup, HardwareBox, RangeChoice};
-pub use law_comparison::{compare_laws, law_pairs, law_pairs_of, LawComparison, LawObserver};
+pub use law_comparison::{
+    compare_laws, inside_the_stops, law_pairs, law_pairs_of, LawComparison, LawObserver,
+};
 pub use law_row::{join_note, LawRow, LAW_COMPARISON_COLUMNS};
 pub use limits::{run_measure, Measure, RunLimits, ACTIVE_SHARE, INFEASIBLE};
 pub use objective::{gain_objective, gain_objective_kind, weighted_objective, ObjectiveKind};

@@ -113,8 +113,16 @@ pub fn compare_laws(
         TravelLimit::PassivePeak => TravelLimit::Given(passive.peak_travel),
         given => given,
     };
+    // The optimum runs on the linear plant, which holds no stop: it keeps inside their free
+    // travel instead.
+    let unstopped = model.hardware().and_then(|h| {
+        model.with_hardware(&crate::model::Hardware {
+            stops: Default::default(),
+            ..h.clone()
+        })
+    });
     let optimum = optimum(
-        model,
+        unstopped.as_deref().unwrap_or(model),
         &OptimumLimits {
             dt: limits.dt,
             travel,
@@ -131,6 +139,7 @@ pub fn compare_laws(
         limits: run_limits,
         f_passive: passive.f,
         f_star: optimum.f_star,
+        stops_gap: optimum.travel_limit.filter(|_| !rows_limited),
     };
     let pairs = law_pairs_of(limits.laws.as_deref());
     let tune = |&(info, system): &(&'static LawInfo, SystemKind)| {
@@ -148,7 +157,8 @@ pub fn compare_laws(
         Vec::new(),
         optimum_measure(model, &optimum),
         &format!(
-            "the bound: the best force at every corner on the linear plant with the road known, under the same limits (F_z >= 0 at its nodes where the contact limit is set); replayed on it eight times finer f = {}",
+            "the bound: the best force at every corner on the linear plant with the road known, under the same limits (F_z >= 0 at its nodes where the contact limit is set){}; replayed on it eight times finer f = {}",
+            crate::paper::inside_the_stops(&run_limits, optimum.travel_limit),
             readable(optimum.replay_f)
         ),
     );
@@ -173,6 +183,8 @@ pub fn compare_laws(
 pub struct Reference {
     /// The limits, the travel limit resolved.
     pub limits: RunLimits,
+    /// The end stops' free travel the bound keeps inside, where stops set the rattle space, m.
+    pub stops_gap: Option<f64>,
     /// Passive's objective on the same road.
     pub f_passive: f64,
     /// The clairvoyant optimum's `f*` under the same limits.
@@ -226,9 +238,17 @@ pub fn law_row(
                 "",
             );
             if row.gap_closed > 1.0 {
+                let past_the_stops = reference.limits.travel.is_none()
+                    && reference
+                        .stops_gap
+                        .is_some_and(|l| row.measure.peak_travel > l);
                 ModelLawRow {
-                    note: "below the active optimum f*, which is a bound on the linear plant only"
-                        .into(),
+                    note: if past_the_stops {
+                        "below the active optimum f*, which keeps inside the end stops' free travel that this law's run passes"
+                    } else {
+                        "below the active optimum f*, which is a bound on the linear plant only"
+                    }
+                    .into(),
                     ..row
                 }
             } else {

@@ -617,6 +617,7 @@ fn a_vehicle_model_from_outside_the_core_runs_through_the_door() {
         },
         f_passive: model.objective_at(&start).unwrap().0,
         f_star: 0.0,
+        stops_gap: None,
     };
     let tuned = law_row(
         &model,

@@ -128,13 +128,24 @@ impl TravelLimit {
         let Some(free) = stops.free_travel() else {
             return Ok((self, true));
         };
+        if free <= 0.0 {
+            let field = match (&stops.bump, &stops.rebound) {
+                (Some(b), _) if b.gap <= 0.0 => "bump_stop.gap",
+                _ => "rebound_stop.gap",
+            };
+            return Err(QvmError::invalid(
+                field,
+                free,
+                "leaves no free travel, which a comparison's bound keeps inside: give the stop a gap",
+            ));
+        }
         match self {
             TravelLimit::PassivePeak => Ok((TravelLimit::Given(free), false)),
             TravelLimit::Unlimited => Ok((TravelLimit::Unlimited, false)),
             TravelLimit::Given(_) => Err(QvmError::Inconsistent {
                 field: "travel_limit".into(),
                 reason: format!(
-                    "is set by the end stops here: the bound keeps inside their free travel ({} m) and the runs meet the stops; leave travel_limit out, or the stops",
+                    "is set by the end stops here: the bound keeps inside their free travel ({} m) and the runs meet the stops; leave the travel limit out, or the stops",
                     crate::error::readable(free)
                 ),
             }),
