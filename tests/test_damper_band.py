@@ -172,6 +172,18 @@ def test_the_cli_and_a_vehicle_file_give_pythons_band(tmp_path):
     assert np.max(np.abs(on[0] - on[1])) > 0.05  # the default levels 0, 1, 2 read other commands
 
 
+def test_the_clis_dyno_of_the_band_is_pythons(tmp_path):
+    files = _table_files(tmp_path)
+    out = subprocess.run([_cli(), "device", "--element", "damper-band", "--damper-tables", ",".join(files),
+                          "--levels", "0,0.25,1", "--points", "40"], check=True, capture_output=True,
+                         text=True).stdout.splitlines()
+    assert out[0] == "time_s,displacement_m,velocity_m_s,force_N,level"
+    rows = np.array([[float(c) for c in line.split(",")] for line in out[1:]])
+    r = qvm_rs.dyno("damper-band", damper_tables=[(V, SOFT), (V, HARD)], levels=[0.0, 0.25, 1.0], points=40)
+    np.testing.assert_array_equal(rows[:, 3], r.force)
+    np.testing.assert_array_equal(rows[:, 4], r.level)
+
+
 def test_the_dyno_draws_the_curves_and_between_them():
     r = qvm_rs.dyno("damper-band", damper_tables=[(V, SOFT), (V, HARD)], levels=[0.0, 0.25, 1.0])
     assert r.levels == [0.0, 0.25, 1.0]
