@@ -44,3 +44,19 @@ def test_the_binding_files_the_architecture_names_are_the_binding_crate():
     named = set(re.findall(r"`(\w+)`", listed)) | {"lib"}
     files = {p.stem for p in (ROOT / "crates" / "qvm-py" / "src").glob("*.rs")}
     assert named == files, (sorted(named - files), sorted(files - named))
+
+
+def test_the_sites_api_page_lists_every_public_name():
+    import qvm_rs
+
+    text = (ROOT / "docs" / "api.md").read_text()
+    listed = set(re.findall(r"^   (\w+)$", text, re.MULTILINE))
+    assert listed == set(qvm_rs.__all__), (
+        f"docs/api.md leaves out {sorted(set(qvm_rs.__all__) - listed)}, names {sorted(listed - set(qvm_rs.__all__))}")
+
+
+def test_the_site_lists_every_page():
+    index = (ROOT / "docs" / "index.md").read_text()
+    pages = {p.stem for p in (ROOT / "docs").glob("*.md")} - {"index"}
+    missing = [p for p in sorted(pages) if not re.search(rf"^{re.escape(p)}$", index, re.MULTILINE)]
+    assert not missing, f"docs/index.md's toctrees leave out {missing}"
