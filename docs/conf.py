@@ -3,12 +3,27 @@ API from its docstrings. Build from the repository's root:
 sphinx-build -W --keep-going -b html -c docs . docs/_build/html"""
 
 project = "qvm"
-extensions = ["myst_parser", "sphinx.ext.autodoc", "sphinx.ext.autosummary", "sphinx.ext.napoleon"]
+extensions = [
+    "myst_parser",
+    "sphinx.ext.autodoc",
+    "sphinx.ext.autosummary",
+    "sphinx.ext.napoleon",
+    "sphinx_gallery.gen_gallery",
+]
 source_suffix = {".md": "markdown", ".rst": "restructuredtext"}
 root_doc = "docs/index"
 # The pages and the measurements they cite; nothing else of the repository.
 include_patterns = ["docs/**", "benchmarks/*.md"]
 exclude_patterns = ["docs/_build/**"]
+# The gallery: examples/ run at each build, their figures and their sources as scripts and
+# notebooks under docs/gallery (generated).
+sphinx_gallery_conf = {
+    "examples_dirs": "examples",
+    "gallery_dirs": "docs/gallery",
+    "filename_pattern": "/plot_",
+    "download_all_examples": False,
+    "remove_config_comments": True,
+}
 # Links to a page's sections (#the-band) resolve as GitHub's do.
 myst_heading_anchors = 3
 autosummary_generate = True
