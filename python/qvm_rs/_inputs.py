@@ -138,18 +138,8 @@ def _device_hardware(kwargs: dict[str, Any]) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for name in ("damper_table", "damper_tables", "damper_levels", "mr_damper", "mr_voltage"):
         value = kwargs.pop(name, None)
-        if value is None:
-            continue
-        if name == "damper_table":
-            out[name] = _table(name, value)
-        elif name == "damper_tables":
-            out[name] = _tables(name, value)
-        elif name == "damper_levels":
-            out[name] = _reals(name, value)
-        elif name == "mr_damper":
-            out[name] = _instance(name, value, str, "a name")
-        else:
-            out[name] = _number(name, value)
+        if value is not None:
+            out.update(_option(name, value))
     return out
 
 
@@ -184,6 +174,41 @@ def _stop(name: str, value: Any) -> tuple[list[tuple[str, float]], tuple[list[fl
     return [(k, _number(f"{name}[{i}]", v)) for i, (k, v) in enumerate(zip(_STOP_VALUES, value))], None
 
 
+def _option(name: str, value: Any) -> dict[str, Any]:
+    """The core's keyword(s) for the option ``name`` given as ``value`` (not None), checked for
+    its type (``TypeError`` naming it): a stop with a table gives two."""
+    if name in _OPTIONAL_FLOATS:
+        return {name: _number(name, value)}
+    if name == "road":
+        return {name: _instance(name, value, Road, "a qvm_rs road (DoubleBump, Sine, ...)")}
+    if name == "vehicle":
+        if isinstance(value, _core.HalfCar):
+            raise TypeError("vehicle: this function takes a quarter car's qvm_rs.Vehicle; a qvm_rs.HalfCar "
+                            "runs through qvm_rs.simulate, objective, optimize, compare, linearisation, "
+                            "frequency_response, objective_grid, sweep and clairvoyant")
+        return {name: _instance(name, value, Vehicle, "a qvm_rs.Vehicle")}
+    if name in ("tire_contact", "controller", "law", "plant", "mr_damper", "method"):
+        return {name: _instance(name, value, str, "a name")}
+    if name == "breakpoints":
+        return {name: _instance(name, value, bool, "True or False")}
+    if name == "max_steps":
+        return {name: _integer(name, value, 1)}
+    if name == "y0":
+        return {name: _numbers(name, value, 4, "[z_s, z_u, dz_s/dt, dz_u/dt]")}
+    if name == "low_damping":
+        return {name: tuple(_numbers(name, value, 2, "(c1, c2)"))}
+    if name in _TABLES:
+        return {name: _table(name, value)}
+    if name == "damper_tables":
+        return {name: _tables(name, value)}
+    if name == "damper_levels":
+        return {name: _reals(name, value)}
+    if name in ("bump_stop", "rebound_stop"):
+        values, table = _stop(name, value)
+        return {name: values} if table is None else {name: values, f"{name}_table": table}
+    return {name: value}
+
+
 def _config(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> _core.Config:
     """The core configuration: only the options given are passed on (the core holds the
     defaults), each checked for its type here (``TypeError`` naming it) and for its value in the
@@ -205,38 +230,8 @@ def _config(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> _core.Config:
             kw[name] = _number(name, value)
         elif value is None:
             continue
-        elif name in _OPTIONAL_FLOATS:
-            kw[name] = _number(name, value)
-        elif name == "road":
-            kw[name] = _instance(name, value, Road, "a qvm_rs road (DoubleBump, Sine, ...)")
-        elif name == "vehicle":
-            if isinstance(value, _core.HalfCar):
-                raise TypeError("vehicle: this function takes a quarter car's qvm_rs.Vehicle; a qvm_rs.HalfCar "
-                                "runs through qvm_rs.simulate, objective, optimize, compare, linearisation, "
-                                "frequency_response, objective_grid, sweep and clairvoyant")
-            kw[name] = _instance(name, value, Vehicle, "a qvm_rs.Vehicle")
-        elif name in ("tire_contact", "controller", "law", "plant", "mr_damper", "method"):
-            kw[name] = _instance(name, value, str, "a name")
-        elif name == "breakpoints":
-            kw[name] = _instance(name, value, bool, "True or False")
-        elif name == "max_steps":
-            kw[name] = _integer(name, value, 1)
-        elif name == "y0":
-            kw[name] = _numbers(name, value, 4, "[z_s, z_u, dz_s/dt, dz_u/dt]")
-        elif name == "low_damping":
-            kw[name] = tuple(_numbers(name, value, 2, "(c1, c2)"))
-        elif name in _TABLES:
-            kw[name] = _table(name, value)
-        elif name == "damper_tables":
-            kw[name] = _tables(name, value)
-        elif name == "damper_levels":
-            kw[name] = _reals(name, value)
-        elif name in ("bump_stop", "rebound_stop"):
-            kw[name], table = _stop(name, value)
-            if table is not None:
-                kw[f"{name}_table"] = table
         else:
-            kw[name] = value
+            kw.update(_option(name, value))
     if params:
         kw["params"] = params
     return _core.config(system, **kw)

@@ -78,10 +78,16 @@ impl DamperRange {
     /// `c = clamp(-desired / v, c_min, c_max)` (0 at `v = 0`, continuous in both).
     #[inline(always)]
     pub fn clip(&self, desired: f64, rel: f64) -> f64 {
-        let (a, b) = (self.high(rel), self.low(rel));
-        // max and min, not clamp: a state gone NaN gives NaN ends, on which clamp panics.
-        desired.max(a.min(b)).min(a.max(b))
+        clip_between(desired, [self.high(rel), self.low(rel)])
     }
+}
+
+/// `desired` clipped to the forces between a variable damper's ends `[high, low]` (a range's or
+/// a measured band's).
+#[inline(always)]
+pub(crate) fn clip_between(desired: f64, [a, b]: [f64; 2]) -> f64 {
+    // max and min, not clamp: a state gone NaN gives NaN ends, on which clamp panics.
+    desired.max(a.min(b)).min(a.max(b))
 }
 
 /// A variable damper's range as a run specifies it: each end given, or the vehicle's default

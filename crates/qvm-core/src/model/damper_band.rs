@@ -174,13 +174,7 @@ impl DamperBand {
     /// The producible force on the body nearest `desired` at `rel`.
     #[inline]
     pub fn clip(&self, desired: f64, rel: f64) -> f64 {
-        Self::clip_within(desired, self.ends(rel))
-    }
-
-    /// `desired` clipped to the ends `[high, low]` ([`DamperBand::ends`]).
-    #[inline]
-    pub fn clip_within(desired: f64, [a, b]: [f64; 2]) -> f64 {
-        desired.max(a.min(b)).min(a.max(b))
+        super::damper::clip_between(desired, self.ends(rel))
     }
 
     /// The damper's force (as the tables', `F = -D`) at the command `level` and `rel`: linear

@@ -188,8 +188,8 @@ impl<R: Road + ?Sized, L: ControlLaw> QuarterCar<'_, R, L> {
 mod tests {
     use super::*;
     use crate::model::{Actuator, EndStops, Gains, StopContact};
-    use crate::{SystemKind, Vehicle};
     use crate::road::BumpSequence;
+    use crate::{SystemKind, Vehicle};
 
     /// `any_guard` may only say `false` when every guard is absent: the solver then skips them.
     #[test]

@@ -14,8 +14,7 @@ pub use mode::{Guard, Mode, State};
 
 use super::actuator::Actuator;
 use super::control::{ControlLaw, Measured, SlidingForce};
-use super::damper::DamperRange;
-use super::damper_band::DamperBand;
+use super::damper::{clip_between, DamperRange};
 use super::device::{equivalent_force, on_weight, Device, DeviceState, Forces};
 use super::elements::{quadratic_damper, Elements};
 use super::end_stop::{EndStops, StopContact};
@@ -303,7 +302,7 @@ impl<'r, R: Road + ?Sized, L: ControlLaw> QuarterCar<'r, R, L> {
             (Device::VariableDamper(range), DeviceState::Smooth) => match self.elements.band() {
                 Some(band) => {
                     let ends = band.ends(rel);
-                    let d = DamperBand::clip_within(command(), ends);
+                    let d = clip_between(command(), ends);
                     (d, band.command_within(d, rel, ends))
                 }
                 None => {
