@@ -262,6 +262,9 @@ def test_sweep_checks_what_its_runs_read_before_any_run():
     assert flights["airborne_time"][0] > 0.0
     with pytest.raises(ValueError, match="metric: f is named twice"):
         qvm_rs.sweep({"bs": [1.0]}, ["f", "f"])
+    # A point that names nothing would be no column of the batch: it is refused, not dropped.
+    with pytest.raises(ValueError, match="params\\[0\\] names no parameter"):
+        qvm_rs.sweep([{}], ["f"], system="passive")
     with pytest.raises(TypeError, match="progress must be a callable progress"):
         qvm_rs.sweep({"bs": [1.0]}, ["f"], progress=lambda done: None)
     # Progress moves during a small sweep too (blocks of 16 points at least).

@@ -58,6 +58,9 @@ def _sweep_points(params: Any) -> tuple[list[str], list[list[tuple[str, Any]]]]:
     if len(params) > SWEEP_MAX_POINTS:
         raise _too_many(len(params), "params")
     names = list(_instance("params[0]", params[0], dict, "a dict of parameter values"))
+    if not names:
+        raise ValueError("params[0] names no parameter: every point sets at least one (the settings shared by "
+                         "all points go in the sweep's keywords)")
     points = []
     for i, p in enumerate(params):
         p = _instance(f"params[{i}]", p, dict, "a dict of parameter values")

@@ -1,0 +1,257 @@
+"""The design explorer (``python -m qvm_rs.explore``): its settings are refused or applied, the
+command and the call it gives reproduce its numbers, its front is the sweep's Pareto front, and
+in a real browser a slider's move shows ``qvm_rs.objective`` of the moved settings."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import shlex
+import subprocess
+import sys
+import time
+import urllib.request
+from pathlib import Path
+
+import numpy as np
+import pytest
+import qvm_rs
+from qvm_rs.explore import Explorer, Settings, options
+from qvm_rs.explore.compute import decimated, non_dominated
+
+ROOT = Path(__file__).resolve().parents[1]
+CLI = os.environ.get("QVM_CLI", str(ROOT / "target" / "debug" / "qvm-cli"))
+ISO = {"kind": "iso8608", "class": "C", "speed": 12.5, "length": 60.0, "seed": 3}
+
+CASES = [
+    {"system": "semi-active", "law": "skyhook-clipped", "params": {"bs": 3000.0}, "c_max": 8000.0},
+    {"system": "active", "law": "lqr", "params": {"q_travel": 5e4}, "road": ISO, "vehicle": {"ms": 320.0}},
+    {"model": "half-car", "system": "semi-active", "law": "hybrid", "params": {"blend": 0.4},
+     "vehicle": {"kt1": 70000.0}},
+    {"system": "semi-active", "law": "sh-add", "c_min": 1200.0},
+    {"system": "passive", "road": ISO},
+]
+
+
+@pytest.fixture(scope="module")
+def explorer():
+    return Explorer()
+
+
+def test_the_controls_offer_the_registries_bounds_and_defaults():
+    o = options()
+    assert o["laws"] == [{**law, "variable_damper": law["semi_active_device"].startswith("variable damper")}
+                         for law in qvm_rs.laws()]
+    assert o["default_system"] == qvm_rs.simulate.__defaults__[0]
+    assert (o["damper_range"]["c_min"], o["damper_range"]["c_max"]) == qvm_rs.Vehicle().damper_range
+    v = qvm_rs.Vehicle()
+    assert [p["name"] for p in o["vehicle"]["quarter-car"]] == list(v.field_names())
+    assert all(p["default"] == getattr(v, p["name"]) for p in o["vehicle"]["quarter-car"])
+    # A half car's sprung mass is its body's: no corner slider sets it.
+    assert "ms" not in [p["name"] for p in o["vehicle"]["half-car"]]
+
+
+@pytest.mark.parametrize("bad, says", [
+    ({"system": "passive", "law": "add"}, "law: a passive system has no control law"),
+    ({"system": "semi-active", "law": "skyhook", "c_min": 3.0}, "c_min: the variable damper's range does not apply"),
+    ({"system": "active", "law": "lqr", "params": {"bs": 3.0}}, "params of lqr: bs does not apply"),
+    ({"system": "active", "law": "skyhook", "params": {"bs": 9e9}}, r"params.bs: .* outside the law's bounds"),
+    ({"model": "half-car", "vehicle": {"ms": 300.0}}, "vehicle of the half-car: ms does not apply"),
+    ({"vehicle": {"ks1": -5.0}}, "ks1"),
+    ({"road": {"kind": "iso8608", "seed": -1}}, "road.seed"),
+    ({"road": {"kind": "double-bump", "seed": 2}}, "road: seed does not apply"),
+    ({"model": "full-car"}, "model: expected one of"),
+    ({"speed": 3.0}, "settings: speed does not apply"),
+    ({"system": "semi-active", "law": "add", "c_min": 5000.0, "c_max": 4000.0}, "c_min <= c_max"),
+])
+def test_a_setting_that_does_not_apply_is_refused_by_name(explorer, bad, says):
+    with pytest.raises(ValueError, match=says):
+        explorer.run(bad)
+
+
+def _csv(text):
+    rows = list(csv.DictReader(io.StringIO(text)))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+@pytest.mark.parametrize("case", CASES, ids=lambda c: f"{c.get('model', 'quarter-car')}-{c['system']}-{c.get('law')}")
+def test_the_copied_call_and_command_give_the_shown_numbers(explorer, case):
+    out = explorer.run(case)
+    kw = Settings.parse(case).keywords()
+    # The shown objective is qvm_rs.objective's for the same settings, to its printed digits.
+    objective = qvm_rs.objective(case["system"], **{k: v for k, v in kw.items() if k != "dt_out"})
+    assert out["f_text"] == f"{objective:.6g}" and out["f"] == pytest.approx(objective, rel=1e-12)
+    # The copied Python is the run itself.
+    scope: dict = {}
+    exec(out["python"], scope)  # noqa: S102 (the copied snippet is what is under test)
+    assert scope["r"].objective == out["f"]
+    # The copied command gives the same samples (CSV: 6 significant digits, as the CLI prints).
+    words = shlex.split(out["command"])
+    assert words[:2] == ["qvm-cli", "simulate"]
+    got = _csv(subprocess.run([CLI, *words[1:]], check=True, capture_output=True, text=True).stdout)
+    r = scope["r"]
+    column = "seat_acceleration_m_s2" if case.get("model") == "half-car" else "body_acceleration_m_s2"
+    ours = r.seat_acceleration if case.get("model") == "half-car" else r.body_acceleration
+    assert len(got[column]) == len(ours)
+    np.testing.assert_allclose(got[column], ours, rtol=1e-5, atol=1e-6 * np.abs(ours).max())
+
+
+def test_the_shown_a_w_and_gap_are_the_librarys(explorer):
+    case = CASES[0]
+    out = explorer.run(case)
+    r = qvm_rs.simulate("semi-active", **Settings.parse(case).keywords())
+    assert out["a_w"] == qvm_rs.comfort(r)["a_w"]
+    passive = qvm_rs.simulate("passive", dt_out=0.004)
+    assert out["f_passive"] == passive.objective and out["a_w_passive"] == qvm_rs.comfort(passive)["a_w"]
+    assert explorer.bound(case)["f_star"] == qvm_rs.clairvoyant().f_star
+    # The half car's a_w is the seat's vertical one.
+    half = explorer.run(CASES[2])
+    kw = Settings.parse(CASES[2]).keywords()
+    assert half["a_w"] == qvm_rs.simulate("semi-active", **kw).seat["a_w_vertical"]
+
+
+def test_the_front_is_the_sweeps_pareto_front(explorer):
+    case = {"system": "semi-active", "law": "hybrid", "c_max": 8000.0}
+    front = explorer.front(case)
+    assert front["axes"] == ["gain", "blend"] and front["failed"] == 0 and front["size"] == 400
+    # The same grid through qvm_rs.sweep and qvm_rs.pareto gives the same points.
+    gains = np.linspace(0.0, 8000.0, 20)
+    blends = np.linspace(0.0, 1.0, 20)
+    s = qvm_rs.sweep({"gain": gains, "blend": blends}, ("a_w", "tire_load_ratio"), system="semi-active",
+                     law="hybrid", c_max=8000.0, dt_out=0.004)
+    p = qvm_rs.pareto(s)
+    np.testing.assert_array_equal(front["front"]["a_w"], p.metrics["a_w"])
+    np.testing.assert_array_equal(front["front"]["road_holding"], p.metrics["tire_load_ratio"])
+    # The design's own point is measured as the front's points are.
+    point = explorer.run({**case, "params": {"gain": gains[3], "blend": blends[5]}})["point"]
+    i = 3 * 20 + 5
+    assert point == {"a_w": s.metrics["a_w"][i], "road_holding": s.metrics["tire_load_ratio"][i]}
+
+
+def test_non_dominated_keeps_exactly_the_points_nothing_beats():
+    rng = np.random.default_rng(4)
+    x, y = rng.random(300), rng.random(300)
+    x[7] = np.nan
+    keep = set(non_dominated(x, y).tolist())
+    for i in range(300):
+        beaten = np.any((x <= x[i]) & (y <= y[i]) & ((x < x[i]) | (y < y[i])))
+        assert (i in keep) == (np.isfinite(x[i]) and not beaten)
+
+
+def test_decimation_keeps_every_buckets_peaks():
+    t = np.linspace(0.0, 10.0, 10001)
+    y = np.sin(37 * t) * np.exp(-t / 4)
+    y[4321] = 5.0
+    xs, ys = decimated(t, y, 500)
+    assert len(xs) <= 500 and max(ys) == 5.0 and min(ys) == y.min() and xs == sorted(xs)
+    assert decimated(t[:10], y[:10]) == (t[:10].tolist(), y[:10].tolist())
+
+
+@pytest.fixture(scope="module")
+def served():
+    """``python -m qvm_rs.explore`` on a free loopback port, as a user starts it."""
+    proc = subprocess.Popen([sys.executable, "-m", "qvm_rs.explore", "--port", "0"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    line = proc.stdout.readline()
+    assert line.startswith("qvm explorer at http://127.0.0.1:"), (line, proc.stderr.read() if proc.poll() else "")
+    url = line.split()[3]
+    yield url
+    proc.terminate()
+    proc.wait(timeout=10)
+
+
+def _post(url, path, body):
+    req = urllib.request.Request(url + path.lstrip("/"), json.dumps(body).encode(),
+                                 {"Content-Type": "application/json"})
+    try:
+        with urllib.request.urlopen(req, timeout=60) as resp:
+            return resp.status, json.load(resp)
+    except urllib.error.HTTPError as e:
+        return e.code, json.load(e)
+
+
+def test_the_server_answers_on_loopback_and_refuses_bad_settings_with_400(served):
+    with urllib.request.urlopen(served, timeout=10) as resp:
+        assert resp.status == 200 and b"qvm explorer" in resp.read()
+    with urllib.request.urlopen(served + "plotly.min.js", timeout=10) as resp:
+        assert resp.status == 200 and len(resp.read()) > 1_000_000
+    status, out = _post(served, "/api/run", {"system": "passive", "law": "add"})
+    assert status == 400 and out["error"] == "law: a passive system has no control law"
+    status, out = _post(served, "/api/run", {"system": "active", "params": {"bs": 900.0}})
+    assert status == 200 and out["f_text"] == f"{qvm_rs.objective('active', bs=900.0):.6g}"
+    assert _post(served, "/api/nothing", {})[0] == 404
+
+
+def test_the_launcher_refuses_a_bad_port():
+    r = subprocess.run([sys.executable, "-m", "qvm_rs.explore", "--port", "70000"], capture_output=True, text=True,
+                       check=False)
+    assert r.returncode == 2 and "--port: 70000 is not a port" in r.stderr
+
+
+# In a real browser.
+
+def _wait(driver, what, timeout=60.0):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        value = what(driver)
+        if value:
+            return value
+        time.sleep(0.02)
+    raise AssertionError("the page did not get there in time")
+
+
+def _updates(driver):
+    return int(driver.find_element("tag name", "body").get_attribute("data-updates"))
+
+
+def _move(driver, slider_id, presses):
+    """Moves a slider as a user does, with the arrow keys, one update at a time; returns the
+    update times the page measured (ms, from the key press to the figures drawn)."""
+    from selenium.webdriver.common.keys import Keys
+
+    times = []
+    for _ in range(presses):
+        before = _updates(driver)
+        driver.find_element("id", slider_id).send_keys(Keys.ARROW_RIGHT)
+        _wait(driver, lambda d, before=before: _updates(d) > before)
+        times.append(float(driver.find_element("tag name", "body").get_attribute("data-last-update-ms")))
+    return times
+
+
+def _text(driver, element_id):
+    return driver.find_element("id", element_id).text
+
+
+def test_in_a_browser_a_slider_shows_the_objective_of_its_settings(browser, served, tmp_path):
+    from selenium.webdriver.support.ui import Select
+
+    browser.get(served)
+    _wait(browser, lambda d: _updates(d) >= 1)
+    assert _text(browser, "f") == f"{qvm_rs.objective('active'):.6g}"
+    # The default law is the paper's skyhook: its gain bs has a slider with the registry's bounds.
+    times = _move(browser, "param-bs", 5)
+    bs = float(_text(browser, "param-bs-value"))
+    assert bs != 841.0
+    assert _text(browser, "f") == f"{qvm_rs.objective('active', bs=bs):.6g}"
+    assert _text(browser, "python").endswith(f"bs={bs!r}, dt_out=0.004)")
+    # The gap to the optimum arrives once per road.
+    _wait(browser, lambda d: _text(d, "gap").endswith("%"))
+    f, f_passive, f_star = qvm_rs.objective("active", bs=bs), qvm_rs.objective("passive"), qvm_rs.clairvoyant().f_star
+    assert _text(browser, "gap") == f"{100 * (f_passive - f) / (f_passive - f_star):#.3g} %"
+    # The half car: its slider, its objective.
+    before = _updates(browser)
+    Select(browser.find_element("id", "model")).select_by_value("half-car")
+    _wait(browser, lambda d: _updates(d) > before)
+    half_times = _move(browser, "param-bu", 5)
+    bu = float(_text(browser, "param-bu-value"))
+    assert _text(browser, "f") == f"{qvm_rs.objective('active', model='half-car', bs=bs, bu=bu):.6g}"
+    _wait(browser, lambda d: int(d.find_element("tag name", "body").get_attribute("data-fronts") or 0) >= 2)
+    shot = tmp_path / "explorer.png"
+    browser.save_screenshot(str(shot))
+    assert shot.stat().st_size > 50_000
+    # The update times are measured here and reported against their bars (100 ms, 200 ms) by
+    # benchmarks/explorer.py; a shared machine's timings do not pass or fail a test.
+    print(f"update ms: quarter car {times}, half car {half_times}; screenshot {shot}")
+    assert all(t > 0 for t in times + half_times)
