@@ -3,7 +3,7 @@ Ride comfort on an ISO 8608 road
 ================================
 
 Passive, active and semi-active on the default class C random road (500 m at 15 m/s): the ISO 2631-1 weighted
-RMS acceleration ``a_w`` of each, against the standard's comfort scale (docs/beyond-the-paper.md).
+RMS acceleration ``a_w`` of each, against the standard's comfort scale (docs/comfort.md).
 """
 
 import matplotlib.pyplot as plt

@@ -48,11 +48,12 @@ def test_the_binding_files_the_architecture_names_are_the_binding_crate():
 
 def test_the_sites_api_page_lists_every_public_name():
     import qvm_rs
+    import qvm_rs.explore
 
     text = (ROOT / "docs" / "api.md").read_text()
     listed = set(re.findall(r"^   (\w+)$", text, re.MULTILINE))
-    assert listed == set(qvm_rs.__all__), (
-        f"docs/api.md leaves out {sorted(set(qvm_rs.__all__) - listed)}, names {sorted(listed - set(qvm_rs.__all__))}")
+    public = set(qvm_rs.__all__) | set(qvm_rs.explore.__all__)
+    assert listed == public, f"docs/api.md leaves out {sorted(public - listed)}, names {sorted(listed - public)}"
 
 
 def test_the_site_lists_every_page():

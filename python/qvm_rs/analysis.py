@@ -106,10 +106,10 @@ def frequency_response(
     Examples
     --------
     >>> r = frequency_response("passive-linear", [0.01])
-    >>> round(abs(r["body_displacement"][0]), 3)
+    >>> round(float(abs(r["body_displacement"][0])), 3)
     1.0
     >>> h = frequency_response("passive-linear", [0.01], vehicle=HalfCar(), speed=10.0)
-    >>> round(abs(h["rear_body_displacement"][0]), 3)
+    >>> round(float(abs(h["rear_body_displacement"][0])), 3)
     1.0
     """
     # Without f, the core's default band (200 frequencies from 0.1 to 50 Hz).

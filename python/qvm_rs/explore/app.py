@@ -87,7 +87,34 @@ def _handler(explorer: Explorer, plotly: Path, quiet: bool) -> type[BaseHTTPRequ
 
 
 def server(host: str = "127.0.0.1", port: int = 0, *, quiet: bool = True) -> ThreadingHTTPServer:
-    """The explorer's server on ``host:port`` (``port=0``: a free port), not yet serving."""
+    """The explorer's server, bound but not yet serving.
+
+    Parameters
+    ----------
+    host : str
+        The address to listen on; loopback by default.
+    port : int
+        The port; 0 takes a free one (``httpd.server_address[1]`` tells which).
+    quiet : bool
+        Leave requests unlogged (True), or log each on stderr.
+
+    Returns
+    -------
+    http.server.ThreadingHTTPServer
+        Call its ``serve_forever()`` (in a thread, to go on meanwhile) and ``shutdown()``.
+
+    Raises
+    ------
+    RuntimeError
+        Where plotly, whose JavaScript the page draws with, is not installed.
+
+    Examples
+    --------
+    >>> import threading
+    >>> httpd = server(port=0)
+    >>> threading.Thread(target=httpd.serve_forever, daemon=True).start()
+    >>> httpd.shutdown(); httpd.server_close()
+    """
     httpd = ThreadingHTTPServer((host, port), _handler(Explorer(), plotly_js(), quiet))
     httpd.daemon_threads = True
     return httpd

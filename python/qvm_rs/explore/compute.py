@@ -8,6 +8,7 @@ from __future__ import annotations
 import itertools
 import threading
 import time
+from collections import OrderedDict
 from typing import Any, Callable
 
 import numpy as np
@@ -20,6 +21,9 @@ from .settings import DT_OUT, Settings
 
 #: Plotted points per trace at most: longer traces keep each bucket's min and max.
 MAX_POINTS = 800
+
+#: Results kept at most (passive runs, bounds, fronts), the least recently used dropped first.
+KEPT = 256
 
 #: Sweep points of a law's Pareto front at most, per model (the half car costs about 4x).
 FRONT_POINTS = {"quarter-car": 400, "half-car": 150}
@@ -114,18 +118,37 @@ def _sweep_run(s: Settings) -> dict[str, Any]:
 class Explorer:
     """The explorer's computations, with the runs that a law's slider does not change kept.
 
-    ``run`` answers a slider move (the design and its metrics, fast); ``slow`` answers what
-    depends only on the road, the vehicle and the law (the bound and the front, seconds)."""
+    Each method takes a page's settings as the page sends them (a dict, checked by
+    :meth:`Settings.parse <qvm_rs.explore.Settings.parse>`) and returns a JSON-ready dict.
+
+    Methods
+    -------
+    run(settings)
+        A slider's move: the design's time responses against passive, ``f`` (and ``f_text``, as
+        shown), ``a_w``, its point on the front, and the settings as ``command`` and ``python``.
+    bound(settings)
+        ``f_star``, the clairvoyant optimum, once per road and vehicle (seconds).
+    front(settings)
+        The law's Pareto front and the sweep's points, once per law, road and vehicle.
+
+    Examples
+    --------
+    >>> import qvm_rs
+    >>> out = Explorer().run({"system": "active", "params": {"bs": 900.0}})
+    >>> out["f_text"] == f"{qvm_rs.objective('active', bs=900.0):.6g}"
+    True
+    """
 
     def __init__(self) -> None:
         self._lock = threading.Lock()
-        self._cache: dict[tuple[Any, ...], Any] = {}
+        self._cache: OrderedDict[tuple[Any, ...], Any] = OrderedDict()
         self._busy: dict[tuple[Any, ...], threading.Event] = {}
 
     def _once(self, key: tuple[Any, ...], make: Callable[[], Any]) -> Any:
         """``make()`` computed once per ``key``; concurrent callers wait for the first."""
         with self._lock:
             if key in self._cache:
+                self._cache.move_to_end(key)
                 return self._cache[key]
             event = self._busy.get(key)
             owner = event is None
@@ -141,6 +164,8 @@ class Explorer:
             value = e
         with self._lock:
             self._cache[key] = value
+            while len(self._cache) > KEPT:
+                self._cache.popitem(last=False)
             del self._busy[key]
         event.set()
         return value

@@ -252,6 +252,9 @@ async function fetchFront(body, key) {
   document.body.dataset.fronts = Number(document.body.dataset.fronts || 0) + 1;
 }
 
+const REST_MS = 300;
+const later = (f) => setTimeout(f, REST_MS);
+
 async function render(out, body) {
   last = out;
   const t = performance.now();
@@ -265,16 +268,18 @@ async function render(out, body) {
   $("python").textContent = out.python;
   $("compute-ms").textContent = `${out.compute_ms.toFixed(1)} ms`;
   $("error").textContent = out.success ? "" : `the run failed: ${out.message}`;
+  // The bound and the front take seconds: asked for once the settings rest, so that a vehicle
+  // slider's sweep through its range does not start one per step.
   if (out.bound_key !== shownBound) {
     shownBound = out.bound_key;
     fStar = null;
-    fetchBound(body, out.bound_key);
+    later(() => out.bound_key === shownBound && fetchBound(body, out.bound_key));
   }
   showGap();
   if (out.front_key !== shownFront) {
     shownFront = out.front_key;
     frontData = null;
-    fetchFront(body, out.front_key);
+    later(() => out.front_key === shownFront && fetchFront(body, out.front_key));
   }
   const t2 = performance.now();
   await drawFront();
