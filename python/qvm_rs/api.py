@@ -72,76 +72,94 @@ def simulate(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> Any:
     system : str
         ``"passive-linear"``, ``"passive"`` (non-linear), ``"active"`` (the default, as in
         every command), ``"semi-active"`` or ``"active-printed-sign"``.
-    bs, bu : float
-        Skyhook gains (N s/m) of Eq. 16; default the paper's best 841, 2512.
-    law : str, optional
-        The control law of an active or semi-active system (:func:`laws` lists them); default
-        the paper's skyhook. Its parameters are keywords named after them (``blend=0.5``).
-    c_min, c_max : float, optional
-        The variable damper's range (N s/m) for the semi-active laws but the paper's; an end
-        not given is the vehicle's default (``Vehicle(...).damper_range``: half to twice csh1).
-    plant : {"non-linear", "linear"}
-        The quarter car's elements: the paper's non-linear ones (Eq. 12-14), or their tangent
-        at equilibrium (``k_s1``, ``c_sh1``, ``k_t1``), the plant of the clairvoyant bound.
-    road : Road, optional
-        Default :class:`DoubleBump` (the paper's road).
-    model : {"quarter-car", "half-car", "full-car"}
-        The vehicle model, as the CLI's ``--model`` (``MODELS``; a :class:`HalfCar` vehicle
-        implies ``"half-car"``; the default half car is ``HalfCar()``). ``"full-car"`` returns a
-        :class:`ModelRunResult` (:func:`simulate_model`, docs/full-car.md); its ``vehicle`` is a
-        dict of its keys, and ``track``, ``track_offset``, ``road_right`` and ``seat_y`` place its
-        roads and seat.
-    vehicle : Vehicle or HalfCar, optional
-        Default Table 1. A :class:`HalfCar` runs the half car (both axles take ``system``,
-        ``law`` and the actuator settings) and returns a :class:`HalfCarResult`; then
-        ``rear_system`` gives the rear axle another system, ``speed`` (m/s) drives a road given
-        in time (a sine; bumps without their own speed), and ``seat`` (m ahead of the centre of
-        mass) places the seat.
-    t_end, dt_out : float
-        Horizon and output interval, s (default: 4 s, or 1.5 s after the last bump under any
-        wheel when that is later, or the time to drive a profile road such as
-        :class:`Iso8608Road`; 1 ms output).
-    rtol, atol, max_step, first_step, max_steps
-        Solver settings (scipy's meaning).
-    breakpoints : bool
-        Land steps on the road's breakpoints (default). ``False`` only reproduces solvers that
-        ignore them; such a run can step over a bump.
-    y0 : array_like, shape (4,), optional
-        Initial ``[z_s, z_u, dz_s/dt, dz_u/dt]`` relative to static equilibrium on the road at
-        ``t = 0`` (for a road that starts at height ``h0`` both displacements start at ``h0``);
-        default rest.
-    alpha : float
-        Weight of the wheel acceleration in ``objective``.
-    controller : {"integral", "pi"}
-        scipy's step-size controller (default) or the Lund-stabilised PI controller.
-    tire_contact : {"bilateral", "unilateral"}
-        The paper's tire, which can pull (``F_z < 0`` is reported in ``contact_loss``), or a
-        tire that cannot: the wheel leaves the road and flies until it touches down
-        (reported in ``airborne``).
-    force_limit : float, optional
-        Saturation of the actuator (active) or ON-state (semi-active) force, N.
-    sample_rate : float, optional
-        The controller samples at this rate (Hz) and holds its command (zero-order hold).
-    low_damping : (c1, c2), optional
-        Semi-active low (OFF) state ``c1 v + c2 v|v|`` instead of the passive damper.
-    lag : float
-        Time constant (s) of a first-order lag between the command and the device force; 0
-        for none.
+    **kwargs
+        The run's options, each a keyword; the core holds their defaults:
 
-    The result's ``actuator`` dict reports ``peak_force``, ``rms_force``, ``energy`` (net work
-    on the masses), ``mean_power``, ``dissipated`` and ``injected`` (from the samples, by the
-    trapezoidal rule).
+        bs, bu : float
+            Skyhook gains (N s/m) of Eq. 16; default the paper's best 841, 2512.
+        law : str, optional
+            The control law of an active or semi-active system (:func:`laws` lists them);
+            default the paper's skyhook. Its parameters are keywords named after them
+            (``blend=0.5``).
+        c_min, c_max : float, optional
+            The variable damper's range (N s/m) for the semi-active laws but the paper's; an
+            end not given is the vehicle's default (``Vehicle(...).damper_range``: half to
+            twice csh1).
+        plant : {"non-linear", "linear"}
+            The quarter car's elements: the paper's non-linear ones (Eq. 12-14), or their
+            tangent at equilibrium (``k_s1``, ``c_sh1``, ``k_t1``), the plant of the
+            clairvoyant bound.
+        road : Road, optional
+            Default :class:`DoubleBump` (the paper's road).
+        model : {"quarter-car", "half-car", "full-car"}
+            The vehicle model, as the CLI's ``--model`` (``MODELS``; a :class:`HalfCar`
+            vehicle implies ``"half-car"``; the default half car is ``HalfCar()``).
+            ``"full-car"`` returns a :class:`ModelRunResult` (:func:`simulate_model`,
+            docs/full-car.md); its ``vehicle`` is a dict of its keys, and ``track``,
+            ``track_offset``, ``road_right`` and ``seat_y`` place its roads and seat.
+        vehicle : Vehicle or HalfCar, optional
+            Default Table 1. A :class:`HalfCar` runs the half car (both axles take
+            ``system``, ``law`` and the actuator settings) and returns a
+            :class:`HalfCarResult`; then ``rear_system`` gives the rear axle another system,
+            ``speed`` (m/s) drives a road given in time (a sine; bumps without their own
+            speed), and ``seat`` (m ahead of the centre of mass) places the seat.
+        t_end, dt_out : float
+            Horizon and output interval, s (default: 4 s, or 1.5 s after the last bump
+            under any wheel when that is later, or the time to drive a profile road such as
+            :class:`Iso8608Road`; 1 ms output).
+        rtol, atol, max_step, first_step, max_steps
+            Solver settings (scipy's meaning).
+        breakpoints : bool
+            Land steps on the road's breakpoints (default). ``False`` only reproduces
+            solvers that ignore them; such a run can step over a bump.
+        y0 : array_like, shape (4,), optional
+            Initial ``[z_s, z_u, dz_s/dt, dz_u/dt]`` relative to static equilibrium on the
+            road at ``t = 0`` (for a road that starts at height ``h0`` both displacements
+            start at ``h0``); default rest.
+        alpha : float
+            Weight of the wheel acceleration in ``objective``.
+        controller : {"integral", "pi"}
+            scipy's step-size controller (default) or the Lund-stabilised PI controller.
+        tire_contact : {"bilateral", "unilateral"}
+            The paper's tire, which can pull (``F_z < 0`` is reported in
+            ``contact_loss``), or a tire that cannot: the wheel leaves the road and flies
+            until it touches down (reported in ``airborne``).
+        force_limit : float, optional
+            Saturation of the actuator (active) or ON-state (semi-active) force, N.
+        sample_rate : float, optional
+            The controller samples at this rate (Hz) and holds its command (zero-order
+            hold).
+        low_damping : (c1, c2), optional
+            Semi-active low (OFF) state ``c1 v + c2 v|v|`` instead of the passive damper.
+        lag : float
+            Time constant (s) of a first-order lag between the command and the device
+            force; 0 for none.
+
+        The core's other options (the measured ``damper_table`` and ``spring_table``, a
+        variable damper's band ``damper_tables`` at ``damper_levels``, ``mr_damper`` and
+        ``mr_voltage``, the end stops ``bump_stop`` and ``rebound_stop``; docs/hardware.md)
+        are keywords too.
 
     Returns
     -------
-    SimulationResult or HalfCarResult
+    SimulationResult or HalfCarResult or ModelRunResult
         ``success`` is False after a numerical failure; the arrays then hold the trajectory up
-        to ``t_final`` and ``message`` says why.
+        to ``t_final`` and ``message`` says why. The result's ``actuator`` dict reports
+        ``peak_force``, ``rms_force``, ``energy`` (net work on the masses), ``mean_power``,
+        ``dissipated`` and ``injected`` (from the samples, by the trapezoidal rule).
 
     Raises
     ------
+    TypeError
+        For an argument of the wrong type; the message names it.
     ValueError
         For invalid input; the message names the argument.
+
+    Warns
+    -----
+    RuntimeWarning
+        Where the run succeeded but its tire left the range its non-linear law holds on
+        (the result's ``range_exit``).
 
     Examples
     --------
@@ -178,11 +196,31 @@ def _default_vehicle(model: str) -> Any:
 
 
 def simulate_model(model: str, system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> ModelRunResult:
-    """Run any model of the registry (``MODELS``) through the door: each corner takes
-    ``system``, ``law`` and the device keywords it fits, ``vehicle`` is a dict of the model's
-    keys (``{"mass": 1200, "front": {"ks1": 3e4}, "rear_left": {"csh1": 1500}}``), and
-    ``track`` (``"both"``, ``"left"``, ``"right"``), ``seat`` and ``seat_y`` apply where the
-    model has them. Returns a :class:`ModelRunResult` of the model's columns."""
+    """Run any model of the registry (``MODELS``) through the door.
+
+    Parameters
+    ----------
+    model : str
+        The model's name, one of ``MODELS``.
+    system : str, optional
+        The system each corner takes, as :func:`simulate` names it (default: the core's).
+    **kwargs
+        Any keyword of :func:`simulate`: each corner takes ``law`` and the device keywords it
+        fits, ``vehicle`` is a dict of the model's keys (``{"mass": 1200, "front": {"ks1":
+        3e4}, "rear_left": {"csh1": 1500}}``), and ``track`` (``"both"``, ``"left"``,
+        ``"right"``), ``seat`` and ``seat_y`` apply where the model has them.
+
+    Returns
+    -------
+    ModelRunResult
+        The run, with the model's columns.
+
+    Examples
+    --------
+    >>> r = simulate_model("full-car", "passive", t_end=1.0)
+    >>> r.success, r.columns[0]
+    (True, 't_s')
+    """
     vehicle = kwargs.pop("vehicle", None)
     keywords, rest = _keywords(system, dict(kwargs), vehicle, model)
     return ModelRunResult(_core.model_run(_config("passive", **rest), keywords))
@@ -212,9 +250,24 @@ def _model(model: Any, vehicle: Any) -> str:
 
 
 def simulate_many(params: Iterable[dict[str, Any]], *, threads: int | None = None) -> list[SimulationResult]:
-    """Run many simulations in parallel; each dict holds the arguments of :func:`simulate`.
+    """Run many simulations in parallel.
 
-    The results are in input order and do not depend on ``threads`` (``None``: all cores).
+    Parameters
+    ----------
+    params : iterable of dict
+        One dict per run, each holding the arguments of :func:`simulate`.
+    threads : int, optional
+        The number of threads (``None``: all cores).
+
+    Returns
+    -------
+    list of SimulationResult
+        The results, in input order; they do not depend on ``threads``.
+
+    Raises
+    ------
+    ValueError
+        For invalid input; the message names the argument.
 
     Examples
     --------
@@ -230,9 +283,31 @@ def simulate_many(params: Iterable[dict[str, Any]], *, threads: int | None = Non
 
 def objective(system: str = _core.DEFAULT_SYSTEM, bs: float | None = None, bu: float | None = None, *, alpha: float = _ALPHA,
               **kwargs: Any) -> float:
-    """The objective ``f = (1/T) int_0^T (z_s''/g)^2 + alpha (z_u''/g)^2 dt`` (Eq. 24 made precise).
+    """Compute the paper's objective of one run (Eq. 24 made precise).
 
-    Raises ``RuntimeError`` if the simulation fails numerically.
+    The objective is ``f = (1/T) int_0^T (z_s''/g)^2 + alpha (z_u''/g)^2 dt``.
+
+    Parameters
+    ----------
+    system : str, optional
+        The system, as :func:`simulate` names it (default: the core's).
+    bs, bu : float, optional
+        Skyhook gains (N s/m) of Eq. 16; default the paper's best.
+    alpha : float, optional
+        Weight of the wheel acceleration (default: the core's).
+    **kwargs
+        Any keyword of :func:`simulate`; a :class:`HalfCar` ``vehicle`` (or another
+        ``model``) gives that model's objective, the mean of its axles' (or corners').
+
+    Returns
+    -------
+    float
+        The objective ``f``.
+
+    Raises
+    ------
+    RuntimeError
+        If the simulation fails numerically.
 
     Examples
     --------
@@ -260,15 +335,45 @@ def objective_grid(
     lanes: int | str | None = None,
     **kwargs: Any,
 ) -> np.ndarray:
-    """The objective over a grid: array of shape ``(len(bs_values), len(bu_values))``.
+    """Compute the objective over a grid of skyhook gains.
 
-    Cells whose simulation failed are NaN, with a ``RuntimeWarning``. A :class:`HalfCar`
-    ``vehicle`` (or ``model="half-car"``) gives the half car's objective, both axles taking the
-    gains of each cell.
+    A :class:`HalfCar` ``vehicle`` (or ``model="half-car"``) gives the half car's objective,
+    both axles taking the gains of each cell.
 
-    ``lanes`` (``"auto"``, the default; 1, 4 or 8) runs the quarter car's runs of the actuator
-    (with the skyhook, groundhook, hybrid or LQR law) or of the paper's on-off damper, with no
-    lag, several at once in SIMD lanes; every width gives the same bits (docs/performance.md).
+    Parameters
+    ----------
+    system : str
+        The system, as :func:`simulate` names it.
+    bs_values : sequence of float
+        The gains ``bs`` (N s/m) of the grid's rows, one-dimensional.
+    bu_values : sequence of float
+        The gains ``bu`` (N s/m) of the grid's columns, one-dimensional.
+    alpha : float, optional
+        Weight of the wheel acceleration in the objective.
+    threads : int, optional
+        The number of threads (``None``: all cores).
+    lanes : {"auto", 1, 4, 8}, optional
+        ``"auto"`` (the default) or a width: runs the quarter car's runs of the actuator (with
+        the skyhook, groundhook, hybrid or LQR law) or of the paper's on-off damper, with no
+        lag, several at once in SIMD lanes; every width gives the same bits
+        (docs/performance.md).
+    **kwargs
+        Any keyword of :func:`simulate`.
+
+    Returns
+    -------
+    numpy.ndarray
+        The objective, of shape ``(len(bs_values), len(bu_values))``.
+
+    Raises
+    ------
+    ValueError
+        If ``bs_values`` or ``bu_values`` is not one-dimensional, or for other invalid input.
+
+    Warns
+    -----
+    RuntimeWarning
+        Where cells' simulations failed: those cells are NaN.
 
     Examples
     --------
@@ -316,20 +421,52 @@ def optimize(
     objective: str = "bump",
     **kwargs: Any,
 ) -> OptimizeResult:
-    """Hooke-Jeeves search of the skyhook gains ``(bs, bu)`` within ``bounds``, or of the
-    parameters of another ``law`` (in the order :func:`laws` lists them).
+    """Tune a control law's parameters by a Hooke-Jeeves search.
 
-    ``bounds`` is one ``(lower, upper)`` pair per parameter, by default the law's box (Eq. 25's
-    for the skyhook); ``start`` defaults to the box's centre (Table 2's (2500, 1400)).
+    The search is of the skyhook gains ``(bs, bu)`` within ``bounds``, or of the parameters of
+    another ``law`` (in the order :func:`laws` lists them). It stops when the improvement
+    between successive base points is below ``f_tol``, when every step is below ``step_tol``
+    of its range, or at a cap (then ``success=False``).
 
-    Stops when the improvement between successive base points is below ``f_tol`` (the paper's
-    1e-9), when every step is below ``step_tol`` of its range, or at a cap (then
-    ``success=False``). Extra keyword arguments go to the simulation (road, vehicle, rtol, ...).
+    Parameters
+    ----------
+    system : str, optional
+        The system, as :func:`simulate` names it (default: the core's).
+    law : str, optional
+        The law to tune (:func:`laws`); default the paper's skyhook.
+    alpha : float, optional
+        Weight of the wheel acceleration in the paper's objective (default: the core's); the
+        weighted objective has none, and refuses it.
+    start : sequence of float, optional
+        The first base point; default the box's centre (Table 2's (2500, 1400)).
+    bounds : sequence of (lower, upper), optional
+        One ``(lower, upper)`` pair per parameter, by default the law's box (Eq. 25's for the
+        skyhook).
+    f_tol : float, optional
+        The improvement between successive base points below which the search stops (the
+        paper's 1e-9).
+    step_tol : float, optional
+        The step, relative to each parameter's range, below which the search stops.
+    shrink : float, optional
+        The factor, in (0, 1), by which the steps shrink after a failed exploration.
+    initial_step : sequence of float, optional
+        The first step of each parameter (default: the core's).
+    max_iterations : int, optional
+        The cap on the iterations (base moves plus step shrinks).
+    max_evaluations : int, optional
+        The cap on the objective's evaluations.
+    objective : {"bump", "weighted"}, optional
+        ``"bump"`` minimises the paper's objective (Eq. 24); ``"weighted"`` minimises the ISO
+        2631-1 Wk-weighted RMS body acceleration plus the penalty ``100 max(0, r - 1/3)^2`` on
+        the RMS dynamic tire load over the static load ``r``, by default on
+        ``Iso8608Road("C", 15.0, 200.0, seed=1)``.
+    **kwargs
+        Any keyword of :func:`simulate` (road, vehicle, rtol, ...): the simulation's.
 
-    ``objective="bump"`` minimises the paper's objective (Eq. 24); ``objective="weighted"``
-    minimises the ISO 2631-1 Wk-weighted RMS body acceleration plus the penalty
-    ``100 max(0, r - 1/3)^2`` on the RMS dynamic tire load over the static load ``r``, by default
-    on ``Iso8608Road("C", 15.0, 200.0, seed=1)``.
+    Returns
+    -------
+    OptimizeResult
+        The search's optimum ``x``, its objective ``fun`` and how the search went.
 
     Raises
     ------
@@ -396,21 +533,65 @@ def optimize(
 
 
 def paper_table2(system: str = _core.DEFAULT_SYSTEM, *, alpha: float = _ALPHA, **kwargs: Any) -> list[OptimizeResult]:
-    """The paper's Table 2 protocol: :func:`optimize` from (0, 0), (2500, 1400) and (5000, 2800)."""
+    """Run the paper's Table 2 protocol: :func:`optimize` from its three starts.
+
+    The starts are (0, 0), (2500, 1400) and (5000, 2800) (:data:`TABLE2_STARTS`).
+
+    Parameters
+    ----------
+    system : str, optional
+        The system, as :func:`simulate` names it (default: the core's).
+    alpha : float, optional
+        Weight of the wheel acceleration in the objective (default: the core's).
+    **kwargs
+        Any keyword of :func:`optimize` (and so of :func:`simulate`).
+
+    Returns
+    -------
+    list of OptimizeResult
+        One search per start, in the order of the starts.
+
+    Examples
+    --------
+    >>> rows = paper_table2(max_iterations=2)
+    >>> [r.start for r in rows]
+    [(0.0, 0.0), (2500.0, 1400.0), (5000.0, 2800.0)]
+    """
     return [optimize(system, alpha=alpha, start=s, **kwargs) for s in TABLE2_STARTS]
 
 
 def compare(*, bs: float | None = None, bu: float | None = None, dt_out: float = _core.COMPARISON_DT_OUT,
             **kwargs: Any) -> list[dict[str, Any]]:
-    """The paper's section 6 comparison of passive, active and semi-active, per bump.
+    """Run the paper's section 6 comparison of passive, active and semi-active, per bump.
 
-    Returns rows with ``signal`` (``body_acceleration``, ``body_velocity``,
-    ``body_displacement``, ``tire_force``, each also ``*_rms``; then ``comfort_ok`` and
-    ``safety_ok``), ``bump``, the three systems' values and the reductions in percent against
-    passive. ``law=`` runs a law on each controlled system it runs on (the paper's skyhook on
-    the other). ``model="half-car"`` (or a :class:`HalfCar` vehicle) compares half cars: the
+    ``law=`` runs a law on each controlled system it runs on (the paper's skyhook on the
+    other). ``model="half-car"`` (or a :class:`HalfCar` vehicle) compares half cars: the
     seat's, the body's and each wheel's signals, with ``comfort_ok`` at the seat and
     ``front_safety_ok``, ``rear_safety_ok`` (``seat=`` places the seat).
+
+    Parameters
+    ----------
+    bs, bu : float, optional
+        Skyhook gains (N s/m) of the controlled systems; default the paper's best.
+    dt_out : float, optional
+        The output interval, s (:data:`COMPARISON_DT_OUT`).
+    **kwargs
+        Any keyword of :func:`simulate`; the device's hardware (a damper's table, a variable
+        damper's band, the MR damper) goes to each system's run that has the device.
+
+    Returns
+    -------
+    list of dict
+        Rows with ``signal`` (``body_acceleration``, ``body_velocity``,
+        ``body_displacement``, ``tire_force``, each also ``*_rms``; then ``comfort_ok`` and
+        ``safety_ok``), ``bump``, the three systems' values and the reductions in percent
+        against passive.
+
+    Examples
+    --------
+    >>> rows = compare()
+    >>> rows[0]["signal"], rows[0]["bump"]
+    ('body_acceleration', 1)
     """
     system = _comparison_system(kwargs.get("law"))
     model = _model(kwargs.pop("model", None), kwargs.get("vehicle"))
@@ -427,11 +608,23 @@ def compare(*, bs: float | None = None, bu: float | None = None, dt_out: float =
 
 
 def verify(rtols: Sequence[float] = tuple(_core.VERIFICATION_RTOLS), *, vehicle: Vehicle | None = None) -> list[dict[str, float]]:
-    """The section 3 verification: passive linear under ``0.1 sin(2t)`` against the closed form.
+    """Run the section 3 verification: passive linear under ``0.1 sin(2t)``.
 
-    Each row has ``rtol``, the largest errors of the body and the wheel, ``nfev``, and
-    ``success`` with the solver's ``message`` (after a numerical failure the errors cover the
-    time reached).
+    The runs are checked against the closed form.
+
+    Parameters
+    ----------
+    rtols : sequence of float, optional
+        The solver's relative tolerances, one run each (default: the core's).
+    vehicle : Vehicle, optional
+        Default Table 1.
+
+    Returns
+    -------
+    list of dict
+        One row per ``rtol``: ``rtol``, the largest errors of the body and the wheel
+        (``max_abs_error_body``, ``max_abs_error_wheel``), ``nfev``, and ``success`` with the
+        solver's ``message`` (after a numerical failure the errors cover the time reached).
 
     Examples
     --------

@@ -23,9 +23,35 @@ _ELEMENT, _SYSTEM = _core.DYNO_DEFAULTS
 
 @dataclass(frozen=True, repr=False)
 class DynoResult:
-    """A dyno test: per sample its ``time`` (s), stroke ``displacement`` (m, positive in
-    rebound), ``velocity`` (m/s) and the element's ``force`` (N, positive resisting rebound), and
-    for an element with command levels the ``level`` of each sample (``levels`` lists them)."""
+    """A dyno test: the stroke and the element's force per sample (:func:`dyno` returns it).
+
+    ``plot()`` draws its loops.
+
+    Attributes
+    ----------
+    element : str
+        The element tested (:data:`DYNO_ELEMENTS`).
+    time : numpy.ndarray
+        The time of each sample, s.
+    displacement : numpy.ndarray
+        The stroke's displacement, m, positive in rebound.
+    velocity : numpy.ndarray
+        The stroke's velocity, m/s.
+    force : numpy.ndarray
+        The element's force, N, positive resisting rebound.
+    level : numpy.ndarray or None
+        For an element with command levels, the level of each sample (``levels`` lists
+        them); None for an element without.
+    level_name : str or None
+        The levels' column name with its unit (``"damping_N_s_m"``, ``"voltage_V"``); None
+        for an element without levels.
+
+    Examples
+    --------
+    >>> r = dyno("damper")
+    >>> r.element, r.time.size, r.levels
+    ('damper', 201, [])
+    """
 
     element: str
     time: np.ndarray
@@ -48,8 +74,18 @@ class DynoResult:
         return f"DynoResult({self.element!r}, {self.time.size} samples{at}, peak |force|={peak:.6g} N)"
 
     def plot(self, *, axes: Any = None) -> tuple[Axes, Axes]:
-        """The loops: force against displacement and against velocity, one curve per level.
-        ``axes`` is a pair of matplotlib axes (new ones when ``None``); returns them."""
+        """Draw the loops: force against displacement and against velocity, one curve per level.
+
+        Parameters
+        ----------
+        axes : pair of matplotlib.axes.Axes, optional
+            The axes to draw on (new ones when ``None``).
+
+        Returns
+        -------
+        tuple of matplotlib.axes.Axes
+            The axes of the force-displacement and the force-velocity loops.
+        """
         if axes is None:
             import matplotlib.pyplot as plt
 
@@ -78,18 +114,57 @@ def dyno(element: str = _ELEMENT, *, system: str = _SYSTEM, amplitude: float | N
          levels: Any = None, vehicle: Any = None, c_min: float | None = None, c_max: float | None = None,
          damper_table: Any = None, spring_table: Any = None, mr_damper: str | None = None,
          damper_tables: Any = None, damper_levels: Any = None) -> DynoResult:
-    """A dyno test: ``element`` (``"damper"``, ``"spring"``, ``"variable-damper"``,
-    ``"mr-damper"`` or ``"damper-band"``) driven
-    through the stroke ``x = amplitude sin(2 pi frequency t)`` for ``cycles`` cycles of ``points``
-    samples (the core's defaults: 50 mm, 1.5 Hz, one cycle of 200), as ``qvm-cli device``.
+    """Run a dyno test of a suspension element, as ``qvm-cli device``.
 
-    The element follows ``system``'s laws (``"passive-linear"``: Eq. 7-9, else Eq. 12-14) of
-    ``vehicle``, or the measured ``damper_table`` / ``spring_table`` (as :func:`simulate` takes
-    them). A variable damper runs at each of ``levels`` (damping, N s/m; default its range's
-    ends ``c_min``, ``c_max``), the MR damper ``mr_damper`` (``"bouc-wen"`` or ``"tanh"``) at
-    each of ``levels`` (voltage, V; default 0 and its largest), from rest; a measured band
-    ``damper_tables`` (soft to hard, at ``damper_levels``) at each of ``levels`` (default its
-    tables' levels). ``DynoResult.plot()`` draws the loops.
+    The element is driven through the stroke ``x = amplitude sin(2 pi frequency t)`` for
+    ``cycles`` cycles of ``points`` samples (the core's defaults: 50 mm, 1.5 Hz, one cycle of
+    200). ``DynoResult.plot()`` draws the loops.
+
+    Parameters
+    ----------
+    element : {"damper", "spring", "variable-damper", "mr-damper", "damper-band"}, optional
+        The element tested (:data:`DYNO_ELEMENTS`; default: the core's).
+    system : str, optional
+        The system whose laws the element follows (``"passive-linear"``: Eq. 7-9, else Eq.
+        12-14; default: the core's).
+    amplitude : float, optional
+        The stroke's amplitude, m (the core's default: 50 mm).
+    frequency : float, optional
+        The stroke's frequency, Hz (the core's default: 1.5 Hz).
+    cycles : float, optional
+        The cycles driven (the core's default: one).
+    points : int, optional
+        The samples per cycle (the core's default: 200).
+    levels : array_like, optional
+        The command levels the element runs at, each from rest: a variable damper's damping
+        (N s/m; default its range's ends ``c_min``, ``c_max``), the MR damper's voltage (V;
+        default 0 and its largest), or a measured band's levels (default its tables' levels).
+    vehicle : Vehicle, optional
+        The vehicle whose element is tested; default Table 1.
+    c_min, c_max : float, optional
+        The variable damper's range, N s/m.
+    damper_table, spring_table : pair of sequences, mapping or path, optional
+        A measured damper's or spring's table, as :func:`simulate` takes them (``(x, force)``,
+        a dict or DataFrame of its columns, or a CSV file's path); the element follows it
+        instead of the law.
+    mr_damper : {"bouc-wen", "tanh"}, optional
+        The MR damper's model.
+    damper_tables : sequence of tables, optional
+        A measured band, soft to hard, at ``damper_levels``.
+    damper_levels : array_like, optional
+        The levels of the band's tables.
+
+    Returns
+    -------
+    DynoResult
+        The stroke and the force per sample.
+
+    Raises
+    ------
+    TypeError
+        For an argument of the wrong type; the message names it.
+    ValueError
+        For an unknown element, an element the run does not have, or other invalid input.
 
     Examples
     --------

@@ -32,14 +32,59 @@ _QUARTER_ONLY = {
 
 
 class HalfCarResult:
-    """One half-car run: a numpy array per signal (``r.pitch``, ``r.front_tire_force``,
-    ``r["rear_contact_force"]``), the solver's status, and per axle and at the seat what the
-    run reports (``r.front``, ``r.rear``, ``r.seat``). ``r.seat`` holds ``a_w_vertical``,
-    ``a_w_pitch``, ``a_v`` and ``band``, or, when the output grid cannot carry ISO 2631-1's
-    weightings (a ``dt_out`` above 4 ms), the message saying so.
+    """One half-car run: a numpy array per signal, the solver's status, and the reports.
 
-    The run keeps its states; the other signals and what the axles and the seat report are
-    derived from them when first asked for, as a quarter car's are."""
+    :func:`simulate` returns it for a :class:`HalfCar` vehicle. Each signal of
+    :data:`HALF_CAR_SIGNALS` is an attribute and an item (``r.pitch``, ``r.front_tire_force``,
+    ``r["rear_contact_force"]``). The run keeps its states; the other signals and what the
+    axles and the seat report are derived from them when first asked for, as a quarter car's
+    are. The result is read-only.
+
+    Attributes
+    ----------
+    t : numpy.ndarray
+        The output times, s; each other signal of :data:`HALF_CAR_SIGNALS` is an array of the
+        same shape.
+    success : bool
+        Whether the run reached ``t_end``.
+    status : int
+        0 on success, negative after a numerical failure.
+    message : str
+        How the run ended.
+    t_final : float
+        The last time reached, s.
+    nfev : int
+        Right-hand-side evaluations.
+    naccept : int
+        Accepted steps.
+    nreject : int
+        Rejected steps.
+    objective : float
+        The mean of the two axles' objectives (Eq. 24 at each axle) over the time reached.
+    front : dict
+        What the run reports for the front axle: ``switches``, ``slides``, ``sliding_time``,
+        ``contact_loss``, ``airborne``, ``stops``, ``peak_travel``, ``peak_tire_force`` and
+        ``actuator``.
+    rear : dict
+        What the run reports for the rear axle, likewise.
+    seat : dict or str
+        ``a_w_vertical``, ``a_w_pitch``, ``a_v`` and ``band``, or, when the output grid cannot
+        carry ISO 2631-1's weightings (a ``dt_out`` above 4 ms), the message saying so.
+    columns : tuple of str
+        The CSV column names with units, as the CLI prints them.
+    wheelbase : float
+        The wheelbase, m.
+    seat_position : float
+        The seat's position ahead of the centre of mass, m.
+
+    Examples
+    --------
+    >>> r = simulate("passive", vehicle=HalfCar())
+    >>> r.success, r.t.shape == r.pitch.shape, r.wheelbase
+    (True, True, 2.4)
+    >>> round(float(abs(r.pitch).max()), 4)
+    0.0534
+    """
 
     __slots__ = ("_d", "_derived")
 
@@ -127,9 +172,14 @@ class HalfCarResult:
                 f"a_v={a_v}, nfev={s['nfev']})")
 
     def to_pandas(self):
-        """The signals as a ``pandas.DataFrame`` with the CLI's column names.
+        """Give the signals as a ``pandas.DataFrame`` with the CLI's column names.
 
         Requires pandas.
+
+        Returns
+        -------
+        pandas.DataFrame
+            One column per signal, one row per output time.
         """
         import pandas as pd
 
@@ -245,13 +295,42 @@ def simulate_half_car(system: str, vehicle: HalfCar, **kwargs: Any) -> HalfCarRe
 
 def half_car_linearisation(system: str = "passive-linear", vehicle: HalfCar | None = None, f: Any = None,
                            **kwargs: Any) -> dict[str, np.ndarray]:
-    """The half car's linearisation about equilibrium: ``A`` (8 x 8) and ``B`` (8 x 2, the front
-    road's column first) in the states ``[z, theta, z_uf, z_ur, dz, dtheta, dz_uf, dz_ur]``, and
-    at the frequencies ``f`` (Hz) the complex response of ``bounce``, ``pitch`` and
-    ``seat_acceleration`` to the front road, the rear road lagging by ``L / speed``.
+    """Linearise the half car about equilibrium, and give its frequency response.
 
     Each axle must be linear: a passive system (at its elements' linear rates) or an actuator
     with a linear law.
+
+    Parameters
+    ----------
+    system : str, optional
+        The system both axles take, as :func:`simulate` names it.
+    vehicle : HalfCar, optional
+        Default ``HalfCar()``.
+    f : array_like, optional
+        The frequencies (Hz) of the response; none by default.
+    **kwargs
+        Any keyword of :func:`simulate` a half car takes: the law and its parameters, and
+        ``speed`` (m/s, needed with ``f``) and ``seat``.
+
+    Returns
+    -------
+    dict
+        ``A`` (8 x 8) and ``B`` (8 x 2, the front road's column first) in the states ``[z,
+        theta, z_uf, z_ur, dz, dtheta, dz_uf, dz_ur]``, and at the frequencies ``f`` (Hz) the
+        complex response of ``bounce``, ``pitch`` and ``seat_acceleration`` to the front road
+        (and of each axle's outputs after its name), the rear road lagging by ``L / speed``,
+        with the ``modes``.
+
+    Raises
+    ------
+    ValueError
+        For an axle that is not linear, ``f`` without ``speed``, or other invalid input.
+
+    Examples
+    --------
+    >>> lin = half_car_linearisation("passive-linear")
+    >>> lin["A"].shape, lin["B"].shape
+    ((8, 8), (8, 2))
     """
     vehicle = HalfCar() if vehicle is None else _instance("vehicle", vehicle, HalfCar, "a qvm_rs.HalfCar")
     keywords, rest = _keywords(system, dict(kwargs), vehicle)

@@ -42,19 +42,98 @@ def _rebuild_simulation(d: dict[str, Any], signals: dict[str, Any]) -> Simulatio
 
 
 class SimulationResult:
-    """One run: numpy arrays per signal (shape ``(n,)``), a scipy-style ``y`` of shape
-    ``(4, n)`` with rows ``[z_s, z_u, dz_s/dt, dz_u/dt]``, the status and solver statistics.
+    """One run: numpy arrays per signal, the states, the status and solver statistics.
+
+    :func:`simulate` returns it. The signals are numpy arrays of shape ``(n,)``, and ``y`` is
+    scipy-style, of shape ``(4, n)`` with rows ``[z_s, z_u, dz_s/dt, dz_u/dt]``; every field
+    is also an item (``result["y"]``, as scipy's results allow).
 
     The solver hands over the output times ``t`` and the states ``y`` (the four state signals
     are views of its rows); every other signal, and ``actuator``, is derived from them by the
     model on first access, exactly as the solver's own samples (the CLI's columns). The result
     is read-only, arrays included, since the derived signals follow from the states.
 
-    ``device_force`` is the force of the damper or actuator on the body (the wheel receives its
-    opposite); ``device_on`` is 1 (active, semi-active ON), 0 (passive, OFF) or the ON weight of
-    the Filippov combination while the semi-active device slides. ``contact_force`` is
-    ``g (m_s + m_u) - tire_force``; negative values (the tire would pull) are reported in
-    ``contact_loss``.
+    Attributes
+    ----------
+    t : numpy.ndarray
+        Output times, s.
+    y : numpy.ndarray
+        States ``[z_s, z_u, dz_s/dt, dz_u/dt]``, shape ``(4, n)``.
+    body_displacement : numpy.ndarray
+        Body displacement ``z_s``, m.
+    wheel_displacement : numpy.ndarray
+        Wheel displacement ``z_u``, m.
+    body_velocity : numpy.ndarray
+        Body velocity, m/s.
+    wheel_velocity : numpy.ndarray
+        Wheel velocity, m/s.
+    road : numpy.ndarray
+        Road height ``z_r``, m.
+    body_acceleration : numpy.ndarray
+        Body acceleration, m/s^2.
+    wheel_acceleration : numpy.ndarray
+        Wheel acceleration, m/s^2.
+    suspension_travel : numpy.ndarray
+        ``z_s - z_u``, m.
+    tire_deflection : numpy.ndarray
+        ``z_u - z_r``, m.
+    device_force : numpy.ndarray
+        The force of the damper or actuator on the body (the wheel receives its opposite), N.
+    device_on : numpy.ndarray
+        1 (active, semi-active ON), 0 (passive, OFF) or the ON weight of the Filippov
+        combination while the semi-active device slides.
+    tire_force : numpy.ndarray
+        Dynamic tire force ``F_t``, N.
+    contact_force : numpy.ndarray
+        Vertical contact force ``F_z = g (m_s + m_u) - tire_force``, N; negative values (the
+        tire would pull) are reported in ``contact_loss``.
+    actuator : dict
+        Effort and energy of the device: ``peak_force``, ``rms_force``, ``energy`` (net work
+        on the masses), ``mean_power``, ``dissipated`` and ``injected`` (trapezoidal rule over
+        the samples).
+    status : int
+        0 on success, negative after a numerical failure.
+    success : bool
+        Whether the run reached ``t_end``.
+    message : str
+        How the run ended.
+    t_final : float
+        The last time reached, s.
+    nfev : int
+        Right-hand-side evaluations.
+    naccept : int
+        Accepted steps.
+    nreject : int
+        Rejected steps.
+    switches : int
+        Semi-active mode changes.
+    slides : int
+        Semi-active sliding phases.
+    sliding_time : float
+        Time spent sliding, s.
+    contact_loss : dict
+        ``episodes``, ``total_time`` and ``first_time`` of ``F_z < 0``.
+    airborne : dict
+        ``episodes``, ``total_time``, ``longest`` and ``first_time`` of flights.
+    stops : dict
+        Each end stop's contacts (``bump``, ``rebound``): ``episodes``, ``total_time``,
+        ``first_time``, and its deepest ``peak_penetration`` (m) over the samples with the
+        ``peak_energy`` (J) it holds there, and the energy it ``dissipated`` (J).
+    range_exit : str or None
+        Where the tire first left the range its non-linear law holds on (None if it did
+        not): a run past it is not physical.
+    objective : float
+        The objective of Eq. 24 over the time reached.
+    system : str
+        The system simulated.
+
+    Examples
+    --------
+    >>> r = simulate("passive")
+    >>> r.success, r.y.shape, r["y"] is r.y
+    (True, (4, 4001), True)
+    >>> round(float(r.contact_force.min()), 1)
+    285.1
     """
 
     __slots__ = ("_cache", "_d")
@@ -157,10 +236,15 @@ class SimulationResult:
         return cls(d)
 
     def to_pandas(self):
-        """The signals as a ``pandas.DataFrame`` with the CLI's column names and units
-        (``t_s``, ``body_acceleration_m_s2``, ...).
+        """Give the signals as a ``pandas.DataFrame`` with the CLI's column names and units.
 
         Requires pandas.
+
+        Returns
+        -------
+        pandas.DataFrame
+            One column per signal (``t_s``, ``body_acceleration_m_s2``, ...), one row per
+            output time.
         """
         import pandas as pd
 
@@ -171,9 +255,45 @@ class SimulationResult:
 
 @dataclass(frozen=True)
 class OptimizeResult:
-    """A Hooke-Jeeves search, scipy-style: ``x`` (bs, bu, or the law's parameters), ``fun``,
-    ``nit``, ``nfev``, ``success``, ``message``, plus ``start``, ``stop_reason`` and ``history``
-    (an array of shape ``(nit + 1, len(x) + 1)`` with rows ``[*x, f]`` of the base points)."""
+    """A Hooke-Jeeves search, scipy-style (:func:`optimize` returns it).
+
+    Every field is also an item (``result["x"]``, as scipy's results allow).
+
+    Attributes
+    ----------
+    x : numpy.ndarray
+        The best point found: bs, bu, or the law's parameters.
+    fun : float
+        Its objective.
+    nit : int
+        Iterations (base moves plus step shrinks).
+    nfev : int
+        Objective evaluations.
+    success : bool
+        Whether the search converged (a cap did not stop it).
+    message : str
+        Why it stopped, in a sentence.
+    stop_reason : str
+        Why it stopped: ``"f_tol"``, ``"step_tol"``, ``"max_iterations"`` or
+        ``"max_evaluations"``.
+    history : numpy.ndarray
+        An array of shape ``(nit + 1, len(x) + 1)`` with rows ``[*x, f]`` of the base points.
+    start : tuple of float
+        The start of the search.
+    non_finite_evaluations : int
+        Evaluations that returned a non-finite value.
+    names : tuple of str
+        The parameters' names, in the order of ``x`` (a half car's ``front_bs``, ...,
+        ``rear_bu``).
+    status : int
+        scipy's convention: 0 when the search converged, 1 when a cap stopped it.
+
+    Examples
+    --------
+    >>> r = optimize("active", max_iterations=3)
+    >>> r.success, r.stop_reason, r.names, r["nit"]
+    (False, 'max_iterations', ('bs', 'bu'), 3)
+    """
 
     x: np.ndarray
     fun: float
@@ -200,17 +320,63 @@ class OptimizeResult:
 
 @dataclass(frozen=True, repr=False)
 class SemiActiveOptimumResult:
-    """The clairvoyant semi-active optimum: per node ``t``, ``road``, the state
-    ``suspension_travel``, ``body_velocity``, ``tire_deflection``, ``wheel_velocity``, the
-    damper ``force`` and ``body_acceleration``; per interval the held ``damping`` ``c(t)``
-    (N s/m) in ``[c_min, c_max]``; ``f`` (the best damping found on the linear plant with the
-    road known, under the same limits as the active optimum), the ``travel_limit`` (m, None for
-    none), the largest relative ``violation`` of the limits at the nodes, every start
-    (``starts``: ``label``, ``f_start``, ``violation_start``, ``f``, ``violation``) and the one
-    the optimum came from (``best_start``), the library's laws that gave no start and why
-    (``skipped_starts``), ``c(t)`` replayed through the adaptive solver
-    (``linear_replay``, ``nonlinear_replay``), and ``halved_f``, the optimum re-solved at
-    ``dt / 2``."""
+    """The clairvoyant semi-active optimum (``clairvoyant(device="semi-active")`` returns it).
+
+    Every field is also an item (``result["f"]``).
+
+    Attributes
+    ----------
+    t : numpy.ndarray
+        The nodes' times, s.
+    road : numpy.ndarray
+        The road at each node, m.
+    suspension_travel : numpy.ndarray
+        The state's suspension travel at each node, m.
+    body_velocity : numpy.ndarray
+        The state's body velocity at each node, m/s.
+    tire_deflection : numpy.ndarray
+        The state's tire deflection at each node, m.
+    wheel_velocity : numpy.ndarray
+        The state's wheel velocity at each node, m/s.
+    damping : numpy.ndarray
+        Per interval the held damping ``c(t)`` (N s/m) in ``[c_min, c_max]``.
+    force : numpy.ndarray
+        The damper force at each node, N.
+    f : float
+        The objective of the best damping found on the linear plant with the road known,
+        under the same limits as the active optimum.
+    c_min : float
+        The damper's lower end, N s/m.
+    c_max : float
+        The damper's upper end, N s/m.
+    travel_limit : float, tuple or None
+        The travel limit, m (None for none; ``(compression, extension)`` where the two sides
+        differ, each None where that side is free).
+    violation : float
+        The largest relative violation of the limits at the nodes.
+    best_start : str
+        The start the optimum came from.
+    starts : list of dict
+        Every start: ``label``, ``f_start``, ``violation_start``, ``f``, ``violation``.
+    skipped_starts : list of str
+        The library's laws that gave no start, and why.
+    iterations : int
+        The iterations over all starts.
+    linear_replay : dict
+        ``c(t)`` replayed through the adaptive solver on the linear plant.
+    nonlinear_replay : dict
+        ``c(t)`` replayed through the adaptive solver on the non-linear plant.
+    halved_f : float or None
+        The optimum re-solved at ``dt / 2``.
+    body_acceleration : numpy.ndarray
+        The body acceleration at each node, m/s^2.
+
+    Examples
+    --------
+    >>> r = clairvoyant(device="semi-active", dt=0.01, t_end=1.0, travel_limit=None, contact=False)
+    >>> r.damping.size, r.t.size, bool(((r.damping >= r.c_min) & (r.damping <= r.c_max)).all())
+    (100, 101, True)
+    """
 
     t: np.ndarray
     road: np.ndarray
@@ -244,7 +410,13 @@ class SemiActiveOptimumResult:
         return getattr(self, key)
 
     def to_pandas(self):
-        """One row per node, with the CLI's column names (the last node holds the last ``c``)."""
+        """Give one row per node, with the CLI's column names (the last node holds the last ``c``).
+
+        Returns
+        -------
+        pandas.DataFrame
+            The nodes' times, road, states, damping, force and body acceleration.
+        """
         import pandas as pd
 
         damping = np.append(self.damping, self.damping[-1]) if self.damping.size else self.damping
@@ -258,12 +430,47 @@ class SemiActiveOptimumResult:
 
 @dataclass(frozen=True, repr=False)
 class ClairvoyantResult:
-    """The clairvoyant optimum: per node ``t``, ``road``, the state ``suspension_travel``,
-    ``body_velocity``, ``tire_deflection``, ``wheel_velocity``, and per interval the held
-    ``force``; ``f_star`` (the paper's objective, which no causal law beats on the linear
-    plant), the ``travel_limit`` it respected (m, None for none), and the forces replayed
-    open-loop on the linear plant and on the non-linear one (``linear_replay``,
-    ``nonlinear_replay``: ``f``, ``success``, ``peak_travel``, ``min_contact_force``)."""
+    """The clairvoyant optimum of an ideal actuator (:func:`clairvoyant` returns it).
+
+    Every field is also an item (``result["f_star"]``).
+
+    Attributes
+    ----------
+    t : numpy.ndarray
+        The nodes' times, s.
+    road : numpy.ndarray
+        The road at each node, m.
+    suspension_travel : numpy.ndarray
+        The state's suspension travel at each node, m.
+    body_velocity : numpy.ndarray
+        The state's body velocity at each node, m/s.
+    tire_deflection : numpy.ndarray
+        The state's tire deflection at each node, m.
+    wheel_velocity : numpy.ndarray
+        The state's wheel velocity at each node, m/s.
+    force : numpy.ndarray
+        Per interval the held force, N.
+    f_star : float
+        The paper's objective, which no causal law beats on the linear plant.
+    travel_limit : float, tuple or None
+        The travel limit it respected, m (None for none; ``(compression, extension)`` where
+        the two sides differ, each None where that side is free).
+    iterations : int
+        The QP solver's (Clarabel's) iterations.
+    linear_replay : dict
+        The forces replayed open-loop on the linear plant: ``f``, ``success``,
+        ``peak_travel``, ``min_contact_force``.
+    nonlinear_replay : dict
+        The forces replayed open-loop on the non-linear plant, likewise.
+    body_acceleration : numpy.ndarray
+        The body acceleration at each node, m/s^2.
+
+    Examples
+    --------
+    >>> r = clairvoyant(dt=0.01)
+    >>> r.force.size == r.t.size - 1, r.f_star < r.nonlinear_replay["f"]
+    (True, True)
+    """
 
     t: np.ndarray
     road: np.ndarray
@@ -288,7 +495,13 @@ class ClairvoyantResult:
         return getattr(self, key)
 
     def to_pandas(self):
-        """One row per node, with the CLI's column names (the last node holds the last force)."""
+        """Give one row per node, with the CLI's column names (the last node holds the last force).
+
+        Returns
+        -------
+        pandas.DataFrame
+            The nodes' times, road, states, force and body acceleration.
+        """
         import pandas as pd
 
         force = np.append(self.force, self.force[-1]) if self.force.size else self.force
@@ -302,9 +515,30 @@ class ClairvoyantResult:
 
 @dataclass(frozen=True, repr=False)
 class SweepResult:
-    """A sweep's table: one array per parameter (``params[name]``) and per metric
-    (``metrics[name]``, NaN where the point failed), and ``status`` per point (``"success"`` or
-    why the run failed), in the order of the points."""
+    """A sweep's table: one array per parameter and per metric, in the order of the points.
+
+    :func:`sweep` returns it; ``result[name]`` is a parameter's or a metric's column, and
+    ``len(result)`` the number of points.
+
+    Attributes
+    ----------
+    params : dict of numpy.ndarray
+        One array per parameter (``params[name]``).
+    metrics : dict of numpy.ndarray
+        One array per metric (``metrics[name]``), NaN where the point failed.
+    status : numpy.ndarray
+        Per point ``"success"`` or why the run failed.
+    index : optional
+        The index of a DataFrame of points, which :meth:`to_pandas` keeps (None: 0, 1, ...).
+    success : numpy.ndarray
+        Whether each point's run succeeded.
+
+    Examples
+    --------
+    >>> r = sweep({"bs": [500.0, 1000.0]}, ["f"])
+    >>> len(r), [round(float(v), 4) for v in r["f"]], bool(r.success.all())
+    (2, [0.4644, 0.4219], True)
+    """
 
     params: dict[str, np.ndarray]
     metrics: dict[str, np.ndarray]
@@ -334,7 +568,13 @@ class SweepResult:
                 f"failed={failed})")
 
     def to_pandas(self):
-        """One row per point: the parameters, the metrics and the status (the CLI's columns)."""
+        """Give one row per point: the parameters, the metrics and the status (the CLI's columns).
+
+        Returns
+        -------
+        pandas.DataFrame
+            The table, with the index of the points' DataFrame where they came from one.
+        """
         import pandas as pd
 
         return pd.DataFrame({**self.params, **self.metrics, "status": self.status}, index=self.index)
@@ -376,10 +616,33 @@ class ModelOptimumResult:
 
 
 class ModelRunResult:
-    """One run of any model through the door (:func:`qvm_rs.simulate_model`): its rows under
-    the CLI's column names (``r["front_left_tire_force_N"]``, ``r.values``, ``r.to_pandas()``),
-    what it reports per labelled line (``r.report["seat"]["a_v_m_s2"]``) and whether it
-    succeeded (``r.success``, ``r.message``)."""
+    """One run of any model through the door (:func:`qvm_rs.simulate_model` returns it).
+
+    Its rows are under the CLI's column names (``r["front_left_tire_force_N"]``,
+    ``r.values``, ``r.to_pandas()``).
+
+    Attributes
+    ----------
+    columns : tuple of str
+        The column names with units, as the CLI prints them.
+    values : numpy.ndarray
+        The rows, shape (n, columns), read-only.
+    t : numpy.ndarray
+        The output times, s.
+    report : dict of dict
+        What the run reports: a dict per labelled line (``"run"``, a corner, ``"seat"``),
+        such as ``r.report["seat"]["a_v_m_s2"]``.
+    success : bool
+        Whether the run reached its end.
+    message : str
+        Why the run failed, or ``"ok"``.
+
+    Examples
+    --------
+    >>> r = simulate_model("full-car", "passive", t_end=1.0)
+    >>> r.success, r.message, r.values.shape[1] == len(r.columns)
+    (True, 'ok', True)
+    """
 
     __slots__ = ("_d", "_index")
 

@@ -12,10 +12,15 @@ from ._inputs import _instance, _number, _reals
 
 
 def roads() -> list[dict[str, Any]]:
-    """The road kinds: ``name``, ``summary``, ``by_distance`` (a wheel behind meets it where
-    it is, rather than a delay later) and ``parameters`` (``name``, ``unit``, ``summary``,
-    ``default``, and ``span``: the ``(low, high)`` a study or a slider covers by default, not a
-    limit).
+    """List the road kinds the core registers, with their parameters.
+
+    Returns
+    -------
+    list of dict
+        One dict per kind: ``name``, ``summary``, ``by_distance`` (a wheel behind meets it
+        where it is, rather than a delay later) and ``parameters`` (``name``, ``unit``,
+        ``summary``, ``default``, and ``span``: the ``(low, high)`` a study or a slider covers
+        by default, not a limit).
 
     Examples
     --------
@@ -26,13 +31,35 @@ def roads() -> list[dict[str, Any]]:
 
 
 def road(kind: str, profile: Any = None, **params: float) -> Road:
-    """The road of the registered ``kind`` with its parameters by keyword (the others at their
-    defaults); a measured road takes ``profile=(distance, height)`` in metres, interpolated
-    by a natural cubic spline at native speed, or ``profile=f``, a callable of the distance
-    (m) giving the height (m), called by the solver at every evaluation (a Python call each,
-    far slower; ``f(0)`` before the start). An exception in ``f`` during a run is reported by
-    Python's hook for unraisable exceptions and fails the run. A callable road does not
-    pickle, and has no ``speed_end``.
+    """Build the road of a registered kind from its parameters by keyword.
+
+    Parameters
+    ----------
+    kind : str
+        The kind's name, as :func:`roads` lists them (``"ramp"``, ``"sine"``, ...).
+    profile : (distance, height) or callable, optional
+        A measured road's profile: ``(distance, height)`` in metres, interpolated by a natural
+        cubic spline at native speed, or ``f``, a callable of the distance (m) giving the
+        height (m), called by the solver at every evaluation (a Python call each, far slower;
+        ``f(0)`` before the start). An exception in ``f`` during a run is reported by
+        Python's hook for unraisable exceptions and fails the run. A callable road does not
+        pickle, and has no ``speed_end``.
+    **params : float
+        The kind's parameters by name (:func:`roads`); the others at their defaults.
+
+    Returns
+    -------
+    Road
+        The road.
+
+    Raises
+    ------
+    TypeError
+        For a ``kind`` that is not a name, a parameter that is not a number, or a ``profile``
+        that is neither two sequences nor a callable.
+    ValueError
+        For an unknown kind or parameter, a value out of range, or a ``profile`` given to a
+        kind other than the measured road.
 
     Examples
     --------

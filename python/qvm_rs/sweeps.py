@@ -157,16 +157,7 @@ def _sweep_chunk(run: dict[str, Any], names: list[str], columns: list[Any], metr
 def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRICS), *, client: Any = None, chunk_size: int | None = None,
           threads: int | None = None, lanes: int | str | None = None, progress: Any = None,
           **run: Any) -> SweepResult:
-    """A design study: the ``metrics`` of every point of ``params``, in input order.
-
-    ``params`` is a dict of axes (``{"bs": np.linspace(0, 5000, 51), "ms": [250, 295, 350]}``,
-    their grid) or explicit points (a sequence of dicts, or a DataFrame such as a Sobol
-    design). Parameters are named as everywhere (:data:`SWEEP_PARAMETERS`: ``system``,
-    ``law`` and its parameters, ``c_min``, ``c_max``, ``alpha``, the vehicle's, and the ISO
-    8608 road's ``class``, ``seed``, ``speed``, ``length``, ``gd_n0`` when ``road`` is an
-    :class:`Iso8608Road`); metrics are :data:`SWEEP_METRICS`. ``run`` holds the settings of
-    every point (``system="semi-active"``, ``road=...``, any quarter-car keyword of
-    :func:`simulate`).
+    """Run a design study: the ``metrics`` of every point of ``params``, in input order.
 
     With ``vehicle=qvm_rs.HalfCar(...)`` (and ``speed``, ``seat`` as in :func:`simulate`) the
     points run on that half car: both axles take each point's system and law, a vehicle key
@@ -182,11 +173,54 @@ def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRIC
     Without ``client`` it runs in this process on ``threads`` threads (all cores), with the
     GIL released. With a ``dask.distributed.Client`` it is cut into chunks of ``chunk_size``
     points (by default about 100 tasks of at least 2000 points), each a task that runs the same
-    batch on a worker;
-    the result is the same, bit for bit. A point that fails numerically has NaN metrics and
-    its status; a point that cannot be applied is a ``ValueError`` naming it, before any runs.
-    ``progress=True`` keeps a line on stderr up to date (points done in process, chunks done on
-    a client); a callable ``progress(done, total, what)`` receives each step instead.
+    batch on a worker; the result is the same, bit for bit. A point that fails numerically has NaN metrics and
+    its status.
+
+    Parameters
+    ----------
+    params : dict, sequence of dict or DataFrame
+        A dict of axes (``{"bs": np.linspace(0, 5000, 51), "ms": [250, 295, 350]}``, their
+        grid) or explicit points (a sequence of dicts, or a DataFrame such as a Sobol design).
+        Parameters are named as everywhere (:data:`SWEEP_PARAMETERS`: ``system``, ``law`` and
+        its parameters, ``c_min``, ``c_max``, ``alpha``, the vehicle's, and the ISO 8608
+        road's ``class``, ``seed``, ``speed``, ``length``, ``gd_n0`` when ``road`` is an
+        :class:`Iso8608Road`).
+    metrics : str or sequence of str, optional
+        The metrics, of :data:`SWEEP_METRICS` (default: the core's).
+    client : dask.distributed.Client, optional
+        Runs the sweep on a Dask cluster, in chunks.
+    chunk_size : int, optional
+        The points per task on a ``client`` (by default about 100 tasks of at least 2000
+        points).
+    threads : int, optional
+        The threads in this process (``None``: all cores); not with a ``client``.
+    lanes : {"auto", 1, 4, 8}, optional
+        The SIMD lanes, as :func:`objective_grid` takes them.
+    progress : bool or callable, optional
+        ``True`` keeps a line on stderr up to date (points done in process, chunks done on a
+        client); a callable ``progress(done, total, what)`` receives each step instead.
+    **run
+        The settings of every point (``system="semi-active"``, ``road=...``, any quarter-car
+        keyword of :func:`simulate`, or the half car's and full car's above).
+
+    Returns
+    -------
+    SweepResult
+        The parameters, the metrics and the status of every point, in input order.
+
+    Raises
+    ------
+    TypeError
+        For ``params``, ``metrics`` or ``client`` of the wrong type.
+    ValueError
+        For a point that cannot be applied (the message names it, before any runs), an
+        unknown metric, or options that do not go together.
+
+    Examples
+    --------
+    >>> r = sweep({"bs": [0.0, 2500.0, 5000.0], "bu": [0.0, 2800.0]}, ["a_w"], system="active")
+    >>> len(r), [round(float(v), 4) for v in r["a_w"][:2]]
+    (6, [1.3321, 2.6405])
     """
     index = params.index if hasattr(params, "to_dict") and hasattr(params, "index") else None
     names, points = _sweep_points(params)
@@ -244,9 +278,37 @@ def sweep(params: Any, metrics: Sequence[str] = tuple(_core.SWEEP_DEFAULT_METRIC
 
 
 def pareto(result: SweepResult, objectives: Sequence[str] = ("a_w", "tire_load_ratio")) -> SweepResult:
-    """The non-dominated points of a sweep for ``objectives`` (each minimised), ordered by the
-    first objective: no other point is at least as good in every objective and better in one.
-    Points that failed (NaN) are left out."""
+    """Find the non-dominated points of a sweep (its Pareto front).
+
+    A point is kept when no other point is at least as good in every objective and better in
+    one. Points that failed (NaN) are left out.
+
+    Parameters
+    ----------
+    result : SweepResult
+        The sweep.
+    objectives : str or sequence of str, optional
+        The metrics of the sweep minimised, each one of its metrics.
+
+    Returns
+    -------
+    SweepResult
+        The non-dominated points, ordered by the first objective.
+
+    Raises
+    ------
+    TypeError
+        If ``result`` is not a :class:`SweepResult`, or ``objectives`` not metric names.
+    ValueError
+        For no objectives, or objectives that are not metrics of the sweep.
+
+    Examples
+    --------
+    >>> r = sweep({"bs": [0.0, 2500.0, 5000.0], "bu": [0.0, 2800.0]}, ["a_w", "tire_load_ratio"])
+    >>> front = pareto(r)
+    >>> len(front), float(front["bs"][0]), float(front["bu"][0])
+    (1, 5000.0, 0.0)
+    """
     _instance("result", result, SweepResult, "a SweepResult (from sweep)")
     if not isinstance(objectives, (str, Sequence, np.ndarray)):
         raise TypeError(f"objectives must be a metric name or a sequence of them, got {type(objectives).__name__} "
@@ -274,12 +336,52 @@ def pareto(result: SweepResult, objectives: Sequence[str] = ("a_w", "tire_load_r
 
 def sensitivity(problem: dict[str, Any], metric: str, n: int = 256, *, client: Any = None,
                 seed: int | None = 0, progress: Any = None, **run: Any) -> dict[str, Any]:
-    """Sobol sensitivity indices of ``metric`` to the parameters of a SALib ``problem``
-    (``{"names": [...], "bounds": [[lo, hi], ...]}``, names as :func:`sweep` takes them):
-    SALib's Sobol sampler (``n`` base samples, a power of 2), :func:`sweep` (with ``client=``
-    on a Dask cluster), SALib's analyser. Returns ``names`` and SALib's ``S1``, ``S1_conf``,
-    ``ST`` and ``ST_conf`` arrays, plus the ``sweep`` result; ``progress`` is the sweep's. Needs ``pip install
-    qvm-rs[sensitivity]``."""
+    """Compute the Sobol sensitivity indices of a metric to the parameters of a SALib problem.
+
+    SALib's Sobol sampler, then :func:`sweep`, then SALib's analyser. Needs ``pip install
+    qvm-rs[sensitivity]``.
+
+    Parameters
+    ----------
+    problem : dict
+        A SALib ``problem``: ``{"names": [...], "bounds": [[lo, hi], ...]}``, names as
+        :func:`sweep` takes them.
+    metric : str
+        The metric, of :data:`SWEEP_METRICS`.
+    n : int, optional
+        The base samples of the Sobol sampler, a power of 2.
+    client : dask.distributed.Client, optional
+        Runs the sweep on a Dask cluster.
+    seed : int, optional
+        The seed of SALib's sampler and analyser.
+    progress : bool or callable, optional
+        The sweep's, as :func:`sweep` takes it.
+    **run
+        The settings of every point, as :func:`sweep` takes them.
+
+    Returns
+    -------
+    dict
+        ``names`` and SALib's ``S1``, ``S1_conf``, ``ST`` and ``ST_conf`` arrays, plus the
+        ``sweep`` result.
+
+    Raises
+    ------
+    ImportError
+        Without SALib.
+    ValueError
+        For a bad ``problem`` or ``n``, a design larger than a sweep takes, or a metric with
+        no variance over the design.
+    RuntimeError
+        If a run of the design fails (the indices need every run).
+
+    Examples
+    --------
+    >>> problem = {"names": ["bs", "bu"], "bounds": [[0.0, 5000.0], [0.0, 2800.0]]}
+    >>> s = sensitivity(problem, "f", n=8, system="active", t_end=1.0)
+    >>> s["names"], len(s["sweep"]), bool(s["ST"][1] > s["ST"][0])
+    (['bs', 'bu'], 32, True)
+    """
     try:
         from SALib.analyze import sobol as sobol_analyze
         from SALib.sample import sobol as sobol_sample

@@ -8,10 +8,30 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use qvm_core::full_car::{Corner, FullCarVehicle};
 
-/// A full car: the body's keys (`mass`, `roll_inertia`, `arb_front`, ...), a quarter-car key
-/// for every corner (`ks1=...`), and a dict of keys per axle (`front=`, `rear=`) or corner
-/// (`front_left=`, ...); the more specific wins. Default: the terrain full car of
-/// docs/full-car.md.
+/// A full car: a body in bounce, pitch and roll on four corners, each a quarter car.
+///
+/// Default: the terrain full car of docs/full-car.md; the keys given replace the default's.
+///
+/// Parameters
+/// ----------
+/// **keys : float or dict
+///     The body's keys (`mass`, `roll_inertia`, `arb_front`, ...), a quarter-car key for every
+///     corner (`ks1=...`), and a dict of keys per axle (`front=`, `rear=`) or corner
+///     (`front_left=`, ...); the more specific wins.
+///
+/// Raises
+/// ------
+/// TypeError
+///     For a value that is not a number, or a table that is not a dict.
+/// ValueError
+///     For an unknown key or an invalid value; the message names it.
+///
+/// Examples
+/// --------
+/// The default full car with softer rear springs:
+///     >>> car = FullCar(rear={"ks1": 15000.0})
+///     >>> car.corner("rear_left").ks1, car.corner("front_left").ks1
+///     (15000.0, 15302.0)
 #[pyclass(name = "FullCar", module = "qvm_rs", frozen, eq)]
 #[derive(Clone, PartialEq)]
 pub struct PyFullCar {

@@ -16,9 +16,41 @@ use qvm_core::half_car::{
 };
 use qvm_core::vehicle_model::half_car_config;
 
-/// A half car: body mass, pitch inertia, the axle distances a (front) and b (rear) from the
-/// centre of mass, and each axle's quarter-car parameters (default: the terrain half car of
-/// docs/half-car.md, both axles Table 1).
+/// A half car: a body in bounce and pitch on two axles, each a quarter car.
+///
+/// The body has its mass, pitch inertia and the axle distances a (front) and b (rear) from the
+/// centre of mass, and each axle its quarter-car parameters (default: the terrain half car of
+/// docs/half-car.md, both axles Table 1); the keys given replace the default's.
+///
+/// Parameters
+/// ----------
+/// mass : float, optional
+///     Body mass m, kg.
+/// pitch_inertia : float, optional
+///     Pitch inertia I_y, kg m^2.
+/// a : float, optional
+///     Centre of mass to the front axle, m.
+/// b : float, optional
+///     Centre of mass to the rear axle, m.
+/// front : dict, optional
+///     The front axle's quarter-car parameters as `Vehicle` takes them (`{"ks1": 20000.0}`),
+///     without ms: its ms is the body's static share m b / L (L = a + b, the wheelbase).
+/// rear : dict, optional
+///     The rear axle's, likewise; its ms is m a / L.
+///
+/// Raises
+/// ------
+/// TypeError
+///     For a value that is not a number, or an axle that is not a dict.
+/// ValueError
+///     For an unknown key or an invalid value; the message names it.
+///
+/// Examples
+/// --------
+/// The default half car with a stiffer front spring:
+///     >>> car = HalfCar(front={"ks1": 20000.0})
+///     >>> car.front.ks1, car.rear.ks1, car.wheelbase
+///     (20000.0, 15302.0, 2.4)
 #[pyclass(name = "HalfCar", module = "qvm_rs", frozen, eq)]
 #[derive(Clone, PartialEq)]
 pub struct PyHalfCar {

@@ -12,7 +12,18 @@ use qvm_core::road::{
     RoadData, RoadInput, RoadKind, Sine, DOUBLE_BUMP, SINE,
 };
 
-/// A road input z_r(t). Build one with `DoubleBump`, `CosineBump`, `Bumps`, `Sine` or `Flat`.
+/// A road input z_r(t), the base class of every road.
+///
+/// Build one with `DoubleBump`, `CosineBump`, `Bumps`, `Sine` or `Flat` (or `Iso8608Road`,
+/// `ProfileRoad`, `qvm_rs.road`); `Road` itself cannot be created. Every road gives its height
+/// at any times (`height`), its breakpoints and, for a profile road, its duration and knots.
+///
+/// Examples
+/// --------
+/// Every road is a `Road`:
+///     >>> r = DoubleBump()
+///     >>> isinstance(r, Road), round(r.height([0.625]).item(), 4)
+///     (True, 0.05)
 #[pyclass(name = "Road", module = "qvm_rs", subclass, frozen)]
 #[derive(Clone)]
 pub struct PyRoad {
@@ -245,6 +256,36 @@ fn bump(
 }
 
 /// One cosine bump z_r = H/2 (1 - cos(2 pi (t - start)/duration)) on [start, start + duration].
+///
+/// Give its `duration` (and optionally the `speed` it is crossed at), or its `length` and
+/// `speed`.
+///
+/// Parameters
+/// ----------
+/// height : float
+///     Bump height H, m (negative for a pothole).
+/// start : float
+///     Start time, s.
+/// duration : float, optional
+///     Duration, s.
+/// length : float, optional
+///     Length, m, with `speed` in place of `duration`.
+/// speed : float, optional
+///     The speed it is crossed at, m/s: a half car's rear wheel meets it a wheelbase over this
+///     speed later.
+///
+/// Raises
+/// ------
+/// ValueError
+///     Unless given `duration` (with or without `speed`) or `length` and `speed`; for an
+///     invalid value, naming it.
+///
+/// Examples
+/// --------
+/// A 2 cm bump from 1 s, 1 m long crossed at 4 m/s (so lasting 0.25 s), at its top:
+///     >>> b = CosineBump(0.02, 1.0, length=1.0, speed=4.0)
+///     >>> round(b.height([1.125]).item(), 4)
+///     0.02
 #[pyclass(name = "CosineBump", module = "qvm_rs", extends = PyRoad, frozen)]
 pub struct PyCosineBump;
 
@@ -266,6 +307,37 @@ impl PyCosineBump {
 }
 
 /// The paper's double cosine bump (Eq. 23, Table 3), with adjustable heights and timing.
+///
+/// Each bump keeps the paper's length, so its duration sets the speed it is crossed at (a half
+/// car's rear wheel meets it a wheelbase over that speed later). Every default is the paper's
+/// (the core's, as `qvm_rs.roads()` lists them).
+///
+/// Parameters
+/// ----------
+/// height1 : float, optional
+///     Height of bump 1, m.
+/// height2 : float, optional
+///     Height of bump 2, m.
+/// start1 : float, optional
+///     Start of bump 1, s.
+/// duration1 : float, optional
+///     Duration of bump 1, s.
+/// start2 : float, optional
+///     Start of bump 2, s.
+/// duration2 : float, optional
+///     Duration of bump 2, s.
+///
+/// Raises
+/// ------
+/// ValueError
+///     For an invalid value or overlapping bumps; the message names the value (`start2`).
+///
+/// Examples
+/// --------
+/// The paper's road at the top of its first bump:
+///     >>> r = DoubleBump()
+///     >>> round(r.height([0.625]).item(), 4)
+///     0.05
 #[pyclass(name = "DoubleBump", module = "qvm_rs", extends = PyRoad, frozen)]
 pub struct PyDoubleBump;
 
@@ -294,6 +366,24 @@ impl PyDoubleBump {
 }
 
 /// A sequence of non-overlapping cosine bumps, each given as (height, start, duration).
+///
+/// Parameters
+/// ----------
+/// bumps : sequence of (float, float, float)
+///     The bumps, each (height m, start s, duration s) as `CosineBump` takes them, in any
+///     order (they are sorted by start time).
+///
+/// Raises
+/// ------
+/// ValueError
+///     For overlapping bumps or an invalid value; the message names it.
+///
+/// Examples
+/// --------
+/// Two 3 cm bumps, at 1 s and at 2 s:
+///     >>> r = Bumps([(0.03, 1.0, 0.2), (0.03, 2.0, 0.2)])
+///     >>> [round(float(z), 4) for z in r.height([1.1, 1.5, 2.1])]
+///     [0.03, 0.0, 0.03]
 #[pyclass(name = "Bumps", module = "qvm_rs", extends = PyRoad, frozen)]
 pub struct PyBumps;
 
@@ -313,6 +403,27 @@ impl PyBumps {
 }
 
 /// A sine road z_r = amplitude sin(omega t + phase); the default is the paper's 0.1 sin(2t).
+///
+/// Parameters
+/// ----------
+/// amplitude : float, optional
+///     Amplitude, m.
+/// omega : float, optional
+///     Angular frequency, rad/s.
+/// phase : float, optional
+///     Phase, rad.
+///
+/// Raises
+/// ------
+/// ValueError
+///     For an invalid value; the message names it.
+///
+/// Examples
+/// --------
+/// The paper's verification input at its first crest, t = pi/4 s:
+///     >>> import math
+///     >>> round(Sine().height([math.pi / 4]).item(), 4)
+///     0.1
 #[pyclass(name = "Sine", module = "qvm_rs", extends = PyRoad, frozen)]
 pub struct PySine;
 
@@ -328,6 +439,50 @@ impl PySine {
 }
 
 /// An ISO 8608 random road of class A-H (or explicit gd_n0, m^3) driven at `speed` m/s.
+///
+/// The profile is drawn over distance by harmonic superposition, with random phases from
+/// `seed`: the same arguments give the same road. Every default is the core's (the road
+/// registry's, as `qvm_rs.roads()` lists them).
+///
+/// Parameters
+/// ----------
+/// road_class : str, optional
+///     The class, "A" to "H".
+/// speed : float, optional
+///     Speed at the start, m/s.
+/// length : float, optional
+///     Length, m.
+/// seed : int, optional
+///     Seed of the random phases, an integer from 0 to 2^53 - 1.
+/// gd_n0 : float, optional
+///     Displacement PSD at the reference spatial frequency, Gd(n0), m^3, in place of the
+///     class's.
+/// waviness : float, optional
+///     Waviness w of the PSD (2 in ISO 8608's classes).
+/// n_min : float, optional
+///     Lowest spatial frequency, cycles/m.
+/// n_max : float, optional
+///     Highest spatial frequency, cycles/m.
+/// speed_end : float, optional
+///     Speed at the end, m/s (constant speed without it).
+/// harmonics : int, optional
+///     Number of harmonics; by default the spacing is a multiple of 1/length, which makes the
+///     harmonics orthogonal over the road, with at most 2048 of them.
+///
+/// Raises
+/// ------
+/// TypeError
+///     For a `seed` that is not an integer.
+/// ValueError
+///     For an unknown class, a seed out of range or another invalid value; the message names
+///     it.
+///
+/// Examples
+/// --------
+/// 100 m of class C driven at 15 m/s, seed 2:
+///     >>> r = Iso8608Road("C", 15.0, 100.0, seed=2)
+///     >>> round(r.duration, 4), r.gd_n0, round(r.rms_height, 4)
+///     (6.6667, 0.000256, 0.0152)
 #[pyclass(name = "Iso8608Road", module = "qvm_rs", extends = PyRoad, frozen)]
 pub struct PyIso8608Road {
     /// RMS height of the realised profile, m.
@@ -529,6 +684,32 @@ fn seed_of(seed: Option<&Bound<'_, PyAny>>) -> PyResult<u64> {
 }
 
 /// A measured profile (distances in m, strictly increasing; heights in m), driven at `speed`.
+///
+/// The profile is interpolated by a natural cubic spline.
+///
+/// Parameters
+/// ----------
+/// distance : array_like
+///     Distances, m, strictly increasing (at least 2).
+/// height : array_like
+///     Heights, m, one per distance.
+/// speed : float
+///     Speed at the start, m/s.
+/// speed_end : float, optional
+///     Speed at the end, m/s (constant speed without it).
+///
+/// Raises
+/// ------
+/// ValueError
+///     For distances that do not increase strictly, fewer than 2 points, distances and heights
+///     of unequal lengths, or another invalid value.
+///
+/// Examples
+/// --------
+/// A crest 1 m in, driven at 2 m/s (the road lasts 3 m / 2 m/s):
+///     >>> r = ProfileRoad([0.0, 1.0, 2.0, 3.0], [0.0, 0.1, 0.0, -0.1], 2.0)
+///     >>> round(r.height([0.5]).item(), 4), r.duration
+///     (0.1, 1.5)
 #[pyclass(name = "ProfileRoad", module = "qvm_rs", extends = PyRoad, frozen)]
 pub struct PyProfileRoad;
 
@@ -556,7 +737,13 @@ pub fn iso8608_class_limits(road_class: &str) -> PyResult<(f64, f64, f64)> {
     Ok((lo, c.gd_n0(), hi))
 }
 
-/// A flat road.
+/// A flat road, z_r = 0.
+///
+/// Examples
+/// --------
+/// Zero at every time:
+///     >>> Flat().height([0.0, 1.0]).tolist()
+///     [0.0, 0.0]
 #[pyclass(name = "Flat", module = "qvm_rs", extends = PyRoad, frozen)]
 pub struct PyFlat;
 

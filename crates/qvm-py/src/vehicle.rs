@@ -7,6 +7,35 @@ use pyo3::types::PyDict;
 use qvm_core::Vehicle;
 
 /// Vehicle parameters (the paper's Table 1 by default), validated on construction.
+///
+/// Each parameter is also an attribute (`Vehicle().ks1`); `field_names()` lists them in Table 1
+/// order.
+///
+/// Parameters
+/// ----------
+/// **params : float
+///     Any of the twelve parameters by name, the others Table 1's: ms and mu, the sprung
+///     (body) and unsprung (wheel) masses, kg; csh, the linear damper (Eq. 9), N s/m; csh1 and
+///     csh2, the non-linear damper's linear (N s/m) and quadratic (N s^2/m^2) parts (Eq. 14);
+///     ks, the linear spring (Eq. 8), N/m; ks1 and ks2, the non-linear spring's linear (N/m) and
+///     cubic (N/m^3) parts (Eq. 13); kt, the linear tire (Eq. 7), N/m; kt1, kt2 and kt3, the
+///     non-linear tire's linear (N/m), quadratic (N/m^2) and cubic (N/m^3) parts (Eq. 12).
+///
+/// Raises
+/// ------
+/// TypeError
+///     For a value that is not a number.
+/// ValueError
+///     For an unknown parameter or an invalid value, naming it: the masses and the linear
+///     stiffnesses (ks, ks1, kt, kt1) must be positive, everything else finite and
+///     non-negative.
+///
+/// Examples
+/// --------
+/// Table 1 with a stiffer spring:
+///     >>> v = Vehicle(ks1=20000.0)
+///     >>> v.ks1, v.ms, Vehicle().ks1
+///     (20000.0, 295.0, 15302.0)
 #[pyclass(name = "Vehicle", module = "qvm_rs", frozen, eq)]
 #[derive(Clone, PartialEq)]
 pub struct PyVehicle {
