@@ -324,13 +324,17 @@ def test_the_cli_and_a_vehicle_file_take_the_stops_table_as_python_does(tmp_path
 
 
 def test_with_stops_the_law_comparisons_rattle_space_is_theirs():
-    # The optima keep inside the stops' free travel; the laws' runs meet the stops, unconstrained.
+    # The optima keep inside the stops' free travel, each side its own stop's gap; the laws'
+    # runs meet the stops, unconstrained.
     stops = {"bump_stop": (0.03, 2e5), "rebound_stop": (0.04, 2e5)}
     rows = qvm_rs.compare_laws(laws=["skyhook-clipped"], plants=["linear"], dt=0.004, **stops)
     by = {r["law"]: r for r in rows}
-    assert by["clairvoyant"]["max_suspension_travel_m"] == pytest.approx(0.03, rel=1e-6)
-    assert by["clairvoyant-semi-active"]["max_suspension_travel_m"] <= 0.03 * (1 + 1e-6)
-    assert "end stops' free travel 0.03 m" in by["clairvoyant"]["note"]
+    assert by["clairvoyant"]["max_suspension_travel_m"] == pytest.approx(0.04, rel=1e-6)
+    assert by["clairvoyant-semi-active"]["max_suspension_travel_m"] <= 0.04 * (1 + 1e-6)
+    assert "end stops' free travel 0.03 m in compression and 0.04 m in extension" in by["clairvoyant"]["note"]
+    # Looser than the smaller gap on both sides, tighter than the larger.
+    sym = {gap: qvm_rs.clairvoyant(travel_limit=gap, dt=0.004).f_star for gap in (0.03, 0.04)}
+    assert sym[0.04] < by["clairvoyant"]["f"] < sym[0.03]
     for name in ("passive", "skyhook-clipped"):
         r = by[name]
         assert r["max_suspension_travel_m"] > 0.03  # into the bump stop
@@ -351,8 +355,8 @@ def test_with_stops_the_law_comparisons_rattle_space_is_theirs():
     # Through the door: the half car's bound keeps inside the stops too.
     half = {r["law"]: r for r in qvm_rs.compare_laws(vehicle=qvm_rs.HalfCar(), laws=["skyhook-clipped"], dt=0.004,
                                                       **stops)}
-    assert half["clairvoyant"]["max_suspension_travel_m"] == pytest.approx(0.03, rel=1e-6)
-    assert "end stops' free travel 0.03 m" in half["clairvoyant"]["note"]
+    assert half["clairvoyant"]["max_suspension_travel_m"] == pytest.approx(0.04, rel=1e-6)
+    assert "end stops' free travel 0.03 m in compression and 0.04 m in extension" in half["clairvoyant"]["note"]
     assert half["passive"]["max_suspension_travel_m"] > 0.03
     # No free travel is the stop's fault, not the travel limit's.
     with pytest.raises(ValueError, match="bump_stop.gap = 0: leaves no free travel"):

@@ -15,10 +15,15 @@ from .results import ClairvoyantResult, SemiActiveOptimumResult
 
 
 def laws() -> list[dict[str, Any]]:
-    """The control laws: ``name``, ``summary`` (with its source), ``systems``,
-    ``semi_active_device`` and ``parameters`` (``name``, ``unit``, ``lower``, ``upper``,
-    ``default``, and ``log_reference``: where not None, tuning searches on
-    ``log10(1 + x / log_reference)``).
+    """List the control laws, with their parameters.
+
+    Returns
+    -------
+    list of dict
+        One dict per law: ``name``, ``summary`` (with its source), ``systems``,
+        ``semi_active_device`` and ``parameters`` (``name``, ``unit``, ``lower``, ``upper``,
+        ``default``, and ``log_reference``: where not None, tuning searches on
+        ``log10(1 + x / log_reference)``).
 
     Examples
     --------
@@ -102,30 +107,60 @@ def clairvoyant(*, vehicle: Vehicle | None = None, alpha: float = _ALPHA, road: 
                 contact: bool = True, force_limit: float | None = None, device: str = "actuator",
                 c_min: float | None = None, c_max: float | None = None, speed: float | None = None,
                 progress: Any = None) -> Any:
-    """The clairvoyant optimum on the linear plant (``k_s1``, ``k_t1``) with the road known in
-    advance, held over intervals of ``dt``.
+    """Solve for the clairvoyant optimum: the best device trajectory with the road known.
 
-    A :class:`HalfCar` ``vehicle`` gives the half car's optimum (:class:`ModelOptimumResult`):
-    a force at each axle minimising the mean of the axles' objectives, each wheel's travel
-    within the limit (``"passive"``: the largest of the passive half car's) and its tire
-    pressing on the road; ``speed`` (m/s) drives a road given in time. Its replay is on the
-    linear plant with the roads eight times finer.
+    The optimum is on the linear plant (``k_s1``, ``k_t1``) with the road known in advance,
+    held over intervals of ``dt``. ``device="actuator"`` (the default) gives the force
+    trajectory ``F(t)`` of an ideal actuator, a convex QP whose ``f_star`` no causal law beats
+    on that plant (:class:`ClairvoyantResult`). ``device="semi-active"`` gives the damping
+    trajectory ``c(t)`` in ``[c_min, c_max]`` of a variable damper, ``D = -c v``: a non-convex
+    problem solved from constants and from every variable-damper law's own ``c(t)``, the
+    achievable semi-active optimum (:class:`SemiActiveOptimumResult`).
 
-    ``device="actuator"`` (the default) gives the force trajectory ``F(t)`` of an ideal
-    actuator, a convex QP whose ``f_star`` no causal law beats on that plant
-    (:class:`ClairvoyantResult`). ``device="semi-active"`` gives the damping trajectory
-    ``c(t)`` in ``[c_min, c_max]`` (the vehicle's default range where not given) of a variable
-    damper, ``D = -c v``: a non-convex problem solved from constants and from every
-    variable-damper law's own ``c(t)``, the achievable semi-active optimum
-    (:class:`SemiActiveOptimumResult`).
+    Parameters
+    ----------
+    vehicle : Vehicle or HalfCar, optional
+        Default Table 1. A :class:`HalfCar` gives the half car's optimum
+        (:class:`ModelOptimumResult`): a force at each axle minimising the mean of the axles'
+        objectives, each wheel's travel within the limit (``"passive"``: the largest of the
+        passive half car's) and its tire pressing on the road. Its replay is on the linear
+        plant with the roads eight times finer.
+    alpha : float, optional
+        Weight of the wheel acceleration in the objective.
+    road : Road, optional
+        Default :class:`DoubleBump` (the paper's road).
+    t_end : float, optional
+        The horizon, s (default: as :func:`simulate`'s).
+    dt : float, optional
+        The interval over which the force or damping is held, s.
+    travel_limit : "passive", float or None, optional
+        ``"passive"`` (the passive non-linear system's peak travel on the same road, the
+        default), a limit in metres, or None.
+    contact : bool, optional
+        Keep ``F_z >= 0`` at every node.
+    force_limit : float, optional
+        A bound on the device force, N.
+    device : {"actuator", "semi-active"}, optional
+        The device optimised; ``"actuator"`` by default.
+    c_min, c_max : float, optional
+        The semi-active device's range, N s/m (the vehicle's default range where not given).
+    speed : float, optional
+        A half car's speed (m/s), which drives a road given in time.
+    progress : bool or callable, optional
+        ``True`` puts a line on stderr as the solve starts and ends (a callable
+        ``progress(done, total, what)`` receives both instead): on a long road it takes
+        minutes.
 
-    ``travel_limit`` is ``"passive"`` (the passive non-linear system's peak travel on the same
-    road, the default), a limit in metres, or None; ``contact`` keeps ``F_z >= 0`` at every
-    node; ``force_limit`` bounds the device force (N). A set of limits that no force meets is
-    a ``ValueError`` naming them.
+    Returns
+    -------
+    ClairvoyantResult or SemiActiveOptimumResult or ModelOptimumResult
+        The actuator's optimum, the semi-active optimum, or a half car's optimum.
 
-    ``progress=True`` puts a line on stderr as the solve starts and ends (a callable
-    ``progress(done, total, what)`` receives both instead): on a long road it takes minutes.
+    Raises
+    ------
+    ValueError
+        For a set of limits that no force meets (the message names them), or other invalid
+        input.
 
     Examples
     --------
@@ -194,41 +229,83 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Vehicle | _core.HalfCar | No
                  c_box_max: float | None = None, dt: float = _core.CLAIRVOYANT_DT,
                  rtol: float | None = None, atol: float | None = None, laws: Sequence[str] | None = None,
                  progress: Any = None, bump_stop: Any = None, rebound_stop: Any = None) -> list[dict[str, Any]]:
-    """Every control law tuned on the paper's double bump like for like (``qvm-cli
-    controllers``): one row per law, system and plant, against passive on the same plant and
-    the clairvoyant optimum.
+    """Tune every control law on the paper's double bump like for like (``qvm-cli controllers``).
 
-    Every law is tuned (Hooke-Jeeves from its box's corners, centre and defaults) under the
-    bound's limits: ``travel_limit`` (``"passive"``, the passive non-linear peak travel on the
-    bump, by default; metres; or None), ``contact`` (``F_z >= 0``) and ``force_limit`` (N).
-    Every semi-active law but the paper's own skyhook runs on the same variable damper and
-    tunes its range within ``[c_box_min, c_box_max]`` (by default ``c_sh1 / 10`` to
-    ``5 c_sh1``); ``c_min`` and ``c_max`` fix the range instead. ``plants`` is a list of
-    ``"linear"`` (``k_s1``, ``c_sh1``, ``k_t1``, where the optimum is a proven bound) and
-    ``"non-linear"``, both by default. ``dt`` is the interval over which both optima (the
-    active one and the semi-active one, started from every semi-active row's ``c(t)``) hold
-    their force or damping.
+    One row per law, system and plant, against passive on the same plant and the clairvoyant
+    optimum. Every law is tuned (Hooke-Jeeves from its box's corners, centre and defaults)
+    under the bound's limits: ``travel_limit``, ``contact`` and ``force_limit``.
 
-    Each row has ``parameters`` (a dict, with the range as ``c_min`` and ``c_max``),
-    ``at_edge`` (the tuned parameters on an edge of their box), ``f``, ``gap_closed`` (the
-    share of the passive-to-optimum gap, ``(f_passive - f) / (f_passive - f*)``), the peaks,
-    ``min_contact_force_N``, the device's energies, ``active_constraints`` (the limits within
-    1 % of binding) and ``a_w_m_s2`` on the default ISO 8608 road (None, with a ``note``,
-    where it does not apply). The semi-active optimum's row also holds its ``trajectory``
-    (per node ``t``, ``damping``, ``force``, ``body_acceleration``, ``suspension_travel``).
-    ``laws`` (names, as :func:`laws` lists them) compares only those, every law by default.
-    ``bump_stop`` and ``rebound_stop`` (as :func:`simulate` takes them) fit end stops to every
-    run; the stops are then the rattle space: the optima keep inside their free travel (the
-    smaller gap), the laws' runs meet the stops themselves, and a ``travel_limit`` in metres is
-    refused.
-    ``progress=True`` keeps a line on stderr up to date as the rows are done (a callable
-    ``progress(done, total, what)`` receives each instead).
+    Parameters
+    ----------
+    alpha : float, optional
+        Weight of the wheel acceleration in the objective.
+    vehicle : Vehicle or HalfCar, optional
+        Default Table 1. A :class:`HalfCar` runs each law on both axles through the door for
+        vehicle models (``qvm-cli controllers --model half-car``): on its non-linear plant,
+        the parameters per axle (``front_bs``), the semi-active laws on a fixed range
+        (``c_min``, ``c_max``), against its own clairvoyant optimum.
+    plants : list of str, optional
+        ``"linear"`` (``k_s1``, ``c_sh1``, ``k_t1``, where the optimum is a proven bound) and
+        ``"non-linear"``, both by default.
+    travel_limit : "passive", float or None, optional
+        ``"passive"`` (the passive non-linear peak travel on the bump, by default), metres, or
+        None.
+    contact : bool, optional
+        Keep ``F_z >= 0``.
+    force_limit : float, optional
+        A bound on the device force, N.
+    c_min, c_max : float, optional
+        Fix the variable damper's range (N s/m) instead of tuning it.
+    c_box_min, c_box_max : float, optional
+        Every semi-active law but the paper's own skyhook runs on the same variable damper and
+        tunes its range within ``[c_box_min, c_box_max]`` (by default ``c_sh1 / 10`` to
+        ``5 c_sh1``).
+    dt : float, optional
+        The interval over which both optima (the active one and the semi-active one, started
+        from every semi-active row's ``c(t)``) hold their force or damping, s.
+    rtol, atol : float, optional
+        Solver settings (scipy's meaning).
+    laws : list of str, optional
+        The laws compared (names, as :func:`laws` lists them), every law by default.
+    progress : bool or callable, optional
+        ``True`` keeps a line on stderr up to date as the rows are done (a callable
+        ``progress(done, total, what)`` receives each instead).
+    bump_stop, rebound_stop : optional
+        End stops, as :func:`simulate` takes them, fitted to every run; the stops are then the
+        rattle space: the optima keep inside their free travel, each side its own stop's gap
+        (``-bump gap <= z_s - z_u <= rebound gap``), the laws' runs meet the stops themselves,
+        and a ``travel_limit`` in metres is refused.
 
-    A :class:`HalfCar` ``vehicle`` runs each law on both axles through the door for vehicle
-    models (``qvm-cli controllers --model half-car``): on its non-linear plant, the parameters
-    per axle (``front_bs``), the semi-active laws on a fixed range (``c_min``, ``c_max``),
-    against its own clairvoyant optimum; the rows have ``max_suspension_travel_m``,
-    ``min_contact_force_N`` and ``peak_device_force_N`` over both axles and ``feasible``.
+    Returns
+    -------
+    list of dict
+        Each row has ``parameters`` (a dict, with the range as ``c_min`` and ``c_max``),
+        ``at_edge`` (the tuned parameters on an edge of their box), ``f``, ``gap_closed`` (the
+        share of the passive-to-optimum gap, ``(f_passive - f) / (f_passive - f*)``), the
+        peaks, ``min_contact_force_N``, the device's energies, ``active_constraints`` (the
+        limits within 1 % of binding) and ``a_w_m_s2`` on the default ISO 8608 road (None,
+        with a ``note``, where it does not apply). The semi-active optimum's row also holds
+        its ``trajectory`` (per node ``t``, ``damping``, ``force``, ``body_acceleration``,
+        ``suspension_travel``). A half car's rows have ``max_suspension_travel_m``,
+        ``min_contact_force_N`` and ``peak_device_force_N`` over both axles and ``feasible``.
+
+    Raises
+    ------
+    TypeError
+        For ``laws`` or ``plants`` that are not lists of names, or another argument of the
+        wrong type.
+    ValueError
+        For invalid input; the message names the argument.
+
+    Examples
+    --------
+    Passive and both optima alone, with no limits, on intervals of 10 ms:
+
+    >>> rows = compare_laws(laws=[], plants=["linear"], dt=0.01, travel_limit=None, contact=False)
+    >>> [r["law"] for r in rows]
+    ['passive', 'clairvoyant-semi-active', 'clairvoyant']
+    >>> round(rows[0]["f"], 4), round(rows[-1]["gap_closed"], 4)
+    (0.5203, 1.0)
     """
     if laws is not None:
         if isinstance(laws, str) or not isinstance(laws, Sequence) or not all(isinstance(n, str) for n in laws):

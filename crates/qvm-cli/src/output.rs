@@ -41,6 +41,20 @@ pub fn fmt_f64(v: f64) -> String {
     ryu::Buffer::new().format(v).to_string()
 }
 
+/// An optimum's travel bounds in a summary: the limit of a symmetric rattle space, `none`, or
+/// the range `lowest..highest` of `z_s - z_u` (`-0.03..0.05`; an unlimited side is `inf`).
+pub fn fmt_travel(b: &qvm_core::analysis::clairvoyant::TravelBounds) -> String {
+    match (b.symmetric_limit(), b.any()) {
+        (Some(l), _) => fmt_f64(l),
+        (None, false) => "none".into(),
+        (None, true) => format!(
+            "{}..{}",
+            b.compression.map_or("-inf".into(), |c| fmt_f64(-c)),
+            b.extension.map_or("inf".into(), fmt_f64)
+        ),
+    }
+}
+
 /// `v` for a person to read in a table: at most six significant digits, trailing zeros
 /// dropped, exponent notation only for very small or large magnitudes (`6.66667`, `295`, `1e-6`).
 pub fn fmt_short(v: f64) -> String {

@@ -6,10 +6,23 @@ use crate::vehicle::PyVehicle;
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use qvm_core::analysis::clairvoyant::{Clairvoyant, ReplayRun, SemiActiveClairvoyant, TravelLimit};
+use pyo3::IntoPyObjectExt;
+use qvm_core::analysis::clairvoyant::{
+    Clairvoyant, ReplayRun, SemiActiveClairvoyant, TravelBounds, TravelLimit,
+};
 use qvm_core::model::DamperSetting;
 use qvm_core::road::RoadInput;
 use qvm_core::{SimulationConfig, Vehicle};
+
+/// An optimum's travel bounds as Python sees them: the limit of a symmetric rattle space, None
+/// without one, or `(compression, extension)` (each None where that side is free).
+fn travel_bounds<'py>(py: Python<'py>, b: &TravelBounds) -> PyResult<Bound<'py, PyAny>> {
+    match (b.symmetric_limit(), b.any()) {
+        (Some(l), _) => l.into_bound_py_any(py),
+        (None, false) => Ok(py.None().into_bound(py)),
+        (None, true) => (b.compression, b.extension).into_bound_py_any(py),
+    }
+}
 
 fn replay<'py>(py: Python<'py>, r: &ReplayRun) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
@@ -101,7 +114,7 @@ pub fn clairvoyant<'py>(
     nodes_into(&d, &r.t, &r.road, &r.states)?;
     d.set_item("force", r.force.clone().into_pyarray(py))?;
     d.set_item("f_star", r.f_star)?;
-    d.set_item("travel_limit", r.travel_limit)?;
+    d.set_item("travel_limit", travel_bounds(py, &r.travel_limit)?)?;
     d.set_item("iterations", r.iterations)?;
     d.set_item("linear_replay", replay(py, &r.linear_replay)?)?;
     d.set_item("nonlinear_replay", replay(py, &r.nonlinear_replay)?)?;
@@ -153,7 +166,7 @@ pub fn clairvoyant_semi_active<'py>(
     d.set_item("f", r.f)?;
     d.set_item("c_min", r.range.c_min)?;
     d.set_item("c_max", r.range.c_max)?;
-    d.set_item("travel_limit", r.travel_limit)?;
+    d.set_item("travel_limit", travel_bounds(py, &r.travel_limit)?)?;
     d.set_item("violation", r.violation)?;
     d.set_item("best_start", r.best_start.clone())?;
     let starts = pyo3::types::PyList::empty(py);
@@ -218,7 +231,7 @@ pub fn model_optimum<'py>(
         d.set_item(name(i, "force"), f.clone().into_pyarray(py))?;
     }
     d.set_item("f_star", r.f_star)?;
-    d.set_item("travel_limit", r.travel_limit)?;
+    d.set_item("travel_limit", travel_bounds(py, &r.travel_limit)?)?;
     d.set_item("iterations", r.iterations)?;
     d.set_item("replay_f", r.replay_f)?;
     d.set_item("replay_peak_travel", r.replay_peak_travel)?;

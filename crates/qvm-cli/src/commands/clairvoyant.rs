@@ -3,7 +3,7 @@
 //! stderr.
 
 use crate::args::{usage, DamperArgs, LimitArgs, ModelArgs, RoadArgs, VehicleArgs};
-use crate::output::{fmt_f64, CsvOut};
+use crate::output::{fmt_f64, fmt_travel, CsvOut};
 use crate::CliError;
 use clap::Args;
 use qvm_core::analysis::clairvoyant::{Clairvoyant, SemiActiveClairvoyant, TravelLimit};
@@ -97,7 +97,7 @@ pub fn run(a: ClairvoyantArgs) -> Result<(), CliError> {
     eprintln!(
         "f_star={} travel_limit_m={} iterations={} linear_replay_f={} nonlinear_replay_f={} nonlinear_replay_peak_travel_m={} nonlinear_replay_min_contact_force_N={}",
         fmt_f64(r.f_star),
-        r.travel_limit.map_or("none".into(), fmt_f64),
+        fmt_travel(&r.travel_limit),
         r.iterations,
         fmt_f64(r.linear_replay.f),
         fmt_f64(r.nonlinear_replay.f),
@@ -141,7 +141,7 @@ fn semi_active(problem: SemiActiveClairvoyant) -> Result<(), CliError> {
         fmt_f64(r.violation),
         fmt_f64(r.range.c_min),
         fmt_f64(r.range.c_max),
-        r.travel_limit.map_or("none".into(), fmt_f64),
+        fmt_travel(&r.travel_limit),
         r.iterations,
         fmt_f64(r.linear_replay.f),
         fmt_f64(r.linear_replay.peak_travel),
@@ -258,7 +258,7 @@ fn of_model(a: &ClairvoyantArgs) -> Result<(), CliError> {
     eprintln!(
         "f_star={} travel_limit_m={} iterations={} replay_f={} replay_peak_travel_m={}",
         fmt_f64(r.f_star),
-        r.travel_limit.map_or("none".into(), fmt_f64),
+        fmt_travel(&r.travel_limit),
         r.iterations,
         fmt_f64(r.replay_f),
         fmt_f64(r.replay_peak_travel)

@@ -11,7 +11,7 @@ use super::limits::{run_measure, Measure, RunLimits};
 use super::tunable::Tunable;
 use crate::analysis::clairvoyant::{
     law_damping, Clairvoyant, ClairvoyantResult, DampingStart, SemiActiveClairvoyant,
-    SemiActiveOptimum, TravelLimit,
+    SemiActiveOptimum, TravelBounds, TravelLimit,
 };
 use crate::error::{QvmError, Result};
 use crate::model::laws::{LawInfo, LawSpec, LAWS};
@@ -42,15 +42,16 @@ pub struct LawComparison {
     pub semi_active_optimum: SemiActiveOptimum,
 }
 
-/// Where end stops set the rattle space (the runs unlimited on travel, the bound at `bound`),
-/// what a bound's note adds: the stops' free travel it keeps inside.
-pub fn inside_the_stops(runs: &RunLimits, bound: Option<f64>) -> String {
-    match (runs.travel, bound) {
-        (None, Some(l)) => format!(
-            " and inside the end stops' free travel {} m (the laws meet the stops themselves)",
-            crate::error::readable(l)
-        ),
-        _ => String::new(),
+/// Where end stops set the rattle space (the runs unlimited on travel, the bound within
+/// `bound`), what a bound's note adds: the stops' free travel it keeps inside.
+pub fn inside_the_stops(runs: &RunLimits, bound: TravelBounds) -> String {
+    if runs.travel.is_none() && bound.any() {
+        format!(
+            " and inside the end stops' free travel {} (the laws meet the stops themselves)",
+            bound.amounts()
+        )
+    } else {
+        String::new()
     }
 }
 
@@ -254,7 +255,10 @@ pub fn compare_laws(
     }
     .solve()?;
     let limits = RunLimits {
-        travel: optimum.travel_limit.filter(|_| rows_limited),
+        travel: optimum
+            .travel_limit
+            .symmetric_limit()
+            .filter(|_| rows_limited),
         contact: setup.contact,
         force: setup.force_limit,
     };
@@ -330,7 +334,7 @@ pub fn compare_laws(
         if r.gap_closed > 1.0 {
             let why = match r.plant {
                 _ if limits.travel.is_none()
-                    && optimum.travel_limit.is_some_and(|l| r.max_travel > l) =>
+                    && optimum.travel_limit.tightest().is_some_and(|l| r.max_travel > l) =>
                 {
                     "below the active optimum f*, which keeps inside the end stops' free travel that this law's run passes"
                 }
@@ -406,9 +410,7 @@ fn semi_active_bound(
         alpha: base.alpha,
         road: base.road.clone(),
         t_end: base.t_end,
-        travel_limit: optimum
-            .travel_limit
-            .map_or(TravelLimit::Unlimited, TravelLimit::Given),
+        travel_limit: TravelLimit::of_bounds(optimum.travel_limit),
         contact: setup.contact,
         force_limit: setup.force_limit,
         dt: setup.dt,

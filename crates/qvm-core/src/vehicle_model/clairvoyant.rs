@@ -13,7 +13,7 @@
 
 use super::VehicleModel;
 use crate::analysis::clairvoyant::qp::clarabel;
-use crate::analysis::clairvoyant::{intervals, TravelLimit, REPLAY_TOLERANCE};
+use crate::analysis::clairvoyant::{intervals, TravelBounds, TravelLimit, REPLAY_TOLERANCE};
 use crate::analysis::linear_model::LinearModel;
 use crate::error::{require_positive, QvmError, Result};
 use crate::road::{Road, RoadInput};
@@ -60,14 +60,16 @@ pub struct ModelOptimum {
     pub travel: Vec<Vec<f64>>,
     /// The optimal objective `f*`.
     pub f_star: f64,
-    /// The travel limit the optimum respected, m (`None`: unlimited).
-    pub travel_limit: Option<f64>,
+    /// The travel bounds every corner kept at the nodes.
+    pub travel_limit: TravelBounds,
     /// Clarabel's iterations.
     pub iterations: u32,
     /// The objective of the forces replayed on the plant with the roads eight times finer.
     pub replay_f: f64,
     /// The largest travel of any corner in that replay, m.
     pub replay_peak_travel: f64,
+    /// The least and the greatest travel of any corner in that replay, m.
+    pub replay_travel_range: (f64, f64),
 }
 
 /// The rows of one corner in the augmented coordinates `z = [x; z_r; u; w]`: its body and
@@ -206,9 +208,7 @@ impl Augmented {
 pub fn optimum(model: &dyn VehicleModel, limits: &OptimumLimits) -> Result<ModelOptimum> {
     model.check()?;
     require_positive("dt", limits.dt)?;
-    if let TravelLimit::Given(l) = limits.travel {
-        require_positive("travel_limit", l)?;
-    }
+    limits.travel.validated()?;
     if let Some(f) = limits.force_limit {
         require_positive("force_limit", f)?;
     }
@@ -216,11 +216,7 @@ pub fn optimum(model: &dyn VehicleModel, limits: &OptimumLimits) -> Result<Model
     let (roads, t_end) = model.wheel_roads()?;
     let n_int = intervals(t_end, limits.dt)?;
     let h = t_end / n_int as f64;
-    let travel = match limits.travel {
-        TravelLimit::PassivePeak => Some(model.passive_travel(h)?),
-        TravelLimit::Given(l) => Some(l),
-        TravelLimit::Unlimited => None,
-    };
+    let travel = limits.travel.bounds(|| model.passive_travel(h))?;
     let aug = Augmented::of(&plant)?;
     let t: Vec<f64> = (0..=n_int).map(|k| k as f64 * h).collect();
     let heights: Vec<Vec<f64>> = roads
@@ -261,7 +257,7 @@ pub fn optimum(model: &dyn VehicleModel, limits: &OptimumLimits) -> Result<Model
                 .collect()
         })
         .collect();
-    let (replay_f, replay_peak_travel) = replay(&aug, model.alpha(), &roads, &sol, h, n_int, t_end);
+    let (replay_f, (lowest, highest)) = replay(&aug, model.alpha(), &roads, &sol, h, n_int, t_end);
     let off = (replay_f - sol.f).abs() > REPLAY_TOLERANCE * replay_f.abs().max(sol.f.abs());
     if off || !replay_f.is_finite() {
         return Err(QvmError::invalid(
@@ -277,14 +273,14 @@ pub fn optimum(model: &dyn VehicleModel, limits: &OptimumLimits) -> Result<Model
     }
     // The limits hold at the nodes; one held only by forces that chatter between them shows
     // in the finer replay's travel (as the quarter car's check_replay refuses it).
-    if let Some(l) = travel.filter(|l| replay_peak_travel > l * (1.0 + REPLAY_TOLERANCE) + 1e-6) {
+    if let Some((side, l, reached)) = travel.passed(lowest, highest, REPLAY_TOLERANCE, 1e-6) {
         return Err(QvmError::invalid(
             "travel_limit",
             l,
             &format!(
-                "is held only at the optimum's nodes, {} s apart, by forces that chatter between them: replayed with the roads eight times finer its travel reaches {} m; the limit is too tight for this road: loosen travel_limit",
+                "is held only at the optimum's nodes, {} s apart, by forces that chatter between them: replayed with the roads eight times finer its travel reaches {} m in {side}; the limit is too tight for this road: loosen travel_limit",
                 crate::error::readable(h),
-                crate::error::readable(replay_peak_travel)
+                crate::error::readable(reached)
             ),
         ));
     }
@@ -297,7 +293,8 @@ pub fn optimum(model: &dyn VehicleModel, limits: &OptimumLimits) -> Result<Model
         travel_limit: travel,
         iterations: sol.iterations,
         replay_f,
-        replay_peak_travel,
+        replay_peak_travel: highest.max(-lowest),
+        replay_travel_range: (lowest, highest),
     })
 }
 
@@ -311,7 +308,7 @@ struct Qp<'a> {
     heights: &'a [Vec<f64>],
     h: f64,
     scale: f64,
-    travel: Option<f64>,
+    travel: TravelBounds,
     contact: bool,
     force: Option<f64>,
 }
@@ -329,7 +326,7 @@ impl Qp<'_> {
     /// infeasible alone, else the first such pair, else all of them.
     fn infeasible(&self) -> QvmError {
         let present: Vec<&str> = [
-            ("travel_limit", self.travel.is_some()),
+            ("travel_limit", self.travel.any()),
             ("contact", self.contact),
             ("force_limit", self.force.is_some()),
         ]
@@ -338,7 +335,11 @@ impl Qp<'_> {
         .collect();
         let feasible = |names: &[&str]| {
             let only = Qp {
-                travel: self.travel.filter(|_| names.contains(&"travel_limit")),
+                travel: if names.contains(&"travel_limit") {
+                    self.travel
+                } else {
+                    TravelBounds::UNLIMITED
+                },
                 contact: self.contact && names.contains(&"contact"),
                 force: self.force.filter(|_| names.contains(&"force_limit")),
                 ..*self
@@ -361,10 +362,7 @@ impl Qp<'_> {
             .find(|names| !feasible(names))
             .unwrap_or_else(|| present.clone());
         let describe = |name: &str| match name {
-            "travel_limit" => format!(
-                "the travel limit {} m",
-                crate::error::readable(self.travel.unwrap_or(0.0))
-            ),
+            "travel_limit" => self.travel.describe(),
             "contact" => "F_z >= 0 at every wheel".to_string(),
             _ => format!(
                 "the force limit {} N at every corner",
@@ -378,11 +376,11 @@ impl Qp<'_> {
     /// optimum without the travel and force limits, where it keeps them, is the optimum with
     /// them.
     fn without_loose_limits(&self) -> Option<Solution> {
-        if self.travel.is_none() && self.force.is_none() {
+        if !self.travel.any() && self.force.is_none() {
             return None;
         }
         let free = Qp {
-            travel: None,
+            travel: TravelBounds::UNLIMITED,
             force: None,
             ..*self
         }
@@ -390,9 +388,10 @@ impl Qp<'_> {
         .ok()?;
         let ns = self.aug.states();
         let nodes = self.heights.first().map_or(0, Vec::len);
-        let travel_kept = self.travel.is_none_or(|l| {
-            self.aug.rows.iter().all(|r| {
-                (0..nodes).all(|k| r.travel.rows(0, ns).dot(&free.s.rows(k * ns, ns)).abs() <= l)
+        let travel_kept = self.aug.rows.iter().all(|r| {
+            (0..nodes).all(|k| {
+                self.travel
+                    .keeps(r.travel.rows(0, ns).dot(&free.s.rows(k * ns, ns)))
             })
         });
         let force_kept = self
@@ -479,8 +478,12 @@ impl Qp<'_> {
         let n_eq = row;
         for k in 1..=n_int {
             for (i, r) in aug.rows.iter().enumerate() {
-                if let Some(limit) = self.travel {
-                    for sign in [1.0, -1.0] {
+                let sides = [
+                    (1.0, self.travel.extension),
+                    (-1.0, self.travel.compression),
+                ];
+                for (sign, limit) in sides {
+                    if let Some(limit) = limit {
                         for j in 0..ns {
                             push(row, s(k, j), sign * r.travel[j]);
                         }
@@ -559,7 +562,7 @@ impl Qp<'_> {
 }
 
 /// The forces of `sol` replayed on the plant with each road sampled eight times finer (linear
-/// between the finer samples): the objective and the largest travel of any corner.
+/// between the finer samples): the objective, and the least and greatest travel of any corner.
 fn replay(
     aug: &Augmented,
     alpha: f64,
@@ -568,13 +571,13 @@ fn replay(
     h: f64,
     n_int: usize,
     t_end: f64,
-) -> (f64, f64) {
+) -> (f64, (f64, f64)) {
     const FINER: usize = 8;
     let hf = h / FINER as f64;
     let (phi, m) = aug.interval(hf, alpha);
     let (ns, nc) = (aug.states(), aug.corners);
     let mut s: DVector<f64> = sol.s.rows(0, ns).into_owned();
-    let (mut cost, mut peak) = (0.0, 0.0f64);
+    let (mut cost, mut lowest, mut highest) = (0.0, 0.0f64, 0.0f64);
     for k in 0..n_int {
         let u = sol.u.rows(k * nc, nc);
         for j in 0..FINER {
@@ -584,9 +587,10 @@ fn replay(
             cost += (z.transpose() * &m * &z)[(0, 0)];
             s = &phi * &z;
             for r in &aug.rows {
-                peak = peak.max(r.travel.rows(0, ns).dot(&s).abs());
+                let x = r.travel.rows(0, ns).dot(&s);
+                (lowest, highest) = (lowest.min(x), highest.max(x));
             }
         }
     }
-    (cost / t_end, peak)
+    (cost / t_end, (lowest, highest))
 }

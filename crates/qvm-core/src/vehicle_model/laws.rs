@@ -131,7 +131,10 @@ pub fn compare_laws(
         },
     )?;
     let run_limits = RunLimits {
-        travel: optimum.travel_limit.filter(|_| rows_limited),
+        travel: optimum
+            .travel_limit
+            .symmetric_limit()
+            .filter(|_| rows_limited),
         contact: limits.contact,
         force: limits.force_limit,
     };
@@ -139,7 +142,7 @@ pub fn compare_laws(
         limits: run_limits,
         f_passive: passive.f,
         f_star: optimum.f_star,
-        stops_gap: optimum.travel_limit.filter(|_| !rows_limited),
+        stops_gap: optimum.travel_limit.tightest().filter(|_| !rows_limited),
     };
     let pairs = law_pairs_of(limits.laws.as_deref());
     let tune = |&(info, system): &(&'static LawInfo, SystemKind)| {
@@ -183,7 +186,8 @@ pub fn compare_laws(
 pub struct Reference {
     /// The limits, the travel limit resolved.
     pub limits: RunLimits,
-    /// The end stops' free travel the bound keeps inside, where stops set the rattle space, m.
+    /// The end stops' free travel the bound keeps inside, where stops set the rattle space: the
+    /// smaller gap, m.
     pub stops_gap: Option<f64>,
     /// Passive's objective on the same road.
     pub f_passive: f64,

@@ -1,7 +1,9 @@
 //! The clairvoyant optimum: converged in its interval, reproduced by the adaptive solver,
 //! below every causal law, and an infeasible set of limits named.
 
-use qvm_core::analysis::clairvoyant::{Clairvoyant, TravelLimit};
+use qvm_core::analysis::clairvoyant::{
+    Clairvoyant, SemiActiveClairvoyant, TravelBounds, TravelLimit,
+};
 use qvm_core::model::laws::{choose, LAWS};
 use qvm_core::{objective, SimulationConfig, SystemKind, Vehicle};
 
@@ -37,7 +39,7 @@ fn the_optimum_converges_in_its_interval_and_the_solver_reproduces_it() {
             r.f_star
         );
         // The limits hold on the replayed linear run too (the passive peak, F_z >= 0).
-        let limit = r.travel_limit.unwrap();
+        let limit = r.travel_limit.symmetric_limit().unwrap();
         assert!(
             r.linear_replay.peak_travel <= limit * 1.01,
             "{} > {limit}",
@@ -116,4 +118,108 @@ fn an_infeasible_set_of_limits_is_named() {
     .unwrap_err()
     .to_string();
     assert!(zero.contains("travel_limit"), "{zero}");
+}
+
+/// The least and greatest travel of an optimum's nodes.
+fn travel_range(states: &[[f64; 4]]) -> (f64, f64) {
+    states
+        .iter()
+        .fold((0.0f64, 0.0f64), |(lo, hi), x| (lo.min(x[0]), hi.max(x[0])))
+}
+
+#[test]
+fn each_side_of_the_travel_keeps_its_own_limit() {
+    let solve = |travel_limit| {
+        Clairvoyant {
+            travel_limit,
+            dt: 4e-3,
+            ..Default::default()
+        }
+        .solve()
+        .unwrap_or_else(|e| panic!("{travel_limit:?}: {e}"))
+    };
+    // Sides that the optimum at the symmetric 3 cm meets on both: both bind.
+    let sides = TravelBounds {
+        compression: Some(0.045),
+        extension: Some(0.03),
+    };
+    let (c, e) = (sides.compression.unwrap(), sides.extension.unwrap());
+    assert!(c != e, "the sides must differ: {c} {e}");
+    let both = solve(TravelLimit::Sides(sides));
+    let (lo_b, hi_b) = travel_range(&both.states);
+    assert!(
+        lo_b >= -c * (1.0 + 1e-6) && hi_b <= e * (1.0 + 1e-6),
+        "{lo_b} {hi_b}"
+    );
+    assert!(
+        lo_b <= -c * (1.0 - 1e-4) && hi_b >= e * (1.0 - 1e-4),
+        "a side does not bind: {lo_b} {hi_b}"
+    );
+    assert_eq!(both.travel_limit, sides);
+    // Between the symmetric optimum at the tighter side and at the looser one.
+    let tight = solve(TravelLimit::Given(c.min(e)));
+    let loose = solve(TravelLimit::Given(c.max(e)));
+    assert!(loose.f_star < both.f_star && both.f_star < tight.f_star);
+    // Equal sides are the symmetric limit, bit for bit; one side alone leaves the other free.
+    let same = solve(TravelLimit::Sides(TravelBounds::symmetric(c.min(e))));
+    assert_eq!(same.f_star, tight.f_star);
+    let one = solve(TravelLimit::Sides(TravelBounds {
+        compression: Some(c),
+        extension: None,
+    }));
+    let (lo_1, hi_1) = travel_range(&one.states);
+    assert!(
+        lo_1 >= -c * (1.0 + 1e-6) && lo_1 <= -c * (1.0 - 1e-4),
+        "{lo_1} {hi_1}"
+    );
+    assert!(one.f_star < both.f_star);
+    // The adaptive replay keeps each side too, and reports them.
+    let r = &both.linear_replay;
+    assert!(r.lowest_travel >= -c * 1.01 && r.highest_travel <= e * 1.01);
+    assert_eq!(r.peak_travel, r.highest_travel.max(-r.lowest_travel));
+}
+
+#[test]
+fn the_semi_active_optimum_keeps_each_side_of_the_travel() {
+    let problem = Clairvoyant {
+        t_end: 1.2,
+        dt: 1e-2,
+        travel_limit: TravelLimit::Unlimited,
+        ..Default::default()
+    };
+    let solve = |travel_limit| {
+        SemiActiveClairvoyant {
+            problem: Clairvoyant {
+                travel_limit,
+                ..problem.clone()
+            },
+            halve: false,
+            ..Default::default()
+        }
+        .solve()
+        .unwrap()
+    };
+    // Passive's own extremes on each side: its constant c_sh1 is in the damper's range, so
+    // the sides can be kept, and they differ.
+    let passive = qvm_core::simulate(&SimulationConfig {
+        system: SystemKind::PassiveLinear,
+        t_end: problem.t_end,
+        ..Default::default()
+    })
+    .unwrap();
+    let x: Vec<f64> = passive
+        .samples
+        .iter()
+        .map(|s| s.suspension_travel)
+        .collect();
+    let sides = TravelBounds {
+        compression: Some(-x.iter().cloned().fold(0.0, f64::min)),
+        extension: Some(x.iter().cloned().fold(0.0, f64::max)),
+    };
+    assert!(sides.symmetric_limit().is_none());
+    let r = solve(TravelLimit::Sides(sides));
+    let (lo_r, hi_r) = travel_range(&r.states);
+    let tol = 1.0 + 1e-5;
+    assert!(lo_r >= -sides.compression.unwrap() * tol && hi_r <= sides.extension.unwrap() * tol);
+    assert!(r.violation <= 1e-6 && r.travel_limit == sides);
 }

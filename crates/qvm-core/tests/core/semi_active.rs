@@ -37,7 +37,7 @@ fn the_optimum_replays_halves_and_keeps_its_limits_at_the_default_interval() {
     let halved = r.halved_f.unwrap();
     assert!((halved / r.f - 1.0).abs() < 1e-3, "{halved} vs {}", r.f);
     // The limits hold between the nodes too, to 0.1 %.
-    let limit = r.travel_limit.unwrap();
+    let limit = r.travel_limit.symmetric_limit().unwrap();
     assert!(r.linear_replay.peak_travel <= 1.001 * limit);
     assert!(r.linear_replay.min_contact_force >= 0.0);
     // The damper only dissipates.

@@ -198,7 +198,7 @@ fn half_car_modes_are_its_quarter_cars_at_dynamic_index_one() {
 /// (in other coordinates): the same `f*` and the same forces, with each limit.
 #[test]
 fn the_doors_optimum_of_the_quarter_car_is_its_own_qp() {
-    use qvm_core::analysis::clairvoyant::{Clairvoyant, TravelLimit};
+    use qvm_core::analysis::clairvoyant::{Clairvoyant, TravelBounds, TravelLimit};
     use qvm_core::vehicle_model::clairvoyant::{optimum, OptimumLimits};
     // A limit held only at the nodes, by chattering forces, is refused as the quarter car's.
     let tight = OptimumLimits {
@@ -215,6 +215,13 @@ fn the_doors_optimum_of_the_quarter_car_is_its_own_qp() {
         (TravelLimit::PassivePeak, None),
         (TravelLimit::Given(0.05), Some(1500.0)),
         (TravelLimit::Unlimited, None),
+        (
+            TravelLimit::Sides(TravelBounds {
+                compression: Some(0.045),
+                extension: Some(0.03),
+            }),
+            None,
+        ),
     ] {
         let dt = 0.01;
         let own = Clairvoyant {
@@ -256,6 +263,10 @@ fn the_doors_optimum_of_the_quarter_car_is_its_own_qp() {
         if let Some(f) = force_limit {
             assert!(door.forces[0].iter().all(|u| u.abs() <= f * (1.0 + 1e-6)));
         }
+        // Each side of the travel keeps its own limit at the nodes.
+        assert!(door.travel[0]
+            .iter()
+            .all(|&x| door.travel_limit.keeps(x / (1.0 + 1e-6))));
     }
 }
 

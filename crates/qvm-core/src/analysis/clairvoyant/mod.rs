@@ -14,6 +14,7 @@ pub mod discretise;
 pub(crate) mod qp;
 mod replay;
 pub mod semi_active;
+mod travel;
 
 use crate::error::{require_positive, QvmError, Result};
 use crate::lq::{LinearPlant, LqWeights};
@@ -31,18 +32,7 @@ use replay::{Held, Replay};
 pub use semi_active::{
     law_damping, DampingStart, SemiActiveClairvoyant, SemiActiveOptimum, StartOutcome,
 };
-
-/// The travel limit of the optimum.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum TravelLimit {
-    /// The passive non-linear system's peak travel on the same road (the default): the optimum
-    /// uses no more rattle space than passive.
-    PassivePeak,
-    /// This limit, m.
-    Given(f64),
-    /// No limit.
-    Unlimited,
-}
+pub use travel::{TravelBounds, TravelLimit};
 
 /// How far the adaptive replay of an optimum on the linear plant may stray from the discrete
 /// optimum, relative: at the default 1 ms they agree to 1e-4, at 10 ms to 1 %; an interval too
@@ -50,8 +40,14 @@ pub enum TravelLimit {
 pub const REPLAY_TOLERANCE: f64 = 0.05;
 
 /// `run`, if its objective agrees with the discrete optimum `f` to [`REPLAY_TOLERANCE`] and its
-/// peak travel keeps the limit `travel` to the same tolerance.
-fn check_replay(run: ReplayRun, f: f64, h: f64, dt: f64, travel: Option<f64>) -> Result<ReplayRun> {
+/// travel keeps the bounds `travel` to the same tolerance.
+fn check_replay(
+    run: ReplayRun,
+    f: f64,
+    h: f64,
+    dt: f64,
+    travel: TravelBounds,
+) -> Result<ReplayRun> {
     if !run.status.is_success() || (run.f - f).abs() > REPLAY_TOLERANCE * run.f.abs().max(f.abs()) {
         return Err(QvmError::invalid(
             "dt",
@@ -72,85 +68,24 @@ fn check_replay(run: ReplayRun, f: f64, h: f64, dt: f64, travel: Option<f64>) ->
     // The limits hold at the nodes; a limit far tighter than the road's travel is held there
     // only by forces that chatter between them (1 mm: f* = 4e8, 1 m of travel replayed).
     // (A micrometre absolute: a road that has not yet risen gives passive's peak, 0.)
-    if let Some(l) = travel.filter(|l| run.peak_travel > l * (1.0 + REPLAY_TOLERANCE) + 1e-6) {
+    if let Some((side, l, reached)) = travel.passed(
+        run.lowest_travel,
+        run.highest_travel,
+        REPLAY_TOLERANCE,
+        1e-6,
+    ) {
         return Err(QvmError::invalid(
             "travel_limit",
             l,
             &format!(
-                "is held only at the optimum's nodes, {} s apart, by forces that chatter between them: replayed through the adaptive solver its travel reaches {} m (f = {}); the limit is too tight for this road: loosen travel_limit",
+                "is held only at the optimum's nodes, {} s apart, by forces that chatter between them: replayed through the adaptive solver its travel reaches {} m in {side} (f = {}); the limit is too tight for this road: loosen travel_limit",
                 crate::error::readable(h),
-                crate::error::readable(run.peak_travel),
+                crate::error::readable(reached),
                 crate::error::readable(run.f)
             ),
         ));
     }
     Ok(run)
-}
-
-impl TravelLimit {
-    /// The limit from the settings given: a limit, none at all, or neither (passive's peak);
-    /// both are refused.
-    ///
-    /// ```
-    /// use qvm_core::analysis::clairvoyant::TravelLimit;
-    /// assert_eq!(TravelLimit::given(None, false).unwrap(), TravelLimit::PassivePeak);
-    /// assert_eq!(TravelLimit::given(Some(0.05), false).unwrap(), TravelLimit::Given(0.05));
-    /// assert!(TravelLimit::given(Some(0.05), true).is_err());
-    /// ```
-    pub fn given(limit: Option<f64>, unlimited: bool) -> Result<TravelLimit> {
-        match (limit, unlimited) {
-            (Some(_), true) => Err(QvmError::Inconsistent {
-                field: "travel_limit".into(),
-                reason: "give a travel limit or no travel limit, not both".into(),
-            }),
-            (Some(l), false) => Ok(TravelLimit::Given(l)),
-            (None, true) => Ok(TravelLimit::Unlimited),
-            (None, false) => Ok(TravelLimit::PassivePeak),
-        }
-    }
-
-    /// The rattle space of a comparison on a suspension with `stops`: without stops this
-    /// limit, on the bound and the runs alike. With them the stops are the hardware that
-    /// limits the travel: the bound keeps inside their free travel (the smaller gap), and the
-    /// runs meet the stops themselves, unconstrained (`false`). A limit given beside the stops
-    /// is refused; none at all stays none.
-    ///
-    /// ```
-    /// use qvm_core::analysis::clairvoyant::TravelLimit;
-    /// use qvm_core::model::{EndStop, EndStops};
-    /// let stop = |gap| Some(EndStop { gap, k1: 2e5, k3: 0.0, damping: 0.0, table: None });
-    /// let stops = EndStops { bump: stop(0.03), rebound: stop(0.05) };
-    /// assert_eq!(TravelLimit::PassivePeak.with_stops(&stops).unwrap(), (TravelLimit::Given(0.03), false));
-    /// assert_eq!(TravelLimit::PassivePeak.with_stops(&EndStops::default()).unwrap(), (TravelLimit::PassivePeak, true));
-    /// assert!(TravelLimit::Given(0.04).with_stops(&stops).is_err());
-    /// ```
-    pub fn with_stops(self, stops: &crate::model::EndStops) -> Result<(TravelLimit, bool)> {
-        let Some(free) = stops.free_travel() else {
-            return Ok((self, true));
-        };
-        if free <= 0.0 {
-            let field = match (&stops.bump, &stops.rebound) {
-                (Some(b), _) if b.gap <= 0.0 => "bump_stop.gap",
-                _ => "rebound_stop.gap",
-            };
-            return Err(QvmError::invalid(
-                field,
-                free,
-                "leaves no free travel, which a comparison's bound keeps inside: give the stop a gap",
-            ));
-        }
-        match self {
-            TravelLimit::PassivePeak => Ok((TravelLimit::Given(free), false)),
-            TravelLimit::Unlimited => Ok((TravelLimit::Unlimited, false)),
-            TravelLimit::Given(_) => Err(QvmError::Inconsistent {
-                field: "travel_limit".into(),
-                reason: format!(
-                    "is set by the end stops here: the bound keeps inside their free travel ({} m) and the runs meet the stops; leave the travel limit out, or the stops",
-                    crate::error::readable(free)
-                ),
-            }),
-        }
-    }
 }
 
 /// The clairvoyant problem.
@@ -225,6 +160,10 @@ pub struct ReplayRun {
     pub status: SolverStatus,
     /// The largest suspension travel of the run, m.
     pub peak_travel: f64,
+    /// The least `z_s - z_u` of the run (the deepest compression is its negative), m.
+    pub lowest_travel: f64,
+    /// The greatest `z_s - z_u` of the run, m.
+    pub highest_travel: f64,
     /// The smallest contact force `F_z` of the run, N.
     pub min_contact_force: f64,
 }
@@ -242,8 +181,8 @@ pub struct ClairvoyantResult {
     pub force: Vec<f64>,
     /// The optimal objective `f*`.
     pub f_star: f64,
-    /// The travel limit the optimum respected, m (`None`: unlimited).
-    pub travel_limit: Option<f64>,
+    /// The travel bounds the optimum respected.
+    pub travel_limit: TravelBounds,
     /// Clarabel's iterations.
     pub iterations: u32,
     /// The forces replayed on the linear plant.
@@ -276,11 +215,7 @@ impl Clairvoyant {
             ));
         }
         let n = intervals(self.t_end, self.dt)?;
-        if let TravelLimit::Given(l) = self.travel_limit {
-            // A zero limit locks the suspension at the nodes; with the force held between them
-            // that only chatters (the sampled plant's zero at -1).
-            require_positive("travel_limit", l)?;
-        }
+        self.travel_limit.validated()?;
         if let Some(f) = self.force_limit {
             require_positive("force_limit", f)?;
         }
@@ -321,11 +256,7 @@ impl Clairvoyant {
         let t: Vec<f64> = (0..=n).map(|k| k as f64 * h).collect();
         let road: Vec<f64> = t.iter().map(|&tk| self.road.height(tk)).collect();
         let w: Vec<f64> = road.windows(2).map(|z| (z[1] - z[0]) / h).collect();
-        let travel = match self.travel_limit {
-            TravelLimit::PassivePeak => Some(self.passive_peak_travel(h)?),
-            TravelLimit::Given(l) => Some(l),
-            TravelLimit::Unlimited => None,
-        };
+        let travel = self.travel_limit.bounds(|| self.passive_peak_travel(h))?;
         let limits = Limits {
             travel,
             tire_deflection: self
@@ -349,16 +280,13 @@ impl Clairvoyant {
                     &w,
                     [0.0; 4],
                     Limits {
-                        travel: None,
+                        travel: TravelBounds::UNLIMITED,
                         force: None,
                         ..limits
                     },
                     scale,
                 );
-                let keeps = free
-                    .states
-                    .iter()
-                    .all(|x| travel.is_none_or(|l| x[0].abs() <= l))
+                let keeps = free.states.iter().all(|x| travel.keeps(x[0]))
                     && free
                         .forces
                         .iter()
@@ -399,7 +327,7 @@ impl Clairvoyant {
     /// Which limits cannot hold together: the smallest set of them that is infeasible alone.
     fn infeasible(&self, iv: &Interval, w: &[f64], limits: Limits, scale: f64) -> QvmError {
         let none = Limits {
-            travel: None,
+            travel: TravelBounds::UNLIMITED,
             tire_deflection: None,
             force: None,
         };
@@ -410,7 +338,7 @@ impl Clairvoyant {
                     travel: limits.travel,
                     ..none
                 },
-                limits.travel.is_some(),
+                limits.travel.any(),
             ),
             (
                 "contact",
@@ -438,8 +366,8 @@ impl Clairvoyant {
         };
         let describe = |name: &str| match name {
             "travel_limit" => format!(
-                "the travel limit {} m{}",
-                crate::error::readable(limits.travel.unwrap_or(0.0)),
+                "{}{}",
+                limits.travel.describe(),
                 if self.travel_limit == TravelLimit::PassivePeak {
                     " (the passive system's peak travel on this road)"
                 } else {
@@ -459,7 +387,11 @@ impl Clairvoyant {
                 'outer: for (i, a) in present.iter().enumerate() {
                     for b in &present[i + 1..] {
                         let both = Limits {
-                            travel: a.1.travel.or(b.1.travel),
+                            travel: if a.1.travel.any() {
+                                a.1.travel
+                            } else {
+                                b.1.travel
+                            },
                             tire_deflection: a.1.tire_deflection.or(b.1.tire_deflection),
                             force: a.1.force.or(b.1.force),
                         };
@@ -487,10 +419,11 @@ impl Clairvoyant {
         };
         let h0 = self.road.height(0.0);
         let y0 = nalgebra::SVector::from([h0, h0, 0.0, 0.0]);
-        let (mut peak_travel, mut min_contact) = (0.0f64, f64::INFINITY);
+        let (mut lowest, mut highest, mut min_contact) = (0.0f64, 0.0f64, f64::INFINITY);
         let static_load = self.vehicle.static_tire_load();
         let mut sink = |t: f64, y: &nalgebra::SVector<f64, 4>, _k: usize| {
-            peak_travel = peak_travel.max((y[0] - y[1]).abs());
+            lowest = lowest.min(y[0] - y[1]);
+            highest = highest.max(y[0] - y[1]);
             let delta = y[1] - self.road.height(t);
             let tire = match &sys.elements {
                 None => self.vehicle.kt1 * delta,
@@ -509,7 +442,9 @@ impl Clairvoyant {
         Ok(ReplayRun {
             f: report.quadrature / self.t_end,
             status: report.status,
-            peak_travel,
+            peak_travel: highest.max(-lowest),
+            lowest_travel: lowest,
+            highest_travel: highest,
             min_contact_force: min_contact,
         })
     }

@@ -3,6 +3,7 @@
 //! force limits as inequalities, and the exact interval costs as the objective.
 
 use super::discretise::Interval;
+use super::TravelBounds;
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettings, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus, SupportedConeT,
@@ -12,8 +13,8 @@ use clarabel::solver::{
 /// Which limits the optimum respects.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct Limits {
-    /// `|z_s - z_u| <= travel` at every node, m.
-    pub(super) travel: Option<f64>,
+    /// `-compression <= z_s - z_u <= extension` at every node.
+    pub(super) travel: TravelBounds,
     /// `z_u - z_r <= tire_deflection` at every node (`F_z >= 0` on the linear tire), m.
     pub(super) tire_deflection: Option<f64>,
     /// `|F| <= force` on every interval, N.
@@ -90,8 +91,12 @@ pub(super) fn solve(
     }
     let n_eq = row;
     for k in 1..=n_int {
-        if let Some(limit) = limits.travel {
-            for sign in [1.0, -1.0] {
+        let sides = [
+            (1.0, limits.travel.extension),
+            (-1.0, limits.travel.compression),
+        ];
+        for (sign, limit) in sides {
+            if let Some(limit) = limit {
                 push(&mut ai, &mut aj, &mut av, row, x(k, 0), sign);
                 b.push(limit);
                 row += 1;

@@ -91,8 +91,8 @@ pub struct SemiActiveOptimum {
     pub range: DamperRange,
     /// The optimal objective.
     pub f: f64,
-    /// The travel limit it respected, m.
-    pub travel_limit: Option<f64>,
+    /// The travel bounds it respected.
+    pub travel_limit: super::TravelBounds,
     /// The largest relative limit violation at the nodes.
     pub violation: f64,
     /// The start the optimum came from.
@@ -122,7 +122,7 @@ impl SemiActiveOptimum {
 /// The limits at the nodes, each relative to its bound.
 #[derive(Debug, Clone, Copy)]
 struct NodeLimits {
-    travel: Option<f64>,
+    travel: super::TravelBounds,
     tire: Option<f64>,
     force: Option<f64>,
 }
@@ -144,12 +144,8 @@ impl NodeLimits {
         if k == 0 {
             return out;
         }
-        if let Some(l) = self.travel {
-            out[0] = (
-                x[0].abs() / l - 1.0,
-                [x[0].signum() / l, 0.0, 0.0, 0.0],
-                0.0,
-            );
+        if let Some((g, dg)) = self.travel.excess(x[0]) {
+            out[0] = (g, [dg, 0.0, 0.0, 0.0], 0.0);
         }
         if let Some(d) = self.tire {
             out[1] = (x[2] / d - 1.0, [0.0, 0.0, 1.0 / d, 0.0], 0.0);
@@ -177,11 +173,7 @@ impl SemiActiveClairvoyant {
         }
         let range = self.damper.range(&p.vehicle)?;
         let h = p.t_end / n as f64;
-        let travel = match p.travel_limit {
-            super::TravelLimit::PassivePeak => Some(p.passive_peak_travel(h)?),
-            super::TravelLimit::Given(l) => Some(l),
-            super::TravelLimit::Unlimited => None,
-        };
+        let travel = p.travel_limit.bounds(|| p.passive_peak_travel(h))?;
         let limits = NodeLimits {
             travel,
             tire: p
@@ -271,11 +263,8 @@ impl SemiActiveClairvoyant {
         if violation > TOLERANCE {
             // Only the limits in force are named, and offered to loosen.
             let (mut named, mut loosen) = (Vec::new(), Vec::new());
-            if p.travel_limit != super::TravelLimit::Unlimited {
-                named.push(format!(
-                    "the travel limit {} m",
-                    crate::error::readable(travel.unwrap_or(0.0))
-                ));
+            if travel.any() {
+                named.push(travel.describe());
                 loosen.push("travel_limit");
             }
             if p.contact {
@@ -319,8 +308,7 @@ impl SemiActiveClairvoyant {
             let half = SemiActiveClairvoyant {
                 problem: Clairvoyant {
                     dt: h / 2.0,
-                    travel_limit: travel
-                        .map_or(super::TravelLimit::Unlimited, super::TravelLimit::Given),
+                    travel_limit: super::TravelLimit::of_bounds(travel),
                     ..p.clone()
                 },
                 starts: vec![DampingStart {
