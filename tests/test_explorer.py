@@ -65,6 +65,11 @@ def test_the_controls_offer_the_registries_bounds_and_defaults():
     ({"model": "full-car"}, "model: expected one of"),
     ({"speed": 3.0}, "settings: speed does not apply"),
     ({"system": "semi-active", "law": "add", "c_min": 5000.0, "c_max": 4000.0}, "c_min <= c_max"),
+    ({"system": "passive", "c_min": 0}, "c_min: a passive system has no control law"),
+    ({"system": "passive", "law": ""}, "law: a passive system has no control law"),
+    ({"road": {**ISO, "speed": 1000.0}}, r"road.speed: 1000.0 is outside the explorer's range"),
+    ({"road": {**ISO, "length": 5.0}}, r"road.length: 5.0 is outside"),
+    ({"vehicle": {"ms": 1e9}}, r"vehicle.ms: 1000000000.0 is outside the explorer's range \[147.5, 590.0\]"),
 ])
 def test_a_setting_that_does_not_apply_is_refused_by_name(explorer, bad, says):
     with pytest.raises(ValueError, match=says):
@@ -96,6 +101,14 @@ def test_the_copied_call_and_command_give_the_shown_numbers(explorer, case):
     ours = r.seat_acceleration if case.get("model") == "half-car" else r.body_acceleration
     assert len(got[column]) == len(ours)
     np.testing.assert_allclose(got[column], ours, rtol=1e-5, atol=1e-6 * np.abs(ours).max())
+
+
+def test_a_run_that_fails_shows_no_objective(explorer):
+    case = {"system": "active", "law": "hybrid", "params": {"gain": 8000.0, "blend": 0.0}}
+    with pytest.raises(RuntimeError):
+        qvm_rs.objective("active", law="hybrid", gain=8000.0, blend=0.0)
+    out = explorer.run(case)
+    assert not out["success"] and out["f_text"] == "n/a" and out["a_w"] is None and out["point"] is None
 
 
 def test_the_shown_a_w_and_gap_are_the_librarys(explorer):
@@ -248,6 +261,18 @@ def test_in_a_browser_a_slider_shows_the_objective_of_its_settings(browser, serv
     bu = float(_text(browser, "param-bu-value"))
     assert _text(browser, "f") == f"{qvm_rs.objective('active', model='half-car', bs=bs, bu=bu):.6g}"
     _wait(browser, lambda d: int(d.find_element("tag name", "body").get_attribute("data-fronts") or 0) >= 2)
+    # An untouched slider shows the value that runs, exactly; a refused setting leaves the
+    # views marked as the last accepted ones', with no number.
+    assert browser.find_element("id", "vehicle-ks-value").get_attribute("textContent") == "55227"
+    Select(browser.find_element("id", "road-kind")).select_by_value("iso8608")
+    _wait(browser, lambda d: _updates(d) > before + 6)
+    errors = int(browser.find_element("tag name", "body").get_attribute("data-errors") or 0)
+    seed = browser.find_element("id", "road-seed")
+    seed.clear()
+    seed.send_keys("2.5")
+    _wait(browser, lambda d: int(d.find_element("tag name", "body").get_attribute("data-errors") or 0) > errors)
+    assert "road.seed: expected an integer, got '2.5'" in _text(browser, "error")
+    assert _text(browser, "f") == "n/a" and "stale" in browser.find_element("id", "views").get_attribute("class")
     shot = tmp_path / "explorer.png"
     browser.save_screenshot(str(shot))
     assert shot.stat().st_size > 50_000

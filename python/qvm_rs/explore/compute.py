@@ -17,7 +17,7 @@ from ..analysis import comfort
 from ..api import simulate
 from ..control import clairvoyant
 from ..sweeps import sweep
-from .settings import DT_OUT, Settings
+from .settings import DT_OUT, Settings, options
 
 #: Plotted points per trace at most: longer traces keep each bucket's min and max.
 MAX_POINTS = 800
@@ -200,7 +200,9 @@ class Explorer:
         f, f_passive = float(design.objective), float(passive.objective)
         out: dict[str, Any] = {
             "success": bool(design.success), "message": str(design.message),
-            "f": f, "f_text": f"{f:.6g}", "f_passive": f_passive,
+            # A failed run's objective is of its partial trajectory: shown as n/a.
+            "f": f, "f_text": f"{f:.6g}" if design.success else "n/a", "f_passive": f_passive,
+            "f_passive_text": f"{f_passive:.6g}",
             "a_w": _a_w(s, design) if design.success else None,
             "a_w_passive": _a_w(s, passive),
             "panels": _panels(s, design, passive),
@@ -245,8 +247,8 @@ class Explorer:
             elif s.c_range is not None:
                 run.pop("c_min", None), run.pop("c_max", None)
                 n = int(most ** 0.5)
-                lo, hi = s.c_range[0] * 0.1, s.c_range[1] * 2.5
-                values = np.geomspace(lo, hi, n).tolist()
+                box = options()["damper_range"]
+                values = np.geomspace(box["lower"], box["upper"], n).tolist()
                 grid = [{"c_min": a, "c_max": b} for a in values for b in values if a <= b]
                 names = ["c_min", "c_max"]
             else:
@@ -259,7 +261,7 @@ class Explorer:
                     "points": {"a_w": x[finite].tolist(), "road_holding": y[finite].tolist()},
                     "front": {"a_w": x[keep].tolist(), "road_holding": y[keep].tolist(),
                               "params": [grid[i] for i in keep]},
-                    "failed": int((~finite).sum()), "size": len(grid)}
+                    "failed": int((~finite).sum()), "size": len(grid), "ran": int(finite.sum())}
 
         front = self._once(("front",) + s.front_key(), make)
         if isinstance(front, Exception):

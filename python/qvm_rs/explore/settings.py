@@ -32,6 +32,14 @@ ISO_CLASSES = ("A", "B", "C", "D", "E")
 #: The span of a vehicle slider, as factors of the parameter's Table 1 value.
 VEHICLE_SPAN = (0.5, 2.0)
 
+#: The span of the damper range's sliders, as factors of the default range's ends.
+RANGE_SPAN = (0.1, 2.5)
+
+
+def _round4(x: float) -> float:
+    """``x`` to four significant digits, as the page's sliders give values."""
+    return float(f"{x:.4g}")
+
 
 def _law_table() -> dict[str, dict[str, Any]]:
     return {law["name"]: law for law in laws()}
@@ -54,22 +62,42 @@ def options() -> dict[str, Any]:
         "default_system": _core.DEFAULT_SYSTEM,
         "laws": [{**law, "variable_damper": _variable_damper(law)} for law in laws()],
         "default_law": _core.DEFAULT_LAW,
-        "damper_range": {"c_min": c_min, "c_max": c_max,
-                         "lower": c_min * 0.1, "upper": c_max * 2.5, "unit": "N s/m"},
-        "vehicle": {model: [{"name": n, "default": getattr(vehicle, n),
-                             "lower": getattr(vehicle, n) * VEHICLE_SPAN[0],
-                             "upper": getattr(vehicle, n) * VEHICLE_SPAN[1]} for n in corner_keys(model)]
+        "damper_range": {"c_min": c_min, "c_max": c_max, "lower": _round4(c_min * RANGE_SPAN[0]),
+                         "upper": _round4(c_max * RANGE_SPAN[1]), "unit": "N s/m"},
+        "vehicle": {model: [{"name": n, "default": getattr(vehicle, n), **dict(zip(("lower", "upper"), _vehicle_span(n)))}
+                            for n in corner_keys(model)]
                     for model in EXPLORER_MODELS},
         "roads": {
             "kinds": ["double-bump", "iso8608"],
             "classes": list(ISO_CLASSES),
             "default_class": "C",
-            "speed": {"default": iso_params["speed"]["default"], "lower": iso_params["speed"]["span"][0],
-                      "upper": iso_params["speed"]["span"][1], "unit": "m/s"},
-            "length": {"default": ISO_LENGTH, "lower": 20.0, "upper": 300.0, "unit": "m"},
+            "speed": {"default": iso_params["speed"]["default"], "lower": SPEED[0], "upper": SPEED[1], "unit": "m/s"},
+            "length": {"default": ISO_LENGTH, "lower": LENGTH[0], "upper": LENGTH[1], "unit": "m"},
             "seed": {"default": int(iso_params["seed"]["default"])},
         },
     }
+
+
+def _iso_span(name: str) -> tuple[float, float]:
+    p = next(p for r in roads() if r["name"] == "iso8608" for p in r["parameters"] if p["name"] == name)
+    return p["span"]
+
+
+#: The ISO road's speed and length that the sliders span, m/s and m (the registry's speeds; the
+#: lengths up to 300 m, so that the road's bound and front take seconds).
+SPEED = _iso_span("speed")
+LENGTH = (20.0, 300.0)
+
+
+def _vehicle_span(name: str) -> tuple[float, float]:
+    value = getattr(_core.Vehicle(), name)
+    return _round4(value * VEHICLE_SPAN[0]), _round4(value * VEHICLE_SPAN[1])
+
+
+def _within(where: str, value: float, span: tuple[float, float]) -> float:
+    if not span[0] <= value <= span[1]:
+        raise ValueError(f"{where}: {value} is outside the explorer's range [{span[0]}, {span[1]}]")
+    return value
 
 
 def corner_keys(model: str) -> list[str]:
@@ -116,13 +144,15 @@ class Road:
             return Road()
         _unknown("road", d, ("kind", "class", "speed", "length", "seed"))
         seed = d.get("seed", 1)
+        if isinstance(seed, float) and seed.is_integer():
+            seed = int(seed)
         if isinstance(seed, bool) or not isinstance(seed, int):
             raise TypeError(f"road.seed: expected an integer, got {seed!r}")
         if seed < 0:
             raise ValueError(f"road.seed: expected a non-negative integer, got {seed}")
         return Road(kind, _choice("road.class", d.get("class", "C"), ISO_CLASSES),
-                    _number("road.speed", d.get("speed", 15.0)), _number("road.length", d.get("length", ISO_LENGTH)),
-                    seed)
+                    _within("road.speed", _number("road.speed", d.get("speed", 15.0)), SPEED),
+                    _within("road.length", _number("road.length", d.get("length", ISO_LENGTH)), LENGTH), seed)
 
     def build(self) -> Any:
         if self.kind == "double-bump":
@@ -195,13 +225,14 @@ class Settings:
                         raise ValueError(f"{k}: the variable damper's range does not apply to {system} {law_name}")
         else:
             for k in ("law", "params", "c_min", "c_max"):
-                if d.get(k):
+                if k in d and d[k] not in (None, {}):
                     raise ValueError(f"{k}: a {system} system has no control law")
             law_name = None
         vehicle = d.get("vehicle") or {}
         names = corner_keys(model)
         _unknown(f"vehicle of the {model}", vehicle, names)
-        vehicle_items = tuple((k, _number(f"vehicle.{k}", vehicle[k])) for k in names if k in vehicle)
+        vehicle_items = tuple((k, _within(f"vehicle.{k}", _number(f"vehicle.{k}", vehicle[k]), _vehicle_span(k)))
+                              for k in names if k in vehicle)
         _core.Vehicle(**dict(vehicle_items))  # refuses an invalid vehicle here, naming its field
         return Settings(model, system, law_name, tuple(sorted(params.items())), c_range, c_given,
                         Road.parse(d.get("road") or {}), vehicle_items)

@@ -29,7 +29,9 @@ function slider(parent, spec, onValue) {
   const start = log ? Math.max(spec.lower, spec.log_reference) : spec.lower;
   const first = log && spec.lower < start ? 1 : 0; // position 0 is the lower bound itself
   const clamp = (v) => Math.min(spec.upper, Math.max(spec.lower, v));
+  let home = null; // the default's position gives the default itself, exactly
   const toValue = (pos) => {
+    if (pos === home) return spec.value;
     if (!log) return clamp(sig(spec.lower + ((spec.upper - spec.lower) * pos) / STEPS));
     if (first && pos === 0) return spec.lower;
     const u = (pos - first) / (STEPS - first);
@@ -40,11 +42,12 @@ function slider(parent, spec, onValue) {
     if (v < start) return 0;
     return Math.round(first + ((Math.log(v) - Math.log(start)) / (Math.log(spec.upper) - Math.log(start))) * (STEPS - first));
   };
-  input.value = toPos(spec.value);
-  shown.textContent = fmt(spec.value);
+  home = toPos(spec.value);
+  input.value = home;
+  shown.textContent = String(spec.value);
   input.addEventListener("input", () => {
     const v = toValue(Number(input.value));
-    shown.textContent = fmt(v);
+    shown.textContent = String(v);
     onValue(v);
   });
   label.appendChild(shown);
@@ -114,7 +117,7 @@ function buildRoad() {
   showIso();
   $("road-kind").addEventListener("change", () => { showIso(); changed(); });
   $("road-class").addEventListener("change", changed);
-  $("road-seed").addEventListener("change", changed);
+  $("road-seed").addEventListener("input", changed);
 }
 
 function buildVehicle() {
@@ -129,6 +132,9 @@ function buildVehicle() {
   }
 }
 
+// The seed as typed: an integer, or what was typed for the server to refuse by name.
+const seedOf = (text) => (/^\s*\d+\s*$/.test(text) ? Number(text) : text.trim() === "" ? null : text);
+
 function settings() {
   const s = { model: $("model").value, system: $("system").value };
   if (hasLaw()) {
@@ -142,7 +148,7 @@ function settings() {
   if ($("road-kind").value === "iso8608") {
     const r = OPT.roads;
     s.road = { kind: "iso8608", class: $("road-class").value, speed: state.speed ?? r.speed.default,
-      length: state.length ?? r.length.default, seed: Number($("road-seed").value) };
+      length: state.length ?? r.length.default, seed: seedOf($("road-seed").value) };
   } else {
     s.road = { kind: "double-bump" };
   }
@@ -151,7 +157,7 @@ function settings() {
 }
 
 const COLORS = { design: "#1f77b4", passive: "#888" };
-const LEGEND = { orientation: "h", x: 1, xanchor: "right", y: 1.0, yanchor: "bottom", font: { size: 10 } };
+const LEGEND = { orientation: "h", x: 0, xanchor: "left", y: -0.06, yanchor: "top", font: { size: 10 } };
 
 let drawnPanels = "";
 
@@ -159,7 +165,7 @@ let drawnPanels = "";
 function drawPanels(out) {
   const n = out.panels.length;
   const traces = [];
-  const layout = { margin: { l: 60, r: 10, t: 30, b: 40 }, legend: LEGEND, uirevision: "keep", annotations: [],
+  const layout = { margin: { l: 60, r: 10, t: 30, b: 80 }, legend: LEGEND, uirevision: "keep", annotations: [],
     xaxis: { title: { text: "t (s)" }, anchor: "y" + n } };
   const named = new Set(); // each name once in the legend
   out.panels.forEach((panel, i) => {
@@ -193,14 +199,17 @@ function drawFront() {
   }
   drawnFront = frontData;
   const traces = [];
-  const layout = { title: { text: "Pareto front of the law", font: { size: 13 }, x: 0.02, xanchor: "left" }, margin: { l: 55, r: 10, t: 30, b: 35 },
+  const layout = { title: { text: "Pareto front of the law", font: { size: 13 }, x: 0.02, xanchor: "left" }, margin: { l: 55, r: 10, t: 30, b: 90 },
     xaxis: { title: { text: "a_w (m/s²)" } }, yaxis: { title: { text: "tire-load ratio" } },
     legend: LEGEND, uirevision: "keep", annotations: [] };
   if (frontData && frontData.points && frontData.points.a_w) {
-    traces.push({ x: frontData.points.a_w, y: frontData.points.road_holding, name: `sweep (${frontData.size} points)`,
-      type: "scatter", mode: "markers", marker: { size: 4, color: "#bbb" } });
+    const failed = frontData.failed ? `, ${frontData.failed} failed` : "";
+    traces.push({ x: frontData.points.a_w, y: frontData.points.road_holding, name: `sweep: ${frontData.ran} runs${failed}`,
+      type: "scatter", mode: "markers", marker: { size: 4, color: "#bbb" }, hoverinfo: "skip" });
+    const label = (p) => Object.entries(p).map(([k, v]) => `${k} = ${String(sig(v))}`).join("<br>");
     traces.push({ x: frontData.front.a_w, y: frontData.front.road_holding, name: "front", type: "scatter",
-      mode: "lines+markers", line: { color: "#2ca02c" }, marker: { size: 5 } });
+      mode: "lines+markers", line: { color: "#2ca02c" }, marker: { size: 6 },
+      text: frontData.front.params.map(label), hovertemplate: "%{text}<br>a_w %{x:.4g}, ratio %{y:.4g}<extra></extra>" });
   } else {
     const note = frontData ? frontData.note : "computing the front…";
     layout.annotations.push({ text: note, showarrow: false, xref: "paper", yref: "paper", x: 0.5, y: 0.5 });
@@ -217,6 +226,7 @@ function showGap() {
   if (!last) return;
   if (fStar === null) { $("gap").textContent = "…"; $("f-star").textContent = "…"; return; }
   if (typeof fStar === "string") { $("gap").textContent = "n/a"; $("f-star").textContent = fStar; return; }
+  if (!last.success) { $("gap").textContent = "n/a"; $("f-star").textContent = fmt(fStar); return; }
   const gap = (last.f_passive - last.f) / (last.f_passive - fStar);
   $("gap").textContent = `${(100 * gap).toPrecision(3)} %`;
   $("f-star").textContent = fmt(fStar);
@@ -261,13 +271,14 @@ async function render(out, body) {
   await drawPanels(out);
   document.body.dataset.lastPanelsMs = (performance.now() - t).toFixed(2);
   $("f").textContent = out.f_text;
-  $("f-passive").textContent = fmt(out.f_passive);
+  $("f-passive").textContent = out.f_passive_text;
   $("a-w").textContent = out.a_w_text;
   $("a-w-passive").textContent = fmt(out.a_w_passive);
   $("command").textContent = out.command;
   $("python").textContent = out.python;
   $("compute-ms").textContent = `${out.compute_ms.toFixed(1)} ms`;
-  $("error").textContent = out.success ? "" : `the run failed: ${out.message}`;
+  $("error").textContent = out.success ? "" : `the run failed, so its numbers are n/a: ${out.message}`;
+  $("views").classList.remove("stale");
   // The bound and the front take seconds: asked for once the settings rest, so that a vehicle
   // slider's sweep through its range does not start one per step.
   if (out.bound_key !== shownBound) {
@@ -311,7 +322,10 @@ async function send() {
       document.body.dataset.lastUpdateMs = ms.toFixed(2);
       document.body.dataset.updates = Number(document.body.dataset.updates) + 1;
     } catch (e) {
-      $("error").textContent = String(e.message);
+      // The settings shown are refused: the figures and numbers are the last accepted ones'.
+      $("error").textContent = `${e.message} (the views show the last settings that ran)`;
+      $("views").classList.add("stale");
+      for (const id of ["f", "a-w", "gap"]) $(id).textContent = "n/a";
       document.body.dataset.errors = Number(document.body.dataset.errors || 0) + 1;
     }
   } while (pending);
