@@ -32,6 +32,8 @@ CASES = [
      "vehicle": {"kt1": 70000.0}},
     {"system": "semi-active", "law": "sh-add", "c_min": 1200.0},
     {"system": "passive", "road": ISO},
+    # c_sh1 is the passive reference's only: the active run has no damper.
+    {"system": "active", "law": "skyhook", "vehicle": {"csh1": 4000.0, "ks1": 20000.0}},
 ]
 
 
@@ -64,6 +66,7 @@ def test_the_controls_offer_the_registries_bounds_and_defaults():
     ({"road": {"kind": "double-bump", "seed": 2}}, "road: seed does not apply"),
     ({"model": "full-car"}, "model: expected one of"),
     ({"speed": 3.0}, "settings: speed does not apply"),
+    ({"system": "active", "vehicle": {"ks": 60000.0}}, "vehicle.ks: neither the active run nor its passive reference"),
     ({"system": "semi-active", "law": "add", "c_min": 5000.0, "c_max": 4000.0}, "c_min <= c_max"),
     ({"system": "passive", "c_min": 0}, "c_min: a passive system has no control law"),
     ({"system": "passive", "law": ""}, "law: a passive system has no control law"),
@@ -101,6 +104,18 @@ def test_the_copied_call_and_command_give_the_shown_numbers(explorer, case):
     ours = r.seat_acceleration if case.get("model") == "half-car" else r.body_acceleration
     assert len(got[column]) == len(ours)
     np.testing.assert_allclose(got[column], ours, rtol=1e-5, atol=1e-6 * np.abs(ours).max())
+
+
+def test_a_key_only_the_passive_reference_reads_moves_only_it(explorer):
+    case = CASES[-1]
+    out = explorer.run(case)
+    assert "--csh1" not in out["command"] and "csh1" not in out["python"] and "--ks1 20000.0" in out["command"]
+    assert out["f"] == qvm_rs.objective("active", vehicle=qvm_rs.Vehicle(ks1=20000.0))
+    assert out["f_passive"] == qvm_rs.objective("passive", vehicle=qvm_rs.Vehicle(csh1=4000.0, ks1=20000.0))
+    # The sliders know it: what each system and law reads is the core's own list.
+    reads = options()["reads"]["quarter-car"]
+    assert "csh1" not in reads["active"]["skyhook"] and "csh1" in reads["passive"][""]
+    assert reads["passive-linear"][""] == ["ms", "mu", "csh", "ks", "kt"]
 
 
 def test_a_run_that_fails_shows_no_objective(explorer):
@@ -264,6 +279,8 @@ def test_in_a_browser_a_slider_shows_the_objective_of_its_settings(browser, serv
     # An untouched slider shows the value that runs, exactly; a refused setting leaves the
     # views marked as the last accepted ones', with no number.
     assert browser.find_element("id", "vehicle-ks-value").get_attribute("textContent") == "55227"
+    assert not browser.find_element("id", "vehicle-ks").is_enabled()  # no run here reads k_s
+    assert browser.find_element("id", "vehicle-ks1").is_enabled()
     Select(browser.find_element("id", "road-kind")).select_by_value("iso8608")
     _wait(browser, lambda d: _updates(d) > before + 6)
     errors = int(browser.find_element("tag name", "body").get_attribute("data-errors") or 0)

@@ -159,7 +159,7 @@ fn base_of(
 
 /// Checks every point without running any, and that every given law setting reaches one (a
 /// `ValueError` naming the first that fails): what a distributed sweep does before it sends
-/// its chunks.
+/// its chunks. Returns the vehicle keys the points' runs read.
 #[pyfunction]
 #[pyo3(signature = (config, names, columns, *, given=None, road=None))]
 pub fn sweep_check(
@@ -168,11 +168,9 @@ pub fn sweep_check(
     columns: Vec<Column>,
     given: Option<Given>,
     road: Option<Bound<'_, PyRoad>>,
-) -> PyResult<()> {
+) -> PyResult<Vec<&'static str>> {
     let base = base_of(&config, given, road.as_ref())?;
-    check(&base, &points_of_columns(names, columns)?)
-        .map(|_| ())
-        .map_err(value_error)
+    check(&base, &points_of_columns(names, columns)?).map_err(value_error)
 }
 
 /// Every point of the columns `names` (numbers or names, one value per point) from `config` (whose road `road`, if

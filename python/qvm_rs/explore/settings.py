@@ -4,9 +4,12 @@ out as the exact ``qvm-cli`` command and ``qvm_rs`` call."""
 
 from __future__ import annotations
 
+import functools
 import shlex
 from dataclasses import dataclass, field
 from typing import Any
+
+import numpy as np
 
 from .. import _core
 from ..api import MODELS, SYSTEMS
@@ -64,6 +67,12 @@ def options() -> dict[str, Any]:
         "default_law": _core.DEFAULT_LAW,
         "damper_range": {"c_min": c_min, "c_max": c_max, "lower": _round4(c_min * RANGE_SPAN[0]),
                          "upper": _round4(c_max * RANGE_SPAN[1]), "unit": "N s/m"},
+        # Which corner keys each run reads, by model, system and law ("" without one): a slider
+        # that neither the design's run nor its passive reference reads is not offered.
+        "reads": {model: {system: {name: list(reads(model, system, name or None)) for name in
+                                   ([law["name"] for law in laws() if system in law["systems"]]
+                                    if system in ("active", "semi-active") else [""])}
+                          for system in EXPLORER_SYSTEMS} for model in EXPLORER_MODELS},
         "vehicle": {model: [{"name": n, "default": getattr(vehicle, n), **dict(zip(("lower", "upper"), _vehicle_span(n)))}
                             for n in corner_keys(model)]
                     for model in EXPLORER_MODELS},
@@ -105,6 +114,21 @@ def corner_keys(model: str) -> list[str]:
     sprung mass, which is its body's (``mass``, ``a``, ``b``: a vehicle file's keys)."""
     names = list(_core.Vehicle().field_names())
     return [n for n in names if n != "ms"] if model == "half-car" else names
+
+
+@functools.lru_cache(maxsize=None)
+def reads(model: str, system: str, law: str | None) -> tuple[str, ...]:
+    """The corner keys that a run of ``system`` and ``law`` on ``model`` reads (the core's own
+    list, as a sweep checks its axes): a linear system reads the linear elements, an actuator no
+    damper, and so on."""
+    from ..sweeps import _base
+
+    run: dict[str, Any] = {"system": system, **({"law": law} if law else {})}
+    if model == "half-car":
+        run["vehicle"] = _core.HalfCar()
+    cfg, given, road = _base(run)
+    read = _core.sweep_check(cfg, ["alpha"], [np.array([_core.DEFAULT_ALPHA])], given=given, road=road)
+    return tuple(k for k in corner_keys(model) if k in read)
 
 
 def _number(where: str, value: Any) -> float:
@@ -233,17 +257,29 @@ class Settings:
         _unknown(f"vehicle of the {model}", vehicle, names)
         vehicle_items = tuple((k, _within(f"vehicle.{k}", _number(f"vehicle.{k}", vehicle[k]), _vehicle_span(k)))
                               for k in names if k in vehicle)
+        read = set(reads(model, system, law_name)) | set(reads(model, "passive", None))
+        for k, _ in vehicle_items:
+            if k not in read:
+                raise ValueError(f"vehicle.{k}: neither the {system} run nor its passive reference reads it "
+                                 f"(they read {', '.join(k for k in names if k in read)})")
         _core.Vehicle(**dict(vehicle_items))  # refuses an invalid vehicle here, naming its field
         return Settings(model, system, law_name, tuple(sorted(params.items())), c_range, c_given,
                         Road.parse(d.get("road") or {}), vehicle_items)
 
     # The run.
 
-    def vehicle_object(self) -> Any:
+    def read_vehicle(self) -> tuple[tuple[str, float], ...]:
+        """The vehicle keys given that this run reads (the others apply to its passive
+        reference)."""
+        read = reads(self.model, self.system, self.law)
+        return tuple((k, v) for k, v in self.vehicle if k in read)
+
+    def vehicle_object(self, items: tuple[tuple[str, float], ...] | None = None) -> Any:
+        """The vehicle of ``items`` (every key given by default), at every corner."""
+        corner = dict(self.vehicle if items is None else items)
         if self.model == "half-car":
-            corner = dict(self.vehicle)
             return _core.HalfCar(front=corner, rear=corner) if corner else _core.HalfCar()
-        return _core.Vehicle(**dict(self.vehicle)) if self.vehicle else None
+        return _core.Vehicle(**corner) if corner else None
 
     def law_keywords(self) -> dict[str, Any]:
         """The keywords of the law, its parameters and the damper range's ends, as given (the
@@ -265,7 +301,7 @@ class Settings:
         road = self.road.build()
         if road is not None:
             kw["road"] = road
-        vehicle = self.vehicle_object()
+        vehicle = self.vehicle_object(self.read_vehicle())
         if vehicle is not None:
             kw["vehicle"] = vehicle
         kw["dt_out"] = DT_OUT
@@ -300,12 +336,13 @@ class Settings:
         road = self.road.python()
         if road is not None:
             args.append(f"road={road}")
-        if self.vehicle:
+        items = self.read_vehicle()
+        if items:
             if self.model == "half-car":
-                corner = repr(dict(self.vehicle))
+                corner = repr(dict(items))
                 args.append(f"vehicle=qvm_rs.HalfCar(front={corner}, rear={corner})")
             else:
-                args.append("vehicle=qvm_rs.Vehicle(" + ", ".join(f"{k}={v!r}" for k, v in self.vehicle) + ")")
+                args.append("vehicle=qvm_rs.Vehicle(" + ", ".join(f"{k}={v!r}" for k, v in items) + ")")
         args.append(f"dt_out={DT_OUT!r}")
         return "import qvm_rs\nr = qvm_rs.simulate(" + ", ".join(args) + ")"
 
@@ -318,7 +355,7 @@ class Settings:
         for k, v in self.law_keywords().items():
             words += [f"--{k.replace('_', '-')}", v if isinstance(v, str) else repr(v)]
         words += self.road.flags()
-        for k, v in self.vehicle:
+        for k, v in self.read_vehicle():
             words += [f"--{k}", repr(v)]
         words += ["--dt-out", repr(DT_OUT)]
         return shlex.join(words)

@@ -50,7 +50,11 @@ function slider(parent, spec, onValue) {
     shown.textContent = String(v);
     onValue(v);
   });
-  label.appendChild(shown);
+  const note = document.createElement("span");
+  note.className = "reads";
+  label.append(note, shown);
+  // Back to the default (its position, its exact value), as when the run stops reading it.
+  input.addEventListener("reset", () => { input.value = home; shown.textContent = String(spec.value); });
   div.append(label, input);
   parent.appendChild(div);
 }
@@ -129,6 +133,30 @@ function buildVehicle() {
       state.vehicle[p.name] = v;
       changed();
     });
+  }
+  markVehicle();
+}
+
+// The keys the design's run reads, and its passive reference's: a slider that neither reads
+// is disabled and back at its default, one only the reference reads says so.
+function markVehicle() {
+  const byModel = OPT.reads[$("model").value];
+  const design = byModel[$("system").value][hasLaw() ? $("law").value : ""];
+  const passive = byModel.passive[""];
+  for (const p of OPT.vehicle[$("model").value]) {
+    const input = $("vehicle-" + p.name);
+    if (!input) continue;
+    const row = input.parentElement;
+    const read = design.includes(p.name), reference = passive.includes(p.name);
+    input.disabled = !read && !reference;
+    row.classList.toggle("unread", input.disabled);
+    row.title = read ? "" : reference ? "read by the passive reference only: this system does not use it"
+      : "neither this system nor the passive reference reads it";
+    if (input.disabled && p.name in state.vehicle) {
+      delete state.vehicle[p.name];
+      input.dispatchEvent(new Event("reset"));
+    }
+    row.querySelector(".reads").textContent = read ? "" : reference ? " (passive only)" : " (not read)";
   }
 }
 
@@ -355,8 +383,8 @@ async function init() {
   buildRoad();
   buildVehicle();
   $("model").addEventListener("change", () => { buildVehicle(); changed(); });
-  $("system").addEventListener("change", () => { buildLaws(); changed(); });
-  $("law").addEventListener("change", () => { buildLawParams(); changed(); });
+  $("system").addEventListener("change", () => { buildLaws(); markVehicle(); changed(); });
+  $("law").addEventListener("change", () => { buildLawParams(); markVehicle(); changed(); });
   copier("copy-command", "command");
   copier("copy-python", "python");
   changed();
