@@ -116,7 +116,7 @@ def corner_keys(model: str) -> list[str]:
     return [n for n in names if n != "ms"] if model == "half-car" else names
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def reads(model: str, system: str, law: str | None) -> tuple[str, ...]:
     """The corner keys that a run of ``system`` and ``law`` on ``model`` reads (the core's own
     list, as a sweep checks its axes): a linear system reads the linear elements, an actuator no
