@@ -9,6 +9,7 @@ import io
 import json
 import os
 import shlex
+import shutil
 import subprocess
 import sys
 import time
@@ -51,6 +52,9 @@ def test_the_controls_offer_the_registries_bounds_and_defaults():
     v = qvm_rs.Vehicle()
     assert [p["name"] for p in o["vehicle"]["quarter-car"]] == list(v.field_names())
     assert all(p["default"] == getattr(v, p["name"]) for p in o["vehicle"]["quarter-car"])
+    # Each slider's unit is the core's (the spring's cubic part in N/m³, as Eq. 12 makes it).
+    units = {p["name"]: p["unit"] for p in o["vehicle"]["quarter-car"]}
+    assert units == dict(qvm_rs.Vehicle.units()) and units["ks2"] == "N/m³" and units["csh2"] == "N s²/m²"
     # A half car's sprung mass is its body's: no corner slider sets it.
     assert "ms" not in [p["name"] for p in o["vehicle"]["half-car"]]
 
@@ -213,9 +217,12 @@ def test_the_server_answers_on_loopback_and_refuses_bad_settings_with_400(served
 
 
 def test_the_launcher_refuses_a_bad_port():
-    r = subprocess.run([sys.executable, "-m", "qvm_rs.explore", "--port", "70000"], capture_output=True, text=True,
-                       check=False)
-    assert r.returncode == 2 and "--port: 70000 is not a port" in r.stderr
+    # As a module, and as the installed script.
+    script = shutil.which("qvm-explore", path=str(Path(sys.executable).parent))
+    assert script, "the qvm-explore script is not installed beside the interpreter"
+    for launcher in ([sys.executable, "-m", "qvm_rs.explore"], [script]):
+        r = subprocess.run([*launcher, "--port", "70000"], capture_output=True, text=True, check=False)
+        assert r.returncode == 2 and "--port: 70000 is not a port" in r.stderr
 
 
 # In a real browser.

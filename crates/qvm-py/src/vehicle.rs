@@ -67,6 +67,15 @@ impl PyVehicle {
         Vehicle::field_names().to_vec()
     }
 
+    /// Each parameter's unit, by name, in Table 1 order (`{"ms": "kg", ...}`).
+    #[staticmethod]
+    fn units() -> Vec<(&'static str, &'static str)> {
+        Vehicle::field_names()
+            .iter()
+            .map(|n| (*n, Vehicle::unit(n).unwrap_or("")))
+            .collect()
+    }
+
     /// The parameters as a dict.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);

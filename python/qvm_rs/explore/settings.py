@@ -73,7 +73,8 @@ def options() -> dict[str, Any]:
                                    ([law["name"] for law in laws() if system in law["systems"]]
                                     if system in ("active", "semi-active") else [""])}
                           for system in EXPLORER_SYSTEMS} for model in EXPLORER_MODELS},
-        "vehicle": {model: [{"name": n, "default": getattr(vehicle, n), **dict(zip(("lower", "upper"), _vehicle_span(n)))}
+        "vehicle": {model: [{"name": n, "default": getattr(vehicle, n), "unit": dict(_core.Vehicle.units())[n],
+                             **dict(zip(("lower", "upper"), _vehicle_span(n)))}
                             for n in corner_keys(model)]
                     for model in EXPLORER_MODELS},
         "roads": {
