@@ -283,6 +283,9 @@ def test_in_a_browser_a_slider_shows_the_objective_of_its_settings(browser, serv
     bu = float(_text(browser, "param-bu-value"))
     assert _text(browser, "f") == f"{qvm_rs.objective('active', model='half-car', bs=bs, bu=bu):.6g}"
     _wait(browser, lambda d: int(d.find_element("tag name", "body").get_attribute("data-fronts") or 0) >= 2)
+    # The page has logged no error so far (a refused setting below logs its 400).
+    severe = [e["message"] for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+    assert not severe, severe
     # An untouched slider shows the value that runs, exactly; a refused setting leaves the
     # views marked as the last accepted ones', with no number.
     assert browser.find_element("id", "vehicle-ks-value").get_attribute("textContent") == "55227"
