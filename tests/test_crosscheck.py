@@ -99,15 +99,15 @@ def test_the_linear_plant_is_the_tangent_written_out(system, reference):
         qvm_rs.simulate(system, plant="rigid")
 
 
-def rk4_semi_active(bs, bu, h, t_end, every):
+def rk4_semi_active(bs, bu, h, t_end, every, c1=C1):
     """Fixed-step RK4 that applies the on-off rule at every stage (it chatters on sliding
-    phases, averaging to the Filippov solution as h -> 0)."""
+    phases, averaging to the Filippov solution as h -> 0); ``c1`` is the damper's c_sh1."""
 
     def f(t, zs, zu, vs, vu):
         d, v, de = zs - zu, vs - vu, zu - road(t)
         fs = K1 * d + K2 * d * d * d
         ft = de * (T1 + de * (T2 - T3 * de))
-        fsh = C1 * v + C2 * v * abs(v)
+        fsh = c1 * v + C2 * v * abs(v)
         fa = -bs * vs + bu * vu
         body = fa if fa * fsh <= 0 else -fsh
         return vs, vu, (-fs + body) / MS, (fs - body - ft) / MU
@@ -143,6 +143,23 @@ def test_semi_active_matches_a_chattering_fixed_step_reference():
     assert rel_err(r.body_displacement, ref[:, 1]) < 2e-4
     assert rel_err(r.body_velocity, ref[:, 3]) < 2e-4
     assert rel_err(r.wheel_velocity, ref[:, 4]) < 2e-3
+
+
+def test_the_paper_device_leaves_rest_where_its_two_forces_agree():
+    # With b_u = 0 at rest both factors of the rule (F_a = -b_s z_s', v) start from zero, where
+    # the ON and OFF forces agree; the probe just after the bump's start cannot tell the modes
+    # apart, which ended in Zeno at t = 0.5 before (c_sh1 = 8000). The run leaves rest OFF and
+    # matches the chattering reference as the paper's own gains do.
+    h, every = 1e-5, 100
+    ref = rk4_semi_active(5000.0, 0.0, h, 4.0, every, c1=8000.0)
+    r = qvm_rs.simulate("semi-active", bs=5000.0, bu=0.0, vehicle=qvm_rs.Vehicle(csh1=8000.0), rtol=1e-9,
+                        atol=1e-12, dt_out=h * every)
+    assert r.success and r.slides > 0
+    assert rel_err(r.body_displacement, ref[:, 1]) < 2e-4
+    assert rel_err(r.body_velocity, ref[:, 3]) < 2e-4
+    assert rel_err(r.wheel_velocity, ref[:, 4]) < 2e-3
+    # At the default tolerance too.
+    assert qvm_rs.simulate("semi-active", bs=5000.0, bu=0.0, vehicle=qvm_rs.Vehicle(csh1=8000.0)).success
 
 
 def test_step_counts_equal_scipy_live():

@@ -253,8 +253,8 @@ def test_the_clis_grid_and_sweep_take_the_table_as_pythons_do(tmp_path):
     f_cli = [float(line.split(",")[1]) for line in out[1:]]
     r = qvm_rs.sweep({"bs": [500, 2500]}, ["f"], system="semi-active", damper_table=(VELOCITY, FORCE))
     assert f_cli == list(r.metrics["f"])
-    # A softer damper: with the knee's 8000 N s/m near v = 0 the OFF state Zenos at (5000, 0), as
-    # Table 1's damper does with c_sh1 = 8000 (a failure the grid reports, exit 1).
+    # A softer damper, whose knee's 8000 N s/m near v = 0 makes (5000, 0) leave rest where the
+    # ON and OFF forces agree (as Table 1's damper does with c_sh1 = 8000): every cell runs.
     soft = [0.5 * f for f in FORCE]
     path.write_text("velocity_m_s,force_N\n" + "".join(f"{v},{f}\n" for v, f in zip(VELOCITY, soft)))
     out = subprocess.run([_cli(), "landscape", "--system", "semi-active", "--bs-steps", "2", "--bu-steps", "2",
@@ -262,3 +262,4 @@ def test_the_clis_grid_and_sweep_take_the_table_as_pythons_do(tmp_path):
     grid = qvm_rs.objective_grid("semi-active", [0.0, 5000.0], [0.0, 2800.0], damper_table=(VELOCITY, soft))
     cells = {(float(b), float(u)): float(f) for b, u, f in (line.split(",") for line in out[1:])}
     assert cells[(0.0, 2800.0)] == grid[0, 1] != qvm_rs.objective_grid("semi-active", [0.0], [2800.0])[0, 0]
+    assert np.all(np.isfinite(grid)) and cells[(5000.0, 0.0)] == grid[1, 0]

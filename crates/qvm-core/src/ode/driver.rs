@@ -324,7 +324,8 @@ impl<const N: usize, M: Copy + PartialEq + std::fmt::Debug> Run<N, M> {
             k,
             dense: std::cell::OnceCell::new(),
         };
-        let event = earliest_guard_crossing(sys, &step, self.mode);
+        let grace = std::mem::take(&mut self.zeno.grace);
+        let event = earliest_guard_crossing(sys, &step, self.mode, grace);
         let t_reached = event.map_or(trial.t_new, |(te, _)| te);
         // Samples on (t, t_reached], or (t, te) before an event: a sample at the event's
         // instant shows the mode that begins there (a sampled controller's new force).
@@ -391,12 +392,18 @@ impl<const N: usize, M: Copy + PartialEq + std::fmt::Debug> Run<N, M> {
             (self.t, self.y) = (te, y_event);
             return false;
         }
+        // The mode after the crossing, read just after it; where restarts pile up there, the
+        // fields of the modes agree to rounding and only the trial step's end tells them apart.
+        let unresolved = te <= t && self.zeno.unresolved();
         let probe = if te > t {
             y_event
+        } else if unresolved {
+            step.y_new
         } else {
             step.dense(t + step.h / 16.0)
         };
         let new_mode = sys.transition(te, &probe, mode, which);
+        self.zeno.grace = unresolved;
         self.transitions.push(Transition {
             t: te,
             from: mode,

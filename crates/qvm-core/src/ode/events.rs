@@ -8,6 +8,10 @@ use super::{Crossing, OdeSystem};
 /// Consecutive zero-length restarts after which a run is declared Zeno.
 const MAX_ZERO_LENGTH_EVENTS: usize = 64;
 
+/// Zero-length restarts at one instant after which the mode is decided at the end of the trial
+/// step instead of just after the instant ([`ZenoGuard::unresolved`]).
+const UNRESOLVED_RESTARTS: usize = 4;
+
 /// Locate where `g` turns negative in `(a, b]`, given `g(a) >= 0 > g(b)`; returns the right end
 /// of the final bracket, where `g < 0` strictly (a point just past the crossing, so that the
 /// transition sees the guard failed even where it rounds to zero at the root).
@@ -153,6 +157,7 @@ pub(super) fn earliest_guard_crossing<S: OdeSystem<N>, const N: usize>(
     sys: &S,
     step: &Interpolant<'_, N>,
     mode: S::Mode,
+    grace: bool,
 ) -> Option<(f64, S::Guard)> {
     let (t, y, h, t_new) = (step.t_old, &step.y_old, step.h, step.t_new);
     let mut event: Option<(f64, S::Guard)> = None;
@@ -229,6 +234,13 @@ pub(super) fn earliest_guard_crossing<S: OdeSystem<N>, const N: usize>(
                 };
                 let te = match left {
                     Some((a, ga)) => locate(a, ga, tau, g_tau, &mut g),
+                    // At rounding level from the step's start, after restarts that could not
+                    // tell the modes apart: not a crossing (the mode was chosen at the step's end).
+                    None if grace => {
+                        before = Some(prev);
+                        prev = (tau, g_tau);
+                        continue;
+                    }
                     None => prev.0,
                 };
                 if event.is_none_or(|(best, _)| te < best) {
@@ -347,6 +359,9 @@ impl MonitorTracker {
 #[derive(Default)]
 pub(super) struct ZenoGuard {
     zero_length_restarts: usize,
+    /// The next step ignores a guard that starts at zero and is negative from its start: set
+    /// after restarts that pile up where the modes' fields agree to rounding.
+    pub(super) grace: bool,
 }
 
 impl ZenoGuard {
@@ -359,6 +374,12 @@ impl ZenoGuard {
             self.zero_length_restarts = 0;
             false
         }
+    }
+
+    /// Whether the zero-length restarts at this instant have gone on long enough to show that
+    /// the probe just after it cannot tell the modes apart.
+    pub(super) fn unresolved(&self) -> bool {
+        self.zero_length_restarts >= UNRESOLVED_RESTARTS
     }
 
     /// Records a step completed without an event.
