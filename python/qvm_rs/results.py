@@ -253,6 +253,18 @@ class SimulationResult:
         )
 
 
+
+def _travel_text(limit: Any) -> str:
+    """An optimum's travel limit in a repr: ``none``, one limit, or each side's
+    (``(compression, extension)``, a side None where it is free)."""
+    if limit is None:
+        return "none"
+    if isinstance(limit, tuple):
+        sides = zip(("compression", "extension"), limit)
+        return ", ".join(f"{side} {'free' if v is None else f'{v:.4g} m'}" for side, v in sides)
+    return f"{limit:.4g} m"
+
+
 @dataclass(frozen=True)
 class OptimizeResult:
     """A Hooke-Jeeves search, scipy-style (:func:`optimize` returns it).
@@ -401,7 +413,7 @@ class SemiActiveOptimumResult:
     body_acceleration: np.ndarray = field(default=None)
 
     def __repr__(self) -> str:
-        limit = "none" if self.travel_limit is None else f"{self.travel_limit:.4g} m"
+        limit = _travel_text(self.travel_limit)
         return (f"SemiActiveOptimumResult(f={self.f:.6g}, c in [{self.c_min:.5g}, {self.c_max:.5g}] N s/m, "
                 f"intervals={self.damping.size}, travel_limit={limit}, best_start={self.best_start!r}, "
                 f"linear_replay_f={self.linear_replay['f']:.6g}, halved_f={self.halved_f})")
@@ -487,7 +499,7 @@ class ClairvoyantResult:
     body_acceleration: np.ndarray = field(default=None)
 
     def __repr__(self) -> str:
-        limit = "none" if self.travel_limit is None else f"{self.travel_limit:.4g} m"
+        limit = _travel_text(self.travel_limit)
         return (f"ClairvoyantResult(f_star={self.f_star:.6g}, intervals={self.force.size}, travel_limit={limit}, "
                 f"linear_replay_f={self.linear_replay['f']:.6g}, nonlinear_replay_f={self.nonlinear_replay['f']:.6g})")
 
@@ -604,7 +616,7 @@ class ModelOptimumResult:
         return list(self._d)
 
     def __repr__(self) -> str:
-        limit = "none" if self.travel_limit is None else f"{self.travel_limit:.4g} m"
+        limit = _travel_text(self.travel_limit)
         return (f"ModelOptimumResult(f_star={self.f_star:.6g}, intervals={self.t.size - 1}, travel_limit={limit}, "
                 f"replay_f={self.replay_f:.6g})")
 

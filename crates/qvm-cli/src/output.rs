@@ -42,15 +42,16 @@ pub fn fmt_f64(v: f64) -> String {
 }
 
 /// An optimum's travel bounds in a summary: the limit of a symmetric rattle space, `none`, or
-/// the range `lowest..highest` of `z_s - z_u` (`-0.03..0.05`; an unlimited side is `inf`).
+/// each side's, in Python's order (`compression:0.03,extension:0.05`; a free side is `inf`).
 pub fn fmt_travel(b: &qvm_core::analysis::clairvoyant::TravelBounds) -> String {
+    let side = |l: Option<f64>| l.map_or("inf".into(), fmt_f64);
     match (b.symmetric_limit(), b.any()) {
         (Some(l), _) => fmt_f64(l),
         (None, false) => "none".into(),
         (None, true) => format!(
-            "{}..{}",
-            b.compression.map_or("-inf".into(), |c| fmt_f64(-c)),
-            b.extension.map_or("inf".into(), fmt_f64)
+            "compression:{},extension:{}",
+            side(b.compression),
+            side(b.extension)
         ),
     }
 }

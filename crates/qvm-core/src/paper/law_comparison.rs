@@ -87,6 +87,7 @@ impl LawComparison {
             rms_body_acceleration: (acc.iter().map(|x| x * x).sum::<f64>() / n as f64).sqrt(),
             peak_dynamic_tire_force: peak(&mut o.states.iter().map(|x| vehicle.kt1 * x[2])),
             max_travel: peak(&mut o.states.iter().map(|x| x[0])),
+            stop_contacts: 0,
             min_contact_force: o
                 .states
                 .iter()
@@ -106,6 +107,7 @@ impl LawComparison {
                     .fold(f64::INFINITY, f64::min),
                 peak_force: peak(&mut o.force.iter().copied()),
                 static_load: vehicle.static_tire_load(),
+                stop_contacts: 0,
             }),
             feasible: true,
             note: format!(
@@ -156,6 +158,7 @@ impl LawComparison {
             rms_body_acceleration: (acc.iter().map(|x| x * x).sum::<f64>() / n as f64).sqrt(),
             peak_dynamic_tire_force: peak(&mut o.states.iter().map(|x| vehicle.kt1 * x[2])),
             max_travel: travel,
+            stop_contacts: 0,
             min_contact_force: contact,
             peak_device_force: peak(&mut force.iter().copied()),
             dissipated: -power.iter().filter(|p| **p < 0.0).sum::<f64>() * h,
@@ -167,6 +170,7 @@ impl LawComparison {
                 min_contact_force: contact,
                 peak_force: peak(&mut force.iter().copied()),
                 static_load: vehicle.static_tire_load(),
+                stop_contacts: 0,
             }),
             feasible: o.violation <= crate::analysis::clairvoyant::semi_active::TOLERANCE,
             note: format!(
@@ -333,10 +337,8 @@ pub fn compare_laws(
         // No row claims more than the bound without saying why it can.
         if r.gap_closed > 1.0 {
             let why = match r.plant {
-                _ if limits.travel.is_none()
-                    && optimum.travel_limit.tightest().is_some_and(|l| r.max_travel > l) =>
-                {
-                    "below the active optimum f*, which keeps inside the end stops' free travel that this law's run passes"
+                _ if limits.travel.is_none() && optimum.travel_limit.any() && r.stop_contacts > 0 => {
+                    "below the active optimum f*, which keeps inside the end stops' free travel, while this law's run meets the stops"
                 }
                 Plant::Linear => "below the active optimum f*, which bounds every feasible law on this plant: the limits do not hold here",
                 Plant::NonLinear => "below the active optimum f*, which is a bound on the linear plant only",

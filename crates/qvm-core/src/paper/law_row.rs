@@ -63,6 +63,8 @@ pub struct LawRow {
     pub peak_dynamic_tire_force: f64,
     /// Largest suspension travel, m.
     pub max_travel: f64,
+    /// Engagements of the end stops in the row's run (0 without stops).
+    pub stop_contacts: usize,
     /// Smallest contact force `F_z`, N.
     pub min_contact_force: f64,
     /// Largest device force `|D|`, N.
@@ -101,6 +103,7 @@ impl LawRow {
             rms_body_acceleration: f64::NAN,
             peak_dynamic_tire_force: f64::NAN,
             max_travel: f64::NAN,
+            stop_contacts: 0,
             min_contact_force: f64::NAN,
             peak_device_force: f64::NAN,
             dissipated: f64::NAN,
@@ -184,6 +187,7 @@ pub(super) fn row(
         rms_body_acceleration: rms,
         peak_dynamic_tire_force: peak(|x| x.tire_force),
         max_travel: m.peak_travel,
+        stop_contacts: m.stop_contacts,
         min_contact_force: m.min_contact_force,
         peak_device_force: m.peak_force,
         dissipated: effort.dissipated,

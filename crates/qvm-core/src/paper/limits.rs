@@ -30,6 +30,8 @@ pub struct Measure {
     pub peak_force: f64,
     /// The static tire load, N (the scale of the contact violation).
     pub static_load: f64,
+    /// Engagements of the end stops, summed over both and every corner (0 without stops).
+    pub stop_contacts: usize,
 }
 
 impl Measure {
@@ -41,6 +43,7 @@ impl Measure {
             min_contact_force: f64::NAN,
             peak_force: f64::NAN,
             static_load: f64::NAN,
+            stop_contacts: 0,
         }
     }
 
@@ -57,6 +60,7 @@ impl Measure {
                 .fold(f64::INFINITY, f64::min),
             peak_force: peak(|x| x.device_force),
             static_load,
+            stop_contacts: run.summary.stops.contacts(),
         }
     }
 }

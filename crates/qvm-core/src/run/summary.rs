@@ -220,6 +220,13 @@ pub struct StopReport {
     pub rebound: StopContacts,
 }
 
+impl StopReport {
+    /// Engagements of either stop.
+    pub fn contacts(&self) -> usize {
+        self.bump.episodes + self.rebound.episodes
+    }
+}
+
 /// Everything a run reports besides its samples.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunSummary {

@@ -278,7 +278,7 @@ pub fn optimum(model: &dyn VehicleModel, limits: &OptimumLimits) -> Result<Model
             "travel_limit",
             l,
             &format!(
-                "is held only at the optimum's nodes, {} s apart, by forces that chatter between them: replayed with the roads eight times finer its travel reaches {} m in {side}; the limit is too tight for this road: loosen travel_limit",
+                "is held only at the optimum's nodes, {} s apart, by forces that chatter between them: replayed with the roads eight times finer its travel reaches {} m in {side}; the limit is too tight for this road: loosen travel_limit (or, where end stops set it, widen their gaps)",
                 crate::error::readable(h),
                 crate::error::readable(reached)
             ),

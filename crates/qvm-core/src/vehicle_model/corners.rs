@@ -72,6 +72,7 @@ pub(super) fn measure_over<'a, const C: usize>(
         min_contact_force,
         peak_force,
         static_load,
+        stop_contacts: summaries.iter().map(|a| a.stops.contacts()).sum(),
     }
 }
 

@@ -142,7 +142,7 @@ pub fn compare_laws(
         limits: run_limits,
         f_passive: passive.f,
         f_star: optimum.f_star,
-        stops_gap: optimum.travel_limit.tightest().filter(|_| !rows_limited),
+        inside_stops: !rows_limited && optimum.travel_limit.any(),
     };
     let pairs = law_pairs_of(limits.laws.as_deref());
     let tune = |&(info, system): &(&'static LawInfo, SystemKind)| {
@@ -186,9 +186,9 @@ pub fn compare_laws(
 pub struct Reference {
     /// The limits, the travel limit resolved.
     pub limits: RunLimits,
-    /// The end stops' free travel the bound keeps inside, where stops set the rattle space: the
-    /// smaller gap, m.
-    pub stops_gap: Option<f64>,
+    /// Whether end stops set the rattle space: the bound keeps inside their free travel, and
+    /// the rows meet the stops.
+    pub inside_stops: bool,
     /// Passive's objective on the same road.
     pub f_passive: f64,
     /// The clairvoyant optimum's `f*` under the same limits.
@@ -242,13 +242,10 @@ pub fn law_row(
                 "",
             );
             if row.gap_closed > 1.0 {
-                let past_the_stops = reference.limits.travel.is_none()
-                    && reference
-                        .stops_gap
-                        .is_some_and(|l| row.measure.peak_travel > l);
+                let past_the_stops = reference.inside_stops && row.measure.stop_contacts > 0;
                 ModelLawRow {
                     note: if past_the_stops {
-                        "below the active optimum f*, which keeps inside the end stops' free travel that this law's run passes"
+                        "below the active optimum f*, which keeps inside the end stops' free travel, while this law's run meets the stops"
                     } else {
                         "below the active optimum f*, which is a bound on the linear plant only"
                     }
@@ -340,5 +337,6 @@ fn optimum_measure(model: &dyn VehicleModel, o: &ModelOptimum) -> Measure {
             .static_loads()
             .into_iter()
             .fold(f64::INFINITY, f64::min),
+        stop_contacts: 0,
     }
 }

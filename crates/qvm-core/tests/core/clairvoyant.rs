@@ -222,4 +222,13 @@ fn the_semi_active_optimum_keeps_each_side_of_the_travel() {
     let tol = 1.0 + 1e-5;
     assert!(lo_r >= -sides.compression.unwrap() * tol && hi_r <= sides.extension.unwrap() * tol);
     assert!(r.violation <= 1e-6 && r.travel_limit == sides);
+    // One side alone: it keeps that side, and the free side lets it do at least as well.
+    let compression = TravelBounds {
+        extension: None,
+        ..sides
+    };
+    let one = solve(TravelLimit::Sides(compression));
+    let (lo_1, _) = travel_range(&one.states);
+    assert!(lo_1 >= -sides.compression.unwrap() * tol && one.violation <= 1e-6);
+    assert!(one.f <= r.f * (1.0 + 1e-6), "{} > {}", one.f, r.f);
 }

@@ -487,6 +487,7 @@ impl qvm_core::vehicle_model::VehicleModel for Bouncer {
             min_contact_force: self.m * 9.81 - force,
             peak_force: force,
             static_load: self.m * 9.81,
+            stop_contacts: 0,
         })
     }
     fn passive_travel(&self, _dt_out: f64) -> qvm_core::Result<f64> {
@@ -617,7 +618,7 @@ fn a_vehicle_model_from_outside_the_core_runs_through_the_door() {
         },
         f_passive: model.objective_at(&start).unwrap().0,
         f_star: 0.0,
-        stops_gap: None,
+        inside_stops: false,
     };
     let tuned = law_row(
         &model,

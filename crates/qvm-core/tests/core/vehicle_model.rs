@@ -386,7 +386,7 @@ fn the_half_cars_law_comparison_is_its_quarter_cars_at_dynamic_index_one() {
         },
         f_passive,
         f_star,
-        stops_gap: None,
+        inside_stops: false,
     };
     let skyhook = LawSpec::default().info;
     let opts = HookeJeevesOptions::default();

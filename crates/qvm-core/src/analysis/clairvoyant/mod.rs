@@ -78,7 +78,7 @@ fn check_replay(
             "travel_limit",
             l,
             &format!(
-                "is held only at the optimum's nodes, {} s apart, by forces that chatter between them: replayed through the adaptive solver its travel reaches {} m in {side} (f = {}); the limit is too tight for this road: loosen travel_limit",
+                "is held only at the optimum's nodes, {} s apart, by forces that chatter between them: replayed through the adaptive solver its travel reaches {} m in {side} (f = {}); the limit is too tight for this road: loosen travel_limit (or, where end stops set it, widen their gaps)",
                 crate::error::readable(h),
                 crate::error::readable(reached),
                 crate::error::readable(run.f)

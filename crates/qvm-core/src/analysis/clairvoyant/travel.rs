@@ -65,12 +65,25 @@ impl TravelBounds {
     }
 
     /// The relative excess `g <= 0` of the travel `x` over the limit of the side it lies on,
-    /// with `dg/dx` (`None` where that side is unlimited).
+    /// with `dg/dx`. On a free side it is the other side's, at most -1 there, so that `g` is
+    /// continuous through `x = 0` (`None` where both sides are free).
+    ///
+    /// ```
+    /// use qvm_core::analysis::clairvoyant::TravelBounds;
+    /// let b = TravelBounds { compression: Some(0.02), extension: None };
+    /// assert_eq!(b.excess(-0.03), Some((0.5, -50.0))); // half past the compression limit
+    /// let (above, below) = (b.excess(1e-12).unwrap().0, b.excess(-1e-12).unwrap().0);
+    /// assert!((above - below).abs() < 1e-9); // continuous through 0
+    /// assert!(b.excess(0.5).unwrap().0 < -1.0); // the free side never binds
+    /// assert_eq!(TravelBounds::UNLIMITED.excess(0.1), None);
+    /// ```
     pub fn excess(&self, x: f64) -> Option<(f64, f64)> {
+        let extension = self.extension.map(|e| (x / e - 1.0, 1.0 / e));
+        let compression = self.compression.map(|c| (-x / c - 1.0, -1.0 / c));
         if x >= 0.0 {
-            self.extension.map(|e| (x / e - 1.0, 1.0 / e))
+            extension.or(compression)
         } else {
-            self.compression.map(|c| (-x / c - 1.0, -1.0 / c))
+            compression.or(extension)
         }
     }
 
@@ -166,9 +179,27 @@ impl TravelLimit {
 
     /// Refuses a limit that leaves no travel: a zero limit locks the suspension at the nodes,
     /// and with the force held between them that only chatters (the sampled plant's zero at -1).
+    ///
+    /// ```
+    /// use qvm_core::analysis::clairvoyant::{TravelBounds, TravelLimit};
+    /// let side = |c| TravelLimit::Sides(TravelBounds { compression: Some(c), extension: None });
+    /// assert!(side(0.03).validated().is_ok());
+    /// assert!(side(0.0).validated().unwrap_err().to_string().contains("travel_limit.compression"));
+    /// assert!(TravelLimit::Given(-1.0).validated().is_err());
+    /// ```
     pub fn validated(self) -> Result<Self> {
-        if let TravelLimit::Given(l) = self {
-            crate::error::require_positive("travel_limit", l)?;
+        match self {
+            TravelLimit::Given(l) => {
+                crate::error::require_positive("travel_limit", l)?;
+            }
+            TravelLimit::Sides(b) => {
+                for (side, l) in [("compression", b.compression), ("extension", b.extension)] {
+                    if let Some(l) = l {
+                        crate::error::require_positive(&format!("travel_limit.{side}"), l)?;
+                    }
+                }
+            }
+            TravelLimit::PassivePeak | TravelLimit::Unlimited => {}
         }
         Ok(self)
     }
@@ -208,9 +239,18 @@ impl TravelLimit {
     /// assert_eq!(TravelLimit::PassivePeak.with_stops(&stops).unwrap(), (TravelLimit::Sides(sides), false));
     /// assert_eq!(TravelLimit::PassivePeak.with_stops(&EndStops::default()).unwrap(), (TravelLimit::PassivePeak, true));
     /// assert!(TravelLimit::Given(0.04).with_stops(&stops).is_err());
+    /// // Sides of their own come from the stops: without them the runs' limit could not follow.
+    /// assert!(TravelLimit::Sides(sides).with_stops(&EndStops::default()).is_err());
     /// ```
     pub fn with_stops(self, stops: &EndStops) -> Result<(TravelLimit, bool)> {
         if !stops.any() {
+            if let TravelLimit::Sides(_) = self {
+                // The runs' limit is symmetric: sides of their own come from the stops.
+                return Err(QvmError::Inconsistent {
+                    field: "travel_limit".into(),
+                    reason: "a limit per side is the end stops' gaps, and none is fitted: give a travel limit, or the stops".into(),
+                });
+            }
             return Ok((self, true));
         }
         for (field, stop) in EndStops::FIELDS.iter().zip([&stops.bump, &stops.rebound]) {
