@@ -236,16 +236,6 @@ impl EndStops {
     /// The field of each stop in every front end.
     pub const FIELDS: [&'static str; 2] = ["bump_stop", "rebound_stop"];
 
-    /// The free travel before the nearer stop engages, m: the smaller gap (`None` without
-    /// stops).
-    pub fn free_travel(&self) -> Option<f64> {
-        let gaps = [&self.bump, &self.rebound].map(|s| s.as_ref().map(|s| s.gap));
-        match gaps {
-            [Some(a), Some(b)] => Some(a.min(b)),
-            [a, b] => a.or(b),
-        }
-    }
-
     /// Whether any stop is fitted.
     #[inline(always)]
     pub fn any(&self) -> bool {
