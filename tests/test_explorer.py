@@ -19,6 +19,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 import qvm_rs
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 from qvm_rs.explore import Explorer, Settings, options
 from qvm_rs.explore.compute import decimated, non_dominated
 
@@ -307,3 +309,47 @@ def test_in_a_browser_a_slider_shows_the_objective_of_its_settings(browser, serv
     # benchmarks/explorer.py; a shared machine's timings do not pass or fail a test.
     print(f"update ms: quarter car {times}, half car {half_times}; screenshot {shot}")
     assert all(t > 0 for t in times + half_times)
+
+
+# Fuzzed settings: the explorer answers every one with its views or a refusal naming the field.
+
+_names = st.sampled_from
+_numbers = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-10**6, 10**6),
+                     st.sampled_from([0.0, -1.0, 1e-9, 1e9]))
+_values = st.one_of(_numbers, st.text(max_size=4), st.none(), st.booleans())
+_law_params = st.dictionaries(_names(["bs", "bu", "bg", "gain", "blend", "q_travel", "r_force", "alpha_x", "x"]),
+                              st.one_of(st.floats(0, 1), st.floats(0, 10000), _values), max_size=2)
+_roads = st.one_of(
+    st.fixed_dictionaries({"kind": st.just("double-bump")}),
+    st.fixed_dictionaries({"kind": st.just("iso8608"), "class": _names(["A", "C", "E", "H", 3]),
+                           "speed": st.one_of(st.floats(1, 40), _values), "length": st.floats(20, 300),
+                           "seed": st.one_of(st.integers(0, 9), _values)}),
+    st.dictionaries(st.text(max_size=6), _values, max_size=2))
+_settings = st.fixed_dictionaries(
+    # Mostly valid choices, so that most examples run; a few of every kind of wrong one.
+    {"model": _names(["quarter-car"] * 6 + ["half-car"] * 4 + ["full-car", 7]),
+     "system": _names(["passive-linear", "passive"] + ["active", "semi-active"] * 5 + ["active-printed-sign", "x"])},
+    optional={"law": _names([law["name"] for law in qvm_rs.laws()] * 3 + ["nope", None]),
+              "params": _law_params, "c_min": st.one_of(st.floats(0, 20000), _values),
+              "c_max": st.one_of(st.floats(0, 20000), _values), "road": _roads,
+              "vehicle": st.dictionaries(_names(["ms", "mu", "ks1", "csh1", "kt3", "ks", "mass"]),
+                                         st.one_of(st.floats(0.6, 1.9), _values), max_size=2).map(
+                  # Factors of Table 1's values, so that many are in the sliders' ranges.
+                  lambda d: {k: v * getattr(qvm_rs.Vehicle(), k, 1.0) if isinstance(v, float) and 0.6 <= v <= 1.9
+                             else v for k, v in d.items()})})
+
+
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(case=_settings)
+def test_every_fuzzed_setting_gets_its_views_or_a_refusal_by_name(explorer, case):
+    try:
+        out = explorer.run(case)
+    except (ValueError, TypeError) as e:
+        assert str(e) and ":" in str(e), f"{case}: a refusal must name its field: {e!r}"
+        return
+    # What the server sends must be JSON; a run's numbers are finite where it succeeded.
+    json.dumps(out, allow_nan=False)
+    if out["success"]:
+        assert np.isfinite(out["f"]) and out["f_text"] != "n/a"
+    else:
+        assert out["f_text"] == "n/a" and out["message"]
