@@ -353,3 +353,30 @@ def test_every_fuzzed_setting_gets_its_views_or_a_refusal_by_name(explorer, case
         assert np.isfinite(out["f"]) and out["f_text"] != "n/a"
     else:
         assert out["f_text"] == "n/a" and out["message"]
+
+
+def test_concurrent_asks_for_one_key_compute_it_once_and_an_unexpected_error_releases_them():
+    import threading
+
+    e, calls = Explorer(), []
+
+    def slow():
+        calls.append(1)
+        time.sleep(0.2)
+        return 42.0
+
+    out = []
+    threads = [threading.Thread(target=lambda: out.append(e._once(("k",), slow))) for _ in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(5)
+    assert out == [42.0] * 4 and len(calls) == 1
+
+    def broken():
+        raise KeyError("x")
+
+    with pytest.raises(KeyError):
+        e._once(("bad",), broken)
+    # Nothing kept, nothing left busy: the next ask computes again.
+    assert e._once(("bad",), lambda: 1.0) == 1.0

@@ -158,16 +158,20 @@ class Explorer:
         if not owner:
             event.wait()
             return self._once(key, make)
+        value: Any = None
         try:
             value = make()
         except (ValueError, TypeError, RuntimeError) as e:  # kept too: the same key fails the same way
             value = e
-        with self._lock:
-            self._cache[key] = value
-            while len(self._cache) > KEPT:
-                self._cache.popitem(last=False)
-            del self._busy[key]
-        event.set()
+        finally:
+            # Whatever happened, the waiters are released; an unexpected error keeps nothing.
+            with self._lock:
+                if value is not None:
+                    self._cache[key] = value
+                    while len(self._cache) > KEPT:
+                        self._cache.popitem(last=False)
+                del self._busy[key]
+            event.set()
         return value
 
     def _passive(self, s: Settings) -> Any:
