@@ -6,7 +6,7 @@ Selenium, moves each law slider with the arrow key (one update at a time, as a u
 presses come) and reads the times the page measures itself (``performance.now()``): the total,
 the request's share (server, transfer, JSON) and the drawing's. Prints a markdown table.
 
-    python benchmarks/explorer.py [--moves 40]
+    python benchmarks/explorer.py [--moves 40] [--screenshot docs/explorer.png]
 """
 
 from __future__ import annotations
@@ -38,6 +38,7 @@ def _wait(cond, timeout=60.0):
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--moves", type=int, default=40)
+    ap.add_argument("--screenshot", help="save the page, half car semi-active, as this PNG at the end")
     a = ap.parse_args()
     proc = subprocess.Popen([sys.executable, "-m", "qvm_rs.explore", "--port", "0"], stdout=subprocess.PIPE, text=True)
     url = proc.stdout.readline().split()[3]
@@ -76,6 +77,9 @@ def main() -> None:
             p90 = total[int(0.9 * (len(total) - 1))]
             print(f"| {model} | {system}, {law} | {len(rows)} | {med[0]:.0f} | {p90:.0f} | {total[-1]:.0f} | "
                   f"{med[1]:.0f} | {med[2] + med[3]:.0f} | {med[4]:.1f} | {BARS[model]:.0f} |")
+        if a.screenshot:
+            time.sleep(4.0)  # the last front arrives
+            d.save_screenshot(a.screenshot)
     finally:
         d.quit()
         proc.terminate()
