@@ -237,3 +237,14 @@ def test_a_full_car_vehicle_is_its_keys():
         qvm_rs.simulate("passive", model="half-car", vehicle=car)
     with pytest.raises(ValueError, match="'colour': expected one of mass, pitch_inertia"):
         qvm_rs.FullCar(colour=1.0)
+
+
+def test_the_full_cars_optimum_on_identical_tracks_is_the_half_cars():
+    # Symmetric and without anti-roll bars, on the same road under both tracks, each side is
+    # the half car with half the body: the best forces at the four corners are the half car's.
+    full = qvm_rs.clairvoyant(vehicle=qvm_rs.FullCar(), dt=0.005, travel_limit=0.06)
+    half = qvm_rs.clairvoyant(vehicle=qvm_rs.HalfCar(), dt=0.005, travel_limit=0.06)
+    assert full.f_star == pytest.approx(half.f_star, rel=1e-7)
+    assert full.travel_limit == 0.06 and repr(full).startswith("ModelOptimumResult(f_star=")
+    with pytest.raises(ValueError, match="device: the semi-active optimum is the quarter car's"):
+        qvm_rs.clairvoyant(vehicle=qvm_rs.FullCar(), device="semi-active")

@@ -47,7 +47,7 @@ def _travel_limit(travel_limit: Any) -> dict[str, Any]:
 def _half_car_optimum(vehicle: Any, *, alpha: float, road: Road | None, t_end: float | None, dt: float,
                       travel_limit: Any, contact: bool, force_limit: float | None, device: str,
                       c_min: float | None, c_max: float | None, speed: float | None, progress: Any) -> Any:
-    """The half car's clairvoyant optimum through the door for vehicle models."""
+    """A half or full car's clairvoyant optimum through the door for vehicle models."""
     from .half_car import _keywords
     from .results import ModelOptimumResult
 
@@ -56,7 +56,8 @@ def _half_car_optimum(vehicle: Any, *, alpha: float, road: Road | None, t_end: f
     for k, val in (("c_min", c_min), ("c_max", c_max)):
         if val is not None:
             raise ValueError(f"{k} sets the variable damper of device='semi-active'; the actuator's optimum has no damper")
-    keywords, rest = _keywords("active", {"speed": speed, "t_end": t_end}, vehicle)
+    model = "full-car" if isinstance(vehicle, _core.FullCar) else "half-car"
+    keywords, rest = _keywords("active", {"speed": speed, "t_end": t_end}, vehicle, model)
     cfg = _config("passive", alpha=alpha, road=road, **rest)
     kw: dict[str, Any] = {"dt": _number("dt", dt), "contact": _instance("contact", contact, bool, "True or False")}
     if force_limit is not None:
@@ -119,12 +120,13 @@ def clairvoyant(*, vehicle: Vehicle | None = None, alpha: float = _ALPHA, road: 
 
     Parameters
     ----------
-    vehicle : Vehicle or HalfCar, optional
+    vehicle : Vehicle, HalfCar or FullCar, optional
         Default Table 1. A :class:`HalfCar` gives the half car's optimum
         (:class:`ModelOptimumResult`): a force at each axle minimising the mean of the axles'
         objectives, each wheel's travel within the limit (``"passive"``: the largest of the
         passive half car's) and its tire pressing on the road. Its replay is on the linear
-        plant with the roads eight times finer.
+        plant with the roads eight times finer. A :class:`FullCar` gives the full car's, a
+        force at each corner, through the same door (its road on both tracks).
     alpha : float, optional
         Weight of the wheel acceleration in the objective.
     road : Road, optional
@@ -145,7 +147,7 @@ def clairvoyant(*, vehicle: Vehicle | None = None, alpha: float = _ALPHA, road: 
     c_min, c_max : float, optional
         The semi-active device's range, N s/m (the vehicle's default range where not given).
     speed : float, optional
-        A half car's speed (m/s), which drives a road given in time.
+        A half or full car's speed (m/s), which drives a road given in time.
     progress : bool or callable, optional
         ``True`` puts a line on stderr as the solve starts and ends (a callable
         ``progress(done, total, what)`` receives both instead): on a long road it takes
@@ -154,7 +156,7 @@ def clairvoyant(*, vehicle: Vehicle | None = None, alpha: float = _ALPHA, road: 
     Returns
     -------
     ClairvoyantResult or SemiActiveOptimumResult or ModelOptimumResult
-        The actuator's optimum, the semi-active optimum, or a half car's optimum.
+        The actuator's optimum, the semi-active optimum, or a half or full car's optimum.
 
     Raises
     ------
@@ -168,7 +170,7 @@ def clairvoyant(*, vehicle: Vehicle | None = None, alpha: float = _ALPHA, road: 
     >>> round(r.f_star, 4), abs(r.linear_replay["f"] / r.f_star - 1) < 1e-3
     (0.0611, True)
     """
-    if isinstance(vehicle, _core.HalfCar):
+    if isinstance(vehicle, (_core.HalfCar, _core.FullCar)):
         return _half_car_optimum(vehicle, alpha=alpha, road=road, t_end=t_end, dt=dt, travel_limit=travel_limit,
                                  contact=contact, force_limit=force_limit, device=device, c_min=c_min, c_max=c_max,
                                  speed=speed, progress=progress)
