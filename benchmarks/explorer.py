@@ -22,9 +22,10 @@ from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.keys import Keys
 from selenium.webdriver.support.ui import Select
 
-BARS = {"quarter-car": 100.0, "half-car": 200.0}
+BARS = {"quarter-car": 100.0, "half-car": 200.0, "full-car": float("nan")}  # no bar set for the full car
 CASES = [("quarter-car", "active", "skyhook", "param-bs"), ("quarter-car", "semi-active", "skyhook-clipped", "param-bs"),
-         ("half-car", "active", "skyhook", "param-bs"), ("half-car", "semi-active", "skyhook-clipped", "param-bs")]
+         ("half-car", "active", "skyhook", "param-bs"), ("half-car", "semi-active", "skyhook-clipped", "param-bs"),
+         ("full-car", "active", "skyhook", "param-bs"), ("full-car", "semi-active", "skyhook-clipped", "param-bs")]
 
 
 def _wait(cond, timeout=60.0):

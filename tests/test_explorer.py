@@ -22,7 +22,7 @@ import qvm_rs
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from qvm_rs.explore import Explorer, Settings, options
-from qvm_rs.explore.compute import decimated, non_dominated
+from qvm_rs.explore.compute import decimated, non_dominated, objective_of
 
 ROOT = Path(__file__).resolve().parents[1]
 CLI = os.environ.get("QVM_CLI", str(ROOT / "target" / "debug" / "qvm-cli"))
@@ -37,6 +37,8 @@ CASES = [
     {"system": "passive", "road": ISO},
     # c_sh1 is the passive reference's only: the active run has no damper.
     {"system": "active", "law": "skyhook", "vehicle": {"csh1": 4000.0, "ks1": 20000.0}},
+    {"model": "full-car", "system": "semi-active", "law": "skyhook-clipped", "params": {"bs": 3000.0},
+     "vehicle": {"ks1": 20000.0}},
 ]
 
 
@@ -70,7 +72,8 @@ def test_the_controls_offer_the_registries_bounds_and_defaults():
     ({"vehicle": {"ks1": -5.0}}, "ks1"),
     ({"road": {"kind": "iso8608", "seed": -1}}, "road.seed"),
     ({"road": {"kind": "double-bump", "seed": 2}}, "road: seed does not apply"),
-    ({"model": "full-car"}, "model: expected one of"),
+    ({"model": "truck"}, "model: expected one of"),
+    ({"model": "full-car", "vehicle": {"ms": 300.0}}, "vehicle of the full-car: ms does not apply"),
     ({"speed": 3.0}, "settings: speed does not apply"),
     ({"system": "active", "vehicle": {"ks": 60000.0}}, "vehicle.ks: neither the active run nor its passive reference"),
     ({"system": "semi-active", "law": "add", "c_min": 5000.0, "c_max": 4000.0}, "c_min <= c_max"),
@@ -100,20 +103,22 @@ def test_the_copied_call_and_command_give_the_shown_numbers(explorer, case):
     # The copied Python is the run itself.
     scope: dict = {}
     exec(out["python"], scope)  # noqa: S102 (the copied snippet is what is under test)
-    assert scope["r"].objective == out["f"]
+    assert objective_of(scope["r"]) == out["f"]
     # The copied command gives the same samples (CSV: 6 significant digits, as the CLI prints).
     words = shlex.split(out["command"])
     assert words[:2] == ["qvm-cli", "simulate"]
     got = _csv(subprocess.run([CLI, *words[1:]], check=True, capture_output=True, text=True).stdout)
     r = scope["r"]
-    column = "seat_acceleration_m_s2" if case.get("model") == "half-car" else "body_acceleration_m_s2"
-    ours = r.seat_acceleration if case.get("model") == "half-car" else r.body_acceleration
+    model = case.get("model", "quarter-car")
+    column = "body_acceleration_m_s2" if model == "quarter-car" else "seat_acceleration_m_s2"
+    ours = {"quarter-car": lambda: r.body_acceleration, "half-car": lambda: r.seat_acceleration,
+            "full-car": lambda: r.values[:, list(r.columns).index(column)]}[model]()
     assert len(got[column]) == len(ours)
     np.testing.assert_allclose(got[column], ours, rtol=1e-5, atol=1e-6 * np.abs(ours).max())
 
 
 def test_a_key_only_the_passive_reference_reads_moves_only_it(explorer):
-    case = CASES[-1]
+    case = next(c for c in CASES if "csh1" in c.get("vehicle", {}))
     out = explorer.run(case)
     assert "--csh1" not in out["command"] and "csh1" not in out["python"] and "--ks1 20000.0" in out["command"]
     assert out["f"] == qvm_rs.objective("active", vehicle=qvm_rs.Vehicle(ks1=20000.0))
@@ -285,6 +290,16 @@ def test_in_a_browser_a_slider_shows_the_objective_of_its_settings(browser, serv
     bu = float(_text(browser, "param-bu-value"))
     assert _text(browser, "f") == f"{qvm_rs.objective('active', model='half-car', bs=bs, bu=bu):.6g}"
     _wait(browser, lambda d: int(d.find_element("tag name", "body").get_attribute("data-fronts") or 0) >= 2)
+    # The full car, through the same door.
+    before = _updates(browser)
+    Select(browser.find_element("id", "model")).select_by_value("full-car")
+    _wait(browser, lambda d: _updates(d) > before)
+    assert _text(browser, "f") == f"{qvm_rs.objective('active', model='full-car', bs=bs, bu=bu):.6g}"
+    assert "front left" in browser.execute_script(
+        "return document.getElementById('responses').data.map(t => t.name).join(',')")
+    before = _updates(browser)
+    Select(browser.find_element("id", "model")).select_by_value("half-car")
+    _wait(browser, lambda d: _updates(d) > before)
     # The page has logged no error so far (a refused setting below logs its 400).
     severe = [e["message"] for e in browser.get_log("browser") if e["level"] == "SEVERE"]
     assert not severe, severe
@@ -293,8 +308,9 @@ def test_in_a_browser_a_slider_shows_the_objective_of_its_settings(browser, serv
     assert browser.find_element("id", "vehicle-ks-value").get_attribute("textContent") == "55227"
     assert not browser.find_element("id", "vehicle-ks").is_enabled()  # no run here reads k_s
     assert browser.find_element("id", "vehicle-ks1").is_enabled()
+    before = _updates(browser)
     Select(browser.find_element("id", "road-kind")).select_by_value("iso8608")
-    _wait(browser, lambda d: _updates(d) > before + 6)
+    _wait(browser, lambda d: _updates(d) > before)
     errors = int(browser.find_element("tag name", "body").get_attribute("data-errors") or 0)
     seed = browser.find_element("id", "road-seed")
     seed.clear()
@@ -327,7 +343,7 @@ _roads = st.one_of(
     st.dictionaries(st.text(max_size=6), _values, max_size=2))
 _settings = st.fixed_dictionaries(
     # Mostly valid choices, so that most examples run; a few of every kind of wrong one.
-    {"model": _names(["quarter-car"] * 6 + ["half-car"] * 4 + ["full-car", 7]),
+    {"model": _names(["quarter-car"] * 6 + ["half-car"] * 3 + ["full-car", "truck", 7]),
      "system": _names(["passive-linear", "passive"] + ["active", "semi-active"] * 5 + ["active-printed-sign", "x"])},
     optional={"law": _names([law["name"] for law in qvm_rs.laws()] * 3 + ["nope", None]),
               "params": _law_params, "c_min": st.one_of(st.floats(0, 20000), _values),

@@ -25,8 +25,12 @@ MAX_POINTS = 800
 #: Results kept at most (passive runs, bounds, fronts), the least recently used dropped first.
 KEPT = 256
 
-#: Sweep points of a law's Pareto front at most, per model (the half car costs about 4x).
-FRONT_POINTS = {"quarter-car": 400, "half-car": 150}
+#: Sweep points of a law's Pareto front at most, per model (the half car costs about 4x a
+#: quarter car's run, the full car about 15x).
+FRONT_POINTS = {"quarter-car": 400, "half-car": 150, "full-car": 60}
+
+#: The full car's corners, as its columns name them.
+CORNERS = ("front_left", "front_right", "rear_left", "rear_right")
 
 #: The sweep metrics of the front's two objectives, each minimised: ISO 2631-1 ``a_w`` and the
 #: tire-load ratio (on the half car, per axle: the worse one counts).
@@ -61,9 +65,25 @@ def non_dominated(x: np.ndarray, y: np.ndarray) -> np.ndarray:
     return np.asarray(keep, dtype=int)
 
 
+def _series(r: Any, name: str) -> np.ndarray:
+    """Signal ``name`` of a run: an attribute, or a column of a model's run (``ModelRunResult``)."""
+    if hasattr(r, "columns") and not hasattr(r, name):
+        return np.asarray(r.values[:, list(r.columns).index(name)])
+    return np.asarray(getattr(r, name))
+
+
+def objective_of(r: Any) -> float:
+    """A run's objective: its attribute, or a model's run's report."""
+    return float(r.objective) if hasattr(r, "objective") else float(r.report["run"]["objective"])
+
+
 def _panels(s: Settings, design: Any, passive: Any) -> list[dict[str, Any]]:
     """The time responses: body (or seat) acceleration, travel and tire force, design and passive."""
-    if s.model == "half-car":
+    if s.model == "full-car":
+        rows = [("Seat acceleration", "m/s²", ["seat_acceleration_m_s2"]),
+                ("Suspension travel", "m", [f"{c}_suspension_travel_m" for c in CORNERS]),
+                ("Tire force", "N", [f"{c}_tire_force_N" for c in CORNERS])]
+    elif s.model == "half-car":
         rows = [("Seat acceleration", "m/s²", ["seat_acceleration"]),
                 ("Suspension travel", "m", ["front_suspension_travel", "rear_suspension_travel"]),
                 ("Tire force", "N", ["front_tire_force", "rear_tire_force"])]
@@ -76,22 +96,28 @@ def _panels(s: Settings, design: Any, passive: Any) -> list[dict[str, Any]]:
         traces = []
         for label, r in (("design", design), ("passive", passive)):
             for name in names:
-                x, y = decimated(np.asarray(r.t), np.asarray(getattr(r, name)))
-                side = name.split("_")[0] if s.model == "half-car" and len(names) > 1 else ""
+                x, y = decimated(np.asarray(r.t), _series(r, name))
+                side = ""
+                if len(names) > 1:
+                    side = next((c.replace("_", " ") for c in CORNERS if name.startswith(c)), name.split("_")[0])
                 traces.append({"name": f"{label} {side}".strip(), "role": label, "x": x, "y": y})
         panels.append({"title": title, "unit": unit, "traces": traces})
     return panels
 
 
 def _a_w(s: Settings, r: Any) -> float:
-    """ISO 2631-1 ``a_w`` (Wk) of the body (quarter car) or the seat (half car), m/s²."""
+    """ISO 2631-1 ``a_w`` (Wk) of the body (quarter car) or the seat (half and full car), m/s²."""
+    if s.model == "full-car":
+        return float(r.report["seat"]["a_w_vertical_m_s2"])
     return float(r.seat["a_w_vertical"]) if s.model == "half-car" else float(comfort(r)["a_w"])
 
 
 def _road_holding(metrics: dict[str, np.ndarray], model: str) -> np.ndarray:
-    """The front's second objective: the tire-load ratio (the worse axle's on the half car)."""
-    if model == "half-car":
-        return np.maximum(metrics["front_tire_load_ratio"], metrics["rear_tire_load_ratio"])
+    """The front's second objective: the tire-load ratio (the worst corner's on the half and
+    full car)."""
+    corners = [k for k in metrics if k.endswith("_tire_load_ratio")]
+    if model != "quarter-car":
+        return np.max(np.column_stack([metrics[k] for k in corners]), axis=1)
     return np.asarray(metrics["tire_load_ratio"])
 
 
@@ -108,7 +134,8 @@ def _axis(p: dict[str, Any], n: int) -> list[float]:
 
 def _sweep_run(s: Settings) -> dict[str, Any]:
     kw = s.keywords()
-    kw.pop("model", None)
+    if s.model != "full-car":  # a HalfCar vehicle implies its model; the full car's is named
+        kw.pop("model", None)
     for name, _ in s.params:
         kw.pop(name)
     kw["system"] = s.system
@@ -201,7 +228,7 @@ class Explorer:
         passive = self._passive(s)
         if isinstance(passive, Exception):
             raise passive
-        f, f_passive = float(design.objective), float(passive.objective)
+        f, f_passive = objective_of(design), objective_of(passive)
         out: dict[str, Any] = {
             "success": bool(design.success), "message": str(design.message),
             # A failed run's objective is of its partial trajectory: shown as n/a.

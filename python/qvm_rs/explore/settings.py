@@ -16,8 +16,8 @@ from ..api import MODELS, SYSTEMS
 from ..control import laws
 from ..roads import roads
 
-#: The models the explorer offers, each the registry's (``qvm_rs.MODELS``).
-EXPLORER_MODELS: tuple[str, ...] = tuple(m for m in MODELS if m in ("quarter-car", "half-car"))
+#: The models the explorer offers: every model of the registry (``qvm_rs.MODELS``).
+EXPLORER_MODELS: tuple[str, ...] = tuple(MODELS)
 
 #: The systems it offers: all but the printed sign of Eq. 18, which is unstable.
 EXPLORER_SYSTEMS: tuple[str, ...] = tuple(s for s in SYSTEMS if s != "active-printed-sign")
@@ -111,10 +111,10 @@ def _within(where: str, value: float, span: tuple[float, float]) -> float:
 
 
 def corner_keys(model: str) -> list[str]:
-    """The vehicle keys a model's sliders set at every corner: Table 1's, but a half car's
-    sprung mass, which is its body's (``mass``, ``a``, ``b``: a vehicle file's keys)."""
+    """The vehicle keys a model's sliders set at every corner: Table 1's, but a half or full
+    car's sprung mass, which is its body's (``mass``, ``a``, ``b``: a vehicle file's keys)."""
     names = list(_core.Vehicle().field_names())
-    return [n for n in names if n != "ms"] if model == "half-car" else names
+    return names if model == "quarter-car" else [n for n in names if n != "ms"]
 
 
 @functools.cache
@@ -127,6 +127,8 @@ def reads(model: str, system: str, law: str | None) -> tuple[str, ...]:
     run: dict[str, Any] = {"system": system, **({"law": law} if law else {})}
     if model == "half-car":
         run["vehicle"] = _core.HalfCar()
+    elif model != "quarter-car":
+        run["model"] = model
     cfg, given, road = _base(run)
     read = _core.sweep_check(cfg, ["alpha"], [np.array([_core.DEFAULT_ALPHA])], given=given, road=road)
     return tuple(k for k in corner_keys(model) if k in read)
@@ -280,6 +282,8 @@ class Settings:
         corner = dict(self.vehicle if items is None else items)
         if self.model == "half-car":
             return _core.HalfCar(front=corner, rear=corner) if corner else _core.HalfCar()
+        if self.model == "full-car":
+            return _core.FullCar(**corner)
         return _core.Vehicle(**corner) if corner else None
 
     def law_keywords(self) -> dict[str, Any]:
@@ -342,6 +346,8 @@ class Settings:
             if self.model == "half-car":
                 corner = repr(dict(items))
                 args.append(f"vehicle=qvm_rs.HalfCar(front={corner}, rear={corner})")
+            elif self.model == "full-car":
+                args.append(f"vehicle=qvm_rs.FullCar({', '.join(f'{k}={v!r}' for k, v in items)})")
             else:
                 args.append("vehicle=qvm_rs.Vehicle(" + ", ".join(f"{k}={v!r}" for k, v in items) + ")")
         args.append(f"dt_out={DT_OUT!r}")
