@@ -46,6 +46,7 @@ mod control;
 mod damper;
 mod damper_band;
 mod device;
+mod device_states;
 mod elements;
 mod end_stop;
 mod hardware;
@@ -68,6 +69,7 @@ pub use control::{ControlLaw, LawParameter, LinearFeedback, Measured, SlidingFor
 pub use damper::{DamperRange, DamperSetting};
 pub use damper_band::DamperBand;
 pub use device::{equivalent_force, on_weight, Device, DeviceState, Forces};
+pub use device_states::DeviceStates;
 pub use elements::{ElementForm, Elements};
 pub use end_stop::{EndStop, EndStops, StopContact};
 pub use hardware::{ElementTable, Hardware, TableKind};

@@ -2,8 +2,9 @@
 //! of the car, the law's force turned into a command by the damper's inverse model.
 
 use super::control::ControlLaw;
+use super::device_states::DeviceStates;
 use super::mr_damper::{MrDamper, MrState};
-use super::quarter_car::{Coupling, Guard, Mode, QuarterCar, State};
+use super::quarter_car::{Mode, QuarterCar, State};
 use crate::ode::OdeSystem;
 use crate::road::Road;
 use nalgebra::SVector;
@@ -58,67 +59,26 @@ impl<R: Road + ?Sized, L: ControlLaw> MrQuarterCar<'_, '_, R, L> {
     }
 }
 
-impl<R: Road + ?Sized, L: ControlLaw> OdeSystem<7> for MrQuarterCar<'_, '_, R, L> {
-    type Mode = Mode;
-    type Guard = Guard;
-    const GUARDS: &'static [Guard] = &Guard::ALL;
+impl<R: Road + ?Sized, L: ControlLaw> DeviceStates<7> for MrQuarterCar<'_, '_, R, L> {
+    type Road = R;
+    type Law = L;
 
-    fn initial_mode(&self, t: f64, y: &MrCarState) -> Mode {
-        self.car.initial_mode(t, &split(y).0)
+    #[inline(always)]
+    fn car(&self) -> &QuarterCar<'_, R, L> {
+        self.car
+    }
+
+    #[inline(always)]
+    fn force(&self, y: &MrCarState) -> f64 {
+        self.device_force(y)
     }
 
     #[inline]
-    fn input(&self, t: f64) -> f64 {
-        self.car.road.height(t)
-    }
-
-    #[inline]
-    fn inputs(&self, ts: &[f64], out: &mut [f64]) {
-        self.car.road.heights(ts, out);
-    }
-
-    #[inline]
-    fn derivative(&self, _t: f64, y: &MrCarState, mode: Mode, zr: f64) -> (MrCarState, f64) {
+    fn rates(&self, y: &MrCarState, mode: Mode, zr: f64) -> MrCarState {
         let (x, s) = split(y);
-        let (d, v) = (x[0] - x[1], x[2] - x[3]);
-        let forces = self
-            .car
-            .forces(&x, mode, zr, Some(-self.damper.force(d, v, &s)));
-        let (a_s, a_u) = self.car.accelerations(&forces, mode);
-        let ds = self.damper.rates(d, v, &s, self.command(&x, mode, zr));
-        let contact = self.car.contact_force(forces.tire);
-        (
-            MrCarState::from([x[2], x[3], a_s, a_u, ds[0], ds[1], ds[2]]),
-            contact,
-        )
-    }
-
-    fn integrand(&self, t: f64, y: &MrCarState, dy: &MrCarState, mode: Mode) -> f64 {
-        let dx = State::new(dy[0], dy[1], dy[2], dy[3]);
-        self.car.integrand(t, &split(y).0, &dx, mode)
-    }
-
-    fn has_guards(&self, mode: Mode) -> bool {
-        self.car.any_guard(mode)
-    }
-
-    fn guard(&self, t: f64, y: &MrCarState, mode: Mode, which: Guard) -> Option<f64> {
-        let f = self.device_force(y);
-        self.car
-            .guard_lagged(t, &split(y).0, mode, which, Some(f), Coupling::NONE)
-    }
-
-    fn guard_instant(&self, mode: Mode, which: Guard) -> Option<f64> {
-        self.car.instant_of(mode, which)
-    }
-
-    fn transition(&self, t: f64, y: &MrCarState, mode: Mode, which: Guard) -> Mode {
-        let f = self.device_force(y);
-        self.car
-            .transition_lagged(t, &split(y).0, mode, which, Some(f), Coupling::NONE)
-    }
-
-    fn monitor(&self, t: f64, y: &MrCarState, mode: Mode) -> Option<f64> {
-        self.car.monitor(t, &split(y).0, mode)
+        let ds = self
+            .damper
+            .rates(x[0] - x[1], x[2] - x[3], &s, self.command(&x, mode, zr));
+        MrCarState::from([0.0, 0.0, 0.0, 0.0, ds[0], ds[1], ds[2]])
     }
 }
