@@ -248,3 +248,22 @@ def test_the_full_cars_optimum_on_identical_tracks_is_the_half_cars():
     assert full.travel_limit == 0.06 and repr(full).startswith("ModelOptimumResult(f_star=")
     with pytest.raises(ValueError, match="device: the semi-active optimum is the quarter car's"):
         qvm_rs.clairvoyant(vehicle=qvm_rs.FullCar(), device="semi-active")
+
+
+def test_the_clis_vehicle_key_sets_a_body_or_corner_key_as_python_does():
+    # --vehicle-key KEY=VALUE is a vehicle file's key on the command line.
+    def f(*args):
+        out = subprocess.run([_cli(), "objective", *args], check=True, capture_output=True, text=True).stdout
+        return float(out.splitlines()[1].split(",")[-1])
+
+    half = f("--model", "half-car", "--vehicle-key", "mass=600", "--vehicle-key", "front.ks1=30000")
+    assert half == qvm_rs.objective("active", vehicle=qvm_rs.HalfCar(mass=600.0, front={"ks1": 30000.0}))
+    full = f("--model", "full-car", "--vehicle-key", "roll_inertia=400", "--vehicle-key", "rear_left.csh1=1500")
+    assert full == qvm_rs.objective("active", model="full-car",
+                                    vehicle={"roll_inertia": 400.0, "rear_left": {"csh1": 1500.0}})
+    for args, says in ((["--vehicle-key", "mass=600"], "--vehicle-key mass=... (or the vehicle file's mass): is a half car's key"),
+                       (["--model", "half-car", "--vehicle-key", "mass"], "invalid --vehicle-key 'mass': expected KEY=VALUE"),
+                       (["--model", "half-car", "--vehicle-key", "mass=heavy"], "its value is not a number"),
+                       (["--model", "half-car", "--vehicle-key", "bogus=1"], "unknown vehicle parameter 'bogus'")):
+        r = subprocess.run([_cli(), "objective", *args], capture_output=True, text=True, check=False)
+        assert r.returncode == 2 and says in r.stderr, (args, r.stderr)

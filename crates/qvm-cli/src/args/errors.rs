@@ -27,6 +27,10 @@ pub fn flag_for(field: &str) -> String {
             return format!("{} (the {corner} corner)", flag_for(f));
         }
     }
+    // A body key of a model of several corners: a vehicle file's key, or --vehicle-key.
+    if qvm_core::full_car::FullCarVehicle::BODY_KEYS.contains(&field) {
+        return format!("--vehicle-key {field}=... (or the vehicle file's {field})");
+    }
     match field {
         "t_end" => "--t-end".into(),
         "dt_out" => "--dt-out".into(),

@@ -53,6 +53,11 @@ pub struct VehicleArgs {
     /// Non-linear tire, cubic part k_t3, N/m^3.
     #[arg(long, allow_negative_numbers = true)]
     pub kt3: Option<f64>,
+    /// One vehicle key as a vehicle file names it: KEY=VALUE, such as mass=600 (a half or full
+    /// car's body), front.ks1=30000 or rear_left.csh1=1500; repeatable, after the file and the
+    /// flags (later wins).
+    #[arg(long, value_name = "KEY=VALUE")]
+    pub vehicle_key: Vec<String>,
     /// Whether the command reads the file's measured hardware ([damper_table], [bump_stop],
     /// ...; `HardwareArgs`): a command that does not refuses them.
     #[arg(skip)]
@@ -151,6 +156,17 @@ impl VehicleArgs {
                 .into_iter()
                 .filter_map(|(k, v)| v.map(|x| VehicleKey::given(k, x))),
         );
+        for given in &self.vehicle_key {
+            let bad = |why: &str| CliError::Usage(format!("invalid --vehicle-key '{given}': {why}"));
+            let (key, value) = given
+                .split_once('=')
+                .ok_or_else(|| bad("expected KEY=VALUE, such as mass=600 or front.ks1=30000"))?;
+            let value: f64 = value
+                .trim()
+                .parse()
+                .map_err(|_| bad("its value is not a number"))?;
+            keys.push(VehicleKey::given(key.trim(), value));
+        }
         Ok(keys)
     }
 
