@@ -157,7 +157,8 @@ impl VehicleArgs {
                 .filter_map(|(k, v)| v.map(|x| VehicleKey::given(k, x))),
         );
         for given in &self.vehicle_key {
-            let bad = |why: &str| CliError::Usage(format!("invalid --vehicle-key '{given}': {why}"));
+            let bad =
+                |why: &str| CliError::Usage(format!("invalid --vehicle-key '{given}': {why}"));
             let (key, value) = given
                 .split_once('=')
                 .ok_or_else(|| bad("expected KEY=VALUE, such as mass=600 or front.ks1=30000"))?;
