@@ -32,13 +32,13 @@ CASES = [
     {"system": "semi-active", "law": "skyhook-clipped", "params": {"bs": 3000.0}, "c_max": 8000.0},
     {"system": "active", "law": "lqr", "params": {"q_travel": 5e4}, "road": ISO, "vehicle": {"ms": 320.0}},
     {"model": "half-car", "system": "semi-active", "law": "hybrid", "params": {"blend": 0.4},
-     "vehicle": {"kt1": 70000.0}},
+     "vehicle": {"kt1": 70000.0}, "body": {"mass": 650.0, "a": 1.1}},
     {"system": "semi-active", "law": "sh-add", "c_min": 1200.0},
     {"system": "passive", "road": ISO},
     # c_sh1 is the passive reference's only: the active run has no damper.
     {"system": "active", "law": "skyhook", "vehicle": {"csh1": 4000.0, "ks1": 20000.0}},
     {"model": "full-car", "system": "semi-active", "law": "skyhook-clipped", "params": {"bs": 3000.0},
-     "vehicle": {"ks1": 20000.0}},
+     "vehicle": {"ks1": 20000.0}, "body": {"roll_inertia": 500.0, "track_rear": 1.6}},
 ]
 
 
@@ -74,6 +74,9 @@ def test_the_controls_offer_the_registries_bounds_and_defaults():
     ({"road": {"kind": "double-bump", "seed": 2}}, "road: seed does not apply"),
     ({"model": "truck"}, "model: expected one of"),
     ({"model": "full-car", "vehicle": {"ms": 300.0}}, "vehicle of the full-car: ms does not apply"),
+    ({"body": {"mass": 600.0}}, "body of the quarter-car: mass does not apply"),
+    ({"model": "half-car", "body": {"roll_inertia": 3.0}}, "body of the half-car: roll_inertia does not apply"),
+    ({"model": "half-car", "body": {"mass": 1e6}}, r"body.mass: 1000000.0 is outside the explorer's range"),
     ({"speed": 3.0}, "settings: speed does not apply"),
     ({"system": "active", "vehicle": {"ks": 60000.0}}, "vehicle.ks: neither the active run nor its passive reference"),
     ({"system": "semi-active", "law": "add", "c_min": 5000.0, "c_max": 4000.0}, "c_min <= c_max"),
@@ -348,6 +351,8 @@ _settings = st.fixed_dictionaries(
     optional={"law": _names([law["name"] for law in qvm_rs.laws()] * 3 + ["nope", None]),
               "params": _law_params, "c_min": st.one_of(st.floats(0, 20000), _values),
               "c_max": st.one_of(st.floats(0, 20000), _values), "road": _roads,
+              "body": st.dictionaries(_names(["mass", "a", "roll_inertia", "x"]),
+                                      st.one_of(st.floats(0.6, 1.9), _values), max_size=2),
               "vehicle": st.dictionaries(_names(["ms", "mu", "ks1", "csh1", "kt3", "ks", "mass"]),
                                          st.one_of(st.floats(0.6, 1.9), _values), max_size=2).map(
                   # Factors of Table 1's values, so that many are in the sliders' ranges.

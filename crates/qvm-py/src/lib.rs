@@ -38,6 +38,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(half_car::run_half_car, m)?)?;
     m.add_function(wrap_pyfunction!(half_car::half_car_linear, m)?)?;
     m.add_function(wrap_pyfunction!(model::model_run, m)?)?;
+    m.add_function(wrap_pyfunction!(model::model_parameters, m)?)?;
     m.add_function(wrap_pyfunction!(model_tuning::model_objective, m)?)?;
     m.add_function(wrap_pyfunction!(model_tuning::model_optimize, m)?)?;
     m.add_function(wrap_pyfunction!(model_tuning::model_tuning_box, m)?)?;

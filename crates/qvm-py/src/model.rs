@@ -229,6 +229,16 @@ pub(crate) fn compared_model(
     }
 }
 
+/// A model's vehicle parameters, each with its value and unit, as its reports list them (the
+/// body's keys, the seat, every corner's keys).
+#[pyfunction]
+pub fn model_parameters(
+    config: PyRef<'_, PyConfig>,
+    keywords: ModelKeywords,
+) -> PyResult<Vec<(String, f64, &'static str)>> {
+    Ok(vehicle_model(&config, Some(keywords))?.vehicle_parameters())
+}
+
 /// Any model's run through the door: a dict with its `columns`, its rows as `values` (shape
 /// (n, columns)), what it reports (`report`: a dict per labelled line, `"run"` for the
 /// unlabelled) and, for a run that failed, why (`failure`; its rows stop there).

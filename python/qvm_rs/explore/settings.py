@@ -5,6 +5,7 @@ out as the exact ``qvm-cli`` command and ``qvm_rs`` call."""
 from __future__ import annotations
 
 import functools
+import itertools
 import shlex
 from dataclasses import dataclass, field
 from typing import Any
@@ -73,6 +74,9 @@ def options() -> dict[str, Any]:
                                    ([law["name"] for law in laws() if system in law["systems"]]
                                     if system in ("active", "semi-active") else [""])}
                           for system in EXPLORER_SYSTEMS} for model in EXPLORER_MODELS},
+        "body": {model: [{"name": n, "default": d, "unit": u, "lower": _round4(d * VEHICLE_SPAN[0]),
+                          "upper": _round4(d * VEHICLE_SPAN[1])} for n, d, u in body_keys(model)]
+                 for model in EXPLORER_MODELS},
         "vehicle": {model: [{"name": n, "default": getattr(vehicle, n), "unit": dict(_core.Vehicle.units())[n],
                              **dict(zip(("lower", "upper"), _vehicle_span(n)))}
                             for n in corner_keys(model)]
@@ -132,6 +136,23 @@ def reads(model: str, system: str, law: str | None) -> tuple[str, ...]:
     cfg, given, road = _base(run)
     read = _core.sweep_check(cfg, ["alpha"], [np.array([_core.DEFAULT_ALPHA])], given=given, road=road)
     return tuple(k for k in corner_keys(model) if k in read)
+
+
+@functools.cache
+def body_keys(model: str) -> tuple[tuple[str, float, str], ...]:
+    """A model's body keys with their defaults and units, as the core lists its vehicle's
+    parameters (none for the quarter car). Keys whose default is 0 (the full car's anti-roll
+    bars and their play) have no span of factors, so they are not offered."""
+    if model == "quarter-car":
+        return ()
+    from ..api import _config
+    from ..half_car import _keywords
+
+    vehicle = _core.HalfCar() if model == "half-car" else _core.FullCar()
+    keywords, rest = _keywords("passive", {}, vehicle, model)
+    listed = _core.model_parameters(_config("passive", **rest), keywords)
+    body = list(itertools.takewhile(lambda p: p[0] != "seat", listed))
+    return tuple(p for p in body if p[1] != 0.0)
 
 
 def _number(where: str, value: Any) -> float:
@@ -213,13 +234,14 @@ class Settings:
     c_given: tuple[str, ...] = ()
     road: Road = field(default_factory=Road)
     vehicle: tuple[tuple[str, float], ...] = ()
+    body: tuple[tuple[str, float], ...] = ()
 
     @staticmethod
     def parse(d: dict[str, Any]) -> Settings:
         """Settings from the page's JSON; a ``ValueError`` names the field that does not apply."""
         if not isinstance(d, dict):
             raise TypeError("settings: expected a JSON object")
-        _unknown("settings", d, ("model", "system", "law", "params", "c_min", "c_max", "road", "vehicle"))
+        _unknown("settings", d, ("model", "system", "law", "params", "c_min", "c_max", "road", "vehicle", "body"))
         model = _choice("model", d.get("model", "quarter-car"), EXPLORER_MODELS)
         system = _choice("system", d.get("system", _core.DEFAULT_SYSTEM), EXPLORER_SYSTEMS)
         table = _law_table()
@@ -266,8 +288,13 @@ class Settings:
                 raise ValueError(f"vehicle.{k}: neither the {system} run nor its passive reference reads it "
                                  f"(they read {', '.join(k for k in names if k in read)})")
         _core.Vehicle(**dict(vehicle_items))  # refuses an invalid vehicle here, naming its field
+        body = d.get("body") or {}
+        spans = {n: (_round4(v * VEHICLE_SPAN[0]), _round4(v * VEHICLE_SPAN[1])) for n, v, _ in body_keys(model)}
+        _unknown(f"body of the {model}", body, spans)
+        body_items = tuple((k, _within(f"body.{k}", _number(f"body.{k}", body[k]), spans[k]))
+                           for k in spans if k in body)
         return Settings(model, system, law_name, tuple(sorted(params.items())), c_range, c_given,
-                        Road.parse(d.get("road") or {}), vehicle_items)
+                        Road.parse(d.get("road") or {}), vehicle_items, body_items)
 
     # The run.
 
@@ -280,10 +307,11 @@ class Settings:
     def vehicle_object(self, items: tuple[tuple[str, float], ...] | None = None) -> Any:
         """The vehicle of ``items`` (every key given by default), at every corner."""
         corner = dict(self.vehicle if items is None else items)
+        body = dict(self.body)
         if self.model == "half-car":
-            return _core.HalfCar(front=corner, rear=corner) if corner else _core.HalfCar()
+            return _core.HalfCar(**body, **({"front": corner, "rear": corner} if corner else {}))
         if self.model == "full-car":
-            return _core.FullCar(**corner)
+            return _core.FullCar(**body, **corner)
         return _core.Vehicle(**corner) if corner else None
 
     def law_keywords(self) -> dict[str, Any]:
@@ -314,10 +342,10 @@ class Settings:
 
     def passive(self) -> Settings:
         """The same vehicle on the same road with the passive non-linear suspension."""
-        return Settings(self.model, "passive", None, (), None, (), self.road, self.vehicle)
+        return Settings(self.model, "passive", None, (), None, (), self.road, self.vehicle, self.body)
 
     def bound_key(self) -> tuple[Any, ...]:
-        return (self.model, self.road.sweep_key(), self.vehicle)
+        return (self.model, self.road.sweep_key(), self.vehicle, self.body)
 
     def law_parameters(self) -> list[dict[str, Any]]:
         """The law's parameters as the registry lists them (none without a law)."""
@@ -342,12 +370,14 @@ class Settings:
         if road is not None:
             args.append(f"road={road}")
         items = self.read_vehicle()
-        if items:
+        body = [f"{k}={v!r}" for k, v in self.body]
+        if items or body:
             if self.model == "half-car":
                 corner = repr(dict(items))
-                args.append(f"vehicle=qvm_rs.HalfCar(front={corner}, rear={corner})")
+                axles = [f"front={corner}", f"rear={corner}"] if items else []
+                args.append(f"vehicle=qvm_rs.HalfCar({', '.join(body + axles)})")
             elif self.model == "full-car":
-                args.append(f"vehicle=qvm_rs.FullCar({', '.join(f'{k}={v!r}' for k, v in items)})")
+                args.append(f"vehicle=qvm_rs.FullCar({', '.join(body + [f'{k}={v!r}' for k, v in items])})")
             else:
                 args.append("vehicle=qvm_rs.Vehicle(" + ", ".join(f"{k}={v!r}" for k, v in items) + ")")
         args.append(f"dt_out={DT_OUT!r}")
@@ -362,6 +392,8 @@ class Settings:
         for k, v in self.law_keywords().items():
             words += [f"--{k.replace('_', '-')}", v if isinstance(v, str) else repr(v)]
         words += self.road.flags()
+        for k, v in self.body:
+            words += ["--vehicle-key", f"{k}={v!r}"]
         for k, v in self.read_vehicle():
             words += [f"--{k}", repr(v)]
         words += ["--dt-out", repr(DT_OUT)]

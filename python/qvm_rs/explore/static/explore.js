@@ -5,7 +5,7 @@
 const $ = (id) => document.getElementById(id);
 const STEPS = 1000; // positions of every slider
 let OPT = null;
-const state = { params: {}, c_min: null, c_max: null, vehicle: {}, speed: null, length: null };
+const state = { params: {}, c_min: null, c_max: null, vehicle: {}, body: {}, speed: null, length: null };
 let inflight = false, pending = false, t0 = null;
 let shownBound = null, shownFront = null, fStar = null, last = null, frontData = null;
 
@@ -128,6 +128,13 @@ function buildVehicle() {
   const box = $("vehicle");
   box.innerHTML = "";
   state.vehicle = {};
+  state.body = {};
+  for (const p of OPT.body[$("model").value]) { // the body's keys, of a model with a body
+    slider(box, { ...p, id: "body-" + p.name, label: p.name, value: p.default }, (v) => {
+      state.body[p.name] = v;
+      changed();
+    });
+  }
   for (const p of OPT.vehicle[$("model").value]) {
     slider(box, { ...p, id: "vehicle-" + p.name, label: p.name, value: p.default }, (v) => {
       state.vehicle[p.name] = v;
@@ -181,6 +188,7 @@ function settings() {
     s.road = { kind: "double-bump" };
   }
   if (Object.keys(state.vehicle).length) s.vehicle = { ...state.vehicle };
+  if (Object.keys(state.body).length) s.body = { ...state.body };
   return s;
 }
 
