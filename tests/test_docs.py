@@ -42,7 +42,9 @@ def test_the_binding_files_the_architecture_names_are_the_binding_crate():
     text = (ROOT / "docs" / "architecture.md").read_text()
     listed = re.search(r"The binding crate has one file per concern \((.*?)\)", text, re.DOTALL).group(1)
     named = set(re.findall(r"`(\w+)`", listed)) | {"lib"}
-    files = {p.stem for p in (ROOT / "crates" / "qvm-py" / "src").glob("*.rs")}
+    src = ROOT / "crates" / "qvm-py" / "src"
+    # A module is a file, or a folder of files with its mod.rs (`roads/`).
+    files = {p.stem for p in src.glob("*.rs")} | {p.parent.name for p in src.glob("*/mod.rs")}
     assert named == files, (sorted(named - files), sorted(files - named))
 
 
