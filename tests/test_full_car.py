@@ -258,12 +258,16 @@ def test_the_clis_vehicle_key_sets_a_body_or_corner_key_as_python_does():
 
     half = f("--model", "half-car", "--vehicle-key", "mass=600", "--vehicle-key", "front.ks1=30000")
     assert half == qvm_rs.objective("active", vehicle=qvm_rs.HalfCar(mass=600.0, front={"ks1": 30000.0}))
-    full = f("--model", "full-car", "--vehicle-key", "roll_inertia=400", "--vehicle-key", "rear_left.csh1=1500")
+    full = f("--model", "full-car", "--vehicle-key", "roll_inertia=400", "--vehicle-key", "rear_left.ks1=20000")
     assert full == qvm_rs.objective("active", model="full-car",
-                                    vehicle={"roll_inertia": 400.0, "rear_left": {"csh1": 1500.0}})
+                                    vehicle={"roll_inertia": 400.0, "rear_left": {"ks1": 20000.0}})
     for args, says in ((["--vehicle-key", "mass=600"], "--vehicle-key mass=... (or the vehicle file's mass): is a half car's key"),
                        (["--model", "half-car", "--vehicle-key", "mass"], "invalid --vehicle-key 'mass': expected KEY=VALUE"),
                        (["--model", "half-car", "--vehicle-key", "mass=heavy"], "its value is not a number"),
-                       (["--model", "half-car", "--vehicle-key", "bogus=1"], "unknown vehicle parameter 'bogus'")):
+                       (["--model", "half-car", "--vehicle-key", "bogus=1"], "unknown vehicle parameter 'bogus'"),
+                       # A key no run reads is refused as its flag is (the active car has no k_s).
+                       (["--vehicle-key", "ks=60000"], "invalid --vehicle-key ks=...: no run of this command reads it"),
+                       (["--model", "half-car", "--vehicle-key", "front.ks=1"],
+                        "invalid --vehicle-key front.ks=...: no run of this command reads it")):
         r = subprocess.run([_cli(), "objective", *args], capture_output=True, text=True, check=False)
         assert r.returncode == 2 and says in r.stderr, (args, r.stderr)

@@ -187,13 +187,25 @@ impl VehicleArgs {
 
     /// Refuses a flag given that is not among the `fields` the command's runs read.
     pub fn check_read(&self, fields: &[&str]) -> Result<(), CliError> {
-        match self
+        // A Table 1 key given by --vehicle-key (a corner's after its name and a dot) as its flag.
+        let table1 = Vehicle::field_names();
+        let keyed = self.vehicle_key.iter().find_map(|given| {
+            let key = given
+                .split_once('=')
+                .map_or(given.as_str(), |(k, _)| k)
+                .trim();
+            let name = key.rsplit('.').next().unwrap_or(key);
+            (table1.contains(&name) && !fields.contains(&name))
+                .then(|| format!("--vehicle-key {key}=..."))
+        });
+        let flagged = self
             .flags()
             .into_iter()
             .find(|(k, v)| v.is_some() && !fields.contains(k))
-        {
-            Some((k, _)) => Err(CliError::Usage(format!(
-                "invalid --{k}: no run of this command reads it; they read {}. (--system passive-linear runs the linear laws (c_sh, k_s, k_t), the others the non-linear, --plant linear their tangent; an actuator has no damper; a --damper-table or --spring-table replaces its element's keys)",
+            .map(|(k, _)| format!("--{k}"));
+        match flagged.or(keyed) {
+            Some(k) => Err(CliError::Usage(format!(
+                "invalid {k}: no run of this command reads it; they read {}. (--system passive-linear runs the linear laws (c_sh, k_s, k_t), the others the non-linear, --plant linear their tangent; an actuator has no damper; a --damper-table or --spring-table replaces its element's keys)",
                 fields
                     .iter()
                     .enumerate()
