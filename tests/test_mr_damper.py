@@ -129,6 +129,86 @@ def test_the_skyhook_commands_the_damper_through_the_tanh_inverse():
     assert r.device_on.max() > 0.99 and r.device_on.min() < 0.01
 
 
+def on_off_run(t_eval, rate=None, rtol=1e-10):
+    """The on-off skyhook on the Bouc-Wen damper by Radau: the voltage's filter heads for U_MAX
+    while z_s' (z_s' - z_u') > 0, else for 0; each switch an event of solve_ivp (or, at
+    `rate`, the decision taken at each sample and held)."""
+
+    def product(t, x):
+        return x[2] * (x[2] - x[3])
+
+    y, t, on, out = np.zeros(7), 0.0, False, []
+    ends = sorted(set(BREAKS + ([k / rate for k in range(1, int(t_eval[-1] * rate))] if rate else [])))
+    ends = [b for b in ends if 0 < b < t_eval[-1]] + [t_eval[-1]]
+    for b in ends:
+        while t < b:
+            f = quarter_car(lambda x, on=on: U_MAX if on else 0.0)
+            event = None
+            if rate is None:
+                def event(t, x):
+                    return product(t, x)
+                event.terminal, event.direction = True, (-1 if on else 1)
+            sol = solve_ivp(f, (t, b), y, method="Radau", rtol=rtol, atol=rtol * 1e-3, dense_output=True,
+                            events=event)
+            assert sol.success
+            end = sol.t_events[0][0] if event is not None and len(sol.t_events[0]) else b
+            if end <= t + 1e-12:
+                # A product that rests at zero (before the road moves) is no crossing.
+                sol = solve_ivp(f, (t, b), y, method="Radau", rtol=rtol, atol=rtol * 1e-3, dense_output=True)
+                end = b
+            out.append((t, end, sol.sol))
+            y, t = sol.sol(end), end
+            if end < b:
+                on = not on
+        if rate is not None:
+            on = product(t, y) > 0.0
+    return np.column_stack([next(s for a, e, s in out if a <= ti <= e)(ti) for ti in t_eval])
+
+
+def test_the_on_off_skyhook_switches_the_voltage_as_scipy_with_events():
+    r = qvm_rs.simulate("semi-active", law="skyhook-on-off", mr_damper="bouc-wen", dt_out=0.01, t_end=3.0,
+                        rtol=1e-9, atol=1e-12)
+    assert r.success and r.switches > 10
+    ref = on_off_run(r.t)
+    peak = np.abs(ref[0]).max()
+    assert np.abs(r.body_displacement - ref[0]).max() < 1e-5 * peak
+    assert np.abs(r.device_on * U_MAX - ref[4]).max() < 1e-4 * U_MAX
+    assert r.device_on.max() > 0.99 and r.device_on.min() < 1e-6
+
+
+def test_a_sampled_on_off_skyhook_decides_at_its_samples_as_scipy():
+    r = qvm_rs.simulate("semi-active", law="skyhook-on-off", mr_damper="tanh", sample_rate=200.0, dt_out=0.01,
+                        t_end=3.0, rtol=1e-9, atol=1e-12)
+    assert r.success and r.switches > 10
+    # The tanh model: the force algebraic in the voltage, so the independent model's own.
+    def tanh_car(command):
+        def f(t, x):
+            zs, zu, vs, vu, u = x[:5]
+            d, v, de = zs - zu, vs - vu, zu - road(t)
+            f0, f1 = tanh_parts(d, v)
+            fs, ft = K1 * d + K2 * d**3, T1 * de + T2 * de**2 - T3 * de**3
+            return [vs, vu, (-fs - f0 - f1 * u) / MS, (fs + f0 + f1 * u - ft) / MU, SPENCER["eta"] * (command(x) - u),
+                    0.0, 0.0]
+        return f
+    global quarter_car
+    kept = quarter_car
+    try:
+        quarter_car = tanh_car
+        ref = on_off_run(r.t, rate=200.0)
+    finally:
+        quarter_car = kept
+    peak = np.abs(ref[0]).max()
+    assert np.abs(r.body_displacement - ref[0]).max() < 1e-5 * peak
+    assert np.abs(r.device_on * U_MAX - ref[4]).max() < 1e-4 * U_MAX
+
+
+def test_a_continuous_groundhook_on_the_mr_damper_says_it_chatters():
+    # The wheel held at rest by the voltage's rate, two derivatives away from the switch.
+    r = qvm_rs.simulate("semi-active", law="groundhook-on-off", mr_damper="tanh")
+    assert not r.success and "chatter" in r.message
+    assert qvm_rs.simulate("semi-active", law="groundhook-on-off", mr_damper="tanh", sample_rate=1000.0).success
+
+
 def test_the_energy_account_of_a_run():
     r = qvm_rs.simulate("passive", mr_damper="bouc-wen", mr_voltage=2.25)
     e = r.actuator
@@ -141,7 +221,9 @@ def test_the_energy_account_of_a_run():
 @pytest.mark.parametrize(("kwargs", "field"), [
     ({"system": "active", "mr_damper": "tanh"}, "mr_damper"),
     ({"system": "semi-active", "mr_damper": "tanh", "mr_voltage": 1.0}, "mr_voltage"),
-    ({"system": "semi-active", "law": "skyhook-on-off", "mr_damper": "tanh"}, "mr_damper"),
+    ({"system": "semi-active", "law": "add", "mr_damper": "tanh"}, "mr_damper"),
+    ({"system": "semi-active", "law": "sh-add", "mr_damper": "tanh"}, "mr_damper"),
+    ({"system": "semi-active", "law": "skyhook-on-off", "mr_damper": "tanh", "c_min": 100.0}, "c_min"),
     ({"system": "passive", "mr_damper": "tanh", "mr_voltage": 3.0}, "mr_voltage"),
     ({"system": "passive", "mr_voltage": 1.0}, "mr_voltage"),
     ({"system": "passive", "mr_damper": "bingham"}, "MR damper model"),

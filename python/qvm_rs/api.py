@@ -128,7 +128,7 @@ def simulate(system: str = _core.DEFAULT_SYSTEM, **kwargs: Any) -> Any:
             Saturation of the actuator (active) or ON-state (semi-active) force, N.
         sample_rate : float, optional
             The controller samples at this rate (Hz) and holds its command (zero-order
-            hold).
+            hold); an on-off law on an MR damper decides its voltage at each sample.
         low_damping : (c1, c2), optional
             Semi-active low (OFF) state ``c1 v + c2 v|v|`` instead of the passive damper.
         lag : float

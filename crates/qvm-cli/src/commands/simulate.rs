@@ -54,7 +54,8 @@ pub struct SimulateArgs {
     /// Largest actuator (active) or ON-state (semi-active) force, N (no limit by default).
     #[arg(long, allow_negative_numbers = true)]
     pub(super) force_limit: Option<f64>,
-    /// The controller samples at this rate (Hz) and holds its command (zero-order hold).
+    /// The controller samples at this rate (Hz) and holds its command (zero-order hold); an
+    /// on-off law on an MR damper decides its voltage at each sample.
     #[arg(long, allow_negative_numbers = true)]
     pub(super) sample_rate: Option<f64>,
     /// Time constant of a first-order actuator lag, s.

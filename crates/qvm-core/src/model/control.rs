@@ -115,6 +115,10 @@ pub trait ControlLaw: Send + Sync {
     fn switching_factor(&self, _m: &Measured, _body_acceleration: f64) -> f64 {
         0.0
     }
+    /// Whether the switching factor reads `z̈_s` (which a device's force moves).
+    fn switches_on_acceleration(&self) -> bool {
+        false
+    }
     /// The tunable parameters and their bounds.
     fn parameters(&self) -> &'static [LawParameter];
     /// The parameters' values, in the order of [`ControlLaw::parameters`].
@@ -172,6 +176,9 @@ impl<L: ControlLaw + ?Sized> ControlLaw for Box<L> {
     #[inline(always)]
     fn switching_factor(&self, m: &Measured, body_acceleration: f64) -> f64 {
         (**self).switching_factor(m, body_acceleration)
+    }
+    fn switches_on_acceleration(&self) -> bool {
+        (**self).switches_on_acceleration()
     }
     fn parameters(&self) -> &'static [LawParameter] {
         (**self).parameters()

@@ -1,8 +1,10 @@
 //! A quarter car whose device has states of its own (an actuator's lag, an MR damper's voltage
 //! and hysteresis): the car's four states first and the device's after them, and the car's
-//! forces, guards and transitions with the device's force in place of the law's.
+//! forces, guards and transitions with the device's force in place of the law's, and a
+//! switching rule of the device's own where it has one.
 
 use super::control::ControlLaw;
+use super::device::DeviceState;
 use super::quarter_car::{Coupling, Guard, Mode, QuarterCar, State};
 use crate::ode::OdeSystem;
 use crate::road::Road;
@@ -24,6 +26,12 @@ pub trait DeviceStates<const N: usize> {
     /// The rates of the device's own states (entries 4 and up; the car's entries are unused)
     /// at `y` in `mode` on the road at `zr`.
     fn rates(&self, y: &SVector<f64, N>, mode: Mode, zr: f64) -> SVector<f64, N>;
+
+    /// The device's own on-off rule at `(t, y)`, positive where it is ON (`None`: it has
+    /// none). It is mode-free, so each crossing is transversal and no sliding arises.
+    fn switching(&self, _t: f64, _y: &SVector<f64, N>) -> Option<f64> {
+        None
+    }
 }
 
 /// The car's state within `y`.
@@ -38,7 +46,15 @@ impl<D: DeviceStates<N>, const N: usize> OdeSystem<N> for D {
     const GUARDS: &'static [Guard] = &Guard::ALL;
 
     fn initial_mode(&self, t: f64, y: &SVector<f64, N>) -> Mode {
-        self.car().initial_mode(t, &car_state(y))
+        let mut mode = self.car().initial_mode(t, &car_state(y));
+        if let Some(p) = self.switching(t, y) {
+            mode.device = if p > 0.0 {
+                DeviceState::On
+            } else {
+                DeviceState::Off
+            };
+        }
+        mode
     }
 
     #[inline]
@@ -79,6 +95,17 @@ impl<D: DeviceStates<N>, const N: usize> OdeSystem<N> for D {
     }
 
     fn guard(&self, t: f64, y: &SVector<f64, N>, mode: Mode, which: Guard) -> Option<f64> {
+        if which == Guard::Device {
+            if let Some(p) = self.switching(t, y) {
+                // A sampled controller decides at its samples alone.
+                let sampled = self.car().actuator.sample_rate.is_some();
+                return (!sampled).then_some(if mode.device == DeviceState::On {
+                    p
+                } else {
+                    -p
+                });
+            }
+        }
         let f = self.force(y);
         self.car()
             .guard_lagged(t, &car_state(y), mode, which, Some(f), Coupling::NONE)
@@ -89,7 +116,33 @@ impl<D: DeviceStates<N>, const N: usize> OdeSystem<N> for D {
     }
 
     fn transition(&self, t: f64, y: &SVector<f64, N>, mode: Mode, which: Guard) -> Mode {
+        if which == Guard::Device && self.switching(t, y).is_some() {
+            let device = match mode.device {
+                DeviceState::On => DeviceState::Off,
+                _ => DeviceState::On,
+            };
+            return Mode { device, ..mode };
+        }
         let f = self.force(y);
+        if which == Guard::ControllerSample {
+            if let Some(p) = self.switching(t, y) {
+                // The sampled decision: ON while the product is positive at the sample.
+                let next = self.car().transition_lagged(
+                    t,
+                    &car_state(y),
+                    mode,
+                    which,
+                    Some(f),
+                    Coupling::NONE,
+                );
+                let device = if p > 0.0 {
+                    DeviceState::On
+                } else {
+                    DeviceState::Off
+                };
+                return Mode { device, ..next };
+            }
+        }
         self.car()
             .transition_lagged(t, &car_state(y), mode, which, Some(f), Coupling::NONE)
     }

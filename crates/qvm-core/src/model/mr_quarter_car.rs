@@ -1,7 +1,9 @@
 //! A quarter car on an MR damper: the damper's voltage and internal states beside the four
-//! of the car, the law's force turned into a command by the damper's inverse model.
+//! of the car, the law's force turned into a command by the damper's inverse model, or an
+//! on-off law's switch between no voltage and the most.
 
 use super::control::ControlLaw;
+use super::device::DeviceState;
 use super::device_states::DeviceStates;
 use super::mr_damper::{MrDamper, MrState};
 use super::quarter_car::{Mode, QuarterCar, State};
@@ -14,7 +16,8 @@ pub type MrCarState = SVector<f64, 7>;
 
 /// A quarter car whose device is an MR damper. The car is assembled with an actuator that
 /// produces the damper's force; the damper's command is the law's force through the inverse
-/// model, or a fixed voltage where no law runs (`passive`).
+/// model, an on-off law's `max_voltage` while ON and 0 while OFF, or a fixed voltage where no
+/// law runs (`passive`).
 pub struct MrQuarterCar<'c, 'r, R: Road + ?Sized, L: ControlLaw> {
     /// The car, whose actuator produces the damper's force.
     pub car: &'c QuarterCar<'r, R, L>,
@@ -44,14 +47,32 @@ impl<R: Road + ?Sized, L: ControlLaw> MrQuarterCar<'_, '_, R, L> {
         if self.passive {
             return self.damper.fixed_voltage();
         }
+        if self.on_off() {
+            return match mode.device {
+                DeviceState::On => self.damper.max_voltage,
+                _ => 0.0,
+            };
+        }
         // The law's force on the body; the damper resists with its opposite.
         let wanted = -self.car.commanded_force(x, mode, road_height);
         self.damper.command(wanted, x[0] - x[1], x[2] - x[3])
     }
 
+    /// Whether an on-off law switches the command.
+    #[inline(always)]
+    fn on_off(&self) -> bool {
+        !self.passive && self.car.law.on_off().is_some()
+    }
+
     /// The state at rest at `x` (the damper's voltage where it starts).
     pub fn initial_state(&self, x: &State, road_height: f64) -> MrCarState {
-        let mode = self.car.initial_mode(0.0, x);
+        let mut mode = self.car.initial_mode(0.0, x);
+        if self.on_off() {
+            // The switch at rest: the product with the damper at no voltage.
+            let s = self.damper.at_rest(x[0] - x[1], 0.0);
+            let y = MrCarState::from([x[0], x[1], x[2], x[3], s[0], s[1], s[2]]);
+            mode = self.initial_mode(0.0, &y);
+        }
         let s = self
             .damper
             .at_rest(x[0] - x[1], self.command(x, mode, road_height));
@@ -80,5 +101,16 @@ impl<R: Road + ?Sized, L: ControlLaw> DeviceStates<7> for MrQuarterCar<'_, '_, R
             .damper
             .rates(x[0] - x[1], x[2] - x[3], &s, self.command(&x, mode, zr));
         MrCarState::from([0.0, 0.0, 0.0, 0.0, ds[0], ds[1], ds[2]])
+    }
+
+    /// An on-off law's product `a v`, judged with the damper's own force (which the switch
+    /// moves only through the command's filter).
+    #[inline]
+    fn switching(&self, t: f64, y: &MrCarState) -> Option<f64> {
+        self.on_off().then(|| {
+            let (x, _) = split(y);
+            self.car
+                .switching_product(t, &x, self.device_force(y), Default::default())
+        })
     }
 }

@@ -387,8 +387,18 @@ impl<const N: usize, M: Copy + PartialEq + std::fmt::Debug> Run<N, M> {
         if te > t {
             self.quadrature += gauss_quadrature(sys, step, mode, t, te, &mut self.stats);
         }
-        if self.zeno.restart_is_zeno(t, te) {
+        let timed = sys.guard_instant(mode, which).is_some();
+        if self.zeno.restart_is_zeno(t, te, timed) {
             self.status = SolverStatus::Zeno { t: te };
+            (self.t, self.y) = (te, y_event);
+            return false;
+        }
+        if let Some(from) = self.zeno.chatter() {
+            self.status = SolverStatus::Chattering {
+                from,
+                t: te,
+                steps: super::events::MAX_CHATTER_STEPS,
+            };
             (self.t, self.y) = (te, y_event);
             return false;
         }

@@ -11,6 +11,9 @@ const MAX_ZERO_LENGTH_EVENTS: usize = 64;
 /// Zero-length restarts at one instant after which the mode is decided at the end of the trial
 /// step instead of just after the instant ([`ZenoGuard::unresolved`]).
 const UNRESOLVED_RESTARTS: usize = 4;
+/// Consecutive steps that each end at a guard before the guards are said to chatter: a
+/// slide the system's modes do not describe (10 000: far beyond any run's switching).
+pub(super) const MAX_CHATTER_STEPS: usize = 10_000;
 
 /// Locate where `g` turns negative in `(a, b]`, given `g(a) >= 0 > g(b)`; returns the right end
 /// of the final bracket, where `g < 0` strictly (a point just past the crossing, so that the
@@ -355,10 +358,13 @@ impl MonitorTracker {
     }
 }
 
-/// Counts consecutive restarts of (nearly) zero length; too many at one instant is Zeno.
+/// Counts consecutive restarts of (nearly) zero length, too many at one instant being Zeno,
+/// and consecutive steps ended at a guard, too many being chatter.
 #[derive(Default)]
 pub(super) struct ZenoGuard {
     zero_length_restarts: usize,
+    /// Consecutive steps ended at a guard, and the time of the first.
+    pub(super) event_steps: (usize, f64),
     /// The next step ignores a guard that starts at zero and is negative from its start: set
     /// after restarts that pile up where the modes' fields agree to rounding.
     pub(super) grace: bool,
@@ -366,7 +372,16 @@ pub(super) struct ZenoGuard {
 
 impl ZenoGuard {
     /// Records a restart at `te` after a step from `t`; `true` when restarts accumulate.
-    pub(super) fn restart_is_zeno(&mut self, t: f64, te: f64) -> bool {
+    /// A guard given in time alone (`timed`: a controller's sample) ends no chatter.
+    pub(super) fn restart_is_zeno(&mut self, t: f64, te: f64, timed: bool) -> bool {
+        if timed {
+            self.event_steps.0 = 0;
+        } else {
+            if self.event_steps.0 == 0 {
+                self.event_steps.1 = t;
+            }
+            self.event_steps.0 += 1;
+        }
         if te - t <= 16.0 * f64::EPSILON * t.abs().max(1.0) {
             self.zero_length_restarts += 1;
             self.zero_length_restarts > MAX_ZERO_LENGTH_EVENTS
@@ -374,6 +389,12 @@ impl ZenoGuard {
             self.zero_length_restarts = 0;
             false
         }
+    }
+
+    /// Whether the last steps all ended at a guard, [`MAX_CHATTER_STEPS`] of them: the time
+    /// of the first where they do.
+    pub(super) fn chatter(&self) -> Option<f64> {
+        (self.event_steps.0 > MAX_CHATTER_STEPS).then_some(self.event_steps.1)
     }
 
     /// Whether the zero-length restarts at this instant have gone on long enough to show that
@@ -385,5 +406,6 @@ impl ZenoGuard {
     /// Records a step completed without an event.
     pub(super) fn step_completed(&mut self) {
         self.zero_length_restarts = 0;
+        self.event_steps.0 = 0;
     }
 }

@@ -32,6 +32,16 @@ pub enum SolverStatus {
         /// Time of the accumulation.
         t: f64,
     },
+    /// Every one of the last `steps` steps ended at a guard: the guards chatter, as where the
+    /// system slides on a surface its modes do not describe.
+    Chattering {
+        /// The first of those steps' start.
+        from: f64,
+        /// Time reached.
+        t: f64,
+        /// Their number.
+        steps: usize,
+    },
     /// The output sink asked to stop (for example a closed pipe).
     Interrupted {
         /// Time reached.
@@ -72,6 +82,9 @@ impl SolverStatus {
             SolverStatus::Zeno { t } => {
                 format!("mode changes accumulate at t = {t} (Zeno behaviour)")
             }
+            SolverStatus::Chattering { from, t, steps } => format!(
+                "the mode changed at the end of each of {steps} steps from t = {from} to t = {t}: the guards chatter, as where the system slides on a surface its modes do not describe"
+            ),
             SolverStatus::Interrupted { t } => format!("interrupted by the output at t = {t}"),
         }
     }

@@ -37,13 +37,16 @@ pub(super) fn check_applies(config: &SimulationConfig) -> Result<()> {
                     ),
                 );
             }
-            if crate::model::ControlLaw::on_off(&config.control_law()?).is_some() {
+            let law = config.control_law()?;
+            if crate::model::ControlLaw::on_off(&law).is_some()
+                && crate::model::ControlLaw::switches_on_acceleration(&law)
+            {
                 return refuse(
                     "mr_damper",
                     format!(
-                        "takes a law's force through its inverse model; the {} law switches between a variable damper's ends: give a law that asks for a force ({})",
+                        "switches its voltage on an on-off law; the {} law switches on the body's acceleration, which the voltage moves through its filter, so it would slide on its surface with a command the MR damper does not derive: give a law that switches on velocities or asks for a force ({})",
                         config.law.info.name,
-                        force_laws(config).join(", ")
+                        fitting_laws(config).join(", ")
                     ),
                 );
             }
@@ -92,8 +95,9 @@ pub(super) fn keep_where_it_fits(config: &mut SimulationConfig) {
     }
 }
 
-/// The semi-active laws that ask for a force (not an on-off switch), by name.
-fn force_laws(config: &SimulationConfig) -> Vec<&'static str> {
+/// The semi-active laws an MR damper takes (a force, or an on-off switch on velocities), by
+/// name.
+fn fitting_laws(config: &SimulationConfig) -> Vec<&'static str> {
     let context = crate::model::laws::LawContext {
         vehicle: config.vehicle,
         alpha: config.alpha,
@@ -104,7 +108,7 @@ fn force_laws(config: &SimulationConfig) -> Vec<&'static str> {
         .filter(|l| {
             let defaults: Vec<f64> = l.parameters.iter().map(|p| p.default).collect();
             (l.build)(&defaults, &context)
-                .is_ok_and(|law| crate::model::ControlLaw::on_off(&law).is_none())
+                .is_ok_and(|law| !crate::model::ControlLaw::switches_on_acceleration(&law))
         })
         .map(|l| l.name)
         .collect()

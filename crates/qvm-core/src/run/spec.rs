@@ -192,10 +192,13 @@ impl SimulationConfig {
     fn check_actuator_applies(&self) -> Result<()> {
         let (a, ideal) = (&self.actuator, Actuator::default());
         let device = self.device();
+        // An MR damper under an on-off law decides at the controller's samples where given
+        // (its other settings are its own check's).
+        let mr = self.hardware.mr_damper.is_some();
         if let Device::VariableDamper(_) = device {
             let set = [
                 ("force_limit", a.force_limit != ideal.force_limit),
-                ("sample_rate", a.sample_rate.is_some()),
+                ("sample_rate", a.sample_rate.is_some() && !mr),
                 ("lag", a.lag != ideal.lag),
                 ("low_damping", a.low_damping.is_some()),
             ];

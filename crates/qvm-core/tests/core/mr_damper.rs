@@ -19,6 +19,13 @@ fn on_mr(system: SystemKind, model: &str, voltage: f64) -> SimulationConfig {
     }
 }
 
+fn with_law(cfg: SimulationConfig, law: &str) -> SimulationConfig {
+    let law = qvm_core::model::laws::choose(SystemKind::SemiActive, Some(law), &[], None, None)
+        .unwrap()
+        .law;
+    SimulationConfig { law, ..cfg }
+}
+
 /// Net work of the force over the last cycle of a dyno test, `∮ F dx` (trapezoids), J.
 fn loop_work(rows: &[qvm_core::analysis::dyno::DynoRow], points: usize) -> f64 {
     let last = &rows[rows.len() - points - 1..];
@@ -119,17 +126,16 @@ fn the_mr_damper_is_refused_where_it_does_not_fit() {
     };
     refused(on_mr(SystemKind::Active, "tanh", 0.0), "mr_damper");
     refused(on_mr(SystemKind::SemiActive, "tanh", 1.0), "mr_voltage");
-    let mut on_off = on_mr(SystemKind::SemiActive, "tanh", 0.0);
-    on_off.law = qvm_core::model::laws::choose(
-        SystemKind::SemiActive,
-        Some("skyhook-on-off"),
-        &[],
-        None,
-        None,
-    )
-    .unwrap()
-    .law;
-    refused(on_off, "mr_damper");
+    // An on-off law that switches on the body's acceleration would slide through the filter.
+    for law in ["add", "sh-add"] {
+        refused(
+            with_law(on_mr(SystemKind::SemiActive, "tanh", 0.0), law),
+            "mr_damper",
+        );
+    }
+    let mut sampled = with_law(on_mr(SystemKind::SemiActive, "tanh", 0.0), "skyhook-on-off");
+    sampled.actuator.force_limit = 100.0;
+    refused(sampled, "force_limit");
     let mut lag = on_mr(SystemKind::SemiActive, "tanh", 0.0);
     lag.actuator.lag = 0.01;
     refused(lag, "lag");
@@ -197,4 +203,86 @@ fn a_comparison_keeps_the_mr_damper_where_it_fits() {
     let active = cfg.for_system(SystemKind::Active);
     assert!(active.hardware.mr_damper.is_none());
     assert!(active.validated().is_ok());
+}
+
+#[test]
+fn an_on_off_law_switches_the_voltage_between_its_ends_at_located_crossings() {
+    for model in ["tanh", "bouc-wen"] {
+        let cfg = with_law(on_mr(SystemKind::SemiActive, model, 0.0), "skyhook-on-off");
+        let r = simulate(&cfg).unwrap();
+        assert!(
+            r.summary.status.is_success(),
+            "{model}: {:?}",
+            r.summary.status
+        );
+        assert!(r.summary.switches > 10, "{model}: {}", r.summary.switches);
+        // Each switch lands where ż_s (ż_s - ż_u) changes sign: at every output sample the
+        // command's filter heads for the end the product there asks for.
+        let mut heading = 0;
+        for (a, b) in r.samples.iter().zip(&r.samples[1..]) {
+            let p = a.body_velocity * (a.body_velocity - a.wheel_velocity);
+            let q = b.body_velocity * (b.body_velocity - b.wheel_velocity);
+            // (Where the voltage has settled at its end, it moves at the tolerance's level.)
+            let moving = (b.device_on - a.device_on).abs() > 1e-6;
+            if moving && p.abs() > 1e-4 && q.abs() > 1e-4 && p.signum() == q.signum() {
+                let rising = b.device_on > a.device_on;
+                assert_eq!(rising, p > 0.0, "{model} at t = {}", a.t);
+                heading += 1;
+            }
+        }
+        assert!(heading > r.samples.len() / 4, "{model}: {heading}");
+    }
+}
+
+#[test]
+fn a_sampled_on_off_law_decides_at_its_samples_alone_and_converges_to_the_continuous() {
+    let continuous = with_law(on_mr(SystemKind::SemiActive, "tanh", 0.0), "skyhook-on-off");
+    let f = objective(&continuous).unwrap().objective;
+    let mut last = f64::INFINITY;
+    for rate in [250.0, 1000.0, 4000.0] {
+        let mut cfg = continuous.clone();
+        cfg.actuator.sample_rate = Some(rate);
+        cfg.dt_out = 0.25 / rate;
+        let r = simulate(&cfg).unwrap();
+        assert!(r.summary.status.is_success());
+        assert!(r.summary.switches > 10, "{rate}: {}", r.summary.switches);
+        // Between two samples the filter heads for one end: its voltage moves one way.
+        for held in r.samples.chunks(4) {
+            let steps: Vec<f64> = held
+                .windows(2)
+                .map(|w| w[1].device_on - w[0].device_on)
+                .collect();
+            let moves = |up: bool| {
+                steps
+                    .iter()
+                    .all(|d| if up { *d > -1e-9 } else { *d < 1e-9 })
+            };
+            assert!(
+                moves(true) || moves(false),
+                "{rate} at t = {}: {steps:?}",
+                held[0].t
+            );
+        }
+        let gap = (objective(&cfg).unwrap().objective - f).abs();
+        assert!(gap < last, "{rate}: {gap} after {last}");
+        last = gap;
+    }
+    assert!(last < 1e-2 * f, "{last}");
+}
+
+#[test]
+fn a_continuous_groundhook_on_the_mr_damper_chatters_and_says_so() {
+    let cfg = with_law(
+        on_mr(SystemKind::SemiActive, "tanh", 0.0),
+        "groundhook-on-off",
+    );
+    let r = objective(&cfg).unwrap();
+    assert!(
+        matches!(r.status, qvm_core::ode::SolverStatus::Chattering { .. }),
+        "{:?}",
+        r.status
+    );
+    let mut sampled = cfg;
+    sampled.actuator.sample_rate = Some(1000.0);
+    assert!(objective(&sampled).unwrap().status.is_success());
 }

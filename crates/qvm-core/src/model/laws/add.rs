@@ -30,4 +30,7 @@ impl SwitchingRule for Add {
     fn sliding(&self) -> SlidingForce {
         SlidingForce::BodyAcceleration
     }
+    fn reads_acceleration(&self) -> bool {
+        true
+    }
 }

@@ -463,6 +463,9 @@ impl ControlLaw for RunLaw {
     fn switching_factor(&self, m: &Measured, body_acceleration: f64) -> f64 {
         self.law().switching_factor(m, body_acceleration)
     }
+    fn switches_on_acceleration(&self) -> bool {
+        self.law().switches_on_acceleration()
+    }
     fn parameters(&self) -> &'static [LawParameter] {
         self.law().parameters()
     }

@@ -13,6 +13,10 @@ pub trait SwitchingRule: Send + Sync + 'static {
     fn factor(&self, m: &Measured, body_acceleration: f64) -> f64;
     /// What the damper holds still while it slides.
     fn sliding(&self) -> SlidingForce;
+    /// Whether `factor` reads `z̈_s`.
+    fn reads_acceleration(&self) -> bool {
+        false
+    }
     /// The rule's parameter values, in the order of its registry entry.
     fn values(&self) -> Vec<f64> {
         Vec::new()
@@ -39,6 +43,9 @@ impl<R: SwitchingRule> ControlLaw for OnOff<R> {
     #[inline]
     fn switching_factor(&self, m: &Measured, body_acceleration: f64) -> f64 {
         self.0.factor(m, body_acceleration)
+    }
+    fn switches_on_acceleration(&self) -> bool {
+        self.0.reads_acceleration()
     }
     fn parameters(&self) -> &'static [LawParameter] {
         self.0.info().parameters

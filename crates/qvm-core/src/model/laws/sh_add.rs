@@ -65,6 +65,9 @@ impl SwitchingRule for ShAdd {
             SlidingForce::BodyAcceleration
         }
     }
+    fn reads_acceleration(&self) -> bool {
+        self.alpha_x > 0.0
+    }
     fn values(&self) -> Vec<f64> {
         vec![self.alpha_x]
     }

@@ -11,7 +11,7 @@ impl<R: Road + ?Sized, L: ControlLaw> QuarterCar<'_, R, L> {
     /// An on-off law's switching factor times `v` at `(t, x)`, judged with the damper force
     /// `d` (positive: `c_max` holds).
     #[inline]
-    pub(super) fn switching_product(
+    pub(crate) fn switching_product(
         &self,
         t: f64,
         x: &State,
