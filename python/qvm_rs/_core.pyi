@@ -465,6 +465,8 @@ def clairvoyant_semi_active(
     force_limit: float | None = None,
     c_min: float | None = None,
     c_max: float | None = None,
+    damper_tables: list[tuple[list[float], list[float]]] | None = None,
+    damper_levels: list[float] | None = None,
 ) -> dict[str, Any]: ...
 def compare_laws(
     config: Config,

@@ -9,7 +9,7 @@ import numpy as np
 
 from . import _core
 from ._core import Road, Vehicle
-from ._inputs import _ALPHA, _config, _instance, _number
+from ._inputs import _ALPHA, _config, _device_hardware, _instance, _number
 from ._progress import reporter
 from .results import ClairvoyantResult, SemiActiveOptimumResult
 
@@ -106,17 +106,19 @@ def _half_car_laws(vehicle: Any, *, alpha: float, plants: Sequence[str] | None, 
 def clairvoyant(*, vehicle: Vehicle | None = None, alpha: float = _ALPHA, road: Road | None = None,
                 t_end: float | None = None, dt: float = _core.CLAIRVOYANT_DT, travel_limit: Any = "passive",
                 contact: bool = True, force_limit: float | None = None, device: str = "actuator",
-                c_min: float | None = None, c_max: float | None = None, speed: float | None = None,
-                progress: Any = None) -> Any:
+                c_min: float | None = None, c_max: float | None = None, damper_tables: Any = None,
+                damper_levels: Any = None, speed: float | None = None, progress: Any = None) -> Any:
     """Solve for the clairvoyant optimum: the best device trajectory with the road known.
 
     The optimum is on the linear plant (``k_s1``, ``k_t1``) with the road known in advance,
     held over intervals of ``dt``. ``device="actuator"`` (the default) gives the force
     trajectory ``F(t)`` of an ideal actuator, a convex QP whose ``f_star`` no causal law beats
     on that plant (:class:`ClairvoyantResult`). ``device="semi-active"`` gives the damping
-    trajectory ``c(t)`` in ``[c_min, c_max]`` of a variable damper, ``D = -c v``: a non-convex
-    problem solved from constants and from every variable-damper law's own ``c(t)``, the
-    achievable semi-active optimum (:class:`SemiActiveOptimumResult`).
+    trajectory ``c(t)`` in ``[c_min, c_max]`` of a variable damper, ``D = -c v``, or on a
+    measured band (``damper_tables``) the share ``s(t)`` of the band, ``D = -(soft(v) + s
+    (hard(v) - soft(v)))``: a non-convex problem solved from constants and from every
+    variable-damper law's own command, the achievable semi-active optimum
+    (:class:`SemiActiveOptimumResult`).
 
     Parameters
     ----------
@@ -146,6 +148,12 @@ def clairvoyant(*, vehicle: Vehicle | None = None, alpha: float = _ALPHA, road: 
         The device optimised; ``"actuator"`` by default.
     c_min, c_max : float, optional
         The semi-active device's range, N s/m (the vehicle's default range where not given).
+    damper_tables : sequence, optional
+        The semi-active device as a measured band, two or more damper tables soft to hard
+        (each as :func:`simulate`'s ``damper_table`` takes one), in place of the range: any
+        force between its softest and hardest curves.
+    damper_levels : sequence of float, optional
+        The tables' command levels (a current, for example), as :func:`simulate` takes them.
     speed : float, optional
         A half or full car's speed (m/s), which drives a road given in time.
     progress : bool or callable, optional
@@ -170,6 +178,11 @@ def clairvoyant(*, vehicle: Vehicle | None = None, alpha: float = _ALPHA, road: 
     >>> round(r.f_star, 4), abs(r.linear_replay["f"] / r.f_star - 1) < 1e-3
     (0.0611, True)
     """
+    band = {k: v for k, v in (("damper_tables", damper_tables), ("damper_levels", damper_levels)) if v is not None}
+    if band and (device != "semi-active" or isinstance(vehicle, (_core.HalfCar, _core.FullCar))):
+        name = next(iter(band))
+        raise ValueError(f"invalid {name}: a measured band is the variable damper of device='semi-active' on the "
+                         "quarter car; the actuator's optimum and a half or full car's have none")
     if isinstance(vehicle, (_core.HalfCar, _core.FullCar)):
         return _half_car_optimum(vehicle, alpha=alpha, road=road, t_end=t_end, dt=dt, travel_limit=travel_limit,
                                  contact=contact, force_limit=force_limit, device=device, c_min=c_min, c_max=c_max,
@@ -194,6 +207,7 @@ def clairvoyant(*, vehicle: Vehicle | None = None, alpha: float = _ALPHA, road: 
         for k, val in (("c_min", c_min), ("c_max", c_max)):
             if val is not None:
                 kw[k] = _number(k, val)
+        kw.update(_device_hardware(band))
         if report:
             report(0, 1, "searching the damping (augmented Lagrangian from every start)")
         d = _core.clairvoyant_semi_active(**kw)

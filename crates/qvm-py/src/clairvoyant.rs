@@ -121,12 +121,13 @@ pub fn clairvoyant<'py>(
     Ok(d)
 }
 
-/// Solve the clairvoyant semi-active problem: `c(t)` in the damper's range; the arrays are per
-/// node (`damping` per interval, `force` per node with the interval's `c`).
+/// Solve the clairvoyant semi-active problem: `c(t)` in the damper's range, or the share of a
+/// measured band (`damper_tables`, soft to hard); the arrays are per node (`damping` per
+/// interval, `force` per node with the interval's command).
 #[pyfunction]
 #[pyo3(signature = (*, vehicle=None, alpha=SimulationConfig::DEFAULT_ALPHA, road=None, t_end=None,
     dt=Clairvoyant::DEFAULT_DT, travel_limit=None, unlimited_travel=false, contact=true,
-    force_limit=None, c_min=None, c_max=None))]
+    force_limit=None, c_min=None, c_max=None, damper_tables=None, damper_levels=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn clairvoyant_semi_active<'py>(
     py: Python<'py>,
@@ -141,8 +142,11 @@ pub fn clairvoyant_semi_active<'py>(
     force_limit: Option<f64>,
     c_min: Option<f64>,
     c_max: Option<f64>,
+    damper_tables: Option<Vec<(Vec<f64>, Vec<f64>)>>,
+    damper_levels: Option<Vec<f64>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let problem = SemiActiveClairvoyant {
+        band: crate::config::band(damper_tables, damper_levels)?,
         problem: problem(
             vehicle,
             alpha,
@@ -164,8 +168,10 @@ pub fn clairvoyant_semi_active<'py>(
     let force: Vec<f64> = (0..r.states.len()).map(|k| r.force(k)).collect();
     d.set_item("force", force.into_pyarray(py))?;
     d.set_item("f", r.f)?;
-    d.set_item("c_min", r.range.c_min)?;
-    d.set_item("c_max", r.range.c_max)?;
+    // A band has no range: its ends are its curves.
+    let range = r.range();
+    d.set_item("c_min", range.map(|r| r.c_min))?;
+    d.set_item("c_max", range.map(|r| r.c_max))?;
     d.set_item("travel_limit", travel_bounds(py, &r.travel_limit)?)?;
     d.set_item("violation", r.violation)?;
     d.set_item("best_start", r.best_start.clone())?;

@@ -41,16 +41,17 @@ class SemiActiveOptimumResult:
     wheel_velocity : numpy.ndarray
         The state's wheel velocity at each node, m/s.
     damping : numpy.ndarray
-        Per interval the held damping ``c(t)`` (N s/m) in ``[c_min, c_max]``.
+        Per interval the held damping ``c(t)`` (N s/m) in ``[c_min, c_max]``; on a measured
+        band, the share of the band (0 its softest curve, 1 its hardest).
     force : numpy.ndarray
         The damper force at each node, N.
     f : float
         The objective of the best damping found on the linear plant with the road known,
         under the same limits as the active optimum.
-    c_min : float
-        The damper's lower end, N s/m.
-    c_max : float
-        The damper's upper end, N s/m.
+    c_min : float or None
+        The damper's lower end, N s/m (None on a band, whose ends are its curves).
+    c_max : float or None
+        The damper's upper end, N s/m (None on a band).
     travel_limit : float, tuple or None
         The travel limit, m (None for none; ``(compression, extension)`` where the two sides
         differ, each None where that side is free).
@@ -89,8 +90,8 @@ class SemiActiveOptimumResult:
     damping: np.ndarray
     force: np.ndarray
     f: float
-    c_min: float
-    c_max: float
+    c_min: float | None
+    c_max: float | None
     travel_limit: float | None
     violation: float
     best_start: str
@@ -104,7 +105,9 @@ class SemiActiveOptimumResult:
 
     def __repr__(self) -> str:
         limit = _travel_text(self.travel_limit)
-        return (f"SemiActiveOptimumResult(f={self.f:.6g}, c in [{self.c_min:.5g}, {self.c_max:.5g}] N s/m, "
+        damper = ("the band's share in [0, 1]" if self.c_min is None
+                  else f"c in [{self.c_min:.5g}, {self.c_max:.5g}] N s/m")
+        return (f"SemiActiveOptimumResult(f={self.f:.6g}, {damper}, "
                 f"intervals={self.damping.size}, travel_limit={limit}, best_start={self.best_start!r}, "
                 f"linear_replay_f={self.linear_replay['f']:.6g}, halved_f={self.halved_f})")
 
@@ -122,10 +125,11 @@ class SemiActiveOptimumResult:
         import pandas as pd
 
         damping = np.append(self.damping, self.damping[-1]) if self.damping.size else self.damping
+        command = "damping_N_s_m" if self.c_min is not None else "band_share"
         return pd.DataFrame({
             "t_s": self.t, "road_m": self.road, "suspension_travel_m": self.suspension_travel,
             "body_velocity_m_s": self.body_velocity, "tire_deflection_m": self.tire_deflection,
-            "wheel_velocity_m_s": self.wheel_velocity, "damping_N_s_m": damping, "force_N": self.force,
+            "wheel_velocity_m_s": self.wheel_velocity, command: damping, "force_N": self.force,
             "body_acceleration_m_s2": self.body_acceleration,
         })
 

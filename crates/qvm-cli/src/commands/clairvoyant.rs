@@ -2,7 +2,7 @@
 //! the variable damper's `c(t)`), one CSV row per node, and its objective and replays on
 //! stderr.
 
-use crate::args::{usage, DamperArgs, LimitArgs, ModelArgs, RoadArgs, VehicleArgs};
+use crate::args::{usage, DamperArgs, HardwareArgs, LimitArgs, ModelArgs, RoadArgs, VehicleArgs};
 use crate::output::{fmt_f64, fmt_travel, CsvOut};
 use crate::CliError;
 use clap::Args;
@@ -17,7 +17,8 @@ use qvm_core::SimulationConfig;
 enum DeviceArg {
     /// An ideal actuator: the force F(t) (a convex QP, a lower bound for any device).
     Actuator,
-    /// A variable damper: c(t) in [c_min, c_max] (non-convex; the achievable semi-active optimum).
+    /// A variable damper: c(t) in [c_min, c_max], or the share of a measured band
+    /// (--damper-tables) (non-convex; the achievable semi-active optimum).
     SemiActive,
 }
 
@@ -28,6 +29,9 @@ pub struct ClairvoyantArgs {
     device: DeviceArg,
     #[command(flatten)]
     damper: DamperArgs,
+    /// The measured hardware: of it, the optimum takes the semi-active band alone.
+    #[command(flatten)]
+    hardware: HardwareArgs,
     /// Weight α of the wheel acceleration.
     #[arg(long, default_value_t = SimulationConfig::DEFAULT_ALPHA, allow_negative_numbers = true)]
     alpha: f64,
@@ -50,7 +54,9 @@ pub struct ClairvoyantArgs {
     model: ModelArgs,
 }
 
-pub fn run(a: ClairvoyantArgs) -> Result<(), CliError> {
+pub fn run(mut a: ClairvoyantArgs) -> Result<(), CliError> {
+    a.vehicle.takes_hardware = true;
+    let band = band_of(&a)?;
     if !a.model.is_quarter_car() {
         return of_model(&a);
     }
@@ -61,7 +67,7 @@ pub fn run(a: ClairvoyantArgs) -> Result<(), CliError> {
     let mut read = vec!["ms", "mu", "ks1", "ks2", "kt1", "kt2", "kt3"];
     if a.limits.travel()? == TravelLimit::PassivePeak {
         read.extend(["csh1", "csh2"]);
-    } else if a.device == DeviceArg::SemiActive {
+    } else if a.device == DeviceArg::SemiActive && band.is_none() {
         read.push("csh1");
     }
     a.vehicle.check_read(&read)?;
@@ -80,6 +86,7 @@ pub fn run(a: ClairvoyantArgs) -> Result<(), CliError> {
         return semi_active(SemiActiveClairvoyant {
             problem,
             damper,
+            band,
             ..Default::default()
         });
     }
@@ -107,6 +114,32 @@ pub fn run(a: ClairvoyantArgs) -> Result<(), CliError> {
     Ok(())
 }
 
+/// The measured band the optimum takes (the semi-active device's on the quarter car), with
+/// every other piece of hardware refused by its flag.
+fn band_of(
+    a: &ClairvoyantArgs,
+) -> Result<Option<std::sync::Arc<qvm_core::model::DamperBand>>, CliError> {
+    let h = a.hardware.hardware(&a.vehicle)?;
+    let other = [
+        ("--damper-table", h.damper.is_some()),
+        ("--spring-table", h.spring.is_some()),
+        ("--bump-stop", h.stops.bump.is_some()),
+        ("--rebound-stop", h.stops.rebound.is_some()),
+        ("--mr-damper", h.mr_damper.is_some()),
+    ];
+    if let Some((flag, _)) = other.iter().find(|o| o.1) {
+        return Err(CliError::Usage(format!(
+            "invalid {flag} (or its vehicle file's section): the optimum is the linear plant's (k_s1, k_t1, travel limited by --travel-limit); of the measured hardware it takes the semi-active band alone (--damper-tables with --device semi-active)"
+        )));
+    }
+    if h.damper_band.is_some() && (a.device != DeviceArg::SemiActive || !a.model.is_quarter_car()) {
+        return Err(CliError::Usage(
+            "invalid --damper-tables (or a vehicle file's [[damper_tables]]): a measured band is the variable damper of --device semi-active on the quarter car; the actuator's optimum and a model's of several corners have none".into(),
+        ));
+    }
+    Ok(h.damper_band)
+}
+
 /// The semi-active optimum: its nodes with `c(t)` as CSV, its starts and checks on stderr.
 fn semi_active(problem: SemiActiveClairvoyant) -> Result<(), CliError> {
     let bar = crate::progress::spinner("solving the semi-active optimum from every start");
@@ -118,7 +151,7 @@ fn semi_active(problem: SemiActiveClairvoyant) -> Result<(), CliError> {
         &r.t,
         &r.road,
         &r.states,
-        Some(&r.damping),
+        Some((&r.damping, r.range().is_some())),
         &force,
     )?;
     for s in &r.starts {
@@ -135,12 +168,15 @@ fn semi_active(problem: SemiActiveClairvoyant) -> Result<(), CliError> {
         eprintln!("note: no start from the law {why}");
     }
     eprintln!(
-        "f={} best_start={:?} violation={} c_min={} c_max={} travel_limit_m={} iterations={} linear_replay_f={} linear_replay_peak_travel_m={} linear_replay_min_contact_force_N={} nonlinear_replay_f={} halved_dt_f={}",
+        "f={} best_start={:?} violation={} {} travel_limit_m={} iterations={} linear_replay_f={} linear_replay_peak_travel_m={} linear_replay_min_contact_force_N={} nonlinear_replay_f={} halved_dt_f={}",
         fmt_f64(r.f),
         r.best_start,
         fmt_f64(r.violation),
-        fmt_f64(r.range.c_min),
-        fmt_f64(r.range.c_max),
+        r.range().map_or("damper=band".into(), |d| format!(
+            "c_min={} c_max={}",
+            fmt_f64(d.c_min),
+            fmt_f64(d.c_max)
+        )),
         fmt_travel(&r.travel_limit),
         r.iterations,
         fmt_f64(r.linear_replay.f),
@@ -159,7 +195,7 @@ fn write_nodes(
     t: &[f64],
     road: &[f64],
     states: &[[f64; 4]],
-    damping: Option<&[f64]>,
+    damping: Option<(&[f64], bool)>,
     force: &dyn Fn(usize) -> f64,
 ) -> Result<(), CliError> {
     let mut header = vec![
@@ -170,8 +206,9 @@ fn write_nodes(
         "tire_deflection_m",
         "wheel_velocity_m_s",
     ];
-    if damping.is_some() {
-        header.push("damping_N_s_m");
+    // The command held: c on a range, the share of a measured band on one.
+    if let Some((_, range)) = damping {
+        header.push(if range { "damping_N_s_m" } else { "band_share" });
     }
     header.extend([
         "force_N",
@@ -184,7 +221,7 @@ fn write_nodes(
     for (k, x) in states.iter().enumerate() {
         let (f, fs) = (force(k), v.ks1 * x[0]);
         let mut row = vec![t[k], road[k], x[0], x[1], x[2], x[3]];
-        if let Some(c) = damping {
+        if let Some((c, _)) = damping {
             row.push(c[k.min(c.len() - 1)]);
         }
         row.extend([

@@ -149,7 +149,9 @@ impl LawComparison {
             system: SystemKind::SemiActive,
             device: "variable damper, the road known",
             plant: Plant::Linear,
-            parameters: vec![("c_min", o.range.c_min), ("c_max", o.range.c_max)],
+            parameters: o
+                .range()
+                .map_or_else(Vec::new, |r| vec![("c_min", r.c_min), ("c_max", r.c_max)]),
             at_edge: Vec::new(),
             f: o.f,
             gap_closed: (f_passive - o.f) / (f_passive - self.optimum.f_star),

@@ -1,9 +1,70 @@
-//! The linear plant with a variable damper `D = -c v` whose `c` is held over each interval,
-//! integrated by RK4 on equal substeps with the cost as a fifth state, and the exact gradient
-//! of that discrete cost (plus node penalties) with respect to every interval's `c`, by the
-//! discrete adjoint of the same RK4 steps.
+//! The linear plant with a variable damper `D = -F(v, u)` whose command `u` is held over each
+//! interval (`c` in `F = c v`, or a measured band's share), integrated by RK4 on equal
+//! substeps with the cost as a fifth state, and the exact gradient of that discrete cost (plus
+//! node penalties) with respect to every interval's `u`, by the discrete adjoint of the same
+//! RK4 steps.
 
+use crate::model::{DamperBand, DamperRange, ElementTable};
 use crate::vehicle::{Vehicle, G};
+
+/// The damper the optimum commands: its force `F(v, u)` resisting `v` (the body's is `-F`),
+/// with the command `u` in [`Damping::bounds`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum Damping {
+    /// `F = c v`, `c` in the range, N s/m.
+    Range(DamperRange),
+    /// `F = soft(v) + s (hard(v) - soft(v))`, `s` in `[0, 1]`: a measured band's softest and
+    /// hardest curves (every force between them is producible).
+    Band {
+        /// The softest curve.
+        soft: ElementTable,
+        /// The hardest curve.
+        hard: ElementTable,
+    },
+}
+
+impl Damping {
+    /// The band's softest and hardest curves.
+    pub fn of_band(band: &DamperBand) -> Self {
+        let t = band.tables();
+        Damping::Band {
+            soft: t[0].clone(),
+            hard: t[t.len() - 1].clone(),
+        }
+    }
+
+    /// The command's bounds.
+    pub fn bounds(&self) -> (f64, f64) {
+        match self {
+            Damping::Range(r) => (r.c_min, r.c_max),
+            Damping::Band { .. } => (0.0, 1.0),
+        }
+    }
+
+    /// `F(v, u)`, N.
+    #[inline]
+    pub fn force(&self, v: f64, u: f64) -> f64 {
+        match self {
+            Damping::Range(_) => u * v,
+            Damping::Band { soft, hard } => {
+                let s = soft.force(v);
+                s + u * (hard.force(v) - s)
+            }
+        }
+    }
+
+    /// `(∂F/∂v, ∂F/∂u)`.
+    #[inline]
+    pub fn partials(&self, v: f64, u: f64) -> (f64, f64) {
+        match self {
+            Damping::Range(_) => (u, v),
+            Damping::Band { soft, hard } => {
+                let (s, ds) = (soft.force(v), soft.slope(v));
+                (ds + u * (hard.slope(v) - ds), hard.force(v) - s)
+            }
+        }
+    }
+}
 
 /// RK4's weights and stage offsets.
 const B: [f64; 4] = [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0];
@@ -14,8 +75,9 @@ const A: [f64; 3] = [0.5, 0.5, 1.0];
 pub type NodePenalty<'a> = dyn FnMut(usize, &[f64; 4], f64) -> (f64, [f64; 4], f64) + 'a;
 
 /// The plant on the state `[z_s - z_u, ż_s, z_u - z_r, ż_u]`.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct DamperPlant {
+    damping: Damping,
     ms: f64,
     mu: f64,
     ks: f64,
@@ -30,9 +92,17 @@ pub struct DamperPlant {
 }
 
 impl DamperPlant {
-    /// The tangent plant of `vehicle` (`k_s1`, `k_t1`) over `n` intervals of `h`.
-    pub fn new(vehicle: &Vehicle, alpha: f64, h: f64, n: usize, substeps: usize) -> Self {
+    /// The tangent plant of `vehicle` (`k_s1`, `k_t1`) with `damping`, over `n` intervals of
+    /// `h`.
+    pub fn new(
+        vehicle: &Vehicle,
+        damping: Damping,
+        alpha: f64,
+        (h, n): (f64, usize),
+        substeps: usize,
+    ) -> Self {
         DamperPlant {
+            damping,
             ms: vehicle.ms,
             mu: vehicle.mu,
             ks: vehicle.ks1,
@@ -44,13 +114,18 @@ impl DamperPlant {
         }
     }
 
-    /// Body and wheel accelerations at `x` with damping `c`.
+    /// The damper.
+    pub fn damping(&self) -> &Damping {
+        &self.damping
+    }
+
+    /// Body and wheel accelerations at `x` with the command `c`.
     #[inline]
     pub fn accelerations(&self, x: &[f64; 4], c: f64) -> (f64, f64) {
-        let v = x[1] - x[3];
+        let f = self.damping.force(x[1] - x[3], c);
         (
-            (-self.ks * x[0] - c * v) / self.ms,
-            (self.ks * x[0] + c * v - self.kt * x[2]) / self.mu,
+            (-self.ks * x[0] - f) / self.ms,
+            (self.ks * x[0] + f - self.kt * x[2]) / self.mu,
         )
     }
 
@@ -68,11 +143,11 @@ impl DamperPlant {
     #[inline]
     fn pullback(&self, x: &[f64; 4], c: f64, mu: &[f64; 4], mq: f64) -> ([f64; 4], f64) {
         let (a_s, a_u) = self.accelerations(x, c);
-        let v = x[1] - x[3];
+        let (fv, fc) = self.damping.partials(x[1] - x[3], c);
         let (ms, muu) = (self.ms, self.mu);
         // ∂a_s/∂x and ∂a_u/∂x.
-        let das = [-self.ks / ms, -c / ms, 0.0, c / ms];
-        let dau = [self.ks / muu, c / muu, -self.kt / muu, -c / muu];
+        let das = [-self.ks / ms, -fv / ms, 0.0, fv / ms];
+        let dau = [self.ks / muu, fv / muu, -self.kt / muu, -fv / muu];
         let (ws, wu) = (
             2.0 * self.kappa * a_s * mq,
             2.0 * self.kappa * self.alpha * a_u * mq,
@@ -83,7 +158,7 @@ impl DamperPlant {
         }
         out[1] += mu[0];
         out[3] += -mu[0] + mu[2];
-        let dc = (mu[1] + ws) * (-v / ms) + (mu[3] + wu) * (v / muu);
+        let dc = (mu[1] + ws) * (-fc / ms) + (mu[3] + wu) * (fc / muu);
         (out, dc)
     }
 
@@ -211,11 +286,60 @@ impl DamperPlant {
 mod tests {
     use super::*;
 
+    /// A digressive band: soft and hard curves that bend over at 0.2 m/s, unequal in bump
+    /// and rebound.
+    fn band() -> Damping {
+        let v = [-1.0, -0.2, 0.0, 0.1, 0.3, 1.0];
+        let table = |k: f64| {
+            let f: Vec<f64> = [-900.0, -420.0, 0.0, 150.0, 330.0, 600.0]
+                .iter()
+                .map(|f| k * f)
+                .collect();
+            ElementTable::damper(&v, &f).unwrap()
+        };
+        Damping::Band {
+            soft: table(1.0),
+            hard: table(4.0),
+        }
+    }
+
+    #[test]
+    fn the_band_gradient_matches_central_differences() {
+        let v = Vehicle::paper();
+        let n = 40;
+        let plant = DamperPlant::new(&v, band(), 5.0, (1e-3, n), 3);
+        let w: Vec<f64> = (0..n).map(|k| 0.3 * (k as f64 * 0.2).sin()).collect();
+        let c: Vec<f64> = (0..n).map(|k| (k as f64 / n as f64).sqrt()).collect();
+        let x0 = [0.01, 0.2, -0.003, -0.1];
+        let mut pen = |k: usize, x: &[f64; 4], _ck: f64| {
+            let s = 1e3 * k as f64;
+            (s * x[0] * x[0], [2.0 * s * x[0], 0.0, 0.0, 0.0], 0.0)
+        };
+        let mut g = vec![0.0; n];
+        plant.cost_and_gradient(&c, &w, x0, &mut pen, &mut g);
+        for k in [0, 7, 20, 39] {
+            let e = 1e-5;
+            let (mut cp, mut cm) = (c.clone(), c.clone());
+            cp[k] += e;
+            cm[k] -= e;
+            let mut scratch = vec![0.0; n];
+            let fp = plant.cost_and_gradient(&cp, &w, x0, &mut pen, &mut scratch);
+            let fm = plant.cost_and_gradient(&cm, &w, x0, &mut pen, &mut scratch);
+            let fd = (fp - fm) / (2.0 * e);
+            assert!(
+                (fd - g[k]).abs() <= 1e-6 * g[k].abs().max(1e-12),
+                "k={k}: {fd} vs {}",
+                g[k]
+            );
+        }
+    }
+
     #[test]
     fn the_gradient_matches_central_differences() {
         let v = Vehicle::paper();
         let n = 40;
-        let plant = DamperPlant::new(&v, 5.0, 1e-3, n, 3);
+        let range = DamperRange::of_vehicle(&v);
+        let plant = DamperPlant::new(&v, Damping::Range(range), 5.0, (1e-3, n), 3);
         let w: Vec<f64> = (0..n).map(|k| 0.3 * (k as f64 * 0.2).sin()).collect();
         let c: Vec<f64> = (0..n).map(|k| 1000.0 + 300.0 * k as f64).collect();
         let x0 = [0.01, 0.2, -0.003, -0.1];

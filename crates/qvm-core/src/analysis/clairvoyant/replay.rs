@@ -1,7 +1,8 @@
 //! A force or damping trajectory replayed open-loop through the adaptive solver: the force, or
-//! the damper's `c` in `D = -c v`, is held over each interval (a mode per interval, its ends
+//! the damper's command (`c` in `D = -c v`, a band's share), is held over each interval (a mode per interval, its ends
 //! taken exactly), on the linear plant or on the non-linear elements.
 
+use super::damper_plant::Damping;
 use crate::model::Elements;
 use crate::ode::OdeSystem;
 use crate::road::Road;
@@ -13,14 +14,14 @@ use nalgebra::SVector;
 pub(super) enum Held<'a> {
     /// The device force on the body, N.
     Force(&'a [f64]),
-    /// The damper's `c`, N s/m.
-    Damping(&'a [f64]),
+    /// The damper's command `u` in `D = -F(v, u)`: its `c` (N s/m), or a band's share.
+    Damping(&'a [f64], &'a Damping),
 }
 
 impl Held<'_> {
     pub(super) fn len(&self) -> usize {
         match self {
-            Held::Force(v) | Held::Damping(v) => v.len(),
+            Held::Force(v) | Held::Damping(v, _) => v.len(),
         }
     }
 
@@ -29,7 +30,7 @@ impl Held<'_> {
     pub(super) fn force(&self, k: usize, v: f64) -> f64 {
         match self {
             Held::Force(f) => f[k.min(f.len() - 1)],
-            Held::Damping(c) => -c[k.min(c.len() - 1)] * v,
+            Held::Damping(c, damping) => -damping.force(v, c[k.min(c.len() - 1)]),
         }
     }
 }

@@ -9,12 +9,15 @@
 //! the limits enter an augmented Lagrangian whose inner problems projected L-BFGS solves in
 //! the box. The result is replayed through the adaptive solver, and re-solved at `dt / 2`.
 
-use super::damper_plant::DamperPlant;
+use super::damper_plant::{DamperPlant, Damping};
 use super::replay::Held;
 use super::{Clairvoyant, ReplayRun};
 use crate::error::{QvmError, Result};
 use crate::model::laws::{LawSpec, LAWS};
-use crate::model::{DamperRange, DamperSetting, Device, ElementForm, Elements, Plant};
+use crate::model::{
+    on_weight, DamperBand, DamperRange, DamperSetting, Device, ElementForm, Elements, Hardware,
+    Plant,
+};
 use crate::optimize::{projected_lbfgs, Bounds, LbfgsOptions};
 use crate::road::Road;
 use crate::run::{simulate, SimulationConfig};
@@ -53,6 +56,9 @@ pub struct SemiActiveClairvoyant {
     pub problem: Clairvoyant,
     /// The damper's range (the vehicle's default where an end is not given).
     pub damper: DamperSetting,
+    /// A measured band in place of the range: the damper gives any force between its softest
+    /// and hardest curves.
+    pub band: Option<std::sync::Arc<DamperBand>>,
     /// RK4 substeps per interval.
     pub substeps: usize,
     /// Starts besides the constants (and the library's laws, where `library_starts`).
@@ -68,6 +74,7 @@ impl Default for SemiActiveClairvoyant {
         SemiActiveClairvoyant {
             problem: Clairvoyant::default(),
             damper: DamperSetting::default(),
+            band: None,
             substeps: SemiActiveClairvoyant::DEFAULT_SUBSTEPS,
             starts: Vec::new(),
             library_starts: true,
@@ -85,10 +92,11 @@ pub struct SemiActiveOptimum {
     pub road: Vec<f64>,
     /// The state `[z_s - z_u, ż_s, z_u - z_r, ż_u]` at the nodes.
     pub states: Vec<[f64; 4]>,
-    /// `c` held over each interval, N s/m.
+    /// The command held over each interval: `c` (N s/m) on a range, the share of the band
+    /// (0 its softest curve, 1 its hardest) on a band.
     pub damping: Vec<f64>,
-    /// The damper's range.
-    pub range: DamperRange,
+    /// The damper.
+    pub damper: Damping,
     /// The optimal objective.
     pub f: f64,
     /// The travel bounds it respected.
@@ -112,10 +120,20 @@ pub struct SemiActiveOptimum {
 }
 
 impl SemiActiveOptimum {
-    /// The damper force on the body at node `k` with the `c` of interval `k`, N.
+    /// The damper force on the body at node `k` with the command of interval `k`, N.
     pub fn force(&self, k: usize) -> f64 {
         let x = &self.states[k];
-        -self.damping[k.min(self.damping.len() - 1)] * (x[1] - x[3])
+        -self
+            .damper
+            .force(x[1] - x[3], self.damping[k.min(self.damping.len() - 1)])
+    }
+
+    /// The damper's range (`None` on a band).
+    pub fn range(&self) -> Option<DamperRange> {
+        match self.damper {
+            Damping::Range(r) => Some(r),
+            Damping::Band { .. } => None,
+        }
     }
 }
 
@@ -138,7 +156,13 @@ struct Multipliers {
 impl NodeLimits {
     /// The relative excesses `g <= 0` at node `k` and their gradients, each as
     /// `(g, dg/dx, dg/dc)`.
-    fn at(&self, k: usize, n: usize, x: &[f64; 4], c: f64) -> [(f64, [f64; 4], f64); 3] {
+    fn at(
+        &self,
+        (k, n): (usize, usize),
+        x: &[f64; 4],
+        c: f64,
+        damping: &Damping,
+    ) -> [(f64, [f64; 4], f64); 3] {
         let none = (f64::NEG_INFINITY, [0.0; 4], 0.0);
         let mut out = [none; 3];
         if k == 0 {
@@ -152,8 +176,10 @@ impl NodeLimits {
         }
         if let (Some(f), true) = (self.force, k < n) {
             let v = x[1] - x[3];
-            let s = v.signum() * c / f;
-            out[2] = (c * v.abs() / f - 1.0, [0.0, s, 0.0, -s], v.abs() / f);
+            let force = damping.force(v, c);
+            let (fv, fc) = damping.partials(v, c);
+            let s = force.signum() / f;
+            out[2] = (force.abs() / f - 1.0, [0.0, s * fv, 0.0, -s * fv], s * fc);
         }
         out
     }
@@ -171,7 +197,22 @@ impl SemiActiveClairvoyant {
         if self.substeps == 0 {
             return Err(QvmError::invalid("substeps", 0.0, "must be at least 1"));
         }
-        let range = self.damper.range(&p.vehicle)?;
+        let damping = match &self.band {
+            Some(band) if self.damper != DamperSetting::default() => {
+                let field = if self.damper.c_min.is_some() {
+                    "c_min"
+                } else {
+                    "c_max"
+                };
+                return Err(QvmError::Inconsistent {
+                    field: field.into(),
+                    reason: format!("sets a range; the damper is the band of {} (damper_tables), whose curves bound its force: leave {field} out", band.tables().len()),
+                });
+            }
+            Some(band) => Damping::of_band(band),
+            None => Damping::Range(self.damper.range(&p.vehicle)?),
+        };
+        let (lo, hi) = damping.bounds();
         let h = p.t_end / n as f64;
         let travel = p.travel_limit.bounds(|| p.passive_peak_travel(h))?;
         let limits = NodeLimits {
@@ -181,10 +222,10 @@ impl SemiActiveClairvoyant {
                 .then(|| p.vehicle.static_tire_load() / p.vehicle.kt1),
             force: p.force_limit,
         };
-        let mut starts = self.constant_starts(&range, n);
+        let mut starts = self.constant_starts(&damping, n);
         let mut skipped_starts = Vec::new();
         if self.library_starts {
-            let (laws, skipped) = self.law_starts(&range, h, n);
+            let (laws, skipped) = self.law_starts(&damping, h, n);
             starts.extend(laws);
             skipped_starts = skipped;
         }
@@ -201,14 +242,10 @@ impl SemiActiveClairvoyant {
             }
             starts.push(DampingStart {
                 label: s.label.clone(),
-                damping: s
-                    .damping
-                    .iter()
-                    .map(|c| c.clamp(range.c_min, range.c_max))
-                    .collect(),
+                damping: s.damping.iter().map(|c| c.clamp(lo, hi)).collect(),
             });
         }
-        let solver = Solver::new(p, h, n, self.substeps, limits, range);
+        let solver = Solver::new(p, (h, n), self.substeps, limits, damping.clone());
         let mut outcomes = Vec::with_capacity(starts.len());
         let mut screened = Vec::with_capacity(starts.len());
         let mut iterations = 0;
@@ -295,11 +332,18 @@ impl SemiActiveClairvoyant {
                 }
                 .into(),
                 reason: format!(
-                    "no damping in [{}, {}] N s/m meets {} on this road (the best found breaks one by {:.3}%); {loosen}, or widen the range",
-                    crate::error::readable(range.c_min),
-                    crate::error::readable(range.c_max),
+                    "{} meets {} on this road (the best found breaks one by {:.3}%); {loosen}, or widen the {}",
+                    match &damping {
+                        Damping::Range(r) => format!(
+                            "no damping in [{}, {}] N s/m",
+                            crate::error::readable(r.c_min),
+                            crate::error::readable(r.c_max)
+                        ),
+                        Damping::Band { .. } => "no force in the band".into(),
+                    },
                     named.join(" with "),
-                    100.0 * violation
+                    100.0 * violation,
+                    if self.band.is_some() { "band" } else { "range" }
                 ),
             });
         }
@@ -318,13 +362,18 @@ impl SemiActiveClairvoyant {
                 halve: false,
                 ..self.clone()
             };
-            let solver_half =
-                Solver::new(&half.problem, h / 2.0, 2 * n, self.substeps, limits, range);
+            let solver_half = Solver::new(
+                &half.problem,
+                (h / 2.0, 2 * n),
+                self.substeps,
+                limits,
+                damping.clone(),
+            );
             Some(solver_half.search(&half.starts[0].damping, POLISH).1)
         } else {
             None
         };
-        let replay = |e: Option<Elements>| p.replay(Held::Damping(&c), h, e);
+        let replay = |e: Option<Elements>| p.replay(Held::Damping(&c, &damping), h, e);
         let linear_replay = super::check_replay(replay(None)?, f, h, p.dt, travel)?;
         Ok(SemiActiveOptimum {
             t: (0..=n).map(|k| k as f64 * h).collect(),
@@ -333,7 +382,7 @@ impl SemiActiveClairvoyant {
             linear_replay,
             nonlinear_replay: replay(Some(Elements::new(ElementForm::NonLinear, p.vehicle)))?,
             damping: c,
-            range,
+            damper: damping.clone(),
             f,
             travel_limit: travel,
             violation,
@@ -345,28 +394,46 @@ impl SemiActiveClairvoyant {
         })
     }
 
-    fn constant_starts(&self, range: &DamperRange, n: usize) -> Vec<DampingStart> {
-        [
-            ("constant c_min", range.c_min),
-            ("constant mid-range", 0.5 * (range.c_min + range.c_max)),
-            ("constant c_max", range.c_max),
-        ]
-        .into_iter()
-        .map(|(label, c)| DampingStart {
-            label: label.into(),
-            damping: vec![c; n],
-        })
-        .collect()
+    fn constant_starts(&self, damping: &Damping, n: usize) -> Vec<DampingStart> {
+        let (lo, hi) = damping.bounds();
+        let names = match damping {
+            Damping::Range(_) => ["constant c_min", "constant mid-range", "constant c_max"],
+            Damping::Band { .. } => ["constant soft", "constant mid-band", "constant hard"],
+        };
+        names
+            .into_iter()
+            .zip([lo, 0.5 * (lo + hi), hi])
+            .into_iter()
+            .map(|(label, c)| DampingStart {
+                label: label.into(),
+                damping: vec![c; n],
+            })
+            .collect()
     }
 
     /// Every variable-damper law of the library at its defaults, on the linear plant, and the
     /// laws whose run gave none, with why.
-    fn law_starts(
-        &self,
-        range: &DamperRange,
-        h: f64,
-        n: usize,
-    ) -> (Vec<DampingStart>, Vec<String>) {
+    fn law_starts(&self, damping: &Damping, h: f64, n: usize) -> (Vec<DampingStart>, Vec<String>) {
+        // The laws run on the range's linear plant, or with the band as hardware on the
+        // non-linear elements (which a band's curves are): a start need only be near.
+        let (damper, hardware, plant) = match damping {
+            Damping::Range(r) => (
+                DamperSetting {
+                    c_min: Some(r.c_min),
+                    c_max: Some(r.c_max),
+                },
+                Hardware::default(),
+                Plant::Linear,
+            ),
+            Damping::Band { .. } => (
+                DamperSetting::default(),
+                Hardware {
+                    damper_band: self.band.clone(),
+                    ..Hardware::default()
+                },
+                Plant::NonLinear,
+            ),
+        };
         let p = &self.problem;
         let mut skipped = Vec::new();
         let starts = LAWS
@@ -380,11 +447,9 @@ impl SemiActiveClairvoyant {
                     road: p.road.clone(),
                     t_end: p.t_end,
                     law: LawSpec::with_defaults(l),
-                    damper: DamperSetting {
-                        c_min: Some(range.c_min),
-                        c_max: Some(range.c_max),
-                    },
-                    plant: Plant::Linear,
+                    damper,
+                    hardware: hardware.clone(),
+                    plant,
                     ..Default::default()
                 };
                 match law_damping(&cfg, h, n) {
@@ -404,8 +469,8 @@ impl SemiActiveClairvoyant {
 }
 
 /// The `c` a semi-active run on a variable damper holds at the middle of each of `n`
-/// intervals of `h` (`-D / v`, the range's low end where `v` vanishes): a law's own `c(t)`, as
-/// a start of the optimum.
+/// intervals of `h` (`-D / v`, the range's low end where `v` vanishes), or on a measured band
+/// the share of the band its force takes: a law's own command, as a start of the optimum.
 pub fn law_damping(cfg: &SimulationConfig, h: f64, n: usize) -> Result<Vec<f64>> {
     let range = match cfg.device() {
         Device::VariableDamper(r) => r,
@@ -438,7 +503,9 @@ pub fn law_damping(cfg: &SimulationConfig, h: f64, n: usize) -> Result<Vec<f64>>
         .map(|k| {
             let s = &run.samples[2 * k + 1];
             let v = s.body_velocity - s.wheel_velocity;
-            if v.abs() > 1e-12 {
+            if let Some(band) = &cfg.hardware.damper_band {
+                on_weight(s.device_force, band.high(v), band.low(v))
+            } else if v.abs() > 1e-12 {
                 (-s.device_force / v).clamp(range.c_min, range.c_max)
             } else {
                 range.c_min
@@ -489,25 +556,22 @@ struct Solver {
     w: Vec<f64>,
     n: usize,
     limits: NodeLimits,
-    range: DamperRange,
 }
 
 impl Solver {
     fn new(
         p: &Clairvoyant,
-        h: f64,
-        n: usize,
+        (h, n): (f64, usize),
         substeps: usize,
         limits: NodeLimits,
-        range: DamperRange,
+        damping: Damping,
     ) -> Solver {
         let road: Vec<f64> = (0..=n).map(|k| p.road.height(k as f64 * h)).collect();
         Solver {
-            plant: DamperPlant::new(&p.vehicle, p.alpha, h, n, substeps),
+            plant: DamperPlant::new(&p.vehicle, damping, p.alpha, (h, n), substeps),
             w: road.windows(2).map(|z| (z[1] - z[0]) / h).collect(),
             n,
             limits,
-            range,
         }
     }
 
@@ -521,16 +585,19 @@ impl Solver {
         states
             .iter()
             .enumerate()
-            .flat_map(|(k, x)| self.limits.at(k, self.n, x, c[k.min(self.n - 1)]))
+            .flat_map(|(k, x)| {
+                let ck = c[k.min(self.n - 1)];
+                self.limits.at((k, self.n), x, ck, self.plant.damping())
+            })
             .map(|(g, _, _)| g.max(0.0))
             .fold(0.0, f64::max)
     }
 
     /// The augmented-Lagrangian search from `c0`: `(c, f, violation, iterations)`.
     fn search(&self, c0: &[f64], budget: Budget) -> (Vec<f64>, f64, f64, usize) {
-        let span = self.range.c_max - self.range.c_min;
-        let to_c =
-            |u: &[f64]| -> Vec<f64> { u.iter().map(|&v| self.range.c_min + span * v).collect() };
+        let (lo, hi) = self.plant.damping().bounds();
+        let span = hi - lo;
+        let to_c = |u: &[f64]| -> Vec<f64> { u.iter().map(|&v| lo + span * v).collect() };
         if span <= 0.0 {
             let (f, v) = self.evaluate(c0);
             return (c0.to_vec(), f, v, 0);
@@ -542,7 +609,7 @@ impl Solver {
             force: vec![0.0; n + 1],
             rho: 10.0,
         };
-        let mut u: Vec<f64> = c0.iter().map(|&c| (c - self.range.c_min) / span).collect();
+        let mut u: Vec<f64> = c0.iter().map(|&c| (c - lo) / span).collect();
         let bounds = Bounds::new(vec![0.0; n], vec![1.0; n]).expect("a unit box");
         let mut iterations = 0;
         let (mut f, mut violation) = self.evaluate(&to_c(&u));
@@ -554,7 +621,8 @@ impl Solver {
                 let mut penalty = |k: usize, x: &[f64; 4], ck: f64| {
                     let mut value = 0.0;
                     let (mut dx, mut dc) = ([0.0; 4], 0.0);
-                    for (j, (gk, gx, gc)) in limits.at(k, n, x, ck).into_iter().enumerate() {
+                    let at = limits.at((k, n), x, ck, self.plant.damping());
+                    for (j, (gk, gx, gc)) in at.into_iter().enumerate() {
                         let mu = [&m.travel, &m.tire, &m.force][j][k];
                         let shifted = gk + mu / m.rho;
                         if shifted > 0.0 {
@@ -597,7 +665,7 @@ impl Solver {
             for (k, x) in states.iter().enumerate() {
                 for (j, (gk, _, _)) in self
                     .limits
-                    .at(k, n, x, c[k.min(n - 1)])
+                    .at((k, n), x, c[k.min(n - 1)], self.plant.damping())
                     .into_iter()
                     .enumerate()
                 {
