@@ -17,9 +17,9 @@ pub enum Damping {
     /// hardest curves (every force between them is producible).
     Band {
         /// The softest curve.
-        soft: ElementTable,
+        soft: Box<ElementTable>,
         /// The hardest curve.
-        hard: ElementTable,
+        hard: Box<ElementTable>,
     },
 }
 
@@ -28,8 +28,8 @@ impl Damping {
     pub fn of_band(band: &DamperBand) -> Self {
         let t = band.tables();
         Damping::Band {
-            soft: t[0].clone(),
-            hard: t[t.len() - 1].clone(),
+            soft: Box::new(t[0].clone()),
+            hard: Box::new(t[t.len() - 1].clone()),
         }
     }
 
@@ -298,8 +298,8 @@ mod tests {
             ElementTable::damper(&v, &f).unwrap()
         };
         Damping::Band {
-            soft: table(1.0),
-            hard: table(4.0),
+            soft: Box::new(table(1.0)),
+            hard: Box::new(table(4.0)),
         }
     }
 
