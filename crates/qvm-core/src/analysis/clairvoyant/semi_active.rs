@@ -403,7 +403,6 @@ impl SemiActiveClairvoyant {
         names
             .into_iter()
             .zip([lo, 0.5 * (lo + hi), hi])
-            .into_iter()
             .map(|(label, c)| DampingStart {
                 label: label.into(),
                 damping: vec![c; n],
@@ -411,8 +410,8 @@ impl SemiActiveClairvoyant {
             .collect()
     }
 
-    /// Every variable-damper law of the library at its defaults, on the linear plant, and the
-    /// laws whose run gave none, with why.
+    /// Every variable-damper law of the library at its defaults, on the linear plant (a band's
+    /// on the non-linear elements), and the laws whose run gave none, with why.
     fn law_starts(&self, damping: &Damping, h: f64, n: usize) -> (Vec<DampingStart>, Vec<String>) {
         // The laws run on the range's linear plant, or with the band as hardware on the
         // non-linear elements (which a band's curves are): a start need only be near.
