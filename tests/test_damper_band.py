@@ -8,6 +8,7 @@ import subprocess
 import numpy as np
 import pytest
 import qvm_rs
+from scipy.integrate import solve_ivp
 from scipy.interpolate import PchipInterpolator
 from test_api import _cli
 from test_crosscheck import K1, K2, MS, MU, T1, T2, T3, by_road_pieces, rel_err, road
@@ -293,3 +294,71 @@ def test_a_band_is_refused_where_no_run_can_have_it_and_read_where_it_is(tmp_pat
     f = [float(subprocess.run(lqr + extra, check=True, capture_output=True, text=True).stdout.splitlines()[1]
                .split(",")[-1]) for extra in ([], ["--csh1", "1000"])]
     assert f[0] != f[1]
+
+
+def test_the_band_optimum_replays_in_scipy_and_beats_its_constant_shares():
+    """The semi-active optimum on the band: its shares held per interval, written out here on the
+    linear plant (k_s1, k_t1) with scipy's PCHIP curves, give the core's replayed objective; and
+    no constant share of the band that keeps the limits does better."""
+    t_end, h, alpha = 1.0, 1e-3, 5.0
+    r = qvm_rs.clairvoyant(device="semi-active", damper_tables=[(V, SOFT), (V, HARD)], t_end=t_end)
+    assert r.c_min is None and "band" in repr(r)
+    assert ((r.damping >= 0) & (r.damping <= 1)).all()
+    assert "band_share" in r.to_pandas().columns
+    v = qvm_rs.Vehicle()
+    curves = [PchipInterpolator(V, f) for f in (SOFT, HARD)]
+
+    def band_force(vel, s):
+        def at(p, f):
+            d = p.derivative()
+            if vel < V[0]:
+                return f[0] + float(d(V[0])) * (vel - V[0])
+            if vel > V[-1]:
+                return f[-1] + float(d(V[-1])) * (vel - V[-1])
+            return float(p(vel))
+        soft, hard = at(curves[0], SOFT), at(curves[1], HARD)
+        return soft + s * (hard - soft)
+
+    def replay(shares):
+        """(f, peak travel, least contact force) of the shares held per interval."""
+        y, travel, contact = np.zeros(5), 0.0, np.inf
+        for k, s in enumerate(shares):
+            def rhs(t, x, s=s):
+                zs, zu, vs, vu, _ = x
+                fd = band_force(vs - vu, s)
+                a_s = (-v.ks1 * (zs - zu) - fd) / v.ms
+                a_u = (v.ks1 * (zs - zu) + fd - v.kt1 * (zu - road(t))) / v.mu
+                return [vs, vu, a_s, a_u, (a_s**2 + alpha * a_u**2) / 9.81**2]
+            sol = solve_ivp(rhs, (k * h, (k + 1) * h), y, method="DOP853", rtol=1e-10, atol=1e-13)
+            assert sol.success
+            y = sol.y[:, -1]
+            travel = max(travel, abs(y[0] - y[1]))
+            contact = min(contact, v.static_tire_load - v.kt1 * (y[1] - road((k + 1) * h)))
+        return y[4] / t_end, travel, contact
+
+    f, travel, contact = replay(r.damping)
+    assert f == pytest.approx(r.linear_replay["f"], rel=1e-6)
+    assert travel <= r.travel_limit * (1 + 1e-3) and contact >= -1e-6 * v.static_tire_load
+    for s in (0.0, 0.5, 1.0):
+        fc, tc, cc = replay(np.full(r.damping.size, s))
+        if tc <= r.travel_limit and cc >= 0:
+            assert r.linear_replay["f"] <= fc * (1 + 1e-4), s
+
+
+def test_the_band_optimum_is_refused_where_no_band_fits(tmp_path):
+    band = [(V, SOFT), (V, HARD)]
+    with pytest.raises(ValueError, match="damper_tables"):
+        qvm_rs.clairvoyant(damper_tables=band)
+    with pytest.raises(ValueError, match="damper_tables"):
+        qvm_rs.clairvoyant(device="semi-active", damper_tables=band, vehicle=qvm_rs.HalfCar())
+    with pytest.raises(ValueError, match="c_min"):
+        qvm_rs.clairvoyant(device="semi-active", damper_tables=band, c_min=1000.0)
+    paths = []
+    for name, force in (("soft", SOFT), ("hard", HARD)):
+        paths.append(tmp_path / f"{name}.csv")
+        paths[-1].write_text("velocity_m_s,force_N\n" + "".join(f"{x},{f}\n" for x, f in zip(V, force)))
+    tables = ",".join(map(str, paths))
+    for args, why in ((["--damper-tables", tables], "--device semi-active"),
+                      (["--device", "semi-active", "--damper-table", str(paths[0])], "invalid --damper-table")):
+        p = subprocess.run([_cli(), "clairvoyant", *args], capture_output=True, text=True, check=False)
+        assert p.returncode == 2 and why in p.stderr, p.stderr
