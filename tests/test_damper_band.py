@@ -21,9 +21,9 @@ HARD = [-2000.0, -950.0, -420.0, 0.0, 700.0, 1400.0, 2900.0]
 BS = 3000.0
 
 
-def band_rhs(bs):
-    """The quarter car (Eq. 12-13) with the continuous skyhook -bs zs' clipped to the band between
-    scipy's PCHIP curves, written out here."""
+def band_rhs(bs, linear=False):
+    """The quarter car (Eq. 12-13, or its tangent k_s1, k_t1 where `linear`) with the continuous
+    skyhook -bs zs' clipped to the band between scipy's PCHIP curves, written out here."""
     # scipy's PCHIP inside the rows, continued by the line of its end slope (as reference()).
     curves = []
     for force in (SOFT, HARD):
@@ -41,8 +41,8 @@ def band_rhs(bs):
     def rhs(t, x):
         zs, zu, vs, vu = x
         d, v, de = zs - zu, vs - vu, zu - road(t)
-        fs = K1 * d + K2 * d**3
-        ft = T1 * de + T2 * de**2 - T3 * de**3
+        fs = K1 * d + (0.0 if linear else K2 * d**3)
+        ft = T1 * de + (0.0 if linear else T2 * de**2 - T3 * de**3)
         ends = -curve(curves[0], v), -curve(curves[1], v)
         body = min(max(-bs * vs, min(ends)), max(ends))
         return [vs, vu, (-fs + body) / MS, (fs - body - ft) / MU]
@@ -50,8 +50,8 @@ def band_rhs(bs):
     return rhs
 
 
-def scipy_band(t_eval, bs=BS):
-    return by_road_pieces(band_rhs(bs), np.zeros(4), t_eval)[0]
+def scipy_band(t_eval, bs=BS, linear=False):
+    return by_road_pieces(band_rhs(bs, linear), np.zeros(4), t_eval)[0]
 
 
 def test_a_clipped_law_on_the_band_is_scipys_on_the_same_pchip_curves():
@@ -282,8 +282,12 @@ def test_the_clis_comparisons_fit_the_hardware_as_pythons_do(tmp_path):
 
 def test_a_band_is_refused_where_no_run_can_have_it_and_read_where_it_is(tmp_path):
     band = [(V, SOFT), (V, HARD)]
-    with pytest.raises(ValueError, match="damper_tables: are measured curves; the linear plant"):
-        qvm_rs.simulate("semi-active", law="skyhook-clipped", plant="linear", damper_tables=band)
+    # On the linear plant the band stays the device: the tangents are the spring's and the tire's.
+    r = qvm_rs.simulate("semi-active", law="skyhook-clipped", bs=BS, plant="linear", damper_tables=band,
+                        rtol=1e-10, atol=1e-13, dt_out=2e-3)
+    assert r.success
+    Y = scipy_band(r.t, linear=True)
+    assert rel_err(r.body_displacement, Y[0]) < 1e-6 and rel_err(r.wheel_velocity, Y[3]) < 1e-6
     files = _table_files(tmp_path)
     for command in (["report", "--out", str(tmp_path / "r.md")], ["landscape", "--bs-steps", "2", "--bu-steps", "2"]):
         done = subprocess.run([_cli(), *command, "--damper-tables", ",".join(files)], check=False,

@@ -39,12 +39,8 @@ pub(super) fn check_applies(config: &SimulationConfig) -> Result<()> {
             )
         }
     }
-    if config.plant == crate::model::Plant::Linear {
-        return refuse(
-            DamperBand::FIELD,
-            "are measured curves; the linear plant runs on the elements' tangents at equilibrium, which a band's ends are not: give c_min and c_max for the linear plant, or run the band on the non-linear plant".into(),
-        );
-    }
+    // On the linear plant the band stays the device (the tangents are of the spring and the
+    // tire, the plant's elements), as the range's `c v` does.
     for (field, given) in [
         ("c_min", config.damper.c_min.is_some()),
         ("c_max", config.damper.c_max.is_some()),

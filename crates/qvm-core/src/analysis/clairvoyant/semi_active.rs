@@ -410,19 +410,17 @@ impl SemiActiveClairvoyant {
             .collect()
     }
 
-    /// Every variable-damper law of the library at its defaults, on the linear plant (a band's
-    /// on the non-linear elements), and the laws whose run gave none, with why.
+    /// Every variable-damper law of the library at its defaults, on the linear plant, and the
+    /// laws whose run gave none, with why.
     fn law_starts(&self, damping: &Damping, h: f64, n: usize) -> (Vec<DampingStart>, Vec<String>) {
-        // The laws run on the range's linear plant, or with the band as hardware on the
-        // non-linear elements (which a band's curves are): a start need only be near.
-        let (damper, hardware, plant) = match damping {
+        // The laws run on the linear plant with the range, or with the band as hardware.
+        let (damper, hardware) = match damping {
             Damping::Range(r) => (
                 DamperSetting {
                     c_min: Some(r.c_min),
                     c_max: Some(r.c_max),
                 },
                 Hardware::default(),
-                Plant::Linear,
             ),
             Damping::Band { .. } => (
                 DamperSetting::default(),
@@ -430,7 +428,6 @@ impl SemiActiveClairvoyant {
                     damper_band: self.band.clone(),
                     ..Hardware::default()
                 },
-                Plant::NonLinear,
             ),
         };
         let p = &self.problem;
@@ -448,7 +445,7 @@ impl SemiActiveClairvoyant {
                     law: LawSpec::with_defaults(l),
                     damper,
                     hardware: hardware.clone(),
-                    plant,
+                    plant: Plant::Linear,
                     ..Default::default()
                 };
                 match law_damping(&cfg, h, n) {
