@@ -2,6 +2,8 @@
 independent scipy integration on scipy's PCHIP, against the linear range it generalises, and
 for what it refuses."""
 
+import csv
+import io
 import re
 import subprocess
 
@@ -366,3 +368,34 @@ def test_the_band_optimum_is_refused_where_no_band_fits(tmp_path):
                       (["--device", "semi-active", "--damper-table", str(paths[0])], "invalid --damper-table")):
         p = subprocess.run([_cli(), "clairvoyant", *args], capture_output=True, text=True, check=False)
         assert p.returncode == 2 and why in p.stderr, p.stderr
+
+
+def test_the_law_comparison_on_a_band_of_the_ranges_lines_is_the_ranges(tmp_path):
+    """The laws on the band tune their own parameters alone, and the bound is the band's optimum:
+    on a band of the lines c_min v and c_max v, every row and both bounds are the fixed range's."""
+    c_min, c_max = qvm_rs.Vehicle().damper_range
+    lines = [([-1.0, 0.0, 1.0], [-c, 0.0, c]) for c in (c_min, c_max)]
+    quick = {"laws": ["skyhook-on-off", "skyhook-clipped"], "plants": ["linear"], "dt": 0.01,
+             "travel_limit": None, "contact": False}
+    on_band = qvm_rs.compare_laws(damper_tables=lines, **quick)
+    on_range = qvm_rs.compare_laws(c_min=c_min, c_max=c_max, **quick)
+    assert [r["law"] for r in on_band] == [r["law"] for r in on_range]
+    for b, r in zip(on_band, on_range):
+        assert b["f"] == pytest.approx(r["f"], rel=1e-7), b["law"]
+    semi = next(r for r in on_band if r["law"] == "clairvoyant-semi-active")
+    assert "measured band" in semi["note"] and "band_share" in semi["trajectory"]
+    assert next(r for r in on_band if r["law"] == "skyhook-on-off")["note"] == "nothing to tune: the band decides"
+    with pytest.raises(ValueError, match="c_box_min"):
+        qvm_rs.compare_laws(damper_tables=lines, c_box_min=500.0, **quick)
+    # The CLI's controllers on the same band: the same rows.
+    files = []
+    for k, (v, f) in enumerate(lines):
+        files.append(tmp_path / f"line{k}.csv")
+        files[-1].write_text("velocity_m_s,force_N\n" + "".join(f"{x},{y}\n" for x, y in zip(v, f)))
+    out = subprocess.run([_cli(), "controllers", "--laws", "skyhook-on-off,skyhook-clipped", "--plant", "linear",
+                          "--dt", "0.01", "--no-travel-limit", "--no-contact", "--damper-tables",
+                          ",".join(map(str, files))], check=True, capture_output=True, text=True).stdout
+    header, *rows = list(csv.reader(io.StringIO(out)))
+    cli = {(r[0], r[1]): float(r[header.index("f")]) for r in rows}
+    for r in on_band:
+        assert cli[(r["law"], r["system"])] == r["f"], r["law"]

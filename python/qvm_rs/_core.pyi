@@ -483,6 +483,8 @@ def compare_laws(
     dt: float = ...,
     laws: list[str] | None = None,
     progress: Callable[[int, int, str], None] | None = None,
+    damper_tables: list[tuple[list[float], list[float]]] | None = None,
+    damper_levels: list[float] | None = None,
 ) -> list[dict[str, Any]]: ...
 def model_compare_laws(
     config: Config,

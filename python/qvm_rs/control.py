@@ -244,7 +244,8 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Vehicle | _core.HalfCar | No
                  c_min: float | None = None, c_max: float | None = None, c_box_min: float | None = None,
                  c_box_max: float | None = None, dt: float = _core.CLAIRVOYANT_DT,
                  rtol: float | None = None, atol: float | None = None, laws: Sequence[str] | None = None,
-                 progress: Any = None, bump_stop: Any = None, rebound_stop: Any = None) -> list[dict[str, Any]]:
+                 progress: Any = None, bump_stop: Any = None, rebound_stop: Any = None,
+                 damper_tables: Any = None, damper_levels: Any = None) -> list[dict[str, Any]]:
     """Tune every control law on the paper's double bump like for like (``qvm-cli controllers``).
 
     One row per law, system and plant, against passive on the same plant and the clairvoyant
@@ -291,6 +292,11 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Vehicle | _core.HalfCar | No
         rattle space: the optima keep inside their free travel, each side its own stop's gap
         (``-bump gap <= z_s - z_u <= rebound gap``), the laws' runs meet the stops themselves,
         and a ``travel_limit`` in metres is refused.
+    damper_tables, damper_levels : optional
+        A measured band (as :func:`simulate` takes it) as every semi-active law's damper, in
+        place of a range: the laws tune their own parameters alone, and the semi-active
+        optimum is the band's (its trajectory's command ``band_share``); a range or its box
+        beside it is refused.
 
     Returns
     -------
@@ -327,6 +333,10 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Vehicle | _core.HalfCar | No
         if isinstance(laws, str) or not isinstance(laws, Sequence) or not all(isinstance(n, str) for n in laws):
             raise TypeError(f"laws must be a list of law names, got {laws!r}")
         laws = list(laws)
+    band = {k: v for k, v in (("damper_tables", damper_tables), ("damper_levels", damper_levels)) if v is not None}
+    if band and isinstance(vehicle, _core.HalfCar):
+        raise ValueError(f"invalid {next(iter(band))}: the half car's comparison runs its semi-active laws on a range "
+                         "(c_min, c_max); a measured band is compared on the quarter car")
     if isinstance(vehicle, _core.HalfCar):
         return _half_car_laws(vehicle, alpha=alpha, plants=plants, travel_limit=travel_limit, contact=contact,
                               force_limit=force_limit, c_min=c_min, c_max=c_max, c_box_min=c_box_min,
@@ -345,4 +355,5 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Vehicle | _core.HalfCar | No
                  ("c_box_min", c_box_min), ("c_box_max", c_box_max)):
         if v is not None:
             setup[k] = _number(k, v)
-    return _core.compare_laws(cfg, laws=laws, progress=reporter(progress, "compare_laws"), **setup)
+    return _core.compare_laws(cfg, laws=laws, progress=reporter(progress, "compare_laws"), **setup,
+                              **_device_hardware(band))

@@ -115,7 +115,8 @@ pub fn verify(
 #[pyfunction]
 #[pyo3(signature = (config, *, plants=None, travel_limit=None, unlimited_travel=false,
     contact=true, force_limit=None, c_min=None, c_max=None, c_box_min=None, c_box_max=None,
-    dt=qvm_core::analysis::clairvoyant::Clairvoyant::DEFAULT_DT, laws=None, progress=None))]
+    dt=qvm_core::analysis::clairvoyant::Clairvoyant::DEFAULT_DT, laws=None, progress=None,
+    damper_tables=None, damper_levels=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn compare_laws<'py>(
     py: Python<'py>,
@@ -132,6 +133,8 @@ pub fn compare_laws<'py>(
     dt: f64,
     laws: Option<Vec<String>>,
     progress: Option<Py<PyAny>>,
+    damper_tables: Option<Vec<(Vec<f64>, Vec<f64>)>>,
+    damper_levels: Option<Vec<f64>>,
 ) -> PyResult<Bound<'py, PyList>> {
     let defaults = ComparisonSetup::default();
     let plants = match plants {
@@ -151,7 +154,9 @@ pub fn compare_laws<'py>(
         dt,
         laws: chosen_laws(laws)?,
     };
-    let cfg = config.inner.clone();
+    // A measured band is the semi-active rows' damper, fitted by the comparison to each run.
+    let mut cfg = config.inner.clone();
+    cfg.hardware.damper_band = crate::config::band(damper_tables, damper_levels)?;
     let mut callback_error: Option<PyErr> = None;
     let c = py
         .detach(|| {
@@ -338,8 +343,8 @@ fn law_report<'a>(
     }
 }
 
-/// The semi-active optimum's arrays per node: `t`, `damping` (the last node takes the last
-/// interval's), `force`, `body_acceleration`, `suspension_travel`.
+/// The semi-active optimum's arrays per node: `t`, `damping` (`band_share` on a band; the last
+/// node takes the last interval's), `force`, `body_acceleration`, `suspension_travel`.
 fn semi_trajectory<'py>(
     py: Python<'py>,
     o: &qvm_core::analysis::clairvoyant::SemiActiveOptimum,
@@ -351,7 +356,13 @@ fn semi_trajectory<'py>(
     let d = PyDict::new(py);
     d.set_item("t", o.t.clone().into_pyarray(py))?;
     let damping: Vec<f64> = (0..n).map(|k| o.damping[k.min(n - 2)]).collect();
-    d.set_item("damping", damping.into_pyarray(py))?;
+    // On a measured band the command is the band's share, not a damping.
+    let key = if o.range().is_some() {
+        "damping"
+    } else {
+        "band_share"
+    };
+    d.set_item(key, damping.into_pyarray(py))?;
     let acc: Vec<f64> = (0..n)
         .map(|k| (-v.ks1 * o.states[k][0] + force[k]) / v.ms)
         .collect();

@@ -24,15 +24,8 @@ pub struct HardwareArgs {
     pub spring_table: Option<PathBuf>,
     #[command(flatten)]
     pub stops: StopArgs,
-    /// A variable damper measured on its dyno: two or more tables as --damper-table takes them,
-    /// soft to hard (one per command level). A semi-active law with a variable damper then
-    /// produces any force between the softest and the hardest curve, in place of c_min, c_max.
-    #[arg(long, value_name = "SOFT.csv,...,HARD.csv", value_delimiter = ',', num_args = 1..)]
-    pub damper_tables: Option<Vec<PathBuf>>,
-    /// The command level of each of --damper-tables, increasing (a current, for example)
-    /// [default: 0, 1, ...]; the signal device_on is the command as a share of their span.
-    #[arg(long, value_name = "L,...", value_parser = parse_numbers, requires = "damper_tables", allow_hyphen_values = true)]
-    pub damper_levels: Option<std::vec::Vec<f64>>,
+    #[command(flatten)]
+    pub band: BandArgs,
     /// A magnetorheological damper in place of the damper (passive) or the variable damper
     /// (semi-active): bouc-wen (Spencer et al. 1997, hysteretic) or tanh (its algebraic form).
     /// A semi-active law commands its voltage through the inverse model; its command follows
@@ -43,6 +36,36 @@ pub struct HardwareArgs {
         "The MR damper's fixed voltage on a passive run, V (from 0 to its {} V) [default: {}]",
         MrDamper::MAX_VOLTAGE, MrDamper::VOLTAGE))]
     pub mr_voltage: Option<f64>,
+}
+
+/// A variable damper's band flags.
+#[derive(Debug, Clone, Args)]
+pub struct BandArgs {
+    /// A variable damper measured on its dyno: two or more tables as --damper-table takes them,
+    /// soft to hard (one per command level). A semi-active law with a variable damper then
+    /// produces any force between the softest and the hardest curve, in place of c_min, c_max.
+    #[arg(long, value_name = "SOFT.csv,...,HARD.csv", value_delimiter = ',', num_args = 1..)]
+    pub damper_tables: Option<Vec<PathBuf>>,
+    /// The command level of each of --damper-tables, increasing (a current, for example)
+    /// [default: 0, 1, ...]; the signal device_on is the command as a share of their span.
+    #[arg(long, value_name = "L,...", value_parser = parse_numbers, requires = "damper_tables", allow_hyphen_values = true)]
+    pub damper_levels: Option<std::vec::Vec<f64>>,
+}
+
+impl BandArgs {
+    /// The band of the tables given, at their levels.
+    pub fn band(&self) -> Result<Option<Arc<DamperBand>>, CliError> {
+        let Some(paths) = &self.damper_tables else {
+            return Ok(None);
+        };
+        let tables = paths
+            .iter()
+            .map(|p| read_table(p, TableKind::Damper, "--damper-tables"))
+            .collect::<Result<Vec<_>, _>>()?;
+        DamperBand::new(tables, self.damper_levels.clone())
+            .map(|b| Some(Arc::new(b)))
+            .map_err(|e| usage(&e))
+    }
 }
 
 /// The end stops' flags.
@@ -100,7 +123,7 @@ impl HardwareArgs {
                 }
             },
             mr_damper: self.mr_damper()?.or(file.mr_damper),
-            damper_band: self.damper_band()?.or(file.damper_band),
+            damper_band: self.band.band()?.or(file.damper_band),
         })
     }
 
@@ -113,20 +136,6 @@ impl HardwareArgs {
             )));
         }
         Ok(())
-    }
-
-    /// The band of the tables given, at their levels.
-    fn damper_band(&self) -> Result<Option<Arc<DamperBand>>, CliError> {
-        let Some(paths) = &self.damper_tables else {
-            return Ok(None);
-        };
-        let tables = paths
-            .iter()
-            .map(|p| read_table(p, TableKind::Damper, "--damper-tables"))
-            .collect::<Result<Vec<_>, _>>()?;
-        DamperBand::new(tables, self.damper_levels.clone())
-            .map(|b| Some(Arc::new(b)))
-            .map_err(|e| usage(&e))
     }
 
     /// The MR damper named, at its fixed voltage where given.

@@ -2,7 +2,9 @@
 //! limits, on both plants, against passive and the clairvoyant optimum, one row per law, system
 //! and plant.
 
-use crate::args::{parse_plant, usage, LimitArgs, ModelArgs, SolverArgs, StopArgs, VehicleArgs};
+use crate::args::{
+    parse_plant, usage, BandArgs, LimitArgs, ModelArgs, SolverArgs, StopArgs, VehicleArgs,
+};
 use crate::output::{fmt_f64, CsvOut};
 use crate::CliError;
 use clap::Args;
@@ -61,6 +63,10 @@ pub struct ControllersArgs {
     /// keeps inside their free travel, the laws meet them; docs/hardware.md).
     #[command(flatten)]
     stops: StopArgs,
+    /// A measured band as every semi-active law's damper (the laws then tune their own
+    /// parameters alone, and the semi-active optimum is the band's; docs/hardware.md).
+    #[command(flatten)]
+    band: BandArgs,
 }
 
 /// The laws of `--laws` from the registry (`None`: every law).
@@ -166,6 +172,14 @@ pub fn run(a: ControllersArgs) -> Result<(), CliError> {
     }
     .validated()
     .map_err(|e| usage(&e))?;
+    // The band is fitted by the comparison to each run with a variable damper.
+    let base = SimulationConfig {
+        hardware: qvm_core::model::Hardware {
+            damper_band: a.band.band()?,
+            ..base.hardware
+        },
+        ..base
+    };
     let damper =
         RangeChoice::given(a.c_min, a.c_max, a.c_box_min, a.c_box_max).map_err(|e| usage(&e))?;
     let defaults = ComparisonSetup::default();
@@ -250,6 +264,11 @@ fn model_cells(r: &ModelLawRow) -> Vec<String> {
 /// The law comparison of a model of several corners: each law at every corner through the one
 /// door.
 fn of_model(a: &ControllersArgs) -> Result<(), CliError> {
+    if a.band.damper_tables.is_some() {
+        return Err(CliError::Usage(
+            "invalid --damper-tables: a model of several corners compares its semi-active laws on a fixed range (--c-min, --c-max); a measured band is compared on the quarter car".into(),
+        ));
+    }
     if a.c_box_min.is_some() || a.c_box_max.is_some() {
         return Err(CliError::Usage(
             "--c-box-min and --c-box-max apply to the quarter car, which tunes its semi-active range; a model of several corners runs its semi-active laws on a fixed range (--c-min, --c-max)".into(),

@@ -5,7 +5,7 @@
 //! non-linear plant beside it. The share of the passive-to-optimum gap a law closes is
 //! `(f_passive - f) / (f_passive - f*)`, with `f_passive` on the row's plant.
 
-use super::comparison_setup::{ComparisonSetup, RangeChoice};
+use super::comparison_setup::{ComparisonSetup, HardwareBox, RangeChoice};
 use super::law_row::{join_note, row, LawRow};
 use super::limits::{run_measure, Measure, RunLimits};
 use super::tunable::Tunable;
@@ -176,7 +176,8 @@ impl LawComparison {
             }),
             feasible: o.violation <= crate::analysis::clairvoyant::semi_active::TOLERANCE,
             note: format!(
-                "the achievable semi-active optimum: the best c(t) found in the range on the linear plant with the road known, under the same limits{}, from '{}' (of {} starts); replayed f = {} (non-linear plant {}){}",
+                "the achievable semi-active optimum: the best {} on the linear plant with the road known, under the same limits{}, from '{}' (of {} starts); replayed f = {} (non-linear plant {}){}",
+                if o.range().is_some() { "c(t) found in the range" } else { "force found in the measured band" },
                 self.inside_the_stops(),
                 o.best_start,
                 o.starts.len(),
@@ -224,10 +225,18 @@ pub fn compare_laws(
             reason: "the comparison's damper range is its setup's (fixed, or tuned within the hardware box)".into(),
         });
     }
-    if base.hardware.damper_band.is_some() {
+    // A measured band is the semi-active laws' damper, in place of a range: none is tuned.
+    let band = base.hardware.damper_band.is_some();
+    if band && setup.damper != RangeChoice::Tuned(HardwareBox::default()) {
+        let field = match setup.damper {
+            RangeChoice::Fixed(d) if d.c_min.is_some() => "c_min",
+            RangeChoice::Fixed(_) => "c_max",
+            RangeChoice::Tuned(b) if b.lower.is_some() => "c_box_min",
+            RangeChoice::Tuned(_) => "c_box_max",
+        };
         return Err(QvmError::Inconsistent {
-            field: crate::model::DamperBand::FIELD.into(),
-            reason: "bound the variable damper by measured curves; the law comparison tunes a linear range c_min, c_max and bounds it by the semi-active optimum on that range: run the band's laws with simulate, objective or sweep".into(),
+            field: field.into(),
+            reason: format!("sets the semi-active laws' linear range; the band of {} is their damper, whose curves bound its force: leave {field} out", crate::model::DamperBand::FIELD),
         });
     }
     let base = SimulationConfig {
@@ -240,11 +249,12 @@ pub fn compare_laws(
     let (travel_setting, rows_limited) = setup.travel_limit.with_stops(&base.hardware.stops)?;
     let travel_limit = match travel_setting {
         TravelLimit::PassivePeak => {
-            let passive = SimulationConfig {
+            let mut passive = SimulationConfig {
                 system: SystemKind::Passive,
                 law: LawSpec::default(),
                 ..base.clone()
             };
+            passive.keep_hardware_where_it_fits();
             TravelLimit::Given(run_measure(&passive)?.0.peak_travel)
         }
         given => given,
@@ -269,8 +279,16 @@ pub fn compare_laws(
         force: setup.force_limit,
     };
     let (hardware, fixed) = match setup.damper {
+        _ if band => (None, DamperSetting::default()),
         RangeChoice::Tuned(b) => (Some(b.resolve(&base.vehicle)?), DamperSetting::default()),
         RangeChoice::Fixed(d) => (None, d),
+    };
+    // Each run keeps the band where it has a variable damper.
+    let fitted = |mut cfg: SimulationConfig| {
+        if band {
+            cfg.keep_hardware_where_it_fits();
+        }
+        cfg
     };
     let iso = RoadInput::from(Iso8608::default_road().realise()?);
     let pairs = law_pairs_of(setup.laws.as_deref());
@@ -283,12 +301,12 @@ pub fn compare_laws(
             damper: fixed,
             ..base.clone()
         };
-        let passive_cfg = SimulationConfig {
+        let passive_cfg = fitted(SimulationConfig {
             system: SystemKind::Passive,
             law: LawSpec::default(),
             damper: DamperSetting::default(),
             ..on_plant.clone()
-        };
+        });
         let f_passive = crate::run::objective(&passive_cfg)?.objective;
         let mut reference = row(
             "passive",
@@ -311,11 +329,11 @@ pub fn compare_laws(
         let (info, system) = pairs[i];
         let (on_plant, f_passive) = &plants[p];
         let t = Tunable::new(
-            SimulationConfig {
+            fitted(SimulationConfig {
                 system,
                 law: LawSpec::with_defaults(info),
                 ..on_plant.clone()
-            },
+            }),
             hardware,
         );
         // A law that fails is a row that says why; the others are kept.
@@ -330,6 +348,8 @@ pub fn compare_laws(
         r.at_edge = t.edges(&x);
         let what = if info.paper_device && system == SystemKind::SemiActive {
             "the paper's own device (Eq. 19): its c is unbounded, not the variable damper's"
+        } else if t.starts.is_empty() && band {
+            "nothing to tune: the band decides"
         } else if t.starts.is_empty() {
             "nothing to tune: the damper range decides"
         } else {
@@ -438,6 +458,7 @@ fn semi_active_bound(
         .collect();
     SemiActiveClairvoyant {
         problem,
+        band: base.hardware.damper_band.clone(),
         damper: match hardware {
             Some((lo, hi)) => DamperSetting {
                 c_min: Some(lo),
