@@ -83,14 +83,35 @@ fn a_band_where_no_corner_has_a_variable_damper_is_refused() {
 }
 
 #[test]
-fn the_law_comparison_refuses_a_band() {
+fn the_law_comparison_on_a_band_refuses_a_range_beside_it() {
     let base = SimulationConfig {
         hardware: band(&[1500.0, 6000.0], None),
         ..Default::default()
     };
-    let e = qvm_core::paper::compare_laws(&base, &Default::default(), &Default::default(), None)
-        .unwrap_err();
-    assert_eq!(e.field(), "damper_tables");
+    for (damper, field) in [
+        (
+            qvm_core::paper::RangeChoice::Fixed(qvm_core::model::DamperSetting {
+                c_min: Some(1000.0),
+                c_max: None,
+            }),
+            "c_min",
+        ),
+        (
+            qvm_core::paper::RangeChoice::Tuned(qvm_core::paper::HardwareBox {
+                lower: None,
+                upper: Some(9000.0),
+            }),
+            "c_box_max",
+        ),
+    ] {
+        let setup = qvm_core::paper::ComparisonSetup {
+            damper,
+            ..Default::default()
+        };
+        let e =
+            qvm_core::paper::compare_laws(&base, &setup, &Default::default(), None).unwrap_err();
+        assert_eq!(e.field(), field, "{e}");
+    }
 }
 
 #[test]
