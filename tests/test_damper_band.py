@@ -345,10 +345,13 @@ def test_the_band_optimum_replays_in_scipy_and_beats_its_constant_shares():
     f, travel, contact = replay(r.damping)
     assert f == pytest.approx(r.linear_replay["f"], rel=1e-6)
     assert travel <= r.travel_limit * (1 + 1e-3) and contact >= -1e-6 * v.static_tire_load
+    feasible = 0
     for s in (0.0, 0.5, 1.0):
         fc, tc, cc = replay(np.full(r.damping.size, s))
         if tc <= r.travel_limit and cc >= 0:
+            feasible += 1
             assert r.linear_replay["f"] <= fc * (1 + 1e-4), s
+    assert feasible > 0
 
 
 def test_the_band_optimum_is_refused_where_no_band_fits(tmp_path):
@@ -383,7 +386,7 @@ def test_the_law_comparison_on_a_band_of_the_ranges_lines_is_the_ranges(tmp_path
     for b, r in zip(on_band, on_range):
         assert b["f"] == pytest.approx(r["f"], rel=1e-7), b["law"]
     semi = next(r for r in on_band if r["law"] == "clairvoyant-semi-active")
-    assert "measured band" in semi["note"] and "band_share" in semi["trajectory"]
+    assert "measured band" in semi["note"] and ((semi["trajectory"]["damping"] >= 0) & (semi["trajectory"]["damping"] <= 1)).all()
     assert next(r for r in on_band if r["law"] == "skyhook-on-off")["note"] == "nothing to tune: the band decides"
     with pytest.raises(ValueError, match="c_box_min"):
         qvm_rs.compare_laws(damper_tables=lines, c_box_min=500.0, **quick)
@@ -399,3 +402,11 @@ def test_the_law_comparison_on_a_band_of_the_ranges_lines_is_the_ranges(tmp_path
     cli = {(r[0], r[1]): float(r[header.index("f")]) for r in rows}
     for r in on_band:
         assert cli[(r["law"], r["system"])] == r["f"], r["law"]
+
+
+def test_levels_that_nothing_reads_are_refused_by_the_optimum_and_the_comparison():
+    band = [(V, SOFT), (V, HARD)]
+    with pytest.raises(ValueError, match="damper_levels"):
+        qvm_rs.clairvoyant(device="semi-active", damper_tables=band, damper_levels=[0.0, 2.0])
+    with pytest.raises(ValueError, match="damper_levels"):
+        qvm_rs.compare_laws(damper_tables=band, damper_levels=[0.0, 2.0], laws=[], plants=["linear"])

@@ -272,3 +272,12 @@ def test_a_vehicle_file_carries_the_mr_damper_as_the_flags_do(tmp_path):
     bad = subprocess.run([*base, "--vehicle", str(car)], check=False, capture_output=True, text=True)
     assert bad.returncode == 2
     assert "[mr_damper]: unknown key current: the section takes model (bouc-wen or tanh) and voltage" in bad.stderr
+
+
+def test_a_busy_switching_run_is_no_chatter():
+    # Four corners switching and sliding on a rough road at a loose tolerance: many steps end at
+    # guards, none at one guard 10 000 times in a row.
+    r = qvm_rs.simulate("semi-active", law="skyhook-on-off", model="full-car",
+                        road=qvm_rs.Iso8608Road("E", 20.0, 100.0, seed=1), rtol=1e-3)
+    assert r.success, r.message
+    assert sum(r.report[c]["switches"] for c in ("front_left", "front_right", "rear_left", "rear_right")) > 200

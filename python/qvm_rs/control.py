@@ -153,7 +153,8 @@ def clairvoyant(*, vehicle: Vehicle | None = None, alpha: float = _ALPHA, road: 
         (each as :func:`simulate`'s ``damper_table`` takes one), in place of the range: any
         force between its softest and hardest curves.
     damper_levels : sequence of float, optional
-        The tables' command levels (a current, for example), as :func:`simulate` takes them.
+        Refused beside the band (the optimum's command is the band's share; nothing reads the
+        levels); a keyword for symmetry with :func:`simulate`.
     speed : float, optional
         A half or full car's speed (m/s), which drives a road given in time.
     progress : bool or callable, optional
@@ -295,13 +296,14 @@ def compare_laws(*, alpha: float = _ALPHA, vehicle: Vehicle | _core.HalfCar | No
     damper_tables, damper_levels : optional
         A measured band (as :func:`simulate` takes it) as every semi-active law's damper, in
         place of a range: the laws tune their own parameters alone, and the semi-active
-        optimum is the band's (its trajectory's command ``band_share``); a range or its box
-        beside it is refused.
+        optimum is the band's (its trajectory's ``damping`` the band's share); a range, its
+        box or levels beside it are refused (nothing reads the command).
 
     Returns
     -------
     list of dict
-        Each row has ``parameters`` (a dict, with the range as ``c_min`` and ``c_max``),
+        Each row has ``parameters`` (a dict, with the range as ``c_min`` and ``c_max``, none
+        on a band),
         ``at_edge`` (the tuned parameters on an edge of their box), ``f``, ``gap_closed`` (the
         share of the passive-to-optimum gap, ``(f_passive - f) / (f_passive - f*)``), the
         peaks, ``min_contact_force_N``, the device's energies, ``active_constraints`` (the

@@ -345,9 +345,10 @@ def share_legend_handles(rows):
                           label="the same law tuned on the non-linear plant"))
     semi = next((r for r in rows if r["law"] == "clairvoyant-semi-active"), None)
     if semi is not None:
+        p = semi["parameters"]
+        where = (f"c in [{p['c_min']:.0f}, {p['c_max']:.0f}] N s/m" if "c_min" in p else "on the measured band")
         handles.append(Line2D([], [], color="tab:green", lw=1.2, ls="--", label=(
-            f"semi-active optimum, {100 * semi['gap_closed']:.1f} % "
-            f"(c in [{semi['parameters']['c_min']:.0f}, {semi['parameters']['c_max']:.0f}] N s/m)")))
+            f"semi-active optimum, {100 * semi['gap_closed']:.1f} % ({where})")))
     handles.append(Line2D([], [], color="k", lw=0.8, ls="--", label="active optimum, 100 %"))
     handles.append(Line2D([], [], ls="none", label="* after a law's name: it violates a limit"))
     return handles
@@ -358,6 +359,9 @@ def controllers_figure(rows, passive, optimum):
     acceleration of passive, the best semi-active and active laws and both optima."""
     import matplotlib.pyplot as plt
 
+    semi = next((r for r in rows if r["law"] == "clairvoyant-semi-active"), None)
+    if semi is not None and "c_min" not in semi["parameters"]:
+        raise ValueError("controllers_figure reruns the rows on their range; a comparison on a measured band has none")
     fig, (loss_ax, gain_ax, times) = plt.subplots(1, 3, figsize=(17, 6.5),
                                                   gridspec_kw={"width_ratios": [0.7, 0.9, 1.15]})
     gain_ax.sharey(loss_ax)

@@ -343,8 +343,8 @@ fn law_report<'a>(
     }
 }
 
-/// The semi-active optimum's arrays per node: `t`, `damping` (`band_share` on a band; the last
-/// node takes the last interval's), `force`, `body_acceleration`, `suspension_travel`.
+/// The semi-active optimum's arrays per node: `t`, `damping` (the share of the band on one; the
+/// last node takes the last interval's), `force`, `body_acceleration`, `suspension_travel`.
 fn semi_trajectory<'py>(
     py: Python<'py>,
     o: &qvm_core::analysis::clairvoyant::SemiActiveOptimum,
@@ -356,13 +356,7 @@ fn semi_trajectory<'py>(
     let d = PyDict::new(py);
     d.set_item("t", o.t.clone().into_pyarray(py))?;
     let damping: Vec<f64> = (0..n).map(|k| o.damping[k.min(n - 2)]).collect();
-    // On a measured band the command is the band's share, not a damping.
-    let key = if o.range().is_some() {
-        "damping"
-    } else {
-        "band_share"
-    };
-    d.set_item(key, damping.into_pyarray(py))?;
+    d.set_item("damping", damping.into_pyarray(py))?;
     let acc: Vec<f64> = (0..n)
         .map(|k| (-v.ks1 * o.states[k][0] + force[k]) / v.ms)
         .collect();

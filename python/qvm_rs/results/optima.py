@@ -115,7 +115,7 @@ class SemiActiveOptimumResult:
         return getattr(self, key)
 
     def to_pandas(self):
-        """Give one row per node, with the CLI's column names (the last node holds the last ``c``).
+        """Give one row per node, with the CLI's column names (the last node holds the last command).
 
         Returns
         -------

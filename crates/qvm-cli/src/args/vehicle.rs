@@ -103,7 +103,7 @@ fn file_keys(path: &std::path::Path, takes_hardware: bool) -> Result<Vec<Vehicle
                 continue;
             }
             return Err(CliError::Usage(format!(
-                "--vehicle {source}: [{key}]: measured hardware applies to simulate, objective, optimize, compare, comfort, report, landscape, sweep and device (controllers takes the stops' and the band's flags); leave it out here"
+                "--vehicle {source}: [{key}]: measured hardware applies to simulate, objective, optimize, compare, comfort, report, landscape, sweep and device (controllers takes the stops' and the band's flags, clairvoyant the band's); leave it out here"
             )));
         }
         let mut push = |key: String, v: &toml::Value| -> Result<(), CliError> {

@@ -67,7 +67,8 @@ pub fn run(mut a: ClairvoyantArgs) -> Result<(), CliError> {
     let mut read = vec!["ms", "mu", "ks1", "ks2", "kt1", "kt2", "kt3"];
     if a.limits.travel()? == TravelLimit::PassivePeak {
         read.extend(["csh1", "csh2"]);
-    } else if a.device == DeviceArg::SemiActive && band.is_none() {
+    } else if a.device == DeviceArg::SemiActive {
+        // The default range reads it, and on a band the LQR's start's design does.
         read.push("csh1");
     }
     a.vehicle.check_read(&read)?;

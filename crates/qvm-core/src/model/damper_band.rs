@@ -152,6 +152,18 @@ impl DamperBand {
         &self.levels
     }
 
+    /// Refuses levels other than the default `0, 1, ...` where nothing reads the command
+    /// (`why`), naming [`DamperBand::LEVELS`].
+    pub fn refuse_levels(&self, why: &str) -> Result<()> {
+        if self.levels.iter().enumerate().any(|(k, &l)| l != k as f64) {
+            return Err(QvmError::Inconsistent {
+                field: Self::LEVELS.into(),
+                reason: format!("name the curves' commands; {why}: leave them out"),
+            });
+        }
+        Ok(())
+    }
+
     /// The forces on the body (`D = -F`) of the hardest and the softest curve at `rel`: the
     /// band's ends, as [`super::DamperRange::high`] and [`super::DamperRange::low`].
     #[inline]

@@ -28,7 +28,8 @@ pub trait DeviceStates<const N: usize> {
     fn rates(&self, y: &SVector<f64, N>, mode: Mode, zr: f64) -> SVector<f64, N>;
 
     /// The device's own on-off rule at `(t, y)`, positive where it is ON (`None`: it has
-    /// none). It is mode-free, so each crossing is transversal and no sliding arises.
+    /// none). It is mode-free, so each crossing is transversal and no first-order sliding
+    /// arises (a second-order slide chatters: docs/hardware.md).
     fn switching(&self, _t: f64, _y: &SVector<f64, N>) -> Option<f64> {
         None
     }

@@ -387,8 +387,12 @@ impl<const N: usize, M: Copy + PartialEq + std::fmt::Debug> Run<N, M> {
         if te > t {
             self.quadrature += gauss_quadrature(sys, step, mode, t, te, &mut self.stats);
         }
-        let timed = sys.guard_instant(mode, which).is_some();
-        if self.zeno.restart_is_zeno(t, te, timed) {
+        let guard = sys
+            .guard_instant(mode, which)
+            .is_none()
+            .then(|| S::GUARDS.iter().position(|g| *g == which))
+            .flatten();
+        if self.zeno.restart_is_zeno(t, te, guard) {
             self.status = SolverStatus::Zeno { t: te };
             (self.t, self.y) = (te, y_event);
             return false;

@@ -11,8 +11,8 @@ const MAX_ZERO_LENGTH_EVENTS: usize = 64;
 /// Zero-length restarts at one instant after which the mode is decided at the end of the trial
 /// step instead of just after the instant ([`ZenoGuard::unresolved`]).
 const UNRESOLVED_RESTARTS: usize = 4;
-/// Consecutive steps that each end at a guard before the guards are said to chatter: a
-/// slide the system's modes do not describe (10 000: far beyond any run's switching).
+/// Consecutive steps that each end at one guard before it is said to chatter: a slide the
+/// system's modes do not describe (10 000: far beyond any run's switching).
 pub(super) const MAX_CHATTER_STEPS: usize = 10_000;
 
 /// Locate where `g` turns negative in `(a, b]`, given `g(a) >= 0 > g(b)`; returns the right end
@@ -359,12 +359,13 @@ impl MonitorTracker {
 }
 
 /// Counts consecutive restarts of (nearly) zero length, too many at one instant being Zeno,
-/// and consecutive steps ended at a guard, too many being chatter.
+/// and consecutive steps ended by one guard, too many being chatter.
 #[derive(Default)]
 pub(super) struct ZenoGuard {
     zero_length_restarts: usize,
-    /// Consecutive steps ended at a guard, and the time of the first.
-    pub(super) event_steps: (usize, f64),
+    /// Consecutive steps ended by one guard: their number, the guard's place in the system's
+    /// guards, and the first one's start.
+    streak: (usize, usize, f64),
     /// The next step ignores a guard that starts at zero and is negative from its start: set
     /// after restarts that pile up where the modes' fields agree to rounding.
     pub(super) grace: bool,
@@ -372,15 +373,15 @@ pub(super) struct ZenoGuard {
 
 impl ZenoGuard {
     /// Records a restart at `te` after a step from `t`; `true` when restarts accumulate.
-    /// A guard given in time alone (`timed`: a controller's sample) ends no chatter.
-    pub(super) fn restart_is_zeno(&mut self, t: f64, te: f64, timed: bool) -> bool {
-        if timed {
-            self.event_steps.0 = 0;
-        } else {
-            if self.event_steps.0 == 0 {
-                self.event_steps.1 = t;
+    /// `guard` is the crossed guard's place in the system's guards, `None` for one given in
+    /// time alone (a controller's sample), which neither counts towards chatter nor ends it.
+    pub(super) fn restart_is_zeno(&mut self, t: f64, te: f64, guard: Option<usize>) -> bool {
+        if let Some(g) = guard {
+            if self.streak.0 > 0 && self.streak.1 == g {
+                self.streak.0 += 1;
+            } else {
+                self.streak = (1, g, t);
             }
-            self.event_steps.0 += 1;
         }
         if te - t <= 16.0 * f64::EPSILON * t.abs().max(1.0) {
             self.zero_length_restarts += 1;
@@ -391,10 +392,10 @@ impl ZenoGuard {
         }
     }
 
-    /// Whether the last steps all ended at a guard, [`MAX_CHATTER_STEPS`] of them: the time
-    /// of the first where they do.
+    /// Whether the last [`MAX_CHATTER_STEPS`] steps all ended at one guard: the start of the
+    /// first of them.
     pub(super) fn chatter(&self) -> Option<f64> {
-        (self.event_steps.0 > MAX_CHATTER_STEPS).then_some(self.event_steps.1)
+        (self.streak.0 >= MAX_CHATTER_STEPS).then_some(self.streak.2)
     }
 
     /// Whether the zero-length restarts at this instant have gone on long enough to show that
@@ -406,6 +407,6 @@ impl ZenoGuard {
     /// Records a step completed without an event.
     pub(super) fn step_completed(&mut self) {
         self.zero_length_restarts = 0;
-        self.event_steps.0 = 0;
+        self.streak.0 = 0;
     }
 }

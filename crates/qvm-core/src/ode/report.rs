@@ -32,7 +32,7 @@ pub enum SolverStatus {
         /// Time of the accumulation.
         t: f64,
     },
-    /// Every one of the last `steps` steps ended at a guard: the guards chatter, as where the
+    /// Every one of the last `steps` steps ended at one guard: it chatters, as where the
     /// system slides on a surface its modes do not describe.
     Chattering {
         /// The first of those steps' start.
@@ -83,7 +83,7 @@ impl SolverStatus {
                 format!("mode changes accumulate at t = {t} (Zeno behaviour)")
             }
             SolverStatus::Chattering { from, t, steps } => format!(
-                "the mode changed at the end of each of {steps} steps from t = {from} to t = {t}: the guards chatter, as where the system slides on a surface its modes do not describe"
+                "one guard ended each of {steps} steps from t = {from} to t = {t}: it chatters, as where the system slides on a surface its modes do not describe"
             ),
             SolverStatus::Interrupted { t } => format!("interrupted by the output at t = {t}"),
         }

@@ -227,6 +227,11 @@ pub fn compare_laws(
     }
     // A measured band is the semi-active laws' damper, in place of a range: none is tuned.
     let band = base.hardware.damper_band.is_some();
+    if let Some(b) = &base.hardware.damper_band {
+        b.refuse_levels(
+            "no row of the comparison reads the command, only the forces the curves bound",
+        )?;
+    }
     if band && setup.damper != RangeChoice::Tuned(HardwareBox::default()) {
         let field = match setup.damper {
             RangeChoice::Fixed(d) if d.c_min.is_some() => "c_min",

@@ -133,9 +133,9 @@ fn the_mr_damper_is_refused_where_it_does_not_fit() {
             "mr_damper",
         );
     }
-    let mut sampled = with_law(on_mr(SystemKind::SemiActive, "tanh", 0.0), "skyhook-on-off");
-    sampled.actuator.force_limit = 100.0;
-    refused(sampled, "force_limit");
+    let mut limited = with_law(on_mr(SystemKind::SemiActive, "tanh", 0.0), "skyhook-on-off");
+    limited.actuator.force_limit = 100.0;
+    refused(limited, "force_limit");
     let mut lag = on_mr(SystemKind::SemiActive, "tanh", 0.0);
     lag.actuator.lag = 0.01;
     refused(lag, "lag");

@@ -56,11 +56,19 @@ impl Damping {
     /// `(∂F/∂v, ∂F/∂u)`.
     #[inline]
     pub fn partials(&self, v: f64, u: f64) -> (f64, f64) {
+        let (_, fv, fu) = self.force_and_partials(v, u);
+        (fv, fu)
+    }
+
+    /// `(F, ∂F/∂v, ∂F/∂u)`, each curve read once.
+    #[inline]
+    pub fn force_and_partials(&self, v: f64, u: f64) -> (f64, f64, f64) {
         match self {
-            Damping::Range(_) => (u, v),
+            Damping::Range(_) => (u * v, u, v),
             Damping::Band { soft, hard } => {
                 let (s, ds) = (soft.force(v), soft.slope(v));
-                (ds + u * (hard.slope(v) - ds), hard.force(v) - s)
+                let (h, dh) = (hard.force(v), hard.slope(v));
+                (s + u * (h - s), ds + u * (dh - ds), h - s)
             }
         }
     }
@@ -122,7 +130,12 @@ impl DamperPlant {
     /// Body and wheel accelerations at `x` with the command `c`.
     #[inline]
     pub fn accelerations(&self, x: &[f64; 4], c: f64) -> (f64, f64) {
-        let f = self.damping.force(x[1] - x[3], c);
+        self.accelerations_with(x, self.damping.force(x[1] - x[3], c))
+    }
+
+    /// Body and wheel accelerations at `x` with the damper force `f`.
+    #[inline]
+    fn accelerations_with(&self, x: &[f64; 4], f: f64) -> (f64, f64) {
         (
             (-self.ks * x[0] - f) / self.ms,
             (self.ks * x[0] + f - self.kt * x[2]) / self.mu,
@@ -142,8 +155,8 @@ impl DamperPlant {
     /// `μ · ∂F/∂c`.
     #[inline]
     fn pullback(&self, x: &[f64; 4], c: f64, mu: &[f64; 4], mq: f64) -> ([f64; 4], f64) {
-        let (a_s, a_u) = self.accelerations(x, c);
-        let (fv, fc) = self.damping.partials(x[1] - x[3], c);
+        let (f, fv, fc) = self.damping.force_and_partials(x[1] - x[3], c);
+        let (a_s, a_u) = self.accelerations_with(x, f);
         let (ms, muu) = (self.ms, self.mu);
         // ∂a_s/∂x and ∂a_u/∂x.
         let das = [-self.ks / ms, -fv / ms, 0.0, fv / ms];
@@ -301,6 +314,17 @@ mod tests {
             soft: Box::new(table(1.0)),
             hard: Box::new(table(4.0)),
         }
+    }
+
+    #[test]
+    fn a_band_spans_its_softest_and_hardest_curves() {
+        let v = [-1.0, 0.0, 1.0];
+        let line = |c: f64| ElementTable::damper(&v, &[-c, 0.0, c]).unwrap();
+        let band = DamperBand::new(vec![line(1e3), line(2e3), line(5e3)], None).unwrap();
+        let d = Damping::of_band(&band);
+        assert_eq!(d.bounds(), (0.0, 1.0));
+        assert_eq!([d.force(0.5, 0.0), d.force(0.5, 1.0)], [500.0, 2500.0]);
+        assert_eq!(d.partials(0.5, 0.25), (2000.0, 2000.0));
     }
 
     #[test]

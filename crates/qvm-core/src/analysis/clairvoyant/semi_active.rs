@@ -206,10 +206,13 @@ impl SemiActiveClairvoyant {
                 };
                 return Err(QvmError::Inconsistent {
                     field: field.into(),
-                    reason: format!("sets a range; the damper is the band of {} (damper_tables), whose curves bound its force: leave {field} out", band.tables().len()),
+                    reason: format!("sets a range; the damper is the measured band of {} tables (damper_tables), whose curves bound its force: leave {field} out", band.tables().len()),
                 });
             }
-            Some(band) => Damping::of_band(band),
+            Some(band) => {
+                band.refuse_levels("the optimum's command is the share of the band between its softest and hardest curves")?;
+                Damping::of_band(band)
+            }
             None => Damping::Range(self.damper.range(&p.vehicle)?),
         };
         let (lo, hi) = damping.bounds();
@@ -682,5 +685,51 @@ impl Solver {
             last_violation = violation;
         }
         (to_c(&u), f, violation, iterations)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::ElementTable;
+
+    #[test]
+    fn the_force_limits_gradient_on_a_band_matches_central_differences() {
+        let v = [-1.0, -0.2, 0.0, 0.1, 0.3, 1.0];
+        let curve = |k: f64| {
+            let f: Vec<f64> = [-900.0, -420.0, 0.0, 150.0, 330.0, 600.0]
+                .iter()
+                .map(|f| k * f)
+                .collect();
+            ElementTable::damper(&v, &f).unwrap()
+        };
+        let band = DamperBand::new(vec![curve(1.0), curve(4.0)], None).unwrap();
+        let damping = Damping::of_band(&band);
+        let limits = NodeLimits {
+            travel: Default::default(),
+            tire: None,
+            force: Some(800.0),
+        };
+        let g = |x: &[f64; 4], c: f64| limits.at((3, 10), x, c, &damping)[2];
+        for (x, c) in [([0.0, 0.25, 0.0, -0.1], 0.3), ([0.0, -0.4, 0.0, 0.2], 0.8)] {
+            let (_, dx, dc) = g(&x, c);
+            let e = 1e-7;
+            let fd_c = (g(&x, c + e).0 - g(&x, c - e).0) / (2.0 * e);
+            assert!(
+                (fd_c - dc).abs() < 1e-6 * dc.abs().max(1.0),
+                "{fd_c} vs {dc}"
+            );
+            for i in [1, 3] {
+                let (mut xp, mut xm) = (x, x);
+                xp[i] += e;
+                xm[i] -= e;
+                let fd = (g(&xp, c).0 - g(&xm, c).0) / (2.0 * e);
+                assert!(
+                    (fd - dx[i]).abs() < 1e-6 * dx[i].abs().max(1.0),
+                    "{i}: {fd} vs {}",
+                    dx[i]
+                );
+            }
+        }
     }
 }
