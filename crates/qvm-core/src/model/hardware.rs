@@ -161,8 +161,9 @@ impl ElementTable {
 }
 
 /// The measured elements fitted in place of the paper's laws (none by default): each replaces
-/// its element's law in the run's every form, and its tangent at 0 is the linear plant's rate;
-/// and the end stops, in parallel with the spring (none by default).
+/// its element's law in the run's every form, and its tangent at 0 is the linear plant's rate
+/// (a variable damper's band stays the device there); and the end stops, in parallel with the
+/// spring (none by default).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Hardware {
     /// The damper's force–velocity table.
