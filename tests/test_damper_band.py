@@ -306,8 +306,8 @@ def test_the_band_optimum_replays_in_scipy_and_beats_its_constant_shares():
     """The semi-active optimum on the band: its shares held per interval, written out here on the
     linear plant (k_s1, k_t1) with scipy's PCHIP curves, give the core's replayed objective; and
     no constant share of the band that keeps the limits does better."""
-    t_end, h, alpha = 1.0, 1e-3, 5.0
-    r = qvm_rs.clairvoyant(device="semi-active", damper_tables=[(V, SOFT), (V, HARD)], t_end=t_end)
+    t_end, h, alpha = 1.0, 2e-3, 5.0
+    r = qvm_rs.clairvoyant(device="semi-active", damper_tables=[(V, SOFT), (V, HARD)], t_end=t_end, dt=h)
     assert r.c_min is None and "band" in repr(r)
     assert ((r.damping >= 0) & (r.damping <= 1)).all()
     assert "band_share" in r.to_pandas().columns

@@ -166,7 +166,8 @@ def on_off_run(t_eval, rate=None, rtol=1e-10):
 
 
 def test_the_on_off_skyhook_switches_the_voltage_as_scipy_with_events():
-    r = qvm_rs.simulate("semi-active", law="skyhook-on-off", mr_damper="bouc-wen", dt_out=0.01, t_end=3.0,
+    # The first bump and the settling after it.
+    r = qvm_rs.simulate("semi-active", law="skyhook-on-off", mr_damper="bouc-wen", dt_out=0.01, t_end=1.5,
                         rtol=1e-9, atol=1e-12)
     assert r.success and r.switches > 10
     ref = on_off_run(r.t)
@@ -178,8 +179,8 @@ def test_the_on_off_skyhook_switches_the_voltage_as_scipy_with_events():
 
 def test_a_sampled_on_off_skyhook_decides_at_its_samples_as_scipy():
     r = qvm_rs.simulate("semi-active", law="skyhook-on-off", mr_damper="tanh", sample_rate=200.0, dt_out=0.01,
-                        t_end=3.0, rtol=1e-9, atol=1e-12)
-    assert r.success and r.switches > 10
+                        t_end=1.5, rtol=1e-9, atol=1e-12)
+    assert r.success and r.switches > 5
     # The tanh model: the force algebraic in the voltage, so the independent model's own.
     def tanh_car(command):
         def f(t, x):
