@@ -14,6 +14,9 @@ for args in "--system passive" \
   "--system semi-active" \
   "--system semi-active --mr-damper bouc-wen" \
   "--system semi-active --mr-damper tanh" \
+  "--system semi-active --law skyhook-on-off --mr-damper bouc-wen" \
+  "--system semi-active --law skyhook-on-off --mr-damper tanh" \
+  "--system semi-active --law groundhook-on-off --mr-damper tanh --sample-rate 1000" \
   "--system passive --method rodas4" \
   "--system passive --mr-damper bouc-wen --method rodas4" \
   "--system passive --mr-damper bouc-wen --mr-voltage 2.25 --method rodas4" \
