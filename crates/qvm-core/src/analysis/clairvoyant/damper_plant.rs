@@ -296,24 +296,20 @@ impl DamperPlant {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
 
-    /// A digressive band: soft and hard curves that bend over at 0.2 m/s, unequal in bump
-    /// and rebound.
-    fn band() -> Damping {
+    /// A digressive band's curves: soft and hard, bending over at 0.2 m/s, unequal in bump and
+    /// rebound.
+    pub(in crate::analysis::clairvoyant) fn digressive() -> [ElementTable; 2] {
         let v = [-1.0, -0.2, 0.0, 0.1, 0.3, 1.0];
-        let table = |k: f64| {
+        [1.0, 4.0].map(|k: f64| {
             let f: Vec<f64> = [-900.0, -420.0, 0.0, 150.0, 330.0, 600.0]
                 .iter()
                 .map(|f| k * f)
                 .collect();
             ElementTable::damper(&v, &f).unwrap()
-        };
-        Damping::Band {
-            soft: Box::new(table(1.0)),
-            hard: Box::new(table(4.0)),
-        }
+        })
     }
 
     #[test]
@@ -327,28 +323,27 @@ mod tests {
         assert_eq!(d.partials(0.5, 0.25), (2000.0, 2000.0));
     }
 
-    #[test]
-    fn the_band_gradient_matches_central_differences() {
-        let v = Vehicle::paper();
-        let n = 40;
-        let plant = DamperPlant::new(&v, band(), 5.0, (1e-3, n), 3);
+    /// The gradient of `plant`'s cost plus `pen` at `c` against central differences of step
+    /// `step(c_k)` at four intervals, to 1e-6.
+    fn assert_gradient(
+        plant: &DamperPlant,
+        c: &[f64],
+        pen: &mut NodePenalty<'_>,
+        step: impl Fn(f64) -> f64,
+    ) -> f64 {
+        let n = c.len();
         let w: Vec<f64> = (0..n).map(|k| 0.3 * (k as f64 * 0.2).sin()).collect();
-        let c: Vec<f64> = (0..n).map(|k| (k as f64 / n as f64).sqrt()).collect();
         let x0 = [0.01, 0.2, -0.003, -0.1];
-        let mut pen = |k: usize, x: &[f64; 4], _ck: f64| {
-            let s = 1e3 * k as f64;
-            (s * x[0] * x[0], [2.0 * s * x[0], 0.0, 0.0, 0.0], 0.0)
-        };
         let mut g = vec![0.0; n];
-        plant.cost_and_gradient(&c, &w, x0, &mut pen, &mut g);
+        let f0 = plant.cost_and_gradient(c, &w, x0, pen, &mut g);
         for k in [0, 7, 20, 39] {
-            let e = 1e-5;
-            let (mut cp, mut cm) = (c.clone(), c.clone());
+            let e = step(c[k]);
+            let (mut cp, mut cm) = (c.to_vec(), c.to_vec());
             cp[k] += e;
             cm[k] -= e;
             let mut scratch = vec![0.0; n];
-            let fp = plant.cost_and_gradient(&cp, &w, x0, &mut pen, &mut scratch);
-            let fm = plant.cost_and_gradient(&cm, &w, x0, &mut pen, &mut scratch);
+            let fp = plant.cost_and_gradient(&cp, &w, x0, pen, &mut scratch);
+            let fm = plant.cost_and_gradient(&cm, &w, x0, pen, &mut scratch);
             let fd = (fp - fm) / (2.0 * e);
             assert!(
                 (fd - g[k]).abs() <= 1e-6 * g[k].abs().max(1e-12),
@@ -356,6 +351,24 @@ mod tests {
                 g[k]
             );
         }
+        f0 - plant.simulate(c, &w, x0).1
+    }
+
+    #[test]
+    fn the_band_gradient_matches_central_differences() {
+        let [soft, hard] = digressive();
+        let band = Damping::Band {
+            soft: Box::new(soft),
+            hard: Box::new(hard),
+        };
+        let n = 40;
+        let plant = DamperPlant::new(&Vehicle::paper(), band, 5.0, (1e-3, n), 3);
+        let c: Vec<f64> = (0..n).map(|k| (k as f64 / n as f64).sqrt()).collect();
+        let mut pen = |k: usize, x: &[f64; 4], _ck: f64| {
+            let s = 1e3 * k as f64;
+            (s * x[0] * x[0], [2.0 * s * x[0], 0.0, 0.0, 0.0], 0.0)
+        };
+        assert_gradient(&plant, &c, &mut pen, |_| 1e-5);
     }
 
     #[test]
@@ -364,9 +377,7 @@ mod tests {
         let n = 40;
         let range = DamperRange::of_vehicle(&v);
         let plant = DamperPlant::new(&v, Damping::Range(range), 5.0, (1e-3, n), 3);
-        let w: Vec<f64> = (0..n).map(|k| 0.3 * (k as f64 * 0.2).sin()).collect();
         let c: Vec<f64> = (0..n).map(|k| 1000.0 + 300.0 * k as f64).collect();
-        let x0 = [0.01, 0.2, -0.003, -0.1];
         let mut pen = |k: usize, x: &[f64; 4], ck: f64| {
             let s = 1e3 * k as f64;
             (
@@ -375,25 +386,7 @@ mod tests {
                 1e-9 * x[1],
             )
         };
-        let mut g = vec![0.0; n];
-        let f0 = plant.cost_and_gradient(&c, &w, x0, &mut pen, &mut g);
-        let (_, q) = plant.simulate(&c, &w, x0);
-        assert!(f0 > q);
-        for k in [0, 7, 20, 39] {
-            let e = 1e-3 * c[k];
-            let mut cp = c.clone();
-            cp[k] += e;
-            let mut cm = c.clone();
-            cm[k] -= e;
-            let mut scratch = vec![0.0; n];
-            let fp = plant.cost_and_gradient(&cp, &w, x0, &mut pen, &mut scratch);
-            let fm = plant.cost_and_gradient(&cm, &w, x0, &mut pen, &mut scratch);
-            let fd = (fp - fm) / (2.0 * e);
-            assert!(
-                (fd - g[k]).abs() <= 1e-6 * g[k].abs().max(1e-12),
-                "k={k}: {fd} vs {}",
-                g[k]
-            );
-        }
+        // The penalties add to the cost.
+        assert!(assert_gradient(&plant, &c, &mut pen, |c| 1e-3 * c) > 0.0);
     }
 }

@@ -691,19 +691,14 @@ impl Solver {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::ElementTable;
 
     #[test]
     fn the_force_limits_gradient_on_a_band_matches_central_differences() {
-        let v = [-1.0, -0.2, 0.0, 0.1, 0.3, 1.0];
-        let curve = |k: f64| {
-            let f: Vec<f64> = [-900.0, -420.0, 0.0, 150.0, 330.0, 600.0]
-                .iter()
-                .map(|f| k * f)
-                .collect();
-            ElementTable::damper(&v, &f).unwrap()
-        };
-        let band = DamperBand::new(vec![curve(1.0), curve(4.0)], None).unwrap();
+        let band = DamperBand::new(
+            super::super::damper_plant::tests::digressive().to_vec(),
+            None,
+        )
+        .unwrap();
         let damping = Damping::of_band(&band);
         let limits = NodeLimits {
             travel: Default::default(),
