@@ -271,3 +271,14 @@ def test_the_clis_vehicle_key_sets_a_body_or_corner_key_as_python_does():
                         "invalid --vehicle-key front.ks=...: no run of this command reads it")):
         r = subprocess.run([_cli(), "objective", *args], capture_output=True, text=True, check=False)
         assert r.returncode == 2 and says in r.stderr, (args, r.stderr)
+
+
+def test_a_vehicle_dicts_key_that_no_run_reads_is_refused_naming_it():
+    # A dict gives its keys one by one, as the CLI's --vehicle-key does; a FullCar is a whole vehicle.
+    with pytest.raises(ValueError, match=r"rear_left\.csh1: no run of this call reads it"):
+        qvm_rs.objective("active", model="full-car", vehicle={"rear_left": {"csh1": 1500.0}})
+    with pytest.raises(ValueError, match=r"front\.csh2"):
+        qvm_rs.simulate_model("full-car", "active", vehicle={"front": {"csh2": 100.0}}, t_end=0.5)
+    passive = qvm_rs.objective("passive", model="full-car", vehicle={"rear_left": {"csh1": 1500.0}})
+    assert passive != qvm_rs.objective("passive", model="full-car")
+    assert qvm_rs.objective("active", model="full-car", vehicle=qvm_rs.FullCar()) > 0

@@ -225,7 +225,8 @@ def _keywords(system: str, kwargs: dict[str, Any], vehicle: Any = None,
     params = [(n, _number(n, given.pop(n))) for n in ("bs", "bu", *LAW_PARAMETERS) if n in given]
     params += _corner_params(given.pop("corner_params", None))
     keywords = {
-        "model": model, "vehicle": _vehicle_keys(vehicle), "system": system, "params": params,
+        "model": model, "vehicle": _vehicle_keys(vehicle), "keyed": isinstance(vehicle, dict), "system": system,
+        "params": params,
         "low_damping": tuple(_numbers("low_damping", given.pop("low_damping"), 2, "(c1, c2)"))
         if "low_damping" in given else None,
     }

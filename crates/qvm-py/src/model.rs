@@ -18,6 +18,9 @@ pub struct ModelKeywords {
     model: String,
     #[pyo3(item)]
     vehicle: Vec<(String, f64)>,
+    /// The vehicle's keys were given one by one (a dict), not as a whole vehicle.
+    #[pyo3(item)]
+    keyed: bool,
     #[pyo3(item)]
     system: String,
     #[pyo3(item)]
@@ -196,6 +199,30 @@ pub(crate) fn vehicle_model(
     }
 }
 
+/// [`vehicle_model`] for a call whose runs are the model's own: a key of a `vehicle=` dict that
+/// none of them reads is refused, naming it, as the CLI's `--vehicle-key` is, unless it holds
+/// Table 1's value (a whole vehicle's dict, such as `FullCar.to_dict()`, holds every key).
+pub(crate) fn own_runs_model(
+    config: &PyConfig,
+    keywords: ModelKeywords,
+) -> PyResult<Box<dyn VehicleModel>> {
+    let keys: Vec<(String, f64)> = if keywords.keyed {
+        keywords.vehicle.clone()
+    } else {
+        Vec::new()
+    };
+    let model = vehicle_model(config, Some(keywords))?;
+    let reads = model.vehicle_reads();
+    let given = keys.iter().map(|(k, v)| (k.as_str(), Some(*v)));
+    if let Some(key) = qvm_core::vehicle_model::unread_key(given, &reads) {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "invalid vehicle key {key}: no run of this call reads it; they read {} (an actuator has no damper; a damper_table or spring_table replaces its element's keys)",
+            reads.join(", ")
+        )));
+    }
+    Ok(model)
+}
+
 /// The base of a comparison of `systems`: [`vehicle_model`] with the device's hardware
 /// `given` besides the run's, each piece fitted to the systems' runs that have its device.
 pub(crate) fn compared_model(
@@ -250,7 +277,7 @@ pub fn model_run<'py>(
 ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
     use numpy::{IntoPyArray, PyArrayMethods};
     use qvm_core::vehicle_model::Stat;
-    let model = vehicle_model(&config, Some(keywords))?;
+    let model = own_runs_model(&config, keywords)?;
     let columns = model.columns();
     let width = columns.len();
     // The rows' room up front, capped at the largest grid a model keeps (it refuses a larger one

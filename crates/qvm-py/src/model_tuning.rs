@@ -2,7 +2,7 @@
 
 use crate::config::PyConfig;
 use crate::errors::value_error;
-use crate::model::{vehicle_model, ModelKeywords};
+use crate::model::{own_runs_model, vehicle_model, ModelKeywords};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use qvm_core::optimize::{Bounds, HookeJeevesOptions};
@@ -15,7 +15,7 @@ pub fn model_objective(
     keywords: ModelKeywords,
 ) -> PyResult<(f64, bool, String)> {
     let solver = config.inner.solver;
-    let model = vehicle_model(&config, Some(keywords))?;
+    let model = own_runs_model(&config, keywords)?;
     let (f, status) = py
         .detach(|| model.objective_at(&model.values()))
         .map_err(value_error)?;
@@ -62,7 +62,7 @@ pub fn model_optimize<'py>(
     max_iterations: usize,
     max_evaluations: usize,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let model = vehicle_model(&config, Some(keywords))?;
+    let model = own_runs_model(&config, keywords)?;
     let bounds = match (lower, upper) {
         (Some(lo), Some(hi)) => Bounds::new(lo, hi).map_err(value_error)?,
         _ => model.tuning_box().map_err(value_error)?,

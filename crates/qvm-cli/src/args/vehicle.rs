@@ -188,16 +188,12 @@ impl VehicleArgs {
     /// Refuses a flag given that is not among the `fields` the command's runs read.
     pub fn check_read(&self, fields: &[&str]) -> Result<(), CliError> {
         // A Table 1 key given by --vehicle-key (a corner's after its name and a dot) as its flag.
-        let table1 = Vehicle::field_names();
-        let keyed = self.vehicle_key.iter().find_map(|given| {
-            let key = given
-                .split_once('=')
-                .map_or(given.as_str(), |(k, _)| k)
-                .trim();
-            let name = key.rsplit('.').next().unwrap_or(key);
-            (table1.contains(&name) && !fields.contains(&name))
-                .then(|| format!("--vehicle-key {key}=..."))
+        let keys = self.vehicle_key.iter().map(|given| {
+            let key = given.split_once('=').map_or(given.as_str(), |(k, _)| k);
+            (key.trim(), None)
         });
+        let keyed = qvm_core::vehicle_model::unread_key(keys, fields)
+            .map(|key| format!("--vehicle-key {key}=..."));
         let flagged = self
             .flags()
             .into_iter()

@@ -164,6 +164,33 @@ pub trait VehicleModel: Send + Sync {
     fn measure_at(&self, x: &[f64]) -> Result<Measure>;
 }
 
+/// The first of `keys` (as a vehicle file names them, a corner's after its name and a dot) that
+/// names a Table 1 parameter not among `reads`: a key that no run reads. A key given with its
+/// value is passed over where that value is Table 1's, which the runs would not read either.
+///
+/// ```
+/// use qvm_core::vehicle_model::unread_key;
+/// let reads = ["ms", "mu", "ks1"];
+/// let keys = [("mass", None), ("front.ks1", None), ("rear_left.csh1", Some(1500.0))];
+/// assert_eq!(unread_key(keys, &reads), Some("rear_left.csh1"));
+/// assert_eq!(unread_key([("rear_left.csh1", Some(3482.0))], &reads), None);
+/// ```
+pub fn unread_key<'a>(
+    keys: impl IntoIterator<Item = (&'a str, Option<f64>)>,
+    reads: &[&str],
+) -> Option<&'a str> {
+    let table1 = crate::vehicle::Vehicle::field_names();
+    let paper = crate::vehicle::Vehicle::paper();
+    keys.into_iter()
+        .find(|(key, value)| {
+            let name = key.rsplit('.').next().unwrap_or(key);
+            table1.contains(&name)
+                && !reads.contains(&name)
+                && value.is_none_or(|v| paper.get(name) != Some(v))
+        })
+        .map(|(key, _)| key)
+}
+
 /// The column of `signal` (a column name after its unit, `tire_force_N`) at `corner`: the
 /// name itself for a model of one corner.
 pub fn corner_column(corner: Option<&str>, signal: &str) -> String {
