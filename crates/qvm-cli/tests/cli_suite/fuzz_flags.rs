@@ -144,7 +144,8 @@ const VALUES: [&str; 16] = [
 ];
 
 /// Runs `args`, reading at most 64 KiB of its output before closing the pipe (a stream that
-/// would go on is cut, as `| head` would); `None` if it is still busy after 20 s.
+/// would go on is cut, as `| head` would); `None` if it is still busy after 5 s (it has taken
+/// its flags: a refusal comes at once).
 fn run(args: &[String], cwd: &std::path::Path) -> Option<(i32, String)> {
     let mut child = Command::new(BIN)
         .args(args)
@@ -154,10 +155,12 @@ fn run(args: &[String], cwd: &std::path::Path) -> Option<(i32, String)> {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
+    // Read on a thread, so that a child silent for long is timed too.
     let mut stdout = child.stdout.take().unwrap();
-    let mut buf = vec![0u8; 1 << 16];
-    let _ = stdout.read(&mut buf);
-    drop(stdout);
+    std::thread::spawn(move || {
+        let mut buf = vec![0u8; 1 << 16];
+        let _ = stdout.read(&mut buf);
+    });
     let start = Instant::now();
     loop {
         if let Some(status) = child.try_wait().unwrap() {
@@ -170,7 +173,7 @@ fn run(args: &[String], cwd: &std::path::Path) -> Option<(i32, String)> {
                 .unwrap();
             return Some((status.code().unwrap_or(-1), err));
         }
-        if start.elapsed() > Duration::from_secs(20) {
+        if start.elapsed() > Duration::from_secs(5) {
             let _ = child.kill();
             let _ = child.wait();
             return None;
