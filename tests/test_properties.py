@@ -329,7 +329,7 @@ def test_pareto_applies_or_refuses_any_objectives(objectives):
 
 @SETTINGS
 @given(name=st.sampled_from(["vehicle", "alpha", "road", "t_end", "dt", "travel_limit", "contact", "force_limit",
-                             "device", "c_min", "c_max", "progress"]), value=ANY)
+                             "device", "c_min", "c_max", "progress", "damper_tables", "damper_levels"]), value=ANY)
 def test_clairvoyant_applies_or_refuses_any_keyword(name, value):
     kwargs = {"t_end": 0.5, "dt": 0.01, name: value}
     try:
@@ -346,7 +346,8 @@ QUICK_LAWS = {"plants": ["linear"], "dt": 0.02, "force_limit": 1.0}
 
 @settings(max_examples=25, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
 @given(name=st.sampled_from(["alpha", "vehicle", "travel_limit", "contact", "c_min", "c_max", "c_box_min", "laws",
-                             "c_box_max", "rtol", "atol", "progress"]), value=ANY)
+                             "c_box_max", "rtol", "atol", "progress", "damper_tables", "damper_levels"]),
+       value=ANY)
 def test_compare_laws_applies_or_refuses_any_keyword(name, value):
     try:
         rows = qvm_rs.compare_laws(**{**QUICK_LAWS, name: value})
