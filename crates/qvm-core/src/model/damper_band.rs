@@ -59,7 +59,7 @@ impl DamperBand {
                 reason: "holds force against displacement; a damper's table holds force against velocity".into(),
             });
         }
-        let levels = levels.unwrap_or_else(|| (0..tables.len()).map(|k| k as f64).collect());
+        let levels = levels.unwrap_or_else(|| Self::default_levels(tables.len()));
         if levels.len() != tables.len() {
             return Err(QvmError::Inconsistent {
                 field: Self::LEVELS.into(),
@@ -152,10 +152,15 @@ impl DamperBand {
         &self.levels
     }
 
-    /// Refuses levels other than the default `0, 1, ...` where nothing reads the command
-    /// (`why`), naming [`DamperBand::LEVELS`].
+    /// The levels of `n` tables where none are given: `0, 1, ..., n-1`.
+    fn default_levels(n: usize) -> Vec<f64> {
+        (0..n).map(|k| k as f64).collect()
+    }
+
+    /// Refuses levels other than the default where nothing reads the command (`why`), naming
+    /// [`DamperBand::LEVELS`].
     pub fn refuse_levels(&self, why: &str) -> Result<()> {
-        if self.levels.iter().enumerate().any(|(k, &l)| l != k as f64) {
+        if self.levels != Self::default_levels(self.tables.len()) {
             return Err(QvmError::Inconsistent {
                 field: Self::LEVELS.into(),
                 reason: format!("name the curves' commands; {why}: leave them out"),
